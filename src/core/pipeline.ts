@@ -1,0 +1,200 @@
+/**
+ * The pipeline for a set of parameters: the stage matrices, their
+ * composites, determinants and the handedness of each space, and the trace of
+ * one point through all six spaces. Pure functions of validated parameters.
+ */
+import { determinant, invert, isFiniteMatrix, multiply, transform, type Mat4, type Rows, type Vec3 } from './mat4';
+import { worldFromObjectAffine, worldFromObjectTRS, type TrsParams } from './modeling';
+import { ndcFromClip } from './division';
+import {
+  frustumNO,
+  frustumZO,
+  orthographicNO,
+  orthographicZO,
+  perspectiveNO,
+  perspectiveZO,
+  withDepthConvention,
+  type DepthConvention,
+  type FrustumBounds,
+  type PerspectiveParams,
+} from './projection';
+import { flipIf, type Handedness, type Space, type Stage } from './spaces';
+import {
+  validateAffineRows,
+  validateBounds,
+  validateLookAt,
+  validatePerspective,
+  validateTrs,
+  validateViewport,
+  type Problem,
+} from './validate';
+import { cameraAxesLookAt, viewFromWorldRT, worldFromViewRT, type CameraAxes, type LookAtParams } from './viewing';
+import { screenFromNdc, type ViewportParams } from './viewport';
+
+export type ProjectionKind = 'perspective' | 'orthographic' | 'frustum';
+
+/** Everything the pipeline depends on (the document state carries exactly this). */
+export interface PipelineParams {
+  /** TRS parameters; `matrix`, when not null, is used instead (a typed affine matrix). */
+  modeling: TrsParams & { matrix: Rows | null };
+  viewing: LookAtParams;
+  projection: {
+    kind: ProjectionKind;
+    perspective: PerspectiveParams;
+    orthographic: FrustumBounds;
+    frustum: FrustumBounds;
+  };
+  depth: DepthConvention;
+  viewport: ViewportParams;
+}
+
+export interface Pipeline {
+  /** M_object→world */
+  worldFromObject: Mat4;
+  /** M_world→view */
+  viewFromWorld: Mat4;
+  /** The camera placement [R t; 0ᵀ 1] = M_world→view⁻¹ */
+  worldFromView: Mat4;
+  /** The camera axes, the columns of R (world coordinates). */
+  cameraAxes: CameraAxes;
+  /** M_projection */
+  clipFromView: Mat4;
+  /** M_viewport */
+  screenFromNdc: Mat4;
+  /** Model-view matrix M_world→view · M_object→world */
+  viewFromObject: Mat4;
+  /** M_projection · M_world→view */
+  clipFromWorld: Mat4;
+  /** M_projection · M_world→view · M_object→world */
+  clipFromObject: Mat4;
+  /** Inverse projection, for un-projecting the NDC cube into view space. */
+  viewFromClip: Mat4;
+  /** Inverse of P · V, for un-projecting the NDC cube into world space. */
+  worldFromClip: Mat4;
+  depth: DepthConvention;
+  /** Determinant of each stage's matrix (the division has none: its entry is the sign it keeps, +1). */
+  det: Record<Stage, number>;
+  /** Handedness of each space's coordinate frame, with world right-handed by definition. */
+  handedness: Record<Space, Handedness>;
+  /** The model's own (right-handed) frame as it appears in world space: left when det M < 0 (a reflection). */
+  modelFrameInWorld: Handedness;
+}
+
+export type PipelineResult = { ok: true; pipeline: Pipeline } | { ok: false; problems: Problem[] };
+
+/** All problems with a set of parameters (empty when they are valid). */
+export function validateParams(p: PipelineParams): Problem[] {
+  const out: Problem[] = [];
+  if (p.modeling.matrix) validateAffineRows(p.modeling.matrix, out);
+  else validateTrs(p.modeling, out);
+  validateLookAt(p.viewing, out);
+  switch (p.projection.kind) {
+    case 'perspective':
+      validatePerspective(p.projection.perspective, out);
+      break;
+    case 'orthographic':
+      validateBounds(p.projection.orthographic, false, out, 'projection.orthographic');
+      break;
+    case 'frustum':
+      validateBounds(p.projection.frustum, true, out, 'projection.frustum');
+      break;
+  }
+  validateViewport(p.viewport, out);
+  return out;
+}
+
+/** M_projection for the chosen kind and depth convention. */
+export function clipFromViewOf(projection: PipelineParams['projection'], depth: DepthConvention): Mat4 {
+  const zo = depth.range === 'ZO';
+  const base =
+    projection.kind === 'perspective'
+      ? (zo ? perspectiveZO : perspectiveNO)(projection.perspective)
+      : projection.kind === 'orthographic'
+        ? (zo ? orthographicZO : orthographicNO)(projection.orthographic)
+        : (zo ? frustumZO : frustumNO)(projection.frustum);
+  return withDepthConvention(base, depth);
+}
+
+/** The pipeline of valid parameters, or the problems that stop it. Never yields a non-finite matrix. */
+export function computePipeline(p: PipelineParams): PipelineResult {
+  const problems = validateParams(p);
+  if (problems.length) return { ok: false, problems };
+
+  const worldFromObject = p.modeling.matrix ? worldFromObjectAffine(p.modeling.matrix) : worldFromObjectTRS(p.modeling);
+  const cameraAxes = cameraAxesLookAt(p.viewing);
+  const viewFromWorld = viewFromWorldRT(cameraAxes, p.viewing.eye);
+  const worldFromView = worldFromViewRT(cameraAxes, p.viewing.eye);
+  const clipFromView = clipFromViewOf(p.projection, p.depth);
+  const screen = screenFromNdc(p.viewport, p.depth.range);
+  const viewFromObject = multiply(viewFromWorld, worldFromObject);
+  const clipFromWorld = multiply(clipFromView, viewFromWorld);
+  const clipFromObject = multiply(clipFromView, viewFromObject);
+  const viewFromClip = invert(clipFromView);
+  const worldFromClip = invert(clipFromWorld);
+
+  const all = [worldFromObject, viewFromWorld, clipFromView, screen, clipFromObject];
+  if (!viewFromClip || !worldFromClip || !all.every(isFiniteMatrix)) {
+    return {
+      ok: false,
+      problems: [{ path: 'projection', message: 'These values give numbers too large or too small to compute with. Move them closer to ordinary sizes.' }],
+    };
+  }
+
+  const det: Record<Stage, number> = {
+    modeling: determinant(worldFromObject),
+    viewing: determinant(viewFromWorld),
+    projection: determinant(clipFromView),
+    division: 1,
+    viewport: determinant(screen),
+  };
+  const world: Handedness = 'right';
+  const view = flipIf(world, det.viewing);
+  const clip = flipIf(view, det.projection);
+  // The division keeps orientation: the Jacobian of view → NDC has det(P)/w⁴, the sign of det P.
+  const ndc = clip;
+  const handedness: Record<Space, Handedness> = { object: 'right', world, view, clip, ndc, screen: flipIf(ndc, det.viewport) };
+
+  return {
+    ok: true,
+    pipeline: {
+      worldFromObject,
+      viewFromWorld,
+      worldFromView,
+      cameraAxes,
+      clipFromView,
+      screenFromNdc: screen,
+      viewFromObject,
+      clipFromWorld,
+      clipFromObject,
+      viewFromClip,
+      worldFromClip,
+      depth: { ...p.depth },
+      det,
+      handedness,
+      modelFrameInWorld: flipIf('right', det.modeling),
+    },
+  };
+}
+
+/** One point in all six spaces. NDC and screen are null when w ≤ 0 (behind the eye). */
+export interface Trace {
+  object: [number, number, number, number];
+  world: [number, number, number, number];
+  view: [number, number, number, number];
+  clip: [number, number, number, number];
+  ndc: [number, number, number] | null;
+  /** Window x, y in pixels and window depth. */
+  screen: [number, number, number] | null;
+}
+
+/** The trace of an object-space point p through the pipeline: p → M p → V M p → P V M p → ÷w → viewport. */
+export function trace(pl: Pipeline, p: Vec3): Trace {
+  const object: [number, number, number, number] = [p[0], p[1], p[2], 1];
+  const world = transform(pl.worldFromObject, object);
+  const view = transform(pl.viewFromWorld, world);
+  const clip = transform(pl.clipFromView, view);
+  const div = ndcFromClip(clip);
+  if (div.kind === 'behind-eye') return { object, world, view, clip, ndc: null, screen: null };
+  const [sx, sy, sz] = transform(pl.screenFromNdc, [div.ndc[0], div.ndc[1], div.ndc[2], 1]);
+  return { object, world, view, clip, ndc: div.ndc, screen: [sx, sy, sz] };
+}

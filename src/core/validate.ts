@@ -1,0 +1,165 @@
+/**
+ * Parameter checks with messages a student understands. Each problem names
+ * the parameter in the handout's symbols, says what is wrong, and why it
+ * matters. The pipeline is computed only from parameters that pass.
+ */
+import { cross, length, sub, type Rows, type Vec3 } from './mat4';
+import type { TrsParams } from './modeling';
+import type { FrustumBounds, PerspectiveParams } from './projection';
+import type { LookAtParams } from './viewing';
+import type { ViewportParams } from './viewport';
+
+export interface Problem {
+  /** Dotted path of the parameter in the document, e.g. 'projection.perspective.near'. */
+  path: string;
+  message: string;
+}
+
+/** Largest magnitude accepted for a coordinate or distance: keeps every product finite. */
+export const MAX_MAGNITUDE = 1e6;
+/** Largest viewport side in pixels (WebGL's common maximum texture size). */
+export const MAX_PIXELS = 8192;
+
+function show(v: number): string {
+  if (Number.isNaN(v)) return 'NaN (not a number)';
+  if (v === Infinity) return 'Infinity';
+  if (v === -Infinity) return '−Infinity';
+  return String(v).replace('-', '−');
+}
+
+/** A finite number within ±MAX_MAGNITUDE, or a problem saying which. */
+export function checkNumber(path: string, label: string, v: unknown, out: Problem[]): v is number {
+  if (typeof v !== 'number') {
+    out.push({ path, message: `${label} must be a number, not ${JSON.stringify(v) ?? String(v)}.` });
+    return false;
+  }
+  if (!Number.isFinite(v)) {
+    out.push({ path, message: `${label} must be a finite number, not ${show(v)}.` });
+    return false;
+  }
+  if (Math.abs(v) > MAX_MAGNITUDE) {
+    out.push({ path, message: `${label} = ${show(v)} is too large: keep it between −1,000,000 and 1,000,000.` });
+    return false;
+  }
+  return true;
+}
+
+function checkVec3(path: string, label: string, v: Vec3, out: Problem[]): boolean {
+  let ok = true;
+  ['x', 'y', 'z'].forEach((c, i) => {
+    ok = checkNumber(`${path}.${i}`, `${label} ${c}`, v[i], out) && ok;
+  });
+  return ok;
+}
+
+export function validateTrs(p: TrsParams, out: Problem[], base = 'modeling'): void {
+  checkVec3(`${base}.translation`, 'Translation t', p.translation, out);
+  checkVec3(`${base}.rotationDeg`, 'Rotation', p.rotationDeg, out);
+  checkVec3(`${base}.scale`, 'Scale', p.scale, out);
+}
+
+/** A typed modeling matrix must be finite and affine (last row 0 0 0 1). */
+export function validateAffineRows(rows: Rows, out: Problem[], base = 'modeling.matrix'): void {
+  let ok = true;
+  rows.forEach((row, i) =>
+    row.forEach((v, j) => {
+      ok = checkNumber(`${base}.${i}.${j}`, `M_object→world row ${i + 1}, column ${j + 1}`, v, out) && ok;
+    }),
+  );
+  if (!ok) return;
+  const last = rows[3];
+  if (last[0] !== 0 || last[1] !== 0 || last[2] !== 0 || last[3] !== 1) {
+    out.push({
+      path: `${base}.3`,
+      message: 'M_object→world must be affine: its last row must be 0 0 0 1 (a modeling matrix moves points; it does not project them).',
+    });
+  }
+}
+
+export function validateLookAt(p: LookAtParams, out: Problem[], base = 'viewing'): void {
+  const ok = [
+    checkVec3(`${base}.eye`, 'Eye', p.eye, out),
+    checkVec3(`${base}.target`, 'Target', p.target, out),
+    checkVec3(`${base}.up`, 'Up', p.up, out),
+  ].every(Boolean);
+  if (!ok) return;
+  const dir = sub(p.target, p.eye);
+  const dist = length(dir);
+  if (dist < 1e-9) {
+    out.push({ path: `${base}.target`, message: 'Eye and target must differ: with eye = target there is no view direction.' });
+    return;
+  }
+  const upLen = length(p.up);
+  if (upLen < 1e-9) {
+    out.push({ path: `${base}.up`, message: 'Up must not be the zero vector: it says which way is up for the camera.' });
+    return;
+  }
+  const sinAngle = length(cross(dir, p.up)) / (dist * upLen);
+  if (sinAngle < 1e-6) {
+    out.push({
+      path: `${base}.up`,
+      message: 'Up must not be parallel to the view direction (target − eye): the camera’s x axis, up × z, would be undefined. Tilt up or move the eye.',
+    });
+  }
+}
+
+export function validatePerspective(p: PerspectiveParams, out: Problem[], base = 'projection.perspective'): void {
+  const okFovy = checkNumber(`${base}.fovyDeg`, 'θ_fovy', p.fovyDeg, out);
+  if (okFovy && !(p.fovyDeg > 0 && p.fovyDeg < 180)) {
+    out.push({
+      path: `${base}.fovyDeg`,
+      message: `θ_fovy must lie strictly between 0° and 180° (it is ${show(p.fovyDeg)}°): it is the full vertical opening angle between the frustum’s top and bottom planes.`,
+    });
+  }
+  if (checkNumber(`${base}.aspect`, 'a', p.aspect, out) && !(p.aspect > 0)) {
+    out.push({ path: `${base}.aspect`, message: `The aspect ratio a = width / height must be greater than 0 (it is ${show(p.aspect)}).` });
+  }
+  validateDepthPlanes(p.near, p.far, true, out, base);
+}
+
+/** n and f: n < f always; n > 0 for a perspective projection. */
+function validateDepthPlanes(n: number, f: number, perspective: boolean, out: Problem[], base: string): void {
+  const okN = checkNumber(`${base}.near`, 'n', n, out);
+  const okF = checkNumber(`${base}.far`, 'f', f, out);
+  if (okN && perspective && !(n > 0)) {
+    out.push({
+      path: `${base}.near`,
+      message: `n must be greater than 0 (it is ${show(n)}): it is the distance from the eye to the near plane, and a perspective projection divides by the distance, so the near plane cannot be at or behind the eye.`,
+    });
+    return;
+  }
+  if (okN && okF && !(n < f)) {
+    out.push({ path: `${base}.far`, message: `n must be less than f (n = ${show(n)}, f = ${show(f)}): the near plane must lie in front of the far plane.` });
+  }
+}
+
+export function validateBounds(b: FrustumBounds, perspective: boolean, out: Problem[], base: string): void {
+  const okL = checkNumber(`${base}.left`, 'l', b.left, out);
+  const okR = checkNumber(`${base}.right`, 'r', b.right, out);
+  const okB = checkNumber(`${base}.bottom`, 'b', b.bottom, out);
+  const okT = checkNumber(`${base}.top`, 't', b.top, out);
+  if (okL && okR && b.left === b.right) {
+    out.push({ path: `${base}.right`, message: `l and r must differ (both are ${show(b.left)}): the view volume would have no width.` });
+  }
+  if (okB && okT && b.bottom === b.top) {
+    out.push({ path: `${base}.top`, message: `b and t must differ (both are ${show(b.top)}): the view volume would have no height.` });
+  }
+  validateDepthPlanes(b.near, b.far, perspective, out, base);
+}
+
+export function validateViewport(v: ViewportParams, out: Problem[], base = 'viewport'): void {
+  checkNumber(`${base}.x`, 's_x', v.x, out);
+  checkNumber(`${base}.y`, 's_y', v.y, out);
+  for (const [key, label] of [['width', 'w_s'], ['height', 'h_s']] as const) {
+    const value = v[key];
+    if (!checkNumber(`${base}.${key}`, label, value, out)) continue;
+    if (!(value > 0)) out.push({ path: `${base}.${key}`, message: `${label} must be greater than 0 pixels (it is ${show(value)}).` });
+    else if (value > MAX_PIXELS) out.push({ path: `${base}.${key}`, message: `${label} must be at most ${MAX_PIXELS} pixels (it is ${show(value)}).` });
+  }
+  for (const [key, label] of [['near', 'n_s'], ['far', 'f_s']] as const) {
+    const value = v[key];
+    if (checkNumber(`${base}.${key}`, label, value, out) && !(value >= 0 && value <= 1)) {
+      out.push({ path: `${base}.${key}`, message: `${label} must lie between 0 and 1 (it is ${show(value)}): the depth buffer holds values in [0, 1].` });
+    }
+  }
+}
