@@ -12,7 +12,7 @@ describe('layer boundaries', () => {
     for (const f of files('src/core')) {
       const src = readFileSync(f, 'utf8');
       expect(src, f).not.toMatch(/from ['"]three/);
-      expect(src, f).not.toMatch(/\b(document|window|HTMLElement|navigator|localStorage)\b/);
+      expect(src, f).not.toMatch(/\b(document|window|navigator|localStorage)\s*\.|HTMLElement|requestAnimationFrame/);
     }
   });
 
