@@ -36,3 +36,9 @@ export function unprojectedCorners(spaceFromClip: Mat4, range: DepthRange): [num
 export function clipVolumeCorners(clipFromView: Mat4, viewFromClip: Mat4, range: DepthRange): [number, number, number, number][] {
   return unprojectedCorners(viewFromClip, range).map(([x, y, z]) => transform(clipFromView, [x, y, z, 1]));
 }
+
+/** The range [w_min, w_max] of w over the view volume (n … f for perspective, 1 … 1 for orthographic). */
+export function clipWRange(clipFromView: Mat4, viewFromClip: Mat4, range: DepthRange): [number, number] {
+  const ws = clipVolumeCorners(clipFromView, viewFromClip, range).map((c) => c[3]);
+  return [Math.min(...ws), Math.max(...ws)];
+}

@@ -1,0 +1,49 @@
+/** Wiring only: the store, the views, the panels and the API. */
+import './style.css';
+import { SPACES } from './core/spaces';
+import { MODEL_IDS, modelById } from './core/models';
+import { createStore } from './state/store';
+import { createPipelineApi, type PipelineApi } from './api/pipelineApi';
+import { createViewsLayout } from './ui/viewsLayout';
+import { createStrip } from './ui/strip';
+import { createProbeTable } from './ui/probeTable';
+import { h } from './ui/dom';
+import { effect } from '@preact/signals-core';
+import { createVisualizer } from './render/visualizer';
+
+declare global {
+  interface Window {
+    pipeline: PipelineApi;
+  }
+}
+
+const store = createStore();
+window.pipeline = createPipelineApi(store, SPACES);
+
+const app = document.getElementById('app')!;
+const layout = createViewsLayout(store);
+
+const modelSelect = h('select', { id: 'model-select' }, ...MODEL_IDS.map((id) => h('option', { value: id }, modelById(id).title)));
+modelSelect.addEventListener('change', () => store.setState({ model: modelSelect.value }));
+effect(() => {
+  modelSelect.value = store.doc.value.model;
+});
+
+app.append(
+  h(
+    'header',
+    { class: 'top' },
+    h('h1', {}, 'The transformation pipeline'),
+    h('p', { class: 'tagline' }, 'One model in all six spaces, from object coordinates to pixels.'),
+    h('label', { class: 'model-picker' }, 'Model ', modelSelect),
+  ),
+  h('main', { class: 'layout' }, layout.element, h('aside', { class: 'side' }, createProbeTable(store))),
+  h('section', { class: 'strip-panel', 'aria-label': 'Pipeline strip' }, createStrip(store)),
+);
+
+// The views need WebGL; without it, the tables and the strip still work.
+try {
+  createVisualizer({ canvas: layout.canvas, elements: layout.elements, store, onPick: (vertex) => store.setState({ probe: vertex }) });
+} catch (e) {
+  layout.element.append(h('p', { class: 'fatal', role: 'alert' }, `The 3D views could not start (${e instanceof Error ? e.message : String(e)}). The matrices and the probe table still work.`));
+}

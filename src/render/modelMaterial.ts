@@ -1,0 +1,104 @@
+/**
+ * The model's material: every space draws the same geometry, transformed on
+ * the GPU by the matrices of the pipeline.
+ *
+ *   h = spaceFromObject · p          (the point in the view's space; for clip and NDC, h is clip x, y, z, w)
+ *   shown at displayFromSpace · h.xyz             (object, world, view, clip: w is left out)
+ *   or at    displayFromSpace · (h.xyz / h.w)     (NDC: the perspective division)
+ *   or h is WebGL's own gl_Position               (the camera's image for the screen view)
+ *
+ * Back faces are drawn darker (a reflection turns front faces into back
+ * faces). In the clip view the colour shows w; in the clip and NDC views the
+ * parts outside the view volume are ghosted.
+ */
+import { Color, DoubleSide, Matrix4, ShaderMaterial, Vector2 } from 'three';
+
+export type ModelMode = 'affine' | 'clip' | 'ndc' | 'image';
+const MODE_NUMBER: Record<ModelMode, number> = { affine: 0, clip: 1, ndc: 2, image: 3 };
+
+const vertexShader = /* glsl */ `
+uniform mat4 spaceFromObject;
+uniform mat4 displayFromSpace;
+attribute vec3 faceColor;
+varying vec3 vColor;
+varying vec4 vSpace;
+varying vec3 vShown;
+void main() {
+  vColor = faceColor;
+  vec4 h = spaceFromObject * vec4(position, 1.0);
+  vSpace = h;
+#if MODE == 3
+  gl_Position = h;
+#else
+  vec3 p = h.xyz;
+#if MODE == 2
+  p = h.xyz / h.w;
+#endif
+  vShown = p;
+  gl_Position = projectionMatrix * viewMatrix * displayFromSpace * vec4(p, 1.0);
+#endif
+}
+`;
+
+const fragmentShader = /* glsl */ `
+uniform vec2 wRange;
+uniform float zMin;
+uniform vec3 ghostColor;
+varying vec3 vColor;
+varying vec4 vSpace;
+varying vec3 vShown;
+
+// A perceptual ramp from near (warm) to far (cool), for w.
+vec3 ramp(float t) {
+  vec3 a = vec3(0.99, 0.76, 0.17);
+  vec3 b = vec3(0.86, 0.25, 0.36);
+  vec3 c = vec3(0.27, 0.12, 0.55);
+  return t < 0.5 ? mix(a, b, t * 2.0) : mix(b, c, t * 2.0 - 1.0);
+}
+
+void main() {
+  vec3 c = vColor;
+  bool inside = true;
+#if MODE == 1
+  float t = clamp((vSpace.w - wRange.x) / max(wRange.y - wRange.x, 1e-6), 0.0, 1.0);
+  float shade = 0.6 + 0.4 * dot(vColor, vec3(0.33));
+  c = ramp(t) * shade;
+  inside = abs(vSpace.x) <= vSpace.w && abs(vSpace.y) <= vSpace.w && vSpace.z >= zMin * vSpace.w && vSpace.z <= vSpace.w;
+#elif MODE == 2
+  if (vSpace.w <= 0.0) discard;
+  inside = abs(vShown.x) <= 1.0 && abs(vShown.y) <= 1.0 && vShown.z >= zMin && vShown.z <= 1.0;
+#endif
+  if (!gl_FrontFacing) c *= 0.55;
+  if (!inside) c = mix(c, ghostColor, 0.7);
+  gl_FragColor = vec4(c, 1.0);
+}
+`;
+
+export interface ModelMaterial extends ShaderMaterial {
+  uniforms: {
+    spaceFromObject: { value: Matrix4 };
+    displayFromSpace: { value: Matrix4 };
+    wRange: { value: Vector2 };
+    zMin: { value: number };
+    ghostColor: { value: Color };
+  };
+}
+
+export function createModelMaterial(mode: ModelMode): ModelMaterial {
+  return new ShaderMaterial({
+    vertexShader,
+    fragmentShader,
+    defines: { MODE: MODE_NUMBER[mode] },
+    uniforms: {
+      spaceFromObject: { value: new Matrix4() },
+      displayFromSpace: { value: new Matrix4() },
+      wRange: { value: new Vector2(0, 1) },
+      zMin: { value: -1 },
+      ghostColor: { value: new Color(1, 1, 1) },
+    },
+    side: DoubleSide,
+    polygonOffset: true,
+    polygonOffsetFactor: 1,
+    polygonOffsetUnits: 1,
+  }) as ModelMaterial;
+}

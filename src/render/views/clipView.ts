@@ -1,0 +1,54 @@
+/**
+ * Clip space: the model at its clip coordinates (x, y, z) — w is shown by
+ * colour — and the image of the view frustum, the region −w ≤ x, y, z ≤ w
+ * (0 ≤ z ≤ w under the [0, 1] depth range), whose near face has w = n and
+ * far face w = f. Left-handed spaces are shown with z away from the observer.
+ */
+import { PerspectiveCamera } from 'three';
+import type { Mat4 } from '../../core/mat4';
+import type { Pipeline, Trace } from '../../core/pipeline';
+import { BOX_EDGES, clipVolumeCorners, clipWRange } from '../../core/volume';
+import { Lines, Triad, UNIT, boxSegments, label, setLabel, type P3 } from '../primitives';
+import { SpaceView, type ViewContext } from './spaceView';
+import { sphereOf } from './worldView';
+
+const fmt = (v: number) => String(Number(v.toPrecision(4))).replace('-', '−');
+
+export class ClipView extends SpaceView {
+  private readonly triad = new Triad(['x', 'y', 'z']);
+  private readonly volume = new Lines('#3b3f4a');
+  private readonly nearLabel = label('', 'point-label');
+  private readonly farLabel = label('', 'point-label');
+
+  constructor(element: HTMLElement, onChange: () => void) {
+    super('clip', element, new PerspectiveCamera(35, 1, 0.1, 1000), 'clip', onChange);
+    this.content.add(this.triad, this.volume, this.nearLabel, this.farLabel);
+  }
+  pointOf(t: Trace): P3 {
+    return [t.clip[0], t.clip[1], t.clip[2]];
+  }
+  protected spaceFromObject(p: Pipeline): Mat4 {
+    return p.clipFromObject;
+  }
+  private corners(p: Pipeline) {
+    return clipVolumeCorners(p.clipFromView, p.viewFromClip, p.depth.range);
+  }
+  protected updateFurniture(ctx: ViewContext): void {
+    const p = ctx.pipeline;
+    const c4 = this.corners(p);
+    const c3 = c4.map(([x, y, z]) => [x, y, z] as P3);
+    this.volume.set(boxSegments(c3, BOX_EDGES));
+    const [wMin, wMax] = clipWRange(p.clipFromView, p.viewFromClip, p.depth.range);
+    this.material.uniforms.wRange.value.set(wMin, wMax);
+    const { radius } = sphereOf(c3);
+    this.triad.set([0, 0, 0], UNIT, Math.max(0.6, radius * 0.12));
+    // Corner 1 is the near face's (+x, −y) corner, corner 7 the far face's (+x, +y).
+    setLabel(this.nearLabel, `near: w = ${fmt(c4[1]![3])}`, c3[1]!);
+    setLabel(this.farLabel, `far: w = ${fmt(c4[7]![3])}`, c3[7]!);
+    this.nearLabel.center.set(-0.1, -0.4);
+    this.farLabel.center.set(-0.1, 0.5);
+  }
+  protected extent(ctx: ViewContext) {
+    return sphereOf([...this.corners(ctx.pipeline).map(([x, y, z]) => [x, y, z] as P3), [0, 0, 0]]);
+  }
+}

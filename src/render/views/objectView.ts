@@ -1,0 +1,31 @@
+/** Object space: the model in its own frame, with its axes and a ground grid. */
+import { GridHelper, PerspectiveCamera } from 'three';
+import { identity, type Mat4 } from '../../core/mat4';
+import type { Trace } from '../../core/pipeline';
+import { Triad, UNIT, type P3 } from '../primitives';
+import { SpaceView, type ViewContext } from './spaceView';
+
+export class ObjectView extends SpaceView {
+  private readonly triad = new Triad(['x', 'y', 'z']);
+  private readonly grid = new GridHelper(4, 8, '#9aa3b5', '#d5d9e2');
+
+  constructor(element: HTMLElement, onChange: () => void) {
+    super('object', element, new PerspectiveCamera(35, 1, 0.1, 100), 'affine', onChange);
+    this.content.add(this.triad, this.grid);
+  }
+  pointOf(t: Trace): P3 {
+    return [t.object[0], t.object[1], t.object[2]];
+  }
+  protected spaceFromObject(): Mat4 {
+    return identity();
+  }
+  protected updateFurniture(): void {
+    this.triad.set([0, 0, 0], UNIT, 1.6);
+  }
+  protected extent(ctx: ViewContext) {
+    const v = ctx.model.vertices;
+    let r = 0;
+    for (let i = 0; i < v.length; i += 3) r = Math.max(r, Math.hypot(v[i]!, v[i + 1]!, v[i + 2]!));
+    return { center: [0, 0, 0] as P3, radius: Math.max(r, 1.6) * 1.15 };
+  }
+}

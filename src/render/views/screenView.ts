@@ -1,0 +1,175 @@
+/**
+ * Screen (window) space: the image the camera sees, w_s × h_s pixels placed
+ * at (s_x, s_y) in a window whose origin is at the lower left, with the axes
+ * labelled in pixels. The image is rendered for real on the GPU into a
+ * w_s × h_s target, through glClipFromClip · P · V · M, so that WebGL's own
+ * clipping and depth test act as the chosen depth convention means.
+ */
+import {
+  MOUSE,
+  Mesh,
+  ShaderMaterial,
+  NearestFilter,
+  OrthographicCamera,
+  PlaneGeometry,
+  Scene,
+  TOUCH,
+  WebGLRenderTarget,
+  type WebGLRenderer,
+  Color,
+} from 'three';
+import { multiply, type Mat4 } from '../../core/mat4';
+import type { Pipeline, Trace } from '../../core/pipeline';
+import { glClipFromClip } from '../../core/projection';
+import { Lines, label, setLabel, type P3 } from '../primitives';
+import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
+import { SpaceView, type ViewContext } from './spaceView';
+
+/** Longest side of the image target; larger viewports are sampled down. */
+const MAX_TARGET = 2048;
+export const IMAGE_BACKGROUND = new Color('#e9ebf0');
+
+/** A tick spacing of 1, 2 or 5 × 10^k giving about `count` ticks over `span`. */
+export function niceStep(span: number, count = 5): number {
+  const raw = span / count;
+  const k = Math.pow(10, Math.floor(Math.log10(raw)));
+  return [1, 2, 5, 10].map((m) => m * k).find((s) => s >= raw) ?? 10 * k;
+}
+
+export class ScreenView extends SpaceView {
+  private readonly imageScene = new Scene();
+  private readonly target = new WebGLRenderTarget(1, 1, { magFilter: NearestFilter, minFilter: NearestFilter });
+  /** The image quad shows the target's texels as they are (the model's colours are already display values). */
+  private readonly image = new Mesh(
+    new PlaneGeometry(1, 1),
+    new ShaderMaterial({
+      uniforms: { map: { value: this.target.texture } },
+      vertexShader: 'varying vec2 vUv; void main() { vUv = uv; gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0); }',
+      fragmentShader: 'uniform sampler2D map; varying vec2 vUv; void main() { gl_FragColor = texture2D(map, vUv); }',
+    }),
+  );
+  private readonly frame = new Lines('#3b3f4a');
+  private readonly viewportRect = new Lines('#1f4fd6');
+  private readonly axes = new Lines('#3b3f4a');
+  private ticks: CSS2DObject[] = [];
+  private readonly origin = label('(0, 0)', 'tick origin');
+  private readonly xName = label('x (px)', 'axis axis-x');
+  private readonly yName = label('y (px)', 'axis axis-y');
+  private imageDirty = true;
+  private window: [number, number] = [1, 1];
+
+  constructor(element: HTMLElement, onChange: () => void) {
+    super('screen', element, new OrthographicCamera(-1, 1, 1, -1, 0.1, 1000), 'image', onChange);
+    this.scene.remove(this.mesh);
+    this.imageScene.add(this.mesh);
+    this.content.add(this.image, this.frame, this.viewportRect, this.axes, this.origin, this.xName, this.yName);
+    this.controls.enableRotate = false;
+    this.controls.screenSpacePanning = true;
+    this.controls.mouseButtons = { LEFT: MOUSE.PAN, MIDDLE: MOUSE.DOLLY, RIGHT: MOUSE.PAN };
+    this.controls.touches = { ONE: TOUCH.PAN, TWO: TOUCH.DOLLY_PAN };
+  }
+  pointOf(t: Trace): P3 | null {
+    return t.screen ? [t.screen[0], t.screen[1], 0] : null;
+  }
+  protected override mirrored(): boolean {
+    return false; // seen straight down the depth axis: x right, y up
+  }
+  protected spaceFromObject(p: Pipeline): Mat4 {
+    return multiply(glClipFromClip(p.depth), p.clipFromObject);
+  }
+  protected updateFurniture(ctx: ViewContext): void {
+    const S = ctx.pipeline.screenFromNdc;
+    // The viewport rectangle from M_viewport itself: NDC x, y = ±1 mapped to window pixels.
+    const x0 = S[12]! - S[0]!, x1 = S[12]! + S[0]!, y0 = S[13]! - S[5]!, y1 = S[13]! + S[5]!;
+    const W = Math.max(x0, x1), H = Math.max(y0, y1);
+    this.window = [W, H];
+    this.frame.set(rect(0, 0, W, H));
+    this.viewportRect.set(rect(x0, y0, x1, y1));
+    this.image.position.set((x0 + x1) / 2, (y0 + y1) / 2, -0.01);
+    this.image.scale.set(Math.abs(x1 - x0), Math.abs(y1 - y0), 1);
+    const w = Math.abs(x1 - x0), h = Math.abs(y1 - y0);
+    const k = Math.min(1, MAX_TARGET / Math.max(w, h));
+    this.target.setSize(Math.max(1, Math.round(w * k)), Math.max(1, Math.round(h * k)));
+    this.imageDirty = true;
+    this.updateTicks(W, H);
+    this.setAspect(this.aspect);
+  }
+  private updateTicks(W: number, H: number): void {
+    this.ticks.forEach((t) => this.content.remove(t));
+    const step = niceStep(Math.max(W, H));
+    const segs: P3[] = [[0, 0, 0], [W * 1.08, 0, 0], [0, 0, 0], [0, H * 1.12, 0]];
+    this.ticks = [];
+    const tick = 0.015 * Math.max(W, H);
+    for (let x = step; x <= W + 1e-9; x += step) {
+      segs.push([x, 0, 0], [x, -tick, 0]);
+      const l = label(String(Number(x.toPrecision(6))), 'tick');
+      l.center.set(0.5, -0.3);
+      setLabel(l, l.element.textContent ?? '', [x, -tick, 0]);
+      this.ticks.push(l);
+    }
+    for (let y = step; y <= H + 1e-9; y += step) {
+      segs.push([0, y, 0], [-tick, y, 0]);
+      const l = label(String(Number(y.toPrecision(6))), 'tick');
+      l.center.set(1.15, 0.5);
+      setLabel(l, l.element.textContent ?? '', [-tick, y, 0]);
+      this.ticks.push(l);
+    }
+    this.axes.set(segs);
+    this.content.add(...this.ticks);
+    this.origin.center.set(1.05, -0.2);
+    setLabel(this.origin, '(0, 0)', [0, 0, 0]);
+    this.xName.center.set(0, 0.5);
+    setLabel(this.xName, 'x (px)', [W * 1.1, 0, 0]);
+    this.yName.center.set(0.5, 1.1);
+    setLabel(this.yName, 'y (px)', [0, H * 1.13, 0]);
+  }
+  override prepare(renderer: WebGLRenderer): void {
+    if (!this.imageDirty) return;
+    this.imageDirty = false;
+    const prevClear = renderer.getClearColor(new Color());
+    const prevAlpha = renderer.getClearAlpha();
+    renderer.setRenderTarget(this.target);
+    renderer.setClearColor(IMAGE_BACKGROUND, 1);
+    renderer.clear();
+    renderer.render(this.imageScene, this.camera);
+    renderer.setRenderTarget(null);
+    renderer.setClearColor(prevClear, prevAlpha);
+  }
+  protected extent() {
+    const [W, H] = this.window;
+    return { center: [W / 2, H / 2, 0] as P3, radius: Math.max(W, H) / 2 };
+  }
+  protected override fit(): void {
+    const [W, H] = this.window;
+    // Centred a little right of and above the window's middle: the tick labels sit left and below.
+    this.camera.position.set(W * 0.52, H * 0.54, 100);
+    this.controls.target.set(W * 0.52, H * 0.54, 0);
+    this.camera.zoom = 1;
+    this.setAspect(this.aspect);
+    this.controls.update();
+    this.controls.saveState();
+  }
+  private aspect = 1;
+  protected override setAspect(aspect: number): void {
+    this.aspect = aspect;
+    const cam = this.camera as OrthographicCamera;
+    const [W, H] = this.window;
+    // Leave room around the window for the tick labels, the axis names and the view's title.
+    const halfH = Math.max((H * 1.6) / 2, (W * 1.45) / 2 / aspect);
+    cam.top = halfH;
+    cam.bottom = -halfH;
+    cam.left = -halfH * aspect;
+    cam.right = halfH * aspect;
+    cam.updateProjectionMatrix();
+  }
+  override dispose(): void {
+    super.dispose();
+    this.target.dispose();
+    this.image.geometry.dispose();
+    this.image.material.dispose();
+  }
+}
+
+function rect(x0: number, y0: number, x1: number, y1: number): P3[] {
+  return [[x0, y0, 0], [x1, y0, 0], [x1, y0, 0], [x1, y1, 0], [x1, y1, 0], [x0, y1, 0], [x0, y1, 0], [x0, y0, 0]];
+}

@@ -1,0 +1,225 @@
+/**
+ * One viewport: a scene, an observer camera with orbit controls, a label
+ * layer, and the model drawn in one space of the pipeline. Subclasses say
+ * where things are in their space; this class draws them, picks vertices and
+ * places the probe. Nothing here computes a pipeline matrix: all come from
+ * the core through `ViewContext`.
+ */
+import {
+  BufferGeometry,
+  Color,
+  Group,
+  Matrix4,
+  Mesh,
+  OrthographicCamera,
+  PerspectiveCamera,
+  Scene,
+  Vector3,
+} from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { CSS2DRenderer, type CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
+import type { Mat4 } from '../../core/mat4';
+import { vertexCount, vertexOf, type Model } from '../../core/models';
+import { trace, type Pipeline, type Trace } from '../../core/pipeline';
+import type { Space } from '../../core/spaces';
+import { createModelMaterial, type ModelMaterial, type ModelMode } from '../modelMaterial';
+import { label, setLabel, type P3 } from '../primitives';
+
+export interface ViewContext {
+  pipeline: Pipeline;
+  model: Model;
+  geometry: BufferGeometry;
+  probe: Trace;
+  probeIndex: number;
+  /** The look-at target in world coordinates (a parameter, not part of any matrix). */
+  target: P3;
+  /** Traces of every vertex, for numbered models only (else empty). */
+  vertexTraces: Trace[];
+}
+
+export const BACKGROUND = new Color('#fbfbfd');
+/** The background as the raw (sRGB) value our shaders write. */
+const BACKGROUND_SRGB = BACKGROUND.clone().convertLinearToSRGB();
+
+/** Three.js matrix from a core matrix (both column-major). */
+export function toThree(m: Mat4, out = new Matrix4()): Matrix4 {
+  out.fromArray(m);
+  return out;
+}
+
+/** diag(1, 1, −1, 1): how a left-handed space is shown, so that its z axis points away from the observer. */
+export const MIRROR_Z = new Matrix4().makeScale(1, 1, -1);
+
+export abstract class SpaceView {
+  readonly scene = new Scene();
+  /** Everything drawn in the space's own coordinates; its matrix is the display transform. */
+  readonly content = new Group();
+  readonly labels: CSS2DRenderer;
+  readonly controls: OrbitControls;
+  protected readonly material: ModelMaterial;
+  protected readonly mesh: Mesh;
+  private readonly probeMarker: CSS2DObject;
+  private vertexLabels: CSS2DObject[] = [];
+  /** Radius of the extent the observer was last fitted to (0: never). */
+  private fittedRadius = 0;
+  private lastSize = [0, 0];
+  protected ctx: ViewContext | null = null;
+
+  constructor(
+    readonly space: Space,
+    readonly element: HTMLElement,
+    readonly camera: PerspectiveCamera | OrthographicCamera,
+    mode: ModelMode,
+    private readonly onChange: () => void,
+  ) {
+    this.content.matrixAutoUpdate = false;
+    this.scene.add(this.content);
+    this.material = createModelMaterial(mode);
+    this.material.uniforms.ghostColor.value.copy(BACKGROUND_SRGB);
+    this.mesh = new Mesh(new BufferGeometry(), this.material);
+    this.mesh.frustumCulled = false;
+    this.scene.add(this.mesh);
+    this.probeMarker = label('', 'probe-marker');
+    this.probeMarker.element.setAttribute('aria-hidden', 'true');
+    this.content.add(this.probeMarker);
+
+    this.labels = new CSS2DRenderer();
+    this.labels.domElement.className = 'view-labels';
+    element.appendChild(this.labels.domElement);
+
+    this.controls = new OrbitControls(camera, element);
+    this.controls.addEventListener('change', onChange);
+    element.addEventListener('dblclick', () => {
+      this.controls.reset();
+      onChange();
+    });
+  }
+
+  /** The point's coordinates in this view's space, or null where it has none (behind the eye). */
+  abstract pointOf(t: Trace): P3 | null;
+  /** Draw the space's own furniture (axes, grids, volumes) for the pipeline. */
+  protected abstract updateFurniture(ctx: ViewContext): void;
+  /** The model's transform from object coordinates to this space (for the GPU). */
+  protected abstract spaceFromObject(p: Pipeline): Mat4;
+  /** Whether the display flips z: true for left-handed spaces. */
+  protected mirrored(p: Pipeline): boolean {
+    return p.handedness[this.space] === 'left';
+  }
+  /** Centre and radius the observer first frames. */
+  protected abstract extent(ctx: ViewContext): { center: P3; radius: number };
+
+  update(ctx: ViewContext): void {
+    this.ctx = ctx;
+    const p = ctx.pipeline;
+    const display = this.mirrored(p) ? MIRROR_Z : new Matrix4();
+    this.content.matrix.copy(display);
+    this.content.matrixWorldNeedsUpdate = true;
+    if (this.mesh.geometry !== ctx.geometry) this.mesh.geometry = ctx.geometry;
+    const u = this.material.uniforms;
+    toThree(this.spaceFromObject(p), u.spaceFromObject.value);
+    u.displayFromSpace.value.copy(display);
+    u.zMin.value = p.depth.range === 'NO' ? -1 : 0;
+    this.updateFurniture(ctx);
+    this.placeProbe(ctx);
+    this.placeVertexLabels(ctx);
+    // Frame the content at first, and again when it changes scale a lot (say, perspective → orthographic).
+    const extent = this.extent(ctx);
+    const ratio = extent.radius / (this.fittedRadius || extent.radius * 1e9);
+    if (ratio > 2.5 || ratio < 1 / 2.5) {
+      this.fit(extent);
+      this.fittedRadius = extent.radius;
+    }
+  }
+
+  private placeProbe(ctx: ViewContext): void {
+    const at = this.pointOf(ctx.probe);
+    this.probeMarker.visible = at !== null;
+    if (at) this.probeMarker.position.set(at[0], at[1], at[2]);
+  }
+
+  private placeVertexLabels(ctx: ViewContext): void {
+    const n = ctx.vertexTraces.length;
+    while (this.vertexLabels.length > n) this.content.remove(this.vertexLabels.pop()!);
+    while (this.vertexLabels.length < n) {
+      const l = label('', 'vertex-number');
+      l.element.setAttribute('aria-hidden', 'true');
+      l.center.set(-0.3, 1.2);
+      this.vertexLabels.push(l);
+      this.content.add(l);
+    }
+    ctx.vertexTraces.forEach((t, i) => {
+      const at = this.pointOf(t);
+      const l = this.vertexLabels[i]!;
+      l.visible = at !== null;
+      if (at) setLabel(l, String(i), at);
+    });
+  }
+
+  /** Where the observer first looks from, seen from the centre of the extent. */
+  protected observerDirection = new Vector3(0.55, 0.45, 1);
+
+  /** Point the observer at the extent from `observerDirection`. */
+  protected fit({ center, radius }: { center: P3; radius: number }): void {
+    const c = new Vector3(...center);
+    if (this.camera instanceof PerspectiveCamera) {
+      const dist = radius / Math.sin((this.camera.fov * Math.PI) / 360);
+      this.camera.position.copy(c).add(this.observerDirection.clone().normalize().multiplyScalar(dist * 1.05));
+      this.camera.near = dist / 100;
+      this.camera.far = dist * 10;
+      this.camera.updateProjectionMatrix();
+    }
+    this.controls.target.copy(c);
+    this.controls.update();
+    this.controls.saveState();
+  }
+
+  /** Keep the observer's aspect and the label layer in step with the element's size. */
+  resize(width: number, height: number): void {
+    if (this.lastSize[0] === width && this.lastSize[1] === height) return;
+    this.lastSize = [width, height];
+    this.labels.setSize(width, height);
+    this.setAspect(width / Math.max(1, height));
+  }
+
+  protected setAspect(aspect: number): void {
+    if (this.camera instanceof PerspectiveCamera) {
+      this.camera.aspect = aspect;
+      this.camera.updateProjectionMatrix();
+    }
+  }
+
+  /** The vertex nearest to a point of the element (CSS pixels), within `radius` pixels, or null. */
+  pick(x: number, y: number, radius: number): number | null {
+    const ctx = this.ctx;
+    if (!ctx) return null;
+    const rect = this.element.getBoundingClientRect();
+    this.content.updateMatrixWorld(true);
+    this.camera.updateMatrixWorld(true);
+    const v = new Vector3();
+    let best: number | null = null;
+    let bestD = radius * radius;
+    const n = vertexCount(ctx.model);
+    for (let i = 0; i < n; i++) {
+      const at = this.pointOf(trace(ctx.pipeline, vertexOf(ctx.model, i)));
+      if (!at) continue;
+      v.set(at[0], at[1], at[2]).applyMatrix4(this.content.matrixWorld).project(this.camera);
+      if (v.z < -1 || v.z > 1) continue;
+      const px = ((v.x + 1) / 2) * rect.width, py = ((1 - v.y) / 2) * rect.height;
+      const d = (px - x) ** 2 + (py - y) ** 2;
+      if (d < bestD) {
+        bestD = d;
+        best = i;
+      }
+    }
+    return best;
+  }
+
+  /** Draw before the views (the screen view renders the camera's image here). */
+  prepare(_renderer: import('three').WebGLRenderer): void {}
+
+  dispose(): void {
+    this.controls.dispose();
+    this.material.dispose();
+    this.labels.domElement.remove();
+  }
+}

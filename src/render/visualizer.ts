@@ -1,0 +1,146 @@
+/**
+ * The six views in one canvas: one WebGLRenderer, one scissor rectangle per
+ * view element, rendered on demand — a frame is drawn only after something
+ * changed (the pipeline, an observer camera, the layout), never in a loop.
+ */
+import { BufferGeometry, WebGLRenderer } from 'three';
+import { effect } from '@preact/signals-core';
+import { vertexCount, vertexOf, type Model } from '../core/models';
+import { trace } from '../core/pipeline';
+import type { Space } from '../core/spaces';
+import type { Store } from '../state/store';
+import { modelGeometry } from './primitives';
+import { ClipView } from './views/clipView';
+import { EyeView } from './views/eyeView';
+import { NdcView } from './views/ndcView';
+import { ObjectView } from './views/objectView';
+import { ScreenView } from './views/screenView';
+import { BACKGROUND, type SpaceView } from './views/spaceView';
+import { WorldView } from './views/worldView';
+
+export interface Visualizer {
+  readonly views: readonly SpaceView[];
+  requestRender(): void;
+  dispose(): void;
+}
+
+export interface VisualizerOptions {
+  canvas: HTMLCanvasElement;
+  elements: Record<Space, HTMLElement>;
+  store: Store;
+  /** A vertex was clicked or tapped in a view. */
+  onPick(vertex: number): void;
+}
+
+/** How far (CSS px) a pointer may move between down and up and still count as a click. */
+const CLICK_SLOP = 5;
+
+export function createVisualizer({ canvas, elements, store, onPick }: VisualizerOptions): Visualizer {
+  const renderer = new WebGLRenderer({ canvas, antialias: true, alpha: true });
+  renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+  renderer.autoClear = false;
+
+  let pending = 0;
+  const requestRender = () => {
+    if (!pending) pending = requestAnimationFrame(frame);
+  };
+
+  const views: SpaceView[] = [
+    new ObjectView(elements.object, requestRender),
+    new WorldView(elements.world, requestRender),
+    new EyeView(elements.view, requestRender),
+    new ClipView(elements.clip, requestRender),
+    new NdcView(elements.ndc, requestRender),
+    new ScreenView(elements.screen, requestRender),
+  ];
+
+  // Model geometry, rebuilt only when the model changes.
+  let geometry: BufferGeometry | null = null;
+  let geometryOf: Model | null = null;
+  const stop = effect(() => {
+    const model = store.model.value;
+    const pipeline = store.pipeline.value;
+    const probe = store.probe.value;
+    const doc = store.doc.value;
+    if (!geometry || geometryOf !== model) {
+      geometry?.dispose();
+      geometry = modelGeometry(model);
+      geometryOf = model;
+    }
+    const n = vertexCount(model);
+    const vertexTraces = model.numbered ? Array.from({ length: n }, (_, i) => trace(pipeline, vertexOf(model, i))) : [];
+    const ctx = { pipeline, model, geometry: geometry as BufferGeometry, probe, probeIndex: doc.probe, target: doc.viewing.target, vertexTraces };
+    for (const v of views) v.update(ctx);
+    requestRender();
+  });
+
+  // Click or tap (without dragging) to probe the nearest vertex.
+  const cleanups: (() => void)[] = [];
+  for (const view of views) {
+    let down: { x: number; y: number; id: number } | null = null;
+    const el = view.element;
+    const onDown = (e: PointerEvent) => {
+      down = { x: e.clientX, y: e.clientY, id: e.pointerId };
+    };
+    const onUp = (e: PointerEvent) => {
+      if (!down || down.id !== e.pointerId) return;
+      const moved = Math.hypot(e.clientX - down.x, e.clientY - down.y);
+      down = null;
+      if (moved > CLICK_SLOP) return;
+      const r = el.getBoundingClientRect();
+      const hit = view.pick(e.clientX - r.left, e.clientY - r.top, e.pointerType === 'touch' ? 28 : 16);
+      if (hit !== null) onPick(hit);
+    };
+    el.addEventListener('pointerdown', onDown);
+    el.addEventListener('pointerup', onUp);
+    cleanups.push(() => {
+      el.removeEventListener('pointerdown', onDown);
+      el.removeEventListener('pointerup', onUp);
+    });
+  }
+
+  const resize = new ResizeObserver(requestRender);
+  resize.observe(canvas);
+  for (const el of Object.values(elements)) resize.observe(el);
+
+  function frame(): void {
+    pending = 0;
+    const cr = canvas.getBoundingClientRect();
+    if (cr.width < 1 || cr.height < 1) return;
+    if (canvas.width !== Math.round(cr.width * renderer.getPixelRatio()) || canvas.height !== Math.round(cr.height * renderer.getPixelRatio())) {
+      renderer.setSize(cr.width, cr.height, false);
+    }
+    for (const v of views) v.prepare(renderer);
+    renderer.setScissorTest(false);
+    renderer.setClearColor(0x000000, 0);
+    renderer.clear();
+    renderer.setScissorTest(true);
+    for (const v of views) {
+      const r = v.element.getBoundingClientRect();
+      const w = Math.round(r.width), h = Math.round(r.height);
+      if (w < 2 || h < 2) continue;
+      const x = Math.round(r.left - cr.left), y = Math.round(cr.bottom - r.bottom);
+      v.resize(w, h);
+      renderer.setViewport(x, y, w, h);
+      renderer.setScissor(x, y, w, h);
+      renderer.setClearColor(BACKGROUND, 1);
+      renderer.clear();
+      renderer.render(v.scene, v.camera);
+      v.labels.render(v.scene, v.camera);
+    }
+  }
+
+  return {
+    views,
+    requestRender,
+    dispose() {
+      stop();
+      resize.disconnect();
+      cleanups.forEach((c) => c());
+      if (pending) cancelAnimationFrame(pending);
+      views.forEach((v) => v.dispose());
+      geometry?.dispose();
+      renderer.dispose();
+    },
+  };
+}

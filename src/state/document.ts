@@ -1,0 +1,96 @@
+/**
+ * The document state: plain data, the single source of truth, what a shared
+ * link will carry. Versioned from day one so that old links can be migrated.
+ * Validated as a whole on every way in: the schema checks the shape, the
+ * core's checks (`validateParams`) the meaning.
+ */
+import * as v from 'valibot';
+import { MODEL_IDS, modelById, vertexCount } from '../core/models';
+import { computePipeline, type PipelineParams } from '../core/pipeline';
+import type { Problem } from '../core/validate';
+
+export const DOCUMENT_VERSION = 1;
+
+function describe(x: unknown): string {
+  if (typeof x === 'string') return `the text "${x.length > 40 ? x.slice(0, 40) + '…' : x}"`;
+  if (x === null) return 'null';
+  if (Array.isArray(x)) return `a list of ${x.length}`;
+  return typeof x === 'object' ? 'an object' : String(x);
+}
+
+/** Any JS number; NaN and ±Infinity pass here so that the core's check can explain them. */
+const num = v.custom<number>((x) => typeof x === 'number', (issue) => `must be a number, not ${describe(issue.input)}`);
+const vec3 = v.tuple([num, num, num], (issue) => `must be a list of 3 numbers, not ${describe(issue.input)}`);
+const row4 = v.tuple([num, num, num, num], (issue) => `must be a row of 4 numbers, not ${describe(issue.input)}`);
+const rows = v.tuple([row4, row4, row4, row4], (issue) => `must be 4 rows of 4 numbers, not ${describe(issue.input)}`);
+const bounds = v.strictObject({ left: num, right: num, bottom: num, top: num, near: num, far: num });
+const obj = <T extends v.ObjectEntries>(entries: T) =>
+  v.strictObject(entries, (issue) => (issue.expected === 'never' ? `is not a field of the state` : `must be an object, not ${describe(issue.input)}`));
+
+export const DocumentSchema = obj({
+  version: v.literal(DOCUMENT_VERSION, (issue) => `must be ${DOCUMENT_VERSION}, not ${describe(issue.input)}`),
+  model: v.picklist(MODEL_IDS, (issue) => `must be one of ${MODEL_IDS.join(', ')}, not ${describe(issue.input)}`),
+  modeling: obj({ translation: vec3, rotationDeg: vec3, scale: vec3, matrix: v.nullable(rows) }),
+  viewing: obj({ eye: vec3, target: vec3, up: vec3 }),
+  projection: obj({
+    kind: v.picklist(['perspective', 'orthographic', 'frustum'], (issue) => `must be perspective, orthographic or frustum, not ${describe(issue.input)}`),
+    perspective: obj({ fovyDeg: num, aspect: num, near: num, far: num }),
+    orthographic: bounds,
+    frustum: bounds,
+  }),
+  depth: obj({
+    range: v.picklist(['NO', 'ZO'], (issue) => `must be NO ([−1, 1]) or ZO ([0, 1]), not ${describe(issue.input)}`),
+    reversed: v.boolean((issue) => `must be true or false, not ${describe(issue.input)}`),
+  }),
+  viewport: obj({ x: num, y: num, width: num, height: num, near: num, far: num }),
+  /** Index of the probed vertex in the model's vertex list. */
+  probe: v.pipe(num, v.integer('must be a whole number'), v.minValue(0, 'must be 0 or more')),
+});
+
+export type DocumentState = v.InferOutput<typeof DocumentSchema> & PipelineParams;
+
+/**
+ * The default scene: the block letter F, turned and lifted so that its top arm
+ * pokes out of the right side of the frustum, seen by a camera from the upper
+ * right front, through a 40° perspective with the aspect of the 600 × 400 viewport.
+ */
+export function defaultDocument(): DocumentState {
+  return {
+    version: DOCUMENT_VERSION,
+    model: 'letter-f',
+    modeling: { translation: [1.9, 0.7, 0.6], rotationDeg: [0, -30, 0], scale: [1, 1, 1], matrix: null },
+    viewing: { eye: [2.5, 2, 4.5], target: [0, 0.2, 0], up: [0, 1, 0] },
+    projection: {
+      kind: 'perspective',
+      perspective: { fovyDeg: 40, aspect: 1.5, near: 1.5, far: 10 },
+      orthographic: { left: -3, right: 3, bottom: -2, top: 2, near: 1.5, far: 10 },
+      frustum: { left: -0.9, right: 0.5, bottom: -0.4, top: 0.6, near: 1.5, far: 10 },
+    },
+    depth: { range: 'NO', reversed: false },
+    viewport: { x: 0, y: 0, width: 600, height: 400, near: 0, far: 1 },
+    probe: 7,
+  };
+}
+
+/** The dotted path of a valibot issue, e.g. 'projection.perspective.near'. */
+function pathOf(issue: v.BaseIssue<unknown>): string {
+  return (issue.path ?? []).map((p) => String(p.key)).join('.') || '(state)';
+}
+
+/** Every problem with a candidate document: shape first, then meaning. Empty when it is valid. */
+export function validateDocument(doc: unknown): Problem[] {
+  const parsed = v.safeParse(DocumentSchema, doc);
+  if (!parsed.success) {
+    return parsed.issues.map((issue) => {
+      const path = pathOf(issue);
+      return { path, message: `${path} ${issue.message}.` };
+    });
+  }
+  const d = parsed.output as DocumentState;
+  const problems: Problem[] = [];
+  const r = computePipeline(d);
+  if (!r.ok) problems.push(...r.problems);
+  const n = vertexCount(modelById(d.model));
+  if (d.probe >= n) problems.push({ path: 'probe', message: `probe must be a vertex number from 0 to ${n - 1} of this model, not ${d.probe}.` });
+  return problems;
+}

@@ -1,0 +1,13 @@
+/** Number formatting for matrices and readouts: fixed decimals, a true minus sign (U+2212), no "−0". */
+export function formatNumber(v: number, decimals = 4): string {
+  if (!Number.isFinite(v)) return String(v);
+  const r = Number(v.toFixed(decimals));
+  if (r === 0) return '0';
+  const s = Number.isInteger(r) ? String(r) : r.toFixed(decimals).replace(/0+$/, '').replace(/\.$/, '');
+  return s.replace('-', '−');
+}
+
+/** A number as it reads aloud / in a readout with its sign ("−1.0513"). Parse it back with `parseShown`. */
+export function parseShown(s: string): number {
+  return Number(s.replace('−', '-'));
+}

@@ -1,0 +1,70 @@
+/**
+ * The vertex probe: the selected vertex's coordinates in each of the six
+ * spaces. NDC and screen rows say "behind the eye" when w ≤ 0.
+ */
+import { effect } from '@preact/signals-core';
+import { vertexCount } from '../core/models';
+import { SPACES, SPACE_INFO, type Space } from '../core/spaces';
+import type { Store } from '../state/store';
+import { h, setText } from './dom';
+import { formatNumber } from './format';
+
+const COLUMNS: Record<Space, string[]> = {
+  object: ['x', 'y', 'z', '1'],
+  world: ['x', 'y', 'z', '1'],
+  view: ['x', 'y', 'z', '1'],
+  clip: ['x', 'y', 'z', 'w'],
+  ndc: ['x', 'y', 'z'],
+  screen: ['x (px)', 'y (px)', 'depth'],
+};
+
+export function createProbeTable(store: Store): HTMLElement {
+  const title = h('h2', { id: 'probe-title' }, 'Probed vertex');
+  const which = h('span', { class: 'probe-which', 'aria-live': 'polite' });
+  const prev = h('button', { type: 'button', 'aria-label': 'Previous vertex' }, '◀');
+  const next = h('button', { type: 'button', 'aria-label': 'Next vertex' }, '▶');
+  const step = (d: number) => {
+    const n = vertexCount(store.model.value);
+    store.setState({ probe: (store.doc.value.probe + d + n) % n });
+  };
+  prev.addEventListener('click', () => step(-1));
+  next.addEventListener('click', () => step(1));
+
+  const rows = new Map<Space, HTMLTableCellElement[]>();
+  const notes = new Map<Space, HTMLTableCellElement>();
+  const tbody = h('tbody');
+  for (const s of SPACES) {
+    const cells = [0, 1, 2, 3].map((j) => h('td', { 'data-col': j + 1 }));
+    const note = h('td', { class: 'behind', colspan: 4, hidden: true });
+    rows.set(s, cells);
+    notes.set(s, note);
+    tbody.append(h('tr', { 'data-space': s }, h('th', { scope: 'row' }, SPACE_INFO[s].title, h('span', { class: 'components' }, `(${COLUMNS[s].join(', ')})`)), ...cells, note));
+  }
+  const table = h('table', { class: 'probe', 'aria-labelledby': 'probe-title' }, tbody);
+
+  effect(() => {
+    const t = store.probe.value;
+    const n = vertexCount(store.model.value);
+    setText(which, `vertex ${store.doc.value.probe} of ${n} (0–${n - 1}) · click a vertex in any view`);
+    const values: Record<Space, readonly number[] | null> = { object: t.object, world: t.world, view: t.view, clip: t.clip, ndc: t.ndc, screen: t.screen };
+    for (const s of SPACES) {
+      const v = values[s];
+      const cells = rows.get(s)!;
+      const note = notes.get(s)!;
+      note.hidden = v !== null;
+      if (!v) setText(note, `behind the eye: w = ${formatNumber(t.clip[3])} ≤ 0, so there is no division and no ${s === 'ndc' ? 'NDC' : 'pixel'}`);
+      cells.forEach((c, j) => {
+        const name = COLUMNS[s][j];
+        c.hidden = !v || name === undefined;
+        if (v && name !== undefined) {
+          const text = formatNumber(v[j] as number, s === 'screen' && j < 2 ? 2 : 4);
+          setText(c, text);
+          c.setAttribute('aria-label', `${SPACE_INFO[s].title} ${name} ${text}`);
+          c.title = `${name} = ${v[j]}`;
+        }
+      });
+    }
+  });
+
+  return h('section', { class: 'probe-panel', 'aria-labelledby': 'probe-title' }, title, h('div', { class: 'probe-nav' }, prev, which, next), table);
+}

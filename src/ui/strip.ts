@@ -1,0 +1,61 @@
+/**
+ * The pipeline strip: object —M→ world —V→ view —P→ clip —÷w→ NDC —viewport→ screen.
+ * Each stage shows its name, where it runs, its output space and that
+ * space's handedness, and its current matrix in rows (read-only for now).
+ */
+import { effect } from '@preact/signals-core';
+import type { Pipeline } from '../core/pipeline';
+import { SPACE_INFO, STAGES, STAGE_INFO, type Stage } from '../core/spaces';
+import type { Store } from '../state/store';
+import { h, setText } from './dom';
+import { createMatrixTable, type MatrixTable } from './matrixTable';
+
+const MATRIX_OF: Record<Exclude<Stage, 'division'>, (p: Pipeline) => Float64Array> = {
+  modeling: (p) => p.worldFromObject,
+  viewing: (p) => p.viewFromWorld,
+  projection: (p) => p.clipFromView,
+  viewport: (p) => p.screenFromNdc,
+};
+
+export function createStrip(store: Store): HTMLElement {
+  const tables = new Map<Stage, MatrixTable>();
+  const hands = new Map<Stage, HTMLElement>();
+  const strip = h('ol', { class: 'strip', 'aria-label': 'The pipeline, stage by stage' });
+  const spaceChip = (title: string) => h('li', { class: 'strip-space', 'aria-hidden': 'true' }, title);
+
+  strip.append(spaceChip('object'));
+  STAGES.forEach((stage, k) => {
+    const info = STAGE_INFO[stage];
+    const hand = h('span', { class: 'hand' });
+    hands.set(stage, hand);
+    const body: Node[] = [];
+    if (stage === 'division') {
+      body.push(
+        h('p', { class: 'division' }, '(x, y, z)', h('sub', {}, 'ndc'), ' = (x, y, z)', h('sub', {}, 'clip'), ' / w', h('sub', {}, 'clip')),
+        h('p', { class: 'note' }, 'Not a matrix: each point is divided by its own w. Points with w ≤ 0 are behind the eye.'),
+      );
+    } else {
+      const t = createMatrixTable(info.symbol, stage);
+      tables.set(stage, t);
+      body.push(t.element);
+    }
+    strip.append(
+      h(
+        'li',
+        { class: 'stage', 'data-stage': stage },
+        h('h3', {}, `${k + 1} · ${info.title}`, ' ', h('span', { class: 'symbol' }, stage === 'division' ? '÷ w' : info.symbol)),
+        h('p', { class: 'where' }, `Runs in: ${info.where}`),
+        h('p', { class: 'output' }, `Output: ${SPACE_INFO[info.to].title.replace(/ \(.*\)/, '')}, `, hand),
+        ...body,
+      ),
+      spaceChip(info.to === 'ndc' ? 'NDC' : info.to),
+    );
+  });
+
+  effect(() => {
+    const p = store.pipeline.value;
+    for (const [stage, t] of tables) t.set(MATRIX_OF[stage as Exclude<Stage, 'division'>](p));
+    for (const [stage, el] of hands) setText(el, `${p.handedness[STAGE_INFO[stage].to]}-handed`);
+  });
+  return strip;
+}

@@ -1,0 +1,55 @@
+/**
+ * The six view elements, each with `data-space`, a title with the space's
+ * handedness, and (clip) the legend of the w colours. The canvas behind them
+ * is shared; the render layer draws into each element's rectangle.
+ */
+import { effect } from '@preact/signals-core';
+import { SPACES, SPACE_INFO, type Space } from '../core/spaces';
+import { clipWRange } from '../core/volume';
+import type { Store } from '../state/store';
+import { h, setText } from './dom';
+import { formatNumber } from './format';
+
+const WHAT: Record<Space, string> = {
+  object: 'The model in its own frame.',
+  world: 'The model placed by M_object→world, the world axes, the camera with its axes and its view frustum.',
+  view: 'The camera at the origin looking down −z, its frustum, and the model in eye coordinates.',
+  clip: 'The model at its clip coordinates x, y, z; colour shows w. The box is the frustum’s image, −w ≤ x, y, z ≤ w.',
+  ndc: 'The model after the division by w, and the NDC box.',
+  screen: 'The image the camera sees, in window pixels with the origin at the lower left.',
+};
+
+export interface ViewsLayout {
+  readonly element: HTMLElement;
+  readonly canvas: HTMLCanvasElement;
+  readonly elements: Record<Space, HTMLElement>;
+}
+
+export function createViewsLayout(store: Store): ViewsLayout {
+  const canvas = h('canvas', { class: 'views-canvas', 'aria-hidden': 'true' });
+  const elements = {} as Record<Space, HTMLElement>;
+  const hands = {} as Record<Space, HTMLElement>;
+  const grid = h('div', { class: 'views-grid' });
+  let wLegend: HTMLElement | null = null;
+  for (const s of SPACES) {
+    const hand = h('span', { class: 'hand' });
+    hands[s] = hand;
+    const title = h('h2', { class: 'view-title', id: `view-title-${s}` }, SPACE_INFO[s].title, ' ', hand);
+    const el = h('section', { class: 'view', 'data-space': s, tabindex: 0, 'aria-labelledby': `view-title-${s}`, 'aria-description': WHAT[s] }, title);
+    if (s === 'screen') el.append(h('p', { class: 'view-foot' }, 'origin at the lower left · depth points into the screen'));
+    if (s === 'clip') {
+      wLegend = h('span', { class: 'w-range' });
+      el.append(h('div', { class: 'w-legend', 'aria-label': 'Colour shows w' }, h('span', {}, 'w:'), h('span', { class: 'w-ramp' }), wLegend));
+    }
+    elements[s] = el;
+    grid.append(el);
+  }
+  effect(() => {
+    const p = store.pipeline.value;
+    for (const s of SPACES) setText(hands[s], `${p.handedness[s]}-handed`);
+    const [lo, hi] = clipWRange(p.clipFromView, p.viewFromClip, p.depth.range);
+    if (wLegend) setText(wLegend, hi - lo < 1e-9 ? `${formatNumber(lo)} everywhere (orthographic)` : `${formatNumber(lo)} (near) → ${formatNumber(hi)} (far)`);
+  });
+  const element = h('div', { class: 'views' }, canvas, grid);
+  return { element, canvas, elements };
+}
