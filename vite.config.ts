@@ -7,6 +7,8 @@ export default defineConfig({
   build: {
     target: 'es2022',
     sourcemap: false,
+    // three.js is most of the bundle; one chunk loads fastest for the first frame (see bench/results.json).
+    chunkSizeWarningLimit: 800,
   },
   preview: { host: '127.0.0.1', port: 4173, strictPort: true },
   server: { host: '127.0.0.1' },

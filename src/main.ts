@@ -43,7 +43,9 @@ app.append(
 
 // The views need WebGL; without it, the tables and the strip still work.
 try {
-  createVisualizer({ canvas: layout.canvas, elements: layout.elements, store, onPick: (vertex) => store.setState({ probe: vertex }) });
+  const vis = createVisualizer({ canvas: layout.canvas, elements: layout.elements, store, onPick: (vertex) => store.setState({ probe: vertex }) });
+  // `?bench` exposes a synchronous frame for `npm run bench` (bench/run.mjs); nothing else uses it.
+  if (new URLSearchParams(location.search).has('bench')) (window as unknown as { __bench: unknown }).__bench = { frame: vis.frameNow, gl: vis.gl };
 } catch (e) {
   layout.element.append(h('p', { class: 'fatal', role: 'alert' }, `The 3D views could not start (${e instanceof Error ? e.message : String(e)}). The matrices and the probe table still work.`));
 }

@@ -3,33 +3,74 @@
  * rewritten when the pipeline changes, text labels (CSS2D, crisp at any
  * size), the model's geometry, and the axes triad.
  */
-import { BufferAttribute, BufferGeometry, Float32BufferAttribute, Group, LineBasicMaterial, LineSegments, type ColorRepresentation } from 'three';
+import { BufferAttribute, BufferGeometry, Color, Float32BufferAttribute, Group, LineBasicMaterial, LineSegments, type ColorRepresentation } from 'three';
 import { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { Model } from '../core/models';
 
 export type P3 = readonly [number, number, number];
 
-/** Line segments given as pairs of points; `set` rewrites them in place (the count may change). */
-export class Lines extends LineSegments<BufferGeometry, LineBasicMaterial> {
-  constructor(color: ColorRepresentation, opts: { opacity?: number } = {}) {
-    const opacity = opts.opacity ?? 1;
-    super(new BufferGeometry(), new LineBasicMaterial({ color, transparent: opacity < 1, opacity, depthWrite: opacity === 1 }));
+/**
+ * All the line work of one view in one draw call: segments are added with a
+ * colour between `begin()` and `commit()`, whenever the pipeline changes.
+ * Faint lines are mixed towards the background instead of blended, so that
+ * one opaque material serves them all.
+ */
+export class LineSet extends LineSegments<BufferGeometry, LineBasicMaterial> {
+  private points: number[] = [];
+  private colors: number[] = [];
+  constructor(private readonly background: Color) {
+    super(new BufferGeometry(), new LineBasicMaterial({ vertexColors: true }));
     this.frustumCulled = false;
   }
-  set(points: readonly P3[]): void {
-    const pos = this.geometry.getAttribute('position') as BufferAttribute | undefined;
-    if (pos && pos.count === points.length) {
-      points.forEach((p, i) => pos.setXYZ(i, p[0], p[1], p[2]));
-      pos.needsUpdate = true;
-    } else {
-      this.geometry.setAttribute('position', new Float32BufferAttribute(points.flatMap((p) => [...p]), 3));
+  begin(): this {
+    this.points = [];
+    this.colors = [];
+    return this;
+  }
+  /** Add segments (pairs of points) in one colour; `strength` < 1 fades it towards the background. */
+  segments(segments: readonly P3[], color: ColorRepresentation, strength = 1): this {
+    const c = new Color(color).lerp(this.background, 1 - strength);
+    for (const p of segments) {
+      this.points.push(p[0], p[1], p[2]);
+      this.colors.push(c.r, c.g, c.b);
     }
-    this.geometry.computeBoundingSphere();
+    return this;
+  }
+  commit(): void {
+    const g = this.geometry;
+    const pos = g.getAttribute('position') as BufferAttribute | undefined;
+    const col = g.getAttribute('color') as BufferAttribute | undefined;
+    if (pos && col && pos.array.length === this.points.length) {
+      // Same number of points: rewrite the buffers in place (no new GPU buffers).
+      (pos.array as Float32Array).set(this.points);
+      (col.array as Float32Array).set(this.colors);
+      pos.needsUpdate = true;
+      col.needsUpdate = true;
+      return;
+    }
+    // A new count: a new geometry, and the old one's GPU buffers freed.
+    g.dispose();
+    this.geometry = new BufferGeometry();
+    this.geometry.setAttribute('position', new Float32BufferAttribute(this.points, 3));
+    this.geometry.setAttribute('color', new Float32BufferAttribute(this.colors, 3));
   }
   override dispose(): void {
     this.geometry.dispose();
     this.material.dispose();
   }
+}
+
+/** The segments of a square grid of `size` with `divisions` cells on the plane y = 0, centred on the origin (as GridHelper). */
+export function gridSegments(size: number, divisions: number): { axes: P3[]; lines: P3[] } {
+  const h = size / 2, step = size / divisions;
+  const axes: P3[] = [[-h, 0, 0], [h, 0, 0], [0, 0, -h], [0, 0, h]];
+  const lines: P3[] = [];
+  for (let i = 0; i <= divisions; i++) {
+    const k = -h + i * step;
+    if (Math.abs(k) < 1e-9) continue;
+    lines.push([-h, 0, k], [h, 0, k], [k, 0, -h], [k, 0, h]);
+  }
+  return { axes, lines };
 }
 
 /** Segments along the edges of a box given by 8 corners (bit 0 → x, bit 1 → y, bit 2 → z). */
@@ -72,34 +113,34 @@ export function modelGeometry(model: Model): BufferGeometry {
 /** The unit axes x, y, z. */
 export const UNIT: readonly [P3, P3, P3] = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
 
+/** Colours of the view furniture. */
+export const LINE_COLOR = '#3b3f4a';
+export const GRID_COLORS = { line: '#d5d9e2', axis: '#9aa3b5' } as const;
+
 export const AXIS_COLORS = ['#d62828', '#1f9d3a', '#1f4fd6'] as const;
 
 /**
  * An axes triad: three arrows from `origin` along the given directions, each
- * labelled. Directions and origin are in the view's space coordinates.
+ * labelled. Its lines go into the view's LineSet; it keeps the labels.
+ * Directions and origin are in the view's space coordinates.
  */
 export class Triad extends Group {
-  private readonly lines: Lines[];
   private readonly labels: CSS2DObject[];
   constructor(names: readonly [string, string, string], className = 'axis') {
     super();
-    this.lines = AXIS_COLORS.map((c) => new Lines(c));
     this.labels = names.map((n, i) => label(n, `${className} axis-${'xyz'[i]}`));
-    this.add(...this.lines, ...this.labels);
+    this.add(...this.labels);
   }
-  set(origin: P3, dirs: readonly [P3, P3, P3], length: number, names?: readonly [string, string, string]): void {
+  set(lines: LineSet, origin: P3, dirs: readonly [P3, P3, P3], length: number): void {
     dirs.forEach((d, i) => {
       const tip: P3 = [origin[0] + d[0] * length, origin[1] + d[1] * length, origin[2] + d[2] * length];
       // Shaft plus a two-stroke arrow head in the plane of the axis and its neighbour.
       const e = dirs[(i + 1) % 3]!;
       const back = 0.12 * length, side = 0.05 * length;
       const head = (s: number): P3 => [tip[0] - d[0] * back + e[0] * side * s, tip[1] - d[1] * back + e[1] * side * s, tip[2] - d[2] * back + e[2] * side * s];
-      this.lines[i]!.set([origin, tip, tip, head(1), tip, head(-1)]);
+      lines.segments([origin, tip, tip, head(1), tip, head(-1)], AXIS_COLORS[i]!);
       const at: P3 = [origin[0] + d[0] * length * 1.14, origin[1] + d[1] * length * 1.14, origin[2] + d[2] * length * 1.14];
-      setLabel(this.labels[i]!, names?.[i] ?? this.labels[i]!.element.textContent ?? '', at);
+      setLabel(this.labels[i]!, this.labels[i]!.element.textContent ?? '', at);
     });
-  }
-  override dispose(): void {
-    this.lines.forEach((l) => l.dispose());
   }
 }

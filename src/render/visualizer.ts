@@ -21,6 +21,10 @@ import { WorldView } from './views/worldView';
 export interface Visualizer {
   readonly views: readonly SpaceView[];
   requestRender(): void;
+  /** Draw one frame now, synchronously (for the benchmark). */
+  frameNow(): void;
+  /** The WebGL context (for the benchmark's GPU sync). */
+  readonly gl: WebGLRenderingContext | WebGL2RenderingContext;
   dispose(): void;
 }
 
@@ -103,8 +107,13 @@ export function createVisualizer({ canvas, elements, store, onPick }: Visualizer
   resize.observe(canvas);
   for (const el of Object.values(elements)) resize.observe(el);
 
+  let firstFrame = true;
   function frame(): void {
     pending = 0;
+    if (firstFrame) {
+      firstFrame = false;
+      queueMicrotask(() => performance.mark('first-frame'));
+    }
     const cr = canvas.getBoundingClientRect();
     if (cr.width < 1 || cr.height < 1) return;
     if (canvas.width !== Math.round(cr.width * renderer.getPixelRatio()) || canvas.height !== Math.round(cr.height * renderer.getPixelRatio())) {
@@ -115,10 +124,12 @@ export function createVisualizer({ canvas, elements, store, onPick }: Visualizer
     renderer.setClearColor(0x000000, 0);
     renderer.clear();
     renderer.setScissorTest(true);
-    for (const v of views) {
-      const r = v.element.getBoundingClientRect();
+    // Read every rectangle before drawing: the label layers write styles, and a read after a write forces a layout.
+    const rects = views.map((v) => v.element.getBoundingClientRect());
+    views.forEach((v, i) => {
+      const r = rects[i]!;
       const w = Math.round(r.width), h = Math.round(r.height);
-      if (w < 2 || h < 2) continue;
+      if (w < 2 || h < 2) return;
       const x = Math.round(r.left - cr.left), y = Math.round(cr.bottom - r.bottom);
       v.resize(w, h);
       renderer.setViewport(x, y, w, h);
@@ -126,13 +137,17 @@ export function createVisualizer({ canvas, elements, store, onPick }: Visualizer
       renderer.setClearColor(BACKGROUND, 1);
       renderer.clear();
       renderer.render(v.scene, v.camera);
-      v.labels.render(v.scene, v.camera);
-    }
+    });
+    views.forEach((v, i) => {
+      if (rects[i]!.width >= 2 && rects[i]!.height >= 2) v.renderLabels();
+    });
   }
 
   return {
     views,
     requestRender,
+    frameNow: frame,
+    gl: renderer.getContext(),
     dispose() {
       stop();
       resize.disconnect();

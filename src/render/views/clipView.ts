@@ -8,7 +8,7 @@ import { PerspectiveCamera } from 'three';
 import type { Mat4 } from '../../core/mat4';
 import type { Pipeline, Trace } from '../../core/pipeline';
 import { BOX_EDGES, clipVolumeCorners, clipWRange } from '../../core/volume';
-import { Lines, Triad, UNIT, boxSegments, label, setLabel, type P3 } from '../primitives';
+import { LINE_COLOR, Triad, UNIT, boxSegments, label, setLabel, type P3 } from '../primitives';
 import { SpaceView, type ViewContext } from './spaceView';
 import { sphereOf } from './worldView';
 
@@ -16,13 +16,12 @@ const fmt = (v: number) => String(Number(v.toPrecision(4))).replace('-', '−');
 
 export class ClipView extends SpaceView {
   private readonly triad = new Triad(['x', 'y', 'z']);
-  private readonly volume = new Lines('#3b3f4a');
   private readonly nearLabel = label('', 'point-label');
   private readonly farLabel = label('', 'point-label');
 
   constructor(element: HTMLElement, onChange: () => void) {
     super('clip', element, new PerspectiveCamera(35, 1, 0.1, 1000), 'clip', onChange);
-    this.content.add(this.triad, this.volume, this.nearLabel, this.farLabel);
+    this.content.add(this.triad, this.nearLabel, this.farLabel);
   }
   pointOf(t: Trace): P3 {
     return [t.clip[0], t.clip[1], t.clip[2]];
@@ -37,11 +36,11 @@ export class ClipView extends SpaceView {
     const p = ctx.pipeline;
     const c4 = this.corners(p);
     const c3 = c4.map(([x, y, z]) => [x, y, z] as P3);
-    this.volume.set(boxSegments(c3, BOX_EDGES));
+    this.lines.segments(boxSegments(c3, BOX_EDGES), LINE_COLOR);
     const [wMin, wMax] = clipWRange(p.clipFromView, p.viewFromClip, p.depth.range);
     this.material.uniforms.wRange.value.set(wMin, wMax);
     const { radius } = sphereOf(c3);
-    this.triad.set([0, 0, 0], UNIT, Math.max(0.6, radius * 0.12));
+    this.triad.set(this.lines, [0, 0, 0], UNIT, Math.max(0.6, radius * 0.12));
     // Corner 1 is the near face's (+x, −y) corner, corner 7 the far face's (+x, +y).
     setLabel(this.nearLabel, `near: w = ${fmt(c4[1]![3])}`, c3[1]!);
     setLabel(this.farLabel, `far: w = ${fmt(c4[7]![3])}`, c3[7]!);

@@ -1,17 +1,16 @@
 /** Object space: the model in its own frame, with its axes and a ground grid. */
-import { GridHelper, PerspectiveCamera } from 'three';
+import { PerspectiveCamera } from 'three';
 import { identity, type Mat4 } from '../../core/mat4';
 import type { Trace } from '../../core/pipeline';
-import { Triad, UNIT, type P3 } from '../primitives';
+import { GRID_COLORS, Triad, UNIT, gridSegments, type P3 } from '../primitives';
 import { SpaceView, type ViewContext } from './spaceView';
 
 export class ObjectView extends SpaceView {
   private readonly triad = new Triad(['x', 'y', 'z']);
-  private readonly grid = new GridHelper(4, 8, '#9aa3b5', '#d5d9e2');
 
   constructor(element: HTMLElement, onChange: () => void) {
     super('object', element, new PerspectiveCamera(35, 1, 0.1, 100), 'affine', onChange);
-    this.content.add(this.triad, this.grid);
+    this.content.add(this.triad);
   }
   pointOf(t: Trace): P3 {
     return [t.object[0], t.object[1], t.object[2]];
@@ -20,7 +19,9 @@ export class ObjectView extends SpaceView {
     return identity();
   }
   protected updateFurniture(): void {
-    this.triad.set([0, 0, 0], UNIT, 1.6);
+    const grid = gridSegments(4, 4);
+    this.lines.segments(grid.lines, GRID_COLORS.line).segments(grid.axes, GRID_COLORS.axis);
+    this.triad.set(this.lines, [0, 0, 0], UNIT, 1.6);
   }
   protected extent(ctx: ViewContext) {
     const v = ctx.model.vertices;

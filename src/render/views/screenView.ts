@@ -21,7 +21,7 @@ import {
 import { multiply, type Mat4 } from '../../core/mat4';
 import type { Pipeline, Trace } from '../../core/pipeline';
 import { glClipFromClip } from '../../core/projection';
-import { Lines, label, setLabel, type P3 } from '../primitives';
+import { LINE_COLOR, label, setLabel, type P3 } from '../primitives';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import { SpaceView, type ViewContext } from './spaceView';
 
@@ -48,9 +48,6 @@ export class ScreenView extends SpaceView {
       fragmentShader: 'uniform sampler2D map; varying vec2 vUv; void main() { gl_FragColor = texture2D(map, vUv); }',
     }),
   );
-  private readonly frame = new Lines('#3b3f4a');
-  private readonly viewportRect = new Lines('#1f4fd6');
-  private readonly axes = new Lines('#3b3f4a');
   private ticks: CSS2DObject[] = [];
   private readonly origin = label('(0, 0)', 'tick origin');
   private readonly xName = label('x (px)', 'axis axis-x');
@@ -62,7 +59,7 @@ export class ScreenView extends SpaceView {
     super('screen', element, new OrthographicCamera(-1, 1, 1, -1, 0.1, 1000), 'image', onChange);
     this.scene.remove(this.mesh);
     this.imageScene.add(this.mesh);
-    this.content.add(this.image, this.frame, this.viewportRect, this.axes, this.origin, this.xName, this.yName);
+    this.content.add(this.image, this.origin, this.xName, this.yName);
     this.controls.enableRotate = false;
     this.controls.screenSpacePanning = true;
     this.controls.mouseButtons = { LEFT: MOUSE.PAN, MIDDLE: MOUSE.DOLLY, RIGHT: MOUSE.PAN };
@@ -83,8 +80,7 @@ export class ScreenView extends SpaceView {
     const x0 = S[12]! - S[0]!, x1 = S[12]! + S[0]!, y0 = S[13]! - S[5]!, y1 = S[13]! + S[5]!;
     const W = Math.max(x0, x1), H = Math.max(y0, y1);
     this.window = [W, H];
-    this.frame.set(rect(0, 0, W, H));
-    this.viewportRect.set(rect(x0, y0, x1, y1));
+    this.lines.segments(rect(0, 0, W, H), LINE_COLOR).segments(rect(x0, y0, x1, y1), '#1f4fd6');
     this.image.position.set((x0 + x1) / 2, (y0 + y1) / 2, -0.01);
     this.image.scale.set(Math.abs(x1 - x0), Math.abs(y1 - y0), 1);
     const w = Math.abs(x1 - x0), h = Math.abs(y1 - y0);
@@ -114,7 +110,7 @@ export class ScreenView extends SpaceView {
       setLabel(l, l.element.textContent ?? '', [-tick, y, 0]);
       this.ticks.push(l);
     }
-    this.axes.set(segs);
+    this.lines.segments(segs, LINE_COLOR);
     this.content.add(...this.ticks);
     this.origin.center.set(1.05, -0.2);
     setLabel(this.origin, '(0, 0)', [0, 0, 0]);

@@ -23,7 +23,7 @@ import { vertexCount, vertexOf, type Model } from '../../core/models';
 import { trace, type Pipeline, type Trace } from '../../core/pipeline';
 import type { Space } from '../../core/spaces';
 import { createModelMaterial, type ModelMaterial, type ModelMode } from '../modelMaterial';
-import { label, setLabel, type P3 } from '../primitives';
+import { LineSet, label, setLabel, type P3 } from '../primitives';
 
 export interface ViewContext {
   pipeline: Pipeline;
@@ -56,6 +56,8 @@ export abstract class SpaceView {
   readonly content = new Group();
   readonly labels: CSS2DRenderer;
   readonly controls: OrbitControls;
+  /** All of the view's line work (axes, grids, volumes), one draw call, rewritten in `updateFurniture`. */
+  protected readonly lines = new LineSet(BACKGROUND);
   protected readonly material: ModelMaterial;
   protected readonly mesh: Mesh;
   private readonly probeMarker: CSS2DObject;
@@ -74,6 +76,7 @@ export abstract class SpaceView {
   ) {
     this.content.matrixAutoUpdate = false;
     this.scene.add(this.content);
+    this.content.add(this.lines);
     this.material = createModelMaterial(mode);
     this.material.uniforms.ghostColor.value.copy(BACKGROUND_SRGB);
     this.mesh = new Mesh(new BufferGeometry(), this.material);
@@ -88,9 +91,13 @@ export abstract class SpaceView {
     element.appendChild(this.labels.domElement);
 
     this.controls = new OrbitControls(camera, element);
-    this.controls.addEventListener('change', onChange);
+    this.controls.addEventListener('change', () => {
+      this.labelsDirty = true;
+      onChange();
+    });
     element.addEventListener('dblclick', () => {
       this.controls.reset();
+      this.labelsDirty = true;
       onChange();
     });
   }
@@ -110,6 +117,7 @@ export abstract class SpaceView {
 
   update(ctx: ViewContext): void {
     this.ctx = ctx;
+    this.labelsDirty = true;
     const p = ctx.pipeline;
     const display = this.mirrored(p) ? MIRROR_Z : new Matrix4();
     this.content.matrix.copy(display);
@@ -119,7 +127,9 @@ export abstract class SpaceView {
     toThree(this.spaceFromObject(p), u.spaceFromObject.value);
     u.displayFromSpace.value.copy(display);
     u.zMin.value = p.depth.range === 'NO' ? -1 : 0;
+    this.lines.begin();
     this.updateFurniture(ctx);
+    this.lines.commit();
     this.placeProbe(ctx);
     this.placeVertexLabels(ctx);
     // Frame the content at first, and again when it changes scale a lot (say, perspective → orthographic).
@@ -177,6 +187,7 @@ export abstract class SpaceView {
   resize(width: number, height: number): void {
     if (this.lastSize[0] === width && this.lastSize[1] === height) return;
     this.lastSize = [width, height];
+    this.labelsDirty = true;
     this.labels.setSize(width, height);
     this.setAspect(width / Math.max(1, height));
   }
@@ -214,12 +225,21 @@ export abstract class SpaceView {
     return best;
   }
 
+  /** The labels follow the observer and the content; redraw them only when either changed. */
+  private labelsDirty = true;
+  renderLabels(): void {
+    if (!this.labelsDirty) return;
+    this.labelsDirty = false;
+    this.labels.render(this.scene, this.camera);
+  }
+
   /** Draw before the views (the screen view renders the camera's image here). */
   prepare(_renderer: import('three').WebGLRenderer): void {}
 
   dispose(): void {
     this.controls.dispose();
     this.material.dispose();
+    this.lines.dispose();
     this.labels.domElement.remove();
   }
 }

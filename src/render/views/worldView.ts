@@ -3,12 +3,12 @@
  * grid, the camera with its own x, y, z axes (the columns of R) at t = eye,
  * and its view frustum, un-projected from the NDC cube through (P·V)⁻¹.
  */
-import { GridHelper, PerspectiveCamera } from 'three';
+import { PerspectiveCamera } from 'three';
 import type { Mat4 } from '../../core/mat4';
-import { trace, type Pipeline, type Trace } from '../../core/pipeline';
 import { vertexOf } from '../../core/models';
+import { trace, type Pipeline, type Trace } from '../../core/pipeline';
 import { BOX_EDGES, unprojectedCorners } from '../../core/volume';
-import { Lines, Triad, UNIT, boxSegments, label, setLabel, type P3 } from '../primitives';
+import { GRID_COLORS, LINE_COLOR, Triad, UNIT, boxSegments, gridSegments, label, setLabel, type P3 } from '../primitives';
 import { SpaceView, type ViewContext } from './spaceView';
 
 /** Segments from the eye to the four near corners (a perspective camera's pyramid). */
@@ -16,20 +16,22 @@ export function eyePyramid(eye: P3, corners: readonly P3[]): P3[] {
   return [0, 1, 2, 3].flatMap((k) => [eye, corners[k]!]);
 }
 
+/** Whether M_projection is perspective (w depends on z): its bottom row is not (0 0 0 1). */
+export function isPerspective(p: Pipeline): boolean {
+  return p.clipFromView[15] === 0;
+}
+
 export class WorldView extends SpaceView {
   private readonly triad = new Triad(['x', 'y', 'z']);
   private readonly cameraTriad = new Triad(['x_cam', 'y_cam', 'z_cam'], 'axis camera-axis');
-  private readonly grid = new GridHelper(20, 20, '#9aa3b5', '#dde1e8');
-  private readonly frustum = new Lines('#3b3f4a');
-  private readonly pyramid = new Lines('#3b3f4a', { opacity: 0.45 });
   private readonly eyeLabel = label('eye', 'point-label');
   private readonly targetLabel = label('target', 'point-label');
-  private readonly targetLine = new Lines('#8a8f9c', { opacity: 0.6 });
 
   constructor(element: HTMLElement, onChange: () => void) {
     super('world', element, new PerspectiveCamera(35, 1, 0.1, 500), 'affine', onChange);
     this.observerDirection.set(1, 0.6, 0.35); // from the camera's right, so its axes and frustum are seen side-on
-    this.content.add(this.triad, this.grid, this.cameraTriad, this.frustum, this.pyramid, this.eyeLabel, this.targetLabel, this.targetLine);
+    this.eyeLabel.center.set(1.25, 0.5); // to the left of the eye, clear of the camera's axes
+    this.content.add(this.triad, this.cameraTriad, this.eyeLabel, this.targetLabel);
   }
   pointOf(t: Trace): P3 {
     return [t.world[0], t.world[1], t.world[2]];
@@ -39,19 +41,18 @@ export class WorldView extends SpaceView {
   }
   protected updateFurniture(ctx: ViewContext): void {
     const p = ctx.pipeline;
-    this.triad.set([0, 0, 0], UNIT, 2);
+    const grid = gridSegments(12, 6);
+    this.lines.segments(grid.lines, GRID_COLORS.line).segments(grid.axes, GRID_COLORS.axis);
+    this.triad.set(this.lines, [0, 0, 0], UNIT, 2);
     const eye = worldEye(p);
     const { x, y, z } = p.cameraAxes;
-    this.cameraTriad.set(eye, [x, y, z], 0.9);
+    this.cameraTriad.set(this.lines, eye, [x, y, z], 0.9);
     const corners = unprojectedCorners(p.worldFromClip, p.depth.range);
-    this.frustum.set(boxSegments(corners, BOX_EDGES));
-    this.pyramid.visible = p.clipFromView[15] === 0; // perspective: w depends on z
-    if (this.pyramid.visible) this.pyramid.set(eyePyramid(eye, corners));
+    this.lines.segments(boxSegments(corners, BOX_EDGES), LINE_COLOR);
+    if (isPerspective(p)) this.lines.segments(eyePyramid(eye, corners), LINE_COLOR, 0.45);
+    this.lines.segments([eye, ctx.target], '#8a8f9c', 0.6);
     setLabel(this.eyeLabel, 'eye', eye);
-    this.eyeLabel.center.set(0.5, -0.6);
-    const target = ctx.target;
-    setLabel(this.targetLabel, 'target', target);
-    this.targetLine.set([eye, target]);
+    setLabel(this.targetLabel, 'target', ctx.target);
   }
   protected extent(ctx: ViewContext) {
     const p = ctx.pipeline;

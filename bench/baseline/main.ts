@@ -1,0 +1,66 @@
+/**
+ * The benchmark's baseline: a bare three.js page that draws the same mesh
+ * (the visualizer's default model, same triangles and colours) in six
+ * scissored views of one canvas, on demand. `window.__bench.frame()` draws one frame.
+ */
+import { BufferAttribute, BufferGeometry, Color, Mesh, MeshBasicMaterial, PerspectiveCamera, Scene, WebGLRenderer } from 'three';
+import { letterF } from '../../src/core/models';
+
+const model = letterF();
+const n = model.triangles.length;
+const pos = new Float32Array(n * 3), col = new Float32Array(n * 3);
+for (let k = 0; k < n; k++) {
+  const v = model.triangles[k]!;
+  pos.set(model.vertices.subarray(3 * v, 3 * v + 3), 3 * k);
+  const t = Math.floor(k / 3);
+  col.set(model.triangleColors.subarray(3 * t, 3 * t + 3), 3 * k);
+}
+const geometry = new BufferGeometry();
+geometry.setAttribute('position', new BufferAttribute(pos, 3));
+geometry.setAttribute('color', new BufferAttribute(col, 3));
+const scene = new Scene();
+scene.add(new Mesh(geometry, new MeshBasicMaterial({ vertexColors: true })));
+
+const canvas = document.getElementById('c') as HTMLCanvasElement;
+const size = new URLSearchParams(location.search);
+if (size.has('w')) canvas.style.width = `${Number(size.get('w'))}px`;
+if (size.has('h')) canvas.style.height = `${Number(size.get('h'))}px`;
+const renderer = new WebGLRenderer({ canvas, antialias: true, alpha: true });
+renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+renderer.autoClear = false;
+const cameras = Array.from({ length: 6 }, (_, i) => {
+  const c = new PerspectiveCamera(35, 1, 0.1, 100);
+  c.position.set(4 * Math.cos(i), 2, 4 * Math.sin(i) + 3);
+  c.lookAt(0, 0, 0);
+  return c;
+});
+const background = new Color('#fbfbfd');
+
+function frame(): void {
+  const w = canvas.clientWidth, h = canvas.clientHeight;
+  renderer.setSize(w, h, false);
+  renderer.setScissorTest(false);
+  renderer.setClearColor(0x000000, 0);
+  renderer.clear();
+  renderer.setScissorTest(true);
+  // Six views in a 3 × 2 grid with the visualizer's 6 px gaps.
+  const vw = Math.floor((w - 12) / 3), vh = Math.floor((h - 6) / 2);
+  cameras.forEach((cam, i) => {
+    const x = (i % 3) * (vw + 6), y = (1 - Math.floor(i / 3)) * (vh + 6);
+    cam.aspect = vw / vh;
+    cam.updateProjectionMatrix();
+    renderer.setViewport(x, y, vw, vh);
+    renderer.setScissor(x, y, vw, vh);
+    renderer.setClearColor(background, 1);
+    renderer.clear();
+    renderer.render(scene, cam);
+  });
+}
+
+let first = true;
+requestAnimationFrame(() => {
+  frame();
+  if (first) performance.mark('first-frame');
+  first = false;
+});
+(window as unknown as { __bench: { frame(): void; gl: WebGL2RenderingContext } }).__bench = { frame, gl: renderer.getContext() as WebGL2RenderingContext };

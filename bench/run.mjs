@@ -1,0 +1,162 @@
+/**
+ * npm run bench — a benchmark, not a test. In one headless Chromium run it
+ * measures, against a bare three.js page that draws the same mesh in six
+ * scissored views (bench/baseline):
+ *   (a) the median frame time, as a ratio (ours / baseline);
+ *   (b) the gzipped JS loaded before the first frame, as a ratio (chunks loaded later listed apart);
+ *   (c) the frames drawn during 2 s with no input (target 0).
+ * Prints a table and writes bench/results.json. Expects `vite build` to have run (npm run bench does it).
+ */
+import { createServer } from 'node:http';
+import { readFileSync, existsSync, writeFileSync, statSync } from 'node:fs';
+import { extname, join, normalize } from 'node:path';
+import { gzipSync } from 'node:zlib';
+import { execSync } from 'node:child_process';
+import { chromium } from '@playwright/test';
+
+const FRAMES = 80;
+const WARMUP = 10;
+const VIEWPORT = { width: 1920, height: 1080 };
+const TARGETS = { frameRatio: 1.25, bundleRatio: 1.6, idleFrames: 0 };
+
+execSync('npx vite build --config bench/vite.config.mjs', { stdio: 'inherit' });
+
+const roots = { '/app/': 'dist', '/baseline/': 'bench/dist' };
+const types = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.svg': 'image/svg+xml' };
+const server = createServer((req, res) => {
+  const url = new URL(req.url ?? '/', 'http://x');
+  const prefix = Object.keys(roots).find((p) => url.pathname.startsWith(p));
+  if (!prefix) return res.writeHead(404).end();
+  let file = normalize(join(roots[prefix], url.pathname.slice(prefix.length) || 'index.html'));
+  if (existsSync(file) && statSync(file).isDirectory()) file = join(file, 'index.html');
+  if (!existsSync(file)) return res.writeHead(404).end();
+  res.writeHead(200, { 'content-type': types[extname(file)] ?? 'application/octet-stream' }).end(readFileSync(file));
+});
+await new Promise((r) => server.listen(0, '127.0.0.1', r));
+const base = `http://127.0.0.1:${server.address().port}`;
+
+const browser = await chromium.launch({
+  executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
+  args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'],
+});
+
+/** Counts frames that drew something: each rAF callback that issued a draw call. */
+function countFrames() {
+  const w = window;
+  w.__draws = 0;
+  w.__frames = 0;
+  for (const proto of [WebGL2RenderingContext.prototype, WebGLRenderingContext.prototype]) {
+    for (const name of ['drawArrays', 'drawElements']) {
+      const orig = proto[name];
+      proto[name] = function (...a) {
+        w.__draws++;
+        return orig.apply(this, a);
+      };
+    }
+  }
+  const raf = w.requestAnimationFrame.bind(w);
+  w.requestAnimationFrame = (cb) =>
+    raf((t) => {
+      const before = w.__draws;
+      cb(t);
+      if (w.__draws > before) w.__frames++;
+    });
+}
+
+async function measure(path) {
+  const page = await browser.newPage({ viewport: VIEWPORT });
+  await page.addInitScript(countFrames);
+  const scripts = [];
+  page.on('response', (r) => {
+    if (r.url().endsWith('.js')) scripts.push(new URL(r.url()).pathname);
+  });
+  await page.goto(base + path);
+  await page.waitForFunction(() => performance.getEntriesByName('first-frame').length > 0 && window.__bench);
+  await page.waitForTimeout(500);
+  const canvasSize = await page.evaluate(() => {
+    const r = document.querySelector('canvas').getBoundingClientRect();
+    return { width: Math.round(r.width), height: Math.round(r.height) };
+  });
+
+  // (b) JS bytes: resources whose response ended before the first frame, gzipped from disk.
+  const timing = await page.evaluate(() => ({
+    firstFrame: performance.getEntriesByName('first-frame')[0].startTime,
+    resources: performance.getEntriesByType('resource').map((e) => ({ name: new URL(e.name).pathname, end: e.responseEnd })),
+  }));
+  const prefix = Object.keys(roots).find((p) => path.startsWith(p));
+  const gz = (p) => gzipSync(readFileSync(join(roots[prefix], p.slice(prefix.length))), { level: 9 }).length;
+  const before = [], later = [];
+  for (const s of new Set(scripts)) {
+    const r = timing.resources.find((e) => e.name === s);
+    (r && r.end <= timing.firstFrame ? before : later).push({ file: s.slice(prefix.length), gzip: gz(s) });
+  }
+
+  // (c) idle frames over 2 s.
+  const idleFrames = await page.evaluate(async () => {
+    const f0 = window.__frames;
+    await new Promise((r) => setTimeout(r, 2000));
+    return window.__frames - f0;
+  });
+
+  // (a) frame time: draw a frame, then wait for the GPU with a 1-pixel readPixels.
+  const times = await page.evaluate(
+    ({ frames, warmup }) => {
+      const { frame, gl } = window.__bench;
+      const px = new Uint8Array(4);
+      const out = [];
+      for (let i = 0; i < frames + warmup; i++) {
+        const t0 = performance.now();
+        frame();
+        gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+        const t = performance.now() - t0;
+        if (i >= warmup) out.push(t);
+      }
+      return out;
+    },
+    { frames: FRAMES, warmup: WARMUP },
+  );
+  await page.close();
+  times.sort((a, b) => a - b);
+  return { canvasSize, medianFrameMs: times[Math.floor(times.length / 2)], before, later, jsBeforeFirstFrame: before.reduce((s, f) => s + f.gzip, 0), idleFrames };
+}
+
+// Alternate the runs so that both see the same machine state.
+const ours = [], bare = [];
+for (let k = 0; k < 3; k++) {
+  ours.push(await measure('/app/?bench'));
+  const { width, height } = ours[0].canvasSize;
+  bare.push(await measure(`/baseline/?w=${width}&h=${height}`));
+}
+await browser.close();
+server.close();
+
+const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+const frameOurs = median(ours.map((r) => r.medianFrameMs));
+const frameBare = median(bare.map((r) => r.medianFrameMs));
+const result = {
+  date: new Date().toISOString(),
+  viewport: VIEWPORT,
+  canvas: ours[0].canvasSize,
+  frame: { oursMs: +frameOurs.toFixed(3), baselineMs: +frameBare.toFixed(3), ratio: +(frameOurs / frameBare).toFixed(3), target: TARGETS.frameRatio },
+  bundle: {
+    oursGzipBytes: ours[0].jsBeforeFirstFrame,
+    baselineGzipBytes: bare[0].jsBeforeFirstFrame,
+    ratio: +(ours[0].jsBeforeFirstFrame / bare[0].jsBeforeFirstFrame).toFixed(3),
+    target: TARGETS.bundleRatio,
+    oursBeforeFirstFrame: ours[0].before,
+    oursLoadedLater: ours[0].later,
+  },
+  idle: { oursFrames: Math.max(...ours.map((r) => r.idleFrames)), baselineFrames: Math.max(...bare.map((r) => r.idleFrames)), target: TARGETS.idleFrames },
+};
+result.pass = result.frame.ratio <= TARGETS.frameRatio && result.bundle.ratio <= TARGETS.bundleRatio && result.idle.oursFrames <= TARGETS.idleFrames;
+writeFileSync('bench/results.json', JSON.stringify(result, null, 2) + '\n');
+
+const row = (a, b, c, d, e) => console.log(`${a.padEnd(28)}${String(b).padStart(12)}${String(c).padStart(12)}${String(d).padStart(10)}${String(e).padStart(10)}`);
+console.log('');
+row('measure', 'ours', 'baseline', 'ratio', 'target');
+row('median frame time (ms)', result.frame.oursMs, result.frame.baselineMs, result.frame.ratio, `≤ ${TARGETS.frameRatio}`);
+row('JS before 1st frame (gz B)', result.bundle.oursGzipBytes, result.bundle.baselineGzipBytes, result.bundle.ratio, `≤ ${TARGETS.bundleRatio}`);
+row('frames in 2 s idle', result.idle.oursFrames, result.idle.baselineFrames, '', '= 0');
+if (result.bundle.oursLoadedLater.length) console.log('loaded after the first frame:', result.bundle.oursLoadedLater.map((f) => `${f.file} (${f.gzip} B gz)`).join(', '));
+console.log(result.pass ? '\nall targets met' : '\nTARGET MISSED');
+console.log('written: bench/results.json');

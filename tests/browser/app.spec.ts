@@ -1,0 +1,226 @@
+import { test, expect, settle, view, shot, pixelStats, parseShown, SPACES } from './fixtures';
+import { referenceMatrices, referenceTrace, rows, type StateLike } from './reference';
+import type { Page } from '@playwright/test';
+
+const TITLES: Record<string, RegExp> = {
+  object: /Object space\s+right-handed/,
+  world: /World space\s+right-handed/,
+  view: /View \(eye\) space\s+right-handed/,
+  clip: /Clip space\s+left-handed/,
+  ndc: /NDC\s+left-handed/,
+  screen: /Screen \(window\) space\s+left-handed/,
+};
+
+async function state(page: Page): Promise<StateLike & { probe: number; model: string }> {
+  return page.evaluate(() => window.pipeline.getState()) as never;
+}
+
+/** The probe table as numbers, row by row (null for a row that says "behind the eye"). */
+async function probeTable(page: Page): Promise<Record<string, number[] | null>> {
+  const out: Record<string, number[] | null> = {};
+  for (const s of SPACES) {
+    const row = page.locator(`table.probe tr[data-space="${s}"]`);
+    const behind = row.locator('td.behind');
+    if (await behind.isVisible()) {
+      out[s] = null;
+      continue;
+    }
+    const texts = await row.locator('td:not(.behind):visible').allTextContents();
+    out[s] = texts.map(parseShown);
+  }
+  return out;
+}
+
+function expectNear(actual: number[], expected: number[], tol: number, what: string) {
+  expect(actual.length, what).toBe(expected.length);
+  actual.forEach((a, i) => expect(Math.abs(a - expected[i]!), `${what}[${i}]: shown ${a}, reference ${expected[i]}`).toBeLessThanOrEqual(tol));
+}
+
+test('six non-blank views, each labelled with its space and handedness', async ({ app }) => {
+  await shot(app, 'default-1920x1080');
+  for (const s of SPACES) {
+    const v = view(app, s);
+    await expect(v).toBeVisible();
+    await expect(v.locator('.view-title')).toHaveText(TITLES[s]!);
+    const box = (await v.boundingBox())!;
+    expect(box.width).toBeGreaterThan(250);
+    expect(box.height).toBeGreaterThan(200);
+    const stats = await pixelStats(app, await shot(v, `view-${s}`));
+    // The model (coloured faces or the w ramp) covers a real area, and the view is more than background.
+    expect(stats.saturated, `${s}: coloured pixels`).toBeGreaterThan(400);
+    expect(stats.nonBackground / stats.total, `${s}: drawn fraction`).toBeGreaterThan(0.02);
+    // Axis labels in the space's own convention.
+    if (s !== 'screen') for (const a of ['x', 'y', 'z']) await expect(v.locator(`.label.axis-${a}`).first()).toHaveText(a);
+  }
+  await expect(view(app, 'screen').locator('.label.tick').first()).toBeVisible();
+  await expect(view(app, 'screen').locator('.label.origin')).toHaveText('(0, 0)');
+  await expect(view(app, 'clip').locator('.w-legend')).toContainText('1.5 (near) → 10 (far)');
+});
+
+test('the strip shows the four matrices in rows, matching gl-matrix and three.js', async ({ app }) => {
+  const s = await state(app);
+  const ref = referenceMatrices(s);
+  const ids = { modeling: ref.model, viewing: ref.view, projection: ref.projection, viewport: ref.viewport } as const;
+  for (const [id, m] of Object.entries(ids)) {
+    const expected = rows(m);
+    const cells = app.locator(`table.matrix[data-matrix="${id}"] td`);
+    await expect(cells).toHaveCount(16);
+    const shown = (await cells.allTextContents()).map(parseShown);
+    expectNear(shown, expected.flat(), 5e-5, id);
+  }
+  // The API returns the same matrices in rows.
+  const api = await app.evaluate(() => window.pipeline.matrices());
+  expectNear(api.projection.flat(), rows(ref.projection).flat(), 1e-9, 'api projection');
+  expectNear(api.model.flat(), rows(ref.model).flat(), 1e-9, 'api model');
+  expectNear(api.view.flat(), rows(ref.view).flat(), 1e-6, 'api view');
+  expectNear(api.viewport.flat(), rows(ref.viewport).flat(), 1e-9, 'api viewport');
+  // Where each stage runs and the handedness of its output, as in the handout.
+  await expect(app.locator('.stage[data-stage="projection"]')).toContainText('vertex shader');
+  await expect(app.locator('.stage[data-stage="projection"]')).toContainText('left-handed');
+  await expect(app.locator('.stage[data-stage="division"]')).toContainText('automatic');
+  await expect(app.locator('.stage[data-stage="viewport"]')).toContainText('fixed-function');
+});
+
+test('the probe table matches an independent trace, for the default and after changes', async ({ app }) => {
+  for (const patch of [{}, { probe: 2 }, { model: 'cube', probe: 5 }, { projection: { kind: 'orthographic' } }, { depth: { range: 'ZO', reversed: true } }]) {
+    const r = await app.evaluate((p) => window.pipeline.setState(p), patch);
+    expect(r).toEqual({ ok: true });
+    await settle(app);
+    const s = await state(app);
+    const vertex = (await app.evaluate(() => window.pipeline.probe())).object.slice(0, 3);
+    // The probed vertex's object coordinates come from the model data; everything after from gl-matrix.
+    const ref = referenceTrace(s, vertex);
+    const shown = await probeTable(app);
+    expectNear(shown.object!, ref.object, 5e-5, 'object');
+    expectNear(shown.world!, ref.world, 5e-5, 'world');
+    expectNear(shown.view!, ref.view, 5e-5, 'view');
+    expectNear(shown.clip!, ref.clip, 5e-5, 'clip');
+    expectNear(shown.ndc!, ref.ndc!, 5e-5, 'ndc');
+    expectNear(shown.screen!, ref.screen!, 5e-3, 'screen');
+    const api = await app.evaluate(() => window.pipeline.probe());
+    expectNear(api.clip, ref.clip, 1e-6, 'api clip');
+    expectNear(api.screen!, ref.screen!, 1e-4, 'api screen');
+  }
+});
+
+test('a point behind the eye: the table says so instead of showing NDC and pixels', async ({ app }) => {
+  // Put the model behind the camera at (2.5, 2, 4.5), looking towards the origin.
+  const r = await app.evaluate(() => window.pipeline.setState({ modeling: { translation: [5, 4, 9] } }));
+  expect(r.ok).toBe(true);
+  await settle(app);
+  const shown = await probeTable(app);
+  expect(shown.ndc).toBeNull();
+  expect(shown.screen).toBeNull();
+  await expect(app.locator('table.probe tr[data-space="ndc"] td.behind')).toContainText('behind the eye');
+  expect(shown.clip![3]).toBeLessThan(0);
+  const api = await app.evaluate(() => window.pipeline.probe());
+  expect(api.ndc).toBeNull();
+  expect(api.screen).toBeNull();
+  // The probe marker is hidden in NDC and screen views, shown in the others.
+  await expect(view(app, 'ndc').locator('.probe-marker')).toBeHidden();
+  await expect(view(app, 'world').locator('.probe-marker')).toBeVisible();
+  await shot(app, 'behind-the-eye');
+});
+
+test('setState: a valid patch applies, an invalid one changes nothing and lists the errors', async ({ app }) => {
+  const before = await state(app);
+  const bad = await app.evaluate(() => window.pipeline.setState({ projection: { perspective: { near: 0, fovyDeg: 200 } } }));
+  expect(bad.ok).toBe(false);
+  if (!bad.ok) {
+    const paths = bad.errors.map((e: { path: string }) => e.path);
+    expect(paths).toContain('projection.perspective.near');
+    expect(paths).toContain('projection.perspective.fovyDeg');
+    expect(bad.errors.find((e: { path: string }) => e.path === 'projection.perspective.near')!.message).toMatch(/greater than 0/);
+  }
+  expect(await state(app)).toEqual(before);
+
+  for (const patch of [{ nonsense: 1 }, { viewing: { up: [0, 0, 0] } }, { viewport: { width: 'wide' } }, { model: 'teapot' }, { probe: 999 }, 42, null]) {
+    const r = await app.evaluate((p) => window.pipeline.setState(p), patch as never);
+    expect(r.ok, JSON.stringify(patch)).toBe(false);
+  }
+  // Prototype pollution through a patch is impossible.
+  const polluted = await app.evaluate(() => {
+    const r = window.pipeline.setState(JSON.parse('{"__proto__": {"polluted": 1}, "constructor": {"prototype": {"polluted": 1}}}'));
+    return { ok: r.ok, polluted: ({} as { polluted?: number }).polluted };
+  });
+  expect(polluted).toEqual({ ok: false, polluted: undefined });
+  expect(await state(app)).toEqual(before);
+
+  const changes: unknown[] = [];
+  await app.exposeFunction('recordChange', (s: unknown) => changes.push(s));
+  await app.evaluate(() => {
+    window.pipeline.on('change', (s) => (window as unknown as { recordChange(s: unknown): void }).recordChange(s));
+  });
+  const good = await app.evaluate(() => window.pipeline.setState({ projection: { perspective: { fovyDeg: 60, near: 0.5, far: 20, aspect: 1.5 } } }));
+  expect(good).toEqual({ ok: true });
+  await settle(app);
+  await expect.poll(() => changes.length).toBe(1);
+  // PIPELINE.md reference values, shown in the strip.
+  const cells = (await app.locator('table.matrix[data-matrix="projection"] td').allTextContents()).map(parseShown);
+  expect(cells).toEqual([1.1547, 0, 0, 0, 0, 1.7321, 0, 0, 0, 0, -1.0513, -1.0256, 0, 0, -1, 0]);
+});
+
+test('clicking a vertex in a view probes it, and it is highlighted in all six views', async ({ app }) => {
+  await app.evaluate(() => window.pipeline.setState({ model: 'cube', probe: 3 }));
+  await settle(app);
+  // Where vertex 3 is drawn in the world view: the probe marker sits on it.
+  const marker = (await view(app, 'world').locator('.probe-marker').boundingBox())!;
+  await app.evaluate(() => window.pipeline.setState({ probe: 0 }));
+  await settle(app);
+  await app.mouse.click(marker.x + marker.width / 2, marker.y + marker.height / 2);
+  await settle(app);
+  expect((await app.evaluate(() => window.pipeline.probe())).vertex).toBe(3);
+  await expect(app.locator('.probe-which')).toContainText('vertex 3 of 8');
+  for (const s of SPACES) await expect(view(app, s).locator('.probe-marker')).toBeVisible();
+  // The table shows vertex 3 of the cube: (+1, +1, −1) by its bit pattern.
+  expect((await probeTable(app)).object).toEqual([1, 1, -1, 1]);
+  // The vertex numbers are drawn next to the cube's corners.
+  await expect(view(app, 'object').locator('.label.vertex-number')).toHaveCount(8);
+  await shot(app, 'cube-probed');
+});
+
+test('render on demand: no frame while idle, frames while orbiting, double-click resets the observer', async ({ app }) => {
+  const draws = () => app.evaluate(() => (window as unknown as { __draws: number }).__draws);
+  const idle0 = await draws();
+  await app.waitForTimeout(1500);
+  expect(await draws(), 'draw calls while idle').toBe(idle0);
+
+  const v = view(app, 'object');
+  const before = await shot(v, 'orbit-before');
+  const box = (await v.boundingBox())!;
+  await app.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await app.mouse.down();
+  await app.mouse.move(box.x + box.width / 2 + 120, box.y + box.height / 2 + 30, { steps: 8 });
+  await app.mouse.up();
+  await settle(app);
+  expect(await draws()).toBeGreaterThan(idle0);
+  const orbited = await shot(v, 'orbit-after');
+  expect(orbited.equals(before)).toBe(false);
+
+  await app.mouse.wheel(0, -300);
+  await settle(app);
+  await v.dblclick({ position: { x: 10, y: box.height - 10 } });
+  await settle(app);
+  const reset = await shot(v, 'orbit-reset');
+  expect(reset.equals(before), 'double-click restores the first view').toBe(true);
+  // The probe did not move: a drag is not a click.
+  expect((await app.evaluate(() => window.pipeline.probe())).vertex).toBe(7);
+});
+
+test('the screen view shows the camera image: the model vanishes when moved out of the frustum', async ({ app }) => {
+  const screen = view(app, 'screen');
+  const inside = await pixelStats(app, await shot(screen, 'screen-inside'));
+  await app.evaluate(() => window.pipeline.setState({ modeling: { translation: [-30, 0, 0] } }));
+  await settle(app);
+  const outside = await pixelStats(app, await shot(screen, 'screen-outside'));
+  expect(inside.saturated).toBeGreaterThan(2000);
+  // Only the blue viewport frame and the red/green axis names stay coloured.
+  expect(outside.saturated).toBeLessThan(inside.saturated / 4);
+});
+
+test('every viewport carries data-space, and the layout has no horizontal overflow at 1920 × 1080', async ({ app }) => {
+  const spaces = await app.locator('[data-space].view').evaluateAll((els) => els.map((e) => e.getAttribute('data-space')));
+  expect(spaces).toEqual([...SPACES]);
+  const overflow = await app.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+  expect(overflow).toBeLessThanOrEqual(0);
+});

@@ -1,0 +1,87 @@
+import { test as base, expect, type Page, type Locator } from '@playwright/test';
+import { mkdirSync } from 'node:fs';
+
+/** Every test fails on a console error or an uncaught exception in the page. */
+export const test = base.extend<{ app: Page }>({
+  app: async ({ page }, use) => {
+    const errors: string[] = [];
+    page.on('console', (m) => {
+      if (m.type() === 'error') errors.push(m.text());
+    });
+    page.on('pageerror', (e) => errors.push(`uncaught: ${e.message}`));
+    // Count WebGL draw calls, to prove that nothing is drawn while nothing changes.
+    await page.addInitScript(() => {
+      const w = window as unknown as { __draws: number };
+      w.__draws = 0;
+      for (const proto of [WebGL2RenderingContext.prototype, WebGLRenderingContext.prototype]) {
+        for (const name of ['drawArrays', 'drawElements'] as const) {
+          const orig = proto[name] as (...a: unknown[]) => unknown;
+          (proto as unknown as Record<string, unknown>)[name] = function (this: unknown, ...a: unknown[]) {
+            w.__draws++;
+            return orig.apply(this, a);
+          };
+        }
+      }
+    });
+    await page.goto('/');
+    await page.waitForFunction(() => typeof window.pipeline?.getState === 'function');
+    await settle(page);
+    await use(page);
+    expect(errors, 'console errors during the test').toEqual([]);
+  },
+});
+export { expect };
+
+/** Wait until two animation frames have passed with no new draw call. */
+export async function settle(page: Page): Promise<void> {
+  await page.waitForFunction(
+    () =>
+      new Promise<boolean>((resolve) => {
+        const w = window as unknown as { __draws: number };
+        const before = w.__draws;
+        requestAnimationFrame(() => requestAnimationFrame(() => resolve(w.__draws === before && before > 0)));
+      }),
+    undefined,
+    { polling: 100 },
+  );
+}
+
+export const SPACES = ['object', 'world', 'view', 'clip', 'ndc', 'screen'] as const;
+
+export function view(page: Page, space: string): Locator {
+  return page.locator(`.view[data-space="${space}"]`);
+}
+
+/** Save a screenshot under tests/browser/screenshots to look at. */
+export async function shot(target: Page | Locator, name: string): Promise<Buffer> {
+  mkdirSync('tests/browser/screenshots', { recursive: true });
+  return target.screenshot({ path: `tests/browser/screenshots/${name}.png` });
+}
+
+/**
+ * Pixel statistics of a PNG, decoded in the page (no image library needed):
+ * how many pixels are strongly coloured (the model's faces, the w ramp) and
+ * how many differ from the view background.
+ */
+export async function pixelStats(page: Page, png: Buffer): Promise<{ saturated: number; nonBackground: number; total: number }> {
+  return page.evaluate(async (b64) => {
+    const bytes = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
+    const bmp = await createImageBitmap(new Blob([bytes], { type: 'image/png' }));
+    const c = new OffscreenCanvas(bmp.width, bmp.height);
+    const g = c.getContext('2d')!;
+    g.drawImage(bmp, 0, 0);
+    const d = g.getImageData(0, 0, bmp.width, bmp.height).data;
+    let saturated = 0, nonBackground = 0;
+    for (let i = 0; i < d.length; i += 4) {
+      const r = d[i]!, gg = d[i + 1]!, b = d[i + 2]!;
+      if (Math.max(r, gg, b) - Math.min(r, gg, b) > 90) saturated++;
+      if (Math.abs(r - 251) + Math.abs(gg - 251) + Math.abs(b - 253) > 30) nonBackground++;
+    }
+    return { saturated, nonBackground, total: d.length / 4 };
+  }, png.toString('base64'));
+}
+
+/** Numbers as the page writes them (U+2212 minus). */
+export function parseShown(s: string): number {
+  return Number(s.trim().replace('−', '-'));
+}

@@ -1,0 +1,76 @@
+/**
+ * The independent reference for the browser tests: the pipeline computed
+ * from a state with gl-matrix and three.js, never with the app's own core.
+ */
+import { mat4, vec4 } from 'gl-matrix';
+import { Euler, Matrix4, Quaternion, Vector3 } from 'three';
+
+const DEG = Math.PI / 180;
+
+export interface StateLike {
+  modeling: { translation: number[]; rotationDeg: number[]; scale: number[]; matrix: number[][] | null };
+  viewing: { eye: number[]; target: number[]; up: number[] };
+  projection: {
+    kind: 'perspective' | 'orthographic' | 'frustum';
+    perspective: { fovyDeg: number; aspect: number; near: number; far: number };
+    orthographic: { left: number; right: number; bottom: number; top: number; near: number; far: number };
+    frustum: { left: number; right: number; bottom: number; top: number; near: number; far: number };
+  };
+  depth: { range: 'NO' | 'ZO'; reversed: boolean };
+  viewport: { x: number; y: number; width: number; height: number; near: number; far: number };
+}
+
+const f64 = () => new Float64Array(16);
+
+/** The four stage matrices, column-major, from gl-matrix and three.js. */
+export function referenceMatrices(s: StateLike) {
+  const m = s.modeling;
+  const model = m.matrix
+    ? new Matrix4().set(...(m.matrix.flat() as [number, number, number, number, number, number, number, number, number, number, number, number, number, number, number, number])).elements
+    : new Matrix4().compose(new Vector3(...m.translation), new Quaternion().setFromEuler(new Euler(m.rotationDeg[0]! * DEG, m.rotationDeg[1]! * DEG, m.rotationDeg[2]! * DEG, 'XYZ')), new Vector3(...m.scale)).elements;
+  const view = mat4.lookAt(f64(), s.viewing.eye, s.viewing.target, s.viewing.up);
+  const p = s.projection;
+  let proj: Float64Array;
+  const zo = s.depth.range === 'ZO';
+  if (p.kind === 'perspective') {
+    const q = p.perspective;
+    proj = (zo ? mat4.perspectiveZO : mat4.perspectiveNO)(f64(), q.fovyDeg * DEG, q.aspect, q.near, q.far) as Float64Array;
+  } else if (p.kind === 'orthographic') {
+    const b = p.orthographic;
+    proj = (zo ? mat4.orthoZO : mat4.orthoNO)(f64(), b.left, b.right, b.bottom, b.top, b.near, b.far) as Float64Array;
+  } else {
+    const b = p.frustum;
+    if (zo) throw new Error('no gl-matrix reference for a ZO frustum');
+    proj = mat4.frustum(f64(), b.left, b.right, b.bottom, b.top, b.near, b.far) as Float64Array;
+  }
+  if (s.depth.reversed) {
+    // Reversed Z by hand: z' = w − z (ZO), z' = −z (NO).
+    const flip = mat4.fromValues(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, -1, 0, 0, 0, zo ? 1 : 0, 1);
+    proj = mat4.multiply(f64(), flip, proj) as Float64Array;
+  }
+  const v = s.viewport;
+  // glViewport + glDepthRange, written out by hand (column-major).
+  const [zs, zo0] = zo ? [v.far - v.near, v.near] : [(v.far - v.near) / 2, (v.far + v.near) / 2];
+  const viewport = mat4.fromValues(v.width / 2, 0, 0, 0, 0, v.height / 2, 0, 0, 0, 0, zs, 0, v.x + v.width / 2, v.y + v.height / 2, zo0, 1);
+  return { model: Array.from(model), view: Array.from(view), projection: Array.from(proj), viewport: Array.from(viewport) };
+}
+
+/** Column-major to rows. */
+export function rows(m: ArrayLike<number>): number[][] {
+  return [0, 1, 2, 3].map((i) => [0, 1, 2, 3].map((j) => m[4 * j + i] as number));
+}
+
+/** The trace of an object-space point, with gl-matrix. */
+export function referenceTrace(s: StateLike, p: number[]) {
+  const M = referenceMatrices(s);
+  const apply = (m: number[], v: ArrayLike<number>) => Array.from(vec4.transformMat4(new Float64Array(4), v as vec4, m) as Float64Array);
+  const object = [p[0]!, p[1]!, p[2]!, 1];
+  const world = apply(M.model, new Float64Array(object));
+  const view = apply(M.view, new Float64Array(world));
+  const clip = apply(M.projection, new Float64Array(view));
+  const w = clip[3]!;
+  if (!(w > 0)) return { object, world, view, clip, ndc: null, screen: null };
+  const ndc = [clip[0]! / w, clip[1]! / w, clip[2]! / w];
+  const screen = apply(M.viewport, new Float64Array([...ndc, 1])).slice(0, 3);
+  return { object, world, view, clip, ndc, screen };
+}
