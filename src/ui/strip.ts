@@ -9,6 +9,7 @@ import { SPACE_INFO, STAGES, STAGE_INFO, type Stage } from '../core/spaces';
 import type { Store } from '../state/store';
 import { h, setText } from './dom';
 import { createMatrixTable, type MatrixTable } from './matrixTable';
+import { formatNumber } from './format';
 
 const MATRIX_OF: Record<Exclude<Stage, 'division'>, (p: Pipeline) => Float64Array> = {
   modeling: (p) => p.worldFromObject,
@@ -20,6 +21,7 @@ const MATRIX_OF: Record<Exclude<Stage, 'division'>, (p: Pipeline) => Float64Arra
 export function createStrip(store: Store): HTMLElement {
   const tables = new Map<Stage, MatrixTable>();
   const hands = new Map<Stage, HTMLElement>();
+  const dets = new Map<Stage, HTMLElement>();
   const strip = h('ol', { class: 'strip', 'aria-label': 'The pipeline, stage by stage' });
   const spaceChip = (title: string) => h('li', { class: 'strip-space', 'aria-hidden': 'true' }, title);
 
@@ -37,7 +39,9 @@ export function createStrip(store: Store): HTMLElement {
     } else {
       const t = createMatrixTable(info.symbol, stage);
       tables.set(stage, t);
-      body.push(t.element);
+      const det = h('p', { class: 'det' });
+      dets.set(stage, det);
+      body.push(t.element, det);
     }
     strip.append(
       h(
@@ -56,6 +60,12 @@ export function createStrip(store: Store): HTMLElement {
     const p = store.pipeline.value;
     for (const [stage, t] of tables) t.set(MATRIX_OF[stage as Exclude<Stage, 'division'>](p));
     for (const [stage, el] of hands) setText(el, `${p.handedness[STAGE_INFO[stage].to]}-handed`);
+    for (const [stage, el] of dets) {
+      const d = p.det[stage];
+      const what = d < 0 ? 'flips handedness' : d === 0 ? 'singular: flattens' : 'keeps handedness';
+      setText(el, `det = ${formatNumber(d, 3)} · ${what}`);
+      el.classList.toggle('flips', d < 0);
+    }
   });
   return strip;
 }

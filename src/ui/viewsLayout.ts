@@ -16,7 +16,7 @@ const WHAT: Record<Space, string> = {
   view: 'The camera at the origin looking down −z, its frustum, and the model in eye coordinates.',
   clip: 'The model at its clip coordinates x, y, z; colour shows w. The box is the frustum’s image, −w ≤ x, y, z ≤ w.',
   ndc: 'The model after the division by w, and the NDC box.',
-  screen: 'The image the camera sees, in window pixels with the origin at the lower left.',
+  screen: 'The image the camera sees, in window pixels with the origin at the lower left; depth points into the screen.',
 };
 
 export interface ViewsLayout {
@@ -36,7 +36,6 @@ export function createViewsLayout(store: Store): ViewsLayout {
     hands[s] = hand;
     const title = h('h2', { class: 'view-title', id: `view-title-${s}` }, SPACE_INFO[s].title, ' ', hand);
     const el = h('section', { class: 'view', 'data-space': s, tabindex: 0, 'aria-labelledby': `view-title-${s}`, 'aria-description': WHAT[s] }, title);
-    if (s === 'screen') el.append(h('p', { class: 'view-foot' }, 'origin at the lower left · depth points into the screen'));
     if (s === 'clip') {
       wLegend = h('span', { class: 'w-range' });
       el.append(h('div', { class: 'w-legend', 'aria-label': 'Colour shows w' }, h('span', {}, 'w:'), h('span', { class: 'w-ramp' }), wLegend));

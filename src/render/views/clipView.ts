@@ -45,7 +45,7 @@ export class ClipView extends SpaceView {
     setLabel(this.nearLabel, `near: w = ${fmt(c4[1]![3])}`, c3[1]!);
     setLabel(this.farLabel, `far: w = ${fmt(c4[7]![3])}`, c3[7]!);
     this.nearLabel.center.set(-0.1, -0.4);
-    this.farLabel.center.set(-0.1, 0.5);
+    this.farLabel.center.set(1.1, 0.5); // inside the volume: the far corner is at the edge of the view
   }
   protected extent(ctx: ViewContext) {
     return sphereOf([...this.corners(ctx.pipeline).map(([x, y, z]) => [x, y, z] as P3), [0, 0, 0]]);

@@ -64,6 +64,7 @@ export class ScreenView extends SpaceView {
     this.controls.screenSpacePanning = true;
     this.controls.mouseButtons = { LEFT: MOUSE.PAN, MIDDLE: MOUSE.DOLLY, RIGHT: MOUSE.PAN };
     this.controls.touches = { ONE: TOUCH.PAN, TWO: TOUCH.DOLLY_PAN };
+    this.controls.addEventListener('start', () => (this.userMoved = true));
   }
   pointOf(t: Trace): P3 | null {
     return t.screen ? [t.screen[0], t.screen[1], 0] : null;
@@ -88,7 +89,7 @@ export class ScreenView extends SpaceView {
     this.target.setSize(Math.max(1, Math.round(w * k)), Math.max(1, Math.round(h * k)));
     this.imageDirty = true;
     this.updateTicks(W, H);
-    this.setAspect(this.aspect);
+    this.frameWindow();
   }
   private updateTicks(W: number, H: number): void {
     this.ticks.forEach((t) => this.content.remove(t));
@@ -135,28 +136,43 @@ export class ScreenView extends SpaceView {
     const [W, H] = this.window;
     return { center: [W / 2, H / 2, 0] as P3, radius: Math.max(W, H) / 2 };
   }
+  /** Whether the user has panned or zoomed since the last reset: then resizes keep their view. */
+  private userMoved = false;
   protected override fit(): void {
-    const [W, H] = this.window;
-    // Centred a little right of and above the window's middle: the tick labels sit left and below.
-    this.camera.position.set(W * 0.52, H * 0.54, 100);
-    this.controls.target.set(W * 0.52, H * 0.54, 0);
-    this.camera.zoom = 1;
-    this.setAspect(this.aspect);
-    this.controls.update();
-    this.controls.saveState();
+    this.resetObserver();
   }
-  private aspect = 1;
-  protected override setAspect(aspect: number): void {
-    this.aspect = aspect;
+  protected override resetObserver(): void {
+    this.userMoved = false;
+    this.camera.zoom = 1;
+    this.frameWindow();
+  }
+  private viewSize: [number, number] = [300, 200];
+  protected override setViewSize(width: number, height: number): void {
+    this.viewSize = [width, height];
+    this.frameWindow();
+  }
+  /**
+   * An orthographic observer that shows the whole window with room, in CSS
+   * pixels, for the tick labels (left, below), the axis names and the title.
+   */
+  private frameWindow(): void {
     const cam = this.camera as OrthographicCamera;
     const [W, H] = this.window;
-    // Leave room around the window for the tick labels, the axis names and the view's title.
-    const halfH = Math.max((H * 1.6) / 2, (W * 1.45) / 2 / aspect);
-    cam.top = halfH;
-    cam.bottom = -halfH;
-    cam.left = -halfH * aspect;
-    cam.right = halfH * aspect;
+    const [vw, vh] = this.viewSize;
+    const margin = { left: 58, right: 84, bottom: 34, top: 58 };
+    const units = Math.max(W / Math.max(40, vw - margin.left - margin.right), H / Math.max(40, vh - margin.top - margin.bottom));
+    const x0 = -margin.left * units, y0 = -margin.bottom * units;
+    const cx = x0 + (vw * units) / 2, cy = y0 + (vh * units) / 2;
+    cam.left = -(vw * units) / 2;
+    cam.right = (vw * units) / 2;
+    cam.top = (vh * units) / 2;
+    cam.bottom = -(vh * units) / 2;
     cam.updateProjectionMatrix();
+    if (!this.userMoved) {
+      this.camera.position.set(cx, cy, 100);
+      this.controls.target.set(cx, cy, 0);
+      this.controls.update();
+    }
   }
   override dispose(): void {
     super.dispose();

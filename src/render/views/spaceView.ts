@@ -96,7 +96,7 @@ export abstract class SpaceView {
       onChange();
     });
     element.addEventListener('dblclick', () => {
-      this.controls.reset();
+      this.resetObserver();
       this.labelsDirty = true;
       onChange();
     });
@@ -165,6 +165,11 @@ export abstract class SpaceView {
     });
   }
 
+  /** Back to the observer's first view (double-click). */
+  protected resetObserver(): void {
+    this.controls.reset();
+  }
+
   /** Where the observer first looks from, seen from the centre of the extent. */
   protected observerDirection = new Vector3(0.55, 0.45, 1);
 
@@ -189,12 +194,13 @@ export abstract class SpaceView {
     this.lastSize = [width, height];
     this.labelsDirty = true;
     this.labels.setSize(width, height);
-    this.setAspect(width / Math.max(1, height));
+    this.setViewSize(width, height);
   }
 
-  protected setAspect(aspect: number): void {
+  /** Fit the observer's projection to the element's size in CSS pixels. */
+  protected setViewSize(width: number, height: number): void {
     if (this.camera instanceof PerspectiveCamera) {
-      this.camera.aspect = aspect;
+      this.camera.aspect = width / Math.max(1, height);
       this.camera.updateProjectionMatrix();
     }
   }
