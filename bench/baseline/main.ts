@@ -3,21 +3,13 @@
  * (the visualizer's default model, same triangles and colours) in six
  * scissored views of one canvas, on demand. `window.__bench.frame()` draws one frame.
  */
-import { BufferAttribute, BufferGeometry, Color, Mesh, MeshBasicMaterial, PerspectiveCamera, Scene, WebGLRenderer } from 'three';
+import { Color, Mesh, MeshBasicMaterial, PerspectiveCamera, Scene, WebGLRenderer } from 'three';
 import { letterF } from '../../src/core/models';
+import { modelGeometry } from '../../src/render/primitives';
 
-const model = letterF();
-const n = model.triangles.length;
-const pos = new Float32Array(n * 3), col = new Float32Array(n * 3);
-for (let k = 0; k < n; k++) {
-  const v = model.triangles[k]!;
-  pos.set(model.vertices.subarray(3 * v, 3 * v + 3), 3 * k);
-  const t = Math.floor(k / 3);
-  col.set(model.triangleColors.subarray(3 * t, 3 * t + 3), 3 * k);
-}
-const geometry = new BufferGeometry();
-geometry.setAttribute('position', new BufferAttribute(pos, 3));
-geometry.setAttribute('color', new BufferAttribute(col, 3));
+// The visualizer's own model geometry, with its per-corner colours as three.js's standard colour attribute.
+const geometry = modelGeometry(letterF());
+geometry.setAttribute('color', geometry.getAttribute('faceColor'));
 const scene = new Scene();
 scene.add(new Mesh(geometry, new MeshBasicMaterial({ vertexColors: true })));
 

@@ -9,20 +9,7 @@ export const test = base.extend<{ app: Page }>({
       if (m.type() === 'error') errors.push(m.text());
     });
     page.on('pageerror', (e) => errors.push(`uncaught: ${e.message}`));
-    // Count WebGL draw calls, to prove that nothing is drawn while nothing changes.
-    await page.addInitScript(() => {
-      const w = window as unknown as { __draws: number };
-      w.__draws = 0;
-      for (const proto of [WebGL2RenderingContext.prototype, WebGLRenderingContext.prototype]) {
-        for (const name of ['drawArrays', 'drawElements'] as const) {
-          const orig = proto[name] as (...a: unknown[]) => unknown;
-          (proto as unknown as Record<string, unknown>)[name] = function (this: unknown, ...a: unknown[]) {
-            w.__draws++;
-            return orig.apply(this, a);
-          };
-        }
-      }
-    });
+    await page.addInitScript(countDraws);
     await page.goto('/');
     await page.waitForFunction(() => typeof window.pipeline?.getState === 'function');
     await settle(page);
@@ -31,6 +18,21 @@ export const test = base.extend<{ app: Page }>({
   },
 });
 export { expect };
+
+/** Init script: count WebGL draw calls in window.__draws, to prove that nothing is drawn while nothing changes. */
+export function countDraws(): void {
+  const w = window as unknown as { __draws: number };
+  w.__draws = 0;
+  for (const proto of [WebGL2RenderingContext.prototype, WebGLRenderingContext.prototype]) {
+    for (const name of ['drawArrays', 'drawElements'] as const) {
+      const orig = proto[name] as (...a: unknown[]) => unknown;
+      (proto as unknown as Record<string, unknown>)[name] = function (this: unknown, ...a: unknown[]) {
+        w.__draws++;
+        return orig.apply(this, a);
+      };
+    }
+  }
+}
 
 /** Wait until two animation frames have passed with no new draw call. */
 export async function settle(page: Page): Promise<void> {

@@ -1,5 +1,5 @@
 import { test as base, expect } from '@playwright/test';
-import { settle, view, shot } from './fixtures';
+import { countDraws, settle, view, shot } from './fixtures';
 
 /** A tablet-like page: touch input (coarse pointer, multi-touch through the DevTools protocol). */
 const test = base.extend({
@@ -9,18 +9,7 @@ const test = base.extend({
     const errors: string[] = [];
     page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
     page.on('pageerror', (e) => errors.push(e.message));
-    await page.addInitScript(() => {
-      const w = window as unknown as { __draws: number };
-      w.__draws = 0;
-      const p = WebGL2RenderingContext.prototype;
-      for (const n of ['drawArrays', 'drawElements'] as const) {
-        const o = p[n] as (...a: unknown[]) => unknown;
-        (p as unknown as Record<string, unknown>)[n] = function (this: unknown, ...a: unknown[]) {
-          w.__draws++;
-          return o.apply(this, a);
-        };
-      }
-    });
+    await page.addInitScript(countDraws);
     await page.goto('/');
     await page.waitForFunction(() => typeof window.pipeline?.getState === 'function');
     await settle(page);
