@@ -11,7 +11,7 @@ export interface SpaceInfo {
   readonly id: Space;
   /** Title shown in the UI. */
   readonly title: string;
-  /** Names of the three axes as the space's own convention writes them. */
+  /** Names of the three coordinates in readouts, as the space's own convention writes them. */
   readonly axes: readonly [string, string, string];
   /** The fourth coordinate shown in readouts ('1', 'w', or none for NDC and screen). */
   readonly fourth: '1' | 'w' | null;
@@ -23,7 +23,7 @@ export const SPACE_INFO: Readonly<Record<Space, SpaceInfo>> = {
   view: { id: 'view', title: 'View (eye) space', axes: ['x', 'y', 'z'], fourth: '1' },
   clip: { id: 'clip', title: 'Clip space', axes: ['x', 'y', 'z'], fourth: 'w' },
   ndc: { id: 'ndc', title: 'NDC', axes: ['x', 'y', 'z'], fourth: null },
-  screen: { id: 'screen', title: 'Screen (window) space', axes: ['x', 'y', 'depth'], fourth: null },
+  screen: { id: 'screen', title: 'Screen (window) space', axes: ['x (px)', 'y (px)', 'depth'], fourth: null },
 };
 
 export const STAGES = ['modeling', 'viewing', 'projection', 'division', 'viewport'] as const;

@@ -9,13 +9,10 @@ import type { Store } from '../state/store';
 import { h, setText } from './dom';
 import { formatNumber } from './format';
 
-const COLUMNS: Record<Space, string[]> = {
-  object: ['x', 'y', 'z', '1'],
-  world: ['x', 'y', 'z', '1'],
-  view: ['x', 'y', 'z', '1'],
-  clip: ['x', 'y', 'z', 'w'],
-  ndc: ['x', 'y', 'z'],
-  screen: ['x (px)', 'y (px)', 'depth'],
+/** The coordinates each row shows: the space's three axes and its fourth coordinate, if any. */
+const columns = (s: Space): string[] => {
+  const { axes, fourth } = SPACE_INFO[s];
+  return fourth ? [...axes, fourth] : [...axes];
 };
 
 export function createProbeTable(store: Store): HTMLElement {
@@ -38,7 +35,7 @@ export function createProbeTable(store: Store): HTMLElement {
     const note = h('td', { class: 'behind', colspan: 4, hidden: true });
     rows.set(s, cells);
     notes.set(s, note);
-    tbody.append(h('tr', { 'data-space': s }, h('th', { scope: 'row' }, SPACE_INFO[s].title, h('span', { class: 'components' }, `(${COLUMNS[s].join(', ')})`)), ...cells, note));
+    tbody.append(h('tr', { 'data-space': s }, h('th', { scope: 'row' }, SPACE_INFO[s].title, h('span', { class: 'components' }, `(${columns(s).join(', ')})`)), ...cells, note));
   }
   const table = h('table', { class: 'probe', 'aria-labelledby': 'probe-title' }, tbody);
 
@@ -54,7 +51,7 @@ export function createProbeTable(store: Store): HTMLElement {
       note.hidden = v !== null;
       if (!v) setText(note, `behind the eye: w = ${formatNumber(t.clip[3])} ≤ 0, so there is no division and no ${s === 'ndc' ? 'NDC' : 'pixel'}`);
       cells.forEach((c, j) => {
-        const name = COLUMNS[s][j];
+        const name = columns(s)[j];
         c.hidden = !v || name === undefined;
         if (v && name !== undefined) {
           const text = formatNumber(v[j] as number, s === 'screen' && j < 2 ? 2 : 4);

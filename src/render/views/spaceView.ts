@@ -30,7 +30,6 @@ export interface ViewContext {
   model: Model;
   geometry: BufferGeometry;
   probe: Trace;
-  probeIndex: number;
   /** The look-at target in world coordinates (a parameter, not part of any matrix). */
   target: P3;
   /** Traces of every vertex, for numbered models only (else empty). */
