@@ -10,19 +10,7 @@
  */
 import { cross, dot, length, multiply, normalize, toRows, type Mat4, type Vec3 } from './mat4';
 import { worldFromObjectTRS, type TrsParams } from './modeling';
-import {
-  frustumNO,
-  frustumZO,
-  orthographicNO,
-  orthographicZO,
-  perspectiveNO,
-  perspectiveZO,
-  reverseDepth,
-  withDepthConvention,
-  type DepthConvention,
-  type FrustumBounds,
-  type PerspectiveParams,
-} from './projection';
+import { clipFromViewOf, reverseDepth, type DepthConvention, type ProjectionParams } from './projection';
 import { viewFromWorldLookAt, type LookAtParams } from './viewing';
 import { screenFromNdc, type ViewportParams } from './viewport';
 
@@ -132,11 +120,6 @@ export function nearestLookAt(v: Mat4, distance: number): LookAtParams | null {
   return { eye, target, up: y };
 }
 
-export type ProjectionParams =
-  | { kind: 'perspective'; perspective: PerspectiveParams }
-  | { kind: 'orthographic'; orthographic: FrustumBounds }
-  | { kind: 'frustum'; frustum: FrustumBounds };
-
 /**
  * The parameters of a projection matrix built for `depth`: a symmetric
  * perspective, a general frustum or an orthographic box. Null when it has
@@ -145,19 +128,7 @@ export type ProjectionParams =
  */
 export function decomposeProjection(p: Mat4, depth: DepthConvention): ProjectionParams | null {
   const found = nearestProjection(p, depth);
-  return found && sameMatrix(rebuildProjection(found, depth), p) ? found : null;
-}
-
-/** M_projection of decoded parameters, under a depth convention. */
-export function rebuildProjection(q: ProjectionParams, depth: DepthConvention): Mat4 {
-  const zo = depth.range === 'ZO';
-  const base =
-    q.kind === 'perspective'
-      ? (zo ? perspectiveZO : perspectiveNO)(q.perspective)
-      : q.kind === 'orthographic'
-        ? (zo ? orthographicZO : orthographicNO)(q.orthographic)
-        : (zo ? frustumZO : frustumNO)(q.frustum);
-  return withDepthConvention(base, depth);
+  return found && sameMatrix(clipFromViewOf(found, depth), p) ? found : null;
 }
 
 /**

@@ -3,25 +3,15 @@
  * composites, determinants and the handedness of each space, and the trace of
  * one point through all six spaces. Pure functions of validated parameters.
  */
-import { determinant, invert, isFiniteMatrix, multiply, transform, type Mat4, type Rows, type Vec3 } from './mat4';
+import { determinant, fromRows, invert, isFiniteMatrix, multiply, transform, type Mat4, type Rows, type Vec3 } from './mat4';
 import { worldFromObjectAffine, worldFromObjectTRS, type TrsParams } from './modeling';
 import { ndcFromClip } from './division';
-import {
-  frustumNO,
-  frustumZO,
-  orthographicNO,
-  orthographicZO,
-  perspectiveNO,
-  perspectiveZO,
-  withDepthConvention,
-  type DepthConvention,
-  type FrustumBounds,
-  type PerspectiveParams,
-} from './projection';
+import { clipFromViewOf, type DepthConvention, type FrustumBounds, type PerspectiveParams, type ProjectionKind, type ProjectionParams } from './projection';
 import { flipIf, type Handedness, type Space, type Stage } from './spaces';
 import {
   validateAffineRows,
   validateBounds,
+  validateRows,
   validateLookAt,
   validatePerspective,
   validateTrs,
@@ -31,15 +21,18 @@ import {
 import { cameraAxesLookAt, viewFromWorldRT, worldFromViewRT, type CameraAxes, type LookAtParams } from './viewing';
 import { screenFromNdc, type ViewportParams } from './viewport';
 
-export type ProjectionKind = 'perspective' | 'orthographic' | 'frustum';
+export type { ProjectionKind } from './projection';
 
 /** Everything the pipeline depends on (the document state carries exactly this). */
 export interface PipelineParams {
   /** TRS parameters; `matrix`, when not null, is used instead (a typed affine matrix). */
   modeling: TrsParams & { matrix: Rows | null };
-  viewing: LookAtParams;
+  /** look-at parameters; `matrix`, when not null, is a typed M_world→view used instead. */
+  viewing: LookAtParams & { matrix: Rows | null };
   projection: {
     kind: ProjectionKind;
+    /** A typed M_projection used instead of the parameters, when not null. */
+    matrix: Rows | null;
     perspective: PerspectiveParams;
     orthographic: FrustumBounds;
     frustum: FrustumBounds;
@@ -85,10 +78,12 @@ export type PipelineResult = { ok: true; pipeline: Pipeline } | { ok: false; pro
 /** All problems with a set of parameters (empty when they are valid). */
 export function validateParams(p: PipelineParams): Problem[] {
   const out: Problem[] = [];
-  if (p.modeling.matrix) validateAffineRows(p.modeling.matrix, out);
+  if (p.modeling.matrix) validateAffineRows(p.modeling.matrix, 'M_object→world', 'a modeling matrix moves points; it does not project them', out, 'modeling.matrix');
   else validateTrs(p.modeling, out);
-  validateLookAt(p.viewing, out);
-  switch (p.projection.kind) {
+  if (p.viewing.matrix) validateAffineRows(p.viewing.matrix, 'M_world→view', 'the viewing matrix moves the world in front of the camera; projecting comes next', out, 'viewing.matrix');
+  else validateLookAt(p.viewing, out);
+  if (p.projection.matrix) validateRows(p.projection.matrix, 'M_projection', out, 'projection.matrix');
+  else switch (p.projection.kind) {
     case 'perspective':
       validatePerspective(p.projection.perspective, out);
       break;
@@ -103,16 +98,16 @@ export function validateParams(p: PipelineParams): Problem[] {
   return out;
 }
 
-/** M_projection for the chosen kind and depth convention. */
-export function clipFromViewOf(projection: PipelineParams['projection'], depth: DepthConvention): Mat4 {
-  const zo = depth.range === 'ZO';
-  const base =
-    projection.kind === 'perspective'
-      ? (zo ? perspectiveZO : perspectiveNO)(projection.perspective)
-      : projection.kind === 'orthographic'
-        ? (zo ? orthographicZO : orthographicNO)(projection.orthographic)
-        : (zo ? frustumZO : frustumNO)(projection.frustum);
-  return withDepthConvention(base, depth);
+/** The projection the parameters select: its kind and that kind's parameter set. */
+export function selectedProjection(projection: PipelineParams['projection']): ProjectionParams {
+  switch (projection.kind) {
+    case 'perspective':
+      return { kind: 'perspective', perspective: projection.perspective };
+    case 'orthographic':
+      return { kind: 'orthographic', orthographic: projection.orthographic };
+    case 'frustum':
+      return { kind: 'frustum', frustum: projection.frustum };
+  }
 }
 
 /** The pipeline of valid parameters, or the problems that stop it. Never yields a non-finite matrix. */
@@ -121,10 +116,22 @@ export function computePipeline(p: PipelineParams): PipelineResult {
   if (problems.length) return { ok: false, problems };
 
   const worldFromObject = p.modeling.matrix ? worldFromObjectAffine(p.modeling.matrix) : worldFromObjectTRS(p.modeling);
-  const cameraAxes = cameraAxesLookAt(p.viewing);
-  const viewFromWorld = viewFromWorldRT(cameraAxes, p.viewing.eye);
-  const worldFromView = worldFromViewRT(cameraAxes, p.viewing.eye);
-  const clipFromView = clipFromViewOf(p.projection, p.depth);
+  let viewFromWorld: Mat4, worldFromView: Mat4 | null, cameraAxes: CameraAxes;
+  if (p.viewing.matrix) {
+    // A typed view matrix: the camera's placement is its inverse, the camera axes its columns.
+    viewFromWorld = fromRows(p.viewing.matrix);
+    worldFromView = invert(viewFromWorld);
+    const c = (j: number): Vec3 => (worldFromView ? [worldFromView[4 * j]!, worldFromView[4 * j + 1]!, worldFromView[4 * j + 2]!] : [0, 0, 0]);
+    cameraAxes = { x: c(0), y: c(1), z: c(2) };
+  } else {
+    cameraAxes = cameraAxesLookAt(p.viewing);
+    viewFromWorld = viewFromWorldRT(cameraAxes, p.viewing.eye);
+    worldFromView = worldFromViewRT(cameraAxes, p.viewing.eye);
+  }
+  if (!worldFromView) {
+    return { ok: false, problems: [{ path: 'viewing.matrix', message: 'M_world→view is singular (det = 0): it flattens the world, and no camera position gives it. Make its 3 × 3 part invertible.' }] };
+  }
+  const clipFromView = p.projection.matrix ? fromRows(p.projection.matrix) : clipFromViewOf(selectedProjection(p.projection), p.depth);
   const screen = screenFromNdc(p.viewport, p.depth.range);
   const viewFromObject = multiply(viewFromWorld, worldFromObject);
   const clipFromWorld = multiply(clipFromView, viewFromWorld);
@@ -132,6 +139,9 @@ export function computePipeline(p: PipelineParams): PipelineResult {
   const viewFromClip = invert(clipFromView);
   const worldFromClip = invert(clipFromWorld);
 
+  if (!viewFromClip && p.projection.matrix) {
+    return { ok: false, problems: [{ path: 'projection.matrix', message: 'M_projection is singular (det = 0): it squashes space flat, so there is no view volume and nothing to divide. Make it invertible.' }] };
+  }
   const all = [worldFromObject, viewFromWorld, clipFromView, screen, clipFromObject];
   if (!viewFromClip || !worldFromClip || !all.every(isFiniteMatrix)) {
     return {

@@ -147,6 +147,26 @@ export function reverseDepth(range: DepthRange): Mat4 {
   ]);
 }
 
+export type ProjectionKind = 'perspective' | 'orthographic' | 'frustum';
+
+/** One projection: its kind and the parameters of that kind. */
+export type ProjectionParams =
+  | { kind: 'perspective'; perspective: PerspectiveParams }
+  | { kind: 'orthographic'; orthographic: FrustumBounds }
+  | { kind: 'frustum'; frustum: FrustumBounds };
+
+/** M_projection of a kind and its parameters, under a depth convention (range, then reversed Z). */
+export function clipFromViewOf(q: ProjectionParams, depth: DepthConvention): Mat4 {
+  const zo = depth.range === 'ZO';
+  const base =
+    q.kind === 'perspective'
+      ? (zo ? perspectiveZO : perspectiveNO)(q.perspective)
+      : q.kind === 'orthographic'
+        ? (zo ? orthographicZO : orthographicNO)(q.orthographic)
+        : (zo ? frustumZO : frustumNO)(q.frustum);
+  return withDepthConvention(base, depth);
+}
+
 /** Apply a depth convention to a projection built for its range: reversed Z pre-multiplies `reverseDepth`. */
 export function withDepthConvention(clipFromView: Mat4, depth: DepthConvention): Mat4 {
   return depth.reversed ? multiply(reverseDepth(depth.range), clipFromView) : clipFromView;

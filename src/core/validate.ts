@@ -58,21 +58,23 @@ export function validateTrs(p: TrsParams, out: Problem[], base = 'modeling'): vo
   checkVec3(`${base}.scale`, 'Scale', p.scale, out);
 }
 
-/** A typed modeling matrix must be finite and affine (last row 0 0 0 1). */
-export function validateAffineRows(rows: Rows, out: Problem[], base = 'modeling.matrix'): void {
+/** Every entry of a typed matrix is a finite number of ordinary size. */
+export function validateRows(rows: Rows, name: string, out: Problem[], base: string): boolean {
   let ok = true;
   rows.forEach((row, i) =>
     row.forEach((v, j) => {
-      ok = checkNumber(`${base}.${i}.${j}`, `M_object→world row ${i + 1}, column ${j + 1}`, v, out) && ok;
+      ok = checkNumber(`${base}.${i}.${j}`, `${name} row ${i + 1}, column ${j + 1}`, v, out) && ok;
     }),
   );
-  if (!ok) return;
+  return ok;
+}
+
+/** A typed modeling or viewing matrix must be finite and affine (last row 0 0 0 1). */
+export function validateAffineRows(rows: Rows, name: string, why: string, out: Problem[], base: string): void {
+  if (!validateRows(rows, name, out, base)) return;
   const last = rows[3];
   if (last[0] !== 0 || last[1] !== 0 || last[2] !== 0 || last[3] !== 1) {
-    out.push({
-      path: `${base}.3`,
-      message: 'M_object→world must be affine: its last row must be 0 0 0 1 (a modeling matrix moves points; it does not project them).',
-    });
+    out.push({ path: `${base}.3`, message: `${name} must be affine: its last row must be 0 0 0 1 (${why}).` });
   }
 }
 

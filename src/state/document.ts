@@ -31,9 +31,12 @@ export const DocumentSchema = obj({
   version: v.literal(DOCUMENT_VERSION, (issue) => `must be ${DOCUMENT_VERSION}, not ${describe(issue.input)}`),
   model: v.picklist(MODEL_IDS, (issue) => `must be one of ${MODEL_IDS.join(', ')}, not ${describe(issue.input)}`),
   modeling: obj({ translation: vec3, rotationDeg: vec3, scale: vec3, matrix: v.nullable(rows) }),
-  viewing: obj({ eye: vec3, target: vec3, up: vec3 }),
+  viewing: obj({ eye: vec3, target: vec3, up: vec3, matrix: v.nullable(rows) }),
   projection: obj({
     kind: v.picklist(['perspective', 'orthographic', 'frustum'], (issue) => `must be perspective, orthographic or frustum, not ${describe(issue.input)}`),
+    matrix: v.nullable(rows),
+    /** a follows w_s / h_s while true. */
+    aspectLinked: v.boolean((issue) => `must be true or false, not ${describe(issue.input)}`),
     perspective: obj({ fovyDeg: num, aspect: num, near: num, far: num }),
     orthographic: bounds,
     frustum: bounds,
@@ -59,9 +62,11 @@ export function defaultDocument(): DocumentState {
     version: DOCUMENT_VERSION,
     model: 'letter-f',
     modeling: { translation: [1.9, 0.7, 0.6], rotationDeg: [0, -30, 0], scale: [1, 1, 1], matrix: null },
-    viewing: { eye: [2.5, 2, 4.5], target: [0, 0.2, 0], up: [0, 1, 0] },
+    viewing: { eye: [2.5, 2, 4.5], target: [0, 0.2, 0], up: [0, 1, 0], matrix: null },
     projection: {
       kind: 'perspective',
+      matrix: null,
+      aspectLinked: true,
       perspective: { fovyDeg: 40, aspect: 1.5, near: 1.5, far: 10 },
       orthographic: { left: -3, right: 3, bottom: -2, top: 2, near: 1.5, far: 10 },
       frustum: { left: -0.9, right: 0.5, bottom: -0.4, top: 0.6, near: 1.5, far: 10 },
@@ -70,6 +75,21 @@ export function defaultDocument(): DocumentState {
     viewport: { x: 0, y: 0, width: 600, height: 400, near: 0, far: 1 },
     probe: 7,
   };
+}
+
+/**
+ * Keep the document consistent after a patch: while `aspectLinked`, a follows
+ * w_s / h_s; a patch that sets a to another value unlinks it (the user meant that a).
+ */
+export function normalizeDocument(next: DocumentState, patch: unknown): DocumentState {
+  const pr = next.projection;
+  const w = next.viewport.width, h = next.viewport.height;
+  if (!pr.aspectLinked || !(w > 0 && h > 0)) return next;
+  const patched = (patch as { projection?: { perspective?: { aspect?: unknown }; aspectLinked?: unknown } } | null)?.projection;
+  const wantsAspect = patched?.perspective?.aspect !== undefined && patched.aspectLinked === undefined;
+  if (wantsAspect && pr.perspective.aspect !== w / h) return { ...next, projection: { ...pr, aspectLinked: false } };
+  if (pr.perspective.aspect === w / h) return next;
+  return { ...next, projection: { ...pr, perspective: { ...pr.perspective, aspect: w / h } } };
 }
 
 /** The dotted path of a valibot issue, e.g. 'projection.perspective.near'. */

@@ -2,15 +2,25 @@
  * The store: the document as a signal, the pipeline derived from it. Every
  * change goes through `setState`, which validates the merged document as a
  * whole: an invalid patch changes nothing and returns the problems.
+ *
+ * Edits are committed (one undo step each) or previewed: a drag or a slider
+ * previews many states and `commit()` makes them one step; `cancel()` goes
+ * back to where the preview started.
  */
 import { computed, signal, type ReadonlySignal } from '@preact/signals-core';
 import { modelById, vertexCount, vertexOf, type Model } from '../core/models';
 import { computePipeline, trace, type Pipeline, type Trace } from '../core/pipeline';
 import type { Problem } from '../core/validate';
-import { defaultDocument, validateDocument, type DocumentState } from './document';
+import { defaultDocument, normalizeDocument, validateDocument, type DocumentState } from './document';
+import { createHistory } from './history';
 import { mergePatch } from './merge';
 
 export type SetResult = { ok: true } | { ok: false; errors: Problem[] };
+
+export interface SetOptions {
+  /** Preview: change the document but make no undo step until `commit()`. */
+  preview?: boolean;
+}
 
 export interface Store {
   readonly doc: ReadonlySignal<DocumentState>;
@@ -18,7 +28,17 @@ export interface Store {
   readonly pipeline: ReadonlySignal<Pipeline>;
   /** The probed vertex in all six spaces. */
   readonly probe: ReadonlySignal<Trace>;
-  setState(patch: unknown): SetResult;
+  /** [canUndo, canRedo], for the buttons. */
+  readonly undoable: ReadonlySignal<{ undo: boolean; redo: boolean }>;
+  setState(patch: unknown, options?: SetOptions): SetResult;
+  /** End a preview: what it changed becomes one undo step. */
+  commit(): void;
+  /** End a preview by going back to where it started. */
+  cancel(): void;
+  undo(): boolean;
+  redo(): boolean;
+  /** Back to the default scene (one undo step). */
+  reset(): void;
 }
 
 export function createStore(initial: DocumentState = defaultDocument()): Store {
@@ -32,24 +52,81 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
     return r.pipeline;
   });
   const probe = computed(() => trace(pipeline.value, vertexOf(model.value, doc.value.probe)));
+  const history = createHistory<DocumentState>();
+  const undoable = signal({ undo: false, redo: false });
+  const refresh = () => (undoable.value = { undo: history.canUndo || previewBase !== null, redo: history.canRedo });
+  /** The document before the preview in progress, or null when none is. */
+  let previewBase: DocumentState | null = null;
 
-  function setState(patch: unknown): SetResult {
+  function commit(): void {
+    if (previewBase !== null && previewBase !== doc.peek()) history.push(previewBase);
+    previewBase = null;
+    refresh();
+  }
+
+  function apply(next: DocumentState, preview: boolean): void {
+    if (preview) {
+      if (previewBase === null) previewBase = doc.peek();
+    } else {
+      const before = previewBase ?? doc.peek();
+      previewBase = null;
+      history.push(before);
+    }
+    doc.value = next;
+    refresh();
+  }
+
+  function setState(patch: unknown, options: SetOptions = {}): SetResult {
     try {
       if (typeof patch !== 'object' || patch === null || Array.isArray(patch)) {
         return { ok: false, errors: [{ path: '(state)', message: 'setState takes an object of the fields to change, for example { projection: { perspective: { near: 1 } } }.' }] };
       }
-      const merged = mergePatch(doc.peek(), patch);
-      const next = merged.value;
+      const current = doc.peek();
+      const merged = mergePatch(current, patch);
+      let next = merged.value;
       // Switching models without naming a probe: keep the vertex number if the new model has it, else take vertex 0.
-      if (next.model !== doc.peek().model && !('probe' in patch) && next.probe >= vertexCount(modelById(next.model))) next.probe = 0;
+      if (next.model !== current.model && !('probe' in patch) && next.probe >= vertexCount(modelById(next.model))) next = { ...next, probe: 0 };
+      next = normalizeDocument(next, patch);
       const errors = [...merged.problems, ...validateDocument(next)];
       if (errors.length) return { ok: false, errors };
-      doc.value = next;
+      // A change to the same values is no change (and no undo step).
+      if (JSON.stringify(next) !== JSON.stringify(current)) apply(next, options.preview === true);
+      else if (!options.preview) commit();
       return { ok: true };
     } catch (e) {
       return { ok: false, errors: [{ path: '(state)', message: `This change could not be applied: ${e instanceof Error ? e.message : String(e)}` }] };
     }
   }
 
-  return { doc, model, pipeline, probe, setState };
+  return {
+    doc,
+    model,
+    pipeline,
+    probe,
+    undoable,
+    setState,
+    commit,
+    cancel() {
+      if (previewBase !== null) doc.value = previewBase;
+      previewBase = null;
+      refresh();
+    },
+    undo() {
+      commit();
+      const prev = history.undo(doc.peek());
+      if (prev) doc.value = prev;
+      refresh();
+      return prev !== null;
+    },
+    redo() {
+      commit();
+      const next = history.redo(doc.peek());
+      if (next) doc.value = next;
+      refresh();
+      return next !== null;
+    },
+    reset() {
+      apply(defaultDocument(), false);
+    },
+  };
 }

@@ -77,7 +77,7 @@ describe('decomposeLookAt', () => {
   it('rejects a view matrix that is not rigid, and finds the nearest rigid one', () => {
     const V = mat4.lookAt(out16(), [3, 2, 5], [0, 0, 0], [0, 1, 0]) as Float64Array;
     const skewed = new Float64Array(V);
-    skewed[4] += 0.3; // row 1, column 2: R is no longer orthonormal
+    skewed[4] = skewed[4]! + 0.3; // row 1, column 2: R is no longer orthonormal
     expect(decomposeLookAt(skewed, 6)).toBeNull();
     const n = nearestLookAt(skewed, 6)!;
     expect(decomposeLookAt(mat4.lookAt(out16(), n.eye, n.target, n.up) as Float64Array, 6)).not.toBeNull();

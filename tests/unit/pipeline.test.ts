@@ -11,9 +11,10 @@ const DEG = Math.PI / 180;
 function params(over: Partial<PipelineParams> = {}): PipelineParams {
   return {
     modeling: { translation: [0.5, 0.25, -1], rotationDeg: [10, 35, -5], scale: [1, 1.5, 0.75], matrix: null },
-    viewing: { eye: [4, 3, 6], target: [0, 0, 0], up: [0, 1, 0] },
+    viewing: { eye: [4, 3, 6], target: [0, 0, 0], up: [0, 1, 0], matrix: null },
     projection: {
       kind: 'perspective',
+      matrix: null,
       perspective: { fovyDeg: 50, aspect: 1.5, near: 1, far: 12 },
       orthographic: { left: -3, right: 3, bottom: -2, top: 2, near: 0.5, far: 20 },
       frustum: { left: -0.8, right: 0.4, bottom: -0.3, top: 0.5, near: 1, far: 12 },
