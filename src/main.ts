@@ -7,6 +7,8 @@ import { createPipelineApi, type PipelineApi } from './api/pipelineApi';
 import { createViewsLayout } from './ui/viewsLayout';
 import { createStrip } from './ui/strip';
 import { createProbeTable } from './ui/probeTable';
+import { createToolbar } from './ui/toolbar';
+import { createComposites } from './ui/composites';
 import { h } from './ui/dom';
 import { effect } from '@preact/signals-core';
 import { createVisualizer } from './render/visualizer';
@@ -36,9 +38,10 @@ app.append(
     h('h1', {}, 'The transformation pipeline'),
     h('p', { class: 'tagline' }, 'One model in all six spaces, from object coordinates to pixels.'),
     h('label', { class: 'model-picker' }, 'Model ', modelSelect),
+    createToolbar(store),
   ),
   h('main', { class: 'layout' }, layout.element, h('aside', { class: 'side' }, createProbeTable(store))),
-  h('section', { class: 'strip-panel', 'aria-label': 'Pipeline strip' }, createStrip(store)),
+  h('section', { class: 'strip-panel', 'aria-label': 'The pipeline, stage by stage' }, createStrip(store), createComposites(store)),
 );
 
 // The views need WebGL; without it, the tables and the strip still work.

@@ -39,6 +39,10 @@ export interface PipelineApi {
   getState(): DocumentState;
   setState(patch: unknown): SetResult;
   matrices(): MatricesJson;
+  /** Undo the last edit; false when there is none. */
+  undo(): boolean;
+  /** Redo the last undone edit; false when there is none. */
+  redo(): boolean;
   probe(): ProbeJson;
   on(event: 'change', fn: ChangeListener): () => void;
 }
@@ -49,6 +53,8 @@ export function createPipelineApi(store: Store, spaces: readonly Space[]): Pipel
     spaces,
     getState: () => structuredClone(store.doc.value),
     setState: (patch) => store.setState(patch),
+    undo: () => store.undo(),
+    redo: () => store.redo(),
     matrices() {
       const p = store.pipeline.value;
       return { model: toRows(p.worldFromObject), view: toRows(p.viewFromWorld), projection: toRows(p.clipFromView), viewport: toRows(p.screenFromNdc) };

@@ -1,25 +1,17 @@
 /**
  * The pipeline strip: object —M→ world —V→ view —P→ clip —÷w→ NDC —viewport→ screen.
  * Each stage shows its name, where it runs, its output space and that
- * space's handedness, and its current matrix in rows (read-only for now).
+ * space's handedness, the determinant of its matrix, and its editor: the
+ * matrix in rows with typed cells and the parameters that make it.
  */
 import { effect } from '@preact/signals-core';
-import type { Pipeline } from '../core/pipeline';
 import { SPACE_INFO, STAGES, STAGE_INFO, type Stage } from '../core/spaces';
 import type { Store } from '../state/store';
 import { h, setText } from './dom';
-import { createMatrixTable, type MatrixTable } from './matrixTable';
 import { formatNumber } from './format';
-
-const MATRIX_OF: Record<Exclude<Stage, 'division'>, (p: Pipeline) => Float64Array> = {
-  modeling: (p) => p.worldFromObject,
-  viewing: (p) => p.viewFromWorld,
-  projection: (p) => p.clipFromView,
-  viewport: (p) => p.screenFromNdc,
-};
+import { createStageEditor } from './stageEditors';
 
 export function createStrip(store: Store): HTMLElement {
-  const tables = new Map<Stage, MatrixTable>();
   const hands = new Map<Stage, HTMLElement>();
   const dets = new Map<Stage, HTMLElement>();
   const strip = h('ol', { class: 'strip', 'aria-label': 'The pipeline, stage by stage' });
@@ -37,11 +29,10 @@ export function createStrip(store: Store): HTMLElement {
         h('p', { class: 'note' }, 'Not a matrix: each point is divided by its own w. Points with w ≤ 0 are behind the eye.'),
       );
     } else {
-      const t = createMatrixTable(info.symbol, stage);
-      tables.set(stage, t);
+      const editor = createStageEditor(stage, store);
       const det = h('p', { class: 'det' });
       dets.set(stage, det);
-      body.push(t.element, det);
+      body.push(editor.matrix, det, editor.details);
     }
     strip.append(
       h(
@@ -58,7 +49,6 @@ export function createStrip(store: Store): HTMLElement {
 
   effect(() => {
     const p = store.pipeline.value;
-    for (const [stage, t] of tables) t.set(MATRIX_OF[stage as Exclude<Stage, 'division'>](p));
     for (const [stage, el] of hands) setText(el, `${p.handedness[STAGE_INFO[stage].to]}-handed`);
     for (const [stage, el] of dets) {
       const d = p.det[stage];

@@ -63,9 +63,9 @@ test('the strip shows the four matrices in rows, matching gl-matrix and three.js
   const ids = { modeling: ref.model, viewing: ref.view, projection: ref.projection, viewport: ref.viewport } as const;
   for (const [id, m] of Object.entries(ids)) {
     const expected = rows(m);
-    const cells = app.locator(`table.matrix[data-matrix="${id}"] td`);
+    const cells = app.locator(`table.matrix[data-matrix="${id}"] input.cell`);
     await expect(cells).toHaveCount(16);
-    const shown = (await cells.allTextContents()).map(parseShown);
+    const shown = (await cells.evaluateAll((els) => els.map((e) => (e as HTMLInputElement).value))).map(parseShown);
     expectNear(shown, expected.flat(), 5e-5, id);
   }
   // The API returns the same matrices in rows.
@@ -156,7 +156,7 @@ test('setState: a valid patch applies, an invalid one changes nothing and lists 
   await settle(app);
   await expect.poll(() => changes.length).toBe(1);
   // PIPELINE.md reference values, shown in the strip.
-  const cells = (await app.locator('table.matrix[data-matrix="projection"] td').allTextContents()).map(parseShown);
+  const cells = (await app.locator('table.matrix[data-matrix="projection"] input.cell').evaluateAll((els) => els.map((e) => (e as HTMLInputElement).value))).map(parseShown);
   expect(cells).toEqual([1.1547, 0, 0, 0, 0, 1.7321, 0, 0, 0, 0, -1.0513, -1.0256, 0, 0, -1, 0]);
 });
 

@@ -1,0 +1,171 @@
+/**
+ * A 4 × 4 matrix in rows whose cells can be typed into. Tab and the arrow
+ * keys move between cells, Enter commits, Escape cancels; the mouse wheel or
+ * a vertical drag on a cell nudges it (shift: finer). Cells set by the
+ * parameters are marked, with their formula as a tooltip. Each cell tells a
+ * screen reader its matrix, row, column and value.
+ */
+import { toRows, type Mat4, type Rows } from '../core/mat4';
+import type { CellFormulas } from '../core/symbolic';
+import { h, setText } from './dom';
+import { formatNumber } from './format';
+import { parseNumber } from './parse';
+
+export interface MatrixEditorOptions {
+  /** The matrix's name for people, e.g. "projection matrix M_projection". */
+  name: string;
+  id: string;
+  /** Apply a new matrix: as a preview (wheel, drag) or committed. Returns the problems, if any. */
+  apply(rows: Rows, preview: boolean): string[];
+  commit(): void;
+  cancel(): void;
+}
+
+export interface MatrixEditor {
+  readonly element: HTMLElement;
+  set(m: Mat4, formulas: CellFormulas): void;
+  /** Show a message under the matrix (or clear it with ''). */
+  say(message: string): void;
+}
+
+export function createMatrixEditor(o: MatrixEditorOptions): MatrixEditor {
+  let current: Rows = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]];
+  const msg = h('p', { class: 'matrix-msg', role: 'status', id: `${o.id}-msg` });
+  const cells: HTMLInputElement[][] = [];
+  /** Cells with typed text not yet committed: updates leave them alone. */
+  const dirty = [0, 1, 2, 3].map(() => [false, false, false, false]);
+  const table = h('table', { class: 'matrix editable', 'data-matrix': o.id, role: 'grid', 'aria-label': `${o.name}, 4 rows of 4 numbers`, 'aria-describedby': `${o.id}-msg` });
+  const body = h('tbody');
+  table.append(body);
+
+  const say = (m: string) => setText(msg, m);
+  const label = (i: number, j: number, v: number) => `${o.name}, row ${i + 1}, column ${j + 1}, ${formatNumber(v)}`;
+  const withCell = (i: number, j: number, v: number): Rows => current.map((row, a) => row.map((x, b) => (a === i && b === j ? v : x))) as Rows;
+  const move = (i: number, j: number) => {
+    const c = cells[(i + 4) % 4]![(j + 4) % 4]!;
+    c.focus();
+    c.select();
+  };
+
+  for (let i = 0; i < 4; i++) {
+    const tr = h('tr', { role: 'row' });
+    const row: HTMLInputElement[] = [];
+    for (let j = 0; j < 4; j++) {
+      const input = h('input', { type: 'text', inputmode: 'decimal', autocomplete: 'off', spellcheck: 'false', 'data-row': i + 1, 'data-col': j + 1, class: 'cell' });
+      const restore = () => {
+        dirty[i]![j] = false;
+        input.value = formatNumber(current[i]![j]!);
+        input.removeAttribute('aria-invalid');
+      };
+      const commitTyped = (): boolean => {
+        if (!dirty[i]![j]) return true;
+        const p = parseNumber(input.value);
+        const where = `Row ${i + 1}, column ${j + 1}: `;
+        if (!p.ok) {
+          say(`${where}${p.message} It stays ${formatNumber(current[i]![j]!)}.`);
+          input.setAttribute('aria-invalid', 'true');
+          restore();
+          return false;
+        }
+        const problems = o.apply(withCell(i, j, p.value), false);
+        if (problems.length) {
+          say(`${where}${problems.join(' ')} It stays ${formatNumber(current[i]![j]!)}.`);
+          restore();
+          return false;
+        }
+        say('');
+        dirty[i]![j] = false;
+        return true;
+      };
+      input.addEventListener('input', () => (dirty[i]![j] = true));
+      // Focus selects the number (as a spreadsheet does): typing replaces it, an arrow key moves on.
+      input.addEventListener('focus', () => input.select());
+      input.addEventListener('blur', () => void commitTyped());
+      input.addEventListener('keydown', (e) => {
+        const atStart = input.selectionStart === 0 && input.selectionEnd === 0;
+        const atEnd = input.selectionStart === input.value.length;
+        if (e.key === 'Enter') {
+          e.preventDefault();
+          commitTyped();
+          input.select();
+        } else if (e.key === 'Escape') {
+          e.preventDefault();
+          restore();
+          say('');
+        } else if (e.key === 'ArrowUp' || e.key === 'ArrowDown' || (e.key === 'ArrowLeft' && (atStart || input.selectionStart !== input.selectionEnd)) || (e.key === 'ArrowRight' && (atEnd || input.selectionStart !== input.selectionEnd))) {
+          e.preventDefault();
+          if (!commitTyped()) return;
+          const [di, dj] = { ArrowUp: [-1, 0], ArrowDown: [1, 0], ArrowLeft: [0, -1], ArrowRight: [0, 1] }[e.key as 'ArrowUp']!;
+          move(i + di!, j + dj!);
+        }
+      });
+      // Nudge: the wheel steps the value; a vertical drag scrubs it. Both preview, and commit when they stop.
+      const step = (e: { shiftKey: boolean }) => {
+        const base = Math.abs(current[i]![j]!) >= 10 ? 1 : 0.1;
+        return e.shiftKey ? base / 10 : base;
+      };
+      let wheelTimer = 0;
+      input.addEventListener(
+        'wheel',
+        (e) => {
+          if (document.activeElement !== input) return; // only a focused cell takes the wheel; otherwise the page scrolls
+          e.preventDefault();
+          const v = current[i]![j]! + (e.deltaY < 0 ? 1 : -1) * step(e);
+          const problems = o.apply(withCell(i, j, round(v)), true);
+          say(problems.length ? `Row ${i + 1}, column ${j + 1}: ${problems.join(' ')}` : '');
+          clearTimeout(wheelTimer);
+          wheelTimer = window.setTimeout(() => o.commit(), 400);
+        },
+        { passive: false },
+      );
+      let drag: { y: number; v: number; id: number; moved: boolean } | null = null;
+      input.addEventListener('pointerdown', (e) => {
+        drag = { y: e.clientY, v: current[i]![j]!, id: e.pointerId, moved: false };
+      });
+      input.addEventListener('pointermove', (e) => {
+        if (!drag || drag.id !== e.pointerId) return;
+        const dy = drag.y - e.clientY;
+        if (!drag.moved && Math.abs(dy) < 4) return;
+        if (!drag.moved) input.setPointerCapture(e.pointerId);
+        drag.moved = true;
+        e.preventDefault();
+        const problems = o.apply(withCell(i, j, round(drag.v + Math.round(dy / 4) * step(e))), true);
+        say(problems.length ? `Row ${i + 1}, column ${j + 1}: ${problems.join(' ')}` : '');
+      });
+      const endDrag = (e: PointerEvent) => {
+        if (!drag || drag.id !== e.pointerId) return;
+        if (drag.moved) o.commit();
+        drag = null;
+      };
+      input.addEventListener('pointerup', endDrag);
+      input.addEventListener('pointercancel', endDrag);
+      row.push(input);
+      tr.append(h('td', { role: 'gridcell' }, input));
+    }
+    cells.push(row);
+    body.append(tr);
+  }
+
+  return {
+    element: h('div', { class: 'matrix-editor' }, table, msg),
+    say,
+    set(m, formulas) {
+      current = toRows(m);
+      current.forEach((row, i) =>
+        row.forEach((v, j) => {
+          const c = cells[i]![j]!;
+          if (!dirty[i]![j]) c.value = formatNumber(v);
+          c.setAttribute('aria-label', label(i, j, v));
+          const f = formulas[i]![j];
+          c.classList.toggle('param-cell', f !== null);
+          c.title = f ? `${f} = ${v}` : `fixed by the form: ${v}`;
+        }),
+      );
+    },
+  };
+}
+
+/** Rounds a nudged value to 10 decimals (no 0.30000000000000004). */
+function round(v: number): number {
+  return Math.round(v * 1e10) / 1e10;
+}

@@ -1,0 +1,93 @@
+/**
+ * One parameter as a slider with a number field and its unit. The slider and
+ * typing preview the change live; releasing the slider, Enter or leaving the
+ * field commits it as one undo step; Escape goes back. A value that is not
+ * valid shows why beside the field, and the last valid value stays.
+ */
+import { effect } from '@preact/signals-core';
+import type { DocumentState } from '../state/document';
+import type { Store } from '../state/store';
+import { h, setText } from './dom';
+import { formatNumber } from './format';
+import { parseNumber } from './parse';
+
+export interface FieldSpec {
+  /** Unique id, also the stem of the elements' ids. */
+  id: string;
+  /** What a screen reader says, e.g. "n, distance to the near plane". */
+  name: string;
+  /** What is shown, in the handout's symbols, e.g. "n". */
+  symbol: string;
+  unit?: string;
+  min: number;
+  max: number;
+  step: number;
+  get(doc: DocumentState): number;
+  patch(v: number): Record<string, unknown>;
+}
+
+export function createNumberField(store: Store, spec: FieldSpec): HTMLElement {
+  const msgId = `${spec.id}-msg`;
+  const slider = h('input', { type: 'range', min: spec.min, max: spec.max, step: spec.step, 'aria-label': `${spec.name} (slider)`, 'aria-describedby': msgId, class: 'param-slider' });
+  const input = h('input', { type: 'text', inputmode: 'decimal', id: spec.id, 'aria-label': spec.name, 'aria-describedby': msgId, class: 'param-number', autocomplete: 'off', spellcheck: 'false' });
+  const msg = h('span', { class: 'field-msg', id: msgId, role: 'status' });
+  let editing = false;
+
+  const show = (v: number) => {
+    slider.value = String(Math.min(spec.max, Math.max(spec.min, v)));
+    if (!editing) input.value = formatNumber(v, 6);
+  };
+  const fail = (message: string) => {
+    setText(msg, `${message} It stays ${formatNumber(spec.get(store.doc.peek()), 6)}.`);
+    input.setAttribute('aria-invalid', 'true');
+  };
+  const clear = () => {
+    setText(msg, '');
+    input.removeAttribute('aria-invalid');
+  };
+  /** Try a value as a preview; say why when it is refused. */
+  const tryValue = (v: number): boolean => {
+    const r = store.setState(spec.patch(v), { preview: true });
+    if (r.ok) clear();
+    else fail(r.errors.map((e) => e.message).join(' '));
+    return r.ok;
+  };
+
+  slider.addEventListener('input', () => tryValue(Number(slider.value)));
+  slider.addEventListener('change', () => store.commit());
+  input.addEventListener('input', () => {
+    editing = true;
+    const p = parseNumber(input.value);
+    if (p.ok) tryValue(p.value);
+    else fail(p.message);
+  });
+  const finish = () => {
+    editing = false;
+    store.commit();
+    show(spec.get(store.doc.peek()));
+  };
+  input.addEventListener('change', finish);
+  input.addEventListener('blur', finish);
+  input.addEventListener('keydown', (e) => {
+    if (e.key === 'Enter') {
+      finish();
+      input.select();
+    } else if (e.key === 'Escape') {
+      editing = false;
+      store.cancel();
+      clear();
+      show(spec.get(store.doc.peek()));
+    }
+  });
+
+  effect(() => show(spec.get(store.doc.value)));
+  return h(
+    'div',
+    { class: 'param', 'data-field': spec.id },
+    h('label', { for: spec.id, class: 'param-symbol' }, spec.symbol),
+    slider,
+    input,
+    h('span', { class: 'param-unit', 'aria-hidden': 'true' }, spec.unit ?? ''),
+    msg,
+  );
+}

@@ -1,0 +1,266 @@
+/**
+ * The editor of each stage: its matrix (typed cells), what the matrix is,
+ * and its parameters (sliders and number fields). A parameter edit rewrites
+ * the matrix; a cell edit rewrites the parameters where the matrix keeps
+ * their form, and detaches them where it does not.
+ */
+import { effect } from '@preact/signals-core';
+import { classify } from '../core/classify';
+import type { Mat4, Vec3 } from '../core/mat4';
+import type { Pipeline } from '../core/pipeline';
+import { modelingFormulas, projectionFormulas, viewingFormulas, viewportFormulas, type CellFormulas } from '../core/symbolic';
+import type { DocumentState } from '../state/document';
+import { patchForMatrix, toParametric, type EditableStage } from '../state/editing';
+import type { Store } from '../state/store';
+import { h, setText } from './dom';
+import { formatNumber } from './format';
+import { createMatrixEditor } from './matrixEditor';
+import { createNumberField, type FieldSpec } from './numberField';
+
+type Doc = DocumentState;
+
+const MATRIX: Record<EditableStage, { name: string; of(p: Pipeline): Mat4; formulas(d: Doc): CellFormulas }> = {
+  modeling: { name: 'modeling matrix M_object→world', of: (p) => p.worldFromObject, formulas: () => modelingFormulas() },
+  viewing: { name: 'viewing matrix M_world→view', of: (p) => p.viewFromWorld, formulas: () => viewingFormulas() },
+  projection: { name: 'projection matrix M_projection', of: (p) => p.clipFromView, formulas: (d) => projectionFormulas(d.projection.kind, d.depth) },
+  viewport: { name: 'viewport matrix M_viewport', of: (p) => p.screenFromNdc, formulas: (d) => viewportFormulas(d.depth) },
+};
+
+/** Three fields for a vector parameter; each patch replaces the whole vector (and reattaches the stage). */
+function vectorFields(
+  stage: 'modeling' | 'viewing',
+  key: 'translation' | 'rotationDeg' | 'scale' | 'eye' | 'target' | 'up',
+  symbol: string,
+  name: string,
+  store: Store,
+  range: [number, number, number],
+  unit?: string,
+): FieldSpec[] {
+  const get = (d: Doc) => (d[stage] as unknown as Record<string, Vec3>)[key]!;
+  return ['x', 'y', 'z'].map((c, i) => ({
+    id: `${stage}-${key}-${c}`,
+    name: `${name}, ${c}`,
+    symbol: `${symbol} ${c}`,
+    unit,
+    min: range[0],
+    max: range[1],
+    step: range[2],
+    get: (d) => get(d)[i]!,
+    patch: (v) => {
+      const vec = [...get(store.doc.peek())];
+      vec[i] = v;
+      return { [stage]: { [key]: vec, matrix: null } };
+    },
+  }));
+}
+
+/** A scalar field of one parameter object. */
+function scalar(path: [string, string], symbol: string, name: string, range: [number, number, number], unit?: string, extra: Record<string, unknown> = {}): FieldSpec {
+  const [group, key] = path;
+  return {
+    id: `projection-${group}-${key}`,
+    name,
+    symbol,
+    unit,
+    min: range[0],
+    max: range[1],
+    step: range[2],
+    get: (d) => (d.projection as unknown as Record<string, Record<string, number>>)[group]![key]!,
+    patch: (v) => ({ projection: { [group]: { [key]: v }, kind: group, matrix: null, ...extra } }),
+  };
+}
+
+function fieldset(legend: string, ...children: (Node | null)[]): HTMLElement {
+  return h('fieldset', { class: 'param-group' }, h('legend', {}, legend), ...children);
+}
+
+function parameterPanel(stage: EditableStage, store: Store): HTMLElement {
+  const fields = (specs: FieldSpec[]) => specs.map((s) => createNumberField(store, s));
+  switch (stage) {
+    case 'modeling':
+      return h(
+        'div',
+        {},
+        fieldset('t — translation', ...fields(vectorFields('modeling', 'translation', 't', 'translation t', store, [-10, 10, 0.05]))),
+        fieldset('rotation about x, then y, then z axis — applied z first: Rx · Ry · Rz', ...fields(vectorFields('modeling', 'rotationDeg', 'θ', 'rotation angle about the axis', store, [-180, 180, 1], '°'))),
+        fieldset('scale s (negative: a reflection)', ...fields(vectorFields('modeling', 'scale', 's', 'scale factor', store, [-3, 3, 0.05]))),
+        h('p', { class: 'note' }, 'M = T · Rx · Ry · Rz · S: scale first, then rotate, then translate.'),
+      );
+    case 'viewing': {
+      const derived = h('table', { class: 'derived', 'aria-label': 'R, the camera axes as columns, and t, the camera position' });
+      effect(() => {
+        const p = store.pipeline.value;
+        const { x, y, z } = p.cameraAxes;
+        const t = [p.worldFromView[12]!, p.worldFromView[13]!, p.worldFromView[14]!];
+        derived.replaceChildren(
+          h('tr', {}, h('th', {}, ''), h('th', { class: 'axis-x' }, 'x_cam'), h('th', { class: 'axis-y' }, 'y_cam'), h('th', { class: 'axis-z' }, 'z_cam'), h('th', {}, 't')),
+          ...[0, 1, 2].map((i) => h('tr', {}, h('th', {}, `${i + 1}`), ...[x, y, z].map((a) => h('td', {}, formatNumber(a[i]!))), h('td', {}, formatNumber(t[i]!)))),
+        );
+      });
+      return h(
+        'div',
+        {},
+        fieldset('eye — camera position t', ...fields(vectorFields('viewing', 'eye', 'eye', 'eye position', store, [-20, 20, 0.05]))),
+        fieldset('target — the point looked at', ...fields(vectorFields('viewing', 'target', 'target', 'target point', store, [-20, 20, 0.05]))),
+        fieldset('up — which way is up', ...fields(vectorFields('viewing', 'up', 'up', 'up vector', store, [-1, 1, 0.05]))),
+        h('p', { class: 'note' }, 'R has the camera axes as its columns (drawn at the eye in the world view); t is the eye:'),
+        derived,
+      );
+    }
+    case 'projection': {
+      const kinds = ['perspective', 'orthographic', 'frustum'] as const;
+      const radios = kinds.map((k) => {
+        const r = h('input', { type: 'radio', name: 'projection-kind', value: k, id: `projection-kind-${k}` });
+        r.addEventListener('change', () => r.checked && store.setState({ projection: { kind: k, matrix: null } }));
+        return { k, r, el: h('label', { for: `projection-kind-${k}`, class: 'radio' }, r, ` ${k}`) };
+      });
+      const near = (g: string, perspective: boolean): FieldSpec => scalar([g, 'near'], 'n', 'n, distance to the near plane', perspective ? [0.05, 20, 0.05] : [-20, 20, 0.05]);
+      const far = (g: string): FieldSpec => scalar([g, 'far'], 'f', 'f, distance to the far plane', [0.1, 100, 0.1]);
+      const bounds = (g: string, r: number, perspective: boolean) => [
+        scalar([g, 'left'], 'l', 'l, left side of the near rectangle', [-r, r, 0.05]),
+        scalar([g, 'right'], 'r', 'r, right side of the near rectangle', [-r, r, 0.05]),
+        scalar([g, 'bottom'], 'b', 'b, bottom of the near rectangle', [-r, r, 0.05]),
+        scalar([g, 'top'], 't', 't, top of the near rectangle', [-r, r, 0.05]),
+        near(g, perspective),
+        far(g),
+      ];
+      const groups = {
+        perspective: fieldset(
+          'perspective (symmetric frustum)',
+          ...fields([
+            scalar(['perspective', 'fovyDeg'], 'θ_fovy', 'theta fovy, the full vertical field of view', [1, 179, 1], '°'),
+            scalar(['perspective', 'aspect'], 'a', 'a, aspect ratio width over height', [0.1, 5, 0.01]),
+            near('perspective', true),
+            far('perspective'),
+          ]),
+        ),
+        orthographic: fieldset('orthographic box', ...fields(bounds('orthographic', 20, false))),
+        frustum: fieldset('general frustum (glFrustum)', ...fields(bounds('frustum', 10, true))),
+      };
+      const link = h('input', { type: 'checkbox', id: 'aspect-linked' });
+      link.addEventListener('change', () => store.setState({ projection: { aspectLinked: link.checked } }));
+      const range = h('select', { id: 'depth-range', 'aria-label': 'NDC depth range' }, h('option', { value: 'NO' }, 'z_ndc ∈ [−1, 1] (OpenGL, WebGL)'), h('option', { value: 'ZO' }, 'z_ndc ∈ [0, 1] (Direct3D, Vulkan, Metal, WebGPU)'));
+      range.addEventListener('change', () => store.setState({ depth: { range: range.value } }));
+      const reversed = h('input', { type: 'checkbox', id: 'depth-reversed' });
+      reversed.addEventListener('change', () => store.setState({ depth: { reversed: reversed.checked } }));
+      effect(() => {
+        const d = store.doc.value;
+        for (const { k, r } of radios) r.checked = d.projection.kind === k;
+        for (const k of kinds) groups[k].hidden = d.projection.kind !== k;
+        link.checked = d.projection.aspectLinked;
+        range.value = d.depth.range;
+        reversed.checked = d.depth.reversed;
+      });
+      return h(
+        'div',
+        {},
+        h('div', { class: 'radios', role: 'radiogroup', 'aria-label': 'Kind of projection' }, ...radios.map((r) => r.el)),
+        groups.perspective,
+        groups.orthographic,
+        groups.frustum,
+        h('label', { class: 'check' }, link, ' a follows w_s / h_s (unlink to stretch the image)'),
+        h('label', { class: 'select' }, 'Depth range ', range),
+        h('label', { class: 'check' }, reversed, ' reversed Z (near → 1, far → 0)'),
+      );
+    }
+    case 'viewport': {
+      const f = (key: 'x' | 'y' | 'width' | 'height' | 'near' | 'far', symbol: string, name: string, range: [number, number, number], unit?: string): FieldSpec => ({
+        id: `viewport-${key}`,
+        name,
+        symbol,
+        unit,
+        min: range[0],
+        max: range[1],
+        step: range[2],
+        get: (d) => d.viewport[key],
+        patch: (v) => ({ viewport: { [key]: v } }),
+      });
+      return h(
+        'div',
+        {},
+        fieldset(
+          'glViewport and glDepthRange',
+          ...fields([
+            f('x', 's_x', 's x, left edge of the viewport in pixels', [0, 1000, 1], 'px'),
+            f('y', 's_y', 's y, bottom edge of the viewport in pixels', [0, 1000, 1], 'px'),
+            f('width', 'w_s', 'w s, viewport width in pixels', [1, 2000, 1], 'px'),
+            f('height', 'h_s', 'h s, viewport height in pixels', [1, 2000, 1], 'px'),
+            f('near', 'n_s', 'n s, window depth of the near plane', [0, 1, 0.01]),
+            f('far', 'f_s', 'f s, window depth of the far plane', [0, 1, 0.01]),
+          ]),
+        ),
+      );
+    }
+  }
+}
+
+/** What the matrix is, in a sentence, plus what matters for its stage. */
+function describeMatrix(stage: EditableStage, m: Mat4, d: Doc): string {
+  const c = classify(m);
+  switch (stage) {
+    case 'modeling':
+      return c.summary;
+    case 'viewing':
+      return `${c.summary} R is ${c.orthonormal ? 'orthonormal: the camera’s axes are unit length and at right angles' : 'not orthonormal: this is not a camera a lookAt could give'}.`;
+    case 'projection': {
+      if (d.projection.matrix) return `Projective, typed by hand: it has no ${d.projection.kind} parameters (an oblique or general projection). det = ${formatNumber(c.det, 4)}.`;
+      const k = d.projection.kind;
+      return k === 'orthographic' ? 'Orthographic: affine, w stays 1, so the division changes nothing.' : `Perspective${k === 'frustum' ? ' (general frustum)' : ''}: projective, w = −z_view, so the division shrinks far things.`;
+    }
+    case 'viewport':
+      return 'Scale and offset only: done by fixed-function hardware (glViewport, glDepthRange).';
+  }
+}
+
+const DETACH_WHY: Record<'modeling' | 'viewing' | 'projection', string> = {
+  modeling: 'it has a shear, so no translate · rotate · scale gives it',
+  viewing: 'it is not rigid, so no eye, target and up give it',
+  projection: 'it has no perspective, orthographic or frustum form',
+};
+
+export interface StageEditor {
+  readonly matrix: HTMLElement;
+  readonly details: HTMLElement;
+}
+
+export function createStageEditor(stage: EditableStage, store: Store): StageEditor {
+  const spec = MATRIX[stage];
+  const editor = createMatrixEditor({
+    name: spec.name,
+    id: stage,
+    apply(rows, preview) {
+      const r = patchForMatrix(store.doc.peek(), stage, rows);
+      if ('errors' in r) return r.errors.map((e) => e.message);
+      const s = store.setState(r.patch, { preview });
+      return s.ok ? [] : s.errors.map((e) => e.message);
+    },
+    commit: () => store.commit(),
+    cancel: () => store.cancel(),
+  });
+  const kind = h('p', { class: 'matrix-kind', 'aria-live': 'polite' });
+  const detachedText = h('span', {});
+  const back = h('button', { type: 'button', class: 'back-to-params' }, 'Back to parameters');
+  const detached = h('div', { class: 'detached', hidden: true }, detachedText, ' ', back);
+  back.addEventListener('click', () => {
+    if (stage === 'viewport') return;
+    const d = store.doc.peek();
+    // The nearest parametric matrix; if its parameters are not valid, the parameters kept from before.
+    if (!store.setState(toParametric(d, stage)).ok) store.setState({ [stage]: { matrix: null } });
+  });
+  const params = parameterPanel(stage, store);
+  const details = h('details', { class: 'params', open: true }, h('summary', {}, 'Parameters'), params);
+
+  effect(() => {
+    const p = store.pipeline.value;
+    const d = store.doc.value;
+    const m = spec.of(p);
+    editor.set(m, spec.formulas(d));
+    setText(kind, describeMatrix(stage, m, d));
+    const typed = stage !== 'viewport' && d[stage].matrix !== null;
+    detached.hidden = !typed;
+    params.classList.toggle('is-detached', typed);
+    if (typed) setText(detachedText, `Parameters detached: the matrix is used as typed, because ${DETACH_WHY[stage as 'modeling']}.`);
+  });
+  return { matrix: h('div', {}, editor.element, kind, detached), details };
+}
+

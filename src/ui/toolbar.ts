@@ -1,0 +1,29 @@
+/** Undo, redo and reset, as buttons and as keys (Ctrl+Z, Ctrl+Shift+Z or Ctrl+Y). */
+import { effect } from '@preact/signals-core';
+import type { Store } from '../state/store';
+import { h } from './dom';
+
+export function createToolbar(store: Store): HTMLElement {
+  const undo = h('button', { type: 'button', 'aria-keyshortcuts': 'Control+Z', title: 'Undo (Ctrl+Z)' }, '↶ Undo');
+  const redo = h('button', { type: 'button', 'aria-keyshortcuts': 'Control+Shift+Z Control+Y', title: 'Redo (Ctrl+Shift+Z or Ctrl+Y)' }, '↷ Redo');
+  const reset = h('button', { type: 'button', title: 'Back to the default scene (undo brings your scene back)' }, 'Reset scene');
+  undo.addEventListener('click', () => store.undo());
+  redo.addEventListener('click', () => store.redo());
+  reset.addEventListener('click', () => store.reset());
+  effect(() => {
+    const u = store.undoable.value;
+    undo.disabled = !u.undo;
+    redo.disabled = !u.redo;
+  });
+  window.addEventListener('keydown', (e) => {
+    if (!(e.ctrlKey || e.metaKey) || e.altKey) return;
+    const k = e.key.toLowerCase();
+    if (k !== 'z' && k !== 'y') return;
+    e.preventDefault();
+    // A field being typed in loses its uncommitted text: the undo is of the document.
+    if (document.activeElement instanceof HTMLInputElement) document.activeElement.blur();
+    if (k === 'y' || e.shiftKey) store.redo();
+    else store.undo();
+  });
+  return h('div', { class: 'toolbar', role: 'toolbar', 'aria-label': 'History' }, undo, redo, reset);
+}

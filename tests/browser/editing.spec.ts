@@ -1,0 +1,204 @@
+import { test, expect, settle, view, shot, parseShown } from './fixtures';
+import { referenceTrace, type StateLike } from './reference';
+import type { Page } from '@playwright/test';
+
+const cell = (page: Page, matrix: string, row: number, col: number) => page.locator(`table.matrix[data-matrix="${matrix}"] input.cell[data-row="${row}"][data-col="${col}"]`);
+const field = (page: Page, id: string) => page.locator(`#${id}`);
+const state = (page: Page) => page.evaluate(() => window.pipeline.getState()) as Promise<StateLike & Record<string, unknown>>;
+
+async function typeInto(page: Page, target: ReturnType<Page['locator']>, text: string, key = 'Enter') {
+  await target.click();
+  await target.fill(text);
+  if (key) await target.press(key);
+  await settle(page);
+}
+
+test('typing a cell rewrites the parameters where the form holds, and every view and the probe follow', async ({ app }) => {
+  const before = await shot(view(app, 'world'), 'edit-world-before');
+  // Row 1, column 4 of M_object→world is t_x.
+  await typeInto(app, cell(app, 'modeling', 1, 4), '0.5');
+  const s = await state(app);
+  expect(s.modeling.translation[0]).toBe(0.5);
+  expect(s.modeling.matrix).toBeNull();
+  await expect(field(app, 'modeling-translation-x')).toHaveValue('0.5');
+  expect((await shot(view(app, 'world'), 'edit-world-after')).equals(before)).toBe(false);
+  // The probe table follows: world x against gl-matrix.
+  const p = await app.evaluate(() => window.pipeline.probe());
+  const ref = referenceTrace(s, p.object.slice(0, 3));
+  const worldX = parseShown((await app.locator('table.probe tr[data-space="world"] td').first().textContent())!);
+  expect(Math.abs(worldX - ref.world[0]!)).toBeLessThan(5e-5);
+
+  // Row 2, column 2 of M_projection is d = 1/tan(θ_fovy/2): d = 1 means θ_fovy = 90° (hand calculation).
+  await typeInto(app, cell(app, 'projection', 2, 2), '1');
+  await expect(field(app, 'projection-perspective-fovyDeg')).toHaveValue('90');
+  expect((await state(app)).projection.perspective.fovyDeg).toBeCloseTo(90, 9);
+});
+
+test('an oblique projection detaches the parameters; one action returns to the nearest parametric matrix', async ({ app }) => {
+  const screenBefore = await shot(view(app, 'screen'), 'oblique-before');
+  // Row 1, column 2: x_clip now depends on y_view, which no frustum does (row 1, column 3 would only make the frustum asymmetric).
+  await typeInto(app, cell(app, 'projection', 1, 2), '0.3');
+  const stage = app.locator('.stage[data-stage="projection"]');
+  await expect(stage.locator('.detached')).toBeVisible();
+  await expect(stage.locator('.detached')).toContainText('detached');
+  await expect(stage.locator('.matrix-kind')).toContainText('Projective');
+  const s = await state(app);
+  expect(s.projection.matrix![0]![1]).toBe(0.3);
+  // The probe uses the matrix as typed (gl-matrix reference from the typed rows).
+  const probe = await app.evaluate(() => window.pipeline.probe());
+  const M = await app.evaluate(() => window.pipeline.matrices());
+  const clipX = M.projection[0].reduce((acc: number, v: number, k: number) => acc + v * probe.view[k]!, 0);
+  expect(Math.abs(probe.clip[0]! - clipX)).toBeLessThan(1e-9);
+  expect((await shot(view(app, 'screen'), 'oblique-after')).equals(screenBefore)).toBe(false);
+
+  await stage.getByRole('button', { name: 'Back to parameters' }).click();
+  await settle(app);
+  await expect(stage.locator('.detached')).toBeHidden();
+  expect((await state(app)).projection.matrix).toBeNull();
+  await expect(cell(app, 'projection', 1, 2)).toHaveValue('0');
+});
+
+test('a shear in M and a non-rigid V detach their parameters and say what the matrix is', async ({ app }) => {
+  await typeInto(app, cell(app, 'modeling', 1, 2), '0.5');
+  const m = app.locator('.stage[data-stage="modeling"]');
+  await expect(m.locator('.matrix-kind')).toContainText('shear');
+  await expect(m.locator('.detached')).toBeVisible();
+  await typeInto(app, cell(app, 'viewing', 1, 1), '2');
+  const v = app.locator('.stage[data-stage="viewing"]');
+  await expect(v.locator('.matrix-kind')).toContainText('not orthonormal');
+  await expect(v.locator('.detached')).toBeVisible();
+  // A parameter edit reattaches.
+  await typeInto(app, field(app, 'modeling-scale-x'), '-1');
+  await expect(m.locator('.detached')).toBeHidden();
+  await expect(m.locator('.matrix-kind')).toContainText('reflection');
+  await expect(m.locator('.det')).toContainText('flips handedness');
+});
+
+test('the keyboard moves through the cells: arrows, Tab; Escape cancels what was typed', async ({ app }) => {
+  await cell(app, 'projection', 1, 1).focus();
+  await app.keyboard.press('ArrowRight');
+  await expect(cell(app, 'projection', 1, 2)).toBeFocused();
+  await app.keyboard.press('ArrowDown');
+  await expect(cell(app, 'projection', 2, 2)).toBeFocused();
+  await app.keyboard.press('Tab');
+  await expect(cell(app, 'projection', 2, 3)).toBeFocused();
+  await app.keyboard.press('ArrowLeft');
+  await expect(cell(app, 'projection', 2, 2)).toBeFocused();
+  await expect(cell(app, 'projection', 2, 2)).toHaveAttribute('aria-label', 'projection matrix M_projection, row 2, column 2, 2.7475');
+  const before = await state(app);
+  await app.keyboard.type('7');
+  await app.keyboard.press('Escape');
+  await expect(cell(app, 'projection', 2, 2)).toHaveValue('2.7475');
+  await app.keyboard.press('Tab');
+  await settle(app);
+  expect(await state(app)).toEqual(before);
+  // The wheel on a focused cell nudges it.
+  await cell(app, 'modeling', 1, 4).focus();
+  const box = (await cell(app, 'modeling', 1, 4).boundingBox())!;
+  await app.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await app.mouse.wheel(0, -100);
+  await app.waitForTimeout(600);
+  expect((await state(app)).modeling.translation[0]).toBeCloseTo(2.0, 9);
+});
+
+test('undo and redo by keys and buttons; a slider drag is one step; reset', async ({ app }) => {
+  const s0 = await state(app);
+  await typeInto(app, field(app, 'projection-perspective-near'), '2');
+  expect((await state(app)).projection.perspective.near).toBe(2);
+  await app.locator('body').click({ position: { x: 5, y: 5 } });
+  await app.keyboard.press('Control+z');
+  await settle(app);
+  expect((await state(app)).projection.perspective.near).toBe(s0.projection.perspective.near);
+  await app.keyboard.press('Control+Shift+z');
+  await settle(app);
+  expect((await state(app)).projection.perspective.near).toBe(2);
+  await app.getByRole('button', { name: /Undo/ }).click();
+  expect((await state(app)).projection.perspective.near).toBe(1.5);
+  await app.getByRole('button', { name: /Redo/ }).click();
+  expect((await state(app)).projection.perspective.near).toBe(2);
+
+  // Drag the θ_fovy slider: many previews, one undo step.
+  const slider = app.locator('[data-field="projection-perspective-fovyDeg"] input[type=range]');
+  const b = (await slider.boundingBox())!;
+  await app.mouse.move(b.x + b.width * 0.2, b.y + b.height / 2);
+  await app.mouse.down();
+  for (let k = 1; k <= 6; k++) await app.mouse.move(b.x + b.width * (0.2 + k * 0.05), b.y + b.height / 2);
+  await app.mouse.up();
+  await settle(app);
+  const fovy = (await state(app)).projection.perspective.fovyDeg;
+  expect(fovy).toBeGreaterThan(60);
+  await app.keyboard.press('Control+z');
+  expect((await state(app)).projection.perspective.fovyDeg).toBe(40);
+  expect((await state(app)).projection.perspective.near).toBe(2);
+
+  await app.getByRole('button', { name: 'Reset scene' }).click();
+  expect(await state(app)).toEqual(s0);
+});
+
+const BAD: [string, string, string, RegExp][] = [
+  ['projection-perspective-near', 'abc', 'letters', /“abc” is not a number/],
+  ['projection-perspective-near', '', 'an empty field', /Type a number/],
+  ['projection-perspective-near', 'NaN', 'NaN', /finite number, not NaN/],
+  ['projection-perspective-far', 'Infinity', 'Infinity', /finite number, not Infinity/],
+  ['modeling-translation-x', '2e6', 'a magnitude beyond 1e6', /too large/],
+  ['projection-perspective-near', '0', 'n = 0', /n must be greater than 0/],
+  ['projection-perspective-near', '-1', 'n < 0', /n must be greater than 0/],
+  ['projection-perspective-near', '10', 'n = f', /n must be less than f/],
+  ['projection-perspective-fovyDeg', '0', 'θ_fovy = 0°', /between 0° and 180°/],
+  ['projection-perspective-fovyDeg', '180', 'θ_fovy = 180°', /between 0° and 180°/],
+  ['projection-perspective-aspect', '0', 'a = 0', /greater than 0/],
+  ['viewport-width', '0', 'w_s = 0', /w_s must be greater than 0 pixels/],
+];
+
+test('every bad input gets a message beside its field, and the state does not change', async ({ app }) => {
+  for (const [id, text, what, message] of BAD) {
+    const before = await state(app);
+    const f = field(app, id);
+    await f.click();
+    await f.fill(text);
+    await settle(app);
+    const msg = app.locator(`#${id}-msg`);
+    await expect(msg, what).toBeVisible();
+    await expect(msg, what).toHaveText(message);
+    await expect(msg, what).toContainText('It stays');
+    await expect(f).toHaveAttribute('aria-invalid', 'true');
+    await f.press('Enter');
+    await settle(app);
+    expect(await state(app), what).toEqual(before);
+    // The field shows the kept valid value again.
+    await expect(f).not.toHaveValue(text);
+  }
+  // l = r in the orthographic box.
+  await app.locator('#projection-kind-orthographic').check();
+  await settle(app);
+  const before = await state(app);
+  await field(app, 'projection-orthographic-right').fill('-3');
+  await expect(app.locator('#projection-orthographic-right-msg')).toContainText('l and r must differ');
+  await field(app, 'projection-orthographic-right').press('Enter');
+  expect(await state(app)).toEqual(before);
+  // up parallel to the view direction: a target right under the eye at (2.5, 2, 4.5) makes target − eye parallel to up = +y.
+  expect((await app.evaluate(() => window.pipeline.setState({ viewing: { target: [2.5, 0, 4.6] } }))).ok).toBe(true);
+  await settle(app);
+  const before2 = await state(app);
+  await field(app, 'viewing-target-z').fill('4.5');
+  await expect(app.locator('#viewing-target-z-msg')).toContainText('parallel to the view direction');
+  await field(app, 'viewing-target-z').press('Escape');
+  expect(await state(app)).toEqual(before2);
+  await shot(app, 'bad-inputs');
+});
+
+test('bad input in a matrix cell: a message under the matrix, the value kept', async ({ app }) => {
+  const before = await state(app);
+  for (const [matrix, r, c, text, message] of [
+    ['projection', 1, 1, 'x1', /is not a number/],
+    ['modeling', 4, 3, '1', /must be affine/],
+    ['viewport', 1, 2, '5', /fixed-function.*row 1, column 2 must be 0/],
+    ['projection', 3, 3, 'Infinity', /finite/],
+    ['projection', 4, 3, '0', /singular|no view volume|too large/],
+  ] as const) {
+    await typeInto(app, cell(app, matrix, r, c), text);
+    await expect(app.locator(`#${matrix}-msg`)).toHaveText(message);
+    await expect(app.locator(`#${matrix}-msg`)).toContainText('It stays');
+    expect(await state(app)).toEqual(before);
+  }
+});
