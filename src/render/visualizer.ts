@@ -10,6 +10,7 @@ import { trace } from '../core/pipeline';
 import type { Space } from '../core/spaces';
 import type { Store } from '../state/store';
 import { modelGeometry } from './primitives';
+import type { Editor } from './handles/editor';
 import { ClipView } from './views/clipView';
 import { EyeView } from './views/eyeView';
 import { NdcView } from './views/ndcView';
@@ -40,6 +41,13 @@ export interface VisualizerOptions {
 const CLICK_SLOP = 5;
 
 export function createVisualizer({ canvas, elements, store, onPick }: VisualizerOptions): Visualizer {
+  const editor: Editor = {
+    edit(patch, preview) {
+      const r = store.setState(patch, { preview });
+      return r.ok ? [] : r.errors.map((e) => e.message);
+    },
+    commit: () => store.commit(),
+  };
   const renderer = new WebGLRenderer({ canvas, antialias: true, alpha: true });
   renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
   renderer.autoClear = false;
@@ -51,8 +59,8 @@ export function createVisualizer({ canvas, elements, store, onPick }: Visualizer
 
   const views: SpaceView[] = [
     new ObjectView(elements.object, requestRender),
-    new WorldView(elements.world, requestRender),
-    new EyeView(elements.view, requestRender),
+    new WorldView(elements.world, requestRender, editor),
+    new EyeView(elements.view, requestRender, editor),
     new ClipView(elements.clip, requestRender),
     new NdcView(elements.ndc, requestRender),
     new ScreenView(elements.screen, requestRender),
@@ -73,7 +81,7 @@ export function createVisualizer({ canvas, elements, store, onPick }: Visualizer
     }
     const n = vertexCount(model);
     const vertexTraces = model.numbered ? Array.from({ length: n }, (_, i) => trace(pipeline, vertexOf(model, i))) : [];
-    const ctx = { pipeline, model, geometry: geometry as BufferGeometry, probe, target: doc.viewing.target, vertexTraces };
+    const ctx = { pipeline, model, geometry: geometry as BufferGeometry, probe, target: doc.viewing.target, params: doc, vertexTraces };
     for (const v of views) v.update(ctx);
     requestRender();
   });
@@ -136,6 +144,8 @@ export function createVisualizer({ canvas, elements, store, onPick }: Visualizer
       renderer.setScissor(x, y, w, h);
       renderer.setClearColor(BACKGROUND, 1);
       renderer.clear();
+      // The camera first: helpers sized by their distance to it (the gizmo, the handles) read its matrix while the scene updates.
+      v.camera.updateMatrixWorld();
       renderer.render(v.scene, v.camera);
     });
     views.forEach((v, i) => {

@@ -19,6 +19,28 @@ const WHAT: Record<Space, string> = {
   screen: 'The image the camera sees, in window pixels with the origin at the lower left; depth points into the screen.',
 };
 
+/** Move / rotate / scale for the model's gizmo in the world view (keys W, E, R while the view has focus). */
+function gizmoButtons(view: HTMLElement): HTMLElement {
+  const modes = [
+    ['translate', 'Move', 'W'],
+    ['rotate', 'Rotate', 'E'],
+    ['scale', 'Scale', 'R'],
+  ] as const;
+  const buttons = modes.map(([mode, text, key]) => {
+    const b = h('button', { type: 'button', 'aria-pressed': mode === 'translate' ? 'true' : 'false', 'aria-keyshortcuts': key, title: `${text} the model (${key})`, 'data-mode': mode }, text);
+    b.addEventListener('click', () => view.dispatchEvent(new CustomEvent('gizmo-mode', { detail: mode })));
+    return b;
+  });
+  view.addEventListener('gizmo-mode-changed', (e) => {
+    const mode = (e as CustomEvent<string>).detail;
+    for (const b of buttons) b.setAttribute('aria-pressed', String(b.dataset.mode === mode));
+  });
+  const group = h('div', { class: 'gizmo-modes', role: 'group', 'aria-label': 'Gizmo on the model' }, ...buttons);
+  // Keep the view's orbit controls from capturing the pointer: the buttons must get their clicks.
+  group.addEventListener('pointerdown', (e) => e.stopPropagation());
+  return group;
+}
+
 export interface ViewsLayout {
   readonly element: HTMLElement;
   readonly canvas: HTMLCanvasElement;
@@ -36,6 +58,7 @@ export function createViewsLayout(store: Store): ViewsLayout {
     hands[s] = hand;
     const title = h('h2', { class: 'view-title', id: `view-title-${s}` }, SPACE_INFO[s].title, ' ', hand);
     const el = h('section', { class: 'view', 'data-space': s, tabindex: 0, 'aria-labelledby': `view-title-${s}`, 'aria-description': WHAT[s] }, title);
+    if (s === 'world') el.append(gizmoButtons(el));
     if (s === 'clip') {
       wLegend = h('span', { class: 'w-range' });
       el.append(h('div', { class: 'w-legend', 'aria-label': 'Colour shows w' }, h('span', {}, 'w:'), h('span', { class: 'w-ramp' }), wLegend));

@@ -163,8 +163,8 @@ test('setState: a valid patch applies, an invalid one changes nothing and lists 
 test('clicking a vertex in a view probes it, and it is highlighted in all six views', async ({ app }) => {
   await app.evaluate(() => window.pipeline.setState({ model: 'cube', probe: 3 }));
   await settle(app);
-  // Where vertex 3 is drawn in the world view: the probe marker sits on it.
-  const marker = (await view(app, 'world').locator('.probe-marker').boundingBox())!;
+  // Where vertex 3 is drawn in the clip view (a view without handles to grab): the probe marker sits on it.
+  const marker = (await view(app, 'clip').locator('.probe-marker').boundingBox())!;
   await app.evaluate(() => window.pipeline.setState({ probe: 0 }));
   await settle(app);
   await app.mouse.click(marker.x + marker.width / 2, marker.y + marker.height / 2);

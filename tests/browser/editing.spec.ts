@@ -4,7 +4,7 @@ import type { Page } from '@playwright/test';
 
 const cell = (page: Page, matrix: string, row: number, col: number) => page.locator(`table.matrix[data-matrix="${matrix}"] input.cell[data-row="${row}"][data-col="${col}"]`);
 const field = (page: Page, id: string) => page.locator(`#${id}`);
-const state = (page: Page) => page.evaluate(() => window.pipeline.getState()) as Promise<StateLike & Record<string, unknown>>;
+const state = (page: Page) => page.evaluate(() => window.pipeline.getState()) as unknown as Promise<StateLike & Record<string, unknown>>;
 
 async function typeInto(page: Page, target: ReturnType<Page['locator']>, text: string, key = 'Enter') {
   await target.click();
@@ -15,8 +15,15 @@ async function typeInto(page: Page, target: ReturnType<Page['locator']>, text: s
 
 test('typing a cell rewrites the parameters where the form holds, and every view and the probe follow', async ({ app }) => {
   const before = await shot(view(app, 'world'), 'edit-world-before');
+  const views = ['object', 'world', 'view', 'clip', 'ndc', 'screen'];
+  const all = await Promise.all(views.map((s) => shot(view(app, s), `edit-${s}-before`)));
   // Row 1, column 4 of M_object→world is t_x.
   await typeInto(app, cell(app, 'modeling', 1, 4), '0.5');
+  // Every view but object space (where M does not act) shows the moved model.
+  for (const [k, s] of views.entries()) {
+    const after = await shot(view(app, s), `edit-${s}-after`);
+    expect(after.equals(all[k]!), `${s} view`).toBe(s === 'object');
+  }
   const s = await state(app);
   expect(s.modeling.translation[0]).toBe(0.5);
   expect(s.modeling.matrix).toBeNull();
@@ -72,6 +79,10 @@ test('a shear in M and a non-rigid V detach their parameters and say what the ma
   await expect(m.locator('.detached')).toBeHidden();
   await expect(m.locator('.matrix-kind')).toContainText('reflection');
   await expect(m.locator('.det')).toContainText('flips handedness');
+  // A zero scale is allowed, and flagged: the model is flattened.
+  await typeInto(app, field(app, 'modeling-scale-y'), '0');
+  expect((await state(app)).modeling.scale[1]).toBe(0);
+  await expect(m.locator('.matrix-kind')).toContainText('Singular');
 });
 
 test('the keyboard moves through the cells: arrows, Tab; Escape cancels what was typed', async ({ app }) => {

@@ -87,3 +87,33 @@ export async function pixelStats(page: Page, png: Buffer): Promise<{ saturated: 
 export function parseShown(s: string): number {
   return Number(s.trim().replace('−', '-'));
 }
+
+/**
+ * Where a colour is drawn in a PNG: the centre (in the image's pixels) of the
+ * pixels within `tol` of it, and how many there are. Used to find a handle
+ * the way a person does, by looking.
+ */
+export async function findColor(page: Page, png: Buffer, hex: string, tol = 24): Promise<{ x: number; y: number; count: number }> {
+  return page.evaluate(
+    async ({ b64, hex, tol }) => {
+      const bytes = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
+      const bmp = await createImageBitmap(new Blob([bytes], { type: 'image/png' }));
+      const c = new OffscreenCanvas(bmp.width, bmp.height);
+      const g = c.getContext('2d')!;
+      g.drawImage(bmp, 0, 0);
+      const d = g.getImageData(0, 0, bmp.width, bmp.height).data;
+      const want = [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16));
+      let sx = 0, sy = 0, n = 0;
+      for (let i = 0; i < d.length; i += 4) {
+        if (Math.abs(d[i]! - want[0]!) + Math.abs(d[i + 1]! - want[1]!) + Math.abs(d[i + 2]! - want[2]!) <= tol) {
+          const p = i / 4;
+          sx += p % bmp.width;
+          sy += Math.floor(p / bmp.width);
+          n++;
+        }
+      }
+      return { x: n ? sx / n : NaN, y: n ? sy / n : NaN, count: n };
+    },
+    { b64: png.toString('base64'), hex, tol },
+  );
+}

@@ -9,9 +9,10 @@ const DEG = Math.PI / 180;
 
 export interface StateLike {
   modeling: { translation: number[]; rotationDeg: number[]; scale: number[]; matrix: number[][] | null };
-  viewing: { eye: number[]; target: number[]; up: number[] };
+  viewing: { eye: number[]; target: number[]; up: number[]; matrix?: number[][] | null };
   projection: {
     kind: 'perspective' | 'orthographic' | 'frustum';
+    matrix?: number[][] | null;
     perspective: { fovyDeg: number; aspect: number; near: number; far: number };
     orthographic: { left: number; right: number; bottom: number; top: number; near: number; far: number };
     frustum: { left: number; right: number; bottom: number; top: number; near: number; far: number };

@@ -4,19 +4,26 @@
  * M_object→world.
  */
 import { PerspectiveCamera } from 'three';
-import type { Mat4 } from '../../core/mat4';
+import { identity, type Mat4 } from '../../core/mat4';
 import type { Pipeline, Trace } from '../../core/pipeline';
 import { BOX_EDGES, unprojectedCorners } from '../../core/volume';
 import { LINE_COLOR, Triad, UNIT, boxSegments, label, setLabel, type P3 } from '../primitives';
 import { SpaceView, type ViewContext } from './spaceView';
+import { DragHandles } from '../handles/dragHandles';
+import type { Editor } from '../handles/editor';
+import { volumeTargets } from '../handles/targets';
 import { eyePyramid, framePoints, isPerspective, sphereOf } from './worldView';
 
 export class EyeView extends SpaceView {
   private readonly triad = new Triad(['x', 'y', 'z']);
   private readonly lookLabel = label('looks down −z', 'point-label');
 
-  constructor(element: HTMLElement, onChange: () => void) {
+  private readonly handles: DragHandles;
+
+  constructor(element: HTMLElement, onChange: () => void, private readonly editor: Editor) {
     super('view', element, new PerspectiveCamera(35, 1, 0.1, 500), 'affine', onChange);
+    this.handles = new DragHandles(element, this.camera, this.controls, this.content, this.changed);
+    this.content.add(this.handles);
     this.lookLabel.center.set(-0.05, 1.3);
     this.content.add(this.triad, this.lookLabel);
   }
@@ -35,6 +42,11 @@ export class EyeView extends SpaceView {
     const far = Math.max(...corners.map((c) => -c[2]));
     this.lines.segments([[0, 0, 0], [0, 0, -far]], '#8a8f9c', 0.7);
     setLabel(this.lookLabel, 'looks down −z', [0, 0, -Math.min(far, 1.6)]);
+    this.handles.setTargets(volumeTargets(ctx.params, identity(), identity(), this.editor));
+  }
+  override dispose(): void {
+    super.dispose();
+    this.handles.dispose();
   }
   protected extent(ctx: ViewContext) {
     const p = ctx.pipeline;

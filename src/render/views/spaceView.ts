@@ -20,7 +20,7 @@ import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { CSS2DRenderer, type CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { Mat4 } from '../../core/mat4';
 import { vertexCount, vertexOf, type Model } from '../../core/models';
-import { trace, type Pipeline, type Trace } from '../../core/pipeline';
+import { trace, type Pipeline, type PipelineParams, type Trace } from '../../core/pipeline';
 import type { Space } from '../../core/spaces';
 import { createModelMaterial, type ModelMaterial, type ModelMode } from '../modelMaterial';
 import { LineSet, label, setLabel, type P3 } from '../primitives';
@@ -32,6 +32,8 @@ export interface ViewContext {
   probe: Trace;
   /** The look-at target in world coordinates (a parameter, not part of any matrix). */
   target: P3;
+  /** The document's parameters, for the handles that edit them. */
+  params: PipelineParams;
   /** Traces of every vertex, for numbered models only (else empty). */
   vertexTraces: Trace[];
 }
@@ -232,6 +234,11 @@ export abstract class SpaceView {
 
   /** The labels follow the observer and the content; redraw them only when either changed. */
   private labelsDirty = true;
+  /** Something drawn in this view changed outside `update` (a handle, a readout): redraw it and its labels. */
+  protected readonly changed = (): void => {
+    this.labelsDirty = true;
+    this.onChange();
+  };
   renderLabels(): void {
     if (!this.labelsDirty) return;
     this.labelsDirty = false;

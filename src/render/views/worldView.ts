@@ -10,6 +10,10 @@ import { trace, type Pipeline, type Trace } from '../../core/pipeline';
 import { BOX_EDGES, unprojectedCorners } from '../../core/volume';
 import { GRID_COLORS, LINE_COLOR, Triad, UNIT, boxSegments, gridSegments, label, setLabel, type P3 } from '../primitives';
 import { SpaceView, type ViewContext } from './spaceView';
+import { DragHandles } from '../handles/dragHandles';
+import type { Editor } from '../handles/editor';
+import { ModelGizmo } from '../handles/modelGizmo';
+import { cameraTargets, volumeTargets } from '../handles/targets';
 
 /** Segments from the eye to the four near corners (a perspective camera's pyramid). */
 export function eyePyramid(eye: P3, corners: readonly P3[]): P3[] {
@@ -27,8 +31,14 @@ export class WorldView extends SpaceView {
   private readonly eyeLabel = label('eye', 'point-label');
   private readonly targetLabel = label('target', 'point-label');
 
-  constructor(element: HTMLElement, onChange: () => void) {
+  private readonly handles: DragHandles;
+  private readonly gizmo: ModelGizmo;
+
+  constructor(element: HTMLElement, onChange: () => void, private readonly editor: Editor) {
     super('world', element, new PerspectiveCamera(35, 1, 0.1, 500), 'affine', onChange);
+    this.handles = new DragHandles(element, this.camera, this.controls, this.content, this.changed);
+    this.gizmo = new ModelGizmo(this.camera, element, this.content, this.controls, editor, this.changed);
+    this.content.add(this.handles);
     this.observerDirection.set(1, 0.6, 0.35); // from the camera's right, so its axes and frustum are seen side-on
     this.eyeLabel.center.set(1.25, 0.5); // to the left of the eye, clear of the camera's axes
     this.content.add(this.triad, this.cameraTriad, this.eyeLabel, this.targetLabel);
@@ -53,6 +63,13 @@ export class WorldView extends SpaceView {
     this.lines.segments([eye, ctx.target], '#8a8f9c', 0.6);
     setLabel(this.eyeLabel, 'eye', eye);
     setLabel(this.targetLabel, 'target', ctx.target);
+    this.handles.setTargets([...volumeTargets(ctx.params, p.worldFromView, p.viewFromWorld, this.editor), ...cameraTargets(ctx.params, eye, this.editor)]);
+    this.gizmo.update(ctx.params);
+  }
+  override dispose(): void {
+    super.dispose();
+    this.handles.dispose();
+    this.gizmo.dispose();
   }
   protected extent(ctx: ViewContext) {
     const p = ctx.pipeline;

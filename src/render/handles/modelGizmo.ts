@@ -1,0 +1,89 @@
+/**
+ * The move / rotate / scale gizmo on the model in the world view (three.js
+ * TransformControls). It edits M through t, the rotation (Euler XYZ, as
+ * M = T · Rx · Ry · Rz · S) and s; a drag previews and is one undo step.
+ * Keys while the world view has focus: W move, E rotate, R scale; the view's
+ * buttons send the same as a 'gizmo-mode' event.
+ */
+import { Euler, Object3D, type Camera } from 'three';
+import type { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { TransformControls } from 'three/addons/controls/TransformControls.js';
+import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
+import type { PipelineParams } from '../../core/pipeline';
+import { label } from '../primitives';
+import type { Editor } from './editor';
+
+export type GizmoMode = 'translate' | 'rotate' | 'scale';
+const DEG = Math.PI / 180;
+const fmt = (v: number) => String(Number(v.toPrecision(4))).replace('-', '−');
+
+export class ModelGizmo {
+  readonly proxy = new Object3D();
+  readonly controls: TransformControls;
+  readonly readout: CSS2DObject = label('', 'handle-readout');
+  private hovering = false;
+
+  constructor(camera: Camera, element: HTMLElement, parent: Object3D, orbit: OrbitControls, editor: Editor, onChange: () => void) {
+    this.controls = new TransformControls(camera, element);
+    this.controls.setSize(1.5);
+    this.controls.attach(this.proxy);
+    parent.add(this.proxy, this.controls.getHelper(), this.readout);
+    this.readout.visible = false;
+    const show = () => {
+      const v = this.hovering || element.contains(document.activeElement) || this.controls.dragging;
+      this.controls.getHelper().visible = v;
+      this.controls.enabled = v;
+      onChange();
+    };
+    show();
+    element.addEventListener('pointerenter', () => ((this.hovering = true), show()));
+    element.addEventListener('pointerleave', () => ((this.hovering = false), show()));
+    element.addEventListener('focusin', show);
+    element.addEventListener('focusout', show);
+    this.controls.addEventListener('change', onChange);
+    this.controls.addEventListener('dragging-changed', (e) => {
+      orbit.enabled = !e.value;
+      if (!e.value) {
+        editor.commit();
+        this.readout.visible = false;
+        onChange();
+      }
+    });
+    this.controls.addEventListener('objectChange', () => {
+      const p = this.proxy;
+      const rotationDeg = [p.rotation.x / DEG, p.rotation.y / DEG, p.rotation.z / DEG];
+      const problems = editor.edit({ modeling: { translation: p.position.toArray(), rotationDeg, scale: p.scale.toArray(), matrix: null } }, true);
+      const mode = this.controls.mode;
+      const values = mode === 'translate' ? p.position.toArray() : mode === 'rotate' ? rotationDeg : p.scale.toArray();
+      const name = mode === 'translate' ? 't' : mode === 'rotate' ? 'θ' : 's';
+      this.readout.element.textContent = `${name} = (${values.map(fmt).join(', ')})${mode === 'rotate' ? '°' : ''}${problems[0] ? ` — ${problems[0]}` : ''}`;
+      this.readout.position.copy(p.position);
+      this.readout.visible = true;
+    });
+    const setMode = (m: GizmoMode) => {
+      this.controls.setMode(m);
+      element.dispatchEvent(new CustomEvent('gizmo-mode-changed', { detail: m }));
+      onChange();
+    };
+    element.addEventListener('keydown', (e) => {
+      const m = ({ w: 'translate', e: 'rotate', r: 'scale' } as const)[e.key.toLowerCase() as 'w'];
+      if (m && !e.ctrlKey && !e.metaKey && !e.altKey && e.target === element) setMode(m);
+    });
+    element.addEventListener('gizmo-mode', (e) => setMode((e as CustomEvent<GizmoMode>).detail));
+  }
+
+  /** Follow the document (unless the gizmo is being dragged: then the document follows it). */
+  update(params: PipelineParams): void {
+    if (this.controls.dragging) return;
+    const m = params.modeling;
+    this.proxy.position.set(...m.translation);
+    this.proxy.rotation.copy(new Euler(m.rotationDeg[0] * DEG, m.rotationDeg[1] * DEG, m.rotationDeg[2] * DEG, 'XYZ'));
+    this.proxy.scale.set(...m.scale);
+    this.proxy.updateMatrixWorld(true);
+  }
+
+  dispose(): void {
+    this.controls.detach();
+    this.controls.dispose();
+  }
+}
