@@ -126,7 +126,8 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
       return next !== null;
     },
     reset() {
-      apply(defaultDocument(), false);
+      const d = defaultDocument();
+      if (JSON.stringify(d) !== JSON.stringify(doc.peek())) apply(d, false);
     },
   };
 }
