@@ -1,0 +1,75 @@
+import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
+import { mat4 } from 'gl-matrix';
+import { clipPolygon, insideAll } from '../../src/core/clipping';
+import type { Vec4 } from '../../src/core/mat4';
+
+const coord = fc.double({ min: -5, max: 5, noNaN: true });
+const vec4 = fc.tuple(coord, coord, coord, fc.double({ min: -2, max: 5, noNaN: true })) as fc.Arbitrary<Vec4>;
+const tri = fc.tuple(vec4, vec4, vec4);
+
+describe('homogeneous clipping (Sutherland–Hodgman)', () => {
+  it('cuts a triangle at x = w where an edge crosses it (hand calculation)', () => {
+    // (0,0,0,1), (2,0,0,1), (0,1,0,1): x ≤ w = 1 cuts the edge to (2,0) at (1,0) and the edge (2,0)→(0,1) at t = ½: (1, 0.5).
+    const out = clipPolygon([[0, 0, 0, 1], [2, 0, 0, 1], [0, 1, 0, 1]], 'NO');
+    expect(out.map((v) => v.clip)).toEqual([[0, 0, 0, 1], [1, 0, 0, 1], [1, 0.5, 0, 1], [0, 1, 0, 1]]);
+    expect(out.map((v) => v.source)).toEqual([0, null, null, 2]);
+    expect(out[1]!.made).toEqual({ plane: 'right', t: 0.5 });
+  });
+
+  it('cuts before the division: an edge to a point behind the eye ends on the near plane, never at w ≤ 0', () => {
+    // Hand calculation with n = 1, f = 3 (NO): z_clip = −2 z − 3, w = −z. From (0,0,−2) to (0,0,+1) (behind the eye):
+    // clip (0,0,1,2) → (0,0,−5,−1); −w ≤ z means z + w ≥ 0: 3 at the start, −6 at the end, t = 1/3 → (0, 0, −1, 1) = the near plane.
+    const out = clipPolygon([[0, 0, 1, 2], [0, 0, -5, -1], [0.1, 0, 1, 2]], 'NO');
+    for (const v of out) expect(v.clip[3]).toBeGreaterThan(0);
+    const made = out.filter((v) => v.source === null);
+    expect(made.length).toBeGreaterThan(0);
+    expect(made[0]!.clip.map((c) => +c.toFixed(12) + 0)).toEqual([0, 0, -1, 1]);
+  });
+
+  it('keeps a triangle that is inside, unchanged', () => {
+    const t: Vec4[] = [[0.1, 0.2, 0.3, 1], [-0.5, 0.4, -0.2, 2], [0.3, -0.9, 0.5, 1.5]];
+    const out = clipPolygon(t, 'NO');
+    expect(out.map((v) => v.clip)).toEqual(t);
+    expect(out.every((v, i) => v.source === i)).toBe(true);
+  });
+
+  it('drops a triangle that is outside', () => {
+    expect(clipPolygon([[2, 0, 0, 1], [3, 1, 0, 1], [2, -1, 0.5, 1]], 'NO')).toEqual([]);
+    expect(clipPolygon([[0, 0, 0, -1], [0.1, 0, 0, -2], [0, 0.1, 0, -1]], 'NO')).toEqual([]); // all behind the eye
+    expect(clipPolygon([[0, 0, -0.5, 1], [0.1, 0, -0.2, 1], [0, 0.1, -0.1, 1]], 'ZO')).toEqual([]); // z < 0 under ZO
+  });
+
+  it('property: every vertex kept satisfies all the plane inequalities, in both depth ranges', () => {
+    fc.assert(
+      fc.property(tri, fc.constantFrom('NO', 'ZO' as const), (t, range) => {
+        for (const v of clipPolygon(t, range)) expect(insideAll(v.clip, range, 1e-9)).toBe(true);
+      }),
+      { numRuns: 2000 },
+    );
+  });
+
+  it('property: a triangle inside is unchanged; one with every vertex beyond one plane vanishes', () => {
+    fc.assert(
+      fc.property(tri, (t) => {
+        const inside = t.every((v) => insideAll(v, 'NO'));
+        if (inside) expect(clipPolygon(t, 'NO').map((v) => v.clip)).toEqual(t.map((v) => [...v]));
+        if (t.every((v) => v[0] > v[3])) expect(clipPolygon(t, 'NO')).toEqual([]);
+      }),
+      { numRuns: 2000 },
+    );
+  });
+
+  it('property: the clipped polygon lies in the triangle’s plane (in homogeneous space: det[v0 v1 v2 v] = 0, gl-matrix)', () => {
+    fc.assert(
+      fc.property(tri, (t) => {
+        const scale = Math.max(...t.flat().map(Math.abs), 1);
+        for (const v of clipPolygon(t, 'NO')) {
+          const m = mat4.fromValues(...t[0], ...t[1], ...t[2], ...v.clip);
+          expect(Math.abs(mat4.determinant(m))).toBeLessThan(1e-8 * scale ** 4);
+        }
+      }),
+      { numRuns: 2000 },
+    );
+  });
+});
