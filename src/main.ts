@@ -9,6 +9,7 @@ import { createStrip } from './ui/strip';
 import { createProbeTable } from './ui/probeTable';
 import { createToolbar } from './ui/toolbar';
 import { createComposites } from './ui/composites';
+import { createWorkedArithmetic } from './ui/worked';
 import { h } from './ui/dom';
 import { effect } from '@preact/signals-core';
 import { createVisualizer } from './render/visualizer';
@@ -40,7 +41,7 @@ app.append(
     h('label', { class: 'model-picker' }, 'Model ', modelSelect),
     createToolbar(store),
   ),
-  h('main', { class: 'layout' }, layout.element, h('aside', { class: 'side' }, createProbeTable(store))),
+  h('main', { class: 'layout' }, layout.element, h('aside', { class: 'side' }, createProbeTable(store), createWorkedArithmetic(store))),
   h('section', { class: 'strip-panel', 'aria-label': 'The pipeline, stage by stage' }, createStrip(store), createComposites(store)),
 );
 

@@ -16,3 +16,14 @@ export function ndcFromClip(clip: Vec4): DivisionResult {
   if (!(w > 0)) return { kind: 'behind-eye', w };
   return { kind: 'ndc', ndc: [x / w, y / w, z / w] };
 }
+
+/**
+ * The division morph: a clip-space point shown at xyz / (1 − s + s·w), which
+ * is its clip coordinates (x, y, z) at s = 0 and its NDC at s = 1. Null where
+ * the denominator is not positive (a point behind the eye on its way to infinity).
+ */
+export function morphToNdc(clip: Vec4, s: number): [number, number, number] | null {
+  const den = 1 - s + s * clip[3];
+  if (!(den > 1e-9)) return null;
+  return [clip[0] / den, clip[1] / den, clip[2] / den];
+}

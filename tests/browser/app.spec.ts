@@ -224,3 +224,27 @@ test('every viewport carries data-space, and the layout has no horizontal overfl
   const overflow = await app.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
   expect(overflow).toBeLessThanOrEqual(0);
 });
+
+test('the worked arithmetic writes every product as sums, and its results are the probe table’s', async ({ app }) => {
+  const worked = app.locator('details.worked');
+  await expect(worked).toBeVisible();
+  const result = async (name: string) => parseShown((await worked.locator(`.sum[data-out="${name}"] b`).textContent())!);
+  const table = await probeTable(app);
+  const pairs: [string, number][] = [
+    ['x_world', table.world![0]!], ['y_world', table.world![1]!], ['z_world', table.world![2]!],
+    ['x_view', table.view![0]!], ['z_view', table.view![2]!],
+    ['x_clip', table.clip![0]!], ['w_clip', table.clip![3]!],
+    ['x_ndc', table.ndc![0]!], ['z_ndc', table.ndc![2]!],
+    ['x_screen', table.screen![0]!], ['depth', table.screen![2]!],
+  ];
+  for (const [name, shown] of pairs) expect(Math.abs((await result(name)) - shown), name).toBeLessThan(6e-3);
+  // A row is a sum of four products (errata 3), e.g. x_world = a11·p1 + a12·p2 + a13·p3 + t1·1.
+  await expect(worked.locator('.sum[data-out="x_world"]')).toHaveText(/^x_world = \S+·\S+ \+ \S+·\S+ \+ \S+·\S+ \+ \S+·1 = \S+$/);
+  await expect(worked.locator('[data-step="division"] h3')).toContainText('divide by w');
+  await expect(worked.locator('[data-step="modeling"] h3')).toContainText('(−0.2, 1, −0.1, 1)');
+  // Behind the eye: the division step says so.
+  await app.evaluate(() => window.pipeline.setState({ modeling: { translation: [5, 4, 9] } }));
+  await settle(app);
+  await expect(worked.locator('[data-step="division"]')).toContainText('behind the eye');
+  await shot(worked, 'worked-arithmetic');
+});

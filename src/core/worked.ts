@@ -1,0 +1,50 @@
+/**
+ * The worked arithmetic of one point through the pipeline: every matrix
+ * product written out row by row as the sum it is (M p is a 4-vector whose
+ * entries are sums, errata 3), the division by w, and the viewport mapping.
+ * Plain data; the UI typesets it. Its results are the trace's.
+ */
+import { toRows, type Mat4 } from './mat4';
+import type { Pipeline } from './pipeline';
+
+export interface ProductRow {
+  /** The output coordinate's name, e.g. 'x_world'. */
+  name: string;
+  /** The row's entries and the input's coordinates, term by term: Σ coefficient · value. */
+  terms: { coefficient: number; value: number }[];
+  result: number;
+}
+
+export type WorkedStep =
+  | { kind: 'product'; stage: 'modeling' | 'viewing' | 'projection' | 'viewport'; symbol: string; input: number[]; rows: ProductRow[] }
+  | { kind: 'division'; w: number; rows: { name: string; numerator: number; result: number }[] }
+  | { kind: 'behind-eye'; w: number };
+
+function product(m: Mat4, input: number[], names: string[]): ProductRow[] {
+  return toRows(m).map((row, i) => {
+    const terms = row.map((coefficient, j) => ({ coefficient, value: input[j]! }));
+    return { name: names[i]!, terms, result: terms.reduce((s, t) => s + t.coefficient * t.value, 0) };
+  });
+}
+
+/** The five stages for an object-space point p. */
+export function workedSteps(pl: Pipeline, p: readonly [number, number, number]): WorkedStep[] {
+  const object = [p[0], p[1], p[2], 1];
+  const modeling = product(pl.worldFromObject, object, ['x_world', 'y_world', 'z_world', 'w_world']);
+  const world = modeling.map((r) => r.result);
+  const viewing = product(pl.viewFromWorld, world, ['x_view', 'y_view', 'z_view', 'w_view']);
+  const view = viewing.map((r) => r.result);
+  const projection = product(pl.clipFromView, view, ['x_clip', 'y_clip', 'z_clip', 'w_clip']);
+  const clip = projection.map((r) => r.result);
+  const steps: WorkedStep[] = [
+    { kind: 'product', stage: 'modeling', symbol: 'M_object→world', input: object, rows: modeling },
+    { kind: 'product', stage: 'viewing', symbol: 'M_world→view', input: world, rows: viewing },
+    { kind: 'product', stage: 'projection', symbol: 'M_projection', input: view, rows: projection },
+  ];
+  const w = clip[3]!;
+  if (!(w > 0)) return [...steps, { kind: 'behind-eye', w }];
+  const ndc = [clip[0]! / w, clip[1]! / w, clip[2]! / w];
+  steps.push({ kind: 'division', w, rows: ['x_ndc', 'y_ndc', 'z_ndc'].map((name, i) => ({ name, numerator: clip[i]!, result: ndc[i]! })) });
+  steps.push({ kind: 'product', stage: 'viewport', symbol: 'M_viewport', input: [...ndc, 1], rows: product(pl.screenFromNdc, [...ndc, 1], ['x_screen', 'y_screen', 'depth', 'w']) });
+  return steps;
+}

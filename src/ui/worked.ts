@@ -1,0 +1,47 @@
+/**
+ * The worked arithmetic of the probed vertex: each stage's product written
+ * out row by row with the actual numbers, the division by w, the viewport.
+ */
+import { computed, effect } from '@preact/signals-core';
+import { vertexOf } from '../core/models';
+import { workedSteps, type WorkedStep } from '../core/worked';
+import type { Store } from '../state/store';
+import { h } from './dom';
+import { formatNumber } from './format';
+
+/** A number inside a sum: negative values in parentheses, as on paper. */
+const term = (v: number) => (v < 0 ? `(${formatNumber(v)})` : formatNumber(v));
+
+function renderStep(s: WorkedStep, n: number): HTMLElement {
+  if (s.kind === 'behind-eye') {
+    return h('li', { 'data-step': 'division' }, h('h3', {}, `${n} · Perspective division`), h('p', { class: 'behind' }, `w_clip = ${formatNumber(s.w)} ≤ 0: the point is behind the eye. It is clipped away before any division, so it has no NDC and no pixel.`));
+  }
+  if (s.kind === 'division') {
+    return h(
+      'li',
+      { 'data-step': 'division' },
+      h('h3', {}, `${n} · Perspective division: divide by w = ${formatNumber(s.w)}`),
+      ...s.rows.map((r) => h('p', { class: 'sum', 'data-out': r.name }, `${r.name} = ${term(r.numerator)} / ${term(s.w)} = `, h('b', {}, formatNumber(r.result)))),
+    );
+  }
+  const titles = { modeling: 'Modeling', viewing: 'Viewing', projection: 'Projection', viewport: 'Viewport' } as const;
+  return h(
+    'li',
+    { 'data-step': s.stage },
+    h('h3', {}, `${n} · ${titles[s.stage]}: ${s.symbol} · (${s.input.map((v) => formatNumber(v)).join(', ')})`),
+    ...s.rows
+      .filter((r) => !(s.stage === 'viewport' && r.name === 'w'))
+      .map((r) => h('p', { class: 'sum', 'data-out': r.name }, `${r.name} = ${r.terms.map((t) => `${term(t.coefficient)}·${term(t.value)}`).join(' + ')} = `, h('b', {}, formatNumber(r.result)))),
+  );
+}
+
+export function createWorkedArithmetic(store: Store): HTMLElement {
+  const list = h('ol', { class: 'worked-steps' });
+  const steps = computed(() => workedSteps(store.pipeline.value, vertexOf(store.model.value, store.doc.value.probe)));
+  const details = h('details', { class: 'worked', open: true }, h('summary', {}, 'Worked arithmetic for the probed vertex'), h('p', { class: 'note' }, 'Each coordinate is a row of the matrix times the point: a sum of four products.'), list);
+  effect(() => {
+    const s = steps.value;
+    list.replaceChildren(...s.map((step, i) => renderStep(step, i + 1)));
+  });
+  return details;
+}
