@@ -19,6 +19,8 @@ const MODE_NUMBER: Record<ModelMode, number> = { affine: 0, clip: 1, ndc: 2, ima
 const vertexShader = /* glsl */ `
 uniform mat4 spaceFromObject;
 uniform mat4 displayFromSpace;
+uniform float morph;
+varying float vMorphDen;
 attribute vec3 faceColor;
 varying vec3 vColor;
 varying vec4 vSpace;
@@ -31,6 +33,12 @@ void main() {
   gl_Position = h;
 #else
   vec3 p = h.xyz;
+  vMorphDen = 1.0;
+#if MODE == 1
+  // The division morph: xyz / (1 − s + s·w), clip coordinates at s = 0, NDC at s = 1.
+  vMorphDen = 1.0 - morph + morph * h.w;
+  p = h.xyz / max(vMorphDen, 1e-6);
+#endif
 #if MODE == 2
   p = h.xyz / h.w;
 #endif
@@ -47,6 +55,7 @@ uniform vec3 ghostColor;
 varying vec3 vColor;
 varying vec4 vSpace;
 varying vec3 vShown;
+varying float vMorphDen;
 
 // A perceptual ramp from near (warm) to far (cool), for w.
 vec3 ramp(float t) {
@@ -60,6 +69,7 @@ void main() {
   vec3 c = vColor;
   bool inside = true;
 #if MODE == 1
+  if (vMorphDen <= 1e-6) discard;
   float t = clamp((vSpace.w - wRange.x) / max(wRange.y - wRange.x, 1e-6), 0.0, 1.0);
   float shade = 0.6 + 0.4 * dot(vColor, vec3(0.33));
   c = ramp(t) * shade;
@@ -81,6 +91,7 @@ export interface ModelMaterial extends ShaderMaterial {
     wRange: { value: Vector2 };
     zMin: { value: number };
     ghostColor: { value: Color };
+    morph: { value: number };
   };
 }
 
@@ -95,6 +106,7 @@ export function createModelMaterial(mode: ModelMode): ModelMaterial {
       wRange: { value: new Vector2(0, 1) },
       zMin: { value: -1 },
       ghostColor: { value: new Color(1, 1, 1) },
+      morph: { value: 0 },
     },
     side: DoubleSide,
     polygonOffset: true,

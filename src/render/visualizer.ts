@@ -86,6 +86,13 @@ export function createVisualizer({ canvas, elements, store, onPick }: Visualizer
     requestRender();
   });
 
+  // The division morph acts on the clip view alone.
+  const clipView = views.find((v) => v instanceof ClipView) as ClipView;
+  const stopMorph = effect(() => {
+    clipView.setMorph(store.morph.value);
+    requestRender();
+  });
+
   // Click or tap (without dragging) to probe the nearest vertex.
   const cleanups: (() => void)[] = [];
   for (const view of views) {
@@ -160,6 +167,7 @@ export function createVisualizer({ canvas, elements, store, onPick }: Visualizer
     gl: renderer.getContext(),
     dispose() {
       stop();
+      stopMorph();
       resize.disconnect();
       cleanups.forEach((c) => c());
       if (pending) cancelAnimationFrame(pending);

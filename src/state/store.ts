@@ -7,7 +7,7 @@
  * previews many states and `commit()` makes them one step; `cancel()` goes
  * back to where the preview started.
  */
-import { computed, signal, type ReadonlySignal } from '@preact/signals-core';
+import { computed, signal, type ReadonlySignal, type Signal } from '@preact/signals-core';
 import { modelById, vertexCount, vertexOf, type Model } from '../core/models';
 import { computePipeline, trace, type Pipeline, type Trace } from '../core/pipeline';
 import type { Problem } from '../core/validate';
@@ -28,6 +28,8 @@ export interface Store {
   readonly pipeline: ReadonlySignal<Pipeline>;
   /** The probed vertex in all six spaces. */
   readonly probe: ReadonlySignal<Trace>;
+  /** Session state (never in a link, never undone): the division morph s ∈ [0, 1] of the clip view. */
+  readonly morph: Signal<number>;
   /** [canUndo, canRedo], for the buttons. */
   readonly undoable: ReadonlySignal<{ undo: boolean; redo: boolean }>;
   setState(patch: unknown, options?: SetOptions): SetResult;
@@ -100,6 +102,7 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
 
   return {
     doc,
+    morph: signal(0),
     model,
     pipeline,
     probe,

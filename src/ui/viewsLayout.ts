@@ -6,6 +6,7 @@
 import { effect } from '@preact/signals-core';
 import { SPACES, SPACE_INFO, type Space } from '../core/spaces';
 import { clipWRange } from '../core/volume';
+import { morphToNdc } from '../core/division';
 import type { Store } from '../state/store';
 import { h, setText } from './dom';
 import { formatNumber } from './format';
@@ -18,6 +19,64 @@ const WHAT: Record<Space, string> = {
   ndc: 'The model after the division by w, and the NDC box.',
   screen: 'The image the camera sees, in window pixels with the origin at the lower left; depth points into the screen.',
 };
+
+/**
+ * The perspective division, animated: s ∈ [0, 1] morphs the clip view into
+ * NDC (each point at xyz / (1 − s + s·w)); play runs s to 1 over two seconds.
+ */
+function morphControl(store: Store): HTMLElement {
+  const play = h('button', { type: 'button', class: 'morph-play', 'aria-label': 'Play the division by w' }, '▶');
+  const slider = h('input', { type: 'range', min: 0, max: 1, step: 0.01, value: 0, id: 'division-morph', 'aria-label': 'Division morph s, from clip space (0) to NDC (1)' });
+  const value = h('output', { for: 'division-morph', class: 'morph-value' });
+  const where = h('p', { class: 'morph-where', 'aria-live': 'polite' });
+  let raf = 0;
+  const stop = () => {
+    cancelAnimationFrame(raf);
+    raf = 0;
+    setText(play, '▶');
+    play.setAttribute('aria-label', 'Play the division by w');
+  };
+  play.addEventListener('click', () => {
+    if (raf) return stop();
+    let last = performance.now();
+    if (store.morph.peek() >= 1) store.morph.value = 0;
+    setText(play, '⏸');
+    play.setAttribute('aria-label', 'Pause the division by w');
+    const step = (t: number) => {
+      const next = Math.min(1, store.morph.peek() + (t - last) / 2000);
+      last = t;
+      store.morph.value = next;
+      if (next < 1) raf = requestAnimationFrame(step);
+      else stop();
+    };
+    raf = requestAnimationFrame(step);
+  });
+  slider.addEventListener('input', () => {
+    stop();
+    store.morph.value = Number(slider.value);
+  });
+  effect(() => {
+    const m = store.morph.value;
+    slider.value = String(m);
+    setText(value, `s = ${m.toFixed(2)}`);
+    const p = store.pipeline.value;
+    const c = store.probe.value.clip;
+    const shown = morphToNdc(c, m);
+    const ortho = Math.abs(p.clipFromView[3]!) < 1e-15 && Math.abs(p.clipFromView[7]!) < 1e-15 && Math.abs(p.clipFromView[11]!) < 1e-15 && p.clipFromView[15] === 1;
+    setText(
+      where,
+      ortho
+        ? 'Orthographic: w = 1 everywhere, so dividing by w moves nothing.'
+        : shown
+          ? `÷ (1 − s + s·w): the probe is shown at (${shown.map((v) => formatNumber(v, 3)).join(', ')})`
+          : 'The probe is behind the eye (w ≤ 0): it has no place here.',
+    );
+  });
+  // Keep the orbit controls from taking the pointer: the slider and the button need it.
+  const box = h('div', { class: 'morph', role: 'group', 'aria-label': 'The perspective division, animated' }, h('div', { class: 'morph-row' }, play, h('span', { class: 'morph-label' }, '÷w'), slider, value), where);
+  box.addEventListener('pointerdown', (e) => e.stopPropagation());
+  return box;
+}
 
 /** Move / rotate / scale for the model's gizmo in the world view (keys W, E, R while the view has focus). */
 function gizmoButtons(view: HTMLElement): HTMLElement {
@@ -59,6 +118,7 @@ export function createViewsLayout(store: Store): ViewsLayout {
     const title = h('h2', { class: 'view-title', id: `view-title-${s}` }, SPACE_INFO[s].title, ' ', hand);
     const el = h('section', { class: 'view', 'data-space': s, tabindex: 0, 'aria-labelledby': `view-title-${s}`, 'aria-description': WHAT[s] }, title);
     if (s === 'world') el.append(gizmoButtons(el));
+    if (s === 'clip') el.append(morphControl(store));
     if (s === 'clip') {
       wLegend = h('span', { class: 'w-range' });
       el.append(h('div', { class: 'w-legend', 'aria-label': 'Colour shows w' }, h('span', {}, 'w:'), h('span', { class: 'w-ramp' }), wLegend));

@@ -248,3 +248,31 @@ test('the worked arithmetic writes every product as sums, and its results are th
   await expect(worked.locator('[data-step="division"]')).toContainText('behind the eye');
   await shot(worked, 'worked-arithmetic');
 });
+
+test('the division morph: s = 0 shows clip coordinates, s = 1 shows NDC; play runs to the end and stops', async ({ app }) => {
+  const clip = view(app, 'clip');
+  const slider = clip.locator('#division-morph');
+  const where = clip.locator('.morph-where');
+  // The last parenthesis of "÷ (1 − s + s·w): the probe is shown at (x, y, z)".
+  const shown = async () => ((await where.textContent())!.match(/\(([^)]*)\)$/)![1]!).split(', ').map(parseShown);
+  const table = await probeTable(app);
+  expect(await shown()).toEqual(table.clip!.slice(0, 3).map((v) => +v.toFixed(3)));
+  const before = await shot(clip, 'morph-0');
+  await slider.fill('1');
+  await settle(app);
+  const ndc = await shown();
+  ndc.forEach((v, i) => expect(Math.abs(v - table.ndc![i]!)).toBeLessThan(1e-3));
+  const after = await shot(clip, 'morph-1');
+  expect(after.equals(before)).toBe(false);
+  // Play from the start: s runs to 1 in about two seconds, then no more frames are drawn.
+  await slider.fill('0');
+  await clip.getByRole('button', { name: 'Play the division by w' }).click();
+  await expect(clip.locator('.morph-value')).toHaveText('s = 1.00', { timeout: 8000 });
+  await settle(app);
+  const draws = await app.evaluate(() => (window as unknown as { __draws: number }).__draws);
+  await app.waitForTimeout(700);
+  expect(await app.evaluate(() => (window as unknown as { __draws: number }).__draws)).toBe(draws);
+  // Orthographic: w = 1, so nothing moves — and the panel says so.
+  await app.evaluate(() => window.pipeline.setState({ projection: { kind: 'orthographic' } }));
+  await expect(where).toContainText('w = 1 everywhere');
+});

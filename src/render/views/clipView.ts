@@ -8,6 +8,7 @@ import { PerspectiveCamera } from 'three';
 import type { Mat4 } from '../../core/mat4';
 import type { Pipeline, Trace } from '../../core/pipeline';
 import { BOX_EDGES, clipVolumeCorners, clipWRange } from '../../core/volume';
+import { morphToNdc } from '../../core/division';
 import { LINE_COLOR, Triad, UNIT, boxSegments, label, setLabel, type P3 } from '../primitives';
 import { SpaceView, type ViewContext } from './spaceView';
 import { sphereOf } from './worldView';
@@ -23,8 +24,24 @@ export class ClipView extends SpaceView {
     super('clip', element, new PerspectiveCamera(35, 1, 0.1, 1000), 'clip', onChange);
     this.content.add(this.triad, this.nearLabel, this.farLabel);
   }
-  pointOf(t: Trace): P3 {
-    return [t.clip[0], t.clip[1], t.clip[2]];
+  /** The division morph s: 0 shows clip coordinates, 1 shows NDC (see morphToNdc). */
+  private morph = 0;
+  setMorph(s: number): void {
+    if (s === this.morph) return;
+    this.morph = s;
+    if (this.ctx) this.update(this.ctx);
+  }
+  pointOf(t: Trace): P3 | null {
+    return morphToNdc(t.clip, this.morph);
+  }
+  /** While it morphs, the volume is scaled to keep its size on screen: what changes is its shape. */
+  protected override displayScale(ctx: ViewContext): [number, number, number] {
+    if (this.morph === 0) return [1, 1, 1];
+    const c4 = this.corners(ctx.pipeline);
+    const r0 = sphereOf(c4.map(([x, y, z]) => [x, y, z] as P3)).radius;
+    const r = sphereOf(c4.map((c) => morphToNdc(c, this.morph) ?? ([c[0], c[1], c[2]] as P3))).radius;
+    const k = r > 0 ? r0 / r : 1;
+    return [k, k, k];
   }
   protected spaceFromObject(p: Pipeline): Mat4 {
     return p.clipFromObject;
@@ -35,7 +52,9 @@ export class ClipView extends SpaceView {
   protected updateFurniture(ctx: ViewContext): void {
     const p = ctx.pipeline;
     const c4 = this.corners(p);
-    const c3 = c4.map(([x, y, z]) => [x, y, z] as P3);
+    // The volume's corners all have w > 0, so every one has a morphed position.
+    const c3 = c4.map((c) => morphToNdc(c, this.morph) ?? ([c[0], c[1], c[2]] as P3));
+    this.material.uniforms.morph.value = this.morph;
     this.lines.segments(boxSegments(c3, BOX_EDGES), LINE_COLOR);
     const [wMin, wMax] = clipWRange(p.clipFromView, p.viewFromClip, p.depth.range);
     this.material.uniforms.wRange.value.set(wMin, wMax);

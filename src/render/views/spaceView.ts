@@ -113,6 +113,10 @@ export abstract class SpaceView {
   protected mirrored(p: Pipeline): boolean {
     return p.handedness[this.space] === 'left';
   }
+  /** A uniform scale of the display (the clip view keeps its volume's size while it morphs into NDC). */
+  protected displayScale(_ctx: ViewContext): [number, number, number] {
+    return [1, 1, 1];
+  }
   /** Centre and radius the observer first frames. */
   protected abstract extent(ctx: ViewContext): { center: P3; radius: number };
 
@@ -120,7 +124,7 @@ export abstract class SpaceView {
     this.ctx = ctx;
     this.labelsDirty = true;
     const p = ctx.pipeline;
-    const display = this.mirrored(p) ? MIRROR_Z : new Matrix4();
+    const display = (this.mirrored(p) ? MIRROR_Z.clone() : new Matrix4()).multiply(new Matrix4().makeScale(...this.displayScale(ctx)));
     this.content.matrix.copy(display);
     this.content.matrixWorldNeedsUpdate = true;
     if (this.mesh.geometry !== ctx.geometry) this.mesh.geometry = ctx.geometry;
