@@ -10,6 +10,7 @@ import { createProbeTable } from './ui/probeTable';
 import { createToolbar } from './ui/toolbar';
 import { createComposites } from './ui/composites';
 import { createWorkedArithmetic } from './ui/worked';
+import { createDepthPlot } from './ui/depthPlot';
 import { h } from './ui/dom';
 import { effect } from '@preact/signals-core';
 import { createVisualizer } from './render/visualizer';
@@ -41,7 +42,7 @@ app.append(
     h('label', { class: 'model-picker' }, 'Model ', modelSelect),
     createToolbar(store),
   ),
-  h('main', { class: 'layout' }, layout.element, h('aside', { class: 'side' }, createProbeTable(store), createWorkedArithmetic(store))),
+  h('main', { class: 'layout' }, layout.element, h('aside', { class: 'side' }, createProbeTable(store), createWorkedArithmetic(store), createDepthPlot(store))),
   h('section', { class: 'strip-panel', 'aria-label': 'The pipeline, stage by stage' }, createStrip(store), createComposites(store)),
 );
 

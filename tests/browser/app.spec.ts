@@ -276,3 +276,22 @@ test('the division morph: s = 0 shows clip coordinates, s = 1 shows NDC; play ru
   await app.evaluate(() => window.pipeline.setState({ projection: { kind: 'orthographic' } }));
   await expect(where).toContainText('w = 1 everywhere');
 });
+
+test('the depth panel plots z_ndc and window depth, and its buffer steps follow the formula and n', async ({ app }) => {
+  const panel = app.locator('details.depth');
+  await panel.locator('summary').click();
+  await expect(panel.locator('svg.depth-plot path.curve')).toHaveCount(2);
+  const cellAt = (bits: number, col: number) => panel.locator(`tr[data-bits="${bits}"] td`).nth(col);
+  const s = await app.evaluate(() => window.pipeline.getState());
+  const { near: n, far: f } = s.projection.perspective;
+  // Hand formula (NO, perspective): d z_ndc/dz = |2nf/(n−f)| / z², window depth scales it by (f_s − n_s)/2.
+  const expected = (bits: number, z: number) => 2 ** -bits / ((((2 * n * f) / (f - n)) / (z * z)) * ((s.viewport.far - s.viewport.near) / 2));
+  const read = async (bits: number, col: number) => Number((await cellAt(bits, col).textContent())!.replace('−', '-'));
+  expect((await read(24, 2)) / expected(24, f)).toBeCloseTo(1, 2);
+  expect((await read(16, 0)) / expected(16, n)).toBeCloseTo(1, 2);
+  const farBefore = await read(16, 2);
+  await app.evaluate(() => window.pipeline.setState({ projection: { perspective: { near: 3 } } }));
+  await settle(app);
+  expect(await read(16, 2)).toBeLessThan(farBefore / 1.5); // a larger n: far away the buffer resolves much finer
+  await shot(panel, 'depth-panel');
+});
