@@ -51,6 +51,10 @@ void main() {
 const fragmentShader = /* glsl */ `
 uniform vec2 wRange;
 uniform float zMin;
+/** NDC: 1 draws only what lies outside the volume (the ghost under the CPU-clipped mesh). */
+uniform float onlyOutside;
+/** NDC: 1 divides points with w ≤ 0 too, the wrong order that clip space exists to prevent. */
+uniform float keepBehind;
 uniform vec3 ghostColor;
 varying vec3 vColor;
 varying vec4 vSpace;
@@ -75,8 +79,9 @@ void main() {
   c = ramp(t) * shade;
   inside = abs(vSpace.x) <= vSpace.w && abs(vSpace.y) <= vSpace.w && vSpace.z >= zMin * vSpace.w && vSpace.z <= vSpace.w;
 #elif MODE == 2
-  if (vSpace.w <= 0.0) discard;
+  if (vSpace.w <= 0.0 && keepBehind < 0.5) discard;
   inside = abs(vShown.x) <= 1.0 && abs(vShown.y) <= 1.0 && vShown.z >= zMin && vShown.z <= 1.0;
+  if (inside && onlyOutside > 0.5) discard;
 #endif
   if (!gl_FrontFacing) c *= 0.55;
   if (!inside) c = mix(c, ghostColor, 0.7);
@@ -92,6 +97,8 @@ export interface ModelMaterial extends ShaderMaterial {
     zMin: { value: number };
     ghostColor: { value: Color };
     morph: { value: number };
+    onlyOutside: { value: number };
+    keepBehind: { value: number };
   };
 }
 
@@ -107,6 +114,8 @@ export function createModelMaterial(mode: ModelMode): ModelMaterial {
       zMin: { value: -1 },
       ghostColor: { value: new Color(1, 1, 1) },
       morph: { value: 0 },
+      onlyOutside: { value: 0 },
+      keepBehind: { value: 0 },
     },
     side: DoubleSide,
     polygonOffset: true,

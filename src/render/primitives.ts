@@ -3,7 +3,7 @@
  * rewritten when the pipeline changes, text labels (CSS2D, crisp at any
  * size), the model's geometry, and the axes triad.
  */
-import { BufferAttribute, BufferGeometry, Color, Float32BufferAttribute, Group, LineBasicMaterial, LineSegments, type ColorRepresentation } from 'three';
+import { BufferAttribute, BufferGeometry, Color, Float32BufferAttribute, Group, LineBasicMaterial, LineSegments, Points, PointsMaterial, type ColorRepresentation } from 'three';
 import { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { Model } from '../core/models';
 
@@ -71,6 +71,24 @@ export function gridSegments(size: number, divisions: number): { axes: P3[]; lin
     lines.push([-h, 0, k], [h, 0, k], [k, 0, -h], [k, 0, h]);
   }
   return { axes, lines };
+}
+
+/** Dots of constant screen size (the vertices that clipping makes). */
+export class Dots extends Points<BufferGeometry, PointsMaterial> {
+  constructor(color: ColorRepresentation, sizePx = 9) {
+    super(new BufferGeometry(), new PointsMaterial({ color, size: sizePx, sizeAttenuation: false, depthTest: false }));
+    this.frustumCulled = false;
+    this.renderOrder = 5;
+  }
+  set(points: readonly P3[]): void {
+    this.geometry.dispose();
+    this.geometry = new BufferGeometry();
+    this.geometry.setAttribute('position', new Float32BufferAttribute(points.flatMap((p) => [p[0], p[1], p[2]]), 3));
+  }
+  override dispose(): void {
+    this.geometry.dispose();
+    this.material.dispose();
+  }
 }
 
 /** Segments along the edges of a box given by 8 corners (bit 0 → x, bit 1 → y, bit 2 → z). */

@@ -10,6 +10,7 @@
 import { computed, signal, type ReadonlySignal, type Signal } from '@preact/signals-core';
 import { modelById, vertexCount, vertexOf, type Model } from '../core/models';
 import { computePipeline, trace, type Pipeline, type Trace } from '../core/pipeline';
+import { CPU_CLIP_LIMIT, clipMesh, type ClippedMesh } from '../core/clipMesh';
 import type { Problem } from '../core/validate';
 import { defaultDocument, normalizeDocument, validateDocument, type DocumentState } from './document';
 import { createHistory } from './history';
@@ -30,6 +31,10 @@ export interface Store {
   readonly probe: ReadonlySignal<Trace>;
   /** Session state (never in a link, never undone): the division morph s ∈ [0, 1] of the clip view. */
   readonly morph: Signal<number>;
+  /** Session state: show the wrong order, dividing by w before clipping (the NDC view wraps around). */
+  readonly divideFirst: Signal<boolean>;
+  /** The model clipped in clip space (CPU, small models only; null for large ones). */
+  readonly clipped: ReadonlySignal<ClippedMesh | null>;
   /** [canUndo, canRedo], for the buttons. */
   readonly undoable: ReadonlySignal<{ undo: boolean; redo: boolean }>;
   setState(patch: unknown, options?: SetOptions): SetResult;
@@ -54,6 +59,10 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
     return r.pipeline;
   });
   const probe = computed(() => trace(pipeline.value, vertexOf(model.value, doc.value.probe)));
+  const clipped = computed(() => {
+    const m = model.value;
+    return m.triangles.length / 3 <= CPU_CLIP_LIMIT ? clipMesh(m, pipeline.value.clipFromObject, doc.value.depth.range) : null;
+  });
   const history = createHistory<DocumentState>();
   const undoable = signal({ undo: false, redo: false });
   const refresh = () => (undoable.value = { undo: history.canUndo || previewBase !== null, redo: history.canRedo });
@@ -103,6 +112,8 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
   return {
     doc,
     morph: signal(0),
+    divideFirst: signal(false),
+    clipped,
     model,
     pipeline,
     probe,

@@ -78,6 +78,33 @@ function morphControl(store: Store): HTMLElement {
   return box;
 }
 
+/**
+ * What clipping did, under the NDC view, and the toggle that shows why it
+ * happens before the division: divided first, points behind the eye (w < 0)
+ * flip through infinity and wrap around.
+ */
+function clippingNote(store: Store): HTMLElement {
+  const toggle = h('input', { type: 'checkbox', id: 'divide-first' });
+  toggle.addEventListener('change', () => (store.divideFirst.value = toggle.checked));
+  const note = h('p', { class: 'clip-note', 'aria-live': 'polite' });
+  effect(() => {
+    const c = store.clipped.value;
+    const wrong = store.divideFirst.value;
+    toggle.checked = wrong;
+    if (wrong) {
+      setText(note, 'Wrong order: every vertex divided by its w before clipping. A vertex behind the eye has w < 0, so x/w and y/w flip sign: its triangles wrap around through infinity. Clipping in clip space, before the division, prevents this.');
+    } else if (!c) {
+      setText(note, 'This model is clipped by the GPU alone.');
+    } else {
+      const behind = c.behindEye ? ` ${c.behindEye} vertices are behind the eye (w ≤ 0): never divided, their triangles cut at the near plane.` : '';
+      setText(note, c.cut || c.dropped ? `Clipping cut ${c.cut} triangles, dropped ${c.dropped}, and made ${c.made.length} new vertices (dots).${behind}` : 'All of the model is inside the view volume: nothing to clip.');
+    }
+  });
+  const box = h('div', { class: 'clip-panel' }, h('label', { class: 'check' }, toggle, ' divide before clipping (wrong)'), note);
+  box.addEventListener('pointerdown', (e) => e.stopPropagation());
+  return box;
+}
+
 /** Move / rotate / scale for the model's gizmo in the world view (keys W, E, R while the view has focus). */
 function gizmoButtons(view: HTMLElement): HTMLElement {
   const modes = [
@@ -119,6 +146,7 @@ export function createViewsLayout(store: Store): ViewsLayout {
     const el = h('section', { class: 'view', 'data-space': s, tabindex: 0, 'aria-labelledby': `view-title-${s}`, 'aria-description': WHAT[s] }, title);
     if (s === 'world') el.append(gizmoButtons(el));
     if (s === 'clip') el.append(morphControl(store));
+    if (s === 'ndc') el.append(clippingNote(store));
     if (s === 'clip') {
       wLegend = h('span', { class: 'w-range' });
       el.append(h('div', { class: 'w-legend', 'aria-label': 'Colour shows w' }, h('span', {}, 'w:'), h('span', { class: 'w-ramp' }), wLegend));

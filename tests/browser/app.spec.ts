@@ -1,4 +1,4 @@
-import { test, expect, settle, view, shot, pixelStats, parseShown, SPACES } from './fixtures';
+import { test, expect, settle, view, shot, pixelStats, parseShown, findColor, SPACES } from './fixtures';
 import { referenceMatrices, referenceTrace, rows, type StateLike } from './reference';
 import type { Page } from '@playwright/test';
 
@@ -294,4 +294,32 @@ test('the depth panel plots z_ndc and window depth, and its buffer steps follow 
   await settle(app);
   expect(await read(16, 2)).toBeLessThan(farBefore / 1.5); // a larger n: far away the buffer resolves much finer
   await shot(panel, 'depth-panel');
+});
+
+test('clipping: new vertices shown where the volume cuts the model; "divide before clipping" shows the wrong result', async ({ app }) => {
+  const ndc = view(app, 'ndc');
+  const note = ndc.locator('.clip-note');
+  const MADE = '#be185d';
+  // A small cube well inside the frustum: nothing to clip, no new vertices drawn.
+  await app.evaluate(() => window.pipeline.setState({ model: 'cube', modeling: { translation: [0, 0.2, 0], scale: [0.3, 0.3, 0.3], rotationDeg: [0, 0, 0] } }));
+  await settle(app);
+  await expect(note).toHaveText('All of the model is inside the view volume: nothing to clip.');
+  expect((await findColor(app, await shot(ndc, 'clip-none'), MADE, 30)).count).toBe(0);
+  // The cube around the eye: part of it behind the camera.
+  await app.evaluate(() => window.pipeline.setState({ modeling: { translation: [2.5, 1.6, 3.6], scale: [1, 1, 1] } }));
+  await settle(app);
+  await expect(note).toContainText(/Clipping cut \d+ triangles, dropped \d+, and made \d+ new vertices/);
+  await expect(note).toContainText('behind the eye (w ≤ 0)');
+  const made = Number((await note.textContent())!.match(/made (\d+) new/)![1]);
+  expect(made).toBeGreaterThan(0);
+  const right = await shot(ndc, 'clip-cut');
+  expect((await findColor(app, right, MADE, 30)).count, 'the new vertices are drawn as dots').toBeGreaterThan(20);
+  expect((await findColor(app, await shot(view(app, 'clip'), 'clip-cut-clipview'), MADE, 30)).count).toBeGreaterThan(20);
+  // The wrong order: the picture changes and the note says why.
+  await ndc.locator('#divide-first').check();
+  await settle(app);
+  await expect(note).toContainText('Wrong order');
+  const wrong = await shot(ndc, 'clip-divide-first');
+  expect(wrong.equals(right)).toBe(false);
+  expect((await findColor(app, wrong, MADE, 30)).count).toBe(0);
 });

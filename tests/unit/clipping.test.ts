@@ -73,3 +73,31 @@ describe('homogeneous clipping (Sutherland–Hodgman)', () => {
     );
   });
 });
+
+import { clipMesh } from '../../src/core/clipMesh';
+import { numberedCube } from '../../src/core/models';
+import { computePipeline } from '../../src/core/pipeline';
+import { defaultDocument } from '../../src/state/document';
+
+describe('clipping a whole model', () => {
+  it('keeps a cube inside the frustum whole, and cuts one that crosses the near plane to the eye', () => {
+    const doc = defaultDocument();
+    doc.model = 'cube';
+    doc.modeling = { translation: [0, 0.2, 0], rotationDeg: [0, 0, 0], scale: [0.3, 0.3, 0.3], matrix: null };
+    const r = computePipeline(doc);
+    if (!r.ok) throw new Error();
+    const inside = clipMesh(numberedCube(), r.pipeline.clipFromObject, 'NO');
+    expect([inside.cut, inside.dropped, inside.made.length, inside.behindEye]).toEqual([0, 0, 0, 0]);
+    expect(inside.ndc.length).toBe(12 * 3 * 3);
+    // Put the cube around the eye: part of it behind the camera (w ≤ 0), cut at the near plane.
+    doc.modeling = { translation: [...doc.viewing.eye] as [number, number, number], rotationDeg: [0, 0, 0], scale: [1, 1, 1], matrix: null };
+    const r2 = computePipeline(doc);
+    if (!r2.ok) throw new Error();
+    const around = clipMesh(numberedCube(), r2.pipeline.clipFromObject, 'NO');
+    expect(around.behindEye).toBeGreaterThan(0);
+    expect(around.cut).toBeGreaterThan(0);
+    for (const m of around.made) expect(insideAll(m as unknown as Vec4, 'NO', 1e-9)).toBe(true);
+    // Everything kept, once divided, lies in the NDC cube.
+    for (const c of around.ndc) expect(Math.abs(c)).toBeLessThanOrEqual(1 + 1e-6);
+  });
+});

@@ -9,7 +9,8 @@ import type { Mat4 } from '../../core/mat4';
 import type { Pipeline, Trace } from '../../core/pipeline';
 import { BOX_EDGES, clipVolumeCorners, clipWRange } from '../../core/volume';
 import { morphToNdc } from '../../core/division';
-import { LINE_COLOR, Triad, UNIT, boxSegments, label, setLabel, type P3 } from '../primitives';
+import { Dots, LINE_COLOR, Triad, UNIT, boxSegments, label, setLabel, type P3 } from '../primitives';
+import { MADE_COLOR } from './ndcView';
 import { SpaceView, type ViewContext } from './spaceView';
 import { sphereOf } from './worldView';
 
@@ -19,10 +20,12 @@ export class ClipView extends SpaceView {
   private readonly triad = new Triad(['x', 'y', 'z']);
   private readonly nearLabel = label('', 'point-label');
   private readonly farLabel = label('', 'point-label');
+  /** The vertices clipping makes, where the edges cross the planes −w ≤ x, y, z ≤ w. */
+  private readonly made = new Dots(MADE_COLOR);
 
   constructor(element: HTMLElement, onChange: () => void) {
     super('clip', element, new PerspectiveCamera(35, 1, 0.1, 1000), 'clip', onChange);
-    this.content.add(this.triad, this.nearLabel, this.farLabel);
+    this.content.add(this.triad, this.nearLabel, this.farLabel, this.made);
   }
   /** The division morph s: 0 shows clip coordinates, 1 shows NDC (see morphToNdc). */
   private morph = 0;
@@ -64,6 +67,8 @@ export class ClipView extends SpaceView {
     setLabel(this.nearLabel, `near: w = ${fmt(c4[1]![3])}`, c3[1]!);
     setLabel(this.farLabel, `far: w = ${fmt(c4[7]![3])}`, c3[7]!);
     this.nearLabel.center.set(-0.1, -0.4);
+    this.made.visible = ctx.clipped !== null && !ctx.divideFirst;
+    if (ctx.clipped) this.made.set(ctx.clipped.made.flatMap((m) => { const at = morphToNdc(m as unknown as [number, number, number, number], this.morph); return at ? [at] : []; }));
     this.farLabel.center.set(1.1, 0.5); // inside the volume: the far corner is at the edge of the view
   }
   protected extent(ctx: ViewContext) {

@@ -2,19 +2,29 @@
  * NDC: the model after the perspective division (x, y, z) / w, done on the
  * GPU, inside the box [−1, 1]³ ([−1, 1]² × [0, 1] under the [0, 1] depth range).
  */
-import { PerspectiveCamera } from 'three';
+import { BufferAttribute, BufferGeometry, Mesh, PerspectiveCamera } from 'three';
 import type { Mat4 } from '../../core/mat4';
 import type { Pipeline, Trace } from '../../core/pipeline';
 import { BOX_EDGES, ndcCorners } from '../../core/volume';
-import { LINE_COLOR, Triad, UNIT, boxSegments, type P3 } from '../primitives';
-import { SpaceView } from './spaceView';
+import { Dots, LINE_COLOR, Triad, UNIT, boxSegments, type P3 } from '../primitives';
+import { createModelMaterial } from '../modelMaterial';
+import { SpaceView, type ViewContext } from './spaceView';
+
+/** The colour of the vertices that clipping makes. */
+export const MADE_COLOR = '#be185d';
 
 export class NdcView extends SpaceView {
   private readonly triad = new Triad(['x', 'y', 'z']);
+  /** What survives clipping, clipped on the CPU in clip space and then divided: the right picture. */
+  private readonly clippedMaterial = createModelMaterial('affine');
+  private readonly clippedMesh = new Mesh(new BufferGeometry(), this.clippedMaterial);
+  private readonly made = new Dots(MADE_COLOR);
 
   constructor(element: HTMLElement, onChange: () => void) {
     super('ndc', element, new PerspectiveCamera(35, 1, 0.05, 100), 'ndc', onChange);
-    this.content.add(this.triad);
+    this.clippedMesh.frustumCulled = false;
+    this.scene.add(this.clippedMesh);
+    this.content.add(this.triad, this.made);
   }
   pointOf(t: Trace): P3 | null {
     return t.ndc ? [t.ndc[0], t.ndc[1], t.ndc[2]] : null;
@@ -22,9 +32,34 @@ export class NdcView extends SpaceView {
   protected spaceFromObject(p: Pipeline): Mat4 {
     return p.clipFromObject;
   }
-  protected updateFurniture({ pipeline: p }: { pipeline: Pipeline }): void {
+  protected updateFurniture(ctx: ViewContext): void {
+    const p = ctx.pipeline;
     this.lines.segments(boxSegments(ndcCorners(p.depth.range), BOX_EDGES), LINE_COLOR);
     this.triad.set(this.lines, [0, 0, 0], UNIT, 1.35);
+    // Right order: the CPU-clipped mesh, with the GPU drawing only the ghost of what was cut away.
+    // Wrong order (divide first): every vertex divided, w ≤ 0 included, and nothing clipped.
+    const c = ctx.divideFirst ? null : ctx.clipped;
+    const u = this.material.uniforms;
+    u.onlyOutside.value = c ? 1 : 0;
+    u.keepBehind.value = ctx.divideFirst ? 1 : 0;
+    this.clippedMesh.visible = c !== null;
+    this.made.visible = c !== null;
+    if (c) {
+      this.clippedMesh.geometry.dispose();
+      const g = new BufferGeometry();
+      g.setAttribute('position', new BufferAttribute(c.ndc, 3));
+      g.setAttribute('faceColor', new BufferAttribute(c.colors, 3));
+      this.clippedMesh.geometry = g;
+      this.clippedMaterial.uniforms.displayFromSpace.value.copy(u.displayFromSpace.value);
+      this.clippedMaterial.uniforms.ghostColor.value.copy(u.ghostColor.value);
+      this.made.set(c.made.map((m) => [m[0]! / m[3]!, m[1]! / m[3]!, m[2]! / m[3]!] as P3));
+    }
+  }
+  override dispose(): void {
+    super.dispose();
+    this.clippedMesh.geometry.dispose();
+    this.clippedMaterial.dispose();
+    this.made.dispose();
   }
   protected extent() {
     return { center: [0, 0, 0] as P3, radius: 1.9 };

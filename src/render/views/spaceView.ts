@@ -21,6 +21,7 @@ import { CSS2DRenderer, type CSS2DObject } from 'three/addons/renderers/CSS2DRen
 import type { Mat4 } from '../../core/mat4';
 import { vertexCount, vertexOf, type Model } from '../../core/models';
 import { trace, type Pipeline, type PipelineParams, type Trace } from '../../core/pipeline';
+import type { ClippedMesh } from '../../core/clipMesh';
 import type { Space } from '../../core/spaces';
 import { createModelMaterial, type ModelMaterial, type ModelMode } from '../modelMaterial';
 import { LineSet, label, setLabel, type P3 } from '../primitives';
@@ -34,6 +35,10 @@ export interface ViewContext {
   target: P3;
   /** The document's parameters, for the handles that edit them. */
   params: PipelineParams;
+  /** The model clipped in clip space (null for models too large to clip on the CPU). */
+  clipped: ClippedMesh | null;
+  /** Show the wrong order: divide by w before clipping. */
+  divideFirst: boolean;
   /** Traces of every vertex, for numbered models only (else empty). */
   vertexTraces: Trace[];
 }
