@@ -38,7 +38,11 @@ function depthRow(kind: ProjectionKind, depth: DepthConvention): [string, string
   let row: [string, string] = persp
     ? depth.range === 'NO' ? ['(n+f)/(n−f)', '2nf/(n−f)'] : ['f/(n−f)', 'nf/(n−f)']
     : depth.range === 'NO' ? ['−2/(f−n)', '−(f+n)/(f−n)'] : ['−1/(f−n)', '−n/(f−n)'];
-  if (depth.reversed) row = [`reversed: −(${row[0]})`, depth.range === 'ZO' ? `reversed: ${persp ? '−' : '1 −'}(${row[1]})` : `reversed: −(${row[1]})`];
+  // Reversed Z: row 3 becomes −row 3, plus row 4 under ZO (z' = w − z).
+  if (depth.reversed) {
+    const zo = depth.range === 'ZO';
+    row = [persp && zo ? `−(${row[0]}) − 1` : `−(${row[0]})`, !persp && zo ? `1 − (${row[1]})` : `−(${row[1]})`];
+  }
   return row;
 }
 
@@ -54,4 +58,55 @@ export function projectionFormulas(kind: ProjectionKind, depth: DepthConvention)
 export function viewportFormulas(depth: DepthConvention): CellFormulas {
   const z: [string, string] = depth.range === 'NO' ? ['(f_s−n_s)/2', '(f_s+n_s)/2'] : ['f_s−n_s', 'n_s'];
   return grid({ '00': 'w_s/2', '03': 's_x + w_s/2', '11': 'h_s/2', '13': 's_y + h_s/2', '22': z[0], '23': z[1] });
+}
+
+/** LaTeX of a 4 × 4 matrix from its entries (row by row). */
+function bmatrix(rows: string[][]): string {
+  return `\\begin{bmatrix} ${rows.map((r) => r.join(' & ')).join(' \\\\ ')} \\end{bmatrix}`;
+}
+
+/** The symbolic form of each stage, in the handout's notation, for KaTeX. */
+export function stageTex(stage: 'modeling' | 'viewing' | 'projection' | 'division' | 'viewport', kind: ProjectionKind, depth: DepthConvention): string {
+  switch (stage) {
+    case 'modeling':
+      return `\\mathbf{M}_{\\text{object}\\to\\text{world}} = ${bmatrix([
+        ['a_{11}', 'a_{12}', 'a_{13}', 't_1'],
+        ['a_{21}', 'a_{22}', 'a_{23}', 't_2'],
+        ['a_{31}', 'a_{32}', 'a_{33}', 't_3'],
+        ['0', '0', '0', '1'],
+      ])} = \\mathbf{T}\\,\\mathbf{R}_x\\mathbf{R}_y\\mathbf{R}_z\\,\\mathbf{S}`;
+    case 'viewing':
+      return `\\mathbf{M}_{\\text{world}\\to\\text{view}} = \\begin{bmatrix} \\mathbf{R}^T & -\\mathbf{R}^T\\mathbf{t} \\\\ \\mathbf{0}^T & 1 \\end{bmatrix},\\quad \\mathbf{R} = \\begin{bmatrix} \\mathbf{x} & \\mathbf{y} & \\mathbf{z} \\end{bmatrix}`;
+    case 'division':
+      return `(x, y, z)_{\\text{ndc}} = \\frac{(x, y, z)_{\\text{clip}}}{w_{\\text{clip}}}`;
+    case 'viewport': {
+      const z = depth.range === 'NO' ? ['\\frac{f_s-n_s}{2}', '\\frac{f_s+n_s}{2}'] : ['f_s-n_s', 'n_s'];
+      return `\\mathbf{M}_{\\text{viewport}} = ${bmatrix([
+        ['\\frac{w_s}{2}', '0', '0', 's_x+\\frac{w_s}{2}'],
+        ['0', '\\frac{h_s}{2}', '0', 's_y+\\frac{h_s}{2}'],
+        ['0', '0', z[0]!, z[1]!],
+        ['0', '0', '0', '1'],
+      ])}`;
+    }
+    case 'projection': {
+      const persp = kind !== 'orthographic';
+      let [A, B] = persp
+        ? depth.range === 'NO' ? ['\\frac{n+f}{n-f}', '\\frac{2nf}{n-f}'] : ['\\frac{f}{n-f}', '\\frac{nf}{n-f}']
+        : depth.range === 'NO' ? ['\\frac{-2}{f-n}', '-\\frac{f+n}{f-n}'] : ['\\frac{-1}{f-n}', '-\\frac{n}{f-n}'];
+      const wRow = persp ? ['0', '0', '-1', '0'] : ['0', '0', '0', '1'];
+      // Reversed Z pre-multiplies the flip z' = −z (NO) or z' = w − z (ZO): row 3 becomes −row 3 (+ row 4 under ZO).
+      if (depth.reversed) {
+        const zo = depth.range === 'ZO';
+        [A, B] = [persp && zo ? `-\\left(${A}\\right) - 1` : `-\\left(${A}\\right)`, !persp && zo ? `1 - \\left(${B}\\right)` : `-\\left(${B}\\right)`];
+      }
+      const d = kind === 'perspective' ? ',\\quad d = \\frac{1}{\\tan(\\theta_{fovy}/2)}' : '';
+      const rows =
+        kind === 'perspective'
+          ? [['\\frac{d}{a}', '0', '0', '0'], ['0', 'd', '0', '0'], ['0', '0', A, B], wRow]
+          : kind === 'frustum'
+            ? [['\\frac{2n}{r-l}', '0', '\\frac{r+l}{r-l}', '0'], ['0', '\\frac{2n}{t-b}', '\\frac{t+b}{t-b}', '0'], ['0', '0', A, B], wRow]
+            : [['\\frac{2}{r-l}', '0', '0', '-\\frac{r+l}{r-l}'], ['0', '\\frac{2}{t-b}', '0', '-\\frac{t+b}{t-b}'], ['0', '0', A, B], wRow];
+      return `\\mathbf{M}_{\\text{projection}} = ${bmatrix(rows)}${d}`;
+    }
+  }
 }

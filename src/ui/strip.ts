@@ -4,16 +4,39 @@
  * space's handedness, the determinant of its matrix, and its editor: the
  * matrix in rows with typed cells and the parameters that make it.
  */
-import { effect } from '@preact/signals-core';
+import { computed, effect } from '@preact/signals-core';
+import type { DepthConvention, ProjectionKind } from '../core/projection';
+import { modelingFormulas, projectionFormulas, stageTex, viewingFormulas, viewportFormulas } from '../core/symbolic';
+import { renderTex } from './tex';
 import { SPACE_INFO, STAGES, STAGE_INFO, type Stage } from '../core/spaces';
 import type { Store } from '../state/store';
 import { h, setText } from './dom';
 import { formatNumber } from './format';
 import { createStageEditor } from './stageEditors';
 
+/** What each stage does, in a few sentences of our own. */
+const EXPLAIN: Record<Stage, string> = {
+  modeling: 'Places the model in the world. A, the 3 × 3 part, rotates, scales, shears or mirrors it about the object’s origin; t then moves it. A direction (w = 0) is not moved by t.',
+  viewing: 'Moves the whole world so that the camera sits at the origin looking down −z, with +y up. It undoes the camera’s placement: R’s columns are the camera’s axes, t its position.',
+  projection: 'Takes the view volume (frustum or box) to the region −w ≤ x, y, z ≤ w of clip space. In perspective the last row copies −z into w, so the division to come makes far things small. Clipping happens here, before any division.',
+  division: 'The GPU divides x, y and z by w, for every vertex, and interpolates every varying as a/w and 1/w so that it stays perspective-correct. What was inside the volume now lies in the NDC box.',
+  viewport: 'Scales and shifts NDC to the window: x from −1…1 to s_x…s_x + w_s pixels, y to s_y…s_y + h_s (origin at the lower left), z to the depth range n_s…f_s.',
+};
+
+/** The symbolic form as plain text: shown until KaTeX has loaded, and if it cannot. */
+function plainForm(stage: Stage, kind: ProjectionKind, depth: DepthConvention): string {
+  const grid =
+    stage === 'modeling' ? modelingFormulas() : stage === 'viewing' ? viewingFormulas() : stage === 'projection' ? projectionFormulas(kind, depth) : stage === 'viewport' ? viewportFormulas(depth) : null;
+  if (!grid) return '(x, y, z)_ndc = (x, y, z)_clip / w_clip';
+  const fixed = (i: number, j: number) => (i === 3 ? (kind !== 'orthographic' && stage === 'projection' ? ['0', '0', '−1', '0'][j]! : j === 3 ? '1' : '0') : '0');
+  const rows = grid.map((r, i) => r.map((f, j) => (f ? f.replace(/ \(.*\)$/, '') : fixed(i, j))).join('  '));
+  return `${STAGE_INFO[stage].symbol} = [ ${rows.join(' ; ')} ]`;
+}
+
 export function createStrip(store: Store): HTMLElement {
   const hands = new Map<Stage, HTMLElement>();
   const dets = new Map<Stage, HTMLElement>();
+  const symbolics = new Map<Stage, HTMLElement>();
   const strip = h('ol', { class: 'strip', 'aria-label': 'The pipeline, stage by stage' });
   const spaceChip = (title: string) => h('li', { class: 'strip-space', 'aria-hidden': 'true' }, title);
 
@@ -22,10 +45,11 @@ export function createStrip(store: Store): HTMLElement {
     const info = STAGE_INFO[stage];
     const hand = h('span', { class: 'hand' });
     hands.set(stage, hand);
-    const body: Node[] = [];
+    const symbolic = h('div', { class: 'symbolic', role: 'math' });
+    symbolics.set(stage, symbolic);
+    const body: Node[] = [symbolic, h('p', { class: 'explain' }, EXPLAIN[stage])];
     if (stage === 'division') {
       body.push(
-        h('p', { class: 'division' }, '(x, y, z)', h('sub', {}, 'ndc'), ' = (x, y, z)', h('sub', {}, 'clip'), ' / w', h('sub', {}, 'clip')),
         h('p', { class: 'note' }, 'Not a matrix: each point is divided by its own w. Points with w ≤ 0 are behind the eye.'),
       );
     } else {
@@ -45,6 +69,16 @@ export function createStrip(store: Store): HTMLElement {
       ),
       spaceChip(info.to === 'ndc' ? 'NDC' : info.to),
     );
+  });
+
+  // The symbolic forms change only with the projection's kind and the depth convention.
+  const texKey = computed(() => {
+    const d = store.doc.value;
+    return JSON.stringify([d.projection.kind, d.depth]);
+  });
+  effect(() => {
+    const [kind, depth] = JSON.parse(texKey.value) as [ProjectionKind, DepthConvention];
+    for (const [stage, el] of symbolics) renderTex(el, stageTex(stage, kind, depth), plainForm(stage, kind, depth));
   });
 
   effect(() => {

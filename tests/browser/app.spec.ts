@@ -323,3 +323,30 @@ test('clipping: new vertices shown where the volume cuts the model; "divide befo
   expect(wrong.equals(right)).toBe(false);
   expect((await findColor(app, wrong, MADE, 30)).count).toBe(0);
 });
+
+test('stage cards: the symbolic form typeset by KaTeX beside the numbers, following the depth convention', async ({ app }) => {
+  const tex = (stage: string) => app.locator(`.stage[data-stage="${stage}"] .symbolic annotation`).first();
+  await expect(app.locator('.stage[data-stage="projection"] .symbolic.typeset .katex')).toBeVisible();
+  await expect(tex('projection')).toContainText('\\frac{n+f}{n-f}');
+  await expect(tex('projection')).toContainText('\\frac{d}{a}');
+  await expect(tex('viewport')).toContainText('\\frac{w_s}{2}');
+  await expect(tex('division')).toContainText('w_{\\text{clip}}');
+  await app.evaluate(() => window.pipeline.setState({ depth: { range: 'ZO' } }));
+  await expect(tex('projection')).toContainText('\\frac{f}{n-f}');
+  await expect(tex('viewport')).toContainText('f_s-n_s');
+  await app.evaluate(() => window.pipeline.setState({ projection: { kind: 'orthographic' } }));
+  await expect(tex('projection')).toContainText('\\frac{2}{r-l}'); // errata 2: not 2n/(r−l)
+  for (const s of ['modeling', 'viewing', 'projection', 'division', 'viewport']) await expect(app.locator(`.stage[data-stage="${s}"] .explain`)).not.toBeEmpty();
+  await shot(app.locator('.strip-panel'), 'stage-cards');
+});
+
+test('when KaTeX cannot load, the symbolic forms stay as plain text', async ({ page }) => {
+  await page.route('**/katex-*.js', (r) => r.abort());
+  await page.goto('/');
+  await page.waitForFunction(() => typeof window.pipeline?.getState === 'function');
+  await page.waitForTimeout(1500);
+  const sym = page.locator('.stage[data-stage="projection"] .symbolic');
+  const text = ((await sym.textContent()) ?? '').replace(/\s+/g, ' ');
+  expect(text).toBe('M_projection = [ d/a 0 0 0 ; 0 d 0 0 ; 0 0 (n+f)/(n−f) 2nf/(n−f) ; 0 0 −1 0 ]');
+  await expect(sym).not.toHaveClass(/typeset/);
+});

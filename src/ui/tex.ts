@@ -1,0 +1,32 @@
+/**
+ * Formulas typeset by KaTeX, loaded after the first frame (its own chunk, so
+ * the first frame does not wait for it). Until it is there — or if it fails
+ * to load — each formula shows as readable plain text.
+ */
+type Katex = typeof import('katex').default;
+
+let katex: Promise<Katex | null> | null = null;
+
+function load(): Promise<Katex | null> {
+  katex ??= new Promise<void>((resolve) => (typeof requestIdleCallback === 'function' ? requestIdleCallback(() => resolve(), { timeout: 800 }) : setTimeout(resolve, 200)))
+    .then(() => Promise.all([import('katex'), import('katex/dist/katex.min.css')]))
+    .then(([m]) => m.default)
+    .catch(() => null);
+  return katex;
+}
+
+/** Show `tex` in `el`, typeset when KaTeX is loaded; `plain` meanwhile and as the fallback. */
+export function renderTex(el: HTMLElement, tex: string, plain: string): void {
+  el.dataset.tex = tex;
+  el.textContent = plain;
+  el.setAttribute('aria-label', plain);
+  void load().then((k) => {
+    if (!k || el.dataset.tex !== tex) return;
+    try {
+      k.render(tex, el, { throwOnError: true, displayMode: true, output: 'htmlAndMathml' });
+      el.classList.add('typeset');
+    } catch {
+      el.textContent = plain;
+    }
+  });
+}
