@@ -11,6 +11,7 @@ import { createToolbar } from './ui/toolbar';
 import { createComposites } from './ui/composites';
 import { createWorkedArithmetic } from './ui/worked';
 import { createDepthPlot } from './ui/depthPlot';
+import { createTour } from './ui/tour';
 import { h } from './ui/dom';
 import { effect } from '@preact/signals-core';
 import { createVisualizer } from './render/visualizer';
@@ -33,6 +34,10 @@ effect(() => {
   modelSelect.value = store.doc.value.model;
 });
 
+const tour = createTour(app);
+const tourButton = h('button', { type: 'button', class: 'tour-start' }, 'Guided tour');
+tourButton.addEventListener('click', () => tour.open(0));
+
 app.append(
   h(
     'header',
@@ -40,8 +45,10 @@ app.append(
     h('h1', {}, 'The transformation pipeline'),
     h('p', { class: 'tagline' }, 'One model in all six spaces, from object coordinates to pixels.'),
     h('label', { class: 'model-picker' }, 'Model ', modelSelect),
+    tourButton,
     createToolbar(store),
   ),
+  tour.element,
   h('main', { class: 'layout' }, layout.element, h('aside', { class: 'side' }, createProbeTable(store), createWorkedArithmetic(store), createDepthPlot(store))),
   h('section', { class: 'strip-panel', 'aria-label': 'The pipeline, stage by stage' }, createStrip(store), createComposites(store)),
 );

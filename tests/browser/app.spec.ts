@@ -350,3 +350,31 @@ test('when KaTeX cannot load, the symbolic forms stay as plain text', async ({ p
   expect(text).toBe('M_projection = [ d/a 0 0 0 ; 0 d 0 0 ; 0 0 (n+f)/(n−f) 2nf/(n−f) ; 0 0 −1 0 ]');
   await expect(sym).not.toHaveClass(/typeset/);
 });
+
+test('the guided tour: steps by button and arrow keys, each with its own link, focusing its views and stage', async ({ app }) => {
+  await app.getByRole('button', { name: 'Guided tour' }).click();
+  const tour = app.locator('section.tour');
+  await expect(tour).toBeVisible();
+  await expect(tour.locator('h2')).toHaveText('How a point becomes a pixel');
+  expect(new URL(app.url()).hash).toBe('#tour=0');
+  await tour.getByRole('button', { name: 'Next →' }).click();
+  await expect(tour.locator('h2')).toHaveText(/Modeling/);
+  await expect(app.locator('.view[data-space="world"]')).toHaveClass(/tour-focus/);
+  await expect(app.locator('.view[data-space="clip"]')).not.toHaveClass(/tour-focus/);
+  await expect(app.locator('.stage[data-stage="modeling"]')).toHaveClass(/tour-focus/);
+  await app.locator('body').click({ position: { x: 5, y: 5 } });
+  await app.keyboard.press('ArrowRight');
+  await app.keyboard.press('ArrowRight');
+  await expect(tour.locator('h2')).toHaveText(/Projection/);
+  expect(new URL(app.url()).hash).toBe('#tour=3');
+  await app.keyboard.press('ArrowLeft');
+  await expect(tour.locator('h2')).toHaveText(/Viewing/);
+  await shot(app, 'tour-step-2');
+  // A link to a step opens the tour there.
+  await app.goto('/#tour=4');
+  await expect(app.locator('section.tour h2')).toHaveText(/Perspective division/);
+  await expect(app.locator('.stage[data-stage="division"]')).toHaveClass(/tour-focus/);
+  await app.locator('section.tour').getByRole('button', { name: 'Close the tour' }).click();
+  await expect(app.locator('section.tour')).toBeHidden();
+  expect(new URL(app.url()).hash).toBe('');
+});
