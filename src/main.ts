@@ -12,6 +12,7 @@ import { createComposites } from './ui/composites';
 import { createWorkedArithmetic } from './ui/worked';
 import { createDepthPlot } from './ui/depthPlot';
 import { createTour } from './ui/tour';
+import { createMistakes } from './ui/mistakes';
 import { h } from './ui/dom';
 import { effect } from '@preact/signals-core';
 import { createVisualizer } from './render/visualizer';
@@ -50,7 +51,7 @@ app.append(
   ),
   tour.element,
   h('main', { class: 'layout' }, layout.element, h('aside', { class: 'side' }, createProbeTable(store), createWorkedArithmetic(store), createDepthPlot(store))),
-  h('section', { class: 'strip-panel', 'aria-label': 'The pipeline, stage by stage' }, createStrip(store), createComposites(store)),
+  h('section', { class: 'strip-panel', 'aria-label': 'The pipeline, stage by stage' }, createStrip(store), createComposites(store), createMistakes(store)),
 );
 
 // The views need WebGL; without it, the tables and the strip still work.

@@ -378,3 +378,32 @@ test('the guided tour: steps by button and arrow keys, each with its own link, f
   await expect(app.locator('section.tour')).toBeHidden();
   expect(new URL(app.url()).hash).toBe('');
 });
+
+test('common mistakes: each erratum has a live demonstration, undone in one step', async ({ app }) => {
+  const panel = app.locator('details.mistakes');
+  await panel.locator('summary').click();
+  await expect(panel.locator('li')).toHaveCount(5);
+  const screenBefore = await shot(view(app, 'screen'), 'mistake-before');
+  // 1: a in place of d — (2,2) of M_projection becomes a = 1.5 and the image stretches.
+  await panel.locator('button[data-mistake="1"]').click();
+  await settle(app);
+  expect((await app.evaluate(() => window.pipeline.matrices())).projection[1][1]).toBeCloseTo(1.5, 12);
+  expect((await shot(view(app, 'screen'), 'mistake-1')).equals(screenBefore)).toBe(false);
+  await app.keyboard.press('Control+z');
+  await settle(app);
+  expect((await app.evaluate(() => window.pipeline.matrices())).projection[1][1]).toBeCloseTo(1 / Math.tan((40 * Math.PI) / 360), 9);
+  // 3: the array of terms, whose row sums are the probe's world coordinates.
+  await panel.locator('button[data-mistake="3"]').click();
+  const sums = (await panel.locator('li[data-mistake="3"] td.sum').allTextContents()).map((t) => parseShown(t.replace('Σ = ', '')));
+  const world = (await app.evaluate(() => window.pipeline.probe())).world;
+  sums.forEach((v, i) => expect(Math.abs(v - world[i]!)).toBeLessThan(6e-5));
+  // 4: the viewport applied to clip coordinates lands elsewhere (hand: S · (x, y, z, 1) of the clip point).
+  await panel.locator('button[data-mistake="4"]').click();
+  const p = await app.evaluate(() => window.pipeline.probe());
+  const wrongX = 300 * p.clip[0]! + 300;
+  await expect(panel.locator('li[data-mistake="4"] .mistake-out')).toContainText(`(${Number(wrongX.toFixed(2))}`.replace('-', '−'));
+  // 5: the half-angle reading opens the frustum to 2θ = 80°.
+  await panel.locator('button[data-mistake="5"]').click();
+  expect((await app.evaluate(() => window.pipeline.getState())).projection.perspective.fovyDeg).toBeCloseTo(80, 9);
+  await shot(panel, 'mistakes');
+});
