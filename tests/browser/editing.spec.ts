@@ -130,6 +130,7 @@ test('undo and redo by keys and buttons; a slider drag is one step; reset', asyn
 
   // Drag the θ_fovy slider: many previews, one undo step.
   const slider = app.locator('[data-field="projection-perspective-fovyDeg"] input[type=range]');
+  await slider.scrollIntoViewIfNeeded();
   const b = (await slider.boundingBox())!;
   await app.mouse.move(b.x + b.width * 0.2, b.y + b.height / 2);
   await app.mouse.down();
