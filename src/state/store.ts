@@ -33,6 +33,8 @@ export interface Store {
   readonly morph: Signal<number>;
   /** Session state: show the wrong order, dividing by w before clipping (the NDC view wraps around). */
   readonly divideFirst: Signal<boolean>;
+  /** Session state: the checkerboard floor in the camera's image, and how its varyings are interpolated. */
+  readonly checker: Signal<'off' | 'correct' | 'affine'>;
   /** The model clipped in clip space (CPU, small models only; null for large ones). */
   readonly clipped: ReadonlySignal<ClippedMesh | null>;
   /** [canUndo, canRedo], for the buttons. */
@@ -113,6 +115,7 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
     doc,
     morph: signal(0),
     divideFirst: signal(false),
+    checker: signal<'off' | 'correct' | 'affine'>('off'),
     clipped,
     model,
     pipeline,

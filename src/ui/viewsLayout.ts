@@ -105,6 +105,34 @@ function clippingNote(store: Store): HTMLElement {
   return box;
 }
 
+/** The checkerboard floor of the screen view: off, perspective-correct, or affine (the wrong interpolation). */
+function checkerControl(store: Store): HTMLElement {
+  const select = h(
+    'select',
+    { id: 'checker-mode', 'aria-label': 'Checkerboard floor and its interpolation' },
+    h('option', { value: 'off' }, 'no floor'),
+    h('option', { value: 'correct' }, 'floor: perspective-correct'),
+    h('option', { value: 'affine' }, 'floor: affine (wrong)'),
+  );
+  select.addEventListener('change', () => (store.checker.value = select.value as 'off'));
+  const note = h('p', { class: 'checker-note' });
+  effect(() => {
+    const m = store.checker.value;
+    select.value = m;
+    setText(
+      note,
+      m === 'correct'
+        ? 'Every varying is divided too: the GPU interpolates u/w and 1/w and divides, so the checks shrink with distance.'
+        : m === 'affine'
+          ? 'Affine: u interpolated straight across the screen, without the division by w. The checks bend where the two triangles meet.'
+          : '',
+    );
+  });
+  const box = h('div', { class: 'checker' }, select, note);
+  box.addEventListener('pointerdown', (e) => e.stopPropagation());
+  return box;
+}
+
 /** Move / rotate / scale for the model's gizmo in the world view (keys W, E, R while the view has focus). */
 function gizmoButtons(view: HTMLElement): HTMLElement {
   const modes = [
@@ -147,6 +175,7 @@ export function createViewsLayout(store: Store): ViewsLayout {
     if (s === 'world') el.append(gizmoButtons(el));
     if (s === 'clip') el.append(morphControl(store));
     if (s === 'ndc') el.append(clippingNote(store));
+    if (s === 'screen') el.append(checkerControl(store));
     if (s === 'clip') {
       wLegend = h('span', { class: 'w-range' });
       el.append(h('div', { class: 'w-legend', 'aria-label': 'Colour shows w' }, h('span', {}, 'w:'), h('span', { class: 'w-ramp' }), wLegend));

@@ -407,3 +407,20 @@ test('common mistakes: each erratum has a live demonstration, undone in one step
   expect((await app.evaluate(() => window.pipeline.getState())).projection.perspective.fovyDeg).toBeCloseTo(80, 9);
   await shot(panel, 'mistakes');
 });
+
+test('perspective-correct interpolation: a checkerboard floor in the camera image, correct or affine', async ({ app }) => {
+  const screen = view(app, 'screen');
+  const DARK = '#292e38'; // the dark checks, (0.16, 0.18, 0.22)
+  expect((await findColor(app, await shot(screen, 'checker-off'), DARK, 12)).count).toBeLessThan(300); // only a few text pixels come close
+  await screen.locator('#checker-mode').selectOption('correct');
+  await settle(app);
+  const correct = await shot(screen, 'checker-correct');
+  expect((await findColor(app, correct, DARK, 12)).count).toBeGreaterThan(2000);
+  await expect(screen.locator('.checker-note')).toContainText('Every varying is divided too');
+  await screen.locator('#checker-mode').selectOption('affine');
+  await settle(app);
+  const affine = await shot(screen, 'checker-affine');
+  expect(affine.equals(correct)).toBe(false);
+  expect((await findColor(app, affine, DARK, 12)).count).toBeGreaterThan(2000);
+  await expect(screen.locator('.checker-note')).toContainText('Affine');
+});

@@ -23,7 +23,8 @@ import type { Pipeline, Trace } from '../../core/pipeline';
 import { glClipFromClip } from '../../core/projection';
 import { LINE_COLOR, label, setLabel, type P3 } from '../primitives';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
-import { SpaceView, type ViewContext } from './spaceView';
+import { SpaceView, toThree, type ViewContext } from './spaceView';
+import { createCheckerFloor } from '../checkerFloor';
 
 /** Longest side of the image target; larger viewports are sampled down. */
 const MAX_TARGET = 2048;
@@ -53,12 +54,14 @@ export class ScreenView extends SpaceView {
   private readonly xName = label('x (px)', 'axis axis-x');
   private readonly yName = label('y (px)', 'axis axis-y');
   private imageDirty = true;
+  /** The checkerboard floor in the camera's image (perspective-correct or affine interpolation). */
+  private readonly floor = createCheckerFloor();
   private window: [number, number] = [1, 1];
 
   constructor(element: HTMLElement, onChange: () => void) {
     super('screen', element, new OrthographicCamera(-1, 1, 1, -1, 0.1, 1000), 'image', onChange);
     this.scene.remove(this.mesh);
-    this.imageScene.add(this.mesh);
+    this.imageScene.add(this.mesh, this.floor);
     this.content.add(this.image, this.origin, this.xName, this.yName);
     this.controls.enableRotate = false;
     this.controls.screenSpacePanning = true;
@@ -88,6 +91,9 @@ export class ScreenView extends SpaceView {
     const k = Math.min(1, MAX_TARGET / Math.max(w, h));
     this.target.setSize(Math.max(1, Math.round(w * k)), Math.max(1, Math.round(h * k)));
     this.imageDirty = true;
+    this.floor.visible = ctx.checker !== 'off';
+    this.floor.material.uniforms.affine!.value = ctx.checker === 'affine' ? 1 : 0;
+    toThree(multiply(glClipFromClip(ctx.pipeline.depth), ctx.pipeline.clipFromWorld), this.floor.material.uniforms.glClipFromWorld!.value);
     this.updateTicks(W, H);
     this.frameWindow();
   }
@@ -178,6 +184,8 @@ export class ScreenView extends SpaceView {
     super.dispose();
     this.target.dispose();
     this.image.geometry.dispose();
+    this.floor.geometry.dispose();
+    this.floor.material.dispose();
     this.image.material.dispose();
   }
 }

@@ -22,6 +22,7 @@ import type { Mat4 } from '../../core/mat4';
 import { vertexCount, vertexOf, type Model } from '../../core/models';
 import { trace, type Pipeline, type PipelineParams, type Trace } from '../../core/pipeline';
 import type { ClippedMesh } from '../../core/clipMesh';
+import type { CheckerMode } from '../checkerFloor';
 import type { Space } from '../../core/spaces';
 import { createModelMaterial, type ModelMaterial, type ModelMode } from '../modelMaterial';
 import { LineSet, label, setLabel, type P3 } from '../primitives';
@@ -39,6 +40,8 @@ export interface ViewContext {
   clipped: ClippedMesh | null;
   /** Show the wrong order: divide by w before clipping. */
   divideFirst: boolean;
+  /** The checkerboard floor in the camera's image. */
+  checker: CheckerMode;
   /** Traces of every vertex, for numbered models only (else empty). */
   vertexTraces: Trace[];
 }
