@@ -35,6 +35,8 @@ export interface Store {
   readonly divideFirst: Signal<boolean>;
   /** Session state: the checkerboard floor in the camera's image, and how its varyings are interpolated. */
   readonly checker: Signal<'off' | 'correct' | 'affine'>;
+  /** Session state: the z-fighting demonstration in the camera's image. */
+  readonly zFight: Signal<boolean>;
   /** The model clipped in clip space (CPU, small models only; null for large ones). */
   readonly clipped: ReadonlySignal<ClippedMesh | null>;
   /** [canUndo, canRedo], for the buttons. */
@@ -116,6 +118,7 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
     morph: signal(0),
     divideFirst: signal(false),
     checker: signal<'off' | 'correct' | 'affine'>('off'),
+    zFight: signal(false),
     clipped,
     model,
     pipeline,

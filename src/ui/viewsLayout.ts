@@ -7,6 +7,7 @@ import { effect } from '@preact/signals-core';
 import { SPACES, SPACE_INFO, type Space } from '../core/spaces';
 import { clipWRange } from '../core/volume';
 import { morphToNdc } from '../core/division';
+import { ZFIGHT_SEPARATION, depthResolution, viewDepthExtent } from '../core/depth';
 import type { Store } from '../state/store';
 import { h, setText } from './dom';
 import { formatNumber } from './format';
@@ -128,7 +129,25 @@ function checkerControl(store: Store): HTMLElement {
           : '',
     );
   });
-  const box = h('div', { class: 'checker' }, select, note);
+  const zf = h('input', { type: 'checkbox', id: 'zfight' });
+  zf.addEventListener('change', () => (store.zFight.value = zf.checked));
+  const zNote = h('p', { class: 'checker-note' });
+  effect(() => {
+    zf.checked = store.zFight.value;
+    const pl = store.pipeline.value;
+    // Compare the 24-bit buffer's Δz with the surfaces' separation where they are nearest (60 % down the volume).
+    const [n, f] = viewDepthExtent(pl);
+    const d = n + 0.6 * (f - n);
+    const dz = depthResolution(pl, -d, 24);
+    const gap = ZFIGHT_SEPARATION * d;
+    setText(
+      zNote,
+      store.zFight.value
+        ? `Two surfaces ${formatNumber(gap, 6)} apart at distance ${formatNumber(d, 3)}; a 24-bit depth buffer resolves Δz = ${dz.toExponential(1).replace('-', '−')} there: ${dz > gap ? 'too coarse, they fight. Make n larger.' : 'fine enough, they stay apart. Make n small (0.01) and watch them fight.'}`
+        : '',
+    );
+  });
+  const box = h('div', { class: 'checker' }, select, note, h('label', { class: 'check' }, zf, ' z-fighting demo'), zNote);
   box.addEventListener('pointerdown', (e) => e.stopPropagation());
   return box;
 }

@@ -424,3 +424,19 @@ test('perspective-correct interpolation: a checkerboard floor in the camera imag
   expect((await findColor(app, affine, DARK, 12)).count).toBeGreaterThan(2000);
   await expect(screen.locator('.checker-note')).toContainText('Affine');
 });
+
+test('z-fighting: two surfaces a hair apart fight when n is small, and stop as n grows', async ({ app }) => {
+  const screen = view(app, 'screen');
+  const FRONT = '#f59e0b', BACK = '#7c3aed';
+  await screen.locator('#zfight').check();
+  await settle(app);
+  const clean = await shot(screen, 'zfight-n-1.5');
+  expect((await findColor(app, clean, FRONT, 20)).count).toBeGreaterThan(2000);
+  expect((await findColor(app, clean, BACK, 20)).count).toBeLessThan(50);
+  await expect(screen.locator('.checker-note').last()).toContainText('they stay apart');
+  await app.evaluate(() => window.pipeline.setState({ projection: { perspective: { near: 0.01 } } }));
+  await settle(app);
+  const fighting = await shot(screen, 'zfight-n-0.01');
+  expect((await findColor(app, fighting, BACK, 20)).count).toBeGreaterThan(1000);
+  await expect(screen.locator('.checker-note').last()).toContainText('they fight');
+});

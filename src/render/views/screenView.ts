@@ -25,6 +25,8 @@ import { LINE_COLOR, label, setLabel, type P3 } from '../primitives';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import { SpaceView, toThree, type ViewContext } from './spaceView';
 import { createCheckerFloor } from '../checkerFloor';
+import { ZFightDemo } from '../zFight';
+import { unprojectedCorners } from '../../core/volume';
 
 /** Longest side of the image target; larger viewports are sampled down. */
 const MAX_TARGET = 2048;
@@ -56,12 +58,14 @@ export class ScreenView extends SpaceView {
   private imageDirty = true;
   /** The checkerboard floor in the camera's image (perspective-correct or affine interpolation). */
   private readonly floor = createCheckerFloor();
+  /** Two surfaces a hair apart, far away: z-fighting when n is small. */
+  private readonly zFight = new ZFightDemo();
   private window: [number, number] = [1, 1];
 
   constructor(element: HTMLElement, onChange: () => void) {
     super('screen', element, new OrthographicCamera(-1, 1, 1, -1, 0.1, 1000), 'image', onChange);
     this.scene.remove(this.mesh);
-    this.imageScene.add(this.mesh, this.floor);
+    this.imageScene.add(this.mesh, this.floor, this.zFight);
     this.content.add(this.image, this.origin, this.xName, this.yName);
     this.controls.enableRotate = false;
     this.controls.screenSpacePanning = true;
@@ -94,6 +98,11 @@ export class ScreenView extends SpaceView {
     this.floor.visible = ctx.checker !== 'off';
     this.floor.material.uniforms.affine!.value = ctx.checker === 'affine' ? 1 : 0;
     toThree(multiply(glClipFromClip(ctx.pipeline.depth), ctx.pipeline.clipFromWorld), this.floor.material.uniforms.glClipFromWorld!.value);
+    this.zFight.visible = ctx.zFight;
+    if (ctx.zFight) {
+      const p = ctx.pipeline;
+      this.zFight.update(unprojectedCorners(p.viewFromClip, p.depth.range), toThree(multiply(glClipFromClip(p.depth), p.clipFromView)));
+    }
     this.updateTicks(W, H);
     this.frameWindow();
   }
@@ -184,6 +193,7 @@ export class ScreenView extends SpaceView {
     super.dispose();
     this.target.dispose();
     this.image.geometry.dispose();
+    this.zFight.dispose();
     this.floor.geometry.dispose();
     this.floor.material.dispose();
     this.image.material.dispose();

@@ -42,6 +42,8 @@ export interface ViewContext {
   divideFirst: boolean;
   /** The checkerboard floor in the camera's image. */
   checker: CheckerMode;
+  /** The z-fighting demonstration in the camera's image. */
+  zFight: boolean;
   /** Traces of every vertex, for numbered models only (else empty). */
   vertexTraces: Trace[];
 }
