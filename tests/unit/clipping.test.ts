@@ -63,10 +63,12 @@ describe('homogeneous clipping (Sutherland–Hodgman)', () => {
   it('property: the clipped polygon lies in the triangle’s plane (in homogeneous space: det[v0 v1 v2 v] = 0, gl-matrix)', () => {
     fc.assert(
       fc.property(tri, (t) => {
-        const scale = Math.max(...t.flat().map(Math.abs), 1);
+        const norm = (v: readonly number[]) => Math.hypot(...v);
         for (const v of clipPolygon(t, 'NO')) {
-          const m = mat4.fromValues(...t[0], ...t[1], ...t[2], ...v.clip);
-          expect(Math.abs(mat4.determinant(m))).toBeLessThan(1e-8 * scale ** 4);
+          // Float64 (gl-matrix's default is Float32); |det| is bounded by the product of the lengths (Hadamard).
+          const m = mat4.set(new Float64Array(16), ...t[0], ...t[1], ...t[2], ...v.clip);
+          const scale = Math.max(...t.flat().map(Math.abs), ...v.clip.map(Math.abs));
+          expect(Math.abs(mat4.determinant(m))).toBeLessThanOrEqual(1e-9 * norm(t[0]) * norm(t[1]) * norm(t[2]) * norm(v.clip) + 1e-12 * scale ** 4);
         }
       }),
       { numRuns: 2000 },
