@@ -416,13 +416,13 @@ test('perspective-correct interpolation: a checkerboard floor in the camera imag
   await settle(app);
   const correct = await shot(screen, 'checker-correct');
   expect((await findColor(app, correct, DARK, 12)).count).toBeGreaterThan(2000);
-  await expect(screen.locator('.checker-note')).toContainText('Every varying is divided too');
+  await expect(screen.locator('.checker-note').first()).toContainText('Every varying is divided too');
   await screen.locator('#checker-mode').selectOption('affine');
   await settle(app);
   const affine = await shot(screen, 'checker-affine');
   expect(affine.equals(correct)).toBe(false);
   expect((await findColor(app, affine, DARK, 12)).count).toBeGreaterThan(2000);
-  await expect(screen.locator('.checker-note')).toContainText('Affine');
+  await expect(screen.locator('.checker-note').first()).toContainText('Affine');
 });
 
 test('z-fighting: two surfaces a hair apart fight when n is small, and stop as n grows', async ({ app }) => {
