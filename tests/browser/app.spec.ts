@@ -374,6 +374,23 @@ test('the guided tour: steps by button and arrow keys, each with its own link, f
   await app.goto('/#tour=4');
   await expect(app.locator('section.tour h2')).toHaveText(/Perspective division/);
   await expect(app.locator('.stage[data-stage="division"]')).toHaveClass(/tour-focus/);
+  // Every step: its link, its title, its views and its stage card.
+  const steps = [
+    [/How a point becomes a pixel/, ['object', 'screen'], null],
+    [/Modeling/, ['object', 'world'], 'modeling'],
+    [/Viewing/, ['world', 'view'], 'viewing'],
+    [/Projection/, ['view', 'clip'], 'projection'],
+    [/Perspective division/, ['clip', 'ndc'], 'division'],
+    [/Viewport/, ['ndc', 'screen'], 'viewport'],
+  ] as const;
+  for (const [k, [title, views, stage]] of steps.entries()) {
+    await app.goto(`/#tour=${k}`);
+    await expect(app.locator('section.tour h2')).toHaveText(title);
+    await expect(app.locator('.tour-counter')).toHaveText(`Step ${k + 1} of 6`);
+    for (const v of views) await expect(app.locator(`.view[data-space="${v}"]`)).toHaveClass(/tour-focus/);
+    if (stage) await expect(app.locator(`.stage[data-stage="${stage}"]`)).toHaveClass(/tour-focus/);
+  }
+  await expect(app.locator('section.tour').getByRole('button', { name: 'Next →' })).toBeDisabled();
   await app.locator('section.tour').getByRole('button', { name: 'Close the tour' }).click();
   await expect(app.locator('section.tour')).toBeHidden();
   expect(new URL(app.url()).hash).toBe('');
