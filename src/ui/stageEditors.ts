@@ -54,20 +54,23 @@ function vectorFields(
   }));
 }
 
-/** A scalar field of one parameter object. */
-function scalar(path: [string, string], symbol: string, name: string, range: [number, number, number], unit?: string, extra: Record<string, unknown> = {}): FieldSpec {
+/** A field spec from its parts: the slider range is [min, max, step]. */
+function spec(id: string, symbol: string, name: string, range: [number, number, number], get: FieldSpec['get'], patch: FieldSpec['patch'], unit?: string): FieldSpec {
+  return { id, symbol, name, unit, min: range[0], max: range[1], step: range[2], get, patch };
+}
+
+/** A scalar field of one projection parameter set; editing it selects that kind and reattaches the matrix. */
+function scalar(path: [string, string], symbol: string, name: string, range: [number, number, number], unit?: string): FieldSpec {
   const [group, key] = path;
-  return {
-    id: `projection-${group}-${key}`,
-    name,
+  return spec(
+    `projection-${group}-${key}`,
     symbol,
+    name,
+    range,
+    (d) => (d.projection as unknown as Record<string, Record<string, number>>)[group]![key]!,
+    (v) => ({ projection: { [group]: { [key]: v }, kind: group, matrix: null } }),
     unit,
-    min: range[0],
-    max: range[1],
-    step: range[2],
-    get: (d) => (d.projection as unknown as Record<string, Record<string, number>>)[group]![key]!,
-    patch: (v) => ({ projection: { [group]: { [key]: v }, kind: group, matrix: null, ...extra } }),
-  };
+  );
 }
 
 function fieldset(legend: string, ...children: (Node | null)[]): HTMLElement {
@@ -164,17 +167,8 @@ function parameterPanel(stage: EditableStage, store: Store): HTMLElement {
       );
     }
     case 'viewport': {
-      const f = (key: 'x' | 'y' | 'width' | 'height' | 'near' | 'far', symbol: string, name: string, range: [number, number, number], unit?: string): FieldSpec => ({
-        id: `viewport-${key}`,
-        name,
-        symbol,
-        unit,
-        min: range[0],
-        max: range[1],
-        step: range[2],
-        get: (d) => d.viewport[key],
-        patch: (v) => ({ viewport: { [key]: v } }),
-      });
+      const f = (key: 'x' | 'y' | 'width' | 'height' | 'near' | 'far', symbol: string, name: string, range: [number, number, number], unit?: string): FieldSpec =>
+        spec(`viewport-${key}`, symbol, name, range, (d) => d.viewport[key], (v) => ({ viewport: { [key]: v } }), unit);
       return h(
         'div',
         {},

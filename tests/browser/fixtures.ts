@@ -60,27 +60,44 @@ export async function shot(target: Page | Locator, name: string): Promise<Buffer
   return target.screenshot({ path: `tests/browser/screenshots/${name}.png` });
 }
 
+type Scan = { saturated: number; nonBackground: number; total: number; x: number; y: number; count: number };
+
+/** Decode a PNG in the page (no image library needed) and scan its pixels: statistics, and where a colour is. */
+async function scanPng(page: Page, png: Buffer, hex = '#000000', tol = -1): Promise<Scan> {
+  return page.evaluate(
+    async ({ b64, hex, tol }) => {
+      const bytes = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
+      const bmp = await createImageBitmap(new Blob([bytes], { type: 'image/png' }));
+      const c = new OffscreenCanvas(bmp.width, bmp.height);
+      const g = c.getContext('2d')!;
+      g.drawImage(bmp, 0, 0);
+      const d = g.getImageData(0, 0, bmp.width, bmp.height).data;
+      const want = [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16));
+      let saturated = 0, nonBackground = 0, sx = 0, sy = 0, n = 0;
+      for (let i = 0; i < d.length; i += 4) {
+        const r = d[i]!, gg = d[i + 1]!, b = d[i + 2]!;
+        if (Math.max(r, gg, b) - Math.min(r, gg, b) > 90) saturated++;
+        if (Math.abs(r - 251) + Math.abs(gg - 251) + Math.abs(b - 253) > 30) nonBackground++;
+        if (Math.abs(r - want[0]!) + Math.abs(gg - want[1]!) + Math.abs(b - want[2]!) <= tol) {
+          const p = i / 4;
+          sx += p % bmp.width;
+          sy += Math.floor(p / bmp.width);
+          n++;
+        }
+      }
+      return { saturated, nonBackground, total: d.length / 4, x: n ? sx / n : NaN, y: n ? sy / n : NaN, count: n };
+    },
+    { b64: png.toString('base64'), hex, tol },
+  );
+}
+
 /**
- * Pixel statistics of a PNG, decoded in the page (no image library needed):
- * how many pixels are strongly coloured (the model's faces, the w ramp) and
- * how many differ from the view background.
+ * Pixel statistics of a PNG: how many pixels are strongly coloured (the
+ * model's faces, the w ramp) and how many differ from the view background.
  */
 export async function pixelStats(page: Page, png: Buffer): Promise<{ saturated: number; nonBackground: number; total: number }> {
-  return page.evaluate(async (b64) => {
-    const bytes = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
-    const bmp = await createImageBitmap(new Blob([bytes], { type: 'image/png' }));
-    const c = new OffscreenCanvas(bmp.width, bmp.height);
-    const g = c.getContext('2d')!;
-    g.drawImage(bmp, 0, 0);
-    const d = g.getImageData(0, 0, bmp.width, bmp.height).data;
-    let saturated = 0, nonBackground = 0;
-    for (let i = 0; i < d.length; i += 4) {
-      const r = d[i]!, gg = d[i + 1]!, b = d[i + 2]!;
-      if (Math.max(r, gg, b) - Math.min(r, gg, b) > 90) saturated++;
-      if (Math.abs(r - 251) + Math.abs(gg - 251) + Math.abs(b - 253) > 30) nonBackground++;
-    }
-    return { saturated, nonBackground, total: d.length / 4 };
-  }, png.toString('base64'));
+  const { saturated, nonBackground, total } = await scanPng(page, png);
+  return { saturated, nonBackground, total };
 }
 
 /** Numbers as the page writes them (U+2212 minus). */
@@ -94,26 +111,6 @@ export function parseShown(s: string): number {
  * the way a person does, by looking.
  */
 export async function findColor(page: Page, png: Buffer, hex: string, tol = 24): Promise<{ x: number; y: number; count: number }> {
-  return page.evaluate(
-    async ({ b64, hex, tol }) => {
-      const bytes = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
-      const bmp = await createImageBitmap(new Blob([bytes], { type: 'image/png' }));
-      const c = new OffscreenCanvas(bmp.width, bmp.height);
-      const g = c.getContext('2d')!;
-      g.drawImage(bmp, 0, 0);
-      const d = g.getImageData(0, 0, bmp.width, bmp.height).data;
-      const want = [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16));
-      let sx = 0, sy = 0, n = 0;
-      for (let i = 0; i < d.length; i += 4) {
-        if (Math.abs(d[i]! - want[0]!) + Math.abs(d[i + 1]! - want[1]!) + Math.abs(d[i + 2]! - want[2]!) <= tol) {
-          const p = i / 4;
-          sx += p % bmp.width;
-          sy += Math.floor(p / bmp.width);
-          n++;
-        }
-      }
-      return { x: n ? sx / n : NaN, y: n ? sy / n : NaN, count: n };
-    },
-    { b64: png.toString('base64'), hex, tol },
-  );
+  const { x, y, count } = await scanPng(page, png, hex, tol);
+  return { x, y, count };
 }
