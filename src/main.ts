@@ -13,6 +13,7 @@ import { createWorkedArithmetic } from './ui/worked';
 import { createDepthPlot } from './ui/depthPlot';
 import { createTour } from './ui/tour';
 import { createMistakes } from './ui/mistakes';
+import { documentFromUrl, linkUrl, notice } from './ui/link';
 import { h } from './ui/dom';
 import { effect } from '@preact/signals-core';
 import { createVisualizer } from './render/visualizer';
@@ -23,7 +24,9 @@ declare global {
   }
 }
 
-const store = createStore();
+// The scene a link describes (the defaults where it says nothing, or nothing usable).
+const fromUrl = documentFromUrl(location.search);
+const store = createStore(fromUrl.doc);
 window.pipeline = createPipelineApi(store, SPACES);
 
 const app = document.getElementById('app')!;
@@ -47,8 +50,10 @@ app.append(
     h('p', { class: 'tagline' }, 'One model in all six spaces, from object coordinates to pixels.'),
     h('label', { class: 'model-picker' }, 'Model ', modelSelect),
     tourButton,
+    linkUrl(store),
     createToolbar(store),
   ),
+  notice(fromUrl.problems),
   tour.element,
   h('main', { class: 'layout' }, layout.element, h('aside', { class: 'side' }, createProbeTable(store), createWorkedArithmetic(store), createDepthPlot(store))),
   h('section', { class: 'strip-panel', 'aria-label': 'The pipeline, stage by stage' }, createStrip(store), createComposites(store), createMistakes(store)),

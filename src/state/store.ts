@@ -50,6 +50,12 @@ export interface Store {
   redo(): boolean;
   /** Back to the default scene (one undo step). */
   reset(): void;
+  /**
+   * Hear of every change to the document and whether it starts a new step
+   * ('push': a commit, undo, redo, reset or the first move of a gesture) or
+   * continues one ('replace': the rest of a gesture). The URL follows this.
+   */
+  onStep(fn: (kind: 'push' | 'replace') => void): () => void;
 }
 
 export function createStore(initial: DocumentState = defaultDocument()): Store {
@@ -79,7 +85,11 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
     refresh();
   }
 
+  const stepListeners = new Set<(kind: 'push' | 'replace') => void>();
+  const step = (kind: 'push' | 'replace') => stepListeners.forEach((fn) => fn(kind));
+
   function apply(next: DocumentState, preview: boolean): void {
+    const continuing = previewBase !== null;
     if (preview) {
       if (previewBase === null) previewBase = doc.peek();
     } else {
@@ -89,6 +99,7 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
     }
     doc.value = next;
     refresh();
+    step(continuing ? 'replace' : 'push');
   }
 
   function setState(patch: unknown, options: SetOptions = {}): SetResult {
@@ -127,15 +138,18 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
     setState,
     commit,
     cancel() {
-      if (previewBase !== null) doc.value = previewBase;
+      const was = previewBase;
+      if (was !== null) doc.value = was;
       previewBase = null;
       refresh();
+      if (was !== null) step('replace');
     },
     undo() {
       commit();
       const prev = history.undo(doc.peek());
       if (prev) doc.value = prev;
       refresh();
+      if (prev) step('push');
       return prev !== null;
     },
     redo() {
@@ -143,7 +157,12 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
       const next = history.redo(doc.peek());
       if (next) doc.value = next;
       refresh();
+      if (next) step('push');
       return next !== null;
+    },
+    onStep(fn) {
+      stepListeners.add(fn);
+      return () => stepListeners.delete(fn);
     },
     reset() {
       const d = defaultDocument();
