@@ -1,0 +1,10 @@
+import { defineConfig, mergeConfig } from 'vite';
+import { viteSingleFile } from 'vite-plugin-singlefile';
+import base from './vite.config';
+
+// `npm run build:single`: one self-contained HTML file (scripts, styles, KaTeX and its fonts inlined)
+// that works from file:// with no network — for lecture halls and course pages.
+export default mergeConfig(base, defineConfig({
+  plugins: [viteSingleFile()],
+  build: { outDir: 'dist-single', assetsInlineLimit: 100_000_000, chunkSizeWarningLimit: 3000 },
+}));
