@@ -14,6 +14,8 @@ import { createDepthPlot } from './ui/depthPlot';
 import { createTour } from './ui/tour';
 import { createMistakes } from './ui/mistakes';
 import { documentFromUrl, linkUrl, notice } from './ui/link';
+import { loadStoredQuery, storeQuery } from './state/storage';
+import { encodeQuery } from './state/url';
 import { h } from './ui/dom';
 import { effect } from '@preact/signals-core';
 import { createVisualizer } from './render/visualizer';
@@ -24,9 +26,23 @@ declare global {
   }
 }
 
-// The scene a link describes (the defaults where it says nothing, or nothing usable).
-const fromUrl = documentFromUrl(location.search);
+// The scene a link describes; without one, the last scene kept in this browser (the defaults where they say nothing usable).
+const storage = (() => {
+  try {
+    return window.localStorage;
+  } catch {
+    return null;
+  }
+})();
+const linkHasScene = [...new URLSearchParams(location.search).keys()].some((k) => k !== 'v');
+const kept = linkHasScene ? { query: null, unreadable: false } : loadStoredQuery(storage);
+const stored = kept.query;
+const fromUrl = documentFromUrl(stored ?? location.search);
+if (stored) fromUrl.problems.forEach((p) => (p.message = `Kept from your last visit: ${p.message}`));
+if (kept.unreadable) fromUrl.problems.push({ path: 'stored', message: 'The scene kept from your last visit could not be read (another version stored it); the default scene is shown.' });
 const store = createStore(fromUrl.doc);
+store.onStep(() => storeQuery(storage, encodeQuery(store.doc.peek())));
+if (stored) history.replaceState(null, '', `${location.pathname}${encodeQuery(store.doc.peek())}${location.hash}`);
 window.pipeline = createPipelineApi(store, SPACES);
 
 const app = document.getElementById('app')!;

@@ -71,3 +71,36 @@ test('Copy link copies the scene’s link', async ({ page, context }) => {
   const text = await page.evaluate(() => navigator.clipboard.readText().catch(() => ''));
   if (text) expect(new URL(text).searchParams.get('fovy')).toBe('55');
 });
+
+test('the last scene is kept in this browser, unless the link says otherwise; a corrupt entry is ignored with a notice', async ({ page }) => {
+  await page.goto('/');
+  await ready(page);
+  await page.evaluate(() => window.pipeline.setState({ model: 'cube', projection: { perspective: { fovyDeg: 70 } } }));
+  await page.goto('/');
+  await ready(page);
+  let s = await page.evaluate(() => window.pipeline.getState());
+  expect([s.model, s.projection.perspective.fovyDeg]).toEqual(['cube', 70]);
+  expect(new URL(page.url()).searchParams.get('fovy')).toBe('70');
+  // A link with a scene wins over what is kept.
+  await page.goto('/?fovy=30');
+  await ready(page);
+  s = await page.evaluate(() => window.pipeline.getState());
+  expect([s.model, s.projection.perspective.fovyDeg]).toEqual(['letter-f', 30]);
+  // Corrupt or old stored state: ignored, with a notice.
+  await page.evaluate(() => localStorage.setItem('pipeline-visualizer:scene', '?v=1&fovy=oops&zzz=1'));
+  await page.goto('/');
+  await ready(page);
+  await expect(page.locator('.notice li[data-param="fovy"]')).toContainText('Kept from your last visit');
+  expect(await page.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg)).toBe(40);
+  await page.evaluate(() => localStorage.setItem('pipeline-visualizer:scene', '{"not": "a query"}'));
+  await page.goto('/');
+  await ready(page);
+  expect(await page.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg)).toBe(40);
+  await expect(page.locator('.notice li[data-param="stored"]')).toContainText('could not be read');
+  // Reset goes back to the defaults, and that is what is kept.
+  await page.evaluate(() => window.pipeline.setState({ probe: 2 }));
+  await page.getByRole('button', { name: 'Reset scene' }).click();
+  await page.goto('/');
+  await ready(page);
+  expect(await page.evaluate(() => window.pipeline.getState().probe)).toBe(7);
+});
