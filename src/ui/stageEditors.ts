@@ -16,6 +16,7 @@ import { h, setText } from './dom';
 import { formatNumber } from './format';
 import { createMatrixEditor } from './matrixEditor';
 import { createNumberField, type FieldSpec } from './numberField';
+import { exportMatrix, type ExportFormat } from '../core/export';
 
 type Doc = DocumentState;
 
@@ -242,6 +243,20 @@ export function createStageEditor(stage: EditableStage, store: Store): StageEdit
     if (!store.setState(toParametric(d, stage)).ok) store.setState({ [stage]: { matrix: null } });
   });
   const params = parameterPanel(stage, store);
+  // Copy the matrix out: GLSL (column-major, as mat4 takes it), a gl-matrix / three.js array, LaTeX, plain rows.
+  const format = h('select', { 'aria-label': `Format to copy ${spec.name} in`, class: 'copy-format' }, h('option', { value: 'glsl' }, 'GLSL mat4'), h('option', { value: 'array' }, 'gl-matrix / three.js array'), h('option', { value: 'latex' }, 'LaTeX bmatrix'), h('option', { value: 'rows' }, 'plain rows'));
+  const copy = h('button', { type: 'button', class: 'copy-matrix' }, 'Copy');
+  const copied = h('output', { class: 'copy-status' });
+  copy.addEventListener('click', async () => {
+    const text = exportMatrix(spec.of(store.pipeline.peek()), format.value as ExportFormat);
+    try {
+      await navigator.clipboard.writeText(text);
+      setText(copied, 'Copied.');
+    } catch {
+      setText(copied, text);
+    }
+  });
+  const exporter = h('div', { class: 'matrix-export' }, format, copy, copied);
   const details = h('details', { class: 'params', open: true }, h('summary', {}, 'Parameters'), params);
 
   effect(() => {
@@ -255,6 +270,6 @@ export function createStageEditor(stage: EditableStage, store: Store): StageEdit
     params.classList.toggle('is-detached', typed);
     if (typed) setText(detachedText, `Parameters detached: the matrix is used as typed, because ${DETACH_WHY[stage as 'modeling']}.`);
   });
-  return { matrix: h('div', {}, editor.element, kind, detached), details };
+  return { matrix: h('div', {}, editor.element, kind, detached, exporter), details };
 }
 

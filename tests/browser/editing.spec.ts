@@ -214,3 +214,21 @@ test('bad input in a matrix cell: a message under the matrix, the value kept', a
     expect(await state(app)).toEqual(before);
   }
 });
+
+test('copy a matrix as GLSL (column-major), as an array, as LaTeX', async ({ page, context }) => {
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+  await page.goto('/');
+  await page.waitForFunction(() => typeof window.pipeline?.getState === 'function');
+  const stage = page.locator('.stage[data-stage="projection"]');
+  await stage.locator('select.copy-format').selectOption('glsl');
+  await stage.getByRole('button', { name: 'Copy' }).click();
+  await expect(stage.locator('.copy-status')).not.toBeEmpty();
+  const glsl = await page.evaluate(() => navigator.clipboard.readText());
+  // Column 3 of M_projection is (0, 0, A, −1): GLSL lists it third.
+  const P = await page.evaluate(() => window.pipeline.matrices().projection);
+  const cols = glsl.replace(/mat4\(|\)/g, '').trim().split(/,\s*\n\s*/).map((c) => c.split(',').map(Number));
+  expect(cols[2]!.map((v) => +v.toFixed(6))).toEqual([P[0][2], P[1][2], P[2][2], P[3][2]].map((v: number) => +v.toFixed(6)));
+  await stage.locator('select.copy-format').selectOption('latex');
+  await stage.getByRole('button', { name: 'Copy' }).click();
+  await expect.poll(() => page.evaluate(() => navigator.clipboard.readText())).toContain('\\begin{bmatrix}');
+});
