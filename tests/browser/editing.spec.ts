@@ -222,7 +222,7 @@ test('copy a matrix as GLSL (column-major), as an array, as LaTeX', async ({ pag
   const stage = page.locator('.stage[data-stage="projection"]');
   await stage.locator('select.copy-format').selectOption('glsl');
   await stage.getByRole('button', { name: 'Copy' }).click();
-  await expect(stage.locator('.copy-status')).not.toBeEmpty();
+  await expect(stage.locator('.matrix-export .copy-status')).not.toBeEmpty();
   const glsl = await page.evaluate(() => navigator.clipboard.readText());
   // Column 3 of M_projection is (0, 0, A, −1): GLSL lists it third.
   const P = await page.evaluate(() => window.pipeline.matrices().projection);

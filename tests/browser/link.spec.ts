@@ -67,7 +67,7 @@ test('Copy link copies the scene’s link', async ({ page, context }) => {
   await page.goto('/?fovy=55');
   await ready(page);
   await page.getByRole('button', { name: 'Copy link' }).click();
-  await expect(page.locator('.copy-status')).toHaveText(/Link copied|Copy this link/);
+  await expect(page.locator('.copy-link .copy-status')).toHaveText(/Link copied|Copy this link/);
   const text = await page.evaluate(() => navigator.clipboard.readText().catch(() => ''));
   if (text) expect(new URL(text).searchParams.get('fovy')).toBe('55');
 });
