@@ -14,6 +14,7 @@ import { createDepthPlot } from './ui/depthPlot';
 import { createTour } from './ui/tour';
 import { createMistakes } from './ui/mistakes';
 import { documentFromUrl, linkUrl, notice } from './ui/link';
+import { createPresenterKeys } from './ui/presenter';
 import { loadStoredQuery, storeQuery } from './state/storage';
 import { encodeQuery } from './state/url';
 import { h } from './ui/dom';
@@ -70,6 +71,7 @@ app.append(
     createToolbar(store),
   ),
   notice(fromUrl.problems),
+  createPresenterKeys(document.documentElement, layout.grid, () => layout.elements.clip.querySelector<HTMLButtonElement>('.morph-play')?.click()),
   tour.element,
   h('main', { class: 'layout' }, layout.element, h('aside', { class: 'side' }, createProbeTable(store), createWorkedArithmetic(store), createDepthPlot(store))),
   h('section', { class: 'strip-panel', 'aria-label': 'The pipeline, stage by stage' }, createStrip(store), createComposites(store), createMistakes(store)),

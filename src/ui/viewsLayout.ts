@@ -176,6 +176,8 @@ function gizmoButtons(view: HTMLElement): HTMLElement {
 
 export interface ViewsLayout {
   readonly element: HTMLElement;
+  /** The grid of the six views (presenter keys show one of them full size). */
+  readonly grid: HTMLElement;
   readonly canvas: HTMLCanvasElement;
   readonly elements: Record<Space, HTMLElement>;
 }
@@ -209,5 +211,5 @@ export function createViewsLayout(store: Store): ViewsLayout {
     if (wLegend) setText(wLegend, hi - lo < 1e-9 ? `${formatNumber(lo)} everywhere (orthographic)` : `${formatNumber(lo)} (near) → ${formatNumber(hi)} (far)`);
   });
   const element = h('div', { class: 'views' }, canvas, grid);
-  return { element, canvas, elements };
+  return { element, grid, canvas, elements };
 }

@@ -457,3 +457,29 @@ test('z-fighting: two surfaces a hair apart fight when n is small, and stop as n
   expect((await findColor(app, fighting, BACK, 20)).count).toBeGreaterThan(1000);
   await expect(screen.locator('.checker-note').last()).toContainText('they fight');
 });
+
+test('presenter keys: 1–6 show one view full size and back, space plays the division, ? lists the keys', async ({ app }) => {
+  await app.locator('body').click({ position: { x: 5, y: 5 } });
+  const ndc = view(app, 'ndc');
+  const small = (await ndc.boundingBox())!;
+  await app.keyboard.press('5');
+  await settle(app);
+  await expect(view(app, 'world')).toBeHidden();
+  const big = (await ndc.boundingBox())!;
+  expect(big.width).toBeGreaterThan(small.width * 2.5);
+  const stats = await pixelStats(app, await shot(ndc, 'presenter-ndc-full'));
+  expect(stats.saturated).toBeGreaterThan(2000); // the view is drawn at its new size
+  await app.keyboard.press('5');
+  await expect(view(app, 'world')).toBeVisible();
+  await app.keyboard.press('2');
+  await expect(view(app, 'clip')).toBeHidden();
+  await app.keyboard.press('Escape');
+  await expect(view(app, 'clip')).toBeVisible();
+  await app.keyboard.press(' ');
+  await expect(view(app, 'clip').locator('.morph-value')).toHaveText('s = 1.00', { timeout: 8000 });
+  await app.keyboard.press('?');
+  await expect(app.locator('.help')).toBeVisible();
+  await expect(app.locator('.help')).toContainText('full size');
+  await app.keyboard.press('Escape');
+  await expect(app.locator('.help')).toBeHidden();
+});

@@ -1,0 +1,54 @@
+/**
+ * Presenter keys, for a lecture hall: 1–6 show one view full size (the same
+ * key again, or Escape, goes back), space plays or pauses the division
+ * morph, f toggles full screen, ? shows the list. Arrow keys step the tour
+ * (src/ui/tour.ts). Keys are ignored while typing in a field.
+ */
+import { SPACES } from '../core/spaces';
+import { h } from './dom';
+
+const KEYS: [string, string][] = [
+  ['1 – 6', 'show one view full size (object, world, view, clip, NDC, screen); again or Esc to go back'],
+  ['Space', 'play or pause the perspective division'],
+  ['← →', 'previous / next step of the guided tour'],
+  ['f', 'full screen on or off'],
+  ['Ctrl+Z, Ctrl+Shift+Z', 'undo, redo'],
+  ['W E R', 'move, rotate, scale the model (world view focused)'],
+  ['?', 'this list'],
+];
+
+export function createPresenterKeys(root: HTMLElement, grid: HTMLElement, playMorph: () => void): HTMLElement {
+  const help = h(
+    'div',
+    { class: 'help', role: 'dialog', 'aria-modal': 'false', 'aria-labelledby': 'help-title', hidden: true },
+    h('h2', { id: 'help-title' }, 'Keys'),
+    h('table', {}, ...KEYS.map(([k, what]) => h('tr', {}, h('th', {}, k), h('td', {}, what)))),
+    h('p', { class: 'note' }, 'Press ? or Esc to close.'),
+  );
+  const focusView = (space: string | null) => {
+    grid.dataset.focus = space ?? '';
+    grid.classList.toggle('one-view', space !== null);
+    for (const el of grid.querySelectorAll<HTMLElement>('.view')) el.hidden = space !== null && el.dataset.space !== space;
+  };
+  window.addEventListener('keydown', (e) => {
+    if (e.ctrlKey || e.metaKey || e.altKey) return;
+    const t = e.target as HTMLElement | null;
+    if (t && (t.tagName === 'INPUT' || t.tagName === 'SELECT' || t.tagName === 'TEXTAREA' || t.tagName === 'BUTTON' || t.isContentEditable)) return;
+    if (/^[1-6]$/.test(e.key)) {
+      const space = SPACES[Number(e.key) - 1]!;
+      focusView(grid.dataset.focus === space ? null : space);
+    } else if (e.key === 'Escape' && (grid.dataset.focus || !help.hidden)) {
+      focusView(null);
+      help.hidden = true;
+    } else if (e.key === ' ') {
+      playMorph();
+    } else if (e.key === 'f') {
+      if (document.fullscreenElement) void document.exitFullscreen().catch(() => {});
+      else void root.requestFullscreen?.().catch(() => {});
+    } else if (e.key === '?') {
+      help.hidden = !help.hidden;
+    } else return;
+    e.preventDefault();
+  });
+  return help;
+}
