@@ -81,7 +81,7 @@ export function createVisualizer({ canvas, elements, store, onPick }: Visualizer
     }
     const n = vertexCount(model);
     const vertexTraces = model.numbered ? Array.from({ length: n }, (_, i) => trace(pipeline, vertexOf(model, i))) : [];
-    const ctx = { pipeline, model, geometry: geometry as BufferGeometry, probe, target: doc.viewing.target, params: doc, clipped: store.clipped.value, divideFirst: store.divideFirst.value, checker: store.checker.value, zFight: store.zFight.value, vertexTraces };
+    const ctx = { pipeline, model, geometry: geometry as BufferGeometry, probe, params: doc, clipped: store.clipped.value, divideFirst: store.divideFirst.value, checker: store.checker.value, zFight: store.zFight.value, vertexTraces };
     for (const v of views) v.update(ctx);
     requestRender();
   });

@@ -102,6 +102,16 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
     step(continuing ? 'replace' : 'push');
   }
 
+  /** Undo or redo: end any preview, move through the history, and tell the URL it is a new step. */
+  function travel(to: (current: DocumentState) => DocumentState | null): boolean {
+    commit();
+    const next = to(doc.peek());
+    if (next) doc.value = next;
+    refresh();
+    if (next) step('push');
+    return next !== null;
+  }
+
   function setState(patch: unknown, options: SetOptions = {}): SetResult {
     try {
       if (typeof patch !== 'object' || patch === null || Array.isArray(patch)) {
@@ -144,22 +154,8 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
       refresh();
       if (was !== null) step('replace');
     },
-    undo() {
-      commit();
-      const prev = history.undo(doc.peek());
-      if (prev) doc.value = prev;
-      refresh();
-      if (prev) step('push');
-      return prev !== null;
-    },
-    redo() {
-      commit();
-      const next = history.redo(doc.peek());
-      if (next) doc.value = next;
-      refresh();
-      if (next) step('push');
-      return next !== null;
-    },
+    undo: () => travel((current) => history.undo(current)),
+    redo: () => travel((current) => history.redo(current)),
     onStep(fn) {
       stepListeners.add(fn);
       return () => stepListeners.delete(fn);

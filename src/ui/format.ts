@@ -6,8 +6,3 @@ export function formatNumber(v: number, decimals = 4): string {
   const s = Number.isInteger(r) ? String(r) : r.toFixed(decimals).replace(/0+$/, '').replace(/\.$/, '');
   return s.replace('-', '−');
 }
-
-/** A number as it reads aloud / in a readout with its sign ("−1.0513"). Parse it back with `parseShown`. */
-export function parseShown(s: string): number {
-  return Number(s.replace('−', '-'));
-}

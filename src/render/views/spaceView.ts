@@ -32,8 +32,6 @@ export interface ViewContext {
   model: Model;
   geometry: BufferGeometry;
   probe: Trace;
-  /** The look-at target in world coordinates (a parameter, not part of any matrix). */
-  target: P3;
   /** The document's parameters, for the handles that edit them. */
   params: PipelineParams;
   /** The model clipped in clip space (null for models too large to clip on the CPU). */

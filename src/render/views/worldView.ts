@@ -60,9 +60,10 @@ export class WorldView extends SpaceView {
     const corners = unprojectedCorners(p.worldFromClip, p.depth.range);
     this.lines.segments(boxSegments(corners, BOX_EDGES), LINE_COLOR);
     if (isPerspective(p)) this.lines.segments(eyePyramid(eye, corners), LINE_COLOR, 0.45);
-    this.lines.segments([eye, ctx.target], '#8a8f9c', 0.6);
+    const target = ctx.params.viewing.target;
+    this.lines.segments([eye, target], '#8a8f9c', 0.6);
     setLabel(this.eyeLabel, 'eye', eye);
-    setLabel(this.targetLabel, 'target', ctx.target);
+    setLabel(this.targetLabel, 'target', target);
     this.handles.setTargets([...volumeTargets(ctx.params, p.worldFromView, p.viewFromWorld, this.editor), ...cameraTargets(ctx.params, eye, this.editor)]);
     this.gizmo.update(ctx.params);
   }
