@@ -18,7 +18,11 @@ import { createPresenterKeys } from './ui/presenter';
 import { loadStoredQuery, storeQuery } from './state/storage';
 import { encodeQuery } from './state/url';
 import { h } from './ui/dom';
-import { effect } from '@preact/signals-core';
+import { computed, effect, signal } from '@preact/signals-core';
+import { DISPLAY_KEYS, decodeDisplay } from './state/display';
+import { applyDisplay, themePicker } from './ui/display';
+import { parseAllow, startBridge } from './api/bridge';
+import type { Space } from './core/spaces';
 import { createVisualizer } from './render/visualizer';
 
 declare global {
@@ -27,24 +31,35 @@ declare global {
   }
 }
 
+// What the link shows (embed mode, views, panels, theme) and who may drive it by message (allow).
+const shown = decodeDisplay(location.search);
+const display = signal(shown.display);
+const allow = parseAllow(new URLSearchParams(location.search).get('allow'));
+/** Link parameters that are not the document's. */
+const NOT_SCENE: readonly string[] = [...DISPLAY_KEYS, 'allow', 'bench'];
+
 // The scene a link describes; without one, the last scene kept in this browser (the defaults where they say nothing usable).
+// An embedded visualizer shows what its slide asks for: it neither reads nor keeps the last scene.
 const storage = (() => {
+  if (shown.display.embed) return null;
   try {
     return window.localStorage;
   } catch {
     return null;
   }
 })();
-const linkHasScene = [...new URLSearchParams(location.search).keys()].some((k) => k !== 'v');
+const linkHasScene = [...new URLSearchParams(location.search).keys()].some((k) => k !== 'v' && !NOT_SCENE.includes(k));
 const kept = linkHasScene ? { query: null, unreadable: false } : loadStoredQuery(storage);
 const stored = kept.query;
-const fromUrl = documentFromUrl(stored ?? location.search);
+const fromUrl = documentFromUrl(stored ?? location.search, NOT_SCENE);
+fromUrl.problems.push(...shown.problems, ...allow.problems);
 if (stored) fromUrl.problems.forEach((p) => (p.message = `Kept from your last visit: ${p.message}`));
 if (kept.unreadable) fromUrl.problems.push({ path: 'stored', message: 'The scene kept from your last visit could not be read (another version stored it); the default scene is shown.' });
 const store = createStore(fromUrl.doc);
 store.onStep(() => storeQuery(storage, encodeQuery(store.doc.peek())));
-if (stored) history.replaceState(null, '', `${location.pathname}${encodeQuery(store.doc.peek())}${location.hash}`);
-window.pipeline = createPipelineApi(store, SPACES);
+window.pipeline = createPipelineApi(store, SPACES, display);
+startBridge(window.pipeline, allow.origins);
+const focus = signal<Space | null>(null);
 
 const app = document.getElementById('app')!;
 const layout = createViewsLayout(store);
@@ -59,27 +74,47 @@ const tour = createTour(app);
 const tourButton = h('button', { type: 'button', class: 'tour-start' }, 'Guided tour');
 tourButton.addEventListener('click', () => tour.open(0));
 
-app.append(
-  h(
+const probePanel = createProbeTable(store);
+const worked = createWorkedArithmetic(store);
+const depth = createDepthPlot(store);
+const side = h('aside', { class: 'side' }, probePanel, worked, depth);
+const strip = h('section', { class: 'strip-panel', 'aria-label': 'The pipeline, stage by stage' }, createStrip(store), createComposites(store), createMistakes(store));
+const header = h(
     'header',
     { class: 'top' },
     h('h1', {}, 'The transformation pipeline'),
     h('p', { class: 'tagline' }, 'One model in all six spaces, from object coordinates to pixels.'),
     h('label', { class: 'model-picker' }, 'Model ', modelSelect),
     tourButton,
-    linkUrl(store),
+    themePicker(display),
+    linkUrl(store, display, NOT_SCENE, stored !== null),
     createToolbar(store),
-  ),
+  );
+app.append(
+  header,
   notice(fromUrl.problems),
-  createPresenterKeys(document.documentElement, layout.grid, () => layout.elements.clip.querySelector<HTMLButtonElement>('.morph-play')?.click()),
+  createPresenterKeys(document.documentElement, focus, () => layout.elements.clip.querySelector<HTMLButtonElement>('.morph-play')?.click()),
   tour.element,
-  h('main', { class: 'layout' }, layout.element, h('aside', { class: 'side' }, createProbeTable(store), createWorkedArithmetic(store), createDepthPlot(store))),
-  h('section', { class: 'strip-panel', 'aria-label': 'The pipeline, stage by stage' }, createStrip(store), createComposites(store), createMistakes(store)),
+  h('main', { class: 'layout' }, layout.element, side),
+  strip,
 );
+applyDisplay(display, focus, {
+  grid: layout.grid,
+  views: layout.elements,
+  side,
+  panels: {
+    toolbar: [header],
+    probe: [probePanel],
+    worked: [worked],
+    depth: [depth],
+    strip: [strip],
+    controls: [...layout.grid.querySelectorAll<HTMLElement>('.morph, .clip-panel, .checker, .gizmo-modes')],
+  },
+});
 
 // The views need WebGL; without it, the tables and the strip still work.
 try {
-  const vis = createVisualizer({ canvas: layout.canvas, elements: layout.elements, store, onPick: (vertex) => store.setState({ probe: vertex }) });
+  const vis = createVisualizer({ canvas: layout.canvas, elements: layout.elements, store, onPick: (vertex) => store.setState({ probe: vertex }), theme: computed(() => display.value.theme) });
   // `?bench` exposes a synchronous frame for `npm run bench` (bench/run.mjs); nothing else uses it.
   if (new URLSearchParams(location.search).has('bench')) (window as unknown as { __bench: unknown }).__bench = { frame: vis.frameNow, gl: vis.gl };
 } catch (e) {

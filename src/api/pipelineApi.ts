@@ -2,11 +2,13 @@
  * window.pipeline: the automation API for slide decks and tests. Plain JSON
  * in and out; see docs/api.md.
  */
-import { effect } from '@preact/signals-core';
+import { effect, type Signal } from '@preact/signals-core';
 import { toRows, type Rows } from '../core/mat4';
 import type { Space } from '../core/spaces';
 import type { DocumentState } from '../state/document';
 import type { SetResult, Store } from '../state/store';
+import { patchDisplay, type Display } from '../state/display';
+import { getSession, setSession, type Session } from '../state/session';
 
 export interface MatricesJson {
   /** M_object→world */
@@ -32,6 +34,9 @@ export interface ProbeJson {
 }
 
 export type ChangeListener = (state: DocumentState) => void;
+/** What `on` can listen to: the document ('change'), the display ('view'), the session ('session'). */
+export const API_EVENTS = ['change', 'view', 'session'] as const;
+export type ApiEvent = (typeof API_EVENTS)[number];
 
 export interface PipelineApi {
   readonly version: 1;
@@ -44,10 +49,25 @@ export interface PipelineApi {
   /** Redo the last undone edit; false when there is none. */
   redo(): boolean;
   probe(): ProbeJson;
+  /** What is shown: embed mode, the views and their layout, the panels, the theme. */
+  getView(): Display;
+  /** Change what is shown (views, layout, panels, theme); nothing changes if any of it is invalid. */
+  setView(patch: unknown): SetResult;
+  /** The session: the division morph, the clipping order, the floor, the z-fighting demo. */
+  getSession(): Session;
+  setSession(patch: unknown): SetResult;
   on(event: 'change', fn: ChangeListener): () => void;
+  on(event: 'view', fn: (view: Display) => void): () => void;
+  on(event: 'session', fn: (session: Session) => void): () => void;
+  on(event: ApiEvent, fn: (value: never) => void): () => void;
 }
 
-export function createPipelineApi(store: Store, spaces: readonly Space[]): PipelineApi {
+export function createPipelineApi(store: Store, spaces: readonly Space[], display: Signal<Display>): PipelineApi {
+  const read: Record<ApiEvent, () => unknown> = {
+    change: () => store.doc.value,
+    view: () => display.value,
+    session: () => getSession(store),
+  };
   return {
     version: 1,
     spaces,
@@ -71,11 +91,20 @@ export function createPipelineApi(store: Store, spaces: readonly Space[]): Pipel
         screen: t.screen ? [...t.screen] : null,
       };
     },
-    on(event, fn) {
-      if (event !== 'change' || typeof fn !== 'function') throw new TypeError("pipeline.on takes 'change' and a function");
+    getView: () => structuredClone(display.value),
+    setView(patch) {
+      const r = patchDisplay(display.peek(), patch);
+      if (!r.ok) return { ok: false, errors: r.errors.map((e) => ({ path: e.path || '(view)', message: `${e.path || 'The display setting'} ${e.message}` })) };
+      if (JSON.stringify(r.display) !== JSON.stringify(display.peek())) display.value = r.display;
+      return { ok: true };
+    },
+    getSession: () => getSession(store),
+    setSession: (patch) => setSession(store, patch),
+    on(event: ApiEvent, fn: (value: never) => void) {
+      if (!(API_EVENTS as readonly string[]).includes(event) || typeof fn !== 'function') throw new TypeError(`pipeline.on takes one of ${API_EVENTS.join(', ')} and a function`);
       let first = true;
       return effect(() => {
-        const state = store.doc.value;
+        const state = read[event]() as never;
         if (first) {
           first = false;
           return;

@@ -5,7 +5,11 @@
  */
 import { BufferAttribute, BufferGeometry, Color, Float32BufferAttribute, Group, LineBasicMaterial, LineSegments, Points, PointsMaterial, type ColorRepresentation } from 'three';
 import { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
+import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
+import { LineSegments2 } from 'three/addons/lines/LineSegments2.js';
+import { LineSegmentsGeometry } from 'three/addons/lines/LineSegmentsGeometry.js';
 import type { Model } from '../core/models';
+import { palette } from './theme';
 
 export type P3 = readonly [number, number, number];
 
@@ -13,14 +17,18 @@ export type P3 = readonly [number, number, number];
  * All the line work of one view in one draw call: segments are added with a
  * colour between `begin()` and `commit()`, whenever the pipeline changes.
  * Faint lines are mixed towards the background instead of blended, so that
- * one opaque material serves them all.
+ * one opaque material serves them all. With a palette line width above 1 px
+ * (the projector theme) the same segments are drawn as wide lines.
  */
-export class LineSet extends LineSegments<BufferGeometry, LineBasicMaterial> {
+export class LineSet extends Group {
   private points: number[] = [];
   private colors: number[] = [];
+  private readonly thin = new LineSegments(new BufferGeometry(), new LineBasicMaterial({ vertexColors: true }));
+  private wide: LineSegments2 | null = null;
   constructor(private readonly background: Color) {
-    super(new BufferGeometry(), new LineBasicMaterial({ vertexColors: true }));
-    this.frustumCulled = false;
+    super();
+    this.thin.frustumCulled = false;
+    this.add(this.thin);
   }
   begin(): this {
     this.points = [];
@@ -37,7 +45,11 @@ export class LineSet extends LineSegments<BufferGeometry, LineBasicMaterial> {
     return this;
   }
   commit(): void {
-    const g = this.geometry;
+    const width = palette.lineWidth;
+    this.thin.visible = width <= 1;
+    if (width > 1) return this.commitWide(width);
+    if (this.wide) this.disposeWide();
+    const g = this.thin.geometry;
     const pos = g.getAttribute('position') as BufferAttribute | undefined;
     const col = g.getAttribute('color') as BufferAttribute | undefined;
     if (pos && col && pos.array.length === this.points.length) {
@@ -50,13 +62,36 @@ export class LineSet extends LineSegments<BufferGeometry, LineBasicMaterial> {
     }
     // A new count: a new geometry, and the old one's GPU buffers freed.
     g.dispose();
-    this.geometry = new BufferGeometry();
-    this.geometry.setAttribute('position', new Float32BufferAttribute(this.points, 3));
-    this.geometry.setAttribute('color', new Float32BufferAttribute(this.colors, 3));
+    this.thin.geometry = new BufferGeometry();
+    this.thin.geometry.setAttribute('position', new Float32BufferAttribute(this.points, 3));
+    this.thin.geometry.setAttribute('color', new Float32BufferAttribute(this.colors, 3));
+  }
+  private commitWide(width: number): void {
+    if (!this.wide) {
+      this.wide = new LineSegments2(new LineSegmentsGeometry(), new LineMaterial({ vertexColors: true, linewidth: width }));
+      this.wide.frustumCulled = false;
+      this.add(this.wide);
+    }
+    this.wide.material.linewidth = width;
+    this.wide.geometry.dispose();
+    const g = new LineSegmentsGeometry();
+    if (this.points.length) g.setPositions(this.points).setColors(this.colors);
+    this.wide.geometry = g;
+  }
+  private disposeWide(): void {
+    this.wide!.geometry.dispose();
+    this.wide!.material.dispose();
+    this.remove(this.wide!);
+    this.wide = null;
+  }
+  /** The view's size in CSS pixels: wide lines are sized in pixels. */
+  setResolution(width: number, height: number): void {
+    this.wide?.material.resolution.set(width, height);
   }
   override dispose(): void {
-    this.geometry.dispose();
-    this.material.dispose();
+    this.thin.geometry.dispose();
+    this.thin.material.dispose();
+    if (this.wide) this.disposeWide();
   }
 }
 
@@ -81,6 +116,7 @@ export class Dots extends Points<BufferGeometry, PointsMaterial> {
     this.renderOrder = 5;
   }
   set(points: readonly P3[]): void {
+    this.material.size = palette.dotSize;
     this.geometry.dispose();
     this.geometry = new BufferGeometry();
     this.geometry.setAttribute('position', new Float32BufferAttribute(points.flatMap((p) => [p[0], p[1], p[2]]), 3));
@@ -131,11 +167,6 @@ export function modelGeometry(model: Model): BufferGeometry {
 /** The unit axes x, y, z. */
 export const UNIT: readonly [P3, P3, P3] = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
 
-/** Colours of the view furniture. */
-export const LINE_COLOR = '#3b3f4a';
-export const GRID_COLORS = { line: '#d5d9e2', axis: '#9aa3b5' } as const;
-
-export const AXIS_COLORS = ['#d62828', '#1f9d3a', '#1f4fd6'] as const;
 
 /**
  * An axes triad: three arrows from `origin` along the given directions, each
@@ -156,7 +187,7 @@ export class Triad extends Group {
       const e = dirs[(i + 1) % 3]!;
       const back = 0.12 * length, side = 0.05 * length;
       const head = (s: number): P3 => [tip[0] - d[0] * back + e[0] * side * s, tip[1] - d[1] * back + e[1] * side * s, tip[2] - d[2] * back + e[2] * side * s];
-      lines.segments([origin, tip, tip, head(1), tip, head(-1)], AXIS_COLORS[i]!);
+      lines.segments([origin, tip, tip, head(1), tip, head(-1)], palette.axes[i]!);
       const at: P3 = [origin[0] + d[0] * length * 1.14, origin[1] + d[1] * length * 1.14, origin[2] + d[2] * length * 1.14];
       setLabel(this.labels[i]!, this.labels[i]!.element.textContent ?? '', at);
     });

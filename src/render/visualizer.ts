@@ -4,7 +4,7 @@
  * changed (the pipeline, an observer camera, the layout), never in a loop.
  */
 import { BufferGeometry, WebGLRenderer } from 'three';
-import { effect } from '@preact/signals-core';
+import { effect, type ReadonlySignal } from '@preact/signals-core';
 import { vertexCount, vertexOf, type Model } from '../core/models';
 import { trace } from '../core/pipeline';
 import type { Space } from '../core/spaces';
@@ -16,7 +16,9 @@ import { EyeView } from './views/eyeView';
 import { NdcView } from './views/ndcView';
 import { ObjectView } from './views/objectView';
 import { ScreenView } from './views/screenView';
-import { BACKGROUND, type SpaceView } from './views/spaceView';
+import type { SpaceView } from './views/spaceView';
+import { BACKGROUND, usePalette } from './theme';
+import type { Theme } from '../state/display';
 import { WorldView } from './views/worldView';
 
 export interface Visualizer {
@@ -35,12 +37,14 @@ export interface VisualizerOptions {
   store: Store;
   /** A vertex was clicked or tapped in a view. */
   onPick(vertex: number): void;
+  /** The theme: the views' colours and line widths follow it. */
+  theme: ReadonlySignal<Theme>;
 }
 
 /** How far (CSS px) a pointer may move between down and up and still count as a click. */
 const CLICK_SLOP = 5;
 
-export function createVisualizer({ canvas, elements, store, onPick }: VisualizerOptions): Visualizer {
+export function createVisualizer({ canvas, elements, store, onPick, theme }: VisualizerOptions): Visualizer {
   const editor: Editor = {
     edit(patch, preview) {
       const r = store.setState(patch, { preview });
@@ -70,6 +74,7 @@ export function createVisualizer({ canvas, elements, store, onPick }: Visualizer
   let geometry: BufferGeometry | null = null;
   let geometryOf: Model | null = null;
   const stop = effect(() => {
+    usePalette(theme.value);
     const model = store.model.value;
     const pipeline = store.pipeline.value;
     const probe = store.probe.value;

@@ -4,16 +4,28 @@
  * Forward restore it, "Copy link" copies it, and what a link could not set
  * is listed in a notice that can be dismissed.
  */
+import { effect, type Signal } from '@preact/signals-core';
 import type { Problem } from '../core/validate';
+import { DISPLAY_KEYS, encodeDisplay, type Display } from '../state/display';
 import { createStore, type Store } from '../state/store';
 import { applyLink, decodeQuery, encodeQuery } from '../state/url';
 import { h, setText } from './dom';
 
-/** The document a URL describes: the defaults, with every valid parameter applied. */
-export function documentFromUrl(search: string) {
+/** The document a URL describes: the defaults, with every valid parameter applied. `known` are the link's other parameters (display, allow). */
+export function documentFromUrl(search: string, known: readonly string[] = []) {
   const s = createStore();
-  const problems = applyLink(s.setState, decodeQuery(search));
+  const problems = applyLink(s.setState, decodeQuery(search, known));
   return { doc: s.doc.value, problems };
+}
+
+/**
+ * The query for the page: the document's parameters, the display's, and the
+ * other known parameters the page was opened with (allow, bench), unchanged.
+ */
+export function pageQuery(doc: Store['doc']['value'], display: Display, passOn: readonly [string, string][]): string {
+  const extra = new URLSearchParams([...encodeDisplay(display), ...passOn]).toString().replace(/%2C/g, ',');
+  const q = encodeQuery(doc);
+  return extra ? `${q}&${extra}` : q;
 }
 
 export function notice(problems: Problem[]): HTMLElement {
@@ -27,31 +39,45 @@ export function notice(problems: Problem[]): HTMLElement {
   return box;
 }
 
-/** Keep the URL and the document in step; returns the "Copy link" control. */
-export function linkUrl(store: Store): HTMLElement {
+/**
+ * Keep the URL, the document and the display in step; returns the "Copy
+ * link" control. `known` are the parameters that are not the document's;
+ * `writeNow` writes the URL at once (the scene came from storage).
+ */
+export function linkUrl(store: Store, display: Signal<Display>, known: readonly string[], writeNow = false): HTMLElement {
+  const passOn = [...new URLSearchParams(location.search)].filter(([k]) => known.includes(k) && !(DISPLAY_KEYS as readonly string[]).includes(k));
+  const query = () => pageQuery(store.doc.peek(), display.peek(), passOn);
   let restoring = false;
   const write = (kind: 'push' | 'replace') => {
     if (restoring) return;
-    const url = `${location.pathname}${encodeQuery(store.doc.peek())}${location.hash}`;
+    const url = `${location.pathname}${query()}${location.hash}`;
     if (url === `${location.pathname}${location.search}${location.hash}`) return;
     if (kind === 'push') history.pushState(null, '', url);
     else history.replaceState(null, '', url);
   };
   store.onStep(write);
+  // The display is not a step of the scene: it replaces the entry.
+  let first = true;
+  effect(() => {
+    display.value;
+    if (first && !writeNow) first = false;
+    else write('replace');
+  });
   window.addEventListener('popstate', () => {
-    const { doc } = documentFromUrl(location.search);
+    const { doc } = documentFromUrl(location.search, known);
     restoring = true;
     try {
       store.setState(doc);
     } finally {
       restoring = false;
     }
+    write('replace');
   });
 
   const status = h('span', { class: 'copy-status', role: 'status' });
   const copy = h('button', { type: 'button', title: 'Copy a link to this exact scene' }, 'Copy link');
   copy.addEventListener('click', async () => {
-    const url = `${location.origin}${location.pathname}${encodeQuery(store.doc.peek())}`;
+    const url = `${location.origin}${location.pathname}${query()}`;
     try {
       await navigator.clipboard.writeText(url);
       setText(status, 'Link copied.');

@@ -4,7 +4,8 @@
  * morph, f toggles full screen, ? shows the list. Arrow keys step the tour
  * (src/ui/tour.ts). Keys are ignored while typing in a field.
  */
-import { SPACES } from '../core/spaces';
+import type { Signal } from '@preact/signals-core';
+import { SPACES, type Space } from '../core/spaces';
 import { h } from './dom';
 
 const KEYS: [string, string][] = [
@@ -17,7 +18,8 @@ const KEYS: [string, string][] = [
   ['?', 'this list'],
 ];
 
-export function createPresenterKeys(root: HTMLElement, grid: HTMLElement, playMorph: () => void): HTMLElement {
+/** `focus` is the view shown full size (null: the views of the display); src/ui/display.ts lays it out. */
+export function createPresenterKeys(root: HTMLElement, focus: Signal<Space | null>, playMorph: () => void): HTMLElement {
   const help = h(
     'div',
     { class: 'help', role: 'dialog', 'aria-modal': 'false', 'aria-labelledby': 'help-title', hidden: true },
@@ -25,19 +27,15 @@ export function createPresenterKeys(root: HTMLElement, grid: HTMLElement, playMo
     h('table', {}, ...KEYS.map(([k, what]) => h('tr', {}, h('th', {}, k), h('td', {}, what)))),
     h('p', { class: 'note' }, 'Press ? or Esc to close.'),
   );
-  const focusView = (space: string | null) => {
-    grid.dataset.focus = space ?? '';
-    grid.classList.toggle('one-view', space !== null);
-    for (const el of grid.querySelectorAll<HTMLElement>('.view')) el.hidden = space !== null && el.dataset.space !== space;
-  };
+  const focusView = (space: Space | null) => (focus.value = space);
   window.addEventListener('keydown', (e) => {
     if (e.ctrlKey || e.metaKey || e.altKey) return;
     const t = e.target as HTMLElement | null;
     if (t && (t.tagName === 'INPUT' || t.tagName === 'SELECT' || t.tagName === 'TEXTAREA' || t.tagName === 'BUTTON' || t.isContentEditable)) return;
     if (/^[1-6]$/.test(e.key)) {
       const space = SPACES[Number(e.key) - 1]!;
-      focusView(grid.dataset.focus === space ? null : space);
-    } else if (e.key === 'Escape' && (grid.dataset.focus || !help.hidden)) {
+      focusView(focus.peek() === space ? null : space);
+    } else if (e.key === 'Escape' && (focus.peek() || !help.hidden)) {
       focusView(null);
       help.hidden = true;
     } else if (e.key === ' ') {

@@ -6,6 +6,8 @@ import { mergePatch } from '../../src/state/merge';
 import { createStore } from '../../src/state/store';
 import { createPipelineApi } from '../../src/api/pipelineApi';
 import { SPACES } from '../../src/core/spaces';
+import { signal } from '@preact/signals-core';
+import { defaultDisplay } from '../../src/state/display';
 import { formatNumber } from '../../src/ui/format';
 
 /** Signed volume of a closed triangle mesh: positive when every triangle is counter-clockwise seen from outside. */
@@ -101,7 +103,7 @@ describe('store and API', () => {
 
   it('the API hands out copies, reports changes and unsubscribes', () => {
     const store = createStore();
-    const api = createPipelineApi(store, SPACES);
+    const api = createPipelineApi(store, SPACES, signal(defaultDisplay()));
     const s = api.getState();
     s.viewing.eye[0] = 123;
     expect(api.getState().viewing.eye[0]).toBe(2.5);

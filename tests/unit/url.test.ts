@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { applyLink, decodeQuery, encodeQuery } from '../../src/state/url';
+import { PARAMS, applyLink, decodeQuery, encodeQuery } from '../../src/state/url';
 import { createStore } from '../../src/state/store';
 import { defaultDocument } from '../../src/state/document';
 
@@ -68,5 +68,84 @@ describe('the document in the URL', () => {
     const b = createStore();
     applyLink(b.setState, decodeQuery(q));
     expect(b.doc.value.modeling.matrix).toEqual(rows);
+  });
+});
+
+describe('every parameter of the link', () => {
+  // One hand-written value per parameter, and where it lands in the document.
+  const CASES: [string, string, (d: ReturnType<typeof defaultDocument>) => unknown, unknown][] = [
+    ['model', 'cube', (d) => d.model, 'cube'],
+    ['t', '1,-2,3.5', (d) => d.modeling.translation, [1, -2, 3.5]],
+    ['rot', '10,20,30', (d) => d.modeling.rotationDeg, [10, 20, 30]],
+    ['scale', '2,1,-1', (d) => d.modeling.scale, [2, 1, -1]],
+    ['M', '1,0,0,2,0,1,0,0,0,0,1,0,0,0,0,1', (d) => d.modeling.matrix, [[1, 0, 0, 2], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]],
+    ['eye', '0,1,6', (d) => d.viewing.eye, [0, 1, 6]],
+    ['target', '0,1,0', (d) => d.viewing.target, [0, 1, 0]],
+    ['up', '0,1,0.5', (d) => d.viewing.up, [0, 1, 0.5]],
+    ['V', '2,0,0,0,0,1,0,0,0,0,1,-5,0,0,0,1', (d) => d.viewing.matrix, [[2, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, -5], [0, 0, 0, 1]]],
+    ['proj', 'orthographic', (d) => d.projection.kind, 'orthographic'],
+    ['fovy', '60', (d) => d.projection.perspective.fovyDeg, 60],
+    ['aspect', '2', (d) => [d.projection.perspective.aspect, d.projection.aspectLinked], [2, false]],
+    ['near', '0.5', (d) => d.projection.perspective.near, 0.5],
+    ['far', '50', (d) => d.projection.perspective.far, 50],
+    ['ortho', '-4,4,-3,3,0.5,20', (d) => d.projection.orthographic, { left: -4, right: 4, bottom: -3, top: 3, near: 0.5, far: 20 }],
+    ['frustum', '-1,1,-0.5,0.5,1,30', (d) => d.projection.frustum, { left: -1, right: 1, bottom: -0.5, top: 0.5, near: 1, far: 30 }],
+    ['P', '1,0,0.3,0,0,1,0,0,0,0,-1.2,-2.2,0,0,-1,0', (d) => d.projection.matrix, [[1, 0, 0.3, 0], [0, 1, 0, 0], [0, 0, -1.2, -2.2], [0, 0, -1, 0]]],
+    ['depth', 'ZO', (d) => d.depth.range, 'ZO'],
+    ['reversed', '1', (d) => d.depth.reversed, true],
+    ['vp', '10,20,800,600', (d) => [d.viewport.x, d.viewport.y, d.viewport.width, d.viewport.height], [10, 20, 800, 600]],
+    ['vpdepth', '0.25,0.75', (d) => [d.viewport.near, d.viewport.far], [0.25, 0.75]],
+    ['probe', '3', (d) => d.probe, 3],
+  ];
+
+  it('covers every parameter', () => {
+    expect(CASES.map((c) => c[0]).sort()).toEqual(Object.keys(PARAMS).sort());
+  });
+
+  it.each(CASES)('%s=%s is read, and written back the same', (key, text, get, want) => {
+    const a = createStore();
+    expect(applyLink(a.setState, decodeQuery(`?${key}=${text}`))).toEqual([]);
+    expect(get(a.doc.value)).toEqual(want);
+    const written = new URLSearchParams(encodeQuery(a.doc.value));
+    if (key !== 'aspect') expect(written.get(key)).toBe(text);
+    const b = createStore();
+    applyLink(b.setState, decodeQuery(encodeQuery(a.doc.value)));
+    expect(b.doc.value).toEqual(a.doc.value);
+  });
+
+  it('any random or hostile query: never throws, always a valid document, and every valid parameter in it is applied', () => {
+    // Valid values that agree with each other and with the defaults (n < f whatever else is set).
+    const valid = fc.record(
+      {
+        fovy: fc.integer({ min: 1, max: 179 }).map(String),
+        near: fc.double({ min: 0.01, max: 1.4, noNaN: true }).map(String),
+        far: fc.integer({ min: 11, max: 500 }).map(String),
+        t: fc.tuple(fc.integer({ min: -9, max: 9 }), fc.integer({ min: -9, max: 9 }), fc.integer({ min: -9, max: 9 })).map((v) => v.join(',')),
+        depth: fc.constantFrom('NO', 'ZO'),
+        model: fc.constantFrom('letter-f', 'cube'),
+      },
+      { requiredKeys: [] },
+    );
+    const hostileKey = fc.oneof(fc.constantFrom('__proto__', 'constructor', 'prototype', 'toString', 'hasOwnProperty', 'valueOf', '__defineGetter__', 'M[0]', 'near.', ''), fc.string());
+    const hostileValue = fc.oneof(fc.constantFrom('NaN', 'Infinity', '-Infinity', '1e999', '', ',,,', '<script>alert(1)</script>', '{"__proto__":{"x":1}}', '0x10', '1_000', '\u0000'), fc.string(), fc.string({ unit: 'grapheme' }));
+    fc.assert(
+      fc.property(valid, fc.array(fc.tuple(hostileKey, hostileValue), { maxLength: 8 }), fc.boolean(), (good, junk, junkFirst) => {
+        // Junk may name a real parameter: then it must not shadow the valid one, so those keys are left out of the junk.
+        const junkOk = junk.filter(([k]) => !(k in good));
+        const q = new URLSearchParams(junkFirst ? [...junkOk, ...Object.entries(good)] : [...Object.entries(good), ...junkOk]);
+        const s = createStore();
+        expect(() => applyLink(s.setState, decodeQuery(`?${q}`))).not.toThrow();
+        const d = s.doc.value;
+        if (good.fovy) expect(d.projection.perspective.fovyDeg).toBe(Number(good.fovy));
+        if (good.near) expect(d.projection.perspective.near).toBe(Number(good.near));
+        if (good.far) expect(d.projection.perspective.far).toBe(Number(good.far));
+        if (good.t) expect(d.modeling.translation).toEqual(good.t.split(',').map(Number));
+        if (good.depth) expect(d.depth.range).toBe(good.depth);
+        if (good.model) expect(d.model).toBe(good.model);
+        expect(({} as Record<string, unknown>).x).toBeUndefined();
+        expect(Object.prototype.hasOwnProperty.call(Object.prototype, 'x')).toBe(false);
+      }),
+      { numRuns: 300 },
+    );
   });
 });

@@ -9,7 +9,8 @@ import type { Mat4 } from '../../core/mat4';
 import type { Pipeline, Trace } from '../../core/pipeline';
 import { BOX_EDGES, clipVolumeCorners, clipWRange } from '../../core/volume';
 import { morphToNdc } from '../../core/division';
-import { Dots, LINE_COLOR, Triad, UNIT, boxSegments, label, setLabel, type P3 } from '../primitives';
+import { Dots, Triad, UNIT, boxSegments, label, setLabel, type P3 } from '../primitives';
+import { palette } from '../theme';
 import { MADE_COLOR } from './ndcView';
 import { SpaceView, type ViewContext } from './spaceView';
 import { sphereOf } from './worldView';
@@ -58,7 +59,7 @@ export class ClipView extends SpaceView {
     // The volume's corners all have w > 0, so every one has a morphed position.
     const c3 = c4.map((c) => morphToNdc(c, this.morph) ?? ([c[0], c[1], c[2]] as P3));
     this.material.uniforms.morph.value = this.morph;
-    this.lines.segments(boxSegments(c3, BOX_EDGES), LINE_COLOR);
+    this.lines.segments(boxSegments(c3, BOX_EDGES), palette.line);
     const [wMin, wMax] = clipWRange(p.clipFromView, p.viewFromClip, p.depth.range);
     this.material.uniforms.wRange.value.set(wMin, wMax);
     const { radius } = sphereOf(c3);

@@ -7,7 +7,8 @@ import { PerspectiveCamera } from 'three';
 import { identity, type Mat4 } from '../../core/mat4';
 import type { Pipeline, Trace } from '../../core/pipeline';
 import { BOX_EDGES, unprojectedCorners } from '../../core/volume';
-import { LINE_COLOR, Triad, UNIT, boxSegments, label, setLabel, type P3 } from '../primitives';
+import { Triad, UNIT, boxSegments, label, setLabel, type P3 } from '../primitives';
+import { palette } from '../theme';
 import { SpaceView, type ViewContext } from './spaceView';
 import { DragHandles } from '../handles/dragHandles';
 import type { Editor } from '../handles/editor';
@@ -37,10 +38,10 @@ export class EyeView extends SpaceView {
     const p = ctx.pipeline;
     this.triad.set(this.lines, [0, 0, 0], UNIT, 1);
     const corners = unprojectedCorners(p.viewFromClip, p.depth.range);
-    this.lines.segments(boxSegments(corners, BOX_EDGES), LINE_COLOR);
-    if (isPerspective(p)) this.lines.segments(eyePyramid([0, 0, 0], corners), LINE_COLOR, 0.45);
+    this.lines.segments(boxSegments(corners, BOX_EDGES), palette.line);
+    if (isPerspective(p)) this.lines.segments(eyePyramid([0, 0, 0], corners), palette.line, 0.45);
     const far = Math.max(...corners.map((c) => -c[2]));
-    this.lines.segments([[0, 0, 0], [0, 0, -far]], '#8a8f9c', 0.7);
+    this.lines.segments([[0, 0, 0], [0, 0, -far]], palette.guide, 0.7);
     setLabel(this.lookLabel, 'looks down −z', [0, 0, -Math.min(far, 1.6)]);
     this.handles.setTargets(volumeTargets(ctx.params, identity(), identity(), this.editor));
   }

@@ -6,7 +6,8 @@ import { BufferAttribute, BufferGeometry, Mesh, PerspectiveCamera } from 'three'
 import type { Mat4 } from '../../core/mat4';
 import type { Pipeline, Trace } from '../../core/pipeline';
 import { BOX_EDGES, ndcCorners } from '../../core/volume';
-import { Dots, LINE_COLOR, Triad, UNIT, boxSegments, type P3 } from '../primitives';
+import { Dots, Triad, UNIT, boxSegments, type P3 } from '../primitives';
+import { palette } from '../theme';
 import { createModelMaterial } from '../modelMaterial';
 import { SpaceView, type ViewContext } from './spaceView';
 
@@ -34,7 +35,7 @@ export class NdcView extends SpaceView {
   }
   protected updateFurniture(ctx: ViewContext): void {
     const p = ctx.pipeline;
-    this.lines.segments(boxSegments(ndcCorners(p.depth.range), BOX_EDGES), LINE_COLOR);
+    this.lines.segments(boxSegments(ndcCorners(p.depth.range), BOX_EDGES), palette.line);
     this.triad.set(this.lines, [0, 0, 0], UNIT, 1.35);
     // Right order: the CPU-clipped mesh, with the GPU drawing only the ghost of what was cut away.
     // Wrong order (divide first): every vertex divided, w ≤ 0 included, and nothing clipped.

@@ -2,7 +2,8 @@
 import { PerspectiveCamera } from 'three';
 import { identity, type Mat4 } from '../../core/mat4';
 import type { Trace } from '../../core/pipeline';
-import { GRID_COLORS, Triad, UNIT, gridSegments, type P3 } from '../primitives';
+import { Triad, UNIT, gridSegments, type P3 } from '../primitives';
+import { palette } from '../theme';
 import { SpaceView, type ViewContext } from './spaceView';
 
 export class ObjectView extends SpaceView {
@@ -20,7 +21,7 @@ export class ObjectView extends SpaceView {
   }
   protected updateFurniture(): void {
     const grid = gridSegments(4, 4);
-    this.lines.segments(grid.lines, GRID_COLORS.line).segments(grid.axes, GRID_COLORS.axis);
+    this.lines.segments(grid.lines, palette.gridLine).segments(grid.axes, palette.gridAxis);
     this.triad.set(this.lines, [0, 0, 0], UNIT, 1.6);
   }
   protected extent(ctx: ViewContext) {

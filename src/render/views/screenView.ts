@@ -21,7 +21,8 @@ import {
 import { multiply, type Mat4 } from '../../core/mat4';
 import type { Pipeline, Trace } from '../../core/pipeline';
 import { glClipFromClip } from '../../core/projection';
-import { LINE_COLOR, label, setLabel, type P3 } from '../primitives';
+import { label, setLabel, type P3 } from '../primitives';
+import { IMAGE_BACKGROUND, palette } from '../theme';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import { SpaceView, toThree, type ViewContext } from './spaceView';
 import { createCheckerFloor } from '../checkerFloor';
@@ -30,7 +31,6 @@ import { unprojectedCorners } from '../../core/volume';
 
 /** Longest side of the image target; larger viewports are sampled down. */
 const MAX_TARGET = 2048;
-export const IMAGE_BACKGROUND = new Color('#e9ebf0');
 
 /** A tick spacing of 1, 2 or 5 × 10^k giving about `count` ticks over `span`. */
 export function niceStep(span: number, count = 5): number {
@@ -88,7 +88,7 @@ export class ScreenView extends SpaceView {
     const x0 = S[12]! - S[0]!, x1 = S[12]! + S[0]!, y0 = S[13]! - S[5]!, y1 = S[13]! + S[5]!;
     const W = Math.max(x0, x1), H = Math.max(y0, y1);
     this.window = [W, H];
-    this.lines.segments(rect(0, 0, W, H), LINE_COLOR).segments(rect(x0, y0, x1, y1), '#1f4fd6');
+    this.lines.segments(rect(0, 0, W, H), palette.line).segments(rect(x0, y0, x1, y1), palette.viewport);
     this.image.position.set((x0 + x1) / 2, (y0 + y1) / 2, -0.01);
     this.image.scale.set(Math.abs(x1 - x0), Math.abs(y1 - y0), 1);
     const w = Math.abs(x1 - x0), h = Math.abs(y1 - y0);
@@ -126,7 +126,7 @@ export class ScreenView extends SpaceView {
       setLabel(l, l.element.textContent ?? '', [-tick, y, 0]);
       this.ticks.push(l);
     }
-    this.lines.segments(segs, LINE_COLOR);
+    this.lines.segments(segs, palette.line);
     this.content.add(...this.ticks);
     this.origin.center.set(1.05, -0.2);
     setLabel(this.origin, '(0, 0)', [0, 0, 0]);

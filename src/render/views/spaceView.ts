@@ -26,6 +26,7 @@ import type { CheckerMode } from '../checkerFloor';
 import type { Space } from '../../core/spaces';
 import { createModelMaterial, type ModelMaterial, type ModelMode } from '../modelMaterial';
 import { LineSet, label, setLabel, type P3 } from '../primitives';
+import { BACKGROUND } from '../theme';
 
 export interface ViewContext {
   pipeline: Pipeline;
@@ -46,9 +47,6 @@ export interface ViewContext {
   vertexTraces: Trace[];
 }
 
-export const BACKGROUND = new Color('#fbfbfd');
-/** The background as the raw (sRGB) value our shaders write. */
-const BACKGROUND_SRGB = BACKGROUND.clone().convertLinearToSRGB();
 
 /** Three.js matrix from a core matrix (both column-major). */
 export function toThree(m: Mat4, out = new Matrix4()): Matrix4 {
@@ -87,7 +85,6 @@ export abstract class SpaceView {
     this.scene.add(this.content);
     this.content.add(this.lines);
     this.material = createModelMaterial(mode);
-    this.material.uniforms.ghostColor.value.copy(BACKGROUND_SRGB);
     this.mesh = new Mesh(new BufferGeometry(), this.material);
     this.mesh.frustumCulled = false;
     this.scene.add(this.mesh);
@@ -140,6 +137,8 @@ export abstract class SpaceView {
     toThree(this.spaceFromObject(p), u.spaceFromObject.value);
     u.displayFromSpace.value.copy(display);
     u.zMin.value = p.depth.range === 'NO' ? -1 : 0;
+    // The background as the raw (sRGB) value our shaders write.
+    u.ghostColor.value.copy(BACKGROUND).convertLinearToSRGB();
     this.lines.begin();
     this.updateFurniture(ctx);
     this.lines.commit();
@@ -207,6 +206,7 @@ export abstract class SpaceView {
     this.lastSize = [width, height];
     this.labelsDirty = true;
     this.labels.setSize(width, height);
+    this.lines.setResolution(width, height);
     this.setViewSize(width, height);
   }
 

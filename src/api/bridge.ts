@@ -1,0 +1,154 @@
+/**
+ * The postMessage bridge: window.pipeline for a page that embeds the
+ * visualizer in a (cross-origin) iframe, such as a slide deck. See docs/api.md.
+ *
+ *   request  { pipeline: 1, id, method, args }      → reply { pipeline: 1, id, result } or { pipeline: 1, id, error }
+ *   events   { pipeline: 1, event: 'ready' | 'change' | 'view' | 'session', … }
+ *
+ * Who may talk to it: without `allow`, the parent window only (whatever its
+ * origin: the page that embeds it); with `allow=https://a.example,…`, only
+ * windows of those origins. Everyone else is ignored, without a reply.
+ * Every request is validated against the schema below before anything runs.
+ */
+import * as v from 'valibot';
+import type { Problem } from '../core/validate';
+import { API_EVENTS, type ApiEvent, type PipelineApi } from './pipelineApi';
+
+export const BRIDGE_VERSION = 1;
+
+/** An argument that is there (a missing one is not `undefined` passed on). */
+const arg = v.custom<unknown>((x) => x !== undefined, 'an argument is missing');
+const none = v.strictTuple([]);
+/** The methods of window.pipeline that a message may call, with their arguments. */
+const METHODS = {
+  getState: none,
+  setState: v.strictTuple([arg]),
+  matrices: none,
+  probe: none,
+  undo: none,
+  redo: none,
+  getView: none,
+  setView: v.strictTuple([arg]),
+  getSession: none,
+  setSession: v.strictTuple([arg]),
+  /** Send the events of that kind to the sender from now on. */
+  subscribe: v.strictTuple([v.picklist(API_EVENTS, `the event must be one of ${API_EVENTS.join(', ')}`)]),
+  unsubscribe: v.strictTuple([v.picklist(API_EVENTS, `the event must be one of ${API_EVENTS.join(', ')}`)]),
+} as const;
+export type BridgeMethod = keyof typeof METHODS;
+export const BRIDGE_METHODS = Object.keys(METHODS) as BridgeMethod[];
+
+const RequestSchema = v.strictObject(
+  {
+    pipeline: v.literal(BRIDGE_VERSION, `pipeline must be ${BRIDGE_VERSION}, the version of this bridge`),
+    id: v.optional(v.union([v.pipe(v.string(), v.maxLength(200)), v.pipe(v.number(), v.finite())], 'id must be a string or a number')),
+    method: v.picklist(BRIDGE_METHODS, `method must be one of ${BRIDGE_METHODS.join(', ')}`),
+    args: v.optional(v.array(v.unknown(), 'args must be a list'), []),
+  },
+  (i) => (i.expected === 'never' ? `“${String(i.input)}” is not a field of a request (pipeline, id, method, args)` : 'a request must be an object'),
+);
+
+export type Reply = { pipeline: 1; id: string | number | null; result: unknown } | { pipeline: 1; id: string | number | null; error: { message: string } };
+
+/** Whether a message is meant for the bridge at all (other libraries post messages too: those are left alone). */
+export const isForBridge = (data: unknown): boolean => typeof data === 'object' && data !== null && Object.prototype.hasOwnProperty.call(data, 'pipeline');
+
+/**
+ * Read `allow`: a comma-separated list of origins (scheme://host[:port]).
+ * Entries that are not an origin are reported and left out.
+ */
+export function parseAllow(text: string | null): { origins: string[]; problems: Problem[] } {
+  if (text === null) return { origins: [], problems: [] };
+  const origins: string[] = [];
+  const problems: Problem[] = [];
+  for (const raw of text.split(',').map((s) => s.trim()).filter(Boolean)) {
+    let origin: string | null = null;
+    try {
+      const u = new URL(raw);
+      if ((u.protocol === 'https:' || u.protocol === 'http:') && u.origin === raw.replace(/\/$/, '')) origin = u.origin;
+    } catch {
+      origin = null;
+    }
+    if (origin) origins.push(origin);
+    else problems.push({ path: 'allow', message: `allow: “${raw}” is not an origin such as https://slides.example.org; it was left out.` });
+  }
+  return { origins, problems };
+}
+
+/** Answer one request through the API. Never throws: a bad request gets an error reply. */
+export function handleRequest(api: PipelineApi, data: unknown, subscribe: (event: ApiEvent, on: boolean) => void): Reply {
+  const parsed = v.safeParse(RequestSchema, data);
+  const rawId = (data as { id?: unknown }).id;
+  const id = typeof rawId === 'string' || (typeof rawId === 'number' && Number.isFinite(rawId)) ? rawId : null;
+  if (!parsed.success) return { pipeline: 1, id, error: { message: parsed.issues.map((i) => i.message).join('; ') } };
+  const { method, args } = parsed.output;
+  const a = v.safeParse(METHODS[method], args);
+  if (!a.success) {
+    const want = METHODS[method].items.length;
+    return { pipeline: 1, id, error: { message: `${method} takes ${want === 0 ? 'no arguments' : want === 1 ? 'one argument' : `${want} arguments`}${a.issues[0] && a.issues[0].type === 'picklist' ? `: ${a.issues[0].message}` : ''}` } };
+  }
+  try {
+    let result: unknown;
+    if (method === 'subscribe' || method === 'unsubscribe') {
+      subscribe(a.output[0] as ApiEvent, method === 'subscribe');
+      result = { ok: true };
+    } else {
+      result = (api[method] as (...x: unknown[]) => unknown)(...(a.output as unknown[]));
+    }
+    return { pipeline: 1, id, result };
+  } catch (e) {
+    return { pipeline: 1, id, error: { message: e instanceof Error ? e.message : String(e) } };
+  }
+}
+
+interface Peer {
+  source: MessageEventSource;
+  origin: string;
+  events: Set<ApiEvent>;
+}
+
+/** Start answering messages; tells the parent it is ready. Returns a function that stops it. */
+export function startBridge(api: PipelineApi, allow: readonly string[], win: Window = window): () => void {
+  const peers: Peer[] = [];
+  const mayTalk = (e: MessageEvent) => (allow.length ? allow.includes(e.origin) : win.parent !== win && e.source === win.parent);
+  const post = (p: Peer, message: unknown) => {
+    try {
+      (p.source as Window).postMessage(message, p.origin === 'null' ? '*' : p.origin);
+    } catch {
+      // The peer went away (a reloaded deck): it will ask again.
+    }
+  };
+  const offs = API_EVENTS.map((event) =>
+    api.on(event, (value: unknown) => {
+      const key = event === 'change' ? 'state' : event;
+      for (const p of peers) if (p.events.has(event)) post(p, { pipeline: 1, event, [key]: value });
+    }),
+  );
+  const onMessage = (e: MessageEvent) => {
+    if (!isForBridge(e.data) || !e.source || !mayTalk(e)) return;
+    let peer = peers.find((p) => p.source === e.source && p.origin === e.origin);
+    const subscribe = (event: ApiEvent, on: boolean) => {
+      if (!peer) peers.push((peer = { source: e.source!, origin: e.origin, events: new Set() }));
+      if (on) peer.events.add(event);
+      else peer.events.delete(event);
+    };
+    const reply = handleRequest(api, e.data, subscribe);
+    post({ source: e.source, origin: e.origin, events: new Set() }, reply);
+  };
+  win.addEventListener('message', onMessage);
+  // Ready: the parent learns that the visualizer (re)loaded and can send the state it wants.
+  if (win.parent !== win) {
+    const ready = { pipeline: 1, event: 'ready', version: api.version, spaces: [...api.spaces], state: api.getState() };
+    for (const origin of allow.length ? allow : ['*']) {
+      try {
+        win.parent.postMessage(ready, origin);
+      } catch {
+        // No parent to tell.
+      }
+    }
+  }
+  return () => {
+    win.removeEventListener('message', onMessage);
+    offs.forEach((off) => off());
+  };
+}

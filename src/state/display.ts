@@ -1,0 +1,134 @@
+/**
+ * What is shown, as opposed to the scene: embed mode, which views in which
+ * layout, which panels, and the theme. It lives in the link next to the
+ * document (`?embed=1&views=clip,ndc&theme=projector`, see docs/url.md) but
+ * is never undone and never kept in storage. Pure data; the DOM follows it
+ * in src/ui/display.ts.
+ */
+import * as v from 'valibot';
+import { SPACES, type Space } from '../core/spaces';
+import type { Problem } from '../core/validate';
+
+/** Panels that can be shown or hidden. `controls` are the controls drawn inside the views (the morph, the clipping note, the floor, the gizmo buttons). */
+export const PANELS = ['toolbar', 'probe', 'worked', 'depth', 'strip', 'controls'] as const;
+export type Panel = (typeof PANELS)[number];
+export const THEMES = ['light', 'dark', 'projector'] as const;
+export type Theme = (typeof THEMES)[number];
+/** `auto` picks the grid that makes the views largest for the space they have. */
+export const LAYOUTS = ['auto', 'row', 'column', 'grid'] as const;
+export type Layout = (typeof LAYOUTS)[number];
+
+export interface Display {
+  /** No page chrome: only the views and the panels asked for (for an iframe in a slide). */
+  embed: boolean;
+  /** The views shown, in this order. */
+  views: Space[];
+  layout: Layout;
+  panels: Panel[];
+  theme: Theme;
+}
+
+/** The link parameters that belong to the display, not to the document. */
+export const DISPLAY_KEYS = ['embed', 'views', 'layout', 'panels', 'theme'] as const;
+
+/** All six views; in embed mode only the in-view controls, otherwise every panel. */
+export function defaultDisplay(embed = false): Display {
+  return { embed, views: [...SPACES], layout: 'auto', panels: embed ? ['controls'] : [...PANELS], theme: 'light' };
+}
+
+const names = <T extends string>(all: readonly T[], what: string) =>
+  v.pipe(
+    v.array(v.picklist(all, (i) => `“${String(i.input)}” is not one of ${all.join(', ')}`), `must be a list of ${what}`),
+    v.check((xs) => new Set(xs).size === xs.length, `lists a ${what.replace(/s$/, '')} twice`),
+  );
+
+/** What `setView` (window.pipeline and the message bridge) may change; every field optional. */
+export const DisplayPatchSchema = v.strictObject(
+  {
+    views: v.optional(v.pipe(names(SPACES, 'views'), v.minLength(1, 'must list at least one view'))),
+    layout: v.optional(v.picklist(LAYOUTS, `must be one of ${LAYOUTS.join(', ')}`)),
+    panels: v.optional(names(PANELS, 'panels')),
+    theme: v.optional(v.picklist(THEMES, `must be one of ${THEMES.join(', ')}`)),
+  },
+  (i) => (i.expected === 'never' ? `“${String(i.input)}” is not a display setting (views, layout, panels, theme)` : 'must be an object'),
+);
+export type DisplayPatch = v.InferOutput<typeof DisplayPatchSchema>;
+
+/** A display changed by a patch, or the problems (and nothing changes); each message reads after its field's name. */
+export function patchDisplay(d: Display, patch: unknown): { ok: true; display: Display } | { ok: false; errors: Problem[] } {
+  const r = v.safeParse(DisplayPatchSchema, patch);
+  if (!r.success) return { ok: false, errors: r.issues.map((i) => ({ path: v.getDotPath(i) ?? '', message: i.message })) };
+  const out: Display = { ...d, views: [...d.views], panels: [...d.panels] };
+  if (r.output.views) out.views = [...r.output.views];
+  if (r.output.layout) out.layout = r.output.layout;
+  if (r.output.panels) out.panels = [...r.output.panels];
+  if (r.output.theme) out.theme = r.output.theme;
+  return { ok: true, display: out };
+}
+
+const listOf = (text: string) => (text.trim() === '' ? [] : text.split(',').map((s) => s.trim()));
+
+/** Read the display parameters of a query; each bad one is named and its default stands. */
+export function decodeDisplay(search: string): { display: Display; problems: Problem[] } {
+  const q = new URLSearchParams(search);
+  const problems: Problem[] = [];
+  const e = q.get('embed');
+  let embed = false;
+  if (e !== null) {
+    if (e === '1' || e === 'true' || e === '') embed = true;
+    else if (e !== '0' && e !== 'false') problems.push({ path: 'embed', message: `embed=${e}: must be 1 or 0; the page is shown whole.` });
+  }
+  let display = defaultDisplay(embed);
+  const read = (key: (typeof DISPLAY_KEYS)[number], patch: (text: string) => unknown) => {
+    const text = q.get(key);
+    if (text === null) return;
+    const r = patchDisplay(display, patch(text));
+    if (r.ok) display = r.display;
+    else problems.push({ path: key, message: `${key}=${text}: ${r.errors.map((x) => x.message).join('; ')}; the default stands.` });
+  };
+  read('views', (t) => ({ views: listOf(t) }));
+  read('layout', (t) => ({ layout: t }));
+  read('panels', (t) => ({ panels: listOf(t) }));
+  read('theme', (t) => ({ theme: t }));
+  return { display, problems };
+}
+
+/** The display's parameters for a link: only what differs from the defaults of its mode. */
+export function encodeDisplay(d: Display): [string, string][] {
+  const def = defaultDisplay(d.embed);
+  const out: [string, string][] = [];
+  if (d.embed) out.push(['embed', '1']);
+  if (d.views.join() !== def.views.join()) out.push(['views', d.views.join(',')]);
+  if (d.layout !== def.layout) out.push(['layout', d.layout]);
+  if (d.panels.join() !== def.panels.join()) out.push(['panels', d.panels.join(',')]);
+  if (d.theme !== def.theme) out.push(['theme', d.theme]);
+  return out;
+}
+
+/**
+ * Columns and rows for n views in a w × h box. `row` and `column` put them in
+ * one line; `grid` is the squarest grid; `auto` the grid whose cells come
+ * closest to a 4 : 3 view of the largest area.
+ */
+export function gridFor(n: number, w: number, h: number, layout: Layout): { columns: number; rows: number } {
+  const count = Math.max(1, n);
+  if (layout === 'row') return { columns: count, rows: 1 };
+  if (layout === 'column') return { columns: 1, rows: count };
+  if (layout === 'grid') {
+    const columns = Math.ceil(Math.sqrt(count));
+    return { columns, rows: Math.ceil(count / columns) };
+  }
+  let best = { columns: count, rows: 1 }, bestArea = -1;
+  for (let columns = 1; columns <= count; columns++) {
+    const rows = Math.ceil(count / columns);
+    const cw = w / columns, ch = h / rows;
+    // The largest 4 : 3 rectangle that fits in a cell.
+    const fit = Math.min(cw, (ch * 4) / 3);
+    const area = fit * fit * 0.75;
+    if (area > bestArea * 1.0001) {
+      best = { columns, rows };
+      bestArea = area;
+    }
+  }
+  return best;
+}

@@ -1,0 +1,170 @@
+import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
+import { signal } from '@preact/signals-core';
+import { PANELS, decodeDisplay, defaultDisplay, encodeDisplay, gridFor, patchDisplay, type Display } from '../../src/state/display';
+import { decodeQuery } from '../../src/state/url';
+import { createStore } from '../../src/state/store';
+import { createPipelineApi } from '../../src/api/pipelineApi';
+import { handleRequest, parseAllow } from '../../src/api/bridge';
+import { SPACES } from '../../src/core/spaces';
+import { setSession } from '../../src/state/session';
+
+describe('the display in the link', () => {
+  it('reads embed mode, views, layout, panels and theme written by hand', () => {
+    const { display, problems } = decodeDisplay('?embed=1&views=clip,ndc&layout=row&panels=probe,strip&theme=projector');
+    expect(problems).toEqual([]);
+    expect(display).toEqual({ embed: true, views: ['clip', 'ndc'], layout: 'row', panels: ['probe', 'strip'], theme: 'projector' });
+  });
+
+  it('embed mode has no panels but the in-view controls; the full page has them all', () => {
+    expect(decodeDisplay('?embed=1').display.panels).toEqual(['controls']);
+    expect(decodeDisplay('').display).toEqual({ embed: false, views: [...SPACES], layout: 'auto', panels: [...PANELS], theme: 'light' });
+    expect(decodeDisplay('?panels=').display.panels).toEqual([]);
+  });
+
+  it('names each bad display parameter and keeps its default', () => {
+    const { display, problems } = decodeDisplay('?embed=yes&views=clip,nope&layout=spiral&panels=probe,probe&theme=neon');
+    const by = Object.fromEntries(problems.map((p) => [p.path, p.message]));
+    expect(Object.keys(by).sort()).toEqual(['embed', 'layout', 'panels', 'theme', 'views']);
+    expect(by.views).toMatch(/“nope” is not one of object, world, view, clip, ndc, screen/);
+    expect(by.panels).toMatch(/twice/);
+    expect(by.theme).toMatch(/light, dark, projector/);
+    expect(display).toEqual(defaultDisplay(false));
+    expect(decodeDisplay('?views=').problems[0]!.message).toMatch(/at least one view/);
+  });
+
+  it('the display keys are not reported as unknown settings of the scene', () => {
+    expect(decodeQuery('?embed=1&views=clip&layout=row&panels=probe&theme=dark&allow=https://a.example', ['embed', 'views', 'layout', 'panels', 'theme', 'allow']).problems).toEqual([]);
+  });
+
+  it('round-trips any display: display → link → display', () => {
+    const arb = fc.record({
+      embed: fc.boolean(),
+      views: fc.uniqueArray(fc.constantFrom(...SPACES), { minLength: 1, maxLength: 6 }),
+      layout: fc.constantFrom('auto', 'row', 'column', 'grid'),
+      panels: fc.uniqueArray(fc.constantFrom(...PANELS), { maxLength: 6 }),
+      theme: fc.constantFrom('light', 'dark', 'projector'),
+    }) as fc.Arbitrary<Display>;
+    fc.assert(
+      fc.property(arb, (d) => {
+        const q = `?${new URLSearchParams(encodeDisplay(d))}`;
+        expect(decodeDisplay(q)).toEqual({ display: d, problems: [] });
+      }),
+    );
+    expect(encodeDisplay(defaultDisplay(false))).toEqual([]);
+    expect(encodeDisplay(defaultDisplay(true))).toEqual([['embed', '1']]);
+  });
+
+  it('a patch is applied whole or not at all; unknown keys and __proto__ are refused', () => {
+    const d = defaultDisplay();
+    expect(patchDisplay(d, { theme: 'dark', views: ['world'] })).toEqual({ ok: true, display: { ...d, theme: 'dark', views: ['world'] } });
+    const bad = patchDisplay(d, { theme: 'dark', views: ['nowhere'] });
+    expect(bad.ok).toBe(false);
+    const proto = patchDisplay(d, JSON.parse('{"__proto__": {"polluted": 1}}'));
+    expect(proto.ok).toBe(false);
+    expect(({} as Record<string, unknown>).polluted).toBeUndefined();
+  });
+
+  it('lays views out by hand-checked grids', () => {
+    expect(gridFor(6, 1800, 700, 'auto')).toEqual({ columns: 3, rows: 2 });
+    expect(gridFor(2, 480, 270, 'auto')).toEqual({ columns: 2, rows: 1 });
+    expect(gridFor(2, 400, 700, 'auto')).toEqual({ columns: 1, rows: 2 });
+    expect(gridFor(1, 480, 270, 'auto')).toEqual({ columns: 1, rows: 1 });
+    expect(gridFor(4, 1000, 800, 'auto')).toEqual({ columns: 2, rows: 2 });
+    expect(gridFor(3, 300, 300, 'row')).toEqual({ columns: 3, rows: 1 });
+    expect(gridFor(3, 300, 300, 'column')).toEqual({ columns: 1, rows: 3 });
+    expect(gridFor(5, 300, 300, 'grid')).toEqual({ columns: 3, rows: 2 });
+  });
+});
+
+describe('the message bridge', () => {
+  const setup = () => {
+    const store = createStore();
+    const display = signal(defaultDisplay(true));
+    const api = createPipelineApi(store, SPACES, display);
+    const subs: [string, boolean][] = [];
+    const ask = (data: unknown) => handleRequest(api, data, (e, on) => subs.push([e, on]));
+    return { store, display, api, ask, subs };
+  };
+
+  it('answers each method of window.pipeline', () => {
+    const { ask, store, display } = setup();
+    expect(ask({ pipeline: 1, id: 1, method: 'setState', args: [{ projection: { perspective: { fovyDeg: 60 } } }] })).toEqual({ pipeline: 1, id: 1, result: { ok: true } });
+    expect(store.doc.value.projection.perspective.fovyDeg).toBe(60);
+    const got = ask({ pipeline: 1, id: 'g', method: 'getState' }) as { result: { projection: { perspective: { fovyDeg: number } } } };
+    expect(got.result.projection.perspective.fovyDeg).toBe(60);
+    // f / tan(30°) = √3 for θ = 60°: a hand value, not the code's.
+    const m = ask({ pipeline: 1, id: 2, method: 'matrices' }) as { result: { projection: number[][] } };
+    expect(m.result.projection[1]![1]).toBeCloseTo(Math.sqrt(3), 12);
+    expect((ask({ pipeline: 1, id: 3, method: 'probe' }) as { result: { vertex: number } }).result.vertex).toBe(7);
+    expect(ask({ pipeline: 1, id: 4, method: 'undo' })).toEqual({ pipeline: 1, id: 4, result: true });
+    expect(store.doc.value.projection.perspective.fovyDeg).toBe(40);
+    expect(ask({ pipeline: 1, id: 5, method: 'redo' })).toEqual({ pipeline: 1, id: 5, result: true });
+    expect(ask({ pipeline: 1, id: 6, method: 'setView', args: [{ views: ['clip', 'ndc'], theme: 'projector' }] })).toEqual({ pipeline: 1, id: 6, result: { ok: true } });
+    expect(display.value.views).toEqual(['clip', 'ndc']);
+    expect((ask({ pipeline: 1, id: 7, method: 'getView' }) as { result: Display }).result.theme).toBe('projector');
+    expect(ask({ pipeline: 1, id: 8, method: 'setSession', args: [{ morph: 0.5, checker: 'affine' }] })).toEqual({ pipeline: 1, id: 8, result: { ok: true } });
+    expect(ask({ pipeline: 1, id: 9, method: 'getSession' })).toEqual({ pipeline: 1, id: 9, result: { morph: 0.5, divideFirst: false, checker: 'affine', zFight: false } });
+  });
+
+  it('an invalid state is refused by the document schema and nothing changes', () => {
+    const { ask, store } = setup();
+    const r = ask({ pipeline: 1, id: 1, method: 'setState', args: [{ projection: { perspective: { near: 0 } } }] }) as { result: { ok: boolean; errors: { path: string }[] } };
+    expect(r.result.ok).toBe(false);
+    expect(r.result.errors[0]!.path).toBe('projection.perspective.near');
+    expect(store.doc.value.projection.perspective.near).toBe(1.5);
+  });
+
+  it('malformed requests get an error reply naming what is wrong, and never throw', () => {
+    const { ask } = setup();
+    expect(ask({ pipeline: 1, id: 1, method: 'eval', args: ['alert(1)'] })).toMatchObject({ id: 1, error: { message: expect.stringMatching(/method must be one of getState/) } });
+    expect(ask({ pipeline: 2, id: 1, method: 'getState' })).toMatchObject({ error: { message: expect.stringMatching(/pipeline must be 1/) } });
+    expect(ask({ pipeline: 1, id: 1, method: 'getState', extra: 1 })).toMatchObject({ error: { message: expect.stringMatching(/“extra” is not a field of a request/) } });
+    expect(ask({ pipeline: 1, id: 1, method: 'setState', args: [] })).toMatchObject({ error: { message: 'setState takes one argument' } });
+    expect(ask({ pipeline: 1, id: 1, method: 'subscribe', args: ['everything'] })).toMatchObject({ error: { message: expect.stringMatching(/change, view, session/) } });
+    expect(ask({ pipeline: 1, id: { x: 1 }, method: 'getState' })).toMatchObject({ id: null, error: {} });
+    expect(ask({ pipeline: 1, method: 'setSession', args: [{ morph: 2 }] })).toMatchObject({ result: { ok: false, errors: [{ path: 'morph' }] } });
+  });
+
+  it('hostile payloads cannot pollute prototypes', () => {
+    const { ask } = setup();
+    const evil = JSON.parse('{"__proto__": {"polluted": 1}, "constructor": {"prototype": {"polluted": 1}}}');
+    for (const method of ['setState', 'setView', 'setSession']) ask({ pipeline: 1, method, args: [evil] });
+    ask(JSON.parse('{"pipeline": 1, "method": "getState", "__proto__": {"polluted": 1}}'));
+    expect(({} as Record<string, unknown>).polluted).toBeUndefined();
+    expect((Object.prototype as Record<string, unknown>).polluted).toBeUndefined();
+  });
+
+  it('any random message gets a reply and leaves a valid state', () => {
+    fc.assert(
+      fc.property(fc.anything(), fc.constantFrom('setState', 'setView', 'setSession', 'getState', 'nope', 42), (arg, method) => {
+        const { ask, store } = setup();
+        const r = ask({ pipeline: 1, id: 1, method, args: [arg] });
+        expect(r.pipeline).toBe(1);
+        expect(store.pipeline.value).toBeTruthy();
+      }),
+      { numRuns: 300 },
+    );
+  });
+
+  it('subscribe and unsubscribe name an event', () => {
+    const { ask, subs } = setup();
+    ask({ pipeline: 1, method: 'subscribe', args: ['change'] });
+    ask({ pipeline: 1, method: 'unsubscribe', args: ['change'] });
+    expect(subs).toEqual([['change', true], ['change', false]]);
+  });
+
+  it('allow takes origins only', () => {
+    expect(parseAllow('https://slides.example.org, http://127.0.0.1:4174')).toEqual({ origins: ['https://slides.example.org', 'http://127.0.0.1:4174'], problems: [] });
+    const r = parseAllow('*,javascript:alert(1),https://a.example/path,ftp://x.example');
+    expect(r.origins).toEqual([]);
+    expect(r.problems).toHaveLength(4);
+  });
+
+  it('the session is checked as a whole', () => {
+    const { store } = setup();
+    expect(setSession(store, { morph: 0.3, zFight: 'yes' }).ok).toBe(false);
+    expect(store.morph.value).toBe(0);
+    expect(setSession(store, { morph: Number.NaN }).ok).toBe(false);
+  });
+});
