@@ -9,6 +9,8 @@ export default defineConfig({
     sourcemap: false,
     // three.js is most of the bundle; one chunk loads fastest for the first frame (see bench/results.json).
     chunkSizeWarningLimit: 800,
+    // The app, and the example deck that embeds it (examples/slides.html, reveal.js).
+    rolldownOptions: { input: { main: 'index.html', slides: 'examples/slides.html' } },
   },
   preview: { host: '127.0.0.1', port: 4173, strictPort: true },
   server: { host: '127.0.0.1' },

@@ -6,5 +6,5 @@ import base from './vite.config';
 // that works from file:// with no network — for lecture halls and course pages.
 export default mergeConfig(base, defineConfig({
   plugins: [viteSingleFile()],
-  build: { outDir: 'dist-single', assetsInlineLimit: 100_000_000, chunkSizeWarningLimit: 3000 },
+  build: { outDir: 'dist-single', assetsInlineLimit: 100_000_000, chunkSizeWarningLimit: 3000, rolldownOptions: { input: 'index.html' } },
 }));

@@ -21,6 +21,7 @@ import { h } from './ui/dom';
 import { computed, effect, signal } from '@preact/signals-core';
 import { DISPLAY_KEYS, decodeDisplay } from './state/display';
 import { applyDisplay, themePicker } from './ui/display';
+import { createPngExport, type Snapshot } from './ui/exportPng';
 import { parseAllow, startBridge } from './api/bridge';
 import type { Space } from './core/spaces';
 import { createVisualizer } from './render/visualizer';
@@ -57,8 +58,8 @@ if (stored) fromUrl.problems.forEach((p) => (p.message = `Kept from your last vi
 if (kept.unreadable) fromUrl.problems.push({ path: 'stored', message: 'The scene kept from your last visit could not be read (another version stored it); the default scene is shown.' });
 const store = createStore(fromUrl.doc);
 store.onStep(() => storeQuery(storage, encodeQuery(store.doc.peek())));
-window.pipeline = createPipelineApi(store, SPACES, display);
-startBridge(window.pipeline, allow.origins);
+let snapshot: Snapshot | null = null;
+window.pipeline = createPipelineApi(store, SPACES, display, () => snapshot);
 const focus = signal<Space | null>(null);
 
 const app = document.getElementById('app')!;
@@ -80,16 +81,17 @@ const depth = createDepthPlot(store);
 const side = h('aside', { class: 'side' }, probePanel, worked, depth);
 const strip = h('section', { class: 'strip-panel', 'aria-label': 'The pipeline, stage by stage' }, createStrip(store), createComposites(store), createMistakes(store));
 const header = h(
-    'header',
-    { class: 'top' },
-    h('h1', {}, 'The transformation pipeline'),
-    h('p', { class: 'tagline' }, 'One model in all six spaces, from object coordinates to pixels.'),
-    h('label', { class: 'model-picker' }, 'Model ', modelSelect),
-    tourButton,
-    themePicker(display),
-    linkUrl(store, display, NOT_SCENE, stored !== null),
-    createToolbar(store),
-  );
+  'header',
+  { class: 'top' },
+  h('h1', {}, 'The transformation pipeline'),
+  h('p', { class: 'tagline' }, 'One model in all six spaces, from object coordinates to pixels.'),
+  h('label', { class: 'model-picker' }, 'Model ', modelSelect),
+  tourButton,
+  themePicker(display),
+  linkUrl(store, display, NOT_SCENE, stored !== null),
+  createPngExport(display, () => snapshot),
+  createToolbar(store),
+);
 app.append(
   header,
   notice(fromUrl.problems),
@@ -115,8 +117,12 @@ applyDisplay(display, focus, {
 // The views need WebGL; without it, the tables and the strip still work.
 try {
   const vis = createVisualizer({ canvas: layout.canvas, elements: layout.elements, store, onPick: (vertex) => store.setState({ probe: vertex }), theme: computed(() => display.value.theme) });
+  snapshot = vis.snapshot;
   // `?bench` exposes a synchronous frame for `npm run bench` (bench/run.mjs); nothing else uses it.
   if (new URLSearchParams(location.search).has('bench')) (window as unknown as { __bench: unknown }).__bench = { frame: vis.frameNow, gl: vis.gl };
 } catch (e) {
   layout.element.append(h('p', { class: 'fatal', role: 'alert' }, `The 3D views could not start (${e instanceof Error ? e.message : String(e)}). The matrices and the probe table still work.`));
 }
+
+// Last: a page that embeds this one hears `ready` once everything, the views included, can answer.
+startBridge(window.pipeline, allow.origins);

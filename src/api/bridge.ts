@@ -12,6 +12,7 @@
  */
 import * as v from 'valibot';
 import type { Problem } from '../core/validate';
+import { SPACES } from '../core/spaces';
 import { API_EVENTS, type ApiEvent, type PipelineApi } from './pipelineApi';
 
 export const BRIDGE_VERSION = 1;
@@ -31,6 +32,8 @@ const METHODS = {
   setView: v.strictTuple([arg]),
   getSession: none,
   setSession: v.strictTuple([arg]),
+  /** A PNG data URL of one view (its name) or of all the views shown (no argument). */
+  png: v.strictTuple([v.optional(v.picklist(SPACES, `the view must be one of ${SPACES.join(', ')}`))]),
   /** Send the events of that kind to the sender from now on. */
   subscribe: v.strictTuple([v.picklist(API_EVENTS, `the event must be one of ${API_EVENTS.join(', ')}`)]),
   unsubscribe: v.strictTuple([v.picklist(API_EVENTS, `the event must be one of ${API_EVENTS.join(', ')}`)]),
@@ -75,8 +78,8 @@ export function parseAllow(text: string | null): { origins: string[]; problems: 
   return { origins, problems };
 }
 
-/** Answer one request through the API. Never throws: a bad request gets an error reply. */
-export function handleRequest(api: PipelineApi, data: unknown, subscribe: (event: ApiEvent, on: boolean) => void): Reply {
+/** Answer one request through the API. Never rejects: a bad request gets an error reply. */
+export async function handleRequest(api: PipelineApi, data: unknown, subscribe: (event: ApiEvent, on: boolean) => void): Promise<Reply> {
   const parsed = v.safeParse(RequestSchema, data);
   const rawId = (data as { id?: unknown }).id;
   const id = typeof rawId === 'string' || (typeof rawId === 'number' && Number.isFinite(rawId)) ? rawId : null;
@@ -93,7 +96,7 @@ export function handleRequest(api: PipelineApi, data: unknown, subscribe: (event
       subscribe(a.output[0] as ApiEvent, method === 'subscribe');
       result = { ok: true };
     } else {
-      result = (api[method] as (...x: unknown[]) => unknown)(...(a.output as unknown[]));
+      result = await (api[method] as (...x: unknown[]) => unknown)(...(a.output as unknown[]).filter((x) => x !== undefined));
     }
     return { pipeline: 1, id, result };
   } catch (e) {
@@ -132,8 +135,8 @@ export function startBridge(api: PipelineApi, allow: readonly string[], win: Win
       if (on) peer.events.add(event);
       else peer.events.delete(event);
     };
-    const reply = handleRequest(api, e.data, subscribe);
-    post({ source: e.source, origin: e.origin, events: new Set() }, reply);
+    const to = { source: e.source, origin: e.origin, events: new Set<ApiEvent>() };
+    void handleRequest(api, e.data, subscribe).then((reply) => post(to, reply));
   };
   win.addEventListener('message', onMessage);
   // Ready: the parent learns that the visualizer (re)loaded and can send the state it wants.

@@ -9,6 +9,7 @@ import type { DocumentState } from '../state/document';
 import type { SetResult, Store } from '../state/store';
 import { patchDisplay, type Display } from '../state/display';
 import { getSession, setSession, type Session } from '../state/session';
+import { pngDataUrl, type Snapshot } from '../ui/exportPng';
 
 export interface MatricesJson {
   /** M_object→world */
@@ -56,13 +57,16 @@ export interface PipelineApi {
   /** The session: the division morph, the clipping order, the floor, the z-fighting demo. */
   getSession(): Session;
   setSession(patch: unknown): SetResult;
+  /** A PNG (data URL) of one view, or of all the views shown. */
+  png(space?: Space): Promise<string>;
   on(event: 'change', fn: ChangeListener): () => void;
   on(event: 'view', fn: (view: Display) => void): () => void;
   on(event: 'session', fn: (session: Session) => void): () => void;
   on(event: ApiEvent, fn: (value: never) => void): () => void;
 }
 
-export function createPipelineApi(store: Store, spaces: readonly Space[], display: Signal<Display>): PipelineApi {
+/** `snapshot` is the render layer's picture taker, once the views run (null without WebGL). */
+export function createPipelineApi(store: Store, spaces: readonly Space[], display: Signal<Display>, snapshot: () => Snapshot | null = () => null): PipelineApi {
   const read: Record<ApiEvent, () => unknown> = {
     change: () => store.doc.value,
     view: () => display.value,
@@ -100,6 +104,10 @@ export function createPipelineApi(store: Store, spaces: readonly Space[], displa
     },
     getSession: () => getSession(store),
     setSession: (patch) => setSession(store, patch),
+    async png(space) {
+      if (space !== undefined && !spaces.includes(space)) throw new TypeError(`png takes one of ${spaces.join(', ')}, or nothing for all the views shown`);
+      return pngDataUrl(snapshot(), space ? [space] : []);
+    },
     on(event: ApiEvent, fn: (value: never) => void) {
       if (!(API_EVENTS as readonly string[]).includes(event) || typeof fn !== 'function') throw new TypeError(`pipeline.on takes one of ${API_EVENTS.join(', ')} and a function`);
       let first = true;

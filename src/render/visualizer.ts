@@ -10,6 +10,7 @@ import { trace } from '../core/pipeline';
 import type { Space } from '../core/spaces';
 import type { Store } from '../state/store';
 import { modelGeometry } from './primitives';
+import { snapshotViews } from './snapshot';
 import type { Editor } from './handles/editor';
 import { ClipView } from './views/clipView';
 import { EyeView } from './views/eyeView';
@@ -26,6 +27,8 @@ export interface Visualizer {
   requestRender(): void;
   /** Draw one frame now, synchronously (for the benchmark). */
   frameNow(): void;
+  /** A picture of the given views as shown (all shown views when empty), titles and labels included. */
+  snapshot(spaces?: readonly Space[]): HTMLCanvasElement;
   /** The WebGL context (for the benchmark's GPU sync). */
   readonly gl: WebGLRenderingContext | WebGL2RenderingContext;
   dispose(): void;
@@ -169,6 +172,7 @@ export function createVisualizer({ canvas, elements, store, onPick, theme }: Vis
     views,
     requestRender,
     frameNow: frame,
+    snapshot: (spaces = []) => snapshotViews(canvas, frame, views.filter((v) => spaces.length === 0 || spaces.includes(v.space)).map((v) => v.element)),
     gl: renderer.getContext(),
     dispose() {
       stop();

@@ -87,59 +87,59 @@ describe('the message bridge', () => {
     return { store, display, api, ask, subs };
   };
 
-  it('answers each method of window.pipeline', () => {
+  it('answers each method of window.pipeline', async () => {
     const { ask, store, display } = setup();
-    expect(ask({ pipeline: 1, id: 1, method: 'setState', args: [{ projection: { perspective: { fovyDeg: 60 } } }] })).toEqual({ pipeline: 1, id: 1, result: { ok: true } });
+    expect(await ask({ pipeline: 1, id: 1, method: 'setState', args: [{ projection: { perspective: { fovyDeg: 60 } } }] })).toEqual({ pipeline: 1, id: 1, result: { ok: true } });
     expect(store.doc.value.projection.perspective.fovyDeg).toBe(60);
-    const got = ask({ pipeline: 1, id: 'g', method: 'getState' }) as { result: { projection: { perspective: { fovyDeg: number } } } };
+    const got = await ask({ pipeline: 1, id: 'g', method: 'getState' }) as { result: { projection: { perspective: { fovyDeg: number } } } };
     expect(got.result.projection.perspective.fovyDeg).toBe(60);
     // f / tan(30°) = √3 for θ = 60°: a hand value, not the code's.
-    const m = ask({ pipeline: 1, id: 2, method: 'matrices' }) as { result: { projection: number[][] } };
+    const m = await ask({ pipeline: 1, id: 2, method: 'matrices' }) as { result: { projection: number[][] } };
     expect(m.result.projection[1]![1]).toBeCloseTo(Math.sqrt(3), 12);
-    expect((ask({ pipeline: 1, id: 3, method: 'probe' }) as { result: { vertex: number } }).result.vertex).toBe(7);
-    expect(ask({ pipeline: 1, id: 4, method: 'undo' })).toEqual({ pipeline: 1, id: 4, result: true });
+    expect((await ask({ pipeline: 1, id: 3, method: 'probe' }) as { result: { vertex: number } }).result.vertex).toBe(7);
+    expect(await ask({ pipeline: 1, id: 4, method: 'undo' })).toEqual({ pipeline: 1, id: 4, result: true });
     expect(store.doc.value.projection.perspective.fovyDeg).toBe(40);
-    expect(ask({ pipeline: 1, id: 5, method: 'redo' })).toEqual({ pipeline: 1, id: 5, result: true });
-    expect(ask({ pipeline: 1, id: 6, method: 'setView', args: [{ views: ['clip', 'ndc'], theme: 'projector' }] })).toEqual({ pipeline: 1, id: 6, result: { ok: true } });
+    expect(await ask({ pipeline: 1, id: 5, method: 'redo' })).toEqual({ pipeline: 1, id: 5, result: true });
+    expect(await ask({ pipeline: 1, id: 6, method: 'setView', args: [{ views: ['clip', 'ndc'], theme: 'projector' }] })).toEqual({ pipeline: 1, id: 6, result: { ok: true } });
     expect(display.value.views).toEqual(['clip', 'ndc']);
-    expect((ask({ pipeline: 1, id: 7, method: 'getView' }) as { result: Display }).result.theme).toBe('projector');
-    expect(ask({ pipeline: 1, id: 8, method: 'setSession', args: [{ morph: 0.5, checker: 'affine' }] })).toEqual({ pipeline: 1, id: 8, result: { ok: true } });
-    expect(ask({ pipeline: 1, id: 9, method: 'getSession' })).toEqual({ pipeline: 1, id: 9, result: { morph: 0.5, divideFirst: false, checker: 'affine', zFight: false } });
+    expect((await ask({ pipeline: 1, id: 7, method: 'getView' }) as { result: Display }).result.theme).toBe('projector');
+    expect(await ask({ pipeline: 1, id: 8, method: 'setSession', args: [{ morph: 0.5, checker: 'affine' }] })).toEqual({ pipeline: 1, id: 8, result: { ok: true } });
+    expect(await ask({ pipeline: 1, id: 9, method: 'getSession' })).toEqual({ pipeline: 1, id: 9, result: { morph: 0.5, divideFirst: false, checker: 'affine', zFight: false } });
   });
 
-  it('an invalid state is refused by the document schema and nothing changes', () => {
+  it('an invalid state is refused by the document schema and nothing changes', async () => {
     const { ask, store } = setup();
-    const r = ask({ pipeline: 1, id: 1, method: 'setState', args: [{ projection: { perspective: { near: 0 } } }] }) as { result: { ok: boolean; errors: { path: string }[] } };
+    const r = await ask({ pipeline: 1, id: 1, method: 'setState', args: [{ projection: { perspective: { near: 0 } } }] }) as { result: { ok: boolean; errors: { path: string }[] } };
     expect(r.result.ok).toBe(false);
     expect(r.result.errors[0]!.path).toBe('projection.perspective.near');
     expect(store.doc.value.projection.perspective.near).toBe(1.5);
   });
 
-  it('malformed requests get an error reply naming what is wrong, and never throw', () => {
+  it('malformed requests get an error reply naming what is wrong, and never throw', async () => {
     const { ask } = setup();
-    expect(ask({ pipeline: 1, id: 1, method: 'eval', args: ['alert(1)'] })).toMatchObject({ id: 1, error: { message: expect.stringMatching(/method must be one of getState/) } });
-    expect(ask({ pipeline: 2, id: 1, method: 'getState' })).toMatchObject({ error: { message: expect.stringMatching(/pipeline must be 1/) } });
-    expect(ask({ pipeline: 1, id: 1, method: 'getState', extra: 1 })).toMatchObject({ error: { message: expect.stringMatching(/“extra” is not a field of a request/) } });
-    expect(ask({ pipeline: 1, id: 1, method: 'setState', args: [] })).toMatchObject({ error: { message: 'setState takes one argument' } });
-    expect(ask({ pipeline: 1, id: 1, method: 'subscribe', args: ['everything'] })).toMatchObject({ error: { message: expect.stringMatching(/change, view, session/) } });
-    expect(ask({ pipeline: 1, id: { x: 1 }, method: 'getState' })).toMatchObject({ id: null, error: {} });
-    expect(ask({ pipeline: 1, method: 'setSession', args: [{ morph: 2 }] })).toMatchObject({ result: { ok: false, errors: [{ path: 'morph' }] } });
+    expect(await ask({ pipeline: 1, id: 1, method: 'eval', args: ['alert(1)'] })).toMatchObject({ id: 1, error: { message: expect.stringMatching(/method must be one of getState/) } });
+    expect(await ask({ pipeline: 2, id: 1, method: 'getState' })).toMatchObject({ error: { message: expect.stringMatching(/pipeline must be 1/) } });
+    expect(await ask({ pipeline: 1, id: 1, method: 'getState', extra: 1 })).toMatchObject({ error: { message: expect.stringMatching(/“extra” is not a field of a request/) } });
+    expect(await ask({ pipeline: 1, id: 1, method: 'setState', args: [] })).toMatchObject({ error: { message: 'setState takes one argument' } });
+    expect(await ask({ pipeline: 1, id: 1, method: 'subscribe', args: ['everything'] })).toMatchObject({ error: { message: expect.stringMatching(/change, view, session/) } });
+    expect(await ask({ pipeline: 1, id: { x: 1 }, method: 'getState' })).toMatchObject({ id: null, error: {} });
+    expect(await ask({ pipeline: 1, method: 'setSession', args: [{ morph: 2 }] })).toMatchObject({ result: { ok: false, errors: [{ path: 'morph' }] } });
   });
 
-  it('hostile payloads cannot pollute prototypes', () => {
+  it('hostile payloads cannot pollute prototypes', async () => {
     const { ask } = setup();
     const evil = JSON.parse('{"__proto__": {"polluted": 1}, "constructor": {"prototype": {"polluted": 1}}}');
-    for (const method of ['setState', 'setView', 'setSession']) ask({ pipeline: 1, method, args: [evil] });
-    ask(JSON.parse('{"pipeline": 1, "method": "getState", "__proto__": {"polluted": 1}}'));
+    for (const method of ['setState', 'setView', 'setSession']) await ask({ pipeline: 1, method, args: [evil] });
+    await ask(JSON.parse('{"pipeline": 1, "method": "getState", "__proto__": {"polluted": 1}}'));
     expect(({} as Record<string, unknown>).polluted).toBeUndefined();
     expect((Object.prototype as Record<string, unknown>).polluted).toBeUndefined();
   });
 
-  it('any random message gets a reply and leaves a valid state', () => {
-    fc.assert(
-      fc.property(fc.anything(), fc.constantFrom('setState', 'setView', 'setSession', 'getState', 'nope', 42), (arg, method) => {
+  it('any random message gets a reply and leaves a valid state', async () => {
+    await fc.assert(
+      fc.asyncProperty(fc.anything(), fc.constantFrom('setState', 'setView', 'setSession', 'getState', 'nope', 42), async (arg, method) => {
         const { ask, store } = setup();
-        const r = ask({ pipeline: 1, id: 1, method, args: [arg] });
+        const r = await ask({ pipeline: 1, id: 1, method, args: [arg] });
         expect(r.pipeline).toBe(1);
         expect(store.pipeline.value).toBeTruthy();
       }),
@@ -147,21 +147,21 @@ describe('the message bridge', () => {
     );
   });
 
-  it('subscribe and unsubscribe name an event', () => {
+  it('subscribe and unsubscribe name an event', async () => {
     const { ask, subs } = setup();
-    ask({ pipeline: 1, method: 'subscribe', args: ['change'] });
-    ask({ pipeline: 1, method: 'unsubscribe', args: ['change'] });
+    await ask({ pipeline: 1, method: 'subscribe', args: ['change'] });
+    await ask({ pipeline: 1, method: 'unsubscribe', args: ['change'] });
     expect(subs).toEqual([['change', true], ['change', false]]);
   });
 
-  it('allow takes origins only', () => {
+  it('allow takes origins only', async () => {
     expect(parseAllow('https://slides.example.org, http://127.0.0.1:4174')).toEqual({ origins: ['https://slides.example.org', 'http://127.0.0.1:4174'], problems: [] });
     const r = parseAllow('*,javascript:alert(1),https://a.example/path,ftp://x.example');
     expect(r.origins).toEqual([]);
     expect(r.problems).toHaveLength(4);
   });
 
-  it('the session is checked as a whole', () => {
+  it('the session is checked as a whole', async () => {
     const { store } = setup();
     expect(setSession(store, { morph: 0.3, zFight: 'yes' }).ok).toBe(false);
     expect(store.morph.value).toBe(0);

@@ -1,0 +1,33 @@
+/**
+ * A second origin for the browser tests: serves dist/ at / and under the
+ * sub-path /course/graphics/visualizer/, every response with a strict
+ * Content-Security-Policy (no inline script, no eval, no inline style
+ * elements). Usage: node tests/browser/static-server.mjs [port]
+ */
+import { createServer } from 'node:http';
+import { readFile } from 'node:fs/promises';
+import { extname, join, normalize, resolve } from 'node:path';
+
+const port = Number(process.argv[2] ?? 4174);
+const root = resolve('dist');
+export const SUB_PATH = '/course/graphics/visualizer/';
+export const CSP = "default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self' data: blob:; font-src 'self' data:; connect-src 'self'; object-src 'none'; base-uri 'self'; form-action 'none'";
+const TYPES = { '.html': 'text/html; charset=utf-8', '.js': 'text/javascript', '.css': 'text/css', '.woff2': 'font/woff2', '.woff': 'font/woff', '.ttf': 'font/ttf', '.png': 'image/png', '.svg': 'image/svg+xml', '.json': 'application/json' };
+
+createServer(async (req, res) => {
+  let path = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname);
+  if (path.startsWith(SUB_PATH)) path = `/${path.slice(SUB_PATH.length)}`;
+  if (path.endsWith('/')) path += 'index.html';
+  const file = normalize(join(root, path));
+  if (!file.startsWith(root)) {
+    res.writeHead(403).end();
+    return;
+  }
+  try {
+    const body = await readFile(file);
+    res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream', 'content-security-policy': CSP, 'cache-control': 'no-store' });
+    res.end(body);
+  } catch {
+    res.writeHead(404, { 'content-type': 'text/plain', 'content-security-policy': CSP }).end('not found');
+  }
+}).listen(port, '127.0.0.1', () => console.log(`static server with CSP on http://127.0.0.1:${port}/`));
