@@ -40,5 +40,12 @@ export default defineConfig({
       reuseExistingServer: !process.env.CI,
       timeout: 30_000,
     },
+    {
+      // A third origin: the pages that embed the visualizer (tests/browser/hosts), as a slide deck would.
+      command: 'node tests/browser/static-server.mjs 4175 hosts',
+      url: 'http://127.0.0.1:4175/host.html',
+      reuseExistingServer: !process.env.CI,
+      timeout: 30_000,
+    },
   ],
 });

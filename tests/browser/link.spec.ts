@@ -1,5 +1,6 @@
 import { test as base, expect } from '@playwright/test';
-import { countDraws, settle } from './fixtures';
+import { countDraws, pixelStats, settle } from './fixtures';
+import { writeFileSync } from 'node:fs';
 
 const test = base.extend({
   page: async ({ page }, use) => {
@@ -103,4 +104,83 @@ test('the last scene is kept in this browser, unless the link says otherwise; a 
   await page.goto('/');
   await ready(page);
   expect(await page.evaluate(() => window.pipeline.getState().probe)).toBe(7);
+});
+
+test('what is shown travels in the link too: views, theme; edits keep it, the theme picker writes it', async ({ page }) => {
+  await page.goto('/?views=world,ndc&theme=dark&fovy=50');
+  await ready(page);
+  await expect(page.locator('.notice')).toBeHidden();
+  const shown = () => page.evaluate(() => [...document.querySelectorAll<HTMLElement>('.view')].filter((v) => !v.hidden).map((v) => v.dataset.space));
+  expect(await shown()).toEqual(['world', 'ndc']);
+  expect(await page.evaluate(() => document.documentElement.dataset.theme)).toBe('dark');
+  // The page really is dark: its background colour.
+  expect(await page.evaluate(() => getComputedStyle(document.documentElement).backgroundColor)).toBe('rgb(15, 17, 21)');
+  await page.locator('#projection-perspective-near').fill('2');
+  await page.locator('#projection-perspective-near').press('Enter');
+  await expect.poll(() => new URL(page.url()).searchParams.get('near')).toBe('2');
+  const q = new URL(page.url()).searchParams;
+  expect([q.get('views'), q.get('theme'), q.get('fovy')]).toEqual(['world,ndc', 'dark', '50']);
+  await page.locator('#theme-select').selectOption('projector');
+  await expect.poll(() => new URL(page.url()).searchParams.get('theme')).toBe('projector');
+  expect(await page.evaluate(() => getComputedStyle(document.documentElement).fontSize)).toBe('20px');
+  // Presenter keys: 5 shows NDC alone, again goes back to the link's two views.
+  await page.locator('body').click({ position: { x: 5, y: 5 } });
+  await page.keyboard.press('5');
+  await expect.poll(shown).toEqual(['ndc']);
+  await page.keyboard.press('5');
+  await expect.poll(shown).toEqual(['world', 'ndc']);
+  // A reload gives the same display.
+  await page.reload();
+  await ready(page);
+  expect(await shown()).toEqual(['world', 'ndc']);
+  expect(await page.evaluate(() => document.documentElement.dataset.theme)).toBe('projector');
+});
+
+test('bad display settings in a link are named; the defaults stand for them', async ({ page }) => {
+  await page.goto('/?views=clip,moon&theme=neon&embed=maybe&allow=*&model=cube');
+  await ready(page);
+  const notice = page.locator('.notice');
+  await expect(notice.locator('li[data-param="views"]')).toContainText('“moon” is not one of');
+  await expect(notice.locator('li[data-param="theme"]')).toContainText('light, dark, projector');
+  await expect(notice.locator('li[data-param="embed"]')).toContainText('must be 1 or 0');
+  await expect(notice.locator('li[data-param="allow"]')).toContainText('not an origin');
+  expect(await page.evaluate(() => window.pipeline.getState().model)).toBe('cube');
+  expect(await page.evaluate(() => window.pipeline.getView())).toEqual({ embed: false, views: ['object', 'world', 'view', 'clip', 'ndc', 'screen'], layout: 'auto', panels: ['toolbar', 'probe', 'worked', 'depth', 'strip', 'controls'], theme: 'light' });
+});
+
+/** Width and height of a PNG, from its header. */
+const pngSize = (b: Buffer) => ({ width: b.readUInt32BE(16), height: b.readUInt32BE(20) });
+
+test('Save PNG downloads a picture of all the views, or of one', async ({ page }) => {
+  await page.goto('/?model=cube');
+  await ready(page);
+  const save = async (which: string) => {
+    await page.locator('#png-which').selectOption(which);
+    const [download] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Save PNG' }).click()]);
+    const path = await download.path();
+    const { readFileSync } = await import('node:fs');
+    return { name: download.suggestedFilename(), png: readFileSync(path) };
+  };
+  const dpr = await page.evaluate(() => Math.min(devicePixelRatio || 1, 2));
+  const box = (space: string) => page.locator(`.view[data-space="${space}"]`).boundingBox();
+
+  const one = await save('clip');
+  expect(one.name).toBe('pipeline-clip.png');
+  const b = (await box('clip'))!;
+  expect(pngSize(one.png).width).toBeCloseTo(b.width * dpr, -1);
+  expect(pngSize(one.png).height).toBeCloseTo(b.height * dpr, -1);
+  const stats = await pixelStats(page, one.png);
+  expect(stats.saturated).toBeGreaterThan(500); // the model and the w ramp of the cube, not a blank picture
+
+  const all = await save('');
+  expect(all.name).toBe('pipeline-views.png');
+  const o = (await box('object'))!, s = (await box('screen'))!;
+  expect(pngSize(all.png).width).toBeCloseTo((s.x + s.width - o.x) * dpr, -1);
+  expect(pngSize(all.png).height).toBeCloseTo((s.y + s.height - o.y) * dpr, -1);
+  expect((await pixelStats(page, all.png)).saturated).toBeGreaterThan(stats.saturated);
+  writeFileSync('tests/browser/screenshots/export-all.png', all.png);
+  // The same picture through the API.
+  const url = await page.evaluate(() => window.pipeline.png('clip'));
+  expect(pngSize(Buffer.from(url.split(',')[1]!, 'base64'))).toEqual(pngSize(one.png));
+  expect(await page.evaluate(() => window.pipeline.png('nowhere' as never).catch((e: Error) => e.message))).toMatch(/png takes one of object/);
 });

@@ -22,3 +22,67 @@ test('the single-file build works from file:// with no network', async ({ page }
   expect(requests, 'network requests').toEqual([]);
   expect(errors).toEqual([]);
 });
+
+/** Load a page, recording errors, Content-Security-Policy violations and failed or non-200 responses. */
+async function loadWatched(page: import('@playwright/test').Page, url: string) {
+  const errors: string[] = [];
+  const bad: string[] = [];
+  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+  page.on('pageerror', (e) => errors.push(e.message));
+  page.on('requestfailed', (r) => bad.push(`${r.url()} ${r.failure()?.errorText}`));
+  page.on('response', (r) => r.status() >= 400 && bad.push(`${r.url()} ${r.status()}`));
+  await page.addInitScript(() => {
+    (window as unknown as { __csp: string[] }).__csp = [];
+    document.addEventListener('securitypolicyviolation', (e) => (window as unknown as { __csp: string[] }).__csp.push(`${e.violatedDirective} ${e.blockedURI} ${e.sourceFile}:${e.lineNumber}`));
+  });
+  await page.addInitScript(countDraws);
+  const response = await page.goto(url);
+  await page.waitForFunction(() => typeof window.pipeline?.getState === 'function');
+  await settle(page);
+  // KaTeX (a chunk loaded after the first frame, with its fonts) typesets the formulas.
+  await expect(page.locator('.stage[data-stage="projection"] .symbolic.typeset .katex')).toBeVisible({ timeout: 15000 });
+  return { response: response!, errors, bad, csp: () => page.evaluate(() => (window as unknown as { __csp: string[] }).__csp) };
+}
+
+test('the app works under a strict Content-Security-Policy: no inline script, no eval, no inline style', async ({ page }) => {
+  const r = await loadWatched(page, 'http://127.0.0.1:4174/?model=cube');
+  const policy = r.response.headers()['content-security-policy'] ?? '';
+  expect(policy).toContain("script-src 'self'");
+  expect(policy).not.toContain('unsafe');
+  // Edit through the UI and the API: still no violation.
+  await page.locator('#projection-perspective-fovyDeg').fill('55');
+  await page.locator('#projection-perspective-fovyDeg').press('Enter');
+  await page.evaluate(() => window.pipeline.setView({ theme: 'projector' }));
+  await settle(page);
+  expect(await page.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg)).toBe(55);
+  expect(await r.csp()).toEqual([]);
+  expect(r.errors).toEqual([]);
+  expect(r.bad).toEqual([]);
+  await shot(page, 'csp');
+  // The control: the policy is really enforced here, and the watch sees a violation.
+  await page.evaluate(() => {
+    const s = document.createElement('script');
+    s.textContent = 'window.__ran = 1';
+    document.head.append(s);
+  });
+  expect(await page.evaluate(() => (window as unknown as { __ran?: number }).__ran)).toBeUndefined();
+  await expect.poll(async () => (await r.csp()).some((v) => v.startsWith('script-src'))).toBe(true);
+});
+
+test('the static build works under a sub-path', async ({ page }) => {
+  const base = 'http://127.0.0.1:4174/course/graphics/visualizer/';
+  const loaded: string[] = [];
+  page.on('request', (q) => loaded.push(q.url()));
+  const r = await loadWatched(page, `${base}?model=cube&views=world,screen`);
+  expect(r.bad).toEqual([]);
+  expect(r.errors).toEqual([]);
+  // Every script, style and font came from under the sub-path.
+  const assets = loaded.filter((u) => /\.(js|css|woff2?|ttf)$/.test(new URL(u).pathname));
+  expect(assets.length).toBeGreaterThan(2);
+  for (const u of assets) expect(u.startsWith(base)).toBe(true);
+  expect(await page.evaluate(() => window.pipeline.getView().views)).toEqual(['world', 'screen']);
+  // The URL keeps the sub-path while it follows edits.
+  await page.evaluate(() => window.pipeline.setState({ probe: 2 }));
+  await expect.poll(() => page.url()).toContain('/course/graphics/visualizer/?');
+  expect(new URL(page.url()).searchParams.get('probe')).toBe('2');
+});

@@ -1,15 +1,18 @@
 /**
- * A second origin for the browser tests: serves dist/ at / and under the
- * sub-path /course/graphics/visualizer/, every response with a strict
- * Content-Security-Policy (no inline script, no eval, no inline style
- * elements). Usage: node tests/browser/static-server.mjs [port]
+ * More origins for the browser tests.
+ *   node tests/browser/static-server.mjs 4174          dist/ at / and under the sub-path
+ *        /course/graphics/visualizer/, every response with a strict Content-Security-Policy
+ *        (no inline script, no eval, no inline style elements);
+ *   node tests/browser/static-server.mjs 4175 hosts    the host pages of tests/browser/hosts
+ *        (stand-ins for a slide deck around the visualizer), without a policy.
  */
 import { createServer } from 'node:http';
 import { readFile } from 'node:fs/promises';
 import { extname, join, normalize, resolve } from 'node:path';
 
 const port = Number(process.argv[2] ?? 4174);
-const root = resolve('dist');
+const hosts = process.argv[3] === 'hosts';
+const root = resolve(hosts ? 'tests/browser/hosts' : 'dist');
 export const SUB_PATH = '/course/graphics/visualizer/';
 export const CSP = "default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self' data: blob:; font-src 'self' data:; connect-src 'self'; object-src 'none'; base-uri 'self'; form-action 'none'";
 const TYPES = { '.html': 'text/html; charset=utf-8', '.js': 'text/javascript', '.css': 'text/css', '.woff2': 'font/woff2', '.woff': 'font/woff', '.ttf': 'font/ttf', '.png': 'image/png', '.svg': 'image/svg+xml', '.json': 'application/json' };
@@ -25,9 +28,9 @@ createServer(async (req, res) => {
   }
   try {
     const body = await readFile(file);
-    res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream', 'content-security-policy': CSP, 'cache-control': 'no-store' });
+    res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream', 'cache-control': 'no-store', ...(hosts ? {} : { 'content-security-policy': CSP }) });
     res.end(body);
   } catch {
     res.writeHead(404, { 'content-type': 'text/plain', 'content-security-policy': CSP }).end('not found');
   }
-}).listen(port, '127.0.0.1', () => console.log(`static server with CSP on http://127.0.0.1:${port}/`));
+}).listen(port, '127.0.0.1', () => console.log(`${hosts ? 'host pages' : 'dist with a strict CSP'} on http://127.0.0.1:${port}/`));

@@ -1,0 +1,241 @@
+/**
+ * Embed mode and the message bridge, as a slide deck uses them: the
+ * visualizer in an iframe served from a second origin (port 4174, with a
+ * strict Content-Security-Policy, tests/browser/static-server.mjs), driven
+ * by postMessage from the page around it.
+ */
+import { test as base, expect, type Frame, type Page } from '@playwright/test';
+import { countDraws, pixelStats, shot } from './fixtures';
+import { referenceMatrices, rows, type StateLike } from './reference';
+
+const VIZ = 'http://127.0.0.1:4174/';
+
+const test = base.extend({
+  page: async ({ page }, use) => {
+    const errors: string[] = [];
+    page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+    page.on('pageerror', (e) => errors.push(e.message));
+    await page.addInitScript(countDraws);
+    await use(page);
+    expect(errors, 'console errors in the page or its frames').toEqual([]);
+  },
+});
+
+/** Hosts: tests/browser/hosts, served at port 4175 (a third origin); `localhost` is yet another origin. */
+const HOST = 'http://127.0.0.1:4175/';
+const FOREIGN_HOST = 'http://localhost:4175/';
+
+/**
+ * A host page (a stand-in for a slide deck) with the visualizer in an iframe of w × h.
+ * `window.inbox` collects every message from the visualizer; `window.ask(method, ...args)`
+ * sends a request and resolves with the reply (or 'no reply').
+ */
+async function host(page: Page, vizUrl: string, width = 480, height = 270, { at = HOST, other }: { at?: string; other?: string } = {}): Promise<void> {
+  const q = new URLSearchParams({ src: vizUrl, w: String(width), h: String(height), ...(other ? { other } : {}) });
+  await page.goto(`${at}host.html?${q}`);
+}
+
+async function vizFrame(page: Page): Promise<Frame> {
+  await expect.poll(() => page.frames().some((f) => f.url().startsWith(VIZ) && f !== page.mainFrame())).toBe(true);
+  const f = page.frames().find((x) => x.url().startsWith(VIZ) && x !== page.mainFrame())!;
+  await f.waitForFunction(() => typeof window.pipeline?.getState === 'function');
+  return f;
+}
+
+const ask = (page: Page, method: string, ...args: unknown[]) =>
+  page.evaluate(([m, a]) => (window as unknown as { ask: (m: string, ...x: unknown[]) => Promise<unknown> }).ask(m as string, ...(a as unknown[])), [method, args] as const) as Promise<
+    { id: string; result?: unknown; error?: { message: string } } | 'no reply'
+  >;
+const inbox = (page: Page) => page.evaluate(() => (window as unknown as { inbox: { origin: string; data: Record<string, unknown> }[] }).inbox);
+
+/** The views the frame shows, left to right then top to bottom, with their boxes. */
+const shownViews = (f: Frame) =>
+  f.evaluate(() =>
+    [...document.querySelectorAll<HTMLElement>('.view')]
+      .filter((v) => !v.hidden && v.getBoundingClientRect().width > 0)
+      .map((v) => ({ space: v.dataset.space!, ...v.getBoundingClientRect().toJSON() }) as { space: string; left: number; top: number; right: number; bottom: number; width: number; height: number })
+      .sort((a, b) => a.top - b.top || a.left - b.left),
+  );
+
+test('embed mode in a cross-origin iframe shows just the views asked for, and its parent drives it by postMessage', async ({ page }) => {
+  await host(page, `${VIZ}?embed=1&views=clip,ndc&model=cube`);
+  const f = await vizFrame(page);
+  await expect.poll(async () => (await inbox(page)).find((m) => m.data.event === 'ready')?.origin).toBe('http://127.0.0.1:4174');
+  const ready = (await inbox(page)).find((m) => m.data.event === 'ready')!.data;
+  expect(ready).toMatchObject({ pipeline: 1, version: 1, spaces: ['object', 'world', 'view', 'clip', 'ndc', 'screen'] });
+
+  // Only the clip and NDC views, side by side, inside the 480 × 270 frame; no page chrome, no scrolling.
+  const views = await shownViews(f);
+  expect(views.map((v) => v.space)).toEqual(['clip', 'ndc']);
+  for (const v of views) {
+    expect(v.left).toBeGreaterThanOrEqual(0);
+    expect(v.right).toBeLessThanOrEqual(480.5);
+    expect(v.bottom).toBeLessThanOrEqual(270.5);
+    expect(v.width).toBeGreaterThan(200);
+  }
+  for (const sel of ['header.top', '.strip-panel', 'aside.side']) await expect(f.locator(sel)).toBeHidden();
+  expect(await f.evaluate(() => document.documentElement.scrollHeight <= innerHeight + 1 && document.documentElement.scrollWidth <= innerWidth + 1)).toBe(true);
+  // The model is drawn in both views (not a blank canvas).
+  const png = await shot(page, 'embed-480x270');
+  for (const half of [0, 1]) {
+    const clipPng = await page.screenshot({ clip: { x: half * 240 + 10, y: 30, width: 220, height: 200 } });
+    expect((await pixelStats(page, clipPng)).saturated, `view ${half}`).toBeGreaterThan(150);
+  }
+  expect(png.length).toBeGreaterThan(1000);
+
+  // Set the state; read the matrices back, checked against gl-matrix.
+  expect(await ask(page, 'setState', { projection: { perspective: { fovyDeg: 60, near: 1 } } })).toMatchObject({ result: { ok: true } });
+  const state = ((await ask(page, 'getState')) as { result: StateLike }).result;
+  expect(state.projection.perspective.fovyDeg).toBe(60);
+  const m = ((await ask(page, 'matrices')) as { result: Record<string, number[][]> }).result;
+  const ref = referenceMatrices(state);
+  for (const k of ['model', 'view', 'projection', 'viewport'] as const) {
+    rows(ref[k]).forEach((row, i) => row.forEach((x, j) => expect(m[k]![i]![j]).toBeCloseTo(x, 10)));
+  }
+  const probe = ((await ask(page, 'probe')) as { result: { vertex: number; clip: number[] } }).result;
+  expect(probe.vertex).toBe(7);
+  expect(probe.clip).toEqual(await f.evaluate(() => window.pipeline.probe().clip));
+
+  // An invalid state is refused with the schema's message; nothing changes.
+  const bad = (await ask(page, 'setState', { projection: { perspective: { near: 0 } } })) as { result: { ok: boolean; errors: { path: string }[] } };
+  expect(bad.result.ok).toBe(false);
+  expect(bad.result.errors[0]!.path).toBe('projection.perspective.near');
+  expect(await f.evaluate(() => window.pipeline.getState().projection.perspective.near)).toBe(1);
+  // A request that is not one gets an error reply, and nothing runs.
+  expect(await ask(page, 'eval', 'document.body.remove()')).toMatchObject({ error: { message: expect.stringContaining('method must be one of') } });
+
+  // Subscribe: a change made inside the frame reaches the parent.
+  expect(await ask(page, 'subscribe', 'change')).toMatchObject({ result: { ok: true } });
+  await f.evaluate(() => window.pipeline.setState({ probe: 3 }));
+  await expect.poll(async () => (await inbox(page)).filter((x) => x.data.event === 'change').map((x) => (x.data.state as { probe: number }).probe)).toContain(3);
+
+  // The display and the session follow messages too.
+  expect(await ask(page, 'setView', { views: ['screen'], theme: 'projector' })).toMatchObject({ result: { ok: true } });
+  await expect.poll(async () => (await shownViews(f)).map((v) => v.space)).toEqual(['screen']);
+  expect(await f.evaluate(() => document.documentElement.dataset.theme)).toBe('projector');
+  expect(await ask(page, 'setView', { views: [] })).toMatchObject({ result: { ok: false } });
+  expect(await ask(page, 'setSession', { morph: 0.5 })).toMatchObject({ result: { ok: true } });
+  expect(await f.evaluate(() => (document.getElementById('division-morph') as HTMLInputElement).value)).toBe('0.5');
+  // A picture of one view, by message.
+  const pic = (await ask(page, 'png', 'screen')) as { result: string };
+  expect(pic.result).toMatch(/^data:image\/png;base64,/);
+});
+
+test('a message from a foreign origin is refused, and so is one from a window that is not the parent', async ({ page }) => {
+  // `allow` names the deck's origin; this page is another one (localhost is not 127.0.0.1).
+  await host(page, `${VIZ}?embed=1&allow=${HOST.slice(0, -1)}`, 480, 270, { at: FOREIGN_HOST });
+  const f = await vizFrame(page);
+  expect(await ask(page, 'setState', { model: 'cube' })).toBe('no reply');
+  expect(await ask(page, 'getState')).toBe('no reply');
+  expect(await f.evaluate(() => window.pipeline.getState().model)).toBe('letter-f');
+  expect(await inbox(page)).toEqual([]); // not even `ready` went to this origin
+
+  // Without `allow`, the parent only: a sibling frame of another origin is ignored.
+  await host(page, `${VIZ}?embed=1`, 480, 270, { other: `${FOREIGN_HOST}other.html` });
+  const f2 = await vizFrame(page);
+  const other = page.frames().find((x) => x.url().startsWith(`${FOREIGN_HOST}other.html`))!;
+  await other.waitForFunction(() => (window as unknown as { sent?: number }).sent === 2);
+  await page.waitForTimeout(300);
+  expect(await other.evaluate(() => (window as unknown as { replies: unknown[] }).replies)).toEqual([]);
+  expect(await f2.evaluate(() => window.pipeline.getState().model)).toBe('letter-f');
+  // The parent itself still may.
+  expect(await ask(page, 'setState', { model: 'cube' })).toMatchObject({ result: { ok: true } });
+  expect(await f2.evaluate(() => window.pipeline.getState().model)).toBe('cube');
+});
+
+/** WCAG contrast ratio of two CSS colours (alpha composited over white). */
+function contrast(fg: string, bg: string): number {
+  const parse = (c: string) => {
+    const [r, g, b, a = 1] = c.match(/[\d.]+/g)!.map(Number);
+    return [r!, g!, b!].map((x) => x * a + 255 * (1 - a));
+  };
+  const lum = (c: number[]) => {
+    const [r, g, b] = c.map((x) => {
+      const s = x / 255;
+      return s <= 0.03928 ? s / 12.92 : ((s + 0.055) / 1.055) ** 2.4;
+    });
+    return 0.2126 * r! + 0.7152 * g! + 0.0722 * b!;
+  };
+  const [a, b] = [lum(parse(fg)), lum(parse(bg))];
+  return (Math.max(a, b) + 0.05) / (Math.min(a, b) + 0.05);
+}
+
+for (const [w, h, theme] of [
+  [480, 270, 'light'],
+  [640, 360, 'dark'],
+  [1280, 720, 'projector'],
+  [1920, 1080, 'light'],
+] as const) {
+  test(`embed mode fits a ${w} × ${h} iframe (${theme} theme)`, async ({ page }) => {
+    await page.setViewportSize({ width: Math.max(w, 800), height: Math.max(h, 600) });
+    await host(page, `${VIZ}?embed=1&views=world,clip,ndc&theme=${theme}`, w, h);
+    const f = await vizFrame(page);
+    await expect.poll(async () => (await shownViews(f)).length).toBe(3);
+    const views = await shownViews(f);
+    expect(views.map((v) => v.space).sort()).toEqual(['clip', 'ndc', 'world']);
+    for (const v of views) {
+      expect(v.right).toBeLessThanOrEqual(w + 0.5);
+      expect(v.bottom).toBeLessThanOrEqual(h + 0.5);
+      expect(Math.min(v.width, v.height)).toBeGreaterThan(h / 3);
+    }
+    // Views do not overlap each other.
+    for (let i = 0; i < views.length; i++) for (let j = i + 1; j < views.length; j++) {
+      const a = views[i]!, b = views[j]!;
+      expect(a.right <= b.left + 0.5 || b.right <= a.left + 0.5 || a.bottom <= b.top + 0.5 || b.bottom <= a.top + 0.5).toBe(true);
+    }
+    expect(await f.evaluate(() => document.documentElement.scrollHeight <= innerHeight + 1)).toBe(true);
+    expect(await f.evaluate(() => document.documentElement.dataset.theme)).toBe(theme);
+    const title = await f.evaluate(() => {
+      const t = document.querySelector<HTMLElement>('.view[data-space="clip"] .view-title')!;
+      const cs = getComputedStyle(t);
+      return { color: cs.color, bg: cs.backgroundColor, size: parseFloat(cs.fontSize) };
+    });
+    if (theme === 'projector') {
+      expect(contrast(title.color, title.bg)).toBeGreaterThanOrEqual(7);
+      expect(title.size).toBeGreaterThanOrEqual(20);
+      // The lines are wide (three.js LineSegments2), not 1 px.
+      expect(await f.evaluate(() => document.documentElement.dataset.theme)).toBe('projector');
+    }
+    await page.waitForTimeout(300);
+    const png = await page.screenshot({ clip: { x: 0, y: 0, width: w, height: h } });
+    await shot(page.locator('#viz'), `embed-${w}x${h}-${theme}`);
+    expect((await pixelStats(page, png)).saturated).toBeGreaterThan(200);
+  });
+}
+
+test('the projector theme draws wider, darker lines than the light one', async ({ page }) => {
+  const dark = async (theme: string) => {
+    await host(page, `${VIZ}?embed=1&views=ndc&panels=&theme=${theme}`, 640, 480);
+    const f = await vizFrame(page);
+    await page.waitForTimeout(500);
+    await f.waitForFunction(() => (window as unknown as { __draws: number }).__draws > 0);
+    const png = await page.screenshot({ clip: { x: 0, y: 40, width: 640, height: 440 } });
+    return page.evaluate(async (b64) => {
+      const bmp = await createImageBitmap(new Blob([Uint8Array.from(atob(b64), (c) => c.charCodeAt(0))], { type: 'image/png' }));
+      const c = new OffscreenCanvas(bmp.width, bmp.height);
+      const g = c.getContext('2d')!;
+      g.drawImage(bmp, 0, 0);
+      const d = g.getImageData(0, 0, bmp.width, bmp.height).data;
+      let n = 0;
+      for (let i = 0; i < d.length; i += 4) if (d[i]! < 90 && d[i + 1]! < 90 && d[i + 2]! < 90) n++;
+      return n;
+    }, png.toString('base64'));
+  };
+  const light = await dark('light');
+  const projector = await dark('projector');
+  expect(projector).toBeGreaterThan(light * 2);
+});
+
+test('embed mode shows the panels asked for', async ({ page }) => {
+  await host(page, `${VIZ}?embed=1&views=clip&panels=probe,strip`, 1280, 720);
+  const f = await vizFrame(page);
+  await expect(f.locator('.probe-panel')).toBeVisible();
+  await expect(f.locator('.strip-panel')).toBeVisible();
+  await expect(f.locator('header.top')).toBeHidden();
+  await expect(f.locator('details.worked')).toBeHidden();
+  await expect(f.locator('.morph')).toBeHidden(); // the in-view controls were not asked for
+  const v = (await shownViews(f))[0]!;
+  expect(v.space).toBe('clip');
+  expect(v.height).toBeGreaterThan(250);
+  await shot(page.locator('#viz'), 'embed-panels');
+});

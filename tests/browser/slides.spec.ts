@@ -1,0 +1,76 @@
+/**
+ * The example deck (examples/slides.html, reveal.js) stepping through its
+ * stage slides, driving one visualizer served from another origin, and still
+ * right after reveal.js unloads and reloads the iframe.
+ */
+import { test as base, expect, type Frame, type Page } from '@playwright/test';
+import { countDraws } from './fixtures';
+
+const test = base.extend({
+  page: async ({ page }, use) => {
+    const errors: string[] = [];
+    page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+    page.on('pageerror', (e) => errors.push(e.message));
+    await page.addInitScript(countDraws);
+    await use(page);
+    expect(errors).toEqual([]);
+  },
+});
+
+const VIZ = 'http://127.0.0.1:4174/';
+type RevealLike = { next(): void; slide(h: number, v?: number): void; getIndices(): { h: number; v: number } };
+
+const frameOf = (page: Page): Frame | undefined => page.frames().find((f) => f !== page.mainFrame() && f.url().startsWith(VIZ));
+
+/** The stage slides, in order: what each one shows, and which coordinates its readout gives. */
+const STAGES = [
+  { stage: 'modeling', views: ['object', 'world'], space: 'world', morph: 0 },
+  { stage: 'viewing', views: ['world', 'view'], space: 'view', morph: 0 },
+  { stage: 'projection', views: ['view', 'clip'], space: 'clip', morph: 0 },
+  { stage: 'division', views: ['clip', 'ndc'], space: 'ndc', morph: 1 },
+  { stage: 'viewport', views: ['ndc', 'screen'], space: 'screen', morph: 0 },
+] as const;
+
+async function expectStage(page: Page, s: (typeof STAGES)[number]): Promise<void> {
+  await expect.poll(async () => frameOf(page) && (await frameOf(page)!.evaluate(() => window.pipeline?.getView().views).catch(() => null))).toEqual(s.views);
+  const f = frameOf(page)!;
+  await expect.poll(() => f.evaluate(() => window.pipeline.getSession().morph)).toBe(s.morph);
+  // The slide's readout is the visualizer's own probe, read through the bridge.
+  const readout = page.locator(`section[data-stage="${s.stage}"] .readout`);
+  await expect(readout).toHaveAttribute('data-ready', 'true');
+  const probe = await f.evaluate((space) => (window.pipeline.probe() as unknown as Record<string, number[]>)[space]!, s.space);
+  await expect(readout.locator('span')).toHaveText(`(${probe.map((x) => x.toFixed(3)).join(', ')})`);
+  // Only the slide's views are drawn, side by side or stacked, inside the frame.
+  const shown = await f.evaluate(() => [...document.querySelectorAll<HTMLElement>('.view')].filter((v) => !v.hidden).map((v) => v.dataset.space));
+  expect(shown.sort()).toEqual([...s.views].sort());
+}
+
+test('the reveal.js deck steps the visualizer through the pipeline, and it is right again after an unload and reload', async ({ page }) => {
+  await page.setViewportSize({ width: 1280, height: 720 });
+  await page.goto(`/examples/slides.html?visualizer=${VIZ}`);
+  await page.waitForFunction(() => typeof (window as unknown as { Reveal?: RevealLike }).Reveal?.next === 'function');
+  const reveal = (fn: string, ...args: number[]) => page.evaluate(([f, a]) => ((window as unknown as { Reveal: Record<string, (...x: number[]) => void> }).Reveal[f as string]!(...(a as number[]))), [fn, args] as const);
+  await reveal('next'); // title → the first stage
+  for (const [i, s] of STAGES.entries()) {
+    if (i > 0) await reveal('next');
+    expect(await page.evaluate(() => (window as unknown as { Reveal: RevealLike }).Reveal.getIndices())).toMatchObject({ h: 1, v: i });
+    await expectStage(page, s);
+    await page.screenshot({ path: `tests/browser/screenshots/slides-${s.stage}.png` });
+  }
+  // An edit in the visualizer shows in the slide's readout at once (the deck subscribed to changes).
+  await frameOf(page)!.evaluate(() => window.pipeline.setState({ viewport: { width: 800 } }));
+  const f = frameOf(page)!;
+  const probe = await f.evaluate(() => window.pipeline.probe().screen!);
+  await expect(page.locator('section[data-stage="viewport"] .readout span')).toHaveText(`(${probe.map((x) => x.toFixed(3)).join(', ')})`);
+
+  // Two slides further on, reveal.js unloads the iframe (viewDistance 2) …
+  await reveal('slide', 3);
+  await expect.poll(() => page.locator('#visualizer').getAttribute('src')).toBeNull();
+  // … and reloads it on the way back: the deck sends the slide again on `ready`.
+  await reveal('slide', 1, 3);
+  await expectStage(page, STAGES[3]);
+  // The slide's own scene, not the edit made before the reload, nor the last scene of the full page.
+  expect(await frameOf(page)!.evaluate(() => window.pipeline.getState().viewport.width)).toBe(600);
+  await reveal('slide', 1, 0);
+  await expectStage(page, STAGES[0]);
+});
