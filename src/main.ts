@@ -100,6 +100,7 @@ app.append(
   h('main', { class: 'layout' }, layout.element, side),
   strip,
 );
+tour.start();
 applyDisplay(display, focus, {
   grid: layout.grid,
   views: layout.elements,

@@ -60,8 +60,10 @@ export function tourStepOf(hash: string): number | null {
   return n >= 0 && n < TOUR.length ? n : null;
 }
 
-export function createTour(root: HTMLElement): { element: HTMLElement; open(step?: number): void } {
-  const step = signal<number | null>(tourStepOf(location.hash));
+/** `start()` opens the step the link asks for: call it once the views and cards are in the page, so that they can be focused. */
+export function createTour(root: HTMLElement): { element: HTMLElement; open(step?: number): void; start(): void } {
+  const step = signal<number | null>(null);
+  const asked = tourStepOf(location.hash);
   const title = h('h2', { id: 'tour-title' });
   const text = h('p', { class: 'tour-text' });
   const counter = h('span', { class: 'tour-counter', 'aria-live': 'polite' });
@@ -88,13 +90,15 @@ export function createTour(root: HTMLElement): { element: HTMLElement; open(step
     e.preventDefault();
   });
 
+  let started = false;
   effect(() => {
     const n = step.value;
     panel.hidden = n === null;
     root.classList.toggle('touring', n !== null);
     for (const el of root.querySelectorAll('.tour-focus')) el.classList.remove('tour-focus');
     if (n === null) {
-      if (tourStepOf(location.hash) !== null) history.replaceState(null, '', location.pathname + location.search);
+      // Closed: the link no longer names a step (but before start() the link's step waits to be opened).
+      if (started && tourStepOf(location.hash) !== null) history.replaceState(null, '', location.pathname + location.search);
       return;
     }
     const s = TOUR[n]!;
@@ -108,5 +112,8 @@ export function createTour(root: HTMLElement): { element: HTMLElement; open(step
     card?.classList.add('tour-focus');
     if (location.hash !== `#tour=${n}`) history.replaceState(null, '', `#tour=${n}`);
   });
-  return { element: panel, open: (n = 0) => go(n) };
+  return { element: panel, open: (n = 0) => go(n), start: () => {
+      started = true;
+      step.value = asked;
+    } };
 }
