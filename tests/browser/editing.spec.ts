@@ -215,20 +215,47 @@ test('bad input in a matrix cell: a message under the matrix, the value kept', a
   }
 });
 
-test('copy a matrix as GLSL (column-major), as an array, as LaTeX', async ({ page, context }) => {
+test('copy a matrix as GLSL (column-major), as an array, as LaTeX and as rows: each against the rows on screen', async ({ page, context }) => {
   await context.grantPermissions(['clipboard-read', 'clipboard-write']);
-  await page.goto('/');
+  await page.goto('/?fovy=60&near=1&far=10');
   await page.waitForFunction(() => typeof window.pipeline?.getState === 'function');
   const stage = page.locator('.stage[data-stage="projection"]');
-  await stage.locator('select.copy-format').selectOption('glsl');
-  await stage.getByRole('button', { name: 'Copy' }).click();
-  await expect(stage.locator('.matrix-export .copy-status')).not.toBeEmpty();
-  const glsl = await page.evaluate(() => navigator.clipboard.readText());
-  // Column 3 of M_projection is (0, 0, A, −1): GLSL lists it third.
-  const P = await page.evaluate(() => window.pipeline.matrices().projection);
-  const cols = glsl.replace(/mat4\(|\)/g, '').trim().split(/,\s*\n\s*/).map((c) => c.split(',').map(Number));
-  expect(cols[2]!.map((v) => +v.toFixed(6))).toEqual([P[0][2], P[1][2], P[2][2], P[3][2]].map((v: number) => +v.toFixed(6)));
-  await stage.locator('select.copy-format').selectOption('latex');
-  await stage.getByRole('button', { name: 'Copy' }).click();
-  await expect.poll(() => page.evaluate(() => navigator.clipboard.readText())).toContain('\\begin{bmatrix}');
+  // The matrix as the page shows it: 16 cells, row by row (U+2212 for minus).
+  const shown = (await stage.locator('input.cell').evaluateAll((cells) => cells.map((c) => (c as HTMLInputElement).value))).map((v) => Number(v.replace('−', '-')));
+  expect(shown).toHaveLength(16);
+  const onScreen = [0, 1, 2, 3].map((i) => shown.slice(4 * i, 4 * i + 4));
+  // By hand for θ = 60°, a = 1.5, n = 1, f = 10: row 4 is (0, 0, −1, 0), d = 1/tan 30° = √3.
+  expect(onScreen[3]).toEqual([0, 0, -1, 0]);
+  expect(onScreen[1]![1]).toBeCloseTo(Math.sqrt(3), 3);
+  const copy = async (format: string) => {
+    await stage.locator('select.copy-format').selectOption(format);
+    await page.evaluate(() => navigator.clipboard.writeText(''));
+    await stage.getByRole('button', { name: 'Copy' }).click();
+    await expect.poll(() => page.evaluate(() => navigator.clipboard.readText())).not.toBe('');
+    return page.evaluate(() => navigator.clipboard.readText());
+  };
+  const close = (got: number[][], want: number[][]) => want.forEach((r, i) => r.forEach((x, j) => expect(got[i]![j]).toBeCloseTo(x, 3)));
+  const column = (j: number) => onScreen.map((r) => r[j]!);
+
+  // GLSL: mat4( column 1, column 2, column 3, column 4 ), every literal a float.
+  const glsl = await copy('glsl');
+  expect(glsl).toMatch(/^mat4\(/);
+  const glslCols = glsl.replace(/mat4\(|\)/g, '').trim().split(/,\s*\n\s*/).map((c) => c.split(',').map((x) => x.trim()));
+  for (const c of glslCols) for (const x of c) expect(x).toMatch(/[.e]/);
+  close(glslCols.map((c) => c.map(Number)), [0, 1, 2, 3].map(column));
+  // The third column is (0, 0, (n+f)/(n−f), −1): −1 is the last number of GLSL's third group.
+  expect(Number(glslCols[2]![3])).toBe(-1);
+
+  // gl-matrix / three.js array: the same 16 numbers column by column.
+  const array = JSON.parse(await copy('array')) as number[];
+  close([0, 1, 2, 3].map((j) => array.slice(4 * j, 4 * j + 4)), [0, 1, 2, 3].map(column));
+  expect(array[11]).toBe(-1);
+
+  // LaTeX and plain rows: row by row, as on screen.
+  const latex = await copy('latex');
+  expect(latex).toMatch(/^\\begin\{bmatrix\}[\s\S]*\\end\{bmatrix\}$/);
+  const latexRows = latex.replace(/\\(begin|end)\{bmatrix\}/g, '').trim().split(/\s*\\\\\s*/).map((r) => r.split('&').map(Number));
+  close(latexRows, onScreen);
+  const plain = await copy('rows');
+  close(plain.split('\n').map((r) => r.split('\t').map(Number)), onScreen);
 });
