@@ -4,22 +4,12 @@
  * strict Content-Security-Policy, tests/browser/static-server.mjs), driven
  * by postMessage from the page around it.
  */
-import { test as base, expect, type Frame, type Page } from '@playwright/test';
-import { countDraws, pixelStats, shot } from './fixtures';
+import type { Frame, Page } from '@playwright/test';
+import { expect, watchedTest as test, pixelStats, shot } from './fixtures';
 import { referenceMatrices, rows, type StateLike } from './reference';
 
 const VIZ = 'http://127.0.0.1:4174/';
 
-const test = base.extend({
-  page: async ({ page }, use) => {
-    const errors: string[] = [];
-    page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
-    page.on('pageerror', (e) => errors.push(e.message));
-    await page.addInitScript(countDraws);
-    await use(page);
-    expect(errors, 'console errors in the page or its frames').toEqual([]);
-  },
-});
 
 /** Hosts: tests/browser/hosts, served at port 4175 (a third origin); `localhost` is yet another origin. */
 const HOST = 'http://127.0.0.1:4175/';

@@ -19,6 +19,18 @@ export const test = base.extend<{ app: Page }>({
 });
 export { expect };
 
+/** The plain `page`, failing the test on a console error or an uncaught exception in it or any of its frames; draws are counted. */
+export const watchedTest = base.extend({
+  page: async ({ page }, use) => {
+    const errors: string[] = [];
+    page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+    page.on('pageerror', (e) => errors.push(e.message));
+    await page.addInitScript(countDraws);
+    await use(page);
+    expect(errors, 'console errors in the page or its frames').toEqual([]);
+  },
+});
+
 /** Init script: count WebGL draw calls in window.__draws, to prove that nothing is drawn while nothing changes. */
 export function countDraws(): void {
   const w = window as unknown as { __draws: number };

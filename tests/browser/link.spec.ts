@@ -1,17 +1,6 @@
-import { test as base, expect } from '@playwright/test';
-import { countDraws, pixelStats, settle } from './fixtures';
+import { expect, watchedTest as test, pixelStats, settle } from './fixtures';
 import { writeFileSync } from 'node:fs';
 
-const test = base.extend({
-  page: async ({ page }, use) => {
-    const errors: string[] = [];
-    page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
-    page.on('pageerror', (e) => errors.push(e.message));
-    await page.addInitScript(countDraws);
-    await use(page);
-    expect(errors).toEqual([]);
-  },
-});
 
 const ready = async (page: import('@playwright/test').Page) => {
   await page.waitForFunction(() => typeof window.pipeline?.getState === 'function');

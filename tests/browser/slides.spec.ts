@@ -3,19 +3,9 @@
  * stage slides, driving one visualizer served from another origin, and still
  * right after reveal.js unloads and reloads the iframe.
  */
-import { test as base, expect, type Frame, type Page } from '@playwright/test';
-import { countDraws } from './fixtures';
+import type { Frame, Page } from '@playwright/test';
+import { expect, watchedTest as test } from './fixtures';
 
-const test = base.extend({
-  page: async ({ page }, use) => {
-    const errors: string[] = [];
-    page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
-    page.on('pageerror', (e) => errors.push(e.message));
-    await page.addInitScript(countDraws);
-    await use(page);
-    expect(errors).toEqual([]);
-  },
-});
 
 const VIZ = 'http://127.0.0.1:4174/';
 type RevealLike = { next(): void; slide(h: number, v?: number): void; getIndices(): { h: number; v: number } };
