@@ -10,7 +10,7 @@
  */
 import { cross, dot, length, multiply, normalize, toRows, type Mat4, type Vec3 } from './mat4';
 import { worldFromObjectTRS, type TrsParams } from './modeling';
-import { clipFromViewOf, reverseDepth, type DepthConvention, type ProjectionParams } from './projection';
+import { FLIP_Y, clipFromViewOf, reverseDepth, type DepthConvention, type ProjectionConvention, type ProjectionParams } from './projection';
 import { viewFromWorldLookAt, type LookAtParams } from './viewing';
 import { screenFromNdc, type ViewportParams } from './viewport';
 
@@ -126,8 +126,8 @@ export function nearestLookAt(v: Mat4, distance: number): LookAtParams | null {
  * none of these forms (an oblique or otherwise general projective matrix),
  * or when the parameters it would need are not valid (n ≤ 0, n ≥ f …).
  */
-export function decomposeProjection(p: Mat4, depth: DepthConvention): ProjectionParams | null {
-  const found = nearestProjection(p, depth);
+export function decomposeProjection(p: Mat4, depth: ProjectionConvention, far = NaN): ProjectionParams | null {
+  const found = nearestProjection(p, depth, far);
   return found && sameMatrix(clipFromViewOf(found, depth), p) ? found : null;
 }
 
@@ -135,18 +135,22 @@ export function decomposeProjection(p: Mat4, depth: DepthConvention): Projection
  * Parameters read off the entries that carry them, ignoring the rest: the
  * nearest parametric projection. Bottom row (0 0 −1 0): perspective or
  * frustum; (0 0 0 1): orthographic. Null when neither, or the values are unusable.
+ * With an infinite far plane the matrix has no f: `far` is kept (the document's f).
  */
-export function nearestProjection(p: Mat4, depth: DepthConvention): ProjectionParams | null {
-  // Undo reversed Z first: the reversal is its own inverse.
-  const r = toRows(depth.reversed ? multiply(reverseDepth(depth.range), p) : p);
+export function nearestProjection(p: Mat4, depth: ProjectionConvention, far = NaN): ProjectionParams | null {
+  // Undo the y flip and reversed Z first: each is its own inverse.
+  const unflipped = depth.ndcYDown ? multiply(FLIP_Y, p) : p;
+  const r = toRows(depth.reversed ? multiply(reverseDepth(depth.range), unflipped) : unflipped);
   const zo = depth.range === 'ZO';
   const [C, D] = [r[2][2], r[2][3]];
   const ok = (...xs: number[]) => xs.every(Number.isFinite);
   if (near(r[3], [0, 0, -1, 0])) {
     const X = r[0][0], Y = r[1][1], A = r[0][2], B = r[1][2];
     // NO: C = (n+f)/(n−f), D = 2nf/(n−f) → n = D/(C−1), f = D/(C+1).   ZO: C = f/(n−f), D = nf/(n−f) → n = D/C, f = D/(C+1).
-    const n = zo ? D / C : D / (C - 1);
-    const f = D / (C + 1);
+    // Infinite far (C = −1): NO D = −2n, ZO D = −n.
+    const inf = depth.infiniteFar === true;
+    const n = inf ? (zo ? -D : -D / 2) : zo ? D / C : D / (C - 1);
+    const f = inf ? (far > n ? far : 100 * n) : D / (C + 1);
     if (!ok(n, f, X, Y) || !(n > 0) || !(f > n) || X === 0 || Y === 0) return null;
     if (Math.abs(A) < 1e-12 && Math.abs(B) < 1e-12 && X > 0 && Y > 0) {
       return { kind: 'perspective', perspective: { fovyDeg: 2 * Math.atan(1 / Y) * RAD, aspect: Y / X, near: n, far: f } };
@@ -174,14 +178,14 @@ function near(row: readonly number[], want: readonly number[]): boolean {
  * s_x, s_y, w_s, h_s, n_s, f_s of a viewport matrix, or null when it does not
  * have the viewport's form: glViewport and glDepthRange only scale and offset.
  */
-export function decomposeViewport(s: Mat4, range: DepthConvention['range']): ViewportParams | null {
+export function decomposeViewport(s: Mat4, range: DepthConvention['range'], flipY = false): ViewportParams | null {
   const r = toRows(s);
-  const w = 2 * r[0][0], h = 2 * r[1][1];
+  const w = 2 * r[0][0], h = (flipY ? -2 : 2) * r[1][1];
   const x = r[0][3] - w / 2, y = r[1][3] - h / 2;
   const [zs, zo] = [r[2][2], r[2][3]];
   const [n, f] = range === 'NO' ? [zo - zs, zo + zs] : [zo, zo + zs];
   const v = { x, y, width: w, height: h, near: n, far: f };
-  return [x, y, w, h, n, f].every(Number.isFinite) && sameMatrix(screenFromNdc(v, range), s) ? v : null;
+  return [x, y, w, h, n, f].every(Number.isFinite) && sameMatrix(screenFromNdc(v, range, flipY), s) ? v : null;
 }
 
 /** A camera's look-at distance (|target − eye|), for decoding a view matrix. */

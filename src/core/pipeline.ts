@@ -20,6 +20,7 @@ import {
 } from './validate';
 import { cameraAxesLookAt, viewFromWorldRT, worldFromViewRT, type CameraAxes, type LookAtParams } from './viewing';
 import { screenFromNdc, type ViewportParams } from './viewport';
+import { conventionOf, type Convention, type GraphicsApi } from './conventions';
 
 export type { ProjectionKind } from './projection';
 
@@ -36,9 +37,13 @@ export interface PipelineParams {
     perspective: PerspectiveParams;
     orthographic: FrustumBounds;
     frustum: FrustumBounds;
+    /** The far plane at infinity (perspective and frustum; an orthographic box ignores it). Default false. */
+    infiniteFar?: boolean;
   };
   depth: DepthConvention;
   viewport: ViewportParams;
+  /** Whose conventions (conventions.ts): NDC y and the window's origin. Default OpenGL. */
+  api?: GraphicsApi;
 }
 
 export interface Pipeline {
@@ -60,11 +65,12 @@ export interface Pipeline {
   clipFromWorld: Mat4;
   /** M_projection · M_world→view · M_object→world */
   clipFromObject: Mat4;
-  /** Inverse projection, for un-projecting the NDC cube into view space. */
+  /** Inverse projection, for un-projecting the NDC cube into view space (with an infinite far plane: of the projection with its far plane at f, so that the volume can be drawn, to f). */
   viewFromClip: Mat4;
-  /** Inverse of P · V, for un-projecting the NDC cube into world space. */
+  /** Inverse of P · V, for un-projecting the NDC cube into world space (drawn to f, as viewFromClip). */
   worldFromClip: Mat4;
-  depth: DepthConvention;
+  /** The depth range and reversal, the API's axes and the far plane. */
+  depth: Convention;
   /** Determinant of each stage's matrix (the division has none: its entry is the sign it keeps, +1). */
   det: Record<Stage, number>;
   /** Handedness of each space's coordinate frame, with world right-handed by definition. */
@@ -97,6 +103,18 @@ export function validateParams(p: PipelineParams): Problem[] {
   validateViewport(p.viewport, out);
   return out;
 }
+
+/** The conventions the parameters ask for: the API's axes, the depth setting, the far plane (at infinity for perspective and frustum only). */
+export function conventionOfParams(p: PipelineParams): Convention {
+  return conventionOf(p.api ?? 'opengl', p.depth, p.projection.infiniteFar === true && p.projection.kind !== 'orthographic');
+}
+
+/** Whether M_viewport negates y: the window's y runs against NDC's (Direct3D, Metal, WebGPU). */
+export const viewportFlipsY = (c: Convention): boolean => c.windowYDown !== c.ndcYDown;
+
+/** The far distance of the selected parameter set (what an infinite far plane keeps for drawing). */
+export const selectedFar = (projection: PipelineParams['projection']): number =>
+  projection.kind === 'perspective' ? projection.perspective.far : projection.kind === 'frustum' ? projection.frustum.far : projection.orthographic.far;
 
 /** The projection the parameters select: its kind and that kind's parameter set. */
 export function selectedProjection(projection: PipelineParams['projection']): ProjectionParams {
@@ -131,13 +149,18 @@ export function computePipeline(p: PipelineParams): PipelineResult {
   if (!worldFromView) {
     return { ok: false, problems: [{ path: 'viewing.matrix', message: 'M_world→view is singular (det = 0): it flattens the world, and no camera position gives it. Make its 3 × 3 part invertible.' }] };
   }
-  const clipFromView = p.projection.matrix ? fromRows(p.projection.matrix) : clipFromViewOf(selectedProjection(p.projection), p.depth);
-  const screen = screenFromNdc(p.viewport, p.depth.range);
+  const convention = conventionOfParams(p);
+  const infinite = convention.infiniteFar && !p.projection.matrix;
+  const clipFromView = p.projection.matrix ? fromRows(p.projection.matrix) : clipFromViewOf(selectedProjection(p.projection), convention);
+  // The window's y runs against NDC's where one of them points down (Direct3D, Metal, WebGPU): M_viewport negates y.
+  const screen = screenFromNdc(p.viewport, p.depth.range, viewportFlipsY(convention));
   const viewFromObject = multiply(viewFromWorld, worldFromObject);
   const clipFromWorld = multiply(clipFromView, viewFromWorld);
   const clipFromObject = multiply(clipFromView, viewFromObject);
-  const viewFromClip = invert(clipFromView);
-  const worldFromClip = invert(clipFromWorld);
+  // An infinite far plane has no far corners: the volume is drawn to f.
+  const shownClipFromView = infinite ? clipFromViewOf(selectedProjection(p.projection), { ...convention, infiniteFar: false }) : clipFromView;
+  const viewFromClip = invert(shownClipFromView);
+  const worldFromClip = invert(multiply(shownClipFromView, viewFromWorld));
 
   if (!viewFromClip && p.projection.matrix) {
     return { ok: false, problems: [{ path: 'projection.matrix', message: 'M_projection is singular (det = 0): it squashes space flat, so there is no view volume and nothing to divide. Make it invertible.' }] };
@@ -178,7 +201,7 @@ export function computePipeline(p: PipelineParams): PipelineResult {
       clipFromObject,
       viewFromClip,
       worldFromClip,
-      depth: { ...p.depth },
+      depth: convention,
       det,
       handedness,
       modelFrameInWorld: flipIf('right', det.modeling),

@@ -50,8 +50,11 @@ export function ndcDepthInterval(range: DepthRange): [number, number] {
  * Row 3 (A, B) of a perspective matrix, z_clip = A z + B w with w_clip = −z:
  *   NO: A = (n+f)/(n−f), B = 2nf/(n−f)   (z = −n ↦ z_ndc = −1, z = −f ↦ 1)
  *   ZO: A = f/(n−f),     B = nf/(n−f)    (z = −n ↦ 0,  z = −f ↦ 1)
+ * and their limits for f = ∞ (an infinite far plane, as gl-matrix for far = Infinity):
+ *   NO: A = −1, B = −2n        ZO: A = −1, B = −n
  */
 function perspectiveDepthRow(n: number, f: number, range: DepthRange): [number, number] {
+  if (f === Infinity) return range === 'NO' ? [-1, -2 * n] : [-1, -n];
   return range === 'NO' ? [(n + f) / (n - f), (2 * n * f) / (n - f)] : [f / (n - f), (n * f) / (n - f)];
 }
 
@@ -155,33 +158,54 @@ export type ProjectionParams =
   | { kind: 'orthographic'; orthographic: FrustumBounds }
   | { kind: 'frustum'; frustum: FrustumBounds };
 
-/** M_projection of a kind and its parameters, under a depth convention (range, then reversed Z). */
-export function clipFromViewOf(q: ProjectionParams, depth: DepthConvention): Mat4 {
+/** What else a projection depends on: NDC y pointing down (Vulkan) and a far plane at infinity (see conventions.ts). */
+export interface ProjectionConvention extends DepthConvention {
+  ndcYDown?: boolean;
+  infiniteFar?: boolean;
+}
+
+/** diag(1, −1, 1, 1): NDC y pointing down (Vulkan's projection, proj[1][1] *= −1). Its own inverse. */
+export const FLIP_Y: Mat4 = fromRows([
+  [1, 0, 0, 0],
+  [0, -1, 0, 0],
+  [0, 0, 1, 0],
+  [0, 0, 0, 1],
+]);
+
+/**
+ * M_projection of a kind and its parameters, under a convention: built for
+ * its range (with f = ∞ for an infinite far plane: perspective and frustum
+ * only), then reversed Z, then y flipped for NDC y down.
+ */
+export function clipFromViewOf(q: ProjectionParams, depth: ProjectionConvention): Mat4 {
   const zo = depth.range === 'ZO';
+  const inf = depth.infiniteFar === true;
   const base =
     q.kind === 'perspective'
-      ? (zo ? perspectiveZO : perspectiveNO)(q.perspective)
+      ? (zo ? perspectiveZO : perspectiveNO)(inf ? { ...q.perspective, far: Infinity } : q.perspective)
       : q.kind === 'orthographic'
         ? (zo ? orthographicZO : orthographicNO)(q.orthographic)
-        : (zo ? frustumZO : frustumNO)(q.frustum);
+        : (zo ? frustumZO : frustumNO)(inf ? { ...q.frustum, far: Infinity } : q.frustum);
   return withDepthConvention(base, depth);
 }
 
-/** Apply a depth convention to a projection built for its range: reversed Z pre-multiplies `reverseDepth`. */
-export function withDepthConvention(clipFromView: Mat4, depth: DepthConvention): Mat4 {
-  return depth.reversed ? multiply(reverseDepth(depth.range), clipFromView) : clipFromView;
+/** Apply a convention to a projection built for its range: reversed Z pre-multiplies `reverseDepth`, NDC y down `FLIP_Y`. */
+export function withDepthConvention(clipFromView: Mat4, depth: ProjectionConvention): Mat4 {
+  const reversed = depth.reversed ? multiply(reverseDepth(depth.range), clipFromView) : clipFromView;
+  return depth.ndcYDown ? multiply(FLIP_Y, reversed) : reversed;
 }
 
 /**
- * The conversion from clip coordinates of a depth convention to WebGL's own
- * (NO, not reversed), so that the GPU clips and depth-tests what the
- * convention means:  z_gl = z (NO), −z (NO reversed), 2z − w (ZO), w − 2z (ZO reversed).
+ * The conversion from clip coordinates of a convention to WebGL's own (NO,
+ * not reversed, y up), so that the GPU clips and depth-tests what the
+ * convention means and draws the image upright:
+ *   z_gl = z (NO), −z (NO reversed), 2z − w (ZO), w − 2z (ZO reversed);  y_gl = −y for NDC y down.
  */
-export function glClipFromClip(depth: DepthConvention): Mat4 {
+export function glClipFromClip(depth: ProjectionConvention): Mat4 {
   const [c, d] = depth.range === 'NO' ? (depth.reversed ? [-1, 0] : [1, 0]) : depth.reversed ? [-2, 1] : [2, -1];
   return fromRows([
     [1, 0, 0, 0],
-    [0, 1, 0, 0],
+    [0, depth.ndcYDown ? -1 : 1, 0, 0],
     [0, 0, c, d],
     [0, 0, 0, 1],
   ]);

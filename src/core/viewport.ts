@@ -10,6 +10,10 @@
  * It maps NDC (after the division), not clip space (errata 4). The depth
  * rows map z_ndc ∈ [−1, 1] to [n_s, f_s]; under the [0, 1] depth range
  * the z row is (f_s − n_s) z + n_s instead (as Direct3D / Vulkan do).
+ *
+ * In a window whose y runs the other way from NDC's (origin at the upper
+ * left with NDC y up: Direct3D, Metal, WebGPU) the y row is negated:
+ *   y_w = s_y + h_s/2 − (h_s/2) y_ndc,  s_y the viewport's top edge from the window's top.
  */
 import { fromRows, type Mat4 } from './mat4';
 import type { DepthRange } from './projection';
@@ -18,7 +22,7 @@ import type { DepthRange } from './projection';
 export interface ViewportParams {
   /** s_x: left edge of the viewport, pixels from the window's left. */
   x: number;
-  /** s_y: bottom edge of the viewport, pixels from the window's bottom. */
+  /** s_y: bottom edge of the viewport, pixels from the window's bottom (top edge from the top, in a window with its origin at the upper left). */
   y: number;
   /** w_s: width in pixels. */
   width: number;
@@ -30,12 +34,12 @@ export interface ViewportParams {
   far: number;
 }
 
-/** M_viewport for NDC depth range NO ([−1, 1]) or ZO ([0, 1]). */
-export function screenFromNdc(v: ViewportParams, range: DepthRange): Mat4 {
+/** M_viewport for NDC depth range NO ([−1, 1]) or ZO ([0, 1]); `flipY` when the window's y runs against NDC's. */
+export function screenFromNdc(v: ViewportParams, range: DepthRange, flipY = false): Mat4 {
   const [zs, zo] = range === 'NO' ? [(v.far - v.near) / 2, (v.far + v.near) / 2] : [v.far - v.near, v.near];
   return fromRows([
     [v.width / 2, 0, 0, v.x + v.width / 2],
-    [0, v.height / 2, 0, v.y + v.height / 2],
+    [0, flipY ? -v.height / 2 : v.height / 2, 0, v.y + v.height / 2],
     [0, 0, zs, zo],
     [0, 0, 0, 1],
   ]);

@@ -7,6 +7,7 @@
 import * as v from 'valibot';
 import { MODEL_IDS, modelById, vertexCount } from '../core/models';
 import { computePipeline, type PipelineParams } from '../core/pipeline';
+import { GRAPHICS_APIS } from '../core/conventions';
 import type { Problem } from '../core/validate';
 
 export const DOCUMENT_VERSION = 1;
@@ -40,12 +41,16 @@ export const DocumentSchema = obj({
     perspective: obj({ fovyDeg: num, aspect: num, near: num, far: num }),
     orthographic: bounds,
     frustum: bounds,
+    /** The far plane at infinity (perspective and frustum). */
+    infiniteFar: v.boolean((issue) => `must be true or false, not ${describe(issue.input)}`),
   }),
   depth: obj({
     range: v.picklist(['NO', 'ZO'], (issue) => `must be NO ([−1, 1]) or ZO ([0, 1]), not ${describe(issue.input)}`),
     reversed: v.boolean((issue) => `must be true or false, not ${describe(issue.input)}`),
   }),
   viewport: obj({ x: num, y: num, width: num, height: num, near: num, far: num }),
+  /** Whose conventions: NDC y and the window's origin (the depth range is `depth.range`). */
+  api: v.picklist(GRAPHICS_APIS, (issue) => `must be one of ${GRAPHICS_APIS.join(', ')}, not ${describe(issue.input)}`),
   /** Index of the probed vertex in the model's vertex list. */
   probe: v.pipe(num, v.integer('must be a whole number'), v.minValue(0, 'must be 0 or more')),
 });
@@ -70,9 +75,11 @@ export function defaultDocument(): DocumentState {
       perspective: { fovyDeg: 40, aspect: 1.5, near: 1.5, far: 10 },
       orthographic: { left: -3, right: 3, bottom: -2, top: 2, near: 1.5, far: 10 },
       frustum: { left: -0.9, right: 0.5, bottom: -0.4, top: 0.6, near: 1.5, far: 10 },
+      infiniteFar: false,
     },
     depth: { range: 'NO', reversed: false },
     viewport: { x: 0, y: 0, width: 600, height: 400, near: 0, far: 1 },
+    api: 'opengl',
     probe: 7,
   };
 }

@@ -9,6 +9,7 @@ import { decomposeLookAt, decomposeProjection, decomposeTRS, decomposeViewport, 
 import { screenFromNdc } from '../core/viewport';
 import type { Problem } from '../core/validate';
 import type { DocumentState } from './document';
+import { conventionOfParams, selectedFar, viewportFlipsY } from '../core/pipeline';
 
 export type EditableStage = 'modeling' | 'viewing' | 'projection' | 'viewport';
 
@@ -27,13 +28,13 @@ export function patchForMatrix(doc: DocumentState, stage: EditableStage, rows: R
       return { patch: { viewing: look ? { ...look, matrix: null } : { matrix: rows } } };
     }
     case 'projection': {
-      const q = decomposeProjection(m, doc.depth);
+      const q = decomposeProjection(m, conventionOfParams(doc), selectedFar(doc.projection));
       if (!q) return { patch: { projection: { matrix: rows } } };
       const extra = q.kind === 'perspective' && doc.projection.aspectLinked && q.perspective.aspect !== doc.viewport.width / doc.viewport.height ? { aspectLinked: false } : {};
       return { patch: { projection: { ...q, matrix: null, ...extra } } };
     }
     case 'viewport': {
-      const v = decomposeViewport(m, doc.depth.range);
+      const v = decomposeViewport(m, doc.depth.range, viewportFlipsY(conventionOfParams(doc)));
       if (v) return { patch: { viewport: v } };
       return { errors: [viewportFormProblem(m, doc)] };
     }
@@ -47,8 +48,9 @@ export function patchForMatrix(doc: DocumentState, stage: EditableStage, rows: R
 function viewportFormProblem(m: Mat4, doc: DocumentState): Problem {
   const r = toRows(m);
   // The viewport the diagonal and the last column ask for, rebuilt: its entries are the form.
-  const w = 2 * r[0][0], h = 2 * r[1][1];
-  const want = toRows(screenFromNdc({ x: r[0][3] - w / 2, y: r[1][3] - h / 2, width: w, height: h, near: doc.viewport.near, far: doc.viewport.far }, doc.depth.range));
+  const flip = viewportFlipsY(conventionOfParams(doc));
+  const w = 2 * r[0][0], h = (flip ? -2 : 2) * r[1][1];
+  const want = toRows(screenFromNdc({ x: r[0][3] - w / 2, y: r[1][3] - h / 2, width: w, height: h, near: doc.viewport.near, far: doc.viewport.far }, doc.depth.range, flip));
   for (let i = 0; i < 4; i++)
     for (let j = 0; j < 4; j++) {
       const fixed = !(i === j && i < 3) && !(j === 3 && i < 3);
@@ -77,7 +79,7 @@ export function toParametric(doc: DocumentState, stage: 'modeling' | 'viewing' |
     }
     case 'projection': {
       const rows = doc.projection.matrix;
-      const q = rows ? nearestProjection(fromRows(rows), doc.depth) : null;
+      const q = rows ? nearestProjection(fromRows(rows), conventionOfParams(doc), selectedFar(doc.projection)) : null;
       return { projection: { ...(q ?? {}), matrix: null } };
     }
   }

@@ -8,6 +8,7 @@
  */
 import type { Problem } from '../core/validate';
 import { defaultDocument, type DocumentState } from './document';
+import { GRAPHICS_APIS } from '../core/conventions';
 
 export const URL_VERSION = 1;
 
@@ -102,8 +103,10 @@ export const PARAMS: Readonly<Record<string, Param>> = {
   ortho: bounds('orthographic'),
   frustum: bounds('frustum'),
   P: matrix((d) => d.projection.matrix, (m) => ({ projection: { matrix: m } })),
+  api: choice(GRAPHICS_APIS, (d) => d.api, (api) => ({ api })),
   depth: choice(['NO', 'ZO'] as const, (d) => d.depth.range, (range) => ({ depth: { range } })),
   reversed: flag((d) => d.depth.reversed, (reversed) => ({ depth: { reversed } })),
+  inf: flag((d) => d.projection.infiniteFar, (infiniteFar) => ({ projection: { infiniteFar } })),
   vp: vector(4, (d) => [d.viewport.x, d.viewport.y, d.viewport.width, d.viewport.height], ([x, y, width, height]) => ({ viewport: { x, y, width, height } })),
   vpdepth: vector(2, (d) => [d.viewport.near, d.viewport.far], ([near, far]) => ({ viewport: { near, far } })),
   probe: scalar((d) => d.probe, (probe) => ({ probe })),
