@@ -22,6 +22,7 @@ import { computed, effect, signal } from '@preact/signals-core';
 import { DISPLAY_KEYS, decodeDisplay } from './state/display';
 import { applyDisplay, themePicker } from './ui/display';
 import { createPngExport, type Snapshot } from './ui/exportPng';
+import { createConventionsPicker } from './ui/conventions';
 import { parseAllow, startBridge } from './api/bridge';
 import type { Space } from './core/spaces';
 import { createVisualizer } from './render/visualizer';
@@ -86,6 +87,7 @@ const header = h(
   h('h1', {}, 'The transformation pipeline'),
   h('p', { class: 'tagline' }, 'One model in all six spaces, from object coordinates to pixels.'),
   h('label', { class: 'model-picker' }, 'Model ', modelSelect),
+  createConventionsPicker(store),
   tourButton,
   themePicker(display),
   linkUrl(store, display, NOT_SCENE, stored !== null),

@@ -3,7 +3,11 @@
  * formula, in the handout's symbols; the other entries are fixed by the form
  * (0 or 1 or −1). Used to mark the cells of the matrix editors.
  */
-import type { DepthConvention, ProjectionKind } from './projection';
+import type { DepthConvention, ProjectionConvention, ProjectionKind } from './projection';
+
+/** An entry negated, in plain text (U+2212) or in TeX: y flipped for NDC y down, y negated by M_viewport. */
+const negPlain = (x: string) => (x.startsWith('−') ? x.slice(1) : `−${x}`);
+const negTex = (x: string) => (x.startsWith('-') ? x.slice(1) : `-${x}`);
 
 /** A 4 × 4 grid: a formula where a parameter sets the entry, null where the form fixes it. */
 export type CellFormulas = (string | null)[][];
@@ -32,9 +36,13 @@ export function viewingFormulas(): CellFormulas {
   return grid(c);
 }
 
-/** The depth row's two entries for a projection kind and depth convention. */
-function depthRow(kind: ProjectionKind, depth: DepthConvention): [string, string] {
+/** The depth row's two entries for a projection kind and depth convention (an infinite far plane: A = −1, B = −2n or −n). */
+function depthRow(kind: ProjectionKind, depth: ProjectionConvention): [string, string] {
   const persp = kind !== 'orthographic';
+  if (persp && depth.infiniteFar) {
+    const zo = depth.range === 'ZO';
+    return depth.reversed ? (zo ? ['0', 'n'] : ['1', '2n']) : ['−1', zo ? '−n' : '−2n'];
+  }
   let row: [string, string] = persp
     ? depth.range === 'NO' ? ['(n+f)/(n−f)', '2nf/(n−f)'] : ['f/(n−f)', 'nf/(n−f)']
     : depth.range === 'NO' ? ['−2/(f−n)', '−(f+n)/(f−n)'] : ['−1/(f−n)', '−n/(f−n)'];
@@ -46,18 +54,19 @@ function depthRow(kind: ProjectionKind, depth: DepthConvention): [string, string
   return row;
 }
 
-/** M_projection's parameter entries for each kind (perspective: d = 1/tan(θ_fovy/2)). */
-export function projectionFormulas(kind: ProjectionKind, depth: DepthConvention): CellFormulas {
+/** M_projection's parameter entries for each kind (perspective: d = 1/tan(θ_fovy/2)); row 2 negated for NDC y down. */
+export function projectionFormulas(kind: ProjectionKind, depth: ProjectionConvention): CellFormulas {
   const [A, B] = depthRow(kind, depth);
-  if (kind === 'perspective') return grid({ '00': 'd/a', '11': 'd', '22': A, '23': B });
-  if (kind === 'frustum') return grid({ '00': '2n/(r−l)', '02': '(r+l)/(r−l)', '11': '2n/(t−b)', '12': '(t+b)/(t−b)', '22': A, '23': B });
-  return grid({ '00': '2/(r−l)', '03': '−(r+l)/(r−l)', '11': '2/(t−b)', '13': '−(t+b)/(t−b)', '22': A, '23': B });
+  const y = (x: string) => (depth.ndcYDown ? negPlain(x) : x);
+  if (kind === 'perspective') return grid({ '00': 'd/a', '11': y('d'), '22': A, '23': B });
+  if (kind === 'frustum') return grid({ '00': '2n/(r−l)', '02': '(r+l)/(r−l)', '11': y('2n/(t−b)'), '12': y('(t+b)/(t−b)'), '22': A, '23': B });
+  return grid({ '00': '2/(r−l)', '03': '−(r+l)/(r−l)', '11': y('2/(t−b)'), '13': y('−(t+b)/(t−b)'), '22': A, '23': B });
 }
 
-/** M_viewport's parameter entries. */
-export function viewportFormulas(depth: DepthConvention): CellFormulas {
+/** M_viewport's parameter entries; `flipY` when the window's y runs against NDC's. */
+export function viewportFormulas(depth: DepthConvention, flipY = false): CellFormulas {
   const z: [string, string] = depth.range === 'NO' ? ['(f_s−n_s)/2', '(f_s+n_s)/2'] : ['f_s−n_s', 'n_s'];
-  return grid({ '00': 'w_s/2', '03': 's_x + w_s/2', '11': 'h_s/2', '13': 's_y + h_s/2', '22': z[0], '23': z[1] });
+  return grid({ '00': 'w_s/2', '03': 's_x + w_s/2', '11': flipY ? '−h_s/2' : 'h_s/2', '13': 's_y + h_s/2', '22': z[0], '23': z[1] });
 }
 
 /** LaTeX of a 4 × 4 matrix from its entries (row by row). */
@@ -66,7 +75,7 @@ function bmatrix(rows: string[][]): string {
 }
 
 /** The symbolic form of each stage, in the handout's notation, for KaTeX. */
-export function stageTex(stage: 'modeling' | 'viewing' | 'projection' | 'division' | 'viewport', kind: ProjectionKind, depth: DepthConvention): string {
+export function stageTex(stage: 'modeling' | 'viewing' | 'projection' | 'division' | 'viewport', kind: ProjectionKind, depth: ProjectionConvention, flipY = false): string {
   switch (stage) {
     case 'modeling':
       return `\\mathbf{M}_{\\text{object}\\to\\text{world}} = ${bmatrix([
@@ -83,7 +92,7 @@ export function stageTex(stage: 'modeling' | 'viewing' | 'projection' | 'divisio
       const z = depth.range === 'NO' ? ['\\frac{f_s-n_s}{2}', '\\frac{f_s+n_s}{2}'] : ['f_s-n_s', 'n_s'];
       return `\\mathbf{M}_{\\text{viewport}} = ${bmatrix([
         ['\\frac{w_s}{2}', '0', '0', 's_x+\\frac{w_s}{2}'],
-        ['0', '\\frac{h_s}{2}', '0', 's_y+\\frac{h_s}{2}'],
+        ['0', flipY ? '-\\frac{h_s}{2}' : '\\frac{h_s}{2}', '0', 's_y+\\frac{h_s}{2}'],
         ['0', '0', z[0]!, z[1]!],
         ['0', '0', '0', '1'],
       ])}`;
@@ -95,17 +104,22 @@ export function stageTex(stage: 'modeling' | 'viewing' | 'projection' | 'divisio
         : depth.range === 'NO' ? ['\\frac{-2}{f-n}', '-\\frac{f+n}{f-n}'] : ['\\frac{-1}{f-n}', '-\\frac{n}{f-n}'];
       const wRow = persp ? ['0', '0', '-1', '0'] : ['0', '0', '0', '1'];
       // Reversed Z pre-multiplies the flip z' = −z (NO) or z' = w − z (ZO): row 3 becomes −row 3 (+ row 4 under ZO).
-      if (depth.reversed) {
+      if (persp && depth.infiniteFar) {
+        const zo = depth.range === 'ZO';
+        [A, B] = depth.reversed ? (zo ? ['0', 'n'] : ['1', '2n']) : ['-1', zo ? '-n' : '-2n'];
+      } else if (depth.reversed) {
         const zo = depth.range === 'ZO';
         [A, B] = [persp && zo ? `-\\left(${A}\\right) - 1` : `-\\left(${A}\\right)`, !persp && zo ? `1 - \\left(${B}\\right)` : `-\\left(${B}\\right)`];
       }
       const d = kind === 'perspective' ? ',\\quad d = \\frac{1}{\\tan(\\theta_{fovy}/2)}' : '';
-      const rows =
+      const rows: string[][] =
         kind === 'perspective'
           ? [['\\frac{d}{a}', '0', '0', '0'], ['0', 'd', '0', '0'], ['0', '0', A, B], wRow]
           : kind === 'frustum'
             ? [['\\frac{2n}{r-l}', '0', '\\frac{r+l}{r-l}', '0'], ['0', '\\frac{2n}{t-b}', '\\frac{t+b}{t-b}', '0'], ['0', '0', A, B], wRow]
             : [['\\frac{2}{r-l}', '0', '0', '-\\frac{r+l}{r-l}'], ['0', '\\frac{2}{t-b}', '0', '-\\frac{t+b}{t-b}'], ['0', '0', A, B], wRow];
+      // NDC y down (Vulkan): row 2 negated.
+      if (depth.ndcYDown) rows[1] = rows[1]!.map((x) => (x === '0' ? x : negTex(x)));
       return `\\mathbf{M}_{\\text{projection}} = ${bmatrix(rows)}${d}`;
     }
   }

@@ -4,10 +4,11 @@
  * the matrix; a cell edit rewrites the parameters where the matrix keeps
  * their form, and detaches them where it does not.
  */
+import { API_INFO } from '../core/conventions';
 import { effect } from '@preact/signals-core';
 import { classify } from '../core/classify';
 import type { Mat4, Vec3 } from '../core/mat4';
-import type { Pipeline } from '../core/pipeline';
+import { conventionOfParams, viewportFlipsY, type Pipeline } from '../core/pipeline';
 import { modelingFormulas, projectionFormulas, viewingFormulas, viewportFormulas, type CellFormulas } from '../core/symbolic';
 import type { DocumentState } from '../state/document';
 import { patchForMatrix, toParametric, type EditableStage } from '../state/editing';
@@ -23,8 +24,8 @@ type Doc = DocumentState;
 const MATRIX: Record<EditableStage, { name: string; of(p: Pipeline): Mat4; formulas(d: Doc): CellFormulas }> = {
   modeling: { name: 'modeling matrix M_object→world', of: (p) => p.worldFromObject, formulas: () => modelingFormulas() },
   viewing: { name: 'viewing matrix M_world→view', of: (p) => p.viewFromWorld, formulas: () => viewingFormulas() },
-  projection: { name: 'projection matrix M_projection', of: (p) => p.clipFromView, formulas: (d) => projectionFormulas(d.projection.kind, d.depth) },
-  viewport: { name: 'viewport matrix M_viewport', of: (p) => p.screenFromNdc, formulas: (d) => viewportFormulas(d.depth) },
+  projection: { name: 'projection matrix M_projection', of: (p) => p.clipFromView, formulas: (d) => projectionFormulas(d.projection.kind, conventionOfParams(d)) },
+  viewport: { name: 'viewport matrix M_viewport', of: (p) => p.screenFromNdc, formulas: (d) => viewportFormulas(d.depth, viewportFlipsY(conventionOfParams(d))) },
 };
 
 /** Three fields for a vector parameter; each patch replaces the whole vector (and reattaches the stage). */
@@ -147,6 +148,18 @@ function parameterPanel(stage: EditableStage, store: Store): HTMLElement {
       range.addEventListener('change', () => store.setState({ depth: { range: range.value } }));
       const reversed = h('input', { type: 'checkbox', id: 'depth-reversed' });
       reversed.addEventListener('change', () => store.setState({ depth: { reversed: reversed.checked } }));
+      const infinite = h('input', { type: 'checkbox', id: 'infinite-far' });
+      infinite.addEventListener('change', () => store.setState({ projection: { infiniteFar: infinite.checked } }));
+      const infiniteNote = h('span', { class: 'note' });
+      const api = h('p', { class: 'convention-explain', 'aria-live': 'polite' });
+      effect(() => {
+        const d = store.doc.value;
+        infinite.checked = d.projection.infiniteFar;
+        infinite.disabled = d.projection.kind === 'orthographic';
+        setText(infiniteNote, d.projection.kind === 'orthographic' ? ' (perspective only: a box has no infinite form)' : d.projection.infiniteFar ? ' (f only bounds the volume drawn)' : '');
+        const info = API_INFO[d.api];
+        setText(api, `${info.title}: ${info.explain}${d.depth.range !== info.range ? ` Depth range changed to ${d.depth.range === 'NO' ? '[−1, 1]' : '[0, 1]'} (as glClipControl or a custom projection does).` : ''}`);
+      });
       effect(() => {
         const d = store.doc.value;
         for (const { k, r } of radios) r.checked = d.projection.kind === k;
@@ -165,6 +178,8 @@ function parameterPanel(stage: EditableStage, store: Store): HTMLElement {
         h('label', { class: 'check' }, link, ' a follows w_s / h_s (unlink to stretch the image)'),
         h('label', { class: 'select' }, 'Depth range ', range),
         h('label', { class: 'check' }, reversed, ' reversed Z (near → 1, far → 0)'),
+        h('label', { class: 'check' }, infinite, ' far plane at infinity', infiniteNote),
+        api,
       );
     }
     case 'viewport': {

@@ -13,6 +13,8 @@ import type { Store } from '../state/store';
 import { h, setText } from './dom';
 import { formatNumber } from './format';
 import { createStageEditor } from './stageEditors';
+import { conventionOfParams, viewportFlipsY } from '../core/pipeline';
+import type { Convention } from '../core/conventions';
 
 /** What each stage does, in a few sentences of our own. */
 const EXPLAIN: Record<Stage, string> = {
@@ -24,16 +26,24 @@ const EXPLAIN: Record<Stage, string> = {
 };
 
 /** The symbolic form as plain text: shown until KaTeX has loaded, and if it cannot. */
-function plainForm(stage: Stage, kind: ProjectionKind, depth: DepthConvention): string {
+function plainForm(stage: Stage, kind: ProjectionKind, depth: Convention): string {
   const grid =
-    stage === 'modeling' ? modelingFormulas() : stage === 'viewing' ? viewingFormulas() : stage === 'projection' ? projectionFormulas(kind, depth) : stage === 'viewport' ? viewportFormulas(depth) : null;
+    stage === 'modeling' ? modelingFormulas() : stage === 'viewing' ? viewingFormulas() : stage === 'projection' ? projectionFormulas(kind, depth) : stage === 'viewport' ? viewportFormulas(depth, viewportFlipsY(depth)) : null;
   if (!grid) return '(x, y, z)_ndc = (x, y, z)_clip / w_clip';
   const fixed = (i: number, j: number) => (i === 3 ? (kind !== 'orthographic' && stage === 'projection' ? ['0', '0', '−1', '0'][j]! : j === 3 ? '1' : '0') : '0');
   const rows = grid.map((r, i) => r.map((f, j) => (f ? f.replace(/ \(.*\)$/, '') : fixed(i, j))).join('  '));
   return `${STAGE_INFO[stage].symbol} = [ ${rows.join(' ; ')} ]`;
 }
 
+/** The viewport's explanation for the window's origin of the conventions. */
+function viewportText(c: Convention): string {
+  if (!c.windowYDown) return EXPLAIN.viewport;
+  const how = c.ndcYDown ? 'NDC y already points down, so y_ndc = −1 lands on the top row' : 'NDC y points up, so M_viewport negates y: y_ndc = +1 lands on the top row';
+  return `Scales and shifts NDC to the window: x from −1…1 to s_x…s_x + w_s pixels, y to s_y…s_y + h_s counted down from the window’s upper-left corner (${how}), z to the depth range n_s…f_s.`;
+}
+
 export function createStrip(store: Store): HTMLElement {
+  let viewportExplain: HTMLElement = h('p');
   const hands = new Map<Stage, HTMLElement>();
   const dets = new Map<Stage, HTMLElement>();
   const symbolics = new Map<Stage, HTMLElement>();
@@ -47,7 +57,9 @@ export function createStrip(store: Store): HTMLElement {
     hands.set(stage, hand);
     const symbolic = h('div', { class: 'symbolic', role: 'math' });
     symbolics.set(stage, symbolic);
-    const body: Node[] = [symbolic, h('p', { class: 'explain' }, EXPLAIN[stage])];
+    const explain = h('p', { class: 'explain' }, EXPLAIN[stage]);
+    if (stage === 'viewport') viewportExplain = explain;
+    const body: Node[] = [symbolic, explain];
     if (stage === 'division') {
       body.push(
         h('p', { class: 'note' }, 'Not a matrix: each point is divided by its own w. Points with w ≤ 0 are behind the eye.'),
@@ -71,14 +83,15 @@ export function createStrip(store: Store): HTMLElement {
     );
   });
 
-  // The symbolic forms change only with the projection's kind and the depth convention.
+  // The symbolic forms change only with the projection's kind and the conventions.
   const texKey = computed(() => {
     const d = store.doc.value;
-    return JSON.stringify([d.projection.kind, d.depth]);
+    return JSON.stringify([d.projection.kind, conventionOfParams(d)]);
   });
   effect(() => {
-    const [kind, depth] = JSON.parse(texKey.value) as [ProjectionKind, DepthConvention];
-    for (const [stage, el] of symbolics) renderTex(el, stageTex(stage, kind, depth), plainForm(stage, kind, depth));
+    const [kind, depth] = JSON.parse(texKey.value) as [ProjectionKind, Convention];
+    for (const [stage, el] of symbolics) renderTex(el, stageTex(stage, kind, depth, viewportFlipsY(depth)), plainForm(stage, kind, depth));
+    setText(viewportExplain, viewportText(depth));
   });
 
   effect(() => {

@@ -47,6 +47,9 @@ export class ClipView extends SpaceView {
     const k = r > 0 ? r0 / r : 1;
     return [k, k, k];
   }
+  protected override yDown(p: Pipeline): boolean {
+    return p.depth.ndcYDown; // Vulkan: NDC (and clip) y points down the image
+  }
   protected spaceFromObject(p: Pipeline): Mat4 {
     return p.clipFromObject;
   }

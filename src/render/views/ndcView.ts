@@ -30,6 +30,9 @@ export class NdcView extends SpaceView {
   pointOf(t: Trace): P3 | null {
     return t.ndc ? [t.ndc[0], t.ndc[1], t.ndc[2]] : null;
   }
+  protected override yDown(p: Pipeline): boolean {
+    return p.depth.ndcYDown; // Vulkan: NDC (and clip) y points down the image
+  }
   protected spaceFromObject(p: Pipeline): Mat4 {
     return p.clipFromObject;
   }

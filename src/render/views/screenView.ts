@@ -6,6 +6,8 @@
  * clipping and depth test act as the chosen depth convention means.
  */
 import {
+  DoubleSide,
+  Matrix4,
   MOUSE,
   Mesh,
   ShaderMaterial,
@@ -24,7 +26,7 @@ import { glClipFromClip } from '../../core/projection';
 import { label, setLabel, type P3 } from '../primitives';
 import { IMAGE_BACKGROUND, palette } from '../theme';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
-import { SpaceView, toThree, type ViewContext } from './spaceView';
+import { SpaceView, Y_DOWN, toThree, type ViewContext } from './spaceView';
 import { createCheckerFloor } from '../checkerFloor';
 import { ZFightDemo } from '../zFight';
 import { unprojectedCorners } from '../../core/volume';
@@ -46,9 +48,12 @@ export class ScreenView extends SpaceView {
   private readonly image = new Mesh(
     new PlaneGeometry(1, 1),
     new ShaderMaterial({
-      uniforms: { map: { value: this.target.texture } },
+      uniforms: { map: { value: this.target.texture }, flipV: { value: 0 } },
+      // Turned half about x for a y-down window, the quad shows its back.
+      side: DoubleSide,
       vertexShader: 'varying vec2 vUv; void main() { vUv = uv; gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0); }',
-      fragmentShader: 'uniform sampler2D map; varying vec2 vUv; void main() { gl_FragColor = texture2D(map, vUv); }',
+      // The GPU's image has its first row at the bottom; a window counted from the top shows the quad turned, so its rows are read the other way.
+      fragmentShader: 'uniform sampler2D map; uniform float flipV; varying vec2 vUv; void main() { gl_FragColor = texture2D(map, vec2(vUv.x, flipV > 0.5 ? 1.0 - vUv.y : vUv.y)); }',
     }),
   );
   private ticks: CSS2DObject[] = [];
@@ -61,6 +66,8 @@ export class ScreenView extends SpaceView {
   /** Two surfaces a hair apart, far away: z-fighting when n is small. */
   private readonly zFight = new ZFightDemo();
   private window: [number, number] = [1, 1];
+  /** The window's y counts down from the top (its labels go above the x axis). */
+  private yIsDown = false;
 
   constructor(element: HTMLElement, onChange: () => void) {
     super('screen', element, new OrthographicCamera(-1, 1, 1, -1, 0.1, 1000), 'image', onChange);
@@ -77,17 +84,25 @@ export class ScreenView extends SpaceView {
     return t.screen ? [t.screen[0], t.screen[1], 0] : null;
   }
   protected override mirrored(): boolean {
-    return false; // seen straight down the depth axis: x right, y up
+    return false; // seen straight down the depth axis: x right, y up (or down, below)
+  }
+  /** An upper-left window origin (Direct3D, Vulkan, Metal, WebGPU): y counts down from the top. */
+  protected override yDown(p: Pipeline): boolean {
+    return p.depth.windowYDown;
+  }
+  /** A half turn about the window's middle row: (x, y) ↦ (x, H − y), so the window stays where it is, upright. */
+  protected override yDownFrame(p: Pipeline): Matrix4 {
+    return new Matrix4().makeTranslation(0, viewportRect(p.screenFromNdc).H, 0).multiply(Y_DOWN);
   }
   protected spaceFromObject(p: Pipeline): Mat4 {
     return multiply(glClipFromClip(p.depth), p.clipFromObject);
   }
   protected updateFurniture(ctx: ViewContext): void {
-    const S = ctx.pipeline.screenFromNdc;
-    // The viewport rectangle from M_viewport itself: NDC x, y = ±1 mapped to window pixels.
-    const x0 = S[12]! - S[0]!, x1 = S[12]! + S[0]!, y0 = S[13]! - S[5]!, y1 = S[13]! + S[5]!;
-    const W = Math.max(x0, x1), H = Math.max(y0, y1);
+    const { x0, x1, y0, y1, W, H } = viewportRect(ctx.pipeline.screenFromNdc);
     this.window = [W, H];
+    const down = ctx.pipeline.depth.windowYDown;
+    this.yIsDown = down;
+    this.image.material.uniforms.flipV!.value = down ? 1 : 0;
     this.lines.segments(rect(0, 0, W, H), palette.line).segments(rect(x0, y0, x1, y1), palette.viewport);
     this.image.position.set((x0 + x1) / 2, (y0 + y1) / 2, -0.01);
     this.image.scale.set(Math.abs(x1 - x0), Math.abs(y1 - y0), 1);
@@ -115,7 +130,8 @@ export class ScreenView extends SpaceView {
     for (let x = step; x <= W + 1e-9; x += step) {
       segs.push([x, 0, 0], [x, -tick, 0]);
       const l = label(String(Number(x.toPrecision(6))), 'tick');
-      l.center.set(0.5, -0.3);
+      // Below the x axis, or above it when the window counts y down from the top (then the x axis runs along the top).
+      l.center.set(0.5, this.yIsDown ? 1.3 : -0.3);
       setLabel(l, l.element.textContent ?? '', [x, -tick, 0]);
       this.ticks.push(l);
     }
@@ -128,11 +144,11 @@ export class ScreenView extends SpaceView {
     }
     this.lines.segments(segs, palette.line);
     this.content.add(...this.ticks);
-    this.origin.center.set(1.05, -0.2);
+    this.origin.center.set(1.05, this.yIsDown ? 1.2 : -0.2);
     setLabel(this.origin, '(0, 0)', [0, 0, 0]);
     this.xName.center.set(0, 0.5);
     setLabel(this.xName, 'x (px)', [W * 1.1, 0, 0]);
-    this.yName.center.set(0.5, 1.1);
+    this.yName.center.set(0.5, this.yIsDown ? -0.1 : 1.1);
     setLabel(this.yName, 'y (px)', [0, H * 1.13, 0]);
   }
   override prepare(renderer: WebGLRenderer): void {
@@ -174,7 +190,8 @@ export class ScreenView extends SpaceView {
     const cam = this.camera as OrthographicCamera;
     const [W, H] = this.window;
     const [vw, vh] = this.viewSize;
-    const margin = { left: 58, right: 84, bottom: 34, top: 58 };
+    // Room for the tick labels (below, or above with y down), the axis names and the title.
+    const margin = this.yIsDown ? { left: 58, right: 84, bottom: 58, top: 82 } : { left: 58, right: 84, bottom: 34, top: 58 };
     const units = Math.max(W / Math.max(40, vw - margin.left - margin.right), H / Math.max(40, vh - margin.top - margin.bottom));
     const x0 = -margin.left * units, y0 = -margin.bottom * units;
     const cx = x0 + (vw * units) / 2, cy = y0 + (vh * units) / 2;
@@ -198,6 +215,12 @@ export class ScreenView extends SpaceView {
     this.floor.material.dispose();
     this.image.material.dispose();
   }
+}
+
+/** The viewport rectangle from M_viewport itself (NDC x, y = ±1 mapped to window pixels), and the window that holds it. */
+function viewportRect(S: Mat4) {
+  const x0 = S[12]! - S[0]!, x1 = S[12]! + S[0]!, y0 = S[13]! - S[5]!, y1 = S[13]! + S[5]!;
+  return { x0, x1, y0, y1, W: Math.max(x0, x1), H: Math.max(y0, y1) };
 }
 
 function rect(x0: number, y0: number, x1: number, y1: number): P3[] {

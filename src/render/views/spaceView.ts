@@ -56,6 +56,8 @@ export function toThree(m: Mat4, out = new Matrix4()): Matrix4 {
 
 /** diag(1, 1, −1, 1): how a left-handed space is shown, so that its z axis points away from the observer. */
 export const MIRROR_Z = new Matrix4().makeScale(1, 1, -1);
+/** diag(1, −1, −1, 1), a half turn about x: how a space whose y points down the image is shown (Vulkan's NDC, an upper-left window origin). */
+export const Y_DOWN = new Matrix4().makeScale(1, -1, -1);
 
 export abstract class SpaceView {
   readonly scene = new Scene();
@@ -118,6 +120,14 @@ export abstract class SpaceView {
   protected mirrored(p: Pipeline): boolean {
     return p.handedness[this.space] === 'left';
   }
+  /** Whether the space's y points down the image (conventions.ts): then it is shown turned half about x, y down. */
+  protected yDown(_p: Pipeline): boolean {
+    return false;
+  }
+  /** The turn that shows a y-down space upright: `Y_DOWN` (the screen view turns about its window's middle instead). */
+  protected yDownFrame(_p: Pipeline): Matrix4 {
+    return Y_DOWN;
+  }
   /** A uniform scale of the display (the clip view keeps its volume's size while it morphs into NDC). */
   protected displayScale(_ctx: ViewContext): [number, number, number] {
     return [1, 1, 1];
@@ -129,7 +139,7 @@ export abstract class SpaceView {
     this.ctx = ctx;
     this.labelsDirty = true;
     const p = ctx.pipeline;
-    const display = (this.mirrored(p) ? MIRROR_Z.clone() : new Matrix4()).multiply(new Matrix4().makeScale(...this.displayScale(ctx)));
+    const display = (this.yDown(p) ? this.yDownFrame(p).clone() : new Matrix4()).multiply(this.mirrored(p) ? MIRROR_Z : new Matrix4()).multiply(new Matrix4().makeScale(...this.displayScale(ctx)));
     this.content.matrix.copy(display);
     this.content.matrixWorldNeedsUpdate = true;
     if (this.mesh.geometry !== ctx.geometry) this.mesh.geometry = ctx.geometry;
