@@ -191,7 +191,7 @@ export class ScreenView extends SpaceView {
     const [W, H] = this.window;
     const [vw, vh] = this.viewSize;
     // Room for the tick labels (below, or above with y down), the axis names and the title.
-    const margin = this.yIsDown ? { left: 58, right: 84, bottom: 58, top: 82 } : { left: 58, right: 84, bottom: 34, top: 58 };
+    const margin = this.yIsDown ? { left: 58, right: 84, bottom: 58, top: 104 } : { left: 58, right: 84, bottom: 34, top: 58 };
     const units = Math.max(W / Math.max(40, vw - margin.left - margin.right), H / Math.max(40, vh - margin.top - margin.bottom));
     const x0 = -margin.left * units, y0 = -margin.bottom * units;
     const cx = x0 + (vw * units) / 2, cy = y0 + (vh * units) / 2;
