@@ -80,7 +80,7 @@ const probePanel = createProbeTable(store);
 const worked = createWorkedArithmetic(store);
 const depth = createDepthPlot(store);
 const side = h('aside', { class: 'side' }, probePanel, worked, depth);
-const strip = h('section', { class: 'strip-panel', 'aria-label': 'The pipeline, stage by stage' }, createStrip(store), createComposites(store), createMistakes(store));
+const strip = h('section', { class: 'strip-panel', 'aria-label': 'The pipeline, stage by stage' }, createStrip(store, display), createComposites(store, computed(() => display.value.order)), createMistakes(store));
 const header = h(
   'header',
   { class: 'top' },

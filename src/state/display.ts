@@ -14,6 +14,9 @@ export const PANELS = ['toolbar', 'probe', 'worked', 'depth', 'strip', 'controls
 export type Panel = (typeof PANELS)[number];
 export const THEMES = ['light', 'dark', 'projector'] as const;
 export type Theme = (typeof THEMES)[number];
+/** Matrices on screen: as written in math (row i as row i), or as stored in memory (column-major: each line one column, as gl-matrix, three.js and GLSL store them). */
+export const ORDERS = ['math', 'memory'] as const;
+export type MatrixOrder = (typeof ORDERS)[number];
 /** `auto` picks the grid that makes the views largest for the space they have. */
 export const LAYOUTS = ['auto', 'row', 'column', 'grid'] as const;
 export type Layout = (typeof LAYOUTS)[number];
@@ -26,14 +29,15 @@ export interface Display {
   layout: Layout;
   panels: Panel[];
   theme: Theme;
+  order: MatrixOrder;
 }
 
 /** The link parameters that belong to the display, not to the document. */
-export const DISPLAY_KEYS = ['embed', 'views', 'layout', 'panels', 'theme'] as const;
+export const DISPLAY_KEYS = ['embed', 'views', 'layout', 'panels', 'theme', 'order'] as const;
 
 /** All six views; in embed mode only the in-view controls, otherwise every panel. */
 export function defaultDisplay(embed = false): Display {
-  return { embed, views: [...SPACES], layout: 'auto', panels: embed ? ['controls'] : [...PANELS], theme: 'light' };
+  return { embed, views: [...SPACES], layout: 'auto', panels: embed ? ['controls'] : [...PANELS], theme: 'light', order: 'math' };
 }
 
 const names = <T extends string>(all: readonly T[], what: string) =>
@@ -49,8 +53,9 @@ export const DisplayPatchSchema = v.strictObject(
     layout: v.optional(v.picklist(LAYOUTS, `must be one of ${LAYOUTS.join(', ')}`)),
     panels: v.optional(names(PANELS, 'panels')),
     theme: v.optional(v.picklist(THEMES, `must be one of ${THEMES.join(', ')}`)),
+    order: v.optional(v.picklist(ORDERS, `must be math or memory`)),
   },
-  (i) => (i.expected === 'never' ? `“${String(i.input)}” is not a display setting (views, layout, panels, theme)` : 'must be an object'),
+  (i) => (i.expected === 'never' ? `“${String(i.input)}” is not a display setting (views, layout, panels, theme, order)` : 'must be an object'),
 );
 export type DisplayPatch = v.InferOutput<typeof DisplayPatchSchema>;
 
@@ -63,6 +68,7 @@ export function patchDisplay(d: Display, patch: unknown): { ok: true; display: D
   if (r.output.layout) out.layout = r.output.layout;
   if (r.output.panels) out.panels = [...r.output.panels];
   if (r.output.theme) out.theme = r.output.theme;
+  if (r.output.order) out.order = r.output.order;
   return { ok: true, display: out };
 }
 
@@ -90,6 +96,7 @@ export function decodeDisplay(search: string): { display: Display; problems: Pro
   read('layout', (t) => ({ layout: t }));
   read('panels', (t) => ({ panels: listOf(t) }));
   read('theme', (t) => ({ theme: t }));
+  read('order', (t) => ({ order: t }));
   return { display, problems };
 }
 
@@ -102,6 +109,7 @@ export function encodeDisplay(d: Display): [string, string][] {
   if (d.layout !== def.layout) out.push(['layout', d.layout]);
   if (d.panels.join() !== def.panels.join()) out.push(['panels', d.panels.join(',')]);
   if (d.theme !== def.theme) out.push(['theme', d.theme]);
+  if (d.order !== def.order) out.push(['order', d.order]);
   return out;
 }
 

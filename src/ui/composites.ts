@@ -1,12 +1,13 @@
 /** The composites on demand: the model-view matrix V·M and the full P·V·M, in rows. */
-import { effect } from '@preact/signals-core';
+import { effect, type ReadonlySignal } from '@preact/signals-core';
+import type { MatrixOrder } from '../state/display';
 import type { Store } from '../state/store';
 import { h } from './dom';
 import { createMatrixTable } from './matrixTable';
 
-export function createComposites(store: Store): HTMLElement {
-  const mv = createMatrixTable('model-view matrix M_world→view · M_object→world', 'model-view');
-  const pvm = createMatrixTable('full matrix M_projection · M_world→view · M_object→world', 'pvm');
+export function createComposites(store: Store, order: ReadonlySignal<MatrixOrder>): HTMLElement {
+  const mv = createMatrixTable('model-view matrix M_world→view · M_object→world', 'model-view', order);
+  const pvm = createMatrixTable('full matrix M_projection · M_world→view · M_object→world', 'pvm', order);
   const details = h(
     'details',
     { class: 'composites' },

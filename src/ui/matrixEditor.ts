@@ -4,8 +4,15 @@
  * a vertical drag on a cell nudges it (shift: finer). Cells set by the
  * parameters are marked, with their formula as a tooltip. Each cell tells a
  * screen reader its matrix, row, column and value.
+ *
+ * Shown in math order (row i of the matrix as row i on screen) or in memory
+ * order (gl-matrix, three.js and GLSL store column by column: each line on
+ * screen is then one column, elements [0..3], [4..7], …). Each cell shows its
+ * index: ij in math order, [k] = [4j + i] in memory order.
  */
+import { effect, type ReadonlySignal } from '@preact/signals-core';
 import { toRows, type Mat4, type Rows } from '../core/mat4';
+import type { MatrixOrder } from '../state/display';
 import type { CellFormulas } from '../core/symbolic';
 import { h, setText } from './dom';
 import { formatNumber } from './format';
@@ -19,6 +26,18 @@ export interface MatrixEditorOptions {
   apply(rows: Rows, preview: boolean): string[];
   commit(): void;
   cancel(): void;
+  /** Math (rows) or memory (column-major) order on screen. */
+  order: ReadonlySignal<MatrixOrder>;
+}
+
+/** Where math cell (i, j) stands on screen, and the index it shows, in each order. */
+export function cellPlace(i: number, j: number, order: MatrixOrder): { row: number; col: number; index: string } {
+  return order === 'memory' ? { row: j, col: i, index: `[${4 * j + i}]` } : { row: i, col: j, index: `${i + 1}${j + 1}` };
+}
+
+/** What a screen reader says of a cell. */
+export function cellLabel(name: string, i: number, j: number, text: string, order: MatrixOrder): string {
+  return order === 'memory' ? `${name}, element [${4 * j + i}] in memory (row ${i + 1}, column ${j + 1}), ${text}` : `${name}, row ${i + 1}, column ${j + 1}, ${text}`;
 }
 
 export interface MatrixEditor {
@@ -39,17 +58,24 @@ export function createMatrixEditor(o: MatrixEditorOptions): MatrixEditor {
   table.append(body);
 
   const say = (m: string) => setText(msg, m);
-  const label = (i: number, j: number, v: number) => `${o.name}, row ${i + 1}, column ${j + 1}, ${formatNumber(v)}`;
+  const label = (i: number, j: number, v: number) => cellLabel(o.name, i, j, formatNumber(v), o.order.peek());
   const withCell = (i: number, j: number, v: number): Rows => current.map((row, a) => row.map((x, b) => (a === i && b === j ? v : x))) as Rows;
   const move = (i: number, j: number) => {
     const c = cells[(i + 4) % 4]![(j + 4) % 4]!;
     c.focus();
     c.select();
   };
+  /** Move by an arrow as it looks on screen: in memory order a screen row is a column. */
+  const moveBy = (i: number, j: number, di: number, dj: number) => (o.order.peek() === 'memory' ? move(i + dj, j + di) : move(i + di, j + dj));
 
+  const tds: HTMLTableCellElement[][] = [];
+  const indices: HTMLElement[][] = [];
+  const trs = [0, 1, 2, 3].map(() => h('tr', { role: 'row' }));
+  body.append(...trs);
   for (let i = 0; i < 4; i++) {
-    const tr = h('tr', { role: 'row' });
     const row: HTMLInputElement[] = [];
+    const tdRow: HTMLTableCellElement[] = [];
+    const indexRow: HTMLElement[] = [];
     for (let j = 0; j < 4; j++) {
       const input = h('input', { type: 'text', inputmode: 'decimal', autocomplete: 'off', spellcheck: 'false', 'data-row': i + 1, 'data-col': j + 1, class: 'cell' });
       const restore = () => {
@@ -96,7 +122,7 @@ export function createMatrixEditor(o: MatrixEditorOptions): MatrixEditor {
           e.preventDefault();
           if (!commitTyped()) return;
           const [di, dj] = { ArrowUp: [-1, 0], ArrowDown: [1, 0], ArrowLeft: [0, -1], ArrowRight: [0, 1] }[e.key as 'ArrowUp']!;
-          move(i + di!, j + dj!);
+          moveBy(i, j, di!, dj!);
         }
       });
       // Nudge: the wheel steps the value; a vertical drag scrubs it. Both preview, and commit when they stop.
@@ -140,14 +166,31 @@ export function createMatrixEditor(o: MatrixEditorOptions): MatrixEditor {
       input.addEventListener('pointerup', endDrag);
       input.addEventListener('pointercancel', endDrag);
       row.push(input);
-      tr.append(h('td', { role: 'gridcell' }, input));
+      const index = h('span', { class: 'cell-index', 'aria-hidden': 'true' });
+      indexRow.push(index);
+      tdRow.push(h('td', { role: 'gridcell' }, index, input));
     }
     cells.push(row);
-    body.append(tr);
+    tds.push(tdRow);
+    indices.push(indexRow);
   }
+  // Lay the cells out in the order asked for (the same inputs: focus and typed text survive a switch).
+  const orderNote = h('p', { class: 'note order-note' });
+  effect(() => {
+    const order = o.order.value;
+    table.dataset.order = order;
+    setText(orderNote, order === 'memory' ? 'As stored in memory: each line is one column of the matrix; [k] is the index in the array.' : '');
+    for (let r = 0; r < 4; r++) trs[r]!.replaceChildren();
+    const placed = tds.flatMap((row, i) => row.map((td, j) => ({ td, i, j, at: cellPlace(i, j, order) }))).sort((a, b) => a.at.row - b.at.row || a.at.col - b.at.col);
+    for (const { td, i, j, at } of placed) {
+      trs[at.row]!.append(td);
+      setText(indices[i]![j]!, at.index);
+      cells[i]![j]!.setAttribute('aria-label', label(i, j, current[i]![j]!));
+    }
+  });
 
   return {
-    element: h('div', { class: 'matrix-editor' }, table, msg),
+    element: h('div', { class: 'matrix-editor' }, table, orderNote, msg),
     say,
     set(m, formulas) {
       current = toRows(m);

@@ -1,44 +1,53 @@
 /**
- * A read-only 4×4 matrix shown in rows, as the handout writes it. Each cell
- * carries its row and column for screen readers and tests.
+ * A read-only 4×4 matrix shown in rows, as the handout writes it, or in
+ * memory order (see matrixEditor.ts). Each cell carries its row and column
+ * for screen readers and tests.
  */
+import { effect, type ReadonlySignal } from '@preact/signals-core';
 import { toRows, type Mat4 } from '../core/mat4';
+import type { MatrixOrder } from '../state/display';
 import { h, setText } from './dom';
 import { formatNumber } from './format';
+import { cellLabel, cellPlace } from './matrixEditor';
 
 export interface MatrixTable {
   readonly element: HTMLTableElement;
   set(m: Mat4): void;
 }
 
-export function createMatrixTable(name: string, id: string): MatrixTable {
+export function createMatrixTable(name: string, id: string, order: ReadonlySignal<MatrixOrder>): MatrixTable {
   const cells: HTMLTableCellElement[][] = [];
   const body = h('tbody');
-  for (let i = 0; i < 4; i++) {
-    const row: HTMLTableCellElement[] = [];
-    const tr = h('tr');
-    for (let j = 0; j < 4; j++) {
-      const td = h('td', { 'data-row': i + 1, 'data-col': j + 1 });
-      row.push(td);
-      tr.append(td);
-    }
-    cells.push(row);
-    body.append(tr);
-  }
+  const trs = [0, 1, 2, 3].map(() => h('tr'));
+  body.append(...trs);
+  for (let i = 0; i < 4; i++) cells.push([0, 1, 2, 3].map((j) => h('td', { 'data-row': i + 1, 'data-col': j + 1 })));
+  let rows = toRows(new Float64Array([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]));
   const element = h('table', { class: 'matrix', 'data-matrix': id, 'aria-label': `${name}, 4 rows of 4 numbers` }, body);
+  const fill = () => {
+    const o = order.peek();
+    rows.forEach((r, i) =>
+      r.forEach((v, j) => {
+        const td = cells[i]![j]!;
+        const text = formatNumber(v);
+        td.replaceChildren(h('span', { class: 'cell-index', 'aria-hidden': 'true' }, cellPlace(i, j, o).index), text);
+        td.setAttribute('aria-label', cellLabel(name, i, j, text, o));
+        td.title = String(v);
+      }),
+    );
+  };
+  effect(() => {
+    const o = order.value;
+    element.dataset.order = o;
+    for (const tr of trs) tr.replaceChildren();
+    const placed = cells.flatMap((row, i) => row.map((td, j) => ({ td, at: cellPlace(i, j, o) }))).sort((a, b) => a.at.row - b.at.row || a.at.col - b.at.col);
+    for (const { td, at } of placed) trs[at.row]!.append(td);
+    fill();
+  });
   return {
     element,
     set(m) {
-      const rows = toRows(m);
-      rows.forEach((r, i) =>
-        r.forEach((v, j) => {
-          const td = cells[i]![j]!;
-          const text = formatNumber(v);
-          setText(td, text);
-          td.setAttribute('aria-label', `${name}, row ${i + 1}, column ${j + 1}, ${text}`);
-          td.title = String(v);
-        }),
-      );
+      rows = toRows(m);
+      fill();
     },
   };
 }

@@ -5,7 +5,8 @@
  * their form, and detaches them where it does not.
  */
 import { API_INFO } from '../core/conventions';
-import { effect } from '@preact/signals-core';
+import { effect, type ReadonlySignal } from '@preact/signals-core';
+import type { MatrixOrder } from '../state/display';
 import { classify } from '../core/classify';
 import type { Mat4, Vec3 } from '../core/mat4';
 import { conventionOfParams, viewportFlipsY, type Pipeline } from '../core/pipeline';
@@ -144,7 +145,7 @@ function parameterPanel(stage: EditableStage, store: Store): HTMLElement {
       };
       const link = h('input', { type: 'checkbox', id: 'aspect-linked' });
       link.addEventListener('change', () => store.setState({ projection: { aspectLinked: link.checked } }));
-      const range = h('select', { id: 'depth-range', 'aria-label': 'NDC depth range' }, h('option', { value: 'NO' }, 'z_ndc ∈ [−1, 1] (OpenGL, WebGL)'), h('option', { value: 'ZO' }, 'z_ndc ∈ [0, 1] (Direct3D, Vulkan, Metal, WebGPU)'));
+      const range = h('select', { id: 'depth-range', 'aria-label': 'NDC depth range' }, h('option', { value: 'NO' }, 'z_ndc ∈ [−1, 1] (OpenGL)'), h('option', { value: 'ZO' }, 'z_ndc ∈ [0, 1] (the others)'));
       range.addEventListener('change', () => store.setState({ depth: { range: range.value } }));
       const reversed = h('input', { type: 'checkbox', id: 'depth-reversed' });
       reversed.addEventListener('change', () => store.setState({ depth: { reversed: reversed.checked } }));
@@ -233,11 +234,12 @@ export interface StageEditor {
   readonly details: HTMLElement;
 }
 
-export function createStageEditor(stage: EditableStage, store: Store): StageEditor {
+export function createStageEditor(stage: EditableStage, store: Store, order: ReadonlySignal<MatrixOrder>): StageEditor {
   const spec = MATRIX[stage];
   const editor = createMatrixEditor({
     name: spec.name,
     id: stage,
+    order,
     apply(rows, preview) {
       const r = patchForMatrix(store.doc.peek(), stage, rows);
       if ('errors' in r) return r.errors.map((e) => e.message);

@@ -4,7 +4,8 @@
  * space's handedness, the determinant of its matrix, and its editor: the
  * matrix in rows with typed cells and the parameters that make it.
  */
-import { computed, effect } from '@preact/signals-core';
+import { computed, effect, type Signal } from '@preact/signals-core';
+import type { Display } from '../state/display';
 import type { DepthConvention, ProjectionKind } from '../core/projection';
 import { modelingFormulas, projectionFormulas, stageTex, viewingFormulas, viewportFormulas } from '../core/symbolic';
 import { renderTex } from './tex';
@@ -42,7 +43,25 @@ function viewportText(c: Convention): string {
   return `Scales and shifts NDC to the window: x from −1…1 to s_x…s_x + w_s pixels, y to s_y…s_y + h_s counted down from the window’s upper-left corner (${how}), z to the depth range n_s…f_s.`;
 }
 
-export function createStrip(store: Store): HTMLElement {
+/** Math or memory order for every matrix on the page (display.order, `order=memory` in the link). */
+function orderToggle(display: Signal<Display>): HTMLElement {
+  const options = [
+    ['math', 'as written in math (row i of the matrix is row i)'],
+    ['memory', 'as stored in memory (column-major: gl-matrix, three.js, GLSL; each line is a column, [k] its index)'],
+  ] as const;
+  const radios = options.map(([value, text]) => {
+    const r = h('input', { type: 'radio', name: 'matrix-order', value, id: `matrix-order-${value}` });
+    r.addEventListener('change', () => r.checked && (display.value = { ...display.peek(), order: value }));
+    return { r, el: h('label', {}, r, ` ${text}`) };
+  });
+  effect(() => {
+    for (const { r } of radios) r.checked = r.value === display.value.order;
+  });
+  return h('div', { class: 'radios matrix-order', role: 'radiogroup', 'aria-label': 'Show the matrices' }, h('span', { class: 'note' }, 'Matrices:'), ...radios.map((x) => x.el));
+}
+
+export function createStrip(store: Store, display: Signal<Display>): HTMLElement {
+  const order = computed(() => display.value.order);
   let viewportExplain: HTMLElement = h('p');
   const hands = new Map<Stage, HTMLElement>();
   const dets = new Map<Stage, HTMLElement>();
@@ -65,7 +84,7 @@ export function createStrip(store: Store): HTMLElement {
         h('p', { class: 'note' }, 'Not a matrix: each point is divided by its own w. Points with w ≤ 0 are behind the eye.'),
       );
     } else {
-      const editor = createStageEditor(stage, store);
+      const editor = createStageEditor(stage, store, order);
       const det = h('p', { class: 'det' });
       dets.set(stage, det);
       body.push(editor.matrix, det, editor.details);
@@ -104,5 +123,5 @@ export function createStrip(store: Store): HTMLElement {
       el.classList.toggle('flips', d < 0);
     }
   });
-  return strip;
+  return h('div', { class: 'strip-wrap' }, orderToggle(display), strip);
 }

@@ -89,3 +89,44 @@ test('an infinite far plane: the checkbox sets A = −1, B = −2n, and the stag
   await app.locator('.stage[data-stage="projection"] input[type="radio"][value="orthographic"]').check();
   await expect(app.locator('#infinite-far')).toBeDisabled();
 });
+
+test('matrices as written in math or as stored in memory (column-major), each element with its index', async ({ app }) => {
+  const card = (stage: string) => app.locator(`.stage[data-stage="${stage}"]`);
+  const shown = (stage: string) => card(stage).locator('input.cell').evaluateAll((cs) => cs.map((c) => Number((c as HTMLInputElement).value.replace('−', '-'))));
+  const indexes = (stage: string) => card(stage).locator('.cell-index').allTextContents();
+  // Math order: the screen reads the rows of M_projection.
+  const P = (await app.evaluate(() => window.pipeline.matrices().projection)) as number[][];
+  const close = (a: number[], b: number[]) => a.forEach((x, k) => expect(x, `cell ${k}`).toBeCloseTo(b[k]!, 3));
+  close(await shown('projection'), P.flat());
+  expect((await indexes('projection')).slice(0, 5)).toEqual(['11', '12', '13', '14', '21']);
+
+  await app.getByRole('radio', { name: /as stored in memory/ }).check();
+  await expect.poll(() => new URL(app.url()).searchParams.get('order')).toBe('memory');
+  // Memory order: the screen reads gl-matrix's array, element [0] to [15].
+  const s = (await app.evaluate(() => window.pipeline.getState())) as unknown as StateLike;
+  const q = s.projection.perspective;
+  const glm = Array.from(mat4.perspectiveNO(new Float64Array(16), q.fovyDeg * DEG, q.aspect, q.near, q.far) as Float64Array);
+  close(await shown('projection'), glm);
+  expect(await indexes('projection')).toEqual(Array.from({ length: 16 }, (_, k) => `[${k}]`));
+  // [11] is −1 (w = −z) and [14] is 2nf/(n−f): the two the classic transposition bug swaps.
+  expect((await shown('projection'))[11]).toBe(-1);
+  const el14 = card('projection').locator('input.cell').nth(14);
+  await expect(el14).toHaveAttribute('aria-label', /element \[14\] in memory \(row 3, column 4\)/);
+  // The composites follow too.
+  await app.locator('details.composites summary').click();
+  await expect(app.locator('table[data-matrix="pvm"]')).toHaveAttribute('data-order', 'memory');
+
+  // Typing into element [12] of M_object→world sets t_x; arrows move as the screen shows.
+  const t12 = card('modeling').locator('input.cell').nth(12);
+  await t12.fill('2.5');
+  await t12.press('Enter');
+  expect(await app.evaluate(() => window.pipeline.getState().modeling.translation[0])).toBe(2.5);
+  await t12.press('ArrowRight');
+  await expect(card('modeling').locator('input.cell').nth(13)).toBeFocused();
+  await app.keyboard.press('ArrowDown');
+  await expect(card('modeling').locator('input.cell').nth(1)).toBeFocused(); // wraps to the first line: element [1]
+  await shot(card('projection'), 'matrix-memory-order');
+
+  await app.getByRole('radio', { name: /as written in math/ }).check();
+  close(await shown('projection'), P.flat());
+});

@@ -134,7 +134,7 @@ test('bad display settings in a link are named; the defaults stand for them', as
   await expect(notice.locator('li[data-param="embed"]')).toContainText('must be 1 or 0');
   await expect(notice.locator('li[data-param="allow"]')).toContainText('not an origin');
   expect(await page.evaluate(() => window.pipeline.getState().model)).toBe('cube');
-  expect(await page.evaluate(() => window.pipeline.getView())).toEqual({ embed: false, views: ['object', 'world', 'view', 'clip', 'ndc', 'screen'], layout: 'auto', panels: ['toolbar', 'probe', 'worked', 'depth', 'strip', 'controls'], theme: 'light' });
+  expect(await page.evaluate(() => window.pipeline.getView())).toEqual({ embed: false, views: ['object', 'world', 'view', 'clip', 'ndc', 'screen'], layout: 'auto', panels: ['toolbar', 'probe', 'worked', 'depth', 'strip', 'controls'], theme: 'light', order: 'math' });
 });
 
 /** Width and height of a PNG, from its header. */

@@ -11,14 +11,14 @@ import { setSession } from '../../src/state/session';
 
 describe('the display in the link', () => {
   it('reads embed mode, views, layout, panels and theme written by hand', () => {
-    const { display, problems } = decodeDisplay('?embed=1&views=clip,ndc&layout=row&panels=probe,strip&theme=projector');
+    const { display, problems } = decodeDisplay('?embed=1&views=clip,ndc&layout=row&panels=probe,strip&theme=projector&order=memory');
     expect(problems).toEqual([]);
-    expect(display).toEqual({ embed: true, views: ['clip', 'ndc'], layout: 'row', panels: ['probe', 'strip'], theme: 'projector' });
+    expect(display).toEqual({ embed: true, views: ['clip', 'ndc'], layout: 'row', panels: ['probe', 'strip'], theme: 'projector', order: 'memory' });
   });
 
   it('embed mode has no panels but the in-view controls; the full page has them all', () => {
     expect(decodeDisplay('?embed=1').display.panels).toEqual(['controls']);
-    expect(decodeDisplay('').display).toEqual({ embed: false, views: [...SPACES], layout: 'auto', panels: [...PANELS], theme: 'light' });
+    expect(decodeDisplay('').display).toEqual({ embed: false, views: [...SPACES], layout: 'auto', panels: [...PANELS], theme: 'light', order: 'math' });
     expect(decodeDisplay('?panels=').display.panels).toEqual([]);
   });
 
@@ -44,6 +44,7 @@ describe('the display in the link', () => {
       layout: fc.constantFrom('auto', 'row', 'column', 'grid'),
       panels: fc.uniqueArray(fc.constantFrom(...PANELS), { maxLength: 6 }),
       theme: fc.constantFrom('light', 'dark', 'projector'),
+      order: fc.constantFrom('math', 'memory'),
     }) as fc.Arbitrary<Display>;
     fc.assert(
       fc.property(arb, (d) => {
