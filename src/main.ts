@@ -1,7 +1,7 @@
 /** Wiring only: the store, the views, the panels and the API. */
 import './style.css';
 import { SPACES } from './core/spaces';
-import { MODEL_IDS, modelById } from './core/models';
+import { MODEL_IDS, MODEL_TITLES } from './core/models';
 import { createStore } from './state/store';
 import { createPipelineApi, type PipelineApi } from './api/pipelineApi';
 import { createViewsLayout } from './ui/viewsLayout';
@@ -23,6 +23,7 @@ import { DISPLAY_KEYS, decodeDisplay } from './state/display';
 import { applyDisplay, themePicker } from './ui/display';
 import { createPngExport, type Snapshot } from './ui/exportPng';
 import { createConventionsPicker } from './ui/conventions';
+import { loadTeapot } from './render/teapot';
 import { parseAllow, startBridge } from './api/bridge';
 import type { Space } from './core/spaces';
 import { createVisualizer } from './render/visualizer';
@@ -50,9 +51,13 @@ const storage = (() => {
     return null;
   }
 })();
+// The teapot comes from a three.js add-on, loaded when a scene asks for it.
+const asksTeapot = (q: string | null) => q !== null && new URLSearchParams(q).get('model') === 'teapot';
+if (asksTeapot(location.search)) await loadTeapot().catch(() => {});
 const linkHasScene = [...new URLSearchParams(location.search).keys()].some((k) => k !== 'v' && !NOT_SCENE.includes(k));
 const kept = linkHasScene ? { query: null, unreadable: false } : loadStoredQuery(storage);
 const stored = kept.query;
+if (asksTeapot(stored)) await loadTeapot().catch(() => {});
 const fromUrl = documentFromUrl(stored ?? location.search, NOT_SCENE);
 fromUrl.problems.push(...shown.problems, ...allow.problems);
 if (stored) fromUrl.problems.forEach((p) => (p.message = `Kept from your last visit: ${p.message}`));
@@ -66,8 +71,12 @@ const focus = signal<Space | null>(null);
 const app = document.getElementById('app')!;
 const layout = createViewsLayout(store);
 
-const modelSelect = h('select', { id: 'model-select' }, ...MODEL_IDS.map((id) => h('option', { value: id }, modelById(id).title)));
-modelSelect.addEventListener('change', () => store.setState({ model: modelSelect.value }));
+const modelSelect = h('select', { id: 'model-select' }, ...MODEL_IDS.map((id) => h('option', { value: id }, MODEL_TITLES[id])));
+modelSelect.addEventListener('change', () => {
+  const model = modelSelect.value;
+  if (model === 'teapot') void loadTeapot().then(() => store.setState({ model }), () => (modelSelect.value = store.doc.peek().model));
+  else store.setState({ model });
+});
 effect(() => {
   modelSelect.value = store.doc.value.model;
 });
@@ -129,3 +138,5 @@ try {
 
 // Last: a page that embeds this one hears `ready` once everything, the views included, can answer.
 startBridge(window.pipeline, allow.origins);
+// The teapot's add-on loads once the page is idle, so that the API can switch to it at once.
+setTimeout(() => void loadTeapot().catch((e) => console.warn('The teapot could not load:', e)), 3000);

@@ -10,14 +10,30 @@ export interface Model {
   readonly vertices: Float64Array;
   /** Triangles, counter-clockwise seen from outside (front faces), three vertex indices each. */
   readonly triangles: Uint32Array;
-  /** RGB in [0, 1] per triangle. */
+  /** RGB in [0, 1] per triangle (flat faces). */
   readonly triangleColors: Float32Array;
+  /** RGB in [0, 1] per vertex instead (smooth, and shared: large meshes), when present. */
+  readonly vertexColors?: Float32Array;
+  /** Texture coordinates per vertex (u, v): the checkerboard plane shows a checker texture through them. */
+  readonly uvs?: Float32Array;
   /** Show each vertex's number next to it in the views. */
   readonly numbered: boolean;
+  /** Points only (no triangles): drawn as dots. */
+  readonly points?: boolean;
 }
 
-export const MODEL_IDS = ['letter-f', 'cube'] as const;
+/** The built-in models, in the menu's order. `teapot` is made by the render layer (three.js's TeapotGeometry) and registered when loaded. */
+export const MODEL_IDS = ['letter-f', 'cube', 'sphere', 'plane', 'points', 'teapot', 'mesh-1m'] as const;
 export type ModelId = (typeof MODEL_IDS)[number];
+export const MODEL_TITLES: Readonly<Record<ModelId, string>> = {
+  'letter-f': 'Block letter F',
+  cube: 'Cube with numbered vertices',
+  sphere: 'Sphere',
+  plane: 'Checkerboard plane (textured)',
+  points: 'Grid of points',
+  teapot: 'Utah teapot',
+  'mesh-1m': 'Large mesh (1 million triangles)',
+};
 
 /**
  * Face colours by the outward normal in object space: +x red, +y green, +z
@@ -94,8 +110,123 @@ export function numberedCube(): Model {
   return boxesModel('cube', 'Cube with numbered vertices', [[-1, -1, -1, 1, 1, 1]], true);
 }
 
+/** FACE_COLORS of the axis a normal points along most. */
+export function colorOfNormal(x: number, y: number, z: number): readonly [number, number, number] {
+  const ax = Math.abs(x), ay = Math.abs(y), az = Math.abs(z);
+  const key = ax >= ay && ax >= az ? (x >= 0 ? '+x' : '-x') : ay >= az ? (y >= 0 ? '+y' : '-y') : z >= 0 ? '+z' : '-z';
+  return FACE_COLORS[key]!;
+}
+
+/**
+ * A UV sphere of radius 1: `rings` bands from the north pole (+y) to the
+ * south, `segments` around; vertex (r, s) at polar angle πr/rings and
+ * azimuth 2πs/segments (the seam's vertices are shared). Triangles
+ * counter-clockwise seen from outside; colours from `color(x, y, z)` per
+ * triangle, or per vertex for `smooth`.
+ */
+function uvSphere(id: ModelId, title: string, rings: number, segments: number, smooth: boolean): Model {
+  const nv = 2 + (rings - 1) * segments;
+  const vertices = new Float64Array(3 * nv);
+  vertices.set([0, 1, 0], 0);
+  for (let r = 1; r < rings; r++) {
+    const th = (Math.PI * r) / rings;
+    for (let k = 0; k < segments; k++) {
+      const ph = (2 * Math.PI * k) / segments;
+      vertices.set([Math.sin(th) * Math.sin(ph), Math.cos(th), Math.sin(th) * Math.cos(ph)], 3 * (1 + (r - 1) * segments + k));
+    }
+  }
+  vertices.set([0, -1, 0], 3 * (nv - 1));
+  const at = (r: number, k: number) => (r === 0 ? 0 : r === rings ? nv - 1 : 1 + (r - 1) * segments + (k % segments));
+  const nt = 2 * segments * (rings - 1);
+  const triangles = new Uint32Array(3 * nt);
+  let t = 0;
+  for (let r = 0; r < rings; r++) {
+    for (let k = 0; k < segments; k++) {
+      const a = at(r, k), b = at(r + 1, k), c = at(r + 1, k + 1), d = at(r, k + 1);
+      // Seen from outside, going down (b) then around (+φ, c) is counter-clockwise.
+      if (r > 0) triangles.set([a, b, d], 3 * t++);
+      if (r < rings - 1) triangles.set([d, b, c], 3 * t++);
+    }
+  }
+  const triangleColors = new Float32Array(3 * nt);
+  if (!smooth) {
+    for (let i = 0; i < nt; i++) {
+      const [p, q, w] = [0, 1, 2].map((j) => 3 * triangles[3 * i + j]!);
+      triangleColors.set(colorOfNormal(vertices[p!]! + vertices[q!]! + vertices[w!]!, vertices[p! + 1]! + vertices[q! + 1]! + vertices[w! + 1]!, vertices[p! + 2]! + vertices[q! + 2]! + vertices[w! + 2]!), 3 * i);
+    }
+  }
+  let vertexColors: Float32Array | undefined;
+  if (smooth) {
+    vertexColors = new Float32Array(3 * nv);
+    for (let i = 0; i < nv; i++) vertexColors.set([0.5 + 0.45 * vertices[3 * i]!, 0.5 + 0.45 * vertices[3 * i + 1]!, 0.5 + 0.45 * vertices[3 * i + 2]!], 3 * i);
+  }
+  return { id, title, vertices, triangles, triangleColors, vertexColors, numbered: false };
+}
+
+/** A sphere of radius 1, 16 rings by 24 segments, its faces coloured by the way they point. */
+export const sphere = (): Model => uvSphere('sphere', MODEL_TITLES.sphere, 16, 24, false);
+
+/**
+ * One million triangles (1,000,122 on 500,063 vertices: a UV sphere of 590
+ * rings by 849 segments), coloured smoothly by position: for the performance of large models.
+ */
+export const largeMesh = (): Model => uvSphere('mesh-1m', MODEL_TITLES['mesh-1m'], 590, 849, true);
+
+/**
+ * A square of side 4 on the plane y = −1 (a floor under the origin), facing
+ * up, with texture coordinates (0, 0) to (1, 1) for the checker texture:
+ * 2 × 2 quads, so its 9 vertices can be probed.
+ */
+export function checkerPlane(): Model {
+  const n = 2;
+  const vertices = new Float64Array(3 * (n + 1) * (n + 1));
+  const uvs = new Float32Array(2 * (n + 1) * (n + 1));
+  for (let i = 0; i <= n; i++)
+    for (let j = 0; j <= n; j++) {
+      const k = i * (n + 1) + j;
+      vertices.set([-2 + (4 * j) / n, -1, 2 - (4 * i) / n], 3 * k);
+      uvs.set([j / n, i / n], 2 * k);
+    }
+  const tris: number[] = [];
+  for (let i = 0; i < n; i++)
+    for (let j = 0; j < n; j++) {
+      const a = i * (n + 1) + j, b = a + 1, c = a + n + 1, d = c + 1;
+      // Seen from above (+y): a (front left), b (front right), d (back right), c (back left) is counter-clockwise.
+      tris.push(a, b, d, a, d, c);
+    }
+  const triangleColors = new Float32Array(tris.length).fill(1);
+  return { id: 'plane', title: MODEL_TITLES.plane, vertices, triangles: Uint32Array.from(tris), triangleColors, uvs, numbered: false };
+}
+
+/** A 5 × 5 × 5 grid of points in [−1, 1]³, numbered in x, then y, then z. */
+export function pointGrid(): Model {
+  const vertices = new Float64Array(3 * 125);
+  let k = 0;
+  for (let z = 0; z < 5; z++) for (let y = 0; y < 5; y++) for (let x = 0; x < 5; x++) vertices.set([-1 + x / 2, -1 + y / 2, -1 + z / 2], 3 * k++);
+  return { id: 'points', title: MODEL_TITLES.points, vertices, triangles: new Uint32Array(0), triangleColors: new Float32Array(0), numbered: false, points: true };
+}
+
+const MAKERS: Partial<Record<ModelId, () => Model>> = { 'letter-f': letterF, cube: numberedCube, sphere, plane: checkerPlane, points: pointGrid, 'mesh-1m': largeMesh };
+const made = new Map<ModelId, Model>();
+
+/** Add a model made elsewhere (the teapot, by the render layer). */
+export function registerModel(m: Model): void {
+  made.set(m.id, m);
+}
+
+/** Whether a model can be had now (the teapot only once it has loaded). */
+export const modelReady = (id: ModelId): boolean => made.has(id) || MAKERS[id] !== undefined;
+
+/** The model of an id, made once and kept (the same object every time: the views rebuild their geometry only when it changes). */
 export function modelById(id: ModelId): Model {
-  return id === 'cube' ? numberedCube() : letterF();
+  let m = made.get(id);
+  if (!m) {
+    const make = MAKERS[id];
+    if (!make) throw new Error(`the ${MODEL_TITLES[id]} has not loaded yet`);
+    m = make();
+    made.set(id, m);
+  }
+  return m;
 }
 
 /** Vertex i as a 3-tuple. */

@@ -20,13 +20,18 @@ const vertexShader = /* glsl */ `
 uniform mat4 spaceFromObject;
 uniform mat4 displayFromSpace;
 uniform float morph;
+uniform float pointSize;
 varying float vMorphDen;
 attribute vec3 faceColor;
 varying vec3 vColor;
+varying vec2 vUv;
 varying vec4 vSpace;
 varying vec3 vShown;
 void main() {
   vColor = faceColor;
+  vUv = uv;
+  // Only a point model (drawn as points) uses it.
+  gl_PointSize = pointSize;
   vec4 h = spaceFromObject * vec4(position, 1.0);
   vSpace = h;
 #if MODE == 3
@@ -56,6 +61,9 @@ uniform float onlyOutside;
 /** NDC: 1 divides points with w ≤ 0 too, the wrong order that clip space exists to prevent. */
 uniform float keepBehind;
 uniform vec3 ghostColor;
+/** 1: an 8 × 8 checker texture through the model's texture coordinates (the checkerboard plane). */
+uniform float checker;
+varying vec2 vUv;
 varying vec3 vColor;
 varying vec4 vSpace;
 varying vec3 vShown;
@@ -71,6 +79,7 @@ vec3 ramp(float t) {
 
 void main() {
   vec3 c = vColor;
+  if (checker > 0.5) c *= mod(floor(vUv.x * 8.0) + floor(vUv.y * 8.0), 2.0) > 0.5 ? 0.92 : 0.3;
   bool inside = true;
 #if MODE == 1
   if (vMorphDen <= 1e-6) discard;
@@ -99,6 +108,8 @@ export interface ModelMaterial extends ShaderMaterial {
     morph: { value: number };
     onlyOutside: { value: number };
     keepBehind: { value: number };
+    pointSize: { value: number };
+    checker: { value: number };
   };
 }
 
@@ -116,6 +127,8 @@ export function createModelMaterial(mode: ModelMode): ModelMaterial {
       morph: { value: 0 },
       onlyOutside: { value: 0 },
       keepBehind: { value: 0 },
+      pointSize: { value: 7 },
+      checker: { value: 0 },
     },
     side: DoubleSide,
     polygonOffset: true,

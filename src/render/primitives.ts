@@ -147,8 +147,24 @@ export function setLabel(obj: CSS2DObject, text: string, at: P3): void {
   obj.position.set(at[0], at[1], at[2]);
 }
 
-/** Non-indexed triangles with a per-corner `faceColor` attribute, ready for the model material. */
+/** The colour of a point model's dots. */
+const POINT_COLOR = [0.12, 0.3, 0.85] as const;
+
+/**
+ * The model's geometry for the model material, with a `faceColor` attribute:
+ * non-indexed triangles with each triangle's colour (flat faces); indexed,
+ * with the vertices' colours, for models that have them (large meshes); the
+ * vertices alone for a point model. Texture coordinates go along as `uv`.
+ */
 export function modelGeometry(model: Model): BufferGeometry {
+  if (model.points || model.vertexColors) {
+    const g = new BufferGeometry();
+    g.setAttribute('position', new BufferAttribute(Float32Array.from(model.vertices), 3));
+    const colors = model.vertexColors ?? new Float32Array(model.vertices.length).map((_, k) => POINT_COLOR[k % 3]!);
+    g.setAttribute('faceColor', new BufferAttribute(colors, 3));
+    if (!model.points) g.setIndex(new BufferAttribute(model.triangles, 1));
+    return g;
+  }
   const n = model.triangles.length;
   const pos = new Float32Array(n * 3);
   const col = new Float32Array(n * 3);
@@ -161,6 +177,11 @@ export function modelGeometry(model: Model): BufferGeometry {
   const g = new BufferGeometry();
   g.setAttribute('position', new BufferAttribute(pos, 3));
   g.setAttribute('faceColor', new BufferAttribute(col, 3));
+  if (model.uvs) {
+    const uv = new Float32Array(n * 2);
+    for (let k = 0; k < n; k++) uv.set(model.uvs.subarray(2 * model.triangles[k]!, 2 * model.triangles[k]! + 2), 2 * k);
+    g.setAttribute('uv', new BufferAttribute(uv, 2));
+  }
   return g;
 }
 

@@ -5,7 +5,7 @@
  * core's checks (`validateParams`) the meaning.
  */
 import * as v from 'valibot';
-import { MODEL_IDS, modelById, vertexCount } from '../core/models';
+import { MODEL_IDS, MODEL_TITLES, modelById, modelReady, vertexCount } from '../core/models';
 import { computePipeline, type PipelineParams } from '../core/pipeline';
 import { GRAPHICS_APIS } from '../core/conventions';
 import type { Problem } from '../core/validate';
@@ -117,6 +117,10 @@ export function validateDocument(doc: unknown): Problem[] {
   const problems: Problem[] = [];
   const r = computePipeline(d);
   if (!r.ok) problems.push(...r.problems);
+  if (!modelReady(d.model)) {
+    problems.push({ path: 'model', message: `The ${MODEL_TITLES[d.model]} is still loading; choose it again in a moment.` });
+    return problems;
+  }
   const n = vertexCount(modelById(d.model));
   if (d.probe >= n) problems.push({ path: 'probe', message: `probe must be a vertex number from 0 to ${n - 1} of this model, not ${d.probe}.` });
   return problems;

@@ -8,7 +8,7 @@
  * back to where the preview started.
  */
 import { computed, signal, type ReadonlySignal, type Signal } from '@preact/signals-core';
-import { modelById, vertexCount, vertexOf, type Model } from '../core/models';
+import { modelById, modelReady, vertexCount, vertexOf, type Model } from '../core/models';
 import { computePipeline, trace, type Pipeline, type Trace } from '../core/pipeline';
 import { CPU_CLIP_LIMIT, clipMesh, type ClippedMesh } from '../core/clipMesh';
 import type { Problem } from '../core/validate';
@@ -121,7 +121,7 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
       const merged = mergePatch(current, patch);
       let next = merged.value;
       // Switching models without naming a probe: keep the vertex number if the new model has it, else take vertex 0.
-      if (next.model !== current.model && !('probe' in patch) && next.probe >= vertexCount(modelById(next.model))) next = { ...next, probe: 0 };
+      if (next.model !== current.model && !('probe' in patch) && modelReady(next.model) && next.probe >= vertexCount(modelById(next.model))) next = { ...next, probe: 0 };
       next = normalizeDocument(next, patch);
       const errors = [...merged.problems, ...validateDocument(next)];
       if (errors.length) return { ok: false, errors };

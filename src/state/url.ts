@@ -9,6 +9,7 @@
 import type { Problem } from '../core/validate';
 import { defaultDocument, type DocumentState } from './document';
 import { GRAPHICS_APIS } from '../core/conventions';
+import { MODEL_IDS } from '../core/models';
 
 export const URL_VERSION = 1;
 
@@ -86,7 +87,7 @@ const bounds = (key: 'orthographic' | 'frustum'): Param =>
 
 /** Every parameter of the link, in the order it is written. */
 export const PARAMS: Readonly<Record<string, Param>> = {
-  model: choice(['letter-f', 'cube'] as const, (d) => d.model, (model) => ({ model })),
+  model: choice(MODEL_IDS, (d) => d.model, (model) => ({ model })),
   t: vector(3, (d) => d.modeling.translation, (translation) => ({ modeling: { translation } })),
   rot: vector(3, (d) => d.modeling.rotationDeg, (rotationDeg) => ({ modeling: { rotationDeg } })),
   scale: vector(3, (d) => d.modeling.scale, (scale) => ({ modeling: { scale } })),

@@ -134,7 +134,7 @@ test('setState: a valid patch applies, an invalid one changes nothing and lists 
   }
   expect(await state(app)).toEqual(before);
 
-  for (const patch of [{ nonsense: 1 }, { viewing: { up: [0, 0, 0] } }, { viewport: { width: 'wide' } }, { model: 'teapot' }, { probe: 999 }, 42, null]) {
+  for (const patch of [{ nonsense: 1 }, { viewing: { up: [0, 0, 0] } }, { viewport: { width: 'wide' } }, { model: 'dragon' }, { probe: 999 }, 42, null]) {
     const r = await app.evaluate((p) => window.pipeline.setState(p), patch as never);
     expect(r.ok, JSON.stringify(patch)).toBe(false);
   }

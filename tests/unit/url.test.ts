@@ -47,7 +47,7 @@ describe('the document in the URL', () => {
 
   it('names each unknown or invalid parameter, keeps the defaults for those, applies the rest', () => {
     const s = createStore();
-    const problems = applyLink(s.setState, decodeQuery('?fovy=abc&near=20&eye=1,2&bogus=1&__proto__=x&model=teapot&t=1,2,3'));
+    const problems = applyLink(s.setState, decodeQuery('?fovy=abc&near=20&eye=1,2&bogus=1&__proto__=x&model=dragon&t=1,2,3'));
     const by = Object.fromEntries(problems.map((p) => [p.path, p.message]));
     expect(Object.keys(by).sort()).toEqual(['__proto__', 'bogus', 'eye', 'fovy', 'model', 'near']);
     expect(by.fovy).toMatch(/“abc” is not a number/);

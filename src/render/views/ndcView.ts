@@ -42,7 +42,8 @@ export class NdcView extends SpaceView {
     this.triad.set(this.lines, [0, 0, 0], UNIT, 1.35);
     // Right order: the CPU-clipped mesh, with the GPU drawing only the ghost of what was cut away.
     // Wrong order (divide first): every vertex divided, w ≤ 0 included, and nothing clipped.
-    const c = ctx.divideFirst ? null : ctx.clipped;
+    // (A point model has no triangles to clip: its points outside the box are ghosted.)
+    const c = ctx.divideFirst || ctx.model.points ? null : ctx.clipped;
     const u = this.material.uniforms;
     u.onlyOutside.value = c ? 1 : 0;
     u.keepBehind.value = ctx.divideFirst ? 1 : 0;

@@ -71,8 +71,8 @@ export class ScreenView extends SpaceView {
 
   constructor(element: HTMLElement, onChange: () => void) {
     super('screen', element, new OrthographicCamera(-1, 1, 1, -1, 0.1, 1000), 'image', onChange);
-    this.scene.remove(this.mesh);
-    this.imageScene.add(this.mesh, this.floor, this.zFight);
+    this.scene.remove(this.mesh, this.dots);
+    this.imageScene.add(this.mesh, this.dots, this.floor, this.zFight);
     this.content.add(this.image, this.origin, this.xName, this.yName);
     this.controls.enableRotate = false;
     this.controls.screenSpacePanning = true;

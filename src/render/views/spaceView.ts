@@ -12,6 +12,7 @@ import {
   Matrix4,
   Mesh,
   OrthographicCamera,
+  Points,
   PerspectiveCamera,
   Scene,
   Vector3,
@@ -26,7 +27,7 @@ import type { CheckerMode } from '../checkerFloor';
 import type { Space } from '../../core/spaces';
 import { createModelMaterial, type ModelMaterial, type ModelMode } from '../modelMaterial';
 import { LineSet, label, setLabel, type P3 } from '../primitives';
-import { BACKGROUND } from '../theme';
+import { BACKGROUND, palette } from '../theme';
 
 export interface ViewContext {
   pipeline: Pipeline;
@@ -69,6 +70,8 @@ export abstract class SpaceView {
   protected readonly lines = new LineSet(BACKGROUND);
   protected readonly material: ModelMaterial;
   protected readonly mesh: Mesh;
+  /** The model as dots, for a point model (same material: the same transforms). */
+  protected readonly dots: Points;
   private readonly probeMarker: CSS2DObject;
   private vertexLabels: CSS2DObject[] = [];
   /** Radius of the extent the observer was last fitted to (0: never). */
@@ -89,7 +92,10 @@ export abstract class SpaceView {
     this.material = createModelMaterial(mode);
     this.mesh = new Mesh(new BufferGeometry(), this.material);
     this.mesh.frustumCulled = false;
-    this.scene.add(this.mesh);
+    this.dots = new Points(new BufferGeometry(), this.material);
+    this.dots.frustumCulled = false;
+    this.dots.visible = false;
+    this.scene.add(this.mesh, this.dots);
     this.probeMarker = label('', 'probe-marker');
     this.probeMarker.element.setAttribute('aria-hidden', 'true');
     this.content.add(this.probeMarker);
@@ -142,8 +148,14 @@ export abstract class SpaceView {
     const display = (this.yDown(p) ? this.yDownFrame(p).clone() : new Matrix4()).multiply(this.mirrored(p) ? MIRROR_Z : new Matrix4()).multiply(new Matrix4().makeScale(...this.displayScale(ctx)));
     this.content.matrix.copy(display);
     this.content.matrixWorldNeedsUpdate = true;
-    if (this.mesh.geometry !== ctx.geometry) this.mesh.geometry = ctx.geometry;
+    const points = ctx.model.points === true;
+    const drawn = points ? this.dots : this.mesh;
+    if (drawn.geometry !== ctx.geometry) drawn.geometry = ctx.geometry;
+    this.mesh.visible = !points;
+    this.dots.visible = points;
     const u = this.material.uniforms;
+    u.checker.value = ctx.model.uvs ? 1 : 0;
+    u.pointSize.value = palette.dotSize * Math.min(window.devicePixelRatio || 1, 2);
     toThree(this.spaceFromObject(p), u.spaceFromObject.value);
     u.displayFromSpace.value.copy(display);
     u.zMin.value = p.depth.range === 'NO' ? -1 : 0;

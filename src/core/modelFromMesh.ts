@@ -1,0 +1,45 @@
+/**
+ * A model from any triangle mesh (the teapot, a user's file): positions
+ * centred on the middle of their bounds and scaled uniformly so that the
+ * largest side of the bounds is 2 (the model fits [−1, 1]³, as the built-in
+ * ones), each triangle coloured by its face normal (+x red, +y green, +z
+ * blue, lighter for −). Pure; the loaders that read files are elsewhere.
+ */
+import { colorOfNormal, type Model, type ModelId } from './models';
+
+export interface FittedModel {
+  model: Model;
+  /** The uniform factor applied (1 / half the largest side). */
+  scale: number;
+  /** The centre of the original bounds, which was moved to the origin. */
+  center: [number, number, number];
+  /** The original bounds, min and max. */
+  bounds: { min: [number, number, number]; max: [number, number, number] };
+}
+
+export function modelFromTriangles(id: ModelId, title: string, positions: Float64Array, triangles: Uint32Array): FittedModel {
+  const n = positions.length / 3;
+  const min: [number, number, number] = [Infinity, Infinity, Infinity];
+  const max: [number, number, number] = [-Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < n; i++)
+    for (let k = 0; k < 3; k++) {
+      const v = positions[3 * i + k]!;
+      if (v < min[k]!) min[k] = v;
+      if (v > max[k]!) max[k] = v;
+    }
+  const center: [number, number, number] = [0, 1, 2].map((k) => (min[k]! + max[k]!) / 2) as [number, number, number];
+  const side = Math.max(max[0] - min[0], max[1] - min[1], max[2] - min[2]);
+  const scale = side > 0 ? 2 / side : 1;
+  const vertices = new Float64Array(positions.length);
+  for (let i = 0; i < n; i++) for (let k = 0; k < 3; k++) vertices[3 * i + k] = (positions[3 * i + k]! - center[k]!) * scale;
+  const nt = triangles.length / 3;
+  const triangleColors = new Float32Array(3 * nt);
+  for (let t = 0; t < nt; t++) {
+    const [a, b, c] = [0, 1, 2].map((j) => 3 * triangles[3 * t + j]!) as [number, number, number];
+    const e1 = [vertices[b]! - vertices[a]!, vertices[b + 1]! - vertices[a + 1]!, vertices[b + 2]! - vertices[a + 2]!];
+    const e2 = [vertices[c]! - vertices[a]!, vertices[c + 1]! - vertices[a + 1]!, vertices[c + 2]! - vertices[a + 2]!];
+    const nx = e1[1]! * e2[2]! - e1[2]! * e2[1]!, ny = e1[2]! * e2[0]! - e1[0]! * e2[2]!, nz = e1[0]! * e2[1]! - e1[1]! * e2[0]!;
+    triangleColors.set(colorOfNormal(nx, ny, nz), 3 * t);
+  }
+  return { model: { id, title, vertices, triangles, triangleColors, numbered: false }, scale, center, bounds: { min, max } };
+}
