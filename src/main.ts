@@ -24,6 +24,8 @@ import { applyDisplay, themePicker } from './ui/display';
 import { createPngExport, type Snapshot } from './ui/exportPng';
 import { createConventionsPicker } from './ui/conventions';
 import { loadTeapot } from './render/teapot';
+import { readModelFile } from './render/modelFile';
+import { createModelFileInput } from './ui/modelFile';
 import { parseAllow, startBridge } from './api/bridge';
 import type { Space } from './core/spaces';
 import { createVisualizer } from './render/visualizer';
@@ -71,13 +73,20 @@ const focus = signal<Space | null>(null);
 const app = document.getElementById('app')!;
 const layout = createViewsLayout(store);
 
-const modelSelect = h('select', { id: 'model-select' }, ...MODEL_IDS.map((id) => h('option', { value: id }, MODEL_TITLES[id])));
+// The menu's last entry, "your model", is there once a file has been read (src/ui/modelFile.ts).
+const modelSelect = h('select', { id: 'model-select' }, ...MODEL_IDS.map((id) => h('option', { value: id, hidden: id === 'file' }, MODEL_TITLES[id])));
 modelSelect.addEventListener('change', () => {
   const model = modelSelect.value;
   if (model === 'teapot') void loadTeapot().then(() => store.setState({ model }), () => (modelSelect.value = store.doc.peek().model));
   else store.setState({ model });
 });
 effect(() => {
+  const m = store.model.value;
+  const fileOption = modelSelect.querySelector<HTMLOptionElement>('option[value="file"]')!;
+  if (m.id === 'file') {
+    fileOption.hidden = false;
+    fileOption.textContent = `Your model: ${m.title}`;
+  }
   modelSelect.value = store.doc.value.model;
 });
 
@@ -96,6 +105,7 @@ const header = h(
   h('h1', {}, 'The transformation pipeline'),
   h('p', { class: 'tagline' }, 'One model in all six spaces, from object coordinates to pixels.'),
   h('label', { class: 'model-picker' }, 'Model ', modelSelect),
+  createModelFileInput(store, readModelFile, layout.element),
   createConventionsPicker(store),
   tourButton,
   themePicker(display),

@@ -23,7 +23,9 @@ export interface Model {
 }
 
 /** The built-in models, in the menu's order. `teapot` is made by the render layer (three.js's TeapotGeometry) and registered when loaded. */
-export const MODEL_IDS = ['letter-f', 'cube', 'sphere', 'plane', 'points', 'teapot', 'mesh-1m'] as const;
+export const BUILT_IN_MODELS = ['letter-f', 'cube', 'sphere', 'plane', 'points', 'teapot', 'mesh-1m'] as const;
+/** Every model id: the built-ins, and `file`, the model last read from a file (registered by the page; never in a link). */
+export const MODEL_IDS = [...BUILT_IN_MODELS, 'file'] as const;
 export type ModelId = (typeof MODEL_IDS)[number];
 export const MODEL_TITLES: Readonly<Record<ModelId, string>> = {
   'letter-f': 'Block letter F',
@@ -33,6 +35,7 @@ export const MODEL_TITLES: Readonly<Record<ModelId, string>> = {
   points: 'Grid of points',
   teapot: 'Utah teapot',
   'mesh-1m': 'Large mesh (1 million triangles)',
+  file: 'Your model (from a file)',
 };
 
 /**

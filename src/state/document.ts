@@ -118,7 +118,7 @@ export function validateDocument(doc: unknown): Problem[] {
   const r = computePipeline(d);
   if (!r.ok) problems.push(...r.problems);
   if (!modelReady(d.model)) {
-    problems.push({ path: 'model', message: `The ${MODEL_TITLES[d.model]} is still loading; choose it again in a moment.` });
+    problems.push({ path: 'model', message: d.model === 'file' ? 'No model file has been read yet: open one first (OBJ, glTF or STL).' : `The ${MODEL_TITLES[d.model]} is still loading; choose it again in a moment.` });
     return problems;
   }
   const n = vertexCount(modelById(d.model));

@@ -50,6 +50,8 @@ export interface Store {
   redo(): boolean;
   /** Back to the default scene (one undo step). */
   reset(): void;
+  /** The model registered under the current id was replaced (a new file): recompute everything that depends on it. */
+  modelChanged(): void;
   /**
    * Hear of every change to the document and whether it starts a new step
    * ('push': a commit, undo, redo, reset or the first move of a gesture) or
@@ -62,7 +64,9 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
   const problems = validateDocument(initial);
   if (problems.length) throw new Error(`invalid initial state: ${problems.map((p) => p.message).join(' ')}`);
   const doc = signal<DocumentState>(initial);
-  const model = computed(() => modelById(doc.value.model));
+  // A new model under the same id (another file read): `modelChanged()` bumps this.
+  const modelRevision = signal(0);
+  const model = computed(() => (modelRevision.value, modelById(doc.value.model)));
   const pipeline = computed(() => {
     const r = computePipeline(doc.value);
     if (!r.ok) throw new Error('unreachable: the document was validated'); // documents are validated before they are set
@@ -159,6 +163,9 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
     onStep(fn) {
       stepListeners.add(fn);
       return () => stepListeners.delete(fn);
+    },
+    modelChanged() {
+      modelRevision.value++;
     },
     reset() {
       const d = defaultDocument();

@@ -9,7 +9,7 @@
 import type { Problem } from '../core/validate';
 import { defaultDocument, type DocumentState } from './document';
 import { GRAPHICS_APIS } from '../core/conventions';
-import { MODEL_IDS } from '../core/models';
+import { BUILT_IN_MODELS } from '../core/models';
 
 export const URL_VERSION = 1;
 
@@ -87,7 +87,8 @@ const bounds = (key: 'orthographic' | 'frustum'): Param =>
 
 /** Every parameter of the link, in the order it is written. */
 export const PARAMS: Readonly<Record<string, Param>> = {
-  model: choice(MODEL_IDS, (d) => d.model, (model) => ({ model })),
+  // A model read from a file cannot travel in a link: the link keeps the default model for it.
+  model: choice(BUILT_IN_MODELS, (d) => (d.model === 'file' ? 'letter-f' : d.model), (model) => ({ model })),
   t: vector(3, (d) => d.modeling.translation, (translation) => ({ modeling: { translation } })),
   rot: vector(3, (d) => d.modeling.rotationDeg, (rotationDeg) => ({ modeling: { rotationDeg } })),
   scale: vector(3, (d) => d.modeling.scale, (scale) => ({ modeling: { scale } })),

@@ -1,0 +1,127 @@
+/**
+ * Your own model from a file: OBJ, glTF / GLB or STL, read by three.js's
+ * loaders (OBJLoader, GLTFLoader, STLLoader, each loaded on first use), its
+ * triangles gathered in world coordinates, then centred and scaled into the
+ * object view (core/modelFromMesh.ts). Every way a file can be wrong gets a
+ * message that names the file and what is wrong; nothing here throws.
+ */
+import { Mesh, Vector3, type BufferGeometry, type Matrix4, type Object3D } from 'three';
+import { modelFromTriangles, type FittedModel } from '../core/modelFromMesh';
+
+/** Stated up front, next to the file picker. */
+export const FILE_LIMITS = { bytes: 100 * 1024 * 1024, triangles: 2_000_000 } as const;
+export const FILE_TYPES = ['.obj', '.gltf', '.glb', '.stl'] as const;
+
+export type ReadResult = { ok: true; fitted: FittedModel; vertices: number; triangles: number } | { ok: false; message: string };
+
+const MB = (bytes: number) => `${(bytes / (1024 * 1024)).toFixed(bytes < 10 * 1024 * 1024 ? 1 : 0)} MB`;
+
+/** The file's kind by its name, or null for a kind the visualizer does not read. */
+export function kindOf(name: string): 'obj' | 'gltf' | 'glb' | 'stl' | null {
+  const m = /\.([a-z0-9]+)$/i.exec(name);
+  const ext = m ? m[1]!.toLowerCase() : '';
+  return ext === 'obj' || ext === 'gltf' || ext === 'glb' || ext === 'stl' ? ext : null;
+}
+
+/** Checks that need no reading: the kind, emptiness, the size limit. */
+export function checkFile(name: string, size: number): string | null {
+  const kind = kindOf(name);
+  if (!kind) {
+    const ext = /\.([^.]+)$/.exec(name)?.[1];
+    return `“${name}” is ${ext ? `a .${ext} file` : 'not a model file'}: the visualizer reads OBJ (.obj), glTF (.gltf, .glb) and STL (.stl).`;
+  }
+  if (size === 0) return `“${name}” is empty (0 bytes).`;
+  if (size > FILE_LIMITS.bytes) return `“${name}” is ${size.toLocaleString('en-US')} bytes (${MB(size)}): files up to ${MB(FILE_LIMITS.bytes)} (${FILE_LIMITS.bytes.toLocaleString('en-US')} bytes) can be read.`;
+  return null;
+}
+
+/** A binary STL's size must match its header's triangle count: a truncated file is named as such. */
+function stlProblem(name: string, data: ArrayBuffer): string | null {
+  const bytes = new Uint8Array(data);
+  const head = new TextDecoder().decode(bytes.subarray(0, Math.min(bytes.length, 512)));
+  const ascii = /^\s*solid/.test(head.replace(/^\uFEFF/, '')) && /facet|endsolid/.test(new TextDecoder().decode(bytes.subarray(0, Math.min(bytes.length, 4096))));
+  if (ascii) return null;
+  if (data.byteLength < 84) return `“${name}” is too short to be an STL file (${data.byteLength} bytes; a binary STL has an 84-byte header).`;
+  const n = new DataView(data).getUint32(80, true);
+  const want = 84 + 50 * n;
+  if (data.byteLength !== want) return `“${name}” is truncated or damaged: its header promises ${n.toLocaleString('en-US')} triangles (${want.toLocaleString('en-US')} bytes), but the file has ${data.byteLength.toLocaleString('en-US')} bytes.`;
+  return null;
+}
+
+/** The triangles of every mesh under a loaded object, in its world coordinates. */
+function trianglesOf(root: Object3D): { positions: Float64Array; triangles: Uint32Array } {
+  root.updateMatrixWorld(true);
+  const parts: { g: BufferGeometry; matrix: Matrix4 }[] = [];
+  root.traverse((o) => {
+    const mesh = o as Mesh;
+    if (mesh.isMesh && mesh.geometry?.getAttribute('position')) parts.push({ g: mesh.geometry, matrix: mesh.matrixWorld });
+  });
+  let nv = 0, nt = 0;
+  for (const { g } of parts) {
+    const count = g.getAttribute('position').count;
+    nv += count;
+    nt += g.getIndex() ? g.getIndex()!.count / 3 : count / 3;
+  }
+  const positions = new Float64Array(3 * nv);
+  const triangles = new Uint32Array(3 * Math.floor(nt));
+  const v = new Vector3();
+  let vo = 0, to = 0;
+  for (const { g, matrix } of parts) {
+    const pos = g.getAttribute('position');
+    for (let i = 0; i < pos.count; i++) {
+      v.fromBufferAttribute(pos, i).applyMatrix4(matrix);
+      positions.set([v.x, v.y, v.z], 3 * (vo + i));
+    }
+    const index = g.getIndex();
+    const n = index ? index.count : pos.count - (pos.count % 3);
+    for (let k = 0; k < n; k++) triangles[to + k] = vo + (index ? index.getX(k) : k);
+    vo += pos.count;
+    to += n;
+  }
+  return { positions, triangles: triangles.subarray(0, to) };
+}
+
+async function parse(kind: 'obj' | 'gltf' | 'glb' | 'stl', data: ArrayBuffer): Promise<Object3D> {
+  if (kind === 'stl') {
+    const { STLLoader } = await import('three/addons/loaders/STLLoader.js');
+    return new Mesh(new STLLoader().parse(data));
+  }
+  if (kind === 'obj') {
+    const { OBJLoader } = await import('three/addons/loaders/OBJLoader.js');
+    return new OBJLoader().parse(new TextDecoder().decode(data));
+  }
+  const { GLTFLoader } = await import('three/addons/loaders/GLTFLoader.js');
+  return new Promise((resolve, reject) => new GLTFLoader().parse(data, '', (gltf) => resolve(gltf.scene), (e) => reject(e instanceof Error ? e : new Error(String(e)))));
+}
+
+/** Read a model file into a fitted model, or say what is wrong with it. */
+export async function readModelFile(file: { name: string; size: number; arrayBuffer(): Promise<ArrayBuffer> }): Promise<ReadResult> {
+  const name = file.name;
+  const early = checkFile(name, file.size);
+  if (early) return { ok: false, message: early };
+  const kind = kindOf(name)!;
+  let data: ArrayBuffer;
+  try {
+    data = await file.arrayBuffer();
+  } catch (e) {
+    return { ok: false, message: `“${name}” could not be read (${e instanceof Error ? e.message : String(e)}).` };
+  }
+  if (kind === 'stl') {
+    const p = stlProblem(name, data);
+    if (p) return { ok: false, message: p };
+  }
+  let root: Object3D;
+  try {
+    root = await parse(kind, data);
+  } catch (e) {
+    const why = e instanceof Error ? e.message : String(e);
+    return { ok: false, message: `“${name}” is not a readable ${kind === 'obj' ? 'OBJ' : kind === 'stl' ? 'STL' : 'glTF'} file: ${why.length > 160 ? `${why.slice(0, 160)}…` : why}` };
+  }
+  const { positions, triangles } = trianglesOf(root);
+  const nt = triangles.length / 3;
+  if (nt === 0) return { ok: false, message: `“${name}” has no triangles (a model needs faces; lines and points alone are not read).` };
+  if (nt > FILE_LIMITS.triangles) return { ok: false, message: `“${name}” has ${nt.toLocaleString('en-US')} triangles: up to ${FILE_LIMITS.triangles.toLocaleString('en-US')} can be shown.` };
+  if (!positions.every(Number.isFinite)) return { ok: false, message: `“${name}” has vertex coordinates that are not finite numbers.` };
+  const fitted = modelFromTriangles('file', name, positions, triangles);
+  return { ok: true, fitted, vertices: positions.length / 3, triangles: nt };
+}
