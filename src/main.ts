@@ -5,14 +5,7 @@ import { MODEL_IDS, MODEL_TITLES } from './core/models';
 import { createStore } from './state/store';
 import { createPipelineApi, type PipelineApi } from './api/pipelineApi';
 import { createViewsLayout } from './ui/viewsLayout';
-import { createStrip } from './ui/strip';
-import { createProbeTable } from './ui/probeTable';
 import { createToolbar } from './ui/toolbar';
-import { createComposites } from './ui/composites';
-import { createWorkedArithmetic } from './ui/worked';
-import { createDepthPlot } from './ui/depthPlot';
-import { createTour } from './ui/tour';
-import { createMistakes } from './ui/mistakes';
 import { documentFromUrl, linkUrl, notice } from './ui/link';
 import { createPresenterKeys } from './ui/presenter';
 import { loadStoredQuery, storeQuery } from './state/storage';
@@ -90,15 +83,21 @@ effect(() => {
   modelSelect.value = store.doc.value.model;
 });
 
-const tour = createTour(app);
+// The teaching panels come in a chunk of their own, right after the first frame (src/ui/panels.ts); these are their places.
+const side = h('aside', { class: 'side' });
+const strip = h('section', { class: 'strip-panel', 'aria-label': 'The pipeline, stage by stage' });
+const tourSlot = h('div', { class: 'tour-slot' });
+const panels = new Promise<void>((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0))).then(() => import('./ui/panels')).then(({ createPanels }) => {
+  const p = createPanels(store, display, app);
+  side.append(p.probe, p.worked, p.depth);
+  strip.append(...p.strip);
+  tourSlot.replaceWith(p.tour.element);
+  p.tour.start();
+  page.addPanels({ probe: [p.probe], worked: [p.worked], depth: [p.depth] });
+  return p;
+});
 const tourButton = h('button', { type: 'button', class: 'tour-start' }, 'Guided tour');
-tourButton.addEventListener('click', () => tour.open(0));
-
-const probePanel = createProbeTable(store);
-const worked = createWorkedArithmetic(store);
-const depth = createDepthPlot(store);
-const side = h('aside', { class: 'side' }, probePanel, worked, depth);
-const strip = h('section', { class: 'strip-panel', 'aria-label': 'The pipeline, stage by stage' }, createStrip(store, display), createComposites(store, computed(() => display.value.order)), createMistakes(store));
+tourButton.addEventListener('click', () => void panels.then((p) => p.tour.open(0)));
 const header = h(
   'header',
   { class: 'top' },
@@ -117,20 +116,19 @@ app.append(
   header,
   notice(fromUrl.problems),
   createPresenterKeys(document.documentElement, focus, () => layout.elements.clip.querySelector<HTMLButtonElement>('.morph-play')?.click()),
-  tour.element,
+  tourSlot,
   h('main', { class: 'layout' }, layout.element, side),
   strip,
 );
-tour.start();
-applyDisplay(display, focus, {
+const page = applyDisplay(display, focus, {
   grid: layout.grid,
   views: layout.elements,
   side,
   panels: {
     toolbar: [header],
-    probe: [probePanel],
-    worked: [worked],
-    depth: [depth],
+    probe: [],
+    worked: [],
+    depth: [],
     strip: [strip],
     controls: [...layout.grid.querySelectorAll<HTMLElement>('.morph, .clip-panel, .checker, .gizmo-modes')],
   },

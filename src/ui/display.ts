@@ -18,7 +18,9 @@ export interface DisplayParts {
   side: HTMLElement;
 }
 
-export function applyDisplay(display: Signal<Display>, focus: Signal<Space | null>, parts: DisplayParts): () => void {
+/** Returns `addPanels`, for panels that arrive later (src/ui/panels.ts), and `stop`. */
+export function applyDisplay(display: Signal<Display>, focus: Signal<Space | null>, parts: DisplayParts): { addPanels(more: Partial<DisplayParts['panels']>): void; stop(): void } {
+  const panels = signal(parts.panels);
   const size = signal({ w: parts.grid.clientWidth, h: parts.grid.clientHeight });
   const observer = new ResizeObserver(() => {
     const w = parts.grid.clientWidth, hh = parts.grid.clientHeight;
@@ -30,7 +32,7 @@ export function applyDisplay(display: Signal<Display>, focus: Signal<Space | nul
     const d = display.value;
     root.dataset.theme = d.theme;
     root.classList.toggle('embed', d.embed);
-    for (const [panel, els] of Object.entries(parts.panels) as [Panel, readonly HTMLElement[]][]) for (const el of els) el.hidden = !d.panels.includes(panel);
+    for (const [panel, els] of Object.entries(panels.value) as [Panel, readonly HTMLElement[]][]) for (const el of els) el.hidden = !d.panels.includes(panel);
     parts.side.hidden = !['probe', 'worked', 'depth'].some((p) => d.panels.includes(p as Panel));
   });
   const stopViews = effect(() => {
@@ -48,10 +50,13 @@ export function applyDisplay(display: Signal<Display>, focus: Signal<Space | nul
     parts.grid.style.gridTemplateRows = `repeat(${g.rows}, minmax(0, 1fr))`;
     parts.grid.dataset.focus = f ?? '';
   });
-  return () => {
-    stop();
-    stopViews();
-    observer.disconnect();
+  return {
+    addPanels: (more) => (panels.value = { ...panels.peek(), ...more }),
+    stop() {
+      stop();
+      stopViews();
+      observer.disconnect();
+    },
   };
 }
 
