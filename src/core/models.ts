@@ -232,6 +232,31 @@ export function modelById(id: ModelId): Model {
   return m;
 }
 
+const boundsOf = new WeakMap<Model, { min: [number, number, number]; max: [number, number, number] }>();
+
+/** The model's bounding box in object space (computed once per model). */
+export function modelBounds(m: Model): { min: [number, number, number]; max: [number, number, number] } {
+  let b = boundsOf.get(m);
+  if (!b) {
+    const min: [number, number, number] = [Infinity, Infinity, Infinity], max: [number, number, number] = [-Infinity, -Infinity, -Infinity];
+    const v = m.vertices;
+    for (let i = 0; i < v.length; i += 3)
+      for (let k = 0; k < 3; k++) {
+        if (v[i + k]! < min[k]!) min[k] = v[i + k]!;
+        if (v[i + k]! > max[k]!) max[k] = v[i + k]!;
+      }
+    b = { min, max };
+    boundsOf.set(m, b);
+  }
+  return b;
+}
+
+/** The 8 corners of the model's bounding box (bit 0 → x, bit 1 → y, bit 2 → z). */
+export function boundsCorners(m: Model): [number, number, number][] {
+  const { min, max } = modelBounds(m);
+  return [0, 1, 2, 3, 4, 5, 6, 7].map((k) => [k & 1 ? max[0] : min[0], k & 2 ? max[1] : min[1], k & 4 ? max[2] : min[2]]);
+}
+
 /** Vertex i as a 3-tuple. */
 export function vertexOf(m: Model, i: number): [number, number, number] {
   return [m.vertices[3 * i]!, m.vertices[3 * i + 1]!, m.vertices[3 * i + 2]!];

@@ -6,7 +6,7 @@
 import { effect, type ReadonlySignal } from '@preact/signals-core';
 import { toRows, type Mat4 } from '../core/mat4';
 import type { MatrixOrder } from '../state/display';
-import { h, setText } from './dom';
+import { h } from './dom';
 import { formatNumber } from './format';
 import { cellLabel, cellPlace } from './matrixEditor';
 

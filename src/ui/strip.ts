@@ -6,7 +6,7 @@
  */
 import { computed, effect, type Signal } from '@preact/signals-core';
 import type { Display } from '../state/display';
-import type { DepthConvention, ProjectionKind } from '../core/projection';
+import type { ProjectionKind } from '../core/projection';
 import { modelingFormulas, projectionFormulas, stageTex, viewingFormulas, viewportFormulas } from '../core/symbolic';
 import { renderTex } from './tex';
 import { SPACE_INFO, STAGES, STAGE_INFO, type Stage } from '../core/spaces';

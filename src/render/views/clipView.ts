@@ -50,6 +50,9 @@ export class ClipView extends SpaceView {
   protected override yDown(p: Pipeline): boolean {
     return p.depth.ndcYDown; // Vulkan: NDC (and clip) y points down the image
   }
+  protected override pickTransform(p: Pipeline) {
+    return { m: p.clipFromObject, divide: 'morph' as const, s: this.morph };
+  }
   protected spaceFromObject(p: Pipeline): Mat4 {
     return p.clipFromObject;
   }

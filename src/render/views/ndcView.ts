@@ -33,6 +33,9 @@ export class NdcView extends SpaceView {
   protected override yDown(p: Pipeline): boolean {
     return p.depth.ndcYDown; // Vulkan: NDC (and clip) y points down the image
   }
+  protected override pickTransform(p: Pipeline) {
+    return { m: p.clipFromObject, divide: 'w' as const };
+  }
   protected spaceFromObject(p: Pipeline): Mat4 {
     return p.clipFromObject;
   }

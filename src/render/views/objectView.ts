@@ -2,6 +2,7 @@
 import { PerspectiveCamera } from 'three';
 import { identity, type Mat4 } from '../../core/mat4';
 import type { Trace } from '../../core/pipeline';
+import { boundsCorners } from '../../core/models';
 import { Triad, UNIT, gridSegments, type P3 } from '../primitives';
 import { palette } from '../theme';
 import { SpaceView, type ViewContext } from './spaceView';
@@ -25,9 +26,8 @@ export class ObjectView extends SpaceView {
     this.triad.set(this.lines, [0, 0, 0], UNIT, 1.6);
   }
   protected extent(ctx: ViewContext) {
-    const v = ctx.model.vertices;
-    let r = 0;
-    for (let i = 0; i < v.length; i += 3) r = Math.max(r, Math.hypot(v[i]!, v[i + 1]!, v[i + 2]!));
+    // The corners of the model's bounding box: as cheap for a million triangles as for eight.
+    const r = Math.max(...boundsCorners(ctx.model).map((c) => Math.hypot(...c)));
     return { center: [0, 0, 0] as P3, radius: Math.max(r, 1.6) * 1.15 };
   }
 }

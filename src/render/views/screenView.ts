@@ -94,6 +94,10 @@ export class ScreenView extends SpaceView {
   protected override yDownFrame(p: Pipeline): Matrix4 {
     return new Matrix4().makeTranslation(0, viewportRect(p.screenFromNdc).H, 0).multiply(Y_DOWN);
   }
+  /** Window x, y of the point (pointOf's z is 0): M_viewport after the division, its depth row dropped. */
+  protected override pickTransform(p: Pipeline) {
+    return { m: p.clipFromObject, divide: 'w' as const, after: multiply(FLATTEN_Z, p.screenFromNdc) };
+  }
   protected spaceFromObject(p: Pipeline): Mat4 {
     return multiply(glClipFromClip(p.depth), p.clipFromObject);
   }
@@ -216,6 +220,9 @@ export class ScreenView extends SpaceView {
     this.image.material.dispose();
   }
 }
+
+/** diag(1, 1, 0, 1): the screen view draws points at depth 0. */
+const FLATTEN_Z: Mat4 = new Float64Array([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1]);
 
 /** The viewport rectangle from M_viewport itself (NDC x, y = ±1 mapped to window pixels), and the window that holds it. */
 function viewportRect(S: Mat4) {

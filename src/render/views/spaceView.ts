@@ -7,7 +7,6 @@
  */
 import {
   BufferGeometry,
-  Color,
   Group,
   Matrix4,
   Mesh,
@@ -20,8 +19,8 @@ import {
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { CSS2DRenderer, type CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { Mat4 } from '../../core/mat4';
-import { vertexCount, vertexOf, type Model } from '../../core/models';
-import { trace, type Pipeline, type PipelineParams, type Trace } from '../../core/pipeline';
+import type { Model } from '../../core/models';
+import type { Pipeline, PipelineParams, Trace } from '../../core/pipeline';
 import type { ClippedMesh } from '../../core/clipMesh';
 import type { CheckerMode } from '../checkerFloor';
 import type { Space } from '../../core/spaces';
@@ -240,24 +239,53 @@ export abstract class SpaceView {
     }
   }
 
-  /** The vertex nearest to a point of the element (CSS pixels), within `radius` pixels, or null. */
+  /**
+   * How this view shows a model point, for picking: h = m · p, then q = h.xyz
+   * (`none`), h.xyz / w (`w`, null where w ≤ 0), or h.xyz / (1 − s + s·w)
+   * (`morph`), then `after` · q — the same as `pointOf(trace(p))`, without
+   * making a trace per vertex.
+   */
+  protected pickTransform(p: Pipeline): { m: Mat4; divide: 'none' | 'w' | 'morph'; s?: number; after?: Mat4 } {
+    return { m: this.spaceFromObject(p), divide: 'none' };
+  }
+
+  /**
+   * The vertex nearest to a point of the element (CSS pixels), within `radius`
+   * pixels, or null: every vertex projected in one loop over the typed array
+   * (no allocation per vertex), a few milliseconds for a million-triangle model.
+   */
   pick(x: number, y: number, radius: number): number | null {
     const ctx = this.ctx;
     if (!ctx) return null;
     const rect = this.element.getBoundingClientRect();
     this.content.updateMatrixWorld(true);
     this.camera.updateMatrixWorld(true);
-    const v = new Vector3();
+    const t = this.pickTransform(ctx.pipeline);
+    const cam = new Matrix4().multiplyMatrices(this.camera.projectionMatrix, this.camera.matrixWorldInverse).multiply(this.content.matrixWorld);
+    if (t.after) cam.multiply(toThree(t.after));
+    const c = cam.elements, m = t.m, v = ctx.model.vertices, s = t.s ?? 0;
+    const W = rect.width, H = rect.height;
     let best: number | null = null;
     let bestD = radius * radius;
-    const n = vertexCount(ctx.model);
-    for (let i = 0; i < n; i++) {
-      const at = this.pointOf(trace(ctx.pipeline, vertexOf(ctx.model, i)));
-      if (!at) continue;
-      v.set(at[0], at[1], at[2]).applyMatrix4(this.content.matrixWorld).project(this.camera);
-      if (v.z < -1 || v.z > 1) continue;
-      const px = ((v.x + 1) / 2) * rect.width, py = ((1 - v.y) / 2) * rect.height;
-      const d = (px - x) ** 2 + (py - y) ** 2;
+    for (let i = 0, n = v.length / 3; i < n; i++) {
+      const px = v[3 * i]!, py = v[3 * i + 1]!, pz = v[3 * i + 2]!;
+      let hx = m[0]! * px + m[4]! * py + m[8]! * pz + m[12]!;
+      let hy = m[1]! * px + m[5]! * py + m[9]! * pz + m[13]!;
+      let hz = m[2]! * px + m[6]! * py + m[10]! * pz + m[14]!;
+      if (t.divide !== 'none') {
+        const hw = m[3]! * px + m[7]! * py + m[11]! * pz + m[15]!;
+        const den = t.divide === 'w' ? hw : 1 - s + s * hw;
+        if (!(den > (t.divide === 'w' ? 0 : 1e-9))) continue;
+        hx /= den;
+        hy /= den;
+        hz /= den;
+      }
+      const cw = c[3]! * hx + c[7]! * hy + c[11]! * hz + c[15]!;
+      const zx = (c[2]! * hx + c[6]! * hy + c[10]! * hz + c[14]!) / cw;
+      if (zx < -1 || zx > 1) continue;
+      const sx = (((c[0]! * hx + c[4]! * hy + c[8]! * hz + c[12]!) / cw + 1) / 2) * W;
+      const sy = ((1 - (c[1]! * hx + c[5]! * hy + c[9]! * hz + c[13]!) / cw) / 2) * H;
+      const d = (sx - x) ** 2 + (sy - y) ** 2;
       if (d < bestD) {
         bestD = d;
         best = i;

@@ -5,7 +5,7 @@
  */
 import { PerspectiveCamera } from 'three';
 import type { Mat4 } from '../../core/mat4';
-import { vertexOf } from '../../core/models';
+import { boundsCorners } from '../../core/models';
 import { trace, type Pipeline, type Trace } from '../../core/pipeline';
 import { BOX_EDGES, unprojectedCorners } from '../../core/volume';
 import { Triad, UNIT, boxSegments, gridSegments, label, setLabel, type P3 } from '../primitives';
@@ -75,7 +75,8 @@ export class WorldView extends SpaceView {
   }
   protected extent(ctx: ViewContext) {
     const p = ctx.pipeline;
-    const model = [...Array(ctx.model.vertices.length / 3).keys()].map((i) => this.pointOf(trace(p, vertexOf(ctx.model, i))));
+    // The model's bounding box placed by M (affine: it holds the model), not every vertex: a million-triangle model costs the same.
+    const model = boundsCorners(ctx.model).map((c) => this.pointOf(trace(p, c)));
     return sphereOf([...framePoints(unprojectedCorners(p.worldFromClip, p.depth.range)), worldEye(p), [0, 0, 0], ...model]);
   }
 }
