@@ -4,7 +4,9 @@
  * scissored views (bench/baseline):
  *   (a) the median frame time, as a ratio (ours / baseline);
  *   (b) the gzipped JS loaded before the first frame, as a ratio (chunks loaded later listed apart);
- *   (c) the frames drawn during 2 s with no input (target 0).
+ *   (c) the frames drawn during 2 s with no input (target 0);
+ *   (d) with the million-triangle mesh: the frame-time ratio against the baseline drawing
+ *       the same mesh, and the longest task while a slider is dragged (target ≤ 50 ms).
  * Prints a table and writes bench/results.json. Expects `vite build` to have run (npm run bench does it).
  */
 import { createServer } from 'node:http';
@@ -17,7 +19,7 @@ import { chromium } from '@playwright/test';
 const FRAMES = 80;
 const WARMUP = 10;
 const VIEWPORT = { width: 1920, height: 1080 };
-const TARGETS = { frameRatio: 1.25, bundleRatio: 1.6, idleFrames: 0 };
+const TARGETS = { frameRatio: 1.25, bundleRatio: 1.6, idleFrames: 0, bigFrameRatio: 1.25, longestTaskMs: 50 };
 
 execSync('npx vite build --config bench/vite.config.mjs', { stdio: 'inherit' });
 
@@ -63,7 +65,7 @@ function countFrames() {
     });
 }
 
-async function measure(path) {
+async function measure(path, { frames = FRAMES, warmup = WARMUP } = {}) {
   const page = await browser.newPage({ viewport: VIEWPORT });
   await page.addInitScript(countFrames);
   const scripts = [];
@@ -113,11 +115,38 @@ async function measure(path) {
       }
       return out;
     },
-    { frames: FRAMES, warmup: WARMUP },
+    { frames, warmup },
   );
   await page.close();
   times.sort((a, b) => a - b);
   return { canvasSize, medianFrameMs: times[Math.floor(times.length / 2)], before, later, jsBeforeFirstFrame: before.reduce((s, f) => s + f.gzip, 0), idleFrames };
+}
+
+/**
+ * The longest task (PerformanceObserver 'longtask') while the θ_fovy slider is dragged
+ * back and forth by the mouse, with the million-triangle mesh loaded.
+ */
+async function longestTaskDuringDrag(path) {
+  const page = await browser.newPage({ viewport: VIEWPORT });
+  await page.goto(base + path);
+  await page.waitForFunction(() => performance.getEntriesByName('first-frame').length > 0 && window.__bench);
+  const slider = page.locator('input.param-slider[aria-label^="theta fovy"]');
+  await slider.waitFor();
+  await slider.scrollIntoViewIfNeeded();
+  await page.waitForTimeout(1500);
+  await page.evaluate(() => {
+    window.__longest = 0;
+    new PerformanceObserver((l) => l.getEntries().forEach((e) => (window.__longest = Math.max(window.__longest, e.duration)))).observe({ type: 'longtask' });
+  });
+  const box = await slider.boundingBox();
+  await page.mouse.move(box.x + box.width * 0.3, box.y + box.height / 2);
+  await page.mouse.down();
+  for (let i = 0; i <= 40; i++) await page.mouse.move(box.x + box.width * (0.3 + 0.4 * Math.abs(Math.sin(i / 8))), box.y + box.height / 2, { steps: 2 });
+  await page.mouse.up();
+  await page.waitForTimeout(1000);
+  const longest = await page.evaluate(() => window.__longest);
+  await page.close();
+  return Math.round(longest);
 }
 
 // Alternate the runs so that both see the same machine state.
@@ -127,6 +156,11 @@ for (let k = 0; k < 3; k++) {
   const { width, height } = ours[0].canvasSize;
   bare.push(await measure(`/baseline/?w=${width}&h=${height}`));
 }
+// (d) The million-triangle mesh: fewer frames (each draws six million triangles), one run each.
+const big = { frames: 8, warmup: 2 };
+const bigOurs = await measure('/app/?bench&model=mesh-1m', big);
+const bigBare = await measure(`/baseline/?model=mesh-1m&w=${bigOurs.canvasSize.width}&h=${bigOurs.canvasSize.height}`, big);
+const longestTask = await longestTaskDuringDrag('/app/?bench&model=mesh-1m');
 await browser.close();
 server.close();
 
@@ -147,8 +181,18 @@ const result = {
     oursLoadedLater: ours[0].later,
   },
   idle: { oursFrames: Math.max(...ours.map((r) => r.idleFrames)), baselineFrames: Math.max(...bare.map((r) => r.idleFrames)), target: TARGETS.idleFrames },
+  millionTriangles: {
+    frame: { oursMs: +bigOurs.medianFrameMs.toFixed(1), baselineMs: +bigBare.medianFrameMs.toFixed(1), ratio: +(bigOurs.medianFrameMs / bigBare.medianFrameMs).toFixed(3), target: TARGETS.bigFrameRatio },
+    longestTaskDuringDragMs: longestTask,
+    longestTaskTarget: TARGETS.longestTaskMs,
+  },
 };
-result.pass = result.frame.ratio <= TARGETS.frameRatio && result.bundle.ratio <= TARGETS.bundleRatio && result.idle.oursFrames <= TARGETS.idleFrames;
+result.pass =
+  result.frame.ratio <= TARGETS.frameRatio &&
+  result.bundle.ratio <= TARGETS.bundleRatio &&
+  result.idle.oursFrames <= TARGETS.idleFrames &&
+  result.millionTriangles.frame.ratio <= TARGETS.bigFrameRatio &&
+  longestTask <= TARGETS.longestTaskMs;
 writeFileSync('bench/results.json', JSON.stringify(result, null, 2) + '\n');
 
 const row = (a, b, c, d, e) => console.log(`${a.padEnd(28)}${String(b).padStart(12)}${String(c).padStart(12)}${String(d).padStart(10)}${String(e).padStart(10)}`);
@@ -157,6 +201,8 @@ row('measure', 'ours', 'baseline', 'ratio', 'target');
 row('median frame time (ms)', result.frame.oursMs, result.frame.baselineMs, result.frame.ratio, `≤ ${TARGETS.frameRatio}`);
 row('JS before 1st frame (gz B)', result.bundle.oursGzipBytes, result.bundle.baselineGzipBytes, result.bundle.ratio, `≤ ${TARGETS.bundleRatio}`);
 row('frames in 2 s idle', result.idle.oursFrames, result.idle.baselineFrames, '', '= 0');
+row('1M triangles: frame (ms)', result.millionTriangles.frame.oursMs, result.millionTriangles.frame.baselineMs, result.millionTriangles.frame.ratio, `≤ ${TARGETS.bigFrameRatio}`);
+row('1M: longest task in a drag', `${longestTask} ms`, '', '', `≤ ${TARGETS.longestTaskMs} ms`);
 if (result.bundle.oursLoadedLater.length) console.log('loaded after the first frame:', result.bundle.oursLoadedLater.map((f) => `${f.file} (${f.gzip} B gz)`).join(', '));
 console.log(result.pass ? '\nall targets met' : '\nTARGET MISSED');
 console.log('written: bench/results.json');

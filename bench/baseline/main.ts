@@ -2,13 +2,14 @@
  * The benchmark's baseline: a bare three.js page that draws the same mesh
  * (the visualizer's default model, same triangles and colours) in six
  * scissored views of one canvas, on demand. `window.__bench.frame()` draws one frame.
+ * `?model=mesh-1m` draws the million-triangle mesh instead.
  */
 import { Color, Mesh, MeshBasicMaterial, PerspectiveCamera, Scene, WebGLRenderer } from 'three';
-import { letterF } from '../../src/core/models';
+import { largeMesh, letterF } from '../../src/core/models';
 import { modelGeometry } from '../../src/render/primitives';
 
 // The visualizer's own model geometry, with its per-corner colours as three.js's standard colour attribute.
-const geometry = modelGeometry(letterF());
+const geometry = modelGeometry(new URLSearchParams(location.search).get('model') === 'mesh-1m' ? largeMesh() : letterF());
 geometry.setAttribute('color', geometry.getAttribute('faceColor'));
 const scene = new Scene();
 scene.add(new Mesh(geometry, new MeshBasicMaterial({ vertexColors: true })));

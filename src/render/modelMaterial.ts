@@ -11,34 +11,40 @@
  * faces). In the clip view the colour shows w; in the clip and NDC views the
  * parts outside the view volume are ghosted.
  */
-import { Color, DoubleSide, Matrix4, ShaderMaterial, Vector2 } from 'three';
+import { Color, DoubleSide, Matrix4, ShaderMaterial, Vector2, type Object3D } from 'three';
 
 export type ModelMode = 'affine' | 'clip' | 'ndc' | 'image';
 const MODE_NUMBER: Record<ModelMode, number> = { affine: 0, clip: 1, ndc: 2, image: 3 };
 
 const vertexShader = /* glsl */ `
 uniform mat4 spaceFromObject;
-uniform mat4 displayFromSpace;
+/** projectionMatrix · viewMatrix · displayFromSpace, folded on the CPU before each draw (bindGlFromShown): two matrix products per vertex, as a plain three.js material. */
+uniform mat4 glFromShown;
 uniform float morph;
 uniform float pointSize;
-varying float vMorphDen;
 attribute vec3 faceColor;
 varying vec3 vColor;
 varying vec2 vUv;
+// Only the clip and NDC views need the point's own coordinates in the fragments (for the colour of w, and the ghost).
+#if MODE == 1 || MODE == 2
+varying float vMorphDen;
 varying vec4 vSpace;
 varying vec3 vShown;
+#endif
 void main() {
   vColor = faceColor;
   vUv = uv;
   // Only a point model (drawn as points) uses it.
   gl_PointSize = pointSize;
   vec4 h = spaceFromObject * vec4(position, 1.0);
-  vSpace = h;
 #if MODE == 3
   gl_Position = h;
 #else
   vec3 p = h.xyz;
+#if MODE == 1 || MODE == 2
+  vSpace = h;
   vMorphDen = 1.0;
+#endif
 #if MODE == 1
   // The division morph: xyz / (1 − s + s·w), clip coordinates at s = 0, NDC at s = 1.
   vMorphDen = 1.0 - morph + morph * h.w;
@@ -47,14 +53,21 @@ void main() {
 #if MODE == 2
   p = h.xyz / h.w;
 #endif
+#if MODE == 1 || MODE == 2
   vShown = p;
-  gl_Position = projectionMatrix * viewMatrix * displayFromSpace * vec4(p, 1.0);
+#endif
+  gl_Position = glFromShown * vec4(p, 1.0);
 #endif
 }
 `;
 
 const fragmentShader = /* glsl */ `
 uniform vec2 wRange;
+#if MODE == 1 || MODE == 2
+varying vec4 vSpace;
+varying vec3 vShown;
+varying float vMorphDen;
+#endif
 uniform float zMin;
 /** NDC: 1 draws only what lies outside the volume (the ghost under the CPU-clipped mesh). */
 uniform float onlyOutside;
@@ -65,9 +78,6 @@ uniform vec3 ghostColor;
 uniform float checker;
 varying vec2 vUv;
 varying vec3 vColor;
-varying vec4 vSpace;
-varying vec3 vShown;
-varying float vMorphDen;
 
 // A perceptual ramp from near (warm) to far (cool), for w.
 vec3 ramp(float t) {
@@ -102,6 +112,7 @@ export interface ModelMaterial extends ShaderMaterial {
   uniforms: {
     spaceFromObject: { value: Matrix4 };
     displayFromSpace: { value: Matrix4 };
+    glFromShown: { value: Matrix4 };
     wRange: { value: Vector2 };
     zMin: { value: number };
     ghostColor: { value: Color };
@@ -121,6 +132,7 @@ export function createModelMaterial(mode: ModelMode): ModelMaterial {
     uniforms: {
       spaceFromObject: { value: new Matrix4() },
       displayFromSpace: { value: new Matrix4() },
+      glFromShown: { value: new Matrix4() },
       wRange: { value: new Vector2(0, 1) },
       zMin: { value: -1 },
       ghostColor: { value: new Color(1, 1, 1) },
@@ -135,4 +147,14 @@ export function createModelMaterial(mode: ModelMode): ModelMaterial {
     polygonOffsetFactor: 1,
     polygonOffsetUnits: 1,
   }) as ModelMaterial;
+}
+
+/**
+ * Before each draw of `object` with `material`: glFromShown = P_camera · V_camera · displayFromSpace
+ * (the object itself sits at the scene's origin, untransformed).
+ */
+export function bindGlFromShown(object: Object3D, material: ModelMaterial): void {
+  object.onBeforeRender = (_renderer, _scene, camera) => {
+    material.uniforms.glFromShown.value.multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse).multiply(material.uniforms.displayFromSpace.value);
+  };
 }

@@ -8,7 +8,7 @@ import type { Pipeline, Trace } from '../../core/pipeline';
 import { BOX_EDGES, ndcCorners } from '../../core/volume';
 import { Dots, Triad, UNIT, boxSegments, type P3 } from '../primitives';
 import { palette } from '../theme';
-import { createModelMaterial } from '../modelMaterial';
+import { bindGlFromShown, createModelMaterial } from '../modelMaterial';
 import { SpaceView, type ViewContext } from './spaceView';
 
 /** The colour of the vertices that clipping makes. */
@@ -24,6 +24,7 @@ export class NdcView extends SpaceView {
   constructor(element: HTMLElement, onChange: () => void) {
     super('ndc', element, new PerspectiveCamera(35, 1, 0.05, 100), 'ndc', onChange);
     this.clippedMesh.frustumCulled = false;
+    bindGlFromShown(this.clippedMesh, this.clippedMaterial);
     this.scene.add(this.clippedMesh);
     this.content.add(this.triad, this.made);
   }

@@ -24,7 +24,7 @@ import type { Pipeline, PipelineParams, Trace } from '../../core/pipeline';
 import type { ClippedMesh } from '../../core/clipMesh';
 import type { CheckerMode } from '../checkerFloor';
 import type { Space } from '../../core/spaces';
-import { createModelMaterial, type ModelMaterial, type ModelMode } from '../modelMaterial';
+import { bindGlFromShown, createModelMaterial, type ModelMaterial, type ModelMode } from '../modelMaterial';
 import { LineSet, label, setLabel, type P3 } from '../primitives';
 import { BACKGROUND, palette } from '../theme';
 
@@ -94,6 +94,8 @@ export abstract class SpaceView {
     this.dots = new Points(new BufferGeometry(), this.material);
     this.dots.frustumCulled = false;
     this.dots.visible = false;
+    bindGlFromShown(this.mesh, this.material);
+    bindGlFromShown(this.dots, this.material);
     this.scene.add(this.mesh, this.dots);
     this.probeMarker = label('', 'probe-marker');
     this.probeMarker.element.setAttribute('aria-hidden', 'true');
