@@ -96,7 +96,11 @@ test('matrices as written in math or as stored in memory (column-major), each el
   const indexes = (stage: string) => card(stage).locator('.cell-index').allTextContents();
   // Math order: the screen reads the rows of M_projection.
   const P = (await app.evaluate(() => window.pipeline.matrices().projection)) as number[][];
-  const close = (a: number[], b: number[]) => a.forEach((x, k) => expect(x, `cell ${k}`).toBeCloseTo(b[k]!, 3));
+  const close = (a: number[], b: number[]) => {
+    expect(a).toHaveLength(b.length);
+    a.forEach((x, k) => expect(x, `cell ${k}`).toBeCloseTo(b[k]!, 3));
+  };
+  await expect(card('projection').locator('input.cell')).toHaveCount(16); // the strip arrives right after the first frame
   close(await shown('projection'), P.flat());
   expect((await indexes('projection')).slice(0, 5)).toEqual(['11', '12', '13', '14', '21']);
 

@@ -220,6 +220,7 @@ test('copy a matrix as GLSL (column-major), as an array, as LaTeX and as rows: e
   await page.goto('/?fovy=60&near=1&far=10');
   await page.waitForFunction(() => typeof window.pipeline?.getState === 'function');
   const stage = page.locator('.stage[data-stage="projection"]');
+  await expect(stage.locator('input.cell')).toHaveCount(16);
   // The matrix as the page shows it: 16 cells, row by row (U+2212 for minus).
   const shown = (await stage.locator('input.cell').evaluateAll((cells) => cells.map((c) => (c as HTMLInputElement).value))).map((v) => Number(v.replace('−', '-')));
   expect(shown).toHaveLength(16);

@@ -12,6 +12,8 @@ export const test = base.extend<{ app: Page }>({
     await page.addInitScript(countDraws);
     await page.goto('/');
     await page.waitForFunction(() => typeof window.pipeline?.getState === 'function');
+    // The teaching panels load right after the first frame (src/ui/panels.ts).
+    await page.locator('.stage[data-stage="projection"] input.cell').first().waitFor({ state: 'attached' });
     await settle(page);
     await use(page);
     expect(errors, 'console errors during the test').toEqual([]);
