@@ -114,9 +114,9 @@ interface Peer {
 export function startBridge(api: PipelineApi, allow: readonly string[], win: Window = window): () => void {
   const peers: Peer[] = [];
   const mayTalk = (e: MessageEvent) => (allow.length ? allow.includes(e.origin) : win.parent !== win && e.source === win.parent);
-  const post = (p: Peer, message: unknown) => {
+  const post = (to: { source: MessageEventSource; origin: string }, message: unknown) => {
     try {
-      (p.source as Window).postMessage(message, p.origin === 'null' ? '*' : p.origin);
+      (to.source as Window).postMessage(message, to.origin === 'null' ? '*' : to.origin);
     } catch {
       // The peer went away (a reloaded deck): it will ask again.
     }
@@ -135,7 +135,7 @@ export function startBridge(api: PipelineApi, allow: readonly string[], win: Win
       if (on) peer.events.add(event);
       else peer.events.delete(event);
     };
-    const to = { source: e.source, origin: e.origin, events: new Set<ApiEvent>() };
+    const to = { source: e.source, origin: e.origin };
     void handleRequest(api, e.data, subscribe).then((reply) => post(to, reply));
   };
   win.addEventListener('message', onMessage);

@@ -9,7 +9,7 @@ import type { DocumentState } from '../state/document';
 import type { SetResult, Store } from '../state/store';
 import { patchDisplay, type Display } from '../state/display';
 import { getSession, setSession, type Session } from '../state/session';
-import { pngDataUrl, type Snapshot } from '../ui/exportPng';
+import type { Snapshot } from '../ui/exportPng';
 
 export interface MatricesJson {
   /** M_object→world */
@@ -106,7 +106,9 @@ export function createPipelineApi(store: Store, spaces: readonly Space[], displa
     setSession: (patch) => setSession(store, patch),
     async png(space) {
       if (space !== undefined && !spaces.includes(space)) throw new TypeError(`png takes one of ${spaces.join(', ')}, or nothing for all the views shown`);
-      return pngDataUrl(snapshot(), space ? [space] : []);
+      const snap = snapshot();
+      if (!snap) throw new Error('The 3D views are not running (no WebGL), so there is no picture to take.');
+      return snap(space ? [space] : []).toDataURL('image/png');
     },
     on(event: ApiEvent, fn: (value: never) => void) {
       if (!(API_EVENTS as readonly string[]).includes(event) || typeof fn !== 'function') throw new TypeError(`pipeline.on takes one of ${API_EVENTS.join(', ')} and a function`);

@@ -3,7 +3,7 @@
  * (non-uniform scale), affine with shear, singular, projective; and whether
  * it is a reflection (det < 0: handedness flips, front faces become back faces).
  */
-import { determinant, toRows, type Mat4 } from './mat4';
+import { determinant, isAffine, toRows, type Mat4 } from './mat4';
 
 export type MatrixKind = 'rigid' | 'similarity' | 'scaling' | 'shear' | 'singular' | 'projective';
 
@@ -30,8 +30,7 @@ const TOL = 1e-6;
 export function classify(m: Mat4): Classification {
   const r = toRows(m);
   const det = determinant(m);
-  const affine = Math.abs(r[3][0]) < 1e-12 && Math.abs(r[3][1]) < 1e-12 && Math.abs(r[3][2]) < 1e-12 && Math.abs(r[3][3] - 1) < 1e-12;
-  if (!affine) {
+  if (!isAffine(m)) {
     return { kind: 'projective', reflection: det < 0, det, orthonormal: false, summary: `Projective: its last row is not (0 0 0 1), so w changes and points must be divided by it. det = ${fmt(det)}.` };
   }
   const a = (i: number, j: number) => r[i]![j]!;

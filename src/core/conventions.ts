@@ -88,6 +88,3 @@ export function conventionOf(api: GraphicsApi, depth: DepthConvention, infiniteF
   const a = API_INFO[api];
   return { range: depth.range, reversed: depth.reversed, ndcYDown: a.ndcYDown, windowYDown: a.windowYDown, infiniteFar };
 }
-
-/** OpenGL's convention for a depth setting: how the handout writes the matrices. */
-export const glConvention = (depth: DepthConvention): Convention => conventionOf('opengl', depth, false);

@@ -36,13 +36,16 @@ export function viewingFormulas(): CellFormulas {
   return grid(c);
 }
 
-/** The depth row's two entries for a projection kind and depth convention (an infinite far plane: A = −1, B = −2n or −n). */
+/** The depth row (A, B) of an infinite far plane: −1, −2n (NO) or −1, −n (ZO); reversed 1, 2n (NO) or 0, n (ZO). `minus` is the notation's minus sign. */
+function infiniteDepthRow(depth: DepthConvention, minus: string): [string, string] {
+  const zo = depth.range === 'ZO';
+  return depth.reversed ? (zo ? ['0', 'n'] : ['1', '2n']) : [`${minus}1`, zo ? `${minus}n` : `${minus}2n`];
+}
+
+/** The depth row's two entries for a projection kind and depth convention. */
 function depthRow(kind: ProjectionKind, depth: ProjectionConvention): [string, string] {
   const persp = kind !== 'orthographic';
-  if (persp && depth.infiniteFar) {
-    const zo = depth.range === 'ZO';
-    return depth.reversed ? (zo ? ['0', 'n'] : ['1', '2n']) : ['−1', zo ? '−n' : '−2n'];
-  }
+  if (persp && depth.infiniteFar) return infiniteDepthRow(depth, '−');
   let row: [string, string] = persp
     ? depth.range === 'NO' ? ['(n+f)/(n−f)', '2nf/(n−f)'] : ['f/(n−f)', 'nf/(n−f)']
     : depth.range === 'NO' ? ['−2/(f−n)', '−(f+n)/(f−n)'] : ['−1/(f−n)', '−n/(f−n)'];
@@ -104,10 +107,8 @@ export function stageTex(stage: 'modeling' | 'viewing' | 'projection' | 'divisio
         : depth.range === 'NO' ? ['\\frac{-2}{f-n}', '-\\frac{f+n}{f-n}'] : ['\\frac{-1}{f-n}', '-\\frac{n}{f-n}'];
       const wRow = persp ? ['0', '0', '-1', '0'] : ['0', '0', '0', '1'];
       // Reversed Z pre-multiplies the flip z' = −z (NO) or z' = w − z (ZO): row 3 becomes −row 3 (+ row 4 under ZO).
-      if (persp && depth.infiniteFar) {
-        const zo = depth.range === 'ZO';
-        [A, B] = depth.reversed ? (zo ? ['0', 'n'] : ['1', '2n']) : ['-1', zo ? '-n' : '-2n'];
-      } else if (depth.reversed) {
+      if (persp && depth.infiniteFar) [A, B] = infiniteDepthRow(depth, '-');
+      else if (depth.reversed) {
         const zo = depth.range === 'ZO';
         [A, B] = [persp && zo ? `-\\left(${A}\\right) - 1` : `-\\left(${A}\\right)`, !persp && zo ? `1 - \\left(${B}\\right)` : `-\\left(${B}\\right)`];
       }

@@ -33,6 +33,9 @@ export const PALETTES: Readonly<Record<Theme, Palette>> = {
   projector: { background: '#ffffff', image: '#e4e6eb', line: '#000000', gridLine: '#b4b9c4', gridAxis: '#4a5060', guide: '#3a3d45', axes: ['#c00000', '#007a1f', '#0033cc'], viewport: '#0033cc', lineWidth: 3, dotSize: 14 },
 };
 
+/** Device pixels per CSS pixel the views are drawn at (capped at 2: sharper costs more than it shows). */
+export const pixelRatio = (): number => Math.min(window.devicePixelRatio || 1, 2);
+
 /** The palette in use (mutated in place by `usePalette`). */
 export const palette: Palette = { ...PALETTES.light };
 /** The views' background, as a three.js colour (mutated in place). */

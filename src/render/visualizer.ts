@@ -18,7 +18,7 @@ import { NdcView } from './views/ndcView';
 import { ObjectView } from './views/objectView';
 import { ScreenView } from './views/screenView';
 import type { SpaceView } from './views/spaceView';
-import { BACKGROUND, usePalette } from './theme';
+import { BACKGROUND, pixelRatio, usePalette } from './theme';
 import type { Theme } from '../state/display';
 import { WorldView } from './views/worldView';
 
@@ -56,7 +56,7 @@ export function createVisualizer({ canvas, elements, store, onPick, theme }: Vis
     commit: () => store.commit(),
   };
   const renderer = new WebGLRenderer({ canvas, antialias: true, alpha: true });
-  renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+  renderer.setPixelRatio(pixelRatio());
   renderer.autoClear = false;
 
   let pending = 0;

@@ -57,7 +57,6 @@ export const DisplayPatchSchema = v.strictObject(
   },
   (i) => (i.expected === 'never' ? `“${String(i.input)}” is not a display setting (views, layout, panels, theme, order)` : 'must be an object'),
 );
-export type DisplayPatch = v.InferOutput<typeof DisplayPatchSchema>;
 
 /** A display changed by a patch, or the problems (and nothing changes); each message reads after its field's name. */
 export function patchDisplay(d: Display, patch: unknown): { ok: true; display: Display } | { ok: false; errors: Problem[] } {

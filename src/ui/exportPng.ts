@@ -9,12 +9,6 @@ import { h, setText } from './dom';
 
 export type Snapshot = (spaces: readonly Space[]) => HTMLCanvasElement;
 
-/** The picture as a PNG data URL (for window.pipeline.png and the message bridge). */
-export async function pngDataUrl(snapshot: Snapshot | null, spaces: readonly Space[]): Promise<string> {
-  if (!snapshot) throw new Error('The 3D views are not running (no WebGL), so there is no picture to take.');
-  return snapshot(spaces).toDataURL('image/png');
-}
-
 export function createPngExport(display: Signal<Display>, snapshot: () => Snapshot | null): HTMLElement {
   const which = h('select', { id: 'png-which', 'aria-label': 'Which views the picture shows' });
   effect(() => {

@@ -57,10 +57,10 @@ export function linkUrl(store: Store, display: Signal<Display>, known: readonly 
   };
   store.onStep(write);
   // The display is not a step of the scene: it replaces the entry.
-  let first = true;
+  let skip = !writeNow; // the first run writes only when the scene came from storage
   effect(() => {
     display.value;
-    if (first && !writeNow) first = false;
+    if (skip) skip = false;
     else write('replace');
   });
   window.addEventListener('popstate', () => {

@@ -35,6 +35,13 @@ export function cellPlace(i: number, j: number, order: MatrixOrder): { row: numb
   return order === 'memory' ? { row: j, col: i, index: `[${4 * j + i}]` } : { row: i, col: j, index: `${i + 1}${j + 1}` };
 }
 
+/** Put the cells (math rows of tds) into the four table rows in the order asked for: the same elements move, so focus and typed text survive a switch. */
+export function placeCells(trs: readonly HTMLTableRowElement[], tds: readonly (readonly HTMLTableCellElement[])[], order: MatrixOrder): void {
+  for (const tr of trs) tr.replaceChildren();
+  const placed = tds.flatMap((row, i) => row.map((td, j) => ({ td, at: cellPlace(i, j, order) }))).sort((a, b) => a.at.row - b.at.row || a.at.col - b.at.col);
+  for (const { td, at } of placed) trs[at.row]!.append(td);
+}
+
 /** What a screen reader says of a cell. */
 export function cellLabel(name: string, i: number, j: number, text: string, order: MatrixOrder): string {
   return order === 'memory' ? `${name}, element [${4 * j + i}] in memory (row ${i + 1}, column ${j + 1}), ${text}` : `${name}, row ${i + 1}, column ${j + 1}, ${text}`;
@@ -174,19 +181,18 @@ export function createMatrixEditor(o: MatrixEditorOptions): MatrixEditor {
     tds.push(tdRow);
     indices.push(indexRow);
   }
-  // Lay the cells out in the order asked for (the same inputs: focus and typed text survive a switch).
+  // Lay the cells out in the order asked for, each with its index.
   const orderNote = h('p', { class: 'note order-note' });
   effect(() => {
     const order = o.order.value;
     table.dataset.order = order;
     setText(orderNote, order === 'memory' ? 'As stored in memory: each line is one column of the matrix; [k] is the index in the array.' : '');
-    for (let r = 0; r < 4; r++) trs[r]!.replaceChildren();
-    const placed = tds.flatMap((row, i) => row.map((td, j) => ({ td, i, j, at: cellPlace(i, j, order) }))).sort((a, b) => a.at.row - b.at.row || a.at.col - b.at.col);
-    for (const { td, i, j, at } of placed) {
-      trs[at.row]!.append(td);
-      setText(indices[i]![j]!, at.index);
-      cells[i]![j]!.setAttribute('aria-label', label(i, j, current[i]![j]!));
-    }
+    placeCells(trs, tds, order);
+    for (let i = 0; i < 4; i++)
+      for (let j = 0; j < 4; j++) {
+        setText(indices[i]![j]!, cellPlace(i, j, order).index);
+        cells[i]![j]!.setAttribute('aria-label', label(i, j, current[i]![j]!));
+      }
   });
 
   return {

@@ -8,7 +8,7 @@ import { toRows, type Mat4 } from '../core/mat4';
 import type { MatrixOrder } from '../state/display';
 import { h } from './dom';
 import { formatNumber } from './format';
-import { cellLabel, cellPlace } from './matrixEditor';
+import { cellLabel, cellPlace, placeCells } from './matrixEditor';
 
 export interface MatrixTable {
   readonly element: HTMLTableElement;
@@ -38,9 +38,7 @@ export function createMatrixTable(name: string, id: string, order: ReadonlySigna
   effect(() => {
     const o = order.value;
     element.dataset.order = o;
-    for (const tr of trs) tr.replaceChildren();
-    const placed = cells.flatMap((row, i) => row.map((td, j) => ({ td, at: cellPlace(i, j, o) }))).sort((a, b) => a.at.row - b.at.row || a.at.col - b.at.col);
-    for (const { td, at } of placed) trs[at.row]!.append(td);
+    placeCells(trs, cells, o);
     fill();
   });
   return {

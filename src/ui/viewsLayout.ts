@@ -7,6 +7,7 @@ import { effect } from '@preact/signals-core';
 import { SPACES, SPACE_INFO, type Space } from '../core/spaces';
 import { clipWRange } from '../core/volume';
 import { morphToNdc } from '../core/division';
+import { isAffine } from '../core/mat4';
 import { ZFIGHT_SEPARATION, depthResolution, viewDepthExtent } from '../core/depth';
 import type { Store } from '../state/store';
 import { h, setText } from './dom';
@@ -63,7 +64,7 @@ function morphControl(store: Store): HTMLElement {
     const p = store.pipeline.value;
     const c = store.probe.value.clip;
     const shown = morphToNdc(c, m);
-    const ortho = Math.abs(p.clipFromView[3]!) < 1e-15 && Math.abs(p.clipFromView[7]!) < 1e-15 && Math.abs(p.clipFromView[11]!) < 1e-15 && p.clipFromView[15] === 1;
+    const ortho = isAffine(p.clipFromView);
     setText(
       where,
       ortho

@@ -26,7 +26,7 @@ import type { CheckerMode } from '../checkerFloor';
 import type { Space } from '../../core/spaces';
 import { bindGlFromShown, createModelMaterial, type ModelMaterial, type ModelMode } from '../modelMaterial';
 import { LineSet, label, setLabel, type P3 } from '../primitives';
-import { BACKGROUND, palette } from '../theme';
+import { BACKGROUND, palette, pixelRatio } from '../theme';
 
 export interface ViewContext {
   pipeline: Pipeline;
@@ -156,7 +156,7 @@ export abstract class SpaceView {
     this.dots.visible = points;
     const u = this.material.uniforms;
     u.checker.value = ctx.model.uvs ? 1 : 0;
-    u.pointSize.value = palette.dotSize * Math.min(window.devicePixelRatio || 1, 2);
+    u.pointSize.value = palette.dotSize * pixelRatio();
     toThree(this.spaceFromObject(p), u.spaceFromObject.value);
     u.displayFromSpace.value.copy(display);
     u.zMin.value = p.depth.range === 'NO' ? -1 : 0;
