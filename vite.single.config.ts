@@ -1,3 +1,4 @@
+import { fileURLToPath } from 'node:url';
 import { defineConfig, mergeConfig } from 'vite';
 import { viteSingleFile } from 'vite-plugin-singlefile';
 import base from './vite.config';
@@ -6,5 +7,7 @@ import base from './vite.config';
 // that works from file:// with no network — for lecture halls and course pages.
 export default mergeConfig(base, defineConfig({
   plugins: [viteSingleFile()],
+  // No worker file beside the one file: large models pick with the loop (src/render/noBvhWorker.ts).
+  resolve: { alias: { 'three-mesh-bvh/src/workers/GenerateMeshBVHWorker.js': fileURLToPath(new URL('./src/render/noBvhWorker.ts', import.meta.url)) } },
   build: { outDir: 'dist-single', assetsInlineLimit: 100_000_000, chunkSizeWarningLimit: 3000, rolldownOptions: { input: 'index.html' } },
 }));

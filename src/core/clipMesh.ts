@@ -3,18 +3,27 @@
  * taken to clip coordinates and cut by `clipPolygon`, the kept polygons
  * fanned back into triangles, and the new vertices that clipping made.
  * Done on the CPU when the pipeline changes, for the clipping views of
- * small models; large models are clipped by the GPU alone.
+ * models small enough to clip within the frame's budget (CPU_CLIP_LIMIT);
+ * larger ones are clipped by the GPU alone.
+ *
+ * Each vertex gets an outcode (one bit per plane it is outside of), so that
+ * a triangle wholly inside (codes a | b | c = 0) is kept as it is and one
+ * wholly outside a plane (a & b & c ≠ 0) is dropped, with no polygon made:
+ * only the triangles that cross a plane go through `clipPolygon`. That is
+ * the same answer, several times faster.
  */
-import { clipPolygon } from './clipping';
-import { transform, type Mat4 } from './mat4';
+import { MIN_W, clipPlanes, clipPolygon } from './clipping';
+import type { Mat4, Vec4 } from './mat4';
 import type { Model } from './models';
 import type { DepthRange } from './projection';
 
 export interface ClippedMesh {
   /** Kept triangles in NDC (divided after clipping), xyz per corner. */
   ndc: Float32Array;
-  /** One RGB colour per corner, the colour of the triangle it came from. */
+  /** One RGB colour per corner: the triangle's, or the model's vertex colours blended. */
   colors: Float32Array;
+  /** Texture coordinates per corner (u, v), blended like the colours, when the model has them. */
+  uvs?: Float32Array;
   /** New vertices made by clipping, clip coordinates xyzw each. */
   made: number[][];
   /** Vertices of the model with w ≤ 0: behind the eye. */
@@ -24,39 +33,100 @@ export interface ClippedMesh {
   dropped: number;
 }
 
-/** Models up to this many triangles are clipped on the CPU for the views. */
+/**
+ * Models up to this many triangles are clipped on the CPU for the views:
+ * about 10 ms on the slowest machine we measure on (2 cores, software GL),
+ * within a frame's 50 ms budget beside the rest of the frame.
+ */
 export const CPU_CLIP_LIMIT = 20000;
 
+/** A growable Float32Array. */
+class Floats {
+  data: Float32Array;
+  length = 0;
+  constructor(capacity: number) {
+    this.data = new Float32Array(Math.max(16, capacity));
+  }
+  push(a: number, b: number, c?: number): void {
+    if (this.length + 3 > this.data.length) {
+      const next = new Float32Array(this.data.length * 2);
+      next.set(this.data);
+      this.data = next;
+    }
+    this.data[this.length++] = a;
+    this.data[this.length++] = b;
+    if (c !== undefined) this.data[this.length++] = c;
+  }
+  done(): Float32Array {
+    return this.data.slice(0, this.length);
+  }
+}
+
 export function clipMesh(model: Model, clipFromObject: Mat4, range: DepthRange): ClippedMesh {
-  const v = model.vertices;
+  const v = model.vertices, m = clipFromObject;
   const n = v.length / 3;
-  const clip: [number, number, number, number][] = [];
+  // The planes as rows of coefficients a (inside where a · c − offset ≥ 0), for the loop below.
+  const planes = clipPlanes(range);
+  const A = Float64Array.from(planes.flatMap((p) => p.a));
+  const offset = Float64Array.from(planes.map((p) => (p.id === 'w>0' ? MIN_W : 0)));
+  const clip = new Float64Array(4 * n);
+  const code = new Uint8Array(n);
   let behindEye = 0;
   for (let i = 0; i < n; i++) {
-    const c = transform(clipFromObject, [v[3 * i]!, v[3 * i + 1]!, v[3 * i + 2]!, 1]);
-    if (!(c[3] > 0)) behindEye++;
-    clip.push(c);
+    const x = v[3 * i]!, y = v[3 * i + 1]!, z = v[3 * i + 2]!;
+    const cx = m[0]! * x + m[4]! * y + m[8]! * z + m[12]!;
+    const cy = m[1]! * x + m[5]! * y + m[9]! * z + m[13]!;
+    const cz = m[2]! * x + m[6]! * y + m[10]! * z + m[14]!;
+    const cw = m[3]! * x + m[7]! * y + m[11]! * z + m[15]!;
+    clip[4 * i] = cx;
+    clip[4 * i + 1] = cy;
+    clip[4 * i + 2] = cz;
+    clip[4 * i + 3] = cw;
+    if (!(cw > 0)) behindEye++;
+    let bits = 0;
+    for (let k = 0; k < offset.length; k++) {
+      if (!(A[4 * k]! * cx + A[4 * k + 1]! * cy + A[4 * k + 2]! * cz + A[4 * k + 3]! * cw - offset[k]! >= 0)) bits |= 1 << k;
+    }
+    code[i] = bits;
   }
-  const ndc: number[] = [], colors: number[] = [], made: number[][] = [];
-  let cut = 0, dropped = 0;
   const tris = model.triangles;
-  for (let t = 0; t < tris.length / 3; t++) {
-    const poly = clipPolygon([clip[tris[3 * t]!]!, clip[tris[3 * t + 1]!]!, clip[tris[3 * t + 2]!]!], range);
+  const triangles = tris.length / 3;
+  const ndc = new Floats(9 * triangles), colors = new Floats(9 * triangles);
+  const uvs = model.uvs ? new Floats(6 * triangles) : null;
+  const made: number[][] = [];
+  let cut = 0, dropped = 0;
+  const at = (i: number): Vec4 => [clip[4 * i]!, clip[4 * i + 1]!, clip[4 * i + 2]!, clip[4 * i + 3]!];
+  /** One corner: its clip position divided, and its attributes blended from the triangle's vertices a, b, c. */
+  const corner = (t: number, q: ArrayLike<number>, a: number, b: number, c: number, wa: number, wb: number, wc: number) => {
+    ndc.push(q[0]! / q[3]!, q[1]! / q[3]!, q[2]! / q[3]!);
+    const vc = model.vertexColors;
+    if (vc) colors.push(wa * vc[3 * a]! + wb * vc[3 * b]! + wc * vc[3 * c]!, wa * vc[3 * a + 1]! + wb * vc[3 * b + 1]! + wc * vc[3 * c + 1]!, wa * vc[3 * a + 2]! + wb * vc[3 * b + 2]! + wc * vc[3 * c + 2]!);
+    else colors.push(model.triangleColors[3 * t]!, model.triangleColors[3 * t + 1]!, model.triangleColors[3 * t + 2]!);
+    const uv = model.uvs;
+    if (uvs && uv) uvs.push(wa * uv[2 * a]! + wb * uv[2 * b]! + wc * uv[2 * c]!, wa * uv[2 * a + 1]! + wb * uv[2 * b + 1]! + wc * uv[2 * c + 1]!);
+  };
+  for (let t = 0; t < triangles; t++) {
+    const a = tris[3 * t]!, b = tris[3 * t + 1]!, c = tris[3 * t + 2]!;
+    if ((code[a]! & code[b]! & code[c]!) !== 0) {
+      dropped++;
+      continue;
+    }
+    if ((code[a]! | code[b]! | code[c]!) === 0) {
+      corner(t, clip.subarray(4 * a, 4 * a + 4), a, b, c, 1, 0, 0);
+      corner(t, clip.subarray(4 * b, 4 * b + 4), a, b, c, 0, 1, 0);
+      corner(t, clip.subarray(4 * c, 4 * c + 4), a, b, c, 0, 0, 1);
+      continue;
+    }
+    const poly = clipPolygon([at(a), at(b), at(c)], range);
     if (poly.length === 0) {
       dropped++;
       continue;
     }
-    const isCut = poly.some((p) => p.source === null);
-    if (isCut) cut++;
+    if (poly.some((p) => p.source === null)) cut++;
     for (const p of poly) if (p.source === null) made.push([...p.clip]);
-    const col = model.triangleColors.subarray(3 * t, 3 * t + 3);
-    const div = poly.map((p) => [p.clip[0] / p.clip[3], p.clip[1] / p.clip[3], p.clip[2] / p.clip[3]]);
-    for (let k = 1; k + 1 < div.length; k++) {
-      for (const q of [div[0]!, div[k]!, div[k + 1]!]) {
-        ndc.push(q[0]!, q[1]!, q[2]!);
-        colors.push(col[0]!, col[1]!, col[2]!);
-      }
+    for (let k = 1; k + 1 < poly.length; k++) {
+      for (const p of [poly[0]!, poly[k]!, poly[k + 1]!]) corner(t, p.clip, a, b, c, p.weights[0]!, p.weights[1]!, p.weights[2]!);
     }
   }
-  return { ndc: Float32Array.from(ndc), colors: Float32Array.from(colors), made, behindEye, cut, dropped };
+  return { ndc: ndc.done(), colors: colors.done(), ...(uvs ? { uvs: uvs.done() } : {}), made, behindEye, cut, dropped };
 }

@@ -44,6 +44,12 @@ export interface ClippedVertex {
   source: number | null;
   /** For a new vertex: the plane that cut the edge, and where along the edge (t from its first end). */
   made?: { plane: ClipPlaneId; t: number };
+  /**
+   * The vertex as a blend of the input vertices (one weight each, summing to 1):
+   * every attribute (colour, texture coordinates) is blended the same way,
+   * linearly in clip space like the position, before the division.
+   */
+  weights: number[];
 }
 
 const dot = (a: Vec4, v: Vec4) => a[0] * v[0] + a[1] * v[1] + a[2] * v[2] + a[3] * v[3];
@@ -58,7 +64,7 @@ export function insideAll(v: Vec4, range: DepthRange, eps = 0): boolean {
  * Returns the kept polygon in order; empty when nothing of it is visible.
  */
 export function clipPolygon(polygon: readonly Vec4[], range: DepthRange): ClippedVertex[] {
-  let poly: ClippedVertex[] = polygon.map((v, i) => ({ clip: [v[0], v[1], v[2], v[3]], source: i }));
+  let poly: ClippedVertex[] = polygon.map((v, i) => ({ clip: [v[0], v[1], v[2], v[3]], source: i, weights: polygon.map((_, j) => (j === i ? 1 : 0)) }));
   for (const plane of clipPlanes(range)) {
     if (poly.length === 0) break;
     const offset = plane.id === 'w>0' ? MIN_W : 0;
@@ -75,6 +81,7 @@ export function clipPolygon(polygon: readonly Vec4[], range: DepthRange): Clippe
           clip: [c[0] + t * (n[0] - c[0]), c[1] + t * (n[1] - c[1]), c[2] + t * (n[2] - c[2]), c[3] + t * (n[3] - c[3])],
           source: null,
           made: { plane: plane.id, t },
+          weights: cur.weights.map((w, j) => w + t * (next.weights[j]! - w)),
         });
       }
     }

@@ -127,7 +127,7 @@ export function colorOfNormal(x: number, y: number, z: number): readonly [number
  * counter-clockwise seen from outside; colours from `color(x, y, z)` per
  * triangle, or per vertex for `smooth`.
  */
-function uvSphere(id: ModelId, title: string, rings: number, segments: number, smooth: boolean): Model {
+export function uvSphere(id: ModelId, title: string, rings: number, segments: number, smooth: boolean): Model {
   const nv = 2 + (rings - 1) * segments;
   const vertices = new Float64Array(3 * nv);
   vertices.set([0, 1, 0], 0);

@@ -22,9 +22,11 @@ uniform mat4 spaceFromObject;
 uniform mat4 glFromShown;
 uniform float morph;
 uniform float pointSize;
+/** The camera's image only: 1 interpolates the texture coordinates affinely (uv·w and w, see checkerFloor.ts). */
+uniform float affine;
 attribute vec3 faceColor;
 varying vec3 vColor;
-varying vec2 vUv;
+varying vec3 vUvw;
 // Only the clip and NDC views need the point's own coordinates in the fragments (for the colour of w, and the ghost).
 #if MODE == 1 || MODE == 2
 varying float vMorphDen;
@@ -33,12 +35,13 @@ varying vec3 vShown;
 #endif
 void main() {
   vColor = faceColor;
-  vUv = uv;
+  vUvw = vec3(uv, 1.0);
   // Only a point model (drawn as points) uses it.
   gl_PointSize = pointSize;
   vec4 h = spaceFromObject * vec4(position, 1.0);
 #if MODE == 3
   gl_Position = h;
+  if (affine > 0.5) vUvw = vec3(uv * h.w, h.w);
 #else
   vec3 p = h.xyz;
 #if MODE == 1 || MODE == 2
@@ -76,7 +79,7 @@ uniform float keepBehind;
 uniform vec3 ghostColor;
 /** 1: an 8 × 8 checker texture through the model's texture coordinates (the checkerboard plane). */
 uniform float checker;
-varying vec2 vUv;
+varying vec3 vUvw;
 varying vec3 vColor;
 
 // A perceptual ramp from near (warm) to far (cool), for w.
@@ -89,7 +92,8 @@ vec3 ramp(float t) {
 
 void main() {
   vec3 c = vColor;
-  if (checker > 0.5) c *= mod(floor(vUv.x * 8.0) + floor(vUv.y * 8.0), 2.0) > 0.5 ? 0.92 : 0.3;
+  vec2 uv = vUvw.xy / vUvw.z;
+  if (checker > 0.5) c *= mod(floor(uv.x * 8.0) + floor(uv.y * 8.0), 2.0) > 0.5 ? 0.92 : 0.3;
   bool inside = true;
 #if MODE == 1
   if (vMorphDen <= 1e-6) discard;
@@ -121,6 +125,7 @@ export interface ModelMaterial extends ShaderMaterial {
     keepBehind: { value: number };
     pointSize: { value: number };
     checker: { value: number };
+    affine: { value: number };
   };
 }
 
@@ -141,6 +146,7 @@ export function createModelMaterial(mode: ModelMode): ModelMaterial {
       keepBehind: { value: 0 },
       pointSize: { value: 7 },
       checker: { value: 0 },
+      affine: { value: 0 },
     },
     side: DoubleSide,
     polygonOffset: true,

@@ -5,6 +5,8 @@
  */
 import { BufferGeometry, WebGLRenderer } from 'three';
 import { effect, type ReadonlySignal } from '@preact/signals-core';
+import { deferredEffect } from '../state/deferred';
+import { pickIndexOf } from './pickIndex';
 import { vertexCount, vertexOf, type Model } from '../core/models';
 import { trace } from '../core/pipeline';
 import type { Space } from '../core/spaces';
@@ -76,7 +78,9 @@ export function createVisualizer({ canvas, elements, store, onPick, theme }: Vis
   // Model geometry, rebuilt only when the model changes.
   let geometry: BufferGeometry | null = null;
   let geometryOf: Model | null = null;
-  const stop = effect(() => {
+  // The views follow the store once per frame, at its start, however many changes came before it.
+  let updateViews: (() => void) | null = null;
+  const stop = deferredEffect(() => {
     usePalette(theme.value);
     const model = store.model.value;
     const pipeline = store.pipeline.value;
@@ -86,11 +90,15 @@ export function createVisualizer({ canvas, elements, store, onPick, theme }: Vis
       geometry?.dispose();
       geometry = modelGeometry(model);
       geometryOf = model;
+      pickIndexOf(model); // a large model's picking hierarchy starts building in a worker now
     }
     const n = vertexCount(model);
     const vertexTraces = model.numbered ? Array.from({ length: n }, (_, i) => trace(pipeline, vertexOf(model, i))) : [];
     const ctx = { pipeline, model, geometry: geometry as BufferGeometry, probe, params: doc, clipped: store.clipped.value, divideFirst: store.divideFirst.value, checker: store.checker.value, zFight: store.zFight.value, vertexTraces };
     for (const v of views) v.update(ctx);
+    requestRender();
+  }, (run) => {
+    updateViews = run;
     requestRender();
   });
 
@@ -132,6 +140,9 @@ export function createVisualizer({ canvas, elements, store, onPick, theme }: Vis
 
   let firstFrame = true;
   function frame(): void {
+    const update = updateViews;
+    updateViews = null;
+    update?.(); // (its requestRender is a no-op: this frame is still pending)
     pending = 0;
     if (firstFrame) {
       firstFrame = false;

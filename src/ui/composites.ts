@@ -1,5 +1,6 @@
 /** The composites on demand: the model-view matrix V·M and the full P·V·M, in rows. */
-import { effect, type ReadonlySignal } from '@preact/signals-core';
+import { type ReadonlySignal } from '@preact/signals-core';
+import { panelEffect } from '../state/deferred';
 import type { MatrixOrder } from '../state/display';
 import type { Store } from '../state/store';
 import { h } from './dom';
@@ -20,7 +21,7 @@ export function createComposites(store: Store, order: ReadonlySignal<MatrixOrder
     mv.set(p.viewFromObject);
     pvm.set(p.clipFromObject);
   };
-  effect(() => {
+  panelEffect(() => {
     void store.pipeline.value;
     if (details.open) show();
   });

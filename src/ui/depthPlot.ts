@@ -3,7 +3,7 @@
  * projection, and what a 16- or 24-bit depth buffer can tell apart there.
  * Drawn as SVG from the core's samples.
  */
-import { effect } from '@preact/signals-core';
+import { panelEffect } from '../state/deferred';
 import { depthCurve, depthResolution, viewDepthExtent } from '../core/depth';
 import type { Store } from '../state/store';
 import { h, setText } from './dom';
@@ -29,7 +29,7 @@ export function createDepthPlot(store: Store): HTMLElement {
   const plot = svg('svg', { viewBox: `0 0 ${W} ${H}`, class: 'depth-plot', role: 'img' });
   const table = h('table', { class: 'depth-steps' });
   const caption = h('p', { class: 'note' });
-  effect(() => {
+  panelEffect(() => {
     const pl = store.pipeline.value;
     const probeZ = store.probe.value.view[2];
     const samples = depthCurve(pl);

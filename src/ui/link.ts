@@ -10,6 +10,10 @@ import { DISPLAY_KEYS, encodeDisplay, type Display } from '../state/display';
 import { createStore, type Store } from '../state/store';
 import { applyLink, decodeQuery, encodeQuery } from '../state/url';
 import { h, setText } from './dom';
+import { trailing } from './later';
+
+/** How long the URL may lag a gesture, in ms. */
+const URL_WRITE_MS = 200;
 
 /** The document a URL describes: the defaults, with every valid parameter applied. `known` are the link's other parameters (display, allow). */
 export function documentFromUrl(search: string, known: readonly string[] = []) {
@@ -48,12 +52,23 @@ export function linkUrl(store: Store, display: Signal<Display>, known: readonly 
   const passOn = [...new URLSearchParams(location.search)].filter(([k]) => known.includes(k) && !(DISPLAY_KEYS as readonly string[]).includes(k));
   const query = () => pageQuery(store.doc.peek(), display.peek(), passOn);
   let restoring = false;
+  // A new step pushes an entry at once; replacing it while a gesture goes on waits (see later.ts).
+  const urlOf = (doc: Store['doc']['value']) => `${location.pathname}${pageQuery(doc, display.peek(), passOn)}${location.hash}`;
+  const here = () => `${location.pathname}${location.search}${location.hash}`;
+  let replaceWith = store.doc.peek();
+  const replacing = trailing(() => {
+    const url = urlOf(replaceWith);
+    if (url !== here()) history.replaceState(null, '', url);
+  }, URL_WRITE_MS);
   const write = (kind: 'push' | 'replace') => {
     if (restoring) return;
-    const url = `${location.pathname}${query()}${location.hash}`;
-    if (url === `${location.pathname}${location.search}${location.hash}`) return;
-    if (kind === 'push') history.pushState(null, '', url);
-    else history.replaceState(null, '', url);
+    if (kind === 'replace') {
+      replaceWith = store.doc.peek();
+      return replacing.schedule();
+    }
+    replacing.flush();
+    const url = urlOf(store.doc.peek());
+    if (url !== here()) history.pushState(null, '', url);
   };
   store.onStep(write);
   // The display is not a step of the scene: it replaces the entry.
@@ -65,6 +80,7 @@ export function linkUrl(store: Store, display: Signal<Display>, known: readonly 
   });
   window.addEventListener('popstate', () => {
     const { doc } = documentFromUrl(location.search, known);
+    replacing.flush();
     restoring = true;
     try {
       store.setState(doc);
@@ -77,6 +93,7 @@ export function linkUrl(store: Store, display: Signal<Display>, known: readonly 
   const status = h('span', { class: 'copy-status', role: 'status' });
   const copy = h('button', { type: 'button', title: 'Copy a link to this exact scene' }, 'Copy link');
   copy.addEventListener('click', async () => {
+    replacing.flush();
     const url = `${location.origin}${location.pathname}${query()}`;
     try {
       await navigator.clipboard.writeText(url);

@@ -10,7 +10,8 @@
  * screen is then one column, elements [0..3], [4..7], …). Each cell shows its
  * index: ij in math order, [k] = [4j + i] in memory order.
  */
-import { effect, type ReadonlySignal } from '@preact/signals-core';
+import { type ReadonlySignal } from '@preact/signals-core';
+import { panelEffect } from '../state/deferred';
 import { toRows, type Mat4, type Rows } from '../core/mat4';
 import type { MatrixOrder } from '../state/display';
 import type { CellFormulas } from '../core/symbolic';
@@ -183,7 +184,7 @@ export function createMatrixEditor(o: MatrixEditorOptions): MatrixEditor {
   }
   // Lay the cells out in the order asked for, each with its index.
   const orderNote = h('p', { class: 'note order-note' });
-  effect(() => {
+  panelEffect(() => {
     const order = o.order.value;
     table.dataset.order = order;
     setText(orderNote, order === 'memory' ? 'As stored in memory: each line is one column of the matrix; [k] is the index in the array.' : '');

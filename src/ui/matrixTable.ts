@@ -3,7 +3,8 @@
  * memory order (see matrixEditor.ts). Each cell carries its row and column
  * for screen readers and tests.
  */
-import { effect, type ReadonlySignal } from '@preact/signals-core';
+import { type ReadonlySignal } from '@preact/signals-core';
+import { panelEffect } from '../state/deferred';
 import { toRows, type Mat4 } from '../core/mat4';
 import type { MatrixOrder } from '../state/display';
 import { h } from './dom';
@@ -35,7 +36,7 @@ export function createMatrixTable(name: string, id: string, order: ReadonlySigna
       }),
     );
   };
-  effect(() => {
+  panelEffect(() => {
     const o = order.value;
     element.dataset.order = o;
     placeCells(trs, cells, o);

@@ -3,7 +3,7 @@
  * live demonstration, for a student comparing notes with the tool. A demo
  * that changes the scene is one undo step (Ctrl+Z brings the right one back).
  */
-import { effect } from '@preact/signals-core';
+import { panelEffect } from '../state/deferred';
 import { halfAnglePerspective, handoutOrthographic, handoutPerspective, handoutProductArray, viewportOfClip } from '../core/errata';
 import { vertexOf } from '../core/models';
 import type { Store } from '../state/store';
@@ -81,7 +81,7 @@ export function createMistakes(store: Store): HTMLElement {
     return h('li', { 'data-mistake': i + 1 }, h('h3', {}, m.title), h('p', {}, m.text), button, out);
   });
   // Numbers shown for a demo go stale when the scene changes: clear them.
-  effect(() => {
+  panelEffect(() => {
     void store.doc.value;
     for (const li of items) li.querySelector('.mistake-out')!.replaceChildren();
   });

@@ -4,7 +4,7 @@
  * field commits it as one undo step; Escape goes back. A value that is not
  * valid shows why beside the field, and the last valid value stays.
  */
-import { effect } from '@preact/signals-core';
+import { panelEffect } from '../state/deferred';
 import type { DocumentState } from '../state/document';
 import type { Store } from '../state/store';
 import { h, setText } from './dom';
@@ -80,7 +80,7 @@ export function createNumberField(store: Store, spec: FieldSpec): HTMLElement {
     }
   });
 
-  effect(() => show(spec.get(store.doc.value)));
+  panelEffect(() => show(spec.get(store.doc.value)));
   return h(
     'div',
     { class: 'param', 'data-field': spec.id },

@@ -2,7 +2,7 @@
  * The vertex probe: the selected vertex's coordinates in each of the six
  * spaces. NDC and screen rows say "behind the eye" when w ≤ 0.
  */
-import { effect } from '@preact/signals-core';
+import { panelEffect } from '../state/deferred';
 import { vertexCount } from '../core/models';
 import { SPACES, SPACE_INFO, type Space } from '../core/spaces';
 import type { Store } from '../state/store';
@@ -39,7 +39,7 @@ export function createProbeTable(store: Store): HTMLElement {
   }
   const table = h('table', { class: 'probe', 'aria-labelledby': 'probe-title' }, tbody);
 
-  effect(() => {
+  panelEffect(() => {
     const t = store.probe.value;
     const n = vertexCount(store.model.value);
     setText(which, `vertex ${store.doc.value.probe} of ${n} (0–${n - 1}) · click a vertex in any view`);

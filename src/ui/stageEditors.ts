@@ -5,7 +5,8 @@
  * their form, and detaches them where it does not.
  */
 import { API_INFO } from '../core/conventions';
-import { effect, type ReadonlySignal } from '@preact/signals-core';
+import { type ReadonlySignal } from '@preact/signals-core';
+import { panelEffect } from '../state/deferred';
 import type { MatrixOrder } from '../state/display';
 import { classify } from '../core/classify';
 import type { Mat4, Vec3 } from '../core/mat4';
@@ -94,7 +95,7 @@ function parameterPanel(stage: EditableStage, store: Store): HTMLElement {
       );
     case 'viewing': {
       const derived = h('table', { class: 'derived', 'aria-label': 'R, the camera axes as columns, and t, the camera position' });
-      effect(() => {
+      panelEffect(() => {
         const p = store.pipeline.value;
         const { x, y, z } = p.cameraAxes;
         const t = [p.worldFromView[12]!, p.worldFromView[13]!, p.worldFromView[14]!];
@@ -153,7 +154,7 @@ function parameterPanel(stage: EditableStage, store: Store): HTMLElement {
       infinite.addEventListener('change', () => store.setState({ projection: { infiniteFar: infinite.checked } }));
       const infiniteNote = h('span', { class: 'note' });
       const api = h('p', { class: 'convention-explain', 'aria-live': 'polite' });
-      effect(() => {
+      panelEffect(() => {
         const d = store.doc.value;
         infinite.checked = d.projection.infiniteFar;
         infinite.disabled = d.projection.kind === 'orthographic';
@@ -161,7 +162,7 @@ function parameterPanel(stage: EditableStage, store: Store): HTMLElement {
         const info = API_INFO[d.api];
         setText(api, `${info.title}: ${info.explain}${d.depth.range !== info.range ? ` Depth range changed to ${d.depth.range === 'NO' ? '[−1, 1]' : '[0, 1]'} (as glClipControl or a custom projection does).` : ''}`);
       });
-      effect(() => {
+      panelEffect(() => {
         const d = store.doc.value;
         for (const { k, r } of radios) r.checked = d.projection.kind === k;
         for (const k of kinds) groups[k].hidden = d.projection.kind !== k;
@@ -276,7 +277,7 @@ export function createStageEditor(stage: EditableStage, store: Store, order: Rea
   const exporter = h('div', { class: 'matrix-export' }, format, copy, copied);
   const details = h('details', { class: 'params', open: true }, h('summary', {}, 'Parameters'), params);
 
-  effect(() => {
+  panelEffect(() => {
     const p = store.pipeline.value;
     const d = store.doc.value;
     const m = spec.of(p);

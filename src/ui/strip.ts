@@ -4,7 +4,8 @@
  * space's handedness, the determinant of its matrix, and its editor: the
  * matrix in rows with typed cells and the parameters that make it.
  */
-import { computed, effect, type Signal } from '@preact/signals-core';
+import { computed, type Signal } from '@preact/signals-core';
+import { panelEffect } from '../state/deferred';
 import type { Display } from '../state/display';
 import type { ProjectionKind } from '../core/projection';
 import { modelingFormulas, projectionFormulas, stageTex, viewingFormulas, viewportFormulas } from '../core/symbolic';
@@ -54,7 +55,7 @@ function orderToggle(display: Signal<Display>): HTMLElement {
     r.addEventListener('change', () => r.checked && (display.value = { ...display.peek(), order: value }));
     return { r, el: h('label', {}, r, ` ${text}`) };
   });
-  effect(() => {
+  panelEffect(() => {
     for (const { r } of radios) r.checked = r.value === display.value.order;
   });
   return h('div', { class: 'radios matrix-order', role: 'radiogroup', 'aria-label': 'Show the matrices' }, h('span', { class: 'note' }, 'Matrices:'), ...radios.map((x) => x.el));
@@ -107,13 +108,13 @@ export function createStrip(store: Store, display: Signal<Display>): HTMLElement
     const d = store.doc.value;
     return JSON.stringify([d.projection.kind, conventionOfParams(d)]);
   });
-  effect(() => {
+  panelEffect(() => {
     const [kind, depth] = JSON.parse(texKey.value) as [ProjectionKind, Convention];
     for (const [stage, el] of symbolics) renderTex(el, stageTex(stage, kind, depth, viewportFlipsY(depth)), plainForm(stage, kind, depth));
     setText(viewportExplain, viewportText(depth));
   });
 
-  effect(() => {
+  panelEffect(() => {
     const p = store.pipeline.value;
     for (const [stage, el] of hands) setText(el, `${p.handedness[STAGE_INFO[stage].to]}-handed`);
     for (const [stage, el] of dets) {

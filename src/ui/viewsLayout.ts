@@ -3,7 +3,7 @@
  * handedness, and (clip) the legend of the w colours. The canvas behind them
  * is shared; the render layer draws into each element's rectangle.
  */
-import { effect } from '@preact/signals-core';
+import { panelEffect } from '../state/deferred';
 import { SPACES, SPACE_INFO, type Space } from '../core/spaces';
 import { clipWRange } from '../core/volume';
 import { morphToNdc } from '../core/division';
@@ -57,7 +57,7 @@ function morphControl(store: Store): HTMLElement {
     stop();
     store.morph.value = Number(slider.value);
   });
-  effect(() => {
+  panelEffect(() => {
     const m = store.morph.value;
     slider.value = String(m);
     setText(value, `s = ${m.toFixed(2)}`);
@@ -89,7 +89,7 @@ function clippingNote(store: Store): HTMLElement {
   const toggle = h('input', { type: 'checkbox', id: 'divide-first' });
   toggle.addEventListener('change', () => (store.divideFirst.value = toggle.checked));
   const note = h('p', { class: 'clip-note', 'aria-live': 'polite' });
-  effect(() => {
+  panelEffect(() => {
     const c = store.clipped.value;
     const wrong = store.divideFirst.value;
     toggle.checked = wrong;
@@ -118,7 +118,7 @@ function checkerControl(store: Store): HTMLElement {
   );
   select.addEventListener('change', () => (store.checker.value = select.value as 'off'));
   const note = h('p', { class: 'checker-note' });
-  effect(() => {
+  panelEffect(() => {
     const m = store.checker.value;
     select.value = m;
     setText(
@@ -133,7 +133,7 @@ function checkerControl(store: Store): HTMLElement {
   const zf = h('input', { type: 'checkbox', id: 'zfight' });
   zf.addEventListener('change', () => (store.zFight.value = zf.checked));
   const zNote = h('p', { class: 'checker-note' });
-  effect(() => {
+  panelEffect(() => {
     zf.checked = store.zFight.value;
     const pl = store.pipeline.value;
     // Compare the 24-bit buffer's Δz with the surfaces' separation where they are nearest (60 % down the volume).
@@ -205,7 +205,7 @@ export function createViewsLayout(store: Store): ViewsLayout {
     elements[s] = el;
     grid.append(el);
   }
-  effect(() => {
+  panelEffect(() => {
     const p = store.pipeline.value;
     for (const s of SPACES) setText(hands[s], `${p.handedness[s]}-handed`);
     const [lo, hi] = clipWRange(p.clipFromView, p.viewFromClip, p.depth.range);

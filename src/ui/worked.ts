@@ -2,7 +2,8 @@
  * The worked arithmetic of the probed vertex: each stage's product written
  * out row by row with the actual numbers, the division by w, the viewport.
  */
-import { computed, effect } from '@preact/signals-core';
+import { computed } from '@preact/signals-core';
+import { panelEffect } from '../state/deferred';
 import { vertexOf } from '../core/models';
 import { workedSteps, type WorkedStep } from '../core/worked';
 import type { Store } from '../state/store';
@@ -39,7 +40,7 @@ export function createWorkedArithmetic(store: Store): HTMLElement {
   const list = h('ol', { class: 'worked-steps' });
   const steps = computed(() => workedSteps(store.pipeline.value, vertexOf(store.model.value, store.doc.value.probe)));
   const details = h('details', { class: 'worked', open: true }, h('summary', {}, 'Worked arithmetic for the probed vertex'), h('p', { class: 'note' }, 'Each coordinate is a row of the matrix times the point: a sum of four products.'), list);
-  effect(() => {
+  panelEffect(() => {
     const s = steps.value;
     list.replaceChildren(...s.map((step, i) => renderStep(step, i + 1)));
   });

@@ -1,5 +1,5 @@
 /** Every built-in model, chosen from the menu, shows in all six views (not a blank canvas), and the probe follows it. */
-import { test, expect, settle, view, shot, pixelStats, SPACES } from './fixtures';
+import { test, expect, settle, view, shot, pixelStats, findColor, SPACES } from './fixtures';
 
 const MODELS = [
   ['sphere', 362],
@@ -29,3 +29,71 @@ for (const [id, vertices] of MODELS) {
     }
   });
 }
+
+test('on the million-triangle mesh a click probes the vertex under the pointer, through a hierarchy built in a worker', async ({ app }) => {
+  test.setTimeout(120_000);
+  const workers: string[] = [];
+  app.on('request', (r) => r.resourceType() === 'script' && /worker/i.test(r.url()) && workers.push(r.url()));
+  await app.locator('#model-select').selectOption('mesh-1m');
+  await expect.poll(() => app.evaluate(() => window.pipeline.getState().model), { timeout: 20_000 }).toBe('mesh-1m');
+  // The hierarchy is built off the page's thread; the page says when (a performance mark).
+  await expect.poll(() => app.evaluate(() => performance.getEntriesByName('pick-index').map((e) => (e as PerformanceMark).detail)), { timeout: 30_000 }).toEqual([{ model: 'mesh-1m', triangles: 1_000_122 }]);
+  expect(workers.some((u) => /generateMeshBVH\.worker/.test(u))).toBe(true);
+  for (const [target, from] of [[250_000, 0], [123_456, 250_000]] as const) {
+    await app.evaluate((probe) => window.pipeline.setState({ probe }), target);
+    await settle(app);
+    const marker = (await view(app, 'clip').locator('.probe-marker').boundingBox())!;
+    const at = { x: marker.x + marker.width / 2, y: marker.y + marker.height / 2 };
+    await app.evaluate((probe) => window.pipeline.setState({ probe }), from);
+    await settle(app);
+    await app.mouse.click(at.x, at.y);
+    await expect.poll(() => app.evaluate(() => window.pipeline.getState().probe)).not.toBe(from);
+    await settle(app);
+    // Vertices lie closer than a pixel here, so the probed one is where the pointer was, within a pixel or so.
+    const got = (await view(app, 'clip').locator('.probe-marker').boundingBox())!;
+    expect(Math.hypot(got.x + got.width / 2 - at.x, got.y + got.height / 2 - at.y)).toBeLessThan(1.5);
+  }
+});
+
+test('the checker plane keeps its texture where the CPU clips it (NDC), and turns affine with the floor in the camera image', async ({ app }) => {
+  const DARK = '#4d4d4d', LIGHT = '#ebebeb'; // 0.3 and 0.92 of the plane's white
+  await app.locator('#model-select').selectOption('plane');
+  await settle(app);
+  // Part of the plane is outside the volume at the default camera: the CPU clips it, and the kept part carries both checks.
+  const ndc = await shot(view(app, 'ndc'), 'plane-ndc-clipped');
+  expect((await findColor(app, ndc, DARK, 8)).count).toBeGreaterThan(1500);
+  expect((await findColor(app, ndc, LIGHT, 4)).count).toBeGreaterThan(1500);
+  expect(await app.locator('.clip-note, .views').first().textContent()).toMatch(/Clipping cut \d+ triangles/);
+  // The camera's image: the floor's affine setting applies to the plane's own texture coordinates too.
+  const screen = view(app, 'screen');
+  const plain = await shot(screen, 'plane-image-correct');
+  await screen.locator('#checker-mode').selectOption('affine');
+  await settle(app);
+  const withFloorAffine = await shot(screen, 'plane-image-affine');
+  await screen.locator('#checker-mode').selectOption('correct');
+  await settle(app);
+  const withFloorCorrect = await shot(screen, 'plane-image-floor-correct');
+  // Where the plane is drawn (its checks, in the image without the floor), the two images differ: its checks moved.
+  const moved = await app.evaluate(async (pngs) => {
+    const load = async (b64: string) => {
+      const img = await createImageBitmap(await (await fetch(`data:image/png;base64,${b64}`)).blob());
+      const c = new OffscreenCanvas(img.width, img.height);
+      const g = c.getContext('2d')!;
+      g.drawImage(img, 0, 0);
+      return g.getImageData(0, 0, img.width, img.height).data;
+    };
+    const [mask, p, q] = await Promise.all(pngs.map(load));
+    let plane = 0, differ = 0;
+    for (let i = 0; i < mask!.length; i += 4) {
+      const v = mask![i]!;
+      if (Math.abs(v - 0x4d) > 8 && Math.abs(v - 0xeb) > 4) continue;
+      if (mask![i + 1] !== v || mask![i + 2] !== v) continue;
+      plane++;
+      if (Math.abs(p![i]! - q![i]!) > 60) differ++;
+    }
+    return { plane, differ };
+  }, [plain, withFloorAffine, withFloorCorrect].map((b) => b.toString('base64')));
+  expect(moved.plane).toBeGreaterThan(3000);
+  expect(moved.differ).toBeGreaterThan(150);
+  expect(plain.equals(withFloorCorrect)).toBe(false); // the floor is on
+});

@@ -103,3 +103,45 @@ describe('clipping a whole model', () => {
     for (const c of around.ndc) expect(Math.abs(c)).toBeLessThanOrEqual(1 + 1e-6);
   });
 });
+
+import { checkerPlane, modelById } from '../../src/core/models';
+
+describe('clipping a whole model: attributes and the quick paths', () => {
+  it('a cut corner of the checker plane gets the texture coordinates of its place along the edge (worked by hand)', () => {
+    // One triangle of the plane's texture, (u, v) = (0, 0), (1, 0), (0, 1), in clip space so that x = w is crossed at half of edge 0 → 1.
+    const model = { ...checkerPlane(), vertices: Float64Array.from([0, 0, 0, 2, 0, 0, 0, 0.5, 0]), triangles: Uint32Array.from([0, 1, 2]), triangleColors: Float32Array.from([1, 1, 1]), uvs: Float32Array.from([0, 0, 1, 0, 0, 1]) };
+    // clip = p with w = 1: the identity matrix.
+    const identity = Float64Array.from([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
+    const c = clipMesh(model, identity, 'NO');
+    expect(c.cut).toBe(1);
+    // Sutherland–Hodgman against x ≤ w: kept (0,0,0) → made (1, 0) at t = 1/2 of edge 0→1 → made (1, 0.25) at t = 1/2 of edge 1→2 → kept (0, 0.5).
+    expect(Array.from(c.ndc)).toEqual([0, 0, 0, 1, 0, 0, 1, 0.25, 0, 0, 0, 0, 1, 0.25, 0, 0, 0.5, 0]);
+    expect(Array.from(c.uvs!)).toEqual([0, 0, 0.5, 0, 0.5, 0.5, 0, 0, 0.5, 0.5, 0, 1]);
+  });
+
+  it('property: the whole-model clip (outcodes first) equals clipping every triangle by itself', () => {
+    const f = modelById('letter-f');
+    const mat = fc.array(fc.double({ min: -3, max: 3, noNaN: true }), { minLength: 16, maxLength: 16 });
+    fc.assert(
+      fc.property(mat, fc.constantFrom('NO' as const, 'ZO' as const), (m, range) => {
+        const got = clipMesh(f, Float64Array.from(m), range);
+        const ndc: number[] = [];
+        let cut = 0, dropped = 0;
+        for (let t = 0; t < f.triangles.length / 3; t++) {
+          const corners = [0, 1, 2].map((j) => {
+            const i = f.triangles[3 * t + j]!;
+            const [x, y, z] = [f.vertices[3 * i]!, f.vertices[3 * i + 1]!, f.vertices[3 * i + 2]!];
+            return [0, 1, 2, 3].map((r) => m[r]! * x + m[4 + r]! * y + m[8 + r]! * z + m[12 + r]!) as unknown as Vec4;
+          });
+          const poly = clipPolygon(corners, range);
+          if (!poly.length) dropped++;
+          else if (poly.some((p) => p.source === null)) cut++;
+          for (let k = 1; k + 1 < poly.length; k++) for (const p of [poly[0]!, poly[k]!, poly[k + 1]!]) ndc.push(p.clip[0] / p.clip[3], p.clip[1] / p.clip[3], p.clip[2] / p.clip[3]);
+        }
+        expect([got.cut, got.dropped]).toEqual([cut, dropped]);
+        expect(Array.from(got.ndc)).toEqual(Array.from(Float32Array.from(ndc)));
+      }),
+      { numRuns: 300 },
+    );
+  });
+});

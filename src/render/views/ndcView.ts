@@ -58,7 +58,9 @@ export class NdcView extends SpaceView {
       const g = new BufferGeometry();
       g.setAttribute('position', new BufferAttribute(c.ndc, 3));
       g.setAttribute('faceColor', new BufferAttribute(c.colors, 3));
+      if (c.uvs) g.setAttribute('uv', new BufferAttribute(c.uvs, 2));
       this.clippedMesh.geometry = g;
+      this.clippedMaterial.uniforms.checker.value = u.checker.value;
       this.clippedMaterial.uniforms.displayFromSpace.value.copy(u.displayFromSpace.value);
       this.clippedMaterial.uniforms.ghostColor.value.copy(u.ghostColor.value);
       this.made.set(c.made.map((m) => [m[0]! / m[3]!, m[1]! / m[3]!, m[2]! / m[3]!] as P3));

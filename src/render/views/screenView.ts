@@ -116,6 +116,7 @@ export class ScreenView extends SpaceView {
     this.imageDirty = true;
     this.floor.visible = ctx.checker !== 'off';
     this.floor.material.uniforms.affine!.value = ctx.checker === 'affine' ? 1 : 0;
+    this.material.uniforms.affine.value = ctx.checker === 'affine' ? 1 : 0; // the plane model's texture too
     toThree(multiply(glClipFromClip(ctx.pipeline.depth), ctx.pipeline.clipFromWorld), this.floor.material.uniforms.glClipFromWorld!.value);
     this.zFight.visible = ctx.zFight;
     if (ctx.zFight) {

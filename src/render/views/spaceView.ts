@@ -5,6 +5,7 @@
  * places the probe. Nothing here computes a pipeline matrix: all come from
  * the core through `ViewContext`.
  */
+import { pickIndexOf, pickThroughIndex, type ScreenProjector } from '../pickIndex';
 import {
   BufferGeometry,
   Group,
@@ -252,42 +253,60 @@ export abstract class SpaceView {
   }
 
   /**
-   * The vertex nearest to a point of the element (CSS pixels), within `radius`
-   * pixels, or null: every vertex projected in one loop over the typed array
-   * (no allocation per vertex), a few milliseconds for a million-triangle model.
+   * The view's map from a model point to CSS pixels of the element:
+   * h = m · p, divided as `pickTransform` says, then `after`, then the
+   * observer's camera. No allocation per call.
    */
-  pick(x: number, y: number, radius: number): number | null {
-    const ctx = this.ctx;
-    if (!ctx) return null;
+  private screenProjector(ctx: ViewContext): ScreenProjector {
     const rect = this.element.getBoundingClientRect();
     this.content.updateMatrixWorld(true);
     this.camera.updateMatrixWorld(true);
     const t = this.pickTransform(ctx.pipeline);
     const cam = new Matrix4().multiplyMatrices(this.camera.projectionMatrix, this.camera.matrixWorldInverse).multiply(this.content.matrixWorld);
     if (t.after) cam.multiply(toThree(t.after));
-    const c = cam.elements, m = t.m, v = ctx.model.vertices, s = t.s ?? 0;
+    const c = cam.elements, m = t.m, s = t.s ?? 0, divide = t.divide;
     const W = rect.width, H = rect.height;
-    let best: number | null = null;
-    let bestD = radius * radius;
-    for (let i = 0, n = v.length / 3; i < n; i++) {
-      const px = v[3 * i]!, py = v[3 * i + 1]!, pz = v[3 * i + 2]!;
+    return (px, py, pz, out) => {
       let hx = m[0]! * px + m[4]! * py + m[8]! * pz + m[12]!;
       let hy = m[1]! * px + m[5]! * py + m[9]! * pz + m[13]!;
       let hz = m[2]! * px + m[6]! * py + m[10]! * pz + m[14]!;
-      if (t.divide !== 'none') {
+      if (divide !== 'none') {
         const hw = m[3]! * px + m[7]! * py + m[11]! * pz + m[15]!;
-        const den = t.divide === 'w' ? hw : 1 - s + s * hw;
-        if (!(den > (t.divide === 'w' ? 0 : 1e-9))) continue;
+        const den = divide === 'w' ? hw : 1 - s + s * hw;
+        if (!(den > (divide === 'w' ? 0 : 1e-9))) return false;
         hx /= den;
         hy /= den;
         hz /= den;
       }
       const cw = c[3]! * hx + c[7]! * hy + c[11]! * hz + c[15]!;
+      if (!(cw > 0)) return false;
       const zx = (c[2]! * hx + c[6]! * hy + c[10]! * hz + c[14]!) / cw;
-      if (zx < -1 || zx > 1) continue;
-      const sx = (((c[0]! * hx + c[4]! * hy + c[8]! * hz + c[12]!) / cw + 1) / 2) * W;
-      const sy = ((1 - (c[1]! * hx + c[5]! * hy + c[9]! * hz + c[13]!) / cw) / 2) * H;
-      const d = (sx - x) ** 2 + (sy - y) ** 2;
+      if (zx < -1 || zx > 1) return false;
+      out.x = (((c[0]! * hx + c[4]! * hy + c[8]! * hz + c[12]!) / cw + 1) / 2) * W;
+      out.y = ((1 - (c[1]! * hx + c[5]! * hy + c[9]! * hz + c[13]!) / cw) / 2) * H;
+      return true;
+    };
+  }
+
+  /**
+   * The vertex nearest to a point of the element (CSS pixels), within `radius`
+   * pixels, or null. Large models search a hierarchy of boxes (pickIndex.ts);
+   * the others, and large ones until their hierarchy is built, project every
+   * vertex in one loop over the typed array.
+   */
+  pick(x: number, y: number, radius: number): number | null {
+    const ctx = this.ctx;
+    if (!ctx) return null;
+    const project = this.screenProjector(ctx);
+    const v = ctx.model.vertices;
+    const index = pickIndexOf(ctx.model);
+    if (index) return pickThroughIndex(index, v, project, x, y, radius);
+    const at = { x: 0, y: 0 };
+    let best: number | null = null;
+    let bestD = radius * radius;
+    for (let i = 0, n = v.length / 3; i < n; i++) {
+      if (!project(v[3 * i]!, v[3 * i + 1]!, v[3 * i + 2]!, at)) continue;
+      const d = (at.x - x) ** 2 + (at.y - y) ** 2;
       if (d < bestD) {
         bestD = d;
         best = i;
