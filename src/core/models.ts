@@ -135,7 +135,10 @@ export function uvSphere(id: ModelId, title: string, rings: number, segments: nu
     const th = (Math.PI * r) / rings;
     for (let k = 0; k < segments; k++) {
       const ph = (2 * Math.PI * k) / segments;
-      vertices.set([Math.sin(th) * Math.sin(ph), Math.cos(th), Math.sin(th) * Math.cos(ph)], 3 * (1 + (r - 1) * segments + k));
+      const i = 3 * (1 + (r - 1) * segments + k);
+      vertices[i] = Math.sin(th) * Math.sin(ph);
+      vertices[i + 1] = Math.cos(th);
+      vertices[i + 2] = Math.sin(th) * Math.cos(ph);
     }
   }
   vertices.set([0, -1, 0], 3 * (nv - 1));
@@ -143,12 +146,17 @@ export function uvSphere(id: ModelId, title: string, rings: number, segments: nu
   const nt = 2 * segments * (rings - 1);
   const triangles = new Uint32Array(3 * nt);
   let t = 0;
+  const put = (a: number, b: number, c: number) => {
+    triangles[t++] = a;
+    triangles[t++] = b;
+    triangles[t++] = c;
+  };
   for (let r = 0; r < rings; r++) {
     for (let k = 0; k < segments; k++) {
       const a = at(r, k), b = at(r + 1, k), c = at(r + 1, k + 1), d = at(r, k + 1);
       // Seen from outside, going down (b) then around (+φ, c) is counter-clockwise.
-      if (r > 0) triangles.set([a, b, d], 3 * t++);
-      if (r < rings - 1) triangles.set([d, b, c], 3 * t++);
+      if (r > 0) put(a, b, d);
+      if (r < rings - 1) put(d, b, c);
     }
   }
   const triangleColors = new Float32Array(3 * nt);
@@ -161,7 +169,7 @@ export function uvSphere(id: ModelId, title: string, rings: number, segments: nu
   let vertexColors: Float32Array | undefined;
   if (smooth) {
     vertexColors = new Float32Array(3 * nv);
-    for (let i = 0; i < nv; i++) vertexColors.set([0.5 + 0.45 * vertices[3 * i]!, 0.5 + 0.45 * vertices[3 * i + 1]!, 0.5 + 0.45 * vertices[3 * i + 2]!], 3 * i);
+    for (let i = 0; i < 3 * nv; i++) vertexColors[i] = 0.5 + 0.45 * vertices[i]!;
   }
   return { id, title, vertices, triangles, triangleColors, vertexColors, numbered: false };
 }

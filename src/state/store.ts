@@ -7,8 +7,8 @@
  * previews many states and `commit()` makes them one step; `cancel()` goes
  * back to where the preview started.
  */
-import { computed, signal, type ReadonlySignal, type Signal } from '@preact/signals-core';
-import { modelById, modelReady, vertexCount, vertexOf, type Model } from '../core/models';
+import { batch, computed, signal, type ReadonlySignal, type Signal } from '@preact/signals-core';
+import { modelById, modelReady, registerModel, vertexCount, vertexOf, type Model } from '../core/models';
 import { computePipeline, trace, type Pipeline, type Trace } from '../core/pipeline';
 import { CPU_CLIP_LIMIT, clipMesh, type ClippedMesh } from '../core/clipMesh';
 import type { Problem } from '../core/validate';
@@ -50,8 +50,12 @@ export interface Store {
   redo(): boolean;
   /** Back to the default scene (one undo step). */
   reset(): void;
-  /** The model registered under the current id was replaced (a new file): recompute everything that depends on it. */
-  modelChanged(): void;
+  /**
+   * Show a model read from a file (id `file`): one undo step, which also
+   * remembers the file shown before, so undo and redo bring back each file
+   * with its scene.
+   */
+  openFile(model: Model): SetResult;
   /**
    * Hear of every change to the document and whether it starts a new step
    * ('push': a commit, undo, redo, reset or the first move of a gesture) or
@@ -64,7 +68,7 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
   const problems = validateDocument(initial);
   if (problems.length) throw new Error(`invalid initial state: ${problems.map((p) => p.message).join(' ')}`);
   const doc = signal<DocumentState>(initial);
-  // A new model under the same id (another file read): `modelChanged()` bumps this.
+  // A new model under the same id (another file read, or an undo back to one): `showFile` bumps this.
   const modelRevision = signal(0);
   const model = computed(() => (modelRevision.value, modelById(doc.value.model)));
   const pipeline = computed(() => {
@@ -77,14 +81,27 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
     const m = model.value;
     return m.triangles.length / 3 <= CPU_CLIP_LIMIT ? clipMesh(m, pipeline.value.clipFromObject, doc.value.depth.range) : null;
   });
-  const history = createHistory<DocumentState>();
+  /** An undo step: the document, and the file model it showed (the `file` id names whichever was read last). */
+  interface Step {
+    doc: DocumentState;
+    file: Model | null;
+  }
+  const history = createHistory<Step>();
+  let file: Model | null = modelReady('file') ? modelById('file') : null;
+  /** Make `m` the model of the `file` id (null: a step before any file was read; nothing to bring back). */
+  const showFile = (m: Model | null) => {
+    if (m === file || m === null) return;
+    registerModel(m);
+    file = m;
+    modelRevision.value++;
+  };
   const undoable = signal({ undo: false, redo: false });
   const refresh = () => (undoable.value = { undo: history.canUndo || previewBase !== null, redo: history.canRedo });
   /** The document before the preview in progress, or null when none is. */
   let previewBase: DocumentState | null = null;
 
   function commit(): void {
-    if (previewBase !== null && previewBase !== doc.peek()) history.push(previewBase);
+    if (previewBase !== null && previewBase !== doc.peek()) history.push({ doc: previewBase, file });
     previewBase = null;
     refresh();
   }
@@ -92,14 +109,14 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
   const stepListeners = new Set<(kind: 'push' | 'replace') => void>();
   const step = (kind: 'push' | 'replace') => stepListeners.forEach((fn) => fn(kind));
 
-  function apply(next: DocumentState, preview: boolean): void {
+  function apply(next: DocumentState, preview: boolean, fileBefore = file): void {
     const continuing = previewBase !== null;
     if (preview) {
       if (previewBase === null) previewBase = doc.peek();
     } else {
       const before = previewBase ?? doc.peek();
       previewBase = null;
-      history.push(before);
+      history.push({ doc: before, file: fileBefore });
     }
     doc.value = next;
     refresh();
@@ -107,16 +124,20 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
   }
 
   /** Undo or redo: end any preview, move through the history, and tell the URL it is a new step. */
-  function travel(to: (current: DocumentState) => DocumentState | null): boolean {
+  function travel(to: (current: Step) => Step | null): boolean {
     commit();
-    const next = to(doc.peek());
-    if (next) doc.value = next;
+    const next = to({ doc: doc.peek(), file });
+    if (next)
+      batch(() => {
+        showFile(next.file);
+        doc.value = next.doc;
+      });
     refresh();
     if (next) step('push');
     return next !== null;
   }
 
-  function setState(patch: unknown, options: SetOptions = {}): SetResult {
+  function setState(patch: unknown, options: SetOptions & { fileBefore?: Model | null } = {}): SetResult {
     try {
       if (typeof patch !== 'object' || patch === null || Array.isArray(patch)) {
         return { ok: false, errors: [{ path: '(state)', message: 'setState takes an object of the fields to change, for example { projection: { perspective: { near: 1 } } }.' }] };
@@ -130,7 +151,7 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
       const errors = [...merged.problems, ...validateDocument(next)];
       if (errors.length) return { ok: false, errors };
       // A change to the same values is no change (and no undo step).
-      if (JSON.stringify(next) !== JSON.stringify(current)) apply(next, options.preview === true);
+      if (JSON.stringify(next) !== JSON.stringify(current) || options.fileBefore !== undefined) apply(next, options.preview === true, options.fileBefore);
       else if (!options.preview) commit();
       return { ok: true };
     } catch (e) {
@@ -164,8 +185,15 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
       stepListeners.add(fn);
       return () => stepListeners.delete(fn);
     },
-    modelChanged() {
-      modelRevision.value++;
+    openFile(m) {
+      const before = file;
+      let r: SetResult = { ok: true };
+      batch(() => {
+        showFile(m);
+        r = setState({ model: 'file', probe: 0 }, { fileBefore: before });
+        if (!r.ok) showFile(before);
+      });
+      return r;
     },
     reset() {
       const d = defaultDocument();

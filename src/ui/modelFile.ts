@@ -5,7 +5,6 @@
  * with the file is said next to the picker; a bad file leaves the current
  * model as it was.
  */
-import { registerModel } from '../core/models';
 import { FILE_LIMITS, FILE_TYPES, type ReadResult } from '../render/modelFile';
 import type { Store } from '../state/store';
 import { h, setText } from './dom';
@@ -35,9 +34,7 @@ export function createModelFileInput(store: Store, read: Reader, dropTarget: HTM
         setText(status, `${r.message} The current model stays.`);
         return;
       }
-      registerModel(r.fitted.model);
-      store.modelChanged();
-      const set = store.setState({ model: 'file', probe: 0 });
+      const set = store.openFile(r.fitted.model);
       if (!set.ok) {
         status.classList.add('problem');
         setText(status, `“${file.name}” could not be shown: ${set.errors.map((e) => e.message).join(' ')}`);

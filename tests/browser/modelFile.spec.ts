@@ -90,3 +90,16 @@ test('drop a model file on the views; an oversized one is refused before it is r
   await app.evaluate(() => window.pipeline.undo());
   expect(await app.evaluate(() => window.pipeline.getState().model)).toBe('letter-f');
 });
+
+test('undo and redo bring back each file read, with its scene', async ({ app }) => {
+  await app.locator('#model-file').setInputFiles(`${FIX}/tetrahedron.obj`);
+  await expect(app.locator('#model-select option:checked')).toHaveText('Your model: tetrahedron.obj');
+  await app.evaluate(() => window.pipeline.setState({ probe: 2 }));
+  await app.locator('#model-file').setInputFiles(`${FIX}/tetrahedron.stl`);
+  await expect(app.locator('#model-select option:checked')).toHaveText('Your model: tetrahedron.stl');
+  await app.getByRole('button', { name: /Undo/ }).click();
+  await expect(app.locator('#model-select option:checked')).toHaveText('Your model: tetrahedron.obj');
+  expect(await app.evaluate(() => window.pipeline.getState().probe)).toBe(2);
+  await app.getByRole('button', { name: /Redo/ }).click();
+  await expect(app.locator('#model-select option:checked')).toHaveText('Your model: tetrahedron.stl');
+});

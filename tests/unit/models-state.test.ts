@@ -139,3 +139,36 @@ describe('number formatting', () => {
     expect(formatNumber(495.4294, 2)).toBe('495.43');
   });
 });
+
+describe('models read from files in the undo history', () => {
+  it('undo and redo bring back each file with its scene, not only the last one read', () => {
+    const fileA: Model = { ...numberedCube(), id: 'file', title: 'a.obj' };
+    const fileB: Model = { ...letterF(), id: 'file', title: 'b.stl' };
+    const store = createStore();
+    expect(store.openFile(fileA)).toEqual({ ok: true });
+    expect(store.model.value).toBe(fileA);
+    expect(store.setState({ probe: 5 })).toEqual({ ok: true });
+    expect(store.openFile(fileB)).toEqual({ ok: true });
+    expect([store.model.value.title, store.doc.value.probe]).toEqual(['b.stl', 0]);
+    store.undo(); // back to a.obj, probe 5
+    expect([store.model.value.title, store.doc.value.model, store.doc.value.probe]).toEqual(['a.obj', 'file', 5]);
+    expect(store.probe.value.object.slice(0, 3)).toEqual(vertexOf(fileA, 5));
+    store.undo();
+    store.undo(); // before any file: the default F
+    expect([store.doc.value.model, store.model.value.title]).toEqual(['letter-f', letterF().title]);
+    store.redo();
+    store.redo();
+    expect([store.model.value.title, store.doc.value.probe]).toEqual(['a.obj', 5]);
+    store.redo();
+    expect([store.model.value.title, store.doc.value.probe]).toEqual(['b.stl', 0]);
+    expect(store.undoable.value).toEqual({ undo: true, redo: false });
+  });
+
+  it('reading the same scene from a second file is still a step of its own', () => {
+    const store = createStore();
+    store.openFile({ ...numberedCube(), id: 'file', title: 'a.obj' });
+    store.openFile({ ...numberedCube(), id: 'file', title: 'again.obj' });
+    store.undo();
+    expect(store.model.value.title).toBe('a.obj');
+  });
+});
