@@ -1,7 +1,7 @@
 /**
  * npm run bench — a benchmark, not a test. In one headless Chromium run it
  * measures, against a bare three.js page that draws the same mesh in six
- * scissored views (bench/baseline):
+ * scissored views, both sides of each triangle as the visualizer does (bench/baseline):
  *   (a) the median frame time, as a ratio (ours / baseline);
  *   (b) the gzipped JS loaded before the first frame, as a ratio (chunks loaded later listed apart);
  *   (c) the frames drawn during 2 s with no input (target 0);
@@ -160,6 +160,8 @@ for (let k = 0; k < 3; k++) {
 const big = { frames: 8, warmup: 2 };
 const bigOurs = await measure('/app/?bench&model=mesh-1m', big);
 const bigBare = await measure(`/baseline/?model=mesh-1m&w=${bigOurs.canvasSize.width}&h=${bigOurs.canvasSize.height}`, big);
+// For comparison only: the baseline culling back faces (half the triangles of a closed mesh rasterized).
+const bigFront = await measure(`/baseline/?model=mesh-1m&side=front&w=${bigOurs.canvasSize.width}&h=${bigOurs.canvasSize.height}`, big);
 const longestTask = await longestTaskDuringDrag('/app/?bench&model=mesh-1m');
 await browser.close();
 server.close();
@@ -183,6 +185,7 @@ const result = {
   idle: { oursFrames: Math.max(...ours.map((r) => r.idleFrames)), baselineFrames: Math.max(...bare.map((r) => r.idleFrames)), target: TARGETS.idleFrames },
   millionTriangles: {
     frame: { oursMs: +bigOurs.medianFrameMs.toFixed(1), baselineMs: +bigBare.medianFrameMs.toFixed(1), ratio: +(bigOurs.medianFrameMs / bigBare.medianFrameMs).toFixed(3), target: TARGETS.bigFrameRatio },
+    baselineFrontOnlyMs: +bigFront.medianFrameMs.toFixed(1),
     longestTaskDuringDragMs: longestTask,
     longestTaskTarget: TARGETS.longestTaskMs,
   },
@@ -202,6 +205,7 @@ row('median frame time (ms)', result.frame.oursMs, result.frame.baselineMs, resu
 row('JS before 1st frame (gz B)', result.bundle.oursGzipBytes, result.bundle.baselineGzipBytes, result.bundle.ratio, `≤ ${TARGETS.bundleRatio}`);
 row('frames in 2 s idle', result.idle.oursFrames, result.idle.baselineFrames, '', '= 0');
 row('1M triangles: frame (ms)', result.millionTriangles.frame.oursMs, result.millionTriangles.frame.baselineMs, result.millionTriangles.frame.ratio, `≤ ${TARGETS.bigFrameRatio}`);
+row('1M: baseline front faces only', '', result.millionTriangles.baselineFrontOnlyMs, +(bigOurs.medianFrameMs / bigFront.medianFrameMs).toFixed(3), '(info)');
 row('1M: longest task in a drag', `${longestTask} ms`, '', '', `≤ ${TARGETS.longestTaskMs} ms`);
 if (result.bundle.oursLoadedLater.length) console.log('loaded after the first frame:', result.bundle.oursLoadedLater.map((f) => `${f.file} (${f.gzip} B gz)`).join(', '));
 console.log(result.pass ? '\nall targets met' : '\nTARGET MISSED');

@@ -137,8 +137,17 @@ const page = applyDisplay(display, focus, {
 });
 
 // The views need WebGL; without it, the tables and the strip still work.
+const contextNotice = h('p', { class: 'context-notice', role: 'status', hidden: true }, 'The graphics context was lost (the GPU was reset or is busy elsewhere). The views come back by themselves when the browser restores it; the matrices and tables work meanwhile, and nothing is lost.');
+layout.element.append(contextNotice);
 try {
-  const vis = createVisualizer({ canvas: layout.canvas, elements: layout.elements, store, onPick: (vertex) => store.setState({ probe: vertex }), theme: computed(() => display.value.theme) });
+  const vis = createVisualizer({
+    canvas: layout.canvas,
+    elements: layout.elements,
+    store,
+    onPick: (vertex) => store.setState({ probe: vertex }),
+    theme: computed(() => display.value.theme),
+    onContext: (lost) => (contextNotice.hidden = !lost),
+  });
   snapshot = vis.snapshot;
   // `?bench` exposes a synchronous frame for `npm run bench` (bench/run.mjs); nothing else uses it.
   if (new URLSearchParams(location.search).has('bench')) (window as unknown as { __bench: unknown }).__bench = { frame: vis.frameNow, gl: vis.gl };

@@ -1,10 +1,10 @@
 /**
  * The benchmark's baseline: a bare three.js page that draws the same mesh
  * (the visualizer's default model, same triangles and colours) in six
- * scissored views of one canvas, on demand. `window.__bench.frame()` draws one frame.
+ * scissored views of one canvas, on demand, both sides of every triangle like the visualizer. `window.__bench.frame()` draws one frame.
  * `?model=mesh-1m` draws the million-triangle mesh instead.
  */
-import { Color, Mesh, MeshBasicMaterial, PerspectiveCamera, Scene, WebGLRenderer } from 'three';
+import { Color, DoubleSide, FrontSide, Mesh, MeshBasicMaterial, PerspectiveCamera, Scene, WebGLRenderer } from 'three';
 import { largeMesh, letterF } from '../../src/core/models';
 import { modelGeometry } from '../../src/render/primitives';
 
@@ -12,7 +12,8 @@ import { modelGeometry } from '../../src/render/primitives';
 const geometry = modelGeometry(new URLSearchParams(location.search).get('model') === 'mesh-1m' ? largeMesh() : letterF());
 geometry.setAttribute('color', geometry.getAttribute('faceColor'));
 const scene = new Scene();
-scene.add(new Mesh(geometry, new MeshBasicMaterial({ vertexColors: true })));
+// Both sides, as the visualizer draws them (a reflection or a cut shows back faces, drawn darker); `?side=front` culls back faces, for comparison.
+scene.add(new Mesh(geometry, new MeshBasicMaterial({ vertexColors: true, side: new URLSearchParams(location.search).get('side') === 'front' ? FrontSide : DoubleSide })));
 
 const canvas = document.getElementById('c') as HTMLCanvasElement;
 const size = new URLSearchParams(location.search);

@@ -121,12 +121,23 @@ export function startBridge(api: PipelineApi, allow: readonly string[], win: Win
       // The peer went away (a reloaded deck): it will ask again.
     }
   };
-  const offs = API_EVENTS.map((event) =>
-    api.on(event, (value: unknown) => {
-      const key = event === 'change' ? 'state' : event;
-      for (const p of peers) if (p.events.has(event)) post(p, { pipeline: 1, event, [key]: value });
-    }),
-  );
+  // Each event is listened to only while a peer has subscribed to it (a listener copies the state on every change).
+  const offs = new Map<ApiEvent, () => void>();
+  const listen = (event: ApiEvent) => {
+    const wanted = peers.some((p) => p.events.has(event));
+    if (wanted && !offs.has(event))
+      offs.set(
+        event,
+        api.on(event, (value: unknown) => {
+          const key = event === 'change' ? 'state' : event;
+          for (const p of peers) if (p.events.has(event)) post(p, { pipeline: 1, event, [key]: value });
+        }),
+      );
+    if (!wanted && offs.has(event)) {
+      offs.get(event)!();
+      offs.delete(event);
+    }
+  };
   const onMessage = (e: MessageEvent) => {
     if (!isForBridge(e.data) || !e.source || !mayTalk(e)) return;
     let peer = peers.find((p) => p.source === e.source && p.origin === e.origin);
@@ -134,6 +145,7 @@ export function startBridge(api: PipelineApi, allow: readonly string[], win: Win
       if (!peer) peers.push((peer = { source: e.source!, origin: e.origin, events: new Set() }));
       if (on) peer.events.add(event);
       else peer.events.delete(event);
+      listen(event);
     };
     const to = { source: e.source, origin: e.origin };
     void handleRequest(api, e.data, subscribe).then((reply) => post(to, reply));
@@ -153,5 +165,6 @@ export function startBridge(api: PipelineApi, allow: readonly string[], win: Win
   return () => {
     win.removeEventListener('message', onMessage);
     offs.forEach((off) => off());
+    offs.clear();
   };
 }

@@ -44,12 +44,14 @@ export interface VisualizerOptions {
   onPick(vertex: number): void;
   /** The theme: the views' colours and line widths follow it. */
   theme: ReadonlySignal<Theme>;
+  /** The WebGL context was lost (true: nothing can be drawn until it is restored) or restored (false: drawn again). */
+  onContext?(lost: boolean): void;
 }
 
 /** How far (CSS px) a pointer may move between down and up and still count as a click. */
 const CLICK_SLOP = 5;
 
-export function createVisualizer({ canvas, elements, store, onPick, theme }: VisualizerOptions): Visualizer {
+export function createVisualizer({ canvas, elements, store, onPick, theme, onContext }: VisualizerOptions): Visualizer {
   const editor: Editor = {
     edit(patch, preview) {
       const r = store.setState(patch, { preview });
@@ -57,13 +59,16 @@ export function createVisualizer({ canvas, elements, store, onPick, theme }: Vis
     },
     commit: () => store.commit(),
   };
-  const renderer = new WebGLRenderer({ canvas, antialias: true, alpha: true });
+  // The context is asked for here, so that a browser without WebGL 2 gets our message (main.ts) rather than three.js's console error.
+  const gl = canvas.getContext('webgl2', { alpha: true, antialias: true, depth: true, stencil: false, premultipliedAlpha: true, preserveDrawingBuffer: false });
+  if (!gl) throw new Error('this browser or device offers no WebGL 2');
+  const renderer = new WebGLRenderer({ canvas, context: gl, antialias: true, alpha: true });
   renderer.setPixelRatio(pixelRatio());
   renderer.autoClear = false;
 
   let pending = 0;
   const requestRender = () => {
-    if (!pending) pending = requestAnimationFrame(frame);
+    if (!pending) pending = requestAnimationFrame(() => frame(false));
   };
 
   const views: SpaceView[] = [
@@ -78,8 +83,14 @@ export function createVisualizer({ canvas, elements, store, onPick, theme }: Vis
   // Model geometry, rebuilt only when the model changes.
   let geometry: BufferGeometry | null = null;
   let geometryOf: Model | null = null;
-  // The views follow the store once per frame, at its start, however many changes came before it.
+  // The views follow the store in a task of their own right after the change (not in the input
+  // event's task, which the frame shares), once however many changes came before.
   let updateViews: (() => void) | null = null;
+  const flushViews = () => {
+    const update = updateViews;
+    updateViews = null;
+    update?.();
+  };
   const stop = deferredEffect(() => {
     usePalette(theme.value);
     const model = store.model.value;
@@ -98,8 +109,8 @@ export function createVisualizer({ canvas, elements, store, onPick, theme }: Vis
     for (const v of views) v.update(ctx);
     requestRender();
   }, (run) => {
+    if (!updateViews) setTimeout(flushViews, 0);
     updateViews = run;
-    requestRender();
   });
 
   // The division morph acts on the clip view alone.
@@ -134,16 +145,39 @@ export function createVisualizer({ canvas, elements, store, onPick, theme }: Vis
     });
   }
 
+  // A lost context (a GPU reset, a driver update, too many pages): three.js keeps the scene and
+  // uploads everything again once the browser restores it; until then nothing is drawn.
+  let lost = false;
+  const onLost = () => {
+    lost = true;
+    onContext?.(true);
+  };
+  const onRestored = () => {
+    lost = false;
+    onContext?.(false);
+    requestRender();
+  };
+  canvas.addEventListener('webglcontextlost', onLost);
+  canvas.addEventListener('webglcontextrestored', onRestored);
+  cleanups.push(() => {
+    canvas.removeEventListener('webglcontextlost', onLost);
+    canvas.removeEventListener('webglcontextrestored', onRestored);
+  });
+
   const resize = new ResizeObserver(requestRender);
   resize.observe(canvas);
   for (const el of Object.values(elements)) resize.observe(el);
 
   let firstFrame = true;
-  function frame(): void {
-    const update = updateViews;
-    updateViews = null;
-    update?.(); // (its requestRender is a no-op: this frame is still pending)
+  /**
+   * Draw the views. A frame the browser asked for leaves a pending update of
+   * the views to its own task (it requests the next frame); one drawn on
+   * demand (the benchmark, a picture) makes it first.
+   */
+  function frame(flush = true): void {
+    if (flush) flushViews(); // (its requestRender is a no-op: this frame is still pending)
     pending = 0;
+    if (lost) return;
     if (firstFrame) {
       firstFrame = false;
       queueMicrotask(() => performance.mark('first-frame'));
@@ -182,8 +216,8 @@ export function createVisualizer({ canvas, elements, store, onPick, theme }: Vis
   return {
     views,
     requestRender,
-    frameNow: frame,
-    snapshot: (spaces = []) => snapshotViews(canvas, frame, views.filter((v) => spaces.length === 0 || spaces.includes(v.space)).map((v) => v.element)),
+    frameNow: () => frame(),
+    snapshot: (spaces = []) => snapshotViews(canvas, () => frame(), views.filter((v) => spaces.length === 0 || spaces.includes(v.space)).map((v) => v.element)),
     gl: renderer.getContext(),
     dispose() {
       stop();

@@ -17,7 +17,8 @@ const columns = (s: Space): string[] => {
 
 export function createProbeTable(store: Store): HTMLElement {
   const title = h('h2', { id: 'probe-title' }, 'Probed vertex');
-  const which = h('span', { class: 'probe-which', 'aria-live': 'polite' });
+  const which = h('span', { class: 'probe-count' });
+  const said = h('span', { class: 'probe-which visually-hidden', 'aria-live': 'polite' });
   const prev = h('button', { type: 'button', 'aria-label': 'Previous vertex' }, '◀');
   const next = h('button', { type: 'button', 'aria-label': 'Next vertex' }, '▶');
   const step = (d: number) => {
@@ -26,6 +27,21 @@ export function createProbeTable(store: Store): HTMLElement {
   };
   prev.addEventListener('click', () => step(-1));
   next.addEventListener('click', () => step(1));
+  // Or the vertex by its number (a list of half a million would not help anyone).
+  const pick = h('input', { type: 'number', id: 'probe-vertex', class: 'probe-vertex', min: 0, step: 1, inputmode: 'numeric', 'aria-describedby': 'probe-vertex-msg' });
+  const pickMsg = h('span', { class: 'field-msg', id: 'probe-vertex-msg', role: 'status' });
+  pick.addEventListener('change', () => {
+    const n = vertexCount(store.model.peek());
+    const k = Number(pick.value);
+    if (pick.value.trim() === '' || !Number.isInteger(k) || k < 0 || k >= n) {
+      setText(pickMsg, `Type a vertex number from 0 to ${n - 1}. It stays ${store.doc.peek().probe}.`);
+      pick.setAttribute('aria-invalid', 'true');
+      return;
+    }
+    setText(pickMsg, '');
+    pick.removeAttribute('aria-invalid');
+    store.setState({ probe: k });
+  });
 
   const rows = new Map<Space, HTMLTableCellElement[]>();
   const notes = new Map<Space, HTMLTableCellElement>();
@@ -42,7 +58,10 @@ export function createProbeTable(store: Store): HTMLElement {
   panelEffect(() => {
     const t = store.probe.value;
     const n = vertexCount(store.model.value);
-    setText(which, `vertex ${store.doc.value.probe} of ${n} (0–${n - 1}) · click a vertex in any view`);
+    setText(which, `of ${n} (0–${n - 1}) · or click a vertex in any view`);
+    setText(said, `vertex ${store.doc.value.probe} of ${n} probed`);
+    if (document.activeElement !== pick) pick.value = String(store.doc.value.probe);
+    pick.max = String(n - 1);
     const values: Record<Space, readonly number[] | null> = { object: t.object, world: t.world, view: t.view, clip: t.clip, ndc: t.ndc, screen: t.screen };
     for (const s of SPACES) {
       const v = values[s];
@@ -63,5 +82,5 @@ export function createProbeTable(store: Store): HTMLElement {
     }
   });
 
-  return h('section', { class: 'probe-panel', 'aria-labelledby': 'probe-title' }, title, h('div', { class: 'probe-nav' }, prev, which, next), table);
+  return h('section', { class: 'probe-panel', 'aria-labelledby': 'probe-title' }, title, h('div', { class: 'probe-nav' }, prev, h('label', { for: 'probe-vertex' }, 'vertex '), pick, ' ', which, next, pickMsg, said), table);
 }

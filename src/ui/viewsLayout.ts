@@ -12,6 +12,8 @@ import { ZFIGHT_SEPARATION, depthResolution, viewDepthExtent } from '../core/dep
 import type { Store } from '../state/store';
 import { h, setText } from './dom';
 import { formatNumber } from './format';
+import { trailing } from './later';
+import type { Trace } from '../core/pipeline';
 
 const WHAT: Record<Space, string> = {
   object: 'The model in its own frame.',
@@ -19,8 +21,46 @@ const WHAT: Record<Space, string> = {
   view: 'The camera at the origin looking down −z, its frustum, and the model in eye coordinates.',
   clip: 'The model at its clip coordinates x, y, z; colour shows w. The box is the frustum’s image, −w ≤ x, y, z ≤ w.',
   ndc: 'The model after the division by w, and the NDC box.',
-  screen: 'The image the camera sees, in window pixels with the origin at the lower left; depth points into the screen.',
+  screen: 'The image the camera sees, in window pixels; depth points into the screen.',
 };
+
+/** How to move a view's observer from the keyboard (spaceView.ts). */
+const KEYS_HINT = 'With the view focused, the arrow keys orbit, Shift and the arrows pan, + and − zoom, Home resets.';
+
+/** The probed vertex in a view's space, in words. */
+function probeWords(s: Space, t: Trace, windowYDown: boolean): string {
+  const list = (v: readonly number[]) => v.map((c) => formatNumber(c, 3)).join(', ');
+  switch (s) {
+    case 'clip':
+      return `at clip (x, y, z, w) = (${list(t.clip)})`;
+    case 'ndc':
+      return t.ndc ? `at NDC (${list(t.ndc)})` : 'behind the eye (w ≤ 0): it has no NDC position';
+    case 'screen':
+      return t.screen ? `at window x ${formatNumber(t.screen[0], 2)} px, y ${formatNumber(t.screen[1], 2)} px from the ${windowYDown ? 'upper' : 'lower'} left, depth ${formatNumber(t.screen[2], 4)}` : 'behind the eye: not in the image';
+    default:
+      return `at (${list(t[s].slice(0, 3))})`;
+  }
+}
+
+/**
+ * Each view's text alternative, for a screen reader: what it shows and where
+ * the probed vertex is, said politely and at most once a second (a drag
+ * would otherwise talk over itself).
+ */
+function viewAlternatives(store: Store, alts: Record<Space, HTMLElement>): void {
+  const say = trailing(() => {
+    const t = store.probe.peek(), m = store.model.peek(), d = store.doc.peek();
+    const yDown = store.pipeline.peek().depth.windowYDown;
+    for (const s of SPACES) setText(alts[s], `${WHAT[s]} The ${m.title.toLowerCase()}, vertex ${d.probe} probed, ${probeWords(s, t, yDown)}. ${KEYS_HINT}`);
+  }, 1000);
+  panelEffect(() => {
+    store.probe.value;
+    store.model.value;
+    say.schedule();
+  });
+  say.schedule();
+  say.flush();
+}
 
 /**
  * The perspective division, animated: s ∈ [0, 1] morphs the clip view into
@@ -187,13 +227,16 @@ export function createViewsLayout(store: Store): ViewsLayout {
   const canvas = h('canvas', { class: 'views-canvas', 'aria-hidden': 'true' });
   const elements = {} as Record<Space, HTMLElement>;
   const hands = {} as Record<Space, HTMLElement>;
+  const alts = {} as Record<Space, HTMLElement>;
   const grid = h('div', { class: 'views-grid' });
   let wLegend: HTMLElement | null = null;
   for (const s of SPACES) {
     const hand = h('span', { class: 'hand' });
     hands[s] = hand;
     const title = h('h2', { class: 'view-title', id: `view-title-${s}` }, SPACE_INFO[s].title, ' ', hand);
-    const el = h('section', { class: 'view', 'data-space': s, tabindex: 0, 'aria-labelledby': `view-title-${s}`, 'aria-description': WHAT[s] }, title);
+    // Said when it changes only while the view has focus: six views talking at once would drown each other.
+    alts[s] = h('p', { class: 'view-alt visually-hidden', id: `view-alt-${s}`, 'aria-live': 'off' });
+    const el = h('section', { class: 'view', 'data-space': s, tabindex: 0, 'aria-labelledby': `view-title-${s}`, 'aria-describedby': `view-alt-${s}` }, title, alts[s]);
     if (s === 'world') el.append(gizmoButtons(el));
     if (s === 'clip') el.append(morphControl(store));
     if (s === 'ndc') el.append(clippingNote(store));
@@ -202,6 +245,8 @@ export function createViewsLayout(store: Store): ViewsLayout {
       wLegend = h('span', { class: 'w-range' });
       el.append(h('div', { class: 'w-legend', 'aria-label': 'Colour shows w' }, h('span', {}, 'w:'), h('span', { class: 'w-ramp' }), wLegend));
     }
+    el.addEventListener('focusin', () => alts[s].setAttribute('aria-live', 'polite'));
+    el.addEventListener('focusout', () => alts[s].setAttribute('aria-live', 'off'));
     elements[s] = el;
     grid.append(el);
   }
@@ -211,6 +256,7 @@ export function createViewsLayout(store: Store): ViewsLayout {
     const [lo, hi] = clipWRange(p.clipFromView, p.viewFromClip, p.depth.range);
     if (wLegend) setText(wLegend, hi - lo < 1e-9 ? `${formatNumber(lo)} everywhere (orthographic)` : `${formatNumber(lo)} (near) → ${formatNumber(hi)} (far)`);
   });
+  viewAlternatives(store, alts);
   const element = h('div', { class: 'views' }, canvas, grid);
   return { element, grid, canvas, elements };
 }

@@ -1,4 +1,4 @@
-import { test, expect, settle, view, shot, pixelStats, parseShown, findColor, SPACES } from './fixtures';
+import { test, expect, settle, view, shot, pixelStats, parseShown, findColor, probeTable, SPACES } from './fixtures';
 import { referenceMatrices, referenceTrace, rows, type StateLike } from './reference';
 import type { Page } from '@playwright/test';
 
@@ -13,22 +13,6 @@ const TITLES: Record<string, RegExp> = {
 
 async function state(page: Page): Promise<StateLike & { probe: number; model: string }> {
   return page.evaluate(() => window.pipeline.getState()) as never;
-}
-
-/** The probe table as numbers, row by row (null for a row that says "behind the eye"). */
-async function probeTable(page: Page): Promise<Record<string, number[] | null>> {
-  const out: Record<string, number[] | null> = {};
-  for (const s of SPACES) {
-    const row = page.locator(`table.probe tr[data-space="${s}"]`);
-    const behind = row.locator('td.behind');
-    if (await behind.isVisible()) {
-      out[s] = null;
-      continue;
-    }
-    const texts = await row.locator('td:not(.behind):visible').allTextContents();
-    out[s] = texts.map(parseShown);
-  }
-  return out;
 }
 
 function expectNear(actual: number[], expected: number[], tol: number, what: string) {

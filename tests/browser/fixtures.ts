@@ -128,3 +128,19 @@ export async function findColor(page: Page, png: Buffer, hex: string, tol = 24):
   const { x, y, count } = await scanPng(page, png, hex, tol);
   return { x, y, count };
 }
+
+/** The probe table as numbers, row by row (null for a row that says "behind the eye"). */
+export async function probeTable(page: Page): Promise<Record<string, number[] | null>> {
+  const out: Record<string, number[] | null> = {};
+  for (const s of SPACES) {
+    const row = page.locator(`table.probe tr[data-space="${s}"]`);
+    const behind = row.locator('td.behind');
+    if (await behind.isVisible()) {
+      out[s] = null;
+      continue;
+    }
+    const texts = await row.locator('td:not(.behind):visible').allTextContents();
+    out[s] = texts.map(parseShown);
+  }
+  return out;
+}

@@ -116,6 +116,37 @@ export abstract class SpaceView {
       this.labelsDirty = true;
       onChange();
     });
+    element.addEventListener('keydown', (e) => this.onKey(e, onChange));
+  }
+
+  /**
+   * The observer by keyboard, while the view itself has focus: the arrow keys
+   * orbit (5° a press), Shift + arrows pan, + and − (or Page Up and Page Down)
+   * zoom, Home goes back to the first view.
+   */
+  private onKey(e: KeyboardEvent, onChange: () => void): void {
+    if (e.target !== this.element || e.altKey || e.ctrlKey || e.metaKey) return;
+    const c = this.controls, step = Math.PI / 36, px = 24;
+    const act: Record<string, () => void> = e.shiftKey
+      ? { ArrowLeft: () => c.pan(px, 0), ArrowRight: () => c.pan(-px, 0), ArrowUp: () => c.pan(0, px), ArrowDown: () => c.pan(0, -px) }
+      : {
+          ArrowLeft: () => c.rotateLeft(step),
+          ArrowRight: () => c.rotateLeft(-step),
+          ArrowUp: () => c.rotateUp(step),
+          ArrowDown: () => c.rotateUp(-step),
+          '+': () => c.dollyIn(1.15),
+          '=': () => c.dollyIn(1.15),
+          PageUp: () => c.dollyIn(1.15),
+          '-': () => c.dollyOut(1.15),
+          PageDown: () => c.dollyOut(1.15),
+          Home: () => this.resetObserver(),
+        };
+    const run = act[e.key];
+    if (!run) return;
+    e.preventDefault();
+    run();
+    this.labelsDirty = true;
+    onChange();
   }
 
   /** The point's coordinates in this view's space, or null where it has none (behind the eye). */

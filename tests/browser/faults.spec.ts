@@ -1,0 +1,58 @@
+/**
+ * Faults in front of a lecture hall: the GPU context lost and restored, and
+ * a browser with no WebGL at all. (A failing KaTeX load is in app.spec.ts.)
+ */
+import { test, expect, settle, view, shot, pixelStats, probeTable, SPACES, watchedTest, parseShown } from './fixtures';
+
+test('a lost WebGL context: a notice while it lasts, the edits still work, and everything is drawn again with the state intact', async ({ app }) => {
+  await app.evaluate(() => window.pipeline.setState({ model: 'cube', probe: 3, projection: { perspective: { fovyDeg: 50 } } }));
+  await settle(app);
+  const before = await Promise.all(SPACES.map(async (s) => pixelStats(app, await view(app, s).screenshot())));
+  const notice = app.locator('.context-notice');
+  await expect(notice).toBeHidden();
+  await app.evaluate(() => {
+    const gl = document.querySelector('canvas')!.getContext('webgl2')!;
+    (window as unknown as { __lose: WEBGL_lose_context }).__lose = gl.getExtension('WEBGL_lose_context')!;
+    (window as unknown as { __lose: WEBGL_lose_context }).__lose.loseContext();
+  });
+  await expect(notice).toBeVisible();
+  await expect(notice).toHaveAttribute('role', 'status');
+  await shot(app.locator('.views'), 'context-lost');
+  // While it lasts, the matrices and the tables follow edits.
+  await app.evaluate(() => window.pipeline.setState({ projection: { perspective: { fovyDeg: 60 } } }));
+  const cell = app.locator('table.matrix[data-matrix="projection"] input.cell').first();
+  await expect.poll(async () => parseShown(await cell.inputValue())).toBeCloseTo(1 / Math.tan(Math.PI / 6) / (await app.evaluate(() => window.pipeline.getState().projection.perspective.aspect)), 3);
+  await app.evaluate(() => window.pipeline.setState({ projection: { perspective: { fovyDeg: 50 } } }));
+  await app.evaluate(() => (window as unknown as { __lose: WEBGL_lose_context }).__lose.restoreContext());
+  await expect(notice).toBeHidden();
+  await settle(app);
+  expect(await app.evaluate(() => window.pipeline.getState().probe)).toBe(3);
+  for (const [k, s] of SPACES.entries()) {
+    const after = await pixelStats(app, await shot(view(app, s), `context-restored-${s}`));
+    // The same picture as before the loss (antialiasing may move a few edge pixels).
+    expect(Math.abs(after.nonBackground - before[k]!.nonBackground), s).toBeLessThan(0.02 * before[k]!.nonBackground + 50);
+    expect(after.nonBackground, s).toBeGreaterThan(2000);
+  }
+});
+
+watchedTest('no WebGL at all: a clear message where the views would be, and the matrices, tables and cards still work', async ({ page }) => {
+  await page.addInitScript(() => {
+    const get = HTMLCanvasElement.prototype.getContext;
+    HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
+      return /webgl/i.test(type) ? null : (get as (...a: unknown[]) => RenderingContext | null).call(this, type, ...rest);
+    } as typeof HTMLCanvasElement.prototype.getContext;
+  });
+  await page.goto('/');
+  await expect(page.locator('.fatal[role="alert"]')).toContainText('The 3D views could not start (this browser or device offers no WebGL 2)');
+  await expect(page.locator('.fatal')).toContainText('The matrices and the probe table still work.');
+  await page.locator('.stage[data-stage="projection"] input.cell').first().waitFor();
+  // Edit through a field, as a student would: the matrix, the probe table and the card follow.
+  const fovy = page.locator('.stage[data-stage="projection"] input.param-number[aria-label^="theta fovy"]');
+  await fovy.fill('90');
+  await fovy.press('Enter');
+  const aspect = await page.evaluate(() => window.pipeline.getState().projection.perspective.aspect);
+  await expect.poll(async () => parseShown(await page.locator('table.matrix[data-matrix="projection"] input.cell').first().inputValue())).toBeCloseTo(1 / aspect, 3);
+  const probe = await page.evaluate(() => window.pipeline.probe());
+  await expect.poll(async () => (await probeTable(page)).ndc?.map((v, k) => Math.abs(v - probe.ndc![k]!) < 1e-3)).toEqual([true, true, true]);
+  await shot(page.locator('body'), 'no-webgl');
+});

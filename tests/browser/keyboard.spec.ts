@@ -1,0 +1,108 @@
+/**
+ * A whole lesson with the keyboard alone: every control is reached with Tab
+ * (never clicked), changed with keys, and the views are turned with keys.
+ */
+import type { Page } from '@playwright/test';
+import { test, expect, settle, view, shot, parseShown } from './fixtures';
+
+/** Press Tab until the focused element matches `selector` (at most `max` presses); fails if it is never reached. */
+async function tabTo(page: Page, selector: string, max = 400): Promise<void> {
+  for (let i = 0; i < max; i++) {
+    if (await page.evaluate((s) => document.activeElement?.matches(s) ?? false, selector)) return;
+    await page.keyboard.press('Tab');
+  }
+  throw new Error(`Tab never reached ${selector}`);
+}
+
+/** The focused element is shown with a visible outline. */
+async function focusVisible(page: Page): Promise<boolean> {
+  return page.evaluate(() => {
+    const el = document.activeElement as HTMLElement;
+    const s = getComputedStyle(el);
+    return (s.outlineStyle !== 'none' && parseFloat(s.outlineWidth) >= 2) || s.boxShadow !== 'none';
+  });
+}
+
+test('a lesson by keyboard alone: model, probe, parameters, a matrix cell, the views, undo and the tour', async ({ app }) => {
+  test.setTimeout(120_000);
+  const state = () => app.evaluate(() => window.pipeline.getState());
+  await app.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+
+  // 1. The model: the cube, from the menu.
+  await tabTo(app, '#model-select');
+  expect(await focusVisible(app)).toBe(true);
+  await app.keyboard.press('ArrowDown'); // letter F → cube
+  await expect.poll(async () => (await state()).model).toBe('cube');
+
+  // 2. The probe: step to the next vertex, then type one.
+  await tabTo(app, 'button[aria-label="Next vertex"]');
+  expect(await focusVisible(app)).toBe(true);
+  const first = (await state()).probe;
+  await app.keyboard.press('Enter');
+  await app.keyboard.press('Space');
+  await expect.poll(async () => (await state()).probe).toBe((first + 2) % 8);
+  await tabTo(app, '#probe-vertex');
+  await app.keyboard.press('Control+A');
+  await app.keyboard.type('6');
+  await app.keyboard.press('Enter');
+  await expect.poll(async () => (await state()).probe).toBe(6);
+  await app.keyboard.press('Control+A');
+  await app.keyboard.type('99');
+  await app.keyboard.press('Enter');
+  await expect(app.locator('#probe-vertex-msg')).toHaveText('Type a vertex number from 0 to 7. It stays 6.');
+  expect((await state()).probe).toBe(6);
+
+  // 3. The field of view by its slider (the frustum handle's parameter), and the near plane by its field.
+  await tabTo(app, 'input.param-slider[aria-label^="theta fovy"]');
+  const fovy = (await state()).projection.perspective.fovyDeg;
+  for (let i = 0; i < 5; i++) await app.keyboard.press('ArrowRight');
+  await expect.poll(async () => (await state()).projection.perspective.fovyDeg).toBe(fovy + 5);
+  await tabTo(app, 'input.param-number[aria-label^="n, distance to the near plane"]');
+  await app.keyboard.press('Control+A');
+  await app.keyboard.type('0.5');
+  await app.keyboard.press('Enter');
+  await expect.poll(async () => (await state()).projection.perspective.near).toBe(0.5);
+
+  // 4. A matrix cell: the modeling matrix's translation in x (row 1, column 4).
+  await tabTo(app, 'table.matrix[data-matrix="modeling"] input.cell[aria-label*="row 1, column 4"]');
+  expect(await focusVisible(app)).toBe(true);
+  await app.keyboard.press('Control+A');
+  await app.keyboard.type('0.75');
+  await app.keyboard.press('Enter');
+  await expect.poll(async () => (await state()).modeling.translation[0]).toBeCloseTo(0.75, 9);
+
+  // 5. Undo the cell by keys.
+  await app.keyboard.press('Escape');
+  await app.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+  await app.keyboard.press('Control+z');
+  await expect.poll(async () => (await state()).modeling.translation[0]).not.toBeCloseTo(0.75, 9);
+
+  // 6. Turn the world view with the arrow keys, zoom with +, and go back with Home.
+  const world = view(app, 'world');
+  await tabTo(app, '.view[data-space="world"]');
+  expect(await focusVisible(app)).toBe(true);
+  await settle(app);
+  const start = await world.screenshot();
+  for (let i = 0; i < 6; i++) await app.keyboard.press('ArrowLeft');
+  await app.keyboard.press('+');
+  await settle(app);
+  const turned = await shot(world, 'keyboard-world-turned');
+  expect(turned.equals(start)).toBe(false);
+  await app.keyboard.press('Home');
+  await settle(app);
+  expect((await world.screenshot()).equals(start)).toBe(true);
+  // The view says what it shows, the probed vertex included.
+  await expect(app.locator('#view-alt-world')).toContainText('vertex 6 probed, at (');
+
+  // 7. The guided tour, opened, stepped and closed by keys.
+  await tabTo(app, 'button.tour-start');
+  await app.keyboard.press('Enter');
+  await expect(app.locator('.tour')).toBeVisible();
+  await app.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+  await app.keyboard.press('ArrowRight');
+  await expect(app.locator('.tour-counter')).toHaveText(/^Step 2 of/);
+  await app.keyboard.press('Escape');
+  await expect(app.locator('.tour')).toBeHidden();
+  const cell = parseShown(await app.locator('table.matrix[data-matrix="projection"] input.cell').first().inputValue());
+  expect(cell).toBeGreaterThan(0);
+});
