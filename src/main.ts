@@ -119,7 +119,8 @@ app.append(
   notice(fromUrl.problems),
   createPresenterKeys(document.documentElement, focus, () => layout.elements.clip.querySelector<HTMLButtonElement>('.morph-play')?.click()),
   tourSlot,
-  h('main', { class: 'layout' }, layout.element, side),
+  // (An embedded page has no header; its heading stays for screen readers.)
+  h('main', { class: 'layout' }, h('h1', { class: 'embed-title visually-hidden' }, 'The transformation pipeline'), layout.element, side),
   strip,
 );
 const page = applyDisplay(display, focus, {

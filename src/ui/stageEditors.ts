@@ -100,7 +100,7 @@ function parameterPanel(stage: EditableStage, store: Store): HTMLElement {
         const { x, y, z } = p.cameraAxes;
         const t = [p.worldFromView[12]!, p.worldFromView[13]!, p.worldFromView[14]!];
         derived.replaceChildren(
-          h('tr', {}, h('th', {}, ''), h('th', { class: 'axis-x' }, 'x_cam'), h('th', { class: 'axis-y' }, 'y_cam'), h('th', { class: 'axis-z' }, 'z_cam'), h('th', {}, 't')),
+          h('tr', {}, h('td', {}, ''), h('th', { class: 'axis-x' }, 'x_cam'), h('th', { class: 'axis-y' }, 'y_cam'), h('th', { class: 'axis-z' }, 'z_cam'), h('th', {}, 't')),
           ...[0, 1, 2].map((i) => h('tr', {}, h('th', {}, `${i + 1}`), ...[x, y, z].map((a) => h('td', {}, formatNumber(a[i]!))), h('td', {}, formatNumber(t[i]!)))),
         );
       });

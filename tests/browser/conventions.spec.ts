@@ -103,6 +103,7 @@ test('matrices as written in math or as stored in memory (column-major), each el
   await expect(card('projection').locator('input.cell')).toHaveCount(16); // the strip arrives right after the first frame
   close(await shown('projection'), P.flat());
   expect((await indexes('projection')).slice(0, 5)).toEqual(['11', '12', '13', '14', '21']);
+  await expect(card('projection').locator('.cell-index').first()).toBeHidden(); // in math the place is the row and column
 
   await app.getByRole('radio', { name: /as stored in memory/ }).check();
   await expect.poll(() => new URL(app.url()).searchParams.get('order')).toBe('memory');
@@ -112,6 +113,7 @@ test('matrices as written in math or as stored in memory (column-major), each el
   const glm = Array.from(mat4.perspectiveNO(new Float64Array(16), q.fovyDeg * DEG, q.aspect, q.near, q.far) as Float64Array);
   close(await shown('projection'), glm);
   expect(await indexes('projection')).toEqual(Array.from({ length: 16 }, (_, k) => `[${k}]`));
+  await expect(card('projection').locator('.cell-index').first()).toBeVisible();
   // [11] is −1 (w = −z) and [14] is 2nf/(n−f): the two the classic transposition bug swaps.
   expect((await shown('projection'))[11]).toBe(-1);
   const el14 = card('projection').locator('input.cell').nth(14);

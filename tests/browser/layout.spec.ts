@@ -25,7 +25,18 @@ function layoutProblems(): { overlaps: string[]; cut: string[]; scrollX: boolean
     const s = getComputedStyle(e);
     return r.width > 0 && r.height > 0 && s.visibility !== 'hidden' && !e.closest('[hidden], .visually-hidden, .katex');
   });
-  const boxes = els.map((e) => ({ e, r: e.getBoundingClientRect() }));
+  // What shows of each: its box cut by every scrolling or clipping box around it (a scrolled panel hides the rest).
+  const shownBox = (e: Element) => {
+    let r = e.getBoundingClientRect();
+    let [l, t, rt, b] = [r.left, r.top, r.right, r.bottom];
+    for (let a = e.parentElement; a; a = a.parentElement) {
+      if (getComputedStyle(a).overflow === 'visible') continue;
+      r = a.getBoundingClientRect();
+      [l, t, rt, b] = [Math.max(l, r.left), Math.max(t, r.top), Math.min(rt, r.right), Math.min(b, r.bottom)];
+    }
+    return { left: l, top: t, right: rt, bottom: b };
+  };
+  const boxes = els.map((e) => ({ e, r: shownBox(e) })).filter(({ r }) => r.right - r.left > 1 && r.bottom - r.top > 1);
   const overlaps: string[] = [];
   for (let i = 0; i < boxes.length; i++)
     for (let j = i + 1; j < boxes.length; j++) {
@@ -48,7 +59,10 @@ function smallestText(): { px: number; where: string } {
     if (!n.textContent!.trim() || el.closest('[hidden], .visually-hidden, .katex, option, script, style')) continue;
     const r = el.getBoundingClientRect();
     if (r.width === 0 || r.height === 0) continue;
-    const size = parseFloat(getComputedStyle(el).fontSize);
+    // SVG text is drawn at its font size times the drawing's scale.
+    const svg = el.closest('svg');
+    const scale = svg && svg.viewBox.baseVal?.width ? svg.getBoundingClientRect().width / svg.viewBox.baseVal.width : 1;
+    const size = parseFloat(getComputedStyle(el).fontSize) * scale;
     if (size < px) [px, where] = [size, `${el.tagName.toLowerCase()}.${el.className} “${n.textContent!.trim().slice(0, 30)}”`];
   }
   return { px, where };
