@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { mat4 } from 'gl-matrix';
-import { clipPolygon, insideAll } from '../../src/core/clipping';
+import { clipPlanes, clipPolygon, insideAll } from '../../src/core/clipping';
 import type { Vec4 } from '../../src/core/mat4';
 
 const coord = fc.double({ min: -5, max: 5, noNaN: true });
@@ -124,6 +124,14 @@ describe('clipping a whole model: attributes and the quick paths', () => {
     const mat = fc.array(fc.double({ min: -3, max: 3, noNaN: true }), { minLength: 16, maxLength: 16 });
     fc.assert(
       fc.property(mat, fc.constantFrom('NO' as const, 'ZO' as const), (m, range) => {
+        // Vertices on a plane to within rounding (a degenerate matrix puts every one there) may fall either side of it.
+        const planes = clipPlanes(range);
+        for (let i = 0; i < f.vertices.length / 3; i++) {
+          const [x, y, z] = [f.vertices[3 * i]!, f.vertices[3 * i + 1]!, f.vertices[3 * i + 2]!];
+          const c = [0, 1, 2, 3].map((r) => m[r]! * x + m[4 + r]! * y + m[8 + r]! * z + m[12 + r]!);
+          const size = Math.hypot(...c) + 1e-300;
+          fc.pre(planes.every((p) => Math.abs(p.a[0] * c[0]! + p.a[1] * c[1]! + p.a[2] * c[2]! + p.a[3] * c[3]!) > 1e-9 * size));
+        }
         const got = clipMesh(f, Float64Array.from(m), range);
         const ndc: number[] = [];
         let cut = 0, dropped = 0;
