@@ -206,7 +206,8 @@ row('JS before 1st frame (gz B)', result.bundle.oursGzipBytes, result.bundle.bas
 row('frames in 2 s idle', result.idle.oursFrames, result.idle.baselineFrames, '', '= 0');
 row('1M triangles: frame (ms)', result.millionTriangles.frame.oursMs, result.millionTriangles.frame.baselineMs, result.millionTriangles.frame.ratio, `≤ ${TARGETS.bigFrameRatio}`);
 row('1M: baseline front faces only', '', result.millionTriangles.baselineFrontOnlyMs, +(bigOurs.medianFrameMs / bigFront.medianFrameMs).toFixed(3), '(info)');
-row('1M: longest task in a drag', `${longestTask} ms`, '', '', `≤ ${TARGETS.longestTaskMs} ms`);
+// (The browser reports only tasks of 50 ms or more: 0 means there was none.)
+row('1M: longest task in a drag', longestTask ? `${longestTask} ms` : 'none ≥ 50', '', '', `≤ ${TARGETS.longestTaskMs} ms`);
 if (result.bundle.oursLoadedLater.length) console.log('loaded after the first frame:', result.bundle.oursLoadedLater.map((f) => `${f.file} (${f.gzip} B gz)`).join(', '));
 console.log(result.pass ? '\nall targets met' : '\nTARGET MISSED');
 console.log('written: bench/results.json');

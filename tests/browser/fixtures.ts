@@ -1,4 +1,4 @@
-import { test as base, expect, type Page, type Locator } from '@playwright/test';
+import { test as base, expect, type Page, type Locator, type Browser, type BrowserContextOptions } from '@playwright/test';
 import { mkdirSync } from 'node:fs';
 
 /** Every test fails on a console error or an uncaught exception in the page. */
@@ -143,4 +143,20 @@ export async function probeTable(page: Page): Promise<Record<string, number[] | 
     out[s] = texts.map(parseShown);
   }
   return out;
+}
+
+/**
+ * The app in a browser context of its own (a screen size, touch), with draws
+ * counted and console errors and uncaught exceptions collected in `errors`.
+ */
+export async function appIn(browser: Browser, options: BrowserContextOptions): Promise<{ page: Page; errors: string[]; close(): Promise<void> }> {
+  const context = await browser.newContext(options);
+  const page = await context.newPage();
+  const errors: string[] = [];
+  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.addInitScript(countDraws);
+  await page.goto('/');
+  await page.waitForFunction(() => typeof window.pipeline?.getState === 'function');
+  return { page, errors, close: () => context.close() };
 }

@@ -6,7 +6,7 @@
  * under 14 px.
  */
 import { test as base, expect } from '@playwright/test';
-import { countDraws, settle, pixelStats, view, SPACES } from './fixtures';
+import { appIn, settle, pixelStats, view, SPACES } from './fixtures';
 
 const SIZES = [
   { name: 'projector-1024x768', width: 1024, height: 768, touch: false },
@@ -72,13 +72,7 @@ const test = base;
 
 for (const size of SIZES) {
   test(`layout at ${size.name}: nothing overlaps or is cut off, and the views are drawn`, async ({ browser }) => {
-    const context = await browser.newContext({ viewport: { width: size.width, height: size.height }, hasTouch: size.touch, isMobile: false });
-    const page = await context.newPage();
-    const errors: string[] = [];
-    page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
-    page.on('pageerror', (e) => errors.push(e.message));
-    await page.addInitScript(countDraws);
-    await page.goto('/');
+    const { page, errors, close } = await appIn(browser, { viewport: { width: size.width, height: size.height }, hasTouch: size.touch });
     await page.locator('.stage[data-stage="projection"] input.cell').first().waitFor({ state: 'attached' });
     await settle(page);
     await page.screenshot({ path: `tests/browser/screenshots/layout-${size.name}.png` });
@@ -98,6 +92,6 @@ for (const size of SIZES) {
       expect(t.px, `smallest text: ${t.where}`).toBeGreaterThanOrEqual(14);
     }
     expect(errors).toEqual([]);
-    await context.close();
+    await close();
   });
 }

@@ -1,21 +1,14 @@
 import { test as base, expect } from '@playwright/test';
-import { countDraws, settle, view, shot } from './fixtures';
+import { appIn, settle, view, shot } from './fixtures';
 
 /** A tablet-like page: touch input (coarse pointer, multi-touch through the DevTools protocol). */
 const test = base.extend({
   page: async ({ browser }, use) => {
-    const context = await browser.newContext({ hasTouch: true, viewport: { width: 1280, height: 800 } });
-    const page = await context.newPage();
-    const errors: string[] = [];
-    page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
-    page.on('pageerror', (e) => errors.push(e.message));
-    await page.addInitScript(countDraws);
-    await page.goto('/');
-    await page.waitForFunction(() => typeof window.pipeline?.getState === 'function');
+    const { page, errors, close } = await appIn(browser, { hasTouch: true, viewport: { width: 1280, height: 800 } });
     await settle(page);
     await use(page);
     expect(errors).toEqual([]);
-    await context.close();
+    await close();
   },
 });
 
