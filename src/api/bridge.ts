@@ -53,8 +53,14 @@ const RequestSchema = v.strictObject(
 
 export type Reply = { pipeline: 1; id: string | number | null; result: unknown } | { pipeline: 1; id: string | number | null; error: { message: string } };
 
-/** Whether a message is meant for the bridge at all (other libraries post messages too: those are left alone). */
-export const isForBridge = (data: unknown): boolean => typeof data === 'object' && data !== null && Object.prototype.hasOwnProperty.call(data, 'pipeline');
+const has = (data: object, key: string) => Object.prototype.hasOwnProperty.call(data, key);
+/**
+ * Whether a message is meant for the bridge at all: other libraries post
+ * messages too, and a bridge's own replies and events (result, error, event)
+ * are never answered, or two bridges that hear each other (or one page that
+ * allows its own origin) would answer each other's answers for ever.
+ */
+export const isForBridge = (data: unknown): boolean => typeof data === 'object' && data !== null && has(data, 'pipeline') && !has(data, 'result') && !has(data, 'error') && !has(data, 'event');
 
 /**
  * Read `allow`: a comma-separated list of origins (scheme://host[:port]).

@@ -89,17 +89,10 @@ export function validateParams(p: PipelineParams): Problem[] {
   if (p.viewing.matrix) validateAffineRows(p.viewing.matrix, 'M_world→view', 'the viewing matrix moves the world in front of the camera; projecting comes next', out, 'viewing.matrix');
   else validateLookAt(p.viewing, out);
   if (p.projection.matrix) validateRows(p.projection.matrix, 'M_projection', out, 'projection.matrix');
-  else switch (p.projection.kind) {
-    case 'perspective':
-      validatePerspective(p.projection.perspective, out);
-      break;
-    case 'orthographic':
-      validateBounds(p.projection.orthographic, false, out, 'projection.orthographic');
-      break;
-    case 'frustum':
-      validateBounds(p.projection.frustum, true, out, 'projection.frustum');
-      break;
-  }
+  // Every kind's parameters, not only the chosen one's: switching the kind must always give a valid projection.
+  validatePerspective(p.projection.perspective, out);
+  validateBounds(p.projection.orthographic, false, out, 'projection.orthographic');
+  validateBounds(p.projection.frustum, true, out, 'projection.frustum');
   validateViewport(p.viewport, out);
   return out;
 }

@@ -122,7 +122,9 @@ test('10,000 random and hostile inputs through the link, setState, postMessage a
       };
       addEventListener('message', on);
       for (const m of batch) postMessage(m, '*');
-      await new Promise((r) => setTimeout(r, 300));
+      // Every message is answered in turn; wait until the valid requests all were (or 10 s).
+      const wanted = batch.map((m) => (m as { id?: unknown } | null)?.id).filter((id) => typeof id === 'string' && id.startsWith('fovy-'));
+      for (let t = 0; t < 100 && !wanted.every((id) => replies.has(id)); t++) await new Promise((r) => setTimeout(r, 100));
       removeEventListener('message', on);
       for (const m of batch) {
         const id = (m as { id?: unknown } | null)?.id;

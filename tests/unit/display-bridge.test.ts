@@ -169,3 +169,17 @@ describe('the message bridge', () => {
     expect(setSession(store, { morph: Number.NaN }).ok).toBe(false);
   });
 });
+
+import { isForBridge } from '../../src/api/bridge';
+
+describe('the bridge never answers an answer', () => {
+  it('takes requests, and leaves replies, errors and events alone (two bridges that hear each other would echo for ever)', () => {
+    expect(isForBridge({ pipeline: 1, id: 1, method: 'getState', args: [] })).toBe(true);
+    expect(isForBridge({ pipeline: 1, id: 1 })).toBe(true); // a broken request: it gets an error reply
+    expect(isForBridge({ pipeline: 1, id: 1, result: { ok: true } })).toBe(false);
+    expect(isForBridge({ pipeline: 1, id: 1, error: { message: 'x' } })).toBe(false);
+    expect(isForBridge({ pipeline: 1, event: 'ready', state: {} })).toBe(false);
+    expect(isForBridge({ other: 1 })).toBe(false);
+    expect(isForBridge(JSON.parse('{"pipeline": 1, "__proto__": {"result": 1}}'))).toBe(true);
+  });
+});

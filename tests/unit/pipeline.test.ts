@@ -244,3 +244,18 @@ describe('composites', () => {
     close(Array.from(pl.clipFromObject), r.clipFromObject.elements, 1e-9);
   });
 });
+
+import { createStore as storeForKinds } from '../../src/state/store';
+
+describe('the parameters of every projection kind are checked, not only the chosen one (found by the fuzz test)', () => {
+  it('refuses an infinite or reversed far plane for a kind not shown, so switching to it always works', () => {
+    const s = storeForKinds();
+    expect(s.setState({ projection: { kind: 'orthographic' } }).ok).toBe(true);
+    const r = s.setState({ projection: { perspective: { far: Infinity } } });
+    expect(r.ok).toBe(false);
+    expect(r.ok ? [] : r.errors.map((e) => e.path)).toContain('projection.perspective.far');
+    expect(s.setState({ projection: { frustum: { near: 0 } } }).ok).toBe(false); // a perspective frustum needs n > 0
+    expect(s.setState({ projection: { kind: 'perspective' } }).ok).toBe(true);
+    expect(s.doc.value.projection.perspective.far).toBe(10);
+  });
+});
