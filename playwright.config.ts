@@ -26,6 +26,12 @@ export default defineConfig({
       ],
     },
   },
+  // The long runs (the 1,000-edit soak, the 10,000-input fuzz) are queued first, so that the other
+  // worker takes the rest beside them and the whole run stays short.
+  projects: [
+    { name: 'long', testMatch: /(soak|fuzz)\.spec\.ts$/ },
+    { name: 'main', testIgnore: /(soak|fuzz)\.spec\.ts$/ },
+  ],
   webServer: [
     {
       command: 'npx vite preview --host 127.0.0.1 --port 4173 --strictPort',

@@ -106,3 +106,33 @@ test('a lesson by keyboard alone: model, probe, parameters, a matrix cell, the v
   const cell = parseShown(await app.locator('table.matrix[data-matrix="projection"] input.cell').first().inputValue());
   expect(cell).toBeGreaterThan(0);
 });
+
+test('nothing traps the focus: Tab goes through every control, in page order, and comes round again', async ({ app }) => {
+  test.setTimeout(120_000);
+  // The controls a keyboard user can reach, in page order (visible, enabled, not taken out of the tab order).
+  const tabbable = await app.evaluate(() =>
+    [...document.querySelectorAll<HTMLElement>('a[href], button, input, select, textarea, summary, [tabindex]')]
+      .filter((e) => e.tabIndex >= 0 && !(e as HTMLButtonElement).disabled && e.getClientRects().length > 0 && getComputedStyle(e).visibility !== 'hidden' && !e.closest('[hidden], [inert]'))
+      .filter((e) => !(e instanceof HTMLInputElement && e.type === 'radio' && !e.checked)) // a radio group is one stop
+      .filter((e) => {
+        // Inside a closed <details> only its summary can be reached.
+        for (let d = e.closest('details'); d; d = d.parentElement?.closest('details') ?? null) if (!d.open && !(e.tagName === 'SUMMARY' && e.parentElement === d)) return false;
+        return true;
+      })
+      .map((e, k) => (e.dataset.tabOrder = String(k)))
+      .length,
+  );
+  await app.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+  const seen: number[] = [];
+  for (let i = 0; i < tabbable + 20; i++) {
+    await app.keyboard.press('Tab');
+    const k = await app.evaluate(() => Number((document.activeElement as HTMLElement | null)?.dataset.tabOrder ?? -1));
+    if (k >= 0 && seen.includes(k)) break; // round again
+    if (k >= 0) seen.push(k);
+  }
+  const missed = await app.evaluate((seen) => [...document.querySelectorAll<HTMLElement>('[data-tab-order]')].filter((e) => !seen.includes(Number(e.dataset.tabOrder))).map((e) => e.outerHTML.slice(0, 120)), seen);
+  // Every control was reached once, and in page order: no loop held the focus.
+  expect(missed).toEqual([]);
+  expect(seen.length).toBe(tabbable);
+  expect(seen).toEqual([...seen].sort((a, b) => a - b));
+});

@@ -55,27 +55,28 @@ async function byPage(page: Page, e: Edit, k: number): Promise<void> {
   switch (e.kind) {
     case 'field': {
       const input = page.locator(`#${e.field}-${'xyz'[e.axis]}`);
-      await input.fill(String(e.value));
-      await input.press('Enter');
+      // (force: the same input events, without waiting for the page to stand still between them)
+      await input.fill(String(e.value), { force: true });
+      await page.keyboard.press('Enter');
       return;
     }
     case 'slider': {
       // The first slider of the modeling stage (t x), one step up by keyboard.
       const s = page.locator('.stage[data-stage="modeling"] input.param-slider').first();
       await s.focus();
-      await s.press('ArrowRight');
+      await page.keyboard.press('ArrowRight');
       return;
     }
     case 'model':
-      return void (await page.locator('#model-select').selectOption(e.model));
+      return void (await page.locator('#model-select').selectOption(e.model, { force: true }));
     case 'projection':
-      return void (await page.locator(`#projection-kind-${e.to}`).check());
+      return void (await page.locator(`#projection-kind-${e.to}`).check({ force: true }));
     case 'api':
-      return void (await page.locator('#api-select').selectOption(e.api));
+      return void (await page.locator('#api-select').selectOption(e.api, { force: true }));
     case 'undo':
     case 'redo': {
       const b = page.getByRole('button', { name: e.kind === 'undo' ? /Undo/ : /Redo/ });
-      if (await b.isEnabled()) await b.click();
+      if (await b.isEnabled()) await b.click({ force: true });
       return;
     }
     case 'orbit': {
