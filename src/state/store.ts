@@ -137,7 +137,8 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
     return next !== null;
   }
 
-  function setState(patch: unknown, options: SetOptions & { fileBefore?: Model | null } = {}): SetResult {
+  /** setState, and for openFile the file shown before (its step then is a step even when the document reads the same). */
+  function set(patch: unknown, options: SetOptions, fileBefore?: Model | null): SetResult {
     try {
       if (typeof patch !== 'object' || patch === null || Array.isArray(patch)) {
         return { ok: false, errors: [{ path: '(state)', message: 'setState takes an object of the fields to change, for example { projection: { perspective: { near: 1 } } }.' }] };
@@ -151,7 +152,7 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
       const errors = [...merged.problems, ...validateDocument(next)];
       if (errors.length) return { ok: false, errors };
       // A change to the same values is no change (and no undo step).
-      if (JSON.stringify(next) !== JSON.stringify(current) || options.fileBefore !== undefined) apply(next, options.preview === true, options.fileBefore);
+      if (JSON.stringify(next) !== JSON.stringify(current) || fileBefore !== undefined) apply(next, options.preview === true, fileBefore);
       else if (!options.preview) commit();
       return { ok: true };
     } catch (e) {
@@ -170,7 +171,7 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
     pipeline,
     probe,
     undoable,
-    setState,
+    setState: (patch, options = {}) => set(patch, options),
     commit,
     cancel() {
       const was = previewBase;
@@ -190,8 +191,9 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
       let r: SetResult = { ok: true };
       batch(() => {
         showFile(m);
-        r = setState({ model: 'file', probe: 0 }, { fileBefore: before });
-        if (!r.ok) showFile(before);
+        r = set({ model: 'file', probe: 0 }, {}, before);
+        if (!r.ok && before) showFile(before);
+        else if (!r.ok) file = null; // (the id keeps the model, but no step shows it)
       });
       return r;
     },
