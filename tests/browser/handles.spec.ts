@@ -99,27 +99,31 @@ test('drag the near plane with touch', async ({ browser }) => {
   await context.close();
 });
 
-test('move the model with the gizmo: t changes, one undo step', async ({ app }) => {
-  const v = view(app, 'world');
-  // TransformControls draws its x arrow in pure red.
-  const arrow = await handle(app, v, '#ff0000', 'gizmo-x');
-  const t0 = (await state(app)).modeling.translation;
-  await app.mouse.move(arrow.x, arrow.y);
-  await app.mouse.down();
-  for (let k = 1; k <= 6; k++) await app.mouse.move(arrow.x + 8 * k, arrow.y + 3 * k);
-  await expect(v.locator('.label.handle-readout')).toHaveText(/^t = \(/);
-  await app.mouse.up();
-  await settle(app);
-  const t1 = (await state(app)).modeling.translation;
-  expect(t1[0]).not.toBeCloseTo(t0[0], 3);
-  expect(t1[1]).toBeCloseTo(t0[1], 9); // moved along x only
-  expect(t1[2]).toBeCloseTo(t0[2], 9);
-  await expect(app.locator('#modeling-translation-x')).toHaveValue(String(Number(t1[0].toFixed(6))));
-  await app.keyboard.press('Control+z');
-  expect((await state(app)).modeling.translation).toEqual(t0);
-  // Rotate mode by its button.
-  await v.getByRole('button', { name: 'Rotate' }).click();
-  await expect(v.getByRole('button', { name: 'Rotate' })).toHaveAttribute('aria-pressed', 'true');
+test.describe('at 1920 × 1080', () => {
+  // The gizmo's x arrow must stand clear of its plane handles to be found by colour: a large world view.
+  test.use({ viewport: { width: 1920, height: 1080 } });
+  test('move the model with the gizmo: t changes, one undo step', async ({ app }) => {
+    const v = view(app, 'world');
+    // TransformControls draws its x arrow in pure red.
+    const arrow = await handle(app, v, '#ff0000', 'gizmo-x');
+    const t0 = (await state(app)).modeling.translation;
+    await app.mouse.move(arrow.x, arrow.y);
+    await app.mouse.down();
+    for (let k = 1; k <= 6; k++) await app.mouse.move(arrow.x + 8 * k, arrow.y + 3 * k);
+    await expect(v.locator('.label.handle-readout')).toHaveText(/^t = \(/);
+    await app.mouse.up();
+    await settle(app);
+    const t1 = (await state(app)).modeling.translation;
+    expect(t1[0]).not.toBeCloseTo(t0[0], 3);
+    expect(t1[1]).toBeCloseTo(t0[1], 9); // moved along x only
+    expect(t1[2]).toBeCloseTo(t0[2], 9);
+    await expect(app.locator('#modeling-translation-x')).toHaveValue(String(Number(t1[0].toFixed(6))));
+    await app.keyboard.press('Control+z');
+    expect((await state(app)).modeling.translation).toEqual(t0);
+    // Rotate mode by its button.
+    await v.getByRole('button', { name: 'Rotate' }).click();
+    await expect(v.getByRole('button', { name: 'Rotate' })).toHaveAttribute('aria-pressed', 'true');
+  });
 });
 
 test('drag the camera’s eye in the world view: V follows', async ({ app }) => {

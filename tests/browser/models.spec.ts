@@ -1,4 +1,5 @@
 /** Every built-in model, chosen from the menu, shows in all six views (not a blank canvas), and the probe follows it. */
+import type { Page } from '@playwright/test';
 import { test, expect, settle, view, shot, pixelStats, findColor, SPACES } from './fixtures';
 
 const MODELS = [
@@ -6,36 +7,40 @@ const MODELS = [
   ['plane', 9],
   ['points', 125],
   ['teapot', null],
-  ['mesh-1m', 500_063],
 ] as const;
+
+/** Choose `id` from the menu, and check that it is in the link, the probe counts its vertices, and all six views draw it. */
+async function showsInAllViews(app: Page, id: string, vertices: number | null): Promise<void> {
+  const before = await Promise.all(SPACES.map(async (s) => (await pixelStats(app, await view(app, s).screenshot())).nonBackground));
+  await app.locator('#model-select').selectOption(id);
+  await expect.poll(() => app.evaluate(() => window.pipeline.getState().model), { timeout: 20_000 }).toBe(id);
+  await settle(app);
+  expect(new URL(app.url()).searchParams.get('model')).toBe(id);
+  const probe = await app.evaluate(() => window.pipeline.probe());
+  if (vertices !== null) expect(await app.locator('.probe-nav').textContent()).toMatch(new RegExp(`of ${vertices}\\b`));
+  expect(probe.object).toHaveLength(4);
+  for (const [k, s] of SPACES.entries()) {
+    const png = await shot(view(app, s), `model-${id}-${s}`);
+    const stats = await pixelStats(app, png);
+    // Something is drawn beyond the view's furniture: a different picture from the F's, and not blank.
+    expect(stats.nonBackground, `${id} in ${s}`).toBeGreaterThan(2000);
+    expect(stats.nonBackground, `${id} in ${s} changed`).not.toBe(before[k]);
+  }
+}
 
 for (const [id, vertices] of MODELS) {
   test(`the ${id} model shows in all six views`, async ({ app }) => {
     test.setTimeout(90_000);
-    const before = await Promise.all(SPACES.map(async (s) => (await pixelStats(app, await view(app, s).screenshot())).nonBackground));
-    await app.locator('#model-select').selectOption(id);
-    await expect.poll(() => app.evaluate(() => window.pipeline.getState().model), { timeout: 20_000 }).toBe(id);
-    await settle(app);
-    expect(new URL(app.url()).searchParams.get('model')).toBe(id);
-    const probe = await app.evaluate(() => window.pipeline.probe());
-    if (vertices !== null) expect(await app.locator('.probe-nav').textContent()).toMatch(new RegExp(`of ${vertices}\\b`));
-    expect(probe.object).toHaveLength(4);
-    for (const [k, s] of SPACES.entries()) {
-      const png = await shot(view(app, s), `model-${id}-${s}`);
-      const stats = await pixelStats(app, png);
-      // Something is drawn beyond the view's furniture: a different picture from the F's, and not blank.
-      expect(stats.nonBackground, `${id} in ${s}`).toBeGreaterThan(2000);
-      expect(stats.nonBackground, `${id} in ${s} changed`).not.toBe(before[k]);
-    }
+    await showsInAllViews(app, id, vertices);
   });
 }
 
-test('on the million-triangle mesh a click probes the vertex under the pointer, through a hierarchy built in a worker', async ({ app }) => {
-  test.setTimeout(120_000);
+// One test for the million-triangle mesh (it takes a while to make and draw): it shows, and picking goes through a hierarchy.
+test('the million-triangle mesh shows in all six views, and a click probes the vertex under the pointer, through a hierarchy built in a worker', async ({ app }) => {
+  test.setTimeout(150_000);
   const workers: string[] = [];
   app.on('request', (r) => r.resourceType() === 'script' && /worker/i.test(r.url()) && workers.push(r.url()));
-  await app.locator('#model-select').selectOption('mesh-1m');
-  await expect.poll(() => app.evaluate(() => window.pipeline.getState().model), { timeout: 20_000 }).toBe('mesh-1m');
+  await showsInAllViews(app, 'mesh-1m', 500_063);
   // The hierarchy is built off the page's thread; the page says when (a performance mark).
   await expect.poll(() => app.evaluate(() => performance.getEntriesByName('pick-index').map((e) => (e as PerformanceMark).detail)), { timeout: 30_000 }).toEqual([{ model: 'mesh-1m', triangles: 1_000_122 }]);
   expect(workers.some((u) => /generateMeshBVH\.worker/.test(u))).toBe(true);
