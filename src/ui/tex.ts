@@ -1,7 +1,7 @@
 /**
  * Formulas typeset by KaTeX, loaded after the first frame (its own chunk, so
  * the first frame does not wait for it). Until it is there — or if it fails
- * to load — each formula shows as readable plain text.
+ * to load, or its fonts do — each formula shows as readable plain text.
  */
 type Katex = typeof import('katex').default;
 
@@ -10,9 +10,21 @@ let katex: Promise<Katex | null> | null = null;
 function load(): Promise<Katex | null> {
   katex ??= new Promise<void>((resolve) => (typeof requestIdleCallback === 'function' ? requestIdleCallback(() => resolve(), { timeout: 800 }) : setTimeout(resolve, 200)))
     .then(() => Promise.all([import('katex'), import('katex/dist/katex.min.css')]))
-    .then(([m]) => m.default)
+    .then(async ([m]) => ((await fontsLoad()) ? m.default : null))
     .catch(() => null);
   return katex;
+}
+
+/**
+ * Whether KaTeX's main font loads. Without it KaTeX's layout (sized for its
+ * own glyphs) would show clipped, overlapping symbols: plain text reads better.
+ */
+function fontsLoad(): Promise<boolean> {
+  if (typeof document === 'undefined' || !document.fonts) return Promise.resolve(true);
+  return document.fonts
+    .load('1em KaTeX_Main', 'x')
+    .then((faces) => faces.length > 0 && faces.every((f) => f.status === 'loaded'))
+    .catch(() => false);
 }
 
 /** Show `tex` in `el`, typeset when KaTeX is loaded; `plain` meanwhile and as the fallback. */

@@ -335,6 +335,20 @@ test('when KaTeX cannot load, the symbolic forms stay as plain text', async ({ p
   await expect(sym).not.toHaveClass(/typeset/);
 });
 
+test('when KaTeX’s fonts cannot load, the symbolic forms stay as plain text', async ({ page }) => {
+  // The script loads, but every KaTeX font (woff2, woff, ttf) fails.
+  await page.route(/\/KaTeX_[^/]*\.(woff2?|ttf)$/, (r) => r.abort());
+  const fontFailed = page.waitForEvent('requestfailed', (r) => /KaTeX_Main/.test(r.url()));
+  await page.goto('/');
+  await page.waitForFunction(() => typeof window.pipeline?.getState === 'function');
+  await fontFailed; // KaTeX itself is there and asked for its font
+  await page.waitForTimeout(1000);
+  const sym = page.locator('.stage[data-stage="projection"] .symbolic');
+  await expect(sym).not.toHaveClass(/typeset/);
+  await expect(sym.locator('.katex')).toHaveCount(0);
+  expect(((await sym.textContent()) ?? '').replace(/\s+/g, ' ')).toBe('M_projection = [ d/a 0 0 0 ; 0 d 0 0 ; 0 0 (n+f)/(n−f) 2nf/(n−f) ; 0 0 −1 0 ]');
+});
+
 test('the guided tour: steps by button and arrow keys, each with its own link, focusing its views and stage', async ({ app }) => {
   await app.getByRole('button', { name: 'Guided tour' }).click();
   const tour = app.locator('section.tour');
