@@ -38,3 +38,15 @@ for (const [what, query] of [
     expect(await violations(app)).toEqual([]);
   });
 }
+
+test('the projector theme: all text, every panel open, has a contrast of at least 7:1 (axe’s enhanced contrast rule)', async ({ app }) => {
+  await app.goto('/?theme=projector');
+  await app.waitForFunction(() => typeof window.pipeline?.getState === 'function');
+  await app.locator('.stage[data-stage="projection"] input.cell').first().waitFor({ state: 'attached' });
+  for (const d of await app.locator('details').all()) await d.evaluate((el) => ((el as HTMLDetailsElement).open = true));
+  await settle(app);
+  // WCAG 1.4.6 (AAA): 7:1, or 4.5:1 for large text (24 px, or 18.66 px bold).
+  const r = await new AxeBuilder({ page: app }).withRules(['color-contrast-enhanced']).analyze();
+  expect(r.violations.flatMap((v) => v.nodes.map((n) => `${n.target.join(' ')}: ${n.any[0]?.message ?? ''}`))).toEqual([]);
+  expect(r.passes.flatMap((v) => v.nodes).length, 'text was checked').toBeGreaterThan(50);
+});

@@ -64,6 +64,9 @@ export async function settle(page: Page): Promise<void> {
 
 export const SPACES = ['object', 'world', 'view', 'clip', 'ndc', 'screen'] as const;
 
+/** The frustum handles' colours (src/render/handles/targets.ts). */
+export const HANDLE_COLORS = { near: '#06b6d4', far: '#1e3a8a', fovy: '#c026d3', eye: '#7c3aed' } as const;
+
 export function view(page: Page, space: string): Locator {
   return page.locator(`.view[data-space="${space}"]`);
 }

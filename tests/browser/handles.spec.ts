@@ -1,8 +1,8 @@
-import { test, expect, settle, view, shot, findColor } from './fixtures';
+import { test, expect, settle, view, shot, findColor, HANDLE_COLORS } from './fixtures';
 import type { Locator, Page } from '@playwright/test';
 
 // The handle colours (src/render/handles/targets.ts).
-const NEAR = '#06b6d4', FAR = '#1e3a8a', FOVY = '#c026d3', EYE = '#7c3aed';
+const { near: NEAR, far: FAR, fovy: FOVY, eye: EYE } = HANDLE_COLORS; // (dragging by touch: touch.spec.ts)
 
 const state = (page: Page) => page.evaluate(() => window.pipeline.getState());
 
@@ -69,34 +69,6 @@ test('dragging the near plane past the far plane is refused with the reason, and
   await settle(app);
   const s = await state(app);
   expect(s.projection.perspective.near).toBeLessThan(s.projection.perspective.far);
-});
-
-test('drag the near plane with touch', async ({ browser }) => {
-  const context = await browser.newContext({ hasTouch: true, viewport: { width: 1920, height: 1080 } });
-  const page = await context.newPage();
-  await page.goto('/');
-  await page.waitForFunction(() => typeof window.pipeline?.getState === 'function');
-  await page.waitForTimeout(800);
-  const v = view(page, 'view');
-  // Touch has no hover: the handles show while the view has focus.
-  await v.focus();
-  await page.waitForTimeout(300);
-  const box = (await v.boundingBox())!;
-  const png = await v.screenshot();
-  const near = await findColor(page, png, NEAR);
-  const far = await findColor(page, png, FAR);
-  expect(near.count).toBeGreaterThan(20);
-  const cdp = await context.newCDPSession(page);
-  const touch = (type: "touchStart" | "touchMove" | "touchEnd", x: number, y: number) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x, y, id: 0 }] });
-  const n0 = (await page.evaluate(() => window.pipeline.getState())).projection.perspective.near;
-  const [x0, y0] = [box.x + near.x, box.y + near.y];
-  await touch('touchStart', x0, y0);
-  for (let k = 1; k <= 6; k++) await touch('touchMove', x0 + ((far.x - near.x) * k) / 20, y0 + ((far.y - near.y) * k) / 20);
-  await touch('touchEnd', 0, 0);
-  await page.waitForTimeout(300);
-  const n1 = (await page.evaluate(() => window.pipeline.getState())).projection.perspective.near;
-  expect(n1).toBeGreaterThan(n0);
-  await context.close();
 });
 
 test.describe('at 1920 × 1080', () => {

@@ -233,7 +233,7 @@ test('1,000 mixed edits: no error, the same state as through the API, nothing re
   const seq = edits(1000, 20261215);
   const first = (await app.evaluate(() => window.pipeline.getState())) as unknown as Record<string, unknown>;
   const apiPage = await browser.newPage({ viewport: { width: 640, height: 480 } }); // its views are not looked at: small is quicker
-  await apiPage.goto('/');
+  await apiPage.goto('/?embed=1&views=screen&panels='); // (the same store; one view, no panels: quicker)
   await apiPage.waitForFunction(() => typeof window.pipeline?.getState === 'function');
   const mb = (b: number) => (b / 1e6).toFixed(2);
   let at100 = { used: 0, objects: 0, code: 0 }, at500 = at100, live100: unknown = null;

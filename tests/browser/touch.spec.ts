@@ -1,54 +1,83 @@
-import { test as base, expect } from '@playwright/test';
-import { appIn, settle, view, shot } from './fixtures';
-
-/** A tablet-like page: touch input (coarse pointer, multi-touch through the DevTools protocol). */
-const test = base.extend({
-  page: async ({ browser }, use) => {
-    const { page, errors, close } = await appIn(browser, { hasTouch: true, viewport: { width: 1280, height: 800 } });
-    await settle(page);
-    await use(page);
-    expect(errors).toEqual([]);
-    await close();
-  },
-});
+/**
+ * A tablet, portrait and landscape, with touch only (coarse pointer,
+ * multi-touch through the DevTools protocol): one finger orbits, two fingers
+ * pinch to zoom, a tap probes a vertex, and a finger drags a frustum handle.
+ */
+import { test, expect, type Page } from '@playwright/test';
+import { appIn, settle, view, shot, findColor, HANDLE_COLORS } from './fixtures';
 
 type Pt = { x: number; y: number };
 /** Touch events through one DevTools session (the touch state lives in the session). */
-async function touchscreen(page: import('@playwright/test').Page) {
+async function touchscreen(page: Page) {
   const cdp = await page.context().newCDPSession(page);
   return (type: 'touchStart' | 'touchMove' | 'touchEnd', points: Pt[]) =>
     cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points.map((p, id) => ({ x: p.x, y: p.y, id })) });
 }
 
-test('touch: one finger orbits, two fingers pinch to zoom, a tap probes a vertex', async ({ page }) => {
-  const v = view(page, 'object');
-  const box = (await v.boundingBox())!;
-  const c = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
-  const before = await shot(v, 'touch-before');
-  const touch = async (type: 'touchStart' | 'touchMove' | 'touchEnd', points: Pt[]) => (await ts)(type, points);
-  const ts = touchscreen(page);
+const TABLETS = [
+  ['portrait', { width: 768, height: 1024 }],
+  ['landscape', { width: 1024, height: 768 }],
+] as const;
 
-  await touch('touchStart', [c]);
-  for (let k = 1; k <= 8; k++) await touch('touchMove', [{ x: c.x + 12 * k, y: c.y + 3 * k }]);
-  await touch('touchEnd', []);
-  await settle(page);
-  const orbited = await shot(v, 'touch-orbited');
-  expect(orbited.equals(before), 'one-finger drag orbits').toBe(false);
+for (const [name, viewport] of TABLETS) {
+  test(`a tablet, ${name} ${viewport.width}×${viewport.height}: one finger orbits, two fingers pinch, a tap probes, a finger drags the near plane`, async ({ browser }) => {
+    const { page, errors, close } = await appIn(browser, { hasTouch: true, viewport });
+    await settle(page);
+    const touch = await touchscreen(page);
+    const v = view(page, 'object');
+    await v.scrollIntoViewIfNeeded();
+    const box = (await v.boundingBox())!;
+    const c = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+    const before = await shot(v, `touch-${name}-before`);
 
-  await touch('touchStart', [{ x: c.x - 20, y: c.y }, { x: c.x + 20, y: c.y }]);
-  for (let k = 1; k <= 8; k++) await touch('touchMove', [{ x: c.x - 20 - 8 * k, y: c.y }, { x: c.x + 20 + 8 * k, y: c.y }]);
-  await touch('touchEnd', []);
-  await settle(page);
-  const pinched = await shot(v, 'touch-pinched');
-  expect(pinched.equals(orbited), 'pinch zooms').toBe(false);
+    await touch('touchStart', [c]);
+    for (let k = 1; k <= 8; k++) await touch('touchMove', [{ x: c.x + 12 * k, y: c.y + 3 * k }]);
+    await touch('touchEnd', []);
+    await settle(page);
+    const orbited = await shot(v, `touch-${name}-orbited`);
+    expect(orbited.equals(before), 'one-finger drag orbits').toBe(false);
 
-  // Tap: find where vertex 3 of the cube is drawn (its probe marker), probe another, then tap there.
-  await page.evaluate(() => window.pipeline.setState({ model: 'cube', probe: 3 }));
-  await settle(page);
-  const m = (await view(page, 'ndc').locator('.probe-marker').boundingBox())!;
-  await page.evaluate(() => window.pipeline.setState({ probe: 6 }));
-  await settle(page);
-  await page.touchscreen.tap(m.x + m.width / 2 + 4, m.y + m.height / 2 - 3);
-  await settle(page);
-  expect((await page.evaluate(() => window.pipeline.probe())).vertex).toBe(3);
-});
+    await touch('touchStart', [{ x: c.x - 20, y: c.y }, { x: c.x + 20, y: c.y }]);
+    for (let k = 1; k <= 8; k++) await touch('touchMove', [{ x: c.x - 20 - 8 * k, y: c.y }, { x: c.x + 20 + 8 * k, y: c.y }]);
+    await touch('touchEnd', []);
+    await settle(page);
+    const pinched = await shot(v, `touch-${name}-pinched`);
+    expect(pinched.equals(orbited), 'pinch zooms').toBe(false);
+
+    // Tap: find where vertex 3 of the cube is drawn (its probe marker), probe another, then tap there.
+    await page.evaluate(() => window.pipeline.setState({ model: 'cube', probe: 3 }));
+    await view(page, 'ndc').scrollIntoViewIfNeeded();
+    await settle(page);
+    const m = (await view(page, 'ndc').locator('.probe-marker').boundingBox())!;
+    await page.evaluate(() => window.pipeline.setState({ probe: 6 }));
+    await settle(page);
+    await page.touchscreen.tap(m.x + m.width / 2 + 4, m.y + m.height / 2 - 3);
+    await settle(page);
+    expect((await page.evaluate(() => window.pipeline.probe())).vertex).toBe(3);
+
+    // A handle: touch has no hover, so the handles show once a tap gives the view focus (a tap off the model, which probes nothing).
+    const eyeView = view(page, 'view');
+    await eyeView.scrollIntoViewIfNeeded();
+    const vb = (await eyeView.boundingBox())!;
+    await page.touchscreen.tap(vb.x + 10, vb.y + vb.height - 10);
+    await expect(eyeView).toBeFocused();
+    expect((await page.evaluate(() => window.pipeline.probe())).vertex, 'the tap off the model probes nothing').toBe(3);
+    await settle(page);
+    const png = await shot(eyeView, `touch-${name}-handles`);
+    const near = await findColor(page, png, HANDLE_COLORS.near);
+    const far = await findColor(page, png, HANDLE_COLORS.far);
+    expect(near.count, 'the near-plane handle shows').toBeGreaterThan(20);
+    const n0 = (await page.evaluate(() => window.pipeline.getState())).projection.perspective.near;
+    const [x0, y0] = [vb.x + near.x, vb.y + near.y];
+    await touch('touchStart', [{ x: x0, y: y0 }]);
+    for (let k = 1; k <= 6; k++) await touch('touchMove', [{ x: x0 + ((far.x - near.x) * k) / 20, y: y0 + ((far.y - near.y) * k) / 20 }]);
+    await touch('touchEnd', []);
+    await settle(page);
+    const s = await page.evaluate(() => window.pipeline.getState());
+    expect(s.projection.perspective.near, 'the finger pulled the near plane toward the far one').toBeGreaterThan(n0);
+    expect(s.projection.perspective.near).toBeLessThan(s.projection.perspective.far);
+    await expect(page.locator('#projection-perspective-near')).toHaveValue(String(Number(s.projection.perspective.near.toFixed(6))));
+    expect(errors).toEqual([]);
+    await close();
+  });
+}
