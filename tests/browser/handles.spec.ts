@@ -1,7 +1,6 @@
 import { test, expect, settle, view, shot, findColor, HANDLE_COLORS } from './fixtures';
 import type { Locator, Page } from '@playwright/test';
 
-// The handle colours (src/render/handles/targets.ts).
 const { near: NEAR, far: FAR, fovy: FOVY, eye: EYE } = HANDLE_COLORS; // (dragging by touch: touch.spec.ts)
 
 const state = (page: Page) => page.evaluate(() => window.pipeline.getState());
