@@ -4,7 +4,7 @@
  */
 import AxeBuilder from '@axe-core/playwright';
 import type { Page } from '@playwright/test';
-import { test, expect, settle } from './fixtures';
+import { test, expect, settle, ready } from './fixtures';
 
 async function violations(page: Page) {
   const r = await new AxeBuilder({ page }).analyze();
@@ -32,8 +32,7 @@ for (const [what, query] of [
 ] as const) {
   test(`axe: no violations in ${what}`, async ({ app }) => {
     await app.goto(`/${query}`);
-    await app.waitForFunction(() => typeof window.pipeline?.getState === 'function');
-    await app.locator('.stage[data-stage="projection"] input.cell').first().waitFor({ state: 'attached' });
+    await ready(app);
     await settle(app);
     expect(await violations(app)).toEqual([]);
   });
@@ -41,8 +40,7 @@ for (const [what, query] of [
 
 test('the projector theme: all text, every panel open, has a contrast of at least 7:1 (axe’s enhanced contrast rule)', async ({ app }) => {
   await app.goto('/?theme=projector');
-  await app.waitForFunction(() => typeof window.pipeline?.getState === 'function');
-  await app.locator('.stage[data-stage="projection"] input.cell').first().waitFor({ state: 'attached' });
+  await ready(app);
   for (const d of await app.locator('details').all()) await d.evaluate((el) => ((el as HTMLDetailsElement).open = true));
   await settle(app);
   // WCAG 1.4.6 (AAA): 7:1, or 4.5:1 for large text (24 px, or 18.66 px bold).

@@ -11,9 +11,7 @@ export const test = base.extend<{ app: Page }>({
     page.on('pageerror', (e) => errors.push(`uncaught: ${e.message}`));
     await page.addInitScript(countDraws);
     await page.goto('/');
-    await page.waitForFunction(() => typeof window.pipeline?.getState === 'function');
-    // The teaching panels load right after the first frame (src/ui/panels.ts).
-    await page.locator('.stage[data-stage="projection"] input.cell').first().waitFor({ state: 'attached' });
+    await ready(page);
     await settle(page);
     await use(page);
     expect(errors, 'console errors during the test').toEqual([]);
@@ -46,6 +44,12 @@ export function countDraws(): void {
       };
     }
   }
+}
+
+/** Wait until the page's API is there and the teaching panels, which load right after the first frame (src/ui/panels.ts), are in. */
+export async function ready(page: Page): Promise<void> {
+  await page.waitForFunction(() => typeof window.pipeline?.getState === 'function');
+  await page.locator('.stage[data-stage="projection"] input.cell').first().waitFor({ state: 'attached' });
 }
 
 /** Wait until two animation frames have passed with no new draw call. */

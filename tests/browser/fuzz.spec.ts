@@ -7,7 +7,7 @@
  */
 import fc from 'fast-check';
 import type { Page } from '@playwright/test';
-import { test, expect, settle } from './fixtures';
+import { test, expect, settle, ready } from './fixtures';
 
 const hostileKey = fc.oneof(fc.constantFrom('__proto__', 'constructor', 'prototype', 'toString', 'valueOf', 'M[0]', 'near.', '', 'allow', 'embed', 'views', 'theme'), fc.string());
 const hostileValue = fc.oneof(fc.constantFrom('NaN', 'Infinity', '-Infinity', '1e999', '', ',,,', '<img src=x onerror=alert(1)>', '{"__proto__":{"x":1}}', '0x10', '\u0000', '-0'), fc.string(), fc.string({ unit: 'grapheme' }));
@@ -40,8 +40,7 @@ test('10,000 random and hostile inputs through the link, setState, postMessage a
   const origin = new URL(app.url()).origin;
   // Messages from the page itself are answered when its own origin is allowed.
   await app.goto(`/?allow=${encodeURIComponent(origin)}`);
-  await app.waitForFunction(() => typeof window.pipeline?.getState === 'function');
-  await app.locator('.stage[data-stage="projection"] input.cell').first().waitFor({ state: 'attached' });
+  await ready(app);
   await settle(app);
   let count = 0;
 

@@ -6,7 +6,7 @@
  * under 14 px.
  */
 import { test as base, expect } from '@playwright/test';
-import { appIn, settle, pixelStats, view, SPACES } from './fixtures';
+import { appIn, settle, ready, pixelStats, view, SPACES } from './fixtures';
 
 const SIZES = [
   { name: 'projector-1024x768', width: 1024, height: 768, touch: false },
@@ -73,7 +73,7 @@ const test = base;
 for (const size of SIZES) {
   test(`layout at ${size.name}: nothing overlaps or is cut off, and the views are drawn`, async ({ browser }) => {
     const { page, errors, close } = await appIn(browser, { viewport: { width: size.width, height: size.height }, hasTouch: size.touch });
-    await page.locator('.stage[data-stage="projection"] input.cell').first().waitFor({ state: 'attached' });
+    await ready(page);
     await settle(page);
     await page.screenshot({ path: `tests/browser/screenshots/layout-${size.name}.png` });
     await page.screenshot({ path: `tests/browser/screenshots/layout-${size.name}-full.png`, fullPage: true });

@@ -14,7 +14,7 @@
  * anything. The whole used heap, code included, is printed too.
  */
 import type { Page } from '@playwright/test';
-import { test, expect, settle, view, SPACES } from './fixtures';
+import { test, expect, settle, ready, view, SPACES } from './fixtures';
 
 const FIELDS = ['modeling-translation', 'modeling-rotationDeg', 'modeling-scale', 'viewing-eye', 'viewing-target'] as const;
 const MODELS = ['letter-f', 'cube', 'sphere', 'plane', 'points'] as const;
@@ -228,8 +228,7 @@ test('1,000 mixed edits: no error, the same state as through the API, nothing re
   // Count what is made and deleted from the start.
   await app.addInitScript(countLive);
   await app.reload();
-  await app.waitForFunction(() => typeof window.pipeline?.getState === 'function');
-  await app.locator('.stage[data-stage="projection"] input.cell').first().waitFor({ state: 'attached' });
+  await ready(app);
   const seq = edits(1000, 20261215);
   const first = (await app.evaluate(() => window.pipeline.getState())) as unknown as Record<string, unknown>;
   const apiPage = await browser.newPage({ viewport: { width: 640, height: 480 } }); // its views are not looked at: small is quicker
