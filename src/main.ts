@@ -9,6 +9,7 @@ import { createToolbar } from './ui/toolbar';
 import { documentFromUrl, linkUrl, notice } from './ui/link';
 import { createPresenterKeys } from './ui/presenter';
 import { loadStoredQuery, storeQuery } from './state/storage';
+import { afterDeferredRuns } from './state/deferred';
 import { encodeQuery } from './state/url';
 import { h } from './ui/dom';
 import { trailing } from './ui/later';
@@ -85,6 +86,8 @@ effect(() => {
   modelSelect.value = store.doc.value.model;
 });
 
+// Lay the page out in the panels' task (reading a box does), not in the next frame's: see afterDeferredRuns.
+afterDeferredRuns(() => void document.documentElement.getBoundingClientRect());
 // The teaching panels come in a chunk of their own, right after the first frame (src/ui/panels.ts); these are their places.
 const side = h('aside', { class: 'side' });
 const strip = h('section', { class: 'strip-panel', 'aria-label': 'The pipeline, stage by stage' });

@@ -66,9 +66,18 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
   renderer.setPixelRatio(pixelRatio());
   renderer.autoClear = false;
 
-  let pending = 0;
+  /**
+   * Drawing is asked for by an animation frame, at most one draw per frame,
+   * and done in a task of its own right after the frame's: the frame's task
+   * then holds only the input and the page's paint, and a million-triangle
+   * draw does not make it a long task. (The picture shows a frame later.)
+   */
+  let pending = false;
+  let disposed = false;
   const requestRender = () => {
-    if (!pending) pending = requestAnimationFrame(() => frame(false));
+    if (pending) return;
+    pending = true;
+    requestAnimationFrame(() => setTimeout(() => pending && frame(false), 0));
   };
 
   const views: SpaceView[] = [
@@ -176,8 +185,8 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
    */
   function frame(flush = true): void {
     if (flush) flushViews(); // (its requestRender is a no-op: this frame is still pending)
-    pending = 0;
-    if (lost) return;
+    pending = false;
+    if (lost || disposed) return;
     if (firstFrame) {
       firstFrame = false;
       queueMicrotask(() => performance.mark('first-frame'));
@@ -224,7 +233,7 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
       stopMorph();
       resize.disconnect();
       cleanups.forEach((c) => c());
-      if (pending) cancelAnimationFrame(pending);
+      disposed = true;
       views.forEach((v) => v.dispose());
       geometry?.dispose();
       renderer.dispose();

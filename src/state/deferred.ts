@@ -25,14 +25,25 @@ export function deferredEffect(fn: () => void, schedule: (run: () => void) => vo
 }
 
 let queue: (() => void)[] = [];
-/** One task after the current one runs every run queued, in order. */
+let afterRuns = (): void => {};
+/** One task after the current one runs every run queued, in order, then `afterRuns`. */
 export function inNextTask(run: () => void): void {
   if (queue.push(run) > 1) return;
   setTimeout(() => {
     const due = queue;
     queue = [];
     for (const r of due) r();
+    afterRuns();
   }, 0);
+}
+
+/**
+ * What to do at the end of each task of deferred runs. The page lays itself
+ * out there (main.ts), so that the panels' changes are laid out in their own
+ * task and not in the next frame's, which then holds only the frame's work.
+ */
+export function afterDeferredRuns(fn: () => void): void {
+  afterRuns = fn;
 }
 
 /** A panel's effect: deferred to the task after the frame's. */

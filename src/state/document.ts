@@ -6,7 +6,7 @@
  */
 import * as v from 'valibot';
 import { MODEL_IDS, MODEL_TITLES, modelById, modelReady, vertexCount } from '../core/models';
-import { computePipeline, type PipelineParams } from '../core/pipeline';
+import { computePipeline, type Pipeline, type PipelineParams } from '../core/pipeline';
 import { GRAPHICS_APIS } from '../core/conventions';
 import type { Problem } from '../core/validate';
 
@@ -106,22 +106,32 @@ function pathOf(issue: v.BaseIssue<unknown>): string {
 
 /** Every problem with a candidate document: shape first, then meaning. Empty when it is valid. */
 export function validateDocument(doc: unknown): Problem[] {
+  return checkDocument(doc).problems;
+}
+
+/**
+ * `validateDocument`, and the pipeline of the document when it has one
+ * (computed once here, so that the store need not compute it again).
+ */
+export function checkDocument(doc: unknown): { problems: Problem[]; pipeline?: Pipeline } {
   const parsed = v.safeParse(DocumentSchema, doc);
   if (!parsed.success) {
-    return parsed.issues.map((issue) => {
+    const problems = parsed.issues.map((issue) => {
       const path = pathOf(issue);
       return { path, message: `${path} ${issue.message}.` };
     });
+    return { problems };
   }
   const d = parsed.output as DocumentState;
   const problems: Problem[] = [];
   const r = computePipeline(d);
   if (!r.ok) problems.push(...r.problems);
+  const pipeline = r.ok ? r.pipeline : undefined;
   if (!modelReady(d.model)) {
     problems.push({ path: 'model', message: d.model === 'file' ? 'No model file has been read yet: open one first (OBJ, glTF or STL).' : `The ${MODEL_TITLES[d.model]} is still loading; choose it again in a moment.` });
-    return problems;
+    return { problems, pipeline };
   }
   const n = vertexCount(modelById(d.model));
   if (d.probe >= n) problems.push({ path: 'probe', message: `probe must be a vertex number from 0 to ${n - 1} of this model, not ${d.probe}.` });
-  return problems;
+  return { problems, pipeline };
 }

@@ -12,7 +12,7 @@ import { modelById, modelReady, registerModel, vertexCount, vertexOf, type Model
 import { computePipeline, trace, type Pipeline, type Trace } from '../core/pipeline';
 import { CPU_CLIP_LIMIT, clipMesh, type ClippedMesh } from '../core/clipMesh';
 import type { Problem } from '../core/validate';
-import { defaultDocument, normalizeDocument, validateDocument, type DocumentState } from './document';
+import { checkDocument, defaultDocument, normalizeDocument, validateDocument, type DocumentState } from './document';
 import { createHistory } from './history';
 import { mergePatch } from './merge';
 
@@ -71,8 +71,12 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
   // A new model under the same id (another file read, or an undo back to one): `showFile` bumps this.
   const modelRevision = signal(0);
   const model = computed(() => (modelRevision.value, modelById(doc.value.model)));
+  // The pipeline that validation computed for the document being set (one computation per edit, not two).
+  let checked: { doc: DocumentState; pipeline: Pipeline } | null = null;
   const pipeline = computed(() => {
-    const r = computePipeline(doc.value);
+    const d = doc.value;
+    if (checked?.doc === d) return checked.pipeline;
+    const r = computePipeline(d);
     if (!r.ok) throw new Error('unreachable: the document was validated'); // documents are validated before they are set
     return r.pipeline;
   });
@@ -149,8 +153,10 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
       // Switching models without naming a probe: keep the vertex number if the new model has it, else take vertex 0.
       if (next.model !== current.model && !('probe' in patch) && modelReady(next.model) && next.probe >= vertexCount(modelById(next.model))) next = { ...next, probe: 0 };
       next = normalizeDocument(next, patch);
-      const errors = [...merged.problems, ...validateDocument(next)];
+      const check = checkDocument(next);
+      const errors = [...merged.problems, ...check.problems];
       if (errors.length) return { ok: false, errors };
+      if (check.pipeline) checked = { doc: next, pipeline: check.pipeline };
       // A change to the same values is no change (and no undo step).
       if (JSON.stringify(next) !== JSON.stringify(current) || fileBefore !== undefined) apply(next, options.preview === true, fileBefore);
       else if (!options.preview) commit();

@@ -6,7 +6,7 @@
 import { panelEffect } from '../state/deferred';
 import { depthCurve, depthResolution, viewDepthExtent } from '../core/depth';
 import type { Store } from '../state/store';
-import { h, setText } from './dom';
+import { h, patchChildren, setAttr, setText } from './dom';
 import { formatNumber } from './format';
 
 const SVG = 'http://www.w3.org/2000/svg';
@@ -52,14 +52,14 @@ export function createDepthPlot(store: Store): HTMLElement {
     kids.push(svg('path', { d: path((s) => s.zNdc), class: 'curve ndc' }), svg('path', { d: path((s) => s.depth), class: 'curve window' }));
     if (-probeZ >= n && -probeZ <= f) kids.push(svg('line', { x1: X(-probeZ), y1: PAD.t, x2: X(-probeZ), y2: H - PAD.b, class: 'probe' }));
     kids.push(svg('text', { x: W - PAD.r, y: H - PAD.b - 22, class: 'legend ndc end' }, 'z_ndc'), svg('text', { x: W - PAD.r, y: H - PAD.b - 8, class: 'legend window end' }, 'window depth'));
-    plot.replaceChildren(...kids);
-    plot.setAttribute('aria-label', `Depth plot: z_ndc and window depth from the near plane at ${formatNumber(n, 3)} to the far plane at ${formatNumber(f, 3)}.`);
+    patchChildren(plot, kids);
+    setAttr(plot, 'aria-label', `Depth plot: z_ndc and window depth from the near plane at ${formatNumber(n, 3)} to the far plane at ${formatNumber(f, 3)}.`);
 
     const at = [n, (n + f) / 2, f];
-    table.replaceChildren(
+    patchChildren(table, [
       h('tr', {}, h('th', {}, 'Δz resolved at'), ...at.map((d, i) => h('th', {}, `${['n', 'middle', 'f'][i]} (${formatNumber(d, 3)})`))),
       ...[16, 24].map((bits) => h('tr', { 'data-bits': bits }, h('th', {}, `${bits}-bit buffer`), ...at.map((d) => h('td', {}, length(depthResolution(pl, -d, bits)))))),
-    );
+    ]);
     const ortho = pl.clipFromView[11] === 0;
     setText(
       caption,

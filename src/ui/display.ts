@@ -34,6 +34,8 @@ export function applyDisplay(display: Signal<Display>, focus: Signal<Space | nul
     root.classList.toggle('embed', d.embed);
     for (const [panel, els] of Object.entries(panels.value) as [Panel, readonly HTMLElement[]][]) for (const el of els) el.hidden = !d.panels.includes(panel);
     parts.side.hidden = !['probe', 'worked', 'depth'].some((p) => d.panels.includes(p as Panel));
+    // A class, not .layout:has(> .side[hidden]): :has() made the page restyle the layout on every change inside it.
+    parts.side.parentElement?.classList.toggle('no-side', parts.side.hidden);
   });
   const stopViews = effect(() => {
     const d = display.value;

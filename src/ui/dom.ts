@@ -18,3 +18,38 @@ export function h<K extends keyof HTMLElementTagNameMap>(
 export function setText(el: Element, text: string): void {
   if (el.textContent !== text) el.textContent = text;
 }
+
+/** Set an attribute only when it changed (writing the same value still costs style and accessibility work). */
+export function setAttr(el: Element, name: string, value: string): void {
+  if (el.getAttribute(name) !== value) el.setAttribute(name, value);
+}
+
+/** Set a control's value only when it changed (a slider lays itself out again on every write). */
+export function setValue(el: HTMLInputElement, value: string): void {
+  if (el.value !== value) el.value = value;
+}
+
+/**
+ * Make `parent`'s children look like `next`, freshly built: where the trees
+ * have the same shape (the same tags in the same places), only the text and
+ * attributes that differ are written; elsewhere the new nodes replace the
+ * old. A panel rebuilt on every edit then costs the page a few changed
+ * texts, not a new subtree to style, lay out and paint.
+ */
+export function patchChildren(parent: Element, next: readonly Node[]): void {
+  const old = parent.childNodes;
+  if (old.length !== next.length || next.some((n, i) => !sameShape(old[i]!, n))) {
+    parent.replaceChildren(...next);
+    return;
+  }
+  next.forEach((n, i) => {
+    const o = old[i]!;
+    if (o instanceof Element && n instanceof Element) {
+      for (const a of [...o.attributes]) if (!n.hasAttribute(a.name)) o.removeAttribute(a.name);
+      for (const a of n.attributes) setAttr(o, a.name, a.value);
+      patchChildren(o, [...n.childNodes]);
+    } else if (o.nodeValue !== n.nodeValue) o.nodeValue = n.nodeValue;
+  });
+}
+
+const sameShape = (a: Node, b: Node): boolean => a.nodeType === b.nodeType && a.nodeName === b.nodeName;

@@ -15,7 +15,7 @@ import { panelEffect } from '../state/deferred';
 import { toRows, type Mat4, type Rows } from '../core/mat4';
 import type { MatrixOrder } from '../state/display';
 import type { CellFormulas } from '../core/symbolic';
-import { h, setText } from './dom';
+import { h, setAttr, setText, setValue } from './dom';
 import { formatNumber } from './format';
 import { parseNumber } from './parse';
 
@@ -204,11 +204,11 @@ export function createMatrixEditor(o: MatrixEditorOptions): MatrixEditor {
       current.forEach((row, i) =>
         row.forEach((v, j) => {
           const c = cells[i]![j]!;
-          if (!dirty[i]![j]) c.value = formatNumber(v);
-          c.setAttribute('aria-label', label(i, j, v));
+          if (!dirty[i]![j]) setValue(c, formatNumber(v));
+          setAttr(c, 'aria-label', label(i, j, v));
           const f = formulas[i]![j];
           c.classList.toggle('param-cell', f !== null);
-          c.title = f ? `${f} = ${v}` : `fixed by the form: ${v}`;
+          setAttr(c, 'title', f ? `${f} = ${v}` : `fixed by the form: ${v}`);
         }),
       );
     },

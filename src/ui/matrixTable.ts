@@ -7,7 +7,7 @@ import { type ReadonlySignal } from '@preact/signals-core';
 import { panelEffect } from '../state/deferred';
 import { toRows, type Mat4 } from '../core/mat4';
 import type { MatrixOrder } from '../state/display';
-import { h } from './dom';
+import { h, setAttr, setText } from './dom';
 import { formatNumber } from './format';
 import { cellLabel, cellPlace, placeCells } from './matrixEditor';
 
@@ -21,7 +21,8 @@ export function createMatrixTable(name: string, id: string, order: ReadonlySigna
   const body = h('tbody');
   const trs = [0, 1, 2, 3].map(() => h('tr'));
   body.append(...trs);
-  for (let i = 0; i < 4; i++) cells.push([0, 1, 2, 3].map((j) => h('td', { 'data-row': i + 1, 'data-col': j + 1 })));
+  // Each cell: its index (in memory order) and its number, a text node updated in place.
+  for (let i = 0; i < 4; i++) cells.push([0, 1, 2, 3].map((j) => h('td', { 'data-row': i + 1, 'data-col': j + 1 }, h('span', { class: 'cell-index', 'aria-hidden': 'true' }), document.createTextNode(''))));
   let rows = toRows(new Float64Array([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]));
   const element = h('table', { class: 'matrix', 'data-matrix': id, 'aria-label': `${name}, 4 rows of 4 numbers` }, body);
   const fill = () => {
@@ -30,9 +31,10 @@ export function createMatrixTable(name: string, id: string, order: ReadonlySigna
       r.forEach((v, j) => {
         const td = cells[i]![j]!;
         const text = formatNumber(v);
-        td.replaceChildren(h('span', { class: 'cell-index', 'aria-hidden': 'true' }, cellPlace(i, j, o).index), text);
-        td.setAttribute('aria-label', cellLabel(name, i, j, text, o));
-        td.title = String(v);
+        setText(td.firstChild as HTMLElement, cellPlace(i, j, o).index);
+        (td.lastChild as Text).data = text;
+        setAttr(td, 'aria-label', cellLabel(name, i, j, text, o));
+        setAttr(td, 'title', String(v));
       }),
     );
   };

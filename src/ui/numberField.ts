@@ -7,7 +7,8 @@
 import { panelEffect } from '../state/deferred';
 import type { DocumentState } from '../state/document';
 import type { Store } from '../state/store';
-import { h, setText } from './dom';
+import { computed } from '@preact/signals-core';
+import { h, setText, setValue } from './dom';
 import { formatNumber } from './format';
 import { parseNumber } from './parse';
 
@@ -34,8 +35,8 @@ export function createNumberField(store: Store, spec: FieldSpec): HTMLElement {
   let editing = false;
 
   const show = (v: number) => {
-    slider.value = String(Math.min(spec.max, Math.max(spec.min, v)));
-    if (!editing) input.value = formatNumber(v, 6);
+    setValue(slider, String(Math.min(spec.max, Math.max(spec.min, v))));
+    if (!editing) setValue(input, formatNumber(v, 6));
   };
   const fail = (message: string) => {
     setText(msg, `${message} It stays ${formatNumber(spec.get(store.doc.peek()), 6)}.`);
@@ -80,7 +81,9 @@ export function createNumberField(store: Store, spec: FieldSpec): HTMLElement {
     }
   });
 
-  panelEffect(() => show(spec.get(store.doc.value)));
+  // Its own value only: an edit elsewhere does not touch this field.
+  const value = computed(() => spec.get(store.doc.value));
+  panelEffect(() => show(value.value));
   return h(
     'div',
     { class: 'param', 'data-field': spec.id },

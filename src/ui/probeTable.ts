@@ -6,7 +6,7 @@ import { panelEffect } from '../state/deferred';
 import { vertexCount } from '../core/models';
 import { SPACES, SPACE_INFO, type Space } from '../core/spaces';
 import type { Store } from '../state/store';
-import { h, setText } from './dom';
+import { h, setAttr, setText } from './dom';
 import { formatNumber } from './format';
 
 /** The coordinates each row shows: the space's three axes and its fourth coordinate, if any. */
@@ -75,8 +75,8 @@ export function createProbeTable(store: Store): HTMLElement {
         if (v && name !== undefined) {
           const text = formatNumber(v[j] as number, s === 'screen' && j < 2 ? 2 : 4);
           setText(c, text);
-          c.setAttribute('aria-label', `${SPACE_INFO[s].title} ${name} ${text}`);
-          c.title = `${name} = ${v[j]}`;
+          setAttr(c, 'aria-label', `${SPACE_INFO[s].title} ${name} ${text}`);
+          setAttr(c, 'title', `${name} = ${v[j]}`);
         }
       });
     }

@@ -15,7 +15,7 @@ import { modelingFormulas, projectionFormulas, viewingFormulas, viewportFormulas
 import type { DocumentState } from '../state/document';
 import { patchForMatrix, toParametric, type EditableStage } from '../state/editing';
 import type { Store } from '../state/store';
-import { h, setText } from './dom';
+import { h, patchChildren, setText } from './dom';
 import { formatNumber } from './format';
 import { createMatrixEditor } from './matrixEditor';
 import { createNumberField, type FieldSpec } from './numberField';
@@ -99,10 +99,10 @@ function parameterPanel(stage: EditableStage, store: Store): HTMLElement {
         const p = store.pipeline.value;
         const { x, y, z } = p.cameraAxes;
         const t = [p.worldFromView[12]!, p.worldFromView[13]!, p.worldFromView[14]!];
-        derived.replaceChildren(
+        patchChildren(derived, [
           h('tr', {}, h('td', {}, ''), h('th', { class: 'axis-x' }, 'x_cam'), h('th', { class: 'axis-y' }, 'y_cam'), h('th', { class: 'axis-z' }, 'z_cam'), h('th', {}, 't')),
           ...[0, 1, 2].map((i) => h('tr', {}, h('th', {}, `${i + 1}`), ...[x, y, z].map((a) => h('td', {}, formatNumber(a[i]!))), h('td', {}, formatNumber(t[i]!)))),
-        );
+        ]);
       });
       return h(
         'div',

@@ -7,7 +7,7 @@ import { panelEffect } from '../state/deferred';
 import { vertexOf } from '../core/models';
 import { workedSteps, type WorkedStep } from '../core/worked';
 import type { Store } from '../state/store';
-import { h } from './dom';
+import { h, patchChildren } from './dom';
 import { formatNumber } from './format';
 
 /** A number inside a sum: negative values in parentheses, as on paper. */
@@ -42,7 +42,7 @@ export function createWorkedArithmetic(store: Store): HTMLElement {
   const details = h('details', { class: 'worked', open: true }, h('summary', {}, 'Worked arithmetic for the probed vertex'), h('p', { class: 'note' }, 'Each coordinate is a row of the matrix times the point: a sum of four products.'), list);
   panelEffect(() => {
     const s = steps.value;
-    list.replaceChildren(...s.map((step, i) => renderStep(step, i + 1)));
+    patchChildren(list, s.map((step, i) => renderStep(step, i + 1)));
   });
   return details;
 }

@@ -57,6 +57,8 @@ export class ScreenView extends SpaceView {
     }),
   );
   private ticks: CSS2DObject[] = [];
+  private ticksKey = '';
+  private tickSegments: P3[] = [];
   private readonly origin = label('(0, 0)', 'tick origin');
   private readonly xName = label('x (px)', 'axis axis-x');
   private readonly yName = label('y (px)', 'axis axis-y');
@@ -127,9 +129,18 @@ export class ScreenView extends SpaceView {
     this.frameWindow();
   }
   private updateTicks(W: number, H: number): void {
+    // The axes depend on the window's size and which way y points only: most edits leave their labels as they are.
+    const key = `${W} ${H} ${this.yIsDown}`;
+    if (key !== this.ticksKey) this.makeTicks(W, H);
+    this.ticksKey = key;
+    this.lines.segments(this.tickSegments, palette.line);
+  }
+  /** The axes' tick marks and labels, and the axis names, for a window of W × H pixels. */
+  private makeTicks(W: number, H: number): void {
     this.ticks.forEach((t) => this.content.remove(t));
     const step = niceStep(Math.max(W, H));
     const segs: P3[] = [[0, 0, 0], [W * 1.08, 0, 0], [0, 0, 0], [0, H * 1.12, 0]];
+    this.tickSegments = segs;
     this.ticks = [];
     const tick = 0.015 * Math.max(W, H);
     for (let x = step; x <= W + 1e-9; x += step) {
@@ -147,7 +158,6 @@ export class ScreenView extends SpaceView {
       setLabel(l, l.element.textContent ?? '', [-tick, y, 0]);
       this.ticks.push(l);
     }
-    this.lines.segments(segs, palette.line);
     this.content.add(...this.ticks);
     this.origin.center.set(1.05, this.yIsDown ? 1.2 : -0.2);
     setLabel(this.origin, '(0, 0)', [0, 0, 0]);
