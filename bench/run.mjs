@@ -6,7 +6,10 @@
  *   (b) the gzipped JS loaded before the first frame, as a ratio (chunks loaded later listed apart);
  *   (c) the frames drawn during 2 s with no input (target 0);
  *   (d) with the million-triangle mesh: the frame-time ratio against the baseline drawing
- *       the same mesh, and the longest task while a slider is dragged (target ≤ 50 ms).
+ *       the same mesh, and the longest task while a slider is dragged and while the far
+ *       plane's handle is dragged in a view (target ≤ 50 ms each);
+ *   (e) exact CPU clipping of a model of CPU_CLIP_LIMIT triangles cut by the view volume
+ *       (target ≤ 25 ms: half a long task's 50, the rest of the frame beside it).
  * Prints a table and writes bench/results.json. Expects `vite build` to have run (npm run bench does it).
  */
 import { createServer } from 'node:http';
@@ -15,13 +18,49 @@ import { extname, join, normalize } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { execSync } from 'node:child_process';
 import { chromium } from '@playwright/test';
+import { createServer as createViteServer } from 'vite';
 
 const FRAMES = 80;
 const WARMUP = 10;
 const VIEWPORT = { width: 1920, height: 1080 };
-const TARGETS = { frameRatio: 1.25, bundleRatio: 1.6, idleFrames: 0, bigFrameRatio: 1.25, longestTaskMs: 50 };
+const TARGETS = { frameRatio: 1.25, bundleRatio: 1.6, idleFrames: 0, bigFrameRatio: 1.25, longestTaskMs: 50, clipAtLimitMs: 25 };
 
 execSync('npx vite build --config bench/vite.config.mjs', { stdio: 'inherit' });
+
+/**
+ * (e) Exact CPU clipping at its limit: a sphere of CPU_CLIP_LIMIT triangles, placed where the
+ * default scene puts the model, with n and θ_fovy chosen so that the near plane and the sides
+ * cut it; the median of 15 runs of clipMesh (the same module the page runs, loaded by vite).
+ */
+async function clipAtLimit() {
+  const vite = await createViteServer({ server: { middlewareMode: true, hmr: false }, appType: 'custom', logLevel: 'silent' });
+  try {
+    const { clipMesh, CPU_CLIP_LIMIT } = await vite.ssrLoadModule('/src/core/clipMesh.ts');
+    const { uvSphere } = await vite.ssrLoadModule('/src/core/models.ts');
+    const { computePipeline } = await vite.ssrLoadModule('/src/core/pipeline.ts');
+    const { defaultDocument } = await vite.ssrLoadModule('/src/state/document.ts');
+    const segments = 100, rings = CPU_CLIP_LIMIT / (2 * segments) + 1; // 2 · segments · (rings − 1) triangles
+    const model = uvSphere('sphere', 'bench sphere', rings, segments, false);
+    const doc = defaultDocument();
+    doc.projection.perspective = { ...doc.projection.perspective, near: 3.8, fovyDeg: 20 };
+    const r = computePipeline(doc);
+    if (!r.ok) throw new Error('bench: the clipping scene is not valid');
+    const times = [];
+    let cut = 0;
+    for (let i = 0; i < 20; i++) {
+      const t0 = performance.now();
+      const c = clipMesh(model, r.pipeline.clipFromObject, doc.depth.range);
+      if (i >= 5) times.push(performance.now() - t0);
+      cut = c.cut;
+    }
+    if (cut === 0) throw new Error('bench: the view volume does not cut the sphere');
+    times.sort((a, b) => a - b);
+    return { triangles: model.triangles.length / 3, cut, ms: +times[Math.floor(times.length / 2)].toFixed(2) };
+  } finally {
+    await vite.close();
+  }
+}
+const clip = await clipAtLimit();
 
 const roots = { '/app/': 'dist', '/baseline/': 'bench/dist' };
 const types = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.svg': 'image/svg+xml' };
@@ -42,27 +81,30 @@ const browser = await chromium.launch({
   args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'],
 });
 
-/** Counts frames that drew something: each rAF callback that issued a draw call. */
+/**
+ * Counts the draws that drew something: each task that issued a draw call
+ * counts once (the visualizer draws in a task right after the animation
+ * frame that asked for it, the baseline in the frame itself).
+ */
 function countFrames() {
   const w = window;
   w.__draws = 0;
   w.__frames = 0;
+  let inTask = false;
   for (const proto of [WebGL2RenderingContext.prototype, WebGLRenderingContext.prototype]) {
     for (const name of ['drawArrays', 'drawElements']) {
       const orig = proto[name];
       proto[name] = function (...a) {
         w.__draws++;
+        if (!inTask) {
+          inTask = true;
+          w.__frames++;
+          setTimeout(() => (inTask = false), 0);
+        }
         return orig.apply(this, a);
       };
     }
   }
-  const raf = w.requestAnimationFrame.bind(w);
-  w.requestAnimationFrame = (cb) =>
-    raf((t) => {
-      const before = w.__draws;
-      cb(t);
-      if (w.__draws > before) w.__frames++;
-    });
 }
 
 async function measure(path, { frames = FRAMES, warmup = WARMUP } = {}) {
@@ -122,32 +164,80 @@ async function measure(path, { frames = FRAMES, warmup = WARMUP } = {}) {
   return { canvasSize, medianFrameMs: times[Math.floor(times.length / 2)], before, later, jsBeforeFirstFrame: before.reduce((s, f) => s + f.gzip, 0), idleFrames };
 }
 
-/**
- * The longest task (PerformanceObserver 'longtask') while the θ_fovy slider is dragged
- * back and forth by the mouse, with the million-triangle mesh loaded.
- */
-async function longestTaskDuringDrag(path) {
-  const page = await browser.newPage({ viewport: VIEWPORT });
-  await page.goto(base + path);
-  await page.waitForFunction(() => performance.getEntriesByName('first-frame').length > 0 && window.__bench);
-  const slider = page.locator('input.param-slider[aria-label^="theta fovy"]');
-  await slider.waitFor();
-  await slider.scrollIntoViewIfNeeded();
-  await page.waitForTimeout(1500);
-  await page.evaluate(() => {
+/** Start recording the longest task (PerformanceObserver 'longtask'; the browser reports only those of 50 ms or more). */
+const watchLongTasks = (page) =>
+  page.evaluate(() => {
     window.__longest = 0;
     new PerformanceObserver((l) => l.getEntries().forEach((e) => (window.__longest = Math.max(window.__longest, e.duration)))).observe({ type: 'longtask' });
   });
-  const box = await slider.boundingBox();
-  await page.mouse.move(box.x + box.width * 0.3, box.y + box.height / 2);
-  await page.mouse.down();
-  for (let i = 0; i <= 40; i++) await page.mouse.move(box.x + box.width * (0.3 + 0.4 * Math.abs(Math.sin(i / 8))), box.y + box.height / 2, { steps: 2 });
-  await page.mouse.up();
+
+/** The longest task while `drag(page)` runs, with the million-triangle mesh loaded. */
+async function longestTaskDuring(path, prepare, drag) {
+  const page = await browser.newPage({ viewport: VIEWPORT });
+  await page.goto(base + path);
+  await page.waitForFunction(() => performance.getEntriesByName('first-frame').length > 0 && window.__bench);
+  const at = await prepare(page);
+  await page.waitForTimeout(1500);
+  await watchLongTasks(page);
+  await drag(page, at);
   await page.waitForTimeout(1000);
   const longest = await page.evaluate(() => window.__longest);
   await page.close();
   return Math.round(longest);
 }
+
+/** The θ_fovy slider dragged back and forth by the mouse. */
+const sliderDrag = [
+  async (page) => {
+    const slider = page.locator('input.param-slider[aria-label^="theta fovy"]');
+    await slider.waitFor();
+    await slider.scrollIntoViewIfNeeded();
+    return null;
+  },
+  async (page) => {
+    const box = await page.locator('input.param-slider[aria-label^="theta fovy"]').boundingBox();
+    await page.mouse.move(box.x + box.width * 0.3, box.y + box.height / 2);
+    await page.mouse.down();
+    for (let i = 0; i <= 40; i++) await page.mouse.move(box.x + box.width * (0.3 + 0.4 * Math.abs(Math.sin(i / 8))), box.y + box.height / 2, { steps: 2 });
+    await page.mouse.up();
+  },
+];
+
+/** The far plane's handle in the view-space view (found by its colour, #1e3a8a) dragged towards the eye and back. */
+const handleDrag = [
+  async (page) => {
+    const v = page.locator('.view[data-space="view"]');
+    const box = await v.boundingBox();
+    await page.mouse.move(box.x + 8, box.y + box.height - 8); // the handles show while the view is hovered
+    await page.waitForTimeout(4000);
+    const png = await v.screenshot();
+    const at = await page.evaluate(async (b64) => {
+      const bytes = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
+      const bmp = await createImageBitmap(new Blob([bytes], { type: 'image/png' }));
+      const g = new OffscreenCanvas(bmp.width, bmp.height).getContext('2d');
+      g.drawImage(bmp, 0, 0);
+      const d = g.getImageData(0, 0, bmp.width, bmp.height).data;
+      let sx = 0, sy = 0, n = 0;
+      for (let i = 0; i < d.length; i += 4)
+        if (Math.abs(d[i] - 0x1e) + Math.abs(d[i + 1] - 0x3a) + Math.abs(d[i + 2] - 0x8a) <= 40) {
+          sx += (i / 4) % bmp.width;
+          sy += Math.floor(i / 4 / bmp.width);
+          n++;
+        }
+      return n > 20 ? { x: sx / n, y: sy / n } : null;
+    }, png.toString('base64'));
+    if (!at) throw new Error('bench: the far-plane handle is not drawn in the view-space view');
+    return { x: box.x + at.x, y: box.y + at.y };
+  },
+  async (page, at) => {
+    await page.mouse.move(at.x, at.y);
+    await page.mouse.down();
+    for (let i = 0; i <= 20; i++) await page.mouse.move(at.x - 40 * Math.abs(Math.sin(i / 5)), at.y + 10 * Math.abs(Math.sin(i / 5)), { steps: 2 });
+    await page.mouse.up();
+    const far = await page.evaluate(() => window.pipeline.getState().projection.perspective.far);
+    if (!(far < 10)) throw new Error(`bench: the handle drag did not move the far plane (f = ${far})`);
+  },
+];
 
 // Alternate the runs so that both see the same machine state.
 const ours = [], bare = [];
@@ -162,7 +252,9 @@ const bigOurs = await measure('/app/?bench&model=mesh-1m', big);
 const bigBare = await measure(`/baseline/?model=mesh-1m&w=${bigOurs.canvasSize.width}&h=${bigOurs.canvasSize.height}`, big);
 // For comparison only: the baseline culling back faces (half the triangles of a closed mesh rasterized).
 const bigFront = await measure(`/baseline/?model=mesh-1m&side=front&w=${bigOurs.canvasSize.width}&h=${bigOurs.canvasSize.height}`, big);
-const longestTask = await longestTaskDuringDrag('/app/?bench&model=mesh-1m');
+const longestSlider = await longestTaskDuring('/app/?bench&model=mesh-1m', ...sliderDrag);
+const longestHandle = await longestTaskDuring('/app/?bench&model=mesh-1m', ...handleDrag);
+const longestTask = Math.max(longestSlider, longestHandle);
 await browser.close();
 server.close();
 
@@ -187,15 +279,19 @@ const result = {
     frame: { oursMs: +bigOurs.medianFrameMs.toFixed(1), baselineMs: +bigBare.medianFrameMs.toFixed(1), ratio: +(bigOurs.medianFrameMs / bigBare.medianFrameMs).toFixed(3), target: TARGETS.bigFrameRatio },
     baselineFrontOnlyMs: +bigFront.medianFrameMs.toFixed(1),
     longestTaskDuringDragMs: longestTask,
+    longestTaskSliderMs: longestSlider,
+    longestTaskHandleMs: longestHandle,
     longestTaskTarget: TARGETS.longestTaskMs,
   },
+  cpuClipAtLimit: { ...clip, target: TARGETS.clipAtLimitMs },
 };
 result.pass =
   result.frame.ratio <= TARGETS.frameRatio &&
   result.bundle.ratio <= TARGETS.bundleRatio &&
   result.idle.oursFrames <= TARGETS.idleFrames &&
   result.millionTriangles.frame.ratio <= TARGETS.bigFrameRatio &&
-  longestTask <= TARGETS.longestTaskMs;
+  longestTask <= TARGETS.longestTaskMs &&
+  clip.ms <= TARGETS.clipAtLimitMs;
 writeFileSync('bench/results.json', JSON.stringify(result, null, 2) + '\n');
 
 const row = (a, b, c, d, e) => console.log(`${a.padEnd(28)}${String(b).padStart(12)}${String(c).padStart(12)}${String(d).padStart(10)}${String(e).padStart(10)}`);
@@ -207,7 +303,10 @@ row('frames in 2 s idle', result.idle.oursFrames, result.idle.baselineFrames, ''
 row('1M triangles: frame (ms)', result.millionTriangles.frame.oursMs, result.millionTriangles.frame.baselineMs, result.millionTriangles.frame.ratio, `≤ ${TARGETS.bigFrameRatio}`);
 row('1M: baseline front faces only', '', result.millionTriangles.baselineFrontOnlyMs, +(bigOurs.medianFrameMs / bigFront.medianFrameMs).toFixed(3), '(info)');
 // (The browser reports only tasks of 50 ms or more: 0 means there was none.)
-row('1M: longest task in a drag', longestTask ? `${longestTask} ms` : 'none ≥ 50', '', '', `≤ ${TARGETS.longestTaskMs} ms`);
+const task = (ms) => (ms ? `${ms} ms` : 'none ≥ 50');
+row('1M: longest task, slider', task(longestSlider), '', '', `≤ ${TARGETS.longestTaskMs} ms`);
+row('1M: longest task, handle', task(longestHandle), '', '', `≤ ${TARGETS.longestTaskMs} ms`);
+row(`CPU clip, ${clip.triangles} tri (ms)`, clip.ms, '', '', `≤ ${TARGETS.clipAtLimitMs} ms`);
 if (result.bundle.oursLoadedLater.length) console.log('loaded after the first frame:', result.bundle.oursLoadedLater.map((f) => `${f.file} (${f.gzip} B gz)`).join(', '));
 console.log(result.pass ? '\nall targets met' : '\nTARGET MISSED');
 console.log('written: bench/results.json');
