@@ -92,7 +92,21 @@ afterDeferredRuns(() => void document.documentElement.getBoundingClientRect());
 const side = h('aside', { class: 'side' });
 const strip = h('section', { class: 'strip-panel', 'aria-label': 'The pipeline, stage by stage' });
 const tourSlot = h('div', { class: 'tour-slot' });
-const panels = new Promise<void>((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0))).then(() => import('./ui/panels')).then(({ createPanels }) => {
+// They start once the views have drawn their first frame (performance mark 'first-frame'), or after a second at the latest (the views may not draw: no WebGL, a hidden frame).
+let viewsFailed = (): void => {};
+const afterFirstFrame = new Promise<void>((resolve) => {
+  const drawn = () => performance.getEntriesByName('first-frame').length > 0;
+  const go = () => {
+    marks.disconnect();
+    clearTimeout(timer);
+    setTimeout(resolve, 0);
+  };
+  const marks = new PerformanceObserver(() => drawn() && go());
+  marks.observe({ type: 'mark' });
+  const timer = setTimeout(go, 1000);
+  viewsFailed = go;
+});
+const panels = afterFirstFrame.then(() => import('./ui/panels')).then(({ createPanels }) => {
   const p = createPanels(store, display, app);
   side.append(p.probe, p.worked, p.depth);
   strip.append(...p.strip);
@@ -156,6 +170,7 @@ try {
   // `?bench` exposes a synchronous frame for `npm run bench` (bench/run.mjs); nothing else uses it.
   if (new URLSearchParams(location.search).has('bench')) (window as unknown as { __bench: unknown }).__bench = { frame: vis.frameNow, gl: vis.gl };
 } catch (e) {
+  viewsFailed();
   layout.element.append(h('p', { class: 'fatal', role: 'alert' }, `The 3D views could not start (${e instanceof Error ? e.message : String(e)}). The matrices and the probe table still work.`));
 }
 

@@ -233,6 +233,22 @@ test('the worked arithmetic writes every product as sums, and its results are th
   await shot(worked, 'worked-arithmetic');
 });
 
+test('an edit rewrites the worked arithmetic in place (the same elements, new numbers), and a change of shape rebuilds it', async ({ app }) => {
+  const worked = app.locator('details.worked');
+  const zNdc = worked.locator('.sum[data-out="z_ndc"] b');
+  const before = await zNdc.elementHandle();
+  const shown0 = parseShown((await zNdc.textContent())!);
+  await app.evaluate(() => window.pipeline.setState({ projection: { perspective: { far: 4 } } }));
+  await expect.poll(async () => parseShown((await zNdc.textContent())!)).not.toBeCloseTo(shown0, 3);
+  expect(await app.evaluate(([a, b]) => a === b, [before, await zNdc.elementHandle()]), 'the same element, its text changed').toBe(true);
+  await expect.poll(async () => Math.abs(parseShown((await zNdc.textContent())!) - (await probeTable(app)).ndc![2]!)).toBeLessThan(6e-3);
+  // Behind the eye, the division step has another shape; back in front, it has its sums again.
+  await app.evaluate(() => window.pipeline.setState({ modeling: { translation: [5, 4, 9] } }));
+  await expect(worked.locator('[data-step="division"]')).toContainText('behind the eye');
+  await app.evaluate(() => window.pipeline.setState({ modeling: { translation: [1.9, 0.7, 0.6] } }));
+  await expect.poll(async () => Math.abs(parseShown((await zNdc.textContent())!) - (await probeTable(app)).ndc![2]!)).toBeLessThan(6e-3);
+});
+
 test('the division morph: s = 0 shows clip coordinates, s = 1 shows NDC; play runs to the end and stops', async ({ app }) => {
   const clip = view(app, 'clip');
   const slider = clip.locator('#division-morph');
