@@ -24,23 +24,48 @@ export function deferredEffect(fn: () => void, schedule: (run: () => void) => vo
   });
 }
 
-let queue: (() => void)[] = [];
+/** How long (ms) one task of deferred runs may go on before it leaves the rest to the next task. */
+export const SLICE_MS = 4;
+const queue: (() => void)[] = [];
+let scheduled = false;
 let afterRuns = (): void => {};
-/** One task after the current one runs every run queued, in order, then `afterRuns`. */
+/**
+ * Run the queued runs in order, then `afterRuns`, in the task after the
+ * current one; when they take longer than SLICE_MS, the rest (or afterRuns)
+ * goes on in the next task. (A million-triangle draw keeps the machine's
+ * cores busy, and what would be one long task stalls the page.)
+ */
+function runQueued(): void {
+  const start = performance.now();
+  while (queue.length > 0) {
+    const run = queue.shift()!;
+    try {
+      run();
+    } catch (e) {
+      queueMicrotask(() => {
+        throw e; // reported as before, and the runs after it still run
+      });
+    }
+    if (performance.now() - start > SLICE_MS) {
+      setTimeout(runQueued, 0);
+      return;
+    }
+  }
+  scheduled = false;
+  afterRuns();
+}
+/** Queue a run for the task after the current one (see runQueued). */
 export function inNextTask(run: () => void): void {
-  if (queue.push(run) > 1) return;
-  setTimeout(() => {
-    const due = queue;
-    queue = [];
-    for (const r of due) r();
-    afterRuns();
-  }, 0);
+  queue.push(run);
+  if (scheduled) return;
+  scheduled = true;
+  setTimeout(runQueued, 0);
 }
 
 /**
- * What to do at the end of each task of deferred runs. The page lays itself
- * out there (main.ts), so that the panels' changes are laid out in their own
- * task and not in the next frame's, which then holds only the frame's work.
+ * What to do when the deferred runs are done. The page lays itself out there
+ * (main.ts), so that the panels' changes are laid out in their own task and
+ * not in the next frame's, which then holds only the frame's work.
  */
 export function afterDeferredRuns(fn: () => void): void {
   afterRuns = fn;
@@ -48,3 +73,25 @@ export function afterDeferredRuns(fn: () => void): void {
 
 /** A panel's effect: deferred to the task after the frame's. */
 export const panelEffect = (fn: () => void): (() => void) => deferredEffect(fn, inNextTask);
+
+/**
+ * A gesture's steps (a slider's input, a handle's pointermove) arrive in the
+ * frame's task, once per frame. `latestInTask(fn)` runs fn in a task of its
+ * own right after, once, with the latest arguments, so the frame's task holds
+ * only the event and the page's paint. `flush()` runs a step still waiting at
+ * once: call it before the gesture ends (commit, release), so the end sees the
+ * last step.
+ */
+export function latestInTask<A extends unknown[]>(fn: (...args: A) => void): { (...args: A): void; flush(): void } {
+  let args: A | null = null;
+  const flush = () => {
+    const a = args;
+    args = null;
+    if (a) fn(...a);
+  };
+  const step = (...a: A) => {
+    if (args === null) setTimeout(flush, 0);
+    args = a;
+  };
+  return Object.assign(step, { flush });
+}

@@ -4,7 +4,7 @@
  * field commits it as one undo step; Escape goes back. A value that is not
  * valid shows why beside the field, and the last valid value stays.
  */
-import { panelEffect } from '../state/deferred';
+import { latestInTask, panelEffect } from '../state/deferred';
 import type { DocumentState } from '../state/document';
 import type { Store } from '../state/store';
 import { computed } from '@preact/signals-core';
@@ -54,8 +54,13 @@ export function createNumberField(store: Store, spec: FieldSpec): HTMLElement {
     return r.ok;
   };
 
-  slider.addEventListener('input', () => tryValue(Number(slider.value)));
-  slider.addEventListener('change', () => store.commit());
+  // A dragged slider sends an input per frame: the value is tried in a task after the frame's.
+  const slide = latestInTask(() => tryValue(Number(slider.value)));
+  slider.addEventListener('input', () => slide());
+  slider.addEventListener('change', () => {
+    slide.flush();
+    store.commit();
+  });
   input.addEventListener('input', () => {
     editing = true;
     const p = parseNumber(input.value);

@@ -143,6 +143,17 @@ test('undo and redo by keys and buttons; a slider drag is one step; reset', asyn
   expect((await state(app)).projection.perspective.fovyDeg).toBe(40);
   expect((await state(app)).projection.perspective.near).toBe(2);
 
+  // A slider's input is tried in a task after the event's; its change (the release, a key) applies a waiting input before it commits.
+  const committed = await slider.evaluate((el: HTMLInputElement) => {
+    el.value = '50';
+    el.dispatchEvent(new Event('input', { bubbles: true }));
+    el.dispatchEvent(new Event('change', { bubbles: true }));
+    return window.pipeline.getState().projection.perspective.fovyDeg;
+  });
+  expect(committed).toBe(50);
+  await app.getByRole('button', { name: /Undo/ }).click();
+  expect((await state(app)).projection.perspective.fovyDeg).toBe(40);
+
   await app.getByRole('button', { name: 'Reset scene' }).click();
   expect(await state(app)).toEqual(s0);
 });

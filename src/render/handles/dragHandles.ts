@@ -7,6 +7,7 @@
 import { Group, Mesh, MeshBasicMaterial, Raycaster, SphereGeometry, Vector2, Vector3, type Camera, type Object3D } from 'three';
 import type { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
+import { latestInTask } from '../../state/deferred';
 import { label, type P3 } from '../primitives';
 
 const GEOMETRY = new SphereGeometry(1, 16, 12);
@@ -34,6 +35,8 @@ export class DragHandles extends Group {
   private active: { target: DragTarget; id: number } | null = null;
   private hovering = false;
   private readonly raycaster = new Raycaster();
+  /** The drag's latest pointer position, applied in a task after the frame's (the event only records it). */
+  private readonly step = latestInTask((e: PointerEvent) => this.apply(e));
 
   constructor(
     private readonly element: HTMLElement,
@@ -127,6 +130,11 @@ export class DragHandles extends Group {
   private move(e: PointerEvent): void {
     if (!this.active || this.active.id !== e.pointerId) return;
     e.stopImmediatePropagation();
+    this.step(e);
+  }
+
+  private apply(e: PointerEvent): void {
+    if (!this.active) return;
     const { origin, dir, forward } = this.ray(e);
     const r = this.active.target.drag(origin, dir, forward);
     this.readout.element.textContent = r.problem ? `${r.label} — ${r.problem}` : r.label;
@@ -139,6 +147,7 @@ export class DragHandles extends Group {
   private release(e: PointerEvent): void {
     if (!this.active || this.active.id !== e.pointerId) return;
     e.stopImmediatePropagation();
+    this.step.flush();
     this.active.target.end();
     this.active = null;
     this.readout.visible = false;

@@ -10,6 +10,7 @@ import type { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { PipelineParams } from '../../core/pipeline';
+import { latestInTask } from '../../state/deferred';
 import { label } from '../primitives';
 import type { Editor } from './editor';
 
@@ -44,12 +45,14 @@ export class ModelGizmo {
     this.controls.addEventListener('dragging-changed', (e) => {
       orbit.enabled = !e.value;
       if (!e.value) {
+        follow.flush();
         editor.commit();
         this.readout.visible = false;
         onChange();
       }
     });
-    this.controls.addEventListener('objectChange', () => {
+    // The gizmo moves the proxy in the pointer's event; the document follows in a task after the frame's.
+    const follow = latestInTask(() => {
       const p = this.proxy;
       const rotationDeg = [p.rotation.x / DEG, p.rotation.y / DEG, p.rotation.z / DEG];
       const problems = editor.edit({ modeling: { translation: p.position.toArray(), rotationDeg, scale: p.scale.toArray(), matrix: null } }, true);
@@ -60,6 +63,7 @@ export class ModelGizmo {
       this.readout.position.copy(p.position);
       this.readout.visible = true;
     });
+    this.controls.addEventListener('objectChange', () => follow());
     const setMode = (m: GizmoMode) => {
       this.controls.setMode(m);
       element.dispatchEvent(new CustomEvent('gizmo-mode-changed', { detail: m }));

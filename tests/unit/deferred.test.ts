@@ -1,0 +1,122 @@
+import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
+import { signal } from '@preact/signals-core';
+import { afterDeferredRuns, inNextTask, latestInTask, panelEffect, SLICE_MS } from '../../src/state/deferred';
+
+// A clock the runs move on by hand: each run says how long it took.
+let now = 0;
+beforeEach(() => {
+  vi.useFakeTimers();
+  now = 0;
+  vi.spyOn(performance, 'now').mockImplementation(() => now);
+});
+afterEach(() => {
+  afterDeferredRuns(() => {});
+  vi.restoreAllMocks();
+  vi.useRealTimers();
+});
+
+describe('latestInTask: a gesture step per task, with its latest arguments', () => {
+  it('runs once in the next task, with the last arguments of this one', () => {
+    const seen: number[] = [];
+    const step = latestInTask((v: number) => seen.push(v));
+    step(1);
+    step(2);
+    step(3);
+    expect(seen).toEqual([]); // not in the event's task
+    vi.advanceTimersToNextTimer();
+    expect(seen).toEqual([3]);
+    step(4);
+    vi.runAllTimers();
+    expect(seen).toEqual([3, 4]);
+  });
+
+  it('flush runs a waiting step at once (before a commit), and the task then has nothing left', () => {
+    const seen: number[] = [];
+    const step = latestInTask((v: number) => seen.push(v));
+    step(7);
+    step.flush();
+    expect(seen).toEqual([7]);
+    vi.runAllTimers();
+    expect(seen).toEqual([7]);
+    step.flush(); // nothing waiting: nothing runs
+    expect(seen).toEqual([7]);
+  });
+});
+
+describe('inNextTask: the panels’ runs, in slices of at most SLICE_MS', () => {
+  it('runs every queued run in order in one task, then the layout step once', () => {
+    const seen: string[] = [];
+    afterDeferredRuns(() => seen.push('layout'));
+    inNextTask(() => seen.push('a'));
+    inNextTask(() => seen.push('b'));
+    expect(seen).toEqual([]);
+    expect(vi.getTimerCount()).toBe(1);
+    vi.advanceTimersToNextTimer();
+    expect(seen).toEqual(['a', 'b', 'layout']);
+  });
+
+  it('leaves the rest to the next task when a slice runs over SLICE_MS, and lays out after the last run', () => {
+    const seen: string[] = [];
+    afterDeferredRuns(() => seen.push('layout'));
+    const slow = (name: string) => () => {
+      seen.push(name);
+      now += SLICE_MS / 2 + 0.5; // two of these go over the budget
+    };
+    inNextTask(slow('a'));
+    inNextTask(slow('b'));
+    inNextTask(slow('c'));
+    vi.advanceTimersToNextTimer();
+    expect(seen).toEqual(['a', 'b']); // b ended the slice over the budget
+    vi.advanceTimersToNextTimer();
+    expect(seen).toEqual(['a', 'b', 'c', 'layout']); // c alone stays within it: the layout follows in its task
+  });
+
+  it('lays out in a task of its own when the last run ended its slice over the budget', () => {
+    const seen: string[] = [];
+    afterDeferredRuns(() => seen.push('layout'));
+    inNextTask(() => {
+      seen.push('big');
+      now += SLICE_MS + 1;
+    });
+    vi.advanceTimersToNextTimer();
+    expect(seen).toEqual(['big']);
+    vi.advanceTimersToNextTimer();
+    expect(seen).toEqual(['big', 'layout']);
+  });
+
+  it('a run that throws is reported and the runs after it still run', () => {
+    const seen: string[] = [];
+    const errors: unknown[] = [];
+    const spy = vi.spyOn(globalThis, 'queueMicrotask').mockImplementation((fn) => {
+      try {
+        fn();
+      } catch (e) {
+        errors.push(e);
+      }
+    });
+    inNextTask(() => {
+      throw new Error('broken panel');
+    });
+    inNextTask(() => seen.push('after'));
+    vi.runAllTimers();
+    expect(seen).toEqual(['after']);
+    expect(String(errors[0])).toContain('broken panel');
+    spy.mockRestore();
+    // and the queue still works afterwards
+    inNextTask(() => seen.push('next'));
+    vi.runAllTimers();
+    expect(seen).toEqual(['after', 'next']);
+  });
+
+  it('a panel effect runs at once, then once per task however many changes came', () => {
+    const s = signal(0);
+    const seen: number[] = [];
+    panelEffect(() => seen.push(s.value));
+    expect(seen).toEqual([0]);
+    s.value = 1;
+    s.value = 2;
+    expect(seen).toEqual([0]);
+    vi.runAllTimers();
+    expect(seen).toEqual([0, 2]);
+  });
+});
