@@ -164,14 +164,33 @@ async function measure(path, { frames = FRAMES, warmup = WARMUP } = {}) {
   return { canvasSize, medianFrameMs: times[Math.floor(times.length / 2)], before, later, jsBeforeFirstFrame: before.reduce((s, f) => s + f.gzip, 0), idleFrames };
 }
 
-/** Start recording the longest task (PerformanceObserver 'longtask'; the browser reports only those of 50 ms or more). */
+/**
+ * Start recording long tasks (PerformanceObserver 'longtask'; the browser
+ * reports only those of 50 ms or more) and, to say what ran in them, the
+ * long animation frames that blocked ('long-animation-frame': the scripts'
+ * invokers and times, and how long the rendering took).
+ */
 const watchLongTasks = (page) =>
   page.evaluate(() => {
-    window.__longest = 0;
-    new PerformanceObserver((l) => l.getEntries().forEach((e) => (window.__longest = Math.max(window.__longest, e.duration)))).observe({ type: 'longtask' });
+    const t0 = performance.now();
+    window.__long = [];
+    window.__loaf = [];
+    new PerformanceObserver((l) => l.getEntries().forEach((e) => window.__long.push({ atMs: Math.round(e.startTime - t0), ms: Math.round(e.duration) }))).observe({ type: 'longtask' });
+    new PerformanceObserver((l) =>
+      l.getEntries().forEach((e) => {
+        if (e.blockingDuration > 0)
+          window.__loaf.push({
+            atMs: Math.round(e.startTime - t0),
+            ms: Math.round(e.duration),
+            blockingMs: Math.round(e.blockingDuration),
+            renderMs: e.renderStart ? Math.round(e.startTime + e.duration - e.renderStart) : 0,
+            scripts: e.scripts.map((x) => `${x.invoker} ${Math.round(x.duration)} ms`),
+          });
+      }),
+    ).observe({ type: 'long-animation-frame' });
   });
 
-/** The longest task while `drag(page)` runs, with the million-triangle mesh loaded. */
+/** The long tasks (and what blocked) while `drag(page)` runs, with the million-triangle mesh loaded. */
 async function longestTaskDuring(path, prepare, drag) {
   const page = await browser.newPage({ viewport: VIEWPORT });
   await page.goto(base + path);
@@ -179,11 +198,13 @@ async function longestTaskDuring(path, prepare, drag) {
   const at = await prepare(page);
   await page.waitForTimeout(1500);
   await watchLongTasks(page);
+  const t0 = Date.now();
   await drag(page, at);
+  const dragS = +((Date.now() - t0) / 1000).toFixed(1);
   await page.waitForTimeout(1000);
-  const longest = await page.evaluate(() => window.__longest);
+  const { tasks, frames } = await page.evaluate(() => ({ tasks: window.__long, frames: window.__loaf }));
   await page.close();
-  return Math.round(longest);
+  return { longestMs: Math.max(0, ...tasks.map((t) => t.ms)), dragS, tasks, blockingFrames: frames };
 }
 
 /** The θ_fovy slider dragged back and forth by the mouse. */
@@ -252,8 +273,9 @@ const bigOurs = await measure('/app/?bench&model=mesh-1m', big);
 const bigBare = await measure(`/baseline/?model=mesh-1m&w=${bigOurs.canvasSize.width}&h=${bigOurs.canvasSize.height}`, big);
 // For comparison only: the baseline culling back faces (half the triangles of a closed mesh rasterized).
 const bigFront = await measure(`/baseline/?model=mesh-1m&side=front&w=${bigOurs.canvasSize.width}&h=${bigOurs.canvasSize.height}`, big);
-const longestSlider = await longestTaskDuring('/app/?bench&model=mesh-1m', ...sliderDrag);
-const longestHandle = await longestTaskDuring('/app/?bench&model=mesh-1m', ...handleDrag);
+const slider = await longestTaskDuring('/app/?bench&model=mesh-1m', ...sliderDrag);
+const handle = await longestTaskDuring('/app/?bench&model=mesh-1m', ...handleDrag);
+const longestSlider = slider.longestMs, longestHandle = handle.longestMs;
 const longestTask = Math.max(longestSlider, longestHandle);
 await browser.close();
 server.close();
@@ -282,6 +304,7 @@ const result = {
     longestTaskSliderMs: longestSlider,
     longestTaskHandleMs: longestHandle,
     longestTaskTarget: TARGETS.longestTaskMs,
+    drags: { slider, handle },
   },
   cpuClipAtLimit: { ...clip, target: TARGETS.clipAtLimitMs },
 };
@@ -306,6 +329,8 @@ row('1M: baseline front faces only', '', result.millionTriangles.baselineFrontOn
 const task = (ms) => (ms ? `${ms} ms` : 'none ≥ 50');
 row('1M: longest task, slider', task(longestSlider), '', '', `≤ ${TARGETS.longestTaskMs} ms`);
 row('1M: longest task, handle', task(longestHandle), '', '', `≤ ${TARGETS.longestTaskMs} ms`);
+for (const [name, d] of [['slider', slider], ['handle', handle]])
+  for (const f of d.blockingFrames) console.log(`  ${name} drag, ${f.atMs} ms in: a ${f.ms} ms frame (rendering ${f.renderMs} ms) ran ${f.scripts.join(', ') || 'no script'}`);
 row(`CPU clip, ${clip.triangles} tri (ms)`, clip.ms, '', '', `≤ ${TARGETS.clipAtLimitMs} ms`);
 if (result.bundle.oursLoadedLater.length) console.log('loaded after the first frame:', result.bundle.oursLoadedLater.map((f) => `${f.file} (${f.gzip} B gz)`).join(', '));
 console.log(result.pass ? '\nall targets met' : '\nTARGET MISSED');
