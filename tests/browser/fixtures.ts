@@ -10,14 +10,32 @@ export const test = base.extend<{ app: Page }>({
     });
     page.on('pageerror', (e) => errors.push(`uncaught: ${e.message}`));
     await page.addInitScript(countDraws);
+    await page.addInitScript(keepErrorContext);
     await page.goto('/');
     await ready(page);
     await settle(page);
     await use(page);
-    expect(errors, 'console errors during the test').toEqual([]);
+    // With the first errors' stacks and the state then, so that a rare one can be traced.
+    const context = errors.length ? await page.evaluate(() => JSON.stringify((window as unknown as { __errorContext?: unknown }).__errorContext ?? null, null, 1)).catch(() => 'no context') : '';
+    expect(errors, `console errors during the test ${context}`).toEqual([]);
   },
 });
 export { expect };
+
+/** In the page: keep the stack and the scene of the first three console errors (a message alone, from three.js say, does not say which object). */
+function keepErrorContext(): void {
+  const w = window as unknown as { __errorContext: unknown[]; pipeline?: { getState(): unknown } };
+  w.__errorContext = [];
+  const original = console.error.bind(console);
+  console.error = (...args: unknown[]) => {
+    try {
+      if (w.__errorContext.length < 3) w.__errorContext.push({ message: String(args[0]).slice(0, 120), stack: new Error().stack, state: w.pipeline?.getState() });
+    } catch {
+      // (the context is a help, never a second error)
+    }
+    original(...args);
+  };
+}
 
 /** The plain `page`, failing the test on a console error or an uncaught exception in it or any of its frames; draws are counted. */
 export const watchedTest = base.extend({
