@@ -42,15 +42,6 @@ export class ModelGizmo {
     element.addEventListener('focusin', show);
     element.addEventListener('focusout', show);
     this.controls.addEventListener('change', onChange);
-    this.controls.addEventListener('dragging-changed', (e) => {
-      orbit.enabled = !e.value;
-      if (!e.value) {
-        follow.flush();
-        editor.commit();
-        this.readout.visible = false;
-        onChange();
-      }
-    });
     // The gizmo moves the proxy in the pointer's event; the document follows in a task after the frame's.
     const follow = latestInTask(() => {
       const p = this.proxy;
@@ -64,6 +55,15 @@ export class ModelGizmo {
       this.readout.visible = true;
     });
     this.controls.addEventListener('objectChange', () => follow());
+    this.controls.addEventListener('dragging-changed', (e) => {
+      orbit.enabled = !e.value;
+      if (!e.value) {
+        follow.flush();
+        editor.commit();
+        this.readout.visible = false;
+        onChange();
+      }
+    });
     const setMode = (m: GizmoMode) => {
       this.controls.setMode(m);
       element.dispatchEvent(new CustomEvent('gizmo-mode-changed', { detail: m }));
