@@ -8,6 +8,9 @@
  * an edge that crosses a plane is cut at t = d₀ / (d₀ − d₁), which is linear in
  * clip space — the division comes after, so no point with w ≤ 0 is ever divided.
  * A seventh plane w ≥ ε guards typed matrices whose volume reaches the eye.
+ * The new vertex is then put exactly on the plane (`onPlane`): where the two
+ * ends are huge (y = ±10²⁰ in a very flat volume, say), the blend's rounding
+ * alone could leave it far outside, and its NDC beyond the GPU's floats.
  */
 import type { Vec4 } from './mat4';
 import type { DepthRange } from './projection';
@@ -54,6 +57,19 @@ export interface ClippedVertex {
 
 const dot = (a: Vec4, v: Vec4) => a[0] * v[0] + a[1] * v[1] + a[2] * v[2] + a[3] * v[3];
 
+/**
+ * v moved onto the plane a · v = offset along the plane's own axis (x for
+ * −w ≤ x, w for w > 0): that coordinate solved from the other three,
+ * v_k = (offset − Σ_{j≠k} a_j v_j) / a_k.
+ */
+function onPlane(a: Vec4, offset: number, v: [number, number, number, number]): [number, number, number, number] {
+  const k = a[0] !== 0 ? 0 : a[1] !== 0 ? 1 : a[2] !== 0 ? 2 : 3;
+  let rest = 0;
+  for (let j = 0; j < 4; j++) if (j !== k) rest += a[j]! * v[j]!;
+  v[k] = (offset - rest) / a[k]!;
+  return v;
+}
+
 /** Signed distances a · v of a point to every plane (all ≥ 0 inside). */
 export function insideAll(v: Vec4, range: DepthRange, eps = 0): boolean {
   return clipPlanes(range).every((p) => dot(p.a, v) - (p.id === 'w>0' ? MIN_W : 0) >= -eps);
@@ -78,7 +94,7 @@ export function clipPolygon(polygon: readonly Vec4[], range: DepthRange): Clippe
         const t = dc / (dc - dn);
         const c = cur.clip, n = next.clip;
         out.push({
-          clip: [c[0] + t * (n[0] - c[0]), c[1] + t * (n[1] - c[1]), c[2] + t * (n[2] - c[2]), c[3] + t * (n[3] - c[3])],
+          clip: onPlane(plane.a, offset, [c[0] + t * (n[0] - c[0]), c[1] + t * (n[1] - c[1]), c[2] + t * (n[2] - c[2]), c[3] + t * (n[3] - c[3])]),
           source: null,
           made: { plane: plane.id, t },
           weights: cur.weights.map((w, j) => w + t * (next.weights[j]! - w)),

@@ -84,6 +84,18 @@ export function isFiniteMatrix(m: ArrayLike<number>): boolean {
   return true;
 }
 
+/**
+ * Largest entry a matrix sent to the GPU may have: its 32-bit floats end at
+ * 3.4 · 10³⁸, and a coordinate of up to 10⁶ times the entry must stay below.
+ */
+export const GPU_MAX_ENTRY = 1e30;
+
+/** Every entry finite and at most GPU_MAX_ENTRY in size: it survives the GPU's 32-bit floats. */
+export function fitsGpu(m: ArrayLike<number>): boolean {
+  for (let i = 0; i < m.length; i++) if (!(Math.abs(m[i]!) <= GPU_MAX_ENTRY)) return false;
+  return true;
+}
+
 // ---- small vector helpers (3D) ----
 export function sub(a: Vec3, b: Vec3): [number, number, number] {
   return [a[0] - b[0], a[1] - b[1], a[2] - b[2]];

@@ -3,7 +3,7 @@
  * composites, determinants and the handedness of each space, and the trace of
  * one point through all six spaces. Pure functions of validated parameters.
  */
-import { determinant, fromRows, invert, isFiniteMatrix, multiply, transform, type Mat4, type Rows, type Vec3 } from './mat4';
+import { determinant, fitsGpu, fromRows, invert, multiply, transform, type Mat4, type Rows, type Vec3 } from './mat4';
 import { worldFromObjectAffine, worldFromObjectTRS, type TrsParams } from './modeling';
 import { ndcFromClip } from './division';
 import { clipFromViewOf, type DepthConvention, type FrustumBounds, type PerspectiveParams, type ProjectionKind, type ProjectionParams } from './projection';
@@ -158,8 +158,8 @@ export function computePipeline(p: PipelineParams): PipelineResult {
   if (!viewFromClip && p.projection.matrix) {
     return { ok: false, problems: [{ path: 'projection.matrix', message: 'M_projection is singular (det = 0): it squashes space flat, so there is no view volume and nothing to divide. Make it invertible.' }] };
   }
-  const all = [worldFromObject, viewFromWorld, clipFromView, screen, clipFromObject];
-  if (!viewFromClip || !worldFromClip || !all.every(isFiniteMatrix)) {
+  // Every matrix the views draw with goes to the GPU's 32-bit floats.
+  if (!viewFromClip || !worldFromClip || ![worldFromObject, viewFromWorld, clipFromView, screen, clipFromObject, viewFromClip, worldFromClip].every(fitsGpu)) {
     return {
       ok: false,
       problems: [{ path: 'projection', message: 'These values give numbers too large or too small to compute with. Move them closer to ordinary sizes.' }],

@@ -17,6 +17,17 @@ export interface Problem {
 
 /** Largest magnitude accepted for a coordinate or distance: keeps every product finite. */
 export const MAX_MAGNITUDE = 1e6;
+/**
+ * Smallest size of a view volume's side (r − l, t − b, f − n) and smallest
+ * aspect ratio: the projection matrix divides by them, and 2 / 10⁻⁶ times
+ * the largest coordinate stays well inside the GPU's 32-bit numbers (±3.4 · 10³⁸).
+ */
+export const MIN_EXTENT = 1e-6;
+/** Smallest θ_fovy in degrees: cot(θ_fovy / 2) ≈ 1.1 · 10⁵ there, for the same reason. */
+export const MIN_FOVY_DEG = 1e-3;
+const MIN_EXTENT_TEXT = '0.000001';
+/** Why a tiny size or angle is refused: the matrix divides by it. */
+const DIVIDES_BY = (what: string) => `The matrix divides by ${what}, and the result would be too large for the GPU’s 32-bit numbers.`;
 /** Largest viewport side in pixels (WebGL's common maximum texture size). */
 export const MAX_PIXELS = 8192;
 
@@ -112,9 +123,12 @@ export function validatePerspective(p: PerspectiveParams, out: Problem[], base =
       path: `${base}.fovyDeg`,
       message: `θ_fovy must lie strictly between 0° and 180° (it is ${show(p.fovyDeg)}°): it is the full vertical opening angle between the frustum’s top and bottom planes.`,
     });
+  } else if (okFovy && p.fovyDeg < MIN_FOVY_DEG) {
+    out.push({ path: `${base}.fovyDeg`, message: `θ_fovy = ${show(p.fovyDeg)}° is too small: keep it at least ${MIN_FOVY_DEG}°. ${DIVIDES_BY('tan(θ_fovy / 2)')}` });
   }
-  if (checkNumber(`${base}.aspect`, 'a', p.aspect, out) && !(p.aspect > 0)) {
-    out.push({ path: `${base}.aspect`, message: `The aspect ratio a = width / height must be greater than 0 (it is ${show(p.aspect)}).` });
+  if (checkNumber(`${base}.aspect`, 'a', p.aspect, out)) {
+    if (!(p.aspect > 0)) out.push({ path: `${base}.aspect`, message: `The aspect ratio a = width / height must be greater than 0 (it is ${show(p.aspect)}).` });
+    else if (p.aspect < MIN_EXTENT) out.push({ path: `${base}.aspect`, message: `The aspect ratio a = ${show(p.aspect)} is too small: keep it at least ${MIN_EXTENT_TEXT}. ${DIVIDES_BY('a')}` });
   }
   validateDepthPlanes(p.near, p.far, true, out, base);
 }
@@ -132,6 +146,14 @@ function validateDepthPlanes(n: number, f: number, perspective: boolean, out: Pr
   }
   if (okN && okF && !(n < f)) {
     out.push({ path: `${base}.far`, message: `n must be less than f (n = ${show(n)}, f = ${show(f)}): the near plane must lie in front of the far plane.` });
+  } else if (okN && okF) checkExtent('n', 'f', n, f, `${base}.far`, out);
+}
+
+/** Two planes of the view volume (l and r, say) at least MIN_EXTENT apart; equal ones are reported by the caller. */
+function checkExtent(lo: string, hi: string, a: number, b: number, path: string, out: Problem[]): void {
+  const size = Math.abs(b - a);
+  if (size > 0 && size < MIN_EXTENT) {
+    out.push({ path, message: `${hi} − ${lo} = ${show(Number((b - a).toPrecision(3)))} is too small: keep ${lo} and ${hi} at least ${MIN_EXTENT_TEXT} apart. ${DIVIDES_BY(`${hi} − ${lo}`)}` });
   }
 }
 
@@ -142,10 +164,10 @@ export function validateBounds(b: FrustumBounds, perspective: boolean, out: Prob
   const okT = checkNumber(`${base}.top`, 't', b.top, out);
   if (okL && okR && b.left === b.right) {
     out.push({ path: `${base}.right`, message: `l and r must differ (both are ${show(b.left)}): the view volume would have no width.` });
-  }
+  } else if (okL && okR) checkExtent('l', 'r', b.left, b.right, `${base}.right`, out);
   if (okB && okT && b.bottom === b.top) {
     out.push({ path: `${base}.top`, message: `b and t must differ (both are ${show(b.top)}): the view volume would have no height.` });
-  }
+  } else if (okB && okT) checkExtent('b', 't', b.bottom, b.top, `${base}.top`, out);
   validateDepthPlanes(b.near, b.far, perspective, out, base);
 }
 

@@ -199,6 +199,13 @@ test('every bad input gets a message beside its field, and the state does not ch
   await expect(app.locator('#projection-orthographic-right-msg')).toContainText('l and r must differ');
   await field(app, 'projection-orthographic-right').press('Enter');
   expect(await state(app)).toEqual(before);
+  // t − b of a billionth: 2 / (t − b) in the matrix would overflow the GPU's 32-bit floats (the fuzz once sent such a volume to the GPU).
+  const b = before.projection.orthographic.bottom;
+  await field(app, 'projection-orthographic-top').fill(String(b + 1e-9));
+  await expect(app.locator('#projection-orthographic-top-msg')).toContainText('t − b = 1e−9 is too small: keep b and t at least 0.000001 apart');
+  await expect(app.locator('#projection-orthographic-top-msg')).toContainText('32-bit');
+  await field(app, 'projection-orthographic-top').press('Enter');
+  expect(await state(app)).toEqual(before);
   // up parallel to the view direction: a target right under the eye at (2.5, 2, 4.5) makes target − eye parallel to up = +y.
   expect((await app.evaluate(() => window.pipeline.setState({ viewing: { target: [2.5, 0, 4.6] } }))).ok).toBe(true);
   await settle(app);

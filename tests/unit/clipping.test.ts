@@ -153,3 +153,27 @@ describe('clipping a whole model: attributes and the quick paths', () => {
     );
   });
 });
+
+describe('clipping where clip coordinates are huge (a very flat view volume, found by the fuzz test)', () => {
+  it('puts each new vertex exactly on the plane that made it (hand calculation)', () => {
+    // w = 1 and y = ±10²⁰: only the sliver |y| ≤ 1 is kept. The edge (0, 10²⁰) → (0, −10²⁰) crosses y = ∓1 at x = 0,
+    // the edge (0, 10²⁰) → (0.5, −10²⁰) at x = 0.25 ± 2.5 · 10⁻²¹. The plain blend c + t (n − c) gives y = 0, not −1,
+    // at t = ½: its rounding is 10²⁰ times the error of t.
+    const out = clipPolygon([[0, 1e20, 0, 1], [0, -1e20, 0, 1], [0.5, -1e20, 0, 1]], 'NO');
+    expect(out.map((v) => v.clip.map((c) => +c.toFixed(12) + 0))).toEqual([[0, 1, 0, 1], [0, -1, 0, 1], [0.25, -1, 0, 1], [0.25, 1, 0, 1]]);
+    expect(out.map((v) => v.made?.plane)).toEqual(['top', 'bottom', 'bottom', 'top']);
+  });
+
+  it('the letter F under the fuzz state’s clip matrix (t − b = 2.5 · 10⁻¹⁴⁸) clips into the NDC cube, with no infinite coordinate', () => {
+    // M_projection · M_world→view of that state, column-major: 2 / (t − b) ≈ 7.9 · 10¹⁴⁷ in the y row. The plain blend gave −∞ for one corner.
+    const fuzz = Float64Array.from([
+      2.6224718283646133, -1.2617853540341754e147, -0.10786501210044687, 0, 3e-7, 7.430513751534589e147, -0.07766280871232176, 0,
+      3e-7, -2.271213637261516e147, -0.19415702178080438, 0, 0, -1.486102750306918e147, -0.054246430781208055, 1,
+    ]);
+    const c = clipMesh(modelById('letter-f'), fuzz, 'NO');
+    expect(c.cut).toBeGreaterThan(0);
+    expect(c.ndc.length).toBeGreaterThan(0);
+    for (const v of c.ndc) expect(Math.abs(v)).toBeLessThanOrEqual(1 + 1e-6);
+    for (const m of c.made) expect(Math.abs(m[1]! / m[3]!)).toBeLessThanOrEqual(1 + 1e-9);
+  });
+});

@@ -197,6 +197,14 @@ describe('validation: every bad parameter is named, and nothing non-finite comes
     ['Infinity', (p) => (p.modeling.translation = [0, Infinity, 0]), 'modeling.translation.1', /finite/],
     ['too large', (p) => (p.modeling.scale = [1e9, 1, 1]), 'modeling.scale.0', /too large/],
     ['a non-affine M', (p) => (p.modeling.matrix = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 1, 0]]), 'modeling.matrix.3', /affine/],
+    // A view volume too thin for the GPU's 32-bit floats: 2 / (t − b) = 7.9 · 10¹⁴⁷ put −∞ into the clipped mesh (found by the fuzz test).
+    ['t − b = 2.5 · 10⁻¹⁴⁸', (p) => { p.projection.kind = 'orthographic'; Object.assign(p.projection.orthographic, { bottom: -1.27e-148, top: 1.27e-148 }); }, 'projection.orthographic.top', /t − b = 2\.54e−148 is too small.*32-bit/],
+    ['r − l = 10⁻⁹', (p) => Object.assign(p.projection.frustum, { left: 0.2, right: 0.2 + 1e-9 }), 'projection.frustum.right', /r − l = .* is too small: keep l and r at least 0\.000001 apart/],
+    ['f − n = 10⁻⁹', (p) => (p.projection.perspective.far = 1 + 1e-9), 'projection.perspective.far', /f − n = .* is too small/],
+    ['θ_fovy = 10⁻³⁰⁰', (p) => (p.projection.perspective.fovyDeg = 1e-300), 'projection.perspective.fovyDeg', /too small: keep it at least 0\.001°/],
+    ['a = 10⁻³⁰⁰', (p) => (p.projection.perspective.aspect = 1e-300), 'projection.perspective.aspect', /too small/],
+    // Entries of at most 10⁶ each, but an inverse of 10³⁵: too large for the 32-bit floats the volume is drawn with.
+    ['a projection whose inverse is 10³⁵', (p) => (p.projection.matrix = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1e-35]]), 'projection', /too large or too small/],
   ];
   for (const [name, spoil, path, message] of bad) {
     it(`rejects ${name} with a message for ${path}`, () => {
@@ -211,7 +219,7 @@ describe('validation: every bad parameter is named, and nothing non-finite comes
     });
   }
 
-  it('never throws and never yields a non-finite matrix, whatever the numbers', () => {
+  it('never throws and never yields a matrix that is not finite in 32-bit floats, whatever the numbers', () => {
     const num = fc.oneof(fc.double(), fc.constantFrom(0, -0, 1e-300, 1e300, NaN, Infinity, -Infinity));
     fc.assert(
       fc.property(fc.array(num, { minLength: 20, maxLength: 20 }), fc.constantFrom('perspective', 'orthographic', 'frustum'), (n, kind) => {
@@ -225,7 +233,11 @@ describe('validation: every bad parameter is named, and nothing non-finite comes
         p.viewport = { x: n[14]!, y: n[15]!, width: n[16]!, height: n[17]!, near: 0, far: 1 };
         const r = computePipeline(p);
         if (r.ok) {
-          for (const m of [r.pipeline.clipFromObject, r.pipeline.screenFromNdc, r.pipeline.worldFromClip, r.pipeline.viewFromClip]) expect(isFiniteMatrix(m)).toBe(true);
+          // Finite on the GPU too: a coordinate of up to 10⁶ times any entry stays a finite 32-bit float.
+          for (const m of [r.pipeline.clipFromObject, r.pipeline.screenFromNdc, r.pipeline.worldFromClip, r.pipeline.viewFromClip]) {
+            expect(isFiniteMatrix(m)).toBe(true);
+            for (const v of m) expect(Number.isFinite(Math.fround(v * 1e6))).toBe(true);
+          }
         } else {
           expect(r.problems.length).toBeGreaterThan(0);
           for (const pr of r.problems) expect(pr.message.length).toBeGreaterThan(10);
