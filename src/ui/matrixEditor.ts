@@ -18,6 +18,7 @@ import type { CellFormulas } from '../core/symbolic';
 import { h, setAttr, setText, setValue } from './dom';
 import { formatNumber } from './format';
 import { parseNumber } from './parse';
+import { checkNumber, type Problem } from '../core/validate';
 
 export interface MatrixEditorOptions {
   /** The matrix's name for people, e.g. "projection matrix M_projection". */
@@ -68,6 +69,14 @@ export function createMatrixEditor(o: MatrixEditorOptions): MatrixEditor {
   const say = (m: string) => setText(msg, m);
   const label = (i: number, j: number, v: number) => cellLabel(o.name, i, j, formatNumber(v), o.order.peek());
   const withCell = (i: number, j: number, v: number): Rows => current.map((row, a) => row.map((x, b) => (a === i && b === j ? v : x))) as Rows;
+  /**
+   * A cell's new value: held to the rule of a typed matrix's entries (finite, at
+   * most 10⁶ in size) even where the matrix becomes parameters again, then applied.
+   */
+  const applyCell = (i: number, j: number, v: number, preview: boolean): string[] => {
+    const bad: Problem[] = [];
+    return checkNumber('', 'This entry', v, bad) ? o.apply(withCell(i, j, v), preview) : bad.map((b) => b.message);
+  };
   const move = (i: number, j: number) => {
     const c = cells[(i + 4) % 4]![(j + 4) % 4]!;
     c.focus();
@@ -101,7 +110,7 @@ export function createMatrixEditor(o: MatrixEditorOptions): MatrixEditor {
           restore();
           return false;
         }
-        const problems = o.apply(withCell(i, j, p.value), false);
+        const problems = applyCell(i, j, p.value, false);
         if (problems.length) {
           say(`${where}${problems.join(' ')} It stays ${formatNumber(current[i]![j]!)}.`);
           restore();
@@ -145,7 +154,7 @@ export function createMatrixEditor(o: MatrixEditorOptions): MatrixEditor {
           if (document.activeElement !== input) return; // only a focused cell takes the wheel; otherwise the page scrolls
           e.preventDefault();
           const v = current[i]![j]! + (e.deltaY < 0 ? 1 : -1) * step(e);
-          const problems = o.apply(withCell(i, j, round(v)), true);
+          const problems = applyCell(i, j, round(v), true);
           say(problems.length ? `Row ${i + 1}, column ${j + 1}: ${problems.join(' ')}` : '');
           clearTimeout(wheelTimer);
           wheelTimer = window.setTimeout(() => o.commit(), 400);
@@ -163,7 +172,7 @@ export function createMatrixEditor(o: MatrixEditorOptions): MatrixEditor {
         if (!drag.moved) input.setPointerCapture(e.pointerId);
         drag.moved = true;
         e.preventDefault();
-        const problems = o.apply(withCell(i, j, round(drag.v + Math.round(dy / 4) * step(e))), true);
+        const problems = applyCell(i, j, round(drag.v + Math.round(dy / 4) * step(e)), true);
         say(problems.length ? `Row ${i + 1}, column ${j + 1}: ${problems.join(' ')}` : '');
       });
       const endDrag = (e: PointerEvent) => {

@@ -225,6 +225,8 @@ test('bad input in a matrix cell: a message under the matrix, the value kept', a
     ['viewport', 1, 2, '5', /fixed-function.*row 1, column 2 must be 0/],
     ['projection', 3, 3, 'Infinity', /finite/],
     ['projection', 4, 3, '0', /singular|no view volume|too large/],
+    // 2 / (t − b) = 7.87e147 still has the orthographic form: it was taken as t − b = 2.5e−148, and −∞ reached the GPU (found by the fuzz test).
+    ['projection', 2, 2, '7.87e147', /This entry = 7\.87e\+147 is too large: keep it between −1,000,000 and 1,000,000/],
   ] as const) {
     await typeInto(app, cell(app, matrix, r, c), text);
     await expect(app.locator(`#${matrix}-msg`)).toHaveText(message);
