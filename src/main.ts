@@ -19,7 +19,7 @@ import { applyDisplay, themePicker } from './ui/display';
 import { createPngExport, type Snapshot } from './ui/exportPng';
 import { createConventionsPicker } from './ui/conventions';
 import { loadTeapot } from './render/teapot';
-import { readModelFile } from './render/modelFile';
+import { readModelFileOffPage } from './render/modelFileThread';
 import { createModelFileInput } from './ui/modelFile';
 import { parseAllow, startBridge } from './api/bridge';
 import type { Space } from './core/spaces';
@@ -123,7 +123,7 @@ const header = h(
   h('h1', {}, 'The transformation pipeline'),
   h('p', { class: 'tagline' }, 'One model in all six spaces, from object coordinates to pixels.'),
   h('label', { class: 'model-picker' }, 'Model ', modelSelect),
-  createModelFileInput(store, readModelFile, layout.element),
+  createModelFileInput(store, readModelFileOffPage, layout.element),
   createConventionsPicker(store),
   tourButton,
   themePicker(display),

@@ -12,7 +12,10 @@ const status = (page: Page) => page.locator('.model-file-status');
 
 for (const name of ['tetrahedron.obj', 'tetrahedron.stl', 'tetrahedron.gltf', 'tetrahedron.glb']) {
   test(`open ${name} with the file picker: it is fitted, said, and shown in all six views`, async ({ app }) => {
+    // Read in a worker, so that a large file does not freeze the page.
+    const worker = app.waitForEvent('worker', (w) => /modelFileWorker/.test(w.url()));
     await app.locator('#model-file').setInputFiles(`${FIX}/${name}`);
+    await worker;
     await expect(status(app)).toContainText(`“${name}”:`);
     await expect(status(app)).toContainText('4 triangles');
     await expect(status(app)).toContainText('bounds x 0 … 4, y 0 … 2, z 0 … 1');

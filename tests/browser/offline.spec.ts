@@ -19,6 +19,10 @@ test('the single-file build works from file:// with no network', async ({ page }
   // KaTeX is inlined too: the formulas get typeset.
   await expect(page.locator('.stage[data-stage="projection"] .symbolic.typeset .katex')).toBeVisible({ timeout: 15000 });
   await shot(page, 'single-file');
+  // A model file is read on the page here (no worker file beside the one file).
+  await page.locator('#model-file').setInputFiles('tests/fixtures/tetrahedron.stl');
+  await expect(page.locator('.model-file-status')).toContainText('“tetrahedron.stl”: 12 vertices, 4 triangles');
+  expect(await page.evaluate(() => window.pipeline.getState().model)).toBe('file');
   expect(requests, 'network requests').toEqual([]);
   expect(errors).toEqual([]);
 });
@@ -55,6 +59,9 @@ test('the app works under a strict Content-Security-Policy: no inline script, no
   await page.evaluate(() => window.pipeline.setView({ theme: 'projector' }));
   await settle(page);
   expect(await page.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg)).toBe(55);
+  // The worker that reads a model file is a script of the page's own origin: allowed.
+  await page.locator('#model-file').setInputFiles('tests/fixtures/tetrahedron.glb');
+  await expect(page.locator('.model-file-status')).toContainText('“tetrahedron.glb”: 4 vertices, 4 triangles');
   expect(await r.csp()).toEqual([]);
   expect(r.errors).toEqual([]);
   expect(r.bad).toEqual([]);
