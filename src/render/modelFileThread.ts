@@ -5,6 +5,8 @@
  * the page, as in the single-file build (aliased to modelFileHere.ts).
  */
 import { readModelFile, type ReadResult } from './modelFile';
+import { useCorners } from './modelCorners';
+import type { WorkerAnswer } from './modelFileWorker';
 
 export function readModelFileOffPage(file: File): Promise<ReadResult> {
   let worker: Worker;
@@ -14,9 +16,11 @@ export function readModelFileOffPage(file: File): Promise<ReadResult> {
     return readModelFile(file);
   }
   return new Promise((resolve) => {
-    worker.addEventListener('message', (e: MessageEvent<ReadResult>) => {
+    worker.addEventListener('message', (e: MessageEvent<WorkerAnswer>) => {
       worker.terminate(); // one worker per file: the loader's memory goes with it
-      resolve(e.data);
+      const { corners, ...result } = e.data;
+      if (result.ok && corners) useCorners(result.fitted.model, corners);
+      resolve(result);
     });
     // The worker could not start, or died (out of memory, say): read on the page instead.
     worker.addEventListener('error', (e) => {

@@ -48,10 +48,23 @@ export function pickIndexOf(model: Model): Entry | null {
   return null;
 }
 
+/** Elements converted per task: about 15 ms of work on the slowest machine we measure on. */
+const COPY_SLICE = 1 << 20;
+
+/** A 32-bit copy of the vertices (the worker takes its arrays), converted a slice per task: 6 million vertices take 300 ms. */
+async function float32Copy(source: Float64Array): Promise<Float32Array> {
+  const out = new Float32Array(source.length);
+  for (let a = 0; a < source.length; a += COPY_SLICE) {
+    out.set(source.subarray(a, a + COPY_SLICE), a);
+    await new Promise((resolve) => setTimeout(resolve, 0));
+  }
+  return out;
+}
+
 async function build(model: Model): Promise<Entry> {
   const { GenerateMeshBVHWorker } = await import('three-mesh-bvh/src/workers/GenerateMeshBVHWorker.js');
   const g = new BufferGeometry();
-  g.setAttribute('position', new BufferAttribute(Float32Array.from(model.vertices), 3));
+  g.setAttribute('position', new BufferAttribute(await float32Copy(model.vertices), 3));
   g.setIndex(new BufferAttribute(model.triangles.slice(), 1));
   const worker = new GenerateMeshBVHWorker();
   try {

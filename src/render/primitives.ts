@@ -3,12 +3,13 @@
  * rewritten when the pipeline changes, text labels (CSS2D, crisp at any
  * size), the model's geometry, and the axes triad.
  */
-import { BufferAttribute, BufferGeometry, Color, Float32BufferAttribute, Group, LineBasicMaterial, LineSegments, Points, PointsMaterial, type ColorRepresentation } from 'three';
+import { BufferAttribute, BufferGeometry, Color, Float32BufferAttribute, Group, LineBasicMaterial, LineSegments, Points, PointsMaterial, Sphere, Vector3, type ColorRepresentation } from 'three';
 import { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
 import { LineSegments2 } from 'three/addons/lines/LineSegments2.js';
 import { LineSegmentsGeometry } from 'three/addons/lines/LineSegmentsGeometry.js';
-import type { Model } from '../core/models';
+import { modelBounds, type Model } from '../core/models';
+import { cornersOf } from './modelCorners';
 import { palette } from './theme';
 
 export type P3 = readonly [number, number, number];
@@ -159,29 +160,27 @@ const POINT_COLOR = [0.12, 0.3, 0.85] as const;
 export function modelGeometry(model: Model): BufferGeometry {
   if (model.points || model.vertexColors) {
     const g = new BufferGeometry();
-    g.setAttribute('position', new BufferAttribute(Float32Array.from(model.vertices), 3));
+    g.setAttribute('position', new BufferAttribute(new Float32Array(model.vertices), 3));
     const colors = model.vertexColors ?? new Float32Array(model.vertices.length).map((_, k) => POINT_COLOR[k % 3]!);
     g.setAttribute('faceColor', new BufferAttribute(colors, 3));
     if (!model.points) g.setIndex(new BufferAttribute(model.triangles, 1));
-    return g;
+    return withBoundingSphere(g, model);
   }
-  const n = model.triangles.length;
-  const pos = new Float32Array(n * 3);
-  const col = new Float32Array(n * 3);
-  for (let k = 0; k < n; k++) {
-    const v = model.triangles[k]!;
-    pos.set(model.vertices.subarray(3 * v, 3 * v + 3), 3 * k);
-    const t = Math.floor(k / 3);
-    col.set(model.triangleColors.subarray(3 * t, 3 * t + 3), 3 * k);
-  }
+  const c = cornersOf(model);
   const g = new BufferGeometry();
-  g.setAttribute('position', new BufferAttribute(pos, 3));
-  g.setAttribute('faceColor', new BufferAttribute(col, 3));
-  if (model.uvs) {
-    const uv = new Float32Array(n * 2);
-    for (let k = 0; k < n; k++) uv.set(model.uvs.subarray(2 * model.triangles[k]!, 2 * model.triangles[k]! + 2), 2 * k);
-    g.setAttribute('uv', new BufferAttribute(uv, 2));
-  }
+  g.setAttribute('position', new BufferAttribute(c.position, 3));
+  g.setAttribute('faceColor', new BufferAttribute(c.faceColor, 3));
+  if (c.uv) g.setAttribute('uv', new BufferAttribute(c.uv, 2));
+  return withBoundingSphere(g, model);
+}
+
+/**
+ * The sphere about the model's bounds (cached in core), given to the geometry:
+ * otherwise three.js scans its millions of corners for one on the first draw.
+ */
+function withBoundingSphere(g: BufferGeometry, model: Model): BufferGeometry {
+  const { min, max } = modelBounds(model);
+  g.boundingSphere = new Sphere(new Vector3((min[0] + max[0]) / 2, (min[1] + max[1]) / 2, (min[2] + max[2]) / 2), Math.hypot(max[0] - min[0], max[1] - min[1], max[2] - min[2]) / 2);
   return g;
 }
 
