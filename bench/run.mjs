@@ -9,11 +9,15 @@
  *       the same mesh, and the longest task while a slider is dragged and while the far
  *       plane's handle is dragged in a view (target ≤ 50 ms each);
  *   (e) exact CPU clipping of a model of CPU_CLIP_LIMIT triangles cut by the view volume
- *       (target ≤ 25 ms: half a long task's 50, the rest of the frame beside it).
+ *       (target ≤ 25 ms: half a long task's 50, the rest of the frame beside it);
+ *   (f) opening a binary STL of 2 million triangles (the file limit) with the file picker:
+ *       the time until the page says what it read, and the longest task meanwhile (reported;
+ *       the GPU upload of its 6 million corners is one call of the browser's).
  * Prints a table and writes bench/results.json. Expects `vite build` to have run (npm run bench does it).
  */
 import { createServer } from 'node:http';
-import { readFileSync, existsSync, writeFileSync, statSync } from 'node:fs';
+import { readFileSync, existsSync, writeFileSync, statSync, mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import { extname, join, normalize } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { execSync } from 'node:child_process';
@@ -207,6 +211,28 @@ async function longestTaskDuring(path, prepare, drag) {
   return { longestMs: Math.max(0, ...tasks.map((t) => t.ms)), dragS, tasks, blockingFrames: frames };
 }
 
+/** A binary STL of `n` triangles: a grid of squares in z = 0.1 sin(x/20) cos(y/20), written to a temporary file. */
+function bigStl(n) {
+  const dir = mkdtempSync(join(tmpdir(), 'bench-stl-'));
+  const path = join(dir, 'grid-2m.stl');
+  const buf = Buffer.alloc(84 + 50 * n);
+  buf.writeUInt32LE(n, 80);
+  const side = Math.ceil(Math.sqrt(n / 2));
+  const z = (x, y) => 0.1 * Math.sin(x / 20) * Math.cos(y / 20);
+  for (let t = 0; t < n; t++) {
+    const q = t >> 1, i = q % side, j = Math.floor(q / side);
+    const corners = t & 1 ? [[i, j], [i + 1, j + 1], [i, j + 1]] : [[i, j], [i + 1, j], [i + 1, j + 1]];
+    corners.forEach(([x, y], k) => {
+      const o = 84 + 50 * t + 12 + 12 * k;
+      buf.writeFloatLE(x, o);
+      buf.writeFloatLE(y, o + 4);
+      buf.writeFloatLE(z(x, y), o + 8);
+    });
+  }
+  writeFileSync(path, buf);
+  return { path, dir, bytes: buf.length };
+}
+
 /** The θ_fovy slider dragged back and forth by the mouse. */
 const sliderDrag = [
   async (page) => {
@@ -275,6 +301,15 @@ const bigBare = await measure(`/baseline/?model=mesh-1m&w=${bigOurs.canvasSize.w
 const bigFront = await measure(`/baseline/?model=mesh-1m&side=front&w=${bigOurs.canvasSize.width}&h=${bigOurs.canvasSize.height}`, big);
 const slider = await longestTaskDuring('/app/?bench&model=mesh-1m', ...sliderDrag);
 const handle = await longestTaskDuring('/app/?bench&model=mesh-1m', ...handleDrag);
+const stl = bigStl(2_000_000);
+let openS = 0;
+const fileOpen = await longestTaskDuring('/app/?bench', async () => null, async (page) => {
+  const t0 = Date.now();
+  await page.locator('#model-file').setInputFiles(stl.path);
+  await page.locator('.model-file-status').filter({ hasText: '2,000,000 triangles;' }).waitFor({ timeout: 180_000 });
+  openS = +((Date.now() - t0) / 1000).toFixed(1);
+});
+rmSync(stl.dir, { recursive: true, force: true });
 const longestSlider = slider.longestMs, longestHandle = handle.longestMs;
 const longestTask = Math.max(longestSlider, longestHandle);
 await browser.close();
@@ -307,6 +342,7 @@ const result = {
     drags: { slider, handle },
   },
   cpuClipAtLimit: { ...clip, target: TARGETS.clipAtLimitMs },
+  fileOpen2M: { bytes: stl.bytes, triangles: 2_000_000, shownAfterS: openS, longestTaskMs: fileOpen.longestMs, tasks: fileOpen.tasks, blockingFrames: fileOpen.blockingFrames },
 };
 result.pass =
   result.frame.ratio <= TARGETS.frameRatio &&
@@ -332,6 +368,9 @@ row('1M: longest task, handle', task(longestHandle), '', '', `≤ ${TARGETS.long
 for (const [name, d] of [['slider', slider], ['handle', handle]])
   for (const f of d.blockingFrames) console.log(`  ${name} drag, ${f.atMs} ms in: a ${f.ms} ms frame (rendering ${f.renderMs} ms) ran ${f.scripts.join(', ') || 'no script'}`);
 row(`CPU clip, ${clip.triangles} tri (ms)`, clip.ms, '', '', `≤ ${TARGETS.clipAtLimitMs} ms`);
+row('2M-triangle STL: shown (s)', openS, '', '', '(info)');
+row('2M STL: longest task', task(fileOpen.longestMs), '', '', '(info)');
+for (const f of fileOpen.blockingFrames) console.log(`  opening the STL, ${f.atMs} ms in: a ${f.ms} ms frame (rendering ${f.renderMs} ms) ran ${f.scripts.join(', ') || 'no script'}`);
 if (result.bundle.oursLoadedLater.length) console.log('loaded after the first frame:', result.bundle.oursLoadedLater.map((f) => `${f.file} (${f.gzip} B gz)`).join(', '));
 console.log(result.pass ? '\nall targets met' : '\nTARGET MISSED');
 console.log('written: bench/results.json');

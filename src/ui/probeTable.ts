@@ -58,7 +58,7 @@ export function createProbeTable(store: Store): HTMLElement {
   panelEffect(() => {
     const t = store.probe.value;
     const n = vertexCount(store.model.value);
-    setText(which, `of ${n} (0–${n - 1}) · or click a vertex in any view`);
+    setText(which, `of ${n.toLocaleString('en-US')} (0–${(n - 1).toLocaleString('en-US')}) · or click a vertex in any view`);
     setText(said, `vertex ${store.doc.value.probe} of ${n} probed`);
     if (document.activeElement !== pick) pick.value = String(store.doc.value.probe);
     pick.max = String(n - 1);
