@@ -90,6 +90,11 @@ for (const size of SIZES) {
     if (size.width === 1024 && size.height === 768) {
       const t = await page.evaluate(smallestText);
       expect(t.px, `smallest text: ${t.where}`).toBeGreaterThanOrEqual(14);
+      // On a 768-high projector the header takes three rows of controls at most, and all six views are on the first screen.
+      const header = (await page.locator('header.top').boundingBox())!;
+      expect(header.height, 'header height').toBeLessThanOrEqual(140);
+      const views = (await page.locator('.views').boundingBox())!;
+      expect(views.y + views.height, 'bottom of the views').toBeLessThanOrEqual(size.height);
     }
     expect(errors).toEqual([]);
     await close();
