@@ -43,3 +43,51 @@ export function modelFromTriangles(id: ModelId, title: string, positions: Float6
   }
   return { model: { id, title, vertices, triangles, triangleColors, numbered: false }, scale, center, bounds: { min, max } };
 }
+
+/**
+ * The same triangles over one vertex per distinct position. STL lists every
+ * triangle's corners on their own, and three.js's OBJ loader does too, so a
+ * tetrahedron arrives with 12 vertices; merged, it has 4, as its glTF has.
+ * Only positions equal to the last bit are merged (0 and −0 are equal):
+ * found through a hash table over the coordinates' bits, one pass.
+ */
+export function mergeEqualPositions(positions: Float64Array, triangles: Uint32Array): { positions: Float64Array; triangles: Uint32Array } {
+  const n = positions.length / 3;
+  let size = 1;
+  while (size < 2 * n) size <<= 1;
+  const slots = new Int32Array(size).fill(-1);
+  const word = new Float64Array(1), half = new Uint32Array(word.buffer);
+  /** FNV-1a over the two 32-bit halves of a coordinate. */
+  const mix = (h: number, c: number) => {
+    word[0] = c;
+    return Math.imul(Math.imul(h ^ half[0]!, 0x01000193) ^ half[1]!, 0x01000193);
+  };
+  const merged = new Float64Array(positions.length), newIndex = new Uint32Array(n);
+  let m = 0;
+  for (let i = 0; i < n; i++) {
+    // (+ 0 makes −0 into 0, so that the two hash alike.)
+    const x = positions[3 * i]! + 0, y = positions[3 * i + 1]! + 0, z = positions[3 * i + 2]! + 0;
+    let h = mix(mix(mix(0x811c9dc5, x), y), z);
+    h ^= h >>> 15;
+    let slot = Math.imul(h, 0x2c1b3c6d) & (size - 1);
+    for (;;) {
+      const j = slots[slot]!;
+      if (j < 0) {
+        slots[slot] = m;
+        merged[3 * m] = x;
+        merged[3 * m + 1] = y;
+        merged[3 * m + 2] = z;
+        newIndex[i] = m++;
+        break;
+      }
+      if (merged[3 * j] === x && merged[3 * j + 1] === y && merged[3 * j + 2] === z) {
+        newIndex[i] = j;
+        break;
+      }
+      slot = (slot + 1) & (size - 1);
+    }
+  }
+  const remapped = new Uint32Array(triangles.length);
+  for (let k = 0; k < triangles.length; k++) remapped[k] = newIndex[triangles[k]!]!;
+  return { positions: merged.slice(0, 3 * m), triangles: remapped };
+}

@@ -1,12 +1,12 @@
 /**
  * Your own model from a file: OBJ, glTF / GLB or STL, read by three.js's
  * loaders (OBJLoader, GLTFLoader, STLLoader, each loaded on first use), its
- * triangles gathered in world coordinates, then centred and scaled into the
- * object view (core/modelFromMesh.ts). Every way a file can be wrong gets a
+ * triangles gathered in world coordinates, one vertex per distinct position,
+ * then centred and scaled into the object view (core/modelFromMesh.ts). Every way a file can be wrong gets a
  * message that names the file and what is wrong; nothing here throws.
  */
 import { Mesh, Vector3, type BufferGeometry, type Matrix4, type Object3D } from 'three';
-import { modelFromTriangles, type FittedModel } from '../core/modelFromMesh';
+import { mergeEqualPositions, modelFromTriangles, type FittedModel } from '../core/modelFromMesh';
 
 /** Stated up front, next to the file picker. */
 export const FILE_LIMITS = { bytes: 100 * 1024 * 1024, triangles: 2_000_000 } as const;
@@ -122,6 +122,8 @@ export async function readModelFile(file: { name: string; size: number; arrayBuf
   if (nt === 0) return { ok: false, message: `“${name}” has no triangles (a model needs faces; lines and points alone are not read).` };
   if (nt > FILE_LIMITS.triangles) return { ok: false, message: `“${name}” has ${nt.toLocaleString('en-US')} triangles: up to ${FILE_LIMITS.triangles.toLocaleString('en-US')} can be shown.` };
   if (!positions.every(Number.isFinite)) return { ok: false, message: `“${name}” has vertex coordinates that are not finite numbers.` };
-  const fitted = modelFromTriangles('file', name, positions, triangles);
-  return { ok: true, fitted, vertices: positions.length / 3, triangles: nt };
+  // One vertex per distinct position, whatever the format listed (STL and OBJ give every corner apart).
+  const merged = mergeEqualPositions(positions, triangles);
+  const fitted = modelFromTriangles('file', name, merged.positions, merged.triangles);
+  return { ok: true, fitted, vertices: merged.positions.length / 3, triangles: nt };
 }

@@ -17,7 +17,8 @@ for (const name of ['tetrahedron.obj', 'tetrahedron.stl', 'tetrahedron.gltf', 't
     await app.locator('#model-file').setInputFiles(`${FIX}/${name}`);
     await worker;
     await expect(status(app)).toContainText(`“${name}”:`);
-    await expect(status(app)).toContainText('4 triangles');
+    // One vertex per corner of the tetrahedron in every format (STL and OBJ list each triangle's corners apart).
+    await expect(status(app)).toContainText('4 vertices, 4 triangles');
     await expect(status(app)).toContainText('bounds x 0 … 4, y 0 … 2, z 0 … 1');
     await expect(status(app)).toContainText('scaled by 0.5');
     await expect(status(app)).not.toHaveClass(/problem/);

@@ -21,7 +21,7 @@ test('the single-file build works from file:// with no network', async ({ page }
   await shot(page, 'single-file');
   // A model file is read on the page here (no worker file beside the one file).
   await page.locator('#model-file').setInputFiles('tests/fixtures/tetrahedron.stl');
-  await expect(page.locator('.model-file-status')).toContainText('“tetrahedron.stl”: 12 vertices, 4 triangles');
+  await expect(page.locator('.model-file-status')).toContainText('“tetrahedron.stl”: 4 vertices, 4 triangles');
   expect(await page.evaluate(() => window.pipeline.getState().model)).toBe('file');
   expect(requests, 'network requests').toEqual([]);
   expect(errors).toEqual([]);

@@ -66,3 +66,40 @@ describe('model files', () => {
     if (!r.ok) expect(r.message).toBe('“many.stl” has 2,000,001 triangles: up to 2,000,000 can be shown.');
   }, 30_000);
 });
+
+import fc from 'fast-check';
+import { mergeEqualPositions } from '../../src/core/modelFromMesh';
+
+describe('one vertex per distinct position (STL and OBJ list every corner on its own)', () => {
+  it('two triangles with their six corners listed apart share two vertices (by hand)', () => {
+    // (0,0,0) (1,0,0) (0,1,0) and (0,1,0) (1,0,0) (1,1,0), with −0 for one 0.
+    const r = mergeEqualPositions(Float64Array.from([0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 1, -0, 1, 0, 0, 1, 1, 0]), Uint32Array.from([0, 1, 2, 3, 4, 5]));
+    expect(Array.from(r.positions)).toEqual([0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0]);
+    expect(Array.from(r.triangles)).toEqual([0, 1, 2, 2, 1, 3]);
+  });
+
+  it('property: every corner keeps its position, the positions left are distinct, and none is lost', () => {
+    const coord = fc.integer({ min: -3, max: 3 }).map((v) => v / 2); // few values: many equal positions
+    fc.assert(
+      fc.property(fc.array(fc.tuple(coord, coord, coord), { minLength: 3, maxLength: 60 }), fc.array(fc.nat(), { minLength: 3, maxLength: 90 }), (points, picks) => {
+        const positions = Float64Array.from(points.flat());
+        const triangles = Uint32Array.from(picks.slice(0, picks.length - (picks.length % 3)).map((k) => k % points.length));
+        const r = mergeEqualPositions(positions, triangles);
+        for (let k = 0; k < triangles.length; k++)
+          for (let c = 0; c < 3; c++) expect(r.positions[3 * r.triangles[k]! + c]).toBe(positions[3 * triangles[k]! + c]! + 0);
+        // The reference: the distinct positions by their text (a Set).
+        const distinct = new Set(points.map((p) => p.map((v) => v + 0).join(',')));
+        expect(r.positions.length / 3).toBe(distinct.size);
+      }),
+      { numRuns: 500 },
+    );
+  });
+
+  it('a file’s tetrahedron has 4 vertices in every format', async () => {
+    for (const name of ['tetrahedron.obj', 'tetrahedron.stl', 'tetrahedron-ascii.stl', 'tetrahedron.glb']) {
+      const r = await readModelFile(fixture(name));
+      if (!r.ok) throw new Error(r.message);
+      expect(r.vertices, name).toBe(4);
+    }
+  });
+});
