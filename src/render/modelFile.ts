@@ -2,8 +2,9 @@
  * Your own model from a file: OBJ, glTF / GLB or STL, read by three.js's
  * loaders (OBJLoader, GLTFLoader, STLLoader, each loaded on first use), its
  * triangles gathered in world coordinates, one vertex per distinct position,
- * then centred and scaled into the object view (core/modelFromMesh.ts). Every way a file can be wrong gets a
- * message that names the file and what is wrong; nothing here throws.
+ * then centred and scaled into the object view (core/modelFromMesh.ts).
+ * Every way a file can be wrong gets a message that names the file and what
+ * is wrong; nothing here throws.
  */
 import { Mesh, Vector3, type BufferGeometry, type Matrix4, type Object3D } from 'three';
 import { mergeEqualPositions, modelFromTriangles, type FittedModel } from '../core/modelFromMesh';
