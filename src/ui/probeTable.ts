@@ -58,9 +58,8 @@ export function createProbeTable(store: Store): HTMLElement {
   panelEffect(() => {
     const t = store.probe.value;
     const n = vertexCount(store.model.value);
-    const count = (k: number) => k.toLocaleString('en-US');
-    setText(which, `of ${count(n)} (0–${count(n - 1)}) · or click a vertex in any view`);
-    setText(said, `vertex ${store.doc.value.probe} of ${count(n)} probed`);
+    setText(which, `of ${n.toLocaleString('en-US')} (0–${(n - 1).toLocaleString('en-US')}) · or click a vertex in any view`);
+    setText(said, `vertex ${store.doc.value.probe} of ${n} probed`);
     if (document.activeElement !== pick) pick.value = String(store.doc.value.probe);
     pick.max = String(n - 1);
     const values: Record<Space, readonly number[] | null> = { object: t.object, world: t.world, view: t.view, clip: t.clip, ndc: t.ndc, screen: t.screen };
