@@ -3,7 +3,7 @@
  * rewritten when the pipeline changes, text labels (CSS2D, crisp at any
  * size), the model's geometry, and the axes triad.
  */
-import { BufferAttribute, BufferGeometry, Color, Float32BufferAttribute, Group, LineBasicMaterial, LineSegments, Points, PointsMaterial, Sphere, Vector3, type ColorRepresentation } from 'three';
+import { BufferAttribute, BufferGeometry, Color, DoubleSide, Float32BufferAttribute, Group, LineBasicMaterial, LineSegments, Points, PointsMaterial, Sphere, Vector3, type ColorRepresentation } from 'three';
 import { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
 import { LineSegments2 } from 'three/addons/lines/LineSegments2.js';
@@ -69,7 +69,9 @@ export class LineSet extends Group {
   }
   private commitWide(width: number): void {
     if (!this.wide) {
-      this.wide = new LineSegments2(new LineSegmentsGeometry(), new LineMaterial({ vertexColors: true, linewidth: width }));
+      // Both sides: LineSegments2 is a Mesh, so three.js turns its quads' front face over under a mirror
+      // (det < 0: the clip and NDC views' diag(1, 1, −1)), and one-sided quads would all be culled there.
+      this.wide = new LineSegments2(new LineSegmentsGeometry(), new LineMaterial({ vertexColors: true, linewidth: width, side: DoubleSide }));
       this.wide.frustumCulled = false;
       this.add(this.wide);
     }
