@@ -4,8 +4,8 @@ import { SPACES } from './core/spaces';
 import { MODEL_IDS, MODEL_TITLES } from './core/models';
 import { createStore } from './state/store';
 import { createPipelineApi, type PipelineApi } from './api/pipelineApi';
-import { createViewsLayout } from './ui/viewsLayout';
-import { createToolbar } from './ui/toolbar';
+import { createViewsLayout } from './ui/views/viewsLayout';
+import { createToolbar } from './ui/bar/toolbar';
 import { documentFromUrl, linkUrl, notice } from './ui/link';
 import { createPresenterKeys } from './ui/presenter';
 import { loadStoredQuery, storeQuery } from './state/storage';
@@ -16,11 +16,11 @@ import { trailing } from './ui/later';
 import { computed, effect, signal } from '@preact/signals-core';
 import { DISPLAY_KEYS, decodeDisplay } from './state/display';
 import { applyDisplay, themePicker } from './ui/display';
-import { createPngExport, type Snapshot } from './ui/exportPng';
-import { createConventionsPicker } from './ui/conventions';
+import { createPngExport, type Snapshot } from './ui/bar/exportPng';
+import { createConventionsPicker } from './ui/bar/conventions';
 import { loadTeapot } from './render/teapot';
 import { readModelFileOffPage } from './render/modelFileThread';
-import { createModelFileInput } from './ui/modelFile';
+import { createModelFileInput } from './ui/bar/modelFile';
 import { parseAllow, startBridge } from './api/bridge';
 import type { Space } from './core/spaces';
 import { createVisualizer } from './render/visualizer';
@@ -69,7 +69,7 @@ const focus = signal<Space | null>(null);
 const app = document.getElementById('app')!;
 const layout = createViewsLayout(store);
 
-// The menu's last entry, "your model", is there once a file has been read (src/ui/modelFile.ts).
+// The menu's last entry, "your model", is there once a file has been read (src/ui/bar/modelFile.ts).
 const modelSelect = h('select', { id: 'model-select' }, ...MODEL_IDS.map((id) => h('option', { value: id, hidden: id === 'file' }, MODEL_TITLES[id])));
 modelSelect.addEventListener('change', () => {
   const model = modelSelect.value;
@@ -88,7 +88,7 @@ effect(() => {
 
 // Lay the page out in the panels' task (reading a box does), not in the next frame's: see afterDeferredRuns.
 afterDeferredRuns(() => void document.documentElement.getBoundingClientRect());
-// The teaching panels come in a chunk of their own, right after the first frame (src/ui/panels.ts); these are their places.
+// The teaching panels come in a chunk of their own, right after the first frame (src/ui/panel/panels.ts); these are their places.
 const side = h('aside', { class: 'side' });
 const strip = h('section', { class: 'strip-panel', 'aria-label': 'The pipeline, stage by stage' });
 const tourSlot = h('div', { class: 'tour-slot' });
@@ -106,7 +106,7 @@ const afterFirstFrame = new Promise<void>((resolve) => {
   const timer = setTimeout(go, 1000);
   viewsFailed = go;
 });
-const panels = afterFirstFrame.then(() => import('./ui/panels')).then(({ createPanels }) => {
+const panels = afterFirstFrame.then(() => import('./ui/panel/panels')).then(({ createPanels }) => {
   const p = createPanels(store, display, app);
   side.append(p.probe, p.worked, p.depth);
   strip.append(...p.strip);

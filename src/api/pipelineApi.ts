@@ -9,7 +9,7 @@ import type { DocumentState } from '../state/document';
 import type { SetResult, Store } from '../state/store';
 import { patchDisplay, type Display } from '../state/display';
 import { getSession, setSession, type Session } from '../state/session';
-import type { Snapshot } from '../ui/exportPng';
+import type { Snapshot } from '../ui/bar/exportPng';
 
 export interface MatricesJson {
   /** M_object→world */

@@ -18,7 +18,7 @@ export interface DisplayParts {
   side: HTMLElement;
 }
 
-/** Returns `addPanels`, for panels that arrive later (src/ui/panels.ts), and `stop`. */
+/** Returns `addPanels`, for panels that arrive later (src/ui/panel/panels.ts), and `stop`. */
 export function applyDisplay(display: Signal<Display>, focus: Signal<Space | null>, parts: DisplayParts): { addPanels(more: Partial<DisplayParts['panels']>): void; stop(): void } {
   const panels = signal(parts.panels);
   const size = signal({ w: parts.grid.clientWidth, h: parts.grid.clientHeight });

@@ -2,7 +2,7 @@
  * Presenter keys, for a lecture hall: 1–6 show one view full size (the same
  * key again, or Escape, goes back), space plays or pauses the division
  * morph, f toggles full screen, ? shows the list. Arrow keys step the tour
- * (src/ui/tour.ts). Keys are ignored while typing in a field.
+ * (src/ui/panel/tour.ts). Keys are ignored while typing in a field.
  */
 import type { Signal } from '@preact/signals-core';
 import { SPACES, type Space } from '../core/spaces';

@@ -64,7 +64,7 @@ export function countDraws(): void {
   }
 }
 
-/** Wait until the page's API is there and the teaching panels, which load right after the first frame (src/ui/panels.ts), are in. */
+/** Wait until the page's API is there and the teaching panels, which load right after the first frame (src/ui/panel/panels.ts), are in. */
 export async function ready(page: Page): Promise<void> {
   await page.waitForFunction(() => typeof window.pipeline?.getState === 'function');
   await page.locator('.stage[data-stage="projection"] input.cell').first().waitFor({ state: 'attached' });

@@ -5,10 +5,10 @@
  * with the file is said next to the picker; a bad file leaves the current
  * model as it was.
  */
-import { FILE_LIMITS, FILE_TYPES, type ReadResult } from '../render/modelFile';
-import type { Store } from '../state/store';
-import { h, setText } from './dom';
-import { formatNumber } from './format';
+import { FILE_LIMITS, FILE_TYPES, type ReadResult } from '../../render/modelFile';
+import type { Store } from '../../state/store';
+import { h, setText } from '../dom';
+import { formatNumber } from '../format';
 
 type Reader = (file: File) => Promise<ReadResult>;
 

@@ -3,14 +3,14 @@
  * live demonstration, for a student comparing notes with the tool. A demo
  * that changes the scene is one undo step (Ctrl+Z brings the right one back).
  */
-import { panelEffect } from '../state/deferred';
-import { halfAnglePerspective, handoutOrthographic, handoutPerspective, handoutProductArray, viewportOfClip } from '../core/errata';
-import { vertexOf } from '../core/models';
-import type { Store } from '../state/store';
-import type { Rows } from '../core/mat4';
-import { patchForMatrix } from '../state/editing';
-import { h, setText } from './dom';
-import { formatNumber } from './format';
+import { panelEffect } from '../../state/deferred';
+import { halfAnglePerspective, handoutOrthographic, handoutPerspective, handoutProductArray, viewportOfClip } from '../../core/errata';
+import { vertexOf } from '../../core/models';
+import type { Store } from '../../state/store';
+import type { Rows } from '../../core/mat4';
+import { patchForMatrix } from '../../state/editing';
+import { h, setText } from '../dom';
+import { formatNumber } from '../format';
 
 interface Mistake {
   title: string;

@@ -4,22 +4,22 @@
  * the matrix; a cell edit rewrites the parameters where the matrix keeps
  * their form, and detaches them where it does not.
  */
-import { API_INFO } from '../core/conventions';
+import { API_INFO } from '../../core/conventions';
 import { type ReadonlySignal } from '@preact/signals-core';
-import { panelEffect } from '../state/deferred';
-import type { MatrixOrder } from '../state/display';
-import { classify } from '../core/classify';
-import type { Mat4, Vec3 } from '../core/mat4';
-import { conventionOfParams, viewportFlipsY, type Pipeline } from '../core/pipeline';
-import { modelingFormulas, projectionFormulas, viewingFormulas, viewportFormulas, type CellFormulas } from '../core/symbolic';
-import type { DocumentState } from '../state/document';
-import { patchForMatrix, toParametric, type EditableStage } from '../state/editing';
-import type { Store } from '../state/store';
-import { h, patchChildren, setText } from './dom';
-import { formatNumber } from './format';
+import { panelEffect } from '../../state/deferred';
+import type { MatrixOrder } from '../../state/display';
+import { classify } from '../../core/classify';
+import type { Mat4, Vec3 } from '../../core/mat4';
+import { conventionOfParams, viewportFlipsY, type Pipeline } from '../../core/pipeline';
+import { modelingFormulas, projectionFormulas, viewingFormulas, viewportFormulas, type CellFormulas } from '../../core/symbolic';
+import type { DocumentState } from '../../state/document';
+import { patchForMatrix, toParametric, type EditableStage } from '../../state/editing';
+import type { Store } from '../../state/store';
+import { h, patchChildren, setText } from '../dom';
+import { formatNumber } from '../format';
 import { createMatrixEditor } from './matrixEditor';
 import { createNumberField, type FieldSpec } from './numberField';
-import { exportMatrix, type ExportFormat } from '../core/export';
+import { exportMatrix, type ExportFormat } from '../../core/export';
 
 type Doc = DocumentState;
 

@@ -3,11 +3,11 @@
  * projection, and what a 16- or 24-bit depth buffer can tell apart there.
  * Drawn as SVG from the core's samples.
  */
-import { panelEffect } from '../state/deferred';
-import { depthCurve, depthResolution, viewDepthExtent } from '../core/depth';
-import type { Store } from '../state/store';
-import { h, patchChildren, setAttr, setText } from './dom';
-import { formatNumber } from './format';
+import { panelEffect } from '../../state/deferred';
+import { depthCurve, depthResolution, viewDepthExtent } from '../../core/depth';
+import type { Store } from '../../state/store';
+import { h, patchChildren, setAttr, setText } from '../dom';
+import { formatNumber } from '../format';
 
 const SVG = 'http://www.w3.org/2000/svg';
 const W = 360, H = 200, PAD = { l: 40, r: 12, t: 12, b: 30 };

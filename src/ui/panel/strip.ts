@@ -5,18 +5,18 @@
  * matrix in rows with typed cells and the parameters that make it.
  */
 import { computed, type Signal } from '@preact/signals-core';
-import { panelEffect } from '../state/deferred';
-import type { Display } from '../state/display';
-import type { ProjectionKind } from '../core/projection';
-import { modelingFormulas, projectionFormulas, stageTex, viewingFormulas, viewportFormulas } from '../core/symbolic';
+import { panelEffect } from '../../state/deferred';
+import type { Display } from '../../state/display';
+import type { ProjectionKind } from '../../core/projection';
+import { modelingFormulas, projectionFormulas, stageTex, viewingFormulas, viewportFormulas } from '../../core/symbolic';
 import { renderTex } from './tex';
-import { SPACE_INFO, STAGES, STAGE_INFO, type Stage } from '../core/spaces';
-import type { Store } from '../state/store';
-import { h, setText } from './dom';
-import { formatNumber } from './format';
+import { SPACE_INFO, STAGES, STAGE_INFO, type Stage } from '../../core/spaces';
+import type { Store } from '../../state/store';
+import { h, setText } from '../dom';
+import { formatNumber } from '../format';
 import { createStageEditor } from './stageEditors';
-import { conventionOfParams, viewportFlipsY } from '../core/pipeline';
-import type { Convention } from '../core/conventions';
+import { conventionOfParams, viewportFlipsY } from '../../core/pipeline';
+import type { Convention } from '../../core/conventions';
 
 /** What each stage does, in a few sentences of our own. */
 const EXPLAIN: Record<Stage, string> = {

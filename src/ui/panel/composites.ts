@@ -1,9 +1,9 @@
 /** The composites on demand: the model-view matrix V·M and the full P·V·M, in rows. */
 import { type ReadonlySignal } from '@preact/signals-core';
-import { panelEffect } from '../state/deferred';
-import type { MatrixOrder } from '../state/display';
-import type { Store } from '../state/store';
-import { h } from './dom';
+import { panelEffect } from '../../state/deferred';
+import type { MatrixOrder } from '../../state/display';
+import type { Store } from '../../state/store';
+import { h } from '../dom';
 import { createMatrixTable } from './matrixTable';
 
 export function createComposites(store: Store, order: ReadonlySignal<MatrixOrder>): HTMLElement {

@@ -4,8 +4,8 @@
  * button or arrow keys; each step has its own link (#tour=0 … #tour=5).
  */
 import { signal, effect } from '@preact/signals-core';
-import type { Space, Stage } from '../core/spaces';
-import { h, setText } from './dom';
+import type { Space, Stage } from '../../core/spaces';
+import { h, setText } from '../dom';
 
 interface Step {
   title: string;

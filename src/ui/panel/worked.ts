@@ -3,12 +3,12 @@
  * out row by row with the actual numbers, the division by w, the viewport.
  */
 import { computed } from '@preact/signals-core';
-import { panelEffect } from '../state/deferred';
-import { vertexOf } from '../core/models';
-import { workedSteps, type WorkedStep } from '../core/worked';
-import type { Store } from '../state/store';
-import { h, patchChildren } from './dom';
-import { formatNumber } from './format';
+import { panelEffect } from '../../state/deferred';
+import { vertexOf } from '../../core/models';
+import { workedSteps, type WorkedStep } from '../../core/worked';
+import type { Store } from '../../state/store';
+import { h, patchChildren } from '../dom';
+import { formatNumber } from '../format';
 
 /** A number inside a sum: negative values in parentheses, as on paper. */
 const term = (v: number) => (v < 0 ? `(${formatNumber(v)})` : formatNumber(v));

@@ -3,9 +3,9 @@
  * as a file (pipeline-clip.png, pipeline-views.png).
  */
 import { effect, type Signal } from '@preact/signals-core';
-import { SPACE_INFO, type Space } from '../core/spaces';
-import type { Display } from '../state/display';
-import { h, setText } from './dom';
+import { SPACE_INFO, type Space } from '../../core/spaces';
+import type { Display } from '../../state/display';
+import { h, setText } from '../dom';
 
 export type Snapshot = (spaces: readonly Space[]) => HTMLCanvasElement;
 

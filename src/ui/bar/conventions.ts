@@ -5,9 +5,9 @@
  * changed on its own, as glClipControl does.
  */
 import { effect } from '@preact/signals-core';
-import { API_INFO, GRAPHICS_APIS, type GraphicsApi } from '../core/conventions';
-import type { Store } from '../state/store';
-import { h } from './dom';
+import { API_INFO, GRAPHICS_APIS, type GraphicsApi } from '../../core/conventions';
+import type { Store } from '../../state/store';
+import { h } from '../dom';
 
 export function createConventionsPicker(store: Store): HTMLElement {
   const select = h('select', { id: 'api-select' }, ...GRAPHICS_APIS.map((id) => h('option', { value: id, title: API_INFO[id].explain }, API_INFO[id].title)));

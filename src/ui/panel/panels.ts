@@ -6,8 +6,8 @@
  * after it, and puts them in their places.
  */
 import { computed, type Signal } from '@preact/signals-core';
-import type { Display } from '../state/display';
-import type { Store } from '../state/store';
+import type { Display } from '../../state/display';
+import type { Store } from '../../state/store';
 import { createComposites } from './composites';
 import { createDepthPlot } from './depthPlot';
 import { createMistakes } from './mistakes';

@@ -4,13 +4,13 @@
  * field commits it as one undo step; Escape goes back. A value that is not
  * valid shows why beside the field, and the last valid value stays.
  */
-import { latestInTask, panelEffect } from '../state/deferred';
-import type { DocumentState } from '../state/document';
-import type { Store } from '../state/store';
+import { latestInTask, panelEffect } from '../../state/deferred';
+import type { DocumentState } from '../../state/document';
+import type { Store } from '../../state/store';
 import { computed } from '@preact/signals-core';
-import { h, setText, setValue } from './dom';
-import { formatNumber } from './format';
-import { parseNumber } from './parse';
+import { h, setText, setValue } from '../dom';
+import { formatNumber } from '../format';
+import { parseNumber } from '../parse';
 
 export interface FieldSpec {
   /** Unique id, also the stem of the elements' ids. */

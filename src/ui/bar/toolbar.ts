@@ -1,7 +1,7 @@
 /** Undo, redo and reset, as buttons and as keys (Ctrl+Z, Ctrl+Shift+Z or Ctrl+Y). */
 import { effect } from '@preact/signals-core';
-import type { Store } from '../state/store';
-import { h } from './dom';
+import type { Store } from '../../state/store';
+import { h } from '../dom';
 
 export function createToolbar(store: Store): HTMLElement {
   const undo = h('button', { type: 'button', 'aria-keyshortcuts': 'Control+Z', title: 'Undo (Ctrl+Z)' }, '↶ Undo');

@@ -3,17 +3,17 @@
  * handedness, and (clip) the legend of the w colours. The canvas behind them
  * is shared; the render layer draws into each element's rectangle.
  */
-import { panelEffect } from '../state/deferred';
-import { SPACES, SPACE_INFO, type Space } from '../core/spaces';
-import { clipWRange } from '../core/volume';
-import { morphToNdc } from '../core/division';
-import { isAffine } from '../core/mat4';
-import { ZFIGHT_SEPARATION, depthResolution, viewDepthExtent } from '../core/depth';
-import type { Store } from '../state/store';
-import { h, setText } from './dom';
-import { formatNumber } from './format';
-import { trailing } from './later';
-import type { Trace } from '../core/pipeline';
+import { panelEffect } from '../../state/deferred';
+import { SPACES, SPACE_INFO, type Space } from '../../core/spaces';
+import { clipWRange } from '../../core/volume';
+import { morphToNdc } from '../../core/division';
+import { isAffine } from '../../core/mat4';
+import { ZFIGHT_SEPARATION, depthResolution, viewDepthExtent } from '../../core/depth';
+import type { Store } from '../../state/store';
+import { h, setText } from '../dom';
+import { formatNumber } from '../format';
+import { trailing } from '../later';
+import type { Trace } from '../../core/pipeline';
 
 const WHAT: Record<Space, string> = {
   object: 'The model in its own frame.',

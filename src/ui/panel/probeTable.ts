@@ -2,12 +2,12 @@
  * The vertex probe: the selected vertex's coordinates in each of the six
  * spaces. NDC and screen rows say "behind the eye" when w ≤ 0.
  */
-import { panelEffect } from '../state/deferred';
-import { vertexCount } from '../core/models';
-import { SPACES, SPACE_INFO, type Space } from '../core/spaces';
-import type { Store } from '../state/store';
-import { h, setAttr, setText } from './dom';
-import { formatNumber } from './format';
+import { panelEffect } from '../../state/deferred';
+import { vertexCount } from '../../core/models';
+import { SPACES, SPACE_INFO, type Space } from '../../core/spaces';
+import type { Store } from '../../state/store';
+import { h, setAttr, setText } from '../dom';
+import { formatNumber } from '../format';
 
 /** The coordinates each row shows: the space's three axes and its fourth coordinate, if any. */
 const columns = (s: Space): string[] => {

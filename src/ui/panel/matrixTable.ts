@@ -4,11 +4,11 @@
  * for screen readers and tests.
  */
 import { type ReadonlySignal } from '@preact/signals-core';
-import { panelEffect } from '../state/deferred';
-import { toRows, type Mat4 } from '../core/mat4';
-import type { MatrixOrder } from '../state/display';
-import { h, setAttr, setText } from './dom';
-import { formatNumber } from './format';
+import { panelEffect } from '../../state/deferred';
+import { toRows, type Mat4 } from '../../core/mat4';
+import type { MatrixOrder } from '../../state/display';
+import { h, setAttr, setText } from '../dom';
+import { formatNumber } from '../format';
 import { cellLabel, cellPlace, placeCells } from './matrixEditor';
 
 export interface MatrixTable {
