@@ -1,26 +1,24 @@
 /** Wiring only: the store, the views, the panels and the API. */
 import './style.css';
-import { SPACES } from './core/spaces';
-import { MODEL_IDS, MODEL_TITLES } from './core/models';
+import { SPACES, STAGE_INFO } from './core/spaces';
 import { createStore } from './state/store';
 import { createPipelineApi, type PipelineApi } from './api/pipelineApi';
 import { createViewsLayout } from './ui/views/viewsLayout';
-import { createToolbar } from './ui/bar/toolbar';
+import { createBar } from './ui/bar/bar';
+import { createPanel, linkCardsToViews } from './ui/panel/panel';
 import { documentFromUrl, linkUrl, notice } from './ui/link';
-import { createPresenterKeys } from './ui/presenter';
+import { createPresenterKeys, createViewsOnly, toggleFullscreen } from './ui/presenter';
 import { loadStoredQuery, storeQuery } from './state/storage';
 import { afterDeferredRuns } from './state/deferred';
 import { encodeQuery } from './state/url';
 import { h } from './ui/dom';
 import { trailing } from './ui/later';
-import { computed, effect, signal } from '@preact/signals-core';
+import { computed, signal } from '@preact/signals-core';
 import { DISPLAY_KEYS, decodeDisplay } from './state/display';
-import { applyDisplay, themePicker } from './ui/display';
-import { createPngExport, type Snapshot } from './ui/bar/exportPng';
-import { createConventionsPicker } from './ui/bar/conventions';
+import { applyDisplay } from './ui/display';
+import type { Snapshot } from './ui/bar/exportPng';
 import { loadTeapot } from './render/teapot';
 import { readModelFileOffPage } from './render/modelFileThread';
-import { createModelFileInput } from './ui/bar/modelFile';
 import { parseAllow, startBridge } from './api/bridge';
 import type { Space } from './core/spaces';
 import { createVisualizer } from './render/visualizer';
@@ -67,31 +65,14 @@ window.pipeline = createPipelineApi(store, SPACES, display, () => snapshot);
 const focus = signal<Space | null>(null);
 
 const app = document.getElementById('app')!;
-const layout = createViewsLayout(store);
-
-// The menu's last entry, "your model", is there once a file has been read (src/ui/bar/modelFile.ts).
-const modelSelect = h('select', { id: 'model-select' }, ...MODEL_IDS.map((id) => h('option', { value: id, hidden: id === 'file' }, MODEL_TITLES[id])));
-modelSelect.addEventListener('change', () => {
-  const model = modelSelect.value;
-  if (model === 'teapot') void loadTeapot().then(() => store.setState({ model }), () => (modelSelect.value = store.doc.peek().model));
-  else store.setState({ model });
-});
-effect(() => {
-  const m = store.model.value;
-  const fileOption = modelSelect.querySelector<HTMLOptionElement>('option[value="file"]')!;
-  if (m.id === 'file') {
-    fileOption.hidden = false;
-    fileOption.textContent = `Your model: ${m.title}`;
-  }
-  modelSelect.value = store.doc.value.model;
-});
+const main = h('main', { class: 'layout' });
+const panel = createPanel(display, main, storage);
+const layout = createViewsLayout(store, (stage) => panel.openStage(stage));
+const viewsOnly = createViewsOnly(document.documentElement);
 
 // Lay the page out in the panels' task (reading a box does), not in the next frame's: see afterDeferredRuns.
 afterDeferredRuns(() => void document.documentElement.getBoundingClientRect());
-// The teaching panels come in a chunk of their own, right after the first frame (src/ui/panel/panels.ts); these are their places.
-const side = h('aside', { class: 'side' });
-const strip = h('section', { class: 'strip-panel', 'aria-label': 'The pipeline, stage by stage' });
-const tourSlot = h('div', { class: 'tour-slot' });
+// The teaching panels come in a chunk of their own, right after the first frame (src/ui/panel/panels.ts); the panel's body holds them.
 // They start once the views have drawn their first frame (performance mark 'first-frame'), or after a second at the latest (the views may not draw: no WebGL, a hidden frame).
 let viewsFailed = (): void => {};
 const afterFirstFrame = new Promise<void>((resolve) => {
@@ -107,50 +88,52 @@ const afterFirstFrame = new Promise<void>((resolve) => {
   viewsFailed = go;
 });
 const panels = afterFirstFrame.then(() => import('./ui/panel/panels')).then(({ createPanels }) => {
-  const p = createPanels(store, display, app);
-  side.append(p.probe, p.worked, p.depth);
-  strip.append(...p.strip);
-  tourSlot.replaceWith(p.tour.element);
+  const p = createPanels(store, display, app, panel);
+  panel.body.append(p.tour.element, p.probe, ...p.strip, p.worked, p.depth, p.composites, p.mistakes);
+  linkCardsToViews([...panel.body.querySelectorAll<HTMLElement>('.strip .stage')], (stage) => layout.elements[STAGE_INFO[stage].to]);
   p.tour.start();
-  page.addPanels({ probe: [p.probe], worked: [p.worked], depth: [p.depth] });
+  page.addPanels({ probe: [p.probe], worked: [p.worked], depth: [p.depth], strip: [...p.strip, p.composites, p.mistakes, ...layout.stageButtons] });
   return p;
 });
-const tourButton = h('button', { type: 'button', class: 'tour-start' }, 'Guided tour');
-tourButton.addEventListener('click', () => void panels.then((p) => p.tour.open(0)));
-const header = h(
-  'header',
-  { class: 'top' },
-  h('h1', {}, 'The transformation pipeline'),
-  h('p', { class: 'tagline' }, 'One model in all six spaces, from object coordinates to pixels.'),
-  h('label', { class: 'model-picker' }, 'Model ', modelSelect),
-  createModelFileInput(store, readModelFileOffPage, layout.element),
-  createConventionsPicker(store),
-  tourButton,
-  themePicker(display),
-  linkUrl(store, display, NOT_SCENE, stored !== null),
-  createPngExport(display, () => snapshot),
-  createToolbar(store),
-);
+const fullscreen = h('button', { type: 'button', 'aria-keyshortcuts': 'f', title: 'Full screen on or off (F)' }, '⛶ Full screen');
+fullscreen.addEventListener('click', () => toggleFullscreen(document.documentElement));
+const keysButton = h('button', { type: 'button', 'aria-keyshortcuts': '?', title: 'The presenter keys (?)' }, '⌨ Keys');
+const help = createPresenterKeys(document.documentElement, focus, viewsOnly.on, {
+  playMorph: () => layout.elements.clip.querySelector<HTMLButtonElement>('.morph-play')?.click(),
+  togglePanel: () => panel.toggle.click(),
+});
+keysButton.addEventListener('click', () => (help.hidden = !help.hidden));
+const bar = createBar({
+  store,
+  display,
+  readFile: readModelFileOffPage,
+  dropTarget: layout.element,
+  copyLink: linkUrl(store, display, NOT_SCENE, stored !== null),
+  snapshot: () => snapshot,
+  tour: () => void panels.then((p) => p.tour.open(0)),
+  panelToggle: panel.toggle,
+  displayButtons: [viewsOnly.enter, fullscreen, keysButton],
+});
+main.append(h('h1', { class: 'embed-title visually-hidden' }, 'The transformation pipeline'), layout.element, panel.resizer, panel.element);
 app.append(
-  header,
+  bar,
   notice(fromUrl.problems),
-  createPresenterKeys(document.documentElement, focus, () => layout.elements.clip.querySelector<HTMLButtonElement>('.morph-play')?.click()),
-  tourSlot,
-  // (An embedded page has no header; its heading stays for screen readers.)
-  h('main', { class: 'layout' }, h('h1', { class: 'embed-title visually-hidden' }, 'The transformation pipeline'), layout.element, side),
-  strip,
+  help,
+  viewsOnly.exit,
+  main,
 );
 const page = applyDisplay(display, focus, {
   grid: layout.grid,
   views: layout.elements,
-  side,
+  panel: panel.element,
+  layout: main,
   panels: {
-    toolbar: [header],
+    toolbar: [bar],
     probe: [],
     worked: [],
     depth: [],
-    strip: [strip],
-    controls: [...layout.grid.querySelectorAll<HTMLElement>('.morph, .clip-panel, .checker, .gizmo-modes')],
+    strip: [...layout.stageButtons],
+    controls: layout.controls,
   },
 });
 

@@ -11,6 +11,7 @@ import { LineSegmentsGeometry } from 'three/addons/lines/LineSegmentsGeometry.js
 import { modelBounds, type Model } from '../core/models';
 import { cornersOf } from './modelCorners';
 import { palette } from './theme';
+import { PRIORITY } from './labelLayer';
 
 export type P3 = readonly [number, number, number];
 
@@ -135,13 +136,17 @@ export function boxSegments(corners: readonly P3[], edges: readonly (readonly [n
   return edges.flatMap(([a, b]) => [corners[a]!, corners[b]!]);
 }
 
-/** A text label anchored at a 3D point; class names style it (see style.css). */
-export function label(text: string, className: string): CSS2DObject {
+/**
+ * A text label anchored at a 3D point; class names style it (see style.css).
+ * Where labels collide, the higher `priority` keeps its place (labelLayer.ts).
+ */
+export function label(text: string, className: string, priority: number = PRIORITY.point): CSS2DObject {
   const el = document.createElement('div');
   el.className = `label ${className}`;
   el.textContent = text;
   const obj = new CSS2DObject(el);
   obj.center.set(0.5, 0.5);
+  obj.userData.priority = priority;
   return obj;
 }
 
@@ -197,9 +202,9 @@ export const UNIT: readonly [P3, P3, P3] = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
  */
 export class Triad extends Group {
   private readonly labels: CSS2DObject[];
-  constructor(names: readonly [string, string, string], className = 'axis') {
+  constructor(names: readonly [string, string, string], className = 'axis', priority: number = PRIORITY.axis) {
     super();
-    this.labels = names.map((n, i) => label(n, `${className} axis-${'xyz'[i]}`));
+    this.labels = names.map((n, i) => label(n, `${className} axis-${'xyz'[i]}`, priority));
     this.add(...this.labels);
   }
   set(lines: LineSet, origin: P3, dirs: readonly [P3, P3, P3], length: number): void {

@@ -1,7 +1,8 @@
 /**
- * The colours and line widths of the views for each theme. `palette` is the
- * current one, read by the views whenever they draw their furniture;
- * `usePalette` switches it (the views are then updated, see visualizer.ts).
+ * The colours and line widths of the views. They are the page's own CSS
+ * custom properties (src/style.css), per theme: `usePalette` reads them into
+ * `palette`, which the views read whenever they draw their furniture (the
+ * views are then updated, see visualizer.ts).
  * The projector theme is high contrast with wide lines (three.js's
  * LineSegments2, drawn as screen-space quads, since WebGL lines are 1 px).
  */
@@ -27,23 +28,45 @@ export interface Palette {
   dotSize: number;
 }
 
-export const PALETTES: Readonly<Record<Theme, Palette>> = {
-  light: { background: '#fbfbfd', image: '#e9ebf0', line: '#3b3f4a', gridLine: '#d5d9e2', gridAxis: '#9aa3b5', guide: '#8a8f9c', axes: ['#d62828', '#1f9d3a', '#1f4fd6'], viewport: '#1f4fd6', lineWidth: 1, dotSize: 9 },
-  dark: { background: '#15171d', image: '#23262e', line: '#c9cfdb', gridLine: '#2c313c', gridAxis: '#566075', guide: '#7c8496', axes: ['#ff6b6b', '#4cd26b', '#6f9bff'], viewport: '#6f9bff', lineWidth: 1, dotSize: 9 },
-  projector: { background: '#ffffff', image: '#e4e6eb', line: '#000000', gridLine: '#b4b9c4', gridAxis: '#4a5060', guide: '#3a3d45', axes: ['#c00000', '#007a1f', '#0033cc'], viewport: '#0033cc', lineWidth: 3, dotSize: 14 },
+/** The CSS custom property (src/style.css, per theme) each colour and size comes from: one design language for the page and the views. */
+const FROM_CSS: Readonly<Record<Exclude<keyof Palette, 'axes'>, string>> = {
+  background: '--view-bg',
+  image: '--view-image',
+  line: '--view-line',
+  gridLine: '--view-grid',
+  gridAxis: '--view-grid-axis',
+  guide: '--view-guide',
+  viewport: '--view-viewport',
+  lineWidth: '--view-line-width',
+  dotSize: '--view-dot',
 };
+const AXES_FROM_CSS = ['--x', '--y', '--z'] as const;
 
 /** Device pixels per CSS pixel the views are drawn at (capped at 2: sharper costs more than it shows). */
 export const pixelRatio = (): number => Math.min(window.devicePixelRatio || 1, 2);
 
-/** The palette in use (mutated in place by `usePalette`). */
-export const palette: Palette = { ...PALETTES.light };
+/** The palette in use (mutated in place by `usePalette`; these values only until the page's style is read). */
+export const palette: Palette = { background: '#ffffff', image: '#eeeeee', line: '#000000', gridLine: '#cccccc', gridAxis: '#888888', guide: '#888888', axes: ['#cc0000', '#008800', '#0000cc'], viewport: '#0000cc', lineWidth: 1, dotSize: 9 };
 /** The views' background, as a three.js colour (mutated in place). */
 export const BACKGROUND = new Color(palette.background);
 export const IMAGE_BACKGROUND = new Color(palette.image);
 
+let current: Theme | null = null;
+
+/** Read the views' palette for `theme` off the page's style (<html data-theme> is set before the views update); once per theme change. */
 export function usePalette(theme: Theme): void {
-  Object.assign(palette, PALETTES[theme]);
+  if (theme === current) return;
+  current = theme;
+  const css = getComputedStyle(document.documentElement);
+  const read = (name: string) => css.getPropertyValue(name).trim();
+  for (const [key, name] of Object.entries(FROM_CSS) as [keyof typeof FROM_CSS, string][]) {
+    const v = read(name);
+    if (!v) continue;
+    if (key === 'lineWidth' || key === 'dotSize') palette[key] = Number.parseFloat(v) || palette[key];
+    else palette[key] = v;
+  }
+  const axes = AXES_FROM_CSS.map(read);
+  if (axes.every(Boolean)) palette.axes = axes as [string, string, string];
   BACKGROUND.set(palette.background);
   IMAGE_BACKGROUND.set(palette.image);
 }

@@ -13,6 +13,7 @@ import type { Space } from '../core/spaces';
 import type { Store } from '../state/store';
 import { modelGeometry } from './primitives';
 import { snapshotViews } from './snapshot';
+import { renderLabelLayers } from './labelLayer';
 import type { Editor } from './handles/editor';
 import { ClipView } from './views/clipView';
 import { EyeView } from './views/eyeView';
@@ -133,7 +134,7 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
   const cleanups: (() => void)[] = [];
   for (const view of views) {
     let down: { x: number; y: number; id: number } | null = null;
-    const el = view.element;
+    const el = view.surface;
     const onDown = (e: PointerEvent) => {
       down = { x: e.clientX, y: e.clientY, id: e.pointerId };
     };
@@ -175,7 +176,7 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
 
   const resize = new ResizeObserver(requestRender);
   resize.observe(canvas);
-  for (const el of Object.values(elements)) resize.observe(el);
+  for (const v of views) resize.observe(v.surface);
 
   let firstFrame = true;
   /**
@@ -202,7 +203,7 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
     renderer.clear();
     renderer.setScissorTest(true);
     // Read every rectangle before drawing: the label layers write styles, and a read after a write forces a layout.
-    const rects = views.map((v) => v.element.getBoundingClientRect());
+    const rects = views.map((v) => v.surface.getBoundingClientRect());
     views.forEach((v, i) => {
       const r = rects[i]!;
       const w = Math.round(r.width), h = Math.round(r.height);
@@ -217,9 +218,7 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
       v.camera.updateMatrixWorld();
       renderer.render(v.scene, v.camera);
     });
-    views.forEach((v, i) => {
-      if (rects[i]!.width >= 2 && rects[i]!.height >= 2) v.renderLabels();
-    });
+    renderLabelLayers(views.flatMap((v, i) => (rects[i]!.width >= 2 && rects[i]!.height >= 2 ? (v.labelJob() ?? []) : [])));
   }
 
   return {

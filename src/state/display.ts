@@ -6,7 +6,7 @@
  * in src/ui/display.ts.
  */
 import * as v from 'valibot';
-import { SPACES, type Space } from '../core/spaces';
+import { SPACES, STAGES, type Space, type Stage } from '../core/spaces';
 import type { Problem } from '../core/validate';
 
 /** Panels that can be shown or hidden. `controls` are the controls drawn inside the views (the morph, the clipping note, the floor, the gizmo buttons). */
@@ -30,14 +30,16 @@ export interface Display {
   panels: Panel[];
   theme: Theme;
   order: MatrixOrder;
+  /** The one stage the panel shows (null: all five). */
+  stage: Stage | null;
 }
 
 /** The link parameters that belong to the display, not to the document. */
-export const DISPLAY_KEYS = ['embed', 'views', 'layout', 'panels', 'theme', 'order'] as const;
+export const DISPLAY_KEYS = ['embed', 'views', 'layout', 'panels', 'theme', 'order', 'stage'] as const;
 
 /** All six views; in embed mode only the in-view controls, otherwise every panel. */
 export function defaultDisplay(embed = false): Display {
-  return { embed, views: [...SPACES], layout: 'auto', panels: embed ? ['controls'] : [...PANELS], theme: 'light', order: 'math' };
+  return { embed, views: [...SPACES], layout: 'auto', panels: embed ? ['controls'] : [...PANELS], theme: 'light', order: 'math', stage: null };
 }
 
 const names = <T extends string>(all: readonly T[], what: string) =>
@@ -54,8 +56,9 @@ export const DisplayPatchSchema = v.strictObject(
     panels: v.optional(names(PANELS, 'panels')),
     theme: v.optional(v.picklist(THEMES, `must be one of ${THEMES.join(', ')}`)),
     order: v.optional(v.picklist(ORDERS, `must be math or memory`)),
+    stage: v.optional(v.nullable(v.picklist(STAGES, `must be one of ${STAGES.join(', ')} (or null: all of them)`))),
   },
-  (i) => (i.expected === 'never' ? `“${String(i.input)}” is not a display setting (views, layout, panels, theme, order)` : 'must be an object'),
+  (i) => (i.expected === 'never' ? `“${String(i.input)}” is not a display setting (views, layout, panels, theme, order, stage)` : 'must be an object'),
 );
 
 /** A display changed by a patch, or the problems (and nothing changes); each message reads after its field's name. */
@@ -68,6 +71,7 @@ export function patchDisplay(d: Display, patch: unknown): { ok: true; display: D
   if (r.output.panels) out.panels = [...r.output.panels];
   if (r.output.theme) out.theme = r.output.theme;
   if (r.output.order) out.order = r.output.order;
+  if (r.output.stage !== undefined) out.stage = r.output.stage;
   return { ok: true, display: out };
 }
 
@@ -96,6 +100,7 @@ export function decodeDisplay(search: string): { display: Display; problems: Pro
   read('panels', (t) => ({ panels: listOf(t) }));
   read('theme', (t) => ({ theme: t }));
   read('order', (t) => ({ order: t }));
+  read('stage', (t) => ({ stage: t === 'all' ? null : t }));
   return { display, problems };
 }
 
@@ -109,6 +114,7 @@ export function encodeDisplay(d: Display): [string, string][] {
   if (d.panels.join() !== def.panels.join()) out.push(['panels', d.panels.join(',')]);
   if (d.theme !== def.theme) out.push(['theme', d.theme]);
   if (d.order !== def.order) out.push(['order', d.order]);
+  if (d.stage !== def.stage) out.push(['stage', d.stage ?? 'all']);
   return out;
 }
 

@@ -1,10 +1,12 @@
 /**
- * Presenter keys, for a lecture hall: 1–6 show one view full size (the same
- * key again, or Escape, goes back), space plays or pauses the division
- * morph, f toggles full screen, ? shows the list. Arrow keys step the tour
- * (src/ui/panel/tour.ts). Keys are ignored while typing in a field.
+ * For a lecture hall: presenter keys and "views only". 1–6 show one view
+ * full size (the same key again, or Escape, goes back), space plays or
+ * pauses the division morph, v shows the views alone (no bar, no panel), p
+ * opens or closes the panel, f toggles full screen, ? shows the list. Arrow
+ * keys step the tour (src/ui/panel/tour.ts). Keys are ignored while typing
+ * in a field.
  */
-import type { Signal } from '@preact/signals-core';
+import { effect, signal, type Signal } from '@preact/signals-core';
 import { SPACES, type Space } from '../core/spaces';
 import { h } from './dom';
 
@@ -12,14 +14,45 @@ const KEYS: [string, string][] = [
   ['1 – 6', 'show one view full size (object, world, view, clip, NDC, screen); again or Esc to go back'],
   ['Space', 'play or pause the perspective division'],
   ['← →', 'previous / next step of the guided tour'],
+  ['v', 'the views alone: no bar, no panel (again or Esc to go back)'],
+  ['p', 'open or close the panel'],
   ['f', 'full screen on or off'],
   ['Ctrl+Z, Ctrl+Shift+Z', 'undo, redo'],
   ['W E R', 'move, rotate, scale the model (world view focused)'],
   ['?', 'this list'],
 ];
 
+/** Full screen on or off (the f key, the Display menu). */
+export function toggleFullscreen(root: HTMLElement): void {
+  if (document.fullscreenElement) void document.exitFullscreen().catch(() => {});
+  else void root.requestFullscreen?.().catch(() => {});
+}
+
+export interface PresenterActions {
+  playMorph(): void;
+  togglePanel(): void;
+}
+
+/**
+ * "Views only": the bar and the panel go, the views take the whole window.
+ * Returns the bar's button and the one that brings the bar back (in the
+ * corner while the views are alone), and the state.
+ */
+export function createViewsOnly(root: HTMLElement): { enter: HTMLButtonElement; exit: HTMLButtonElement; on: Signal<boolean> } {
+  const on = signal(false);
+  const enter = h('button', { type: 'button', class: 'views-only', 'aria-keyshortcuts': 'v', title: 'Show the views alone: no bar, no panel (V; Esc to come back)' }, '⤢ Views only');
+  const exit = h('button', { type: 'button', class: 'views-only-exit', 'aria-label': 'Show the bar and the panel again', 'aria-keyshortcuts': 'v Escape', title: 'Show the bar and the panel again (V or Esc)' }, '⤡');
+  enter.addEventListener('click', () => (on.value = true));
+  exit.addEventListener('click', () => (on.value = false));
+  effect(() => {
+    root.classList.toggle('views-only', on.value);
+    exit.hidden = !on.value;
+  });
+  return { enter, exit, on };
+}
+
 /** `focus` is the view shown full size (null: the views of the display); src/ui/display.ts lays it out. */
-export function createPresenterKeys(root: HTMLElement, focus: Signal<Space | null>, playMorph: () => void): HTMLElement {
+export function createPresenterKeys(root: HTMLElement, focus: Signal<Space | null>, viewsOnly: Signal<boolean>, act: PresenterActions): HTMLElement {
   const help = h(
     'div',
     { class: 'help', role: 'dialog', 'aria-modal': 'false', 'aria-labelledby': 'help-title', hidden: true },
@@ -35,14 +68,18 @@ export function createPresenterKeys(root: HTMLElement, focus: Signal<Space | nul
     if (/^[1-6]$/.test(e.key)) {
       const space = SPACES[Number(e.key) - 1]!;
       focusView(focus.peek() === space ? null : space);
-    } else if (e.key === 'Escape' && (focus.peek() || !help.hidden)) {
+    } else if (e.key === 'Escape' && (focus.peek() || !help.hidden || viewsOnly.peek())) {
       focusView(null);
       help.hidden = true;
+      viewsOnly.value = false;
     } else if (e.key === ' ') {
-      playMorph();
+      act.playMorph();
+    } else if (e.key === 'v') {
+      viewsOnly.value = !viewsOnly.peek();
+    } else if (e.key === 'p') {
+      act.togglePanel();
     } else if (e.key === 'f') {
-      if (document.fullscreenElement) void document.exitFullscreen().catch(() => {});
-      else void root.requestFullscreen?.().catch(() => {});
+      toggleFullscreen(root);
     } else if (e.key === '?') {
       help.hidden = !help.hidden;
     } else return;

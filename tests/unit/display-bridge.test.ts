@@ -11,21 +11,23 @@ import { setSession } from '../../src/state/session';
 
 describe('the display in the link', () => {
   it('reads embed mode, views, layout, panels and theme written by hand', () => {
-    const { display, problems } = decodeDisplay('?embed=1&views=clip,ndc&layout=row&panels=probe,strip&theme=projector&order=memory');
+    const { display, problems } = decodeDisplay('?embed=1&views=clip,ndc&layout=row&panels=probe,strip&theme=projector&order=memory&stage=projection');
     expect(problems).toEqual([]);
-    expect(display).toEqual({ embed: true, views: ['clip', 'ndc'], layout: 'row', panels: ['probe', 'strip'], theme: 'projector', order: 'memory' });
+    expect(display).toEqual({ embed: true, views: ['clip', 'ndc'], layout: 'row', panels: ['probe', 'strip'], theme: 'projector', order: 'memory', stage: 'projection' });
+    expect(decodeDisplay('?stage=all').display.stage).toBe(null);
   });
 
   it('embed mode has no panels but the in-view controls; the full page has them all', () => {
     expect(decodeDisplay('?embed=1').display.panels).toEqual(['controls']);
-    expect(decodeDisplay('').display).toEqual({ embed: false, views: [...SPACES], layout: 'auto', panels: [...PANELS], theme: 'light', order: 'math' });
+    expect(decodeDisplay('').display).toEqual({ embed: false, views: [...SPACES], layout: 'auto', panels: [...PANELS], theme: 'light', order: 'math', stage: null });
     expect(decodeDisplay('?panels=').display.panels).toEqual([]);
   });
 
   it('names each bad display parameter and keeps its default', () => {
-    const { display, problems } = decodeDisplay('?embed=yes&views=clip,nope&layout=spiral&panels=probe,probe&theme=neon');
+    const { display, problems } = decodeDisplay('?embed=yes&views=clip,nope&layout=spiral&panels=probe,probe&theme=neon&stage=clipping');
     const by = Object.fromEntries(problems.map((p) => [p.path, p.message]));
-    expect(Object.keys(by).sort()).toEqual(['embed', 'layout', 'panels', 'theme', 'views']);
+    expect(Object.keys(by).sort()).toEqual(['embed', 'layout', 'panels', 'stage', 'theme', 'views']);
+    expect(by.stage).toMatch(/must be one of modeling, viewing, projection, division, viewport/);
     expect(by.views).toMatch(/“nope” is not one of object, world, view, clip, ndc, screen/);
     expect(by.panels).toMatch(/twice/);
     expect(by.theme).toMatch(/light, dark, projector/);
@@ -45,6 +47,7 @@ describe('the display in the link', () => {
       panels: fc.uniqueArray(fc.constantFrom(...PANELS), { maxLength: 6 }),
       theme: fc.constantFrom('light', 'dark', 'projector'),
       order: fc.constantFrom('math', 'memory'),
+      stage: fc.constantFrom(null, 'modeling', 'viewing', 'projection', 'division', 'viewport'),
     }) as fc.Arbitrary<Display>;
     fc.assert(
       fc.property(arb, (d) => {

@@ -9,6 +9,7 @@ import type { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import { latestInTask } from '../../state/deferred';
 import { label, type P3 } from '../primitives';
+import { PRIORITY } from '../labelLayer';
 
 const GEOMETRY = new SphereGeometry(1, 16, 12);
 /** Handle radius as a fraction of its distance to the observer: a constant size on screen. */
@@ -31,7 +32,7 @@ export interface DragTarget {
 export class DragHandles extends Group {
   private targets: DragTarget[] = [];
   private meshes: Mesh[] = [];
-  private readonly readout: CSS2DObject = label('', 'handle-readout');
+  private readonly readout: CSS2DObject = label('', 'handle-readout', PRIORITY.readout);
   private active: { target: DragTarget; id: number } | null = null;
   private hovering = false;
   private readonly raycaster = new Raycaster();
@@ -39,7 +40,9 @@ export class DragHandles extends Group {
   private readonly step = latestInTask((e: PointerEvent) => this.apply(e));
 
   constructor(
-    private readonly element: HTMLElement,
+    /** The view (hover and focus show the handles) and its drawing (the pointer's place). */
+    element: HTMLElement,
+    private readonly surface: HTMLElement,
     private readonly camera: Camera,
     private readonly controls: OrbitControls,
     /** The group the handles live in (its matrix is the view's display transform). */
@@ -60,10 +63,10 @@ export class DragHandles extends Group {
     element.addEventListener('focusin', () => show(true));
     element.addEventListener('focusout', () => show(this.hovering));
     // Capture phase: a handle under the pointer is taken before the orbit controls start.
-    element.addEventListener('pointerdown', (e) => this.down(e), { capture: true });
-    element.addEventListener('pointermove', (e) => this.move(e), { capture: true });
-    element.addEventListener('pointerup', (e) => this.release(e), { capture: true });
-    element.addEventListener('pointercancel', (e) => this.release(e), { capture: true });
+    surface.addEventListener('pointerdown', (e) => this.down(e), { capture: true });
+    surface.addEventListener('pointermove', (e) => this.move(e), { capture: true });
+    surface.addEventListener('pointerup', (e) => this.release(e), { capture: true });
+    surface.addEventListener('pointercancel', (e) => this.release(e), { capture: true });
   }
 
   /** Replace the set of handles (after every pipeline change). */
@@ -93,7 +96,7 @@ export class DragHandles extends Group {
   }
 
   private ray(e: PointerEvent): { origin: P3; dir: P3; forward: P3 } {
-    const r = this.element.getBoundingClientRect();
+    const r = this.surface.getBoundingClientRect();
     const ndc = new Vector2(((e.clientX - r.left) / r.width) * 2 - 1, -((e.clientY - r.top) / r.height) * 2 + 1);
     this.raycaster.setFromCamera(ndc, this.camera);
     // Into the view's space coordinates: undo the display transform.
@@ -107,7 +110,7 @@ export class DragHandles extends Group {
 
   private down(e: PointerEvent): void {
     if (!this.visible && e.pointerType === 'mouse') return;
-    const r = this.element.getBoundingClientRect();
+    const r = this.surface.getBoundingClientRect();
     const ndc = new Vector2(((e.clientX - r.left) / r.width) * 2 - 1, -((e.clientY - r.top) / r.height) * 2 + 1);
     this.raycaster.setFromCamera(ndc, this.camera);
     // Touch has no hover: fingers get a larger target.
@@ -121,7 +124,7 @@ export class DragHandles extends Group {
     if (!target) return;
     e.stopImmediatePropagation();
     e.preventDefault();
-    this.element.setPointerCapture(e.pointerId);
+    this.surface.setPointerCapture(e.pointerId);
     this.active = { target, id: e.pointerId };
     this.visible = true;
     this.controls.enabled = false;

@@ -12,6 +12,7 @@ import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { PipelineParams } from '../../core/pipeline';
 import { latestInTask } from '../../state/deferred';
 import { label } from '../primitives';
+import { PRIORITY } from '../labelLayer';
 import type { Editor } from './editor';
 
 export type GizmoMode = 'translate' | 'rotate' | 'scale';
@@ -21,11 +22,12 @@ const fmt = (v: number) => String(Number(v.toPrecision(4))).replace('-', '−');
 export class ModelGizmo {
   readonly proxy = new Object3D();
   readonly controls: TransformControls;
-  readonly readout: CSS2DObject = label('', 'handle-readout');
+  readonly readout: CSS2DObject = label('', 'handle-readout', PRIORITY.readout);
   private hovering = false;
 
-  constructor(camera: Camera, element: HTMLElement, parent: Object3D, orbit: OrbitControls, editor: Editor, onChange: () => void) {
-    this.controls = new TransformControls(camera, element);
+  /** `element` is the view (hover, focus and the mode keys), `surface` its drawing (the pointer's place). */
+  constructor(camera: Camera, element: HTMLElement, surface: HTMLElement, parent: Object3D, orbit: OrbitControls, editor: Editor, onChange: () => void) {
+    this.controls = new TransformControls(camera, surface);
     this.controls.setSize(1.5);
     this.controls.attach(this.proxy);
     parent.add(this.proxy, this.controls.getHelper(), this.readout);

@@ -6,11 +6,13 @@
  */
 import { PerspectiveCamera } from 'three';
 import type { Mat4 } from '../../core/mat4';
-import type { Pipeline, Trace } from '../../core/pipeline';
+import { trace, type Pipeline, type Trace } from '../../core/pipeline';
+import { boundsCorners } from '../../core/models';
 import { BOX_EDGES, clipVolumeCorners, clipWRange } from '../../core/volume';
 import { morphToNdc } from '../../core/division';
 import { Dots, Triad, UNIT, boxSegments, label, setLabel, type P3 } from '../primitives';
 import { palette } from '../theme';
+import { PRIORITY } from '../labelLayer';
 import { MADE_COLOR } from './ndcView';
 import { SpaceView, type ViewContext } from './spaceView';
 import { sphereOf } from './worldView';
@@ -19,8 +21,8 @@ const fmt = (v: number) => String(Number(v.toPrecision(4))).replace('-', '−');
 
 export class ClipView extends SpaceView {
   private readonly triad = new Triad(['x', 'y', 'z']);
-  private readonly nearLabel = label('', 'point-label');
-  private readonly farLabel = label('', 'point-label');
+  private readonly nearLabel = label('', 'point-label', PRIORITY.plane);
+  private readonly farLabel = label('', 'point-label', PRIORITY.plane);
   /** The vertices clipping makes, where the edges cross the planes −w ≤ x, y, z ≤ w. */
   private readonly made = new Dots(MADE_COLOR);
 
@@ -78,7 +80,20 @@ export class ClipView extends SpaceView {
     if (ctx.clipped) this.made.set(ctx.clipped.made.flatMap((m) => { const at = morphToNdc(m as unknown as [number, number, number, number], this.morph); return at ? [at] : []; }));
     this.farLabel.center.set(1.1, 0.5); // inside the volume: the far corner is at the edge of the view
   }
-  protected extent(ctx: ViewContext) {
-    return sphereOf([...this.corners(ctx.pipeline).map(([x, y, z]) => [x, y, z] as P3), [0, 0, 0]]);
+  /**
+   * The clip volume, the origin and the model, at their clip x, y, z (as
+   * the morph shows them). The model's box counts where its corners are in
+   * front of the eye and not far outside the volume (a model behind the
+   * camera or far off to one side would leave the volume tiny).
+   */
+  protected extent(ctx: ViewContext): P3[] {
+    const p = ctx.pipeline;
+    const volume = this.corners(p).map((c) => morphToNdc(c, this.morph) ?? ([c[0], c[1], c[2]] as P3));
+    const reach = 1.5 * sphereOf(volume).radius;
+    const model = boundsCorners(ctx.model).flatMap((c) => {
+      const at = this.pointOf(trace(p, c));
+      return at && Math.hypot(...at) <= reach ? [at] : [];
+    });
+    return [...volume, [0, 0, 0], ...model];
   }
 }

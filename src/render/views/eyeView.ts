@@ -5,7 +5,7 @@
  */
 import { PerspectiveCamera } from 'three';
 import { identity, type Mat4 } from '../../core/mat4';
-import type { Pipeline, Trace } from '../../core/pipeline';
+import { trace, type Pipeline, type Trace } from '../../core/pipeline';
 import { BOX_EDGES, unprojectedCorners } from '../../core/volume';
 import { Triad, UNIT, boxSegments, label, setLabel, type P3 } from '../primitives';
 import { palette } from '../theme';
@@ -13,7 +13,8 @@ import { SpaceView, type ViewContext } from './spaceView';
 import { DragHandles } from '../handles/dragHandles';
 import type { Editor } from '../handles/editor';
 import { volumeTargets } from '../handles/targets';
-import { eyePyramid, framePoints, isPerspective, sphereOf } from './worldView';
+import { eyePyramid, isPerspective } from './worldView';
+import { boundsCorners } from '../../core/models';
 
 export class EyeView extends SpaceView {
   private readonly triad = new Triad(['x', 'y', 'z']);
@@ -23,7 +24,7 @@ export class EyeView extends SpaceView {
 
   constructor(element: HTMLElement, onChange: () => void, private readonly editor: Editor) {
     super('view', element, new PerspectiveCamera(35, 1, 0.1, 500), 'affine', onChange);
-    this.handles = new DragHandles(element, this.camera, this.controls, this.content, this.changed);
+    this.handles = new DragHandles(element, this.surface, this.camera, this.controls, this.content, this.changed);
     this.content.add(this.handles);
     this.lookLabel.center.set(-0.05, 1.3);
     this.content.add(this.triad, this.lookLabel);
@@ -49,8 +50,10 @@ export class EyeView extends SpaceView {
     super.dispose();
     this.handles.dispose();
   }
-  protected extent(ctx: ViewContext) {
+  /** The view volume, the eye at the origin, and the model. */
+  protected extent(ctx: ViewContext): P3[] {
     const p = ctx.pipeline;
-    return sphereOf([...framePoints(unprojectedCorners(p.viewFromClip, p.depth.range)), [0, 0, 0]]);
+    const model = boundsCorners(ctx.model).map((c) => this.pointOf(trace(p, c)));
+    return [...unprojectedCorners(p.viewFromClip, p.depth.range), [0, 0, 0], ...model];
   }
 }

@@ -7,6 +7,9 @@ import { Triad, UNIT, gridSegments, type P3 } from '../primitives';
 import { palette } from '../theme';
 import { SpaceView, type ViewContext } from './spaceView';
 
+/** The ground grid's size and the axes' length, object units. */
+const GRID = 4, AXIS = 1.6;
+
 export class ObjectView extends SpaceView {
   private readonly triad = new Triad(['x', 'y', 'z']);
 
@@ -21,13 +24,13 @@ export class ObjectView extends SpaceView {
     return identity();
   }
   protected updateFurniture(): void {
-    const grid = gridSegments(4, 4);
+    const grid = gridSegments(GRID, 4);
     this.lines.segments(grid.lines, palette.gridLine).segments(grid.axes, palette.gridAxis);
-    this.triad.set(this.lines, [0, 0, 0], UNIT, 1.6);
+    this.triad.set(this.lines, [0, 0, 0], UNIT, AXIS);
   }
-  protected extent(ctx: ViewContext) {
-    // The corners of the model's bounding box: as cheap for a million triangles as for eight.
-    const r = Math.max(...boundsCorners(ctx.model).map((c) => Math.hypot(...c)));
-    return { center: [0, 0, 0] as P3, radius: Math.max(r, 1.6) * 1.15 };
+  /** The model's bounding box (as cheap for a million triangles as for eight), the axes' tips and the grid. */
+  protected extent(ctx: ViewContext): P3[] {
+    const tip = AXIS * 1.14;
+    return [...boundsCorners(ctx.model), [tip, 0, 0], [0, tip, 0], [0, 0, tip], [-GRID / 2, 0, -GRID / 2], [GRID / 2, 0, GRID / 2], [-GRID / 2, 0, GRID / 2], [GRID / 2, 0, -GRID / 2]];
   }
 }

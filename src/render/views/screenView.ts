@@ -25,6 +25,7 @@ import type { Pipeline, Trace } from '../../core/pipeline';
 import { glClipFromClip } from '../../core/projection';
 import { label, setLabel, type P3 } from '../primitives';
 import { IMAGE_BACKGROUND, palette } from '../theme';
+import { PRIORITY } from '../labelLayer';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import { SpaceView, Y_DOWN, toThree, type ViewContext } from './spaceView';
 import { createCheckerFloor } from '../checkerFloor';
@@ -59,9 +60,9 @@ export class ScreenView extends SpaceView {
   private ticks: CSS2DObject[] = [];
   private ticksKey = '';
   private tickSegments: P3[] = [];
-  private readonly origin = label('(0, 0)', 'tick origin');
-  private readonly xName = label('x (px)', 'axis axis-x');
-  private readonly yName = label('y (px)', 'axis axis-y');
+  private readonly origin = label('(0, 0)', 'tick origin', PRIORITY.origin);
+  private readonly xName = label('x (px)', 'axis axis-x', PRIORITY.axisName);
+  private readonly yName = label('y (px)', 'axis axis-y', PRIORITY.axisName);
   private imageDirty = true;
   /** The checkerboard floor in the camera's image (perspective-correct or affine interpolation). */
   private readonly floor = createCheckerFloor();
@@ -80,7 +81,6 @@ export class ScreenView extends SpaceView {
     this.controls.screenSpacePanning = true;
     this.controls.mouseButtons = { LEFT: MOUSE.PAN, MIDDLE: MOUSE.DOLLY, RIGHT: MOUSE.PAN };
     this.controls.touches = { ONE: TOUCH.PAN, TWO: TOUCH.DOLLY_PAN };
-    this.controls.addEventListener('start', () => (this.userMoved = true));
   }
   pointOf(t: Trace): P3 | null {
     return t.screen ? [t.screen[0], t.screen[1], 0] : null;
@@ -145,7 +145,8 @@ export class ScreenView extends SpaceView {
     const tick = 0.015 * Math.max(W, H);
     for (let x = step; x <= W + 1e-9; x += step) {
       segs.push([x, 0, 0], [x, -tick, 0]);
-      const l = label(String(Number(x.toPrecision(6))), 'tick');
+      const l = label(String(Number(x.toPrecision(6))), 'tick', PRIORITY.tick);
+      l.userData.stay = true;
       // Below the x axis, or above it when the window counts y down from the top (then the x axis runs along the top).
       l.center.set(0.5, this.yIsDown ? 1.3 : -0.3);
       setLabel(l, l.element.textContent ?? '', [x, -tick, 0]);
@@ -153,7 +154,8 @@ export class ScreenView extends SpaceView {
     }
     for (let y = step; y <= H + 1e-9; y += step) {
       segs.push([0, y, 0], [-tick, y, 0]);
-      const l = label(String(Number(y.toPrecision(6))), 'tick');
+      const l = label(String(Number(y.toPrecision(6))), 'tick', PRIORITY.tick);
+      l.userData.stay = true;
       l.center.set(1.15, 0.5);
       setLabel(l, l.element.textContent ?? '', [-tick, y, 0]);
       this.ticks.push(l);
@@ -178,17 +180,12 @@ export class ScreenView extends SpaceView {
     renderer.setRenderTarget(null);
     renderer.setClearColor(prevClear, prevAlpha);
   }
-  protected extent() {
+  /** The window (framed by `frameWindow`, with room for the ticks). */
+  protected extent(): P3[] {
     const [W, H] = this.window;
-    return { center: [W / 2, H / 2, 0] as P3, radius: Math.max(W, H) / 2 };
+    return [[0, 0, 0], [W, H, 0]];
   }
-  /** Whether the user has panned or zoomed since the last reset: then resizes keep their view. */
-  private userMoved = false;
   protected override fit(): void {
-    this.resetObserver();
-  }
-  protected override resetObserver(): void {
-    this.userMoved = false;
     this.camera.zoom = 1;
     this.frameWindow();
   }

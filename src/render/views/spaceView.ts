@@ -18,7 +18,7 @@ import {
   Vector3,
 } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import { CSS2DRenderer, type CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
+import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { Mat4 } from '../../core/mat4';
 import type { Model } from '../../core/models';
 import type { Pipeline, PipelineParams, Trace } from '../../core/pipeline';
@@ -27,6 +27,7 @@ import type { CheckerMode } from '../checkerFloor';
 import type { Space } from '../../core/spaces';
 import { bindGlFromShown, createModelMaterial, type ModelMaterial, type ModelMode } from '../modelMaterial';
 import { LineSet, label, setLabel, type P3 } from '../primitives';
+import { LabelLayer, PRIORITY } from '../labelLayer';
 import { BACKGROUND, palette, pixelRatio } from '../theme';
 
 export interface ViewContext {
@@ -64,8 +65,10 @@ export abstract class SpaceView {
   readonly scene = new Scene();
   /** Everything drawn in the space's own coordinates; its matrix is the display transform. */
   readonly content = new Group();
-  readonly labels: CSS2DRenderer;
+  readonly labels = new LabelLayer();
   readonly controls: OrbitControls;
+  /** Where the view draws: the element's drawing area (`.view-surface`), between its title strip and its controls. */
+  readonly surface: HTMLElement;
   /** All of the view's line work (axes, grids, volumes), one draw call, rewritten in `updateFurniture`. */
   protected readonly lines = new LineSet(BACKGROUND);
   protected readonly material: ModelMaterial;
@@ -76,6 +79,10 @@ export abstract class SpaceView {
   private vertexLabels: CSS2DObject[] = [];
   /** Radius of the extent the observer was last fitted to (0: never). */
   private fittedRadius = 0;
+  /** The model it was fitted for: another model is framed afresh. */
+  private fittedModel: Model | null = null;
+  /** Whether the user has turned, panned or zoomed the observer since it was last framed: then a resize keeps their view. */
+  protected userMoved = false;
   private lastSize = [0, 0];
   protected ctx: ViewContext | null = null;
 
@@ -98,20 +105,22 @@ export abstract class SpaceView {
     bindGlFromShown(this.mesh, this.material);
     bindGlFromShown(this.dots, this.material);
     this.scene.add(this.mesh, this.dots);
-    this.probeMarker = label('', 'probe-marker');
+    this.probeMarker = label('', 'probe-marker', PRIORITY.marker);
+    this.probeMarker.userData.fixed = true;
     this.probeMarker.element.setAttribute('aria-hidden', 'true');
     this.content.add(this.probeMarker);
 
-    this.labels = new CSS2DRenderer();
+    this.surface = element.querySelector<HTMLElement>('.view-surface') ?? element;
     this.labels.domElement.className = 'view-labels';
-    element.appendChild(this.labels.domElement);
+    this.surface.appendChild(this.labels.domElement);
 
-    this.controls = new OrbitControls(camera, element);
+    this.controls = new OrbitControls(camera, this.surface);
     this.controls.addEventListener('change', () => {
       this.labelsDirty = true;
       onChange();
     });
-    element.addEventListener('dblclick', () => {
+    this.controls.addEventListener('start', () => (this.userMoved = true));
+    this.surface.addEventListener('dblclick', () => {
       this.resetObserver();
       this.labelsDirty = true;
       onChange();
@@ -144,6 +153,7 @@ export abstract class SpaceView {
     const run = act[e.key];
     if (!run) return;
     e.preventDefault();
+    this.userMoved = e.key !== 'Home';
     run();
     this.labelsDirty = true;
     onChange();
@@ -171,8 +181,8 @@ export abstract class SpaceView {
   protected displayScale(_ctx: ViewContext): [number, number, number] {
     return [1, 1, 1];
   }
-  /** Centre and radius the observer first frames. */
-  protected abstract extent(ctx: ViewContext): { center: P3; radius: number };
+  /** The points the observer frames (the space's coordinates): all of them in sight, with a margin. */
+  protected abstract extent(ctx: ViewContext): P3[];
 
   update(ctx: ViewContext): void {
     this.ctx = ctx;
@@ -199,13 +209,27 @@ export abstract class SpaceView {
     this.lines.commit();
     this.placeProbe(ctx);
     this.placeVertexLabels(ctx);
-    // Frame the content at first, and again when it changes scale a lot (say, perspective → orthographic).
-    const extent = this.extent(ctx);
-    const ratio = extent.radius / (this.fittedRadius || extent.radius * 1e9);
-    if (ratio > 2.5 || ratio < 1 / 2.5) {
-      this.fit(extent);
-      this.fittedRadius = extent.radius;
-    }
+    // Frame the content at first, for another model, and when it changes scale a lot (say, perspective → orthographic).
+    const radius = sphereOfPoints(this.shownPoints(ctx)).radius;
+    const ratio = radius / (this.fittedRadius || radius * 1e9);
+    if (ratio > 2.5 || ratio < 1 / 2.5 || ctx.model !== this.fittedModel) this.refit();
+  }
+
+  /** The extent's points as shown (through the display transform), in the scene's coordinates. */
+  private shownPoints(ctx: ViewContext): Vector3[] {
+    const m = this.content.matrix;
+    return this.extent(ctx).map((p) => new Vector3(p[0], p[1], p[2]).applyMatrix4(m));
+  }
+
+  /** Frame what the view shows afresh: at first, on reset (double-click, Home), for a new model, after a resize the user has not undone. */
+  protected refit(): void {
+    const ctx = this.ctx;
+    if (!ctx) return;
+    const pts = this.shownPoints(ctx);
+    this.fit(pts);
+    this.fittedRadius = sphereOfPoints(pts).radius;
+    this.fittedModel = ctx.model;
+    this.userMoved = false;
   }
 
   private placeProbe(ctx: ViewContext): void {
@@ -232,30 +256,34 @@ export abstract class SpaceView {
     });
   }
 
-  /** Back to the observer's first view (double-click). */
+  /** Back to a view that frames everything (double-click, Home). */
   protected resetObserver(): void {
-    this.controls.reset();
+    this.refit();
   }
 
   /** Where the observer first looks from, seen from the centre of the extent. */
   protected observerDirection = new Vector3(0.55, 0.45, 1);
 
-  /** Point the observer at the extent from `observerDirection`. */
-  protected fit({ center, radius }: { center: P3; radius: number }): void {
-    const c = new Vector3(...center);
-    if (this.camera instanceof PerspectiveCamera) {
-      const dist = radius / Math.sin((this.camera.fov * Math.PI) / 360);
-      this.camera.position.copy(c).add(this.observerDirection.clone().normalize().multiplyScalar(dist * 1.05));
-      this.camera.near = dist / 100;
-      this.camera.far = dist * 10;
-      this.camera.updateProjectionMatrix();
-    }
-    this.controls.target.copy(c);
+  /**
+   * Point the observer at the points from `observerDirection`, as close as
+   * it can be with every point inside its picture and a margin of
+   * `FIT_MARGIN` of the picture's half size on each side, the points'
+   * picture centred (`fitPerspective`).
+   */
+  protected fit(points: readonly Vector3[]): void {
+    const cam = this.camera;
+    if (!(cam instanceof PerspectiveCamera) || points.length === 0) return;
+    const f = fitPerspective(points, this.observerDirection, cam.up, cam.fov, cam.aspect);
+    cam.position.copy(f.position);
+    cam.near = f.distance / 100;
+    cam.far = f.distance * 20;
+    cam.updateProjectionMatrix();
+    this.controls.target.copy(f.target);
     this.controls.update();
     this.controls.saveState();
   }
 
-  /** Keep the observer's aspect and the label layer in step with the element's size. */
+  /** Keep the observer's aspect and the label layer in step with the drawing's size; frame again unless the user moved the observer. */
   resize(width: number, height: number): void {
     if (this.lastSize[0] === width && this.lastSize[1] === height) return;
     this.lastSize = [width, height];
@@ -263,6 +291,7 @@ export abstract class SpaceView {
     this.labels.setSize(width, height);
     this.lines.setResolution(width, height);
     this.setViewSize(width, height);
+    if (!this.userMoved) this.refit();
   }
 
   /** Fit the observer's projection to the element's size in CSS pixels. */
@@ -289,7 +318,7 @@ export abstract class SpaceView {
    * observer's camera. No allocation per call.
    */
   private screenProjector(ctx: ViewContext): ScreenProjector {
-    const rect = this.element.getBoundingClientRect();
+    const rect = this.surface.getBoundingClientRect();
     this.content.updateMatrixWorld(true);
     this.camera.updateMatrixWorld(true);
     const t = this.pickTransform(ctx.pipeline);
@@ -353,10 +382,11 @@ export abstract class SpaceView {
     this.labelsDirty = true;
     this.onChange();
   };
-  renderLabels(): void {
-    if (!this.labelsDirty) return;
+  /** The view's labels to lay out in this frame (none when nothing they follow changed): see renderLabelLayers. */
+  labelJob(): { layer: LabelLayer; scene: Scene; camera: PerspectiveCamera | OrthographicCamera } | null {
+    if (!this.labelsDirty) return null;
     this.labelsDirty = false;
-    this.labels.render(this.scene, this.camera);
+    return { layer: this.labels, scene: this.scene, camera: this.camera };
   }
 
   /** Draw before the views (the screen view renders the camera's image here). */
@@ -368,4 +398,60 @@ export abstract class SpaceView {
     this.lines.dispose();
     this.labels.domElement.remove();
   }
+}
+
+/** Half the size of the picture kept free on each side when the observer frames its points. */
+export const FIT_MARGIN = 0.08;
+
+/** The bounding sphere of some points (centre of their box, half its diagonal). */
+function sphereOfPoints(pts: readonly Vector3[]): { center: Vector3; radius: number } {
+  const lo = new Vector3(Infinity, Infinity, Infinity), hi = new Vector3(-Infinity, -Infinity, -Infinity);
+  for (const p of pts) {
+    lo.min(p);
+    hi.max(p);
+  }
+  return { center: lo.clone().add(hi).multiplyScalar(0.5), radius: pts.length ? lo.distanceTo(hi) / 2 : 0 };
+}
+
+/**
+ * The nearest observer, looking from `direction` (towards the points) with
+ * vertical field `fovDeg` and width / height `aspect`, that sees every point
+ * with a margin. In the observer's frame (right r, up u, back d = direction),
+ * a point at (x, y, z) from the target is in sight at distance D when
+ * |x| ≤ tanH · (D − z) and |y| ≤ tanV · (D − z), tanV = tan(fov / 2) · (1 − margin)
+ * and tanH = tanV · aspect: so D = max over the points of z + max(|x| / tanH, |y| / tanV).
+ * The target is then moved across so that the points' picture is centred, and D found again.
+ */
+export function fitPerspective(points: readonly Vector3[], direction: Vector3, up: Vector3, fovDeg: number, aspect: number, margin = FIT_MARGIN): { position: Vector3; target: Vector3; distance: number } {
+  const d = direction.clone().normalize();
+  const r = new Vector3().crossVectors(up, d);
+  if (r.lengthSq() < 1e-12) r.set(1, 0, 0);
+  r.normalize();
+  const u = new Vector3().crossVectors(d, r);
+  const c = sphereOfPoints(points).center;
+  const local = points.map((p) => {
+    const q = p.clone().sub(c);
+    return [q.dot(r), q.dot(u), q.dot(d)] as const;
+  });
+  const tanV = Math.tan((fovDeg * Math.PI) / 360) * (1 - margin);
+  const tanH = tanV * Math.max(1e-3, aspect);
+  let sx = 0, sy = 0, D = 0;
+  const distance = () => Math.max(1e-6, ...local.map(([x, y, z]) => z + Math.max(Math.abs(x - sx) / tanH, Math.abs(y - sy) / tanV)));
+  for (let k = 0; k < 4; k++) {
+    D = distance();
+    // Where the points' picture lies, in units of the distance: centre it.
+    let x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
+    for (const [x, y, z] of local) {
+      const w = Math.max(1e-9, D - z);
+      x0 = Math.min(x0, (x - sx) / w);
+      x1 = Math.max(x1, (x - sx) / w);
+      y0 = Math.min(y0, (y - sy) / w);
+      y1 = Math.max(y1, (y - sy) / w);
+    }
+    sx += ((x0 + x1) / 2) * D;
+    sy += ((y0 + y1) / 2) * D;
+  }
+  D = distance();
+  const target = c.clone().addScaledVector(r, sx).addScaledVector(u, sy);
+  return { position: target.clone().addScaledVector(d, D), target, distance: D };
 }

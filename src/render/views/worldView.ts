@@ -10,6 +10,7 @@ import { trace, type Pipeline, type Trace } from '../../core/pipeline';
 import { BOX_EDGES, unprojectedCorners } from '../../core/volume';
 import { Triad, UNIT, boxSegments, gridSegments, label, setLabel, type P3 } from '../primitives';
 import { palette } from '../theme';
+import { PRIORITY } from '../labelLayer';
 import { SpaceView, type ViewContext } from './spaceView';
 import { DragHandles } from '../handles/dragHandles';
 import type { Editor } from '../handles/editor';
@@ -26,9 +27,12 @@ export function isPerspective(p: Pipeline): boolean {
   return p.clipFromView[15] === 0;
 }
 
+/** The length of the camera's axes drawn at the eye, world units. */
+const CAMERA_AXES = 0.9;
+
 export class WorldView extends SpaceView {
   private readonly triad = new Triad(['x', 'y', 'z']);
-  private readonly cameraTriad = new Triad(['x_cam', 'y_cam', 'z_cam'], 'axis camera-axis');
+  private readonly cameraTriad = new Triad(['x_cam', 'y_cam', 'z_cam'], 'axis camera-axis', PRIORITY.camera);
   private readonly eyeLabel = label('eye', 'point-label');
   private readonly targetLabel = label('target', 'point-label');
 
@@ -37,8 +41,8 @@ export class WorldView extends SpaceView {
 
   constructor(element: HTMLElement, onChange: () => void, private readonly editor: Editor) {
     super('world', element, new PerspectiveCamera(35, 1, 0.1, 500), 'affine', onChange);
-    this.handles = new DragHandles(element, this.camera, this.controls, this.content, this.changed);
-    this.gizmo = new ModelGizmo(this.camera, element, this.content, this.controls, editor, this.changed);
+    this.handles = new DragHandles(element, this.surface, this.camera, this.controls, this.content, this.changed);
+    this.gizmo = new ModelGizmo(this.camera, element, this.surface, this.content, this.controls, editor, this.changed);
     this.content.add(this.handles);
     this.observerDirection.set(1, 0.6, 0.35); // from the camera's right, so its axes and frustum are seen side-on
     this.eyeLabel.center.set(1.25, 0.5); // to the left of the eye, clear of the camera's axes
@@ -57,7 +61,7 @@ export class WorldView extends SpaceView {
     this.triad.set(this.lines, [0, 0, 0], UNIT, 2);
     const eye = worldEye(p);
     const { x, y, z } = p.cameraAxes;
-    this.cameraTriad.set(this.lines, eye, [x, y, z], 0.9);
+    this.cameraTriad.set(this.lines, eye, [x, y, z], CAMERA_AXES);
     const corners = unprojectedCorners(p.worldFromClip, p.depth.range);
     this.lines.segments(boxSegments(corners, BOX_EDGES), palette.line);
     if (isPerspective(p)) this.lines.segments(eyePyramid(eye, corners), palette.line, 0.45);
@@ -73,11 +77,15 @@ export class WorldView extends SpaceView {
     this.handles.dispose();
     this.gizmo.dispose();
   }
-  protected extent(ctx: ViewContext) {
+  /** The view volume, the eye with its axes, the world's origin and the model. */
+  protected extent(ctx: ViewContext): P3[] {
     const p = ctx.pipeline;
     // The model's bounding box placed by M (affine: it holds the model), not every vertex: a million-triangle model costs the same.
     const model = boundsCorners(ctx.model).map((c) => this.pointOf(trace(p, c)));
-    return sphereOf([...framePoints(unprojectedCorners(p.worldFromClip, p.depth.range)), worldEye(p), [0, 0, 0], ...model]);
+    const eye = worldEye(p);
+    const { x, y, z } = p.cameraAxes;
+    const tips = [x, y, z].map((d) => [eye[0] + d[0] * CAMERA_AXES * 1.14, eye[1] + d[1] * CAMERA_AXES * 1.14, eye[2] + d[2] * CAMERA_AXES * 1.14] as P3);
+    return [...unprojectedCorners(p.worldFromClip, p.depth.range), eye, ...tips, [0, 0, 0], ...model];
   }
 }
 
@@ -85,20 +93,6 @@ export class WorldView extends SpaceView {
 export function worldEye(p: Pipeline): P3 {
   const m = p.worldFromView;
   return [m[12]!, m[13]!, m[14]!];
-}
-
-/**
- * The part of a view volume an observer frames at first: the near face and
- * the volume cut 55 % of the way to the far face (a long frustum would leave
- * the model tiny; the wheel zooms out to the far plane).
- */
-export function framePoints(corners: readonly P3[], t = 0.55): P3[] {
-  const near = corners.slice(0, 4);
-  const cut = near.map((a, k) => {
-    const b = corners[k + 4]!;
-    return [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t] as P3;
-  });
-  return [...near, ...cut];
 }
 
 /** A bounding sphere (centre of the box, half its diagonal) of a set of points. */

@@ -10,7 +10,7 @@ import type { Store } from '../../state/store';
 import { h } from '../dom';
 
 export function createConventionsPicker(store: Store): HTMLElement {
-  const select = h('select', { id: 'api-select' }, ...GRAPHICS_APIS.map((id) => h('option', { value: id, title: API_INFO[id].explain }, API_INFO[id].title)));
+  const select = h('select', { id: 'api-select', title: 'Whose conventions: NDC depth range, NDC y, the window’s origin' }, ...GRAPHICS_APIS.map((id) => h('option', { value: id, title: API_INFO[id].explain }, API_INFO[id].title)));
   select.addEventListener('change', () => {
     const api = select.value as GraphicsApi;
     store.setState({ api, depth: { range: API_INFO[api].range } });
@@ -20,5 +20,5 @@ export function createConventionsPicker(store: Store): HTMLElement {
     select.value = api;
     select.title = API_INFO[api].explain;
   });
-  return h('label', { class: 'api-picker' }, 'Conventions ', select);
+  return h('label', { class: 'api-picker bar-field' }, h('span', { class: 'bar-label' }, 'Conventions'), select);
 }

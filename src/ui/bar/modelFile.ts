@@ -1,14 +1,19 @@
 /**
  * Open your own model: a file picker and drag and drop onto the views, for
- * OBJ, glTF / GLB and STL, with the limits stated up front. What was read
- * (vertices, triangles, bounds, the factor it was scaled by) or what is wrong
- * with the file is said next to the picker; a bad file leaves the current
- * model as it was.
+ * OBJ, glTF / GLB and STL, with the limits stated up front (the button's
+ * description). What was read (vertices, triangles, bounds, the factor it
+ * was scaled by) or what is wrong with the file is said right under the
+ * button, until it is dismissed (or, for good news, for a while); a bad
+ * file leaves the current model as it was.
  */
 import { FILE_LIMITS, FILE_TYPES, type ReadResult } from '../../render/modelFile';
 import type { Store } from '../../state/store';
 import { h, setText } from '../dom';
 import { formatNumber } from '../format';
+import { placeUnder } from './menu';
+
+/** How long a file's good news stays under the button, ms. */
+const NEWS_MS = 12_000;
 
 type Reader = (file: File) => Promise<ReadResult>;
 
@@ -16,33 +21,41 @@ const LIMITS = `OBJ, glTF / GLB or STL; up to ${FILE_LIMITS.bytes / (1024 * 1024
 
 export function createModelFileInput(store: Store, read: Reader, dropTarget: HTMLElement): HTMLElement {
   const input = h('input', { type: 'file', accept: FILE_TYPES.join(','), id: 'model-file', class: 'visually-hidden', tabindex: -1, 'aria-label': 'Model file to open (the Open model button chooses one)', 'aria-describedby': 'model-file-limits' });
-  const open = h('button', { type: 'button', title: `Open a model file (${LIMITS}), or drop one on the views` }, 'Open model…');
-  const limits = h('span', { class: 'note', id: 'model-file-limits' }, LIMITS);
-  const status = h('p', { class: 'model-file-status', role: 'status', 'aria-live': 'polite' });
+  const open = h('button', { type: 'button', title: `Open a model file (${LIMITS}), or drop one on the views`, 'aria-describedby': 'model-file-limits' }, 'Open…');
+  const limits = h('span', { class: 'visually-hidden', id: 'model-file-limits' }, LIMITS);
+  const text = h('p', { class: 'model-file-status', role: 'status', 'aria-live': 'polite' });
+  const dismiss = h('button', { type: 'button', class: 'status-close', 'aria-label': 'Dismiss this message' }, '✕');
+  const status = h('div', { class: 'bar-status', popover: 'manual' }, text, dismiss);
   open.addEventListener('click', () => input.click());
+  let hideLater = 0;
+  const hide = () => {
+    clearTimeout(hideLater);
+    if (status.matches(':popover-open')) status.hidePopover();
+  };
+  dismiss.addEventListener('click', hide);
+  /** Say something under the button: a problem stays until dismissed, news goes after a while. */
+  const say = (message: string, problem: boolean, stays = problem) => {
+    text.classList.toggle('problem', problem);
+    setText(text, message);
+    if (!status.matches(':popover-open')) status.showPopover();
+    placeUnder(status, open);
+    clearTimeout(hideLater);
+    if (!stays) hideLater = window.setTimeout(hide, NEWS_MS);
+  };
 
   let busy = false;
   async function take(file: File | undefined): Promise<void> {
     if (!file || busy) return;
     busy = true;
-    status.classList.remove('problem');
-    setText(status, `Reading “${file.name}”…`);
+    say(`Reading “${file.name}”…`, false, true);
     try {
       const r = await read(file);
-      if (!r.ok) {
-        status.classList.add('problem');
-        setText(status, `${r.message} The current model stays.`);
-        return;
-      }
+      if (!r.ok) return say(`${r.message} The current model stays.`, true);
       const set = store.openFile(r.fitted.model);
-      if (!set.ok) {
-        status.classList.add('problem');
-        setText(status, `“${file.name}” could not be shown: ${set.errors.map((e) => e.message).join(' ')}`);
-        return;
-      }
+      if (!set.ok) return say(`“${file.name}” could not be shown: ${set.errors.map((e) => e.message).join(' ')}`, true);
       const { min, max } = r.fitted.bounds;
       const b = [0, 1, 2].map((k) => `${'xyz'[k]} ${formatNumber(min[k]!, 4)} … ${formatNumber(max[k]!, 4)}`).join(', ');
-      setText(status, `“${file.name}”: ${r.vertices.toLocaleString('en-US')} vertices, ${r.triangles.toLocaleString('en-US')} triangles; bounds ${b}. Centred and scaled by ${formatNumber(r.fitted.scale, 4)} to fit the object view.`);
+      say(`“${file.name}”: ${r.vertices.toLocaleString('en-US')} vertices, ${r.triangles.toLocaleString('en-US')} triangles; bounds ${b}. Centred and scaled by ${formatNumber(r.fitted.scale, 4)} to fit the object view.`, false);
     } finally {
       busy = false;
       input.value = '';

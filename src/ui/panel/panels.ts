@@ -15,13 +15,22 @@ import { createProbeTable } from './probeTable';
 import { createStrip } from './strip';
 import { createTour } from './tour';
 import { createWorkedArithmetic } from './worked';
+import type { Panel } from './panel';
 
-export function createPanels(store: Store, display: Signal<Display>, root: HTMLElement) {
+/** `panel` is the panel they go in (panel.ts): the tour opens it on the step's stage card. */
+export function createPanels(store: Store, display: Signal<Display>, root: HTMLElement, panel: Pick<Panel, 'open' | 'body'>) {
   return {
     probe: createProbeTable(store),
     worked: createWorkedArithmetic(store),
     depth: createDepthPlot(store),
-    strip: [createStrip(store, display), createComposites(store, computed(() => display.value.order)), createMistakes(store)],
-    tour: createTour(root),
+    strip: [createStrip(store, display)],
+    composites: createComposites(store, computed(() => display.value.order)),
+    mistakes: createMistakes(store),
+    tour: createTour(root, (card) => {
+      panel.open.value = true;
+      // At the top of the panel, under the tour's own text.
+      if (card) card.scrollIntoView({ block: 'nearest' });
+      else panel.body.scrollTop = 0;
+    }),
   };
 }

@@ -15,6 +15,9 @@ const columns = (s: Space): string[] => {
   return fourth ? [...axes, fourth] : [...axes];
 };
 
+/** Each row's name, short enough for the panel's width (the full name is its title). */
+const SHORT: Record<Space, string> = { object: 'Object', world: 'World', view: 'View', clip: 'Clip', ndc: 'NDC', screen: 'Screen' };
+
 export function createProbeTable(store: Store): HTMLElement {
   const title = h('h2', { id: 'probe-title' }, 'Probed vertex');
   const which = h('span', { class: 'probe-count' });
@@ -51,7 +54,7 @@ export function createProbeTable(store: Store): HTMLElement {
     const note = h('td', { class: 'behind', colspan: 4, hidden: true });
     rows.set(s, cells);
     notes.set(s, note);
-    tbody.append(h('tr', { 'data-space': s }, h('th', { scope: 'row' }, SPACE_INFO[s].title, h('span', { class: 'components' }, `(${columns(s).join(', ')})`)), ...cells, note));
+    tbody.append(h('tr', { 'data-space': s }, h('th', { scope: 'row', title: SPACE_INFO[s].title }, SHORT[s], h('span', { class: 'components' }, `(${columns(s).join(', ')})`)), ...cells, note));
   }
   const table = h('table', { class: 'probe', 'aria-labelledby': 'probe-title' }, tbody);
 

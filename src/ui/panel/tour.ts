@@ -60,8 +60,12 @@ export function tourStepOf(hash: string): number | null {
   return n >= 0 && n < TOUR.length ? n : null;
 }
 
-/** `start()` opens the step the link asks for: call it once the views and cards are in the page, so that they can be focused. */
-export function createTour(root: HTMLElement): { element: HTMLElement; open(step?: number): void; start(): void } {
+/**
+ * `start()` opens the step the link asks for: call it once the views and
+ * cards are in the page, so that they can be focused. `show` brings each
+ * step's stage card (or, for the introduction, null) into sight.
+ */
+export function createTour(root: HTMLElement, show: (card: HTMLElement | null) => void): { element: HTMLElement; open(step?: number): void; start(): void } {
   const step = signal<number | null>(null);
   const asked = tourStepOf(location.hash);
   const title = h('h2', { id: 'tour-title' });
@@ -110,6 +114,7 @@ export function createTour(root: HTMLElement): { element: HTMLElement; open(step
     for (const v of s.views) root.querySelector(`.view[data-space="${v}"]`)?.classList.add('tour-focus');
     const card = s.stage ? root.querySelector<HTMLElement>(`.stage[data-stage="${s.stage}"]`) : null;
     card?.classList.add('tour-focus');
+    show(card);
     if (location.hash !== `#tour=${n}`) history.replaceState(null, '', `#tour=${n}`);
   });
   return { element: panel, open: (n = 0) => go(n), start: () => {

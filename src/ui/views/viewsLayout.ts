@@ -1,15 +1,17 @@
 /**
- * The six view elements, each with `data-space`, a title with the space's
- * handedness, and (clip) the legend of the w colours. The canvas behind them
- * is shared; the render layer draws into each element's rectangle.
+ * The six views' chrome. Each view is a section with `data-space`, in three
+ * bands: a title strip (the space, its handedness, the w legend in clip
+ * space, and a button that opens the stage that made the space in the
+ * panel), the drawing (`.view-surface`: the render layer draws into its
+ * rectangle of the shared canvas and puts its labels there), and, for the
+ * views that have controls, a strip of them (controls.ts). Nothing of the
+ * chrome lies over a drawing.
  */
 import { panelEffect } from '../../state/deferred';
-import { SPACES, SPACE_INFO, type Space } from '../../core/spaces';
+import { SPACES, SPACE_INFO, STAGES, STAGE_INFO, type Space, type Stage } from '../../core/spaces';
 import { clipWRange } from '../../core/volume';
-import { morphToNdc } from '../../core/division';
-import { isAffine } from '../../core/mat4';
-import { ZFIGHT_SEPARATION, depthResolution, viewDepthExtent } from '../../core/depth';
 import type { Store } from '../../state/store';
+import { checkerControl, clippingNote, gizmoButtons, morphControl } from './controls';
 import { h, setText } from '../dom';
 import { formatNumber } from '../format';
 import { trailing } from '../later';
@@ -62,188 +64,57 @@ function viewAlternatives(store: Store, alts: Record<Space, HTMLElement>): void 
   say.flush();
 }
 
-/**
- * The perspective division, animated: s ∈ [0, 1] morphs the clip view into
- * NDC (each point at xyz / (1 − s + s·w)); play runs s to 1 over two seconds.
- */
-function morphControl(store: Store): HTMLElement {
-  const play = h('button', { type: 'button', class: 'morph-play', 'aria-label': 'Play the division by w' }, '▶');
-  const slider = h('input', { type: 'range', min: 0, max: 1, step: 0.01, value: 0, id: 'division-morph', 'aria-label': 'Division morph s, from clip space (0) to NDC (1)' });
-  const value = h('output', { for: 'division-morph', class: 'morph-value' });
-  const where = h('p', { class: 'morph-where', 'aria-live': 'polite' });
-  let raf = 0;
-  const stop = () => {
-    cancelAnimationFrame(raf);
-    raf = 0;
-    setText(play, '▶');
-    play.setAttribute('aria-label', 'Play the division by w');
-  };
-  play.addEventListener('click', () => {
-    if (raf) return stop();
-    let last = performance.now();
-    if (store.morph.peek() >= 1) store.morph.value = 0;
-    setText(play, '⏸');
-    play.setAttribute('aria-label', 'Pause the division by w');
-    const step = (t: number) => {
-      const next = Math.min(1, store.morph.peek() + (t - last) / 2000);
-      last = t;
-      store.morph.value = next;
-      if (next < 1) raf = requestAnimationFrame(step);
-      else stop();
-    };
-    raf = requestAnimationFrame(step);
-  });
-  slider.addEventListener('input', () => {
-    stop();
-    store.morph.value = Number(slider.value);
-  });
-  panelEffect(() => {
-    const m = store.morph.value;
-    slider.value = String(m);
-    setText(value, `s = ${m.toFixed(2)}`);
-    const p = store.pipeline.value;
-    const c = store.probe.value.clip;
-    const shown = morphToNdc(c, m);
-    const ortho = isAffine(p.clipFromView);
-    setText(
-      where,
-      ortho
-        ? 'Orthographic: w = 1 everywhere, so dividing by w moves nothing.'
-        : shown
-          ? `÷ (1 − s + s·w): the probe is shown at (${shown.map((v) => formatNumber(v, 3)).join(', ')})`
-          : 'The probe is behind the eye (w ≤ 0): it has no place here.',
-    );
-  });
-  // Keep the orbit controls from taking the pointer: the slider and the button need it.
-  const box = h('div', { class: 'morph', role: 'group', 'aria-label': 'The perspective division, animated' }, h('div', { class: 'morph-row' }, play, h('span', { class: 'morph-label' }, '÷w'), slider, value), where);
-  box.addEventListener('pointerdown', (e) => e.stopPropagation());
-  return box;
-}
-
-/**
- * What clipping did, under the NDC view, and the toggle that shows why it
- * happens before the division: divided first, points behind the eye (w < 0)
- * flip through infinity and wrap around.
- */
-function clippingNote(store: Store): HTMLElement {
-  const toggle = h('input', { type: 'checkbox', id: 'divide-first' });
-  toggle.addEventListener('change', () => (store.divideFirst.value = toggle.checked));
-  const note = h('p', { class: 'clip-note', 'aria-live': 'polite' });
-  panelEffect(() => {
-    const c = store.clipped.value;
-    const wrong = store.divideFirst.value;
-    toggle.checked = wrong;
-    if (wrong) {
-      setText(note, 'Wrong order: every vertex divided by its w before clipping. A vertex behind the eye has w < 0, so x/w and y/w flip sign: its triangles wrap around through infinity. Clipping in clip space, before the division, prevents this.');
-    } else if (!c) {
-      setText(note, 'This model is clipped by the GPU alone.');
-    } else {
-      const behind = c.behindEye ? ` ${c.behindEye} vertices are behind the eye (w ≤ 0): never divided, their triangles cut at the near plane.` : '';
-      setText(note, c.cut || c.dropped ? `Clipping cut ${c.cut} triangles, dropped ${c.dropped}, and made ${c.made.length} new vertices (dots).${behind}` : 'All of the model is inside the view volume: nothing to clip.');
-    }
-  });
-  const box = h('div', { class: 'clip-panel' }, h('label', { class: 'check' }, toggle, ' divide before clipping (wrong)'), note);
-  box.addEventListener('pointerdown', (e) => e.stopPropagation());
-  return box;
-}
-
-/** The checkerboard floor of the screen view: off, perspective-correct, or affine (the wrong interpolation). */
-function checkerControl(store: Store): HTMLElement {
-  const select = h(
-    'select',
-    { id: 'checker-mode', 'aria-label': 'Checkerboard floor and its interpolation' },
-    h('option', { value: 'off' }, 'no floor'),
-    h('option', { value: 'correct' }, 'floor: perspective-correct'),
-    h('option', { value: 'affine' }, 'floor: affine (wrong)'),
-  );
-  select.addEventListener('change', () => (store.checker.value = select.value as 'off'));
-  const note = h('p', { class: 'checker-note' });
-  panelEffect(() => {
-    const m = store.checker.value;
-    select.value = m;
-    setText(
-      note,
-      m === 'correct'
-        ? 'Every varying is divided too: the GPU interpolates u/w and 1/w and divides, so the checks shrink with distance.'
-        : m === 'affine'
-          ? 'Affine: u interpolated straight across the screen, without the division by w. The checks bend where the two triangles meet.'
-          : '',
-    );
-  });
-  const zf = h('input', { type: 'checkbox', id: 'zfight' });
-  zf.addEventListener('change', () => (store.zFight.value = zf.checked));
-  const zNote = h('p', { class: 'checker-note' });
-  panelEffect(() => {
-    zf.checked = store.zFight.value;
-    const pl = store.pipeline.value;
-    // Compare the 24-bit buffer's Δz with the surfaces' separation where they are nearest (60 % down the volume).
-    const [n, f] = viewDepthExtent(pl);
-    const d = n + 0.6 * (f - n);
-    const dz = depthResolution(pl, -d, 24);
-    const gap = ZFIGHT_SEPARATION * d;
-    setText(
-      zNote,
-      store.zFight.value
-        ? `Two surfaces ${formatNumber(gap, 6)} apart at distance ${formatNumber(d, 3)}; a 24-bit depth buffer resolves Δz = ${dz.toExponential(1).replace('-', '−')} there: ${dz > gap ? 'too coarse, they fight. Make n larger.' : 'fine enough, they stay apart. Make n small (0.01) and watch them fight.'}`
-        : '',
-    );
-  });
-  const box = h('div', { class: 'checker' }, select, note, h('label', { class: 'check' }, zf, ' z-fighting demo'), zNote);
-  box.addEventListener('pointerdown', (e) => e.stopPropagation());
-  return box;
-}
-
-/** Move / rotate / scale for the model's gizmo in the world view (keys W, E, R while the view has focus). */
-function gizmoButtons(view: HTMLElement): HTMLElement {
-  const modes = [
-    ['translate', 'Move', 'W'],
-    ['rotate', 'Rotate', 'E'],
-    ['scale', 'Scale', 'R'],
-  ] as const;
-  const buttons = modes.map(([mode, text, key]) => {
-    const b = h('button', { type: 'button', 'aria-pressed': mode === 'translate' ? 'true' : 'false', 'aria-keyshortcuts': key, title: `${text} the model (${key})`, 'data-mode': mode }, text);
-    b.addEventListener('click', () => view.dispatchEvent(new CustomEvent('gizmo-mode', { detail: mode })));
-    return b;
-  });
-  view.addEventListener('gizmo-mode-changed', (e) => {
-    const mode = (e as CustomEvent<string>).detail;
-    for (const b of buttons) b.setAttribute('aria-pressed', String(b.dataset.mode === mode));
-  });
-  const group = h('div', { class: 'gizmo-modes', role: 'group', 'aria-label': 'Gizmo on the model' }, ...buttons);
-  // Keep the view's orbit controls from capturing the pointer: the buttons must get their clicks.
-  group.addEventListener('pointerdown', (e) => e.stopPropagation());
-  return group;
-}
-
 export interface ViewsLayout {
   readonly element: HTMLElement;
   /** The grid of the six views (presenter keys show one of them full size). */
   readonly grid: HTMLElement;
   readonly canvas: HTMLCanvasElement;
   readonly elements: Record<Space, HTMLElement>;
+  /** The strips of controls under the drawings (hidden with the `controls` panel). */
+  readonly controls: HTMLElement[];
+  /** The title strips' buttons that open a stage in the panel. */
+  readonly stageButtons: HTMLButtonElement[];
 }
 
-export function createViewsLayout(store: Store): ViewsLayout {
+/** The stage whose output each view shows (object space is the pipeline's input: none). */
+export const STAGE_OF: Readonly<Partial<Record<Space, Stage>>> = Object.fromEntries(STAGES.map((s) => [STAGE_INFO[s].to, s]));
+
+/** A short name of a stage's matrix for a view's title strip. */
+const STAGE_SHORT: Record<Stage, string> = { modeling: 'M', viewing: 'V', projection: 'P', division: '÷w', viewport: 'Vp' };
+
+/** `openStage` opens the panel on a stage (src/ui/panel/panel.ts). */
+export function createViewsLayout(store: Store, openStage: (stage: Stage) => void): ViewsLayout {
   const canvas = h('canvas', { class: 'views-canvas', 'aria-hidden': 'true' });
   const elements = {} as Record<Space, HTMLElement>;
   const hands = {} as Record<Space, HTMLElement>;
   const alts = {} as Record<Space, HTMLElement>;
   const grid = h('div', { class: 'views-grid' });
+  const controls: HTMLElement[] = [];
+  const stageButtons: HTMLButtonElement[] = [];
   let wLegend: HTMLElement | null = null;
   for (const s of SPACES) {
     const hand = h('span', { class: 'hand' });
     hands[s] = hand;
-    const title = h('h2', { class: 'view-title', id: `view-title-${s}` }, SPACE_INFO[s].title, ' ', hand);
+    const head = h('div', { class: 'view-head' }, h('h2', { class: 'view-title', id: `view-title-${s}` }, SPACE_INFO[s].title, ' ', hand));
     // Said when it changes only while the view has focus: six views talking at once would drown each other.
     alts[s] = h('p', { class: 'view-alt visually-hidden', id: `view-alt-${s}`, 'aria-live': 'off' });
-    const el = h('section', { class: 'view', 'data-space': s, tabindex: 0, 'aria-labelledby': `view-title-${s}`, 'aria-describedby': `view-alt-${s}` }, title, alts[s]);
-    if (s === 'world') el.append(gizmoButtons(el));
-    if (s === 'clip') el.append(morphControl(store));
-    if (s === 'ndc') el.append(clippingNote(store));
-    if (s === 'screen') el.append(checkerControl(store));
+    const el = h('section', { class: 'view', 'data-space': s, tabindex: 0, 'aria-labelledby': `view-title-${s}`, 'aria-describedby': `view-alt-${s}` }, head, h('div', { class: 'view-surface' }), alts[s]);
     if (s === 'clip') {
       wLegend = h('span', { class: 'w-range' });
-      el.append(h('div', { class: 'w-legend', 'aria-label': 'Colour shows w' }, h('span', {}, 'w:'), h('span', { class: 'w-ramp' }), wLegend));
+      head.append(h('div', { class: 'w-legend', 'aria-label': 'Colour shows w' }, h('span', {}, 'w:'), h('span', { class: 'w-ramp' }), wLegend));
+    }
+    const stage = STAGE_OF[s];
+    if (stage) {
+      const open = h('button', { type: 'button', class: 'view-stage', 'data-stage': stage, title: `Stage ${STAGES.indexOf(stage) + 1}, ${STAGE_INFO[stage].title}: open it in the panel`, 'aria-label': `Open stage ${STAGES.indexOf(stage) + 1}, ${STAGE_INFO[stage].title}, in the panel` }, `${STAGE_SHORT[stage]} ›`);
+      open.addEventListener('click', () => openStage(stage));
+      stageButtons.push(open);
+      head.append(open);
+    }
+    const control = s === 'world' ? gizmoButtons(el) : s === 'clip' ? morphControl(store) : s === 'ndc' ? clippingNote(store) : s === 'screen' ? checkerControl(store) : null;
+    if (control) {
+      const foot = h('div', { class: 'view-foot' }, control);
+      controls.push(foot);
+      el.append(foot);
     }
     el.addEventListener('focusin', () => alts[s].setAttribute('aria-live', 'polite'));
     el.addEventListener('focusout', () => alts[s].setAttribute('aria-live', 'off'));
@@ -258,5 +129,5 @@ export function createViewsLayout(store: Store): ViewsLayout {
   });
   viewAlternatives(store, alts);
   const element = h('div', { class: 'views' }, canvas, grid);
-  return { element, grid, canvas, elements };
+  return { element, grid, canvas, elements, controls, stageButtons };
 }

@@ -1,0 +1,78 @@
+/**
+ * The bar: one row across the top, at most 56 px high, with the few global
+ * choices (Desmos's and GeoGebra's way): the model, the conventions, the
+ * tour, undo and redo, the display (theme, views only, full screen, keys),
+ * sharing, and the panel. On a narrow
+ * screen it scrolls sideways rather than taking a second row; its menus
+ * open in the top layer, so they are never cut off.
+ */
+import { effect, type Signal } from '@preact/signals-core';
+import { MODEL_IDS, MODEL_TITLES } from '../../core/models';
+import type { Display } from '../../state/display';
+import type { Store } from '../../state/store';
+import { loadTeapot } from '../../render/teapot';
+import type { ReadResult } from '../../render/modelFile';
+import { h } from '../dom';
+import { createConventionsPicker } from './conventions';
+import { createModelFileInput } from './modelFile';
+import { createPngExport, type Snapshot } from './exportPng';
+import { themePicker } from './theme';
+import { createToolbar } from './toolbar';
+import { menu } from './menu';
+
+/** The model menu; its last entry, "your model", is there once a file has been read (modelFile.ts). */
+function modelPicker(store: Store): HTMLElement {
+  const select = h('select', { id: 'model-select', title: 'The model shown in every view' }, ...MODEL_IDS.map((id) => h('option', { value: id, hidden: id === 'file' }, MODEL_TITLES[id])));
+  select.addEventListener('change', () => {
+    const model = select.value;
+    // The teapot comes from a three.js add-on, loaded when it is chosen.
+    if (model === 'teapot') void loadTeapot().then(() => store.setState({ model }), () => (select.value = store.doc.peek().model));
+    else store.setState({ model });
+  });
+  effect(() => {
+    const m = store.model.value;
+    const fileOption = select.querySelector<HTMLOptionElement>('option[value="file"]')!;
+    if (m.id === 'file') {
+      fileOption.hidden = false;
+      fileOption.textContent = `Your model: ${m.title}`;
+    }
+    select.value = store.doc.value.model;
+  });
+  return h('label', { class: 'model-picker bar-field' }, h('span', { class: 'bar-label' }, 'Model'), select);
+}
+
+export interface BarParts {
+  store: Store;
+  display: Signal<Display>;
+  readFile: (file: File) => Promise<ReadResult>;
+  /** Where a model file may be dropped (the views). */
+  dropTarget: HTMLElement;
+  /** The "Copy link" control (src/ui/link.ts). */
+  copyLink: HTMLElement;
+  snapshot: () => Snapshot | null;
+  tour: () => void;
+  /** The panel's toggle. */
+  panelToggle: HTMLElement;
+  /** The Display menu's buttons besides the theme: views only, full screen, the list of keys. */
+  displayButtons: HTMLElement[];
+}
+
+export function createBar(p: BarParts): HTMLElement {
+  const tour = h('button', { type: 'button', class: 'tour-start', title: 'A guided tour of the five stages' }, 'Tour');
+  tour.addEventListener('click', p.tour);
+  const share = menu('share-menu', 'Share ▾', 'Share or export: a link to this scene, a picture of the views', p.copyLink, createPngExport(p.display, p.snapshot));
+  const shown = menu('display-menu', 'Display ▾', 'Display: the theme, the views alone, full screen, the keys', themePicker(p.display), ...p.displayButtons);
+  return h(
+    'header',
+    { class: 'bar' },
+    h('h1', { class: 'bar-title' }, 'The transformation pipeline'),
+    h('div', { class: 'bar-group' }, modelPicker(p.store), createModelFileInput(p.store, p.readFile, p.dropTarget)),
+    createConventionsPicker(p.store),
+    tour,
+    createToolbar(p.store),
+    h('span', { class: 'bar-spacer' }),
+    shown,
+    share,
+    p.panelToggle,
+  );
+}

@@ -1,0 +1,101 @@
+import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
+import { LABEL_GAP, layoutLabels, overlaps, type Box, type LabelItem } from '../../src/core/labelLayout';
+
+const BOUNDS: Box = { left: 0, top: 0, right: 300, bottom: 200 };
+const item = (x: number, y: number, priority = 1, more: Partial<LabelItem> = {}): LabelItem => ({ x, y, width: 40, height: 16, cx: 0.5, cy: 0.5, priority, ...more });
+const boxOf = (it: LabelItem, p: { left: number; top: number }): Box => ({ left: p.left, top: p.top, right: p.left + it.width, bottom: p.top + it.height });
+
+describe('label layout', () => {
+  it('leaves a label that collides with nothing at its preferred place (hand calculation)', () => {
+    // Centred on (100, 50): the box from (80, 42) to (120, 58).
+    const [p] = layoutLabels([item(100, 50)], [], BOUNDS);
+    expect(p).toEqual({ visible: true, left: 80, top: 42 });
+  });
+
+  it('honours the preferred side: center (0, 0.5) puts the box right of the anchor', () => {
+    const [p] = layoutLabels([item(100, 50, 1, { cx: 0, cy: 0.5 })], [], BOUNDS);
+    expect(p).toEqual({ visible: true, left: 100, top: 42 });
+  });
+
+  it('moves the lesser of two labels on one anchor beside the other (hand calculation)', () => {
+    // The first keeps (80, 42)–(120, 58); the second's first free candidate is right of the anchor: left = 100 + 4, top = 50 − 8.
+    // That box (104…144) overlaps the first (…120), so it goes to the left: 100 − 40 − 4 = 56 … 96, which overlaps too;
+    // above: (80, 50 − 16 − 4 = 30) … 46 is within the gap of 42; below: (80, 54) overlaps. Above right: (104, 30)–(144, 46):
+    // 46 + gap 2 > 42, overlaps. Then the second ring: right at 100 + 4 + 20 = 124: clear.
+    const [a, b] = layoutLabels([item(100, 50, 2), item(100, 50, 1)], [], BOUNDS);
+    expect(a).toEqual({ visible: true, left: 80, top: 42 });
+    expect(b).toEqual({ visible: true, left: 124, top: 42 });
+  });
+
+  it('the higher priority wins, whatever the order of the items', () => {
+    const [low, high] = layoutLabels([item(100, 50, 1), item(100, 50, 5)], [], BOUNDS);
+    expect(high).toEqual({ visible: true, left: 80, top: 42 });
+    expect(low!.left).not.toBe(80);
+  });
+
+  it('pushes a label at the edge inside the bounds', () => {
+    const [p] = layoutLabels([item(299, 199)], [], BOUNDS);
+    expect(p).toEqual({ visible: true, left: 300 - LABEL_GAP - 40, top: 200 - LABEL_GAP - 16 });
+  });
+
+  it('hides a label whose anchor is outside the drawing, or that has nowhere to go', () => {
+    expect(layoutLabels([item(400, 50)], [], BOUNDS)[0]!.visible).toBe(false);
+    expect(layoutLabels([item(100, 50)], [], BOUNDS, 8)[0]!.visible).toBe(true);
+    // A drawing just large enough for one label: the second gives way.
+    const tiny: Box = { left: 0, top: 0, right: 46, bottom: 22 };
+    const [a, b] = layoutLabels([item(23, 11, 2), item(23, 11, 1)], [], tiny);
+    expect([a!.visible, b!.visible]).toEqual([true, false]);
+  });
+
+  it('keeps a fixed marker where it is and keeps the others off it', () => {
+    const marker = item(100, 50, 0, { width: 16, height: 16, fixed: true });
+    const [m, l] = layoutLabels([marker, item(100, 50, 9)], [], BOUNDS);
+    expect(m).toEqual({ visible: true, left: 92, top: 42 });
+    expect(overlaps(boxOf(marker, m!), boxOf(item(100, 50), l!))).toBe(false);
+  });
+
+  it('keeps off obstacles (a title, a control)', () => {
+    const title: Box = { left: 0, top: 0, right: 200, bottom: 30 };
+    const [p] = layoutLabels([item(100, 20)], [title], BOUNDS);
+    expect(p!.visible).toBe(true);
+    expect(p!.top).toBeGreaterThanOrEqual(30 + LABEL_GAP);
+  });
+
+  it('property: no two shown labels overlap, none overlaps an obstacle, all lie inside the bounds', () => {
+    const anItem = fc.record({
+      x: fc.double({ min: -20, max: 320, noNaN: true }),
+      y: fc.double({ min: -20, max: 220, noNaN: true }),
+      width: fc.double({ min: 4, max: 120, noNaN: true }),
+      height: fc.double({ min: 8, max: 30, noNaN: true }),
+      cx: fc.double({ min: -0.5, max: 1.5, noNaN: true }),
+      cy: fc.double({ min: -0.5, max: 1.5, noNaN: true }),
+      priority: fc.integer({ min: 0, max: 5 }),
+    });
+    const obstacle = fc.record({ left: fc.double({ min: 0, max: 250, noNaN: true }), top: fc.double({ min: 0, max: 150, noNaN: true }) }).map((o) => ({ ...o, right: o.left + 50, bottom: o.top + 20 }));
+    fc.assert(
+      fc.property(fc.array(anItem, { maxLength: 30 }), fc.array(obstacle, { maxLength: 3 }), (items, obstacles) => {
+        const out = layoutLabels(items, obstacles, BOUNDS);
+        const shown = out.flatMap((p, i) => (p.visible ? [boxOf(items[i]!, p)] : []));
+        for (const b of shown) {
+          expect(b.left).toBeGreaterThanOrEqual(BOUNDS.left);
+          expect(b.top).toBeGreaterThanOrEqual(BOUNDS.top);
+          expect(b.right).toBeLessThanOrEqual(BOUNDS.right);
+          expect(b.bottom).toBeLessThanOrEqual(BOUNDS.bottom);
+          for (const o of obstacles) expect(overlaps(b, o)).toBe(false);
+        }
+        for (let i = 0; i < shown.length; i++) for (let j = i + 1; j < shown.length; j++) expect(overlaps(shown[i]!, shown[j]!)).toBe(false);
+      }),
+      { numRuns: 300 },
+    );
+  });
+
+  it('property: the first label of the highest priority whose anchor is inside is always shown', () => {
+    fc.assert(
+      fc.property(fc.array(fc.tuple(fc.double({ min: 10, max: 290, noNaN: true }), fc.double({ min: 10, max: 190, noNaN: true })), { minLength: 1, maxLength: 20 }), (pts) => {
+        const items = pts.map(([x, y], i) => item(x, y, i === 0 ? 10 : 1));
+        expect(layoutLabels(items, [], BOUNDS)[0]!.visible).toBe(true);
+      }),
+    );
+  });
+});
