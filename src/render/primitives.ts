@@ -219,4 +219,8 @@ export class Triad extends Group {
       setLabel(this.labels[i]!, this.labels[i]!.element.textContent ?? '', at);
     });
   }
+  /** Where the axes' names are (just past their tips) since the last `set`: what a view framing its axes must hold. */
+  tips(): P3[] {
+    return this.labels.map((l) => [l.position.x, l.position.y, l.position.z] as P3);
+  }
 }

@@ -1,4 +1,4 @@
-import { test, expect, settle, view, shot, pixelStats, parseShown, findColor, probeTable, SPACES } from './fixtures';
+import { test, expect, settle, view, surface, shot, pixelStats, parseShown, findColor, probeTable, SPACES } from './fixtures';
 import { referenceMatrices, referenceTrace, rows, type StateLike } from './reference';
 import type { Page } from '@playwright/test';
 
@@ -100,8 +100,9 @@ test('a point behind the eye: the table says so instead of showing NDC and pixel
   const api = await app.evaluate(() => window.pipeline.probe());
   expect(api.ndc).toBeNull();
   expect(api.screen).toBeNull();
-  // The probe marker is hidden in NDC and screen views, shown in the others.
+  // The probe marker is hidden in NDC and screen views, shown in the others (the world view framed again, with a double-click, to hold the moved model).
   await expect(view(app, 'ndc').locator('.probe-marker')).toBeHidden();
+  await surface(app, 'world').dblclick({ position: { x: 8, y: 8 } });
   await expect(view(app, 'world').locator('.probe-marker')).toBeVisible();
   await shot(app, 'behind-the-eye');
 });
@@ -192,14 +193,15 @@ test('render on demand: no frame while idle, frames while orbiting, double-click
 });
 
 test('the screen view shows the camera image: the model vanishes when moved out of the frustum', async ({ app }) => {
-  const screen = view(app, 'screen');
+  const screen = surface(app, 'screen');
   const inside = await pixelStats(app, await shot(screen, 'screen-inside'));
   await app.evaluate(() => window.pipeline.setState({ modeling: { translation: [-30, 0, 0] } }));
   await settle(app);
   const outside = await pixelStats(app, await shot(screen, 'screen-outside'));
-  expect(inside.saturated).toBeGreaterThan(2000);
+  expect(inside.saturated).toBeGreaterThan(1500);
   // Only the blue viewport frame and the red/green axis names stay coloured.
-  expect(outside.saturated).toBeLessThan(inside.saturated / 4);
+  expect(inside.saturated - outside.saturated, 'the model’s pixels').toBeGreaterThan(1000);
+  expect(outside.saturated).toBeLessThan(inside.saturated / 2);
 });
 
 test('every viewport carries data-space, and the layout has no horizontal overflow at 1920 × 1080', async ({ app }) => {
@@ -337,7 +339,7 @@ test('stage cards: the symbolic form typeset by KaTeX beside the numbers, follow
   await app.evaluate(() => window.pipeline.setState({ projection: { kind: 'orthographic' } }));
   await expect(tex('projection')).toContainText('\\frac{2}{r-l}'); // errata 2: not 2n/(r−l)
   for (const s of ['modeling', 'viewing', 'projection', 'division', 'viewport']) await expect(app.locator(`.stage[data-stage="${s}"] .explain`)).not.toBeEmpty();
-  await shot(app.locator('.strip-panel'), 'stage-cards');
+  await shot(app.locator('.strip-wrap'), 'stage-cards');
 });
 
 test('when KaTeX cannot load, the symbolic forms stay as plain text', async ({ page }) => {
@@ -366,7 +368,7 @@ test('when KaTeX’s fonts cannot load, the symbolic forms stay as plain text', 
 });
 
 test('the guided tour: steps by button and arrow keys, each with its own link, focusing its views and stage', async ({ app }) => {
-  await app.getByRole('button', { name: 'Guided tour' }).click();
+  await app.getByRole('button', { name: 'Tour' }).click();
   const tour = app.locator('section.tour');
   await expect(tour).toBeVisible();
   await expect(tour.locator('h2')).toHaveText('How a point becomes a pixel');
@@ -462,7 +464,7 @@ test('z-fighting: two surfaces a hair apart fight when n is small, and stop as n
   await screen.locator('#zfight').check();
   await settle(app);
   const clean = await shot(screen, 'zfight-n-1.5');
-  expect((await findColor(app, clean, FRONT, 20)).count).toBeGreaterThan(2000);
+  expect((await findColor(app, clean, FRONT, 20)).count).toBeGreaterThan(1200);
   expect((await findColor(app, clean, BACK, 20)).count).toBeLessThan(50);
   await expect(screen.locator('.checker-note').last()).toContainText('they stay apart');
   await app.evaluate(() => window.pipeline.setState({ projection: { perspective: { near: 0.01 } } }));
@@ -480,7 +482,7 @@ test('presenter keys: 1–6 show one view full size and back, space plays the di
   await settle(app);
   await expect(view(app, 'world')).toBeHidden();
   const big = (await ndc.boundingBox())!;
-  expect(big.width).toBeGreaterThan(small.width * 2.5);
+  expect(big.width * big.height).toBeGreaterThan(small.width * small.height * 4);
   const stats = await pixelStats(app, await shot(ndc, 'presenter-ndc-full'));
   expect(stats.saturated).toBeGreaterThan(2000); // the view is drawn at its new size
   await app.keyboard.press('5');

@@ -42,7 +42,7 @@ test('switching to Vulkan flips y in M_projection, turns NDC and the window y-do
   await shot(app, 'conventions-vulkan');
   // The window's origin label sits at the upper left now: above the viewport rectangle's top edge.
   const origin = await view(app, 'screen').locator('.label.origin').boundingBox();
-  const ticks = await view(app, 'screen').locator('.label.tick:not(.origin)').evaluateAll((els) => els.map((e) => ({ text: e.textContent, ...e.getBoundingClientRect().toJSON() }) as { text: string; left: number; right: number; top: number }));
+  const ticks = await view(app, 'screen').locator('.label.tick:not(.origin)').evaluateAll((els) => els.filter((e) => getComputedStyle(e).visibility !== 'hidden').map((e) => ({ text: e.textContent, ...e.getBoundingClientRect().toJSON() }) as { text: string; left: number; right: number; top: number }));
   // The y ticks are the ones left of the y axis (the x ticks run along the top).
   const yTicks = ticks.filter((t) => t.right <= origin!.x + origin!.width + 2).sort((a, b) => a.top - b.top);
   expect(yTicks.map((t) => t.text)).toEqual(['200', '400']); // counting down from the origin

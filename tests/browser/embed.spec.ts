@@ -63,7 +63,7 @@ test('embed mode in a cross-origin iframe shows just the views asked for, and it
     expect(v.bottom).toBeLessThanOrEqual(270.5);
     expect(v.width).toBeGreaterThan(200);
   }
-  for (const sel of ['header.top', '.strip-panel', 'aside.side']) await expect(f.locator(sel)).toBeHidden();
+  for (const sel of ['header.bar', '.strip-wrap', 'aside.panel']) await expect(f.locator(sel)).toBeHidden();
   expect(await f.evaluate(() => document.documentElement.scrollHeight <= innerHeight + 1 && document.documentElement.scrollWidth <= innerWidth + 1)).toBe(true);
   // The model is drawn in both views (not a blank canvas).
   const png = await shot(page, 'embed-480x270');
@@ -220,8 +220,8 @@ test('embed mode shows the panels asked for', async ({ page }) => {
   await host(page, `${VIZ}?embed=1&views=clip&panels=probe,strip`, 1280, 720);
   const f = await vizFrame(page);
   await expect(f.locator('.probe-panel')).toBeVisible();
-  await expect(f.locator('.strip-panel')).toBeVisible();
-  await expect(f.locator('header.top')).toBeHidden();
+  await expect(f.locator('.strip-wrap')).toBeVisible();
+  await expect(f.locator('header.bar')).toBeHidden();
   await expect(f.locator('details.worked')).toBeHidden();
   await expect(f.locator('.morph')).toBeHidden(); // the in-view controls were not asked for
   const v = (await shownViews(f))[0]!;

@@ -93,6 +93,18 @@ export function view(page: Page, space: string): Locator {
   return page.locator(`.view[data-space="${space}"]`);
 }
 
+/** A view's drawing alone, without its title strip and its controls. */
+export function surface(page: Page, space: string): Locator {
+  return view(page, space).locator('.view-surface');
+}
+
+/** Open one of the bar's menus ('share-menu', 'display-menu'), as a person clicks its button. */
+export async function openMenu(page: Page, id: 'share-menu' | 'display-menu'): Promise<void> {
+  if (await page.locator(`#${id}`).isVisible()) return;
+  await page.locator(`button[popovertarget="${id}"]`).click();
+  await page.locator(`#${id}`).waitFor({ state: 'visible' });
+}
+
 /** Save a screenshot under tests/browser/screenshots to look at. */
 export async function shot(target: Page | Locator, name: string): Promise<Buffer> {
   mkdirSync('tests/browser/screenshots', { recursive: true });

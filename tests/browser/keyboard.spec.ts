@@ -77,10 +77,11 @@ test('a lesson by keyboard alone: model, probe, parameters, a matrix cell, the v
   await app.keyboard.press('Control+z');
   await expect.poll(async () => (await state()).modeling.translation[0]).not.toBeCloseTo(0.75, 9);
 
-  // 6. Turn the world view with the arrow keys, zoom with +, and go back with Home.
+  // 6. Turn the world view with the arrow keys, zoom with +, and go back with Home (which frames what the view shows now).
   const world = view(app, 'world');
   await tabTo(app, '.view[data-space="world"]');
   expect(await focusVisible(app)).toBe(true);
+  await app.keyboard.press('Home');
   await settle(app);
   const start = await world.screenshot();
   for (let i = 0; i < 6; i++) await app.keyboard.press('ArrowLeft');

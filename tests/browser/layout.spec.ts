@@ -1,29 +1,41 @@
 /**
- * Every screen the tool meets: an old 1024 × 768 projector, 1280 × 720,
- * 1920 × 1080, 2560 × 1440, and a tablet in portrait and landscape. At each:
- * a screenshot (look at them), no control overlapping another or cut off,
- * no sideways scrolling, the six views drawn, and at 1024 × 768 no text
- * under 14 px.
+ * What a class sees, at every screen the tool meets — an old 1024 × 768
+ * projector, a 1280 × 720 one, laptops, 1920 × 1080, 2560 × 1440, a tablet
+ * upright and a phone — in every theme, one page per size (the theme
+ * switched in place). At each size and theme, measured, not eyeballed:
+ * - the bar one row (≤ 56 px), the six views wholly on the first screen
+ *   and, on a landscape screen, covering at least 60 % of it;
+ * - no control over another, nothing cut off at the sides, no sideways scrolling;
+ * - no two labels of a view on each other, every label inside its drawing;
+ * - every view draws its lines in every theme (as many line pixels as the light theme, or more);
+ * - what each view frames lies inside its drawing, with a margin, and fills a good part of it.
+ * A screenshot of each size and theme goes to tests/browser/screenshots/layout/ (kept in the repository: look at them).
  */
-import { test as base, expect } from '@playwright/test';
-import { appIn, settle, ready, pixelStats, view, SPACES } from './fixtures';
+import { test as base, expect, type Page } from '@playwright/test';
+import { appIn, settle, ready, SPACES } from './fixtures';
+import { mkdirSync } from 'node:fs';
 
 const SIZES = [
   { name: 'projector-1024x768', width: 1024, height: 768, touch: false },
-  { name: 'laptop-1280x720', width: 1280, height: 720, touch: false },
+  { name: 'projector-1280x720', width: 1280, height: 720, touch: false },
+  { name: 'laptop-1366x768', width: 1366, height: 768, touch: false },
   { name: 'hd-1920x1080', width: 1920, height: 1080, touch: false },
   { name: 'qhd-2560x1440', width: 2560, height: 1440, touch: false },
-  { name: 'tablet-portrait-768x1024', width: 768, height: 1024, touch: true },
-  { name: 'tablet-landscape-1024x768', width: 1024, height: 768, touch: true },
+  { name: 'tablet-768x1024', width: 768, height: 1024, touch: true },
+  { name: 'phone-390x844', width: 390, height: 844, touch: true },
 ] as const;
+const THEMES = ['light', 'dark', 'projector'] as const;
+const SHOTS = 'tests/browser/screenshots/layout';
+
+type Box = { left: number; top: number; right: number; bottom: number };
 
 /** Controls whose boxes overlap (neither inside the other), and those reaching past the page's sides. */
 function layoutProblems(): { overlaps: string[]; cut: string[]; scrollX: boolean } {
   const name = (e: Element) => `${e.tagName.toLowerCase()}${e.id ? `#${e.id}` : ''}${e.className && typeof e.className === 'string' ? `.${e.className.split(' ')[0]}` : ''}[${(e.getAttribute('aria-label') ?? e.textContent ?? '').trim().slice(0, 30)}]`;
-  const els = [...document.querySelectorAll('button, select, input:not([type="hidden"]), textarea, a[href], .view-title, .view, h1, h2, h3, .notice, .probe-panel, .strip .stage')].filter((e) => {
+  const els = [...document.querySelectorAll('button, select, input:not([type="hidden"]), textarea, a[href], .view-title, .w-legend, .view, h1, h2, h3, .notice, .probe-panel, .strip .stage')].filter((e) => {
     const r = e.getBoundingClientRect();
     const s = getComputedStyle(e);
-    return r.width > 0 && r.height > 0 && s.visibility !== 'hidden' && !e.closest('[hidden], .visually-hidden, .katex');
+    return r.width > 0 && r.height > 0 && s.visibility !== 'hidden' && !e.closest('[hidden], .visually-hidden, .katex, [popover]:not(:popover-open)');
   });
   // What shows of each: its box cut by every scrolling or clipping box around it (a scrolled panel hides the rest).
   const shownBox = (e: Element) => {
@@ -50,16 +62,31 @@ function layoutProblems(): { overlaps: string[]; cut: string[]; scrollX: boolean
   return { overlaps, cut, scrollX: document.documentElement.scrollWidth > document.documentElement.clientWidth + 1 };
 }
 
+/** Per view: its box, its drawing's box, and its shown text labels' boxes and texts. */
+function viewBoxes() {
+  const box = (e: Element) => {
+    const r = e.getBoundingClientRect();
+    return { left: r.left, top: r.top, right: r.right, bottom: r.bottom };
+  };
+  return [...document.querySelectorAll<HTMLElement>('.view')]
+    .filter((v) => !v.hidden)
+    .map((v) => ({
+      space: v.dataset.space!,
+      view: box(v),
+      surface: box(v.querySelector('.view-surface')!),
+      labels: [...v.querySelectorAll<HTMLElement>('.view-labels .label')].filter((l) => l.textContent!.trim() && getComputedStyle(l).visibility !== 'hidden' && l.getBoundingClientRect().width > 0).map((l) => ({ text: l.textContent!.trim(), ...box(l) })),
+    }));
+}
+
 /** The smallest font size of any element that shows text of its own (KaTeX's sub- and superscripts aside). */
 function smallestText(): { px: number; where: string } {
   let px = Infinity, where = '';
   const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
   for (let n = walker.nextNode(); n; n = walker.nextNode()) {
     const el = n.parentElement!;
-    if (!n.textContent!.trim() || el.closest('[hidden], .visually-hidden, .katex, option, script, style')) continue;
+    if (!n.textContent!.trim() || el.closest('[hidden], .visually-hidden, .katex, option, script, style, [popover]:not(:popover-open)')) continue;
     const r = el.getBoundingClientRect();
     if (r.width === 0 || r.height === 0) continue;
-    // SVG text is drawn at its font size times the drawing's scale.
     const svg = el.closest('svg');
     const scale = svg && svg.viewBox.baseVal?.width ? svg.getBoundingClientRect().width / svg.viewBox.baseVal.width : 1;
     const size = parseFloat(getComputedStyle(el).fontSize) * scale;
@@ -68,33 +95,142 @@ function smallestText(): { px: number; where: string } {
   return { px, where };
 }
 
+/**
+ * Pixels of each drawing in a screenshot taken with the labels hidden, by
+ * colour (the theme's own, read from the page's style):
+ * - `lines`: grey work (volumes, boxes, grids, guides): little chroma, clearly off the background, not the camera image's grey;
+ * - `ink`: what a view frames — strong colour (the model, the axes) or dark-on-light / light-on-dark lines, not the
+ *   world's ground grid (the object view's small grid is framed with its model) — and the box around all of it.
+ */
+async function drawingPixels(page: Page, png: Buffer, rects: { space: string; surface: Box }[]) {
+  return page.evaluate(
+    async ({ b64, rects }) => {
+      const css = getComputedStyle(document.documentElement);
+      const rgb = (name: string) => {
+        const c = document.createElement('canvas').getContext('2d')!;
+        c.fillStyle = css.getPropertyValue(name).trim();
+        const hex = c.fillStyle as string;
+        return [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16));
+      };
+      const [bg, grid, gridAxis, image] = ['--view-bg', '--view-grid', '--view-grid-axis', '--view-image'].map(rgb);
+      const bytes = Uint8Array.from(atob(b64), (ch) => ch.charCodeAt(0));
+      const bmp = await createImageBitmap(new Blob([bytes], { type: 'image/png' }));
+      const cv = new OffscreenCanvas(bmp.width, bmp.height);
+      const g = cv.getContext('2d')!;
+      g.drawImage(bmp, 0, 0);
+      const scale = bmp.width / innerWidth;
+      return rects.map(({ space, surface }) => {
+        // Two pixels in from the drawing's edge (its border and the anti-aliased edge of the view's frame stay out).
+        const x0 = Math.ceil(surface.left * scale) + 2, y0 = Math.ceil(surface.top * scale) + 2;
+        const w = Math.floor((surface.right - surface.left) * scale) - 4, h = Math.floor((surface.bottom - surface.top) * scale) - 4;
+        const d = g.getImageData(x0, y0, Math.max(1, w), Math.max(1, h)).data;
+        const diff = (r: number, gg: number, b: number, c: number[]) => Math.abs(r - c[0]!) + Math.abs(gg - c[1]!) + Math.abs(b - c[2]!);
+        // A grid colour, or its blend with the background at a line's anti-aliased edge.
+        const blends = [grid!, gridAxis!].flatMap((c) => [1, 2, 3, 4, 5, 6, 7, 8, 9, 10].map((t) => c.map((v, k) => bg![k]! + ((v - bg![k]!) * t) / 10)));
+        const isGrid = (r: number, gg: number, b: number) => blends.some((c) => diff(r, gg, b, c) < 45);
+        let lines = 0, ink = 0, L = Infinity, T = Infinity, R = -Infinity, B = -Infinity;
+        for (let i = 0; i < d.length; i += 4) {
+          const r = d[i]!, gg = d[i + 1]!, b = d[i + 2]!;
+          const chroma = Math.max(r, gg, b) - Math.min(r, gg, b);
+          const off = diff(r, gg, b, bg!);
+          if (chroma < 60 && off > 40 && diff(r, gg, b, image!) > 30) lines++;
+          // (The object view frames its grid with the model; the world's ground grid runs on past its frame.)
+          const strong = chroma >= 90 || (space === 'object' ? off > 60 : off > 200 && !isGrid(r, gg, b) && diff(r, gg, b, image!) > 60);
+          if (strong) {
+            ink++;
+            const p = i / 4, x = p % w, y = Math.floor(p / w);
+            L = Math.min(L, x);
+            R = Math.max(R, x);
+            T = Math.min(T, y);
+            B = Math.max(B, y);
+          }
+        }
+        return { space, lines, ink, width: w, height: h, box: { left: L, top: T, right: R, bottom: B } };
+      });
+    },
+    { b64: png.toString('base64'), rects },
+  );
+}
+
+const overlap = (a: Box, b: Box) => Math.min(a.right, b.right) - Math.max(a.left, b.left) > 0.5 && Math.min(a.bottom, b.bottom) - Math.max(a.top, b.top) > 0.5;
+
 const test = base;
 
 for (const size of SIZES) {
-  test(`layout at ${size.name}: nothing overlaps or is cut off, and the views are drawn`, async ({ browser }) => {
+  test(`the classroom look at ${size.name}: views on the first screen, labels apart, lines drawn, views framed — light, dark, projector`, async ({ browser }) => {
+    test.setTimeout(size.width >= 1920 ? 180_000 : 120_000);
+    mkdirSync(SHOTS, { recursive: true });
     const { page, errors, close } = await appIn(browser, { viewport: { width: size.width, height: size.height }, hasTouch: size.touch });
     await ready(page);
-    await settle(page);
-    await page.screenshot({ path: `tests/browser/screenshots/layout-${size.name}.png` });
-    await page.screenshot({ path: `tests/browser/screenshots/layout-${size.name}-full.png`, fullPage: true });
-    const p = await page.evaluate(layoutProblems);
-    expect(p.overlaps, 'overlapping controls').toEqual([]);
-    expect(p.cut, 'controls cut off at the sides').toEqual([]);
-    expect(p.scrollX, 'sideways scrolling').toBe(false);
-    for (const s of SPACES) {
-      const box = (await view(page, s).boundingBox())!;
-      expect(box.width, `${s} width`).toBeGreaterThan(size.width < 1000 ? 200 : 280);
-      expect(box.height, `${s} height`).toBeGreaterThan(150);
-      expect((await pixelStats(page, await view(page, s).screenshot())).nonBackground, s).toBeGreaterThan(1500);
-    }
-    if (size.width === 1024 && size.height === 768) {
-      const t = await page.evaluate(smallestText);
-      expect(t.px, `smallest text: ${t.where}`).toBeGreaterThanOrEqual(14);
-      // On a 768-high projector the header takes three rows of controls at most, and all six views are on the first screen.
-      const header = (await page.locator('header.top').boundingBox())!;
-      expect(header.height, 'header height').toBeLessThanOrEqual(140);
-      const views = (await page.locator('.views').boundingBox())!;
-      expect(views.y + views.height, 'bottom of the views').toBeLessThanOrEqual(size.height);
+    const phone = size.width < 600;
+    const landscape = size.width > size.height;
+    const lightLines: Record<string, number> = {};
+    for (const theme of THEMES) {
+      await page.evaluate((t) => window.pipeline.setView({ theme: t }), theme);
+      await page.mouse.move(0, 0);
+      await settle(page);
+      await page.screenshot({ path: `${SHOTS}/${size.name}-${theme}.png`, fullPage: phone });
+      const where = `${size.name}, ${theme}`;
+
+      // The page: one bar, nothing over anything, nothing cut off.
+      const bar = (await page.locator('header.bar').boundingBox())!;
+      expect(bar.height, `${where}: the bar's height`).toBeLessThanOrEqual(56);
+      // Every control of the bar in sight (only a phone's bar scrolls sideways).
+      if (!phone) expect(await page.locator('header.bar').evaluate((b) => b.scrollWidth - b.clientWidth), `${where}: the bar's controls all in sight`).toBeLessThanOrEqual(1);
+      const p = await page.evaluate(layoutProblems);
+      expect(p.overlaps, `${where}: overlapping controls`).toEqual([]);
+      expect(p.cut, `${where}: controls cut off at the sides`).toEqual([]);
+      expect(p.scrollX, `${where}: sideways scrolling`).toBe(false);
+      if (size.width === 1024 && theme === 'light') {
+        const t = await page.evaluate(smallestText);
+        expect(t.px, `smallest text: ${t.where}`).toBeGreaterThanOrEqual(14);
+      }
+
+      // The views: all six on the first screen (a phone stacks them), and most of it.
+      const views = await page.evaluate(viewBoxes);
+      expect(views.map((v) => v.space)).toEqual([...SPACES]);
+      let area = 0;
+      for (const v of views) {
+        expect(v.view.left, `${where}: ${v.space} inside the window`).toBeGreaterThanOrEqual(-0.5);
+        expect(v.view.right, `${where}: ${v.space} inside the window`).toBeLessThanOrEqual(size.width + 0.5);
+        if (!phone) expect(v.view.bottom, `${where}: ${v.space} on the first screen`).toBeLessThanOrEqual(size.height + 0.5);
+        else expect(v.view.right - v.view.left, `${where}: ${v.space} the phone's width`).toBeGreaterThan(size.width * 0.9);
+        area += (v.view.right - v.view.left) * (v.view.bottom - v.view.top);
+      }
+      if (landscape) expect(area / (size.width * size.height), `${where}: the views' share of the screen`).toBeGreaterThanOrEqual(0.6);
+
+      // Labels: none on another, each inside its drawing (so off the title strip and the controls).
+      for (const v of views) {
+        for (const l of v.labels) {
+          expect(l.left >= v.surface.left - 0.5 && l.right <= v.surface.right + 0.5 && l.top >= v.surface.top - 0.5 && l.bottom <= v.surface.bottom + 0.5, `${where}: “${l.text}” inside the ${v.space} view's drawing`).toBe(true);
+        }
+        const pairs = v.labels.flatMap((a, i) => v.labels.slice(i + 1).filter((b) => overlap(a, b)).map((b) => `“${a.text}” × “${b.text}”`));
+        expect(pairs, `${where}: labels on each other in the ${v.space} view`).toEqual([]);
+      }
+
+      // Lines and framing, from the pixels with the labels hidden.
+      if (phone) continue; // (the phone's views are below the first screen; the same drawings are measured at the other sizes)
+      await page.addStyleTag({ content: '.view-labels { visibility: hidden !important; }' });
+      const bare = await page.screenshot();
+      await page.evaluate(() => document.querySelectorAll('style').forEach((s) => s.textContent?.includes('.view-labels { visibility: hidden') && s.remove()));
+      const px = await drawingPixels(page, bare, views);
+      for (const d of px) {
+        if (theme === 'light') {
+          lightLines[d.space] = d.lines;
+          expect(d.lines, `${where}: the ${d.space} view's lines`).toBeGreaterThan(150);
+        } else {
+          expect(d.lines, `${where}: the ${d.space} view draws its lines (${d.lines} line pixels, light ${lightLines[d.space]})`).toBeGreaterThanOrEqual(0.6 * lightLines[d.space]!);
+        }
+        // Framed: nothing it frames touches the drawing's edge, and it fills a good part of the drawing.
+        expect(d.ink, `${where}: the ${d.space} view draws something`).toBeGreaterThan(200);
+        const m = 1;
+        expect(d.box.left >= m && d.box.top >= m && d.box.right <= d.width - 1 - m && d.box.bottom <= d.height - 1 - m, `${where}: the ${d.space} view's drawing inside its frame (${JSON.stringify(d.box)} in ${d.width} × ${d.height})`).toBe(true);
+        // What it shows is its drawing and its labels (the screen view's ticks and axis names take a good part of it).
+        const v = views.find((x) => x.space === d.space)!;
+        const shown = v.labels.reduce((u, l) => ({ left: Math.min(u.left, l.left), top: Math.min(u.top, l.top), right: Math.max(u.right, l.right), bottom: Math.max(u.bottom, l.bottom) }), { left: v.surface.left + d.box.left, top: v.surface.top + d.box.top, right: v.surface.left + d.box.right, bottom: v.surface.top + d.box.bottom });
+        const fill = Math.max((shown.right - shown.left) / d.width, (shown.bottom - shown.top) / d.height);
+        expect(fill, `${where}: the ${d.space} view fills its drawing`).toBeGreaterThan(0.6);
+      }
     }
     expect(errors).toEqual([]);
     await close();

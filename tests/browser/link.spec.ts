@@ -1,4 +1,4 @@
-import { expect, watchedTest as test, pixelStats, settle } from './fixtures';
+import { expect, watchedTest as test, pixelStats, settle, openMenu } from './fixtures';
 import { writeFileSync } from 'node:fs';
 
 
@@ -56,6 +56,7 @@ test('Copy link copies the scene’s link', async ({ page, context }) => {
   await context.grantPermissions(['clipboard-read', 'clipboard-write']);
   await page.goto('/?fovy=55');
   await ready(page);
+  await openMenu(page, 'share-menu');
   await page.getByRole('button', { name: 'Copy link' }).click();
   await expect(page.locator('.copy-link .copy-status')).toHaveText(/Link copied|Copy this link/);
   const text = await page.evaluate(() => navigator.clipboard.readText().catch(() => ''));
@@ -109,9 +110,12 @@ test('what is shown travels in the link too: views, theme; edits keep it, the th
   await expect.poll(() => new URL(page.url()).searchParams.get('near')).toBe('2');
   const q = new URL(page.url()).searchParams;
   expect([q.get('views'), q.get('theme'), q.get('fovy')]).toEqual(['world,ndc', 'dark', '50']);
+  await openMenu(page, 'display-menu');
   await page.locator('#theme-select').selectOption('projector');
   await expect.poll(() => new URL(page.url()).searchParams.get('theme')).toBe('projector');
-  expect(await page.evaluate(() => getComputedStyle(document.documentElement).fontSize)).toBe('20px');
+  // The projector's views have larger titles, for the back of the room.
+  expect(await page.evaluate(() => parseFloat(getComputedStyle(document.querySelector('.view-title')!).fontSize))).toBeGreaterThanOrEqual(20);
+  await page.keyboard.press('Escape'); // (the menu closes)
   // Presenter keys: 5 shows NDC alone, again goes back to the link's two views.
   await page.locator('body').click({ position: { x: 5, y: 5 } });
   await page.keyboard.press('5');
@@ -134,7 +138,7 @@ test('bad display settings in a link are named; the defaults stand for them', as
   await expect(notice.locator('li[data-param="embed"]')).toContainText('must be 1 or 0');
   await expect(notice.locator('li[data-param="allow"]')).toContainText('not an origin');
   expect(await page.evaluate(() => window.pipeline.getState().model)).toBe('cube');
-  expect(await page.evaluate(() => window.pipeline.getView())).toEqual({ embed: false, views: ['object', 'world', 'view', 'clip', 'ndc', 'screen'], layout: 'auto', panels: ['toolbar', 'probe', 'worked', 'depth', 'strip', 'controls'], theme: 'light', order: 'math' });
+  expect(await page.evaluate(() => window.pipeline.getView())).toEqual({ embed: false, views: ['object', 'world', 'view', 'clip', 'ndc', 'screen'], layout: 'auto', panels: ['toolbar', 'probe', 'worked', 'depth', 'strip', 'controls'], theme: 'light', order: 'math', stage: null });
 });
 
 /** Width and height of a PNG, from its header. */
@@ -144,6 +148,7 @@ test('Save PNG downloads a picture of all the views, or of one', async ({ page }
   await page.goto('/?model=cube');
   await ready(page);
   const save = async (which: string) => {
+    await openMenu(page, 'share-menu');
     await page.locator('#png-which').selectOption(which);
     const [download] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Save PNG' }).click()]);
     const path = await download.path();

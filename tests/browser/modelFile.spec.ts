@@ -65,7 +65,15 @@ test('a bad file gets a message naming it and what is wrong; the current model s
     await expect(status(app)).toHaveClass(/problem/);
     expect(await app.evaluate(() => window.pipeline.getState().model)).toBe('cube');
   }
-  await shot(app.locator('header.top'), 'file-problem');
+  // The message is right under the button, in sight, and stays until it is dismissed.
+  await expect(app.locator('.bar-status')).toBeVisible();
+  const button = (await app.getByRole('button', { name: 'Open…' }).boundingBox())!;
+  const box = (await app.locator('.bar-status').boundingBox())!;
+  expect(box.y).toBeGreaterThanOrEqual(button.y + button.height);
+  expect(box.y).toBeLessThan(button.y + button.height + 12);
+  await shot(app, 'file-problem');
+  await app.getByRole('button', { name: 'Dismiss this message' }).click();
+  await expect(app.locator('.bar-status')).toBeHidden();
 });
 
 /** Drop a file (bytes from the test, or `size` zero bytes made in the page) on the views, as a person drags one there. */

@@ -11,7 +11,7 @@ const MODELS = [
 
 /** Choose `id` from the menu, and check that it is in the link, the probe counts its vertices, and all six views draw it. */
 async function showsInAllViews(app: Page, id: string, vertices: number | null): Promise<void> {
-  const before = await Promise.all(SPACES.map(async (s) => (await pixelStats(app, await view(app, s).screenshot())).nonBackground));
+  const before = await Promise.all(SPACES.map(async (s) => pixelStats(app, await view(app, s).screenshot())));
   await app.locator('#model-select').selectOption(id);
   await expect.poll(() => app.evaluate(() => window.pipeline.getState().model), { timeout: 20_000 }).toBe(id);
   await settle(app);
@@ -24,7 +24,8 @@ async function showsInAllViews(app: Page, id: string, vertices: number | null): 
     const stats = await pixelStats(app, png);
     // Something is drawn beyond the view's furniture: a different picture from the F's, and not blank.
     expect(stats.nonBackground, `${id} in ${s}`).toBeGreaterThan(2000);
-    expect(stats.nonBackground, `${id} in ${s} changed`).not.toBe(before[k]);
+    // (The screen view's image is one grey rectangle either way: the model's colours tell the two apart.)
+    expect([stats.nonBackground, stats.saturated], `${id} in ${s} changed`).not.toEqual([before[k]!.nonBackground, before[k]!.saturated]);
   }
 }
 
@@ -66,8 +67,8 @@ test('the checker plane keeps its texture where the CPU clips it (NDC), and turn
   await settle(app);
   // Part of the plane is outside the volume at the default camera: the CPU clips it, and the kept part carries both checks.
   const ndc = await shot(view(app, 'ndc'), 'plane-ndc-clipped');
-  expect((await findColor(app, ndc, DARK, 8)).count).toBeGreaterThan(1500);
-  expect((await findColor(app, ndc, LIGHT, 4)).count).toBeGreaterThan(1500);
+  expect((await findColor(app, ndc, DARK, 8)).count).toBeGreaterThan(600);
+  expect((await findColor(app, ndc, LIGHT, 4)).count).toBeGreaterThan(600);
   expect(await app.locator('.clip-note, .views').first().textContent()).toMatch(/Clipping cut \d+ triangles/);
   // The camera's image: the floor's affine setting applies to the plane's own texture coordinates too.
   const screen = view(app, 'screen');

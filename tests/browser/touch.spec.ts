@@ -58,8 +58,10 @@ for (const [name, viewport] of TABLETS) {
     // A handle: touch has no hover, so the handles show once a tap gives the view focus (a tap off the model, which probes nothing).
     const eyeView = view(page, 'view');
     await eyeView.scrollIntoViewIfNeeded();
+    // (Its top left corner: the frustum's apex, with the near plane's handles, is at the bottom left.)
+    const sb = (await eyeView.locator('.view-surface').boundingBox())!;
+    await page.touchscreen.tap(sb.x + 10, sb.y + 10);
     const vb = (await eyeView.boundingBox())!;
-    await page.touchscreen.tap(vb.x + 10, vb.y + vb.height - 10);
     await expect(eyeView).toBeFocused();
     expect((await page.evaluate(() => window.pipeline.probe())).vertex, 'the tap off the model probes nothing').toBe(3);
     await settle(page);

@@ -94,6 +94,6 @@ export class ClipView extends SpaceView {
       const at = this.pointOf(trace(p, c));
       return at && Math.hypot(...at) <= reach ? [at] : [];
     });
-    return [...volume, [0, 0, 0], ...model];
+    return [...volume, [0, 0, 0], ...this.triad.tips(), ...model];
   }
 }

@@ -50,10 +50,10 @@ export class EyeView extends SpaceView {
     super.dispose();
     this.handles.dispose();
   }
-  /** The view volume, the eye at the origin, and the model. */
+  /** The view volume, the eye at the origin with its axes, and the model. */
   protected extent(ctx: ViewContext): P3[] {
     const p = ctx.pipeline;
     const model = boundsCorners(ctx.model).map((c) => this.pointOf(trace(p, c)));
-    return [...unprojectedCorners(p.viewFromClip, p.depth.range), [0, 0, 0], ...model];
+    return [...unprojectedCorners(p.viewFromClip, p.depth.range), [0, 0, 0], ...this.triad.tips(), ...model];
   }
 }

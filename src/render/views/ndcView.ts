@@ -11,9 +11,6 @@ import { palette } from '../theme';
 import { bindGlFromShown, createModelMaterial } from '../modelMaterial';
 import { SpaceView, type ViewContext } from './spaceView';
 
-/** The axes' length, NDC units. */
-const AXIS = 1.35;
-
 /** The colour of the vertices that clipping makes. */
 export const MADE_COLOR = '#be185d';
 
@@ -46,7 +43,7 @@ export class NdcView extends SpaceView {
   protected updateFurniture(ctx: ViewContext): void {
     const p = ctx.pipeline;
     this.lines.segments(boxSegments(ndcCorners(p.depth.range), BOX_EDGES), palette.line);
-    this.triad.set(this.lines, [0, 0, 0], UNIT, AXIS);
+    this.triad.set(this.lines, [0, 0, 0], UNIT, 1.35);
     // Right order: the CPU-clipped mesh, with the GPU drawing only the ghost of what was cut away.
     // Wrong order (divide first): every vertex divided, w ≤ 0 included, and nothing clipped.
     // (A point model has no triangles to clip: its points outside the box are ghosted.)
@@ -77,7 +74,6 @@ export class NdcView extends SpaceView {
   }
   /** The NDC box and the axes' tips. */
   protected extent(ctx: ViewContext): P3[] {
-    const tip = AXIS * 1.14;
-    return [...ndcCorners(ctx.pipeline.depth.range), [tip, 0, 0], [0, tip, 0], [0, 0, tip]];
+    return [...ndcCorners(ctx.pipeline.depth.range), ...this.triad.tips()];
   }
 }

@@ -30,7 +30,6 @@ export class ObjectView extends SpaceView {
   }
   /** The model's bounding box (as cheap for a million triangles as for eight), the axes' tips and the grid. */
   protected extent(ctx: ViewContext): P3[] {
-    const tip = AXIS * 1.14;
-    return [...boundsCorners(ctx.model), [tip, 0, 0], [0, tip, 0], [0, 0, tip], [-GRID / 2, 0, -GRID / 2], [GRID / 2, 0, GRID / 2], [-GRID / 2, 0, GRID / 2], [GRID / 2, 0, -GRID / 2]];
+    return [...boundsCorners(ctx.model), ...this.triad.tips(), [-GRID / 2, 0, -GRID / 2], [GRID / 2, 0, GRID / 2], [-GRID / 2, 0, GRID / 2], [GRID / 2, 0, -GRID / 2]];
   }
 }

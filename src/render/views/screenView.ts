@@ -163,7 +163,8 @@ export class ScreenView extends SpaceView {
     this.content.add(...this.ticks);
     this.origin.center.set(1.05, this.yIsDown ? 1.2 : -0.2);
     setLabel(this.origin, '(0, 0)', [0, 0, 0]);
-    this.xName.center.set(0, 0.5);
+    // Just above the axis's end (below it when the window counts y down), clear of the last tick's number on the other side.
+    this.xName.center.set(0, this.yIsDown ? 0.1 : 0.9);
     setLabel(this.xName, 'x (px)', [W * 1.1, 0, 0]);
     this.yName.center.set(0.5, this.yIsDown ? -0.1 : 1.1);
     setLabel(this.yName, 'y (px)', [0, H * 1.13, 0]);
@@ -195,18 +196,23 @@ export class ScreenView extends SpaceView {
     this.frameWindow();
   }
   /**
-   * An orthographic observer that shows the whole window with room, in CSS
-   * pixels, for the tick labels (left, below), the axis names and the title.
+   * An orthographic observer that shows the window and its axes (which run
+   * on to 1.1 W and 1.13 H), centred, as large as they fit with room, in CSS
+   * pixels (larger with the theme's text), for the tick labels (left, and
+   * below, or above with y down) and the axis names.
    */
   private frameWindow(): void {
     const cam = this.camera as OrthographicCamera;
     const [W, H] = this.window;
     const [vw, vh] = this.viewSize;
-    // Room for the tick labels (below, or above with y down), the axis names and the title.
-    const margin = this.yIsDown ? { left: 58, right: 84, bottom: 58, top: 104 } : { left: 58, right: 84, bottom: 34, top: 58 };
-    const units = Math.max(W / Math.max(40, vw - margin.left - margin.right), H / Math.max(40, vh - margin.top - margin.bottom));
-    const x0 = -margin.left * units, y0 = -margin.bottom * units;
-    const cx = x0 + (vw * units) / 2, cy = y0 + (vh * units) / 2;
+    const k = palette.textScale;
+    const margin = { left: 56 * k, right: 64 * k, bottom: (this.yIsDown ? 24 : 30) * k, top: (this.yIsDown ? 30 : 24) * k };
+    // What is drawn, in window units, as displayed (a y-down window is turned about its middle row: its y axis runs on below it).
+    const x0 = 0, x1 = 1.1 * W, y0 = this.yIsDown ? -0.13 * H : 0, y1 = this.yIsDown ? H : 1.13 * H;
+    const units = Math.max((x1 - x0) / Math.max(40, vw - margin.left - margin.right), (y1 - y0) / Math.max(40, vh - margin.top - margin.bottom));
+    // The middle of the drawing plus its margins, at the middle of the view.
+    const cx = (x0 - margin.left * units + x1 + margin.right * units) / 2;
+    const cy = (y0 - margin.bottom * units + y1 + margin.top * units) / 2;
     cam.left = -(vw * units) / 2;
     cam.right = (vw * units) / 2;
     cam.top = (vh * units) / 2;

@@ -27,9 +27,6 @@ export function isPerspective(p: Pipeline): boolean {
   return p.clipFromView[15] === 0;
 }
 
-/** The length of the camera's axes drawn at the eye, world units. */
-const CAMERA_AXES = 0.9;
-
 export class WorldView extends SpaceView {
   private readonly triad = new Triad(['x', 'y', 'z']);
   private readonly cameraTriad = new Triad(['x_cam', 'y_cam', 'z_cam'], 'axis camera-axis', PRIORITY.camera);
@@ -61,7 +58,7 @@ export class WorldView extends SpaceView {
     this.triad.set(this.lines, [0, 0, 0], UNIT, 2);
     const eye = worldEye(p);
     const { x, y, z } = p.cameraAxes;
-    this.cameraTriad.set(this.lines, eye, [x, y, z], CAMERA_AXES);
+    this.cameraTriad.set(this.lines, eye, [x, y, z], 0.9);
     const corners = unprojectedCorners(p.worldFromClip, p.depth.range);
     this.lines.segments(boxSegments(corners, BOX_EDGES), palette.line);
     if (isPerspective(p)) this.lines.segments(eyePyramid(eye, corners), palette.line, 0.45);
@@ -77,15 +74,12 @@ export class WorldView extends SpaceView {
     this.handles.dispose();
     this.gizmo.dispose();
   }
-  /** The view volume, the eye with its axes, the world's origin and the model. */
+  /** The view volume, the eye with its axes, the world's axes and the model. */
   protected extent(ctx: ViewContext): P3[] {
     const p = ctx.pipeline;
     // The model's bounding box placed by M (affine: it holds the model), not every vertex: a million-triangle model costs the same.
     const model = boundsCorners(ctx.model).map((c) => this.pointOf(trace(p, c)));
-    const eye = worldEye(p);
-    const { x, y, z } = p.cameraAxes;
-    const tips = [x, y, z].map((d) => [eye[0] + d[0] * CAMERA_AXES * 1.14, eye[1] + d[1] * CAMERA_AXES * 1.14, eye[2] + d[2] * CAMERA_AXES * 1.14] as P3);
-    return [...unprojectedCorners(p.worldFromClip, p.depth.range), eye, ...tips, [0, 0, 0], ...model];
+    return [...unprojectedCorners(p.worldFromClip, p.depth.range), worldEye(p), ...this.cameraTriad.tips(), ...this.triad.tips(), ...model];
   }
 }
 

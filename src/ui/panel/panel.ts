@@ -133,9 +133,15 @@ export function createPanel(display: Signal<Display>, layout: HTMLElement, stora
     const s = size.value;
     if (s === null) layout.style.removeProperty('--panel-size');
     else layout.style.setProperty('--panel-size', `${s}px`);
-    if (s !== null) resizer.setAttribute('aria-valuenow', String(s));
     resizer.setAttribute('aria-orientation', bottom() ? 'horizontal' : 'vertical');
   });
+  // The separator says the panel's size as it is, whatever set it (a drag, the keys, the window).
+  new ResizeObserver(() => {
+    const now = Math.round(bottom() ? element.offsetHeight : element.offsetWidth);
+    if (now > 0) resizer.setAttribute('aria-valuenow', String(now));
+  }).observe(element);
+  resizer.setAttribute('aria-valuenow', String(PANEL_MIN));
+  resizer.setAttribute('aria-valuemax', String(PANEL_MAX));
   portrait.addEventListener('change', () => (size.value = null));
   effect(() => {
     const o = open.value;
