@@ -197,3 +197,34 @@ export async function appIn(browser: Browser, options: BrowserContextOptions): P
   await page.waitForFunction(() => typeof window.pipeline?.getState === 'function');
   return { page, errors, close: () => context.close() };
 }
+
+/** Per view: its box, its drawing's box, and its shown text labels' boxes and texts. */
+export function viewBoxes() {
+  const box = (e: Element) => {
+    const r = e.getBoundingClientRect();
+    return { left: r.left, top: r.top, right: r.right, bottom: r.bottom };
+  };
+  return [...document.querySelectorAll<HTMLElement>('.view')]
+    .filter((v) => !v.hidden)
+    .map((v) => ({
+      space: v.dataset.space!,
+      view: box(v),
+      surface: box(v.querySelector('.view-surface')!),
+      labels: [...v.querySelectorAll<HTMLElement>('.view-labels .label')].filter((l) => l.textContent!.trim() && getComputedStyle(l).visibility !== 'hidden' && l.getBoundingClientRect().width > 0).map((l) => ({ text: l.textContent!.trim(), ...box(l) })),
+    }));
+}
+
+type Box = { left: number; top: number; right: number; bottom: number };
+const overlap = (a: Box, b: Box) => Math.min(a.right, b.right) - Math.max(a.left, b.left) > 0.5 && Math.min(a.bottom, b.bottom) - Math.max(a.top, b.top) > 0.5;
+
+/** Labels of a view outside its drawing, and pairs of labels on each other (none is right). */
+export function labelProblems(views: ReturnType<typeof viewBoxes>): string[] {
+  const out: string[] = [];
+  for (const v of views) {
+    for (const l of v.labels) {
+      if (!(l.left >= v.surface.left - 0.5 && l.right <= v.surface.right + 0.5 && l.top >= v.surface.top - 0.5 && l.bottom <= v.surface.bottom + 0.5)) out.push(`${v.space}: “${l.text}” outside the drawing`);
+    }
+    v.labels.forEach((a, i) => v.labels.slice(i + 1).forEach((b) => overlap(a, b) && out.push(`${v.space}: “${a.text}” × “${b.text}”`)));
+  }
+  return out;
+}

@@ -12,7 +12,7 @@
  * A screenshot of each size and theme goes to tests/browser/screenshots/layout/ (kept in the repository: look at them).
  */
 import { test as base, expect, type Page } from '@playwright/test';
-import { appIn, settle, ready, SPACES } from './fixtures';
+import { appIn, settle, ready, viewBoxes, labelProblems, SPACES } from './fixtures';
 import { mkdirSync } from 'node:fs';
 
 const SIZES = [
@@ -60,22 +60,6 @@ function layoutProblems(): { overlaps: string[]; cut: string[]; scrollX: boolean
     }
   const cut = boxes.filter(({ r }) => r.left < -1 || r.right > document.documentElement.clientWidth + 1).map(({ e }) => name(e));
   return { overlaps, cut, scrollX: document.documentElement.scrollWidth > document.documentElement.clientWidth + 1 };
-}
-
-/** Per view: its box, its drawing's box, and its shown text labels' boxes and texts. */
-function viewBoxes() {
-  const box = (e: Element) => {
-    const r = e.getBoundingClientRect();
-    return { left: r.left, top: r.top, right: r.right, bottom: r.bottom };
-  };
-  return [...document.querySelectorAll<HTMLElement>('.view')]
-    .filter((v) => !v.hidden)
-    .map((v) => ({
-      space: v.dataset.space!,
-      view: box(v),
-      surface: box(v.querySelector('.view-surface')!),
-      labels: [...v.querySelectorAll<HTMLElement>('.view-labels .label')].filter((l) => l.textContent!.trim() && getComputedStyle(l).visibility !== 'hidden' && l.getBoundingClientRect().width > 0).map((l) => ({ text: l.textContent!.trim(), ...box(l) })),
-    }));
 }
 
 /** The smallest font size of any element that shows text of its own (KaTeX's sub- and superscripts aside). */
@@ -152,8 +136,6 @@ async function drawingPixels(page: Page, png: Buffer, rects: { space: string; su
   );
 }
 
-const overlap = (a: Box, b: Box) => Math.min(a.right, b.right) - Math.max(a.left, b.left) > 0.5 && Math.min(a.bottom, b.bottom) - Math.max(a.top, b.top) > 0.5;
-
 const test = base;
 
 for (const size of SIZES) {
@@ -200,13 +182,7 @@ for (const size of SIZES) {
       if (landscape) expect(area / (size.width * size.height), `${where}: the views' share of the screen`).toBeGreaterThanOrEqual(0.6);
 
       // Labels: none on another, each inside its drawing (so off the title strip and the controls).
-      for (const v of views) {
-        for (const l of v.labels) {
-          expect(l.left >= v.surface.left - 0.5 && l.right <= v.surface.right + 0.5 && l.top >= v.surface.top - 0.5 && l.bottom <= v.surface.bottom + 0.5, `${where}: “${l.text}” inside the ${v.space} view's drawing`).toBe(true);
-        }
-        const pairs = v.labels.flatMap((a, i) => v.labels.slice(i + 1).filter((b) => overlap(a, b)).map((b) => `“${a.text}” × “${b.text}”`));
-        expect(pairs, `${where}: labels on each other in the ${v.space} view`).toEqual([]);
-      }
+      expect(labelProblems(views), `${where}: labels`).toEqual([]);
 
       // Lines and framing, from the pixels with the labels hidden.
       if (phone) continue; // (the phone's views are below the first screen; the same drawings are measured at the other sizes)

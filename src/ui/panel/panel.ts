@@ -106,7 +106,10 @@ export function createPanel(display: Signal<Display>, layout: HTMLElement, stora
     e.preventDefault();
     resizer.setPointerCapture(e.pointerId);
     const r = layout.getBoundingClientRect();
-    const move = (m: PointerEvent) => (size.value = limit(bottom() ? r.bottom - m.clientY : r.right - m.clientX));
+    const at = (p: PointerEvent) => (bottom() ? r.bottom - p.clientY : r.right - p.clientX);
+    // (From where the edge was taken hold of: the panel does not jump to the pointer.)
+    const offset = current() - at(e);
+    const move = (m: PointerEvent) => (size.value = limit(at(m) + offset));
     const up = () => {
       resizer.removeEventListener('pointermove', move);
       resizer.removeEventListener('pointerup', up);

@@ -105,7 +105,9 @@ export function createViewsLayout(store: Store, openStage: (stage: Stage) => voi
     }
     const stage = STAGE_OF[s];
     if (stage) {
-      const open = h('button', { type: 'button', class: 'view-stage', 'data-stage': stage, title: `Stage ${STAGES.indexOf(stage) + 1}, ${STAGE_INFO[stage].title}: open it in the panel`, 'aria-label': `Open stage ${STAGES.indexOf(stage) + 1}, ${STAGE_INFO[stage].title}, in the panel` }, `${STAGE_SHORT[stage]} ›`);
+      // (Its name starts with the text it shows, so that a voice command "click P" finds it.)
+      const what = `stage ${STAGES.indexOf(stage) + 1}, ${STAGE_INFO[stage].title}: open it in the panel`;
+      const open = h('button', { type: 'button', class: 'view-stage', 'data-stage': stage, title: what, 'aria-label': `${STAGE_SHORT[stage]}, ${what}` }, STAGE_SHORT[stage], h('span', { 'aria-hidden': 'true' }, ' ›'));
       open.addEventListener('click', () => openStage(stage));
       stageButtons.push(open);
       head.append(open);

@@ -1,0 +1,124 @@
+/**
+ * The panel beside the views, as a teacher at a 1280 × 720 projector uses
+ * it: the views large with it folded away, a stage opened from its view
+ * without losing the views, a card and its view marked together, the
+ * panel resized by dragging and by keys (and kept), the views alone and
+ * back; and the labels kept apart while a view is turned and zoomed.
+ */
+import type { Page } from '@playwright/test';
+import { appIn, expect, labelProblems, settle, shot, test, view, viewBoxes } from './fixtures';
+
+const viewsShare = (page: Page) =>
+  page.evaluate(() => [...document.querySelectorAll<HTMLElement>('.view')].filter((v) => !v.hidden).reduce((a, v) => a + v.getBoundingClientRect().width * v.getBoundingClientRect().height, 0) / (innerWidth * innerHeight));
+const allOnScreen = (page: Page) => page.evaluate(() => [...document.querySelectorAll<HTMLElement>('.view')].every((v) => { const r = v.getBoundingClientRect(); return r.width > 100 && r.top >= 0 && r.bottom <= innerHeight + 0.5 && r.right <= innerWidth + 0.5; }));
+const shownCards = (page: Page) => page.locator('.strip .stage').evaluateAll((cs) => cs.filter((c) => (c as HTMLElement).offsetParent !== null).map((c) => (c as HTMLElement).dataset.stage));
+
+test('a 1280 × 720 projector: the views take the window, a stage opens from its view and the views stay', async ({ browser }) => {
+  const { page, errors, close } = await appIn(browser, { viewport: { width: 1280, height: 720 } });
+  await page.goto('/?theme=projector');
+  await page.locator('.stage[data-stage="projection"] input.cell').first().waitFor({ state: 'attached' });
+  await settle(page);
+  const toggle = page.locator('button.panel-toggle');
+  await expect(toggle).toHaveAttribute('aria-expanded', 'true');
+  // Folded away (the P key): the six views have the window but for the bar.
+  await page.keyboard.press('p');
+  await expect(toggle).toHaveAttribute('aria-expanded', 'false');
+  await expect(page.locator('#panel')).toBeHidden();
+  await settle(page);
+  expect(await viewsShare(page)).toBeGreaterThan(0.85);
+  await shot(page, 'panel-closed-1280x720-projector');
+
+  // The clip view's stage button opens the panel on the projection alone; the six views stay on the screen.
+  await view(page, 'clip').getByRole('button', { name: /^P, stage 3, Projection/ }).click();
+  await expect(page.locator('#panel')).toBeVisible();
+  await expect.poll(() => shownCards(page)).toEqual(['projection']);
+  await expect(page.locator('#panel-stage')).toHaveValue('projection');
+  await expect.poll(() => new URL(page.url()).searchParams.get('stage')).toBe('projection');
+  await settle(page);
+  expect(await allOnScreen(page)).toBe(true);
+  expect(await viewsShare(page)).toBeGreaterThan(0.6);
+  expect(labelProblems(await page.evaluate(viewBoxes))).toEqual([]);
+  await shot(page, 'panel-projection-1280x720-projector');
+
+  // Card and view are marked together when either is pointed at.
+  await page.locator('.stage[data-stage="projection"] h3').hover();
+  await expect(view(page, 'clip')).toHaveClass(/linked/);
+  await expect(page.locator('.stage[data-stage="projection"]')).toHaveClass(/linked/);
+  await page.mouse.move(0, 0);
+  await expect(view(page, 'clip')).not.toHaveClass(/linked/);
+
+  // All five again, from the panel's own menu.
+  await page.locator('#panel-stage').selectOption('');
+  await expect.poll(() => shownCards(page)).toEqual(['modeling', 'viewing', 'projection', 'division', 'viewport']);
+  expect(errors).toEqual([]);
+  await close();
+});
+
+test('the panel resizes by dragging its edge or with the arrow keys, and keeps its size and state', async ({ app }) => {
+  const panel = app.locator('#panel');
+  const edge = app.locator('.panel-resizer');
+  const w0 = (await panel.boundingBox())!.width;
+  const e = (await edge.boundingBox())!;
+  await app.mouse.move(e.x + e.width / 2, e.y + e.height / 2);
+  await app.mouse.down();
+  await app.mouse.move(e.x + e.width / 2 - 120, e.y + e.height / 2, { steps: 6 });
+  await app.mouse.up();
+  await expect.poll(async () => (await panel.boundingBox())!.width).toBeCloseTo(w0 + 120, -1);
+  // The views gave way: the grid is narrower, nothing overlaps the panel.
+  const viewsRight = await app.evaluate(() => Math.max(...[...document.querySelectorAll('.view')].map((v) => v.getBoundingClientRect().right)));
+  expect(viewsRight).toBeLessThanOrEqual((await panel.boundingBox())!.x);
+  // Keys: each arrow press 24 px; → narrows it beside the views.
+  await edge.focus();
+  const w1 = (await panel.boundingBox())!.width;
+  await app.keyboard.press('ArrowRight');
+  await app.keyboard.press('ArrowRight');
+  await expect.poll(async () => (await panel.boundingBox())!.width).toBeCloseTo(w1 - 48, 0);
+  await expect(edge).toHaveAttribute('aria-valuenow', String(Math.round(w1 - 48)));
+  await app.keyboard.press('Home');
+  await expect.poll(async () => (await panel.boundingBox())!.width).toBeCloseTo(260, 0);
+  // Kept in this browser: a reload has the same size; closed stays closed.
+  await app.reload();
+  await app.locator('.stage[data-stage="projection"] input.cell').first().waitFor({ state: 'attached' });
+  await expect.poll(async () => (await panel.boundingBox())!.width).toBeCloseTo(260, 0);
+  await app.locator('button.panel-toggle').click();
+  await app.reload();
+  await app.waitForFunction(() => typeof window.pipeline?.getState === 'function');
+  await expect(app.locator('button.panel-toggle')).toHaveAttribute('aria-expanded', 'false');
+  await expect(panel).toBeHidden();
+});
+
+test('views only: the bar and the panel go, the views take the whole window, and come back', async ({ app }) => {
+  await app.locator('body').click({ position: { x: 400, y: 5 } });
+  await app.keyboard.press('v');
+  await expect(app.locator('header.bar')).toBeHidden();
+  await expect(app.locator('#panel')).toBeHidden();
+  await settle(app);
+  expect(await viewsShare(app)).toBeGreaterThan(0.93);
+  await shot(app, 'views-only');
+  await app.keyboard.press('Escape');
+  await expect(app.locator('header.bar')).toBeVisible();
+  await expect(app.locator('#panel')).toBeVisible();
+  // And from the Display menu, back with the corner button.
+  await app.locator('button[popovertarget="display-menu"]').click();
+  await app.getByRole('button', { name: /Views only/ }).click();
+  await expect(app.locator('header.bar')).toBeHidden();
+  await app.getByRole('button', { name: 'Show the bar and the panel again' }).click();
+  await expect(app.locator('header.bar')).toBeVisible();
+});
+
+test('labels stay apart while a view is turned and zoomed', async ({ app }) => {
+  for (const space of ['world', 'clip', 'view'] as const) {
+    const s = (await view(app, space).locator('.view-surface').boundingBox())!;
+    const c = { x: s.x + s.width / 2, y: s.y + s.height / 2 };
+    for (const [dx, dy, wheel] of [[60, 10, -200], [-140, 40, 300], [30, -70, -400]] as const) {
+      await app.mouse.move(c.x, c.y);
+      await app.mouse.down();
+      await app.mouse.move(c.x + dx, c.y + dy, { steps: 4 });
+      await app.mouse.up();
+      await app.mouse.wheel(0, wheel);
+      await settle(app);
+      expect(labelProblems(await app.evaluate(viewBoxes)), `${space} turned by (${dx}, ${dy}), zoomed ${wheel}`).toEqual([]);
+    }
+  }
+  await shot(app, 'labels-turned');
+});
