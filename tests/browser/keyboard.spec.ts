@@ -83,7 +83,7 @@ test('a lesson by keyboard alone: model, probe, parameters, a matrix cell, the v
   expect(await focusVisible(app)).toBe(true);
   await app.keyboard.press('Home');
   await settle(app);
-  const start = await world.screenshot();
+  const start = await shot(world, 'keyboard-world-start');
   for (let i = 0; i < 6; i++) await app.keyboard.press('ArrowLeft');
   await app.keyboard.press('+');
   await settle(app);
@@ -91,7 +91,7 @@ test('a lesson by keyboard alone: model, probe, parameters, a matrix cell, the v
   expect(turned.equals(start)).toBe(false);
   await app.keyboard.press('Home');
   await settle(app);
-  expect((await world.screenshot()).equals(start)).toBe(true);
+  expect((await shot(world, 'keyboard-world-home')).equals(start)).toBe(true);
   // The view says what it shows, the probed vertex included.
   await expect(app.locator('#view-alt-world')).toContainText('vertex 6 probed, at (');
 

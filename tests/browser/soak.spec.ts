@@ -229,6 +229,8 @@ test('1,000 mixed edits: no error, the same state as through the API, nothing re
   await app.addInitScript(countLive);
   await app.reload();
   await ready(app);
+  // The edits use the panel's fields: open it (a 1024-wide projector starts with the views alone).
+  await app.locator('button.panel-toggle[aria-expanded="false"]').click();
   const seq = edits(1000, 20261215);
   const first = (await app.evaluate(() => window.pipeline.getState())) as unknown as Record<string, unknown>;
   const apiPage = await browser.newPage({ viewport: { width: 640, height: 480 } }); // its views are not looked at: small is quicker

@@ -189,6 +189,7 @@ export class ScreenView extends SpaceView {
   protected override fit(): void {
     this.camera.zoom = 1;
     this.frameWindow();
+    this.controls.saveState();
   }
   private viewSize: [number, number] = [300, 200];
   protected override setViewSize(width: number, height: number): void {

@@ -226,11 +226,17 @@ export abstract class SpaceView {
     const ctx = this.ctx;
     if (!ctx) return;
     const pts = this.shownPoints(ctx);
-    this.fit(pts);
+    // The same points in a drawing of the same size: back to the saved framing exactly (OrbitControls' own reset).
+    const key = `${this.lastSize.join('×')} ${pts.map((p) => p.toArray().join(',')).join(' ')}`;
+    this.userMoved = false;
+    if (key === this.fitKey) this.controls.reset();
+    else this.fit(pts);
+    this.fitKey = key;
     this.fittedRadius = sphereOfPoints(pts).radius;
     this.fittedModel = ctx.model;
-    this.userMoved = false;
   }
+  /** What the observer was last framed for (see refit). */
+  private fitKey = '';
 
   private placeProbe(ctx: ViewContext): void {
     const at = this.pointOf(ctx.probe);
