@@ -22,6 +22,7 @@ import { readModelFileOffPage } from './render/modelFileThread';
 import { parseAllow, startBridge } from './api/bridge';
 import type { Space } from './core/spaces';
 import { createVisualizer } from './render/visualizer';
+import { afterFirstFrame } from './render/firstFrame';
 
 declare global {
   interface Window {
@@ -73,21 +74,9 @@ const viewsOnly = createViewsOnly(document.documentElement);
 // Lay the page out in the panels' task (reading a box does), not in the next frame's: see afterDeferredRuns.
 afterDeferredRuns(() => void document.documentElement.getBoundingClientRect());
 // The teaching panels come in a chunk of their own, right after the first frame (src/ui/panel/panels.ts); the panel's body holds them.
-// They start once the views have drawn their first frame (performance mark 'first-frame'), or after a second at the latest (the views may not draw: no WebGL, a hidden frame).
-let viewsFailed = (): void => {};
-const afterFirstFrame = new Promise<void>((resolve) => {
-  const drawn = () => performance.getEntriesByName('first-frame').length > 0;
-  const go = () => {
-    marks.disconnect();
-    clearTimeout(timer);
-    setTimeout(resolve, 0);
-  };
-  const marks = new PerformanceObserver(() => drawn() && go());
-  marks.observe({ type: 'mark' });
-  const timer = setTimeout(go, 1000);
-  viewsFailed = go;
-});
-const panels = afterFirstFrame.then(() => import('./ui/panel/panels')).then(({ createPanels }) => {
+// They start once the views have drawn their first frame, or after a second at the latest (src/render/firstFrame.ts).
+const firstFrame = afterFirstFrame();
+const panels = firstFrame.ready.then(() => import('./ui/panel/panels')).then(({ createPanels }) => {
   const p = createPanels(store, display, app, panel);
   panel.body.append(p.tour.element, p.probe, ...p.strip, p.worked, p.depth, p.composites, p.mistakes);
   linkCardsToViews([...panel.body.querySelectorAll<HTMLElement>('.strip .stage')], (stage) => layout.elements[STAGE_INFO[stage].to]);
@@ -153,7 +142,7 @@ try {
   // `?bench` exposes a synchronous frame for `npm run bench` (bench/run.mjs); nothing else uses it.
   if (new URLSearchParams(location.search).has('bench')) (window as unknown as { __bench: unknown }).__bench = { frame: vis.frameNow, gl: vis.gl };
 } catch (e) {
-  viewsFailed();
+  firstFrame.now();
   layout.element.append(h('p', { class: 'fatal', role: 'alert' }, `The 3D views could not start (${e instanceof Error ? e.message : String(e)}). The matrices and the probe table still work.`));
 }
 

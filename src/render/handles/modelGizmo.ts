@@ -3,11 +3,13 @@
  * TransformControls). It edits M through t, the rotation (Euler XYZ, as
  * M = T · Rx · Ry · Rz · S) and s; a drag previews and is one undo step.
  * Keys while the world view has focus: W move, E rotate, R scale; the view's
- * buttons send the same as a 'gizmo-mode' event.
+ * buttons send the same as a 'gizmo-mode' event. TransformControls comes in
+ * a chunk of its own after the first frame: the picture does not wait for it.
  */
 import { Euler, Object3D, type Camera } from 'three';
 import type { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import { TransformControls } from 'three/addons/controls/TransformControls.js';
+import type { TransformControls } from 'three/addons/controls/TransformControls.js';
+import { afterFirstFrame } from '../firstFrame';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { PipelineParams } from '../../core/pipeline';
 import { latestInTask } from '../../state/deferred';
@@ -21,53 +23,31 @@ const fmt = (v: number) => String(Number(v.toPrecision(4))).replace('-', '−');
 
 export class ModelGizmo {
   readonly proxy = new Object3D();
-  readonly controls: TransformControls;
+  /** three.js's TransformControls, once loaded: after the first frame, which does not need it (firstFrame.ts). */
+  controls: TransformControls | null = null;
   readonly readout: CSS2DObject = label('', 'handle-readout', PRIORITY.readout);
   private hovering = false;
+  private mode: GizmoMode = 'translate';
 
   /** `element` is the view (hover, focus and the mode keys), `surface` its drawing (the pointer's place). */
   constructor(camera: Camera, element: HTMLElement, surface: HTMLElement, parent: Object3D, orbit: OrbitControls, editor: Editor, onChange: () => void) {
-    this.controls = new TransformControls(camera, surface);
-    this.controls.setSize(1.5);
-    this.controls.attach(this.proxy);
-    parent.add(this.proxy, this.controls.getHelper(), this.readout);
+    parent.add(this.proxy, this.readout);
     this.readout.visible = false;
     const show = () => {
-      const v = this.hovering || element.contains(document.activeElement) || this.controls.dragging;
-      this.controls.getHelper().visible = v;
-      this.controls.enabled = v;
+      const c = this.controls;
+      if (!c) return;
+      const v = this.hovering || element.contains(document.activeElement) || c.dragging;
+      c.getHelper().visible = v;
+      c.enabled = v;
       onChange();
     };
-    show();
     element.addEventListener('pointerenter', () => ((this.hovering = true), show()));
     element.addEventListener('pointerleave', () => ((this.hovering = false), show()));
     element.addEventListener('focusin', show);
     element.addEventListener('focusout', show);
-    this.controls.addEventListener('change', onChange);
-    // The gizmo moves the proxy in the pointer's event; the document follows in a task after the frame's.
-    const follow = latestInTask(() => {
-      const p = this.proxy;
-      const rotationDeg = [p.rotation.x / DEG, p.rotation.y / DEG, p.rotation.z / DEG];
-      const problems = editor.edit({ modeling: { translation: p.position.toArray(), rotationDeg, scale: p.scale.toArray(), matrix: null } }, true);
-      const mode = this.controls.mode;
-      const values = mode === 'translate' ? p.position.toArray() : mode === 'rotate' ? rotationDeg : p.scale.toArray();
-      const name = mode === 'translate' ? 't' : mode === 'rotate' ? 'θ' : 's';
-      this.readout.element.textContent = `${name} = (${values.map(fmt).join(', ')})${mode === 'rotate' ? '°' : ''}${problems[0] ? ` — ${problems[0]}` : ''}`;
-      this.readout.position.copy(p.position);
-      this.readout.visible = true;
-    });
-    this.controls.addEventListener('objectChange', () => follow());
-    this.controls.addEventListener('dragging-changed', (e) => {
-      orbit.enabled = !e.value;
-      if (!e.value) {
-        follow.flush();
-        editor.commit();
-        this.readout.visible = false;
-        onChange();
-      }
-    });
     const setMode = (m: GizmoMode) => {
-      this.controls.setMode(m);
+      this.mode = m;
+      this.controls?.setMode(m);
       element.dispatchEvent(new CustomEvent('gizmo-mode-changed', { detail: m }));
       onChange();
     };
@@ -76,11 +56,46 @@ export class ModelGizmo {
       if (m && !e.ctrlKey && !e.metaKey && !e.altKey && e.target === element) setMode(m);
     });
     element.addEventListener('gizmo-mode', (e) => setMode((e as CustomEvent<GizmoMode>).detail));
+
+    void afterFirstFrame().ready.then(() => import('three/addons/controls/TransformControls.js')).then(({ TransformControls }) => {
+      if (this.disposed) return;
+      const c = new TransformControls(camera, surface);
+      this.controls = c;
+      c.setSize(1.5);
+      c.setMode(this.mode);
+      c.attach(this.proxy);
+      parent.add(c.getHelper());
+      c.addEventListener('change', onChange);
+      // The gizmo moves the proxy in the pointer's event; the document follows in a task after the frame's.
+      const follow = latestInTask(() => {
+        const p = this.proxy;
+        const rotationDeg = [p.rotation.x / DEG, p.rotation.y / DEG, p.rotation.z / DEG];
+        const problems = editor.edit({ modeling: { translation: p.position.toArray(), rotationDeg, scale: p.scale.toArray(), matrix: null } }, true);
+        const mode = c.mode;
+        const values = mode === 'translate' ? p.position.toArray() : mode === 'rotate' ? rotationDeg : p.scale.toArray();
+        const name = mode === 'translate' ? 't' : mode === 'rotate' ? 'θ' : 's';
+        this.readout.element.textContent = `${name} = (${values.map(fmt).join(', ')})${mode === 'rotate' ? '°' : ''}${problems[0] ? ` — ${problems[0]}` : ''}`;
+        this.readout.position.copy(p.position);
+        this.readout.visible = true;
+      });
+      c.addEventListener('objectChange', () => follow());
+      c.addEventListener('dragging-changed', (e) => {
+        orbit.enabled = !e.value;
+        if (!e.value) {
+          follow.flush();
+          editor.commit();
+          this.readout.visible = false;
+          onChange();
+        }
+      });
+      show();
+    });
   }
+  private disposed = false;
 
   /** Follow the document (unless the gizmo is being dragged: then the document follows it). */
   update(params: PipelineParams): void {
-    if (this.controls.dragging) return;
+    if (this.controls?.dragging) return;
     const m = params.modeling;
     this.proxy.position.set(...m.translation);
     this.proxy.rotation.copy(new Euler(m.rotationDeg[0] * DEG, m.rotationDeg[1] * DEG, m.rotationDeg[2] * DEG, 'XYZ'));
@@ -89,7 +104,8 @@ export class ModelGizmo {
   }
 
   dispose(): void {
-    this.controls.detach();
-    this.controls.dispose();
+    this.disposed = true;
+    this.controls?.detach();
+    this.controls?.dispose();
   }
 }
