@@ -10,7 +10,7 @@ import type { Space } from '../core/spaces';
 import { gridFor, type Display, type Panel } from '../state/display';
 
 /** Below this width the views stack in one column and the page scrolls (a phone). */
-export const PHONE = '(max-width: 600px)';
+const PHONE = '(max-width: 600px)';
 
 export interface DisplayParts {
   grid: HTMLElement;

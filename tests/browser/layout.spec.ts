@@ -186,29 +186,63 @@ for (const size of SIZES) {
 
       // Lines and framing, from the pixels with the labels hidden.
       if (phone) continue; // (the phone's views are below the first screen; the same drawings are measured at the other sizes)
-      await page.addStyleTag({ content: '.view-labels { visibility: hidden !important; }' });
-      const bare = await page.screenshot();
-      await page.evaluate(() => document.querySelectorAll('style').forEach((s) => s.textContent?.includes('.view-labels { visibility: hidden') && s.remove()));
-      const px = await drawingPixels(page, bare, views);
-      for (const d of px) {
+      for (const d of await framed(page, where)) {
         if (theme === 'light') {
           lightLines[d.space] = d.lines;
           expect(d.lines, `${where}: the ${d.space} view's lines`).toBeGreaterThan(150);
         } else {
           expect(d.lines, `${where}: the ${d.space} view draws its lines (${d.lines} line pixels, light ${lightLines[d.space]})`).toBeGreaterThanOrEqual(0.6 * lightLines[d.space]!);
         }
-        // Framed: nothing it frames touches the drawing's edge, and it fills a good part of the drawing.
-        expect(d.ink, `${where}: the ${d.space} view draws something`).toBeGreaterThan(200);
-        const m = 1;
-        expect(d.box.left >= m && d.box.top >= m && d.box.right <= d.width - 1 - m && d.box.bottom <= d.height - 1 - m, `${where}: the ${d.space} view's drawing inside its frame (${JSON.stringify(d.box)} in ${d.width} × ${d.height})`).toBe(true);
-        // What it shows is its drawing and its labels (the screen view's ticks and axis names take a good part of it).
-        const v = views.find((x) => x.space === d.space)!;
-        const shown = v.labels.reduce((u, l) => ({ left: Math.min(u.left, l.left), top: Math.min(u.top, l.top), right: Math.max(u.right, l.right), bottom: Math.max(u.bottom, l.bottom) }), { left: v.surface.left + d.box.left, top: v.surface.top + d.box.top, right: v.surface.left + d.box.right, bottom: v.surface.top + d.box.bottom });
-        const fill = Math.max((shown.right - shown.left) / d.width, (shown.bottom - shown.top) / d.height);
-        expect(fill, `${where}: the ${d.space} view fills its drawing`).toBeGreaterThan(0.6);
       }
+    }
+    if (size.width === 1280) {
+      // Framed again for another model, and on reset after the views were turned and zoomed.
+      await page.evaluate(() => window.pipeline.setView({ theme: 'light' }));
+      for (const model of ['teapot', 'cube', 'plane']) {
+        await page.locator('#model-select').selectOption(model);
+        await expect.poll(() => page.evaluate(() => window.pipeline.getState().model)).toBe(model);
+        await page.mouse.move(0, 0);
+        await settle(page);
+        await framed(page, `${size.name}, the ${model}`);
+      }
+      for (const s of SPACES) {
+        const b = (await page.locator(`.view[data-space="${s}"] .view-surface`).boundingBox())!;
+        await page.mouse.move(b.x + b.width / 2, b.y + b.height / 2);
+        await page.mouse.down();
+        await page.mouse.move(b.x + b.width / 2 + 50, b.y + b.height / 2 + 20, { steps: 3 });
+        await page.mouse.up();
+        await page.mouse.wheel(0, 600);
+        await page.mouse.dblclick(b.x + 6, b.y + 6);
+      }
+      await page.mouse.move(0, 0);
+      await settle(page);
+      await framed(page, `${size.name}, reset by double-clicks`);
     }
     expect(errors).toEqual([]);
     await close();
   });
+}
+
+/**
+ * Every view's drawing, measured with the labels hidden: what it frames
+ * lies inside its frame (nothing touches the edge) and fills a good part
+ * of it. Returns the pixel counts (for the lines per theme).
+ */
+async function framed(page: Page, where: string) {
+  const views = await page.evaluate(viewBoxes);
+  await page.addStyleTag({ content: '.view-labels { visibility: hidden !important; }' });
+  const bare = await page.screenshot();
+  await page.evaluate(() => document.querySelectorAll('style').forEach((s) => s.textContent?.includes('.view-labels { visibility: hidden') && s.remove()));
+  const px = await drawingPixels(page, bare, views);
+  for (const d of px) {
+    expect(d.ink, `${where}: the ${d.space} view draws something`).toBeGreaterThan(200);
+    const m = 1;
+    expect(d.box.left >= m && d.box.top >= m && d.box.right <= d.width - 1 - m && d.box.bottom <= d.height - 1 - m, `${where}: the ${d.space} view's drawing inside its frame (${JSON.stringify(d.box)} in ${d.width} × ${d.height})`).toBe(true);
+    // What it shows is its drawing and its labels (the screen view's ticks and axis names take a good part of it).
+    const v = views.find((x) => x.space === d.space)!;
+    const shown = v.labels.reduce((u, l) => ({ left: Math.min(u.left, l.left), top: Math.min(u.top, l.top), right: Math.max(u.right, l.right), bottom: Math.max(u.bottom, l.bottom) }), { left: v.surface.left + d.box.left, top: v.surface.top + d.box.top, right: v.surface.left + d.box.right, bottom: v.surface.top + d.box.bottom });
+    const fill = Math.max((shown.right - shown.left) / d.width, (shown.bottom - shown.top) / d.height);
+    expect(fill, `${where}: the ${d.space} view fills its drawing`).toBeGreaterThan(0.6);
+  }
+  return px;
 }

@@ -152,10 +152,14 @@ export function createPanel(display: Signal<Display>, layout: HTMLElement, stora
     toggle.setAttribute('aria-expanded', String(o));
     toggle.title = o ? 'Hide the teaching panel (P)' : 'Show the teaching panel (P)';
   });
+  // A stage asked for (a link's stage=, the API's setView, a view's button) opens the panel on it.
+  let shownStage: Stage | null = null;
   effect(() => {
     const st = display.value.stage;
     choose.value = st ?? '';
     element.dataset.stage = st ?? '';
+    if (st !== null && st !== shownStage && !open.peek()) open.value = true;
+    shownStage = st;
   });
 
   return {

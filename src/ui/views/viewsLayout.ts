@@ -77,7 +77,7 @@ export interface ViewsLayout {
 }
 
 /** The stage whose output each view shows (object space is the pipeline's input: none). */
-export const STAGE_OF: Readonly<Partial<Record<Space, Stage>>> = Object.fromEntries(STAGES.map((s) => [STAGE_INFO[s].to, s]));
+const STAGE_OF: Readonly<Partial<Record<Space, Stage>>> = Object.fromEntries(STAGES.map((s) => [STAGE_INFO[s].to, s]));
 
 /** A short name of a stage's matrix for a view's title strip. */
 const STAGE_SHORT: Record<Stage, string> = { modeling: 'M', viewing: 'V', projection: 'P', division: '÷w', viewport: 'Vp' };
