@@ -5,7 +5,7 @@
  * by postMessage from the page around it.
  */
 import type { Frame, Page } from '@playwright/test';
-import { expect, watchedTest as test, pixelStats, shot } from './fixtures';
+import { expect, watchedTest as test, pixelStats, shot, labelProblems, viewBoxes } from './fixtures';
 import { referenceMatrices, rows, type StateLike } from './reference';
 
 const VIZ = 'http://127.0.0.1:4174/';
@@ -175,6 +175,7 @@ for (const [w, h, theme] of [
     }
     expect(await f.evaluate(() => document.documentElement.scrollHeight <= innerHeight + 1)).toBe(true);
     expect(await f.evaluate(() => document.documentElement.dataset.theme)).toBe(theme);
+
     const title = await f.evaluate(() => {
       const t = document.querySelector<HTMLElement>('.view[data-space="clip"] .view-title')!;
       const cs = getComputedStyle(t);
@@ -187,6 +188,8 @@ for (const [w, h, theme] of [
       expect(await f.evaluate(() => document.documentElement.dataset.theme)).toBe('projector');
     }
     await page.waitForTimeout(300);
+    // In a slide too, no label on another and every label inside its drawing.
+    expect(labelProblems(await f.evaluate(viewBoxes))).toEqual([]);
     const png = await page.screenshot({ clip: { x: 0, y: 0, width: w, height: h } });
     await shot(page.locator('#viz'), `embed-${w}x${h}-${theme}`);
     expect((await pixelStats(page, png)).saturated).toBeGreaterThan(200);
