@@ -122,3 +122,16 @@ test('labels stay apart while a view is turned and zoomed', async ({ app }) => {
   }
   await shot(app, 'labels-turned');
 });
+
+test('a stored panel size that makes no sense (huge, negative, text) is held to the limits; the views keep the page', async ({ app }) => {
+  for (const kept of ['{"open":true,"size":99999}', '{"open":true,"size":-5}', '{"open":"yes","size":"wide"}', 'not json']) {
+    await app.evaluate((k) => localStorage.setItem('pipeline.panel', k), kept);
+    await app.reload();
+    await app.locator('.stage[data-stage="projection"] input.cell').first().waitFor({ state: 'attached' });
+    await settle(app);
+    const panel = await app.locator('#panel').boundingBox();
+    const width = (await app.locator('.views').boundingBox())!.width;
+    expect(panel === null || (panel.width >= 259 && panel.width <= 0.6 * 1280), `panel for ${kept}`).toBe(true);
+    expect(width, `views for ${kept}`).toBeGreaterThan(0.38 * 1280);
+  }
+});

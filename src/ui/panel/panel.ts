@@ -38,7 +38,9 @@ function readKept(storage: Storage | null): Partial<Kept> {
     const v = JSON.parse(storage?.getItem(STORE_KEY) ?? 'null') as unknown;
     if (!v || typeof v !== 'object') return {};
     const o = v as Record<string, unknown>;
-    return { open: typeof o.open === 'boolean' ? o.open : undefined, size: typeof o.size === 'number' && Number.isFinite(o.size) ? o.size : null };
+    // (A size from another screen, or from someone's hand, is held to the panel's limits.)
+    const size = typeof o.size === 'number' && Number.isFinite(o.size) ? Math.min(Math.max(o.size, PANEL_MIN), PANEL_MAX) : null;
+    return { open: typeof o.open === 'boolean' ? o.open : undefined, size };
   } catch {
     return {};
   }
