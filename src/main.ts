@@ -114,7 +114,6 @@ app.append(
 const page = applyDisplay(display, focus, {
   grid: layout.grid,
   views: layout.elements,
-  panel: panel.element,
   layout: main,
   panels: {
     toolbar: [bar],

@@ -12,7 +12,7 @@
  */
 import { Matrix4, Vector3, type Camera, type Object3D } from 'three';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
-import { layoutLabels, type Box, type LabelItem } from '../core/labelLayout';
+import { layoutLabels, type LabelItem } from '../core/labelLayout';
 
 /** How much a label matters when two collide (higher stays); set by `label()` in primitives.ts. */
 export const PRIORITY = { marker: 100, readout: 90, axis: 60, tick: 55, axisName: 50, camera: 45, plane: 40, point: 35, origin: 30, vertex: 10 } as const;
@@ -34,8 +34,6 @@ export class LabelLayer {
   private height = 0;
   private entries: Entry[] = [];
   private readonly sizes = new WeakMap<HTMLElement, { key: string; w: number; h: number }>();
-  /** Boxes the labels keep off, CSS px of the drawing (none by default: the view's title and controls sit on strips outside it). */
-  obstacles: Box[] = [];
 
   constructor() {
     this.domElement = document.createElement('div');
@@ -46,10 +44,8 @@ export class LabelLayer {
     this.height = height;
   }
 
-  /** Pass 1: the shown labels and where their points project (no reads of the page). */
+  /** Pass 1: the shown labels and where their points project (no reads of the page). The scene's matrices are the frame's: it was just drawn. */
   collect(scene: Object3D, camera: Camera): void {
-    scene.updateMatrixWorld();
-    camera.updateMatrixWorld();
     viewProjection.multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse);
     this.entries = [];
     scene.traverseVisible((o) => {
@@ -95,7 +91,8 @@ export class LabelLayer {
       fixed: e.obj.userData.fixed === true,
       stay: e.obj.userData.stay === true,
     }));
-    const placed = layoutLabels(items, this.obstacles, { left: 0, top: 0, right: this.width, bottom: this.height });
+    // (No obstacles: the view's title and controls sit on strips outside the drawing.)
+    const placed = layoutLabels(items, [], { left: 0, top: 0, right: this.width, bottom: this.height });
     this.entries.forEach((e, i) => {
       const p = placed[i]!;
       const s = e.obj.element.style;

@@ -17,8 +17,7 @@ export interface DisplayParts {
   views: Record<Space, HTMLElement>;
   /** Each panel's elements (the controls under the views are several). */
   panels: Record<Panel, readonly HTMLElement[]>;
-  /** The panel that holds the probe, the stages, the arithmetic and the depth plot; and the element whose grid holds it beside the views. */
-  panel: HTMLElement;
+  /** The element whose grid holds the views and the panel (the probe, the stages, the arithmetic, the depth plot): `no-panel` when none is shown. */
   layout: HTMLElement;
 }
 

@@ -10,12 +10,11 @@ import { trace, type Pipeline, type Trace } from '../../core/pipeline';
 import { boundsCorners } from '../../core/models';
 import { BOX_EDGES, clipVolumeCorners, clipWRange } from '../../core/volume';
 import { morphToNdc } from '../../core/division';
-import { Dots, Triad, UNIT, boxSegments, label, setLabel, type P3 } from '../primitives';
+import { Dots, Triad, UNIT, boxSegments, label, setLabel, sphereOf, type P3 } from '../primitives';
 import { palette } from '../theme';
 import { PRIORITY } from '../labelLayer';
 import { MADE_COLOR } from './ndcView';
 import { SpaceView, type ViewContext } from './spaceView';
-import { sphereOf } from './worldView';
 
 const fmt = (v: number) => String(Number(v.toPrecision(4))).replace('-', '−');
 

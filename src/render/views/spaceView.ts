@@ -26,7 +26,7 @@ import type { ClippedMesh } from '../../core/clipMesh';
 import type { CheckerMode } from '../checkerFloor';
 import type { Space } from '../../core/spaces';
 import { bindGlFromShown, createModelMaterial, type ModelMaterial, type ModelMode } from '../modelMaterial';
-import { LineSet, label, setLabel, type P3 } from '../primitives';
+import { LineSet, label, setLabel, sphereOf, type P3 } from '../primitives';
 import { LabelLayer, PRIORITY } from '../labelLayer';
 import { BACKGROUND, palette, pixelRatio } from '../theme';
 
@@ -210,7 +210,7 @@ export abstract class SpaceView {
     this.placeProbe(ctx);
     this.placeVertexLabels(ctx);
     // Frame the content at first, for another model, and when it changes scale a lot (say, perspective → orthographic).
-    const radius = sphereOfPoints(this.shownPoints(ctx)).radius;
+    const radius = sphereOf(this.shownPoints(ctx).map(toP3)).radius;
     const ratio = radius / (this.fittedRadius || radius * 1e9);
     if (ratio > 2.5 || ratio < 1 / 2.5 || ctx.model !== this.fittedModel) this.refit();
   }
@@ -232,7 +232,7 @@ export abstract class SpaceView {
     if (key === this.fitKey) this.controls.reset();
     else this.fit(pts);
     this.fitKey = key;
-    this.fittedRadius = sphereOfPoints(pts).radius;
+    this.fittedRadius = sphereOf(pts.map(toP3)).radius;
     this.fittedModel = ctx.model;
   }
   /** What the observer was last framed for (see refit). */
@@ -406,18 +406,10 @@ export abstract class SpaceView {
   }
 }
 
+const toP3 = (v: Vector3): P3 => [v.x, v.y, v.z];
+
 /** Half the size of the picture kept free on each side when the observer frames its points. */
 export const FIT_MARGIN = 0.08;
-
-/** The bounding sphere of some points (centre of their box, half its diagonal). */
-function sphereOfPoints(pts: readonly Vector3[]): { center: Vector3; radius: number } {
-  const lo = new Vector3(Infinity, Infinity, Infinity), hi = new Vector3(-Infinity, -Infinity, -Infinity);
-  for (const p of pts) {
-    lo.min(p);
-    hi.max(p);
-  }
-  return { center: lo.clone().add(hi).multiplyScalar(0.5), radius: pts.length ? lo.distanceTo(hi) / 2 : 0 };
-}
 
 /**
  * The nearest observer, looking from `direction` (towards the points) with
@@ -434,7 +426,7 @@ export function fitPerspective(points: readonly Vector3[], direction: Vector3, u
   if (r.lengthSq() < 1e-12) r.set(1, 0, 0);
   r.normalize();
   const u = new Vector3().crossVectors(d, r);
-  const c = sphereOfPoints(points).center;
+  const c = new Vector3(...sphereOf(points.map(toP3)).center);
   const local = points.map((p) => {
     const q = p.clone().sub(c);
     return [q.dot(r), q.dot(u), q.dot(d)] as const;

@@ -88,11 +88,3 @@ export function worldEye(p: Pipeline): P3 {
   const m = p.worldFromView;
   return [m[12]!, m[13]!, m[14]!];
 }
-
-/** A bounding sphere (centre of the box, half its diagonal) of a set of points. */
-export function sphereOf(pts: readonly P3[]): { center: P3; radius: number } {
-  const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
-  for (const q of pts) for (let i = 0; i < 3; i++) { lo[i] = Math.min(lo[i]!, q[i]!); hi[i] = Math.max(hi[i]!, q[i]!); }
-  const center: P3 = [(lo[0]! + hi[0]!) / 2, (lo[1]! + hi[1]!) / 2, (lo[2]! + hi[2]!) / 2];
-  return { center, radius: Math.hypot(hi[0]! - lo[0]!, hi[1]! - lo[1]!, hi[2]! - lo[2]!) / 2 };
-}
