@@ -71,7 +71,10 @@ async function byPage(page: Page, e: Edit, k: number): Promise<void> {
     case 'model':
       return void (await page.locator('#model-select').selectOption(e.model, { force: true }));
     case 'projection':
-      return void (await page.locator(`#projection-kind-${e.to}`).check({ force: true }));
+      // A click lands where the radio is: the panel's cards above it change height as the last edit's
+      // panels update, so wait for the page to stand still and for the radio to be there (no force).
+      await settle(page);
+      return void (await page.locator(`#projection-kind-${e.to}`).check());
     case 'api':
       return void (await page.locator('#api-select').selectOption(e.api, { force: true }));
     case 'undo':
