@@ -23,10 +23,13 @@ import { gzipSync } from 'node:zlib';
 import { execSync } from 'node:child_process';
 import { chromium } from '@playwright/test';
 import { createServer as createViteServer } from 'vite';
+import { instrument, watchLongTasks, longTasks, farHandle } from './inPage.mjs';
+import { feelAt } from './feel.mjs';
 
 const FRAMES = 80;
 const WARMUP = 10;
 const VIEWPORT = { width: 1920, height: 1080 };
+const FEEL_SIZES = [{ width: 1280, height: 720 }, { width: 1920, height: 1080 }];
 const TARGETS = { frameRatio: 1.25, bundleRatio: 1.6, idleFrames: 0, bigFrameRatio: 1.25, longestTaskMs: 50, clipAtLimitMs: 25 };
 
 execSync('npx vite build --config bench/vite.config.mjs', { stdio: 'inherit' });
@@ -64,7 +67,7 @@ async function clipAtLimit() {
     await vite.close();
   }
 }
-const clip = await clipAtLimit();
+const clip = process.env.BENCH_ONLY === 'feel' ? null : await clipAtLimit();
 
 const roots = { '/app/': 'dist', '/baseline/': 'bench/dist' };
 const types = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.svg': 'image/svg+xml' };
@@ -85,35 +88,9 @@ const browser = await chromium.launch({
   args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'],
 });
 
-/**
- * Counts the draws that drew something: each task that issued a draw call
- * counts once (the visualizer draws in a task right after the animation
- * frame that asked for it, the baseline in the frame itself).
- */
-function countFrames() {
-  const w = window;
-  w.__draws = 0;
-  w.__frames = 0;
-  let inTask = false;
-  for (const proto of [WebGL2RenderingContext.prototype, WebGLRenderingContext.prototype]) {
-    for (const name of ['drawArrays', 'drawElements']) {
-      const orig = proto[name];
-      proto[name] = function (...a) {
-        w.__draws++;
-        if (!inTask) {
-          inTask = true;
-          w.__frames++;
-          setTimeout(() => (inTask = false), 0);
-        }
-        return orig.apply(this, a);
-      };
-    }
-  }
-}
-
 async function measure(path, { frames = FRAMES, warmup = WARMUP } = {}) {
   const page = await browser.newPage({ viewport: VIEWPORT });
-  await page.addInitScript(countFrames);
+  await page.addInitScript(instrument);
   const scripts = [];
   page.on('response', (r) => {
     if (r.url().endsWith('.js')) scripts.push(new URL(r.url()).pathname);
@@ -168,32 +145,6 @@ async function measure(path, { frames = FRAMES, warmup = WARMUP } = {}) {
   return { canvasSize, medianFrameMs: times[Math.floor(times.length / 2)], before, later, jsBeforeFirstFrame: before.reduce((s, f) => s + f.gzip, 0), idleFrames };
 }
 
-/**
- * Start recording long tasks (PerformanceObserver 'longtask'; the browser
- * reports only those of 50 ms or more) and, to say what ran in them, the
- * long animation frames that blocked ('long-animation-frame': the scripts'
- * invokers and times, and how long the rendering took).
- */
-const watchLongTasks = (page) =>
-  page.evaluate(() => {
-    const t0 = performance.now();
-    window.__long = [];
-    window.__loaf = [];
-    new PerformanceObserver((l) => l.getEntries().forEach((e) => window.__long.push({ atMs: Math.round(e.startTime - t0), ms: Math.round(e.duration) }))).observe({ type: 'longtask' });
-    new PerformanceObserver((l) =>
-      l.getEntries().forEach((e) => {
-        if (e.blockingDuration > 0)
-          window.__loaf.push({
-            atMs: Math.round(e.startTime - t0),
-            ms: Math.round(e.duration),
-            blockingMs: Math.round(e.blockingDuration),
-            renderMs: e.renderStart ? Math.round(e.startTime + e.duration - e.renderStart) : 0,
-            scripts: e.scripts.map((x) => `${x.invoker} ${Math.round(x.duration)} ms`),
-          });
-      }),
-    ).observe({ type: 'long-animation-frame' });
-  });
-
 /** The long tasks (and what blocked) while `drag(page)` runs, with the million-triangle mesh loaded. */
 async function longestTaskDuring(path, prepare, drag) {
   const page = await browser.newPage({ viewport: VIEWPORT });
@@ -206,7 +157,7 @@ async function longestTaskDuring(path, prepare, drag) {
   await drag(page, at);
   const dragS = +((Date.now() - t0) / 1000).toFixed(1);
   await page.waitForTimeout(1000);
-  const { tasks, frames } = await page.evaluate(() => ({ tasks: window.__long, frames: window.__loaf }));
+  const { tasks, frames } = await longTasks(page);
   await page.close();
   return { longestMs: Math.max(0, ...tasks.map((t) => t.ms)), dragS, tasks, blockingFrames: frames };
 }
@@ -250,32 +201,9 @@ const sliderDrag = [
   },
 ];
 
-/** The far plane's handle in the view-space view (found by its colour, #1e3a8a) dragged towards the eye and back. */
+/** The far plane's handle in the view-space view dragged towards the eye and back. */
 const handleDrag = [
-  async (page) => {
-    const v = page.locator('.view[data-space="view"]');
-    const box = await v.boundingBox();
-    await page.mouse.move(box.x + 8, box.y + box.height - 8); // the handles show while the view is hovered
-    await page.waitForTimeout(4000);
-    const png = await v.screenshot();
-    const at = await page.evaluate(async (b64) => {
-      const bytes = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
-      const bmp = await createImageBitmap(new Blob([bytes], { type: 'image/png' }));
-      const g = new OffscreenCanvas(bmp.width, bmp.height).getContext('2d');
-      g.drawImage(bmp, 0, 0);
-      const d = g.getImageData(0, 0, bmp.width, bmp.height).data;
-      let sx = 0, sy = 0, n = 0;
-      for (let i = 0; i < d.length; i += 4)
-        if (Math.abs(d[i] - 0x1e) + Math.abs(d[i + 1] - 0x3a) + Math.abs(d[i + 2] - 0x8a) <= 40) {
-          sx += (i / 4) % bmp.width;
-          sy += Math.floor(i / 4 / bmp.width);
-          n++;
-        }
-      return n > 20 ? { x: sx / n, y: sy / n } : null;
-    }, png.toString('base64'));
-    if (!at) throw new Error('bench: the far-plane handle is not drawn in the view-space view');
-    return { x: box.x + at.x, y: box.y + at.y };
-  },
+  (page) => farHandle(page, 4000),
   async (page, at) => {
     await page.mouse.move(at.x, at.y);
     await page.mouse.down();
@@ -285,6 +213,16 @@ const handleDrag = [
     if (!(far < 10)) throw new Error(`bench: the handle drag did not move the far plane (f = ${far})`);
   },
 ];
+
+// What a user feels (bench/feel.mjs), at a projector's and a monitor's size. BENCH_ONLY=feel runs this part alone.
+const feel = {};
+for (const viewport of FEEL_SIZES) feel[`${viewport.width}x${viewport.height}`] = await feelAt(browser, base, viewport);
+if (process.env.BENCH_ONLY === 'feel') {
+  console.log(JSON.stringify(feel, null, 2));
+  await browser.close();
+  server.close();
+  process.exit(0);
+}
 
 // Alternate the runs so that both see the same machine state.
 const ours = [], bare = [];

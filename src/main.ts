@@ -82,6 +82,8 @@ const panels = firstFrame.ready.then(() => import('./ui/panel/panels')).then(({ 
   linkCardsToViews([...panel.body.querySelectorAll<HTMLElement>('.strip .stage')], (stage) => layout.elements[STAGE_INFO[stage].to]);
   p.tour.start();
   page.addPanels({ probe: [p.probe], worked: [p.worked], depth: [p.depth], strip: [...p.strip, p.composites, p.mistakes, ...layout.stageButtons] });
+  // Drawn once the next frame has painted them (the benchmark's "panels ready").
+  requestAnimationFrame(() => setTimeout(() => performance.mark('panels-ready'), 0));
   return p;
 });
 const fullscreen = h('button', { type: 'button', 'aria-keyshortcuts': 'f', title: 'Full screen on or off (F)' }, '⛶ Full screen');

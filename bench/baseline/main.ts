@@ -3,6 +3,9 @@
  * (the visualizer's default model, same triangles and colours) in six
  * scissored views of one canvas, on demand, both sides of every triangle like the visualizer. `window.__bench.frame()` draws one frame.
  * `?model=mesh-1m` draws the million-triangle mesh instead.
+ *
+ * An edit, as a bare page would do it: `__bench.edit(v)`, the slider's input and a pointer drag on the
+ * canvas each change the mesh's turn and ask for a draw in the next animation frame (one per frame).
  */
 import { Color, DoubleSide, FrontSide, Mesh, MeshBasicMaterial, PerspectiveCamera, Scene, WebGLRenderer } from 'three';
 import { largeMesh, letterF } from '../../src/core/models';
@@ -13,7 +16,8 @@ const geometry = modelGeometry(new URLSearchParams(location.search).get('model')
 geometry.setAttribute('color', geometry.getAttribute('faceColor'));
 const scene = new Scene();
 // Both sides, as the visualizer draws them (a reflection or a cut shows back faces, drawn darker); `?side=front` culls back faces, for comparison.
-scene.add(new Mesh(geometry, new MeshBasicMaterial({ vertexColors: true, side: new URLSearchParams(location.search).get('side') === 'front' ? FrontSide : DoubleSide })));
+const mesh = new Mesh(geometry, new MeshBasicMaterial({ vertexColors: true, side: new URLSearchParams(location.search).get('side') === 'front' ? FrontSide : DoubleSide }));
+scene.add(mesh);
 
 const canvas = document.getElementById('c') as HTMLCanvasElement;
 const size = new URLSearchParams(location.search);
@@ -52,9 +56,28 @@ function frame(): void {
 }
 
 let first = true;
-requestAnimationFrame(() => {
-  frame();
-  if (first) performance.mark('first-frame');
-  first = false;
-});
-(window as unknown as { __bench: { frame(): void; gl: WebGL2RenderingContext } }).__bench = { frame, gl: renderer.getContext() as WebGL2RenderingContext };
+let asked = false;
+/** Draw in the next animation frame, once however many edits come before it. */
+function requestFrame(): void {
+  if (asked) return;
+  asked = true;
+  requestAnimationFrame(() => {
+    asked = false;
+    frame();
+    if (first) performance.mark('first-frame');
+    first = false;
+  });
+}
+requestFrame();
+/** An edit: the mesh turns to v radians about y. */
+function edit(v: number): void {
+  mesh.rotation.y = v;
+  requestFrame();
+}
+const slider = document.getElementById('s') as HTMLInputElement;
+slider.addEventListener('input', () => edit(Number(slider.value) / 20));
+let dragging = false;
+canvas.addEventListener('pointerdown', (e) => ((dragging = true), canvas.setPointerCapture(e.pointerId)));
+canvas.addEventListener('pointermove', (e) => dragging && edit(e.clientX / 100));
+canvas.addEventListener('pointerup', () => (dragging = false));
+(window as unknown as { __bench: unknown }).__bench = { frame, edit, gl: renderer.getContext() as WebGL2RenderingContext };

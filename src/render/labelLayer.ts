@@ -60,7 +60,7 @@ export class LabelLayer {
     });
     // Labels whose object is hidden (or whose anchor is not in front) stay out of sight.
     const shown = new Set(this.entries.map((e) => e.obj.element));
-    for (const el of this.domElement.children) if (!shown.has(el as HTMLElement)) (el as HTMLElement).style.visibility = 'hidden';
+    for (const el of this.domElement.children) if (!shown.has(el as HTMLElement)) show(el as HTMLElement, null);
   }
 
   /** Pass 2: the size of each label whose text or theme changed since it was last measured (reads the page). */
@@ -95,11 +95,18 @@ export class LabelLayer {
     const placed = layoutLabels(items, [], { left: 0, top: 0, right: this.width, bottom: this.height });
     this.entries.forEach((e, i) => {
       const p = placed[i]!;
-      const s = e.obj.element.style;
-      s.visibility = p.visible ? '' : 'hidden';
-      if (p.visible) s.transform = `translate(${Math.round(p.left)}px, ${Math.round(p.top)}px)`;
+      show(e.obj.element, p.visible ? `translate(${Math.round(p.left)}px, ${Math.round(p.top)}px)` : null);
     });
   }
+}
+
+/** Where each label was last put (null: out of sight): a label that stays is not written again, and the page has nothing to restyle. */
+const shownAt = new WeakMap<HTMLElement, string | null>();
+function show(el: HTMLElement, transform: string | null): void {
+  if (shownAt.has(el) && shownAt.get(el) === transform) return;
+  shownAt.set(el, transform);
+  el.style.visibility = transform === null ? 'hidden' : '';
+  if (transform !== null) el.style.transform = transform;
 }
 
 /** The three passes over several layers (see the module's comment). */

@@ -1,10 +1,13 @@
 /**
  * A model file is read in a worker (src/render/modelFileWorker.ts): parsing
  * up to 100 MB and fitting up to 2 million triangles takes seconds, and the
- * page stays interactive meanwhile. Where no worker can start, it is read on
- * the page, as in the single-file build (aliased to modelFileHere.ts).
+ * page stays interactive meanwhile. Every browser the page runs in (it needs
+ * the Popover API) starts module workers, so the page itself holds no loader:
+ * the loaders' share of three.js would otherwise load before the first frame.
+ * Only the single-file build, which has no file for a worker, reads on the
+ * page (aliased to modelFileHere.ts).
  */
-import { readModelFile, type ReadResult } from './modelFile';
+import type { ReadResult } from './modelFile';
 import { useCorners } from './modelCorners';
 import type { WorkerAnswer } from './modelFileWorker';
 
@@ -12,8 +15,8 @@ export function readModelFileOffPage(file: File): Promise<ReadResult> {
   let worker: Worker;
   try {
     worker = new Worker(new URL('./modelFileWorker.ts', import.meta.url), { type: 'module' });
-  } catch {
-    return readModelFile(file);
+  } catch (e) {
+    return Promise.resolve({ ok: false, message: `${file.name} could not be read: this browser did not start the file reader (${e instanceof Error ? e.message : String(e)}).` });
   }
   return new Promise((resolve) => {
     worker.addEventListener('message', (e: MessageEvent<WorkerAnswer>) => {
@@ -22,11 +25,11 @@ export function readModelFileOffPage(file: File): Promise<ReadResult> {
       if (result.ok && corners) useCorners(result.fitted.model, corners);
       resolve(result);
     });
-    // The worker could not start, or died (out of memory, say): read on the page instead.
+    // The worker could not start, or died (out of memory, say): said, and the current model stays.
     worker.addEventListener('error', (e) => {
       e.preventDefault();
       worker.terminate();
-      void readModelFile(file).then(resolve);
+      resolve({ ok: false, message: `${file.name} could not be read: the file reader stopped${e.message ? ` (${e.message})` : ''}; a smaller file may work.` });
     });
     worker.postMessage(file);
   });

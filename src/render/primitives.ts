@@ -46,8 +46,13 @@ export class LineSet extends Group {
     }
     return this;
   }
+  /** What was last committed: the same segments again change nothing (no upload, and the view's picture stays). */
+  private committed: { points: number[]; colors: number[]; width: number } | null = null;
   commit(): void {
     const width = palette.lineWidth;
+    const last = this.committed;
+    if (last && last.width === width && sameNumbers(last.points, this.points) && sameNumbers(last.colors, this.colors)) return;
+    this.committed = { points: this.points, colors: this.colors, width };
     this.thin.visible = width <= 1;
     if (width > 1) return this.commitWide(width);
     if (this.wide) this.disposeWide();
@@ -99,6 +104,12 @@ export class LineSet extends Group {
   }
 }
 
+function sameNumbers(a: readonly number[], b: readonly number[]): boolean {
+  if (a.length !== b.length) return false;
+  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
+  return true;
+}
+
 /** The segments of a square grid of `size` with `divisions` cells on the plane y = 0, centred on the origin (as GridHelper). */
 export function gridSegments(size: number, divisions: number): { axes: P3[]; lines: P3[] } {
   const h = size / 2, step = size / divisions;
@@ -119,11 +130,15 @@ export class Dots extends Points<BufferGeometry, PointsMaterial> {
     this.frustumCulled = false;
     this.renderOrder = 5;
   }
+  private shown: number[] = [];
   set(points: readonly P3[]): void {
     this.material.size = palette.dotSize;
+    const flat = points.flatMap((p) => [p[0], p[1], p[2]]);
+    if (sameNumbers(flat, this.shown) && this.geometry.getAttribute('position')) return; // the same dots: nothing to upload or draw again
+    this.shown = flat;
     this.geometry.dispose();
     this.geometry = new BufferGeometry();
-    this.geometry.setAttribute('position', new Float32BufferAttribute(points.flatMap((p) => [p[0], p[1], p[2]]), 3));
+    this.geometry.setAttribute('position', new Float32BufferAttribute(flat, 3));
   }
   override dispose(): void {
     this.geometry.dispose();

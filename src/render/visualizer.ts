@@ -1,11 +1,14 @@
 /**
  * The six views in one canvas: one WebGLRenderer, one scissor rectangle per
  * view element, rendered on demand — a frame is drawn only after something
- * changed (the pipeline, an observer camera, the layout), never in a loop.
+ * changed (the pipeline, an observer camera, the layout), never in a loop,
+ * and in it only the views whose picture changed (`drawSignature`): an edit
+ * of the viewport draws the screen view alone, orbiting a view draws it alone.
  */
 import { BufferGeometry, WebGLRenderer } from 'three';
 import { effect, type ReadonlySignal } from '@preact/signals-core';
-import { deferredEffect } from '../state/deferred';
+import { deferredEffect, frameDrawn, isHeavyScene, setHeavyScene, viewsFrameDue } from '../state/deferred';
+import { sameSignature } from './signature';
 import { pickIndexOf } from './pickIndex';
 import { vertexCount, vertexOf, type Model } from '../core/models';
 import { trace } from '../core/pipeline';
@@ -28,7 +31,7 @@ import { WorldView } from './views/worldView';
 export interface Visualizer {
   readonly views: readonly SpaceView[];
   requestRender(): void;
-  /** Draw one frame now, synchronously (for the benchmark). */
+  /** Draw one whole frame now, every view, synchronously (for the benchmark). */
   frameNow(): void;
   /** A picture of the given views as shown (all shown views when empty), titles and labels included. */
   snapshot(spaces?: readonly Space[]): HTMLCanvasElement;
@@ -51,6 +54,12 @@ export interface VisualizerOptions {
 
 /** How far (CSS px) a pointer may move between down and up and still count as a click. */
 const CLICK_SLOP = 5;
+/**
+ * Above this many triangles a scene is heavy (see isHeavyScene): its draw goes
+ * to a task after the animation frame, so that the frame's task stays short.
+ * Measured with npm run bench: the default scene draws in the frame itself.
+ */
+export const HEAVY_TRIANGLES = 200_000;
 
 export function createVisualizer({ canvas, elements, store, onPick, theme, onContext }: VisualizerOptions): Visualizer {
   const editor: Editor = {
@@ -61,7 +70,8 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
     commit: () => store.commit(),
   };
   // The context is asked for here, so that a browser without WebGL 2 gets our message (main.ts) rather than three.js's console error.
-  const gl = canvas.getContext('webgl2', { alpha: true, antialias: true, depth: true, stencil: false, premultipliedAlpha: true, preserveDrawingBuffer: false });
+  // The drawing buffer is kept between frames: a frame draws only the views that changed.
+  const gl = canvas.getContext('webgl2', { alpha: true, antialias: true, depth: true, stencil: false, premultipliedAlpha: true, preserveDrawingBuffer: true });
   if (!gl) throw new Error('this browser or device offers no WebGL 2');
   const renderer = new WebGLRenderer({ canvas, context: gl, antialias: true, alpha: true });
   renderer.setPixelRatio(pixelRatio());
@@ -69,17 +79,24 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
 
   /**
    * Drawing is asked for by an animation frame, at most one draw per frame,
-   * and done in a task of its own right after the frame's: the frame's task
-   * then holds only the input and the page's paint, and a million-triangle
-   * draw does not make it a long task. (The picture shows a frame later.)
+   * and done in that frame, so the picture shows with it. A heavy scene
+   * (a million triangles) draws in a task of its own right after the frame's:
+   * the frame's task then holds only the input and the page's paint, and the
+   * draw does not make it a long task (the picture shows a frame later).
    */
   let pending = false;
   let disposed = false;
   const requestRender = () => {
     if (pending) return;
     pending = true;
-    requestAnimationFrame(() => setTimeout(() => pending && frame(false), 0));
+    requestAnimationFrame(() => {
+      if (!pending) return;
+      if (isHeavyScene()) setTimeout(() => pending && frame(), 0);
+      else frame();
+    });
   };
+  // The panels' updates wait for a due frame: the picture first (src/state/deferred.ts).
+  viewsFrameDue(() => pending);
 
   const views: SpaceView[] = [
     new ObjectView(elements.object, requestRender),
@@ -93,8 +110,7 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
   // Model geometry, rebuilt only when the model changes.
   let geometry: BufferGeometry | null = null;
   let geometryOf: Model | null = null;
-  // The views follow the store in a task of their own right after the change (not in the input
-  // event's task, which the frame shares), once however many changes came before.
+  // The views follow the store in the frame that draws them, once however many changes came before.
   let updateViews: (() => void) | null = null;
   const flushViews = () => {
     const update = updateViews;
@@ -111,6 +127,7 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
       geometry?.dispose();
       geometry = modelGeometry(model);
       geometryOf = model;
+      setHeavyScene(model.triangles.length / 3 > HEAVY_TRIANGLES);
       pickIndexOf(model); // a large model's picking hierarchy starts building in a worker now
     }
     const n = vertexCount(model);
@@ -119,8 +136,8 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
     for (const v of views) v.update(ctx);
     requestRender();
   }, (run) => {
-    if (!updateViews) setTimeout(flushViews, 0);
     updateViews = run;
+    requestRender();
   });
 
   // The division morph acts on the clip view alone.
@@ -164,6 +181,7 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
   };
   const onRestored = () => {
     lost = false;
+    drawAll = true;
     onContext?.(false);
     requestRender();
   };
@@ -179,13 +197,17 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
   for (const v of views) resize.observe(v.surface);
 
   let firstFrame = true;
+  /** What each view last drew (its signature), and the layout it was drawn in: another layout draws every view. */
+  const drawnAs = new Map<SpaceView, number[]>();
+  let drawnLayout = '';
+  let drawAll = true;
   /**
-   * Draw the views. A frame the browser asked for leaves a pending update of
-   * the views to its own task (it requests the next frame); one drawn on
-   * demand (the benchmark, a picture) makes it first.
+   * Draw the views that changed: first the views follow a pending change of
+   * the store, then each view whose signature differs from what it last drew
+   * is cleared and drawn in its rectangle; the rest keep their pixels.
    */
-  function frame(flush = true): void {
-    if (flush) flushViews(); // (its requestRender is a no-op: this frame is still pending)
+  function frame(): void {
+    flushViews(); // (its requestRender is a no-op: this frame is still pending)
     pending = false;
     if (lost || disposed) return;
     if (firstFrame) {
@@ -198,33 +220,47 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
       renderer.setSize(cr.width, cr.height, false);
     }
     for (const v of views) v.prepare(renderer);
-    renderer.setScissorTest(false);
-    renderer.setClearColor(0x000000, 0);
-    renderer.clear();
-    renderer.setScissorTest(true);
     // Read every rectangle before drawing: the label layers write styles, and a read after a write forces a layout.
     const rects = views.map((v) => v.surface.getBoundingClientRect());
+    const layout = [canvas.width, canvas.height, BACKGROUND.getHex(), ...rects.flatMap((r) => [r.left - cr.left, r.top - cr.top, r.width, r.height])].join(' ');
+    if (drawAll || layout !== drawnLayout) {
+      drawnAs.clear();
+      renderer.setScissorTest(false);
+      renderer.setClearColor(0x000000, 0);
+      renderer.clear();
+    }
+    drawAll = false;
+    drawnLayout = layout;
+    renderer.setScissorTest(true);
     views.forEach((v, i) => {
       const r = rects[i]!;
       const w = Math.round(r.width), h = Math.round(r.height);
       if (w < 2 || h < 2) return;
       const x = Math.round(r.left - cr.left), y = Math.round(cr.bottom - r.bottom);
       v.resize(w, h);
+      // The camera first: helpers sized by their distance to it (the gizmo, the handles) read its matrix while the scene updates.
+      v.camera.updateMatrixWorld();
+      v.scene.updateMatrixWorld();
+      const signature = v.signature();
+      if (sameSignature(drawnAs.get(v) ?? null, signature)) return;
+      drawnAs.set(v, signature);
       renderer.setViewport(x, y, w, h);
       renderer.setScissor(x, y, w, h);
       renderer.setClearColor(BACKGROUND, 1);
       renderer.clear();
-      // The camera first: helpers sized by their distance to it (the gizmo, the handles) read its matrix while the scene updates.
-      v.camera.updateMatrixWorld();
       renderer.render(v.scene, v.camera);
     });
     renderLabelLayers(views.flatMap((v, i) => (rects[i]!.width >= 2 && rects[i]!.height >= 2 ? (v.labelJob() ?? []) : [])));
+    frameDrawn();
   }
 
   return {
     views,
     requestRender,
-    frameNow: () => frame(),
+    frameNow: () => {
+      drawAll = true;
+      frame();
+    },
     snapshot: (spaces = []) => snapshotViews(canvas, () => frame(), views.filter((v) => spaces.length === 0 || spaces.includes(v.space)).map((v) => v.element)),
     gl: renderer.getContext(),
     dispose() {

@@ -37,6 +37,7 @@ let afterRuns = (): void => {};
  */
 function runQueued(): void {
   const start = performance.now();
+  lastRun = start;
   while (queue.length > 0) {
     const run = queue.shift()!;
     try {
@@ -54,13 +55,77 @@ function runQueued(): void {
   scheduled = false;
   afterRuns();
 }
-/** Queue a run for the task after the current one (see runQueued). */
+/** Queue a run for the task after the current one (see runQueued), or after the views' frame when one is due. */
 export function inNextTask(run: () => void): void {
   queue.push(run);
   if (scheduled) return;
   scheduled = true;
-  setTimeout(runQueued, 0);
+  const wait = inGesture() ? lastRun + GESTURE_PANEL_MS - performance.now() : 0;
+  const go = () => afterDueFrame(() => setTimeout(runQueued, 0));
+  if (wait > 0) setTimeout(go, wait);
+  else go();
 }
+
+/**
+ * While a gesture goes on (a drag's or a slider's steps, previews in the
+ * store), the panels follow at most every GESTURE_PANEL_MS: every frame
+ * draws the views, and the page's text is laid out and painted ten times a
+ * second, not sixty. The gesture's end (commit) brings them up to date at once.
+ */
+export const GESTURE_PANEL_MS = 100;
+let lastStep = -Infinity;
+let lastRun = -Infinity;
+const inGesture = () => performance.now() - lastStep < 2 * GESTURE_PANEL_MS;
+/** The store previewed a step of a gesture. */
+export function gestureStep(): void {
+  lastStep = performance.now();
+}
+/** The gesture ended (committed or cancelled). */
+export function gestureEnded(): void {
+  lastStep = -Infinity;
+}
+
+/**
+ * The picture first. While the views have a frame due (`frameIsDue`, set by
+ * the visualizer), the panels' runs wait until it is drawn (`frameDrawn`),
+ * so that an edit's pixels are not queued behind its text; at most
+ * FRAME_WAIT_MS, for a frame the browser never draws (a hidden page).
+ */
+const FRAME_WAIT_MS = 100;
+let frameIsDue = (): boolean => false;
+let waitingForFrame: (() => void)[] = [];
+function afterDueFrame(fn: () => void): void {
+  if (!frameIsDue()) return fn();
+  let done = false;
+  const go = () => {
+    if (done) return;
+    done = true;
+    fn();
+  };
+  waitingForFrame.push(go);
+  setTimeout(go, FRAME_WAIT_MS);
+}
+/** The visualizer says whether a frame is due. */
+export function viewsFrameDue(due: () => boolean): void {
+  frameIsDue = due;
+}
+/** The visualizer has drawn its frame: what waited for it goes on. */
+export function frameDrawn(): void {
+  const w = waitingForFrame;
+  waitingForFrame = [];
+  w.forEach((go) => go());
+}
+
+/**
+ * A heavy scene (a large model, set by the visualizer): its draw keeps the
+ * machine busy, so a gesture's steps and the draw go to tasks after the
+ * frame's (latestInTask, requestRender). A light scene does them at once.
+ */
+let heavy = false;
+export function setHeavyScene(isHeavy: boolean): void {
+  heavy = isHeavy;
+}
+export const isHeavyScene = (): boolean => heavy;
 
 /**
  * What to do when the deferred runs are done. The page lays itself out there
@@ -76,11 +141,12 @@ export const panelEffect = (fn: () => void): (() => void) => deferredEffect(fn, 
 
 /**
  * A gesture's steps (a slider's input, a handle's pointermove) arrive in the
- * frame's task, once per frame. `latestInTask(fn)` runs fn in a task of its
- * own right after, once, with the latest arguments, so the frame's task holds
- * only the event and the page's paint. `flush()` runs a step still waiting at
- * once: call it before the gesture ends (commit, release), so the end sees the
- * last step.
+ * frame's task, once per frame. In a heavy scene `latestInTask(fn)` runs fn
+ * in a task of its own right after, once, with the latest arguments, so the
+ * frame's task holds only the event and the page's paint; in a light one it
+ * runs fn at once, so that the frame about to be drawn shows the step.
+ * `flush()` runs a step still waiting at once: call it before the gesture
+ * ends (commit, release), so the end sees the last step.
  */
 export function latestInTask<A extends unknown[]>(fn: (...args: A) => void): { (...args: A): void; flush(): void } {
   let args: A | null = null;
@@ -90,6 +156,10 @@ export function latestInTask<A extends unknown[]>(fn: (...args: A) => void): { (
     if (a) fn(...a);
   };
   const step = (...a: A) => {
+    if (!heavy) {
+      args = null;
+      return fn(...a);
+    }
     if (args === null) setTimeout(flush, 0);
     args = a;
   };

@@ -11,6 +11,7 @@ import { batch, computed, signal, type ReadonlySignal, type Signal } from '@prea
 import { modelById, modelReady, registerModel, vertexCount, vertexOf, type Model } from '../core/models';
 import { computePipeline, trace, type Pipeline, type Trace } from '../core/pipeline';
 import { CPU_CLIP_LIMIT, clipMesh, type ClippedMesh } from '../core/clipMesh';
+import { gestureEnded, gestureStep } from './deferred';
 import type { Problem } from '../core/validate';
 import { checkDocument, defaultDocument, normalizeDocument, validateDocument, type DocumentState } from './document';
 import { createHistory } from './history';
@@ -81,9 +82,14 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
     return r.pipeline;
   });
   const probe = computed(() => trace(pipeline.value, vertexOf(model.value, doc.value.probe)));
+  // Clipped again only when what it depends on changed (an edit of the viewport, say, keeps it).
+  let lastClip: { model: Model; clipFromObject: readonly number[]; range: string; result: ClippedMesh | null } | null = null;
   const clipped = computed(() => {
-    const m = model.value;
-    return m.triangles.length / 3 <= CPU_CLIP_LIMIT ? clipMesh(m, pipeline.value.clipFromObject, doc.value.depth.range) : null;
+    const m = model.value, clipFromObject = pipeline.value.clipFromObject, range = doc.value.depth.range;
+    if (lastClip && lastClip.model === m && lastClip.range === range && lastClip.clipFromObject.every((x, i) => x === clipFromObject[i])) return lastClip.result;
+    const result = m.triangles.length / 3 <= CPU_CLIP_LIMIT ? clipMesh(m, clipFromObject, range) : null;
+    lastClip = { model: m, clipFromObject: Array.from(clipFromObject), range, result };
+    return result;
   });
   /** An undo step: the document, and the file model it showed (the `file` id names whichever was read last). */
   interface Step {
@@ -105,6 +111,7 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
   let previewBase: DocumentState | null = null;
 
   function commit(): void {
+    gestureEnded();
     if (previewBase !== null && previewBase !== doc.peek()) history.push({ doc: previewBase, file });
     previewBase = null;
     refresh();
@@ -117,7 +124,9 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
     const continuing = previewBase !== null;
     if (preview) {
       if (previewBase === null) previewBase = doc.peek();
+      gestureStep();
     } else {
+      gestureEnded();
       const before = previewBase ?? doc.peek();
       previewBase = null;
       history.push({ doc: before, file: fileBefore });

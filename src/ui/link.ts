@@ -11,6 +11,7 @@ import { createStore, type Store } from '../state/store';
 import { applyLink, decodeQuery, encodeQuery } from '../state/url';
 import { h, setText } from './dom';
 import { trailing } from './later';
+import { inNextTask } from '../state/deferred';
 
 /** How long the URL may lag a gesture, in ms. */
 const URL_WRITE_MS = 200;
@@ -60,15 +61,27 @@ export function linkUrl(store: Store, display: Signal<Display>, known: readonly 
     const url = urlOf(replaceWith);
     if (url !== here()) history.replaceState(null, '', url);
   }, URL_WRITE_MS);
+  // A step's entry is pushed in the task after the views' frame (history.pushState costs milliseconds: the
+  // picture first), and before anything else is written, so every step still gets its own entry.
+  let pushOf: Store['doc']['value'] | null = null;
+  const pushNow = () => {
+    const doc = pushOf;
+    pushOf = null;
+    if (!doc) return;
+    const url = urlOf(doc);
+    if (url !== here()) history.pushState(null, '', url);
+  };
+  addEventListener('pagehide', pushNow);
   const write = (kind: 'push' | 'replace') => {
     if (restoring) return;
+    pushNow();
     if (kind === 'replace') {
       replaceWith = store.doc.peek();
       return replacing.schedule();
     }
     replacing.flush();
-    const url = urlOf(store.doc.peek());
-    if (url !== here()) history.pushState(null, '', url);
+    pushOf = store.doc.peek();
+    inNextTask(pushNow);
   };
   store.onStep(write);
   // The display is not a step of the scene: it replaces the entry.
@@ -80,6 +93,7 @@ export function linkUrl(store: Store, display: Signal<Display>, known: readonly 
   });
   window.addEventListener('popstate', () => {
     const { doc } = documentFromUrl(location.search, known);
+    pushOf = null; // (a step not yet pushed when Back was pressed: Back goes from the entry before it)
     replacing.flush();
     restoring = true;
     try {
@@ -93,6 +107,7 @@ export function linkUrl(store: Store, display: Signal<Display>, known: readonly 
   const status = h('span', { class: 'copy-status', role: 'status' });
   const copy = h('button', { type: 'button', title: 'Copy a link to this exact scene' }, 'Copy link');
   copy.addEventListener('click', async () => {
+    pushNow();
     replacing.flush();
     const url = `${location.origin}${location.pathname}${query()}`;
     try {

@@ -1,6 +1,6 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { signal } from '@preact/signals-core';
-import { afterDeferredRuns, inNextTask, latestInTask, panelEffect, SLICE_MS } from '../../src/state/deferred';
+import { afterDeferredRuns, frameDrawn, gestureEnded, gestureStep, GESTURE_PANEL_MS, inNextTask, latestInTask, panelEffect, setHeavyScene, SLICE_MS, viewsFrameDue } from '../../src/state/deferred';
 
 // A clock the runs move on by hand: each run says how long it took.
 let now = 0;
@@ -11,12 +11,25 @@ beforeEach(() => {
 });
 afterEach(() => {
   afterDeferredRuns(() => {});
+  setHeavyScene(false);
+  viewsFrameDue(() => false);
+  gestureEnded();
   vi.restoreAllMocks();
   vi.useRealTimers();
 });
 
 describe('latestInTask: a gesture step per task, with its latest arguments', () => {
-  it('runs once in the next task, with the last arguments of this one', () => {
+  it('in a light scene runs each step at once, so the frame about to be drawn shows it', () => {
+    const seen: number[] = [];
+    const step = latestInTask((v: number) => seen.push(v));
+    step(1);
+    step(2);
+    expect(seen).toEqual([1, 2]);
+    expect(vi.getTimerCount()).toBe(0);
+  });
+
+  it('in a heavy scene runs once in the next task, with the last arguments of this one', () => {
+    setHeavyScene(true);
     const seen: number[] = [];
     const step = latestInTask((v: number) => seen.push(v));
     step(1);
@@ -31,6 +44,7 @@ describe('latestInTask: a gesture step per task, with its latest arguments', () 
   });
 
   it('flush runs a waiting step at once (before a commit), and the task then has nothing left', () => {
+    setHeavyScene(true);
     const seen: number[] = [];
     const step = latestInTask((v: number) => seen.push(v));
     step(7);
@@ -118,5 +132,50 @@ describe('inNextTask: the panels’ runs, in slices of at most SLICE_MS', () => 
     expect(seen).toEqual([0]);
     vi.runAllTimers();
     expect(seen).toEqual([0, 2]);
+  });
+});
+
+describe('the picture first: the panels wait for a due frame, and follow a gesture ten times a second', () => {
+  it('while a frame is due, the runs wait until it is drawn', () => {
+    let due = true;
+    viewsFrameDue(() => due);
+    const seen: string[] = [];
+    inNextTask(() => seen.push('panel'));
+    vi.advanceTimersByTime(50);
+    expect(seen).toEqual([]);
+    due = false;
+    frameDrawn();
+    vi.advanceTimersToNextTimer();
+    expect(seen).toEqual(['panel']);
+  });
+
+  it('a frame that never comes (a hidden page) holds them 100 ms at most', () => {
+    viewsFrameDue(() => true);
+    const seen: string[] = [];
+    inNextTask(() => seen.push('panel'));
+    vi.advanceTimersByTime(99);
+    expect(seen).toEqual([]);
+    vi.advanceTimersByTime(2);
+    expect(seen).toEqual(['panel']);
+  });
+
+  it('during a gesture a run waits until GESTURE_PANEL_MS after the last; after it ends, at once', () => {
+    const seen: number[] = [];
+    inNextTask(() => seen.push(now));
+    vi.runAllTimers();
+    expect(seen).toEqual([0]);
+    now = 10;
+    gestureStep();
+    inNextTask(() => seen.push(now));
+    vi.advanceTimersByTime(GESTURE_PANEL_MS - 11);
+    expect(seen).toEqual([0]);
+    now = GESTURE_PANEL_MS;
+    vi.advanceTimersByTime(2);
+    expect(seen).toEqual([0, GESTURE_PANEL_MS]);
+    gestureEnded();
+    now += 5;
+    inNextTask(() => seen.push(now));
+    vi.advanceTimersToNextTimer();
+    expect(seen).toEqual([0, GESTURE_PANEL_MS, GESTURE_PANEL_MS + 5]);
   });
 });

@@ -9,6 +9,7 @@ import { BOX_EDGES, ndcCorners } from '../../core/volume';
 import { Dots, Triad, UNIT, boxSegments, type P3 } from '../primitives';
 import { palette } from '../theme';
 import { bindGlFromShown, createModelMaterial } from '../modelMaterial';
+import type { ClippedMesh } from '../../core/clipMesh';
 import { SpaceView, type ViewContext } from './spaceView';
 
 /** The colour of the vertices that clipping makes. */
@@ -19,6 +20,8 @@ export class NdcView extends SpaceView {
   /** What survives clipping, clipped on the CPU in clip space and then divided: the right picture. */
   private readonly clippedMaterial = createModelMaterial('affine');
   private readonly clippedMesh = new Mesh(new BufferGeometry(), this.clippedMaterial);
+  /** The clipped mesh the geometry holds (the store keeps it while clipping's inputs stay). */
+  private shownClip: ClippedMesh | null = null;
   private readonly made = new Dots(MADE_COLOR);
 
   constructor(element: HTMLElement, onChange: () => void) {
@@ -54,12 +57,15 @@ export class NdcView extends SpaceView {
     this.clippedMesh.visible = c !== null;
     this.made.visible = c !== null;
     if (c) {
-      this.clippedMesh.geometry.dispose();
-      const g = new BufferGeometry();
-      g.setAttribute('position', new BufferAttribute(c.ndc, 3));
-      g.setAttribute('faceColor', new BufferAttribute(c.colors, 3));
-      if (c.uvs) g.setAttribute('uv', new BufferAttribute(c.uvs, 2));
-      this.clippedMesh.geometry = g;
+      if (c !== this.shownClip) {
+        this.shownClip = c;
+        this.clippedMesh.geometry.dispose();
+        const g = new BufferGeometry();
+        g.setAttribute('position', new BufferAttribute(c.ndc, 3));
+        g.setAttribute('faceColor', new BufferAttribute(c.colors, 3));
+        if (c.uvs) g.setAttribute('uv', new BufferAttribute(c.uvs, 2));
+        this.clippedMesh.geometry = g;
+      }
       this.clippedMaterial.uniforms.checker.value = u.checker.value;
       this.clippedMaterial.uniforms.displayFromSpace.value.copy(u.displayFromSpace.value);
       this.clippedMaterial.uniforms.ghostColor.value.copy(u.ghostColor.value);

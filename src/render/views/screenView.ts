@@ -28,6 +28,7 @@ import { IMAGE_BACKGROUND, palette } from '../theme';
 import { PRIORITY } from '../labelLayer';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import { SpaceView, Y_DOWN, toThree, type ViewContext } from './spaceView';
+import { drawSignature, sameSignature } from '../signature';
 import { createCheckerFloor } from '../checkerFloor';
 import { ZFightDemo } from '../zFight';
 import { unprojectedCorners } from '../../core/volume';
@@ -63,7 +64,6 @@ export class ScreenView extends SpaceView {
   private readonly origin = label('(0, 0)', 'tick origin', PRIORITY.origin);
   private readonly xName = label('x (px)', 'axis axis-x', PRIORITY.axisName);
   private readonly yName = label('y (px)', 'axis axis-y', PRIORITY.axisName);
-  private imageDirty = true;
   /** The checkerboard floor in the camera's image (perspective-correct or affine interpolation). */
   private readonly floor = createCheckerFloor();
   /** Two surfaces a hair apart, far away: z-fighting when n is small. */
@@ -115,7 +115,6 @@ export class ScreenView extends SpaceView {
     const w = Math.abs(x1 - x0), h = Math.abs(y1 - y0);
     const k = Math.min(1, MAX_TARGET / Math.max(w, h));
     this.target.setSize(Math.max(1, Math.round(w * k)), Math.max(1, Math.round(h * k)));
-    this.imageDirty = true;
     this.floor.visible = ctx.checker !== 'off';
     this.floor.material.uniforms.affine!.value = ctx.checker === 'affine' ? 1 : 0;
     this.material.uniforms.affine.value = ctx.checker === 'affine' ? 1 : 0; // the plane model's texture too
@@ -169,9 +168,13 @@ export class ScreenView extends SpaceView {
     this.yName.center.set(0.5, this.yIsDown ? -0.1 : 1.1);
     setLabel(this.yName, 'y (px)', [0, H * 1.13, 0]);
   }
+  /** What the image was last rendered from (see drawSignature): the same, and the target keeps it. */
+  private imageSignature: number[] = [];
   override prepare(renderer: WebGLRenderer): void {
-    if (!this.imageDirty) return;
-    this.imageDirty = false;
+    this.imageScene.updateMatrixWorld();
+    const signature = drawSignature(this.imageScene, this.camera, [this.target.width, this.target.height, IMAGE_BACKGROUND.getHex()]);
+    if (sameSignature(this.imageSignature, signature)) return;
+    this.imageSignature = signature;
     const prevClear = renderer.getClearColor(new Color());
     const prevAlpha = renderer.getClearAlpha();
     renderer.setRenderTarget(this.target);
@@ -180,6 +183,10 @@ export class ScreenView extends SpaceView {
     renderer.render(this.imageScene, this.camera);
     renderer.setRenderTarget(null);
     renderer.setClearColor(prevClear, prevAlpha);
+  }
+  /** The view's own scene, and the image in its target. */
+  override signature(): number[] {
+    return [...super.signature(), ...this.imageSignature];
   }
   /** The window (framed by `frameWindow`, with room for the ticks). */
   protected extent(): P3[] {

@@ -28,6 +28,7 @@ import type { Space } from '../../core/spaces';
 import { bindGlFromShown, createModelMaterial, type ModelMaterial, type ModelMode } from '../modelMaterial';
 import { LineSet, label, setLabel, sphereOf, type P3 } from '../primitives';
 import { LabelLayer, PRIORITY } from '../labelLayer';
+import { drawSignature } from '../signature';
 import { BACKGROUND, palette, pixelRatio } from '../theme';
 
 export interface ViewContext {
@@ -397,6 +398,11 @@ export abstract class SpaceView {
 
   /** Draw before the views (the screen view renders the camera's image here). */
   prepare(_renderer: import('three').WebGLRenderer): void {}
+
+  /** What the view draws (see drawSignature): when it has not changed, the view keeps its pixels. */
+  signature(): number[] {
+    return drawSignature(this.scene, this.camera);
+  }
 
   dispose(): void {
     this.controls.dispose();
