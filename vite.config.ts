@@ -7,10 +7,22 @@ export default defineConfig({
   build: {
     target: 'es2022',
     sourcemap: false,
-    // three.js is most of the bundle; one chunk loads fastest for the first frame (see bench/results.json).
+    // three.js is most of the bundle (see bench/results.json).
     chunkSizeWarningLimit: 800,
     // The app, and the example deck that embeds it (examples/slides.html, reveal.js).
-    rolldownOptions: { input: { main: 'index.html', slides: 'examples/slides.html' } },
+    rolldownOptions: {
+      input: { main: 'index.html', slides: 'examples/slides.html' },
+      // three.js's two modules in one chunk, and the app's modules that several chunks share in another: the
+      // first frame loads them all anyway, and fewer, larger chunks compress smaller (bench: JS before the first frame).
+      output: {
+        codeSplitting: {
+          groups: [
+            { name: 'three', test: /node_modules[\\/]three[\\/]build[\\/]/ },
+            { name: 'app', test: /[\\/]src[\\/]|valibot|signals-core|gl-matrix|CSS2DRenderer/, minShareCount: 2 },
+          ],
+        },
+      },
+    },
   },
   preview: { host: '127.0.0.1', port: 4173, strictPort: true },
   server: { host: '127.0.0.1' },

@@ -19,10 +19,12 @@ import { applyDisplay } from './ui/display';
 import type { Snapshot } from './ui/bar/exportPng';
 import { loadTeapot } from './render/teapot';
 import { readModelFileOffPage } from './render/modelFileThread';
-import { parseAllow, startBridge } from './api/bridge';
+import { parseAllow } from './api/allow';
 import type { Space } from './core/spaces';
 import { createVisualizer } from './render/visualizer';
 import { afterFirstFrame } from './render/firstFrame';
+import { orbitControlsLoaded } from './render/views/observer';
+import { viewHandlesLoaded } from './render/handles/loadHandles';
 
 declare global {
   interface Window {
@@ -76,7 +78,8 @@ afterDeferredRuns(() => void document.documentElement.getBoundingClientRect());
 // The teaching panels come in a chunk of their own, right after the first frame (src/ui/panel/panels.ts); the panel's body holds them.
 // They start once the views have drawn their first frame, or after a second at the latest (src/render/firstFrame.ts).
 const firstFrame = afterFirstFrame();
-const panels = firstFrame.ready.then(() => import('./ui/panel/panels')).then(({ createPanels }) => {
+// (The views' orbit controls and handles come then too: the panels wait for them, so that a page with its panels answers to the pointer everywhere.)
+const panels = firstFrame.ready.then(() => Promise.all([import('./ui/panel/panels'), orbitControlsLoaded(), viewHandlesLoaded()])).then(([{ createPanels }]) => {
   const p = createPanels(store, display, app, panel);
   panel.body.append(p.tour.element, p.probe, ...p.strip, p.worked, p.depth, p.composites, p.mistakes);
   linkCardsToViews([...panel.body.querySelectorAll<HTMLElement>('.strip .stage')], (stage) => layout.elements[STAGE_INFO[stage].to]);
@@ -147,7 +150,8 @@ try {
   layout.element.append(h('p', { class: 'fatal', role: 'alert' }, `The 3D views could not start (${e instanceof Error ? e.message : String(e)}). The matrices and the probe table still work.`));
 }
 
-// Last: a page that embeds this one hears `ready` once everything, the views included, can answer.
-startBridge(window.pipeline, allow.origins);
+// Last: a page that embeds this one hears `ready` once everything, the views included, can answer
+// (the bridge's chunk comes after the first frame).
+void firstFrame.ready.then(() => import('./api/bridge')).then(({ startBridge }) => startBridge(window.pipeline, allow.origins));
 // The teapot's add-on loads once the page is idle, so that the API can switch to it at once.
 setTimeout(() => void loadTeapot().catch((e) => console.warn('The teapot could not load:', e)), 3000);

@@ -11,11 +11,11 @@
  * Every request is validated against the schema below before anything runs.
  */
 import * as v from 'valibot';
-import type { Problem } from '../core/validate';
 import { SPACES } from '../core/spaces';
 import { API_EVENTS, type ApiEvent, type PipelineApi } from './pipelineApi';
 
 export const BRIDGE_VERSION = 1;
+export { parseAllow } from './allow';
 
 /** An argument that is there (a missing one is not `undefined` passed on). */
 const arg = v.custom<unknown>((x) => x !== undefined, 'an argument is missing');
@@ -61,28 +61,6 @@ const has = (data: object, key: string) => Object.prototype.hasOwnProperty.call(
  * allows its own origin) would answer each other's answers for ever.
  */
 export const isForBridge = (data: unknown): boolean => typeof data === 'object' && data !== null && has(data, 'pipeline') && !has(data, 'result') && !has(data, 'error') && !has(data, 'event');
-
-/**
- * Read `allow`: a comma-separated list of origins (scheme://host[:port]).
- * Entries that are not an origin are reported and left out.
- */
-export function parseAllow(text: string | null): { origins: string[]; problems: Problem[] } {
-  if (text === null) return { origins: [], problems: [] };
-  const origins: string[] = [];
-  const problems: Problem[] = [];
-  for (const raw of text.split(',').map((s) => s.trim()).filter(Boolean)) {
-    let origin: string | null = null;
-    try {
-      const u = new URL(raw);
-      if ((u.protocol === 'https:' || u.protocol === 'http:') && u.origin === raw.replace(/\/$/, '')) origin = u.origin;
-    } catch {
-      origin = null;
-    }
-    if (origin) origins.push(origin);
-    else problems.push({ path: 'allow', message: `allow: “${raw}” is not an origin such as https://slides.example.org; it was left out.` });
-  }
-  return { origins, problems };
-}
 
 /** Answer one request through the API. Never rejects: a bad request gets an error reply. */
 export async function handleRequest(api: PipelineApi, data: unknown, subscribe: (event: ApiEvent, on: boolean) => void): Promise<Reply> {

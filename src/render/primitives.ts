@@ -3,11 +3,9 @@
  * rewritten when the pipeline changes, text labels (CSS2D, crisp at any
  * size), the model's geometry, and the axes triad.
  */
-import { BufferAttribute, BufferGeometry, Color, DoubleSide, Float32BufferAttribute, Group, LineBasicMaterial, LineSegments, Points, PointsMaterial, Sphere, Vector3, type ColorRepresentation } from 'three';
+import { BufferAttribute, BufferGeometry, Color, Float32BufferAttribute, Group, LineBasicMaterial, LineSegments, Points, PointsMaterial, Sphere, Vector3, type ColorRepresentation } from 'three';
 import { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
-import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
-import { LineSegments2 } from 'three/addons/lines/LineSegments2.js';
-import { LineSegmentsGeometry } from 'three/addons/lines/LineSegmentsGeometry.js';
+import type { WideLines } from './wideLines';
 import { modelBounds, type Model } from '../core/models';
 import { cornersOf } from './modelCorners';
 import { palette } from './theme';
@@ -15,18 +13,39 @@ import { PRIORITY } from './labelLayer';
 
 export type P3 = readonly [number, number, number];
 
+/** The wide lines' chunk (wideLines.ts), once loaded; the line sets waiting for it; what to do when it comes. */
+let wide: typeof import('./wideLines') | null = null;
+let wideLoading: Promise<void> | null = null;
+const waitingForWide = new Set<LineSet>();
+let onWideLoaded = (): void => {};
+/** Called once the wide lines have come and the line sets that waited for them are drawn wide (the views draw again). */
+export function whenWideLinesLoad(fn: () => void): void {
+  onWideLoaded = fn;
+}
+function loadWide(set: LineSet): void {
+  waitingForWide.add(set);
+  wideLoading ??= import('./wideLines').then((m) => {
+    wide = m;
+    waitingForWide.forEach((s) => s.commit(true));
+    waitingForWide.clear();
+    onWideLoaded();
+  });
+}
+
 /**
  * All the line work of one view in one draw call: segments are added with a
  * colour between `begin()` and `commit()`, whenever the pipeline changes.
  * Faint lines are mixed towards the background instead of blended, so that
  * one opaque material serves them all. With a palette line width above 1 px
- * (the projector theme) the same segments are drawn as wide lines.
+ * (the projector theme) the same segments are drawn as wide lines (drawn
+ * thin until their chunk has loaded).
  */
 export class LineSet extends Group {
   private points: number[] = [];
   private colors: number[] = [];
   private readonly thin = new LineSegments(new BufferGeometry(), new LineBasicMaterial({ vertexColors: true }));
-  private wide: LineSegments2 | null = null;
+  private wide: WideLines | null = null;
+  private resolution: [number, number] = [1, 1];
   constructor(private readonly background: Color) {
     super();
     this.thin.frustumCulled = false;
@@ -48,13 +67,16 @@ export class LineSet extends Group {
   }
   /** What was last committed: the same segments again change nothing (no upload, and the view's picture stays). */
   private committed: { points: number[]; colors: number[]; width: number } | null = null;
-  commit(): void {
+  /** Put the segments in (`again`: even if they are the ones already in, as when the wide lines have come). */
+  commit(again = false): void {
     const width = palette.lineWidth;
     const last = this.committed;
-    if (last && last.width === width && sameNumbers(last.points, this.points) && sameNumbers(last.colors, this.colors)) return;
+    if (!again && last && last.width === width && sameNumbers(last.points, this.points) && sameNumbers(last.colors, this.colors)) return;
     this.committed = { points: this.points, colors: this.colors, width };
-    this.thin.visible = width <= 1;
-    if (width > 1) return this.commitWide(width);
+    if (width > 1 && !wide) loadWide(this);
+    const drawWide = width > 1 && wide !== null;
+    this.thin.visible = !drawWide;
+    if (drawWide) return this.commitWide(width);
     if (this.wide) this.disposeWide();
     const g = this.thin.geometry;
     const pos = g.getAttribute('position') as BufferAttribute | undefined;
@@ -75,17 +97,11 @@ export class LineSet extends Group {
   }
   private commitWide(width: number): void {
     if (!this.wide) {
-      // Both sides: LineSegments2 is a Mesh, so three.js turns its quads' front face over under a mirror
-      // (det < 0: the clip and NDC views' diag(1, 1, −1)), and one-sided quads would all be culled there.
-      this.wide = new LineSegments2(new LineSegmentsGeometry(), new LineMaterial({ vertexColors: true, linewidth: width, side: DoubleSide }));
-      this.wide.frustumCulled = false;
+      this.wide = wide!.wideLines(width);
+      this.wide.material.resolution.set(...this.resolution);
       this.add(this.wide);
     }
-    this.wide.material.linewidth = width;
-    this.wide.geometry.dispose();
-    const g = new LineSegmentsGeometry();
-    if (this.points.length) g.setPositions(this.points).setColors(this.colors);
-    this.wide.geometry = g;
+    wide!.setWideSegments(this.wide, width, this.points, this.colors);
   }
   private disposeWide(): void {
     this.wide!.geometry.dispose();
@@ -95,6 +111,7 @@ export class LineSet extends Group {
   }
   /** The view's size in CSS pixels: wide lines are sized in pixels. */
   setResolution(width: number, height: number): void {
+    this.resolution = [width, height];
     this.wide?.material.resolution.set(width, height);
   }
   override dispose(): void {

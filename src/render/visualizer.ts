@@ -14,7 +14,7 @@ import { vertexCount, vertexOf, type Model } from '../core/models';
 import { trace } from '../core/pipeline';
 import type { Space } from '../core/spaces';
 import type { Store } from '../state/store';
-import { modelGeometry } from './primitives';
+import { modelGeometry, whenWideLinesLoad } from './primitives';
 import { snapshotViews } from './snapshot';
 import { renderLabelLayers } from './labelLayer';
 import type { Editor } from './handles/editor';
@@ -97,6 +97,8 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
   };
   // The panels' updates wait for a due frame: the picture first (src/state/deferred.ts).
   viewsFrameDue(() => pending);
+  // The projector theme's wide lines come in a chunk of their own: drawn when it has come.
+  whenWideLinesLoad(requestRender);
 
   const views: SpaceView[] = [
     new ObjectView(elements.object, requestRender),

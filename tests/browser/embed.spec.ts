@@ -105,7 +105,8 @@ test('embed mode in a cross-origin iframe shows just the views asked for, and it
   expect(await f.evaluate(() => document.documentElement.dataset.theme)).toBe('projector');
   expect(await ask(page, 'setView', { views: [] })).toMatchObject({ result: { ok: false } });
   expect(await ask(page, 'setSession', { morph: 0.5 })).toMatchObject({ result: { ok: true } });
-  expect(await f.evaluate(() => (document.getElementById('division-morph') as HTMLInputElement).value)).toBe('0.5');
+  // (The slider follows in the task after the frame: the picture first.)
+  await expect(f.locator('#division-morph')).toHaveValue('0.5');
   // A picture of one view, by message.
   const pic = (await ask(page, 'png', 'screen')) as { result: string };
   expect(pic.result).toMatch(/^data:image\/png;base64,/);

@@ -151,6 +151,26 @@ export async function pixelStats(page: Page, png: Buffer): Promise<{ saturated: 
   return { saturated, nonBackground, total };
 }
 
+/** How two PNGs of the same size differ: how many pixels, and the largest difference of one (the sum over r, g, b). */
+export async function pngDiff(page: Page, a: Buffer, b: Buffer): Promise<{ count: number; max: number }> {
+  return page.evaluate(async ([a, b]) => {
+    const load = async (s: string) => {
+      const bmp = await createImageBitmap(await (await fetch(`data:image/png;base64,${s}`)).blob());
+      const g = new OffscreenCanvas(bmp.width, bmp.height).getContext('2d')!;
+      g.drawImage(bmp, 0, 0);
+      return g.getImageData(0, 0, bmp.width, bmp.height).data;
+    };
+    const [x, y] = [await load(a), await load(b)];
+    if (x.length !== y.length) return { count: Infinity, max: Infinity };
+    let count = 0, max = 0;
+    for (let i = 0; i < x.length; i += 4) {
+      const d = Math.abs(x[i]! - y[i]!) + Math.abs(x[i + 1]! - y[i + 1]!) + Math.abs(x[i + 2]! - y[i + 2]!);
+      if (d > 0) (count++, (max = Math.max(max, d)));
+    }
+    return { count, max };
+  }, [a.toString('base64'), b.toString('base64')] as const);
+}
+
 /** Numbers as the page writes them (U+2212 minus). */
 export function parseShown(s: string): number {
   return Number(s.trim().replace('−', '-'));

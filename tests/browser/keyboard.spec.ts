@@ -3,7 +3,7 @@
  * (never clicked), changed with keys, and the views are turned with keys.
  */
 import type { Page } from '@playwright/test';
-import { test, expect, settle, view, shot, parseShown } from './fixtures';
+import { test, expect, settle, view, shot, parseShown, pngDiff } from './fixtures';
 
 /** Press Tab until the focused element matches `selector` (at most `max` presses); fails if it is never reached. */
 async function tabTo(page: Page, selector: string, max = 400): Promise<void> {
@@ -88,10 +88,14 @@ test('a lesson by keyboard alone: model, probe, parameters, a matrix cell, the v
   await app.keyboard.press('+');
   await settle(app);
   const turned = await shot(world, 'keyboard-world-turned');
-  expect(turned.equals(start)).toBe(false);
   await app.keyboard.press('Home');
   await settle(app);
-  expect((await shot(world, 'keyboard-world-home')).equals(start)).toBe(true);
+  // The same picture: the observer's place comes back through OrbitControls' spherical coordinates, so a few
+  // pixels of an edge may round the other way, by a shade (the turned picture differs in thousands).
+  const home = await pngDiff(app, await shot(world, 'keyboard-world-home'), start);
+  expect(home.count, `pixels that differ after Home (the largest by ${home.max})`).toBeLessThanOrEqual(8);
+  expect(home.max).toBeLessThanOrEqual(12);
+  expect((await pngDiff(app, turned, start)).count).toBeGreaterThan(1000);
   // The view says what it shows, the probed vertex included.
   await expect(app.locator('#view-alt-world')).toContainText('vertex 6 probed, at (');
 

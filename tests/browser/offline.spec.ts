@@ -91,5 +91,5 @@ test('the static build works under a sub-path', async ({ page }) => {
   // The URL keeps the sub-path while it follows edits.
   await page.evaluate(() => window.pipeline.setState({ probe: 2 }));
   await expect.poll(() => page.url()).toContain('/course/graphics/visualizer/?');
-  expect(new URL(page.url()).searchParams.get('probe')).toBe('2');
+  await expect.poll(() => new URL(page.url()).searchParams.get('probe')).toBe('2'); // (the new entry is pushed after the frame)
 });

@@ -5,7 +5,6 @@
  * one is dragged a label shows the value it changes.
  */
 import { Group, Mesh, MeshBasicMaterial, Raycaster, SphereGeometry, Vector2, Vector3, type Camera, type Object3D } from 'three';
-import type { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import { latestInTask } from '../../state/deferred';
 import { label, type P3 } from '../primitives';
@@ -44,7 +43,7 @@ export class DragHandles extends Group {
     element: HTMLElement,
     private readonly surface: HTMLElement,
     private readonly camera: Camera,
-    private readonly controls: OrbitControls,
+    private readonly controls: { enabled: boolean },
     /** The group the handles live in (its matrix is the view's display transform). */
     private readonly space: Object3D,
     private readonly onChange: () => void,

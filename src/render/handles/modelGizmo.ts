@@ -7,7 +7,6 @@
  * a chunk of its own after the first frame: the picture does not wait for it.
  */
 import { Euler, Object3D, type Camera } from 'three';
-import type { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import type { TransformControls } from 'three/addons/controls/TransformControls.js';
 import { afterFirstFrame } from '../firstFrame';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
@@ -30,7 +29,7 @@ export class ModelGizmo {
   private mode: GizmoMode = 'translate';
 
   /** `element` is the view (hover, focus and the mode keys), `surface` its drawing (the pointer's place). */
-  constructor(camera: Camera, element: HTMLElement, surface: HTMLElement, parent: Object3D, orbit: OrbitControls, editor: Editor, onChange: () => void) {
+  constructor(camera: Camera, element: HTMLElement, surface: HTMLElement, parent: Object3D, orbit: { enabled: boolean }, editor: Editor, onChange: () => void) {
     parent.add(this.proxy, this.readout);
     this.readout.visible = false;
     const show = () => {

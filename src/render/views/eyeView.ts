@@ -4,15 +4,13 @@
  * M_object→world.
  */
 import { PerspectiveCamera } from 'three';
-import { identity, type Mat4 } from '../../core/mat4';
+import type { Mat4 } from '../../core/mat4';
 import { trace, type Pipeline, type Trace } from '../../core/pipeline';
 import { BOX_EDGES, unprojectedCorners } from '../../core/volume';
 import { Triad, UNIT, boxSegments, label, setLabel, type P3 } from '../primitives';
 import { palette } from '../theme';
 import { SpaceView, type ViewContext } from './spaceView';
-import { DragHandles } from '../handles/dragHandles';
 import type { Editor } from '../handles/editor';
-import { volumeTargets } from '../handles/targets';
 import { eyePyramid, isPerspective } from './worldView';
 import { boundsCorners } from '../../core/models';
 
@@ -20,12 +18,9 @@ export class EyeView extends SpaceView {
   private readonly triad = new Triad(['x', 'y', 'z']);
   private readonly lookLabel = label('looks down −z', 'point-label');
 
-  private readonly handles: DragHandles;
-
   constructor(element: HTMLElement, onChange: () => void, private readonly editor: Editor) {
     super('view', element, new PerspectiveCamera(35, 1, 0.1, 500), 'affine', onChange);
-    this.handles = new DragHandles(element, this.surface, this.camera, this.controls, this.content, this.changed);
-    this.content.add(this.handles);
+    this.withHandles((m) => m.eyeHandles(this.handleHost(editor)));
     this.lookLabel.center.set(-0.05, 1.3);
     this.content.add(this.triad, this.lookLabel);
   }
@@ -44,11 +39,7 @@ export class EyeView extends SpaceView {
     const far = Math.max(...corners.map((c) => -c[2]));
     this.lines.segments([[0, 0, 0], [0, 0, -far]], palette.guide, 0.7);
     setLabel(this.lookLabel, 'looks down −z', [0, 0, -Math.min(far, 1.6)]);
-    this.handles.setTargets(volumeTargets(ctx.params, identity(), identity(), this.editor));
-  }
-  override dispose(): void {
-    super.dispose();
-    this.handles.dispose();
+    this.handles?.update(ctx.params, p, [0, 0, 0]);
   }
   /** The view volume, the eye at the origin with its axes, and the model. */
   protected extent(ctx: ViewContext): P3[] {

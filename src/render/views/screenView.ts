@@ -77,10 +77,12 @@ export class ScreenView extends SpaceView {
     this.scene.remove(this.mesh, this.dots);
     this.imageScene.add(this.mesh, this.dots, this.floor, this.zFight);
     this.content.add(this.image, this.origin, this.xName, this.yName);
-    this.controls.enableRotate = false;
-    this.controls.screenSpacePanning = true;
-    this.controls.mouseButtons = { LEFT: MOUSE.PAN, MIDDLE: MOUSE.DOLLY, RIGHT: MOUSE.PAN };
-    this.controls.touches = { ONE: TOUCH.PAN, TWO: TOUCH.DOLLY_PAN };
+    this.controls.configure((c) => {
+      c.enableRotate = false;
+      c.screenSpacePanning = true;
+      c.mouseButtons = { LEFT: MOUSE.PAN, MIDDLE: MOUSE.DOLLY, RIGHT: MOUSE.PAN };
+      c.touches = { ONE: TOUCH.PAN, TWO: TOUCH.DOLLY_PAN };
+    });
   }
   pointOf(t: Trace): P3 | null {
     return t.screen ? [t.screen[0], t.screen[1], 0] : null;

@@ -17,7 +17,10 @@ import {
   Scene,
   Vector3,
 } from 'three';
-import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { Observer } from './observer';
+import { viewHandlesLoaded } from '../handles/loadHandles';
+import type { HandleHost, ViewHandles } from '../handles/viewHandles';
+import type { Editor } from '../handles/editor';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { Mat4 } from '../../core/mat4';
 import type { Model } from '../../core/models';
@@ -67,7 +70,8 @@ export abstract class SpaceView {
   /** Everything drawn in the space's own coordinates; its matrix is the display transform. */
   readonly content = new Group();
   readonly labels = new LabelLayer();
-  readonly controls: OrbitControls;
+  /** The observer's orbit, pan and zoom (OrbitControls, loaded after the first frame). */
+  readonly controls: Observer;
   /** Where the view draws: the element's drawing area (`.view-surface`), between its title strip and its controls. */
   readonly surface: HTMLElement;
   /** All of the view's line work (axes, grids, volumes), one draw call, rewritten in `updateFurniture`. */
@@ -115,12 +119,14 @@ export abstract class SpaceView {
     this.labels.domElement.className = 'view-labels';
     this.surface.appendChild(this.labels.domElement);
 
-    this.controls = new OrbitControls(camera, this.surface);
-    this.controls.addEventListener('change', () => {
-      this.labelsDirty = true;
-      onChange();
+    this.controls = new Observer(camera, this.surface, new Vector3());
+    this.controls.configure((c) => {
+      c.addEventListener('change', () => {
+        this.labelsDirty = true;
+        onChange();
+      });
+      c.addEventListener('start', () => (this.userMoved = true));
     });
-    this.controls.addEventListener('start', () => (this.userMoved = true));
     this.surface.addEventListener('dblclick', () => {
       this.resetObserver();
       this.labelsDirty = true;
@@ -136,7 +142,8 @@ export abstract class SpaceView {
    */
   private onKey(e: KeyboardEvent, onChange: () => void): void {
     if (e.target !== this.element || e.altKey || e.ctrlKey || e.metaKey) return;
-    const c = this.controls, step = Math.PI / 36, px = 24;
+    const c = this.controls.controls, step = Math.PI / 36, px = 24;
+    if (!c) return; // (the controls come right after the first frame)
     const act: Record<string, () => void> = e.shiftKey
       ? { ArrowLeft: () => c.pan(px, 0), ArrowRight: () => c.pan(-px, 0), ArrowUp: () => c.pan(0, px), ArrowDown: () => c.pan(0, -px) }
       : {
@@ -396,6 +403,23 @@ export abstract class SpaceView {
     return { layer: this.labels, scene: this.scene, camera: this.camera };
   }
 
+  /** The view's handles, once their chunk has come (world and view space: see withHandles). */
+  protected handles: ViewHandles | null = null;
+  /** Make the view's handles when their chunk comes (after the first frame), and show them for the scene as it is then. */
+  protected withHandles(make: (m: typeof import('../handles/viewHandles')) => ViewHandles): void {
+    void viewHandlesLoaded().then((m) => {
+      if (this.disposed) return;
+      this.handles = make(m);
+      if (this.ctx) this.update(this.ctx);
+      this.changed();
+    });
+  }
+  /** What the handles need of the view. */
+  protected handleHost(editor: Editor): HandleHost {
+    return { element: this.element, surface: this.surface, camera: this.camera, orbit: this.controls, content: this.content, changed: this.changed, editor };
+  }
+  private disposed = false;
+
   /** Draw before the views (the screen view renders the camera's image here). */
   prepare(_renderer: import('three').WebGLRenderer): void {}
 
@@ -405,6 +429,8 @@ export abstract class SpaceView {
   }
 
   dispose(): void {
+    this.disposed = true;
+    this.handles?.dispose();
     this.controls.dispose();
     this.material.dispose();
     this.lines.dispose();

@@ -12,10 +12,8 @@ import { Triad, UNIT, boxSegments, gridSegments, label, setLabel, type P3 } from
 import { palette } from '../theme';
 import { PRIORITY } from '../labelLayer';
 import { SpaceView, type ViewContext } from './spaceView';
-import { DragHandles } from '../handles/dragHandles';
 import type { Editor } from '../handles/editor';
-import { ModelGizmo } from '../handles/modelGizmo';
-import { cameraTargets, volumeTargets } from '../handles/targets';
+import { viewHandlesLoaded } from '../handles/loadHandles';
 
 /** Segments from the eye to the four near corners (a perspective camera's pyramid). */
 export function eyePyramid(eye: P3, corners: readonly P3[]): P3[] {
@@ -33,14 +31,10 @@ export class WorldView extends SpaceView {
   private readonly eyeLabel = label('eye', 'point-label');
   private readonly targetLabel = label('target', 'point-label');
 
-  private readonly handles: DragHandles;
-  private readonly gizmo: ModelGizmo;
 
   constructor(element: HTMLElement, onChange: () => void, private readonly editor: Editor) {
     super('world', element, new PerspectiveCamera(35, 1, 0.1, 500), 'affine', onChange);
-    this.handles = new DragHandles(element, this.surface, this.camera, this.controls, this.content, this.changed);
-    this.gizmo = new ModelGizmo(this.camera, element, this.surface, this.content, this.controls, editor, this.changed);
-    this.content.add(this.handles);
+    this.withHandles((m) => m.worldHandles(this.handleHost(editor)));
     this.observerDirection.set(1, 0.6, 0.35); // from the camera's right, so its axes and frustum are seen side-on
     this.eyeLabel.center.set(1.25, 0.5); // to the left of the eye, clear of the camera's axes
     this.content.add(this.triad, this.cameraTriad, this.eyeLabel, this.targetLabel);
@@ -66,13 +60,7 @@ export class WorldView extends SpaceView {
     this.lines.segments([eye, target], palette.guide, 0.6);
     setLabel(this.eyeLabel, 'eye', eye);
     setLabel(this.targetLabel, 'target', target);
-    this.handles.setTargets([...volumeTargets(ctx.params, p.worldFromView, p.viewFromWorld, this.editor), ...cameraTargets(ctx.params, eye, this.editor)]);
-    this.gizmo.update(ctx.params);
-  }
-  override dispose(): void {
-    super.dispose();
-    this.handles.dispose();
-    this.gizmo.dispose();
+    this.handles?.update(ctx.params, p, eye);
   }
   /** The view volume, the eye with its axes, the world's axes and the model. */
   protected extent(ctx: ViewContext): P3[] {
