@@ -12,7 +12,11 @@
  *       (target ≤ 25 ms: half a long task's 50, the rest of the frame beside it);
  *   (f) opening a binary STL of 2 million triangles (the file limit) with the file picker:
  *       the time until the page says what it read, and the longest task meanwhile (reported;
- *       the GPU upload of its 6 million corners is one call of the browser's).
+ *       the GPU upload of its 6 million corners is one call of the browser's);
+ *   (g) what a user feels, at 1280 × 720 and 1920 × 1080 (bench/feel.mjs): an edit (setState,
+ *       and a key on a slider) to its pixels read back, as a ratio (target ≤ 1.5); the frames
+ *       drawn per second while a slider and a handle are dragged, as a ratio (target ≥ 0.7), with
+ *       no task of 50 ms or more; cold loads to the first frame and to the panels ready (reported).
  * Prints a table and writes bench/results.json. Expects `vite build` to have run (npm run bench does it).
  */
 import { createServer } from 'node:http';
@@ -30,7 +34,7 @@ const FRAMES = 80;
 const WARMUP = 10;
 const VIEWPORT = { width: 1920, height: 1080 };
 const FEEL_SIZES = [{ width: 1280, height: 720 }, { width: 1920, height: 1080 }];
-const TARGETS = { frameRatio: 1.25, bundleRatio: 1.6, idleFrames: 0, bigFrameRatio: 1.25, longestTaskMs: 50, clipAtLimitMs: 25 };
+const TARGETS = { frameRatio: 1.25, bundleRatio: 1.4, idleFrames: 0, bigFrameRatio: 1.25, longestTaskMs: 50, clipAtLimitMs: 25, editRatio: 1.5, dragFpsRatio: 0.7 };
 
 execSync('npx vite build --config bench/vite.config.mjs', { stdio: 'inherit' });
 
@@ -282,7 +286,19 @@ const result = {
   cpuClipAtLimit: { ...clip, target: TARGETS.clipAtLimitMs },
   fileOpen2M: { bytes: stl.bytes, triangles: 2_000_000, shownAfterS: openS, longestTaskMs: fileOpen.longestMs, tasks: fileOpen.tasks, blockingFrames: fileOpen.blockingFrames },
 };
+result.feel = feel;
+const feelRows = Object.values(feel);
+result.feelPass = feelRows.every(
+  (f) =>
+    f.editToPixels.ratio <= TARGETS.editRatio &&
+    f.sliderKeyToPixels.ratio <= TARGETS.editRatio &&
+    f.sliderDrag.fpsRatio >= TARGETS.dragFpsRatio &&
+    f.handleDrag.fpsRatio >= TARGETS.dragFpsRatio &&
+    Math.max(f.sliderDrag.ours.longestTaskMs, f.handleDrag.ours.longestTaskMs) <= TARGETS.longestTaskMs &&
+    f.editToPixels.picturesUnchanged + f.sliderKeyToPixels.picturesUnchanged === 0,
+);
 result.pass =
+  result.feelPass &&
   result.frame.ratio <= TARGETS.frameRatio &&
   result.bundle.ratio <= TARGETS.bundleRatio &&
   result.idle.oursFrames <= TARGETS.idleFrames &&
@@ -309,6 +325,16 @@ row(`CPU clip, ${clip.triangles} tri (ms)`, clip.ms, '', '', `≤ ${TARGETS.clip
 row('2M-triangle STL: shown (s)', openS, '', '', '(info)');
 row('2M STL: longest task', task(fileOpen.longestMs), '', '', '(info)');
 for (const f of fileOpen.blockingFrames) console.log(`  opening the STL, ${f.atMs} ms in: a ${f.ms} ms frame (rendering ${f.renderMs} ms) ran ${f.scripts.join(', ') || 'no script'}`);
+for (const [size, f] of Object.entries(feel)) {
+  console.log(`\nwhat a user feels at ${size} (canvas ${f.canvas.width} × ${f.canvas.height})`);
+  row('edit → pixels (ms)', f.editToPixels.oursMs, f.editToPixels.baselineMs, f.editToPixels.ratio, `≤ ${TARGETS.editRatio}`);
+  row('slider key → pixels (ms)', f.sliderKeyToPixels.oursMs, f.sliderKeyToPixels.baselineMs, f.sliderKeyToPixels.ratio, `≤ ${TARGETS.editRatio}`);
+  row('slider drag (frames/s)', f.sliderDrag.ours.fps, f.sliderDrag.baseline.fps, f.sliderDrag.fpsRatio, `≥ ${TARGETS.dragFpsRatio}`);
+  row('handle drag (frames/s)', f.handleDrag.ours.fps, f.handleDrag.baseline.fps, f.handleDrag.fpsRatio, `≥ ${TARGETS.dragFpsRatio}`);
+  row('drags: longest task', task(Math.max(f.sliderDrag.ours.longestTaskMs, f.handleDrag.ours.longestTaskMs)), '', '', `≤ ${TARGETS.longestTaskMs} ms`);
+  row('cold load: 1st frame (ms)', f.coldLoad.firstFrame.oursMs, f.coldLoad.firstFrame.baselineMs, f.coldLoad.firstFrame.ratio, '(info)');
+  row('cold load: panels ready (ms)', f.coldLoad.panelsReady.oursMs, f.coldLoad.panelsReady.baselineFirstFrameMs, f.coldLoad.panelsReady.ratio, '(info)');
+}
 if (result.bundle.oursLoadedLater.length) console.log('loaded after the first frame:', result.bundle.oursLoadedLater.map((f) => `${f.file} (${f.gzip} B gz)`).join(', '));
 console.log(result.pass ? '\nall targets met' : '\nTARGET MISSED');
 console.log('written: bench/results.json');

@@ -1,0 +1,97 @@
+/**
+ * A frame draws only the views whose picture changed, and the ones it leaves
+ * keep their pixels: an edit of the viewport's place draws the screen view
+ * alone, θ_fovy the five views it changes, turning one view that view alone,
+ * and nothing is drawn while nothing changes. Which views a frame drew is read
+ * from the scissor rectangles it cleared, each matched to a view's drawing.
+ */
+import type { Page } from '@playwright/test';
+import { watchedTest as test, expect, ready, settle, surface, SPACES } from './fixtures';
+
+/** Init script: the scissor rectangles of the clears since the last `__cleared = []`. */
+function recordClears(): void {
+  const w = window as unknown as { __cleared: string[] };
+  w.__cleared = [];
+  const proto = WebGL2RenderingContext.prototype;
+  const scissor = proto.scissor, clear = proto.clear;
+  let box = '';
+  proto.scissor = function (this: WebGL2RenderingContext, x: number, y: number, width: number, height: number) {
+    box = `${x},${y},${width},${height}`;
+    return scissor.call(this, x, y, width, height);
+  };
+  proto.clear = function (this: WebGL2RenderingContext, mask: number) {
+    if (this.isEnabled(this.SCISSOR_TEST)) w.__cleared.push(box);
+    return clear.call(this, mask);
+  };
+}
+
+/** Which views the frames after `edit` cleared and drew, by their drawing's rectangle on the canvas. */
+async function viewsDrawnBy(page: Page, edit: () => Promise<unknown>): Promise<string[]> {
+  await settle(page);
+  await page.evaluate(() => ((window as unknown as { __cleared: string[] }).__cleared = []));
+  await edit();
+  await settle(page);
+  return page.evaluate((spaces) => {
+    const canvas = document.querySelector('.views canvas')!.getBoundingClientRect();
+    const cleared = new Set((window as unknown as { __cleared: string[] }).__cleared);
+    return spaces.filter((s) => {
+      const r = document.querySelector(`.view[data-space="${s}"] .view-surface`)!.getBoundingClientRect();
+      return cleared.has(`${Math.round(r.left - canvas.left)},${Math.round(canvas.bottom - r.bottom)},${Math.round(r.width)},${Math.round(r.height)}`);
+    });
+  }, [...SPACES]);
+}
+
+/** A view's pixels on the canvas: a hash, and how many are not the background. */
+function canvasPixels(page: Page, space: string): Promise<{ hash: number; inked: number }> {
+  return page.evaluate((space) => {
+    const canvas = document.querySelector<HTMLCanvasElement>('.views canvas')!;
+    const c = canvas.getBoundingClientRect(), r = document.querySelector(`.view[data-space="${space}"] .view-surface`)!.getBoundingClientRect();
+    const k = canvas.width / c.width;
+    const g = new OffscreenCanvas(canvas.width, canvas.height).getContext('2d')!;
+    g.drawImage(canvas, 0, 0);
+    const d = g.getImageData(Math.round((r.left - c.left) * k), Math.round((r.top - c.top) * k), Math.round(r.width * k), Math.round(r.height * k)).data;
+    let hash = 0, inked = 0;
+    for (let i = 0; i < d.length; i += 4) {
+      hash = (Math.imul(hash, 31) + ((d[i]! << 16) | (d[i + 1]! << 8) | d[i + 2]!)) | 0;
+      if (Math.abs(d[i]! - d[0]!) + Math.abs(d[i + 1]! - d[1]!) + Math.abs(d[i + 2]! - d[2]!) > 30) inked++;
+    }
+    return { hash, inked };
+  }, space);
+}
+
+test.use({ viewport: { width: 1280, height: 720 } });
+
+test('a frame draws only the views that changed, and the others keep their pixels', async ({ page }) => {
+  await page.addInitScript(recordClears);
+  await page.goto('/');
+  await ready(page);
+  const setState = (patch: unknown) => () => page.evaluate((p) => window.pipeline.setState(p as never), patch);
+
+  // Nothing changes: nothing is drawn.
+  expect(await viewsDrawnBy(page, () => page.waitForTimeout(500))).toEqual([]);
+
+  // The viewport moves in the window: only the screen view shows it; the object view keeps its pixels (read
+  // from the canvas itself, its drawing buffer kept between frames).
+  const before = { object: await canvasPixels(page, 'object'), screen: await canvasPixels(page, 'screen') };
+  expect(await viewsDrawnBy(page, setState({ viewport: { x: 40 } }))).toEqual(['screen']);
+  expect(await canvasPixels(page, 'object')).toEqual(before.object);
+  expect(await canvasPixels(page, 'screen')).not.toEqual(before.screen);
+  expect(before.object.inked, 'the object view has a picture to keep').toBeGreaterThan(1000);
+
+  // θ_fovy changes the volume (world, view), the clip coordinates (clip, NDC) and the image: not the object view.
+  expect(await viewsDrawnBy(page, setState({ projection: { perspective: { fovyDeg: 52 } } }))).toEqual(['world', 'view', 'clip', 'ndc', 'screen']);
+
+  // Turning the world view with the mouse draws it alone.
+  const world = (await surface(page, 'world').boundingBox())!;
+  expect(
+    await viewsDrawnBy(page, async () => {
+      await page.mouse.move(world.x + world.width * 0.3, world.y + world.height * 0.5);
+      await page.mouse.down();
+      await page.mouse.move(world.x + world.width * 0.6, world.y + world.height * 0.45, { steps: 4 });
+      await page.mouse.up();
+    }),
+  ).toEqual(['world']);
+
+  // A new model changes every view.
+  expect(await viewsDrawnBy(page, setState({ model: 'cube' }))).toEqual([...SPACES]);
+});
