@@ -21,7 +21,7 @@ import { loadTeapot } from './render/teapot';
 import { readModelFileOffPage } from './render/modelFileThread';
 import { parseAllow } from './api/allow';
 import type { Space } from './core/spaces';
-import { createVisualizer } from './render/visualizer';
+import { createVisualizer, pictureTakerLoaded } from './render/visualizer';
 import { afterFirstFrame } from './render/firstFrame';
 import { orbitControlsLoaded } from './render/views/observer';
 import { viewHandlesLoaded } from './render/handles/loadHandles';
@@ -78,8 +78,8 @@ afterDeferredRuns(() => void document.documentElement.getBoundingClientRect());
 // The teaching panels come in a chunk of their own, right after the first frame (src/ui/panel/panels.ts); the panel's body holds them.
 // They start once the views have drawn their first frame, or after a second at the latest (src/render/firstFrame.ts).
 const firstFrame = afterFirstFrame();
-// (The views' orbit controls and handles come then too: the panels wait for them, so that a page with its panels answers to the pointer everywhere.)
-const panels = firstFrame.ready.then(() => Promise.all([import('./ui/panel/panels'), orbitControlsLoaded(), viewHandlesLoaded()])).then(([{ createPanels }]) => {
+// (The views' orbit controls, handles and picture taker come then too: the panels wait for them, so that a page with its panels answers to the pointer everywhere.)
+const panels = firstFrame.ready.then(() => Promise.all([import('./ui/panel/panels'), orbitControlsLoaded(), viewHandlesLoaded(), pictureTakerLoaded()])).then(([{ createPanels }]) => {
   const p = createPanels(store, display, app, panel);
   panel.body.append(p.tour.element, p.probe, ...p.strip, p.worked, p.depth, p.composites, p.mistakes);
   linkCardsToViews([...panel.body.querySelectorAll<HTMLElement>('.strip .stage')], (stage) => layout.elements[STAGE_INFO[stage].to]);

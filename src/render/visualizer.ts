@@ -15,7 +15,7 @@ import { trace } from '../core/pipeline';
 import type { Space } from '../core/spaces';
 import type { Store } from '../state/store';
 import { modelGeometry, whenWideLinesLoad } from './primitives';
-import { snapshotViews } from './snapshot';
+import { afterFirstFrame } from './firstFrame';
 import { renderLabelLayers } from './labelLayer';
 import type { Editor } from './handles/editor';
 import { ClipView } from './views/clipView';
@@ -50,6 +50,14 @@ export interface VisualizerOptions {
   theme: ReadonlySignal<Theme>;
   /** The WebGL context was lost (true: nothing can be drawn until it is restored) or restored (false: drawn again). */
   onContext?(lost: boolean): void;
+}
+
+let pictures: typeof import('./snapshot') | null = null;
+let picturesLoading: Promise<unknown> | null = null;
+/** The picture taker (snapshot.ts), a chunk loaded right after the first frame, which does not need it. */
+export function pictureTakerLoaded(): Promise<unknown> {
+  picturesLoading ??= afterFirstFrame().ready.then(() => import('./snapshot')).then((m) => void (pictures = m));
+  return picturesLoading;
 }
 
 /** How far (CSS px) a pointer may move between down and up and still count as a click. */
@@ -194,6 +202,7 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
     canvas.removeEventListener('webglcontextrestored', onRestored);
   });
 
+  void pictureTakerLoaded();
   const resize = new ResizeObserver(requestRender);
   resize.observe(canvas);
   for (const v of views) resize.observe(v.surface);
@@ -263,7 +272,10 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
       drawAll = true;
       frame();
     },
-    snapshot: (spaces = []) => snapshotViews(canvas, () => frame(), views.filter((v) => spaces.length === 0 || spaces.includes(v.space)).map((v) => v.element)),
+    snapshot: (spaces = []) => {
+      if (!pictures) throw new Error('the picture taker is still loading; try again in a moment');
+      return pictures.snapshotViews(canvas, () => frame(), views.filter((v) => spaces.length === 0 || spaces.includes(v.space)).map((v) => v.element));
+    },
     gl: renderer.getContext(),
     dispose() {
       stop();

@@ -69,10 +69,11 @@ export function inNextTask(run: () => void): void {
 /**
  * While a gesture goes on (a drag's or a slider's steps, previews in the
  * store), the panels follow at most every GESTURE_PANEL_MS: every frame
- * draws the views, and the page's text is laid out and painted ten times a
- * second, not sixty. The gesture's end (commit) brings them up to date at once.
+ * draws the views, and the page's text is laid out and painted four times a
+ * second, not sixty (measured: at ten times a second a slider drag drew half
+ * the frames). The gesture's end (commit) brings them up to date at once.
  */
-export const GESTURE_PANEL_MS = 100;
+export const GESTURE_PANEL_MS = 250;
 let lastStep = -Infinity;
 let lastRun = -Infinity;
 const inGesture = () => performance.now() - lastStep < 2 * GESTURE_PANEL_MS;

@@ -135,7 +135,7 @@ describe('inNextTask: the panels’ runs, in slices of at most SLICE_MS', () => 
   });
 });
 
-describe('the picture first: the panels wait for a due frame, and follow a gesture ten times a second', () => {
+describe('the picture first: the panels wait for a due frame, and follow a gesture four times a second', () => {
   it('while a frame is due, the runs wait until it is drawn', () => {
     let due = true;
     viewsFrameDue(() => due);
