@@ -22,3 +22,13 @@ export function afterFirstFrame(latestMs = 1000): { ready: Promise<void>; now():
   });
   return { ready, now };
 }
+
+/**
+ * A chunk the first frame does not need, loaded once right after it:
+ * `const loaded = afterFirstFrameLoad(() => import('./x'))`, then `loaded()`
+ * wherever it is wanted (the same promise each time).
+ */
+export function afterFirstFrameLoad<T>(load: () => Promise<T>): () => Promise<T> {
+  let loading: Promise<T> | null = null;
+  return () => (loading ??= afterFirstFrame().ready.then(load));
+}

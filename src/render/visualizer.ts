@@ -15,7 +15,7 @@ import { trace } from '../core/pipeline';
 import type { Space } from '../core/spaces';
 import type { Store } from '../state/store';
 import { modelGeometry, whenWideLinesLoad } from './primitives';
-import { afterFirstFrame } from './firstFrame';
+import { afterFirstFrameLoad } from './firstFrame';
 import { renderLabelLayers } from './labelLayer';
 import type { Editor } from './handles/editor';
 import { ClipView } from './views/clipView';
@@ -53,12 +53,8 @@ export interface VisualizerOptions {
 }
 
 let pictures: typeof import('./snapshot') | null = null;
-let picturesLoading: Promise<unknown> | null = null;
 /** The picture taker (snapshot.ts), a chunk loaded right after the first frame, which does not need it. */
-export function pictureTakerLoaded(): Promise<unknown> {
-  picturesLoading ??= afterFirstFrame().ready.then(() => import('./snapshot')).then((m) => void (pictures = m));
-  return picturesLoading;
-}
+export const pictureTakerLoaded = afterFirstFrameLoad(() => import('./snapshot').then((m) => void (pictures = m)));
 
 /** How far (CSS px) a pointer may move between down and up and still count as a click. */
 const CLICK_SLOP = 5;

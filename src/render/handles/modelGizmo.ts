@@ -8,13 +8,16 @@
  */
 import { Euler, Object3D, type Camera } from 'three';
 import type { TransformControls } from 'three/addons/controls/TransformControls.js';
-import { afterFirstFrame } from '../firstFrame';
+import { afterFirstFrameLoad } from '../firstFrame';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { PipelineParams } from '../../core/pipeline';
 import { latestInTask } from '../../state/deferred';
 import { label } from '../primitives';
 import { PRIORITY } from '../labelLayer';
 import type { Editor } from './editor';
+
+/** three.js's TransformControls, loaded once after the first frame. */
+const transformControlsLoaded = afterFirstFrameLoad(() => import('three/addons/controls/TransformControls.js'));
 
 export type GizmoMode = 'translate' | 'rotate' | 'scale';
 const DEG = Math.PI / 180;
@@ -56,7 +59,7 @@ export class ModelGizmo {
     });
     element.addEventListener('gizmo-mode', (e) => setMode((e as CustomEvent<GizmoMode>).detail));
 
-    void afterFirstFrame().ready.then(() => import('three/addons/controls/TransformControls.js')).then(({ TransformControls }) => {
+    void transformControlsLoaded().then(({ TransformControls }) => {
       if (this.disposed) return;
       const c = new TransformControls(camera, surface);
       this.controls = c;

@@ -7,14 +7,10 @@
  */
 import type { Camera, OrthographicCamera, PerspectiveCamera, Vector3 } from 'three';
 import type { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import { afterFirstFrame } from '../firstFrame';
+import { afterFirstFrameLoad } from '../firstFrame';
 
-let loading: Promise<typeof import('three/addons/controls/OrbitControls.js')> | null = null;
 /** The controls' chunk, loaded once after the first frame. */
-export function orbitControlsLoaded(): Promise<typeof import('three/addons/controls/OrbitControls.js')> {
-  loading ??= afterFirstFrame().ready.then(() => import('three/addons/controls/OrbitControls.js'));
-  return loading;
-}
+export const orbitControlsLoaded = afterFirstFrameLoad(() => import('three/addons/controls/OrbitControls.js'));
 
 export class Observer {
   /** three.js's controls, once loaded. */
