@@ -62,9 +62,13 @@ export function inNextTask(run: () => void): void {
   scheduled = true;
   const wait = inGesture() ? lastRun + GESTURE_PANEL_MS - performance.now() : 0;
   const go = () => afterDueFrame(() => setTimeout(runQueued, 0));
-  if (wait > 0) setTimeout(go, wait);
-  else go();
+  if (wait > 0) {
+    const timer = setTimeout(() => ((held = null), go()), wait);
+    held = { timer, go };
+  } else go();
 }
+/** The runs held back by a gesture, until GESTURE_PANEL_MS has passed or the gesture ends. */
+let held: { timer: ReturnType<typeof setTimeout>; go: () => void } | null = null;
 
 /**
  * While a gesture goes on (a drag's or a slider's steps, previews in the
@@ -81,9 +85,14 @@ const inGesture = () => performance.now() - lastStep < 2 * GESTURE_PANEL_MS;
 export function gestureStep(): void {
   lastStep = performance.now();
 }
-/** The gesture ended (committed or cancelled). */
+/** The gesture ended (committed or cancelled): the panels follow at once (a key's step on a slider ends at once too). */
 export function gestureEnded(): void {
   lastStep = -Infinity;
+  if (!held) return;
+  clearTimeout(held.timer);
+  const go = held.go;
+  held = null;
+  go();
 }
 
 /**

@@ -178,4 +178,17 @@ describe('the picture first: the panels wait for a due frame, and follow a gestu
     vi.advanceTimersToNextTimer();
     expect(seen).toEqual([0, GESTURE_PANEL_MS, GESTURE_PANEL_MS + 5]);
   });
+
+  it('a run held back by a gesture goes on at once when the gesture ends (a key on a slider: one step)', () => {
+    const seen: string[] = [];
+    inNextTask(() => seen.push('first'));
+    vi.runAllTimers();
+    gestureStep();
+    inNextTask(() => seen.push('held'));
+    vi.advanceTimersByTime(1);
+    expect(seen).toEqual(['first']);
+    gestureEnded();
+    vi.advanceTimersByTime(1);
+    expect(seen).toEqual(['first', 'held']);
+  });
 });

@@ -29,7 +29,12 @@ export class Observer {
     this.saved = { target: target.clone(), position: camera.position.clone(), zoom: camera.zoom };
     void orbitControlsLoaded().then(({ OrbitControls }) => {
       if (this.disposed) return;
+      // The camera stays exactly where the view framed it (the controls' first update would round it through
+      // their spherical coordinates, and every view would be drawn again for nothing).
+      const at = { position: camera.position.clone(), quaternion: camera.quaternion.clone() };
       const c = new OrbitControls(camera as Camera, element);
+      camera.position.copy(at.position);
+      camera.quaternion.copy(at.quaternion);
       c.target = this.target;
       c.enabled = this.on;
       c.target0.copy(this.saved.target);
@@ -37,7 +42,6 @@ export class Observer {
       c.zoom0 = this.saved.zoom;
       this.controls = c;
       this.setups.forEach((f) => f(c));
-      c.update();
     });
   }
 
