@@ -188,6 +188,7 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
   const onRestored = () => {
     lost = false;
     drawAll = true;
+    views.forEach((v) => v.forgetDrawn());
     onContext?.(false);
     requestRender();
   };

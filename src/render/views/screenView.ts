@@ -186,6 +186,10 @@ export class ScreenView extends SpaceView {
     renderer.setRenderTarget(null);
     renderer.setClearColor(prevClear, prevAlpha);
   }
+  /** The image's target came back empty with the context: render it again. */
+  override forgetDrawn(): void {
+    this.imageSignature = [];
+  }
   /** The view's own scene, and the image in its target. */
   override signature(): number[] {
     return [...super.signature(), ...this.imageSignature];

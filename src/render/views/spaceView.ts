@@ -423,6 +423,9 @@ export abstract class SpaceView {
   /** Draw before the views (the screen view renders the camera's image here). */
   prepare(_renderer: import('three').WebGLRenderer): void {}
 
+  /** The GPU lost what the view kept (a restored context): the next frame makes it all again. */
+  forgetDrawn(): void {}
+
   /** What the view draws (see drawSignature): when it has not changed, the view keeps its pixels. */
   signature(): number[] {
     return drawSignature(this.scene, this.camera);
