@@ -217,6 +217,7 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
   function frame(): void {
     flushViews(); // (its requestRender is a no-op: this frame is still pending)
     pending = false;
+    frameDrawn(); // what waited for this frame goes on in a task after it, drawn or not (lost, hidden)
     if (lost || disposed) return;
     if (firstFrame) {
       firstFrame = false;
@@ -259,7 +260,6 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
       renderer.render(v.scene, v.camera);
     });
     renderLabelLayers(views.flatMap((v, i) => (rects[i]!.width >= 2 && rects[i]!.height >= 2 ? (v.labelJob() ?? []) : [])));
-    frameDrawn();
   }
 
   return {
