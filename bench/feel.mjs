@@ -2,7 +2,7 @@
  * What a user feels, measured the same way in the visualizer and in the bare
  * three.js page (bench/baseline) at one window size:
  *   - edit → pixels: from an edit to its pixels read back, median of EDITS
- *     edits, for an edit through the API (setState; the bare page's edit())
+ *     edits (in ROUNDS turns, see below), for an edit through the API (setState; the bare page's edit())
  *     and for a real key press on a slider (from the keydown's time stamp);
  *   - drag: the frames drawn per second while a slider and a handle (the bare
  *     page: its canvas) are dragged for DRAG_S seconds, a pointer move every
@@ -53,7 +53,7 @@ async function open(browser, url, viewport, side) {
 }
 
 /** Edits through the API: each to its pixels read back; checks that every edit changed the picture. */
-async function editLatency(page, side) {
+async function editLatency(page, side, n) {
   return page.evaluate(
     async ({ n, warmup, edit }) => {
       const doEdit = new Function(`return (${edit})`)();
@@ -71,18 +71,18 @@ async function editLatency(page, side) {
       }
       return { times, unchanged };
     },
-    { n: EDITS, warmup: WARMUP, edit: SIDES[side].edit.toString() },
+    { n, warmup: WARMUP, edit: SIDES[side].edit.toString() },
   );
 }
 
 /** Key presses on the slider (focused), each from the keydown to its pixels read back. */
-async function sliderLatency(page, side) {
+async function sliderLatency(page, side, n) {
   const slider = page.locator(SIDES[side].slider);
   await slider.scrollIntoViewIfNeeded();
   await slider.focus();
   const times = [];
   let before = null, unchanged = 0;
-  for (let k = 0; k < EDITS + WARMUP; k++) {
+  for (let k = 0; k < n + WARMUP; k++) {
     await page.evaluate(() => void (window.__pixels = window.__nextPixels()));
     await page.keyboard.press(k % 2 ? 'ArrowLeft' : 'ArrowRight');
     const { t, hash, at } = await page.evaluate(async () => ({ ...(await window.__pixels), at: window.__inputAt }));
@@ -130,69 +130,105 @@ async function handleDrag(page, side) {
   return dragRate(page, at, SIDES[side].handlePath);
 }
 
-/** Cold loads in fresh contexts: the navigation's time to the first frame and to the panels ready (the bare page: its first frame). */
-async function coldLoads(browser, url, viewport, side) {
-  const first = [], ready = [];
-  for (let k = 0; k < LOADS; k++) {
-    const context = await browser.newContext({ viewport });
-    const page = await context.newPage();
-    await page.goto(url);
-    await page.waitForFunction(SIDES[side].ready, undefined, { timeout: 60_000 });
-    const t = await page.evaluate(() => ({
-      first: performance.getEntriesByName('first-frame')[0].startTime,
-      ready: (performance.getEntriesByName('panels-ready')[0] ?? performance.getEntriesByName('first-frame')[0]).startTime,
-    }));
-    first.push(t.first);
-    ready.push(t.ready);
-    await context.close();
-  }
-  return { firstFrameMs: median(first), panelsReadyMs: median(ready) };
+/** A cold load in a fresh context: the navigation's time to the first frame and to the panels ready (the bare page: its first frame). */
+async function coldLoad(browser, url, viewport, side) {
+  const context = await browser.newContext({ viewport });
+  const page = await context.newPage();
+  await page.goto(url);
+  await page.waitForFunction(SIDES[side].ready, undefined, { timeout: 60_000 });
+  const t = await page.evaluate(() => ({
+    first: performance.getEntriesByName('first-frame')[0].startTime,
+    ready: (performance.getEntriesByName('panels-ready')[0] ?? performance.getEntriesByName('first-frame')[0]).startTime,
+  }));
+  await context.close();
+  return t;
 }
 
-/** Everything above for one side at one size. */
-export async function feelOf(browser, url, viewport, side, log = () => {}) {
-  const page = await open(browser, url, viewport, side);
-  const canvas = await page.evaluate(() => {
-    const r = document.querySelector('canvas').getBoundingClientRect();
-    return { width: Math.round(r.width), height: Math.round(r.height) };
-  });
-  const edit = await editLatency(page, side);
-  log(`${side}: edits done`);
-  const slider = await sliderLatency(page, side);
-  log(`${side}: slider keys done`);
+/**
+ * The two pages are measured in turns, ROUNDS times (ours then the bare page,
+ * then the other way round), so that both see the same machine: on a shared
+ * 2-core runner the speed drifts by 2 × within minutes, and a side measured
+ * all at once, then the other, compares two machines.
+ */
+export const ROUNDS = 3;
+
+/** One round of everything for one side (its page is open and ready). */
+async function roundOf(page, side, n) {
+  await page.bringToFront();
+  const edit = await editLatency(page, side, n);
+  const slider = await sliderLatency(page, side, n);
   const sliderDragged = await sliderDrag(page, side);
-  log(`${side}: slider drag done`);
   const handleDragged = await handleDrag(page, side);
-  log(`${side}: handle drag done`);
-  await page.close();
-  const load = await coldLoads(browser, url, viewport, side);
+  return { edit, slider, sliderDragged, handleDragged };
+}
+
+/** The rounds of one side folded into its figures: medians of all edits and of the rounds' drags, the longest task of any. */
+function figuresOf(rounds) {
+  const all = (f) => rounds.flatMap(f);
+  const drag = (f) => ({
+    fps: median(rounds.map((r) => f(r).fps)),
+    fpsByRound: rounds.map((r) => f(r).fps),
+    movesPerS: median(rounds.map((r) => f(r).movesPerS)),
+    longestTaskMs: Math.max(...rounds.map((r) => f(r).longestTaskMs)),
+  });
   return {
-    canvas,
-    editMs: +median(edit.times).toFixed(1),
-    editUnchanged: edit.unchanged,
-    sliderKeyMs: +median(slider.times).toFixed(1),
-    sliderUnchanged: slider.unchanged,
-    sliderDrag: sliderDragged,
-    handleDrag: handleDragged,
-    ...load,
+    editMs: +median(all((r) => r.edit.times)).toFixed(1),
+    editUnchanged: rounds.reduce((a, r) => a + r.edit.unchanged, 0),
+    sliderKeyMs: +median(all((r) => r.slider.times)).toFixed(1),
+    sliderUnchanged: rounds.reduce((a, r) => a + r.slider.unchanged, 0),
+    sliderDrag: drag((r) => r.sliderDragged),
+    handleDrag: drag((r) => r.handleDragged),
   };
 }
 
-/** Ours against the bare page at one size; the bare page's canvas takes the size of ours. */
-export async function feelAt(browser, base, viewport) {
-  const ours = await feelOf(browser, `${base}/app/`, viewport, 'ours');
-  const bare = await feelOf(browser, `${base}/baseline/?w=${ours.canvas.width}&h=${ours.canvas.height}`, viewport, 'bare');
+/** Cold loads of both pages, in turns. */
+async function coldLoadsOf(browser, urls, viewport) {
+  const got = { ours: { first: [], ready: [] }, bare: { first: [], ready: [] } };
+  for (let k = 0; k < LOADS; k++) {
+    for (const side of k % 2 ? ['bare', 'ours'] : ['ours', 'bare']) {
+      const t = await coldLoad(browser, urls[side], viewport, side);
+      got[side].first.push(t.first);
+      got[side].ready.push(t.ready);
+    }
+  }
+  const fold = (g) => ({ firstFrameMs: median(g.first), panelsReadyMs: median(g.ready) });
+  return { ours: fold(got.ours), bare: fold(got.bare) };
+}
+
+/** Ours against the bare page at one size, in turns; the bare page's canvas takes the size of ours. */
+export async function feelAt(browser, base, viewport, log = () => {}) {
+  const urls = { ours: `${base}/app/` };
+  const pages = { ours: await open(browser, urls.ours, viewport, 'ours') };
+  const canvas = await pages.ours.evaluate(() => {
+    const r = document.querySelector('canvas').getBoundingClientRect();
+    return { width: Math.round(r.width), height: Math.round(r.height) };
+  });
+  urls.bare = `${base}/baseline/?w=${canvas.width}&h=${canvas.height}`;
+  pages.bare = await open(browser, urls.bare, viewport, 'bare');
+  const rounds = { ours: [], bare: [] };
+  const perRound = Math.ceil(EDITS / ROUNDS);
+  for (let k = 0; k < ROUNDS; k++) {
+    for (const side of k % 2 ? ['bare', 'ours'] : ['ours', 'bare']) {
+      rounds[side].push(await roundOf(pages[side], side, perRound));
+      log(`${side}: round ${k + 1} of ${ROUNDS} done`);
+    }
+  }
+  await pages.ours.close();
+  await pages.bare.close();
+  const ours = figuresOf(rounds.ours), bare = figuresOf(rounds.bare);
+  const load = await coldLoadsOf(browser, urls, viewport);
   const ratio = (a, b) => +(a / b).toFixed(3);
   return {
     viewport,
-    canvas: ours.canvas,
+    canvas,
+    rounds: ROUNDS,
     editToPixels: { oursMs: ours.editMs, baselineMs: bare.editMs, ratio: ratio(ours.editMs, bare.editMs), picturesUnchanged: ours.editUnchanged + bare.editUnchanged },
     sliderKeyToPixels: { oursMs: ours.sliderKeyMs, baselineMs: bare.sliderKeyMs, ratio: ratio(ours.sliderKeyMs, bare.sliderKeyMs), picturesUnchanged: ours.sliderUnchanged + bare.sliderUnchanged },
     sliderDrag: { ours: ours.sliderDrag, baseline: bare.sliderDrag, fpsRatio: ratio(ours.sliderDrag.fps, bare.sliderDrag.fps) },
     handleDrag: { ours: ours.handleDrag, baseline: bare.handleDrag, fpsRatio: ratio(ours.handleDrag.fps, bare.handleDrag.fps) },
     coldLoad: {
-      firstFrame: { oursMs: +ours.firstFrameMs.toFixed(0), baselineMs: +bare.firstFrameMs.toFixed(0), ratio: ratio(ours.firstFrameMs, bare.firstFrameMs) },
-      panelsReady: { oursMs: +ours.panelsReadyMs.toFixed(0), baselineFirstFrameMs: +bare.firstFrameMs.toFixed(0), ratio: ratio(ours.panelsReadyMs, bare.firstFrameMs) },
+      firstFrame: { oursMs: +load.ours.firstFrameMs.toFixed(0), baselineMs: +load.bare.firstFrameMs.toFixed(0), ratio: ratio(load.ours.firstFrameMs, load.bare.firstFrameMs) },
+      panelsReady: { oursMs: +load.ours.panelsReadyMs.toFixed(0), baselineFirstFrameMs: +load.bare.firstFrameMs.toFixed(0), ratio: ratio(load.ours.panelsReadyMs, load.bare.firstFrameMs) },
     },
   };
 }

@@ -220,7 +220,7 @@ const handleDrag = [
 
 // What a user feels (bench/feel.mjs), at a projector's and a monitor's size. BENCH_ONLY=feel runs this part alone.
 const feel = {};
-for (const viewport of FEEL_SIZES) feel[`${viewport.width}x${viewport.height}`] = await feelAt(browser, base, viewport);
+for (const viewport of FEEL_SIZES) feel[`${viewport.width}x${viewport.height}`] = await feelAt(browser, base, viewport, (m) => console.error(`feel ${viewport.width}x${viewport.height}: ${m}`));
 if (process.env.BENCH_ONLY === 'feel') {
   console.log(JSON.stringify(feel, null, 2));
   await browser.close();

@@ -225,7 +225,9 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
     }
     const cr = canvas.getBoundingClientRect();
     if (cr.width < 1 || cr.height < 1) return;
-    if (canvas.width !== Math.round(cr.width * renderer.getPixelRatio()) || canvas.height !== Math.round(cr.height * renderer.getPixelRatio())) {
+    // (three.js sizes the buffer as floor(CSS size × pixel ratio): compared so, a canvas 899.6 px wide is not resized
+    // on every frame, a write of its width that invalidates the page's layout each time.)
+    if (canvas.width !== Math.floor(cr.width * renderer.getPixelRatio()) || canvas.height !== Math.floor(cr.height * renderer.getPixelRatio())) {
       renderer.setSize(cr.width, cr.height, false);
     }
     for (const v of views) v.prepare(renderer);

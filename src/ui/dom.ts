@@ -24,8 +24,18 @@ export function setAttr(el: Element, name: string, value: string): void {
   if (el.getAttribute(name) !== value) el.setAttribute(name, value);
 }
 
-/** Set a control's value only when it changed (a slider lays itself out again on every write). */
-export function setValue(el: HTMLInputElement, value: string): void {
+/** Set a boolean attribute (hidden, disabled) only when it changed: writing the same one still queues style and accessibility work. */
+export function setFlag(el: HTMLElement, name: 'hidden' | 'disabled', on: boolean): void {
+  if (el.hasAttribute(name) !== on) el.toggleAttribute(name, on);
+}
+
+/**
+ * Set a control's value only when it changed: a slider lays itself out again
+ * on every write, and any write to a select, even of the value it has, makes
+ * Chrome's autofill look at every form control of the page (about 450
+ * forced layouts here).
+ */
+export function setValue(el: HTMLInputElement | HTMLSelectElement, value: string): void {
   if (el.value !== value) el.value = value;
 }
 

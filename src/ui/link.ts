@@ -14,7 +14,7 @@ import { trailing } from './later';
 import { inNextTask } from '../state/deferred';
 
 /** How long the URL may lag a gesture, in ms. */
-const URL_WRITE_MS = 200;
+const URL_WRITE_MS = 500;
 
 /** The document a URL describes: the defaults, with every valid parameter applied. `known` are the link's other parameters (display, allow). */
 export function documentFromUrl(search: string, known: readonly string[] = []) {

@@ -14,12 +14,13 @@ async function tabTo(page: Page, selector: string, max = 400): Promise<void> {
   throw new Error(`Tab never reached ${selector}`);
 }
 
-/** The focused element is shown with a visible outline. */
+/** The focused element is shown with a visible outline: its own, or (a view, whose ring lies over the shared canvas) its ::after's. */
 async function focusVisible(page: Page): Promise<boolean> {
   return page.evaluate(() => {
     const el = document.activeElement as HTMLElement;
-    const s = getComputedStyle(el);
-    return (s.outlineStyle !== 'none' && parseFloat(s.outlineWidth) >= 2) || s.boxShadow !== 'none';
+    const ringed = (s: CSSStyleDeclaration) => (s.outlineStyle !== 'none' && parseFloat(s.outlineWidth) >= 2) || s.boxShadow !== 'none';
+    const after = getComputedStyle(el, '::after');
+    return ringed(getComputedStyle(el)) || (after.content !== 'none' && Number(after.zIndex) > Number(getComputedStyle(document.querySelector('.views-canvas')!).zIndex) && ringed(after));
   });
 }
 

@@ -12,7 +12,7 @@ import type { Display } from '../../state/display';
 import type { Store } from '../../state/store';
 import { loadTeapot } from '../../render/teapot';
 import type { ReadResult } from '../../render/modelFile';
-import { h } from '../dom';
+import { h, setValue } from '../dom';
 import { createConventionsPicker } from './conventions';
 import { createModelFileInput } from './modelFile';
 import { createPngExport, type Snapshot } from './exportPng';
@@ -36,7 +36,7 @@ function modelPicker(store: Store): HTMLElement {
       fileOption.hidden = false;
       fileOption.textContent = `Your model: ${m.title}`;
     }
-    select.value = store.doc.value.model;
+    setValue(select, store.doc.value.model);
   });
   return h('label', { class: 'model-picker bar-field' }, h('span', { class: 'bar-label' }, 'Model'), select);
 }

@@ -7,7 +7,7 @@
 import { effect } from '@preact/signals-core';
 import { API_INFO, GRAPHICS_APIS, type GraphicsApi } from '../../core/conventions';
 import type { Store } from '../../state/store';
-import { h } from '../dom';
+import { h, setAttr, setValue } from '../dom';
 
 export function createConventionsPicker(store: Store): HTMLElement {
   const select = h('select', { id: 'api-select', title: 'Whose conventions: NDC depth range, NDC y, the window’s origin' }, ...GRAPHICS_APIS.map((id) => h('option', { value: id, title: API_INFO[id].explain }, API_INFO[id].title)));
@@ -17,8 +17,8 @@ export function createConventionsPicker(store: Store): HTMLElement {
   });
   effect(() => {
     const api = store.doc.value.api;
-    select.value = api;
-    select.title = API_INFO[api].explain;
+    setValue(select, api);
+    setAttr(select, 'title', API_INFO[api].explain);
   });
   return h('label', { class: 'api-picker bar-field' }, h('span', { class: 'bar-label' }, 'Conventions'), select);
 }

@@ -1,7 +1,7 @@
 /** Undo, redo and reset, as buttons of the bar and as keys (Ctrl+Z, Ctrl+Shift+Z or Ctrl+Y). */
 import { effect } from '@preact/signals-core';
 import type { Store } from '../../state/store';
-import { h } from '../dom';
+import { h, setFlag } from '../dom';
 
 export function createToolbar(store: Store): HTMLElement {
   // The words go on a narrow bar; the names stay.
@@ -13,8 +13,8 @@ export function createToolbar(store: Store): HTMLElement {
   reset.addEventListener('click', () => store.reset());
   effect(() => {
     const u = store.undoable.value;
-    undo.disabled = !u.undo;
-    redo.disabled = !u.redo;
+    setFlag(undo, 'disabled', !u.undo);
+    setFlag(redo, 'disabled', !u.redo);
   });
   window.addEventListener('keydown', (e) => {
     if (!(e.ctrlKey || e.metaKey) || e.altKey) return;

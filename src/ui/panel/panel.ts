@@ -10,7 +10,7 @@
 import { effect, signal, type Signal } from '@preact/signals-core';
 import { STAGES, STAGE_INFO, type Stage } from '../../core/spaces';
 import type { Display } from '../../state/display';
-import { h } from '../dom';
+import { h, setValue } from '../dom';
 
 /** Smallest and largest sizes of the panel, CSS px (the largest also at most 60 % of the page). */
 export const PANEL_MIN = 260;
@@ -158,7 +158,7 @@ export function createPanel(display: Signal<Display>, layout: HTMLElement, stora
   let shownStage: Stage | null = null;
   effect(() => {
     const st = display.value.stage;
-    choose.value = st ?? '';
+    setValue(choose, st ?? '');
     element.dataset.stage = st ?? '';
     if (st !== null && st !== shownStage && !open.peek()) open.value = true;
     shownStage = st;

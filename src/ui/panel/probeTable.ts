@@ -6,7 +6,7 @@ import { panelEffect } from '../../state/deferred';
 import { vertexCount } from '../../core/models';
 import { SPACES, SPACE_INFO, type Space } from '../../core/spaces';
 import type { Store } from '../../state/store';
-import { h, setAttr, setText } from '../dom';
+import { h, setAttr, setFlag, setText, setValue } from '../dom';
 import { formatNumber } from '../format';
 
 /** The coordinates each row shows: the space's three axes and its fourth coordinate, if any. */
@@ -63,18 +63,18 @@ export function createProbeTable(store: Store): HTMLElement {
     const n = vertexCount(store.model.value);
     setText(which, `of ${n.toLocaleString('en-US')} (0–${(n - 1).toLocaleString('en-US')}) · or click a vertex in any view`);
     setText(said, `vertex ${store.doc.value.probe} of ${n} probed`);
-    if (document.activeElement !== pick) pick.value = String(store.doc.value.probe);
-    pick.max = String(n - 1);
+    if (document.activeElement !== pick) setValue(pick, String(store.doc.value.probe));
+    setAttr(pick, 'max', String(n - 1));
     const values: Record<Space, readonly number[] | null> = { object: t.object, world: t.world, view: t.view, clip: t.clip, ndc: t.ndc, screen: t.screen };
     for (const s of SPACES) {
       const v = values[s];
       const cells = rows.get(s)!;
       const note = notes.get(s)!;
-      note.hidden = v !== null;
+      setFlag(note, 'hidden', v !== null);
       if (!v) setText(note, `behind the eye: w = ${formatNumber(t.clip[3])} ≤ 0, so there is no division and no ${s === 'ndc' ? 'NDC' : 'pixel'}`);
       cells.forEach((c, j) => {
         const name = columns(s)[j];
-        c.hidden = !v || name === undefined;
+        setFlag(c, 'hidden', !v || name === undefined);
         if (v && name !== undefined) {
           const text = formatNumber(v[j] as number, s === 'screen' && j < 2 ? 2 : 4);
           setText(c, text);

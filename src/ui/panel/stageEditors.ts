@@ -15,7 +15,7 @@ import { modelingFormulas, projectionFormulas, viewingFormulas, viewportFormulas
 import type { DocumentState } from '../../state/document';
 import { patchForMatrix, toParametric, type EditableStage } from '../../state/editing';
 import type { Store } from '../../state/store';
-import { h, patchChildren, setText } from '../dom';
+import { h, patchChildren, setFlag, setText, setValue } from '../dom';
 import { formatNumber } from '../format';
 import { createMatrixEditor } from './matrixEditor';
 import { createNumberField, type FieldSpec } from './numberField';
@@ -165,9 +165,9 @@ function parameterPanel(stage: EditableStage, store: Store): HTMLElement {
       panelEffect(() => {
         const d = store.doc.value;
         for (const { k, r } of radios) r.checked = d.projection.kind === k;
-        for (const k of kinds) groups[k].hidden = d.projection.kind !== k;
+        for (const k of kinds) setFlag(groups[k], 'hidden', d.projection.kind !== k);
         link.checked = d.projection.aspectLinked;
-        range.value = d.depth.range;
+        setValue(range, d.depth.range);
         reversed.checked = d.depth.reversed;
       });
       return h(
@@ -284,7 +284,7 @@ export function createStageEditor(stage: EditableStage, store: Store, order: Rea
     editor.set(m, spec.formulas(d));
     setText(kind, describeMatrix(stage, m, d));
     const typed = stage !== 'viewport' && d[stage].matrix !== null;
-    detached.hidden = !typed;
+    setFlag(detached, 'hidden', !typed);
     params.classList.toggle('is-detached', typed);
     if (typed) setText(detachedText, `Parameters detached: the matrix is used as typed, because ${DETACH_WHY[stage as 'modeling']}.`);
   });

@@ -9,7 +9,7 @@ import { morphToNdc } from '../../core/division';
 import { isAffine } from '../../core/mat4';
 import { ZFIGHT_SEPARATION, depthResolution, viewDepthExtent } from '../../core/depth';
 import type { Store } from '../../state/store';
-import { h, setText } from '../dom';
+import { h, setText, setValue } from '../dom';
 import { formatNumber } from '../format';
 
 /**
@@ -49,7 +49,7 @@ export function morphControl(store: Store): HTMLElement {
   });
   panelEffect(() => {
     const m = store.morph.value;
-    slider.value = String(m);
+    setValue(slider, String(m));
     setText(value, `s = ${m.toFixed(2)}`);
     const p = store.pipeline.value;
     const c = store.probe.value.clip;
@@ -105,7 +105,7 @@ export function checkerControl(store: Store): HTMLElement {
   const note = h('p', { class: 'checker-note' });
   panelEffect(() => {
     const m = store.checker.value;
-    select.value = m;
+    setValue(select, m);
     setText(
       note,
       m === 'correct'
