@@ -1,7 +1,7 @@
 /**
  * The panels that teach beside the views: the probe table, the worked
  * arithmetic, the depth plot, the pipeline strip with its editors, the
- * composites, the common mistakes and the guided tour. They are not needed
+ * composites, the common mistakes, the guided tour and practice. They are not needed
  * for the first frame, so main.ts loads this module (its own chunk) right
  * after it, and puts them in their places.
  */
@@ -11,6 +11,7 @@ import type { Store } from '../../state/store';
 import { createComposites } from './composites';
 import { createDepthPlot } from './depthPlot';
 import { createMistakes } from './mistakes';
+import { createPractice } from './practice';
 import { createProbeTable } from './probeTable';
 import { createStrip } from './strip';
 import { createTour } from './tour';
@@ -26,6 +27,7 @@ export function createPanels(store: Store, display: Signal<Display>, root: HTMLE
     strip: [createStrip(store, display)],
     composites: createComposites(store, computed(() => display.value.order)),
     mistakes: createMistakes(store),
+    practice: createPractice(store, display, () => (panel.open.value = true)),
     tour: createTour(root, (card) => {
       panel.open.value = true;
       // At the top of the panel, under the tour's own text.

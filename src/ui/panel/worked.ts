@@ -13,7 +13,8 @@ import { formatNumber } from '../format';
 /** A number inside a sum: negative values in parentheses, as on paper. */
 const term = (v: number) => (v < 0 ? `(${formatNumber(v)})` : formatNumber(v));
 
-function renderStep(s: WorkedStep, n: number): HTMLElement {
+/** One step of the worked arithmetic as a list item (the panel lists them all; practice shows them one hint at a time). */
+export function renderStep(s: WorkedStep, n: number): HTMLElement {
   if (s.kind === 'behind-eye') {
     return h('li', { 'data-step': 'division' }, h('h3', {}, `${n} · Perspective division`), h('p', { class: 'behind' }, `w_clip = ${formatNumber(s.w)} ≤ 0: the point is behind the eye. It is clipped away before any division, so it has no NDC and no pixel.`));
   }

@@ -1,0 +1,376 @@
+/**
+ * Practice (issue 16): exercises made from a seeded random scene, and the
+ * checks of a student's answers against the pipeline. Pure: a seed and a
+ * level give the same exercise everywhere, so an exercise is a link
+ * (`#practice=<kind>:<seed>`).
+ *
+ * Levels: 1, one stage with round numbers (a camera at the origin looking
+ * down −z, a symmetric frustum with d = 1, whole-number positions);
+ * 2, the whole chain with round numbers; 3, an asymmetric frustum or a box,
+ * any API; 4, as 3 with Vulkan's y flip or reversed Z.
+ */
+import { API_INFO, type GraphicsApi } from './conventions';
+import { determinant, transform, fromRows, toRows, type Mat4, type Row4, type Rows } from './mat4';
+import { modelById, vertexCount, vertexOf, type ModelId } from './models';
+import { computePipeline, trace, type Pipeline, type PipelineParams, type Trace } from './pipeline';
+import { handoutOrthographic, handoutPerspective, halfAnglePerspective } from './errata';
+
+export const PRACTICE_KINDS = ['compute', 'pixel', 'clipped', 'depth', 'matrix'] as const;
+export type PracticeKind = (typeof PRACTICE_KINDS)[number];
+export const LEVELS = [1, 2, 3, 4] as const;
+export type Level = (typeof LEVELS)[number];
+/** The spaces a compute exercise asks for. */
+export const COMPUTE_SPACES = ['world', 'view', 'clip', 'ndc', 'screen'] as const;
+export type ComputeSpace = (typeof COMPUTE_SPACES)[number];
+
+/** mulberry32: a small, fast, well-mixed 32-bit generator; numbers in [0, 1). */
+export function random(seed: number): () => number {
+  let a = seed >>> 0;
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+type Rng = () => number;
+const pick = <T>(r: Rng, xs: readonly T[]): T => xs[Math.floor(r() * xs.length)]!;
+const between = (r: Rng, lo: number, hi: number, step: number): number => lo + step * Math.floor(r() * (Math.round((hi - lo) / step) + 1));
+/** Rounded to `step`, and −0 as 0. */
+const snap = (v: number, step: number) => Math.round(v / step) * step + 0;
+
+/** A practice scene: the pipeline's parameters and the model (a built-in one, with its own vertex numbers). */
+export interface PracticeScene {
+  model: ModelId;
+  params: PipelineParams;
+}
+
+/** The scene of a seed at a level; always a valid pipeline. */
+export function practiceScene(seed: number, level: Level): PracticeScene {
+  const r = random(seed * 7919 + level);
+  const model: ModelId = pick(r, ['letter-f', 'cube'] as const);
+  const api: GraphicsApi = level < 3 ? 'opengl' : level === 3 ? pick(r, ['opengl', 'direct3d', 'webgpu'] as const) : pick(r, ['vulkan', 'opengl', 'direct3d'] as const);
+  const reversed = level === 4 && r() < 0.5;
+  const round = level <= 2;
+  const modeling =
+    level === 1
+      ? { translation: [between(r, -1, 1, 1), between(r, -1, 1, 1), -between(r, 4, 6, 1)] as [number, number, number], rotationDeg: [0, 0, 0] as [number, number, number], scale: [1, 1, 1] as [number, number, number], matrix: null }
+      : {
+          translation: [between(r, -1, 1, round ? 1 : 0.1), between(r, -0.5, 0.5, round ? 0.5 : 0.1), between(r, -1, 1, round ? 1 : 0.1)] as [number, number, number],
+          rotationDeg: [0, between(r, -60, 60, round ? 30 : 5), 0] as [number, number, number],
+          // (twice its size: the model then fills a good part of the picture a question is about)
+          scale: [2, 2, 2] as [number, number, number],
+          matrix: null,
+        };
+  const viewing =
+    level === 1
+      ? { eye: [0, 0, 0] as [number, number, number], target: [0, 0, -1] as [number, number, number], up: [0, 1, 0] as [number, number, number], matrix: null }
+      : { eye: [between(r, -2, 2, round ? 1 : 0.5), between(r, 1, 2, round ? 1 : 0.5), between(r, 3, round ? 4 : 5, round ? 1 : 0.5)] as [number, number, number], target: [0, 0.5, 0] as [number, number, number], up: [0, 1, 0] as [number, number, number], matrix: null };
+  const near = level <= 2 ? 1 : snap(between(r, 0.5, 2, 0.25), 0.25);
+  const far = level <= 2 ? 10 : between(r, 10, 20, 5);
+  const kind = level <= 2 ? 'perspective' : pick(r, ['frustum', 'orthographic', 'perspective'] as const);
+  const width = level <= 2 ? 400 : pick(r, [600, 640, 800]);
+  const height = level <= 2 ? 400 : pick(r, [400, 480, 600]);
+  const aspect = width / height;
+  const frustum = { left: -snap(between(r, 0.3, 0.9, 0.1), 0.1), right: snap(between(r, 0.3, 0.9, 0.1), 0.1), bottom: -snap(between(r, 0.2, 0.6, 0.1), 0.1), top: snap(between(r, 0.2, 0.6, 0.1), 0.1), near, far };
+  const orthographic = { left: -between(r, 2, 4, 1), right: between(r, 2, 4, 1), bottom: -between(r, 2, 3, 1), top: between(r, 2, 3, 1), near, far };
+  const params: PipelineParams = {
+    modeling,
+    viewing,
+    projection: { kind, matrix: null, perspective: { fovyDeg: level <= 2 ? 90 : pick(r, [40, 50, 60, 90]), aspect: level <= 2 ? 1 : aspect, near, far }, orthographic, frustum, infiniteFar: false },
+    depth: { range: API_INFO[api].range, reversed },
+    viewport: { x: 0, y: 0, width, height, near: 0, far: 1 },
+    api,
+  };
+  return { model, params };
+}
+
+/** The pipeline of a practice scene (its parameters are made valid by construction). */
+export function practicePipeline(s: PracticeScene): Pipeline {
+  const r = computePipeline(s.params);
+  if (!r.ok) throw new Error(`practice: the scene is not valid (${r.problems.map((p) => p.message).join('; ')})`);
+  return r.pipeline;
+}
+
+/** The frustum's faces, named as a student sees them in the picture (top: the image's top edge), and behind the eye. */
+export type PlaneName = 'left' | 'right' | 'bottom' | 'top' | 'near' | 'far' | 'behind the eye';
+
+/**
+ * The faces of the view volume that a point in clip coordinates lies outside
+ * of (empty: inside), named by the picture: with y down in NDC (Vulkan,
+ * Direct3D's window) y_clip > w is the image's bottom, and with reversed Z
+ * z = w is the near plane.
+ */
+export function outsidePlanes(clip: readonly [number, number, number, number], pl: Pipeline): PlaneName[] {
+  const [x, y, z, w] = clip;
+  if (!(w > 0)) return ['behind the eye'];
+  const out: PlaneName[] = [];
+  if (x < -w) out.push('left');
+  if (x > w) out.push('right');
+  const yDown = pl.depth.ndcYDown;
+  if (y < -w) out.push(yDown ? 'top' : 'bottom');
+  if (y > w) out.push(yDown ? 'bottom' : 'top');
+  const low = pl.depth.range === 'NO' ? -w : 0;
+  const rev = pl.depth.reversed;
+  if (z < low) out.push(rev ? 'far' : 'near');
+  if (z > w) out.push(rev ? 'near' : 'far');
+  return out;
+}
+
+/** One exercise: what is asked, about which vertex, and what the answer is. */
+export interface Exercise {
+  kind: PracticeKind;
+  seed: number;
+  level: Level;
+  scene: PracticeScene;
+  /** The model's vertex the question is about (0-based, the model's own numbering). */
+  vertex: number;
+  prompt: string;
+  /** compute: the space asked for. */
+  space?: ComputeSpace;
+  /** compute, pixel, depth: the expected numbers; clipped: none (see planes). */
+  expected?: number[];
+  /** The tolerance stated with the question (absolute, per component). */
+  tolerance?: number;
+  /** clipped: the faces the vertex lies outside of (empty: it is kept). */
+  planes?: PlaneName[];
+  /** matrix: the four M_projection offered (rows), and which one made the image shown. */
+  options?: { rows: Rows; label: string; why: string }[];
+  answerIndex?: number;
+  /** The vertex's trace through the scene (for hints and "show me"). */
+  trace: Trace;
+}
+
+const SPACE_TEXT: Record<ComputeSpace, { name: string; parts: string }> = {
+  world: { name: 'world', parts: '(x, y, z)' },
+  view: { name: 'view (eye)', parts: '(x, y, z)' },
+  clip: { name: 'clip', parts: '(x, y, z, w)' },
+  ndc: { name: 'NDC', parts: '(x, y, z)' },
+  screen: { name: 'window', parts: '(x in px, y in px, depth)' },
+};
+
+/** The tolerance stated with a compute question of a space (window x, y in pixels; the rest as written). */
+export const COMPUTE_TOLERANCE: Record<ComputeSpace, number> = { world: 0.01, view: 0.01, clip: 0.01, ndc: 0.005, screen: 0.5 };
+
+/** The expected components of a vertex's coordinates in a space (world, view: x, y, z; clip: x, y, z, w). */
+function coordinates(t: Trace, space: ComputeSpace): number[] | null {
+  if (space === 'world') return t.world.slice(0, 3);
+  if (space === 'view') return t.view.slice(0, 3);
+  if (space === 'clip') return [...t.clip];
+  if (space === 'ndc') return t.ndc ? [...t.ndc] : null;
+  return t.screen ? [...t.screen] : null;
+}
+
+/** A vertex whose pixel exists (in front of the eye); for pixel and depth questions, also inside the volume when possible. */
+function chooseVertex(r: Rng, s: PracticeScene, pl: Pipeline, wantInside: boolean): number {
+  const m = modelById(s.model);
+  const n = vertexCount(m);
+  const start = Math.floor(r() * n);
+  let fallback = -1;
+  for (let k = 0; k < n; k++) {
+    const i = (start + k) % n;
+    const t = trace(pl, vertexOf(m, i));
+    if (!t.screen) continue;
+    if (!wantInside || outsidePlanes(t.clip, pl).length === 0) return i;
+    if (fallback < 0) fallback = i;
+  }
+  return fallback >= 0 ? fallback : start;
+}
+
+/** The projection matrices a student may confuse with the right one, each with its mistake named. */
+function wrongProjections(pl: Pipeline, s: PracticeScene): { rows: Rows; label: string; why: string }[] {
+  const right = toRows(pl.clipFromView);
+  const out: { rows: Rows; label: string; why: string }[] = [];
+  const p = s.params.projection;
+  if (p.kind === 'perspective' && p.perspective.aspect !== 1) out.push({ rows: handoutPerspective(p.perspective), label: 'a at (2, 2)', why: 'the handout’s erratum 1: the aspect a where d belongs, in row 2' });
+  if (p.kind === 'perspective') out.push({ rows: halfAnglePerspective(p.perspective), label: 'θ as the half angle', why: 'the handout’s erratum 5: d = 1/tan θ instead of 1/tan(θ/2), so the view is twice as wide' });
+  const cell = (rows: Rows, i: number, j: number) => rows[i]![j]!;
+  const made = (f: (i: number, j: number) => number) => [0, 1, 2, 3].map((i) => [0, 1, 2, 3].map((j) => f(i, j)) as Row4) as Rows;
+  out.push({ rows: made((i, j) => cell(right, j, i)), label: 'transposed', why: 'the matrix written column for row (its memory order read as rows)' });
+  // The other depth range: row 3 of NO from ZO and back, z' = 2z − w or (z + w)/2.
+  const zo = pl.depth.range === 'ZO';
+  const other = made((i, j) => (i !== 2 ? cell(right, i, j) : zo ? 2 * cell(right, 2, j) - cell(right, 3, j) : (cell(right, 2, j) + cell(right, 3, j)) / 2));
+  out.push({ rows: other, label: 'the other depth range', why: pl.depth.range === 'ZO' ? 'OpenGL’s z_ndc ∈ [−1, 1] where this API wants [0, 1]' : 'z_ndc ∈ [0, 1] where OpenGL wants [−1, 1]' });
+  // The wrong handedness: the camera looking down +z (every z_view negated: column 3 negated).
+  out.push({ rows: made((i, j) => (j === 2 ? -cell(right, i, j) : cell(right, i, j))), label: 'looking down +z', why: 'the wrong handedness: the eye looks down +z, so what is in front of it is behind' });
+  // NDC y the other way (Vulkan's flip where it does not belong, or left out where it does): the image upside down.
+  out.push({ rows: made((i, j) => (i === 1 ? -cell(right, i, j) : cell(right, i, j))), label: 'y the other way', why: pl.depth.ndcYDown ? 'Vulkan’s y flip left out: the picture comes out upside down' : 'a y flip where this API has none: the picture comes out upside down' });
+  if (p.kind === 'orthographic') out.push({ rows: handoutOrthographic(p.orthographic), label: '2n/(r − l) at (1, 1)', why: 'the handout’s erratum 2: a box has no n in its scale, 2/(r − l)' });
+  if (p.kind !== 'perspective') {
+    const b = p.kind === 'orthographic' ? p.orthographic : p.frustum;
+    // l and r swapped: r − l changes sign and r + l does not, so every entry of row 1 changes sign: x_clip mirrored.
+    out.push({ rows: made((i, j) => (i === 0 ? -cell(right, i, j) : cell(right, i, j))), label: 'l and r swapped', why: `l = ${b.left} and r = ${b.right} the other way round: the picture mirrored left to right` });
+  }
+  if (p.kind === 'perspective' && p.perspective.aspect !== 1) out.push({ rows: made((i, j) => (i === 0 && j === 0 ? cell(right, 0, 0) * p.perspective.aspect * p.perspective.aspect : cell(right, i, j))), label: 'd·a at (1, 1)', why: 'the aspect a multiplied where it divides (d/a), so the picture is squeezed sideways' });
+  return out;
+}
+
+/** The window x, y of a model's vertices under a projection (null: behind the eye), to tell two matrices' images apart. */
+export function imageUnder(s: PracticeScene, pl: Pipeline, clipFromView: Mat4): ([number, number] | null)[] {
+  const m = modelById(s.model);
+  const out: ([number, number] | null)[] = [];
+  for (let i = 0; i < vertexCount(m); i++) {
+    const view = transform(pl.viewFromObject, [...vertexOf(m, i), 1] as [number, number, number, number]);
+    const c = transform(clipFromView, view);
+    if (!(c[3] > 0)) {
+      out.push(null);
+      continue;
+    }
+    const [x, y] = transform(pl.screenFromNdc, [c[0] / c[3], c[1] / c[3], c[2] / c[3], 1]);
+    out.push([x, y]);
+  }
+  return out;
+}
+
+/** How far apart two images are: the largest distance between a vertex's two window positions, in pixels (∞ when a vertex is seen in one and not the other). */
+export function imageDistance(a: readonly ([number, number] | null)[], b: readonly ([number, number] | null)[]): number {
+  let d = 0;
+  a.forEach((p, i) => {
+    const q = b[i]!;
+    if (!p || !q) d = p === q ? d : Infinity;
+    else d = Math.max(d, Math.hypot(p[0] - q[0], p[1] - q[1]));
+  });
+  return d;
+}
+
+/** Smallest difference in pixels an offered wrong matrix must make in the image. */
+export const MIN_IMAGE_DIFFERENCE_PX = 4;
+
+/** The exercise of a kind, seed and level. */
+export function makeExercise(kind: PracticeKind, seed: number, level: Level): Exercise {
+  const scene = practiceScene(seed, level);
+  const pl = practicePipeline(scene);
+  const r = random(seed * 104729 + PRACTICE_KINDS.indexOf(kind));
+  const vertex = chooseVertex(r, scene, pl, kind === 'pixel' || kind === 'depth' || kind === 'matrix');
+  const t = trace(pl, vertexOf(modelById(scene.model), vertex));
+  const base = { kind, seed, level, scene, vertex, trace: t };
+  if (kind === 'compute') {
+    const spaces: readonly ComputeSpace[] = level === 1 ? ['view', 'clip'] : COMPUTE_SPACES;
+    let space = pick(r, spaces);
+    if (!coordinates(t, space)) space = 'clip';
+    const tolerance = COMPUTE_TOLERANCE[space];
+    return { ...base, space, expected: coordinates(t, space)!, tolerance, prompt: `Vertex ${vertex}: its ${SPACE_TEXT[space].name} coordinates ${SPACE_TEXT[space].parts}, each to ±${tolerance}.` };
+  }
+  if (kind === 'pixel') return { ...base, expected: t.screen!.slice(0, 2), tolerance: 6, prompt: `Where does vertex ${vertex} land in the window? Click its pixel in the screen view (within 6 px), or type x and y in pixels.` };
+  if (kind === 'depth') return { ...base, expected: [t.screen![2]], tolerance: 0.005, prompt: `Vertex ${vertex}: its window depth, to ±0.005.` };
+  if (kind === 'clipped') return { ...base, planes: outsidePlanes(t.clip, pl), prompt: `Is vertex ${vertex} kept by clipping? If not, by which plane is it cut?` };
+  // matrix: three wrong matrices that really change the image, and the right one, in a seeded order.
+  const right = { rows: toRows(pl.clipFromView), label: 'the right one', why: 'this is the M_projection of the scene' };
+  const rightImage = imageUnder(scene, pl, pl.clipFromView);
+  // (A singular one, θ = 90° taken as the half angle, say, draws no picture at all: not a choice worth offering.)
+  const wrong = wrongProjections(pl, scene).filter((o) => Math.abs(determinant(fromRows(o.rows))) > 1e-9 && imageDistance(imageUnder(scene, pl, fromRows(o.rows)), rightImage) >= MIN_IMAGE_DIFFERENCE_PX);
+  while (wrong.length > 3) wrong.splice(Math.floor(r() * wrong.length), 1);
+  const options = [...wrong];
+  const answerIndex = Math.floor(r() * (options.length + 1));
+  options.splice(answerIndex, 0, right);
+  return { ...base, options, answerIndex, prompt: 'Which M_projection made the screen view shown?' };
+}
+
+/** What a check says: right or not, and for each component how far off (got − expected), to teach. */
+export interface Verdict {
+  correct: boolean;
+  /** A sentence for the student. */
+  message: string;
+  /** Per component: the difference got − expected, and whether it is within the tolerance. */
+  parts?: { name: string; off: number; ok: boolean }[];
+}
+
+const PART_NAMES: Record<ComputeSpace, string[]> = {
+  world: ['x', 'y', 'z'],
+  view: ['x', 'y', 'z'],
+  clip: ['x', 'y', 'z', 'w'],
+  ndc: ['x', 'y', 'z'],
+  screen: ['x', 'y', 'depth'],
+};
+
+const fmt = (v: number) => String(Number(v.toPrecision(4)) + 0);
+
+/** Numbers typed by a student against the expected ones, each within the tolerance. */
+export function checkNumbers(expected: readonly number[], got: readonly number[], tolerance: number, names: readonly string[]): Verdict {
+  if (got.length !== expected.length) return { correct: false, message: `Give ${expected.length} numbers (${names.join(', ')}); there ${got.length === 1 ? 'is' : 'are'} ${got.length}.` };
+  if (!got.every(Number.isFinite)) return { correct: false, message: 'Every answer must be a finite number.' };
+  const parts = expected.map((e, i) => ({ name: names[i] ?? `#${i + 1}`, off: got[i]! - e, ok: Math.abs(got[i]! - e) <= tolerance }));
+  const wrong = parts.filter((p) => !p.ok);
+  if (wrong.length === 0) return { correct: true, message: 'Right.', parts };
+  return { correct: false, message: wrong.map((p) => `${p.name} is off by ${p.off > 0 ? '+' : ''}${fmt(p.off)}`).join('; ') + ` (within ±${tolerance} is right).`, parts };
+}
+
+/** An answer to an exercise: numbers (compute, pixel, depth), a plane or "kept" (clipped), an option's index (matrix). */
+export type Answer = { numbers: readonly number[] } | { kept: true } | { plane: PlaneName } | { option: number };
+
+/** Check an answer; an answer of the wrong shape is said so, never thrown. */
+export function checkAnswer(ex: Exercise, a: Answer): Verdict {
+  if (ex.kind === 'compute' || ex.kind === 'pixel' || ex.kind === 'depth') {
+    if (!('numbers' in a)) return { correct: false, message: 'This question wants numbers.' };
+    const names = ex.kind === 'compute' ? PART_NAMES[ex.space!] : ex.kind === 'pixel' ? ['x', 'y'] : ['depth'];
+    return checkNumbers(ex.expected!, a.numbers, ex.tolerance!, names);
+  }
+  if (ex.kind === 'clipped') {
+    const planes = ex.planes!;
+    if ('kept' in a) return planes.length === 0 ? { correct: true, message: 'Right: it is inside every plane, and kept.' } : { correct: false, message: `It is outside: ${planes.join(' and ')}.` };
+    if (!('plane' in a)) return { correct: false, message: 'Say “kept” or name a plane.' };
+    if (planes.length === 0) return { correct: false, message: 'It is inside every plane: nothing cuts it.' };
+    return planes.includes(a.plane) ? { correct: true, message: planes.length > 1 ? `Right; it is also outside ${planes.filter((p) => p !== a.plane).join(' and ')}.` : 'Right.' } : { correct: false, message: `It is inside the ${a.plane} plane.` };
+  }
+  if (!('option' in a) || !Number.isInteger(a.option) || a.option < 0 || a.option >= ex.options!.length) return { correct: false, message: `Choose one of the ${ex.options!.length} matrices.` };
+  if (a.option === ex.answerIndex) return { correct: true, message: 'Right.' };
+  return { correct: false, message: `That one is ${ex.options![a.option]!.label}: ${ex.options![a.option]!.why}.` };
+}
+
+/** A set of exercises, as a link gives it: the kinds mixed, how many, the level, the seed. */
+export interface PracticeSet {
+  kinds: PracticeKind[];
+  count: number;
+  level: Level;
+  seed: number;
+}
+
+/** Seeds are 32-bit (random() mixes 32 bits). */
+export const MAX_SEED = 4294967295;
+/** The most exercises a set may have. */
+export const MAX_SET = 30;
+
+/**
+ * `#practice=` values: `<kind>:<seed>` (one exercise, level 2) or
+ * `<kind>:<seed>:<level>`, and `set:<kind,kind,…>:<count>:<level>:<seed>`.
+ * Returns a set (one exercise is a set of one) or a message saying what is wrong.
+ */
+export function parsePractice(value: string): { set: PracticeSet } | { problem: string } {
+  const parts = value.split(':');
+  const isKind = (k: string): k is PracticeKind => (PRACTICE_KINDS as readonly string[]).includes(k);
+  const int = (s: string | undefined) => (s !== undefined && /^\d{1,10}$/.test(s) && Number(s) <= MAX_SEED ? Number(s) : NaN);
+  const level = (s: string | undefined, dflt: Level): Level | null => (s === undefined ? dflt : (LEVELS as readonly number[]).includes(int(s)) ? (int(s) as Level) : null);
+  if (parts[0] === 'set') {
+    const kinds = (parts[1] ?? '').split(',').filter(Boolean);
+    const bad = kinds.filter((k) => !isKind(k));
+    if (kinds.length === 0 || bad.length > 0) return { problem: `practice set: the kinds must be some of ${PRACTICE_KINDS.join(', ')}${bad.length ? ` (not ${bad.join(', ')})` : ''}` };
+    const count = int(parts[2]);
+    if (!(count >= 1 && count <= MAX_SET)) return { problem: `practice set: the count must be a whole number from 1 to ${MAX_SET}` };
+    const lv = level(parts[3], 2);
+    if (lv === null) return { problem: 'practice set: the level must be 1, 2, 3 or 4' };
+    const seed = int(parts[4]);
+    if (!Number.isFinite(seed)) return { problem: `practice set: the seed must be a whole number from 0 to ${MAX_SEED}` };
+    return { set: { kinds: kinds as PracticeKind[], count, level: lv, seed } };
+  }
+  const kind = parts[0] ?? '';
+  if (!isKind(kind)) return { problem: `practice: “${kind}” is not a kind of exercise (${PRACTICE_KINDS.join(', ')})` };
+  const seed = int(parts[1]);
+  if (!Number.isFinite(seed)) return { problem: `practice: the seed must be a whole number from 0 to ${MAX_SEED}` };
+  const lv = level(parts[2], 2);
+  if (lv === null) return { problem: 'practice: the level must be 1, 2, 3 or 4' };
+  return { set: { kinds: [kind], count: 1, level: lv, seed } };
+}
+
+/** The `#practice=` value of a set (the inverse of parsePractice). */
+export function encodePractice(s: PracticeSet): string {
+  return s.count === 1 && s.kinds.length === 1 ? `${s.kinds[0]}:${s.seed}:${s.level}` : `set:${s.kinds.join(',')}:${s.count}:${s.level}:${s.seed}`;
+}
+
+/** The exercises of a set, in order: the kinds in turn, each with its own seed drawn from the set's. */
+export function exercisesOf(s: PracticeSet): Exercise[] {
+  if (s.count === 1 && s.kinds.length === 1) return [makeExercise(s.kinds[0]!, s.seed, s.level)];
+  const r = random(s.seed);
+  return Array.from({ length: s.count }, (_, i) => makeExercise(s.kinds[i % s.kinds.length]!, Math.floor(r() * 1e9), s.level));
+}

@@ -1,0 +1,345 @@
+/**
+ * Practice: a set of exercises (src/core/practice.ts) posed in the panel,
+ * opened by a link's `#practice=…` (docs/url.md). The views show each
+ * exercise's scene with its vertex probed; the panel's other cards, which
+ * would give the answers away, are hidden meanwhile, and the views that
+ * would (the NDC and screen views, for a pixel or a depth) too. An answer
+ * is checked against the core and told what is off; hints give the worked
+ * arithmetic one step at a time, "Show me" the answer (recorded, not
+ * punished). Progress is kept in this browser per set; nothing is sent.
+ * Leaving puts the scene and the views back as they were.
+ */
+import type { Signal } from '@preact/signals-core';
+import { SPACES } from '../../core/spaces';
+import { vertexOf, modelById } from '../../core/models';
+import { workedSteps } from '../../core/worked';
+import {
+  checkAnswer,
+  encodePractice,
+  exercisesOf,
+  parsePractice,
+  practicePipeline,
+  type Answer,
+  type Exercise,
+  type PlaneName,
+  type PracticeSet,
+  type Verdict,
+} from '../../core/practice';
+import type { Display } from '../../state/display';
+import type { Store } from '../../state/store';
+import { h, setFlag, setText } from '../dom';
+import { formatNumber } from '../format';
+import { parseNumber } from '../parse';
+import { renderStep } from './worked';
+
+/** What a student did on one exercise. */
+interface Result {
+  correct: boolean;
+  tries: number;
+  hints: number;
+  revealed: boolean;
+  ms: number;
+}
+interface Progress {
+  index: number;
+  results: (Result | null)[];
+  startedAt: number;
+  /** The scene before the set began, given back on leaving (kept here so that a reload does not lose it). */
+  before?: unknown;
+}
+
+const KEY = (s: PracticeSet) => `pipeline.practice:${encodePractice(s)}`;
+const PLANES: PlaneName[] = ['left', 'right', 'bottom', 'top', 'near', 'far', 'behind the eye'];
+const PARTS: Record<string, string[]> = { world: ['x', 'y', 'z'], view: ['x', 'y', 'z'], clip: ['x', 'y', 'z', 'w'], ndc: ['x', 'y', 'z'], screen: ['x (px)', 'y (px)', 'depth'], pixel: ['x (px)', 'y (px)'], depth: ['depth'] };
+
+function readProgress(storage: Storage | null, set: PracticeSet, n: number): Progress {
+  try {
+    const v = JSON.parse(storage?.getItem(KEY(set)) ?? 'null') as Progress | null;
+    if (v && Number.isInteger(v.index) && v.index >= 0 && v.index <= n && Array.isArray(v.results) && v.results.length === n && Number.isFinite(v.startedAt)) return v;
+  } catch {
+    // (an entry that cannot be read starts the set again)
+  }
+  return { index: 0, results: Array.from({ length: n }, () => null), startedAt: Date.now() };
+}
+
+/** The summary a student can copy: the set, the score, the time, what was hinted or shown. */
+export function practiceSummary(set: PracticeSet, exercises: readonly Exercise[], p: Progress, now = Date.now()): string {
+  const done = p.results.filter((r): r is Result => r !== null);
+  const right = done.filter((r) => r.correct && !r.revealed).length;
+  const minutes = Math.max(0, Math.round((now - p.startedAt) / 60000));
+  const lines = exercises.map((e, i) => {
+    const r = p.results[i];
+    const what = !r ? 'not done' : r.revealed ? 'shown' : r.correct ? `right${r.tries > 1 ? ` after ${r.tries} tries` : ''}` : 'not right';
+    return `${i + 1}. ${e.kind} (vertex ${e.vertex}): ${what}${r && r.hints ? `, ${r.hints} hint${r.hints > 1 ? 's' : ''}` : ''}`;
+  });
+  return [`Practice ${encodePractice(set)} (level ${set.level}): ${right} of ${exercises.length} right, in ${minutes} min.`, ...lines].join('\n');
+}
+
+export interface Practice {
+  element: HTMLElement;
+  /** Start the set of a `#practice=` value; returns the problem when the value cannot be used. */
+  start(value: string): string | null;
+  leave(): void;
+  active(): boolean;
+}
+
+export function createPractice(store: Store, display: Signal<Display>, openPanel: () => void, storage: Storage | null = safeStorage()): Practice {
+  const title = h('h2', { id: 'practice-title' }, 'Practice');
+  const where = h('p', { class: 'practice-where' });
+  const prompt = h('p', { class: 'practice-prompt', id: 'practice-prompt' });
+  const fields = h('div', { class: 'practice-fields' });
+  const check = h('button', { type: 'submit', class: 'practice-check' }, 'Check');
+  const form = h('form', { class: 'practice-answer', novalidate: true, 'aria-describedby': 'practice-prompt' }, fields, check);
+  const verdict = h('p', { class: 'practice-verdict', role: 'status' });
+  const hint = h('button', { type: 'button' }, 'Hint');
+  const show = h('button', { type: 'button' }, 'Show me');
+  const next = h('button', { type: 'button', class: 'practice-next' }, 'Next');
+  const leave = h('button', { type: 'button' }, 'Leave practice');
+  const hints = h('ol', { class: 'worked-steps practice-hints' });
+  const summary = h('pre', { class: 'practice-summary', hidden: true });
+  const copy = h('button', { type: 'button', hidden: true }, 'Copy summary');
+  const element = h(
+    'section',
+    { class: 'practice card', 'aria-labelledby': 'practice-title', hidden: true },
+    title,
+    where,
+    prompt,
+    form,
+    verdict,
+    h('div', { class: 'practice-buttons' }, hint, show, next, leave),
+    hints,
+    summary,
+    copy,
+  );
+
+  let set: PracticeSet | null = null;
+  let exercises: Exercise[] = [];
+  let progress: Progress | null = null;
+  let shownAt = 0;
+  let before: { doc: unknown; views: Display['views'] } | null = null;
+  const save = () => {
+    if (!set || !progress) return;
+    try {
+      storage?.setItem(KEY(set), JSON.stringify(progress));
+    } catch {
+      // (a full or refused storage: the set goes on, unkept)
+    }
+  };
+  const current = () => (progress && progress.index < exercises.length ? exercises[progress.index]! : null);
+  const result = (): Result => {
+    const i = progress!.index;
+    return (progress!.results[i] ??= { correct: false, tries: 0, hints: 0, revealed: false, ms: 0 });
+  };
+
+  /** The inputs of an exercise: numbers, a plane, or one of the matrices. */
+  function renderFields(ex: Exercise): void {
+    fields.replaceChildren();
+    if (ex.kind === 'compute' || ex.kind === 'pixel' || ex.kind === 'depth') {
+      const names = PARTS[ex.kind === 'compute' ? ex.space! : ex.kind]!;
+      names.forEach((n, i) => {
+        const input = h('input', { type: 'text', inputmode: 'decimal', autocomplete: 'off', spellcheck: 'false', id: `practice-n${i}`, 'aria-describedby': `practice-e${i}` });
+        fields.append(h('label', { class: 'practice-number' }, h('span', {}, n), input, h('span', { class: 'field-error', id: `practice-e${i}` })));
+      });
+      return;
+    }
+    const group = h('fieldset', { class: 'practice-choice' }, h('legend', {}, ex.kind === 'clipped' ? 'The vertex is' : 'The matrix'));
+    const choices = ex.kind === 'clipped' ? ['kept', ...PLANES.map((p) => `cut by ${p === 'behind the eye' ? 'w > 0 (behind the eye)' : `the ${p} plane`}`)] : ex.options!.map((_, k) => `matrix ${String.fromCharCode(65 + k)}`);
+    choices.forEach((c, k) => {
+      const radio = h('input', { type: 'radio', name: 'practice-choice', value: String(k) });
+      const label = h('label', { class: 'practice-option' }, radio, ` ${c}`);
+      if (ex.kind === 'matrix') label.append(matrixTable(ex.options![k]!.rows));
+      group.append(label);
+    });
+    fields.append(group);
+  }
+
+  /** The answer typed or chosen, or the message saying why it cannot be read (shown by the field). */
+  function readAnswer(ex: Exercise): Answer | null {
+    if (ex.kind === 'compute' || ex.kind === 'pixel' || ex.kind === 'depth') {
+      const inputs = [...fields.querySelectorAll<HTMLInputElement>('input')];
+      const numbers: number[] = [];
+      let ok = true;
+      inputs.forEach((input, i) => {
+        const p = parseNumber(input.value);
+        const error = fields.querySelector(`#practice-e${i}`)!;
+        const message = !p.ok ? p.message : !Number.isFinite(p.value) ? 'Type a finite number.' : '';
+        setText(error, message);
+        input.toggleAttribute('aria-invalid', message !== '');
+        if (message) ok = false;
+        else numbers.push((p as { value: number }).value);
+      });
+      return ok ? { numbers } : null;
+    }
+    const chosen = fields.querySelector<HTMLInputElement>('input[type=radio]:checked');
+    if (!chosen) {
+      setText(verdict, 'Choose one first.');
+      return null;
+    }
+    const k = Number(chosen.value);
+    if (ex.kind === 'matrix') return { option: k };
+    return k === 0 ? { kept: true } : { plane: PLANES[k - 1]! };
+  }
+
+  function showVerdict(v: Verdict): void {
+    setText(verdict, v.message);
+    verdict.dataset.correct = String(v.correct);
+  }
+
+  /** Pose the current exercise: its scene in the views, its vertex probed, the views that would answer it hidden. */
+  function pose(): void {
+    const ex = current();
+    setFlag(form, 'hidden', ex === null);
+    for (const b of [hint, show, next]) setFlag(b, 'hidden', ex === null);
+    hints.replaceChildren();
+    setText(verdict, '');
+    delete verdict.dataset.correct;
+    if (!ex) return finish();
+    setFlag(summary, 'hidden', true);
+    setFlag(copy, 'hidden', true);
+    setText(where, `Exercise ${progress!.index + 1} of ${exercises.length} · level ${set!.level} · seed ${ex.seed}`);
+    setText(prompt, ex.prompt);
+    renderFields(ex);
+    const r = progress!.results[progress!.index];
+    setFlag(next, 'disabled', !(r && (r.correct || r.revealed)));
+    const { params, model } = ex.scene;
+    store.setState({ ...params, model, projection: { ...params.projection, aspectLinked: params.projection.perspective.aspect === params.viewport.width / params.viewport.height }, probe: ex.vertex });
+    const hide = ex.kind === 'pixel' || ex.kind === 'depth' ? ['ndc', 'screen'] : [];
+    display.value = { ...display.peek(), views: SPACES.filter((s) => !hide.includes(s)) };
+    shownAt = Date.now();
+    fields.querySelector<HTMLElement>('input')?.focus();
+  }
+
+  function finish(): void {
+    setText(where, `Done: ${exercises.length} exercise${exercises.length > 1 ? 's' : ''}`);
+    setText(prompt, 'Your summary (nothing was sent anywhere; copy it to hand it in):');
+    summary.textContent = practiceSummary(set!, exercises, progress!);
+    setFlag(summary, 'hidden', false);
+    setFlag(copy, 'hidden', false);
+    display.value = { ...display.peek(), views: [...SPACES] };
+  }
+
+  form.addEventListener('submit', (e) => {
+    e.preventDefault();
+    const ex = current();
+    if (!ex) return;
+    const a = readAnswer(ex);
+    if (!a) return;
+    const v = checkAnswer(ex, a);
+    const r = result();
+    r.tries++;
+    if (v.correct && !r.revealed) r.correct = true;
+    r.ms += Date.now() - shownAt;
+    shownAt = Date.now();
+    showVerdict(v);
+    if (v.correct) {
+      setFlag(next, 'disabled', false);
+      display.value = { ...display.peek(), views: [...SPACES] };
+    }
+    save();
+  });
+  hint.addEventListener('click', () => {
+    const ex = current();
+    if (!ex) return;
+    const steps = workedSteps(practicePipeline(ex.scene), vertexOf(modelById(ex.scene.model), ex.vertex));
+    const shown = hints.children.length;
+    if (shown >= steps.length) return void setText(verdict, 'Every step is shown.');
+    hints.append(renderStep(steps[shown]!, shown + 1));
+    result().hints = Math.max(result().hints, shown + 1);
+    save();
+  });
+  show.addEventListener('click', () => {
+    const ex = current();
+    if (!ex) return;
+    result().revealed = true;
+    setFlag(next, 'disabled', false);
+    display.value = { ...display.peek(), views: [...SPACES] };
+    const text =
+      ex.expected !== undefined
+        ? `The answer: ${ex.expected.map((v) => formatNumber(v, 4)).join(', ')}.`
+        : ex.kind === 'clipped'
+          ? ex.planes!.length === 0
+            ? 'The answer: kept (inside every plane).'
+            : `The answer: cut by ${ex.planes!.join(' and ')}.`
+          : `The answer: matrix ${String.fromCharCode(65 + ex.answerIndex!)}.`;
+    setText(verdict, text);
+    save();
+  });
+  next.addEventListener('click', () => {
+    if (!progress || next.disabled) return;
+    progress.index++;
+    save();
+    pose();
+  });
+  leave.addEventListener('click', () => api.leave());
+  copy.addEventListener('click', () => void navigator.clipboard?.writeText(summary.textContent ?? '').then(() => setText(verdict, 'The summary is copied.'), () => setText(verdict, 'Copying was refused: select the summary and copy it by hand.')));
+
+  const api: Practice = {
+    element,
+    start(value) {
+      const parsed = parsePractice(value);
+      if ('problem' in parsed) {
+        // A broken link says so where the exercise would be; the page and its scene stay as they were.
+        if (!set) {
+          setFlag(element, 'hidden', false);
+          for (const el of [form, hint, show, next, summary, copy]) setFlag(el, 'hidden', true);
+          setText(where, 'This practice link cannot be used');
+          setText(prompt, `${parsed.problem}. See docs/url.md for the form of a practice link.`);
+          openPanel();
+        }
+        return parsed.problem;
+      }
+      if (!before) before = { doc: store.doc.peek(), views: display.peek().views };
+      set = parsed.set;
+      exercises = exercisesOf(set);
+      progress = readProgress(storage, set, exercises.length);
+      if (progress.before === undefined) progress.before = before.doc;
+      else before.doc = progress.before;
+      save();
+      document.documentElement.classList.add('practicing');
+      setFlag(element, 'hidden', false);
+      openPanel();
+      pose();
+      return null;
+    },
+    leave() {
+      setFlag(element, 'hidden', true);
+      if (!set) return;
+      if (progress) delete progress.before;
+      save();
+      set = null;
+      document.documentElement.classList.remove('practicing');
+      setFlag(element, 'hidden', true);
+      if (before) {
+        // (a kept scene that no longer reads is refused by setState, and the exercise's scene stays)
+        store.setState(before.doc);
+        display.value = { ...display.peek(), views: before.views };
+        before = null;
+      }
+      if (location.hash.startsWith('#practice=')) history.replaceState(null, '', `${location.pathname}${location.search}`);
+    },
+    active: () => set !== null,
+  };
+  // A practice link (#practice=…) poses its set: the one the page was opened with (once the card is in the
+  // page, in a microtask), and one typed or followed later.
+  const asked = () => /^#practice=(.*)$/.exec(location.hash)?.[1];
+  const follow = () => {
+    const v = asked();
+    if (v !== undefined) api.start(decodeURIComponent(v));
+  };
+  queueMicrotask(follow);
+  window.addEventListener('hashchange', follow);
+  return api;
+}
+
+/** A stage matrix as a small table of its rows. */
+function matrixTable(rows: readonly (readonly number[])[]): HTMLElement {
+  return h('table', { class: 'practice-matrix' }, h('tbody', {}, ...rows.map((r) => h('tr', {}, ...r.map((v) => h('td', {}, formatNumber(v, 3)))))));
+}
+
+function safeStorage(): Storage | null {
+  try {
+    return window.localStorage;
+  } catch {
+    return null;
+  }
+}

@@ -1,0 +1,149 @@
+/**
+ * Practice in the browser, as a student does it: a set opened from its link,
+ * done by keyboard alone (a wrong answer told what is off, a hint, a bad
+ * number, "Show me", a right one), the summary, progress kept over a reload,
+ * leaving gives the scene back; a broken link says so. The right answers
+ * come from the reference (gl-matrix and three.js), never from the page.
+ */
+import AxeBuilder from '@axe-core/playwright';
+import { test, expect, ready, settle, shot } from './fixtures';
+import { referenceMatrices, referenceTrace, rows, type StateLike } from './reference';
+import { modelById, vertexOf, type ModelId } from '../../src/core/models';
+
+const SET = 'set:compute,clipped,matrix:3:2:4242';
+
+async function exerciseVertex(page: import('@playwright/test').Page): Promise<number> {
+  const text = await page.locator('.practice-prompt').textContent();
+  const m = /Vertex (\d+)|vertex (\d+)/.exec(text ?? '');
+  if (!m) throw new Error(`no vertex in the prompt “${text}”`);
+  return Number(m[1] ?? m[2]);
+}
+
+test('a practice set by keyboard alone: told what is off, a hint, a bad number, shown, right, a summary kept over a reload', async ({ app }) => {
+  const before = await app.evaluate(() => window.pipeline.getState());
+  await app.goto(`/#practice=${SET}`);
+  await ready(app);
+  const card = app.locator('.practice');
+  await expect(card).toBeVisible();
+  await expect(app.locator('.practice-where')).toHaveText(/Exercise 1 of 3 · level 2/);
+  // The panel's other cards, which would give the answer away, are hidden.
+  await expect(app.locator('.probe-panel')).toBeHidden();
+
+  // 1 · compute: the first field has the focus.
+  const state = (await app.evaluate(() => window.pipeline.getState())) as StateLike & { model: ModelId; probe: number };
+  const k = await exerciseVertex(app);
+  expect(state.probe).toBe(k);
+  const prompt = (await app.locator('.practice-prompt').textContent())!;
+  const space = /its (world|view \(eye\)|clip|NDC|window) coordinates/.exec(prompt)![1]!;
+  const t = referenceTrace(state, [...vertexOf(modelById(state.model), k)]);
+  const want = { world: t.world.slice(0, 3), 'view (eye)': t.view.slice(0, 3), clip: t.clip, NDC: t.ndc!, window: t.screen! }[space]!;
+  const inputs = card.locator('.practice-number input');
+  await expect(inputs).toHaveCount(want.length);
+  await expect(inputs.first()).toBeFocused();
+  const typeAll = async (values: string[]) => {
+    await inputs.first().focus();
+    for (const [i, v] of values.entries()) {
+      await app.keyboard.press('Control+A');
+      await app.keyboard.type(v);
+      if (i < values.length - 1) await app.keyboard.press('Tab');
+    }
+    await app.keyboard.press('Enter');
+  };
+  // A letter: the field says so, nothing is checked.
+  await typeAll(want.map((v, i) => (i === 0 ? 'abc' : String(v))));
+  await expect(card.locator('#practice-e0')).toContainText('is not a number');
+  await expect(app.locator('.practice-verdict')).toHaveText('');
+  // One component off by 1: the verdict names it and says by how much.
+  await typeAll(want.map((v, i) => String(i === 0 ? v + 1 : v)));
+  await expect(app.locator('.practice-verdict')).toHaveText(/x is off by \+1 \(within ±/);
+  await expect(app.locator('.practice-next')).toBeDisabled();
+  // A hint: the first step of the worked arithmetic.
+  await app.getByRole('button', { name: 'Hint' }).focus();
+  await app.keyboard.press('Enter');
+  await expect(app.locator('.practice-hints > li')).toHaveCount(1);
+  await expect(app.locator('.practice-hints > li').first()).toContainText('Modeling');
+  // The right numbers (rounded as a student would write them).
+  await typeAll(want.map((v) => v.toFixed(4)));
+  await expect(app.locator('.practice-verdict')).toHaveText('Right.');
+  await shot(app, 'practice-compute-right');
+  await app.locator('.practice-next').focus();
+  await app.keyboard.press('Enter');
+
+  // 2 · clipped: shown (recorded, not punished).
+  await expect(app.locator('.practice-where')).toHaveText(/Exercise 2 of 3/);
+  await expect(card.locator('.practice-choice input[type=radio]')).toHaveCount(8);
+  await app.getByRole('button', { name: 'Show me' }).focus();
+  await app.keyboard.press('Enter');
+  await expect(app.locator('.practice-verdict')).toHaveText(/^The answer: (kept|cut by)/);
+  await app.locator('.practice-next').focus();
+  await app.keyboard.press('Enter');
+
+  // 3 · which matrix: the option that is the reference M_projection, chosen with the arrow keys.
+  await expect(app.locator('.practice-where')).toHaveText(/Exercise 3 of 3/);
+  const s3 = (await app.evaluate(() => window.pipeline.getState())) as StateLike;
+  const P = rows(referenceMatrices(s3).projection).map((r) => r.map((v) => Number(v.toFixed(3)) + 0));
+  const tables = await card.locator('.practice-matrix').evaluateAll((ts) => ts.map((t) => [...t.querySelectorAll('tr')].map((tr) => [...tr.querySelectorAll('td')].map((td) => Number(td.textContent!.replace('−', '-'))))));
+  expect(tables).toHaveLength(4);
+  const right = tables.findIndex((m) => m.every((r, i) => r.every((v, j) => Math.abs(v - P[i]![j]!) < 2e-3)));
+  expect(right).toBeGreaterThanOrEqual(0);
+  await card.locator('.practice-choice input[type=radio]').first().focus();
+  await app.keyboard.press('Space');
+  for (let i = 0; i < right; i++) await app.keyboard.press('ArrowDown');
+  await app.keyboard.press('Enter');
+  await expect(app.locator('.practice-verdict')).toHaveText('Right.');
+  await shot(app, 'practice-matrix-right');
+  await app.locator('.practice-next').focus();
+  await app.keyboard.press('Enter');
+
+  // The summary: 2 of 3 right (the shown one is not counted), the hint listed.
+  const summary = app.locator('.practice-summary');
+  await expect(summary).toContainText('2 of 3 right');
+  await expect(summary).toContainText('1. compute');
+  await expect(summary).toContainText('1 hint');
+  await expect(summary).toContainText('2. clipped');
+  await expect(summary).toContainText('shown');
+  await shot(app, 'practice-summary');
+
+  // Progress is kept in this browser: a reload comes back to the summary.
+  await app.reload();
+  await ready(app);
+  await expect(app.locator('.practice-summary')).toContainText('2 of 3 right');
+
+  // Leaving gives the scene and all six views back.
+  await app.getByRole('button', { name: 'Leave practice' }).click();
+  await expect(card).toBeHidden();
+  await expect(app.locator('.probe-panel')).toBeVisible();
+  await settle(app);
+  expect(new URL(app.url()).hash).toBe('');
+  expect(await app.evaluate(() => window.pipeline.getState())).toEqual(before);
+});
+
+test('a broken practice link says what is wrong next to where the exercise would be, and the page works on', async ({ app }) => {
+  await app.goto('/#practice=set:compute,foo:3:2:1');
+  await ready(app);
+  await expect(app.locator('.practice-prompt')).toContainText('not foo');
+  await expect(app.locator('.practice-answer')).toBeHidden();
+  const r = await app.evaluate(() => window.pipeline.setState({ probe: 3 }));
+  expect(r).toMatchObject({ ok: true });
+});
+
+test('axe: no violations in a practice set, in the light and the projector theme (a number question, an error shown, then a choice)', async ({ app }) => {
+  for (const theme of ['light', 'projector']) {
+    await app.goto(`/?theme=${theme}#practice=set:compute,matrix:2:3:${theme === "light" ? 77 : 78}`);
+    await ready(app);
+    await app.reload(); // (the hash alone does not reload; the theme comes with the page)
+    await ready(app);
+    await expect(app.locator('.practice-number input').first()).toBeVisible();
+    await app.locator('.practice-number input').first().fill('x');
+    await app.keyboard.press('Enter');
+    await expect(app.locator('#practice-e0')).not.toHaveText('');
+    await settle(app);
+    const found = async () => (await new AxeBuilder({ page: app }).analyze()).violations.map((v) => `${v.id}: ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join(', ')}`);
+    expect(await found()).toEqual([]);
+    await app.getByRole('button', { name: 'Show me' }).click();
+    await app.locator('.practice-next').click();
+    await expect(app.locator('.practice-matrix')).toHaveCount(4);
+    expect(await found()).toEqual([]);
+    await app.getByRole('button', { name: 'Leave practice' }).click();
+  }
+});

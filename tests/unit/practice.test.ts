@@ -1,0 +1,322 @@
+/**
+ * Practice exercises (src/core/practice.ts) against references that do not
+ * use the code under test: three.js for M_object→world and the camera,
+ * gl-matrix (and three.js for an asymmetric ZO frustum) for M_projection,
+ * the viewport and the division by hand, and the view volume's faces found
+ * in view space from the frustum's own bounds.
+ */
+import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
+import { mat4, vec4 } from 'gl-matrix';
+import { Matrix4, Object3D, PerspectiveCamera, WebGPUCoordinateSystem } from 'three';
+import { API_INFO } from '../../src/core/conventions';
+import { modelById, vertexCount, vertexOf } from '../../src/core/models';
+import {
+  LEVELS,
+  MAX_SET,
+  MIN_IMAGE_DIFFERENCE_PX,
+  PRACTICE_KINDS,
+  checkAnswer,
+  checkNumbers,
+  encodePractice,
+  exercisesOf,
+  makeExercise,
+  parsePractice,
+  outsidePlanes,
+  practicePipeline,
+  practiceScene,
+  type Level,
+  type PlaneName,
+  type PracticeScene,
+} from '../../src/core/practice';
+import { out16 } from './helpers';
+
+const DEG = Math.PI / 180;
+/** A float64 gl-matrix 4-vector (its vec4.create() is float32). */
+const v64 = () => new Float64Array(4) as unknown as vec4;
+const seeds = fc.integer({ min: 0, max: 4294967295 });
+const levels = fc.constantFrom(...LEVELS);
+
+/** The reference chain of a practice scene: M_object→world and M_world→view from three.js, M_projection from gl-matrix / three.js. */
+function reference(s: PracticeScene) {
+  const p = s.params;
+  const o = new Object3D();
+  o.position.set(...p.modeling.translation);
+  o.rotation.set(p.modeling.rotationDeg[0] * DEG, p.modeling.rotationDeg[1] * DEG, p.modeling.rotationDeg[2] * DEG, 'XYZ');
+  o.scale.set(...p.modeling.scale);
+  o.updateMatrix();
+  const cam = new PerspectiveCamera();
+  cam.position.set(...p.viewing.eye);
+  cam.up.set(...p.viewing.up);
+  cam.lookAt(...p.viewing.target);
+  cam.updateMatrixWorld();
+  const api = API_INFO[p.api!];
+  const zo = api.range === 'ZO';
+  const pr = p.projection;
+  const b = pr.kind === 'orthographic' ? pr.orthographic : pr.frustum;
+  let P: number[];
+  if (pr.kind === 'perspective') P = Array.from((zo ? mat4.perspectiveZO : mat4.perspectiveNO)(out16(), pr.perspective.fovyDeg * DEG, pr.perspective.aspect, pr.perspective.near, pr.perspective.far) as Float64Array);
+  else if (pr.kind === 'frustum') P = zo ? new Matrix4().makePerspective(b.left, b.right, b.top, b.bottom, b.near, b.far, WebGPUCoordinateSystem).elements : Array.from(mat4.frustum(out16(), b.left, b.right, b.bottom, b.top, b.near, b.far) as Float64Array);
+  else P = Array.from((zo ? mat4.orthoZO : mat4.orthoNO)(out16(), b.left, b.right, b.bottom, b.top, b.near, b.far) as Float64Array);
+  // Reversed Z by hand: NO negates z' (row 2); ZO makes z' = w − z.
+  if (p.depth.reversed) P = P.map((v, k) => (k % 4 === 2 ? (zo ? P[k + 1]! - v : -v) : v));
+  if (api.ndcYDown) P = P.map((v, k) => (k % 4 === 1 ? -v : v));
+  const vp = p.viewport;
+  /** One object-space point through the chain, the division and the viewport written out. */
+  const run = (q: readonly [number, number, number]) => {
+    const world = vec4.transformMat4(v64(), [q[0], q[1], q[2], 1], o.matrix.elements as unknown as mat4);
+    const view = vec4.transformMat4(v64(), world, cam.matrixWorldInverse.elements as unknown as mat4);
+    const clip = vec4.transformMat4(v64(), view, P as unknown as mat4);
+    const w = clip[3]!;
+    const ndc = [clip[0]! / w, clip[1]! / w, clip[2]! / w];
+    const flip = api.windowYDown !== api.ndcYDown;
+    const screen = [vp.x + ((ndc[0]! + 1) / 2) * vp.width, vp.y + ((flip ? 1 - ndc[1]! : ndc[1]! + 1) / 2) * vp.height, zo ? vp.near + ndc[2]! * (vp.far - vp.near) : vp.near + ((ndc[2]! + 1) / 2) * (vp.far - vp.near)];
+    return { world: Array.from(world), view: Array.from(view), clip: Array.from(clip), ndc, screen };
+  };
+  return { run, P };
+}
+
+/** The faces of the view volume a view-space point is outside of, from the frustum's bounds (top: +y in view space, the image's top). */
+function outsideInView(s: PracticeScene, v: readonly number[]): PlaneName[] {
+  const pr = s.params.projection;
+  const [x, y, z] = v as [number, number, number];
+  const ortho = pr.kind === 'orthographic';
+  const d = -z;
+  if (!ortho && !(d > 0)) return ['behind the eye'];
+  let l: number, r: number, b: number, t: number, n: number, f: number;
+  if (pr.kind === 'perspective') {
+    const { fovyDeg, aspect, near, far } = pr.perspective;
+    t = near * Math.tan((fovyDeg * DEG) / 2);
+    [l, r, b, n, f] = [-t * aspect, t * aspect, -t, near, far];
+  } else ({ left: l, right: r, bottom: b, top: t, near: n, far: f } = ortho ? pr.orthographic : pr.frustum);
+  const k = ortho ? 1 : d / n; // the frustum's cross-section at this depth, scaled from the near plane's
+  const out: PlaneName[] = [];
+  if (x < l * k) out.push('left');
+  if (x > r * k) out.push('right');
+  if (y < b * k) out.push('bottom');
+  if (y > t * k) out.push('top');
+  if (d < n) out.push('near');
+  if (d > f) out.push('far');
+  return out;
+}
+
+const close = (a: readonly number[], b: readonly number[], tol: number) => a.length === b.length && a.every((v, i) => Math.abs(v - b[i]!) <= tol * Math.max(1, Math.abs(b[i]!)));
+
+describe('practice scenes', () => {
+  it('every seed at every level makes a valid scene, the same one each time', () => {
+    fc.assert(
+      fc.property(seeds, levels, (seed, level) => {
+        const a = practiceScene(seed, level), b = practiceScene(seed, level);
+        expect(a).toEqual(b);
+        expect(() => makeExercise('compute', seed, level)).not.toThrow();
+      }),
+      { numRuns: 300 },
+    );
+  });
+
+  it('level 1 is one stage with round numbers: the camera at the origin looking down −z, d = 1, whole-number positions', () => {
+    fc.assert(
+      fc.property(seeds, (seed) => {
+        const s = practiceScene(seed, 1);
+        expect(s.params.viewing.eye).toEqual([0, 0, 0]);
+        expect(s.params.projection.perspective.fovyDeg).toBe(90);
+        expect(s.params.modeling.translation.every(Number.isInteger)).toBe(true);
+      }),
+    );
+  });
+
+  it('level 4 brings Vulkan’s y flip or reversed Z into some scenes, and levels 3–4 an asymmetric frustum', () => {
+    const scenes = Array.from({ length: 200 }, (_, i) => practiceScene(i, 4));
+    expect(scenes.some((s) => s.params.api === 'vulkan')).toBe(true);
+    expect(scenes.some((s) => s.params.depth.reversed)).toBe(true);
+    expect(scenes.some((s) => s.params.projection.kind === 'frustum' && s.params.projection.frustum.left !== -s.params.projection.frustum.right)).toBe(true);
+  });
+});
+
+describe('practice exercises against the references', () => {
+  it('compute: the expected coordinates are the reference chain’s, in the space asked', () => {
+    fc.assert(
+      fc.property(seeds, levels, (seed, level) => {
+        const ex = makeExercise('compute', seed, level);
+        const ref = reference(ex.scene).run(vertexOf(modelById(ex.scene.model), ex.vertex));
+        const want = { world: ref.world.slice(0, 3), view: ref.view.slice(0, 3), clip: ref.clip, ndc: ref.ndc, screen: ref.screen }[ex.space!];
+        expect(close(ex.expected!, want, 1e-9)).toBe(true);
+        expect(ex.prompt).toContain(`±${ex.tolerance}`);
+      }),
+      { numRuns: 300 },
+    );
+  });
+
+  it('pixel and depth: the vertex’s window position and depth by the reference viewport', () => {
+    fc.assert(
+      fc.property(seeds, levels, fc.constantFrom('pixel' as const, 'depth' as const), (seed, level, kind) => {
+        const ex = makeExercise(kind, seed, level);
+        const ref = reference(ex.scene).run(vertexOf(modelById(ex.scene.model), ex.vertex));
+        expect(close(ex.expected!, kind === 'pixel' ? ref.screen.slice(0, 2) : [ref.screen[2]!], 1e-9)).toBe(true);
+      }),
+      { numRuns: 200 },
+    );
+  });
+
+  it('clipped: the planes named are the faces of the view volume the vertex is outside of, found in view space', () => {
+    let outside = 0;
+    fc.assert(
+      fc.property(seeds, levels, (seed, level) => {
+        const ex = makeExercise('clipped', seed, level);
+        const ref = reference(ex.scene).run(vertexOf(modelById(ex.scene.model), ex.vertex));
+        const want = outsideInView(ex.scene, ref.view);
+        expect([...ex.planes!].sort()).toEqual([...want].sort());
+        if (want.length) outside++;
+      }),
+      { numRuns: 400 },
+    );
+    expect(outside).toBeGreaterThan(0); // the property saw vertices cut off, not only kept ones
+  });
+
+  it('clipped: under Vulkan’s y flip and reversed Z, a point above the frustum is outside “top” and one before the near plane “near”', () => {
+    const found = { vulkan: 0, reversed: 0 };
+    for (let seed = 0; seed < 400; seed++) {
+      const s = practiceScene(seed, 4);
+      const key = s.params.api === 'vulkan' ? 'vulkan' : s.params.depth.reversed ? 'reversed' : null;
+      if (!key || s.params.projection.kind === 'orthographic') continue;
+      found[key]++;
+      const { P } = reference(s);
+      const pl = practicePipeline(s);
+      const n = s.params.projection.kind === 'perspective' ? s.params.projection.perspective.near : s.params.projection.frustum.near;
+      for (const [view, want] of [
+        [[0, 100, -5, 1], ['top']],
+        [[0, -100, -5, 1], ['bottom']],
+        [[0, 0, -n / 2, 1], ['near']],
+        [[0, 0, -1000, 1], ['far']],
+        [[0, 0, 3, 1], ['behind the eye']],
+      ] as const) {
+        expect(outsideInView(s, view)).toEqual(want);
+        const clip = vec4.transformMat4(v64(), view as unknown as vec4, P as unknown as mat4);
+        expect(outsidePlanes(Array.from(clip) as [number, number, number, number], pl)).toEqual(want);
+      }
+    }
+    expect(found.vulkan).toBeGreaterThan(0);
+    expect(found.reversed).toBeGreaterThan(0);
+  });
+
+  it('which matrix: one option is the reference M_projection, and every other one changes the image by at least 4 px', () => {
+    fc.assert(
+      fc.property(seeds, levels, (seed, level) => {
+        const ex = makeExercise('matrix', seed, level);
+        const { P, run } = reference(ex.scene);
+        const rowsOf = (m: readonly number[]) => [0, 1, 2, 3].map((i) => [0, 1, 2, 3].map((j) => m[j * 4 + i]!));
+        const refRows = rowsOf(P);
+        expect(ex.options!.length).toBe(4);
+        for (const o of ex.options!) expect(Math.abs(mat4.determinant(new Float64Array(o.rows[0]!.map((_, j) => o.rows.map((r) => r[j]!)).flat()) as unknown as mat4))).toBeGreaterThan(1e-9);
+        const same = ex.options!.map((o) => close(o.rows.flat(), refRows.flat(), 1e-12));
+        expect(same.filter(Boolean).length).toBe(1);
+        expect(same[ex.answerIndex!]).toBe(true);
+        // The image of every vertex under an option, by the reference viewport.
+        const m = modelById(ex.scene.model);
+        const vp = ex.scene.params.viewport;
+        const api = API_INFO[ex.scene.params.api!];
+        const image = (rows: number[][]) =>
+          Array.from({ length: vertexCount(m) }, (_, i) => {
+            const v = run(vertexOf(m, i)).view;
+            const c = rows.map((r) => r[0]! * v[0]! + r[1]! * v[1]! + r[2]! * v[2]! + r[3]! * v[3]!);
+            if (!(c[3]! > 0)) return null;
+            const flip = api.windowYDown !== api.ndcYDown;
+            return [vp.x + ((c[0]! / c[3]! + 1) / 2) * vp.width, vp.y + ((flip ? 1 - c[1]! / c[3]! : c[1]! / c[3]! + 1) / 2) * vp.height];
+          });
+        const right = image(refRows);
+        ex.options!.forEach((o, k) => {
+          if (k === ex.answerIndex) return;
+          const img = image(o.rows.map((r) => [...r]));
+          const d = Math.max(...img.map((p, i) => (!p || !right[i] ? (p === right[i] ? 0 : Infinity) : Math.hypot(p[0]! - right[i]![0]!, p[1]! - right[i]![1]!))));
+          expect(d).toBeGreaterThanOrEqual(MIN_IMAGE_DIFFERENCE_PX);
+        });
+      }),
+      { numRuns: 200 },
+    );
+  });
+});
+
+describe('checking answers', () => {
+  it('the right numbers are right; each wrong component is named with how far off it is', () => {
+    const v = checkNumbers([1, 2, 3], [1.004, 2.5, 2.9], 0.01, ['x', 'y', 'z']);
+    expect(v.correct).toBe(false);
+    expect(v.message).toBe('y is off by +0.5; z is off by -0.1 (within ±0.01 is right).');
+    expect(checkNumbers([1, 2, 3], [1.004, 2, 3.01], 0.01, ['x', 'y', 'z']).correct).toBe(true);
+  });
+
+  it('an answer built from the expected numbers is right, and one nudged past the tolerance is not', () => {
+    fc.assert(
+      fc.property(seeds, levels, fc.constantFrom('compute' as const, 'pixel' as const, 'depth' as const), fc.boolean(), (seed, level, kind, nudge) => {
+        const ex = makeExercise(kind, seed, level);
+        const got = ex.expected!.map((e, i) => (nudge && i === 0 ? e + ex.tolerance! * 2 : e));
+        expect(checkAnswer(ex, { numbers: got }).correct).toBe(!nudge);
+      }),
+    );
+  });
+
+  it('bad answers (text turned NaN, too few numbers, huge, the wrong shape) get a message and are not right', () => {
+    const ex = makeExercise('compute', 7, 2);
+    for (const numbers of [[NaN, 1, 2], [1], [Infinity, 0, 0, 0], [1e300, 1e300, 1e300, 1e300]]) {
+      const v = checkAnswer(ex, { numbers });
+      expect(v.correct).toBe(false);
+      expect(v.message.length).toBeGreaterThan(5);
+    }
+    expect(checkAnswer(ex, { option: 1 }).message).toBe('This question wants numbers.');
+    const m = makeExercise('matrix', 7, 2);
+    expect(checkAnswer(m, { option: 99 }).correct).toBe(false);
+    expect(checkAnswer(m, { option: m.answerIndex! }).correct).toBe(true);
+    const wrong = (m.answerIndex! + 1) % m.options!.length;
+    expect(checkAnswer(m, { option: wrong }).message).toContain(m.options![wrong]!.label);
+  });
+
+  it('clipped: “kept” is right exactly when no plane cuts the vertex, and any plane it is outside of is right', () => {
+    fc.assert(
+      fc.property(seeds, levels, (seed, level) => {
+        const ex = makeExercise('clipped', seed, level);
+        expect(checkAnswer(ex, { kept: true }).correct).toBe(ex.planes!.length === 0);
+        for (const p of ex.planes!) expect(checkAnswer(ex, { plane: p }).correct).toBe(true);
+        const inside = (['left', 'right', 'bottom', 'top', 'near', 'far'] as const).filter((p) => !ex.planes!.includes(p));
+        for (const p of inside) expect(checkAnswer(ex, { plane: p }).correct).toBe(false);
+      }),
+    );
+  });
+});
+
+describe('practice links', () => {
+  it('a set round-trips through its link', () => {
+    fc.assert(
+      fc.property(fc.uniqueArray(fc.constantFrom(...PRACTICE_KINDS), { minLength: 1, maxLength: 5 }), fc.integer({ min: 1, max: MAX_SET }), levels, seeds, (kinds, count, level, seed) => {
+        const set = { kinds, count, level: level as Level, seed };
+        expect(parsePractice(encodePractice(set))).toEqual({ set });
+      }),
+    );
+  });
+
+  it('one exercise is kind:seed (level 2) or kind:seed:level; a set gives count exercises of its kinds in turn, the same each time', () => {
+    expect(parsePractice('pixel:42')).toEqual({ set: { kinds: ['pixel'], count: 1, level: 2, seed: 42 } });
+    const got = parsePractice('set:compute,matrix:4:3:9');
+    expect('set' in got).toBe(true);
+    if (!('set' in got)) return;
+    const a = exercisesOf(got.set), b = exercisesOf(got.set);
+    expect(a.map((e) => e.kind)).toEqual(['compute', 'matrix', 'compute', 'matrix']);
+    expect(a.map((e) => e.seed)).toEqual(b.map((e) => e.seed));
+    expect(a.every((e) => e.level === 3)).toBe(true);
+  });
+
+  it('a broken link says what is wrong', () => {
+    for (const [v, says] of [
+      ['nope:1', 'not a kind'],
+      ['pixel:x', 'seed'],
+      ['pixel:1:9', 'level'],
+      ['set::3:2:1', 'kinds'],
+      ['set:pixel:0:2:1', 'count'],
+      ['set:pixel:99:2:1', 'count'],
+      ['set:pixel:3:5:1', 'level'],
+      ['set:pixel,foo:3:2:1', 'not foo'],
+      ['set:pixel:3:2:', 'seed'],
+    ] as const) {
+      const r = parsePractice(v);
+      expect('problem' in r ? r.problem : '').toContain(says);
+    }
+  });
+});
