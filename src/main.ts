@@ -79,8 +79,9 @@ afterDeferredRuns(() => void document.documentElement.getBoundingClientRect());
 // They start once the views have drawn their first frame, or after a second at the latest (src/render/firstFrame.ts).
 const firstFrame = afterFirstFrame();
 // (The views' orbit controls, handles and picture taker come then too: the panels wait for them, so that a page with its panels answers to the pointer everywhere.)
-const panels = firstFrame.ready.then(() => Promise.all([import('./ui/panel/panels'), orbitControlsLoaded(), viewHandlesLoaded(), pictureTakerLoaded()])).then(([{ createPanels }]) => {
+const panels = firstFrame.ready.then(() => Promise.all([import('./ui/panel/panels'), orbitControlsLoaded(), viewHandlesLoaded(), pictureTakerLoaded()])).then(([{ createPanels, practiceApiOf }]) => {
   const p = createPanels(store, display, app, panel);
+  window.pipeline.practice = practiceApiOf(p.practice);
   panel.body.append(p.practice.element, p.tour.element, p.probe, ...p.strip, p.worked, p.depth, p.composites, p.mistakes);
   linkCardsToViews([...panel.body.querySelectorAll<HTMLElement>('.strip .stage')], (stage) => layout.elements[STAGE_INFO[stage].to]);
   p.tour.start();
@@ -92,11 +93,11 @@ const panels = firstFrame.ready.then(() => Promise.all([import('./ui/panel/panel
 const fullscreen = h('button', { type: 'button', 'aria-keyshortcuts': 'f', title: 'Full screen on or off (F)' }, '⛶ Full screen');
 fullscreen.addEventListener('click', () => toggleFullscreen(document.documentElement));
 const keysButton = h('button', { type: 'button', 'aria-keyshortcuts': '?', title: 'The presenter keys (?)' }, '⌨ Keys');
-const help = createPresenterKeys(document.documentElement, focus, viewsOnly.on, {
+const { help, toggleHelp } = createPresenterKeys(document.documentElement, focus, viewsOnly.on, {
   playMorph: () => layout.elements.clip.querySelector<HTMLButtonElement>('.morph-play')?.click(),
   togglePanel: () => panel.toggle.click(),
 });
-keysButton.addEventListener('click', () => (help.hidden = !help.hidden));
+keysButton.addEventListener('click', toggleHelp);
 const bar = createBar({
   store,
   display,

@@ -34,6 +34,8 @@ const METHODS = {
   setSession: v.strictTuple([arg]),
   /** A PNG data URL of one view (its name) or of all the views shown (no argument). */
   png: v.strictTuple([v.optional(v.picklist(SPACES, `the view must be one of ${SPACES.join(', ')}`))]),
+  /** A practice set: an action of pipeline.practice (start, state, answer, next, summary, leave) and its argument. */
+  practice: v.strictTuple([v.pipe(v.string(), v.maxLength(20)), v.optional(v.unknown())]),
   /** Send the events of that kind to the sender from now on. */
   subscribe: v.strictTuple([v.picklist(API_EVENTS, `the event must be one of ${API_EVENTS.join(', ')}`)]),
   unsubscribe: v.strictTuple([v.picklist(API_EVENTS, `the event must be one of ${API_EVENTS.join(', ')}`)]),
@@ -79,6 +81,12 @@ export async function handleRequest(api: PipelineApi, data: unknown, subscribe: 
     if (method === 'subscribe' || method === 'unsubscribe') {
       subscribe(a.output[0] as ApiEvent, method === 'subscribe');
       result = { ok: true };
+    } else if (method === 'practice') {
+      if (!api.practice) throw new Error('Practice comes with the teaching panels, which are still loading; try again in a moment.');
+      const [action, value] = a.output as [string, unknown];
+      const actions = Object.keys(api.practice);
+      if (!actions.includes(action)) throw new Error(`practice takes one of ${actions.join(', ')}`);
+      result = (api.practice[action as keyof typeof api.practice] as (x?: unknown) => unknown)(value);
     } else {
       result = await (api[method] as (...x: unknown[]) => unknown)(...(a.output as unknown[]).filter((x) => x !== undefined));
     }

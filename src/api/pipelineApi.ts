@@ -2,6 +2,7 @@
  * window.pipeline: the automation API for slide decks and tests. Plain JSON
  * in and out; see docs/api.md.
  */
+import type { PracticeApi } from './practiceApi';
 import { effect, type Signal } from '@preact/signals-core';
 import { toRows, type Rows } from '../core/mat4';
 import type { Space } from '../core/spaces';
@@ -63,6 +64,8 @@ export interface PipelineApi {
   on(event: 'view', fn: (view: Display) => void): () => void;
   on(event: 'session', fn: (session: Session) => void): () => void;
   on(event: ApiEvent, fn: (value: never) => void): () => void;
+  /** Practice sets (src/api/practiceApi.ts); there once the teaching panels have come, right after the first frame. */
+  practice?: PracticeApi;
 }
 
 /** `snapshot` is the render layer's picture taker, once the views run (null without WebGL). */

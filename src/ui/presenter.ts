@@ -10,18 +10,6 @@ import { effect, signal, type Signal } from '@preact/signals-core';
 import { SPACES, type Space } from '../core/spaces';
 import { h } from './dom';
 
-const KEYS: [string, string][] = [
-  ['1 – 6', 'show one view full size (object, world, view, clip, NDC, screen); again or Esc to go back'],
-  ['Space', 'play or pause the perspective division'],
-  ['← →', 'previous / next step of the guided tour'],
-  ['v', 'the views alone: no bar, no panel (again or Esc to go back)'],
-  ['p', 'open or close the panel'],
-  ['f', 'full screen on or off'],
-  ['Ctrl+Z, Ctrl+Shift+Z', 'undo, redo'],
-  ['W E R', 'move, rotate, scale the model (world view focused)'],
-  ['?', 'this list'],
-];
-
 /** Full screen on or off (the f key, the Display menu). */
 export function toggleFullscreen(root: HTMLElement): void {
   if (document.fullscreenElement) void document.exitFullscreen().catch(() => {});
@@ -52,14 +40,17 @@ export function createViewsOnly(root: HTMLElement): { enter: HTMLButtonElement; 
 }
 
 /** `focus` is the view shown full size (null: the views of the display); src/ui/display.ts lays it out. */
-export function createPresenterKeys(root: HTMLElement, focus: Signal<Space | null>, viewsOnly: Signal<boolean>, act: PresenterActions): HTMLElement {
-  const help = h(
-    'div',
-    { class: 'help', role: 'dialog', 'aria-modal': 'false', 'aria-labelledby': 'help-title', hidden: true },
-    h('h2', { id: 'help-title' }, 'Keys'),
-    h('table', {}, ...KEYS.map(([k, what]) => h('tr', {}, h('th', {}, k), h('td', {}, what)))),
-    h('p', { class: 'note' }, 'Press ? or Esc to close.'),
-  );
+export function createPresenterKeys(root: HTMLElement, focus: Signal<Space | null>, viewsOnly: Signal<boolean>, act: PresenterActions): { help: HTMLElement; toggleHelp(): void } {
+  // The list itself comes when it is first shown (src/ui/presenterHelp.ts): the first frame has no use for its text.
+  const help = h('div', { class: 'help', role: 'dialog', 'aria-modal': 'false', 'aria-labelledby': 'help-title', hidden: true }, h('h2', { id: 'help-title' }, 'Keys'));
+  let filled = false;
+  const toggleHelp = () => {
+    help.hidden = !help.hidden;
+    if (!help.hidden && !filled) {
+      filled = true;
+      void import('./presenterHelp').then((m) => m.fillHelp(help));
+    }
+  };
   const focusView = (space: Space | null) => (focus.value = space);
   window.addEventListener('keydown', (e) => {
     if (e.ctrlKey || e.metaKey || e.altKey) return;
@@ -81,9 +72,9 @@ export function createPresenterKeys(root: HTMLElement, focus: Signal<Space | nul
     } else if (e.key === 'f') {
       toggleFullscreen(root);
     } else if (e.key === '?') {
-      help.hidden = !help.hidden;
+      toggleHelp();
     } else return;
     e.preventDefault();
   });
-  return help;
+  return { help, toggleHelp };
 }

@@ -147,3 +147,28 @@ test('axe: no violations in a practice set, in the light and the projector theme
     await app.getByRole('button', { name: 'Leave practice' }).click();
   }
 });
+
+test('pipeline.practice: a script (or a slide deck) starts a set, answers, goes on and gets the summary; bad answers change nothing', async ({ app }) => {
+  type Api = { practice: Record<string, (x?: unknown) => unknown> };
+  const call = (action: string, arg?: unknown) => app.evaluate(([a, x]) => (window.pipeline as unknown as Api).practice[a as string]!(x), [action, arg] as const);
+  await app.waitForFunction(() => (window.pipeline as unknown as Api).practice !== undefined);
+  expect(await call('start', 'nope:1')).toMatchObject({ ok: false, errors: [{ path: 'practice', message: expect.stringMatching(/not a kind/) }] });
+  const started = (await call('start', 'set:depth,compute:2:2:31')) as { ok: boolean; state: { index: number; count: number; exercise: { kind: string; vertex: number; parts: string[] } } };
+  expect(started).toMatchObject({ ok: true, state: { index: 0, count: 2, exercise: { kind: 'depth', parts: ['depth'] } } });
+  // Bad answers: a message, nothing recorded, the exercise stays.
+  for (const bad of ['3', { numbers: 'x' }, { numbers: [NaN] }, { numbers: [1, 2] }, { option: 1 }, null]) {
+    const v = (await call('answer', bad)) as { correct: boolean; message: string };
+    expect(v.correct).toBe(false);
+    expect(v.message.length).toBeGreaterThan(5);
+  }
+  expect(await call('next')).toMatchObject({ ok: false, state: { index: 0 } });
+  // The right window depth, from the reference.
+  const s = (await app.evaluate(() => window.pipeline.getState())) as StateLike & { model: ModelId };
+  const t = referenceTrace(s, [...vertexOf(modelById(s.model), started.state.exercise.vertex)]);
+  expect(await call('answer', { numbers: [t.screen![2]!] })).toMatchObject({ correct: true, message: 'Right.', parts: [{ name: 'depth', ok: true }] });
+  await expect(app.locator('.practice-verdict')).toHaveText('Right.');
+  expect(await call('next')).toMatchObject({ ok: true, state: { index: 1, exercise: { kind: 'compute' } } });
+  expect(await call('summary')).toMatch(/^Practice set:depth,compute:2:2:31 \(level 2\): 1 of 2 right/);
+  expect(await call('leave')).toMatchObject({ active: false });
+  await expect(app.locator('.practice')).toBeHidden();
+});

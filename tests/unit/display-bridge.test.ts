@@ -111,6 +111,21 @@ describe('the message bridge', () => {
     expect(await ask({ pipeline: 1, id: 9, method: 'getSession' })).toEqual({ pipeline: 1, id: 9, result: { morph: 0.5, divideFirst: false, checker: 'affine', zFight: false } });
   });
 
+  it('routes a practice action to pipeline.practice once it is there, and says so before', async () => {
+    const { ask, api } = setup();
+    expect(await ask({ pipeline: 1, id: 1, method: 'practice', args: ['state'] })).toMatchObject({ id: 1, error: { message: expect.stringMatching(/still loading/) } });
+    const calls: unknown[] = [];
+    const fake = { start: (x: unknown) => (calls.push(['start', x]), { ok: true }), state: () => ({ active: true }), answer: (x: unknown) => (calls.push(['answer', x]), { correct: true, message: 'Right.' }), next: () => ({ ok: true }), summary: () => 'S', leave: () => ({ active: false }) };
+    api.practice = fake as unknown as NonNullable<typeof api.practice>;
+    expect(await ask({ pipeline: 1, id: 2, method: 'practice', args: ['start', 'compute:1'] })).toEqual({ pipeline: 1, id: 2, result: { ok: true } });
+    expect(await ask({ pipeline: 1, id: 3, method: 'practice', args: ['answer', { numbers: [1, 2, 3] }] })).toEqual({ pipeline: 1, id: 3, result: { correct: true, message: 'Right.' } });
+    expect(calls).toEqual([['start', 'compute:1'], ['answer', { numbers: [1, 2, 3] }]]);
+    expect(await ask({ pipeline: 1, id: 4, method: 'practice', args: ['summary'] })).toEqual({ pipeline: 1, id: 4, result: 'S' });
+    expect(await ask({ pipeline: 1, id: 5, method: 'practice', args: ['cheat'] })).toMatchObject({ error: { message: 'practice takes one of start, state, answer, next, summary, leave' } });
+    expect(await ask({ pipeline: 1, id: 6, method: 'practice', args: [] })).toMatchObject({ error: { message: expect.stringMatching(/practice takes/) } });
+    expect(await ask({ pipeline: 1, id: 7, method: 'practice', args: ['x'.repeat(50)] })).toMatchObject({ error: {} });
+  });
+
   it('an invalid state is refused by the document schema and nothing changes', async () => {
     const { ask, store } = setup();
     const r = await ask({ pipeline: 1, id: 1, method: 'setState', args: [{ projection: { perspective: { near: 0 } } }] }) as { result: { ok: boolean; errors: { path: string }[] } };

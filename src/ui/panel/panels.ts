@@ -18,6 +18,9 @@ import { createTour } from './tour';
 import { createWorkedArithmetic } from './worked';
 import type { Panel } from './panel';
 
+// (pipeline.practice comes in this chunk too: main.ts puts it on window.pipeline with the panels.)
+export { practiceApiOf } from '../../api/practiceApi';
+
 /** `panel` is the panel they go in (panel.ts): the tour opens it on the step's stage card. */
 export function createPanels(store: Store, display: Signal<Display>, root: HTMLElement, panel: Pick<Panel, 'open' | 'body'>) {
   return {

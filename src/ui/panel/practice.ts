@@ -10,6 +10,7 @@
  * Leaving puts the scene and the views back as they were.
  */
 import type { Signal } from '@preact/signals-core';
+import * as v from 'valibot';
 import { SPACES } from '../../core/spaces';
 import { vertexOf, modelById } from '../../core/models';
 import { workedSteps } from '../../core/worked';
@@ -75,13 +76,40 @@ export function practiceSummary(set: PracticeSet, exercises: readonly Exercise[]
   return [`Practice ${encodePractice(set)} (level ${set.level}): ${right} of ${exercises.length} right, in ${minutes} min.`, ...lines].join('\n');
 }
 
+/** Where a set stands, for the API: the exercise posed (null when the set is done) and how far the set is. */
+export interface PracticeState {
+  active: boolean;
+  link: string | null;
+  index: number;
+  count: number;
+  exercise: { kind: Exercise['kind']; level: Exercise['level']; seed: number; vertex: number; prompt: string; parts?: string[]; choices?: number } | null;
+  done: boolean;
+}
+
 export interface Practice {
   element: HTMLElement;
   /** Start the set of a `#practice=` value; returns the problem when the value cannot be used. */
   start(value: string): string | null;
   leave(): void;
   active(): boolean;
+  state(): PracticeState;
+  /** Check an answer to the exercise posed, as the Check button does (recorded, shown in the panel). */
+  answer(a: unknown): Verdict;
+  /** Go on to the next exercise (once the one posed is right or shown); false when it may not yet. */
+  next(): boolean;
+  summary(): string | null;
 }
+
+/** An answer as the API takes it: numbers, "kept", a plane, or a matrix's index. */
+const AnswerSchema = v.union(
+  [
+    v.strictObject({ numbers: v.pipe(v.array(v.number()), v.maxLength(8)) }),
+    v.strictObject({ kept: v.literal(true) }),
+    v.strictObject({ plane: v.picklist(['left', 'right', 'bottom', 'top', 'near', 'far', 'behind the eye'] as const) }),
+    v.strictObject({ option: v.pipe(v.number(), v.integer()) }),
+  ],
+  'an answer is { numbers: [...] }, { kept: true }, { plane: "left" | "right" | "bottom" | "top" | "near" | "far" | "behind the eye" } or { option: 0–3 }',
+);
 
 export function createPractice(store: Store, display: Signal<Display>, openPanel: () => void, storage: Storage | null = safeStorage()): Practice {
   const title = h('h2', { id: 'practice-title' }, 'Practice');
@@ -218,24 +246,28 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
     display.value = { ...display.peek(), views: [...SPACES] };
   }
 
+  /** Check an answer, record the try and say what is off. */
+  function submit(ex: Exercise, a: Answer): Verdict {
+    const verdictOf = checkAnswer(ex, a);
+    const r = result();
+    r.tries++;
+    if (verdictOf.correct && !r.revealed) r.correct = true;
+    r.ms += Date.now() - shownAt;
+    shownAt = Date.now();
+    showVerdict(verdictOf);
+    if (verdictOf.correct) {
+      setFlag(next, 'disabled', false);
+      display.value = { ...display.peek(), views: [...SPACES] };
+    }
+    save();
+    return verdictOf;
+  }
   form.addEventListener('submit', (e) => {
     e.preventDefault();
     const ex = current();
     if (!ex) return;
     const a = readAnswer(ex);
-    if (!a) return;
-    const v = checkAnswer(ex, a);
-    const r = result();
-    r.tries++;
-    if (v.correct && !r.revealed) r.correct = true;
-    r.ms += Date.now() - shownAt;
-    shownAt = Date.now();
-    showVerdict(v);
-    if (v.correct) {
-      setFlag(next, 'disabled', false);
-      display.value = { ...display.peek(), views: [...SPACES] };
-    }
-    save();
+    if (a) submit(ex, a);
   });
   hint.addEventListener('click', () => {
     const ex = current();
@@ -264,12 +296,14 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
     setText(verdict, text);
     save();
   });
-  next.addEventListener('click', () => {
-    if (!progress || next.disabled) return;
+  const goOn = (): boolean => {
+    if (!progress || !current() || next.disabled) return false;
     progress.index++;
     save();
     pose();
-  });
+    return true;
+  };
+  next.addEventListener('click', goOn);
   leave.addEventListener('click', () => api.leave());
   copy.addEventListener('click', () => void navigator.clipboard?.writeText(summary.textContent ?? '').then(() => setText(verdict, 'The summary is copied.'), () => setText(verdict, 'Copying was refused: select the summary and copy it by hand.')));
 
@@ -318,6 +352,29 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
       if (location.hash.startsWith('#practice=')) history.replaceState(null, '', `${location.pathname}${location.search}`);
     },
     active: () => set !== null,
+    state() {
+      const ex = current();
+      return {
+        active: set !== null,
+        link: set ? encodePractice(set) : null,
+        index: progress?.index ?? 0,
+        count: exercises.length,
+        exercise:
+          set && ex
+            ? { kind: ex.kind, level: ex.level, seed: ex.seed, vertex: ex.vertex, prompt: ex.prompt, ...(ex.expected ? { parts: PARTS[ex.kind === 'compute' ? ex.space! : ex.kind] } : {}), ...(ex.options ? { choices: ex.options.length } : {}) }
+            : null,
+        done: set !== null && ex === null,
+      };
+    },
+    answer(raw) {
+      const ex = current();
+      if (!set || !ex) return { correct: false, message: set ? 'The set is done: there is no question to answer.' : 'No practice set is open: start one first.' };
+      const a = v.safeParse(AnswerSchema, raw);
+      if (!a.success) return { correct: false, message: a.issues[0]!.message };
+      return submit(ex, a.output as Answer);
+    },
+    next: goOn,
+    summary: () => (set && progress ? practiceSummary(set, exercises, progress) : null),
   };
   // A practice link (#practice=…) poses its set: the one the page was opened with (once the card is in the
   // page, in a microtask), and one typed or followed later.
