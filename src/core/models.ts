@@ -18,6 +18,8 @@ export interface Model {
   readonly uvs?: Float32Array;
   /** Show each vertex's number next to it in the views. */
   readonly numbered: boolean;
+  /** Vertex k is the file's k-th `v` line (an OBJ, numbered from 1 in the file): the probe shows both numbers. */
+  readonly objNumbering?: boolean;
   /** Points only (no triangles): drawn as dots. */
   readonly points?: boolean;
 }

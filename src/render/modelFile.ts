@@ -1,19 +1,23 @@
 /**
- * Your own model from a file: OBJ, glTF / GLB or STL, read by three.js's
- * loaders (OBJLoader, GLTFLoader, STLLoader, each loaded on first use), its
- * triangles gathered in world coordinates, one vertex per distinct position,
- * then centred and scaled into the object view (core/modelFromMesh.ts).
+ * Your own model from a file: OBJ, glTF / GLB or STL. An OBJ is read with
+ * its own vertex numbers (core/objMesh.ts); glTF and STL by three.js's
+ * loaders (GLTFLoader, STLLoader, each loaded on first use), their triangles
+ * gathered in world coordinates, an indexed glTF keeping its vertex list and
+ * the rest merged to one vertex per distinct position; then centred and
+ * scaled into the object view (core/modelFromMesh.ts).
  * Every way a file can be wrong gets a message that names the file and what
  * is wrong; nothing here throws.
  */
 import { Mesh, Vector3, type BufferGeometry, type Matrix4, type Object3D } from 'three';
 import { mergeEqualPositions, modelFromTriangles, type FittedModel } from '../core/modelFromMesh';
+import { parseObjIndexed } from '../core/objMesh';
 
 /** Stated up front, next to the file picker. */
 export const FILE_LIMITS = { bytes: 100 * 1024 * 1024, triangles: 2_000_000 } as const;
 export const FILE_TYPES = ['.obj', '.gltf', '.glb', '.stl'] as const;
 
-export type ReadResult = { ok: true; fitted: FittedModel; vertices: number; triangles: number } | { ok: false; message: string };
+/** `numbering`: the vertices as the file numbers them, or merged by position (of the `listed` corners). */
+export type ReadResult = { ok: true; fitted: FittedModel; vertices: number; triangles: number; numbering: 'file' | 'merged'; listed: number } | { ok: false; message: string };
 
 const MB = (bytes: number) => `${(bytes / (1024 * 1024)).toFixed(bytes < 10 * 1024 * 1024 ? 1 : 0)} MB`;
 
@@ -49,8 +53,8 @@ function stlProblem(name: string, data: ArrayBuffer): string | null {
   return null;
 }
 
-/** The triangles of every mesh under a loaded object, in its world coordinates. */
-function trianglesOf(root: Object3D): { positions: Float64Array; triangles: Uint32Array } {
+/** The triangles of every mesh under a loaded object, in its world coordinates; `indexed` when every mesh had an index (a glTF's own vertex list). */
+function trianglesOf(root: Object3D): { positions: Float64Array; triangles: Uint32Array; indexed: boolean } {
   root.updateMatrixWorld(true);
   const parts: { g: BufferGeometry; matrix: Matrix4 }[] = [];
   root.traverse((o) => {
@@ -79,17 +83,13 @@ function trianglesOf(root: Object3D): { positions: Float64Array; triangles: Uint
     vo += pos.count;
     to += n;
   }
-  return { positions, triangles: triangles.subarray(0, to) };
+  return { positions, triangles: triangles.subarray(0, to), indexed: parts.length > 0 && parts.every(({ g }) => g.getIndex() !== null) };
 }
 
-async function parse(kind: 'obj' | 'gltf' | 'glb' | 'stl', data: ArrayBuffer): Promise<Object3D> {
+async function parse(kind: 'gltf' | 'glb' | 'stl', data: ArrayBuffer): Promise<Object3D> {
   if (kind === 'stl') {
     const { STLLoader } = await import('three/addons/loaders/STLLoader.js');
     return new Mesh(new STLLoader().parse(data));
-  }
-  if (kind === 'obj') {
-    const { OBJLoader } = await import('three/addons/loaders/OBJLoader.js');
-    return new OBJLoader().parse(new TextDecoder().decode(data));
   }
   const { GLTFLoader } = await import('three/addons/loaders/GLTFLoader.js');
   return new Promise((resolve, reject) => new GLTFLoader().parse(data, '', (gltf) => resolve(gltf.scene), (e) => reject(e instanceof Error ? e : new Error(String(e)))));
@@ -111,20 +111,31 @@ export async function readModelFile(file: { name: string; size: number; arrayBuf
     const p = stlProblem(name, data);
     if (p) return { ok: false, message: p };
   }
-  let root: Object3D;
-  try {
-    root = await parse(kind, data);
-  } catch (e) {
-    const why = e instanceof Error ? e.message : String(e);
-    return { ok: false, message: `“${name}” is not a readable ${kind === 'obj' ? 'OBJ' : kind === 'stl' ? 'STL' : 'glTF'} file: ${why.length > 160 ? `${why.slice(0, 160)}…` : why}` };
+  // An OBJ keeps its vertices as the file numbers them (src/core/objMesh.ts), an indexed glTF its index;
+  // STL and non-indexed data list every corner apart, and are merged by position.
+  let mesh: { positions: Float64Array; triangles: Uint32Array; indexed: boolean };
+  if (kind === 'obj') {
+    const obj = parseObjIndexed(new TextDecoder().decode(data));
+    if ('problem' in obj) return { ok: false, message: `“${name}” is not a readable OBJ file: ${obj.problem}.` };
+    mesh = { ...obj, indexed: true };
+  } else {
+    let root: Object3D;
+    try {
+      root = await parse(kind, data);
+    } catch (e) {
+      const why = e instanceof Error ? e.message : String(e);
+      return { ok: false, message: `“${name}” is not a readable ${kind === 'stl' ? 'STL' : 'glTF'} file: ${why.length > 160 ? `${why.slice(0, 160)}…` : why}` };
+    }
+    mesh = trianglesOf(root);
   }
-  const { positions, triangles } = trianglesOf(root);
+  const { positions, triangles } = mesh;
   const nt = triangles.length / 3;
   if (nt === 0) return { ok: false, message: `“${name}” has no triangles (a model needs faces; lines and points alone are not read).` };
   if (nt > FILE_LIMITS.triangles) return { ok: false, message: `“${name}” has ${nt.toLocaleString('en-US')} triangles: up to ${FILE_LIMITS.triangles.toLocaleString('en-US')} can be shown.` };
   if (!positions.every(Number.isFinite)) return { ok: false, message: `“${name}” has vertex coordinates that are not finite numbers.` };
-  // One vertex per distinct position, whatever the format listed (STL and OBJ give every corner apart).
-  const merged = mergeEqualPositions(positions, triangles);
+  // One vertex per distinct position where the file gave every corner apart.
+  const merged = mesh.indexed ? { positions, triangles } : mergeEqualPositions(positions, triangles);
   const fitted = modelFromTriangles('file', name, merged.positions, merged.triangles);
-  return { ok: true, fitted, vertices: merged.positions.length / 3, triangles: nt };
+  if (kind === 'obj') fitted.model = { ...fitted.model, objNumbering: true };
+  return { ok: true, fitted, vertices: merged.positions.length / 3, triangles: nt, numbering: mesh.indexed ? 'file' : 'merged', listed: positions.length / 3 };
 }

@@ -3,7 +3,8 @@
  * with the project's small files of each format (tests/fixtures) and files
  * that are malformed, empty, truncated, oversized or of another type.
  */
-import { readFileSync } from 'node:fs';
+import { readFileSync, writeFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
 import type { Page } from '@playwright/test';
 import { test, expect, settle, view, shot, pixelStats, SPACES } from './fixtures';
 
@@ -17,8 +18,8 @@ for (const name of ['tetrahedron.obj', 'tetrahedron.stl', 'tetrahedron.gltf', 't
     await app.locator('#model-file').setInputFiles(`${FIX}/${name}`);
     await worker;
     await expect(status(app)).toContainText(`“${name}”:`);
-    // One vertex per corner of the tetrahedron in every format (STL and OBJ list each triangle's corners apart).
-    await expect(status(app)).toContainText('4 vertices, 4 triangles');
+    // One vertex per corner of the tetrahedron in every format: the OBJ and the glTF as they list them, the STL merged by position.
+    await expect(status(app)).toContainText(/4 vertices \((numbered as the file’s v lines: vertex 0 is line v 1|as the file lists them|merged by position from the 12 corners listed)\), 4 triangles/);
     await expect(status(app)).toContainText('bounds x 0 … 4, y 0 … 2, z 0 … 1');
     await expect(status(app)).toContainText('scaled by 0.5');
     await expect(status(app)).not.toHaveClass(/problem/);
@@ -46,7 +47,7 @@ for (const name of ['tetrahedron.obj', 'tetrahedron.stl', 'tetrahedron.gltf', 't
 }
 
 const BAD: [string, RegExp][] = [
-  ['broken.obj', /“broken\.obj” has vertex coordinates that are not finite numbers/],
+  ['broken.obj', /“broken\.obj” is not a readable OBJ file: line 2: a vertex needs three finite coordinates/],
   ['empty.obj', /“empty\.obj” is empty/],
   ['truncated.stl', /“truncated\.stl” is truncated or damaged/],
   ['truncated.glb', /“truncated\.glb” is not a readable glTF file/],
@@ -92,7 +93,7 @@ async function drop(page: Page, name: string, bytes: Buffer | null, size = 0) {
 
 test('drop a model file on the views; an oversized one is refused before it is read', async ({ app }) => {
   await drop(app, 'tetrahedron.glb', readFileSync(`${FIX}/tetrahedron.glb`));
-  await expect(status(app)).toContainText('“tetrahedron.glb”: 4 vertices, 4 triangles');
+  await expect(status(app)).toContainText('“tetrahedron.glb”: 4 vertices (as the file lists them), 4 triangles');
   expect(await app.evaluate(() => window.pipeline.getState().model)).toBe('file');
   await drop(app, 'huge.stl', null, 101 * 1024 * 1024);
   await expect(status(app)).toContainText('“huge.stl” is 105,906,176 bytes (101 MB): files up to 100 MB');
@@ -114,4 +115,17 @@ test('undo and redo bring back each file read, with its scene', async ({ app }) 
   expect(await app.evaluate(() => window.pipeline.getState().probe)).toBe(2);
   await app.getByRole('button', { name: /Redo/ }).click();
   await expect(app.locator('#model-select option:checked')).toHaveText('Your model: tetrahedron.stl');
+});
+
+test('an OBJ keeps its own vertex numbers: the teapot’s 792 v lines are 792 vertices, and vertex 600 is probed as line v 601', async ({ app }, info) => {
+  const teapot = createRequire(import.meta.url)('teapot') as { positions: number[][]; cells: number[][] };
+  const path = info.outputPath('teapot.obj');
+  writeFileSync(path, [...teapot.positions.map((p) => `v ${p.join(' ')}`), ...teapot.cells.map((c) => `f ${c.map((k) => k + 1).join(' ')}`)].join('\n'));
+  await app.locator('#model-file').setInputFiles(path);
+  await expect(status(app)).toContainText('“teapot.obj”: 792 vertices (numbered as the file’s v lines: vertex 0 is line v 1), 992 triangles');
+  const pick = app.locator('#probe-vertex');
+  await pick.fill('600');
+  await pick.press('Enter');
+  await expect(app.locator('.probe-count')).toContainText('of 792 (0–791) · line v 601 of the file');
+  expect((await app.evaluate(() => window.pipeline.probe())).vertex).toBe(600);
 });

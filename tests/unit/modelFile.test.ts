@@ -1,5 +1,5 @@
 /**
- * Reading model files with three.js's loaders: the project's own small files
+ * Reading model files (OBJ by its own numbers, glTF and STL with three.js's loaders): the project's own small files
  * of each format (tests/fixtures, made by scripts/make-fixtures.mjs), and
  * files that are malformed, empty, truncated, oversized or of another type.
  */
@@ -38,7 +38,7 @@ describe('model files', () => {
     ['truncated.stl', /“truncated\.stl” is truncated or damaged: its header promises 4 triangles \(284 bytes\), but the file has 150 bytes/],
     ['truncated.glb', /“truncated\.glb” is not a readable glTF file/],
     ['truncated.gltf', /“truncated\.gltf” is not a readable glTF file/],
-    ['broken.obj', /“broken\.obj” has vertex coordinates that are not finite numbers/],
+    ['broken.obj', /“broken\.obj” is not a readable OBJ file: line 2: a vertex needs three finite coordinates \(“v 1 2”\)/],
     ['lines-only.obj', /“lines-only\.obj” has no triangles/],
   ];
   for (const [name, message] of bad) {
@@ -101,5 +101,57 @@ describe('one vertex per distinct position (STL and OBJ list every corner on its
       if (!r.ok) throw new Error(r.message);
       expect(r.vertices, name).toBe(4);
     }
+  });
+});
+
+import { createRequire } from 'node:module';
+import { parseObjIndexed } from '../../src/core/objMesh';
+
+describe('an OBJ keeps the vertex numbers of its file', () => {
+  /** The teapot package's mesh (792 positions, 529 of them distinct) written as an OBJ: v lines in order, f lines 1-based. */
+  const teapot = createRequire(import.meta.url)('teapot') as { positions: number[][]; cells: number[][] };
+  const obj = ['# the Utah teapot', ...teapot.positions.map((p) => `v ${p.join(' ')}`), ...teapot.cells.map((c) => `f ${c.map((k) => k + 1).join(' ')}`)].join('\n');
+  const file = (text: string, name = 'teapot.obj') => {
+    const b = new TextEncoder().encode(text);
+    return { name, size: b.byteLength, arrayBuffer: async () => b.buffer as ArrayBuffer };
+  };
+
+  it('the teapot’s OBJ has its 792 vertices, vertex k at its k + 1-th v line, and says so', async () => {
+    const r = await readModelFile(file(obj));
+    if (!r.ok) throw new Error(r.message);
+    expect(r.vertices).toBe(792);
+    expect(r.numbering).toBe('file');
+    expect(r.fitted.model.objNumbering).toBe(true);
+    expect(r.triangles).toBe(992);
+    // Vertex 600 of the file, fitted by hand: centred on the middle of the bounds, scaled by 2 / the largest side.
+    const lo = [0, 1, 2].map((k) => Math.min(...teapot.positions.map((p) => p[k]!)));
+    const hi = [0, 1, 2].map((k) => Math.max(...teapot.positions.map((p) => p[k]!)));
+    const s = 2 / Math.max(...[0, 1, 2].map((k) => hi[k]! - lo[k]!));
+    const want = teapot.positions[600]!.map((v, k) => (v - (lo[k]! + hi[k]!) / 2) * s);
+    const got = Array.from(r.fitted.model.vertices.subarray(1800, 1803));
+    want.forEach((v, k) => expect(got[k]).toBeCloseTo(v, 12));
+    // The same triangles as the file's faces.
+    expect(Array.from(r.fitted.model.triangles.subarray(0, 3))).toEqual(teapot.cells[0]);
+  });
+
+  it('an STL is merged by position and says from how many corners; an indexed glTF keeps its list', async () => {
+    const stl = await readModelFile(fixture('tetrahedron.stl'));
+    expect(stl).toMatchObject({ ok: true, vertices: 4, numbering: 'merged', listed: 12 });
+    const glb = await readModelFile(fixture('tetrahedron.glb'));
+    expect(glb).toMatchObject({ ok: true, numbering: 'file' });
+  });
+
+  it('reads every form of a face corner, negative indices and polygons (by hand)', () => {
+    const r = parseObjIndexed(['v 0 0 0', 'v 1 0 0', 'v 1 1 0', 'v 0 1 0', 'vt 0 0', 'vn 0 0 1', 'f 1/1/1 2//1 3/1 4', 'f -4 -3 -1', '# f 9 9 9', 'l 1 2'].join('\r\n'));
+    if ('problem' in r) throw new Error(r.problem);
+    expect(Array.from(r.triangles)).toEqual([0, 1, 2, 0, 2, 3, 0, 1, 3]);
+    expect(r.positions.length).toBe(12);
+  });
+
+  it('a face naming a vertex the file does not have is refused with its line', async () => {
+    expect(parseObjIndexed('v 0 0 0\nv 1 0 0\nf 1 2 3')).toEqual({ problem: 'line 3: the face names vertex 3, and the file has 2 so far' });
+    expect(parseObjIndexed('v 0 0 0\nf 1 1')).toEqual({ problem: 'line 2: a face needs three corners or more' });
+    const r = await readModelFile(file('v 0 0 0\nf 0 1 2', 'zero.obj'));
+    expect(r).toEqual({ ok: false, message: '“zero.obj” is not a readable OBJ file: line 2: the face names vertex 0, and the file has 1 so far.' });
   });
 });

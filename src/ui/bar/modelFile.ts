@@ -55,7 +55,8 @@ export function createModelFileInput(store: Store, read: Reader, dropTarget: HTM
       if (!set.ok) return say(`“${file.name}” could not be shown: ${set.errors.map((e) => e.message).join(' ')}`, true);
       const { min, max } = r.fitted.bounds;
       const b = [0, 1, 2].map((k) => `${'xyz'[k]} ${formatNumber(min[k]!, 4)} … ${formatNumber(max[k]!, 4)}`).join(', ');
-      say(`“${file.name}”: ${r.vertices.toLocaleString('en-US')} vertices, ${r.triangles.toLocaleString('en-US')} triangles; bounds ${b}. Centred and scaled by ${formatNumber(r.fitted.scale, 4)} to fit the object view.`, false);
+      const numbered = r.numbering === 'file' ? (r.fitted.model.objNumbering ? ' (numbered as the file’s v lines: vertex 0 is line v 1)' : ' (as the file lists them)') : ` (merged by position from the ${r.listed.toLocaleString('en-US')} corners listed)`;
+      say(`“${file.name}”: ${r.vertices.toLocaleString('en-US')} vertices${numbered}, ${r.triangles.toLocaleString('en-US')} triangles; bounds ${b}. Centred and scaled by ${formatNumber(r.fitted.scale, 4)} to fit the object view.`, false);
     } finally {
       busy = false;
       input.value = '';

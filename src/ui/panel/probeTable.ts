@@ -61,8 +61,10 @@ export function createProbeTable(store: Store): HTMLElement {
   panelEffect(() => {
     const t = store.probe.value;
     const n = vertexCount(store.model.value);
-    setText(which, `of ${n.toLocaleString('en-US')} (0–${(n - 1).toLocaleString('en-US')}) · or click a vertex in any view`);
-    setText(said, `vertex ${store.doc.value.probe} of ${n} probed`);
+    // An OBJ's vertex k is the file's line v k + 1 (OBJ counts from 1): both numbers are shown.
+    const line = store.model.value.objNumbering ? ` · line v ${(store.doc.value.probe + 1).toLocaleString('en-US')} of the file` : '';
+    setText(which, `of ${n.toLocaleString('en-US')} (0–${(n - 1).toLocaleString('en-US')})${line} · or click a vertex in any view`);
+    setText(said, `vertex ${store.doc.value.probe} of ${n} probed${line}`);
     if (document.activeElement !== pick) setValue(pick, String(store.doc.value.probe));
     setAttr(pick, 'max', String(n - 1));
     const values: Record<Space, readonly number[] | null> = { object: t.object, world: t.world, view: t.view, clip: t.clip, ndc: t.ndc, screen: t.screen };
