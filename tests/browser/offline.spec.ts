@@ -21,7 +21,7 @@ test('the single-file build works from file:// with no network', async ({ page }
   await shot(page, 'single-file');
   // A model file is read on the page here (no worker file beside the one file).
   await page.locator('#model-file').setInputFiles('tests/fixtures/tetrahedron.stl');
-  await expect(page.locator('.model-file-status')).toContainText('“tetrahedron.stl”: 4 vertices, 4 triangles');
+  await expect(page.locator('.model-file-status')).toContainText('“tetrahedron.stl”: 4 vertices (merged by position from the 12 corners listed), 4 triangles');
   expect(await page.evaluate(() => window.pipeline.getState().model)).toBe('file');
   expect(requests, 'network requests').toEqual([]);
   expect(errors).toEqual([]);
@@ -61,7 +61,7 @@ test('the app works under a strict Content-Security-Policy: no inline script, no
   expect(await page.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg)).toBe(55);
   // The worker that reads a model file is a script of the page's own origin: allowed.
   await page.locator('#model-file').setInputFiles('tests/fixtures/tetrahedron.glb');
-  await expect(page.locator('.model-file-status')).toContainText('“tetrahedron.glb”: 4 vertices, 4 triangles');
+  await expect(page.locator('.model-file-status')).toContainText('“tetrahedron.glb”: 4 vertices (as the file lists them), 4 triangles');
   expect(await r.csp()).toEqual([]);
   expect(r.errors).toEqual([]);
   expect(r.bad).toEqual([]);
