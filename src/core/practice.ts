@@ -253,7 +253,7 @@ export function makeExercise(kind: PracticeKind, seed: number, level: Level): Ex
     const tolerance = COMPUTE_TOLERANCE[space];
     return { ...base, space, expected: coordinates(t, space)!, tolerance, prompt: `Vertex ${vertex}: its ${SPACE_TEXT[space].name} coordinates ${SPACE_TEXT[space].parts}, each to ±${tolerance}.` };
   }
-  if (kind === 'pixel') return { ...base, expected: t.screen!.slice(0, 2), tolerance: 6, prompt: `Where does vertex ${vertex} land in the window? Its x and y in pixels, each to ±6.` };
+  if (kind === 'pixel') return { ...base, expected: t.screen!.slice(0, 2), tolerance: 6, prompt: `Where does vertex ${vertex} land in the window? Click its pixel in the screen view (the model is hidden there), or type its x and y in pixels, each to ±6.` };
   if (kind === 'depth') return { ...base, expected: [t.screen![2]], tolerance: 0.005, prompt: `Vertex ${vertex}: its window depth, to ±0.005.` };
   if (kind === 'clipped') return { ...base, planes: outsidePlanes(t.clip, pl), prompt: `Is vertex ${vertex} kept by clipping? If not, by which plane is it cut?` };
   // matrix: three wrong matrices that really change the image, and the right one, in a seeded order.

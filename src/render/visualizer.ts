@@ -138,7 +138,7 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
     }
     const n = vertexCount(model);
     const vertexTraces = model.numbered ? Array.from({ length: n }, (_, i) => trace(pipeline, vertexOf(model, i))) : [];
-    const ctx = { pipeline, model, geometry: geometry as BufferGeometry, probe, params: doc, clipped: store.clipped.value, divideFirst: store.divideFirst.value, checker: store.checker.value, zFight: store.zFight.value, vertexTraces };
+    const ctx = { pipeline, model, geometry: geometry as BufferGeometry, probe, params: doc, clipped: store.clipped.value, divideFirst: store.divideFirst.value, checker: store.checker.value, zFight: store.zFight.value, vertexTraces, blind: store.blind.value };
     for (const v of views) v.update(ctx);
     requestRender();
   }, (run) => {
@@ -167,6 +167,11 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
       down = null;
       if (moved > CLICK_SLOP) return;
       const r = el.getBoundingClientRect();
+      // A practice question about where a vertex lands: the click is the answer, a window pixel (src/ui/panel/practice.ts).
+      if (view instanceof ScreenView && store.blind.peek()) {
+        el.dispatchEvent(new CustomEvent('window-pixel', { detail: view.windowPixelAt(e.clientX - r.left, e.clientY - r.top), bubbles: true }));
+        return;
+      }
       const hit = view.pick(e.clientX - r.left, e.clientY - r.top, e.pointerType === 'touch' ? 28 : 16);
       if (hit !== null) onPick(hit);
     };

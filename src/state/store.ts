@@ -38,6 +38,8 @@ export interface Store {
   readonly checker: Signal<'off' | 'correct' | 'affine'>;
   /** Session state: the z-fighting demonstration in the camera's image. */
   readonly zFight: Signal<boolean>;
+  /** Practice: the screen view shows the window without the model, and a click there answers with a pixel (a question about where a vertex lands). */
+  readonly blind: Signal<boolean>;
   /** The model clipped in clip space (CPU, small models only; null for large ones). */
   readonly clipped: ReadonlySignal<ClippedMesh | null>;
   /** [canUndo, canRedo], for the buttons. */
@@ -181,6 +183,7 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
     divideFirst: signal(false),
     checker: signal<'off' | 'correct' | 'affine'>('off'),
     zFight: signal(false),
+    blind: signal(false),
     clipped,
     model,
     pipeline,

@@ -91,6 +91,7 @@ export function linkUrl(store: Store, display: Signal<Display>, known: readonly 
     if (skip) skip = false;
     else write('replace');
   });
+  if (writeNow) replacing.flush(); // (at once, not after a gesture's URL_WRITE_MS)
   window.addEventListener('popstate', () => {
     const { doc } = documentFromUrl(location.search, known);
     pushOf = null; // (a step not yet pushed when Back was pressed: Back goes from the entry before it)

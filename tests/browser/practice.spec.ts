@@ -6,7 +6,7 @@
  * come from the reference (gl-matrix and three.js), never from the page.
  */
 import AxeBuilder from '@axe-core/playwright';
-import { test, expect, ready, settle, shot } from './fixtures';
+import { test, expect, ready, settle, shot, pixelStats } from './fixtures';
 import { referenceMatrices, referenceTrace, rows, type StateLike } from './reference';
 import { modelById, vertexOf, type ModelId } from '../../src/core/models';
 
@@ -171,4 +171,44 @@ test('pipeline.practice: a script (or a slide deck) starts a set, answers, goes 
   expect(await call('summary')).toMatch(/^Practice set:depth,compute:2:2:31 \(level 2\): 1 of 2 right/);
   expect(await call('leave')).toMatchObject({ active: false });
   await expect(app.locator('.practice')).toBeHidden();
+});
+
+test('a pixel question: the screen view shows the window without the model, and a click there is the answer, in window pixels', async ({ app }) => {
+  await app.goto('/#practice=pixel:2027:2');
+  await ready(app);
+  await expect(app.locator('.practice-where')).toHaveText(/Exercise 1 of 1/);
+  await expect(app.locator('.view[data-space="ndc"]')).toBeHidden();
+  const screen = app.locator('.view[data-space="screen"] .view-surface');
+  await expect(screen).toBeVisible();
+  await settle(app);
+  const blind = await pixelStats(app, await shot(screen, 'practice-pixel-blind'));
+  // The reference pixel of the vertex asked for.
+  const s = (await app.evaluate(() => window.pipeline.getState())) as StateLike & { model: ModelId };
+  const k = await exerciseVertex(app);
+  const want = referenceTrace(s, [...vertexOf(modelById(s.model), k)]).screen!;
+  const box = (await screen.boundingBox())!;
+  const fields = app.locator('.practice-number input');
+  const clickAt = async (x: number, y: number) => {
+    await app.mouse.click(box.x + x, box.y + y);
+    await expect(app.locator('.practice-verdict')).not.toHaveText('');
+    const read = async (i: number) => Number((await fields.nth(i).inputValue()).replace('−', '-')); // (shown with a true minus)
+    return [await read(0), await read(1)] as const;
+  };
+  // Three clicks off the vertex give the map from the drawing to window pixels (an orthographic view: linear).
+  const o = { x: box.width * 0.3, y: box.height * 0.3 };
+  const a = await clickAt(o.x, o.y);
+  await expect(app.locator('.practice-verdict')).toHaveText(/is off by/);
+  const b = await clickAt(o.x + 40, o.y);
+  const c = await clickAt(o.x, o.y + 40);
+  const sx = (b[0] - a[0]) / 40, sy = (c[1] - a[1]) / 40;
+  expect(Math.abs(sx)).toBeGreaterThan(0.5);
+  expect(Math.abs(sy)).toBeCloseTo(Math.abs(sx), 1); // square pixels
+  expect(Math.abs(b[1] - a[1])).toBeLessThan(0.2); // a click to the right moves x only
+  await clickAt(o.x + (want[0]! - a[0]) / sx, o.y + (want[1]! - a[1]) / sy);
+  await expect(app.locator('.practice-verdict')).toHaveText('Right.');
+  // Answered: the model is back in the screen view, and the NDC view too.
+  await expect(app.locator('.view[data-space="ndc"]')).toBeVisible();
+  await settle(app);
+  const seen = await pixelStats(app, await shot(screen, 'practice-pixel-answered'));
+  expect(seen.saturated).toBeGreaterThan(blind.saturated + 200);
 });

@@ -19,6 +19,7 @@ import {
   WebGLRenderTarget,
   type WebGLRenderer,
   Color,
+  Vector3,
 } from 'three';
 import { multiply, type Mat4 } from '../../core/mat4';
 import type { Pipeline, Trace } from '../../core/pipeline';
@@ -87,6 +88,22 @@ export class ScreenView extends SpaceView {
   pointOf(t: Trace): P3 | null {
     return t.screen ? [t.screen[0], t.screen[1], 0] : null;
   }
+  protected override hidesModel(ctx: ViewContext): boolean {
+    return ctx.blind;
+  }
+  /**
+   * The window pixel (x, y, in the API's window coordinates) under a point of
+   * the drawing (CSS px from its top left): through the observer's camera
+   * back onto the window's plane, then out of the view's display frame.
+   */
+  windowPixelAt(x: number, y: number): [number, number] {
+    const r = this.surface.getBoundingClientRect();
+    this.camera.updateMatrixWorld(true);
+    this.content.updateMatrixWorld(true);
+    const p = new Vector3((2 * x) / r.width - 1, 1 - (2 * y) / r.height, 0).unproject(this.camera);
+    p.applyMatrix4(new Matrix4().copy(this.content.matrixWorld).invert());
+    return [p.x, p.y];
+  }
   protected override mirrored(): boolean {
     return false; // seen straight down the depth axis: x right, y up (or down, below)
   }
@@ -117,6 +134,7 @@ export class ScreenView extends SpaceView {
     const w = Math.abs(x1 - x0), h = Math.abs(y1 - y0);
     const k = Math.min(1, MAX_TARGET / Math.max(w, h));
     this.target.setSize(Math.max(1, Math.round(w * k)), Math.max(1, Math.round(h * k)));
+    this.imageScene.visible = !ctx.blind; // (a practice question: the window alone)
     this.floor.visible = ctx.checker !== 'off';
     this.floor.material.uniforms.affine!.value = ctx.checker === 'affine' ? 1 : 0;
     this.material.uniforms.affine.value = ctx.checker === 'affine' ? 1 : 0; // the plane model's texture too

@@ -51,6 +51,8 @@ export interface ViewContext {
   zFight: boolean;
   /** Traces of every vertex, for numbered models only (else empty). */
   vertexTraces: Trace[];
+  /** Practice: the screen view hides the model (store.blind). */
+  blind: boolean;
 }
 
 
@@ -246,9 +248,14 @@ export abstract class SpaceView {
   /** What the observer was last framed for (see refit). */
   private fitKey = '';
 
+  /** Whether this view hides the model, its probe and its numbers (the screen view, for a practice question). */
+  protected hidesModel(_ctx: ViewContext): boolean {
+    return false;
+  }
+
   private placeProbe(ctx: ViewContext): void {
     const at = this.pointOf(ctx.probe);
-    this.probeMarker.visible = at !== null;
+    this.probeMarker.visible = at !== null && !this.hidesModel(ctx);
     if (at) this.probeMarker.position.set(at[0], at[1], at[2]);
   }
 
@@ -265,7 +272,7 @@ export abstract class SpaceView {
     ctx.vertexTraces.forEach((t, i) => {
       const at = this.pointOf(t);
       const l = this.vertexLabels[i]!;
-      l.visible = at !== null;
+      l.visible = at !== null && !this.hidesModel(ctx);
       if (at) setLabel(l, String(i), at);
     });
   }

@@ -2,8 +2,9 @@
  * Practice: a set of exercises (src/core/practice.ts) posed in the panel,
  * opened by a link's `#practice=…` (docs/url.md). The views show each
  * exercise's scene with its vertex probed; the panel's other cards, which
- * would give the answers away, are hidden meanwhile, and the views that
- * would (the NDC and screen views, for a pixel or a depth) too. An answer
+ * would give the answers away, are hidden meanwhile, and so is what in the
+ * views would (for a pixel, the NDC view and the model in the screen view,
+ * where a click answers; for a depth, both views). An answer
  * is checked against the core and told what is off; hints give the worked
  * arithmetic one step at a time, "Show me" the answer (recorded, not
  * punished). Progress is kept in this browser per set; nothing is sent.
@@ -231,8 +232,11 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
     setFlag(next, 'disabled', !(r && (r.correct || r.revealed)));
     const { params, model } = ex.scene;
     store.setState({ ...params, model, projection: { ...params.projection, aspectLinked: params.projection.perspective.aspect === params.viewport.width / params.viewport.height }, probe: ex.vertex });
-    const hide = ex.kind === 'pixel' || ex.kind === 'depth' ? ['ndc', 'screen'] : [];
+    // What would give the answer away is hidden until it is answered: for a pixel, the NDC view and the model in
+    // the screen view (whose window a click answers in); for a depth, both views.
+    const hide = ex.kind === 'pixel' ? ['ndc'] : ex.kind === 'depth' ? ['ndc', 'screen'] : [];
     display.value = { ...display.peek(), views: SPACES.filter((s) => !hide.includes(s)) };
+    store.blind.value = ex.kind === 'pixel';
     shownAt = Date.now();
     fields.querySelector<HTMLElement>('input')?.focus();
   }
@@ -243,8 +247,21 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
     summary.textContent = practiceSummary(set!, exercises, progress!);
     setFlag(summary, 'hidden', false);
     setFlag(copy, 'hidden', false);
-    display.value = { ...display.peek(), views: [...SPACES] };
+    showAll();
   }
+  /** Every view back, the screen view with its model. */
+  function showAll(): void {
+    display.value = { ...display.peek(), views: [...SPACES] };
+    store.blind.value = false;
+  }
+  // A click in the screen view while a pixel is asked (src/render/visualizer.ts): its window x, y are the answer.
+  document.addEventListener('window-pixel', (e) => {
+    const ex = current();
+    const at = (e as CustomEvent<[number, number]>).detail;
+    if (!ex || ex.kind !== 'pixel' || !store.blind.peek()) return;
+    fields.querySelectorAll<HTMLInputElement>('input').forEach((input, i) => (input.value = formatNumber(at[i]!, 1)));
+    submit(ex, { numbers: at });
+  });
 
   /** Check an answer, record the try and say what is off. */
   function submit(ex: Exercise, a: Answer): Verdict {
@@ -257,7 +274,7 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
     showVerdict(verdictOf);
     if (verdictOf.correct) {
       setFlag(next, 'disabled', false);
-      display.value = { ...display.peek(), views: [...SPACES] };
+      showAll();
     }
     save();
     return verdictOf;
@@ -284,7 +301,7 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
     if (!ex) return;
     result().revealed = true;
     setFlag(next, 'disabled', false);
-    display.value = { ...display.peek(), views: [...SPACES] };
+    showAll();
     const text =
       ex.expected !== undefined
         ? `The answer: ${ex.expected.map((v) => formatNumber(v, 4)).join(', ')}.`
@@ -338,6 +355,7 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
     leave() {
       setFlag(element, 'hidden', true);
       if (!set) return;
+      store.blind.value = false;
       if (progress) delete progress.before;
       save();
       set = null;
