@@ -79,9 +79,8 @@ afterDeferredRuns(() => void document.documentElement.getBoundingClientRect());
 // They start once the views have drawn their first frame, or after a second at the latest (src/render/firstFrame.ts).
 const firstFrame = afterFirstFrame();
 // (The views' orbit controls, handles and picture taker come then too: the panels wait for them, so that a page with its panels answers to the pointer everywhere.)
-const panels = firstFrame.ready.then(() => Promise.all([import('./ui/panel/panels'), orbitControlsLoaded(), viewHandlesLoaded(), pictureTakerLoaded()])).then(([{ createPanels, practiceApiOf }]) => {
+const panels = firstFrame.ready.then(() => Promise.all([import('./ui/panel/panels'), orbitControlsLoaded(), viewHandlesLoaded(), pictureTakerLoaded()])).then(([{ createPanels }]) => {
   const p = createPanels(store, display, app, panel);
-  window.pipeline.practice = practiceApiOf(p.practice);
   panel.body.append(p.practice.element, p.tour.element, p.probe, ...p.strip, p.worked, p.depth, p.composites, p.mistakes);
   linkCardsToViews([...panel.body.querySelectorAll<HTMLElement>('.strip .stage')], (stage) => layout.elements[STAGE_INFO[stage].to]);
   p.tour.start();

@@ -17,12 +17,13 @@ import { createStrip } from './strip';
 import { createTour } from './tour';
 import { createWorkedArithmetic } from './worked';
 import type { Panel } from './panel';
-
-// (pipeline.practice comes in this chunk too: main.ts puts it on window.pipeline with the panels.)
-export { practiceApiOf } from '../../api/practiceApi';
+import { practiceApiOf } from '../../api/practiceApi';
 
 /** `panel` is the panel they go in (panel.ts): the tour opens it on the step's stage card. */
 export function createPanels(store: Store, display: Signal<Display>, root: HTMLElement, panel: Pick<Panel, 'open' | 'body'>) {
+  const practice = createPractice(store, display, () => (panel.open.value = true));
+  // pipeline.practice comes with the panels (src/api/practiceApi.ts).
+  if (typeof window.pipeline === 'object') window.pipeline.practice = practiceApiOf(practice);
   return {
     probe: createProbeTable(store),
     worked: createWorkedArithmetic(store),
@@ -30,7 +31,7 @@ export function createPanels(store: Store, display: Signal<Display>, root: HTMLE
     strip: [createStrip(store, display)],
     composites: createComposites(store, computed(() => display.value.order)),
     mistakes: createMistakes(store),
-    practice: createPractice(store, display, () => (panel.open.value = true)),
+    practice,
     tour: createTour(root, (card) => {
       panel.open.value = true;
       // At the top of the panel, under the tour's own text.
