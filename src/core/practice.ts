@@ -10,7 +10,7 @@
  * any API; 4, as 3 with Vulkan's y flip or reversed Z.
  */
 import { API_INFO, type GraphicsApi } from './conventions';
-import { determinant, transform, fromRows, toRows, type Mat4, type Row4, type Rows } from './mat4';
+import { determinant, fromRows, toRows, type Mat4, type Row4, type Rows } from './mat4';
 import { modelById, vertexCount, vertexOf, type ModelId } from './models';
 import { computePipeline, trace, type Pipeline, type PipelineParams, type Trace } from './pipeline';
 import { handoutOrthographic, handoutPerspective, halfAnglePerspective } from './errata';
@@ -207,21 +207,14 @@ function wrongProjections(pl: Pipeline, s: PracticeScene): { rows: Rows; label: 
   return out;
 }
 
-/** The window x, y of a model's vertices under a projection (null: behind the eye), to tell two matrices' images apart. */
+/** The window x, y of a model's vertices under a projection (null: behind the eye), to tell two matrices' images apart: the scene's trace with that M_projection. */
 export function imageUnder(s: PracticeScene, pl: Pipeline, clipFromView: Mat4): ([number, number] | null)[] {
   const m = modelById(s.model);
-  const out: ([number, number] | null)[] = [];
-  for (let i = 0; i < vertexCount(m); i++) {
-    const view = transform(pl.viewFromObject, [...vertexOf(m, i), 1] as [number, number, number, number]);
-    const c = transform(clipFromView, view);
-    if (!(c[3] > 0)) {
-      out.push(null);
-      continue;
-    }
-    const [x, y] = transform(pl.screenFromNdc, [c[0] / c[3], c[1] / c[3], c[2] / c[3], 1]);
-    out.push([x, y]);
-  }
-  return out;
+  const under: Pipeline = { ...pl, clipFromView };
+  return Array.from({ length: vertexCount(m) }, (_, i) => {
+    const screen = trace(under, vertexOf(m, i)).screen;
+    return screen ? [screen[0], screen[1]] : null;
+  });
 }
 
 /** How far apart two images are: the largest distance between a vertex's two window positions, in pixels (∞ when a vertex is seen in one and not the other). */
