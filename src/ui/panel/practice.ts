@@ -233,8 +233,9 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
     const { params, model } = ex.scene;
     store.setState({ ...params, model, projection: { ...params.projection, aspectLinked: params.projection.perspective.aspect === params.viewport.width / params.viewport.height }, probe: ex.vertex });
     // What would give the answer away is hidden until it is answered: for a pixel, the NDC view and the model in
-    // the screen view (whose window a click answers in); for a depth, both views.
-    const hide = ex.kind === 'pixel' ? ['ndc'] : ex.kind === 'depth' ? ['ndc', 'screen'] : [];
+    // the screen view (whose window a click answers in); for a depth, both views. A matrix question is about the
+    // picture: the views it needs alone (the world and the screen), so that the picture is large beside the panel.
+    const hide = ex.kind === 'pixel' ? ['ndc'] : ex.kind === 'depth' ? ['ndc', 'screen'] : ex.kind === 'matrix' ? ['object', 'view', 'clip', 'ndc'] : [];
     display.value = { ...display.peek(), views: SPACES.filter((s) => !hide.includes(s)) };
     store.blind.value = ex.kind === 'pixel';
     shownAt = Date.now();
