@@ -1,4 +1,4 @@
-import { test, expect, settle, view, surface, shot, pixelStats, parseShown, findColor, probeTable, SPACES } from './fixtures';
+import { test, watchedTest, expect, ready, settle, view, surface, shot, pixelStats, parseShown, findColor, probeTable, SPACES } from './fixtures';
 import { referenceMatrices, referenceTrace, rows, type StateLike } from './reference';
 import type { Page } from '@playwright/test';
 
@@ -473,6 +473,24 @@ test('z-fighting: two surfaces a hair apart fight when n is small, and stop as n
   expect((await findColor(app, fighting, BACK, 20)).count).toBeGreaterThan(1000);
   await expect(screen.locator('.checker-note').last()).toContainText('they fight');
 });
+
+watchedTest('the demonstrations asked for before their chunk has come are drawn once it comes', async ({ page }) => {
+  // Both are set as soon as the API is there, before the first frame: the floor and the surfaces load after it.
+  await page.addInitScript(askDemos);
+  await page.goto('/');
+  await ready(page);
+  await settle(page);
+  const shown = await shot(view(page, 'screen'), 'demos-before-chunk');
+  expect((await findColor(page, shown, '#292e38', 12)).count).toBeGreaterThan(2000); // the floor's dark checks
+  expect((await findColor(page, shown, '#f59e0b', 20)).count).toBeGreaterThan(600); // the front surface
+});
+
+/** Init script: turn the checker floor and the z-fighting on the moment the API exists. */
+function askDemos(): void {
+  const w = window as unknown as { pipeline?: { setSession(p: unknown): unknown } };
+  const ask = () => (w.pipeline ? w.pipeline.setSession({ checker: 'correct', zFight: true }) : setTimeout(ask, 0));
+  ask();
+}
 
 test('presenter keys: 1–6 show one view full size and back, space plays the division, ? lists the keys', async ({ app }) => {
   await app.locator('body').click({ position: { x: 5, y: 5 } });

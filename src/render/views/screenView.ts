@@ -30,9 +30,11 @@ import { PRIORITY } from '../labelLayer';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import { SpaceView, Y_DOWN, toThree, type ViewContext } from './spaceView';
 import { drawSignature, sameSignature } from '../signature';
-import { createCheckerFloor } from '../checkerFloor';
-import { ZFightDemo } from '../zFight';
-import { unprojectedCorners } from '../../core/volume';
+import { afterFirstFrameLoad } from '../firstFrame';
+import type { ImageDemos } from '../imageDemos';
+
+/** The checkerboard floor and the z-fighting surfaces (off by default): loaded after the first frame. */
+const imageDemosLoaded = afterFirstFrameLoad(() => import('../imageDemos'));
 
 /** Longest side of the image target; larger viewports are sampled down. */
 const MAX_TARGET = 2048;
@@ -65,10 +67,9 @@ export class ScreenView extends SpaceView {
   private readonly origin = label('(0, 0)', 'tick origin', PRIORITY.origin);
   private readonly xName = label('x (px)', 'axis axis-x', PRIORITY.axisName);
   private readonly yName = label('y (px)', 'axis axis-y', PRIORITY.axisName);
-  /** The checkerboard floor in the camera's image (perspective-correct or affine interpolation). */
-  private readonly floor = createCheckerFloor();
-  /** Two surfaces a hair apart, far away: z-fighting when n is small. */
-  private readonly zFight = new ZFightDemo();
+  /** The checkerboard floor and the z-fighting surfaces in the camera's image, once loaded; what they last showed. */
+  private demos: ImageDemos | null = null;
+  private demosFor: ViewContext | null = null;
   private window: [number, number] = [1, 1];
   /** The window's y counts down from the top (its labels go above the x axis). */
   private yIsDown = false;
@@ -76,7 +77,15 @@ export class ScreenView extends SpaceView {
   constructor(element: HTMLElement, onChange: () => void) {
     super('screen', element, new OrthographicCamera(-1, 1, 1, -1, 0.1, 1000), 'image', onChange);
     this.scene.remove(this.mesh, this.dots);
-    this.imageScene.add(this.mesh, this.dots, this.floor, this.zFight);
+    this.imageScene.add(this.mesh, this.dots);
+    void imageDemosLoaded().then(({ ImageDemos }) => {
+      if (this.disposed) return;
+      this.demos = new ImageDemos();
+      this.imageScene.add(this.demos);
+      if (!this.demosFor) return;
+      this.showDemos(this.demosFor);
+      onChange();
+    });
     this.content.add(this.image, this.origin, this.xName, this.yName);
     this.controls.configure((c) => {
       c.enableRotate = false;
@@ -135,17 +144,14 @@ export class ScreenView extends SpaceView {
     const k = Math.min(1, MAX_TARGET / Math.max(w, h));
     this.target.setSize(Math.max(1, Math.round(w * k)), Math.max(1, Math.round(h * k)));
     this.imageScene.visible = !ctx.blind; // (a practice question: the window alone)
-    this.floor.visible = ctx.checker !== 'off';
-    this.floor.material.uniforms.affine!.value = ctx.checker === 'affine' ? 1 : 0;
     this.material.uniforms.affine.value = ctx.checker === 'affine' ? 1 : 0; // the plane model's texture too
-    toThree(multiply(glClipFromClip(ctx.pipeline.depth), ctx.pipeline.clipFromWorld), this.floor.material.uniforms.glClipFromWorld!.value);
-    this.zFight.visible = ctx.zFight;
-    if (ctx.zFight) {
-      const p = ctx.pipeline;
-      this.zFight.update(unprojectedCorners(p.viewFromClip, p.depth.range), toThree(multiply(glClipFromClip(p.depth), p.clipFromView)));
-    }
+    this.showDemos(ctx);
     this.updateTicks(W, H);
     this.frameWindow();
+  }
+  private showDemos(ctx: ViewContext): void {
+    this.demosFor = ctx;
+    this.demos?.update(ctx.pipeline, ctx.checker, ctx.zFight);
   }
   private updateTicks(W: number, H: number): void {
     // The axes depend on the window's size and which way y points only: most edits leave their labels as they are.
@@ -260,9 +266,7 @@ export class ScreenView extends SpaceView {
     super.dispose();
     this.target.dispose();
     this.image.geometry.dispose();
-    this.zFight.dispose();
-    this.floor.geometry.dispose();
-    this.floor.material.dispose();
+    this.demos?.dispose();
     this.image.material.dispose();
   }
 }

@@ -425,7 +425,7 @@ export abstract class SpaceView {
   protected handleHost(editor: Editor): HandleHost {
     return { element: this.element, surface: this.surface, camera: this.camera, orbit: this.controls, content: this.content, changed: this.changed, editor };
   }
-  private disposed = false;
+  protected disposed = false;
 
   /** Draw before the views (the screen view renders the camera's image here). */
   prepare(_renderer: import('three').WebGLRenderer): void {}
