@@ -9,7 +9,6 @@ import { createPanel, linkCardsToViews } from './ui/panel/panel';
 import { documentFromUrl, linkUrl, notice } from './ui/link';
 import { createPresenterKeys, createViewsOnly, toggleFullscreen } from './ui/presenter';
 import { loadStoredQuery, storeQuery } from './state/storage';
-import { afterDeferredRuns } from './state/deferred';
 import { encodeQuery } from './state/url';
 import { h } from './ui/dom';
 import { trailing } from './ui/later';
@@ -73,8 +72,6 @@ const panel = createPanel(display, main, storage);
 const layout = createViewsLayout(store, (stage) => panel.openStage(stage));
 const viewsOnly = createViewsOnly(document.documentElement);
 
-// Lay the page out in the panels' task (reading a box does), not in the next frame's: see afterDeferredRuns.
-afterDeferredRuns(() => void document.documentElement.getBoundingClientRect());
 // The teaching panels come in a chunk of their own, right after the first frame (src/ui/panel/panels.ts); the panel's body holds them.
 // They start once the views have drawn their first frame, or after a second at the latest (src/render/firstFrame.ts).
 const firstFrame = afterFirstFrame();

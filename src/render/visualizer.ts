@@ -222,7 +222,7 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
   function frame(): void {
     flushViews(); // (its requestRender is a no-op: this frame is still pending)
     pending = false;
-    frameDrawn(); // what waited for this frame goes on in a task after it, drawn or not (lost, hidden)
+    frameDrawn(); // what waited for this frame runs right after it, drawn or not (lost, hidden)
     if (lost || disposed) return;
     if (firstFrame) {
       firstFrame = false;

@@ -1,8 +1,8 @@
 /**
  * Effects that run later. A slider sends an input event per frame; the
- * frame's task should hold only what the frame needs (the store, the views,
- * the draw), so the teaching panels update in a task of their own right
- * after it, and many changes before a run cost one run.
+ * views draw in the animation frame that follows, and the teaching panels
+ * update in that same frame right after the draw, so that an edit makes one
+ * compositor frame, not two; many changes before a run cost one run.
  */
 import { effect, signal } from '@preact/signals-core';
 
@@ -24,20 +24,22 @@ export function deferredEffect(fn: () => void, schedule: (run: () => void) => vo
   });
 }
 
-/** How long (ms) one task of deferred runs may go on before it leaves the rest to the next task. */
+/**
+ * How long (ms) the deferred runs may go on in one frame before they leave
+ * the rest to the next: in a light scene a frame holds the views' draw and
+ * then the panels' runs (about 10–20 ms in all for the default scene); in a
+ * heavy one (isHeavyScene) the draw keeps the machine's cores busy and the
+ * runs go in slices of 4 ms.
+ */
 export const SLICE_MS = 4;
+export const LIGHT_SLICE_MS = 24;
 const queue: (() => void)[] = [];
 let scheduled = false;
-let afterRuns = (): void => {};
-/**
- * Run the queued runs in order, then `afterRuns`, in the task after the
- * current one; when they take longer than SLICE_MS, the rest (or afterRuns)
- * goes on in the next task. (A million-triangle draw keeps the machine's
- * cores busy, and what would be one long task stalls the page.)
- */
+/** Run the queued runs in order; when they take longer than the slice, the rest goes on in the next frame. */
 function runQueued(): void {
   const start = performance.now();
   lastRun = start;
+  const slice = heavy ? SLICE_MS : LIGHT_SLICE_MS;
   while (queue.length > 0) {
     const run = queue.shift()!;
     try {
@@ -47,21 +49,23 @@ function runQueued(): void {
         throw e; // reported as before, and the runs after it still run
       });
     }
-    if (performance.now() - start > SLICE_MS) {
-      setTimeout(runQueued, 0);
+    if (performance.now() - start > slice) {
+      inFrame(runQueued);
       return;
     }
   }
   scheduled = false;
-  afterRuns();
 }
-/** Queue a run for the task after the current one (see runQueued), or after the views' frame when one is due. */
+/**
+ * Queue a run for the next animation frame, after the views' draw when one
+ * is due (see inFrame); during a gesture at most every GESTURE_PANEL_MS.
+ */
 export function inNextTask(run: () => void): void {
   queue.push(run);
   if (scheduled) return;
   scheduled = true;
   const wait = inGesture() ? lastRun + GESTURE_PANEL_MS - performance.now() : 0;
-  const go = () => afterDueFrame(() => setTimeout(runQueued, 0));
+  const go = () => inFrame(runQueued);
   if (wait > 0) {
     const timer = setTimeout(() => ((held = null), go()), wait);
     held = { timer, go };
@@ -96,34 +100,35 @@ export function gestureEnded(): void {
 }
 
 /**
- * The picture first. While the views have a frame due (`frameIsDue`, set by
- * the visualizer), the panels' runs wait until it is drawn (`frameDrawn`),
- * so that an edit's pixels are not queued behind its text; at most
- * FRAME_WAIT_MS, for a frame the browser never draws (a hidden page).
+ * The picture first, and one compositor frame per edit. While the views have
+ * a frame due (`frameIsDue`, set by the visualizer), fn runs in that frame
+ * right after the draw (`frameDrawn`); otherwise in the next animation frame.
+ * At most FRAME_WAIT_MS later in any case, for a frame the browser never
+ * draws (a hidden page).
  */
 const FRAME_WAIT_MS = 100;
 let frameIsDue = (): boolean => false;
 let waitingForFrame: (() => void)[] = [];
-function afterDueFrame(fn: () => void): void {
-  if (!frameIsDue()) return fn();
+function inFrame(fn: () => void): void {
   let done = false;
   const go = () => {
     if (done) return;
     done = true;
     fn();
   };
-  waitingForFrame.push(go);
+  if (frameIsDue()) waitingForFrame.push(go);
+  else requestAnimationFrame(go);
   setTimeout(go, FRAME_WAIT_MS);
 }
 /** The visualizer says whether a frame is due. */
 export function viewsFrameDue(due: () => boolean): void {
   frameIsDue = due;
 }
-/** The visualizer has drawn its frame: what waited for it goes on. */
+/** The visualizer is drawing its frame: what waited for it runs when the frame's callback returns (a microtask: after the draw). */
 export function frameDrawn(): void {
   const w = waitingForFrame;
   waitingForFrame = [];
-  w.forEach((go) => go());
+  w.forEach((go) => queueMicrotask(go));
 }
 
 /**
@@ -136,15 +141,6 @@ export function setHeavyScene(isHeavy: boolean): void {
   heavy = isHeavy;
 }
 export const isHeavyScene = (): boolean => heavy;
-
-/**
- * What to do when the deferred runs are done. The page lays itself out there
- * (main.ts), so that the panels' changes are laid out in their own task and
- * not in the next frame's, which then holds only the frame's work.
- */
-export function afterDeferredRuns(fn: () => void): void {
-  afterRuns = fn;
-}
 
 /** A panel's effect: deferred to the task after the frame's. */
 export const panelEffect = (fn: () => void): (() => void) => deferredEffect(fn, inNextTask);

@@ -95,3 +95,29 @@ test('a frame draws only the views that changed, and the others keep their pixel
   // A new model changes every view.
   expect(await viewsDrawnBy(page, setState({ model: 'cube' }))).toEqual([...SPACES]);
 });
+
+test.describe('at 1920 × 1080, where the views show their notes', () => {
+  test.use({ viewport: { width: 1920, height: 1080 } });
+
+  test('a note that shrinks from two lines to one (what clipping did) leaves the views their size: the edit draws its views once', async ({ page }) => {
+    await page.addInitScript(recordClears);
+    await page.goto('/');
+    await ready(page);
+    const note = page.locator('.view[data-space="ndc"] .clip-note');
+    const fovy = (deg: number) => () => page.evaluate((d) => window.pipeline.setState({ projection: { perspective: { fovyDeg: d } } }), deg);
+    await fovy(40)();
+    await expect(note).toContainText('Clipping cut');
+    await settle(page);
+    const rects = () => page.evaluate((spaces) => spaces.map((s) => JSON.stringify(document.querySelector(`.view[data-space="${s}"] .view-surface`)!.getBoundingClientRect())), [...SPACES]);
+    const before = await rects();
+    const lines = await note.evaluate((e) => {
+      const r = document.createRange();
+      r.selectNodeContents(e);
+      return new Set([...r.getClientRects()].map((b) => Math.round(b.top))).size;
+    });
+    expect(lines, 'the note of what was cut wraps to two lines at this size').toBe(2);
+    expect(await viewsDrawnBy(page, fovy(46))).toEqual(['world', 'view', 'clip', 'ndc', 'screen']);
+    await expect(note).toContainText('All of the model is inside');
+    expect(await rects(), 'no view changed its size (which would draw all six again in a second frame)').toEqual(before);
+  });
+});

@@ -1,21 +1,24 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { signal } from '@preact/signals-core';
-import { afterDeferredRuns, frameDrawn, gestureEnded, gestureStep, GESTURE_PANEL_MS, inNextTask, latestInTask, panelEffect, setHeavyScene, SLICE_MS, viewsFrameDue } from '../../src/state/deferred';
+import { frameDrawn, gestureEnded, gestureStep, GESTURE_PANEL_MS, inNextTask, latestInTask, panelEffect, setHeavyScene, SLICE_MS, LIGHT_SLICE_MS, viewsFrameDue } from '../../src/state/deferred';
 
 // A clock the runs move on by hand: each run says how long it took.
 let now = 0;
+/** An animation frame comes every 16 ms (node has none: one that the fake timers move on). */
+const FRAME = 16;
 beforeEach(() => {
+  vi.stubGlobal('requestAnimationFrame', (f: FrameRequestCallback) => setTimeout(() => f(now), FRAME));
   vi.useFakeTimers();
   now = 0;
   vi.spyOn(performance, 'now').mockImplementation(() => now);
 });
 afterEach(() => {
-  afterDeferredRuns(() => {});
   setHeavyScene(false);
   viewsFrameDue(() => false);
   gestureEnded();
   vi.restoreAllMocks();
   vi.useRealTimers();
+  vi.unstubAllGlobals();
 });
 
 describe('latestInTask: a gesture step per task, with its latest arguments', () => {
@@ -57,45 +60,47 @@ describe('latestInTask: a gesture step per task, with its latest arguments', () 
   });
 });
 
-describe('inNextTask: the panels’ runs, in slices of at most SLICE_MS', () => {
-  it('runs every queued run in order in one task, then the layout step once', () => {
+describe('inNextTask: the panels’ runs, in the next animation frame, in slices', () => {
+  it('runs every queued run in order in the next animation frame, not before', () => {
     const seen: string[] = [];
-    afterDeferredRuns(() => seen.push('layout'));
     inNextTask(() => seen.push('a'));
     inNextTask(() => seen.push('b'));
     expect(seen).toEqual([]);
-    expect(vi.getTimerCount()).toBe(1);
-    vi.advanceTimersToNextTimer();
-    expect(seen).toEqual(['a', 'b', 'layout']);
+    vi.advanceTimersByTime(FRAME - 1);
+    expect(seen).toEqual([]);
+    vi.advanceTimersByTime(1);
+    expect(seen).toEqual(['a', 'b']);
   });
 
-  it('leaves the rest to the next task when a slice runs over SLICE_MS, and lays out after the last run', () => {
+  it('in a light scene leaves the rest to the next frame when the runs go over LIGHT_SLICE_MS', () => {
     const seen: string[] = [];
-    afterDeferredRuns(() => seen.push('layout'));
     const slow = (name: string) => () => {
       seen.push(name);
-      now += SLICE_MS / 2 + 0.5; // two of these go over the budget
+      now += LIGHT_SLICE_MS / 2 + 0.5; // two of these go over the budget
     };
     inNextTask(slow('a'));
     inNextTask(slow('b'));
     inNextTask(slow('c'));
-    vi.advanceTimersToNextTimer();
+    vi.advanceTimersByTime(FRAME);
     expect(seen).toEqual(['a', 'b']); // b ended the slice over the budget
-    vi.advanceTimersToNextTimer();
-    expect(seen).toEqual(['a', 'b', 'c', 'layout']); // c alone stays within it: the layout follows in its task
+    vi.advanceTimersByTime(FRAME);
+    expect(seen).toEqual(['a', 'b', 'c']);
   });
 
-  it('lays out in a task of its own when the last run ended its slice over the budget', () => {
+  it('in a heavy scene the slices are SLICE_MS', () => {
+    setHeavyScene(true);
     const seen: string[] = [];
-    afterDeferredRuns(() => seen.push('layout'));
-    inNextTask(() => {
-      seen.push('big');
-      now += SLICE_MS + 1;
-    });
-    vi.advanceTimersToNextTimer();
-    expect(seen).toEqual(['big']);
-    vi.advanceTimersToNextTimer();
-    expect(seen).toEqual(['big', 'layout']);
+    const slow = (name: string) => () => {
+      seen.push(name);
+      now += SLICE_MS / 2 + 0.5;
+    };
+    inNextTask(slow('a'));
+    inNextTask(slow('b'));
+    inNextTask(slow('c'));
+    vi.advanceTimersByTime(FRAME);
+    expect(seen).toEqual(['a', 'b']);
+    vi.advanceTimersByTime(FRAME);
+    expect(seen).toEqual(['a', 'b', 'c']);
   });
 
   it('a run that throws is reported and the runs after it still run', () => {
@@ -135,8 +140,8 @@ describe('inNextTask: the panels’ runs, in slices of at most SLICE_MS', () => 
   });
 });
 
-describe('the picture first: the panels wait for a due frame, and follow a gesture four times a second', () => {
-  it('while a frame is due, the runs wait until it is drawn', () => {
+describe('the picture first: the panels run in the views’ frame after its draw, and follow a gesture four times a second', () => {
+  it('while a frame is due, the runs wait for it and run when its callback has drawn (one compositor frame)', async () => {
     let due = true;
     viewsFrameDue(() => due);
     const seen: string[] = [];
@@ -145,8 +150,11 @@ describe('the picture first: the panels wait for a due frame, and follow a gestu
     expect(seen).toEqual([]);
     due = false;
     frameDrawn();
-    vi.advanceTimersToNextTimer();
-    expect(seen).toEqual(['panel']);
+    seen.push('draw'); // the rest of the frame's callback
+    await Promise.resolve();
+    expect(seen).toEqual(['draw', 'panel']);
+    vi.runAllTimers(); // and not again
+    expect(seen).toEqual(['draw', 'panel']);
   });
 
   it('a frame that never comes (a hidden page) holds them 100 ms at most', () => {
@@ -171,6 +179,8 @@ describe('the picture first: the panels wait for a due frame, and follow a gestu
     expect(seen).toEqual([0]);
     now = GESTURE_PANEL_MS;
     vi.advanceTimersByTime(2);
+    expect(seen).toEqual([0]); // then in the next frame
+    vi.advanceTimersByTime(FRAME);
     expect(seen).toEqual([0, GESTURE_PANEL_MS]);
     gestureEnded();
     now += 5;
@@ -188,7 +198,7 @@ describe('the picture first: the panels wait for a due frame, and follow a gestu
     vi.advanceTimersByTime(1);
     expect(seen).toEqual(['first']);
     gestureEnded();
-    vi.advanceTimersByTime(1);
+    vi.advanceTimersByTime(FRAME);
     expect(seen).toEqual(['first', 'held']);
   });
 });
