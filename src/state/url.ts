@@ -202,3 +202,10 @@ export function applyLink(setState: (patch: Patch) => { ok: true } | { ok: false
   }
   return problems;
 }
+
+/** The parameters whose values differ between two queries (sorted): what a step changed. */
+export function changedParams(a: string, b: string): string[] {
+  const pa = new URLSearchParams(a), pb = new URLSearchParams(b);
+  const keys = new Set([...pa.keys(), ...pb.keys()]);
+  return [...keys].filter((k) => pa.getAll(k).join('&') !== pb.getAll(k).join('&')).sort();
+}

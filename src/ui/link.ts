@@ -8,13 +8,22 @@ import { effect, type Signal } from '@preact/signals-core';
 import type { Problem } from '../core/validate';
 import { DISPLAY_KEYS, encodeDisplay, type Display } from '../state/display';
 import { createStore, type Store } from '../state/store';
-import { applyLink, decodeQuery, encodeQuery } from '../state/url';
+import { applyLink, changedParams, decodeQuery, encodeQuery } from '../state/url';
 import { h, setText } from './dom';
 import { trailing } from './later';
 import { inNextTask } from '../state/deferred';
 
 /** How long the URL may lag a gesture, in ms. */
 const URL_WRITE_MS = 500;
+/**
+ * A step that changes the same parameters as the step before it, within this
+ * many ms, joins that step's history entry (replacing it, as a gesture does):
+ * Back undoes a run of arrow keys on one slider at once, not key by key, and
+ * the page writes the URL twice a second, not once per key (each write makes
+ * the browser repaint its address bar, a compositor frame of its own).
+ */
+const STEP_JOIN_MS = 1000;
+
 
 /** The document a URL describes: the defaults, with every valid parameter applied. `known` are the link's other parameters (display, allow). */
 export function documentFromUrl(search: string, known: readonly string[] = []) {
@@ -72,8 +81,20 @@ export function linkUrl(store: Store, display: Signal<Display>, known: readonly 
     if (url !== here()) history.pushState(null, '', url);
   };
   addEventListener('pagehide', pushNow);
+  // The step before: when it came, the parameters it changed, and the query after it.
+  let lastStep = { at: -Infinity, params: '', query: encodeQuery(store.doc.peek()) };
+  const joinsLastStep = (): boolean => {
+    const query = encodeQuery(store.doc.peek());
+    const params = changedParams(lastStep.query, query).join(',');
+    const now = performance.now();
+    const joins = now - lastStep.at < STEP_JOIN_MS && params === lastStep.params;
+    lastStep = { at: now, params, query };
+    return joins;
+  };
   const write = (kind: 'push' | 'replace') => {
     if (restoring) return;
+    if (kind === 'push' && joinsLastStep()) kind = 'replace';
+    else if (kind === 'replace') lastStep.query = encodeQuery(store.doc.peek());
     pushNow();
     if (kind === 'replace') {
       replaceWith = store.doc.peek();

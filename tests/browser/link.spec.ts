@@ -52,6 +52,24 @@ test('the URL follows every edit, and Back steps through them', async ({ page })
   expect(await page.evaluate(() => window.pipeline.getState().projection.perspective.near)).toBe(2);
 });
 
+test('a run of arrow keys on one slider is one history entry: Back undoes the run, and the URL follows it', async ({ page }) => {
+  await page.goto('/');
+  await ready(page);
+  const fovy = () => page.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg);
+  const start = await fovy();
+  await page.evaluate(() => window.pipeline.setState({ model: 'cube' })); // a step of its own before the run
+  await expect.poll(() => new URL(page.url()).searchParams.get('model')).toBe('cube');
+  const slider = page.locator('input.param-slider[aria-label^="theta fovy"]');
+  await slider.focus();
+  for (let k = 0; k < 4; k++) await slider.press('ArrowRight');
+  const after = await fovy();
+  expect(after).toBeGreaterThan(start);
+  await expect.poll(() => Number(new URL(page.url()).searchParams.get('fovy'))).toBe(after);
+  await page.goBack();
+  await expect.poll(fovy).toBe(start);
+  expect(await page.evaluate(() => window.pipeline.getState().model), 'Back went to the entry before the run, not before the model').toBe('cube');
+});
+
 test('Copy link copies the scene’s link', async ({ page, context }) => {
   await context.grantPermissions(['clipboard-read', 'clipboard-write']);
   await page.goto('/?fovy=55');

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { PARAMS, applyLink, decodeQuery, encodeQuery } from '../../src/state/url';
+import { PARAMS, applyLink, changedParams, decodeQuery, encodeQuery } from '../../src/state/url';
 import { createStore } from '../../src/state/store';
 import { defaultDocument } from '../../src/state/document';
 
@@ -149,5 +149,24 @@ describe('every parameter of the link', () => {
       }),
       { numRuns: 300 },
     );
+  });
+});
+
+describe('what a step changed (a run of steps of the same parameters joins one history entry)', () => {
+  it('names the parameters whose values differ, added or removed ones too, sorted', () => {
+    expect(changedParams('?fovy=40&near=1', '?fovy=46&near=1')).toEqual(['fovy']);
+    expect(changedParams('?fovy=40', '?near=2&fovy=40')).toEqual(['near']);
+    expect(changedParams('?t=1,2,3&model=cube', '?model=letter-f')).toEqual(['model', 't']);
+    expect(changedParams('?a=1', '?a=1')).toEqual([]);
+  });
+
+  it('sees the change of one parameter of an encoded document, and only that', () => {
+    const s = createStore();
+    const before = encodeQuery(s.doc.value);
+    s.setState({ projection: { perspective: { fovyDeg: 47 } } });
+    const fovy = encodeQuery(s.doc.value);
+    expect(changedParams(before, fovy)).toEqual(['fovy']);
+    s.setState({ model: 'cube' });
+    expect(changedParams(fovy, encodeQuery(s.doc.value))).toEqual(['model']);
   });
 });
