@@ -173,6 +173,31 @@ const BAD: [string, string, string, RegExp][] = [
   ['viewport-width', '0', 'w_s = 0', /w_s must be greater than 0 pixels/],
 ];
 
+test('a key on a slider right after an edit, before the panels have followed it, steps from the new value', async ({ app }) => {
+  // (The panels follow in the next frame; frames are held back here, so they follow only after the 100 ms a
+  // hidden page waits: the key comes while the slider still shows the old value.)
+  const slider = app.locator('.stage[data-stage="modeling"] input.param-slider').first(); // t_x, steps of 0.05
+  await slider.focus();
+  await settle(app);
+  await app.evaluate(() => {
+    const raf = window.requestAnimationFrame.bind(window);
+    window.requestAnimationFrame = (f) => (setTimeout(() => raf(f), 400), 0);
+    window.pipeline.setState({ modeling: { translation: [2, 0.5, 0] } });
+  });
+  await app.keyboard.press('ArrowRight');
+  await settle(app);
+  expect((await state(app)).modeling.translation[0]).toBeCloseTo(2.05, 9);
+  // The same for a field: focused and typed into at its end, it starts from the store's value.
+  const ty = field(app, 'modeling-translation-y');
+  await app.evaluate(() => window.pipeline.setState({ modeling: { translation: [2.05, 0.75, 0] } }));
+  await ty.focus();
+  await app.keyboard.press('End');
+  await app.keyboard.type('5');
+  await app.keyboard.press('Enter');
+  await settle(app);
+  expect((await state(app)).modeling.translation[1]).toBe(0.755);
+});
+
 test('every bad input gets a message beside its field, and the state does not change', async ({ app }) => {
   for (const [id, text, what, message] of BAD) {
     const before = await state(app);

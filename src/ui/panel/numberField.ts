@@ -54,6 +54,12 @@ export function createNumberField(store: Store, spec: FieldSpec): HTMLElement {
     return r.ok;
   };
 
+  // The panels follow an edit in the next frame: a key or a press that comes before it (an undo, then an arrow
+  // key at once) moves the slider, and typing edits the field, from the store's value, not the one shown before.
+  const fresh = () => show(spec.get(store.doc.peek()));
+  slider.addEventListener('keydown', fresh);
+  slider.addEventListener('pointerdown', fresh);
+  input.addEventListener('focus', () => !editing && fresh());
   // A dragged slider sends an input per frame: the value is tried in a task after the frame's.
   const slide = latestInTask(() => tryValue(Number(slider.value)));
   slider.addEventListener('input', () => slide());
