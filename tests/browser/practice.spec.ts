@@ -212,3 +212,35 @@ test('a pixel question: the screen view shows the window without the model, and 
   const seen = await pixelStats(app, await shot(screen, 'practice-pixel-answered'));
   expect(seen.saturated).toBeGreaterThan(blind.saturated + 200);
 });
+
+test('"Show me" plays the answer in the views: the view where it is read is lit, and the division plays when the answer lies past it', async ({ app }) => {
+  await app.goto('/#practice=pixel:2027:2');
+  await ready(app);
+  const screenView = app.locator('.view[data-space="screen"]');
+  await expect(screenView).not.toHaveClass(/answer-here/);
+  await app.getByRole('button', { name: 'Show me' }).click();
+  // The answer, the reference's pixel, and where to look.
+  const s = (await app.evaluate(() => window.pipeline.getState())) as StateLike & { model: ModelId };
+  const k = await exerciseVertex(app);
+  const want = referenceTrace(s, [...vertexOf(modelById(s.model), k)]).screen!;
+  const verdict = (await app.locator('.practice-verdict').textContent())!;
+  const [x, y] = /The answer: (−?\d+(?:\.\d+)?), (−?\d+(?:\.\d+)?)/.exec(verdict)!.slice(1).map((v) => Number(v.replace('−', '-')));
+  expect(x).toBeCloseTo(want[0]!, 1);
+  expect(y).toBeCloseTo(want[1]!, 1);
+  expect(verdict).toContain('See the lit screen view');
+  await expect(screenView).toHaveClass(/answer-here/);
+  await expect(app.locator('.view[data-space="ndc"]')).toBeVisible();
+  // The division plays: s goes from 0 to 1 in the clip view, frame by frame.
+  const seen: number[] = [];
+  for (let i = 0; i < 40 && (seen.at(-1) ?? 0) < 1; i++) {
+    seen.push(await app.evaluate(() => window.pipeline.getSession().morph));
+    await app.waitForTimeout(100);
+  }
+  expect(seen.at(-1)).toBe(1);
+  expect(seen.some((m) => m > 0 && m < 1), `s passed through the values between (${seen.join(', ')})`).toBe(true);
+  await shot(app, 'practice-show-me');
+  // The lit view goes dark when the set goes on or is left.
+  await app.getByRole('button', { name: 'Leave practice' }).click();
+  await expect(screenView).not.toHaveClass(/answer-here/);
+  expect(await app.evaluate(() => window.pipeline.getSession().morph), 'and the clip view is clip space again').toBe(0);
+});

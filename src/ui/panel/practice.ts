@@ -12,7 +12,8 @@
  */
 import type { Signal } from '@preact/signals-core';
 import * as v from 'valibot';
-import { SPACES } from '../../core/spaces';
+import { SPACES, type Space } from '../../core/spaces';
+import { playDivision } from '../views/controls';
 import { vertexOf, modelById } from '../../core/models';
 import { workedSteps } from '../../core/worked';
 import {
@@ -112,7 +113,11 @@ const AnswerSchema = v.union(
   'an answer is { numbers: [...] }, { kept: true }, { plane: "left" | "right" | "bottom" | "top" | "near" | "far" | "behind the eye" } or { option: 0–3 }',
 );
 
-export function createPractice(store: Store, display: Signal<Display>, openPanel: () => void, storage: Storage | null = safeStorage()): Practice {
+/**
+ * `viewOf(space)` is the view of a space (its section), where "Show me"
+ * plays the answer.
+ */
+export function createPractice(store: Store, display: Signal<Display>, openPanel: () => void, viewOf: (space: Space) => HTMLElement | null, storage: Storage | null = safeStorage()): Practice {
   const title = h('h2', { id: 'practice-title' }, 'Practice');
   const where = h('p', { class: 'practice-where' });
   const prompt = h('p', { class: 'practice-prompt', id: 'practice-prompt' });
@@ -216,6 +221,7 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
 
   /** Pose the current exercise: its scene in the views, its vertex probed, the views that would answer it hidden. */
   function pose(): void {
+    stopShowing();
     const ex = current();
     setFlag(form, 'hidden', ex === null);
     for (const b of [hint, show, next]) setFlag(b, 'hidden', ex === null);
@@ -297,6 +303,35 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
     result().hints = Math.max(result().hints, shown + 1);
     save();
   });
+  /**
+   * "Show me" plays the answer in the views: the view where it is read is
+   * lit (`answer-here`), with the exercise's vertex probed there, and when
+   * the answer lies past the division (NDC, the window, a pixel, a depth)
+   * the clip view plays the division first, the vertex moving to its NDC place.
+   */
+  let shownIn: HTMLElement | null = null;
+  let stopDivision: (() => void) | null = null;
+  let divisionPlayed = false;
+  function stopShowing(): void {
+    stopDivision?.();
+    stopDivision = null;
+    shownIn?.classList.remove('answer-here');
+    shownIn = null;
+  }
+  function playAnswer(ex: Exercise): string {
+    stopShowing();
+    const space: Space = ex.kind === 'compute' ? ex.space! : ex.kind === 'clipped' ? 'clip' : 'screen';
+    const divided = ex.kind === 'pixel' || ex.kind === 'depth' || space === 'ndc' || space === 'screen';
+    shownIn = viewOf(space);
+    shownIn?.classList.add('answer-here');
+    if (divided && ex.trace.clip[3] > 0) {
+      store.morph.value = 0;
+      divisionPlayed = true;
+      stopDivision = playDivision(store, () => (stopDivision = null));
+    }
+    const name = { world: 'world', view: 'view (eye)', clip: 'clip', ndc: 'NDC', screen: 'screen' }[space];
+    return ` See the lit ${name} view: vertex ${ex.vertex} is the probe${divided ? ', and the clip view plays the division by w' : ''}.`;
+  }
   show.addEventListener('click', () => {
     const ex = current();
     if (!ex) return;
@@ -311,7 +346,7 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
             ? 'The answer: kept (inside every plane).'
             : `The answer: cut by ${ex.planes!.join(' and ')}.`
           : `The answer: matrix ${String.fromCharCode(65 + ex.answerIndex!)}.`;
-    setText(verdict, text);
+    setText(verdict, text + playAnswer(ex));
     save();
   });
   const goOn = (): boolean => {
@@ -354,6 +389,9 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
       return null;
     },
     leave() {
+      stopShowing();
+      if (divisionPlayed) store.morph.value = 0; // the clip view as it was: a played division undone
+      divisionPlayed = false;
       setFlag(element, 'hidden', true);
       if (!set) return;
       store.blind.value = false;

@@ -12,6 +12,29 @@ import type { Store } from '../../state/store';
 import { h, setText, setValue } from '../dom';
 import { formatNumber } from '../format';
 
+/** How long the division takes when played, from s = 0 to 1 (ms). */
+export const DIVISION_PLAY_MS = 2000;
+
+/**
+ * Play the division: s runs from where it is (from 0 when it is at 1) to 1
+ * over DIVISION_PLAY_MS, one step per animation frame; `onEnd` when it is
+ * there. Returns a function that stops it.
+ */
+export function playDivision(store: Store, onEnd: () => void = () => {}): () => void {
+  let raf = 0;
+  let last = performance.now();
+  if (store.morph.peek() >= 1) store.morph.value = 0;
+  const step = (t: number) => {
+    const next = Math.min(1, store.morph.peek() + Math.max(0, t - last) / DIVISION_PLAY_MS);
+    last = t;
+    store.morph.value = next;
+    if (next < 1) raf = requestAnimationFrame(step);
+    else onEnd();
+  };
+  raf = requestAnimationFrame(step);
+  return () => cancelAnimationFrame(raf);
+}
+
 /**
  * The perspective division, animated: s ∈ [0, 1] morphs the clip view into
  * NDC (each point at xyz / (1 − s + s·w)); play runs s to 1 over two seconds.
@@ -21,27 +44,18 @@ export function morphControl(store: Store): HTMLElement {
   const slider = h('input', { type: 'range', min: 0, max: 1, step: 0.01, value: 0, id: 'division-morph', 'aria-label': 'Division morph s, from clip space (0) to NDC (1)' });
   const value = h('output', { for: 'division-morph', class: 'morph-value' });
   const where = h('p', { class: 'morph-where', 'aria-live': 'polite' });
-  let raf = 0;
+  let stopPlay: (() => void) | null = null;
   const stop = () => {
-    cancelAnimationFrame(raf);
-    raf = 0;
+    stopPlay?.();
+    stopPlay = null;
     setText(play, '▶');
     play.setAttribute('aria-label', 'Play the division by w');
   };
   play.addEventListener('click', () => {
-    if (raf) return stop();
-    let last = performance.now();
-    if (store.morph.peek() >= 1) store.morph.value = 0;
+    if (stopPlay) return stop();
     setText(play, '⏸');
     play.setAttribute('aria-label', 'Pause the division by w');
-    const step = (t: number) => {
-      const next = Math.min(1, store.morph.peek() + (t - last) / 2000);
-      last = t;
-      store.morph.value = next;
-      if (next < 1) raf = requestAnimationFrame(step);
-      else stop();
-    };
-    raf = requestAnimationFrame(step);
+    stopPlay = playDivision(store, stop);
   });
   slider.addEventListener('input', () => {
     stop();
