@@ -26,10 +26,11 @@ export function deferredEffect(fn: () => void, schedule: (run: () => void) => vo
 
 /**
  * How long (ms) the deferred runs may go on in one frame before they leave
- * the rest to the next: in a light scene a frame holds the views' draw and
- * then the panels' runs (about 10–20 ms in all for the default scene); in a
- * heavy one (isHeavyScene) the draw keeps the machine's cores busy and the
- * runs go in slices of 4 ms.
+ * the rest to the next: after an edit a frame holds the views' draw and then
+ * the panels' runs (about 10–20 ms in all for the default scene); during a
+ * gesture, where every frame draws, and in a heavy scene (isHeavyScene),
+ * whose draw keeps the machine's cores busy, they go in slices of 4 ms, so
+ * that no frame becomes a long task (measured: 51–62 ms in a drag with 24).
  */
 export const SLICE_MS = 4;
 export const LIGHT_SLICE_MS = 24;
@@ -39,7 +40,7 @@ let scheduled = false;
 function runQueued(): void {
   const start = performance.now();
   lastRun = start;
-  const slice = heavy ? SLICE_MS : LIGHT_SLICE_MS;
+  const slice = heavy || inGesture() ? SLICE_MS : LIGHT_SLICE_MS;
   while (queue.length > 0) {
     const run = queue.shift()!;
     try {
@@ -70,6 +71,14 @@ export function inNextTask(run: () => void): void {
     const timer = setTimeout(() => ((held = null), go()), wait);
     held = { timer, go };
   } else go();
+}
+/**
+ * Run fn in a task of its own right after the frame the views draw next (or
+ * the next animation frame): work that is not drawn and costs milliseconds,
+ * such as a history entry (`pushState`, 5–20 ms), stays out of the frame.
+ */
+export function afterFrame(fn: () => void): void {
+  inFrame(() => setTimeout(fn, 0));
 }
 /** The runs held back by a gesture, until GESTURE_PANEL_MS has passed or the gesture ends. */
 let held: { timer: ReturnType<typeof setTimeout>; go: () => void } | null = null;

@@ -11,7 +11,7 @@ import { createStore, type Store } from '../state/store';
 import { applyLink, changedParams, decodeQuery, encodeQuery } from '../state/url';
 import { h, setText } from './dom';
 import { trailing } from './later';
-import { inNextTask } from '../state/deferred';
+import { afterFrame } from '../state/deferred';
 
 /** How long the URL may lag a gesture, in ms. */
 const URL_WRITE_MS = 500;
@@ -70,7 +70,7 @@ export function linkUrl(store: Store, display: Signal<Display>, known: readonly 
     const url = urlOf(replaceWith);
     if (url !== here()) history.replaceState(null, '', url);
   }, URL_WRITE_MS);
-  // A step's entry is pushed in the task after the views' frame (history.pushState costs milliseconds: the
+  // A step's entry is pushed in a task right after the views' frame (history.pushState costs milliseconds: the
   // picture first), and before anything else is written, so every step still gets its own entry.
   let pushOf: Store['doc']['value'] | null = null;
   const pushNow = () => {
@@ -102,7 +102,7 @@ export function linkUrl(store: Store, display: Signal<Display>, known: readonly 
     }
     replacing.flush();
     pushOf = store.doc.peek();
-    inNextTask(pushNow);
+    afterFrame(pushNow);
   };
   store.onStep(write);
   // The display is not a step of the scene: it replaces the entry.

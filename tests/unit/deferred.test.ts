@@ -1,6 +1,6 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { signal } from '@preact/signals-core';
-import { frameDrawn, gestureEnded, gestureStep, GESTURE_PANEL_MS, inNextTask, latestInTask, panelEffect, setHeavyScene, SLICE_MS, LIGHT_SLICE_MS, viewsFrameDue } from '../../src/state/deferred';
+import { afterFrame, frameDrawn, gestureEnded, gestureStep, GESTURE_PANEL_MS, inNextTask, latestInTask, panelEffect, setHeavyScene, SLICE_MS, LIGHT_SLICE_MS, viewsFrameDue } from '../../src/state/deferred';
 
 // A clock the runs move on by hand: each run says how long it took.
 let now = 0;
@@ -200,5 +200,19 @@ describe('the picture first: the panels run in the views’ frame after its draw
     gestureEnded();
     vi.advanceTimersByTime(FRAME);
     expect(seen).toEqual(['first', 'held']);
+  });
+});
+
+describe('afterFrame: work that is not drawn (a history entry) goes in a task right after the frame', () => {
+  it('runs after the views’ frame, in a task of its own, not in the frame', async () => {
+    viewsFrameDue(() => true);
+    const seen: string[] = [];
+    afterFrame(() => seen.push('push'));
+    inNextTask(() => seen.push('panel'));
+    frameDrawn();
+    await Promise.resolve();
+    expect(seen).toEqual(['panel']); // the panels in the frame; the push not yet
+    vi.advanceTimersToNextTimer();
+    expect(seen).toEqual(['panel', 'push']);
   });
 });
