@@ -244,3 +244,44 @@ test('"Show me" plays the answer in the views: the view where it is read is lit,
   await expect(screenView).not.toHaveClass(/answer-here/);
   expect(await app.evaluate(() => window.pipeline.getSession().morph), 'and the clip view is clip space again').toBe(0);
 });
+
+test('practice without a link: the panel’s folded card makes a set (kinds, how many, level, seed) by keyboard, says what is wrong, starts it and copies its link', async ({ app, context }) => {
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+  const card = app.locator('details.practice-launch');
+  await expect(card).toBeVisible();
+  await expect(card.locator('form')).toBeHidden(); // folded: one line of the panel
+  await card.locator('summary').focus();
+  await app.keyboard.press('Enter');
+  await expect(card.locator('form')).toBeVisible();
+  // Only two kinds: unticked by keyboard (Space on each).
+  for (const kind of ['where a vertex lands', 'window depth', 'which matrix']) {
+    await card.getByRole('checkbox', { name: new RegExp(kind) }).focus();
+    await app.keyboard.press('Space');
+  }
+  const count = card.locator('#practice-count'), seed = card.locator('#practice-seed');
+  await count.fill('abc');
+  await seed.fill('1e99');
+  await card.getByRole('button', { name: 'Start' }).click();
+  await expect(card.locator('#practice-count-msg')).toContainText('is not a number');
+  await expect(card.locator('#practice-seed-msg')).toContainText('whole number from 0 to 4294967295');
+  await shot(card, 'practice-launcher-errors');
+  expect(new URL(app.url()).hash, 'nothing starts while a field is wrong').toBe('');
+  await count.fill('2');
+  await seed.fill('77');
+  await card.locator('#practice-level').selectOption('1');
+  await expect(card.locator('#practice-count-msg')).toHaveText('');
+  // The link a teacher hands out: the set's fragment, nothing else needed.
+  await card.getByRole('button', { name: 'Copy link' }).click();
+  await expect(card.locator('.copy-status')).toContainText('Link copied');
+  const link = await app.evaluate(() => navigator.clipboard.readText());
+  expect(new URL(link).hash).toBe('#practice=set:compute,clipped:2:1:77');
+  // Start: the set is posed as its link would pose it.
+  await seed.focus();
+  await app.keyboard.press('Enter');
+  await expect(app.locator('.practice-where')).toHaveText(/Exercise 1 of 2 · level 1/);
+  expect(new URL(app.url()).hash).toBe('#practice=set:compute,clipped:2:1:77');
+  await expect(card).toBeHidden(); // the set alone in the panel
+  await expect(app.locator('.practice-prompt')).toContainText('coordinates');
+  await app.getByRole('button', { name: 'Leave practice' }).click();
+  await expect(card).toBeVisible();
+});

@@ -12,6 +12,7 @@ import { createComposites } from './composites';
 import { createDepthPlot } from './depthPlot';
 import { createMistakes } from './mistakes';
 import { createPractice } from './practice';
+import { createPracticeLauncher } from './practiceLauncher';
 import { createProbeTable } from './probeTable';
 import { createStrip } from './strip';
 import { createTour } from './tour';
@@ -32,6 +33,7 @@ export function createPanels(store: Store, display: Signal<Display>, root: HTMLE
     composites: createComposites(store, computed(() => display.value.order)),
     mistakes: createMistakes(store),
     practice,
+    practiceLauncher: createPracticeLauncher(),
     tour: createTour(root, (card) => {
       panel.open.value = true;
       // At the top of the panel, under the tour's own text.
