@@ -4,6 +4,8 @@
  *   - edit → pixels: from an edit to its pixels read back, median of EDITS
  *     edits (in ROUNDS turns, see below), for an edit through the API (setState; the bare page's edit())
  *     and for a real key press on a slider (from the keydown's time stamp);
+ *     the key also to the frame on screen (Event Timing's duration: the
+ *     pixels the compositor presented, not only those read back);
  *   - drag: the frames drawn per second while a slider and a handle (the bare
  *     page: its canvas) are dragged for DRAG_S seconds, a pointer move every
  *     16 ms, and the longest task meanwhile;
@@ -82,6 +84,7 @@ async function sliderLatency(page, side, n) {
   await slider.focus();
   const times = [];
   let before = null, unchanged = 0;
+  await page.evaluate(() => (window.__presented = []));
   for (let k = 0; k < n + WARMUP; k++) {
     await page.evaluate(() => void (window.__pixels = window.__nextPixels()));
     await page.keyboard.press(k % 2 ? 'ArrowLeft' : 'ArrowRight');
@@ -91,7 +94,11 @@ async function sliderLatency(page, side, n) {
     before = hash;
     await sleep(150);
   }
-  return { times, unchanged };
+  await sleep(300);
+  // (A key presented within 16 ms has no entry: counted as 16.)
+  const presented = await page.evaluate(() => window.__presented);
+  const onScreen = [...presented, ...Array(Math.max(0, n + WARMUP - presented.length)).fill(16)].slice(WARMUP);
+  return { times, unchanged, onScreen };
 }
 
 /** Frames drawn per second while the pointer drags from `at` along `path`, a move every 16 ms. */
@@ -175,6 +182,7 @@ function figuresOf(rounds) {
     editMs: +median(all((r) => r.edit.times)).toFixed(1),
     editUnchanged: rounds.reduce((a, r) => a + r.edit.unchanged, 0),
     sliderKeyMs: +median(all((r) => r.slider.times)).toFixed(1),
+    sliderKeyOnScreenMs: median(all((r) => r.slider.onScreen)),
     sliderUnchanged: rounds.reduce((a, r) => a + r.slider.unchanged, 0),
     sliderDrag: drag((r) => r.sliderDragged),
     handleDrag: drag((r) => r.handleDragged),
@@ -224,6 +232,7 @@ export async function feelAt(browser, base, viewport, log = () => {}) {
     rounds: ROUNDS,
     editToPixels: { oursMs: ours.editMs, baselineMs: bare.editMs, ratio: ratio(ours.editMs, bare.editMs), picturesUnchanged: ours.editUnchanged + bare.editUnchanged },
     sliderKeyToPixels: { oursMs: ours.sliderKeyMs, baselineMs: bare.sliderKeyMs, ratio: ratio(ours.sliderKeyMs, bare.sliderKeyMs), picturesUnchanged: ours.sliderUnchanged + bare.sliderUnchanged },
+    sliderKeyToScreen: { oursMs: ours.sliderKeyOnScreenMs, baselineMs: bare.sliderKeyOnScreenMs, ratio: ratio(ours.sliderKeyOnScreenMs, bare.sliderKeyOnScreenMs) },
     sliderDrag: { ours: ours.sliderDrag, baseline: bare.sliderDrag, fpsRatio: ratio(ours.sliderDrag.fps, bare.sliderDrag.fps) },
     handleDrag: { ours: ours.handleDrag, baseline: bare.handleDrag, fpsRatio: ratio(ours.handleDrag.fps, bare.handleDrag.fps) },
     coldLoad: {

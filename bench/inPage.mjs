@@ -12,7 +12,8 @@
  * finish the frame) and a hash of the whole picture then (read after the
  * time is taken), so that a measurement can tell the picture changed.
  * `__inputAt` holds the time stamp of the last key, pointer move or pointer
- * down the page received (the user's input, as the browser stamped it).
+ * down the page received (the user's input, as the browser stamped it);
+ * `__presented` each key's Event Timing duration (to the frame on screen).
  */
 export function instrument() {
   const w = window;
@@ -60,6 +61,10 @@ export function instrument() {
       };
     }
   }
+  // Event Timing: from a key's time stamp to the presentation of the frame after its handlers, the pixels on
+  // the screen and not only in the drawing buffer (reported from 16 ms, in steps of 8 ms).
+  w.__presented = [];
+  new PerformanceObserver((l) => l.getEntries().forEach((e) => e.name === 'keydown' && w.__presented.push(e.duration))).observe({ type: 'event', durationThreshold: 16 });
   const stamp = (e) => (w.__inputAt = e.timeStamp);
   addEventListener('keydown', stamp, true);
   addEventListener('pointerdown', stamp, true);

@@ -146,7 +146,7 @@ async function measure(path, { frames = FRAMES, warmup = WARMUP } = {}) {
   );
   await page.close();
   times.sort((a, b) => a - b);
-  return { canvasSize, medianFrameMs: times[Math.floor(times.length / 2)], before, later, jsBeforeFirstFrame: before.reduce((s, f) => s + f.gzip, 0), idleFrames };
+  return { canvasSize, medianFrameMs: times[Math.floor(times.length / 2)], times, before, later, jsBeforeFirstFrame: before.reduce((s, f) => s + f.gzip, 0), idleFrames };
 }
 
 /** The long tasks (and what blocked) while `drag(page)` runs, with the million-triangle mesh loaded. */
@@ -235,10 +235,19 @@ for (let k = 0; k < 3; k++) {
   const { width, height } = ours[0].canvasSize;
   bare.push(await measure(`/baseline/?w=${width}&h=${height}`));
 }
-// (d) The million-triangle mesh: fewer frames (each draws six million triangles), one run each.
-const big = { frames: 8, warmup: 2 };
-const bigOurs = await measure('/app/?bench&model=mesh-1m', big);
-const bigBare = await measure(`/baseline/?model=mesh-1m&w=${bigOurs.canvasSize.width}&h=${bigOurs.canvasSize.height}`, big);
+// (d) The million-triangle mesh: fewer frames (each draws six million triangles), in turns (ours, the bare
+// page, the bare page, ours: the machine's speed drifts within a minute), the median of all frames of a side.
+const big = { frames: 4, warmup: 1 };
+const pooled = (runs) => {
+  const times = runs.flatMap((r) => r.times).sort((a, b) => a - b);
+  return { ...runs[0], times, medianFrameMs: times[Math.floor(times.length / 2)] };
+};
+const bigRuns = { ours: [await measure('/app/?bench&model=mesh-1m', big)], bare: [] };
+const bigSize = bigRuns.ours[0].canvasSize;
+const bigBarePath = `/baseline/?model=mesh-1m&w=${bigSize.width}&h=${bigSize.height}`;
+bigRuns.bare.push(await measure(bigBarePath, big), await measure(bigBarePath, big));
+bigRuns.ours.push(await measure('/app/?bench&model=mesh-1m', big));
+const bigOurs = pooled(bigRuns.ours), bigBare = pooled(bigRuns.bare);
 // For comparison only: the baseline culling back faces (half the triangles of a closed mesh rasterized).
 const bigFront = await measure(`/baseline/?model=mesh-1m&side=front&w=${bigOurs.canvasSize.width}&h=${bigOurs.canvasSize.height}`, big);
 const slider = await longestTaskDuring('/app/?bench&model=mesh-1m', ...sliderDrag);
@@ -329,6 +338,7 @@ for (const [size, f] of Object.entries(feel)) {
   console.log(`\nwhat a user feels at ${size} (canvas ${f.canvas.width} × ${f.canvas.height})`);
   row('edit → pixels (ms)', f.editToPixels.oursMs, f.editToPixels.baselineMs, f.editToPixels.ratio, `≤ ${TARGETS.editRatio}`);
   row('slider key → pixels (ms)', f.sliderKeyToPixels.oursMs, f.sliderKeyToPixels.baselineMs, f.sliderKeyToPixels.ratio, `≤ ${TARGETS.editRatio}`);
+  row('slider key → on screen (ms)', f.sliderKeyToScreen.oursMs, f.sliderKeyToScreen.baselineMs, f.sliderKeyToScreen.ratio, '(info)');
   row('slider drag (frames/s)', f.sliderDrag.ours.fps, f.sliderDrag.baseline.fps, f.sliderDrag.fpsRatio, `≥ ${TARGETS.dragFpsRatio}`);
   row('handle drag (frames/s)', f.handleDrag.ours.fps, f.handleDrag.baseline.fps, f.handleDrag.fpsRatio, `≥ ${TARGETS.dragFpsRatio}`);
   row('drags: longest task', task(Math.max(f.sliderDrag.ours.longestTaskMs, f.handleDrag.ours.longestTaskMs)), '', '', `≤ ${TARGETS.longestTaskMs} ms`);
