@@ -61,7 +61,7 @@ function runQueued(): void {
  * Queue a run for the next animation frame, after the views' draw when one
  * is due (see inFrame); during a gesture at most every GESTURE_PANEL_MS.
  */
-export function inNextTask(run: () => void): void {
+export function inNextFrame(run: () => void): void {
   queue.push(run);
   if (scheduled) return;
   scheduled = true;
@@ -151,8 +151,8 @@ export function setHeavyScene(isHeavy: boolean): void {
 }
 export const isHeavyScene = (): boolean => heavy;
 
-/** A panel's effect: deferred to the task after the frame's. */
-export const panelEffect = (fn: () => void): (() => void) => deferredEffect(fn, inNextTask);
+/** A panel's effect: deferred to the next frame, after the views' draw in it. */
+export const panelEffect = (fn: () => void): (() => void) => deferredEffect(fn, inNextFrame);
 
 /**
  * A gesture's steps (a slider's input, a handle's pointermove) arrive in the

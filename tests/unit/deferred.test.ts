@@ -1,6 +1,6 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { signal } from '@preact/signals-core';
-import { afterFrame, frameDrawn, gestureEnded, gestureStep, GESTURE_PANEL_MS, inNextTask, latestInTask, panelEffect, setHeavyScene, SLICE_MS, LIGHT_SLICE_MS, viewsFrameDue } from '../../src/state/deferred';
+import { afterFrame, frameDrawn, gestureEnded, gestureStep, GESTURE_PANEL_MS, inNextFrame, latestInTask, panelEffect, setHeavyScene, SLICE_MS, LIGHT_SLICE_MS, viewsFrameDue } from '../../src/state/deferred';
 
 // A clock the runs move on by hand: each run says how long it took.
 let now = 0;
@@ -60,11 +60,11 @@ describe('latestInTask: a gesture step per task, with its latest arguments', () 
   });
 });
 
-describe('inNextTask: the panels’ runs, in the next animation frame, in slices', () => {
+describe('inNextFrame: the panels’ runs, in the next animation frame, in slices', () => {
   it('runs every queued run in order in the next animation frame, not before', () => {
     const seen: string[] = [];
-    inNextTask(() => seen.push('a'));
-    inNextTask(() => seen.push('b'));
+    inNextFrame(() => seen.push('a'));
+    inNextFrame(() => seen.push('b'));
     expect(seen).toEqual([]);
     vi.advanceTimersByTime(FRAME - 1);
     expect(seen).toEqual([]);
@@ -78,9 +78,9 @@ describe('inNextTask: the panels’ runs, in the next animation frame, in slices
       seen.push(name);
       now += LIGHT_SLICE_MS / 2 + 0.5; // two of these go over the budget
     };
-    inNextTask(slow('a'));
-    inNextTask(slow('b'));
-    inNextTask(slow('c'));
+    inNextFrame(slow('a'));
+    inNextFrame(slow('b'));
+    inNextFrame(slow('c'));
     vi.advanceTimersByTime(FRAME);
     expect(seen).toEqual(['a', 'b']); // b ended the slice over the budget
     vi.advanceTimersByTime(FRAME);
@@ -94,9 +94,9 @@ describe('inNextTask: the panels’ runs, in the next animation frame, in slices
       seen.push(name);
       now += SLICE_MS / 2 + 0.5;
     };
-    inNextTask(slow('a'));
-    inNextTask(slow('b'));
-    inNextTask(slow('c'));
+    inNextFrame(slow('a'));
+    inNextFrame(slow('b'));
+    inNextFrame(slow('c'));
     vi.advanceTimersByTime(FRAME);
     expect(seen).toEqual(['a', 'b']);
     vi.advanceTimersByTime(FRAME);
@@ -113,16 +113,16 @@ describe('inNextTask: the panels’ runs, in the next animation frame, in slices
         errors.push(e);
       }
     });
-    inNextTask(() => {
+    inNextFrame(() => {
       throw new Error('broken panel');
     });
-    inNextTask(() => seen.push('after'));
+    inNextFrame(() => seen.push('after'));
     vi.runAllTimers();
     expect(seen).toEqual(['after']);
     expect(String(errors[0])).toContain('broken panel');
     spy.mockRestore();
     // and the queue still works afterwards
-    inNextTask(() => seen.push('next'));
+    inNextFrame(() => seen.push('next'));
     vi.runAllTimers();
     expect(seen).toEqual(['after', 'next']);
   });
@@ -145,7 +145,7 @@ describe('the picture first: the panels run in the views’ frame after its draw
     let due = true;
     viewsFrameDue(() => due);
     const seen: string[] = [];
-    inNextTask(() => seen.push('panel'));
+    inNextFrame(() => seen.push('panel'));
     vi.advanceTimersByTime(50);
     expect(seen).toEqual([]);
     due = false;
@@ -160,7 +160,7 @@ describe('the picture first: the panels run in the views’ frame after its draw
   it('a frame that never comes (a hidden page) holds them 100 ms at most', () => {
     viewsFrameDue(() => true);
     const seen: string[] = [];
-    inNextTask(() => seen.push('panel'));
+    inNextFrame(() => seen.push('panel'));
     vi.advanceTimersByTime(99);
     expect(seen).toEqual([]);
     vi.advanceTimersByTime(2);
@@ -169,12 +169,12 @@ describe('the picture first: the panels run in the views’ frame after its draw
 
   it('during a gesture a run waits until GESTURE_PANEL_MS after the last; after it ends, at once', () => {
     const seen: number[] = [];
-    inNextTask(() => seen.push(now));
+    inNextFrame(() => seen.push(now));
     vi.runAllTimers();
     expect(seen).toEqual([0]);
     now = 10;
     gestureStep();
-    inNextTask(() => seen.push(now));
+    inNextFrame(() => seen.push(now));
     vi.advanceTimersByTime(GESTURE_PANEL_MS - 11);
     expect(seen).toEqual([0]);
     now = GESTURE_PANEL_MS;
@@ -184,17 +184,17 @@ describe('the picture first: the panels run in the views’ frame after its draw
     expect(seen).toEqual([0, GESTURE_PANEL_MS]);
     gestureEnded();
     now += 5;
-    inNextTask(() => seen.push(now));
+    inNextFrame(() => seen.push(now));
     vi.advanceTimersToNextTimer();
     expect(seen).toEqual([0, GESTURE_PANEL_MS, GESTURE_PANEL_MS + 5]);
   });
 
   it('a run held back by a gesture goes on at once when the gesture ends (a key on a slider: one step)', () => {
     const seen: string[] = [];
-    inNextTask(() => seen.push('first'));
+    inNextFrame(() => seen.push('first'));
     vi.runAllTimers();
     gestureStep();
-    inNextTask(() => seen.push('held'));
+    inNextFrame(() => seen.push('held'));
     vi.advanceTimersByTime(1);
     expect(seen).toEqual(['first']);
     gestureEnded();
@@ -208,7 +208,7 @@ describe('afterFrame: work that is not drawn (a history entry) goes in a task ri
     viewsFrameDue(() => true);
     const seen: string[] = [];
     afterFrame(() => seen.push('push'));
-    inNextTask(() => seen.push('panel'));
+    inNextFrame(() => seen.push('panel'));
     frameDrawn();
     await Promise.resolve();
     expect(seen).toEqual(['panel']); // the panels in the frame; the push not yet
