@@ -16,7 +16,7 @@ import { computed, signal } from '@preact/signals-core';
 import { DISPLAY_KEYS, decodeDisplay } from './state/display';
 import { applyDisplay } from './ui/display';
 import type { Snapshot } from './ui/bar/exportPng';
-import { loadTeapot } from './render/teapot';
+import { loadTeapot, preloadTeapot } from './render/teapot';
 import { readModelFileOffPage } from './render/modelFileThread';
 import { parseAllow } from './api/allow';
 import type { Space } from './core/spaces';
@@ -150,5 +150,5 @@ try {
 // Last: a page that embeds this one hears `ready` once everything, the views included, can answer
 // (the bridge's chunk comes after the first frame).
 void firstFrame.ready.then(() => import('./api/bridge')).then(({ startBridge }) => startBridge(window.pipeline, allow.origins));
-// The teapot's add-on loads once the page is idle, so that the API can switch to it at once.
-setTimeout(() => void loadTeapot().catch((e) => console.warn('The teapot could not load:', e)), 3000);
+// The teapot is made ready a while after the load, when the page is idle, so that the API can switch to it at once.
+setTimeout(() => void preloadTeapot().catch((e) => console.warn('The teapot could not load:', e)), 3000);
