@@ -56,8 +56,12 @@ async function byPage(page: Page, e: Edit, k: number): Promise<void> {
   switch (e.kind) {
     case 'field': {
       const input = page.locator(`#${e.field}-${'xyz'[e.axis]}`);
-      // (force: the same input events, without waiting for the page to stand still between them)
-      await input.fill(String(e.value), { force: true });
+      // Typed as a person types, without waiting for the page to stand still: into the field, all of it
+      // selected, the number, Enter. (Playwright's fill selects, then focuses: where the panel had written the
+      // field while it was not focused, Chrome put the caret at the end on focus, and the number was appended.)
+      await input.focus();
+      await page.keyboard.press('Control+A');
+      await page.keyboard.type(String(e.value));
       await page.keyboard.press('Enter');
       return;
     }
