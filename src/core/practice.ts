@@ -278,6 +278,13 @@ const PART_NAMES: Record<ComputeSpace, string[]> = {
   screen: ['x', 'y', 'depth'],
 };
 
+/** The parts of an exercise's answer in numbers, as the verdict names them, each with its unit ('px' for a window x or y). */
+export function answerParts(ex: Pick<Exercise, 'kind' | 'space'>): { name: string; unit: string }[] {
+  const names = ex.kind === 'compute' ? PART_NAMES[ex.space!] : ex.kind === 'pixel' ? ['x', 'y'] : ['depth'];
+  const inPixels = ex.kind === 'pixel' || (ex.kind === 'compute' && ex.space === 'screen');
+  return names.map((name) => ({ name, unit: inPixels && name !== 'depth' ? 'px' : '' }));
+}
+
 const fmt = (v: number) => String(Number(v.toPrecision(4)) + 0);
 
 /** Numbers typed by a student against the expected ones, each within the tolerance. */
@@ -297,7 +304,7 @@ export type Answer = { numbers: readonly number[] } | { kept: true } | { plane: 
 export function checkAnswer(ex: Exercise, a: Answer): Verdict {
   if (ex.kind === 'compute' || ex.kind === 'pixel' || ex.kind === 'depth') {
     if (!('numbers' in a)) return { correct: false, message: 'This question wants numbers.' };
-    const names = ex.kind === 'compute' ? PART_NAMES[ex.space!] : ex.kind === 'pixel' ? ['x', 'y'] : ['depth'];
+    const names = answerParts(ex).map((p) => p.name);
     return checkNumbers(ex.expected!, a.numbers, ex.tolerance!, names);
   }
   if (ex.kind === 'clipped') {

@@ -27,8 +27,7 @@ import {
   practiceScene,
   type Level,
   type PlaneName,
-  type PracticeScene,
-} from '../../src/core/practice';
+  type PracticeScene, answerParts } from '../../src/core/practice';
 import { out16 } from './helpers';
 
 const DEG = Math.PI / 180;
@@ -318,5 +317,16 @@ describe('practice links', () => {
       const r = parsePractice(v);
       expect('problem' in r ? r.problem : '').toContain(says);
     }
+  });
+});
+
+describe('the parts of an answer in numbers, as the fields are labelled and the verdict names them', () => {
+  it('names each coordinate of its space, with px for a window x and y', () => {
+    const labels = (kind: 'compute' | 'pixel' | 'depth', space?: 'world' | 'clip' | 'screen') => answerParts({ kind, space }).map((p) => (p.unit ? `${p.name} (${p.unit})` : p.name));
+    expect(labels('compute', 'world')).toEqual(['x', 'y', 'z']);
+    expect(labels('compute', 'clip')).toEqual(['x', 'y', 'z', 'w']);
+    expect(labels('compute', 'screen')).toEqual(['x (px)', 'y (px)', 'depth']);
+    expect(labels('pixel')).toEqual(['x (px)', 'y (px)']);
+    expect(labels('depth')).toEqual(['depth']);
   });
 });

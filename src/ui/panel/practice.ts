@@ -17,6 +17,7 @@ import { playDivision } from '../views/controls';
 import { vertexOf, modelById } from '../../core/models';
 import { workedSteps } from '../../core/worked';
 import {
+  answerParts,
   checkAnswer,
   encodePractice,
   exercisesOf,
@@ -53,7 +54,8 @@ interface Progress {
 
 const KEY = (s: PracticeSet) => `pipeline.practice:${encodePractice(s)}`;
 const PLANES: PlaneName[] = ['left', 'right', 'bottom', 'top', 'near', 'far', 'behind the eye'];
-const PARTS: Record<string, string[]> = { world: ['x', 'y', 'z'], view: ['x', 'y', 'z'], clip: ['x', 'y', 'z', 'w'], ndc: ['x', 'y', 'z'], screen: ['x (px)', 'y (px)', 'depth'], pixel: ['x (px)', 'y (px)'], depth: ['depth'] };
+/** The labels of an answer's number fields: each part with its unit, `x (px)`. */
+const partLabels = (ex: Exercise): string[] => answerParts(ex).map((p) => (p.unit ? `${p.name} (${p.unit})` : p.name));
 
 function readProgress(storage: Storage | null, set: PracticeSet, n: number): Progress {
   try {
@@ -169,7 +171,7 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
   function renderFields(ex: Exercise): void {
     fields.replaceChildren();
     if (ex.kind === 'compute' || ex.kind === 'pixel' || ex.kind === 'depth') {
-      const names = PARTS[ex.kind === 'compute' ? ex.space! : ex.kind]!;
+      const names = partLabels(ex);
       names.forEach((n, i) => {
         const input = h('input', { type: 'text', inputmode: 'decimal', autocomplete: 'off', spellcheck: 'false', id: `practice-n${i}`, 'aria-describedby': `practice-e${i}` });
         fields.append(h('label', { class: 'practice-number' }, h('span', {}, n), input, h('span', { class: 'field-error', id: `practice-e${i}` })));
@@ -418,7 +420,7 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
         count: exercises.length,
         exercise:
           set && ex
-            ? { kind: ex.kind, level: ex.level, seed: ex.seed, vertex: ex.vertex, prompt: ex.prompt, ...(ex.expected ? { parts: PARTS[ex.kind === 'compute' ? ex.space! : ex.kind] } : {}), ...(ex.options ? { choices: ex.options.length } : {}) }
+            ? { kind: ex.kind, level: ex.level, seed: ex.seed, vertex: ex.vertex, prompt: ex.prompt, ...(ex.expected ? { parts: partLabels(ex) } : {}), ...(ex.options ? { choices: ex.options.length } : {}) }
             : null,
         done: set !== null && ex === null,
       };
