@@ -35,6 +35,7 @@ import { h, setFlag, setText } from '../dom';
 import { formatNumber } from '../format';
 import { parseNumber } from '../parse';
 import { renderStep } from './worked';
+import { copyText } from '../clipboard';
 
 /** What a student did on one exercise. */
 interface Result {
@@ -360,7 +361,7 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
   };
   next.addEventListener('click', goOn);
   leave.addEventListener('click', () => api.leave());
-  copy.addEventListener('click', () => void navigator.clipboard?.writeText(summary.textContent ?? '').then(() => setText(verdict, 'The summary is copied.'), () => setText(verdict, 'Copying was refused: select the summary and copy it by hand.')));
+  copy.addEventListener('click', () => void copyText(summary.textContent ?? '', verdict, 'The summary is copied.', 'Copying was refused: select the summary and copy it by hand.'));
 
   const api: Practice = {
     element,

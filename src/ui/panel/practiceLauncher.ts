@@ -7,6 +7,7 @@
 import { LEVELS, MAX_SEED, MAX_SET, PRACTICE_KINDS, encodePractice, type Level, type PracticeKind, type PracticeSet } from '../../core/practice';
 import { h, setText } from '../dom';
 import { parseNumber } from '../parse';
+import { copyText } from '../clipboard';
 
 const KIND_TEXT: Record<PracticeKind, string> = {
   compute: 'compute a vertex’s coordinates',
@@ -81,12 +82,7 @@ export function createPracticeLauncher(randomSeed: () => number = () => Math.flo
     const set = chosen();
     if (!set) return;
     const url = `${location.origin}${location.pathname}${fragment(set)}`;
-    try {
-      await navigator.clipboard.writeText(url);
-      setText(status, 'Link copied: every student who opens it gets the same questions.');
-    } catch {
-      setText(status, `Copy this link: ${url}`);
-    }
+    await copyText(url, status, 'Link copied: every student who opens it gets the same questions.', `Copy this link: ${url}`);
   });
   return h('details', { class: 'practice-launch card' }, h('summary', {}, 'Practise: check yourself'), form);
 }

@@ -14,6 +14,7 @@ import { conventionOfParams, viewportFlipsY, type Pipeline } from '../../core/pi
 import { modelingFormulas, projectionFormulas, viewingFormulas, viewportFormulas, type CellFormulas } from '../../core/symbolic';
 import type { DocumentState } from '../../state/document';
 import { patchForMatrix, toParametric, type EditableStage } from '../../state/editing';
+import { copyText } from '../clipboard';
 import type { Store } from '../../state/store';
 import { h, patchChildren, setFlag, setText, setValue } from '../dom';
 import { formatNumber } from '../format';
@@ -266,13 +267,7 @@ export function createStageEditor(stage: EditableStage, store: Store, order: Rea
   const copy = h('button', { type: 'button', class: 'copy-matrix' }, 'Copy');
   const copied = h('output', { class: 'copy-status' });
   copy.addEventListener('click', async () => {
-    const text = exportMatrix(spec.of(store.pipeline.peek()), format.value as ExportFormat);
-    try {
-      await navigator.clipboard.writeText(text);
-      setText(copied, 'Copied.');
-    } catch {
-      setText(copied, text);
-    }
+    await copyText(exportMatrix(spec.of(store.pipeline.peek()), format.value as ExportFormat), copied, 'Copied.');
   });
   const exporter = h('div', { class: 'matrix-export' }, format, copy, copied);
   const details = h('details', { class: 'params', open: true }, h('summary', {}, 'Parameters'), params);
