@@ -14,8 +14,11 @@ import { determinant, fromRows, toRows, type Mat4, type Row4, type Rows } from '
 import { modelById, vertexCount, vertexOf, type ModelId } from './models';
 import { computePipeline, trace, type Pipeline, type PipelineParams, type Trace } from './pipeline';
 import { handoutOrthographic, handoutPerspective, halfAnglePerspective } from './errata';
+import { pictureDistance, pictureOf, pictureUnder } from './picture';
+import { judgeRepair, makeRepair, REPAIR_STAGES, STAGE_SYMBOL, withStageMatrix, type Repair, type RepairStage } from './practiceRepair';
+import { checkSetup, makeSetup, type Setup } from './practiceSetup';
 
-export const PRACTICE_KINDS = ['compute', 'pixel', 'clipped', 'depth', 'matrix'] as const;
+export const PRACTICE_KINDS = ['compute', 'pixel', 'clipped', 'depth', 'matrix', 'repair', 'setup'] as const;
 export type PracticeKind = (typeof PRACTICE_KINDS)[number];
 export const LEVELS = [1, 2, 3, 4] as const;
 export type Level = (typeof LEVELS)[number];
@@ -139,6 +142,10 @@ export interface Exercise {
   /** matrix: the four M_projection offered (rows), and which one made the image shown. */
   options?: { rows: Rows; label: string; why: string }[];
   answerIndex?: number;
+  /** repair: the stage, its matrix right and with the wrong cell (the scene posed has the wrong one typed in). */
+  repair?: Repair;
+  /** setup: the goal, and parameters that meet it. */
+  setup?: Setup;
   /** The vertex's trace through the scene (for hints and "show me"). */
   trace: Trace;
 }
@@ -207,32 +214,12 @@ function wrongProjections(pl: Pipeline, s: PracticeScene): { rows: Rows; label: 
   return out;
 }
 
-/** The window x, y of a model's vertices under a projection (null: behind the eye), to tell two matrices' images apart: the scene's trace with that M_projection. */
-export function imageUnder(s: PracticeScene, pl: Pipeline, clipFromView: Mat4): ([number, number] | null)[] {
-  const m = modelById(s.model);
-  const under: Pipeline = { ...pl, clipFromView };
-  return Array.from({ length: vertexCount(m) }, (_, i) => {
-    const screen = trace(under, vertexOf(m, i)).screen;
-    return screen ? [screen[0], screen[1]] : null;
-  });
-}
-
-/** How far apart two images are: the largest distance between a vertex's two window positions, in pixels (∞ when a vertex is seen in one and not the other). */
-export function imageDistance(a: readonly ([number, number] | null)[], b: readonly ([number, number] | null)[]): number {
-  let d = 0;
-  a.forEach((p, i) => {
-    const q = b[i]!;
-    if (!p || !q) d = p === q ? d : Infinity;
-    else d = Math.max(d, Math.hypot(p[0] - q[0], p[1] - q[1]));
-  });
-  return d;
-}
-
 /** Smallest difference in pixels an offered wrong matrix must make in the image. */
 export const MIN_IMAGE_DIFFERENCE_PX = 4;
 
 /** The exercise of a kind, seed and level. */
 export function makeExercise(kind: PracticeKind, seed: number, level: Level): Exercise {
+  if (kind === 'repair' || kind === 'setup') return makeTask(kind, seed, level);
   const scene = practiceScene(seed, level);
   const pl = practicePipeline(scene);
   const r = random(seed * 104729 + PRACTICE_KINDS.indexOf(kind));
@@ -251,14 +238,49 @@ export function makeExercise(kind: PracticeKind, seed: number, level: Level): Ex
   if (kind === 'clipped') return { ...base, planes: outsidePlanes(t.clip, pl), prompt: `Is vertex ${vertex} kept by clipping? If not, by which plane is it cut?` };
   // matrix: three wrong matrices that really change the image, and the right one, in a seeded order.
   const right = { rows: toRows(pl.clipFromView), label: 'the right one', why: 'this is the M_projection of the scene' };
-  const rightImage = imageUnder(scene, pl, pl.clipFromView);
+  const rightImage = pictureUnder(pl, scene.model);
   // (A singular one, θ = 90° taken as the half angle, say, draws no picture at all: not a choice worth offering.)
-  const wrong = wrongProjections(pl, scene).filter((o) => Math.abs(determinant(fromRows(o.rows))) > 1e-9 && imageDistance(imageUnder(scene, pl, fromRows(o.rows)), rightImage) >= MIN_IMAGE_DIFFERENCE_PX);
+  const wrong = wrongProjections(pl, scene).filter((o) => Math.abs(determinant(fromRows(o.rows))) > 1e-9 && pictureDistance(pictureUnder({ ...pl, clipFromView: fromRows(o.rows) }, scene.model), rightImage) >= MIN_IMAGE_DIFFERENCE_PX);
   while (wrong.length > 3) wrong.splice(Math.floor(r() * wrong.length), 1);
   const options = [...wrong];
   const answerIndex = Math.floor(r() * (options.length + 1));
   options.splice(answerIndex, 0, right);
   return { ...base, options, answerIndex, prompt: 'Which M_projection made the screen view shown?' };
+}
+
+/**
+ * A repair or a set-up exercise. Not every scene suits one (a wrong cell
+ * that no other cell could fix, a goal not met already): the scenes of the
+ * seed's next attempts are tried in turn, the same ones everywhere.
+ */
+function makeTask(kind: 'repair' | 'setup', seed: number, level: Level): Exercise {
+  for (let attempt = 0; ; attempt++) {
+    const scene = practiceScene(attempt === 0 ? seed : (seed + attempt * 2654435761) >>> 0, level);
+    const r = random(seed * 104729 + PRACTICE_KINDS.indexOf(kind) + attempt * 31);
+    const m = modelById(scene.model);
+    if (kind === 'setup') {
+      const setup = makeSetup(r, scene.params, scene.model, level);
+      if (!setup) continue;
+      const t = trace(practicePipeline(scene), vertexOf(m, setup.goal.vertex));
+      return { kind, seed, level, scene, vertex: setup.goal.vertex, trace: t, setup, prompt: setup.prompt };
+    }
+    // Level 1 is one stage: M_projection; above, any of the three.
+    const stages: readonly RepairStage[] = level === 1 ? ['projection'] : REPAIR_STAGES;
+    const first = Math.floor(r() * stages.length);
+    for (let k = 0; k < stages.length; k++) {
+      const stage = stages[(first + k) % stages.length]!;
+      const repair = makeRepair(r, scene.params, scene.model, stage, level <= 2);
+      if (!repair) continue;
+      const posed: PracticeScene = { model: scene.model, params: withStageMatrix(scene.params, stage, repair.wrong) };
+      // The vertex the wrong cell moves most: probed, its arithmetic in the hints (through the right matrix).
+      const right = pictureOf(withStageMatrix(scene.params, stage, repair.right), scene.model)!;
+      const wrong = pictureOf(posed.params, scene.model)!;
+      const moved = right.map((p, i) => Math.hypot(p![0] - wrong[i]![0], p![1] - wrong[i]![1]));
+      const vertex = moved.indexOf(Math.max(...moved));
+      const t = trace(practicePipeline({ model: scene.model, params: withStageMatrix(scene.params, stage, repair.right) }), vertexOf(m, vertex));
+      return { kind, seed, level, scene: posed, vertex, trace: t, repair, prompt: `One cell of ${STAGE_SYMBOL[stage]} is wrong. The screen view shows the picture it makes; the target beside the matrix is the picture it should make. Find the cell and type its right value.` };
+    }
+  }
 }
 
 /** What a check says: right or not, and for each component how far off (got − expected), to teach. */
@@ -280,6 +302,7 @@ const PART_NAMES: Record<ComputeSpace, string[]> = {
 
 /** The parts of an exercise's answer in numbers, as the verdict names them, each with its unit ('px' for a window x or y). */
 export function answerParts(ex: Pick<Exercise, 'kind' | 'space'>): { name: string; unit: string }[] {
+  if (ex.kind === 'repair' || ex.kind === 'setup' || ex.kind === 'clipped' || ex.kind === 'matrix') return [];
   const names = ex.kind === 'compute' ? PART_NAMES[ex.space!] : ex.kind === 'pixel' ? ['x', 'y'] : ['depth'];
   const inPixels = ex.kind === 'pixel' || (ex.kind === 'compute' && ex.space === 'screen');
   return names.map((name) => ({ name, unit: inPixels && name !== 'depth' ? 'px' : '' }));
@@ -298,7 +321,7 @@ export function checkNumbers(expected: readonly number[], got: readonly number[]
 }
 
 /** An answer to an exercise: numbers (compute, pixel, depth), a plane or "kept" (clipped), an option's index (matrix). */
-export type Answer = { numbers: readonly number[] } | { kept: true } | { plane: PlaneName } | { option: number };
+export type Answer = { numbers: readonly number[] } | { kept: true } | { plane: PlaneName } | { option: number } | { matrix: Rows } | { params: PipelineParams };
 
 /** Check an answer; an answer of the wrong shape is said so, never thrown. */
 export function checkAnswer(ex: Exercise, a: Answer): Verdict {
@@ -314,9 +337,31 @@ export function checkAnswer(ex: Exercise, a: Answer): Verdict {
     if (planes.length === 0) return { correct: false, message: 'It is inside every plane: nothing cuts it.' };
     return planes.includes(a.plane) ? { correct: true, message: planes.length > 1 ? `Right; it is also outside ${planes.filter((p) => p !== a.plane).join(' and ')}.` : 'Right.' } : { correct: false, message: `It is inside the ${a.plane} plane.` };
   }
+  if (ex.kind === 'repair') {
+    if (!('matrix' in a)) return { correct: false, message: `This question wants the ${STAGE_SYMBOL[ex.repair!.stage]} fixed.` };
+    return repairVerdict(ex, a.matrix);
+  }
+  if (ex.kind === 'setup') {
+    if (!('params' in a)) return { correct: false, message: 'This question checks the scene as you have set it up.' };
+    return checkSetup(ex.setup!.goal, a.params, ex.scene.model);
+  }
   if (!('option' in a) || !Number.isInteger(a.option) || a.option < 0 || a.option >= ex.options!.length) return { correct: false, message: `Choose one of the ${ex.options!.length} matrices.` };
   if (a.option === ex.answerIndex) return { correct: true, message: 'Right.' };
   return { correct: false, message: `That one is ${ex.options![a.option]!.label}: ${ex.options![a.option]!.why}.` };
+}
+
+/** What a repaired matrix does: right when its picture is the target's; else which cells it changed that were right, or how far off the wrong cell still is. */
+function repairVerdict(ex: Exercise, got: Rows): Verdict {
+  const r = ex.repair!;
+  const j = judgeRepair(ex.scene.params, ex.scene.model, r, got);
+  const at = ([i, k]: [number, number]) => `row ${i + 1}, column ${k + 1}`;
+  if (j.unusable) return { correct: false, message: j.unusable };
+  if (j.correct) return { correct: true, message: `Right: the picture is the target's. ${at(r.cell)} was wrong (${fmt(r.wrong[r.cell[0]]![r.cell[1]]!)}; it is ${fmt(r.right[r.cell[0]]![r.cell[1]]!)}).` };
+  const said: string[] = [];
+  if (j.changedRight.length > 0) said.push(`${j.changedRight.map((c) => `${at(c)} was right as it was (${fmt(r.right[c[0]]![c[1]]!)})`).join('; ')}.`);
+  if (j.wrongCellValue !== null) said.push(`${at(r.cell)} is the wrong cell, but ${fmt(j.wrongCellValue)} is not its value: it is off by ${fmt(j.wrongCellValue - r.right[r.cell[0]]![r.cell[1]]!)}.`);
+  else said.push('A cell is still wrong.');
+  return { correct: false, message: `The picture is up to ${Number.isFinite(j.off) ? fmt(j.off) : 'infinitely many'} px from the target. ${said.join(' ')}` };
 }
 
 /** A set of exercises, as a link gives it: the kinds mixed, how many, the level, the seed. */

@@ -28,6 +28,7 @@ import {
   type Level,
   type PlaneName,
   type PracticeScene, answerParts } from '../../src/core/practice';
+import { MIN_WRONG_PX } from '../../src/core/practiceRepair';
 import { out16 } from './helpers';
 
 const DEG = Math.PI / 180;
@@ -328,5 +329,203 @@ describe('the parts of an answer in numbers, as the fields are labelled and the 
     expect(labels('compute', 'screen')).toEqual(['x (px)', 'y (px)', 'depth']);
     expect(labels('pixel')).toEqual(['x (px)', 'y (px)']);
     expect(labels('depth')).toEqual(['depth']);
+  });
+});
+
+/**
+ * The picture (window x, y per vertex) of a practice scene with one stage's
+ * matrix typed in, by the reference chain: the other two stages from
+ * three.js / gl-matrix, the typed one as given, the division and the
+ * viewport written out.
+ */
+function referencePicture(s: PracticeScene, stage: 'modeling' | 'viewing' | 'projection', rows: readonly (readonly number[])[]) {
+  const p = s.params;
+  const o = new Object3D();
+  o.position.set(...p.modeling.translation);
+  o.rotation.set(p.modeling.rotationDeg[0] * DEG, p.modeling.rotationDeg[1] * DEG, p.modeling.rotationDeg[2] * DEG, 'XYZ');
+  o.scale.set(...p.modeling.scale);
+  o.updateMatrix();
+  const cam = new PerspectiveCamera();
+  cam.position.set(...p.viewing.eye);
+  cam.up.set(...p.viewing.up);
+  cam.lookAt(...p.viewing.target);
+  cam.updateMatrixWorld();
+  const colMajor = (r: readonly (readonly number[])[]) => [0, 1, 2, 3].flatMap((j) => [0, 1, 2, 3].map((i) => r[i]![j]!)) as unknown as mat4;
+  const M = stage === 'modeling' ? colMajor(rows) : (o.matrix.elements as unknown as mat4);
+  const V = stage === 'viewing' ? colMajor(rows) : (cam.matrixWorldInverse.elements as unknown as mat4);
+  const P = stage === 'projection' ? colMajor(rows) : (reference({ ...s, params: { ...p, projection: { ...p.projection, matrix: null } } }).P as unknown as mat4);
+  const api = API_INFO[p.api!];
+  const vp = p.viewport;
+  const m = modelById(s.model);
+  return Array.from({ length: vertexCount(m) }, (_, i) => {
+    const q = vertexOf(m, i);
+    const clip = vec4.transformMat4(v64(), vec4.transformMat4(v64(), vec4.transformMat4(v64(), [q[0], q[1], q[2], 1], M), V), P);
+    const w = clip[3]!;
+    if (!(w > 0)) return null;
+    const flip = api.windowYDown !== api.ndcYDown;
+    return [vp.x + ((clip[0]! / w + 1) / 2) * vp.width, vp.y + ((flip ? 1 - clip[1]! / w : clip[1]! / w + 1) / 2) * vp.height, clip] as const;
+  });
+}
+const farthest = (a: ReturnType<typeof referencePicture>, b: ReturnType<typeof referencePicture>) =>
+  Math.max(...a.map((p, i) => (!p || !b[i] ? (p === b[i] ? 0 : Infinity) : Math.hypot(p[0] - b[i]![0], p[1] - b[i]![1]))));
+
+describe('repair: one wrong cell, found and fixed', () => {
+  it('the matrix shown is the reference stage matrix (to the 3 decimals shown) with exactly one cell changed, and that change moves the picture', () => {
+    fc.assert(
+      fc.property(seeds, levels, (seed, level) => {
+        const ex = makeExercise('repair', seed, level);
+        const r = ex.repair!;
+        if (level === 1) expect(r.stage).toBe('projection');
+        const s = ex.scene;
+        expect(s.params[r.stage].matrix).toEqual(r.wrong);
+        // The right matrix, by the references: three.js's Object3D and camera, gl-matrix's projection.
+        const { P } = reference({ ...s, params: { ...s.params, [r.stage]: { ...s.params[r.stage], matrix: null } } });
+        const o = new Object3D();
+        o.position.set(...s.params.modeling.translation);
+        o.rotation.set(...(s.params.modeling.rotationDeg.map((d) => d * DEG) as [number, number, number]), 'XYZ');
+        o.scale.set(...s.params.modeling.scale);
+        o.updateMatrix();
+        const cam = new PerspectiveCamera();
+        cam.position.set(...s.params.viewing.eye);
+        cam.up.set(...s.params.viewing.up);
+        cam.lookAt(...s.params.viewing.target);
+        cam.updateMatrixWorld();
+        const e = r.stage === 'modeling' ? o.matrix.elements : r.stage === 'viewing' ? cam.matrixWorldInverse.elements : P;
+        for (let i = 0; i < 4; i++) for (let j = 0; j < 4; j++) expect(Math.abs(r.right[i]![j]! - e[j * 4 + i]!)).toBeLessThanOrEqual(5e-4 + 1e-12);
+        const changed = r.right.flatMap((row, i) => row.map((v, j) => (v !== r.wrong[i]![j] ? [i, j] : null))).filter(Boolean);
+        expect(changed).toEqual([r.cell]);
+        expect(farthest(referencePicture(s, r.stage, r.wrong), referencePicture(s, r.stage, r.right))).toBeGreaterThanOrEqual(MIN_WRONG_PX);
+      }),
+      { numRuns: 60 },
+    );
+  });
+
+  it('is solvable: the wrong cell set to its right value gives the target picture, and the check says right', () => {
+    fc.assert(
+      fc.property(seeds, levels, (seed, level) => {
+        const ex = makeExercise('repair', seed, level);
+        const r = ex.repair!;
+        const fixed = r.wrong.map((row, i) => row.map((v, j) => (i === r.cell[0] && j === r.cell[1] ? r.right[i]![j]! : v)));
+        expect(farthest(referencePicture(ex.scene, r.stage, fixed), referencePicture(ex.scene, r.stage, r.right))).toBeLessThan(1e-9);
+        expect(checkAnswer(ex, { matrix: fixed as never }).correct).toBe(true);
+        expect(checkAnswer(ex, { matrix: r.wrong }).correct).toBe(false);
+      }),
+      { numRuns: 60 },
+    );
+  });
+
+  it('has one solution: no other single cell, at any value, brings the picture within 3 px of the target (solved by hand from the reference clip coordinates)', () => {
+    fc.assert(
+      fc.property(seeds, levels, (seed, level) => {
+        const ex = makeExercise('repair', seed, level);
+        const r = ex.repair!;
+        const target = referencePicture(ex.scene, r.stage, r.right);
+        const vp = ex.scene.params.viewport;
+        const api = API_INFO[ex.scene.params.api!];
+        const flip = api.windowYDown !== api.ndcYDown;
+        const rowsWith = (i: number, j: number, v: number) => r.wrong.map((row, a) => row.map((x, b) => (a === i && b === j ? v : x)));
+        const cells = (r.stage === 'projection' ? [0, 1, 2, 3] : [0, 1, 2]).flatMap((i) => [0, 1, 2, 3].map((j) => [i, j] as const));
+        for (const [i, j] of cells) {
+          if (i === r.cell[0] && j === r.cell[1]) continue;
+          // Clip coordinates are affine in the cell: clip(c₀ + u) = clip(c₀) + u·g; solve each vertex's x_ndc or y_ndc = target's for u.
+          const c0 = r.wrong[i]![j]!;
+          const a = referencePicture(ex.scene, r.stage, rowsWith(i, j, c0));
+          const b = referencePicture(ex.scene, r.stage, rowsWith(i, j, c0 + 1));
+          const tries: number[] = [];
+          target.forEach((t, k) => {
+            if (!t || !a[k] || !b[k]) return;
+            const ca = a[k]![2], cb = b[k]![2];
+            const ndc = [((t[0] - vp.x) / vp.width) * 2 - 1, flip ? 1 - ((t[1] - vp.y) / vp.height) * 2 : ((t[1] - vp.y) / vp.height) * 2 - 1];
+            for (const axis of [0, 1]) {
+              const den = cb[axis]! - ca[axis]! - ndc[axis]! * (cb[3]! - ca[3]!);
+              if (Math.abs(den) > 1e-12) tries.push(c0 + (ndc[axis]! * ca[3]! - ca[axis]!) / den);
+            }
+          });
+          for (const v of tries) expect(farthest(referencePicture(ex.scene, r.stage, rowsWith(i, j, v)), target)).toBeGreaterThan(3);
+        }
+      }),
+      { numRuns: 40 },
+    );
+  });
+
+  it('says what is off: a right cell changed is named with its value, the wrong cell at a wrong value by how far, a singular matrix why', () => {
+    const ex = makeExercise('repair', 7, 2);
+    const r = ex.repair!;
+    const [wi, wj] = r.cell;
+    // Another cell changed (the first editable one that is not the wrong one).
+    const [oi, oj] = wi === 0 && wj === 0 ? [0, 1] : [0, 0];
+    const other = r.wrong.map((row, i) => row.map((v, j) => (i === oi && j === oj ? v + 1 : v)));
+    const v1 = checkAnswer(ex, { matrix: other as never });
+    expect(v1.correct).toBe(false);
+    expect(v1.message).toContain(`row ${oi + 1}, column ${oj + 1} was right as it was`);
+    const near = r.wrong.map((row, i) => row.map((v, j) => (i === wi && j === wj ? r.right[i]![j]! + 0.25 : v)));
+    const v2 = checkAnswer(ex, { matrix: near as never });
+    expect(v2.correct).toBe(false);
+    expect(v2.message).toContain(`row ${wi + 1}, column ${wj + 1} is the wrong cell`);
+    expect(v2.message).toContain('off by 0.25');
+    // (M_projection with a row of zeros: level 1's stage is M_projection.)
+    const one = makeExercise('repair', 7, 1);
+    const zero = one.repair!.wrong.map((row, i) => row.map((v) => (i === 1 ? 0 : v)));
+    const v3 = checkAnswer(one, { matrix: zero as never });
+    expect(v3.correct).toBe(false);
+    expect(v3.message).toMatch(/singular|det/);
+    expect(checkAnswer(ex, { numbers: [1, 2] }).correct).toBe(false);
+  });
+});
+
+describe('set up: a goal met by moving parameters', () => {
+  it('the solution meets the goal by the reference chain, the scene as posed does not, and the check tells them apart', () => {
+    const goals = new Set<string>();
+    fc.assert(
+      fc.property(seeds, levels, (seed, level) => {
+        const ex = makeExercise('setup', seed, level);
+        const { goal, solution } = ex.setup!;
+        goals.add(goal.kind);
+        const sol: PracticeScene = { model: ex.scene.model, params: solution };
+        const m = modelById(ex.scene.model);
+        const n = vertexCount(m);
+        const ref = reference(sol);
+        if (goal.kind === 'near' || goal.kind === 'far') {
+          const d = Array.from({ length: n }, (_, i) => -ref.run(vertexOf(m, i)).view[2]!);
+          const plane = solution.projection[solution.projection.kind][goal.kind];
+          if (goal.kind === 'near') {
+            expect(d[goal.vertex]).toBe(Math.min(...d));
+            expect(plane).toBeLessThanOrEqual(d[goal.vertex]!);
+            expect(d[goal.vertex]! - plane).toBeLessThanOrEqual(goal.within);
+          } else {
+            expect(d[goal.vertex]).toBe(Math.max(...d));
+            expect(plane).toBeGreaterThanOrEqual(d[goal.vertex]!);
+            expect(plane - d[goal.vertex]!).toBeLessThanOrEqual(goal.within);
+          }
+        } else if (goal.kind === 'pixel') {
+          const s = ref.run(vertexOf(m, goal.vertex)).screen;
+          expect(Math.hypot(s[0]! - goal.at[0], s[1]! - goal.at[1])).toBeLessThanOrEqual(goal.tolerance);
+        } else {
+          const xs = Array.from({ length: n }, (_, i) => ref.run(vertexOf(m, i)).screen[0]!);
+          expect(Math.abs(Math.max(...xs) - Math.min(...xs) - goal.px)).toBeLessThanOrEqual(goal.tolerance);
+        }
+        expect(checkAnswer(ex, { params: solution }).correct).toBe(true);
+        expect(checkAnswer(ex, { params: ex.scene.params }).correct).toBe(false);
+      }),
+      { numRuns: 150 },
+    );
+    expect([...goals].sort()).toEqual(['far', 'near', 'pixel', 'width']);
+  });
+
+  it('says what is off and by how much: a near plane that cuts, one too far in front, a far plane that cuts', () => {
+    let ex = makeExercise('setup', 0, 2);
+    for (let s = 1; ex.setup!.goal.kind !== 'near'; s++) ex = makeExercise('setup', s, 2);
+    const goal = ex.setup!.goal as { kind: 'near'; vertex: number; within: number };
+    const p = ex.scene.params;
+    const d = -reference(ex.scene).run(vertexOf(modelById(ex.scene.model), goal.vertex)).view[2]!;
+    const at = (near: number) => ({ ...p, projection: { ...p.projection, perspective: { ...p.projection.perspective, near } } });
+    const cut = checkAnswer(ex, { params: at(d + 0.3) });
+    expect(cut.correct).toBe(false);
+    expect(cut.message).toContain('cuts it');
+    const far = checkAnswer(ex, { params: at(d - 0.5) });
+    expect(far.correct).toBe(false);
+    expect(far.message).toContain(`0.5 in front of vertex ${goal.vertex}`);
+    expect(checkAnswer(ex, { params: at(d - 0.02) }).correct).toBe(true);
+    expect(checkAnswer(ex, { numbers: [1] }).correct).toBe(false);
   });
 });

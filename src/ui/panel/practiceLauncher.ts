@@ -15,6 +15,8 @@ const KIND_TEXT: Record<PracticeKind, string> = {
   clipped: 'kept or clipped, and by which plane',
   depth: 'a vertex’s window depth',
   matrix: 'which matrix made the picture',
+  repair: 'find and fix a wrong matrix cell',
+  setup: 'set the scene up to meet a goal',
 };
 const LEVEL_TEXT: Record<Level, string> = {
   1: '1 · one stage, round numbers',
