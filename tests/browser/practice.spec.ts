@@ -19,6 +19,33 @@ async function exerciseVertex(page: import('@playwright/test').Page): Promise<nu
   return Number(m[1] ?? m[2]);
 }
 
+/**
+ * Answer a pixel question with the mouse: three clicks off the vertex give
+ * the map from the screen view's drawing to window pixels (read back from
+ * the fields a click fills; an orthographic view: linear), then a click on
+ * the reference pixel `want`.
+ */
+async function clickWindowPixel(app: import('@playwright/test').Page, want: readonly number[]): Promise<void> {
+  const box = (await app.locator('.view[data-space="screen"] .view-surface').boundingBox())!;
+  const fields = app.locator('.practice-number input');
+  const clickAt = async (x: number, y: number) => {
+    await app.mouse.click(box.x + x, box.y + y);
+    await expect(app.locator('.practice-verdict')).not.toHaveText('');
+    const read = async (i: number) => Number((await fields.nth(i).inputValue()).replace('−', '-')); // (shown with a true minus)
+    return [await read(0), await read(1)] as const;
+  };
+  const o = { x: box.width * 0.3, y: box.height * 0.3 };
+  const a = await clickAt(o.x, o.y);
+  await expect(app.locator('.practice-verdict')).toHaveText(/is off by/);
+  const b = await clickAt(o.x + 40, o.y);
+  const c = await clickAt(o.x, o.y + 40);
+  const sx = (b[0] - a[0]) / 40, sy = (c[1] - a[1]) / 40;
+  expect(Math.abs(sx)).toBeGreaterThan(0.5);
+  expect(Math.abs(sy)).toBeCloseTo(Math.abs(sx), 1); // square pixels
+  expect(Math.abs(b[1] - a[1])).toBeLessThan(0.2); // a click to the right moves x only
+  await clickAt(o.x + (want[0]! - a[0]) / sx, o.y + (want[1]! - a[1]) / sy);
+}
+
 test('a practice set by keyboard alone: told what is off, a hint, a bad number, shown, right, a summary kept over a reload', async ({ app }) => {
   const before = await app.evaluate(() => window.pipeline.getState());
   await app.goto(`/#practice=${SET}`);
@@ -127,9 +154,9 @@ test('a broken practice link says what is wrong next to where the exercise would
   expect(r).toMatchObject({ ok: true });
 });
 
-test('axe: no violations in a practice set, in the light and the projector theme (a number question, an error shown, then a choice)', async ({ app }) => {
-  for (const theme of ['light', 'projector']) {
-    await app.goto(`/?theme=${theme}#practice=set:compute,matrix:2:3:${theme === "light" ? 77 : 78}`);
+for (const theme of ['light', 'projector'])
+  test(`axe: no violations in a practice set, in the ${theme} theme (a number question, an error shown, a choice, a repair with a bad cell, a set-up)`, async ({ app }) => {
+    await app.goto(`/?theme=${theme}#practice=set:compute,matrix,repair,setup:4:3:${theme === "light" ? 77 : 78}`);
     await ready(app);
     await app.reload(); // (the hash alone does not reload; the theme comes with the page)
     await ready(app);
@@ -144,9 +171,21 @@ test('axe: no violations in a practice set, in the light and the projector theme
     await app.locator('.practice-next').click();
     await expect(app.locator('.practice-matrix')).toHaveCount(4);
     expect(await found()).toEqual([]);
+    await app.getByRole('button', { name: 'Show me' }).click();
+    await app.locator('.practice-next').click();
+    await app.locator('.practice-cell:not([readonly])').first().fill('y');
+    await app.keyboard.press('Enter');
+    await expect(app.locator('#practice-repair-error')).not.toHaveText('');
+    await settle(app);
+    expect(await found()).toEqual([]);
+    await shot(app, `practice-repair-${theme}`);
+    await app.getByRole('button', { name: 'Show me' }).click();
+    await app.locator('.practice-next').click();
+    await expect(app.locator('.practice-prompt')).toContainText(/plane|pixel|wide/);
+    await settle(app);
+    expect(await found()).toEqual([]);
     await app.getByRole('button', { name: 'Leave practice' }).click();
-  }
-});
+  });
 
 test('pipeline.practice: a script (or a slide deck) starts a set, answers, goes on and gets the summary; bad answers change nothing', async ({ app }) => {
   type Api = { practice: Record<string, (x?: unknown) => unknown> };
@@ -186,25 +225,7 @@ test('a pixel question: the screen view shows the window without the model, and 
   const s = (await app.evaluate(() => window.pipeline.getState())) as StateLike & { model: ModelId };
   const k = await exerciseVertex(app);
   const want = referenceTrace(s, [...vertexOf(modelById(s.model), k)]).screen!;
-  const box = (await screen.boundingBox())!;
-  const fields = app.locator('.practice-number input');
-  const clickAt = async (x: number, y: number) => {
-    await app.mouse.click(box.x + x, box.y + y);
-    await expect(app.locator('.practice-verdict')).not.toHaveText('');
-    const read = async (i: number) => Number((await fields.nth(i).inputValue()).replace('−', '-')); // (shown with a true minus)
-    return [await read(0), await read(1)] as const;
-  };
-  // Three clicks off the vertex give the map from the drawing to window pixels (an orthographic view: linear).
-  const o = { x: box.width * 0.3, y: box.height * 0.3 };
-  const a = await clickAt(o.x, o.y);
-  await expect(app.locator('.practice-verdict')).toHaveText(/is off by/);
-  const b = await clickAt(o.x + 40, o.y);
-  const c = await clickAt(o.x, o.y + 40);
-  const sx = (b[0] - a[0]) / 40, sy = (c[1] - a[1]) / 40;
-  expect(Math.abs(sx)).toBeGreaterThan(0.5);
-  expect(Math.abs(sy)).toBeCloseTo(Math.abs(sx), 1); // square pixels
-  expect(Math.abs(b[1] - a[1])).toBeLessThan(0.2); // a click to the right moves x only
-  await clickAt(o.x + (want[0]! - a[0]) / sx, o.y + (want[1]! - a[1]) / sy);
+  await clickWindowPixel(app, want);
   await expect(app.locator('.practice-verdict')).toHaveText('Right.');
   // Answered: the model is back in the screen view, and the NDC view too.
   await expect(app.locator('.view[data-space="ndc"]')).toBeVisible();
@@ -254,7 +275,7 @@ test('practice without a link: the panel’s folded card makes a set (kinds, how
   await app.keyboard.press('Enter');
   await expect(card.locator('form')).toBeVisible();
   // Only two kinds: unticked by keyboard (Space on each).
-  for (const kind of ['where a vertex lands', 'window depth', 'which matrix']) {
+  for (const kind of ['where a vertex lands', 'window depth', 'which matrix', 'wrong matrix cell', 'meet a goal']) {
     await card.getByRole('checkbox', { name: new RegExp(kind) }).focus();
     await app.keyboard.press('Space');
   }
@@ -284,4 +305,115 @@ test('practice without a link: the panel’s folded card makes a set (kinds, how
   await expect(app.locator('.practice-prompt')).toContainText('coordinates');
   await app.getByRole('button', { name: 'Leave practice' }).click();
   await expect(card).toBeVisible();
+});
+
+test('a whole mixed set: a pixel clicked, a wrong matrix cell found and fixed at the keyboard, a scene set up in the parameters, then the summary', async ({ app }) => {
+  await app.goto('/#practice=set:pixel,repair,setup:3:2:7');
+  await ready(app);
+  const card = app.locator('.practice');
+  const verdict = app.locator('.practice-verdict');
+  const next = async () => {
+    await app.locator('.practice-next').focus();
+    await app.keyboard.press('Enter');
+  };
+  const check = async () => {
+    await card.getByRole('button', { name: 'Check' }).focus();
+    await app.keyboard.press('Enter');
+  };
+
+  // 1 · pixel, with the mouse, at the reference pixel.
+  await expect(app.locator('.practice-where')).toHaveText(/Exercise 1 of 3/);
+  const s1 = (await app.evaluate(() => window.pipeline.getState())) as StateLike & { model: ModelId };
+  await settle(app);
+  await clickWindowPixel(app, referenceTrace(s1, [...vertexOf(modelById(s1.model), await exerciseVertex(app))]).screen!);
+  await expect(verdict).toHaveText('Right.');
+  await next();
+
+  // 2 · repair: the grid is the reference M_projection (gl-matrix, from the scene's parameters) with one cell off.
+  await expect(app.locator('.practice-where')).toHaveText(/Exercise 2 of 3/);
+  await expect(app.locator('.practice-prompt')).toContainText('One cell of M_projection is wrong');
+  // Only the world and the screen views: the picture is large beside the panel.
+  await expect(app.locator('.view[data-space="clip"]')).toBeHidden();
+  const s2 = (await app.evaluate(() => window.pipeline.getState())) as StateLike;
+  const P = rows(referenceMatrices(s2).projection).map((r) => r.map((v) => Number(v.toFixed(3)) + 0));
+  const cells = card.locator('.practice-cell');
+  await expect(cells).toHaveCount(16);
+  await expect(cells.first()).toBeFocused();
+  const grid = (await cells.evaluateAll((cs) => cs.map((c) => Number((c as HTMLInputElement).value.replace('−', '-'))))).map((v, k) => ({ v, i: Math.floor(k / 4), j: k % 4 }));
+  const off = grid.filter(({ v, i, j }) => Math.abs(v - P[i]![j]!) > 1e-9);
+  expect(off).toHaveLength(1);
+  const { i, j } = off[0]!;
+  const screen = app.locator('.view[data-space="screen"] .view-surface');
+  await settle(app);
+  const wrongPicture = await shot(screen, 'practice-repair-wrong');
+  // The picture beside the grid: the dashed picture (now) is not the solid one (the target).
+  const apart = () =>
+    card.locator('.practice-picture').evaluate((svg) => {
+      const ends = (cls: string) => [...svg.querySelectorAll(`.${cls} line`)].map((l) => ['x1', 'y1', 'x2', 'y2'].map((a) => Number(l.getAttribute(a))));
+      const t = ends('target'), n = ends('now');
+      return t.length === n.length && t.length > 0 ? Math.max(...t.map((e, k) => Math.max(...e.map((v, m) => Math.abs(v - n[k]![m]!))))) : Infinity;
+    });
+  expect(await apart()).toBeGreaterThan(10);
+  // Tab to the wrong cell; a letter first: said beside the grid, the scene unchanged.
+  for (let k = 0; k < 4 * i + j; k++) await app.keyboard.press('Tab');
+  await expect(cells.nth(4 * i + j)).toBeFocused();
+  await app.keyboard.press('Control+A');
+  await app.keyboard.type('x1');
+  await app.keyboard.press('Enter');
+  await expect(card.locator('#practice-repair-error')).toContainText(`Row ${i + 1}, column ${j + 1}`);
+  expect(((await app.evaluate(() => window.pipeline.getState())) as { projection: { matrix: number[][] } }).projection.matrix[i]![j]).toBe(grid[4 * i + j]!.v);
+  await expect(verdict).toHaveText('');
+  // The reference value: Enter tries it (the scene's matrix and the screen view follow), Check answers.
+  await app.keyboard.press('Control+A');
+  await app.keyboard.type(String(P[i]![j]));
+  await app.keyboard.press('Enter');
+  await expect(card.locator('#practice-repair-error')).toHaveText('');
+  await expect.poll(async () => ((await app.evaluate(() => window.pipeline.getState())) as { projection: { matrix: number[][] } }).projection.matrix[i]![j]).toBe(P[i]![j]);
+  expect(await apart()).toBeLessThan(0.01);
+  await settle(app);
+  const fixedPicture = await shot(screen, 'practice-repair-fixed');
+  expect(fixedPicture.equals(wrongPicture)).toBe(false);
+  await check();
+  await expect(verdict).toHaveText(new RegExp(`^Right: the picture is the target's\\. row ${i + 1}, column ${j + 1} was wrong`));
+  await settle(app);
+  await shot(app, 'practice-repair-right');
+  await next();
+
+  // 3 · set up: the near plane just in front of the vertex nearest the eye, typed in the projection's parameters.
+  await expect(app.locator('.practice-where')).toHaveText(/Exercise 3 of 3/);
+  await expect(app.locator('.practice-prompt')).toContainText('near plane');
+  const s3 = (await app.evaluate(() => window.pipeline.getState())) as StateLike & { model: ModelId };
+  const m = modelById(s3.model);
+  const depths = Array.from({ length: m.vertices.length / 3 }, (_, k) => -referenceTrace(s3, [...vertexOf(m, k)]).view[2]!);
+  const nearest = depths.indexOf(Math.min(...depths));
+  await expect(app.locator('.practice-prompt')).toContainText(`vertex ${nearest},`);
+  // Checked as it is: nothing cut, but the near plane far in front.
+  await expect(card.getByRole('button', { name: 'Check' })).toBeFocused();
+  await app.keyboard.press('Enter');
+  await expect(verdict).toHaveText(new RegExp(`Nothing is cut, but the near plane \\(n = 1\\) is [0-9.]+ in front of vertex ${nearest}`));
+  // Too far: the plane cuts the vertex.
+  const near = app.getByRole('textbox', { name: 'n, distance to the near plane' });
+  await expect(near).toBeVisible();
+  const typeNear = async (v: number) => {
+    await near.focus();
+    await app.keyboard.press('Control+A');
+    await app.keyboard.type(v.toFixed(3));
+    await app.keyboard.press('Enter');
+    await expect.poll(async () => ((await app.evaluate(() => window.pipeline.getState())) as StateLike).projection.perspective.near).toBe(Number(v.toFixed(3)));
+  };
+  await typeNear(depths[nearest]! + 0.2);
+  await check();
+  await expect(verdict).toContainText('cuts it');
+  await typeNear(depths[nearest]! - 0.04);
+  await check();
+  await expect(verdict).toHaveText(/^Right: the near plane/);
+  // (The parameters stay in sight once it is right: the student sees what did it.)
+  await expect(near).toBeVisible();
+  await settle(app);
+  await shot(app, 'practice-setup-right');
+  await next();
+
+  await expect(app.locator('.practice-summary')).toContainText('3 of 3 right');
+  await expect(app.locator('.practice-summary')).toContainText('2. repair');
+  await expect(app.locator('.practice-summary')).toContainText('3. setup');
 });

@@ -36,6 +36,9 @@ import { formatNumber } from '../format';
 import { parseNumber } from '../parse';
 import { renderStep } from './worked';
 import { copyText } from '../clipboard';
+import { repairFields, type RepairFields } from './practiceRepair';
+import { withStageMatrix } from '../../core/practiceRepair';
+import type { Rows } from '../../core/mat4';
 
 /** What a student did on one exercise. */
 interface Result {
@@ -87,7 +90,19 @@ export interface PracticeState {
   link: string | null;
   index: number;
   count: number;
-  exercise: { kind: Exercise['kind']; level: Exercise['level']; seed: number; vertex: number; prompt: string; parts?: string[]; choices?: number } | null;
+  exercise: {
+    kind: Exercise['kind'];
+    level: Exercise['level'];
+    seed: number;
+    vertex: number;
+    prompt: string;
+    parts?: string[];
+    choices?: number;
+    /** repair: the stage and its matrix as posed (one cell wrong). */
+    matrix?: { stage: string; rows: Rows };
+    /** setup: the kind of goal. */
+    goal?: string;
+  } | null;
   done: boolean;
 }
 
@@ -112,8 +127,10 @@ const AnswerSchema = v.union(
     v.strictObject({ kept: v.literal(true) }),
     v.strictObject({ plane: v.picklist(['left', 'right', 'bottom', 'top', 'near', 'far', 'behind the eye'] as const) }),
     v.strictObject({ option: v.pipe(v.number(), v.integer()) }),
+    v.strictObject({ matrix: v.pipe(v.array(v.pipe(v.array(v.pipe(v.number(), v.finite())), v.length(4))), v.length(4)) }),
+    v.strictObject({ scene: v.literal(true) }),
   ],
-  'an answer is { numbers: [...] }, { kept: true }, { plane: "left" | "right" | "bottom" | "top" | "near" | "far" | "behind the eye" } or { option: 0–3 }',
+  'an answer is { numbers: [...] }, { kept: true }, { plane: "left" | "right" | "bottom" | "top" | "near" | "far" | "behind the eye" }, { option: 0–3 }, { matrix: [4 rows of 4 numbers] } (repair) or { scene: true } (set up: the scene as it is now)',
 );
 
 /**
@@ -153,7 +170,7 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
   let exercises: Exercise[] = [];
   let progress: Progress | null = null;
   let shownAt = 0;
-  let before: { doc: unknown; views: Display['views'] } | null = null;
+  let before: { doc: unknown; views: Display['views']; stage: Display['stage'] } | null = null;
   const save = () => {
     if (!set || !progress) return;
     try {
@@ -169,8 +186,21 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
   };
 
   /** The inputs of an exercise: numbers, a plane, or one of the matrices. */
+  let repair: RepairFields | null = null;
   function renderFields(ex: Exercise): void {
     fields.replaceChildren();
+    repair = null;
+    if (ex.kind === 'repair') {
+      const stage = ex.repair!.stage;
+      repair = repairFields(ex, (rows) => {
+        const r = store.setState({ [stage]: { matrix: rows } });
+        return r.ok ? null : r.errors[0]!.message;
+      });
+      fields.append(repair.element);
+      return;
+    }
+    // A set-up is checked on the scene as it is: nothing to type.
+    if (ex.kind === 'setup') return;
     if (ex.kind === 'compute' || ex.kind === 'pixel' || ex.kind === 'depth') {
       const names = partLabels(ex);
       names.forEach((n, i) => {
@@ -207,6 +237,11 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
       });
       return ok ? { numbers } : null;
     }
+    if (ex.kind === 'repair') {
+      const rows = repair!.read();
+      return rows ? { matrix: rows } : null;
+    }
+    if (ex.kind === 'setup') return { params: store.doc.peek() };
     const chosen = fields.querySelector<HTMLInputElement>('input[type=radio]:checked');
     if (!chosen) {
       setText(verdict, 'Choose one first.');
@@ -244,11 +279,15 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
     // What would give the answer away is hidden until it is answered: for a pixel, the NDC view and the model in
     // the screen view (whose window a click answers in); for a depth, both views. A matrix question is about the
     // picture: the views it needs alone (the world and the screen), so that the picture is large beside the panel.
-    const hide = ex.kind === 'pixel' ? ['ndc'] : ex.kind === 'depth' ? ['ndc', 'screen'] : ex.kind === 'matrix' ? ['object', 'view', 'clip', 'ndc'] : [];
-    display.value = { ...display.peek(), views: SPACES.filter((s) => !hide.includes(s)) };
+    const hide = ex.kind === 'pixel' ? ['ndc'] : ex.kind === 'depth' ? ['ndc', 'screen'] : ex.kind === 'matrix' || ex.kind === 'repair' ? ['object', 'view', 'clip', 'ndc'] : [];
+    // A set-up is done with the parameters (the stages' cards) and the views' handles.
+    document.documentElement.classList.toggle('practicing-setup', ex.kind === 'setup');
+    // A set-up's panel shows the stage whose parameters it is done with (the projection's planes and θ, or the model's translation).
+    const stage = ex.setup ? (ex.setup.goal.kind === 'pixel' ? 'modeling' : 'projection') : (before?.stage ?? null);
+    display.value = { ...display.peek(), views: SPACES.filter((s) => !hide.includes(s)), stage };
     store.blind.value = ex.kind === 'pixel';
     shownAt = Date.now();
-    fields.querySelector<HTMLElement>('input')?.focus();
+    (fields.querySelector<HTMLElement>('input:not([readonly])') ?? (ex.kind === 'setup' ? check : null))?.focus();
   }
 
   function finish(): void {
@@ -257,6 +296,7 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
     summary.textContent = practiceSummary(set!, exercises, progress!);
     setFlag(summary, 'hidden', false);
     setFlag(copy, 'hidden', false);
+    document.documentElement.classList.remove('practicing-setup');
     showAll();
   }
   /** Every view back, the screen view with its model. */
@@ -299,7 +339,9 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
   hint.addEventListener('click', () => {
     const ex = current();
     if (!ex) return;
-    const steps = workedSteps(practicePipeline(ex.scene), vertexOf(modelById(ex.scene.model), ex.vertex));
+    // (A repair's arithmetic is the right matrix's: the steps show what the wrong cell should give.)
+    const scene = ex.repair ? { model: ex.scene.model, params: withStageMatrix(ex.scene.params, ex.repair.stage, ex.repair.right) } : ex.scene;
+    const steps = workedSteps(practicePipeline(scene), vertexOf(modelById(ex.scene.model), ex.vertex));
     const shown = hints.children.length;
     if (shown >= steps.length) return void setText(verdict, 'Every step is shown.');
     hints.append(renderStep(steps[shown]!, shown + 1));
@@ -323,8 +365,9 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
   }
   function playAnswer(ex: Exercise): string {
     stopShowing();
-    const space: Space = ex.kind === 'compute' ? ex.space! : ex.kind === 'clipped' ? 'clip' : 'screen';
-    const divided = ex.kind === 'pixel' || ex.kind === 'depth' || space === 'ndc' || space === 'screen';
+    const near = ex.setup && (ex.setup.goal.kind === 'near' || ex.setup.goal.kind === 'far');
+    const space: Space = ex.kind === 'compute' ? ex.space! : ex.kind === 'clipped' ? 'clip' : near ? 'view' : 'screen';
+    const divided = ex.kind === 'pixel' || ex.kind === 'depth' || (ex.kind === 'compute' && (space === 'ndc' || space === 'screen'));
     shownIn = viewOf(space);
     shownIn?.classList.add('answer-here');
     if (divided && ex.trace.clip[3] > 0) {
@@ -341,8 +384,17 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
     result().revealed = true;
     setFlag(next, 'disabled', false);
     showAll();
+    if (ex.repair) {
+      repair?.write(ex.repair.right);
+      store.setState({ [ex.repair.stage]: { matrix: ex.repair.right } });
+    }
+    if (ex.setup) store.setState(ex.setup.solution);
     const text =
-      ex.expected !== undefined
+      ex.repair
+        ? `The answer: row ${ex.repair.cell[0] + 1}, column ${ex.repair.cell[1] + 1} should be ${formatNumber(ex.repair.right[ex.repair.cell[0]]![ex.repair.cell[1]]!, 3)} (it was ${formatNumber(ex.repair.wrong[ex.repair.cell[0]]![ex.repair.cell[1]]!, 3)}); the grid and the views now have it.`
+        : ex.setup
+          ? `One way: ${setupWay(ex)}; the scene now has it.`
+          : ex.expected !== undefined
         ? `The answer: ${ex.expected.map((v) => formatNumber(v, 4)).join(', ')}.`
         : ex.kind === 'clipped'
           ? ex.planes!.length === 0
@@ -378,7 +430,7 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
         }
         return parsed.problem;
       }
-      if (!before) before = { doc: store.doc.peek(), views: display.peek().views };
+      if (!before) before = { doc: store.doc.peek(), views: display.peek().views, stage: display.peek().stage };
       set = parsed.set;
       exercises = exercisesOf(set);
       progress = readProgress(storage, set, exercises.length);
@@ -401,12 +453,12 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
       if (progress) delete progress.before;
       save();
       set = null;
-      document.documentElement.classList.remove('practicing');
+      document.documentElement.classList.remove('practicing', 'practicing-setup');
       setFlag(element, 'hidden', true);
       if (before) {
         // (a kept scene that no longer reads is refused by setState, and the exercise's scene stays)
         store.setState(before.doc);
-        display.value = { ...display.peek(), views: before.views };
+        display.value = { ...display.peek(), views: before.views, stage: before.stage };
         before = null;
       }
       if (location.hash.startsWith('#practice=')) history.replaceState(null, '', `${location.pathname}${location.search}`);
@@ -421,7 +473,17 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
         count: exercises.length,
         exercise:
           set && ex
-            ? { kind: ex.kind, level: ex.level, seed: ex.seed, vertex: ex.vertex, prompt: ex.prompt, ...(ex.expected ? { parts: partLabels(ex) } : {}), ...(ex.options ? { choices: ex.options.length } : {}) }
+            ? {
+                kind: ex.kind,
+                level: ex.level,
+                seed: ex.seed,
+                vertex: ex.vertex,
+                prompt: ex.prompt,
+                ...(ex.expected ? { parts: partLabels(ex) } : {}),
+                ...(ex.options ? { choices: ex.options.length } : {}),
+                ...(ex.repair ? { matrix: { stage: ex.repair.stage, rows: ex.repair.wrong } } : {}),
+                ...(ex.setup ? { goal: ex.setup.goal.kind } : {}),
+              }
             : null,
         done: set !== null && ex === null,
       };
@@ -431,7 +493,8 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
       if (!set || !ex) return { correct: false, message: set ? 'The set is done: there is no question to answer.' : 'No practice set is open: start one first.' };
       const a = v.safeParse(AnswerSchema, raw);
       if (!a.success) return { correct: false, message: a.issues[0]!.message };
-      return submit(ex, a.output as Answer);
+      // (A set-up's answer is the scene as it is: the page reads it.)
+      return submit(ex, 'scene' in a.output ? { params: store.doc.peek() } : (a.output as Answer));
     },
     next: goOn,
     summary: () => (set && progress ? practiceSummary(set, exercises, progress) : null),
@@ -446,6 +509,14 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
   queueMicrotask(follow);
   window.addEventListener('hashchange', follow);
   return api;
+}
+
+/** What "Show me" did for a set-up, in the parameters' words. */
+function setupWay(ex: Exercise): string {
+  const { goal, solution } = ex.setup!;
+  if (goal.kind === 'near' || goal.kind === 'far') return `${goal.kind === 'near' ? 'n' : 'f'} = ${formatNumber(solution.projection[solution.projection.kind][goal.kind], 3)}`;
+  if (goal.kind === 'pixel') return `the model's translation (${solution.modeling.translation.map((v) => formatNumber(v, 3)).join(', ')})`;
+  return `θ_fovy = ${formatNumber(solution.projection.perspective.fovyDeg, 1)}°`;
 }
 
 /** A stage matrix as a small table of its rows. */
