@@ -11,7 +11,7 @@
  */
 import { API_INFO, type GraphicsApi } from './conventions';
 import { determinant, fromRows, toRows, type Mat4, type Row4, type Rows } from './mat4';
-import { modelById, vertexCount, vertexOf, type ModelId } from './models';
+import { MODEL_IDS, modelById, vertexCount, vertexName, vertexOf, type ModelId } from './models';
 import { computePipeline, trace, type Pipeline, type PipelineParams, type Trace } from './pipeline';
 import { handoutOrthographic, handoutPerspective, halfAnglePerspective } from './errata';
 import { pictureDistance, pictureOf, pictureUnder } from './picture';
@@ -50,10 +50,19 @@ export interface PracticeScene {
   params: PipelineParams;
 }
 
-/** The scene of a seed at a level; always a valid pipeline. */
-export function practiceScene(seed: number, level: Level): PracticeScene {
+/**
+ * The models a set may be on besides the seed's own (the letter F or the
+ * cube): any built-in one or the student's file, but not the million
+ * triangles (every exercise runs through all of a model's vertices).
+ */
+export const PRACTICE_MODELS = MODEL_IDS.filter((m) => m !== 'mesh-1m');
+export type PracticeModel = (typeof PRACTICE_MODELS)[number];
+
+/** The scene of a seed at a level, on the seed's model or on `model`; always a valid pipeline. */
+export function practiceScene(seed: number, level: Level, on?: PracticeModel): PracticeScene {
   const r = random(seed * 7919 + level);
-  const model: ModelId = pick(r, ['letter-f', 'cube'] as const);
+  const picked: ModelId = pick(r, ['letter-f', 'cube'] as const);
+  const model: ModelId = on ?? picked;
   const api: GraphicsApi = level < 3 ? 'opengl' : level === 3 ? pick(r, ['opengl', 'direct3d', 'webgpu'] as const) : pick(r, ['vulkan', 'opengl', 'direct3d'] as const);
   const reversed = level === 4 && r() < 0.5;
   const round = level <= 2;
@@ -217,10 +226,13 @@ function wrongProjections(pl: Pipeline, s: PracticeScene): { rows: Rows; label: 
 /** Smallest difference in pixels an offered wrong matrix must make in the image. */
 export const MIN_IMAGE_DIFFERENCE_PX = 4;
 
-/** The exercise of a kind, seed and level. */
-export function makeExercise(kind: PracticeKind, seed: number, level: Level): Exercise {
-  if (kind === 'repair' || kind === 'setup') return makeTask(kind, seed, level);
-  const scene = practiceScene(seed, level);
+const cap = (t: string) => t[0]!.toUpperCase() + t.slice(1);
+
+/** The exercise of a kind, seed and level, on the seed's model or on `model`. */
+export function makeExercise(kind: PracticeKind, seed: number, level: Level, model?: PracticeModel): Exercise {
+  if (kind === 'repair' || kind === 'setup') return makeTask(kind, seed, level, model);
+  const scene = practiceScene(seed, level, model);
+  const named = (k: number) => vertexName(modelById(scene.model), k);
   const pl = practicePipeline(scene);
   const r = random(seed * 104729 + PRACTICE_KINDS.indexOf(kind));
   const vertex = chooseVertex(r, scene, pl, kind === 'pixel' || kind === 'depth' || kind === 'matrix');
@@ -231,11 +243,11 @@ export function makeExercise(kind: PracticeKind, seed: number, level: Level): Ex
     let space = pick(r, spaces);
     if (!coordinates(t, space)) space = 'clip';
     const tolerance = COMPUTE_TOLERANCE[space];
-    return { ...base, space, expected: coordinates(t, space)!, tolerance, prompt: `Vertex ${vertex}: its ${SPACE_TEXT[space].name} coordinates ${SPACE_TEXT[space].parts}, each to ±${tolerance}.` };
+    return { ...base, space, expected: coordinates(t, space)!, tolerance, prompt: `${cap(named(vertex))}: its ${SPACE_TEXT[space].name} coordinates ${SPACE_TEXT[space].parts}, each to ±${tolerance}.` };
   }
-  if (kind === 'pixel') return { ...base, expected: t.screen!.slice(0, 2), tolerance: 6, prompt: `Where does vertex ${vertex} land in the window? Click its pixel in the screen view (the model is hidden there), or type its x and y in pixels, each to ±6.` };
-  if (kind === 'depth') return { ...base, expected: [t.screen![2]], tolerance: 0.005, prompt: `Vertex ${vertex}: its window depth, to ±0.005.` };
-  if (kind === 'clipped') return { ...base, planes: outsidePlanes(t.clip, pl), prompt: `Is vertex ${vertex} kept by clipping? If not, by which plane is it cut?` };
+  if (kind === 'pixel') return { ...base, expected: t.screen!.slice(0, 2), tolerance: 6, prompt: `Where does ${named(vertex)} land in the window? Click its pixel in the screen view (the model is hidden there), or type its x and y in pixels, each to ±6.` };
+  if (kind === 'depth') return { ...base, expected: [t.screen![2]], tolerance: 0.005, prompt: `${cap(named(vertex))}: its window depth, to ±0.005.` };
+  if (kind === 'clipped') return { ...base, planes: outsidePlanes(t.clip, pl), prompt: `Is ${named(vertex)} kept by clipping? If not, by which plane is it cut?` };
   // matrix: three wrong matrices that really change the image, and the right one, in a seeded order.
   const right = { rows: toRows(pl.clipFromView), label: 'the right one', why: 'this is the M_projection of the scene' };
   const rightImage = pictureUnder(pl, scene.model);
@@ -253,9 +265,9 @@ export function makeExercise(kind: PracticeKind, seed: number, level: Level): Ex
  * that no other cell could fix, a goal not met already): the scenes of the
  * seed's next attempts are tried in turn, the same ones everywhere.
  */
-function makeTask(kind: 'repair' | 'setup', seed: number, level: Level): Exercise {
+function makeTask(kind: 'repair' | 'setup', seed: number, level: Level, model?: PracticeModel): Exercise {
   for (let attempt = 0; ; attempt++) {
-    const scene = practiceScene(attempt === 0 ? seed : (seed + attempt * 2654435761) >>> 0, level);
+    const scene = practiceScene(attempt === 0 ? seed : (seed + attempt * 2654435761) >>> 0, level, model);
     const r = random(seed * 104729 + PRACTICE_KINDS.indexOf(kind) + attempt * 31);
     const m = modelById(scene.model);
     if (kind === 'setup') {
@@ -370,6 +382,8 @@ export interface PracticeSet {
   count: number;
   level: Level;
   seed: number;
+  /** The model every exercise is on (a built-in one, or `file`: the student's own); without it, each scene's seed picks the letter F or the cube. */
+  model?: PracticeModel;
 }
 
 /** Seeds are 32-bit (random() mixes 32 bits). */
@@ -379,7 +393,8 @@ export const MAX_SET = 30;
 
 /**
  * `#practice=` values: `<kind>:<seed>` (one exercise, level 2) or
- * `<kind>:<seed>:<level>`, and `set:<kind,kind,…>:<count>:<level>:<seed>`.
+ * `<kind>:<seed>:<level>`, and `set:<kind,kind,…>:<count>:<level>:<seed>`;
+ * each may end with `:<model>`, the model every exercise is on.
  * Returns a set (one exercise is a set of one) or a message saying what is wrong.
  */
 export function parsePractice(value: string): { set: PracticeSet } | { problem: string } {
@@ -387,6 +402,8 @@ export function parsePractice(value: string): { set: PracticeSet } | { problem: 
   const isKind = (k: string): k is PracticeKind => (PRACTICE_KINDS as readonly string[]).includes(k);
   const int = (s: string | undefined) => (s !== undefined && /^\d{1,10}$/.test(s) && Number(s) <= MAX_SEED ? Number(s) : NaN);
   const level = (s: string | undefined, dflt: Level): Level | null => (s === undefined ? dflt : (LEVELS as readonly number[]).includes(int(s)) ? (int(s) as Level) : null);
+  const modelOf = (m: string | undefined): { model?: PracticeModel } | { problem: string } =>
+    m === undefined ? {} : (PRACTICE_MODELS as readonly string[]).includes(m) ? { model: m as PracticeModel } : { problem: `practice: “${m}” is not a model to practise on (${PRACTICE_MODELS.join(', ')})` };
   if (parts[0] === 'set') {
     const kinds = (parts[1] ?? '').split(',').filter(Boolean);
     const bad = kinds.filter((k) => !isKind(k));
@@ -397,7 +414,9 @@ export function parsePractice(value: string): { set: PracticeSet } | { problem: 
     if (lv === null) return { problem: 'practice set: the level must be 1, 2, 3 or 4' };
     const seed = int(parts[4]);
     if (!Number.isFinite(seed)) return { problem: `practice set: the seed must be a whole number from 0 to ${MAX_SEED}` };
-    return { set: { kinds: kinds as PracticeKind[], count, level: lv, seed } };
+    const m = modelOf(parts[5]);
+    if ('problem' in m || parts.length > 6) return { problem: 'problem' in m ? m.problem : 'practice set: too many parts (set:<kinds>:<count>:<level>:<seed>:<model>)' };
+    return { set: { kinds: kinds as PracticeKind[], count, level: lv, seed, ...m } };
   }
   const kind = parts[0] ?? '';
   if (!isKind(kind)) return { problem: `practice: “${kind}” is not a kind of exercise (${PRACTICE_KINDS.join(', ')})` };
@@ -405,17 +424,20 @@ export function parsePractice(value: string): { set: PracticeSet } | { problem: 
   if (!Number.isFinite(seed)) return { problem: `practice: the seed must be a whole number from 0 to ${MAX_SEED}` };
   const lv = level(parts[2], 2);
   if (lv === null) return { problem: 'practice: the level must be 1, 2, 3 or 4' };
-  return { set: { kinds: [kind], count: 1, level: lv, seed } };
+  const m = modelOf(parts[3]);
+  if ('problem' in m || parts.length > 4) return { problem: 'problem' in m ? m.problem : 'practice: too many parts (<kind>:<seed>:<level>:<model>)' };
+  return { set: { kinds: [kind], count: 1, level: lv, seed, ...m } };
 }
 
 /** The `#practice=` value of a set (the inverse of parsePractice). */
 export function encodePractice(s: PracticeSet): string {
-  return s.count === 1 && s.kinds.length === 1 ? `${s.kinds[0]}:${s.seed}:${s.level}` : `set:${s.kinds.join(',')}:${s.count}:${s.level}:${s.seed}`;
+  const on = s.model ? `:${s.model}` : '';
+  return s.count === 1 && s.kinds.length === 1 ? `${s.kinds[0]}:${s.seed}:${s.level}${on}` : `set:${s.kinds.join(',')}:${s.count}:${s.level}:${s.seed}${on}`;
 }
 
 /** The exercises of a set, in order: the kinds in turn, each with its own seed drawn from the set's. */
 export function exercisesOf(s: PracticeSet): Exercise[] {
-  if (s.count === 1 && s.kinds.length === 1) return [makeExercise(s.kinds[0]!, s.seed, s.level)];
+  if (s.count === 1 && s.kinds.length === 1) return [makeExercise(s.kinds[0]!, s.seed, s.level, s.model)];
   const r = random(s.seed);
-  return Array.from({ length: s.count }, (_, i) => makeExercise(s.kinds[i % s.kinds.length]!, Math.floor(r() * 1e9), s.level));
+  return Array.from({ length: s.count }, (_, i) => makeExercise(s.kinds[i % s.kinds.length]!, Math.floor(r() * 1e9), s.level, s.model));
 }

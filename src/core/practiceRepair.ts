@@ -73,7 +73,10 @@ export function fixesOfCell(params: PipelineParams, model: ModelId, stage: Repai
   const s = vp.screenFromNdc;
   const toNdc = (x: number, y: number): [number, number] => [(x - s[12]!) / s[0]!, (y - s[13]!) / s[5]!];
   const candidates = new Set<number>();
-  for (let k = 0; k < vertexCount(m); k++) {
+  // Any fix puts every vertex on its target, so the candidates of some vertices will do: all of a small model's, 64 of a large one's.
+  const n = vertexCount(m);
+  const sources = n <= 64 ? Array.from({ length: n }, (_, k) => k) : Array.from({ length: 64 }, (_, i) => Math.floor((i * n) / 64));
+  for (const k of sources) {
     const t = target[k];
     if (!t) continue;
     const a = trace(p0.pipeline, vertexOf(m, k)).clip;
@@ -88,11 +91,22 @@ export function fixesOfCell(params: PipelineParams, model: ModelId, stage: Repai
     }
   }
   const fixes: number[] = [];
-  for (const v of candidates) {
-    const pic = pictureOf(withStageMatrix(params, stage, withCell(rows, i, j, v)), model);
-    if (pic && pictureDistance(pic, target) <= px && !fixes.some((f) => Math.abs(f - v) < 1e-6)) fixes.push(v);
-  }
+  for (const v of candidates) if (!fixes.some((f) => Math.abs(f - v) < 1e-6) && within(withStageMatrix(params, stage, withCell(rows, i, j, v)), model, target, px)) fixes.push(v);
   return fixes;
+}
+
+/** Whether the picture under the parameters is within px of the target at every vertex (it stops at the first one that is not). */
+function within(params: PipelineParams, model: ModelId, target: Picture, px: number): boolean {
+  const r = computePipeline(params);
+  if (!r.ok) return false;
+  const m = modelById(model);
+  for (let k = 0; k < target.length; k++) {
+    const s = trace(r.pipeline, vertexOf(m, k)).screen, t = target[k];
+    if (!s || !t) {
+      if (!s !== !t) return false;
+    } else if (Math.hypot(s[0] - t[0], s[1] - t[1]) > px) return false;
+  }
+  return true;
 }
 
 /** The single-cell fixes of the wrong matrix other than the wrong cell's own: none, for an exercise made by makeRepair. */

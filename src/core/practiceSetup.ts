@@ -14,7 +14,7 @@
  *   in the window makes it.
  */
 import { computePipeline, trace, type Pipeline, type PipelineParams } from './pipeline';
-import { modelById, vertexCount, vertexOf, type ModelId } from './models';
+import { modelById, vertexCount, vertexName, vertexOf, type ModelId } from './models';
 import { pictureUnder } from './picture';
 
 export type SetupGoal =
@@ -66,18 +66,19 @@ export function makeSetup(r: () => number, params: PipelineParams, model: ModelI
   const d = depths(pl, model);
   const proj = planesOf(params);
   const within = level <= 2 ? 0.1 : 0.05;
+  const name = (k: number) => vertexName(modelById(model), k);
   const makers: (() => Setup | null)[] = [
     () => {
       const dMin = Math.min(...d), k = d.indexOf(dMin);
       const n = round(dMin - within / 2, 0.005);
       if (!(n > 0.05 && dMin - within > proj.near && n < proj.far)) return null;
-      return { goal: { kind: 'near', vertex: k, within }, solution: withPlane(params, 'near', n), prompt: `Move the near plane as close to the model as it goes without cutting it: just in front of vertex ${k}, the one nearest the eye (n at most ${within} in front of it, and not behind it): with n in the projection's parameters, or the near plane's handle in the view (eye) space view.` };
+      return { goal: { kind: 'near', vertex: k, within }, solution: withPlane(params, 'near', n), prompt: `Move the near plane as close to the model as it goes without cutting it: just in front of ${name(k)}, the one nearest the eye (n at most ${within} in front of it, and not behind it): with n in the projection's parameters, or the near plane's handle in the view (eye) space view.` };
     },
     () => {
       const dMax = Math.max(...d), k = d.indexOf(dMax);
       const f = round(dMax + within / 2, 0.005);
       if (!(dMax + within < proj.far && f > proj.near + 0.1)) return null;
-      return { goal: { kind: 'far', vertex: k, within }, solution: withPlane(params, 'far', f), prompt: `Bring the far plane in as close as it goes without cutting the model: just behind vertex ${k}, the one farthest from the eye (f at most ${within} behind it, and not in front of it): with f in the projection's parameters, or the far plane's handle in the view (eye) space view.` };
+      return { goal: { kind: 'far', vertex: k, within }, solution: withPlane(params, 'far', f), prompt: `Bring the far plane in as close as it goes without cutting the model: just behind ${name(k)}, the one farthest from the eye (f at most ${within} behind it, and not in front of it): with f in the projection's parameters, or the far plane's handle in the view (eye) space view.` };
     },
     () => {
       if (params.modeling.matrix) return null;
@@ -92,7 +93,7 @@ export function makeSetup(r: () => number, params: PipelineParams, model: ModelI
       const { x, y, width, height } = params.viewport;
       if (!now || !then || then[0] < x + 0.1 * width || then[0] > x + 0.9 * width || then[1] < y + 0.1 * height || then[1] > y + 0.9 * height || Math.hypot(then[0] - now[0], then[1] - now[1]) < 20) return null;
       const at: [number, number] = [Math.round(then[0]), Math.round(then[1])];
-      return { goal: { kind: 'pixel', vertex: k, at, tolerance: 4 }, solution, prompt: `Move the model (its translation) so that vertex ${k} lands on the window pixel (${at[0]}, ${at[1]}), to ±4 px: with the modeling stage's translation, or by dragging the model in the world view.` };
+      return { goal: { kind: 'pixel', vertex: k, at, tolerance: 4 }, solution, prompt: `Move the model (its translation) so that ${name(k)} lands on the window pixel (${at[0]}, ${at[1]}), to ±4 px: with the modeling stage's translation, or by dragging the model in the world view.` };
     },
     () => {
       if (params.projection.kind !== 'perspective') return null;

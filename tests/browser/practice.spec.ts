@@ -6,6 +6,8 @@
  * come from the reference (gl-matrix and three.js), never from the page.
  */
 import AxeBuilder from '@axe-core/playwright';
+import { createRequire } from 'node:module';
+import { writeFileSync } from 'node:fs';
 import { test, expect, ready, settle, shot, pixelStats } from './fixtures';
 import { referenceMatrices, referenceTrace, rows, type StateLike } from './reference';
 import { modelById, vertexOf, type ModelId } from '../../src/core/models';
@@ -416,4 +418,55 @@ test('a whole mixed set: a pixel clicked, a wrong matrix cell found and fixed at
   await expect(app.locator('.practice-summary')).toContainText('3 of 3 right');
   await expect(app.locator('.practice-summary')).toContainText('2. repair');
   await expect(app.locator('.practice-summary')).toContainText('3. setup');
+});
+
+test('practice on the student’s own OBJ: the vertex asked for is the file’s own (its number and its v line), and the reference answer for that line is right', async ({ app }, info) => {
+  // The teapot package's OBJ: 792 v lines (merged by position it would be 529 vertices).
+  const teapot = createRequire(import.meta.url)('teapot') as { positions: number[][]; cells: number[][] };
+  const path = info.outputPath('teapot.obj');
+  writeFileSync(path, [...teapot.positions.map((p) => `v ${p.join(' ')}`), ...teapot.cells.map((c) => `f ${c.map((k) => k + 1).join(' ')}`)].join('\n'));
+  await app.locator('#model-file').setInputFiles(path);
+  await expect(app.locator('#model-select option:checked')).toHaveText('Your model: teapot.obj');
+  // The launcher, by keyboard: compute only, on the model shown.
+  const launch = app.locator('details.practice-launch');
+  await launch.locator('summary').focus();
+  await app.keyboard.press('Enter');
+  for (const kind of ['where a vertex lands', 'kept or clipped', 'window depth', 'which matrix', 'wrong matrix cell', 'meet a goal']) {
+    await launch.getByRole('checkbox', { name: new RegExp(kind) }).focus();
+    await app.keyboard.press('Space');
+  }
+  await launch.getByRole('checkbox', { name: /On the model shown now/ }).focus();
+  await app.keyboard.press('Space');
+  await launch.locator('#practice-count').fill('2');
+  await launch.locator('#practice-seed').fill('31');
+  await launch.getByRole('button', { name: 'Start' }).focus();
+  await app.keyboard.press('Enter');
+  await expect(app.locator('.practice-where')).toHaveText(/Exercise 1 of 2/);
+  expect(decodeURIComponent(new URL(app.url()).hash)).toBe('#practice=set:compute:2:2:31:file');
+  const state = (await app.evaluate(() => window.pipeline.getState())) as StateLike & { model: string };
+  expect(state.model).toBe('file');
+  const prompt = (await app.locator('.practice-prompt').textContent())!;
+  const [, k, line] = /^Vertex (\d+) \(line v (\d+) of the file\)/.exec(prompt)!.map(Number);
+  expect(line).toBe(k! + 1);
+  // The file's line v k + 1, fitted by hand as the page fits a file: centred on its bounds, its largest side 2.
+  const ps = teapot.positions;
+  const lo = [0, 1, 2].map((a) => Math.min(...ps.map((p) => p[a]!))), hi = [0, 1, 2].map((a) => Math.max(...ps.map((p) => p[a]!)));
+  const scale = 2 / Math.max(...hi.map((h, a) => h - lo[a]!));
+  const fitted = ps[k!]!.map((v, a) => (v - (lo[a]! + hi[a]!) / 2) * scale);
+  const space = /its (world|view \(eye\)|clip|NDC|window) coordinates/.exec(prompt)![1]!;
+  const t = referenceTrace(state, fitted);
+  const want = { world: t.world.slice(0, 3), 'view (eye)': t.view.slice(0, 3), clip: t.clip, NDC: t.ndc!, window: t.screen! }[space]!;
+  const inputs = app.locator('.practice-number input');
+  await expect(inputs.first()).toBeFocused();
+  for (const [i, v] of want.entries()) {
+    await inputs.nth(i).focus();
+    await app.keyboard.press('Control+A');
+    await app.keyboard.type(v.toFixed(4));
+  }
+  await app.keyboard.press('Enter');
+  await expect(app.locator('.practice-verdict')).toHaveText('Right.');
+  // The probe names the same vertex the same way.
+  expect(state.probe).toBe(k);
+  await settle(app);
+  await shot(app, 'practice-own-obj');
 });

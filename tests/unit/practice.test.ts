@@ -10,12 +10,13 @@ import fc from 'fast-check';
 import { mat4, vec4 } from 'gl-matrix';
 import { Matrix4, Object3D, PerspectiveCamera, WebGPUCoordinateSystem } from 'three';
 import { API_INFO } from '../../src/core/conventions';
-import { modelById, vertexCount, vertexOf } from '../../src/core/models';
+import { modelById, registerModel, vertexCount, vertexOf } from '../../src/core/models';
 import {
   LEVELS,
   MAX_SET,
   MIN_IMAGE_DIFFERENCE_PX,
   PRACTICE_KINDS,
+  PRACTICE_MODELS,
   checkAnswer,
   checkNumbers,
   encodePractice,
@@ -285,8 +286,8 @@ describe('checking answers', () => {
 describe('practice links', () => {
   it('a set round-trips through its link', () => {
     fc.assert(
-      fc.property(fc.uniqueArray(fc.constantFrom(...PRACTICE_KINDS), { minLength: 1, maxLength: 5 }), fc.integer({ min: 1, max: MAX_SET }), levels, seeds, (kinds, count, level, seed) => {
-        const set = { kinds, count, level: level as Level, seed };
+      fc.property(fc.uniqueArray(fc.constantFrom(...PRACTICE_KINDS), { minLength: 1, maxLength: 7 }), fc.integer({ min: 1, max: MAX_SET }), levels, seeds, fc.option(fc.constantFrom(...PRACTICE_MODELS), { nil: undefined }), (kinds, count, level, seed, model) => {
+        const set = { kinds, count, level: level as Level, seed, ...(model ? { model } : {}) };
         expect(parsePractice(encodePractice(set))).toEqual({ set });
       }),
     );
@@ -527,5 +528,30 @@ describe('set up: a goal met by moving parameters', () => {
     expect(far.message).toContain(`0.5 in front of vertex ${goal.vertex}`);
     expect(checkAnswer(ex, { params: at(d - 0.02) }).correct).toBe(true);
     expect(checkAnswer(ex, { numbers: [1] }).correct).toBe(false);
+  });
+});
+
+describe('practice on a model of the student’s choosing', () => {
+  it('a set may be on any model but the million triangles, named in its link; a bad one is said', () => {
+    expect(parsePractice('set:compute,repair:4:2:9:sphere')).toEqual({ set: { kinds: ['compute', 'repair'], count: 4, level: 2, seed: 9, model: 'sphere' } });
+    expect(parsePractice('pixel:42:3:file')).toEqual({ set: { kinds: ['pixel'], count: 1, level: 3, seed: 42, model: 'file' } });
+    expect(parsePractice('set:compute:4:2:9:mesh-1m')).toMatchObject({ problem: expect.stringContaining('not a model to practise on') });
+    expect(parsePractice('pixel:42:3:cube:extra')).toMatchObject({ problem: expect.stringContaining('too many parts') });
+    for (const ex of exercisesOf({ kinds: [...PRACTICE_KINDS], count: 7, level: 2, seed: 3, model: 'sphere' })) expect(ex.scene.model).toBe('sphere');
+  });
+
+  it('an OBJ file’s vertex is asked for by its number and its v line, and the answer is that vertex’s, by the reference chain', () => {
+    // A file as the page registers it: vertex k is the file's line v k + 1 (kept as the file lists them).
+    const verts = [0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1, -1, 0.5, 0.2];
+    registerModel({ id: 'file', title: 'my.obj', vertices: new Float64Array(verts), triangles: new Uint32Array([0, 1, 2, 0, 1, 3, 0, 3, 2, 1, 2, 3, 4, 1, 2, 5, 0, 2]), triangleColors: new Float32Array(18).fill(0.5), numbered: true, objNumbering: true });
+    for (let seed = 0; seed < 20; seed++) {
+      const ex = makeExercise('compute', seed, 2, 'file');
+      expect(ex.scene.model).toBe('file');
+      expect(ex.prompt).toContain(`ertex ${ex.vertex} (line v ${ex.vertex + 1} of the file)`);
+      const q = verts.slice(3 * ex.vertex, 3 * ex.vertex + 3) as [number, number, number];
+      const t = reference(ex.scene).run(q);
+      const want = { world: t.world.slice(0, 3), view: t.view.slice(0, 3), clip: t.clip, ndc: t.ndc, screen: t.screen }[ex.space!];
+      expect(close(ex.expected!, want, 1e-9)).toBe(true);
+    }
   });
 });

@@ -33,7 +33,7 @@ export function createPanels(store: Store, display: Signal<Display>, root: HTMLE
     composites: createComposites(store, computed(() => display.value.order)),
     mistakes: createMistakes(store),
     practice,
-    practiceLauncher: createPracticeLauncher(),
+    practiceLauncher: createPracticeLauncher(() => store.model.peek().id),
     tour: createTour(root, (card) => {
       panel.open.value = true;
       // At the top of the panel, under the tour's own text.

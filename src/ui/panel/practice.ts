@@ -14,7 +14,7 @@ import type { Signal } from '@preact/signals-core';
 import * as v from 'valibot';
 import { SPACES, type Space } from '../../core/spaces';
 import { playDivision } from '../views/controls';
-import { vertexOf, modelById } from '../../core/models';
+import { vertexOf, modelById, modelReady, MODEL_TITLES } from '../../core/models';
 import { workedSteps } from '../../core/worked';
 import {
   answerParts,
@@ -415,20 +415,28 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
   leave.addEventListener('click', () => api.leave());
   copy.addEventListener('click', () => void copyText(summary.textContent ?? '', verdict, 'The summary is copied.', 'Copying was refused: select the summary and copy it by hand.'));
 
+  /** A link that cannot be used says why where the exercise would be (unless a set is posed); the page and its scene stay as they were. */
+  function refuse(title: string, problem: string, more = ''): string {
+    if (!set) {
+      setFlag(element, 'hidden', false);
+      for (const el of [form, hint, show, next, summary, copy]) setFlag(el, 'hidden', true);
+      setText(where, title);
+      setText(prompt, `${problem}.${more}`);
+      openPanel();
+    }
+    return problem;
+  }
+
   const api: Practice = {
     element,
     start(value) {
       const parsed = parsePractice(value);
-      if ('problem' in parsed) {
-        // A broken link says so where the exercise would be; the page and its scene stay as they were.
-        if (!set) {
-          setFlag(element, 'hidden', false);
-          for (const el of [form, hint, show, next, summary, copy]) setFlag(el, 'hidden', true);
-          setText(where, 'This practice link cannot be used');
-          setText(prompt, `${parsed.problem}. See docs/url.md for the form of a practice link.`);
-          openPanel();
-        }
-        return parsed.problem;
+      if ('problem' in parsed) return refuse('This practice link cannot be used', parsed.problem, ' See docs/url.md for the form of a practice link.');
+      // A set on a model not here yet (the student's file before it is read, the teapot while it loads) says so and waits.
+      const on = parsed.set.model;
+      if (on && !modelReady(on)) {
+        const problem = on === 'file' ? 'practice: this set is on your own model file; open the file first (Open… in the bar), then this link again' : `practice: ${MODEL_TITLES[on]} is still loading; open the link again in a moment`;
+        return refuse('This practice set cannot start yet', problem);
       }
       if (!before) before = { doc: store.doc.peek(), views: display.peek().views, stage: display.peek().stage };
       set = parsed.set;

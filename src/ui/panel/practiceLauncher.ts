@@ -4,7 +4,8 @@
  * the level and the seed, and starts the set or copies its link. Starting
  * opens the set's `#practice=` fragment, as following the link does.
  */
-import { LEVELS, MAX_SEED, MAX_SET, PRACTICE_KINDS, encodePractice, type Level, type PracticeKind, type PracticeSet } from '../../core/practice';
+import { LEVELS, MAX_SEED, MAX_SET, PRACTICE_KINDS, PRACTICE_MODELS, encodePractice, type Level, type PracticeKind, type PracticeModel, type PracticeSet } from '../../core/practice';
+import { MODEL_TITLES, type ModelId } from '../../core/models';
 import { h, setText } from '../dom';
 import { parseNumber } from '../parse';
 import { copyText } from '../clipboard';
@@ -33,7 +34,8 @@ function wholeIn(text: string, lo: number, hi: number): { value: number } | { me
   return { value: p.value };
 }
 
-export function createPracticeLauncher(randomSeed: () => number = () => Math.floor(Math.random() * 1e6)): HTMLElement {
+/** `shownModel()` is the model the views show: a set may be made on it (the student's own file, say) instead of the seed's models. */
+export function createPracticeLauncher(shownModel: () => ModelId, randomSeed: () => number = () => Math.floor(Math.random() * 1e6)): HTMLElement {
   const boxes = PRACTICE_KINDS.map((k) => h('input', { type: 'checkbox', value: k, checked: true }));
   const kinds = h(
     'fieldset',
@@ -50,6 +52,10 @@ export function createPracticeLauncher(randomSeed: () => number = () => Math.flo
   const seed = field('practice-seed', 'Seed (the same seed, the same questions)', String(randomSeed()));
   const level = h('select', { id: 'practice-level', 'aria-label': 'Level' }, ...LEVELS.map((l) => h('option', { value: String(l), selected: l === 2 }, LEVEL_TEXT[l])));
   const kindsMsg = h('p', { class: 'field-msg', role: 'status' });
+  const onShown = h('input', { type: 'checkbox', id: 'practice-on-shown', 'aria-describedby': 'practice-on-shown-msg' });
+  const onShownMsg = h('span', { class: 'field-msg', id: 'practice-on-shown-msg', role: 'status' });
+  const onShownRow = h('label', { class: 'check practice-on-shown' }, onShown, ' On the model shown now (your own file, say; its vertex numbers are the file’s)', onShownMsg);
+  onShown.addEventListener('change', () => setText(onShownMsg, ''));
   const start = h('button', { type: 'submit', class: 'practice-start' }, 'Start');
   const copy = h('button', { type: 'button' }, 'Copy link');
   const status = h('p', { class: 'copy-status', role: 'status' });
@@ -70,11 +76,14 @@ export function createPracticeLauncher(randomSeed: () => number = () => Math.flo
     const ks = boxes.filter((b) => b.checked).map((b) => b.value as PracticeKind);
     setText(kindsMsg, ks.length ? '' : 'Choose at least one kind.');
     const [c, s] = ranges.map(([f, lo, hi]) => check(f, lo, hi));
-    if (!ks.length || 'message' in c! || 'message' in s!) return null;
-    return { kinds: ks, count: c!.value, level: Number(level.value) as Level, seed: s!.value };
+    const shown = shownModel();
+    const usable = (PRACTICE_MODELS as readonly string[]).includes(shown);
+    setText(onShownMsg, onShown.checked && !usable ? ` ${MODEL_TITLES[shown]} is too large to practise on: choose another model.` : '');
+    if (!ks.length || 'message' in c! || 'message' in s! || (onShown.checked && !usable)) return null;
+    return { kinds: ks, count: c!.value, level: Number(level.value) as Level, seed: s!.value, ...(onShown.checked ? { model: shown as PracticeModel } : {}) };
   };
   const fragment = (set: PracticeSet) => `#practice=${encodePractice(set)}`;
-  const form = h('form', { class: 'practice-launch-form', novalidate: true }, kinds, kindsMsg, count.row, h('label', { class: 'practice-launch-field' }, h('span', {}, 'Level'), level), seed.row, h('div', { class: 'practice-buttons' }, start, copy), status);
+  const form = h('form', { class: 'practice-launch-form', novalidate: true }, kinds, kindsMsg, count.row, h('label', { class: 'practice-launch-field' }, h('span', {}, 'Level'), level), seed.row, onShownRow, h('div', { class: 'practice-buttons' }, start, copy), status);
   form.addEventListener('submit', (e) => {
     e.preventDefault();
     const set = chosen();
