@@ -268,11 +268,6 @@ export function boundsCorners(m: Model): [number, number, number][] {
 }
 
 /** Vertex i as a 3-tuple. */
-/** How a question names a vertex: by its number, and for an OBJ file also by its `v` line (vertex k is line v k + 1). */
-export function vertexName(m: Pick<Model, 'objNumbering'>, k: number): string {
-  return m.objNumbering ? `vertex ${k} (line v ${k + 1} of the file)` : `vertex ${k}`;
-}
-
 export function vertexOf(m: Model, i: number): [number, number, number] {
   return [m.vertices[3 * i]!, m.vertices[3 * i + 1]!, m.vertices[3 * i + 2]!];
 }

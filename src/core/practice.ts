@@ -11,12 +11,13 @@
  */
 import { API_INFO, type GraphicsApi } from './conventions';
 import { determinant, fromRows, toRows, type Mat4, type Row4, type Rows } from './mat4';
-import { MODEL_IDS, modelById, vertexCount, vertexName, vertexOf, type ModelId } from './models';
+import { MODEL_IDS, modelById, vertexCount, vertexOf, type ModelId } from './models';
 import { computePipeline, trace, type Pipeline, type PipelineParams, type Trace } from './pipeline';
 import { handoutOrthographic, handoutPerspective, halfAnglePerspective } from './errata';
 import { pictureDistance, pictureOf, pictureUnder } from './picture';
 import { judgeRepair, makeRepair, REPAIR_STAGES, STAGE_SYMBOL, withStageMatrix, type Repair, type RepairStage } from './practiceRepair';
 import { checkSetup, makeSetup, type Setup } from './practiceSetup';
+import { vertexName } from './vertexName';
 
 export const PRACTICE_KINDS = ['compute', 'pixel', 'clipped', 'depth', 'matrix', 'repair', 'setup'] as const;
 export type PracticeKind = (typeof PRACTICE_KINDS)[number];

@@ -14,7 +14,8 @@
  *   in the window makes it.
  */
 import { computePipeline, trace, type Pipeline, type PipelineParams } from './pipeline';
-import { modelById, vertexCount, vertexName, vertexOf, type ModelId } from './models';
+import { vertexName } from './vertexName';
+import { modelById, vertexCount, vertexOf, type ModelId } from './models';
 import { pictureUnder } from './picture';
 
 export type SetupGoal =

@@ -1,25 +1,16 @@
 /**
- * The Utah teapot from three.js's TeapotGeometry add-on (loaded on first
- * use, in a chunk of its own), turned into a model: its vertices centred on
- * the origin and scaled to fit [−1, 1]³, each triangle coloured by the way it
- * faces (as the other models), then registered with the core's models.
+ * The Utah teapot (src/render/teapotModel.ts, in a chunk of its own),
+ * registered with the core's models when it has come and been built.
  */
-import { MODEL_TITLES, modelReady, registerModel, type Model } from '../core/models';
-import { modelFromTriangles } from '../core/modelFromMesh';
+import { modelReady, registerModel } from '../core/models';
 
-type AddOn = typeof import('three/addons/geometries/TeapotGeometry.js');
+type AddOn = typeof import('./teapotModel');
 let addOn: Promise<AddOn> | null = null;
-const loadAddOn = () => (addOn ??= import('three/addons/geometries/TeapotGeometry.js'));
+const loadAddOn = () => (addOn ??= import('./teapotModel'));
 
-/** Build the model from the add-on and register it (once: 15–60 ms with SwiftShader's machine busy). */
-function build({ TeapotGeometry }: AddOn): void {
-  if (modelReady('teapot')) return;
-  const g = new TeapotGeometry(1, 6);
-  const position = g.getAttribute('position');
-  const index = g.getIndex();
-  const m: Model = modelFromTriangles('teapot', MODEL_TITLES.teapot, Float64Array.from(position.array as ArrayLike<number>), Uint32Array.from(index!.array as ArrayLike<number>)).model;
-  g.dispose();
-  registerModel(m);
+/** Build the model and register it (once: 15–60 ms with SwiftShader's machine busy). */
+function build({ teapotModel }: AddOn): void {
+  if (!modelReady('teapot')) registerModel(teapotModel());
 }
 
 /** Make the teapot available (once); resolves when `modelById('teapot')` works. */
