@@ -62,6 +62,33 @@ function layoutProblems(): { overlaps: string[]; cut: string[]; scrollX: boolean
   return { overlaps, cut, scrollX: document.documentElement.scrollWidth > document.documentElement.clientWidth + 1 };
 }
 
+/**
+ * The panel's own problems, open beside the views: its head's close button
+ * outside the panel, numbers of the probe's table running into each other
+ * (each cell's text, measured, against the next one's), a matrix editor
+ * wider than its stage card.
+ */
+function panelProblems(): string[] {
+  const out: string[] = [];
+  const panel = document.querySelector('.panel')!.getBoundingClientRect();
+  const close = document.querySelector('.panel-close')!.getBoundingClientRect();
+  if (close.left < panel.left - 0.5 || close.right > panel.right + 0.5) out.push(`the panel's ✕ at ${close.left}–${close.right}, the panel ${panel.left}–${panel.right}`);
+  const textBox = (el: Element) => {
+    const r = document.createRange();
+    r.selectNodeContents(el);
+    return r.getBoundingClientRect();
+  };
+  for (const row of document.querySelectorAll('table.probe tr')) {
+    const cells = [...row.querySelectorAll('td:not([hidden])')].map(textBox).filter((b) => b.width > 0);
+    for (let k = 1; k < cells.length; k++) if (cells[k]!.left < cells[k - 1]!.right + 2) out.push(`probe ${row.getAttribute('data-space')}: numbers ${k} and ${k + 1} less than 2 px apart`);
+  }
+  for (const t of document.querySelectorAll('.stage table.matrix.editable')) {
+    const card = t.closest('.stage')!.getBoundingClientRect(), b = t.getBoundingClientRect();
+    if (b.right > card.right + 0.5) out.push(`a matrix editor ${Math.round(b.right - card.right)} px wider than its card`);
+  }
+  return out;
+}
+
 /** The smallest font size of any element that shows text of its own (KaTeX's sub- and superscripts aside). */
 function smallestText(): { px: number; where: string } {
   let px = Infinity, where = '';
@@ -194,6 +221,13 @@ for (const size of SIZES) {
           expect(d.lines, `${where}: the ${d.space} view draws its lines (${d.lines} line pixels, light ${lightLines[d.space]})`).toBeGreaterThanOrEqual(0.6 * lightLines[d.space]!);
         }
       }
+    }
+    if (!phone) {
+      // The panel open beside the views (at 1024 × 768 it starts folded): its head, the probe's numbers, the matrix editors.
+      if (!(await page.locator('.panel').isVisible())) await page.getByRole('button', { name: 'Panel', exact: true }).click();
+      await expect(page.locator('.panel')).toBeVisible();
+      await settle(page);
+      expect(await page.evaluate(panelProblems), `${size.name}: the panel`).toEqual([]);
     }
     if (size.width === 1280) {
       // Framed again for another model, and on reset after the views were turned and zoomed.
