@@ -12,6 +12,7 @@ import { applyLink, changedParams, decodeQuery, encodeQuery } from '../state/url
 import { h, setText } from './dom';
 import { trailing } from './later';
 import { afterFrame } from '../state/deferred';
+import { copyText } from './clipboard';
 
 /** How long the URL may lag a gesture, in ms. */
 const URL_WRITE_MS = 500;
@@ -132,12 +133,7 @@ export function linkUrl(store: Store, display: Signal<Display>, known: readonly 
     pushNow();
     replacing.flush();
     const url = `${location.origin}${location.pathname}${query()}`;
-    try {
-      await navigator.clipboard.writeText(url);
-      setText(status, 'Link copied.');
-    } catch {
-      setText(status, `Copy this link: ${url}`);
-    }
+    await copyText(url, status, 'Link copied.', `Copy this link: ${url}`);
   });
   return h('span', { class: 'copy-link' }, copy, status);
 }
