@@ -443,7 +443,7 @@ test('practice on the student’s own OBJ: the vertex asked for is the file’s 
   await app.keyboard.press('Enter');
   await expect(app.locator('.practice-where')).toHaveText(/Exercise 1 of 2/);
   expect(decodeURIComponent(new URL(app.url()).hash)).toBe('#practice=set:compute:2:2:31:file');
-  const state = (await app.evaluate(() => window.pipeline.getState())) as StateLike & { model: string };
+  const state = (await app.evaluate(() => window.pipeline.getState())) as StateLike & { model: string; probe: number };
   expect(state.model).toBe('file');
   const prompt = (await app.locator('.practice-prompt').textContent())!;
   const [, k, line] = /^Vertex (\d+) \(line v (\d+) of the file\)/.exec(prompt)!.map(Number);
