@@ -1,0 +1,169 @@
+// @ts-check
+/**
+ * The live classroom's server side (issue 17), on Hocuspocus (Yjs): one
+ * class is one document, `class/<id>`, that only the teacher's page may
+ * change (the scene, views and session the students follow); students'
+ * connections are read-only. A student sends answers as stateless messages,
+ * each validated (schema, at most MAX_MESSAGE bytes, RATE per second per
+ * connection) and passed to the teacher's connections alone; a student never
+ * sees another's. Nothing is written to disk: a class lives in memory until
+ * the teacher ends it or it has been idle IDLE_MS.
+ *
+ * - `POST /classroom/new` makes a class: `{ id, code, teacherToken }`. The id
+ *   (128 random bits) is what a join link holds; the code (6 letters) is for
+ *   typing in a room, `GET /classroom/code/<code>` gives its id; the teacher's
+ *   token (256 bits) is the secret that drives the class.
+ * - A connection's token: the teacher's token, or `student` / `student:<nickname>`.
+ */
+import { randomBytes, timingSafeEqual } from 'node:crypto';
+import * as v from 'valibot';
+
+export const MAX_MESSAGE = 64 * 1024;
+export const IDLE_MS = 4 * 60 * 60 * 1000;
+/** Messages a student's connection may send per second (a burst of twice as many). */
+export const RATE = 5;
+const CODE_LETTERS = 'ABCDEFGHJKLMNPQRSTUVWXYZ23456789';
+
+const Nickname = v.pipe(v.string(), v.maxLength(32), v.regex(/^[\p{L}\p{N} ._-]*$/u));
+/** What a student may send: an answer to the question posed. */
+export const StudentMessage = v.strictObject({
+  type: v.literal('answer'),
+  question: v.pipe(v.string(), v.regex(/^[\w:.,-]{1,64}$/)),
+  answer: v.union([
+    v.strictObject({ numbers: v.pipe(v.array(v.pipe(v.number(), v.finite())), v.maxLength(8)) }),
+    v.strictObject({ kept: v.literal(true) }),
+    v.strictObject({ plane: v.picklist(['left', 'right', 'bottom', 'top', 'near', 'far', 'behind the eye']) }),
+    v.strictObject({ option: v.pipe(v.number(), v.integer(), v.minValue(0), v.maxValue(15)) }),
+    v.strictObject({ matrix: v.pipe(v.array(v.pipe(v.array(v.pipe(v.number(), v.finite())), v.length(4))), v.length(4)) }),
+  ]),
+});
+/** What the teacher may send besides the document: end the class. */
+const TeacherMessage = v.strictObject({ type: v.literal('end') });
+
+const base64url = (bytes) => randomBytes(bytes).toString('base64url');
+const same = (a, b) => {
+  const x = Buffer.from(String(a)), y = Buffer.from(String(b));
+  return x.length === y.length && timingSafeEqual(x, y);
+};
+
+/**
+ * The classroom: its classes, the Hocuspocus hooks that guard them, and the
+ * HTTP routes that make and find them. `log` hears what is dropped and why.
+ */
+export function createClassroom({ now = () => Date.now(), log = (m) => console.warn(m) } = {}) {
+  /** @type {Map<string, { id: string, code: string, token: string, lastActive: number, teachers: Set<any>, answers: Map<string, Map<string, { nickname: string, answer: unknown, at: number }>> }>} */
+  const classes = new Map();
+  const byCode = new Map();
+
+  function create() {
+    const id = base64url(16);
+    let code;
+    do code = Array.from(randomBytes(6), (b) => CODE_LETTERS[b % CODE_LETTERS.length]).join('');
+    while (byCode.has(code));
+    const c = { id, code, token: base64url(32), lastActive: now(), teachers: new Set(), answers: new Map() };
+    classes.set(id, c);
+    byCode.set(code, id);
+    return c;
+  }
+  function end(id) {
+    const c = classes.get(id);
+    if (!c) return;
+    classes.delete(id);
+    byCode.delete(c.code);
+  }
+  /** Classes idle for IDLE_MS end (call now and then). */
+  function sweep() {
+    for (const c of [...classes.values()]) if (now() - c.lastActive > IDLE_MS) end(c.id);
+  }
+  const classOf = (documentName) => classes.get(/^class\/([\w-]{22})$/.exec(documentName)?.[1] ?? '');
+
+  /** Per connection: when its bucket was last filled, and what is left in it. */
+  const buckets = new WeakMap();
+  const allowed = (connection) => {
+    const t = now();
+    const b = buckets.get(connection) ?? { at: t, left: 2 * RATE };
+    b.left = Math.min(2 * RATE, b.left + ((t - b.at) / 1000) * RATE);
+    b.at = t;
+    buckets.set(connection, b);
+    if (b.left < 1) return false;
+    b.left -= 1;
+    return true;
+  };
+
+  const hooks = {
+    async onAuthenticate({ documentName, token, connectionConfig }) {
+      const c = classOf(documentName);
+      if (!c) throw new Error('no such class');
+      c.lastActive = now();
+      if (same(token, c.token)) return { role: 'teacher', classId: c.id };
+      const m = /^student(?::(.*))?$/s.exec(token);
+      const nickname = m ? v.safeParse(Nickname, m[1] ?? '') : null;
+      if (!nickname?.success) throw new Error('not a token of this class');
+      connectionConfig.readOnly = true;
+      return { role: 'student', classId: c.id, nickname: nickname.output };
+    },
+    async connected({ context, connection }) {
+      const c = classes.get(context.classId);
+      if (c && context.role === 'teacher') {
+        c.teachers.add(connection);
+        connection.onClose(() => c.teachers.delete(connection));
+      }
+    },
+    async onChange({ context }) {
+      const c = classes.get(context?.classId);
+      if (c) c.lastActive = now();
+    },
+    async onStateless({ connection, payload }) {
+      const ctx = connection.context;
+      const c = classes.get(ctx?.classId);
+      if (!c) return;
+      const drop = (why) => log(`classroom: dropped a message from a ${ctx.role} of class ${c.code}: ${why}`);
+      if (Buffer.byteLength(payload) > MAX_MESSAGE) return drop(`${Buffer.byteLength(payload)} bytes`);
+      let msg;
+      try {
+        msg = JSON.parse(payload);
+      } catch {
+        return drop('not JSON');
+      }
+      c.lastActive = now();
+      if (ctx.role === 'teacher') {
+        if (!v.safeParse(TeacherMessage, msg).success) return drop('not a teacher message');
+        for (const t of c.teachers) t.sendStateless(JSON.stringify({ type: 'ended' }));
+        end(c.id);
+        return;
+      }
+      if (!allowed(connection)) return drop('too many messages');
+      const r = v.safeParse(StudentMessage, msg);
+      if (!r.success) return drop(`not an answer (${r.issues[0].message})`);
+      const given = c.answers.get(r.output.question) ?? new Map();
+      given.set(connection.socketId, { nickname: ctx.nickname, answer: r.output.answer, at: now() });
+      c.answers.set(r.output.question, given);
+      const out = JSON.stringify({ type: 'answer', question: r.output.question, from: connection.socketId, nickname: ctx.nickname, answer: r.output.answer });
+      for (const t of c.teachers) t.sendStateless(out);
+    },
+  };
+
+  /** `POST /classroom/new` and `GET /classroom/code/<code>`; false when the request is not the classroom's. */
+  function route(req, res) {
+    const url = new URL(req.url ?? '/', 'http://x');
+    const json = (status, body) => res.writeHead(status, { 'content-type': 'application/json', 'cache-control': 'no-store' }).end(JSON.stringify(body));
+    if (url.pathname === '/classroom/new' && req.method === 'POST') {
+      const c = create();
+      json(200, { id: c.id, code: c.code, teacherToken: c.token });
+      return true;
+    }
+    const m = /^\/classroom\/code\/([A-Z0-9]{6})$/.exec(url.pathname);
+    if (m && req.method === 'GET') {
+      const id = byCode.get(m[1]);
+      json(id ? 200 : 404, id ? { id } : { error: 'no class has this code' });
+      return true;
+    }
+    if (url.pathname === '/classroom/health') {
+      json(200, { ok: true, classes: classes.size });
+      return true;
+    }
+    return false;
+  }
+
+  return { hooks, route, create, end, sweep, classes };
+}

@@ -1,0 +1,172 @@
+/**
+ * The live classroom's server (server/classroom.mjs, server/start.mjs), with
+ * real Hocuspocus clients over WebSockets on loopback: a class is made over
+ * HTTP and found by its short code; the teacher's changes reach a student;
+ * a student cannot change the class, cannot join with a made-up token, and
+ * its answers reach the teacher alone; hostile messages (malformed, the
+ * wrong shape, oversize, a flood) are dropped and logged, never passed on.
+ */
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import WebSocket from 'ws';
+import * as Y from 'yjs';
+import { HocuspocusProvider, HocuspocusProviderWebsocket } from '@hocuspocus/provider';
+// @ts-expect-error (a JavaScript module: the server runs on Node without a build)
+import { startClassroom } from '../../server/start.mjs';
+// @ts-expect-error (as above)
+import { IDLE_MS, MAX_MESSAGE, RATE, createClassroom } from '../../server/classroom.mjs';
+
+let server: { url: string; stop(): Promise<void>; classroom: { classes: Map<string, unknown> } };
+const logged: string[] = [];
+const warn = console.warn;
+beforeAll(async () => {
+  console.warn = (m: string) => logged.push(m);
+  server = await startClassroom({ port: 0, quiet: true, root: 'dist' });
+});
+afterAll(async () => {
+  console.warn = warn;
+  await server.stop();
+});
+
+const newClass = async () => (await (await fetch(`${server.url}/classroom/new`, { method: 'POST' })).json()) as { id: string; code: string; teacherToken: string };
+
+/** A client of the class: its document, what it was told (stateless messages), and whether it got in. */
+function join(id: string, token: string) {
+  const socket = new HocuspocusProviderWebsocket({ url: server.url.replace('http', 'ws') + '/classroom/ws', WebSocketPolyfill: WebSocket });
+  const heard: string[] = [];
+  let failed = '';
+  const client = {
+    provider: null as unknown as HocuspocusProvider,
+    synced: null as unknown as Promise<void>,
+    heard,
+    failed: () => failed,
+    state: () => client.provider.document.getMap('state'),
+    close() {
+      client.provider.destroy();
+      socket.destroy();
+    },
+  };
+  client.synced = new Promise<void>((done) => {
+    const p = new HocuspocusProvider({
+      websocketProvider: socket,
+      name: `class/${id}`,
+      token,
+      document: new Y.Doc(),
+      onSynced: () => done(),
+      onStateless: ({ payload }) => heard.push(payload),
+      onAuthenticationFailed: ({ reason }) => ((failed = reason || 'refused'), done()),
+    });
+    client.provider = p;
+    p.attach();
+  });
+  return client;
+}
+const until = async (ok: () => boolean, ms = 3000) => {
+  const end = Date.now() + ms;
+  while (!ok() && Date.now() < end) await new Promise((r) => setTimeout(r, 20));
+  return ok();
+};
+
+describe('the classroom server', () => {
+  it('makes a class with a 128-bit id, a 6-letter code that finds it, and a teacher token', async () => {
+    const c = await newClass();
+    expect(c.id).toMatch(/^[\w-]{22}$/);
+    expect(c.code).toMatch(/^[A-Z2-9]{6}$/);
+    expect(Buffer.from(c.teacherToken, 'base64url').length).toBe(32);
+    expect(await (await fetch(`${server.url}/classroom/code/${c.code}`)).json()).toEqual({ id: c.id });
+    expect((await fetch(`${server.url}/classroom/code/AAAAAA`)).status).toBe(404);
+  });
+
+  it('the teacher’s change reaches a student; a student’s own change reaches no one', async () => {
+    const c = await newClass();
+    const teacher = join(c.id, c.teacherToken);
+    const student = join(c.id, 'student:Ada');
+    await Promise.all([teacher.synced, student.synced]);
+    expect(teacher.failed()).toBe('');
+    expect(student.failed()).toBe('');
+    teacher.state().set('scene', '{"probe":3}');
+    expect(await until(() => student.state().get('scene') === '{"probe":3}')).toBe(true);
+    student.state().set('scene', '{"probe":99}');
+    const late = join(c.id, 'student');
+    await late.synced;
+    await new Promise((r) => setTimeout(r, 300));
+    expect(teacher.state().get('scene')).toBe('{"probe":3}');
+    expect(late.state().get('scene')).toBe('{"probe":3}');
+    for (const x of [teacher, student, late]) x.close();
+  });
+
+  it('refuses a made-up token, and a class that does not exist', async () => {
+    const c = await newClass();
+    const guess = join(c.id, 'teacher');
+    await guess.synced;
+    expect(guess.failed()).not.toBe('');
+    const none = join('A'.repeat(22), 'student');
+    await none.synced;
+    expect(none.failed()).not.toBe('');
+    guess.close();
+    none.close();
+  });
+
+  it('a student’s answer reaches the teacher, not the other students; hostile messages are dropped and logged', async () => {
+    const c = await newClass();
+    const teacher = join(c.id, c.teacherToken);
+    const a = join(c.id, 'student:Ada');
+    const b = join(c.id, 'student:Bo');
+    await Promise.all([teacher.synced, a.synced, b.synced]);
+    a.provider.sendStateless(JSON.stringify({ type: 'answer', question: 'q1', answer: { numbers: [1, 2] } }));
+    expect(await until(() => teacher.heard.length === 1)).toBe(true);
+    expect(JSON.parse(teacher.heard[0]!)).toMatchObject({ type: 'answer', question: 'q1', nickname: 'Ada', answer: { numbers: [1, 2] } });
+    logged.length = 0;
+    a.provider.sendStateless('not json');
+    a.provider.sendStateless(JSON.stringify({ type: 'answer', question: 'q1', answer: { numbers: ['1'] } }));
+    a.provider.sendStateless(JSON.stringify({ type: 'end' })); // a student may not end the class
+    expect(await until(() => logged.length >= 3)).toBe(true);
+    expect(logged.join('\n')).toMatch(/not JSON[\s\S]*not an answer[\s\S]*not an answer/);
+    // A flood: beyond the burst, dropped.
+    logged.length = 0;
+    for (let k = 0; k < 4 * RATE; k++) b.provider.sendStateless(JSON.stringify({ type: 'answer', question: `q${k}`, answer: { kept: true } }));
+    expect(await until(() => logged.some((m) => m.includes('too many')))).toBe(true);
+    await new Promise((r) => setTimeout(r, 300));
+    expect(teacher.heard.length).toBeLessThanOrEqual(1 + 2 * RATE + 1);
+    expect(a.heard.concat(b.heard).filter((m) => m.includes('answer'))).toEqual([]);
+    expect(server.classroom.classes.has(c.id)).toBe(true);
+    for (const x of [teacher, a, b]) x.close();
+  });
+
+  it('an oversize frame closes the connection that sent it; the class goes on', async () => {
+    const c = await newClass();
+    const teacher = join(c.id, c.teacherToken);
+    await teacher.synced;
+    const raw = new WebSocket(server.url.replace('http', 'ws') + '/classroom/ws');
+    await new Promise((r) => raw.on('open', r));
+    const closed = new Promise<number>((r) => raw.on('close', (code) => r(code)));
+    raw.send(Buffer.alloc(MAX_MESSAGE + 1));
+    expect(await closed).toBe(1009); // "message too big"
+    teacher.state().set('scene', 'still here');
+    expect(teacher.state().get('scene')).toBe('still here');
+    teacher.close();
+  });
+
+  it('the teacher ends the class: it is gone', async () => {
+    const c = await newClass();
+    const teacher = join(c.id, c.teacherToken);
+    await teacher.synced;
+    teacher.provider.sendStateless(JSON.stringify({ type: 'end' }));
+    expect(await until(() => !server.classroom.classes.has(c.id))).toBe(true);
+    expect((await fetch(`${server.url}/classroom/code/${c.code}`)).status).toBe(404);
+    teacher.close();
+  });
+});
+
+describe('a class’s life', () => {
+  it('ends after four hours without anything from its teacher or students, and not before', () => {
+    let t = 0;
+    const room = createClassroom({ now: () => t });
+    const c = room.create();
+    t = IDLE_MS - 1;
+    room.sweep();
+    expect(room.classes.has(c.id)).toBe(true);
+    t = IDLE_MS + 1;
+    room.sweep();
+    expect(room.classes.has(c.id)).toBe(false);
+  });
+});
