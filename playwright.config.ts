@@ -53,5 +53,13 @@ export default defineConfig({
       reuseExistingServer: !process.env.CI,
       timeout: 30_000,
     },
+    {
+      // A fourth: the app served by the classroom server, as `npm run classroom` serves it (server/start.mjs).
+      command: 'node server/start.mjs',
+      env: { PORT: '4176' },
+      url: 'http://127.0.0.1:4176/classroom/health',
+      reuseExistingServer: !process.env.CI,
+      timeout: 30_000,
+    },
   ],
 });

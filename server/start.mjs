@@ -26,7 +26,10 @@ export async function startClassroom({ host = '127.0.0.1', port = 8787, root = '
     if (!file.startsWith(top)) return res.writeHead(403).end();
     try {
       if ((await stat(file)).isDirectory()) file = join(file, 'index.html');
-      res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream' }).end(await readFile(file));
+      let body = await readFile(file);
+      // The page says it has a classroom server behind it (src/ui/panel/classCard.ts): a static host's page does not.
+      if (extname(file) === '.html') body = Buffer.from(body.toString('utf8').replace('</head>', '<meta name="pipeline-classroom" content="/classroom">\n</head>'));
+      res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream' }).end(body);
     } catch {
       res.writeHead(404).end('not found');
     }

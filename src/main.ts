@@ -78,7 +78,7 @@ const firstFrame = afterFirstFrame();
 // (The views' orbit controls, handles and picture taker come then too: the panels wait for them, so that a page with its panels answers to the pointer everywhere.)
 const panels = firstFrame.ready.then(() => Promise.all([import('./ui/panel/panels'), orbitControlsLoaded(), viewHandlesLoaded(), pictureTakerLoaded()])).then(([{ createPanels }]) => {
   const p = createPanels(store, display, app, panel);
-  panel.body.append(p.practice.element, p.tour.element, p.practiceLauncher, p.probe, ...p.strip, p.worked, p.depth, p.composites, p.mistakes);
+  panel.body.append(...p.cards);
   linkCardsToViews([...panel.body.querySelectorAll<HTMLElement>('.strip .stage')], (stage) => layout.elements[STAGE_INFO[stage].to]);
   p.tour.start();
   page.addPanels({ probe: [p.probe], worked: [p.worked], depth: [p.depth], strip: [...p.strip, p.composites, p.mistakes, ...layout.stageButtons] });

@@ -13,6 +13,7 @@ import { createDepthPlot } from './depthPlot';
 import { createMistakes } from './mistakes';
 import { createPractice } from './practice';
 import { createPracticeLauncher } from './practiceLauncher';
+import { createClassCard } from './classCard';
 import { createProbeTable } from './probeTable';
 import { createStrip } from './strip';
 import { createTour } from './tour';
@@ -25,7 +26,7 @@ export function createPanels(store: Store, display: Signal<Display>, root: HTMLE
   const practice = createPractice(store, display, () => (panel.open.value = true), (space) => root.querySelector<HTMLElement>(`.view[data-space="${space}"]`));
   // pipeline.practice comes with the panels (src/api/practiceApi.ts).
   if (typeof window.pipeline === 'object') window.pipeline.practice = practiceApiOf(practice);
-  return {
+  const p = {
     probe: createProbeTable(store),
     worked: createWorkedArithmetic(store),
     depth: createDepthPlot(store),
@@ -34,6 +35,7 @@ export function createPanels(store: Store, display: Signal<Display>, root: HTMLE
     mistakes: createMistakes(store),
     practice,
     practiceLauncher: createPracticeLauncher(() => store.model.peek().id),
+    classCard: createClassCard(store, display, () => (panel.open.value = true)),
     tour: createTour(root, (card) => {
       panel.open.value = true;
       // At the top of the panel, under the tour's own text.
@@ -41,4 +43,7 @@ export function createPanels(store: Store, display: Signal<Display>, root: HTMLE
       else panel.body.scrollTop = 0;
     }),
   };
+  /** The cards in the panel's order, top to bottom. */
+  const cards = [p.practice.element, p.tour.element, p.practiceLauncher, p.classCard, p.probe, ...p.strip, p.worked, p.depth, p.composites, p.mistakes];
+  return { ...p, cards };
 }

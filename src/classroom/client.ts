@@ -1,0 +1,46 @@
+/**
+ * The page's end of a live class (server/classroom.mjs, docs/classroom.md):
+ * a Hocuspocus connection to the class's document. The teacher's page
+ * publishes what the class follows (one JSON text in the document's `state`
+ * map); a student's page hears it. Loaded only when a class is started or
+ * joined (its own chunk, with Yjs): the static site never needs it.
+ */
+import { HocuspocusProvider } from '@hocuspocus/provider';
+
+export type ClassStatus = 'connecting' | 'connected' | 'refused' | 'disconnected';
+
+export interface ClassConnection {
+  /** The teacher's page: what the class follows now. */
+  publish(state: string): void;
+  /** The teacher's page: end the class for everyone. */
+  end(): void;
+  close(): void;
+}
+
+/** Connect to class `id` with `token` (the teacher's, or `student`); `onState` hears what the class follows, whenever it changes. */
+export function connectClass(id: string, token: string, onState: (state: string) => void, onStatus: (s: ClassStatus, why?: string) => void): ClassConnection {
+  const provider = new HocuspocusProvider({
+    url: `${location.origin.replace(/^http/, 'ws')}/classroom/ws`,
+    name: `class/${id}`,
+    token,
+    onStatus: ({ status }) => onStatus(status === 'connected' ? 'connected' : status === 'connecting' ? 'connecting' : 'disconnected'),
+    onAuthenticationFailed: ({ reason }) => onStatus('refused', reason),
+  });
+  const state = provider.document.getMap<string>('state');
+  const heard = () => {
+    const s = state.get('scene');
+    if (typeof s === 'string') onState(s);
+  };
+  state.observe(heard);
+  provider.on('synced', heard);
+  return {
+    publish: (s) => {
+      if (state.get('scene') !== s) state.set('scene', s);
+    },
+    end: () => {
+      provider.sendStateless(JSON.stringify({ type: 'end' }));
+      setTimeout(() => provider.destroy(), 200);
+    },
+    close: () => provider.destroy(),
+  };
+}

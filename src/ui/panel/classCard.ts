@@ -1,0 +1,165 @@
+/**
+ * A live class from the panel (issue 17, first part): a folded card where a
+ * teacher starts a class (its code, its join link, End), and which a student
+ * who opened a join link (`#class=<id>`) sees as following the teacher: the
+ * scene, the views and the session come from the teacher's page within a
+ * moment of each change, unless the student breaks away ("Follow" off), and
+ * "Back to the teacher" comes back. A page not served by `npm run classroom`
+ * says that a class needs it. The connection (src/classroom/client.ts, with
+ * Yjs) loads only when a class starts or is joined.
+ */
+import { effect, type Signal } from '@preact/signals-core';
+import type { Display } from '../../state/display';
+import { patchDisplay } from '../../state/display';
+import { getSession, setSession } from '../../state/session';
+import type { Store } from '../../state/store';
+import type { ClassConnection, ClassStatus } from '../../classroom/client';
+import { h, setFlag, setText } from '../dom';
+import { copyText } from '../clipboard';
+
+/** How often at most the teacher's page sends what the class follows, in ms. */
+const PUBLISH_MS = 100;
+const KEPT = 'pipeline.class';
+
+interface Kept {
+  id: string;
+  code: string;
+  teacherToken: string;
+}
+
+/** `openPanel` opens the panel this card is in (a student who joins sees the class's controls). */
+export function createClassCard(store: Store, display: Signal<Display>, openPanel: () => void): HTMLElement {
+  const status = h('p', { class: 'class-status', role: 'status' });
+  const start = h('button', { type: 'button', class: 'class-start' }, 'Start a class');
+  const code = h('p', { class: 'class-code', hidden: true });
+  const link = h('input', { type: 'text', readonly: true, class: 'class-link', 'aria-label': 'The join link for students', hidden: true });
+  const copy = h('button', { type: 'button', hidden: true }, 'Copy join link');
+  const end = h('button', { type: 'button', hidden: true }, 'End the class');
+  const followBox = h('input', { type: 'checkbox', checked: true });
+  const follow = h('label', { class: 'check class-follow', hidden: true }, followBox, ' Follow the teacher');
+  const back = h('button', { type: 'button', hidden: true }, 'Back to the teacher');
+  const copied = h('span', { class: 'copy-status', role: 'status' });
+  const element = h(
+    'details',
+    { class: 'class-card' },
+    h('summary', {}, 'Live class'),
+    h('div', { class: 'class-body' }, status, start, code, link, h('div', { class: 'practice-buttons' }, copy, end, back), follow, copied),
+  );
+
+  let conn: ClassConnection | null = null;
+  const load = () => import('../../classroom/client');
+  const say = (s: ClassStatus, why?: string) => {
+    // A class that has ended (or a server restarted without it): the teacher's page may start another.
+    if (s === 'refused' && kept()) {
+      sessionStorage.removeItem(KEPT);
+      stopPublishing?.();
+      for (const el of [code, link, copy, end]) setFlag(el, 'hidden', true);
+      setFlag(start, 'hidden', false);
+    }
+    sayStatus(s, why);
+  };
+  const sayStatus = (s: ClassStatus, why?: string) => setText(status, s === 'refused' ? `The class refused this page${why ? ` (${why})` : ''}: it may have ended.` : s === 'connected' ? (kept() ? 'Your class is on: students who open the link follow this page.' : 'In the class.') : s === 'connecting' ? 'Connecting to the class…' : 'The connection to the class is lost; trying again…');
+
+  const kept = (): Kept | null => {
+    try {
+      return JSON.parse(sessionStorage.getItem(KEPT) ?? 'null') as Kept | null;
+    } catch {
+      return null;
+    }
+  };
+  /** The server is there? The classroom server marks the page it serves (`<meta name="pipeline-classroom">`), so a static host is not asked for what it has not got. */
+  const serverHere = async () => document.querySelector('meta[name="pipeline-classroom"]') !== null;
+
+  /** The teacher's page: connect, show the code and link, and send what the class follows whenever it changes. */
+  async function teach(c: Kept): Promise<void> {
+    const { connectClass } = await load();
+    conn = connectClass(c.id, c.teacherToken, () => {}, say);
+    const url = `${location.origin}${location.pathname}#class=${c.id}`;
+    setText(code, `Class code ${c.code}`);
+    link.value = url;
+    for (const el of [code, link, copy, end]) setFlag(el, 'hidden', false);
+    setFlag(start, 'hidden', true);
+    let timer: ReturnType<typeof setTimeout> | null = null;
+    const send = () => {
+      timer = null;
+      // The views shown, their layout, the stage and the matrices' order; the theme and the panels stay each device's own.
+      const { views, layout, stage, order } = display.peek();
+      conn?.publish(JSON.stringify({ doc: store.doc.peek(), view: { views, layout, stage, order }, session: getSession(store) }));
+    };
+    stopPublishing = effect(() => {
+      store.doc.value;
+      display.value;
+      getSession(store);
+      if (timer === null) timer = setTimeout(send, PUBLISH_MS);
+    });
+  }
+  let stopPublishing: (() => void) | null = null;
+
+  start.addEventListener('click', async () => {
+    if (!(await serverHere())) return void setText(status, 'A live class needs the classroom server: run npm run classroom and open the page it prints.');
+    try {
+      const c = (await (await fetch('/classroom/new', { method: 'POST' })).json()) as Kept;
+      sessionStorage.setItem(KEPT, JSON.stringify(c));
+      await teach(c);
+    } catch {
+      setText(status, 'The class could not be started: the classroom server did not answer.');
+    }
+  });
+  copy.addEventListener('click', () => void copyText(link.value, copied, 'Join link copied.', `Copy this link: ${link.value}`));
+  end.addEventListener('click', () => {
+    conn?.end();
+    conn = null;
+    stopPublishing?.();
+    sessionStorage.removeItem(KEPT);
+    for (const el of [code, link, copy, end]) setFlag(el, 'hidden', true);
+    setFlag(start, 'hidden', false);
+    setText(status, 'The class has ended.');
+  });
+
+  /** A student's page: apply what the class follows, while following. */
+  let latest: string | null = null;
+  const apply = (s: string) => {
+    try {
+      const { doc, view, session } = JSON.parse(s) as { doc: unknown; view: unknown; session: unknown };
+      // Each part is checked as a link's or the API's would be: what does not read is left as it is.
+      store.setState(doc);
+      const d = patchDisplay(display.peek(), view);
+      if (d.ok) display.value = d.display;
+      setSession(store, session);
+    } catch {
+      // (a text that is not JSON changes nothing)
+    }
+  };
+  async function join(id: string): Promise<void> {
+    element.open = true;
+    openPanel();
+    if (!(await serverHere())) return void setText(status, 'This is a class link, but a live class needs the classroom server (npm run classroom); this page is on its own.');
+    const { connectClass } = await load();
+    setFlag(start, 'hidden', true);
+    for (const el of [follow, back]) setFlag(el, 'hidden', false);
+    conn = connectClass(id, 'student', (s) => {
+      latest = s;
+      if (followBox.checked) apply(s);
+    }, say);
+  }
+  back.addEventListener('click', () => {
+    followBox.checked = true;
+    if (latest) apply(latest);
+  });
+  followBox.addEventListener('change', () => followBox.checked && latest && apply(latest));
+
+  // The teacher who reloads keeps the class; a join link joins it, opened or followed.
+  const asked = () => /^#class=([\w-]{22})$/.exec(location.hash)?.[1];
+  const joining = asked();
+  const mine = kept();
+  window.addEventListener('hashchange', () => {
+    const id = asked();
+    if (id && !conn && id !== kept()?.id) void join(id);
+  });
+  if (joining && joining !== mine?.id) void join(joining);
+  else if (mine) {
+    element.open = true;
+    void serverHere().then((ok) => (ok ? teach(mine) : setText(status, 'A live class needs the classroom server: run npm run classroom.')));
+  }
+  return element;
+}

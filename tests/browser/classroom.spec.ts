@@ -1,0 +1,91 @@
+/**
+ * A live class (issue 17, first part), as a teacher and students use it: the
+ * app served by the classroom server (server/start.mjs, port 4176), one
+ * teacher and three students, each in a browser context of its own. The
+ * teacher starts a class from the panel; each student opens the join link and
+ * follows the teacher's scene, views and session; a student who breaks away
+ * keeps their own scene until "Back to the teacher"; the teacher who reloads
+ * keeps the class; the static site says that a class needs the server.
+ */
+import { test, expect, appIn, ready, settle, shot } from './fixtures';
+
+const CLASS = 'http://127.0.0.1:4176';
+
+test('a teacher and three students: following, breaking away and coming back, the teacher reloading', async ({ browser }) => {
+  test.setTimeout(120_000);
+  const teacher = await appIn(browser, { baseURL: CLASS, viewport: { width: 1280, height: 800 } });
+  await ready(teacher.page);
+  const t = teacher.page;
+  const card = t.locator('details.class-card');
+  await card.locator('summary').click();
+  await card.getByRole('button', { name: 'Start a class' }).click();
+  await expect(card.locator('.class-code')).toHaveText(/^Class code [A-Z2-9]{6}$/);
+  await expect(card.locator('.class-status')).toContainText('Your class is on');
+  const join = await card.locator('.class-link').inputValue();
+  expect(join).toMatch(/#class=[\w-]{22}$/);
+
+  const students = await Promise.all([0, 1, 2].map(() => appIn(browser, { baseURL: CLASS, viewport: { width: 1024, height: 768 } })));
+  for (const s of students) {
+    await s.page.goto(join);
+    await ready(s.page);
+    await expect(s.page.locator('details.class-card .class-status')).toHaveText('In the class.');
+  }
+  const fovy = (p: typeof t) => p.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg);
+  // The teacher's change reaches every student within a second.
+  await t.evaluate(() => window.pipeline.setState({ projection: { perspective: { fovyDeg: 63 } } }));
+  const changedAt = Date.now();
+  for (const s of students) await expect.poll(() => fovy(s.page), { timeout: 1000 }).toBe(63);
+  expect(Date.now() - changedAt).toBeLessThan(1500);
+  // The views and the session too.
+  await t.evaluate(() => {
+    window.pipeline.setView({ views: ['world', 'screen'] });
+    window.pipeline.setSession({ morph: 0.5 });
+  });
+  for (const s of students) {
+    await expect.poll(() => s.page.evaluate(() => window.pipeline.getView().views)).toEqual(['world', 'screen']);
+    await expect.poll(() => s.page.evaluate(() => window.pipeline.getSession().morph)).toBe(0.5);
+  }
+
+  await settle(t);
+  await shot(t, 'class-teacher');
+  await settle(students[0]!.page);
+  await shot(students[0]!.page, 'class-student');
+  // A student breaks away: their own scene stays while the teacher goes on; "Back to the teacher" catches up.
+  const [a, b] = students;
+  const away = a!.page.locator('details.class-card');
+  await away.getByRole('checkbox', { name: 'Follow the teacher' }).uncheck();
+  await a!.page.evaluate(() => window.pipeline.setState({ projection: { perspective: { fovyDeg: 30 } } }));
+  await t.evaluate(() => window.pipeline.setState({ projection: { perspective: { fovyDeg: 71 } } }));
+  await expect.poll(() => fovy(b!.page)).toBe(71);
+  await a!.page.waitForTimeout(500);
+  expect(await fovy(a!.page)).toBe(30);
+  await away.getByRole('button', { name: 'Back to the teacher' }).click();
+  await expect.poll(() => fovy(a!.page)).toBe(71);
+
+  // The teacher reloads: the class goes on, with the same code, and the students still follow.
+  const code = await card.locator('.class-code').textContent();
+  await t.reload();
+  await ready(t);
+  await expect(t.locator('details.class-card .class-code')).toHaveText(code!);
+  await t.evaluate(() => window.pipeline.setState({ projection: { perspective: { fovyDeg: 55 } } }));
+  for (const s of students) await expect.poll(() => fovy(s.page)).toBe(55);
+
+  // The teacher ends it: the students' pages say so.
+  await t.locator('details.class-card').getByRole('button', { name: 'End the class' }).click();
+  await expect(t.locator('details.class-card .class-status')).toHaveText('The class has ended.');
+  for (const x of [teacher, ...students]) {
+    expect(x.errors.filter((e) => !/WebSocket|ERR_CONNECTION|Failed to load resource/.test(e))).toEqual([]);
+    await x.close();
+  }
+});
+
+test('the static site: the class card says that a class needs the classroom server, and a class link opens the page on its own', async ({ app }) => {
+  const card = app.locator('details.class-card');
+  await card.locator('summary').click();
+  await card.getByRole('button', { name: 'Start a class' }).click();
+  await expect(card.locator('.class-status')).toContainText('needs the classroom server: run npm run classroom');
+  await app.goto(`/#class=${'A'.repeat(22)}`);
+  await ready(app);
+  await expect(app.locator('details.class-card .class-status')).toContainText('a live class needs the classroom server');
+  expect(await app.evaluate(() => window.pipeline.getState().model)).toBe('letter-f');
+});
