@@ -17,6 +17,7 @@
  */
 import { randomBytes, timingSafeEqual } from 'node:crypto';
 import * as v from 'valibot';
+import * as decoding from 'lib0/decoding';
 
 export const MAX_MESSAGE = 64 * 1024;
 export const IDLE_MS = 4 * 60 * 60 * 1000;
@@ -90,7 +91,41 @@ export function createClassroom({ now = () => Date.now(), log = (m) => console.w
     return true;
   };
 
+  /**
+   * What a student's connection may not send, though Hocuspocus would pass it
+   * on: a broadcast to every connection (message type 6), and an awareness
+   * state with anything in it (type 1; a state of {} or null is the client's
+   * own bookkeeping). Either closes the connection, and is logged.
+   */
+  const studentMayNotSend = (update) => {
+    const d = decoding.createDecoder(update);
+    decoding.readVarString(d); // the document's name
+    const type = decoding.readVarUint(d);
+    if (type === 6) return 'a broadcast';
+    if (type !== 1) return null;
+    const a = decoding.createDecoder(decoding.readVarUint8Array(d));
+    for (let n = decoding.readVarUint(a); n > 0; n--) {
+      decoding.readVarUint(a); // client id
+      decoding.readVarUint(a); // clock
+      const state = decoding.readVarString(a);
+      if (state !== 'null' && state !== '{}') return 'an awareness state';
+    }
+    return null;
+  };
+
   const hooks = {
+    async beforeHandleMessage({ context, update }) {
+      if (context?.role !== 'student') return;
+      let why;
+      try {
+        why = studentMayNotSend(update);
+      } catch {
+        why = 'a message that does not read';
+      }
+      if (!why) return;
+      log(`classroom: closed a student's connection of class ${classes.get(context.classId)?.code ?? '?'}: it sent ${why}`);
+      throw Object.assign(new Error(why), { code: 4403, reason: 'not allowed' });
+    },
     async onAuthenticate({ documentName, token, connectionConfig }) {
       const c = classOf(documentName);
       if (!c) throw new Error('no such class');

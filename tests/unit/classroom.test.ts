@@ -9,6 +9,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import WebSocket from 'ws';
 import * as Y from 'yjs';
+import * as encoding from 'lib0/encoding';
 import { HocuspocusProvider, HocuspocusProviderWebsocket } from '@hocuspocus/provider';
 // @ts-expect-error (a JavaScript module: the server runs on Node without a build)
 import { startClassroom } from '../../server/start.mjs';
@@ -168,5 +169,52 @@ describe('a class’s life', () => {
     t = IDLE_MS + 1;
     room.sweep();
     expect(room.classes.has(c.id)).toBe(false);
+  });
+});
+
+describe('what a student may not send', () => {
+  /** A Hocuspocus message for document `class/<id>`: its type and body written as the protocol does. */
+  const message = (type: number, body: (e: encoding.Encoder) => void) => {
+    const e = encoding.createEncoder();
+    encoding.writeVarString(e, 'class/x');
+    encoding.writeVarUint(e, type);
+    body(e);
+    return encoding.toUint8Array(e);
+  };
+  const awareness = (state: string) =>
+    message(1, (e) => {
+      const a = encoding.createEncoder();
+      encoding.writeVarUint(a, 1);
+      encoding.writeVarUint(a, 123);
+      encoding.writeVarUint(a, 1);
+      encoding.writeVarString(a, state);
+      encoding.writeVarUint8Array(e, encoding.toUint8Array(a));
+    });
+  it('a broadcast to every connection or an awareness state with something in it closes the connection; its own empty awareness does not', async () => {
+    const said: string[] = [];
+    const room = createClassroom({ log: (m: string) => said.push(m) });
+    const student = { role: 'student', classId: room.create().id };
+    const check = (update: Uint8Array, context = student) => room.hooks.beforeHandleMessage({ context, update });
+    await expect(check(message(6, (e) => encoding.writeVarString(e, 'to everyone')))).rejects.toThrow('a broadcast');
+    await expect(check(awareness('{"name":"Eve"}'))).rejects.toThrow('an awareness state');
+    await expect(check(awareness('{}'))).resolves.toBeUndefined();
+    await expect(check(awareness('null'))).resolves.toBeUndefined();
+    await expect(check(message(5, (e) => encoding.writeVarString(e, '{}')))).resolves.toBeUndefined();
+    await expect(check(Uint8Array.from([1, 2]))).rejects.toThrow('does not read');
+    // The teacher may.
+    await expect(check(message(6, (e) => encoding.writeVarString(e, 'to everyone')), { role: 'teacher', classId: student.classId })).resolves.toBeUndefined();
+    expect(said).toHaveLength(3);
+  });
+
+  it('a real student client, whose awareness is empty, stays connected and follows', async () => {
+    const c = await newClass();
+    const teacher = join(c.id, c.teacherToken);
+    const s = join(c.id, 'student');
+    await Promise.all([teacher.synced, s.synced]);
+    await new Promise((r) => setTimeout(r, 300));
+    teacher.state().set('scene', 'after');
+    expect(await until(() => s.state().get('scene') === 'after')).toBe(true);
+    teacher.close();
+    s.close();
   });
 });
