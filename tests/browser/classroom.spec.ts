@@ -7,6 +7,7 @@
  * keeps their own scene until "Back to the teacher"; the teacher who reloads
  * keeps the class; the static site says that a class needs the server.
  */
+import decodeQR from '@paulmillr/qr/decode.js';
 import { test, expect, appIn, ready, settle, shot } from './fixtures';
 
 const CLASS = 'http://127.0.0.1:4176';
@@ -23,6 +24,15 @@ test('a teacher and three students: following, breaking away and coming back, th
   await expect(card.locator('.class-status')).toContainText('Your class is on');
   const join = await card.locator('.class-link').inputValue();
   expect(join).toMatch(/#class=[\w-]{22}$/);
+  // The QR code, read back from its pixels, is the join link.
+  const png = await card.locator('.class-qr svg').screenshot();
+  const image = await t.evaluate(async (b64) => {
+    const bmp = await createImageBitmap(new Blob([Uint8Array.from(atob(b64), (c) => c.charCodeAt(0))], { type: 'image/png' }));
+    const g = new OffscreenCanvas(bmp.width, bmp.height).getContext('2d')!;
+    g.drawImage(bmp, 0, 0);
+    return { width: bmp.width, height: bmp.height, data: [...g.getImageData(0, 0, bmp.width, bmp.height).data] };
+  }, png.toString('base64'));
+  expect(decodeQR({ width: image.width, height: image.height, data: Uint8Array.from(image.data) })).toBe(join);
 
   const students = await Promise.all([0, 1, 2].map(() => appIn(browser, { baseURL: CLASS, viewport: { width: 1024, height: 768 } })));
   for (const s of students) {

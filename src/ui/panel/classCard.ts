@@ -33,6 +33,7 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   const start = h('button', { type: 'button', class: 'class-start' }, 'Start a class');
   const code = h('p', { class: 'class-code', hidden: true });
   const link = h('input', { type: 'text', readonly: true, class: 'class-link', 'aria-label': 'The join link for students', hidden: true });
+  const qr = h('div', { class: 'class-qr', hidden: true });
   const copy = h('button', { type: 'button', hidden: true }, 'Copy join link');
   const end = h('button', { type: 'button', hidden: true }, 'End the class');
   const followBox = h('input', { type: 'checkbox', checked: true });
@@ -43,7 +44,7 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
     'details',
     { class: 'class-card' },
     h('summary', {}, 'Live class'),
-    h('div', { class: 'class-body' }, status, start, code, link, h('div', { class: 'practice-buttons' }, copy, end, back), follow, copied),
+    h('div', { class: 'class-body' }, status, start, code, qr, link, h('div', { class: 'practice-buttons' }, copy, end, back), follow, copied),
   );
 
   let conn: ClassConnection | null = null;
@@ -53,7 +54,7 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
     if (s === 'refused' && kept()) {
       sessionStorage.removeItem(KEPT);
       stopPublishing?.();
-      for (const el of [code, link, copy, end]) setFlag(el, 'hidden', true);
+      for (const el of [code, qr, link, copy, end]) setFlag(el, 'hidden', true);
       setFlag(start, 'hidden', false);
     }
     sayStatus(s, why);
@@ -77,7 +78,8 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
     const url = `${location.origin}${location.pathname}#class=${c.id}`;
     setText(code, `Class code ${c.code}`);
     link.value = url;
-    for (const el of [code, link, copy, end]) setFlag(el, 'hidden', false);
+    qr.replaceChildren(await qrCode(url));
+    for (const el of [code, qr, link, copy, end]) setFlag(el, 'hidden', false);
     setFlag(start, 'hidden', true);
     let timer: ReturnType<typeof setTimeout> | null = null;
     const send = () => {
@@ -111,7 +113,7 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
     conn = null;
     stopPublishing?.();
     sessionStorage.removeItem(KEPT);
-    for (const el of [code, link, copy, end]) setFlag(el, 'hidden', true);
+    for (const el of [code, qr, link, copy, end]) setFlag(el, 'hidden', true);
     setFlag(start, 'hidden', false);
     setText(status, 'The class has ended.');
   });
@@ -162,4 +164,22 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
     void serverHere().then((ok) => (ok ? teach(mine) : setText(status, 'A live class needs the classroom server: run npm run classroom.')));
   }
   return element;
+}
+
+/** The join link as a QR code (uqr, loaded with the class): an SVG of its dark modules, with the quiet zone of four modules around them. */
+async function qrCode(text: string): Promise<SVGSVGElement> {
+  const { encode } = await import('uqr');
+  const { data, size } = encode(text, { ecc: 'M' });
+  const ns = 'http://www.w3.org/2000/svg';
+  const svg = document.createElementNS(ns, 'svg');
+  svg.setAttribute('viewBox', `-4 -4 ${size + 8} ${size + 8}`);
+  svg.setAttribute('role', 'img');
+  svg.setAttribute('aria-label', 'QR code of the join link');
+  const bg = document.createElementNS(ns, 'rect');
+  for (const [k, v] of [['x', -4], ['y', -4], ['width', size + 8], ['height', size + 8], ['fill', '#fff']] as const) bg.setAttribute(k, String(v));
+  const path = document.createElementNS(ns, 'path');
+  path.setAttribute('d', data.flatMap((row, y) => row.map((dark, x) => (dark ? `M${x} ${y}h1v1h-1z` : ''))).join(''));
+  path.setAttribute('fill', '#000');
+  svg.append(bg, path);
+  return svg;
 }
