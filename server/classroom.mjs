@@ -52,7 +52,7 @@ const same = (a, b) => {
  * HTTP routes that make and find them. `log` hears what is dropped and why.
  */
 export function createClassroom({ now = () => Date.now(), log = (m) => console.warn(m) } = {}) {
-  /** @type {Map<string, { id: string, code: string, token: string, lastActive: number, teachers: Set<any>, answers: Map<string, Map<string, { nickname: string, answer: unknown, at: number }>> }>} */
+  /** @type {Map<string, { id: string, code: string, token: string, lastActive: number, teachers: Set<any>, students: Set<any>, answers: Map<string, Map<string, { nickname: string, answer: unknown, at: number }>> }>} */
   const classes = new Map();
   const byCode = new Map();
 
@@ -61,7 +61,7 @@ export function createClassroom({ now = () => Date.now(), log = (m) => console.w
     let code;
     do code = Array.from(randomBytes(6), (b) => CODE_LETTERS[b % CODE_LETTERS.length]).join('');
     while (byCode.has(code));
-    const c = { id, code, token: base64url(32), lastActive: now(), teachers: new Set(), answers: new Map() };
+    const c = { id, code, token: base64url(32), lastActive: now(), teachers: new Set(), students: new Set(), answers: new Map() };
     classes.set(id, c);
     byCode.set(code, id);
     return c;
@@ -139,10 +139,19 @@ export function createClassroom({ now = () => Date.now(), log = (m) => console.w
     },
     async connected({ context, connection }) {
       const c = classes.get(context.classId);
-      if (c && context.role === 'teacher') {
-        c.teachers.add(connection);
-        connection.onClose(() => c.teachers.delete(connection));
-      }
+      if (!c) return;
+      // The teachers hear how many students are connected, whenever it changes (a student hears nothing of the others).
+      const count = () => {
+        const out = JSON.stringify({ type: 'count', students: c.students.size });
+        for (const t of c.teachers) t.sendStateless(out);
+      };
+      const set = context.role === 'teacher' ? c.teachers : c.students;
+      set.add(connection);
+      connection.onClose(() => {
+        set.delete(connection);
+        count();
+      });
+      count();
     },
     async onChange({ context }) {
       const c = classes.get(context?.classId);

@@ -3,6 +3,7 @@
  * in and out; see docs/api.md.
  */
 import type { PracticeApi } from './practiceApi';
+import type { ClassroomApi } from '../ui/panel/classCard';
 import { effect, type Signal } from '@preact/signals-core';
 import { toRows, type Rows } from '../core/mat4';
 import type { Space } from '../core/spaces';
@@ -66,6 +67,8 @@ export interface PipelineApi {
   on(event: ApiEvent, fn: (value: never) => void): () => void;
   /** Practice sets (src/api/practiceApi.ts); there once the teaching panels have come, right after the first frame. */
   practice?: PracticeApi;
+  /** A live class (src/ui/panel/classCard.ts, docs/classroom.md); there once the teaching panels have come. */
+  classroom?: ClassroomApi;
 }
 
 /** `snapshot` is the render layer's picture taker, once the views run (null without WebGL). */

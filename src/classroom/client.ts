@@ -18,13 +18,20 @@ export interface ClassConnection {
 }
 
 /** Connect to class `id` with `token` (the teacher's, or `student`); `onState` hears what the class follows, whenever it changes. */
-export function connectClass(id: string, token: string, onState: (state: string) => void, onStatus: (s: ClassStatus, why?: string) => void): ClassConnection {
+export function connectClass(id: string, token: string, onState: (state: string) => void, onStatus: (s: ClassStatus, why?: string) => void, onMessage: (m: unknown) => void = () => {}): ClassConnection {
   const provider = new HocuspocusProvider({
     url: `${location.origin.replace(/^http/, 'ws')}/classroom/ws`,
     name: `class/${id}`,
     token,
     onStatus: ({ status }) => onStatus(status === 'connected' ? 'connected' : status === 'connecting' ? 'connecting' : 'disconnected'),
     onAuthenticationFailed: ({ reason }) => onStatus('refused', reason),
+    onStateless: ({ payload }) => {
+      try {
+        onMessage(JSON.parse(payload));
+      } catch {
+        // (not JSON: nothing the page knows)
+      }
+    },
   });
   const state = provider.document.getMap<string>('state');
   const heard = () => {

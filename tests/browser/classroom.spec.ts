@@ -40,6 +40,10 @@ test('a teacher and three students: following, breaking away and coming back, th
     await ready(s.page);
     await expect(s.page.locator('details.class-card .class-status')).toHaveText('In the class.');
   }
+  // The teacher's page counts them (the server's count), and each page says its part.
+  await expect(card.locator('.class-count')).toHaveText('3 students connected');
+  expect(await t.evaluate(() => window.pipeline.classroom!.status())).toEqual({ role: 'teacher', code: expect.stringMatching(/^[A-Z2-9]{6}$/), following: false, connected: 3 });
+  expect(await students[0]!.page.evaluate(() => window.pipeline.classroom!.status())).toEqual({ role: 'student', code: null, following: true, connected: null });
   const fovy = (p: typeof t) => p.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg);
   // The teacher's change reaches every student within a second.
   await t.evaluate(() => window.pipeline.setState({ projection: { perspective: { fovyDeg: 63 } } }));
@@ -64,6 +68,7 @@ test('a teacher and three students: following, breaking away and coming back, th
   const [a, b] = students;
   const away = a!.page.locator('details.class-card');
   await away.getByRole('checkbox', { name: 'Follow the teacher' }).uncheck();
+  expect(await a!.page.evaluate(() => window.pipeline.classroom!.status().following)).toBe(false);
   await a!.page.evaluate(() => window.pipeline.setState({ projection: { perspective: { fovyDeg: 30 } } }));
   await t.evaluate(() => window.pipeline.setState({ projection: { perspective: { fovyDeg: 71 } } }));
   await expect.poll(() => fovy(b!.page)).toBe(71);
@@ -94,8 +99,21 @@ test('the static site: the class card says that a class needs the classroom serv
   await card.locator('summary').click();
   await card.getByRole('button', { name: 'Start a class' }).click();
   await expect(card.locator('.class-status')).toContainText('needs the classroom server: run npm run classroom');
+  // pipeline.classroom.start() says the same.
+  expect(await app.evaluate(() => window.pipeline.classroom!.start().then(() => 'started', (e: Error) => e.message))).toContain('needs the classroom server');
   await app.goto(`/#class=${'A'.repeat(22)}`);
   await ready(app);
   await expect(app.locator('details.class-card .class-status')).toContainText('a live class needs the classroom server');
   expect(await app.evaluate(() => window.pipeline.getState().model)).toBe('letter-f');
+});
+
+test('pipeline.classroom.start() on the classroom server resolves to the code and the join link', async ({ browser }) => {
+  const teacher = await appIn(browser, { baseURL: CLASS });
+  await ready(teacher.page);
+  const r = await teacher.page.evaluate(() => window.pipeline.classroom!.start());
+  expect(r.code).toMatch(/^[A-Z2-9]{6}$/);
+  expect(r.joinUrl).toMatch(new RegExp(`^${CLASS}/#class=[\\w-]{22}$`));
+  // A second start on the same page is refused, with a message.
+  expect(await teacher.page.evaluate(() => window.pipeline.classroom!.start().then(() => 'started', (e: Error) => e.message))).toBe('This page already drives a class.');
+  await teacher.close();
 });

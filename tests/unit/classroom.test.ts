@@ -113,9 +113,12 @@ describe('the classroom server', () => {
     const a = join(c.id, 'student:Ada');
     const b = join(c.id, 'student:Bo');
     await Promise.all([teacher.synced, a.synced, b.synced]);
+    // (The teacher also hears how many students are connected: 2 now.)
+    expect(await until(() => teacher.heard.some((m) => JSON.parse(m).type === 'count' && JSON.parse(m).students === 2))).toBe(true);
+    const answers = () => teacher.heard.filter((m) => JSON.parse(m).type === 'answer');
     a.provider.sendStateless(JSON.stringify({ type: 'answer', question: 'q1', answer: { numbers: [1, 2] } }));
-    expect(await until(() => teacher.heard.length === 1)).toBe(true);
-    expect(JSON.parse(teacher.heard[0]!)).toMatchObject({ type: 'answer', question: 'q1', nickname: 'Ada', answer: { numbers: [1, 2] } });
+    expect(await until(() => answers().length === 1)).toBe(true);
+    expect(JSON.parse(answers()[0]!)).toMatchObject({ type: 'answer', question: 'q1', nickname: 'Ada', answer: { numbers: [1, 2] } });
     logged.length = 0;
     a.provider.sendStateless('not json');
     a.provider.sendStateless(JSON.stringify({ type: 'answer', question: 'q1', answer: { numbers: ['1'] } }));
@@ -127,8 +130,9 @@ describe('the classroom server', () => {
     for (let k = 0; k < 4 * RATE; k++) b.provider.sendStateless(JSON.stringify({ type: 'answer', question: `q${k}`, answer: { kept: true } }));
     expect(await until(() => logged.some((m) => m.includes('too many')))).toBe(true);
     await new Promise((r) => setTimeout(r, 300));
-    expect(teacher.heard.length).toBeLessThanOrEqual(1 + 2 * RATE + 1);
-    expect(a.heard.concat(b.heard).filter((m) => m.includes('answer'))).toEqual([]);
+    expect(answers().length).toBeLessThanOrEqual(1 + 2 * RATE + 1);
+    // A student hears nothing of the others: no answers, no count.
+    expect(a.heard.concat(b.heard)).toEqual([]);
     expect(server.classroom.classes.has(c.id)).toBe(true);
     for (const x of [teacher, a, b]) x.close();
   });

@@ -28,12 +28,21 @@ interface Kept {
 }
 
 /** `openPanel` opens the panel this card is in (a student who joins sees the class's controls). */
-export function createClassCard(store: Store, display: Signal<Display>, openPanel: () => void): HTMLElement {
+/** `pipeline.classroom` (docs/api.md). */
+export interface ClassroomApi {
+  /** Start a class from this page (it then drives it): its code and the link students open. */
+  start(): Promise<{ code: string; joinUrl: string }>;
+  /** This page's part: teacher, student or none; the class's code (a teacher's page), whether following (a student's), how many students are connected (a teacher's). */
+  status(): { role: 'teacher' | 'student' | null; code: string | null; following: boolean; connected: number | null };
+}
+
+export function createClassCard(store: Store, display: Signal<Display>, openPanel: () => void): { element: HTMLElement; api: ClassroomApi } {
   const status = h('p', { class: 'class-status', role: 'status' });
   const start = h('button', { type: 'button', class: 'class-start' }, 'Start a class');
   const code = h('p', { class: 'class-code', hidden: true });
   const link = h('input', { type: 'text', readonly: true, class: 'class-link', 'aria-label': 'The join link for students', hidden: true });
   const qr = h('div', { class: 'class-qr', hidden: true });
+  const count = h('p', { class: 'class-count', role: 'status', hidden: true });
   const copy = h('button', { type: 'button', hidden: true }, 'Copy join link');
   const end = h('button', { type: 'button', hidden: true }, 'End the class');
   const followBox = h('input', { type: 'checkbox', checked: true });
@@ -44,7 +53,7 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
     'details',
     { class: 'class-card' },
     h('summary', {}, 'Live class'),
-    h('div', { class: 'class-body' }, status, start, code, qr, link, h('div', { class: 'practice-buttons' }, copy, end, back), follow, copied),
+    h('div', { class: 'class-body' }, status, start, code, count, qr, link, h('div', { class: 'practice-buttons' }, copy, end, back), follow, copied),
   );
 
   let conn: ClassConnection | null = null;
@@ -54,7 +63,7 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
     if (s === 'refused' && kept()) {
       sessionStorage.removeItem(KEPT);
       stopPublishing?.();
-      for (const el of [code, qr, link, copy, end]) setFlag(el, 'hidden', true);
+      for (const el of [code, qr, count, link, copy, end]) setFlag(el, 'hidden', true);
       setFlag(start, 'hidden', false);
     }
     sayStatus(s, why);
@@ -71,15 +80,23 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   /** The server is there? The classroom server marks the page it serves (`<meta name="pipeline-classroom">`), so a static host is not asked for what it has not got. */
   const serverHere = async () => document.querySelector('meta[name="pipeline-classroom"]') !== null;
 
+  let role: 'teacher' | 'student' | null = null;
+  let students: number | null = null;
   /** The teacher's page: connect, show the code and link, and send what the class follows whenever it changes. */
   async function teach(c: Kept): Promise<void> {
     const { connectClass } = await load();
-    conn = connectClass(c.id, c.teacherToken, () => {}, say);
+    role = 'teacher';
+    conn = connectClass(c.id, c.teacherToken, () => {}, say, (m) => {
+      const n = (m as { type?: string; students?: unknown }).type === 'count' ? (m as { students: unknown }).students : null;
+      if (typeof n !== 'number') return;
+      students = n;
+      setText(count, `${n} student${n === 1 ? '' : 's'} connected`);
+    });
     const url = `${location.origin}${location.pathname}#class=${c.id}`;
     setText(code, `Class code ${c.code}`);
     link.value = url;
     qr.replaceChildren(await qrCode(url));
-    for (const el of [code, qr, link, copy, end]) setFlag(el, 'hidden', false);
+    for (const el of [code, qr, count, link, copy, end]) setFlag(el, 'hidden', false);
     setFlag(start, 'hidden', true);
     let timer: ReturnType<typeof setTimeout> | null = null;
     const send = () => {
@@ -97,23 +114,35 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   }
   let stopPublishing: (() => void) | null = null;
 
-  start.addEventListener('click', async () => {
-    if (!(await serverHere())) return void setText(status, 'A live class needs the classroom server: run npm run classroom and open the page it prints.');
+  const NO_SERVER = 'A live class needs the classroom server: run npm run classroom and open the page it prints.';
+  /** Start a class; throws with the message shown when it cannot be. */
+  async function startClass(): Promise<{ code: string; joinUrl: string }> {
+    const fail = (m: string): never => {
+      setText(status, m);
+      throw new Error(m);
+    };
+    if (!(await serverHere())) fail(NO_SERVER);
+    if (role) fail(role === 'teacher' ? 'This page already drives a class.' : 'This page follows a class: a student’s page cannot start one.');
+    let c: Kept;
     try {
-      const c = (await (await fetch('/classroom/new', { method: 'POST' })).json()) as Kept;
-      sessionStorage.setItem(KEPT, JSON.stringify(c));
-      await teach(c);
+      c = (await (await fetch('/classroom/new', { method: 'POST' })).json()) as Kept;
     } catch {
-      setText(status, 'The class could not be started: the classroom server did not answer.');
+      return fail('The class could not be started: the classroom server did not answer.');
     }
-  });
+    sessionStorage.setItem(KEPT, JSON.stringify(c));
+    await teach(c);
+    return { code: c.code, joinUrl: link.value };
+  }
+  start.addEventListener('click', () => void startClass().catch(() => {}));
   copy.addEventListener('click', () => void copyText(link.value, copied, 'Join link copied.', `Copy this link: ${link.value}`));
   end.addEventListener('click', () => {
     conn?.end();
     conn = null;
+    role = null;
+    students = null;
     stopPublishing?.();
     sessionStorage.removeItem(KEPT);
-    for (const el of [code, qr, link, copy, end]) setFlag(el, 'hidden', true);
+    for (const el of [code, qr, count, link, copy, end]) setFlag(el, 'hidden', true);
     setFlag(start, 'hidden', false);
     setText(status, 'The class has ended.');
   });
@@ -137,6 +166,7 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
     openPanel();
     if (!(await serverHere())) return void setText(status, 'This is a class link, but a live class needs the classroom server (npm run classroom); this page is on its own.');
     const { connectClass } = await load();
+    role = 'student';
     setFlag(start, 'hidden', true);
     for (const el of [follow, back]) setFlag(el, 'hidden', false);
     conn = connectClass(id, 'student', (s) => {
@@ -161,9 +191,13 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   if (joining && joining !== mine?.id) void join(joining);
   else if (mine) {
     element.open = true;
-    void serverHere().then((ok) => (ok ? teach(mine) : setText(status, 'A live class needs the classroom server: run npm run classroom.')));
+    void serverHere().then((ok) => (ok ? teach(mine) : setText(status, NO_SERVER)));
   }
-  return element;
+  const api: ClassroomApi = {
+    start: startClass,
+    status: () => ({ role, code: role === 'teacher' ? (kept()?.code ?? null) : null, following: role === 'student' && followBox.checked, connected: role === 'teacher' ? students : null }),
+  };
+  return { element, api };
 }
 
 /** The join link as a QR code (uqr, loaded with the class): an SVG of its dark modules, with the quiet zone of four modules around them. */

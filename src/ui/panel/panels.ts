@@ -24,8 +24,12 @@ import { practiceApiOf } from '../../api/practiceApi';
 /** `panel` is the panel they go in (panel.ts): the tour opens it on the step's stage card. */
 export function createPanels(store: Store, display: Signal<Display>, root: HTMLElement, panel: Pick<Panel, 'open' | 'body'>) {
   const practice = createPractice(store, display, () => (panel.open.value = true), (space) => root.querySelector<HTMLElement>(`.view[data-space="${space}"]`));
-  // pipeline.practice comes with the panels (src/api/practiceApi.ts).
-  if (typeof window.pipeline === 'object') window.pipeline.practice = practiceApiOf(practice);
+  const classroom = createClassCard(store, display, () => (panel.open.value = true));
+  // pipeline.practice and pipeline.classroom come with the panels (src/api/practiceApi.ts, classCard.ts).
+  if (typeof window.pipeline === 'object') {
+    window.pipeline.practice = practiceApiOf(practice);
+    window.pipeline.classroom = classroom.api;
+  }
   const p = {
     probe: createProbeTable(store),
     worked: createWorkedArithmetic(store),
@@ -35,7 +39,7 @@ export function createPanels(store: Store, display: Signal<Display>, root: HTMLE
     mistakes: createMistakes(store),
     practice,
     practiceLauncher: createPracticeLauncher(() => store.model.peek().id),
-    classCard: createClassCard(store, display, () => (panel.open.value = true)),
+    classCard: classroom.element,
     tour: createTour(root, (card) => {
       panel.open.value = true;
       // At the top of the panel, under the tour's own text.
