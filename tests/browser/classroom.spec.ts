@@ -42,8 +42,8 @@ test('a teacher and three students: following, breaking away and coming back, th
   }
   // The teacher's page counts them (the server's count), and each page says its part.
   await expect(card.locator('.class-count')).toHaveText('3 students connected');
-  expect(await t.evaluate(() => window.pipeline.classroom!.status())).toEqual({ role: 'teacher', code: expect.stringMatching(/^[A-Z2-9]{6}$/), following: false, connected: 3 });
-  expect(await students[0]!.page.evaluate(() => window.pipeline.classroom!.status())).toEqual({ role: 'student', code: null, following: true, connected: null });
+  expect(await t.evaluate(() => window.pipeline.classroom!.status())).toEqual({ role: 'teacher', code: expect.stringMatching(/^[A-Z2-9]{6}$/), following: false, connected: 3, locked: false });
+  expect(await students[0]!.page.evaluate(() => window.pipeline.classroom!.status())).toEqual({ role: 'student', code: null, following: true, connected: null, locked: false });
   const fovy = (p: typeof t) => p.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg);
   // The teacher's change reaches every student within a second.
   await t.evaluate(() => window.pipeline.setState({ projection: { perspective: { fovyDeg: 63 } } }));
@@ -76,6 +76,18 @@ test('a teacher and three students: following, breaking away and coming back, th
   expect(await fovy(a!.page)).toBe(30);
   await away.getByRole('button', { name: 'Back to the teacher' }).click();
   await expect.poll(() => fovy(a!.page)).toBe(71);
+
+  // Eyes on the front: the student who broke away follows again and may not break away until it is off.
+  await away.getByRole('checkbox', { name: 'Follow the teacher' }).uncheck();
+  await t.locator('details.class-card').getByRole('checkbox', { name: /Eyes on the front/ }).check();
+  await expect(away.getByRole('checkbox', { name: 'Follow the teacher' })).toBeChecked();
+  await expect(away.getByRole('checkbox', { name: 'Follow the teacher' })).toBeDisabled();
+  await expect(away.locator('.note')).toContainText('eyes on the front');
+  expect(await a!.page.evaluate(() => window.pipeline.classroom!.status().locked)).toBe(true);
+  await t.evaluate(() => window.pipeline.setState({ projection: { perspective: { fovyDeg: 44 } } }));
+  await expect.poll(() => fovy(a!.page)).toBe(44);
+  await t.locator('details.class-card').getByRole('checkbox', { name: /Eyes on the front/ }).uncheck();
+  await expect(away.getByRole('checkbox', { name: 'Follow the teacher' })).toBeEnabled();
 
   // The teacher reloads: the class goes on, with the same code, and the students still follow.
   const code = await card.locator('.class-code').textContent();

@@ -33,7 +33,7 @@ export interface ClassroomApi {
   /** Start a class from this page (it then drives it): its code and the link students open. */
   start(): Promise<{ code: string; joinUrl: string }>;
   /** This page's part: teacher, student or none; the class's code (a teacher's page), whether following (a student's), how many students are connected (a teacher's). */
-  status(): { role: 'teacher' | 'student' | null; code: string | null; following: boolean; connected: number | null };
+  status(): { role: 'teacher' | 'student' | null; code: string | null; following: boolean; connected: number | null; locked: boolean };
 }
 
 export function createClassCard(store: Store, display: Signal<Display>, openPanel: () => void): { element: HTMLElement; api: ClassroomApi } {
@@ -47,13 +47,17 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   const end = h('button', { type: 'button', hidden: true }, 'End the class');
   const followBox = h('input', { type: 'checkbox', checked: true });
   const follow = h('label', { class: 'check class-follow', hidden: true }, followBox, ' Follow the teacher');
+  const lockNote = h('p', { class: 'note', role: 'status' });
   const back = h('button', { type: 'button', hidden: true }, 'Back to the teacher');
+  // "Eyes on the front": while the teacher's page has it on, every student follows and none may break away.
+  const lockBox = h('input', { type: 'checkbox' });
+  const lock = h('label', { class: 'check class-lock', hidden: true }, lockBox, ' Eyes on the front (everyone follows)');
   const copied = h('span', { class: 'copy-status', role: 'status' });
   const element = h(
     'details',
     { class: 'class-card' },
     h('summary', {}, 'Live class'),
-    h('div', { class: 'class-body' }, status, start, code, count, qr, link, h('div', { class: 'practice-buttons' }, copy, end, back), follow, copied),
+    h('div', { class: 'class-body' }, status, start, code, count, qr, link, h('div', { class: 'practice-buttons' }, copy, end, back), lock, follow, lockNote, copied),
   );
 
   let conn: ClassConnection | null = null;
@@ -63,7 +67,7 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
     if (s === 'refused' && kept()) {
       sessionStorage.removeItem(KEPT);
       stopPublishing?.();
-      for (const el of [code, qr, count, link, copy, end]) setFlag(el, 'hidden', true);
+      for (const el of [code, qr, count, link, copy, end, lock]) setFlag(el, 'hidden', true);
       setFlag(start, 'hidden', false);
     }
     sayStatus(s, why);
@@ -96,15 +100,16 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
     setText(code, `Class code ${c.code}`);
     link.value = url;
     qr.replaceChildren(await qrCode(url));
-    for (const el of [code, qr, count, link, copy, end]) setFlag(el, 'hidden', false);
+    for (const el of [code, qr, count, link, copy, end, lock]) setFlag(el, 'hidden', false);
     setFlag(start, 'hidden', true);
     let timer: ReturnType<typeof setTimeout> | null = null;
     const send = () => {
       timer = null;
       // The views shown, their layout, the stage and the matrices' order; the theme and the panels stay each device's own.
       const { views, layout, stage, order } = display.peek();
-      conn?.publish(JSON.stringify({ doc: store.doc.peek(), view: { views, layout, stage, order }, session: getSession(store) }));
+      conn?.publish(JSON.stringify({ doc: store.doc.peek(), view: { views, layout, stage, order }, session: getSession(store), locked: lockBox.checked }));
     };
+    lockBox.onchange = send;
     stopPublishing = effect(() => {
       store.doc.value;
       display.value;
@@ -142,24 +147,20 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
     students = null;
     stopPublishing?.();
     sessionStorage.removeItem(KEPT);
-    for (const el of [code, qr, count, link, copy, end]) setFlag(el, 'hidden', true);
+    for (const el of [code, qr, count, link, copy, end, lock]) setFlag(el, 'hidden', true);
     setFlag(start, 'hidden', false);
     setText(status, 'The class has ended.');
   });
 
   /** A student's page: apply what the class follows, while following. */
-  let latest: string | null = null;
-  const apply = (s: string) => {
-    try {
-      const { doc, view, session } = JSON.parse(s) as { doc: unknown; view: unknown; session: unknown };
-      // Each part is checked as a link's or the API's would be: what does not read is left as it is.
-      store.setState(doc);
-      const d = patchDisplay(display.peek(), view);
-      if (d.ok) display.value = d.display;
-      setSession(store, session);
-    } catch {
-      // (a text that is not JSON changes nothing)
-    }
+  type Followed = { doc?: unknown; view?: unknown; session?: unknown; locked?: unknown };
+  let latest: Followed | null = null;
+  /** Each part is checked as a link's or the API's would be: what does not read is left as it is. */
+  const apply = ({ doc, view, session }: Followed) => {
+    store.setState(doc);
+    const d = patchDisplay(display.peek(), view);
+    if (d.ok) display.value = d.display;
+    setSession(store, session);
   };
   async function join(id: string): Promise<void> {
     element.open = true;
@@ -169,8 +170,19 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
     role = 'student';
     setFlag(start, 'hidden', true);
     for (const el of [follow, back]) setFlag(el, 'hidden', false);
-    conn = connectClass(id, 'student', (s) => {
+    conn = connectClass(id, 'student', (text) => {
+      let s: Followed;
+      try {
+        s = JSON.parse(text) as Followed;
+      } catch {
+        return; // (a text that is not JSON changes nothing)
+      }
+      if (typeof s !== 'object' || s === null) return;
       latest = s;
+      const locked = s.locked === true;
+      if (locked) followBox.checked = true;
+      followBox.disabled = back.disabled = locked;
+      setText(lockNote, locked ? 'The teacher asks for eyes on the front: following.' : '');
       if (followBox.checked) apply(s);
     }, say);
   }
@@ -195,7 +207,7 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   }
   const api: ClassroomApi = {
     start: startClass,
-    status: () => ({ role, code: role === 'teacher' ? (kept()?.code ?? null) : null, following: role === 'student' && followBox.checked, connected: role === 'teacher' ? students : null }),
+    status: () => ({ role, code: role === 'teacher' ? (kept()?.code ?? null) : null, following: role === 'student' && followBox.checked, connected: role === 'teacher' ? students : null, locked: role === 'teacher' ? lockBox.checked : followBox.disabled }),
   };
   return { element, api };
 }
