@@ -129,3 +129,39 @@ test('pipeline.classroom.start() on the classroom server resolves to the code an
   expect(await teacher.page.evaluate(() => window.pipeline.classroom!.start().then(() => 'started', (e: Error) => e.message))).toBe('This page already drives a class.');
   await teacher.close();
 });
+
+test('a student who loses the network rejoins and catches up with what the teacher did meanwhile', async ({ browser }) => {
+  test.setTimeout(90_000);
+  const teacher = await appIn(browser, { baseURL: CLASS });
+  await ready(teacher.page);
+  const { joinUrl } = await teacher.page.evaluate(() => window.pipeline.classroom!.start());
+  const student = await appIn(browser, { baseURL: CLASS });
+  // The page's sockets, kept where the test can break them off as a lost network does.
+  await student.page.addInitScript(() => {
+    const Native = window.WebSocket;
+    const all: WebSocket[] = ((window as unknown as { __sockets: WebSocket[] }).__sockets = []);
+    window.WebSocket = class extends Native {
+      constructor(url: string | URL, protocols?: string | string[]) {
+        super(url, protocols);
+        all.push(this);
+      }
+    } as typeof WebSocket;
+  });
+  await student.page.goto(joinUrl);
+  await student.page.reload();
+  await ready(student.page);
+  await expect(student.page.locator('details.class-card .class-status')).toHaveText('In the class.');
+  const fovy = (p: typeof student.page) => p.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg);
+  // The network goes: no new connection can be made, and the open one breaks off.
+  await student.page.context().setOffline(true);
+  await student.page.evaluate(() => (window as unknown as { __sockets: WebSocket[] }).__sockets.forEach((s) => s.close()));
+  await expect(student.page.locator('details.class-card .class-status')).toContainText('lost', { timeout: 20_000 });
+  await teacher.page.evaluate(() => window.pipeline.setState({ projection: { perspective: { fovyDeg: 77 } } }));
+  await student.page.waitForTimeout(500);
+  expect(await fovy(student.page)).not.toBe(77);
+  await student.page.context().setOffline(false);
+  await expect.poll(() => fovy(student.page), { timeout: 30_000 }).toBe(77);
+  await expect(student.page.locator('details.class-card .class-status')).toHaveText('In the class.');
+  await student.close();
+  await teacher.close();
+});
