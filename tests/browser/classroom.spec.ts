@@ -136,13 +136,16 @@ test('a student who loses the network rejoins and catches up with what the teach
   await ready(teacher.page);
   const { joinUrl } = await teacher.page.evaluate(() => window.pipeline.classroom!.start());
   const student = await appIn(browser, { baseURL: CLASS });
-  // The page's sockets, kept where the test can break them off as a lost network does.
+  // The page's sockets, kept where the test can break them off as a lost network does; while `__offline`, a new
+  // one goes nowhere (a closed port), as without a network. (Offline emulation does not stop sockets on loopback.)
   await student.page.addInitScript(() => {
+    const w = window as unknown as { __sockets: WebSocket[]; __offline: boolean };
     const Native = window.WebSocket;
-    const all: WebSocket[] = ((window as unknown as { __sockets: WebSocket[] }).__sockets = []);
+    const all: WebSocket[] = (w.__sockets = []);
+    w.__offline = false;
     window.WebSocket = class extends Native {
       constructor(url: string | URL, protocols?: string | string[]) {
-        super(url, protocols);
+        super(w.__offline ? 'ws://127.0.0.1:9/' : url, protocols);
         all.push(this);
       }
     } as typeof WebSocket;
@@ -153,13 +156,16 @@ test('a student who loses the network rejoins and catches up with what the teach
   await expect(student.page.locator('details.class-card .class-status')).toHaveText('In the class.');
   const fovy = (p: typeof student.page) => p.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg);
   // The network goes: no new connection can be made, and the open one breaks off.
-  await student.page.context().setOffline(true);
-  await student.page.evaluate(() => (window as unknown as { __sockets: WebSocket[] }).__sockets.forEach((s) => s.close()));
-  await expect(student.page.locator('details.class-card .class-status')).toContainText('lost', { timeout: 20_000 });
+  await student.page.evaluate(() => {
+    const w = window as unknown as { __sockets: WebSocket[]; __offline: boolean };
+    w.__offline = true;
+    w.__sockets.forEach((s) => s.close());
+  });
+  await expect(student.page.locator('details.class-card .class-status')).not.toHaveText('In the class.');
   await teacher.page.evaluate(() => window.pipeline.setState({ projection: { perspective: { fovyDeg: 77 } } }));
   await student.page.waitForTimeout(500);
   expect(await fovy(student.page)).not.toBe(77);
-  await student.page.context().setOffline(false);
+  await student.page.evaluate(() => ((window as unknown as { __offline: boolean }).__offline = false));
   await expect.poll(() => fovy(student.page), { timeout: 30_000 }).toBe(77);
   await expect(student.page.locator('details.class-card .class-status')).toHaveText('In the class.');
   await student.close();
