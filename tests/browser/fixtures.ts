@@ -1,5 +1,6 @@
 import { test as base, expect, type Page, type Locator, type Browser, type BrowserContextOptions } from '@playwright/test';
-import { mkdirSync } from 'node:fs';
+import { mkdirSync, writeFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
 
 /** Every test fails on a console error or an uncaught exception in the page. */
 export const test = base.extend<{ app: Page }>({
@@ -247,4 +248,11 @@ export function labelProblems(views: ReturnType<typeof viewBoxes>): string[] {
     v.labels.forEach((a, i) => v.labels.slice(i + 1).forEach((b) => overlap(a, b) && out.push(`${v.space}: “${a.text}” × “${b.text}”`)));
   }
   return out;
+}
+
+/** The teapot package's OBJ (792 v lines, its faces) written to `path`: a model file whose own vertex numbers differ from a merge by position's. Returns its positions. */
+export function writeTeapotObj(path: string): number[][] {
+  const teapot = createRequire(import.meta.url)('teapot') as { positions: number[][]; cells: number[][] };
+  writeFileSync(path, [...teapot.positions.map((p) => `v ${p.join(' ')}`), ...teapot.cells.map((c) => `f ${c.map((k) => k + 1).join(' ')}`)].join('\n'));
+  return teapot.positions;
 }

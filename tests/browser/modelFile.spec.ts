@@ -3,10 +3,9 @@
  * with the project's small files of each format (tests/fixtures) and files
  * that are malformed, empty, truncated, oversized or of another type.
  */
-import { readFileSync, writeFileSync } from 'node:fs';
-import { createRequire } from 'node:module';
+import { readFileSync } from 'node:fs';
 import type { Page } from '@playwright/test';
-import { test, expect, settle, view, shot, pixelStats, SPACES } from './fixtures';
+import { test, expect, settle, view, shot, pixelStats, SPACES, writeTeapotObj } from './fixtures';
 
 const FIX = 'tests/fixtures';
 const status = (page: Page) => page.locator('.model-file-status');
@@ -118,9 +117,8 @@ test('undo and redo bring back each file read, with its scene', async ({ app }) 
 });
 
 test('an OBJ keeps its own vertex numbers: the teapot’s 792 v lines are 792 vertices, and vertex 600 is probed as line v 601', async ({ app }, info) => {
-  const teapot = createRequire(import.meta.url)('teapot') as { positions: number[][]; cells: number[][] };
   const path = info.outputPath('teapot.obj');
-  writeFileSync(path, [...teapot.positions.map((p) => `v ${p.join(' ')}`), ...teapot.cells.map((c) => `f ${c.map((k) => k + 1).join(' ')}`)].join('\n'));
+  const positions = writeTeapotObj(path);
   await app.locator('#model-file').setInputFiles(path);
   await expect(status(app)).toContainText('“teapot.obj”: 792 vertices (numbered as the file’s v lines: vertex 0 is line v 1), 992 triangles');
   const pick = app.locator('#probe-vertex');

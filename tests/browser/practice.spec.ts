@@ -6,9 +6,7 @@
  * come from the reference (gl-matrix and three.js), never from the page.
  */
 import AxeBuilder from '@axe-core/playwright';
-import { createRequire } from 'node:module';
-import { writeFileSync } from 'node:fs';
-import { test, expect, ready, settle, shot, pixelStats } from './fixtures';
+import { test, expect, ready, settle, shot, pixelStats, writeTeapotObj } from './fixtures';
 import { referenceMatrices, referenceTrace, rows, type StateLike } from './reference';
 import { modelById, vertexOf, type ModelId } from '../../src/core/models';
 
@@ -422,9 +420,8 @@ test('a whole mixed set: a pixel clicked, a wrong matrix cell found and fixed at
 
 test('practice on the student’s own OBJ: the vertex asked for is the file’s own (its number and its v line), and the reference answer for that line is right', async ({ app }, info) => {
   // The teapot package's OBJ: 792 v lines (merged by position it would be 529 vertices).
-  const teapot = createRequire(import.meta.url)('teapot') as { positions: number[][]; cells: number[][] };
   const path = info.outputPath('teapot.obj');
-  writeFileSync(path, [...teapot.positions.map((p) => `v ${p.join(' ')}`), ...teapot.cells.map((c) => `f ${c.map((k) => k + 1).join(' ')}`)].join('\n'));
+  const positions = writeTeapotObj(path);
   await app.locator('#model-file').setInputFiles(path);
   await expect(app.locator('#model-select option:checked')).toHaveText('Your model: teapot.obj');
   // The launcher, by keyboard: compute only, on the model shown.
@@ -449,7 +446,7 @@ test('practice on the student’s own OBJ: the vertex asked for is the file’s 
   const [, k, line] = /^Vertex (\d+) \(line v (\d+) of the file\)/.exec(prompt)!.map(Number);
   expect(line).toBe(k! + 1);
   // The file's line v k + 1, fitted by hand as the page fits a file: centred on its bounds, its largest side 2.
-  const ps = teapot.positions;
+  const ps = positions;
   const lo = [0, 1, 2].map((a) => Math.min(...ps.map((p) => p[a]!))), hi = [0, 1, 2].map((a) => Math.max(...ps.map((p) => p[a]!)));
   const scale = 2 / Math.max(...hi.map((h, a) => h - lo[a]!));
   const fitted = ps[k!]!.map((v, a) => (v - (lo[a]! + hi[a]!) / 2) * scale);

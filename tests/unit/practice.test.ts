@@ -38,9 +38,8 @@ const v64 = () => new Float64Array(4) as unknown as vec4;
 const seeds = fc.integer({ min: 0, max: 4294967295 });
 const levels = fc.constantFrom(...LEVELS);
 
-/** The reference chain of a practice scene: M_object→world and M_world→view from three.js, M_projection from gl-matrix / three.js. */
-function reference(s: PracticeScene) {
-  const p = s.params;
+/** M_object→world and M_world→view of a scene's parameters, from three.js (an Object3D, a camera looking at the target). */
+function threeModelView(p: PracticeScene['params']) {
   const o = new Object3D();
   o.position.set(...p.modeling.translation);
   o.rotation.set(p.modeling.rotationDeg[0] * DEG, p.modeling.rotationDeg[1] * DEG, p.modeling.rotationDeg[2] * DEG, 'XYZ');
@@ -51,6 +50,13 @@ function reference(s: PracticeScene) {
   cam.up.set(...p.viewing.up);
   cam.lookAt(...p.viewing.target);
   cam.updateMatrixWorld();
+  return { o, cam };
+}
+
+/** The reference chain of a practice scene: M_object→world and M_world→view from three.js, M_projection from gl-matrix / three.js. */
+function reference(s: PracticeScene) {
+  const p = s.params;
+  const { o, cam } = threeModelView(p);
   const api = API_INFO[p.api!];
   const zo = api.range === 'ZO';
   const pr = p.projection;
@@ -341,16 +347,7 @@ describe('the parts of an answer in numbers, as the fields are labelled and the 
  */
 function referencePicture(s: PracticeScene, stage: 'modeling' | 'viewing' | 'projection', rows: readonly (readonly number[])[]) {
   const p = s.params;
-  const o = new Object3D();
-  o.position.set(...p.modeling.translation);
-  o.rotation.set(p.modeling.rotationDeg[0] * DEG, p.modeling.rotationDeg[1] * DEG, p.modeling.rotationDeg[2] * DEG, 'XYZ');
-  o.scale.set(...p.modeling.scale);
-  o.updateMatrix();
-  const cam = new PerspectiveCamera();
-  cam.position.set(...p.viewing.eye);
-  cam.up.set(...p.viewing.up);
-  cam.lookAt(...p.viewing.target);
-  cam.updateMatrixWorld();
+  const { o, cam } = threeModelView(p);
   const colMajor = (r: readonly (readonly number[])[]) => [0, 1, 2, 3].flatMap((j) => [0, 1, 2, 3].map((i) => r[i]![j]!)) as unknown as mat4;
   const M = stage === 'modeling' ? colMajor(rows) : (o.matrix.elements as unknown as mat4);
   const V = stage === 'viewing' ? colMajor(rows) : (cam.matrixWorldInverse.elements as unknown as mat4);
@@ -381,16 +378,7 @@ describe('repair: one wrong cell, found and fixed', () => {
         expect(s.params[r.stage].matrix).toEqual(r.wrong);
         // The right matrix, by the references: three.js's Object3D and camera, gl-matrix's projection.
         const { P } = reference({ ...s, params: { ...s.params, [r.stage]: { ...s.params[r.stage], matrix: null } } });
-        const o = new Object3D();
-        o.position.set(...s.params.modeling.translation);
-        o.rotation.set(...(s.params.modeling.rotationDeg.map((d) => d * DEG) as [number, number, number]), 'XYZ');
-        o.scale.set(...s.params.modeling.scale);
-        o.updateMatrix();
-        const cam = new PerspectiveCamera();
-        cam.position.set(...s.params.viewing.eye);
-        cam.up.set(...s.params.viewing.up);
-        cam.lookAt(...s.params.viewing.target);
-        cam.updateMatrixWorld();
+        const { o, cam } = threeModelView(s.params);
         const e = r.stage === 'modeling' ? o.matrix.elements : r.stage === 'viewing' ? cam.matrixWorldInverse.elements : P;
         for (let i = 0; i < 4; i++) for (let j = 0; j < 4; j++) expect(Math.abs(r.right[i]![j]! - e[j * 4 + i]!)).toBeLessThanOrEqual(5e-4 + 1e-12);
         const changed = r.right.flatMap((row, i) => row.map((v, j) => (v !== r.wrong[i]![j] ? [i, j] : null))).filter(Boolean);
