@@ -22,18 +22,13 @@ export function createPngExport(display: Signal<Display>, snapshot: () => Snapsh
   save.addEventListener('click', () => {
     const snap = snapshot();
     if (!snap) return setText(status, 'No picture: the 3D views are not running.');
+    const said = (e: unknown) => setText(status, `The picture could not be made: ${e instanceof Error ? e.message : String(e)}`);
     try {
-      const spaces = which.value ? [which.value as Space] : [];
-      const canvas = snap(spaces);
-      canvas.toBlob((blob) => {
-        if (!blob) return setText(status, 'The picture could not be made.');
-        const a = h('a', { href: URL.createObjectURL(blob), download: `pipeline-${which.value || 'views'}.png` });
-        a.click();
-        setTimeout(() => URL.revokeObjectURL(a.href), 10_000);
-        setText(status, '');
-      }, 'image/png');
+      // (The picture is taken now, in this task; it is saved by the picture taker's chunk, which has come with the views.)
+      const canvas = snap(which.value ? [which.value as Space] : []);
+      void import('../../render/snapshot').then((m) => m.savePng(canvas, `pipeline-${which.value || 'views'}.png`)).then(() => setText(status, ''), said);
     } catch (e) {
-      setText(status, `The picture could not be made: ${e instanceof Error ? e.message : String(e)}`);
+      said(e);
     }
   });
   return h('span', { class: 'png-export' }, which, save, status);

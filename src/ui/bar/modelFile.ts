@@ -9,7 +9,6 @@
 import { FILE_LIMITS, FILE_TYPES, type ReadResult } from '../../render/modelFile';
 import type { Store } from '../../state/store';
 import { h, setText } from '../dom';
-import { formatNumber } from '../format';
 import { placeUnder } from './menu';
 
 /** How long a file's good news stays under the button, ms. */
@@ -53,10 +52,8 @@ export function createModelFileInput(store: Store, read: Reader, dropTarget: HTM
       if (!r.ok) return say(`${r.message} The current model stays.`, true);
       const set = store.openFile(r.fitted.model);
       if (!set.ok) return say(`“${file.name}” could not be shown: ${set.errors.map((e) => e.message).join(' ')}`, true);
-      const { min, max } = r.fitted.bounds;
-      const b = [0, 1, 2].map((k) => `${'xyz'[k]} ${formatNumber(min[k]!, 4)} … ${formatNumber(max[k]!, 4)}`).join(', ');
-      const numbered = r.numbering === 'file' ? (r.fitted.model.objNumbering ? ' (numbered as the file’s v lines: vertex 0 is line v 1)' : ' (as the file lists them)') : ` (merged by position from the ${r.listed.toLocaleString('en-US')} corners listed)`;
-      say(`“${file.name}”: ${r.vertices.toLocaleString('en-US')} vertices${numbered}, ${r.triangles.toLocaleString('en-US')} triangles; bounds ${b}. Centred and scaled by ${formatNumber(r.fitted.scale, 4)} to fit the object view.`, false);
+      // (What the file held is told by a chunk of its own: the first frame has no need of it.)
+      say((await import('./modelFileNews')).newsOf(file.name, r), false);
     } finally {
       busy = false;
       input.value = '';
