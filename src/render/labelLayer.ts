@@ -13,7 +13,6 @@
 import { Matrix4, Vector3, type Camera, type Object3D } from 'three';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import { layoutLabels, type LabelItem } from '../core/labelLayout';
-import type { ShownLabel } from './labelSprites';
 
 /** How much a label matters when two collide (higher stays); set by `label()` in primitives.ts. */
 export const PRIORITY = { marker: 100, readout: 90, axis: 60, tick: 55, axisName: 50, camera: 45, plane: 40, point: 35, origin: 30, vertex: 10 } as const;
@@ -34,8 +33,6 @@ export class LabelLayer {
   private width = 0;
   private height = 0;
   private entries: Entry[] = [];
-  /** The labels shown after the last layout, with their boxes: what the view draws when its labels are drawn in its WebGL pass (labelSprites.ts). */
-  shown: ShownLabel[] = [];
   private readonly sizes = new WeakMap<HTMLElement, { key: string; w: number; h: number }>();
 
   constructor() {
@@ -96,12 +93,9 @@ export class LabelLayer {
     }));
     // (No obstacles: the view's title and controls sit on strips outside the drawing.)
     const placed = layoutLabels(items, [], { left: 0, top: 0, right: this.width, bottom: this.height });
-    this.shown = [];
     this.entries.forEach((e, i) => {
       const p = placed[i]!;
-      const left = Math.round(p.left), top = Math.round(p.top);
-      show(e.obj.element, p.visible ? `translate(${left}px, ${top}px)` : null);
-      if (p.visible && e.size && e.size.w > 0) this.shown.push({ el: e.obj.element, left, top, w: e.size.w, h: e.size.h, key: `${e.size.key}|${e.size.w}x${e.size.h}` });
+      show(e.obj.element, p.visible ? `translate(${Math.round(p.left)}px, ${Math.round(p.top)}px)` : null);
     });
   }
 }
@@ -115,15 +109,8 @@ function show(el: HTMLElement, transform: string | null): void {
   if (transform !== null) el.style.transform = transform;
 }
 
-/** A layer to lay out in a frame, with the scene and camera its labels' points are in. */
-export interface LabelJob {
-  layer: LabelLayer;
-  scene: Object3D;
-  camera: Camera;
-}
-
 /** The three passes over several layers (see the module's comment). */
-export function renderLabelLayers(jobs: readonly LabelJob[]): void {
+export function renderLabelLayers(jobs: readonly { layer: LabelLayer; scene: Object3D; camera: Camera }[]): void {
   if (jobs.length === 0) return;
   for (const j of jobs) j.layer.collect(j.scene, j.camera);
   const theme = document.documentElement.dataset.theme ?? '';

@@ -1,15 +1,11 @@
 /**
  * A PNG of some of the views as they are on screen: the WebGL pixels of
- * their rectangles (with the labels, once they are drawn there: see
- * labelSprites.ts), and the titles (and the labels, until then: they are the
- * page's elements) painted over them in their own fonts and colours.
+ * their rectangles, with the titles and the labels (which are HTML, drawn by
+ * CSS2DRenderer) painted over them in their own fonts and colours.
  */
-import { paintLabel } from './labelSprites';
 import { palette } from './theme';
 
-export { LabelSprites } from './labelSprites';
-
-/** Draw a frame now, then copy the views' rectangles (in canvas pixels) into a new 2D canvas (the labels still on the page, if any, painted as they look). */
+/** Draw a frame now, then copy the views' rectangles (in canvas pixels) into a new 2D canvas. */
 export function snapshotViews(glCanvas: HTMLCanvasElement, frameNow: () => void, views: readonly HTMLElement[]): HTMLCanvasElement {
   const shown = views.filter((v) => v.getBoundingClientRect().width >= 2);
   if (shown.length === 0) throw new Error('no view is shown');
@@ -46,22 +42,26 @@ function paintText(g: CanvasRenderingContext2D, view: HTMLElement): void {
   g.rect(box.left, box.top, box.width, box.height);
   g.clip();
   g.textBaseline = 'middle';
-  for (const el of view.querySelectorAll<HTMLElement>('.view-labels:not(.in-canvas) .label, .view-title')) {
+  for (const el of view.querySelectorAll<HTMLElement>('.view-labels .label, .view-title')) {
     const r = el.getBoundingClientRect();
     const cs = getComputedStyle(el);
     if (r.width < 1 || cs.display === 'none' || cs.visibility === 'hidden') continue;
-    if (!el.classList.contains('view-title')) {
-      g.save();
-      g.translate(r.left, r.top);
-      paintLabel(g, el, r.width, r.height, g.getTransform().a);
-      g.restore();
+    if (el.classList.contains('probe-marker')) {
+      g.beginPath();
+      g.arc(r.left + r.width / 2, r.top + r.height / 2, r.width / 2 - 1.5, 0, 2 * Math.PI);
+      g.lineWidth = 3;
+      g.strokeStyle = cs.borderTopColor;
+      g.stroke();
       continue;
     }
     const text = el.textContent?.trim() ?? '';
     if (!text) continue;
     g.font = `${cs.fontWeight} ${cs.fontSize} ${cs.fontFamily}`;
-    // A title reads from the left, as on the page; a halo in the background colour keeps it readable over lines.
-    const x = r.left + parseFloat(cs.paddingLeft), y = r.top + r.height / 2;
+    // Titles read from the left, as on the page; labels are centred on their point.
+    const title = el.classList.contains('view-title');
+    g.textAlign = title ? 'left' : 'center';
+    const x = title ? r.left + parseFloat(cs.paddingLeft) : r.left + r.width / 2, y = r.top + r.height / 2;
+    // A halo in the background colour keeps the text readable over lines, as on the page.
     g.lineWidth = 3;
     g.strokeStyle = palette.background;
     g.strokeText(text, x, y);

@@ -53,7 +53,7 @@ export interface VisualizerOptions {
 }
 
 let pictures: typeof import('./snapshot') | null = null;
-/** The picture taker (snapshot.ts) and the labels' painter (labelSprites.ts), a chunk loaded right after the first frame, which does not need it: until it comes, the labels are the page's elements over the canvas. */
+/** The picture taker (snapshot.ts), a chunk loaded right after the first frame, which does not need it. */
 export const pictureTakerLoaded = afterFirstFrameLoad(() => import('./snapshot').then((m) => void (pictures = m)));
 
 /** How far (CSS px) a pointer may move between down and up and still count as a click. */
@@ -204,13 +204,7 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
     canvas.removeEventListener('webglcontextrestored', onRestored);
   });
 
-  let sprites: import('./labelSprites').LabelSprites | null = null;
-  void pictureTakerLoaded().then(() => {
-    if (disposed || !pictures) return;
-    sprites = new pictures.LabelSprites(views.map((v) => v.labels));
-    drawAll = true;
-    requestRender();
-  });
+  void pictureTakerLoaded();
   const resize = new ResizeObserver(requestRender);
   resize.observe(canvas);
   for (const v of views) resize.observe(v.surface);
@@ -254,34 +248,25 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
     drawAll = false;
     drawnLayout = layout;
     renderer.setScissorTest(true);
-    const shown = views.flatMap((v, i) => {
-      const r = rects[i]!, w = Math.round(r.width), h = Math.round(r.height);
-      if (w < 2 || h < 2) return [];
+    views.forEach((v, i) => {
+      const r = rects[i]!;
+      const w = Math.round(r.width), h = Math.round(r.height);
+      if (w < 2 || h < 2) return;
+      const x = Math.round(r.left - cr.left), y = Math.round(cr.bottom - r.bottom);
       v.resize(w, h);
       // The camera first: helpers sized by their distance to it (the gizmo, the handles) read its matrix while the scene updates.
       v.camera.updateMatrixWorld();
       v.scene.updateMatrixWorld();
-      return [{ v, r, w, h }];
-    });
-    // The labels are laid out before the draw: drawn in the canvas (once its painter has come), they go with it.
-    renderLabelLayers(shown.flatMap((d) => d.v.labelJob() ?? []));
-    // The views that draw: those whose picture changed, or whose labels drawn in the canvas did.
-    const drawing = shown.filter(({ v }) => {
       const signature = v.signature();
-      const same = sameSignature(drawnAs.get(v) ?? null, signature);
+      if (sameSignature(drawnAs.get(v) ?? null, signature)) return;
       drawnAs.set(v, signature);
-      return sprites?.moved(v.labels) || !same;
-    });
-    sprites?.prepare(renderer, drawing.map((d) => d.v.labels));
-    for (const { v, r, w, h } of drawing) {
-      const x = Math.round(r.left - cr.left), y = Math.round(cr.bottom - r.bottom);
       renderer.setViewport(x, y, w, h);
       renderer.setScissor(x, y, w, h);
       renderer.setClearColor(BACKGROUND, 1);
       renderer.clear();
       renderer.render(v.scene, v.camera);
-      sprites?.draw(renderer, v.labels, w, h);
-    }
+    });
+    renderLabelLayers(views.flatMap((v, i) => (rects[i]!.width >= 2 && rects[i]!.height >= 2 ? (v.labelJob() ?? []) : [])));
   }
 
   return {
@@ -304,7 +289,6 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
       disposed = true;
       views.forEach((v) => v.dispose());
       geometry?.dispose();
-      sprites?.dispose();
       renderer.dispose();
     },
   };

@@ -113,7 +113,7 @@ function smallestText(): { px: number; where: string } {
  * - `ink`: what a view frames — strong colour (the model, the axes) or dark-on-light / light-on-dark lines, not the
  *   world's ground grid (the object view's small grid is framed with its model) — and the box around all of it.
  */
-async function drawingPixels(page: Page, png: Buffer, rects: { space: string; surface: Box; masks?: Box[] }[]) {
+async function drawingPixels(page: Page, png: Buffer, rects: { space: string; surface: Box }[]) {
   return page.evaluate(
     async ({ b64, rects }) => {
       const css = getComputedStyle(document.documentElement);
@@ -130,7 +130,7 @@ async function drawingPixels(page: Page, png: Buffer, rects: { space: string; su
       const g = cv.getContext('2d')!;
       g.drawImage(bmp, 0, 0);
       const scale = bmp.width / innerWidth;
-      return rects.map(({ space, surface, masks = [] }) => {
+      return rects.map(({ space, surface }) => {
         // Two pixels in from the drawing's edge (its border and the anti-aliased edge of the view's frame stay out).
         const x0 = Math.ceil(surface.left * scale) + 2, y0 = Math.ceil(surface.top * scale) + 2;
         const w = Math.floor((surface.right - surface.left) * scale) - 4, h = Math.floor((surface.bottom - surface.top) * scale) - 4;
@@ -140,11 +140,7 @@ async function drawingPixels(page: Page, png: Buffer, rects: { space: string; su
         const blends = [grid!, gridAxis!].flatMap((c) => [1, 2, 3, 4, 5, 6, 7, 8, 9, 10].map((t) => c.map((v, k) => bg![k]! + ((v - bg![k]!) * t) / 10)));
         const isGrid = (r: number, gg: number, b: number) => blends.some((c) => diff(r, gg, b, c) < 45);
         let lines = 0, ink = 0, L = Infinity, T = Infinity, R = -Infinity, B = -Infinity;
-        // (Pixels under a mask, in device pixels of the picture, are not the drawing's.)
-        const masked = masks.map((m) => ({ left: m.left * scale - x0, top: m.top * scale - y0, right: m.right * scale - x0, bottom: m.bottom * scale - y0 }));
         for (let i = 0; i < d.length; i += 4) {
-          const p0 = i / 4, px = p0 % w, py = Math.floor(p0 / w);
-          if (masked.some((m) => px >= m.left && px < m.right && py >= m.top && py < m.bottom)) continue;
           const r = d[i]!, gg = d[i + 1]!, b = d[i + 2]!;
           const chroma = Math.max(r, gg, b) - Math.min(r, gg, b);
           const off = diff(r, gg, b, bg!);
@@ -261,30 +257,17 @@ for (const size of SIZES) {
   });
 }
 
-/** Per view, the boxes of its shown labels (the probe's marker too) with room for their halos (LABEL_MARGIN in src/render/labelSprites.ts). */
-function labelMasks(): Record<string, Box[]> {
-  const out: Record<string, Box[]> = {};
-  for (const v of document.querySelectorAll<HTMLElement>('.view')) {
-    out[v.dataset.space!] = [...v.querySelectorAll<HTMLElement>('.view-labels .label')]
-      .filter((l) => getComputedStyle(l).visibility !== 'hidden' && l.offsetWidth > 0)
-      .map((l) => {
-        const r = l.getBoundingClientRect();
-        return { left: r.left - 5, top: r.top - 5, right: r.right + 5, bottom: r.bottom + 5 };
-      });
-  }
-  return out;
-}
-
 /**
- * Every view's drawing, measured without its labels (the pixels within a
- * label's box and its halo are left out: the labels are drawn in the views'
- * canvas): what it frames lies inside its frame (nothing touches the edge)
- * and fills a good part of it. Returns the pixel counts (for the lines per theme).
+ * Every view's drawing, measured with the labels hidden: what it frames
+ * lies inside its frame (nothing touches the edge) and fills a good part
+ * of it. Returns the pixel counts (for the lines per theme).
  */
 async function framed(page: Page, where: string) {
   const views = await page.evaluate(viewBoxes);
-  const masks = await page.evaluate(labelMasks);
-  const px = await drawingPixels(page, await page.screenshot(), views.map((v) => ({ ...v, masks: masks[v.space] ?? [] })));
+  await page.addStyleTag({ content: '.view-labels { visibility: hidden !important; }' });
+  const bare = await page.screenshot();
+  await page.evaluate(() => document.querySelectorAll('style').forEach((s) => s.textContent?.includes('.view-labels { visibility: hidden') && s.remove()));
+  const px = await drawingPixels(page, bare, views);
   for (const d of px) {
     expect(d.ink, `${where}: the ${d.space} view draws something`).toBeGreaterThan(200);
     const m = 1;
