@@ -14,6 +14,8 @@ export interface ClassConnection {
   publish(state: string): void;
   /** The teacher's page: end the class for everyone. */
   end(): void;
+  /** A student's page: send a message to the teacher (an answer: server/classroom.mjs checks it). */
+  send(message: unknown): void;
   close(): void;
 }
 
@@ -48,6 +50,7 @@ export function connectClass(id: string, token: string, onState: (state: string)
       provider.sendStateless(JSON.stringify({ type: 'end' }));
       setTimeout(() => provider.destroy(), 200);
     },
+    send: (m) => provider.sendStateless(JSON.stringify(m)),
     close: () => provider.destroy(),
   };
 }

@@ -138,7 +138,7 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
     }
     const n = vertexCount(model);
     const vertexTraces = model.numbered ? Array.from({ length: n }, (_, i) => trace(pipeline, vertexOf(model, i))) : [];
-    const ctx = { pipeline, model, geometry: geometry as BufferGeometry, probe, params: doc, clipped: store.clipped.value, divideFirst: store.divideFirst.value, checker: store.checker.value, zFight: store.zFight.value, vertexTraces, blind: store.blind.value };
+    const ctx = { pipeline, model, geometry: geometry as BufferGeometry, probe, params: doc, clipped: store.clipped.value, divideFirst: store.divideFirst.value, checker: store.checker.value, zFight: store.zFight.value, vertexTraces, blind: store.blind.value, answerDots: store.answerDots.value };
     for (const v of views) v.update(ctx);
     requestRender();
   }, (run) => {

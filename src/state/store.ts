@@ -7,6 +7,7 @@
  * previews many states and `commit()` makes them one step; `cancel()` goes
  * back to where the preview started.
  */
+import type { AnswerDot } from '../core/classAnswers';
 import { batch, computed, signal, type ReadonlySignal, type Signal } from '@preact/signals-core';
 import { modelById, modelReady, registerModel, vertexCount, vertexOf, type Model } from '../core/models';
 import { computePipeline, trace, type Pipeline, type Trace } from '../core/pipeline';
@@ -40,6 +41,8 @@ export interface Store {
   readonly zFight: Signal<boolean>;
   /** Practice: the screen view shows the window without the model, and a click there answers with a pixel (a question about where a vertex lands). */
   readonly blind: Signal<boolean>;
+  /** A live class's answers to a question about a pixel, as dots in the screen view (src/ui/panel/classQuestion.ts). */
+  readonly answerDots: Signal<readonly AnswerDot[]>;
   /** The model clipped in clip space (CPU, small models only; null for large ones). */
   readonly clipped: ReadonlySignal<ClippedMesh | null>;
   /** [canUndo, canRedo], for the buttons. */
@@ -184,6 +187,7 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
     checker: signal<'off' | 'correct' | 'affine'>('off'),
     zFight: signal(false),
     blind: signal(false),
+    answerDots: signal<readonly AnswerDot[]>([]),
     clipped,
     model,
     pipeline,

@@ -171,3 +171,76 @@ test('a student who loses the network rejoins and catches up with what the teach
   await student.close();
   await teacher.close();
 });
+
+test('a question to the class: every page poses it, the answers come as dots in the teacher’s screen view, names only when shown, the answer revealed to all, and a CSV', async ({ browser }) => {
+  test.setTimeout(120_000);
+  const teacher = await appIn(browser, { baseURL: CLASS, viewport: { width: 1280, height: 800 } });
+  await ready(teacher.page);
+  const t = teacher.page;
+  const { joinUrl } = await t.evaluate(() => window.pipeline.classroom!.start());
+  const students = await Promise.all([0, 1].map(() => appIn(browser, { baseURL: CLASS, viewport: { width: 1024, height: 768 } })));
+  for (const [i, s] of students.entries()) {
+    await s.page.goto(joinUrl);
+    await ready(s.page);
+    await expect(s.page.locator('details.class-card .class-status')).toHaveText('In the class.');
+    // A name for the teacher (the first student), typed in the card.
+    if (i === 0) {
+      await s.page.getByLabel('Your name for the teacher (optional)').fill('Ada');
+      await s.page.getByRole('button', { name: 'Set my name' }).click();
+      await expect(s.page.locator('details.class-card .class-status')).toHaveText('In the class.');
+    }
+  }
+  await expect(t.locator('details.class-card .class-count')).toHaveText('2 students connected');
+
+  // The teacher asks where a vertex lands; every page poses the same exercise.
+  await t.evaluate(() => window.pipeline.classroom!.ask('pixel:12345:2'));
+  const prompt = await t.evaluate(() => window.pipeline.practice!.state().exercise?.prompt);
+  expect(prompt).toMatch(/vertex/i);
+  for (const s of students) await expect.poll(() => s.page.evaluate(() => window.pipeline.practice!.state().exercise?.prompt)).toBe(prompt);
+  // One right answer and one far off: the vertex's pixel is read off the probe (practice.test.ts checks the exercises' pixels against three.js).
+  const [rx, ry] = await students[0]!.page.evaluate(() => {
+    window.pipeline.setState({ probe: window.pipeline.practice!.state().exercise!.vertex });
+    const p = window.pipeline.probe().screen!;
+    return [p[0]!, p[1]!];
+  });
+  await students[0]!.page.evaluate(([x, y]) => window.pipeline.practice!.answer({ numbers: [x, y] }), [rx!, ry!] as const);
+  await students[1]!.page.evaluate(([x, y]) => window.pipeline.practice!.answer({ numbers: [x + 80, y - 60] }), [rx!, ry!] as const);
+  await expect.poll(() => t.evaluate(() => window.pipeline.classroom!.answers().length)).toBe(2);
+  const answers = await t.evaluate(() => window.pipeline.classroom!.answers());
+  expect(answers.map((a) => [a.nickname, a.correct]).sort()).toEqual([['', false], ['Ada', true]]);
+  const card = t.locator('details.class-card');
+  await expect(card.locator('.class-answers-status')).toHaveText('2 answers.');
+  // Before the reveal, nothing on the projector says which is right, and no name shows.
+  await expect(card.locator('.class-names')).toBeHidden();
+  // The two dots are drawn in the screen view, in the colour of an answer given.
+  await t.bringToFront(); // (a page behind the others gets no animation frames)
+  await settle(t);
+  const dots = await t.locator('.view[data-space="screen"] .view-surface').screenshot();
+  const blue = await t.evaluate(async (b64) => {
+    const bmp = await createImageBitmap(new Blob([Uint8Array.from(atob(b64), (c) => c.charCodeAt(0))], { type: 'image/png' }));
+    const g = new OffscreenCanvas(bmp.width, bmp.height).getContext('2d')!;
+    g.drawImage(bmp, 0, 0);
+    const d = g.getImageData(0, 0, bmp.width, bmp.height).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i]! - 0x25) + Math.abs(d[i + 1]! - 0x63) + Math.abs(d[i + 2]! - 0xeb) < 40) n++;
+    return n;
+  }, dots.toString('base64'));
+  expect(blue, 'two dots of an answer given in the screen view').toBeGreaterThan(2 * 40);
+  await card.getByLabel('Show names').check();
+  await expect(card.locator('.class-names li')).toHaveCount(2);
+  await expect(card.locator('.class-names')).toContainText('Ada:');
+
+  // The reveal reaches every page: each shows the answer.
+  await card.getByRole('button', { name: 'Reveal the answer' }).click();
+  await expect(card.locator('.class-answers-status')).toHaveText('2 answers, 1 right.');
+  for (const s of students) await expect(s.page.locator('.practice-verdict')).toContainText('The answer:');
+  // The CSV: a header and one row per student.
+  const [download] = await Promise.all([t.waitForEvent('download'), card.getByRole('button', { name: 'Download answers (CSV)' }).click()]);
+  const { readFileSync } = await import('node:fs');
+  const csv = readFileSync((await download.path())!, 'utf8').trim().split('\r\n');
+  expect(csv[0]).toBe('question,nickname,answer,verdict,time');
+  expect(csv.slice(1).sort().map((r) => r.split(',').slice(1, 4).join(',')).map((r) => r.replace(/[\d.]+ [\d.]+/, 'X Y'))).toEqual([',X Y,wrong', 'Ada,X Y,right']);
+  await shot(t, 'class-question-teacher');
+  for (const p of [teacher, ...students]) expect(p.errors).toEqual([]);
+  await Promise.all([teacher, ...students].map((p) => p.close()));
+});

@@ -32,9 +32,12 @@ import { SpaceView, Y_DOWN, toThree, type ViewContext } from './spaceView';
 import { drawSignature, sameSignature } from '../signature';
 import { afterFirstFrameLoad } from '../firstFrame';
 import type { ImageDemos } from '../imageDemos';
+import type { AnswerDot } from '../../core/classAnswers';
 
 /** The checkerboard floor and the z-fighting surfaces (off by default): loaded after the first frame. */
 const imageDemosLoaded = afterFirstFrameLoad(() => import('../imageDemos'));
+/** The class's answer dots (answerDots.ts): loaded when a class first shows some. */
+let answerDotsLoading: Promise<typeof import('../answerDots')> | null = null;
 
 /** Longest side of the image target; larger viewports are sampled down. */
 const MAX_TARGET = 2048;
@@ -69,6 +72,8 @@ export class ScreenView extends SpaceView {
   private readonly yName = label('y (px)', 'axis axis-y', PRIORITY.axisName);
   /** The checkerboard floor and the z-fighting surfaces in the camera's image, once loaded; what they last showed. */
   private demos: ImageDemos | null = null;
+  private answers: import('../answerDots').AnswerDots | null = null;
+  private answersWanted: readonly AnswerDot[] = [];
   private demosFor: ViewContext | null = null;
   private window: [number, number] = [1, 1];
   /** The window's y counts down from the top (its labels go above the x axis). */
@@ -146,8 +151,22 @@ export class ScreenView extends SpaceView {
     this.imageScene.visible = !ctx.blind; // (a practice question: the window alone)
     this.material.uniforms.affine.value = ctx.checker === 'affine' ? 1 : 0; // the plane model's texture too
     this.showDemos(ctx);
+    this.showAnswers(ctx.answerDots);
     this.updateTicks(W, H);
     this.frameWindow();
+  }
+  /** A live class's answers as dots on the window (none: nothing is loaded or drawn). */
+  private showAnswers(dots: readonly AnswerDot[]): void {
+    this.answersWanted = dots;
+    if (this.answers) return this.answers.set(dots);
+    if (dots.length === 0) return;
+    void (answerDotsLoading ??= import('../answerDots')).then(({ AnswerDots }) => {
+      if (this.disposed || this.answers) return;
+      this.answers = new AnswerDots();
+      this.content.add(this.answers);
+      this.answers.set(this.answersWanted);
+      this.changed();
+    });
   }
   private showDemos(ctx: ViewContext): void {
     this.demosFor = ctx;

@@ -16,6 +16,9 @@ import type { Store } from '../../state/store';
 import type { ClassConnection, ClassStatus } from '../../classroom/client';
 import { h, setFlag, setText } from '../dom';
 import { copyText } from '../clipboard';
+import type { Practice } from './practice';
+import { createClassQuestion, type Question } from './classQuestion';
+import type { Answer } from '../../core/practice';
 
 /** How often at most the teacher's page sends what the class follows, in ms. */
 const PUBLISH_MS = 100;
@@ -34,9 +37,13 @@ export interface ClassroomApi {
   start(): Promise<{ code: string; joinUrl: string }>;
   /** This page's part: teacher, student or none; the class's code (a teacher's page), whether following (a student's), how many students are connected (a teacher's). */
   status(): { role: 'teacher' | 'student' | null; code: string | null; following: boolean; connected: number | null; locked: boolean };
+  /** The teacher's page: ask the class the exercise of a practice link (`pixel:42:2`); every page poses it. */
+  ask(exercise: string): Question;
+  /** The teacher's page: the answers to the question asked, each with its verdict. */
+  answers(): { nickname: string; answer: Answer; correct: boolean; at: number }[];
 }
 
-export function createClassCard(store: Store, display: Signal<Display>, openPanel: () => void): { element: HTMLElement; api: ClassroomApi } {
+export function createClassCard(store: Store, display: Signal<Display>, openPanel: () => void, practice: Practice): { element: HTMLElement; api: ClassroomApi } {
   const status = h('p', { class: 'class-status', role: 'status' });
   const start = h('button', { type: 'button', class: 'class-start' }, 'Start a class');
   const code = h('p', { class: 'class-code', hidden: true });
@@ -53,11 +60,18 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   const lockBox = h('input', { type: 'checkbox' });
   const lock = h('label', { class: 'check class-lock', hidden: true }, lockBox, ' Eyes on the front (everyone follows)');
   const copied = h('span', { class: 'copy-status', role: 'status' });
+  // A student's name for the teacher (optional; the teacher's page alone hears it, and shows it only when asked to).
+  const nick = h('input', { type: 'text', maxlength: 32, 'aria-label': 'Your name for the teacher (optional)', placeholder: 'your name (optional)' });
+  const nickSet = h('button', { type: 'button' }, 'Set my name');
+  const nickRow = h('div', { class: 'class-nick', hidden: true }, nick, nickSet);
+  let publishNow = (): void => {};
+  const question = createClassQuestion(store, practice, () => publishNow(), () => kept()?.code ?? '');
+  setFlag(question.element, 'hidden', true);
   const element = h(
     'details',
     { class: 'class-card' },
     h('summary', {}, 'Live class'),
-    h('div', { class: 'class-body' }, status, start, code, count, qr, link, h('div', { class: 'practice-buttons' }, copy, end, back), lock, follow, lockNote, copied),
+    h('div', { class: 'class-body' }, status, start, code, count, qr, link, h('div', { class: 'practice-buttons' }, copy, end, back), lock, follow, lockNote, nickRow, copied, question.element),
   );
 
   let conn: ClassConnection | null = null;
@@ -67,7 +81,7 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
     if (s === 'refused' && kept()) {
       sessionStorage.removeItem(KEPT);
       stopPublishing?.();
-      for (const el of [code, qr, count, link, copy, end, lock]) setFlag(el, 'hidden', true);
+      for (const el of [code, qr, count, link, copy, end, lock, question.element]) setFlag(el, 'hidden', true);
       setFlag(start, 'hidden', false);
     }
     sayStatus(s, why);
@@ -90,7 +104,9 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   async function teach(c: Kept): Promise<void> {
     const { connectClass } = await load();
     role = 'teacher';
+    element.open = true;
     conn = connectClass(c.id, c.teacherToken, () => {}, say, (m) => {
+      if ((m as { type?: string }).type === 'answer') return question.heard(m as Parameters<typeof question.heard>[0]);
       const n = (m as { type?: string; students?: unknown }).type === 'count' ? (m as { students: unknown }).students : null;
       if (typeof n !== 'number') return;
       students = n;
@@ -100,15 +116,16 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
     setText(code, `Class code ${c.code}`);
     link.value = url;
     qr.replaceChildren(await qrCode(url));
-    for (const el of [code, qr, count, link, copy, end, lock]) setFlag(el, 'hidden', false);
+    for (const el of [code, qr, count, link, copy, end, lock, question.element]) setFlag(el, 'hidden', false);
     setFlag(start, 'hidden', true);
     let timer: ReturnType<typeof setTimeout> | null = null;
     const send = () => {
       timer = null;
       // The views shown, their layout, the stage and the matrices' order; the theme and the panels stay each device's own.
       const { views, layout, stage, order } = display.peek();
-      conn?.publish(JSON.stringify({ doc: store.doc.peek(), view: { views, layout, stage, order }, session: getSession(store), locked: lockBox.checked }));
+      conn?.publish(JSON.stringify({ doc: store.doc.peek(), view: { views, layout, stage, order }, session: getSession(store), locked: lockBox.checked, question: question.question() }));
     };
+    publishNow = send;
     lockBox.onchange = send;
     stopPublishing = effect(() => {
       store.doc.value;
@@ -147,13 +164,13 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
     students = null;
     stopPublishing?.();
     sessionStorage.removeItem(KEPT);
-    for (const el of [code, qr, count, link, copy, end, lock]) setFlag(el, 'hidden', true);
+    for (const el of [code, qr, count, link, copy, end, lock, question.element]) setFlag(el, 'hidden', true);
     setFlag(start, 'hidden', false);
     setText(status, 'The class has ended.');
   });
 
   /** A student's page: apply what the class follows, while following. */
-  type Followed = { doc?: unknown; view?: unknown; session?: unknown; locked?: unknown };
+  type Followed = { doc?: unknown; view?: unknown; session?: unknown; locked?: unknown; question?: unknown };
   let latest: Followed | null = null;
   /** Each part is checked as a link's or the API's would be: what does not read is left as it is. */
   const apply = ({ doc, view, session }: Followed) => {
@@ -162,30 +179,58 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
     if (d.ok) display.value = d.display;
     setSession(store, session);
   };
+  /** The question the teacher asked, as this page poses it (null: none); while one is open the page is the student's own. */
+  let posed: Question | null = null;
+  const takeQuestion = (q: unknown) => {
+    const asked = typeof q === 'object' && q !== null && typeof (q as Question).id === 'string' ? (q as Question) : null;
+    if (asked && asked.id !== posed?.id) practice.start(asked.id);
+    if (asked?.revealed && !posed?.revealed) practice.reveal();
+    if (!asked && posed) practice.leave();
+    posed = asked;
+  };
+  // Each answer checked on this page goes to the teacher too (the shapes the server takes; a set-up's scene is not one).
+  practice.onAnswer = (linkValue, answer) => {
+    if (role === 'student' && posed?.id === linkValue && !('params' in answer)) conn?.send({ type: 'answer', question: linkValue, answer });
+  };
+  let classId = '';
+  const connectStudent = (token: string) => {
+    conn?.close();
+    conn = null;
+    void load().then(({ connectClass }) => {
+      conn = connectClass(classId, token, (text) => {
+        let s: Followed;
+        try {
+          s = JSON.parse(text) as Followed;
+        } catch {
+          return; // (a text that is not JSON changes nothing)
+        }
+        if (typeof s !== 'object' || s === null) return;
+        latest = s;
+        const locked = s.locked === true;
+        if (locked) followBox.checked = true;
+        followBox.disabled = back.disabled = locked;
+        setText(lockNote, locked ? 'The teacher asks for eyes on the front: following.' : '');
+        takeQuestion(s.question);
+        if (followBox.checked && !posed) apply(s);
+      }, say);
+    });
+  };
   async function join(id: string): Promise<void> {
     element.open = true;
     openPanel();
     if (!(await serverHere())) return void setText(status, 'This is a class link, but a live class needs the classroom server (npm run classroom); this page is on its own.');
-    const { connectClass } = await load();
     role = 'student';
+    classId = id;
     setFlag(start, 'hidden', true);
-    for (const el of [follow, back]) setFlag(el, 'hidden', false);
-    conn = connectClass(id, 'student', (text) => {
-      let s: Followed;
-      try {
-        s = JSON.parse(text) as Followed;
-      } catch {
-        return; // (a text that is not JSON changes nothing)
-      }
-      if (typeof s !== 'object' || s === null) return;
-      latest = s;
-      const locked = s.locked === true;
-      if (locked) followBox.checked = true;
-      followBox.disabled = back.disabled = locked;
-      setText(lockNote, locked ? 'The teacher asks for eyes on the front: following.' : '');
-      if (followBox.checked) apply(s);
-    }, say);
+    for (const el of [follow, back, nickRow]) setFlag(el, 'hidden', false);
+    connectStudent('student');
   }
+  nickSet.addEventListener('click', () => {
+    const name = nick.value.trim();
+    if (!/^[\p{L}\p{N} ._-]{0,32}$/u.test(name)) return void setText(status, 'A name may have letters, digits, spaces, dots, dashes and underscores, 32 at most.');
+    connectStudent(name ? `student:${name}` : 'student');
+    setText(copied, name ? `The teacher sees you as ${name}.` : 'The teacher sees no name.');
+  });
   back.addEventListener('click', () => {
     followBox.checked = true;
     if (latest) apply(latest);
@@ -208,6 +253,11 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   const api: ClassroomApi = {
     start: startClass,
     status: () => ({ role, code: role === 'teacher' ? (kept()?.code ?? null) : null, following: role === 'student' && followBox.checked, connected: role === 'teacher' ? students : null, locked: role === 'teacher' ? lockBox.checked : followBox.disabled }),
+    ask(exercise) {
+      if (role !== 'teacher') throw new Error('only the teacher’s page asks the class: start a class first');
+      return question.ask(exercise);
+    },
+    answers: () => question.answers().map(({ nickname, answer, correct, at }) => ({ nickname, answer, correct, at })),
   };
   return { element, api };
 }

@@ -24,7 +24,7 @@ import { practiceApiOf } from '../../api/practiceApi';
 /** `panel` is the panel they go in (panel.ts): the tour opens it on the step's stage card. */
 export function createPanels(store: Store, display: Signal<Display>, root: HTMLElement, panel: Pick<Panel, 'open' | 'body'>) {
   const practice = createPractice(store, display, () => (panel.open.value = true), (space) => root.querySelector<HTMLElement>(`.view[data-space="${space}"]`));
-  const classroom = createClassCard(store, display, () => (panel.open.value = true));
+  const classroom = createClassCard(store, display, () => (panel.open.value = true), practice);
   // pipeline.practice and pipeline.classroom come with the panels (src/api/practiceApi.ts, classCard.ts).
   if (typeof window.pipeline === 'object') {
     window.pipeline.practice = practiceApiOf(practice);

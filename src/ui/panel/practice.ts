@@ -118,6 +118,10 @@ export interface Practice {
   /** Go on to the next exercise (once the one posed is right or shown); false when it may not yet. */
   next(): boolean;
   summary(): string | null;
+  /** Show the answer of the exercise posed, as "Show me" does (a live class's teacher reveals it to all). */
+  reveal(): void;
+  /** Hears each answer checked (the live class sends it to the teacher): the set's link, and the answer. */
+  onAnswer: ((link: string, answer: Answer) => void) | null;
 }
 
 /** An answer as the API takes it: numbers, "kept", a plane, or a matrix's index. */
@@ -316,6 +320,7 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
   /** Check an answer, record the try and say what is off. */
   function submit(ex: Exercise, a: Answer): Verdict {
     const verdictOf = checkAnswer(ex, a);
+    if (set) api.onAnswer?.(encodePractice(set), a);
     const r = result();
     r.tries++;
     if (verdictOf.correct && !r.revealed) r.correct = true;
@@ -378,7 +383,7 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
     const name = { world: 'world', view: 'view (eye)', clip: 'clip', ndc: 'NDC', screen: 'screen' }[space];
     return ` See the lit ${name} view: vertex ${ex.vertex} is the probe${divided ? ', and the clip view plays the division by w' : ''}.`;
   }
-  show.addEventListener('click', () => {
+  function reveal(): void {
     const ex = current();
     if (!ex) return;
     result().revealed = true;
@@ -403,7 +408,8 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
           : `The answer: matrix ${String.fromCharCode(65 + ex.answerIndex!)}.`;
     setText(verdict, text + playAnswer(ex));
     save();
-  });
+  }
+  show.addEventListener('click', reveal);
   const goOn = (): boolean => {
     if (!progress || !current() || next.disabled) return false;
     progress.index++;
@@ -506,6 +512,8 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
     },
     next: goOn,
     summary: () => (set && progress ? practiceSummary(set, exercises, progress) : null),
+    reveal,
+    onAnswer: null,
   };
   // A practice link (#practice=…) poses its set: the one the page was opened with (once the card is in the
   // page, in a microtask), and one typed or followed later.

@@ -1,0 +1,134 @@
+/**
+ * A question to a live class (issue 17): the class's answers to one practice
+ * exercise, judged as a student's own page judges them (`checkAnswer`), and
+ * what the teacher's screen shows of them: the pixels clicked as dots, the
+ * numbers computed as a histogram, the choices (which matrix, which plane)
+ * as bars. Until the teacher reveals the answer nothing shown says which
+ * answers are right: the projector is in front of the class.
+ */
+import { checkAnswer, type Answer, type Exercise, type PlaneName } from './practice';
+
+/** The kinds a class may be asked (a set-up's answer is a whole scene, which a student's page does not send). */
+export const CLASS_KINDS = ['pixel', 'compute', 'depth', 'clipped', 'matrix', 'repair'] as const;
+
+/** One student's latest answer, as the server passed it on. */
+export interface ClassAnswer {
+  /** The student's connection (the same student answering again replaces the answer). */
+  from: string;
+  nickname: string;
+  answer: Answer;
+  /** ms since the epoch, on the teacher's page. */
+  at: number;
+}
+
+export interface JudgedAnswer extends ClassAnswer {
+  correct: boolean;
+  message: string;
+}
+
+/** Each answer with its verdict. */
+export function judgeAnswers(ex: Exercise, answers: readonly ClassAnswer[]): JudgedAnswer[] {
+  return answers.map((a) => {
+    const v = checkAnswer(ex, a.answer);
+    return { ...a, correct: v.correct, message: v.message };
+  });
+}
+
+/** A bin of a histogram: the values from `from` (included) to `to`, and how many answers gave one. */
+export interface Bin {
+  from: number;
+  to: number;
+  count: number;
+}
+
+export type AnswerPicture =
+  /** pixel: where each student put the vertex (window x, y), and, revealed, whether it is right and the right pixel. */
+  | { kind: 'dots'; dots: { at: [number, number]; correct: boolean | null }[]; right: [number, number] | null }
+  /** compute, depth: per number asked, a histogram of the answers; revealed, the right value (and the bins within its tolerance). */
+  | { kind: 'histograms'; parts: { name: string; bins: Bin[]; right: number | null }[] }
+  /** clipped, matrix, repair: how many chose each; revealed, which are right. */
+  | { kind: 'bars'; bars: { label: string; count: number; right: boolean | null }[] };
+
+/** A dot in the screen view: a pixel a student gave (its verdict once revealed), or the right pixel. */
+export interface AnswerDot {
+  at: readonly [number, number];
+  mark: 'given' | 'right' | 'wrong' | 'answer';
+}
+
+/** The dots of a pixel question's picture. */
+export function dotsOf(p: AnswerPicture): AnswerDot[] {
+  if (p.kind !== 'dots') return [];
+  const given: AnswerDot[] = p.dots.map((d) => ({ at: d.at, mark: d.correct === null ? 'given' : d.correct ? 'right' : 'wrong' }));
+  return p.right ? [...given, { at: p.right, mark: 'answer' }] : given;
+}
+
+/** How many bins a histogram has. */
+export const BINS = 10;
+
+/**
+ * What the teacher's screen shows of the answers. A histogram spans the
+ * answers given (and, revealed, the right value), in BINS equal bins; an
+ * answer outside every other by far still lands in the end bin.
+ */
+export function pictureOf(ex: Exercise, judged: readonly JudgedAnswer[], revealed: boolean, partNames: readonly string[]): AnswerPicture {
+  if (ex.kind === 'pixel') {
+    const dots = judged.flatMap((j) => ('numbers' in j.answer && j.answer.numbers.length >= 2 ? [{ at: [j.answer.numbers[0]!, j.answer.numbers[1]!] as [number, number], correct: revealed ? j.correct : null }] : []));
+    return { kind: 'dots', dots, right: revealed ? [ex.expected![0]!, ex.expected![1]!] : null };
+  }
+  if (ex.kind === 'compute' || ex.kind === 'depth') {
+    const parts = ex.expected!.map((right, k) => {
+      const values = judged.flatMap((j) => ('numbers' in j.answer && Number.isFinite(j.answer.numbers[k]) ? [j.answer.numbers[k]!] : []));
+      return { name: partNames[k] ?? `#${k + 1}`, bins: histogram(revealed ? [...values, right] : values, values), right: revealed ? right : null };
+    });
+    return { kind: 'histograms', parts };
+  }
+  const count = (pick: (a: Answer) => boolean) => judged.filter((j) => pick(j.answer)).length;
+  if (ex.kind === 'clipped') {
+    const planes: (PlaneName | 'kept')[] = ['kept', 'left', 'right', 'bottom', 'top', 'near', 'far', 'behind the eye'];
+    const right = (p: PlaneName | 'kept') => (p === 'kept' ? ex.planes!.length === 0 : ex.planes!.includes(p));
+    return {
+      kind: 'bars',
+      bars: planes.map((p) => ({ label: p === 'kept' ? 'kept' : `outside ${p}`, count: count((a) => (p === 'kept' ? 'kept' in a : 'plane' in a && a.plane === p)), right: revealed ? right(p) : null })),
+    };
+  }
+  if (ex.kind === 'matrix') {
+    return { kind: 'bars', bars: ex.options!.map((o, i) => ({ label: o.label, count: count((a) => 'option' in a && a.option === i), right: revealed ? i === ex.answerIndex : null })) };
+  }
+  // repair: right or not (the wrong cell is where the class went astray; the bars say how many found it).
+  const right = judged.filter((j) => j.correct).length;
+  return {
+    kind: 'bars',
+    bars: [
+      { label: revealed ? 'repaired' : 'answered', count: revealed ? right : judged.length, right: revealed ? true : null },
+      ...(revealed ? [{ label: 'not repaired', count: judged.length - right, right: false }] : []),
+    ],
+  };
+}
+
+/** BINS equal bins over the span of `span` (one unit wide around a single value), with `values` counted in them. */
+export function histogram(span: readonly number[], values: readonly number[]): Bin[] {
+  if (span.length === 0) return [];
+  let lo = Math.min(...span), hi = Math.max(...span);
+  if (hi - lo < 1e-9) (lo -= 0.5), (hi += 0.5);
+  const w = (hi - lo) / BINS;
+  const bins = Array.from({ length: BINS }, (_, i) => ({ from: lo + i * w, to: lo + (i + 1) * w, count: 0 }));
+  for (const x of values) bins[Math.min(BINS - 1, Math.max(0, Math.floor((x - lo) / w)))]!.count++;
+  return bins;
+}
+
+/** The answers as CSV (RFC 4180: fields with a comma, a quote or a line break are quoted): one row per student. */
+export function answersCsv(question: string, judged: readonly JudgedAnswer[]): string {
+  const field = (s: string) => (/[",\r\n]/.test(s) ? `"${s.replace(/"/g, '""')}"` : s);
+  const rows = judged.map((j) => [question, j.nickname, answerText(j.answer), j.correct ? 'right' : 'wrong', new Date(j.at).toISOString()].map(field).join(','));
+  return ['question,nickname,answer,verdict,time', ...rows].join('\r\n') + '\r\n';
+}
+
+/** An answer in words and numbers, as the CSV (numbers in full) and the names list (`num` rounds them) show it. */
+export function answerText(a: Answer, num: (x: number) => string = String): string {
+  if ('numbers' in a) return a.numbers.map(num).join(' ');
+  if ('kept' in a) return 'kept';
+  if ('plane' in a) return `outside ${a.plane}`;
+  if ('option' in a) return `matrix ${a.option + 1}`;
+  if ('matrix' in a) return a.matrix.map((r) => r.join(' ')).join(' / ');
+  return 'a scene';
+}

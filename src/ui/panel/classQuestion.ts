@@ -1,0 +1,161 @@
+/**
+ * A question to a live class, on the teacher's page (issue 17): the teacher
+ * picks a kind of practice exercise and asks; every page in the class poses
+ * the same exercise (its practice link, a fresh seed), the teacher's own
+ * too, so the projector shows the question. The answers stream in and show
+ * where they belong (src/core/classAnswers.ts): the pixels as dots in the
+ * screen view, the numbers as histograms, the choices as bars; names only
+ * when the teacher shows them; the answer when the teacher reveals it, to
+ * every page at once. The answers can be downloaded (CSV); nothing else
+ * keeps them.
+ */
+import { CLASS_KINDS, answerText, answersCsv, dotsOf, judgeAnswers, pictureOf, type AnswerPicture, type ClassAnswer, type JudgedAnswer } from '../../core/classAnswers';
+import { answerParts, makeExercise, parsePractice, type Answer, type Exercise, type Level } from '../../core/practice';
+import type { Store } from '../../state/store';
+import type { Practice } from './practice';
+import { h, setFlag, setText } from '../dom';
+import { formatNumber } from '../format';
+
+/** What the teacher's page publishes of the question: its practice link (its id too) and whether it is revealed. */
+export interface Question {
+  id: string;
+  revealed: boolean;
+}
+
+const KIND_NAMES: Record<(typeof CLASS_KINDS)[number], string> = {
+  pixel: 'Where a vertex lands (a pixel)',
+  compute: 'A vertex’s coordinates',
+  depth: 'A vertex’s depth',
+  clipped: 'Kept or clipped',
+  matrix: 'Which matrix made the image',
+  repair: 'Repair a matrix',
+};
+
+export interface ClassQuestion {
+  element: HTMLElement;
+  /** Ask the class the exercise of a practice link (`pixel:42:2`); throws with the reason when it cannot be asked. */
+  ask(value: string): Question;
+  /** The server passed on a student's answer. */
+  heard(m: { question?: unknown; from?: unknown; nickname?: unknown; answer?: unknown }): void;
+  answers(): JudgedAnswer[];
+  question(): Question | null;
+}
+
+export function createClassQuestion(store: Store, practice: Practice, publish: () => void, code: () => string): ClassQuestion {
+  const kind = h('select', { 'aria-label': 'Kind of question' }, ...CLASS_KINDS.map((k) => h('option', { value: k }, KIND_NAMES[k])));
+  const level = h('select', { 'aria-label': 'Level' }, ...[1, 2, 3, 4].map((l) => h('option', { value: l }, `level ${l}`)));
+  const askButton = h('button', { type: 'button' }, 'Ask the class');
+  const status = h('p', { class: 'class-answers-status', role: 'status' });
+  const picture = h('div', { class: 'class-answers' });
+  const namesBox = h('input', { type: 'checkbox' });
+  const namesLabel = h('label', { class: 'check' }, namesBox, ' Show names');
+  const names = h('ul', { class: 'class-names', hidden: true });
+  const reveal = h('button', { type: 'button' }, 'Reveal the answer');
+  const csv = h('button', { type: 'button' }, 'Download answers (CSV)');
+  const close = h('button', { type: 'button' }, 'Close the question');
+  const open = h('div', { class: 'class-question-open', hidden: true }, status, picture, namesLabel, names, h('div', { class: 'practice-buttons' }, reveal, csv, close));
+  const element = h('div', { class: 'class-question' }, h('h3', {}, 'Ask the class'), h('div', { class: 'class-ask' }, kind, level, askButton), open);
+
+  let q: Question | null = null;
+  let ex: Exercise | null = null;
+  const given = new Map<string, ClassAnswer>();
+  const judged = () => (ex ? judgeAnswers(ex, [...given.values()]) : []);
+
+  function show(): void {
+    if (!ex || !q) return;
+    const all = judged();
+    const right = all.filter((a) => a.correct).length;
+    setText(status, `${all.length} answer${all.length === 1 ? '' : 's'}${q.revealed ? `, ${right} right` : ''}.`);
+    const p = pictureOf(ex, all, q.revealed, answerParts(ex).map((x) => x.name));
+    store.answerDots.value = dotsOf(p);
+    picture.replaceChildren(drawing(p));
+    setFlag(names, 'hidden', !namesBox.checked);
+    names.replaceChildren(...all.map((a) => h('li', {}, `${a.nickname || 'someone'}: ${answerText(a.answer, (x) => formatNumber(x, 3))}${q!.revealed ? (a.correct ? ' (right)' : ' (wrong)') : ''}`)));
+  }
+
+  function ask(value: string): Question {
+    const parsed = parsePractice(value);
+    if ('problem' in parsed) throw new Error(parsed.problem);
+    const s = parsed.set;
+    if (s.count !== 1 || !(CLASS_KINDS as readonly string[]).includes(s.kinds[0]!)) throw new Error(`a class is asked one exercise of a kind of ${CLASS_KINDS.join(', ')}`);
+    const problem = practice.start(value);
+    if (problem) throw new Error(problem);
+    ex = makeExercise(s.kinds[0]!, s.seed, s.level, s.model);
+    q = { id: value, revealed: false };
+    given.clear();
+    setFlag(open, 'hidden', false);
+    setFlag(reveal, 'disabled', false);
+    show();
+    publish();
+    return q;
+  }
+  askButton.addEventListener('click', () => {
+    const seed = crypto.getRandomValues(new Uint32Array(1))[0]!;
+    try {
+      ask(`${kind.value}:${seed}:${Number(level.value) as Level}`);
+    } catch (e) {
+      setText(status, `The question could not be asked: ${e instanceof Error ? e.message : String(e)}`);
+    }
+  });
+  reveal.addEventListener('click', () => {
+    if (!q) return;
+    q = { ...q, revealed: true };
+    setFlag(reveal, 'disabled', true);
+    practice.reveal();
+    show();
+    publish();
+  });
+  namesBox.addEventListener('change', show);
+  close.addEventListener('click', () => {
+    q = ex = null;
+    given.clear();
+    store.answerDots.value = [];
+    setFlag(open, 'hidden', true);
+    practice.leave();
+    publish();
+  });
+  csv.addEventListener('click', () => {
+    if (!q) return;
+    const a = h('a', { href: URL.createObjectURL(new Blob([answersCsv(q.id, judged())], { type: 'text/csv' })), download: `class-${code()}-${q.id.replace(/:/g, '-')}.csv` });
+    a.click();
+    setTimeout(() => URL.revokeObjectURL(a.href), 10_000);
+  });
+
+  return {
+    element,
+    ask,
+    heard(m) {
+      // (The server checked the answer's shape; one for another question, or after this one closed, is not this one's.)
+      if (!q || m.question !== q.id || typeof m.from !== 'string') return;
+      given.set(m.from, { from: m.from, nickname: typeof m.nickname === 'string' ? m.nickname : '', answer: m.answer as Answer, at: Date.now() });
+      show();
+    },
+    answers: judged,
+    question: () => q,
+  };
+}
+
+/** The picture of the answers as the page's own elements: bars, or a histogram per number (dots go to the screen view). */
+function drawing(p: AnswerPicture): HTMLElement {
+  if (p.kind === 'dots') return h('p', { class: 'note' }, `The answers are the ${p.dots.length === 1 ? 'dot' : 'dots'} in the screen view${p.right ? '; the ring is the right pixel, green dots are right' : ''}.`);
+  const bar = (label: string, count: number, most: number, right: boolean | null) =>
+    h('li', { class: right === null ? '' : right ? 'right' : 'wrong' }, h('span', { class: 'bar-label' }, label), h('span', { class: 'bar', style: `inline-size: ${most ? (100 * count) / most : 0}%` }), h('span', { class: 'bar-count' }, String(count)));
+  if (p.kind === 'bars') {
+    const most = Math.max(1, ...p.bars.map((b) => b.count));
+    return h('ul', { class: 'answer-bars', 'aria-label': 'How many gave each answer' }, ...p.bars.map((b) => bar(b.label, b.count, most, b.right)));
+  }
+  return h(
+    'div',
+    {},
+    ...p.parts.map((part) => {
+      const most = Math.max(1, ...part.bins.map((b) => b.count));
+      const within = (b: { from: number; to: number }) => part.right !== null && part.right >= b.from && part.right <= b.to;
+      return h(
+        'figure',
+        { class: 'answer-histogram' },
+        h('figcaption', {}, `${part.name}${part.right !== null ? ` (right: ${formatNumber(part.right, 4)})` : ''}`),
+        h('ul', { class: 'answer-bars' }, ...part.bins.map((b) => bar(`${formatNumber(b.from, 3)} … ${formatNumber(b.to, 3)}`, b.count, most, part.right === null ? null : within(b)))),
+      );
+    }),
+  );
+}
