@@ -18,6 +18,7 @@
 import { randomBytes, timingSafeEqual } from 'node:crypto';
 import * as v from 'valibot';
 import * as decoding from 'lib0/decoding';
+import { sharedClasses } from './sharedClasses.mjs';
 
 export const MAX_MESSAGE = 64 * 1024;
 export const IDLE_MS = 4 * 60 * 60 * 1000;
@@ -50,33 +51,80 @@ const same = (a, b) => {
 /**
  * The classroom: its classes, the Hocuspocus hooks that guard them, and the
  * HTTP routes that make and find them. `log` hears what is dropped and why.
+ * With `redis` ({ host, port }), the classes are shared with the other
+ * processes on that Redis (sharedClasses.mjs); without, they live in this
+ * process alone.
  */
-export function createClassroom({ now = () => Date.now(), log = (m) => console.warn(m) } = {}) {
+export function createClassroom({ now = () => Date.now(), log = (m) => console.warn(m), redis = null } = {}) {
   /** @type {Map<string, { id: string, code: string, token: string, lastActive: number, teachers: Set<any>, students: Set<any>, answers: Map<string, Map<string, { nickname: string, answer: unknown, at: number }>> }>} */
   const classes = new Map();
   const byCode = new Map();
 
-  function create() {
-    const id = base64url(16);
-    let code;
-    do code = Array.from(randomBytes(6), (b) => CODE_LETTERS[b % CODE_LETTERS.length]).join('');
-    while (byCode.has(code));
-    const c = { id, code, token: base64url(32), lastActive: now(), teachers: new Set(), students: new Set(), answers: new Map() };
+  const processId = base64url(9);
+  /** What every process hears through Redis: an answer for the teachers, a new count, a class's end. */
+  const heard = async (e) => {
+    const c = classes.get(e?.id);
+    if (!c) return;
+    if (e.type === 'teachers' && e.from !== processId && typeof e.payload === 'string') for (const t of c.teachers) t.sendStateless(e.payload);
+    if (e.type === 'count') tellCount(c, await shared.total(c.id));
+    if (e.type === 'ended') forget(c);
+  };
+  const shared = redis ? sharedClasses({ ...redis, idleMs: IDLE_MS, processId, onEvent: (e) => void heard(e).catch((err) => log(`classroom: ${err.message}`)) }) : null;
+
+  /** A class's record in this process (its connections here), made from the shared one when another process made the class. */
+  const local = ({ id, code, token }) => {
+    const c = { id, code, token, lastActive: now(), teachers: new Set(), students: new Set(), answers: new Map() };
     classes.set(id, c);
     byCode.set(code, id);
     return c;
+  };
+  function create() {
+    let code;
+    do code = Array.from(randomBytes(6), (b) => CODE_LETTERS[b % CODE_LETTERS.length]).join('');
+    while (byCode.has(code));
+    return local({ id: base64url(16), code, token: base64url(32) });
+  }
+  /** The class with this id: this process's, or (shared) the one another process made; null when there is none. */
+  async function lookup(id) {
+    const c = classes.get(id);
+    if (c || !shared) return c ?? null;
+    const found = await shared.find(id);
+    return found ? (classes.get(id) ?? local(found)) : null;
+  }
+  /** The class is gone: its teachers here hear it has ended. */
+  function forget(c) {
+    if (classes.get(c.id) !== c) return;
+    for (const t of c.teachers) t.sendStateless(JSON.stringify({ type: 'ended' }));
+    classes.delete(c.id);
+    byCode.delete(c.code);
   }
   function end(id) {
     const c = classes.get(id);
     if (!c) return;
-    classes.delete(id);
-    byCode.delete(c.code);
+    if (shared) void shared.end(c).catch((e) => log(`classroom: ${e.message}`));
+    forget(c);
   }
+  /** The teachers here hear how many students the class has (a student hears nothing of the others). */
+  function tellCount(c, students) {
+    const out = JSON.stringify({ type: 'count', students });
+    for (const t of c.teachers) t.sendStateless(out);
+  }
+  const counted = (c) => (shared ? void shared.count(c.id, c.students.size).catch((e) => log(`classroom: ${e.message}`)) : tellCount(c, c.students.size));
+  /** Something happened in the class (shared: its record lives IDLE_MS more, told at most once a minute). */
+  const active = (c) => {
+    const t = now();
+    if (shared && t - (c.touchedAt ?? 0) > 60_000) {
+      c.touchedAt = t;
+      void shared.touch(c).catch(() => {});
+    }
+    c.lastActive = t;
+  };
   /** Classes idle for IDLE_MS end (call now and then). */
   function sweep() {
-    for (const c of [...classes.values()]) if (now() - c.lastActive > IDLE_MS) end(c.id);
+    // (Shared, a class idle here may be busy on another process: here it is only forgotten, once no one here is in it; Redis forgets it when it is idle everywhere.)
+    for (const c of [...classes.values()]) if (now() - c.lastActive > IDLE_MS) shared ? c.teachers.size + c.students.size === 0 && forget(c) : end(c.id);
   }
-  const classOf = (documentName) => classes.get(/^class\/([\w-]{22})$/.exec(documentName)?.[1] ?? '');
+  const classOf = (documentName) => lookup(/^class\/([\w-]{22})$/.exec(documentName)?.[1] ?? '');
 
   /** Per connection: when its bucket was last filled, and what is left in it. */
   const buckets = new WeakMap();
@@ -127,9 +175,9 @@ export function createClassroom({ now = () => Date.now(), log = (m) => console.w
       throw Object.assign(new Error(why), { code: 4403, reason: 'not allowed' });
     },
     async onAuthenticate({ documentName, token, connectionConfig }) {
-      const c = classOf(documentName);
+      const c = await classOf(documentName);
       if (!c) throw new Error('no such class');
-      c.lastActive = now();
+      active(c);
       if (same(token, c.token)) return { role: 'teacher', classId: c.id };
       const m = /^student(?::(.*))?$/s.exec(token);
       const nickname = m ? v.safeParse(Nickname, m[1] ?? '') : null;
@@ -140,22 +188,18 @@ export function createClassroom({ now = () => Date.now(), log = (m) => console.w
     async connected({ context, connection }) {
       const c = classes.get(context.classId);
       if (!c) return;
-      // The teachers hear how many students are connected, whenever it changes (a student hears nothing of the others).
-      const count = () => {
-        const out = JSON.stringify({ type: 'count', students: c.students.size });
-        for (const t of c.teachers) t.sendStateless(out);
-      };
+      // The teachers hear how many students are connected, whenever it changes.
       const set = context.role === 'teacher' ? c.teachers : c.students;
       set.add(connection);
       connection.onClose(() => {
         set.delete(connection);
-        count();
+        counted(c);
       });
-      count();
+      counted(c);
     },
     async onChange({ context }) {
       const c = classes.get(context?.classId);
-      if (c) c.lastActive = now();
+      if (c) active(c);
     },
     async onStateless({ connection, payload }) {
       const ctx = connection.context;
@@ -169,10 +213,9 @@ export function createClassroom({ now = () => Date.now(), log = (m) => console.w
       } catch {
         return drop('not JSON');
       }
-      c.lastActive = now();
+      active(c);
       if (ctx.role === 'teacher') {
         if (!v.safeParse(TeacherMessage, msg).success) return drop('not a teacher message');
-        for (const t of c.teachers) t.sendStateless(JSON.stringify({ type: 'ended' }));
         end(c.id);
         return;
       }
@@ -184,6 +227,7 @@ export function createClassroom({ now = () => Date.now(), log = (m) => console.w
       c.answers.set(r.output.question, given);
       const out = JSON.stringify({ type: 'answer', question: r.output.question, from: connection.socketId, nickname: ctx.nickname, answer: r.output.answer });
       for (const t of c.teachers) t.sendStateless(out);
+      if (shared) void shared.toTeachers(c.id, out).catch((e) => log(`classroom: ${e.message}`));
     },
   };
 
@@ -191,15 +235,16 @@ export function createClassroom({ now = () => Date.now(), log = (m) => console.w
   function route(req, res) {
     const url = new URL(req.url ?? '/', 'http://x');
     const json = (status, body) => res.writeHead(status, { 'content-type': 'application/json', 'cache-control': 'no-store' }).end(JSON.stringify(body));
+    const failed = (e) => json(503, { error: `the classroom's store did not answer (${e.message})` });
     if (url.pathname === '/classroom/new' && req.method === 'POST') {
       const c = create();
-      json(200, { id: c.id, code: c.code, teacherToken: c.token });
+      // (Shared, the class is in Redis before the teacher hears of it: a student on another process finds it at once.)
+      void Promise.resolve(shared?.save(c)).then(() => json(200, { id: c.id, code: c.code, teacherToken: c.token }), failed);
       return true;
     }
     const m = /^\/classroom\/code\/([A-Z0-9]{6})$/.exec(url.pathname);
     if (m && req.method === 'GET') {
-      const id = byCode.get(m[1]);
-      json(id ? 200 : 404, id ? { id } : { error: 'no class has this code' });
+      void Promise.resolve(byCode.get(m[1]) ?? shared?.idOfCode(m[1]) ?? null).then((id) => json(id ? 200 : 404, id ? { id } : { error: 'no class has this code' }), failed);
       return true;
     }
     if (url.pathname === '/classroom/health') {
@@ -209,5 +254,5 @@ export function createClassroom({ now = () => Date.now(), log = (m) => console.w
     return false;
   }
 
-  return { hooks, route, create, end, sweep, classes };
+  return { hooks, route, create, end, sweep, classes, close: () => shared?.close() };
 }

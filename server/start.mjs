@@ -10,14 +10,19 @@ import { readFile, stat } from 'node:fs/promises';
 import { extname, join, normalize, resolve } from 'node:path';
 import { WebSocketServer } from 'ws';
 import { Hocuspocus } from '@hocuspocus/server';
+import { Redis } from '@hocuspocus/extension-redis';
 import { createClassroom, MAX_MESSAGE } from './classroom.mjs';
 
 const TYPES = { '.html': 'text/html; charset=utf-8', '.js': 'text/javascript', '.css': 'text/css', '.svg': 'image/svg+xml', '.png': 'image/png', '.json': 'application/json', '.woff2': 'font/woff2', '.woff': 'font/woff', '.ttf': 'font/ttf', '.wasm': 'application/wasm' };
 
-/** Start the classroom server; resolves to its address and a stop function. */
-export async function startClassroom({ host = '127.0.0.1', port = 8787, root = 'dist', quiet = false } = {}) {
-  const classroom = createClassroom();
-  const hocuspocus = new Hocuspocus({ quiet: true, ...classroom.hooks });
+/**
+ * Start the classroom server; resolves to its address and a stop function.
+ * With `redis` ({ host, port }) it shares its classes with every other
+ * process on that Redis (docs/classroom.md: two processes behind one address).
+ */
+export async function startClassroom({ host = '127.0.0.1', port = 8787, root = 'dist', quiet = false, redis = null } = {}) {
+  const classroom = createClassroom({ redis });
+  const hocuspocus = new Hocuspocus({ quiet: true, ...classroom.hooks, extensions: redis ? [new Redis({ ...redis, prefix: 'pipeline:doc' })] : [] });
   const top = resolve(root);
   const server = createServer(async (req, res) => {
     if (classroom.route(req, res)) return;
@@ -47,7 +52,7 @@ export async function startClassroom({ host = '127.0.0.1', port = 8787, root = '
   await new Promise((done) => server.listen(port, host, () => done(undefined)));
   const address = server.address();
   const url = `http://${host}:${typeof address === 'object' && address ? address.port : port}`;
-  if (!quiet) console.log(`The app and its classroom server: ${url}/ (Ctrl+C stops it).`);
+  if (!quiet) console.log(`The app and its classroom server: ${url}/ (Ctrl+C stops it)${redis ? `; classes shared through Redis at ${redis.host}:${redis.port}` : ''}.`);
   return {
     url,
     classroom,
@@ -58,10 +63,14 @@ export async function startClassroom({ host = '127.0.0.1', port = 8787, root = '
       wss.close();
       server.closeAllConnections();
       await new Promise((done) => server.close(() => done(undefined)));
+      await classroom.close();
+      if (redis) await hocuspocus.hooks('onDestroy', { instance: hocuspocus });
     },
   };
 }
 
 if (import.meta.url === `file://${process.argv[1]}`) {
-  await startClassroom({ host: process.env.HOST ?? '127.0.0.1', port: Number(process.env.PORT ?? 8787) });
+  // REDIS=host:port shares the classes with the other processes on that Redis.
+  const [redisHost, redisPort] = (process.env.REDIS ?? '').split(':');
+  await startClassroom({ host: process.env.HOST ?? '127.0.0.1', port: Number(process.env.PORT ?? 8787), redis: process.env.REDIS ? { host: redisHost || '127.0.0.1', port: Number(redisPort || 6379) } : null });
 }

@@ -1,0 +1,102 @@
+/**
+ * Two classroom processes behind one Redis (server/sharedClasses.mjs and
+ * Hocuspocus's Redis extension), on loopback: a class made on one is joined
+ * on the other; the teacher's change reaches a student on the other
+ * process; the student's answer reaches the teacher there, the count too;
+ * a process that restarts still knows the class, and its teacher reconnects.
+ * Redis is Debian's redis-server, started here on a port of its own (CI
+ * installs it: .ci/run).
+ */
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { spawn, spawnSync, type ChildProcess } from 'node:child_process';
+import { createServer } from 'node:net';
+import WebSocket from 'ws';
+import * as Y from 'yjs';
+import { HocuspocusProvider, HocuspocusProviderWebsocket } from '@hocuspocus/provider';
+// @ts-expect-error (a JavaScript module: the server runs on Node without a build)
+import { startClassroom } from '../../server/start.mjs';
+
+type Server = { url: string; stop(): Promise<void> };
+const hasRedis = spawnSync('redis-server', ['--version']).status === 0;
+const freePort = () => new Promise<number>((done) => { const s = createServer().listen(0, '127.0.0.1', () => { const p = (s.address() as { port: number }).port; s.close(() => done(p)); }); });
+let redisProcess: ChildProcess | null = null;
+let redis: { host: string; port: number };
+
+beforeAll(async () => {
+  if (!hasRedis) return;
+  redis = { host: '127.0.0.1', port: await freePort() };
+  redisProcess = spawn('redis-server', ['--port', String(redis.port), '--bind', '127.0.0.1', '--save', '', '--appendonly', 'no'], { stdio: 'ignore' });
+  for (let i = 0; i < 100 && spawnSync('redis-cli', ['-p', String(redis.port), 'ping']).stdout?.toString().trim() !== 'PONG'; i++) await new Promise((r) => setTimeout(r, 50));
+});
+afterAll(() => {
+  redisProcess?.kill();
+});
+
+function join(server: Server, id: string, token: string) {
+  const socket = new HocuspocusProviderWebsocket({ url: server.url.replace('http', 'ws') + '/classroom/ws', WebSocketPolyfill: WebSocket });
+  const heard: string[] = [];
+  let failed = '';
+  let provider!: HocuspocusProvider;
+  const synced = new Promise<void>((done) => {
+    provider = new HocuspocusProvider({ websocketProvider: socket, name: `class/${id}`, token, document: new Y.Doc(), onSynced: () => done(), onStateless: ({ payload }) => heard.push(payload), onAuthenticationFailed: ({ reason }) => ((failed = reason || 'refused'), done()) });
+    provider.attach();
+  });
+  return { provider, synced, heard, failed: () => failed, state: () => provider.document.getMap('state'), close: () => (provider.destroy(), socket.destroy()) };
+}
+const until = async (ok: () => boolean, ms = 5000) => {
+  const end = Date.now() + ms;
+  while (!ok() && Date.now() < end) await new Promise((r) => setTimeout(r, 20));
+  return ok();
+};
+
+describe.skipIf(!hasRedis)('two classroom processes sharing classes through Redis', () => {
+  it('a class made on one is followed, answered and counted across both, and survives a restart of one', async () => {
+    const a: Server = await startClassroom({ port: 0, quiet: true, redis });
+    let b: Server = await startClassroom({ port: 0, quiet: true, redis });
+    const c = (await (await fetch(`${a.url}/classroom/new`, { method: 'POST' })).json()) as { id: string; code: string; teacherToken: string };
+    // The other process finds it by its code too.
+    expect(await (await fetch(`${b.url}/classroom/code/${c.code}`)).json()).toEqual({ id: c.id });
+
+    const teacher = join(a, c.id, c.teacherToken);
+    const student = join(b, c.id, 'student:Ada');
+    await Promise.all([teacher.synced, student.synced]);
+    expect([teacher.failed(), student.failed()]).toEqual(['', '']);
+    // The teacher hears the student on the other process counted.
+    expect(await until(() => teacher.heard.some((m) => JSON.parse(m).type === 'count' && JSON.parse(m).students === 1))).toBe(true);
+    // The teacher's change reaches the student on the other process.
+    teacher.state().set('scene', '{"probe":5}');
+    expect(await until(() => student.state().get('scene') === '{"probe":5}')).toBe(true);
+    // The student's answer reaches the teacher on the other process, once.
+    student.provider.sendStateless(JSON.stringify({ type: 'answer', question: 'pixel:1:2', answer: { numbers: [10, 20] } }));
+    expect(await until(() => teacher.heard.some((m) => JSON.parse(m).type === 'answer'))).toBe(true);
+    await new Promise((r) => setTimeout(r, 200));
+    expect(teacher.heard.filter((m) => JSON.parse(m).type === 'answer').map((m) => JSON.parse(m))).toEqual([{ type: 'answer', question: 'pixel:1:2', from: expect.any(String), nickname: 'Ada', answer: { numbers: [10, 20] } }]);
+    // A made-up token is refused on either process.
+    const guess = join(b, c.id, 'teacher');
+    await guess.synced;
+    expect(guess.failed()).not.toBe('');
+    guess.close();
+
+    // Process b restarts (its port changes): the class is still known there, and the student rejoins and catches up.
+    student.close();
+    await b.stop();
+    b = await startClassroom({ port: 0, quiet: true, redis });
+    teacher.state().set('scene', '{"probe":6}');
+    const again = join(b, c.id, 'student');
+    await again.synced;
+    expect(again.failed()).toBe('');
+    expect(await until(() => again.state().get('scene') === '{"probe":6}')).toBe(true);
+
+    // The teacher ends the class: both processes forget it.
+    teacher.provider.sendStateless(JSON.stringify({ type: 'end' }));
+    expect(await until(() => teacher.heard.some((m) => JSON.parse(m).type === 'ended'))).toBe(true);
+    await new Promise((r) => setTimeout(r, 200));
+    expect((await fetch(`${b.url}/classroom/code/${c.code}`)).status).toBe(404);
+    const late = join(b, c.id, 'student');
+    await late.synced;
+    expect(late.failed()).not.toBe('');
+    for (const x of [teacher, again, late]) x.close();
+    await a.stop();
+    await b.stop();
+  }, 30_000);
+});
