@@ -172,7 +172,7 @@ test('a student who loses the network rejoins and catches up with what the teach
   await teacher.close();
 });
 
-test('a question to the class: every page poses it, the answers come as dots in the teacher’s screen view, names only when shown, the answer revealed to all, and a CSV', async ({ browser }) => {
+test('the tour followed, and a question to the class: every page poses it, the answers come as dots in the teacher’s screen view, names only when shown, the answer revealed to all, and a CSV', async ({ browser }) => {
   test.setTimeout(120_000);
   const teacher = await appIn(browser, { baseURL: CLASS, viewport: { width: 1280, height: 800 } });
   await ready(teacher.page);
@@ -191,6 +191,13 @@ test('a question to the class: every page poses it, the answers come as dots in 
     }
   }
   await expect(t.locator('details.class-card .class-count')).toHaveText('2 students connected');
+  // The guided tour's step is followed too, and its closing.
+  await t.getByRole('button', { name: 'Tour', exact: true }).click();
+  await t.locator('.tour .tour-nav button').last().click();
+  await expect(t.locator('.tour')).toContainText('Step 2 of');
+  for (const s of students) await expect(s.page.locator('.tour')).toContainText('Step 2 of');
+  await t.locator('.tour-close').click();
+  for (const s of students) await expect(s.page.locator('.tour')).toBeHidden();
 
   // The teacher asks where a vertex lands; every page poses the same exercise.
   await t.evaluate(() => window.pipeline.classroom!.ask('pixel:12345:2'));

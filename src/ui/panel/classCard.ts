@@ -17,6 +17,7 @@ import type { ClassConnection, ClassStatus } from '../../classroom/client';
 import { h, setFlag, setText } from '../dom';
 import { copyText } from '../clipboard';
 import type { Practice } from './practice';
+import { TOUR } from './tour';
 import { createClassQuestion, type Question } from './classQuestion';
 import type { Answer } from '../../core/practice';
 
@@ -43,7 +44,8 @@ export interface ClassroomApi {
   answers(): { nickname: string; answer: Answer; correct: boolean; at: number }[];
 }
 
-export function createClassCard(store: Store, display: Signal<Display>, openPanel: () => void, practice: Practice): { element: HTMLElement; api: ClassroomApi } {
+/** `tour` is the guided tour's step (null: closed), which the class follows too. */
+export function createClassCard(store: Store, display: Signal<Display>, openPanel: () => void, practice: Practice, tour: Signal<number | null>): { element: HTMLElement; api: ClassroomApi } {
   const status = h('p', { class: 'class-status', role: 'status' });
   const start = h('button', { type: 'button', class: 'class-start' }, 'Start a class');
   const code = h('p', { class: 'class-code', hidden: true });
@@ -123,7 +125,7 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
       timer = null;
       // The views shown, their layout, the stage and the matrices' order; the theme and the panels stay each device's own.
       const { views, layout, stage, order } = display.peek();
-      conn?.publish(JSON.stringify({ doc: store.doc.peek(), view: { views, layout, stage, order }, session: getSession(store), locked: lockBox.checked, question: question.question() }));
+      conn?.publish(JSON.stringify({ doc: store.doc.peek(), view: { views, layout, stage, order }, session: getSession(store), locked: lockBox.checked, question: question.question(), tour: tour.peek() }));
     };
     publishNow = send;
     lockBox.onchange = send;
@@ -131,6 +133,7 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
       store.doc.value;
       display.value;
       getSession(store);
+      tour.value;
       if (timer === null) timer = setTimeout(send, PUBLISH_MS);
     });
   }
@@ -170,14 +173,16 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   });
 
   /** A student's page: apply what the class follows, while following. */
-  type Followed = { doc?: unknown; view?: unknown; session?: unknown; locked?: unknown; question?: unknown };
+  type Followed = { doc?: unknown; view?: unknown; session?: unknown; locked?: unknown; question?: unknown; tour?: unknown };
   let latest: Followed | null = null;
   /** Each part is checked as a link's or the API's would be: what does not read is left as it is. */
-  const apply = ({ doc, view, session }: Followed) => {
+  const apply = ({ doc, view, session, tour: step }: Followed) => {
     store.setState(doc);
     const d = patchDisplay(display.peek(), view);
     if (d.ok) display.value = d.display;
     setSession(store, session);
+    // The tour's step (a whole number the tour has; anything else closes it).
+    tour.value = typeof step === 'number' && Number.isInteger(step) && step >= 0 && step < TOUR.length ? step : null;
   };
   /** The question the teacher asked, as this page poses it (null: none); while one is open the page is the student's own. */
   let posed: Question | null = null;

@@ -24,7 +24,13 @@ import { practiceApiOf } from '../../api/practiceApi';
 /** `panel` is the panel they go in (panel.ts): the tour opens it on the step's stage card. */
 export function createPanels(store: Store, display: Signal<Display>, root: HTMLElement, panel: Pick<Panel, 'open' | 'body'>) {
   const practice = createPractice(store, display, () => (panel.open.value = true), (space) => root.querySelector<HTMLElement>(`.view[data-space="${space}"]`));
-  const classroom = createClassCard(store, display, () => (panel.open.value = true), practice);
+  const tour = createTour(root, (card) => {
+    panel.open.value = true;
+    // At the top of the panel, under the tour's own text.
+    if (card) card.scrollIntoView({ block: 'nearest' });
+    else panel.body.scrollTop = 0;
+  });
+  const classroom = createClassCard(store, display, () => (panel.open.value = true), practice, tour.step);
   // pipeline.practice and pipeline.classroom come with the panels (src/api/practiceApi.ts, classCard.ts).
   if (typeof window.pipeline === 'object') {
     window.pipeline.practice = practiceApiOf(practice);
@@ -40,12 +46,7 @@ export function createPanels(store: Store, display: Signal<Display>, root: HTMLE
     practice,
     practiceLauncher: createPracticeLauncher(() => store.model.peek().id),
     classCard: classroom.element,
-    tour: createTour(root, (card) => {
-      panel.open.value = true;
-      // At the top of the panel, under the tour's own text.
-      if (card) card.scrollIntoView({ block: 'nearest' });
-      else panel.body.scrollTop = 0;
-    }),
+    tour,
   };
   /** The cards in the panel's order, top to bottom. */
   const cards = [p.practice.element, p.tour.element, p.practiceLauncher, p.classCard, p.probe, ...p.strip, p.worked, p.depth, p.composites, p.mistakes];

@@ -3,7 +3,7 @@
  * highlights the views and the stage card it is about; next / previous by
  * button or arrow keys; each step has its own link (#tour=0 … #tour=5).
  */
-import { signal, effect } from '@preact/signals-core';
+import { signal, effect, type Signal } from '@preact/signals-core';
 import type { Space, Stage } from '../../core/spaces';
 import { h, setText } from '../dom';
 
@@ -65,7 +65,7 @@ export function tourStepOf(hash: string): number | null {
  * cards are in the page, so that they can be focused. `show` brings each
  * step's stage card (or, for the introduction, null) into sight.
  */
-export function createTour(root: HTMLElement, show: (card: HTMLElement | null) => void): { element: HTMLElement; open(step?: number): void; start(): void } {
+export function createTour(root: HTMLElement, show: (card: HTMLElement | null) => void): { element: HTMLElement; open(step?: number): void; start(): void; step: Signal<number | null> } {
   const step = signal<number | null>(null);
   const asked = tourStepOf(location.hash);
   const title = h('h2', { id: 'tour-title' });
@@ -120,5 +120,5 @@ export function createTour(root: HTMLElement, show: (card: HTMLElement | null) =
   return { element: panel, open: (n = 0) => go(n), start: () => {
       started = true;
       step.value = asked;
-    } };
+    }, step };
 }
