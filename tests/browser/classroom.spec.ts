@@ -251,3 +251,101 @@ test('the tour followed, and a question to the class: every page poses it, the a
   for (const p of [teacher, ...students]) expect(p.errors).toEqual([]);
   await Promise.all([teacher, ...students].map((p) => p.close()));
 });
+
+test('hostile messages from a browser are dropped, never applied: a forged end, a malformed answer, a flood, a broadcast, an oversize frame', async ({ browser }) => {
+  test.setTimeout(90_000);
+  const encoding = await import('lib0/encoding');
+  const teacher = await appIn(browser, { baseURL: CLASS, viewport: { width: 1280, height: 800 } });
+  await ready(teacher.page);
+  const t = teacher.page;
+  const { joinUrl } = await t.evaluate(() => window.pipeline.classroom!.start());
+  const id = /#class=([\w-]{22})$/.exec(joinUrl)![1]!;
+  const honest = await appIn(browser, { baseURL: CLASS, viewport: { width: 1024, height: 768 } });
+  await honest.page.goto(joinUrl);
+  await ready(honest.page);
+  await expect(t.locator('details.class-card .class-count')).toHaveText('1 student connected');
+  await t.evaluate(() => window.pipeline.classroom!.ask('clipped:77:2'));
+
+  // Hocuspocus's messages, made here and sent by a page of its own over a plain WebSocket.
+  const message = (type: number, body: (e: ReturnType<typeof encoding.createEncoder>) => void) => {
+    const e = encoding.createEncoder();
+    encoding.writeVarString(e, `class/${id}`);
+    encoding.writeVarUint(e, type);
+    body(e);
+    return [...encoding.toUint8Array(e)];
+  };
+  const auth = message(2, (e) => (encoding.writeVarUint(e, 0), encoding.writeVarString(e, 'student:Mallory')));
+  const stateless = (payload: string) => message(5, (e) => encoding.writeVarString(e, payload));
+  const answer = JSON.stringify({ type: 'answer', question: 'clipped:77:2', answer: { kept: true } });
+  const hostile = await appIn(browser, { baseURL: CLASS });
+  const codes = await hostile.page.evaluate(
+    async ({ auth, messages, broadcast }) => {
+      const open = () =>
+        new Promise<WebSocket>((resolve) => {
+          const ws = new WebSocket(`${location.origin.replace('http', 'ws')}/classroom/ws`);
+          ws.binaryType = 'arraybuffer';
+          ws.onopen = () => {
+            ws.send(new Uint8Array(auth));
+            setTimeout(() => resolve(ws), 300);
+          };
+        });
+      const closed = (ws: WebSocket) => new Promise<number>((r) => (ws.onclose = (e) => r(e.code)));
+      /** The reason of the next Close message (type 7) the server sends on this socket: [name][7][reason], lib0's varints. */
+      const closeMessage = (ws: WebSocket) =>
+        new Promise<string>((resolve) => {
+          ws.onmessage = (e) => {
+            const b = new Uint8Array(e.data as ArrayBuffer);
+            let i = 0;
+            const uint = () => {
+              let n = 0, shift = 0, x;
+              do (x = b[i++]!), (n |= (x & 127) << shift), (shift += 7);
+              while (x >= 128);
+              return n;
+            };
+            const str = () => {
+              const len = uint();
+              const s = new TextDecoder().decode(b.subarray(i, i + len));
+              i += len;
+              return s;
+            };
+            str();
+            if (uint() === 7) resolve(str());
+          };
+        });
+      const ws = await open();
+      for (const m of messages) ws.send(new Uint8Array(m));
+      await new Promise((r) => setTimeout(r, 500));
+      const stillOpen = ws.readyState === WebSocket.OPEN;
+      // A broadcast to everyone: the server closes the student's connection to the class.
+      const c1 = closeMessage(ws);
+      ws.send(new Uint8Array(broadcast));
+      const broadcastClose = await c1;
+      // A frame over 64 KB: the socket is closed (1009).
+      const ws2 = await open();
+      const c2 = closed(ws2);
+      ws2.send(new Uint8Array(64 * 1024 + 1));
+      return { stillOpen, broadcastClose, oversizeClose: await c2 };
+    },
+    {
+      auth,
+      messages: [
+        stateless(JSON.stringify({ type: 'end' })), // a student's forged end of the class
+        stateless('{"type":"answer","question":'), // not JSON
+        stateless(JSON.stringify({ type: 'answer', question: 'clipped:77:2', answer: { kept: true, extra: 'x' } })), // the wrong shape
+        ...Array.from({ length: 40 }, () => stateless(answer)), // a flood
+      ],
+      broadcast: message(6, (e) => encoding.writeVarString(e, 'to everyone')),
+    },
+  );
+  expect(codes).toEqual({ stillOpen: true, broadcastClose: 'not allowed', oversizeClose: 1009 });
+  // The class goes on: the forged end did nothing, the teacher still drives the honest student, and of the flood one answer stands (the rest dropped or the same student's).
+  await expect(t.locator('details.class-card .class-status')).toContainText('Your class is on');
+  expect(await t.evaluate(() => window.pipeline.classroom!.status().role)).toBe('teacher');
+  const answers = await t.evaluate(() => window.pipeline.classroom!.answers());
+  expect(answers.map((a) => a.nickname)).toEqual(['Mallory']);
+  await t.locator('details.class-card').getByRole('button', { name: 'Close the question' }).click();
+  await t.evaluate(() => window.pipeline.setState({ projection: { perspective: { fovyDeg: 51 } } }));
+  await expect.poll(() => honest.page.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg)).toBe(51);
+  for (const p of [teacher, honest, hostile]) expect(p.errors).toEqual([]);
+  await Promise.all([teacher, honest, hostile].map((p) => p.close()));
+});
