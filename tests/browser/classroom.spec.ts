@@ -248,6 +248,17 @@ test('the tour followed, and a question to the class: every page poses it, the a
   expect(csv[0]).toBe('question,nickname,answer,verdict,time');
   expect(csv.slice(1).sort().map((r) => r.split(',').slice(1, 4).join(',')).map((r) => r.replace(/[\d.]+ [\d.]+/, 'X Y'))).toEqual([',X Y,wrong', 'Ada,X Y,right']);
   await shot(t, 'class-question-teacher');
+  // A student who reloads (the link's #class= gone, as after the tour wrote its own) rejoins the class, with the name given.
+  await card.getByRole('button', { name: 'Close the question' }).click();
+  const ada = students[0]!.page;
+  await ada.evaluate(() => history.replaceState(null, '', location.pathname));
+  await ada.reload();
+  await ready(ada);
+  await expect(ada.locator('details.class-card .class-status')).toHaveText('In the class.');
+  await expect(ada.getByLabel('Your name for the teacher (optional)')).toHaveValue('Ada');
+  await expect(card.locator('.class-count')).toHaveText('2 students connected');
+  await t.evaluate(() => window.pipeline.setState({ projection: { perspective: { fovyDeg: 58 } } }));
+  await expect.poll(() => ada.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg)).toBe(58);
   for (const p of [teacher, ...students]) expect(p.errors).toEqual([]);
   await Promise.all([teacher, ...students].map((p) => p.close()));
 });

@@ -24,6 +24,8 @@ import type { Answer } from '../../core/practice';
 /** How often at most the teacher's page sends what the class follows, in ms. */
 const PUBLISH_MS = 100;
 const KEPT = 'pipeline.class';
+/** A student's class (its id, and the name given to the teacher), kept in the tab so that a reload rejoins it. */
+const JOINED = 'pipeline.class.joined';
 
 interface Kept {
   id: string;
@@ -80,6 +82,7 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   const load = () => import('../../classroom/client');
   const say = (s: ClassStatus, why?: string) => {
     // A class that has ended (or a server restarted without it): the teacher's page may start another.
+    if (s === 'refused' && role === 'student') sessionStorage.removeItem(JOINED);
     if (s === 'refused' && kept()) {
       sessionStorage.removeItem(KEPT);
       stopPublishing?.();
@@ -220,20 +223,24 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
       }, say);
     });
   };
-  async function join(id: string): Promise<void> {
+  const tokenOf = (name: string) => (name ? `student:${name}` : 'student');
+  async function join(id: string, name = ''): Promise<void> {
     element.open = true;
     openPanel();
     if (!(await serverHere())) return void setText(status, 'This is a class link, but a live class needs the classroom server (npm run classroom); this page is on its own.');
     role = 'student';
     classId = id;
+    nick.value = name;
+    sessionStorage.setItem(JOINED, JSON.stringify({ id, name }));
     setFlag(start, 'hidden', true);
     for (const el of [follow, back, nickRow]) setFlag(el, 'hidden', false);
-    connectStudent('student');
+    connectStudent(tokenOf(name));
   }
   nickSet.addEventListener('click', () => {
     const name = nick.value.trim();
     if (!/^[\p{L}\p{N} ._-]{0,32}$/u.test(name)) return void setText(status, 'A name may have letters, digits, spaces, dots, dashes and underscores, 32 at most.');
-    connectStudent(name ? `student:${name}` : 'student');
+    sessionStorage.setItem(JOINED, JSON.stringify({ id: classId, name }));
+    connectStudent(tokenOf(name));
     setText(copied, name ? `The teacher sees you as ${name}.` : 'The teacher sees no name.');
   });
   back.addEventListener('click', () => {
@@ -242,15 +249,23 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   });
   followBox.addEventListener('change', () => followBox.checked && latest && apply(latest));
 
-  // The teacher who reloads keeps the class; a join link joins it, opened or followed.
+  // The teacher who reloads keeps the class, and so does a student; a join link joins it, opened or followed.
   const asked = () => /^#class=([\w-]{22})$/.exec(location.hash)?.[1];
-  const joining = asked();
   const mine = kept();
+  const joined = (() => {
+    try {
+      const j = JSON.parse(sessionStorage.getItem(JOINED) ?? 'null') as { id?: unknown; name?: unknown } | null;
+      return j && typeof j.id === 'string' && /^[\w-]{22}$/.test(j.id) ? { id: j.id, name: typeof j.name === 'string' ? j.name : '' } : null;
+    } catch {
+      return null;
+    }
+  })();
+  const joining = asked() ?? (mine ? undefined : joined?.id);
   window.addEventListener('hashchange', () => {
     const id = asked();
     if (id && !conn && id !== kept()?.id) void join(id);
   });
-  if (joining && joining !== mine?.id) void join(joining);
+  if (joining && joining !== mine?.id) void join(joining, joining === joined?.id ? joined.name : '');
   else if (mine) {
     element.open = true;
     void serverHere().then((ok) => (ok ? teach(mine) : setText(status, NO_SERVER)));
