@@ -69,7 +69,8 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   const nickSet = h('button', { type: 'button' }, 'Set my name');
   const nickRow = h('div', { class: 'class-nick', hidden: true }, nick, nickSet);
   let publishNow = (): void => {};
-  const question = createClassQuestion(store, practice, () => publishNow(), () => kept()?.code ?? '');
+  // While a question is open the QR code and the join link make room for the answers (the class code stays, for latecomers).
+  const question = createClassQuestion(store, practice, () => publishNow(), () => kept()?.code ?? '', (open) => element.classList.toggle('asking', open));
   setFlag(question.element, 'hidden', true);
   const element = h(
     'details',

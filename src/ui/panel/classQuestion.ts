@@ -41,7 +41,8 @@ export interface ClassQuestion {
   question(): Question | null;
 }
 
-export function createClassQuestion(store: Store, practice: Practice, publish: () => void, code: () => string): ClassQuestion {
+/** `asking(open)` hears when a question opens or closes (the card then makes room for the answers). */
+export function createClassQuestion(store: Store, practice: Practice, publish: () => void, code: () => string, asking: (open: boolean) => void = () => {}): ClassQuestion {
   const kind = h('select', { 'aria-label': 'Kind of question' }, ...CLASS_KINDS.map((k) => h('option', { value: k }, KIND_NAMES[k])));
   const level = h('select', { 'aria-label': 'Level' }, ...[1, 2, 3, 4].map((l) => h('option', { value: l }, `level ${l}`)));
   const askButton = h('button', { type: 'button' }, 'Ask the class');
@@ -85,6 +86,7 @@ export function createClassQuestion(store: Store, practice: Practice, publish: (
     given.clear();
     setFlag(open, 'hidden', false);
     setFlag(reveal, 'disabled', false);
+    asking(true);
     show();
     publish();
     return q;
@@ -111,6 +113,7 @@ export function createClassQuestion(store: Store, practice: Practice, publish: (
     given.clear();
     store.answerDots.value = [];
     setFlag(open, 'hidden', true);
+    asking(false);
     practice.leave();
     publish();
   });
@@ -127,8 +130,11 @@ export function createClassQuestion(store: Store, practice: Practice, publish: (
     heard(m) {
       // (The server checked the answer's shape; one for another question, or after this one closed, is not this one's.)
       if (!q || m.question !== q.id || typeof m.from !== 'string') return;
+      const first = given.size === 0;
       given.set(m.from, { from: m.from, nickname: typeof m.nickname === 'string' ? m.nickname : '', answer: m.answer as Answer, at: Date.now() });
       show();
+      // The first answer brings the answers into sight in the panel.
+      if (first) open.scrollIntoView({ block: 'nearest' });
     },
     answers: judged,
     question: () => q,
@@ -139,7 +145,7 @@ export function createClassQuestion(store: Store, practice: Practice, publish: (
 function drawing(p: AnswerPicture): HTMLElement {
   if (p.kind === 'dots') return h('p', { class: 'note' }, `The answers are the ${p.dots.length === 1 ? 'dot' : 'dots'} in the screen view${p.right ? '; the ring is the right pixel, green dots are right' : ''}.`);
   const bar = (label: string, count: number, most: number, right: boolean | null) =>
-    h('li', { class: right === null ? '' : right ? 'right' : 'wrong' }, h('span', { class: 'bar-label' }, label), h('span', { class: 'bar', style: `inline-size: ${most ? (100 * count) / most : 0}%` }), h('span', { class: 'bar-count' }, String(count)));
+    h('li', { class: right === null ? '' : right ? 'right' : 'wrong' }, h('span', { class: 'answer-label' }, label), h('span', { class: 'answer-bar', style: `inline-size: ${most ? (100 * count) / most : 0}%` }), h('span', { class: 'answer-count' }, String(count)));
   if (p.kind === 'bars') {
     const most = Math.max(1, ...p.bars.map((b) => b.count));
     return h('ul', { class: 'answer-bars', 'aria-label': 'How many gave each answer' }, ...p.bars.map((b) => bar(b.label, b.count, most, b.right)));
