@@ -92,7 +92,8 @@ export function pictureOf(ex: Exercise, judged: readonly JudgedAnswer[], reveale
     };
   }
   if (ex.kind === 'matrix') {
-    return { kind: 'bars', bars: ex.options!.map((o, i) => ({ label: o.label, count: count((a) => 'option' in a && a.option === i), right: revealed ? i === ex.answerIndex : null })) };
+    // (As the student's page names them, A to D: an option's own label says what is wrong with it, so it shows only once revealed.)
+    return { kind: 'bars', bars: ex.options!.map((o, i) => ({ label: `matrix ${letter(i)}${revealed ? ` (${o.label})` : ''}`, count: count((a) => 'option' in a && a.option === i), right: revealed ? i === ex.answerIndex : null })) };
   }
   // repair: right or not (the wrong cell is where the class went astray; the bars say how many found it).
   const right = judged.filter((j) => j.correct).length;
@@ -123,12 +124,15 @@ export function answersCsv(question: string, judged: readonly JudgedAnswer[]): s
   return ['question,nickname,answer,verdict,time', ...rows].join('\r\n') + '\r\n';
 }
 
+/** The letter of the i-th matrix offered (A, B, …), as the practice card shows it. */
+const letter = (i: number) => String.fromCharCode(65 + i);
+
 /** An answer in words and numbers, as the CSV (numbers in full) and the names list (`num` rounds them) show it. */
 export function answerText(a: Answer, num: (x: number) => string = String): string {
   if ('numbers' in a) return a.numbers.map(num).join(' ');
   if ('kept' in a) return 'kept';
   if ('plane' in a) return `outside ${a.plane}`;
-  if ('option' in a) return `matrix ${a.option + 1}`;
+  if ('option' in a) return `matrix ${letter(a.option)}`;
   if ('matrix' in a) return a.matrix.map((r) => r.join(' ')).join(' / ');
   return 'a scene';
 }

@@ -71,17 +71,3 @@ function paintText(g: CanvasRenderingContext2D, view: HTMLElement): void {
   g.restore();
 }
 
-/** Download a picture as a PNG file named `fileName`. */
-export function savePng(canvas: HTMLCanvasElement, fileName: string): Promise<void> {
-  return new Promise((resolve, reject) =>
-    canvas.toBlob((blob) => {
-      if (!blob) return reject(new Error('the browser made no PNG'));
-      const a = document.createElement('a');
-      a.href = URL.createObjectURL(blob);
-      a.download = fileName;
-      a.click();
-      setTimeout(() => URL.revokeObjectURL(a.href), 10_000);
-      resolve();
-    }, 'image/png'),
-  );
-}

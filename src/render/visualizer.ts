@@ -138,7 +138,7 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
     }
     const n = vertexCount(model);
     const vertexTraces = model.numbered ? Array.from({ length: n }, (_, i) => trace(pipeline, vertexOf(model, i))) : [];
-    const ctx = { pipeline, model, geometry: geometry as BufferGeometry, probe, params: doc, clipped: store.clipped.value, divideFirst: store.divideFirst.value, checker: store.checker.value, zFight: store.zFight.value, vertexTraces, blind: store.blind.value, answerDots: store.answerDots.value };
+    const ctx = { pipeline, model, geometry: geometry as BufferGeometry, probe, params: doc, clipped: store.clipped.value, divideFirst: store.divideFirst.value, checker: store.checker.value, zFight: store.zFight.value, vertexTraces, blind: store.blind.value };
     for (const v of views) v.update(ctx);
     requestRender();
   }, (run) => {
@@ -150,6 +150,12 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
   const clipView = views.find((v) => v instanceof ClipView) as ClipView;
   const stopMorph = effect(() => {
     clipView.setMorph(store.morph.value);
+    requestRender();
+  });
+  // A live class's answers are dots in the screen view alone: they change nothing else.
+  const screenView = views.find((v) => v instanceof ScreenView) as ScreenView;
+  const stopDots = effect(() => {
+    screenView.showAnswers(store.answerDots.value);
     requestRender();
   });
 
@@ -284,6 +290,7 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
     dispose() {
       stop();
       stopMorph();
+      stopDots();
       resize.disconnect();
       cleanups.forEach((c) => c());
       disposed = true;

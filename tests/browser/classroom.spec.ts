@@ -185,6 +185,11 @@ test('the tour followed, and a question to the class: every page poses it, the a
     await expect(s.page.locator('details.class-card .class-status')).toHaveText('In the class.');
     // A name for the teacher (the first student), typed in the card.
     if (i === 0) {
+      // A name the server would refuse is said beside the field, and the page stays in the class as it was.
+      await s.page.getByLabel('Your name for the teacher (optional)').fill('Ada<script>');
+      await s.page.getByRole('button', { name: 'Set my name' }).click();
+      await expect(s.page.locator('.class-nick .class-said')).toContainText('A name may have letters, digits');
+      await expect(s.page.locator('details.class-card .class-status')).toHaveText('In the class.');
       await s.page.getByLabel('Your name for the teacher (optional)').fill('Ada');
       await s.page.getByRole('button', { name: 'Set my name' }).click();
       await expect(s.page.locator('details.class-card .class-status')).toHaveText('In the class.');
@@ -199,6 +204,10 @@ test('the tour followed, and a question to the class: every page poses it, the a
   await t.locator('.tour-close').click();
   for (const s of students) await expect(s.page.locator('.tour')).toBeHidden();
 
+  // A question that cannot be asked says why, and nothing is posed.
+  expect(await t.evaluate(() => { try { window.pipeline.classroom!.ask('setup:1:2'); return 'asked'; } catch (e) { return (e as Error).message; } })).toMatch(/one exercise of a kind of pixel, compute/);
+  expect(await t.evaluate(() => { try { window.pipeline.classroom!.ask('pixel:x'); return 'asked'; } catch (e) { return (e as Error).message; } })).toMatch(/seed must be a whole number/);
+  expect(await t.evaluate(() => window.pipeline.practice!.state().active)).toBe(false);
   // The teacher asks where a vertex lands; every page poses the same exercise.
   await t.evaluate(() => window.pipeline.classroom!.ask('pixel:12345:2'));
   const prompt = await t.evaluate(() => window.pipeline.practice!.state().exercise?.prompt);

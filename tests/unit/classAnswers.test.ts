@@ -58,6 +58,8 @@ describe('a question to the class', () => {
     expect(p.bars.map((b) => b.right)).toEqual(ex.options!.map((_, i) => i === ex.answerIndex));
     const hidden = pictureOf(ex, judged, false, []);
     expect(hidden.kind === 'bars' && hidden.bars.every((b) => b.right === null)).toBe(true);
+    // Before the reveal the bars are named as the student's page names the matrices, which says nothing of which is right.
+    expect(hidden.kind === 'bars' && hidden.bars.map((b) => b.label)).toEqual(['matrix A', 'matrix B', 'matrix C', 'matrix D'].slice(0, ex.options!.length));
   });
 
   it('kept or clipped: a bar for kept and one per plane', () => {

@@ -8,9 +8,8 @@
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import WebSocket from 'ws';
-import * as Y from 'yjs';
 import * as encoding from 'lib0/encoding';
-import { HocuspocusProvider, HocuspocusProviderWebsocket } from '@hocuspocus/provider';
+import { joinClass, until } from './classClient';
 // @ts-expect-error (a JavaScript module: the server runs on Node without a build)
 import { startClassroom } from '../../server/start.mjs';
 // @ts-expect-error (as above)
@@ -30,42 +29,7 @@ afterAll(async () => {
 
 const newClass = async () => (await (await fetch(`${server.url}/classroom/new`, { method: 'POST' })).json()) as { id: string; code: string; teacherToken: string };
 
-/** A client of the class: its document, what it was told (stateless messages), and whether it got in. */
-function join(id: string, token: string) {
-  const socket = new HocuspocusProviderWebsocket({ url: server.url.replace('http', 'ws') + '/classroom/ws', WebSocketPolyfill: WebSocket });
-  const heard: string[] = [];
-  let failed = '';
-  const client = {
-    provider: null as unknown as HocuspocusProvider,
-    synced: null as unknown as Promise<void>,
-    heard,
-    failed: () => failed,
-    state: () => client.provider.document.getMap('state'),
-    close() {
-      client.provider.destroy();
-      socket.destroy();
-    },
-  };
-  client.synced = new Promise<void>((done) => {
-    const p = new HocuspocusProvider({
-      websocketProvider: socket,
-      name: `class/${id}`,
-      token,
-      document: new Y.Doc(),
-      onSynced: () => done(),
-      onStateless: ({ payload }) => heard.push(payload),
-      onAuthenticationFailed: ({ reason }) => ((failed = reason || 'refused'), done()),
-    });
-    client.provider = p;
-    p.attach();
-  });
-  return client;
-}
-const until = async (ok: () => boolean, ms = 3000) => {
-  const end = Date.now() + ms;
-  while (!ok() && Date.now() < end) await new Promise((r) => setTimeout(r, 20));
-  return ok();
-};
+const join = (id: string, token: string) => joinClass(server.url, id, token);
 
 describe('the classroom server', () => {
   it('makes a class with a 128-bit id, a 6-letter code that finds it, and a teacher token', async () => {

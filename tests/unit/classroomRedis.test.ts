@@ -10,9 +10,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { spawn, spawnSync, type ChildProcess } from 'node:child_process';
 import { createServer } from 'node:net';
-import WebSocket from 'ws';
-import * as Y from 'yjs';
-import { HocuspocusProvider, HocuspocusProviderWebsocket } from '@hocuspocus/provider';
+import { joinClass, until as untilWithin } from './classClient';
 // @ts-expect-error (a JavaScript module: the server runs on Node without a build)
 import { startClassroom } from '../../server/start.mjs';
 
@@ -32,22 +30,8 @@ afterAll(() => {
   redisProcess?.kill();
 });
 
-function join(server: Server, id: string, token: string) {
-  const socket = new HocuspocusProviderWebsocket({ url: server.url.replace('http', 'ws') + '/classroom/ws', WebSocketPolyfill: WebSocket });
-  const heard: string[] = [];
-  let failed = '';
-  let provider!: HocuspocusProvider;
-  const synced = new Promise<void>((done) => {
-    provider = new HocuspocusProvider({ websocketProvider: socket, name: `class/${id}`, token, document: new Y.Doc(), onSynced: () => done(), onStateless: ({ payload }) => heard.push(payload), onAuthenticationFailed: ({ reason }) => ((failed = reason || 'refused'), done()) });
-    provider.attach();
-  });
-  return { provider, synced, heard, failed: () => failed, state: () => provider.document.getMap('state'), close: () => (provider.destroy(), socket.destroy()) };
-}
-const until = async (ok: () => boolean, ms = 5000) => {
-  const end = Date.now() + ms;
-  while (!ok() && Date.now() < end) await new Promise((r) => setTimeout(r, 20));
-  return ok();
-};
+const join = (server: Server, id: string, token: string) => joinClass(server.url, id, token);
+const until = (ok: () => boolean) => untilWithin(ok, 5000);
 
 describe.skipIf(!hasRedis)('two classroom processes sharing classes through Redis', () => {
   it('a class made on one is followed, answered and counted across both, and survives a restart of one', async () => {

@@ -151,14 +151,13 @@ export class ScreenView extends SpaceView {
     this.imageScene.visible = !ctx.blind; // (a practice question: the window alone)
     this.material.uniforms.affine.value = ctx.checker === 'affine' ? 1 : 0; // the plane model's texture too
     this.showDemos(ctx);
-    this.showAnswers(ctx.answerDots);
     this.updateTicks(W, H);
     this.frameWindow();
   }
-  /** A live class's answers as dots on the window (none: nothing is loaded or drawn). */
-  private showAnswers(dots: readonly AnswerDot[]): void {
+  /** A live class's answers as dots on the window (store.answerDots; none: nothing is loaded or drawn). */
+  showAnswers(dots: readonly AnswerDot[]): void {
     this.answersWanted = dots;
-    if (this.answers) return this.answers.set(dots);
+    if (this.answers) return void this.answers.set(dots);
     if (dots.length === 0) return;
     void (answerDotsLoading ??= import('../answerDots')).then(({ AnswerDots }) => {
       if (this.disposed || this.answers) return;

@@ -5,7 +5,6 @@
  * places the probe. Nothing here computes a pipeline matrix: all come from
  * the core through `ViewContext`.
  */
-import type { AnswerDot } from '../../core/classAnswers';
 import { pickIndexOf, pickThroughIndex, type ScreenProjector } from '../pickIndex';
 import {
   BufferGeometry,
@@ -54,8 +53,6 @@ export interface ViewContext {
   vertexTraces: Trace[];
   /** Practice: the screen view hides the model (store.blind). */
   blind: boolean;
-  /** A live class's answers as dots in the screen view (store.answerDots). */
-  answerDots: readonly AnswerDot[];
 }
 
 

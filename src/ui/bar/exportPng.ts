@@ -24,9 +24,9 @@ export function createPngExport(display: Signal<Display>, snapshot: () => Snapsh
     if (!snap) return setText(status, 'No picture: the 3D views are not running.');
     const said = (e: unknown) => setText(status, `The picture could not be made: ${e instanceof Error ? e.message : String(e)}`);
     try {
-      // (The picture is taken now, in this task; it is saved by the picture taker's chunk, which has come with the views.)
+      // (The picture is taken now, in this task; the code that saves it loads when it is used.)
       const canvas = snap(which.value ? [which.value as Space] : []);
-      void import('../../render/snapshot').then((m) => m.savePng(canvas, `pipeline-${which.value || 'views'}.png`)).then(() => setText(status, ''), said);
+      void import('../download').then((m) => m.savePng(canvas, `pipeline-${which.value || 'views'}.png`)).then(() => setText(status, ''), said);
     } catch (e) {
       said(e);
     }

@@ -67,7 +67,8 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   // A student's name for the teacher (optional; the teacher's page alone hears it, and shows it only when asked to).
   const nick = h('input', { type: 'text', maxlength: 32, 'aria-label': 'Your name for the teacher (optional)', placeholder: 'your name (optional)' });
   const nickSet = h('button', { type: 'button' }, 'Set my name');
-  const nickRow = h('div', { class: 'class-nick', hidden: true }, nick, nickSet);
+  const nickSaid = h('span', { class: 'class-said', role: 'status' });
+  const nickRow = h('div', { class: 'class-nick', hidden: true }, nick, nickSet, nickSaid);
   let publishNow = (): void => {};
   // While a question is open the QR code and the join link make room for the answers (the class code stays, for latecomers).
   const question = createClassQuestion(store, practice, () => publishNow(), () => kept()?.code ?? '', (open) => element.classList.toggle('asking', open));
@@ -239,10 +240,10 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   }
   nickSet.addEventListener('click', () => {
     const name = nick.value.trim();
-    if (!/^[\p{L}\p{N} ._-]{0,32}$/u.test(name)) return void setText(status, 'A name may have letters, digits, spaces, dots, dashes and underscores, 32 at most.');
+    if (!/^[\p{L}\p{N} ._-]{0,32}$/u.test(name)) return void setText(nickSaid, 'A name may have letters, digits, spaces, dots, dashes and underscores, 32 at most.');
     sessionStorage.setItem(JOINED, JSON.stringify({ id: classId, name }));
     connectStudent(tokenOf(name));
-    setText(copied, name ? `The teacher sees you as ${name}.` : 'The teacher sees no name.');
+    setText(nickSaid, name ? `The teacher sees you as ${name}.` : 'The teacher sees no name.');
   });
   back.addEventListener('click', () => {
     followBox.checked = true;

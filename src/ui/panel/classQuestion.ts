@@ -10,7 +10,7 @@
  * keeps them.
  */
 import { CLASS_KINDS, answerText, answersCsv, dotsOf, judgeAnswers, pictureOf, type AnswerPicture, type ClassAnswer, type JudgedAnswer } from '../../core/classAnswers';
-import { answerParts, makeExercise, parsePractice, type Answer, type Exercise, type Level } from '../../core/practice';
+import { answerParts, exercisesOf, parsePractice, type Answer, type Exercise, type Level } from '../../core/practice';
 import type { Store } from '../../state/store';
 import type { Practice } from './practice';
 import { h, setFlag, setText } from '../dom';
@@ -46,6 +46,7 @@ export function createClassQuestion(store: Store, practice: Practice, publish: (
   const kind = h('select', { 'aria-label': 'Kind of question' }, ...CLASS_KINDS.map((k) => h('option', { value: k }, KIND_NAMES[k])));
   const level = h('select', { 'aria-label': 'Level' }, ...[1, 2, 3, 4].map((l) => h('option', { value: l }, `level ${l}`)));
   const askButton = h('button', { type: 'button' }, 'Ask the class');
+  const askSaid = h('p', { class: 'class-said', role: 'status' });
   const status = h('p', { class: 'class-answers-status', role: 'status' });
   const picture = h('div', { class: 'class-answers' });
   const namesBox = h('input', { type: 'checkbox' });
@@ -55,7 +56,7 @@ export function createClassQuestion(store: Store, practice: Practice, publish: (
   const csv = h('button', { type: 'button' }, 'Download answers (CSV)');
   const close = h('button', { type: 'button' }, 'Close the question');
   const open = h('div', { class: 'class-question-open', hidden: true }, status, picture, namesLabel, names, h('div', { class: 'practice-buttons' }, reveal, csv, close));
-  const element = h('div', { class: 'class-question' }, h('h3', {}, 'Ask the class'), h('div', { class: 'class-ask' }, kind, level, askButton), open);
+  const element = h('div', { class: 'class-question' }, h('h3', {}, 'Ask the class'), h('div', { class: 'class-ask' }, kind, level, askButton), askSaid, open);
 
   let q: Question | null = null;
   let ex: Exercise | null = null;
@@ -81,7 +82,7 @@ export function createClassQuestion(store: Store, practice: Practice, publish: (
     if (s.count !== 1 || !(CLASS_KINDS as readonly string[]).includes(s.kinds[0]!)) throw new Error(`a class is asked one exercise of a kind of ${CLASS_KINDS.join(', ')}`);
     const problem = practice.start(value);
     if (problem) throw new Error(problem);
-    ex = makeExercise(s.kinds[0]!, s.seed, s.level, s.model);
+    ex = exercisesOf(s)[0]!; // (the exercise every page poses: the practice's own)
     q = { id: value, revealed: false };
     given.clear();
     setFlag(open, 'hidden', false);
@@ -95,8 +96,9 @@ export function createClassQuestion(store: Store, practice: Practice, publish: (
     const seed = crypto.getRandomValues(new Uint32Array(1))[0]!;
     try {
       ask(`${kind.value}:${seed}:${Number(level.value) as Level}`);
+      setText(askSaid, '');
     } catch (e) {
-      setText(status, `The question could not be asked: ${e instanceof Error ? e.message : String(e)}`);
+      setText(askSaid, `The question could not be asked: ${e instanceof Error ? e.message : String(e)}`);
     }
   });
   reveal.addEventListener('click', () => {
@@ -119,9 +121,9 @@ export function createClassQuestion(store: Store, practice: Practice, publish: (
   });
   csv.addEventListener('click', () => {
     if (!q) return;
-    const a = h('a', { href: URL.createObjectURL(new Blob([answersCsv(q.id, judged())], { type: 'text/csv' })), download: `class-${code()}-${q.id.replace(/:/g, '-')}.csv` });
-    a.click();
-    setTimeout(() => URL.revokeObjectURL(a.href), 10_000);
+    const [file, name] = [new Blob([answersCsv(q.id, judged())], { type: 'text/csv' }), `class-${code()}-${q.id.replace(/:/g, '-')}.csv`];
+    // (The saving code loads when a file is saved, as for the PNG: imported so, it stays out of the first frame's chunk.)
+    void import('../download').then((m) => m.downloadBlob(file, name));
   });
 
   return {

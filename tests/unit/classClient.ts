@@ -1,0 +1,45 @@
+/**
+ * A Node client of a live class for the tests (tests/unit/classroom*.test.ts):
+ * Hocuspocus over a WebSocket, as the page's own client speaks it.
+ */
+import WebSocket from 'ws';
+import * as Y from 'yjs';
+import { HocuspocusProvider, HocuspocusProviderWebsocket } from '@hocuspocus/provider';
+
+/** A client of the class: its document, what it was told (stateless messages), and whether it got in. */
+export function joinClass(serverUrl: string, id: string, token: string) {
+  const socket = new HocuspocusProviderWebsocket({ url: serverUrl.replace('http', 'ws') + '/classroom/ws', WebSocketPolyfill: WebSocket });
+  const heard: string[] = [];
+  let failed = '';
+  const client = {
+    provider: null as unknown as HocuspocusProvider,
+    synced: null as unknown as Promise<void>,
+    heard,
+    failed: () => failed,
+    state: () => client.provider.document.getMap('state'),
+    close() {
+      client.provider.destroy();
+      socket.destroy();
+    },
+  };
+  client.synced = new Promise<void>((done) => {
+    const p = new HocuspocusProvider({
+      websocketProvider: socket,
+      name: `class/${id}`,
+      token,
+      document: new Y.Doc(),
+      onSynced: () => done(),
+      onStateless: ({ payload }) => heard.push(payload),
+      onAuthenticationFailed: ({ reason }) => ((failed = reason || 'refused'), done()),
+    });
+    client.provider = p;
+    p.attach();
+  });
+  return client;
+}
+/** Whether `ok()` holds within `ms` (polled every 20 ms). */
+export const until = async (ok: () => boolean, ms = 3000) => {
+  const end = Date.now() + ms;
+  while (!ok() && Date.now() < end) await new Promise((r) => setTimeout(r, 20));
+  return ok();
+};
