@@ -24,15 +24,18 @@ test('a teacher and three students: following, breaking away and coming back, th
   await expect(card.locator('.class-status')).toContainText('Your class is on');
   const join = await card.locator('.class-link').inputValue();
   expect(join).toMatch(/#class=[\w-]{22}$/);
-  // The QR code, read back from its pixels, is the join link.
-  const png = await card.locator('.class-qr svg').screenshot();
-  const image = await t.evaluate(async (b64) => {
-    const bmp = await createImageBitmap(new Blob([Uint8Array.from(atob(b64), (c) => c.charCodeAt(0))], { type: 'image/png' }));
-    const g = new OffscreenCanvas(bmp.width, bmp.height).getContext('2d')!;
-    g.drawImage(bmp, 0, 0);
-    return { width: bmp.width, height: bmp.height, data: [...g.getImageData(0, 0, bmp.width, bmp.height).data] };
-  }, png.toString('base64'));
-  expect(decodeQR({ width: image.width, height: image.height, data: Uint8Array.from(image.data) })).toBe(join);
+  // The QR code, read back from its pixels, is the join link. (Read again until it reads: under a full
+  // parallel run a screenshot was once taken of a frame the decoder could not read.)
+  await expect(async () => {
+    const png = await card.locator('.class-qr svg').screenshot();
+    const image = await t.evaluate(async (b64) => {
+      const bmp = await createImageBitmap(new Blob([Uint8Array.from(atob(b64), (c) => c.charCodeAt(0))], { type: 'image/png' }));
+      const g = new OffscreenCanvas(bmp.width, bmp.height).getContext('2d')!;
+      g.drawImage(bmp, 0, 0);
+      return { width: bmp.width, height: bmp.height, data: [...g.getImageData(0, 0, bmp.width, bmp.height).data] };
+    }, png.toString('base64'));
+    expect(decodeQR({ width: image.width, height: image.height, data: Uint8Array.from(image.data) })).toBe(join);
+  }).toPass({ timeout: 10_000 });
 
   const students = await Promise.all([0, 1, 2].map(() => appIn(browser, { baseURL: CLASS, viewport: { width: 1024, height: 768 } })));
   for (const s of students) {
@@ -128,6 +131,25 @@ test('pipeline.classroom.start() on the classroom server resolves to the code an
   // A second start on the same page is refused, with a message.
   expect(await teacher.page.evaluate(() => window.pipeline.classroom!.start().then(() => 'started', (e: Error) => e.message))).toBe('This page already drives a class.');
   await teacher.close();
+});
+
+test('a join link heard twice before the connection is made (the card made between the hash’s change and its event) connects the student once', async ({ browser }) => {
+  const teacher = await appIn(browser, { baseURL: CLASS });
+  await ready(teacher.page);
+  const { joinUrl } = await teacher.page.evaluate(() => window.pipeline.classroom!.start());
+  const student = await appIn(browser, { baseURL: CLASS });
+  await ready(student.page);
+  await student.page.evaluate((url) => {
+    history.replaceState(null, '', url);
+    for (let i = 0; i < 3; i++) dispatchEvent(new HashChangeEvent('hashchange'));
+  }, joinUrl);
+  await expect(student.page.locator('details.class-card .class-status')).toHaveText('In the class.');
+  await expect(teacher.page.locator('details.class-card .class-count')).toHaveText('1 student connected');
+  // (Two connections would both be counted by now: the code they wait for is loaded.)
+  await student.page.waitForTimeout(1500);
+  expect(await teacher.page.evaluate(() => window.pipeline.classroom!.status().connected)).toBe(1);
+  for (const p of [teacher, student]) expect(p.errors).toEqual([]);
+  await Promise.all([teacher.close(), student.close()]);
 });
 
 test('a student who loses the network rejoins and catches up with what the teacher did meanwhile', async ({ browser }) => {

@@ -103,7 +103,7 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
     }
   };
   /** The server is there? The classroom server marks the page it serves (`<meta name="pipeline-classroom">`), so a static host is not asked for what it has not got. */
-  const serverHere = async () => document.querySelector('meta[name="pipeline-classroom"]') !== null;
+  const serverHere = (): boolean => document.querySelector('meta[name="pipeline-classroom"]') !== null;
 
   let role: 'teacher' | 'student' | null = null;
   let students: number | null = null;
@@ -151,7 +151,7 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
       setText(status, m);
       throw new Error(m);
     };
-    if (!(await serverHere())) fail(NO_SERVER);
+    if (!serverHere()) fail(NO_SERVER);
     if (role) fail(role === 'teacher' ? 'This page already drives a class.' : 'This page follows a class: a student’s page cannot start one.');
     let c: Kept;
     try {
@@ -203,10 +203,14 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
     if (role === 'student' && posed?.id === linkValue && !('params' in answer)) conn?.send({ type: 'answer', question: linkValue, answer });
   };
   let classId = '';
+  /** Counts the connections asked for: one that a later one replaced before its code loaded is never made (a page joins once). */
+  let asks = 0;
   const connectStudent = (token: string) => {
     conn?.close();
     conn = null;
+    const ask = ++asks;
     void load().then(({ connectClass }) => {
+      if (ask !== asks) return;
       conn = connectClass(classId, token, (text) => {
         let s: Followed;
         try {
@@ -226,10 +230,10 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
     });
   };
   const tokenOf = (name: string) => (name ? `student:${name}` : 'student');
-  async function join(id: string, name = ''): Promise<void> {
+  function join(id: string, name = ''): void {
     element.open = true;
     openPanel();
-    if (!(await serverHere())) return void setText(status, 'This is a class link, but a live class needs the classroom server (npm run classroom); this page is on its own.');
+    if (!serverHere()) return void setText(status, 'This is a class link, but a live class needs the classroom server (npm run classroom); this page is on its own.');
     role = 'student';
     classId = id;
     nick.value = name;
@@ -265,12 +269,14 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   const joining = asked() ?? (mine ? undefined : joined?.id);
   window.addEventListener('hashchange', () => {
     const id = asked();
-    if (id && !conn && id !== kept()?.id) void join(id);
+    // (The card may have been made between the hash's change and its event: then it has joined already.)
+    if (id && role !== 'teacher' && !(role === 'student' && id === classId) && id !== kept()?.id) join(id);
   });
-  if (joining && joining !== mine?.id) void join(joining, joining === joined?.id ? joined.name : '');
+  if (joining && joining !== mine?.id) join(joining, joining === joined?.id ? joined.name : '');
   else if (mine) {
     element.open = true;
-    void serverHere().then((ok) => (ok ? teach(mine) : setText(status, NO_SERVER)));
+    if (serverHere()) void teach(mine);
+    else setText(status, NO_SERVER);
   }
   const api: ClassroomApi = {
     start: startClass,
