@@ -121,3 +121,34 @@ test.describe('at 1920 × 1080, where the views show their notes', () => {
     expect(await rects(), 'no view changed its size (which would draw all six again in a second frame)').toEqual(before);
   });
 });
+
+test('over the canvas the compositor blends each label’s own box, not a layer the size of its view', async ({ page }) => {
+  await page.setViewportSize({ width: 1280, height: 720 });
+  await page.goto('/');
+  await ready(page);
+  await settle(page);
+  const cdp = await page.context().newCDPSession(page);
+  type Layer = { layerId: string; backendNodeId?: number; width: number; height: number; drawsContent: boolean };
+  let layers: Layer[] = [];
+  cdp.on('LayerTree.layerTreeDidChange', (e: { layers?: Layer[] }) => void (e.layers && (layers = e.layers)));
+  await cdp.send('DOM.enable');
+  await cdp.send('LayerTree.enable');
+  // (The tree is sent when the page next changes: a hover over a view does.)
+  const view = await surface(page, 'view').boundingBox();
+  await page.mouse.move(view!.x + 20, view!.y + 20);
+  await expect.poll(() => layers.length, { timeout: 5000 }).toBeGreaterThan(2);
+  await settle(page);
+  const drawn: { classes: string; area: number }[] = [];
+  for (const l of layers.filter((l) => l.drawsContent && l.backendNodeId)) {
+    const { node } = await cdp.send('DOM.describeNode', { backendNodeId: l.backendNodeId! });
+    const attrs = node.attributes ?? [];
+    drawn.push({ classes: attrs[attrs.indexOf('class') + 1] ?? node.nodeName, area: l.width * l.height });
+  }
+  const canvas = drawn.find((d) => d.classes.includes('views-canvas'))!;
+  const labels = drawn.filter((d) => /(^| )label( |$)/.test(d.classes));
+  expect(canvas.area).toBeGreaterThan(500_000);
+  expect(drawn.filter((d) => d.classes.includes('view-labels')), 'no layer the size of a view holds its labels').toEqual([]);
+  expect(labels.length, 'the labels in sight are layers of their own').toBeGreaterThan(10);
+  const labelArea = labels.reduce((a, d) => a + d.area, 0);
+  expect(labelArea, 'the labels’ layers cover a small part of the canvas').toBeLessThan(0.15 * canvas.area);
+});
