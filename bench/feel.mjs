@@ -29,6 +29,8 @@ export const SIDES = {
     edit: (k) => window.pipeline.setState({ projection: { perspective: { fovyDeg: k % 2 ? 40 : 46 } } }),
     slider: 'input.param-slider[aria-label^="theta fovy"]',
     ready: () => performance.getEntriesByName('panels-ready').length > 0,
+    /** Back to the scene the page opened with (kept by `open`). */
+    reset: () => window.pipeline.setState(window.__opened),
     handle: (page) => farHandle(page, 500),
     /** The handle's drag: towards the eye and back (the far plane moves). */
     handlePath: (at, i) => ({ x: at.x - 40 * Math.abs(Math.sin(i / 10)), y: at.y + 10 * Math.abs(Math.sin(i / 10)) }),
@@ -37,6 +39,7 @@ export const SIDES = {
     edit: (k) => window.__bench.edit(k % 2 ? 0.3 : 0.6),
     slider: '#s',
     ready: () => performance.getEntriesByName('first-frame').length > 0,
+    reset: () => window.__bench.edit(0),
     handle: async (page) => {
       const box = await page.locator('canvas').boundingBox();
       return { x: box.x + box.width / 2, y: box.y + box.height / 2 };
@@ -50,6 +53,7 @@ async function open(browser, url, viewport, side) {
   await page.addInitScript(instrument);
   await page.goto(url);
   await page.waitForFunction(SIDES[side].ready);
+  if (side === 'ours') await page.evaluate(() => (window.__opened = window.pipeline.getState()));
   await page.waitForTimeout(800);
   return page;
 }
@@ -159,13 +163,24 @@ async function coldLoad(browser, url, viewport, side) {
  */
 export const ROUNDS = 3;
 
-/** One round of everything for one side (its page is open and ready). */
+/**
+ * One round of everything for one side (its page is open and ready), each
+ * measurement from the scene the page opened with. (Without: the slider's
+ * drag left θ_fovy at about 122°, and there the handle's drag pushed the far
+ * plane against the near one, where the picture no longer changes and so
+ * nothing is drawn: 14 frames a second for 39 moves.)
+ */
 async function roundOf(page, side, n) {
   await page.bringToFront();
-  const edit = await editLatency(page, side, n);
-  const slider = await sliderLatency(page, side, n);
-  const sliderDragged = await sliderDrag(page, side);
-  const handleDragged = await handleDrag(page, side);
+  const fromTheStart = async (measure) => {
+    await page.evaluate(SIDES[side].reset);
+    await page.waitForTimeout(300);
+    return measure(page, side, n);
+  };
+  const edit = await fromTheStart(editLatency);
+  const slider = await fromTheStart(sliderLatency);
+  const sliderDragged = await fromTheStart(sliderDrag);
+  const handleDragged = await fromTheStart(handleDrag);
   return { edit, slider, sliderDragged, handleDragged };
 }
 
