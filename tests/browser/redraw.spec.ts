@@ -122,20 +122,15 @@ test.describe('at 1920 × 1080, where the views show their notes', () => {
   });
 });
 
-test('over the canvas the compositor blends each label’s own box, not a layer the size of its view', async ({ page }) => {
-  await page.setViewportSize({ width: 1280, height: 720 });
-  await page.goto('/');
-  await ready(page);
-  await settle(page);
+/** The composited layers that draw something, each by its element's classes and its area (CDP's LayerTree, sent when the page next changes). */
+async function drawnLayers(page: Page, change: () => Promise<unknown>): Promise<{ classes: string; area: number }[]> {
   const cdp = await page.context().newCDPSession(page);
   type Layer = { layerId: string; backendNodeId?: number; width: number; height: number; drawsContent: boolean };
   let layers: Layer[] = [];
   cdp.on('LayerTree.layerTreeDidChange', (e: { layers?: Layer[] }) => void (e.layers && (layers = e.layers)));
   await cdp.send('DOM.enable');
   await cdp.send('LayerTree.enable');
-  // (The tree is sent when the page next changes: a hover over a view does.)
-  const view = await surface(page, 'view').boundingBox();
-  await page.mouse.move(view!.x + 20, view!.y + 20);
+  await change();
   await expect.poll(() => layers.length, { timeout: 5000 }).toBeGreaterThan(2);
   await settle(page);
   const drawn: { classes: string; area: number }[] = [];
@@ -144,6 +139,18 @@ test('over the canvas the compositor blends each label’s own box, not a layer 
     const attrs = node.attributes ?? [];
     drawn.push({ classes: attrs[attrs.indexOf('class') + 1] ?? node.nodeName, area: l.width * l.height });
   }
+  await cdp.detach();
+  return drawn;
+}
+
+test('what is painted again in a drag is a small layer of its own: each label over the canvas, the slider row in use', async ({ page }) => {
+  await page.setViewportSize({ width: 1280, height: 720 });
+  await page.goto('/');
+  await ready(page);
+  await settle(page);
+  // (A hover over a view changes the page, so the tree is sent.)
+  const view = await surface(page, 'view').boundingBox();
+  const drawn = await drawnLayers(page, () => page.mouse.move(view!.x + 20, view!.y + 20));
   const canvas = drawn.find((d) => d.classes.includes('views-canvas'))!;
   const labels = drawn.filter((d) => /(^| )label( |$)/.test(d.classes));
   expect(canvas.area).toBeGreaterThan(500_000);
@@ -151,4 +158,18 @@ test('over the canvas the compositor blends each label’s own box, not a layer 
   expect(labels.length, 'the labels in sight are layers of their own').toBeGreaterThan(10);
   const labelArea = labels.reduce((a, d) => a + d.area, 0);
   expect(labelArea, 'the labels’ layers cover a small part of the canvas').toBeLessThan(0.15 * canvas.area);
+  expect(drawn.filter((d) => /(^| )param( |$)/.test(d.classes)), 'no slider row is a layer while none is in use').toEqual([]);
+
+  // The θ_fovy slider in use: its row is a layer, the size of the row.
+  const slider = page.locator('input.param-slider[aria-label^="theta fovy"]');
+  await slider.scrollIntoViewIfNeeded();
+  const row = await slider.locator('xpath=..').boundingBox();
+  const inUse = await drawnLayers(page, async () => {
+    await slider.focus();
+    await page.keyboard.press('ArrowRight');
+  });
+  const rows = inUse.filter((d) => /(^| )param( |$)/.test(d.classes));
+  expect(rows).toHaveLength(1);
+  expect(rows[0]!.area).toBeLessThan(1.5 * row!.width * row!.height);
+  expect(await page.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg)).toBe(41);
 });
