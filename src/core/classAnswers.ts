@@ -6,7 +6,7 @@
  * as bars. Until the teacher reveals the answer nothing shown says which
  * answers are right: the projector is in front of the class.
  */
-import { checkAnswer, type Answer, type Exercise, type PlaneName } from './practice';
+import { checkAnswer, matrixLetter, type Answer, type Exercise, type PlaneName } from './practice';
 
 /** The kinds a class may be asked (a set-up's answer is a whole scene, which a student's page does not send). */
 export const CLASS_KINDS = ['pixel', 'compute', 'depth', 'clipped', 'matrix', 'repair'] as const;
@@ -68,7 +68,7 @@ export const BINS = 10;
 /**
  * What the teacher's screen shows of the answers. A histogram spans the
  * answers given (and, revealed, the right value), in BINS equal bins; an
- * answer outside every other by far still lands in the end bin.
+ * answer far out of the others gets a bin of its own (see histogram).
  */
 export function pictureOf(ex: Exercise, judged: readonly JudgedAnswer[], revealed: boolean, partNames: readonly string[]): AnswerPicture {
   if (ex.kind === 'pixel') {
@@ -78,7 +78,7 @@ export function pictureOf(ex: Exercise, judged: readonly JudgedAnswer[], reveale
   if (ex.kind === 'compute' || ex.kind === 'depth') {
     const parts = ex.expected!.map((right, k) => {
       const values = judged.flatMap((j) => ('numbers' in j.answer && Number.isFinite(j.answer.numbers[k]) ? [j.answer.numbers[k]!] : []));
-      return { name: partNames[k] ?? `#${k + 1}`, bins: histogram(revealed ? [...values, right] : values, values), right: revealed ? right : null };
+      return { name: partNames[k] ?? `#${k + 1}`, bins: histogram(values, revealed ? [right] : []), right: revealed ? right : null };
     });
     return { kind: 'histograms', parts };
   }
@@ -93,7 +93,7 @@ export function pictureOf(ex: Exercise, judged: readonly JudgedAnswer[], reveale
   }
   if (ex.kind === 'matrix') {
     // (As the student's page names them, A to D: an option's own label says what is wrong with it, so it shows only once revealed.)
-    return { kind: 'bars', bars: ex.options!.map((o, i) => ({ label: `matrix ${letter(i)}${revealed ? ` (${o.label})` : ''}`, count: count((a) => 'option' in a && a.option === i), right: revealed ? i === ex.answerIndex : null })) };
+    return { kind: 'bars', bars: ex.options!.map((o, i) => ({ label: `matrix ${matrixLetter(i)}${revealed ? ` (${o.label})` : ''}`, count: count((a) => 'option' in a && a.option === i), right: revealed ? i === ex.answerIndex : null })) };
   }
   // repair: right or not (the wrong cell is where the class went astray; the bars say how many found it).
   const right = judged.filter((j) => j.correct).length;
@@ -106,15 +106,40 @@ export function pictureOf(ex: Exercise, judged: readonly JudgedAnswer[], reveale
   };
 }
 
-/** BINS equal bins over the span of `span` (one unit wide around a single value), with `values` counted in them. */
-export function histogram(span: readonly number[], values: readonly number[]): Bin[] {
-  if (span.length === 0) return [];
-  let lo = Math.min(...span), hi = Math.max(...span);
+/** The value at fraction p of the sorted values (0: the least, 1: the greatest), between neighbours linearly. */
+function quantile(sorted: readonly number[], p: number): number {
+  const i = p * (sorted.length - 1), k = Math.floor(i);
+  return k + 1 < sorted.length ? sorted[k]! + (i - k) * (sorted[k + 1]! - sorted[k]!) : sorted[k]!;
+}
+
+/**
+ * BINS equal bins over the span of the answers `values` and of `keep` (the
+ * right value, once revealed; one unit wide around a single value), with the
+ * answers counted in them. From four answers on, one far out
+ * does not squeeze the rest into one bin: an answer beyond Tukey's outer
+ * fences (q1 − 3·IQR, q3 + 3·IQR of the answers) leaves the span and is
+ * counted in a bin of its own, below (`from` −∞) or above (`to` +∞).
+ */
+export function histogram(values: readonly number[], keep: readonly number[] = []): Bin[] {
+  let low = -Infinity, high = Infinity;
+  if (values.length >= 4) {
+    const sorted = [...values].sort((a, b) => a - b);
+    const q1 = quantile(sorted, 0.25), q3 = quantile(sorted, 0.75);
+    (low = q1 - 3 * (q3 - q1)), (high = q3 + 3 * (q3 - q1));
+  }
+  const inside = [...values.filter((x) => x >= low && x <= high), ...keep];
+  if (inside.length === 0) return [];
+  let lo = Math.min(...inside), hi = Math.max(...inside);
   if (hi - lo < 1e-9) (lo -= 0.5), (hi += 0.5);
   const w = (hi - lo) / BINS;
   const bins = Array.from({ length: BINS }, (_, i) => ({ from: lo + i * w, to: lo + (i + 1) * w, count: 0 }));
-  for (const x of values) bins[Math.min(BINS - 1, Math.max(0, Math.floor((x - lo) / w)))]!.count++;
-  return bins;
+  const below = { from: -Infinity, to: lo, count: 0 }, above = { from: hi, to: Infinity, count: 0 };
+  for (const x of values) {
+    if (x < lo && x < low) below.count++;
+    else if (x > hi && x > high) above.count++;
+    else bins[Math.min(BINS - 1, Math.max(0, Math.floor((x - lo) / w)))]!.count++;
+  }
+  return [...(below.count ? [below] : []), ...bins, ...(above.count ? [above] : [])];
 }
 
 /** The answers as CSV (RFC 4180: fields with a comma, a quote or a line break are quoted): one row per student. */
@@ -124,15 +149,12 @@ export function answersCsv(question: string, judged: readonly JudgedAnswer[]): s
   return ['question,nickname,answer,verdict,time', ...rows].join('\r\n') + '\r\n';
 }
 
-/** The letter of the i-th matrix offered (A, B, …), as the practice card shows it. */
-const letter = (i: number) => String.fromCharCode(65 + i);
-
 /** An answer in words and numbers, as the CSV (numbers in full) and the names list (`num` rounds them) show it. */
 export function answerText(a: Answer, num: (x: number) => string = String): string {
   if ('numbers' in a) return a.numbers.map(num).join(' ');
   if ('kept' in a) return 'kept';
   if ('plane' in a) return `outside ${a.plane}`;
-  if ('option' in a) return `matrix ${letter(a.option)}`;
+  if ('option' in a) return `matrix ${matrixLetter(a.option)}`;
   if ('matrix' in a) return a.matrix.map((r) => r.join(' ')).join(' / ');
   return 'a scene';
 }

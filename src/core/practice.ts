@@ -442,3 +442,6 @@ export function exercisesOf(s: PracticeSet): Exercise[] {
   const r = random(s.seed);
   return Array.from({ length: s.count }, (_, i) => makeExercise(s.kinds[i % s.kinds.length]!, Math.floor(r() * 1e9), s.level, s.model));
 }
+
+/** The letter of the i-th matrix a which-matrix exercise offers (A, B, …), as the practice card and the class's bars name it. */
+export const matrixLetter = (i: number): string => String.fromCharCode(65 + i);

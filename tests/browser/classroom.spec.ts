@@ -12,6 +12,27 @@ import { test, expect, appIn, ready, settle, shot } from './fixtures';
 
 const CLASS = 'http://127.0.0.1:4176';
 
+/** Hocuspocus's messages for class `id`, as a plain WebSocket sends them: [document name][type][body], lib0's encoding. */
+async function classMessages(id: string) {
+  const encoding = await import('lib0/encoding');
+  const message = (type: number, body: (e: ReturnType<typeof encoding.createEncoder>) => void) => {
+    const e = encoding.createEncoder();
+    encoding.writeVarString(e, `class/${id}`);
+    encoding.writeVarUint(e, type);
+    body(e);
+    return [...encoding.toUint8Array(e)];
+  };
+  return {
+    message,
+    /** The authentication with a token (type 2, sub-type 0). */
+    auth: (token: string) => message(2, (e) => (encoding.writeVarUint(e, 0), encoding.writeVarString(e, token))),
+    /** A stateless message (type 5), what an answer is. */
+    stateless: (payload: string) => message(5, (e) => encoding.writeVarString(e, payload)),
+    /** A broadcast to every connection (type 6), which a student may not send. */
+    broadcast: (text: string) => message(6, (e) => encoding.writeVarString(e, text)),
+  };
+}
+
 test('a teacher and three students: following, breaking away and coming back, the teacher reloading', async ({ browser }) => {
   test.setTimeout(120_000);
   const teacher = await appIn(browser, { baseURL: CLASS, viewport: { width: 1280, height: 800 } });
@@ -296,7 +317,6 @@ test('the tour followed, and a question to the class: every page poses it, the a
 
 test('hostile messages from a browser are dropped, never applied: a forged end, a malformed answer, a flood, a broadcast, an oversize frame', async ({ browser }) => {
   test.setTimeout(90_000);
-  const encoding = await import('lib0/encoding');
   const teacher = await appIn(browser, { baseURL: CLASS, viewport: { width: 1280, height: 800 } });
   await ready(teacher.page);
   const t = teacher.page;
@@ -309,15 +329,8 @@ test('hostile messages from a browser are dropped, never applied: a forged end, 
   await t.evaluate(() => window.pipeline.classroom!.ask('clipped:77:2'));
 
   // Hocuspocus's messages, made here and sent by a page of its own over a plain WebSocket.
-  const message = (type: number, body: (e: ReturnType<typeof encoding.createEncoder>) => void) => {
-    const e = encoding.createEncoder();
-    encoding.writeVarString(e, `class/${id}`);
-    encoding.writeVarUint(e, type);
-    body(e);
-    return [...encoding.toUint8Array(e)];
-  };
-  const auth = message(2, (e) => (encoding.writeVarUint(e, 0), encoding.writeVarString(e, 'student:Mallory')));
-  const stateless = (payload: string) => message(5, (e) => encoding.writeVarString(e, payload));
+  const { auth: authWith, stateless, broadcast } = await classMessages(id);
+  const auth = authWith('student:Mallory');
   const answer = JSON.stringify({ type: 'answer', question: 'clipped:77:2', answer: { kept: true } });
   const hostile = await appIn(browser, { baseURL: CLASS });
   const codes = await hostile.page.evaluate(
@@ -376,7 +389,7 @@ test('hostile messages from a browser are dropped, never applied: a forged end, 
         stateless(JSON.stringify({ type: 'answer', question: 'clipped:77:2', answer: { kept: true, extra: 'x' } })), // the wrong shape
         ...Array.from({ length: 40 }, () => stateless(answer)), // a flood
       ],
-      broadcast: message(6, (e) => encoding.writeVarString(e, 'to everyone')),
+      broadcast: broadcast('to everyone'),
     },
   );
   expect(codes).toEqual({ stillOpen: true, broadcastClose: 'not allowed', oversizeClose: 1009 });
@@ -390,4 +403,42 @@ test('hostile messages from a browser are dropped, never applied: a forged end, 
   await expect.poll(() => honest.page.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg)).toBe(51);
   for (const p of [teacher, honest, hostile]) expect(p.errors).toEqual([]);
   await Promise.all([teacher, honest, hostile].map((p) => p.close()));
+});
+
+test('numbers asked of the class: one histogram per number, and an answer far out of the others in a bar of its own', async ({ browser }) => {
+  const teacher = await appIn(browser, { baseURL: CLASS, viewport: { width: 1280, height: 800 } });
+  await ready(teacher.page);
+  const t = teacher.page;
+  const { joinUrl } = await t.evaluate(() => window.pipeline.classroom!.start());
+  const id = /#class=([\w-]{22})$/.exec(joinUrl)![1]!;
+  await t.evaluate(() => window.pipeline.classroom!.ask('compute:11:2'));
+  const { auth, stateless } = await classMessages(id);
+  // Five students, each a socket of its own; the first number of their answers 1, 2, 2, 3 and 1000.
+  const firsts = [1, 2, 2, 3, 1000];
+  const sends = firsts.map((x, k) => ({ auth: auth(`student:S${k}`), answer: stateless(JSON.stringify({ type: 'answer', question: 'compute:11:2', answer: { numbers: [x, 0, 0, 1] } })) }));
+  const students = await appIn(browser, { baseURL: CLASS });
+  await students.page.evaluate(async (sends) => {
+    for (const s of sends) {
+      const ws = new WebSocket(`${location.origin.replace('http', 'ws')}/classroom/ws`);
+      ws.binaryType = 'arraybuffer';
+      await new Promise((r) => (ws.onopen = r));
+      ws.send(new Uint8Array(s.auth));
+      await new Promise((r) => setTimeout(r, 300));
+      ws.send(new Uint8Array(s.answer));
+    }
+  }, sends);
+  const card = t.locator('details.class-card');
+  await expect(card.locator('.class-answers-status')).toHaveText('5 answers.');
+  const first = card.locator('.answer-histogram').first();
+  const bars = first.locator('li');
+  // Ten bins over 1 … 3 and one above 3 (Tukey's outer fence: q1 = 2, q3 = 3, so 6): the wild answer
+  // does not squeeze the four others into one bin.
+  await expect(bars).toHaveCount(11);
+  const rows = await bars.evaluateAll((li) => li.map((l) => [l.querySelector('.answer-label')!.textContent, l.querySelector('.answer-count')!.textContent]));
+  expect(rows.map(([, n]) => Number(n))).toEqual([1, 0, 0, 0, 0, 2, 0, 0, 0, 1, 1]);
+  expect(rows[0]![0]).toBe('1 … 1.2');
+  expect(rows[10]![0]).toBe('above 3');
+  await shot(t, 'class-histogram-outlier');
+  for (const p of [teacher, students]) expect(p.errors).toEqual([]);
+  await Promise.all([teacher.close(), students.close()]);
 });

@@ -23,16 +23,41 @@ describe('a question to the class', () => {
   });
 
   it('a histogram spans the answers (and, revealed, the right value) in equal bins', () => {
-    // Answers 1, 2, 2, 11 over [1, 11]: bins of 1; 11 falls in the last bin.
-    const bins = histogram([1, 2, 2, 11], [1, 2, 2, 11]);
+    // Answers 1, 2, 2, 11 over [1, 11]: bins of 1; 11 falls in the last bin. (Sorted, q1 = 1.75 and
+    // q3 = 4.25 at a quarter and three quarters of the way, IQR 2.5: the outer fences, −5.75 and 11.75, keep 11 in.)
+    const bins = histogram([1, 2, 2, 11]);
     expect(bins).toHaveLength(BINS);
     expect(bins[0]).toEqual({ from: 1, to: 2, count: 1 });
     expect(bins[1]!.count).toBe(2);
     expect(bins[9]).toEqual({ from: 10, to: 11, count: 1 });
+    // The right value, revealed, widens the span: 1 … 21 in bins of 2.
+    expect(histogram([1, 2, 2, 11], [21])[9]).toEqual({ from: 19, to: 21, count: 0 });
     // One value alone gets a bin one unit wide around it.
-    expect(histogram([3], [3]).reduce((n, b) => n + b.count, 0)).toBe(1);
-    expect(histogram([3], [3])[0]!.from).toBeCloseTo(2.5, 12);
-    expect(histogram([], [])).toEqual([]);
+    expect(histogram([3]).reduce((n, b) => n + b.count, 0)).toBe(1);
+    expect(histogram([3])[0]!.from).toBeCloseTo(2.5, 12);
+    expect(histogram([])).toEqual([]);
+  });
+
+  it('one answer far out of the others gets a bin of its own, and the rest keep their bins', () => {
+    // 1, 2, 2, 3, 1000: q1 = 2, q3 = 3, IQR 1, outer fences −1 and 6. The span is 1 … 3 in bins of 0.2:
+    // 1 in the first, the two 2s in the sixth (from 2), 3 in the last; 1000 above 3.
+    const bins = histogram([1, 2, 2, 3, 1000]);
+    expect(bins).toHaveLength(BINS + 1);
+    expect(bins.map((b) => b.count)).toEqual([1, 0, 0, 0, 0, 2, 0, 0, 0, 1, 1]);
+    expect(bins[5]!.from).toBeCloseTo(2, 12);
+    expect(bins[10]).toEqual({ from: 3, to: Infinity, count: 1 });
+    // And below: −500 among 10, 11, 11, 12.
+    const low = histogram([-500, 10, 11, 11, 12]);
+    expect(low[0]).toEqual({ from: -Infinity, to: 10, count: 1 });
+    expect(low.slice(1).reduce((n, b) => n + b.count, 0)).toBe(4);
+    // The same answers all but one: that one is out (IQR 0), the rest one bin one unit wide.
+    const same = histogram([2, 2, 2, 2, 100]);
+    expect(same.at(-1)).toEqual({ from: 2.5, to: Infinity, count: 1 });
+    expect(same[0]!.from).toBeCloseTo(1.5, 12);
+    // The right value stays in the span even far from every answer (the class may all be wrong).
+    const allWrong = histogram([5, 5, 6, 6], [500]);
+    expect(allWrong).toHaveLength(BINS);
+    expect(allWrong[9]!.to).toBe(500);
   });
 
   it('a computed vertex: one histogram per number; the right value marked only once revealed', () => {

@@ -157,12 +157,12 @@ function drawing(p: AnswerPicture): HTMLElement {
     {},
     ...p.parts.map((part) => {
       const most = Math.max(1, ...part.bins.map((b) => b.count));
-      const within = (b: { from: number; to: number }) => part.right !== null && part.right >= b.from && part.right <= b.to;
+      const within = (b: { from: number; to: number }) => part.right !== null && Number.isFinite(b.from) && Number.isFinite(b.to) && part.right >= b.from && part.right <= b.to;
       return h(
         'figure',
         { class: 'answer-histogram' },
         h('figcaption', {}, `${part.name}${part.right !== null ? ` (right: ${formatNumber(part.right, 4)})` : ''}`),
-        h('ul', { class: 'answer-bars' }, ...part.bins.map((b) => bar(`${formatNumber(b.from, 3)} … ${formatNumber(b.to, 3)}`, b.count, most, part.right === null ? null : within(b)))),
+        h('ul', { class: 'answer-bars' }, ...part.bins.map((b) => bar(b.from === -Infinity ? `below ${formatNumber(b.to, 3)}` : b.to === Infinity ? `above ${formatNumber(b.from, 3)}` : `${formatNumber(b.from, 3)} … ${formatNumber(b.to, 3)}`, b.count, most, part.right === null ? null : within(b)))),
       );
     }),
   );

@@ -21,6 +21,7 @@ import {
   checkAnswer,
   encodePractice,
   exercisesOf,
+  matrixLetter,
   parsePractice,
   practicePipeline,
   type Answer,
@@ -214,7 +215,7 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
       return;
     }
     const group = h('fieldset', { class: 'practice-choice' }, h('legend', {}, ex.kind === 'clipped' ? 'The vertex is' : 'The matrix'));
-    const choices = ex.kind === 'clipped' ? ['kept', ...PLANES.map((p) => `cut by ${p === 'behind the eye' ? 'w > 0 (behind the eye)' : `the ${p} plane`}`)] : ex.options!.map((_, k) => `matrix ${String.fromCharCode(65 + k)}`);
+    const choices = ex.kind === 'clipped' ? ['kept', ...PLANES.map((p) => `cut by ${p === 'behind the eye' ? 'w > 0 (behind the eye)' : `the ${p} plane`}`)] : ex.options!.map((_, k) => `matrix ${matrixLetter(k)}`);
     choices.forEach((c, k) => {
       const radio = h('input', { type: 'radio', name: 'practice-choice', value: String(k) });
       const label = h('label', { class: 'practice-option' }, radio, ` ${c}`);
@@ -405,7 +406,7 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
           ? ex.planes!.length === 0
             ? 'The answer: kept (inside every plane).'
             : `The answer: cut by ${ex.planes!.join(' and ')}.`
-          : `The answer: matrix ${String.fromCharCode(65 + ex.answerIndex!)}.`;
+          : `The answer: matrix ${matrixLetter(ex.answerIndex!)}.`;
     setText(verdict, text + playAnswer(ex));
     save();
   }
