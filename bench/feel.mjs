@@ -159,9 +159,11 @@ async function coldLoad(browser, url, viewport, side) {
  * The two pages are measured in turns, ROUNDS times (ours then the bare page,
  * then the other way round), so that both see the same machine: on a shared
  * 2-core runner the speed drifts by 2 × within minutes, and a side measured
- * all at once, then the other, compares two machines.
+ * all at once, then the other, compares two machines. Five rounds: with
+ * three, one slow round of a drag moved its median ratio by 0.1 and more
+ * (0.795 in one run, 0.625 in the next, the same build).
  */
-export const ROUNDS = 3;
+export const ROUNDS = 5;
 
 /**
  * One round of everything for one side (its page is open and ready), each
