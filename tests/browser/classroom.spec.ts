@@ -244,6 +244,8 @@ test('the tour followed, and a question to the class: every page poses it, the a
   await t.locator('.tour .tour-nav button').last().click();
   await expect(t.locator('.tour')).toContainText('Step 2 of');
   for (const s of students) await expect(s.page.locator('.tour')).toContainText('Step 2 of');
+  // (A student's link still names the class: the tour writes its step only over an empty link or its own.)
+  for (const s of students) expect(await s.page.evaluate(() => location.hash)).toMatch(/^#class=[\w-]{22}$/);
   await t.locator('.tour-close').click();
   for (const s of students) await expect(s.page.locator('.tour')).toBeHidden();
 
@@ -300,7 +302,7 @@ test('the tour followed, and a question to the class: every page poses it, the a
   expect(csv[0]).toBe('question,nickname,answer,verdict,time');
   expect(csv.slice(1).sort().map((r) => r.split(',').slice(1, 4).join(',')).map((r) => r.replace(/[\d.]+ [\d.]+/, 'X Y'))).toEqual([',X Y,wrong', 'Ada,X Y,right']);
   await shot(t, 'class-question-teacher');
-  // A student who reloads (the link's #class= gone, as after the tour wrote its own) rejoins the class, with the name given.
+  // A student who reloads with the link's #class= gone (edited away) rejoins the class, with the name given.
   await card.getByRole('button', { name: 'Close the question' }).click();
   const ada = students[0]!.page;
   await ada.evaluate(() => history.replaceState(null, '', location.pathname));

@@ -115,7 +115,8 @@ export function createTour(root: HTMLElement, show: (card: HTMLElement | null) =
     const card = s.stage ? root.querySelector<HTMLElement>(`.stage[data-stage="${s.stage}"]`) : null;
     card?.classList.add('tour-focus');
     show(card);
-    if (location.hash !== `#tour=${n}`) history.replaceState(null, '', `#tour=${n}`);
+    // The link names the step, unless it names something else (a class's #class=, which a student's page keeps).
+    if (location.hash !== `#tour=${n}` && (location.hash === '' || tourStepOf(location.hash) !== null)) history.replaceState(null, '', `#tour=${n}`);
   });
   return { element: panel, open: (n = 0) => go(n), start: () => {
       started = true;
