@@ -135,8 +135,9 @@ export function histogram(values: readonly number[], keep: readonly number[] = [
   const bins = Array.from({ length: BINS }, (_, i) => ({ from: lo + i * w, to: lo + (i + 1) * w, count: 0 }));
   const below = { from: -Infinity, to: lo, count: 0 }, above = { from: hi, to: Infinity, count: 0 };
   for (const x of values) {
-    if (x < lo && x < low) below.count++;
-    else if (x > hi && x > high) above.count++;
+    // (Outside the span is beyond a fence: the span holds every answer within them.)
+    if (x < lo) below.count++;
+    else if (x > hi) above.count++;
     else bins[Math.min(BINS - 1, Math.max(0, Math.floor((x - lo) / w)))]!.count++;
   }
   return [...(below.count ? [below] : []), ...bins, ...(above.count ? [above] : [])];

@@ -8,9 +8,18 @@
  * keeps the class; the static site says that a class needs the server.
  */
 import decodeQR from '@paulmillr/qr/decode.js';
+import type { Browser } from '@playwright/test';
 import { test, expect, appIn, ready, settle, shot } from './fixtures';
 
 const CLASS = 'http://127.0.0.1:4176';
+
+/** A teacher's page (1280 × 800) that has started a class through the API: the page, its join link and the class's id. */
+async function classStarted(browser: Browser) {
+  const teacher = await appIn(browser, { baseURL: CLASS, viewport: { width: 1280, height: 800 } });
+  await ready(teacher.page);
+  const { joinUrl } = await teacher.page.evaluate(() => window.pipeline.classroom!.start());
+  return { teacher, t: teacher.page, joinUrl, id: /#class=([\w-]{22})$/.exec(joinUrl)![1]! };
+}
 
 /** Hocuspocus's messages for class `id`, as a plain WebSocket sends them: [document name][type][body], lib0's encoding. */
 async function classMessages(id: string) {
@@ -155,9 +164,7 @@ test('pipeline.classroom.start() on the classroom server resolves to the code an
 });
 
 test('a join link heard twice before the connection is made (the card made between the hash’s change and its event) connects the student once', async ({ browser }) => {
-  const teacher = await appIn(browser, { baseURL: CLASS });
-  await ready(teacher.page);
-  const { joinUrl } = await teacher.page.evaluate(() => window.pipeline.classroom!.start());
+  const { teacher, joinUrl } = await classStarted(browser);
   const student = await appIn(browser, { baseURL: CLASS });
   await ready(student.page);
   await student.page.evaluate((url) => {
@@ -175,9 +182,7 @@ test('a join link heard twice before the connection is made (the card made betwe
 
 test('a student who loses the network rejoins and catches up with what the teacher did meanwhile', async ({ browser }) => {
   test.setTimeout(90_000);
-  const teacher = await appIn(browser, { baseURL: CLASS });
-  await ready(teacher.page);
-  const { joinUrl } = await teacher.page.evaluate(() => window.pipeline.classroom!.start());
+  const { teacher, joinUrl } = await classStarted(browser);
   const student = await appIn(browser, { baseURL: CLASS });
   // The page's sockets, kept where the test can break them off as a lost network does; while `__offline`, a new
   // one goes nowhere (a closed port), as without a network. (Offline emulation does not stop sockets on loopback.)
@@ -217,10 +222,7 @@ test('a student who loses the network rejoins and catches up with what the teach
 
 test('the tour followed, and a question to the class: every page poses it, the answers come as dots in the teacher’s screen view, names only when shown, the answer revealed to all, and a CSV', async ({ browser }) => {
   test.setTimeout(120_000);
-  const teacher = await appIn(browser, { baseURL: CLASS, viewport: { width: 1280, height: 800 } });
-  await ready(teacher.page);
-  const t = teacher.page;
-  const { joinUrl } = await t.evaluate(() => window.pipeline.classroom!.start());
+  const { teacher, t, joinUrl } = await classStarted(browser);
   const students = await Promise.all([0, 1].map(() => appIn(browser, { baseURL: CLASS, viewport: { width: 1024, height: 768 } })));
   for (const [i, s] of students.entries()) {
     await s.page.goto(joinUrl);
@@ -319,11 +321,7 @@ test('the tour followed, and a question to the class: every page poses it, the a
 
 test('hostile messages from a browser are dropped, never applied: a forged end, a malformed answer, a flood, a broadcast, an oversize frame', async ({ browser }) => {
   test.setTimeout(90_000);
-  const teacher = await appIn(browser, { baseURL: CLASS, viewport: { width: 1280, height: 800 } });
-  await ready(teacher.page);
-  const t = teacher.page;
-  const { joinUrl } = await t.evaluate(() => window.pipeline.classroom!.start());
-  const id = /#class=([\w-]{22})$/.exec(joinUrl)![1]!;
+  const { teacher, t, joinUrl, id } = await classStarted(browser);
   const honest = await appIn(browser, { baseURL: CLASS, viewport: { width: 1024, height: 768 } });
   await honest.page.goto(joinUrl);
   await ready(honest.page);
@@ -408,11 +406,7 @@ test('hostile messages from a browser are dropped, never applied: a forged end, 
 });
 
 test('numbers asked of the class: one histogram per number, and an answer far out of the others in a bar of its own', async ({ browser }) => {
-  const teacher = await appIn(browser, { baseURL: CLASS, viewport: { width: 1280, height: 800 } });
-  await ready(teacher.page);
-  const t = teacher.page;
-  const { joinUrl } = await t.evaluate(() => window.pipeline.classroom!.start());
-  const id = /#class=([\w-]{22})$/.exec(joinUrl)![1]!;
+  const { teacher, t, joinUrl, id } = await classStarted(browser);
   await t.evaluate(() => window.pipeline.classroom!.ask('compute:11:2'));
   const { auth, stateless } = await classMessages(id);
   // Five students, each a socket of its own; the first number of their answers 1, 2, 2, 3 and 1000.
