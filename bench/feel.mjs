@@ -48,7 +48,7 @@ export const SIDES = {
   },
 };
 
-async function open(browser, url, viewport, side) {
+export async function open(browser, url, viewport, side) {
   const page = await browser.newPage({ viewport });
   await page.addInitScript(instrument);
   await page.goto(url);
@@ -128,7 +128,7 @@ async function dragRate(page, at, path) {
   return { fps: +((f1.frames - f0.frames) / s).toFixed(1), movesPerS: +((f1.moves - f0.moves) / s).toFixed(1), longestTaskMs: Math.max(0, ...tasks.map((t) => t.ms)) };
 }
 
-async function sliderDrag(page, side) {
+export async function sliderDrag(page, side) {
   const slider = page.locator(SIDES[side].slider);
   await slider.scrollIntoViewIfNeeded();
   const box = await slider.boundingBox();
@@ -136,7 +136,7 @@ async function sliderDrag(page, side) {
   return dragRate(page, at, (a, i) => ({ x: box.x + box.width * (0.3 + 0.4 * Math.abs(Math.sin(i / 20))), y: a.y }));
 }
 
-async function handleDrag(page, side) {
+export async function handleDrag(page, side) {
   const at = await SIDES[side].handle(page);
   return dragRate(page, at, SIDES[side].handlePath);
 }

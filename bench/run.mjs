@@ -19,16 +19,15 @@
  *       no task of 50 ms or more; cold loads to the first frame and to the panels ready (reported).
  * Prints a table and writes bench/results.json. Expects `vite build` to have run (npm run bench does it).
  */
-import { createServer } from 'node:http';
-import { readFileSync, existsSync, writeFileSync, statSync, mkdtempSync, rmSync } from 'node:fs';
+import { readFileSync, writeFileSync, mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { extname, join, normalize } from 'node:path';
+import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { execSync } from 'node:child_process';
-import { chromium } from '@playwright/test';
 import { createServer as createViteServer } from 'vite';
 import { instrument, watchLongTasks, longTasks, farHandle } from './inPage.mjs';
 import { feelAt } from './feel.mjs';
+import { serveRoots, launchBrowser } from './serve.mjs';
 
 const FRAMES = 80;
 const WARMUP = 10;
@@ -74,23 +73,8 @@ async function clipAtLimit() {
 const clip = process.env.BENCH_ONLY === 'feel' ? null : await clipAtLimit();
 
 const roots = { '/app/': 'dist', '/baseline/': 'bench/dist' };
-const types = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.svg': 'image/svg+xml' };
-const server = createServer((req, res) => {
-  const url = new URL(req.url ?? '/', 'http://x');
-  const prefix = Object.keys(roots).find((p) => url.pathname.startsWith(p));
-  if (!prefix) return res.writeHead(404).end();
-  let file = normalize(join(roots[prefix], url.pathname.slice(prefix.length) || 'index.html'));
-  if (existsSync(file) && statSync(file).isDirectory()) file = join(file, 'index.html');
-  if (!existsSync(file)) return res.writeHead(404).end();
-  res.writeHead(200, { 'content-type': types[extname(file)] ?? 'application/octet-stream' }).end(readFileSync(file));
-});
-await new Promise((r) => server.listen(0, '127.0.0.1', r));
-const base = `http://127.0.0.1:${server.address().port}`;
-
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
-  args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'],
-});
+const { server, base } = await serveRoots(roots);
+const browser = await launchBrowser();
 
 async function measure(path, { frames = FRAMES, warmup = WARMUP } = {}) {
   const page = await browser.newPage({ viewport: VIEWPORT });

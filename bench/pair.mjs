@@ -1,0 +1,57 @@
+/**
+ * npm run bench:pair — two builds of the page (or one build with a change
+ * made in the page) dragged in turns, to tell whether a change makes a drag
+ * draw more frames. The feel bench's drags (bench/feel.mjs), measured on
+ * pages open side by side, in turns (ABAB, then BABA), each from the scene
+ * the page opened with; on this machine a drag's frame rate drifts by 10 %
+ * between two runs of the same build, so a change is judged over pairs.
+ *
+ *   PAGES='now|dist,then|old-dist'   name|folder[|fragment], one per page
+ *   JS_<name>='…'                    run in that page once it is ready (a change to try without a build)
+ *   KIND=handle|slider  PAIRS=4  W=1280 H=720  BARE=1 (the bare three.js page too)
+ *
+ * Prints each drag and, per page, its frames a second (sorted) and their mean.
+ */
+import { open, handleDrag, sliderDrag, SIDES } from './feel.mjs';
+import { serveRoots, launchBrowser } from './serve.mjs';
+
+const pages = (process.env.PAGES ?? 'now|dist').split(',').map((s) => s.split('|'));
+const roots = Object.fromEntries([...pages.map(([name, dir]) => [`/${name}/`, dir]), ['/baseline/', 'bench/dist']]);
+const { server, base } = await serveRoots(roots);
+const browser = await launchBrowser();
+const viewport = { width: +(process.env.W ?? 1280), height: +(process.env.H ?? 720) };
+const drag = process.env.KIND === 'slider' ? sliderDrag : handleDrag;
+
+const tabs = {};
+for (const [name, , fragment = ''] of pages) {
+  tabs[name] = await open(browser, `${base}/${name}/${fragment}`, viewport, 'ours');
+  if (process.env[`JS_${name}`]) await tabs[name].evaluate(process.env[`JS_${name}`]);
+}
+if (process.env.BARE) {
+  const canvas = await tabs[pages[0][0]].evaluate(() => {
+    const r = document.querySelector('canvas').getBoundingClientRect();
+    return { w: Math.round(r.width), h: Math.round(r.height) };
+  });
+  tabs.bare = await open(browser, `${base}/baseline/?w=${canvas.w}&h=${canvas.h}`, viewport, 'bare');
+}
+const got = Object.fromEntries(Object.keys(tabs).map((n) => [n, []]));
+for (let k = 0; k < +(process.env.PAIRS ?? 4); k++) {
+  const order = Object.keys(tabs);
+  if (k % 2) order.reverse();
+  for (const name of order) {
+    const side = name === 'bare' ? 'bare' : 'ours';
+    const page = tabs[name];
+    await page.bringToFront();
+    await page.evaluate(SIDES[side].reset);
+    await page.waitForTimeout(300);
+    const r = await drag(page, side);
+    got[name].push(r.fps);
+    console.log(name, k + 1, JSON.stringify(r));
+  }
+}
+for (const [name, fps] of Object.entries(got)) {
+  const sorted = [...fps].sort((a, b) => a - b);
+  console.log(`${name}: ${sorted.join(' ')} frames/s, mean ${(fps.reduce((a, b) => a + b, 0) / fps.length).toFixed(1)}`);
+}
+await browser.close();
+server.close();
