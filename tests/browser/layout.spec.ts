@@ -73,6 +73,9 @@ function panelProblems(): string[] {
   const panel = document.querySelector('.panel')!.getBoundingClientRect();
   const close = document.querySelector('.panel-close')!.getBoundingClientRect();
   if (close.left < panel.left - 0.5 || close.right > panel.right + 0.5) out.push(`the panel's ✕ at ${close.left}–${close.right}, the panel ${panel.left}–${panel.right}`);
+  // Nothing cut off at the panel's foot: its body scrolls inside it beside the views, and the page scrolls to it on a phone.
+  const el = document.querySelector('.panel')!;
+  if (el.scrollHeight > el.clientHeight + 1) out.push(`the panel's cards cut off: ${el.scrollHeight} px of them in a panel ${el.clientHeight} px high`);
   const textBox = (el: Element) => {
     const r = document.createRange();
     r.selectNodeContents(el);
@@ -222,8 +225,8 @@ for (const size of SIZES) {
         }
       }
     }
-    if (!phone) {
-      // The panel open beside the views (at 1024 × 768 it starts folded): its head, the probe's numbers, the matrix editors.
+    {
+      // The panel open beside the views, or after them on a phone (at 1024 × 768 and on a phone it starts folded): its head, its cards all there, the probe's numbers, the matrix editors.
       if (!(await page.locator('.panel').isVisible())) await page.getByRole('button', { name: 'Panel', exact: true }).click();
       await expect(page.locator('.panel')).toBeVisible();
       await settle(page);

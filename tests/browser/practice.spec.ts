@@ -6,7 +6,7 @@
  * come from the reference (gl-matrix and three.js), never from the page.
  */
 import AxeBuilder from '@axe-core/playwright';
-import { test, expect, ready, settle, shot, pixelStats, writeTeapotObj } from './fixtures';
+import { test, expect, ready, settle, shot, pixelStats, writeTeapotObj, appIn } from './fixtures';
 import { referenceMatrices, referenceTrace, rows, type StateLike } from './reference';
 import { modelById, vertexOf, type ModelId } from '../../src/core/models';
 
@@ -152,6 +152,40 @@ test('a broken practice link says what is wrong next to where the exercise would
   await expect(app.locator('.practice-answer')).toBeHidden();
   const r = await app.evaluate(() => window.pipeline.setState({ probe: 3 }));
   expect(r).toMatchObject({ ok: true });
+});
+
+test('on a phone, a practice link shows the question, its fields and Check together, the first field ready to type in; Next does it again', async ({ browser }) => {
+  const { page, errors, close } = await appIn(browser, { viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  await page.goto('/#practice=set:compute,clipped:2:2:4242');
+  await ready(page);
+  const inSight = () =>
+    page.evaluate(() => {
+      const outside = (sel: string) => {
+        const r = document.querySelector(sel)!.getBoundingClientRect();
+        return r.height > 0 && r.top >= -0.5 && r.bottom <= innerHeight + 0.5 ? null : `${sel} at ${Math.round(r.top)}–${Math.round(r.bottom)} of ${innerHeight}`;
+      };
+      return ['.practice-where', '.practice-prompt', '.practice-fields', '.practice-check'].map(outside).filter(Boolean);
+    });
+  await expect.poll(inSight).toEqual([]);
+  await expect(page.locator('.practice-number input').first()).toBeFocused();
+  await shot(page, 'practice-phone');
+  // The first answer, right (from the reference), then Next: the next question in sight the same way.
+  const state = (await page.evaluate(() => window.pipeline.getState())) as StateLike & { model: ModelId };
+  const prompt = (await page.locator('.practice-prompt').textContent())!;
+  const space = /its (world|view \(eye\)|clip|NDC|window) coordinates/.exec(prompt)![1]!;
+  const t = referenceTrace(state, [...vertexOf(modelById(state.model), await exerciseVertex(page))]);
+  const want = { world: t.world.slice(0, 3), 'view (eye)': t.view.slice(0, 3), clip: t.clip, NDC: t.ndc!, window: t.screen! }[space]!;
+  const fields = page.locator('.practice-number input');
+  await expect(fields).toHaveCount(want.length);
+  for (const [i, v] of want.entries()) await fields.nth(i).fill(v.toFixed(4));
+  await page.locator('.practice-check').click();
+  await expect(page.locator('.practice-verdict')).toHaveAttribute('data-correct', 'true');
+  await page.evaluate(() => scrollTo(0, 0));
+  await page.locator('.practice-next').click();
+  await expect(page.locator('.practice-where')).toHaveText(/Exercise 2 of 2/);
+  await expect.poll(inSight).toEqual([]);
+  expect(errors).toEqual([]);
+  await close();
 });
 
 for (const theme of ['light', 'projector'])
