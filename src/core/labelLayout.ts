@@ -11,7 +11,8 @@
  * bounds and clears every box placed before it and every obstacle, with a
  * gap. A label that finds no such place is hidden: the lesser one gives way.
  * A fixed label (a marker) keeps its preferred place and is never hidden; a
- * label that stays (a tick's number) has only its preferred place.
+ * label that stays (a tick's number) has only its preferred place, and keeps
+ * a wider gap from the other numbers (TICK_GAP).
  */
 
 export interface Box {
@@ -47,6 +48,13 @@ export interface Placement {
 
 /** Space kept between two labels, and between a label and the bounds, in CSS px. */
 export const LABEL_GAP = 2;
+/**
+ * Space kept between two labels that stay (ticks' numbers), as a fraction of
+ * the later one's height: "200 400 600" 2 px apart reads as one number from
+ * the back of a lecture hall, so where the numbers crowd every other one
+ * gives way ("200 · 600", its tick still drawn).
+ */
+export const TICK_GAP = 0.5;
 
 export function overlaps(a: Box, b: Box, gap = 0): boolean {
   return a.left < b.right + gap && b.left < a.right + gap && a.top < b.bottom + gap && b.top < a.bottom + gap;
@@ -81,6 +89,7 @@ function candidates(it: LabelItem): [number, number][] {
 export function layoutLabels(items: readonly LabelItem[], obstacles: readonly Box[], bounds: Box, slack = 8): Placement[] {
   const out: Placement[] = items.map(() => ({ visible: false, left: 0, top: 0 }));
   const placed: Box[] = [...obstacles];
+  const stayed: Box[] = [];
   const order = items.map((_, i) => i).sort((a, b) => Number(!!items[b]!.fixed) - Number(!!items[a]!.fixed) || items[b]!.priority - items[a]!.priority || a - b);
   const inner: Box = { left: bounds.left + LABEL_GAP, top: bounds.top + LABEL_GAP, right: bounds.right - LABEL_GAP, bottom: bounds.bottom - LABEL_GAP };
   for (const i of order) {
@@ -100,8 +109,10 @@ export function layoutLabels(items: readonly LabelItem[], obstacles: readonly Bo
       const top = Math.min(Math.max(t, inner.top), inner.bottom - it.height);
       const box = { left, top, right: left + it.width, bottom: top + it.height };
       if (placed.some((p) => overlaps(box, p, LABEL_GAP))) continue;
+      if (it.stay && stayed.some((p) => overlaps(box, p, TICK_GAP * it.height))) continue;
       out[i] = { visible: true, left, top };
       placed.push(box);
+      if (it.stay) stayed.push(box);
       break;
     }
   }

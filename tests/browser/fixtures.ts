@@ -231,7 +231,7 @@ export function viewBoxes() {
       space: v.dataset.space!,
       view: box(v),
       surface: box(v.querySelector('.view-surface')!),
-      labels: [...v.querySelectorAll<HTMLElement>('.view-labels .label')].filter((l) => l.textContent!.trim() && getComputedStyle(l).visibility !== 'hidden' && l.getBoundingClientRect().width > 0).map((l) => ({ text: l.textContent!.trim(), ...box(l) })),
+      labels: [...v.querySelectorAll<HTMLElement>('.view-labels .label')].filter((l) => l.textContent!.trim() && getComputedStyle(l).visibility !== 'hidden' && l.getBoundingClientRect().width > 0).map((l) => ({ text: l.textContent!.trim(), tick: l.classList.contains('tick'), ...box(l) })),
     }));
 }
 
@@ -246,6 +246,14 @@ export function labelProblems(views: ReturnType<typeof viewBoxes>): string[] {
       if (!(l.left >= v.surface.left - 0.5 && l.right <= v.surface.right + 0.5 && l.top >= v.surface.top - 0.5 && l.bottom <= v.surface.bottom + 0.5)) out.push(`${v.space}: “${l.text}” outside the drawing`);
     }
     v.labels.forEach((a, i) => v.labels.slice(i + 1).forEach((b) => overlap(a, b) && out.push(`${v.space}: “${a.text}” × “${b.text}”`)));
+    // Two ticks' numbers side by side with less than a third of their height between them read as one number.
+    const ticks = v.labels.filter((l) => l.tick);
+    ticks.forEach((a, i) =>
+      ticks.slice(i + 1).forEach((b) => {
+        const gap = Math.max(b.left - a.right, a.left - b.right, b.top - a.bottom, a.top - b.bottom);
+        if (gap < (a.bottom - a.top) / 3) out.push(`${v.space}: the numbers “${a.text}” and “${b.text}” ${gap.toFixed(1)} px apart`);
+      }),
+    );
   }
   return out;
 }

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { LABEL_GAP, layoutLabels, overlaps, type Box, type LabelItem } from '../../src/core/labelLayout';
+import { LABEL_GAP, TICK_GAP, layoutLabels, overlaps, type Box, type LabelItem } from '../../src/core/labelLayout';
 
 const BOUNDS: Box = { left: 0, top: 0, right: 300, bottom: 200 };
 const item = (x: number, y: number, priority = 1, more: Partial<LabelItem> = {}): LabelItem => ({ x, y, width: 40, height: 16, cx: 0.5, cy: 0.5, priority, ...more });
@@ -32,6 +32,19 @@ describe('label layout', () => {
     const [low, high] = layoutLabels([item(100, 50, 1), item(100, 50, 5)], [], BOUNDS);
     expect(high).toEqual({ visible: true, left: 80, top: 42 });
     expect(low!.left).not.toBe(80);
+  });
+
+  it('ticks\' numbers crowded along an axis: every other one gives way; spaced, all stay (hand calculation)', () => {
+    // Three numbers 40 × 16 centred at x = 50, 94, 138: boxes 30–70, 74–114, 118–158, 4 px apart, less than
+    // TICK_GAP · 16 = 8: the second gives way; the third is 48 px from the first. At 60 px apart (20 px gaps) all three stay.
+    const tick = (x: number) => item(x, 100, 55, { stay: true });
+    expect(TICK_GAP * 16).toBe(8);
+    expect(layoutLabels([tick(50), tick(94), tick(138)], [], BOUNDS).map((p) => p.visible)).toEqual([true, false, true]);
+    expect(layoutLabels([tick(50), tick(110), tick(170)], [], BOUNDS).map((p) => p.visible)).toEqual([true, true, true]);
+    // Other labels keep the ordinary gap from a number: a point's name 4 px from it stays.
+    const [n, name] = layoutLabels([tick(50), item(94, 100, 10, { stay: false })], [], BOUNDS);
+    expect(n!.visible).toBe(true);
+    expect(name).toEqual({ visible: true, left: 74, top: 92 });
   });
 
   it('pushes a label at the edge inside the bounds', () => {
