@@ -283,3 +283,67 @@ async function framed(page: Page, where: string) {
   }
   return px;
 }
+
+/**
+ * A label over a line stays readable: every glyph has a halo of the view's
+ * background at least 1.5 px wide, so a line passing under the text stops
+ * short of it (a soft shadow alone let the projector's thick lines strike
+ * "near: w = 1.5" through). Measured on the page's own label styles, in each
+ * theme, over a field of a colour no label has (magenta): no pixel within
+ * 1.5 px of the text's ink is tinted by it.
+ */
+test('labels over lines: a halo of at least 1.5 px keeps the line off every glyph, in every theme', async ({ browser }) => {
+  const { page, errors, close } = await appIn(browser, { viewport: { width: 1280, height: 720 } });
+  await ready(page);
+  for (const theme of THEMES) {
+    await page.evaluate((t) => window.pipeline.setView({ theme: t }), theme);
+    await page.evaluate(() => {
+      document.getElementById('halo-probe')?.remove();
+      const field = document.createElement('div');
+      field.id = 'halo-probe';
+      field.className = 'view-labels';
+      field.style.cssText = 'position: fixed; left: 0; top: 0; width: 420px; height: 60px; z-index: 99; background: #ff00ff; inset: 0 auto auto 0';
+      for (const [cls, text, x] of [['label point-label', 'near: w = 1.5', 12], ['label tick', '400', 200], ['label', 'looks down −z', 260]] as const) {
+        const l = document.createElement('div');
+        l.className = cls;
+        l.textContent = text;
+        l.style.cssText = `position: absolute; left: ${x}px; top: 20px; transform: none`;
+        field.append(l);
+      }
+      document.body.append(field);
+    });
+    const png = await page.locator('#halo-probe').screenshot();
+    const found = await page.evaluate(async (b64) => {
+      const bmp = await createImageBitmap(await (await fetch(`data:image/png;base64,${b64}`)).blob());
+      const g = new OffscreenCanvas(bmp.width, bmp.height).getContext('2d')!;
+      g.drawImage(bmp, 0, 0);
+      const { data: d, width: w, height: h } = g.getImageData(0, 0, bmp.width, bmp.height);
+      const halo = getComputedStyle(document.documentElement).getPropertyValue('--halo').trim();
+      const c = new OffscreenCanvas(1, 1).getContext('2d')!;
+      c.fillStyle = halo;
+      c.fillRect(0, 0, 1, 1);
+      const H = c.getImageData(0, 0, 1, 1).data;
+      const at = (x: number, y: number) => 4 * (y * w + x);
+      // Tinted by the field: red and blue well above green. Ink: untinted, and far from the halo's colour.
+      const tinted = (i: number) => d[i]! - d[i + 1]! > 40 && d[i + 2]! - d[i + 1]! > 40;
+      const ink = (i: number) => !tinted(i) && Math.abs(d[i]! - H[0]!) + Math.abs(d[i + 1]! - H[1]!) + Math.abs(d[i + 2]! - H[2]!) > 240;
+      let inkPixels = 0, touching = 0;
+      const where: string[] = [];
+      for (let y = 1; y < h - 1; y++)
+        for (let x = 1; x < w - 1; x++) {
+          if (!ink(at(x, y))) continue;
+          inkPixels++;
+          for (const [dx, dy] of [[-1, -1], [0, -1], [1, -1], [-1, 0], [1, 0], [-1, 1], [0, 1], [1, 1]] as const) {
+            if (!tinted(at(x + dx, y + dy))) continue;
+            touching++;
+            if (where.length < 5) where.push(`(${x}, ${y})`);
+          }
+        }
+      return { inkPixels, touching, where };
+    }, png.toString('base64'));
+    expect(found.inkPixels, `${theme}: the labels' text is there`).toBeGreaterThan(150);
+    expect(found.touching, `${theme}: pixels of the field within 1.5 px of the text (of ${found.inkPixels} ink pixels) beside the ink at ${found.where.join(' ')}`).toBe(0);
+  }
+  expect(errors).toEqual([]);
+  await close();
+});
