@@ -189,6 +189,16 @@ for (const size of SIZES) {
       expect(bar.height, `${where}: the bar's height`).toBeLessThanOrEqual(56);
       // Every control of the bar in sight (only a phone's bar scrolls sideways).
       if (!phone) expect(await page.locator('header.bar').evaluate((b) => b.scrollWidth - b.clientWidth), `${where}: the bar's controls all in sight`).toBeLessThanOrEqual(1);
+      // The model's name whole in its picker (a phone's bar scrolls to it): its text, its padding and the arrow within the select.
+      if (!phone) {
+        const pick = await page.locator('#model-select').evaluate((el: HTMLSelectElement) => {
+          const cs = getComputedStyle(el);
+          const g = new OffscreenCanvas(1, 1).getContext('2d')!;
+          g.font = `${cs.fontWeight} ${cs.fontSize} ${cs.fontFamily}`;
+          return { text: el.selectedOptions[0]!.text, need: g.measureText(el.selectedOptions[0]!.text).width + parseFloat(cs.paddingLeft) + 20, width: el.clientWidth };
+        });
+        expect(pick.need, `${where}: “${pick.text}” whole in the model's picker (${pick.width} px)`).toBeLessThanOrEqual(pick.width);
+      }
       const p = await page.evaluate(layoutProblems);
       expect(p.overlaps, `${where}: overlapping controls`).toEqual([]);
       expect(p.cut, `${where}: controls cut off at the sides`).toEqual([]);
