@@ -10,9 +10,11 @@
  *   JS_<name>='…'                    run in that page once it is ready (a change to try without a build)
  *   KIND=handle|slider  PAIRS=4  W=1280 H=720  BARE=1 (the bare three.js page too)
  *
- * Prints each drag and, per page, its frames a second (sorted) and their mean.
+ * Prints each drag (and what ran in a long task), and per page its frames a
+ * second (sorted) and their mean.
  */
 import { open, handleDrag, sliderDrag, SIDES } from './feel.mjs';
+import { longTasks } from './inPage.mjs';
 import { serveRoots, launchBrowser } from './serve.mjs';
 
 const pages = (process.env.PAGES ?? 'now|dist').split(',').map((s) => s.split('|'));
@@ -47,6 +49,8 @@ for (let k = 0; k < +(process.env.PAIRS ?? 4); k++) {
     const r = await drag(page, side);
     got[name].push(r.fps);
     console.log(name, k + 1, JSON.stringify(r));
+    // A long task: what the browser says ran in its frame (long animation frames: the scripts, the rendering).
+    if (r.longestTaskMs > 0) for (const f of (await longTasks(page)).frames) console.log(`  ${f.atMs} ms in: a ${f.ms} ms frame (rendering ${f.renderMs} ms) ran ${f.scripts.join(', ') || 'no script'}`);
   }
 }
 for (const [name, fps] of Object.entries(got)) {
