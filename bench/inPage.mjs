@@ -82,8 +82,11 @@ export const watchLongTasks = (page) =>
     const t0 = performance.now();
     window.__long = [];
     window.__loaf = [];
-    new PerformanceObserver((l) => l.getEntries().forEach((e) => window.__long.push({ atMs: Math.round(e.startTime - t0), ms: Math.round(e.duration) }))).observe({ type: 'longtask' });
-    new PerformanceObserver((l) =>
+    // (The last watch's observers stop: each would report every task again, from its own start.)
+    (window.__watching ?? []).forEach((o) => o.disconnect());
+    const tasks = new PerformanceObserver((l) => l.getEntries().forEach((e) => window.__long.push({ atMs: Math.round(e.startTime - t0), ms: Math.round(e.duration) })));
+    tasks.observe({ type: 'longtask' });
+    const frames = new PerformanceObserver((l) =>
       l.getEntries().forEach((e) => {
         if (e.blockingDuration > 0)
           window.__loaf.push({
@@ -94,7 +97,9 @@ export const watchLongTasks = (page) =>
             scripts: e.scripts.map((x) => `${x.invoker} ${Math.round(x.duration)} ms`),
           });
       }),
-    ).observe({ type: 'long-animation-frame' });
+    );
+    frames.observe({ type: 'long-animation-frame' });
+    window.__watching = [tasks, frames];
   });
 
 /** The long tasks and blocking frames recorded since watchLongTasks. */
