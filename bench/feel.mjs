@@ -174,16 +174,27 @@ export const ROUNDS = 5;
  */
 async function roundOf(page, side, n) {
   await page.bringToFront();
-  const fromTheStart = async (measure) => {
-    await page.evaluate(SIDES[side].reset);
-    await page.waitForTimeout(300);
-    return measure(page, side, n);
-  };
-  const edit = await fromTheStart(editLatency);
-  const slider = await fromTheStart(sliderLatency);
-  const sliderDragged = await fromTheStart(sliderDrag);
-  const handleDragged = await fromTheStart(handleDrag);
+  const edit = await fromTheStart(page, side, editLatency, n);
+  const slider = await fromTheStart(page, side, sliderLatency, n);
+  const sliderDragged = await fromTheStart(page, side, sliderDrag);
+  const handleDragged = await fromTheStart(page, side, handleDrag);
   return { edit, slider, sliderDragged, handleDragged };
+}
+
+/** One measurement from the scene the page opened with. */
+export async function fromTheStart(page, side, measure, n) {
+  await page.evaluate(SIDES[side].reset);
+  await page.waitForTimeout(300);
+  return measure(page, side, n);
+}
+
+/** The bare page's address, its canvas the size of our page's views canvas (so that both fill the same pixels). */
+export async function bareUrlFor(base, ours) {
+  const canvas = await ours.evaluate(() => {
+    const r = document.querySelector('canvas').getBoundingClientRect();
+    return { width: Math.round(r.width), height: Math.round(r.height) };
+  });
+  return { canvas, url: `${base}/baseline/?w=${canvas.width}&h=${canvas.height}` };
 }
 
 /** The rounds of one side folded into its figures: medians of all edits and of the rounds' drags, the longest task of any. */
@@ -224,11 +235,8 @@ async function coldLoadsOf(browser, urls, viewport) {
 export async function feelAt(browser, base, viewport, log = () => {}) {
   const urls = { ours: `${base}/app/` };
   const pages = { ours: await open(browser, urls.ours, viewport, 'ours') };
-  const canvas = await pages.ours.evaluate(() => {
-    const r = document.querySelector('canvas').getBoundingClientRect();
-    return { width: Math.round(r.width), height: Math.round(r.height) };
-  });
-  urls.bare = `${base}/baseline/?w=${canvas.width}&h=${canvas.height}`;
+  const { canvas, url } = await bareUrlFor(base, pages.ours);
+  urls.bare = url;
   pages.bare = await open(browser, urls.bare, viewport, 'bare');
   const rounds = { ours: [], bare: [] };
   const perRound = Math.ceil(EDITS / ROUNDS);

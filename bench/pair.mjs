@@ -13,7 +13,7 @@
  * Prints each drag (and what ran in a long task), and per page its frames a
  * second (sorted) and their mean.
  */
-import { open, handleDrag, sliderDrag, SIDES } from './feel.mjs';
+import { open, handleDrag, sliderDrag, fromTheStart, bareUrlFor } from './feel.mjs';
 import { longTasks } from './inPage.mjs';
 import { serveRoots, launchBrowser } from './serve.mjs';
 
@@ -29,13 +29,7 @@ for (const [name, , fragment = ''] of pages) {
   tabs[name] = await open(browser, `${base}/${name}/${fragment}`, viewport, 'ours');
   if (process.env[`JS_${name}`]) await tabs[name].evaluate(process.env[`JS_${name}`]);
 }
-if (process.env.BARE) {
-  const canvas = await tabs[pages[0][0]].evaluate(() => {
-    const r = document.querySelector('canvas').getBoundingClientRect();
-    return { w: Math.round(r.width), h: Math.round(r.height) };
-  });
-  tabs.bare = await open(browser, `${base}/baseline/?w=${canvas.w}&h=${canvas.h}`, viewport, 'bare');
-}
+if (process.env.BARE) tabs.bare = await open(browser, (await bareUrlFor(base, tabs[pages[0][0]])).url, viewport, 'bare');
 const got = Object.fromEntries(Object.keys(tabs).map((n) => [n, []]));
 for (let k = 0; k < +(process.env.PAIRS ?? 4); k++) {
   const order = Object.keys(tabs);
@@ -44,9 +38,7 @@ for (let k = 0; k < +(process.env.PAIRS ?? 4); k++) {
     const side = name === 'bare' ? 'bare' : 'ours';
     const page = tabs[name];
     await page.bringToFront();
-    await page.evaluate(SIDES[side].reset);
-    await page.waitForTimeout(300);
-    const r = await drag(page, side);
+    const r = await fromTheStart(page, side, drag);
     got[name].push(r.fps);
     console.log(name, k + 1, JSON.stringify(r));
     // A long task: what the browser says ran in its frame (long animation frames: the scripts, the rendering).

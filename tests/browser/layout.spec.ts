@@ -312,7 +312,7 @@ test('labels over lines: a halo of at least 1.5 px keeps the line off every glyp
       const field = document.createElement('div');
       field.id = 'halo-probe';
       field.className = 'view-labels';
-      field.style.cssText = 'position: fixed; left: 0; top: 0; width: 420px; height: 60px; z-index: 99; background: #ff00ff; inset: 0 auto auto 0';
+      field.style.cssText = 'position: fixed; left: 0; top: 0; width: 420px; height: 60px; z-index: 99; background: #ff00ff';
       for (const [cls, text, x] of [['label point-label', 'near: w = 1.5', 12], ['label tick', '400', 200], ['label', 'looks down −z', 260]] as const) {
         const l = document.createElement('div');
         l.className = cls;
