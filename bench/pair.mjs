@@ -16,8 +16,16 @@
 import { open, handleDrag, sliderDrag, fromTheStart, bareUrlFor } from './feel.mjs';
 import { longTasks } from './inPage.mjs';
 import { serveRoots, launchBrowser } from './serve.mjs';
+import { existsSync } from 'node:fs';
+import { join } from 'node:path';
 
 const pages = (process.env.PAGES ?? 'now|dist').split(',').map((s) => s.split('|'));
+for (const [name, dir] of pages) {
+  if (!/^\w+$/.test(name ?? '') || !dir || !existsSync(join(dir, 'index.html'))) {
+    console.error(`bench:pair: PAGES wants name|folder[|fragment] entries, a built page in each folder; "${[name, dir].join('|')}" is not one`);
+    process.exit(2);
+  }
+}
 const roots = Object.fromEntries([...pages.map(([name, dir]) => [`/${name}/`, dir]), ['/baseline/', 'bench/dist']]);
 const { server, base } = await serveRoots(roots);
 const browser = await launchBrowser();
