@@ -1,36 +1,49 @@
 // @ts-check
 /**
- * The live classroom's server side (issue 17), on Hocuspocus (Yjs): one
- * class is one document, `class/<id>`, that only the teacher's page may
- * change (the scene, views and session the students follow); students'
+ * The live classroom's server side, on Hocuspocus (Yjs): one class is one
+ * document, `class/<id>`, that only the teacher's page may change (the
+ * scene, views, session and open question the students follow); students'
  * connections are read-only. A student sends answers as stateless messages,
  * each validated (schema, at most MAX_MESSAGE bytes, RATE per second per
- * connection) and passed to the teacher's connections alone; a student never
- * sees another's. Nothing is written to disk: a class lives in memory until
- * the teacher ends it or it has been idle IDLE_MS.
+ * connection), kept in the class's store (classStore.mjs) and then passed to
+ * the teacher's connections alone; a student never sees another's. A class
+ * and all it did are kept until the teacher ends it or it has been idle
+ * IDLE_MS; then they are deleted. What a process holds is bounded (LIMITS).
  *
  * - `POST /classroom/new` makes a class: `{ id, code, teacherToken }`. The id
  *   (128 random bits) is what a join link holds; the code (6 letters) is for
  *   typing in a room, `GET /classroom/code/<code>` gives its id; the teacher's
  *   token (256 bits) is the secret that drives the class.
- * - A connection's token: the teacher's token, or `student` / `student:<nickname>`.
+ * - A connection's token: the teacher's token, or `student` / `student:<nickname>`,
+ *   optionally with the student's own key, `student/<key>` / `student/<key>:<nickname>`
+ *   (22 characters the student's page made: its answers stay its own over reconnections).
  */
 import { randomBytes, timingSafeEqual } from 'node:crypto';
 import * as v from 'valibot';
 import * as decoding from 'lib0/decoding';
 import { sharedClasses } from './sharedClasses.mjs';
+import { fileStore } from './classStore.mjs';
 
 export const MAX_MESSAGE = 64 * 1024;
 export const IDLE_MS = 4 * 60 * 60 * 1000;
 /** Messages a student's connection may send per second (a burst of twice as many). */
 export const RATE = 5;
+/**
+ * What one process holds at most; each is configurable (start.mjs reads them from the environment).
+ * - `classes`: live classes (a new one is answered 503);
+ * - `classesPerMinute`: classes made by one client address in a minute (429, with Retry-After);
+ * - `connectionsPerClass`: connections to one class, the teacher's included (refused: the class is full);
+ * - `framesPerSecond`: WebSocket frames one connection may send a second, in bursts of twice as many (closed, 1008).
+ */
+export const LIMITS = { classes: 500, classesPerMinute: 20, connectionsPerClass: 400, framesPerSecond: 100 };
 const CODE_LETTERS = 'ABCDEFGHJKLMNPQRSTUVWXYZ23456789';
 
+const QuestionId = v.pipe(v.string(), v.regex(/^[\w:.,-]{1,64}$/));
 const Nickname = v.pipe(v.string(), v.maxLength(32), v.regex(/^[\p{L}\p{N} ._-]*$/u));
 /** What a student may send: an answer to the question posed. */
 export const StudentMessage = v.strictObject({
   type: v.literal('answer'),
-  question: v.pipe(v.string(), v.regex(/^[\w:.,-]{1,64}$/)),
+  question: QuestionId,
   answer: v.union([
     v.strictObject({ numbers: v.pipe(v.array(v.pipe(v.number(), v.finite())), v.maxLength(8)) }),
     v.strictObject({ kept: v.literal(true) }),
@@ -39,8 +52,8 @@ export const StudentMessage = v.strictObject({
     v.strictObject({ matrix: v.pipe(v.array(v.pipe(v.array(v.pipe(v.number(), v.finite())), v.length(4))), v.length(4)) }),
   ]),
 });
-/** What the teacher may send besides the document: end the class. */
-const TeacherMessage = v.strictObject({ type: v.literal('end') });
+/** What the teacher may send besides the document: end the class, or ask for every answer to a question (a page that reloaded or reconnected). */
+const TeacherMessage = v.union([v.strictObject({ type: v.literal('end') }), v.strictObject({ type: v.literal('recall'), question: QuestionId })]);
 
 const base64url = (bytes) => randomBytes(bytes).toString('base64url');
 const same = (a, b) => {
@@ -50,15 +63,18 @@ const same = (a, b) => {
 
 /**
  * The classroom: its classes, the Hocuspocus hooks that guard them, and the
- * HTTP routes that make and find them. `log` hears what is dropped and why.
- * With `redis` ({ host, port }), the classes are shared with the other
- * processes on that Redis (sharedClasses.mjs); without, they live in this
- * process alone.
+ * HTTP routes that make and find them. `log` hears what is refused or
+ * dropped and why (never a student's name). The classes and all they did
+ * are kept in `dir` (classStore.mjs), or, with `redis` ({ host, port }), in
+ * Redis, shared with the other processes there (sharedClasses.mjs).
  */
-export function createClassroom({ now = () => Date.now(), log = (m) => console.warn(m), redis = null } = {}) {
-  /** @type {Map<string, { id: string, code: string, token: string, lastActive: number, teachers: Set<any>, students: Set<any>, answers: Map<string, Map<string, { nickname: string, answer: unknown, at: number }>> }>} */
+export async function createClassroom({ now = () => Date.now(), log = (m) => console.warn(m), redis = null, dir = 'classroom-data', limits = {} } = {}) {
+  const limit = { ...LIMITS, ...limits };
+  /** @type {Map<string, { id: string, code: string, token: string, lastActive: number, touchedAt?: number, teachers: Set<any>, students: Set<any> }>} */
   const classes = new Map();
   const byCode = new Map();
+  /** Hocuspocus itself (onConfigure): a class that ends closes its connections. */
+  let instance = null;
 
   const processId = base64url(9);
   /** What every process hears through Redis: an answer for the teachers, a new count, a class's end. */
@@ -70,19 +86,25 @@ export function createClassroom({ now = () => Date.now(), log = (m) => console.w
     if (e.type === 'ended') forget(c);
   };
   const shared = redis ? sharedClasses({ ...redis, idleMs: IDLE_MS, processId, onEvent: (e) => void heard(e).catch((err) => log(`classroom: ${err.message}`)) }) : null;
+  const store = shared ?? (await fileStore(dir, log));
+  const failed = (e) => log(`classroom: the class store: ${e instanceof Error ? e.message : e}`);
 
-  /** A class's record in this process (its connections here), made from the shared one when another process made the class. */
-  const local = ({ id, code, token }) => {
-    const c = { id, code, token, lastActive: now(), teachers: new Set(), students: new Set(), answers: new Map() };
+  /** A class's record in this process (its connections here), made from the kept one after a restart or when another process made the class. */
+  const local = ({ id, code, token, lastActive = now() }) => {
+    const c = { id, code, token, lastActive, teachers: new Set(), students: new Set() };
     classes.set(id, c);
     byCode.set(code, id);
     return c;
   };
-  function create() {
+  for (const r of await store.all()) local(r);
+  async function create() {
     let code;
     do code = Array.from(randomBytes(6), (b) => CODE_LETTERS[b % CODE_LETTERS.length]).join('');
     while (byCode.has(code));
-    return local({ id: base64url(16), code, token: base64url(32) });
+    const c = local({ id: base64url(16), code, token: base64url(32) });
+    // (The class is kept before the teacher hears of it: a restart, or a student on another process, finds it at once.)
+    await store.save(c);
+    return c;
   }
   /** The class with this id: this process's, or (shared) the one another process made; null when there is none. */
   async function lookup(id) {
@@ -91,40 +113,49 @@ export function createClassroom({ now = () => Date.now(), log = (m) => console.w
     const found = await shared.find(id);
     return found ? (classes.get(id) ?? local(found)) : null;
   }
-  /** The class is gone: its teachers here hear it has ended. */
+  /** The class is gone: its teachers here hear it has ended, and its connections here close. */
   function forget(c) {
     if (classes.get(c.id) !== c) return;
     for (const t of c.teachers) t.sendStateless(JSON.stringify({ type: 'ended' }));
     classes.delete(c.id);
     byCode.delete(c.code);
+    // (After a moment: the teachers' pages hear 'ended' first. A student's page that reconnects is refused: the class has ended.)
+    setTimeout(() => instance?.closeConnections(`class/${c.id}`), 500).unref();
   }
-  function end(id) {
+  /** The class ends: forgotten here, and its record, document and answers deleted (shared: every process hears it). */
+  async function end(id) {
     const c = classes.get(id);
     if (!c) return;
-    if (shared) void shared.end(c).catch((e) => log(`classroom: ${e.message}`));
     forget(c);
+    await store.remove(c).catch(failed);
   }
   /** The teachers here hear how many students the class has (a student hears nothing of the others). */
   function tellCount(c, students) {
     const out = JSON.stringify({ type: 'count', students });
     for (const t of c.teachers) t.sendStateless(out);
   }
-  const counted = (c) => (shared ? void shared.count(c.id, c.students.size).catch((e) => log(`classroom: ${e.message}`)) : tellCount(c, c.students.size));
-  /** Something happened in the class (shared: its record lives IDLE_MS more, told at most once a minute). */
+  const counted = (c) => (shared ? void shared.count(c.id, c.students.size).catch(failed) : tellCount(c, c.students.size));
+  /** Something happened in the class: it lives IDLE_MS more (kept at most once a minute). */
   const active = (c) => {
     const t = now();
-    if (shared && t - (c.touchedAt ?? 0) > 60_000) {
-      c.touchedAt = t;
-      void shared.touch(c).catch(() => {});
-    }
     c.lastActive = t;
+    if (t - (c.touchedAt ?? 0) > 60_000) {
+      c.touchedAt = t;
+      void store.touch(c).catch(failed);
+    }
   };
-  /** Classes idle for IDLE_MS end (call now and then). */
-  function sweep() {
+  /** Classes idle for IDLE_MS end, and clients' counts of classes made are let go (call now and then). */
+  async function sweep() {
+    for (const [address, times] of makers) if (times.every((t) => now() - t >= 60_000)) makers.delete(address);
     // (Shared, a class idle here may be busy on another process: here it is only forgotten, once no one here is in it; Redis forgets it when it is idle everywhere.)
-    for (const c of [...classes.values()]) if (now() - c.lastActive > IDLE_MS) shared ? c.teachers.size + c.students.size === 0 && forget(c) : end(c.id);
+    for (const c of [...classes.values()]) {
+      if (now() - c.lastActive <= IDLE_MS) continue;
+      if (!shared) await end(c.id);
+      else if (c.teachers.size + c.students.size === 0) forget(c);
+    }
   }
   const classOf = (documentName) => lookup(/^class\/([\w-]{22})$/.exec(documentName)?.[1] ?? '');
+  const idOf = (documentName) => /^class\/([\w-]{22})$/.exec(documentName)?.[1] ?? null;
 
   /** Per connection: when its bucket was last filled, and what is left in it. */
   const buckets = new WeakMap();
@@ -137,6 +168,19 @@ export function createClassroom({ now = () => Date.now(), log = (m) => console.w
     if (b.left < 1) return false;
     b.left -= 1;
     return true;
+  };
+  /** Per client address: when it made its classes of the last minute. */
+  const makers = new Map();
+  /** How long this address waits before it may make another class, in s (0: now). */
+  const waitToMake = (address) => {
+    const t = now();
+    const times = (makers.get(address) ?? []).filter((x) => t - x < 60_000);
+    makers.set(address, times);
+    if (times.length < limit.classesPerMinute) {
+      times.push(t);
+      return 0;
+    }
+    return Math.max(1, Math.ceil((times[0] + 60_000 - t) / 1000));
   };
 
   /**
@@ -161,7 +205,28 @@ export function createClassroom({ now = () => Date.now(), log = (m) => console.w
     return null;
   };
 
+  /** What a teacher's page is told of a student's entry: the latest answer, the first, how many tries, when. */
+  const told = (from, { nickname, first, latest, tries }) => ({ from, nickname, answer: latest.answer, first: first.answer, tries, at: latest.at });
+  /** A student's answer: kept, then passed to the teachers; the student hears it is kept. */
+  async function answered(c, connection, ctx, { question, answer }) {
+    const at = now();
+    let entry;
+    try {
+      entry = await store.answer(c.id, question, ctx.student, ctx.nickname, answer, at);
+    } catch (e) {
+      failed(e);
+    }
+    if (!entry) return void connection.sendStateless(JSON.stringify({ type: 'lost', question }));
+    connection.sendStateless(JSON.stringify({ type: 'kept', question }));
+    const out = JSON.stringify({ type: 'answer', question, ...told(ctx.student, entry) });
+    for (const t of c.teachers) t.sendStateless(out);
+    if (shared) void shared.toTeachers(c.id, out).catch(failed);
+  }
+
   const hooks = {
+    async onConfigure(data) {
+      instance = data.instance;
+    },
     async beforeHandleMessage({ context, update }) {
       if (context?.role !== 'student') return;
       let why;
@@ -177,17 +242,23 @@ export function createClassroom({ now = () => Date.now(), log = (m) => console.w
     async onAuthenticate({ documentName, token, connectionConfig }) {
       const c = await classOf(documentName);
       if (!c) throw new Error('no such class');
+      if (c.teachers.size + c.students.size >= limit.connectionsPerClass) {
+        log(`classroom: refused a connection to class ${c.code}: it has ${limit.connectionsPerClass} already`);
+        throw new Error('the class is full');
+      }
       active(c);
       if (same(token, c.token)) return { role: 'teacher', classId: c.id };
-      const m = /^student(?::(.*))?$/s.exec(token);
-      const nickname = m ? v.safeParse(Nickname, m[1] ?? '') : null;
+      const m = /^student(?:\/([\w-]{22}))?(?::(.*))?$/s.exec(typeof token === 'string' ? token : '');
+      const nickname = m ? v.safeParse(Nickname, m[2] ?? '') : null;
       if (!nickname?.success) throw new Error('not a token of this class');
       connectionConfig.readOnly = true;
-      return { role: 'student', classId: c.id, nickname: nickname.output };
+      return { role: 'student', classId: c.id, nickname: nickname.output, key: m?.[1] ?? null };
     },
     async connected({ context, connection }) {
       const c = classes.get(context.classId);
       if (!c) return;
+      // A student's answers are filed under the key the page made, or this connection's own id.
+      if (context.role === 'student') context.student = context.key ?? connection.socketId;
       // The teachers hear how many students are connected, whenever it changes.
       const set = context.role === 'teacher' ? c.teachers : c.students;
       set.add(connection);
@@ -215,44 +286,61 @@ export function createClassroom({ now = () => Date.now(), log = (m) => console.w
       }
       active(c);
       if (ctx.role === 'teacher') {
-        if (!v.safeParse(TeacherMessage, msg).success) return drop('not a teacher message');
-        end(c.id);
+        const r = v.safeParse(TeacherMessage, msg);
+        if (!r.success) return drop('not a teacher message');
+        if (r.output.type === 'end') return end(c.id);
+        const given = await store.answers(c.id, r.output.question).catch((e) => (failed(e), []));
+        connection.sendStateless(JSON.stringify({ type: 'answers', question: r.output.question, answers: given.map(([from, entry]) => told(from, entry)) }));
         return;
       }
       if (!allowed(connection)) return drop('too many messages');
       const r = v.safeParse(StudentMessage, msg);
       if (!r.success) return drop(`not an answer (${r.issues[0].message})`);
-      const given = c.answers.get(r.output.question) ?? new Map();
-      given.set(connection.socketId, { nickname: ctx.nickname, answer: r.output.answer, at: now() });
-      c.answers.set(r.output.question, given);
-      const out = JSON.stringify({ type: 'answer', question: r.output.question, from: connection.socketId, nickname: ctx.nickname, answer: r.output.answer });
-      for (const t of c.teachers) t.sendStateless(out);
-      if (shared) void shared.toTeachers(c.id, out).catch((e) => log(`classroom: ${e.message}`));
+      await answered(c, connection, ctx, r.output);
     },
   };
 
-  /** `POST /classroom/new` and `GET /classroom/code/<code>`; false when the request is not the classroom's. */
-  function route(req, res) {
-    const url = new URL(req.url ?? '/', 'http://x');
+  /** The class's document, kept and taken up again (Hocuspocus's database extension): only a live class's. */
+  const documents = {
+    fetch: async ({ documentName }) => {
+      const id = idOf(documentName);
+      return id && classes.has(id) ? store.fetchDoc(id) : null;
+    },
+    store: async ({ documentName, state }) => {
+      const id = idOf(documentName);
+      if (id && classes.has(id)) await store.storeDoc(id, state);
+    },
+  };
+
+  /**
+   * The classroom's requests: `POST /classroom/new`, `GET /classroom/code/<code>`,
+   * `GET /classroom/health`. Resolves to false when the request is not the
+   * classroom's; `address` is the client's, `refuse(status, why, headers)` answers a refusal.
+   */
+  async function route(req, res, address, refuse) {
+    const { pathname } = new URL(req.url ?? '/', 'http://x');
     const json = (status, body) => res.writeHead(status, { 'content-type': 'application/json', 'cache-control': 'no-store' }).end(JSON.stringify(body));
-    const failed = (e) => json(503, { error: `the classroom's store did not answer (${e.message})` });
-    if (url.pathname === '/classroom/new' && req.method === 'POST') {
-      const c = create();
-      // (Shared, the class is in Redis before the teacher hears of it: a student on another process finds it at once.)
-      void Promise.resolve(shared?.save(c)).then(() => json(200, { id: c.id, code: c.code, teacherToken: c.token }), failed);
+    const storeFailed = (e) => refuse(503, `the classroom's store did not answer (${e.message})`);
+    if (pathname === '/classroom/new') {
+      if (req.method !== 'POST') return refuse(405, 'a class is made with POST', { allow: 'POST' }), true;
+      if (classes.size >= limit.classes) return refuse(503, `this server holds ${limit.classes} classes, as many as it may; try again when one has ended`, { 'retry-after': '60' }), true;
+      const wait = waitToMake(address);
+      if (wait) return refuse(429, `this address made ${limit.classesPerMinute} classes in the last minute; try again in ${wait} s`, { 'retry-after': String(wait) }), true;
+      await create().then((c) => json(200, { id: c.id, code: c.code, teacherToken: c.token }), storeFailed);
       return true;
     }
-    const m = /^\/classroom\/code\/([A-Z0-9]{6})$/.exec(url.pathname);
-    if (m && req.method === 'GET') {
-      void Promise.resolve(byCode.get(m[1]) ?? shared?.idOfCode(m[1]) ?? null).then((id) => json(id ? 200 : 404, id ? { id } : { error: 'no class has this code' }), failed);
+    const m = /^\/classroom\/code\/([A-Z0-9]{6})$/.exec(pathname);
+    if (m) {
+      if (req.method !== 'GET' && req.method !== 'HEAD') return refuse(405, 'a code is looked up with GET', { allow: 'GET, HEAD' }), true;
+      await Promise.resolve(byCode.get(m[1]) ?? store.idOfCode(m[1])).then((id) => (id ? json(200, { id }) : refuse(404, 'no class has this code')), storeFailed);
       return true;
     }
-    if (url.pathname === '/classroom/health') {
+    if (pathname === '/classroom/health') {
       json(200, { ok: true, classes: classes.size });
       return true;
     }
     return false;
   }
 
-  return { hooks, route, create, end, sweep, classes, close: () => shared?.close() };
+  return { hooks, documents, route, create, end, sweep, classes, close: () => store.close() };
 }

@@ -2,75 +2,183 @@
 /**
  * `npm run classroom`: the built app (dist/) and the live classroom
  * (server/classroom.mjs) from one process, on HOST:PORT (127.0.0.1:8787 by
- * default). WebSocket connections at /classroom/ws go to Hocuspocus; frames
- * over MAX_MESSAGE bytes close the connection.
+ * default). WebSocket connections at /classroom/ws go to Hocuspocus.
+ *
+ * No request or frame ends the process (docs/classroom.md, "Hostile input"):
+ * every handler answers what it cannot take with a status and a short
+ * reason (400, 404, 405, 413, 429, 503), logged in one line without a
+ * student's name; only files under `root` are served; every response
+ * carries the app's Content-Security-Policy (headers.mjs).
  */
 import { createServer } from 'node:http';
 import { readFile, stat } from 'node:fs/promises';
-import { extname, join, normalize, resolve } from 'node:path';
+import { extname, isAbsolute, join, relative, resolve, sep } from 'node:path';
 import { WebSocketServer } from 'ws';
 import { Hocuspocus } from '@hocuspocus/server';
 import { Redis } from '@hocuspocus/extension-redis';
-import { createClassroom, MAX_MESSAGE } from './classroom.mjs';
+import { Database } from '@hocuspocus/extension-database';
+import { Throttle } from '@hocuspocus/extension-throttle';
+import { createClassroom, LIMITS, MAX_MESSAGE } from './classroom.mjs';
+import { SECURITY_HEADERS } from './headers.mjs';
 
 const TYPES = { '.html': 'text/html; charset=utf-8', '.js': 'text/javascript', '.css': 'text/css', '.svg': 'image/svg+xml', '.png': 'image/png', '.json': 'application/json', '.woff2': 'font/woff2', '.woff': 'font/woff', '.ttf': 'font/ttf', '.wasm': 'application/wasm' };
+/** New WebSocket connections one client address may open a minute (Hocuspocus's throttle; a school behind one address has every student on it). */
+export const CONNECTS_PER_MINUTE = 1000;
+
+/** A path as a log line may show it: at most 80 characters, nothing that is not printable. */
+const shown = (text) => JSON.stringify(String(text).slice(0, 80));
 
 /**
  * Start the classroom server; resolves to its address and a stop function.
- * With `redis` ({ host, port }) it shares its classes with every other
- * process on that Redis (docs/classroom.md: two processes behind one address).
+ * - `dir`: where the classes are kept (classStore.mjs);
+ * - `redis` ({ host, port }): kept in Redis instead, shared with every other
+ *   process there (docs/classroom.md: two processes behind one address);
+ * - `limits`: classroom.mjs's LIMITS, and `connectsPerMinute`;
+ * - `trustProxy`: the client's address is the one a proxy in front says (X-Forwarded-For).
  */
-export async function startClassroom({ host = '127.0.0.1', port = 8787, root = 'dist', quiet = false, redis = null } = {}) {
-  const classroom = createClassroom({ redis });
-  const hocuspocus = new Hocuspocus({ quiet: true, ...classroom.hooks, extensions: redis ? [new Redis({ ...redis, prefix: 'pipeline:doc' })] : [] });
+export async function startClassroom({ host = '127.0.0.1', port = 8787, root = 'dist', quiet = false, redis = null, dir = 'classroom-data', limits = {}, trustProxy = false, log = (m) => console.warn(m) } = {}) {
+  const limit = { ...LIMITS, connectsPerMinute: CONNECTS_PER_MINUTE, ...limits };
+  const classroom = await createClassroom({ redis, dir, limits: limit, log });
+  const hocuspocus = new Hocuspocus({
+    quiet: true,
+    ...classroom.hooks,
+    extensions: [
+      new Throttle({ throttle: limit.connectsPerMinute, consideredSeconds: 60, banTime: 1 }),
+      new Database(classroom.documents),
+      ...(redis ? [new Redis({ ...redis, prefix: 'pipeline:doc' })] : []),
+    ],
+  });
   const top = resolve(root);
-  const server = createServer(async (req, res) => {
-    if (classroom.route(req, res)) return;
-    const path = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname);
-    let file = normalize(join(top, path));
-    if (!file.startsWith(top)) return res.writeHead(403).end();
+  const addressOf = (req) => (trustProxy ? String(req.headers['x-forwarded-for'] ?? '').split(',').at(-1)?.trim() : '') || req.socket.remoteAddress || '?';
+
+  /** One request: the classroom's routes, or a file under `top`. Throws nothing it could have answered. */
+  async function handle(req, res) {
+    const refuse = (status, why, headers = {}) => {
+      log(`classroom: refused ${shown(req.method)} ${shown(req.url)}: ${status} ${why}`);
+      if (res.headersSent) return void res.destroy();
+      res.writeHead(status, { 'content-type': 'text/plain; charset=utf-8', 'cache-control': 'no-store', ...SECURITY_HEADERS, ...headers }).end(`${why}\n`);
+    };
+    // No route takes a body: one that comes is refused whole, and the connection closed (a body that never ends holds nothing).
+    const length = Number(req.headers['content-length'] ?? 0);
+    if (req.headers['transfer-encoding'] || !(length >= 0) || length > 0) return refuse(413, 'this server takes no request body', { connection: 'close' });
+    let pathname;
+    try {
+      pathname = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname);
+    } catch {
+      return refuse(400, 'the path is not a valid address');
+    }
+    if (await classroom.route(req, res, addressOf(req), refuse)) return;
+    if (req.method !== 'GET' && req.method !== 'HEAD') return refuse(405, 'only GET and HEAD are served here', { allow: 'GET, HEAD' });
+    if (pathname.includes('\0')) return refuse(400, 'the path has a NUL character');
+    // Only what lies under `top`: its relative path neither climbs out (`..`) nor starts anew (absolute).
+    let file = resolve(top, `.${pathname}`);
+    const inside = relative(top, file);
+    if (inside === '..' || inside.startsWith(`..${sep}`) || isAbsolute(inside)) return refuse(404, 'not found');
     try {
       if ((await stat(file)).isDirectory()) file = join(file, 'index.html');
       let body = await readFile(file);
       // The page says it has a classroom server behind it (src/ui/panel/classCard.ts): a static host's page does not.
       if (extname(file) === '.html') body = Buffer.from(body.toString('utf8').replace('</head>', '<meta name="pipeline-classroom" content="/classroom">\n</head>'));
-      res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream' }).end(body);
+      res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream', ...SECURITY_HEADERS }).end(body);
     } catch {
-      res.writeHead(404).end('not found');
+      refuse(404, 'not found');
     }
+  }
+  const server = createServer({ maxHeaderSize: 16 * 1024, requestTimeout: 15_000, headersTimeout: 10_000 }, (req, res) => {
+    handle(req, res).catch((e) => {
+      log(`classroom: a request failed: ${e instanceof Error ? e.message : e}`);
+      if (!res.headersSent) res.writeHead(500, { 'content-type': 'text/plain', ...SECURITY_HEADERS }).end('the server could not answer\n');
+      else res.destroy();
+    });
   });
+  server.maxHeadersCount = 100;
+  // A request that does not parse (a bad header, too large a head): Node answers it and closes; it is logged here.
+  server.on('clientError', (e, socket) => {
+    log(`classroom: refused a request that does not parse (${e.code ?? e.message})`);
+    if (socket.writable && !socket.writableEnded) socket.end(`HTTP/1.1 ${e.code === 'HPE_HEADER_OVERFLOW' ? '431 Request Header Fields Too Large' : '400 Bad Request'}\r\nconnection: close\r\n\r\n`);
+    else socket.destroy();
+  });
+
   const wss = new WebSocketServer({ noServer: true, maxPayload: MAX_MESSAGE });
   server.on('upgrade', (req, socket, head) => {
-    if (new URL(req.url ?? '/', 'http://x').pathname !== '/classroom/ws') return socket.destroy();
+    socket.on('error', () => socket.destroy());
+    let pathname = '';
+    try {
+      pathname = new URL(req.url ?? '/', 'http://x').pathname;
+    } catch {
+      // (answered below)
+    }
+    if (pathname !== '/classroom/ws') {
+      log(`classroom: refused a WebSocket at ${shown(req.url)}: 404 not found`);
+      return void socket.end('HTTP/1.1 404 Not Found\r\nconnection: close\r\n\r\n');
+    }
     wss.handleUpgrade(req, socket, head, (ws) => {
       // (A frame over MAX_MESSAGE, say: ws closes the connection with 1009 and says why here.)
-      ws.on('error', (e) => console.warn(`classroom: a connection was closed: ${e.message}`));
+      ws.on('error', (e) => log(`classroom: a connection was closed: ${e.message}`));
+      // Frames a second, in a bucket of twice as many: a connection past it is closed (1008), never the process.
+      let left = 2 * limit.framesPerSecond;
+      let at = Date.now();
+      ws.on('message', () => {
+        const t = Date.now();
+        left = Math.min(2 * limit.framesPerSecond, left + ((t - at) / 1000) * limit.framesPerSecond) - 1;
+        at = t;
+        if (left < 0 && ws.readyState === ws.OPEN) {
+          log('classroom: closed a connection: too many frames');
+          ws.close(1008, 'too many messages');
+        }
+      });
       hocuspocus.handleConnection(ws, req);
     });
   });
-  const sweeper = setInterval(() => classroom.sweep(), 60_000);
+  const sweep = () => void classroom.sweep().catch((e) => log(`classroom: ${e.message}`));
+  sweep();
+  const sweeper = setInterval(sweep, 60_000);
   await new Promise((done) => server.listen(port, host, () => done(undefined)));
   const address = server.address();
   const url = `http://${host}:${typeof address === 'object' && address ? address.port : port}`;
-  if (!quiet) console.log(`The app and its classroom server: ${url}/ (Ctrl+C stops it)${redis ? `; classes shared through Redis at ${redis.host}:${redis.port}` : ''}.`);
+  if (!quiet) console.log(`The app and its classroom server: ${url}/ (Ctrl+C stops it); classes kept ${redis ? `in Redis at ${redis.host}:${redis.port}, shared with the other processes there` : `in ${resolve(dir)}`}.`);
   return {
     url,
     classroom,
+    /** Stop: every class's document is kept first, then the connections close. */
     async stop() {
       clearInterval(sweeper);
+      await Promise.all([...hocuspocus.documents.values()].map((d) => hocuspocus.storeDocumentHooks(d, { document: d, documentName: d.name, instance: hocuspocus, context: {}, clientsCount: d.getConnectionsCount(), requestHeaders: {}, requestParameters: new URLSearchParams(), socketId: 'server' }, true))).catch((e) => log(`classroom: ${e.message}`));
       hocuspocus.closeConnections();
+      // (The documents unload once their connections are gone; the extensions close after them.)
+      for (let i = 0; i < 60 && hocuspocus.documents.size > 0; i++) await new Promise((r) => setTimeout(r, 50));
       for (const ws of wss.clients) ws.terminate();
       wss.close();
       server.closeAllConnections();
       await new Promise((done) => server.close(() => done(undefined)));
+      await hocuspocus.hooks('onDestroy', { instance: hocuspocus });
       await classroom.close();
-      if (redis) await hocuspocus.hooks('onDestroy', { instance: hocuspocus });
     },
   };
 }
 
+/** A whole number from the environment, or the default. */
+const fromEnv = (name, fallback) => (process.env[name] && Number.isInteger(Number(process.env[name])) ? Number(process.env[name]) : fallback);
+
 if (import.meta.url === `file://${process.argv[1]}`) {
-  // REDIS=host:port shares the classes with the other processes on that Redis.
+  // A rejection nothing caught is logged, as a last line of defence: each handler answers its own failures.
+  process.on('unhandledRejection', (e) => console.error(`classroom: a failure nothing caught (the process goes on): ${e instanceof Error ? (e.stack ?? e.message) : e}`));
+  // REDIS=host:port keeps the classes in that Redis, shared with the other processes on it.
   const [redisHost, redisPort] = (process.env.REDIS ?? '').split(':');
-  await startClassroom({ host: process.env.HOST ?? '127.0.0.1', port: Number(process.env.PORT ?? 8787), redis: process.env.REDIS ? { host: redisHost || '127.0.0.1', port: Number(redisPort || 6379) } : null });
+  const running = await startClassroom({
+    host: process.env.HOST ?? '127.0.0.1',
+    port: fromEnv('PORT', 8787),
+    dir: process.env.CLASSROOM_DATA ?? 'classroom-data',
+    redis: process.env.REDIS ? { host: redisHost || '127.0.0.1', port: Number(redisPort || 6379) } : null,
+    trustProxy: process.env.TRUST_PROXY === '1',
+    limits: {
+      classes: fromEnv('CLASSROOM_MAX_CLASSES', LIMITS.classes),
+      classesPerMinute: fromEnv('CLASSROOM_CLASSES_PER_MINUTE', LIMITS.classesPerMinute),
+      connectionsPerClass: fromEnv('CLASSROOM_CONNECTIONS_PER_CLASS', LIMITS.connectionsPerClass),
+      framesPerSecond: fromEnv('CLASSROOM_FRAMES_PER_SECOND', LIMITS.framesPerSecond),
+      connectsPerMinute: fromEnv('CLASSROOM_CONNECTS_PER_MINUTE', CONNECTS_PER_MINUTE),
+    },
+  });
+  // Ctrl+C or a service manager's stop: every class's document is kept before the process ends.
+  for (const signal of ['SIGINT', 'SIGTERM']) process.once(signal, () => void running.stop().finally(() => process.exit(0)));
 }

@@ -19,8 +19,18 @@ export interface ClassConnection {
   close(): void;
 }
 
-/** Connect to class `id` with `token` (the teacher's, or `student`); `onState` hears what the class follows, whenever it changes. */
-export function connectClass(id: string, token: string, onState: (state: string) => void, onStatus: (s: ClassStatus, why?: string) => void, onMessage: (m: unknown) => void = () => {}): ClassConnection {
+export interface ClassHandlers {
+  /** What the class follows, whenever it changes (a student's page). */
+  onState?: (state: string) => void;
+  /** The page is in step with the class, after each (re)connection: what the class follows then (undefined: nothing yet). */
+  onSynced?: (state: string | undefined) => void;
+  onStatus: (s: ClassStatus, why?: string) => void;
+  /** A stateless message from the server (JSON). */
+  onMessage?: (m: unknown) => void;
+}
+
+/** Connect to class `id` with `token` (the teacher's, or a student's: server/classroom.mjs). */
+export function connectClass(id: string, token: string, { onState = () => {}, onSynced = () => {}, onStatus, onMessage = () => {} }: ClassHandlers): ClassConnection {
   const provider = new HocuspocusProvider({
     url: `${location.origin.replace(/^http/, 'ws')}/classroom/ws`,
     name: `class/${id}`,
@@ -36,12 +46,19 @@ export function connectClass(id: string, token: string, onState: (state: string)
     },
   });
   const state = provider.document.getMap<string>('state');
-  const heard = () => {
+  const scene = () => {
     const s = state.get('scene');
-    if (typeof s === 'string') onState(s);
+    return typeof s === 'string' ? s : undefined;
+  };
+  const heard = () => {
+    const s = scene();
+    if (s !== undefined) onState(s);
   };
   state.observe(heard);
-  provider.on('synced', heard);
+  provider.on('synced', () => {
+    heard();
+    onSynced(scene());
+  });
   return {
     publish: (s) => {
       if (state.get('scene') !== s) state.set('scene', s);

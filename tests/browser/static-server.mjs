@@ -9,12 +9,12 @@
 import { createServer } from 'node:http';
 import { readFile } from 'node:fs/promises';
 import { extname, join, normalize, resolve } from 'node:path';
+import { SECURITY_HEADERS } from '../../server/headers.mjs';
 
 const port = Number(process.argv[2] ?? 4174);
 const hosts = process.argv[3] === 'hosts';
 const root = resolve(hosts ? 'tests/browser/hosts' : 'dist');
 export const SUB_PATH = '/course/graphics/visualizer/';
-export const CSP = "default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self' data: blob:; font-src 'self' data:; connect-src 'self'; object-src 'none'; base-uri 'self'; form-action 'none'";
 const TYPES = { '.html': 'text/html; charset=utf-8', '.js': 'text/javascript', '.css': 'text/css', '.woff2': 'font/woff2', '.woff': 'font/woff', '.ttf': 'font/ttf', '.png': 'image/png', '.svg': 'image/svg+xml', '.json': 'application/json' };
 
 createServer(async (req, res) => {
@@ -28,9 +28,9 @@ createServer(async (req, res) => {
   }
   try {
     const body = await readFile(file);
-    res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream', 'cache-control': 'no-store', ...(hosts ? {} : { 'content-security-policy': CSP }) });
+    res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream', 'cache-control': 'no-store', ...(hosts ? {} : SECURITY_HEADERS) });
     res.end(body);
   } catch {
-    res.writeHead(404, { 'content-type': 'text/plain', 'content-security-policy': CSP }).end('not found');
+    res.writeHead(404, { 'content-type': 'text/plain', ...SECURITY_HEADERS }).end('not found');
   }
 }).listen(port, '127.0.0.1', () => console.log(`${hosts ? 'host pages' : 'dist with a strict CSP'} on http://127.0.0.1:${port}/`));

@@ -7,6 +7,9 @@
  * wrong shape, oversize, a flood) are dropped and logged, never passed on.
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { mkdtempSync, readdirSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join as joinPath } from 'node:path';
 import WebSocket from 'ws';
 import * as encoding from 'lib0/encoding';
 import { joinClass, until } from './classClient';
@@ -15,12 +18,14 @@ import { startClassroom } from '../../server/start.mjs';
 // @ts-expect-error (as above)
 import { IDLE_MS, MAX_MESSAGE, RATE, createClassroom } from '../../server/classroom.mjs';
 
+/** A folder of its own for a classroom's kept classes. */
+const freshDir = () => mkdtempSync(joinPath(tmpdir(), 'classroom-'));
 let server: { url: string; stop(): Promise<void>; classroom: { classes: Map<string, unknown> } };
 const logged: string[] = [];
 const warn = console.warn;
 beforeAll(async () => {
   console.warn = (m: string) => logged.push(m);
-  server = await startClassroom({ port: 0, quiet: true, root: 'dist' });
+  server = await startClassroom({ port: 0, quiet: true, root: 'dist', dir: freshDir(), limits: { classesPerMinute: 1000 } });
 });
 afterAll(async () => {
   console.warn = warn;
@@ -82,7 +87,7 @@ describe('the classroom server', () => {
     const answers = () => teacher.heard.filter((m) => JSON.parse(m).type === 'answer');
     a.provider.sendStateless(JSON.stringify({ type: 'answer', question: 'q1', answer: { numbers: [1, 2] } }));
     expect(await until(() => answers().length === 1)).toBe(true);
-    expect(JSON.parse(answers()[0]!)).toMatchObject({ type: 'answer', question: 'q1', nickname: 'Ada', answer: { numbers: [1, 2] } });
+    expect(JSON.parse(answers()[0]!)).toMatchObject({ type: 'answer', question: 'q1', nickname: 'Ada', answer: { numbers: [1, 2] }, first: { numbers: [1, 2] }, tries: 1 });
     logged.length = 0;
     a.provider.sendStateless('not json');
     a.provider.sendStateless(JSON.stringify({ type: 'answer', question: 'q1', answer: { numbers: ['1'] } }));
@@ -95,8 +100,9 @@ describe('the classroom server', () => {
     expect(await until(() => logged.some((m) => m.includes('too many')))).toBe(true);
     await new Promise((r) => setTimeout(r, 300));
     expect(answers().length).toBeLessThanOrEqual(1 + 2 * RATE + 1);
-    // A student hears nothing of the others: no answers, no count.
-    expect(a.heard.concat(b.heard)).toEqual([]);
+    // A student hears nothing of the others (no answers, no count): only that its own answers are kept.
+    expect(a.heard).toEqual([JSON.stringify({ type: 'kept', question: 'q1' })]);
+    expect(b.heard.every((m) => JSON.parse(m).type === 'kept')).toBe(true);
     expect(server.classroom.classes.has(c.id)).toBe(true);
     for (const x of [teacher, a, b]) x.close();
   });
@@ -127,16 +133,19 @@ describe('the classroom server', () => {
 });
 
 describe('a class’s life', () => {
-  it('ends after four hours without anything from its teacher or students, and not before', () => {
+  it('ends after four hours without anything from its teacher or students, and not before; then what it kept is deleted', async () => {
     let t = 0;
-    const room = createClassroom({ now: () => t });
-    const c = room.create();
+    const dir = freshDir();
+    const room = await createClassroom({ now: () => t, dir });
+    const c = await room.create();
+    expect(readdirSync(dir)).toEqual([`${c.id}.json`]);
     t = IDLE_MS - 1;
-    room.sweep();
+    await room.sweep();
     expect(room.classes.has(c.id)).toBe(true);
     t = IDLE_MS + 1;
-    room.sweep();
+    await room.sweep();
     expect(room.classes.has(c.id)).toBe(false);
+    expect(readdirSync(dir)).toEqual([]);
   });
 });
 
@@ -160,8 +169,8 @@ describe('what a student may not send', () => {
     });
   it('a broadcast to every connection or an awareness state with something in it closes the connection; its own empty awareness does not', async () => {
     const said: string[] = [];
-    const room = createClassroom({ log: (m: string) => said.push(m) });
-    const student = { role: 'student', classId: room.create().id };
+    const room = await createClassroom({ log: (m: string) => said.push(m), dir: freshDir() });
+    const student = { role: 'student', classId: (await room.create()).id };
     const check = (update: Uint8Array, context = student) => room.hooks.beforeHandleMessage({ context, update });
     await expect(check(message(6, (e) => encoding.writeVarString(e, 'to everyone')))).rejects.toThrow('a broadcast');
     await expect(check(awareness('{"name":"Eve"}'))).rejects.toThrow('an awareness state');

@@ -54,7 +54,7 @@ describe.skipIf(!hasRedis)('two classroom processes sharing classes through Redi
     student.provider.sendStateless(JSON.stringify({ type: 'answer', question: 'pixel:1:2', answer: { numbers: [10, 20] } }));
     expect(await until(() => teacher.heard.some((m) => JSON.parse(m).type === 'answer'))).toBe(true);
     await new Promise((r) => setTimeout(r, 200));
-    expect(teacher.heard.filter((m) => JSON.parse(m).type === 'answer').map((m) => JSON.parse(m))).toEqual([{ type: 'answer', question: 'pixel:1:2', from: expect.any(String), nickname: 'Ada', answer: { numbers: [10, 20] } }]);
+    expect(teacher.heard.filter((m) => JSON.parse(m).type === 'answer').map((m) => JSON.parse(m))).toEqual([{ type: 'answer', question: 'pixel:1:2', from: expect.any(String), nickname: 'Ada', answer: { numbers: [10, 20] }, first: { numbers: [10, 20] }, tries: 1, at: expect.any(Number) }]);
     // A made-up token is refused on either process.
     const guess = join(b, c.id, 'teacher');
     await guess.synced;

@@ -1,12 +1,15 @@
 /**
- * A live class from the panel (issue 17, first part): a folded card where a
- * teacher starts a class (its code, its join link, End), and which a student
- * who opened a join link (`#class=<id>`) sees as following the teacher: the
- * scene, the views and the session come from the teacher's page within a
- * moment of each change, unless the student breaks away ("Follow" off), and
- * "Back to the teacher" comes back. A page not served by `npm run classroom`
- * says that a class needs it. The connection (src/classroom/client.ts, with
- * Yjs) loads only when a class starts or is joined.
+ * A live class from the panel: a folded card where a teacher starts a class
+ * (its code, its join link, End), and which a student who opened a join
+ * link (`#class=<id>`) sees as following the teacher: the scene, the views
+ * and the session come from the teacher's page within a moment of each
+ * change, unless the student breaks away ("Follow" off), and "Back to the
+ * teacher" comes back. What the class follows and its answers are the
+ * class's, on the server: the teacher's page that reloads, reconnects or is
+ * opened in another tab ("Drive it from this tab") takes them up again
+ * before it sends anything. A page not served by `npm run classroom` says
+ * that a class needs it. The connection (src/classroom/client.ts, with Yjs)
+ * loads only when a class starts or is joined.
  */
 import { effect, type Signal } from '@preact/signals-core';
 import type { Display } from '../../state/display';
@@ -24,7 +27,9 @@ import type { Answer } from '../../core/practice';
 /** How often at most the teacher's page sends what the class follows, in ms. */
 const PUBLISH_MS = 100;
 const KEPT = 'pipeline.class';
-/** A student's class (its id, and the name given to the teacher), kept in the tab so that a reload rejoins it. */
+/** The class this browser drives, kept beyond the tab (localStorage): another tab, or one opened again, may drive it too. */
+const DRIVEN = 'pipeline.class.driven';
+/** A student's class (its id, the name given to the teacher, and the student's own key), kept in the tab so that a reload rejoins it. */
 const JOINED = 'pipeline.class.joined';
 
 interface Kept {
@@ -50,6 +55,7 @@ export interface ClassroomApi {
 export function createClassCard(store: Store, display: Signal<Display>, openPanel: () => void, practice: Practice, tour: Signal<number | null>): { element: HTMLElement; api: ClassroomApi } {
   const status = h('p', { class: 'class-status', role: 'status' });
   const start = h('button', { type: 'button', class: 'class-start' }, 'Start a class');
+  const resume = h('button', { type: 'button', class: 'class-resume', hidden: true }, 'Drive it from this tab');
   const code = h('p', { class: 'class-code', hidden: true });
   const link = h('input', { type: 'text', readonly: true, class: 'class-link', 'aria-label': 'The join link for students', hidden: true });
   const qr = h('div', { class: 'class-qr', hidden: true });
@@ -69,6 +75,8 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   const nickSet = h('button', { type: 'button' }, 'Set my name');
   const nickSaid = h('span', { class: 'class-said', role: 'status' });
   const nickRow = h('div', { class: 'class-nick', hidden: true }, nick, nickSet, nickSaid);
+  // A student hears whether the teacher has the answer sent (the server says so once it has kept it).
+  const sent = h('p', { class: 'class-sent', role: 'status' });
   let publishNow = (): void => {};
   // While a question is open the QR code and the join link make room for the answers (the class code stays, for latecomers).
   const question = createClassQuestion(store, practice, () => publishNow(), () => kept()?.code ?? '', (open) => element.classList.toggle('asking', open));
@@ -77,7 +85,7 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
     'details',
     { class: 'class-card' },
     h('summary', {}, 'Live class'),
-    h('div', { class: 'class-body' }, status, start, code, count, qr, link, h('div', { class: 'practice-buttons' }, copy, end, back), lock, follow, lockNote, nickRow, copied, question.element),
+    h('div', { class: 'class-body' }, status, start, resume, code, count, qr, link, h('div', { class: 'practice-buttons' }, copy, end, back), lock, follow, lockNote, nickRow, sent, copied, question.element),
   );
 
   let conn: ClassConnection | null = null;
@@ -86,7 +94,7 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
     // A class that has ended (or a server restarted without it): the teacher's page may start another.
     if (s === 'refused' && role === 'student') sessionStorage.removeItem(JOINED);
     if (s === 'refused' && kept()) {
-      sessionStorage.removeItem(KEPT);
+      forgetKept();
       stopPublishing?.();
       for (const el of [code, qr, count, link, copy, end, lock, question.element]) setFlag(el, 'hidden', true);
       setFlag(start, 'hidden', false);
@@ -95,29 +103,69 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   };
   const sayStatus = (s: ClassStatus, why?: string) => setText(status, s === 'refused' ? `The class refused this page${why ? ` (${why})` : ''}: it may have ended.` : s === 'connected' ? (kept() ? 'Your class is on: students who open the link follow this page.' : 'In the class.') : s === 'connecting' ? 'Connecting to the class…' : 'The connection to the class is lost; trying again…');
 
-  const kept = (): Kept | null => {
+  const keptIn = (storage: Storage): Kept | null => {
     try {
-      return JSON.parse(sessionStorage.getItem(KEPT) ?? 'null') as Kept | null;
+      const k = JSON.parse(storage.getItem(storage === localStorage ? DRIVEN : KEPT) ?? 'null') as Partial<Kept> | null;
+      return k && typeof k.id === 'string' && typeof k.code === 'string' && typeof k.teacherToken === 'string' ? (k as Kept) : null;
     } catch {
       return null;
     }
+  };
+  /** The class this tab drives. */
+  const kept = (): Kept | null => keptIn(sessionStorage);
+  const keep = (c: Kept) => {
+    sessionStorage.setItem(KEPT, JSON.stringify(c));
+    localStorage.setItem(DRIVEN, JSON.stringify(c));
+  };
+  /** The class has ended (or the server no longer has it): no tab drives it. */
+  const forgetKept = () => {
+    if (keptIn(localStorage)?.id === kept()?.id) localStorage.removeItem(DRIVEN);
+    sessionStorage.removeItem(KEPT);
   };
   /** The server is there? The classroom server marks the page it serves (`<meta name="pipeline-classroom">`), so a static host is not asked for what it has not got. */
   const serverHere = (): boolean => document.querySelector('meta[name="pipeline-classroom"]') !== null;
 
   let role: 'teacher' | 'student' | null = null;
   let students: number | null = null;
-  /** The teacher's page: connect, show the code and link, and send what the class follows whenever it changes. */
+  /**
+   * The teacher's page: connect, show the code and link, take up what the
+   * class has (its scene, views, question and answers: this page may have
+   * reloaded, or be another tab), then send what the class follows whenever
+   * it changes. After a reconnection it asks again for the answers it may
+   * have missed.
+   */
   async function teach(c: Kept): Promise<void> {
     const { connectClass } = await load();
     role = 'teacher';
     element.open = true;
-    conn = connectClass(c.id, c.teacherToken, () => {}, say, (m) => {
-      if ((m as { type?: string }).type === 'answer') return question.heard(m as Parameters<typeof question.heard>[0]);
-      const n = (m as { type?: string; students?: unknown }).type === 'count' ? (m as { students: unknown }).students : null;
-      if (typeof n !== 'number') return;
-      students = n;
-      setText(count, `${n} student${n === 1 ? '' : 's'} connected`);
+    setFlag(resume, 'hidden', true);
+    let publishing = false;
+    conn = connectClass(c.id, c.teacherToken, {
+      onStatus: say,
+      onSynced: (text) => {
+        if (!publishing) {
+          publishing = true;
+          const s = parsed(text);
+          if (s) {
+            apply(s);
+            if (typeof s.locked === 'boolean') lockBox.checked = s.locked;
+            const q = questionOf(s.question);
+            if (q) question.resume(q);
+          }
+          startPublishing();
+        }
+        const open = question.question();
+        if (open) conn?.send({ type: 'recall', question: open.id });
+      },
+      onMessage: (m) => {
+        const type = (m as { type?: unknown }).type;
+        if (type === 'answer') return question.heard(m as Parameters<typeof question.heard>[0]);
+        if (type === 'answers') return question.heardAll(m as Parameters<typeof question.heardAll>[0]);
+        const n = type === 'count' ? (m as { students: unknown }).students : null;
+        if (typeof n !== 'number') return;
+        students = n;
+        setText(count, `${n} student${n === 1 ? '' : 's'} connected`);
+      },
     });
     const url = `${location.origin}${location.pathname}#class=${c.id}`;
     setText(code, `Class code ${c.code}`);
@@ -125,6 +173,9 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
     qr.replaceChildren(await qrCode(url));
     for (const el of [code, qr, count, link, copy, end, lock, question.element]) setFlag(el, 'hidden', false);
     setFlag(start, 'hidden', true);
+  }
+  /** The teacher's page sends what the class follows, at most every PUBLISH_MS, whenever it changes. */
+  function startPublishing(): void {
     let timer: ReturnType<typeof setTimeout> | null = null;
     const send = () => {
       timer = null;
@@ -144,6 +195,14 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   }
   let stopPublishing: (() => void) | null = null;
 
+  /** Why the server refused to start a class, in words (server/classroom.mjs, LIMITS). */
+  const refusal = (res: Response): string => {
+    const wait = Number(res.headers.get('retry-after'));
+    const later = Number.isFinite(wait) && wait > 0 ? ` Try again in ${wait} s.` : '';
+    if (res.status === 429) return `this address has started as many classes as it may in a minute.${later}`;
+    if (res.status === 503) return `the classroom server holds as many classes as it may, or cannot keep another now.${later}`;
+    return `the classroom server answered ${res.status}.`;
+  };
   const NO_SERVER = 'A live class needs the classroom server: run npm run classroom and open the page it prints.';
   /** Start a class; throws with the message shown when it cannot be. */
   async function startClass(): Promise<{ code: string; joinUrl: string }> {
@@ -154,24 +213,37 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
     if (!serverHere()) fail(NO_SERVER);
     if (role) fail(role === 'teacher' ? 'This page already drives a class.' : 'This page follows a class: a student’s page cannot start one.');
     let c: Kept;
+    let res: Response;
     try {
-      c = (await (await fetch('/classroom/new', { method: 'POST' })).json()) as Kept;
+      res = await fetch('/classroom/new', { method: 'POST' });
     } catch {
       return fail('The class could not be started: the classroom server did not answer.');
     }
-    sessionStorage.setItem(KEPT, JSON.stringify(c));
+    if (!res.ok) return fail(`The class could not be started: ${refusal(res)}`);
+    try {
+      c = (await res.json()) as Kept;
+    } catch {
+      return fail('The class could not be started: the classroom server’s answer did not read.');
+    }
+    keep(c);
     await teach(c);
     return { code: c.code, joinUrl: link.value };
   }
   start.addEventListener('click', () => void startClass().catch(() => {}));
   copy.addEventListener('click', () => void copyText(link.value, copied, 'Join link copied.', `Copy this link: ${link.value}`));
+  resume.addEventListener('click', () => {
+    const c = keptIn(localStorage);
+    if (!c || role) return;
+    sessionStorage.setItem(KEPT, JSON.stringify(c));
+    void teach(c);
+  });
   end.addEventListener('click', () => {
     conn?.end();
     conn = null;
     role = null;
     students = null;
     stopPublishing?.();
-    sessionStorage.removeItem(KEPT);
+    forgetKept();
     for (const el of [code, qr, count, link, copy, end, lock, question.element]) setFlag(el, 'hidden', true);
     setFlag(start, 'hidden', false);
     setText(status, 'The class has ended.');
@@ -180,6 +252,16 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   /** A student's page: apply what the class follows, while following. */
   type Followed = { doc?: unknown; view?: unknown; session?: unknown; locked?: unknown; question?: unknown; tour?: unknown };
   let latest: Followed | null = null;
+  /** What the class follows, from its text (null: it does not read). */
+  const parsed = (text: string | undefined): Followed | null => {
+    try {
+      const s = JSON.parse(text ?? 'null') as unknown;
+      return typeof s === 'object' && s !== null ? (s as Followed) : null;
+    } catch {
+      return null;
+    }
+  };
+  const questionOf = (q: unknown): Question | null => (typeof q === 'object' && q !== null && typeof (q as Question).id === 'string' ? { id: (q as Question).id, revealed: (q as Question).revealed === true } : null);
   /** Each part is checked as a link's or the API's would be: what does not read is left as it is. */
   const apply = ({ doc, view, session, tour: step }: Followed) => {
     store.setState(doc);
@@ -192,7 +274,7 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   /** The question the teacher asked, as this page poses it (null: none); while one is open the page is the student's own. */
   let posed: Question | null = null;
   const takeQuestion = (q: unknown) => {
-    const asked = typeof q === 'object' && q !== null && typeof (q as Question).id === 'string' ? (q as Question) : null;
+    const asked = questionOf(q);
     if (asked && asked.id !== posed?.id) practice.start(asked.id);
     if (asked?.revealed && !posed?.revealed) practice.reveal();
     if (!asked && posed) practice.leave();
@@ -200,7 +282,9 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   };
   // Each answer checked on this page goes to the teacher too (the shapes the server takes; a set-up's scene is not one).
   practice.onAnswer = (linkValue, answer) => {
-    if (role === 'student' && posed?.id === linkValue && !('params' in answer)) conn?.send({ type: 'answer', question: linkValue, answer });
+    if (role !== 'student' || posed?.id !== linkValue || 'params' in answer) return;
+    setText(sent, 'Sending your answer to the teacher…');
+    conn?.send({ type: 'answer', question: linkValue, answer });
   };
   let classId = '';
   /** Counts the connections asked for: one that a later one replaced before its code loaded is never made (a page joins once). */
@@ -211,33 +295,41 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
     const ask = ++asks;
     void load().then(({ connectClass }) => {
       if (ask !== asks) return;
-      conn = connectClass(classId, token, (text) => {
-        let s: Followed;
-        try {
-          s = JSON.parse(text) as Followed;
-        } catch {
-          return; // (a text that is not JSON changes nothing)
-        }
-        if (typeof s !== 'object' || s === null) return;
-        latest = s;
-        const locked = s.locked === true;
-        if (locked) followBox.checked = true;
-        followBox.disabled = back.disabled = locked;
-        setText(lockNote, locked ? 'The teacher asks for eyes on the front: following.' : '');
-        takeQuestion(s.question);
-        if (followBox.checked && !posed) apply(s);
-      }, say);
+      conn = connectClass(classId, token, {
+        onStatus: say,
+        onMessage: (m) => {
+          const type = (m as { type?: unknown }).type;
+          if (type === 'kept') setText(sent, 'The teacher has your answer.');
+          if (type === 'lost') setText(sent, 'Your answer did not reach the teacher: check it again.');
+        },
+        onState: (text) => {
+          const s = parsed(text);
+          if (!s) return; // (a text that does not read changes nothing)
+          latest = s;
+          const locked = s.locked === true;
+          if (locked) followBox.checked = true;
+          followBox.disabled = back.disabled = locked;
+          setText(lockNote, locked ? 'The teacher asks for eyes on the front: following.' : '');
+          takeQuestion(s.question);
+          if (followBox.checked && !posed) apply(s);
+        },
+      });
     });
   };
-  const tokenOf = (name: string) => (name ? `student:${name}` : 'student');
-  function join(id: string, name = ''): void {
+  /** The student's own key (22 characters, kept with the class in the tab): the server files this page's answers under it, across reconnections and reloads. */
+  let key = '';
+  const newKey = () => btoa(String.fromCharCode(...crypto.getRandomValues(new Uint8Array(16)))).replace(/\+/g, '-').replace(/\//g, '_').slice(0, 22);
+  const tokenOf = (name: string) => `student/${key}${name ? `:${name}` : ''}`;
+  const keepJoined = (name: string) => sessionStorage.setItem(JOINED, JSON.stringify({ id: classId, name, key }));
+  function join(id: string, name = '', given = ''): void {
     element.open = true;
     openPanel();
     if (!serverHere()) return void setText(status, 'This is a class link, but a live class needs the classroom server (npm run classroom); this page is on its own.');
     role = 'student';
     classId = id;
+    key = /^[\w-]{22}$/.test(given) ? given : newKey();
     nick.value = name;
-    sessionStorage.setItem(JOINED, JSON.stringify({ id, name }));
+    keepJoined(name);
     setFlag(start, 'hidden', true);
     for (const el of [follow, back, nickRow]) setFlag(el, 'hidden', false);
     connectStudent(tokenOf(name));
@@ -245,7 +337,7 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   nickSet.addEventListener('click', () => {
     const name = nick.value.trim();
     if (!/^[\p{L}\p{N} ._-]{0,32}$/u.test(name)) return void setText(nickSaid, 'A name may have letters, digits, spaces, dots, dashes and underscores, 32 at most.');
-    sessionStorage.setItem(JOINED, JSON.stringify({ id: classId, name }));
+    keepJoined(name);
     connectStudent(tokenOf(name));
     setText(nickSaid, name ? `The teacher sees you as ${name}.` : 'The teacher sees no name.');
   });
@@ -260,8 +352,8 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   const mine = kept();
   const joined = (() => {
     try {
-      const j = JSON.parse(sessionStorage.getItem(JOINED) ?? 'null') as { id?: unknown; name?: unknown } | null;
-      return j && typeof j.id === 'string' && /^[\w-]{22}$/.test(j.id) ? { id: j.id, name: typeof j.name === 'string' ? j.name : '' } : null;
+      const j = JSON.parse(sessionStorage.getItem(JOINED) ?? 'null') as { id?: unknown; name?: unknown; key?: unknown } | null;
+      return j && typeof j.id === 'string' && /^[\w-]{22}$/.test(j.id) ? { id: j.id, name: typeof j.name === 'string' ? j.name : '', key: typeof j.key === 'string' ? j.key : '' } : null;
     } catch {
       return null;
     }
@@ -272,11 +364,15 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
     // (The card may have been made between the hash's change and its event: then it has joined already.)
     if (id && role !== 'teacher' && !(role === 'student' && id === classId) && id !== kept()?.id) join(id);
   });
-  if (joining && joining !== mine?.id) join(joining, joining === joined?.id ? joined.name : '');
+  if (joining && joining !== mine?.id) join(joining, joining === joined?.id ? joined.name : '', joining === joined?.id ? joined.key : '');
   else if (mine) {
     element.open = true;
     if (serverHere()) void teach(mine);
     else setText(status, NO_SERVER);
+  } else if (keptIn(localStorage) && serverHere()) {
+    // Another tab of this browser drives a class (or did, before it closed): this one may drive it too.
+    setText(status, `Your class ${keptIn(localStorage)!.code} may still be on, driven from another tab.`);
+    setFlag(resume, 'hidden', false);
   }
   const api: ClassroomApi = {
     start: startClass,

@@ -1,13 +1,14 @@
 /**
- * A question to a live class, on the teacher's page (issue 17): the teacher
+ * A question to a live class, on the teacher's page: the teacher
  * picks a kind of practice exercise and asks; every page in the class poses
  * the same exercise (its practice link, a fresh seed), the teacher's own
  * too, so the projector shows the question. The answers stream in and show
  * where they belong (src/core/classAnswers.ts): the pixels as dots in the
  * screen view, the numbers as histograms, the choices as bars; names only
  * when the teacher shows them; the answer when the teacher reveals it, to
- * every page at once. The answers can be downloaded (CSV); nothing else
- * keeps them.
+ * every page at once. The answers can be downloaded (CSV). The question
+ * and its answers are the class's, on the server: a page that reloads,
+ * reconnects or opens anew takes them up again (`resume`, `heardAll`).
  */
 import { CLASS_KINDS, answerText, answersCsv, dotsOf, judgeAnswers, pictureOf, type AnswerPicture, type ClassAnswer, type JudgedAnswer } from '../../core/classAnswers';
 import { answerParts, exercisesOf, parsePractice, type Answer, type Exercise, type Level } from '../../core/practice';
@@ -31,12 +32,19 @@ const KIND_NAMES: Record<(typeof CLASS_KINDS)[number], string> = {
   repair: 'Repair a matrix',
 };
 
+/** A student's answer as the server tells it (server/classroom.mjs): the latest, the first, and how many tries. */
+type Heard = { question?: unknown; from?: unknown; nickname?: unknown; answer?: unknown; first?: unknown; tries?: unknown; at?: unknown };
+
 export interface ClassQuestion {
   element: HTMLElement;
   /** Ask the class the exercise of a practice link (`pixel:42:2`); throws with the reason when it cannot be asked. */
   ask(value: string): Question;
   /** The server passed on a student's answer. */
-  heard(m: { question?: unknown; from?: unknown; nickname?: unknown; answer?: unknown }): void;
+  heard(m: Heard): void;
+  /** The server's every answer to the question (after a reload or a reconnection): they replace what this page had. */
+  heardAll(m: { question?: unknown; answers?: unknown }): void;
+  /** Take up the question the class has open (this page reloaded, or is another tab of the teacher's); false when it does not read. */
+  resume(q: Question): boolean;
   answers(): JudgedAnswer[];
   question(): Question | null;
 }
@@ -75,7 +83,8 @@ export function createClassQuestion(store: Store, practice: Practice, publish: (
     names.replaceChildren(...all.map((a) => h('li', {}, `${a.nickname || 'someone'}: ${answerText(a.answer, (x) => formatNumber(x, 3))}${q!.revealed ? (a.correct ? ' (right)' : ' (wrong)') : ''}`)));
   }
 
-  function ask(value: string): Question {
+  /** Pose the question of a practice link on this page; throws with the reason when it cannot be asked. */
+  function pose(value: string, revealed: boolean): Question {
     const parsed = parsePractice(value);
     if ('problem' in parsed) throw new Error(parsed.problem);
     const s = parsed.set;
@@ -83,15 +92,25 @@ export function createClassQuestion(store: Store, practice: Practice, publish: (
     const problem = practice.start(value);
     if (problem) throw new Error(problem);
     ex = exercisesOf(s)[0]!; // (the exercise every page poses: the practice's own)
-    q = { id: value, revealed: false };
+    q = { id: value, revealed };
     given.clear();
     setFlag(open, 'hidden', false);
-    setFlag(reveal, 'disabled', false);
+    setFlag(reveal, 'disabled', revealed);
+    if (revealed) practice.reveal();
     asking(true);
     show();
-    publish();
     return q;
   }
+  function ask(value: string): Question {
+    pose(value, false);
+    publish();
+    return q!;
+  }
+  /** One answer as the server tells it, or null when it does not read. */
+  const answerOf = (m: Heard): ClassAnswer | null =>
+    typeof m.from === 'string' && typeof m.answer === 'object' && m.answer !== null
+      ? { from: m.from, nickname: typeof m.nickname === 'string' ? m.nickname : '', answer: m.answer as Answer, at: typeof m.at === 'number' ? m.at : Date.now() }
+      : null;
   askButton.addEventListener('click', () => {
     const seed = crypto.getRandomValues(new Uint32Array(1))[0]!;
     try {
@@ -131,12 +150,34 @@ export function createClassQuestion(store: Store, practice: Practice, publish: (
     ask,
     heard(m) {
       // (The server checked the answer's shape; one for another question, or after this one closed, is not this one's.)
-      if (!q || m.question !== q.id || typeof m.from !== 'string') return;
+      const a = answerOf(m);
+      if (!q || m.question !== q.id || !a) return;
       const first = given.size === 0;
-      given.set(m.from, { from: m.from, nickname: typeof m.nickname === 'string' ? m.nickname : '', answer: m.answer as Answer, at: Date.now() });
+      given.set(a.from, a);
       show();
       // The first answer brings the answers into sight in the panel.
       if (first) open.scrollIntoView({ block: 'nearest' });
+    },
+    heardAll(m) {
+      if (!q || m.question !== q.id || !Array.isArray(m.answers)) return;
+      given.clear();
+      for (const x of m.answers as Heard[]) {
+        const a = answerOf(x);
+        if (a) given.set(a.from, a);
+      }
+      show();
+    },
+    resume(asked) {
+      if (q?.id === asked.id) {
+        if (asked.revealed && !q.revealed) reveal.click();
+        return true;
+      }
+      try {
+        pose(asked.id, asked.revealed);
+        return true;
+      } catch {
+        return false;
+      }
     },
     answers: judged,
     question: () => q,
@@ -146,8 +187,12 @@ export function createClassQuestion(store: Store, practice: Practice, publish: (
 /** The picture of the answers as the page's own elements: bars, or a histogram per number (dots go to the screen view). */
 function drawing(p: AnswerPicture): HTMLElement {
   if (p.kind === 'dots') return h('p', { class: 'note' }, `The answers are the ${p.dots.length === 1 ? 'dot' : 'dots'} in the screen view${p.right ? '; the ring is the right pixel, green dots are right' : ''}.`);
-  const bar = (label: string, count: number, most: number, right: boolean | null) =>
-    h('li', { class: right === null ? '' : right ? 'right' : 'wrong' }, h('span', { class: 'answer-label' }, label), h('span', { class: 'answer-bar', style: `inline-size: ${most ? (100 * count) / most : 0}%` }), h('span', { class: 'answer-count' }, String(count)));
+  const bar = (label: string, count: number, most: number, right: boolean | null) => {
+    const length = h('span', { class: 'answer-bar' });
+    // (Set through the style object: the page's Content-Security-Policy refuses a style attribute.)
+    length.style.inlineSize = `${most ? (100 * count) / most : 0}%`;
+    return h('li', { class: right === null ? '' : right ? 'right' : 'wrong' }, h('span', { class: 'answer-label' }, label), length, h('span', { class: 'answer-count' }, String(count)));
+  };
   if (p.kind === 'bars') {
     const most = Math.max(1, ...p.bars.map((b) => b.count));
     return h('ul', { class: 'answer-bars', 'aria-label': 'How many gave each answer' }, ...p.bars.map((b) => bar(b.label, b.count, most, b.right)));

@@ -1,0 +1,60 @@
+/**
+ * A classroom server as a process of its own (`node server/start.mjs`), for
+ * the tests that must see what a real process does: stay up under hostile
+ * input, keep its classes over a restart.
+ */
+import { spawn, type ChildProcess } from 'node:child_process';
+import { mkdtempSync } from 'node:fs';
+import { createServer } from 'node:net';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+
+export const freePort = () =>
+  new Promise<number>((done) => {
+    const s = createServer().listen(0, '127.0.0.1', () => {
+      const p = (s.address() as { port: number }).port;
+      s.close(() => done(p));
+    });
+  });
+
+/** A folder of its own for a classroom's kept classes. */
+export const freshDir = () => mkdtempSync(join(tmpdir(), 'classroom-'));
+
+export interface ServerProcess {
+  url: string;
+  port: number;
+  child: ChildProcess;
+  /** What the process wrote to stderr so far. */
+  stderr(): string;
+  /** Ends the process (SIGTERM: it keeps its documents first; SIGKILL: at once) and resolves when it has. */
+  stop(signal?: NodeJS.Signals): Promise<void>;
+}
+
+/** Start `node server/start.mjs` with `env` on `port` (a free one by default); resolves once it answers its health check. */
+export async function startProcess(env: Record<string, string> = {}, port?: number): Promise<ServerProcess> {
+  const p = port ?? (await freePort());
+  const child = spawn(process.execPath, ['server/start.mjs'], { env: { ...process.env, HOST: '127.0.0.1', PORT: String(p), ...env }, stdio: ['ignore', 'ignore', 'pipe'] });
+  let err = '';
+  child.stderr!.on('data', (d: Buffer) => (err += d.toString()));
+  const url = `http://127.0.0.1:${p}`;
+  for (let i = 0; ; i++) {
+    try {
+      if ((await fetch(`${url}/classroom/health`)).ok) break;
+    } catch {
+      if (i > 200 || child.exitCode !== null) throw new Error(`the classroom process did not start: ${err}`);
+      await new Promise((r) => setTimeout(r, 50));
+    }
+  }
+  return {
+    url,
+    port: p,
+    child,
+    stderr: () => err,
+    stop: (signal = 'SIGTERM') =>
+      new Promise<void>((done) => {
+        if (child.exitCode !== null) return done();
+        child.once('exit', () => done());
+        child.kill(signal);
+      }),
+  };
+}
