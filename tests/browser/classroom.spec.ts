@@ -8,8 +8,9 @@
  * keeps the class; the static site says that a class needs the server.
  */
 import decodeQR from '@paulmillr/qr/decode.js';
-import type { Browser } from '@playwright/test';
+import type { Browser, Page } from '@playwright/test';
 import { test, expect, appIn, ready, settle, shot } from './fixtures';
+import { freshDir, startProcess } from '../unit/classroomProcess';
 
 const CLASS = 'http://127.0.0.1:4176';
 
@@ -19,6 +20,34 @@ async function classStarted(browser: Browser) {
   await ready(teacher.page);
   const { joinUrl } = await teacher.page.evaluate(() => window.pipeline.classroom!.start());
   return { teacher, t: teacher.page, joinUrl, id: /#class=([\w-]{22})$/.exec(joinUrl)![1]! };
+}
+
+/**
+ * The page's sockets, kept where the test can break them off as a lost network does (`network(page, false)`);
+ * while it is off, a new one goes nowhere (a closed port), as without a network. (Offline emulation does not
+ * stop sockets on loopback.) Takes effect from the page's next load.
+ */
+async function breakableSockets(page: Page): Promise<void> {
+  await page.addInitScript(() => {
+    const w = window as unknown as { __sockets: WebSocket[]; __offline: boolean };
+    const Native = window.WebSocket;
+    const all: WebSocket[] = (w.__sockets = []);
+    w.__offline = false;
+    window.WebSocket = class extends Native {
+      constructor(url: string | URL, protocols?: string | string[]) {
+        super(w.__offline ? 'ws://127.0.0.1:9/' : url, protocols);
+        all.push(this);
+      }
+    } as typeof WebSocket;
+  });
+}
+/** The network goes (every open socket breaks off, no new one is made) or comes back. */
+async function network(page: Page, on: boolean): Promise<void> {
+  await page.evaluate((up) => {
+    const w = window as unknown as { __sockets: WebSocket[]; __offline: boolean };
+    w.__offline = !up;
+    if (!up) w.__sockets.forEach((s) => s.close());
+  }, on);
 }
 
 /** Hocuspocus's messages for class `id`, as a plain WebSocket sends them: [document name][type][body], lib0's encoding. */
@@ -184,36 +213,18 @@ test('a student who loses the network rejoins and catches up with what the teach
   test.setTimeout(90_000);
   const { teacher, joinUrl } = await classStarted(browser);
   const student = await appIn(browser, { baseURL: CLASS });
-  // The page's sockets, kept where the test can break them off as a lost network does; while `__offline`, a new
-  // one goes nowhere (a closed port), as without a network. (Offline emulation does not stop sockets on loopback.)
-  await student.page.addInitScript(() => {
-    const w = window as unknown as { __sockets: WebSocket[]; __offline: boolean };
-    const Native = window.WebSocket;
-    const all: WebSocket[] = (w.__sockets = []);
-    w.__offline = false;
-    window.WebSocket = class extends Native {
-      constructor(url: string | URL, protocols?: string | string[]) {
-        super(w.__offline ? 'ws://127.0.0.1:9/' : url, protocols);
-        all.push(this);
-      }
-    } as typeof WebSocket;
-  });
+  await breakableSockets(student.page);
   await student.page.goto(joinUrl);
   await student.page.reload();
   await ready(student.page);
   await expect(student.page.locator('details.class-card .class-status')).toHaveText('In the class.');
   const fovy = (p: typeof student.page) => p.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg);
-  // The network goes: no new connection can be made, and the open one breaks off.
-  await student.page.evaluate(() => {
-    const w = window as unknown as { __sockets: WebSocket[]; __offline: boolean };
-    w.__offline = true;
-    w.__sockets.forEach((s) => s.close());
-  });
+  await network(student.page, false);
   await expect(student.page.locator('details.class-card .class-status')).not.toHaveText('In the class.');
   await teacher.page.evaluate(() => window.pipeline.setState({ projection: { perspective: { fovyDeg: 77 } } }));
   await student.page.waitForTimeout(500);
   expect(await fovy(student.page)).not.toBe(77);
-  await student.page.evaluate(() => ((window as unknown as { __offline: boolean }).__offline = false));
+  await network(student.page, true);
   await expect.poll(() => fovy(student.page), { timeout: 30_000 }).toBe(77);
   await expect(student.page.locator('details.class-card .class-status')).toHaveText('In the class.');
   await student.close();
@@ -437,4 +448,126 @@ test('numbers asked of the class: one histogram per number, and an answer far ou
   await shot(t, 'class-histogram-outlier');
   for (const p of [teacher, students]) expect(p.errors).toEqual([]);
   await Promise.all([teacher.close(), students.close()]);
+});
+
+test('nothing a class did is lost: the teacher’s reload, a second teacher tab, the teacher’s network dropping, the server killed and started again', async ({ browser }) => {
+  test.setTimeout(240_000);
+  // A classroom process of this test's own, so that it can be killed and started again on the same port and folder.
+  const dir = freshDir();
+  let server = await startProcess({ CLASSROOM_DATA: dir });
+  const teacher = await appIn(browser, { baseURL: server.url, viewport: { width: 1280, height: 800 } });
+  const t = teacher.page;
+  await breakableSockets(t);
+  await t.reload();
+  await ready(t);
+  const { joinUrl } = await t.evaluate(() => window.pipeline.classroom!.start());
+  await t.evaluate(() => window.pipeline.setState({ projection: { perspective: { fovyDeg: 41 } } }));
+  await t.evaluate(() => window.pipeline.classroom!.ask('compute:42:2'));
+  const prompt = await t.evaluate(() => window.pipeline.practice!.state().exercise?.prompt);
+  expect(prompt).toBeTruthy();
+  const [ada, bo] = await Promise.all([0, 1].map(() => appIn(browser, { baseURL: server.url, viewport: { width: 1024, height: 768 } })));
+  for (const s of [ada!, bo!]) {
+    await s.page.goto(joinUrl);
+    await ready(s.page);
+    await expect(s.page.locator('details.class-card .class-status')).toHaveText('In the class.');
+    await expect.poll(() => s.page.evaluate(() => window.pipeline.practice!.state().exercise?.prompt)).toBe(prompt);
+  }
+  const answer = async (p: Page, numbers: number[]) => {
+    await p.evaluate((n) => window.pipeline.practice!.answer({ numbers: n }), numbers);
+    await expect(p.locator('details.class-card .class-sent')).toHaveText('The teacher has your answer.');
+    await p.evaluate(() => (document.querySelector('details.class-card .class-sent')!.textContent = ''));
+  };
+  await answer(ada!.page, [1, 2, 3, 4]);
+  await answer(ada!.page, [5, 6, 7, 8]);
+  await answer(bo!.page, [9, 9, 9, 9]);
+  /** The answers the teacher's page holds, by student: the latest numbers given. */
+  const held = (p: Page) => p.evaluate(() => window.pipeline.classroom!.answers().map((a) => JSON.stringify(a.answer)).sort());
+  const two = [JSON.stringify({ numbers: [5, 6, 7, 8] }), JSON.stringify({ numbers: [9, 9, 9, 9] })];
+  await expect.poll(() => held(t)).toEqual(two);
+
+  // The teacher reloads: the question is posed again and every answer is back, from the server.
+  await t.reload();
+  await ready(t);
+  await expect(t.locator('details.class-card .class-answers-status')).toHaveText('2 answers.');
+  expect(await held(t)).toEqual(two);
+  expect(await t.evaluate(() => window.pipeline.practice!.state().exercise?.prompt)).toBe(prompt);
+
+  // A second tab of the teacher's drives the class too: it takes up the class's scene, question and answers.
+  const t2 = await t.context().newPage();
+  await t2.goto('/');
+  await ready(t2);
+  const card2 = t2.locator('details.class-card');
+  await card2.locator('summary').click();
+  await card2.getByRole('button', { name: 'Drive it from this tab' }).click();
+  await expect(card2.locator('.class-answers-status')).toHaveText('2 answers.');
+  expect(await held(t2)).toEqual(two);
+  // (The scene is the question's own, as on the first tab.)
+  expect(await t2.evaluate(() => window.pipeline.getState())).toEqual(await t.evaluate(() => window.pipeline.getState()));
+  expect(await t2.evaluate(() => window.pipeline.practice!.state().exercise?.prompt)).toBe(prompt);
+  await t2.close();
+
+  // The teacher's network drops: an answer given meanwhile is kept, and the teacher has it once back.
+  await network(t, false);
+  await expect(t.locator('details.class-card .class-status')).not.toHaveText(/Your class is on/);
+  await answer(bo!.page, [1, 1, 1, 1]);
+  await network(t, true);
+  const three = [JSON.stringify({ numbers: [1, 1, 1, 1] }), JSON.stringify({ numbers: [5, 6, 7, 8] })];
+  await expect.poll(() => held(t), { timeout: 30_000 }).toEqual(three);
+
+  // The server is killed (no time to save anything) and started again: every page reconnects by itself.
+  await server.stop('SIGKILL');
+  server = await startProcess({ CLASSROOM_DATA: dir }, server.port);
+  for (const s of [ada!, bo!]) await expect(s.page.locator('details.class-card .class-status')).toHaveText('In the class.', { timeout: 30_000 });
+  await expect(t.locator('details.class-card .class-status')).toHaveText(/Your class is on/, { timeout: 30_000 });
+  await answer(ada!.page, [2, 2, 2, 2]);
+  const four = [JSON.stringify({ numbers: [1, 1, 1, 1] }), JSON.stringify({ numbers: [2, 2, 2, 2] })];
+  await expect.poll(() => held(t)).toEqual(four);
+  // And the teacher reloads after the restart: the question and its answers are still the class's.
+  await t.reload();
+  await ready(t);
+  await expect(t.locator('details.class-card .class-answers-status')).toHaveText('2 answers.');
+  expect(await held(t)).toEqual(four);
+  // The question closed, the students follow the teacher's scene again.
+  await t.locator('details.class-card').getByRole('button', { name: 'Close the question' }).click();
+  await t.evaluate(() => window.pipeline.setState({ projection: { perspective: { fovyDeg: 63 } } }));
+  for (const s of [ada!, bo!]) await expect.poll(() => s.page.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg)).toBe(63);
+  // A tab opened now takes up that scene from the class.
+  const t3 = await t.context().newPage();
+  await t3.goto('/');
+  await ready(t3);
+  await t3.locator('details.class-card summary').click();
+  await t3.getByRole('button', { name: 'Drive it from this tab' }).click();
+  await expect.poll(() => t3.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg)).toBe(63);
+  await t3.close();
+  for (const p of [teacher, ada!, bo!]) {
+    expect(p.errors.filter((e) => !/WebSocket|ERR_CONNECTION|Failed to load resource/.test(e))).toEqual([]);
+    await p.close();
+  }
+  await server.stop();
+});
+
+test('the teacher’s page says in words why a class could not start: too many classes from one address, a server that is full', async ({ browser }) => {
+  const dir = freshDir();
+  const servers = [await startProcess({ CLASSROOM_DATA: dir, CLASSROOM_CLASSES_PER_MINUTE: '1' }), await startProcess({ CLASSROOM_DATA: freshDir(), CLASSROOM_MAX_CLASSES: '0' })];
+  const first = await appIn(browser, { baseURL: servers[0]!.url });
+  await ready(first.page);
+  await first.page.evaluate(() => window.pipeline.classroom!.start());
+  const second = await appIn(browser, { baseURL: servers[0]!.url });
+  await ready(second.page);
+  const card = second.page.locator('details.class-card');
+  await card.locator('summary').click();
+  await card.getByRole('button', { name: 'Start a class' }).click();
+  await expect(card.locator('.class-status')).toHaveText(/^The class could not be started: this address has started as many classes as it may in a minute\. Try again in \d+ s\.$/);
+  await expect(card.getByRole('button', { name: 'Start a class' })).toBeVisible();
+  const full = await appIn(browser, { baseURL: servers[1]!.url });
+  await ready(full.page);
+  const fullCard = full.page.locator('details.class-card');
+  await fullCard.locator('summary').click();
+  await fullCard.getByRole('button', { name: 'Start a class' }).click();
+  await expect(fullCard.locator('.class-status')).toHaveText(/^The class could not be started: the classroom server holds as many classes as it may/);
+  for (const p of [first, second, full]) {
+    expect(p.errors.filter((e) => !/Failed to load resource/.test(e))).toEqual([]);
+    await p.close();
+  }
+  for (const s of servers) await s.stop();
 });

@@ -140,6 +140,8 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
     element.open = true;
     setFlag(resume, 'hidden', true);
     let publishing = false;
+    // (A change made on this page before it is in step with the class is the teacher's newest: it wins over the class's scene.)
+    const unchanged = store.doc.peek();
     conn = connectClass(c.id, c.teacherToken, {
       onStatus: say,
       onSynced: (text) => {
@@ -147,7 +149,7 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
           publishing = true;
           const s = parsed(text);
           if (s) {
-            apply(s);
+            if (store.doc.peek() === unchanged) apply(s);
             if (typeof s.locked === 'boolean') lockBox.checked = s.locked;
             const q = questionOf(s.question);
             if (q) question.resume(q);
