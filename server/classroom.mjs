@@ -134,7 +134,12 @@ export async function createClassroom({ now = () => Date.now(), log = (m) => con
     const out = JSON.stringify({ type: 'count', students });
     for (const t of c.teachers) t.sendStateless(out);
   }
-  const counted = (c) => (shared ? void shared.count(c.id, c.students.size).catch(failed) : tellCount(c, c.students.size));
+  /** The class's students here changed (a class that has ended counts no more: its connections close after it). */
+  const counted = (c) => {
+    if (classes.get(c.id) !== c) return;
+    if (shared) void shared.count(c.id, c.students.size).catch(failed);
+    else tellCount(c, c.students.size);
+  };
   /** Something happened in the class: it lives IDLE_MS more (kept at most once a minute). */
   const active = (c) => {
     const t = now();

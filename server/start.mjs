@@ -20,10 +20,50 @@ import { Database } from '@hocuspocus/extension-database';
 import { Throttle } from '@hocuspocus/extension-throttle';
 import { createClassroom, LIMITS, MAX_MESSAGE } from './classroom.mjs';
 import { SECURITY_HEADERS } from './headers.mjs';
+import * as decoding from 'lib0/decoding';
 
 const TYPES = { '.html': 'text/html; charset=utf-8', '.js': 'text/javascript', '.css': 'text/css', '.svg': 'image/svg+xml', '.png': 'image/png', '.json': 'application/json', '.woff2': 'font/woff2', '.woff': 'font/woff', '.ttf': 'font/ttf', '.wasm': 'application/wasm' };
 /** New WebSocket connections one client address may open a minute (Hocuspocus's throttle; a school behind one address has every student on it). */
 export const CONNECTS_PER_MINUTE = 1000;
+/** WebSocket connections one process holds at once (a new one is answered 503). */
+export const SOCKETS = 5000;
+/** Bytes one connection may send a second, in a bucket of twice as many (the teacher's scene, some kB, ten times a second). */
+export const BYTES_PER_SECOND = 1024 * 1024;
+
+/** Frames a connection may send before it is let into a class (Hocuspocus holds them until then). */
+const UNAUTHENTICATED_FRAMES = 50;
+/** Documents one connection may ask for (the page asks for one). */
+const DOCUMENTS_PER_CONNECTION = 4;
+
+/**
+ * What one WebSocket connection may send: `framesPerSecond` frames and
+ * `bytesPerSecond` bytes a second (in buckets of twice as many), at most
+ * UNAUTHENTICATED_FRAMES before it is let in, and ask for at most
+ * DOCUMENTS_PER_CONNECTION documents. Returns a check of each frame: why the
+ * connection must close, or null.
+ */
+function connectionGuard({ framesPerSecond, bytesPerSecond }, isIn) {
+  let frames = 2 * framesPerSecond;
+  let bytes = 2 * bytesPerSecond;
+  let at = Date.now();
+  let before = 0;
+  const documents = new Set();
+  return (data) => {
+    const t = Date.now();
+    frames = Math.min(2 * framesPerSecond, frames + ((t - at) / 1000) * framesPerSecond) - 1;
+    bytes = Math.min(2 * bytesPerSecond, bytes + ((t - at) / 1000) * bytesPerSecond) - data.length;
+    at = t;
+    if (frames < 0) return 'too many messages';
+    if (bytes < 0) return 'too many bytes';
+    if (!isIn() && ++before > UNAUTHENTICATED_FRAMES) return 'too many messages before it was let in';
+    try {
+      documents.add(decoding.readVarString(decoding.createDecoder(data)));
+    } catch {
+      // (Hocuspocus closes a frame that does not read itself.)
+    }
+    return documents.size > DOCUMENTS_PER_CONNECTION ? 'too many documents' : null;
+  };
+}
 
 /** A path as a log line may show it: at most 80 characters, nothing that is not printable. */
 const shown = (text) => JSON.stringify(String(text).slice(0, 80));
@@ -33,22 +73,25 @@ const shown = (text) => JSON.stringify(String(text).slice(0, 80));
  * - `dir`: where the classes are kept (classStore.mjs);
  * - `redis` ({ host, port }): kept in Redis instead, shared with every other
  *   process there (docs/classroom.md: two processes behind one address);
- * - `limits`: classroom.mjs's LIMITS, and `connectsPerMinute`;
+ * - `limits`: classroom.mjs's LIMITS, and `connectsPerMinute`, `sockets`, `bytesPerSecond` (above);
  * - `trustProxy`: the client's address is the one a proxy in front says (X-Forwarded-For).
  */
 export async function startClassroom({ host = '127.0.0.1', port = 8787, root = 'dist', quiet = false, redis = null, dir = 'classroom-data', limits = {}, trustProxy = false, log = (m) => console.warn(m) } = {}) {
-  const limit = { ...LIMITS, connectsPerMinute: CONNECTS_PER_MINUTE, ...limits };
+  const limit = { ...LIMITS, connectsPerMinute: CONNECTS_PER_MINUTE, sockets: SOCKETS, bytesPerSecond: BYTES_PER_SECOND, ...limits };
   const classroom = await createClassroom({ redis, dir, limits: limit, log });
   const hocuspocus = new Hocuspocus({
     quiet: true,
     ...classroom.hooks,
     extensions: [
       new Throttle({ throttle: limit.connectsPerMinute, consideredSeconds: 60, banTime: 1 }),
+      { connected: async ({ request }) => void authenticated.add(request) },
       new Database(classroom.documents),
       ...(redis ? [new Redis({ ...redis, prefix: 'pipeline:doc' })] : []),
     ],
   });
   const top = resolve(root);
+  /** The upgrade requests of connections that have been let into a class (their connection to it is set up). */
+  const authenticated = new WeakSet();
   const addressOf = (req) => (trustProxy ? String(req.headers['x-forwarded-for'] ?? '').split(',').at(-1)?.trim() : '') || req.socket.remoteAddress || '?';
 
   /** One request: the classroom's routes, or a file under `top`. Throws nothing it could have answered. */
@@ -112,20 +155,19 @@ export async function startClassroom({ host = '127.0.0.1', port = 8787, root = '
       log(`classroom: refused a WebSocket at ${shown(req.url)}: 404 not found`);
       return void socket.end('HTTP/1.1 404 Not Found\r\nconnection: close\r\n\r\n');
     }
+    if (wss.clients.size >= limit.sockets) {
+      log(`classroom: refused a WebSocket: 503 this server has ${limit.sockets} connections`);
+      return void socket.end('HTTP/1.1 503 Service Unavailable\r\nretry-after: 10\r\nconnection: close\r\n\r\n');
+    }
     wss.handleUpgrade(req, socket, head, (ws) => {
       // (A frame over MAX_MESSAGE, say: ws closes the connection with 1009 and says why here.)
       ws.on('error', (e) => log(`classroom: a connection was closed: ${e.message}`));
-      // Frames a second, in a bucket of twice as many: a connection past it is closed (1008), never the process.
-      let left = 2 * limit.framesPerSecond;
-      let at = Date.now();
-      ws.on('message', () => {
-        const t = Date.now();
-        left = Math.min(2 * limit.framesPerSecond, left + ((t - at) / 1000) * limit.framesPerSecond) - 1;
-        at = t;
-        if (left < 0 && ws.readyState === ws.OPEN) {
-          log('classroom: closed a connection: too many frames');
-          ws.close(1008, 'too many messages');
-        }
+      const guard = connectionGuard(limit, () => authenticated.has(req));
+      ws.on('message', (data) => {
+        const why = guard(/** @type {Buffer} */ (data));
+        if (!why || ws.readyState !== ws.OPEN) return;
+        log(`classroom: closed a connection: ${why}`);
+        ws.close(1008, why);
       });
       hocuspocus.handleConnection(ws, req);
     });
@@ -177,6 +219,8 @@ if (import.meta.url === `file://${process.argv[1]}`) {
       connectionsPerClass: fromEnv('CLASSROOM_CONNECTIONS_PER_CLASS', LIMITS.connectionsPerClass),
       framesPerSecond: fromEnv('CLASSROOM_FRAMES_PER_SECOND', LIMITS.framesPerSecond),
       connectsPerMinute: fromEnv('CLASSROOM_CONNECTS_PER_MINUTE', CONNECTS_PER_MINUTE),
+      sockets: fromEnv('CLASSROOM_SOCKETS', SOCKETS),
+      bytesPerSecond: fromEnv('CLASSROOM_BYTES_PER_SECOND', BYTES_PER_SECOND),
     },
   });
   // Ctrl+C or a service manager's stop: every class's document is kept before the process ends.

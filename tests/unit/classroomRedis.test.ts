@@ -83,4 +83,38 @@ describe.skipIf(!hasRedis)('two classroom processes sharing classes through Redi
     await a.stop();
     await b.stop();
   }, 30_000);
+
+  it('both processes restart: the class, its scene and every answer are still in Redis; ended, nothing of it is left there', async () => {
+    let a: Server = await startClassroom({ port: 0, quiet: true, redis });
+    let b: Server = await startClassroom({ port: 0, quiet: true, redis });
+    const c = (await (await fetch(`${a.url}/classroom/new`, { method: 'POST' })).json()) as { id: string; code: string; teacherToken: string };
+    const teacher = join(a, c.id, c.teacherToken);
+    const student = join(b, c.id, `student/${'r'.repeat(22)}:Bo`);
+    await Promise.all([teacher.synced, student.synced]);
+    teacher.state().set('scene', '{"question":{"id":"depth:3:1","revealed":true}}');
+    expect(await until(() => student.state().get('scene') !== undefined)).toBe(true);
+    student.provider.sendStateless(JSON.stringify({ type: 'answer', question: 'depth:3:1', answer: { numbers: [0.5] } }));
+    expect(await until(() => student.heard.some((m) => JSON.parse(m).type === 'kept'))).toBe(true);
+    teacher.close();
+    student.close();
+    await a.stop();
+    await b.stop();
+    a = await startClassroom({ port: 0, quiet: true, redis });
+    b = await startClassroom({ port: 0, quiet: true, redis });
+    expect(await (await fetch(`${b.url}/classroom/code/${c.code}`)).json()).toEqual({ id: c.id });
+    const back = join(b, c.id, c.teacherToken);
+    await back.synced;
+    expect(back.state().get('scene')).toBe('{"question":{"id":"depth:3:1","revealed":true}}');
+    back.provider.sendStateless(JSON.stringify({ type: 'recall', question: 'depth:3:1' }));
+    expect(await until(() => back.heard.some((m) => JSON.parse(m).type === 'answers'))).toBe(true);
+    expect(JSON.parse(back.heard.find((m) => JSON.parse(m).type === 'answers')!).answers).toEqual([{ from: 'r'.repeat(22), nickname: 'Bo', answer: { numbers: [0.5] }, first: { numbers: [0.5] }, tries: 1, at: expect.any(Number) }]);
+    back.provider.sendStateless(JSON.stringify({ type: 'end' }));
+    expect(await until(() => back.heard.some((m) => JSON.parse(m).type === 'ended'))).toBe(true);
+    await new Promise((r) => setTimeout(r, 1500));
+    const left = spawnSync('redis-cli', ['-p', String(redis.port), '--scan', '--pattern', `pipeline:*${c.id}*`]).stdout.toString().trim();
+    expect(left).toBe('');
+    back.close();
+    await a.stop();
+    await b.stop();
+  }, 30_000);
 });

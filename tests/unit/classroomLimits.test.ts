@@ -1,0 +1,178 @@
+/**
+ * What the classroom server holds is bounded, and what it serves is
+ * contained (server/start.mjs, server/classroom.mjs; docs/classroom.md):
+ * class creation per client address (429 with Retry-After), live classes
+ * (503), connections per class, WebSocket frames a second, new connections
+ * a minute per address (Hocuspocus's throttle); only files under dist/,
+ * checked with encoded separators; unknown methods 405; every response with
+ * the app's security headers; one log line per refusal, without a name.
+ */
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { request } from 'node:http';
+import WebSocket from 'ws';
+import * as encoding from 'lib0/encoding';
+import { joinClass, until } from './classClient';
+import { freshDir } from './classroomProcess';
+// @ts-expect-error (a JavaScript module: the server runs on Node without a build)
+import { startClassroom } from '../../server/start.mjs';
+// @ts-expect-error (as above)
+import { CSP } from '../../server/headers.mjs';
+
+type Server = { url: string; stop(): Promise<void>; classroom: { classes: Map<string, unknown> } };
+const logged: string[] = [];
+let server: Server;
+beforeAll(async () => {
+  server = await startClassroom({ port: 0, quiet: true, dir: freshDir(), limits: { classesPerMinute: 3, classes: 5, connectionsPerClass: 3, framesPerSecond: 20, connectsPerMinute: 40 }, log: (m: string) => logged.push(m) });
+});
+afterAll(() => server.stop());
+
+/** A request with the path sent as it is written (fetch would normalise `..` and `%2e`). */
+const get = (path: string, method = 'GET') =>
+  new Promise<{ status: number; headers: Record<string, string | string[] | undefined>; body: string }>((done, fail) => {
+    const { port } = new URL(server.url);
+    const r = request({ host: '127.0.0.1', port, path, method }, (res) => {
+      let body = '';
+      res.on('data', (d) => (body += d));
+      res.on('end', () => done({ status: res.statusCode!, headers: res.headers, body }));
+    });
+    r.on('error', fail);
+    r.end();
+  });
+
+/** A Hocuspocus frame for document `name`: its type, then `write`'s body, lib0's encoding. */
+const frame = (name: string, type: number, write: (e: encoding.Encoder) => void) => {
+  const e = encoding.createEncoder();
+  encoding.writeVarString(e, name);
+  encoding.writeVarUint(e, type);
+  write(e);
+  return encoding.toUint8Array(e);
+};
+
+describe('the classroom server is bounded', () => {
+  it('a client address makes at most classesPerMinute classes a minute (429, Retry-After), and a process holds at most `classes` (503); each refusal logged in a line', async () => {
+    const made = [];
+    for (let i = 0; i < 3; i++) made.push(await fetch(`${server.url}/classroom/new`, { method: 'POST' }));
+    expect(made.map((r) => r.status)).toEqual([200, 200, 200]);
+    const refused = await fetch(`${server.url}/classroom/new`, { method: 'POST' });
+    expect(refused.status).toBe(429);
+    expect(Number(refused.headers.get('retry-after'))).toBeGreaterThanOrEqual(1);
+    expect(Number(refused.headers.get('retry-after'))).toBeLessThanOrEqual(60);
+    expect(await refused.text()).toMatch(/made 3 classes in the last minute/);
+    expect(logged.at(-1)).toMatch(/^classroom: refused "POST" "\/classroom\/new": 429 /);
+    // The cap on live classes, reached by classes made here without the address's count.
+    const room = (server as unknown as { classroom: { create(): Promise<unknown> } }).classroom;
+    while (server.classroom.classes.size < 5) await room.create();
+    const other = await startClassroom({ port: 0, quiet: true, dir: freshDir(), limits: { classes: 1 } });
+    expect((await fetch(`${other.url}/classroom/new`, { method: 'POST' })).status).toBe(200);
+    const full = await fetch(`${other.url}/classroom/new`, { method: 'POST' });
+    expect(full.status).toBe(503);
+    expect(await full.text()).toMatch(/holds 1 classes, as many as it may/);
+    await other.stop();
+  });
+
+  it('a class takes at most connectionsPerClass connections; one past it is refused, and the class goes on', async () => {
+    const other = await startClassroom({ port: 0, quiet: true, dir: freshDir(), limits: { connectionsPerClass: 3 } });
+    const c = (await (await fetch(`${other.url}/classroom/new`, { method: 'POST' })).json()) as { id: string; teacherToken: string };
+    const teacher = joinClass(other.url, c.id, c.teacherToken);
+    const a = joinClass(other.url, c.id, 'student');
+    const b = joinClass(other.url, c.id, 'student');
+    await Promise.all([teacher.synced, a.synced, b.synced]);
+    expect([teacher.failed(), a.failed(), b.failed()]).toEqual(['', '', '']);
+    const late = joinClass(other.url, c.id, 'student');
+    await late.synced;
+    expect(late.failed()).not.toBe('');
+    teacher.state().set('scene', 'still on');
+    expect(await until(() => a.state().get('scene') === 'still on')).toBe(true);
+    for (const x of [teacher, a, b, late]) x.close();
+    await other.stop();
+  });
+
+  it('a connection that sends more than framesPerSecond frames a second (past a burst of twice as many), or frames before it is let in, is closed with 1008', async () => {
+    // (A class the first test made: this address may make no more this minute.)
+    const id = [...server.classroom.classes.keys()][0]!;
+    /** A socket let into class `id` as a student, then a frame of Hocuspocus's "query awareness" (harmless) `n` times at once. */
+    const flood = async (n: number, authenticate: boolean) => {
+      const ws = new WebSocket(`${server.url.replace('http', 'ws')}/classroom/ws`);
+      await new Promise((r) => ws.on('open', r));
+      const closed = new Promise<[number, string]>((r) => ws.on('close', (code, why) => r([code, why.toString()])));
+      if (authenticate) {
+        ws.send(frame(`class/${id}`, 2, (e) => (encoding.writeVarUint(e, 0), encoding.writeVarString(e, 'student'))));
+        await until(() => false, 300);
+      }
+      for (let i = 0; i < n && ws.readyState === ws.OPEN; i++) ws.send(frame(`class/${id}`, 3, () => {}));
+      const open = await until(() => ws.readyState !== ws.OPEN, 500);
+      ws.terminate();
+      return open ? await closed : 'open';
+    };
+    expect(await flood(100, true)).toEqual([1008, 'too many messages']);
+    // Within the rate, let in: open. Not let in, past the frames Hocuspocus would hold: closed.
+    expect(await flood(30, true)).toBe('open');
+    const other = await startClassroom({ port: 0, quiet: true, dir: freshDir(), limits: { framesPerSecond: 1000 } });
+    const ws = new WebSocket(`${other.url.replace('http', 'ws')}/classroom/ws`);
+    await new Promise((r) => ws.on('open', r));
+    const closed = new Promise<[number, string]>((r) => ws.on('close', (code, why) => r([code, why.toString()])));
+    for (let i = 0; i < 60; i++) ws.send(frame('class/nothing', 0, (e) => encoding.writeVarUint(e, 0)));
+    expect(await closed).toEqual([1008, 'too many messages before it was let in']);
+    await other.stop();
+  });
+
+  it('one address opens at most connectsPerMinute connections a minute (Hocuspocus’s throttle); past it, a class cannot be joined from there', async () => {
+    const other = await startClassroom({ port: 0, quiet: true, dir: freshDir(), limits: { connectsPerMinute: 2 } });
+    const c = (await (await fetch(`${other.url}/classroom/new`, { method: 'POST' })).json()) as { id: string };
+    const joined = [];
+    for (let i = 0; i < 4; i++) {
+      const s = joinClass(other.url, c.id, 'student');
+      await Promise.race([s.synced, new Promise((r) => setTimeout(r, 1500))]);
+      joined.push(s);
+    }
+    expect(joined.map((s) => s.provider.isSynced)).toEqual([true, true, false, false]);
+    for (const s of joined) s.close();
+    await other.stop();
+  });
+});
+
+describe('the classroom server serves dist/ and nothing else', () => {
+  it.each([
+    ['/..%2Fdist-single/index.html', 404],
+    ['/..%2f..%2fpackage.json', 404],
+    ['/%2e%2e/package.json', 404],
+    ['/%2e%2e%2fpackage.json', 404],
+    ['/..%5c..%5cpackage.json', 404],
+    ['/assets/..%2F..%2Fserver%2Fstart.mjs', 404],
+    ['//etc/passwd', 404],
+    ['/%00', 400],
+    ['/%ZZ', 400],
+    ['/index.html%00.png', 400],
+  ])('%s is answered %i, and the process goes on', async (path, status) => {
+    const r = await get(path);
+    expect(r.status).toBe(status);
+    expect(r.body).not.toMatch(/"name"|import |root:/);
+    expect((await get('/classroom/health')).status).toBe(200);
+  });
+
+  it('a file of dist/ is served with the app’s security headers; a method the server does not take is 405 with Allow', async () => {
+    const page = await get('/');
+    expect(page.status).toBe(200);
+    expect(page.body).toContain('<meta name="pipeline-classroom"');
+    expect(page.headers['content-security-policy']).toBe(CSP);
+    expect(page.headers['x-content-type-options']).toBe('nosniff');
+    expect(page.headers['referrer-policy']).toBe('no-referrer');
+    for (const method of ['PUT', 'DELETE', 'PATCH', 'OPTIONS', 'PROPFIND']) {
+      const r = await get('/index.html', method);
+      expect([method, r.status, r.headers.allow]).toEqual([method, 405, 'GET, HEAD']);
+    }
+    const wrong = await get('/classroom/new', 'GET');
+    expect([wrong.status, wrong.headers.allow]).toEqual([405, 'POST']);
+    expect((await get('/', 'HEAD')).status).toBe(200);
+  });
+
+  it('a refusal is logged in one line that names no student', async () => {
+    logged.length = 0;
+    await get('/no/such/file');
+    const s = joinClass(server.url, 'A'.repeat(22), 'student:Zelda');
+    await s.synced;
+    s.close();
+    expect(logged.some((m) => /^classroom: refused "GET" "\/no\/such\/file": 404 not found$/.test(m))).toBe(true);
+    expect(logged.join('\n')).not.toContain('Zelda');
+  });
+});
