@@ -11,35 +11,20 @@
  * CHANGES changes, target p95 ≤ 250 ms) and how many answers a second reach
  * the teacher when every student answers at once. Results go to
  * bench/classroom-load.json. Usage: node bench/classroom-load.mjs
- * (STUDENTS, CHANGES to change the load).
+ * (STUDENTS, CHANGES to change the load); with SOAK=1 (or --soak), the soak
+ * of bench/classroom-soak.mjs instead.
  */
-import { spawn, spawnSync } from 'node:child_process';
 import { writeFileSync } from 'node:fs';
-import { createServer } from 'node:net';
-import WebSocket from 'ws';
-import * as Y from 'yjs';
-import { HocuspocusProvider, HocuspocusProviderWebsocket } from '@hocuspocus/provider';
+import { client, pct, sleep, spawnServer, startRedis } from './classroomPeers.mjs';
+
+if (process.env.SOAK || process.argv.includes('--soak')) {
+  await import('./classroom-soak.mjs');
+  process.exit(0);
+}
 
 const STUDENTS = Number(process.env.STUDENTS ?? 300);
 const CHANGES = Number(process.env.CHANGES ?? 20);
 const TARGET_P95_MS = 250;
-
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
-const freePort = () => new Promise((done) => { const s = createServer().listen(0, '127.0.0.1', () => { const p = s.address().port; s.close(() => done(p)); }); });
-const pct = (xs, p) => [...xs].sort((a, b) => a - b)[Math.min(xs.length - 1, Math.floor((p / 100) * xs.length))];
-
-/** A client: one socket, one provider; `onScene` hears each new scene text. */
-function client(url, id, token, onScene = () => {}, onStateless = () => {}) {
-  const socket = new HocuspocusProviderWebsocket({ url: url.replace('http', 'ws') + '/classroom/ws', WebSocketPolyfill: WebSocket });
-  let provider;
-  const synced = new Promise((done, fail) => {
-    provider = new HocuspocusProvider({ websocketProvider: socket, name: `class/${id}`, token, document: new Y.Doc(), onSynced: () => done(), onStateless: ({ payload }) => onStateless(payload), onAuthenticationFailed: ({ reason }) => fail(new Error(reason)) });
-    provider.attach();
-  });
-  const state = provider.document.getMap('state');
-  state.observe(() => onScene(state.get('scene')));
-  return { provider, synced, state, close: () => (provider.destroy(), socket.destroy()) };
-}
 
 /** One run: the teacher on servers[0], the students spread over all the servers. */
 async function run(servers, label) {
@@ -96,37 +81,19 @@ async function run(servers, label) {
   return result;
 }
 
-/** A classroom server, a process of its own, on a free port; ready once it answers. */
-async function spawnServer(redis) {
-  const port = await freePort();
-  const child = spawn(process.execPath, ['server/start.mjs'], { env: { ...process.env, HOST: '127.0.0.1', PORT: String(port), ...(redis ? { REDIS: `${redis.host}:${redis.port}` } : {}) }, stdio: 'ignore' });
-  const url = `http://127.0.0.1:${port}`;
-  for (let i = 0; i < 200; i++) {
-    try {
-      if ((await fetch(`${url}/classroom/health`)).ok) break;
-    } catch {
-      await sleep(50);
-    }
-  }
-  return { url, stop: () => child.kill() };
-}
-
 const results = [];
 const one = await spawnServer(null);
 results.push(await run([one], 'one process'));
-one.stop();
+await one.stop();
 
-if (spawnSync('redis-server', ['--version']).status !== 0) {
+const redis = await startRedis();
+if (!redis) {
   console.log('two processes: skipped (no redis-server; Debian: apt-get install redis-server)');
 } else {
-  const port = await freePort();
-  const redisServer = spawn('redis-server', ['--port', String(port), '--bind', '127.0.0.1', '--save', '', '--appendonly', 'no'], { stdio: 'ignore' });
-  for (let i = 0; i < 100 && spawnSync('redis-cli', ['-p', String(port), 'ping']).stdout?.toString().trim() !== 'PONG'; i++) await sleep(50);
-  const redis = { host: '127.0.0.1', port };
   const two = [await spawnServer(redis), await spawnServer(redis)];
   results.push(await run(two, 'two processes (Redis)'));
-  for (const s of two) s.stop();
-  redisServer.kill();
+  for (const s of two) await s.stop();
+  redis.stop();
 }
 writeFileSync('bench/classroom-load.json', JSON.stringify({ date: new Date().toISOString(), targetP95Ms: TARGET_P95_MS, results }, null, 2) + '\n');
 console.log(results.every((r) => r.pass) ? 'ALL TARGETS MET' : 'TARGET MISSED');

@@ -341,7 +341,10 @@ export async function createClassroom({ now = () => Date.now(), log = (m) => con
       return true;
     }
     if (pathname === '/classroom/health') {
-      json(200, { ok: true, classes: classes.size });
+      // (A process started with --expose-gc, as the soak bench starts it, collects first: its memory then is what it holds.)
+      globalThis.gc?.();
+      const { rss, heapUsed } = process.memoryUsage();
+      json(200, { ok: true, classes: classes.size, memory: { rss, heapUsed } });
       return true;
     }
     return false;
