@@ -13,8 +13,9 @@
  * the server's word) against the answers the teacher holds at the end
  * (every question's, asked for by a fresh teacher connection; goal: equal),
  * the follow latency (a teacher's change to each student's copy, every 2 s:
- * median and p95) and the first process's memory after the students joined
- * and at the end, each after a garbage collection (goal: within 10 %).
+ * median and p95; the copies that came within 20 s of a restart apart) and
+ * the first process's memory each minute, after a garbage collection, from
+ * the first minute to the end (goal: within 10 %).
  * Results go to bench/classroom-soak.json.
  */
 import { writeFileSync } from 'node:fs';
@@ -49,6 +50,8 @@ await connectTeacher();
 const publish = () => teacher.state.set('scene', JSON.stringify({ question, sentAt: performance.now(), pad: 'x'.repeat(2000) }));
 
 const latencies = [];
+const afterRestart = [];
+const restartedAt = [];
 const given = new Set();
 const kept = new Set();
 let sends = 0;
@@ -62,7 +65,9 @@ for (let i = 0; i < STUDENTS; i++) {
     `student/${key}:s${i}`,
     (text) => {
       const scene = JSON.parse(text);
-      latencies.push(performance.now() - scene.sentAt);
+      const t = performance.now();
+      // (A copy that comes with a reconnection after a restart is late by the outage: counted apart.)
+      (restartedAt.some((r) => t - r >= 0 && t - r < 20_000) ? afterRestart : latencies).push(t - scene.sentAt);
       const q = scene.question;
       if (!q || given.has(`${q} ${key}`) || answering === q) return;
       answering = q;
@@ -97,7 +102,14 @@ const restartAt = [MS / 3, (2 * MS) / 3];
 let nextQuestion = 0;
 let nextReload = 60_000;
 let k = 0;
+/** The first process's memory each minute (after a garbage collection). */
+const samples = [];
+let nextSample = 60_000;
 while (elapsed() < MS) {
+  if (elapsed() >= nextSample) {
+    samples.push({ minute: Math.round(elapsed() / 60_000), ...(await servers[0].health()).memory });
+    nextSample += 60_000;
+  }
   if (elapsed() >= nextQuestion) {
     question = `compute:${1000 + k++}:2`;
     asked.push(question);
@@ -109,6 +121,7 @@ while (elapsed() < MS) {
     nextReload += 60_000;
   }
   if (servers[1] && restarts < restartAt.length && elapsed() >= restartAt[restarts]) {
+    restartedAt.push(performance.now());
     await servers[1].restart();
     restarts++;
     console.log(`soak: ${(elapsed() / 60_000).toFixed(1)} min: the second process restarted`);
@@ -136,7 +149,10 @@ for (const s of students) s.close();
 for (const s of servers) await s.stop();
 redis?.stop();
 
-const change = (memoryAtEnd.heapUsed - memoryAtStart.heapUsed) / memoryAtStart.heapUsed;
+// The soak's start: the first minute's sample, once the class has answered its first questions and the teacher has reloaded
+// (the memory two seconds after joining is also reported).
+const start = samples[0] ?? memoryAtStart;
+const change = (memoryAtEnd.heapUsed - start.heapUsed) / start.heapUsed;
 const result = {
   date: new Date().toISOString(),
   students: STUDENTS,
@@ -146,11 +162,11 @@ const result = {
   teacherReloads: reloads,
   processRestarts: restarts,
   answers: { given: given.size, keptByTheServersWord: kept.size, heldByTheTeacherAtTheEnd: held, sends, heldByTheTeacherPageAtTheEnd: heldNow },
-  follow: { copies: latencies.length, medianMs: +pct(latencies, 50).toFixed(1), p95Ms: +pct(latencies, 95).toFixed(1) },
-  memory: { start: memoryAtStart, end: memoryAtEnd, heapChange: +change.toFixed(3) },
+  follow: { copies: latencies.length, medianMs: +pct(latencies, 50).toFixed(1), p95Ms: +pct(latencies, 95).toFixed(1), withinTwentySecondsOfARestart: { copies: afterRestart.length, medianMs: +pct(afterRestart, 50).toFixed(1), p95Ms: +pct(afterRestart, 95).toFixed(1) } },
+  memory: { afterJoining: memoryAtStart, start, end: memoryAtEnd, heapChange: +change.toFixed(3), everyMinute: samples },
 };
 result.pass = held === given.size && kept.size === given.size && Math.abs(change) <= 0.1;
 writeFileSync('bench/classroom-soak.json', JSON.stringify(result, null, 2) + '\n');
-console.log(`soak: ${asked.length} questions, ${given.size} answers given, ${kept.size} kept by the server's word, ${held} held by the teacher at the end (${sends} sends); ${reloads} teacher reloads, ${restarts} restarts; follow ${result.follow.medianMs} ms median, ${result.follow.p95Ms} ms p95; heap ${(memoryAtStart.heapUsed / 1e6).toFixed(1)} → ${(memoryAtEnd.heapUsed / 1e6).toFixed(1)} MB (${(100 * change).toFixed(1)} %)`);
+console.log(`soak: ${asked.length} questions, ${given.size} answers given, ${kept.size} kept by the server's word, ${held} held by the teacher at the end (${sends} sends); ${reloads} teacher reloads, ${restarts} restarts; follow ${result.follow.medianMs} ms median, ${result.follow.p95Ms} ms p95 (within 20 s of a restart: ${result.follow.withinTwentySecondsOfARestart.p95Ms} ms p95); heap ${(start.heapUsed / 1e6).toFixed(1)} → ${(memoryAtEnd.heapUsed / 1e6).toFixed(1)} MB from the first minute on (${(100 * change).toFixed(1)} %)`);
 console.log(result.pass ? 'SOAK TARGETS MET' : 'SOAK TARGET MISSED');
 console.log('written: bench/classroom-soak.json');

@@ -103,7 +103,13 @@ export async function createClassroom({ now = () => Date.now(), log = (m) => con
     while (byCode.has(code));
     const c = local({ id: base64url(16), code, token: base64url(32) });
     // (The class is kept before the teacher hears of it: a restart, or a student on another process, finds it at once.)
-    await store.save(c);
+    try {
+      await store.save(c);
+    } catch (e) {
+      classes.delete(c.id);
+      byCode.delete(c.code);
+      throw e;
+    }
     return c;
   }
   /** The class with this id: this process's, or (shared) the one another process made; null when there is none. */
