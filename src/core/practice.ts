@@ -13,11 +13,11 @@ import { API_INFO, type GraphicsApi } from './conventions';
 import { determinant, fromRows, toRows, type Mat4, type Row4, type Rows } from './mat4';
 import { MODEL_IDS, modelById, vertexCount, vertexOf, type ModelId } from './models';
 import { computePipeline, trace, type Pipeline, type PipelineParams, type Trace } from './pipeline';
-import { handoutOrthographic, handoutPerspective, halfAnglePerspective } from './errata';
 import { pictureDistance, pictureOf, pictureUnder } from './picture';
 import { judgeRepair, makeRepair, REPAIR_STAGES, STAGE_SYMBOL, withStageMatrix, type Repair, type RepairStage } from './practiceRepair';
 import { checkSetup, makeSetup, type Setup } from './practiceSetup';
 import { vertexName } from './vertexName';
+import { diagnose, mistakeMessage, projectionMistakes, type Asked, type MistakeId } from './mistakes';
 
 export const PRACTICE_KINDS = ['compute', 'pixel', 'clipped', 'depth', 'matrix', 'repair', 'setup'] as const;
 export type PracticeKind = (typeof PRACTICE_KINDS)[number];
@@ -132,6 +132,14 @@ export function outsidePlanes(clip: readonly [number, number, number, number], p
   return out;
 }
 
+/** A matrix the which-matrix exercise offers: its rows, a label, why it is what it is, and the mistake that makes it (none: the right one). */
+export interface Option {
+  rows: Rows;
+  label: string;
+  why: string;
+  mistake?: NamedMistake;
+}
+
 /** One exercise: what is asked, about which vertex, and what the answer is. */
 export interface Exercise {
   kind: PracticeKind;
@@ -150,7 +158,7 @@ export interface Exercise {
   /** clipped: the faces the vertex lies outside of (empty: it is kept). */
   planes?: PlaneName[];
   /** matrix: the four M_projection offered (rows), and which one made the image shown. */
-  options?: { rows: Rows; label: string; why: string }[];
+  options?: Option[];
   answerIndex?: number;
   /** repair: the stage, its matrix right and with the wrong cell (the scene posed has the wrong one typed in). */
   repair?: Repair;
@@ -196,32 +204,9 @@ function chooseVertex(r: Rng, s: PracticeScene, pl: Pipeline, wantInside: boolea
   return fallback >= 0 ? fallback : start;
 }
 
-/** The projection matrices a student may confuse with the right one, each with its mistake named. */
-function wrongProjections(pl: Pipeline, s: PracticeScene): { rows: Rows; label: string; why: string }[] {
-  const right = toRows(pl.clipFromView);
-  const out: { rows: Rows; label: string; why: string }[] = [];
-  const p = s.params.projection;
-  if (p.kind === 'perspective' && p.perspective.aspect !== 1) out.push({ rows: handoutPerspective(p.perspective), label: 'a at (2, 2)', why: 'the handout’s erratum 1: the aspect a where d belongs, in row 2' });
-  if (p.kind === 'perspective') out.push({ rows: halfAnglePerspective(p.perspective), label: 'θ as the half angle', why: 'the handout’s erratum 5: d = 1/tan θ instead of 1/tan(θ/2), so the view is twice as wide' });
-  const cell = (rows: Rows, i: number, j: number) => rows[i]![j]!;
-  const made = (f: (i: number, j: number) => number) => [0, 1, 2, 3].map((i) => [0, 1, 2, 3].map((j) => f(i, j)) as Row4) as Rows;
-  out.push({ rows: made((i, j) => cell(right, j, i)), label: 'transposed', why: 'the matrix written column for row (its memory order read as rows)' });
-  // The other depth range: row 3 of NO from ZO and back, z' = 2z − w or (z + w)/2.
-  const zo = pl.depth.range === 'ZO';
-  const other = made((i, j) => (i !== 2 ? cell(right, i, j) : zo ? 2 * cell(right, 2, j) - cell(right, 3, j) : (cell(right, 2, j) + cell(right, 3, j)) / 2));
-  out.push({ rows: other, label: 'the other depth range', why: pl.depth.range === 'ZO' ? 'OpenGL’s z_ndc ∈ [−1, 1] where this API wants [0, 1]' : 'z_ndc ∈ [0, 1] where OpenGL wants [−1, 1]' });
-  // The wrong handedness: the camera looking down +z (every z_view negated: column 3 negated).
-  out.push({ rows: made((i, j) => (j === 2 ? -cell(right, i, j) : cell(right, i, j))), label: 'looking down +z', why: 'the wrong handedness: the eye looks down +z, so what is in front of it is behind' });
-  // NDC y the other way (Vulkan's flip where it does not belong, or left out where it does): the image upside down.
-  out.push({ rows: made((i, j) => (i === 1 ? -cell(right, i, j) : cell(right, i, j))), label: 'y the other way', why: pl.depth.ndcYDown ? 'Vulkan’s y flip left out: the picture comes out upside down' : 'a y flip where this API has none: the picture comes out upside down' });
-  if (p.kind === 'orthographic') out.push({ rows: handoutOrthographic(p.orthographic), label: '2n/(r − l) at (1, 1)', why: 'the handout’s erratum 2: a box has no n in its scale, 2/(r − l)' });
-  if (p.kind !== 'perspective') {
-    const b = p.kind === 'orthographic' ? p.orthographic : p.frustum;
-    // l and r swapped: r − l changes sign and r + l does not, so every entry of row 1 changes sign: x_clip mirrored.
-    out.push({ rows: made((i, j) => (i === 0 ? -cell(right, i, j) : cell(right, i, j))), label: 'l and r swapped', why: `l = ${b.left} and r = ${b.right} the other way round: the picture mirrored left to right` });
-  }
-  if (p.kind === 'perspective' && p.perspective.aspect !== 1) out.push({ rows: made((i, j) => (i === 0 && j === 0 ? cell(right, 0, 0) * p.perspective.aspect * p.perspective.aspect : cell(right, i, j))), label: 'd·a at (1, 1)', why: 'the aspect a multiplied where it divides (d/a), so the picture is squeezed sideways' });
-  return out;
+/** The projection matrices a student may confuse with the right one, each with its mistake named (the library of mistakes). */
+function wrongProjections(pl: Pipeline, s: PracticeScene): Option[] {
+  return projectionMistakes(pl, s.params).map(({ mistake, rows, why }) => ({ rows, label: mistake.name, why, mistake: { id: mistake.id, name: mistake.name } }));
 }
 
 /** Smallest difference in pixels an offered wrong matrix must make in the image. */
@@ -296,13 +281,25 @@ function makeTask(kind: 'repair' | 'setup', seed: number, level: Level, model?: 
   }
 }
 
-/** What a check says: right or not, and for each component how far off (got − expected), to teach. */
+/** A mistake as a verdict names it (src/core/mistakes.ts). */
+export interface NamedMistake {
+  id: MistakeId;
+  name: string;
+}
+
+/**
+ * What a check says: right or not, in a sentence that names what went wrong
+ * and where, never a number from which the answer follows; the mistake the
+ * answer matches (the first, and all of them), or none.
+ */
 export interface Verdict {
   correct: boolean;
   /** A sentence for the student. */
   message: string;
-  /** Per component: the difference got − expected, and whether it is within the tolerance. */
-  parts?: { name: string; off: number; ok: boolean }[];
+  /** Per component: whether it is within the tolerance, and if not, which way it is off. */
+  parts?: { name: string; ok: boolean; direction: 'too large' | 'too small' | 'right' }[];
+  mistake?: NamedMistake | null;
+  mistakes?: NamedMistake[];
 }
 
 const PART_NAMES: Record<ComputeSpace, string[]> = {
@@ -323,29 +320,59 @@ export function answerParts(ex: Pick<Exercise, 'kind' | 'space'>): { name: strin
 
 const fmt = (v: number) => String(Number(v.toPrecision(4)) + 0);
 
-/** Numbers typed by a student against the expected ones, each within the tolerance. */
+/** Numbers typed by a student against the expected ones, each within the tolerance: which are right, and which way the others are off (never by how much). */
 export function checkNumbers(expected: readonly number[], got: readonly number[], tolerance: number, names: readonly string[]): Verdict {
   if (got.length !== expected.length) return { correct: false, message: `Give ${expected.length} numbers (${names.join(', ')}); there ${got.length === 1 ? 'is' : 'are'} ${got.length}.` };
   if (!got.every(Number.isFinite)) return { correct: false, message: 'Every answer must be a finite number.' };
-  const parts = expected.map((e, i) => ({ name: names[i] ?? `#${i + 1}`, off: got[i]! - e, ok: Math.abs(got[i]! - e) <= tolerance }));
+  const parts = expected.map((e, i) => {
+    const d = got[i]! - e;
+    return { name: names[i] ?? `#${i + 1}`, ok: Math.abs(d) <= tolerance, direction: Math.abs(d) <= tolerance ? ('right' as const) : d > 0 ? ('too large' as const) : ('too small' as const) };
+  });
   const wrong = parts.filter((p) => !p.ok);
   if (wrong.length === 0) return { correct: true, message: 'Right.', parts };
-  return { correct: false, message: wrong.map((p) => `${p.name} is off by ${p.off > 0 ? '+' : ''}${fmt(p.off)}`).join('; ') + ` (within ±${tolerance} is right).`, parts };
+  const right = parts.filter((p) => p.ok).map((p) => p.name);
+  const rightText = right.length === 0 ? '' : `; ${right.join(' and ')} ${right.length === 1 ? 'is' : 'are'} right`;
+  return { correct: false, message: `${wrong.map((p) => `${p.name} is ${p.direction}`).join('; ')}${rightText} (each within ±${tolerance} is right).`, parts };
+}
+
+/** What a numbers exercise asks, as the library of mistakes reads it. */
+const askedOf = (ex: Exercise): Asked => (ex.kind === 'compute' ? { kind: 'compute', space: ex.space! } : ex.kind === 'pixel' ? { kind: 'pixel' } : { kind: 'depth' });
+
+/**
+ * A wrong answer in numbers, held against the library of mistakes on the
+ * exercise's own scene: a match is named with its stage (all matches are
+ * listed); with none, the verdict says which numbers are right and which
+ * way the others are off.
+ */
+function numbersVerdict(ex: Exercise, got: readonly number[]): Verdict {
+  const v = checkNumbers(ex.expected!, got, ex.tolerance!, answerParts(ex).map((p) => p.name));
+  if (v.correct || !v.parts) return v;
+  const asked = askedOf(ex);
+  const found = diagnose(practicePipeline(ex.scene), ex.scene.params, ex.trace.object.slice(0, 3) as [number, number, number], asked, ex.tolerance!, got);
+  if (found.length === 0) return v;
+  const mistakes = found.map((m) => ({ id: m.id, name: m.name }));
+  const also = found.length > 1 ? ` (${found.slice(1).map((m) => m.name).join(', ')} would give the same answer.)` : '';
+  return { ...v, message: `${mistakeMessage(found[0]!, asked)}${also}`, mistake: mistakes[0]!, mistakes };
 }
 
 /** An answer to an exercise: numbers (compute, pixel, depth), a plane or "kept" (clipped), an option's index (matrix). */
 export type Answer = { numbers: readonly number[] } | { kept: true } | { plane: PlaneName } | { option: number } | { matrix: Rows } | { params: PipelineParams };
 
-/** Check an answer; an answer of the wrong shape is said so, never thrown. */
-export function checkAnswer(ex: Exercise, a: Answer): Verdict {
+/** Check an answer; an answer of the wrong shape is said so, never thrown. Every verdict says its mistake (null: none named). */
+export function checkAnswer(ex: Exercise, a: Answer): Verdict & { mistake: NamedMistake | null; mistakes: NamedMistake[] } {
+  const v = verdictOf(ex, a);
+  return { ...v, mistake: v.mistake ?? null, mistakes: v.mistakes ?? [] };
+}
+
+function verdictOf(ex: Exercise, a: Answer): Verdict {
   if (ex.kind === 'compute' || ex.kind === 'pixel' || ex.kind === 'depth') {
     if (!('numbers' in a)) return { correct: false, message: 'This question wants numbers.' };
-    const names = answerParts(ex).map((p) => p.name);
-    return checkNumbers(ex.expected!, a.numbers, ex.tolerance!, names);
+    return numbersVerdict(ex, a.numbers);
   }
   if (ex.kind === 'clipped') {
     const planes = ex.planes!;
-    if ('kept' in a) return planes.length === 0 ? { correct: true, message: 'Right: it is inside every plane, and kept.' } : { correct: false, message: `It is outside: ${planes.join(' and ')}.` };
+    // (Kept where it is not: which plane cuts it is the answer, so the verdict says only how to find it.)
+    if ('kept' in a) return planes.length === 0 ? { correct: true, message: 'Right: it is inside every plane, and kept.' } : { correct: false, message: 'It is not kept: it lies outside at least one plane. Compare each of its clip coordinates x, y and z with w (stage 3, Projection).' };
     if (!('plane' in a)) return { correct: false, message: 'Say “kept” or name a plane.' };
     if (planes.length === 0) return { correct: false, message: 'It is inside every plane: nothing cuts it.' };
     return planes.includes(a.plane) ? { correct: true, message: planes.length > 1 ? `Right; it is also outside ${planes.filter((p) => p !== a.plane).join(' and ')}.` : 'Right.' } : { correct: false, message: `It is inside the ${a.plane} plane.` };
@@ -360,7 +387,8 @@ export function checkAnswer(ex: Exercise, a: Answer): Verdict {
   }
   if (!('option' in a) || !Number.isInteger(a.option) || a.option < 0 || a.option >= ex.options!.length) return { correct: false, message: `Choose one of the ${ex.options!.length} matrices.` };
   if (a.option === ex.answerIndex) return { correct: true, message: 'Right.' };
-  return { correct: false, message: `That one is ${ex.options![a.option]!.label}: ${ex.options![a.option]!.why}.` };
+  const o = ex.options![a.option]!;
+  return { correct: false, message: `That one has ${o.label}: ${o.why} (Projection, stage 3).`, mistake: o.mistake ?? null, mistakes: o.mistake ? [o.mistake] : [] };
 }
 
 /** What a repaired matrix does: right when its picture is the target's; else which cells it changed that were right, or how far off the wrong cell still is. */
@@ -372,7 +400,7 @@ function repairVerdict(ex: Exercise, got: Rows): Verdict {
   if (j.correct) return { correct: true, message: `Right: the picture is the target's. ${at(r.cell)} was wrong (${fmt(r.wrong[r.cell[0]]![r.cell[1]]!)}; it is ${fmt(r.right[r.cell[0]]![r.cell[1]]!)}).` };
   const said: string[] = [];
   if (j.changedRight.length > 0) said.push(`${j.changedRight.map((c) => `${at(c)} was right as it was (${fmt(r.right[c[0]]![c[1]]!)})`).join('; ')}.`);
-  if (j.wrongCellValue !== null) said.push(`${at(r.cell)} is the wrong cell, but ${fmt(j.wrongCellValue)} is not its value: it is off by ${fmt(j.wrongCellValue - r.right[r.cell[0]]![r.cell[1]]!)}.`);
+  if (j.wrongCellValue !== null) said.push(`${at(r.cell)} is the wrong cell, but ${fmt(j.wrongCellValue)} is not its value: it is ${j.wrongCellValue > r.right[r.cell[0]]![r.cell[1]]! ? 'too large' : 'too small'}.`);
   else said.push('A cell is still wrong.');
   return { correct: false, message: `The picture is up to ${Number.isFinite(j.off) ? fmt(j.off) : 'infinitely many'} px from the target. ${said.join(' ')}` };
 }

@@ -244,10 +244,11 @@ describe('practice exercises against the references', () => {
 });
 
 describe('checking answers', () => {
-  it('the right numbers are right; each wrong component is named with how far off it is', () => {
+  it('the right numbers are right; each wrong component is named with the way it is off, never by how much', () => {
     const v = checkNumbers([1, 2, 3], [1.004, 2.5, 2.9], 0.01, ['x', 'y', 'z']);
     expect(v.correct).toBe(false);
-    expect(v.message).toBe('y is off by +0.5; z is off by -0.1 (within ±0.01 is right).');
+    expect(v.message).toBe('y is too large; z is too small; x is right (each within ±0.01 is right).');
+    expect(v.parts).toEqual([{ name: 'x', ok: true, direction: 'right' }, { name: 'y', ok: false, direction: 'too large' }, { name: 'z', ok: false, direction: 'too small' }]);
     expect(checkNumbers([1, 2, 3], [1.004, 2, 3.01], 0.01, ['x', 'y', 'z']).correct).toBe(true);
   });
 
@@ -437,7 +438,7 @@ describe('repair: one wrong cell, found and fixed', () => {
     );
   });
 
-  it('says what is off: a right cell changed is named with its value, the wrong cell at a wrong value by how far, a singular matrix why', () => {
+  it('says what is off: a right cell changed is named with its value, the wrong cell at a wrong value which way, a singular matrix why', () => {
     const ex = makeExercise('repair', 7, 2);
     const r = ex.repair!;
     const [wi, wj] = r.cell;
@@ -451,7 +452,8 @@ describe('repair: one wrong cell, found and fixed', () => {
     const v2 = checkAnswer(ex, { matrix: near as never });
     expect(v2.correct).toBe(false);
     expect(v2.message).toContain(`row ${wi + 1}, column ${wj + 1} is the wrong cell`);
-    expect(v2.message).toContain('off by 0.25');
+    expect(v2.message).toContain('is not its value: it is too large');
+    expect(v2.message).not.toMatch(/off by/);
     // (M_projection with a row of zeros: level 1's stage is M_projection.)
     const one = makeExercise('repair', 7, 1);
     const zero = one.repair!.wrong.map((row, i) => row.map((v) => (i === 1 ? 0 : v)));

@@ -1,0 +1,293 @@
+/**
+ * The library of mistakes: each is the pipeline with one step done wrong,
+ * run on an exercise's own scene, so that the answer a student who makes it
+ * would give can be recognised and the mistake named ("buggy rules"). A
+ * mistake is named only when the student's answer matches what it gives,
+ * within the exercise's tolerance, and what it gives differs from the right
+ * answer: a random answer is never called a mistake.
+ *
+ * The steps, as the handout writes them (PIPELINE.md):
+ *   world = M p,  view = V world,  clip = P view,  ndc = clip.xyz / w,
+ *   window = M_viewport (ndc, 1),
+ * and each mistake changes one of them (docs/practice.md, "Mistakes").
+ */
+import { fromRows, toRows, transform, type Mat4, type Row4, type Rows, type Vec3 } from './mat4';
+import type { Pipeline, PipelineParams } from './pipeline';
+import { STAGE_INFO, type Stage } from './spaces';
+
+export const MISTAKE_IDS = [
+  'transposed',
+  'reversed-order',
+  'no-translation',
+  'handout-misprint',
+  'full-angle',
+  'no-division',
+  'divided-by-z',
+  'y-down',
+  'no-viewport-offset',
+  'ndc-depth',
+  'camera-matrix',
+  'other-depth-range',
+  'y-flip',
+  'looking-down-plus-z',
+  'left-right-swapped',
+  'aspect-multiplied',
+] as const;
+export type MistakeId = (typeof MISTAKE_IDS)[number];
+
+/** A mistake as a student is told it: what it is called (short, for the class's bars) and where it happens. */
+export interface Mistake {
+  id: MistakeId;
+  /** A few words: "division by w missing". */
+  name: string;
+  /** The stage where it happens (the card to look at). */
+  stage: Stage;
+}
+
+/** What is asked: a space's coordinates (compute), the window pixel, or the window depth. */
+export type Asked = { kind: 'compute'; space: 'world' | 'view' | 'clip' | 'ndc' | 'screen' } | { kind: 'pixel' } | { kind: 'depth' };
+
+/** The steps a student runs: the stage matrices, the point's w, the order of the product, the division, the window's reading. */
+interface Chain {
+  worldFromObject: Mat4;
+  viewFromWorld: Mat4;
+  clipFromView: Mat4;
+  screenFromNdc: Mat4;
+  pointW: 0 | 1;
+  /** M·V·P·p (and M·V·p for view space) instead of P·V·M·p. */
+  reversed: boolean;
+  divideBy: 'w' | 'z' | 'nothing';
+  /** The window's y mirrored about the viewport's centre; s_x and s_y left out; z_ndc given as the depth. */
+  yMirrored: boolean;
+  noOffset: boolean;
+  ndcDepth: boolean;
+}
+
+const transpose = (m: Mat4): Mat4 => {
+  const r = toRows(m);
+  return fromRows(r.map((_, i) => r.map((row) => row[i]!)));
+};
+/** The matrix with its rows changed: `f(rows)` returns the new rows. */
+const withRows = (m: Mat4, f: (r: Rows) => void): Mat4 => {
+  const r = toRows(m);
+  f(r);
+  return fromRows(r);
+};
+
+/** One mistake's steps: `chain(right)` gives them, or null where the mistake cannot be made in this scene. */
+interface Rule extends Mistake {
+  chain(c: Chain, pl: Pipeline, params: PipelineParams): Chain | null;
+  /** A mistake made in M_projection: what was done to the matrix, as the which-matrix exercise says it. */
+  matrixWhy?: (pl: Pipeline, params: PipelineParams) => string;
+}
+
+/** The handout's sign of a perspective scene (typed matrices and frusta have no θ_fovy nor a). */
+const isPerspective = (params: PipelineParams) => params.projection.kind === 'perspective' && params.projection.matrix === null;
+
+const RULES: readonly Rule[] = [
+  ...(['modeling', 'viewing', 'projection', 'viewport'] as const).map(
+    (stage): Rule => ({
+      id: 'transposed',
+      name: `${STAGE_INFO[stage].symbol} transposed`,
+      stage,
+      chain: (c) => {
+        const key = ({ modeling: 'worldFromObject', viewing: 'viewFromWorld', projection: 'clipFromView', viewport: 'screenFromNdc' } as const)[stage];
+        return { ...c, [key]: transpose(c[key]) };
+      },
+      ...(stage === 'projection' ? { matrixWhy: () => 'the matrix written column for row (its memory order read as rows)' } : {}),
+    }),
+  ),
+  { id: 'reversed-order', name: 'the product in reverse order', stage: 'projection', chain: (c) => ({ ...c, reversed: true }) },
+  { id: 'no-translation', name: 'the point taken with w = 0', stage: 'modeling', chain: (c) => ({ ...c, pointW: 0 }) },
+  {
+    id: 'handout-misprint',
+    name: 'the handout’s misprinted matrix',
+    stage: 'projection',
+    // Erratum 1: a at (2, 2) where d belongs (d = (2, 2) of the right matrix, up to its sign); erratum 2: 2n/(r − l) at (1, 1), n times 2/(r − l).
+    chain: (c, _pl, params) => {
+      const q = params.projection;
+      if (q.matrix !== null) return null;
+      if (q.kind === 'perspective') {
+        const d = 1 / Math.tan((q.perspective.fovyDeg * Math.PI) / 360);
+        return { ...c, clipFromView: withRows(c.clipFromView, (r) => (r[1]![1] = (r[1]![1]! * q.perspective.aspect) / d)) };
+      }
+      if (q.kind === 'orthographic') return { ...c, clipFromView: withRows(c.clipFromView, (r) => (r[0]![0] = r[0]![0]! * q.orthographic.near)) };
+      return null;
+    },
+    matrixWhy: (_pl, params) => (params.projection.kind === 'perspective' ? 'the handout’s erratum 1: the aspect a where d belongs, in row 2' : 'the handout’s erratum 2: a box has no n in its scale, 2/(r − l)'),
+  },
+  {
+    id: 'full-angle',
+    name: 'tan θ_fovy for tan(θ_fovy/2)',
+    stage: 'projection',
+    chain: (c, _pl, params) => {
+      if (!isPerspective(params)) return null;
+      const half = (params.projection.perspective.fovyDeg * Math.PI) / 360;
+      const k = Math.tan(half) / Math.tan(2 * half);
+      return { ...c, clipFromView: withRows(c.clipFromView, (r) => ((r[0]![0] = r[0]![0]! * k), (r[1]![1] = r[1]![1]! * k))) };
+    },
+    matrixWhy: () => 'the handout’s erratum 5: d = 1/tan θ instead of 1/tan(θ/2), so the view is twice as wide',
+  },
+  { id: 'camera-matrix', name: 'the camera’s placement for world → view', stage: 'viewing', chain: (c, pl) => ({ ...c, viewFromWorld: pl.worldFromView }) },
+  {
+    id: 'other-depth-range',
+    name: 'the other depth range',
+    stage: 'projection',
+    // Row 3 of the matrix for the other z_ndc range: z' = 2z − w ([0, 1] read as [−1, 1]) or (z + w)/2.
+    chain: (c, pl) => ({ ...c, clipFromView: withRows(c.clipFromView, (r) => (r[2] = r[2]!.map((z, j) => (pl.depth.range === 'ZO' ? 2 * z - r[3]![j]! : (z + r[3]![j]!) / 2)) as Row4)) }),
+    matrixWhy: (pl) => (pl.depth.range === 'ZO' ? 'OpenGL’s z_ndc ∈ [−1, 1] where this API wants [0, 1]' : 'z_ndc ∈ [0, 1] where OpenGL wants [−1, 1]'),
+  },
+  {
+    id: 'looking-down-plus-z',
+    name: 'the eye looking down +z',
+    stage: 'projection',
+    // The wrong handedness: every z_view negated, column 3 of the matrix.
+    chain: (c) => ({ ...c, clipFromView: withRows(c.clipFromView, (r) => r.forEach((row) => (row[2] = -row[2]!))) }),
+    matrixWhy: () => 'the wrong handedness: the eye looks down +z, so what is in front of it is behind',
+  },
+  {
+    id: 'y-flip',
+    name: 'NDC y the other way',
+    stage: 'projection',
+    chain: (c) => ({ ...c, clipFromView: withRows(c.clipFromView, (r) => (r[1] = r[1]!.map((v) => -v) as Row4)) }),
+    matrixWhy: (pl) => (pl.depth.ndcYDown ? 'Vulkan’s y flip left out: the picture comes out upside down' : 'a y flip where this API has none: the picture comes out upside down'),
+  },
+  {
+    id: 'left-right-swapped',
+    name: 'l and r swapped',
+    stage: 'projection',
+    // r − l changes sign and r + l does not: every entry of row 1 changes sign, x_clip mirrored.
+    chain: (c, _pl, params) => (params.projection.kind === 'perspective' || params.projection.matrix !== null ? null : { ...c, clipFromView: withRows(c.clipFromView, (r) => (r[0] = r[0]!.map((v) => -v) as Row4)) }),
+    matrixWhy: () => 'l and r the other way round: the picture mirrored left to right',
+  },
+  {
+    id: 'aspect-multiplied',
+    name: 'd·a at (1, 1)',
+    stage: 'projection',
+    chain: (c, _pl, params) => {
+      const a = params.projection.perspective.aspect;
+      return isPerspective(params) && a !== 1 ? { ...c, clipFromView: withRows(c.clipFromView, (r) => (r[0]![0] = r[0]![0]! * a * a)) } : null;
+    },
+    matrixWhy: () => 'the aspect a multiplied where it divides (d/a), so the picture is squeezed sideways',
+  },
+  { id: 'no-division', name: 'division by w missing', stage: 'division', chain: (c) => ({ ...c, divideBy: 'nothing' }) },
+  { id: 'divided-by-z', name: 'divided by z, not w', stage: 'division', chain: (c) => ({ ...c, divideBy: 'z' }) },
+  { id: 'y-down', name: 'window y from the wrong edge', stage: 'viewport', chain: (c) => ({ ...c, yMirrored: true }) },
+  { id: 'no-viewport-offset', name: 's_x and s_y left out', stage: 'viewport', chain: (c, _pl, params) => (params.viewport.x === 0 && params.viewport.y === 0 ? null : { ...c, noOffset: true }) },
+  { id: 'ndc-depth', name: 'z_ndc as the window depth', stage: 'viewport', chain: (c) => ({ ...c, ndcDepth: true }) },
+];
+
+/** The steps done right. */
+const rightChain = (pl: Pipeline): Chain => ({ worldFromObject: pl.worldFromObject, viewFromWorld: pl.viewFromWorld, clipFromView: pl.clipFromView, screenFromNdc: pl.screenFromNdc, pointW: 1, reversed: false, divideBy: 'w', yMirrored: false, noOffset: false, ndcDepth: false });
+
+/**
+ * The matrices a student who makes a mistake in M_projection writes, each
+ * with its mistake and what was done to the matrix (the which-matrix
+ * exercise's distractors), in a fixed order; only those that differ from the right one.
+ */
+export function projectionMistakes(pl: Pipeline, params: PipelineParams): { mistake: Mistake; rows: Rows; why: string }[] {
+  const order: MistakeId[] = ['handout-misprint', 'full-angle', 'transposed', 'other-depth-range', 'looking-down-plus-z', 'y-flip', 'left-right-swapped', 'aspect-multiplied'];
+  const right = rightChain(pl);
+  const same = (a: Mat4, b: Mat4) => Array.from(a).every((v, i) => Math.abs(v - b[i]!) <= 1e-12 * Math.max(1, Math.abs(b[i]!)));
+  return order.flatMap((id) =>
+    RULES.filter((r) => r.id === id && r.matrixWhy).flatMap((rule) => {
+      const chain = rule.chain(right, pl, params);
+      if (!chain || same(chain.clipFromView, right.clipFromView)) return [];
+      return [{ mistake: { id: rule.id, name: rule.name, stage: rule.stage }, rows: toRows(chain.clipFromView), why: rule.matrixWhy!(pl, params) }];
+    }),
+  );
+}
+
+/** What the steps give for what is asked, or null where they give nothing (a point behind the eye, a division by 0). */
+function answerOf(c: Chain, params: PipelineParams, p: Vec3, asked: Asked): number[] | null {
+  const object: [number, number, number, number] = [p[0], p[1], p[2], c.pointW];
+  const world = transform(c.worldFromObject, object);
+  const view = c.reversed ? transform(c.worldFromObject, transform(c.viewFromWorld, object)) : transform(c.viewFromWorld, world);
+  const clip = c.reversed ? transform(c.worldFromObject, transform(c.viewFromWorld, transform(c.clipFromView, object))) : transform(c.clipFromView, view);
+  const space = asked.kind === 'compute' ? asked.space : 'screen';
+  if (space === 'world') return world.slice(0, 3);
+  if (space === 'view') return view.slice(0, 3);
+  if (space === 'clip') return [...clip];
+  const by = c.divideBy === 'w' ? clip[3] : c.divideBy === 'z' ? clip[2] : 1;
+  // (Divided right, a point behind the eye has no NDC: the mistake gives nothing a student could type.)
+  if (c.divideBy === 'w' ? !(by > 0) : by === 0) return null;
+  const ndc: [number, number, number] = [clip[0] / by, clip[1] / by, clip[2] / by];
+  if (space === 'ndc') return ndc;
+  const s = transform(c.screenFromNdc, [ndc[0], ndc[1], ndc[2], 1]);
+  const v = params.viewport;
+  let [x, y] = [s[0], s[1]];
+  if (c.yMirrored) y = 2 * v.y + v.height - y;
+  if (c.noOffset) [x, y] = [x - v.x, y - v.y];
+  const depth = c.ndcDepth ? ndc[2] : s[2];
+  if (asked.kind === 'pixel') return [x, y];
+  if (asked.kind === 'depth') return [depth];
+  return [x, y, depth];
+}
+
+const close = (a: readonly number[], b: readonly number[], tolerance: number) => a.length === b.length && a.every((v, i) => Math.abs(v - b[i]!) <= tolerance);
+
+/**
+ * The answers the mistakes give for what is asked about object-space point
+ * `p` in this scene: one per mistake that gives an answer, and a different
+ * one from the right answer beyond `tolerance`.
+ */
+export function mistakenAnswers(pl: Pipeline, params: PipelineParams, p: Vec3, asked: Asked, tolerance: number): { mistake: Mistake; answer: number[] }[] {
+  const right = rightChain(pl);
+  const expected = answerOf(right, params, p, asked);
+  const out: { mistake: Mistake; answer: number[] }[] = [];
+  for (const rule of RULES) {
+    const chain = rule.chain(right, pl, params);
+    const answer = chain && answerOf(chain, params, p, asked);
+    if (!answer || !answer.every(Number.isFinite) || (expected && close(answer, expected, tolerance))) continue;
+    out.push({ mistake: { id: rule.id, name: rule.name, stage: rule.stage }, answer });
+  }
+  return out;
+}
+
+/** The mistakes whose answer the student's matches, within the tolerance (none: nothing is claimed). */
+export function diagnose(pl: Pipeline, params: PipelineParams, p: Vec3, asked: Asked, tolerance: number, got: readonly number[]): Mistake[] {
+  return mistakenAnswers(pl, params, p, asked, tolerance)
+    .filter((m) => close(m.answer, got, tolerance))
+    .map((m) => m.mistake);
+}
+
+/** What a student is told of a mistake: what it looks like was done, and what is right, at which stage. Never a number of the answer. */
+export function mistakeMessage(m: Mistake, asked: Asked): string {
+  const at = `${STAGE_INFO[m.stage].title}, stage ${['modeling', 'viewing', 'projection', 'division', 'viewport'].indexOf(m.stage) + 1}`;
+  switch (m.id) {
+    case 'transposed':
+      return `It looks as if ${STAGE_INFO[m.stage].symbol} was used transposed: its columns read as rows (its memory order). In M p, each row of M is multiplied with p (${at}).`;
+    case 'reversed-order':
+      return `It looks as if the matrices were multiplied in the reverse order, M·V·P·p. They act right to left, P·V·M·p: M first (stages 1 to 3).`;
+    case 'no-translation':
+      return `The translation is lost: the point was taken with w = 0, as a direction. A point is (x, y, z, 1) (${at}).`;
+    case 'handout-misprint':
+      return `This is what the handout’s printed M_projection gives: its misprint (a at (2, 2) where d belongs, or 2n/(r − l) at (1, 1) where 2/(r − l) belongs) is in the errata (${at}).`;
+    case 'full-angle':
+      return `It looks as if d = 1/tan θ_fovy was used: d = 1/tan(θ_fovy/2), since half the opening lies above the view axis (${at}).`;
+    case 'camera-matrix':
+      return `It looks as if the camera’s placement [R t; 0 1] (view → world) was used: world → view is its inverse, [Rᵀ −Rᵀt; 0 1] (${at}).`;
+    case 'other-depth-range':
+      return `The depth follows the other depth range: this scene’s z_ndc runs over the range its API sets (${at}).`;
+    case 'y-flip':
+      return `NDC y runs the other way: the picture would be upside down. Check whether this API flips y in M_projection (${at}).`;
+    case 'no-division':
+      return asked.kind === 'compute' && asked.space === 'ndc'
+        ? `These are clip coordinates: the division by w is still to come (${at}).`
+        : `The viewport was applied to clip coordinates: divide by w first, then map NDC to the window (stages 4 and 5).`;
+    case 'divided-by-z':
+      return `It looks as if you divided by z: the perspective division is by w (${at}).`;
+    case 'y-down':
+      return `The window y is counted from the wrong edge: check where this API puts the window’s origin (${at}).`;
+    case 'no-viewport-offset':
+      return `s_x and s_y are left out: the viewport starts at its own corner (s_x, s_y), not at the window’s (${at}).`;
+    case 'ndc-depth':
+      return `This is z_ndc: the window depth maps it into [n_s, f_s] (${at}).`;
+    case 'looking-down-plus-z':
+      return `It looks as if the eye looked down +z: in view space it looks down −z, so what is in front of it has z < 0 (${at}).`;
+    case 'left-right-swapped':
+      return `l and r seem swapped: the picture comes out mirrored left to right (${at}).`;
+    case 'aspect-multiplied':
+      return `The aspect a seems multiplied where it divides: (1, 1) is d/a (${at}).`;
+  }
+}

@@ -1,0 +1,224 @@
+/**
+ * The library of mistakes (src/core/mistakes.ts): the answer each mistake
+ * gives is checked against gl-matrix (mat4.perspectiveNO / perspectiveZO /
+ * ortho / lookAt / invert / transpose) or a hand calculation on a scene
+ * written out here, never against the code under test; the diagnosis names
+ * a mistake only for its own answer, both where two give the same, and none
+ * for a random answer.
+ */
+import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
+import { mat4, vec4 } from 'gl-matrix';
+import { computePipeline, type PipelineParams } from '../../src/core/pipeline';
+import { diagnose, MISTAKE_IDS, mistakeMessage, mistakenAnswers, type Asked, type MistakeId } from '../../src/core/mistakes';
+import { checkAnswer, makeExercise, practicePipeline } from '../../src/core/practice';
+import { out16 } from './helpers';
+
+/** A scene in round numbers: M a translation, the eye at (1, 2, 5) looking at (0, 0.5, 0), θ_fovy = 60°, a = 1.5, n = 1, f = 10, a 600 × 400 viewport at (50, 30), OpenGL. */
+const scene: PipelineParams = {
+  modeling: { translation: [0.5, -0.5, 1], rotationDeg: [0, 0, 0], scale: [1, 1, 1], matrix: null },
+  viewing: { eye: [1, 2, 5], target: [0, 0.5, 0], up: [0, 1, 0], matrix: null },
+  projection: { kind: 'perspective', matrix: null, perspective: { fovyDeg: 60, aspect: 1.5, near: 1, far: 10 }, orthographic: { left: -3, right: 3, bottom: -2, top: 2, near: 1, far: 10 }, frustum: { left: -1, right: 1, bottom: -1, top: 1, near: 1, far: 10 }, infiniteFar: false },
+  depth: { range: 'NO', reversed: false },
+  viewport: { x: 50, y: 30, width: 600, height: 400, near: 0, far: 1 },
+  api: 'opengl',
+};
+const p: [number, number, number] = [1, 1, -1];
+
+/** The pipeline of a scene (valid by construction). */
+const pipelineOf = (s: PipelineParams) => {
+  const r = computePipeline(s);
+  if (!r.ok) throw new Error('not a valid scene');
+  return r.pipeline;
+};
+
+// The independent reference: gl-matrix's matrices, the viewport by hand.
+const M = mat4.fromTranslation(out16(), [0.5, -0.5, 1]);
+const V = mat4.lookAt(out16(), [1, 2, 5], [0, 0.5, 0], [0, 1, 0]);
+const P = mat4.perspectiveNO(out16(), Math.PI / 3, 1.5, 1, 10);
+const apply = (m: mat4, v: readonly number[]) => [...vec4.transformMat4(new Float64Array(4) as unknown as vec4, v as unknown as vec4, m)];
+const mul = (...ms: mat4[]) => ms.reduce((a, b) => mat4.multiply(out16(), a, b));
+/** The viewport by hand: x = s_x + w_s (x_ndc + 1)/2, y = s_y + h_s (y_ndc + 1)/2, depth = (z_ndc + 1)/2. */
+const window = ([x, y, z]: number[]) => [50 + (600 * (x! + 1)) / 2, 30 + (400 * (y! + 1)) / 2, (z! + 1) / 2];
+const divided = (c: number[], by = c[3]!) => [c[0]! / by, c[1]! / by, c[2]! / by];
+const clipOf = (m: mat4 = mul(P, V, M), q: number[] = [...p, 1]) => apply(m, q);
+
+const answers = (asked: Asked, s = scene, tolerance = 1e-6) => mistakenAnswers(pipelineOf(s), s, p, asked, tolerance);
+/** The answer mistake `id` gives (the first of its kind: `transposed` comes once per stage). */
+const answerOf = (asked: Asked, id: MistakeId, stage?: string, s = scene) => answers(asked, s).find((a) => a.mistake.id === id && (!stage || a.mistake.stage === stage))?.answer;
+const expectNear = (got: number[] | undefined, want: number[]) => {
+  expect(got, 'the mistake gives an answer').toBeDefined();
+  got!.forEach((v, i) => expect(v).toBeCloseTo(want[i]!, 9));
+};
+
+describe('the answer each mistake gives, against gl-matrix and the hand', () => {
+  it('the right chain first: the reference clip coordinates are the pipeline’s', () => {
+    const pl = pipelineOf(scene);
+    expectNear(apply(pl.clipFromObject as unknown as mat4, [...p, 1]), clipOf());
+  });
+
+  it('transposed: each stage matrix transposed in its place (mat4.transpose)', () => {
+    const T = (m: mat4) => mat4.transpose(out16(), m);
+    expectNear(answerOf({ kind: 'compute', space: 'world' }, 'transposed', 'modeling'), apply(T(M), [...p, 1]).slice(0, 3));
+    expectNear(answerOf({ kind: 'compute', space: 'view' }, 'transposed', 'viewing'), apply(mul(T(V), M), [...p, 1]).slice(0, 3));
+    expectNear(answerOf({ kind: 'compute', space: 'clip' }, 'transposed', 'projection'), clipOf(mul(T(P), V, M)));
+    // The viewport's matrix transposed: its translation column read as its bottom row.
+    const n = divided(clipOf());
+    const Mv = mat4.fromValues(300, 0, 0, 0, 0, 200, 0, 0, 0, 0, 0.5, 0, 350, 230, 0.5, 1);
+    const s = apply(T(Mv), [...n, 1]);
+    expectNear(answerOf({ kind: 'pixel' }, 'transposed', 'viewport'), s.slice(0, 2));
+  });
+
+  it('reversed-order: M·V·P·p for clip space, M·V·p for view space', () => {
+    expectNear(answerOf({ kind: 'compute', space: 'clip' }, 'reversed-order'), clipOf(mul(M, V, P)));
+    expectNear(answerOf({ kind: 'compute', space: 'view' }, 'reversed-order'), apply(mul(M, V), [...p, 1]).slice(0, 3));
+    expect(answerOf({ kind: 'compute', space: 'world' }, 'reversed-order')).toBeUndefined();
+  });
+
+  it('no-translation: the point with w = 0 (hand: world = p, as M only translates)', () => {
+    expectNear(answerOf({ kind: 'compute', space: 'world' }, 'no-translation'), [1, 1, -1]);
+    expectNear(answerOf({ kind: 'compute', space: 'clip' }, 'no-translation'), clipOf(mul(P, V, M), [...p, 0]));
+  });
+
+  it('handout-misprint: a at (2, 2) of the perspective matrix (gl-matrix’s with m[5] = a); 2n/(r − l) at (1, 1) of the orthographic one', () => {
+    const Ph = mat4.copy(out16(), P);
+    Ph[5] = 1.5;
+    expectNear(answerOf({ kind: 'compute', space: 'clip' }, 'handout-misprint'), clipOf(mul(Ph, V, M)));
+    const ortho: PipelineParams = { ...scene, projection: { ...scene.projection, kind: 'orthographic', orthographic: { left: -3, right: 3, bottom: -2, top: 2, near: 2, far: 10 } } };
+    const O = mat4.ortho(out16(), -3, 3, -2, 2, 2, 10);
+    const Oh = mat4.copy(out16(), O);
+    Oh[0] = (2 * 2) / 6;
+    expectNear(answerOf({ kind: 'compute', space: 'clip' }, 'handout-misprint', undefined, ortho), clipOf(mul(Oh, V, M)));
+    // A frustum has no misprint in the handout.
+    const frustum: PipelineParams = { ...scene, projection: { ...scene.projection, kind: 'frustum' } };
+    expect(answerOf({ kind: 'compute', space: 'clip' }, 'handout-misprint', undefined, frustum)).toBeUndefined();
+  });
+
+  it('full-angle: d = 1/tan θ_fovy, the perspective of twice the angle (gl-matrix, 120°)', () => {
+    expectNear(answerOf({ kind: 'compute', space: 'ndc' }, 'full-angle'), divided(clipOf(mul(mat4.perspectiveNO(out16(), (2 * Math.PI) / 3, 1.5, 1, 10), V, M))));
+  });
+
+  it('camera-matrix: the camera’s placement, V⁻¹ (mat4.invert), for world → view', () => {
+    expectNear(answerOf({ kind: 'compute', space: 'view' }, 'camera-matrix'), apply(mul(mat4.invert(out16(), V)!, M), [...p, 1]).slice(0, 3));
+  });
+
+  it('other-depth-range: the NO scene’s depth as the [0, 1] range gives it (gl-matrix’s perspectiveZO)', () => {
+    const c = clipOf(mul(mat4.perspectiveZO(out16(), Math.PI / 3, 1.5, 1, 10), V, M));
+    expectNear(answerOf({ kind: 'compute', space: 'ndc' }, 'other-depth-range'), divided(c));
+  });
+
+  it('y-flip: NDC y negated (hand); y-down: the window y mirrored about the viewport’s centre, y = 2 s_y + h_s − y (hand); both give the same pixel, and both are named', () => {
+    const n = divided(clipOf());
+    expectNear(answerOf({ kind: 'compute', space: 'ndc' }, 'y-flip'), [n[0]!, -n[1]!, n[2]!]);
+    const w = window(n);
+    expectNear(answerOf({ kind: 'pixel' }, 'y-down'), [w[0]!, 2 * 30 + 400 - w[1]!]);
+    const got = [w[0]!, 2 * 30 + 400 - w[1]! + 2];
+    expect(diagnose(pipelineOf(scene), scene, p, { kind: 'pixel' }, 6, got).map((m) => m.id).sort()).toEqual(['y-down', 'y-flip']);
+  });
+
+  it('no-division: NDC given as the clip coordinates, the window made from them; divided-by-z: the division by z_clip (hand)', () => {
+    const c = clipOf();
+    expectNear(answerOf({ kind: 'compute', space: 'ndc' }, 'no-division'), c.slice(0, 3));
+    expectNear(answerOf({ kind: 'pixel' }, 'no-division'), window(c.slice(0, 3)).slice(0, 2));
+    expectNear(answerOf({ kind: 'compute', space: 'ndc' }, 'divided-by-z'), divided(c, c[2]!));
+  });
+
+  it('no-viewport-offset: s_x and s_y left out; ndc-depth: z_ndc as the window depth (hand)', () => {
+    const n = divided(clipOf());
+    const w = window(n);
+    expectNear(answerOf({ kind: 'pixel' }, 'no-viewport-offset'), [w[0]! - 50, w[1]! - 30]);
+    expectNear(answerOf({ kind: 'depth' }, 'ndc-depth'), [n[2]!]);
+    // A viewport at the window's corner: leaving its offset out is no mistake there.
+    const corner: PipelineParams = { ...scene, viewport: { ...scene.viewport, x: 0, y: 0 } };
+    expect(answerOf({ kind: 'pixel' }, 'no-viewport-offset', undefined, corner)).toBeUndefined();
+  });
+});
+
+describe('the diagnosis', () => {
+  it('names each mistake for the answer it gives, rounded as a student types it, and for its stage', () => {
+    const asked: Asked = { kind: 'compute', space: 'clip' };
+    let named = 0;
+    for (const a of answers(asked, scene, 0.01)) {
+      const typed = a.answer.map((v) => Math.round(v * 1000) / 1000);
+      const found = diagnose(pipelineOf(scene), scene, p, asked, 0.01, typed);
+      expect(found.map((m) => `${m.id} ${m.stage}`)).toContain(`${a.mistake.id} ${a.mistake.stage}`);
+      named++;
+    }
+    // transposed M, V, P; reversed order; no translation; the misprint; the full angle; the camera's matrix; the other depth range; y the other way.
+    expect(named).toBeGreaterThanOrEqual(9);
+  });
+
+  it('names nothing for an answer no mistake gives (random numbers far from every mistake’s)', () => {
+    const asked: Asked = { kind: 'compute', space: 'ndc' };
+    const pl = pipelineOf(scene);
+    const all = answers(asked, scene, 0.005).map((a) => a.answer);
+    let checked = 0;
+    fc.assert(
+      fc.property(fc.array(fc.double({ min: -50, max: 50, noNaN: true }), { minLength: 3, maxLength: 3 }), (got) => {
+        if (all.some((a) => a.every((v, i) => Math.abs(v - got[i]!) <= 0.005))) return;
+        checked++;
+        expect(diagnose(pl, scene, p, asked, 0.005, got)).toEqual([]);
+      }),
+      { numRuns: 300 },
+    );
+    expect(checked).toBeGreaterThan(290);
+  });
+
+  it('tells a mistake in words, naming its stage, with no number of the answer in it', () => {
+    const pl = pipelineOf(scene);
+    const right = divided(clipOf()).map((v) => v.toFixed(2));
+    for (const asked of [{ kind: 'compute', space: 'ndc' }, { kind: 'pixel' }, { kind: 'depth' }] as Asked[]) {
+      for (const { mistake } of mistakenAnswers(pl, scene, p, asked, 1e-6)) {
+        const text = mistakeMessage(mistake, asked);
+        expect(text).toMatch(/stage/);
+        for (const r of right) expect(text).not.toContain(r);
+        expect(text).not.toMatch(/\d+\.\d/);
+      }
+    }
+    expect(mistakeMessage({ id: 'no-division', name: '', stage: 'division' }, { kind: 'compute', space: 'ndc' })).toBe('These are clip coordinates: the division by w is still to come (Perspective division, stage 4).');
+  });
+});
+
+describe('the practice verdicts (checkAnswer) on seeded exercises', () => {
+  const kinds = ['compute', 'pixel', 'depth'] as const;
+  it('a student who makes any mistake the library has is told which one (its id among those named), and is not right', () => {
+    let told = 0;
+    const seen = new Set<string>();
+    fc.assert(
+      fc.property(fc.integer({ min: 0, max: 1e6 }), fc.constantFrom(1, 2, 3, 4) as fc.Arbitrary<1 | 2 | 3 | 4>, fc.constantFrom(...kinds), (seed, level, kind) => {
+        const ex = makeExercise(kind, seed, level);
+        const asked: Asked = kind === 'compute' ? { kind, space: ex.space! } : { kind };
+        for (const { mistake, answer } of mistakenAnswers(practicePipeline(ex.scene), ex.scene.params, ex.trace.object.slice(0, 3) as [number, number, number], asked, ex.tolerance!)) {
+          const v = checkAnswer(ex, { numbers: answer });
+          expect(v.correct).toBe(false);
+          expect(v.mistakes.map((m) => m.id)).toContain(mistake.id);
+          expect(v.mistake).toEqual(v.mistakes[0]);
+          seen.add(mistake.id);
+          told++;
+        }
+      }),
+      { numRuns: 150, seed: 27 },
+    );
+    expect(told).toBeGreaterThan(300);
+    // Every mistake of the library came up on some exercise (no-viewport-offset needs a viewport off the window's corner).
+    expect([...seen].sort()).toEqual([...MISTAKE_IDS].filter((id) => id !== 'no-viewport-offset').sort());
+  });
+
+  it('no verdict on a wrong answer in numbers holds a number but the tolerance and the notation’s small whole numbers', () => {
+    let checked = 0;
+    fc.assert(
+      fc.property(fc.integer({ min: 0, max: 1e6 }), fc.constantFrom(1, 2, 3, 4) as fc.Arbitrary<1 | 2 | 3 | 4>, fc.constantFrom(...kinds), fc.array(fc.double({ min: -5, max: 5, noNaN: true }), { minLength: 4, maxLength: 4 }), (seed, level, kind, nudge) => {
+        const ex = makeExercise(kind, seed, level);
+        const mistaken = mistakenAnswers(practicePipeline(ex.scene), ex.scene.params, ex.trace.object.slice(0, 3) as [number, number, number], kind === 'compute' ? { kind, space: ex.space! } : { kind }, ex.tolerance!).map((m) => m.answer);
+        for (const got of [ex.expected!.map((v, i) => v + nudge[i]!), ...mistaken]) {
+          const v = checkAnswer(ex, { numbers: got });
+          if (v.correct) continue;
+          checked++;
+          for (const n of v.message.match(/\d+(\.\d+)?/g) ?? []) expect([String(ex.tolerance), '0', '1', '2', '3', '4', '5']).toContain(n);
+        }
+      }),
+      { numRuns: 200, seed: 28 },
+    );
+    expect(checked).toBeGreaterThan(400);
+  });
+});
