@@ -4,8 +4,7 @@
  * link value, read what is asked, answer, go on, get the summary, leave.
  * It comes with the teaching panels (right after the first frame).
  */
-import type { Verdict } from '../core/practice';
-import type { Practice, PracticeState } from '../ui/panel/practice';
+import type { Checked, Practice, PracticeState } from '../ui/panel/practice';
 
 export interface PracticeApi {
   /** Start a set: the value of a `#practice=` link, e.g. `set:compute,matrix:4:2:7` (docs/url.md). */
@@ -13,7 +12,7 @@ export interface PracticeApi {
   /** The exercise posed and how far the set is. */
   state(): PracticeState;
   /** Check an answer: `{ numbers: [...] }`, `{ kept: true }`, `{ plane: 'near' }` or `{ option: 2 }`. */
-  answer(answer: unknown): Verdict;
+  answer(answer: unknown): Checked;
   /** Go on once the exercise is right or shown; ok is false before. */
   next(): { ok: boolean; state: PracticeState };
   /** The summary the student can copy (null without a set). */

@@ -6,32 +6,77 @@
  * as bars. Until the teacher reveals the answer nothing shown says which
  * answers are right: the projector is in front of the class.
  */
-import { checkAnswer, matrixLetter, type Answer, type Exercise, type PlaneName } from './practice';
+import { checkAnswer, matrixLetter, type Answer, type Exercise, type NamedMistake, type PlaneName } from './practice';
+import type { MistakeId } from './mistakes';
 
 /** The kinds a class may be asked (a set-up's answer is a whole scene, which a student's page does not send). */
 export const CLASS_KINDS = ['pixel', 'compute', 'depth', 'clipped', 'matrix', 'repair'] as const;
 
-/** One student's latest answer, as the server passed it on. */
+/** One student's latest answer, as the server passed it on, with the first (server/classroom.mjs). */
 export interface ClassAnswer {
-  /** The student's connection (the same student answering again replaces the answer). */
+  /** The student (the same student answering again replaces the latest answer; the first stays). */
   from: string;
   nickname: string;
   answer: Answer;
-  /** ms since the epoch, on the teacher's page. */
+  /** ms since the epoch, when the server kept it. */
   at: number;
+  /** The student's first answer to the question (the latest, when not told). */
+  first?: Answer;
+  /** How many answers the student sent (1, when not told). */
+  tries?: number;
 }
 
-export interface JudgedAnswer extends ClassAnswer {
+/** An answer's verdict: right or not, and the mistake it matches (its id and few words; null: none named). */
+export interface Judged {
+  answer: Answer;
   correct: boolean;
   message: string;
+  mistake: NamedMistake | null;
 }
 
-/** Each answer with its verdict. */
+export interface JudgedAnswer extends ClassAnswer, Judged {
+  attempts: number;
+  /** The first answer, judged as the latest is. */
+  firstJudged: Judged;
+}
+
+/** One answer judged as the student's own page judged it (checkAnswer, with the library of mistakes). */
+const judged = (ex: Exercise, answer: Answer): Judged => {
+  const v = checkAnswer(ex, answer);
+  return { answer, correct: v.correct, message: v.message, mistake: v.mistake };
+};
+
+/** Each answer with its verdict, the first's too. */
 export function judgeAnswers(ex: Exercise, answers: readonly ClassAnswer[]): JudgedAnswer[] {
-  return answers.map((a) => {
-    const v = checkAnswer(ex, a.answer);
-    return { ...a, correct: v.correct, message: v.message };
-  });
+  return answers.map((a) => ({ ...a, ...judged(ex, a.answer), attempts: a.tries ?? 1, firstJudged: judged(ex, a.first ?? a.answer) }));
+}
+
+/** The answers as the projector shows them: each student's latest, or each one's first in its place. */
+export function shownAnswers(all: readonly JudgedAnswer[], which: 'latest' | 'first'): JudgedAnswer[] {
+  return which === 'latest' ? [...all] : all.map((a) => ({ ...a, ...a.firstJudged }));
+}
+
+/**
+ * The class's answers by verdict and mistake, without names: how many are
+ * right, how many make each named mistake (most first), how many are wrong
+ * in another way. "12 right · 7 division by w missing · 4 other".
+ */
+export function mistakeBars(all: readonly Judged[]): { label: string; count: number; mistake: MistakeId | null; right: boolean }[] {
+  const right = all.filter((a) => a.correct).length;
+  const named = new Map<MistakeId, { label: string; count: number }>();
+  let other = 0;
+  for (const a of all) {
+    if (a.correct) continue;
+    if (!a.mistake) {
+      other++;
+      continue;
+    }
+    const m = named.get(a.mistake.id) ?? { label: a.mistake.name, count: 0 };
+    m.count++;
+    named.set(a.mistake.id, m);
+  }
+  const bars = [...named].sort((x, y) => y[1].count - x[1].count).map(([mistake, m]) => ({ label: m.label, count: m.count, mistake, right: false }));
+  return [{ label: 'right', count: right, mistake: null, right: true }, ...bars, ...(other ? [{ label: 'other', count: other, mistake: null, right: false }] : [])];
 }
 
 /** A bin of a histogram: the values from `from` (included) to `to`, and how many answers gave one. */
@@ -143,11 +188,12 @@ export function histogram(values: readonly number[], keep: readonly number[] = [
   return [...(below.count ? [below] : []), ...bins, ...(above.count ? [above] : [])];
 }
 
-/** The answers as CSV (RFC 4180: fields with a comma, a quote or a line break are quoted): one row per student. */
+/** The answers as CSV (RFC 4180: fields with a comma, a quote or a line break are quoted): one row per student, the latest answer and the first. */
 export function answersCsv(question: string, judged: readonly JudgedAnswer[]): string {
   const field = (s: string) => (/[",\r\n]/.test(s) ? `"${s.replace(/"/g, '""')}"` : s);
-  const rows = judged.map((j) => [question, j.nickname, answerText(j.answer), j.correct ? 'right' : 'wrong', new Date(j.at).toISOString()].map(field).join(','));
-  return ['question,nickname,answer,verdict,time', ...rows].join('\r\n') + '\r\n';
+  const verdict = (j: Judged) => (j.correct ? 'right' : 'wrong');
+  const rows = judged.map((j) => [question, j.nickname, answerText(j.answer), verdict(j), new Date(j.at).toISOString(), j.mistake?.id ?? '', String(j.attempts), answerText(j.firstJudged.answer), verdict(j.firstJudged)].map(field).join(','));
+  return ['question,nickname,answer,verdict,time,mistake,attempts,first answer,first verdict', ...rows].join('\r\n') + '\r\n';
 }
 
 /** An answer in words and numbers, as the CSV (numbers in full) and the names list (`num` rounds them) show it. */

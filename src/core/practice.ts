@@ -18,6 +18,7 @@ import { judgeRepair, makeRepair, REPAIR_STAGES, STAGE_SYMBOL, withStageMatrix, 
 import { checkSetup, makeSetup, type Setup } from './practiceSetup';
 import { vertexName } from './vertexName';
 import { diagnose, mistakeMessage, projectionMistakes, type Asked, type MistakeId } from './mistakes';
+import type { Stage } from './spaces';
 
 export const PRACTICE_KINDS = ['compute', 'pixel', 'clipped', 'depth', 'matrix', 'repair', 'setup'] as const;
 export type PracticeKind = (typeof PRACTICE_KINDS)[number];
@@ -206,7 +207,7 @@ function chooseVertex(r: Rng, s: PracticeScene, pl: Pipeline, wantInside: boolea
 
 /** The projection matrices a student may confuse with the right one, each with its mistake named (the library of mistakes). */
 function wrongProjections(pl: Pipeline, s: PracticeScene): Option[] {
-  return projectionMistakes(pl, s.params).map(({ mistake, rows, why }) => ({ rows, label: mistake.name, why, mistake: { id: mistake.id, name: mistake.name } }));
+  return projectionMistakes(pl, s.params).map(({ mistake, rows, why }) => ({ rows, label: mistake.name, why, mistake: { id: mistake.id, name: mistake.name, stage: mistake.stage } }));
 }
 
 /** Smallest difference in pixels an offered wrong matrix must make in the image. */
@@ -281,10 +282,11 @@ function makeTask(kind: 'repair' | 'setup', seed: number, level: Level, model?: 
   }
 }
 
-/** A mistake as a verdict names it (src/core/mistakes.ts). */
+/** A mistake as a verdict names it (src/core/mistakes.ts): its id, its few words, the stage where it happens. */
 export interface NamedMistake {
   id: MistakeId;
   name: string;
+  stage: Stage;
 }
 
 /**
@@ -350,7 +352,7 @@ function numbersVerdict(ex: Exercise, got: readonly number[]): Verdict {
   const asked = askedOf(ex);
   const found = diagnose(practicePipeline(ex.scene), ex.scene.params, ex.trace.object.slice(0, 3) as [number, number, number], asked, ex.tolerance!, got);
   if (found.length === 0) return v;
-  const mistakes = found.map((m) => ({ id: m.id, name: m.name }));
+  const mistakes = found.map((m) => ({ id: m.id, name: m.name, stage: m.stage }));
   const also = found.length > 1 ? ` (${found.slice(1).map((m) => m.name).join(', ')} would give the same answer.)` : '';
   return { ...v, message: `${mistakeMessage(found[0]!, asked)}${also}`, mistake: mistakes[0]!, mistakes };
 }

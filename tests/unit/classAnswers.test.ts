@@ -4,7 +4,7 @@
  * until it is revealed. Expected values are worked by hand.
  */
 import { describe, expect, it } from 'vitest';
-import { BINS, answersCsv, dotsOf, histogram, judgeAnswers, pictureOf, type ClassAnswer } from '../../src/core/classAnswers';
+import { BINS, answersCsv, dotsOf, histogram, judgeAnswers, mistakeBars, pictureOf, shownAnswers, type ClassAnswer } from '../../src/core/classAnswers';
 import { makeExercise } from '../../src/core/practice';
 
 const at = Date.UTC(2026, 11, 17, 10, 0, 0);
@@ -96,11 +96,35 @@ describe('a question to the class', () => {
     expect(p.bars.map((b) => b.count)).toEqual([1, 0, 0, 0, 0, 1, 0, 0]);
   });
 
-  it('the CSV: a header, a row per student, fields with commas or quotes quoted', () => {
+  it('the CSV: a header, a row per student with the latest answer and the first, the mistake and the count, fields with commas or quotes quoted', () => {
     const ex = makeExercise('pixel', 7, 2);
-    const judged = judgeAnswers(ex, [answer('a', 'Ada', { numbers: [1.5, 2] }), answer('b', 'Bo "B", Jr', { kept: true })]);
+    const right = ex.expected!;
+    const judged = judgeAnswers(ex, [answer('a', 'Ada', { numbers: [1.5, 2] }), answer('b', 'Bo "B", Jr', { kept: true }), { ...answer('c', 'Cy', { numbers: right }), first: { numbers: [1.5, 2] }, tries: 3 }]);
     expect(answersCsv('pixel:7:2', judged)).toBe(
-      'question,nickname,answer,verdict,time\r\n' + 'pixel:7:2,Ada,1.5 2,wrong,2026-12-17T10:00:00.000Z\r\n' + 'pixel:7:2,"Bo ""B"", Jr",kept,wrong,2026-12-17T10:00:00.000Z\r\n',
+      'question,nickname,answer,verdict,time,mistake,attempts,first answer,first verdict\r\n' +
+        'pixel:7:2,Ada,1.5 2,wrong,2026-12-17T10:00:00.000Z,,1,1.5 2,wrong\r\n' +
+        'pixel:7:2,"Bo ""B"", Jr",kept,wrong,2026-12-17T10:00:00.000Z,,1,kept,wrong\r\n' +
+        `pixel:7:2,Cy,${right.join(' ')},right,2026-12-17T10:00:00.000Z,,3,1.5 2,wrong\r\n`,
     );
+  });
+});
+
+describe('the class’s answers by mistake', () => {
+  it('counts the right ones, each named mistake (most first) and the other wrong ones; the first answers in place of the latest on the toggle', () => {
+    // An exercise that asks for NDC (found by seed): clip coordinates given there are the division left out.
+    const ex = [...Array(200).keys()].map((seed) => makeExercise('compute', seed, 2)).find((e) => e.space === 'ndc')!;
+    const right = ex.expected!;
+    const clip = ex.trace.clip.slice(0, 3);
+    const all = judgeAnswers(ex, [
+      answer('a', '', { numbers: right }),
+      { ...answer('b', '', { numbers: right }), first: { numbers: clip }, tries: 2 },
+      answer('c', '', { numbers: clip }),
+      answer('d', '', { numbers: clip }),
+      answer('e', '', { numbers: [9, 9, 9] }),
+    ]);
+    expect(all.map((a) => a.mistake?.id ?? null)).toEqual([null, null, 'no-division', 'no-division', null]);
+    expect(mistakeBars(all).map((b) => [b.label, b.count])).toEqual([['right', 2], ['division by w missing', 2], ['other', 1]]);
+    expect(mistakeBars(shownAnswers(all, 'first')).map((b) => [b.label, b.count])).toEqual([['right', 1], ['division by w missing', 3], ['other', 1]]);
+    expect(all[1]!.attempts).toBe(2);
   });
 });

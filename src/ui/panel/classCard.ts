@@ -38,7 +38,18 @@ interface Kept {
   teacherToken: string;
 }
 
-/** `openPanel` opens the panel this card is in (a student who joins sees the class's controls). */
+/** A student's answer as `pipeline.classroom.answers()` gives it: the latest, its verdict and mistake, the count of answers sent, the first. */
+export interface ClassAnswerEntry {
+  nickname: string;
+  answer: Answer;
+  correct: boolean;
+  at: number;
+  /** The mistake the answer matches (its id: src/core/mistakes.ts), or null. */
+  mistake: string | null;
+  attempts: number;
+  first: { answer: Answer; correct: boolean; mistake: string | null };
+}
+
 /** `pipeline.classroom` (docs/api.md). */
 export interface ClassroomApi {
   /** Start a class from this page (it then drives it): its code and the link students open. */
@@ -48,7 +59,7 @@ export interface ClassroomApi {
   /** The teacher's page: ask the class the exercise of a practice link (`pixel:42:2`); every page poses it. */
   ask(exercise: string): Question;
   /** The teacher's page: the answers to the question asked, each with its verdict. */
-  answers(): { nickname: string; answer: Answer; correct: boolean; at: number }[];
+  answers(): ClassAnswerEntry[];
 }
 
 /** `tour` is the guided tour's step (null: closed), which the class follows too. */
@@ -383,7 +394,8 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
       if (role !== 'teacher') throw new Error('only the teacher’s page asks the class: start a class first');
       return question.ask(exercise);
     },
-    answers: () => question.answers().map(({ nickname, answer, correct, at }) => ({ nickname, answer, correct, at })),
+    answers: () =>
+      question.answers().map(({ nickname, answer, correct, at, mistake, attempts, firstJudged }) => ({ nickname, answer, correct, at, mistake: mistake?.id ?? null, attempts, first: { answer: firstJudged.answer, correct: firstJudged.correct, mistake: firstJudged.mistake?.id ?? null } })),
   };
   return { element, api };
 }

@@ -10,7 +10,7 @@
  * and its answers are the class's, on the server: a page that reloads,
  * reconnects or opens anew takes them up again (`resume`, `heardAll`).
  */
-import { CLASS_KINDS, answerText, answersCsv, dotsOf, judgeAnswers, pictureOf, type AnswerPicture, type ClassAnswer, type JudgedAnswer } from '../../core/classAnswers';
+import { CLASS_KINDS, answerText, answersCsv, dotsOf, judgeAnswers, mistakeBars, pictureOf, shownAnswers, type AnswerPicture, type ClassAnswer, type JudgedAnswer } from '../../core/classAnswers';
 import { answerParts, exercisesOf, parsePractice, type Answer, type Exercise, type Level } from '../../core/practice';
 import type { Store } from '../../state/store';
 import type { Practice } from './practice';
@@ -57,13 +57,17 @@ export function createClassQuestion(store: Store, practice: Practice, publish: (
   const askSaid = h('p', { class: 'class-said', role: 'status' });
   const status = h('p', { class: 'class-answers-status', role: 'status' });
   const picture = h('div', { class: 'class-answers' });
+  // The class's answers by verdict and mistake (no names), and which answers the projector shows: each student's latest, or first.
+  const mistakesList = h('ul', { class: 'answer-bars answer-mistakes', 'aria-label': 'The answers by mistake' });
+  const which = h('select', { 'aria-label': 'Which answers' }, h('option', { value: 'latest' }, 'latest answers'), h('option', { value: 'first' }, 'first answers'));
+  const whichLabel = h('label', { class: 'class-which' }, 'Show the ', which);
   const namesBox = h('input', { type: 'checkbox' });
   const namesLabel = h('label', { class: 'check' }, namesBox, ' Show names');
   const names = h('ul', { class: 'class-names', hidden: true });
   const reveal = h('button', { type: 'button' }, 'Reveal the answer');
   const csv = h('button', { type: 'button' }, 'Download answers (CSV)');
   const close = h('button', { type: 'button' }, 'Close the question');
-  const open = h('div', { class: 'class-question-open', hidden: true }, status, picture, namesLabel, names, h('div', { class: 'practice-buttons' }, reveal, csv, close));
+  const open = h('div', { class: 'class-question-open', hidden: true }, status, whichLabel, mistakesList, picture, namesLabel, names, h('div', { class: 'practice-buttons' }, reveal, csv, close));
   const element = h('div', { class: 'class-question' }, h('h3', {}, 'Ask the class'), h('div', { class: 'class-ask' }, kind, level, askButton), askSaid, open);
 
   let q: Question | null = null;
@@ -73,7 +77,10 @@ export function createClassQuestion(store: Store, practice: Practice, publish: (
 
   function show(): void {
     if (!ex || !q) return;
-    const all = judged();
+    const all = shownAnswers(judged(), which.value === 'first' ? 'first' : 'latest');
+    const byMistake = mistakeBars(all);
+    const most = Math.max(1, ...byMistake.map((b) => b.count));
+    mistakesList.replaceChildren(...byMistake.map((b) => bar(b.label, b.count, most, b.right)));
     const right = all.filter((a) => a.correct).length;
     setText(status, `${all.length} answer${all.length === 1 ? '' : 's'}${q.revealed ? `, ${right} right` : ''}.`);
     const p = pictureOf(ex, all, q.revealed, answerParts(ex).map((x) => x.name));
@@ -109,7 +116,14 @@ export function createClassQuestion(store: Store, practice: Practice, publish: (
   /** One answer as the server tells it, or null when it does not read. */
   const answerOf = (m: Heard): ClassAnswer | null =>
     typeof m.from === 'string' && typeof m.answer === 'object' && m.answer !== null
-      ? { from: m.from, nickname: typeof m.nickname === 'string' ? m.nickname : '', answer: m.answer as Answer, at: typeof m.at === 'number' ? m.at : Date.now() }
+      ? {
+          from: m.from,
+          nickname: typeof m.nickname === 'string' ? m.nickname : '',
+          answer: m.answer as Answer,
+          at: typeof m.at === 'number' ? m.at : Date.now(),
+          ...(typeof m.first === 'object' && m.first !== null ? { first: m.first as Answer } : {}),
+          ...(typeof m.tries === 'number' ? { tries: m.tries } : {}),
+        }
       : null;
   askButton.addEventListener('click', () => {
     const seed = crypto.getRandomValues(new Uint32Array(1))[0]!;
@@ -129,6 +143,7 @@ export function createClassQuestion(store: Store, practice: Practice, publish: (
     publish();
   });
   namesBox.addEventListener('change', show);
+  which.addEventListener('change', show);
   close.addEventListener('click', () => {
     q = ex = null;
     given.clear();
@@ -184,15 +199,17 @@ export function createClassQuestion(store: Store, practice: Practice, publish: (
   };
 }
 
+/** A bar of a count among others (`most` the largest): its label, its length, its count; coloured right or wrong once that is said. */
+function bar(label: string, count: number, most: number, right: boolean | null): HTMLElement {
+  const length = h('span', { class: 'answer-bar' });
+  // (Set through the style object: the page's Content-Security-Policy refuses a style attribute.)
+  length.style.inlineSize = `${most ? (100 * count) / most : 0}%`;
+  return h('li', { class: right === null ? '' : right ? 'right' : 'wrong' }, h('span', { class: 'answer-label' }, label), length, h('span', { class: 'answer-count' }, String(count)));
+}
+
 /** The picture of the answers as the page's own elements: bars, or a histogram per number (dots go to the screen view). */
 function drawing(p: AnswerPicture): HTMLElement {
   if (p.kind === 'dots') return h('p', { class: 'note' }, `The answers are the ${p.dots.length === 1 ? 'dot' : 'dots'} in the screen view${p.right ? '; the ring is the right pixel, green dots are right' : ''}.`);
-  const bar = (label: string, count: number, most: number, right: boolean | null) => {
-    const length = h('span', { class: 'answer-bar' });
-    // (Set through the style object: the page's Content-Security-Policy refuses a style attribute.)
-    length.style.inlineSize = `${most ? (100 * count) / most : 0}%`;
-    return h('li', { class: right === null ? '' : right ? 'right' : 'wrong' }, h('span', { class: 'answer-label' }, label), length, h('span', { class: 'answer-count' }, String(count)));
-  };
   if (p.kind === 'bars') {
     const most = Math.max(1, ...p.bars.map((b) => b.count));
     return h('ul', { class: 'answer-bars', 'aria-label': 'How many gave each answer' }, ...p.bars.map((b) => bar(b.label, b.count, most, b.right)));

@@ -12,7 +12,7 @@
  */
 import type { Signal } from '@preact/signals-core';
 import * as v from 'valibot';
-import { SPACES, type Space } from '../../core/spaces';
+import { SPACES, STAGE_INFO, STAGES, type Space, type Stage } from '../../core/spaces';
 import { playDivision } from '../views/controls';
 import { vertexOf, modelById, modelReady, MODEL_TITLES } from '../../core/models';
 import { workedSteps } from '../../core/worked';
@@ -28,6 +28,7 @@ import {
   type Exercise,
   type PlaneName,
   type PracticeSet,
+  type NamedMistake,
   type Verdict,
 } from '../../core/practice';
 import type { Display } from '../../state/display';
@@ -115,7 +116,7 @@ export interface Practice {
   active(): boolean;
   state(): PracticeState;
   /** Check an answer to the exercise posed, as the Check button does (recorded, shown in the panel). */
-  answer(a: unknown): Verdict;
+  answer(a: unknown): Checked;
   /** Go on to the next exercise (once the one posed is right or shown); false when it may not yet. */
   next(): boolean;
   summary(): string | null;
@@ -124,6 +125,9 @@ export interface Practice {
   /** Hears each answer checked (the live class sends it to the teacher): the set's link, and the answer. */
   onAnswer: ((link: string, answer: Answer) => void) | null;
 }
+
+/** A verdict as the page gives it: with its mistake (null: none named), every match, and this exercise's count of Checks. */
+export type Checked = Verdict & { mistake: NamedMistake | null; mistakes: NamedMistake[]; attempt: number };
 
 /** An answer as the API takes it: numbers, "kept", a plane, or a matrix's index. */
 const AnswerSchema = v.union(
@@ -150,6 +154,12 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
   const check = h('button', { type: 'submit', class: 'practice-check' }, 'Check');
   const form = h('form', { class: 'practice-answer', novalidate: true, 'aria-describedby': 'practice-prompt' }, fields, check);
   const verdict = h('p', { class: 'practice-verdict', role: 'status' });
+  // A named mistake points at its stage: its card opens beside the exercise (the panel's one-stage view).
+  const toStage = h('button', { type: 'button', class: 'practice-stage', hidden: true });
+  let mistakeStage: Stage | null = null;
+  toStage.addEventListener('click', () => {
+    if (mistakeStage) display.value = { ...display.peek(), stage: mistakeStage };
+  });
   const hint = h('button', { type: 'button' }, 'Hint');
   const show = h('button', { type: 'button' }, 'Show me');
   const next = h('button', { type: 'button', class: 'practice-next' }, 'Next');
@@ -165,6 +175,7 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
     prompt,
     form,
     verdict,
+    toStage,
     h('div', { class: 'practice-buttons' }, hint, show, next, leave),
     hints,
     summary,
@@ -260,6 +271,9 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
   function showVerdict(v: Verdict): void {
     setText(verdict, v.message);
     verdict.dataset.correct = String(v.correct);
+    mistakeStage = v.correct ? null : (v.mistake?.stage ?? null);
+    setFlag(toStage, 'hidden', mistakeStage === null);
+    if (mistakeStage) setText(toStage, `Open the ${STAGE_INFO[mistakeStage].title} card (stage ${STAGES.indexOf(mistakeStage) + 1})`);
   }
 
   /** Pose the current exercise: its scene in the views, its vertex probed, the views that would answer it hidden. */
@@ -270,6 +284,7 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
     for (const b of [hint, show, next]) setFlag(b, 'hidden', ex === null);
     hints.replaceChildren();
     setText(verdict, '');
+    setFlag(toStage, 'hidden', true);
     delete verdict.dataset.correct;
     if (!ex) return finish();
     setFlag(summary, 'hidden', true);
@@ -319,7 +334,7 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
   });
 
   /** Check an answer, record the try and say what is off. */
-  function submit(ex: Exercise, a: Answer): Verdict {
+  function submit(ex: Exercise, a: Answer): Checked {
     const verdictOf = checkAnswer(ex, a);
     if (set) api.onAnswer?.(encodePractice(set), a);
     const r = result();
@@ -333,7 +348,7 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
       showAll();
     }
     save();
-    return verdictOf;
+    return { ...verdictOf, attempt: r.tries };
   }
   form.addEventListener('submit', (e) => {
     e.preventDefault();
@@ -505,9 +520,10 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
     },
     answer(raw) {
       const ex = current();
-      if (!set || !ex) return { correct: false, message: set ? 'The set is done: there is no question to answer.' : 'No practice set is open: start one first.' };
+      const refused = (message: string): Checked => ({ correct: false, message, mistake: null, mistakes: [], attempt: progress ? result().tries : 0 });
+      if (!set || !ex) return refused(set ? 'The set is done: there is no question to answer.' : 'No practice set is open: start one first.');
       const a = v.safeParse(AnswerSchema, raw);
-      if (!a.success) return { correct: false, message: a.issues[0]!.message };
+      if (!a.success) return refused(a.issues[0]!.message);
       // (A set-up's answer is the scene as it is: the page reads it.)
       return submit(ex, 'scene' in a.output ? { params: store.doc.peek() } : (a.output as Answer));
     },
