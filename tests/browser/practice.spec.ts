@@ -36,7 +36,7 @@ async function clickWindowPixel(app: import('@playwright/test').Page, want: read
   };
   const o = { x: box.width * 0.3, y: box.height * 0.3 };
   const a = await clickAt(o.x, o.y);
-  await expect(app.locator('.practice-verdict')).toHaveText(/is off by/);
+  await expect(app.locator('.practice-verdict')).toHaveText(/is too (large|small)/);
   const b = await clickAt(o.x + 40, o.y);
   const c = await clickAt(o.x, o.y + 40);
   const sx = (b[0] - a[0]) / 40, sy = (c[1] - a[1]) / 40;
@@ -80,9 +80,9 @@ test('a practice set by keyboard alone: told what is off, a hint, a bad number, 
   await typeAll(want.map((v, i) => (i === 0 ? 'abc' : String(v))));
   await expect(card.locator('#practice-e0')).toContainText('is not a number');
   await expect(app.locator('.practice-verdict')).toHaveText('');
-  // One component off by 1: the verdict names it and says by how much.
+  // One component off by 1: the verdict names it and says which way, never by how much.
   await typeAll(want.map((v, i) => String(i === 0 ? v + 1 : v)));
-  await expect(app.locator('.practice-verdict')).toHaveText(/x is off by \+1 \(within ±/);
+  await expect(app.locator('.practice-verdict')).toHaveText(/^x is too large; .* (is|are) right \(each within ±[\d.]+ is right\)\.$/);
   await expect(app.locator('.practice-next')).toBeDisabled();
   // A hint: the first step of the worked arithmetic.
   await app.getByRole('button', { name: 'Hint' }).focus();
@@ -500,4 +500,38 @@ test('practice on the student’s own OBJ: the vertex asked for is the file’s 
   expect(state.probe).toBe(k);
   await settle(app);
   await shot(app, 'practice-own-obj');
+});
+
+test('an answer that is a known mistake is named with its stage and gives no number away; what its stage does is shown from the verdict', async ({ app }) => {
+  // A compute exercise that asks for NDC (the first such seed).
+  let seed = 0;
+  for (; seed < 200; seed++) {
+    const r = (await app.evaluate((s) => window.pipeline.practice!.start(`compute:${s}:2`), seed)) as { state: { exercise: { prompt: string } } };
+    if (/its NDC coordinates/.test(r.state.exercise.prompt)) break;
+  }
+  expect(seed).toBeLessThan(200);
+  const state = (await app.evaluate(() => window.pipeline.getState())) as StateLike & { model: ModelId; probe: number };
+  const t = referenceTrace(state, [...vertexOf(modelById(state.model), await exerciseVertex(app))]);
+  // The clip coordinates typed where NDC is asked (gl-matrix's reference), as a student who forgot the division would.
+  const inputs = app.locator('.practice .practice-number input');
+  for (const [i, v] of t.clip.slice(0, 3).entries()) await inputs.nth(i).fill(v.toFixed(4));
+  await app.locator('.practice-check').click();
+  const verdict = app.locator('.practice-verdict');
+  await expect(verdict).toHaveText('These are clip coordinates: the division by w is still to come (Perspective division, stage 4).');
+  for (const v of t.ndc!) expect(await verdict.textContent()).not.toContain(v.toFixed(2));
+  // The API says the same, with the mistake, every match and the count of Checks.
+  const checked = (await app.evaluate((n) => window.pipeline.practice!.answer({ numbers: n }), t.clip.slice(0, 3))) as { correct: boolean; mistake: { id: string; stage: string } | null; mistakes: unknown[]; attempt: number };
+  expect(checked).toMatchObject({ correct: false, mistake: { id: 'no-division', stage: 'division' }, attempt: 2 });
+  expect(checked.mistakes.length).toBeGreaterThanOrEqual(1);
+  // The verdict shows what the stage's card says of the stage (the cards are hidden while an exercise is posed).
+  const what = app.getByRole('button', { name: 'What stage 4, perspective division, does' });
+  await what.click();
+  await expect(what).toHaveAttribute('aria-expanded', 'true');
+  await expect(app.locator('.practice-stage-text')).toBeVisible();
+  await expect(app.locator('.practice-stage-text')).toContainText('4 · Perspective division (÷ w): The GPU divides x, y and z by w');
+  await shot(app, 'practice-mistake-named');
+  // A random answer names no mistake, and says only which way each number is off.
+  const random = (await app.evaluate(() => window.pipeline.practice!.answer({ numbers: [97, -97, 97] }))) as { mistake: unknown; message: string };
+  expect(random.mistake).toBeNull();
+  expect(random.message).toMatch(/^x is too large; y is too small; z is too large \(each within ±0\.005 is right\)\.$/);
 });

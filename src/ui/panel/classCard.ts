@@ -103,7 +103,7 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   const load = () => import('../../classroom/client');
   const say = (s: ClassStatus, why?: string) => {
     // A class that has ended (or a server restarted without it): the teacher's page may start another.
-    if (s === 'refused' && role === 'student') sessionStorage.removeItem(JOINED);
+    if (s === 'refused' && role === 'student') stored(() => sessionStorage.removeItem(JOINED));
     if (s === 'refused' && kept()) {
       forgetKept();
       stopPublishing?.();
@@ -114,25 +114,36 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   };
   const sayStatus = (s: ClassStatus, why?: string) => setText(status, s === 'refused' ? `The class refused this page${why ? ` (${why})` : ''}: it may have ended.` : s === 'connected' ? (kept() ? 'Your class is on: students who open the link follow this page.' : 'In the class.') : s === 'connecting' ? 'Connecting to the class…' : 'The connection to the class is lost; trying again…');
 
-  const keptIn = (storage: Storage): Kept | null => {
+  /** The class kept in the tab (`tab`) or in the browser; null when there is none, or storage is refused (a frame of another site). */
+  const keptIn = (where: 'tab' | 'browser'): Kept | null => {
     try {
-      const k = JSON.parse(storage.getItem(storage === localStorage ? DRIVEN : KEPT) ?? 'null') as Partial<Kept> | null;
+      const k = JSON.parse((where === 'tab' ? sessionStorage.getItem(KEPT) : localStorage.getItem(DRIVEN)) ?? 'null') as Partial<Kept> | null;
       return k && typeof k.id === 'string' && typeof k.code === 'string' && typeof k.teacherToken === 'string' ? (k as Kept) : null;
     } catch {
       return null;
     }
   };
   /** The class this tab drives. */
-  const kept = (): Kept | null => keptIn(sessionStorage);
-  const keep = (c: Kept) => {
-    sessionStorage.setItem(KEPT, JSON.stringify(c));
-    localStorage.setItem(DRIVEN, JSON.stringify(c));
+  const kept = (): Kept | null => keptIn('tab');
+  /** Storage written where it may be (a frame of another site may have none: the class then lasts as long as the page). */
+  const stored = (write: () => void) => {
+    try {
+      write();
+    } catch {
+      // (no storage here)
+    }
   };
+  const keep = (c: Kept) =>
+    stored(() => {
+      sessionStorage.setItem(KEPT, JSON.stringify(c));
+      localStorage.setItem(DRIVEN, JSON.stringify(c));
+    });
   /** The class has ended (or the server no longer has it): no tab drives it. */
-  const forgetKept = () => {
-    if (keptIn(localStorage)?.id === kept()?.id) localStorage.removeItem(DRIVEN);
-    sessionStorage.removeItem(KEPT);
-  };
+  const forgetKept = () =>
+    stored(() => {
+      if (keptIn('browser')?.id === kept()?.id) localStorage.removeItem(DRIVEN);
+      sessionStorage.removeItem(KEPT);
+    });
   /** The server is there? The classroom server marks the page it serves (`<meta name="pipeline-classroom">`), so a static host is not asked for what it has not got. */
   const serverHere = (): boolean => document.querySelector('meta[name="pipeline-classroom"]') !== null;
 
@@ -245,9 +256,9 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   start.addEventListener('click', () => void startClass().catch(() => {}));
   copy.addEventListener('click', () => void copyText(link.value, copied, 'Join link copied.', `Copy this link: ${link.value}`));
   resume.addEventListener('click', () => {
-    const c = keptIn(localStorage);
+    const c = keptIn('browser');
     if (!c || role) return;
-    sessionStorage.setItem(KEPT, JSON.stringify(c));
+    stored(() => sessionStorage.setItem(KEPT, JSON.stringify(c)));
     void teach(c);
   });
   end.addEventListener('click', () => {
@@ -333,7 +344,7 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   let key = '';
   const newKey = () => btoa(String.fromCharCode(...crypto.getRandomValues(new Uint8Array(16)))).replace(/\+/g, '-').replace(/\//g, '_').slice(0, 22);
   const tokenOf = (name: string) => `student/${key}${name ? `:${name}` : ''}`;
-  const keepJoined = (name: string) => sessionStorage.setItem(JOINED, JSON.stringify({ id: classId, name, key }));
+  const keepJoined = (name: string) => stored(() => sessionStorage.setItem(JOINED, JSON.stringify({ id: classId, name, key })));
   function join(id: string, name = '', given = ''): void {
     element.open = true;
     openPanel();
@@ -382,9 +393,9 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
     element.open = true;
     if (serverHere()) void teach(mine);
     else setText(status, NO_SERVER);
-  } else if (keptIn(localStorage) && serverHere()) {
+  } else if (keptIn('browser') && serverHere()) {
     // Another tab of this browser drives a class (or did, before it closed): this one may drive it too.
-    setText(status, `Your class ${keptIn(localStorage)!.code} may still be on, driven from another tab.`);
+    setText(status, `Your class ${keptIn('browser')!.code} may still be on, driven from another tab.`);
     setFlag(resume, 'hidden', false);
   }
   const api: ClassroomApi = {

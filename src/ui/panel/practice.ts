@@ -37,6 +37,7 @@ import { h, setFlag, setText } from '../dom';
 import { formatNumber } from '../format';
 import { parseNumber } from '../parse';
 import { renderStep } from './worked';
+import { stageExplanation } from './strip';
 import { copyText } from '../clipboard';
 import { repairFields, type RepairFields } from './practiceRepair';
 import { withStageMatrix } from '../../core/practiceRepair';
@@ -154,11 +155,18 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
   const check = h('button', { type: 'submit', class: 'practice-check' }, 'Check');
   const form = h('form', { class: 'practice-answer', novalidate: true, 'aria-describedby': 'practice-prompt' }, fields, check);
   const verdict = h('p', { class: 'practice-verdict', role: 'status' });
-  // A named mistake points at its stage: its card opens beside the exercise (the panel's one-stage view).
-  const toStage = h('button', { type: 'button', class: 'practice-stage', hidden: true });
+  // A named mistake points at its stage: what the stage's card says of it, shown beside the verdict on asking
+  // (the cards themselves are hidden while an exercise is posed: their numbers would answer it).
+  const toStage = h('button', { type: 'button', class: 'practice-stage', hidden: true, 'aria-expanded': 'false', 'aria-controls': 'practice-stage-text' });
+  const stageText = h('p', { class: 'practice-stage-text note', id: 'practice-stage-text', hidden: true });
   let mistakeStage: Stage | null = null;
   toStage.addEventListener('click', () => {
-    if (mistakeStage) display.value = { ...display.peek(), stage: mistakeStage };
+    if (!mistakeStage) return;
+    const info = STAGE_INFO[mistakeStage];
+    setText(stageText, `${STAGES.indexOf(mistakeStage) + 1} · ${info.title} (${mistakeStage === 'division' ? '÷ w' : info.symbol}): ${stageExplanation(mistakeStage, store.pipeline.peek().depth)}`);
+    const open = stageText.hidden;
+    setFlag(stageText, 'hidden', !open);
+    toStage.setAttribute('aria-expanded', String(open));
   });
   const hint = h('button', { type: 'button' }, 'Hint');
   const show = h('button', { type: 'button' }, 'Show me');
@@ -176,6 +184,7 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
     form,
     verdict,
     toStage,
+    stageText,
     h('div', { class: 'practice-buttons' }, hint, show, next, leave),
     hints,
     summary,
@@ -273,7 +282,9 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
     verdict.dataset.correct = String(v.correct);
     mistakeStage = v.correct ? null : (v.mistake?.stage ?? null);
     setFlag(toStage, 'hidden', mistakeStage === null);
-    if (mistakeStage) setText(toStage, `Open the ${STAGE_INFO[mistakeStage].title} card (stage ${STAGES.indexOf(mistakeStage) + 1})`);
+    setFlag(stageText, 'hidden', true);
+    toStage.setAttribute('aria-expanded', 'false');
+    if (mistakeStage) setText(toStage, `What stage ${STAGES.indexOf(mistakeStage) + 1}, ${STAGE_INFO[mistakeStage].title.toLowerCase()}, does`);
   }
 
   /** Pose the current exercise: its scene in the views, its vertex probed, the views that would answer it hidden. */
@@ -285,6 +296,7 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
     hints.replaceChildren();
     setText(verdict, '');
     setFlag(toStage, 'hidden', true);
+    setFlag(stageText, 'hidden', true);
     delete verdict.dataset.correct;
     if (!ex) return finish();
     setFlag(summary, 'hidden', true);

@@ -37,6 +37,9 @@ function plainForm(stage: Stage, kind: ProjectionKind, depth: Convention): strin
   return `${STAGE_INFO[stage].symbol} = [ ${rows.join(' ; ')} ]`;
 }
 
+/** What a stage does, in the scene's conventions (the stage's card says it; a practice verdict that names a mistake of the stage too). */
+export const stageExplanation = (stage: Stage, c: Convention): string => (stage === 'viewport' ? viewportText(c) : EXPLAIN[stage]);
+
 /** The viewport's explanation for the window's origin of the conventions. */
 function viewportText(c: Convention): string {
   if (!c.windowYDown) return EXPLAIN.viewport;
