@@ -11,6 +11,9 @@ import decodeQR from '@paulmillr/qr/decode.js';
 import type { Browser, Page } from '@playwright/test';
 import { test, expect, appIn, ready, settle, shot } from './fixtures';
 import { freshDir, startProcess } from '../unit/classroomProcess';
+import { referenceTrace, type StateLike } from './reference';
+import { makeExercise } from '../../src/core/practice';
+import { modelById, vertexOf, type ModelId } from '../../src/core/models';
 
 const CLASS = 'http://127.0.0.1:4176';
 
@@ -312,7 +315,7 @@ test('the tour followed, and a question to the class: every page poses it, the a
   const [download] = await Promise.all([t.waitForEvent('download'), card.getByRole('button', { name: 'Download answers (CSV)' }).click()]);
   const { readFileSync } = await import('node:fs');
   const csv = readFileSync((await download.path())!, 'utf8').trim().split('\r\n');
-  expect(csv[0]).toBe('question,nickname,answer,verdict,time');
+  expect(csv[0]).toBe('question,nickname,answer,verdict,time,mistake,attempts,first answer,first verdict');
   expect(csv.slice(1).sort().map((r) => r.split(',').slice(1, 4).join(',')).map((r) => r.replace(/[\d.]+ [\d.]+/, 'X Y'))).toEqual([',X Y,wrong', 'Ada,X Y,right']);
   await shot(t, 'class-question-teacher');
   // A student who reloads with the link's #class= gone (edited away) rejoins the class, with the name given.
@@ -570,4 +573,54 @@ test('the teacher’s page says in words why a class could not start: too many c
     await p.close();
   }
   for (const s of servers) await s.stop();
+});
+
+test('the class sees its mistakes: the answers by verdict and mistake on the projector, the first answers or the latest, kept over a reload', async ({ browser }) => {
+  const { teacher, t, id } = await classStarted(browser);
+  // A question that asks for NDC (the first such seed): clip coordinates given there are the division by w left out.
+  const seed = [...Array(300).keys()].find((k) => makeExercise('compute', k, 2).space === 'ndc')!;
+  const question = `compute:${seed}:2`;
+  await t.evaluate((q) => window.pipeline.classroom!.ask(q), question);
+  const state = (await t.evaluate(() => window.pipeline.getState())) as StateLike & { model: ModelId; probe: number };
+  const ref = referenceTrace(state, [...vertexOf(modelById(state.model), state.probe)]);
+  const [ndc, clip] = [ref.ndc!, ref.clip.slice(0, 3)];
+  const { auth, stateless } = await classMessages(id);
+  const answer = (numbers: number[]) => stateless(JSON.stringify({ type: 'answer', question, answer: { numbers } }));
+  // Five students, a socket each: right; the clip coordinates twice; a random answer; the clip coordinates first, then right.
+  const students = [[ndc], [clip], [clip], [[7, 7, 7]], [clip, ndc]].map((given, k) => ({ auth: auth(`student/${String(k).repeat(22)}:S${k}`), answers: given.map(answer) }));
+  const peer = await appIn(browser, { baseURL: CLASS });
+  await peer.page.evaluate(async (all) => {
+    for (const s of all) {
+      const ws = new WebSocket(`${location.origin.replace('http', 'ws')}/classroom/ws`);
+      ws.binaryType = 'arraybuffer';
+      await new Promise((r) => (ws.onopen = r));
+      ws.send(new Uint8Array(s.auth));
+      await new Promise((r) => setTimeout(r, 300));
+      for (const a of s.answers) {
+        ws.send(new Uint8Array(a));
+        await new Promise((r) => setTimeout(r, 250));
+      }
+    }
+  }, students);
+  const card = t.locator('details.class-card');
+  await expect(card.locator('.class-answers-status')).toHaveText('5 answers.');
+  const byMistake = () => card.locator('.answer-mistakes li').evaluateAll((li) => li.map((l) => [l.querySelector('.answer-label')!.textContent, Number(l.querySelector('.answer-count')!.textContent)]));
+  await expect.poll(byMistake).toEqual([['right', 2], ['division by w missing', 2], ['other', 1]]);
+  // No name on the projector.
+  await expect(card.locator('.class-names')).toBeHidden();
+  await card.getByLabel('Which answers').selectOption('first');
+  await expect.poll(byMistake).toEqual([['right', 1], ['division by w missing', 3], ['other', 1]]);
+  await shot(t, 'class-mistakes');
+  const entries = await t.evaluate(() => window.pipeline.classroom!.answers());
+  expect(entries.find((e) => e.nickname === 'S4')).toMatchObject({ correct: true, mistake: null, attempts: 2, first: { correct: false, mistake: 'no-division' } });
+  expect(entries.filter((e) => e.mistake === 'no-division').map((e) => e.nickname).sort()).toEqual(['S1', 'S2']);
+  // The teacher reloads: the first answers and the counts are the class's, on the server.
+  await t.reload();
+  await ready(t);
+  await expect(card.locator('.class-answers-status')).toHaveText('5 answers.');
+  await expect.poll(byMistake).toEqual([['right', 2], ['division by w missing', 2], ['other', 1]]);
+  await card.getByLabel('Which answers').selectOption('first');
+  await expect.poll(byMistake).toEqual([['right', 1], ['division by w missing', 3], ['other', 1]]);
+  for (const p of [teacher, peer]) expect(p.errors).toEqual([]);
+  await Promise.all([teacher.close(), peer.close()]);
 });
