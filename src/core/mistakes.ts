@@ -9,7 +9,7 @@
  * The steps, as the handout writes them (PIPELINE.md):
  *   world = M p,  view = V world,  clip = P view,  ndc = clip.xyz / w,
  *   window = M_viewport (ndc, 1),
- * and each mistake changes one of them (docs/practice.md, "Mistakes").
+ * and each mistake changes one of them (docs/architecture.md, "Practice").
  */
 import { fromRows, toRows, transform, type Mat4, type Row4, type Rows, type Vec3 } from './mat4';
 import type { Pipeline, PipelineParams } from './pipeline';
