@@ -44,6 +44,23 @@ async function breakableSockets(page: Page): Promise<void> {
     } as typeof WebSocket;
   });
 }
+/** Students, a plain WebSocket each from `page`: each authenticates, then sends its answers (Hocuspocus frames: classMessages) in turn. */
+async function studentsOnSockets(page: Page, students: { auth: number[]; answers: number[][] }[]): Promise<void> {
+  await page.evaluate(async (all) => {
+    for (const s of all) {
+      const ws = new WebSocket(`${location.origin.replace('http', 'ws')}/classroom/ws`);
+      ws.binaryType = 'arraybuffer';
+      await new Promise((r) => (ws.onopen = r));
+      ws.send(new Uint8Array(s.auth));
+      await new Promise((r) => setTimeout(r, 300));
+      for (const a of s.answers) {
+        ws.send(new Uint8Array(a));
+        await new Promise((r) => setTimeout(r, 250));
+      }
+    }
+  }, students);
+}
+
 /** The network goes (every open socket breaks off, no new one is made) or comes back. */
 async function network(page: Page, on: boolean): Promise<void> {
   await page.evaluate((up) => {
@@ -425,18 +442,9 @@ test('numbers asked of the class: one histogram per number, and an answer far ou
   const { auth, stateless } = await classMessages(id);
   // Five students, each a socket of its own; the first number of their answers 1, 2, 2, 3 and 1000.
   const firsts = [1, 2, 2, 3, 1000];
-  const sends = firsts.map((x, k) => ({ auth: auth(`student:S${k}`), answer: stateless(JSON.stringify({ type: 'answer', question: 'compute:11:2', answer: { numbers: [x, 0, 0, 1] } })) }));
+  const sends = firsts.map((x, k) => ({ auth: auth(`student:S${k}`), answers: [stateless(JSON.stringify({ type: 'answer', question: 'compute:11:2', answer: { numbers: [x, 0, 0, 1] } }))] }));
   const students = await appIn(browser, { baseURL: CLASS });
-  await students.page.evaluate(async (sends) => {
-    for (const s of sends) {
-      const ws = new WebSocket(`${location.origin.replace('http', 'ws')}/classroom/ws`);
-      ws.binaryType = 'arraybuffer';
-      await new Promise((r) => (ws.onopen = r));
-      ws.send(new Uint8Array(s.auth));
-      await new Promise((r) => setTimeout(r, 300));
-      ws.send(new Uint8Array(s.answer));
-    }
-  }, sends);
+  await studentsOnSockets(students.page, sends);
   const card = t.locator('details.class-card');
   await expect(card.locator('.class-answers-status')).toHaveText('5 answers.');
   const first = card.locator('.answer-histogram').first();
@@ -488,12 +496,15 @@ test('nothing a class did is lost: the teacher’s reload, a second teacher tab,
   const two = [JSON.stringify({ numbers: [5, 6, 7, 8] }), JSON.stringify({ numbers: [9, 9, 9, 9] })];
   await expect.poll(() => held(t)).toEqual(two);
 
-  // The teacher reloads: the question is posed again and every answer is back, from the server.
-  await t.reload();
-  await ready(t);
-  await expect(t.locator('details.class-card .class-answers-status')).toHaveText('2 answers.');
-  expect(await held(t)).toEqual(two);
-  expect(await t.evaluate(() => window.pipeline.practice!.state().exercise?.prompt)).toBe(prompt);
+  /** The teacher reloads: the question is posed again and every answer is back, from the server. */
+  const reloadedHolding = async (answers: string[]) => {
+    await t.reload();
+    await ready(t);
+    await expect(t.locator('details.class-card .class-answers-status')).toHaveText(`${answers.length} answers.`);
+    expect(await held(t)).toEqual(answers);
+    expect(await t.evaluate(() => window.pipeline.practice!.state().exercise?.prompt)).toBe(prompt);
+  };
+  await reloadedHolding(two);
 
   // A second tab of the teacher's drives the class too: it takes up the class's scene, question and answers.
   const t2 = await t.context().newPage();
@@ -526,10 +537,7 @@ test('nothing a class did is lost: the teacher’s reload, a second teacher tab,
   const four = [JSON.stringify({ numbers: [1, 1, 1, 1] }), JSON.stringify({ numbers: [2, 2, 2, 2] })];
   await expect.poll(() => held(t)).toEqual(four);
   // And the teacher reloads after the restart: the question and its answers are still the class's.
-  await t.reload();
-  await ready(t);
-  await expect(t.locator('details.class-card .class-answers-status')).toHaveText('2 answers.');
-  expect(await held(t)).toEqual(four);
+  await reloadedHolding(four);
   // The question closed, the students follow the teacher's scene again.
   await t.locator('details.class-card').getByRole('button', { name: 'Close the question' }).click();
   await t.evaluate(() => window.pipeline.setState({ projection: { perspective: { fovyDeg: 63 } } }));
@@ -589,19 +597,7 @@ test('the class sees its mistakes: the answers by verdict and mistake on the pro
   // Five students, a socket each: right; the clip coordinates twice; a random answer; the clip coordinates first, then right.
   const students = [[ndc], [clip], [clip], [[7, 7, 7]], [clip, ndc]].map((given, k) => ({ auth: auth(`student/${String(k).repeat(22)}:S${k}`), answers: given.map(answer) }));
   const peer = await appIn(browser, { baseURL: CLASS });
-  await peer.page.evaluate(async (all) => {
-    for (const s of all) {
-      const ws = new WebSocket(`${location.origin.replace('http', 'ws')}/classroom/ws`);
-      ws.binaryType = 'arraybuffer';
-      await new Promise((r) => (ws.onopen = r));
-      ws.send(new Uint8Array(s.auth));
-      await new Promise((r) => setTimeout(r, 300));
-      for (const a of s.answers) {
-        ws.send(new Uint8Array(a));
-        await new Promise((r) => setTimeout(r, 250));
-      }
-    }
-  }, students);
+  await studentsOnSockets(peer.page, students);
   const card = t.locator('details.class-card');
   await expect(card.locator('.class-answers-status')).toHaveText('5 answers.');
   const byMistake = () => card.locator('.answer-mistakes li').evaluateAll((li) => li.map((l) => [l.querySelector('.answer-label')!.textContent, Number(l.querySelector('.answer-count')!.textContent)]));

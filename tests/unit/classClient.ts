@@ -3,6 +3,7 @@
  * Hocuspocus over a WebSocket, as the page's own client speaks it.
  */
 import WebSocket from 'ws';
+import * as encoding from 'lib0/encoding';
 import * as Y from 'yjs';
 import { HocuspocusProvider, HocuspocusProviderWebsocket } from '@hocuspocus/provider';
 
@@ -42,4 +43,13 @@ export const until = async (ok: () => boolean, ms = 3000) => {
   const end = Date.now() + ms;
   while (!ok() && Date.now() < end) await new Promise((r) => setTimeout(r, 20));
   return ok();
+};
+
+/** A Hocuspocus frame for document `name`: its type, then `write`'s body, lib0's encoding. */
+export const frame = (name: string, type: number, write: (e: encoding.Encoder) => void) => {
+  const e = encoding.createEncoder();
+  encoding.writeVarString(e, name);
+  encoding.writeVarUint(e, type);
+  write(e);
+  return encoding.toUint8Array(e);
 };

@@ -17,7 +17,7 @@ import fc from 'fast-check';
 import { connect } from 'node:net';
 import WebSocket from 'ws';
 import * as encoding from 'lib0/encoding';
-import { joinClass, until } from './classClient';
+import { frame, joinClass, until } from './classClient';
 import { freshDir, startProcess, type ServerProcess } from './classroomProcess';
 
 let server: ServerProcess;
@@ -68,14 +68,6 @@ const body = fc.oneof(
 );
 const request = fc.record({ method, path, headers: fc.oneof({ weight: 4, arbitrary: fc.array(header, { maxLength: 6 }) }, { weight: 1, arbitrary: fc.array(header, { maxLength: 120 }) }), body: fc.oneof({ weight: 3, arbitrary: fc.constant({ headers: [] as string[], bytes: '' }) }, body) });
 
-/** A Hocuspocus frame for document `name`: its type, then `write`'s body, lib0's encoding. */
-const frame = (name: string, type: number, write: (e: encoding.Encoder) => void) => {
-  const e = encoding.createEncoder();
-  encoding.writeVarString(e, name);
-  encoding.writeVarUint(e, type);
-  write(e);
-  return encoding.toUint8Array(e);
-};
 
 describe('the classroom server under hostile input', () => {
   it('takes 5,000 random HTTP requests and WebSocket frames without ending, then serves, makes a class and lets a student follow', async () => {

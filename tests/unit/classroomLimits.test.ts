@@ -11,7 +11,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { request } from 'node:http';
 import WebSocket from 'ws';
 import * as encoding from 'lib0/encoding';
-import { joinClass, until } from './classClient';
+import { frame, joinClass, until } from './classClient';
 import { freshDir } from './classroomProcess';
 // @ts-expect-error (a JavaScript module: the server runs on Node without a build)
 import { startClassroom } from '../../server/start.mjs';
@@ -39,14 +39,6 @@ const get = (path: string, method = 'GET') =>
     r.end();
   });
 
-/** A Hocuspocus frame for document `name`: its type, then `write`'s body, lib0's encoding. */
-const frame = (name: string, type: number, write: (e: encoding.Encoder) => void) => {
-  const e = encoding.createEncoder();
-  encoding.writeVarString(e, name);
-  encoding.writeVarUint(e, type);
-  write(e);
-  return encoding.toUint8Array(e);
-};
 
 describe('the classroom server is bounded', () => {
   it('a client address makes at most classesPerMinute classes a minute (429, Retry-After), and a process holds at most `classes` (503); each refusal logged in a line', async () => {
