@@ -210,6 +210,7 @@ if (import.meta.url === `file://${process.argv[1]}`) {
   const running = await startClassroom({
     host: process.env.HOST ?? '127.0.0.1',
     port: fromEnv('PORT', 8787),
+    root: process.env.CLASSROOM_ROOT ?? 'dist',
     dir: process.env.CLASSROOM_DATA ?? 'classroom-data',
     redis: process.env.REDIS ? { host: redisHost || '127.0.0.1', port: Number(redisPort || 6379) } : null,
     trustProxy: process.env.TRUST_PROXY === '1',

@@ -7,25 +7,22 @@
  * wrong shape, oversize, a flood) are dropped and logged, never passed on.
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { mkdtempSync, readdirSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join as joinPath } from 'node:path';
+import { readdirSync } from 'node:fs';
 import WebSocket from 'ws';
 import * as encoding from 'lib0/encoding';
 import { joinClass, until } from './classClient';
+import { freshDir, siteDir } from './classroomProcess';
 // @ts-expect-error (a JavaScript module: the server runs on Node without a build)
 import { startClassroom } from '../../server/start.mjs';
 // @ts-expect-error (as above)
 import { IDLE_MS, MAX_MESSAGE, RATE, createClassroom } from '../../server/classroom.mjs';
 
-/** A folder of its own for a classroom's kept classes. */
-const freshDir = () => mkdtempSync(joinPath(tmpdir(), 'classroom-'));
 let server: { url: string; stop(): Promise<void>; classroom: { classes: Map<string, unknown> } };
 const logged: string[] = [];
 const warn = console.warn;
 beforeAll(async () => {
   console.warn = (m: string) => logged.push(m);
-  server = await startClassroom({ port: 0, quiet: true, root: 'dist', dir: freshDir(), limits: { classesPerMinute: 1000 } });
+  server = await startClassroom({ port: 0, quiet: true, root: siteDir(), dir: freshDir(), limits: { classesPerMinute: 1000 } });
 });
 afterAll(async () => {
   console.warn = warn;

@@ -18,12 +18,12 @@ import { connect } from 'node:net';
 import WebSocket from 'ws';
 import * as encoding from 'lib0/encoding';
 import { frame, joinClass, until } from './classClient';
-import { freshDir, startProcess, type ServerProcess } from './classroomProcess';
+import { freshDir, siteDir, startProcess, type ServerProcess } from './classroomProcess';
 
 let server: ServerProcess;
 beforeAll(async () => {
   // (The throttles are opened wide here: this test is one client sending thousands of inputs; classroomLimits.test.ts tests them.)
-  server = await startProcess({ CLASSROOM_DATA: freshDir(), CLASSROOM_CLASSES_PER_MINUTE: '100000', CLASSROOM_CONNECTS_PER_MINUTE: '100000', CLASSROOM_MAX_CLASSES: '100000' });
+  server = await startProcess({ CLASSROOM_ROOT: siteDir(), CLASSROOM_DATA: freshDir(), CLASSROOM_CLASSES_PER_MINUTE: '100000', CLASSROOM_CONNECTS_PER_MINUTE: '100000', CLASSROOM_MAX_CLASSES: '100000' });
 });
 afterAll(() => server.stop());
 

@@ -12,7 +12,7 @@ import { request } from 'node:http';
 import WebSocket from 'ws';
 import * as encoding from 'lib0/encoding';
 import { frame, joinClass, until } from './classClient';
-import { freshDir } from './classroomProcess';
+import { freshDir, siteDir } from './classroomProcess';
 // @ts-expect-error (a JavaScript module: the server runs on Node without a build)
 import { startClassroom } from '../../server/start.mjs';
 // @ts-expect-error (as above)
@@ -22,7 +22,7 @@ type Server = { url: string; stop(): Promise<void>; classroom: { classes: Map<st
 const logged: string[] = [];
 let server: Server;
 beforeAll(async () => {
-  server = await startClassroom({ port: 0, quiet: true, dir: freshDir(), limits: { classesPerMinute: 3, classes: 5, connectionsPerClass: 3, framesPerSecond: 20, connectsPerMinute: 40 }, log: (m: string) => logged.push(m) });
+  server = await startClassroom({ port: 0, quiet: true, root: siteDir(), dir: freshDir(), limits: { classesPerMinute: 3, classes: 5, connectionsPerClass: 3, framesPerSecond: 20, connectsPerMinute: 40 }, log: (m: string) => logged.push(m) });
 });
 afterAll(() => server.stop());
 
@@ -131,6 +131,7 @@ describe('the classroom server serves dist/ and nothing else', () => {
     ['/%2e%2e%2fpackage.json', 404],
     ['/..%5c..%5cpackage.json', 404],
     ['/assets/..%2F..%2Fserver%2Fstart.mjs', 404],
+    ['/assets/app.js', 200],
     ['//etc/passwd', 404],
     ['/%00', 400],
     ['/%ZZ', 400],
@@ -138,7 +139,7 @@ describe('the classroom server serves dist/ and nothing else', () => {
   ])('%s is answered %i, and the process goes on', async (path, status) => {
     const r = await get(path);
     expect(r.status).toBe(status);
-    expect(r.body).not.toMatch(/"name"|import |root:/);
+    if (status !== 200) expect(r.body).not.toMatch(/"name"|import |root:/);
     expect((await get('/classroom/health')).status).toBe(200);
   });
 

@@ -4,7 +4,7 @@
  * input, keep its classes over a restart.
  */
 import { spawn, type ChildProcess } from 'node:child_process';
-import { mkdtempSync } from 'node:fs';
+import { mkdirSync, mkdtempSync, writeFileSync } from 'node:fs';
 import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -19,6 +19,15 @@ export const freePort = () =>
 
 /** A folder of its own for a classroom's kept classes. */
 export const freshDir = () => mkdtempSync(join(tmpdir(), 'classroom-'));
+
+/** A site of its own for a classroom server to serve (the tests need no build of the app): a page and a script. */
+export function siteDir(): string {
+  const dir = mkdtempSync(join(tmpdir(), 'classroom-site-'));
+  mkdirSync(join(dir, 'assets'));
+  writeFileSync(join(dir, 'index.html'), '<!doctype html><html><head><title>site</title></head><body>the page</body></html>\n');
+  writeFileSync(join(dir, 'assets', 'app.js'), 'export {};\n');
+  return dir;
+}
 
 export interface ServerProcess {
   url: string;
