@@ -1,10 +1,12 @@
 /**
- * A question to a live class (issue 17): the class's answers to one practice
+ * A question to a live class: the class's answers to one practice
  * exercise, judged as a student's own page judges them (`checkAnswer`), and
  * what the teacher's screen shows of them: the pixels clicked as dots, the
  * numbers computed as a histogram, the choices (which matrix, which plane)
- * as bars. Until the teacher reveals the answer nothing shown says which
- * answers are right: the projector is in front of the class.
+ * as bars, and the answers by verdict and mistake (mistakeBars). Until
+ * the teacher reveals the answer no picture marks which value or choice is
+ * right: the projector is in front of the class. The bars by mistake say
+ * how many are right and which mistakes the class makes, without names.
  */
 import { checkAnswer, matrixLetter, type Answer, type Exercise, type NamedMistake, type PlaneName } from './practice';
 import type { MistakeId } from './mistakes';

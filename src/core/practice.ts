@@ -1,5 +1,5 @@
 /**
- * Practice (issue 16): exercises made from a seeded random scene, and the
+ * Practice: exercises made from a seeded random scene, and the
  * checks of a student's answers against the pipeline. Pure: a seed and a
  * level give the same exercise everywhere, so an exercise is a link
  * (`#practice=<kind>:<seed>`).
