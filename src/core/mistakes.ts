@@ -224,6 +224,27 @@ function answerOf(c: Chain, params: PipelineParams, p: Vec3, asked: Asked): numb
   return [x, y, depth];
 }
 
+/**
+ * The clip coordinates of object-space point `p` under the mistakes a
+ * student who judges clipping makes in the volume's own terms: NDC y the
+ * other way (top for bottom), the other depth range (near or far), the
+ * frustum's size from the handout's misprint or from tan θ, l and r
+ * swapped. (Any other slip before clip space could also move the point
+ * across a plane, but with seven answers to choose from it would name a
+ * mistake for a guess.) Only those whose clip coordinates differ from the right ones.
+ */
+export function mistakenClips(pl: Pipeline, params: PipelineParams, p: Vec3): { mistake: Mistake; clip: [number, number, number, number] }[] {
+  const judged: MistakeId[] = ['y-flip', 'other-depth-range', 'handout-misprint', 'full-angle', 'left-right-swapped'];
+  const right = rightChain(pl);
+  const asked: Asked = { kind: 'compute', space: 'clip' };
+  const exact = answerOf(right, params, p, asked)!;
+  return RULES.filter((r) => judged.includes(r.id)).flatMap((rule) => {
+    const chain = rule.chain(right, pl, params);
+    const clip = chain && answerOf(chain, params, p, asked);
+    return clip && clip.every(Number.isFinite) && !close(clip, exact, 1e-12) ? [{ mistake: { id: rule.id, name: rule.name, stage: rule.stage }, clip: clip as [number, number, number, number] }] : [];
+  });
+}
+
 const close = (a: readonly number[], b: readonly number[], tolerance: number) => a.length === b.length && a.every((v, i) => Math.abs(v - b[i]!) <= tolerance);
 
 /**

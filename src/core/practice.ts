@@ -17,7 +17,7 @@ import { pictureDistance, pictureOf, pictureUnder } from './picture';
 import { judgeRepair, makeRepair, REPAIR_STAGES, STAGE_SYMBOL, withStageMatrix, type Repair, type RepairStage } from './practiceRepair';
 import { checkSetup, makeSetup, type Setup } from './practiceSetup';
 import { vertexName } from './vertexName';
-import { diagnose, mistakeMessage, projectionMistakes, type Asked, type MistakeId } from './mistakes';
+import { diagnose, mistakeMessage, mistakenClips, projectionMistakes, type Asked, type MistakeId } from './mistakes';
 import type { Stage } from './spaces';
 
 export const PRACTICE_KINDS = ['compute', 'pixel', 'clipped', 'depth', 'matrix', 'repair', 'setup'] as const;
@@ -371,14 +371,7 @@ function verdictOf(ex: Exercise, a: Answer): Verdict {
     if (!('numbers' in a)) return { correct: false, message: 'This question wants numbers.' };
     return numbersVerdict(ex, a.numbers);
   }
-  if (ex.kind === 'clipped') {
-    const planes = ex.planes!;
-    // (Kept where it is not: which plane cuts it is the answer, so the verdict says only how to find it.)
-    if ('kept' in a) return planes.length === 0 ? { correct: true, message: 'Right: it is inside every plane, and kept.' } : { correct: false, message: 'It is not kept: it lies outside at least one plane. Compare each of its clip coordinates x, y and z with w (stage 3, Projection).' };
-    if (!('plane' in a)) return { correct: false, message: 'Say “kept” or name a plane.' };
-    if (planes.length === 0) return { correct: false, message: 'It is inside every plane: nothing cuts it.' };
-    return planes.includes(a.plane) ? { correct: true, message: planes.length > 1 ? `Right; it is also outside ${planes.filter((p) => p !== a.plane).join(' and ')}.` : 'Right.' } : { correct: false, message: `It is inside the ${a.plane} plane.` };
-  }
+  if (ex.kind === 'clipped') return clippedVerdict(ex, a);
   if (ex.kind === 'repair') {
     if (!('matrix' in a)) return { correct: false, message: `This question wants the ${STAGE_SYMBOL[ex.repair!.stage]} fixed.` };
     return repairVerdict(ex, a.matrix);
@@ -391,6 +384,30 @@ function verdictOf(ex: Exercise, a: Answer): Verdict {
   if (a.option === ex.answerIndex) return { correct: true, message: 'Right.' };
   const o = ex.options![a.option]!;
   return { correct: false, message: `That one has ${o.label}: ${o.why} (Projection, stage 3).`, mistake: o.mistake ?? null, mistakes: o.mistake ? [o.mistake] : [] };
+}
+
+/** Whether clipping keeps the vertex, or which plane cuts it, judged as the planes are; a wrong answer that a mistake of the library makes right is named. */
+function plainClippedVerdict(ex: Exercise, a: Answer): Verdict {
+  const planes = ex.planes!;
+  // (Kept where it is not: which plane cuts it is the answer, so the verdict says only how to find it.)
+  if ('kept' in a) return planes.length === 0 ? { correct: true, message: 'Right: it is inside every plane, and kept.' } : { correct: false, message: 'It is not kept: it lies outside at least one plane. Compare each of its clip coordinates x, y and z with w (stage 3, Projection).' };
+  if (!('plane' in a)) return { correct: false, message: 'Say “kept” or name a plane.' };
+  if (planes.length === 0) return { correct: false, message: 'It is inside every plane: nothing cuts it.' };
+  return planes.includes(a.plane) ? { correct: true, message: planes.length > 1 ? `Right; it is also outside ${planes.filter((p) => p !== a.plane).join(' and ')}.` : 'Right.' } : { correct: false, message: `It is inside the ${a.plane} plane.` };
+}
+
+function clippedVerdict(ex: Exercise, a: Answer): Verdict {
+  const v = plainClippedVerdict(ex, a);
+  if (v.correct || !('kept' in a || 'plane' in a)) return v;
+  const pl = practicePipeline(ex.scene);
+  // The answer is right under a mistake whose planes are not the right ones: that mistake is named.
+  const rightUnder = (planes: PlaneName[]) => ('kept' in a ? planes.length === 0 : planes.includes(a.plane));
+  const found = mistakenClips(pl, ex.scene.params, ex.trace.object.slice(0, 3) as [number, number, number])
+    .filter(({ clip }) => rightUnder(outsidePlanes(clip, pl)))
+    .map(({ mistake }) => mistake);
+  if (found.length === 0) return v;
+  const mistakes = found.map((m) => ({ id: m.id, name: m.name, stage: m.stage }));
+  return { ...v, message: `${v.message} ${mistakeMessage(found[0]!, { kind: 'compute', space: 'clip' })}`, mistake: mistakes[0]!, mistakes };
 }
 
 /** What a repaired matrix does: right when its picture is the target's; else which cells it changed that were right, or how far off the wrong cell still is. */

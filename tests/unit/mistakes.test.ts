@@ -9,9 +9,9 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { mat4, vec4 } from 'gl-matrix';
-import { computePipeline, type PipelineParams } from '../../src/core/pipeline';
+import { computePipeline, trace, type PipelineParams } from '../../src/core/pipeline';
 import { diagnose, MISTAKE_IDS, mistakeMessage, mistakenAnswers, type Asked, type MistakeId } from '../../src/core/mistakes';
-import { checkAnswer, makeExercise, practicePipeline } from '../../src/core/practice';
+import { checkAnswer, makeExercise, practicePipeline, type Exercise } from '../../src/core/practice';
 import { out16 } from './helpers';
 
 /** A scene in round numbers: M a translation, the eye at (1, 2, 5) looking at (0, 0.5, 0), θ_fovy = 60°, a = 1.5, n = 1, f = 10, a 600 × 400 viewport at (50, 30), OpenGL. */
@@ -220,5 +220,30 @@ describe('the practice verdicts (checkAnswer) on seeded exercises', () => {
       { numRuns: 200, seed: 28 },
     );
     expect(checked).toBeGreaterThan(400);
+  });
+});
+
+describe('clipping judged under a mistake', () => {
+  it('a vertex above the top plane called “outside bottom” is NDC y the other way; a random plane where no such mistake gives it names nothing', () => {
+    // The cube's vertex k: x = +1 when bit 0 of k is set, y by bit 1, z by bit 2 (docs/api.md); found by gl-matrix outside the top plane alone.
+    const cube = (k: number): [number, number, number] => [k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1];
+    let found: { s: PipelineParams; k: number } | null = null;
+    for (let ty = 0; ty <= 6 && !found; ty += 0.5) {
+      const Mt = mat4.fromTranslation(out16(), [0, ty, 0]);
+      for (let k = 0; k < 8 && !found; k++) {
+        const [x, y, z, w] = apply(mul(P, V, Mt), [...cube(k), 1]);
+        if (w! > 0 && y! > w! && Math.abs(x!) <= w! && Math.abs(z!) <= w!) found = { s: { ...scene, modeling: { ...scene.modeling, translation: [0, ty, 0] } }, k };
+      }
+    }
+    expect(found).not.toBeNull();
+    const { s, k } = found!;
+    const pl = pipelineOf(s);
+    const ex = { kind: 'clipped', seed: 0, level: 2, scene: { model: 'cube', params: s }, vertex: k, prompt: '', planes: ['top'], trace: trace(pl, cube(k)) } as unknown as Exercise;
+    expect(checkAnswer(ex, { plane: 'top' }).correct).toBe(true);
+    const bottom = checkAnswer(ex, { plane: 'bottom' });
+    expect(bottom).toMatchObject({ correct: false, mistake: { id: 'y-flip', stage: 'projection' } });
+    expect(bottom.message).toMatch(/^It is inside the bottom plane\. NDC y runs the other way/);
+    // Left, right, near, far: no mistake of the list puts this vertex there.
+    for (const plane of ['left', 'right', 'far'] as const) expect(checkAnswer(ex, { plane }).mistake).toBeNull();
   });
 });
