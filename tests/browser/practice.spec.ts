@@ -9,6 +9,7 @@ import AxeBuilder from '@axe-core/playwright';
 import { test, expect, ready, settle, shot, pixelStats, writeTeapotObj, appIn } from './fixtures';
 import { referenceMatrices, referenceTrace, rows, type StateLike } from './reference';
 import { modelById, vertexOf, type ModelId } from '../../src/core/models';
+import { makeExercise } from '../../src/core/practice';
 
 const SET = 'set:compute,clipped,matrix:3:2:4242';
 
@@ -534,4 +535,49 @@ test('an answer that is a known mistake is named with its stage and gives no num
   const random = (await app.evaluate(() => window.pipeline.practice!.answer({ numbers: [97, -97, 97] }))) as { mistake: unknown; message: string };
   expect(random.mistake).toBeNull();
   expect(random.message).toMatch(/^x is too large; y is too small; z is too large \(each within ±0\.005 is right\)\.$/);
+});
+
+test('a set made in the panel adds one more exercise on the step of a named mistake, kept over a reload; a link’s set stays as its link says', async ({ app, browser }) => {
+  // A seed whose exercise asks for NDC: clip coordinates typed there are the division by w left out.
+  const seed = [...Array(300).keys()].find((k) => makeExercise('compute', k, 2).space === 'ndc')!;
+  const launch = app.locator('details.practice-launch');
+  await launch.locator('summary').click();
+  for (const kind of ['where a vertex lands', 'kept or clipped', 'window depth', 'which matrix', 'wrong matrix cell', 'meet a goal']) await launch.getByRole('checkbox', { name: new RegExp(kind) }).uncheck();
+  await launch.locator('#practice-count').fill('1');
+  await launch.locator('#practice-seed').fill(String(seed));
+  await launch.getByRole('button', { name: 'Start' }).click();
+  await expect(app.locator('.practice-where')).toHaveText(/Exercise 1 of 1/);
+  const clipOf = async (page: typeof app) => {
+    const state = (await page.evaluate(() => window.pipeline.getState())) as StateLike & { model: ModelId; probe: number };
+    return referenceTrace(state, [...vertexOf(modelById(state.model), await exerciseVertex(page))]).clip.slice(0, 3);
+  };
+  const clip = await clipOf(app);
+  const v = (await app.evaluate((n) => window.pipeline.practice!.answer({ numbers: n }), clip)) as { mistake: { id: string } | null; message: string };
+  expect(v.mistake?.id).toBe('no-division');
+  expect(v.message).toContain('One more exercise on this step is added to your set.');
+  await expect(app.locator('.practice-where')).toHaveText(/Exercise 1 of 2/);
+  // Once per exercise: the same mistake again adds nothing more.
+  await app.evaluate((n) => window.pipeline.practice!.answer({ numbers: n }), clip);
+  await expect(app.locator('.practice-where')).toHaveText(/Exercise 1 of 2/);
+  // The added exercise practises the same step: NDC coordinates again, of another scene.
+  await app.getByRole('button', { name: 'Show me' }).click();
+  await app.locator('.practice-next').click();
+  await expect(app.locator('.practice-where')).toHaveText(/Exercise 2 of 2/);
+  await expect(app.locator('.practice-prompt')).toContainText('its NDC coordinates');
+  expect(await app.evaluate(() => window.pipeline.practice!.state().exercise!.seed)).not.toBe(seed);
+  await app.reload();
+  await ready(app);
+  await expect(app.locator('.practice-where')).toHaveText(/Exercise 2 of 2/);
+
+  // The same set from a link, in a browser of its own: a named mistake adds nothing.
+  const other = await appIn(browser, { viewport: { width: 1280, height: 800 } });
+  await other.page.goto(`/#practice=compute:${seed}:2`);
+  await ready(other.page);
+  await expect(other.page.locator('.practice-where')).toHaveText(/Exercise 1 of 1/);
+  const linked = (await other.page.evaluate((n) => window.pipeline.practice!.answer({ numbers: n }), await clipOf(other.page))) as { mistake: { id: string } | null; message: string };
+  expect(linked.mistake?.id).toBe('no-division');
+  expect(linked.message).not.toContain('One more exercise');
+  await expect(other.page.locator('.practice-where')).toHaveText(/Exercise 1 of 1/);
+  expect(other.errors).toEqual([]);
+  await other.close();
 });

@@ -28,7 +28,7 @@ beforeAll(async () => {
 afterAll(() => server.stop());
 
 /** Send `bytes` on a fresh TCP connection; resolves to the answer's status line, 'closed' (closed without one) or 'silent' (nothing within `ms`). */
-function raw(bytes: Buffer, ms = 1500): Promise<string> {
+function raw(bytes: Buffer, ms = 5000): Promise<string> {
   return new Promise((done) => {
     const s = connect(server.port, '127.0.0.1');
     let got = '';

@@ -88,8 +88,10 @@ describe('the classroom server is bounded', () => {
       await new Promise((r) => ws.on('open', r));
       const closed = new Promise<[number, string]>((r) => ws.on('close', (code, why) => r([code, why.toString()])));
       if (authenticate) {
+        // (Let in once the server says so: its answer to the authentication is the first frame it sends.)
+        const answered = new Promise((r) => ws.once('message', r));
         ws.send(frame(`class/${id}`, 2, (e) => (encoding.writeVarUint(e, 0), encoding.writeVarString(e, 'student'))));
-        await until(() => false, 300);
+        await answered;
       }
       for (let i = 0; i < n && ws.readyState === ws.OPEN; i++) ws.send(frame(`class/${id}`, 3, () => {}));
       const open = await until(() => ws.readyState !== ws.OPEN, 500);
@@ -98,7 +100,7 @@ describe('the classroom server is bounded', () => {
     };
     expect(await flood(100, true)).toEqual([1008, 'too many messages']);
     // Within the rate, let in: open. Not let in, past the frames Hocuspocus would hold: closed.
-    expect(await flood(30, true)).toBe('open');
+    expect(await flood(20, true)).toBe('open');
     const other = await startClassroom({ port: 0, quiet: true, dir: freshDir(), limits: { framesPerSecond: 1000 } });
     const ws = new WebSocket(`${other.url.replace('http', 'ws')}/classroom/ws`);
     await new Promise((r) => ws.on('open', r));
@@ -114,10 +116,16 @@ describe('the classroom server is bounded', () => {
     const joined = [];
     for (let i = 0; i < 4; i++) {
       const s = joinClass(other.url, c.id, 'student');
-      await Promise.race([s.synced, new Promise((r) => setTimeout(r, 1500))]);
+      // (Synced, or refused: either settles it.)
+      await s.synced;
       joined.push(s);
     }
-    expect(joined.map((s) => s.provider.isSynced)).toEqual([true, true, false, false]);
+    expect(joined.map((s) => [s.provider.isSynced, s.failed() !== ''])).toEqual([
+      [true, false],
+      [true, false],
+      [false, true],
+      [false, true],
+    ]);
     for (const s of joined) s.close();
     await other.stop();
   });

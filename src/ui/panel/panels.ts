@@ -44,7 +44,7 @@ export function createPanels(store: Store, display: Signal<Display>, root: HTMLE
     composites: createComposites(store, computed(() => display.value.order)),
     mistakes: createMistakes(store),
     practice,
-    practiceLauncher: createPracticeLauncher(() => store.model.peek().id),
+    practiceLauncher: createPracticeLauncher(() => store.model.peek().id, (value) => practice.madeInPanel(value)),
     classCard: classroom.element,
     tour,
   };

@@ -21,12 +21,16 @@ import {
   checkAnswer,
   encodePractice,
   exercisesOf,
+  makeExercise,
   matrixLetter,
+  MAX_SEED,
+  PRACTICE_KINDS,
   parsePractice,
   practicePipeline,
   type Answer,
   type Exercise,
   type PlaneName,
+  type PracticeKind,
   type PracticeSet,
   type NamedMistake,
   type Verdict,
@@ -48,6 +52,8 @@ interface Result {
   correct: boolean;
   tries: number;
   hints: number;
+  /** A named mistake here has added an exercise (one per exercise). */
+  added?: boolean;
   revealed: boolean;
   ms: number;
 }
@@ -57,6 +63,10 @@ interface Progress {
   startedAt: number;
   /** The scene before the set began, given back on leaving (kept here so that a reload does not lose it). */
   before?: unknown;
+  /** A set the student made in the panel: a named mistake adds one more exercise on the same step (a link's set stays as its link says). */
+  adaptive?: boolean;
+  /** The exercises added so, after the set's own. */
+  extra?: { kind: PracticeKind; seed: number }[];
 }
 
 const KEY = (s: PracticeSet) => `pipeline.practice:${encodePractice(s)}`;
@@ -64,10 +74,13 @@ const PLANES: PlaneName[] = ['left', 'right', 'bottom', 'top', 'near', 'far', 'b
 /** The labels of an answer's number fields: each part with its unit, `x (px)`. */
 const partLabels = (ex: Exercise): string[] => answerParts(ex).map((p) => (p.unit ? `${p.name} (${p.unit})` : p.name));
 
+/** The progress kept for a set of `n` exercises (and the ones a named mistake added to it), or a fresh one. */
 function readProgress(storage: Storage | null, set: PracticeSet, n: number): Progress {
   try {
     const v = JSON.parse(storage?.getItem(KEY(set)) ?? 'null') as Progress | null;
-    if (v && Number.isInteger(v.index) && v.index >= 0 && v.index <= n && Array.isArray(v.results) && v.results.length === n && Number.isFinite(v.startedAt)) return v;
+    const extra = v && Array.isArray(v.extra) && v.extra.every((e) => (PRACTICE_KINDS as readonly string[]).includes(e?.kind) && Number.isInteger(e?.seed) && e.seed >= 0 && e.seed <= MAX_SEED) ? v.extra.length : v?.extra === undefined ? 0 : NaN;
+    const all = n + extra;
+    if (v && Number.isInteger(v.index) && v.index >= 0 && v.index <= all && Array.isArray(v.results) && v.results.length === all && Number.isFinite(v.startedAt)) return v;
   } catch {
     // (an entry that cannot be read starts the set again)
   }
@@ -113,6 +126,8 @@ export interface Practice {
   element: HTMLElement;
   /** Start the set of a `#practice=` value; returns the problem when the value cannot be used. */
   start(value: string): string | null;
+  /** The set of this value, when it next starts, is one the student made in the panel: a named mistake adds an exercise to it. */
+  madeInPanel(value: string): void;
   leave(): void;
   active(): boolean;
   state(): PracticeState;
@@ -192,6 +207,8 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
   );
 
   let set: PracticeSet | null = null;
+  /** The value of the set the student made in the panel, until it starts (practiceLauncher.ts). */
+  let fromPanel: string | null = null;
   let exercises: Exercise[] = [];
   let progress: Progress | null = null;
   let shownAt = 0;
@@ -287,6 +304,9 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
     if (mistakeStage) setText(toStage, `What stage ${STAGES.indexOf(mistakeStage) + 1}, ${STAGE_INFO[mistakeStage].title.toLowerCase()}, does`);
   }
 
+  /** Where the set is: this exercise's place in it, its level and seed. */
+  const showWhere = (ex: Exercise) => setText(where, `Exercise ${progress!.index + 1} of ${exercises.length} · level ${set!.level} · seed ${ex.seed}`);
+
   /** Pose the current exercise: its scene in the views, its vertex probed, the views that would answer it hidden. */
   function pose(): void {
     stopShowing();
@@ -301,7 +321,7 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
     if (!ex) return finish();
     setFlag(summary, 'hidden', true);
     setFlag(copy, 'hidden', true);
-    setText(where, `Exercise ${progress!.index + 1} of ${exercises.length} · level ${set!.level} · seed ${ex.seed}`);
+    showWhere(ex);
     setText(prompt, ex.prompt);
     renderFields(ex);
     const r = progress!.results[progress!.index];
@@ -354,13 +374,34 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
     if (verdictOf.correct && !r.revealed) r.correct = true;
     r.ms += Date.now() - shownAt;
     shownAt = Date.now();
-    showVerdict(verdictOf);
+    const added = !verdictOf.correct && verdictOf.mistake !== null && progress!.adaptive === true && !r.added && practiseAgain(ex);
+    if (added) {
+      r.added = true;
+      showWhere(ex);
+    }
+    showVerdict(added ? { ...verdictOf, message: `${verdictOf.message} One more exercise on this step is added to your set.` } : verdictOf);
     if (verdictOf.correct) {
       setFlag(next, 'disabled', false);
       showAll();
     }
     save();
-    return { ...verdictOf, attempt: r.tries };
+    return { ...verdictOf, ...(added ? { message: `${verdictOf.message} One more exercise on this step is added to your set.` } : {}), attempt: r.tries };
+  }
+  /**
+   * One more exercise of the same kind (for coordinates, of the same space) on a new scene, at the set's end; false
+   * when none is found among the next seeds. The seeds follow from the exercise's own, so a reload finds the same.
+   */
+  function practiseAgain(ex: Exercise): boolean {
+    for (let k = 1; k <= 64; k++) {
+      const seed = (ex.seed + k * 2654435761) % (MAX_SEED + 1);
+      const again = makeExercise(ex.kind, seed, ex.level, set!.model);
+      if (again.space !== ex.space) continue;
+      exercises.push(again);
+      progress!.results.push(null);
+      (progress!.extra ??= []).push({ kind: ex.kind, seed });
+      return true;
+    }
+    return false;
   }
   form.addEventListener('submit', (e) => {
     e.preventDefault();
@@ -463,6 +504,9 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
 
   const api: Practice = {
     element,
+    madeInPanel(value) {
+      fromPanel = value;
+    },
     start(value) {
       const parsed = parsePractice(value);
       if ('problem' in parsed) return refuse('This practice link cannot be used', parsed.problem, ' See docs/url.md for the form of a practice link.');
@@ -476,6 +520,9 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
       set = parsed.set;
       exercises = exercisesOf(set);
       progress = readProgress(storage, set, exercises.length);
+      if (fromPanel === value) progress.adaptive = true;
+      fromPanel = null;
+      for (const e of progress.extra ?? []) exercises.push(makeExercise(e.kind, e.seed, set.level, set.model));
       if (progress.before === undefined) progress.before = before.doc;
       else before.doc = progress.before;
       save();

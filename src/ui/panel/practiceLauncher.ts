@@ -35,7 +35,8 @@ function wholeIn(text: string, lo: number, hi: number): { value: number } | { me
 }
 
 /** `shownModel()` is the model the views show: a set may be made on it (the student's own file, say) instead of the seed's models. */
-export function createPracticeLauncher(shownModel: () => ModelId, randomSeed: () => number = () => Math.floor(Math.random() * 1e6)): HTMLElement {
+/** `madeHere(value)` hears the set's `#practice=` value just before it starts (a set made here adapts to the student's mistakes). */
+export function createPracticeLauncher(shownModel: () => ModelId, madeHere: (value: string) => void = () => {}, randomSeed: () => number = () => Math.floor(Math.random() * 1e6)): HTMLElement {
   const boxes = PRACTICE_KINDS.map((k) => h('input', { type: 'checkbox', value: k, checked: true }));
   const kinds = h(
     'fieldset',
@@ -87,7 +88,9 @@ export function createPracticeLauncher(shownModel: () => ModelId, randomSeed: ()
   form.addEventListener('submit', (e) => {
     e.preventDefault();
     const set = chosen();
-    if (set) location.hash = fragment(set);
+    if (!set) return;
+    madeHere(encodePractice(set));
+    location.hash = fragment(set);
   });
   copy.addEventListener('click', async () => {
     const set = chosen();
