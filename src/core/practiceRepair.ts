@@ -1,5 +1,5 @@
 /**
- * Practice, repair (issue 16): one cell of a stage matrix is wrong; the
+ * Practice, repair: one cell of a stage matrix is wrong; the
  * student finds it and fixes it so that the screen view matches the target
  * picture drawn beside it. An exercise is made solvable, and so that one cell
  * alone fixes it: no other single cell of the matrix, at any value, brings the

@@ -1,5 +1,5 @@
 /**
- * Practice, set up (issue 16): the student moves parameters or handles until
+ * Practice, set up: the student moves parameters or handles until
  * a stated goal holds, and the check reads the scene as it is then. Each goal
  * is made from a solution known beforehand ("Show me" applies it):
  *

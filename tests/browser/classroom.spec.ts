@@ -1,5 +1,5 @@
 /**
- * A live class (issue 17, first part), as a teacher and students use it: the
+ * A live class, as a teacher and students use it: the
  * app served by the classroom server (server/start.mjs, port 4176), one
  * teacher and three students, each in a browser context of its own. The
  * teacher starts a class from the panel; each student opens the join link and
