@@ -10,6 +10,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { request } from 'node:http';
 import WebSocket from 'ws';
+import * as decoding from 'lib0/decoding';
 import * as encoding from 'lib0/encoding';
 import { frame, joinClass, until } from './classClient';
 import { freshDir, siteDir } from './classroomProcess';
@@ -82,21 +83,38 @@ describe('the classroom server is bounded', () => {
   it('a connection that sends more than framesPerSecond frames a second (past a burst of twice as many), or frames before it is let in, is closed with 1008', async () => {
     // (A class the first test made: this address may make no more this minute.)
     const id = [...server.classroom.classes.keys()][0]!;
-    /** A socket let into class `id` as a student, then a frame of Hocuspocus's "query awareness" (harmless) `n` times at once. */
+    /**
+     * A socket let into class `id` as a student, then Yjs's sync step 1
+     * (harmless: it asks for the document, and each is answered with a sync
+     * step 2) `n` times at once. Returns how the connection closed, or 'open'
+     * once all n answers came (every frame was taken, and the connection
+     * stands), whichever comes first: no timer.
+     */
     const flood = async (n: number, authenticate: boolean) => {
       const ws = new WebSocket(`${server.url.replace('http', 'ws')}/classroom/ws`);
       await new Promise((r) => ws.on('open', r));
       const closed = new Promise<[number, string]>((r) => ws.on('close', (code, why) => r([code, why.toString()])));
       if (authenticate) {
         // (Let in once the server says so: its answer to the authentication is the first frame it sends.)
-        const answered = new Promise((r) => ws.once('message', r));
+        const answered = new Promise<Buffer>((r) => ws.once('message', r));
         ws.send(frame(`class/${id}`, 2, (e) => (encoding.writeVarUint(e, 0), encoding.writeVarString(e, 'student'))));
-        await answered;
+        const d = decoding.createDecoder(new Uint8Array(await answered));
+        decoding.readVarString(d);
+        // (Auth, "authenticated": the student is in.)
+        expect([decoding.readVarUint(d), decoding.readVarUint(d)]).toEqual([2, 2]);
       }
-      for (let i = 0; i < n && ws.readyState === ws.OPEN; i++) ws.send(frame(`class/${id}`, 3, () => {}));
-      const open = await until(() => ws.readyState !== ws.OPEN, 500);
+      let steps2 = 0;
+      const allTaken = new Promise<'open'>((r) =>
+        ws.on('message', (data: Buffer) => {
+          const d = decoding.createDecoder(new Uint8Array(data));
+          decoding.readVarString(d);
+          if (decoding.readVarUint(d) === 0 && decoding.readVarUint(d) === 1 && ++steps2 === n) r('open');
+        }),
+      );
+      for (let i = 0; i < n && ws.readyState === ws.OPEN; i++) ws.send(frame(`class/${id}`, 0, (e) => (encoding.writeVarUint(e, 0), encoding.writeVarUint8Array(e, new Uint8Array([0])))));
+      const result = await Promise.race([closed, allTaken]);
       ws.terminate();
-      return open ? await closed : 'open';
+      return result;
     };
     expect(await flood(100, true)).toEqual([1008, 'too many messages']);
     // Within the rate, let in: open. Not let in, past the frames Hocuspocus would hold: closed.
