@@ -63,6 +63,9 @@ interface Chain {
   ndcDepth: boolean;
 }
 
+/** Each stage's matrix among the steps. */
+const MATRIX_OF = { modeling: 'worldFromObject', viewing: 'viewFromWorld', projection: 'clipFromView', viewport: 'screenFromNdc' } as const;
+
 const transpose = (m: Mat4): Mat4 => {
   const r = toRows(m);
   return fromRows(r.map((_, i) => r.map((row) => row[i]!)));
@@ -90,10 +93,7 @@ const RULES: readonly Rule[] = [
       id: 'transposed',
       name: `${STAGE_INFO[stage].symbol} transposed`,
       stage,
-      chain: (c) => {
-        const key = ({ modeling: 'worldFromObject', viewing: 'viewFromWorld', projection: 'clipFromView', viewport: 'screenFromNdc' } as const)[stage];
-        return { ...c, [key]: transpose(c[key]) };
-      },
+      chain: (c) => ({ ...c, [MATRIX_OF[stage]]: transpose(c[MATRIX_OF[stage]]) }),
       ...(stage === 'projection' ? { matrixWhy: () => 'the matrix written column for row (its memory order read as rows)' } : {}),
     }),
   ),
@@ -180,6 +180,24 @@ const RULES: readonly Rule[] = [
 /** The steps done right. */
 const rightChain = (pl: Pipeline): Chain => ({ worldFromObject: pl.worldFromObject, viewFromWorld: pl.viewFromWorld, clipFromView: pl.clipFromView, screenFromNdc: pl.screenFromNdc, pointW: 1, reversed: false, divideBy: 'w', yMirrored: false, noOffset: false, ndcDepth: false });
 
+const sameMatrix = (a: Mat4, b: Mat4) => Array.from(a).every((v, i) => Math.abs(v - b[i]!) <= 1e-12 * Math.max(1, Math.abs(b[i]!)));
+
+/**
+ * The matrices a student who makes a mistake in one stage's matrix writes for
+ * it: every mistake that changes that matrix and no other step, and gives a
+ * different matrix from the right one (the repair exercise's wrong cells).
+ */
+export function stageMistakes(pl: Pipeline, params: PipelineParams, stage: 'modeling' | 'viewing' | 'projection'): { mistake: Mistake; rows: Rows }[] {
+  const right = rightChain(pl);
+  const key = MATRIX_OF[stage];
+  return RULES.flatMap((rule) => {
+    const chain = rule.chain(right, pl, params);
+    if (!chain || sameMatrix(chain[key], right[key])) return [];
+    const onlyThis = (Object.keys(right) as (keyof Chain)[]).every((k) => k === key || chain[k] === right[k]);
+    return onlyThis ? [{ mistake: { id: rule.id, name: rule.name, stage: rule.stage }, rows: toRows(chain[key]) }] : [];
+  });
+}
+
 /**
  * The matrices a student who makes a mistake in M_projection writes, each
  * with its mistake and what was done to the matrix (the which-matrix
@@ -188,11 +206,10 @@ const rightChain = (pl: Pipeline): Chain => ({ worldFromObject: pl.worldFromObje
 export function projectionMistakes(pl: Pipeline, params: PipelineParams): { mistake: Mistake; rows: Rows; why: string }[] {
   const order: MistakeId[] = ['handout-misprint', 'full-angle', 'transposed', 'other-depth-range', 'looking-down-plus-z', 'y-flip', 'left-right-swapped', 'aspect-multiplied'];
   const right = rightChain(pl);
-  const same = (a: Mat4, b: Mat4) => Array.from(a).every((v, i) => Math.abs(v - b[i]!) <= 1e-12 * Math.max(1, Math.abs(b[i]!)));
   return order.flatMap((id) =>
     RULES.filter((r) => r.id === id && r.matrixWhy).flatMap((rule) => {
       const chain = rule.chain(right, pl, params);
-      if (!chain || same(chain.clipFromView, right.clipFromView)) return [];
+      if (!chain || sameMatrix(chain.clipFromView, right.clipFromView)) return [];
       return [{ mistake: { id: rule.id, name: rule.name, stage: rule.stage }, rows: toRows(chain.clipFromView), why: rule.matrixWhy!(pl, params) }];
     }),
   );

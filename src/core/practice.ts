@@ -14,7 +14,7 @@ import { determinant, fromRows, toRows, type Mat4, type Row4, type Rows } from '
 import { MODEL_IDS, modelById, vertexCount, vertexOf, type ModelId } from './models';
 import { computePipeline, trace, type Pipeline, type PipelineParams, type Trace } from './pipeline';
 import { pictureDistance, pictureOf, pictureUnder } from './picture';
-import { judgeRepair, makeRepair, REPAIR_STAGES, STAGE_SYMBOL, withStageMatrix, type Repair, type RepairStage } from './practiceRepair';
+import { judgeRepair, makeRepair, mistakeOfMatrix, REPAIR_STAGES, STAGE_SYMBOL, withStageMatrix, type Repair, type RepairStage } from './practiceRepair';
 import { checkSetup, makeSetup, type Setup } from './practiceSetup';
 import { vertexName } from './vertexName';
 import { diagnose, mistakeMessage, mistakenClips, projectionMistakes, type Asked, type MistakeId } from './mistakes';
@@ -95,7 +95,8 @@ export function practiceScene(seed: number, level: Level, on?: PracticeModel): P
     viewing,
     projection: { kind, matrix: null, perspective: { fovyDeg: level <= 2 ? 90 : pick(r, [40, 50, 60, 90]), aspect: level <= 2 ? 1 : aspect, near, far }, orthographic, frustum, infiniteFar: false },
     depth: { range: API_INFO[api].range, reversed },
-    viewport: { x: 0, y: 0, width, height, near: 0, far: 1 },
+    // At level 4 the viewport may lie off the window's corner, at (s_x, s_y) (drawn last, so that the other levels' scenes stay as they were).
+    viewport: { x: level === 4 ? pick(r, [0, 40, 80]) : 0, y: level === 4 ? pick(r, [0, 30, 60]) : 0, width, height, near: 0, far: 1 },
     api,
   };
   return { model, params };
@@ -189,8 +190,20 @@ function coordinates(t: Trace, space: ComputeSpace): number[] | null {
   return t.screen ? [...t.screen] : null;
 }
 
-/** A vertex whose pixel exists (in front of the eye); for pixel and depth questions, also inside the volume when possible. */
-function chooseVertex(r: Rng, s: PracticeScene, pl: Pipeline, wantInside: boolean): number {
+/** A clipping question stays clear of every plane by this much of w: |x ± w|, |y ± w|, |z − z_low|, |z − w| > CLIP_MARGIN·w (in NDC, 0.01). */
+export const CLIP_MARGIN = 0.01;
+const clearOfPlanes = ([x, y, z, w]: readonly [number, number, number, number], pl: Pipeline) => {
+  const low = pl.depth.range === 'NO' ? -w : 0;
+  return w > 0 && [x + w, x - w, y + w, y - w, z - low, z - w].every((d) => Math.abs(d) > CLIP_MARGIN * w);
+};
+
+/**
+ * A vertex whose pixel exists (in front of the eye), when possible: for
+ * pixel and depth questions (`inside`), also inside the volume; for a
+ * clipping question (`clear`), not on a plane, where whether it is kept
+ * would turn on a rounding.
+ */
+function chooseVertex(r: Rng, s: PracticeScene, pl: Pipeline, want: 'inside' | 'clear' | 'any'): number {
   const m = modelById(s.model);
   const n = vertexCount(m);
   const start = Math.floor(r() * n);
@@ -199,7 +212,7 @@ function chooseVertex(r: Rng, s: PracticeScene, pl: Pipeline, wantInside: boolea
     const i = (start + k) % n;
     const t = trace(pl, vertexOf(m, i));
     if (!t.screen) continue;
-    if (!wantInside || outsidePlanes(t.clip, pl).length === 0) return i;
+    if (want === 'any' || (want === 'inside' ? outsidePlanes(t.clip, pl).length === 0 : clearOfPlanes(t.clip, pl))) return i;
     if (fallback < 0) fallback = i;
   }
   return fallback >= 0 ? fallback : start;
@@ -222,7 +235,7 @@ export function makeExercise(kind: PracticeKind, seed: number, level: Level, mod
   const named = (k: number) => vertexName(modelById(scene.model), k);
   const pl = practicePipeline(scene);
   const r = random(seed * 104729 + PRACTICE_KINDS.indexOf(kind));
-  const vertex = chooseVertex(r, scene, pl, kind === 'pixel' || kind === 'depth' || kind === 'matrix');
+  const vertex = chooseVertex(r, scene, pl, kind === 'pixel' || kind === 'depth' || kind === 'matrix' ? 'inside' : kind === 'clipped' ? 'clear' : 'any');
   const t = trace(pl, vertexOf(modelById(scene.model), vertex));
   const base = { kind, seed, level, scene, vertex, trace: t };
   if (kind === 'compute') {
@@ -410,18 +423,32 @@ function clippedVerdict(ex: Exercise, a: Answer): Verdict {
   return { ...v, message: `${v.message} ${mistakeMessage(found[0]!, { kind: 'compute', space: 'clip' })}`, mistake: mistakes[0]!, mistakes };
 }
 
-/** What a repaired matrix does: right when its picture is the target's; else which cells it changed that were right, or how far off the wrong cell still is. */
+/**
+ * What a repaired matrix does: right when its picture is the target's (and
+ * then what the wrong cell was, named by the library when it is a mistake);
+ * else which cells it changed that were right, which way the wrong cell is
+ * still off, or the library's mistake the student's matrix now is.
+ */
 function repairVerdict(ex: Exercise, got: Rows): Verdict {
   const r = ex.repair!;
   const j = judgeRepair(ex.scene.params, ex.scene.model, r, got);
   const at = ([i, k]: [number, number]) => `row ${i + 1}, column ${k + 1}`;
+  const asked: Asked = { kind: 'compute', space: 'clip' };
   if (j.unusable) return { correct: false, message: j.unusable };
-  if (j.correct) return { correct: true, message: `Right: the picture is the target's. ${at(r.cell)} was wrong (${fmt(r.wrong[r.cell[0]]![r.cell[1]]!)}; it is ${fmt(r.right[r.cell[0]]![r.cell[1]]!)}).` };
+  if (j.correct) {
+    const why = r.mistake ? ` The wrong value is a common mistake. ${mistakeMessage(r.mistake, asked)}` : '';
+    return { correct: true, message: `Right: the picture is the target's. ${at(r.cell)} was wrong (${fmt(r.wrong[r.cell[0]]![r.cell[1]]!)}; it is ${fmt(r.right[r.cell[0]]![r.cell[1]]!)}).${why}` };
+  }
   const said: string[] = [];
   if (j.changedRight.length > 0) said.push(`${j.changedRight.map((c) => `${at(c)} was right as it was (${fmt(r.right[c[0]]![c[1]]!)})`).join('; ')}.`);
   if (j.wrongCellValue !== null) said.push(`${at(r.cell)} is the wrong cell, but ${fmt(j.wrongCellValue)} is not its value: it is ${j.wrongCellValue > r.right[r.cell[0]]![r.cell[1]]! ? 'too large' : 'too small'}.`);
   else said.push('A cell is still wrong.');
-  return { correct: false, message: `The picture is up to ${Number.isFinite(j.off) ? fmt(j.off) : 'infinitely many'} px from the target. ${said.join(' ')}` };
+  // A matrix the student made that is a mistake of the library (not the one posed, which would point at its cell).
+  const changed = got.some((row, i) => row.some((v, k) => Math.abs(v - r.wrong[i]![k]!) > 5e-4));
+  const m = changed ? mistakeOfMatrix(ex.scene.params, r.stage, got) : null;
+  if (m) said.push(mistakeMessage(m, asked));
+  const named = m ? { mistake: { id: m.id, name: m.name, stage: m.stage }, mistakes: [{ id: m.id, name: m.name, stage: m.stage }] } : {};
+  return { correct: false, message: `The picture is up to ${Number.isFinite(j.off) ? fmt(j.off) : 'infinitely many'} px from the target. ${said.join(' ')}`, ...named };
 }
 
 /** A set of exercises, as a link gives it: the kinds mixed, how many, the level, the seed. */

@@ -15,6 +15,7 @@ import { toRows, type Row4, type Rows } from './mat4';
 import { computePipeline, trace, type Pipeline, type PipelineParams } from './pipeline';
 import { modelById, vertexCount, vertexOf, type ModelId } from './models';
 import { pictureDistance, pictureOf, pictureUnder, type Picture } from './picture';
+import { stageMistakes, type Mistake } from './mistakes';
 
 export const REPAIR_STAGES = ['modeling', 'viewing', 'projection'] as const;
 export type RepairStage = (typeof REPAIR_STAGES)[number];
@@ -34,6 +35,8 @@ export interface Repair {
   wrong: Rows;
   /** The wrong cell: row, column (0-based). */
   cell: [number, number];
+  /** The mistake of the library (src/core/mistakes.ts) that the wrong matrix is, or null for a slip that is none. */
+  mistake: Mistake | null;
 }
 
 const round3 = (v: number) => Math.round(v * 1000) / 1000 + 0;
@@ -125,10 +128,29 @@ function slips(c: number, round: boolean): number[] {
   return out.map(round3).filter((v) => v !== c);
 }
 
+/** The stage's matrix in the scene without its typed one: the right one, which the library's mistakes change. */
+const untyped = (params: PipelineParams, stage: RepairStage): PipelineParams => ({ ...params, [stage]: { ...params[stage], matrix: null } });
+
+/** The library's mistakes in the stage's matrix, as the student reads it (3 decimals). */
+function libraryMatrices(params: PipelineParams, stage: RepairStage): { mistake: Mistake; rows: Rows }[] {
+  const base = computePipeline(untyped(params, stage));
+  return base.ok ? stageMistakes(base.pipeline, untyped(params, stage), stage).map(({ mistake, rows }) => ({ mistake, rows: rows.map((r) => r.map(round3)) as Rows })) : [];
+}
+
+/** The mistake among `library` that matrix `rows` is (to the 3 decimals shown), or null. */
+const matching = (library: { mistake: Mistake; rows: Rows }[], rows: Rows): Mistake | null =>
+  library.find((m) => m.rows.every((r, i) => r.every((v, j) => Math.abs(v - rows[i]![j]!) <= 5e-4)))?.mistake ?? null;
+
+/** The library's mistake that matrix `rows` is in this scene, or null. */
+export const mistakeOfMatrix = (params: PipelineParams, stage: RepairStage, rows: Rows): Mistake | null => matching(libraryMatrices(params, stage), rows);
+
 /**
- * A repair exercise on a scene: the stage's matrix with one cell made wrong
- * by a slip, so that the picture visibly changes (MIN_WRONG_PX), every vertex
- * stays in front of the eye and near the window, and no other cell fixes it.
+ * A repair exercise on a scene: the stage's matrix with one cell made wrong,
+ * so that the picture visibly changes (MIN_WRONG_PX), every vertex stays in
+ * front of the eye and near the window, and no other cell fixes it. The wrong
+ * value is, on half the seeds, a mistake of the library that changes one
+ * cell (NDC y the other way, the handout's misprint, d·a); otherwise a slip
+ * (its sign, twice or half it, one more), which is named too when it is one.
  * Null when no cell of the stage will do (the caller tries another stage).
  */
 export function makeRepair(r: () => number, params: PipelineParams, model: ModelId, stage: RepairStage, round: boolean): Repair | null {
@@ -145,16 +167,27 @@ export function makeRepair(r: () => number, params: PipelineParams, model: Model
     const m = Math.floor(r() * (k + 1));
     [cells[k], cells[m]] = [cells[m]!, cells[k]!];
   }
-  for (const [i, j] of cells) {
-    const options = slips(right[i]![j]!, round);
-    const start = Math.floor(r() * options.length);
-    for (let s = 0; s < options.length; s++) {
-      const wrong = withCell(right, i, j, options[(start + s) % options.length]!);
-      const pic = pictureOf(withStageMatrix(params, stage, wrong), model);
-      if (!pic || !pic.every(near) || pictureDistance(pic, target) < MIN_WRONG_PX) continue;
-      const repair: Repair = { stage, right, wrong, cell: [i, j] };
-      if (otherFixes(params, model, repair).length === 0) return repair;
-    }
+  const isCell = ([i, j]: [number, number]) => cells.some(([a, b]) => a === i && b === j);
+  // The library's mistakes that change one cell the student may edit: that cell, at that value.
+  const mistakes = libraryMatrices(params, stage);
+  const library = mistakes.flatMap(({ rows }) => {
+    const changed = rows.flatMap((row, i) => row.flatMap((v, j) => (v !== right[i]![j] ? [[i, j] as [number, number]] : [])));
+    return changed.length === 1 && isCell(changed[0]!) ? [{ cell: changed[0]!, value: rows[changed[0]![0]]![changed[0]![1]]! }] : [];
+  });
+  const tries = [
+    ...(r() < 0.5 ? library : []),
+    ...cells.flatMap(([i, j]) => {
+      const options = slips(right[i]![j]!, round);
+      const start = Math.floor(r() * options.length);
+      return options.map((_, s) => ({ cell: [i, j] as [number, number], value: options[(start + s) % options.length]! }));
+    }),
+  ];
+  for (const { cell, value } of tries) {
+    const wrong = withCell(right, cell[0], cell[1], value);
+    const pic = pictureOf(withStageMatrix(params, stage, wrong), model);
+    if (!pic || !pic.every(near) || pictureDistance(pic, target) < MIN_WRONG_PX) continue;
+    const repair: Repair = { stage, right, wrong, cell, mistake: matching(mistakes, wrong) };
+    if (otherFixes(params, model, repair).length === 0) return repair;
   }
   return null;
 }

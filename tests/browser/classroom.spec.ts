@@ -537,6 +537,9 @@ test('nothing a class did is lost: the teacher’s reload, a second teacher tab,
   await expect.poll(() => held(t)).toEqual(four);
   // And the teacher reloads after the restart: the question and its answers are still the class's.
   await reloadedHolding(four);
+  // Each student's first answer and count of tries came through the kill and the reload too.
+  const tries = await t.evaluate(() => window.pipeline.classroom!.answers().map((a) => [JSON.stringify(a.first.answer), a.attempts]).sort());
+  expect(tries).toEqual([[JSON.stringify({ numbers: [1, 2, 3, 4] }), 3], [JSON.stringify({ numbers: [9, 9, 9, 9] }), 2]].sort());
   // The question closed, the students follow the teacher's scene again.
   await t.locator('details.class-card').getByRole('button', { name: 'Close the question' }).click();
   await t.evaluate(() => window.pipeline.setState({ projection: { perspective: { fovyDeg: 63 } } }));

@@ -269,6 +269,31 @@ test('a pixel question: the screen view shows the window without the model, and 
   expect(seen.saturated).toBeGreaterThan(blind.saturated + 200);
 });
 
+test('a level-4 pixel with the viewport off the window’s corner: the pixel without s_x and s_y is named, and a click at the window pixel is right', async ({ app }) => {
+  const seed = [...Array(300).keys()].find((k) => {
+    const vp = makeExercise('pixel', k, 4).scene.params.viewport;
+    return vp.x > 0 && vp.y > 0;
+  })!;
+  await app.goto(`/#practice=pixel:${seed}:4`);
+  await ready(app);
+  const s = (await app.evaluate(() => window.pipeline.getState())) as StateLike & { model: ModelId; viewport: { x: number; y: number } };
+  expect(s.viewport.x).toBeGreaterThan(0);
+  expect(s.viewport.y).toBeGreaterThan(0);
+  const want = referenceTrace(s, [...vertexOf(modelById(s.model), await exerciseVertex(app))]).screen!;
+  // The pixel counted from the viewport's own corner, as a student who leaves s_x and s_y out would.
+  const inputs = app.locator('.practice .practice-number input');
+  await inputs.nth(0).fill((want[0]! - s.viewport.x).toFixed(1));
+  await inputs.nth(1).fill((want[1]! - s.viewport.y).toFixed(1));
+  await app.locator('.practice-check').click();
+  const verdict = app.locator('.practice-verdict');
+  await expect(verdict).toContainText('s_x and s_y are left out: the viewport starts at its own corner (s_x, s_y)');
+  await expect(verdict).not.toContainText(String(Math.round(want[0]!)));
+  await settle(app);
+  await clickWindowPixel(app, want);
+  await expect(verdict).toHaveText('Right.');
+  await shot(app, 'practice-pixel-viewport-offset');
+});
+
 test('"Show me" plays the answer in the views: the view where it is read is lit, and the division plays when the answer lies past it', async ({ app }) => {
   await app.goto('/#practice=pixel:2027:2');
   await ready(app);
@@ -410,6 +435,9 @@ test('a whole mixed set: a pixel clicked, a wrong matrix cell found and fixed at
   expect(fixedPicture.equals(wrongPicture)).toBe(false);
   await check();
   await expect(verdict).toHaveText(new RegExp(`^Right: the picture is the target's\\. row ${i + 1}, column ${j + 1} was wrong`));
+  // This seed's wrong cell is −d at (2, 2) (by the reference: the negated value), NDC y the other way: the verdict names that mistake.
+  expect([i, j, grid[4 * i + j]!.v]).toEqual([1, 1, -P[1]![1]!]);
+  await expect(verdict).toContainText('The wrong value is a common mistake. NDC y runs the other way');
   await settle(app);
   await shot(app, 'practice-repair-right');
   await next();

@@ -200,8 +200,8 @@ describe('the practice verdicts (checkAnswer) on seeded exercises', () => {
       { numRuns: 150, seed: 27 },
     );
     expect(told).toBeGreaterThan(300);
-    // Every mistake of the library came up on some exercise (no-viewport-offset needs a viewport off the window's corner).
-    expect([...seen].sort()).toEqual([...MISTAKE_IDS].filter((id) => id !== 'no-viewport-offset').sort());
+    // Every mistake of the library came up on some exercise (no-viewport-offset on level 4's viewports off the window's corner).
+    expect([...seen].sort()).toEqual([...MISTAKE_IDS].sort());
   });
 
   it('no verdict on a wrong answer in numbers holds a number but the tolerance and the notation’s small whole numbers', () => {
@@ -245,5 +245,60 @@ describe('clipping judged under a mistake', () => {
     expect(bottom.message).toMatch(/^It is inside the bottom plane\. NDC y runs the other way/);
     // Left, right, near, far: no mistake of the list puts this vertex there.
     for (const plane of ['left', 'right', 'far'] as const) expect(checkAnswer(ex, { plane }).mistake).toBeNull();
+  });
+});
+
+describe('repair: the wrong cell is a mistake of the library, and named', () => {
+  /** Equal to the 3 decimals a matrix is shown and typed with. */
+  const to3 = (got: number, want: number) => expect(Math.abs(got - want)).toBeLessThanOrEqual(5e-4 + 1e-12);
+  // Repair exercises on M_projection whose wrong cell the library names, at every level.
+  const named = [1, 2, 3, 4].flatMap((level) =>
+    Array.from({ length: 120 }, (_, seed) => makeExercise('repair', seed, level as 1 | 2 | 3 | 4)).filter((ex) => ex.repair!.mistake !== null),
+  );
+  it('the wrong cell is what the mistake puts there, by hand: −d at (2, 2) for NDC y the other way; a at (2, 2) (erratum 1), or n·2/(r − l) at (1, 1) (erratum 2), for the handout’s misprint', () => {
+    const ids = new Set(named.map((ex) => ex.repair!.mistake!.id));
+    expect([...ids].sort()).toEqual(['handout-misprint', 'y-flip']);
+    for (const ex of named) {
+      const { right, wrong, cell, mistake } = ex.repair!;
+      const q = ex.scene.params.projection;
+      expect(ex.repair!.stage).toBe('projection');
+      // Only the wrong cell differs.
+      expect(right.flatMap((row, i) => row.flatMap((v, j) => (v !== wrong[i]![j] ? [[i, j]] : [])))).toEqual([cell]);
+      const [i, j] = cell;
+      if (mistake!.id === 'y-flip') {
+        expect(cell).toEqual([1, 1]);
+        to3(wrong[1]![1]!, -right[1]![1]!);
+      } else if (q.kind === 'perspective') {
+        // d = 1/tan(θ_fovy/2) at (2, 2), up to the API's y flip: the misprint has the aspect a there.
+        const d = 1 / Math.tan((q.perspective.fovyDeg * Math.PI) / 360);
+        expect(cell).toEqual([1, 1]);
+        to3(Math.abs(right[1]![1]!), d);
+        to3(wrong[1]![1]!, Math.sign(right[1]![1]!) * q.perspective.aspect);
+      } else {
+        const o = q.orthographic;
+        expect([i, j]).toEqual([0, 0]);
+        to3(wrong[0]![0]!, (2 * o.near) / (o.right - o.left));
+      }
+      // Fixed, the verdict says what the mistake was.
+      const fixed = wrong.map((row, a) => row.map((v, b) => (a === i && b === j ? right[a]![b]! : v)));
+      const v = checkAnswer(ex, { matrix: fixed as never });
+      expect(v.correct).toBe(true);
+      expect(v.message).toContain(mistakeMessage(mistake!, { kind: 'compute', space: 'clip' }));
+    }
+    expect(named.length).toBeGreaterThan(60);
+  });
+
+  it('a matrix the student makes that is another mistake is named; a matrix no mistake makes names none, nor does the posed one sent back as it is', () => {
+    // A repair whose wrong cell is not (2, 2) of an OpenGL perspective: the student fixes it and flips (2, 2), NDC y the other way.
+    const ex = Array.from({ length: 200 }, (_, seed) => makeExercise('repair', seed, 1)).find((e) => e.repair!.cell.join() !== '1,1')!;
+    const { right, wrong, cell } = ex.repair!;
+    const flipped = right.map((row, i) => row.map((v, j) => (i === 1 && j === 1 ? -v : v)));
+    const v = checkAnswer(ex, { matrix: flipped as never });
+    expect(v).toMatchObject({ correct: false, mistake: { id: 'y-flip', stage: 'projection' } });
+    expect(v.message).toContain('NDC y runs the other way');
+    const nudged = right.map((row, i) => row.map((v, j) => (i === 0 && j === 3 ? v + 0.37 : v)));
+    expect(checkAnswer(ex, { matrix: nudged as never }).mistake ?? null).toBeNull();
+    expect(checkAnswer(ex, { matrix: wrong }).mistake ?? null).toBeNull();
+    expect(cell).not.toEqual([1, 1]);
   });
 });

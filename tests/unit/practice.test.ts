@@ -174,6 +174,12 @@ describe('practice exercises against the references', () => {
         const want = outsideInView(ex.scene, ref.view);
         expect([...ex.planes!].sort()).toEqual([...want].sort());
         if (want.length) outside++;
+        // Not on a face, where kept or cut would turn on a rounding: its reference NDC at least 0.01 from every face (in front of the eye).
+        if (ref.clip[3]! > 0) {
+          const low = API_INFO[ex.scene.params.api!].range === 'ZO' ? 0 : -1;
+          const [x, y, z] = ref.ndc as [number, number, number];
+          for (const gap of [x + 1, x - 1, y + 1, y - 1, z - low, z - 1]) expect(Math.abs(gap)).toBeGreaterThan(0.01 - 1e-9);
+        }
       }),
       { numRuns: 400 },
     );
