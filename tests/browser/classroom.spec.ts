@@ -44,18 +44,24 @@ async function breakableSockets(page: Page): Promise<void> {
     } as typeof WebSocket;
   });
 }
-/** Students, a plain WebSocket each from `page`: each authenticates, then sends its answers (Hocuspocus frames: classMessages) in turn. */
+/**
+ * Students, a plain WebSocket each from `page`: each authenticates (let in when the server answers), then sends its
+ * answers (Hocuspocus frames: classMessages) in turn, each once the one before is kept (the server's "kept").
+ */
 async function studentsOnSockets(page: Page, students: { auth: number[]; answers: number[][] }[]): Promise<void> {
   await page.evaluate(async (all) => {
     for (const s of all) {
       const ws = new WebSocket(`${location.origin.replace('http', 'ws')}/classroom/ws`);
       ws.binaryType = 'arraybuffer';
       await new Promise((r) => (ws.onopen = r));
+      const heard = (what: (text: string) => boolean) => new Promise<void>((r) => (ws.onmessage = (e) => what(new TextDecoder().decode(e.data as ArrayBuffer)) && r()));
+      const letIn = heard(() => true);
       ws.send(new Uint8Array(s.auth));
-      await new Promise((r) => setTimeout(r, 300));
+      await letIn;
       for (const a of s.answers) {
+        const kept = heard((text) => text.includes('"type":"kept"'));
         ws.send(new Uint8Array(a));
-        await new Promise((r) => setTimeout(r, 250));
+        await kept;
       }
     }
   }, students);
@@ -88,6 +94,8 @@ async function classMessages(id: string) {
     stateless: (payload: string) => message(5, (e) => encoding.writeVarString(e, payload)),
     /** A broadcast to every connection (type 6), which a student may not send. */
     broadcast: (text: string) => message(6, (e) => encoding.writeVarString(e, text)),
+    /** Yjs's sync step 1 with an empty state vector (type 0, sub-type 0): the server answers it with a step 2, after every frame sent before it. */
+    syncStep1: () => message(0, (e) => (encoding.writeVarUint(e, 0), encoding.writeVarUint8Array(e, new Uint8Array([0])))),
   };
 }
 
@@ -153,17 +161,20 @@ test('a teacher and three students: following, breaking away and coming back, th
   await a!.page.evaluate(() => window.pipeline.setState({ projection: { perspective: { fovyDeg: 30 } } }));
   await t.evaluate(() => window.pipeline.setState({ projection: { perspective: { fovyDeg: 71 } } }));
   await expect.poll(() => fovy(b!.page)).toBe(71);
-  await a!.page.waitForTimeout(500);
+  // The change has reached the student away (their card says so), and their own scene stands.
+  await expect(away.locator('.class-away')).toContainText('The teacher’s scene has changed since you broke away');
   expect(await fovy(a!.page)).toBe(30);
+  await shot(a!.page, 'class-student-away');
   await away.getByRole('button', { name: 'Back to the teacher' }).click();
   await expect.poll(() => fovy(a!.page)).toBe(71);
+  await expect(away.locator('.class-away')).toHaveText('');
 
   // Eyes on the front: the student who broke away follows again and may not break away until it is off.
   await away.getByRole('checkbox', { name: 'Follow the teacher' }).uncheck();
   await t.locator('details.class-card').getByRole('checkbox', { name: /Eyes on the front/ }).check();
   await expect(away.getByRole('checkbox', { name: 'Follow the teacher' })).toBeChecked();
   await expect(away.getByRole('checkbox', { name: 'Follow the teacher' })).toBeDisabled();
-  await expect(away.locator('.note')).toContainText('eyes on the front');
+  await expect(away.locator('.class-locked')).toContainText('eyes on the front');
   expect(await a!.page.evaluate(() => window.pipeline.classroom!.status().locked)).toBe(true);
   await t.evaluate(() => window.pipeline.setState({ projection: { perspective: { fovyDeg: 44 } } }));
   await expect.poll(() => fovy(a!.page)).toBe(44);
@@ -214,6 +225,8 @@ test('pipeline.classroom.start() on the classroom server resolves to the code an
 test('a join link heard twice before the connection is made (the card made between the hash’s change and its event) connects the student once', async ({ browser }) => {
   const { teacher, joinUrl } = await classStarted(browser);
   const student = await appIn(browser, { baseURL: CLASS });
+  await breakableSockets(student.page);
+  await student.page.reload();
   await ready(student.page);
   await student.page.evaluate((url) => {
     history.replaceState(null, '', url);
@@ -221,8 +234,9 @@ test('a join link heard twice before the connection is made (the card made betwe
   }, joinUrl);
   await expect(student.page.locator('details.class-card .class-status')).toHaveText('In the class.');
   await expect(teacher.page.locator('details.class-card .class-count')).toHaveText('1 student connected');
-  // (Two connections would both be counted by now: the code they wait for is loaded.)
-  await student.page.waitForTimeout(1500);
+  // The page made one socket to the class: the three asks waited on one load of the class's code, and by the time one
+  // connection is in, that load has resolved for all of them (a second socket would have been made by now, not later).
+  expect(await student.page.evaluate(() => (window as unknown as { __sockets: WebSocket[] }).__sockets.filter((ws) => ws.url.endsWith('/classroom/ws')).length)).toBe(1);
   expect(await teacher.page.evaluate(() => window.pipeline.classroom!.status().connected)).toBe(1);
   for (const p of [teacher, student]) expect(p.errors).toEqual([]);
   await Promise.all([teacher.close(), student.close()]);
@@ -240,8 +254,9 @@ test('a student who loses the network rejoins and catches up with what the teach
   const fovy = (p: typeof student.page) => p.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg);
   await network(student.page, false);
   await expect(student.page.locator('details.class-card .class-status')).not.toHaveText('In the class.');
+  // The server has let the student go (the teacher's count says so): the change below has no way to them while off.
+  await expect(teacher.page.locator('details.class-card .class-count')).toHaveText('0 students connected');
   await teacher.page.evaluate(() => window.pipeline.setState({ projection: { perspective: { fovyDeg: 77 } } }));
-  await student.page.waitForTimeout(500);
   expect(await fovy(student.page)).not.toBe(77);
   await network(student.page, true);
   await expect.poll(() => fovy(student.page), { timeout: 30_000 }).toBe(77);
@@ -359,24 +374,26 @@ test('hostile messages from a browser are dropped, never applied: a forged end, 
   await t.evaluate(() => window.pipeline.classroom!.ask('clipped:77:2'));
 
   // Hocuspocus's messages, made here and sent by a page of its own over a plain WebSocket.
-  const { auth: authWith, stateless, broadcast } = await classMessages(id);
+  const { auth: authWith, stateless, broadcast, syncStep1 } = await classMessages(id);
   const auth = authWith('student:Mallory');
   const answer = JSON.stringify({ type: 'answer', question: 'clipped:77:2', answer: { kept: true } });
   const hostile = await appIn(browser, { baseURL: CLASS });
   const codes = await hostile.page.evaluate(
-    async ({ auth, messages, broadcast }) => {
+    async ({ auth, messages, broadcast, sync }) => {
+      /** A socket let in: the server's first frame is its answer to the authentication. */
       const open = () =>
         new Promise<WebSocket>((resolve) => {
           const ws = new WebSocket(`${location.origin.replace('http', 'ws')}/classroom/ws`);
           ws.binaryType = 'arraybuffer';
-          ws.onopen = () => {
-            ws.send(new Uint8Array(auth));
-            setTimeout(() => resolve(ws), 300);
+          ws.onopen = () => ws.send(new Uint8Array(auth));
+          ws.onmessage = () => {
+            ws.onmessage = null;
+            resolve(ws);
           };
         });
       const closed = (ws: WebSocket) => new Promise<number>((r) => (ws.onclose = (e) => r(e.code)));
-      /** The reason of the next Close message (type 7) the server sends on this socket: [name][7][reason], lib0's varints. */
-      const closeMessage = (ws: WebSocket) =>
+      /** The next message of `type` (and, for a sync message, `sub`) the server sends on this socket, then its text: [name][type][sub or text], lib0's varints. */
+      const next = (ws: WebSocket, type: number, sub?: number) =>
         new Promise<string>((resolve) => {
           ws.onmessage = (e) => {
             const b = new Uint8Array(e.data as ArrayBuffer);
@@ -394,15 +411,20 @@ test('hostile messages from a browser are dropped, never applied: a forged end, 
               return s;
             };
             str();
-            if (uint() === 7) resolve(str());
+            if (uint() !== type) return;
+            if (sub === undefined) resolve(str());
+            else if (uint() === sub) resolve('');
           };
         });
       const ws = await open();
       for (const m of messages) ws.send(new Uint8Array(m));
-      await new Promise((r) => setTimeout(r, 500));
+      // Every frame above has been taken by the time the server answers a sync step 1 sent after them.
+      const answered = next(ws, 0, 1);
+      ws.send(new Uint8Array(sync));
+      await answered;
       const stillOpen = ws.readyState === WebSocket.OPEN;
-      // A broadcast to everyone: the server closes the student's connection to the class.
-      const c1 = closeMessage(ws);
+      // A broadcast to everyone: the server closes the student's connection to the class (Close, type 7).
+      const c1 = next(ws, 7);
       ws.send(new Uint8Array(broadcast));
       const broadcastClose = await c1;
       // A frame over 64 KB: the socket is closed (1009).
@@ -420,12 +442,14 @@ test('hostile messages from a browser are dropped, never applied: a forged end, 
         ...Array.from({ length: 40 }, () => stateless(answer)), // a flood
       ],
       broadcast: broadcast('to everyone'),
+      sync: syncStep1(),
     },
   );
   expect(codes).toEqual({ stillOpen: true, broadcastClose: 'not allowed', oversizeClose: 1009 });
   // The class goes on: the forged end did nothing, the teacher still drives the honest student, and of the flood one answer stands (the rest dropped or the same student's).
   await expect(t.locator('details.class-card .class-status')).toContainText('Your class is on');
   expect(await t.evaluate(() => window.pipeline.classroom!.status().role)).toBe('teacher');
+  await expect(t.locator('details.class-card .class-answers-status')).toHaveText('1 answer.');
   const answers = await t.evaluate(() => window.pipeline.classroom!.answers());
   expect(answers.map((a) => a.nickname)).toEqual(['Mallory']);
   await t.locator('details.class-card').getByRole('button', { name: 'Close the question' }).click();

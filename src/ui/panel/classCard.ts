@@ -75,7 +75,9 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   const end = h('button', { type: 'button', hidden: true }, 'End the class');
   const followBox = h('input', { type: 'checkbox', checked: true });
   const follow = h('label', { class: 'check class-follow', hidden: true }, followBox, ' Follow the teacher');
-  const lockNote = h('p', { class: 'note', role: 'status' });
+  const lockNote = h('p', { class: 'note class-locked', role: 'status' });
+  /** A student who broke away hears when the teacher's scene moves on meanwhile. */
+  const awayNote = h('p', { class: 'note class-away', role: 'status' });
   const back = h('button', { type: 'button', hidden: true }, 'Back to the teacher');
   // "Eyes on the front": while the teacher's page has it on, every student follows and none may break away.
   const lockBox = h('input', { type: 'checkbox' });
@@ -96,7 +98,7 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
     'details',
     { class: 'class-card' },
     h('summary', {}, 'Live class'),
-    h('div', { class: 'class-body' }, status, start, resume, code, count, qr, link, h('div', { class: 'practice-buttons' }, copy, end, back), lock, follow, lockNote, nickRow, sent, copied, question.element),
+    h('div', { class: 'class-body' }, status, start, resume, code, count, qr, link, h('div', { class: 'practice-buttons' }, copy, end, back), lock, follow, lockNote, awayNote, nickRow, sent, copied, question.element),
   );
 
   let conn: ClassConnection | null = null;
@@ -276,6 +278,8 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   /** A student's page: apply what the class follows, while following. */
   type Followed = { doc?: unknown; view?: unknown; session?: unknown; locked?: unknown; question?: unknown; tour?: unknown };
   let latest: Followed | null = null;
+  /** The class's state heard before this one (a student away is told when the teacher's scene changes). */
+  let prior: Followed | null = null;
   /** What the class follows, from its text (null: it does not read). */
   const parsed = (text: string | undefined): Followed | null => {
     try {
@@ -331,11 +335,16 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
           if (!s) return; // (a text that does not read changes nothing)
           latest = s;
           const locked = s.locked === true;
-          if (locked) followBox.checked = true;
+          if (locked) {
+            followBox.checked = true;
+            setText(awayNote, '');
+          }
           followBox.disabled = back.disabled = locked;
           setText(lockNote, locked ? 'The teacher asks for eyes on the front: following.' : '');
           takeQuestion(s.question);
           if (followBox.checked && !posed) apply(s);
+          else if (!followBox.checked && JSON.stringify(s.doc) !== JSON.stringify(prior?.doc)) setText(awayNote, 'The teacher’s scene has changed since you broke away: “Back to the teacher” catches up.');
+          prior = s;
         },
       });
     });
@@ -367,9 +376,13 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   });
   back.addEventListener('click', () => {
     followBox.checked = true;
+    setText(awayNote, '');
     if (latest) apply(latest);
   });
-  followBox.addEventListener('change', () => followBox.checked && latest && apply(latest));
+  followBox.addEventListener('change', () => {
+    setText(awayNote, '');
+    if (followBox.checked && latest) apply(latest);
+  });
 
   // The teacher who reloads keeps the class, and so does a student; a join link joins it, opened or followed.
   const asked = () => /^#class=([\w-]{22})$/.exec(location.hash)?.[1];
