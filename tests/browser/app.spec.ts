@@ -1,4 +1,4 @@
-import { test, watchedTest, expect, ready, settle, view, surface, shot, pixelStats, parseShown, findColor, probeTable, SPACES } from './fixtures';
+import { test, watchedTest, expect, ready, settle, view, surface, shot, pixelStats, parseShown, findColor, probeTable, frames, SPACES } from './fixtures';
 import { referenceMatrices, referenceTrace, rows, type StateLike } from './reference';
 import type { Page } from '@playwright/test';
 
@@ -167,7 +167,7 @@ test('clicking a vertex in a view probes it, and it is highlighted in all six vi
 test('render on demand: no frame while idle, frames while orbiting, double-click resets the observer', async ({ app }) => {
   const draws = () => app.evaluate(() => (window as unknown as { __draws: number }).__draws);
   const idle0 = await draws();
-  await app.waitForTimeout(1500);
+  await frames(app, 60);
   expect(await draws(), 'draw calls while idle').toBe(idle0);
 
   const v = view(app, 'object');
@@ -272,7 +272,7 @@ test('the division morph: s = 0 shows clip coordinates, s = 1 shows NDC; play ru
   await expect(clip.locator('.morph-value')).toHaveText('s = 1.00', { timeout: 8000 });
   await settle(app);
   const draws = await app.evaluate(() => (window as unknown as { __draws: number }).__draws);
-  await app.waitForTimeout(700);
+  await frames(app, 40);
   expect(await app.evaluate(() => (window as unknown as { __draws: number }).__draws)).toBe(draws);
   // Orthographic: w = 1, so nothing moves — and the panel says so.
   await app.evaluate(() => window.pipeline.setState({ projection: { kind: 'orthographic' } }));
@@ -346,8 +346,9 @@ test('when KaTeX cannot load, the symbolic forms stay as plain text', async ({ p
   await page.route('**/katex-*.js', (r) => r.abort());
   await page.goto('/');
   await page.waitForFunction(() => typeof window.pipeline?.getState === 'function');
-  await page.waitForTimeout(1500);
   const sym = page.locator('.stage[data-stage="projection"] .symbolic');
+  // (The page has given up on KaTeX: the plain text is final.)
+  await expect(sym).toHaveClass(/\bplain\b/);
   const text = ((await sym.textContent()) ?? '').replace(/\s+/g, ' ');
   expect(text).toBe('M_projection = [ d/a 0 0 0 ; 0 d 0 0 ; 0 0 (n+f)/(n−f) 2nf/(n−f) ; 0 0 −1 0 ]');
   await expect(sym).not.toHaveClass(/typeset/);
@@ -360,8 +361,8 @@ test('when KaTeX’s fonts cannot load, the symbolic forms stay as plain text', 
   await page.goto('/');
   await page.waitForFunction(() => typeof window.pipeline?.getState === 'function');
   await fontFailed; // KaTeX itself is there and asked for its font
-  await page.waitForTimeout(1000);
   const sym = page.locator('.stage[data-stage="projection"] .symbolic');
+  await expect(sym).toHaveClass(/\bplain\b/);
   await expect(sym).not.toHaveClass(/typeset/);
   await expect(sym.locator('.katex')).toHaveCount(0);
   expect(((await sym.textContent()) ?? '').replace(/\s+/g, ' ')).toBe('M_projection = [ d/a 0 0 0 ; 0 d 0 0 ; 0 0 (n+f)/(n−f) 2nf/(n−f) ; 0 0 −1 0 ]');

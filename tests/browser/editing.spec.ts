@@ -108,8 +108,7 @@ test('the keyboard moves through the cells: arrows, Tab; Escape cancels what was
   const box = (await cell(app, 'modeling', 1, 4).boundingBox())!;
   await app.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
   await app.mouse.wheel(0, -100);
-  await app.waitForTimeout(600);
-  expect((await state(app)).modeling.translation[0]).toBeCloseTo(2.0, 9);
+  await expect.poll(async () => (await state(app)).modeling.translation[0]).toBeCloseTo(2.0, 9);
 });
 
 test('undo and redo by keys and buttons; a slider drag is one step; reset', async ({ app }) => {

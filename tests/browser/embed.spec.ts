@@ -5,7 +5,7 @@
  * by postMessage from the page around it.
  */
 import type { Frame, Page } from '@playwright/test';
-import { expect, watchedTest as test, pixelStats, shot, labelProblems, viewBoxes } from './fixtures';
+import { expect, watchedTest as test, pixelStats, shot, labelProblems, viewBoxes, settle } from './fixtures';
 import { referenceMatrices, rows, type StateLike } from './reference';
 
 const VIZ = 'http://127.0.0.1:4174/';
@@ -18,7 +18,7 @@ const FOREIGN_HOST = 'http://localhost:4175/';
 /**
  * A host page (a stand-in for a slide deck) with the visualizer in an iframe of w × h.
  * `window.inbox` collects every message from the visualizer; `window.ask(method, ...args)`
- * sends a request and resolves with the reply (or 'no reply').
+ * sends a request and resolves with the reply; `window.post` only sends it.
  */
 async function host(page: Page, vizUrl: string, width = 480, height = 270, { at = HOST, other }: { at?: string; other?: string } = {}): Promise<void> {
   const q = new URLSearchParams({ src: vizUrl, w: String(width), h: String(height), ...(other ? { other } : {}) });
@@ -34,9 +34,29 @@ async function vizFrame(page: Page): Promise<Frame> {
 
 const ask = (page: Page, method: string, ...args: unknown[]) =>
   page.evaluate(([m, a]) => (window as unknown as { ask: (m: string, ...x: unknown[]) => Promise<unknown> }).ask(m as string, ...(a as unknown[])), [method, args] as const) as Promise<
-    { id: string; result?: unknown; error?: { message: string } } | 'no reply'
+    { id: string; result?: unknown; error?: { message: string } }
   >;
-const inbox = (page: Page) => page.evaluate(() => (window as unknown as { inbox: { origin: string; data: Record<string, unknown> }[] }).inbox);
+/** What the visualizer sent the host (the test's own markers left out: see unanswered). */
+const inbox = (page: Page) => page.evaluate(() => (window as unknown as { inbox: { origin: string; data: Record<string, unknown> }[] }).inbox.filter((m) => !m.data?.marker));
+
+/**
+ * A request sent that the frame does not answer: true when no reply came. No timer: a listener in the frame sees the
+ * request after the bridge's own (which refuses at once, or starts its answer); a task later the frame posts a marker
+ * to the host, behind any reply it posted; once the host has the marker, a reply would be in its inbox before it.
+ */
+async function unanswered(page: Page, f: Frame, method: string, ...args: unknown[]): Promise<boolean> {
+  await f.evaluate(() => {
+    const w = window as unknown as { __heard?: string[] };
+    if (w.__heard) return;
+    const heard: string[] = (w.__heard = []);
+    addEventListener('message', (e) => typeof e.data?.id === 'string' && heard.push(e.data.id));
+  });
+  const id = await page.evaluate(([m, a]) => (window as unknown as { post: (m: string, ...x: unknown[]) => string }).post(m as string, ...(a as unknown[])), [method, args] as const);
+  await f.waitForFunction((q) => (window as unknown as { __heard: string[] }).__heard.includes(q), id);
+  await f.evaluate((q) => new Promise<void>((r) => setTimeout(() => (parent.postMessage({ marker: q }, '*'), r()), 0)), id);
+  await page.waitForFunction((q) => (window as unknown as { inbox: { data: { marker?: string } }[] }).inbox.some((m) => m.data?.marker === q), id);
+  return page.evaluate((q) => !(window as unknown as { inbox: { data: { id?: string } }[] }).inbox.some((m) => m.data?.id === q), id);
+}
 
 /** The views the frame shows, left to right then top to bottom, with their boxes. */
 const shownViews = (f: Frame) =>
@@ -116,8 +136,8 @@ test('a message from a foreign origin is refused, and so is one from a window th
   // `allow` names the deck's origin; this page is another one (localhost is not 127.0.0.1).
   await host(page, `${VIZ}?embed=1&allow=${HOST.slice(0, -1)}`, 480, 270, { at: FOREIGN_HOST });
   const f = await vizFrame(page);
-  expect(await ask(page, 'setState', { model: 'cube' })).toBe('no reply');
-  expect(await ask(page, 'getState')).toBe('no reply');
+  expect(await unanswered(page, f, 'setState', { model: 'cube' })).toBe(true);
+  expect(await unanswered(page, f, 'getState')).toBe(true);
   expect(await f.evaluate(() => window.pipeline.getState().model)).toBe('letter-f');
   expect(await inbox(page)).toEqual([]); // not even `ready` went to this origin
 
@@ -126,8 +146,18 @@ test('a message from a foreign origin is refused, and so is one from a window th
   const f2 = await vizFrame(page);
   const other = page.frames().find((x) => x.url().startsWith(`${FOREIGN_HOST}other.html`))!;
   await other.waitForFunction(() => (window as unknown as { sent?: number }).sent === 2);
-  await page.waitForTimeout(300);
-  expect(await other.evaluate(() => (window as unknown as { replies: unknown[] }).replies)).toEqual([]);
+  // The frame has handled the sibling's messages once it answers one the parent sent after them; a reply to the sibling
+  // would then be in the sibling's queue before a message it posts itself now.
+  expect(await ask(page, 'getState')).toMatchObject({ result: { model: 'letter-f' } });
+  await other.evaluate(() => new Promise<void>((r) => {
+    addEventListener('message', function own(e) {
+      if (e.data !== 'own turn') return;
+      removeEventListener('message', own);
+      r();
+    });
+    postMessage('own turn', '*');
+  }));
+  expect(await other.evaluate(() => (window as unknown as { replies: unknown[] }).replies.filter((r) => r !== 'own turn'))).toEqual([]);
   expect(await f2.evaluate(() => window.pipeline.getState().model)).toBe('letter-f');
   // The parent itself still may.
   expect(await ask(page, 'setState', { model: 'cube' })).toMatchObject({ result: { ok: true } });
@@ -188,7 +218,7 @@ for (const [w, h, theme] of [
       // The lines are wide (three.js LineSegments2), not 1 px.
       expect(await f.evaluate(() => document.documentElement.dataset.theme)).toBe('projector');
     }
-    await page.waitForTimeout(300);
+    await settle(f);
     // In a slide too, no label on another and every label inside its drawing.
     expect(labelProblems(await f.evaluate(viewBoxes))).toEqual([]);
     const png = await page.screenshot({ clip: { x: 0, y: 0, width: w, height: h } });
@@ -201,8 +231,7 @@ test('the projector theme draws wider, darker lines than the light one', async (
   const dark = async (theme: string) => {
     await host(page, `${VIZ}?embed=1&views=ndc&panels=&theme=${theme}`, 640, 480);
     const f = await vizFrame(page);
-    await page.waitForTimeout(500);
-    await f.waitForFunction(() => (window as unknown as { __draws: number }).__draws > 0);
+    await settle(f);
     const png = await page.screenshot({ clip: { x: 0, y: 40, width: 640, height: 440 } });
     return page.evaluate(async (b64) => {
       const bmp = await createImageBitmap(new Blob([Uint8Array.from(atob(b64), (c) => c.charCodeAt(0))], { type: 'image/png' }));

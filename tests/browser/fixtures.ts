@@ -1,4 +1,4 @@
-import { test as base, expect, type Page, type Locator, type Browser, type BrowserContextOptions } from '@playwright/test';
+import { test as base, expect, type Frame, type Page, type Locator, type Browser, type BrowserContextOptions } from '@playwright/test';
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 
@@ -72,7 +72,7 @@ export async function ready(page: Page): Promise<void> {
 }
 
 /** Wait until two animation frames have passed with no new draw call. */
-export async function settle(page: Page): Promise<void> {
+export async function settle(page: Page | Frame): Promise<void> {
   await page.waitForFunction(
     () =>
       new Promise<boolean>((resolve) => {
@@ -83,6 +83,18 @@ export async function settle(page: Page): Promise<void> {
     undefined,
     { polling: 100 },
   );
+}
+
+/**
+ * Let `n` of the page's animation frames pass: a "nothing is drawn" check waits for frames, not for a time, since a
+ * permanent render loop would draw in each of them, however slow the machine.
+ */
+export async function frames(page: Page | Frame, n: number): Promise<void> {
+  await page.evaluate((count) => new Promise<void>((resolve) => {
+    let k = 0;
+    const tick = () => (++k >= count ? resolve() : requestAnimationFrame(tick));
+    requestAnimationFrame(tick);
+  }), n);
 }
 
 export const SPACES = ['object', 'world', 'view', 'clip', 'ndc', 'screen'] as const;

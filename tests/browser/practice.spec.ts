@@ -312,11 +312,19 @@ test('"Show me" plays the answer in the views: the view where it is read is lit,
   await expect(screenView).toHaveClass(/answer-here/);
   await expect(app.locator('.view[data-space="ndc"]')).toBeVisible();
   // The division plays: s goes from 0 to 1 in the clip view, frame by frame.
-  const seen: number[] = [];
-  for (let i = 0; i < 40 && (seen.at(-1) ?? 0) < 1; i++) {
-    seen.push(await app.evaluate(() => window.pipeline.getSession().morph));
-    await app.waitForTimeout(100);
-  }
+  // (Read in every animation frame until it reaches 1, so that no value between is missed on a slow machine.)
+  const seen = await app.evaluate(
+    () =>
+      new Promise<number[]>((resolve) => {
+        const s: number[] = [];
+        const tick = () => {
+          s.push(window.pipeline.getSession().morph);
+          if (s.at(-1)! < 1 && s.length < 5000) requestAnimationFrame(tick);
+          else resolve(s);
+        };
+        tick();
+      }),
+  );
   expect(seen.at(-1)).toBe(1);
   expect(seen.some((m) => m > 0 && m < 1), `s passed through the values between (${seen.join(', ')})`).toBe(true);
   await shot(app, 'practice-show-me');

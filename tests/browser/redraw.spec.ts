@@ -6,7 +6,7 @@
  * from the scissor rectangles it cleared, each matched to a view's drawing.
  */
 import type { Page } from '@playwright/test';
-import { watchedTest as test, expect, ready, settle, surface, SPACES } from './fixtures';
+import { watchedTest as test, expect, ready, settle, surface, frames, SPACES } from './fixtures';
 
 /** Init script: the scissor rectangles of the clears since the last `__cleared = []`. */
 function recordClears(): void {
@@ -68,7 +68,7 @@ test('a frame draws only the views that changed, and the others keep their pixel
   const setState = (patch: unknown) => () => page.evaluate((p) => window.pipeline.setState(p as never), patch);
 
   // Nothing changes: nothing is drawn.
-  expect(await viewsDrawnBy(page, () => page.waitForTimeout(500))).toEqual([]);
+  expect(await viewsDrawnBy(page, () => frames(page, 30))).toEqual([]);
 
   // The viewport moves in the window: only the screen view shows it; the object view keeps its pixels (read
   // from the canvas itself, its drawing buffer kept between frames).

@@ -27,12 +27,13 @@ function fontsLoad(): Promise<boolean> {
     .catch(() => false);
 }
 
-/** Show `tex` in `el`, typeset when KaTeX is loaded; `plain` meanwhile and as the fallback. */
+/** Show `tex` in `el`, typeset when KaTeX is loaded; `plain` meanwhile and as the fallback (class `plain` once that is final). */
 export function renderTex(el: HTMLElement, tex: string, plain: string): void {
   el.dataset.tex = tex;
   el.textContent = plain;
   el.setAttribute('aria-label', plain);
   void load().then((k) => {
+    el.classList.toggle('plain', !k);
     if (!k || el.dataset.tex !== tex) return;
     try {
       k.render(tex, el, { throwOnError: true, displayMode: true, output: 'htmlAndMathml' });
