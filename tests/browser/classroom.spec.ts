@@ -111,9 +111,10 @@ test('a teacher and three students: following, breaking away and coming back, th
   await expect(card.locator('.class-status')).toContainText('Your class is on');
   const join = await card.locator('.class-link').inputValue();
   expect(join).toMatch(/#class=[\w-]{22}$/);
-  // The QR code, read back from its pixels, is the join link. (Read again until it reads: under a full
-  // parallel run a screenshot was once taken of a frame the decoder could not read.)
-  await expect(async () => {
+  // The QR code, read back from its pixels, is the join link, in one screenshot. (The server's count, coming between the
+  // code's box and its picture, would move the code down a line: the count's line is there from the start.)
+  await expect(card.locator('.class-count')).toHaveText('0 students connected');
+  {
     const png = await card.locator('.class-qr svg').screenshot();
     const image = await t.evaluate(async (b64) => {
       const bmp = await createImageBitmap(new Blob([Uint8Array.from(atob(b64), (c) => c.charCodeAt(0))], { type: 'image/png' }));
@@ -122,7 +123,7 @@ test('a teacher and three students: following, breaking away and coming back, th
       return { width: bmp.width, height: bmp.height, data: [...g.getImageData(0, 0, bmp.width, bmp.height).data] };
     }, png.toString('base64'));
     expect(decodeQR({ width: image.width, height: image.height, data: Uint8Array.from(image.data) })).toBe(join);
-  }).toPass({ timeout: 10_000 });
+  }
 
   const students = await Promise.all([0, 1, 2].map(() => appIn(browser, { baseURL: CLASS, viewport: { width: 1024, height: 768 } })));
   for (const s of students) {

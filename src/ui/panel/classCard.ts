@@ -166,6 +166,8 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
     let publishing = false;
     // (A change made on this page before it is in step with the class is the teacher's newest: it wins over the class's scene.)
     const unchanged = store.doc.peek();
+    // (The count's line is there before the server's count: the QR code beneath it does not jump when it comes.)
+    setText(count, 'Counting the students…');
     conn = connectClass(c.id, c.teacherToken, {
       onStatus: say,
       onSynced: (text) => {
@@ -438,6 +440,9 @@ async function qrCode(text: string): Promise<SVGSVGElement> {
   const path = document.createElementNS(ns, 'path');
   path.setAttribute('d', data.flatMap((row, y) => row.map((dark, x) => (dark ? `M${x} ${y}h1v1h-1z` : ''))).join(''));
   path.setAttribute('fill', '#000');
+  // A module is rarely a whole number of pixels (11rem over the modules): without this its edges blur into greys that
+  // shift with the card's sub-pixel place, and a camera (or a decoder) may misread a module.
+  svg.setAttribute('shape-rendering', 'crispEdges');
   svg.append(bg, path);
   return svg;
 }
