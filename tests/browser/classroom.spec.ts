@@ -306,12 +306,10 @@ test('the tour followed, and a question to the class: every page poses it, the a
   const prompt = await t.evaluate(() => window.pipeline.practice!.state().exercise?.prompt);
   expect(prompt).toMatch(/vertex/i);
   for (const s of students) await expect.poll(() => s.page.evaluate(() => window.pipeline.practice!.state().exercise?.prompt)).toBe(prompt);
-  // One right answer and one far off: the vertex's pixel is read off the probe (practice.test.ts checks the exercises' pixels against three.js).
-  const [rx, ry] = await students[0]!.page.evaluate(() => {
-    window.pipeline.setState({ probe: window.pipeline.practice!.state().exercise!.vertex });
-    const p = window.pipeline.probe().screen!;
-    return [p[0]!, p[1]!];
-  });
+  // One right answer and one far off: the vertex's pixel by the reference (gl-matrix and three.js, from the scene posed).
+  const posed = (await students[0]!.page.evaluate(() => window.pipeline.getState())) as unknown as StateLike & { model: ModelId };
+  const asked = await students[0]!.page.evaluate(() => window.pipeline.practice!.state().exercise!.vertex);
+  const [rx, ry] = referenceTrace(posed, [...vertexOf(modelById(posed.model), asked)]).screen!;
   await students[0]!.page.evaluate(([x, y]) => window.pipeline.practice!.answer({ numbers: [x, y] }), [rx!, ry!] as const);
   await students[1]!.page.evaluate(([x, y]) => window.pipeline.practice!.answer({ numbers: [x + 80, y - 60] }), [rx!, ry!] as const);
   await expect.poll(() => t.evaluate(() => window.pipeline.classroom!.answers().length)).toBe(2);

@@ -1,5 +1,6 @@
 import { test, expect, settle, view, shot, parseShown } from './fixtures';
 import { referenceTrace, type StateLike } from './reference';
+import { modelById, vertexOf, type ModelId } from '../../src/core/models';
 import type { Page } from '@playwright/test';
 
 const cell = (page: Page, matrix: string, row: number, col: number) => page.locator(`table.matrix[data-matrix="${matrix}"] input.cell[data-row="${row}"][data-col="${col}"]`);
@@ -51,11 +52,14 @@ test('an oblique projection detaches the parameters; one action returns to the n
   await expect(stage.locator('.matrix-kind')).toContainText('Projective');
   const s = await state(app);
   expect(s.projection.matrix![0]![1]).toBe(0.3);
-  // The probe uses the matrix as typed (gl-matrix reference from the typed rows).
+  // The probe uses the matrix as typed: its clip coordinates are the reference's (gl-matrix and three.js, from the
+  // state with the typed rows), and x_clip differs from the untyped frustum's by 0.3 y_view.
   const probe = await app.evaluate(() => window.pipeline.probe());
-  const M = await app.evaluate(() => window.pipeline.matrices());
-  const clipX = M.projection[0].reduce((acc: number, v: number, k: number) => acc + v * probe.view[k]!, 0);
-  expect(Math.abs(probe.clip[0]! - clipX)).toBeLessThan(1e-9);
+  const st = (await app.evaluate(() => window.pipeline.getState())) as unknown as StateLike & { model: ModelId; probe: number };
+  const ref = referenceTrace(st, [...vertexOf(modelById(st.model), st.probe)]);
+  ref.clip.forEach((v, i) => expect(Math.abs(probe.clip[i]! - v)).toBeLessThan(1e-9 * Math.max(1, Math.abs(v))));
+  const untyped = referenceTrace({ ...st, projection: { ...st.projection, matrix: null } }, [...vertexOf(modelById(st.model), st.probe)]);
+  expect(ref.clip[0]! - untyped.clip[0]!).toBeCloseTo(0.3 * ref.view[1]!, 9);
   expect((await shot(view(app, 'screen'), 'oblique-after')).equals(screenBefore)).toBe(false);
 
   await stage.getByRole('button', { name: 'Back to parameters' }).click();
@@ -121,6 +125,11 @@ test('undo and redo by keys and buttons; a slider drag is one step; reset', asyn
   expect((await state(app)).projection.perspective.near).toBe(s0.projection.perspective.near);
   await app.keyboard.press('Control+Shift+z');
   await settle(app);
+  expect((await state(app)).projection.perspective.near).toBe(2);
+  // Ctrl+Y redoes too.
+  await app.keyboard.press('Control+z');
+  expect((await state(app)).projection.perspective.near).toBe(s0.projection.perspective.near);
+  await app.keyboard.press('Control+y');
   expect((await state(app)).projection.perspective.near).toBe(2);
   await app.getByRole('button', { name: /Undo/ }).click();
   expect((await state(app)).projection.perspective.near).toBe(1.5);

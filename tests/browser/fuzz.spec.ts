@@ -27,8 +27,18 @@ async function expectValid(page: Page, when: string): Promise<void> {
     if (!(p.near > 0 && p.near < p.far)) bad.push(`perspective near ${p.near}, far ${p.far}`);
     if (!(p.fovyDeg > 0 && p.fovyDeg < 180)) bad.push(`fovy ${p.fovyDeg}`);
     if (!['letter-f', 'cube', 'sphere', 'plane', 'points', 'teapot', 'mesh-1m', 'file'].includes(s.model as string)) bad.push(`model ${String(s.model)}`);
-    const again = window.pipeline.setState(window.pipeline.getState());
-    if (!again.ok) bad.push('the state does not validate');
+    // The volumes and the viewport are non-empty; a typed matrix is four rows of four.
+    const pr = s.projection as { orthographic: Record<string, number>; frustum: Record<string, number>; matrix: unknown };
+    for (const [name, b] of [['orthographic', pr.orthographic], ['frustum', pr.frustum]] as const) {
+      if (!(b.left! < b.right! && b.bottom! < b.top! && b.near! < b.far!)) bad.push(`${name} ${JSON.stringify(b)}`);
+      if (name === 'frustum' && !(b.near! > 0)) bad.push(`frustum near ${b.near}`);
+    }
+    const vp = s.viewport as { width: number; height: number };
+    if (!(vp.width > 0 && vp.height > 0)) bad.push(`viewport ${JSON.stringify(vp)}`);
+    for (const stage of ['modeling', 'viewing', 'projection'] as const) {
+      const m = (s[stage] as { matrix: unknown }).matrix;
+      if (m !== null && m !== undefined && !(Array.isArray(m) && m.length === 4 && m.every((r) => Array.isArray(r) && r.length === 4))) bad.push(`${stage} matrix ${JSON.stringify(m)}`);
+    }
     if (({} as Record<string, unknown>).x !== undefined || Object.prototype.hasOwnProperty.call(Object.prototype, 'polluted')) bad.push('prototype polluted');
     return bad;
   });
@@ -146,9 +156,11 @@ test('10,000 random and hostile inputs through the link, setState, postMessage a
     fc.double({ min: -4, max: 4, noNaN: true }).map((v) => ['modeling', 3, String(Math.round(v * 1000) / 1000)] as [string, number, string]),
   );
   const entries = fc.sample(entry, { numRuns: 2000, seed: 4 });
+  let typedChecked = 0;
   for (let b = 0; b < entries.length; b += 250) {
-    const wrong = await app.evaluate((batch) => {
+    const { wrong, checked } = await app.evaluate((batch) => {
       const out: string[] = [];
+      let checked = 0;
       for (const [stage, k, text] of batch) {
         const cell = document.querySelectorAll<HTMLInputElement>(`table.matrix[data-matrix="${stage}"] input.cell`)[k]!;
         // (the stage's 4 × 4 cells in row order: k = 4i + j)
@@ -157,15 +169,23 @@ test('10,000 random and hostile inputs through the link, setState, postMessage a
         cell.dispatchEvent(new Event('input', { bubbles: true }));
         cell.dispatchEvent(new KeyboardEvent('keydown', { key: 'Enter', bubbles: true }));
         const s = window.pipeline.getState();
-        if (stage === 'modeling' && k === 3 && /^-?\d+(\.\d+)?$/.test(text) && s.modeling.matrix === null && Math.abs(s.modeling.translation[0] - Number(text)) > 1e-9) out.push(`t_x cell ${text} gave ${s.modeling.translation[0]}`);
+        // A number in t_x's cell is t_x: a parameter while M has them, the typed matrix's row 1, column 4 once a shear detached it.
+        if (stage === 'modeling' && k === 3 && /^-?\d+(\.\d+)?$/.test(text)) {
+          checked++;
+          const got = s.modeling.matrix === null ? s.modeling.translation[0] : s.modeling.matrix[0]![3]!;
+          if (Math.abs(got - Number(text)) > 1e-9) out.push(`t_x cell ${text} gave ${got}`);
+        }
       }
       (document.activeElement as HTMLElement | null)?.blur();
-      return out;
+      return { wrong: out, checked };
     }, entries.slice(b, b + 250));
     expect(wrong).toEqual([]);
+    typedChecked += checked;
     count += Math.min(250, entries.length - b);
     await expectValid(app, `after cells ${b + 250}`);
   }
   expect(count).toBe(10_000);
+  // (The check of typed cells ran on every number typed in t_x's cell, not only until the first shear.)
+  expect(typedChecked).toBeGreaterThan(500);
   await settle(app);
 });

@@ -65,6 +65,7 @@ test('a lesson by keyboard alone: model, probe, parameters, a matrix cell, the v
   await expect.poll(async () => (await state()).projection.perspective.near).toBe(0.5);
 
   // 4. A matrix cell: the modeling matrix's translation in x (row 1, column 4).
+  const tx = (await state()).modeling.translation[0];
   await tabTo(app, 'table.matrix[data-matrix="modeling"] input.cell[aria-label*="row 1, column 4"]');
   expect(await focusVisible(app)).toBe(true);
   await app.keyboard.press('Control+A');
@@ -76,7 +77,7 @@ test('a lesson by keyboard alone: model, probe, parameters, a matrix cell, the v
   await app.keyboard.press('Escape');
   await app.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
   await app.keyboard.press('Control+z');
-  await expect.poll(async () => (await state()).modeling.translation[0]).not.toBeCloseTo(0.75, 9);
+  await expect.poll(async () => (await state()).modeling.translation[0]).toBe(tx);
 
   // 6. Turn the world view with the arrow keys, zoom with +, and go back with Home (which frames what the view shows now).
   const world = view(app, 'world');

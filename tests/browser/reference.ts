@@ -23,17 +23,22 @@ export interface StateLike {
 
 const f64 = () => new Float64Array(16);
 
-/** The four stage matrices, column-major, from gl-matrix and three.js. */
+type Sixteen = [number, number, number, number, number, number, number, number, number, number, number, number, number, number, number, number];
+/** A matrix typed in rows, column-major (three.js's Matrix4.set takes rows). */
+const typed = (r: number[][]) => new Matrix4().set(...(r.flat() as Sixteen)).elements;
+
+/** The four stage matrices, column-major, from gl-matrix and three.js; a stage's typed matrix as it is typed. */
 export function referenceMatrices(s: StateLike) {
   const m = s.modeling;
   const model = m.matrix
-    ? new Matrix4().set(...(m.matrix.flat() as [number, number, number, number, number, number, number, number, number, number, number, number, number, number, number, number])).elements
+    ? typed(m.matrix)
     : new Matrix4().compose(new Vector3(...m.translation), new Quaternion().setFromEuler(new Euler(m.rotationDeg[0]! * DEG, m.rotationDeg[1]! * DEG, m.rotationDeg[2]! * DEG, 'XYZ')), new Vector3(...m.scale)).elements;
-  const view = mat4.lookAt(f64(), s.viewing.eye, s.viewing.target, s.viewing.up);
+  const view = s.viewing.matrix ? typed(s.viewing.matrix) : mat4.lookAt(f64(), s.viewing.eye, s.viewing.target, s.viewing.up);
   const p = s.projection;
   let proj: Float64Array;
   const zo = s.depth.range === 'ZO';
-  if (p.kind === 'perspective') {
+  if (p.matrix) proj = Float64Array.from(typed(p.matrix));
+  else if (p.kind === 'perspective') {
     const q = p.perspective;
     proj = (zo ? mat4.perspectiveZO : mat4.perspectiveNO)(f64(), q.fovyDeg * DEG, q.aspect, q.near, q.far) as Float64Array;
   } else if (p.kind === 'orthographic') {
@@ -44,7 +49,7 @@ export function referenceMatrices(s: StateLike) {
     if (zo) throw new Error('no gl-matrix reference for a ZO frustum');
     proj = mat4.frustum(f64(), b.left, b.right, b.bottom, b.top, b.near, b.far) as Float64Array;
   }
-  if (s.depth.reversed) {
+  if (s.depth.reversed && !p.matrix) {
     // Reversed Z by hand: z' = w − z (ZO), z' = −z (NO).
     const flip = mat4.fromValues(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, -1, 0, 0, 0, zo ? 1 : 0, 1);
     proj = mat4.multiply(f64(), flip, proj) as Float64Array;
