@@ -250,10 +250,14 @@ export function viewBoxes() {
 type Box = { left: number; top: number; right: number; bottom: number };
 const overlap = (a: Box, b: Box) => Math.min(a.right, b.right) - Math.max(a.left, b.left) > 0.5 && Math.min(a.bottom, b.bottom) - Math.max(a.top, b.top) > 0.5;
 
-/** Labels of a view outside its drawing, and pairs of labels on each other (none is right). */
-export function labelProblems(views: ReturnType<typeof viewBoxes>): string[] {
+/**
+ * Labels of a view outside its drawing, pairs of labels on each other, and a view with fewer than `least` labels
+ * shown (its axes' names at least: a check of labels passes on nothing when none is drawn). None is right.
+ */
+export function labelProblems(views: ReturnType<typeof viewBoxes>, least = 3): string[] {
   const out: string[] = [];
   for (const v of views) {
+    if (v.labels.length < least) out.push(`${v.space}: ${v.labels.length} labels shown, fewer than ${least}`);
     for (const l of v.labels) {
       if (!(l.left >= v.surface.left - 0.5 && l.right <= v.surface.right + 0.5 && l.top >= v.surface.top - 0.5 && l.bottom <= v.surface.bottom + 0.5)) out.push(`${v.space}: “${l.text}” outside the drawing`);
     }

@@ -7,7 +7,7 @@
  *   and, on a landscape screen, covering at least 60 % of it;
  * - no control over another, nothing cut off at the sides, no sideways scrolling;
  * - no two labels of a view on each other, every label inside its drawing;
- * - every view draws its lines in every theme (as many line pixels as the light theme, or more);
+ * - every view draws its lines in every theme (the projector's as many line pixels as the light theme's, or more);
  * - what each view frames lies inside its drawing, with a margin, and fills a good part of it.
  * A screenshot of each size and theme goes to tests/browser/screenshots/layout/ (kept in the repository: look at them).
  */
@@ -224,14 +224,17 @@ for (const size of SIZES) {
       // Labels: none on another, each inside its drawing (so off the title strip and the controls).
       expect(labelProblems(views), `${where}: labels`).toEqual([]);
 
-      // Lines and framing, from the pixels with the labels hidden.
-      if (phone) continue; // (the phone's views are below the first screen; the same drawings are measured at the other sizes)
-      for (const d of await framed(page, where)) {
+      // Lines and framing, from the pixels with the labels hidden (a phone's views, stacked below the first screen, from the whole page).
+      for (const d of await framed(page, where, phone)) {
         if (theme === 'light') {
           lightLines[d.space] = d.lines;
           expect(d.lines, `${where}: the ${d.space} view's lines`).toBeGreaterThan(150);
         } else {
-          expect(d.lines, `${where}: the ${d.space} view draws its lines (${d.lines} line pixels, light ${lightLines[d.space]})`).toBeGreaterThanOrEqual(0.6 * lightLines[d.space]!);
+          // The projector's lines are wider: at least as many line pixels as the light theme's. The dark theme's are as wide as
+          // the light's, but light on a dark ground their anti-aliased edges blend into the grid's shades and are not counted.
+          // (The screen view's count is mostly its camera image, drawn smaller beside the projector's larger labels.)
+          const least = theme === 'projector' && d.space !== 'screen' ? 1 : theme === 'projector' ? 0.5 : 0.6;
+          expect(d.lines, `${where}: the ${d.space} view draws its lines (${d.lines} line pixels, light ${lightLines[d.space]})`).toBeGreaterThanOrEqual(least * lightLines[d.space]!);
         }
       }
     }
@@ -275,10 +278,10 @@ for (const size of SIZES) {
  * lies inside its frame (nothing touches the edge) and fills a good part
  * of it. Returns the pixel counts (for the lines per theme).
  */
-async function framed(page: Page, where: string) {
+async function framed(page: Page, where: string, fullPage = false) {
   const views = await page.evaluate(viewBoxes);
   await page.addStyleTag({ content: '.view-labels { visibility: hidden !important; }' });
-  const bare = await page.screenshot();
+  const bare = await page.screenshot({ fullPage });
   await page.evaluate(() => document.querySelectorAll('style').forEach((s) => s.textContent?.includes('.view-labels { visibility: hidden') && s.remove()));
   const px = await drawingPixels(page, bare, views);
   for (const d of px) {

@@ -76,9 +76,23 @@ test('Copy link copies the scene’s link', async ({ page, context }) => {
   await ready(page);
   await openMenu(page, 'share-menu');
   await page.getByRole('button', { name: 'Copy link' }).click();
-  await expect(page.locator('.copy-link .copy-status')).toHaveText(/Link copied|Copy this link/);
-  const text = await page.evaluate(() => navigator.clipboard.readText().catch(() => ''));
-  if (text) expect(new URL(text).searchParams.get('fovy')).toBe('55');
+  await expect(page.locator('.copy-link .copy-status')).toHaveText('Link copied.');
+  const text = await page.evaluate(() => navigator.clipboard.readText());
+  expect(new URL(text).searchParams.get('fovy')).toBe('55');
+});
+
+test('where the clipboard refuses, Copy link shows the link to copy by hand', async ({ page }) => {
+  await page.addInitScript(() => {
+    Object.defineProperty(navigator, 'clipboard', { value: { writeText: () => Promise.reject(new DOMException('denied', 'NotAllowedError')) } });
+  });
+  await page.goto('/?fovy=55');
+  await ready(page);
+  await openMenu(page, 'share-menu');
+  await page.getByRole('button', { name: 'Copy link' }).click();
+  const status = page.locator('.copy-link .copy-status');
+  await expect(status).toHaveText(/^Copy this link: /);
+  const shown = ((await status.textContent()) ?? '').replace(/^Copy this link: /, '');
+  expect(new URL(shown).searchParams.get('fovy')).toBe('55');
 });
 
 test('the last scene is kept in this browser, unless the link says otherwise; a corrupt entry is ignored with a notice', async ({ page }) => {

@@ -117,7 +117,8 @@ test('labels stay apart while a view is turned and zoomed', async ({ app }) => {
       await app.mouse.up();
       await app.mouse.wheel(0, wheel);
       await settle(app);
-      expect(labelProblems(await app.evaluate(viewBoxes)), `${space} turned by (${dx}, ${dy}), zoomed ${wheel}`).toEqual([]);
+      // (Zoomed out, the drawing is small and the layout drops the labels that would cover another: one at least stays.)
+      expect(labelProblems(await app.evaluate(viewBoxes), 1), `${space} turned by (${dx}, ${dy}), zoomed ${wheel}`).toEqual([]);
     }
   }
   await shot(app, 'labels-turned');

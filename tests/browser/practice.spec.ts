@@ -403,7 +403,8 @@ test('a whole mixed set: a pixel clicked, a wrong matrix cell found and fixed at
   // Only the world and the screen views: the picture is large beside the panel.
   await expect(app.locator('.view[data-space="clip"]')).toBeHidden();
   const s2 = (await app.evaluate(() => window.pipeline.getState())) as StateLike;
-  const P = rows(referenceMatrices(s2).projection).map((r) => r.map((v) => Number(v.toFixed(3)) + 0));
+  // (From the parameters: the scene posed has the wrong matrix typed in.)
+  const P = rows(referenceMatrices({ ...s2, projection: { ...s2.projection, matrix: null } }).projection).map((r) => r.map((v) => Number(v.toFixed(3)) + 0));
   const cells = card.locator('.practice-cell');
   await expect(cells).toHaveCount(16);
   await expect(cells.first()).toBeFocused();

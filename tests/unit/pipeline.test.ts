@@ -221,8 +221,17 @@ describe('validation: every bad parameter is named, and nothing non-finite comes
 
   it('never throws and never yields a matrix that is not finite in 32-bit floats, whatever the numbers', () => {
     const num = fc.oneof(fc.double(), fc.constantFrom(0, -0, 1e-300, 1e300, NaN, Infinity, -Infinity));
+    // Numbers of any sign from 10⁻⁶ to 10⁶ in size, the range the page takes (past it, a number is refused with a message).
+    const positive = fc.double({ min: -6, max: 5.9, noNaN: true }).map((e) => 10 ** e);
+    const sized = fc.tuple(fc.boolean(), positive).map(([neg, v]) => (neg ? -v : v));
+    /** Numbers that make a valid volume and viewport (0 < n < f, l < r, b < t, 0 < θ < 180°, sizes > 0), large and small: the other half of the runs, so that the check of finite matrices is reached. */
+    const plausible = fc
+      .record({ t: fc.array(sized, { minLength: 6, maxLength: 6 }), fovy: fc.double({ min: 1e-3, max: 179.999, noNaN: true }), aspect: positive, near: positive, depth: positive, lo: fc.array(positive, { minLength: 2, maxLength: 2 }), hi: fc.array(positive, { minLength: 2, maxLength: 2 }), vp: fc.array(positive, { minLength: 2, maxLength: 2 }) })
+      .map(({ t, fovy, aspect, near, depth, lo, hi, vp }) => [...t, fovy, aspect, near, near + near * depth, -lo[0]!, hi[0]!, -lo[1]!, hi[1]!, 0, 0, vp[0]!, vp[1]!, 0, 0]);
+    let reached = 0, runs = 0;
     fc.assert(
-      fc.property(fc.array(num, { minLength: 20, maxLength: 20 }), fc.constantFrom('perspective', 'orthographic', 'frustum'), (n, kind) => {
+      fc.property(fc.oneof(fc.array(num, { minLength: 20, maxLength: 20 }), plausible), fc.constantFrom('perspective', 'orthographic', 'frustum'), (n, kind) => {
+        runs++;
         const p = params();
         p.modeling.translation = [n[0]!, n[1]!, n[2]!];
         p.viewing.eye = [n[3]!, n[4]!, n[5]!];
@@ -233,6 +242,7 @@ describe('validation: every bad parameter is named, and nothing non-finite comes
         p.viewport = { x: n[14]!, y: n[15]!, width: n[16]!, height: n[17]!, near: 0, far: 1 };
         const r = computePipeline(p);
         if (r.ok) {
+          reached++;
           // Finite on the GPU too: a coordinate of up to 10⁶ times any entry stays a finite 32-bit float.
           for (const m of [r.pipeline.clipFromObject, r.pipeline.screenFromNdc, r.pipeline.worldFromClip, r.pipeline.viewFromClip]) {
             expect(isFiniteMatrix(m)).toBe(true);
@@ -245,6 +255,8 @@ describe('validation: every bad parameter is named, and nothing non-finite comes
       }),
       { numRuns: 2000 },
     );
+    // (The success branch is where the GPU's floats are checked: a third of the runs at least reach it.)
+    expect(reached / runs, `${reached} of ${runs} runs reached it`).toBeGreaterThan(1 / 3);
   });
 });
 
