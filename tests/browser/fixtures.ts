@@ -184,6 +184,40 @@ export async function pngDiff(page: Page, a: Buffer, b: Buffer): Promise<{ count
   }, [a.toString('base64'), b.toString('base64')] as const);
 }
 
+/**
+ * How picture `b` is picture `a` moved: the shift of the strongly coloured pixels' centre (the model's faces, the
+ * axes), and the share of a's coloured pixels that are coloured in b at that shift (1: b is a, moved; an orbit or a
+ * zoom changes the shape, and the share drops). Also both counts of coloured pixels (a zoom changes them).
+ */
+export async function shiftOf(page: Page, a: Buffer, b: Buffer): Promise<{ dx: number; dy: number; match: number; countA: number; countB: number }> {
+  return page.evaluate(async ([a, b]) => {
+    const load = async (s: string) => {
+      const bmp = await createImageBitmap(await (await fetch(`data:image/png;base64,${s}`)).blob());
+      const g = new OffscreenCanvas(bmp.width, bmp.height).getContext('2d')!;
+      g.drawImage(bmp, 0, 0);
+      const d = g.getImageData(0, 0, bmp.width, bmp.height).data;
+      const on = new Uint8Array(bmp.width * bmp.height);
+      let sx = 0, sy = 0, n = 0;
+      for (let p = 0; p < on.length; p++) {
+        const r = d[4 * p]!, gg = d[4 * p + 1]!, bb = d[4 * p + 2]!;
+        if (Math.max(r, gg, bb) - Math.min(r, gg, bb) > 90) (on[p] = 1), (sx += p % bmp.width), (sy += Math.floor(p / bmp.width)), n++;
+      }
+      return { on, w: bmp.width, h: bmp.height, x: sx / n, y: sy / n, n };
+    };
+    const [p, q] = [await load(a), await load(b)];
+    const dx = Math.round(q.x - p.x), dy = Math.round(q.y - p.y);
+    let inside = 0, kept = 0;
+    for (let i = 0; i < p.on.length; i++) {
+      if (!p.on[i]) continue;
+      const x = (i % p.w) + dx, y = Math.floor(i / p.w) + dy;
+      if (x < 0 || y < 0 || x >= q.w || y >= q.h) continue;
+      inside++;
+      if (q.on[y * q.w + x]) kept++;
+    }
+    return { dx, dy, match: inside ? kept / inside : 0, countA: p.n, countB: q.n };
+  }, [a.toString('base64'), b.toString('base64')] as const);
+}
+
 /** Numbers as the page writes them (U+2212 minus). */
 export function parseShown(s: string): number {
   return Number(s.trim().replace('−', '-'));

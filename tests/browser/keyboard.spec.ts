@@ -3,7 +3,7 @@
  * (never clicked), changed with keys, and the views are turned with keys.
  */
 import type { Page } from '@playwright/test';
-import { test, expect, settle, view, shot, parseShown, pngDiff } from './fixtures';
+import { test, expect, settle, view, shot, parseShown, pngDiff, shiftOf } from './fixtures';
 
 /** Press Tab until the focused element matches `selector` (at most `max` presses); fails if it is never reached. */
 async function tabTo(page: Page, selector: string, max = 400): Promise<void> {
@@ -142,4 +142,61 @@ test('nothing traps the focus: Tab goes through every control, in page order, an
   expect(missed).toEqual([]);
   expect(seen.length).toBe(tabbable);
   expect(seen).toEqual([...seen].sort((a, b) => a - b));
+});
+
+test('a focused view pans with Shift and the arrow keys and zooms with + and −; the screen view pans under a drag where the others orbit', async ({ app }) => {
+  const object = view(app, 'object');
+  await object.focus();
+  await app.keyboard.press('Home');
+  await settle(app);
+  // The drawing alone, 8 px in from its edges (the focus ring around the view is as blue as the model).
+  const drawing = async (v: typeof object, name: string) => {
+    const b = (await v.locator('.view-surface').boundingBox())!;
+    const png = await app.screenshot({ clip: { x: b.x + 8, y: b.y + 8, width: b.width - 16, height: b.height - 16 } });
+    await shot(v, name);
+    return png;
+  };
+  const start = await drawing(object, 'keyboard-object-start');
+  // Shift + arrows: the picture moves sideways, whole (its coloured pixels where they were, shifted), at its size.
+  for (let i = 0; i < 2; i++) await app.keyboard.press('Shift+ArrowLeft');
+  await settle(app);
+  const panned = await shiftOf(app, start, await drawing(object, 'keyboard-object-panned'));
+  expect(Math.abs(panned.dx), `panned by ${panned.dx}, ${panned.dy}`).toBeGreaterThan(10);
+  expect(Math.abs(panned.dy)).toBeLessThan(Math.abs(panned.dx) / 4);
+  expect(panned.match, 'the same picture, moved').toBeGreaterThan(0.6);
+  expect(panned.countB / panned.countA).toBeGreaterThan(0.85);
+  expect(panned.countB / panned.countA).toBeLessThan(1.15);
+  await app.keyboard.press('Home');
+  await settle(app);
+  for (let i = 0; i < 2; i++) await app.keyboard.press('ArrowLeft');
+  await settle(app);
+  // The arrows alone orbit about what the view frames: the picture turns where it is.
+  const orbited = await shiftOf(app, start, await drawing(object, 'keyboard-object-orbited'));
+  expect(Math.abs(orbited.dx), `orbited: the picture's centre moved by ${orbited.dx}, ${orbited.dy}`).toBeLessThan(Math.abs(panned.dx) / 4);
+  expect(orbited.match).toBeLessThan(0.97);
+  // + zooms in, − out: more coloured pixels, then fewer than at the start.
+  await app.keyboard.press('Home');
+  await settle(app);
+  for (let i = 0; i < 3; i++) await app.keyboard.press('+');
+  await settle(app);
+  const zoomedIn = await shiftOf(app, start, await drawing(object, 'keyboard-object-zoomed-in'));
+  expect(zoomedIn.countB).toBeGreaterThan(1.2 * zoomedIn.countA);
+  for (let i = 0; i < 6; i++) await app.keyboard.press('-');
+  await settle(app);
+  const zoomedOut = await shiftOf(app, start, await drawing(object, 'keyboard-object-zoomed-out'));
+  expect(zoomedOut.countB).toBeLessThan(0.85 * zoomedOut.countA);
+
+  // The screen view pans under a drag: its picture moves with the pointer, by as much.
+  const screen = view(app, 'screen');
+  const box = (await screen.locator('.view-surface').boundingBox())!;
+  await settle(app);
+  const before = await drawing(screen, 'screen-pan-before');
+  await app.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await app.mouse.down();
+  await app.mouse.move(box.x + box.width / 2 - 40, box.y + box.height / 2 + 20, { steps: 5 });
+  await app.mouse.up();
+  await settle(app);
+  const moved = await shiftOf(app, before, await drawing(screen, 'screen-pan-after'));
+  expect([moved.dx, moved.dy]).toEqual([expect.closeTo(-40, -0.5), expect.closeTo(20, -0.5)]);
+  expect(moved.match).toBeGreaterThan(0.9);
 });

@@ -144,7 +144,9 @@ export abstract class SpaceView {
    */
   private onKey(e: KeyboardEvent, onChange: () => void): void {
     if (e.target !== this.element || e.altKey || e.ctrlKey || e.metaKey) return;
-    const c = this.controls.controls, step = Math.PI / 36, px = 24;
+    // (OrbitControls scales the distance by the factor it is given, the way its wheel does: below 1 goes in, and
+    // dollyOut divides by it. A factor above 1 turned + into a zoom out.)
+    const c = this.controls.controls, step = Math.PI / 36, px = 24, zoom = 1 / 1.15;
     if (!c) return; // (the controls come right after the first frame)
     const act: Record<string, () => void> = e.shiftKey
       ? { ArrowLeft: () => c.pan(px, 0), ArrowRight: () => c.pan(-px, 0), ArrowUp: () => c.pan(0, px), ArrowDown: () => c.pan(0, -px) }
@@ -153,11 +155,11 @@ export abstract class SpaceView {
           ArrowRight: () => c.rotateLeft(-step),
           ArrowUp: () => c.rotateUp(step),
           ArrowDown: () => c.rotateUp(-step),
-          '+': () => c.dollyIn(1.15),
-          '=': () => c.dollyIn(1.15),
-          PageUp: () => c.dollyIn(1.15),
-          '-': () => c.dollyOut(1.15),
-          PageDown: () => c.dollyOut(1.15),
+          '+': () => c.dollyIn(zoom),
+          '=': () => c.dollyIn(zoom),
+          PageUp: () => c.dollyIn(zoom),
+          '-': () => c.dollyOut(zoom),
+          PageDown: () => c.dollyOut(zoom),
           Home: () => this.resetObserver(),
         };
     const run = act[e.key];
