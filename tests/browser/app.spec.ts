@@ -1,6 +1,7 @@
 import { test, watchedTest, expect, ready, settle, view, surface, shot, pixelStats, parseShown, findColor, probeTable, frames, SPACES } from './fixtures';
 import { referenceMatrices, referenceTrace, rows, type StateLike } from './reference';
 import type { Page } from '@playwright/test';
+import { modelById, vertexOf, type ModelId } from '../../src/core/models';
 
 const TITLES: Record<string, RegExp> = {
   object: /Object space\s+right-handed/,
@@ -426,15 +427,30 @@ test('common mistakes: each erratum has a live demonstration, undone in one step
   await app.keyboard.press('Control+z');
   await settle(app);
   expect((await app.evaluate(() => window.pipeline.matrices())).projection[1][1]).toBeCloseTo(1 / Math.tan((40 * Math.PI) / 360), 9);
-  // 3: the array of terms, whose row sums are the probe's world coordinates.
+  // 2: the handout's orthographic matrix, typed in: (1, 1) is 2n/(r − l) (by hand, from the box before), so the box it
+  // reads as is n times narrower about the same centre; the picture changes.
+  const o = ((await app.evaluate(() => window.pipeline.getState())) as unknown as StateLike).projection.orthographic;
+  await panel.locator('button[data-mistake="2"]').click();
+  await settle(app);
+  const s2 = (await app.evaluate(() => window.pipeline.getState())) as unknown as StateLike;
+  expect(s2.projection.kind).toBe('orthographic');
+  const b = s2.projection.orthographic;
+  expect(2 / (b.right - b.left)).toBeCloseTo((2 * o.near) / (o.right - o.left), 9);
+  expect((b.right + b.left) / (b.right - b.left)).toBeCloseTo((o.right + o.left) / (o.right - o.left), 9);
+  const shown = parseShown(await app.locator('table.matrix[data-matrix="projection"] input.cell').first().inputValue());
+  expect(shown).toBeCloseTo((2 * o.near) / (o.right - o.left), 3);
+  expect((await shot(view(app, 'screen'), 'mistake-2')).equals(screenBefore)).toBe(false);
+  await app.keyboard.press('Control+z');
+  await expect.poll(async () => ((await app.evaluate(() => window.pipeline.getState())) as unknown as StateLike).projection.kind).toBe('perspective');
+  // 3: the array of terms, whose row sums are the probed vertex's world coordinates (gl-matrix and three.js).
   await panel.locator('button[data-mistake="3"]').click();
   const sums = (await panel.locator('li[data-mistake="3"] td.sum').allTextContents()).map((t) => parseShown(t.replace('Σ = ', '')));
-  const world = (await app.evaluate(() => window.pipeline.probe())).world;
+  const s3 = (await app.evaluate(() => window.pipeline.getState())) as unknown as StateLike & { model: ModelId; probe: number };
+  const world = referenceTrace(s3, [...vertexOf(modelById(s3.model), s3.probe)]).world;
   sums.forEach((v, i) => expect(Math.abs(v - world[i]!)).toBeLessThan(6e-5));
-  // 4: the viewport applied to clip coordinates lands elsewhere (hand: S · (x, y, z, 1) of the clip point).
+  // 4: the viewport applied to clip coordinates lands elsewhere (hand: S · (x, y, z, 1) of the reference clip point).
   await panel.locator('button[data-mistake="4"]').click();
-  const p = await app.evaluate(() => window.pipeline.probe());
-  const wrongX = 300 * p.clip[0]! + 300;
+  const wrongX = 300 * referenceTrace(s3, [...vertexOf(modelById(s3.model), s3.probe)]).clip[0]! + 300;
   await expect(panel.locator('li[data-mistake="4"] .mistake-out')).toContainText(`(${Number(wrongX.toFixed(2))}`.replace('-', '−'));
   // 5: the half-angle reading opens the frustum to 2θ = 80°.
   await panel.locator('button[data-mistake="5"]').click();
@@ -493,7 +509,7 @@ function askDemos(): void {
   ask();
 }
 
-test('presenter keys: 1–6 show one view full size and back, space plays the division, ? lists the keys', async ({ app }) => {
+test('presenter keys: 1–6 show one view full size and back, space plays the division, ? lists the keys, f goes full screen', async ({ app }) => {
   await app.locator('body').click({ position: { x: 5, y: 5 } });
   const ndc = view(app, 'ndc');
   const small = (await ndc.boundingBox())!;
@@ -517,4 +533,9 @@ test('presenter keys: 1–6 show one view full size and back, space plays the di
   await expect(app.locator('.help')).toContainText('full size');
   await app.keyboard.press('Escape');
   await expect(app.locator('.help')).toBeHidden();
+  // f: full screen, and f again leaves it.
+  await app.keyboard.press('f');
+  await expect.poll(() => app.evaluate(() => document.fullscreenElement !== null)).toBe(true);
+  await app.keyboard.press('f');
+  await expect.poll(() => app.evaluate(() => document.fullscreenElement !== null)).toBe(false);
 });

@@ -113,6 +113,16 @@ test('the keyboard moves through the cells: arrows, Tab; Escape cancels what was
   await app.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
   await app.mouse.wheel(0, -100);
   await expect.poll(async () => (await state(app)).modeling.translation[0]).toBeCloseTo(2.0, 9);
+  // A vertical drag scrubs it: 20 px up is 5 steps of 0.1 (a step per 4 px), committed on release as one undo step.
+  const x = box.x + box.width / 2, y = box.y + box.height / 2;
+  await app.mouse.move(x, y);
+  await app.mouse.down();
+  for (let k = 1; k <= 5; k++) await app.mouse.move(x, y - 4 * k);
+  await app.mouse.up();
+  await expect.poll(async () => (await state(app)).modeling.translation[0]).toBeCloseTo(2.5, 9);
+  await app.locator('body').click({ position: { x: 5, y: 5 } });
+  await app.keyboard.press('Control+z');
+  await expect.poll(async () => (await state(app)).modeling.translation[0]).toBeCloseTo(2.0, 9);
 });
 
 test('undo and redo by keys and buttons; a slider drag is one step; reset', async ({ app }) => {
