@@ -2,12 +2,14 @@
  * Faults in front of a lecture hall: the GPU context lost and restored, and
  * a browser with no WebGL at all. (A failing KaTeX load is in app.spec.ts.)
  */
-import { test, expect, settle, view, shot, pixelStats, probeTable, SPACES, watchedTest, parseShown } from './fixtures';
+import { test, expect, settle, view, shot, pixelStats, pngDiff, probeTable, SPACES, watchedTest, parseShown } from './fixtures';
+import { referenceTrace, type StateLike } from './reference';
+import { modelById, vertexOf, type ModelId } from '../../src/core/models';
 
 test('a lost WebGL context: a notice while it lasts, the edits still work, and everything is drawn again with the state intact', async ({ app }) => {
   await app.evaluate(() => window.pipeline.setState({ model: 'cube', probe: 3, projection: { perspective: { fovyDeg: 50 } } }));
   await settle(app);
-  const before = await Promise.all(SPACES.map(async (s) => pixelStats(app, await view(app, s).screenshot())));
+  const before = await Promise.all(SPACES.map((s) => view(app, s).screenshot()));
   const notice = app.locator('.context-notice');
   await expect(notice).toBeHidden();
   await app.evaluate(() => {
@@ -28,10 +30,13 @@ test('a lost WebGL context: a notice while it lasts, the edits still work, and e
   await settle(app);
   expect(await app.evaluate(() => window.pipeline.getState().probe)).toBe(3);
   for (const [k, s] of SPACES.entries()) {
-    const after = await pixelStats(app, await shot(view(app, s), `context-restored-${s}`));
-    // The same picture as before the loss (antialiasing may move a few edge pixels).
-    expect(Math.abs(after.nonBackground - before[k]!.nonBackground), s).toBeLessThan(0.02 * before[k]!.nonBackground + 50);
-    expect(after.nonBackground, s).toBeGreaterThan(2000);
+    const png = await shot(view(app, s), `context-restored-${s}`);
+    // The same picture as before the loss, pixel for pixel (antialiasing may shade a few edge pixels otherwise);
+    // a blank, mirrored or shifted redraw differs in thousands.
+    const d = await pngDiff(app, png, before[k]!);
+    const { total, saturated } = await pixelStats(app, png);
+    expect(d.count, `${s}: pixels that differ from before the loss (by up to ${d.max})`).toBeLessThan(0.002 * total);
+    expect(saturated, `${s}: the model is drawn`).toBeGreaterThan(200);
   }
 });
 
@@ -52,7 +57,9 @@ watchedTest('no WebGL at all: a clear message where the views would be, and the 
   await fovy.press('Enter');
   const aspect = await page.evaluate(() => window.pipeline.getState().projection.perspective.aspect);
   await expect.poll(async () => parseShown(await page.locator('table.matrix[data-matrix="projection"] input.cell').first().inputValue())).toBeCloseTo(1 / aspect, 3);
-  const probe = await page.evaluate(() => window.pipeline.probe());
-  await expect.poll(async () => (await probeTable(page)).ndc?.map((v, k) => Math.abs(v - probe.ndc![k]!) < 1e-3)).toEqual([true, true, true]);
+  // The probe table shows the probed vertex's NDC by the reference (gl-matrix and three.js, from the state).
+  const st = (await page.evaluate(() => window.pipeline.getState())) as unknown as StateLike & { model: ModelId; probe: number };
+  const ndc = referenceTrace(st, [...vertexOf(modelById(st.model), st.probe)]).ndc!;
+  await expect.poll(async () => (await probeTable(page)).ndc?.map((v, k) => Math.abs(v - ndc[k]!) < 1e-3)).toEqual([true, true, true]);
   await shot(page.locator('body'), 'no-webgl');
 });

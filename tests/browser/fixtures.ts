@@ -164,24 +164,32 @@ export async function pixelStats(page: Page, png: Buffer): Promise<{ saturated: 
   return { saturated, nonBackground, total };
 }
 
-/** How two PNGs of the same size differ: how many pixels, and the largest difference of one (the sum over r, g, b). */
-export async function pngDiff(page: Page, a: Buffer, b: Buffer): Promise<{ count: number; max: number }> {
-  return page.evaluate(async ([a, b]) => {
+/**
+ * How two PNGs of the same size differ: how many pixels by more than `above` (the sum over r, g, b), and the largest
+ * difference of one; within `region` of both (in pixels) when given. `total` is the pixels compared.
+ */
+export async function pngDiff(page: Page, a: Buffer, b: Buffer, above = 0, region?: { x: number; y: number; width: number; height: number }): Promise<{ count: number; max: number; total: number }> {
+  return page.evaluate(async ([a, b, above, region]) => {
     const load = async (s: string) => {
       const bmp = await createImageBitmap(await (await fetch(`data:image/png;base64,${s}`)).blob());
       const g = new OffscreenCanvas(bmp.width, bmp.height).getContext('2d')!;
       g.drawImage(bmp, 0, 0);
-      return g.getImageData(0, 0, bmp.width, bmp.height).data;
+      return { data: g.getImageData(0, 0, bmp.width, bmp.height).data, width: bmp.width, height: bmp.height };
     };
     const [x, y] = [await load(a), await load(b)];
-    if (x.length !== y.length) return { count: Infinity, max: Infinity };
-    let count = 0, max = 0;
-    for (let i = 0; i < x.length; i += 4) {
-      const d = Math.abs(x[i]! - y[i]!) + Math.abs(x[i + 1]! - y[i + 1]!) + Math.abs(x[i + 2]! - y[i + 2]!);
-      if (d > 0) (count++, (max = Math.max(max, d)));
-    }
-    return { count, max };
-  }, [a.toString('base64'), b.toString('base64')] as const);
+    if (x.data.length !== y.data.length) return { count: Infinity, max: Infinity, total: 0 };
+    const r = (region as { x: number; y: number; width: number; height: number } | null) ?? { x: 0, y: 0, width: x.width, height: x.height };
+    let count = 0, max = 0, total = 0;
+    for (let py = Math.max(0, r.y); py < Math.min(x.height, r.y + r.height); py++)
+      for (let px = Math.max(0, r.x); px < Math.min(x.width, r.x + r.width); px++) {
+        const i = 4 * (py * x.width + px);
+        const d = Math.abs(x.data[i]! - y.data[i]!) + Math.abs(x.data[i + 1]! - y.data[i + 1]!) + Math.abs(x.data[i + 2]! - y.data[i + 2]!);
+        total++;
+        if (d > (above as number)) count++;
+        max = Math.max(max, d);
+      }
+    return { count, max, total };
+  }, [a.toString('base64'), b.toString('base64'), above, region ?? null] as const);
 }
 
 /**

@@ -1,4 +1,4 @@
-import { expect, watchedTest as test, pixelStats, settle, openMenu } from './fixtures';
+import { expect, watchedTest as test, pixelStats, pngDiff, settle, openMenu } from './fixtures';
 import { writeFileSync } from 'node:fs';
 
 
@@ -197,6 +197,22 @@ test('Save PNG downloads a picture of all the views, or of one', async ({ page }
   expect(pngSize(one.png).height).toBeCloseTo(b.height * dpr, -1);
   const stats = await pixelStats(page, one.png);
   expect(stats.saturated).toBeGreaterThan(500); // the model and the w ramp of the cube, not a blank picture
+  // Its drawing is the view's drawing on screen, pixel for pixel but for anti-aliased edges, which the view's place a
+  // fraction of a pixel off the grid shades differently (by less than 100 of 765; the model alone is 500 pixels or more).
+  // Compared with the labels hidden, on the page and so in the file: the file sets their text again, with its own anti-aliasing.
+  const size = pngSize(one.png);
+  const hide = await page.addStyleTag({ content: '.view-labels { visibility: hidden !important; }' });
+  const bare = await save('clip');
+  const onScreen = await page.screenshot({ clip: { x: b.x, y: b.y, width: size.width / dpr, height: size.height / dpr } });
+  // Through the API, the same file.
+  const byApi = Buffer.from((await page.evaluate(() => window.pipeline.png('clip'))).split(',')[1]!, 'base64');
+  await hide.evaluate((el) => (el as HTMLElement).remove());
+  const surface = (await page.locator('.view[data-space="clip"] .view-surface').boundingBox())!;
+  const drawing = { x: Math.ceil((surface.x - b.x) * dpr) + 2, y: Math.ceil((surface.y - b.y) * dpr) + 2, width: Math.floor(surface.width * dpr) - 4, height: Math.floor(surface.height * dpr) - 4 };
+  const d = await pngDiff(page, bare.png, onScreen, 100, drawing);
+  expect(d.total).toBeGreaterThan(0.5 * size.width * size.height);
+  expect(d.count, `pixels of the drawing that differ by more than 100 (by up to ${d.max})`).toBeLessThan(0.008 * d.total);
+  expect((await pngDiff(page, byApi, bare.png)).count).toBe(0);
 
   const all = await save('');
   expect(all.name).toBe('pipeline-views.png');
