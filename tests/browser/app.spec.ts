@@ -539,3 +539,19 @@ test('presenter keys: 1–6 show one view full size and back, space plays the di
   await app.keyboard.press('f');
   await expect.poll(() => app.evaluate(() => document.fullscreenElement !== null)).toBe(false);
 });
+
+test('left-handed spaces are drawn with z pointing away: seen from the observer’s side, z runs right of the y axis where a right-handed z runs left, towards the observer', async ({ app }) => {
+  await settle(app);
+  for (const [space, hand] of [['object', 'right'], ['world', 'right'], ['view', 'right'], ['clip', 'left'], ['ndc', 'left']] as const) {
+    await expect(view(app, space).locator('.view-title')).toContainText(`${hand}-handed`);
+    // The axes' names, each at its axis's end (the world view's own axes: x, y, z, not the camera's).
+    const at = await view(app, space)
+      .locator('.view-labels .label')
+      .evaluateAll((ls) => Object.fromEntries(ls.filter((l) => ['x', 'y', 'z'].includes(l.textContent!.trim())).map((l) => { const r = l.getBoundingClientRect(); return [l.textContent!.trim(), { x: r.left + r.width / 2, y: r.top + r.height / 2 }]; })));
+    expect(Object.keys(at).sort(), `${space}: its axes named`).toEqual(['x', 'y', 'z']);
+    // x runs right in every view; the observer stands on the +x side, above: a z towards it ends left of y, one away right.
+    expect(at.x!.x, `${space}: x runs right`).toBeGreaterThan(at.y!.x);
+    if (hand === 'right') expect(at.z!.x, `${space}: z towards the observer`).toBeLessThan(at.y!.x);
+    else expect(at.z!.x, `${space}: z away from the observer`).toBeGreaterThan(at.y!.x);
+  }
+});

@@ -126,14 +126,18 @@ test('10,000 random and hostile inputs through the link, setState, postMessage a
     const wrong = await app.evaluate(async (batch) => {
       const out: string[] = [];
       const replies = new Map<unknown, unknown>();
+      // Every message is answered in turn: wait until the valid requests all were (the test's own timeout is the limit).
+      const wanted = batch.map((m) => (m as { id?: unknown } | null)?.id).filter((id) => typeof id === 'string' && id.startsWith('fovy-'));
+      let all: () => void = () => {};
+      const answered = new Promise<void>((r) => (all = r));
       const on = (e: MessageEvent) => {
         if (e.data && typeof e.data === 'object' && 'id' in e.data && ('result' in e.data || 'error' in e.data)) replies.set(e.data.id, e.data);
+        if (wanted.every((id) => replies.has(id))) all();
       };
       addEventListener('message', on);
       for (const m of batch) postMessage(m, '*');
-      // Every message is answered in turn; wait until the valid requests all were (or 10 s).
-      const wanted = batch.map((m) => (m as { id?: unknown } | null)?.id).filter((id) => typeof id === 'string' && id.startsWith('fovy-'));
-      for (let t = 0; t < 100 && !wanted.every((id) => replies.has(id)); t++) await new Promise((r) => setTimeout(r, 100));
+      if (wanted.length === 0) all();
+      await answered;
       removeEventListener('message', on);
       for (const m of batch) {
         const id = (m as { id?: unknown } | null)?.id;

@@ -1,5 +1,6 @@
 import { test, expect, settle, view, shot, findColor, HANDLE_COLORS } from './fixtures';
 import type { Locator, Page } from '@playwright/test';
+import { Euler, Quaternion } from 'three';
 
 const { near: NEAR, far: FAR, fovy: FOVY, eye: EYE } = HANDLE_COLORS; // (dragging by touch: touch.spec.ts)
 
@@ -94,6 +95,64 @@ test.describe('at 1920 × 1080', () => {
     // Rotate mode by its button.
     await v.getByRole('button', { name: 'Rotate' }).click();
     await expect(v.getByRole('button', { name: 'Rotate' })).toHaveAttribute('aria-pressed', 'true');
+  });
+
+  test('rotate and scale the model with the gizmo: a drag on its x ring turns about x alone, on its x handle scales x alone; one undo step each', async ({ app }) => {
+    const v = view(app, 'world');
+    /** The leftmost pure-red pixel of the view (TransformControls' x handles): on the x ring, whose centre is the gizmo's. */
+    const leftmostRed = async (name: string) => {
+      const box = (await v.boundingBox())!;
+      await app.mouse.move(box.x + 8, box.y + box.height - 8);
+      await settle(app);
+      const png = await shot(v, `handles-${name}`);
+      const p = await app.evaluate(async (b64) => {
+        const bmp = await createImageBitmap(await (await fetch(`data:image/png;base64,${b64}`)).blob());
+        const g = new OffscreenCanvas(bmp.width, bmp.height).getContext('2d')!;
+        g.drawImage(bmp, 0, 0);
+        const d = g.getImageData(0, 0, bmp.width, bmp.height).data;
+        let best: [number, number] | null = null;
+        for (let i = 0; i < d.length; i += 4) {
+          if (d[i]! < 230 || d[i + 1]! > 40 || d[i + 2]! > 40) continue;
+          const x = (i / 4) % bmp.width, y = Math.floor(i / 4 / bmp.width);
+          if (!best || x < best[0]) best = [x, y];
+        }
+        return best;
+      }, png.toString('base64'));
+      expect(p, `${name}: the x ring is drawn`).not.toBeNull();
+      // (Two pixels in from the ring's outer edge, onto its stroke.)
+      return { x: box.x + p![0] + 2, y: box.y + p![1] };
+    };
+    const drag = async (name: string, ring: boolean) => {
+      // TransformControls draws its x handles (the ring, the scale handle) in pure red.
+      const at = ring ? await leftmostRed(name) : await handle(app, v, '#ff0000', name);
+      await app.mouse.move(at.x, at.y);
+      await app.mouse.down();
+      for (let k = 1; k <= 6; k++) await app.mouse.move(at.x + 3 * k, at.y - 7 * k);
+      await app.mouse.up();
+      await settle(app);
+    };
+    const m0 = (await state(app)).modeling;
+    await v.getByRole('button', { name: 'Rotate' }).click();
+    await drag('gizmo-rotate-x', true);
+    const r = (await state(app)).modeling;
+    // The turn from before to after (three.js's quaternions of the XYZ Euler angles) is about the world's x axis (the gizmo's rings are the world's).
+    const q = (deg: number[]) => new Quaternion().setFromEuler(new Euler(...(deg.map((d) => (d * Math.PI) / 180) as [number, number, number]), 'XYZ'));
+    const turn = q(r.rotationDeg).multiply(q(m0.rotationDeg).invert());
+    const angle = 2 * Math.acos(Math.min(1, Math.abs(turn.w)));
+    expect(angle, 'turned').toBeGreaterThan(0.02);
+    expect(Math.abs(turn.x) / Math.sin(angle / 2), 'about x').toBeCloseTo(1, 6);
+    expect(r.translation).toEqual(m0.translation);
+    await app.keyboard.press('Control+z');
+    expect((await state(app)).modeling.rotationDeg).toEqual(m0.rotationDeg);
+    await v.getByRole('button', { name: 'Scale' }).click();
+    await expect(v.getByRole('button', { name: 'Scale' })).toHaveAttribute('aria-pressed', 'true');
+    await drag('gizmo-scale-x', false);
+    const sc = (await state(app)).modeling;
+    expect(Math.abs(sc.scale[0] - m0.scale[0]), 'scaled in x').toBeGreaterThan(0.01);
+    expect(sc.scale[1]).toBeCloseTo(m0.scale[1], 9);
+    expect(sc.scale[2]).toBeCloseTo(m0.scale[2], 9);
+    await app.keyboard.press('Control+z');
+    expect((await state(app)).modeling.scale).toEqual(m0.scale);
   });
 });
 
