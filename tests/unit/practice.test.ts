@@ -485,12 +485,13 @@ describe('set up: a goal met by moving parameters', () => {
         if (goal.kind === 'near' || goal.kind === 'far') {
           const d = Array.from({ length: n }, (_, i) => -ref.run(vertexOf(m, i)).view[2]!);
           const plane = solution.projection[solution.projection.kind][goal.kind];
+          // (The nearest or farthest vertex: another at the same depth may come out an ulp nearer by the reference's arithmetic.)
           if (goal.kind === 'near') {
-            expect(d[goal.vertex]).toBe(Math.min(...d));
+            expect(d[goal.vertex]! - Math.min(...d)).toBeLessThanOrEqual(1e-9);
             expect(plane).toBeLessThanOrEqual(d[goal.vertex]!);
             expect(d[goal.vertex]! - plane).toBeLessThanOrEqual(goal.within);
           } else {
-            expect(d[goal.vertex]).toBe(Math.max(...d));
+            expect(Math.max(...d) - d[goal.vertex]!).toBeLessThanOrEqual(1e-9);
             expect(plane).toBeGreaterThanOrEqual(d[goal.vertex]!);
             expect(plane - d[goal.vertex]!).toBeLessThanOrEqual(goal.within);
           }
