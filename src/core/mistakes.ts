@@ -252,14 +252,9 @@ function answerOf(c: Chain, params: PipelineParams, p: Vec3, asked: Asked): numb
  */
 export function mistakenClips(pl: Pipeline, params: PipelineParams, p: Vec3): { mistake: Mistake; clip: [number, number, number, number] }[] {
   const judged: MistakeId[] = ['y-flip', 'other-depth-range', 'handout-misprint', 'full-angle', 'left-right-swapped'];
-  const right = rightChain(pl);
-  const asked: Asked = { kind: 'compute', space: 'clip' };
-  const exact = answerOf(right, params, p, asked)!;
-  return RULES.filter((r) => judged.includes(r.id)).flatMap((rule) => {
-    const chain = rule.chain(right, pl, params);
-    const clip = chain && answerOf(chain, params, p, asked);
-    return clip && clip.every(Number.isFinite) && !close(clip, exact, 1e-12) ? [{ mistake: { id: rule.id, name: rule.name, stage: rule.stage }, clip: clip as [number, number, number, number] }] : [];
-  });
+  return mistakenAnswers(pl, params, p, { kind: 'compute', space: 'clip' }, 1e-12)
+    .filter(({ mistake }) => judged.includes(mistake.id))
+    .map(({ mistake, answer }) => ({ mistake, clip: answer as [number, number, number, number] }));
 }
 
 const close = (a: readonly number[], b: readonly number[], tolerance: number) => a.length === b.length && a.every((v, i) => Math.abs(v - b[i]!) <= tolerance);

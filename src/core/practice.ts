@@ -419,8 +419,7 @@ function clippedVerdict(ex: Exercise, a: Answer): Verdict {
     .filter(({ clip }) => rightUnder(outsidePlanes(clip, pl)))
     .map(({ mistake }) => mistake);
   if (found.length === 0) return v;
-  const mistakes = found.map((m) => ({ id: m.id, name: m.name, stage: m.stage }));
-  return { ...v, message: `${v.message} ${mistakeMessage(found[0]!, { kind: 'compute', space: 'clip' })}`, mistake: mistakes[0]!, mistakes };
+  return { ...v, message: `${v.message} ${mistakeMessage(found[0]!, { kind: 'compute', space: 'clip' })}`, mistake: found[0]!, mistakes: found };
 }
 
 /**
@@ -447,7 +446,7 @@ function repairVerdict(ex: Exercise, got: Rows): Verdict {
   const changed = got.some((row, i) => row.some((v, k) => Math.abs(v - r.wrong[i]![k]!) > 5e-4));
   const m = changed ? mistakeOfMatrix(ex.scene.params, r.stage, got) : null;
   if (m) said.push(mistakeMessage(m, asked));
-  const named = m ? { mistake: { id: m.id, name: m.name, stage: m.stage }, mistakes: [{ id: m.id, name: m.name, stage: m.stage }] } : {};
+  const named = m ? { mistake: m, mistakes: [m] } : {};
   return { correct: false, message: `The picture is up to ${Number.isFinite(j.off) ? fmt(j.off) : 'infinitely many'} px from the target. ${said.join(' ')}`, ...named };
 }
 

@@ -133,8 +133,9 @@ const untyped = (params: PipelineParams, stage: RepairStage): PipelineParams => 
 
 /** The library's mistakes in the stage's matrix, as the student reads it (3 decimals). */
 function libraryMatrices(params: PipelineParams, stage: RepairStage): { mistake: Mistake; rows: Rows }[] {
-  const base = computePipeline(untyped(params, stage));
-  return base.ok ? stageMistakes(base.pipeline, untyped(params, stage), stage).map(({ mistake, rows }) => ({ mistake, rows: rows.map((r) => r.map(round3)) as Rows })) : [];
+  const right = untyped(params, stage);
+  const base = computePipeline(right);
+  return base.ok ? stageMistakes(base.pipeline, right, stage).map(({ mistake, rows }) => ({ mistake, rows: rows.map((r) => r.map(round3)) as Rows })) : [];
 }
 
 /** The mistake among `library` that matrix `rows` is (to the 3 decimals shown), or null. */

@@ -58,7 +58,10 @@ async function screenModelInBounds(app: Page, id: ModelId): Promise<{ inside: nu
       const d = g.getImageData(x0!, y0!, x1! - x0!, y1! - y0!).data;
       // The camera image's grey: the commonest colour inside the viewport.
       const seen = new Map<number, number>();
-      for (let i = 0; i < d.length; i += 4) seen.set((d[i]! << 16) | (d[i + 1]! << 8) | d[i + 2]!, (seen.get((d[i]! << 16) | (d[i + 1]! << 8) | d[i + 2]!) ?? 0) + 1);
+      for (let i = 0; i < d.length; i += 4) {
+        const rgb = (d[i]! << 16) | (d[i + 1]! << 8) | d[i + 2]!;
+        seen.set(rgb, (seen.get(rgb) ?? 0) + 1);
+      }
       const grey = [...seen.entries()].sort((a, b) => b[1] - a[1])[0]![0];
       const [gr, gg, gb] = [grey >> 16, (grey >> 8) & 255, grey & 255];
       let inside = 0, outside = 0;

@@ -379,13 +379,14 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
       r.added = true;
       showWhere(ex);
     }
-    showVerdict(added ? { ...verdictOf, message: `${verdictOf.message} One more exercise on this step is added to your set.` } : verdictOf);
+    const told = added ? { ...verdictOf, message: `${verdictOf.message} One more exercise on this step is added to your set.` } : verdictOf;
+    showVerdict(told);
     if (verdictOf.correct) {
       setFlag(next, 'disabled', false);
       showAll();
     }
     save();
-    return { ...verdictOf, ...(added ? { message: `${verdictOf.message} One more exercise on this step is added to your set.` } : {}), attempt: r.tries };
+    return { ...told, attempt: r.tries };
   }
   /**
    * One more exercise of the same kind (for coordinates, of the same space) on a new scene, at the set's end; false
