@@ -157,12 +157,21 @@ export function createMatrixEditor(o: MatrixEditorOptions): MatrixEditor {
           const problems = applyCell(i, j, round(v), true);
           say(problems.length ? `Row ${i + 1}, column ${j + 1}: ${problems.join(' ')}` : '');
           clearTimeout(wheelTimer);
-          wheelTimer = window.setTimeout(() => o.commit(), 400);
+          wheelTimer = window.setTimeout(() => {
+            wheelTimer = 0;
+            o.commit();
+          }, 400);
         },
         { passive: false },
       );
       let drag: { y: number; v: number; id: number; moved: boolean } | null = null;
       input.addEventListener('pointerdown', (e) => {
+        // A wheel's step still waiting to commit is its own step: committed now, before the drag previews over it.
+        if (wheelTimer) {
+          clearTimeout(wheelTimer);
+          wheelTimer = 0;
+          o.commit();
+        }
         drag = { y: e.clientY, v: current[i]![j]!, id: e.pointerId, moved: false };
       });
       input.addEventListener('pointermove', (e) => {
