@@ -271,6 +271,7 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
       renderer.setClearColor(BACKGROUND, 1);
       renderer.clear();
       renderer.render(v.scene, v.camera);
+      v.drawn();
     });
     renderLabelLayers(views.flatMap((v, i) => (rects[i]!.width >= 2 && rects[i]!.height >= 2 ? (v.labelJob() ?? []) : [])));
   }

@@ -5,7 +5,9 @@
  */
 import { readFileSync } from 'node:fs';
 import type { Page } from '@playwright/test';
-import { test, expect, settle, view, shot, pixelStats, SPACES, writeTeapotObj } from './fixtures';
+import { test, expect, settle, view, shot, SPACES, writeTeapotObj } from './fixtures';
+import { drawnWhereItBelongs } from './placement';
+import { FACE_COLORS } from '../../src/core/models';
 
 const FIX = 'tests/fixtures';
 const status = (page: Page) => page.locator('.model-file-status');
@@ -38,10 +40,9 @@ for (const name of ['tetrahedron.obj', 'tetrahedron.stl', 'tetrahedron.gltf', 't
       return out;
     });
     expect(objects.some((p) => Math.abs(p[0]! - 1) < 1e-6 && Math.abs(p[1]! + 0.5) < 1e-6 && Math.abs(p[2]! + 0.25) < 1e-6)).toBe(true);
-    for (const s of SPACES) {
-      const stats = await pixelStats(app, await shot(view(app, s), `file-${name}-${s}`));
-      expect(stats.saturated, `${name} in ${s}`).toBeGreaterThan(s === 'clip' || s === 'ndc' ? 50 : 200);
-    }
+    for (const s of SPACES) await shot(view(app, s), `file-${name}-${s}`);
+    // Fitted: x 0 … 4, y 0 … 2, z 0 … 1, scaled by 0.5 about its centre. Its faces are coloured by the way they point.
+    await drawnWhereItBelongs(app, name, { lo: [-1, -0.5, -0.25], hi: [1, 0.5, 0.25] }, { flat: Object.values(FACE_COLORS).map((c) => [...c]) });
   });
 }
 

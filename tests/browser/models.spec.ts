@@ -1,15 +1,14 @@
 /**
- * Every built-in model, chosen from the menu, shows in all six views (not a blank canvas), and the probe follows it;
- * in the screen view it is drawn where it belongs: inside its bounding box's corners taken to the window by the
- * reference (gl-matrix and three.js), read against the view's own axis ticks.
+ * Every built-in model, chosen from the menu, shows in all six views, and the probe follows it; in every view it is
+ * drawn where it belongs: inside its bounding box's corners taken to that view by the reference (placement.ts).
  */
 import type { Page } from '@playwright/test';
 import { test, expect, settle, view, shot, pixelStats, findColor, SPACES } from './fixtures';
-import { referenceTrace, type StateLike } from './reference';
-import { modelById, vertexCount, vertexOf, type ModelId } from '../../src/core/models';
+import { drawnWhereItBelongs, type Box, type Colours } from './placement';
+import { FACE_COLORS, modelById, vertexCount, vertexOf, type ModelId } from '../../src/core/models';
 
 /** A model's bounding box in object space: from its vertices; the teapot (made by the page) is fitted to [−1, 1]³ (src/render/teapotModel.ts). */
-function boundsOf(id: ModelId): { lo: number[]; hi: number[] } {
+function boundsOf(id: ModelId): Box {
   if (id === 'teapot') return { lo: [-1, -1, -1], hi: [1, 1, 1] };
   const m = modelById(id);
   const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
@@ -17,67 +16,16 @@ function boundsOf(id: ModelId): { lo: number[]; hi: number[] } {
   return { lo, hi };
 }
 
-/**
- * The screen view's picture of the model, measured: the window's axis ticks (their numbers' centres) give the map from
- * window pixels to the page; every pixel inside the viewport that is not the camera image's own grey is the model's,
- * and it must lie inside the box the model's bounding box projects to (by the reference), within 3 px. Returns the
- * count of the model's pixels.
- */
-async function screenModelInBounds(app: Page, id: ModelId): Promise<{ inside: number; outside: number }> {
-  const s = (await app.evaluate(() => window.pipeline.getState())) as unknown as StateLike;
-  const { lo, hi } = boundsOf(id);
-  const corners = [0, 1, 2, 3, 4, 5, 6, 7].map((k) => referenceTrace(s, [k & 1 ? hi[0]! : lo[0]!, k & 2 ? hi[1]! : lo[1]!, k & 4 ? hi[2]! : lo[2]!]).screen);
-  expect(corners.every((c) => c !== null), 'the bounding box lies in front of the eye').toBe(true);
-  const screen = view(app, 'screen');
-  // (The numbered ticks: the origin's "(0, 0)" is not one number.)
-  const ticks = (await screen.locator('.view-labels .label.tick').evaluateAll((ls) => ls.map((l) => { const r = l.getBoundingClientRect(); return { v: Number(l.textContent!.replace('−', '-')), x: r.left + r.width / 2, y: r.top + r.height / 2 }; }))).filter((t) => Number.isFinite(t.v));
-  // x ticks share a row, y ticks a column: the two lines through them give the map (square pixels, y up).
-  const rowOf = (t: (typeof ticks)[number]) => ticks.filter((u) => Math.abs(u.y - t.y) < 2).length;
-  const xs = ticks.filter((t) => rowOf(t) >= 2), ys = ticks.filter((t) => rowOf(t) < 2);
-  expect(xs.length, 'x ticks').toBeGreaterThanOrEqual(2);
-  expect(ys.length, 'y ticks').toBeGreaterThanOrEqual(2);
-  const fit = (p: { v: number; at: number }[]) => { const [a, b] = [p[0]!, p.at(-1)!]; const k = (b.at - a.at) / (b.v - a.v); return (v: number) => a.at + k * (v - a.v); };
-  const pageX = fit(xs.map((t) => ({ v: t.v, at: t.x }))), pageY = fit(ys.map((t) => ({ v: t.v, at: t.y })));
-  const vp = s.viewport;
-  const box = (wx0: number, wy0: number, wx1: number, wy1: number) => ({ left: Math.min(pageX(wx0), pageX(wx1)), right: Math.max(pageX(wx0), pageX(wx1)), top: Math.min(pageY(wy0), pageY(wy1)), bottom: Math.max(pageY(wy0), pageY(wy1)) });
-  const image = box(vp.x, vp.y, vp.x + vp.width, vp.y + vp.height);
-  const cx = corners.map((c) => c![0]!), cy = corners.map((c) => c![1]!);
-  const bounds = box(Math.min(...cx), Math.min(...cy), Math.max(...cx), Math.max(...cy));
-  // The page without its labels (the probe's marker is one), read in page pixels.
-  const hide = await app.addStyleTag({ content: '.view-labels { visibility: hidden !important; }' });
-  await settle(app);
-  const png = await app.screenshot();
-  await hide.evaluate((el) => (el as HTMLElement).remove());
-  return app.evaluate(
-    async ({ b64, image, bounds }) => {
-      const bmp = await createImageBitmap(await (await fetch(`data:image/png;base64,${b64}`)).blob());
-      const g = new OffscreenCanvas(bmp.width, bmp.height).getContext('2d')!;
-      g.drawImage(bmp, 0, 0);
-      const k = bmp.width / innerWidth;
-      const [x0, y0, x1, y1] = [image.left + 3, image.top + 3, image.right - 3, image.bottom - 3].map((v) => Math.round(v * k));
-      const d = g.getImageData(x0!, y0!, x1! - x0!, y1! - y0!).data;
-      // The camera image's grey: the commonest colour inside the viewport.
-      const seen = new Map<number, number>();
-      for (let i = 0; i < d.length; i += 4) {
-        const rgb = (d[i]! << 16) | (d[i + 1]! << 8) | d[i + 2]!;
-        seen.set(rgb, (seen.get(rgb) ?? 0) + 1);
-      }
-      const grey = [...seen.entries()].sort((a, b) => b[1] - a[1])[0]![0];
-      const [gr, gg, gb] = [grey >> 16, (grey >> 8) & 255, grey & 255];
-      let inside = 0, outside = 0;
-      for (let i = 0; i < d.length; i += 4) {
-        if (Math.abs(d[i]! - gr) + Math.abs(d[i + 1]! - gg) + Math.abs(d[i + 2]! - gb) <= 40) continue;
-        const p = i / 4, x = (x0! + (p % (x1! - x0!))) / k, y = (y0! + Math.floor(p / (x1! - x0!))) / k;
-        if (x >= bounds.left - 3 && x <= bounds.right + 3 && y >= bounds.top - 3 && y <= bounds.bottom + 3) inside++;
-        else outside++;
-      }
-      return { inside, outside };
-    },
-    { b64: png.toString('base64'), image, bounds },
-  );
+/** The colours of a built-in model's faces (src/core/models.ts; the points' dots, src/render/primitives.ts). */
+function coloursOf(id: ModelId): Colours {
+  if (id === 'points') return { flat: [[0.12, 0.3, 0.85]], dots: true };
+  if (id === 'plane') return { flat: [[1, 1, 1]], checker: true };
+  if (id === 'mesh-1m') return { flat: [], shell: true };
+  return { flat: Object.values(FACE_COLORS).map((c) => [...c]) };
 }
 
 const MODELS = [
+  ['cube', 8],
   ['sphere', 362],
   ['plane', 9],
   ['points', 125],
@@ -94,10 +42,8 @@ async function showsInAllViews(app: Page, id: string, vertices: number | null): 
   const probe = await app.evaluate(() => window.pipeline.probe());
   if (vertices !== null) expect(await app.locator('.probe-nav').textContent()).toMatch(new RegExp(`of ${vertices}\\b`));
   expect(probe.object).toHaveLength(4);
-  // In the screen view, the model lies where its bounding box projects to, and is drawn there.
-  const placed = await screenModelInBounds(app, id as ModelId);
-  expect(placed.outside, `${id}: pixels of the model outside its projected bounding box (${placed.inside} inside)`).toBeLessThanOrEqual(2);
-  expect(placed.inside, `${id}: the model's pixels in the screen view`).toBeGreaterThan(100);
+  // In every view, the model lies where its bounding box projects to, and is drawn there.
+  await drawnWhereItBelongs(app, id, boundsOf(id as ModelId), coloursOf(id as ModelId));
   for (const [k, s] of SPACES.entries()) {
     const png = await shot(view(app, s), `model-${id}-${s}`);
     const stats = await pixelStats(app, png);
@@ -107,6 +53,10 @@ async function showsInAllViews(app: Page, id: string, vertices: number | null): 
     expect([stats.nonBackground, stats.saturated], `${id} in ${s} changed`).not.toEqual([before[k]!.nonBackground, before[k]!.saturated]);
   }
 }
+
+test('the F, the model a page starts with, is drawn where it belongs in all six views', async ({ app }) => {
+  await drawnWhereItBelongs(app, 'the F', boundsOf('letter-f'), coloursOf('letter-f'));
+});
 
 for (const [id, vertices] of MODELS) {
   test(`the ${id} model shows in all six views`, async ({ app }) => {

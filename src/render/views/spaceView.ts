@@ -435,6 +435,17 @@ export abstract class SpaceView {
   /** The GPU lost what the view kept (a restored context): the next frame makes it all again. */
   forgetDrawn(): void {}
 
+  /**
+   * Once the view is drawn: its drawing area carries the observer's map from the space's coordinates to the
+   * observer's clip coordinates, P_observer · V_observer · display (16 numbers, column-major), as
+   * `data-observer-from-space`. A tool that lays something over the drawing (or a test that checks where the
+   * model is) reads it there; it changes only when the view is drawn again.
+   */
+  drawn(): void {
+    const m = new Matrix4().multiplyMatrices(this.camera.projectionMatrix, this.camera.matrixWorldInverse).multiply(this.content.matrixWorld);
+    this.surface.dataset.observerFromSpace = m.elements.join(' ');
+  }
+
   /** What the view draws (see drawSignature): when it has not changed, the view keeps its pixels. */
   signature(): number[] {
     return drawSignature(this.scene, this.camera);
