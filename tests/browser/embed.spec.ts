@@ -6,7 +6,7 @@
  */
 import type { Frame, Page } from '@playwright/test';
 import { expect, watchedTest as test, pixelStats, shot, labelProblems, viewBoxes, settle } from './fixtures';
-import { referenceMatrices, rows, type StateLike } from './reference';
+import { referenceMatrices, referenceTrace, rows, type StateLike } from './reference';
 
 const VIZ = 'http://127.0.0.1:4174/';
 
@@ -104,7 +104,9 @@ test('embed mode in a cross-origin iframe shows just the views asked for, and it
   }
   const probe = ((await ask(page, 'probe')) as { result: { vertex: number; clip: number[] } }).result;
   expect(probe.vertex).toBe(7);
-  expect(probe.clip).toEqual(await f.evaluate(() => window.pipeline.probe().clip));
+  // Vertex 7 of the cube is (1, 1, 1) (bits 0, 1 and 2 set): its clip coordinates by the reference, from the state set through the bridge.
+  const clip = referenceTrace(state, [1, 1, 1]).clip;
+  clip.forEach((x, i) => expect(probe.clip[i]!).toBeCloseTo(x, 10));
 
   // An invalid state is refused with the schema's message; nothing changes.
   const bad = (await ask(page, 'setState', { projection: { perspective: { near: 0 } } })) as { result: { ok: boolean; errors: { path: string }[] } };

@@ -5,6 +5,8 @@
  */
 import type { Frame, Page } from '@playwright/test';
 import { expect, watchedTest as test } from './fixtures';
+import { referenceTrace, type StateLike } from './reference';
+import { modelById, vertexOf, type ModelId } from '../../src/core/models';
 
 
 const VIZ = 'http://127.0.0.1:4174/';
@@ -21,15 +23,21 @@ const STAGES = [
   { stage: 'viewport', views: ['ndc', 'screen'], space: 'screen', morph: 0 },
 ] as const;
 
+/** The readout a slide should give for `space`: the probed vertex's coordinates there, by the reference (gl-matrix) from the frame's state, to 3 decimals. */
+async function referenceReadout(f: Frame, space: (typeof STAGES)[number]['space']): Promise<string> {
+  const st = (await f.evaluate(() => window.pipeline.getState())) as unknown as StateLike & { model: ModelId; probe: number };
+  const at = referenceTrace(st, [...vertexOf(modelById(st.model), st.probe)])[space]!;
+  return `(${at.map((x) => x.toFixed(3)).join(', ')})`;
+}
+
 async function expectStage(page: Page, s: (typeof STAGES)[number]): Promise<void> {
   await expect.poll(async () => frameOf(page) && (await frameOf(page)!.evaluate(() => window.pipeline?.getView().views).catch(() => null))).toEqual(s.views);
   const f = frameOf(page)!;
   await expect.poll(() => f.evaluate(() => window.pipeline.getSession().morph)).toBe(s.morph);
-  // The slide's readout is the visualizer's own probe, read through the bridge.
+  // The slide's readout is the probed vertex in the slide's space, read through the bridge: as the reference has it.
   const readout = page.locator(`section[data-stage="${s.stage}"] .readout`);
   await expect(readout).toHaveAttribute('data-ready', 'true');
-  const probe = await f.evaluate((space) => (window.pipeline.probe() as unknown as Record<string, number[]>)[space]!, s.space);
-  await expect(readout.locator('span')).toHaveText(`(${probe.map((x) => x.toFixed(3)).join(', ')})`);
+  await expect(readout.locator('span')).toHaveText(await referenceReadout(f, s.space));
   // Only the slide's views are drawn, side by side or stacked, inside the frame.
   const shown = await f.evaluate(() => [...document.querySelectorAll<HTMLElement>('.view')].filter((v) => !v.hidden).map((v) => v.dataset.space));
   expect(shown.sort()).toEqual([...s.views].sort());
@@ -50,8 +58,7 @@ test('the reveal.js deck steps the visualizer through the pipeline, and it is ri
   // An edit in the visualizer shows in the slide's readout at once (the deck subscribed to changes).
   await frameOf(page)!.evaluate(() => window.pipeline.setState({ viewport: { width: 800 } }));
   const f = frameOf(page)!;
-  const probe = await f.evaluate(() => window.pipeline.probe().screen!);
-  await expect(page.locator('section[data-stage="viewport"] .readout span')).toHaveText(`(${probe.map((x) => x.toFixed(3)).join(', ')})`);
+  await expect(page.locator('section[data-stage="viewport"] .readout span')).toHaveText(await referenceReadout(f, 'screen'));
 
   // Two slides further on, reveal.js unloads the iframe (viewDistance 2) …
   await reveal('slide', 3);
