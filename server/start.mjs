@@ -163,7 +163,12 @@ export async function startClassroom({ host = '127.0.0.1', port = 8787, root = '
       // (A frame over MAX_MESSAGE, say: ws closes the connection with 1009 and says why here.)
       ws.on('error', (e) => log(`classroom: a connection was closed: ${e.message}`));
       const guard = connectionGuard(limit, () => authenticated.has(req));
+      // Hocuspocus holds the frames that come while a class's document is being opened, then emits them on the
+      // socket again: each frame is counted once, when it comes from the network.
+      const counted = new WeakSet();
       ws.on('message', (data) => {
+        if (counted.has(/** @type {Buffer} */ (data))) return;
+        counted.add(/** @type {Buffer} */ (data));
         const why = guard(/** @type {Buffer} */ (data));
         if (!why || ws.readyState !== ws.OPEN) return;
         log(`classroom: closed a connection: ${why}`);

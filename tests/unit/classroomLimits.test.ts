@@ -90,14 +90,14 @@ describe('the classroom server is bounded', () => {
      * once all n answers came (every frame was taken, and the connection
      * stands), whichever comes first: no timer.
      */
-    const flood = async (n: number, authenticate: boolean) => {
+    const flood = async (n: number, authenticate: boolean | 'eager') => {
       const ws = new WebSocket(`${server.url.replace('http', 'ws')}/classroom/ws`);
       await new Promise((r) => ws.on('open', r));
       const closed = new Promise<[number, string]>((r) => ws.on('close', (code, why) => r([code, why.toString()])));
-      if (authenticate) {
+      const answered = new Promise<Buffer>((r) => ws.once('message', r));
+      if (authenticate) ws.send(frame(`class/${id}`, 2, (e) => { encoding.writeVarUint(e, 0); return encoding.writeVarString(e, 'student'); }));
+      if (authenticate === true) {
         // (Let in once the server says so: its answer to the authentication is the first frame it sends.)
-        const answered = new Promise<Buffer>((r) => ws.once('message', r));
-        ws.send(frame(`class/${id}`, 2, (e) => (encoding.writeVarUint(e, 0), encoding.writeVarString(e, 'student'))));
         const d = decoding.createDecoder(new Uint8Array(await answered));
         decoding.readVarString(d);
         // (Auth, "authenticated": the student is in.)
@@ -111,7 +111,7 @@ describe('the classroom server is bounded', () => {
           if (decoding.readVarUint(d) === 0 && decoding.readVarUint(d) === 1 && ++steps2 === n) r('open');
         }),
       );
-      for (let i = 0; i < n && ws.readyState === ws.OPEN; i++) ws.send(frame(`class/${id}`, 0, (e) => (encoding.writeVarUint(e, 0), encoding.writeVarUint8Array(e, new Uint8Array([0])))));
+      for (let i = 0; i < n && ws.readyState === ws.OPEN; i++) ws.send(frame(`class/${id}`, 0, (e) => { encoding.writeVarUint(e, 0); return encoding.writeVarUint8Array(e, new Uint8Array([0])); }));
       const result = await Promise.race([closed, allTaken]);
       ws.terminate();
       return result;
@@ -119,6 +119,9 @@ describe('the classroom server is bounded', () => {
     expect(await flood(100, true)).toEqual([1008, 'too many messages']);
     // Within the rate, let in: open. Not let in, past the frames Hocuspocus would hold: closed.
     expect(await flood(20, true)).toBe('open');
+    // Frames right behind the authentication, before the class's document is open: Hocuspocus holds them, then
+    // emits them on the socket again. Counted twice, 30 would be 61 frames, past the burst of 40; they are 31.
+    expect(await flood(30, 'eager')).toBe('open');
     const other = await startClassroom({ port: 0, quiet: true, dir: freshDir(), limits: { framesPerSecond: 1000 } });
     const ws = new WebSocket(`${other.url.replace('http', 'ws')}/classroom/ws`);
     await new Promise((r) => ws.on('open', r));
