@@ -95,7 +95,7 @@ if (!redis) {
   for (const s of two) await s.stop();
   redis.stop();
 }
-writeFileSync('bench/classroom-load.json', JSON.stringify({ date: new Date().toISOString(), targetP95Ms: TARGET_P95_MS, results }, null, 2) + '\n');
+writeFileSync('bench/classroom-load.json', `${JSON.stringify({ date: new Date().toISOString(), targetP95Ms: TARGET_P95_MS, results }, null, 2)}\n`);
 console.log(results.every((r) => r.pass) ? 'ALL TARGETS MET' : 'TARGET MISSED');
 console.log('written: bench/classroom-load.json');
 process.exit(0);

@@ -166,7 +166,7 @@ const result = {
   memory: { afterJoining: memoryAtStart, start, end: memoryAtEnd, heapChange: +change.toFixed(3), everyMinute: samples },
 };
 result.pass = held === given.size && kept.size === given.size && Math.abs(change) <= 0.1;
-writeFileSync('bench/classroom-soak.json', JSON.stringify(result, null, 2) + '\n');
+writeFileSync('bench/classroom-soak.json', `${JSON.stringify(result, null, 2)}\n`);
 console.log(`soak: ${asked.length} questions, ${given.size} answers given, ${kept.size} kept by the server's word, ${held} held by the teacher at the end (${sends} sends); ${reloads} teacher reloads, ${restarts} restarts; follow ${result.follow.medianMs} ms median, ${result.follow.p95Ms} ms p95 (within 20 s of a restart: ${result.follow.withinTwentySecondsOfARestart.p95Ms} ms p95); heap ${(start.heapUsed / 1e6).toFixed(1)} → ${(memoryAtEnd.heapUsed / 1e6).toFixed(1)} MB from the first minute on (${(100 * change).toFixed(1)} %)`);
 console.log(result.pass ? 'SOAK TARGETS MET' : 'SOAK TARGET MISSED');
 console.log('written: bench/classroom-soak.json');

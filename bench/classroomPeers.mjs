@@ -19,7 +19,7 @@ export const pct = (xs, p) => (xs.length ? [...xs].sort((a, b) => a - b)[Math.mi
 
 /** A client: one socket, one provider; `onScene` hears each new scene text, `onStateless` each message. */
 export function client(url, id, token, onScene = () => {}, onStateless = () => {}) {
-  const socket = new HocuspocusProviderWebsocket({ url: url.replace('http', 'ws') + '/classroom/ws', WebSocketPolyfill: WebSocket });
+  const socket = new HocuspocusProviderWebsocket({ url: `${url.replace('http', 'ws')}/classroom/ws`, WebSocketPolyfill: WebSocket });
   let provider;
   const synced = new Promise((done, fail) => {
     provider = new HocuspocusProvider({ websocketProvider: socket, name: `class/${id}`, token, document: new Y.Doc(), onSynced: () => done(), onStateless: ({ payload }) => onStateless(payload), onAuthenticationFailed: ({ reason }) => fail(new Error(reason)) });
@@ -27,7 +27,7 @@ export function client(url, id, token, onScene = () => {}, onStateless = () => {
   });
   const state = provider.document.getMap('state');
   state.observe(() => onScene(state.get('scene')));
-  return { provider, synced, state, close: () => (provider.destroy(), socket.destroy()) };
+  return { provider, synced, state, close: () => { provider.destroy(); return socket.destroy(); } };
 }
 
 /**
@@ -49,9 +49,14 @@ export async function spawnServer(redis, { port, dir = mkdtempSync(join(tmpdir()
     }
     throw new Error(`the classroom server on ${url} did not start`);
   };
-  const stop = () => new Promise((done) => (child.exitCode !== null ? done() : (child.once('exit', () => done()), child.kill())));
+  const stop = () =>
+    new Promise((done) => {
+      if (child.exitCode !== null) return done();
+      child.once('exit', () => done());
+      child.kill();
+    });
   await start();
-  return { url, stop, restart: async () => (await stop(), await start()), health: async () => (await fetch(`${url}/classroom/health`)).json() };
+  return { url, stop, restart: async () => { await stop(); return await start(); }, health: async () => (await fetch(`${url}/classroom/health`)).json() };
 }
 
 /** Debian's redis-server on a free port (null when it is not installed). */

@@ -90,7 +90,9 @@ async function sliderLatency(page, side, n) {
   let before = null, unchanged = 0;
   await page.evaluate(() => (window.__presented = []));
   for (let k = 0; k < n + WARMUP; k++) {
-    await page.evaluate(() => void (window.__pixels = window.__nextPixels()));
+    await page.evaluate(() => {
+      window.__pixels = window.__nextPixels();
+    });
     await page.keyboard.press(k % 2 ? 'ArrowLeft' : 'ArrowRight');
     const { t, hash, at } = await page.evaluate(async () => ({ ...(await window.__pixels), at: window.__inputAt }));
     if (k >= WARMUP) times.push(t - at);

@@ -298,7 +298,7 @@ result.pass =
   result.millionTriangles.frame.ratio <= TARGETS.bigFrameRatio &&
   longestTask <= TARGETS.longestTaskMs &&
   clip.ms <= TARGETS.clipAtLimitMs;
-writeFileSync('bench/results.json', JSON.stringify(result, null, 2) + '\n');
+writeFileSync('bench/results.json', `${JSON.stringify(result, null, 2)}\n`);
 
 const row = (a, b, c, d, e) => console.log(`${a.padEnd(28)}${String(b).padStart(12)}${String(c).padStart(12)}${String(d).padStart(10)}${String(e).padStart(10)}`);
 console.log('');

@@ -74,7 +74,7 @@ async function updateReadout(): Promise<void> {
 window.addEventListener('message', (e) => {
   if (e.source !== frame.contentWindow || (target !== '*' && e.origin !== target)) return;
   const d = e.data as { pipeline?: number; id?: number; event?: string; state?: Record<string, unknown>; result?: unknown; error?: { message: string } };
-  if (!d || d.pipeline !== 1) return;
+  if (d?.pipeline !== 1) return;
   if (d.event === 'ready') {
     ready = true;
     base ??= d.state ?? null;

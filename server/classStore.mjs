@@ -51,8 +51,8 @@ function coalesced(write) {
       return running;
     }
     next = running.then(
-      () => ((next = null), run()),
-      () => ((next = null), run()),
+      () => { next = null; return run(); },
+      () => { next = null; return run(); },
     );
     return next;
   };

@@ -300,7 +300,7 @@ export async function createClassroom({ now = () => Date.now(), log = (m) => con
         const r = v.safeParse(TeacherMessage, msg);
         if (!r.success) return drop('not a teacher message');
         if (r.output.type === 'end') return end(c.id);
-        const given = await store.answers(c.id, r.output.question).catch((e) => (failed(e), []));
+        const given = await store.answers(c.id, r.output.question).catch((e) => { failed(e); return []; });
         connection.sendStateless(JSON.stringify({ type: 'answers', question: r.output.question, answers: given.map(([from, entry]) => told(from, entry)) }));
         return;
       }
@@ -333,16 +333,28 @@ export async function createClassroom({ now = () => Date.now(), log = (m) => con
     const json = (status, body) => res.writeHead(status, { 'content-type': 'application/json', 'cache-control': 'no-store' }).end(JSON.stringify(body));
     const storeFailed = (e) => refuse(503, `the classroom's store did not answer (${e.message})`);
     if (pathname === '/classroom/new') {
-      if (req.method !== 'POST') return refuse(405, 'a class is made with POST', { allow: 'POST' }), true;
-      if (classes.size >= limit.classes) return refuse(503, `this server holds ${limit.classes} classes, as many as it may; try again when one has ended`, { 'retry-after': '60' }), true;
+      if (req.method !== 'POST') {
+        refuse(405, 'a class is made with POST', { allow: 'POST' });
+        return true;
+      }
+      if (classes.size >= limit.classes) {
+        refuse(503, `this server holds ${limit.classes} classes, as many as it may; try again when one has ended`, { 'retry-after': '60' });
+        return true;
+      }
       const wait = waitToMake(address);
-      if (wait) return refuse(429, `this address made ${limit.classesPerMinute} classes in the last minute; try again in ${wait} s`, { 'retry-after': String(wait) }), true;
+      if (wait) {
+        refuse(429, `this address made ${limit.classesPerMinute} classes in the last minute; try again in ${wait} s`, { 'retry-after': String(wait) });
+        return true;
+      }
       await create().then((c) => json(200, { id: c.id, code: c.code, teacherToken: c.token }), storeFailed);
       return true;
     }
     const m = /^\/classroom\/code\/([A-Z0-9]{6})$/.exec(pathname);
     if (m) {
-      if (req.method !== 'GET' && req.method !== 'HEAD') return refuse(405, 'a code is looked up with GET', { allow: 'GET, HEAD' }), true;
+      if (req.method !== 'GET' && req.method !== 'HEAD') {
+        refuse(405, 'a code is looked up with GET', { allow: 'GET, HEAD' });
+        return true;
+      }
       await Promise.resolve(byCode.get(m[1]) ?? store.idOfCode(m[1])).then((id) => (id ? json(200, { id }) : refuse(404, 'no class has this code')), storeFailed);
       return true;
     }

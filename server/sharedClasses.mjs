@@ -57,7 +57,7 @@ export function sharedClasses({ host = '127.0.0.1', port = 6379, idleMs, process
     /** The class with this id, or null. */
     async find(id) {
       const h = await redis.hgetall(key(id));
-      return h && h.code && h.token ? { id, code: h.code, token: h.token } : null;
+      return h?.code && h.token ? { id, code: h.code, token: h.token } : null;
     },
     async idOfCode(code) {
       return redis.get(`pipeline:code:${code}`);

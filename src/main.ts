@@ -57,7 +57,7 @@ const stored = kept.query;
 if (asksTeapot(stored)) await loadTeapot().catch(() => {});
 const fromUrl = documentFromUrl(stored ?? location.search, NOT_SCENE);
 fromUrl.problems.push(...shown.problems, ...allow.problems);
-if (stored) fromUrl.problems.forEach((p) => (p.message = `Kept from your last visit: ${p.message}`));
+if (stored) fromUrl.problems.forEach((p) => { p.message = `Kept from your last visit: ${p.message}`; });
 if (kept.unreadable) fromUrl.problems.push({ path: 'stored', message: 'The scene kept from your last visit could not be read (another version stored it); the default scene is shown.' });
 const store = createStore(fromUrl.doc);
 const keeping = trailing(() => storeQuery(storage, encodeQuery(store.doc.peek())), 500);

@@ -77,7 +77,7 @@ function edit(v: number): void {
 const slider = document.getElementById('s') as HTMLInputElement;
 slider.addEventListener('input', () => edit(Number(slider.value) / 20));
 let dragging = false;
-canvas.addEventListener('pointerdown', (e) => ((dragging = true), canvas.setPointerCapture(e.pointerId)));
+canvas.addEventListener('pointerdown', (e) => { dragging = true; return canvas.setPointerCapture(e.pointerId); });
 canvas.addEventListener('pointermove', (e) => dragging && edit(e.clientX / 100));
 canvas.addEventListener('pointerup', () => (dragging = false));
 (window as unknown as { __bench: unknown }).__bench = { frame, edit, gl: renderer.getContext() as WebGL2RenderingContext };

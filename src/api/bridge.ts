@@ -55,7 +55,7 @@ const RequestSchema = v.strictObject(
 
 export type Reply = { pipeline: 1; id: string | number | null; result: unknown } | { pipeline: 1; id: string | number | null; error: { message: string } };
 
-const has = (data: object, key: string) => Object.prototype.hasOwnProperty.call(data, key);
+const has = (data: object, key: string) => Object.hasOwn(data, key);
 /**
  * Whether a message is meant for the bridge at all: other libraries post
  * messages too, and a bridge's own replies and events (result, error, event)
@@ -134,7 +134,10 @@ export function startBridge(api: PipelineApi, allow: readonly string[], win: Win
     if (!isForBridge(e.data) || !e.source || !mayTalk(e)) return;
     let peer = peers.find((p) => p.source === e.source && p.origin === e.origin);
     const subscribe = (event: ApiEvent, on: boolean) => {
-      if (!peer) peers.push((peer = { source: e.source!, origin: e.origin, events: new Set() }));
+      if (!peer) {
+        peer = { source: e.source!, origin: e.origin, events: new Set() };
+        peers.push(peer);
+      }
       if (on) peer.events.add(event);
       else peer.events.delete(event);
       listen(event);
@@ -156,7 +159,7 @@ export function startBridge(api: PipelineApi, allow: readonly string[], win: Win
   }
   return () => {
     win.removeEventListener('message', onMessage);
-    offs.forEach((off) => off());
+    offs.forEach((off) => { off(); });
     offs.clear();
   };
 }

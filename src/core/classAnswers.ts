@@ -172,12 +172,16 @@ export function histogram(values: readonly number[], keep: readonly number[] = [
   if (values.length >= 4) {
     const sorted = [...values].sort((a, b) => a - b);
     const q1 = quantile(sorted, 0.25), q3 = quantile(sorted, 0.75);
-    (low = q1 - 3 * (q3 - q1)), (high = q3 + 3 * (q3 - q1));
+    low = q1 - 3 * (q3 - q1);
+    high = q3 + 3 * (q3 - q1);
   }
   const inside = [...values.filter((x) => x >= low && x <= high), ...keep];
   if (inside.length === 0) return [];
   let lo = Math.min(...inside), hi = Math.max(...inside);
-  if (hi - lo < 1e-9) (lo -= 0.5), (hi += 0.5);
+  if (hi - lo < 1e-9) {
+    lo -= 0.5;
+    hi += 0.5;
+  }
   const w = (hi - lo) / BINS;
   const bins = Array.from({ length: BINS }, (_, i) => ({ from: lo + i * w, to: lo + (i + 1) * w, count: 0 }));
   const below = { from: -Infinity, to: lo, count: 0 }, above = { from: hi, to: Infinity, count: 0 };
@@ -195,7 +199,7 @@ export function answersCsv(question: string, judged: readonly JudgedAnswer[]): s
   const field = (s: string) => (/[",\r\n]/.test(s) ? `"${s.replace(/"/g, '""')}"` : s);
   const verdict = (j: Judged) => (j.correct ? 'right' : 'wrong');
   const rows = judged.map((j) => [question, j.nickname, answerText(j.answer), verdict(j), new Date(j.at).toISOString(), j.mistake?.id ?? '', String(j.attempts), answerText(j.firstJudged.answer), verdict(j.firstJudged)].map(field).join(','));
-  return ['question,nickname,answer,verdict,time,mistake,attempts,first answer,first verdict', ...rows].join('\r\n') + '\r\n';
+  return `${['question,nickname,answer,verdict,time,mistake,attempts,first answer,first verdict', ...rows].join('\r\n')}\r\n`;
 }
 
 /** An answer in words and numbers, as the CSV (numbers in full) and the names list (`num` rounds them) show it. */

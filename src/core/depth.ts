@@ -53,7 +53,7 @@ export function depthResolution(pl: Pipeline, zView: number, bits: number): numb
   const P = pl.clipFromView, S = pl.screenFromNdc;
   const den = at(P, 3, 2) * zView + at(P, 3, 3);
   const slope = (at(S, 2, 2) * (at(P, 2, 2) * at(P, 3, 3) - at(P, 3, 2) * at(P, 2, 3))) / (den * den);
-  return Math.abs(slope) > 0 ? Math.pow(2, -bits) / Math.abs(slope) : Infinity;
+  return Math.abs(slope) > 0 ? 2 ** -bits / Math.abs(slope) : Infinity;
 }
 
 /** The z-fighting demonstration's two surfaces are this fraction of their distance apart. */

@@ -124,7 +124,7 @@ const RULES: readonly Rule[] = [
       if (!isPerspective(params)) return null;
       const half = (params.projection.perspective.fovyDeg * Math.PI) / 360;
       const k = Math.tan(half) / Math.tan(2 * half);
-      return { ...c, clipFromView: withRows(c.clipFromView, (r) => ((r[0]![0] = r[0]![0]! * k), (r[1]![1] = r[1]![1]! * k))) };
+      return { ...c, clipFromView: withRows(c.clipFromView, (r) => { r[0]![0] = r[0]![0]! * k; r[1]![1] = r[1]![1]! * k; }) };
     },
     matrixWhy: () => 'the handout’s erratum 5: d = 1/tan θ instead of 1/tan(θ/2), so the view is twice as wide',
   },
@@ -142,7 +142,7 @@ const RULES: readonly Rule[] = [
     name: 'the eye looking down +z',
     stage: 'projection',
     // The wrong handedness: every z_view negated, column 3 of the matrix.
-    chain: (c) => ({ ...c, clipFromView: withRows(c.clipFromView, (r) => r.forEach((row) => (row[2] = -row[2]!))) }),
+    chain: (c) => ({ ...c, clipFromView: withRows(c.clipFromView, (r) => r.forEach((row) => { row[2] = -row[2]!; })) }),
     matrixWhy: () => 'the wrong handedness: the eye looks down +z, so what is in front of it is behind',
   },
   {
@@ -271,7 +271,7 @@ export function mistakenAnswers(pl: Pipeline, params: PipelineParams, p: Vec3, a
   for (const rule of RULES) {
     const chain = rule.chain(right, pl, params);
     const answer = chain && answerOf(chain, params, p, asked);
-    if (!answer || !answer.every(Number.isFinite) || (expected && close(answer, expected, tolerance))) continue;
+    if (!answer?.every(Number.isFinite) || (expected && close(answer, expected, tolerance))) continue;
     out.push({ mistake: { id: rule.id, name: rule.name, stage: rule.stage }, answer });
   }
   return out;

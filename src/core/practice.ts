@@ -10,7 +10,7 @@
  * any API; 4, as 3 with Vulkan's y flip or reversed Z.
  */
 import { API_INFO, type GraphicsApi } from './conventions';
-import { determinant, fromRows, toRows, type Mat4, type Row4, type Rows } from './mat4';
+import { determinant, fromRows, toRows, type Rows } from './mat4';
 import { MODEL_IDS, modelById, vertexCount, vertexOf, type ModelId } from './models';
 import { computePipeline, trace, type Pipeline, type PipelineParams, type Trace } from './pipeline';
 import { pictureDistance, pictureOf, pictureUnder } from './picture';

@@ -186,7 +186,7 @@ export function makeRepair(r: () => number, params: PipelineParams, model: Model
   for (const { cell, value } of tries) {
     const wrong = withCell(right, cell[0], cell[1], value);
     const pic = pictureOf(withStageMatrix(params, stage, wrong), model);
-    if (!pic || !pic.every(near) || pictureDistance(pic, target) < MIN_WRONG_PX) continue;
+    if (!pic?.every(near) || pictureDistance(pic, target) < MIN_WRONG_PX) continue;
     const repair: Repair = { stage, right, wrong, cell, mistake: matching(mistakes, wrong) };
     if (otherFixes(params, model, repair).length === 0) return repair;
   }

@@ -73,9 +73,9 @@ export function validateTrs(p: TrsParams, out: Problem[], base = 'modeling'): vo
 export function validateRows(rows: Rows, name: string, out: Problem[], base: string): boolean {
   let ok = true;
   rows.forEach((row, i) =>
-    row.forEach((v, j) => {
+    { row.forEach((v, j) => {
       ok = checkNumber(`${base}.${i}.${j}`, `${name} row ${i + 1}, column ${j + 1}`, v, out) && ok;
-    }),
+    }); },
   );
   return ok;
 }

@@ -15,7 +15,7 @@ export type P3 = readonly [number, number, number];
 
 /** The wide lines' chunk (wideLines.ts), once loaded; the line sets waiting for it; what to do when it comes. */
 let wide: typeof import('./wideLines') | null = null;
-let wideLoading: Promise<void> | null = null;
+let wideLoading = false;
 const waitingForWide = new Set<LineSet>();
 let onWideLoaded = (): void => {};
 /** Called once the wide lines have come and the line sets that waited for them are drawn wide (the views draw again). */
@@ -24,9 +24,11 @@ export function whenWideLinesLoad(fn: () => void): void {
 }
 function loadWide(set: LineSet): void {
   waitingForWide.add(set);
-  wideLoading ??= import('./wideLines').then((m) => {
+  if (wideLoading) return;
+  wideLoading = true;
+  void import('./wideLines').then((m) => {
     wide = m;
-    waitingForWide.forEach((s) => s.commit(true));
+    waitingForWide.forEach((s) => { s.commit(true); });
     waitingForWide.clear();
     onWideLoaded();
   });
@@ -76,7 +78,10 @@ export class LineSet extends Group {
     if (width > 1 && !wide) loadWide(this);
     const drawWide = width > 1 && wide !== null;
     this.thin.visible = !drawWide;
-    if (drawWide) return this.commitWide(width);
+    if (drawWide) {
+      this.commitWide(width);
+      return;
+    }
     if (this.wide) this.disposeWide();
     const g = this.thin.geometry;
     const pos = g.getAttribute('position') as BufferAttribute | undefined;

@@ -24,7 +24,7 @@ function visit(o: Drawn, out: number[]): void {
     pushAll(out, o.matrixWorld.elements);
     geometry(o.geometry, out);
     const m = o.material;
-    if (Array.isArray(m)) m.forEach((x) => material(x, out));
+    if (Array.isArray(m)) m.forEach((x) => { material(x, out); });
     else if (m) material(m, out);
   }
   for (const c of o.children) visit(c as Drawn, out);
@@ -54,7 +54,7 @@ function value(v: unknown, out: number[]): void {
   const o = v as Record<string, unknown>;
   if (o.isTexture) return void out.push(o.id as number, o.version as number);
   if (Array.isArray(v) || ArrayBuffer.isView(v)) return void Array.prototype.forEach.call(v, (e: unknown) => value(e, out));
-  if (o.elements) return pushAll(out, o.elements as ArrayLike<number>);
+  if (o.elements) return void pushAll(out, o.elements as ArrayLike<number>);
   if ('isColor' in o) return void out.push(o.r as number, o.g as number, o.b as number);
   for (const k of ['x', 'y', 'z', 'w'] as const) if (typeof o[k] === 'number') out.push(o[k] as number);
 }

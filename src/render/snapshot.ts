@@ -23,11 +23,10 @@ export function snapshotViews(glCanvas: HTMLCanvasElement, frameNow: () => void,
   if (!g) throw new Error('this browser cannot draw a picture');
   g.fillStyle = palette.background;
   g.fillRect(0, 0, out.width, out.height);
-  shown.forEach((v, i) => {
-    const r = rects[i]!;
+  for (const r of rects) {
     const sx = (r.left - cr.left) * scale, sy = (r.top - cr.top) * scale;
     g.drawImage(glCanvas, sx, sy, r.width * scale, r.height * scale, (r.left - left) * scale, (r.top - top) * scale, r.width * scale, r.height * scale);
-  });
+  }
   g.scale(scale, scale);
   g.translate(-left, -top);
   for (const v of shown) paintText(g, v);

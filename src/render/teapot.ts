@@ -26,5 +26,5 @@ export function loadTeapot(): Promise<void> {
  */
 export function preloadTeapot(): Promise<void> {
   const idle = (fn: () => void) => (typeof requestIdleCallback === 'function' ? requestIdleCallback(fn, { timeout: 10_000 }) : setTimeout(fn, 0));
-  return loadAddOn().then((a) => new Promise<void>((done) => idle(() => (build(a), done()))));
+  return loadAddOn().then((a) => new Promise<void>((done) => idle(() => { build(a); return done(); })));
 }

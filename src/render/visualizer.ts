@@ -5,7 +5,7 @@
  * and in it only the views whose picture changed (`drawSignature`): an edit
  * of the viewport draws the screen view alone, orbiting a view draws it alone.
  */
-import { BufferGeometry, WebGLRenderer } from 'three';
+import { type BufferGeometry, WebGLRenderer } from 'three';
 import { effect, type ReadonlySignal } from '@preact/signals-core';
 import { deferredEffect, frameDrawn, isHeavyScene, setHeavyScene, viewsFrameDue } from '../state/deferred';
 import { sameSignature } from './signature';
@@ -54,7 +54,11 @@ export interface VisualizerOptions {
 
 let pictures: typeof import('./snapshot') | null = null;
 /** The picture taker (snapshot.ts), a chunk loaded right after the first frame, which does not need it. */
-export const pictureTakerLoaded = afterFirstFrameLoad(() => import('./snapshot').then((m) => void (pictures = m)));
+export const pictureTakerLoaded = afterFirstFrameLoad(() =>
+  import('./snapshot').then((m) => {
+    pictures = m;
+  }),
+);
 
 /** How far (CSS px) a pointer may move between down and up and still count as a click. */
 const CLICK_SLOP = 5;
@@ -199,7 +203,7 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
   const onRestored = () => {
     lost = false;
     drawAll = true;
-    views.forEach((v) => v.forgetDrawn());
+    views.forEach((v) => { v.forgetDrawn(); });
     onContext?.(false);
     requestRender();
   };
@@ -293,9 +297,9 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
       stopMorph();
       stopDots();
       resize.disconnect();
-      cleanups.forEach((c) => c());
+      cleanups.forEach((c) => { c(); });
       disposed = true;
-      views.forEach((v) => v.dispose());
+      views.forEach((v) => { v.dispose(); });
       geometry?.dispose();
       renderer.dispose();
     },

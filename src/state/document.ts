@@ -13,7 +13,7 @@ import type { Problem } from '../core/validate';
 export const DOCUMENT_VERSION = 1;
 
 function describe(x: unknown): string {
-  if (typeof x === 'string') return `the text "${x.length > 40 ? x.slice(0, 40) + '…' : x}"`;
+  if (typeof x === 'string') return `the text "${x.length > 40 ? `${x.slice(0, 40)}…` : x}"`;
   if (x === null) return 'null';
   if (Array.isArray(x)) return `a list of ${x.length}`;
   return typeof x === 'object' ? 'an object' : String(x);

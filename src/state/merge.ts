@@ -19,7 +19,7 @@ function mergeInto(base: unknown, patch: unknown, path: string, problems: Proble
   const out: Record<string, unknown> = { ...base };
   for (const key of Object.keys(patch)) {
     const p = path ? `${path}.${key}` : key;
-    if (!Object.prototype.hasOwnProperty.call(base, key)) {
+    if (!Object.hasOwn(base, key)) {
       problems.push({ path: p, message: `${p} is not a field of the state.` });
       continue;
     }

@@ -76,7 +76,7 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
   const doc = signal<DocumentState>(initial);
   // A new model under the same id (another file read, or an undo back to one): `showFile` bumps this.
   const modelRevision = signal(0);
-  const model = computed(() => (modelRevision.value, modelById(doc.value.model)));
+  const model = computed(() => { modelRevision.value; return modelById(doc.value.model); });
   // The pipeline that validation computed for the document being set (one computation per edit, not two).
   let checked: { doc: DocumentState; pipeline: Pipeline } | null = null;
   const pipeline = computed(() => {
@@ -123,7 +123,7 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
   }
 
   const stepListeners = new Set<(kind: 'push' | 'replace') => void>();
-  const step = (kind: 'push' | 'replace') => stepListeners.forEach((fn) => fn(kind));
+  const step = (kind: 'push' | 'replace') => stepListeners.forEach((fn) => { fn(kind); });
 
   function apply(next: DocumentState, preview: boolean, fileBefore = file): void {
     const continuing = previewBase !== null;

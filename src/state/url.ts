@@ -33,7 +33,7 @@ const nums = (s: string, n: number): number[] | string => {
   const parts = s.split(',');
   if (parts.length !== n) return `needs ${n} numbers separated by commas, got ${parts.length}`;
   const v = parts.map(num);
-  const bad = v.findIndex((x) => x === null);
+  const bad = v.indexOf(null);
   return bad >= 0 ? `“${parts[bad]}” is not a number` : (v as number[]);
 };
 /** The shortest text that reads back as the same number (JS’s own), so links round-trip exactly. */
@@ -144,7 +144,7 @@ export function decodeQuery(search: string, known: readonly string[] = []): Deco
   if (v !== null && v !== String(URL_VERSION)) problems.push({ path: 'v', message: `v=${v}: this link is from a version of the tool that this one does not know (it knows v=${URL_VERSION}); its settings are read as v=${URL_VERSION}.` });
   for (const [key, value] of q) {
     if (key === 'v' || known.includes(key)) continue;
-    const p = Object.prototype.hasOwnProperty.call(PARAMS, key) ? PARAMS[key] : undefined;
+    const p = Object.hasOwn(PARAMS, key) ? PARAMS[key] : undefined;
     if (!p) {
       problems.push({ path: key, message: `“${key}” is not a setting of this tool; it was ignored.` });
       continue;

@@ -9,7 +9,7 @@ import type { Problem } from '../core/validate';
 import { DISPLAY_KEYS, encodeDisplay, type Display } from '../state/display';
 import { createStore, type Store } from '../state/store';
 import { applyLink, changedParams, decodeQuery, encodeQuery } from '../state/url';
-import { h, setText } from './dom';
+import { h, } from './dom';
 import { trailing } from './later';
 import { afterFrame } from '../state/deferred';
 import { copyText } from './clipboard';

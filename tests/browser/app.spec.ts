@@ -18,7 +18,7 @@ async function state(page: Page): Promise<StateLike & { probe: number; model: st
 
 function expectNear(actual: number[], expected: number[], tol: number, what: string) {
   expect(actual.length, what).toBe(expected.length);
-  actual.forEach((a, i) => expect(Math.abs(a - expected[i]!), `${what}[${i}]: shown ${a}, reference ${expected[i]}`).toBeLessThanOrEqual(tol));
+  actual.forEach((a, i) => { expect(Math.abs(a - expected[i]!), `${what}[${i}]: shown ${a}, reference ${expected[i]}`).toBeLessThanOrEqual(tol); });
 }
 
 test('six non-blank views, each labelled with its space and handedness', async ({ app }) => {
@@ -264,7 +264,7 @@ test('the division morph: s = 0 shows clip coordinates, s = 1 shows NDC; play ru
   await slider.fill('1');
   await settle(app);
   const ndc = await shown();
-  ndc.forEach((v, i) => expect(Math.abs(v - table.ndc![i]!)).toBeLessThan(1e-3));
+  ndc.forEach((v, i) => { expect(Math.abs(v - table.ndc![i]!)).toBeLessThan(1e-3); });
   const after = await shot(clip, 'morph-1');
   expect(after.equals(before)).toBe(false);
   // Play from the start: s runs to 1 in about two seconds, then no more frames are drawn.
@@ -447,7 +447,7 @@ test('common mistakes: each erratum has a live demonstration, undone in one step
   const sums = (await panel.locator('li[data-mistake="3"] td.sum').allTextContents()).map((t) => parseShown(t.replace('Σ = ', '')));
   const s3 = (await app.evaluate(() => window.pipeline.getState())) as unknown as StateLike & { model: ModelId; probe: number };
   const world = referenceTrace(s3, [...vertexOf(modelById(s3.model), s3.probe)]).world;
-  sums.forEach((v, i) => expect(Math.abs(v - world[i]!)).toBeLessThan(6e-5));
+  sums.forEach((v, i) => { expect(Math.abs(v - world[i]!)).toBeLessThan(6e-5); });
   // 4: the viewport applied to clip coordinates lands elsewhere (hand: S · (x, y, z, 1) of the reference clip point).
   await panel.locator('button[data-mistake="4"]').click();
   const wrongX = 300 * referenceTrace(s3, [...vertexOf(modelById(s3.model), s3.probe)]).clip[0]! + 300;

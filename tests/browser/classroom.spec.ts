@@ -34,7 +34,8 @@ async function breakableSockets(page: Page): Promise<void> {
   await page.addInitScript(() => {
     const w = window as unknown as { __sockets: WebSocket[]; __offline: boolean };
     const Native = window.WebSocket;
-    const all: WebSocket[] = (w.__sockets = []);
+    const all: WebSocket[] = [];
+    w.__sockets = all;
     w.__offline = false;
     window.WebSocket = class extends Native {
       constructor(url: string | URL, protocols?: string | string[]) {
@@ -72,7 +73,7 @@ async function network(page: Page, on: boolean): Promise<void> {
   await page.evaluate((up) => {
     const w = window as unknown as { __sockets: WebSocket[]; __offline: boolean };
     w.__offline = !up;
-    if (!up) w.__sockets.forEach((s) => s.close());
+    if (!up) w.__sockets.forEach((s) => { s.close(); });
   }, on);
 }
 
@@ -89,13 +90,13 @@ async function classMessages(id: string) {
   return {
     message,
     /** The authentication with a token (type 2, sub-type 0). */
-    auth: (token: string) => message(2, (e) => (encoding.writeVarUint(e, 0), encoding.writeVarString(e, token))),
+    auth: (token: string) => message(2, (e) => { encoding.writeVarUint(e, 0); return encoding.writeVarString(e, token); }),
     /** A stateless message (type 5), what an answer is. */
     stateless: (payload: string) => message(5, (e) => encoding.writeVarString(e, payload)),
     /** A broadcast to every connection (type 6), which a student may not send. */
     broadcast: (text: string) => message(6, (e) => encoding.writeVarString(e, text)),
     /** Yjs's sync step 1 with an empty state vector (type 0, sub-type 0): the server answers it with a step 2, after every frame sent before it. */
-    syncStep1: () => message(0, (e) => (encoding.writeVarUint(e, 0), encoding.writeVarUint8Array(e, new Uint8Array([0])))),
+    syncStep1: () => message(0, (e) => { encoding.writeVarUint(e, 0); return encoding.writeVarUint8Array(e, new Uint8Array([0])); }),
   };
 }
 
@@ -398,9 +399,12 @@ test('hostile messages from a browser are dropped, never applied: a forged end, 
             const b = new Uint8Array(e.data as ArrayBuffer);
             let i = 0;
             const uint = () => {
-              let n = 0, shift = 0, x;
-              do (x = b[i++]!), (n |= (x & 127) << shift), (shift += 7);
-              while (x >= 128);
+              let n = 0, shift = 0, x: number;
+              do {
+                x = b[i++]!;
+                n |= (x & 127) << shift;
+                shift += 7;
+              } while (x >= 128);
               return n;
             };
             const str = () => {
@@ -459,7 +463,7 @@ test('hostile messages from a browser are dropped, never applied: a forged end, 
 });
 
 test('numbers asked of the class: one histogram per number, and an answer far out of the others in a bar of its own', async ({ browser }) => {
-  const { teacher, t, joinUrl, id } = await classStarted(browser);
+  const { teacher, t, id } = await classStarted(browser);
   await t.evaluate(() => window.pipeline.classroom!.ask('compute:11:2'));
   const { auth, stateless } = await classMessages(id);
   // Five students, each a socket of its own; the first number of their answers 1, 2, 2, 3 and 1000.

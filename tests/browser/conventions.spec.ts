@@ -24,7 +24,7 @@ test('switching to Vulkan flips y in M_projection, turns NDC and the window y-do
   const zo = Array.from(mat4.perspectiveZO(new Float64Array(16), q.fovyDeg * DEG, q.aspect, q.near, q.far) as Float64Array);
   const want = rows(zo.map((v, k) => (k % 4 === 1 ? -v : v)));
   const P = (await app.evaluate(() => window.pipeline.matrices().projection)) as number[][];
-  want.forEach((r, i) => r.forEach((x, j) => expect(P[i]![j]).toBeCloseTo(x, 10)));
+  want.forEach((r, i) => { r.forEach((x, j) => { expect(P[i]![j]).toBeCloseTo(x, 10); }); });
   // The cells say so: −d in row 2, shown on screen.
   const cell = app.locator('.stage[data-stage="projection"] input.cell').nth(5);
   expect(Number((await cell.inputValue()).replace('−', '-'))).toBeCloseTo(want[1]![1]!, 3);
@@ -59,7 +59,7 @@ test('Direct3D, Metal and WebGPU: z in [0, 1] and an upper-left window; WebGPU m
     const top = q.near * Math.tan((q.fovyDeg * DEG) / 2);
     const three = rows(new Matrix4().makePerspective(-top * q.aspect, top * q.aspect, top, -top, q.near, q.far, WebGPUCoordinateSystem).elements);
     const P = (await app.evaluate(() => window.pipeline.matrices().projection)) as number[][];
-    three.forEach((r, i) => r.forEach((x, j) => expect(P[i]![j]).toBeCloseTo(x, 10)));
+    three.forEach((r, i) => { r.forEach((x, j) => { expect(P[i]![j]).toBeCloseTo(x, 10); }); });
     // M_viewport negates y; the probe lands where gl-matrix says, counted from the top.
     const V = (await app.evaluate(() => window.pipeline.matrices().viewport)) as number[][];
     expect(V[1]![1]).toBe(-200);
@@ -82,7 +82,7 @@ test('an infinite far plane: the checkbox sets A = −1, B = −2n, and the stag
   const q = s.projection.perspective;
   const want = rows(Array.from(mat4.perspectiveNO(new Float64Array(16), q.fovyDeg * DEG, q.aspect, q.near, Infinity) as Float64Array));
   const P = (await app.evaluate(() => window.pipeline.matrices().projection)) as number[][];
-  want.forEach((r, i) => r.forEach((x, j) => expect(P[i]![j]).toBeCloseTo(x, 10)));
+  want.forEach((r, i) => { r.forEach((x, j) => { expect(P[i]![j]).toBeCloseTo(x, 10); }); });
   expect(P[2]).toEqual([0, 0, -1, -2 * q.near]);
   expect(new URL(app.url()).searchParams.get('inf')).toBe('1');
   // The volume is still drawn (to f) and the views are not blank.

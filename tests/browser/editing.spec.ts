@@ -57,7 +57,7 @@ test('an oblique projection detaches the parameters; one action returns to the n
   const probe = await app.evaluate(() => window.pipeline.probe());
   const st = (await app.evaluate(() => window.pipeline.getState())) as unknown as StateLike & { model: ModelId; probe: number };
   const ref = referenceTrace(st, [...vertexOf(modelById(st.model), st.probe)]);
-  ref.clip.forEach((v, i) => expect(Math.abs(probe.clip[i]! - v)).toBeLessThan(1e-9 * Math.max(1, Math.abs(v))));
+  ref.clip.forEach((v, i) => { expect(Math.abs(probe.clip[i]! - v)).toBeLessThan(1e-9 * Math.max(1, Math.abs(v))); });
   const untyped = referenceTrace({ ...st, projection: { ...st.projection, matrix: null } }, [...vertexOf(modelById(st.model), st.probe)]);
   expect(ref.clip[0]! - untyped.clip[0]!).toBeCloseTo(0.3 * ref.view[1]!, 9);
   expect((await shot(view(app, 'screen'), 'oblique-after')).equals(screenBefore)).toBe(false);
@@ -199,7 +199,7 @@ test('a key on a slider right after an edit, before the panels have followed it,
   await settle(app);
   await app.evaluate(() => {
     const raf = window.requestAnimationFrame.bind(window);
-    window.requestAnimationFrame = (f) => (setTimeout(() => raf(f), 400), 0);
+    window.requestAnimationFrame = (f) => { setTimeout(() => raf(f), 400); return 0; };
     window.pipeline.setState({ modeling: { translation: [2, 0.5, 0] } });
   });
   await app.keyboard.press('ArrowRight');
@@ -298,7 +298,7 @@ test('copy a matrix as GLSL (column-major), as an array, as LaTeX and as rows: e
     await expect.poll(() => page.evaluate(() => navigator.clipboard.readText())).not.toBe('');
     return page.evaluate(() => navigator.clipboard.readText());
   };
-  const close = (got: number[][], want: number[][]) => want.forEach((r, i) => r.forEach((x, j) => expect(got[i]![j]).toBeCloseTo(x, 3)));
+  const close = (got: number[][], want: number[][]) => want.forEach((r, i) => { r.forEach((x, j) => { expect(got[i]![j]).toBeCloseTo(x, 3); }); });
   const column = (j: number) => onScreen.map((r) => r[j]!);
 
   // GLSL: mat4( column 1, column 2, column 3, column 4 ), every literal a float.

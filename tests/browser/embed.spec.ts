@@ -48,12 +48,13 @@ async function unanswered(page: Page, f: Frame, method: string, ...args: unknown
   await f.evaluate(() => {
     const w = window as unknown as { __heard?: string[] };
     if (w.__heard) return;
-    const heard: string[] = (w.__heard = []);
+    const heard: string[] = [];
+    w.__heard = heard;
     addEventListener('message', (e) => typeof e.data?.id === 'string' && heard.push(e.data.id));
   });
   const id = await page.evaluate(([m, a]) => (window as unknown as { post: (m: string, ...x: unknown[]) => string }).post(m as string, ...(a as unknown[])), [method, args] as const);
   await f.waitForFunction((q) => (window as unknown as { __heard: string[] }).__heard.includes(q), id);
-  await f.evaluate((q) => new Promise<void>((r) => setTimeout(() => (parent.postMessage({ marker: q }, '*'), r()), 0)), id);
+  await f.evaluate((q) => new Promise<void>((r) => setTimeout(() => { parent.postMessage({ marker: q }, '*'); return r(); }, 0)), id);
   await page.waitForFunction((q) => (window as unknown as { inbox: { data: { marker?: string } }[] }).inbox.some((m) => m.data?.marker === q), id);
   return page.evaluate((q) => !(window as unknown as { inbox: { data: { id?: string } }[] }).inbox.some((m) => m.data?.id === q), id);
 }
@@ -100,13 +101,13 @@ test('embed mode in a cross-origin iframe shows just the views asked for, and it
   const m = ((await ask(page, 'matrices')) as { result: Record<string, number[][]> }).result;
   const ref = referenceMatrices(state);
   for (const k of ['model', 'view', 'projection', 'viewport'] as const) {
-    rows(ref[k]).forEach((row, i) => row.forEach((x, j) => expect(m[k]![i]![j]).toBeCloseTo(x, 10)));
+    rows(ref[k]).forEach((row, i) => { row.forEach((x, j) => { expect(m[k]![i]![j]).toBeCloseTo(x, 10); }); });
   }
   const probe = ((await ask(page, 'probe')) as { result: { vertex: number; clip: number[] } }).result;
   expect(probe.vertex).toBe(7);
   // Vertex 7 of the cube is (1, 1, 1) (bits 0, 1 and 2 set): its clip coordinates by the reference, from the state set through the bridge.
   const clip = referenceTrace(state, [1, 1, 1]).clip;
-  clip.forEach((x, i) => expect(probe.clip[i]!).toBeCloseTo(x, 10));
+  clip.forEach((x, i) => { expect(probe.clip[i]!).toBeCloseTo(x, 10); });
 
   // An invalid state is refused with the schema's message; nothing changes.
   const bad = (await ask(page, 'setState', { projection: { perspective: { near: 0 } } })) as { result: { ok: boolean; errors: { path: string }[] } };

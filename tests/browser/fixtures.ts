@@ -208,7 +208,12 @@ export async function shiftOf(page: Page, a: Buffer, b: Buffer): Promise<{ dx: n
       let sx = 0, sy = 0, n = 0;
       for (let p = 0; p < on.length; p++) {
         const r = d[4 * p]!, gg = d[4 * p + 1]!, bb = d[4 * p + 2]!;
-        if (Math.max(r, gg, bb) - Math.min(r, gg, bb) > 90) (on[p] = 1), (sx += p % bmp.width), (sy += Math.floor(p / bmp.width)), n++;
+        if (Math.max(r, gg, bb) - Math.min(r, gg, bb) > 90) {
+          on[p] = 1;
+          sx += p % bmp.width;
+          sy += Math.floor(p / bmp.width);
+          n++;
+        }
       }
       return { on, w: bmp.width, h: bmp.height, x: sx / n, y: sy / n, n };
     };
@@ -303,14 +308,14 @@ export function labelProblems(views: ReturnType<typeof viewBoxes>, least = 3): s
     for (const l of v.labels) {
       if (!(l.left >= v.surface.left - 0.5 && l.right <= v.surface.right + 0.5 && l.top >= v.surface.top - 0.5 && l.bottom <= v.surface.bottom + 0.5)) out.push(`${v.space}: “${l.text}” outside the drawing`);
     }
-    v.labels.forEach((a, i) => v.labels.slice(i + 1).forEach((b) => overlap(a, b) && out.push(`${v.space}: “${a.text}” × “${b.text}”`)));
+    v.labels.forEach((a, i) => { v.labels.slice(i + 1).forEach((b) => { overlap(a, b) && out.push(`${v.space}: “${a.text}” × “${b.text}”`); }); });
     // Two ticks' numbers side by side with less than a third of their height between them read as one number.
     const ticks = v.labels.filter((l) => l.tick);
     ticks.forEach((a, i) =>
-      ticks.slice(i + 1).forEach((b) => {
+      { ticks.slice(i + 1).forEach((b) => {
         const gap = Math.max(b.left - a.right, a.left - b.right, b.top - a.bottom, a.top - b.bottom);
         if (gap < (a.bottom - a.top) / 3) out.push(`${v.space}: the numbers “${a.text}” and “${b.text}” ${gap.toFixed(1)} px apart`);
-      }),
+      }); },
     );
   }
   return out;

@@ -39,7 +39,7 @@ async function expectValid(page: Page, when: string): Promise<void> {
       const m = (s[stage] as { matrix: unknown }).matrix;
       if (m !== null && m !== undefined && !(Array.isArray(m) && m.length === 4 && m.every((r) => Array.isArray(r) && r.length === 4))) bad.push(`${stage} matrix ${JSON.stringify(m)}`);
     }
-    if (({} as Record<string, unknown>).x !== undefined || Object.prototype.hasOwnProperty.call(Object.prototype, 'polluted')) bad.push('prototype polluted');
+    if (({} as Record<string, unknown>).x !== undefined || Object.hasOwn(Object.prototype, 'polluted')) bad.push('prototype polluted');
     return bad;
   });
   expect(r, when).toEqual([]);

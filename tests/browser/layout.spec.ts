@@ -102,7 +102,7 @@ function smallestText(): { px: number; where: string } {
     const r = el.getBoundingClientRect();
     if (r.width === 0 || r.height === 0) continue;
     const svg = el.closest('svg');
-    const scale = svg && svg.viewBox.baseVal?.width ? svg.getBoundingClientRect().width / svg.viewBox.baseVal.width : 1;
+    const scale = svg?.viewBox.baseVal?.width ? svg.getBoundingClientRect().width / svg.viewBox.baseVal.width : 1;
     const size = parseFloat(getComputedStyle(el).fontSize) * scale;
     if (size < px) [px, where] = [size, `${el.tagName.toLowerCase()}.${el.className} “${n.textContent!.trim().slice(0, 30)}”`];
   }
@@ -238,13 +238,11 @@ for (const size of SIZES) {
         }
       }
     }
-    {
       // The panel open beside the views, or after them on a phone (at 1024 × 768 and on a phone it starts folded): its head, its cards all there, the probe's numbers, the matrix editors.
       if (!(await page.locator('.panel').isVisible())) await page.getByRole('button', { name: 'Panel', exact: true }).click();
       await expect(page.locator('.panel')).toBeVisible();
       await settle(page);
       expect(await page.evaluate(panelProblems), `${size.name}: the panel`).toEqual([]);
-    }
     if (size.width === 1280) {
       // Framed again for another model, and on reset after the views were turned and zoomed.
       await page.evaluate(() => window.pipeline.setView({ theme: 'light' }));
@@ -282,7 +280,7 @@ async function framed(page: Page, where: string, fullPage = false) {
   const views = await page.evaluate(viewBoxes);
   await page.addStyleTag({ content: '.view-labels { visibility: hidden !important; }' });
   const bare = await page.screenshot({ fullPage });
-  await page.evaluate(() => document.querySelectorAll('style').forEach((s) => s.textContent?.includes('.view-labels { visibility: hidden') && s.remove()));
+  await page.evaluate(() => document.querySelectorAll('style').forEach((s) => { s.textContent?.includes('.view-labels { visibility: hidden') && s.remove(); }));
   const px = await drawingPixels(page, bare, views);
   for (const d of px) {
     expect(d.ink, `${where}: the ${d.space} view draws something`).toBeGreaterThan(200);

@@ -126,5 +126,10 @@ test('an OBJ keeps its own vertex numbers: the teapot’s 792 v lines are 792 ve
   await pick.fill('600');
   await pick.press('Enter');
   await expect(app.locator('.probe-count')).toContainText('of 792 (0–791) · line v 601 of the file');
-  expect((await app.evaluate(() => window.pipeline.probe())).vertex).toBe(600);
+  const probe = await app.evaluate(() => window.pipeline.probe());
+  expect(probe.vertex).toBe(600);
+  // It is the file's line v 601, centred on its bounds and scaled so that the longest side spans 2 (the fit, by hand).
+  const lo = [0, 1, 2].map((k) => Math.min(...positions.map((p) => p[k]!))), hi = [0, 1, 2].map((k) => Math.max(...positions.map((p) => p[k]!)));
+  const scale = 2 / Math.max(...hi.map((h, k) => h - lo[k]!));
+  positions[600]!.forEach((x, k) => { expect(probe.object[k]!).toBeCloseTo((x - (lo[k]! + hi[k]!) / 2) * scale, 5); });
 });

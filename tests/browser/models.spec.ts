@@ -12,7 +12,7 @@ function boundsOf(id: ModelId): Box {
   if (id === 'teapot') return { lo: [-1, -1, -1], hi: [1, 1, 1] };
   const m = modelById(id);
   const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
-  for (let k = 0; k < vertexCount(m); k++) vertexOf(m, k).forEach((v, i) => ((lo[i] = Math.min(lo[i]!, v)), (hi[i] = Math.max(hi[i]!, v))));
+  for (let k = 0; k < vertexCount(m); k++) vertexOf(m, k).forEach((v, i) => { lo[i] = Math.min(lo[i]!, v); hi[i] = Math.max(hi[i]!, v); });
   return { lo, hi };
 }
 

@@ -4,7 +4,7 @@
  * the box they span. A model that is not drawn, or drawn through the wrong matrix, fails.
  */
 import type { Page } from '@playwright/test';
-import { mat4, vec4 } from 'gl-matrix';
+import { type mat4, vec4 } from 'gl-matrix';
 import { expect, settle, surface, view, type SPACES } from './fixtures';
 import { referenceTrace, type StateLike } from './reference';
 
@@ -44,8 +44,8 @@ async function screenModelInBounds(app: Page, { lo, hi }: Box): Promise<{ inside
   const xs = ticks.filter((t) => rowOf(t) >= 2), ys = ticks.filter((t) => rowOf(t) < 2);
   expect(xs.length, 'x ticks').toBeGreaterThanOrEqual(2);
   expect(ys.length, 'y ticks').toBeGreaterThanOrEqual(2);
-  const fit = (p: { v: number; at: number }[]) => { const [a, b] = [p[0]!, p.at(-1)!]; const k = (b.at - a.at) / (b.v - a.v); return (v: number) => a.at + k * (v - a.v); };
-  const pageX = fit(xs.map((t) => ({ v: t.v, at: t.x }))), pageY = fit(ys.map((t) => ({ v: t.v, at: t.y })));
+  const lineThrough = (p: { v: number; at: number }[]) => { const [a, b] = [p[0]!, p.at(-1)!]; const k = (b.at - a.at) / (b.v - a.v); return (v: number) => a.at + k * (v - a.v); };
+  const pageX = lineThrough(xs.map((t) => ({ v: t.v, at: t.x }))), pageY = lineThrough(ys.map((t) => ({ v: t.v, at: t.y })));
   const vp = s.viewport;
   const box = (wx0: number, wy0: number, wx1: number, wy1: number) => ({ left: Math.min(pageX(wx0), pageX(wx1)), right: Math.max(pageX(wx0), pageX(wx1)), top: Math.min(pageY(wy0), pageY(wy1)), bottom: Math.max(pageY(wy0), pageY(wy1)) });
   const image = box(vp.x, vp.y, vp.x + vp.width, vp.y + vp.height);

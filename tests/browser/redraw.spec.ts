@@ -127,7 +127,9 @@ async function drawnLayers(page: Page, change: () => Promise<unknown>): Promise<
   const cdp = await page.context().newCDPSession(page);
   type Layer = { layerId: string; backendNodeId?: number; width: number; height: number; drawsContent: boolean };
   let layers: Layer[] = [];
-  cdp.on('LayerTree.layerTreeDidChange', (e: { layers?: Layer[] }) => void (e.layers && (layers = e.layers)));
+  cdp.on('LayerTree.layerTreeDidChange', (e: { layers?: Layer[] }) => {
+    if (e.layers) layers = e.layers;
+  });
   await cdp.send('DOM.enable');
   await cdp.send('LayerTree.enable');
   await change();

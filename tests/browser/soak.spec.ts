@@ -139,7 +139,8 @@ async function byApi(page: Page, e: Edit): Promise<void> {
 /** Init script: how many GPU objects and event listeners are alive (made and not deleted), in window.__live. */
 function countLive(): void {
   type Live = Record<'buffers' | 'textures' | 'vertexArrays' | 'programs' | 'listeners', number>;
-  const live: Live = ((window as unknown as { __live: Live }).__live = { buffers: 0, textures: 0, vertexArrays: 0, programs: 0, listeners: 0 });
+  const live: Live = { buffers: 0, textures: 0, vertexArrays: 0, programs: 0, listeners: 0 };
+  (window as unknown as { __live: Live }).__live = live;
   const gl = WebGL2RenderingContext.prototype as unknown as Record<string, (...a: unknown[]) => unknown>;
   const pair = (make: string, drop: string, key: keyof Live) => {
     const m = gl[make]!, d = gl[drop]!;
@@ -163,10 +164,19 @@ function countLive(): void {
   EventTarget.prototype.addEventListener = function (this: EventTarget, type: string, fn: unknown, o?: unknown) {
     if (fn && typeof fn === 'object' || typeof fn === 'function') {
       let byTarget = held.get(fn as object);
-      if (!byTarget) held.set(fn as object, (byTarget = new WeakMap()));
+      if (!byTarget) {
+        byTarget = new WeakMap();
+        held.set(fn as object, byTarget);
+      }
       let keys = byTarget.get(this);
-      if (!keys) byTarget.set(this, (keys = new Set()));
-      if (!keys.has(key(type, o))) (keys.add(key(type, o)), live.listeners++);
+      if (!keys) {
+        keys = new Set();
+        byTarget.set(this, keys);
+      }
+      if (!keys.has(key(type, o))) {
+        keys.add(key(type, o));
+        live.listeners++;
+      }
     }
     return add.call(this, type, fn as EventListener, o as AddEventListenerOptions);
   } as typeof add;
@@ -253,7 +263,10 @@ test('1,000 mixed edits: no error, the same state as through the API, nothing re
       const [a, b] = await Promise.all([app.evaluate(() => window.pipeline.getState()), apiPage.evaluate(() => window.pipeline.getState())]);
       expect(a, `after edit ${k + 1} (${JSON.stringify(e)})`).toEqual(b);
     }
-    if (k === 99) (live100 = await liveAfterTour(first, app, apiPage), (at100 = await heap(app)));
+    if (k === 99) {
+      live100 = await liveAfterTour(first, app, apiPage);
+      at100 = await heap(app);
+    }
     if (k === 499) at500 = await heap(app);
   }
   const live1000 = await liveAfterTour(first, app, apiPage);

@@ -108,7 +108,7 @@ describe('the classroom server', () => {
     const c = await newClass();
     const teacher = join(c.id, c.teacherToken);
     await teacher.synced;
-    const raw = new WebSocket(server.url.replace('http', 'ws') + '/classroom/ws');
+    const raw = new WebSocket(`${server.url.replace('http', 'ws')}/classroom/ws`);
     await new Promise((r) => raw.on('open', r));
     const closed = new Promise<number>((r) => raw.on('close', (code) => r(code)));
     raw.send(Buffer.alloc(MAX_MESSAGE + 1));

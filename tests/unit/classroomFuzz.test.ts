@@ -94,8 +94,8 @@ describe('the classroom server under hostile input', () => {
       payload.map((b) => ({ data: b as Uint8Array | string })),
       fc.string({ maxLength: 200 }).map((t) => ({ data: t as Uint8Array | string })),
       // Well-formed frames: an authentication with some token, then messages of every type with random bodies.
-      fc.tuple(fc.oneof(fc.constant(doc), fc.string({ maxLength: 30 })), fc.oneof(fc.constantFrom('student', 'student:Eve', `student/${'k'.repeat(22)}`, c.teacherToken), fc.string({ maxLength: 40 }))).map(([name, token]) => ({ data: frame(name, 2, (e) => (encoding.writeVarUint(e, 0), encoding.writeVarString(e, token))) as Uint8Array | string })),
-      fc.tuple(fc.oneof(fc.constant(doc), fc.string({ maxLength: 30 })), fc.nat({ max: 12 }), fc.nat({ max: 4 }), payload).map(([name, type, sub, bytes]) => ({ data: frame(name, type, (e) => (encoding.writeVarUint(e, sub), encoding.writeVarUint8Array(e, bytes))) as Uint8Array | string })),
+      fc.tuple(fc.oneof(fc.constant(doc), fc.string({ maxLength: 30 })), fc.oneof(fc.constantFrom('student', 'student:Eve', `student/${'k'.repeat(22)}`, c.teacherToken), fc.string({ maxLength: 40 }))).map(([name, token]) => ({ data: frame(name, 2, (e) => { encoding.writeVarUint(e, 0); return encoding.writeVarString(e, token); }) as Uint8Array | string })),
+      fc.tuple(fc.oneof(fc.constant(doc), fc.string({ maxLength: 30 })), fc.nat({ max: 12 }), fc.nat({ max: 4 }), payload).map(([name, type, sub, bytes]) => ({ data: frame(name, type, (e) => { encoding.writeVarUint(e, sub); return encoding.writeVarUint8Array(e, bytes); }) as Uint8Array | string })),
       fc.tuple(fc.string({ maxLength: 300 })).map(([text]) => ({ data: frame(doc, 5, (e) => encoding.writeVarString(e, text)) as Uint8Array | string })),
     );
     let frames = 0;

@@ -115,7 +115,7 @@ describe('the message bridge', () => {
     const { ask, api } = setup();
     expect(await ask({ pipeline: 1, id: 1, method: 'practice', args: ['state'] })).toMatchObject({ id: 1, error: { message: expect.stringMatching(/still loading/) } });
     const calls: unknown[] = [];
-    const fake = { start: (x: unknown) => (calls.push(['start', x]), { ok: true }), state: () => ({ active: true }), answer: (x: unknown) => (calls.push(['answer', x]), { correct: true, message: 'Right.' }), next: () => ({ ok: true }), summary: () => 'S', leave: () => ({ active: false }) };
+    const fake = { start: (x: unknown) => { calls.push(['start', x]); return { ok: true }; }, state: () => ({ active: true }), answer: (x: unknown) => { calls.push(['answer', x]); return { correct: true, message: 'Right.' }; }, next: () => ({ ok: true }), summary: () => 'S', leave: () => ({ active: false }) };
     api.practice = fake as unknown as NonNullable<typeof api.practice>;
     expect(await ask({ pipeline: 1, id: 2, method: 'practice', args: ['start', 'compute:1'] })).toEqual({ pipeline: 1, id: 2, result: { ok: true } });
     expect(await ask({ pipeline: 1, id: 3, method: 'practice', args: ['answer', { numbers: [1, 2, 3] }] })).toEqual({ pipeline: 1, id: 3, result: { correct: true, message: 'Right.' } });

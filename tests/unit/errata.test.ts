@@ -28,7 +28,7 @@ describe('the errata, as the handout writes them', () => {
     // Hand calculation: 1/tan(60°) = 0.57735; that is gl-matrix's matrix for θ_fovy = 120°.
     expect(wrong[1]![1]).toBeCloseTo(0.57735, 5);
     const wide = rowsOf(mat4.perspectiveNO(new Float64Array(16), 120 * DEG, 1.5, 0.5, 20));
-    wrong.forEach((r, i) => r.forEach((v, j) => expect(v).toBeCloseTo(wide[i]![j]!, 12)));
+    wrong.forEach((r, i) => { r.forEach((v, j) => { expect(v).toBeCloseTo(wide[i]![j]!, 12); }); });
   });
   it('errata 3: the array of terms sums, row by row, to M p', () => {
     const M = fromRows([[1, 2, 3, 4], [5, 6, 7, 8], [9, 10, 11, 12], [0, 0, 0, 1]]);

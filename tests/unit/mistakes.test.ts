@@ -48,7 +48,7 @@ const answers = (asked: Asked, s = scene, tolerance = 1e-6) => mistakenAnswers(p
 const answerOf = (asked: Asked, id: MistakeId, stage?: string, s = scene) => answers(asked, s).find((a) => a.mistake.id === id && (!stage || a.mistake.stage === stage))?.answer;
 const expectNear = (got: number[] | undefined, want: number[]) => {
   expect(got, 'the mistake gives an answer').toBeDefined();
-  got!.forEach((v, i) => expect(v).toBeCloseTo(want[i]!, 9));
+  got!.forEach((v, i) => { expect(v).toBeCloseTo(want[i]!, 9); });
 };
 
 describe('the answer each mistake gives, against gl-matrix and the hand', () => {

@@ -20,8 +20,8 @@ describe('model files', () => {
       if (!r.ok) throw new Error(r.message);
       expect(r.triangles).toBe(4);
       const { min, max } = r.fitted.bounds;
-      [0, 0, 0].forEach((v, k) => expect(min[k]).toBeCloseTo(v, 6));
-      [4, 2, 1].forEach((v, k) => expect(max[k]).toBeCloseTo(v, 6));
+      [0, 0, 0].forEach((v, k) => { expect(min[k]).toBeCloseTo(v, 6); });
+      [4, 2, 1].forEach((v, k) => { expect(max[k]).toBeCloseTo(v, 6); });
       expect(r.fitted.scale).toBeCloseTo(0.5, 6);
       expect(r.fitted.center.map((c) => +c.toFixed(6))).toEqual([2, 1, 0.5]);
       // The long edge along x spans −1…1 after fitting.
@@ -51,7 +51,7 @@ describe('model files', () => {
 
   it('refuses a file over the size limit before reading it', async () => {
     let read = false;
-    const r = await readModelFile({ name: 'huge.stl', size: FILE_LIMITS.bytes + 1, arrayBuffer: async () => ((read = true), new ArrayBuffer(0)) });
+    const r = await readModelFile({ name: 'huge.stl', size: FILE_LIMITS.bytes + 1, arrayBuffer: async () => { read = true; return new ArrayBuffer(0); } });
     expect(r).toEqual({ ok: false, message: '“huge.stl” is 104,857,601 bytes (100 MB): files up to 100 MB (104,857,600 bytes) can be read.' });
     expect(read).toBe(false);
   });
@@ -129,7 +129,7 @@ describe('an OBJ keeps the vertex numbers of its file', () => {
     const s = 2 / Math.max(...[0, 1, 2].map((k) => hi[k]! - lo[k]!));
     const want = teapot.positions[600]!.map((v, k) => (v - (lo[k]! + hi[k]!) / 2) * s);
     const got = Array.from(r.fitted.model.vertices.subarray(1800, 1803));
-    want.forEach((v, k) => expect(got[k]).toBeCloseTo(v, 12));
+    want.forEach((v, k) => { expect(got[k]).toBeCloseTo(v, 12); });
     // The same triangles as the file's faces.
     expect(Array.from(r.fitted.model.triangles.subarray(0, 3))).toEqual(teapot.cells[0]);
   });

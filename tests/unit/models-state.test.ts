@@ -35,7 +35,7 @@ describe('built-in models', () => {
   it('the letter F is centred on the origin and its faces are wound counter-clockwise from outside', () => {
     const m = letterF();
     const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
-    for (let i = 0; i < vertexCount(m); i++) vertexOf(m, i).forEach((c, k) => ((lo[k] = Math.min(lo[k]!, c)), (hi[k] = Math.max(hi[k]!, c))));
+    for (let i = 0; i < vertexCount(m); i++) vertexOf(m, i).forEach((c, k) => { lo[k] = Math.min(lo[k]!, c); hi[k] = Math.max(hi[k]!, c); });
     expect(lo.map((l, k) => (l + hi[k]!) / 2).map((c) => Math.abs(c) < 1e-12)).toEqual([true, true, true]);
     // Hand calculation: stem 0.4·2·0.4 + top arm 0.8·0.4·0.4 + middle arm 0.5·0.4·0.4 + foot 0.4·0.4·0.6 = 0.624.
     expect(signedVolume(m)).toBeCloseTo(0.624, 9);

@@ -69,7 +69,7 @@ describe('fitting a mesh into the object view', () => {
     const g = new TeapotGeometry(1, 6);
     const m = modelFromTriangles('teapot', 'Utah teapot', Float64Array.from(g.getAttribute('position').array), Uint32Array.from(g.getIndex()!.array)).model;
     const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
-    for (let i = 0; i < vertexCount(m); i++) vertexOf(m, i).forEach((c, k) => ((lo[k] = Math.min(lo[k]!, c)), (hi[k] = Math.max(hi[k]!, c))));
+    for (let i = 0; i < vertexCount(m); i++) vertexOf(m, i).forEach((c, k) => { lo[k] = Math.min(lo[k]!, c); hi[k] = Math.max(hi[k]!, c); });
     expect(Math.max(...hi.map((h, k) => h - lo[k]!))).toBeCloseTo(2, 12);
     for (let k = 0; k < 3; k++) expect(lo[k]! + hi[k]!).toBeCloseTo(0, 12);
   });

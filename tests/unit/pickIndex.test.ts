@@ -82,7 +82,7 @@ describe('picking through a hierarchy of boxes', () => {
     const e = indexOf(big);
     const project = cameraProjector([0.5, 1, 3]);
     let tested = 0;
-    const counting: ScreenProjector = (x, y, z, out) => (tested++, project(x, y, z, out));
+    const counting: ScreenProjector = (x, y, z, out) => { tested++; return project(x, y, z, out); };
     const got = pickThroughIndex(e, big.vertices, counting, W / 2, H / 2, 16);
     expect(got).toBe(everyVertex(big, project, W / 2, H / 2, 16));
     expect(got).not.toBeNull();

@@ -59,7 +59,7 @@ function threeReference(p: PipelineParams, point: [number, number, number]) {
 
 function close(a: readonly number[], b: readonly number[], tol = 1e-9) {
   expect(a.length).toBe(b.length);
-  a.forEach((v, i) => expect(Math.abs(v - (b[i] as number))).toBeLessThan(tol * Math.max(1, Math.abs(b[i] as number))));
+  a.forEach((v, i) => { expect(Math.abs(v - (b[i] as number))).toBeLessThan(tol * Math.max(1, Math.abs(b[i] as number))); });
 }
 
 describe('trace through all six spaces', () => {

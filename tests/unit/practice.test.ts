@@ -220,7 +220,7 @@ describe('practice exercises against the references', () => {
         const rowsOf = (m: readonly number[]) => [0, 1, 2, 3].map((i) => [0, 1, 2, 3].map((j) => m[j * 4 + i]!));
         const refRows = rowsOf(P);
         expect(ex.options!.length).toBe(4);
-        for (const o of ex.options!) expect(Math.abs(mat4.determinant(new Float64Array(o.rows[0]!.map((_, j) => o.rows.map((r) => r[j]!)).flat()) as unknown as mat4))).toBeGreaterThan(1e-9);
+        for (const o of ex.options!) expect(Math.abs(mat4.determinant(new Float64Array(o.rows[0]!.flatMap((_, j) => o.rows.map((r) => r[j]!))) as unknown as mat4))).toBeGreaterThan(1e-9);
         const same = ex.options!.map((o) => close(o.rows.flat(), refRows.flat(), 1e-12));
         expect(same.filter(Boolean).length).toBe(1);
         expect(same[ex.answerIndex!]).toBe(true);

@@ -34,7 +34,7 @@ describe('drawSignature: a view is drawn again exactly when what it draws change
     const changes: [string, (t: ReturnType<typeof scene>) => void][] = [
       ['an object moves', (t) => t.basic.position.set(1, 0, 0)],
       ['the observer moves', (t) => t.camera.position.set(1, 0, 5)],
-      ['the observer zooms', (t) => ((t.camera.fov = 30), t.camera.updateProjectionMatrix())],
+      ['the observer zooms', (t) => { t.camera.fov = 30; return t.camera.updateProjectionMatrix(); }],
       ['a uniform matrix', (t) => t.shader.uniforms.spaceFromObject!.value.makeScale(2, 1, 1)],
       ['a uniform number', (t) => (t.shader.uniforms.morph!.value = 0.5)],
       ['a colour', (t) => t.basic.material.color.set(0xff0000)],

@@ -145,7 +145,7 @@ describe('every parameter of the link', () => {
         if (good.depth) expect(d.depth.range).toBe(good.depth);
         if (good.model) expect(d.model).toBe(good.model);
         expect(({} as Record<string, unknown>).x).toBeUndefined();
-        expect(Object.prototype.hasOwnProperty.call(Object.prototype, 'x')).toBe(false);
+        expect(Object.hasOwn(Object.prototype, 'x')).toBe(false);
       }),
       { numRuns: 300 },
     );

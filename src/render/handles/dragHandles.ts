@@ -57,8 +57,8 @@ export class DragHandles extends Group {
       this.visible = v;
       onChange();
     };
-    element.addEventListener('pointerenter', () => ((this.hovering = true), show(true)));
-    element.addEventListener('pointerleave', () => ((this.hovering = false), show(element.contains(document.activeElement))));
+    element.addEventListener('pointerenter', () => { this.hovering = true; return show(true); });
+    element.addEventListener('pointerleave', () => { this.hovering = false; return show(element.contains(document.activeElement)); });
     element.addEventListener('focusin', () => show(true));
     element.addEventListener('focusout', () => show(this.hovering));
     // Capture phase: a handle under the pointer is taken before the orbit controls start.
@@ -114,10 +114,10 @@ export class DragHandles extends Group {
     this.raycaster.setFromCamera(ndc, this.camera);
     // Touch has no hover: fingers get a larger target.
     const grow = e.pointerType === 'touch' ? 2.2 : 1.4;
-    this.meshes.forEach((m) => m.scale.multiplyScalar(grow));
+    this.meshes.forEach((m) => { m.scale.multiplyScalar(grow); });
     this.updateMatrixWorld(true);
     const hit = this.raycaster.intersectObjects(this.meshes, false)[0];
-    this.meshes.forEach((m) => m.scale.divideScalar(grow));
+    this.meshes.forEach((m) => { m.scale.divideScalar(grow); });
     if (!hit) return;
     const target = this.targets[this.meshes.indexOf(hit.object as Mesh)];
     if (!target) return;
@@ -164,6 +164,6 @@ export class DragHandles extends Group {
   }
 
   override dispose(): void {
-    this.meshes.forEach((m) => (m.material as MeshBasicMaterial).dispose());
+    this.meshes.forEach((m) => { (m.material as MeshBasicMaterial).dispose(); });
   }
 }

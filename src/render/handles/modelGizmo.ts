@@ -43,8 +43,8 @@ export class ModelGizmo {
       c.enabled = v;
       onChange();
     };
-    element.addEventListener('pointerenter', () => ((this.hovering = true), show()));
-    element.addEventListener('pointerleave', () => ((this.hovering = false), show()));
+    element.addEventListener('pointerenter', () => { this.hovering = true; return show(); });
+    element.addEventListener('pointerleave', () => { this.hovering = false; return show(); });
     element.addEventListener('focusin', show);
     element.addEventListener('focusout', show);
     const setMode = (m: GizmoMode) => {

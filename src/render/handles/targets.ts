@@ -32,7 +32,7 @@ const xyz = (m: Mat4, p: Vec3, w: number): P3 => {
 };
 
 /** The value a handle changes, for its label. */
-function valueOf(q: ProjectionParams, id: string): number {
+function handleValue(q: ProjectionParams, id: string): number {
   const params = (q.kind === 'perspective' ? q.perspective : q.kind === 'orthographic' ? q.orthographic : q.frustum) as unknown as Record<string, number>;
   const key = { near: 'near', far: 'far', fovy: 'fovyDeg', aspect: 'aspect', left: 'left', right: 'right', bottom: 'bottom', top: 'top' }[id]!;
   return params[key]!;
@@ -51,12 +51,12 @@ export function volumeTargets(params: PipelineParams, spaceFromView: Mat4, viewF
     color: HANDLE_COLORS[h.id]!,
     drag(origin, dir) {
       const hit = dragHit(h, xyz(viewFromSpace, origin, 1), xyz(viewFromSpace, dir, 0));
-      if (!hit) return { label: `${h.symbol} = ${fmt(valueOf(q, h.id))}` };
+      if (!hit) return { label: `${h.symbol} = ${fmt(handleValue(q, h.id))}` };
       const next = applyHandle(q, h.id, hit);
       const body = next.kind === 'perspective' ? { perspective: next.perspective } : next.kind === 'orthographic' ? { orthographic: next.orthographic } : { frustum: next.frustum };
       const problems = editor.edit({ projection: { kind: next.kind, ...body, matrix: null } }, true);
       const unit = h.id === 'fovy' ? '°' : '';
-      return { label: `${h.symbol} = ${fmt(valueOf(next, h.id))}${unit}`, problem: problems[0], at: xyz(spaceFromView, hit, 1) };
+      return { label: `${h.symbol} = ${fmt(handleValue(next, h.id))}${unit}`, problem: problems[0], at: xyz(spaceFromView, hit, 1) };
     },
     end: () => editor.commit(),
   }));

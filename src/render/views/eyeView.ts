@@ -18,7 +18,7 @@ export class EyeView extends SpaceView {
   private readonly triad = new Triad(['x', 'y', 'z']);
   private readonly lookLabel = label('looks down −z', 'point-label');
 
-  constructor(element: HTMLElement, onChange: () => void, private readonly editor: Editor) {
+  constructor(element: HTMLElement, onChange: () => void, editor: Editor) {
     super('view', element, new PerspectiveCamera(35, 1, 0.1, 500), 'affine', onChange);
     this.withHandles((m) => m.eyeHandles(this.handleHost(editor)));
     this.lookLabel.center.set(-0.05, 1.3);

@@ -41,7 +41,7 @@ export class Observer {
       c.position0.copy(this.saved.position);
       c.zoom0 = this.saved.zoom;
       this.controls = c;
-      this.setups.forEach((f) => f(c));
+      this.setups.forEach((f) => { f(c); });
     });
   }
 
@@ -67,7 +67,10 @@ export class Observer {
 
   /** Back to the kept framing. */
   reset(): void {
-    if (this.controls) return this.controls.reset();
+    if (this.controls) {
+      this.controls.reset();
+      return;
+    }
     this.target.copy(this.saved.target);
     this.camera.position.copy(this.saved.position);
     this.camera.zoom = this.saved.zoom;

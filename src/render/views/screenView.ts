@@ -28,7 +28,7 @@ import { label, setLabel, type P3 } from '../primitives';
 import { IMAGE_BACKGROUND, palette } from '../theme';
 import { PRIORITY } from '../labelLayer';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
-import { SpaceView, Y_DOWN, toThree, type ViewContext } from './spaceView';
+import { SpaceView, Y_DOWN, type ViewContext } from './spaceView';
 import { drawSignature, sameSignature } from '../signature';
 import { afterFirstFrameLoad } from '../firstFrame';
 import type { ImageDemos } from '../imageDemos';
@@ -45,7 +45,7 @@ const MAX_TARGET = 2048;
 /** A tick spacing of 1, 2 or 5 × 10^k giving about `count` ticks over `span`. */
 export function niceStep(span: number, count = 5): number {
   const raw = span / count;
-  const k = Math.pow(10, Math.floor(Math.log10(raw)));
+  const k = 10 ** Math.floor(Math.log10(raw));
   return [1, 2, 5, 10].map((m) => m * k).find((s) => s >= raw) ?? 10 * k;
 }
 
@@ -159,7 +159,8 @@ export class ScreenView extends SpaceView {
     this.answersWanted = dots;
     if (this.answers) return void this.answers.set(dots);
     if (dots.length === 0) return;
-    void (answerDotsLoading ??= import('../answerDots')).then(({ AnswerDots }) => {
+    answerDotsLoading ??= import('../answerDots');
+    void answerDotsLoading.then(({ AnswerDots }) => {
       if (this.disposed || this.answers) return;
       this.answers = new AnswerDots();
       this.content.add(this.answers);
@@ -180,7 +181,7 @@ export class ScreenView extends SpaceView {
   }
   /** The axes' tick marks and labels, and the axis names, for a window of W × H pixels. */
   private makeTicks(W: number, H: number): void {
-    this.ticks.forEach((t) => this.content.remove(t));
+    this.ticks.forEach((t) => { this.content.remove(t); });
     const step = niceStep(Math.max(W, H));
     const segs: P3[] = [[0, 0, 0], [W * 1.08, 0, 0], [0, 0, 0], [0, H * 1.12, 0]];
     this.tickSegments = segs;

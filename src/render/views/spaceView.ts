@@ -11,7 +11,7 @@ import {
   Group,
   Matrix4,
   Mesh,
-  OrthographicCamera,
+  type OrthographicCamera,
   Points,
   PerspectiveCamera,
   Scene,

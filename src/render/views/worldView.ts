@@ -13,7 +13,6 @@ import { palette } from '../theme';
 import { PRIORITY } from '../labelLayer';
 import { SpaceView, type ViewContext } from './spaceView';
 import type { Editor } from '../handles/editor';
-import { viewHandlesLoaded } from '../handles/loadHandles';
 
 /** Segments from the eye to the four near corners (a perspective camera's pyramid). */
 export function eyePyramid(eye: P3, corners: readonly P3[]): P3[] {
@@ -32,7 +31,7 @@ export class WorldView extends SpaceView {
   private readonly targetLabel = label('target', 'point-label');
 
 
-  constructor(element: HTMLElement, onChange: () => void, private readonly editor: Editor) {
+  constructor(element: HTMLElement, onChange: () => void, editor: Editor) {
     super('world', element, new PerspectiveCamera(35, 1, 0.1, 500), 'affine', onChange);
     this.withHandles((m) => m.worldHandles(this.handleHost(editor)));
     this.observerDirection.set(1, 0.6, 0.35); // from the camera's right, so its axes and frustum are seen side-on

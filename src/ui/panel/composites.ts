@@ -1,5 +1,5 @@
 /** The composites on demand: the model-view matrix V·M and the full P·V·M, in rows. */
-import { type ReadonlySignal } from '@preact/signals-core';
+import type { ReadonlySignal } from '@preact/signals-core';
 import { panelEffect } from '../../state/deferred';
 import type { MatrixOrder } from '../../state/display';
 import type { Store } from '../../state/store';

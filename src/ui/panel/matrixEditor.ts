@@ -10,7 +10,7 @@
  * screen is then one column, elements [0..3], [4..7], …). Each cell shows its
  * index: ij in math order, [k] = [4j + i] in memory order.
  */
-import { type ReadonlySignal } from '@preact/signals-core';
+import type { ReadonlySignal } from '@preact/signals-core';
 import { panelEffect } from '../../state/deferred';
 import { toRows, type Mat4, type Rows } from '../../core/mat4';
 import type { MatrixOrder } from '../../state/display';
@@ -220,14 +220,14 @@ export function createMatrixEditor(o: MatrixEditorOptions): MatrixEditor {
     set(m, formulas) {
       current = toRows(m);
       current.forEach((row, i) =>
-        row.forEach((v, j) => {
+        { row.forEach((v, j) => {
           const c = cells[i]![j]!;
           if (!dirty[i]![j]) setValue(c, formatNumber(v));
           setAttr(c, 'aria-label', label(i, j, v));
           const f = formulas[i]![j];
           c.classList.toggle('param-cell', f !== null);
           setAttr(c, 'title', f ? `${f} = ${v}` : `fixed by the form: ${v}`);
-        }),
+        }); },
       );
     },
   };

@@ -3,7 +3,7 @@
  * memory order (see matrixEditor.ts). Each cell carries its row and column
  * for screen readers and tests.
  */
-import { type ReadonlySignal } from '@preact/signals-core';
+import type { ReadonlySignal } from '@preact/signals-core';
 import { panelEffect } from '../../state/deferred';
 import { toRows, type Mat4 } from '../../core/mat4';
 import type { MatrixOrder } from '../../state/display';
@@ -28,14 +28,14 @@ export function createMatrixTable(name: string, id: string, order: ReadonlySigna
   const fill = () => {
     const o = order.peek();
     rows.forEach((r, i) =>
-      r.forEach((v, j) => {
+      { r.forEach((v, j) => {
         const td = cells[i]![j]!;
         const text = formatNumber(v);
         setText(td.firstChild as HTMLElement, cellPlace(i, j, o).index);
         (td.lastChild as Text).data = text;
         setAttr(td, 'aria-label', cellLabel(name, i, j, text, o));
         setAttr(td, 'title', String(v));
-      }),
+      }); },
     );
   };
   panelEffect(() => {

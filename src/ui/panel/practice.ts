@@ -95,7 +95,7 @@ export function practiceSummary(set: PracticeSet, exercises: readonly Exercise[]
   const lines = exercises.map((e, i) => {
     const r = p.results[i];
     const what = !r ? 'not done' : r.revealed ? 'shown' : r.correct ? `right${r.tries > 1 ? ` after ${r.tries} tries` : ''}` : 'not right';
-    return `${i + 1}. ${e.kind} (vertex ${e.vertex}): ${what}${r && r.hints ? `, ${r.hints} hint${r.hints > 1 ? 's' : ''}` : ''}`;
+    return `${i + 1}. ${e.kind} (vertex ${e.vertex}): ${what}${r?.hints ? `, ${r.hints} hint${r.hints > 1 ? 's' : ''}` : ''}`;
   });
   return [`Practice ${encodePractice(set)} (level ${set.level}): ${right} of ${exercises.length} right, in ${minutes} min.`, ...lines].join('\n');
 }
@@ -224,7 +224,8 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
   const current = () => (progress && progress.index < exercises.length ? exercises[progress.index]! : null);
   const result = (): Result => {
     const i = progress!.index;
-    return (progress!.results[i] ??= { correct: false, tries: 0, hints: 0, revealed: false, ms: 0 });
+    progress!.results[i] ??= { correct: false, tries: 0, hints: 0, revealed: false, ms: 0 };
+    return progress!.results[i]!;
   };
 
   /** The inputs of an exercise: numbers, a plane, or one of the matrices. */
@@ -318,7 +319,10 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
     setFlag(toStage, 'hidden', true);
     setFlag(stageText, 'hidden', true);
     delete verdict.dataset.correct;
-    if (!ex) return finish();
+    if (!ex) {
+      finish();
+      return;
+    }
     setFlag(summary, 'hidden', true);
     setFlag(copy, 'hidden', true);
     showWhere(ex);
@@ -360,8 +364,8 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
   document.addEventListener('window-pixel', (e) => {
     const ex = current();
     const at = (e as CustomEvent<[number, number]>).detail;
-    if (!ex || ex.kind !== 'pixel' || !store.blind.peek()) return;
-    fields.querySelectorAll<HTMLInputElement>('input').forEach((input, i) => (input.value = formatNumber(at[i]!, 1)));
+    if (ex?.kind !== 'pixel' || !store.blind.peek()) return;
+    fields.querySelectorAll<HTMLInputElement>('input').forEach((input, i) => { input.value = formatNumber(at[i]!, 1); });
     submit(ex, { numbers: at });
   });
 
@@ -399,7 +403,8 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
       if (again.space !== ex.space) continue;
       exercises.push(again);
       progress!.results.push(null);
-      (progress!.extra ??= []).push({ kind: ex.kind, seed });
+      progress!.extra ??= [];
+      progress!.extra.push({ kind: ex.kind, seed });
       return true;
     }
     return false;

@@ -71,7 +71,7 @@ export function createPracticeLauncher(shownModel: () => ModelId, madeHere: (val
   const ranges = [[count, 1, MAX_SET], [seed, 0, MAX_SEED]] as const;
   // A field that says what is wrong says so until it is right again, as it is typed.
   for (const [f, lo, hi] of ranges) f.input.addEventListener('input', () => f.msg.textContent && check(f, lo, hi));
-  boxes.forEach((b) => b.addEventListener('change', () => kindsMsg.textContent && b.checked && setText(kindsMsg, '')));
+  boxes.forEach((b) => { b.addEventListener('change', () => kindsMsg.textContent && b.checked && setText(kindsMsg, '')); });
   /** The set chosen, or null when a field says what is wrong. */
   const chosen = (): PracticeSet | null => {
     const ks = boxes.filter((b) => b.checked).map((b) => b.value as PracticeKind);

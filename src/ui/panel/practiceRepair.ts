@@ -131,7 +131,7 @@ export function repairFields(ex: Exercise, typed: (rows: Rows) => string | null)
     element: h('div', { class: 'practice-repair' }, h('div', { class: 'practice-repair-matrix' }, h('p', { class: 'practice-stage' }, STAGE_SYMBOL[r.stage]), grid, error), h('figure', { class: 'practice-target' }, picture, legend)),
     read,
     write(rows) {
-      rows.forEach((row, i) => row.forEach((v, j) => (inputs[i]![j]!.value = formatNumber(v, 3))));
+      rows.forEach((row, i) => { row.forEach((v, j) => { inputs[i]![j]!.value = formatNumber(v, 3); }); });
       read();
       draw(rows);
     },

@@ -5,7 +5,7 @@
  * their form, and detaches them where it does not.
  */
 import { API_INFO } from '../../core/conventions';
-import { type ReadonlySignal } from '@preact/signals-core';
+import type { ReadonlySignal } from '@preact/signals-core';
 import { panelEffect } from '../../state/deferred';
 import type { MatrixOrder } from '../../state/display';
 import { classify } from '../../core/classify';

@@ -55,7 +55,9 @@ function orderToggle(display: Signal<Display>): HTMLElement {
   ] as const;
   const radios = options.map(([value, text]) => {
     const r = h('input', { type: 'radio', name: 'matrix-order', value, id: `matrix-order-${value}` });
-    r.addEventListener('change', () => r.checked && (display.value = { ...display.peek(), order: value }));
+    r.addEventListener('change', () => {
+      if (r.checked) display.value = { ...display.peek(), order: value };
+    });
     return { r, el: h('label', {}, r, ` ${text}`) };
   });
   panelEffect(() => {
