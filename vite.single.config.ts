@@ -5,15 +5,29 @@ import base from './vite.config';
 
 // `npm run build:single`: one self-contained HTML file (scripts, styles, KaTeX and its fonts inlined)
 // that works from file:// with no network — for lecture halls and course pages.
-export default mergeConfig(base, defineConfig({
-  plugins: [viteSingleFile()],
-  // No worker file beside the one file: large models pick with the loop (src/render/noBvhWorker.ts),
-  // and model files are read on the page (src/render/modelFileHere.ts).
-  resolve: {
-    alias: [
-      { find: 'three-mesh-bvh/src/workers/GenerateMeshBVHWorker.js', replacement: fileURLToPath(new URL('./src/render/noBvhWorker.ts', import.meta.url)) },
-      { find: './render/modelFileThread', replacement: fileURLToPath(new URL('./src/render/modelFileHere.ts', import.meta.url)) },
-    ],
-  },
-  build: { outDir: 'dist-single', assetsInlineLimit: 100_000_000, chunkSizeWarningLimit: 3000, rolldownOptions: { input: 'index.html' } },
-}));
+export default mergeConfig(
+  base,
+  defineConfig({
+    plugins: [viteSingleFile()],
+    // No worker file beside the one file: large models pick with the loop (src/render/noBvhWorker.ts),
+    // and model files are read on the page (src/render/modelFileHere.ts).
+    resolve: {
+      alias: [
+        {
+          find: 'three-mesh-bvh/src/workers/GenerateMeshBVHWorker.js',
+          replacement: fileURLToPath(new URL('./src/render/noBvhWorker.ts', import.meta.url)),
+        },
+        {
+          find: './render/modelFileThread',
+          replacement: fileURLToPath(new URL('./src/render/modelFileHere.ts', import.meta.url)),
+        },
+      ],
+    },
+    build: {
+      outDir: 'dist-single',
+      assetsInlineLimit: 100_000_000,
+      chunkSizeWarningLimit: 3000,
+      rolldownOptions: { input: 'index.html' },
+    },
+  }),
+);

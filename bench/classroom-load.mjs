@@ -31,11 +31,17 @@ async function run(servers, label) {
   const c = await (await fetch(`${servers[0].url}/classroom/new`, { method: 'POST' })).json();
   const answers = [];
   let students = 0;
-  const teacher = client(servers[0].url, c.id, c.teacherToken, () => {}, (text) => {
-    const m = JSON.parse(text);
-    if (m.type === 'answer') answers.push(performance.now());
-    if (m.type === 'count') students = m.students;
-  });
+  const teacher = client(
+    servers[0].url,
+    c.id,
+    c.teacherToken,
+    () => {},
+    (text) => {
+      const m = JSON.parse(text);
+      if (m.type === 'answer') answers.push(performance.now());
+      if (m.type === 'count') students = m.students;
+    },
+  );
   await teacher.synced;
   const sentAt = new Map();
   const latencies = [];
@@ -62,7 +68,10 @@ async function run(servers, label) {
   for (let k = 0; k < 100 && latencies.length < CHANGES * STUDENTS; k++) await sleep(50);
   // Every student answers at once.
   const a0 = performance.now();
-  for (const s of clients) s.provider.sendStateless(JSON.stringify({ type: 'answer', question: 'pixel:1:2', answer: { numbers: [100, 200] } }));
+  for (const s of clients)
+    s.provider.sendStateless(
+      JSON.stringify({ type: 'answer', question: 'pixel:1:2', answer: { numbers: [100, 200] } }),
+    );
   for (let k = 0; k < 200 && answers.length < STUDENTS; k++) await sleep(25);
   const answersS = ((answers.at(-1) ?? a0) - a0) / 1000;
   for (const s of clients) s.close();
@@ -73,11 +82,27 @@ async function run(servers, label) {
     students: STUDENTS,
     counted: students,
     joinedInS: +joinedS.toFixed(2),
-    fanOut: { changes: CHANGES, received: latencies.length, expected: CHANGES * STUDENTS, medianMs: +pct(latencies, 50).toFixed(1), p95Ms: +pct(latencies, 95).toFixed(1), maxMs: +Math.max(...latencies).toFixed(1) },
-    answers: { sent: STUDENTS, received: answers.length, perSecond: +(answers.length / Math.max(answersS, 1e-3)).toFixed(0) },
+    fanOut: {
+      changes: CHANGES,
+      received: latencies.length,
+      expected: CHANGES * STUDENTS,
+      medianMs: +pct(latencies, 50).toFixed(1),
+      p95Ms: +pct(latencies, 95).toFixed(1),
+      maxMs: +Math.max(...latencies).toFixed(1),
+    },
+    answers: {
+      sent: STUDENTS,
+      received: answers.length,
+      perSecond: +(answers.length / Math.max(answersS, 1e-3)).toFixed(0),
+    },
   };
-  result.pass = result.fanOut.received === result.fanOut.expected && result.fanOut.p95Ms <= TARGET_P95_MS && result.answers.received === STUDENTS;
-  console.log(`${label}: ${STUDENTS} students joined in ${result.joinedInS} s (the teacher counted ${students}); a change reached them in ${result.fanOut.medianMs} ms median, ${result.fanOut.p95Ms} ms p95 (target ≤ ${TARGET_P95_MS}), ${latencies.length} of ${CHANGES * STUDENTS} copies; ${answers.length} answers at ${result.answers.perSecond} a second`);
+  result.pass =
+    result.fanOut.received === result.fanOut.expected &&
+    result.fanOut.p95Ms <= TARGET_P95_MS &&
+    result.answers.received === STUDENTS;
+  console.log(
+    `${label}: ${STUDENTS} students joined in ${result.joinedInS} s (the teacher counted ${students}); a change reached them in ${result.fanOut.medianMs} ms median, ${result.fanOut.p95Ms} ms p95 (target ≤ ${TARGET_P95_MS}), ${latencies.length} of ${CHANGES * STUDENTS} copies; ${answers.length} answers at ${result.answers.perSecond} a second`,
+  );
   return result;
 }
 
@@ -95,7 +120,10 @@ if (!redis) {
   for (const s of two) await s.stop();
   redis.stop();
 }
-writeFileSync('bench/classroom-load.json', `${JSON.stringify({ date: new Date().toISOString(), targetP95Ms: TARGET_P95_MS, results }, null, 2)}\n`);
+writeFileSync(
+  'bench/classroom-load.json',
+  `${JSON.stringify({ date: new Date().toISOString(), targetP95Ms: TARGET_P95_MS, results }, null, 2)}\n`,
+);
 console.log(results.every((r) => r.pass) ? 'ALL TARGETS MET' : 'TARGET MISSED');
 console.log('written: bench/classroom-load.json');
 process.exit(0);

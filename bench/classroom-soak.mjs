@@ -37,17 +37,24 @@ let heldNow = 0;
 const connectTeacher = async () => {
   teacher?.close();
   const held = new Map();
-  teacher = client(servers[0].url, c.id, c.teacherToken, () => {}, (text) => {
-    const m = JSON.parse(text);
-    if (m.type === 'answer' && m.question === question) held.set(m.from, m);
-    if (m.type === 'answers' && m.question === question) for (const a of m.answers) held.set(a.from, a);
-    heldNow = held.size;
-  });
+  teacher = client(
+    servers[0].url,
+    c.id,
+    c.teacherToken,
+    () => {},
+    (text) => {
+      const m = JSON.parse(text);
+      if (m.type === 'answer' && m.question === question) held.set(m.from, m);
+      if (m.type === 'answers' && m.question === question) for (const a of m.answers) held.set(a.from, a);
+      heldNow = held.size;
+    },
+  );
   await teacher.synced;
   if (question) teacher.provider.sendStateless(JSON.stringify({ type: 'recall', question }));
 };
 await connectTeacher();
-const publish = () => teacher.state.set('scene', JSON.stringify({ question, sentAt: performance.now(), pad: 'x'.repeat(2000) }));
+const publish = () =>
+  teacher.state.set('scene', JSON.stringify({ question, sentAt: performance.now(), pad: 'x'.repeat(2000) }));
 
 const latencies = [];
 const afterRestart = [];
@@ -92,7 +99,9 @@ for (let i = 0; i < STUDENTS; i++) {
 await Promise.all(students.map((x) => x.synced));
 await sleep(2000);
 const memoryAtStart = (await servers[0].health()).memory;
-console.log(`soak: ${STUDENTS} students on ${servers.length} process${servers.length > 1 ? 'es' : ''} for ${MINUTES} min; memory after joining ${(memoryAtStart.heapUsed / 1e6).toFixed(1)} MB heap, ${(memoryAtStart.rss / 1e6).toFixed(1)} MB resident`);
+console.log(
+  `soak: ${STUDENTS} students on ${servers.length} process${servers.length > 1 ? 'es' : ''} for ${MINUTES} min; memory after joining ${(memoryAtStart.heapUsed / 1e6).toFixed(1)} MB heap, ${(memoryAtStart.rss / 1e6).toFixed(1)} MB resident`,
+);
 
 const t0 = performance.now();
 const elapsed = () => performance.now() - t0;
@@ -135,10 +144,16 @@ const memoryAtEnd = (await servers[0].health()).memory;
 
 // A fresh teacher connection asks for every question's answers: what the class holds at the end.
 const tally = new Map();
-const last = client(servers[0].url, c.id, c.teacherToken, () => {}, (text) => {
-  const m = JSON.parse(text);
-  if (m.type === 'answers') tally.set(m.question, m.answers.length);
-});
+const last = client(
+  servers[0].url,
+  c.id,
+  c.teacherToken,
+  () => {},
+  (text) => {
+    const m = JSON.parse(text);
+    if (m.type === 'answers') tally.set(m.question, m.answers.length);
+  },
+);
 await last.synced;
 for (const q of asked) last.provider.sendStateless(JSON.stringify({ type: 'recall', question: q }));
 for (let i = 0; i < 200 && tally.size < asked.length; i++) await sleep(50);
@@ -161,12 +176,35 @@ const result = {
   questions: asked.length,
   teacherReloads: reloads,
   processRestarts: restarts,
-  answers: { given: given.size, keptByTheServersWord: kept.size, heldByTheTeacherAtTheEnd: held, sends, heldByTheTeacherPageAtTheEnd: heldNow },
-  follow: { copies: latencies.length, medianMs: +pct(latencies, 50).toFixed(1), p95Ms: +pct(latencies, 95).toFixed(1), withinTwentySecondsOfARestart: { copies: afterRestart.length, medianMs: +pct(afterRestart, 50).toFixed(1), p95Ms: +pct(afterRestart, 95).toFixed(1) } },
-  memory: { afterJoining: memoryAtStart, start, end: memoryAtEnd, heapChange: +change.toFixed(3), everyMinute: samples },
+  answers: {
+    given: given.size,
+    keptByTheServersWord: kept.size,
+    heldByTheTeacherAtTheEnd: held,
+    sends,
+    heldByTheTeacherPageAtTheEnd: heldNow,
+  },
+  follow: {
+    copies: latencies.length,
+    medianMs: +pct(latencies, 50).toFixed(1),
+    p95Ms: +pct(latencies, 95).toFixed(1),
+    withinTwentySecondsOfARestart: {
+      copies: afterRestart.length,
+      medianMs: +pct(afterRestart, 50).toFixed(1),
+      p95Ms: +pct(afterRestart, 95).toFixed(1),
+    },
+  },
+  memory: {
+    afterJoining: memoryAtStart,
+    start,
+    end: memoryAtEnd,
+    heapChange: +change.toFixed(3),
+    everyMinute: samples,
+  },
 };
 result.pass = held === given.size && kept.size === given.size && Math.abs(change) <= 0.1;
 writeFileSync('bench/classroom-soak.json', `${JSON.stringify(result, null, 2)}\n`);
-console.log(`soak: ${asked.length} questions, ${given.size} answers given, ${kept.size} kept by the server's word, ${held} held by the teacher at the end (${sends} sends); ${reloads} teacher reloads, ${restarts} restarts; follow ${result.follow.medianMs} ms median, ${result.follow.p95Ms} ms p95 (within 20 s of a restart: ${result.follow.withinTwentySecondsOfARestart.p95Ms} ms p95); heap ${(start.heapUsed / 1e6).toFixed(1)} → ${(memoryAtEnd.heapUsed / 1e6).toFixed(1)} MB from the first minute on (${(100 * change).toFixed(1)} %)`);
+console.log(
+  `soak: ${asked.length} questions, ${given.size} answers given, ${kept.size} kept by the server's word, ${held} held by the teacher at the end (${sends} sends); ${reloads} teacher reloads, ${restarts} restarts; follow ${result.follow.medianMs} ms median, ${result.follow.p95Ms} ms p95 (within 20 s of a restart: ${result.follow.withinTwentySecondsOfARestart.p95Ms} ms p95); heap ${(start.heapUsed / 1e6).toFixed(1)} → ${(memoryAtEnd.heapUsed / 1e6).toFixed(1)} MB from the first minute on (${(100 * change).toFixed(1)} %)`,
+);
 console.log(result.pass ? 'SOAK TARGETS MET' : 'SOAK TARGET MISSED');
 console.log('written: bench/classroom-soak.json');

@@ -64,7 +64,8 @@ async function editLatency(page, side, n) {
     async ({ n, warmup, edit }) => {
       const doEdit = new Function(`return (${edit})`)();
       const times = [];
-      let before = null, unchanged = 0;
+      let before = null,
+        unchanged = 0;
       for (let k = 0; k < n + warmup; k++) {
         const pixels = window.__nextPixels();
         const t0 = performance.now();
@@ -87,7 +88,8 @@ async function sliderLatency(page, side, n) {
   await slider.scrollIntoViewIfNeeded();
   await slider.focus();
   const times = [];
-  let before = null, unchanged = 0;
+  let before = null,
+    unchanged = 0;
   await page.evaluate(() => (window.__presented = []));
   for (let k = 0; k < n + WARMUP; k++) {
     await page.evaluate(() => {
@@ -127,7 +129,11 @@ async function dragRate(page, at, path) {
   await page.waitForTimeout(500);
   const { tasks } = await longTasks(page);
   const s = (f1.t - f0.t) / 1000;
-  return { fps: +((f1.frames - f0.frames) / s).toFixed(1), movesPerS: +((f1.moves - f0.moves) / s).toFixed(1), longestTaskMs: Math.max(0, ...tasks.map((t) => t.ms)) };
+  return {
+    fps: +((f1.frames - f0.frames) / s).toFixed(1),
+    movesPerS: +((f1.moves - f0.moves) / s).toFixed(1),
+    longestTaskMs: Math.max(0, ...tasks.map((t) => t.ms)),
+  };
 }
 
 export async function sliderDrag(page, side) {
@@ -151,7 +157,8 @@ async function coldLoad(browser, url, viewport, side) {
   await page.waitForFunction(SIDES[side].ready, undefined, { timeout: 60_000 });
   const t = await page.evaluate(() => ({
     first: performance.getEntriesByName('first-frame')[0].startTime,
-    ready: (performance.getEntriesByName('panels-ready')[0] ?? performance.getEntriesByName('first-frame')[0]).startTime,
+    ready: (performance.getEntriesByName('panels-ready')[0] ?? performance.getEntriesByName('first-frame')[0])
+      .startTime,
   }));
   await context.close();
   return t;
@@ -250,21 +257,52 @@ export async function feelAt(browser, base, viewport, log = () => {}) {
   }
   await pages.ours.close();
   await pages.bare.close();
-  const ours = figuresOf(rounds.ours), bare = figuresOf(rounds.bare);
+  const ours = figuresOf(rounds.ours),
+    bare = figuresOf(rounds.bare);
   const load = await coldLoadsOf(browser, urls, viewport);
   const ratio = (a, b) => +(a / b).toFixed(3);
   return {
     viewport,
     canvas,
     rounds: ROUNDS,
-    editToPixels: { oursMs: ours.editMs, baselineMs: bare.editMs, ratio: ratio(ours.editMs, bare.editMs), picturesUnchanged: ours.editUnchanged + bare.editUnchanged },
-    sliderKeyToPixels: { oursMs: ours.sliderKeyMs, baselineMs: bare.sliderKeyMs, ratio: ratio(ours.sliderKeyMs, bare.sliderKeyMs), picturesUnchanged: ours.sliderUnchanged + bare.sliderUnchanged },
-    sliderKeyToScreen: { oursMs: ours.sliderKeyOnScreenMs, baselineMs: bare.sliderKeyOnScreenMs, ratio: ratio(ours.sliderKeyOnScreenMs, bare.sliderKeyOnScreenMs) },
-    sliderDrag: { ours: ours.sliderDrag, baseline: bare.sliderDrag, fpsRatio: ratio(ours.sliderDrag.fps, bare.sliderDrag.fps) },
-    handleDrag: { ours: ours.handleDrag, baseline: bare.handleDrag, fpsRatio: ratio(ours.handleDrag.fps, bare.handleDrag.fps) },
+    editToPixels: {
+      oursMs: ours.editMs,
+      baselineMs: bare.editMs,
+      ratio: ratio(ours.editMs, bare.editMs),
+      picturesUnchanged: ours.editUnchanged + bare.editUnchanged,
+    },
+    sliderKeyToPixels: {
+      oursMs: ours.sliderKeyMs,
+      baselineMs: bare.sliderKeyMs,
+      ratio: ratio(ours.sliderKeyMs, bare.sliderKeyMs),
+      picturesUnchanged: ours.sliderUnchanged + bare.sliderUnchanged,
+    },
+    sliderKeyToScreen: {
+      oursMs: ours.sliderKeyOnScreenMs,
+      baselineMs: bare.sliderKeyOnScreenMs,
+      ratio: ratio(ours.sliderKeyOnScreenMs, bare.sliderKeyOnScreenMs),
+    },
+    sliderDrag: {
+      ours: ours.sliderDrag,
+      baseline: bare.sliderDrag,
+      fpsRatio: ratio(ours.sliderDrag.fps, bare.sliderDrag.fps),
+    },
+    handleDrag: {
+      ours: ours.handleDrag,
+      baseline: bare.handleDrag,
+      fpsRatio: ratio(ours.handleDrag.fps, bare.handleDrag.fps),
+    },
     coldLoad: {
-      firstFrame: { oursMs: +load.ours.firstFrameMs.toFixed(0), baselineMs: +load.bare.firstFrameMs.toFixed(0), ratio: ratio(load.ours.firstFrameMs, load.bare.firstFrameMs) },
-      panelsReady: { oursMs: +load.ours.panelsReadyMs.toFixed(0), baselineFirstFrameMs: +load.bare.firstFrameMs.toFixed(0), ratio: ratio(load.ours.panelsReadyMs, load.bare.firstFrameMs) },
+      firstFrame: {
+        oursMs: +load.ours.firstFrameMs.toFixed(0),
+        baselineMs: +load.bare.firstFrameMs.toFixed(0),
+        ratio: ratio(load.ours.firstFrameMs, load.bare.firstFrameMs),
+      },
+      panelsReady: {
+        oursMs: +load.ours.panelsReadyMs.toFixed(0),
+        baselineFirstFrameMs: +load.bare.firstFrameMs.toFixed(0),
+        ratio: ratio(load.ours.panelsReadyMs, load.bare.firstFrameMs),
+      },
     },
   };
 }

@@ -64,11 +64,22 @@ export function instrument() {
   // Event Timing: from a key's time stamp to the presentation of the frame after its handlers, the pixels on
   // the screen and not only in the drawing buffer (reported from 16 ms, in steps of 8 ms).
   w.__presented = [];
-  new PerformanceObserver((l) => l.getEntries().forEach((e) => { e.name === 'keydown' && w.__presented.push(e.duration); })).observe({ type: 'event', durationThreshold: 16 });
+  new PerformanceObserver((l) =>
+    l.getEntries().forEach((e) => {
+      e.name === 'keydown' && w.__presented.push(e.duration);
+    }),
+  ).observe({ type: 'event', durationThreshold: 16 });
   const stamp = (e) => (w.__inputAt = e.timeStamp);
   addEventListener('keydown', stamp, true);
   addEventListener('pointerdown', stamp, true);
-  addEventListener('pointermove', (e) => { stamp(e); return w.__moves++; }, true);
+  addEventListener(
+    'pointermove',
+    (e) => {
+      stamp(e);
+      return w.__moves++;
+    },
+    true,
+  );
 }
 
 /**
@@ -83,8 +94,14 @@ export const watchLongTasks = (page) =>
     window.__long = [];
     window.__loaf = [];
     // (The last watch's observers stop: each would report every task again, from its own start.)
-    (window.__watching ?? []).forEach((o) => { o.disconnect(); });
-    const tasks = new PerformanceObserver((l) => l.getEntries().forEach((e) => { window.__long.push({ atMs: Math.round(e.startTime - t0), ms: Math.round(e.duration) }); }));
+    (window.__watching ?? []).forEach((o) => {
+      o.disconnect();
+    });
+    const tasks = new PerformanceObserver((l) =>
+      l.getEntries().forEach((e) => {
+        window.__long.push({ atMs: Math.round(e.startTime - t0), ms: Math.round(e.duration) });
+      }),
+    );
     tasks.observe({ type: 'longtask' });
     const frames = new PerformanceObserver((l) =>
       l.getEntries().forEach((e) => {
@@ -118,7 +135,9 @@ export async function farHandle(page, waitMs) {
     const g = new OffscreenCanvas(bmp.width, bmp.height).getContext('2d');
     g.drawImage(bmp, 0, 0);
     const d = g.getImageData(0, 0, bmp.width, bmp.height).data;
-    let sx = 0, sy = 0, n = 0;
+    let sx = 0,
+      sy = 0,
+      n = 0;
     for (let i = 0; i < d.length; i += 4)
       if (Math.abs(d[i] - 0x1e) + Math.abs(d[i + 1] - 0x3a) + Math.abs(d[i + 2] - 0x8a) <= 40) {
         sx += (i / 4) % bmp.width;

@@ -22,7 +22,9 @@ import { join } from 'node:path';
 const pages = (process.env.PAGES ?? 'now|dist').split(',').map((s) => s.split('|'));
 for (const [name, dir] of pages) {
   if (!/^\w+$/.test(name ?? '') || !dir || !existsSync(join(dir, 'index.html'))) {
-    console.error(`bench:pair: PAGES wants name|folder[|fragment] entries, a built page in each folder; "${[name, dir].join('|')}" is not one`);
+    console.error(
+      `bench:pair: PAGES wants name|folder[|fragment] entries, a built page in each folder; "${[name, dir].join('|')}" is not one`,
+    );
     process.exit(2);
   }
 }
@@ -37,7 +39,8 @@ for (const [name, , fragment = ''] of pages) {
   tabs[name] = await open(browser, `${base}/${name}/${fragment}`, viewport, 'ours');
   if (process.env[`JS_${name}`]) await tabs[name].evaluate(process.env[`JS_${name}`]);
 }
-if (process.env.BARE) tabs.bare = await open(browser, (await bareUrlFor(base, tabs[pages[0][0]])).url, viewport, 'bare');
+if (process.env.BARE)
+  tabs.bare = await open(browser, (await bareUrlFor(base, tabs[pages[0][0]])).url, viewport, 'bare');
 const got = Object.fromEntries(Object.keys(tabs).map((n) => [n, []]));
 for (let k = 0; k < +(process.env.PAIRS ?? 4); k++) {
   const order = Object.keys(tabs);
@@ -50,12 +53,18 @@ for (let k = 0; k < +(process.env.PAIRS ?? 4); k++) {
     got[name].push(r.fps);
     console.log(name, k + 1, JSON.stringify(r));
     // A long task: what the browser says ran in its frame (long animation frames: the scripts, the rendering).
-    if (r.longestTaskMs > 0) for (const f of (await longTasks(page)).frames) console.log(`  ${f.atMs} ms in: a ${f.ms} ms frame (rendering ${f.renderMs} ms) ran ${f.scripts.join(', ') || 'no script'}`);
+    if (r.longestTaskMs > 0)
+      for (const f of (await longTasks(page)).frames)
+        console.log(
+          `  ${f.atMs} ms in: a ${f.ms} ms frame (rendering ${f.renderMs} ms) ran ${f.scripts.join(', ') || 'no script'}`,
+        );
   }
 }
 for (const [name, fps] of Object.entries(got)) {
   const sorted = [...fps].sort((a, b) => a - b);
-  console.log(`${name}: ${sorted.join(' ')} frames/s, mean ${(fps.reduce((a, b) => a + b, 0) / fps.length).toFixed(1)}`);
+  console.log(
+    `${name}: ${sorted.join(' ')} frames/s, mean ${(fps.reduce((a, b) => a + b, 0) / fps.length).toFixed(1)}`,
+  );
 }
 await browser.close();
 server.close();

@@ -32,8 +32,20 @@ import { serveRoots, launchBrowser } from './serve.mjs';
 const FRAMES = 80;
 const WARMUP = 10;
 const VIEWPORT = { width: 1920, height: 1080 };
-const FEEL_SIZES = [{ width: 1280, height: 720 }, { width: 1920, height: 1080 }];
-const TARGETS = { frameRatio: 1.25, bundleRatio: 1.4, idleFrames: 0, bigFrameRatio: 1.25, longestTaskMs: 50, clipAtLimitMs: 25, editRatio: 1.5, dragFpsRatio: 0.7 };
+const FEEL_SIZES = [
+  { width: 1280, height: 720 },
+  { width: 1920, height: 1080 },
+];
+const TARGETS = {
+  frameRatio: 1.25,
+  bundleRatio: 1.4,
+  idleFrames: 0,
+  bigFrameRatio: 1.25,
+  longestTaskMs: 50,
+  clipAtLimitMs: 25,
+  editRatio: 1.5,
+  dragFpsRatio: 0.7,
+};
 
 execSync('npx vite build --config bench/vite.config.mjs', { stdio: 'inherit' });
 
@@ -43,13 +55,18 @@ execSync('npx vite build --config bench/vite.config.mjs', { stdio: 'inherit' });
  * cut it; the median of 15 runs of clipMesh (the same module the page runs, loaded by vite).
  */
 async function clipAtLimit() {
-  const vite = await createViteServer({ server: { middlewareMode: true, hmr: false }, appType: 'custom', logLevel: 'silent' });
+  const vite = await createViteServer({
+    server: { middlewareMode: true, hmr: false },
+    appType: 'custom',
+    logLevel: 'silent',
+  });
   try {
     const { clipMesh, CPU_CLIP_LIMIT } = await vite.ssrLoadModule('/src/core/clipMesh.ts');
     const { uvSphere } = await vite.ssrLoadModule('/src/core/models.ts');
     const { computePipeline } = await vite.ssrLoadModule('/src/core/pipeline.ts');
     const { defaultDocument } = await vite.ssrLoadModule('/src/state/document.ts');
-    const segments = 100, rings = CPU_CLIP_LIMIT / (2 * segments) + 1; // 2 · segments · (rings − 1) triangles
+    const segments = 100,
+      rings = CPU_CLIP_LIMIT / (2 * segments) + 1; // 2 · segments · (rings − 1) triangles
     const model = uvSphere('sphere', 'bench sphere', rings, segments, false);
     const doc = defaultDocument();
     doc.projection.perspective = { ...doc.projection.perspective, near: 3.8, fovyDeg: 20 };
@@ -94,11 +111,14 @@ async function measure(path, { frames = FRAMES, warmup = WARMUP } = {}) {
   // (b) JS bytes: resources whose response ended before the first frame, gzipped from disk.
   const timing = await page.evaluate(() => ({
     firstFrame: performance.getEntriesByName('first-frame')[0].startTime,
-    resources: performance.getEntriesByType('resource').map((e) => ({ name: new URL(e.name).pathname, end: e.responseEnd })),
+    resources: performance
+      .getEntriesByType('resource')
+      .map((e) => ({ name: new URL(e.name).pathname, end: e.responseEnd })),
   }));
   const prefix = Object.keys(roots).find((p) => path.startsWith(p));
   const gz = (p) => gzipSync(readFileSync(join(roots[prefix], p.slice(prefix.length))), { level: 9 }).length;
-  const before = [], later = [];
+  const before = [],
+    later = [];
   for (const s of new Set(scripts)) {
     const r = timing.resources.find((e) => e.name === s);
     (r && r.end <= timing.firstFrame ? before : later).push({ file: s.slice(prefix.length), gzip: gz(s) });
@@ -130,7 +150,15 @@ async function measure(path, { frames = FRAMES, warmup = WARMUP } = {}) {
   );
   await page.close();
   times.sort((a, b) => a - b);
-  return { canvasSize, medianFrameMs: times[Math.floor(times.length / 2)], times, before, later, jsBeforeFirstFrame: before.reduce((s, f) => s + f.gzip, 0), idleFrames };
+  return {
+    canvasSize,
+    medianFrameMs: times[Math.floor(times.length / 2)],
+    times,
+    before,
+    later,
+    jsBeforeFirstFrame: before.reduce((s, f) => s + f.gzip, 0),
+    idleFrames,
+  };
 }
 
 /** The long tasks (and what blocked) while `drag(page)` runs, with the million-triangle mesh loaded. */
@@ -159,8 +187,21 @@ function bigStl(n) {
   const side = Math.ceil(Math.sqrt(n / 2));
   const z = (x, y) => 0.1 * Math.sin(x / 20) * Math.cos(y / 20);
   for (let t = 0; t < n; t++) {
-    const q = t >> 1, i = q % side, j = Math.floor(q / side);
-    const corners = t & 1 ? [[i, j], [i + 1, j + 1], [i, j + 1]] : [[i, j], [i + 1, j], [i + 1, j + 1]];
+    const q = t >> 1,
+      i = q % side,
+      j = Math.floor(q / side);
+    const corners =
+      t & 1
+        ? [
+            [i, j],
+            [i + 1, j + 1],
+            [i, j + 1],
+          ]
+        : [
+            [i, j],
+            [i + 1, j],
+            [i + 1, j + 1],
+          ];
     corners.forEach(([x, y], k) => {
       const o = 84 + 50 * t + 12 + 12 * k;
       buf.writeFloatLE(x, o);
@@ -184,7 +225,10 @@ const sliderDrag = [
     const box = await page.locator('input.param-slider[aria-label^="theta fovy"]').boundingBox();
     await page.mouse.move(box.x + box.width * 0.3, box.y + box.height / 2);
     await page.mouse.down();
-    for (let i = 0; i <= 40; i++) await page.mouse.move(box.x + box.width * (0.3 + 0.4 * Math.abs(Math.sin(i / 8))), box.y + box.height / 2, { steps: 2 });
+    for (let i = 0; i <= 40; i++)
+      await page.mouse.move(box.x + box.width * (0.3 + 0.4 * Math.abs(Math.sin(i / 8))), box.y + box.height / 2, {
+        steps: 2,
+      });
     await page.mouse.up();
   },
 ];
@@ -195,7 +239,8 @@ const handleDrag = [
   async (page, at) => {
     await page.mouse.move(at.x, at.y);
     await page.mouse.down();
-    for (let i = 0; i <= 20; i++) await page.mouse.move(at.x - 40 * Math.abs(Math.sin(i / 5)), at.y + 10 * Math.abs(Math.sin(i / 5)), { steps: 2 });
+    for (let i = 0; i <= 20; i++)
+      await page.mouse.move(at.x - 40 * Math.abs(Math.sin(i / 5)), at.y + 10 * Math.abs(Math.sin(i / 5)), { steps: 2 });
     await page.mouse.up();
     const far = await page.evaluate(() => window.pipeline.getState().projection.perspective.far);
     if (!(far < 10)) throw new Error(`bench: the handle drag did not move the far plane (f = ${far})`);
@@ -204,7 +249,10 @@ const handleDrag = [
 
 // What a user feels (bench/feel.mjs), at a projector's and a monitor's size. BENCH_ONLY=feel runs this part alone.
 const feel = {};
-for (const viewport of FEEL_SIZES) feel[`${viewport.width}x${viewport.height}`] = await feelAt(browser, base, viewport, (m) => console.error(`feel ${viewport.width}x${viewport.height}: ${m}`));
+for (const viewport of FEEL_SIZES)
+  feel[`${viewport.width}x${viewport.height}`] = await feelAt(browser, base, viewport, (m) =>
+    console.error(`feel ${viewport.width}x${viewport.height}: ${m}`),
+  );
 if (process.env.BENCH_ONLY === 'feel') {
   console.log(JSON.stringify(feel, null, 2));
   await browser.close();
@@ -213,7 +261,8 @@ if (process.env.BENCH_ONLY === 'feel') {
 }
 
 // Alternate the runs so that both see the same machine state.
-const ours = [], bare = [];
+const ours = [],
+  bare = [];
 for (let k = 0; k < 3; k++) {
   ours.push(await measure('/app/?bench'));
   const { width, height } = ours[0].canvasSize;
@@ -231,21 +280,30 @@ const bigSize = bigRuns.ours[0].canvasSize;
 const bigBarePath = `/baseline/?model=mesh-1m&w=${bigSize.width}&h=${bigSize.height}`;
 bigRuns.bare.push(await measure(bigBarePath, big), await measure(bigBarePath, big));
 bigRuns.ours.push(await measure('/app/?bench&model=mesh-1m', big));
-const bigOurs = pooled(bigRuns.ours), bigBare = pooled(bigRuns.bare);
+const bigOurs = pooled(bigRuns.ours),
+  bigBare = pooled(bigRuns.bare);
 // For comparison only: the baseline culling back faces (half the triangles of a closed mesh rasterized).
-const bigFront = await measure(`/baseline/?model=mesh-1m&side=front&w=${bigOurs.canvasSize.width}&h=${bigOurs.canvasSize.height}`, big);
+const bigFront = await measure(
+  `/baseline/?model=mesh-1m&side=front&w=${bigOurs.canvasSize.width}&h=${bigOurs.canvasSize.height}`,
+  big,
+);
 const slider = await longestTaskDuring('/app/?bench&model=mesh-1m', ...sliderDrag);
 const handle = await longestTaskDuring('/app/?bench&model=mesh-1m', ...handleDrag);
 const stl = bigStl(2_000_000);
 let openS = 0;
-const fileOpen = await longestTaskDuring('/app/?bench', async () => null, async (page) => {
-  const t0 = Date.now();
-  await page.locator('#model-file').setInputFiles(stl.path);
-  await page.locator('.model-file-status').filter({ hasText: '2,000,000 triangles;' }).waitFor({ timeout: 180_000 });
-  openS = +((Date.now() - t0) / 1000).toFixed(1);
-});
+const fileOpen = await longestTaskDuring(
+  '/app/?bench',
+  async () => null,
+  async (page) => {
+    const t0 = Date.now();
+    await page.locator('#model-file').setInputFiles(stl.path);
+    await page.locator('.model-file-status').filter({ hasText: '2,000,000 triangles;' }).waitFor({ timeout: 180_000 });
+    openS = +((Date.now() - t0) / 1000).toFixed(1);
+  },
+);
 rmSync(stl.dir, { recursive: true, force: true });
-const longestSlider = slider.longestMs, longestHandle = handle.longestMs;
+const longestSlider = slider.longestMs,
+  longestHandle = handle.longestMs;
 const longestTask = Math.max(longestSlider, longestHandle);
 await browser.close();
 server.close();
@@ -257,7 +315,12 @@ const result = {
   date: new Date().toISOString(),
   viewport: VIEWPORT,
   canvas: ours[0].canvasSize,
-  frame: { oursMs: +frameOurs.toFixed(3), baselineMs: +frameBare.toFixed(3), ratio: +(frameOurs / frameBare).toFixed(3), target: TARGETS.frameRatio },
+  frame: {
+    oursMs: +frameOurs.toFixed(3),
+    baselineMs: +frameBare.toFixed(3),
+    ratio: +(frameOurs / frameBare).toFixed(3),
+    target: TARGETS.frameRatio,
+  },
   bundle: {
     oursGzipBytes: ours[0].jsBeforeFirstFrame,
     baselineGzipBytes: bare[0].jsBeforeFirstFrame,
@@ -266,9 +329,18 @@ const result = {
     oursBeforeFirstFrame: ours[0].before,
     oursLoadedLater: ours[0].later,
   },
-  idle: { oursFrames: Math.max(...ours.map((r) => r.idleFrames)), baselineFrames: Math.max(...bare.map((r) => r.idleFrames)), target: TARGETS.idleFrames },
+  idle: {
+    oursFrames: Math.max(...ours.map((r) => r.idleFrames)),
+    baselineFrames: Math.max(...bare.map((r) => r.idleFrames)),
+    target: TARGETS.idleFrames,
+  },
   millionTriangles: {
-    frame: { oursMs: +bigOurs.medianFrameMs.toFixed(1), baselineMs: +bigBare.medianFrameMs.toFixed(1), ratio: +(bigOurs.medianFrameMs / bigBare.medianFrameMs).toFixed(3), target: TARGETS.bigFrameRatio },
+    frame: {
+      oursMs: +bigOurs.medianFrameMs.toFixed(1),
+      baselineMs: +bigBare.medianFrameMs.toFixed(1),
+      ratio: +(bigOurs.medianFrameMs / bigBare.medianFrameMs).toFixed(3),
+      target: TARGETS.bigFrameRatio,
+    },
     baselineFrontOnlyMs: +bigFront.medianFrameMs.toFixed(1),
     longestTaskDuringDragMs: longestTask,
     longestTaskSliderMs: longestSlider,
@@ -277,7 +349,14 @@ const result = {
     drags: { slider, handle },
   },
   cpuClipAtLimit: { ...clip, target: TARGETS.clipAtLimitMs },
-  fileOpen2M: { bytes: stl.bytes, triangles: 2_000_000, shownAfterS: openS, longestTaskMs: fileOpen.longestMs, tasks: fileOpen.tasks, blockingFrames: fileOpen.blockingFrames },
+  fileOpen2M: {
+    bytes: stl.bytes,
+    triangles: 2_000_000,
+    shownAfterS: openS,
+    longestTaskMs: fileOpen.longestMs,
+    tasks: fileOpen.tasks,
+    blockingFrames: fileOpen.blockingFrames,
+  },
 };
 result.feel = feel;
 const feelRows = Object.values(feel);
@@ -300,35 +379,123 @@ result.pass =
   clip.ms <= TARGETS.clipAtLimitMs;
 writeFileSync('bench/results.json', `${JSON.stringify(result, null, 2)}\n`);
 
-const row = (a, b, c, d, e) => console.log(`${a.padEnd(28)}${String(b).padStart(12)}${String(c).padStart(12)}${String(d).padStart(10)}${String(e).padStart(10)}`);
+const row = (a, b, c, d, e) =>
+  console.log(
+    `${a.padEnd(28)}${String(b).padStart(12)}${String(c).padStart(12)}${String(d).padStart(10)}${String(e).padStart(10)}`,
+  );
 console.log('');
 row('measure', 'ours', 'baseline', 'ratio', 'target');
-row('median frame time (ms)', result.frame.oursMs, result.frame.baselineMs, result.frame.ratio, `≤ ${TARGETS.frameRatio}`);
-row('JS before 1st frame (gz B)', result.bundle.oursGzipBytes, result.bundle.baselineGzipBytes, result.bundle.ratio, `≤ ${TARGETS.bundleRatio}`);
+row(
+  'median frame time (ms)',
+  result.frame.oursMs,
+  result.frame.baselineMs,
+  result.frame.ratio,
+  `≤ ${TARGETS.frameRatio}`,
+);
+row(
+  'JS before 1st frame (gz B)',
+  result.bundle.oursGzipBytes,
+  result.bundle.baselineGzipBytes,
+  result.bundle.ratio,
+  `≤ ${TARGETS.bundleRatio}`,
+);
 row('frames in 2 s idle', result.idle.oursFrames, result.idle.baselineFrames, '', '= 0');
-row('1M triangles: frame (ms)', result.millionTriangles.frame.oursMs, result.millionTriangles.frame.baselineMs, result.millionTriangles.frame.ratio, `≤ ${TARGETS.bigFrameRatio}`);
-row('1M: baseline front faces only', '', result.millionTriangles.baselineFrontOnlyMs, +(bigOurs.medianFrameMs / bigFront.medianFrameMs).toFixed(3), '(info)');
+row(
+  '1M triangles: frame (ms)',
+  result.millionTriangles.frame.oursMs,
+  result.millionTriangles.frame.baselineMs,
+  result.millionTriangles.frame.ratio,
+  `≤ ${TARGETS.bigFrameRatio}`,
+);
+row(
+  '1M: baseline front faces only',
+  '',
+  result.millionTriangles.baselineFrontOnlyMs,
+  +(bigOurs.medianFrameMs / bigFront.medianFrameMs).toFixed(3),
+  '(info)',
+);
 // (The browser reports only tasks of 50 ms or more: 0 means there was none.)
 const task = (ms) => (ms ? `${ms} ms` : 'none ≥ 50');
 row('1M: longest task, slider', task(longestSlider), '', '', `≤ ${TARGETS.longestTaskMs} ms`);
 row('1M: longest task, handle', task(longestHandle), '', '', `≤ ${TARGETS.longestTaskMs} ms`);
-for (const [name, d] of [['slider', slider], ['handle', handle]])
-  for (const f of d.blockingFrames) console.log(`  ${name} drag, ${f.atMs} ms in: a ${f.ms} ms frame (rendering ${f.renderMs} ms) ran ${f.scripts.join(', ') || 'no script'}`);
+for (const [name, d] of [
+  ['slider', slider],
+  ['handle', handle],
+])
+  for (const f of d.blockingFrames)
+    console.log(
+      `  ${name} drag, ${f.atMs} ms in: a ${f.ms} ms frame (rendering ${f.renderMs} ms) ran ${f.scripts.join(', ') || 'no script'}`,
+    );
 row(`CPU clip, ${clip.triangles} tri (ms)`, clip.ms, '', '', `≤ ${TARGETS.clipAtLimitMs} ms`);
 row('2M-triangle STL: shown (s)', openS, '', '', '(info)');
 row('2M STL: longest task', task(fileOpen.longestMs), '', '', '(info)');
-for (const f of fileOpen.blockingFrames) console.log(`  opening the STL, ${f.atMs} ms in: a ${f.ms} ms frame (rendering ${f.renderMs} ms) ran ${f.scripts.join(', ') || 'no script'}`);
+for (const f of fileOpen.blockingFrames)
+  console.log(
+    `  opening the STL, ${f.atMs} ms in: a ${f.ms} ms frame (rendering ${f.renderMs} ms) ran ${f.scripts.join(', ') || 'no script'}`,
+  );
 for (const [size, f] of Object.entries(feel)) {
   console.log(`\nwhat a user feels at ${size} (canvas ${f.canvas.width} × ${f.canvas.height})`);
-  row('edit → pixels (ms)', f.editToPixels.oursMs, f.editToPixels.baselineMs, f.editToPixels.ratio, `≤ ${TARGETS.editRatio}`);
-  row('slider key → pixels (ms)', f.sliderKeyToPixels.oursMs, f.sliderKeyToPixels.baselineMs, f.sliderKeyToPixels.ratio, `≤ ${TARGETS.editRatio}`);
-  row('slider key → on screen (ms)', f.sliderKeyToScreen.oursMs, f.sliderKeyToScreen.baselineMs, f.sliderKeyToScreen.ratio, '(info)');
-  row('slider drag (frames/s)', f.sliderDrag.ours.fps, f.sliderDrag.baseline.fps, f.sliderDrag.fpsRatio, `≥ ${TARGETS.dragFpsRatio}`);
-  row('handle drag (frames/s)', f.handleDrag.ours.fps, f.handleDrag.baseline.fps, f.handleDrag.fpsRatio, `≥ ${TARGETS.dragFpsRatio}`);
-  row('drags: longest task', task(Math.max(f.sliderDrag.ours.longestTaskMs, f.handleDrag.ours.longestTaskMs)), '', '', `≤ ${TARGETS.longestTaskMs} ms`);
-  row('cold load: 1st frame (ms)', f.coldLoad.firstFrame.oursMs, f.coldLoad.firstFrame.baselineMs, f.coldLoad.firstFrame.ratio, '(info)');
-  row('cold load: panels ready (ms)', f.coldLoad.panelsReady.oursMs, f.coldLoad.panelsReady.baselineFirstFrameMs, f.coldLoad.panelsReady.ratio, '(info)');
+  row(
+    'edit → pixels (ms)',
+    f.editToPixels.oursMs,
+    f.editToPixels.baselineMs,
+    f.editToPixels.ratio,
+    `≤ ${TARGETS.editRatio}`,
+  );
+  row(
+    'slider key → pixels (ms)',
+    f.sliderKeyToPixels.oursMs,
+    f.sliderKeyToPixels.baselineMs,
+    f.sliderKeyToPixels.ratio,
+    `≤ ${TARGETS.editRatio}`,
+  );
+  row(
+    'slider key → on screen (ms)',
+    f.sliderKeyToScreen.oursMs,
+    f.sliderKeyToScreen.baselineMs,
+    f.sliderKeyToScreen.ratio,
+    '(info)',
+  );
+  row(
+    'slider drag (frames/s)',
+    f.sliderDrag.ours.fps,
+    f.sliderDrag.baseline.fps,
+    f.sliderDrag.fpsRatio,
+    `≥ ${TARGETS.dragFpsRatio}`,
+  );
+  row(
+    'handle drag (frames/s)',
+    f.handleDrag.ours.fps,
+    f.handleDrag.baseline.fps,
+    f.handleDrag.fpsRatio,
+    `≥ ${TARGETS.dragFpsRatio}`,
+  );
+  row(
+    'drags: longest task',
+    task(Math.max(f.sliderDrag.ours.longestTaskMs, f.handleDrag.ours.longestTaskMs)),
+    '',
+    '',
+    `≤ ${TARGETS.longestTaskMs} ms`,
+  );
+  row(
+    'cold load: 1st frame (ms)',
+    f.coldLoad.firstFrame.oursMs,
+    f.coldLoad.firstFrame.baselineMs,
+    f.coldLoad.firstFrame.ratio,
+    '(info)',
+  );
+  row(
+    'cold load: panels ready (ms)',
+    f.coldLoad.panelsReady.oursMs,
+    f.coldLoad.panelsReady.baselineFirstFrameMs,
+    f.coldLoad.panelsReady.ratio,
+    '(info)',
+  );
 }
-if (result.bundle.oursLoadedLater.length) console.log('loaded after the first frame:', result.bundle.oursLoadedLater.map((f) => `${f.file} (${f.gzip} B gz)`).join(', '));
+if (result.bundle.oursLoadedLater.length)
+  console.log(
+    'loaded after the first frame:',
+    result.bundle.oursLoadedLater.map((f) => `${f.file} (${f.gzip} B gz)`).join(', '),
+  );
 console.log(result.pass ? '\nall targets met' : '\nTARGET MISSED');
 console.log('written: bench/results.json');

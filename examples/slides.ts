@@ -73,7 +73,14 @@ async function updateReadout(): Promise<void> {
 
 window.addEventListener('message', (e) => {
   if (e.source !== frame.contentWindow || (target !== '*' && e.origin !== target)) return;
-  const d = e.data as { pipeline?: number; id?: number; event?: string; state?: Record<string, unknown>; result?: unknown; error?: { message: string } };
+  const d = e.data as {
+    pipeline?: number;
+    id?: number;
+    event?: string;
+    state?: Record<string, unknown>;
+    result?: unknown;
+    error?: { message: string };
+  };
   if (d?.pipeline !== 1) return;
   if (d.event === 'ready') {
     ready = true;

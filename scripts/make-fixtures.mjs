@@ -13,10 +13,16 @@ import { GLTFExporter } from 'three/addons/exporters/GLTFExporter.js';
 // GLTFExporter reads its blobs with FileReader, which Node lacks: the two calls it makes, on Blob's own methods.
 globalThis.FileReader ??= class {
   readAsArrayBuffer(blob) {
-    blob.arrayBuffer().then((b) => { this.result = b; return this.onloadend?.(); });
+    blob.arrayBuffer().then((b) => {
+      this.result = b;
+      return this.onloadend?.();
+    });
   }
   readAsDataURL(blob) {
-    blob.arrayBuffer().then((b) => { this.result = `data:${blob.type || 'application/octet-stream'};base64,${Buffer.from(b).toString('base64')}`; return this.onloadend?.(); });
+    blob.arrayBuffer().then((b) => {
+      this.result = `data:${blob.type || 'application/octet-stream'};base64,${Buffer.from(b).toString('base64')}`;
+      return this.onloadend?.();
+    });
   }
 };
 

@@ -51,8 +51,14 @@ function coalesced(write) {
       return running;
     }
     next = running.then(
-      () => { next = null; return run(); },
-      () => { next = null; return run(); },
+      () => {
+        next = null;
+        return run();
+      },
+      () => {
+        next = null;
+        return run();
+      },
     );
     return next;
   };
@@ -60,7 +66,12 @@ function coalesced(write) {
 }
 
 /** A student's entry for a question after one more answer: the first stays, the latest and the count move on. */
-export const nextEntry = (was, nickname, answer, at) => ({ nickname, first: was?.first ?? { answer, at }, latest: { answer, at }, tries: (was?.tries ?? 0) + 1 });
+export const nextEntry = (was, nickname, answer, at) => ({
+  nickname,
+  first: was?.first ?? { answer, at },
+  latest: { answer, at },
+  tries: (was?.tries ?? 0) + 1,
+});
 
 /** The classes of one folder. `log` hears a file that does not read (it is left alone). */
 export async function fileStore(dir, log = (m) => console.warn(m)) {
@@ -72,7 +83,11 @@ export async function fileStore(dir, log = (m) => console.warn(m)) {
   const docFile = (id) => join(dir, `${id}.ydoc`);
   const hold = (record, answers = new Map()) => {
     const entry = { record, answers, write: () => Promise.resolve() };
-    const text = () => JSON.stringify({ ...entry.record, answers: Object.fromEntries([...entry.answers].map(([q, given]) => [q, Object.fromEntries(given)])) });
+    const text = () =>
+      JSON.stringify({
+        ...entry.record,
+        answers: Object.fromEntries([...entry.answers].map(([q, given]) => [q, Object.fromEntries(given)])),
+      });
     entry.write = coalesced(() => writeWhole(jsonFile(record.id), text()));
     held.set(record.id, entry);
     return entry;
@@ -86,8 +101,14 @@ export async function fileStore(dir, log = (m) => console.warn(m)) {
     if (!name.endsWith('.json') || !ID.test(id)) continue;
     try {
       const { answers, ...record } = JSON.parse(await readFile(join(dir, name), 'utf8'));
-      if (record.id !== id || typeof record.code !== 'string' || typeof record.token !== 'string') throw new Error('not a class record');
-      const given = new Map(Object.entries(typeof answers === 'object' && answers ? answers : {}).map(([q, a]) => [q, new Map(Object.entries(a ?? {}))]));
+      if (record.id !== id || typeof record.code !== 'string' || typeof record.token !== 'string')
+        throw new Error('not a class record');
+      const given = new Map(
+        Object.entries(typeof answers === 'object' && answers ? answers : {}).map(([q, a]) => [
+          q,
+          new Map(Object.entries(a ?? {})),
+        ]),
+      );
       hold({ id, code: record.code, token: record.token, lastActive: Number(record.lastActive) || Date.now() }, given);
     } catch (e) {
       log(`classroom: ${name} in ${dir} does not read (${e instanceof Error ? e.message : e}); left as it is`);

@@ -49,15 +49,21 @@ export const StudentMessage = v.strictObject({
     v.strictObject({ kept: v.literal(true) }),
     v.strictObject({ plane: v.picklist(['left', 'right', 'bottom', 'top', 'near', 'far', 'behind the eye']) }),
     v.strictObject({ option: v.pipe(v.number(), v.integer(), v.minValue(0), v.maxValue(15)) }),
-    v.strictObject({ matrix: v.pipe(v.array(v.pipe(v.array(v.pipe(v.number(), v.finite())), v.length(4))), v.length(4)) }),
+    v.strictObject({
+      matrix: v.pipe(v.array(v.pipe(v.array(v.pipe(v.number(), v.finite())), v.length(4))), v.length(4)),
+    }),
   ]),
 });
 /** What the teacher may send besides the document: end the class, or ask for every answer to a question (a page that reloaded or reconnected). */
-const TeacherMessage = v.union([v.strictObject({ type: v.literal('end') }), v.strictObject({ type: v.literal('recall'), question: QuestionId })]);
+const TeacherMessage = v.union([
+  v.strictObject({ type: v.literal('end') }),
+  v.strictObject({ type: v.literal('recall'), question: QuestionId }),
+]);
 
 const base64url = (bytes) => randomBytes(bytes).toString('base64url');
 const same = (a, b) => {
-  const x = Buffer.from(String(a)), y = Buffer.from(String(b));
+  const x = Buffer.from(String(a)),
+    y = Buffer.from(String(b));
   return x.length === y.length && timingSafeEqual(x, y);
 };
 
@@ -68,7 +74,13 @@ const same = (a, b) => {
  * are kept in `dir` (classStore.mjs), or, with `redis` ({ host, port }), in
  * Redis, shared with the other processes there (sharedClasses.mjs).
  */
-export async function createClassroom({ now = () => Date.now(), log = (m) => console.warn(m), redis = null, dir = 'classroom-data', limits = {} } = {}) {
+export async function createClassroom({
+  now = () => Date.now(),
+  log = (m) => console.warn(m),
+  redis = null,
+  dir = 'classroom-data',
+  limits = {},
+} = {}) {
   const limit = { ...LIMITS, ...limits };
   /** @type {Map<string, { id: string, code: string, token: string, lastActive: number, touchedAt?: number, teachers: Set<any>, students: Set<any> }>} */
   const classes = new Map();
@@ -81,11 +93,19 @@ export async function createClassroom({ now = () => Date.now(), log = (m) => con
   const heard = async (e) => {
     const c = classes.get(e?.id);
     if (!c) return;
-    if (e.type === 'teachers' && e.from !== processId && typeof e.payload === 'string') for (const t of c.teachers) t.sendStateless(e.payload);
+    if (e.type === 'teachers' && e.from !== processId && typeof e.payload === 'string')
+      for (const t of c.teachers) t.sendStateless(e.payload);
     if (e.type === 'count') tellCount(c, await shared.total(c.id));
     if (e.type === 'ended') forget(c);
   };
-  const shared = redis ? sharedClasses({ ...redis, idleMs: IDLE_MS, processId, onEvent: (e) => void heard(e).catch((err) => log(`classroom: ${err.message}`)) }) : null;
+  const shared = redis
+    ? sharedClasses({
+        ...redis,
+        idleMs: IDLE_MS,
+        processId,
+        onEvent: (e) => void heard(e).catch((err) => log(`classroom: ${err.message}`)),
+      })
+    : null;
   const store = shared ?? (await fileStore(dir, log));
   const failed = (e) => log(`classroom: the class store: ${e instanceof Error ? e.message : e}`);
 
@@ -217,7 +237,14 @@ export async function createClassroom({ now = () => Date.now(), log = (m) => con
   };
 
   /** What a teacher's page is told of a student's entry: the latest answer, the first, how many tries, when. */
-  const told = (from, { nickname, first, latest, tries }) => ({ from, nickname, answer: latest.answer, first: first.answer, tries, at: latest.at });
+  const told = (from, { nickname, first, latest, tries }) => ({
+    from,
+    nickname,
+    answer: latest.answer,
+    first: first.answer,
+    tries,
+    at: latest.at,
+  });
   /** A student's answer: kept, then passed to the teachers; the student hears it is kept. */
   async function answered(c, connection, ctx, { question, answer }) {
     const at = now();
@@ -247,7 +274,9 @@ export async function createClassroom({ now = () => Date.now(), log = (m) => con
         why = 'a message that does not read';
       }
       if (!why) return;
-      log(`classroom: closed a student's connection of class ${classes.get(context.classId)?.code ?? '?'}: it sent ${why}`);
+      log(
+        `classroom: closed a student's connection of class ${classes.get(context.classId)?.code ?? '?'}: it sent ${why}`,
+      );
       throw Object.assign(new Error(why), { code: 4403, reason: 'not allowed' });
     },
     async onAuthenticate({ documentName, token, connectionConfig }) {
@@ -300,8 +329,17 @@ export async function createClassroom({ now = () => Date.now(), log = (m) => con
         const r = v.safeParse(TeacherMessage, msg);
         if (!r.success) return drop('not a teacher message');
         if (r.output.type === 'end') return end(c.id);
-        const given = await store.answers(c.id, r.output.question).catch((e) => { failed(e); return []; });
-        connection.sendStateless(JSON.stringify({ type: 'answers', question: r.output.question, answers: given.map(([from, entry]) => told(from, entry)) }));
+        const given = await store.answers(c.id, r.output.question).catch((e) => {
+          failed(e);
+          return [];
+        });
+        connection.sendStateless(
+          JSON.stringify({
+            type: 'answers',
+            question: r.output.question,
+            answers: given.map(([from, entry]) => told(from, entry)),
+          }),
+        );
         return;
       }
       if (!allowed(connection)) return drop('too many messages');
@@ -330,7 +368,10 @@ export async function createClassroom({ now = () => Date.now(), log = (m) => con
    */
   async function route(req, res, address, refuse) {
     const { pathname } = new URL(req.url ?? '/', 'http://x');
-    const json = (status, body) => res.writeHead(status, { 'content-type': 'application/json', 'cache-control': 'no-store' }).end(JSON.stringify(body));
+    const json = (status, body) =>
+      res
+        .writeHead(status, { 'content-type': 'application/json', 'cache-control': 'no-store' })
+        .end(JSON.stringify(body));
     const storeFailed = (e) => refuse(503, `the classroom's store did not answer (${e.message})`);
     if (pathname === '/classroom/new') {
       if (req.method !== 'POST') {
@@ -338,12 +379,16 @@ export async function createClassroom({ now = () => Date.now(), log = (m) => con
         return true;
       }
       if (classes.size >= limit.classes) {
-        refuse(503, `this server holds ${limit.classes} classes, as many as it may; try again when one has ended`, { 'retry-after': '60' });
+        refuse(503, `this server holds ${limit.classes} classes, as many as it may; try again when one has ended`, {
+          'retry-after': '60',
+        });
         return true;
       }
       const wait = waitToMake(address);
       if (wait) {
-        refuse(429, `this address made ${limit.classesPerMinute} classes in the last minute; try again in ${wait} s`, { 'retry-after': String(wait) });
+        refuse(429, `this address made ${limit.classesPerMinute} classes in the last minute; try again in ${wait} s`, {
+          'retry-after': String(wait),
+        });
         return true;
       }
       await create().then((c) => json(200, { id: c.id, code: c.code, teacherToken: c.token }), storeFailed);
@@ -355,7 +400,10 @@ export async function createClassroom({ now = () => Date.now(), log = (m) => con
         refuse(405, 'a code is looked up with GET', { allow: 'GET, HEAD' });
         return true;
       }
-      await Promise.resolve(byCode.get(m[1]) ?? store.idOfCode(m[1])).then((id) => (id ? json(200, { id }) : refuse(404, 'no class has this code')), storeFailed);
+      await Promise.resolve(byCode.get(m[1]) ?? store.idOfCode(m[1])).then(
+        (id) => (id ? json(200, { id }) : refuse(404, 'no class has this code')),
+        storeFailed,
+      );
       return true;
     }
     if (pathname === '/classroom/health') {

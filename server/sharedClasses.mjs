@@ -42,7 +42,13 @@ export function sharedClasses({ host = '127.0.0.1', port = 6379, idleMs, process
     }
   });
   const key = (id) => `pipeline:class:${id}`;
-  const keys = (c) => [key(c.id), `pipeline:code:${c.code}`, `${key(c.id)}:students`, `${key(c.id)}:answers`, `${key(c.id)}:doc`];
+  const keys = (c) => [
+    key(c.id),
+    `pipeline:code:${c.code}`,
+    `${key(c.id)}:students`,
+    `${key(c.id)}:answers`,
+    `${key(c.id)}:doc`,
+  ];
   /** A question and a student, as one field of the answers' hash (a question has no space: classroom.mjs). */
   const field = (question, student) => `${question} ${student}`;
   let closed = false;
@@ -52,7 +58,12 @@ export function sharedClasses({ host = '127.0.0.1', port = 6379, idleMs, process
   return {
     ready,
     async save(c) {
-      await redis.multi().hset(key(c.id), { code: c.code, token: c.token }).expire(key(c.id), ttl).set(`pipeline:code:${c.code}`, c.id, 'EX', ttl).exec();
+      await redis
+        .multi()
+        .hset(key(c.id), { code: c.code, token: c.token })
+        .expire(key(c.id), ttl)
+        .set(`pipeline:code:${c.code}`, c.id, 'EX', ttl)
+        .exec();
     },
     /** The class with this id, or null. */
     async find(id) {
@@ -78,13 +89,19 @@ export function sharedClasses({ host = '127.0.0.1', port = 6379, idleMs, process
       const f = field(question, student);
       const was = await redis.hget(`${key(id)}:answers`, f);
       const entry = nextEntry(was ? JSON.parse(was) : undefined, nickname, answer, at);
-      await redis.multi().hset(`${key(id)}:answers`, f, JSON.stringify(entry)).expire(`${key(id)}:answers`, ttl).exec();
+      await redis
+        .multi()
+        .hset(`${key(id)}:answers`, f, JSON.stringify(entry))
+        .expire(`${key(id)}:answers`, ttl)
+        .exec();
       return entry;
     },
     /** Every answer to `question`: `[student, entry]` pairs. */
     async answers(id, question) {
       const all = await redis.hgetall(`${key(id)}:answers`);
-      return Object.entries(all).flatMap(([f, text]) => (f.startsWith(`${question} `) ? [[f.slice(question.length + 1), JSON.parse(text)]] : []));
+      return Object.entries(all).flatMap(([f, text]) =>
+        f.startsWith(`${question} `) ? [[f.slice(question.length + 1), JSON.parse(text)]] : [],
+      );
     },
     async fetchDoc(id) {
       return redis.getBuffer(`${key(id)}:doc`);
@@ -100,7 +117,11 @@ export function sharedClasses({ host = '127.0.0.1', port = 6379, idleMs, process
     /** This process has `n` students of the class: the teachers, wherever they are, hear the total. */
     async count(id, n) {
       if (closed) return; // (the connections closing as the process stops)
-      await redis.multi().hset(`${key(id)}:students`, processId, n).expire(`${key(id)}:students`, ttl).exec();
+      await redis
+        .multi()
+        .hset(`${key(id)}:students`, processId, n)
+        .expire(`${key(id)}:students`, ttl)
+        .exec();
       await publish({ type: 'count', id });
     },
     async total(id) {

@@ -22,7 +22,18 @@ import { createClassroom, LIMITS, MAX_MESSAGE } from './classroom.mjs';
 import { SECURITY_HEADERS } from './headers.mjs';
 import * as decoding from 'lib0/decoding';
 
-const TYPES = { '.html': 'text/html; charset=utf-8', '.js': 'text/javascript', '.css': 'text/css', '.svg': 'image/svg+xml', '.png': 'image/png', '.json': 'application/json', '.woff2': 'font/woff2', '.woff': 'font/woff', '.ttf': 'font/ttf', '.wasm': 'application/wasm' };
+const TYPES = {
+  '.html': 'text/html; charset=utf-8',
+  '.js': 'text/javascript',
+  '.css': 'text/css',
+  '.svg': 'image/svg+xml',
+  '.png': 'image/png',
+  '.json': 'application/json',
+  '.woff2': 'font/woff2',
+  '.woff': 'font/woff',
+  '.ttf': 'font/ttf',
+  '.wasm': 'application/wasm',
+};
 /** New WebSocket connections one client address may open a minute (Hocuspocus's throttle; a school behind one address has every student on it). */
 export const CONNECTS_PER_MINUTE = 1000;
 /** WebSocket connections one process holds at once (a new one is answered 503). */
@@ -76,8 +87,24 @@ const shown = (text) => JSON.stringify(String(text).slice(0, 80));
  * - `limits`: classroom.mjs's LIMITS, and `connectsPerMinute`, `sockets`, `bytesPerSecond` (above);
  * - `trustProxy`: the client's address is the one a proxy in front says (X-Forwarded-For).
  */
-export async function startClassroom({ host = '127.0.0.1', port = 8787, root = 'dist', quiet = false, redis = null, dir = 'classroom-data', limits = {}, trustProxy = false, log = (m) => console.warn(m) } = {}) {
-  const limit = { ...LIMITS, connectsPerMinute: CONNECTS_PER_MINUTE, sockets: SOCKETS, bytesPerSecond: BYTES_PER_SECOND, ...limits };
+export async function startClassroom({
+  host = '127.0.0.1',
+  port = 8787,
+  root = 'dist',
+  quiet = false,
+  redis = null,
+  dir = 'classroom-data',
+  limits = {},
+  trustProxy = false,
+  log = (m) => console.warn(m),
+} = {}) {
+  const limit = {
+    ...LIMITS,
+    connectsPerMinute: CONNECTS_PER_MINUTE,
+    sockets: SOCKETS,
+    bytesPerSecond: BYTES_PER_SECOND,
+    ...limits,
+  };
   const classroom = await createClassroom({ redis, dir, limits: limit, log });
   const hocuspocus = new Hocuspocus({
     quiet: true,
@@ -92,18 +119,34 @@ export async function startClassroom({ host = '127.0.0.1', port = 8787, root = '
   const top = resolve(root);
   /** The upgrade requests of connections that have been let into a class (their connection to it is set up). */
   const authenticated = new WeakSet();
-  const addressOf = (req) => (trustProxy ? String(req.headers['x-forwarded-for'] ?? '').split(',').at(-1)?.trim() : '') || req.socket.remoteAddress || '?';
+  const addressOf = (req) =>
+    (trustProxy
+      ? String(req.headers['x-forwarded-for'] ?? '')
+          .split(',')
+          .at(-1)
+          ?.trim()
+      : '') ||
+    req.socket.remoteAddress ||
+    '?';
 
   /** One request: the classroom's routes, or a file under `top`. Throws nothing it could have answered. */
   async function handle(req, res) {
     const refuse = (status, why, headers = {}) => {
       log(`classroom: refused ${shown(req.method)} ${shown(req.url)}: ${status} ${why}`);
       if (res.headersSent) return void res.destroy();
-      res.writeHead(status, { 'content-type': 'text/plain; charset=utf-8', 'cache-control': 'no-store', ...SECURITY_HEADERS, ...headers }).end(`${why}\n`);
+      res
+        .writeHead(status, {
+          'content-type': 'text/plain; charset=utf-8',
+          'cache-control': 'no-store',
+          ...SECURITY_HEADERS,
+          ...headers,
+        })
+        .end(`${why}\n`);
     };
     // No route takes a body: one that comes is refused whole, and the connection closed (a body that never ends holds nothing).
     const length = Number(req.headers['content-length'] ?? 0);
-    if (req.headers['transfer-encoding'] || !(length >= 0) || length > 0) return refuse(413, 'this server takes no request body', { connection: 'close' });
+    if (req.headers['transfer-encoding'] || !(length >= 0) || length > 0)
+      return refuse(413, 'this server takes no request body', { connection: 'close' });
     let pathname;
     try {
       pathname = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname);
@@ -111,7 +154,8 @@ export async function startClassroom({ host = '127.0.0.1', port = 8787, root = '
       return refuse(400, 'the path is not a valid address');
     }
     if (await classroom.route(req, res, addressOf(req), refuse)) return;
-    if (req.method !== 'GET' && req.method !== 'HEAD') return refuse(405, 'only GET and HEAD are served here', { allow: 'GET, HEAD' });
+    if (req.method !== 'GET' && req.method !== 'HEAD')
+      return refuse(405, 'only GET and HEAD are served here', { allow: 'GET, HEAD' });
     if (pathname.includes('\0')) return refuse(400, 'the path has a NUL character');
     // Only what lies under `top`: its relative path neither climbs out (`..`) nor starts anew (absolute).
     let file = resolve(top, `.${pathname}`);
@@ -121,24 +165,38 @@ export async function startClassroom({ host = '127.0.0.1', port = 8787, root = '
       if ((await stat(file)).isDirectory()) file = join(file, 'index.html');
       let body = await readFile(file);
       // The page says it has a classroom server behind it (src/ui/panel/classCard.ts): a static host's page does not.
-      if (extname(file) === '.html') body = Buffer.from(body.toString('utf8').replace('</head>', '<meta name="pipeline-classroom" content="/classroom">\n</head>'));
-      res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream', ...SECURITY_HEADERS }).end(body);
+      if (extname(file) === '.html')
+        body = Buffer.from(
+          body.toString('utf8').replace('</head>', '<meta name="pipeline-classroom" content="/classroom">\n</head>'),
+        );
+      res
+        .writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream', ...SECURITY_HEADERS })
+        .end(body);
     } catch {
       refuse(404, 'not found');
     }
   }
-  const server = createServer({ maxHeaderSize: 16 * 1024, requestTimeout: 15_000, headersTimeout: 10_000 }, (req, res) => {
-    handle(req, res).catch((e) => {
-      log(`classroom: a request failed: ${e instanceof Error ? e.message : e}`);
-      if (!res.headersSent) res.writeHead(500, { 'content-type': 'text/plain', ...SECURITY_HEADERS }).end('the server could not answer\n');
-      else res.destroy();
-    });
-  });
+  const server = createServer(
+    { maxHeaderSize: 16 * 1024, requestTimeout: 15_000, headersTimeout: 10_000 },
+    (req, res) => {
+      handle(req, res).catch((e) => {
+        log(`classroom: a request failed: ${e instanceof Error ? e.message : e}`);
+        if (!res.headersSent)
+          res
+            .writeHead(500, { 'content-type': 'text/plain', ...SECURITY_HEADERS })
+            .end('the server could not answer\n');
+        else res.destroy();
+      });
+    },
+  );
   server.maxHeadersCount = 100;
   // A request that does not parse (a bad header, too large a head): Node answers it and closes; it is logged here.
   server.on('clientError', (e, socket) => {
     log(`classroom: refused a request that does not parse (${e.code ?? e.message})`);
-    if (socket.writable && !socket.writableEnded) socket.end(`HTTP/1.1 ${e.code === 'HPE_HEADER_OVERFLOW' ? '431 Request Header Fields Too Large' : '400 Bad Request'}\r\nconnection: close\r\n\r\n`);
+    if (socket.writable && !socket.writableEnded)
+      socket.end(
+        `HTTP/1.1 ${e.code === 'HPE_HEADER_OVERFLOW' ? '431 Request Header Fields Too Large' : '400 Bad Request'}\r\nconnection: close\r\n\r\n`,
+      );
     else socket.destroy();
   });
 
@@ -183,14 +241,34 @@ export async function startClassroom({ host = '127.0.0.1', port = 8787, root = '
   await new Promise((done) => server.listen(port, host, () => done(undefined)));
   const address = server.address();
   const url = `http://${host}:${typeof address === 'object' && address ? address.port : port}`;
-  if (!quiet) console.log(`The app and its classroom server: ${url}/ (Ctrl+C stops it); classes kept ${redis ? `in Redis at ${redis.host}:${redis.port}, shared with the other processes there` : `in ${resolve(dir)}`}.`);
+  if (!quiet)
+    console.log(
+      `The app and its classroom server: ${url}/ (Ctrl+C stops it); classes kept ${redis ? `in Redis at ${redis.host}:${redis.port}, shared with the other processes there` : `in ${resolve(dir)}`}.`,
+    );
   return {
     url,
     classroom,
     /** Stop: every class's document is kept first, then the connections close. */
     async stop() {
       clearInterval(sweeper);
-      await Promise.all([...hocuspocus.documents.values()].map((d) => hocuspocus.storeDocumentHooks(d, { document: d, documentName: d.name, instance: hocuspocus, context: {}, clientsCount: d.getConnectionsCount(), requestHeaders: {}, requestParameters: new URLSearchParams(), socketId: 'server' }, true))).catch((e) => log(`classroom: ${e.message}`));
+      await Promise.all(
+        [...hocuspocus.documents.values()].map((d) =>
+          hocuspocus.storeDocumentHooks(
+            d,
+            {
+              document: d,
+              documentName: d.name,
+              instance: hocuspocus,
+              context: {},
+              clientsCount: d.getConnectionsCount(),
+              requestHeaders: {},
+              requestParameters: new URLSearchParams(),
+              socketId: 'server',
+            },
+            true,
+          ),
+        ),
+      ).catch((e) => log(`classroom: ${e.message}`));
       hocuspocus.closeConnections();
       // (The documents unload once their connections are gone; the extensions close after them.)
       for (let i = 0; i < 60 && hocuspocus.documents.size > 0; i++) await new Promise((r) => setTimeout(r, 50));
@@ -205,11 +283,16 @@ export async function startClassroom({ host = '127.0.0.1', port = 8787, root = '
 }
 
 /** A whole number from the environment, or the default. */
-const fromEnv = (name, fallback) => (process.env[name] && Number.isInteger(Number(process.env[name])) ? Number(process.env[name]) : fallback);
+const fromEnv = (name, fallback) =>
+  process.env[name] && Number.isInteger(Number(process.env[name])) ? Number(process.env[name]) : fallback;
 
 if (import.meta.url === `file://${process.argv[1]}`) {
   // A rejection nothing caught is logged, as a last line of defence: each handler answers its own failures.
-  process.on('unhandledRejection', (e) => console.error(`classroom: a failure nothing caught (the process goes on): ${e instanceof Error ? (e.stack ?? e.message) : e}`));
+  process.on('unhandledRejection', (e) =>
+    console.error(
+      `classroom: a failure nothing caught (the process goes on): ${e instanceof Error ? (e.stack ?? e.message) : e}`,
+    ),
+  );
   // REDIS=host:port keeps the classes in that Redis, shared with the other processes on it.
   const [redisHost, redisPort] = (process.env.REDIS ?? '').split(':');
   const running = await startClassroom({
@@ -230,5 +313,6 @@ if (import.meta.url === `file://${process.argv[1]}`) {
     },
   });
   // Ctrl+C or a service manager's stop: every class's document is kept before the process ends.
-  for (const signal of ['SIGINT', 'SIGTERM']) process.once(signal, () => void running.stop().finally(() => process.exit(0)));
+  for (const signal of ['SIGINT', 'SIGTERM'])
+    process.once(signal, () => void running.stop().finally(() => process.exit(0)));
 }

@@ -57,8 +57,16 @@ const stored = kept.query;
 if (asksTeapot(stored)) await loadTeapot().catch(() => {});
 const fromUrl = documentFromUrl(stored ?? location.search, NOT_SCENE);
 fromUrl.problems.push(...shown.problems, ...allow.problems);
-if (stored) fromUrl.problems.forEach((p) => { p.message = `Kept from your last visit: ${p.message}`; });
-if (kept.unreadable) fromUrl.problems.push({ path: 'stored', message: 'The scene kept from your last visit could not be read (another version stored it); the default scene is shown.' });
+if (stored)
+  fromUrl.problems.forEach((p) => {
+    p.message = `Kept from your last visit: ${p.message}`;
+  });
+if (kept.unreadable)
+  fromUrl.problems.push({
+    path: 'stored',
+    message:
+      'The scene kept from your last visit could not be read (another version stored it); the default scene is shown.',
+  });
 const store = createStore(fromUrl.doc);
 const keeping = trailing(() => storeQuery(storage, encodeQuery(store.doc.peek())), 500);
 store.onStep(keeping.schedule);
@@ -76,17 +84,33 @@ const viewsOnly = createViewsOnly(document.documentElement);
 // They start once the views have drawn their first frame, or after a second at the latest (src/render/firstFrame.ts).
 const firstFrame = afterFirstFrame();
 // (The views' orbit controls, handles and picture taker come then too: the panels wait for them, so that a page with its panels answers to the pointer everywhere.)
-const panels = firstFrame.ready.then(() => Promise.all([import('./ui/panel/panels'), orbitControlsLoaded(), viewHandlesLoaded(), pictureTakerLoaded()])).then(([{ createPanels }]) => {
-  const p = createPanels(store, display, app, panel);
-  panel.body.append(...p.cards);
-  linkCardsToViews([...panel.body.querySelectorAll<HTMLElement>('.strip .stage')], (stage) => layout.elements[STAGE_INFO[stage].to]);
-  p.tour.start();
-  page.addPanels({ probe: [p.probe], worked: [p.worked], depth: [p.depth], strip: [...p.strip, p.composites, p.mistakes, ...layout.stageButtons] });
-  // Drawn once the next frame has painted them (the benchmark's "panels ready").
-  requestAnimationFrame(() => setTimeout(() => performance.mark('panels-ready'), 0));
-  return p;
-});
-const fullscreen = h('button', { type: 'button', 'aria-keyshortcuts': 'f', title: 'Full screen on or off (F)' }, '⛶ Full screen');
+const panels = firstFrame.ready
+  .then(() =>
+    Promise.all([import('./ui/panel/panels'), orbitControlsLoaded(), viewHandlesLoaded(), pictureTakerLoaded()]),
+  )
+  .then(([{ createPanels }]) => {
+    const p = createPanels(store, display, app, panel);
+    panel.body.append(...p.cards);
+    linkCardsToViews(
+      [...panel.body.querySelectorAll<HTMLElement>('.strip .stage')],
+      (stage) => layout.elements[STAGE_INFO[stage].to],
+    );
+    p.tour.start();
+    page.addPanels({
+      probe: [p.probe],
+      worked: [p.worked],
+      depth: [p.depth],
+      strip: [...p.strip, p.composites, p.mistakes, ...layout.stageButtons],
+    });
+    // Drawn once the next frame has painted them (the benchmark's "panels ready").
+    requestAnimationFrame(() => setTimeout(() => performance.mark('panels-ready'), 0));
+    return p;
+  });
+const fullscreen = h(
+  'button',
+  { type: 'button', 'aria-keyshortcuts': 'f', title: 'Full screen on or off (F)' },
+  '⛶ Full screen',
+);
 fullscreen.addEventListener('click', () => toggleFullscreen(document.documentElement));
 const keysButton = h('button', { type: 'button', 'aria-keyshortcuts': '?', title: 'The presenter keys (?)' }, '⌨ Keys');
 const { help, toggleHelp } = createPresenterKeys(document.documentElement, focus, viewsOnly.on, {
@@ -105,14 +129,13 @@ const bar = createBar({
   panelToggle: panel.toggle,
   displayButtons: [viewsOnly.enter, fullscreen, keysButton],
 });
-main.append(h('h1', { class: 'embed-title visually-hidden' }, 'The transformation pipeline'), layout.element, panel.resizer, panel.element);
-app.append(
-  bar,
-  notice(fromUrl.problems),
-  help,
-  viewsOnly.exit,
-  main,
+main.append(
+  h('h1', { class: 'embed-title visually-hidden' }, 'The transformation pipeline'),
+  layout.element,
+  panel.resizer,
+  panel.element,
 );
+app.append(bar, notice(fromUrl.problems), help, viewsOnly.exit, main);
 const page = applyDisplay(display, focus, {
   grid: layout.grid,
   views: layout.elements,
@@ -128,7 +151,11 @@ const page = applyDisplay(display, focus, {
 });
 
 // The views need WebGL; without it, the tables and the strip still work.
-const contextNotice = h('p', { class: 'context-notice', role: 'status', hidden: true }, 'The graphics context was lost (the GPU was reset or is busy elsewhere). The views come back by themselves when the browser restores it; the matrices and tables work meanwhile, and nothing is lost.');
+const contextNotice = h(
+  'p',
+  { class: 'context-notice', role: 'status', hidden: true },
+  'The graphics context was lost (the GPU was reset or is busy elsewhere). The views come back by themselves when the browser restores it; the matrices and tables work meanwhile, and nothing is lost.',
+);
 layout.element.append(contextNotice);
 try {
   const vis = createVisualizer({
@@ -141,14 +168,23 @@ try {
   });
   snapshot = vis.snapshot;
   // `?bench` exposes a synchronous frame for `npm run bench` (bench/run.mjs); nothing else uses it.
-  if (new URLSearchParams(location.search).has('bench')) (window as unknown as { __bench: unknown }).__bench = { frame: vis.frameNow, gl: vis.gl };
+  if (new URLSearchParams(location.search).has('bench'))
+    (window as unknown as { __bench: unknown }).__bench = { frame: vis.frameNow, gl: vis.gl };
 } catch (e) {
   firstFrame.now();
-  layout.element.append(h('p', { class: 'fatal', role: 'alert' }, `The 3D views could not start (${e instanceof Error ? e.message : String(e)}). The matrices and the probe table still work.`));
+  layout.element.append(
+    h(
+      'p',
+      { class: 'fatal', role: 'alert' },
+      `The 3D views could not start (${e instanceof Error ? e.message : String(e)}). The matrices and the probe table still work.`,
+    ),
+  );
 }
 
 // Last: a page that embeds this one hears `ready` once everything, the views included, can answer
 // (the bridge's chunk comes after the first frame).
-void firstFrame.ready.then(() => import('./api/bridge')).then(({ startBridge }) => startBridge(window.pipeline, allow.origins));
+void firstFrame.ready
+  .then(() => import('./api/bridge'))
+  .then(({ startBridge }) => startBridge(window.pipeline, allow.origins));
 // The teapot is made ready a while after the load, when the page is idle, so that the API can switch to it at once.
 setTimeout(() => void preloadTeapot().catch((e) => console.warn('The teapot could not load:', e)), 3000);

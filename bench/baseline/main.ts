@@ -12,11 +12,19 @@ import { largeMesh, letterF } from '../../src/core/models';
 import { modelGeometry } from '../../src/render/primitives';
 
 // The visualizer's own model geometry, with its per-corner colours as three.js's standard colour attribute.
-const geometry = modelGeometry(new URLSearchParams(location.search).get('model') === 'mesh-1m' ? largeMesh() : letterF());
+const geometry = modelGeometry(
+  new URLSearchParams(location.search).get('model') === 'mesh-1m' ? largeMesh() : letterF(),
+);
 geometry.setAttribute('color', geometry.getAttribute('faceColor'));
 const scene = new Scene();
 // Both sides, as the visualizer draws them (a reflection or a cut shows back faces, drawn darker); `?side=front` culls back faces, for comparison.
-const mesh = new Mesh(geometry, new MeshBasicMaterial({ vertexColors: true, side: new URLSearchParams(location.search).get('side') === 'front' ? FrontSide : DoubleSide }));
+const mesh = new Mesh(
+  geometry,
+  new MeshBasicMaterial({
+    vertexColors: true,
+    side: new URLSearchParams(location.search).get('side') === 'front' ? FrontSide : DoubleSide,
+  }),
+);
 scene.add(mesh);
 
 const canvas = document.getElementById('c') as HTMLCanvasElement;
@@ -35,16 +43,19 @@ const cameras = Array.from({ length: 6 }, (_, i) => {
 const background = new Color('#fbfbfd');
 
 function frame(): void {
-  const w = canvas.clientWidth, h = canvas.clientHeight;
+  const w = canvas.clientWidth,
+    h = canvas.clientHeight;
   renderer.setSize(w, h, false);
   renderer.setScissorTest(false);
   renderer.setClearColor(0x000000, 0);
   renderer.clear();
   renderer.setScissorTest(true);
   // Six views in a 3 × 2 grid with the visualizer's 6 px gaps.
-  const vw = Math.floor((w - 12) / 3), vh = Math.floor((h - 6) / 2);
+  const vw = Math.floor((w - 12) / 3),
+    vh = Math.floor((h - 6) / 2);
   cameras.forEach((cam, i) => {
-    const x = (i % 3) * (vw + 6), y = (1 - Math.floor(i / 3)) * (vh + 6);
+    const x = (i % 3) * (vw + 6),
+      y = (1 - Math.floor(i / 3)) * (vh + 6);
     cam.aspect = vw / vh;
     cam.updateProjectionMatrix();
     renderer.setViewport(x, y, vw, vh);
@@ -77,7 +88,14 @@ function edit(v: number): void {
 const slider = document.getElementById('s') as HTMLInputElement;
 slider.addEventListener('input', () => edit(Number(slider.value) / 20));
 let dragging = false;
-canvas.addEventListener('pointerdown', (e) => { dragging = true; return canvas.setPointerCapture(e.pointerId); });
+canvas.addEventListener('pointerdown', (e) => {
+  dragging = true;
+  return canvas.setPointerCapture(e.pointerId);
+});
 canvas.addEventListener('pointermove', (e) => dragging && edit(e.clientX / 100));
 canvas.addEventListener('pointerup', () => (dragging = false));
-(window as unknown as { __bench: unknown }).__bench = { frame, edit, gl: renderer.getContext() as WebGL2RenderingContext };
+(window as unknown as { __bench: unknown }).__bench = {
+  frame,
+  edit,
+  gl: renderer.getContext() as WebGL2RenderingContext,
+};

@@ -13,7 +13,10 @@ export function parseAllow(text: string | null): { origins: string[]; problems: 
   if (text === null) return { origins: [], problems: [] };
   const origins: string[] = [];
   const problems: Problem[] = [];
-  for (const raw of text.split(',').map((s) => s.trim()).filter(Boolean)) {
+  for (const raw of text
+    .split(',')
+    .map((s) => s.trim())
+    .filter(Boolean)) {
     let origin: string | null = null;
     try {
       const u = new URL(raw);
@@ -22,7 +25,11 @@ export function parseAllow(text: string | null): { origins: string[]; problems: 
       origin = null;
     }
     if (origin) origins.push(origin);
-    else problems.push({ path: 'allow', message: `allow: “${raw}” is not an origin such as https://slides.example.org; it was left out.` });
+    else
+      problems.push({
+        path: 'allow',
+        message: `allow: “${raw}” is not an origin such as https://slides.example.org; it was left out.`,
+      });
   }
   return { origins, problems };
 }

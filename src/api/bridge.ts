@@ -46,14 +46,24 @@ export const BRIDGE_METHODS = Object.keys(METHODS) as BridgeMethod[];
 const RequestSchema = v.strictObject(
   {
     pipeline: v.literal(BRIDGE_VERSION, `pipeline must be ${BRIDGE_VERSION}, the version of this bridge`),
-    id: v.optional(v.union([v.pipe(v.string(), v.maxLength(200)), v.pipe(v.number(), v.finite())], 'id must be a string or a number')),
+    id: v.optional(
+      v.union(
+        [v.pipe(v.string(), v.maxLength(200)), v.pipe(v.number(), v.finite())],
+        'id must be a string or a number',
+      ),
+    ),
     method: v.picklist(BRIDGE_METHODS, `method must be one of ${BRIDGE_METHODS.join(', ')}`),
     args: v.optional(v.array(v.unknown(), 'args must be a list'), []),
   },
-  (i) => (i.expected === 'never' ? `“${String(i.input)}” is not a field of a request (pipeline, id, method, args)` : 'a request must be an object'),
+  (i) =>
+    i.expected === 'never'
+      ? `“${String(i.input)}” is not a field of a request (pipeline, id, method, args)`
+      : 'a request must be an object',
 );
 
-export type Reply = { pipeline: 1; id: string | number | null; result: unknown } | { pipeline: 1; id: string | number | null; error: { message: string } };
+export type Reply =
+  | { pipeline: 1; id: string | number | null; result: unknown }
+  | { pipeline: 1; id: string | number | null; error: { message: string } };
 
 const has = (data: object, key: string) => Object.hasOwn(data, key);
 /**
@@ -62,10 +72,20 @@ const has = (data: object, key: string) => Object.hasOwn(data, key);
  * are never answered, or two bridges that hear each other (or one page that
  * allows its own origin) would answer each other's answers for ever.
  */
-export const isForBridge = (data: unknown): boolean => typeof data === 'object' && data !== null && has(data, 'pipeline') && !has(data, 'result') && !has(data, 'error') && !has(data, 'event');
+export const isForBridge = (data: unknown): boolean =>
+  typeof data === 'object' &&
+  data !== null &&
+  has(data, 'pipeline') &&
+  !has(data, 'result') &&
+  !has(data, 'error') &&
+  !has(data, 'event');
 
 /** Answer one request through the API. Never rejects: a bad request gets an error reply. */
-export async function handleRequest(api: PipelineApi, data: unknown, subscribe: (event: ApiEvent, on: boolean) => void): Promise<Reply> {
+export async function handleRequest(
+  api: PipelineApi,
+  data: unknown,
+  subscribe: (event: ApiEvent, on: boolean) => void,
+): Promise<Reply> {
   const parsed = v.safeParse(RequestSchema, data);
   const rawId = (data as { id?: unknown }).id;
   const id = typeof rawId === 'string' || (typeof rawId === 'number' && Number.isFinite(rawId)) ? rawId : null;
@@ -74,7 +94,13 @@ export async function handleRequest(api: PipelineApi, data: unknown, subscribe: 
   const a = v.safeParse(METHODS[method], args);
   if (!a.success) {
     const want = METHODS[method].items.length;
-    return { pipeline: 1, id, error: { message: `${method} takes ${want === 0 ? 'no arguments' : want === 1 ? 'one argument' : `${want} arguments`}${a.issues[0] && a.issues[0].type === 'picklist' ? `: ${a.issues[0].message}` : ''}` } };
+    return {
+      pipeline: 1,
+      id,
+      error: {
+        message: `${method} takes ${want === 0 ? 'no arguments' : want === 1 ? 'one argument' : `${want} arguments`}${a.issues[0] && a.issues[0].type === 'picklist' ? `: ${a.issues[0].message}` : ''}`,
+      },
+    };
   }
   try {
     let result: unknown;
@@ -82,13 +108,16 @@ export async function handleRequest(api: PipelineApi, data: unknown, subscribe: 
       subscribe(a.output[0] as ApiEvent, method === 'subscribe');
       result = { ok: true };
     } else if (method === 'practice') {
-      if (!api.practice) throw new Error('Practice comes with the teaching panels, which are still loading; try again in a moment.');
+      if (!api.practice)
+        throw new Error('Practice comes with the teaching panels, which are still loading; try again in a moment.');
       const [action, value] = a.output as [string, unknown];
       const actions = Object.keys(api.practice);
       if (!actions.includes(action)) throw new Error(`practice takes one of ${actions.join(', ')}`);
       result = (api.practice[action as keyof typeof api.practice] as (x?: unknown) => unknown)(value);
     } else {
-      result = await (api[method] as (...x: unknown[]) => unknown)(...(a.output as unknown[]).filter((x) => x !== undefined));
+      result = await (api[method] as (...x: unknown[]) => unknown)(
+        ...(a.output as unknown[]).filter((x) => x !== undefined),
+      );
     }
     return { pipeline: 1, id, result };
   } catch (e) {
@@ -105,7 +134,8 @@ interface Peer {
 /** Start answering messages; tells the parent it is ready. Returns a function that stops it. */
 export function startBridge(api: PipelineApi, allow: readonly string[], win: Window = window): () => void {
   const peers: Peer[] = [];
-  const mayTalk = (e: MessageEvent) => (allow.length ? allow.includes(e.origin) : win.parent !== win && e.source === win.parent);
+  const mayTalk = (e: MessageEvent) =>
+    allow.length ? allow.includes(e.origin) : win.parent !== win && e.source === win.parent;
   const post = (to: { source: MessageEventSource; origin: string }, message: unknown) => {
     try {
       (to.source as Window).postMessage(message, to.origin === 'null' ? '*' : to.origin);
@@ -159,7 +189,9 @@ export function startBridge(api: PipelineApi, allow: readonly string[], win: Win
   }
   return () => {
     win.removeEventListener('message', onMessage);
-    offs.forEach((off) => { off(); });
+    offs.forEach((off) => {
+      off();
+    });
     offs.clear();
   };
 }

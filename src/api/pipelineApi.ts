@@ -72,7 +72,12 @@ export interface PipelineApi {
 }
 
 /** `snapshot` is the render layer's picture taker, once the views run (null without WebGL). */
-export function createPipelineApi(store: Store, spaces: readonly Space[], display: Signal<Display>, snapshot: () => Snapshot | null = () => null): PipelineApi {
+export function createPipelineApi(
+  store: Store,
+  spaces: readonly Space[],
+  display: Signal<Display>,
+  snapshot: () => Snapshot | null = () => null,
+): PipelineApi {
   const read: Record<ApiEvent, () => unknown> = {
     change: () => store.doc.value,
     view: () => display.value,
@@ -87,7 +92,12 @@ export function createPipelineApi(store: Store, spaces: readonly Space[], displa
     redo: () => store.redo(),
     matrices() {
       const p = store.pipeline.value;
-      return { model: toRows(p.worldFromObject), view: toRows(p.viewFromWorld), projection: toRows(p.clipFromView), viewport: toRows(p.screenFromNdc) };
+      return {
+        model: toRows(p.worldFromObject),
+        view: toRows(p.viewFromWorld),
+        projection: toRows(p.clipFromView),
+        viewport: toRows(p.screenFromNdc),
+      };
     },
     probe() {
       const t = store.probe.value;
@@ -104,20 +114,29 @@ export function createPipelineApi(store: Store, spaces: readonly Space[], displa
     getView: () => structuredClone(display.value),
     setView(patch) {
       const r = patchDisplay(display.peek(), patch);
-      if (!r.ok) return { ok: false, errors: r.errors.map((e) => ({ path: e.path || '(view)', message: `${e.path || 'The display setting'} ${e.message}` })) };
+      if (!r.ok)
+        return {
+          ok: false,
+          errors: r.errors.map((e) => ({
+            path: e.path || '(view)',
+            message: `${e.path || 'The display setting'} ${e.message}`,
+          })),
+        };
       if (JSON.stringify(r.display) !== JSON.stringify(display.peek())) display.value = r.display;
       return { ok: true };
     },
     getSession: () => getSession(store),
     setSession: (patch) => setSession(store, patch),
     async png(space) {
-      if (space !== undefined && !spaces.includes(space)) throw new TypeError(`png takes one of ${spaces.join(', ')}, or nothing for all the views shown`);
+      if (space !== undefined && !spaces.includes(space))
+        throw new TypeError(`png takes one of ${spaces.join(', ')}, or nothing for all the views shown`);
       const snap = snapshot();
       if (!snap) throw new Error('The 3D views are not running (no WebGL), so there is no picture to take.');
       return snap(space ? [space] : []).toDataURL('image/png');
     },
     on(event: ApiEvent, fn: (value: never) => void) {
-      if (!(API_EVENTS as readonly string[]).includes(event) || typeof fn !== 'function') throw new TypeError(`pipeline.on takes one of ${API_EVENTS.join(', ')} and a function`);
+      if (!(API_EVENTS as readonly string[]).includes(event) || typeof fn !== 'function')
+        throw new TypeError(`pipeline.on takes one of ${API_EVENTS.join(', ')} and a function`);
       let first = true;
       return effect(() => {
         const state = read[event]() as never;

@@ -24,7 +24,16 @@ export interface PracticeApi {
 export function practiceApiOf(p: Practice): PracticeApi {
   return {
     start(link) {
-      if (typeof link !== 'string') return { ok: false, errors: [{ path: 'practice', message: 'start takes the value of a #practice= link, a string such as "set:compute,matrix:4:2:7"' }] };
+      if (typeof link !== 'string')
+        return {
+          ok: false,
+          errors: [
+            {
+              path: 'practice',
+              message: 'start takes the value of a #practice= link, a string such as "set:compute,matrix:4:2:7"',
+            },
+          ],
+        };
       const problem = p.start(link);
       return problem ? { ok: false, errors: [{ path: 'practice', message: problem }] } : { ok: true, state: p.state() };
     },

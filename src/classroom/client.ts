@@ -30,12 +30,17 @@ export interface ClassHandlers {
 }
 
 /** Connect to class `id` with `token` (the teacher's, or a student's: server/classroom.mjs). */
-export function connectClass(id: string, token: string, { onState = () => {}, onSynced = () => {}, onStatus, onMessage = () => {} }: ClassHandlers): ClassConnection {
+export function connectClass(
+  id: string,
+  token: string,
+  { onState = () => {}, onSynced = () => {}, onStatus, onMessage = () => {} }: ClassHandlers,
+): ClassConnection {
   const provider = new HocuspocusProvider({
     url: `${location.origin.replace(/^http/, 'ws')}/classroom/ws`,
     name: `class/${id}`,
     token,
-    onStatus: ({ status }) => onStatus(status === 'connected' ? 'connected' : status === 'connecting' ? 'connecting' : 'disconnected'),
+    onStatus: ({ status }) =>
+      onStatus(status === 'connected' ? 'connected' : status === 'connecting' ? 'connecting' : 'disconnected'),
     onAuthenticationFailed: ({ reason }) => onStatus('refused', reason),
     onStateless: ({ payload }) => {
       try {

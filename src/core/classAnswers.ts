@@ -50,7 +50,12 @@ const judged = (ex: Exercise, answer: Answer): Judged => {
 
 /** Each answer with its verdict, the first's too. */
 export function judgeAnswers(ex: Exercise, answers: readonly ClassAnswer[]): JudgedAnswer[] {
-  return answers.map((a) => ({ ...a, ...judged(ex, a.answer), attempts: a.tries ?? 1, firstJudged: judged(ex, a.first ?? a.answer) }));
+  return answers.map((a) => ({
+    ...a,
+    ...judged(ex, a.answer),
+    attempts: a.tries ?? 1,
+    firstJudged: judged(ex, a.first ?? a.answer),
+  }));
 }
 
 /** The answers as the projector shows them: each student's latest, or each one's first in its place. */
@@ -63,7 +68,9 @@ export function shownAnswers(all: readonly JudgedAnswer[], which: 'latest' | 'fi
  * right, how many make each named mistake (most first), how many are wrong
  * in another way. "12 right · 7 division by w missing · 4 other".
  */
-export function mistakeBars(all: readonly Judged[]): { label: string; count: number; mistake: MistakeId | null; right: boolean }[] {
+export function mistakeBars(
+  all: readonly Judged[],
+): { label: string; count: number; mistake: MistakeId | null; right: boolean }[] {
   const right = all.filter((a) => a.correct).length;
   const named = new Map<MistakeId, { label: string; count: number }>();
   let other = 0;
@@ -77,8 +84,14 @@ export function mistakeBars(all: readonly Judged[]): { label: string; count: num
     m.count++;
     named.set(a.mistake.id, m);
   }
-  const bars = [...named].sort((x, y) => y[1].count - x[1].count).map(([mistake, m]) => ({ label: m.label, count: m.count, mistake, right: false }));
-  return [{ label: 'right', count: right, mistake: null, right: true }, ...bars, ...(other ? [{ label: 'other', count: other, mistake: null, right: false }] : [])];
+  const bars = [...named]
+    .sort((x, y) => y[1].count - x[1].count)
+    .map(([mistake, m]) => ({ label: m.label, count: m.count, mistake, right: false }));
+  return [
+    { label: 'right', count: right, mistake: null, right: true },
+    ...bars,
+    ...(other ? [{ label: 'other', count: other, mistake: null, right: false }] : []),
+  ];
 }
 
 /** A bin of a histogram: the values from `from` (included) to `to`, and how many answers gave one. */
@@ -105,7 +118,10 @@ export interface AnswerDot {
 /** The dots of a pixel question's picture. */
 export function dotsOf(p: AnswerPicture): AnswerDot[] {
   if (p.kind !== 'dots') return [];
-  const given: AnswerDot[] = p.dots.map((d) => ({ at: d.at, mark: d.correct === null ? 'given' : d.correct ? 'right' : 'wrong' }));
+  const given: AnswerDot[] = p.dots.map((d) => ({
+    at: d.at,
+    mark: d.correct === null ? 'given' : d.correct ? 'right' : 'wrong',
+  }));
   return p.right ? [...given, { at: p.right, mark: 'answer' }] : given;
 }
 
@@ -117,15 +133,35 @@ export const BINS = 10;
  * answers given (and, revealed, the right value), in BINS equal bins; an
  * answer far out of the others gets a bin of its own (see histogram).
  */
-export function pictureOf(ex: Exercise, judged: readonly JudgedAnswer[], revealed: boolean, partNames: readonly string[]): AnswerPicture {
+export function pictureOf(
+  ex: Exercise,
+  judged: readonly JudgedAnswer[],
+  revealed: boolean,
+  partNames: readonly string[],
+): AnswerPicture {
   if (ex.kind === 'pixel') {
-    const dots = judged.flatMap((j) => ('numbers' in j.answer && j.answer.numbers.length >= 2 ? [{ at: [j.answer.numbers[0]!, j.answer.numbers[1]!] as [number, number], correct: revealed ? j.correct : null }] : []));
+    const dots = judged.flatMap((j) =>
+      'numbers' in j.answer && j.answer.numbers.length >= 2
+        ? [
+            {
+              at: [j.answer.numbers[0]!, j.answer.numbers[1]!] as [number, number],
+              correct: revealed ? j.correct : null,
+            },
+          ]
+        : [],
+    );
     return { kind: 'dots', dots, right: revealed ? [ex.expected![0]!, ex.expected![1]!] : null };
   }
   if (ex.kind === 'compute' || ex.kind === 'depth') {
     const parts = ex.expected!.map((right, k) => {
-      const values = judged.flatMap((j) => ('numbers' in j.answer && Number.isFinite(j.answer.numbers[k]) ? [j.answer.numbers[k]!] : []));
-      return { name: partNames[k] ?? `#${k + 1}`, bins: histogram(values, revealed ? [right] : []), right: revealed ? right : null };
+      const values = judged.flatMap((j) =>
+        'numbers' in j.answer && Number.isFinite(j.answer.numbers[k]) ? [j.answer.numbers[k]!] : [],
+      );
+      return {
+        name: partNames[k] ?? `#${k + 1}`,
+        bins: histogram(values, revealed ? [right] : []),
+        right: revealed ? right : null,
+      };
     });
     return { kind: 'histograms', parts };
   }
@@ -135,19 +171,34 @@ export function pictureOf(ex: Exercise, judged: readonly JudgedAnswer[], reveale
     const right = (p: PlaneName | 'kept') => (p === 'kept' ? ex.planes!.length === 0 : ex.planes!.includes(p));
     return {
       kind: 'bars',
-      bars: planes.map((p) => ({ label: p === 'kept' ? 'kept' : `outside ${p}`, count: count((a) => (p === 'kept' ? 'kept' in a : 'plane' in a && a.plane === p)), right: revealed ? right(p) : null })),
+      bars: planes.map((p) => ({
+        label: p === 'kept' ? 'kept' : `outside ${p}`,
+        count: count((a) => (p === 'kept' ? 'kept' in a : 'plane' in a && a.plane === p)),
+        right: revealed ? right(p) : null,
+      })),
     };
   }
   if (ex.kind === 'matrix') {
     // (As the student's page names them, A to D: an option's own label says what is wrong with it, so it shows only once revealed.)
-    return { kind: 'bars', bars: ex.options!.map((o, i) => ({ label: `matrix ${matrixLetter(i)}${revealed ? ` (${o.label})` : ''}`, count: count((a) => 'option' in a && a.option === i), right: revealed ? i === ex.answerIndex : null })) };
+    return {
+      kind: 'bars',
+      bars: ex.options!.map((o, i) => ({
+        label: `matrix ${matrixLetter(i)}${revealed ? ` (${o.label})` : ''}`,
+        count: count((a) => 'option' in a && a.option === i),
+        right: revealed ? i === ex.answerIndex : null,
+      })),
+    };
   }
   // repair: right or not (the wrong cell is where the class went astray; the bars say how many found it).
   const right = judged.filter((j) => j.correct).length;
   return {
     kind: 'bars',
     bars: [
-      { label: revealed ? 'repaired' : 'answered', count: revealed ? right : judged.length, right: revealed ? true : null },
+      {
+        label: revealed ? 'repaired' : 'answered',
+        count: revealed ? right : judged.length,
+        right: revealed ? true : null,
+      },
       ...(revealed ? [{ label: 'not repaired', count: judged.length - right, right: false }] : []),
     ],
   };
@@ -155,7 +206,8 @@ export function pictureOf(ex: Exercise, judged: readonly JudgedAnswer[], reveale
 
 /** The value at fraction p of the sorted values (0: the least, 1: the greatest), between neighbours linearly. */
 function quantile(sorted: readonly number[], p: number): number {
-  const i = p * (sorted.length - 1), k = Math.floor(i);
+  const i = p * (sorted.length - 1),
+    k = Math.floor(i);
   return k + 1 < sorted.length ? sorted[k]! + (i - k) * (sorted[k + 1]! - sorted[k]!) : sorted[k]!;
 }
 
@@ -168,23 +220,27 @@ function quantile(sorted: readonly number[], p: number): number {
  * counted in a bin of its own, below (`from` −∞) or above (`to` +∞).
  */
 export function histogram(values: readonly number[], keep: readonly number[] = []): Bin[] {
-  let low = -Infinity, high = Infinity;
+  let low = -Infinity,
+    high = Infinity;
   if (values.length >= 4) {
     const sorted = [...values].sort((a, b) => a - b);
-    const q1 = quantile(sorted, 0.25), q3 = quantile(sorted, 0.75);
+    const q1 = quantile(sorted, 0.25),
+      q3 = quantile(sorted, 0.75);
     low = q1 - 3 * (q3 - q1);
     high = q3 + 3 * (q3 - q1);
   }
   const inside = [...values.filter((x) => x >= low && x <= high), ...keep];
   if (inside.length === 0) return [];
-  let lo = Math.min(...inside), hi = Math.max(...inside);
+  let lo = Math.min(...inside),
+    hi = Math.max(...inside);
   if (hi - lo < 1e-9) {
     lo -= 0.5;
     hi += 0.5;
   }
   const w = (hi - lo) / BINS;
   const bins = Array.from({ length: BINS }, (_, i) => ({ from: lo + i * w, to: lo + (i + 1) * w, count: 0 }));
-  const below = { from: -Infinity, to: lo, count: 0 }, above = { from: hi, to: Infinity, count: 0 };
+  const below = { from: -Infinity, to: lo, count: 0 },
+    above = { from: hi, to: Infinity, count: 0 };
   for (const x of values) {
     // (Outside the span is beyond a fence: the span holds every answer within them.)
     if (x < lo) below.count++;
@@ -198,7 +254,21 @@ export function histogram(values: readonly number[], keep: readonly number[] = [
 export function answersCsv(question: string, judged: readonly JudgedAnswer[]): string {
   const field = (s: string) => (/[",\r\n]/.test(s) ? `"${s.replace(/"/g, '""')}"` : s);
   const verdict = (j: Judged) => (j.correct ? 'right' : 'wrong');
-  const rows = judged.map((j) => [question, j.nickname, answerText(j.answer), verdict(j), new Date(j.at).toISOString(), j.mistake?.id ?? '', String(j.attempts), answerText(j.firstJudged.answer), verdict(j.firstJudged)].map(field).join(','));
+  const rows = judged.map((j) =>
+    [
+      question,
+      j.nickname,
+      answerText(j.answer),
+      verdict(j),
+      new Date(j.at).toISOString(),
+      j.mistake?.id ?? '',
+      String(j.attempts),
+      answerText(j.firstJudged.answer),
+      verdict(j.firstJudged),
+    ]
+      .map(field)
+      .join(','),
+  );
   return `${['question,nickname,answer,verdict,time,mistake,attempts,first answer,first verdict', ...rows].join('\r\n')}\r\n`;
 }
 

@@ -63,7 +63,8 @@ class Floats {
 }
 
 export function clipMesh(model: Model, clipFromObject: Mat4, range: DepthRange): ClippedMesh {
-  const v = model.vertices, m = clipFromObject;
+  const v = model.vertices,
+    m = clipFromObject;
   const n = v.length / 3;
   // The planes as rows of coefficients a (inside where a · c − offset ≥ 0), for the loop below.
   const planes = clipPlanes(range);
@@ -73,7 +74,9 @@ export function clipMesh(model: Model, clipFromObject: Mat4, range: DepthRange):
   const code = new Uint8Array(n);
   let behindEye = 0;
   for (let i = 0; i < n; i++) {
-    const x = v[3 * i]!, y = v[3 * i + 1]!, z = v[3 * i + 2]!;
+    const x = v[3 * i]!,
+      y = v[3 * i + 1]!,
+      z = v[3 * i + 2]!;
     const cx = m[0]! * x + m[4]! * y + m[8]! * z + m[12]!;
     const cy = m[1]! * x + m[5]! * y + m[9]! * z + m[13]!;
     const cz = m[2]! * x + m[6]! * y + m[10]! * z + m[14]!;
@@ -85,28 +88,51 @@ export function clipMesh(model: Model, clipFromObject: Mat4, range: DepthRange):
     if (!(cw > 0)) behindEye++;
     let bits = 0;
     for (let k = 0; k < offset.length; k++) {
-      if (!(A[4 * k]! * cx + A[4 * k + 1]! * cy + A[4 * k + 2]! * cz + A[4 * k + 3]! * cw - offset[k]! >= 0)) bits |= 1 << k;
+      if (!(A[4 * k]! * cx + A[4 * k + 1]! * cy + A[4 * k + 2]! * cz + A[4 * k + 3]! * cw - offset[k]! >= 0))
+        bits |= 1 << k;
     }
     code[i] = bits;
   }
   const tris = model.triangles;
   const triangles = tris.length / 3;
-  const ndc = new Floats(9 * triangles), colors = new Floats(9 * triangles);
+  const ndc = new Floats(9 * triangles),
+    colors = new Floats(9 * triangles);
   const uvs = model.uvs ? new Floats(6 * triangles) : null;
   const made: number[][] = [];
-  let cut = 0, dropped = 0;
+  let cut = 0,
+    dropped = 0;
   const at = (i: number): Vec4 => [clip[4 * i]!, clip[4 * i + 1]!, clip[4 * i + 2]!, clip[4 * i + 3]!];
   /** One corner: its clip position divided, and its attributes blended from the triangle's vertices a, b, c. */
-  const corner = (t: number, q: ArrayLike<number>, a: number, b: number, c: number, wa: number, wb: number, wc: number) => {
+  const corner = (
+    t: number,
+    q: ArrayLike<number>,
+    a: number,
+    b: number,
+    c: number,
+    wa: number,
+    wb: number,
+    wc: number,
+  ) => {
     ndc.push(q[0]! / q[3]!, q[1]! / q[3]!, q[2]! / q[3]!);
     const vc = model.vertexColors;
-    if (vc) colors.push(wa * vc[3 * a]! + wb * vc[3 * b]! + wc * vc[3 * c]!, wa * vc[3 * a + 1]! + wb * vc[3 * b + 1]! + wc * vc[3 * c + 1]!, wa * vc[3 * a + 2]! + wb * vc[3 * b + 2]! + wc * vc[3 * c + 2]!);
+    if (vc)
+      colors.push(
+        wa * vc[3 * a]! + wb * vc[3 * b]! + wc * vc[3 * c]!,
+        wa * vc[3 * a + 1]! + wb * vc[3 * b + 1]! + wc * vc[3 * c + 1]!,
+        wa * vc[3 * a + 2]! + wb * vc[3 * b + 2]! + wc * vc[3 * c + 2]!,
+      );
     else colors.push(model.triangleColors[3 * t]!, model.triangleColors[3 * t + 1]!, model.triangleColors[3 * t + 2]!);
     const uv = model.uvs;
-    if (uvs && uv) uvs.push(wa * uv[2 * a]! + wb * uv[2 * b]! + wc * uv[2 * c]!, wa * uv[2 * a + 1]! + wb * uv[2 * b + 1]! + wc * uv[2 * c + 1]!);
+    if (uvs && uv)
+      uvs.push(
+        wa * uv[2 * a]! + wb * uv[2 * b]! + wc * uv[2 * c]!,
+        wa * uv[2 * a + 1]! + wb * uv[2 * b + 1]! + wc * uv[2 * c + 1]!,
+      );
   };
   for (let t = 0; t < triangles; t++) {
-    const a = tris[3 * t]!, b = tris[3 * t + 1]!, c = tris[3 * t + 2]!;
+    const a = tris[3 * t]!,
+      b = tris[3 * t + 1]!,
+      c = tris[3 * t + 2]!;
     if ((code[a]! & code[b]! & code[c]!) !== 0) {
       dropped++;
       continue;
@@ -125,7 +151,8 @@ export function clipMesh(model: Model, clipFromObject: Mat4, range: DepthRange):
     if (poly.some((p) => p.source === null)) cut++;
     for (const p of poly) if (p.source === null) made.push([...p.clip]);
     for (let k = 1; k + 1 < poly.length; k++) {
-      for (const p of [poly[0]!, poly[k]!, poly[k + 1]!]) corner(t, p.clip, a, b, c, p.weights[0]!, p.weights[1]!, p.weights[2]!);
+      for (const p of [poly[0]!, poly[k]!, poly[k + 1]!])
+        corner(t, p.clip, a, b, c, p.weights[0]!, p.weights[1]!, p.weights[2]!);
     }
   }
   return { ndc: ndc.done(), colors: colors.done(), ...(uvs ? { uvs: uvs.done() } : {}), made, behindEye, cut, dropped };

@@ -80,21 +80,33 @@ export function insideAll(v: Vec4, range: DepthRange, eps = 0): boolean {
  * Returns the kept polygon in order; empty when nothing of it is visible.
  */
 export function clipPolygon(polygon: readonly Vec4[], range: DepthRange): ClippedVertex[] {
-  let poly: ClippedVertex[] = polygon.map((v, i) => ({ clip: [v[0], v[1], v[2], v[3]], source: i, weights: polygon.map((_, j) => (j === i ? 1 : 0)) }));
+  let poly: ClippedVertex[] = polygon.map((v, i) => ({
+    clip: [v[0], v[1], v[2], v[3]],
+    source: i,
+    weights: polygon.map((_, j) => (j === i ? 1 : 0)),
+  }));
   for (const plane of clipPlanes(range)) {
     if (poly.length === 0) break;
     const offset = plane.id === 'w>0' ? MIN_W : 0;
     const d = (v: ClippedVertex) => dot(plane.a, v.clip) - offset;
     const out: ClippedVertex[] = [];
     for (let k = 0; k < poly.length; k++) {
-      const cur = poly[k]!, next = poly[(k + 1) % poly.length]!;
-      const dc = d(cur), dn = d(next);
+      const cur = poly[k]!,
+        next = poly[(k + 1) % poly.length]!;
+      const dc = d(cur),
+        dn = d(next);
       if (dc >= 0) out.push(cur);
-      if ((dc >= 0) !== (dn >= 0)) {
+      if (dc >= 0 !== dn >= 0) {
         const t = dc / (dc - dn);
-        const c = cur.clip, n = next.clip;
+        const c = cur.clip,
+          n = next.clip;
         out.push({
-          clip: onPlane(plane.a, offset, [c[0] + t * (n[0] - c[0]), c[1] + t * (n[1] - c[1]), c[2] + t * (n[2] - c[2]), c[3] + t * (n[3] - c[3])]),
+          clip: onPlane(plane.a, offset, [
+            c[0] + t * (n[0] - c[0]),
+            c[1] + t * (n[1] - c[1]),
+            c[2] + t * (n[2] - c[2]),
+            c[3] + t * (n[3] - c[3]),
+          ]),
           source: null,
           made: { plane: plane.id, t },
           weights: cur.weights.map((w, j) => w + t * (next.weights[j]! - w)),

@@ -47,7 +47,8 @@ export const API_INFO: Readonly<Record<GraphicsApi, ApiInfo>> = {
     range: 'NO',
     ndcYDown: false,
     windowYDown: false,
-    explain: 'NDC z ∈ [−1, 1] (gl-matrix perspectiveNO, three.js WebGL); NDC y up; the window origin is at the lower left, y up.',
+    explain:
+      'NDC z ∈ [−1, 1] (gl-matrix perspectiveNO, three.js WebGL); NDC y up; the window origin is at the lower left, y up.',
   },
   direct3d: {
     id: 'direct3d',
@@ -55,7 +56,8 @@ export const API_INFO: Readonly<Record<GraphicsApi, ApiInfo>> = {
     range: 'ZO',
     ndcYDown: false,
     windowYDown: true,
-    explain: 'NDC z ∈ [0, 1] (perspectiveZO); NDC y up, but the window origin is at the upper left with y down, so M_viewport negates y.',
+    explain:
+      'NDC z ∈ [0, 1] (perspectiveZO); NDC y up, but the window origin is at the upper left with y down, so M_viewport negates y.',
   },
   vulkan: {
     id: 'vulkan',
@@ -63,7 +65,8 @@ export const API_INFO: Readonly<Record<GraphicsApi, ApiInfo>> = {
     range: 'ZO',
     ndcYDown: true,
     windowYDown: true,
-    explain: 'NDC z ∈ [0, 1]; NDC y points down, so M_projection negates y (proj[1][1] = −d) and the viewport maps y_ndc = −1 to the window’s top edge.',
+    explain:
+      'NDC z ∈ [0, 1]; NDC y points down, so M_projection negates y (proj[1][1] = −d) and the viewport maps y_ndc = −1 to the window’s top edge.',
   },
   metal: {
     id: 'metal',
@@ -79,12 +82,19 @@ export const API_INFO: Readonly<Record<GraphicsApi, ApiInfo>> = {
     range: 'ZO',
     ndcYDown: false,
     windowYDown: true,
-    explain: 'NDC z ∈ [0, 1] (three.js WebGPU coordinate system); NDC y up; the framebuffer origin is at the upper left with y down.',
+    explain:
+      'NDC z ∈ [0, 1] (three.js WebGPU coordinate system); NDC y up; the framebuffer origin is at the upper left with y down.',
   },
 };
 
 /** The convention of an API with a depth setting (its range may be the API's own or changed, as glClipControl does) and the far plane. */
 export function conventionOf(api: GraphicsApi, depth: DepthConvention, infiniteFar: boolean): Convention {
   const a = API_INFO[api];
-  return { range: depth.range, reversed: depth.reversed, ndcYDown: a.ndcYDown, windowYDown: a.windowYDown, infiniteFar };
+  return {
+    range: depth.range,
+    reversed: depth.reversed,
+    ndcYDown: a.ndcYDown,
+    windowYDown: a.windowYDown,
+    infiniteFar,
+  };
 }

@@ -10,7 +10,14 @@
  */
 import { cross, dot, length, multiply, normalize, toRows, type Mat4, type Vec3 } from './mat4';
 import { worldFromObjectTRS, type TrsParams } from './modeling';
-import { FLIP_Y, clipFromViewOf, reverseDepth, type DepthConvention, type ProjectionConvention, type ProjectionParams } from './projection';
+import {
+  FLIP_Y,
+  clipFromViewOf,
+  reverseDepth,
+  type DepthConvention,
+  type ProjectionConvention,
+  type ProjectionParams,
+} from './projection';
 import { viewFromWorldLookAt, type LookAtParams } from './viewing';
 import { screenFromNdc, type ViewportParams } from './viewport';
 
@@ -64,8 +71,12 @@ export function decomposeTRS(m: Mat4): TrsParams | null {
  */
 export function nearestTRS(m: Mat4): TrsParams | null {
   if (m[3] !== 0 || m[7] !== 0 || m[11] !== 0 || m[15] !== 1) return null;
-  const cx = col(m, 0), cy = col(m, 1), cz = col(m, 2);
-  const sx0 = length(cx), sy = length(cy), sz = length(cz);
+  const cx = col(m, 0),
+    cy = col(m, 1),
+    cz = col(m, 2);
+  const sx0 = length(cx),
+    sy = length(cy),
+    sz = length(cz);
   if (sx0 < 1e-12 || sy < 1e-12 || sz < 1e-12) return null;
   const det = dot(cross(cx, cy), cz);
   const sx = det < 0 ? -sx0 : sx0;
@@ -145,7 +156,10 @@ export function nearestProjection(p: Mat4, depth: ProjectionConvention, far = Na
   const [C, D] = [r[2][2], r[2][3]];
   const ok = (...xs: number[]) => xs.every(Number.isFinite);
   if (near(r[3], [0, 0, -1, 0])) {
-    const X = r[0][0], Y = r[1][1], A = r[0][2], B = r[1][2];
+    const X = r[0][0],
+      Y = r[1][1],
+      A = r[0][2],
+      B = r[1][2];
     // NO: C = (n+f)/(n−f), D = 2nf/(n−f) → n = D/(C−1), f = D/(C+1).   ZO: C = f/(n−f), D = nf/(n−f) → n = D/C, f = D/(C+1).
     // Infinite far (C = −1): NO D = −2n, ZO D = −n.
     const inf = depth.infiniteFar === true;
@@ -153,19 +167,45 @@ export function nearestProjection(p: Mat4, depth: ProjectionConvention, far = Na
     const f = inf ? (far > n ? far : 100 * n) : D / (C + 1);
     if (!ok(n, f, X, Y) || !(n > 0) || !(f > n) || X === 0 || Y === 0) return null;
     if (Math.abs(A) < 1e-12 && Math.abs(B) < 1e-12 && X > 0 && Y > 0) {
-      return { kind: 'perspective', perspective: { fovyDeg: 2 * Math.atan(1 / Y) * RAD, aspect: Y / X, near: n, far: f } };
+      return {
+        kind: 'perspective',
+        perspective: { fovyDeg: 2 * Math.atan(1 / Y) * RAD, aspect: Y / X, near: n, far: f },
+      };
     }
     // X = 2n/(r−l), A = (r+l)/(r−l)  →  l = n(A−1)/X, r = n(A+1)/X; likewise b, t.
-    return { kind: 'frustum', frustum: { left: (n * (A - 1)) / X, right: (n * (A + 1)) / X, bottom: (n * (B - 1)) / Y, top: (n * (B + 1)) / Y, near: n, far: f } };
+    return {
+      kind: 'frustum',
+      frustum: {
+        left: (n * (A - 1)) / X,
+        right: (n * (A + 1)) / X,
+        bottom: (n * (B - 1)) / Y,
+        top: (n * (B + 1)) / Y,
+        near: n,
+        far: f,
+      },
+    };
   }
   if (near(r[3], [0, 0, 0, 1])) {
-    const X = r[0][0], Y = r[1][1], tx = r[0][3], ty = r[1][3];
+    const X = r[0][0],
+      Y = r[1][1],
+      tx = r[0][3],
+      ty = r[1][3];
     // X = 2/(r−l), tx = −(r+l)/(r−l)  →  l = (−tx−1)/X, r = (1−tx)/X.
     // NO: C = −2/(f−n), D = −(f+n)/(f−n) → n = (D+1)/C, f = (D−1)/C.   ZO: C = −1/(f−n), D = −n/(f−n) → n = D/C, f = (D−1)/C.
     const n = zo ? D / C : (D + 1) / C;
     const f = (D - 1) / C;
     if (!ok(n, f, X, Y) || !(f > n) || X === 0 || Y === 0 || C === 0) return null;
-    return { kind: 'orthographic', orthographic: { left: (-tx - 1) / X, right: (1 - tx) / X, bottom: (-ty - 1) / Y, top: (1 - ty) / Y, near: n, far: f } };
+    return {
+      kind: 'orthographic',
+      orthographic: {
+        left: (-tx - 1) / X,
+        right: (1 - tx) / X,
+        bottom: (-ty - 1) / Y,
+        top: (1 - ty) / Y,
+        near: n,
+        far: f,
+      },
+    };
   }
   return null;
 }
@@ -180,8 +220,10 @@ function near(row: readonly number[], want: readonly number[]): boolean {
  */
 export function decomposeViewport(s: Mat4, range: DepthConvention['range'], flipY = false): ViewportParams | null {
   const r = toRows(s);
-  const w = 2 * r[0][0], h = (flipY ? -2 : 2) * r[1][1];
-  const x = r[0][3] - w / 2, y = r[1][3] - h / 2;
+  const w = 2 * r[0][0],
+    h = (flipY ? -2 : 2) * r[1][1];
+  const x = r[0][3] - w / 2,
+    y = r[1][3] - h / 2;
   const [zs, zo] = [r[2][2], r[2][3]];
   const [n, f] = range === 'NO' ? [zo - zs, zo + zs] : [zo, zo + zs];
   const v = { x, y, width: w, height: h, near: n, far: f };

@@ -30,7 +30,8 @@ export function viewDepthExtent(pl: Pipeline): [number, number] {
 
 /** z_ndc and window depth at a view-space z on the axis (null where w ≤ 0: behind the eye). */
 export function depthAt(pl: Pipeline, zView: number): DepthSample | null {
-  const P = pl.clipFromView, S = pl.screenFromNdc;
+  const P = pl.clipFromView,
+    S = pl.screenFromNdc;
   const w = at(P, 3, 2) * zView + at(P, 3, 3);
   if (!(w > 0)) return null;
   const zNdc = (at(P, 2, 2) * zView + at(P, 2, 3)) / w;
@@ -50,7 +51,8 @@ export function depthCurve(pl: Pipeline, samples = 96): DepthSample[] {
 
 /** Δz_view between two depths a b-bit buffer tells apart, at view-space z (Infinity where depth does not change). */
 export function depthResolution(pl: Pipeline, zView: number, bits: number): number {
-  const P = pl.clipFromView, S = pl.screenFromNdc;
+  const P = pl.clipFromView,
+    S = pl.screenFromNdc;
   const den = at(P, 3, 2) * zView + at(P, 3, 3);
   const slope = (at(S, 2, 2) * (at(P, 2, 2) * at(P, 3, 3) - at(P, 3, 2) * at(P, 2, 3))) / (den * den);
   return Math.abs(slope) > 0 ? 2 ** -bits / Math.abs(slope) : Infinity;

@@ -25,7 +25,9 @@ export interface Handle {
 }
 
 const DEG = Math.PI / 180;
-const X: Vec3 = [1, 0, 0], Y: Vec3 = [0, 1, 0], Z: Vec3 = [0, 0, 1];
+const X: Vec3 = [1, 0, 0],
+  Y: Vec3 = [0, 1, 0],
+  Z: Vec3 = [0, 0, 1];
 
 export function handlesOf(q: ProjectionParams): Handle[] {
   if (q.kind === 'perspective') {
@@ -39,7 +41,8 @@ export function handlesOf(q: ProjectionParams): Handle[] {
     ];
   }
   const b = q.kind === 'orthographic' ? q.orthographic : q.frustum;
-  const cx = (b.left + b.right) / 2, cy = (b.bottom + b.top) / 2;
+  const cx = (b.left + b.right) / 2,
+    cy = (b.bottom + b.top) / 2;
   // Orthographic: the side faces' centres halfway in depth; frustum: the near face's edges.
   const z = q.kind === 'orthographic' ? -(b.near + b.far) / 2 : -b.near;
   return [
@@ -69,7 +72,11 @@ export function dragHit(h: Handle, o: Vec3, d: Vec3): Vec3 | null {
   // Closest point on the line p + u·e to the ray o + s·d.
   const e = h.constraint.dir;
   const w: Vec3 = [p[0] - o[0], p[1] - o[1], p[2] - o[2]];
-  const a = dot(e, e), b = dot(e, d), c = dot(d, d), dd = dot(e, w), ee = dot(d, w);
+  const a = dot(e, e),
+    b = dot(e, d),
+    c = dot(d, d),
+    dd = dot(e, w),
+    ee = dot(d, w);
   const denom = a * c - b * b;
   if (Math.abs(denom) < 1e-12 * a * c || length2(cross(e, d)) < 1e-18) return null;
   const u = (b * ee - c * dd) / denom;
@@ -87,7 +94,8 @@ export function applyHandle(q: ProjectionParams, id: HandleId, at: Vec3): Projec
     const depth = -at[2];
     if (id === 'near') p.near = depth;
     else if (id === 'far') p.far = depth;
-    else if (id === 'fovy') p.fovyDeg = (2 * Math.atan2(Math.abs(at[1]), depth)) / DEG; // half the angle above the axis (errata 5)
+    else if (id === 'fovy')
+      p.fovyDeg = (2 * Math.atan2(Math.abs(at[1]), depth)) / DEG; // half the angle above the axis (errata 5)
     else if (id === 'aspect') p.aspect = Math.abs(at[0]) / (depth * Math.tan((p.fovyDeg / 2) * DEG));
     return { kind: 'perspective', perspective: p };
   }

@@ -66,7 +66,8 @@ function candidates(it: LabelItem): [number, number][] {
   const out: [number, number][] = [[x - it.cx * w, y - it.cy * h]];
   const g = 4;
   for (const k of [0, 1, 2]) {
-    const dx = g + k * (h + g), dy = g + k * (h + g);
+    const dx = g + k * (h + g),
+      dy = g + k * (h + g);
     out.push(
       [x + dx, y - h / 2], // right
       [x - w - dx, y - h / 2], // left
@@ -86,18 +87,40 @@ function candidates(it: LabelItem): [number, number][] {
  * box; an anchor more than `slack` px outside it hides its label. Returns
  * one placement per item, in the items' order.
  */
-export function layoutLabels(items: readonly LabelItem[], obstacles: readonly Box[], bounds: Box, slack = 8): Placement[] {
+export function layoutLabels(
+  items: readonly LabelItem[],
+  obstacles: readonly Box[],
+  bounds: Box,
+  slack = 8,
+): Placement[] {
   const out: Placement[] = items.map(() => ({ visible: false, left: 0, top: 0 }));
   const placed: Box[] = [...obstacles];
   const stayed: Box[] = [];
-  const order = items.map((_, i) => i).sort((a, b) => Number(!!items[b]!.fixed) - Number(!!items[a]!.fixed) || items[b]!.priority - items[a]!.priority || a - b);
-  const inner: Box = { left: bounds.left + LABEL_GAP, top: bounds.top + LABEL_GAP, right: bounds.right - LABEL_GAP, bottom: bounds.bottom - LABEL_GAP };
+  const order = items
+    .map((_, i) => i)
+    .sort(
+      (a, b) =>
+        Number(!!items[b]!.fixed) - Number(!!items[a]!.fixed) || items[b]!.priority - items[a]!.priority || a - b,
+    );
+  const inner: Box = {
+    left: bounds.left + LABEL_GAP,
+    top: bounds.top + LABEL_GAP,
+    right: bounds.right - LABEL_GAP,
+    bottom: bounds.bottom - LABEL_GAP,
+  };
   for (const i of order) {
     const it = items[i]!;
     if (!(Number.isFinite(it.x) && Number.isFinite(it.y))) continue;
-    if (it.x < bounds.left - slack || it.x > bounds.right + slack || it.y < bounds.top - slack || it.y > bounds.bottom + slack) continue;
+    if (
+      it.x < bounds.left - slack ||
+      it.x > bounds.right + slack ||
+      it.y < bounds.top - slack ||
+      it.y > bounds.bottom + slack
+    )
+      continue;
     if (it.fixed) {
-      const left = it.x - it.cx * it.width, top = it.y - it.cy * it.height;
+      const left = it.x - it.cx * it.width,
+        top = it.y - it.cy * it.height;
       out[i] = { visible: true, left, top };
       placed.push({ left, top, right: left + it.width, bottom: top + it.height });
       continue;

@@ -45,7 +45,8 @@ export interface Mistake {
 }
 
 /** What is asked: a space's coordinates (compute), the window pixel, or the window depth. */
-export type Asked = { kind: 'compute'; space: 'world' | 'view' | 'clip' | 'ndc' | 'screen' } | { kind: 'pixel' } | { kind: 'depth' };
+export type Asked =
+  { kind: 'compute'; space: 'world' | 'view' | 'clip' | 'ndc' | 'screen' } | { kind: 'pixel' } | { kind: 'depth' };
 
 /** The steps a student runs: the stage matrices, the point's w, the order of the product, the division, the window's reading. */
 interface Chain {
@@ -64,7 +65,12 @@ interface Chain {
 }
 
 /** Each stage's matrix among the steps. */
-const MATRIX_OF = { modeling: 'worldFromObject', viewing: 'viewFromWorld', projection: 'clipFromView', viewport: 'screenFromNdc' } as const;
+const MATRIX_OF = {
+  modeling: 'worldFromObject',
+  viewing: 'viewFromWorld',
+  projection: 'clipFromView',
+  viewport: 'screenFromNdc',
+} as const;
 
 const transpose = (m: Mat4): Mat4 => {
   const r = toRows(m);
@@ -85,7 +91,8 @@ interface Rule extends Mistake {
 }
 
 /** The handout's sign of a perspective scene (typed matrices and frusta have no θ_fovy nor a). */
-const isPerspective = (params: PipelineParams) => params.projection.kind === 'perspective' && params.projection.matrix === null;
+const isPerspective = (params: PipelineParams) =>
+  params.projection.kind === 'perspective' && params.projection.matrix === null;
 
 const RULES: readonly Rule[] = [
   ...(['modeling', 'viewing', 'projection', 'viewport'] as const).map(
@@ -94,10 +101,17 @@ const RULES: readonly Rule[] = [
       name: `${STAGE_INFO[stage].symbol} transposed`,
       stage,
       chain: (c) => ({ ...c, [MATRIX_OF[stage]]: transpose(c[MATRIX_OF[stage]]) }),
-      ...(stage === 'projection' ? { matrixWhy: () => 'the matrix written column for row (its memory order read as rows)' } : {}),
+      ...(stage === 'projection'
+        ? { matrixWhy: () => 'the matrix written column for row (its memory order read as rows)' }
+        : {}),
     }),
   ),
-  { id: 'reversed-order', name: 'the product in reverse order', stage: 'projection', chain: (c) => ({ ...c, reversed: true }) },
+  {
+    id: 'reversed-order',
+    name: 'the product in reverse order',
+    stage: 'projection',
+    chain: (c) => ({ ...c, reversed: true }),
+  },
   { id: 'no-translation', name: 'the point taken with w = 0', stage: 'modeling', chain: (c) => ({ ...c, pointW: 0 }) },
   {
     id: 'handout-misprint',
@@ -109,12 +123,19 @@ const RULES: readonly Rule[] = [
       if (q.matrix !== null) return null;
       if (q.kind === 'perspective') {
         const d = 1 / Math.tan((q.perspective.fovyDeg * Math.PI) / 360);
-        return { ...c, clipFromView: withRows(c.clipFromView, (r) => (r[1]![1] = (r[1]![1]! * q.perspective.aspect) / d)) };
+        return {
+          ...c,
+          clipFromView: withRows(c.clipFromView, (r) => (r[1]![1] = (r[1]![1]! * q.perspective.aspect) / d)),
+        };
       }
-      if (q.kind === 'orthographic') return { ...c, clipFromView: withRows(c.clipFromView, (r) => (r[0]![0] = r[0]![0]! * q.orthographic.near)) };
+      if (q.kind === 'orthographic')
+        return { ...c, clipFromView: withRows(c.clipFromView, (r) => (r[0]![0] = r[0]![0]! * q.orthographic.near)) };
       return null;
     },
-    matrixWhy: (_pl, params) => (params.projection.kind === 'perspective' ? 'the handout’s erratum 1: the aspect a where d belongs, in row 2' : 'the handout’s erratum 2: a box has no n in its scale, 2/(r − l)'),
+    matrixWhy: (_pl, params) =>
+      params.projection.kind === 'perspective'
+        ? 'the handout’s erratum 1: the aspect a where d belongs, in row 2'
+        : 'the handout’s erratum 2: a box has no n in its scale, 2/(r − l)',
   },
   {
     id: 'full-angle',
@@ -124,25 +145,53 @@ const RULES: readonly Rule[] = [
       if (!isPerspective(params)) return null;
       const half = (params.projection.perspective.fovyDeg * Math.PI) / 360;
       const k = Math.tan(half) / Math.tan(2 * half);
-      return { ...c, clipFromView: withRows(c.clipFromView, (r) => { r[0]![0] = r[0]![0]! * k; r[1]![1] = r[1]![1]! * k; }) };
+      return {
+        ...c,
+        clipFromView: withRows(c.clipFromView, (r) => {
+          r[0]![0] = r[0]![0]! * k;
+          r[1]![1] = r[1]![1]! * k;
+        }),
+      };
     },
     matrixWhy: () => 'the handout’s erratum 5: d = 1/tan θ instead of 1/tan(θ/2), so the view is twice as wide',
   },
-  { id: 'camera-matrix', name: 'the camera’s placement for world → view', stage: 'viewing', chain: (c, pl) => ({ ...c, viewFromWorld: pl.worldFromView }) },
+  {
+    id: 'camera-matrix',
+    name: 'the camera’s placement for world → view',
+    stage: 'viewing',
+    chain: (c, pl) => ({ ...c, viewFromWorld: pl.worldFromView }),
+  },
   {
     id: 'other-depth-range',
     name: 'the other depth range',
     stage: 'projection',
     // Row 3 of the matrix for the other z_ndc range: z' = 2z − w ([0, 1] read as [−1, 1]) or (z + w)/2.
-    chain: (c, pl) => ({ ...c, clipFromView: withRows(c.clipFromView, (r) => (r[2] = r[2]!.map((z, j) => (pl.depth.range === 'ZO' ? 2 * z - r[3]![j]! : (z + r[3]![j]!) / 2)) as Row4)) }),
-    matrixWhy: (pl) => (pl.depth.range === 'ZO' ? 'OpenGL’s z_ndc ∈ [−1, 1] where this API wants [0, 1]' : 'z_ndc ∈ [0, 1] where OpenGL wants [−1, 1]'),
+    chain: (c, pl) => ({
+      ...c,
+      clipFromView: withRows(
+        c.clipFromView,
+        (r) =>
+          (r[2] = r[2]!.map((z, j) => (pl.depth.range === 'ZO' ? 2 * z - r[3]![j]! : (z + r[3]![j]!) / 2)) as Row4),
+      ),
+    }),
+    matrixWhy: (pl) =>
+      pl.depth.range === 'ZO'
+        ? 'OpenGL’s z_ndc ∈ [−1, 1] where this API wants [0, 1]'
+        : 'z_ndc ∈ [0, 1] where OpenGL wants [−1, 1]',
   },
   {
     id: 'looking-down-plus-z',
     name: 'the eye looking down +z',
     stage: 'projection',
     // The wrong handedness: every z_view negated, column 3 of the matrix.
-    chain: (c) => ({ ...c, clipFromView: withRows(c.clipFromView, (r) => r.forEach((row) => { row[2] = -row[2]!; })) }),
+    chain: (c) => ({
+      ...c,
+      clipFromView: withRows(c.clipFromView, (r) =>
+        r.forEach((row) => {
+          row[2] = -row[2]!;
+        }),
+      ),
+    }),
     matrixWhy: () => 'the wrong handedness: the eye looks down +z, so what is in front of it is behind',
   },
   {
@@ -150,14 +199,20 @@ const RULES: readonly Rule[] = [
     name: 'NDC y the other way',
     stage: 'projection',
     chain: (c) => ({ ...c, clipFromView: withRows(c.clipFromView, (r) => (r[1] = r[1]!.map((v) => -v) as Row4)) }),
-    matrixWhy: (pl) => (pl.depth.ndcYDown ? 'Vulkan’s y flip left out: the picture comes out upside down' : 'a y flip where this API has none: the picture comes out upside down'),
+    matrixWhy: (pl) =>
+      pl.depth.ndcYDown
+        ? 'Vulkan’s y flip left out: the picture comes out upside down'
+        : 'a y flip where this API has none: the picture comes out upside down',
   },
   {
     id: 'left-right-swapped',
     name: 'l and r swapped',
     stage: 'projection',
     // r − l changes sign and r + l does not: every entry of row 1 changes sign, x_clip mirrored.
-    chain: (c, _pl, params) => (params.projection.kind === 'perspective' || params.projection.matrix !== null ? null : { ...c, clipFromView: withRows(c.clipFromView, (r) => (r[0] = r[0]!.map((v) => -v) as Row4)) }),
+    chain: (c, _pl, params) =>
+      params.projection.kind === 'perspective' || params.projection.matrix !== null
+        ? null
+        : { ...c, clipFromView: withRows(c.clipFromView, (r) => (r[0] = r[0]!.map((v) => -v) as Row4)) },
     matrixWhy: () => 'l and r the other way round: the picture mirrored left to right',
   },
   {
@@ -166,28 +221,56 @@ const RULES: readonly Rule[] = [
     stage: 'projection',
     chain: (c, _pl, params) => {
       const a = params.projection.perspective.aspect;
-      return isPerspective(params) && a !== 1 ? { ...c, clipFromView: withRows(c.clipFromView, (r) => (r[0]![0] = r[0]![0]! * a * a)) } : null;
+      return isPerspective(params) && a !== 1
+        ? { ...c, clipFromView: withRows(c.clipFromView, (r) => (r[0]![0] = r[0]![0]! * a * a)) }
+        : null;
     },
     matrixWhy: () => 'the aspect a multiplied where it divides (d/a), so the picture is squeezed sideways',
   },
-  { id: 'no-division', name: 'division by w missing', stage: 'division', chain: (c) => ({ ...c, divideBy: 'nothing' }) },
+  {
+    id: 'no-division',
+    name: 'division by w missing',
+    stage: 'division',
+    chain: (c) => ({ ...c, divideBy: 'nothing' }),
+  },
   { id: 'divided-by-z', name: 'divided by z, not w', stage: 'division', chain: (c) => ({ ...c, divideBy: 'z' }) },
   { id: 'y-down', name: 'window y from the wrong edge', stage: 'viewport', chain: (c) => ({ ...c, yMirrored: true }) },
-  { id: 'no-viewport-offset', name: 's_x and s_y left out', stage: 'viewport', chain: (c, _pl, params) => (params.viewport.x === 0 && params.viewport.y === 0 ? null : { ...c, noOffset: true }) },
+  {
+    id: 'no-viewport-offset',
+    name: 's_x and s_y left out',
+    stage: 'viewport',
+    chain: (c, _pl, params) => (params.viewport.x === 0 && params.viewport.y === 0 ? null : { ...c, noOffset: true }),
+  },
   { id: 'ndc-depth', name: 'z_ndc as the window depth', stage: 'viewport', chain: (c) => ({ ...c, ndcDepth: true }) },
 ];
 
 /** The steps done right. */
-const rightChain = (pl: Pipeline): Chain => ({ worldFromObject: pl.worldFromObject, viewFromWorld: pl.viewFromWorld, clipFromView: pl.clipFromView, screenFromNdc: pl.screenFromNdc, pointW: 1, reversed: false, divideBy: 'w', yMirrored: false, noOffset: false, ndcDepth: false });
+const rightChain = (pl: Pipeline): Chain => ({
+  worldFromObject: pl.worldFromObject,
+  viewFromWorld: pl.viewFromWorld,
+  clipFromView: pl.clipFromView,
+  screenFromNdc: pl.screenFromNdc,
+  pointW: 1,
+  reversed: false,
+  divideBy: 'w',
+  yMirrored: false,
+  noOffset: false,
+  ndcDepth: false,
+});
 
-const sameMatrix = (a: Mat4, b: Mat4) => Array.from(a).every((v, i) => Math.abs(v - b[i]!) <= 1e-12 * Math.max(1, Math.abs(b[i]!)));
+const sameMatrix = (a: Mat4, b: Mat4) =>
+  Array.from(a).every((v, i) => Math.abs(v - b[i]!) <= 1e-12 * Math.max(1, Math.abs(b[i]!)));
 
 /**
  * The matrices a student who makes a mistake in one stage's matrix writes for
  * it: every mistake that changes that matrix and no other step, and gives a
  * different matrix from the right one (the repair exercise's wrong cells).
  */
-export function stageMistakes(pl: Pipeline, params: PipelineParams, stage: 'modeling' | 'viewing' | 'projection'): { mistake: Mistake; rows: Rows }[] {
+export function stageMistakes(
+  pl: Pipeline,
+  params: PipelineParams,
+  stage: 'modeling' | 'viewing' | 'projection',
+): { mistake: Mistake; rows: Rows }[] {
   const right = rightChain(pl);
   const key = MATRIX_OF[stage];
   return RULES.flatMap((rule) => {
@@ -203,14 +286,32 @@ export function stageMistakes(pl: Pipeline, params: PipelineParams, stage: 'mode
  * with its mistake and what was done to the matrix (the which-matrix
  * exercise's distractors), in a fixed order; only those that differ from the right one.
  */
-export function projectionMistakes(pl: Pipeline, params: PipelineParams): { mistake: Mistake; rows: Rows; why: string }[] {
-  const order: MistakeId[] = ['handout-misprint', 'full-angle', 'transposed', 'other-depth-range', 'looking-down-plus-z', 'y-flip', 'left-right-swapped', 'aspect-multiplied'];
+export function projectionMistakes(
+  pl: Pipeline,
+  params: PipelineParams,
+): { mistake: Mistake; rows: Rows; why: string }[] {
+  const order: MistakeId[] = [
+    'handout-misprint',
+    'full-angle',
+    'transposed',
+    'other-depth-range',
+    'looking-down-plus-z',
+    'y-flip',
+    'left-right-swapped',
+    'aspect-multiplied',
+  ];
   const right = rightChain(pl);
   return order.flatMap((id) =>
     RULES.filter((r) => r.id === id && r.matrixWhy).flatMap((rule) => {
       const chain = rule.chain(right, pl, params);
       if (!chain || sameMatrix(chain.clipFromView, right.clipFromView)) return [];
-      return [{ mistake: { id: rule.id, name: rule.name, stage: rule.stage }, rows: toRows(chain.clipFromView), why: rule.matrixWhy!(pl, params) }];
+      return [
+        {
+          mistake: { id: rule.id, name: rule.name, stage: rule.stage },
+          rows: toRows(chain.clipFromView),
+          why: rule.matrixWhy!(pl, params),
+        },
+      ];
     }),
   );
 }
@@ -219,8 +320,12 @@ export function projectionMistakes(pl: Pipeline, params: PipelineParams): { mist
 function answerOf(c: Chain, params: PipelineParams, p: Vec3, asked: Asked): number[] | null {
   const object: [number, number, number, number] = [p[0], p[1], p[2], c.pointW];
   const world = transform(c.worldFromObject, object);
-  const view = c.reversed ? transform(c.worldFromObject, transform(c.viewFromWorld, object)) : transform(c.viewFromWorld, world);
-  const clip = c.reversed ? transform(c.worldFromObject, transform(c.viewFromWorld, transform(c.clipFromView, object))) : transform(c.clipFromView, view);
+  const view = c.reversed
+    ? transform(c.worldFromObject, transform(c.viewFromWorld, object))
+    : transform(c.viewFromWorld, world);
+  const clip = c.reversed
+    ? transform(c.worldFromObject, transform(c.viewFromWorld, transform(c.clipFromView, object)))
+    : transform(c.clipFromView, view);
   const space = asked.kind === 'compute' ? asked.space : 'screen';
   if (space === 'world') return world.slice(0, 3);
   if (space === 'view') return view.slice(0, 3);
@@ -250,21 +355,32 @@ function answerOf(c: Chain, params: PipelineParams, p: Vec3, asked: Asked): numb
  * across a plane, but with seven answers to choose from it would name a
  * mistake for a guess.) Only those whose clip coordinates differ from the right ones.
  */
-export function mistakenClips(pl: Pipeline, params: PipelineParams, p: Vec3): { mistake: Mistake; clip: [number, number, number, number] }[] {
+export function mistakenClips(
+  pl: Pipeline,
+  params: PipelineParams,
+  p: Vec3,
+): { mistake: Mistake; clip: [number, number, number, number] }[] {
   const judged: MistakeId[] = ['y-flip', 'other-depth-range', 'handout-misprint', 'full-angle', 'left-right-swapped'];
   return mistakenAnswers(pl, params, p, { kind: 'compute', space: 'clip' }, 1e-12)
     .filter(({ mistake }) => judged.includes(mistake.id))
     .map(({ mistake, answer }) => ({ mistake, clip: answer as [number, number, number, number] }));
 }
 
-const close = (a: readonly number[], b: readonly number[], tolerance: number) => a.length === b.length && a.every((v, i) => Math.abs(v - b[i]!) <= tolerance);
+const close = (a: readonly number[], b: readonly number[], tolerance: number) =>
+  a.length === b.length && a.every((v, i) => Math.abs(v - b[i]!) <= tolerance);
 
 /**
  * The answers the mistakes give for what is asked about object-space point
  * `p` in this scene: one per mistake that gives an answer, and a different
  * one from the right answer beyond `tolerance`.
  */
-export function mistakenAnswers(pl: Pipeline, params: PipelineParams, p: Vec3, asked: Asked, tolerance: number): { mistake: Mistake; answer: number[] }[] {
+export function mistakenAnswers(
+  pl: Pipeline,
+  params: PipelineParams,
+  p: Vec3,
+  asked: Asked,
+  tolerance: number,
+): { mistake: Mistake; answer: number[] }[] {
   const right = rightChain(pl);
   const expected = answerOf(right, params, p, asked);
   const out: { mistake: Mistake; answer: number[] }[] = [];
@@ -278,7 +394,14 @@ export function mistakenAnswers(pl: Pipeline, params: PipelineParams, p: Vec3, a
 }
 
 /** The mistakes whose answer the student's matches, within the tolerance (none: nothing is claimed). */
-export function diagnose(pl: Pipeline, params: PipelineParams, p: Vec3, asked: Asked, tolerance: number, got: readonly number[]): Mistake[] {
+export function diagnose(
+  pl: Pipeline,
+  params: PipelineParams,
+  p: Vec3,
+  asked: Asked,
+  tolerance: number,
+  got: readonly number[],
+): Mistake[] {
   return mistakenAnswers(pl, params, p, asked, tolerance)
     .filter((m) => close(m.answer, got, tolerance))
     .map((m) => m.mistake);

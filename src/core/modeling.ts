@@ -16,7 +16,8 @@ const RAD = Math.PI / 180;
 
 /** Rotation by `deg` degrees about the x axis (right-handed: y turns towards z). */
 export function rotationX(deg: number): Mat4 {
-  const c = Math.cos(deg * RAD), s = Math.sin(deg * RAD);
+  const c = Math.cos(deg * RAD),
+    s = Math.sin(deg * RAD);
   return fromRows([
     [1, 0, 0, 0],
     [0, c, -s, 0],
@@ -27,7 +28,8 @@ export function rotationX(deg: number): Mat4 {
 
 /** Rotation by `deg` degrees about the y axis (z turns towards x). */
 export function rotationY(deg: number): Mat4 {
-  const c = Math.cos(deg * RAD), s = Math.sin(deg * RAD);
+  const c = Math.cos(deg * RAD),
+    s = Math.sin(deg * RAD);
   return fromRows([
     [c, 0, s, 0],
     [0, 1, 0, 0],
@@ -38,7 +40,8 @@ export function rotationY(deg: number): Mat4 {
 
 /** Rotation by `deg` degrees about the z axis (x turns towards y). */
 export function rotationZ(deg: number): Mat4 {
-  const c = Math.cos(deg * RAD), s = Math.sin(deg * RAD);
+  const c = Math.cos(deg * RAD),
+    s = Math.sin(deg * RAD);
   return fromRows([
     [c, -s, 0, 0],
     [s, c, 0, 0],

@@ -87,7 +87,14 @@ function boxesModel(id: ModelId, title: string, boxes: readonly Box[], numbered:
     quad(4, 5, 7, 6, '+z');
     quad(0, 2, 3, 1, '-z');
   }
-  return { id, title, vertices: Float64Array.from(verts), triangles: Uint32Array.from(tris), triangleColors: Float32Array.from(cols), numbered };
+  return {
+    id,
+    title,
+    vertices: Float64Array.from(verts),
+    triangles: Uint32Array.from(tris),
+    triangleColors: Float32Array.from(cols),
+    numbered,
+  };
 }
 
 /**
@@ -117,7 +124,9 @@ export function numberedCube(): Model {
 
 /** FACE_COLORS of the axis a normal points along most. */
 export function colorOfNormal(x: number, y: number, z: number): readonly [number, number, number] {
-  const ax = Math.abs(x), ay = Math.abs(y), az = Math.abs(z);
+  const ax = Math.abs(x),
+    ay = Math.abs(y),
+    az = Math.abs(z);
   const key = ax >= ay && ax >= az ? (x >= 0 ? '+x' : '-x') : ay >= az ? (y >= 0 ? '+y' : '-y') : z >= 0 ? '+z' : '-z';
   return FACE_COLORS[key]!;
 }
@@ -155,7 +164,10 @@ export function uvSphere(id: ModelId, title: string, rings: number, segments: nu
   };
   for (let r = 0; r < rings; r++) {
     for (let k = 0; k < segments; k++) {
-      const a = at(r, k), b = at(r + 1, k), c = at(r + 1, k + 1), d = at(r, k + 1);
+      const a = at(r, k),
+        b = at(r + 1, k),
+        c = at(r + 1, k + 1),
+        d = at(r, k + 1);
       // Seen from outside, going down (b) then around (+φ, c) is counter-clockwise.
       if (r > 0) put(a, b, d);
       if (r < rings - 1) put(d, b, c);
@@ -165,7 +177,14 @@ export function uvSphere(id: ModelId, title: string, rings: number, segments: nu
   if (!smooth) {
     for (let i = 0; i < nt; i++) {
       const [p, q, w] = [0, 1, 2].map((j) => 3 * triangles[3 * i + j]!);
-      triangleColors.set(colorOfNormal(vertices[p!]! + vertices[q!]! + vertices[w!]!, vertices[p! + 1]! + vertices[q! + 1]! + vertices[w! + 1]!, vertices[p! + 2]! + vertices[q! + 2]! + vertices[w! + 2]!), 3 * i);
+      triangleColors.set(
+        colorOfNormal(
+          vertices[p!]! + vertices[q!]! + vertices[w!]!,
+          vertices[p! + 1]! + vertices[q! + 1]! + vertices[w! + 1]!,
+          vertices[p! + 2]! + vertices[q! + 2]! + vertices[w! + 2]!,
+        ),
+        3 * i,
+      );
     }
   }
   let vertexColors: Float32Array | undefined;
@@ -203,23 +222,50 @@ export function checkerPlane(): Model {
   const tris: number[] = [];
   for (let i = 0; i < n; i++)
     for (let j = 0; j < n; j++) {
-      const a = i * (n + 1) + j, b = a + 1, c = a + n + 1, d = c + 1;
+      const a = i * (n + 1) + j,
+        b = a + 1,
+        c = a + n + 1,
+        d = c + 1;
       // Seen from above (+y): a (front left), b (front right), d (back right), c (back left) is counter-clockwise.
       tris.push(a, b, d, a, d, c);
     }
   const triangleColors = new Float32Array(tris.length).fill(1);
-  return { id: 'plane', title: MODEL_TITLES.plane, vertices, triangles: Uint32Array.from(tris), triangleColors, uvs, numbered: false };
+  return {
+    id: 'plane',
+    title: MODEL_TITLES.plane,
+    vertices,
+    triangles: Uint32Array.from(tris),
+    triangleColors,
+    uvs,
+    numbered: false,
+  };
 }
 
 /** A 5 × 5 × 5 grid of points in [−1, 1]³, numbered in x, then y, then z. */
 export function pointGrid(): Model {
   const vertices = new Float64Array(3 * 125);
   let k = 0;
-  for (let z = 0; z < 5; z++) for (let y = 0; y < 5; y++) for (let x = 0; x < 5; x++) vertices.set([-1 + x / 2, -1 + y / 2, -1 + z / 2], 3 * k++);
-  return { id: 'points', title: MODEL_TITLES.points, vertices, triangles: new Uint32Array(0), triangleColors: new Float32Array(0), numbered: false, points: true };
+  for (let z = 0; z < 5; z++)
+    for (let y = 0; y < 5; y++) for (let x = 0; x < 5; x++) vertices.set([-1 + x / 2, -1 + y / 2, -1 + z / 2], 3 * k++);
+  return {
+    id: 'points',
+    title: MODEL_TITLES.points,
+    vertices,
+    triangles: new Uint32Array(0),
+    triangleColors: new Float32Array(0),
+    numbered: false,
+    points: true,
+  };
 }
 
-const MAKERS: Partial<Record<ModelId, () => Model>> = { 'letter-f': letterF, cube: numberedCube, sphere, plane: checkerPlane, points: pointGrid, 'mesh-1m': largeMesh };
+const MAKERS: Partial<Record<ModelId, () => Model>> = {
+  'letter-f': letterF,
+  cube: numberedCube,
+  sphere,
+  plane: checkerPlane,
+  points: pointGrid,
+  'mesh-1m': largeMesh,
+};
 const made = new Map<ModelId, Model>();
 
 /** Add a model made elsewhere (the teapot, by the render layer). */
@@ -248,7 +294,8 @@ const boundsOf = new WeakMap<Model, { min: [number, number, number]; max: [numbe
 export function modelBounds(m: Model): { min: [number, number, number]; max: [number, number, number] } {
   let b = boundsOf.get(m);
   if (!b) {
-    const min: [number, number, number] = [Infinity, Infinity, Infinity], max: [number, number, number] = [-Infinity, -Infinity, -Infinity];
+    const min: [number, number, number] = [Infinity, Infinity, Infinity],
+      max: [number, number, number] = [-Infinity, -Infinity, -Infinity];
     const v = m.vertices;
     for (let i = 0; i < v.length; i += 3)
       for (let k = 0; k < 3; k++) {
@@ -264,7 +311,11 @@ export function modelBounds(m: Model): { min: [number, number, number]; max: [nu
 /** The 8 corners of the model's bounding box (bit 0 → x, bit 1 → y, bit 2 → z). */
 export function boundsCorners(m: Model): [number, number, number][] {
   const { min, max } = modelBounds(m);
-  return [0, 1, 2, 3, 4, 5, 6, 7].map((k) => [k & 1 ? max[0] : min[0], k & 2 ? max[1] : min[1], k & 4 ? max[2] : min[2]]);
+  return [0, 1, 2, 3, 4, 5, 6, 7].map((k) => [
+    k & 1 ? max[0] : min[0],
+    k & 2 ? max[1] : min[1],
+    k & 4 ? max[2] : min[2],
+  ]);
 }
 
 /** Vertex i as a 3-tuple. */

@@ -23,7 +23,8 @@ export function parseObjIndexed(text: string): ObjMesh {
     const s = raw.trim();
     if (s.startsWith('v ') || s.startsWith('v\t')) {
       const p = s.slice(2).trim().split(/\s+/).slice(0, 3).map(Number);
-      if (p.length < 3 || !p.every(Number.isFinite)) return { problem: `line ${line}: a vertex needs three finite coordinates (“${s.slice(0, 40)}”)` };
+      if (p.length < 3 || !p.every(Number.isFinite))
+        return { problem: `line ${line}: a vertex needs three finite coordinates (“${s.slice(0, 40)}”)` };
       positions.push(p[0]!, p[1]!, p[2]!);
     } else if (s.startsWith('f ') || s.startsWith('f\t')) {
       const n = positions.length / 3;
@@ -31,7 +32,10 @@ export function parseObjIndexed(text: string): ObjMesh {
       for (const token of s.slice(2).trim().split(/\s+/)) {
         const i = Number.parseInt(token.split('/')[0]!, 10);
         const k = i > 0 ? i - 1 : i < 0 ? n + i : NaN;
-        if (!(k >= 0 && k < n)) return { problem: `line ${line}: the face names vertex ${token.split('/')[0]}, and the file has ${n} so far` };
+        if (!(k >= 0 && k < n))
+          return {
+            problem: `line ${line}: the face names vertex ${token.split('/')[0]}, and the file has ${n} so far`,
+          };
         corners.push(k);
       }
       if (corners.length < 3) return { problem: `line ${line}: a face needs three corners or more` };

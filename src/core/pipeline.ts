@@ -6,7 +6,14 @@
 import { determinant, fitsGpu, fromRows, invert, multiply, transform, type Mat4, type Rows, type Vec3 } from './mat4';
 import { worldFromObjectAffine, worldFromObjectTRS, type TrsParams } from './modeling';
 import { ndcFromClip } from './division';
-import { clipFromViewOf, type DepthConvention, type FrustumBounds, type PerspectiveParams, type ProjectionKind, type ProjectionParams } from './projection';
+import {
+  clipFromViewOf,
+  type DepthConvention,
+  type FrustumBounds,
+  type PerspectiveParams,
+  type ProjectionKind,
+  type ProjectionParams,
+} from './projection';
 import { flipIf, type Handedness, type Space, type Stage } from './spaces';
 import {
   validateAffineRows,
@@ -84,9 +91,23 @@ export type PipelineResult = { ok: true; pipeline: Pipeline } | { ok: false; pro
 /** All problems with a set of parameters (empty when they are valid). */
 export function validateParams(p: PipelineParams): Problem[] {
   const out: Problem[] = [];
-  if (p.modeling.matrix) validateAffineRows(p.modeling.matrix, 'M_object→world', 'a modeling matrix moves points; it does not project them', out, 'modeling.matrix');
+  if (p.modeling.matrix)
+    validateAffineRows(
+      p.modeling.matrix,
+      'M_object→world',
+      'a modeling matrix moves points; it does not project them',
+      out,
+      'modeling.matrix',
+    );
   else validateTrs(p.modeling, out);
-  if (p.viewing.matrix) validateAffineRows(p.viewing.matrix, 'M_world→view', 'the viewing matrix moves the world in front of the camera; projecting comes next', out, 'viewing.matrix');
+  if (p.viewing.matrix)
+    validateAffineRows(
+      p.viewing.matrix,
+      'M_world→view',
+      'the viewing matrix moves the world in front of the camera; projecting comes next',
+      out,
+      'viewing.matrix',
+    );
   else validateLookAt(p.viewing, out);
   if (p.projection.matrix) validateRows(p.projection.matrix, 'M_projection', out, 'projection.matrix');
   // Every kind's parameters, not only the chosen one's: switching the kind must always give a valid projection.
@@ -99,7 +120,11 @@ export function validateParams(p: PipelineParams): Problem[] {
 
 /** The conventions the parameters ask for: the API's axes, the depth setting, the far plane (at infinity for perspective and frustum only). */
 export function conventionOfParams(p: PipelineParams): Convention {
-  return conventionOf(p.api ?? 'opengl', p.depth, p.projection.infiniteFar === true && p.projection.kind !== 'orthographic');
+  return conventionOf(
+    p.api ?? 'opengl',
+    p.depth,
+    p.projection.infiniteFar === true && p.projection.kind !== 'orthographic',
+  );
 }
 
 /** Whether M_viewport negates y: the window's y runs against NDC's (Direct3D, Metal, WebGPU). */
@@ -107,7 +132,11 @@ export const viewportFlipsY = (c: Convention): boolean => c.windowYDown !== c.nd
 
 /** The far distance of the selected parameter set (what an infinite far plane keeps for drawing). */
 export const selectedFar = (projection: PipelineParams['projection']): number =>
-  projection.kind === 'perspective' ? projection.perspective.far : projection.kind === 'frustum' ? projection.frustum.far : projection.orthographic.far;
+  projection.kind === 'perspective'
+    ? projection.perspective.far
+    : projection.kind === 'frustum'
+      ? projection.frustum.far
+      : projection.orthographic.far;
 
 /** The projection the parameters select: its kind and that kind's parameter set. */
 export function selectedProjection(projection: PipelineParams['projection']): ProjectionParams {
@@ -132,7 +161,8 @@ export function computePipeline(p: PipelineParams): PipelineResult {
     // A typed view matrix: the camera's placement is its inverse, the camera axes its columns.
     viewFromWorld = fromRows(p.viewing.matrix);
     worldFromView = invert(viewFromWorld);
-    const c = (j: number): Vec3 => (worldFromView ? [worldFromView[4 * j]!, worldFromView[4 * j + 1]!, worldFromView[4 * j + 2]!] : [0, 0, 0]);
+    const c = (j: number): Vec3 =>
+      worldFromView ? [worldFromView[4 * j]!, worldFromView[4 * j + 1]!, worldFromView[4 * j + 2]!] : [0, 0, 0];
     cameraAxes = { x: c(0), y: c(1), z: c(2) };
   } else {
     cameraAxes = cameraAxesLookAt(p.viewing);
@@ -140,29 +170,61 @@ export function computePipeline(p: PipelineParams): PipelineResult {
     worldFromView = worldFromViewRT(cameraAxes, p.viewing.eye);
   }
   if (!worldFromView) {
-    return { ok: false, problems: [{ path: 'viewing.matrix', message: 'M_world→view is singular (det = 0): it flattens the world, and no camera position gives it. Make its 3 × 3 part invertible.' }] };
+    return {
+      ok: false,
+      problems: [
+        {
+          path: 'viewing.matrix',
+          message:
+            'M_world→view is singular (det = 0): it flattens the world, and no camera position gives it. Make its 3 × 3 part invertible.',
+        },
+      ],
+    };
   }
   const convention = conventionOfParams(p);
   const infinite = convention.infiniteFar && !p.projection.matrix;
-  const clipFromView = p.projection.matrix ? fromRows(p.projection.matrix) : clipFromViewOf(selectedProjection(p.projection), convention);
+  const clipFromView = p.projection.matrix
+    ? fromRows(p.projection.matrix)
+    : clipFromViewOf(selectedProjection(p.projection), convention);
   // The window's y runs against NDC's where one of them points down (Direct3D, Metal, WebGPU): M_viewport negates y.
   const screen = screenFromNdc(p.viewport, p.depth.range, viewportFlipsY(convention));
   const viewFromObject = multiply(viewFromWorld, worldFromObject);
   const clipFromWorld = multiply(clipFromView, viewFromWorld);
   const clipFromObject = multiply(clipFromView, viewFromObject);
   // An infinite far plane has no far corners: the volume is drawn to f.
-  const shownClipFromView = infinite ? clipFromViewOf(selectedProjection(p.projection), { ...convention, infiniteFar: false }) : clipFromView;
+  const shownClipFromView = infinite
+    ? clipFromViewOf(selectedProjection(p.projection), { ...convention, infiniteFar: false })
+    : clipFromView;
   const viewFromClip = invert(shownClipFromView);
   const worldFromClip = invert(multiply(shownClipFromView, viewFromWorld));
 
   if (!viewFromClip && p.projection.matrix) {
-    return { ok: false, problems: [{ path: 'projection.matrix', message: 'M_projection is singular (det = 0): it squashes space flat, so there is no view volume and nothing to divide. Make it invertible.' }] };
-  }
-  // Every matrix the views draw with goes to the GPU's 32-bit floats.
-  if (!viewFromClip || !worldFromClip || ![worldFromObject, viewFromWorld, clipFromView, screen, clipFromObject, viewFromClip, worldFromClip].every(fitsGpu)) {
     return {
       ok: false,
-      problems: [{ path: 'projection', message: 'These values give numbers too large or too small to compute with. Move them closer to ordinary sizes.' }],
+      problems: [
+        {
+          path: 'projection.matrix',
+          message:
+            'M_projection is singular (det = 0): it squashes space flat, so there is no view volume and nothing to divide. Make it invertible.',
+        },
+      ],
+    };
+  }
+  // Every matrix the views draw with goes to the GPU's 32-bit floats.
+  if (
+    !viewFromClip ||
+    !worldFromClip ||
+    ![worldFromObject, viewFromWorld, clipFromView, screen, clipFromObject, viewFromClip, worldFromClip].every(fitsGpu)
+  ) {
+    return {
+      ok: false,
+      problems: [
+        {
+          path: 'projection',
+          message:
+            'These values give numbers too large or too small to compute with. Move them closer to ordinary sizes.',
+        },
+      ],
     };
   }
 
@@ -178,7 +240,14 @@ export function computePipeline(p: PipelineParams): PipelineResult {
   const clip = flipIf(view, det.projection);
   // The division keeps orientation: the Jacobian of view → NDC has det(P)/w⁴, the sign of det P.
   const ndc = clip;
-  const handedness: Record<Space, Handedness> = { object: 'right', world, view, clip, ndc, screen: flipIf(ndc, det.viewport) };
+  const handedness: Record<Space, Handedness> = {
+    object: 'right',
+    world,
+    view,
+    clip,
+    ndc,
+    screen: flipIf(ndc, det.viewport),
+  };
 
   return {
     ok: true,

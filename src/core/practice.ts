@@ -14,7 +14,16 @@ import { determinant, fromRows, toRows, type Rows } from './mat4';
 import { MODEL_IDS, modelById, vertexCount, vertexOf, type ModelId } from './models';
 import { computePipeline, trace, type Pipeline, type PipelineParams, type Trace } from './pipeline';
 import { pictureDistance, pictureOf, pictureUnder } from './picture';
-import { judgeRepair, makeRepair, mistakeOfMatrix, REPAIR_STAGES, STAGE_SYMBOL, withStageMatrix, type Repair, type RepairStage } from './practiceRepair';
+import {
+  judgeRepair,
+  makeRepair,
+  mistakeOfMatrix,
+  REPAIR_STAGES,
+  STAGE_SYMBOL,
+  withStageMatrix,
+  type Repair,
+  type RepairStage,
+} from './practiceRepair';
 import { checkSetup, makeSetup, type Setup } from './practiceSetup';
 import { vertexName } from './vertexName';
 import { diagnose, mistakeMessage, mistakenClips, projectionMistakes, type Asked, type MistakeId } from './mistakes';
@@ -42,7 +51,8 @@ export function random(seed: number): () => number {
 
 type Rng = () => number;
 const pick = <T>(r: Rng, xs: readonly T[]): T => xs[Math.floor(r() * xs.length)]!;
-const between = (r: Rng, lo: number, hi: number, step: number): number => lo + step * Math.floor(r() * (Math.round((hi - lo) / step) + 1));
+const between = (r: Rng, lo: number, hi: number, step: number): number =>
+  lo + step * Math.floor(r() * (Math.round((hi - lo) / step) + 1));
 /** Rounded to `step`, and −0 as 0. */
 const snap = (v: number, step: number) => Math.round(v / step) * step + 0;
 
@@ -65,14 +75,28 @@ export function practiceScene(seed: number, level: Level, on?: PracticeModel): P
   const r = random(seed * 7919 + level);
   const picked: ModelId = pick(r, ['letter-f', 'cube'] as const);
   const model: ModelId = on ?? picked;
-  const api: GraphicsApi = level < 3 ? 'opengl' : level === 3 ? pick(r, ['opengl', 'direct3d', 'webgpu'] as const) : pick(r, ['vulkan', 'opengl', 'direct3d'] as const);
+  const api: GraphicsApi =
+    level < 3
+      ? 'opengl'
+      : level === 3
+        ? pick(r, ['opengl', 'direct3d', 'webgpu'] as const)
+        : pick(r, ['vulkan', 'opengl', 'direct3d'] as const);
   const reversed = level === 4 && r() < 0.5;
   const round = level <= 2;
   const modeling =
     level === 1
-      ? { translation: [between(r, -1, 1, 1), between(r, -1, 1, 1), -between(r, 4, 6, 1)] as [number, number, number], rotationDeg: [0, 0, 0] as [number, number, number], scale: [1, 1, 1] as [number, number, number], matrix: null }
+      ? {
+          translation: [between(r, -1, 1, 1), between(r, -1, 1, 1), -between(r, 4, 6, 1)] as [number, number, number],
+          rotationDeg: [0, 0, 0] as [number, number, number],
+          scale: [1, 1, 1] as [number, number, number],
+          matrix: null,
+        }
       : {
-          translation: [between(r, -1, 1, round ? 1 : 0.1), between(r, -0.5, 0.5, round ? 0.5 : 0.1), between(r, -1, 1, round ? 1 : 0.1)] as [number, number, number],
+          translation: [
+            between(r, -1, 1, round ? 1 : 0.1),
+            between(r, -0.5, 0.5, round ? 0.5 : 0.1),
+            between(r, -1, 1, round ? 1 : 0.1),
+          ] as [number, number, number],
           rotationDeg: [0, between(r, -60, 60, round ? 30 : 5), 0] as [number, number, number],
           // (twice its size: the model then fills a good part of the picture a question is about)
           scale: [2, 2, 2] as [number, number, number],
@@ -80,23 +104,65 @@ export function practiceScene(seed: number, level: Level, on?: PracticeModel): P
         };
   const viewing =
     level === 1
-      ? { eye: [0, 0, 0] as [number, number, number], target: [0, 0, -1] as [number, number, number], up: [0, 1, 0] as [number, number, number], matrix: null }
-      : { eye: [between(r, -2, 2, round ? 1 : 0.5), between(r, 1, 2, round ? 1 : 0.5), between(r, 3, round ? 4 : 5, round ? 1 : 0.5)] as [number, number, number], target: [0, 0.5, 0] as [number, number, number], up: [0, 1, 0] as [number, number, number], matrix: null };
+      ? {
+          eye: [0, 0, 0] as [number, number, number],
+          target: [0, 0, -1] as [number, number, number],
+          up: [0, 1, 0] as [number, number, number],
+          matrix: null,
+        }
+      : {
+          eye: [
+            between(r, -2, 2, round ? 1 : 0.5),
+            between(r, 1, 2, round ? 1 : 0.5),
+            between(r, 3, round ? 4 : 5, round ? 1 : 0.5),
+          ] as [number, number, number],
+          target: [0, 0.5, 0] as [number, number, number],
+          up: [0, 1, 0] as [number, number, number],
+          matrix: null,
+        };
   const near = level <= 2 ? 1 : snap(between(r, 0.5, 2, 0.25), 0.25);
   const far = level <= 2 ? 10 : between(r, 10, 20, 5);
   const kind = level <= 2 ? 'perspective' : pick(r, ['frustum', 'orthographic', 'perspective'] as const);
   const width = level <= 2 ? 400 : pick(r, [600, 640, 800]);
   const height = level <= 2 ? 400 : pick(r, [400, 480, 600]);
   const aspect = width / height;
-  const frustum = { left: -snap(between(r, 0.3, 0.9, 0.1), 0.1), right: snap(between(r, 0.3, 0.9, 0.1), 0.1), bottom: -snap(between(r, 0.2, 0.6, 0.1), 0.1), top: snap(between(r, 0.2, 0.6, 0.1), 0.1), near, far };
-  const orthographic = { left: -between(r, 2, 4, 1), right: between(r, 2, 4, 1), bottom: -between(r, 2, 3, 1), top: between(r, 2, 3, 1), near, far };
+  const frustum = {
+    left: -snap(between(r, 0.3, 0.9, 0.1), 0.1),
+    right: snap(between(r, 0.3, 0.9, 0.1), 0.1),
+    bottom: -snap(between(r, 0.2, 0.6, 0.1), 0.1),
+    top: snap(between(r, 0.2, 0.6, 0.1), 0.1),
+    near,
+    far,
+  };
+  const orthographic = {
+    left: -between(r, 2, 4, 1),
+    right: between(r, 2, 4, 1),
+    bottom: -between(r, 2, 3, 1),
+    top: between(r, 2, 3, 1),
+    near,
+    far,
+  };
   const params: PipelineParams = {
     modeling,
     viewing,
-    projection: { kind, matrix: null, perspective: { fovyDeg: level <= 2 ? 90 : pick(r, [40, 50, 60, 90]), aspect: level <= 2 ? 1 : aspect, near, far }, orthographic, frustum, infiniteFar: false },
+    projection: {
+      kind,
+      matrix: null,
+      perspective: { fovyDeg: level <= 2 ? 90 : pick(r, [40, 50, 60, 90]), aspect: level <= 2 ? 1 : aspect, near, far },
+      orthographic,
+      frustum,
+      infiniteFar: false,
+    },
     depth: { range: API_INFO[api].range, reversed },
     // At level 4 the viewport may lie off the window's corner, at (s_x, s_y) (drawn last, so that the other levels' scenes stay as they were).
-    viewport: { x: level === 4 ? pick(r, [0, 40, 80]) : 0, y: level === 4 ? pick(r, [0, 30, 60]) : 0, width, height, near: 0, far: 1 },
+    viewport: {
+      x: level === 4 ? pick(r, [0, 40, 80]) : 0,
+      y: level === 4 ? pick(r, [0, 30, 60]) : 0,
+      width,
+      height,
+      near: 0,
+      far: 1,
+    },
     api,
   };
   return { model, params };
@@ -179,7 +245,13 @@ const SPACE_TEXT: Record<ComputeSpace, { name: string; parts: string }> = {
 };
 
 /** The tolerance stated with a compute question of a space (window x, y in pixels; the rest as written). */
-export const COMPUTE_TOLERANCE: Record<ComputeSpace, number> = { world: 0.01, view: 0.01, clip: 0.01, ndc: 0.005, screen: 0.5 };
+export const COMPUTE_TOLERANCE: Record<ComputeSpace, number> = {
+  world: 0.01,
+  view: 0.01,
+  clip: 0.01,
+  ndc: 0.005,
+  screen: 0.5,
+};
 
 /** The expected components of a vertex's coordinates in a space (world, view: x, y, z; clip: x, y, z, w). */
 function coordinates(t: Trace, space: ComputeSpace): number[] | null {
@@ -212,7 +284,8 @@ function chooseVertex(r: Rng, s: PracticeScene, pl: Pipeline, want: 'inside' | '
     const i = (start + k) % n;
     const t = trace(pl, vertexOf(m, i));
     if (!t.screen) continue;
-    if (want === 'any' || (want === 'inside' ? outsidePlanes(t.clip, pl).length === 0 : clearOfPlanes(t.clip, pl))) return i;
+    if (want === 'any' || (want === 'inside' ? outsidePlanes(t.clip, pl).length === 0 : clearOfPlanes(t.clip, pl)))
+      return i;
     if (fallback < 0) fallback = i;
   }
   return fallback >= 0 ? fallback : start;
@@ -220,7 +293,12 @@ function chooseVertex(r: Rng, s: PracticeScene, pl: Pipeline, want: 'inside' | '
 
 /** The projection matrices a student may confuse with the right one, each with its mistake named (the library of mistakes). */
 function wrongProjections(pl: Pipeline, s: PracticeScene): Option[] {
-  return projectionMistakes(pl, s.params).map(({ mistake, rows, why }) => ({ rows, label: mistake.name, why, mistake: { id: mistake.id, name: mistake.name, stage: mistake.stage } }));
+  return projectionMistakes(pl, s.params).map(({ mistake, rows, why }) => ({
+    rows,
+    label: mistake.name,
+    why,
+    mistake: { id: mistake.id, name: mistake.name, stage: mistake.stage },
+  }));
 }
 
 /** Smallest difference in pixels an offered wrong matrix must make in the image. */
@@ -235,7 +313,12 @@ export function makeExercise(kind: PracticeKind, seed: number, level: Level, mod
   const named = (k: number) => vertexName(modelById(scene.model), k);
   const pl = practicePipeline(scene);
   const r = random(seed * 104729 + PRACTICE_KINDS.indexOf(kind));
-  const vertex = chooseVertex(r, scene, pl, kind === 'pixel' || kind === 'depth' || kind === 'matrix' ? 'inside' : kind === 'clipped' ? 'clear' : 'any');
+  const vertex = chooseVertex(
+    r,
+    scene,
+    pl,
+    kind === 'pixel' || kind === 'depth' || kind === 'matrix' ? 'inside' : kind === 'clipped' ? 'clear' : 'any',
+  );
   const t = trace(pl, vertexOf(modelById(scene.model), vertex));
   const base = { kind, seed, level, scene, vertex, trace: t };
   if (kind === 'compute') {
@@ -243,16 +326,44 @@ export function makeExercise(kind: PracticeKind, seed: number, level: Level, mod
     let space = pick(r, spaces);
     if (!coordinates(t, space)) space = 'clip';
     const tolerance = COMPUTE_TOLERANCE[space];
-    return { ...base, space, expected: coordinates(t, space)!, tolerance, prompt: `${cap(named(vertex))}: its ${SPACE_TEXT[space].name} coordinates ${SPACE_TEXT[space].parts}, each to ±${tolerance}.` };
+    return {
+      ...base,
+      space,
+      expected: coordinates(t, space)!,
+      tolerance,
+      prompt: `${cap(named(vertex))}: its ${SPACE_TEXT[space].name} coordinates ${SPACE_TEXT[space].parts}, each to ±${tolerance}.`,
+    };
   }
-  if (kind === 'pixel') return { ...base, expected: t.screen!.slice(0, 2), tolerance: 6, prompt: `Where does ${named(vertex)} land in the window? Click its pixel in the screen view (the model is hidden there), or type its x and y in pixels, each to ±6.` };
-  if (kind === 'depth') return { ...base, expected: [t.screen![2]], tolerance: 0.005, prompt: `${cap(named(vertex))}: its window depth, to ±0.005.` };
-  if (kind === 'clipped') return { ...base, planes: outsidePlanes(t.clip, pl), prompt: `Is ${named(vertex)} kept by clipping? If not, by which plane is it cut?` };
+  if (kind === 'pixel')
+    return {
+      ...base,
+      expected: t.screen!.slice(0, 2),
+      tolerance: 6,
+      prompt: `Where does ${named(vertex)} land in the window? Click its pixel in the screen view (the model is hidden there), or type its x and y in pixels, each to ±6.`,
+    };
+  if (kind === 'depth')
+    return {
+      ...base,
+      expected: [t.screen![2]],
+      tolerance: 0.005,
+      prompt: `${cap(named(vertex))}: its window depth, to ±0.005.`,
+    };
+  if (kind === 'clipped')
+    return {
+      ...base,
+      planes: outsidePlanes(t.clip, pl),
+      prompt: `Is ${named(vertex)} kept by clipping? If not, by which plane is it cut?`,
+    };
   // matrix: three wrong matrices that really change the image, and the right one, in a seeded order.
   const right = { rows: toRows(pl.clipFromView), label: 'the right one', why: 'this is the M_projection of the scene' };
   const rightImage = pictureUnder(pl, scene.model);
   // (A singular one, θ = 90° taken as the half angle, say, draws no picture at all: not a choice worth offering.)
-  const wrong = wrongProjections(pl, scene).filter((o) => Math.abs(determinant(fromRows(o.rows))) > 1e-9 && pictureDistance(pictureUnder({ ...pl, clipFromView: fromRows(o.rows) }, scene.model), rightImage) >= MIN_IMAGE_DIFFERENCE_PX);
+  const wrong = wrongProjections(pl, scene).filter(
+    (o) =>
+      Math.abs(determinant(fromRows(o.rows))) > 1e-9 &&
+      pictureDistance(pictureUnder({ ...pl, clipFromView: fromRows(o.rows) }, scene.model), rightImage) >=
+        MIN_IMAGE_DIFFERENCE_PX,
+  );
   while (wrong.length > 3) wrong.splice(Math.floor(r() * wrong.length), 1);
   const options = [...wrong];
   const answerIndex = Math.floor(r() * (options.length + 1));
@@ -289,8 +400,20 @@ function makeTask(kind: 'repair' | 'setup', seed: number, level: Level, model?: 
       const wrong = pictureOf(posed.params, scene.model)!;
       const moved = right.map((p, i) => Math.hypot(p![0] - wrong[i]![0], p![1] - wrong[i]![1]));
       const vertex = moved.indexOf(Math.max(...moved));
-      const t = trace(practicePipeline({ model: scene.model, params: withStageMatrix(scene.params, stage, repair.right) }), vertexOf(m, vertex));
-      return { kind, seed, level, scene: posed, vertex, trace: t, repair, prompt: `One cell of ${STAGE_SYMBOL[stage]} is wrong. The screen view shows the picture it makes; the target beside the matrix is the picture it should make. Find the cell and type its right value.` };
+      const t = trace(
+        practicePipeline({ model: scene.model, params: withStageMatrix(scene.params, stage, repair.right) }),
+        vertexOf(m, vertex),
+      );
+      return {
+        kind,
+        seed,
+        level,
+        scene: posed,
+        vertex,
+        trace: t,
+        repair,
+        prompt: `One cell of ${STAGE_SYMBOL[stage]} is wrong. The screen view shows the picture it makes; the target beside the matrix is the picture it should make. Find the cell and type its right value.`,
+      };
     }
   }
 }
@@ -336,22 +459,45 @@ export function answerParts(ex: Pick<Exercise, 'kind' | 'space'>): { name: strin
 const fmt = (v: number) => String(Number(v.toPrecision(4)) + 0);
 
 /** Numbers typed by a student against the expected ones, each within the tolerance: which are right, and which way the others are off (never by how much). */
-export function checkNumbers(expected: readonly number[], got: readonly number[], tolerance: number, names: readonly string[]): Verdict {
-  if (got.length !== expected.length) return { correct: false, message: `Give ${expected.length} numbers (${names.join(', ')}); there ${got.length === 1 ? 'is' : 'are'} ${got.length}.` };
+export function checkNumbers(
+  expected: readonly number[],
+  got: readonly number[],
+  tolerance: number,
+  names: readonly string[],
+): Verdict {
+  if (got.length !== expected.length)
+    return {
+      correct: false,
+      message: `Give ${expected.length} numbers (${names.join(', ')}); there ${got.length === 1 ? 'is' : 'are'} ${got.length}.`,
+    };
   if (!got.every(Number.isFinite)) return { correct: false, message: 'Every answer must be a finite number.' };
   const parts = expected.map((e, i) => {
     const d = got[i]! - e;
-    return { name: names[i] ?? `#${i + 1}`, ok: Math.abs(d) <= tolerance, direction: Math.abs(d) <= tolerance ? ('right' as const) : d > 0 ? ('too large' as const) : ('too small' as const) };
+    return {
+      name: names[i] ?? `#${i + 1}`,
+      ok: Math.abs(d) <= tolerance,
+      direction:
+        Math.abs(d) <= tolerance ? ('right' as const) : d > 0 ? ('too large' as const) : ('too small' as const),
+    };
   });
   const wrong = parts.filter((p) => !p.ok);
   if (wrong.length === 0) return { correct: true, message: 'Right.', parts };
   const right = parts.filter((p) => p.ok).map((p) => p.name);
   const rightText = right.length === 0 ? '' : `; ${right.join(' and ')} ${right.length === 1 ? 'is' : 'are'} right`;
-  return { correct: false, message: `${wrong.map((p) => `${p.name} is ${p.direction}`).join('; ')}${rightText} (each within ±${tolerance} is right).`, parts };
+  return {
+    correct: false,
+    message: `${wrong.map((p) => `${p.name} is ${p.direction}`).join('; ')}${rightText} (each within ±${tolerance} is right).`,
+    parts,
+  };
 }
 
 /** What a numbers exercise asks, as the library of mistakes reads it. */
-const askedOf = (ex: Exercise): Asked => (ex.kind === 'compute' ? { kind: 'compute', space: ex.space! } : ex.kind === 'pixel' ? { kind: 'pixel' } : { kind: 'depth' });
+const askedOf = (ex: Exercise): Asked =>
+  ex.kind === 'compute'
+    ? { kind: 'compute', space: ex.space! }
+    : ex.kind === 'pixel'
+      ? { kind: 'pixel' }
+      : { kind: 'depth' };
 
 /**
  * A wrong answer in numbers, held against the library of mistakes on the
@@ -360,21 +506,48 @@ const askedOf = (ex: Exercise): Asked => (ex.kind === 'compute' ? { kind: 'compu
  * way the others are off.
  */
 function numbersVerdict(ex: Exercise, got: readonly number[]): Verdict {
-  const v = checkNumbers(ex.expected!, got, ex.tolerance!, answerParts(ex).map((p) => p.name));
+  const v = checkNumbers(
+    ex.expected!,
+    got,
+    ex.tolerance!,
+    answerParts(ex).map((p) => p.name),
+  );
   if (v.correct || !v.parts) return v;
   const asked = askedOf(ex);
-  const found = diagnose(practicePipeline(ex.scene), ex.scene.params, ex.trace.object.slice(0, 3) as [number, number, number], asked, ex.tolerance!, got);
+  const found = diagnose(
+    practicePipeline(ex.scene),
+    ex.scene.params,
+    ex.trace.object.slice(0, 3) as [number, number, number],
+    asked,
+    ex.tolerance!,
+    got,
+  );
   if (found.length === 0) return v;
   const mistakes = found.map((m) => ({ id: m.id, name: m.name, stage: m.stage }));
-  const also = found.length > 1 ? ` (${found.slice(1).map((m) => m.name).join(', ')} would give the same answer.)` : '';
+  const also =
+    found.length > 1
+      ? ` (${found
+          .slice(1)
+          .map((m) => m.name)
+          .join(', ')} would give the same answer.)`
+      : '';
   return { ...v, message: `${mistakeMessage(found[0]!, asked)}${also}`, mistake: mistakes[0]!, mistakes };
 }
 
 /** An answer to an exercise: numbers (compute, pixel, depth), a plane or "kept" (clipped), an option's index (matrix). */
-export type Answer = { numbers: readonly number[] } | { kept: true } | { plane: PlaneName } | { option: number } | { matrix: Rows } | { params: PipelineParams };
+export type Answer =
+  | { numbers: readonly number[] }
+  | { kept: true }
+  | { plane: PlaneName }
+  | { option: number }
+  | { matrix: Rows }
+  | { params: PipelineParams };
 
 /** Check an answer; an answer of the wrong shape is said so, never thrown. Every verdict says its mistake (null: none named). */
-export function checkAnswer(ex: Exercise, a: Answer): Verdict & { mistake: NamedMistake | null; mistakes: NamedMistake[] } {
+export function checkAnswer(
+  ex: Exercise,
+  a: Answer,
+): Verdict & { mistake: NamedMistake | null; mistakes: NamedMistake[] } {
   const v = verdictOf(ex, a);
   return { ...v, mistake: v.mistake ?? null, mistakes: v.mistakes ?? [] };
 }
@@ -386,27 +559,49 @@ function verdictOf(ex: Exercise, a: Answer): Verdict {
   }
   if (ex.kind === 'clipped') return clippedVerdict(ex, a);
   if (ex.kind === 'repair') {
-    if (!('matrix' in a)) return { correct: false, message: `This question wants the ${STAGE_SYMBOL[ex.repair!.stage]} fixed.` };
+    if (!('matrix' in a))
+      return { correct: false, message: `This question wants the ${STAGE_SYMBOL[ex.repair!.stage]} fixed.` };
     return repairVerdict(ex, a.matrix);
   }
   if (ex.kind === 'setup') {
     if (!('params' in a)) return { correct: false, message: 'This question checks the scene as you have set it up.' };
     return checkSetup(ex.setup!.goal, a.params, ex.scene.model);
   }
-  if (!('option' in a) || !Number.isInteger(a.option) || a.option < 0 || a.option >= ex.options!.length) return { correct: false, message: `Choose one of the ${ex.options!.length} matrices.` };
+  if (!('option' in a) || !Number.isInteger(a.option) || a.option < 0 || a.option >= ex.options!.length)
+    return { correct: false, message: `Choose one of the ${ex.options!.length} matrices.` };
   if (a.option === ex.answerIndex) return { correct: true, message: 'Right.' };
   const o = ex.options![a.option]!;
-  return { correct: false, message: `That one has ${o.label}: ${o.why} (Projection, stage 3).`, mistake: o.mistake ?? null, mistakes: o.mistake ? [o.mistake] : [] };
+  return {
+    correct: false,
+    message: `That one has ${o.label}: ${o.why} (Projection, stage 3).`,
+    mistake: o.mistake ?? null,
+    mistakes: o.mistake ? [o.mistake] : [],
+  };
 }
 
 /** Whether clipping keeps the vertex, or which plane cuts it, judged as the planes are; a wrong answer that a mistake of the library makes right is named. */
 function plainClippedVerdict(ex: Exercise, a: Answer): Verdict {
   const planes = ex.planes!;
   // (Kept where it is not: which plane cuts it is the answer, so the verdict says only how to find it.)
-  if ('kept' in a) return planes.length === 0 ? { correct: true, message: 'Right: it is inside every plane, and kept.' } : { correct: false, message: 'It is not kept: it lies outside at least one plane. Compare each of its clip coordinates x, y and z with w (stage 3, Projection).' };
+  if ('kept' in a)
+    return planes.length === 0
+      ? { correct: true, message: 'Right: it is inside every plane, and kept.' }
+      : {
+          correct: false,
+          message:
+            'It is not kept: it lies outside at least one plane. Compare each of its clip coordinates x, y and z with w (stage 3, Projection).',
+        };
   if (!('plane' in a)) return { correct: false, message: 'Say “kept” or name a plane.' };
   if (planes.length === 0) return { correct: false, message: 'It is inside every plane: nothing cuts it.' };
-  return planes.includes(a.plane) ? { correct: true, message: planes.length > 1 ? `Right; it is also outside ${planes.filter((p) => p !== a.plane).join(' and ')}.` : 'Right.' } : { correct: false, message: `It is inside the ${a.plane} plane.` };
+  return planes.includes(a.plane)
+    ? {
+        correct: true,
+        message:
+          planes.length > 1
+            ? `Right; it is also outside ${planes.filter((p) => p !== a.plane).join(' and ')}.`
+            : 'Right.',
+      }
+    : { correct: false, message: `It is inside the ${a.plane} plane.` };
 }
 
 function clippedVerdict(ex: Exercise, a: Answer): Verdict {
@@ -419,7 +614,12 @@ function clippedVerdict(ex: Exercise, a: Answer): Verdict {
     .filter(({ clip }) => rightUnder(outsidePlanes(clip, pl)))
     .map(({ mistake }) => mistake);
   if (found.length === 0) return v;
-  return { ...v, message: `${v.message} ${mistakeMessage(found[0]!, { kind: 'compute', space: 'clip' })}`, mistake: found[0]!, mistakes: found };
+  return {
+    ...v,
+    message: `${v.message} ${mistakeMessage(found[0]!, { kind: 'compute', space: 'clip' })}`,
+    mistake: found[0]!,
+    mistakes: found,
+  };
 }
 
 /**
@@ -436,18 +636,31 @@ function repairVerdict(ex: Exercise, got: Rows): Verdict {
   if (j.unusable) return { correct: false, message: j.unusable };
   if (j.correct) {
     const why = r.mistake ? ` The wrong value is a common mistake. ${mistakeMessage(r.mistake, asked)}` : '';
-    return { correct: true, message: `Right: the picture is the target's. ${at(r.cell)} was wrong (${fmt(r.wrong[r.cell[0]]![r.cell[1]]!)}; it is ${fmt(r.right[r.cell[0]]![r.cell[1]]!)}).${why}` };
+    return {
+      correct: true,
+      message: `Right: the picture is the target's. ${at(r.cell)} was wrong (${fmt(r.wrong[r.cell[0]]![r.cell[1]]!)}; it is ${fmt(r.right[r.cell[0]]![r.cell[1]]!)}).${why}`,
+    };
   }
   const said: string[] = [];
-  if (j.changedRight.length > 0) said.push(`${j.changedRight.map((c) => `${at(c)} was right as it was (${fmt(r.right[c[0]]![c[1]]!)})`).join('; ')}.`);
-  if (j.wrongCellValue !== null) said.push(`${at(r.cell)} is the wrong cell, but ${fmt(j.wrongCellValue)} is not its value: it is ${j.wrongCellValue > r.right[r.cell[0]]![r.cell[1]]! ? 'too large' : 'too small'}.`);
+  if (j.changedRight.length > 0)
+    said.push(
+      `${j.changedRight.map((c) => `${at(c)} was right as it was (${fmt(r.right[c[0]]![c[1]]!)})`).join('; ')}.`,
+    );
+  if (j.wrongCellValue !== null)
+    said.push(
+      `${at(r.cell)} is the wrong cell, but ${fmt(j.wrongCellValue)} is not its value: it is ${j.wrongCellValue > r.right[r.cell[0]]![r.cell[1]]! ? 'too large' : 'too small'}.`,
+    );
   else said.push('A cell is still wrong.');
   // A matrix the student made that is a mistake of the library (not the one posed, which would point at its cell).
   const changed = got.some((row, i) => row.some((v, k) => Math.abs(v - r.wrong[i]![k]!) > 5e-4));
   const m = changed ? mistakeOfMatrix(ex.scene.params, r.stage, got) : null;
   if (m) said.push(mistakeMessage(m, asked));
   const named = m ? { mistake: m, mistakes: [m] } : {};
-  return { correct: false, message: `The picture is up to ${Number.isFinite(j.off) ? fmt(j.off) : 'infinitely many'} px from the target. ${said.join(' ')}`, ...named };
+  return {
+    correct: false,
+    message: `The picture is up to ${Number.isFinite(j.off) ? fmt(j.off) : 'infinitely many'} px from the target. ${said.join(' ')}`,
+    ...named,
+  };
 }
 
 /** A set of exercises, as a link gives it: the kinds mixed, how many, the level, the seed. */
@@ -474,22 +687,37 @@ export const MAX_SET = 30;
 export function parsePractice(value: string): { set: PracticeSet } | { problem: string } {
   const parts = value.split(':');
   const isKind = (k: string): k is PracticeKind => (PRACTICE_KINDS as readonly string[]).includes(k);
-  const int = (s: string | undefined) => (s !== undefined && /^\d{1,10}$/.test(s) && Number(s) <= MAX_SEED ? Number(s) : NaN);
-  const level = (s: string | undefined, dflt: Level): Level | null => (s === undefined ? dflt : (LEVELS as readonly number[]).includes(int(s)) ? (int(s) as Level) : null);
+  const int = (s: string | undefined) =>
+    s !== undefined && /^\d{1,10}$/.test(s) && Number(s) <= MAX_SEED ? Number(s) : NaN;
+  const level = (s: string | undefined, dflt: Level): Level | null =>
+    s === undefined ? dflt : (LEVELS as readonly number[]).includes(int(s)) ? (int(s) as Level) : null;
   const modelOf = (m: string | undefined): { model?: PracticeModel } | { problem: string } =>
-    m === undefined ? {} : (PRACTICE_MODELS as readonly string[]).includes(m) ? { model: m as PracticeModel } : { problem: `practice: “${m}” is not a model to practise on (${PRACTICE_MODELS.join(', ')})` };
+    m === undefined
+      ? {}
+      : (PRACTICE_MODELS as readonly string[]).includes(m)
+        ? { model: m as PracticeModel }
+        : { problem: `practice: “${m}” is not a model to practise on (${PRACTICE_MODELS.join(', ')})` };
   if (parts[0] === 'set') {
     const kinds = (parts[1] ?? '').split(',').filter(Boolean);
     const bad = kinds.filter((k) => !isKind(k));
-    if (kinds.length === 0 || bad.length > 0) return { problem: `practice set: the kinds must be some of ${PRACTICE_KINDS.join(', ')}${bad.length ? ` (not ${bad.join(', ')})` : ''}` };
+    if (kinds.length === 0 || bad.length > 0)
+      return {
+        problem: `practice set: the kinds must be some of ${PRACTICE_KINDS.join(', ')}${bad.length ? ` (not ${bad.join(', ')})` : ''}`,
+      };
     const count = int(parts[2]);
-    if (!(count >= 1 && count <= MAX_SET)) return { problem: `practice set: the count must be a whole number from 1 to ${MAX_SET}` };
+    if (!(count >= 1 && count <= MAX_SET))
+      return { problem: `practice set: the count must be a whole number from 1 to ${MAX_SET}` };
     const lv = level(parts[3], 2);
     if (lv === null) return { problem: 'practice set: the level must be 1, 2, 3 or 4' };
     const seed = int(parts[4]);
-    if (!Number.isFinite(seed)) return { problem: `practice set: the seed must be a whole number from 0 to ${MAX_SEED}` };
+    if (!Number.isFinite(seed))
+      return { problem: `practice set: the seed must be a whole number from 0 to ${MAX_SEED}` };
     const m = modelOf(parts[5]);
-    if ('problem' in m || parts.length > 6) return { problem: 'problem' in m ? m.problem : 'practice set: too many parts (set:<kinds>:<count>:<level>:<seed>:<model>)' };
+    if ('problem' in m || parts.length > 6)
+      return {
+        problem:
+          'problem' in m ? m.problem : 'practice set: too many parts (set:<kinds>:<count>:<level>:<seed>:<model>)',
+      };
     return { set: { kinds: kinds as PracticeKind[], count, level: lv, seed, ...m } };
   }
   const kind = parts[0] ?? '';
@@ -499,21 +727,26 @@ export function parsePractice(value: string): { set: PracticeSet } | { problem: 
   const lv = level(parts[2], 2);
   if (lv === null) return { problem: 'practice: the level must be 1, 2, 3 or 4' };
   const m = modelOf(parts[3]);
-  if ('problem' in m || parts.length > 4) return { problem: 'problem' in m ? m.problem : 'practice: too many parts (<kind>:<seed>:<level>:<model>)' };
+  if ('problem' in m || parts.length > 4)
+    return { problem: 'problem' in m ? m.problem : 'practice: too many parts (<kind>:<seed>:<level>:<model>)' };
   return { set: { kinds: [kind], count: 1, level: lv, seed, ...m } };
 }
 
 /** The `#practice=` value of a set (the inverse of parsePractice). */
 export function encodePractice(s: PracticeSet): string {
   const on = s.model ? `:${s.model}` : '';
-  return s.count === 1 && s.kinds.length === 1 ? `${s.kinds[0]}:${s.seed}:${s.level}${on}` : `set:${s.kinds.join(',')}:${s.count}:${s.level}:${s.seed}${on}`;
+  return s.count === 1 && s.kinds.length === 1
+    ? `${s.kinds[0]}:${s.seed}:${s.level}${on}`
+    : `set:${s.kinds.join(',')}:${s.count}:${s.level}:${s.seed}${on}`;
 }
 
 /** The exercises of a set, in order: the kinds in turn, each with its own seed drawn from the set's. */
 export function exercisesOf(s: PracticeSet): Exercise[] {
   if (s.count === 1 && s.kinds.length === 1) return [makeExercise(s.kinds[0]!, s.seed, s.level, s.model)];
   const r = random(s.seed);
-  return Array.from({ length: s.count }, (_, i) => makeExercise(s.kinds[i % s.kinds.length]!, Math.floor(r() * 1e9), s.level, s.model));
+  return Array.from({ length: s.count }, (_, i) =>
+    makeExercise(s.kinds[i % s.kinds.length]!, Math.floor(r() * 1e9), s.level, s.model),
+  );
 }
 
 /** The letter of the i-th matrix a which-matrix exercise offers (A, B, …), as the practice card and the class's bars name it. */

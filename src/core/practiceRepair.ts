@@ -19,7 +19,11 @@ import { stageMistakes, type Mistake } from './mistakes';
 
 export const REPAIR_STAGES = ['modeling', 'viewing', 'projection'] as const;
 export type RepairStage = (typeof REPAIR_STAGES)[number];
-export const STAGE_SYMBOL: Record<RepairStage, string> = { modeling: 'M_object→world', viewing: 'M_world→view', projection: 'M_projection' };
+export const STAGE_SYMBOL: Record<RepairStage, string> = {
+  modeling: 'M_object→world',
+  viewing: 'M_world→view',
+  projection: 'M_projection',
+};
 
 /** A student's picture matches the target when every vertex is within this many pixels of its place there. */
 export const MATCH_PX = 1.5;
@@ -58,17 +62,28 @@ export function editableCells(stage: RepairStage): [number, number][] {
   return rows.flatMap((i) => [0, 1, 2, 3].map((j) => [i, j] as [number, number]));
 }
 
-const withCell = (rows: Rows, i: number, j: number, v: number): Rows => rows.map((r, k) => (k === i ? (r.map((x, l) => (l === j ? v : x)) as Row4) : ([...r] as Row4))) as Rows;
+const withCell = (rows: Rows, i: number, j: number, v: number): Rows =>
+  rows.map((r, k) => (k === i ? (r.map((x, l) => (l === j ? v : x)) as Row4) : ([...r] as Row4))) as Rows;
 
 /**
  * The values of cell (i, j) of the stage's matrix `rows` that bring the
  * picture within `px` of the target (solved per vertex as in the module's
  * comment, then each checked on the whole picture).
  */
-export function fixesOfCell(params: PipelineParams, model: ModelId, stage: RepairStage, rows: Rows, i: number, j: number, target: Picture, px: number): number[] {
+export function fixesOfCell(
+  params: PipelineParams,
+  model: ModelId,
+  stage: RepairStage,
+  rows: Rows,
+  i: number,
+  j: number,
+  target: Picture,
+  px: number,
+): number[] {
   const at = (v: number) => computePipeline(withStageMatrix(params, stage, withCell(rows, i, j, v)));
   const c0 = rows[i]![j]!;
-  const p0 = at(c0), p1 = at(c0 + 1);
+  const p0 = at(c0),
+    p1 = at(c0 + 1);
   if (!p0.ok || !p1.ok) return [];
   const m = modelById(model);
   const vp = p0.pipeline;
@@ -78,7 +93,8 @@ export function fixesOfCell(params: PipelineParams, model: ModelId, stage: Repai
   const candidates = new Set<number>();
   // Any fix puts every vertex on its target, so the candidates of some vertices will do: all of a small model's, 64 of a large one's.
   const n = vertexCount(m);
-  const sources = n <= 64 ? Array.from({ length: n }, (_, k) => k) : Array.from({ length: 64 }, (_, i) => Math.floor((i * n) / 64));
+  const sources =
+    n <= 64 ? Array.from({ length: n }, (_, k) => k) : Array.from({ length: 64 }, (_, i) => Math.floor((i * n) / 64));
   for (const k of sources) {
     const t = target[k];
     if (!t) continue;
@@ -86,7 +102,8 @@ export function fixesOfCell(params: PipelineParams, model: ModelId, stage: Repai
     const b = trace(p1.pipeline, vertexOf(m, k)).clip;
     const ndc = toNdc(t[0], t[1]);
     for (const axis of [0, 1]) {
-      const g = b[axis]! - a[axis]!, gw = b[3] - a[3];
+      const g = b[axis]! - a[axis]!,
+        gw = b[3] - a[3];
       const den = g - ndc[axis]! * gw;
       if (Math.abs(den) < 1e-12) continue;
       const u = (ndc[axis]! * a[3] - a[axis]!) / den;
@@ -94,7 +111,12 @@ export function fixesOfCell(params: PipelineParams, model: ModelId, stage: Repai
     }
   }
   const fixes: number[] = [];
-  for (const v of candidates) if (!fixes.some((f) => Math.abs(f - v) < 1e-6) && within(withStageMatrix(params, stage, withCell(rows, i, j, v)), model, target, px)) fixes.push(v);
+  for (const v of candidates)
+    if (
+      !fixes.some((f) => Math.abs(f - v) < 1e-6) &&
+      within(withStageMatrix(params, stage, withCell(rows, i, j, v)), model, target, px)
+    )
+      fixes.push(v);
   return fixes;
 }
 
@@ -104,7 +126,8 @@ function within(params: PipelineParams, model: ModelId, target: Picture, px: num
   if (!r.ok) return false;
   const m = modelById(model);
   for (let k = 0; k < target.length; k++) {
-    const s = trace(r.pipeline, vertexOf(m, k)).screen, t = target[k];
+    const s = trace(r.pipeline, vertexOf(m, k)).screen,
+      t = target[k];
     if (!s || !t) {
       if (!s !== !t) return false;
     } else if (Math.hypot(s[0] - t[0], s[1] - t[1]) > px) return false;
@@ -113,11 +136,21 @@ function within(params: PipelineParams, model: ModelId, target: Picture, px: num
 }
 
 /** The single-cell fixes of the wrong matrix other than the wrong cell's own: none, for an exercise made by makeRepair. */
-export function otherFixes(params: PipelineParams, model: ModelId, r: Repair, px = UNIQUE_PX): { cell: [number, number]; value: number }[] {
+export function otherFixes(
+  params: PipelineParams,
+  model: ModelId,
+  r: Repair,
+  px = UNIQUE_PX,
+): { cell: [number, number]; value: number }[] {
   const target = pictureOf(withStageMatrix(params, r.stage, r.right), model)!;
   return editableCells(r.stage)
     .filter(([i, j]) => i !== r.cell[0] || j !== r.cell[1])
-    .flatMap(([i, j]) => fixesOfCell(params, model, r.stage, r.wrong, i, j, target, px).map((value) => ({ cell: [i, j] as [number, number], value })));
+    .flatMap(([i, j]) =>
+      fixesOfCell(params, model, r.stage, r.wrong, i, j, target, px).map((value) => ({
+        cell: [i, j] as [number, number],
+        value,
+      })),
+    );
 }
 
 /** Slips a student (or a handout) makes in a cell: its sign, twice or half it, one more; a 0 made ±1. */
@@ -129,13 +162,21 @@ function slips(c: number, round: boolean): number[] {
 }
 
 /** The stage's matrix in the scene without its typed one: the right one, which the library's mistakes change. */
-const untyped = (params: PipelineParams, stage: RepairStage): PipelineParams => ({ ...params, [stage]: { ...params[stage], matrix: null } });
+const untyped = (params: PipelineParams, stage: RepairStage): PipelineParams => ({
+  ...params,
+  [stage]: { ...params[stage], matrix: null },
+});
 
 /** The library's mistakes in the stage's matrix, as the student reads it (3 decimals). */
 function libraryMatrices(params: PipelineParams, stage: RepairStage): { mistake: Mistake; rows: Rows }[] {
   const right = untyped(params, stage);
   const base = computePipeline(right);
-  return base.ok ? stageMistakes(base.pipeline, right, stage).map(({ mistake, rows }) => ({ mistake, rows: rows.map((r) => r.map(round3)) as Rows })) : [];
+  return base.ok
+    ? stageMistakes(base.pipeline, right, stage).map(({ mistake, rows }) => ({
+        mistake,
+        rows: rows.map((r) => r.map(round3)) as Rows,
+      }))
+    : [];
 }
 
 /** The mistake among `library` that matrix `rows` is (to the 3 decimals shown), or null. */
@@ -143,7 +184,8 @@ const matching = (library: { mistake: Mistake; rows: Rows }[], rows: Rows): Mist
   library.find((m) => m.rows.every((r, i) => r.every((v, j) => Math.abs(v - rows[i]![j]!) <= 5e-4)))?.mistake ?? null;
 
 /** The library's mistake that matrix `rows` is in this scene, or null. */
-export const mistakeOfMatrix = (params: PipelineParams, stage: RepairStage, rows: Rows): Mistake | null => matching(libraryMatrices(params, stage), rows);
+export const mistakeOfMatrix = (params: PipelineParams, stage: RepairStage, rows: Rows): Mistake | null =>
+  matching(libraryMatrices(params, stage), rows);
 
 /**
  * A repair exercise on a scene: the stage's matrix with one cell made wrong,
@@ -154,14 +196,21 @@ export const mistakeOfMatrix = (params: PipelineParams, stage: RepairStage, rows
  * (its sign, twice or half it, one more), which is named too when it is one.
  * Null when no cell of the stage will do (the caller tries another stage).
  */
-export function makeRepair(r: () => number, params: PipelineParams, model: ModelId, stage: RepairStage, round: boolean): Repair | null {
+export function makeRepair(
+  r: () => number,
+  params: PipelineParams,
+  model: ModelId,
+  stage: RepairStage,
+  round: boolean,
+): Repair | null {
   const base = computePipeline(params);
   if (!base.ok) return null;
   const right = stageRows(base.pipeline, stage);
   const target = pictureOf(withStageMatrix(params, stage, right), model);
   if (!target || target.some((p) => p === null)) return null;
   const { width: W, height: H, x: X, y: Y } = params.viewport;
-  const near = (p: [number, number] | null) => p !== null && p[0] > X - W / 2 && p[0] < X + 1.5 * W && p[1] > Y - H / 2 && p[1] < Y + 1.5 * H;
+  const near = (p: [number, number] | null) =>
+    p !== null && p[0] > X - W / 2 && p[0] < X + 1.5 * W && p[1] > Y - H / 2 && p[1] < Y + 1.5 * H;
   // Cells in a seeded order; for M_projection not its z row, which moves no vertex in the picture.
   const cells = editableCells(stage).filter(([i]) => stage !== 'projection' || i !== 2);
   for (let k = cells.length - 1; k > 0; k--) {
@@ -172,15 +221,22 @@ export function makeRepair(r: () => number, params: PipelineParams, model: Model
   // The library's mistakes that change one cell the student may edit: that cell, at that value.
   const mistakes = libraryMatrices(params, stage);
   const library = mistakes.flatMap(({ rows }) => {
-    const changed = rows.flatMap((row, i) => row.flatMap((v, j) => (v !== right[i]![j] ? [[i, j] as [number, number]] : [])));
-    return changed.length === 1 && isCell(changed[0]!) ? [{ cell: changed[0]!, value: rows[changed[0]![0]]![changed[0]![1]]! }] : [];
+    const changed = rows.flatMap((row, i) =>
+      row.flatMap((v, j) => (v !== right[i]![j] ? [[i, j] as [number, number]] : [])),
+    );
+    return changed.length === 1 && isCell(changed[0]!)
+      ? [{ cell: changed[0]!, value: rows[changed[0]![0]]![changed[0]![1]]! }]
+      : [];
   });
   const tries = [
     ...(r() < 0.5 ? library : []),
     ...cells.flatMap(([i, j]) => {
       const options = slips(right[i]![j]!, round);
       const start = Math.floor(r() * options.length);
-      return options.map((_, s) => ({ cell: [i, j] as [number, number], value: options[(start + s) % options.length]! }));
+      return options.map((_, s) => ({
+        cell: [i, j] as [number, number],
+        value: options[(start + s) % options.length]!,
+      }));
     }),
   ];
   for (const { cell, value } of tries) {
@@ -194,13 +250,39 @@ export function makeRepair(r: () => number, params: PipelineParams, model: Model
 }
 
 /** What a student's matrix does: right when its picture matches the target; otherwise which cells it got wrong, to say. */
-export function judgeRepair(params: PipelineParams, model: ModelId, r: Repair, got: Rows): { correct: boolean; off: number; changedRight: [number, number][]; wrongCellValue: number | null; unusable: string | null } {
+export function judgeRepair(
+  params: PipelineParams,
+  model: ModelId,
+  r: Repair,
+  got: Rows,
+): {
+  correct: boolean;
+  off: number;
+  changedRight: [number, number][];
+  wrongCellValue: number | null;
+  unusable: string | null;
+} {
   const target = pictureOf(withStageMatrix(params, r.stage, r.right), model)!;
   const res = computePipeline(withStageMatrix(params, r.stage, got));
-  if (!res.ok) return { correct: false, off: Infinity, changedRight: [], wrongCellValue: null, unusable: res.problems[0]!.message };
+  if (!res.ok)
+    return {
+      correct: false,
+      off: Infinity,
+      changedRight: [],
+      wrongCellValue: null,
+      unusable: res.problems[0]!.message,
+    };
   const off = pictureDistance(pictureUnder(res.pipeline, model), target);
   const [wi, wj] = r.cell;
-  const changedRight = editableCells(r.stage).filter(([i, j]) => (i !== wi || j !== wj) && Math.abs(got[i]![j]! - r.right[i]![j]!) > 5e-4);
+  const changedRight = editableCells(r.stage).filter(
+    ([i, j]) => (i !== wi || j !== wj) && Math.abs(got[i]![j]! - r.right[i]![j]!) > 5e-4,
+  );
   const changedWrong = Math.abs(got[wi]![wj]! - r.wrong[wi]![wj]!) > 5e-4;
-  return { correct: off <= MATCH_PX, off, changedRight, wrongCellValue: changedWrong ? got[wi]![wj]! : null, unusable: null };
+  return {
+    correct: off <= MATCH_PX,
+    off,
+    changedRight,
+    wrongCellValue: changedWrong ? got[wi]![wj]! : null,
+    unusable: null,
+  };
 }

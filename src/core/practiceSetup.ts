@@ -50,10 +50,15 @@ function withPlane(p: PipelineParams, plane: 'near' | 'far', value: number): Pip
 }
 
 /** The picture's width: its rightmost vertex's window x less its leftmost's (null if a vertex is behind the eye). */
-function pictureWidth(pl: Pipeline, model: ModelId, vp: PipelineParams['viewport']): { width: number; left: number; inside: boolean } | null {
+function pictureWidth(
+  pl: Pipeline,
+  model: ModelId,
+  vp: PipelineParams['viewport'],
+): { width: number; left: number; inside: boolean } | null {
   const pic = pictureUnder(pl, model);
   if (pic.some((q) => q === null)) return null;
-  const xs = pic.map((q) => q![0]), ys = pic.map((q) => q![1]);
+  const xs = pic.map((q) => q![0]),
+    ys = pic.map((q) => q![1]);
   const { x, y, width, height } = vp;
   const inside = xs.every((v) => v >= x && v <= x + width) && ys.every((v) => v >= y && v <= y + height);
   return { width: Math.max(...xs) - Math.min(...xs), left: xs.indexOf(Math.min(...xs)), inside };
@@ -70,16 +75,26 @@ export function makeSetup(r: () => number, params: PipelineParams, model: ModelI
   const name = (k: number) => vertexName(modelById(model), k);
   const makers: (() => Setup | null)[] = [
     () => {
-      const dMin = Math.min(...d), k = d.indexOf(dMin);
+      const dMin = Math.min(...d),
+        k = d.indexOf(dMin);
       const n = round(dMin - within / 2, 0.005);
       if (!(n > 0.05 && dMin - within > proj.near && n < proj.far)) return null;
-      return { goal: { kind: 'near', vertex: k, within }, solution: withPlane(params, 'near', n), prompt: `Move the near plane as close to the model as it goes without cutting it: just in front of ${name(k)}, the one nearest the eye (n at most ${within} in front of it, and not behind it): with n in the projection's parameters, or the near plane's handle in the view (eye) space view.` };
+      return {
+        goal: { kind: 'near', vertex: k, within },
+        solution: withPlane(params, 'near', n),
+        prompt: `Move the near plane as close to the model as it goes without cutting it: just in front of ${name(k)}, the one nearest the eye (n at most ${within} in front of it, and not behind it): with n in the projection's parameters, or the near plane's handle in the view (eye) space view.`,
+      };
     },
     () => {
-      const dMax = Math.max(...d), k = d.indexOf(dMax);
+      const dMax = Math.max(...d),
+        k = d.indexOf(dMax);
       const f = round(dMax + within / 2, 0.005);
       if (!(dMax + within < proj.far && f > proj.near + 0.1)) return null;
-      return { goal: { kind: 'far', vertex: k, within }, solution: withPlane(params, 'far', f), prompt: `Bring the far plane in as close as it goes without cutting the model: just behind ${name(k)}, the one farthest from the eye (f at most ${within} behind it, and not in front of it): with f in the projection's parameters, or the far plane's handle in the view (eye) space view.` };
+      return {
+        goal: { kind: 'far', vertex: k, within },
+        solution: withPlane(params, 'far', f),
+        prompt: `Bring the far plane in as close as it goes without cutting the model: just behind ${name(k)}, the one farthest from the eye (f at most ${within} behind it, and not in front of it): with f in the projection's parameters, or the far plane's handle in the view (eye) space view.`,
+      };
     },
     () => {
       if (params.modeling.matrix) return null;
@@ -87,28 +102,62 @@ export function makeSetup(r: () => number, params: PipelineParams, model: ModelI
       const m = modelById(model);
       const k = Math.floor(r() * vertexCount(m));
       const [tx, ty, tz] = params.modeling.translation;
-      const solution = { ...params, modeling: { ...params.modeling, translation: [tx + steps[Math.floor(r() * 4)]!, ty + steps[Math.floor(r() * 4)]!, tz] as [number, number, number] } };
+      const solution = {
+        ...params,
+        modeling: {
+          ...params.modeling,
+          translation: [tx + steps[Math.floor(r() * 4)]!, ty + steps[Math.floor(r() * 4)]!, tz] as [
+            number,
+            number,
+            number,
+          ],
+        },
+      };
       const moved = computePipeline(solution);
       if (!moved.ok) return null;
-      const now = trace(pl, vertexOf(m, k)).screen, then = trace(moved.pipeline, vertexOf(m, k)).screen;
+      const now = trace(pl, vertexOf(m, k)).screen,
+        then = trace(moved.pipeline, vertexOf(m, k)).screen;
       const { x, y, width, height } = params.viewport;
-      if (!now || !then || then[0] < x + 0.1 * width || then[0] > x + 0.9 * width || then[1] < y + 0.1 * height || then[1] > y + 0.9 * height || Math.hypot(then[0] - now[0], then[1] - now[1]) < 20) return null;
+      if (
+        !now ||
+        !then ||
+        then[0] < x + 0.1 * width ||
+        then[0] > x + 0.9 * width ||
+        then[1] < y + 0.1 * height ||
+        then[1] > y + 0.9 * height ||
+        Math.hypot(then[0] - now[0], then[1] - now[1]) < 20
+      )
+        return null;
       const at: [number, number] = [Math.round(then[0]), Math.round(then[1])];
-      return { goal: { kind: 'pixel', vertex: k, at, tolerance: 4 }, solution, prompt: `Move the model (its translation) so that ${name(k)} lands on the window pixel (${at[0]}, ${at[1]}), to ±4 px: with the modeling stage's translation, or by dragging the model in the world view.` };
+      return {
+        goal: { kind: 'pixel', vertex: k, at, tolerance: 4 },
+        solution,
+        prompt: `Move the model (its translation) so that ${name(k)} lands on the window pixel (${at[0]}, ${at[1]}), to ±4 px: with the modeling stage's translation, or by dragging the model in the world view.`,
+      };
     },
     () => {
       if (params.projection.kind !== 'perspective') return null;
       const now = pictureWidth(pl, model, params.viewport);
       let best: { fovy: number; w: NonNullable<ReturnType<typeof pictureWidth>> } | null = null;
       for (let fovy = 20; fovy <= 120; fovy += 5) {
-        const p = computePipeline({ ...params, projection: { ...params.projection, perspective: { ...params.projection.perspective, fovyDeg: fovy } } });
+        const p = computePipeline({
+          ...params,
+          projection: { ...params.projection, perspective: { ...params.projection.perspective, fovyDeg: fovy } },
+        });
         const w = p.ok ? pictureWidth(p.pipeline, model, params.viewport) : null;
         if (w?.inside && (!best || w.width > best.w.width)) best = { fovy, w };
       }
       if (!best || !now || Math.abs(best.w.width - now.width) < 30) return null;
       const px = Math.round(best.w.width);
-      const solution = { ...params, projection: { ...params.projection, perspective: { ...params.projection.perspective, fovyDeg: best.fovy } } };
-      return { goal: { kind: 'width', vertex: best.w.left, px, tolerance: 4 }, solution, prompt: `Make the model fill the window's width: change θ_fovy (or move the camera) so that its picture is ${px} px wide, from its leftmost to its rightmost vertex, to ±4 px (it is ${Math.round(now.width)} px now).` };
+      const solution = {
+        ...params,
+        projection: { ...params.projection, perspective: { ...params.projection.perspective, fovyDeg: best.fovy } },
+      };
+      return {
+        goal: { kind: 'width', vertex: best.w.left, px, tolerance: 4 },
+        solution,
+        prompt: `Make the model fill the window's width: change θ_fovy (or move the camera) so that its picture is ${px} px wide, from its leftmost to its rightmost vertex, to ±4 px (it is ${Math.round(now.width)} px now).`,
+      };
     },
   ];
   const start = Math.floor(r() * makers.length);
@@ -120,35 +169,74 @@ export function makeSetup(r: () => number, params: PipelineParams, model: ModelI
 }
 
 /** Whether the scene's parameters meet the goal, and if not what is off and by how much. */
-export function checkSetup(goal: SetupGoal, params: PipelineParams, model: ModelId): { correct: boolean; message: string } {
+export function checkSetup(
+  goal: SetupGoal,
+  params: PipelineParams,
+  model: ModelId,
+): { correct: boolean; message: string } {
   const res = computePipeline(params);
   if (!res.ok) return { correct: false, message: `The scene is not valid: ${res.problems[0]!.message}` };
   const pl = res.pipeline;
   if (goal.kind === 'near' || goal.kind === 'far') {
-    if (params.projection.matrix) return { correct: false, message: `M_projection is typed, so it has no ${goal.kind} parameter: go back to the parameters and move ${goal.kind === 'near' ? 'n' : 'f'}.` };
+    if (params.projection.matrix)
+      return {
+        correct: false,
+        message: `M_projection is typed, so it has no ${goal.kind} parameter: go back to the parameters and move ${goal.kind === 'near' ? 'n' : 'f'}.`,
+      };
     const d = depths(pl, model)[goal.vertex]!;
     const plane = planesOf(params)[goal.kind];
     const v = `vertex ${goal.vertex} (at depth ${fmt(d)})`;
     if (goal.kind === 'near') {
-      if (plane > d) return { correct: false, message: `The near plane (n = ${fmt(plane)}) is behind ${v}: it cuts it. Bring n in front of it, by ${fmt(plane - d)} at least.` };
-      if (d - plane > goal.within) return { correct: false, message: `Nothing is cut, but the near plane (n = ${fmt(plane)}) is ${fmt(d - plane)} in front of ${v}: bring it within ${goal.within}.` };
-      return { correct: true, message: `Right: the near plane (n = ${fmt(plane)}) is ${fmt(d - plane)} in front of ${v}.` };
+      if (plane > d)
+        return {
+          correct: false,
+          message: `The near plane (n = ${fmt(plane)}) is behind ${v}: it cuts it. Bring n in front of it, by ${fmt(plane - d)} at least.`,
+        };
+      if (d - plane > goal.within)
+        return {
+          correct: false,
+          message: `Nothing is cut, but the near plane (n = ${fmt(plane)}) is ${fmt(d - plane)} in front of ${v}: bring it within ${goal.within}.`,
+        };
+      return {
+        correct: true,
+        message: `Right: the near plane (n = ${fmt(plane)}) is ${fmt(d - plane)} in front of ${v}.`,
+      };
     }
-    if (plane < d) return { correct: false, message: `The far plane (f = ${fmt(plane)}) is in front of ${v}: it cuts it. Move f behind it, by ${fmt(d - plane)} at least.` };
-    if (plane - d > goal.within) return { correct: false, message: `Nothing is cut, but the far plane (f = ${fmt(plane)}) is ${fmt(plane - d)} behind ${v}: bring it within ${goal.within}.` };
+    if (plane < d)
+      return {
+        correct: false,
+        message: `The far plane (f = ${fmt(plane)}) is in front of ${v}: it cuts it. Move f behind it, by ${fmt(d - plane)} at least.`,
+      };
+    if (plane - d > goal.within)
+      return {
+        correct: false,
+        message: `Nothing is cut, but the far plane (f = ${fmt(plane)}) is ${fmt(plane - d)} behind ${v}: bring it within ${goal.within}.`,
+      };
     return { correct: true, message: `Right: the far plane (f = ${fmt(plane)}) is ${fmt(plane - d)} behind ${v}.` };
   }
   if (goal.kind === 'pixel') {
     const s = trace(pl, vertexOf(modelById(model), goal.vertex)).screen;
     if (!s) return { correct: false, message: `Vertex ${goal.vertex} is behind the eye: it lands on no pixel.` };
-    const dx = s[0] - goal.at[0], dy = s[1] - goal.at[1];
+    const dx = s[0] - goal.at[0],
+      dy = s[1] - goal.at[1];
     const sign = (v: number) => `${v > 0 ? '+' : ''}${fmt(v)}`;
-    if (Math.hypot(dx, dy) <= goal.tolerance) return { correct: true, message: `Right: vertex ${goal.vertex} lands on (${fmt(s[0])}, ${fmt(s[1])}).` };
-    return { correct: false, message: `Vertex ${goal.vertex} lands on (${fmt(s[0])}, ${fmt(s[1])}): x is off by ${sign(dx)} px, y by ${sign(dy)} px (within ${goal.tolerance} px of (${goal.at[0]}, ${goal.at[1]}) is right).` };
+    if (Math.hypot(dx, dy) <= goal.tolerance)
+      return { correct: true, message: `Right: vertex ${goal.vertex} lands on (${fmt(s[0])}, ${fmt(s[1])}).` };
+    return {
+      correct: false,
+      message: `Vertex ${goal.vertex} lands on (${fmt(s[0])}, ${fmt(s[1])}): x is off by ${sign(dx)} px, y by ${sign(dy)} px (within ${goal.tolerance} px of (${goal.at[0]}, ${goal.at[1]}) is right).`,
+    };
   }
   const w = pictureWidth(pl, model, params.viewport);
   if (!w) return { correct: false, message: 'Some of the model is behind the eye: its picture has no width.' };
   const off = w.width - goal.px;
-  if (Math.abs(off) <= goal.tolerance) return { correct: true, message: `Right: the picture is ${fmt(w.width)} px wide${w.inside ? '' : ', though some of it is outside the window'}.` };
-  return { correct: false, message: `The picture is ${fmt(w.width)} px wide: ${fmt(Math.abs(off))} px too ${off > 0 ? 'wide' : 'narrow'} (${goal.px} ± ${goal.tolerance} px is right).` };
+  if (Math.abs(off) <= goal.tolerance)
+    return {
+      correct: true,
+      message: `Right: the picture is ${fmt(w.width)} px wide${w.inside ? '' : ', though some of it is outside the window'}.`,
+    };
+  return {
+    correct: false,
+    message: `The picture is ${fmt(w.width)} px wide: ${fmt(Math.abs(off))} px too ${off > 0 ? 'wide' : 'narrow'} (${goal.px} ± ${goal.tolerance} px is right).`,
+  };
 }

@@ -41,11 +41,46 @@ export interface StageInfo {
 }
 
 export const STAGE_INFO: Readonly<Record<Stage, StageInfo>> = {
-  modeling: { id: 'modeling', title: 'Modeling', from: 'object', to: 'world', symbol: 'M_object→world', where: 'vertex shader' },
-  viewing: { id: 'viewing', title: 'Viewing', from: 'world', to: 'view', symbol: 'M_world→view', where: 'vertex shader' },
-  projection: { id: 'projection', title: 'Projection', from: 'view', to: 'clip', symbol: 'M_projection', where: 'vertex shader (result in gl_Position)' },
-  division: { id: 'division', title: 'Perspective division', from: 'clip', to: 'ndc', symbol: '÷ w', where: 'automatic (between vertex and fragment shader)' },
-  viewport: { id: 'viewport', title: 'Viewport', from: 'ndc', to: 'screen', symbol: 'M_viewport', where: 'fixed-function stage' },
+  modeling: {
+    id: 'modeling',
+    title: 'Modeling',
+    from: 'object',
+    to: 'world',
+    symbol: 'M_object→world',
+    where: 'vertex shader',
+  },
+  viewing: {
+    id: 'viewing',
+    title: 'Viewing',
+    from: 'world',
+    to: 'view',
+    symbol: 'M_world→view',
+    where: 'vertex shader',
+  },
+  projection: {
+    id: 'projection',
+    title: 'Projection',
+    from: 'view',
+    to: 'clip',
+    symbol: 'M_projection',
+    where: 'vertex shader (result in gl_Position)',
+  },
+  division: {
+    id: 'division',
+    title: 'Perspective division',
+    from: 'clip',
+    to: 'ndc',
+    symbol: '÷ w',
+    where: 'automatic (between vertex and fragment shader)',
+  },
+  viewport: {
+    id: 'viewport',
+    title: 'Viewport',
+    from: 'ndc',
+    to: 'screen',
+    symbol: 'M_viewport',
+    where: 'fixed-function stage',
+  },
 };
 
 /** The handedness a determinant's sign gives a mapped frame: det < 0 flips it. */

@@ -47,8 +47,12 @@ function depthRow(kind: ProjectionKind, depth: ProjectionConvention): [string, s
   const persp = kind !== 'orthographic';
   if (persp && depth.infiniteFar) return infiniteDepthRow(depth, '−');
   let row: [string, string] = persp
-    ? depth.range === 'NO' ? ['(n+f)/(n−f)', '2nf/(n−f)'] : ['f/(n−f)', 'nf/(n−f)']
-    : depth.range === 'NO' ? ['−2/(f−n)', '−(f+n)/(f−n)'] : ['−1/(f−n)', '−n/(f−n)'];
+    ? depth.range === 'NO'
+      ? ['(n+f)/(n−f)', '2nf/(n−f)']
+      : ['f/(n−f)', 'nf/(n−f)']
+    : depth.range === 'NO'
+      ? ['−2/(f−n)', '−(f+n)/(f−n)']
+      : ['−1/(f−n)', '−n/(f−n)'];
   // Reversed Z: row 3 becomes −row 3, plus row 4 under ZO (z' = w − z).
   if (depth.reversed) {
     const zo = depth.range === 'ZO';
@@ -62,14 +66,29 @@ export function projectionFormulas(kind: ProjectionKind, depth: ProjectionConven
   const [A, B] = depthRow(kind, depth);
   const y = (x: string) => (depth.ndcYDown ? negPlain(x) : x);
   if (kind === 'perspective') return grid({ '00': 'd/a', '11': y('d'), '22': A, '23': B });
-  if (kind === 'frustum') return grid({ '00': '2n/(r−l)', '02': '(r+l)/(r−l)', '11': y('2n/(t−b)'), '12': y('(t+b)/(t−b)'), '22': A, '23': B });
+  if (kind === 'frustum')
+    return grid({
+      '00': '2n/(r−l)',
+      '02': '(r+l)/(r−l)',
+      '11': y('2n/(t−b)'),
+      '12': y('(t+b)/(t−b)'),
+      '22': A,
+      '23': B,
+    });
   return grid({ '00': '2/(r−l)', '03': '−(r+l)/(r−l)', '11': y('2/(t−b)'), '13': y('−(t+b)/(t−b)'), '22': A, '23': B });
 }
 
 /** M_viewport's parameter entries; `flipY` when the window's y runs against NDC's. */
 export function viewportFormulas(depth: DepthConvention, flipY = false): CellFormulas {
   const z: [string, string] = depth.range === 'NO' ? ['(f_s−n_s)/2', '(f_s+n_s)/2'] : ['f_s−n_s', 'n_s'];
-  return grid({ '00': 'w_s/2', '03': 's_x + w_s/2', '11': flipY ? '−h_s/2' : 'h_s/2', '13': 's_y + h_s/2', '22': z[0], '23': z[1] });
+  return grid({
+    '00': 'w_s/2',
+    '03': 's_x + w_s/2',
+    '11': flipY ? '−h_s/2' : 'h_s/2',
+    '13': 's_y + h_s/2',
+    '22': z[0],
+    '23': z[1],
+  });
 }
 
 /** LaTeX of a 4 × 4 matrix from its entries (row by row). */
@@ -78,7 +97,12 @@ function bmatrix(rows: string[][]): string {
 }
 
 /** The symbolic form of each stage, in the handout's notation, for KaTeX. */
-export function stageTex(stage: 'modeling' | 'viewing' | 'projection' | 'division' | 'viewport', kind: ProjectionKind, depth: ProjectionConvention, flipY = false): string {
+export function stageTex(
+  stage: 'modeling' | 'viewing' | 'projection' | 'division' | 'viewport',
+  kind: ProjectionKind,
+  depth: ProjectionConvention,
+  flipY = false,
+): string {
   switch (stage) {
     case 'modeling':
       return `\\mathbf{M}_{\\text{object}\\to\\text{world}} = ${bmatrix([
@@ -103,22 +127,39 @@ export function stageTex(stage: 'modeling' | 'viewing' | 'projection' | 'divisio
     case 'projection': {
       const persp = kind !== 'orthographic';
       let [A, B] = persp
-        ? depth.range === 'NO' ? ['\\frac{n+f}{n-f}', '\\frac{2nf}{n-f}'] : ['\\frac{f}{n-f}', '\\frac{nf}{n-f}']
-        : depth.range === 'NO' ? ['\\frac{-2}{f-n}', '-\\frac{f+n}{f-n}'] : ['\\frac{-1}{f-n}', '-\\frac{n}{f-n}'];
+        ? depth.range === 'NO'
+          ? ['\\frac{n+f}{n-f}', '\\frac{2nf}{n-f}']
+          : ['\\frac{f}{n-f}', '\\frac{nf}{n-f}']
+        : depth.range === 'NO'
+          ? ['\\frac{-2}{f-n}', '-\\frac{f+n}{f-n}']
+          : ['\\frac{-1}{f-n}', '-\\frac{n}{f-n}'];
       const wRow = persp ? ['0', '0', '-1', '0'] : ['0', '0', '0', '1'];
       // Reversed Z pre-multiplies the flip z' = −z (NO) or z' = w − z (ZO): row 3 becomes −row 3 (+ row 4 under ZO).
       if (persp && depth.infiniteFar) [A, B] = infiniteDepthRow(depth, '-');
       else if (depth.reversed) {
         const zo = depth.range === 'ZO';
-        [A, B] = [persp && zo ? `-\\left(${A}\\right) - 1` : `-\\left(${A}\\right)`, !persp && zo ? `1 - \\left(${B}\\right)` : `-\\left(${B}\\right)`];
+        [A, B] = [
+          persp && zo ? `-\\left(${A}\\right) - 1` : `-\\left(${A}\\right)`,
+          !persp && zo ? `1 - \\left(${B}\\right)` : `-\\left(${B}\\right)`,
+        ];
       }
       const d = kind === 'perspective' ? ',\\quad d = \\frac{1}{\\tan(\\theta_{fovy}/2)}' : '';
       const rows: string[][] =
         kind === 'perspective'
           ? [['\\frac{d}{a}', '0', '0', '0'], ['0', 'd', '0', '0'], ['0', '0', A, B], wRow]
           : kind === 'frustum'
-            ? [['\\frac{2n}{r-l}', '0', '\\frac{r+l}{r-l}', '0'], ['0', '\\frac{2n}{t-b}', '\\frac{t+b}{t-b}', '0'], ['0', '0', A, B], wRow]
-            : [['\\frac{2}{r-l}', '0', '0', '-\\frac{r+l}{r-l}'], ['0', '\\frac{2}{t-b}', '0', '-\\frac{t+b}{t-b}'], ['0', '0', A, B], wRow];
+            ? [
+                ['\\frac{2n}{r-l}', '0', '\\frac{r+l}{r-l}', '0'],
+                ['0', '\\frac{2n}{t-b}', '\\frac{t+b}{t-b}', '0'],
+                ['0', '0', A, B],
+                wRow,
+              ]
+            : [
+                ['\\frac{2}{r-l}', '0', '0', '-\\frac{r+l}{r-l}'],
+                ['0', '\\frac{2}{t-b}', '0', '-\\frac{t+b}{t-b}'],
+                ['0', '0', A, B],
+                wRow,
+              ];
       // NDC y down (Vulkan): row 2 negated.
       if (depth.ndcYDown) rows[1] = rows[1]!.map((x) => (x === '0' ? x : negTex(x)));
       return `\\mathbf{M}_{\\text{projection}} = ${bmatrix(rows)}${d}`;

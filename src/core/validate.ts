@@ -27,7 +27,8 @@ export const MIN_EXTENT = 1e-6;
 export const MIN_FOVY_DEG = 1e-3;
 const MIN_EXTENT_TEXT = '0.000001';
 /** Why a tiny size or angle is refused: the matrix divides by it. */
-const DIVIDES_BY = (what: string) => `The matrix divides by ${what}, and the result would be too large for the GPU’s 32-bit numbers.`;
+const DIVIDES_BY = (what: string) =>
+  `The matrix divides by ${what}, and the result would be too large for the GPU’s 32-bit numbers.`;
 /** Largest viewport side in pixels (WebGL's common maximum texture size). */
 export const MAX_PIXELS = 8192;
 
@@ -72,11 +73,11 @@ export function validateTrs(p: TrsParams, out: Problem[], base = 'modeling'): vo
 /** Every entry of a typed matrix is a finite number of ordinary size. */
 export function validateRows(rows: Rows, name: string, out: Problem[], base: string): boolean {
   let ok = true;
-  rows.forEach((row, i) =>
-    { row.forEach((v, j) => {
+  rows.forEach((row, i) => {
+    row.forEach((v, j) => {
       ok = checkNumber(`${base}.${i}.${j}`, `${name} row ${i + 1}, column ${j + 1}`, v, out) && ok;
-    }); },
-  );
+    });
+  });
   return ok;
 }
 
@@ -99,19 +100,26 @@ export function validateLookAt(p: LookAtParams, out: Problem[], base = 'viewing'
   const dir = sub(p.target, p.eye);
   const dist = length(dir);
   if (dist < 1e-9) {
-    out.push({ path: `${base}.target`, message: 'Eye and target must differ: with eye = target there is no view direction.' });
+    out.push({
+      path: `${base}.target`,
+      message: 'Eye and target must differ: with eye = target there is no view direction.',
+    });
     return;
   }
   const upLen = length(p.up);
   if (upLen < 1e-9) {
-    out.push({ path: `${base}.up`, message: 'Up must not be the zero vector: it says which way is up for the camera.' });
+    out.push({
+      path: `${base}.up`,
+      message: 'Up must not be the zero vector: it says which way is up for the camera.',
+    });
     return;
   }
   const sinAngle = length(cross(dir, p.up)) / (dist * upLen);
   if (sinAngle < 1e-6) {
     out.push({
       path: `${base}.up`,
-      message: 'Up must not be parallel to the view direction (target − eye): the camera’s x axis, up × z, would be undefined. Tilt up or move the eye.',
+      message:
+        'Up must not be parallel to the view direction (target − eye): the camera’s x axis, up × z, would be undefined. Tilt up or move the eye.',
     });
   }
 }
@@ -124,11 +132,22 @@ export function validatePerspective(p: PerspectiveParams, out: Problem[], base =
       message: `θ_fovy must lie strictly between 0° and 180° (it is ${show(p.fovyDeg)}°): it is the full vertical opening angle between the frustum’s top and bottom planes.`,
     });
   } else if (okFovy && p.fovyDeg < MIN_FOVY_DEG) {
-    out.push({ path: `${base}.fovyDeg`, message: `θ_fovy = ${show(p.fovyDeg)}° is too small: keep it at least ${MIN_FOVY_DEG}°. ${DIVIDES_BY('tan(θ_fovy / 2)')}` });
+    out.push({
+      path: `${base}.fovyDeg`,
+      message: `θ_fovy = ${show(p.fovyDeg)}° is too small: keep it at least ${MIN_FOVY_DEG}°. ${DIVIDES_BY('tan(θ_fovy / 2)')}`,
+    });
   }
   if (checkNumber(`${base}.aspect`, 'a', p.aspect, out)) {
-    if (!(p.aspect > 0)) out.push({ path: `${base}.aspect`, message: `The aspect ratio a = width / height must be greater than 0 (it is ${show(p.aspect)}).` });
-    else if (p.aspect < MIN_EXTENT) out.push({ path: `${base}.aspect`, message: `The aspect ratio a = ${show(p.aspect)} is too small: keep it at least ${MIN_EXTENT_TEXT}. ${DIVIDES_BY('a')}` });
+    if (!(p.aspect > 0))
+      out.push({
+        path: `${base}.aspect`,
+        message: `The aspect ratio a = width / height must be greater than 0 (it is ${show(p.aspect)}).`,
+      });
+    else if (p.aspect < MIN_EXTENT)
+      out.push({
+        path: `${base}.aspect`,
+        message: `The aspect ratio a = ${show(p.aspect)} is too small: keep it at least ${MIN_EXTENT_TEXT}. ${DIVIDES_BY('a')}`,
+      });
   }
   validateDepthPlanes(p.near, p.far, true, out, base);
 }
@@ -145,7 +164,10 @@ function validateDepthPlanes(n: number, f: number, perspective: boolean, out: Pr
     return;
   }
   if (okN && okF && !(n < f)) {
-    out.push({ path: `${base}.far`, message: `n must be less than f (n = ${show(n)}, f = ${show(f)}): the near plane must lie in front of the far plane.` });
+    out.push({
+      path: `${base}.far`,
+      message: `n must be less than f (n = ${show(n)}, f = ${show(f)}): the near plane must lie in front of the far plane.`,
+    });
   } else if (okN && okF) checkExtent('n', 'f', n, f, `${base}.far`, out);
 }
 
@@ -153,7 +175,10 @@ function validateDepthPlanes(n: number, f: number, perspective: boolean, out: Pr
 function checkExtent(lo: string, hi: string, a: number, b: number, path: string, out: Problem[]): void {
   const size = Math.abs(b - a);
   if (size > 0 && size < MIN_EXTENT) {
-    out.push({ path, message: `${hi} − ${lo} = ${show(Number((b - a).toPrecision(3)))} is too small: keep ${lo} and ${hi} at least ${MIN_EXTENT_TEXT} apart. ${DIVIDES_BY(`${hi} − ${lo}`)}` });
+    out.push({
+      path,
+      message: `${hi} − ${lo} = ${show(Number((b - a).toPrecision(3)))} is too small: keep ${lo} and ${hi} at least ${MIN_EXTENT_TEXT} apart. ${DIVIDES_BY(`${hi} − ${lo}`)}`,
+    });
   }
 }
 
@@ -163,10 +188,16 @@ export function validateBounds(b: FrustumBounds, perspective: boolean, out: Prob
   const okB = checkNumber(`${base}.bottom`, 'b', b.bottom, out);
   const okT = checkNumber(`${base}.top`, 't', b.top, out);
   if (okL && okR && b.left === b.right) {
-    out.push({ path: `${base}.right`, message: `l and r must differ (both are ${show(b.left)}): the view volume would have no width.` });
+    out.push({
+      path: `${base}.right`,
+      message: `l and r must differ (both are ${show(b.left)}): the view volume would have no width.`,
+    });
   } else if (okL && okR) checkExtent('l', 'r', b.left, b.right, `${base}.right`, out);
   if (okB && okT && b.bottom === b.top) {
-    out.push({ path: `${base}.top`, message: `b and t must differ (both are ${show(b.top)}): the view volume would have no height.` });
+    out.push({
+      path: `${base}.top`,
+      message: `b and t must differ (both are ${show(b.top)}): the view volume would have no height.`,
+    });
   } else if (okB && okT) checkExtent('b', 't', b.bottom, b.top, `${base}.top`, out);
   validateDepthPlanes(b.near, b.far, perspective, out, base);
 }
@@ -174,16 +205,30 @@ export function validateBounds(b: FrustumBounds, perspective: boolean, out: Prob
 export function validateViewport(v: ViewportParams, out: Problem[], base = 'viewport'): void {
   checkNumber(`${base}.x`, 's_x', v.x, out);
   checkNumber(`${base}.y`, 's_y', v.y, out);
-  for (const [key, label] of [['width', 'w_s'], ['height', 'h_s']] as const) {
+  for (const [key, label] of [
+    ['width', 'w_s'],
+    ['height', 'h_s'],
+  ] as const) {
     const value = v[key];
     if (!checkNumber(`${base}.${key}`, label, value, out)) continue;
-    if (!(value > 0)) out.push({ path: `${base}.${key}`, message: `${label} must be greater than 0 pixels (it is ${show(value)}).` });
-    else if (value > MAX_PIXELS) out.push({ path: `${base}.${key}`, message: `${label} must be at most ${MAX_PIXELS} pixels (it is ${show(value)}).` });
+    if (!(value > 0))
+      out.push({ path: `${base}.${key}`, message: `${label} must be greater than 0 pixels (it is ${show(value)}).` });
+    else if (value > MAX_PIXELS)
+      out.push({
+        path: `${base}.${key}`,
+        message: `${label} must be at most ${MAX_PIXELS} pixels (it is ${show(value)}).`,
+      });
   }
-  for (const [key, label] of [['near', 'n_s'], ['far', 'f_s']] as const) {
+  for (const [key, label] of [
+    ['near', 'n_s'],
+    ['far', 'f_s'],
+  ] as const) {
     const value = v[key];
     if (checkNumber(`${base}.${key}`, label, value, out) && !(value >= 0 && value <= 1)) {
-      out.push({ path: `${base}.${key}`, message: `${label} must lie between 0 and 1 (it is ${show(value)}): the depth buffer holds values in [0, 1].` });
+      out.push({
+        path: `${base}.${key}`,
+        message: `${label} must lie between 0 and 1 (it is ${show(value)}): the depth buffer holds values in [0, 1].`,
+      });
     }
   }
 }

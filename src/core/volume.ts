@@ -16,9 +16,18 @@ export function ndcCorners(range: DepthRange): [number, number, number][] {
 
 /** The 12 edges of the box, as pairs of corner indices of `ndcCorners`. */
 export const BOX_EDGES: readonly (readonly [number, number])[] = [
-  [0, 1], [2, 3], [4, 5], [6, 7], // along x
-  [0, 2], [1, 3], [4, 6], [5, 7], // along y
-  [0, 4], [1, 5], [2, 6], [3, 7], // along z
+  [0, 1],
+  [2, 3],
+  [4, 5],
+  [6, 7], // along x
+  [0, 2],
+  [1, 3],
+  [4, 6],
+  [5, 7], // along y
+  [0, 4],
+  [1, 5],
+  [2, 6],
+  [3, 7], // along z
 ];
 
 /** The NDC box's corners taken through `spaceFromClip` (an inverse projection) and de-homogenised. */
@@ -33,7 +42,11 @@ export function unprojectedCorners(spaceFromClip: Mat4, range: DepthRange): [num
  * The view volume's corners in clip space (x, y, z, w): the view-space
  * corners taken by M_projection, so that −w ≤ x, y, z ≤ w holds on the box.
  */
-export function clipVolumeCorners(clipFromView: Mat4, viewFromClip: Mat4, range: DepthRange): [number, number, number, number][] {
+export function clipVolumeCorners(
+  clipFromView: Mat4,
+  viewFromClip: Mat4,
+  range: DepthRange,
+): [number, number, number, number][] {
   return unprojectedCorners(viewFromClip, range).map(([x, y, z]) => transform(clipFromView, [x, y, z, 1]));
 }
 

@@ -16,7 +16,13 @@ export interface ProductRow {
 }
 
 export type WorkedStep =
-  | { kind: 'product'; stage: 'modeling' | 'viewing' | 'projection' | 'viewport'; symbol: string; input: number[]; rows: ProductRow[] }
+  | {
+      kind: 'product';
+      stage: 'modeling' | 'viewing' | 'projection' | 'viewport';
+      symbol: string;
+      input: number[];
+      rows: ProductRow[];
+    }
   | { kind: 'division'; w: number; rows: { name: string; numerator: number; result: number }[] }
   | { kind: 'behind-eye'; w: number };
 
@@ -44,7 +50,17 @@ export function workedSteps(pl: Pipeline, p: readonly [number, number, number]):
   const w = clip[3]!;
   if (!(w > 0)) return [...steps, { kind: 'behind-eye', w }];
   const ndc = [clip[0]! / w, clip[1]! / w, clip[2]! / w];
-  steps.push({ kind: 'division', w, rows: ['x_ndc', 'y_ndc', 'z_ndc'].map((name, i) => ({ name, numerator: clip[i]!, result: ndc[i]! })) });
-  steps.push({ kind: 'product', stage: 'viewport', symbol: 'M_viewport', input: [...ndc, 1], rows: product(pl.screenFromNdc, [...ndc, 1], ['x_screen', 'y_screen', 'depth', 'w']) });
+  steps.push({
+    kind: 'division',
+    w,
+    rows: ['x_ndc', 'y_ndc', 'z_ndc'].map((name, i) => ({ name, numerator: clip[i]!, result: ndc[i]! })),
+  });
+  steps.push({
+    kind: 'product',
+    stage: 'viewport',
+    symbol: 'M_viewport',
+    input: [...ndc, 1],
+    rows: product(pl.screenFromNdc, [...ndc, 1], ['x_screen', 'y_screen', 'depth', 'w']),
+  });
   return steps;
 }

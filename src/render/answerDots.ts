@@ -10,7 +10,8 @@ import { palette, pixelRatio } from './theme';
 
 /** The colours of the marks (given, right, wrong), the ring's is the views' line colour; sizes in CSS px. */
 const COLORS = { given: '#2563eb', right: '#15803d', wrong: '#c2410c' } as const;
-const SIZE = 11, RING = 22;
+const SIZE = 11,
+  RING = 22;
 
 export class AnswerDots extends Points<BufferGeometry, ShaderMaterial> {
   constructor() {
@@ -18,9 +19,11 @@ export class AnswerDots extends Points<BufferGeometry, ShaderMaterial> {
       new BufferGeometry(),
       new ShaderMaterial({
         uniforms: { scale: { value: pixelRatio() } },
-        vertexShader: 'attribute vec3 color; attribute float size; uniform float scale; varying vec3 vColor; varying float vRing; void main() { vColor = color; vRing = size > 15.0 ? 1.0 : 0.0; gl_PointSize = size * scale; gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0); }',
+        vertexShader:
+          'attribute vec3 color; attribute float size; uniform float scale; varying vec3 vColor; varying float vRing; void main() { vColor = color; vRing = size > 15.0 ? 1.0 : 0.0; gl_PointSize = size * scale; gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0); }',
         // A disc, or (the right pixel) a ring: what lies outside is not drawn.
-        fragmentShader: 'varying vec3 vColor; varying float vRing; void main() { float r = length(gl_PointCoord - 0.5) * 2.0; if (r > 1.0 || (vRing > 0.5 && r < 0.7)) discard; gl_FragColor = vec4(vColor, 1.0); }',
+        fragmentShader:
+          'varying vec3 vColor; varying float vRing; void main() { float r = length(gl_PointCoord - 0.5) * 2.0; if (r > 1.0 || (vRing > 0.5 && r < 0.7)) discard; gl_FragColor = vec4(vColor, 1.0); }',
         depthTest: false,
         depthWrite: false,
       }),
@@ -32,7 +35,9 @@ export class AnswerDots extends Points<BufferGeometry, ShaderMaterial> {
   /** Show these dots (window x, y), the right pixel's ring last, on top. */
   set(dots: readonly AnswerDot[]): void {
     const sorted = [...dots].sort((a, b) => Number(a.mark === 'answer') - Number(b.mark === 'answer'));
-    const position = new Float32Array(sorted.length * 3), color = new Float32Array(sorted.length * 3), size = new Float32Array(sorted.length);
+    const position = new Float32Array(sorted.length * 3),
+      color = new Float32Array(sorted.length * 3),
+      size = new Float32Array(sorted.length);
     const c = new Color();
     sorted.forEach((d, i) => {
       position.set([d.at[0], d.at[1], 0.02], 3 * i);

@@ -35,9 +35,23 @@ void main() {
 export function createCheckerFloor(size = 16, y = -1.25, checks = 8): Mesh<BufferGeometry, ShaderMaterial> {
   const h = size / 2;
   const g = new BufferGeometry();
-  g.setAttribute('position', new BufferAttribute(new Float32Array([-h, y, -h, h, y, -h, h, y, h, -h, y, -h, h, y, h, -h, y, h]), 3));
-  g.setAttribute('checkerUv', new BufferAttribute(new Float32Array([0, 0, checks, 0, checks, checks, 0, 0, checks, checks, 0, checks]), 2));
-  const m = new Mesh(g, new ShaderMaterial({ vertexShader, fragmentShader, side: DoubleSide, uniforms: { glClipFromWorld: { value: new Matrix4() }, affine: { value: 0 } } }));
+  g.setAttribute(
+    'position',
+    new BufferAttribute(new Float32Array([-h, y, -h, h, y, -h, h, y, h, -h, y, -h, h, y, h, -h, y, h]), 3),
+  );
+  g.setAttribute(
+    'checkerUv',
+    new BufferAttribute(new Float32Array([0, 0, checks, 0, checks, checks, 0, 0, checks, checks, 0, checks]), 2),
+  );
+  const m = new Mesh(
+    g,
+    new ShaderMaterial({
+      vertexShader,
+      fragmentShader,
+      side: DoubleSide,
+      uniforms: { glClipFromWorld: { value: new Matrix4() }, affine: { value: 0 } },
+    }),
+  );
   m.frustumCulled = false;
   m.visible = false;
   return m;

@@ -25,7 +25,11 @@ export class ImageDemos extends Group {
     this.floor.material.uniforms.affine!.value = checker === 'affine' ? 1 : 0;
     toThree(multiply(glClipFromClip(p.depth), p.clipFromWorld), this.floor.material.uniforms.glClipFromWorld!.value);
     this.zFight.visible = zFight;
-    if (zFight) this.zFight.update(unprojectedCorners(p.viewFromClip, p.depth.range), toThree(multiply(glClipFromClip(p.depth), p.clipFromView)));
+    if (zFight)
+      this.zFight.update(
+        unprojectedCorners(p.viewFromClip, p.depth.range),
+        toThree(multiply(glClipFromClip(p.depth), p.clipFromView)),
+      );
   }
   override dispose(): void {
     this.zFight.dispose();

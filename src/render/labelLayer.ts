@@ -15,7 +15,18 @@ import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import { layoutLabels, type LabelItem } from '../core/labelLayout';
 
 /** How much a label matters when two collide (higher stays); set by `label()` in primitives.ts. */
-export const PRIORITY = { marker: 100, readout: 90, axis: 60, tick: 55, axisName: 50, camera: 45, plane: 40, point: 35, origin: 30, vertex: 10 } as const;
+export const PRIORITY = {
+  marker: 100,
+  readout: 90,
+  axis: 60,
+  tick: 55,
+  axisName: 50,
+  camera: 45,
+  plane: 40,
+  point: 35,
+  origin: 30,
+  vertex: 10,
+} as const;
 
 interface Entry {
   obj: CSS2DObject;

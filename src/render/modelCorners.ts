@@ -17,12 +17,16 @@ export interface Corners {
 export function cornersOf(model: Model): Corners {
   const ready = made.get(model);
   if (ready) return ready;
-  const tri = model.triangles, vert = model.vertices, face = model.triangleColors;
+  const tri = model.triangles,
+    vert = model.vertices,
+    face = model.triangleColors;
   const n = tri.length;
   const position = new Float32Array(n * 3);
   const faceColor = new Float32Array(n * 3);
   for (let k = 0; k < n; k++) {
-    const v = 3 * tri[k]!, t = 3 * ((k / 3) | 0), o = 3 * k;
+    const v = 3 * tri[k]!,
+      t = 3 * ((k / 3) | 0),
+      o = 3 * k;
     position[o] = vert[v]!;
     position[o + 1] = vert[v + 1]!;
     position[o + 2] = vert[v + 2]!;

@@ -17,7 +17,9 @@ export const FILE_LIMITS = { bytes: 100 * 1024 * 1024, triangles: 2_000_000 } as
 export const FILE_TYPES = ['.obj', '.gltf', '.glb', '.stl'] as const;
 
 /** `numbering`: the vertices as the file numbers them, or merged by position (of the `listed` corners). */
-export type ReadResult = { ok: true; fitted: FittedModel; vertices: number; triangles: number; numbering: 'file' | 'merged'; listed: number } | { ok: false; message: string };
+export type ReadResult =
+  | { ok: true; fitted: FittedModel; vertices: number; triangles: number; numbering: 'file' | 'merged'; listed: number }
+  | { ok: false; message: string };
 
 const MB = (bytes: number) => `${(bytes / (1024 * 1024)).toFixed(bytes < 10 * 1024 * 1024 ? 1 : 0)} MB`;
 
@@ -36,7 +38,8 @@ export function checkFile(name: string, size: number): string | null {
     return `“${name}” is ${ext ? `a .${ext} file` : 'not a model file'}: the visualizer reads OBJ (.obj), glTF (.gltf, .glb) and STL (.stl).`;
   }
   if (size === 0) return `“${name}” is empty (0 bytes).`;
-  if (size > FILE_LIMITS.bytes) return `“${name}” is ${size.toLocaleString('en-US')} bytes (${MB(size)}): files up to ${MB(FILE_LIMITS.bytes)} (${FILE_LIMITS.bytes.toLocaleString('en-US')} bytes) can be read.`;
+  if (size > FILE_LIMITS.bytes)
+    return `“${name}” is ${size.toLocaleString('en-US')} bytes (${MB(size)}): files up to ${MB(FILE_LIMITS.bytes)} (${FILE_LIMITS.bytes.toLocaleString('en-US')} bytes) can be read.`;
   return null;
 }
 
@@ -44,12 +47,16 @@ export function checkFile(name: string, size: number): string | null {
 function stlProblem(name: string, data: ArrayBuffer): string | null {
   const bytes = new Uint8Array(data);
   const head = new TextDecoder().decode(bytes.subarray(0, Math.min(bytes.length, 512)));
-  const ascii = /^\s*solid/.test(head.replace(/^\uFEFF/, '')) && /facet|endsolid/.test(new TextDecoder().decode(bytes.subarray(0, Math.min(bytes.length, 4096))));
+  const ascii =
+    /^\s*solid/.test(head.replace(/^\uFEFF/, '')) &&
+    /facet|endsolid/.test(new TextDecoder().decode(bytes.subarray(0, Math.min(bytes.length, 4096))));
   if (ascii) return null;
-  if (data.byteLength < 84) return `“${name}” is too short to be an STL file (${data.byteLength} bytes; a binary STL has an 84-byte header).`;
+  if (data.byteLength < 84)
+    return `“${name}” is too short to be an STL file (${data.byteLength} bytes; a binary STL has an 84-byte header).`;
   const n = new DataView(data).getUint32(80, true);
   const want = 84 + 50 * n;
-  if (data.byteLength !== want) return `“${name}” is truncated or damaged: its header promises ${n.toLocaleString('en-US')} triangles (${want.toLocaleString('en-US')} bytes), but the file has ${data.byteLength.toLocaleString('en-US')} bytes.`;
+  if (data.byteLength !== want)
+    return `“${name}” is truncated or damaged: its header promises ${n.toLocaleString('en-US')} triangles (${want.toLocaleString('en-US')} bytes), but the file has ${data.byteLength.toLocaleString('en-US')} bytes.`;
   return null;
 }
 
@@ -59,9 +66,11 @@ function trianglesOf(root: Object3D): { positions: Float64Array; triangles: Uint
   const parts: { g: BufferGeometry; matrix: Matrix4 }[] = [];
   root.traverse((o) => {
     const mesh = o as Mesh;
-    if (mesh.isMesh && mesh.geometry?.getAttribute('position')) parts.push({ g: mesh.geometry, matrix: mesh.matrixWorld });
+    if (mesh.isMesh && mesh.geometry?.getAttribute('position'))
+      parts.push({ g: mesh.geometry, matrix: mesh.matrixWorld });
   });
-  let nv = 0, nt = 0;
+  let nv = 0,
+    nt = 0;
   for (const { g } of parts) {
     const count = g.getAttribute('position').count;
     nv += count;
@@ -70,7 +79,8 @@ function trianglesOf(root: Object3D): { positions: Float64Array; triangles: Uint
   const positions = new Float64Array(3 * nv);
   const triangles = new Uint32Array(3 * Math.floor(nt));
   const v = new Vector3();
-  let vo = 0, to = 0;
+  let vo = 0,
+    to = 0;
   for (const { g, matrix } of parts) {
     const pos = g.getAttribute('position');
     for (let i = 0; i < pos.count; i++) {
@@ -83,7 +93,11 @@ function trianglesOf(root: Object3D): { positions: Float64Array; triangles: Uint
     vo += pos.count;
     to += n;
   }
-  return { positions, triangles: triangles.subarray(0, to), indexed: parts.length > 0 && parts.every(({ g }) => g.getIndex() !== null) };
+  return {
+    positions,
+    triangles: triangles.subarray(0, to),
+    indexed: parts.length > 0 && parts.every(({ g }) => g.getIndex() !== null),
+  };
 }
 
 async function parse(kind: 'gltf' | 'glb' | 'stl', data: ArrayBuffer): Promise<Object3D> {
@@ -92,11 +106,22 @@ async function parse(kind: 'gltf' | 'glb' | 'stl', data: ArrayBuffer): Promise<O
     return new Mesh(new STLLoader().parse(data));
   }
   const { GLTFLoader } = await import('three/addons/loaders/GLTFLoader.js');
-  return new Promise((resolve, reject) => new GLTFLoader().parse(data, '', (gltf) => resolve(gltf.scene), (e) => reject(e instanceof Error ? e : new Error(String(e)))));
+  return new Promise((resolve, reject) =>
+    new GLTFLoader().parse(
+      data,
+      '',
+      (gltf) => resolve(gltf.scene),
+      (e) => reject(e instanceof Error ? e : new Error(String(e))),
+    ),
+  );
 }
 
 /** Read a model file into a fitted model, or say what is wrong with it. */
-export async function readModelFile(file: { name: string; size: number; arrayBuffer(): Promise<ArrayBuffer> }): Promise<ReadResult> {
+export async function readModelFile(file: {
+  name: string;
+  size: number;
+  arrayBuffer(): Promise<ArrayBuffer>;
+}): Promise<ReadResult> {
   const name = file.name;
   const early = checkFile(name, file.size);
   if (early) return { ok: false, message: early };
@@ -124,18 +149,37 @@ export async function readModelFile(file: { name: string; size: number; arrayBuf
       root = await parse(kind, data);
     } catch (e) {
       const why = e instanceof Error ? e.message : String(e);
-      return { ok: false, message: `“${name}” is not a readable ${kind === 'stl' ? 'STL' : 'glTF'} file: ${why.length > 160 ? `${why.slice(0, 160)}…` : why}` };
+      return {
+        ok: false,
+        message: `“${name}” is not a readable ${kind === 'stl' ? 'STL' : 'glTF'} file: ${why.length > 160 ? `${why.slice(0, 160)}…` : why}`,
+      };
     }
     mesh = trianglesOf(root);
   }
   const { positions, triangles } = mesh;
   const nt = triangles.length / 3;
-  if (nt === 0) return { ok: false, message: `“${name}” has no triangles (a model needs faces; lines and points alone are not read).` };
-  if (nt > FILE_LIMITS.triangles) return { ok: false, message: `“${name}” has ${nt.toLocaleString('en-US')} triangles: up to ${FILE_LIMITS.triangles.toLocaleString('en-US')} can be shown.` };
-  if (!positions.every(Number.isFinite)) return { ok: false, message: `“${name}” has vertex coordinates that are not finite numbers.` };
+  if (nt === 0)
+    return {
+      ok: false,
+      message: `“${name}” has no triangles (a model needs faces; lines and points alone are not read).`,
+    };
+  if (nt > FILE_LIMITS.triangles)
+    return {
+      ok: false,
+      message: `“${name}” has ${nt.toLocaleString('en-US')} triangles: up to ${FILE_LIMITS.triangles.toLocaleString('en-US')} can be shown.`,
+    };
+  if (!positions.every(Number.isFinite))
+    return { ok: false, message: `“${name}” has vertex coordinates that are not finite numbers.` };
   // One vertex per distinct position where the file gave every corner apart.
   const merged = mesh.indexed ? { positions, triangles } : mergeEqualPositions(positions, triangles);
   const fitted = modelFromTriangles('file', name, merged.positions, merged.triangles);
   if (kind === 'obj') fitted.model = { ...fitted.model, objNumbering: true };
-  return { ok: true, fitted, vertices: merged.positions.length / 3, triangles: nt, numbering: mesh.indexed ? 'file' : 'merged', listed: positions.length / 3 };
+  return {
+    ok: true,
+    fitted,
+    vertices: merged.positions.length / 3,
+    triangles: nt,
+    numbering: mesh.indexed ? 'file' : 'merged',
+    listed: positions.length / 3,
+  };
 }

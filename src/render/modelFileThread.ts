@@ -16,7 +16,10 @@ export function readModelFileOffPage(file: File): Promise<ReadResult> {
   try {
     worker = new Worker(new URL('./modelFileWorker.ts', import.meta.url), { type: 'module' });
   } catch (e) {
-    return Promise.resolve({ ok: false, message: `${file.name} could not be read: this browser did not start the file reader (${e instanceof Error ? e.message : String(e)}).` });
+    return Promise.resolve({
+      ok: false,
+      message: `${file.name} could not be read: this browser did not start the file reader (${e instanceof Error ? e.message : String(e)}).`,
+    });
   }
   return new Promise((resolve) => {
     worker.addEventListener('message', (e: MessageEvent<WorkerAnswer>) => {
@@ -29,7 +32,10 @@ export function readModelFileOffPage(file: File): Promise<ReadResult> {
     worker.addEventListener('error', (e) => {
       e.preventDefault();
       worker.terminate();
-      resolve({ ok: false, message: `${file.name} could not be read: the file reader stopped${e.message ? ` (${e.message})` : ''}; a smaller file may work.` });
+      resolve({
+        ok: false,
+        message: `${file.name} could not be read: the file reader stopped${e.message ? ` (${e.message})` : ''}; a smaller file may work.`,
+      });
     });
     worker.postMessage(file);
   });

@@ -17,11 +17,26 @@ addEventListener('message', (e: MessageEvent<File>) => {
   readModelFile(file).then(
     (r) => {
       if (!r.ok) return answer(r);
-      const m = r.fitted.model, corners = cornersOf(m);
-      const arrays = [m.vertices, m.triangles, m.triangleColors, corners.position, corners.faceColor, ...(corners.uv ? [corners.uv] : [])];
-      answer({ ...r, corners }, arrays.map((a) => a.buffer));
+      const m = r.fitted.model,
+        corners = cornersOf(m);
+      const arrays = [
+        m.vertices,
+        m.triangles,
+        m.triangleColors,
+        corners.position,
+        corners.faceColor,
+        ...(corners.uv ? [corners.uv] : []),
+      ];
+      answer(
+        { ...r, corners },
+        arrays.map((a) => a.buffer),
+      );
     },
     // readModelFile says what is wrong instead of throwing; this is for what it did not foresee (memory, say).
-    (err: unknown) => answer({ ok: false, message: `“${file.name}” could not be read (${err instanceof Error ? err.message : String(err)}).` }),
+    (err: unknown) =>
+      answer({
+        ok: false,
+        message: `“${file.name}” could not be read (${err instanceof Error ? err.message : String(err)}).`,
+      }),
   );
 });

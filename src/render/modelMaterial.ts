@@ -161,6 +161,8 @@ export function createModelMaterial(mode: ModelMode): ModelMaterial {
  */
 export function bindGlFromShown(object: Object3D, material: ModelMaterial): void {
   object.onBeforeRender = (_renderer, _scene, camera) => {
-    material.uniforms.glFromShown.value.multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse).multiply(material.uniforms.displayFromSpace.value);
+    material.uniforms.glFromShown.value
+      .multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse)
+      .multiply(material.uniforms.displayFromSpace.value);
   };
 }

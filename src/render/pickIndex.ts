@@ -80,7 +80,14 @@ async function build(model: Model): Promise<Entry> {
  * hierarchy, or null. A box whose corners do not all project (one is behind
  * the eye) is searched.
  */
-export function pickThroughIndex(entry: Entry, vertices: Float64Array, project: ScreenProjector, x: number, y: number, radius: number): number | null {
+export function pickThroughIndex(
+  entry: Entry,
+  vertices: Float64Array,
+  project: ScreenProjector,
+  x: number,
+  y: number,
+  radius: number,
+): number | null {
   const { bvh, index } = entry;
   if (!bvh || !index) return null;
   const at = { x: 0, y: 0 };
@@ -88,9 +95,13 @@ export function pickThroughIndex(entry: Entry, vertices: Float64Array, project: 
   let bestD = radius * radius;
   bvh.shapecast({
     intersectsBounds(box: Box3) {
-      let x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
+      let x0 = Infinity,
+        x1 = -Infinity,
+        y0 = Infinity,
+        y1 = -Infinity;
       for (let c = 0; c < 8; c++) {
-        if (!project(c & 1 ? box.max.x : box.min.x, c & 2 ? box.max.y : box.min.y, c & 4 ? box.max.z : box.min.z, at)) return 1; // INTERSECTED: search it
+        if (!project(c & 1 ? box.max.x : box.min.x, c & 2 ? box.max.y : box.min.y, c & 4 ? box.max.z : box.min.z, at))
+          return 1; // INTERSECTED: search it
         x0 = Math.min(x0, at.x);
         x1 = Math.max(x1, at.x);
         y0 = Math.min(y0, at.y);

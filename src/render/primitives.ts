@@ -3,7 +3,20 @@
  * rewritten when the pipeline changes, text labels (CSS2D, crisp at any
  * size), the model's geometry, and the axes triad.
  */
-import { BufferAttribute, BufferGeometry, Color, Float32BufferAttribute, Group, LineBasicMaterial, LineSegments, Points, PointsMaterial, Sphere, Vector3, type ColorRepresentation } from 'three';
+import {
+  BufferAttribute,
+  BufferGeometry,
+  Color,
+  Float32BufferAttribute,
+  Group,
+  LineBasicMaterial,
+  LineSegments,
+  Points,
+  PointsMaterial,
+  Sphere,
+  Vector3,
+  type ColorRepresentation,
+} from 'three';
 import { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { WideLines } from './wideLines';
 import { modelBounds, type Model } from '../core/models';
@@ -28,7 +41,9 @@ function loadWide(set: LineSet): void {
   wideLoading = true;
   void import('./wideLines').then((m) => {
     wide = m;
-    waitingForWide.forEach((s) => { s.commit(true); });
+    waitingForWide.forEach((s) => {
+      s.commit(true);
+    });
     waitingForWide.clear();
     onWideLoaded();
   });
@@ -73,7 +88,14 @@ export class LineSet extends Group {
   commit(again = false): void {
     const width = palette.lineWidth;
     const last = this.committed;
-    if (!again && last && last.width === width && sameNumbers(last.points, this.points) && sameNumbers(last.colors, this.colors)) return;
+    if (
+      !again &&
+      last &&
+      last.width === width &&
+      sameNumbers(last.points, this.points) &&
+      sameNumbers(last.colors, this.colors)
+    )
+      return;
     this.committed = { points: this.points, colors: this.colors, width };
     if (width > 1 && !wide) loadWide(this);
     const drawWide = width > 1 && wide !== null;
@@ -134,8 +156,14 @@ function sameNumbers(a: readonly number[], b: readonly number[]): boolean {
 
 /** The segments of a square grid of `size` with `divisions` cells on the plane y = 0, centred on the origin (as GridHelper). */
 export function gridSegments(size: number, divisions: number): { axes: P3[]; lines: P3[] } {
-  const h = size / 2, step = size / divisions;
-  const axes: P3[] = [[-h, 0, 0], [h, 0, 0], [0, 0, -h], [0, 0, h]];
+  const h = size / 2,
+    step = size / divisions;
+  const axes: P3[] = [
+    [-h, 0, 0],
+    [h, 0, 0],
+    [0, 0, -h],
+    [0, 0, h],
+  ];
   const lines: P3[] = [];
   for (let i = 0; i <= divisions; i++) {
     const k = -h + i * step;
@@ -224,13 +252,19 @@ export function modelGeometry(model: Model): BufferGeometry {
  */
 function withBoundingSphere(g: BufferGeometry, model: Model): BufferGeometry {
   const { min, max } = modelBounds(model);
-  g.boundingSphere = new Sphere(new Vector3((min[0] + max[0]) / 2, (min[1] + max[1]) / 2, (min[2] + max[2]) / 2), Math.hypot(max[0] - min[0], max[1] - min[1], max[2] - min[2]) / 2);
+  g.boundingSphere = new Sphere(
+    new Vector3((min[0] + max[0]) / 2, (min[1] + max[1]) / 2, (min[2] + max[2]) / 2),
+    Math.hypot(max[0] - min[0], max[1] - min[1], max[2] - min[2]) / 2,
+  );
   return g;
 }
 
 /** The unit axes x, y, z. */
-export const UNIT: readonly [P3, P3, P3] = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
-
+export const UNIT: readonly [P3, P3, P3] = [
+  [1, 0, 0],
+  [0, 1, 0],
+  [0, 0, 1],
+];
 
 /**
  * An axes triad: three arrows from `origin` along the given directions, each
@@ -249,10 +283,19 @@ export class Triad extends Group {
       const tip: P3 = [origin[0] + d[0] * length, origin[1] + d[1] * length, origin[2] + d[2] * length];
       // Shaft plus a two-stroke arrow head in the plane of the axis and its neighbour.
       const e = dirs[(i + 1) % 3]!;
-      const back = 0.12 * length, side = 0.05 * length;
-      const head = (s: number): P3 => [tip[0] - d[0] * back + e[0] * side * s, tip[1] - d[1] * back + e[1] * side * s, tip[2] - d[2] * back + e[2] * side * s];
+      const back = 0.12 * length,
+        side = 0.05 * length;
+      const head = (s: number): P3 => [
+        tip[0] - d[0] * back + e[0] * side * s,
+        tip[1] - d[1] * back + e[1] * side * s,
+        tip[2] - d[2] * back + e[2] * side * s,
+      ];
       lines.segments([origin, tip, tip, head(1), tip, head(-1)], palette.axes[i]!);
-      const at: P3 = [origin[0] + d[0] * length * 1.14, origin[1] + d[1] * length * 1.14, origin[2] + d[2] * length * 1.14];
+      const at: P3 = [
+        origin[0] + d[0] * length * 1.14,
+        origin[1] + d[1] * length * 1.14,
+        origin[2] + d[2] * length * 1.14,
+      ];
       setLabel(this.labels[i]!, this.labels[i]!.element.textContent ?? '', at);
     });
   }
@@ -264,8 +307,13 @@ export class Triad extends Group {
 
 /** A bounding sphere (centre of the box, half its diagonal) of a set of points. */
 export function sphereOf(pts: readonly P3[]): { center: P3; radius: number } {
-  const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
-  for (const q of pts) for (let i = 0; i < 3; i++) { lo[i] = Math.min(lo[i]!, q[i]!); hi[i] = Math.max(hi[i]!, q[i]!); }
+  const lo = [Infinity, Infinity, Infinity],
+    hi = [-Infinity, -Infinity, -Infinity];
+  for (const q of pts)
+    for (let i = 0; i < 3; i++) {
+      lo[i] = Math.min(lo[i]!, q[i]!);
+      hi[i] = Math.max(hi[i]!, q[i]!);
+    }
   const center: P3 = [(lo[0]! + hi[0]!) / 2, (lo[1]! + hi[1]!) / 2, (lo[2]! + hi[2]!) / 2];
   return { center, radius: Math.hypot(hi[0]! - lo[0]!, hi[1]! - lo[1]!, hi[2]! - lo[2]!) / 2 };
 }

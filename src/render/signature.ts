@@ -24,14 +24,23 @@ function visit(o: Drawn, out: number[]): void {
     pushAll(out, o.matrixWorld.elements);
     geometry(o.geometry, out);
     const m = o.material;
-    if (Array.isArray(m)) m.forEach((x) => { material(x, out); });
+    if (Array.isArray(m))
+      m.forEach((x) => {
+        material(x, out);
+      });
     else if (m) material(m, out);
   }
   for (const c of o.children) visit(c as Drawn, out);
 }
 
 function geometry(g: BufferGeometry, out: number[]): void {
-  out.push(g.id, g.drawRange.start, g.drawRange.count, g.index ? g.index.version : -1, (g as { instanceCount?: number }).instanceCount ?? -1);
+  out.push(
+    g.id,
+    g.drawRange.start,
+    g.drawRange.count,
+    g.index ? g.index.version : -1,
+    (g as { instanceCount?: number }).instanceCount ?? -1,
+  );
   for (const a of Object.values(g.attributes)) {
     const data = (a as { data?: { version: number } }).data; // an interleaved attribute keeps its version on its buffer
     out.push(a.count, data ? data.version : (a as { version: number }).version);
@@ -39,8 +48,21 @@ function geometry(g: BufferGeometry, out: number[]): void {
 }
 
 function material(m: Material, out: number[]): void {
-  const x = m as Material & { color?: { r: number; g: number; b: number }; size?: number; uniforms?: Record<string, { value: unknown }> };
-  out.push(m.id, m.version, m.visible ? 1 : 0, m.opacity, m.side, m.depthTest ? 1 : 0, m.depthWrite ? 1 : 0, m.transparent ? 1 : 0);
+  const x = m as Material & {
+    color?: { r: number; g: number; b: number };
+    size?: number;
+    uniforms?: Record<string, { value: unknown }>;
+  };
+  out.push(
+    m.id,
+    m.version,
+    m.visible ? 1 : 0,
+    m.opacity,
+    m.side,
+    m.depthTest ? 1 : 0,
+    m.depthWrite ? 1 : 0,
+    m.transparent ? 1 : 0,
+  );
   if (x.color) out.push(x.color.r, x.color.g, x.color.b);
   if (typeof x.size === 'number') out.push(x.size);
   if (x.uniforms) for (const u of Object.values(x.uniforms)) value(u.value, out);
@@ -53,7 +75,8 @@ function value(v: unknown, out: number[]): void {
   if (typeof v !== 'object') return void out.push(NaN);
   const o = v as Record<string, unknown>;
   if (o.isTexture) return void out.push(o.id as number, o.version as number);
-  if (Array.isArray(v) || ArrayBuffer.isView(v)) return void Array.prototype.forEach.call(v, (e: unknown) => value(e, out));
+  if (Array.isArray(v) || ArrayBuffer.isView(v))
+    return void Array.prototype.forEach.call(v, (e: unknown) => value(e, out));
   if (o.elements) return void pushAll(out, o.elements as ArrayLike<number>);
   if ('isColor' in o) return void out.push(o.r as number, o.g as number, o.b as number);
   for (const k of ['x', 'y', 'z', 'w'] as const) if (typeof o[k] === 'number') out.push(o[k] as number);

@@ -6,7 +6,11 @@
 import { palette } from './theme';
 
 /** Draw a frame now, then copy the views' rectangles (in canvas pixels) into a new 2D canvas. */
-export function snapshotViews(glCanvas: HTMLCanvasElement, frameNow: () => void, views: readonly HTMLElement[]): HTMLCanvasElement {
+export function snapshotViews(
+  glCanvas: HTMLCanvasElement,
+  frameNow: () => void,
+  views: readonly HTMLElement[],
+): HTMLCanvasElement {
   const shown = views.filter((v) => v.getBoundingClientRect().width >= 2);
   if (shown.length === 0) throw new Error('no view is shown');
   // The drawing buffer is only valid right after drawing, in the same task.
@@ -14,8 +18,10 @@ export function snapshotViews(glCanvas: HTMLCanvasElement, frameNow: () => void,
   const cr = glCanvas.getBoundingClientRect();
   const scale = glCanvas.width / Math.max(1, cr.width);
   const rects = shown.map((v) => v.getBoundingClientRect());
-  const left = Math.min(...rects.map((r) => r.left)), top = Math.min(...rects.map((r) => r.top));
-  const right = Math.max(...rects.map((r) => r.right)), bottom = Math.max(...rects.map((r) => r.bottom));
+  const left = Math.min(...rects.map((r) => r.left)),
+    top = Math.min(...rects.map((r) => r.top));
+  const right = Math.max(...rects.map((r) => r.right)),
+    bottom = Math.max(...rects.map((r) => r.bottom));
   const out = document.createElement('canvas');
   out.width = Math.round((right - left) * scale);
   out.height = Math.round((bottom - top) * scale);
@@ -24,8 +30,19 @@ export function snapshotViews(glCanvas: HTMLCanvasElement, frameNow: () => void,
   g.fillStyle = palette.background;
   g.fillRect(0, 0, out.width, out.height);
   for (const r of rects) {
-    const sx = (r.left - cr.left) * scale, sy = (r.top - cr.top) * scale;
-    g.drawImage(glCanvas, sx, sy, r.width * scale, r.height * scale, (r.left - left) * scale, (r.top - top) * scale, r.width * scale, r.height * scale);
+    const sx = (r.left - cr.left) * scale,
+      sy = (r.top - cr.top) * scale;
+    g.drawImage(
+      glCanvas,
+      sx,
+      sy,
+      r.width * scale,
+      r.height * scale,
+      (r.left - left) * scale,
+      (r.top - top) * scale,
+      r.width * scale,
+      r.height * scale,
+    );
   }
   g.scale(scale, scale);
   g.translate(-left, -top);
@@ -59,7 +76,8 @@ function paintText(g: CanvasRenderingContext2D, view: HTMLElement): void {
     // Titles read from the left, as on the page; labels are centred on their point.
     const title = el.classList.contains('view-title');
     g.textAlign = title ? 'left' : 'center';
-    const x = title ? r.left + parseFloat(cs.paddingLeft) : r.left + r.width / 2, y = r.top + r.height / 2;
+    const x = title ? r.left + parseFloat(cs.paddingLeft) : r.left + r.width / 2,
+      y = r.top + r.height / 2;
     // A halo in the background colour keeps the text readable over lines, as on the page.
     g.lineWidth = 3;
     g.strokeStyle = palette.background;
@@ -69,4 +87,3 @@ function paintText(g: CanvasRenderingContext2D, view: HTMLElement): void {
   }
   g.restore();
 }
-

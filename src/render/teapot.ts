@@ -25,6 +25,15 @@ export function loadTeapot(): Promise<void> {
  * idle, not in the middle of a drag (it was a long task there).
  */
 export function preloadTeapot(): Promise<void> {
-  const idle = (fn: () => void) => (typeof requestIdleCallback === 'function' ? requestIdleCallback(fn, { timeout: 10_000 }) : setTimeout(fn, 0));
-  return loadAddOn().then((a) => new Promise<void>((done) => idle(() => { build(a); return done(); })));
+  const idle = (fn: () => void) =>
+    typeof requestIdleCallback === 'function' ? requestIdleCallback(fn, { timeout: 10_000 }) : setTimeout(fn, 0);
+  return loadAddOn().then(
+    (a) =>
+      new Promise<void>((done) =>
+        idle(() => {
+          build(a);
+          return done();
+        }),
+      ),
+  );
 }

@@ -12,7 +12,12 @@ export function teapotModel(): Model {
   const g = new TeapotGeometry(1, 6);
   const position = g.getAttribute('position');
   const index = g.getIndex();
-  const m = modelFromTriangles('teapot', MODEL_TITLES.teapot, Float64Array.from(position.array as ArrayLike<number>), Uint32Array.from(index!.array as ArrayLike<number>)).model;
+  const m = modelFromTriangles(
+    'teapot',
+    MODEL_TITLES.teapot,
+    Float64Array.from(position.array as ArrayLike<number>),
+    Uint32Array.from(index!.array as ArrayLike<number>),
+  ).model;
   g.dispose();
   return m;
 }

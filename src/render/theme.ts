@@ -49,7 +49,19 @@ const AXES_FROM_CSS = ['--x', '--y', '--z'] as const;
 export const pixelRatio = (): number => Math.min(window.devicePixelRatio || 1, 2);
 
 /** The palette in use (mutated in place by `usePalette`; these values only until the page's style is read). */
-export const palette: Palette = { background: '#ffffff', image: '#eeeeee', line: '#000000', gridLine: '#cccccc', gridAxis: '#888888', guide: '#888888', axes: ['#cc0000', '#008800', '#0000cc'], viewport: '#0000cc', lineWidth: 1, dotSize: 9, textScale: 1 };
+export const palette: Palette = {
+  background: '#ffffff',
+  image: '#eeeeee',
+  line: '#000000',
+  gridLine: '#cccccc',
+  gridAxis: '#888888',
+  guide: '#888888',
+  axes: ['#cc0000', '#008800', '#0000cc'],
+  viewport: '#0000cc',
+  lineWidth: 1,
+  dotSize: 9,
+  textScale: 1,
+};
 /** The views' background, as a three.js colour (mutated in place). */
 export const BACKGROUND = new Color(palette.background);
 export const IMAGE_BACKGROUND = new Color(palette.image);
@@ -65,7 +77,8 @@ export function usePalette(theme: Theme): void {
   for (const [key, name] of Object.entries(FROM_CSS) as [keyof typeof FROM_CSS, string][]) {
     const v = read(name);
     if (!v) continue;
-    if (key === 'lineWidth' || key === 'dotSize' || key === 'textScale') palette[key] = Number.parseFloat(v) || palette[key];
+    if (key === 'lineWidth' || key === 'dotSize' || key === 'textScale')
+      palette[key] = Number.parseFloat(v) || palette[key];
     else palette[key] = v;
   }
   const axes = AXES_FROM_CSS.map(read);

@@ -79,7 +79,14 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
   };
   // The context is asked for here, so that a browser without WebGL 2 gets our message (main.ts) rather than three.js's console error.
   // The drawing buffer is kept between frames: a frame draws only the views that changed.
-  const gl = canvas.getContext('webgl2', { alpha: true, antialias: true, depth: true, stencil: false, premultipliedAlpha: true, preserveDrawingBuffer: true });
+  const gl = canvas.getContext('webgl2', {
+    alpha: true,
+    antialias: true,
+    depth: true,
+    stencil: false,
+    premultipliedAlpha: true,
+    preserveDrawingBuffer: true,
+  });
   if (!gl) throw new Error('this browser or device offers no WebGL 2');
   const renderer = new WebGLRenderer({ canvas, context: gl, antialias: true, alpha: true });
   renderer.setPixelRatio(pixelRatio());
@@ -127,28 +134,45 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
     updateViews = null;
     update?.();
   };
-  const stop = deferredEffect(() => {
-    usePalette(theme.value);
-    const model = store.model.value;
-    const pipeline = store.pipeline.value;
-    const probe = store.probe.value;
-    const doc = store.doc.value;
-    if (!geometry || geometryOf !== model) {
-      geometry?.dispose();
-      geometry = modelGeometry(model);
-      geometryOf = model;
-      setHeavyScene(model.triangles.length / 3 > HEAVY_TRIANGLES);
-      pickIndexOf(model); // a large model's picking hierarchy starts building in a worker now
-    }
-    const n = vertexCount(model);
-    const vertexTraces = model.numbered ? Array.from({ length: n }, (_, i) => trace(pipeline, vertexOf(model, i))) : [];
-    const ctx = { pipeline, model, geometry: geometry as BufferGeometry, probe, params: doc, clipped: store.clipped.value, divideFirst: store.divideFirst.value, checker: store.checker.value, zFight: store.zFight.value, vertexTraces, blind: store.blind.value };
-    for (const v of views) v.update(ctx);
-    requestRender();
-  }, (run) => {
-    updateViews = run;
-    requestRender();
-  });
+  const stop = deferredEffect(
+    () => {
+      usePalette(theme.value);
+      const model = store.model.value;
+      const pipeline = store.pipeline.value;
+      const probe = store.probe.value;
+      const doc = store.doc.value;
+      if (!geometry || geometryOf !== model) {
+        geometry?.dispose();
+        geometry = modelGeometry(model);
+        geometryOf = model;
+        setHeavyScene(model.triangles.length / 3 > HEAVY_TRIANGLES);
+        pickIndexOf(model); // a large model's picking hierarchy starts building in a worker now
+      }
+      const n = vertexCount(model);
+      const vertexTraces = model.numbered
+        ? Array.from({ length: n }, (_, i) => trace(pipeline, vertexOf(model, i)))
+        : [];
+      const ctx = {
+        pipeline,
+        model,
+        geometry: geometry as BufferGeometry,
+        probe,
+        params: doc,
+        clipped: store.clipped.value,
+        divideFirst: store.divideFirst.value,
+        checker: store.checker.value,
+        zFight: store.zFight.value,
+        vertexTraces,
+        blind: store.blind.value,
+      };
+      for (const v of views) v.update(ctx);
+      requestRender();
+    },
+    (run) => {
+      updateViews = run;
+      requestRender();
+    },
+  );
 
   // The division morph acts on the clip view alone.
   const clipView = views.find((v) => v instanceof ClipView) as ClipView;
@@ -179,7 +203,12 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
       const r = el.getBoundingClientRect();
       // A practice question about where a vertex lands: the click is the answer, a window pixel (src/ui/panel/practice.ts).
       if (view instanceof ScreenView && store.blind.peek()) {
-        el.dispatchEvent(new CustomEvent('window-pixel', { detail: view.windowPixelAt(e.clientX - r.left, e.clientY - r.top), bubbles: true }));
+        el.dispatchEvent(
+          new CustomEvent('window-pixel', {
+            detail: view.windowPixelAt(e.clientX - r.left, e.clientY - r.top),
+            bubbles: true,
+          }),
+        );
         return;
       }
       const hit = view.pick(e.clientX - r.left, e.clientY - r.top, e.pointerType === 'touch' ? 28 : 16);
@@ -203,7 +232,9 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
   const onRestored = () => {
     lost = false;
     drawAll = true;
-    views.forEach((v) => { v.forgetDrawn(); });
+    views.forEach((v) => {
+      v.forgetDrawn();
+    });
     onContext?.(false);
     requestRender();
   };
@@ -242,13 +273,21 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
     if (cr.width < 1 || cr.height < 1) return;
     // (three.js sizes the buffer as floor(CSS size × pixel ratio): compared so, a canvas 899.6 px wide is not resized
     // on every frame, a write of its width that invalidates the page's layout each time.)
-    if (canvas.width !== Math.floor(cr.width * renderer.getPixelRatio()) || canvas.height !== Math.floor(cr.height * renderer.getPixelRatio())) {
+    if (
+      canvas.width !== Math.floor(cr.width * renderer.getPixelRatio()) ||
+      canvas.height !== Math.floor(cr.height * renderer.getPixelRatio())
+    ) {
       renderer.setSize(cr.width, cr.height, false);
     }
     for (const v of views) v.prepare(renderer);
     // Read every rectangle before drawing: the label layers write styles, and a read after a write forces a layout.
     const rects = views.map((v) => v.surface.getBoundingClientRect());
-    const layout = [canvas.width, canvas.height, BACKGROUND.getHex(), ...rects.flatMap((r) => [r.left - cr.left, r.top - cr.top, r.width, r.height])].join(' ');
+    const layout = [
+      canvas.width,
+      canvas.height,
+      BACKGROUND.getHex(),
+      ...rects.flatMap((r) => [r.left - cr.left, r.top - cr.top, r.width, r.height]),
+    ].join(' ');
     if (drawAll || layout !== drawnLayout) {
       drawnAs.clear();
       renderer.setScissorTest(false);
@@ -260,9 +299,11 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
     renderer.setScissorTest(true);
     views.forEach((v, i) => {
       const r = rects[i]!;
-      const w = Math.round(r.width), h = Math.round(r.height);
+      const w = Math.round(r.width),
+        h = Math.round(r.height);
       if (w < 2 || h < 2) return;
-      const x = Math.round(r.left - cr.left), y = Math.round(cr.bottom - r.bottom);
+      const x = Math.round(r.left - cr.left),
+        y = Math.round(cr.bottom - r.bottom);
       v.resize(w, h);
       // The camera first: helpers sized by their distance to it (the gizmo, the handles) read its matrix while the scene updates.
       v.camera.updateMatrixWorld();
@@ -277,7 +318,9 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
       renderer.render(v.scene, v.camera);
       v.drawn();
     });
-    renderLabelLayers(views.flatMap((v, i) => (rects[i]!.width >= 2 && rects[i]!.height >= 2 ? (v.labelJob() ?? []) : [])));
+    renderLabelLayers(
+      views.flatMap((v, i) => (rects[i]!.width >= 2 && rects[i]!.height >= 2 ? (v.labelJob() ?? []) : [])),
+    );
   }
 
   return {
@@ -289,7 +332,11 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
     },
     snapshot: (spaces = []) => {
       if (!pictures) throw new Error('the picture taker is still loading; try again in a moment');
-      return pictures.snapshotViews(canvas, () => frame(), views.filter((v) => spaces.length === 0 || spaces.includes(v.space)).map((v) => v.element));
+      return pictures.snapshotViews(
+        canvas,
+        () => frame(),
+        views.filter((v) => spaces.length === 0 || spaces.includes(v.space)).map((v) => v.element),
+      );
     },
     gl: renderer.getContext(),
     dispose() {
@@ -297,9 +344,13 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
       stopMorph();
       stopDots();
       resize.disconnect();
-      cleanups.forEach((c) => { c(); });
+      cleanups.forEach((c) => {
+        c();
+      });
       disposed = true;
-      views.forEach((v) => { v.dispose(); });
+      views.forEach((v) => {
+        v.dispose();
+      });
       geometry?.dispose();
       renderer.dispose();
     },

@@ -15,13 +15,21 @@ export type WideLines = LineSegments2;
 export function wideLines(width: number): WideLines {
   // Both sides: LineSegments2 is a Mesh, so three.js turns its quads' front face over under a mirror
   // (det < 0: the clip and NDC views' diag(1, 1, −1)), and one-sided quads would all be culled there.
-  const lines = new LineSegments2(new LineSegmentsGeometry(), new LineMaterial({ vertexColors: true, linewidth: width, side: DoubleSide }));
+  const lines = new LineSegments2(
+    new LineSegmentsGeometry(),
+    new LineMaterial({ vertexColors: true, linewidth: width, side: DoubleSide }),
+  );
   lines.frustumCulled = false;
   return lines;
 }
 
 /** Put new segments in: a new geometry, the old one's GPU buffers freed. */
-export function setWideSegments(lines: WideLines, width: number, points: readonly number[], colors: readonly number[]): void {
+export function setWideSegments(
+  lines: WideLines,
+  width: number,
+  points: readonly number[],
+  colors: readonly number[],
+): void {
   lines.material.linewidth = width;
   lines.geometry.dispose();
   const g = new LineSegmentsGeometry();

@@ -24,7 +24,12 @@ void main() { gl_FragColor = vec4(color, 1.0); }
 function surface(color: string, order: number): Mesh<BufferGeometry, ShaderMaterial> {
   const m = new Mesh(
     new BufferGeometry(),
-    new ShaderMaterial({ vertexShader, fragmentShader, side: DoubleSide, uniforms: { glClipFromView: { value: new Matrix4() }, color: { value: new Color(color).convertLinearToSRGB() } } }),
+    new ShaderMaterial({
+      vertexShader,
+      fragmentShader,
+      side: DoubleSide,
+      uniforms: { glClipFromView: { value: new Matrix4() }, color: { value: new Color(color).convertLinearToSRGB() } },
+    }),
   );
   m.frustumCulled = false;
   m.renderOrder = order;
@@ -45,17 +50,33 @@ export class ZFightDemo extends Group {
    * to 95 % of the way to the far face.
    */
   update(corners: readonly Vec3[], glClipFromView: Matrix4): void {
-    const lerp = (a: Vec3, b: Vec3, t: number): Vec3 => [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t];
+    const lerp = (a: Vec3, b: Vec3, t: number): Vec3 => [
+      a[0] + (b[0] - a[0]) * t,
+      a[1] + (b[1] - a[1]) * t,
+      a[2] + (b[2] - a[2]) * t,
+    ];
     // On the near and far faces: 0 (−x, −y), 1 (+x, −y), 2 (−x, +y), 3 (+x, +y).
     const at = (u: number, v: number, depth: number): Vec3 => {
       const near = lerp(lerp(corners[0]!, corners[1]!, u), lerp(corners[2]!, corners[3]!, u), v);
       const far = lerp(lerp(corners[4]!, corners[5]!, u), lerp(corners[6]!, corners[7]!, u), v);
       return lerp(near, far, depth);
     };
-    const quad = [at(0.15, 0.62, 0.6), at(0.85, 0.62, 0.6), at(0.85, 0.9, 0.95), at(0.15, 0.62, 0.6), at(0.85, 0.9, 0.95), at(0.15, 0.9, 0.95)];
+    const quad = [
+      at(0.15, 0.62, 0.6),
+      at(0.85, 0.62, 0.6),
+      at(0.85, 0.9, 0.95),
+      at(0.15, 0.62, 0.6),
+      at(0.85, 0.9, 0.95),
+      at(0.15, 0.9, 0.95),
+    ];
     // The back surface: each point pushed away from the eye by δ of its distance.
-    const pushed = quad.map((p) => [p[0] * (1 + ZFIGHT_SEPARATION), p[1] * (1 + ZFIGHT_SEPARATION), p[2] * (1 + ZFIGHT_SEPARATION)] as Vec3);
-    for (const [mesh, pts] of [[this.front, quad], [this.back, pushed]] as const) {
+    const pushed = quad.map(
+      (p) => [p[0] * (1 + ZFIGHT_SEPARATION), p[1] * (1 + ZFIGHT_SEPARATION), p[2] * (1 + ZFIGHT_SEPARATION)] as Vec3,
+    );
+    for (const [mesh, pts] of [
+      [this.front, quad],
+      [this.back, pushed],
+    ] as const) {
       mesh.geometry.dispose();
       mesh.geometry = new BufferGeometry();
       mesh.geometry.setAttribute('position', new BufferAttribute(Float32Array.from(pts.flat()), 3));

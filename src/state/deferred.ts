@@ -68,7 +68,10 @@ export function inNextFrame(run: () => void): void {
   const wait = inGesture() ? lastRun + GESTURE_PANEL_MS - performance.now() : 0;
   const go = () => inFrame(runQueued);
   if (wait > 0) {
-    const timer = setTimeout(() => { held = null; return go(); }, wait);
+    const timer = setTimeout(() => {
+      held = null;
+      return go();
+    }, wait);
     held = { timer, go };
   } else go();
 }
@@ -137,7 +140,9 @@ export function viewsFrameDue(due: () => boolean): void {
 export function frameDrawn(): void {
   const w = waitingForFrame;
   waitingForFrame = [];
-  w.forEach((go) => { queueMicrotask(go); });
+  w.forEach((go) => {
+    queueMicrotask(go);
+  });
 }
 
 /**

@@ -39,12 +39,23 @@ export const DISPLAY_KEYS = ['embed', 'views', 'layout', 'panels', 'theme', 'ord
 
 /** All six views; in embed mode only the in-view controls, otherwise every panel. */
 export function defaultDisplay(embed = false): Display {
-  return { embed, views: [...SPACES], layout: 'auto', panels: embed ? ['controls'] : [...PANELS], theme: 'light', order: 'math', stage: null };
+  return {
+    embed,
+    views: [...SPACES],
+    layout: 'auto',
+    panels: embed ? ['controls'] : [...PANELS],
+    theme: 'light',
+    order: 'math',
+    stage: null,
+  };
 }
 
 const names = <T extends string>(all: readonly T[], what: string) =>
   v.pipe(
-    v.array(v.picklist(all, (i) => `“${String(i.input)}” is not one of ${all.join(', ')}`), `must be a list of ${what}`),
+    v.array(
+      v.picklist(all, (i) => `“${String(i.input)}” is not one of ${all.join(', ')}`),
+      `must be a list of ${what}`,
+    ),
     v.check((xs) => new Set(xs).size === xs.length, `lists a ${what.replace(/s$/, '')} twice`),
   );
 
@@ -58,13 +69,20 @@ export const DisplayPatchSchema = v.strictObject(
     order: v.optional(v.picklist(ORDERS, `must be math or memory`)),
     stage: v.optional(v.nullable(v.picklist(STAGES, `must be one of ${STAGES.join(', ')} (or null: all of them)`))),
   },
-  (i) => (i.expected === 'never' ? `“${String(i.input)}” is not a display setting (views, layout, panels, theme, order, stage)` : 'must be an object'),
+  (i) =>
+    i.expected === 'never'
+      ? `“${String(i.input)}” is not a display setting (views, layout, panels, theme, order, stage)`
+      : 'must be an object',
 );
 
 /** A display changed by a patch, or the problems (and nothing changes); each message reads after its field's name. */
-export function patchDisplay(d: Display, patch: unknown): { ok: true; display: Display } | { ok: false; errors: Problem[] } {
+export function patchDisplay(
+  d: Display,
+  patch: unknown,
+): { ok: true; display: Display } | { ok: false; errors: Problem[] } {
   const r = v.safeParse(DisplayPatchSchema, patch);
-  if (!r.success) return { ok: false, errors: r.issues.map((i) => ({ path: v.getDotPath(i) ?? '', message: i.message })) };
+  if (!r.success)
+    return { ok: false, errors: r.issues.map((i) => ({ path: v.getDotPath(i) ?? '', message: i.message })) };
   const out: Display = { ...d, views: [...d.views], panels: [...d.panels] };
   if (r.output.views) out.views = [...r.output.views];
   if (r.output.layout) out.layout = r.output.layout;
@@ -85,7 +103,8 @@ export function decodeDisplay(search: string): { display: Display; problems: Pro
   let embed = false;
   if (e !== null) {
     if (e === '1' || e === 'true' || e === '') embed = true;
-    else if (e !== '0' && e !== 'false') problems.push({ path: 'embed', message: `embed=${e}: must be 1 or 0; the page is shown whole.` });
+    else if (e !== '0' && e !== 'false')
+      problems.push({ path: 'embed', message: `embed=${e}: must be 1 or 0; the page is shown whole.` });
   }
   let display = defaultDisplay(embed);
   const read = (key: (typeof DISPLAY_KEYS)[number], patch: (text: string) => unknown) => {
@@ -93,7 +112,11 @@ export function decodeDisplay(search: string): { display: Display; problems: Pro
     if (text === null) return;
     const r = patchDisplay(display, patch(text));
     if (r.ok) display = r.display;
-    else problems.push({ path: key, message: `${key}=${text}: ${r.errors.map((x) => x.message).join('; ')}; the default stands.` });
+    else
+      problems.push({
+        path: key,
+        message: `${key}=${text}: ${r.errors.map((x) => x.message).join('; ')}; the default stands.`,
+      });
   };
   read('views', (t) => ({ views: listOf(t) }));
   read('layout', (t) => ({ layout: t }));
@@ -131,10 +154,12 @@ export function gridFor(n: number, w: number, h: number, layout: Layout): { colu
     const columns = Math.ceil(Math.sqrt(count));
     return { columns, rows: Math.ceil(count / columns) };
   }
-  let best = { columns: count, rows: 1 }, bestArea = -1;
+  let best = { columns: count, rows: 1 },
+    bestArea = -1;
   for (let columns = 1; columns <= count; columns++) {
     const rows = Math.ceil(count / columns);
-    const cw = w / columns, ch = h / rows;
+    const cw = w / columns,
+      ch = h / rows;
     // The largest 4 : 3 rectangle that fits in a cell.
     const fit = Math.min(cw, (ch * 4) / 3);
     const area = fit * fit * 0.75;

@@ -20,13 +20,18 @@ function describe(x: unknown): string {
 }
 
 /** Any JS number; NaN and ±Infinity pass here so that the core's check can explain them. */
-const num = v.custom<number>((x) => typeof x === 'number', (issue) => `must be a number, not ${describe(issue.input)}`);
+const num = v.custom<number>(
+  (x) => typeof x === 'number',
+  (issue) => `must be a number, not ${describe(issue.input)}`,
+);
 const vec3 = v.tuple([num, num, num], (issue) => `must be a list of 3 numbers, not ${describe(issue.input)}`);
 const row4 = v.tuple([num, num, num, num], (issue) => `must be a row of 4 numbers, not ${describe(issue.input)}`);
 const rows = v.tuple([row4, row4, row4, row4], (issue) => `must be 4 rows of 4 numbers, not ${describe(issue.input)}`);
 const bounds = v.strictObject({ left: num, right: num, bottom: num, top: num, near: num, far: num });
 const obj = <T extends v.ObjectEntries>(entries: T) =>
-  v.strictObject(entries, (issue) => (issue.expected === 'never' ? `is not a field of the state` : `must be an object, not ${describe(issue.input)}`));
+  v.strictObject(entries, (issue) =>
+    issue.expected === 'never' ? `is not a field of the state` : `must be an object, not ${describe(issue.input)}`,
+  );
 
 export const DocumentSchema = obj({
   version: v.literal(DOCUMENT_VERSION, (issue) => `must be ${DOCUMENT_VERSION}, not ${describe(issue.input)}`),
@@ -34,7 +39,10 @@ export const DocumentSchema = obj({
   modeling: obj({ translation: vec3, rotationDeg: vec3, scale: vec3, matrix: v.nullable(rows) }),
   viewing: obj({ eye: vec3, target: vec3, up: vec3, matrix: v.nullable(rows) }),
   projection: obj({
-    kind: v.picklist(['perspective', 'orthographic', 'frustum'], (issue) => `must be perspective, orthographic or frustum, not ${describe(issue.input)}`),
+    kind: v.picklist(
+      ['perspective', 'orthographic', 'frustum'],
+      (issue) => `must be perspective, orthographic or frustum, not ${describe(issue.input)}`,
+    ),
     matrix: v.nullable(rows),
     /** a follows w_s / h_s while true. */
     aspectLinked: v.boolean((issue) => `must be true or false, not ${describe(issue.input)}`),
@@ -90,9 +98,11 @@ export function defaultDocument(): DocumentState {
  */
 export function normalizeDocument(next: DocumentState, patch: unknown): DocumentState {
   const pr = next.projection;
-  const w = next.viewport.width, h = next.viewport.height;
+  const w = next.viewport.width,
+    h = next.viewport.height;
   if (!pr.aspectLinked || !(w > 0 && h > 0)) return next;
-  const patched = (patch as { projection?: { perspective?: { aspect?: unknown }; aspectLinked?: unknown } } | null)?.projection;
+  const patched = (patch as { projection?: { perspective?: { aspect?: unknown }; aspectLinked?: unknown } } | null)
+    ?.projection;
   const wantsAspect = patched?.perspective?.aspect !== undefined && patched.aspectLinked === undefined;
   if (wantsAspect && pr.perspective.aspect !== w / h) return { ...next, projection: { ...pr, aspectLinked: false } };
   if (pr.perspective.aspect === w / h) return next;
@@ -128,10 +138,20 @@ export function checkDocument(doc: unknown): { problems: Problem[]; pipeline?: P
   if (!r.ok) problems.push(...r.problems);
   const pipeline = r.ok ? r.pipeline : undefined;
   if (!modelReady(d.model)) {
-    problems.push({ path: 'model', message: d.model === 'file' ? 'No model file has been read yet: open one first (OBJ, glTF or STL).' : `The ${MODEL_TITLES[d.model]} is still loading; choose it again in a moment.` });
+    problems.push({
+      path: 'model',
+      message:
+        d.model === 'file'
+          ? 'No model file has been read yet: open one first (OBJ, glTF or STL).'
+          : `The ${MODEL_TITLES[d.model]} is still loading; choose it again in a moment.`,
+    });
     return { problems, pipeline };
   }
   const n = vertexCount(modelById(d.model));
-  if (d.probe >= n) problems.push({ path: 'probe', message: `probe must be a vertex number from 0 to ${n - 1} of this model, not ${d.probe}.` });
+  if (d.probe >= n)
+    problems.push({
+      path: 'probe',
+      message: `probe must be a vertex number from 0 to ${n - 1} of this model, not ${d.probe}.`,
+    });
   return { problems, pipeline };
 }

@@ -5,7 +5,16 @@
  * parameters are detached. `toParametric` is the one action back.
  */
 import { fromRows, toRows, type Mat4, type Rows } from '../core/mat4';
-import { decomposeLookAt, decomposeProjection, decomposeTRS, decomposeViewport, lookAtDistance, nearestLookAt, nearestProjection, nearestTRS } from '../core/decompose';
+import {
+  decomposeLookAt,
+  decomposeProjection,
+  decomposeTRS,
+  decomposeViewport,
+  lookAtDistance,
+  nearestLookAt,
+  nearestProjection,
+  nearestTRS,
+} from '../core/decompose';
 import { screenFromNdc } from '../core/viewport';
 import type { Problem } from '../core/validate';
 import type { DocumentState } from './document';
@@ -16,7 +25,11 @@ export type EditableStage = 'modeling' | 'viewing' | 'projection' | 'viewport';
 export type Patch = Record<string, unknown>;
 
 /** The patch that makes a stage's matrix equal `rows`, or the reason it cannot. */
-export function patchForMatrix(doc: DocumentState, stage: EditableStage, rows: Rows): { patch: Patch } | { errors: Problem[] } {
+export function patchForMatrix(
+  doc: DocumentState,
+  stage: EditableStage,
+  rows: Rows,
+): { patch: Patch } | { errors: Problem[] } {
   const m = fromRows(rows);
   switch (stage) {
     case 'modeling': {
@@ -30,7 +43,12 @@ export function patchForMatrix(doc: DocumentState, stage: EditableStage, rows: R
     case 'projection': {
       const q = decomposeProjection(m, conventionOfParams(doc), selectedFar(doc.projection));
       if (!q) return { patch: { projection: { matrix: rows } } };
-      const extra = q.kind === 'perspective' && doc.projection.aspectLinked && q.perspective.aspect !== doc.viewport.width / doc.viewport.height ? { aspectLinked: false } : {};
+      const extra =
+        q.kind === 'perspective' &&
+        doc.projection.aspectLinked &&
+        q.perspective.aspect !== doc.viewport.width / doc.viewport.height
+          ? { aspectLinked: false }
+          : {};
       return { patch: { projection: { ...q, matrix: null, ...extra } } };
     }
     case 'viewport': {
@@ -49,8 +67,15 @@ function viewportFormProblem(m: Mat4, doc: DocumentState): Problem {
   const r = toRows(m);
   // The viewport the diagonal and the last column ask for, rebuilt: its entries are the form.
   const flip = viewportFlipsY(conventionOfParams(doc));
-  const w = 2 * r[0][0], h = (flip ? -2 : 2) * r[1][1];
-  const want = toRows(screenFromNdc({ x: r[0][3] - w / 2, y: r[1][3] - h / 2, width: w, height: h, near: doc.viewport.near, far: doc.viewport.far }, doc.depth.range, flip));
+  const w = 2 * r[0][0],
+    h = (flip ? -2 : 2) * r[1][1];
+  const want = toRows(
+    screenFromNdc(
+      { x: r[0][3] - w / 2, y: r[1][3] - h / 2, width: w, height: h, near: doc.viewport.near, far: doc.viewport.far },
+      doc.depth.range,
+      flip,
+    ),
+  );
   for (let i = 0; i < 4; i++)
     for (let j = 0; j < 4; j++) {
       const fixed = !(i === j && i < 3) && !(j === 3 && i < 3);
@@ -61,7 +86,10 @@ function viewportFormProblem(m: Mat4, doc: DocumentState): Problem {
         };
       }
     }
-  return { path: 'viewport.matrix', message: 'M_viewport must map NDC to window pixels by a scale and an offset per axis.' };
+  return {
+    path: 'viewport.matrix',
+    message: 'M_viewport must map NDC to window pixels by a scale and an offset per axis.',
+  };
 }
 
 /** The patch that returns a detached stage to its parameters, taking the nearest parametric matrix. */

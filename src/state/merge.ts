@@ -6,7 +6,10 @@
 import type { Problem } from '../core/validate';
 
 const isPlainObject = (x: unknown): x is Record<string, unknown> =>
-  typeof x === 'object' && x !== null && !Array.isArray(x) && (Object.getPrototypeOf(x) === Object.prototype || Object.getPrototypeOf(x) === null);
+  typeof x === 'object' &&
+  x !== null &&
+  !Array.isArray(x) &&
+  (Object.getPrototypeOf(x) === Object.prototype || Object.getPrototypeOf(x) === null);
 
 export function mergePatch<T>(base: T, patch: unknown, path = ''): { value: T; problems: Problem[] } {
   const problems: Problem[] = [];

@@ -19,22 +19,42 @@ export interface Session {
 const bool = v.boolean('must be true or false');
 export const SessionPatchSchema = v.strictObject(
   {
-    morph: v.optional(v.pipe(v.number('must be a number'), v.finite('must be a finite number'), v.minValue(0, 'must be 0 or more'), v.maxValue(1, 'must be at most 1'))),
+    morph: v.optional(
+      v.pipe(
+        v.number('must be a number'),
+        v.finite('must be a finite number'),
+        v.minValue(0, 'must be 0 or more'),
+        v.maxValue(1, 'must be at most 1'),
+      ),
+    ),
     divideFirst: v.optional(bool),
     checker: v.optional(v.picklist(['off', 'correct', 'affine'], 'must be off, correct or affine')),
     zFight: v.optional(bool),
   },
-  (i) => (i.expected === 'never' ? `is not a session setting (morph, divideFirst, checker, zFight)` : 'must be an object'),
+  (i) =>
+    i.expected === 'never' ? `is not a session setting (morph, divideFirst, checker, zFight)` : 'must be an object',
 );
 
 export function getSession(store: Store): Session {
-  return { morph: store.morph.value, divideFirst: store.divideFirst.value, checker: store.checker.value, zFight: store.zFight.value };
+  return {
+    morph: store.morph.value,
+    divideFirst: store.divideFirst.value,
+    checker: store.checker.value,
+    zFight: store.zFight.value,
+  };
 }
 
 /** Apply a session patch as a whole, or nothing and the problems. */
 export function setSession(store: Store, patch: unknown): { ok: true } | { ok: false; errors: Problem[] } {
   const r = v.safeParse(SessionPatchSchema, patch);
-  if (!r.success) return { ok: false, errors: r.issues.map((i) => { const path = v.getDotPath(i) ?? '(session)'; return { path, message: `${path} ${i.message}` }; }) };
+  if (!r.success)
+    return {
+      ok: false,
+      errors: r.issues.map((i) => {
+        const path = v.getDotPath(i) ?? '(session)';
+        return { path, message: `${path} ${i.message}` };
+      }),
+    };
   const p = r.output;
   if (p.morph !== undefined) store.morph.value = p.morph;
   if (p.divideFirst !== undefined) store.divideFirst.value = p.divideFirst;

@@ -76,7 +76,10 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
   const doc = signal<DocumentState>(initial);
   // A new model under the same id (another file read, or an undo back to one): `showFile` bumps this.
   const modelRevision = signal(0);
-  const model = computed(() => { modelRevision.value; return modelById(doc.value.model); });
+  const model = computed(() => {
+    modelRevision.value;
+    return modelById(doc.value.model);
+  });
   // The pipeline that validation computed for the document being set (one computation per edit, not two).
   let checked: { doc: DocumentState; pipeline: Pipeline } | null = null;
   const pipeline = computed(() => {
@@ -88,10 +91,19 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
   });
   const probe = computed(() => trace(pipeline.value, vertexOf(model.value, doc.value.probe)));
   // Clipped again only when what it depends on changed (an edit of the viewport, say, keeps it).
-  let lastClip: { model: Model; clipFromObject: readonly number[]; range: string; result: ClippedMesh | null } | null = null;
+  let lastClip: { model: Model; clipFromObject: readonly number[]; range: string; result: ClippedMesh | null } | null =
+    null;
   const clipped = computed(() => {
-    const m = model.value, clipFromObject = pipeline.value.clipFromObject, range = doc.value.depth.range;
-    if (lastClip && lastClip.model === m && lastClip.range === range && lastClip.clipFromObject.every((x, i) => x === clipFromObject[i])) return lastClip.result;
+    const m = model.value,
+      clipFromObject = pipeline.value.clipFromObject,
+      range = doc.value.depth.range;
+    if (
+      lastClip &&
+      lastClip.model === m &&
+      lastClip.range === range &&
+      lastClip.clipFromObject.every((x, i) => x === clipFromObject[i])
+    )
+      return lastClip.result;
     const result = m.triangles.length / 3 <= CPU_CLIP_LIMIT ? clipMesh(m, clipFromObject, range) : null;
     lastClip = { model: m, clipFromObject: Array.from(clipFromObject), range, result };
     return result;
@@ -123,7 +135,10 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
   }
 
   const stepListeners = new Set<(kind: 'push' | 'replace') => void>();
-  const step = (kind: 'push' | 'replace') => stepListeners.forEach((fn) => { fn(kind); });
+  const step = (kind: 'push' | 'replace') =>
+    stepListeners.forEach((fn) => {
+      fn(kind);
+    });
 
   function apply(next: DocumentState, preview: boolean, fileBefore = file): void {
     const continuing = previewBase !== null;
@@ -159,24 +174,48 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
   function set(patch: unknown, options: SetOptions, fileBefore?: Model | null): SetResult {
     try {
       if (typeof patch !== 'object' || patch === null || Array.isArray(patch)) {
-        return { ok: false, errors: [{ path: '(state)', message: 'setState takes an object of the fields to change, for example { projection: { perspective: { near: 1 } } }.' }] };
+        return {
+          ok: false,
+          errors: [
+            {
+              path: '(state)',
+              message:
+                'setState takes an object of the fields to change, for example { projection: { perspective: { near: 1 } } }.',
+            },
+          ],
+        };
       }
       const current = doc.peek();
       const merged = mergePatch(current, patch);
       let next = merged.value;
       // Switching models without naming a probe: keep the vertex number if the new model has it, else take vertex 0.
-      if (next.model !== current.model && !('probe' in patch) && modelReady(next.model) && next.probe >= vertexCount(modelById(next.model))) next = { ...next, probe: 0 };
+      if (
+        next.model !== current.model &&
+        !('probe' in patch) &&
+        modelReady(next.model) &&
+        next.probe >= vertexCount(modelById(next.model))
+      )
+        next = { ...next, probe: 0 };
       next = normalizeDocument(next, patch);
       const check = checkDocument(next);
       const errors = [...merged.problems, ...check.problems];
       if (errors.length) return { ok: false, errors };
       if (check.pipeline) checked = { doc: next, pipeline: check.pipeline };
       // A change to the same values is no change (and no undo step).
-      if (JSON.stringify(next) !== JSON.stringify(current) || fileBefore !== undefined) apply(next, options.preview === true, fileBefore);
+      if (JSON.stringify(next) !== JSON.stringify(current) || fileBefore !== undefined)
+        apply(next, options.preview === true, fileBefore);
       else if (!options.preview) commit();
       return { ok: true };
     } catch (e) {
-      return { ok: false, errors: [{ path: '(state)', message: `This change could not be applied: ${e instanceof Error ? e.message : String(e)}` }] };
+      return {
+        ok: false,
+        errors: [
+          {
+            path: '(state)',
+            message: `This change could not be applied: ${e instanceof Error ? e.message : String(e)}`,
+          },
+        ],
+      };
     }
   }
 

@@ -37,7 +37,7 @@ const nums = (s: string, n: number): number[] | string => {
   return bad >= 0 ? `“${parts[bad]}” is not a number` : (v as number[]);
 };
 /** The shortest text that reads back as the same number (JS’s own), so links round-trip exactly. */
-const show = (v: number) => (Object.is(v, -0) ? "0" : String(v));
+const show = (v: number) => (Object.is(v, -0) ? '0' : String(v));
 const list = (v: readonly number[]) => v.map(show).join(',');
 const same = (a: unknown, b: unknown) => JSON.stringify(a) === JSON.stringify(b);
 const rows = (v: number[]) => [v.slice(0, 4), v.slice(4, 8), v.slice(8, 12), v.slice(12, 16)];
@@ -54,7 +54,11 @@ function vector(n: number, get: (d: Doc) => readonly number[], set: (v: number[]
 }
 /** A parameter holding one number. */
 function scalar(get: (d: Doc) => number, set: (v: number) => Patch): Param {
-  return vector(1, (d) => [get(d)], (v) => set(v[0]!));
+  return vector(
+    1,
+    (d) => [get(d)],
+    (v) => set(v[0]!),
+  );
 }
 /** A typed matrix, 16 numbers row by row, or absent. */
 function matrix(get: (d: Doc) => number[][] | null, set: (v: number[][] | null) => Patch): Param {
@@ -81,37 +85,118 @@ function flag(get: (d: Doc) => boolean, set: (v: boolean) => Patch): Param {
 const bounds = (key: 'orthographic' | 'frustum'): Param =>
   vector(
     6,
-    (d) => { const b = d.projection[key]; return [b.left, b.right, b.bottom, b.top, b.near, b.far]; },
+    (d) => {
+      const b = d.projection[key];
+      return [b.left, b.right, b.bottom, b.top, b.near, b.far];
+    },
     ([left, right, bottom, top, near, far]) => ({ projection: { [key]: { left, right, bottom, top, near, far } } }),
   );
 
 /** Every parameter of the link, in the order it is written. */
 export const PARAMS: Readonly<Record<string, Param>> = {
   // A model read from a file cannot travel in a link: the link keeps the default model for it.
-  model: choice(BUILT_IN_MODELS, (d) => (d.model === 'file' ? 'letter-f' : d.model), (model) => ({ model })),
-  t: vector(3, (d) => d.modeling.translation, (translation) => ({ modeling: { translation } })),
-  rot: vector(3, (d) => d.modeling.rotationDeg, (rotationDeg) => ({ modeling: { rotationDeg } })),
-  scale: vector(3, (d) => d.modeling.scale, (scale) => ({ modeling: { scale } })),
-  M: matrix((d) => d.modeling.matrix, (m) => ({ modeling: { matrix: m } })),
-  eye: vector(3, (d) => d.viewing.eye, (eye) => ({ viewing: { eye } })),
-  target: vector(3, (d) => d.viewing.target, (target) => ({ viewing: { target } })),
-  up: vector(3, (d) => d.viewing.up, (up) => ({ viewing: { up } })),
-  V: matrix((d) => d.viewing.matrix, (m) => ({ viewing: { matrix: m } })),
-  proj: choice(['perspective', 'orthographic', 'frustum'] as const, (d) => d.projection.kind, (kind) => ({ projection: { kind } })),
-  fovy: scalar((d) => d.projection.perspective.fovyDeg, (fovyDeg) => ({ projection: { perspective: { fovyDeg } } })),
-  aspect: scalar((d) => d.projection.perspective.aspect, (aspect) => ({ projection: { perspective: { aspect }, aspectLinked: false } })),
-  near: scalar((d) => d.projection.perspective.near, (near) => ({ projection: { perspective: { near } } })),
-  far: scalar((d) => d.projection.perspective.far, (far) => ({ projection: { perspective: { far } } })),
+  model: choice(
+    BUILT_IN_MODELS,
+    (d) => (d.model === 'file' ? 'letter-f' : d.model),
+    (model) => ({ model }),
+  ),
+  t: vector(
+    3,
+    (d) => d.modeling.translation,
+    (translation) => ({ modeling: { translation } }),
+  ),
+  rot: vector(
+    3,
+    (d) => d.modeling.rotationDeg,
+    (rotationDeg) => ({ modeling: { rotationDeg } }),
+  ),
+  scale: vector(
+    3,
+    (d) => d.modeling.scale,
+    (scale) => ({ modeling: { scale } }),
+  ),
+  M: matrix(
+    (d) => d.modeling.matrix,
+    (m) => ({ modeling: { matrix: m } }),
+  ),
+  eye: vector(
+    3,
+    (d) => d.viewing.eye,
+    (eye) => ({ viewing: { eye } }),
+  ),
+  target: vector(
+    3,
+    (d) => d.viewing.target,
+    (target) => ({ viewing: { target } }),
+  ),
+  up: vector(
+    3,
+    (d) => d.viewing.up,
+    (up) => ({ viewing: { up } }),
+  ),
+  V: matrix(
+    (d) => d.viewing.matrix,
+    (m) => ({ viewing: { matrix: m } }),
+  ),
+  proj: choice(
+    ['perspective', 'orthographic', 'frustum'] as const,
+    (d) => d.projection.kind,
+    (kind) => ({ projection: { kind } }),
+  ),
+  fovy: scalar(
+    (d) => d.projection.perspective.fovyDeg,
+    (fovyDeg) => ({ projection: { perspective: { fovyDeg } } }),
+  ),
+  aspect: scalar(
+    (d) => d.projection.perspective.aspect,
+    (aspect) => ({ projection: { perspective: { aspect }, aspectLinked: false } }),
+  ),
+  near: scalar(
+    (d) => d.projection.perspective.near,
+    (near) => ({ projection: { perspective: { near } } }),
+  ),
+  far: scalar(
+    (d) => d.projection.perspective.far,
+    (far) => ({ projection: { perspective: { far } } }),
+  ),
   ortho: bounds('orthographic'),
   frustum: bounds('frustum'),
-  P: matrix((d) => d.projection.matrix, (m) => ({ projection: { matrix: m } })),
-  api: choice(GRAPHICS_APIS, (d) => d.api, (api) => ({ api })),
-  depth: choice(['NO', 'ZO'] as const, (d) => d.depth.range, (range) => ({ depth: { range } })),
-  reversed: flag((d) => d.depth.reversed, (reversed) => ({ depth: { reversed } })),
-  inf: flag((d) => d.projection.infiniteFar, (infiniteFar) => ({ projection: { infiniteFar } })),
-  vp: vector(4, (d) => [d.viewport.x, d.viewport.y, d.viewport.width, d.viewport.height], ([x, y, width, height]) => ({ viewport: { x, y, width, height } })),
-  vpdepth: vector(2, (d) => [d.viewport.near, d.viewport.far], ([near, far]) => ({ viewport: { near, far } })),
-  probe: scalar((d) => d.probe, (probe) => ({ probe })),
+  P: matrix(
+    (d) => d.projection.matrix,
+    (m) => ({ projection: { matrix: m } }),
+  ),
+  api: choice(
+    GRAPHICS_APIS,
+    (d) => d.api,
+    (api) => ({ api }),
+  ),
+  depth: choice(
+    ['NO', 'ZO'] as const,
+    (d) => d.depth.range,
+    (range) => ({ depth: { range } }),
+  ),
+  reversed: flag(
+    (d) => d.depth.reversed,
+    (reversed) => ({ depth: { reversed } }),
+  ),
+  inf: flag(
+    (d) => d.projection.infiniteFar,
+    (infiniteFar) => ({ projection: { infiniteFar } }),
+  ),
+  vp: vector(
+    4,
+    (d) => [d.viewport.x, d.viewport.y, d.viewport.width, d.viewport.height],
+    ([x, y, width, height]) => ({ viewport: { x, y, width, height } }),
+  ),
+  vpdepth: vector(
+    2,
+    (d) => [d.viewport.near, d.viewport.far],
+    ([near, far]) => ({ viewport: { near, far } }),
+  ),
+  probe: scalar(
+    (d) => d.probe,
+    (probe) => ({ probe }),
+  ),
 };
 
 /** The query string for a document: `v` and every parameter that differs from the defaults. */
@@ -141,7 +226,11 @@ export function decodeQuery(search: string, known: readonly string[] = []): Deco
   const patches: DecodedLink['patches'] = [];
   const problems: Problem[] = [];
   const v = q.get('v');
-  if (v !== null && v !== String(URL_VERSION)) problems.push({ path: 'v', message: `v=${v}: this link is from a version of the tool that this one does not know (it knows v=${URL_VERSION}); its settings are read as v=${URL_VERSION}.` });
+  if (v !== null && v !== String(URL_VERSION))
+    problems.push({
+      path: 'v',
+      message: `v=${v}: this link is from a version of the tool that this one does not know (it knows v=${URL_VERSION}); its settings are read as v=${URL_VERSION}.`,
+    });
   for (const [key, value] of q) {
     if (key === 'v' || known.includes(key)) continue;
     const p = Object.hasOwn(PARAMS, key) ? PARAMS[key] : undefined;
@@ -161,7 +250,10 @@ function combine(a: Patch, b: Patch): Patch {
   const out: Patch = { ...a };
   for (const [k, v] of Object.entries(b)) {
     const cur = out[k];
-    out[k] = v && cur && typeof v === 'object' && typeof cur === 'object' && !Array.isArray(v) && !Array.isArray(cur) ? combine(cur as Patch, v as Patch) : v;
+    out[k] =
+      v && cur && typeof v === 'object' && typeof cur === 'object' && !Array.isArray(v) && !Array.isArray(cur)
+        ? combine(cur as Patch, v as Patch)
+        : v;
   }
   return out;
 }
@@ -179,7 +271,10 @@ function leaves(p: Patch, base = ''): string[] {
  * parameter whose value the document refuses (n ≥ f, say) is dropped with the
  * document's own message, and the defaults stand for it.
  */
-export function applyLink(setState: (patch: Patch) => { ok: true } | { ok: false; errors: Problem[] }, link: DecodedLink): Problem[] {
+export function applyLink(
+  setState: (patch: Patch) => { ok: true } | { ok: false; errors: Problem[] },
+  link: DecodedLink,
+): Problem[] {
   const problems = [...link.problems];
   let kept = [...link.patches];
   for (let round = 0; round <= link.patches.length; round++) {
@@ -194,7 +289,8 @@ export function applyLink(setState: (patch: Patch) => { ok: true } | { ok: false
       const near = exact.length ? exact : kept.filter((p) => leaves(p.patch).some((l) => group && l.startsWith(group)));
       const culprits = near.length ? near : kept;
       for (const c of culprits) {
-        if (!blamed.has(c.param)) problems.push({ path: c.param, message: `${c.param}: ${e.message} The default stands.` });
+        if (!blamed.has(c.param))
+          problems.push({ path: c.param, message: `${c.param}: ${e.message} The default stands.` });
         blamed.add(c.param);
       }
     }
@@ -205,7 +301,8 @@ export function applyLink(setState: (patch: Patch) => { ok: true } | { ok: false
 
 /** The parameters whose values differ between two queries (sorted): what a step changed. */
 export function changedParams(a: string, b: string): string[] {
-  const pa = new URLSearchParams(a), pb = new URLSearchParams(b);
+  const pa = new URLSearchParams(a),
+    pb = new URLSearchParams(b);
   const keys = new Set([...pa.keys(), ...pb.keys()]);
   return [...keys].filter((k) => pa.getAll(k).join('&') !== pb.getAll(k).join('&')).sort();
 }

@@ -22,14 +22,19 @@ export interface DisplayParts {
 }
 
 /** Returns `addPanels`, for panels that arrive later (src/ui/panel/panels.ts), and `stop`. */
-export function applyDisplay(display: Signal<Display>, focus: Signal<Space | null>, parts: DisplayParts): { addPanels(more: Partial<DisplayParts['panels']>): void; stop(): void } {
+export function applyDisplay(
+  display: Signal<Display>,
+  focus: Signal<Space | null>,
+  parts: DisplayParts,
+): { addPanels(more: Partial<DisplayParts['panels']>): void; stop(): void } {
   const panels = signal(parts.panels);
   const size = signal({ w: parts.grid.clientWidth, h: parts.grid.clientHeight });
   const phone = matchMedia(PHONE);
   const narrow = signal(phone.matches);
   phone.addEventListener('change', () => (narrow.value = phone.matches));
   const observer = new ResizeObserver(() => {
-    const w = parts.grid.clientWidth, hh = parts.grid.clientHeight;
+    const w = parts.grid.clientWidth,
+      hh = parts.grid.clientHeight;
     if (w !== size.peek().w || hh !== size.peek().h) size.value = { w, h: hh };
   });
   observer.observe(parts.grid);
@@ -38,9 +43,13 @@ export function applyDisplay(display: Signal<Display>, focus: Signal<Space | nul
     const d = display.value;
     root.dataset.theme = d.theme;
     root.classList.toggle('embed', d.embed);
-    for (const [panel, els] of Object.entries(panels.value) as [Panel, readonly HTMLElement[]][]) for (const el of els) el.hidden = !d.panels.includes(panel);
+    for (const [panel, els] of Object.entries(panels.value) as [Panel, readonly HTMLElement[]][])
+      for (const el of els) el.hidden = !d.panels.includes(panel);
     // A class, not .layout:has(> .panel[hidden]): :has() made the page restyle the layout on every change inside it.
-    parts.layout.classList.toggle('no-panel', !['probe', 'worked', 'depth', 'strip'].some((p) => d.panels.includes(p as Panel)));
+    parts.layout.classList.toggle(
+      'no-panel',
+      !['probe', 'worked', 'depth', 'strip'].some((p) => d.panels.includes(p as Panel)),
+    );
   });
   const stopViews = effect(() => {
     const d = display.value;

@@ -9,7 +9,7 @@ import type { Problem } from '../core/validate';
 import { DISPLAY_KEYS, encodeDisplay, type Display } from '../state/display';
 import { createStore, type Store } from '../state/store';
 import { applyLink, changedParams, decodeQuery, encodeQuery } from '../state/url';
-import { h, } from './dom';
+import { h } from './dom';
 import { trailing } from './later';
 import { afterFrame } from '../state/deferred';
 import { copyText } from './clipboard';
@@ -24,7 +24,6 @@ const URL_WRITE_MS = 500;
  * the browser repaint its address bar, a compositor frame of its own).
  */
 const STEP_JOIN_MS = 1000;
-
 
 /** The document a URL describes: the defaults, with every valid parameter applied. `known` are the link's other parameters (display, allow). */
 export function documentFromUrl(search: string, known: readonly string[] = []) {
@@ -48,7 +47,12 @@ export function notice(problems: Problem[]): HTMLElement {
   const close = h('button', { type: 'button', class: 'notice-close', 'aria-label': 'Dismiss this notice' }, '✕');
   close.addEventListener('click', () => (box.hidden = true));
   box.append(
-    h('div', { class: 'notice-head' }, h('strong', {}, 'Some settings in this link could not be used; the defaults stand for them:'), close),
+    h(
+      'div',
+      { class: 'notice-head' },
+      h('strong', {}, 'Some settings in this link could not be used; the defaults stand for them:'),
+      close,
+    ),
     h('ul', {}, ...problems.map((p) => h('li', { 'data-param': p.path }, p.message))),
   );
   return box;
@@ -59,12 +63,20 @@ export function notice(problems: Problem[]): HTMLElement {
  * link" control. `known` are the parameters that are not the document's;
  * `writeNow` writes the URL at once (the scene came from storage).
  */
-export function linkUrl(store: Store, display: Signal<Display>, known: readonly string[], writeNow = false): HTMLElement {
-  const passOn = [...new URLSearchParams(location.search)].filter(([k]) => known.includes(k) && !(DISPLAY_KEYS as readonly string[]).includes(k));
+export function linkUrl(
+  store: Store,
+  display: Signal<Display>,
+  known: readonly string[],
+  writeNow = false,
+): HTMLElement {
+  const passOn = [...new URLSearchParams(location.search)].filter(
+    ([k]) => known.includes(k) && !(DISPLAY_KEYS as readonly string[]).includes(k),
+  );
   const query = () => pageQuery(store.doc.peek(), display.peek(), passOn);
   let restoring = false;
   // A new step pushes an entry at once; replacing it while a gesture goes on waits (see later.ts).
-  const urlOf = (doc: Store['doc']['value']) => `${location.pathname}${pageQuery(doc, display.peek(), passOn)}${location.hash}`;
+  const urlOf = (doc: Store['doc']['value']) =>
+    `${location.pathname}${pageQuery(doc, display.peek(), passOn)}${location.hash}`;
   const here = () => `${location.pathname}${location.search}${location.hash}`;
   let replaceWith = store.doc.peek();
   const replacing = trailing(() => {

@@ -9,10 +9,14 @@ export type Parsed = { ok: true; value: number } | { ok: false; message: string 
 export function parseNumber(text: string): Parsed {
   const t = text.trim().replace(/\u2212/g, '-');
   if (t === '') return { ok: false, message: 'Type a number here.' };
-  if (/^[+-]?(nan|infinity|inf)$/i.test(t)) return { ok: true, value: /nan/i.test(t) ? NaN : t.startsWith('-') ? -Infinity : Infinity };
+  if (/^[+-]?(nan|infinity|inf)$/i.test(t))
+    return { ok: true, value: /nan/i.test(t) ? NaN : t.startsWith('-') ? -Infinity : Infinity };
   if (!/^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i.test(t)) {
     const shown = text.length > 24 ? `${text.slice(0, 24)}…` : text;
-    return { ok: false, message: `“${shown}” is not a number. Use digits, a point for decimals, and − for negative numbers.` };
+    return {
+      ok: false,
+      message: `“${shown}” is not a number. Use digits, a point for decimals, and − for negative numbers.`,
+    };
   }
   return { ok: true, value: Number(t) };
 }

@@ -26,10 +26,33 @@ export interface PresenterActions {
  * Returns the bar's button and the one that brings the bar back (in the
  * corner while the views are alone), and the state.
  */
-export function createViewsOnly(root: HTMLElement): { enter: HTMLButtonElement; exit: HTMLButtonElement; on: Signal<boolean> } {
+export function createViewsOnly(root: HTMLElement): {
+  enter: HTMLButtonElement;
+  exit: HTMLButtonElement;
+  on: Signal<boolean>;
+} {
   const on = signal(false);
-  const enter = h('button', { type: 'button', class: 'views-only', 'aria-keyshortcuts': 'v', title: 'Show the views alone: no bar, no panel (V; Esc to come back)' }, '⤢ Views only');
-  const exit = h('button', { type: 'button', class: 'views-only-exit', 'aria-label': 'Show the bar and the panel again', 'aria-keyshortcuts': 'v Escape', title: 'Show the bar and the panel again (V or Esc)' }, '⤡');
+  const enter = h(
+    'button',
+    {
+      type: 'button',
+      class: 'views-only',
+      'aria-keyshortcuts': 'v',
+      title: 'Show the views alone: no bar, no panel (V; Esc to come back)',
+    },
+    '⤢ Views only',
+  );
+  const exit = h(
+    'button',
+    {
+      type: 'button',
+      class: 'views-only-exit',
+      'aria-label': 'Show the bar and the panel again',
+      'aria-keyshortcuts': 'v Escape',
+      title: 'Show the bar and the panel again (V or Esc)',
+    },
+    '⤡',
+  );
   enter.addEventListener('click', () => (on.value = true));
   exit.addEventListener('click', () => (on.value = false));
   effect(() => {
@@ -40,9 +63,18 @@ export function createViewsOnly(root: HTMLElement): { enter: HTMLButtonElement; 
 }
 
 /** `focus` is the view shown full size (null: the views of the display); src/ui/display.ts lays it out. */
-export function createPresenterKeys(root: HTMLElement, focus: Signal<Space | null>, viewsOnly: Signal<boolean>, act: PresenterActions): { help: HTMLElement; toggleHelp(): void } {
+export function createPresenterKeys(
+  root: HTMLElement,
+  focus: Signal<Space | null>,
+  viewsOnly: Signal<boolean>,
+  act: PresenterActions,
+): { help: HTMLElement; toggleHelp(): void } {
   // The list itself comes when it is first shown (src/ui/presenterHelp.ts): the first frame has no use for its text.
-  const help = h('div', { class: 'help', role: 'dialog', 'aria-modal': 'false', 'aria-labelledby': 'help-title', hidden: true }, h('h2', { id: 'help-title' }, 'Keys'));
+  const help = h(
+    'div',
+    { class: 'help', role: 'dialog', 'aria-modal': 'false', 'aria-labelledby': 'help-title', hidden: true },
+    h('h2', { id: 'help-title' }, 'Keys'),
+  );
   let filled = false;
   const toggleHelp = () => {
     help.hidden = !help.hidden;
@@ -55,7 +87,15 @@ export function createPresenterKeys(root: HTMLElement, focus: Signal<Space | nul
   window.addEventListener('keydown', (e) => {
     if (e.ctrlKey || e.metaKey || e.altKey) return;
     const t = e.target as HTMLElement | null;
-    if (t && (t.tagName === 'INPUT' || t.tagName === 'SELECT' || t.tagName === 'TEXTAREA' || t.tagName === 'BUTTON' || t.isContentEditable)) return;
+    if (
+      t &&
+      (t.tagName === 'INPUT' ||
+        t.tagName === 'SELECT' ||
+        t.tagName === 'TEXTAREA' ||
+        t.tagName === 'BUTTON' ||
+        t.isContentEditable)
+    )
+      return;
     if (/^[1-6]$/.test(e.key)) {
       const space = SPACES[Number(e.key) - 1]!;
       focusView(focus.peek() === space ? null : space);

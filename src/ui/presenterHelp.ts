@@ -15,5 +15,8 @@ const KEYS: [string, string][] = [
 
 /** Put the list of keys under the help's title. */
 export function fillHelp(help: HTMLElement): void {
-  help.append(h('table', {}, ...KEYS.map(([k, what]) => h('tr', {}, h('th', {}, k), h('td', {}, what)))), h('p', { class: 'note' }, 'Press ? or Esc to close.'));
+  help.append(
+    h('table', {}, ...KEYS.map(([k, what]) => h('tr', {}, h('th', {}, k), h('td', {}, what)))),
+    h('p', { class: 'note' }, 'Press ? or Esc to close.'),
+  );
 }

@@ -1,4 +1,19 @@
-import { test, watchedTest, expect, ready, settle, view, surface, shot, pixelStats, parseShown, findColor, probeTable, frames, SPACES } from './fixtures';
+import {
+  test,
+  watchedTest,
+  expect,
+  ready,
+  settle,
+  view,
+  surface,
+  shot,
+  pixelStats,
+  parseShown,
+  findColor,
+  probeTable,
+  frames,
+  SPACES,
+} from './fixtures';
 import { referenceMatrices, referenceTrace, rows, type StateLike } from './reference';
 import type { Page } from '@playwright/test';
 import { modelById, vertexOf, type ModelId } from '../../src/core/models';
@@ -18,7 +33,9 @@ async function state(page: Page): Promise<StateLike & { probe: number; model: st
 
 function expectNear(actual: number[], expected: number[], tol: number, what: string) {
   expect(actual.length, what).toBe(expected.length);
-  actual.forEach((a, i) => { expect(Math.abs(a - expected[i]!), `${what}[${i}]: shown ${a}, reference ${expected[i]}`).toBeLessThanOrEqual(tol); });
+  actual.forEach((a, i) => {
+    expect(Math.abs(a - expected[i]!), `${what}[${i}]: shown ${a}, reference ${expected[i]}`).toBeLessThanOrEqual(tol);
+  });
 }
 
 test('six non-blank views, each labelled with its space and handedness', async ({ app }) => {
@@ -35,7 +52,8 @@ test('six non-blank views, each labelled with its space and handedness', async (
     expect(stats.saturated, `${s}: coloured pixels`).toBeGreaterThan(400);
     expect(stats.nonBackground / stats.total, `${s}: drawn fraction`).toBeGreaterThan(0.02);
     // Axis labels in the space's own convention.
-    if (s !== 'screen') for (const a of ['x', 'y', 'z']) await expect(v.locator(`.label.axis-${a}`).first()).toHaveText(a);
+    if (s !== 'screen')
+      for (const a of ['x', 'y', 'z']) await expect(v.locator(`.label.axis-${a}`).first()).toHaveText(a);
   }
   await expect(view(app, 'screen').locator('.label.tick').first()).toBeVisible();
   await expect(view(app, 'screen').locator('.label.origin')).toHaveText('(0, 0)');
@@ -67,7 +85,13 @@ test('the strip shows the four matrices in rows, matching gl-matrix and three.js
 });
 
 test('the probe table matches an independent trace, for the default and after changes', async ({ app }) => {
-  for (const patch of [{}, { probe: 2 }, { model: 'cube', probe: 5 }, { projection: { kind: 'orthographic' } }, { depth: { range: 'ZO', reversed: true } }]) {
+  for (const patch of [
+    {},
+    { probe: 2 },
+    { model: 'cube', probe: 5 },
+    { projection: { kind: 'orthographic' } },
+    { depth: { range: 'ZO', reversed: true } },
+  ]) {
     const r = await app.evaluate((p) => window.pipeline.setState(p), patch);
     expect(r).toEqual({ ok: true });
     await settle(app);
@@ -110,23 +134,37 @@ test('a point behind the eye: the table says so instead of showing NDC and pixel
 
 test('setState: a valid patch applies, an invalid one changes nothing and lists the errors', async ({ app }) => {
   const before = await state(app);
-  const bad = await app.evaluate(() => window.pipeline.setState({ projection: { perspective: { near: 0, fovyDeg: 200 } } }));
+  const bad = await app.evaluate(() =>
+    window.pipeline.setState({ projection: { perspective: { near: 0, fovyDeg: 200 } } }),
+  );
   expect(bad.ok).toBe(false);
   if (!bad.ok) {
     const paths = bad.errors.map((e: { path: string }) => e.path);
     expect(paths).toContain('projection.perspective.near');
     expect(paths).toContain('projection.perspective.fovyDeg');
-    expect(bad.errors.find((e: { path: string }) => e.path === 'projection.perspective.near')!.message).toMatch(/greater than 0/);
+    expect(bad.errors.find((e: { path: string }) => e.path === 'projection.perspective.near')!.message).toMatch(
+      /greater than 0/,
+    );
   }
   expect(await state(app)).toEqual(before);
 
-  for (const patch of [{ nonsense: 1 }, { viewing: { up: [0, 0, 0] } }, { viewport: { width: 'wide' } }, { model: 'dragon' }, { probe: 999 }, 42, null]) {
+  for (const patch of [
+    { nonsense: 1 },
+    { viewing: { up: [0, 0, 0] } },
+    { viewport: { width: 'wide' } },
+    { model: 'dragon' },
+    { probe: 999 },
+    42,
+    null,
+  ]) {
     const r = await app.evaluate((p) => window.pipeline.setState(p), patch as never);
     expect(r.ok, JSON.stringify(patch)).toBe(false);
   }
   // Prototype pollution through a patch is impossible.
   const polluted = await app.evaluate(() => {
-    const r = window.pipeline.setState(JSON.parse('{"__proto__": {"polluted": 1}, "constructor": {"prototype": {"polluted": 1}}}'));
+    const r = window.pipeline.setState(
+      JSON.parse('{"__proto__": {"polluted": 1}, "constructor": {"prototype": {"polluted": 1}}}'),
+    );
     return { ok: r.ok, polluted: ({} as { polluted?: number }).polluted };
   });
   expect(polluted).toEqual({ ok: false, polluted: undefined });
@@ -137,12 +175,18 @@ test('setState: a valid patch applies, an invalid one changes nothing and lists 
   await app.evaluate(() => {
     window.pipeline.on('change', (s) => (window as unknown as { recordChange(s: unknown): void }).recordChange(s));
   });
-  const good = await app.evaluate(() => window.pipeline.setState({ projection: { perspective: { fovyDeg: 60, near: 0.5, far: 20, aspect: 1.5 } } }));
+  const good = await app.evaluate(() =>
+    window.pipeline.setState({ projection: { perspective: { fovyDeg: 60, near: 0.5, far: 20, aspect: 1.5 } } }),
+  );
   expect(good).toEqual({ ok: true });
   await settle(app);
   await expect.poll(() => changes.length).toBe(1);
   // PIPELINE.md reference values, shown in the strip.
-  const cells = (await app.locator('table.matrix[data-matrix="projection"] input.cell').evaluateAll((els) => els.map((e) => (e as HTMLInputElement).value))).map(parseShown);
+  const cells = (
+    await app
+      .locator('table.matrix[data-matrix="projection"] input.cell')
+      .evaluateAll((els) => els.map((e) => (e as HTMLInputElement).value))
+  ).map(parseShown);
   expect(cells).toEqual([1.1547, 0, 0, 0, 0, 1.7321, 0, 0, 0, 0, -1.0513, -1.0256, 0, 0, -1, 0]);
 });
 
@@ -165,7 +209,9 @@ test('clicking a vertex in a view probes it, and it is highlighted in all six vi
   await shot(app, 'cube-probed');
 });
 
-test('render on demand: no frame while idle, frames while orbiting, double-click resets the observer', async ({ app }) => {
+test('render on demand: no frame while idle, frames while orbiting, double-click resets the observer', async ({
+  app,
+}) => {
   const draws = () => app.evaluate(() => (window as unknown as { __draws: number }).__draws);
   const idle0 = await draws();
   await frames(app, 60);
@@ -206,7 +252,9 @@ test('the screen view shows the camera image: the model vanishes when moved out 
 });
 
 test('every viewport carries data-space, and the layout has no horizontal overflow at 1920 × 1080', async ({ app }) => {
-  const spaces = await app.locator('[data-space].view').evaluateAll((els) => els.map((e) => e.getAttribute('data-space')));
+  const spaces = await app
+    .locator('[data-space].view')
+    .evaluateAll((els) => els.map((e) => e.getAttribute('data-space')));
   expect(spaces).toEqual([...SPACES]);
   const overflow = await app.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
   expect(overflow).toBeLessThanOrEqual(0);
@@ -215,18 +263,27 @@ test('every viewport carries data-space, and the layout has no horizontal overfl
 test('the worked arithmetic writes every product as sums, and its results are the probe table’s', async ({ app }) => {
   const worked = app.locator('details.worked');
   await expect(worked).toBeVisible();
-  const result = async (name: string) => parseShown((await worked.locator(`.sum[data-out="${name}"] b`).textContent())!);
+  const result = async (name: string) =>
+    parseShown((await worked.locator(`.sum[data-out="${name}"] b`).textContent())!);
   const table = await probeTable(app);
   const pairs: [string, number][] = [
-    ['x_world', table.world![0]!], ['y_world', table.world![1]!], ['z_world', table.world![2]!],
-    ['x_view', table.view![0]!], ['z_view', table.view![2]!],
-    ['x_clip', table.clip![0]!], ['w_clip', table.clip![3]!],
-    ['x_ndc', table.ndc![0]!], ['z_ndc', table.ndc![2]!],
-    ['x_screen', table.screen![0]!], ['depth', table.screen![2]!],
+    ['x_world', table.world![0]!],
+    ['y_world', table.world![1]!],
+    ['z_world', table.world![2]!],
+    ['x_view', table.view![0]!],
+    ['z_view', table.view![2]!],
+    ['x_clip', table.clip![0]!],
+    ['w_clip', table.clip![3]!],
+    ['x_ndc', table.ndc![0]!],
+    ['z_ndc', table.ndc![2]!],
+    ['x_screen', table.screen![0]!],
+    ['depth', table.screen![2]!],
   ];
   for (const [name, shown] of pairs) expect(Math.abs((await result(name)) - shown), name).toBeLessThan(6e-3);
   // A row is a sum of four products (errata 3), e.g. x_world = a11·p1 + a12·p2 + a13·p3 + t1·1.
-  await expect(worked.locator('.sum[data-out="x_world"]')).toHaveText(/^x_world = \S+·\S+ \+ \S+·\S+ \+ \S+·\S+ \+ \S+·1 = \S+$/);
+  await expect(worked.locator('.sum[data-out="x_world"]')).toHaveText(
+    /^x_world = \S+·\S+ \+ \S+·\S+ \+ \S+·\S+ \+ \S+·1 = \S+$/,
+  );
   await expect(worked.locator('[data-step="division"] h3')).toContainText('divide by w');
   await expect(worked.locator('[data-step="modeling"] h3')).toContainText('(−0.2, 1, −0.1, 1)');
   // Behind the eye: the division step says so.
@@ -236,35 +293,52 @@ test('the worked arithmetic writes every product as sums, and its results are th
   await shot(worked, 'worked-arithmetic');
 });
 
-test('an edit rewrites the worked arithmetic in place (the same elements, new numbers), and a change of shape rebuilds it', async ({ app }) => {
+test('an edit rewrites the worked arithmetic in place (the same elements, new numbers), and a change of shape rebuilds it', async ({
+  app,
+}) => {
   const worked = app.locator('details.worked');
   const zNdc = worked.locator('.sum[data-out="z_ndc"] b');
   const before = await zNdc.elementHandle();
   const shown0 = parseShown((await zNdc.textContent())!);
   await app.evaluate(() => window.pipeline.setState({ projection: { perspective: { far: 4 } } }));
   await expect.poll(async () => parseShown((await zNdc.textContent())!)).not.toBeCloseTo(shown0, 3);
-  expect(await app.evaluate(([a, b]) => a === b, [before, await zNdc.elementHandle()]), 'the same element, its text changed').toBe(true);
-  await expect.poll(async () => Math.abs(parseShown((await zNdc.textContent())!) - (await probeTable(app)).ndc![2]!)).toBeLessThan(6e-3);
+  expect(
+    await app.evaluate(([a, b]) => a === b, [before, await zNdc.elementHandle()]),
+    'the same element, its text changed',
+  ).toBe(true);
+  await expect
+    .poll(async () => Math.abs(parseShown((await zNdc.textContent())!) - (await probeTable(app)).ndc![2]!))
+    .toBeLessThan(6e-3);
   // Behind the eye, the division step has another shape; back in front, it has its sums again.
   await app.evaluate(() => window.pipeline.setState({ modeling: { translation: [5, 4, 9] } }));
   await expect(worked.locator('[data-step="division"]')).toContainText('behind the eye');
   await app.evaluate(() => window.pipeline.setState({ modeling: { translation: [1.9, 0.7, 0.6] } }));
-  await expect.poll(async () => Math.abs(parseShown((await zNdc.textContent())!) - (await probeTable(app)).ndc![2]!)).toBeLessThan(6e-3);
+  await expect
+    .poll(async () => Math.abs(parseShown((await zNdc.textContent())!) - (await probeTable(app)).ndc![2]!))
+    .toBeLessThan(6e-3);
 });
 
-test('the division morph: s = 0 shows clip coordinates, s = 1 shows NDC; play runs to the end and stops', async ({ app }) => {
+test('the division morph: s = 0 shows clip coordinates, s = 1 shows NDC; play runs to the end and stops', async ({
+  app,
+}) => {
   const clip = view(app, 'clip');
   const slider = clip.locator('#division-morph');
   const where = clip.locator('.morph-where');
   // The last parenthesis of "÷ (1 − s + s·w): the probe is shown at (x, y, z)".
-  const shown = async () => ((await where.textContent())!.match(/\(([^)]*)\)$/)![1]!).split(', ').map(parseShown);
+  const shown = async () =>
+    (await where.textContent())!
+      .match(/\(([^)]*)\)$/)![1]!
+      .split(', ')
+      .map(parseShown);
   const table = await probeTable(app);
   expect(await shown()).toEqual(table.clip!.slice(0, 3).map((v) => +v.toFixed(3)));
   const before = await shot(clip, 'morph-0');
   await slider.fill('1');
   await settle(app);
   const ndc = await shown();
-  ndc.forEach((v, i) => { expect(Math.abs(v - table.ndc![i]!)).toBeLessThan(1e-3); });
+  ndc.forEach((v, i) => {
+    expect(Math.abs(v - table.ndc![i]!)).toBeLessThan(1e-3);
+  });
   const after = await shot(clip, 'morph-1');
   expect(after.equals(before)).toBe(false);
   // Play from the start: s runs to 1 in about two seconds, then no more frames are drawn.
@@ -288,7 +362,8 @@ test('the depth panel plots z_ndc and window depth, and its buffer steps follow 
   const s = await app.evaluate(() => window.pipeline.getState());
   const { near: n, far: f } = s.projection.perspective;
   // Hand formula (NO, perspective): d z_ndc/dz = |2nf/(n−f)| / z², window depth scales it by (f_s − n_s)/2.
-  const expected = (bits: number, z: number) => 2 ** -bits / ((((2 * n * f) / (f - n)) / (z * z)) * ((s.viewport.far - s.viewport.near) / 2));
+  const expected = (bits: number, z: number) =>
+    2 ** -bits / (((2 * n * f) / (f - n) / (z * z)) * ((s.viewport.far - s.viewport.near) / 2));
   const read = async (bits: number, col: number) => Number((await cellAt(bits, col).textContent())!.replace('−', '-'));
   expect((await read(24, 2)) / expected(24, f)).toBeCloseTo(1, 2);
   expect((await read(16, 0)) / expected(16, n)).toBeCloseTo(1, 2);
@@ -299,12 +374,19 @@ test('the depth panel plots z_ndc and window depth, and its buffer steps follow 
   await shot(panel, 'depth-panel');
 });
 
-test('clipping: new vertices shown where the volume cuts the model; "divide before clipping" shows the wrong result', async ({ app }) => {
+test('clipping: new vertices shown where the volume cuts the model; "divide before clipping" shows the wrong result', async ({
+  app,
+}) => {
   const ndc = view(app, 'ndc');
   const note = ndc.locator('.clip-note');
   const MADE = '#be185d';
   // A small cube well inside the frustum: nothing to clip, no new vertices drawn.
-  await app.evaluate(() => window.pipeline.setState({ model: 'cube', modeling: { translation: [0, 0.2, 0], scale: [0.3, 0.3, 0.3], rotationDeg: [0, 0, 0] } }));
+  await app.evaluate(() =>
+    window.pipeline.setState({
+      model: 'cube',
+      modeling: { translation: [0, 0.2, 0], scale: [0.3, 0.3, 0.3], rotationDeg: [0, 0, 0] },
+    }),
+  );
   await settle(app);
   await expect(note).toHaveText('All of the model is inside the view volume: nothing to clip.');
   expect((await findColor(app, await shot(ndc, 'clip-none'), MADE, 30)).count).toBe(0);
@@ -317,7 +399,9 @@ test('clipping: new vertices shown where the volume cuts the model; "divide befo
   expect(made).toBeGreaterThan(0);
   const right = await shot(ndc, 'clip-cut');
   expect((await findColor(app, right, MADE, 30)).count, 'the new vertices are drawn as dots').toBeGreaterThan(20);
-  expect((await findColor(app, await shot(view(app, 'clip'), 'clip-cut-clipview'), MADE, 30)).count).toBeGreaterThan(20);
+  expect((await findColor(app, await shot(view(app, 'clip'), 'clip-cut-clipview'), MADE, 30)).count).toBeGreaterThan(
+    20,
+  );
   // The wrong order: the picture changes and the note says why.
   await ndc.locator('#divide-first').check();
   await settle(app);
@@ -327,7 +411,9 @@ test('clipping: new vertices shown where the volume cuts the model; "divide befo
   expect((await findColor(app, wrong, MADE, 30)).count).toBe(0);
 });
 
-test('stage cards: the symbolic form typeset by KaTeX beside the numbers, following the depth convention', async ({ app }) => {
+test('stage cards: the symbolic form typeset by KaTeX beside the numbers, following the depth convention', async ({
+  app,
+}) => {
   const tex = (stage: string) => app.locator(`.stage[data-stage="${stage}"] .symbolic annotation`).first();
   await expect(app.locator('.stage[data-stage="projection"] .symbolic.typeset .katex')).toBeVisible();
   await expect(tex('projection')).toContainText('\\frac{n+f}{n-f}');
@@ -339,7 +425,8 @@ test('stage cards: the symbolic form typeset by KaTeX beside the numbers, follow
   await expect(tex('viewport')).toContainText('f_s-n_s');
   await app.evaluate(() => window.pipeline.setState({ projection: { kind: 'orthographic' } }));
   await expect(tex('projection')).toContainText('\\frac{2}{r-l}'); // errata 2: not 2n/(r−l)
-  for (const s of ['modeling', 'viewing', 'projection', 'division', 'viewport']) await expect(app.locator(`.stage[data-stage="${s}"] .explain`)).not.toBeEmpty();
+  for (const s of ['modeling', 'viewing', 'projection', 'division', 'viewport'])
+    await expect(app.locator(`.stage[data-stage="${s}"] .explain`)).not.toBeEmpty();
   await shot(app.locator('.strip-wrap'), 'stage-cards');
 });
 
@@ -366,10 +453,14 @@ test('when KaTeX’s fonts cannot load, the symbolic forms stay as plain text', 
   await expect(sym).toHaveClass(/\bplain\b/);
   await expect(sym).not.toHaveClass(/typeset/);
   await expect(sym.locator('.katex')).toHaveCount(0);
-  expect(((await sym.textContent()) ?? '').replace(/\s+/g, ' ')).toBe('M_projection = [ d/a 0 0 0 ; 0 d 0 0 ; 0 0 (n+f)/(n−f) 2nf/(n−f) ; 0 0 −1 0 ]');
+  expect(((await sym.textContent()) ?? '').replace(/\s+/g, ' ')).toBe(
+    'M_projection = [ d/a 0 0 0 ; 0 d 0 0 ; 0 0 (n+f)/(n−f) 2nf/(n−f) ; 0 0 −1 0 ]',
+  );
 });
 
-test('the guided tour: steps by button and arrow keys, each with its own link, focusing its views and stage', async ({ app }) => {
+test('the guided tour: steps by button and arrow keys, each with its own link, focusing its views and stage', async ({
+  app,
+}) => {
   await app.getByRole('button', { name: 'Tour' }).click();
   const tour = app.locator('section.tour');
   await expect(tour).toBeVisible();
@@ -426,7 +517,10 @@ test('common mistakes: each erratum has a live demonstration, undone in one step
   expect((await shot(view(app, 'screen'), 'mistake-1')).equals(screenBefore)).toBe(false);
   await app.keyboard.press('Control+z');
   await settle(app);
-  expect((await app.evaluate(() => window.pipeline.matrices())).projection[1][1]).toBeCloseTo(1 / Math.tan((40 * Math.PI) / 360), 9);
+  expect((await app.evaluate(() => window.pipeline.matrices())).projection[1][1]).toBeCloseTo(
+    1 / Math.tan((40 * Math.PI) / 360),
+    9,
+  );
   // 2: the handout's orthographic matrix, typed in: (1, 1) is 2n/(r − l) (by hand, from the box before), so the box it
   // reads as is n times narrower about the same centre; the picture changes.
   const o = ((await app.evaluate(() => window.pipeline.getState())) as unknown as StateLike).projection.orthographic;
@@ -441,24 +535,37 @@ test('common mistakes: each erratum has a live demonstration, undone in one step
   expect(shown).toBeCloseTo((2 * o.near) / (o.right - o.left), 3);
   expect((await shot(view(app, 'screen'), 'mistake-2')).equals(screenBefore)).toBe(false);
   await app.keyboard.press('Control+z');
-  await expect.poll(async () => ((await app.evaluate(() => window.pipeline.getState())) as unknown as StateLike).projection.kind).toBe('perspective');
+  await expect
+    .poll(async () => ((await app.evaluate(() => window.pipeline.getState())) as unknown as StateLike).projection.kind)
+    .toBe('perspective');
   // 3: the array of terms, whose row sums are the probed vertex's world coordinates (gl-matrix and three.js).
   await panel.locator('button[data-mistake="3"]').click();
-  const sums = (await panel.locator('li[data-mistake="3"] td.sum').allTextContents()).map((t) => parseShown(t.replace('Σ = ', '')));
-  const s3 = (await app.evaluate(() => window.pipeline.getState())) as unknown as StateLike & { model: ModelId; probe: number };
+  const sums = (await panel.locator('li[data-mistake="3"] td.sum').allTextContents()).map((t) =>
+    parseShown(t.replace('Σ = ', '')),
+  );
+  const s3 = (await app.evaluate(() => window.pipeline.getState())) as unknown as StateLike & {
+    model: ModelId;
+    probe: number;
+  };
   const world = referenceTrace(s3, [...vertexOf(modelById(s3.model), s3.probe)]).world;
-  sums.forEach((v, i) => { expect(Math.abs(v - world[i]!)).toBeLessThan(6e-5); });
+  sums.forEach((v, i) => {
+    expect(Math.abs(v - world[i]!)).toBeLessThan(6e-5);
+  });
   // 4: the viewport applied to clip coordinates lands elsewhere (hand: S · (x, y, z, 1) of the reference clip point).
   await panel.locator('button[data-mistake="4"]').click();
   const wrongX = 300 * referenceTrace(s3, [...vertexOf(modelById(s3.model), s3.probe)]).clip[0]! + 300;
-  await expect(panel.locator('li[data-mistake="4"] .mistake-out')).toContainText(`(${Number(wrongX.toFixed(2))}`.replace('-', '−'));
+  await expect(panel.locator('li[data-mistake="4"] .mistake-out')).toContainText(
+    `(${Number(wrongX.toFixed(2))}`.replace('-', '−'),
+  );
   // 5: the half-angle reading opens the frustum to 2θ = 80°.
   await panel.locator('button[data-mistake="5"]').click();
   expect((await app.evaluate(() => window.pipeline.getState())).projection.perspective.fovyDeg).toBeCloseTo(80, 9);
   await shot(panel, 'mistakes');
 });
 
-test('perspective-correct interpolation: a checkerboard floor in the camera image, correct or affine', async ({ app }) => {
+test('perspective-correct interpolation: a checkerboard floor in the camera image, correct or affine', async ({
+  app,
+}) => {
   const screen = view(app, 'screen');
   const DARK = '#292e38'; // the dark checks, (0.16, 0.18, 0.22)
   expect((await findColor(app, await shot(screen, 'checker-off'), DARK, 12)).count).toBeLessThan(300); // only a few text pixels come close
@@ -477,7 +584,8 @@ test('perspective-correct interpolation: a checkerboard floor in the camera imag
 
 test('z-fighting: two surfaces a hair apart fight when n is small, and stop as n grows', async ({ app }) => {
   const screen = view(app, 'screen');
-  const FRONT = '#f59e0b', BACK = '#7c3aed';
+  const FRONT = '#f59e0b',
+    BACK = '#7c3aed';
   await screen.locator('#zfight').check();
   await settle(app);
   const clean = await shot(screen, 'zfight-n-1.5');
@@ -509,7 +617,9 @@ function askDemos(): void {
   ask();
 }
 
-test('presenter keys: 1–6 show one view full size and back, space plays the division, ? lists the keys, f goes full screen', async ({ app }) => {
+test('presenter keys: 1–6 show one view full size and back, space plays the division, ? lists the keys, f goes full screen', async ({
+  app,
+}) => {
   await app.locator('body').click({ position: { x: 5, y: 5 } });
   const ndc = view(app, 'ndc');
   const small = (await ndc.boundingBox())!;
@@ -540,14 +650,31 @@ test('presenter keys: 1–6 show one view full size and back, space plays the di
   await expect.poll(() => app.evaluate(() => document.fullscreenElement !== null)).toBe(false);
 });
 
-test('left-handed spaces are drawn with z pointing away: seen from the observer’s side, z runs right of the y axis where a right-handed z runs left, towards the observer', async ({ app }) => {
+test('left-handed spaces are drawn with z pointing away: seen from the observer’s side, z runs right of the y axis where a right-handed z runs left, towards the observer', async ({
+  app,
+}) => {
   await settle(app);
-  for (const [space, hand] of [['object', 'right'], ['world', 'right'], ['view', 'right'], ['clip', 'left'], ['ndc', 'left']] as const) {
+  for (const [space, hand] of [
+    ['object', 'right'],
+    ['world', 'right'],
+    ['view', 'right'],
+    ['clip', 'left'],
+    ['ndc', 'left'],
+  ] as const) {
     await expect(view(app, space).locator('.view-title')).toContainText(`${hand}-handed`);
     // The axes' names, each at its axis's end (the world view's own axes: x, y, z, not the camera's).
     const at = await view(app, space)
       .locator('.view-labels .label')
-      .evaluateAll((ls) => Object.fromEntries(ls.filter((l) => ['x', 'y', 'z'].includes(l.textContent!.trim())).map((l) => { const r = l.getBoundingClientRect(); return [l.textContent!.trim(), { x: r.left + r.width / 2, y: r.top + r.height / 2 }]; })));
+      .evaluateAll((ls) =>
+        Object.fromEntries(
+          ls
+            .filter((l) => ['x', 'y', 'z'].includes(l.textContent!.trim()))
+            .map((l) => {
+              const r = l.getBoundingClientRect();
+              return [l.textContent!.trim(), { x: r.left + r.width / 2, y: r.top + r.height / 2 }];
+            }),
+        ),
+      );
     expect(Object.keys(at).sort(), `${space}: its axes named`).toEqual(['x', 'y', 'z']);
     // x runs right in every view; the observer stands on the +x side, above: a z towards it ends left of y, one away right.
     expect(at.x!.x, `${space}: x runs right`).toBeGreaterThan(at.y!.x);

@@ -55,7 +55,8 @@ async function studentsOnSockets(page: Page, students: { auth: number[]; answers
       const ws = new WebSocket(`${location.origin.replace('http', 'ws')}/classroom/ws`);
       ws.binaryType = 'arraybuffer';
       await new Promise((r) => (ws.onopen = r));
-      const heard = (what: (text: string) => boolean) => new Promise<void>((r) => (ws.onmessage = (e) => what(new TextDecoder().decode(e.data as ArrayBuffer)) && r()));
+      const heard = (what: (text: string) => boolean) =>
+        new Promise<void>((r) => (ws.onmessage = (e) => what(new TextDecoder().decode(e.data as ArrayBuffer)) && r()));
       const letIn = heard(() => true);
       ws.send(new Uint8Array(s.auth));
       await letIn;
@@ -73,7 +74,10 @@ async function network(page: Page, on: boolean): Promise<void> {
   await page.evaluate((up) => {
     const w = window as unknown as { __sockets: WebSocket[]; __offline: boolean };
     w.__offline = !up;
-    if (!up) w.__sockets.forEach((s) => { s.close(); });
+    if (!up)
+      w.__sockets.forEach((s) => {
+        s.close();
+      });
   }, on);
 }
 
@@ -90,17 +94,27 @@ async function classMessages(id: string) {
   return {
     message,
     /** The authentication with a token (type 2, sub-type 0). */
-    auth: (token: string) => message(2, (e) => { encoding.writeVarUint(e, 0); return encoding.writeVarString(e, token); }),
+    auth: (token: string) =>
+      message(2, (e) => {
+        encoding.writeVarUint(e, 0);
+        return encoding.writeVarString(e, token);
+      }),
     /** A stateless message (type 5), what an answer is. */
     stateless: (payload: string) => message(5, (e) => encoding.writeVarString(e, payload)),
     /** A broadcast to every connection (type 6), which a student may not send. */
     broadcast: (text: string) => message(6, (e) => encoding.writeVarString(e, text)),
     /** Yjs's sync step 1 with an empty state vector (type 0, sub-type 0): the server answers it with a step 2, after every frame sent before it. */
-    syncStep1: () => message(0, (e) => { encoding.writeVarUint(e, 0); return encoding.writeVarUint8Array(e, new Uint8Array([0])); }),
+    syncStep1: () =>
+      message(0, (e) => {
+        encoding.writeVarUint(e, 0);
+        return encoding.writeVarUint8Array(e, new Uint8Array([0]));
+      }),
   };
 }
 
-test('a teacher and three students: following, breaking away and coming back, the teacher reloading', async ({ browser }) => {
+test('a teacher and three students: following, breaking away and coming back, the teacher reloading', async ({
+  browser,
+}) => {
   test.setTimeout(120_000);
   const teacher = await appIn(browser, { baseURL: CLASS, viewport: { width: 1280, height: 800 } });
   await ready(teacher.page);
@@ -118,7 +132,9 @@ test('a teacher and three students: following, breaking away and coming back, th
   {
     const png = await card.locator('.class-qr svg').screenshot();
     const image = await t.evaluate(async (b64) => {
-      const bmp = await createImageBitmap(new Blob([Uint8Array.from(atob(b64), (c) => c.charCodeAt(0))], { type: 'image/png' }));
+      const bmp = await createImageBitmap(
+        new Blob([Uint8Array.from(atob(b64), (c) => c.charCodeAt(0))], { type: 'image/png' }),
+      );
       const g = new OffscreenCanvas(bmp.width, bmp.height).getContext('2d')!;
       g.drawImage(bmp, 0, 0);
       return { width: bmp.width, height: bmp.height, data: [...g.getImageData(0, 0, bmp.width, bmp.height).data] };
@@ -126,7 +142,9 @@ test('a teacher and three students: following, breaking away and coming back, th
     expect(decodeQR({ width: image.width, height: image.height, data: Uint8Array.from(image.data) })).toBe(join);
   }
 
-  const students = await Promise.all([0, 1, 2].map(() => appIn(browser, { baseURL: CLASS, viewport: { width: 1024, height: 768 } })));
+  const students = await Promise.all(
+    [0, 1, 2].map(() => appIn(browser, { baseURL: CLASS, viewport: { width: 1024, height: 768 } })),
+  );
   for (const s of students) {
     await s.page.goto(join);
     await ready(s.page);
@@ -134,8 +152,20 @@ test('a teacher and three students: following, breaking away and coming back, th
   }
   // The teacher's page counts them (the server's count), and each page says its part.
   await expect(card.locator('.class-count')).toHaveText('3 students connected');
-  expect(await t.evaluate(() => window.pipeline.classroom!.status())).toEqual({ role: 'teacher', code: expect.stringMatching(/^[A-Z2-9]{6}$/), following: false, connected: 3, locked: false });
-  expect(await students[0]!.page.evaluate(() => window.pipeline.classroom!.status())).toEqual({ role: 'student', code: null, following: true, connected: null, locked: false });
+  expect(await t.evaluate(() => window.pipeline.classroom!.status())).toEqual({
+    role: 'teacher',
+    code: expect.stringMatching(/^[A-Z2-9]{6}$/),
+    following: false,
+    connected: 3,
+    locked: false,
+  });
+  expect(await students[0]!.page.evaluate(() => window.pipeline.classroom!.status())).toEqual({
+    role: 'student',
+    code: null,
+    following: true,
+    connected: null,
+    locked: false,
+  });
   const fovy = (p: typeof t) => p.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg);
   // The teacher's change reaches every student. (How fast is the load bench's to measure, bench/classroom-load.mjs:
   // a wall-clock limit here, on four SwiftShader pages sharing two cores, failed a loaded run by luck.)
@@ -173,14 +203,20 @@ test('a teacher and three students: following, breaking away and coming back, th
 
   // Eyes on the front: the student who broke away follows again and may not break away until it is off.
   await away.getByRole('checkbox', { name: 'Follow the teacher' }).uncheck();
-  await t.locator('details.class-card').getByRole('checkbox', { name: /Eyes on the front/ }).check();
+  await t
+    .locator('details.class-card')
+    .getByRole('checkbox', { name: /Eyes on the front/ })
+    .check();
   await expect(away.getByRole('checkbox', { name: 'Follow the teacher' })).toBeChecked();
   await expect(away.getByRole('checkbox', { name: 'Follow the teacher' })).toBeDisabled();
   await expect(away.locator('.class-locked')).toContainText('eyes on the front');
   expect(await a!.page.evaluate(() => window.pipeline.classroom!.status().locked)).toBe(true);
   await t.evaluate(() => window.pipeline.setState({ projection: { perspective: { fovyDeg: 44 } } }));
   await expect.poll(() => fovy(a!.page)).toBe(44);
-  await t.locator('details.class-card').getByRole('checkbox', { name: /Eyes on the front/ }).uncheck();
+  await t
+    .locator('details.class-card')
+    .getByRole('checkbox', { name: /Eyes on the front/ })
+    .uncheck();
   await expect(away.getByRole('checkbox', { name: 'Follow the teacher' })).toBeEnabled();
 
   // The teacher reloads: the class goes on, with the same code, and the students still follow.
@@ -200,31 +236,53 @@ test('a teacher and three students: following, breaking away and coming back, th
   }
 });
 
-test('the static site: the class card says that a class needs the classroom server, and a class link opens the page on its own', async ({ app }) => {
+test('the static site: the class card says that a class needs the classroom server, and a class link opens the page on its own', async ({
+  app,
+}) => {
   const card = app.locator('details.class-card');
   await card.locator('summary').click();
   await card.getByRole('button', { name: 'Start a class' }).click();
   await expect(card.locator('.class-status')).toContainText('needs the classroom server: run npm run classroom');
   // pipeline.classroom.start() says the same.
-  expect(await app.evaluate(() => window.pipeline.classroom!.start().then(() => 'started', (e: Error) => e.message))).toContain('needs the classroom server');
+  expect(
+    await app.evaluate(() =>
+      window.pipeline.classroom!.start().then(
+        () => 'started',
+        (e: Error) => e.message,
+      ),
+    ),
+  ).toContain('needs the classroom server');
   await app.goto(`/#class=${'A'.repeat(22)}`);
   await ready(app);
-  await expect(app.locator('details.class-card .class-status')).toContainText('a live class needs the classroom server');
+  await expect(app.locator('details.class-card .class-status')).toContainText(
+    'a live class needs the classroom server',
+  );
   expect(await app.evaluate(() => window.pipeline.getState().model)).toBe('letter-f');
 });
 
-test('pipeline.classroom.start() on the classroom server resolves to the code and the join link', async ({ browser }) => {
+test('pipeline.classroom.start() on the classroom server resolves to the code and the join link', async ({
+  browser,
+}) => {
   const teacher = await appIn(browser, { baseURL: CLASS });
   await ready(teacher.page);
   const r = await teacher.page.evaluate(() => window.pipeline.classroom!.start());
   expect(r.code).toMatch(/^[A-Z2-9]{6}$/);
   expect(r.joinUrl).toMatch(new RegExp(`^${CLASS}/#class=[\\w-]{22}$`));
   // A second start on the same page is refused, with a message.
-  expect(await teacher.page.evaluate(() => window.pipeline.classroom!.start().then(() => 'started', (e: Error) => e.message))).toBe('This page already drives a class.');
+  expect(
+    await teacher.page.evaluate(() =>
+      window.pipeline.classroom!.start().then(
+        () => 'started',
+        (e: Error) => e.message,
+      ),
+    ),
+  ).toBe('This page already drives a class.');
   await teacher.close();
 });
 
-test('a join link heard twice before the connection is made (the card made between the hash’s change and its event) connects the student once', async ({ browser }) => {
+test('a join link heard twice before the connection is made (the card made between the hash’s change and its event) connects the student once', async ({
+  browser,
+}) => {
   const { teacher, joinUrl } = await classStarted(browser);
   const student = await appIn(browser, { baseURL: CLASS });
   await breakableSockets(student.page);
@@ -238,13 +296,21 @@ test('a join link heard twice before the connection is made (the card made betwe
   await expect(teacher.page.locator('details.class-card .class-count')).toHaveText('1 student connected');
   // The page made one socket to the class: the three asks waited on one load of the class's code, and by the time one
   // connection is in, that load has resolved for all of them (a second socket would have been made by now, not later).
-  expect(await student.page.evaluate(() => (window as unknown as { __sockets: WebSocket[] }).__sockets.filter((ws) => ws.url.endsWith('/classroom/ws')).length)).toBe(1);
+  expect(
+    await student.page.evaluate(
+      () =>
+        (window as unknown as { __sockets: WebSocket[] }).__sockets.filter((ws) => ws.url.endsWith('/classroom/ws'))
+          .length,
+    ),
+  ).toBe(1);
   expect(await teacher.page.evaluate(() => window.pipeline.classroom!.status().connected)).toBe(1);
   for (const p of [teacher, student]) expect(p.errors).toEqual([]);
   await Promise.all([teacher.close(), student.close()]);
 });
 
-test('a student who loses the network rejoins and catches up with what the teacher did meanwhile', async ({ browser }) => {
+test('a student who loses the network rejoins and catches up with what the teacher did meanwhile', async ({
+  browser,
+}) => {
   test.setTimeout(90_000);
   const { teacher, joinUrl } = await classStarted(browser);
   const student = await appIn(browser, { baseURL: CLASS });
@@ -267,10 +333,14 @@ test('a student who loses the network rejoins and catches up with what the teach
   await teacher.close();
 });
 
-test('the tour followed, and a question to the class: every page poses it, the answers come as dots in the teacher’s screen view, names only when shown, the answer revealed to all, and a CSV', async ({ browser }) => {
+test('the tour followed, and a question to the class: every page poses it, the answers come as dots in the teacher’s screen view, names only when shown, the answer revealed to all, and a CSV', async ({
+  browser,
+}) => {
   test.setTimeout(120_000);
   const { teacher, t, joinUrl } = await classStarted(browser);
-  const students = await Promise.all([0, 1].map(() => appIn(browser, { baseURL: CLASS, viewport: { width: 1024, height: 768 } })));
+  const students = await Promise.all(
+    [0, 1].map(() => appIn(browser, { baseURL: CLASS, viewport: { width: 1024, height: 768 } })),
+  );
   for (const [i, s] of students.entries()) {
     await s.page.goto(joinUrl);
     await ready(s.page);
@@ -299,23 +369,53 @@ test('the tour followed, and a question to the class: every page poses it, the a
   for (const s of students) await expect(s.page.locator('.tour')).toBeHidden();
 
   // A question that cannot be asked says why, and nothing is posed.
-  expect(await t.evaluate(() => { try { window.pipeline.classroom!.ask('setup:1:2'); return 'asked'; } catch (e) { return (e as Error).message; } })).toMatch(/one exercise of a kind of pixel, compute/);
-  expect(await t.evaluate(() => { try { window.pipeline.classroom!.ask('pixel:x'); return 'asked'; } catch (e) { return (e as Error).message; } })).toMatch(/seed must be a whole number/);
+  expect(
+    await t.evaluate(() => {
+      try {
+        window.pipeline.classroom!.ask('setup:1:2');
+        return 'asked';
+      } catch (e) {
+        return (e as Error).message;
+      }
+    }),
+  ).toMatch(/one exercise of a kind of pixel, compute/);
+  expect(
+    await t.evaluate(() => {
+      try {
+        window.pipeline.classroom!.ask('pixel:x');
+        return 'asked';
+      } catch (e) {
+        return (e as Error).message;
+      }
+    }),
+  ).toMatch(/seed must be a whole number/);
   expect(await t.evaluate(() => window.pipeline.practice!.state().active)).toBe(false);
   // The teacher asks where a vertex lands; every page poses the same exercise.
   await t.evaluate(() => window.pipeline.classroom!.ask('pixel:12345:2'));
   const prompt = await t.evaluate(() => window.pipeline.practice!.state().exercise?.prompt);
   expect(prompt).toMatch(/vertex/i);
-  for (const s of students) await expect.poll(() => s.page.evaluate(() => window.pipeline.practice!.state().exercise?.prompt)).toBe(prompt);
+  for (const s of students)
+    await expect.poll(() => s.page.evaluate(() => window.pipeline.practice!.state().exercise?.prompt)).toBe(prompt);
   // One right answer and one far off: the vertex's pixel by the reference (gl-matrix and three.js, from the scene posed).
-  const posed = (await students[0]!.page.evaluate(() => window.pipeline.getState())) as unknown as StateLike & { model: ModelId };
+  const posed = (await students[0]!.page.evaluate(() => window.pipeline.getState())) as unknown as StateLike & {
+    model: ModelId;
+  };
   const asked = await students[0]!.page.evaluate(() => window.pipeline.practice!.state().exercise!.vertex);
   const [rx, ry] = referenceTrace(posed, [...vertexOf(modelById(posed.model), asked)]).screen!;
-  await students[0]!.page.evaluate(([x, y]) => window.pipeline.practice!.answer({ numbers: [x, y] }), [rx!, ry!] as const);
-  await students[1]!.page.evaluate(([x, y]) => window.pipeline.practice!.answer({ numbers: [x + 80, y - 60] }), [rx!, ry!] as const);
+  await students[0]!.page.evaluate(([x, y]) => window.pipeline.practice!.answer({ numbers: [x, y] }), [
+    rx!,
+    ry!,
+  ] as const);
+  await students[1]!.page.evaluate(([x, y]) => window.pipeline.practice!.answer({ numbers: [x + 80, y - 60] }), [
+    rx!,
+    ry!,
+  ] as const);
   await expect.poll(() => t.evaluate(() => window.pipeline.classroom!.answers().length)).toBe(2);
   const answers = await t.evaluate(() => window.pipeline.classroom!.answers());
-  expect(answers.map((a) => [a.nickname, a.correct]).sort()).toEqual([['', false], ['Ada', true]]);
+  expect(answers.map((a) => [a.nickname, a.correct]).sort()).toEqual([
+    ['', false],
+    ['Ada', true],
+  ]);
   const card = t.locator('details.class-card');
   await expect(card.locator('.class-answers-status')).toHaveText('2 answers.');
   // Before the reveal, nothing on the projector says which is right, and no name shows.
@@ -325,12 +425,15 @@ test('the tour followed, and a question to the class: every page poses it, the a
   await settle(t);
   const dots = await t.locator('.view[data-space="screen"] .view-surface').screenshot();
   const blue = await t.evaluate(async (b64) => {
-    const bmp = await createImageBitmap(new Blob([Uint8Array.from(atob(b64), (c) => c.charCodeAt(0))], { type: 'image/png' }));
+    const bmp = await createImageBitmap(
+      new Blob([Uint8Array.from(atob(b64), (c) => c.charCodeAt(0))], { type: 'image/png' }),
+    );
     const g = new OffscreenCanvas(bmp.width, bmp.height).getContext('2d')!;
     g.drawImage(bmp, 0, 0);
     const d = g.getImageData(0, 0, bmp.width, bmp.height).data;
     let n = 0;
-    for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i]! - 0x25) + Math.abs(d[i + 1]! - 0x63) + Math.abs(d[i + 2]! - 0xeb) < 40) n++;
+    for (let i = 0; i < d.length; i += 4)
+      if (Math.abs(d[i]! - 0x25) + Math.abs(d[i + 1]! - 0x63) + Math.abs(d[i + 2]! - 0xeb) < 40) n++;
     return n;
   }, dots.toString('base64'));
   expect(blue, 'two dots of an answer given in the screen view').toBeGreaterThan(2 * 40);
@@ -343,11 +446,22 @@ test('the tour followed, and a question to the class: every page poses it, the a
   await expect(card.locator('.class-answers-status')).toHaveText('2 answers, 1 right.');
   for (const s of students) await expect(s.page.locator('.practice-verdict')).toContainText('The answer:');
   // The CSV: a header and one row per student.
-  const [download] = await Promise.all([t.waitForEvent('download'), card.getByRole('button', { name: 'Download answers (CSV)' }).click()]);
+  const [download] = await Promise.all([
+    t.waitForEvent('download'),
+    card.getByRole('button', { name: 'Download answers (CSV)' }).click(),
+  ]);
   const { readFileSync } = await import('node:fs');
-  const csv = readFileSync((await download.path())!, 'utf8').trim().split('\r\n');
+  const csv = readFileSync((await download.path())!, 'utf8')
+    .trim()
+    .split('\r\n');
   expect(csv[0]).toBe('question,nickname,answer,verdict,time,mistake,attempts,first answer,first verdict');
-  expect(csv.slice(1).sort().map((r) => r.split(',').slice(1, 4).join(',')).map((r) => r.replace(/[\d.]+ [\d.]+/, 'X Y'))).toEqual([',X Y,wrong', 'Ada,X Y,right']);
+  expect(
+    csv
+      .slice(1)
+      .sort()
+      .map((r) => r.split(',').slice(1, 4).join(','))
+      .map((r) => r.replace(/[\d.]+ [\d.]+/, 'X Y')),
+  ).toEqual([',X Y,wrong', 'Ada,X Y,right']);
   await shot(t, 'class-question-teacher');
   // A student who reloads with the link's #class= gone (edited away) rejoins the class, with the name given.
   await card.getByRole('button', { name: 'Close the question' }).click();
@@ -364,7 +478,9 @@ test('the tour followed, and a question to the class: every page poses it, the a
   await Promise.all([teacher, ...students].map((p) => p.close()));
 });
 
-test('hostile messages from a browser are dropped, never applied: a forged end, a malformed answer, a flood, a broadcast, an oversize frame', async ({ browser }) => {
+test('hostile messages from a browser are dropped, never applied: a forged end, a malformed answer, a flood, a broadcast, an oversize frame', async ({
+  browser,
+}) => {
   test.setTimeout(90_000);
   const { teacher, t, joinUrl, id } = await classStarted(browser);
   const honest = await appIn(browser, { baseURL: CLASS, viewport: { width: 1024, height: 768 } });
@@ -399,7 +515,9 @@ test('hostile messages from a browser are dropped, never applied: a forged end, 
             const b = new Uint8Array(e.data as ArrayBuffer);
             let i = 0;
             const uint = () => {
-              let n = 0, shift = 0, x: number;
+              let n = 0,
+                shift = 0,
+                x: number;
               do {
                 x = b[i++]!;
                 n |= (x & 127) << shift;
@@ -457,18 +575,27 @@ test('hostile messages from a browser are dropped, never applied: a forged end, 
   expect(answers.map((a) => a.nickname)).toEqual(['Mallory']);
   await t.locator('details.class-card').getByRole('button', { name: 'Close the question' }).click();
   await t.evaluate(() => window.pipeline.setState({ projection: { perspective: { fovyDeg: 51 } } }));
-  await expect.poll(() => honest.page.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg)).toBe(51);
+  await expect
+    .poll(() => honest.page.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg))
+    .toBe(51);
   for (const p of [teacher, honest, hostile]) expect(p.errors).toEqual([]);
   await Promise.all([teacher, honest, hostile].map((p) => p.close()));
 });
 
-test('numbers asked of the class: one histogram per number, and an answer far out of the others in a bar of its own', async ({ browser }) => {
+test('numbers asked of the class: one histogram per number, and an answer far out of the others in a bar of its own', async ({
+  browser,
+}) => {
   const { teacher, t, id } = await classStarted(browser);
   await t.evaluate(() => window.pipeline.classroom!.ask('compute:11:2'));
   const { auth, stateless } = await classMessages(id);
   // Five students, each a socket of its own; the first number of their answers 1, 2, 2, 3 and 1000.
   const firsts = [1, 2, 2, 3, 1000];
-  const sends = firsts.map((x, k) => ({ auth: auth(`student:S${k}`), answers: [stateless(JSON.stringify({ type: 'answer', question: 'compute:11:2', answer: { numbers: [x, 0, 0, 1] } }))] }));
+  const sends = firsts.map((x, k) => ({
+    auth: auth(`student:S${k}`),
+    answers: [
+      stateless(JSON.stringify({ type: 'answer', question: 'compute:11:2', answer: { numbers: [x, 0, 0, 1] } })),
+    ],
+  }));
   const students = await appIn(browser, { baseURL: CLASS });
   await studentsOnSockets(students.page, sends);
   const card = t.locator('details.class-card');
@@ -478,7 +605,9 @@ test('numbers asked of the class: one histogram per number, and an answer far ou
   // Ten bins over 1 … 3 and one above 3 (Tukey's outer fence: q1 = 2, q3 = 3, so 6): the wild answer
   // does not squeeze the four others into one bin.
   await expect(bars).toHaveCount(11);
-  const rows = await bars.evaluateAll((li) => li.map((l) => [l.querySelector('.answer-label')!.textContent, l.querySelector('.answer-count')!.textContent]));
+  const rows = await bars.evaluateAll((li) =>
+    li.map((l) => [l.querySelector('.answer-label')!.textContent, l.querySelector('.answer-count')!.textContent]),
+  );
   expect(rows.map(([, n]) => Number(n))).toEqual([1, 0, 0, 0, 0, 2, 0, 0, 0, 1, 1]);
   expect(rows[0]![0]).toBe('1 … 1.2');
   expect(rows[10]![0]).toBe('above 3');
@@ -487,7 +616,9 @@ test('numbers asked of the class: one histogram per number, and an answer far ou
   await Promise.all([teacher.close(), students.close()]);
 });
 
-test('nothing a class did is lost: the teacher’s reload, a second teacher tab, the teacher’s network dropping, the server killed and started again', async ({ browser }) => {
+test('nothing a class did is lost: the teacher’s reload, a second teacher tab, the teacher’s network dropping, the server killed and started again', async ({
+  browser,
+}) => {
   test.setTimeout(240_000);
   // A classroom process of this test's own, so that it can be killed and started again on the same port and folder.
   const dir = freshDir();
@@ -502,7 +633,9 @@ test('nothing a class did is lost: the teacher’s reload, a second teacher tab,
   await t.evaluate(() => window.pipeline.classroom!.ask('compute:42:2'));
   const prompt = await t.evaluate(() => window.pipeline.practice!.state().exercise?.prompt);
   expect(prompt).toBeTruthy();
-  const [ada, bo] = await Promise.all([0, 1].map(() => appIn(browser, { baseURL: server.url, viewport: { width: 1024, height: 768 } })));
+  const [ada, bo] = await Promise.all(
+    [0, 1].map(() => appIn(browser, { baseURL: server.url, viewport: { width: 1024, height: 768 } })),
+  );
   for (const s of [ada!, bo!]) {
     await s.page.goto(joinUrl);
     await ready(s.page);
@@ -518,7 +651,13 @@ test('nothing a class did is lost: the teacher’s reload, a second teacher tab,
   await answer(ada!.page, [5, 6, 7, 8]);
   await answer(bo!.page, [9, 9, 9, 9]);
   /** The answers the teacher's page holds, by student: the latest numbers given. */
-  const held = (p: Page) => p.evaluate(() => window.pipeline.classroom!.answers().map((a) => JSON.stringify(a.answer)).sort());
+  const held = (p: Page) =>
+    p.evaluate(() =>
+      window.pipeline
+        .classroom!.answers()
+        .map((a) => JSON.stringify(a.answer))
+        .sort(),
+    );
   const two = [JSON.stringify({ numbers: [5, 6, 7, 8] }), JSON.stringify({ numbers: [9, 9, 9, 9] })];
   await expect.poll(() => held(t)).toEqual(two);
 
@@ -542,7 +681,9 @@ test('nothing a class did is lost: the teacher’s reload, a second teacher tab,
   await expect(card2.locator('.class-answers-status')).toHaveText('2 answers.');
   expect(await held(t2)).toEqual(two);
   // (The scene is the question's own, as on the first tab.)
-  expect(await t2.evaluate(() => window.pipeline.getState())).toEqual(await t.evaluate(() => window.pipeline.getState()));
+  expect(await t2.evaluate(() => window.pipeline.getState())).toEqual(
+    await t.evaluate(() => window.pipeline.getState()),
+  );
   expect(await t2.evaluate(() => window.pipeline.practice!.state().exercise?.prompt)).toBe(prompt);
   await t2.close();
 
@@ -557,7 +698,8 @@ test('nothing a class did is lost: the teacher’s reload, a second teacher tab,
   // The server is killed (no time to save anything) and started again: every page reconnects by itself.
   await server.stop('SIGKILL');
   server = await startProcess({ CLASSROOM_DATA: dir }, server.port);
-  for (const s of [ada!, bo!]) await expect(s.page.locator('details.class-card .class-status')).toHaveText('In the class.', { timeout: 30_000 });
+  for (const s of [ada!, bo!])
+    await expect(s.page.locator('details.class-card .class-status')).toHaveText('In the class.', { timeout: 30_000 });
   await expect(t.locator('details.class-card .class-status')).toHaveText(/Your class is on/, { timeout: 30_000 });
   await answer(ada!.page, [2, 2, 2, 2]);
   const four = [JSON.stringify({ numbers: [1, 1, 1, 1] }), JSON.stringify({ numbers: [2, 2, 2, 2] })];
@@ -565,12 +707,23 @@ test('nothing a class did is lost: the teacher’s reload, a second teacher tab,
   // And the teacher reloads after the restart: the question and its answers are still the class's.
   await reloadedHolding(four);
   // Each student's first answer and count of tries came through the kill and the reload too.
-  const tries = await t.evaluate(() => window.pipeline.classroom!.answers().map((a) => [JSON.stringify(a.first.answer), a.attempts]).sort());
-  expect(tries).toEqual([[JSON.stringify({ numbers: [1, 2, 3, 4] }), 3], [JSON.stringify({ numbers: [9, 9, 9, 9] }), 2]].sort());
+  const tries = await t.evaluate(() =>
+    window.pipeline
+      .classroom!.answers()
+      .map((a) => [JSON.stringify(a.first.answer), a.attempts])
+      .sort(),
+  );
+  expect(tries).toEqual(
+    [
+      [JSON.stringify({ numbers: [1, 2, 3, 4] }), 3],
+      [JSON.stringify({ numbers: [9, 9, 9, 9] }), 2],
+    ].sort(),
+  );
   // The question closed, the students follow the teacher's scene again.
   await t.locator('details.class-card').getByRole('button', { name: 'Close the question' }).click();
   await t.evaluate(() => window.pipeline.setState({ projection: { perspective: { fovyDeg: 63 } } }));
-  for (const s of [ada!, bo!]) await expect.poll(() => s.page.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg)).toBe(63);
+  for (const s of [ada!, bo!])
+    await expect.poll(() => s.page.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg)).toBe(63);
   // A tab opened now takes up that scene from the class.
   const t3 = await t.context().newPage();
   await t3.goto('/');
@@ -586,9 +739,14 @@ test('nothing a class did is lost: the teacher’s reload, a second teacher tab,
   await server.stop();
 });
 
-test('the teacher’s page says in words why a class could not start: too many classes from one address, a server that is full', async ({ browser }) => {
+test('the teacher’s page says in words why a class could not start: too many classes from one address, a server that is full', async ({
+  browser,
+}) => {
   const dir = freshDir();
-  const servers = [await startProcess({ CLASSROOM_DATA: dir, CLASSROOM_CLASSES_PER_MINUTE: '1' }), await startProcess({ CLASSROOM_DATA: freshDir(), CLASSROOM_MAX_CLASSES: '0' })];
+  const servers = [
+    await startProcess({ CLASSROOM_DATA: dir, CLASSROOM_CLASSES_PER_MINUTE: '1' }),
+    await startProcess({ CLASSROOM_DATA: freshDir(), CLASSROOM_MAX_CLASSES: '0' }),
+  ];
   const first = await appIn(browser, { baseURL: servers[0]!.url });
   await ready(first.page);
   await first.page.evaluate(() => window.pipeline.classroom!.start());
@@ -597,14 +755,18 @@ test('the teacher’s page says in words why a class could not start: too many c
   const card = second.page.locator('details.class-card');
   await card.locator('summary').click();
   await card.getByRole('button', { name: 'Start a class' }).click();
-  await expect(card.locator('.class-status')).toHaveText(/^The class could not be started: this address has started as many classes as it may in a minute\. Try again in \d+ s\.$/);
+  await expect(card.locator('.class-status')).toHaveText(
+    /^The class could not be started: this address has started as many classes as it may in a minute\. Try again in \d+ s\.$/,
+  );
   await expect(card.getByRole('button', { name: 'Start a class' })).toBeVisible();
   const full = await appIn(browser, { baseURL: servers[1]!.url });
   await ready(full.page);
   const fullCard = full.page.locator('details.class-card');
   await fullCard.locator('summary').click();
   await fullCard.getByRole('button', { name: 'Start a class' }).click();
-  await expect(fullCard.locator('.class-status')).toHaveText(/^The class could not be started: the classroom server holds as many classes as it may/);
+  await expect(fullCard.locator('.class-status')).toHaveText(
+    /^The class could not be started: the classroom server holds as many classes as it may/,
+  );
   for (const p of [first, second, full]) {
     expect(p.errors.filter((e) => !/Failed to load resource/.test(e))).toEqual([]);
     await p.close();
@@ -612,7 +774,9 @@ test('the teacher’s page says in words why a class could not start: too many c
   for (const s of servers) await s.stop();
 });
 
-test('the class sees its mistakes: the answers by verdict and mistake on the projector, the first answers or the latest, kept over a reload', async ({ browser }) => {
+test('the class sees its mistakes: the answers by verdict and mistake on the projector, the first answers or the latest, kept over a reload', async ({
+  browser,
+}) => {
   const { teacher, t, id } = await classStarted(browser);
   // A question that asks for NDC (the first such seed): clip coordinates given there are the division by w left out.
   const seed = [...Array(300).keys()].find((k) => makeExercise('compute', k, 2).space === 'ndc')!;
@@ -624,28 +788,65 @@ test('the class sees its mistakes: the answers by verdict and mistake on the pro
   const { auth, stateless } = await classMessages(id);
   const answer = (numbers: number[]) => stateless(JSON.stringify({ type: 'answer', question, answer: { numbers } }));
   // Five students, a socket each: right; the clip coordinates twice; a random answer; the clip coordinates first, then right.
-  const students = [[ndc], [clip], [clip], [[7, 7, 7]], [clip, ndc]].map((given, k) => ({ auth: auth(`student/${String(k).repeat(22)}:S${k}`), answers: given.map(answer) }));
+  const students = [[ndc], [clip], [clip], [[7, 7, 7]], [clip, ndc]].map((given, k) => ({
+    auth: auth(`student/${String(k).repeat(22)}:S${k}`),
+    answers: given.map(answer),
+  }));
   const peer = await appIn(browser, { baseURL: CLASS });
   await studentsOnSockets(peer.page, students);
   const card = t.locator('details.class-card');
   await expect(card.locator('.class-answers-status')).toHaveText('5 answers.');
-  const byMistake = () => card.locator('.answer-mistakes li').evaluateAll((li) => li.map((l) => [l.querySelector('.answer-label')!.textContent, Number(l.querySelector('.answer-count')!.textContent)]));
-  await expect.poll(byMistake).toEqual([['right', 2], ['division by w missing', 2], ['other', 1]]);
+  const byMistake = () =>
+    card
+      .locator('.answer-mistakes li')
+      .evaluateAll((li) =>
+        li.map((l) => [
+          l.querySelector('.answer-label')!.textContent,
+          Number(l.querySelector('.answer-count')!.textContent),
+        ]),
+      );
+  await expect.poll(byMistake).toEqual([
+    ['right', 2],
+    ['division by w missing', 2],
+    ['other', 1],
+  ]);
   // No name on the projector.
   await expect(card.locator('.class-names')).toBeHidden();
   await card.getByLabel('Which answers').selectOption('first');
-  await expect.poll(byMistake).toEqual([['right', 1], ['division by w missing', 3], ['other', 1]]);
+  await expect.poll(byMistake).toEqual([
+    ['right', 1],
+    ['division by w missing', 3],
+    ['other', 1],
+  ]);
   await shot(t, 'class-mistakes');
   const entries = await t.evaluate(() => window.pipeline.classroom!.answers());
-  expect(entries.find((e) => e.nickname === 'S4')).toMatchObject({ correct: true, mistake: null, attempts: 2, first: { correct: false, mistake: 'no-division' } });
-  expect(entries.filter((e) => e.mistake === 'no-division').map((e) => e.nickname).sort()).toEqual(['S1', 'S2']);
+  expect(entries.find((e) => e.nickname === 'S4')).toMatchObject({
+    correct: true,
+    mistake: null,
+    attempts: 2,
+    first: { correct: false, mistake: 'no-division' },
+  });
+  expect(
+    entries
+      .filter((e) => e.mistake === 'no-division')
+      .map((e) => e.nickname)
+      .sort(),
+  ).toEqual(['S1', 'S2']);
   // The teacher reloads: the first answers and the counts are the class's, on the server.
   await t.reload();
   await ready(t);
   await expect(card.locator('.class-answers-status')).toHaveText('5 answers.');
-  await expect.poll(byMistake).toEqual([['right', 2], ['division by w missing', 2], ['other', 1]]);
+  await expect.poll(byMistake).toEqual([
+    ['right', 2],
+    ['division by w missing', 2],
+    ['other', 1],
+  ]);
   await card.getByLabel('Which answers').selectOption('first');
-  await expect.poll(byMistake).toEqual([['right', 1], ['division by w missing', 3], ['other', 1]]);
+  await expect.poll(byMistake).toEqual([
+    ['right', 1],
+    ['division by w missing', 3],
+    ['other', 1],
+  ]);
   for (const p of [teacher, peer]) expect(p.errors).toEqual([]);
   await Promise.all([teacher.close(), peer.close()]);
 });

@@ -10,7 +10,9 @@ import { referenceTrace, rows, type StateLike } from './reference';
 
 const DEG = Math.PI / 180;
 
-test('switching to Vulkan flips y in M_projection, turns NDC and the window y-down, and keeps the picture', async ({ app }) => {
+test('switching to Vulkan flips y in M_projection, turns NDC and the window y-down, and keeps the picture', async ({
+  app,
+}) => {
   const before = await app.evaluate(() => window.pipeline.probe());
   const gl = await pixelStats(app, await shot(view(app, 'screen'), 'conventions-opengl-screen'));
   expect(gl.saturated, 'the OpenGL picture is drawn').toBeGreaterThan(1000);
@@ -21,10 +23,16 @@ test('switching to Vulkan flips y in M_projection, turns NDC and the window y-do
   expect(new URL(app.url()).searchParams.get('api')).toBe('vulkan');
   // gl-matrix perspectiveZO with row 2 negated (proj[1][1] *= −1).
   const q = s.projection.perspective;
-  const zo = Array.from(mat4.perspectiveZO(new Float64Array(16), q.fovyDeg * DEG, q.aspect, q.near, q.far) as Float64Array);
+  const zo = Array.from(
+    mat4.perspectiveZO(new Float64Array(16), q.fovyDeg * DEG, q.aspect, q.near, q.far) as Float64Array,
+  );
   const want = rows(zo.map((v, k) => (k % 4 === 1 ? -v : v)));
   const P = (await app.evaluate(() => window.pipeline.matrices().projection)) as number[][];
-  want.forEach((r, i) => { r.forEach((x, j) => { expect(P[i]![j]).toBeCloseTo(x, 10); }); });
+  want.forEach((r, i) => {
+    r.forEach((x, j) => {
+      expect(P[i]![j]).toBeCloseTo(x, 10);
+    });
+  });
   // The cells say so: −d in row 2, shown on screen.
   const cell = app.locator('.stage[data-stage="projection"] input.cell').nth(5);
   expect(Number((await cell.inputValue()).replace('−', '-'))).toBeCloseTo(want[1]![1]!, 3);
@@ -42,7 +50,21 @@ test('switching to Vulkan flips y in M_projection, turns NDC and the window y-do
   await shot(app, 'conventions-vulkan');
   // The window's origin label sits at the upper left now: above the viewport rectangle's top edge.
   const origin = await view(app, 'screen').locator('.label.origin').boundingBox();
-  const ticks = await view(app, 'screen').locator('.label.tick:not(.origin)').evaluateAll((els) => els.filter((e) => getComputedStyle(e).visibility !== 'hidden').map((e) => ({ text: e.textContent, ...e.getBoundingClientRect().toJSON() }) as { text: string; left: number; right: number; top: number }));
+  const ticks = await view(app, 'screen')
+    .locator('.label.tick:not(.origin)')
+    .evaluateAll((els) =>
+      els
+        .filter((e) => getComputedStyle(e).visibility !== 'hidden')
+        .map(
+          (e) =>
+            ({ text: e.textContent, ...e.getBoundingClientRect().toJSON() }) as {
+              text: string;
+              left: number;
+              right: number;
+              top: number;
+            },
+        ),
+    );
   // The y ticks are the ones left of the y axis (the x ticks run along the top).
   const yTicks = ticks.filter((t) => t.right <= origin!.x + origin!.width + 2).sort((a, b) => a.top - b.top);
   expect(yTicks.map((t) => t.text)).toEqual(['200', '400']); // counting down from the origin
@@ -57,13 +79,23 @@ test('Direct3D, Metal and WebGPU: z in [0, 1] and an upper-left window; WebGPU m
     expect(s.depth.range).toBe('ZO');
     const q = s.projection.perspective;
     const top = q.near * Math.tan((q.fovyDeg * DEG) / 2);
-    const three = rows(new Matrix4().makePerspective(-top * q.aspect, top * q.aspect, top, -top, q.near, q.far, WebGPUCoordinateSystem).elements);
+    const three = rows(
+      new Matrix4().makePerspective(-top * q.aspect, top * q.aspect, top, -top, q.near, q.far, WebGPUCoordinateSystem)
+        .elements,
+    );
     const P = (await app.evaluate(() => window.pipeline.matrices().projection)) as number[][];
-    three.forEach((r, i) => { r.forEach((x, j) => { expect(P[i]![j]).toBeCloseTo(x, 10); }); });
+    three.forEach((r, i) => {
+      r.forEach((x, j) => {
+        expect(P[i]![j]).toBeCloseTo(x, 10);
+      });
+    });
     // M_viewport negates y; the probe lands where gl-matrix says, counted from the top.
     const V = (await app.evaluate(() => window.pipeline.matrices().viewport)) as number[][];
     expect(V[1]![1]).toBe(-200);
-    const ref = referenceTrace({ ...s, depth: { range: 'ZO', reversed: false } }, await app.evaluate(() => window.pipeline.probe().object));
+    const ref = referenceTrace(
+      { ...s, depth: { range: 'ZO', reversed: false } },
+      await app.evaluate(() => window.pipeline.probe().object),
+    );
     const probe = await app.evaluate(() => window.pipeline.probe());
     expect(probe.screen![0]).toBeCloseTo(ref.screen![0]!, 9);
     expect(probe.screen![1]).toBeCloseTo(400 - ref.screen![1]!, 9);
@@ -80,9 +112,15 @@ test('an infinite far plane: the checkbox sets A = −1, B = −2n, and the stag
   await settle(app);
   const s = (await app.evaluate(() => window.pipeline.getState())) as unknown as StateLike;
   const q = s.projection.perspective;
-  const want = rows(Array.from(mat4.perspectiveNO(new Float64Array(16), q.fovyDeg * DEG, q.aspect, q.near, Infinity) as Float64Array));
+  const want = rows(
+    Array.from(mat4.perspectiveNO(new Float64Array(16), q.fovyDeg * DEG, q.aspect, q.near, Infinity) as Float64Array),
+  );
   const P = (await app.evaluate(() => window.pipeline.matrices().projection)) as number[][];
-  want.forEach((r, i) => { r.forEach((x, j) => { expect(P[i]![j]).toBeCloseTo(x, 10); }); });
+  want.forEach((r, i) => {
+    r.forEach((x, j) => {
+      expect(P[i]![j]).toBeCloseTo(x, 10);
+    });
+  });
   expect(P[2]).toEqual([0, 0, -1, -2 * q.near]);
   expect(new URL(app.url()).searchParams.get('inf')).toBe('1');
   // The volume is still drawn (to f) and the views are not blank.
@@ -93,16 +131,23 @@ test('an infinite far plane: the checkbox sets A = −1, B = −2n, and the stag
   await expect(app.locator('#infinite-far')).toBeDisabled();
 });
 
-test('matrices as written in math or as stored in memory (column-major), each element with its index', async ({ app }) => {
+test('matrices as written in math or as stored in memory (column-major), each element with its index', async ({
+  app,
+}) => {
   const card = (stage: string) => app.locator(`.stage[data-stage="${stage}"]`);
-  const shown = (stage: string) => card(stage).locator('input.cell').evaluateAll((cs) => cs.map((c) => Number((c as HTMLInputElement).value.replace('−', '-'))));
+  const shown = (stage: string) =>
+    card(stage)
+      .locator('input.cell')
+      .evaluateAll((cs) => cs.map((c) => Number((c as HTMLInputElement).value.replace('−', '-'))));
   const indexes = (stage: string) => card(stage).locator('.cell-index').allTextContents();
   // Math order: the screen reads the rows of M_projection.
   const P = (await app.evaluate(() => window.pipeline.matrices().projection)) as number[][];
   // The cards update in a task after the change, so the check waits for them (up to the usual timeout).
   const close = async (stage: string, b: number[]) => {
     const off = (a: number[]) => (a.length !== b.length ? Infinity : Math.max(...a.map((x, k) => Math.abs(x - b[k]!))));
-    await expect.poll(async () => off(await shown(stage)), { message: `${stage} cells against ${b.join(', ')}` }).toBeLessThan(5e-4);
+    await expect
+      .poll(async () => off(await shown(stage)), { message: `${stage} cells against ${b.join(', ')}` })
+      .toBeLessThan(5e-4);
   };
   await expect(card('projection').locator('input.cell')).toHaveCount(16); // the strip arrives right after the first frame
   await close('projection', P.flat());
@@ -114,7 +159,9 @@ test('matrices as written in math or as stored in memory (column-major), each el
   // Memory order: the screen reads gl-matrix's array, element [0] to [15].
   const s = (await app.evaluate(() => window.pipeline.getState())) as unknown as StateLike;
   const q = s.projection.perspective;
-  const glm = Array.from(mat4.perspectiveNO(new Float64Array(16), q.fovyDeg * DEG, q.aspect, q.near, q.far) as Float64Array);
+  const glm = Array.from(
+    mat4.perspectiveNO(new Float64Array(16), q.fovyDeg * DEG, q.aspect, q.near, q.far) as Float64Array,
+  );
   await close('projection', glm);
   expect(await indexes('projection')).toEqual(Array.from({ length: 16 }, (_, k) => `[${k}]`));
   await expect(card('projection').locator('.cell-index').first()).toBeVisible();

@@ -3,9 +3,11 @@ import { referenceTrace, type StateLike } from './reference';
 import { modelById, vertexOf, type ModelId } from '../../src/core/models';
 import type { Page } from '@playwright/test';
 
-const cell = (page: Page, matrix: string, row: number, col: number) => page.locator(`table.matrix[data-matrix="${matrix}"] input.cell[data-row="${row}"][data-col="${col}"]`);
+const cell = (page: Page, matrix: string, row: number, col: number) =>
+  page.locator(`table.matrix[data-matrix="${matrix}"] input.cell[data-row="${row}"][data-col="${col}"]`);
 const field = (page: Page, id: string) => page.locator(`#${id}`);
-const state = (page: Page) => page.evaluate(() => window.pipeline.getState()) as unknown as Promise<StateLike & Record<string, unknown>>;
+const state = (page: Page) =>
+  page.evaluate(() => window.pipeline.getState()) as unknown as Promise<StateLike & Record<string, unknown>>;
 
 async function typeInto(page: Page, target: ReturnType<Page['locator']>, text: string, key = 'Enter') {
   await target.click();
@@ -14,7 +16,9 @@ async function typeInto(page: Page, target: ReturnType<Page['locator']>, text: s
   await settle(page);
 }
 
-test('typing a cell rewrites the parameters where the form holds, and every view and the probe follow', async ({ app }) => {
+test('typing a cell rewrites the parameters where the form holds, and every view and the probe follow', async ({
+  app,
+}) => {
   const before = await shot(view(app, 'world'), 'edit-world-before');
   const views = ['object', 'world', 'view', 'clip', 'ndc', 'screen'];
   const all = await Promise.all(views.map((s) => shot(view(app, s), `edit-${s}-before`)));
@@ -42,7 +46,9 @@ test('typing a cell rewrites the parameters where the form holds, and every view
   expect((await state(app)).projection.perspective.fovyDeg).toBeCloseTo(90, 9);
 });
 
-test('an oblique projection detaches the parameters; one action returns to the nearest parametric matrix', async ({ app }) => {
+test('an oblique projection detaches the parameters; one action returns to the nearest parametric matrix', async ({
+  app,
+}) => {
   const screenBefore = await shot(view(app, 'screen'), 'oblique-before');
   // Row 1, column 2: x_clip now depends on y_view, which no frustum does (row 1, column 3 would only make the frustum asymmetric).
   await typeInto(app, cell(app, 'projection', 1, 2), '0.3');
@@ -55,10 +61,17 @@ test('an oblique projection detaches the parameters; one action returns to the n
   // The probe uses the matrix as typed: its clip coordinates are the reference's (gl-matrix and three.js, from the
   // state with the typed rows), and x_clip differs from the untyped frustum's by 0.3 y_view.
   const probe = await app.evaluate(() => window.pipeline.probe());
-  const st = (await app.evaluate(() => window.pipeline.getState())) as unknown as StateLike & { model: ModelId; probe: number };
+  const st = (await app.evaluate(() => window.pipeline.getState())) as unknown as StateLike & {
+    model: ModelId;
+    probe: number;
+  };
   const ref = referenceTrace(st, [...vertexOf(modelById(st.model), st.probe)]);
-  ref.clip.forEach((v, i) => { expect(Math.abs(probe.clip[i]! - v)).toBeLessThan(1e-9 * Math.max(1, Math.abs(v))); });
-  const untyped = referenceTrace({ ...st, projection: { ...st.projection, matrix: null } }, [...vertexOf(modelById(st.model), st.probe)]);
+  ref.clip.forEach((v, i) => {
+    expect(Math.abs(probe.clip[i]! - v)).toBeLessThan(1e-9 * Math.max(1, Math.abs(v)));
+  });
+  const untyped = referenceTrace({ ...st, projection: { ...st.projection, matrix: null } }, [
+    ...vertexOf(modelById(st.model), st.probe),
+  ]);
   expect(ref.clip[0]! - untyped.clip[0]!).toBeCloseTo(0.3 * ref.view[1]!, 9);
   expect((await shot(view(app, 'screen'), 'oblique-after')).equals(screenBefore)).toBe(false);
 
@@ -99,7 +112,10 @@ test('the keyboard moves through the cells: arrows, Tab; Escape cancels what was
   await expect(cell(app, 'projection', 2, 3)).toBeFocused();
   await app.keyboard.press('ArrowLeft');
   await expect(cell(app, 'projection', 2, 2)).toBeFocused();
-  await expect(cell(app, 'projection', 2, 2)).toHaveAttribute('aria-label', 'projection matrix M_projection, row 2, column 2, 2.7475');
+  await expect(cell(app, 'projection', 2, 2)).toHaveAttribute(
+    'aria-label',
+    'projection matrix M_projection, row 2, column 2, 2.7475',
+  );
   const before = await state(app);
   await app.keyboard.type('7');
   await app.keyboard.press('Escape');
@@ -114,7 +130,8 @@ test('the keyboard moves through the cells: arrows, Tab; Escape cancels what was
   await app.mouse.wheel(0, -100);
   await expect.poll(async () => (await state(app)).modeling.translation[0]).toBeCloseTo(2.0, 9);
   // A vertical drag scrubs it: 20 px up is 5 steps of 0.1 (a step per 4 px), committed on release as one undo step.
-  const x = box.x + box.width / 2, y = box.y + box.height / 2;
+  const x = box.x + box.width / 2,
+    y = box.y + box.height / 2;
   await app.mouse.move(x, y);
   await app.mouse.down();
   for (let k = 1; k <= 5; k++) await app.mouse.move(x, y - 4 * k);
@@ -191,7 +208,9 @@ const BAD: [string, string, string, RegExp][] = [
   ['viewport-width', '0', 'w_s = 0', /w_s must be greater than 0 pixels/],
 ];
 
-test('a key on a slider right after an edit, before the panels have followed it, steps from the new value', async ({ app }) => {
+test('a key on a slider right after an edit, before the panels have followed it, steps from the new value', async ({
+  app,
+}) => {
   // (The panels follow in the next frame; frames are held back here, so they follow only after the 100 ms a
   // hidden page waits: the key comes while the slider still shows the old value.)
   const slider = app.locator('.stage[data-stage="modeling"] input.param-slider').first(); // t_x, steps of 0.05
@@ -199,7 +218,10 @@ test('a key on a slider right after an edit, before the panels have followed it,
   await settle(app);
   await app.evaluate(() => {
     const raf = window.requestAnimationFrame.bind(window);
-    window.requestAnimationFrame = (f) => { setTimeout(() => raf(f), 400); return 0; };
+    window.requestAnimationFrame = (f) => {
+      setTimeout(() => raf(f), 400);
+      return 0;
+    };
     window.pipeline.setState({ modeling: { translation: [2, 0.5, 0] } });
   });
   await app.keyboard.press('ArrowRight');
@@ -245,7 +267,9 @@ test('every bad input gets a message beside its field, and the state does not ch
   // t − b of a billionth: 2 / (t − b) in the matrix would overflow the GPU's 32-bit floats (the fuzz once sent such a volume to the GPU).
   const b = before.projection.orthographic.bottom;
   await field(app, 'projection-orthographic-top').fill(String(b + 1e-9));
-  await expect(app.locator('#projection-orthographic-top-msg')).toContainText('t − b = 1e−9 is too small: keep b and t at least 0.000001 apart');
+  await expect(app.locator('#projection-orthographic-top-msg')).toContainText(
+    't − b = 1e−9 is too small: keep b and t at least 0.000001 apart',
+  );
   await expect(app.locator('#projection-orthographic-top-msg')).toContainText('32-bit');
   await field(app, 'projection-orthographic-top').press('Enter');
   expect(await state(app)).toEqual(before);
@@ -278,14 +302,19 @@ test('bad input in a matrix cell: a message under the matrix, the value kept', a
   }
 });
 
-test('copy a matrix as GLSL (column-major), as an array, as LaTeX and as rows: each against the rows on screen', async ({ page, context }) => {
+test('copy a matrix as GLSL (column-major), as an array, as LaTeX and as rows: each against the rows on screen', async ({
+  page,
+  context,
+}) => {
   await context.grantPermissions(['clipboard-read', 'clipboard-write']);
   await page.goto('/?fovy=60&near=1&far=10');
   await page.waitForFunction(() => typeof window.pipeline?.getState === 'function');
   const stage = page.locator('.stage[data-stage="projection"]');
   await expect(stage.locator('input.cell')).toHaveCount(16);
   // The matrix as the page shows it: 16 cells, row by row (U+2212 for minus).
-  const shown = (await stage.locator('input.cell').evaluateAll((cells) => cells.map((c) => (c as HTMLInputElement).value))).map((v) => Number(v.replace('−', '-')));
+  const shown = (
+    await stage.locator('input.cell').evaluateAll((cells) => cells.map((c) => (c as HTMLInputElement).value))
+  ).map((v) => Number(v.replace('−', '-')));
   expect(shown).toHaveLength(16);
   const onScreen = [0, 1, 2, 3].map((i) => shown.slice(4 * i, 4 * i + 4));
   // By hand for θ = 60°, a = 1.5, n = 1, f = 10: row 4 is (0, 0, −1, 0), d = 1/tan 30° = √3.
@@ -298,28 +327,50 @@ test('copy a matrix as GLSL (column-major), as an array, as LaTeX and as rows: e
     await expect.poll(() => page.evaluate(() => navigator.clipboard.readText())).not.toBe('');
     return page.evaluate(() => navigator.clipboard.readText());
   };
-  const close = (got: number[][], want: number[][]) => want.forEach((r, i) => { r.forEach((x, j) => { expect(got[i]![j]).toBeCloseTo(x, 3); }); });
+  const close = (got: number[][], want: number[][]) =>
+    want.forEach((r, i) => {
+      r.forEach((x, j) => {
+        expect(got[i]![j]).toBeCloseTo(x, 3);
+      });
+    });
   const column = (j: number) => onScreen.map((r) => r[j]!);
 
   // GLSL: mat4( column 1, column 2, column 3, column 4 ), every literal a float.
   const glsl = await copy('glsl');
   expect(glsl).toMatch(/^mat4\(/);
-  const glslCols = glsl.replace(/mat4\(|\)/g, '').trim().split(/,\s*\n\s*/).map((c) => c.split(',').map((x) => x.trim()));
+  const glslCols = glsl
+    .replace(/mat4\(|\)/g, '')
+    .trim()
+    .split(/,\s*\n\s*/)
+    .map((c) => c.split(',').map((x) => x.trim()));
   for (const c of glslCols) for (const x of c) expect(x).toMatch(/[.e]/);
-  close(glslCols.map((c) => c.map(Number)), [0, 1, 2, 3].map(column));
+  close(
+    glslCols.map((c) => c.map(Number)),
+    [0, 1, 2, 3].map(column),
+  );
   // The third column is (0, 0, (n+f)/(n−f), −1): −1 is the last number of GLSL's third group.
   expect(Number(glslCols[2]![3])).toBe(-1);
 
   // gl-matrix / three.js array: the same 16 numbers column by column.
   const array = JSON.parse(await copy('array')) as number[];
-  close([0, 1, 2, 3].map((j) => array.slice(4 * j, 4 * j + 4)), [0, 1, 2, 3].map(column));
+  close(
+    [0, 1, 2, 3].map((j) => array.slice(4 * j, 4 * j + 4)),
+    [0, 1, 2, 3].map(column),
+  );
   expect(array[11]).toBe(-1);
 
   // LaTeX and plain rows: row by row, as on screen.
   const latex = await copy('latex');
   expect(latex).toMatch(/^\\begin\{bmatrix\}[\s\S]*\\end\{bmatrix\}$/);
-  const latexRows = latex.replace(/\\(begin|end)\{bmatrix\}/g, '').trim().split(/\s*\\\\\s*/).map((r) => r.split('&').map(Number));
+  const latexRows = latex
+    .replace(/\\(begin|end)\{bmatrix\}/g, '')
+    .trim()
+    .split(/\s*\\\\\s*/)
+    .map((r) => r.split('&').map(Number));
   close(latexRows, onScreen);
   const plain = await copy('rows');
-  close(plain.split('\n').map((r) => r.split('\t').map(Number)), onScreen);
+  close(
+    plain.split('\n').map((r) => r.split('\t').map(Number)),
+    onScreen,
+  );
 });

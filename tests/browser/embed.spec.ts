@@ -10,7 +10,6 @@ import { referenceMatrices, referenceTrace, rows, type StateLike } from './refer
 
 const VIZ = 'http://127.0.0.1:4174/';
 
-
 /** Hosts: tests/browser/hosts, served at port 4175 (a third origin); `localhost` is yet another origin. */
 const HOST = 'http://127.0.0.1:4175/';
 const FOREIGN_HOST = 'http://localhost:4175/';
@@ -20,7 +19,13 @@ const FOREIGN_HOST = 'http://localhost:4175/';
  * `window.inbox` collects every message from the visualizer; `window.ask(method, ...args)`
  * sends a request and resolves with the reply; `window.post` only sends it.
  */
-async function host(page: Page, vizUrl: string, width = 480, height = 270, { at = HOST, other }: { at?: string; other?: string } = {}): Promise<void> {
+async function host(
+  page: Page,
+  vizUrl: string,
+  width = 480,
+  height = 270,
+  { at = HOST, other }: { at?: string; other?: string } = {},
+): Promise<void> {
   const q = new URLSearchParams({ src: vizUrl, w: String(width), h: String(height), ...(other ? { other } : {}) });
   await page.goto(`${at}host.html?${q}`);
 }
@@ -33,11 +38,21 @@ async function vizFrame(page: Page): Promise<Frame> {
 }
 
 const ask = (page: Page, method: string, ...args: unknown[]) =>
-  page.evaluate(([m, a]) => (window as unknown as { ask: (m: string, ...x: unknown[]) => Promise<unknown> }).ask(m as string, ...(a as unknown[])), [method, args] as const) as Promise<
-    { id: string; result?: unknown; error?: { message: string } }
-  >;
+  page.evaluate(
+    ([m, a]) =>
+      (window as unknown as { ask: (m: string, ...x: unknown[]) => Promise<unknown> }).ask(
+        m as string,
+        ...(a as unknown[]),
+      ),
+    [method, args] as const,
+  ) as Promise<{ id: string; result?: unknown; error?: { message: string } }>;
 /** What the visualizer sent the host (the test's own markers left out: see unanswered). */
-const inbox = (page: Page) => page.evaluate(() => (window as unknown as { inbox: { origin: string; data: Record<string, unknown> }[] }).inbox.filter((m) => !m.data?.marker));
+const inbox = (page: Page) =>
+  page.evaluate(() =>
+    (window as unknown as { inbox: { origin: string; data: Record<string, unknown> }[] }).inbox.filter(
+      (m) => !m.data?.marker,
+    ),
+  );
 
 /**
  * A request sent that the frame does not answer: true when no reply came. No timer: a listener in the frame sees the
@@ -52,11 +67,30 @@ async function unanswered(page: Page, f: Frame, method: string, ...args: unknown
     w.__heard = heard;
     addEventListener('message', (e) => typeof e.data?.id === 'string' && heard.push(e.data.id));
   });
-  const id = await page.evaluate(([m, a]) => (window as unknown as { post: (m: string, ...x: unknown[]) => string }).post(m as string, ...(a as unknown[])), [method, args] as const);
+  const id = await page.evaluate(
+    ([m, a]) =>
+      (window as unknown as { post: (m: string, ...x: unknown[]) => string }).post(m as string, ...(a as unknown[])),
+    [method, args] as const,
+  );
   await f.waitForFunction((q) => (window as unknown as { __heard: string[] }).__heard.includes(q), id);
-  await f.evaluate((q) => new Promise<void>((r) => setTimeout(() => { parent.postMessage({ marker: q }, '*'); return r(); }, 0)), id);
-  await page.waitForFunction((q) => (window as unknown as { inbox: { data: { marker?: string } }[] }).inbox.some((m) => m.data?.marker === q), id);
-  return page.evaluate((q) => !(window as unknown as { inbox: { data: { id?: string } }[] }).inbox.some((m) => m.data?.id === q), id);
+  await f.evaluate(
+    (q) =>
+      new Promise<void>((r) =>
+        setTimeout(() => {
+          parent.postMessage({ marker: q }, '*');
+          return r();
+        }, 0),
+      ),
+    id,
+  );
+  await page.waitForFunction(
+    (q) => (window as unknown as { inbox: { data: { marker?: string } }[] }).inbox.some((m) => m.data?.marker === q),
+    id,
+  );
+  return page.evaluate(
+    (q) => !(window as unknown as { inbox: { data: { id?: string } }[] }).inbox.some((m) => m.data?.id === q),
+    id,
+  );
 }
 
 /** The views the frame shows, left to right then top to bottom, with their boxes. */
@@ -64,16 +98,35 @@ const shownViews = (f: Frame) =>
   f.evaluate(() =>
     [...document.querySelectorAll<HTMLElement>('.view')]
       .filter((v) => !v.hidden && v.getBoundingClientRect().width > 0)
-      .map((v) => ({ space: v.dataset.space!, ...v.getBoundingClientRect().toJSON() }) as { space: string; left: number; top: number; right: number; bottom: number; width: number; height: number })
+      .map(
+        (v) =>
+          ({ space: v.dataset.space!, ...v.getBoundingClientRect().toJSON() }) as {
+            space: string;
+            left: number;
+            top: number;
+            right: number;
+            bottom: number;
+            width: number;
+            height: number;
+          },
+      )
       .sort((a, b) => a.top - b.top || a.left - b.left),
   );
 
-test('embed mode in a cross-origin iframe shows just the views asked for, and its parent drives it by postMessage', async ({ page }) => {
+test('embed mode in a cross-origin iframe shows just the views asked for, and its parent drives it by postMessage', async ({
+  page,
+}) => {
   await host(page, `${VIZ}?embed=1&views=clip,ndc&model=cube`);
   const f = await vizFrame(page);
-  await expect.poll(async () => (await inbox(page)).find((m) => m.data.event === 'ready')?.origin).toBe('http://127.0.0.1:4174');
+  await expect
+    .poll(async () => (await inbox(page)).find((m) => m.data.event === 'ready')?.origin)
+    .toBe('http://127.0.0.1:4174');
   const ready = (await inbox(page)).find((m) => m.data.event === 'ready')!.data;
-  expect(ready).toMatchObject({ pipeline: 1, version: 1, spaces: ['object', 'world', 'view', 'clip', 'ndc', 'screen'] });
+  expect(ready).toMatchObject({
+    pipeline: 1,
+    version: 1,
+    spaces: ['object', 'world', 'view', 'clip', 'ndc', 'screen'],
+  });
 
   // Only the clip and NDC views, side by side, inside the 480 × 270 frame; no page chrome, no scrolling.
   const views = await shownViews(f);
@@ -85,7 +138,13 @@ test('embed mode in a cross-origin iframe shows just the views asked for, and it
     expect(v.width).toBeGreaterThan(200);
   }
   for (const sel of ['header.bar', '.strip-wrap', 'aside.panel']) await expect(f.locator(sel)).toBeHidden();
-  expect(await f.evaluate(() => document.documentElement.scrollHeight <= innerHeight + 1 && document.documentElement.scrollWidth <= innerWidth + 1)).toBe(true);
+  expect(
+    await f.evaluate(
+      () =>
+        document.documentElement.scrollHeight <= innerHeight + 1 &&
+        document.documentElement.scrollWidth <= innerWidth + 1,
+    ),
+  ).toBe(true);
   // The model is drawn in both views (not a blank canvas).
   const png = await shot(page, 'embed-480x270');
   for (const half of [0, 1]) {
@@ -95,32 +154,50 @@ test('embed mode in a cross-origin iframe shows just the views asked for, and it
   expect(png.length).toBeGreaterThan(1000);
 
   // Set the state; read the matrices back, checked against gl-matrix.
-  expect(await ask(page, 'setState', { projection: { perspective: { fovyDeg: 60, near: 1 } } })).toMatchObject({ result: { ok: true } });
+  expect(await ask(page, 'setState', { projection: { perspective: { fovyDeg: 60, near: 1 } } })).toMatchObject({
+    result: { ok: true },
+  });
   const state = ((await ask(page, 'getState')) as { result: StateLike }).result;
   expect(state.projection.perspective.fovyDeg).toBe(60);
   const m = ((await ask(page, 'matrices')) as { result: Record<string, number[][]> }).result;
   const ref = referenceMatrices(state);
   for (const k of ['model', 'view', 'projection', 'viewport'] as const) {
-    rows(ref[k]).forEach((row, i) => { row.forEach((x, j) => { expect(m[k]![i]![j]).toBeCloseTo(x, 10); }); });
+    rows(ref[k]).forEach((row, i) => {
+      row.forEach((x, j) => {
+        expect(m[k]![i]![j]).toBeCloseTo(x, 10);
+      });
+    });
   }
   const probe = ((await ask(page, 'probe')) as { result: { vertex: number; clip: number[] } }).result;
   expect(probe.vertex).toBe(7);
   // Vertex 7 of the cube is (1, 1, 1) (bits 0, 1 and 2 set): its clip coordinates by the reference, from the state set through the bridge.
   const clip = referenceTrace(state, [1, 1, 1]).clip;
-  clip.forEach((x, i) => { expect(probe.clip[i]!).toBeCloseTo(x, 10); });
+  clip.forEach((x, i) => {
+    expect(probe.clip[i]!).toBeCloseTo(x, 10);
+  });
 
   // An invalid state is refused with the schema's message; nothing changes.
-  const bad = (await ask(page, 'setState', { projection: { perspective: { near: 0 } } })) as { result: { ok: boolean; errors: { path: string }[] } };
+  const bad = (await ask(page, 'setState', { projection: { perspective: { near: 0 } } })) as {
+    result: { ok: boolean; errors: { path: string }[] };
+  };
   expect(bad.result.ok).toBe(false);
   expect(bad.result.errors[0]!.path).toBe('projection.perspective.near');
   expect(await f.evaluate(() => window.pipeline.getState().projection.perspective.near)).toBe(1);
   // A request that is not one gets an error reply, and nothing runs.
-  expect(await ask(page, 'eval', 'document.body.remove()')).toMatchObject({ error: { message: expect.stringContaining('method must be one of') } });
+  expect(await ask(page, 'eval', 'document.body.remove()')).toMatchObject({
+    error: { message: expect.stringContaining('method must be one of') },
+  });
 
   // Subscribe: a change made inside the frame reaches the parent.
   expect(await ask(page, 'subscribe', 'change')).toMatchObject({ result: { ok: true } });
   await f.evaluate(() => window.pipeline.setState({ probe: 3 }));
-  await expect.poll(async () => (await inbox(page)).filter((x) => x.data.event === 'change').map((x) => (x.data.state as { probe: number }).probe)).toContain(3);
+  await expect
+    .poll(async () =>
+      (await inbox(page))
+        .filter((x) => x.data.event === 'change')
+        .map((x) => (x.data.state as { probe: number }).probe),
+    )
+    .toContain(3);
 
   // The display and the session follow messages too.
   expect(await ask(page, 'setView', { views: ['screen'], theme: 'projector' })).toMatchObject({ result: { ok: true } });
@@ -135,7 +212,9 @@ test('embed mode in a cross-origin iframe shows just the views asked for, and it
   expect(pic.result).toMatch(/^data:image\/png;base64,/);
 });
 
-test('a message from a foreign origin is refused, and so is one from a window that is not the parent', async ({ page }) => {
+test('a message from a foreign origin is refused, and so is one from a window that is not the parent', async ({
+  page,
+}) => {
   // `allow` names the deck's origin; this page is another one (localhost is not 127.0.0.1).
   await host(page, `${VIZ}?embed=1&allow=${HOST.slice(0, -1)}`, 480, 270, { at: FOREIGN_HOST });
   const f = await vizFrame(page);
@@ -152,15 +231,20 @@ test('a message from a foreign origin is refused, and so is one from a window th
   // The frame has handled the sibling's messages once it answers one the parent sent after them; a reply to the sibling
   // would then be in the sibling's queue before a message it posts itself now.
   expect(await ask(page, 'getState')).toMatchObject({ result: { model: 'letter-f' } });
-  await other.evaluate(() => new Promise<void>((r) => {
-    addEventListener('message', function own(e) {
-      if (e.data !== 'own turn') return;
-      removeEventListener('message', own);
-      r();
-    });
-    postMessage('own turn', '*');
-  }));
-  expect(await other.evaluate(() => (window as unknown as { replies: unknown[] }).replies.filter((r) => r !== 'own turn'))).toEqual([]);
+  await other.evaluate(
+    () =>
+      new Promise<void>((r) => {
+        addEventListener('message', function own(e) {
+          if (e.data !== 'own turn') return;
+          removeEventListener('message', own);
+          r();
+        });
+        postMessage('own turn', '*');
+      }),
+  );
+  expect(
+    await other.evaluate(() => (window as unknown as { replies: unknown[] }).replies.filter((r) => r !== 'own turn')),
+  ).toEqual([]);
   expect(await f2.evaluate(() => window.pipeline.getState().model)).toBe('letter-f');
   // The parent itself still may.
   expect(await ask(page, 'setState', { model: 'cube' })).toMatchObject({ result: { ok: true } });
@@ -203,10 +287,14 @@ for (const [w, h, theme] of [
       expect(Math.min(v.width, v.height)).toBeGreaterThan(h / 3);
     }
     // Views do not overlap each other.
-    for (let i = 0; i < views.length; i++) for (let j = i + 1; j < views.length; j++) {
-      const a = views[i]!, b = views[j]!;
-      expect(a.right <= b.left + 0.5 || b.right <= a.left + 0.5 || a.bottom <= b.top + 0.5 || b.bottom <= a.top + 0.5).toBe(true);
-    }
+    for (let i = 0; i < views.length; i++)
+      for (let j = i + 1; j < views.length; j++) {
+        const a = views[i]!,
+          b = views[j]!;
+        expect(
+          a.right <= b.left + 0.5 || b.right <= a.left + 0.5 || a.bottom <= b.top + 0.5 || b.bottom <= a.top + 0.5,
+        ).toBe(true);
+      }
     expect(await f.evaluate(() => document.documentElement.scrollHeight <= innerHeight + 1)).toBe(true);
     expect(await f.evaluate(() => document.documentElement.dataset.theme)).toBe(theme);
 
@@ -237,7 +325,9 @@ test('the projector theme draws wider, darker lines than the light one', async (
     await settle(f);
     const png = await page.screenshot({ clip: { x: 0, y: 40, width: 640, height: 440 } });
     return page.evaluate(async (b64) => {
-      const bmp = await createImageBitmap(new Blob([Uint8Array.from(atob(b64), (c) => c.charCodeAt(0))], { type: 'image/png' }));
+      const bmp = await createImageBitmap(
+        new Blob([Uint8Array.from(atob(b64), (c) => c.charCodeAt(0))], { type: 'image/png' }),
+      );
       const c = new OffscreenCanvas(bmp.width, bmp.height);
       const g = c.getContext('2d')!;
       g.drawImage(bmp, 0, 0);

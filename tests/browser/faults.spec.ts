@@ -2,12 +2,28 @@
  * Faults in front of a lecture hall: the GPU context lost and restored, and
  * a browser with no WebGL at all. (A failing KaTeX load is in app.spec.ts.)
  */
-import { test, expect, settle, view, shot, pixelStats, pngDiff, probeTable, SPACES, watchedTest, parseShown } from './fixtures';
+import {
+  test,
+  expect,
+  settle,
+  view,
+  shot,
+  pixelStats,
+  pngDiff,
+  probeTable,
+  SPACES,
+  watchedTest,
+  parseShown,
+} from './fixtures';
 import { referenceTrace, type StateLike } from './reference';
 import { modelById, vertexOf, type ModelId } from '../../src/core/models';
 
-test('a lost WebGL context: a notice while it lasts, the edits still work, and everything is drawn again with the state intact', async ({ app }) => {
-  await app.evaluate(() => window.pipeline.setState({ model: 'cube', probe: 3, projection: { perspective: { fovyDeg: 50 } } }));
+test('a lost WebGL context: a notice while it lasts, the edits still work, and everything is drawn again with the state intact', async ({
+  app,
+}) => {
+  await app.evaluate(() =>
+    window.pipeline.setState({ model: 'cube', probe: 3, projection: { perspective: { fovyDeg: 50 } } }),
+  );
   await settle(app);
   const before = await Promise.all(SPACES.map((s) => view(app, s).screenshot()));
   const notice = app.locator('.context-notice');
@@ -23,7 +39,12 @@ test('a lost WebGL context: a notice while it lasts, the edits still work, and e
   // While it lasts, the matrices and the tables follow edits.
   await app.evaluate(() => window.pipeline.setState({ projection: { perspective: { fovyDeg: 60 } } }));
   const cell = app.locator('table.matrix[data-matrix="projection"] input.cell').first();
-  await expect.poll(async () => parseShown(await cell.inputValue())).toBeCloseTo(1 / Math.tan(Math.PI / 6) / (await app.evaluate(() => window.pipeline.getState().projection.perspective.aspect)), 3);
+  await expect
+    .poll(async () => parseShown(await cell.inputValue()))
+    .toBeCloseTo(
+      1 / Math.tan(Math.PI / 6) / (await app.evaluate(() => window.pipeline.getState().projection.perspective.aspect)),
+      3,
+    );
   await app.evaluate(() => window.pipeline.setState({ projection: { perspective: { fovyDeg: 50 } } }));
   await app.evaluate(() => (window as unknown as { __lose: WEBGL_lose_context }).__lose.restoreContext());
   await expect(notice).toBeHidden();
@@ -40,26 +61,42 @@ test('a lost WebGL context: a notice while it lasts, the edits still work, and e
   }
 });
 
-watchedTest('no WebGL at all: a clear message where the views would be, and the matrices, tables and cards still work', async ({ page }) => {
-  await page.addInitScript(() => {
-    const get = HTMLCanvasElement.prototype.getContext;
-    HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
-      return /webgl/i.test(type) ? null : (get as (...a: unknown[]) => RenderingContext | null).call(this, type, ...rest);
-    } as typeof HTMLCanvasElement.prototype.getContext;
-  });
-  await page.goto('/');
-  await expect(page.locator('.fatal[role="alert"]')).toContainText('The 3D views could not start (this browser or device offers no WebGL 2)');
-  await expect(page.locator('.fatal')).toContainText('The matrices and the probe table still work.');
-  await page.locator('.stage[data-stage="projection"] input.cell').first().waitFor();
-  // Edit through a field, as a student would: the matrix, the probe table and the card follow.
-  const fovy = page.locator('.stage[data-stage="projection"] input.param-number[aria-label^="theta fovy"]');
-  await fovy.fill('90');
-  await fovy.press('Enter');
-  const aspect = await page.evaluate(() => window.pipeline.getState().projection.perspective.aspect);
-  await expect.poll(async () => parseShown(await page.locator('table.matrix[data-matrix="projection"] input.cell').first().inputValue())).toBeCloseTo(1 / aspect, 3);
-  // The probe table shows the probed vertex's NDC by the reference (gl-matrix and three.js, from the state).
-  const st = (await page.evaluate(() => window.pipeline.getState())) as unknown as StateLike & { model: ModelId; probe: number };
-  const ndc = referenceTrace(st, [...vertexOf(modelById(st.model), st.probe)]).ndc!;
-  await expect.poll(async () => (await probeTable(page)).ndc?.map((v, k) => Math.abs(v - ndc[k]!) < 1e-3)).toEqual([true, true, true]);
-  await shot(page.locator('body'), 'no-webgl');
-});
+watchedTest(
+  'no WebGL at all: a clear message where the views would be, and the matrices, tables and cards still work',
+  async ({ page }) => {
+    await page.addInitScript(() => {
+      const get = HTMLCanvasElement.prototype.getContext;
+      HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
+        return /webgl/i.test(type)
+          ? null
+          : (get as (...a: unknown[]) => RenderingContext | null).call(this, type, ...rest);
+      } as typeof HTMLCanvasElement.prototype.getContext;
+    });
+    await page.goto('/');
+    await expect(page.locator('.fatal[role="alert"]')).toContainText(
+      'The 3D views could not start (this browser or device offers no WebGL 2)',
+    );
+    await expect(page.locator('.fatal')).toContainText('The matrices and the probe table still work.');
+    await page.locator('.stage[data-stage="projection"] input.cell').first().waitFor();
+    // Edit through a field, as a student would: the matrix, the probe table and the card follow.
+    const fovy = page.locator('.stage[data-stage="projection"] input.param-number[aria-label^="theta fovy"]');
+    await fovy.fill('90');
+    await fovy.press('Enter');
+    const aspect = await page.evaluate(() => window.pipeline.getState().projection.perspective.aspect);
+    await expect
+      .poll(async () =>
+        parseShown(await page.locator('table.matrix[data-matrix="projection"] input.cell').first().inputValue()),
+      )
+      .toBeCloseTo(1 / aspect, 3);
+    // The probe table shows the probed vertex's NDC by the reference (gl-matrix and three.js, from the state).
+    const st = (await page.evaluate(() => window.pipeline.getState())) as unknown as StateLike & {
+      model: ModelId;
+      probe: number;
+    };
+    const ndc = referenceTrace(st, [...vertexOf(modelById(st.model), st.probe)]).ndc!;
+    await expect
+      .poll(async () => (await probeTable(page)).ndc?.map((v, k) => Math.abs(v - ndc[k]!) < 1e-3))
+      .toEqual([true, true, true]);
+    await shot(page.locator('body'), 'no-webgl');
+  },
+);

@@ -1,4 +1,12 @@
-import { test as base, expect, type Frame, type Page, type Locator, type Browser, type BrowserContextOptions } from '@playwright/test';
+import {
+  test as base,
+  expect,
+  type Frame,
+  type Page,
+  type Locator,
+  type Browser,
+  type BrowserContextOptions,
+} from '@playwright/test';
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 
@@ -17,7 +25,13 @@ export const test = base.extend<{ app: Page }>({
     await settle(page);
     await use(page);
     // With the first errors' stacks and the state then, so that a rare one can be traced.
-    const context = errors.length ? await page.evaluate(() => JSON.stringify((window as unknown as { __errorContext?: unknown }).__errorContext ?? null, null, 1)).catch(() => 'no context') : '';
+    const context = errors.length
+      ? await page
+          .evaluate(() =>
+            JSON.stringify((window as unknown as { __errorContext?: unknown }).__errorContext ?? null, null, 1),
+          )
+          .catch(() => 'no context')
+      : '';
     expect(errors, `console errors during the test ${context}`).toEqual([]);
   },
 });
@@ -30,7 +44,12 @@ function keepErrorContext(): void {
   const original = console.error.bind(console);
   console.error = (...args: unknown[]) => {
     try {
-      if (w.__errorContext.length < 3) w.__errorContext.push({ message: String(args[0]).slice(0, 120), stack: new Error().stack, state: w.pipeline?.getState() });
+      if (w.__errorContext.length < 3)
+        w.__errorContext.push({
+          message: String(args[0]).slice(0, 120),
+          stack: new Error().stack,
+          state: w.pipeline?.getState(),
+        });
     } catch {
       // (the context is a help, never a second error)
     }
@@ -90,11 +109,15 @@ export async function settle(page: Page | Frame): Promise<void> {
  * permanent render loop would draw in each of them, however slow the machine.
  */
 export async function frames(page: Page | Frame, n: number): Promise<void> {
-  await page.evaluate((count) => new Promise<void>((resolve) => {
-    let k = 0;
-    const tick = () => (++k >= count ? resolve() : requestAnimationFrame(tick));
-    requestAnimationFrame(tick);
-  }), n);
+  await page.evaluate(
+    (count) =>
+      new Promise<void>((resolve) => {
+        let k = 0;
+        const tick = () => (++k >= count ? resolve() : requestAnimationFrame(tick));
+        requestAnimationFrame(tick);
+      }),
+    n,
+  );
 }
 
 export const SPACES = ['object', 'world', 'view', 'clip', 'ndc', 'screen'] as const;
@@ -137,9 +160,15 @@ async function scanPng(page: Page, png: Buffer, hex = '#000000', tol = -1): Prom
       g.drawImage(bmp, 0, 0);
       const d = g.getImageData(0, 0, bmp.width, bmp.height).data;
       const want = [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16));
-      let saturated = 0, nonBackground = 0, sx = 0, sy = 0, n = 0;
+      let saturated = 0,
+        nonBackground = 0,
+        sx = 0,
+        sy = 0,
+        n = 0;
       for (let i = 0; i < d.length; i += 4) {
-        const r = d[i]!, gg = d[i + 1]!, b = d[i + 2]!;
+        const r = d[i]!,
+          gg = d[i + 1]!,
+          b = d[i + 2]!;
         if (Math.max(r, gg, b) - Math.min(r, gg, b) > 90) saturated++;
         if (Math.abs(r - 251) + Math.abs(gg - 251) + Math.abs(b - 253) > 30) nonBackground++;
         if (Math.abs(r - want[0]!) + Math.abs(gg - want[1]!) + Math.abs(b - want[2]!) <= tol) {
@@ -159,7 +188,10 @@ async function scanPng(page: Page, png: Buffer, hex = '#000000', tol = -1): Prom
  * Pixel statistics of a PNG: how many pixels are strongly coloured (the
  * model's faces, the w ramp) and how many differ from the view background.
  */
-export async function pixelStats(page: Page, png: Buffer): Promise<{ saturated: number; nonBackground: number; total: number }> {
+export async function pixelStats(
+  page: Page,
+  png: Buffer,
+): Promise<{ saturated: number; nonBackground: number; total: number }> {
   const { saturated, nonBackground, total } = await scanPng(page, png);
   return { saturated, nonBackground, total };
 }
@@ -168,28 +200,47 @@ export async function pixelStats(page: Page, png: Buffer): Promise<{ saturated: 
  * How two PNGs of the same size differ: how many pixels by more than `above` (the sum over r, g, b), and the largest
  * difference of one; within `region` of both (in pixels) when given. `total` is the pixels compared.
  */
-export async function pngDiff(page: Page, a: Buffer, b: Buffer, above = 0, region?: { x: number; y: number; width: number; height: number }): Promise<{ count: number; max: number; total: number }> {
-  return page.evaluate(async ([a, b, above, region]) => {
-    const load = async (s: string) => {
-      const bmp = await createImageBitmap(await (await fetch(`data:image/png;base64,${s}`)).blob());
-      const g = new OffscreenCanvas(bmp.width, bmp.height).getContext('2d')!;
-      g.drawImage(bmp, 0, 0);
-      return { data: g.getImageData(0, 0, bmp.width, bmp.height).data, width: bmp.width, height: bmp.height };
-    };
-    const [x, y] = [await load(a), await load(b)];
-    if (x.data.length !== y.data.length) return { count: Infinity, max: Infinity, total: 0 };
-    const r = (region as { x: number; y: number; width: number; height: number } | null) ?? { x: 0, y: 0, width: x.width, height: x.height };
-    let count = 0, max = 0, total = 0;
-    for (let py = Math.max(0, r.y); py < Math.min(x.height, r.y + r.height); py++)
-      for (let px = Math.max(0, r.x); px < Math.min(x.width, r.x + r.width); px++) {
-        const i = 4 * (py * x.width + px);
-        const d = Math.abs(x.data[i]! - y.data[i]!) + Math.abs(x.data[i + 1]! - y.data[i + 1]!) + Math.abs(x.data[i + 2]! - y.data[i + 2]!);
-        total++;
-        if (d > (above as number)) count++;
-        max = Math.max(max, d);
-      }
-    return { count, max, total };
-  }, [a.toString('base64'), b.toString('base64'), above, region ?? null] as const);
+export async function pngDiff(
+  page: Page,
+  a: Buffer,
+  b: Buffer,
+  above = 0,
+  region?: { x: number; y: number; width: number; height: number },
+): Promise<{ count: number; max: number; total: number }> {
+  return page.evaluate(
+    async ([a, b, above, region]) => {
+      const load = async (s: string) => {
+        const bmp = await createImageBitmap(await (await fetch(`data:image/png;base64,${s}`)).blob());
+        const g = new OffscreenCanvas(bmp.width, bmp.height).getContext('2d')!;
+        g.drawImage(bmp, 0, 0);
+        return { data: g.getImageData(0, 0, bmp.width, bmp.height).data, width: bmp.width, height: bmp.height };
+      };
+      const [x, y] = [await load(a), await load(b)];
+      if (x.data.length !== y.data.length) return { count: Infinity, max: Infinity, total: 0 };
+      const r = (region as { x: number; y: number; width: number; height: number } | null) ?? {
+        x: 0,
+        y: 0,
+        width: x.width,
+        height: x.height,
+      };
+      let count = 0,
+        max = 0,
+        total = 0;
+      for (let py = Math.max(0, r.y); py < Math.min(x.height, r.y + r.height); py++)
+        for (let px = Math.max(0, r.x); px < Math.min(x.width, r.x + r.width); px++) {
+          const i = 4 * (py * x.width + px);
+          const d =
+            Math.abs(x.data[i]! - y.data[i]!) +
+            Math.abs(x.data[i + 1]! - y.data[i + 1]!) +
+            Math.abs(x.data[i + 2]! - y.data[i + 2]!);
+          total++;
+          if (d > (above as number)) count++;
+          max = Math.max(max, d);
+        }
+      return { count, max, total };
+    },
+    [a.toString('base64'), b.toString('base64'), above, region ?? null] as const,
+  );
 }
 
 /**
@@ -197,38 +248,52 @@ export async function pngDiff(page: Page, a: Buffer, b: Buffer, above = 0, regio
  * axes), and the share of a's coloured pixels that are coloured in b at that shift (1: b is a, moved; an orbit or a
  * zoom changes the shape, and the share drops). Also both counts of coloured pixels (a zoom changes them).
  */
-export async function shiftOf(page: Page, a: Buffer, b: Buffer): Promise<{ dx: number; dy: number; match: number; countA: number; countB: number }> {
-  return page.evaluate(async ([a, b]) => {
-    const load = async (s: string) => {
-      const bmp = await createImageBitmap(await (await fetch(`data:image/png;base64,${s}`)).blob());
-      const g = new OffscreenCanvas(bmp.width, bmp.height).getContext('2d')!;
-      g.drawImage(bmp, 0, 0);
-      const d = g.getImageData(0, 0, bmp.width, bmp.height).data;
-      const on = new Uint8Array(bmp.width * bmp.height);
-      let sx = 0, sy = 0, n = 0;
-      for (let p = 0; p < on.length; p++) {
-        const r = d[4 * p]!, gg = d[4 * p + 1]!, bb = d[4 * p + 2]!;
-        if (Math.max(r, gg, bb) - Math.min(r, gg, bb) > 90) {
-          on[p] = 1;
-          sx += p % bmp.width;
-          sy += Math.floor(p / bmp.width);
-          n++;
+export async function shiftOf(
+  page: Page,
+  a: Buffer,
+  b: Buffer,
+): Promise<{ dx: number; dy: number; match: number; countA: number; countB: number }> {
+  return page.evaluate(
+    async ([a, b]) => {
+      const load = async (s: string) => {
+        const bmp = await createImageBitmap(await (await fetch(`data:image/png;base64,${s}`)).blob());
+        const g = new OffscreenCanvas(bmp.width, bmp.height).getContext('2d')!;
+        g.drawImage(bmp, 0, 0);
+        const d = g.getImageData(0, 0, bmp.width, bmp.height).data;
+        const on = new Uint8Array(bmp.width * bmp.height);
+        let sx = 0,
+          sy = 0,
+          n = 0;
+        for (let p = 0; p < on.length; p++) {
+          const r = d[4 * p]!,
+            gg = d[4 * p + 1]!,
+            bb = d[4 * p + 2]!;
+          if (Math.max(r, gg, bb) - Math.min(r, gg, bb) > 90) {
+            on[p] = 1;
+            sx += p % bmp.width;
+            sy += Math.floor(p / bmp.width);
+            n++;
+          }
         }
+        return { on, w: bmp.width, h: bmp.height, x: sx / n, y: sy / n, n };
+      };
+      const [p, q] = [await load(a), await load(b)];
+      const dx = Math.round(q.x - p.x),
+        dy = Math.round(q.y - p.y);
+      let inside = 0,
+        kept = 0;
+      for (let i = 0; i < p.on.length; i++) {
+        if (!p.on[i]) continue;
+        const x = (i % p.w) + dx,
+          y = Math.floor(i / p.w) + dy;
+        if (x < 0 || y < 0 || x >= q.w || y >= q.h) continue;
+        inside++;
+        if (q.on[y * q.w + x]) kept++;
       }
-      return { on, w: bmp.width, h: bmp.height, x: sx / n, y: sy / n, n };
-    };
-    const [p, q] = [await load(a), await load(b)];
-    const dx = Math.round(q.x - p.x), dy = Math.round(q.y - p.y);
-    let inside = 0, kept = 0;
-    for (let i = 0; i < p.on.length; i++) {
-      if (!p.on[i]) continue;
-      const x = (i % p.w) + dx, y = Math.floor(i / p.w) + dy;
-      if (x < 0 || y < 0 || x >= q.w || y >= q.h) continue;
-      inside++;
-      if (q.on[y * q.w + x]) kept++;
-    }
-    return { dx, dy, match: inside ? kept / inside : 0, countA: p.n, countB: q.n };
-  }, [a.toString('base64'), b.toString('base64')] as const);
+      return { dx, dy, match: inside ? kept / inside : 0, countA: p.n, countB: q.n };
+    },
+    [a.toString('base64'), b.toString('base64')] as const,
+  );
 }
 
 /** Numbers as the page writes them (U+2212 minus). */
@@ -241,7 +306,12 @@ export function parseShown(s: string): number {
  * pixels within `tol` of it, and how many there are. Used to find a handle
  * the way a person does, by looking.
  */
-export async function findColor(page: Page, png: Buffer, hex: string, tol = 24): Promise<{ x: number; y: number; count: number }> {
+export async function findColor(
+  page: Page,
+  png: Buffer,
+  hex: string,
+  tol = 24,
+): Promise<{ x: number; y: number; count: number }> {
   const { x, y, count } = await scanPng(page, png, hex, tol);
   return { x, y, count };
 }
@@ -266,7 +336,10 @@ export async function probeTable(page: Page): Promise<Record<string, number[] | 
  * The app in a browser context of its own (a screen size, touch), with draws
  * counted and console errors and uncaught exceptions collected in `errors`.
  */
-export async function appIn(browser: Browser, options: BrowserContextOptions): Promise<{ page: Page; errors: string[]; close(): Promise<void> }> {
+export async function appIn(
+  browser: Browser,
+  options: BrowserContextOptions,
+): Promise<{ page: Page; errors: string[]; close(): Promise<void> }> {
   const context = await browser.newContext(options);
   const page = await context.newPage();
   const errors: string[] = [];
@@ -290,12 +363,19 @@ export function viewBoxes() {
       space: v.dataset.space!,
       view: box(v),
       surface: box(v.querySelector('.view-surface')!),
-      labels: [...v.querySelectorAll<HTMLElement>('.view-labels .label')].filter((l) => l.textContent!.trim() && getComputedStyle(l).visibility !== 'hidden' && l.getBoundingClientRect().width > 0).map((l) => ({ text: l.textContent!.trim(), tick: l.classList.contains('tick'), ...box(l) })),
+      labels: [...v.querySelectorAll<HTMLElement>('.view-labels .label')]
+        .filter(
+          (l) =>
+            l.textContent!.trim() && getComputedStyle(l).visibility !== 'hidden' && l.getBoundingClientRect().width > 0,
+        )
+        .map((l) => ({ text: l.textContent!.trim(), tick: l.classList.contains('tick'), ...box(l) })),
     }));
 }
 
 type Box = { left: number; top: number; right: number; bottom: number };
-const overlap = (a: Box, b: Box) => Math.min(a.right, b.right) - Math.max(a.left, b.left) > 0.5 && Math.min(a.bottom, b.bottom) - Math.max(a.top, b.top) > 0.5;
+const overlap = (a: Box, b: Box) =>
+  Math.min(a.right, b.right) - Math.max(a.left, b.left) > 0.5 &&
+  Math.min(a.bottom, b.bottom) - Math.max(a.top, b.top) > 0.5;
 
 /**
  * Labels of a view outside its drawing, pairs of labels on each other, and a view with fewer than `least` labels
@@ -306,17 +386,30 @@ export function labelProblems(views: ReturnType<typeof viewBoxes>, least = 3): s
   for (const v of views) {
     if (v.labels.length < least) out.push(`${v.space}: ${v.labels.length} labels shown, fewer than ${least}`);
     for (const l of v.labels) {
-      if (!(l.left >= v.surface.left - 0.5 && l.right <= v.surface.right + 0.5 && l.top >= v.surface.top - 0.5 && l.bottom <= v.surface.bottom + 0.5)) out.push(`${v.space}: “${l.text}” outside the drawing`);
+      if (
+        !(
+          l.left >= v.surface.left - 0.5 &&
+          l.right <= v.surface.right + 0.5 &&
+          l.top >= v.surface.top - 0.5 &&
+          l.bottom <= v.surface.bottom + 0.5
+        )
+      )
+        out.push(`${v.space}: “${l.text}” outside the drawing`);
     }
-    v.labels.forEach((a, i) => { v.labels.slice(i + 1).forEach((b) => { overlap(a, b) && out.push(`${v.space}: “${a.text}” × “${b.text}”`); }); });
+    v.labels.forEach((a, i) => {
+      v.labels.slice(i + 1).forEach((b) => {
+        overlap(a, b) && out.push(`${v.space}: “${a.text}” × “${b.text}”`);
+      });
+    });
     // Two ticks' numbers side by side with less than a third of their height between them read as one number.
     const ticks = v.labels.filter((l) => l.tick);
-    ticks.forEach((a, i) =>
-      { ticks.slice(i + 1).forEach((b) => {
+    ticks.forEach((a, i) => {
+      ticks.slice(i + 1).forEach((b) => {
         const gap = Math.max(b.left - a.right, a.left - b.right, b.top - a.bottom, a.top - b.bottom);
-        if (gap < (a.bottom - a.top) / 3) out.push(`${v.space}: the numbers “${a.text}” and “${b.text}” ${gap.toFixed(1)} px apart`);
-      }); },
-    );
+        if (gap < (a.bottom - a.top) / 3)
+          out.push(`${v.space}: the numbers “${a.text}” and “${b.text}” ${gap.toFixed(1)} px apart`);
+      });
+    });
   }
   return out;
 }
@@ -324,6 +417,12 @@ export function labelProblems(views: ReturnType<typeof viewBoxes>, least = 3): s
 /** The teapot package's OBJ (792 v lines, its faces) written to `path`: a model file whose own vertex numbers differ from a merge by position's. Returns its positions. */
 export function writeTeapotObj(path: string): number[][] {
   const teapot = createRequire(import.meta.url)('teapot') as { positions: number[][]; cells: number[][] };
-  writeFileSync(path, [...teapot.positions.map((p) => `v ${p.join(' ')}`), ...teapot.cells.map((c) => `f ${c.map((k) => k + 1).join(' ')}`)].join('\n'));
+  writeFileSync(
+    path,
+    [
+      ...teapot.positions.map((p) => `v ${p.join(' ')}`),
+      ...teapot.cells.map((c) => `f ${c.map((k) => k + 1).join(' ')}`),
+    ].join('\n'),
+  );
   return teapot.positions;
 }

@@ -17,7 +17,9 @@ async function handle(page: Page, v: Locator, color: string, name: string) {
   return { x: box.x + at.x, y: box.y + at.y, box };
 }
 
-test('drag the far plane in the view space with the mouse: f follows, the value shows, one undo step', async ({ app }) => {
+test('drag the far plane in the view space with the mouse: f follows, the value shows, one undo step', async ({
+  app,
+}) => {
   const v = view(app, 'view');
   const far = await handle(app, v, FAR, 'far');
   const near = await handle(app, v, NEAR, 'near');
@@ -25,7 +27,8 @@ test('drag the far plane in the view space with the mouse: f follows, the value 
   await app.mouse.move(far.x, far.y);
   await app.mouse.down();
   // Towards the near plane: f must shrink.
-  for (let k = 1; k <= 6; k++) await app.mouse.move(far.x + ((near.x - far.x) * k) / 12, far.y + ((near.y - far.y) * k) / 12);
+  for (let k = 1; k <= 6; k++)
+    await app.mouse.move(far.x + ((near.x - far.x) * k) / 12, far.y + ((near.y - far.y) * k) / 12);
   await expect(v.locator('.label.handle-readout')).toHaveText(/^f = \d/);
   await shot(v, 'handles-far-dragging');
   await app.mouse.up();
@@ -56,14 +59,17 @@ test('drag the top edge of the frustum in the world view: θ_fovy opens', async 
   expect(m.projection[1][1]).toBeCloseTo(1 / Math.tan((fovy1 * Math.PI) / 360), 9);
 });
 
-test('dragging the near plane past the far plane is refused with the reason, and the last valid n stays', async ({ app }) => {
+test('dragging the near plane past the far plane is refused with the reason, and the last valid n stays', async ({
+  app,
+}) => {
   const v = view(app, 'view');
   const near = await handle(app, v, NEAR, 'near2');
   const far = await handle(app, v, FAR, 'far2');
   await app.mouse.move(near.x, near.y);
   await app.mouse.down();
   const beyond = { x: near.x + (far.x - near.x) * 1.4, y: near.y + (far.y - near.y) * 1.4 };
-  for (let k = 1; k <= 8; k++) await app.mouse.move(near.x + ((beyond.x - near.x) * k) / 8, near.y + ((beyond.y - near.y) * k) / 8);
+  for (let k = 1; k <= 8; k++)
+    await app.mouse.move(near.x + ((beyond.x - near.x) * k) / 8, near.y + ((beyond.y - near.y) * k) / 8);
   await expect(v.locator('.label.handle-readout')).toContainText('less than f');
   await app.mouse.up();
   await settle(app);
@@ -97,7 +103,9 @@ test.describe('at 1920 × 1080', () => {
     await expect(v.getByRole('button', { name: 'Rotate' })).toHaveAttribute('aria-pressed', 'true');
   });
 
-  test('rotate and scale the model with the gizmo: a drag on its x ring turns about x alone, on its x handle scales x alone; one undo step each', async ({ app }) => {
+  test('rotate and scale the model with the gizmo: a drag on its x ring turns about x alone, on its x handle scales x alone; one undo step each', async ({
+    app,
+  }) => {
     const v = view(app, 'world');
     /** The leftmost pure-red pixel of the view (TransformControls' x handles): on the x ring, whose centre is the gizmo's. */
     const leftmostRed = async (name: string) => {
@@ -113,7 +121,8 @@ test.describe('at 1920 × 1080', () => {
         let best: [number, number] | null = null;
         for (let i = 0; i < d.length; i += 4) {
           if (d[i]! < 230 || d[i + 1]! > 40 || d[i + 2]! > 40) continue;
-          const x = (i / 4) % bmp.width, y = Math.floor(i / 4 / bmp.width);
+          const x = (i / 4) % bmp.width,
+            y = Math.floor(i / 4 / bmp.width);
           if (!best || x < best[0]) best = [x, y];
         }
         return best;
@@ -136,7 +145,10 @@ test.describe('at 1920 × 1080', () => {
     await drag('gizmo-rotate-x', true);
     const r = (await state(app)).modeling;
     // The turn from before to after (three.js's quaternions of the XYZ Euler angles) is about the world's x axis (the gizmo's rings are the world's).
-    const q = (deg: number[]) => new Quaternion().setFromEuler(new Euler(...(deg.map((d) => (d * Math.PI) / 180) as [number, number, number]), 'XYZ'));
+    const q = (deg: number[]) =>
+      new Quaternion().setFromEuler(
+        new Euler(...(deg.map((d) => (d * Math.PI) / 180) as [number, number, number]), 'XYZ'),
+      );
     const turn = q(r.rotationDeg).multiply(q(m0.rotationDeg).invert());
     const angle = 2 * Math.acos(Math.min(1, Math.abs(turn.w)));
     expect(angle, 'turned').toBeGreaterThan(0.02);

@@ -18,13 +18,21 @@ async function tabTo(page: Page, selector: string, max = 400): Promise<void> {
 async function focusVisible(page: Page): Promise<boolean> {
   return page.evaluate(() => {
     const el = document.activeElement as HTMLElement;
-    const ringed = (s: CSSStyleDeclaration) => (s.outlineStyle !== 'none' && parseFloat(s.outlineWidth) >= 2) || s.boxShadow !== 'none';
+    const ringed = (s: CSSStyleDeclaration) =>
+      (s.outlineStyle !== 'none' && parseFloat(s.outlineWidth) >= 2) || s.boxShadow !== 'none';
     const after = getComputedStyle(el, '::after');
-    return ringed(getComputedStyle(el)) || (after.content !== 'none' && Number(after.zIndex) > Number(getComputedStyle(document.querySelector('.views-canvas')!).zIndex) && ringed(after));
+    return (
+      ringed(getComputedStyle(el)) ||
+      (after.content !== 'none' &&
+        Number(after.zIndex) > Number(getComputedStyle(document.querySelector('.views-canvas')!).zIndex) &&
+        ringed(after))
+    );
   });
 }
 
-test('a lesson by keyboard alone: model, probe, parameters, a matrix cell, the views, undo and the tour', async ({ app }) => {
+test('a lesson by keyboard alone: model, probe, parameters, a matrix cell, the views, undo and the tour', async ({
+  app,
+}) => {
   test.setTimeout(120_000);
   const state = () => app.evaluate(() => window.pipeline.getState());
   await app.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
@@ -114,20 +122,30 @@ test('a lesson by keyboard alone: model, probe, parameters, a matrix cell, the v
   expect(cell).toBeGreaterThan(0);
 });
 
-test('nothing traps the focus: Tab goes through every control, in page order, and comes round again', async ({ app }) => {
+test('nothing traps the focus: Tab goes through every control, in page order, and comes round again', async ({
+  app,
+}) => {
   test.setTimeout(120_000);
   // The controls a keyboard user can reach, in page order (visible, enabled, not taken out of the tab order).
-  const tabbable = await app.evaluate(() =>
-    [...document.querySelectorAll<HTMLElement>('a[href], button, input, select, textarea, summary, [tabindex]')]
-      .filter((e) => e.tabIndex >= 0 && !(e as HTMLButtonElement).disabled && e.getClientRects().length > 0 && getComputedStyle(e).visibility !== 'hidden' && !e.closest('[hidden], [inert]'))
-      .filter((e) => !(e instanceof HTMLInputElement && e.type === 'radio' && !e.checked)) // a radio group is one stop
-      .filter((e) => {
-        // Inside a closed <details> only its summary can be reached.
-        for (let d = e.closest('details'); d; d = d.parentElement?.closest('details') ?? null) if (!d.open && !(e.tagName === 'SUMMARY' && e.parentElement === d)) return false;
-        return true;
-      })
-      .map((e, k) => (e.dataset.tabOrder = String(k)))
-      .length,
+  const tabbable = await app.evaluate(
+    () =>
+      [...document.querySelectorAll<HTMLElement>('a[href], button, input, select, textarea, summary, [tabindex]')]
+        .filter(
+          (e) =>
+            e.tabIndex >= 0 &&
+            !(e as HTMLButtonElement).disabled &&
+            e.getClientRects().length > 0 &&
+            getComputedStyle(e).visibility !== 'hidden' &&
+            !e.closest('[hidden], [inert]'),
+        )
+        .filter((e) => !(e instanceof HTMLInputElement && e.type === 'radio' && !e.checked)) // a radio group is one stop
+        .filter((e) => {
+          // Inside a closed <details> only its summary can be reached.
+          for (let d = e.closest('details'); d; d = d.parentElement?.closest('details') ?? null)
+            if (!d.open && !(e.tagName === 'SUMMARY' && e.parentElement === d)) return false;
+          return true;
+        })
+        .map((e, k) => (e.dataset.tabOrder = String(k))).length,
   );
   await app.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
   const seen: number[] = [];
@@ -137,14 +155,22 @@ test('nothing traps the focus: Tab goes through every control, in page order, an
     if (k >= 0 && seen.includes(k)) break; // round again
     if (k >= 0) seen.push(k);
   }
-  const missed = await app.evaluate((seen) => [...document.querySelectorAll<HTMLElement>('[data-tab-order]')].filter((e) => !seen.includes(Number(e.dataset.tabOrder))).map((e) => e.outerHTML.slice(0, 120)), seen);
+  const missed = await app.evaluate(
+    (seen) =>
+      [...document.querySelectorAll<HTMLElement>('[data-tab-order]')]
+        .filter((e) => !seen.includes(Number(e.dataset.tabOrder)))
+        .map((e) => e.outerHTML.slice(0, 120)),
+    seen,
+  );
   // Every control was reached once, and in page order: no loop held the focus.
   expect(missed).toEqual([]);
   expect(seen.length).toBe(tabbable);
   expect(seen).toEqual([...seen].sort((a, b) => a - b));
 });
 
-test('a focused view pans with Shift and the arrow keys and zooms with + and −; the screen view pans under a drag where the others orbit', async ({ app }) => {
+test('a focused view pans with Shift and the arrow keys and zooms with + and −; the screen view pans under a drag where the others orbit', async ({
+  app,
+}) => {
   const object = view(app, 'object');
   await object.focus();
   await app.keyboard.press('Home');
@@ -172,7 +198,9 @@ test('a focused view pans with Shift and the arrow keys and zooms with + and −
   await settle(app);
   // The arrows alone orbit about what the view frames: the picture turns where it is.
   const orbited = await shiftOf(app, start, await drawing(object, 'keyboard-object-orbited'));
-  expect(Math.abs(orbited.dx), `orbited: the picture's centre moved by ${orbited.dx}, ${orbited.dy}`).toBeLessThan(Math.abs(panned.dx) / 4);
+  expect(Math.abs(orbited.dx), `orbited: the picture's centre moved by ${orbited.dx}, ${orbited.dy}`).toBeLessThan(
+    Math.abs(panned.dx) / 4,
+  );
   expect(orbited.match).toBeLessThan(0.97);
   // + zooms in, − out: more coloured pixels, then fewer than at the start.
   await app.keyboard.press('Home');

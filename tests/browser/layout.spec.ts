@@ -31,11 +31,21 @@ type Box = { left: number; top: number; right: number; bottom: number };
 
 /** Controls whose boxes overlap (neither inside the other), and those reaching past the page's sides. */
 function layoutProblems(): { overlaps: string[]; cut: string[]; scrollX: boolean } {
-  const name = (e: Element) => `${e.tagName.toLowerCase()}${e.id ? `#${e.id}` : ''}${e.className && typeof e.className === 'string' ? `.${e.className.split(' ')[0]}` : ''}[${(e.getAttribute('aria-label') ?? e.textContent ?? '').trim().slice(0, 30)}]`;
-  const els = [...document.querySelectorAll('button, select, input:not([type="hidden"]), textarea, a[href], .view-title, .w-legend, .view, h1, h2, h3, .notice, .probe-panel, .strip .stage')].filter((e) => {
+  const name = (e: Element) =>
+    `${e.tagName.toLowerCase()}${e.id ? `#${e.id}` : ''}${e.className && typeof e.className === 'string' ? `.${e.className.split(' ')[0]}` : ''}[${(e.getAttribute('aria-label') ?? e.textContent ?? '').trim().slice(0, 30)}]`;
+  const els = [
+    ...document.querySelectorAll(
+      'button, select, input:not([type="hidden"]), textarea, a[href], .view-title, .w-legend, .view, h1, h2, h3, .notice, .probe-panel, .strip .stage',
+    ),
+  ].filter((e) => {
     const r = e.getBoundingClientRect();
     const s = getComputedStyle(e);
-    return r.width > 0 && r.height > 0 && s.visibility !== 'hidden' && !e.closest('[hidden], .visually-hidden, .katex, [popover]:not(:popover-open)');
+    return (
+      r.width > 0 &&
+      r.height > 0 &&
+      s.visibility !== 'hidden' &&
+      !e.closest('[hidden], .visually-hidden, .katex, [popover]:not(:popover-open)')
+    );
   });
   // What shows of each: its box cut by every scrolling or clipping box around it (a scrolled panel hides the rest).
   const shownBox = (e: Element) => {
@@ -52,13 +62,16 @@ function layoutProblems(): { overlaps: string[]; cut: string[]; scrollX: boolean
   const overlaps: string[] = [];
   for (let i = 0; i < boxes.length; i++)
     for (let j = i + 1; j < boxes.length; j++) {
-      const a = boxes[i]!, b = boxes[j]!;
+      const a = boxes[i]!,
+        b = boxes[j]!;
       if (a.e.contains(b.e) || b.e.contains(a.e)) continue;
       const w = Math.min(a.r.right, b.r.right) - Math.max(a.r.left, b.r.left);
       const h = Math.min(a.r.bottom, b.r.bottom) - Math.max(a.r.top, b.r.top);
       if (w > 1 && h > 1) overlaps.push(`${name(a.e)} × ${name(b.e)}`);
     }
-  const cut = boxes.filter(({ r }) => r.left < -1 || r.right > document.documentElement.clientWidth + 1).map(({ e }) => name(e));
+  const cut = boxes
+    .filter(({ r }) => r.left < -1 || r.right > document.documentElement.clientWidth + 1)
+    .map(({ e }) => name(e));
   return { overlaps, cut, scrollX: document.documentElement.scrollWidth > document.documentElement.clientWidth + 1 };
 }
 
@@ -72,10 +85,12 @@ function panelProblems(): string[] {
   const out: string[] = [];
   const panel = document.querySelector('.panel')!.getBoundingClientRect();
   const close = document.querySelector('.panel-close')!.getBoundingClientRect();
-  if (close.left < panel.left - 0.5 || close.right > panel.right + 0.5) out.push(`the panel's ✕ at ${close.left}–${close.right}, the panel ${panel.left}–${panel.right}`);
+  if (close.left < panel.left - 0.5 || close.right > panel.right + 0.5)
+    out.push(`the panel's ✕ at ${close.left}–${close.right}, the panel ${panel.left}–${panel.right}`);
   // Nothing cut off at the panel's foot: its body scrolls inside it beside the views, and the page scrolls to it on a phone.
   const el = document.querySelector('.panel')!;
-  if (el.scrollHeight > el.clientHeight + 1) out.push(`the panel's cards cut off: ${el.scrollHeight} px of them in a panel ${el.clientHeight} px high`);
+  if (el.scrollHeight > el.clientHeight + 1)
+    out.push(`the panel's cards cut off: ${el.scrollHeight} px of them in a panel ${el.clientHeight} px high`);
   const textBox = (el: Element) => {
     const r = document.createRange();
     r.selectNodeContents(el);
@@ -83,28 +98,38 @@ function panelProblems(): string[] {
   };
   for (const row of document.querySelectorAll('table.probe tr')) {
     const cells = [...row.querySelectorAll('td:not([hidden])')].map(textBox).filter((b) => b.width > 0);
-    for (let k = 1; k < cells.length; k++) if (cells[k]!.left < cells[k - 1]!.right + 2) out.push(`probe ${row.getAttribute('data-space')}: numbers ${k} and ${k + 1} less than 2 px apart`);
+    for (let k = 1; k < cells.length; k++)
+      if (cells[k]!.left < cells[k - 1]!.right + 2)
+        out.push(`probe ${row.getAttribute('data-space')}: numbers ${k} and ${k + 1} less than 2 px apart`);
   }
   for (const t of document.querySelectorAll('.stage table.matrix.editable')) {
-    const card = t.closest('.stage')!.getBoundingClientRect(), b = t.getBoundingClientRect();
-    if (b.right > card.right + 0.5) out.push(`a matrix editor ${Math.round(b.right - card.right)} px wider than its card`);
+    const card = t.closest('.stage')!.getBoundingClientRect(),
+      b = t.getBoundingClientRect();
+    if (b.right > card.right + 0.5)
+      out.push(`a matrix editor ${Math.round(b.right - card.right)} px wider than its card`);
   }
   return out;
 }
 
 /** The smallest font size of any element that shows text of its own (KaTeX's sub- and superscripts aside). */
 function smallestText(): { px: number; where: string } {
-  let px = Infinity, where = '';
+  let px = Infinity,
+    where = '';
   const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
   for (let n = walker.nextNode(); n; n = walker.nextNode()) {
     const el = n.parentElement!;
-    if (!n.textContent!.trim() || el.closest('[hidden], .visually-hidden, .katex, option, script, style, [popover]:not(:popover-open)')) continue;
+    if (
+      !n.textContent!.trim() ||
+      el.closest('[hidden], .visually-hidden, .katex, option, script, style, [popover]:not(:popover-open)')
+    )
+      continue;
     const r = el.getBoundingClientRect();
     if (r.width === 0 || r.height === 0) continue;
     const svg = el.closest('svg');
     const scale = svg?.viewBox.baseVal?.width ? svg.getBoundingClientRect().width / svg.viewBox.baseVal.width : 1;
     const size = parseFloat(getComputedStyle(el).fontSize) * scale;
-    if (size < px) [px, where] = [size, `${el.tagName.toLowerCase()}.${el.className} “${n.textContent!.trim().slice(0, 30)}”`];
+    if (size < px)
+      [px, where] = [size, `${el.tagName.toLowerCase()}.${el.className} “${n.textContent!.trim().slice(0, 30)}”`];
   }
   return { px, where };
 }
@@ -135,24 +160,40 @@ async function drawingPixels(page: Page, png: Buffer, rects: { space: string; su
       const scale = bmp.width / innerWidth;
       return rects.map(({ space, surface }) => {
         // Two pixels in from the drawing's edge (its border and the anti-aliased edge of the view's frame stay out).
-        const x0 = Math.ceil(surface.left * scale) + 2, y0 = Math.ceil(surface.top * scale) + 2;
-        const w = Math.floor((surface.right - surface.left) * scale) - 4, h = Math.floor((surface.bottom - surface.top) * scale) - 4;
+        const x0 = Math.ceil(surface.left * scale) + 2,
+          y0 = Math.ceil(surface.top * scale) + 2;
+        const w = Math.floor((surface.right - surface.left) * scale) - 4,
+          h = Math.floor((surface.bottom - surface.top) * scale) - 4;
         const d = g.getImageData(x0, y0, Math.max(1, w), Math.max(1, h)).data;
-        const diff = (r: number, gg: number, b: number, c: number[]) => Math.abs(r - c[0]!) + Math.abs(gg - c[1]!) + Math.abs(b - c[2]!);
+        const diff = (r: number, gg: number, b: number, c: number[]) =>
+          Math.abs(r - c[0]!) + Math.abs(gg - c[1]!) + Math.abs(b - c[2]!);
         // A grid colour, or its blend with the background at a line's anti-aliased edge.
-        const blends = [grid!, gridAxis!].flatMap((c) => [1, 2, 3, 4, 5, 6, 7, 8, 9, 10].map((t) => c.map((v, k) => bg![k]! + ((v - bg![k]!) * t) / 10)));
+        const blends = [grid!, gridAxis!].flatMap((c) =>
+          [1, 2, 3, 4, 5, 6, 7, 8, 9, 10].map((t) => c.map((v, k) => bg![k]! + ((v - bg![k]!) * t) / 10)),
+        );
         const isGrid = (r: number, gg: number, b: number) => blends.some((c) => diff(r, gg, b, c) < 45);
-        let lines = 0, ink = 0, L = Infinity, T = Infinity, R = -Infinity, B = -Infinity;
+        let lines = 0,
+          ink = 0,
+          L = Infinity,
+          T = Infinity,
+          R = -Infinity,
+          B = -Infinity;
         for (let i = 0; i < d.length; i += 4) {
-          const r = d[i]!, gg = d[i + 1]!, b = d[i + 2]!;
+          const r = d[i]!,
+            gg = d[i + 1]!,
+            b = d[i + 2]!;
           const chroma = Math.max(r, gg, b) - Math.min(r, gg, b);
           const off = diff(r, gg, b, bg!);
           if (chroma < 60 && off > 40 && diff(r, gg, b, image!) > 30) lines++;
           // (The object view frames its grid with the model; the world's ground grid runs on past its frame.)
-          const strong = chroma >= 90 || (space === 'object' ? off > 60 : off > 200 && !isGrid(r, gg, b) && diff(r, gg, b, image!) > 60);
+          const strong =
+            chroma >= 90 ||
+            (space === 'object' ? off > 60 : off > 200 && !isGrid(r, gg, b) && diff(r, gg, b, image!) > 60);
           if (strong) {
             ink++;
-            const p = i / 4, x = p % w, y = Math.floor(p / w);
+            const p = i / 4,
+              x = p % w,
+              y = Math.floor(p / w);
             L = Math.min(L, x);
             R = Math.max(R, x);
             T = Math.min(T, y);
@@ -169,10 +210,15 @@ async function drawingPixels(page: Page, png: Buffer, rects: { space: string; su
 const test = base;
 
 for (const size of SIZES) {
-  test(`the classroom look at ${size.name}: views on the first screen, labels apart, lines drawn, views framed — light, dark, projector`, async ({ browser }) => {
+  test(`the classroom look at ${size.name}: views on the first screen, labels apart, lines drawn, views framed — light, dark, projector`, async ({
+    browser,
+  }) => {
     test.setTimeout(size.width >= 1920 ? 180_000 : 120_000);
     mkdirSync(SHOTS, { recursive: true });
-    const { page, errors, close } = await appIn(browser, { viewport: { width: size.width, height: size.height }, hasTouch: size.touch });
+    const { page, errors, close } = await appIn(browser, {
+      viewport: { width: size.width, height: size.height },
+      hasTouch: size.touch,
+    });
     await ready(page);
     const phone = size.width < 600;
     const landscape = size.width > size.height;
@@ -188,16 +234,27 @@ for (const size of SIZES) {
       const bar = (await page.locator('header.bar').boundingBox())!;
       expect(bar.height, `${where}: the bar's height`).toBeLessThanOrEqual(56);
       // Every control of the bar in sight (only a phone's bar scrolls sideways).
-      if (!phone) expect(await page.locator('header.bar').evaluate((b) => b.scrollWidth - b.clientWidth), `${where}: the bar's controls all in sight`).toBeLessThanOrEqual(1);
+      if (!phone)
+        expect(
+          await page.locator('header.bar').evaluate((b) => b.scrollWidth - b.clientWidth),
+          `${where}: the bar's controls all in sight`,
+        ).toBeLessThanOrEqual(1);
       // The model's name whole in its picker (a phone's bar scrolls to it): its text, its padding and the arrow within the select.
       if (!phone) {
         const pick = await page.locator('#model-select').evaluate((el: HTMLSelectElement) => {
           const cs = getComputedStyle(el);
           const g = new OffscreenCanvas(1, 1).getContext('2d')!;
           g.font = `${cs.fontWeight} ${cs.fontSize} ${cs.fontFamily}`;
-          return { text: el.selectedOptions[0]!.text, need: g.measureText(el.selectedOptions[0]!.text).width + parseFloat(cs.paddingLeft) + 20, width: el.clientWidth };
+          return {
+            text: el.selectedOptions[0]!.text,
+            need: g.measureText(el.selectedOptions[0]!.text).width + parseFloat(cs.paddingLeft) + 20,
+            width: el.clientWidth,
+          };
         });
-        expect(pick.need, `${where}: “${pick.text}” whole in the model's picker (${pick.width} px)`).toBeLessThanOrEqual(pick.width);
+        expect(
+          pick.need,
+          `${where}: “${pick.text}” whole in the model's picker (${pick.width} px)`,
+        ).toBeLessThanOrEqual(pick.width);
       }
       const p = await page.evaluate(layoutProblems);
       expect(p.overlaps, `${where}: overlapping controls`).toEqual([]);
@@ -215,11 +272,18 @@ for (const size of SIZES) {
       for (const v of views) {
         expect(v.view.left, `${where}: ${v.space} inside the window`).toBeGreaterThanOrEqual(-0.5);
         expect(v.view.right, `${where}: ${v.space} inside the window`).toBeLessThanOrEqual(size.width + 0.5);
-        if (!phone) expect(v.view.bottom, `${where}: ${v.space} on the first screen`).toBeLessThanOrEqual(size.height + 0.5);
-        else expect(v.view.right - v.view.left, `${where}: ${v.space} the phone's width`).toBeGreaterThan(size.width * 0.9);
+        if (!phone)
+          expect(v.view.bottom, `${where}: ${v.space} on the first screen`).toBeLessThanOrEqual(size.height + 0.5);
+        else
+          expect(v.view.right - v.view.left, `${where}: ${v.space} the phone's width`).toBeGreaterThan(
+            size.width * 0.9,
+          );
         area += (v.view.right - v.view.left) * (v.view.bottom - v.view.top);
       }
-      if (landscape) expect(area / (size.width * size.height), `${where}: the views' share of the screen`).toBeGreaterThanOrEqual(0.6);
+      if (landscape)
+        expect(area / (size.width * size.height), `${where}: the views' share of the screen`).toBeGreaterThanOrEqual(
+          0.6,
+        );
 
       // Labels: none on another, each inside its drawing (so off the title strip and the controls).
       expect(labelProblems(views), `${where}: labels`).toEqual([]);
@@ -234,15 +298,19 @@ for (const size of SIZES) {
           // the light's, but light on a dark ground their anti-aliased edges blend into the grid's shades and are not counted.
           // (The screen view's count is mostly its camera image, drawn smaller beside the projector's larger labels.)
           const least = theme === 'projector' && d.space !== 'screen' ? 1 : theme === 'projector' ? 0.5 : 0.6;
-          expect(d.lines, `${where}: the ${d.space} view draws its lines (${d.lines} line pixels, light ${lightLines[d.space]})`).toBeGreaterThanOrEqual(least * lightLines[d.space]!);
+          expect(
+            d.lines,
+            `${where}: the ${d.space} view draws its lines (${d.lines} line pixels, light ${lightLines[d.space]})`,
+          ).toBeGreaterThanOrEqual(least * lightLines[d.space]!);
         }
       }
     }
-      // The panel open beside the views, or after them on a phone (at 1024 × 768 and on a phone it starts folded): its head, its cards all there, the probe's numbers, the matrix editors.
-      if (!(await page.locator('.panel').isVisible())) await page.getByRole('button', { name: 'Panel', exact: true }).click();
-      await expect(page.locator('.panel')).toBeVisible();
-      await settle(page);
-      expect(await page.evaluate(panelProblems), `${size.name}: the panel`).toEqual([]);
+    // The panel open beside the views, or after them on a phone (at 1024 × 768 and on a phone it starts folded): its head, its cards all there, the probe's numbers, the matrix editors.
+    if (!(await page.locator('.panel').isVisible()))
+      await page.getByRole('button', { name: 'Panel', exact: true }).click();
+    await expect(page.locator('.panel')).toBeVisible();
+    await settle(page);
+    expect(await page.evaluate(panelProblems), `${size.name}: the panel`).toEqual([]);
     if (size.width === 1280) {
       // Framed again for another model, and on reset after the views were turned and zoomed.
       await page.evaluate(() => window.pipeline.setView({ theme: 'light' }));
@@ -280,15 +348,35 @@ async function framed(page: Page, where: string, fullPage = false) {
   const views = await page.evaluate(viewBoxes);
   await page.addStyleTag({ content: '.view-labels { visibility: hidden !important; }' });
   const bare = await page.screenshot({ fullPage });
-  await page.evaluate(() => document.querySelectorAll('style').forEach((s) => { s.textContent?.includes('.view-labels { visibility: hidden') && s.remove(); }));
+  await page.evaluate(() =>
+    document.querySelectorAll('style').forEach((s) => {
+      s.textContent?.includes('.view-labels { visibility: hidden') && s.remove();
+    }),
+  );
   const px = await drawingPixels(page, bare, views);
   for (const d of px) {
     expect(d.ink, `${where}: the ${d.space} view draws something`).toBeGreaterThan(200);
     const m = 1;
-    expect(d.box.left >= m && d.box.top >= m && d.box.right <= d.width - 1 - m && d.box.bottom <= d.height - 1 - m, `${where}: the ${d.space} view's drawing inside its frame (${JSON.stringify(d.box)} in ${d.width} × ${d.height})`).toBe(true);
+    expect(
+      d.box.left >= m && d.box.top >= m && d.box.right <= d.width - 1 - m && d.box.bottom <= d.height - 1 - m,
+      `${where}: the ${d.space} view's drawing inside its frame (${JSON.stringify(d.box)} in ${d.width} × ${d.height})`,
+    ).toBe(true);
     // What it shows is its drawing and its labels (the screen view's ticks and axis names take a good part of it).
     const v = views.find((x) => x.space === d.space)!;
-    const shown = v.labels.reduce((u, l) => ({ left: Math.min(u.left, l.left), top: Math.min(u.top, l.top), right: Math.max(u.right, l.right), bottom: Math.max(u.bottom, l.bottom) }), { left: v.surface.left + d.box.left, top: v.surface.top + d.box.top, right: v.surface.left + d.box.right, bottom: v.surface.top + d.box.bottom });
+    const shown = v.labels.reduce(
+      (u, l) => ({
+        left: Math.min(u.left, l.left),
+        top: Math.min(u.top, l.top),
+        right: Math.max(u.right, l.right),
+        bottom: Math.max(u.bottom, l.bottom),
+      }),
+      {
+        left: v.surface.left + d.box.left,
+        top: v.surface.top + d.box.top,
+        right: v.surface.left + d.box.right,
+        bottom: v.surface.top + d.box.bottom,
+      },
+    );
     const fill = Math.max((shown.right - shown.left) / d.width, (shown.bottom - shown.top) / d.height);
     expect(fill, `${where}: the ${d.space} view fills its drawing`).toBeGreaterThan(0.6);
   }
@@ -303,7 +391,9 @@ async function framed(page: Page, where: string, fullPage = false) {
  * theme, over a field of a colour no label has (magenta): no pixel within
  * 1.5 px of the text's ink is tinted by it.
  */
-test('labels over lines: a halo of at least 1.5 px keeps the line off every glyph, in every theme', async ({ browser }) => {
+test('labels over lines: a halo of at least 1.5 px keeps the line off every glyph, in every theme', async ({
+  browser,
+}) => {
   const { page, errors, close } = await appIn(browser, { viewport: { width: 1280, height: 720 } });
   await ready(page);
   for (const theme of THEMES) {
@@ -313,8 +403,13 @@ test('labels over lines: a halo of at least 1.5 px keeps the line off every glyp
       const field = document.createElement('div');
       field.id = 'halo-probe';
       field.className = 'view-labels';
-      field.style.cssText = 'position: fixed; left: 0; top: 0; width: 420px; height: 60px; z-index: 99; background: #ff00ff';
-      for (const [cls, text, x] of [['label point-label', 'near: w = 1.5', 12], ['label tick', '400', 200], ['label', 'looks down −z', 260]] as const) {
+      field.style.cssText =
+        'position: fixed; left: 0; top: 0; width: 420px; height: 60px; z-index: 99; background: #ff00ff';
+      for (const [cls, text, x] of [
+        ['label point-label', 'near: w = 1.5', 12],
+        ['label tick', '400', 200],
+        ['label', 'looks down −z', 260],
+      ] as const) {
         const l = document.createElement('div');
         l.className = cls;
         l.textContent = text;
@@ -337,14 +432,25 @@ test('labels over lines: a halo of at least 1.5 px keeps the line off every glyp
       const at = (x: number, y: number) => 4 * (y * w + x);
       // Tinted by the field: red and blue well above green. Ink: untinted, and far from the halo's colour.
       const tinted = (i: number) => d[i]! - d[i + 1]! > 40 && d[i + 2]! - d[i + 1]! > 40;
-      const ink = (i: number) => !tinted(i) && Math.abs(d[i]! - H[0]!) + Math.abs(d[i + 1]! - H[1]!) + Math.abs(d[i + 2]! - H[2]!) > 240;
-      let inkPixels = 0, touching = 0;
+      const ink = (i: number) =>
+        !tinted(i) && Math.abs(d[i]! - H[0]!) + Math.abs(d[i + 1]! - H[1]!) + Math.abs(d[i + 2]! - H[2]!) > 240;
+      let inkPixels = 0,
+        touching = 0;
       const where: string[] = [];
       for (let y = 1; y < h - 1; y++)
         for (let x = 1; x < w - 1; x++) {
           if (!ink(at(x, y))) continue;
           inkPixels++;
-          for (const [dx, dy] of [[-1, -1], [0, -1], [1, -1], [-1, 0], [1, 0], [-1, 1], [0, 1], [1, 1]] as const) {
+          for (const [dx, dy] of [
+            [-1, -1],
+            [0, -1],
+            [1, -1],
+            [-1, 0],
+            [1, 0],
+            [-1, 1],
+            [0, 1],
+            [1, 1],
+          ] as const) {
             if (!tinted(at(x + dx, y + dy))) continue;
             touching++;
             if (where.length < 5) where.push(`(${x}, ${y})`);
@@ -353,7 +459,10 @@ test('labels over lines: a halo of at least 1.5 px keeps the line off every glyp
       return { inkPixels, touching, where };
     }, png.toString('base64'));
     expect(found.inkPixels, `${theme}: the labels' text is there`).toBeGreaterThan(150);
-    expect(found.touching, `${theme}: pixels of the field within 1.5 px of the text (of ${found.inkPixels} ink pixels) beside the ink at ${found.where.join(' ')}`).toBe(0);
+    expect(
+      found.touching,
+      `${theme}: pixels of the field within 1.5 px of the text (of ${found.inkPixels} ink pixels) beside the ink at ${found.where.join(' ')}`,
+    ).toBe(0);
   }
   expect(errors).toEqual([]);
   await close();

@@ -1,7 +1,6 @@
 import { expect, watchedTest as test, pixelStats, pngDiff, settle, openMenu } from './fixtures';
 import { writeFileSync } from 'node:fs';
 
-
 const ready = async (page: import('@playwright/test').Page) => {
   await page.waitForFunction(() => typeof window.pipeline?.getState === 'function');
   await settle(page);
@@ -11,13 +10,20 @@ test('a link written by hand sets the scene; nothing is reported', async ({ page
   await page.goto('/?model=cube&fovy=60&near=1&far=10&eye=3,2,5');
   await ready(page);
   const s = await page.evaluate(() => window.pipeline.getState());
-  expect([s.model, s.projection.perspective.fovyDeg, s.projection.perspective.near, s.projection.perspective.far]).toEqual(['cube', 60, 1, 10]);
+  expect([
+    s.model,
+    s.projection.perspective.fovyDeg,
+    s.projection.perspective.near,
+    s.projection.perspective.far,
+  ]).toEqual(['cube', 60, 1, 10]);
   expect(s.viewing.eye).toEqual([3, 2, 5]);
   await expect(page.locator('#projection-perspective-fovyDeg')).toHaveValue('60');
   await expect(page.locator('.notice')).toBeHidden();
 });
 
-test('unknown and invalid parameters are named in a notice that can be dismissed; the rest applies', async ({ page }) => {
+test('unknown and invalid parameters are named in a notice that can be dismissed; the rest applies', async ({
+  page,
+}) => {
   await page.goto('/?fovy=abc&near=20&bogus=1&t=1,2,3');
   await ready(page);
   const notice = page.locator('.notice');
@@ -52,7 +58,9 @@ test('the URL follows every edit, and Back steps through them', async ({ page })
   expect(await page.evaluate(() => window.pipeline.getState().projection.perspective.near)).toBe(2);
 });
 
-test('a run of arrow keys on one slider is one history entry: Back undoes the run, and the URL follows it', async ({ page }) => {
+test('a run of arrow keys on one slider is one history entry: Back undoes the run, and the URL follows it', async ({
+  page,
+}) => {
   await page.goto('/');
   await ready(page);
   const fovy = () => page.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg);
@@ -67,7 +75,10 @@ test('a run of arrow keys on one slider is one history entry: Back undoes the ru
   await expect.poll(() => Number(new URL(page.url()).searchParams.get('fovy'))).toBe(after);
   await page.goBack();
   await expect.poll(fovy).toBe(start);
-  expect(await page.evaluate(() => window.pipeline.getState().model), 'Back went to the entry before the run, not before the model').toBe('cube');
+  expect(
+    await page.evaluate(() => window.pipeline.getState().model),
+    'Back went to the entry before the run, not before the model',
+  ).toBe('cube');
 });
 
 test('Copy link copies the scene’s link', async ({ page, context }) => {
@@ -83,7 +94,9 @@ test('Copy link copies the scene’s link', async ({ page, context }) => {
 
 test('where the clipboard refuses, Copy link shows the link to copy by hand', async ({ page }) => {
   await page.addInitScript(() => {
-    Object.defineProperty(navigator, 'clipboard', { value: { writeText: () => Promise.reject(new DOMException('denied', 'NotAllowedError')) } });
+    Object.defineProperty(navigator, 'clipboard', {
+      value: { writeText: () => Promise.reject(new DOMException('denied', 'NotAllowedError')) },
+    });
   });
   await page.goto('/?fovy=55');
   await ready(page);
@@ -95,7 +108,9 @@ test('where the clipboard refuses, Copy link shows the link to copy by hand', as
   expect(new URL(shown).searchParams.get('fovy')).toBe('55');
 });
 
-test('the last scene is kept in this browser, unless the link says otherwise; a corrupt entry is ignored with a notice', async ({ page }) => {
+test('the last scene is kept in this browser, unless the link says otherwise; a corrupt entry is ignored with a notice', async ({
+  page,
+}) => {
   await page.goto('/');
   await ready(page);
   await page.evaluate(() => window.pipeline.setState({ model: 'cube', projection: { perspective: { fovyDeg: 70 } } }));
@@ -128,11 +143,16 @@ test('the last scene is kept in this browser, unless the link says otherwise; a 
   expect(await page.evaluate(() => window.pipeline.getState().probe)).toBe(7);
 });
 
-test('what is shown travels in the link too: views, theme; edits keep it, the theme picker writes it', async ({ page }) => {
+test('what is shown travels in the link too: views, theme; edits keep it, the theme picker writes it', async ({
+  page,
+}) => {
   await page.goto('/?views=world,ndc&theme=dark&fovy=50');
   await ready(page);
   await expect(page.locator('.notice')).toBeHidden();
-  const shown = () => page.evaluate(() => [...document.querySelectorAll<HTMLElement>('.view')].filter((v) => !v.hidden).map((v) => v.dataset.space));
+  const shown = () =>
+    page.evaluate(() =>
+      [...document.querySelectorAll<HTMLElement>('.view')].filter((v) => !v.hidden).map((v) => v.dataset.space),
+    );
   expect(await shown()).toEqual(['world', 'ndc']);
   expect(await page.evaluate(() => document.documentElement.dataset.theme)).toBe('dark');
   // The page really is dark: its background colour.
@@ -146,7 +166,9 @@ test('what is shown travels in the link too: views, theme; edits keep it, the th
   await page.locator('#theme-select').selectOption('projector');
   await expect.poll(() => new URL(page.url()).searchParams.get('theme')).toBe('projector');
   // The projector's views have larger titles, for the back of the room.
-  expect(await page.evaluate(() => parseFloat(getComputedStyle(document.querySelector('.view-title')!).fontSize))).toBeGreaterThanOrEqual(20);
+  expect(
+    await page.evaluate(() => parseFloat(getComputedStyle(document.querySelector('.view-title')!).fontSize)),
+  ).toBeGreaterThanOrEqual(20);
   await page.keyboard.press('Escape'); // (the menu closes)
   // Presenter keys: 5 shows NDC alone, again goes back to the link's two views.
   await page.locator('body').click({ position: { x: 5, y: 5 } });
@@ -170,7 +192,15 @@ test('bad display settings in a link are named; the defaults stand for them', as
   await expect(notice.locator('li[data-param="embed"]')).toContainText('must be 1 or 0');
   await expect(notice.locator('li[data-param="allow"]')).toContainText('not an origin');
   expect(await page.evaluate(() => window.pipeline.getState().model)).toBe('cube');
-  expect(await page.evaluate(() => window.pipeline.getView())).toEqual({ embed: false, views: ['object', 'world', 'view', 'clip', 'ndc', 'screen'], layout: 'auto', panels: ['toolbar', 'probe', 'worked', 'depth', 'strip', 'controls'], theme: 'light', order: 'math', stage: null });
+  expect(await page.evaluate(() => window.pipeline.getView())).toEqual({
+    embed: false,
+    views: ['object', 'world', 'view', 'clip', 'ndc', 'screen'],
+    layout: 'auto',
+    panels: ['toolbar', 'probe', 'worked', 'depth', 'strip', 'controls'],
+    theme: 'light',
+    order: 'math',
+    stage: null,
+  });
 });
 
 /** Width and height of a PNG, from its header. */
@@ -182,7 +212,10 @@ test('Save PNG downloads a picture of all the views, or of one', async ({ page }
   const save = async (which: string) => {
     await openMenu(page, 'share-menu');
     await page.locator('#png-which').selectOption(which);
-    const [download] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Save PNG' }).click()]);
+    const [download] = await Promise.all([
+      page.waitForEvent('download'),
+      page.getByRole('button', { name: 'Save PNG' }).click(),
+    ]);
     const path = await download.path();
     const { readFileSync } = await import('node:fs');
     return { name: download.suggestedFilename(), png: readFileSync(path) };
@@ -203,20 +236,30 @@ test('Save PNG downloads a picture of all the views, or of one', async ({ page }
   const size = pngSize(one.png);
   const hide = await page.addStyleTag({ content: '.view-labels { visibility: hidden !important; }' });
   const bare = await save('clip');
-  const onScreen = await page.screenshot({ clip: { x: b.x, y: b.y, width: size.width / dpr, height: size.height / dpr } });
+  const onScreen = await page.screenshot({
+    clip: { x: b.x, y: b.y, width: size.width / dpr, height: size.height / dpr },
+  });
   // Through the API, the same file.
   const byApi = Buffer.from((await page.evaluate(() => window.pipeline.png('clip'))).split(',')[1]!, 'base64');
   await hide.evaluate((el) => (el as HTMLElement).remove());
   const surface = (await page.locator('.view[data-space="clip"] .view-surface').boundingBox())!;
-  const drawing = { x: Math.ceil((surface.x - b.x) * dpr) + 2, y: Math.ceil((surface.y - b.y) * dpr) + 2, width: Math.floor(surface.width * dpr) - 4, height: Math.floor(surface.height * dpr) - 4 };
+  const drawing = {
+    x: Math.ceil((surface.x - b.x) * dpr) + 2,
+    y: Math.ceil((surface.y - b.y) * dpr) + 2,
+    width: Math.floor(surface.width * dpr) - 4,
+    height: Math.floor(surface.height * dpr) - 4,
+  };
   const d = await pngDiff(page, bare.png, onScreen, 100, drawing);
   expect(d.total).toBeGreaterThan(0.5 * size.width * size.height);
-  expect(d.count, `pixels of the drawing that differ by more than 100 (by up to ${d.max})`).toBeLessThan(0.008 * d.total);
+  expect(d.count, `pixels of the drawing that differ by more than 100 (by up to ${d.max})`).toBeLessThan(
+    0.008 * d.total,
+  );
   expect((await pngDiff(page, byApi, bare.png)).count).toBe(0);
 
   const all = await save('');
   expect(all.name).toBe('pipeline-views.png');
-  const o = (await box('object'))!, s = (await box('screen'))!;
+  const o = (await box('object'))!,
+    s = (await box('screen'))!;
   expect(pngSize(all.png).width).toBeCloseTo((s.x + s.width - o.x) * dpr, -1);
   expect(pngSize(all.png).height).toBeCloseTo((s.y + s.height - o.y) * dpr, -1);
   expect((await pixelStats(page, all.png)).saturated).toBeGreaterThan(stats.saturated);
@@ -224,5 +267,7 @@ test('Save PNG downloads a picture of all the views, or of one', async ({ page }
   // The same picture through the API.
   const url = await page.evaluate(() => window.pipeline.png('clip'));
   expect(pngSize(Buffer.from(url.split(',')[1]!, 'base64'))).toEqual(pngSize(one.png));
-  expect(await page.evaluate(() => window.pipeline.png('nowhere' as never).catch((e: Error) => e.message))).toMatch(/png takes one of object/);
+  expect(await page.evaluate(() => window.pipeline.png('nowhere' as never).catch((e: Error) => e.message))).toMatch(
+    /png takes one of object/,
+  );
 });

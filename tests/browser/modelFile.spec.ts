@@ -20,7 +20,9 @@ for (const name of ['tetrahedron.obj', 'tetrahedron.stl', 'tetrahedron.gltf', 't
     await worker;
     await expect(status(app)).toContainText(`“${name}”:`);
     // One vertex per corner of the tetrahedron in every format: the OBJ and the glTF as they list them, the STL merged by position.
-    await expect(status(app)).toContainText(/4 vertices \((numbered as the file’s v lines: vertex 0 is line v 1|as the file lists them|merged by position from the 12 corners listed)\), 4 triangles/);
+    await expect(status(app)).toContainText(
+      /4 vertices \((numbered as the file’s v lines: vertex 0 is line v 1|as the file lists them|merged by position from the 12 corners listed)\), 4 triangles/,
+    );
     await expect(status(app)).toContainText('bounds x 0 … 4, y 0 … 2, z 0 … 1');
     await expect(status(app)).toContainText('scaled by 0.5');
     await expect(status(app)).not.toHaveClass(/problem/);
@@ -39,10 +41,17 @@ for (const name of ['tetrahedron.obj', 'tetrahedron.stl', 'tetrahedron.gltf', 't
       }
       return out;
     });
-    expect(objects.some((p) => Math.abs(p[0]! - 1) < 1e-6 && Math.abs(p[1]! + 0.5) < 1e-6 && Math.abs(p[2]! + 0.25) < 1e-6)).toBe(true);
+    expect(
+      objects.some((p) => Math.abs(p[0]! - 1) < 1e-6 && Math.abs(p[1]! + 0.5) < 1e-6 && Math.abs(p[2]! + 0.25) < 1e-6),
+    ).toBe(true);
     for (const s of SPACES) await shot(view(app, s), `file-${name}-${s}`);
     // Fitted: x 0 … 4, y 0 … 2, z 0 … 1, scaled by 0.5 about its centre. Its faces are coloured by the way they point.
-    await drawnWhereItBelongs(app, name, { lo: [-1, -0.5, -0.25], hi: [1, 0.5, 0.25] }, { flat: Object.values(FACE_COLORS).map((c) => [...c]) });
+    await drawnWhereItBelongs(
+      app,
+      name,
+      { lo: [-1, -0.5, -0.25], hi: [1, 0.5, 0.25] },
+      { flat: Object.values(FACE_COLORS).map((c) => [...c]) },
+    );
   });
 }
 
@@ -53,7 +62,10 @@ const BAD: [string, RegExp][] = [
   ['truncated.glb', /“truncated\.glb” is not a readable glTF file/],
   ['truncated.gltf', /“truncated\.gltf” is not a readable glTF file/],
   ['lines-only.obj', /“lines-only\.obj” has no triangles/],
-  ['picture.png', /“picture\.png” is a \.png file: the visualizer reads OBJ \(\.obj\), glTF \(\.gltf, \.glb\) and STL \(\.stl\)/],
+  [
+    'picture.png',
+    /“picture\.png” is a \.png file: the visualizer reads OBJ \(\.obj\), glTF \(\.gltf, \.glb\) and STL \(\.stl\)/,
+  ],
 ];
 
 test('a bad file gets a message naming it and what is wrong; the current model stays', async ({ app }) => {
@@ -85,7 +97,8 @@ async function drop(page: Page, name: string, bytes: Buffer | null, size = 0) {
       const dt = new DataTransfer();
       dt.items.add(new File([data], name));
       const target = document.querySelector('.views')!;
-      for (const type of ['dragenter', 'dragover', 'drop']) target.dispatchEvent(new DragEvent(type, { dataTransfer: dt, bubbles: true, cancelable: true }));
+      for (const type of ['dragenter', 'dragover', 'drop'])
+        target.dispatchEvent(new DragEvent(type, { dataTransfer: dt, bubbles: true, cancelable: true }));
     },
     { name, b64: bytes ? bytes.toString('base64') : '', size },
   );
@@ -117,11 +130,15 @@ test('undo and redo bring back each file read, with its scene', async ({ app }) 
   await expect(app.locator('#model-select option:checked')).toHaveText('Your model: tetrahedron.stl');
 });
 
-test('an OBJ keeps its own vertex numbers: the teapot’s 792 v lines are 792 vertices, and vertex 600 is probed as line v 601', async ({ app }, info) => {
+test('an OBJ keeps its own vertex numbers: the teapot’s 792 v lines are 792 vertices, and vertex 600 is probed as line v 601', async ({
+  app,
+}, info) => {
   const path = info.outputPath('teapot.obj');
   const positions = writeTeapotObj(path);
   await app.locator('#model-file').setInputFiles(path);
-  await expect(status(app)).toContainText('“teapot.obj”: 792 vertices (numbered as the file’s v lines: vertex 0 is line v 1), 992 triangles');
+  await expect(status(app)).toContainText(
+    '“teapot.obj”: 792 vertices (numbered as the file’s v lines: vertex 0 is line v 1), 992 triangles',
+  );
   const pick = app.locator('#probe-vertex');
   await pick.fill('600');
   await pick.press('Enter');
@@ -129,7 +146,10 @@ test('an OBJ keeps its own vertex numbers: the teapot’s 792 v lines are 792 ve
   const probe = await app.evaluate(() => window.pipeline.probe());
   expect(probe.vertex).toBe(600);
   // It is the file's line v 601, centred on its bounds and scaled so that the longest side spans 2 (the fit, by hand).
-  const lo = [0, 1, 2].map((k) => Math.min(...positions.map((p) => p[k]!))), hi = [0, 1, 2].map((k) => Math.max(...positions.map((p) => p[k]!)));
+  const lo = [0, 1, 2].map((k) => Math.min(...positions.map((p) => p[k]!))),
+    hi = [0, 1, 2].map((k) => Math.max(...positions.map((p) => p[k]!)));
   const scale = 2 / Math.max(...hi.map((h, k) => h - lo[k]!));
-  positions[600]!.forEach((x, k) => { expect(probe.object[k]!).toBeCloseTo((x - (lo[k]! + hi[k]!) / 2) * scale, 5); });
+  positions[600]!.forEach((x, k) => {
+    expect(probe.object[k]!).toBeCloseTo((x - (lo[k]! + hi[k]!) / 2) * scale, 5);
+  });
 });

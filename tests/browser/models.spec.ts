@@ -11,8 +11,13 @@ import { FACE_COLORS, modelById, vertexCount, vertexOf, type ModelId } from '../
 function boundsOf(id: ModelId): Box {
   if (id === 'teapot') return { lo: [-1, -1, -1], hi: [1, 1, 1] };
   const m = modelById(id);
-  const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
-  for (let k = 0; k < vertexCount(m); k++) vertexOf(m, k).forEach((v, i) => { lo[i] = Math.min(lo[i]!, v); hi[i] = Math.max(hi[i]!, v); });
+  const lo = [Infinity, Infinity, Infinity],
+    hi = [-Infinity, -Infinity, -Infinity];
+  for (let k = 0; k < vertexCount(m); k++)
+    vertexOf(m, k).forEach((v, i) => {
+      lo[i] = Math.min(lo[i]!, v);
+      hi[i] = Math.max(hi[i]!, v);
+    });
   return { lo, hi };
 }
 
@@ -50,7 +55,10 @@ async function showsInAllViews(app: Page, id: string, vertices: number | null): 
     // Something is drawn beyond the view's furniture: a different picture from the F's, and not blank.
     expect(stats.nonBackground, `${id} in ${s}`).toBeGreaterThan(2000);
     // (The screen view's image is one grey rectangle either way: the model's colours tell the two apart.)
-    expect([stats.nonBackground, stats.saturated], `${id} in ${s} changed`).not.toEqual([before[k]!.nonBackground, before[k]!.saturated]);
+    expect([stats.nonBackground, stats.saturated], `${id} in ${s} changed`).not.toEqual([
+      before[k]!.nonBackground,
+      before[k]!.saturated,
+    ]);
   }
 }
 
@@ -66,15 +74,25 @@ for (const [id, vertices] of MODELS) {
 }
 
 // One test for the million-triangle mesh (it takes a while to make and draw): it shows, and picking goes through a hierarchy.
-test('the million-triangle mesh shows in all six views, and a click probes the vertex under the pointer, through a hierarchy built in a worker', async ({ app }) => {
+test('the million-triangle mesh shows in all six views, and a click probes the vertex under the pointer, through a hierarchy built in a worker', async ({
+  app,
+}) => {
   test.setTimeout(150_000);
   const workers: string[] = [];
   app.on('request', (r) => r.resourceType() === 'script' && /worker/i.test(r.url()) && workers.push(r.url()));
   await showsInAllViews(app, 'mesh-1m', 500_063);
   // The hierarchy is built off the page's thread; the page says when (a performance mark).
-  await expect.poll(() => app.evaluate(() => performance.getEntriesByName('pick-index').map((e) => (e as PerformanceMark).detail)), { timeout: 30_000 }).toEqual([{ model: 'mesh-1m', triangles: 1_000_122 }]);
+  await expect
+    .poll(
+      () => app.evaluate(() => performance.getEntriesByName('pick-index').map((e) => (e as PerformanceMark).detail)),
+      { timeout: 30_000 },
+    )
+    .toEqual([{ model: 'mesh-1m', triangles: 1_000_122 }]);
   expect(workers.some((u) => /generateMeshBVH\.worker/.test(u))).toBe(true);
-  for (const [target, from] of [[250_000, 0], [123_456, 250_000]] as const) {
+  for (const [target, from] of [
+    [250_000, 0],
+    [123_456, 250_000],
+  ] as const) {
     await app.evaluate((probe) => window.pipeline.setState({ probe }), target);
     await settle(app);
     const marker = (await view(app, 'clip').locator('.probe-marker').boundingBox())!;
@@ -90,8 +108,11 @@ test('the million-triangle mesh shows in all six views, and a click probes the v
   }
 });
 
-test('the checker plane keeps its texture where the CPU clips it (NDC), and turns affine with the floor in the camera image', async ({ app }) => {
-  const DARK = '#4d4d4d', LIGHT = '#ebebeb'; // 0.3 and 0.92 of the plane's white
+test('the checker plane keeps its texture where the CPU clips it (NDC), and turns affine with the floor in the camera image', async ({
+  app,
+}) => {
+  const DARK = '#4d4d4d',
+    LIGHT = '#ebebeb'; // 0.3 and 0.92 of the plane's white
   await app.locator('#model-select').selectOption('plane');
   await settle(app);
   // Part of the plane is outside the volume at the default camera: the CPU clips it, and the kept part carries both checks.
@@ -109,25 +130,29 @@ test('the checker plane keeps its texture where the CPU clips it (NDC), and turn
   await settle(app);
   const withFloorCorrect = await shot(screen, 'plane-image-floor-correct');
   // Where the plane is drawn (its checks, in the image without the floor), the two images differ: its checks moved.
-  const moved = await app.evaluate(async (pngs) => {
-    const load = async (b64: string) => {
-      const img = await createImageBitmap(await (await fetch(`data:image/png;base64,${b64}`)).blob());
-      const c = new OffscreenCanvas(img.width, img.height);
-      const g = c.getContext('2d')!;
-      g.drawImage(img, 0, 0);
-      return g.getImageData(0, 0, img.width, img.height).data;
-    };
-    const [mask, p, q] = await Promise.all(pngs.map(load));
-    let plane = 0, differ = 0;
-    for (let i = 0; i < mask!.length; i += 4) {
-      const v = mask![i]!;
-      if (Math.abs(v - 0x4d) > 8 && Math.abs(v - 0xeb) > 4) continue;
-      if (mask![i + 1] !== v || mask![i + 2] !== v) continue;
-      plane++;
-      if (Math.abs(p![i]! - q![i]!) > 60) differ++;
-    }
-    return { plane, differ };
-  }, [plain, withFloorAffine, withFloorCorrect].map((b) => b.toString('base64')));
+  const moved = await app.evaluate(
+    async (pngs) => {
+      const load = async (b64: string) => {
+        const img = await createImageBitmap(await (await fetch(`data:image/png;base64,${b64}`)).blob());
+        const c = new OffscreenCanvas(img.width, img.height);
+        const g = c.getContext('2d')!;
+        g.drawImage(img, 0, 0);
+        return g.getImageData(0, 0, img.width, img.height).data;
+      };
+      const [mask, p, q] = await Promise.all(pngs.map(load));
+      let plane = 0,
+        differ = 0;
+      for (let i = 0; i < mask!.length; i += 4) {
+        const v = mask![i]!;
+        if (Math.abs(v - 0x4d) > 8 && Math.abs(v - 0xeb) > 4) continue;
+        if (mask![i + 1] !== v || mask![i + 2] !== v) continue;
+        plane++;
+        if (Math.abs(p![i]! - q![i]!) > 60) differ++;
+      }
+      return { plane, differ };
+    },
+    [plain, withFloorAffine, withFloorCorrect].map((b) => b.toString('base64')),
+  );
   expect(moved.plane).toBeGreaterThan(3000);
   expect(moved.differ).toBeGreaterThan(150);
   expect(plain.equals(withFloorCorrect)).toBe(false); // the floor is on

@@ -8,7 +8,8 @@ test('the single-file build works from file:// with no network', async ({ page }
   page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
   page.on('pageerror', (e) => errors.push(e.message));
   page.on('request', (r) => {
-    if (!r.url().startsWith('file:') && !r.url().startsWith('data:') && !r.url().startsWith('blob:')) requests.push(r.url());
+    if (!r.url().startsWith('file:') && !r.url().startsWith('data:') && !r.url().startsWith('blob:'))
+      requests.push(r.url());
   });
   await page.addInitScript(countDraws);
   await page.goto(`file://${resolve('dist-single/index.html')}?model=cube`);
@@ -17,11 +18,15 @@ test('the single-file build works from file:// with no network', async ({ page }
   expect(await page.evaluate(() => window.pipeline.getState().model)).toBe('cube');
   await expect(page.locator('.view[data-space]')).toHaveCount(6);
   // KaTeX is inlined too: the formulas get typeset.
-  await expect(page.locator('.stage[data-stage="projection"] .symbolic.typeset .katex')).toBeVisible({ timeout: 15000 });
+  await expect(page.locator('.stage[data-stage="projection"] .symbolic.typeset .katex')).toBeVisible({
+    timeout: 15000,
+  });
   await shot(page, 'single-file');
   // A model file is read on the page here (no worker file beside the one file).
   await page.locator('#model-file').setInputFiles('tests/fixtures/tetrahedron.stl');
-  await expect(page.locator('.model-file-status')).toContainText('“tetrahedron.stl”: 4 vertices (merged by position from the 12 corners listed), 4 triangles');
+  await expect(page.locator('.model-file-status')).toContainText(
+    '“tetrahedron.stl”: 4 vertices (merged by position from the 12 corners listed), 4 triangles',
+  );
   expect(await page.evaluate(() => window.pipeline.getState().model)).toBe('file');
   expect(requests, 'network requests').toEqual([]);
   expect(errors).toEqual([]);
@@ -37,18 +42,31 @@ async function loadWatched(page: import('@playwright/test').Page, url: string) {
   page.on('response', (r) => r.status() >= 400 && bad.push(`${r.url()} ${r.status()}`));
   await page.addInitScript(() => {
     (window as unknown as { __csp: string[] }).__csp = [];
-    document.addEventListener('securitypolicyviolation', (e) => (window as unknown as { __csp: string[] }).__csp.push(`${e.violatedDirective} ${e.blockedURI} ${e.sourceFile}:${e.lineNumber}`));
+    document.addEventListener('securitypolicyviolation', (e) =>
+      (window as unknown as { __csp: string[] }).__csp.push(
+        `${e.violatedDirective} ${e.blockedURI} ${e.sourceFile}:${e.lineNumber}`,
+      ),
+    );
   });
   await page.addInitScript(countDraws);
   const response = await page.goto(url);
   await page.waitForFunction(() => typeof window.pipeline?.getState === 'function');
   await settle(page);
   // KaTeX (a chunk loaded after the first frame, with its fonts) typesets the formulas.
-  await expect(page.locator('.stage[data-stage="projection"] .symbolic.typeset .katex')).toBeVisible({ timeout: 15000 });
-  return { response: response!, errors, bad, csp: () => page.evaluate(() => (window as unknown as { __csp: string[] }).__csp) };
+  await expect(page.locator('.stage[data-stage="projection"] .symbolic.typeset .katex')).toBeVisible({
+    timeout: 15000,
+  });
+  return {
+    response: response!,
+    errors,
+    bad,
+    csp: () => page.evaluate(() => (window as unknown as { __csp: string[] }).__csp),
+  };
 }
 
-test('the app works under a strict Content-Security-Policy: no inline script, no eval, no inline style', async ({ page }) => {
+test('the app works under a strict Content-Security-Policy: no inline script, no eval, no inline style', async ({
+  page,
+}) => {
   const r = await loadWatched(page, 'http://127.0.0.1:4174/?model=cube');
   const policy = r.response.headers()['content-security-policy'] ?? '';
   expect(policy).toContain("script-src 'self'");
@@ -61,7 +79,9 @@ test('the app works under a strict Content-Security-Policy: no inline script, no
   expect(await page.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg)).toBe(55);
   // The worker that reads a model file is a script of the page's own origin: allowed.
   await page.locator('#model-file').setInputFiles('tests/fixtures/tetrahedron.glb');
-  await expect(page.locator('.model-file-status')).toContainText('“tetrahedron.glb”: 4 vertices (as the file lists them), 4 triangles');
+  await expect(page.locator('.model-file-status')).toContainText(
+    '“tetrahedron.glb”: 4 vertices (as the file lists them), 4 triangles',
+  );
   expect(await r.csp()).toEqual([]);
   expect(r.errors).toEqual([]);
   expect(r.bad).toEqual([]);

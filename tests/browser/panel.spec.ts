@@ -9,11 +9,30 @@ import type { Page } from '@playwright/test';
 import { appIn, expect, labelProblems, settle, shot, test, view, viewBoxes } from './fixtures';
 
 const viewsShare = (page: Page) =>
-  page.evaluate(() => [...document.querySelectorAll<HTMLElement>('.view')].filter((v) => !v.hidden).reduce((a, v) => a + v.getBoundingClientRect().width * v.getBoundingClientRect().height, 0) / (innerWidth * innerHeight));
-const allOnScreen = (page: Page) => page.evaluate(() => [...document.querySelectorAll<HTMLElement>('.view')].every((v) => { const r = v.getBoundingClientRect(); return r.width > 100 && r.top >= 0 && r.bottom <= innerHeight + 0.5 && r.right <= innerWidth + 0.5; }));
-const shownCards = (page: Page) => page.locator('.strip .stage').evaluateAll((cs) => cs.filter((c) => (c as HTMLElement).offsetParent !== null).map((c) => (c as HTMLElement).dataset.stage));
+  page.evaluate(
+    () =>
+      [...document.querySelectorAll<HTMLElement>('.view')]
+        .filter((v) => !v.hidden)
+        .reduce((a, v) => a + v.getBoundingClientRect().width * v.getBoundingClientRect().height, 0) /
+      (innerWidth * innerHeight),
+  );
+const allOnScreen = (page: Page) =>
+  page.evaluate(() =>
+    [...document.querySelectorAll<HTMLElement>('.view')].every((v) => {
+      const r = v.getBoundingClientRect();
+      return r.width > 100 && r.top >= 0 && r.bottom <= innerHeight + 0.5 && r.right <= innerWidth + 0.5;
+    }),
+  );
+const shownCards = (page: Page) =>
+  page
+    .locator('.strip .stage')
+    .evaluateAll((cs) =>
+      cs.filter((c) => (c as HTMLElement).offsetParent !== null).map((c) => (c as HTMLElement).dataset.stage),
+    );
 
-test('a 1280 × 720 projector: the views take the window, a stage opens from its view and the views stay', async ({ browser }) => {
+test('a 1280 × 720 projector: the views take the window, a stage opens from its view and the views stay', async ({
+  browser,
+}) => {
   const { page, errors, close } = await appIn(browser, { viewport: { width: 1280, height: 720 } });
   await page.goto('/?theme=projector');
   await page.locator('.stage[data-stage="projection"] input.cell').first().waitFor({ state: 'attached' });
@@ -29,7 +48,9 @@ test('a 1280 × 720 projector: the views take the window, a stage opens from its
   await shot(page, 'panel-closed-1280x720-projector');
 
   // The clip view's stage button opens the panel on the projection alone; the six views stay on the screen.
-  await view(page, 'clip').getByRole('button', { name: /^P, stage 3, Projection/ }).click();
+  await view(page, 'clip')
+    .getByRole('button', { name: /^P, stage 3, Projection/ })
+    .click();
   await expect(page.locator('#panel')).toBeVisible();
   await expect.poll(() => shownCards(page)).toEqual(['projection']);
   await expect(page.locator('#panel-stage')).toHaveValue('projection');
@@ -65,7 +86,9 @@ test('the panel resizes by dragging its edge or with the arrow keys, and keeps i
   await app.mouse.up();
   await expect.poll(async () => (await panel.boundingBox())!.width).toBeCloseTo(w0 + 120, -1);
   // The views gave way: the grid is narrower, nothing overlaps the panel.
-  const viewsRight = await app.evaluate(() => Math.max(...[...document.querySelectorAll('.view')].map((v) => v.getBoundingClientRect().right)));
+  const viewsRight = await app.evaluate(() =>
+    Math.max(...[...document.querySelectorAll('.view')].map((v) => v.getBoundingClientRect().right)),
+  );
   expect(viewsRight).toBeLessThanOrEqual((await panel.boundingBox())!.x);
   // Keys: each arrow press 24 px; → narrows it beside the views.
   await edge.focus();
@@ -110,7 +133,11 @@ test('labels stay apart while a view is turned and zoomed', async ({ app }) => {
   for (const space of ['world', 'clip', 'view'] as const) {
     const s = (await view(app, space).locator('.view-surface').boundingBox())!;
     const c = { x: s.x + s.width / 2, y: s.y + s.height / 2 };
-    for (const [dx, dy, wheel] of [[60, 10, -200], [-140, 40, 300], [30, -70, -400]] as const) {
+    for (const [dx, dy, wheel] of [
+      [60, 10, -200],
+      [-140, 40, 300],
+      [30, -70, -400],
+    ] as const) {
       await app.mouse.move(c.x, c.y);
       await app.mouse.down();
       await app.mouse.move(c.x + dx, c.y + dy, { steps: 4 });
@@ -118,14 +145,24 @@ test('labels stay apart while a view is turned and zoomed', async ({ app }) => {
       await app.mouse.wheel(0, wheel);
       await settle(app);
       // (Zoomed out, the drawing is small and the layout drops the labels that would cover another: one at least stays.)
-      expect(labelProblems(await app.evaluate(viewBoxes), 1), `${space} turned by (${dx}, ${dy}), zoomed ${wheel}`).toEqual([]);
+      expect(
+        labelProblems(await app.evaluate(viewBoxes), 1),
+        `${space} turned by (${dx}, ${dy}), zoomed ${wheel}`,
+      ).toEqual([]);
     }
   }
   await shot(app, 'labels-turned');
 });
 
-test('a stored panel size that makes no sense (huge, negative, text) is held to the limits; the views keep the page', async ({ app }) => {
-  for (const kept of ['{"open":true,"size":99999}', '{"open":true,"size":-5}', '{"open":"yes","size":"wide"}', 'not json']) {
+test('a stored panel size that makes no sense (huge, negative, text) is held to the limits; the views keep the page', async ({
+  app,
+}) => {
+  for (const kept of [
+    '{"open":true,"size":99999}',
+    '{"open":true,"size":-5}',
+    '{"open":"yes","size":"wide"}',
+    'not json',
+  ]) {
     await app.evaluate((k) => localStorage.setItem('pipeline.panel', k), kept);
     await app.reload();
     await app.locator('.stage[data-stage="projection"] input.cell').first().waitFor({ state: 'attached' });

@@ -34,22 +34,46 @@ export interface Colours {
  */
 async function screenModelInBounds(app: Page, { lo, hi }: Box): Promise<{ inside: number; outside: number }> {
   const s = (await app.evaluate(() => window.pipeline.getState())) as unknown as StateLike;
-  const corners = [0, 1, 2, 3, 4, 5, 6, 7].map((k) => referenceTrace(s, [k & 1 ? hi[0]! : lo[0]!, k & 2 ? hi[1]! : lo[1]!, k & 4 ? hi[2]! : lo[2]!]).screen);
-  expect(corners.every((c) => c !== null), 'the bounding box lies in front of the eye').toBe(true);
+  const corners = [0, 1, 2, 3, 4, 5, 6, 7].map(
+    (k) => referenceTrace(s, [k & 1 ? hi[0]! : lo[0]!, k & 2 ? hi[1]! : lo[1]!, k & 4 ? hi[2]! : lo[2]!]).screen,
+  );
+  expect(
+    corners.every((c) => c !== null),
+    'the bounding box lies in front of the eye',
+  ).toBe(true);
   const screen = view(app, 'screen');
   // (The numbered ticks: the origin's "(0, 0)" is not one number.)
-  const ticks = (await screen.locator('.view-labels .label.tick').evaluateAll((ls) => ls.map((l) => { const r = l.getBoundingClientRect(); return { v: Number(l.textContent!.replace('−', '-')), x: r.left + r.width / 2, y: r.top + r.height / 2 }; }))).filter((t) => Number.isFinite(t.v));
+  const ticks = (
+    await screen.locator('.view-labels .label.tick').evaluateAll((ls) =>
+      ls.map((l) => {
+        const r = l.getBoundingClientRect();
+        return { v: Number(l.textContent!.replace('−', '-')), x: r.left + r.width / 2, y: r.top + r.height / 2 };
+      }),
+    )
+  ).filter((t) => Number.isFinite(t.v));
   // x ticks share a row, y ticks a column: the two lines through them give the map (square pixels, y up).
   const rowOf = (t: (typeof ticks)[number]) => ticks.filter((u) => Math.abs(u.y - t.y) < 2).length;
-  const xs = ticks.filter((t) => rowOf(t) >= 2), ys = ticks.filter((t) => rowOf(t) < 2);
+  const xs = ticks.filter((t) => rowOf(t) >= 2),
+    ys = ticks.filter((t) => rowOf(t) < 2);
   expect(xs.length, 'x ticks').toBeGreaterThanOrEqual(2);
   expect(ys.length, 'y ticks').toBeGreaterThanOrEqual(2);
-  const lineThrough = (p: { v: number; at: number }[]) => { const [a, b] = [p[0]!, p.at(-1)!]; const k = (b.at - a.at) / (b.v - a.v); return (v: number) => a.at + k * (v - a.v); };
-  const pageX = lineThrough(xs.map((t) => ({ v: t.v, at: t.x }))), pageY = lineThrough(ys.map((t) => ({ v: t.v, at: t.y })));
+  const lineThrough = (p: { v: number; at: number }[]) => {
+    const [a, b] = [p[0]!, p.at(-1)!];
+    const k = (b.at - a.at) / (b.v - a.v);
+    return (v: number) => a.at + k * (v - a.v);
+  };
+  const pageX = lineThrough(xs.map((t) => ({ v: t.v, at: t.x }))),
+    pageY = lineThrough(ys.map((t) => ({ v: t.v, at: t.y })));
   const vp = s.viewport;
-  const box = (wx0: number, wy0: number, wx1: number, wy1: number) => ({ left: Math.min(pageX(wx0), pageX(wx1)), right: Math.max(pageX(wx0), pageX(wx1)), top: Math.min(pageY(wy0), pageY(wy1)), bottom: Math.max(pageY(wy0), pageY(wy1)) });
+  const box = (wx0: number, wy0: number, wx1: number, wy1: number) => ({
+    left: Math.min(pageX(wx0), pageX(wx1)),
+    right: Math.max(pageX(wx0), pageX(wx1)),
+    top: Math.min(pageY(wy0), pageY(wy1)),
+    bottom: Math.max(pageY(wy0), pageY(wy1)),
+  });
   const image = box(vp.x, vp.y, vp.x + vp.width, vp.y + vp.height);
-  const cx = corners.map((c) => c![0]!), cy = corners.map((c) => c![1]!);
+  const cx = corners.map((c) => c![0]!),
+    cy = corners.map((c) => c![1]!);
   const bounds = box(Math.min(...cx), Math.min(...cy), Math.max(...cx), Math.max(...cy));
   // The page without its labels (the probe's marker is one), read in page pixels.
   const hide = await app.addStyleTag({ content: '.view-labels { visibility: hidden !important; }' });
@@ -62,7 +86,9 @@ async function screenModelInBounds(app: Page, { lo, hi }: Box): Promise<{ inside
       const g = new OffscreenCanvas(bmp.width, bmp.height).getContext('2d')!;
       g.drawImage(bmp, 0, 0);
       const k = bmp.width / innerWidth;
-      const [x0, y0, x1, y1] = [image.left + 3, image.top + 3, image.right - 3, image.bottom - 3].map((v) => Math.round(v * k));
+      const [x0, y0, x1, y1] = [image.left + 3, image.top + 3, image.right - 3, image.bottom - 3].map((v) =>
+        Math.round(v * k),
+      );
       const d = g.getImageData(x0!, y0!, x1! - x0!, y1! - y0!).data;
       // The camera image's grey: the commonest colour inside the viewport.
       const seen = new Map<number, number>();
@@ -72,10 +98,13 @@ async function screenModelInBounds(app: Page, { lo, hi }: Box): Promise<{ inside
       }
       const grey = [...seen.entries()].sort((a, b) => b[1] - a[1])[0]![0];
       const [gr, gg, gb] = [grey >> 16, (grey >> 8) & 255, grey & 255];
-      let inside = 0, outside = 0;
+      let inside = 0,
+        outside = 0;
       for (let i = 0; i < d.length; i += 4) {
         if (Math.abs(d[i]! - gr) + Math.abs(d[i + 1]! - gg) + Math.abs(d[i + 2]! - gb) <= 40) continue;
-        const p = i / 4, x = (x0! + (p % (x1! - x0!))) / k, y = (y0! + Math.floor(p / (x1! - x0!))) / k;
+        const p = i / 4,
+          x = (x0! + (p % (x1! - x0!))) / k,
+          y = (y0! + Math.floor(p / (x1! - x0!))) / k;
         if (x >= bounds.left - 3 && x <= bounds.right + 3 && y >= bounds.top - 3 && y <= bounds.bottom + 3) inside++;
         else outside++;
       }
@@ -93,7 +122,12 @@ async function screenModelInBounds(app: Page, { lo, hi }: Box): Promise<{ inside
  * back, in clip space the w ramp shaded by it, ghosted outside the volume), so the anti-aliased edges of lines never
  * count. Counts the model's pixels inside the corners' box (with 3 px to spare) and outside it.
  */
-async function modelInBounds(app: Page, { lo, hi }: Box, colours: Colours, space: Exclude<Space, 'screen'>): Promise<{ inside: number; outside: number; area: number }> {
+async function modelInBounds(
+  app: Page,
+  { lo, hi }: Box,
+  colours: Colours,
+  space: Exclude<Space, 'screen'>,
+): Promise<{ inside: number; outside: number; area: number }> {
   const s = (await app.evaluate(() => window.pipeline.getState())) as unknown as StateLike;
   expect(await app.evaluate(() => window.pipeline.getSession().morph), 'the clip view shows clip coordinates').toBe(0);
   const el = surface(app, space);
@@ -108,7 +142,12 @@ async function modelInBounds(app: Page, { lo, hi }: Box, colours: Colours, space
     expect(q[3], 'the corner lies in front of the observer').toBeGreaterThan(0);
     return [rect.x + ((q[0]! / q[3]! + 1) / 2) * rect.width, rect.y + ((1 - q[1]! / q[3]!) / 2) * rect.height];
   });
-  const bounds = { left: Math.min(...corners.map((c) => c[0]!)), right: Math.max(...corners.map((c) => c[0]!)), top: Math.min(...corners.map((c) => c[1]!)), bottom: Math.max(...corners.map((c) => c[1]!)) };
+  const bounds = {
+    left: Math.min(...corners.map((c) => c[0]!)),
+    right: Math.max(...corners.map((c) => c[0]!)),
+    top: Math.min(...corners.map((c) => c[1]!)),
+    bottom: Math.max(...corners.map((c) => c[1]!)),
+  };
   const hide = await app.addStyleTag({ content: '.view-labels { visibility: hidden !important; }' });
   await settle(app);
   const png = await app.screenshot();
@@ -120,21 +159,30 @@ async function modelInBounds(app: Page, { lo, hi }: Box, colours: Colours, space
       const g = new OffscreenCanvas(bmp.width, bmp.height).getContext('2d')!;
       g.drawImage(bmp, 0, 0);
       const k = bmp.width / innerWidth;
-      const [x0, y0, x1, y1] = [rect.x + 2, rect.y + 2, rect.x + rect.width - 2, rect.y + rect.height - 2].map((v) => Math.round(v * k)) as [number, number, number, number];
-      const w = x1 - x0, h = y1 - y0;
+      const [x0, y0, x1, y1] = [rect.x + 2, rect.y + 2, rect.x + rect.width - 2, rect.y + rect.height - 2].map((v) =>
+        Math.round(v * k),
+      ) as [number, number, number, number];
+      const w = x1 - x0,
+        h = y1 - y0;
       const d = g.getImageData(x0, y0, w, h).data;
       const bg = [d[0]!, d[1]!, d[2]!].map((v) => v / 255);
       // The model's colours, every one marked with 3 levels to spare on each channel in a table of all 2^24.
       const table = new Uint8Array(1 << 24);
       const mark = (c: number[]) => {
         const [r, gg, b] = c.map((v) => Math.round(v * 255));
-        for (let i = -3; i <= 3; i++) for (let j = -3; j <= 3; j++) for (let l = -3; l <= 3; l++) {
-          const R = r! + i, G = gg! + j, B = b! + l;
-          if (R >= 0 && R < 256 && G >= 0 && G < 256 && B >= 0 && B < 256) table[(R << 16) | (G << 8) | B] = 1;
-        }
+        for (let i = -3; i <= 3; i++)
+          for (let j = -3; j <= 3; j++)
+            for (let l = -3; l <= 3; l++) {
+              const R = r! + i,
+                G = gg! + j,
+                B = b! + l;
+              if (R >= 0 && R < 256 && G >= 0 && G < 256 && B >= 0 && B < 256) table[(R << 16) | (G << 8) | B] = 1;
+            }
       };
       const ramp = (t: number) => {
-        const a = [0.99, 0.76, 0.17], b = [0.86, 0.25, 0.36], c = [0.27, 0.12, 0.55];
+        const a = [0.99, 0.76, 0.17],
+          b = [0.86, 0.25, 0.36],
+          c = [0.27, 0.12, 0.55];
         return t < 0.5 ? a.map((v, i) => v + (b[i]! - v) * t * 2) : b.map((v, i) => v + (c[i]! - v) * (t * 2 - 1));
       };
       const scale = (c: number[], f: number) => c.map((v) => v * f);
@@ -145,25 +193,40 @@ async function modelInBounds(app: Page, { lo, hi }: Box, colours: Colours, space
           if (mode !== 'plain') mark(ghost(scale(c, f)));
         }
       };
-      const shades = colours.shell ? Array.from({ length: 65 }, (_, i) => 0.69 + (0.22 * i) / 64) : colours.flat.map((c) => 0.6 + 0.4 * (c[0]! + c[1]! + c[2]!) * 0.33);
-      if (mode === 'clip') for (const shade of shades) for (let i = 0; i <= 512; i++) finish(scale(ramp(i / 512), shade));
+      const shades = colours.shell
+        ? Array.from({ length: 65 }, (_, i) => 0.69 + (0.22 * i) / 64)
+        : colours.flat.map((c) => 0.6 + 0.4 * (c[0]! + c[1]! + c[2]!) * 0.33);
+      if (mode === 'clip')
+        for (const shade of shades) for (let i = 0; i <= 512; i++) finish(scale(ramp(i / 512), shade));
       else if (colours.shell)
-        for (let i = 0; i <= 180; i++) for (let j = 0; j < 360; j++) {
-          const th = (Math.PI * i) / 180, ph = (Math.PI * j) / 180;
-          finish([Math.sin(th) * Math.cos(ph), Math.cos(th), Math.sin(th) * Math.sin(ph)].map((n) => 0.5 + 0.45 * n));
-        }
+        for (let i = 0; i <= 180; i++)
+          for (let j = 0; j < 360; j++) {
+            const th = (Math.PI * i) / 180,
+              ph = (Math.PI * j) / 180;
+            finish([Math.sin(th) * Math.cos(ph), Math.cos(th), Math.sin(th) * Math.sin(ph)].map((n) => 0.5 + 0.45 * n));
+          }
       else for (const c of colours.flat) for (const f of colours.checker ? [0.92, 0.3] : [1]) finish(scale(c, f));
       const isModel = (x: number, y: number) => {
         const i = 4 * (y * w + x);
         return table[(d[i]! << 16) | (d[i + 1]! << 8) | d[i + 2]!] === 1;
       };
-      let inside = 0, outside = 0;
-      for (let y = 1; y < h - 1; y++) for (let x = 1; x < w - 1; x++) {
-        if (!(isModel(x, y) && isModel(x - 1, y) && isModel(x + 1, y) && isModel(x, y - 1) && isModel(x, y + 1))) continue;
-        const px = (x0 + x) / k, py = (y0 + y) / k;
-        if (px >= bounds.left - margin && px <= bounds.right + margin && py >= bounds.top - margin && py <= bounds.bottom + margin) inside++;
-        else outside++;
-      }
+      let inside = 0,
+        outside = 0;
+      for (let y = 1; y < h - 1; y++)
+        for (let x = 1; x < w - 1; x++) {
+          if (!(isModel(x, y) && isModel(x - 1, y) && isModel(x + 1, y) && isModel(x, y - 1) && isModel(x, y + 1)))
+            continue;
+          const px = (x0 + x) / k,
+            py = (y0 + y) / k;
+          if (
+            px >= bounds.left - margin &&
+            px <= bounds.right + margin &&
+            py >= bounds.top - margin &&
+            py <= bounds.bottom + margin
+          )
+            inside++;
+          else outside++;
+        }
       // (In device pixels, as the counts.)
       return { inside, outside, area: (bounds.right - bounds.left) * (bounds.bottom - bounds.top) * k * k };
     },
@@ -178,11 +241,17 @@ async function modelInBounds(app: Page, { lo, hi }: Box, colours: Colours, space
  */
 export async function drawnWhereItBelongs(app: Page, name: string, box: Box, colours: Colours): Promise<void> {
   const image = await screenModelInBounds(app, box);
-  expect(image.outside, `${name} in screen: pixels of the model outside its projected bounding box (${image.inside} inside)`).toBeLessThanOrEqual(2);
+  expect(
+    image.outside,
+    `${name} in screen: pixels of the model outside its projected bounding box (${image.inside} inside)`,
+  ).toBeLessThanOrEqual(2);
   expect(image.inside, `${name}: the model's pixels in the screen view`).toBeGreaterThan(100);
   for (const space of ['object', 'world', 'view', 'clip', 'ndc'] as const) {
     const placed = await modelInBounds(app, box, colours, space);
-    expect(placed.outside, `${name} in ${space}: pixels of the model outside its projected bounding box (${placed.inside} inside)`).toBeLessThanOrEqual(2);
+    expect(
+      placed.outside,
+      `${name} in ${space}: pixels of the model outside its projected bounding box (${placed.inside} inside)`,
+    ).toBeLessThanOrEqual(2);
     // A part of the box's picture: small in the clip view, where the volume is large; the teapot's many small faces
     // leave few inner pixels, and a small tetrahedron in the world view lies mostly under the gizmo.
     expect(placed.inside, `${name} in ${space}: the model's pixels`).toBeGreaterThan(Math.max(8, 0.005 * placed.area));

@@ -40,14 +40,17 @@ async function clickWindowPixel(app: import('@playwright/test').Page, want: read
   await expect(app.locator('.practice-verdict')).toHaveText(/is too (large|small)/);
   const b = await clickAt(o.x + 40, o.y);
   const c = await clickAt(o.x, o.y + 40);
-  const sx = (b[0] - a[0]) / 40, sy = (c[1] - a[1]) / 40;
+  const sx = (b[0] - a[0]) / 40,
+    sy = (c[1] - a[1]) / 40;
   expect(Math.abs(sx)).toBeGreaterThan(0.5);
   expect(Math.abs(sy)).toBeCloseTo(Math.abs(sx), 1); // square pixels
   expect(Math.abs(b[1] - a[1])).toBeLessThan(0.2); // a click to the right moves x only
   await clickAt(o.x + (want[0]! - a[0]) / sx, o.y + (want[1]! - a[1]) / sy);
 }
 
-test('a practice set by keyboard alone: told what is off, a hint, a bad number, shown, right, a summary kept over a reload', async ({ app }) => {
+test('a practice set by keyboard alone: told what is off, a hint, a bad number, shown, right, a summary kept over a reload', async ({
+  app,
+}) => {
   const before = await app.evaluate(() => window.pipeline.getState());
   await app.goto(`/#practice=${SET}`);
   await ready(app);
@@ -64,7 +67,13 @@ test('a practice set by keyboard alone: told what is off, a hint, a bad number, 
   const prompt = (await app.locator('.practice-prompt').textContent())!;
   const space = /its (world|view \(eye\)|clip|NDC|window) coordinates/.exec(prompt)![1]!;
   const t = referenceTrace(state, [...vertexOf(modelById(state.model), k)]);
-  const want = { world: t.world.slice(0, 3), 'view (eye)': t.view.slice(0, 3), clip: t.clip, NDC: t.ndc!, window: t.screen! }[space]!;
+  const want = {
+    world: t.world.slice(0, 3),
+    'view (eye)': t.view.slice(0, 3),
+    clip: t.clip,
+    NDC: t.ndc!,
+    window: t.screen!,
+  }[space]!;
   const inputs = card.locator('.practice-number input');
   await expect(inputs).toHaveCount(want.length);
   await expect(inputs.first()).toBeFocused();
@@ -83,7 +92,9 @@ test('a practice set by keyboard alone: told what is off, a hint, a bad number, 
   await expect(app.locator('.practice-verdict')).toHaveText('');
   // One component off by 1: the verdict names it and says which way, never by how much.
   await typeAll(want.map((v, i) => String(i === 0 ? v + 1 : v)));
-  await expect(app.locator('.practice-verdict')).toHaveText(/^x is too large; .* (is|are) right \(each within ±[\d.]+ is right\)\.$/);
+  await expect(app.locator('.practice-verdict')).toHaveText(
+    /^x is too large; .* (is|are) right \(each within ±[\d.]+ is right\)\.$/,
+  );
   await expect(app.locator('.practice-next')).toBeDisabled();
   // A hint: the first step of the worked arithmetic.
   await app.getByRole('button', { name: 'Hint' }).focus();
@@ -110,7 +121,15 @@ test('a practice set by keyboard alone: told what is off, a hint, a bad number, 
   await expect(app.locator('.practice-where')).toHaveText(/Exercise 3 of 3/);
   const s3 = (await app.evaluate(() => window.pipeline.getState())) as StateLike;
   const P = rows(referenceMatrices(s3).projection).map((r) => r.map((v) => Number(v.toFixed(3)) + 0));
-  const tables = await card.locator('.practice-matrix').evaluateAll((ts) => ts.map((t) => [...t.querySelectorAll('tr')].map((tr) => [...tr.querySelectorAll('td')].map((td) => Number(td.textContent!.replace('−', '-'))))));
+  const tables = await card
+    .locator('.practice-matrix')
+    .evaluateAll((ts) =>
+      ts.map((t) =>
+        [...t.querySelectorAll('tr')].map((tr) =>
+          [...tr.querySelectorAll('td')].map((td) => Number(td.textContent!.replace('−', '-'))),
+        ),
+      ),
+    );
   expect(tables).toHaveLength(4);
   const right = tables.findIndex((m) => m.every((r, i) => r.every((v, j) => Math.abs(v - P[i]![j]!) < 2e-3)));
   expect(right).toBeGreaterThanOrEqual(0);
@@ -146,7 +165,9 @@ test('a practice set by keyboard alone: told what is off, a hint, a bad number, 
   expect(await app.evaluate(() => window.pipeline.getState())).toEqual(before);
 });
 
-test('a broken practice link says what is wrong next to where the exercise would be, and the page works on', async ({ app }) => {
+test('a broken practice link says what is wrong next to where the exercise would be, and the page works on', async ({
+  app,
+}) => {
   await app.goto('/#practice=set:compute,foo:3:2:1');
   await ready(app);
   await expect(app.locator('.practice-prompt')).toContainText('not foo');
@@ -155,17 +176,27 @@ test('a broken practice link says what is wrong next to where the exercise would
   expect(r).toMatchObject({ ok: true });
 });
 
-test('on a phone, a practice link shows the question, its fields and Check together, the first field ready to type in; Next does it again', async ({ browser }) => {
-  const { page, errors, close } = await appIn(browser, { viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+test('on a phone, a practice link shows the question, its fields and Check together, the first field ready to type in; Next does it again', async ({
+  browser,
+}) => {
+  const { page, errors, close } = await appIn(browser, {
+    viewport: { width: 390, height: 844 },
+    hasTouch: true,
+    isMobile: true,
+  });
   await page.goto('/#practice=set:compute,clipped:2:2:4242');
   await ready(page);
   const inSight = () =>
     page.evaluate(() => {
       const outside = (sel: string) => {
         const r = document.querySelector(sel)!.getBoundingClientRect();
-        return r.height > 0 && r.top >= -0.5 && r.bottom <= innerHeight + 0.5 ? null : `${sel} at ${Math.round(r.top)}–${Math.round(r.bottom)} of ${innerHeight}`;
+        return r.height > 0 && r.top >= -0.5 && r.bottom <= innerHeight + 0.5
+          ? null
+          : `${sel} at ${Math.round(r.top)}–${Math.round(r.bottom)} of ${innerHeight}`;
       };
-      return ['.practice-where', '.practice-prompt', '.practice-fields', '.practice-check'].map(outside).filter(Boolean);
+      return ['.practice-where', '.practice-prompt', '.practice-fields', '.practice-check']
+        .map(outside)
+        .filter(Boolean);
     });
   await expect.poll(inSight).toEqual([]);
   await expect(page.locator('.practice-number input').first()).toBeFocused();
@@ -175,7 +206,13 @@ test('on a phone, a practice link shows the question, its fields and Check toget
   const prompt = (await page.locator('.practice-prompt').textContent())!;
   const space = /its (world|view \(eye\)|clip|NDC|window) coordinates/.exec(prompt)![1]!;
   const t = referenceTrace(state, [...vertexOf(modelById(state.model), await exerciseVertex(page))]);
-  const want = { world: t.world.slice(0, 3), 'view (eye)': t.view.slice(0, 3), clip: t.clip, NDC: t.ndc!, window: t.screen! }[space]!;
+  const want = {
+    world: t.world.slice(0, 3),
+    'view (eye)': t.view.slice(0, 3),
+    clip: t.clip,
+    NDC: t.ndc!,
+    window: t.screen!,
+  }[space]!;
   const fields = page.locator('.practice-number input');
   await expect(fields).toHaveCount(want.length);
   for (const [i, v] of want.entries()) await fields.nth(i).fill(v.toFixed(4));
@@ -190,8 +227,10 @@ test('on a phone, a practice link shows the question, its fields and Check toget
 });
 
 for (const theme of ['light', 'projector'])
-  test(`axe: no violations in a practice set, in the ${theme} theme (a number question, an error shown, a choice, a repair with a bad cell, a set-up)`, async ({ app }) => {
-    await app.goto(`/?theme=${theme}#practice=set:compute,matrix,repair,setup:4:3:${theme === "light" ? 77 : 78}`);
+  test(`axe: no violations in a practice set, in the ${theme} theme (a number question, an error shown, a choice, a repair with a bad cell, a set-up)`, async ({
+    app,
+  }) => {
+    await app.goto(`/?theme=${theme}#practice=set:compute,matrix,repair,setup:4:3:${theme === 'light' ? 77 : 78}`);
     await ready(app);
     await app.reload(); // (the hash alone does not reload; the theme comes with the page)
     await ready(app);
@@ -200,7 +239,14 @@ for (const theme of ['light', 'projector'])
     await app.keyboard.press('Enter');
     await expect(app.locator('#practice-e0')).not.toHaveText('');
     await settle(app);
-    const found = async () => (await new AxeBuilder({ page: app }).analyze()).violations.map((v) => `${v.id}: ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join(', ')}`);
+    const found = async () =>
+      (await new AxeBuilder({ page: app }).analyze()).violations.map(
+        (v) =>
+          `${v.id}: ${v.nodes
+            .slice(0, 3)
+            .map((n) => n.target.join(' '))
+            .join(', ')}`,
+      );
     expect(await found()).toEqual([]);
     await app.getByRole('button', { name: 'Show me' }).click();
     await app.locator('.practice-next').click();
@@ -222,13 +268,25 @@ for (const theme of ['light', 'projector'])
     await app.getByRole('button', { name: 'Leave practice' }).click();
   });
 
-test('pipeline.practice: a script (or a slide deck) starts a set, answers, goes on and gets the summary; bad answers change nothing', async ({ app }) => {
+test('pipeline.practice: a script (or a slide deck) starts a set, answers, goes on and gets the summary; bad answers change nothing', async ({
+  app,
+}) => {
   type Api = { practice: Record<string, (x?: unknown) => unknown> };
-  const call = (action: string, arg?: unknown) => app.evaluate(([a, x]) => (window.pipeline as unknown as Api).practice[a as string]!(x), [action, arg] as const);
+  const call = (action: string, arg?: unknown) =>
+    app.evaluate(([a, x]) => (window.pipeline as unknown as Api).practice[a as string]!(x), [action, arg] as const);
   await app.waitForFunction(() => (window.pipeline as unknown as Api).practice !== undefined);
-  expect(await call('start', 'nope:1')).toMatchObject({ ok: false, errors: [{ path: 'practice', message: expect.stringMatching(/not a kind/) }] });
-  const started = (await call('start', 'set:depth,compute:2:2:31')) as { ok: boolean; state: { index: number; count: number; exercise: { kind: string; vertex: number; parts: string[] } } };
-  expect(started).toMatchObject({ ok: true, state: { index: 0, count: 2, exercise: { kind: 'depth', parts: ['depth'] } } });
+  expect(await call('start', 'nope:1')).toMatchObject({
+    ok: false,
+    errors: [{ path: 'practice', message: expect.stringMatching(/not a kind/) }],
+  });
+  const started = (await call('start', 'set:depth,compute:2:2:31')) as {
+    ok: boolean;
+    state: { index: number; count: number; exercise: { kind: string; vertex: number; parts: string[] } };
+  };
+  expect(started).toMatchObject({
+    ok: true,
+    state: { index: 0, count: 2, exercise: { kind: 'depth', parts: ['depth'] } },
+  });
   // Bad answers: a message, nothing recorded, the exercise stays.
   for (const bad of ['3', { numbers: 'x' }, { numbers: [NaN] }, { numbers: [1, 2] }, { option: 1 }, null]) {
     const v = (await call('answer', bad)) as { correct: boolean; message: string };
@@ -239,7 +297,11 @@ test('pipeline.practice: a script (or a slide deck) starts a set, answers, goes 
   // The right window depth, from the reference.
   const s = (await app.evaluate(() => window.pipeline.getState())) as StateLike & { model: ModelId };
   const t = referenceTrace(s, [...vertexOf(modelById(s.model), started.state.exercise.vertex)]);
-  expect(await call('answer', { numbers: [t.screen![2]!] })).toMatchObject({ correct: true, message: 'Right.', parts: [{ name: 'depth', ok: true }] });
+  expect(await call('answer', { numbers: [t.screen![2]!] })).toMatchObject({
+    correct: true,
+    message: 'Right.',
+    parts: [{ name: 'depth', ok: true }],
+  });
   await expect(app.locator('.practice-verdict')).toHaveText('Right.');
   expect(await call('next')).toMatchObject({ ok: true, state: { index: 1, exercise: { kind: 'compute' } } });
   expect(await call('summary')).toMatch(/^Practice set:depth,compute:2:2:31 \(level 2\): 1 of 2 right/);
@@ -247,7 +309,9 @@ test('pipeline.practice: a script (or a slide deck) starts a set, answers, goes 
   await expect(app.locator('.practice')).toBeHidden();
 });
 
-test('a pixel question: the screen view shows the window without the model, and a click there is the answer, in window pixels', async ({ app }) => {
+test('a pixel question: the screen view shows the window without the model, and a click there is the answer, in window pixels', async ({
+  app,
+}) => {
   await app.goto('/#practice=pixel:2027:2');
   await ready(app);
   await expect(app.locator('.practice-where')).toHaveText(/Exercise 1 of 1/);
@@ -269,14 +333,19 @@ test('a pixel question: the screen view shows the window without the model, and 
   expect(seen.saturated).toBeGreaterThan(blind.saturated + 200);
 });
 
-test('a level-4 pixel with the viewport off the window’s corner: the pixel without s_x and s_y is named, and a click at the window pixel is right', async ({ app }) => {
+test('a level-4 pixel with the viewport off the window’s corner: the pixel without s_x and s_y is named, and a click at the window pixel is right', async ({
+  app,
+}) => {
   const seed = [...Array(300).keys()].find((k) => {
     const vp = makeExercise('pixel', k, 4).scene.params.viewport;
     return vp.x > 0 && vp.y > 0;
   })!;
   await app.goto(`/#practice=pixel:${seed}:4`);
   await ready(app);
-  const s = (await app.evaluate(() => window.pipeline.getState())) as StateLike & { model: ModelId; viewport: { x: number; y: number } };
+  const s = (await app.evaluate(() => window.pipeline.getState())) as StateLike & {
+    model: ModelId;
+    viewport: { x: number; y: number };
+  };
   expect(s.viewport.x).toBeGreaterThan(0);
   expect(s.viewport.y).toBeGreaterThan(0);
   const want = referenceTrace(s, [...vertexOf(modelById(s.model), await exerciseVertex(app))]).screen!;
@@ -294,7 +363,9 @@ test('a level-4 pixel with the viewport off the window’s corner: the pixel wit
   await shot(app, 'practice-pixel-viewport-offset');
 });
 
-test('"Show me" plays the answer in the views: the view where it is read is lit, and the division plays when the answer lies past it', async ({ app }) => {
+test('"Show me" plays the answer in the views: the view where it is read is lit, and the division plays when the answer lies past it', async ({
+  app,
+}) => {
   await app.goto('/#practice=pixel:2027:2');
   await ready(app);
   const screenView = app.locator('.view[data-space="screen"]');
@@ -305,7 +376,10 @@ test('"Show me" plays the answer in the views: the view where it is read is lit,
   const k = await exerciseVertex(app);
   const want = referenceTrace(s, [...vertexOf(modelById(s.model), k)]).screen!;
   const verdict = (await app.locator('.practice-verdict').textContent())!;
-  const [x, y] = /The answer: (−?\d+(?:\.\d+)?), (−?\d+(?:\.\d+)?)/.exec(verdict)!.slice(1).map((v) => Number(v.replace('−', '-')));
+  const [x, y] = /The answer: (−?\d+(?:\.\d+)?), (−?\d+(?:\.\d+)?)/
+    .exec(verdict)!
+    .slice(1)
+    .map((v) => Number(v.replace('−', '-')));
   expect(x).toBeCloseTo(want[0]!, 1);
   expect(y).toBeCloseTo(want[1]!, 1);
   expect(verdict).toContain('See the lit screen view');
@@ -326,7 +400,10 @@ test('"Show me" plays the answer in the views: the view where it is read is lit,
       }),
   );
   expect(seen.at(-1)).toBe(1);
-  expect(seen.some((m) => m > 0 && m < 1), `s passed through the values between (${seen.join(', ')})`).toBe(true);
+  expect(
+    seen.some((m) => m > 0 && m < 1),
+    `s passed through the values between (${seen.join(', ')})`,
+  ).toBe(true);
   await shot(app, 'practice-show-me');
   // The lit view goes dark when the set goes on or is left.
   await app.getByRole('button', { name: 'Leave practice' }).click();
@@ -334,7 +411,10 @@ test('"Show me" plays the answer in the views: the view where it is read is lit,
   expect(await app.evaluate(() => window.pipeline.getSession().morph), 'and the clip view is clip space again').toBe(0);
 });
 
-test('practice without a link: the panel’s folded card makes a set (kinds, how many, level, seed) by keyboard, says what is wrong, starts it and copies its link', async ({ app, context }) => {
+test('practice without a link: the panel’s folded card makes a set (kinds, how many, level, seed) by keyboard, says what is wrong, starts it and copies its link', async ({
+  app,
+  context,
+}) => {
   await context.grantPermissions(['clipboard-read', 'clipboard-write']);
   const card = app.locator('details.practice-launch');
   await expect(card).toBeVisible();
@@ -347,7 +427,8 @@ test('practice without a link: the panel’s folded card makes a set (kinds, how
     await card.getByRole('checkbox', { name: new RegExp(kind) }).focus();
     await app.keyboard.press('Space');
   }
-  const count = card.locator('#practice-count'), seed = card.locator('#practice-seed');
+  const count = card.locator('#practice-count'),
+    seed = card.locator('#practice-seed');
   await count.fill('abc');
   await seed.fill('1e99');
   await card.getByRole('button', { name: 'Start' }).click();
@@ -375,7 +456,9 @@ test('practice without a link: the panel’s folded card makes a set (kinds, how
   await expect(card).toBeVisible();
 });
 
-test('a whole mixed set: a pixel clicked, a wrong matrix cell found and fixed at the keyboard, a scene set up in the parameters, then the summary', async ({ app }) => {
+test('a whole mixed set: a pixel clicked, a wrong matrix cell found and fixed at the keyboard, a scene set up in the parameters, then the summary', async ({
+  app,
+}) => {
   await app.goto('/#practice=set:pixel,repair,setup:3:2:7');
   await ready(app);
   const card = app.locator('.practice');
@@ -393,7 +476,10 @@ test('a whole mixed set: a pixel clicked, a wrong matrix cell found and fixed at
   await expect(app.locator('.practice-where')).toHaveText(/Exercise 1 of 3/);
   const s1 = (await app.evaluate(() => window.pipeline.getState())) as StateLike & { model: ModelId };
   await settle(app);
-  await clickWindowPixel(app, referenceTrace(s1, [...vertexOf(modelById(s1.model), await exerciseVertex(app))]).screen!);
+  await clickWindowPixel(
+    app,
+    referenceTrace(s1, [...vertexOf(modelById(s1.model), await exerciseVertex(app))]).screen!,
+  );
   await expect(verdict).toHaveText('Right.');
   await next();
 
@@ -404,11 +490,15 @@ test('a whole mixed set: a pixel clicked, a wrong matrix cell found and fixed at
   await expect(app.locator('.view[data-space="clip"]')).toBeHidden();
   const s2 = (await app.evaluate(() => window.pipeline.getState())) as StateLike;
   // (From the parameters: the scene posed has the wrong matrix typed in.)
-  const P = rows(referenceMatrices({ ...s2, projection: { ...s2.projection, matrix: null } }).projection).map((r) => r.map((v) => Number(v.toFixed(3)) + 0));
+  const P = rows(referenceMatrices({ ...s2, projection: { ...s2.projection, matrix: null } }).projection).map((r) =>
+    r.map((v) => Number(v.toFixed(3)) + 0),
+  );
   const cells = card.locator('.practice-cell');
   await expect(cells).toHaveCount(16);
   await expect(cells.first()).toBeFocused();
-  const grid = (await cells.evaluateAll((cs) => cs.map((c) => Number((c as HTMLInputElement).value.replace('−', '-'))))).map((v, k) => ({ v, i: Math.floor(k / 4), j: k % 4 }));
+  const grid = (
+    await cells.evaluateAll((cs) => cs.map((c) => Number((c as HTMLInputElement).value.replace('−', '-'))))
+  ).map((v, k) => ({ v, i: Math.floor(k / 4), j: k % 4 }));
   const off = grid.filter(({ v, i, j }) => Math.abs(v - P[i]![j]!) > 1e-9);
   expect(off).toHaveLength(1);
   const { i, j } = off[0]!;
@@ -418,9 +508,15 @@ test('a whole mixed set: a pixel clicked, a wrong matrix cell found and fixed at
   // The picture beside the grid: the dashed picture (now) is not the solid one (the target).
   const apart = () =>
     card.locator('.practice-picture').evaluate((svg) => {
-      const ends = (cls: string) => [...svg.querySelectorAll(`.${cls} line`)].map((l) => ['x1', 'y1', 'x2', 'y2'].map((a) => Number(l.getAttribute(a))));
-      const t = ends('target'), n = ends('now');
-      return t.length === n.length && t.length > 0 ? Math.max(...t.map((e, k) => Math.max(...e.map((v, m) => Math.abs(v - n[k]![m]!))))) : Infinity;
+      const ends = (cls: string) =>
+        [...svg.querySelectorAll(`.${cls} line`)].map((l) =>
+          ['x1', 'y1', 'x2', 'y2'].map((a) => Number(l.getAttribute(a))),
+        );
+      const t = ends('target'),
+        n = ends('now');
+      return t.length === n.length && t.length > 0
+        ? Math.max(...t.map((e, k) => Math.max(...e.map((v, m) => Math.abs(v - n[k]![m]!)))))
+        : Infinity;
     });
   expect(await apart()).toBeGreaterThan(10);
   // Tab to the wrong cell; a letter first: said beside the grid, the scene unchanged.
@@ -430,20 +526,31 @@ test('a whole mixed set: a pixel clicked, a wrong matrix cell found and fixed at
   await app.keyboard.type('x1');
   await app.keyboard.press('Enter');
   await expect(card.locator('#practice-repair-error')).toContainText(`Row ${i + 1}, column ${j + 1}`);
-  expect(((await app.evaluate(() => window.pipeline.getState())) as { projection: { matrix: number[][] } }).projection.matrix[i]![j]).toBe(grid[4 * i + j]!.v);
+  expect(
+    ((await app.evaluate(() => window.pipeline.getState())) as { projection: { matrix: number[][] } }).projection
+      .matrix[i]![j],
+  ).toBe(grid[4 * i + j]!.v);
   await expect(verdict).toHaveText('');
   // The reference value: Enter tries it (the scene's matrix and the screen view follow), Check answers.
   await app.keyboard.press('Control+A');
   await app.keyboard.type(String(P[i]![j]));
   await app.keyboard.press('Enter');
   await expect(card.locator('#practice-repair-error')).toHaveText('');
-  await expect.poll(async () => ((await app.evaluate(() => window.pipeline.getState())) as { projection: { matrix: number[][] } }).projection.matrix[i]![j]).toBe(P[i]![j]);
+  await expect
+    .poll(
+      async () =>
+        ((await app.evaluate(() => window.pipeline.getState())) as { projection: { matrix: number[][] } }).projection
+          .matrix[i]![j],
+    )
+    .toBe(P[i]![j]);
   expect(await apart()).toBeLessThan(0.01);
   await settle(app);
   const fixedPicture = await shot(screen, 'practice-repair-fixed');
   expect(fixedPicture.equals(wrongPicture)).toBe(false);
   await check();
-  await expect(verdict).toHaveText(new RegExp(`^Right: the picture is the target's\\. row ${i + 1}, column ${j + 1} was wrong`));
+  await expect(verdict).toHaveText(
+    new RegExp(`^Right: the picture is the target's\\. row ${i + 1}, column ${j + 1} was wrong`),
+  );
   // This seed's wrong cell is −d at (2, 2) (by the reference: the negated value), NDC y the other way: the verdict names that mistake.
   expect([i, j, grid[4 * i + j]!.v]).toEqual([1, 1, -P[1]![1]!]);
   await expect(verdict).toContainText('The wrong value is a common mistake. NDC y runs the other way');
@@ -456,13 +563,18 @@ test('a whole mixed set: a pixel clicked, a wrong matrix cell found and fixed at
   await expect(app.locator('.practice-prompt')).toContainText('near plane');
   const s3 = (await app.evaluate(() => window.pipeline.getState())) as StateLike & { model: ModelId };
   const m = modelById(s3.model);
-  const depths = Array.from({ length: m.vertices.length / 3 }, (_, k) => -referenceTrace(s3, [...vertexOf(m, k)]).view[2]!);
+  const depths = Array.from(
+    { length: m.vertices.length / 3 },
+    (_, k) => -referenceTrace(s3, [...vertexOf(m, k)]).view[2]!,
+  );
   const nearest = depths.indexOf(Math.min(...depths));
   await expect(app.locator('.practice-prompt')).toContainText(`vertex ${nearest},`);
   // Checked as it is: nothing cut, but the near plane far in front.
   await expect(card.getByRole('button', { name: 'Check' })).toBeFocused();
   await app.keyboard.press('Enter');
-  await expect(verdict).toHaveText(new RegExp(`Nothing is cut, but the near plane \\(n = 1\\) is [0-9.]+ in front of vertex ${nearest}`));
+  await expect(verdict).toHaveText(
+    new RegExp(`Nothing is cut, but the near plane \\(n = 1\\) is [0-9.]+ in front of vertex ${nearest}`),
+  );
   // Too far: the plane cuts the vertex.
   const near = app.getByRole('textbox', { name: 'n, distance to the near plane' });
   await expect(near).toBeVisible();
@@ -471,7 +583,11 @@ test('a whole mixed set: a pixel clicked, a wrong matrix cell found and fixed at
     await app.keyboard.press('Control+A');
     await app.keyboard.type(v.toFixed(3));
     await app.keyboard.press('Enter');
-    await expect.poll(async () => ((await app.evaluate(() => window.pipeline.getState())) as StateLike).projection.perspective.near).toBe(Number(v.toFixed(3)));
+    await expect
+      .poll(
+        async () => ((await app.evaluate(() => window.pipeline.getState())) as StateLike).projection.perspective.near,
+      )
+      .toBe(Number(v.toFixed(3)));
   };
   await typeNear(depths[nearest]! + 0.2);
   await check();
@@ -490,7 +606,9 @@ test('a whole mixed set: a pixel clicked, a wrong matrix cell found and fixed at
   await expect(app.locator('.practice-summary')).toContainText('3. setup');
 });
 
-test('practice on the student’s own OBJ: the vertex asked for is the file’s own (its number and its v line), and the reference answer for that line is right', async ({ app }, info) => {
+test('practice on the student’s own OBJ: the vertex asked for is the file’s own (its number and its v line), and the reference answer for that line is right', async ({
+  app,
+}, info) => {
   // The teapot package's OBJ: 792 v lines (merged by position it would be 529 vertices).
   const path = info.outputPath('teapot.obj');
   const positions = writeTeapotObj(path);
@@ -500,7 +618,14 @@ test('practice on the student’s own OBJ: the vertex asked for is the file’s 
   const launch = app.locator('details.practice-launch');
   await launch.locator('summary').focus();
   await app.keyboard.press('Enter');
-  for (const kind of ['where a vertex lands', 'kept or clipped', 'window depth', 'which matrix', 'wrong matrix cell', 'meet a goal']) {
+  for (const kind of [
+    'where a vertex lands',
+    'kept or clipped',
+    'window depth',
+    'which matrix',
+    'wrong matrix cell',
+    'meet a goal',
+  ]) {
     await launch.getByRole('checkbox', { name: new RegExp(kind) }).focus();
     await app.keyboard.press('Space');
   }
@@ -519,12 +644,19 @@ test('practice on the student’s own OBJ: the vertex asked for is the file’s 
   expect(line).toBe(k! + 1);
   // The file's line v k + 1, fitted by hand as the page fits a file: centred on its bounds, its largest side 2.
   const ps = positions;
-  const lo = [0, 1, 2].map((a) => Math.min(...ps.map((p) => p[a]!))), hi = [0, 1, 2].map((a) => Math.max(...ps.map((p) => p[a]!)));
+  const lo = [0, 1, 2].map((a) => Math.min(...ps.map((p) => p[a]!))),
+    hi = [0, 1, 2].map((a) => Math.max(...ps.map((p) => p[a]!)));
   const scale = 2 / Math.max(...hi.map((h, a) => h - lo[a]!));
   const fitted = ps[k!]!.map((v, a) => (v - (lo[a]! + hi[a]!) / 2) * scale);
   const space = /its (world|view \(eye\)|clip|NDC|window) coordinates/.exec(prompt)![1]!;
   const t = referenceTrace(state, fitted);
-  const want = { world: t.world.slice(0, 3), 'view (eye)': t.view.slice(0, 3), clip: t.clip, NDC: t.ndc!, window: t.screen! }[space]!;
+  const want = {
+    world: t.world.slice(0, 3),
+    'view (eye)': t.view.slice(0, 3),
+    clip: t.clip,
+    NDC: t.ndc!,
+    window: t.screen!,
+  }[space]!;
   const inputs = app.locator('.practice-number input');
   await expect(inputs.first()).toBeFocused();
   for (const [i, v] of want.entries()) {
@@ -540,11 +672,15 @@ test('practice on the student’s own OBJ: the vertex asked for is the file’s 
   await shot(app, 'practice-own-obj');
 });
 
-test('an answer that is a known mistake is named with its stage and gives no number away; what its stage does is shown from the verdict', async ({ app }) => {
+test('an answer that is a known mistake is named with its stage and gives no number away; what its stage does is shown from the verdict', async ({
+  app,
+}) => {
   // A compute exercise that asks for NDC (the first such seed).
   let seed = 0;
   for (; seed < 200; seed++) {
-    const r = (await app.evaluate((s) => window.pipeline.practice!.start(`compute:${s}:2`), seed)) as { state: { exercise: { prompt: string } } };
+    const r = (await app.evaluate((s) => window.pipeline.practice!.start(`compute:${s}:2`), seed)) as {
+      state: { exercise: { prompt: string } };
+    };
     if (/its NDC coordinates/.test(r.state.exercise.prompt)) break;
   }
   expect(seed).toBeLessThan(200);
@@ -555,10 +691,17 @@ test('an answer that is a known mistake is named with its stage and gives no num
   for (const [i, v] of t.clip.slice(0, 3).entries()) await inputs.nth(i).fill(v.toFixed(4));
   await app.locator('.practice-check').click();
   const verdict = app.locator('.practice-verdict');
-  await expect(verdict).toHaveText('These are clip coordinates: the division by w is still to come (Perspective division, stage 4).');
+  await expect(verdict).toHaveText(
+    'These are clip coordinates: the division by w is still to come (Perspective division, stage 4).',
+  );
   for (const v of t.ndc!) expect(await verdict.textContent()).not.toContain(v.toFixed(2));
   // The API says the same, with the mistake, every match and the count of Checks.
-  const checked = (await app.evaluate((n) => window.pipeline.practice!.answer({ numbers: n }), t.clip.slice(0, 3))) as { correct: boolean; mistake: { id: string; stage: string } | null; mistakes: unknown[]; attempt: number };
+  const checked = (await app.evaluate((n) => window.pipeline.practice!.answer({ numbers: n }), t.clip.slice(0, 3))) as {
+    correct: boolean;
+    mistake: { id: string; stage: string } | null;
+    mistakes: unknown[];
+    attempt: number;
+  };
   expect(checked).toMatchObject({ correct: false, mistake: { id: 'no-division', stage: 'division' }, attempt: 2 });
   expect(checked.mistakes.length).toBeGreaterThanOrEqual(1);
   // The verdict shows what the stage's card says of the stage (the cards are hidden while an exercise is posed).
@@ -566,30 +709,52 @@ test('an answer that is a known mistake is named with its stage and gives no num
   await what.click();
   await expect(what).toHaveAttribute('aria-expanded', 'true');
   await expect(app.locator('.practice-stage-text')).toBeVisible();
-  await expect(app.locator('.practice-stage-text')).toContainText('4 · Perspective division (÷ w): The GPU divides x, y and z by w');
+  await expect(app.locator('.practice-stage-text')).toContainText(
+    '4 · Perspective division (÷ w): The GPU divides x, y and z by w',
+  );
   await shot(app, 'practice-mistake-named');
   // A random answer names no mistake, and says only which way each number is off.
-  const random = (await app.evaluate(() => window.pipeline.practice!.answer({ numbers: [97, -97, 97] }))) as { mistake: unknown; message: string };
+  const random = (await app.evaluate(() => window.pipeline.practice!.answer({ numbers: [97, -97, 97] }))) as {
+    mistake: unknown;
+    message: string;
+  };
   expect(random.mistake).toBeNull();
   expect(random.message).toMatch(/^x is too large; y is too small; z is too large \(each within ±0\.005 is right\)\.$/);
 });
 
-test('a set made in the panel adds one more exercise on the step of a named mistake, kept over a reload; a link’s set stays as its link says', async ({ app, browser }) => {
+test('a set made in the panel adds one more exercise on the step of a named mistake, kept over a reload; a link’s set stays as its link says', async ({
+  app,
+  browser,
+}) => {
   // A seed whose exercise asks for NDC: clip coordinates typed there are the division by w left out.
   const seed = [...Array(300).keys()].find((k) => makeExercise('compute', k, 2).space === 'ndc')!;
   const launch = app.locator('details.practice-launch');
   await launch.locator('summary').click();
-  for (const kind of ['where a vertex lands', 'kept or clipped', 'window depth', 'which matrix', 'wrong matrix cell', 'meet a goal']) await launch.getByRole('checkbox', { name: new RegExp(kind) }).uncheck();
+  for (const kind of [
+    'where a vertex lands',
+    'kept or clipped',
+    'window depth',
+    'which matrix',
+    'wrong matrix cell',
+    'meet a goal',
+  ])
+    await launch.getByRole('checkbox', { name: new RegExp(kind) }).uncheck();
   await launch.locator('#practice-count').fill('1');
   await launch.locator('#practice-seed').fill(String(seed));
   await launch.getByRole('button', { name: 'Start' }).click();
   await expect(app.locator('.practice-where')).toHaveText(/Exercise 1 of 1/);
   const clipOf = async (page: typeof app) => {
-    const state = (await page.evaluate(() => window.pipeline.getState())) as StateLike & { model: ModelId; probe: number };
+    const state = (await page.evaluate(() => window.pipeline.getState())) as StateLike & {
+      model: ModelId;
+      probe: number;
+    };
     return referenceTrace(state, [...vertexOf(modelById(state.model), await exerciseVertex(page))]).clip.slice(0, 3);
   };
   const clip = await clipOf(app);
-  const v = (await app.evaluate((n) => window.pipeline.practice!.answer({ numbers: n }), clip)) as { mistake: { id: string } | null; message: string };
+  const v = (await app.evaluate((n) => window.pipeline.practice!.answer({ numbers: n }), clip)) as {
+    mistake: { id: string } | null;
+    message: string;
+  };
   expect(v.mistake?.id).toBe('no-division');
   expect(v.message).toContain('One more exercise on this step is added to your set.');
   await expect(app.locator('.practice-where')).toHaveText(/Exercise 1 of 2/);
@@ -611,7 +776,10 @@ test('a set made in the panel adds one more exercise on the step of a named mist
   await other.page.goto(`/#practice=compute:${seed}:2`);
   await ready(other.page);
   await expect(other.page.locator('.practice-where')).toHaveText(/Exercise 1 of 1/);
-  const linked = (await other.page.evaluate((n) => window.pipeline.practice!.answer({ numbers: n }), await clipOf(other.page))) as { mistake: { id: string } | null; message: string };
+  const linked = (await other.page.evaluate(
+    (n) => window.pipeline.practice!.answer({ numbers: n }),
+    await clipOf(other.page),
+  )) as { mistake: { id: string } | null; message: string };
   expect(linked.mistake?.id).toBe('no-division');
   expect(linked.message).not.toContain('One more exercise');
   await expect(other.page.locator('.practice-where')).toHaveText(/Exercise 1 of 1/);

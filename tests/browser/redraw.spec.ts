@@ -13,7 +13,8 @@ function recordClears(): void {
   const w = window as unknown as { __cleared: string[] };
   w.__cleared = [];
   const proto = WebGL2RenderingContext.prototype;
-  const scissor = proto.scissor, clear = proto.clear;
+  const scissor = proto.scissor,
+    clear = proto.clear;
   let box = '';
   proto.scissor = function (this: WebGL2RenderingContext, x: number, y: number, width: number, height: number) {
     box = `${x},${y},${width},${height}`;
@@ -31,26 +32,38 @@ async function viewsDrawnBy(page: Page, edit: () => Promise<unknown>): Promise<s
   await page.evaluate(() => ((window as unknown as { __cleared: string[] }).__cleared = []));
   await edit();
   await settle(page);
-  return page.evaluate((spaces) => {
-    const canvas = document.querySelector('.views canvas')!.getBoundingClientRect();
-    const cleared = new Set((window as unknown as { __cleared: string[] }).__cleared);
-    return spaces.filter((s) => {
-      const r = document.querySelector(`.view[data-space="${s}"] .view-surface`)!.getBoundingClientRect();
-      return cleared.has(`${Math.round(r.left - canvas.left)},${Math.round(canvas.bottom - r.bottom)},${Math.round(r.width)},${Math.round(r.height)}`);
-    });
-  }, [...SPACES]);
+  return page.evaluate(
+    (spaces) => {
+      const canvas = document.querySelector('.views canvas')!.getBoundingClientRect();
+      const cleared = new Set((window as unknown as { __cleared: string[] }).__cleared);
+      return spaces.filter((s) => {
+        const r = document.querySelector(`.view[data-space="${s}"] .view-surface`)!.getBoundingClientRect();
+        return cleared.has(
+          `${Math.round(r.left - canvas.left)},${Math.round(canvas.bottom - r.bottom)},${Math.round(r.width)},${Math.round(r.height)}`,
+        );
+      });
+    },
+    [...SPACES],
+  );
 }
 
 /** A view's pixels on the canvas: a hash, and how many are not the background. */
 function canvasPixels(page: Page, space: string): Promise<{ hash: number; inked: number }> {
   return page.evaluate((space) => {
     const canvas = document.querySelector<HTMLCanvasElement>('.views canvas')!;
-    const c = canvas.getBoundingClientRect(), r = document.querySelector(`.view[data-space="${space}"] .view-surface`)!.getBoundingClientRect();
+    const c = canvas.getBoundingClientRect(),
+      r = document.querySelector(`.view[data-space="${space}"] .view-surface`)!.getBoundingClientRect();
     const k = canvas.width / c.width;
     const g = new OffscreenCanvas(canvas.width, canvas.height).getContext('2d')!;
     g.drawImage(canvas, 0, 0);
-    const d = g.getImageData(Math.round((r.left - c.left) * k), Math.round((r.top - c.top) * k), Math.round(r.width * k), Math.round(r.height * k)).data;
-    let hash = 0, inked = 0;
+    const d = g.getImageData(
+      Math.round((r.left - c.left) * k),
+      Math.round((r.top - c.top) * k),
+      Math.round(r.width * k),
+      Math.round(r.height * k),
+    ).data;
+    let hash = 0,
+      inked = 0;
     for (let i = 0; i < d.length; i += 4) {
       hash = (Math.imul(hash, 31) + ((d[i]! << 16) | (d[i + 1]! << 8) | d[i + 2]!)) | 0;
       if (Math.abs(d[i]! - d[0]!) + Math.abs(d[i + 1]! - d[1]!) + Math.abs(d[i + 2]! - d[2]!) > 30) inked++;
@@ -79,7 +92,13 @@ test('a frame draws only the views that changed, and the others keep their pixel
   expect(before.object.inked, 'the object view has a picture to keep').toBeGreaterThan(1000);
 
   // θ_fovy changes the volume (world, view), the clip coordinates (clip, NDC) and the image: not the object view.
-  expect(await viewsDrawnBy(page, setState({ projection: { perspective: { fovyDeg: 52 } } }))).toEqual(['world', 'view', 'clip', 'ndc', 'screen']);
+  expect(await viewsDrawnBy(page, setState({ projection: { perspective: { fovyDeg: 52 } } }))).toEqual([
+    'world',
+    'view',
+    'clip',
+    'ndc',
+    'screen',
+  ]);
 
   // Turning the world view with the mouse draws it alone.
   const world = (await surface(page, 'world').boundingBox())!;
@@ -99,16 +118,26 @@ test('a frame draws only the views that changed, and the others keep their pixel
 test.describe('at 1920 × 1080, where the views show their notes', () => {
   test.use({ viewport: { width: 1920, height: 1080 } });
 
-  test('a note that shrinks from two lines to one (what clipping did) leaves the views their size: the edit draws its views once', async ({ page }) => {
+  test('a note that shrinks from two lines to one (what clipping did) leaves the views their size: the edit draws its views once', async ({
+    page,
+  }) => {
     await page.addInitScript(recordClears);
     await page.goto('/');
     await ready(page);
     const note = page.locator('.view[data-space="ndc"] .clip-note');
-    const fovy = (deg: number) => () => page.evaluate((d) => window.pipeline.setState({ projection: { perspective: { fovyDeg: d } } }), deg);
+    const fovy = (deg: number) => () =>
+      page.evaluate((d) => window.pipeline.setState({ projection: { perspective: { fovyDeg: d } } }), deg);
     await fovy(40)();
     await expect(note).toContainText('Clipping cut');
     await settle(page);
-    const rects = () => page.evaluate((spaces) => spaces.map((s) => JSON.stringify(document.querySelector(`.view[data-space="${s}"] .view-surface`)!.getBoundingClientRect())), [...SPACES]);
+    const rects = () =>
+      page.evaluate(
+        (spaces) =>
+          spaces.map((s) =>
+            JSON.stringify(document.querySelector(`.view[data-space="${s}"] .view-surface`)!.getBoundingClientRect()),
+          ),
+        [...SPACES],
+      );
     const before = await rects();
     const lines = await note.evaluate((e) => {
       const r = document.createRange();
@@ -118,7 +147,9 @@ test.describe('at 1920 × 1080, where the views show their notes', () => {
     expect(lines, 'the note of what was cut wraps to two lines at this size').toBe(2);
     expect(await viewsDrawnBy(page, fovy(46))).toEqual(['world', 'view', 'clip', 'ndc', 'screen']);
     await expect(note).toContainText('All of the model is inside');
-    expect(await rects(), 'no view changed its size (which would draw all six again in a second frame)').toEqual(before);
+    expect(await rects(), 'no view changed its size (which would draw all six again in a second frame)').toEqual(
+      before,
+    );
   });
 });
 
@@ -145,7 +176,9 @@ async function drawnLayers(page: Page, change: () => Promise<unknown>): Promise<
   return drawn;
 }
 
-test('what is painted again in a drag is a small layer of its own: each label over the canvas, the slider row in use', async ({ page }) => {
+test('what is painted again in a drag is a small layer of its own: each label over the canvas, the slider row in use', async ({
+  page,
+}) => {
   await page.setViewportSize({ width: 1280, height: 720 });
   await page.goto('/');
   await ready(page);
@@ -156,11 +189,17 @@ test('what is painted again in a drag is a small layer of its own: each label ov
   const canvas = drawn.find((d) => d.classes.includes('views-canvas'))!;
   const labels = drawn.filter((d) => /(^| )label( |$)/.test(d.classes));
   expect(canvas.area).toBeGreaterThan(500_000);
-  expect(drawn.filter((d) => d.classes.includes('view-labels')), 'no layer the size of a view holds its labels').toEqual([]);
+  expect(
+    drawn.filter((d) => d.classes.includes('view-labels')),
+    'no layer the size of a view holds its labels',
+  ).toEqual([]);
   expect(labels.length, 'the labels in sight are layers of their own').toBeGreaterThan(10);
   const labelArea = labels.reduce((a, d) => a + d.area, 0);
   expect(labelArea, 'the labels’ layers cover a small part of the canvas').toBeLessThan(0.15 * canvas.area);
-  expect(drawn.filter((d) => /(^| )param( |$)/.test(d.classes)), 'no slider row is a layer while none is in use').toEqual([]);
+  expect(
+    drawn.filter((d) => /(^| )param( |$)/.test(d.classes)),
+    'no slider row is a layer while none is in use',
+  ).toEqual([]);
 
   // The θ_fovy slider in use: its row is a layer, the size of the row.
   const slider = page.locator('input.param-slider[aria-label^="theta fovy"]');

@@ -23,7 +23,24 @@ export interface StateLike {
 
 const f64 = () => new Float64Array(16);
 
-type Sixteen = [number, number, number, number, number, number, number, number, number, number, number, number, number, number, number, number];
+type Sixteen = [
+  number,
+  number,
+  number,
+  number,
+  number,
+  number,
+  number,
+  number,
+  number,
+  number,
+  number,
+  number,
+  number,
+  number,
+  number,
+  number,
+];
 /** A matrix typed in rows, column-major (three.js's Matrix4.set takes rows). */
 const typed = (r: number[][]) => new Matrix4().set(...(r.flat() as Sixteen)).elements;
 
@@ -32,15 +49,29 @@ export function referenceMatrices(s: StateLike) {
   const m = s.modeling;
   const model = m.matrix
     ? typed(m.matrix)
-    : new Matrix4().compose(new Vector3(...m.translation), new Quaternion().setFromEuler(new Euler(m.rotationDeg[0]! * DEG, m.rotationDeg[1]! * DEG, m.rotationDeg[2]! * DEG, 'XYZ')), new Vector3(...m.scale)).elements;
-  const view = s.viewing.matrix ? typed(s.viewing.matrix) : mat4.lookAt(f64(), s.viewing.eye, s.viewing.target, s.viewing.up);
+    : new Matrix4().compose(
+        new Vector3(...m.translation),
+        new Quaternion().setFromEuler(
+          new Euler(m.rotationDeg[0]! * DEG, m.rotationDeg[1]! * DEG, m.rotationDeg[2]! * DEG, 'XYZ'),
+        ),
+        new Vector3(...m.scale),
+      ).elements;
+  const view = s.viewing.matrix
+    ? typed(s.viewing.matrix)
+    : mat4.lookAt(f64(), s.viewing.eye, s.viewing.target, s.viewing.up);
   const p = s.projection;
   let proj: Float64Array;
   const zo = s.depth.range === 'ZO';
   if (p.matrix) proj = Float64Array.from(typed(p.matrix));
   else if (p.kind === 'perspective') {
     const q = p.perspective;
-    proj = (zo ? mat4.perspectiveZO : mat4.perspectiveNO)(f64(), q.fovyDeg * DEG, q.aspect, q.near, q.far) as Float64Array;
+    proj = (zo ? mat4.perspectiveZO : mat4.perspectiveNO)(
+      f64(),
+      q.fovyDeg * DEG,
+      q.aspect,
+      q.near,
+      q.far,
+    ) as Float64Array;
   } else if (p.kind === 'orthographic') {
     const b = p.orthographic;
     proj = (zo ? mat4.orthoZO : mat4.orthoNO)(f64(), b.left, b.right, b.bottom, b.top, b.near, b.far) as Float64Array;
@@ -57,8 +88,30 @@ export function referenceMatrices(s: StateLike) {
   const v = s.viewport;
   // glViewport + glDepthRange, written out by hand (column-major).
   const [zs, zo0] = zo ? [v.far - v.near, v.near] : [(v.far - v.near) / 2, (v.far + v.near) / 2];
-  const viewport = mat4.fromValues(v.width / 2, 0, 0, 0, 0, v.height / 2, 0, 0, 0, 0, zs, 0, v.x + v.width / 2, v.y + v.height / 2, zo0, 1);
-  return { model: Array.from(model), view: Array.from(view), projection: Array.from(proj), viewport: Array.from(viewport) };
+  const viewport = mat4.fromValues(
+    v.width / 2,
+    0,
+    0,
+    0,
+    0,
+    v.height / 2,
+    0,
+    0,
+    0,
+    0,
+    zs,
+    0,
+    v.x + v.width / 2,
+    v.y + v.height / 2,
+    zo0,
+    1,
+  );
+  return {
+    model: Array.from(model),
+    view: Array.from(view),
+    projection: Array.from(proj),
+    viewport: Array.from(viewport),
+  };
 }
 
 /** Column-major to rows. */
@@ -69,7 +122,8 @@ export function rows(m: ArrayLike<number>): number[][] {
 /** The trace of an object-space point, with gl-matrix. */
 export function referenceTrace(s: StateLike, p: number[]) {
   const M = referenceMatrices(s);
-  const apply = (m: number[], v: ArrayLike<number>) => Array.from(vec4.transformMat4(new Float64Array(4), v as vec4, m) as Float64Array);
+  const apply = (m: number[], v: ArrayLike<number>) =>
+    Array.from(vec4.transformMat4(new Float64Array(4), v as vec4, m) as Float64Array);
   const object = [p[0]!, p[1]!, p[2]!, 1];
   const world = apply(M.model, new Float64Array(object));
   const view = apply(M.view, new Float64Array(world));

@@ -8,11 +8,11 @@ import { expect, watchedTest as test } from './fixtures';
 import { referenceTrace, type StateLike } from './reference';
 import { modelById, vertexOf, type ModelId } from '../../src/core/models';
 
-
 const VIZ = 'http://127.0.0.1:4174/';
 type RevealLike = { next(): void; slide(h: number, v?: number): void; getIndices(): { h: number; v: number } };
 
-const frameOf = (page: Page): Frame | undefined => page.frames().find((f) => f !== page.mainFrame() && f.url().startsWith(VIZ));
+const frameOf = (page: Page): Frame | undefined =>
+  page.frames().find((f) => f !== page.mainFrame() && f.url().startsWith(VIZ));
 
 /** The stage slides, in order: what each one shows, and which coordinates its readout gives. */
 const STAGES = [
@@ -25,13 +25,24 @@ const STAGES = [
 
 /** The readout a slide should give for `space`: the probed vertex's coordinates there, by the reference (gl-matrix) from the frame's state, to 3 decimals. */
 async function referenceReadout(f: Frame, space: (typeof STAGES)[number]['space']): Promise<string> {
-  const st = (await f.evaluate(() => window.pipeline.getState())) as unknown as StateLike & { model: ModelId; probe: number };
+  const st = (await f.evaluate(() => window.pipeline.getState())) as unknown as StateLike & {
+    model: ModelId;
+    probe: number;
+  };
   const at = referenceTrace(st, [...vertexOf(modelById(st.model), st.probe)])[space]!;
   return `(${at.map((x) => x.toFixed(3)).join(', ')})`;
 }
 
 async function expectStage(page: Page, s: (typeof STAGES)[number]): Promise<void> {
-  await expect.poll(async () => frameOf(page) && (await frameOf(page)!.evaluate(() => window.pipeline?.getView().views).catch(() => null))).toEqual(s.views);
+  await expect
+    .poll(
+      async () =>
+        frameOf(page) &&
+        (await frameOf(page)!
+          .evaluate(() => window.pipeline?.getView().views)
+          .catch(() => null)),
+    )
+    .toEqual(s.views);
   const f = frameOf(page)!;
   await expect.poll(() => f.evaluate(() => window.pipeline.getSession().morph)).toBe(s.morph);
   // The slide's readout is the probed vertex in the slide's space, read through the bridge: as the reference has it.
@@ -39,26 +50,42 @@ async function expectStage(page: Page, s: (typeof STAGES)[number]): Promise<void
   await expect(readout).toHaveAttribute('data-ready', 'true');
   await expect(readout.locator('span')).toHaveText(await referenceReadout(f, s.space));
   // Only the slide's views are drawn, side by side or stacked, inside the frame.
-  const shown = await f.evaluate(() => [...document.querySelectorAll<HTMLElement>('.view')].filter((v) => !v.hidden).map((v) => v.dataset.space));
+  const shown = await f.evaluate(() =>
+    [...document.querySelectorAll<HTMLElement>('.view')].filter((v) => !v.hidden).map((v) => v.dataset.space),
+  );
   expect(shown.sort()).toEqual([...s.views].sort());
 }
 
-test('the reveal.js deck steps the visualizer through the pipeline, and it is right again after an unload and reload', async ({ page }) => {
+test('the reveal.js deck steps the visualizer through the pipeline, and it is right again after an unload and reload', async ({
+  page,
+}) => {
   await page.setViewportSize({ width: 1280, height: 720 });
   await page.goto(`/examples/slides.html?visualizer=${VIZ}`);
   await page.waitForFunction(() => typeof (window as unknown as { Reveal?: RevealLike }).Reveal?.next === 'function');
-  const reveal = (fn: string, ...args: number[]) => page.evaluate(([f, a]) => ((window as unknown as { Reveal: Record<string, (...x: number[]) => void> }).Reveal[f as string]!(...(a as number[]))), [fn, args] as const);
+  const reveal = (fn: string, ...args: number[]) =>
+    page.evaluate(
+      ([f, a]) =>
+        (window as unknown as { Reveal: Record<string, (...x: number[]) => void> }).Reveal[f as string]!(
+          ...(a as number[]),
+        ),
+      [fn, args] as const,
+    );
   await reveal('next'); // title → the first stage
   for (const [i, s] of STAGES.entries()) {
     if (i > 0) await reveal('next');
-    expect(await page.evaluate(() => (window as unknown as { Reveal: RevealLike }).Reveal.getIndices())).toMatchObject({ h: 1, v: i });
+    expect(await page.evaluate(() => (window as unknown as { Reveal: RevealLike }).Reveal.getIndices())).toMatchObject({
+      h: 1,
+      v: i,
+    });
     await expectStage(page, s);
     await page.screenshot({ path: `tests/browser/screenshots/slides-${s.stage}.png` });
   }
   // An edit in the visualizer shows in the slide's readout at once (the deck subscribed to changes).
   await frameOf(page)!.evaluate(() => window.pipeline.setState({ viewport: { width: 800 } }));
   const f = frameOf(page)!;
-  await expect(page.locator('section[data-stage="viewport"] .readout span')).toHaveText(await referenceReadout(f, 'screen'));
+  await expect(page.locator('section[data-stage="viewport"] .readout span')).toHaveText(
+    await referenceReadout(f, 'screen'),
+  );
 
   // Two slides further on, reveal.js unloads the iframe (viewDistance 2) …
   await reveal('slide', 3);

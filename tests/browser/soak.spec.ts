@@ -16,7 +16,13 @@
 import type { Page } from '@playwright/test';
 import { test, expect, settle, ready, view, SPACES } from './fixtures';
 
-const FIELDS = ['modeling-translation', 'modeling-rotationDeg', 'modeling-scale', 'viewing-eye', 'viewing-target'] as const;
+const FIELDS = [
+  'modeling-translation',
+  'modeling-rotationDeg',
+  'modeling-scale',
+  'viewing-eye',
+  'viewing-target',
+] as const;
 const MODELS = ['letter-f', 'cube', 'sphere', 'plane', 'points'] as const;
 const KINDS = ['perspective', 'orthographic', 'frustum'] as const;
 const APIS = ['opengl', 'direct3d', 'vulkan', 'metal', 'webgpu'] as const;
@@ -37,10 +43,16 @@ function edits(n: number, seed: number): Edit[] {
     t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
     return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
   };
-  const pick = <T,>(xs: readonly T[]) => xs[Math.floor(rnd() * xs.length)]!;
+  const pick = <T>(xs: readonly T[]) => xs[Math.floor(rnd() * xs.length)]!;
   return Array.from({ length: n }, (): Edit => {
     const r = rnd();
-    if (r < 0.4) return { kind: 'field', field: pick(FIELDS), axis: pick([0, 1, 2] as const), value: Math.round((rnd() * 4 - 1) * 100) / 100 };
+    if (r < 0.4)
+      return {
+        kind: 'field',
+        field: pick(FIELDS),
+        axis: pick([0, 1, 2] as const),
+        value: Math.round((rnd() * 4 - 1) * 100) / 100,
+      };
     if (r < 0.5) return { kind: 'slider' };
     if (r < 0.58) return { kind: 'model', model: pick(MODELS) };
     if (r < 0.66) return { kind: 'projection', to: pick(KINDS) };
@@ -143,7 +155,8 @@ function countLive(): void {
   (window as unknown as { __live: Live }).__live = live;
   const gl = WebGL2RenderingContext.prototype as unknown as Record<string, (...a: unknown[]) => unknown>;
   const pair = (make: string, drop: string, key: keyof Live) => {
-    const m = gl[make]!, d = gl[drop]!;
+    const m = gl[make]!,
+      d = gl[drop]!;
     gl[make] = function (this: unknown, ...a: unknown[]) {
       live[key]++;
       return m.apply(this, a);
@@ -159,10 +172,12 @@ function countLive(): void {
   pair('createProgram', 'deleteProgram', 'programs');
   // A listener is one (target, type, capture, function); adding the same again is no new one.
   const held = new WeakMap<object, WeakMap<object, Set<string>>>();
-  const key = (type: string, o: unknown) => `${type}:${typeof o === 'boolean' ? o : Boolean((o as { capture?: boolean } | undefined)?.capture)}`;
-  const add = EventTarget.prototype.addEventListener, remove = EventTarget.prototype.removeEventListener;
+  const key = (type: string, o: unknown) =>
+    `${type}:${typeof o === 'boolean' ? o : Boolean((o as { capture?: boolean } | undefined)?.capture)}`;
+  const add = EventTarget.prototype.addEventListener,
+    remove = EventTarget.prototype.removeEventListener;
   EventTarget.prototype.addEventListener = function (this: EventTarget, type: string, fn: unknown, o?: unknown) {
-    if (fn && typeof fn === 'object' || typeof fn === 'function') {
+    if ((fn && typeof fn === 'object') || typeof fn === 'function') {
       let byTarget = held.get(fn as object);
       if (!byTarget) {
         byTarget = new WeakMap();
@@ -181,7 +196,14 @@ function countLive(): void {
     return add.call(this, type, fn as EventListener, o as AddEventListenerOptions);
   } as typeof add;
   EventTarget.prototype.removeEventListener = function (this: EventTarget, type: string, fn: unknown, o?: unknown) {
-    if (fn && held.get(fn as object)?.get(this)?.delete(key(type, o))) live.listeners--;
+    if (
+      fn &&
+      held
+        .get(fn as object)
+        ?.get(this)
+        ?.delete(key(type, o))
+    )
+      live.listeners--;
     return remove.call(this, type, fn as EventListener, o as EventListenerOptions);
   } as typeof remove;
 }
@@ -196,10 +218,17 @@ async function heap(page: Page): Promise<{ used: number; objects: number; code: 
   cdp.on('HeapProfiler.addHeapSnapshotChunk', (e) => chunks.push(e.chunk));
   await cdp.send('HeapProfiler.takeHeapSnapshot', { reportProgress: false });
   await cdp.detach();
-  const snap = JSON.parse(chunks.join('')) as { snapshot: { meta: { node_fields: string[]; node_types: [string[]] } }; nodes: number[] };
-  const fields = snap.snapshot.meta.node_fields, types = snap.snapshot.meta.node_types[0];
-  const n = fields.length, type = fields.indexOf('type'), size = fields.indexOf('self_size');
-  let objects = 0, code = 0;
+  const snap = JSON.parse(chunks.join('')) as {
+    snapshot: { meta: { node_fields: string[]; node_types: [string[]] } };
+    nodes: number[];
+  };
+  const fields = snap.snapshot.meta.node_fields,
+    types = snap.snapshot.meta.node_types[0];
+  const n = fields.length,
+    type = fields.indexOf('type'),
+    size = fields.indexOf('self_size');
+  let objects = 0,
+    code = 0;
   for (let i = 0; i < snap.nodes.length; i += n) {
     const t = types[snap.nodes[i + type]!];
     if (t === 'code') code += snap.nodes[i + size]!;
@@ -220,11 +249,16 @@ async function liveAfterTour(first: Record<string, unknown>, app: Page, apiPage:
     ...KINDS.map((kind) => ({ projection: { kind } })),
     ...APIS.map((api) => ({ api, depth: { range: api === 'opengl' ? 'NO' : 'ZO' } })),
     // A cube around the eye, mirrored: clipping cuts it, and back faces show.
-    { model: 'cube', modeling: { translation: [2.15, 1.84, 2.9], scale: [-0.36, 1.48, 0.23] }, viewing: { eye: [2.5, 0.98, 1.71], target: [2.41, 0.07, -0.38] } },
+    {
+      model: 'cube',
+      modeling: { translation: [2.15, 1.84, 2.9], scale: [-0.36, 1.48, 0.23] },
+      viewing: { eye: [2.5, 0.98, 1.71], target: [2.41, 0.07, -0.38] },
+    },
     first,
   ];
   for (const scene of tour) {
-    for (const p of [app, apiPage]) expect(await p.evaluate((s) => window.pipeline.setState(s), scene)).toEqual({ ok: true });
+    for (const p of [app, apiPage])
+      expect(await p.evaluate((s) => window.pipeline.setState(s), scene)).toEqual({ ok: true });
     await settle(app);
   }
   for (const s of SPACES) {
@@ -240,7 +274,10 @@ async function liveAfterTour(first: Record<string, unknown>, app: Page, apiPage:
 
 test.use({ viewport: { width: 1024, height: 768 } });
 
-test('1,000 mixed edits: no error, the same state as through the API, nothing replaced is kept, and the heap levels off', async ({ app, browser }) => {
+test('1,000 mixed edits: no error, the same state as through the API, nothing replaced is kept, and the heap levels off', async ({
+  app,
+  browser,
+}) => {
   test.setTimeout(600_000);
   // Count what is made and deleted from the start.
   await app.addInitScript(countLive);
@@ -254,13 +291,18 @@ test('1,000 mixed edits: no error, the same state as through the API, nothing re
   await apiPage.goto('/?embed=1&views=screen&panels='); // (the same store; one view, no panels: quicker)
   await apiPage.waitForFunction(() => typeof window.pipeline?.getState === 'function');
   const mb = (b: number) => (b / 1e6).toFixed(2);
-  let at100 = { used: 0, objects: 0, code: 0 }, at500 = at100, live100: unknown = null;
+  let at100 = { used: 0, objects: 0, code: 0 },
+    at500 = at100,
+    live100: unknown = null;
   for (const [k, e] of seq.entries()) {
     await byPage(app, e, k);
     await byApi(apiPage, e);
     if (k % 50 === 49) {
       await settle(app);
-      const [a, b] = await Promise.all([app.evaluate(() => window.pipeline.getState()), apiPage.evaluate(() => window.pipeline.getState())]);
+      const [a, b] = await Promise.all([
+        app.evaluate(() => window.pipeline.getState()),
+        apiPage.evaluate(() => window.pipeline.getState()),
+      ]);
       expect(a, `after edit ${k + 1} (${JSON.stringify(e)})`).toEqual(b);
     }
     if (k === 99) {
@@ -270,10 +312,16 @@ test('1,000 mixed edits: no error, the same state as through the API, nothing re
     if (k === 499) at500 = await heap(app);
   }
   const live1000 = await liveAfterTour(first, app, apiPage);
-  expect(await app.evaluate(() => window.pipeline.getState())).toEqual(await apiPage.evaluate(() => window.pipeline.getState()));
+  expect(await app.evaluate(() => window.pipeline.getState())).toEqual(
+    await apiPage.evaluate(() => window.pipeline.getState()),
+  );
   const end = await heap(app);
-  console.log(`JS heap objects (no compiled code) after 100 edits ${mb(at100.objects)} MB, after 500 ${mb(at500.objects)} MB, after 1000 ${mb(end.objects)} MB`);
-  console.log(`V8 used heap ${mb(at100.used)} → ${mb(at500.used)} → ${mb(end.used)} MB, of which compiled code ${mb(at100.code)} → ${mb(at500.code)} → ${mb(end.code)} MB`);
+  console.log(
+    `JS heap objects (no compiled code) after 100 edits ${mb(at100.objects)} MB, after 500 ${mb(at500.objects)} MB, after 1000 ${mb(end.objects)} MB`,
+  );
+  console.log(
+    `V8 used heap ${mb(at100.used)} → ${mb(at500.used)} → ${mb(end.used)} MB, of which compiled code ${mb(at100.code)} → ${mb(at500.code)} → ${mb(end.code)} MB`,
+  );
   console.log(`alive after 100 edits ${JSON.stringify(live100)}, after 1000 ${JSON.stringify(live1000)}`);
   expect(live1000, 'GPU objects and listeners alive, in the same scene').toEqual(live100);
   expect(end.objects).toBeLessThanOrEqual(at100.objects * 1.1);

@@ -15,7 +15,17 @@ const port = Number(process.argv[2] ?? 4174);
 const hosts = process.argv[3] === 'hosts';
 const root = resolve(hosts ? 'tests/browser/hosts' : 'dist');
 export const SUB_PATH = '/course/graphics/visualizer/';
-const TYPES = { '.html': 'text/html; charset=utf-8', '.js': 'text/javascript', '.css': 'text/css', '.woff2': 'font/woff2', '.woff': 'font/woff', '.ttf': 'font/ttf', '.png': 'image/png', '.svg': 'image/svg+xml', '.json': 'application/json' };
+const TYPES = {
+  '.html': 'text/html; charset=utf-8',
+  '.js': 'text/javascript',
+  '.css': 'text/css',
+  '.woff2': 'font/woff2',
+  '.woff': 'font/woff',
+  '.ttf': 'font/ttf',
+  '.png': 'image/png',
+  '.svg': 'image/svg+xml',
+  '.json': 'application/json',
+};
 
 createServer(async (req, res) => {
   let path = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname);
@@ -28,9 +38,15 @@ createServer(async (req, res) => {
   }
   try {
     const body = await readFile(file);
-    res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream', 'cache-control': 'no-store', ...(hosts ? {} : SECURITY_HEADERS) });
+    res.writeHead(200, {
+      'content-type': TYPES[extname(file)] ?? 'application/octet-stream',
+      'cache-control': 'no-store',
+      ...(hosts ? {} : SECURITY_HEADERS),
+    });
     res.end(body);
   } catch {
     res.writeHead(404, { 'content-type': 'text/plain', ...SECURITY_HEADERS }).end('not found');
   }
-}).listen(port, '127.0.0.1', () => console.log(`${hosts ? 'host pages' : 'dist with a strict CSP'} on http://127.0.0.1:${port}/`));
+}).listen(port, '127.0.0.1', () =>
+  console.log(`${hosts ? 'host pages' : 'dist with a strict CSP'} on http://127.0.0.1:${port}/`),
+);

@@ -20,7 +20,9 @@ const TABLETS = [
 ] as const;
 
 for (const [name, viewport] of TABLETS) {
-  test(`a tablet, ${name} ${viewport.width}×${viewport.height}: one finger orbits, two fingers pinch, a tap probes, a finger drags the near plane`, async ({ browser }) => {
+  test(`a tablet, ${name} ${viewport.width}×${viewport.height}: one finger orbits, two fingers pinch, a tap probes, a finger drags the near plane`, async ({
+    browser,
+  }) => {
     const { page, errors, close } = await appIn(browser, { hasTouch: true, viewport });
     await settle(page);
     const touch = await touchscreen(page);
@@ -37,8 +39,15 @@ for (const [name, viewport] of TABLETS) {
     const orbited = await shot(v, `touch-${name}-orbited`);
     expect(orbited.equals(before), 'one-finger drag orbits').toBe(false);
 
-    await touch('touchStart', [{ x: c.x - 20, y: c.y }, { x: c.x + 20, y: c.y }]);
-    for (let k = 1; k <= 8; k++) await touch('touchMove', [{ x: c.x - 20 - 8 * k, y: c.y }, { x: c.x + 20 + 8 * k, y: c.y }]);
+    await touch('touchStart', [
+      { x: c.x - 20, y: c.y },
+      { x: c.x + 20, y: c.y },
+    ]);
+    for (let k = 1; k <= 8; k++)
+      await touch('touchMove', [
+        { x: c.x - 20 - 8 * k, y: c.y },
+        { x: c.x + 20 + 8 * k, y: c.y },
+      ]);
     await touch('touchEnd', []);
     await settle(page);
     const pinched = await shot(v, `touch-${name}-pinched`);
@@ -72,13 +81,16 @@ for (const [name, viewport] of TABLETS) {
     const n0 = (await page.evaluate(() => window.pipeline.getState())).projection.perspective.near;
     const [x0, y0] = [vb.x + near.x, vb.y + near.y];
     await touch('touchStart', [{ x: x0, y: y0 }]);
-    for (let k = 1; k <= 6; k++) await touch('touchMove', [{ x: x0 + ((far.x - near.x) * k) / 20, y: y0 + ((far.y - near.y) * k) / 20 }]);
+    for (let k = 1; k <= 6; k++)
+      await touch('touchMove', [{ x: x0 + ((far.x - near.x) * k) / 20, y: y0 + ((far.y - near.y) * k) / 20 }]);
     await touch('touchEnd', []);
     await settle(page);
     const s = await page.evaluate(() => window.pipeline.getState());
     expect(s.projection.perspective.near, 'the finger pulled the near plane toward the far one').toBeGreaterThan(n0);
     expect(s.projection.perspective.near).toBeLessThan(s.projection.perspective.far);
-    await expect(page.locator('#projection-perspective-near')).toHaveValue(String(Number(s.projection.perspective.near.toFixed(6))));
+    await expect(page.locator('#projection-perspective-near')).toHaveValue(
+      String(Number(s.projection.perspective.near.toFixed(6))),
+    );
     expect(errors).toEqual([]);
     await close();
   });

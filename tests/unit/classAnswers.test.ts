@@ -4,20 +4,45 @@
  * until it is revealed. Expected values are worked by hand.
  */
 import { describe, expect, it } from 'vitest';
-import { BINS, answersCsv, dotsOf, histogram, judgeAnswers, mistakeBars, pictureOf, shownAnswers, type ClassAnswer } from '../../src/core/classAnswers';
+import {
+  BINS,
+  answersCsv,
+  dotsOf,
+  histogram,
+  judgeAnswers,
+  mistakeBars,
+  pictureOf,
+  shownAnswers,
+  type ClassAnswer,
+} from '../../src/core/classAnswers';
 import { makeExercise } from '../../src/core/practice';
 
 const at = Date.UTC(2026, 11, 17, 10, 0, 0);
-const answer = (from: string, nickname: string, a: ClassAnswer['answer']): ClassAnswer => ({ from, nickname, answer: a, at });
+const answer = (from: string, nickname: string, a: ClassAnswer['answer']): ClassAnswer => ({
+  from,
+  nickname,
+  answer: a,
+  at,
+});
 
 describe('a question to the class', () => {
   it('a pixel question: dots where the students put the vertex, coloured and with the right pixel only once revealed', () => {
     const ex = makeExercise('pixel', 7, 2);
     const [x, y] = ex.expected!;
-    const judged = judgeAnswers(ex, [answer('a', 'Ada', { numbers: [x!, y!] }), answer('b', '', { numbers: [x! + 40, y!] })]);
+    const judged = judgeAnswers(ex, [
+      answer('a', 'Ada', { numbers: [x!, y!] }),
+      answer('b', '', { numbers: [x! + 40, y!] }),
+    ]);
     expect(judged.map((j) => j.correct)).toEqual([true, false]);
     const hidden = pictureOf(ex, judged, false, []);
-    expect(hidden).toEqual({ kind: 'dots', dots: [{ at: [x, y], correct: null }, { at: [x! + 40, y], correct: null }], right: null });
+    expect(hidden).toEqual({
+      kind: 'dots',
+      dots: [
+        { at: [x, y], correct: null },
+        { at: [x! + 40, y], correct: null },
+      ],
+      right: null,
+    });
     expect(dotsOf(hidden).map((d) => d.mark)).toEqual(['given', 'given']);
     expect(dotsOf(pictureOf(ex, judged, true, [])).map((d) => d.mark)).toEqual(['right', 'wrong', 'answer']);
   });
@@ -63,7 +88,10 @@ describe('a question to the class', () => {
   it('a computed vertex: one histogram per number; the right value marked only once revealed', () => {
     const ex = makeExercise('compute', 11, 2);
     const right = ex.expected!;
-    const judged = judgeAnswers(ex, [answer('a', 'Ada', { numbers: right }), answer('b', 'Bo', { numbers: right.map((v) => v + 1) })]);
+    const judged = judgeAnswers(ex, [
+      answer('a', 'Ada', { numbers: right }),
+      answer('b', 'Bo', { numbers: right.map((v) => v + 1) }),
+    ]);
     const hidden = pictureOf(ex, judged, false, ['x', 'y', 'z', 'w']);
     if (hidden.kind !== 'histograms') throw new Error('a histogram');
     expect(hidden.parts).toHaveLength(right.length);
@@ -76,15 +104,23 @@ describe('a question to the class', () => {
   it('which matrix: a bar per matrix offered, the right one marked once revealed', () => {
     const ex = makeExercise('matrix', 5, 2);
     const wrong = (ex.answerIndex! + 1) % ex.options!.length;
-    const judged = judgeAnswers(ex, [answer('a', '', { option: ex.answerIndex! }), answer('b', '', { option: wrong }), answer('c', '', { option: wrong })]);
+    const judged = judgeAnswers(ex, [
+      answer('a', '', { option: ex.answerIndex! }),
+      answer('b', '', { option: wrong }),
+      answer('c', '', { option: wrong }),
+    ]);
     const p = pictureOf(ex, judged, true, []);
     if (p.kind !== 'bars') throw new Error('bars');
-    expect(p.bars.map((b) => b.count)).toEqual(ex.options!.map((_, i) => (i === ex.answerIndex ? 1 : i === wrong ? 2 : 0)));
+    expect(p.bars.map((b) => b.count)).toEqual(
+      ex.options!.map((_, i) => (i === ex.answerIndex ? 1 : i === wrong ? 2 : 0)),
+    );
     expect(p.bars.map((b) => b.right)).toEqual(ex.options!.map((_, i) => i === ex.answerIndex));
     const hidden = pictureOf(ex, judged, false, []);
     expect(hidden.kind === 'bars' && hidden.bars.every((b) => b.right === null)).toBe(true);
     // Before the reveal the bars are named as the student's page names the matrices, which says nothing of which is right.
-    expect(hidden.kind === 'bars' && hidden.bars.map((b) => b.label)).toEqual(['matrix A', 'matrix B', 'matrix C', 'matrix D'].slice(0, ex.options!.length));
+    expect(hidden.kind === 'bars' && hidden.bars.map((b) => b.label)).toEqual(
+      ['matrix A', 'matrix B', 'matrix C', 'matrix D'].slice(0, ex.options!.length),
+    );
   });
 
   it('kept or clipped: a bar for kept and one per plane', () => {
@@ -92,14 +128,27 @@ describe('a question to the class', () => {
     const judged = judgeAnswers(ex, [answer('a', '', { kept: true }), answer('b', '', { plane: 'near' })]);
     const p = pictureOf(ex, judged, false, []);
     if (p.kind !== 'bars') throw new Error('bars');
-    expect(p.bars.map((b) => b.label)).toEqual(['kept', 'outside left', 'outside right', 'outside bottom', 'outside top', 'outside near', 'outside far', 'outside behind the eye']);
+    expect(p.bars.map((b) => b.label)).toEqual([
+      'kept',
+      'outside left',
+      'outside right',
+      'outside bottom',
+      'outside top',
+      'outside near',
+      'outside far',
+      'outside behind the eye',
+    ]);
     expect(p.bars.map((b) => b.count)).toEqual([1, 0, 0, 0, 0, 1, 0, 0]);
   });
 
   it('the CSV: a header, a row per student with the latest answer and the first, the mistake and the count, fields with commas or quotes quoted', () => {
     const ex = makeExercise('pixel', 7, 2);
     const right = ex.expected!;
-    const judged = judgeAnswers(ex, [answer('a', 'Ada', { numbers: [1.5, 2] }), answer('b', 'Bo "B", Jr', { kept: true }), { ...answer('c', 'Cy', { numbers: right }), first: { numbers: [1.5, 2] }, tries: 3 }]);
+    const judged = judgeAnswers(ex, [
+      answer('a', 'Ada', { numbers: [1.5, 2] }),
+      answer('b', 'Bo "B", Jr', { kept: true }),
+      { ...answer('c', 'Cy', { numbers: right }), first: { numbers: [1.5, 2] }, tries: 3 },
+    ]);
     expect(answersCsv('pixel:7:2', judged)).toBe(
       'question,nickname,answer,verdict,time,mistake,attempts,first answer,first verdict\r\n' +
         'pixel:7:2,Ada,1.5 2,wrong,2026-12-17T10:00:00.000Z,,1,1.5 2,wrong\r\n' +
@@ -123,8 +172,16 @@ describe('the class’s answers by mistake', () => {
       answer('e', '', { numbers: [9, 9, 9] }),
     ]);
     expect(all.map((a) => a.mistake?.id ?? null)).toEqual([null, null, 'no-division', 'no-division', null]);
-    expect(mistakeBars(all).map((b) => [b.label, b.count])).toEqual([['right', 2], ['division by w missing', 2], ['other', 1]]);
-    expect(mistakeBars(shownAnswers(all, 'first')).map((b) => [b.label, b.count])).toEqual([['right', 1], ['division by w missing', 3], ['other', 1]]);
+    expect(mistakeBars(all).map((b) => [b.label, b.count])).toEqual([
+      ['right', 2],
+      ['division by w missing', 2],
+      ['other', 1],
+    ]);
+    expect(mistakeBars(shownAnswers(all, 'first')).map((b) => [b.label, b.count])).toEqual([
+      ['right', 1],
+      ['division by w missing', 3],
+      ['other', 1],
+    ]);
     expect(all[1]!.attempts).toBe(2);
   });
 });

@@ -9,7 +9,10 @@ import { HocuspocusProvider, HocuspocusProviderWebsocket } from '@hocuspocus/pro
 
 /** A client of the class: its document, what it was told (stateless messages), and whether it got in. */
 export function joinClass(serverUrl: string, id: string, token: string) {
-  const socket = new HocuspocusProviderWebsocket({ url: `${serverUrl.replace('http', 'ws')}/classroom/ws`, WebSocketPolyfill: WebSocket });
+  const socket = new HocuspocusProviderWebsocket({
+    url: `${serverUrl.replace('http', 'ws')}/classroom/ws`,
+    WebSocketPolyfill: WebSocket,
+  });
   const heard: string[] = [];
   let failed = '';
   const client = {
@@ -31,7 +34,10 @@ export function joinClass(serverUrl: string, id: string, token: string) {
       document: new Y.Doc(),
       onSynced: () => done(),
       onStateless: ({ payload }) => heard.push(payload),
-      onAuthenticationFailed: ({ reason }) => { failed = reason || 'refused'; return done(); },
+      onAuthenticationFailed: ({ reason }) => {
+        failed = reason || 'refused';
+        return done();
+      },
     });
     client.provider = p;
     p.attach();

@@ -20,17 +20,37 @@ describe('the class store on disk', () => {
     const store = await fileStore(dir);
     await store.save(record);
     const first = await store.answer(record.id, 'compute:7:2', 'k1', 'Ada', { numbers: [1] }, 10);
-    expect(first).toEqual({ nickname: 'Ada', first: { answer: { numbers: [1] }, at: 10 }, latest: { answer: { numbers: [1] }, at: 10 }, tries: 1 });
+    expect(first).toEqual({
+      nickname: 'Ada',
+      first: { answer: { numbers: [1] }, at: 10 },
+      latest: { answer: { numbers: [1] }, at: 10 },
+      tries: 1,
+    });
     await store.answer(record.id, 'compute:7:2', 'k1', 'Ada', { numbers: [2] }, 20);
     // (A question whose name is an object's own key is a question like any other.)
     await store.answer(record.id, '__proto__', 'k2', '', { kept: true }, 30);
     const onDisk = JSON.parse(readFileSync(join(dir, `${record.id}.json`), 'utf8'));
-    expect(onDisk.answers['compute:7:2'].k1).toEqual({ nickname: 'Ada', first: { answer: { numbers: [1] }, at: 10 }, latest: { answer: { numbers: [2] }, at: 20 }, tries: 2 });
+    expect(onDisk.answers['compute:7:2'].k1).toEqual({
+      nickname: 'Ada',
+      first: { answer: { numbers: [1] }, at: 10 },
+      latest: { answer: { numbers: [2] }, at: 20 },
+      tries: 2,
+    });
     const again = await fileStore(dir);
     expect(await again.find(record.id)).toEqual(record);
     expect(await again.idOfCode('ABCDEF')).toBe(record.id);
     expect(await again.answers(record.id, 'compute:7:2')).toEqual([['k1', onDisk.answers['compute:7:2'].k1]]);
-    expect(await again.answers(record.id, '__proto__')).toEqual([['k2', { nickname: '', first: { answer: { kept: true }, at: 30 }, latest: { answer: { kept: true }, at: 30 }, tries: 1 }]]);
+    expect(await again.answers(record.id, '__proto__')).toEqual([
+      [
+        'k2',
+        {
+          nickname: '',
+          first: { answer: { kept: true }, at: 30 },
+          latest: { answer: { kept: true }, at: 30 },
+          tries: 1,
+        },
+      ],
+    ]);
     expect(await again.answers(record.id, 'other')).toEqual([]);
     // The document, kept as one update.
     await again.storeDoc(record.id, Uint8Array.of(1, 2, 3));
@@ -46,7 +66,9 @@ describe('the class store on disk', () => {
     const dir = freshDir();
     const store = await fileStore(dir);
     await store.save(record);
-    await Promise.all(Array.from({ length: 300 }, (_, i) => store.answer(record.id, 'pixel:1:2', `s${i}`, '', { numbers: [i, i] }, i)));
+    await Promise.all(
+      Array.from({ length: 300 }, (_, i) => store.answer(record.id, 'pixel:1:2', `s${i}`, '', { numbers: [i, i] }, i)),
+    );
     expect((await (await fileStore(dir)).answers(record.id, 'pixel:1:2')).length).toBe(300);
   });
 
@@ -66,14 +88,22 @@ describe('a classroom process over the store', () => {
   it('stopped (SIGTERM) and started again: the class, the teacher’s scene and every answer are there; ended, they are gone from disk', async () => {
     const dir = freshDir();
     let server = await startProcess({ CLASSROOM_DATA: dir });
-    const c = (await (await fetch(`${server.url}/classroom/new`, { method: 'POST' })).json()) as { id: string; code: string; teacherToken: string };
+    const c = (await (await fetch(`${server.url}/classroom/new`, { method: 'POST' })).json()) as {
+      id: string;
+      code: string;
+      teacherToken: string;
+    };
     const teacher = joinClass(server.url, c.id, c.teacherToken);
     const student = joinClass(server.url, c.id, `student/${'s'.repeat(22)}:Ada`);
     await Promise.all([teacher.synced, student.synced]);
     teacher.state().set('scene', '{"question":{"id":"compute:7:2","revealed":false}}');
     expect(await until(() => student.state().get('scene') !== undefined)).toBe(true);
-    student.provider.sendStateless(JSON.stringify({ type: 'answer', question: 'compute:7:2', answer: { numbers: [1, 2, 3, 4] } }));
-    expect(await until(() => student.heard.includes(JSON.stringify({ type: 'kept', question: 'compute:7:2' })))).toBe(true);
+    student.provider.sendStateless(
+      JSON.stringify({ type: 'answer', question: 'compute:7:2', answer: { numbers: [1, 2, 3, 4] } }),
+    );
+    expect(await until(() => student.heard.includes(JSON.stringify({ type: 'kept', question: 'compute:7:2' })))).toBe(
+      true,
+    );
     teacher.close();
     student.close();
     await server.stop('SIGTERM');
@@ -86,13 +116,33 @@ describe('a classroom process over the store', () => {
     back.provider.sendStateless(JSON.stringify({ type: 'recall', question: 'compute:7:2' }));
     expect(await until(() => back.heard.some((m) => JSON.parse(m).type === 'answers'))).toBe(true);
     const all = JSON.parse(back.heard.find((m) => JSON.parse(m).type === 'answers')!);
-    expect(all).toEqual({ type: 'answers', question: 'compute:7:2', answers: [{ from: 's'.repeat(22), nickname: 'Ada', answer: { numbers: [1, 2, 3, 4] }, first: { numbers: [1, 2, 3, 4] }, tries: 1, at: expect.any(Number) }] });
+    expect(all).toEqual({
+      type: 'answers',
+      question: 'compute:7:2',
+      answers: [
+        {
+          from: 's'.repeat(22),
+          nickname: 'Ada',
+          answer: { numbers: [1, 2, 3, 4] },
+          first: { numbers: [1, 2, 3, 4] },
+          tries: 1,
+          at: expect.any(Number),
+        },
+      ],
+    });
     // The same student, reconnected, answers again: the first answer stays, the tries count on.
     const again = joinClass(server.url, c.id, `student/${'s'.repeat(22)}:Ada`);
     await again.synced;
-    again.provider.sendStateless(JSON.stringify({ type: 'answer', question: 'compute:7:2', answer: { numbers: [5, 6, 7, 8] } }));
+    again.provider.sendStateless(
+      JSON.stringify({ type: 'answer', question: 'compute:7:2', answer: { numbers: [5, 6, 7, 8] } }),
+    );
     expect(await until(() => back.heard.some((m) => JSON.parse(m).type === 'answer'))).toBe(true);
-    expect(JSON.parse(back.heard.find((m) => JSON.parse(m).type === 'answer')!)).toMatchObject({ from: 's'.repeat(22), answer: { numbers: [5, 6, 7, 8] }, first: { numbers: [1, 2, 3, 4] }, tries: 2 });
+    expect(JSON.parse(back.heard.find((m) => JSON.parse(m).type === 'answer')!)).toMatchObject({
+      from: 's'.repeat(22),
+      answer: { numbers: [5, 6, 7, 8] },
+      first: { numbers: [1, 2, 3, 4] },
+      tries: 2,
+    });
     // The teacher ends the class: its files are deleted.
     back.provider.sendStateless(JSON.stringify({ type: 'end' }));
     expect(await until(() => readdirSync(dir).length === 0)).toBe(true);

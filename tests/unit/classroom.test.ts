@@ -22,14 +22,25 @@ const logged: string[] = [];
 const warn = console.warn;
 beforeAll(async () => {
   console.warn = (m: string) => logged.push(m);
-  server = await startClassroom({ port: 0, quiet: true, root: siteDir(), dir: freshDir(), limits: { classesPerMinute: 1000 } });
+  server = await startClassroom({
+    port: 0,
+    quiet: true,
+    root: siteDir(),
+    dir: freshDir(),
+    limits: { classesPerMinute: 1000 },
+  });
 });
 afterAll(async () => {
   console.warn = warn;
   await server.stop();
 });
 
-const newClass = async () => (await (await fetch(`${server.url}/classroom/new`, { method: 'POST' })).json()) as { id: string; code: string; teacherToken: string };
+const newClass = async () =>
+  (await (await fetch(`${server.url}/classroom/new`, { method: 'POST' })).json()) as {
+    id: string;
+    code: string;
+    teacherToken: string;
+  };
 
 const join = (id: string, token: string) => joinClass(server.url, id, token);
 
@@ -80,11 +91,20 @@ describe('the classroom server', () => {
     const b = join(c.id, 'student:Bo');
     await Promise.all([teacher.synced, a.synced, b.synced]);
     // (The teacher also hears how many students are connected: 2 now.)
-    expect(await until(() => teacher.heard.some((m) => JSON.parse(m).type === 'count' && JSON.parse(m).students === 2))).toBe(true);
+    expect(
+      await until(() => teacher.heard.some((m) => JSON.parse(m).type === 'count' && JSON.parse(m).students === 2)),
+    ).toBe(true);
     const answers = () => teacher.heard.filter((m) => JSON.parse(m).type === 'answer');
     a.provider.sendStateless(JSON.stringify({ type: 'answer', question: 'q1', answer: { numbers: [1, 2] } }));
     expect(await until(() => answers().length === 1)).toBe(true);
-    expect(JSON.parse(answers()[0]!)).toMatchObject({ type: 'answer', question: 'q1', nickname: 'Ada', answer: { numbers: [1, 2] }, first: { numbers: [1, 2] }, tries: 1 });
+    expect(JSON.parse(answers()[0]!)).toMatchObject({
+      type: 'answer',
+      question: 'q1',
+      nickname: 'Ada',
+      answer: { numbers: [1, 2] },
+      first: { numbers: [1, 2] },
+      tries: 1,
+    });
     logged.length = 0;
     a.provider.sendStateless('not json');
     a.provider.sendStateless(JSON.stringify({ type: 'answer', question: 'q1', answer: { numbers: ['1'] } }));
@@ -93,7 +113,8 @@ describe('the classroom server', () => {
     expect(logged.join('\n')).toMatch(/not JSON[\s\S]*not an answer[\s\S]*not an answer/);
     // A flood: beyond the burst, dropped.
     logged.length = 0;
-    for (let k = 0; k < 4 * RATE; k++) b.provider.sendStateless(JSON.stringify({ type: 'answer', question: `q${k}`, answer: { kept: true } }));
+    for (let k = 0; k < 4 * RATE; k++)
+      b.provider.sendStateless(JSON.stringify({ type: 'answer', question: `q${k}`, answer: { kept: true } }));
     expect(await until(() => logged.some((m) => m.includes('too many')))).toBe(true);
     await new Promise((r) => setTimeout(r, 300));
     expect(answers().length).toBeLessThanOrEqual(1 + 2 * RATE + 1);
@@ -176,7 +197,12 @@ describe('what a student may not send', () => {
     await expect(check(message(5, (e) => encoding.writeVarString(e, '{}')))).resolves.toBeUndefined();
     await expect(check(Uint8Array.from([1, 2]))).rejects.toThrow('does not read');
     // The teacher may.
-    await expect(check(message(6, (e) => encoding.writeVarString(e, 'to everyone')), { role: 'teacher', classId: student.classId })).resolves.toBeUndefined();
+    await expect(
+      check(
+        message(6, (e) => encoding.writeVarString(e, 'to everyone')),
+        { role: 'teacher', classId: student.classId },
+      ),
+    ).resolves.toBeUndefined();
     expect(said).toHaveLength(3);
   });
 

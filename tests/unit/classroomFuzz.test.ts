@@ -23,7 +23,13 @@ import { freshDir, siteDir, startProcess, type ServerProcess } from './classroom
 let server: ServerProcess;
 beforeAll(async () => {
   // (The throttles are opened wide here: this test is one client sending thousands of inputs; classroomLimits.test.ts tests them.)
-  server = await startProcess({ CLASSROOM_ROOT: siteDir(), CLASSROOM_DATA: freshDir(), CLASSROOM_CLASSES_PER_MINUTE: '100000', CLASSROOM_CONNECTS_PER_MINUTE: '100000', CLASSROOM_MAX_CLASSES: '100000' });
+  server = await startProcess({
+    CLASSROOM_ROOT: siteDir(),
+    CLASSROOM_DATA: freshDir(),
+    CLASSROOM_CLASSES_PER_MINUTE: '100000',
+    CLASSROOM_CONNECTS_PER_MINUTE: '100000',
+    CLASSROOM_MAX_CLASSES: '100000',
+  });
 });
 afterAll(() => server.stop());
 
@@ -49,25 +55,93 @@ function raw(bytes: Buffer, ms = 5000): Promise<string> {
 }
 
 const pathPiece = fc.oneof(
-  { weight: 12, arbitrary: fc.constantFrom('/', '.', '..', '%', '%2F', '%2f', '%5C', '%2e%2e', '%00', '%ZZ', '%E0%A4%A', '%C0%AF', '?', '#', '\\', '~', ' ', 'classroom', 'code', 'new', 'ws', 'health', 'index.html', 'assets', 'dist-single', 'package.json', 'etc', 'passwd') },
+  {
+    weight: 12,
+    arbitrary: fc.constantFrom(
+      '/',
+      '.',
+      '..',
+      '%',
+      '%2F',
+      '%2f',
+      '%5C',
+      '%2e%2e',
+      '%00',
+      '%ZZ',
+      '%E0%A4%A',
+      '%C0%AF',
+      '?',
+      '#',
+      '\\',
+      '~',
+      ' ',
+      'classroom',
+      'code',
+      'new',
+      'ws',
+      'health',
+      'index.html',
+      'assets',
+      'dist-single',
+      'package.json',
+      'etc',
+      'passwd',
+    ),
+  },
   { weight: 1, arbitrary: fc.integer({ min: 0, max: 255 }).map((b) => String.fromCharCode(b)) },
   { weight: 1, arbitrary: fc.string({ unit: 'binary', maxLength: 3 }) },
 );
 const path = fc.array(pathPiece, { maxLength: 16 }).map((p) => `/${p.join('')}`);
-const method = fc.oneof({ weight: 3, arbitrary: fc.constantFrom('GET', 'HEAD', 'POST') }, fc.constantFrom('GET', 'HEAD', 'POST', 'PUT', 'DELETE', 'OPTIONS', 'PATCH', 'TRACE', 'CONNECT', 'PROPFIND'), fc.stringMatching(/^[A-Z]{1,12}$/), fc.string({ maxLength: 6 }));
+const method = fc.oneof(
+  { weight: 3, arbitrary: fc.constantFrom('GET', 'HEAD', 'POST') },
+  fc.constantFrom('GET', 'HEAD', 'POST', 'PUT', 'DELETE', 'OPTIONS', 'PATCH', 'TRACE', 'CONNECT', 'PROPFIND'),
+  fc.stringMatching(/^[A-Z]{1,12}$/),
+  fc.string({ maxLength: 6 }),
+);
 const header = fc.tuple(
-  fc.oneof({ weight: 6, arbitrary: fc.stringMatching(/^[a-z][a-z-]{0,19}$/) }, { weight: 2, arbitrary: fc.constantFrom('content-length', 'transfer-encoding', 'host', 'connection', 'upgrade', 'x-forwarded-for', 'accept') }, { weight: 1, arbitrary: fc.string({ maxLength: 6 }) }),
-  fc.oneof({ weight: 8, arbitrary: fc.string({ maxLength: 40 }) }, { weight: 1, arbitrary: fc.nat({ max: 40_000 }).map((n) => 'v'.repeat(n)) }),
+  fc.oneof(
+    { weight: 6, arbitrary: fc.stringMatching(/^[a-z][a-z-]{0,19}$/) },
+    {
+      weight: 2,
+      arbitrary: fc.constantFrom(
+        'content-length',
+        'transfer-encoding',
+        'host',
+        'connection',
+        'upgrade',
+        'x-forwarded-for',
+        'accept',
+      ),
+    },
+    { weight: 1, arbitrary: fc.string({ maxLength: 6 }) },
+  ),
+  fc.oneof(
+    { weight: 8, arbitrary: fc.string({ maxLength: 40 }) },
+    { weight: 1, arbitrary: fc.nat({ max: 40_000 }).map((n) => 'v'.repeat(n)) },
+  ),
 );
 /** A body: none, a part of one whose length is never reached, chunks never closed, or a length that lies. */
 const body = fc.oneof(
   fc.constant({ headers: [] as string[], bytes: '' }),
-  fc.tuple(fc.nat({ max: 1e9 }), fc.string({ maxLength: 200 })).map(([n, part]) => ({ headers: [`Content-Length: ${n + part.length + 1}`], bytes: part })),
-  fc.string({ maxLength: 200 }).map((part) => ({ headers: ['Transfer-Encoding: chunked'], bytes: `${part.length.toString(16)}\r\n${part}\r\n` })),
-  fc.constantFrom('-1', 'abc', '1e3', '99999999999999999999').map((n) => ({ headers: [`Content-Length: ${n}`], bytes: 'x' })),
+  fc
+    .tuple(fc.nat({ max: 1e9 }), fc.string({ maxLength: 200 }))
+    .map(([n, part]) => ({ headers: [`Content-Length: ${n + part.length + 1}`], bytes: part })),
+  fc
+    .string({ maxLength: 200 })
+    .map((part) => ({ headers: ['Transfer-Encoding: chunked'], bytes: `${part.length.toString(16)}\r\n${part}\r\n` })),
+  fc
+    .constantFrom('-1', 'abc', '1e3', '99999999999999999999')
+    .map((n) => ({ headers: [`Content-Length: ${n}`], bytes: 'x' })),
 );
-const request = fc.record({ method, path, headers: fc.oneof({ weight: 4, arbitrary: fc.array(header, { maxLength: 6 }) }, { weight: 1, arbitrary: fc.array(header, { maxLength: 120 }) }), body: fc.oneof({ weight: 3, arbitrary: fc.constant({ headers: [] as string[], bytes: '' }) }, body) });
-
+const request = fc.record({
+  method,
+  path,
+  headers: fc.oneof(
+    { weight: 4, arbitrary: fc.array(header, { maxLength: 6 }) },
+    { weight: 1, arbitrary: fc.array(header, { maxLength: 120 }) },
+  ),
+  body: fc.oneof({ weight: 3, arbitrary: fc.constant({ headers: [] as string[], bytes: '' }) }, body),
+});
 
 describe('the classroom server under hostile input', () => {
   it('takes 5,000 random HTTP requests and WebSocket frames without ending, then serves, makes a class and lets a student follow', async () => {
@@ -87,16 +161,47 @@ describe('the classroom server under hostile input', () => {
       { numRuns: 3000, seed: 20261221 },
     );
 
-    const c = (await (await fetch(`${server.url}/classroom/new`, { method: 'POST' })).json()) as { id: string; code: string; teacherToken: string };
+    const c = (await (await fetch(`${server.url}/classroom/new`, { method: 'POST' })).json()) as {
+      id: string;
+      code: string;
+      teacherToken: string;
+    };
     const doc = `class/${c.id}`;
     const payload = fc.uint8Array({ maxLength: 300 });
     const wsFrame = fc.oneof(
       payload.map((b) => ({ data: b as Uint8Array | string })),
       fc.string({ maxLength: 200 }).map((t) => ({ data: t as Uint8Array | string })),
       // Well-formed frames: an authentication with some token, then messages of every type with random bodies.
-      fc.tuple(fc.oneof(fc.constant(doc), fc.string({ maxLength: 30 })), fc.oneof(fc.constantFrom('student', 'student:Eve', `student/${'k'.repeat(22)}`, c.teacherToken), fc.string({ maxLength: 40 }))).map(([name, token]) => ({ data: frame(name, 2, (e) => { encoding.writeVarUint(e, 0); return encoding.writeVarString(e, token); }) as Uint8Array | string })),
-      fc.tuple(fc.oneof(fc.constant(doc), fc.string({ maxLength: 30 })), fc.nat({ max: 12 }), fc.nat({ max: 4 }), payload).map(([name, type, sub, bytes]) => ({ data: frame(name, type, (e) => { encoding.writeVarUint(e, sub); return encoding.writeVarUint8Array(e, bytes); }) as Uint8Array | string })),
-      fc.tuple(fc.string({ maxLength: 300 })).map(([text]) => ({ data: frame(doc, 5, (e) => encoding.writeVarString(e, text)) as Uint8Array | string })),
+      fc
+        .tuple(
+          fc.oneof(fc.constant(doc), fc.string({ maxLength: 30 })),
+          fc.oneof(
+            fc.constantFrom('student', 'student:Eve', `student/${'k'.repeat(22)}`, c.teacherToken),
+            fc.string({ maxLength: 40 }),
+          ),
+        )
+        .map(([name, token]) => ({
+          data: frame(name, 2, (e) => {
+            encoding.writeVarUint(e, 0);
+            return encoding.writeVarString(e, token);
+          }) as Uint8Array | string,
+        })),
+      fc
+        .tuple(
+          fc.oneof(fc.constant(doc), fc.string({ maxLength: 30 })),
+          fc.nat({ max: 12 }),
+          fc.nat({ max: 4 }),
+          payload,
+        )
+        .map(([name, type, sub, bytes]) => ({
+          data: frame(name, type, (e) => {
+            encoding.writeVarUint(e, sub);
+            return encoding.writeVarUint8Array(e, bytes);
+          }) as Uint8Array | string,
+        })),
+      fc
+        .tuple(fc.string({ maxLength: 300 }))
+        .map(([text]) => ({ data: frame(doc, 5, (e) => encoding.writeVarString(e, text)) as Uint8Array | string })),
     );
     let frames = 0;
     let connections = 0;
@@ -124,14 +229,18 @@ describe('the classroom server under hostile input', () => {
     expect(sent).toBe(5000);
     expect(connections).toBeGreaterThan(1900);
     expect(frames).toBeGreaterThan(4000);
-    for (const status of ['200', '400', '404', '405', '413']) expect(seen.get(status) ?? 0, `answers ${status}: ${JSON.stringify([...seen])}`).toBeGreaterThan(0);
+    for (const status of ['200', '400', '404', '405', '413'])
+      expect(seen.get(status) ?? 0, `answers ${status}: ${JSON.stringify([...seen])}`).toBeGreaterThan(0);
 
     // The same process: the page, a class, a teacher and a student who follows.
     expect(server.child.exitCode).toBeNull();
     const page = await fetch(`${server.url}/`);
     expect(page.status).toBe(200);
     expect(await page.text()).toContain('pipeline-classroom');
-    const fresh = (await (await fetch(`${server.url}/classroom/new`, { method: 'POST' })).json()) as { id: string; teacherToken: string };
+    const fresh = (await (await fetch(`${server.url}/classroom/new`, { method: 'POST' })).json()) as {
+      id: string;
+      teacherToken: string;
+    };
     const teacher = joinClass(server.url, fresh.id, fresh.teacherToken);
     const student = joinClass(server.url, fresh.id, 'student:Ada');
     await Promise.all([teacher.synced, student.synced]);

@@ -23,23 +23,31 @@ type Server = { url: string; stop(): Promise<void>; classroom: { classes: Map<st
 const logged: string[] = [];
 let server: Server;
 beforeAll(async () => {
-  server = await startClassroom({ port: 0, quiet: true, root: siteDir(), dir: freshDir(), limits: { classesPerMinute: 3, classes: 5, connectionsPerClass: 3, framesPerSecond: 20, connectsPerMinute: 40 }, log: (m: string) => logged.push(m) });
+  server = await startClassroom({
+    port: 0,
+    quiet: true,
+    root: siteDir(),
+    dir: freshDir(),
+    limits: { classesPerMinute: 3, classes: 5, connectionsPerClass: 3, framesPerSecond: 20, connectsPerMinute: 40 },
+    log: (m: string) => logged.push(m),
+  });
 });
 afterAll(() => server.stop());
 
 /** A request with the path sent as it is written (fetch would normalise `..` and `%2e`). */
 const get = (path: string, method = 'GET') =>
-  new Promise<{ status: number; headers: Record<string, string | string[] | undefined>; body: string }>((done, fail) => {
-    const { port } = new URL(server.url);
-    const r = request({ host: '127.0.0.1', port, path, method }, (res) => {
-      let body = '';
-      res.on('data', (d) => (body += d));
-      res.on('end', () => done({ status: res.statusCode!, headers: res.headers, body }));
-    });
-    r.on('error', fail);
-    r.end();
-  });
-
+  new Promise<{ status: number; headers: Record<string, string | string[] | undefined>; body: string }>(
+    (done, fail) => {
+      const { port } = new URL(server.url);
+      const r = request({ host: '127.0.0.1', port, path, method }, (res) => {
+        let body = '';
+        res.on('data', (d) => (body += d));
+        res.on('end', () => done({ status: res.statusCode!, headers: res.headers, body }));
+      });
+      r.on('error', fail);
+      r.end();
+    },
+  );
 
 describe('the classroom server is bounded', () => {
   it('a client address makes at most classesPerMinute classes a minute (429, Retry-After), and a process holds at most `classes` (503); each refusal logged in a line', async () => {
@@ -65,7 +73,10 @@ describe('the classroom server is bounded', () => {
 
   it('a class takes at most connectionsPerClass connections; one past it is refused, and the class goes on', async () => {
     const other = await startClassroom({ port: 0, quiet: true, dir: freshDir(), limits: { connectionsPerClass: 3 } });
-    const c = (await (await fetch(`${other.url}/classroom/new`, { method: 'POST' })).json()) as { id: string; teacherToken: string };
+    const c = (await (await fetch(`${other.url}/classroom/new`, { method: 'POST' })).json()) as {
+      id: string;
+      teacherToken: string;
+    };
     const teacher = joinClass(other.url, c.id, c.teacherToken);
     const a = joinClass(other.url, c.id, 'student');
     const b = joinClass(other.url, c.id, 'student');
@@ -95,7 +106,13 @@ describe('the classroom server is bounded', () => {
       await new Promise((r) => ws.on('open', r));
       const closed = new Promise<[number, string]>((r) => ws.on('close', (code, why) => r([code, why.toString()])));
       const answered = new Promise<Buffer>((r) => ws.once('message', r));
-      if (authenticate) ws.send(frame(`class/${id}`, 2, (e) => { encoding.writeVarUint(e, 0); return encoding.writeVarString(e, 'student'); }));
+      if (authenticate)
+        ws.send(
+          frame(`class/${id}`, 2, (e) => {
+            encoding.writeVarUint(e, 0);
+            return encoding.writeVarString(e, 'student');
+          }),
+        );
       if (authenticate === true) {
         // (Let in once the server says so: its answer to the authentication is the first frame it sends.)
         const d = decoding.createDecoder(new Uint8Array(await answered));
@@ -111,7 +128,13 @@ describe('the classroom server is bounded', () => {
           if (decoding.readVarUint(d) === 0 && decoding.readVarUint(d) === 1 && ++steps2 === n) r('open');
         }),
       );
-      for (let i = 0; i < n && ws.readyState === ws.OPEN; i++) ws.send(frame(`class/${id}`, 0, (e) => { encoding.writeVarUint(e, 0); return encoding.writeVarUint8Array(e, new Uint8Array([0])); }));
+      for (let i = 0; i < n && ws.readyState === ws.OPEN; i++)
+        ws.send(
+          frame(`class/${id}`, 0, (e) => {
+            encoding.writeVarUint(e, 0);
+            return encoding.writeVarUint8Array(e, new Uint8Array([0]));
+          }),
+        );
       const result = await Promise.race([closed, allTaken]);
       ws.terminate();
       return result;

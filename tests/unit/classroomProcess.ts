@@ -24,7 +24,10 @@ export const freshDir = () => mkdtempSync(join(tmpdir(), 'classroom-'));
 export function siteDir(): string {
   const dir = mkdtempSync(join(tmpdir(), 'classroom-site-'));
   mkdirSync(join(dir, 'assets'));
-  writeFileSync(join(dir, 'index.html'), '<!doctype html><html><head><title>site</title></head><body>the page</body></html>\n');
+  writeFileSync(
+    join(dir, 'index.html'),
+    '<!doctype html><html><head><title>site</title></head><body>the page</body></html>\n',
+  );
   writeFileSync(join(dir, 'assets', 'app.js'), 'export {};\n');
   return dir;
 }
@@ -42,7 +45,10 @@ export interface ServerProcess {
 /** Start `node server/start.mjs` with `env` on `port` (a free one by default); resolves once it answers its health check. */
 export async function startProcess(env: Record<string, string> = {}, port?: number): Promise<ServerProcess> {
   const p = port ?? (await freePort());
-  const child = spawn(process.execPath, ['server/start.mjs'], { env: { ...process.env, HOST: '127.0.0.1', PORT: String(p), ...env }, stdio: ['ignore', 'ignore', 'pipe'] });
+  const child = spawn(process.execPath, ['server/start.mjs'], {
+    env: { ...process.env, HOST: '127.0.0.1', PORT: String(p), ...env },
+    stdio: ['ignore', 'ignore', 'pipe'],
+  });
   let err = '';
   child.stderr!.on('data', (d: Buffer) => (err += d.toString()));
   const url = `http://127.0.0.1:${p}`;

@@ -16,15 +16,33 @@ import { startClassroom } from '../../server/start.mjs';
 
 type Server = { url: string; stop(): Promise<void> };
 const hasRedis = spawnSync('redis-server', ['--version']).status === 0;
-const freePort = () => new Promise<number>((done) => { const s = createServer().listen(0, '127.0.0.1', () => { const p = (s.address() as { port: number }).port; s.close(() => done(p)); }); });
+const freePort = () =>
+  new Promise<number>((done) => {
+    const s = createServer().listen(0, '127.0.0.1', () => {
+      const p = (s.address() as { port: number }).port;
+      s.close(() => done(p));
+    });
+  });
 let redisProcess: ChildProcess | null = null;
 let redis: { host: string; port: number };
 
 beforeAll(async () => {
   if (!hasRedis) return;
   redis = { host: '127.0.0.1', port: await freePort() };
-  redisProcess = spawn('redis-server', ['--port', String(redis.port), '--bind', '127.0.0.1', '--save', '', '--appendonly', 'no'], { stdio: 'ignore' });
-  for (let i = 0; i < 100 && spawnSync('redis-cli', ['-p', String(redis.port), 'ping']).stdout?.toString().trim() !== 'PONG'; i++) await new Promise((r) => setTimeout(r, 50));
+  redisProcess = spawn(
+    'redis-server',
+    ['--port', String(redis.port), '--bind', '127.0.0.1', '--save', '', '--appendonly', 'no'],
+    { stdio: 'ignore' },
+  );
+  for (
+    let i = 0;
+    i < 100 &&
+    spawnSync('redis-cli', ['-p', String(redis.port), 'ping'])
+      .stdout?.toString()
+      .trim() !== 'PONG';
+    i++
+  )
+    await new Promise((r) => setTimeout(r, 50));
 });
 afterAll(() => {
   redisProcess?.kill();
@@ -37,7 +55,11 @@ describe.skipIf(!hasRedis)('two classroom processes sharing classes through Redi
   it('a class made on one is followed, answered and counted across both, and survives a restart of one', async () => {
     const a: Server = await startClassroom({ port: 0, quiet: true, redis });
     let b: Server = await startClassroom({ port: 0, quiet: true, redis });
-    const c = (await (await fetch(`${a.url}/classroom/new`, { method: 'POST' })).json()) as { id: string; code: string; teacherToken: string };
+    const c = (await (await fetch(`${a.url}/classroom/new`, { method: 'POST' })).json()) as {
+      id: string;
+      code: string;
+      teacherToken: string;
+    };
     // The other process finds it by its code too.
     expect(await (await fetch(`${b.url}/classroom/code/${c.code}`)).json()).toEqual({ id: c.id });
 
@@ -46,15 +68,30 @@ describe.skipIf(!hasRedis)('two classroom processes sharing classes through Redi
     await Promise.all([teacher.synced, student.synced]);
     expect([teacher.failed(), student.failed()]).toEqual(['', '']);
     // The teacher hears the student on the other process counted.
-    expect(await until(() => teacher.heard.some((m) => JSON.parse(m).type === 'count' && JSON.parse(m).students === 1))).toBe(true);
+    expect(
+      await until(() => teacher.heard.some((m) => JSON.parse(m).type === 'count' && JSON.parse(m).students === 1)),
+    ).toBe(true);
     // The teacher's change reaches the student on the other process.
     teacher.state().set('scene', '{"probe":5}');
     expect(await until(() => student.state().get('scene') === '{"probe":5}')).toBe(true);
     // The student's answer reaches the teacher on the other process, once.
-    student.provider.sendStateless(JSON.stringify({ type: 'answer', question: 'pixel:1:2', answer: { numbers: [10, 20] } }));
+    student.provider.sendStateless(
+      JSON.stringify({ type: 'answer', question: 'pixel:1:2', answer: { numbers: [10, 20] } }),
+    );
     expect(await until(() => teacher.heard.some((m) => JSON.parse(m).type === 'answer'))).toBe(true);
     await new Promise((r) => setTimeout(r, 200));
-    expect(teacher.heard.filter((m) => JSON.parse(m).type === 'answer').map((m) => JSON.parse(m))).toEqual([{ type: 'answer', question: 'pixel:1:2', from: expect.any(String), nickname: 'Ada', answer: { numbers: [10, 20] }, first: { numbers: [10, 20] }, tries: 1, at: expect.any(Number) }]);
+    expect(teacher.heard.filter((m) => JSON.parse(m).type === 'answer').map((m) => JSON.parse(m))).toEqual([
+      {
+        type: 'answer',
+        question: 'pixel:1:2',
+        from: expect.any(String),
+        nickname: 'Ada',
+        answer: { numbers: [10, 20] },
+        first: { numbers: [10, 20] },
+        tries: 1,
+        at: expect.any(Number),
+      },
+    ]);
     // A made-up token is refused on either process.
     const guess = join(b, c.id, 'teacher');
     await guess.synced;
@@ -87,13 +124,19 @@ describe.skipIf(!hasRedis)('two classroom processes sharing classes through Redi
   it('both processes restart: the class, its scene and every answer are still in Redis; ended, nothing of it is left there', async () => {
     let a: Server = await startClassroom({ port: 0, quiet: true, redis });
     let b: Server = await startClassroom({ port: 0, quiet: true, redis });
-    const c = (await (await fetch(`${a.url}/classroom/new`, { method: 'POST' })).json()) as { id: string; code: string; teacherToken: string };
+    const c = (await (await fetch(`${a.url}/classroom/new`, { method: 'POST' })).json()) as {
+      id: string;
+      code: string;
+      teacherToken: string;
+    };
     const teacher = join(a, c.id, c.teacherToken);
     const student = join(b, c.id, `student/${'r'.repeat(22)}:Bo`);
     await Promise.all([teacher.synced, student.synced]);
     teacher.state().set('scene', '{"question":{"id":"depth:3:1","revealed":true}}');
     expect(await until(() => student.state().get('scene') !== undefined)).toBe(true);
-    student.provider.sendStateless(JSON.stringify({ type: 'answer', question: 'depth:3:1', answer: { numbers: [0.5] } }));
+    student.provider.sendStateless(
+      JSON.stringify({ type: 'answer', question: 'depth:3:1', answer: { numbers: [0.5] } }),
+    );
     expect(await until(() => student.heard.some((m) => JSON.parse(m).type === 'kept'))).toBe(true);
     teacher.close();
     student.close();
@@ -107,11 +150,22 @@ describe.skipIf(!hasRedis)('two classroom processes sharing classes through Redi
     expect(back.state().get('scene')).toBe('{"question":{"id":"depth:3:1","revealed":true}}');
     back.provider.sendStateless(JSON.stringify({ type: 'recall', question: 'depth:3:1' }));
     expect(await until(() => back.heard.some((m) => JSON.parse(m).type === 'answers'))).toBe(true);
-    expect(JSON.parse(back.heard.find((m) => JSON.parse(m).type === 'answers')!).answers).toEqual([{ from: 'r'.repeat(22), nickname: 'Bo', answer: { numbers: [0.5] }, first: { numbers: [0.5] }, tries: 1, at: expect.any(Number) }]);
+    expect(JSON.parse(back.heard.find((m) => JSON.parse(m).type === 'answers')!).answers).toEqual([
+      {
+        from: 'r'.repeat(22),
+        nickname: 'Bo',
+        answer: { numbers: [0.5] },
+        first: { numbers: [0.5] },
+        tries: 1,
+        at: expect.any(Number),
+      },
+    ]);
     back.provider.sendStateless(JSON.stringify({ type: 'end' }));
     expect(await until(() => back.heard.some((m) => JSON.parse(m).type === 'ended'))).toBe(true);
     await new Promise((r) => setTimeout(r, 1500));
-    const left = spawnSync('redis-cli', ['-p', String(redis.port), '--scan', '--pattern', `pipeline:*${c.id}*`]).stdout.toString().trim();
+    const left = spawnSync('redis-cli', ['-p', String(redis.port), '--scan', '--pattern', `pipeline:*${c.id}*`])
+      .stdout.toString()
+      .trim();
     expect(left).toBe('');
     back.close();
     await a.stop();

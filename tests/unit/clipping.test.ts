@@ -11,8 +11,20 @@ const tri = fc.tuple(vec4, vec4, vec4);
 describe('homogeneous clipping (Sutherland–Hodgman)', () => {
   it('cuts a triangle at x = w where an edge crosses it (hand calculation)', () => {
     // (0,0,0,1), (2,0,0,1), (0,1,0,1): x ≤ w = 1 cuts the edge to (2,0) at (1,0) and the edge (2,0)→(0,1) at t = ½: (1, 0.5).
-    const out = clipPolygon([[0, 0, 0, 1], [2, 0, 0, 1], [0, 1, 0, 1]], 'NO');
-    expect(out.map((v) => v.clip)).toEqual([[0, 0, 0, 1], [1, 0, 0, 1], [1, 0.5, 0, 1], [0, 1, 0, 1]]);
+    const out = clipPolygon(
+      [
+        [0, 0, 0, 1],
+        [2, 0, 0, 1],
+        [0, 1, 0, 1],
+      ],
+      'NO',
+    );
+    expect(out.map((v) => v.clip)).toEqual([
+      [0, 0, 0, 1],
+      [1, 0, 0, 1],
+      [1, 0.5, 0, 1],
+      [0, 1, 0, 1],
+    ]);
     expect(out.map((v) => v.source)).toEqual([0, null, null, 2]);
     expect(out[1]!.made).toEqual({ plane: 'right', t: 0.5 });
   });
@@ -20,7 +32,14 @@ describe('homogeneous clipping (Sutherland–Hodgman)', () => {
   it('cuts before the division: an edge to a point behind the eye ends on the near plane, never at w ≤ 0', () => {
     // Hand calculation with n = 1, f = 3 (NO): z_clip = −2 z − 3, w = −z. From (0,0,−2) to (0,0,+1) (behind the eye):
     // clip (0,0,1,2) → (0,0,−5,−1); −w ≤ z means z + w ≥ 0: 3 at the start, −6 at the end, t = 1/3 → (0, 0, −1, 1) = the near plane.
-    const out = clipPolygon([[0, 0, 1, 2], [0, 0, -5, -1], [0.1, 0, 1, 2]], 'NO');
+    const out = clipPolygon(
+      [
+        [0, 0, 1, 2],
+        [0, 0, -5, -1],
+        [0.1, 0, 1, 2],
+      ],
+      'NO',
+    );
     for (const v of out) expect(v.clip[3]).toBeGreaterThan(0);
     const made = out.filter((v) => v.source === null);
     expect(made.length).toBeGreaterThan(0);
@@ -28,16 +47,47 @@ describe('homogeneous clipping (Sutherland–Hodgman)', () => {
   });
 
   it('keeps a triangle that is inside, unchanged', () => {
-    const t: Vec4[] = [[0.1, 0.2, 0.3, 1], [-0.5, 0.4, -0.2, 2], [0.3, -0.9, 0.5, 1.5]];
+    const t: Vec4[] = [
+      [0.1, 0.2, 0.3, 1],
+      [-0.5, 0.4, -0.2, 2],
+      [0.3, -0.9, 0.5, 1.5],
+    ];
     const out = clipPolygon(t, 'NO');
     expect(out.map((v) => v.clip)).toEqual(t);
     expect(out.every((v, i) => v.source === i)).toBe(true);
   });
 
   it('drops a triangle that is outside', () => {
-    expect(clipPolygon([[2, 0, 0, 1], [3, 1, 0, 1], [2, -1, 0.5, 1]], 'NO')).toEqual([]);
-    expect(clipPolygon([[0, 0, 0, -1], [0.1, 0, 0, -2], [0, 0.1, 0, -1]], 'NO')).toEqual([]); // all behind the eye
-    expect(clipPolygon([[0, 0, -0.5, 1], [0.1, 0, -0.2, 1], [0, 0.1, -0.1, 1]], 'ZO')).toEqual([]); // z < 0 under ZO
+    expect(
+      clipPolygon(
+        [
+          [2, 0, 0, 1],
+          [3, 1, 0, 1],
+          [2, -1, 0.5, 1],
+        ],
+        'NO',
+      ),
+    ).toEqual([]);
+    expect(
+      clipPolygon(
+        [
+          [0, 0, 0, -1],
+          [0.1, 0, 0, -2],
+          [0, 0.1, 0, -1],
+        ],
+        'NO',
+      ),
+    ).toEqual([]); // all behind the eye
+    expect(
+      clipPolygon(
+        [
+          [0, 0, -0.5, 1],
+          [0.1, 0, -0.2, 1],
+          [0, 0.1, -0.1, 1],
+        ],
+        'ZO',
+      ),
+    ).toEqual([]); // z < 0 under ZO
   });
 
   it('property: every vertex kept satisfies all the plane inequalities, in both depth ranges', () => {
@@ -68,7 +118,9 @@ describe('homogeneous clipping (Sutherland–Hodgman)', () => {
           // Float64 (gl-matrix's default is Float32); |det| is bounded by the product of the lengths (Hadamard).
           const m = mat4.set(new Float64Array(16), ...t[0], ...t[1], ...t[2], ...v.clip);
           const scale = Math.max(...t.flat().map(Math.abs), ...v.clip.map(Math.abs));
-          expect(Math.abs(mat4.determinant(m))).toBeLessThanOrEqual(1e-9 * norm(t[0]) * norm(t[1]) * norm(t[2]) * norm(v.clip) + 1e-12 * scale ** 4);
+          expect(Math.abs(mat4.determinant(m))).toBeLessThanOrEqual(
+            1e-9 * norm(t[0]) * norm(t[1]) * norm(t[2]) * norm(v.clip) + 1e-12 * scale ** 4,
+          );
         }
       }),
       { numRuns: 2000 },
@@ -92,7 +144,12 @@ describe('clipping a whole model', () => {
     expect([inside.cut, inside.dropped, inside.made.length, inside.behindEye]).toEqual([0, 0, 0, 0]);
     expect(inside.ndc.length).toBe(12 * 3 * 3);
     // Put the cube around the eye: part of it behind the camera (w ≤ 0), cut at the near plane.
-    doc.modeling = { translation: [...doc.viewing.eye] as [number, number, number], rotationDeg: [0, 0, 0], scale: [1, 1, 1], matrix: null };
+    doc.modeling = {
+      translation: [...doc.viewing.eye] as [number, number, number],
+      rotationDeg: [0, 0, 0],
+      scale: [1, 1, 1],
+      matrix: null,
+    };
     const r2 = computePipeline(doc);
     if (!r2.ok) throw new Error();
     const around = clipMesh(numberedCube(), r2.pipeline.clipFromObject, 'NO');
@@ -109,7 +166,13 @@ import { checkerPlane, modelById } from '../../src/core/models';
 describe('clipping a whole model: attributes and the quick paths', () => {
   it('a cut corner of the checker plane gets the texture coordinates of its place along the edge (worked by hand)', () => {
     // One triangle of the plane's texture, (u, v) = (0, 0), (1, 0), (0, 1), in clip space so that x = w is crossed at half of edge 0 → 1.
-    const model = { ...checkerPlane(), vertices: Float64Array.from([0, 0, 0, 2, 0, 0, 0, 0.5, 0]), triangles: Uint32Array.from([0, 1, 2]), triangleColors: Float32Array.from([1, 1, 1]), uvs: Float32Array.from([0, 0, 1, 0, 0, 1]) };
+    const model = {
+      ...checkerPlane(),
+      vertices: Float64Array.from([0, 0, 0, 2, 0, 0, 0, 0.5, 0]),
+      triangles: Uint32Array.from([0, 1, 2]),
+      triangleColors: Float32Array.from([1, 1, 1]),
+      uvs: Float32Array.from([0, 0, 1, 0, 0, 1]),
+    };
     // clip = p with w = 1: the identity matrix.
     const identity = Float64Array.from([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
     const c = clipMesh(model, identity, 'NO');
@@ -130,11 +193,16 @@ describe('clipping a whole model: attributes and the quick paths', () => {
           const [x, y, z] = [f.vertices[3 * i]!, f.vertices[3 * i + 1]!, f.vertices[3 * i + 2]!];
           const c = [0, 1, 2, 3].map((r) => m[r]! * x + m[4 + r]! * y + m[8 + r]! * z + m[12 + r]!);
           const size = Math.hypot(...c) + 1e-300;
-          fc.pre(planes.every((p) => Math.abs(p.a[0] * c[0]! + p.a[1] * c[1]! + p.a[2] * c[2]! + p.a[3] * c[3]!) > 1e-9 * size));
+          fc.pre(
+            planes.every(
+              (p) => Math.abs(p.a[0] * c[0]! + p.a[1] * c[1]! + p.a[2] * c[2]! + p.a[3] * c[3]!) > 1e-9 * size,
+            ),
+          );
         }
         const got = clipMesh(f, Float64Array.from(m), range);
         const ndc: number[] = [];
-        let cut = 0, dropped = 0;
+        let cut = 0,
+          dropped = 0;
         for (let t = 0; t < f.triangles.length / 3; t++) {
           const corners = [0, 1, 2].map((j) => {
             const i = f.triangles[3 * t + j]!;
@@ -144,7 +212,9 @@ describe('clipping a whole model: attributes and the quick paths', () => {
           const poly = clipPolygon(corners, range);
           if (!poly.length) dropped++;
           else if (poly.some((p) => p.source === null)) cut++;
-          for (let k = 1; k + 1 < poly.length; k++) for (const p of [poly[0]!, poly[k]!, poly[k + 1]!]) ndc.push(p.clip[0] / p.clip[3], p.clip[1] / p.clip[3], p.clip[2] / p.clip[3]);
+          for (let k = 1; k + 1 < poly.length; k++)
+            for (const p of [poly[0]!, poly[k]!, poly[k + 1]!])
+              ndc.push(p.clip[0] / p.clip[3], p.clip[1] / p.clip[3], p.clip[2] / p.clip[3]);
         }
         expect([got.cut, got.dropped]).toEqual([cut, dropped]);
         expect(Array.from(got.ndc)).toEqual(Array.from(Float32Array.from(ndc)));
@@ -159,16 +229,29 @@ describe('clipping where clip coordinates are huge (a very flat view volume, fou
     // w = 1 and y = ±10²⁰: only the sliver |y| ≤ 1 is kept. The edge (0, 10²⁰) → (0, −10²⁰) crosses y = ∓1 at x = 0,
     // the edge (0, 10²⁰) → (0.5, −10²⁰) at x = 0.25 ± 2.5 · 10⁻²¹. The plain blend c + t (n − c) gives y = 0, not −1,
     // at t = ½: its rounding is 10²⁰ times the error of t.
-    const out = clipPolygon([[0, 1e20, 0, 1], [0, -1e20, 0, 1], [0.5, -1e20, 0, 1]], 'NO');
-    expect(out.map((v) => v.clip.map((c) => +c.toFixed(12) + 0))).toEqual([[0, 1, 0, 1], [0, -1, 0, 1], [0.25, -1, 0, 1], [0.25, 1, 0, 1]]);
+    const out = clipPolygon(
+      [
+        [0, 1e20, 0, 1],
+        [0, -1e20, 0, 1],
+        [0.5, -1e20, 0, 1],
+      ],
+      'NO',
+    );
+    expect(out.map((v) => v.clip.map((c) => +c.toFixed(12) + 0))).toEqual([
+      [0, 1, 0, 1],
+      [0, -1, 0, 1],
+      [0.25, -1, 0, 1],
+      [0.25, 1, 0, 1],
+    ]);
     expect(out.map((v) => v.made?.plane)).toEqual(['top', 'bottom', 'bottom', 'top']);
   });
 
   it('the letter F under the fuzz state’s clip matrix (t − b = 2.5 · 10⁻¹⁴⁸) clips into the NDC cube, with no infinite coordinate', () => {
     // M_projection · M_world→view of that state, column-major: 2 / (t − b) ≈ 7.9 · 10¹⁴⁷ in the y row. The plain blend gave −∞ for one corner.
     const fuzz = Float64Array.from([
-      2.6224718283646133, -1.2617853540341754e147, -0.10786501210044687, 0, 3e-7, 7.430513751534589e147, -0.07766280871232176, 0,
-      3e-7, -2.271213637261516e147, -0.19415702178080438, 0, 0, -1.486102750306918e147, -0.054246430781208055, 1,
+      2.6224718283646133, -1.2617853540341754e147, -0.10786501210044687, 0, 3e-7, 7.430513751534589e147,
+      -0.07766280871232176, 0, 3e-7, -2.271213637261516e147, -0.19415702178080438, 0, 0, -1.486102750306918e147,
+      -0.054246430781208055, 1,
     ]);
     const c = clipMesh(modelById('letter-f'), fuzz, 'NO');
     expect(c.cut).toBeGreaterThan(0);

@@ -19,9 +19,19 @@ const DEG = Math.PI / 180;
 const persp = { fovyDeg: 50, aspect: 1.5, near: 0.5, far: 20 };
 const box = { left: -2, right: 3, bottom: -1, top: 2, near: 0.5, far: 20 };
 
-function params(api: GraphicsApi, kind: 'perspective' | 'frustum' | 'orthographic', reversed = false, infiniteFar = false): PipelineParams {
+function params(
+  api: GraphicsApi,
+  kind: 'perspective' | 'frustum' | 'orthographic',
+  reversed = false,
+  infiniteFar = false,
+): PipelineParams {
   const d = defaultDocument();
-  return { ...d, api, depth: { range: API_INFO[api].range, reversed }, projection: { ...d.projection, kind, perspective: persp, frustum: box, orthographic: box, infiniteFar } };
+  return {
+    ...d,
+    api,
+    depth: { range: API_INFO[api].range, reversed },
+    projection: { ...d.projection, kind, perspective: persp, frustum: box, orthographic: box, infiniteFar },
+  };
 }
 const P = (p: PipelineParams) => {
   const r = computePipeline(p);
@@ -33,29 +43,54 @@ const P = (p: PipelineParams) => {
 const negateRow = (m: ArrayLike<number>, i: number) => Array.from(m, (v, k) => (k % 4 === i ? -v : v));
 
 /** The reference M_projection of an API, from gl-matrix and three.js only. */
-function reference(api: GraphicsApi, kind: 'perspective' | 'frustum' | 'orthographic', reversed: boolean, infiniteFar: boolean): number[] {
+function reference(
+  api: GraphicsApi,
+  kind: 'perspective' | 'frustum' | 'orthographic',
+  reversed: boolean,
+  infiniteFar: boolean,
+): number[] {
   const zo = API_INFO[api].range === 'ZO';
   const sys = zo ? WebGPUCoordinateSystem : WebGLCoordinateSystem;
   let m: number[];
   if (kind === 'perspective') {
     const far = infiniteFar ? Infinity : persp.far;
     if (reversed && zo && !infiniteFar) {
-      const top = persp.near * Math.tan((persp.fovyDeg * DEG) / 2), right = top * persp.aspect;
-      m = new Matrix4().makePerspective(-right, right, top, -top, persp.near, persp.far, WebGPUCoordinateSystem, true).elements;
+      const top = persp.near * Math.tan((persp.fovyDeg * DEG) / 2),
+        right = top * persp.aspect;
+      m = new Matrix4().makePerspective(
+        -right,
+        right,
+        top,
+        -top,
+        persp.near,
+        persp.far,
+        WebGPUCoordinateSystem,
+        true,
+      ).elements;
     } else {
-      m = Array.from((zo ? mat4.perspectiveZO : mat4.perspectiveNO)(out16(), persp.fovyDeg * DEG, persp.aspect, persp.near, far) as Float64Array);
+      m = Array.from(
+        (zo ? mat4.perspectiveZO : mat4.perspectiveNO)(
+          out16(),
+          persp.fovyDeg * DEG,
+          persp.aspect,
+          persp.near,
+          far,
+        ) as Float64Array,
+      );
       if (reversed && !zo) m = negateRow(m, 2);
       // Reversed ZO with f = ∞, by hand: z' = w − z = n, so z_ndc = n / w = n / −z_view.
       if (reversed && zo && infiniteFar) m = [m[0]!, 0, 0, 0, 0, m[5]!, 0, 0, 0, 0, 0, -1, 0, 0, persp.near, 0];
     }
   } else if (kind === 'frustum') {
     m = zo
-      ? new Matrix4().makePerspective(box.left, box.right, box.top, box.bottom, box.near, box.far, sys, reversed).elements
+      ? new Matrix4().makePerspective(box.left, box.right, box.top, box.bottom, box.near, box.far, sys, reversed)
+          .elements
       : Array.from(mat4.frustum(out16(), box.left, box.right, box.bottom, box.top, box.near, box.far) as Float64Array);
     if (reversed && !zo) m = negateRow(m, 2);
   } else {
     m = zo
-      ? new Matrix4().makeOrthographic(box.left, box.right, box.top, box.bottom, box.near, box.far, sys, reversed).elements
+      ? new Matrix4().makeOrthographic(box.left, box.right, box.top, box.bottom, box.near, box.far, sys, reversed)
+          .elements
       : Array.from(mat4.orthoNO(out16(), box.left, box.right, box.bottom, box.top, box.near, box.far) as Float64Array);
     if (reversed && !zo) m = negateRow(m, 2);
   }
@@ -73,16 +108,40 @@ describe('graphics-API conventions', () => {
     }
     for (const reversed of [false, true]) {
       it(`${api}: an infinite far plane${reversed ? ' with reversed Z' : ''} agrees with gl-matrix (far = Infinity)`, () => {
-        expectClose(P(params(api, 'perspective', reversed, true)).clipFromView, reference(api, 'perspective', reversed, true), 1e-12);
+        expectClose(
+          P(params(api, 'perspective', reversed, true)).clipFromView,
+          reference(api, 'perspective', reversed, true),
+          1e-12,
+        );
       });
     }
   }
 
   it('a three.js WebGPU camera and our WebGPU pipeline give the same M_projection', () => {
     const top = persp.near * Math.tan((persp.fovyDeg * DEG) / 2);
-    const cam = new Matrix4().makePerspective(-top * persp.aspect, top * persp.aspect, top, -top, persp.near, persp.far, WebGPUCoordinateSystem);
+    const cam = new Matrix4().makePerspective(
+      -top * persp.aspect,
+      top * persp.aspect,
+      top,
+      -top,
+      persp.near,
+      persp.far,
+      WebGPUCoordinateSystem,
+    );
     expectClose(P(params('webgpu', 'perspective')).clipFromView, cam.elements, 1e-12);
-    expectClose(P(params('opengl', 'perspective')).clipFromView, new Matrix4().makePerspective(-top * persp.aspect, top * persp.aspect, top, -top, persp.near, persp.far, WebGLCoordinateSystem).elements, 1e-12);
+    expectClose(
+      P(params('opengl', 'perspective')).clipFromView,
+      new Matrix4().makePerspective(
+        -top * persp.aspect,
+        top * persp.aspect,
+        top,
+        -top,
+        persp.near,
+        persp.far,
+        WebGLCoordinateSystem,
+      ).elements,
+      1e-12,
+    );
   });
 
   it('an infinite far plane maps ever farther points towards the far depth, never past it', () => {
@@ -95,7 +154,11 @@ describe('graphics-API conventions', () => {
     expect(zNdc(1e3)).toBeLessThan(1);
     expect(zNdc(1e9)).toBeCloseTo(1, 8);
     // Orthographic boxes have no infinite form: the flag is ignored.
-    expectClose(P(params('opengl', 'orthographic', false, true)).clipFromView, reference('opengl', 'orthographic', false, false), 1e-12);
+    expectClose(
+      P(params('opengl', 'orthographic', false, true)).clipFromView,
+      reference('opengl', 'orthographic', false, false),
+      1e-12,
+    );
   });
 
   it('M_viewport by hand: NDC (0.5, 0.5) in a 600 × 400 window at (0, 0)', () => {
@@ -111,29 +174,43 @@ describe('graphics-API conventions', () => {
   });
 
   it('every API puts a point on the same pixel of the same picture (origin lower left in OpenGL, upper left elsewhere)', () => {
-    const point = fc.tuple(fc.double({ min: -0.5, max: 0.5, noNaN: true }), fc.double({ min: -0.3, max: 1, noNaN: true }), fc.double({ min: -0.5, max: 0.5, noNaN: true }));
+    const point = fc.tuple(
+      fc.double({ min: -0.5, max: 0.5, noNaN: true }),
+      fc.double({ min: -0.3, max: 1, noNaN: true }),
+      fc.double({ min: -0.5, max: 0.5, noNaN: true }),
+    );
     fc.assert(
-      fc.property(point, fc.constantFrom(...GRAPHICS_APIS), fc.constantFrom('perspective', 'frustum', 'orthographic'), (p, api, kind) => {
-        const gl = trace(P(params('opengl', kind as 'perspective')), p).screen!;
-        const other = trace(P(params(api, kind as 'perspective')), p).screen!;
-        const h = 400;
-        expect(other[0]).toBeCloseTo(gl[0], 8);
-        expect(other[1]).toBeCloseTo(API_INFO[api].windowYDown ? h - gl[1] : gl[1], 8);
-      }),
+      fc.property(
+        point,
+        fc.constantFrom(...GRAPHICS_APIS),
+        fc.constantFrom('perspective', 'frustum', 'orthographic'),
+        (p, api, kind) => {
+          const gl = trace(P(params('opengl', kind as 'perspective')), p).screen!;
+          const other = trace(P(params(api, kind as 'perspective')), p).screen!;
+          const h = 400;
+          expect(other[0]).toBeCloseTo(gl[0], 8);
+          expect(other[1]).toBeCloseTo(API_INFO[api].windowYDown ? h - gl[1] : gl[1], 8);
+        },
+      ),
     );
   });
 
   it('handedness follows: NDC is left-handed in OpenGL, Direct3D, Metal and WebGPU, right-handed in Vulkan (y down); window space of an upper-left origin is right-handed', () => {
     const hand = (api: GraphicsApi) => P(params(api, 'perspective')).handedness;
     expect([hand('opengl').ndc, hand('opengl').screen]).toEqual(['left', 'left']);
-    for (const api of ['direct3d', 'metal', 'webgpu'] as const) expect([hand(api).ndc, hand(api).screen]).toEqual(['left', 'right']);
+    for (const api of ['direct3d', 'metal', 'webgpu'] as const)
+      expect([hand(api).ndc, hand(api).screen]).toEqual(['left', 'right']);
     expect([hand('vulkan').ndc, hand('vulkan').screen]).toEqual(['right', 'right']);
   });
 
   it('the GPU (WebGL) sees each convention as the OpenGL matrix it means', () => {
     for (const api of GRAPHICS_APIS) {
       const pl = P(params(api, 'perspective'));
-      expectClose(multiply(glClipFromClip(pl.depth), pl.clipFromView), mat4.perspectiveNO(out16(), persp.fovyDeg * DEG, persp.aspect, persp.near, persp.far) as Float64Array, 1e-12);
+      expectClose(
+        multiply(glClipFromClip(pl.depth), pl.clipFromView),
+        mat4.perspectiveNO(out16(), persp.fovyDeg * DEG, persp.aspect, persp.near, persp.far) as Float64Array,
+        1e-12,
+      );
     }
   });
 
@@ -150,7 +227,9 @@ describe('graphics-API conventions', () => {
         } else throw new Error(`${api}: not a perspective`);
       }
       const pl = P(params(api, 'perspective'));
-      expect(decomposeViewport(pl.screenFromNdc, pl.depth.range, pl.depth.windowYDown !== pl.depth.ndcYDown)).toEqual(defaultDocument().viewport);
+      expect(decomposeViewport(pl.screenFromNdc, pl.depth.range, pl.depth.windowYDown !== pl.depth.ndcYDown)).toEqual(
+        defaultDocument().viewport,
+      );
     }
   });
 });

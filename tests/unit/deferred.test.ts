@@ -1,6 +1,19 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { signal } from '@preact/signals-core';
-import { afterFrame, frameDrawn, gestureEnded, gestureStep, GESTURE_PANEL_MS, inNextFrame, latestInTask, panelEffect, setHeavyScene, SLICE_MS, LIGHT_SLICE_MS, viewsFrameDue } from '../../src/state/deferred';
+import {
+  afterFrame,
+  frameDrawn,
+  gestureEnded,
+  gestureStep,
+  GESTURE_PANEL_MS,
+  inNextFrame,
+  latestInTask,
+  panelEffect,
+  setHeavyScene,
+  SLICE_MS,
+  LIGHT_SLICE_MS,
+  viewsFrameDue,
+} from '../../src/state/deferred';
 
 // A clock the runs move on by hand: each run says how long it took.
 let now = 0;

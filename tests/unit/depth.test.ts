@@ -3,7 +3,13 @@ import { computePipeline, type PipelineParams } from '../../src/core/pipeline';
 import { depthAt, depthCurve, depthResolution, viewDepthExtent } from '../../src/core/depth';
 import { defaultDocument } from '../../src/state/document';
 
-function pipelineWith(n: number, f: number, range: 'NO' | 'ZO', reversed = false, kind: 'perspective' | 'orthographic' = 'perspective') {
+function pipelineWith(
+  n: number,
+  f: number,
+  range: 'NO' | 'ZO',
+  reversed = false,
+  kind: 'perspective' | 'orthographic' = 'perspective',
+) {
   const d = defaultDocument() as PipelineParams;
   d.projection.kind = kind;
   d.projection.perspective = { ...d.projection.perspective, near: n, far: f };

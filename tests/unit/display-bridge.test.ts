@@ -1,7 +1,15 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { signal } from '@preact/signals-core';
-import { PANELS, decodeDisplay, defaultDisplay, encodeDisplay, gridFor, patchDisplay, type Display } from '../../src/state/display';
+import {
+  PANELS,
+  decodeDisplay,
+  defaultDisplay,
+  encodeDisplay,
+  gridFor,
+  patchDisplay,
+  type Display,
+} from '../../src/state/display';
 import { decodeQuery } from '../../src/state/url';
 import { createStore } from '../../src/state/store';
 import { createPipelineApi } from '../../src/api/pipelineApi';
@@ -11,20 +19,40 @@ import { setSession } from '../../src/state/session';
 
 describe('the display in the link', () => {
   it('reads embed mode, views, layout, panels and theme written by hand', () => {
-    const { display, problems } = decodeDisplay('?embed=1&views=clip,ndc&layout=row&panels=probe,strip&theme=projector&order=memory&stage=projection');
+    const { display, problems } = decodeDisplay(
+      '?embed=1&views=clip,ndc&layout=row&panels=probe,strip&theme=projector&order=memory&stage=projection',
+    );
     expect(problems).toEqual([]);
-    expect(display).toEqual({ embed: true, views: ['clip', 'ndc'], layout: 'row', panels: ['probe', 'strip'], theme: 'projector', order: 'memory', stage: 'projection' });
+    expect(display).toEqual({
+      embed: true,
+      views: ['clip', 'ndc'],
+      layout: 'row',
+      panels: ['probe', 'strip'],
+      theme: 'projector',
+      order: 'memory',
+      stage: 'projection',
+    });
     expect(decodeDisplay('?stage=all').display.stage).toBe(null);
   });
 
   it('embed mode has no panels but the in-view controls; the full page has them all', () => {
     expect(decodeDisplay('?embed=1').display.panels).toEqual(['controls']);
-    expect(decodeDisplay('').display).toEqual({ embed: false, views: [...SPACES], layout: 'auto', panels: [...PANELS], theme: 'light', order: 'math', stage: null });
+    expect(decodeDisplay('').display).toEqual({
+      embed: false,
+      views: [...SPACES],
+      layout: 'auto',
+      panels: [...PANELS],
+      theme: 'light',
+      order: 'math',
+      stage: null,
+    });
     expect(decodeDisplay('?panels=').display.panels).toEqual([]);
   });
 
   it('names each bad display parameter and keeps its default', () => {
-    const { display, problems } = decodeDisplay('?embed=yes&views=clip,nope&layout=spiral&panels=probe,probe&theme=neon&stage=clipping');
+    const { display, problems } = decodeDisplay(
+      '?embed=yes&views=clip,nope&layout=spiral&panels=probe,probe&theme=neon&stage=clipping',
+    );
     const by = Object.fromEntries(problems.map((p) => [p.path, p.message]));
     expect(Object.keys(by).sort()).toEqual(['embed', 'layout', 'panels', 'stage', 'theme', 'views']);
     expect(by.stage).toMatch(/must be one of modeling, viewing, projection, division, viewport/);
@@ -36,7 +64,16 @@ describe('the display in the link', () => {
   });
 
   it('the display keys are not reported as unknown settings of the scene', () => {
-    expect(decodeQuery('?embed=1&views=clip&layout=row&panels=probe&theme=dark&allow=https://a.example', ['embed', 'views', 'layout', 'panels', 'theme', 'allow']).problems).toEqual([]);
+    expect(
+      decodeQuery('?embed=1&views=clip&layout=row&panels=probe&theme=dark&allow=https://a.example', [
+        'embed',
+        'views',
+        'layout',
+        'panels',
+        'theme',
+        'allow',
+      ]).problems,
+    ).toEqual([]);
   });
 
   it('round-trips any display: display → link → display', () => {
@@ -61,7 +98,10 @@ describe('the display in the link', () => {
 
   it('a patch is applied whole or not at all; unknown keys and __proto__ are refused', () => {
     const d = defaultDisplay();
-    expect(patchDisplay(d, { theme: 'dark', views: ['world'] })).toEqual({ ok: true, display: { ...d, theme: 'dark', views: ['world'] } });
+    expect(patchDisplay(d, { theme: 'dark', views: ['world'] })).toEqual({
+      ok: true,
+      display: { ...d, theme: 'dark', views: ['world'] },
+    });
     const bad = patchDisplay(d, { theme: 'dark', views: ['nowhere'] });
     expect(bad.ok).toBe(false);
     const proto = patchDisplay(d, JSON.parse('{"__proto__": {"polluted": 1}}'));
@@ -93,42 +133,100 @@ describe('the message bridge', () => {
 
   it('answers each method of window.pipeline', async () => {
     const { ask, store, display } = setup();
-    expect(await ask({ pipeline: 1, id: 1, method: 'setState', args: [{ projection: { perspective: { fovyDeg: 60 } } }] })).toEqual({ pipeline: 1, id: 1, result: { ok: true } });
+    expect(
+      await ask({ pipeline: 1, id: 1, method: 'setState', args: [{ projection: { perspective: { fovyDeg: 60 } } }] }),
+    ).toEqual({ pipeline: 1, id: 1, result: { ok: true } });
     expect(store.doc.value.projection.perspective.fovyDeg).toBe(60);
-    const got = await ask({ pipeline: 1, id: 'g', method: 'getState' }) as { result: { projection: { perspective: { fovyDeg: number } } } };
+    const got = (await ask({ pipeline: 1, id: 'g', method: 'getState' })) as {
+      result: { projection: { perspective: { fovyDeg: number } } };
+    };
     expect(got.result.projection.perspective.fovyDeg).toBe(60);
     // f / tan(30°) = √3 for θ = 60°: a hand value, not the code's.
-    const m = await ask({ pipeline: 1, id: 2, method: 'matrices' }) as { result: { projection: number[][] } };
+    const m = (await ask({ pipeline: 1, id: 2, method: 'matrices' })) as { result: { projection: number[][] } };
     expect(m.result.projection[1]![1]).toBeCloseTo(Math.sqrt(3), 12);
-    expect((await ask({ pipeline: 1, id: 3, method: 'probe' }) as { result: { vertex: number } }).result.vertex).toBe(7);
+    expect(((await ask({ pipeline: 1, id: 3, method: 'probe' })) as { result: { vertex: number } }).result.vertex).toBe(
+      7,
+    );
     expect(await ask({ pipeline: 1, id: 4, method: 'undo' })).toEqual({ pipeline: 1, id: 4, result: true });
     expect(store.doc.value.projection.perspective.fovyDeg).toBe(40);
     expect(await ask({ pipeline: 1, id: 5, method: 'redo' })).toEqual({ pipeline: 1, id: 5, result: true });
-    expect(await ask({ pipeline: 1, id: 6, method: 'setView', args: [{ views: ['clip', 'ndc'], theme: 'projector' }] })).toEqual({ pipeline: 1, id: 6, result: { ok: true } });
+    expect(
+      await ask({ pipeline: 1, id: 6, method: 'setView', args: [{ views: ['clip', 'ndc'], theme: 'projector' }] }),
+    ).toEqual({ pipeline: 1, id: 6, result: { ok: true } });
     expect(display.value.views).toEqual(['clip', 'ndc']);
-    expect((await ask({ pipeline: 1, id: 7, method: 'getView' }) as { result: Display }).result.theme).toBe('projector');
-    expect(await ask({ pipeline: 1, id: 8, method: 'setSession', args: [{ morph: 0.5, checker: 'affine' }] })).toEqual({ pipeline: 1, id: 8, result: { ok: true } });
-    expect(await ask({ pipeline: 1, id: 9, method: 'getSession' })).toEqual({ pipeline: 1, id: 9, result: { morph: 0.5, divideFirst: false, checker: 'affine', zFight: false } });
+    expect(((await ask({ pipeline: 1, id: 7, method: 'getView' })) as { result: Display }).result.theme).toBe(
+      'projector',
+    );
+    expect(await ask({ pipeline: 1, id: 8, method: 'setSession', args: [{ morph: 0.5, checker: 'affine' }] })).toEqual({
+      pipeline: 1,
+      id: 8,
+      result: { ok: true },
+    });
+    expect(await ask({ pipeline: 1, id: 9, method: 'getSession' })).toEqual({
+      pipeline: 1,
+      id: 9,
+      result: { morph: 0.5, divideFirst: false, checker: 'affine', zFight: false },
+    });
   });
 
   it('routes a practice action to pipeline.practice once it is there, and says so before', async () => {
     const { ask, api } = setup();
-    expect(await ask({ pipeline: 1, id: 1, method: 'practice', args: ['state'] })).toMatchObject({ id: 1, error: { message: expect.stringMatching(/still loading/) } });
+    expect(await ask({ pipeline: 1, id: 1, method: 'practice', args: ['state'] })).toMatchObject({
+      id: 1,
+      error: { message: expect.stringMatching(/still loading/) },
+    });
     const calls: unknown[] = [];
-    const fake = { start: (x: unknown) => { calls.push(['start', x]); return { ok: true }; }, state: () => ({ active: true }), answer: (x: unknown) => { calls.push(['answer', x]); return { correct: true, message: 'Right.' }; }, next: () => ({ ok: true }), summary: () => 'S', leave: () => ({ active: false }) };
+    const fake = {
+      start: (x: unknown) => {
+        calls.push(['start', x]);
+        return { ok: true };
+      },
+      state: () => ({ active: true }),
+      answer: (x: unknown) => {
+        calls.push(['answer', x]);
+        return { correct: true, message: 'Right.' };
+      },
+      next: () => ({ ok: true }),
+      summary: () => 'S',
+      leave: () => ({ active: false }),
+    };
     api.practice = fake as unknown as NonNullable<typeof api.practice>;
-    expect(await ask({ pipeline: 1, id: 2, method: 'practice', args: ['start', 'compute:1'] })).toEqual({ pipeline: 1, id: 2, result: { ok: true } });
-    expect(await ask({ pipeline: 1, id: 3, method: 'practice', args: ['answer', { numbers: [1, 2, 3] }] })).toEqual({ pipeline: 1, id: 3, result: { correct: true, message: 'Right.' } });
-    expect(calls).toEqual([['start', 'compute:1'], ['answer', { numbers: [1, 2, 3] }]]);
-    expect(await ask({ pipeline: 1, id: 4, method: 'practice', args: ['summary'] })).toEqual({ pipeline: 1, id: 4, result: 'S' });
-    expect(await ask({ pipeline: 1, id: 5, method: 'practice', args: ['cheat'] })).toMatchObject({ error: { message: 'practice takes one of start, state, answer, next, summary, leave' } });
-    expect(await ask({ pipeline: 1, id: 6, method: 'practice', args: [] })).toMatchObject({ error: { message: expect.stringMatching(/practice takes/) } });
+    expect(await ask({ pipeline: 1, id: 2, method: 'practice', args: ['start', 'compute:1'] })).toEqual({
+      pipeline: 1,
+      id: 2,
+      result: { ok: true },
+    });
+    expect(await ask({ pipeline: 1, id: 3, method: 'practice', args: ['answer', { numbers: [1, 2, 3] }] })).toEqual({
+      pipeline: 1,
+      id: 3,
+      result: { correct: true, message: 'Right.' },
+    });
+    expect(calls).toEqual([
+      ['start', 'compute:1'],
+      ['answer', { numbers: [1, 2, 3] }],
+    ]);
+    expect(await ask({ pipeline: 1, id: 4, method: 'practice', args: ['summary'] })).toEqual({
+      pipeline: 1,
+      id: 4,
+      result: 'S',
+    });
+    expect(await ask({ pipeline: 1, id: 5, method: 'practice', args: ['cheat'] })).toMatchObject({
+      error: { message: 'practice takes one of start, state, answer, next, summary, leave' },
+    });
+    expect(await ask({ pipeline: 1, id: 6, method: 'practice', args: [] })).toMatchObject({
+      error: { message: expect.stringMatching(/practice takes/) },
+    });
     expect(await ask({ pipeline: 1, id: 7, method: 'practice', args: ['x'.repeat(50)] })).toMatchObject({ error: {} });
   });
 
   it('an invalid state is refused by the document schema and nothing changes', async () => {
     const { ask, store } = setup();
-    const r = await ask({ pipeline: 1, id: 1, method: 'setState', args: [{ projection: { perspective: { near: 0 } } }] }) as { result: { ok: boolean; errors: { path: string }[] } };
+    const r = (await ask({
+      pipeline: 1,
+      id: 1,
+      method: 'setState',
+      args: [{ projection: { perspective: { near: 0 } } }],
+    })) as { result: { ok: boolean; errors: { path: string }[] } };
     expect(r.result.ok).toBe(false);
     expect(r.result.errors[0]!.path).toBe('projection.perspective.near');
     expect(store.doc.value.projection.perspective.near).toBe(1.5);
@@ -136,13 +234,26 @@ describe('the message bridge', () => {
 
   it('malformed requests get an error reply naming what is wrong, and never throw', async () => {
     const { ask } = setup();
-    expect(await ask({ pipeline: 1, id: 1, method: 'eval', args: ['alert(1)'] })).toMatchObject({ id: 1, error: { message: expect.stringMatching(/method must be one of getState/) } });
-    expect(await ask({ pipeline: 2, id: 1, method: 'getState' })).toMatchObject({ error: { message: expect.stringMatching(/pipeline must be 1/) } });
-    expect(await ask({ pipeline: 1, id: 1, method: 'getState', extra: 1 })).toMatchObject({ error: { message: expect.stringMatching(/“extra” is not a field of a request/) } });
-    expect(await ask({ pipeline: 1, id: 1, method: 'setState', args: [] })).toMatchObject({ error: { message: 'setState takes one argument' } });
-    expect(await ask({ pipeline: 1, id: 1, method: 'subscribe', args: ['everything'] })).toMatchObject({ error: { message: expect.stringMatching(/change, view, session/) } });
+    expect(await ask({ pipeline: 1, id: 1, method: 'eval', args: ['alert(1)'] })).toMatchObject({
+      id: 1,
+      error: { message: expect.stringMatching(/method must be one of getState/) },
+    });
+    expect(await ask({ pipeline: 2, id: 1, method: 'getState' })).toMatchObject({
+      error: { message: expect.stringMatching(/pipeline must be 1/) },
+    });
+    expect(await ask({ pipeline: 1, id: 1, method: 'getState', extra: 1 })).toMatchObject({
+      error: { message: expect.stringMatching(/“extra” is not a field of a request/) },
+    });
+    expect(await ask({ pipeline: 1, id: 1, method: 'setState', args: [] })).toMatchObject({
+      error: { message: 'setState takes one argument' },
+    });
+    expect(await ask({ pipeline: 1, id: 1, method: 'subscribe', args: ['everything'] })).toMatchObject({
+      error: { message: expect.stringMatching(/change, view, session/) },
+    });
     expect(await ask({ pipeline: 1, id: { x: 1 }, method: 'getState' })).toMatchObject({ id: null, error: {} });
-    expect(await ask({ pipeline: 1, method: 'setSession', args: [{ morph: 2 }] })).toMatchObject({ result: { ok: false, errors: [{ path: 'morph' }] } });
+    expect(await ask({ pipeline: 1, method: 'setSession', args: [{ morph: 2 }] })).toMatchObject({
+      result: { ok: false, errors: [{ path: 'morph' }] },
+    });
   });
 
   it('hostile payloads cannot pollute prototypes', async () => {
@@ -156,12 +267,16 @@ describe('the message bridge', () => {
 
   it('any random message gets a reply and leaves a valid state', async () => {
     await fc.assert(
-      fc.asyncProperty(fc.anything(), fc.constantFrom('setState', 'setView', 'setSession', 'getState', 'nope', 42), async (arg, method) => {
-        const { ask, store } = setup();
-        const r = await ask({ pipeline: 1, id: 1, method, args: [arg] });
-        expect(r.pipeline).toBe(1);
-        expect(store.pipeline.value).toBeTruthy();
-      }),
+      fc.asyncProperty(
+        fc.anything(),
+        fc.constantFrom('setState', 'setView', 'setSession', 'getState', 'nope', 42),
+        async (arg, method) => {
+          const { ask, store } = setup();
+          const r = await ask({ pipeline: 1, id: 1, method, args: [arg] });
+          expect(r.pipeline).toBe(1);
+          expect(store.pipeline.value).toBeTruthy();
+        },
+      ),
       { numRuns: 300 },
     );
   });
@@ -170,11 +285,17 @@ describe('the message bridge', () => {
     const { ask, subs } = setup();
     await ask({ pipeline: 1, method: 'subscribe', args: ['change'] });
     await ask({ pipeline: 1, method: 'unsubscribe', args: ['change'] });
-    expect(subs).toEqual([['change', true], ['change', false]]);
+    expect(subs).toEqual([
+      ['change', true],
+      ['change', false],
+    ]);
   });
 
   it('allow takes origins only', async () => {
-    expect(parseAllow('https://slides.example.org, http://127.0.0.1:4174')).toEqual({ origins: ['https://slides.example.org', 'http://127.0.0.1:4174'], problems: [] });
+    expect(parseAllow('https://slides.example.org, http://127.0.0.1:4174')).toEqual({
+      origins: ['https://slides.example.org', 'http://127.0.0.1:4174'],
+      problems: [],
+    });
     const r = parseAllow('*,javascript:alert(1),https://a.example/path,ftp://x.example');
     expect(r.origins).toEqual([]);
     expect(r.problems).toHaveLength(4);

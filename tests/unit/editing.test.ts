@@ -7,7 +7,8 @@ import { defaultDocument } from '../../src/state/document';
 import type { Rows } from '../../src/core/mat4';
 
 const DEG = Math.PI / 180;
-const rowsOf = (m: ArrayLike<number>): Rows => [0, 1, 2, 3].map((i) => [0, 1, 2, 3].map((j) => m[4 * j + i] as number)) as Rows;
+const rowsOf = (m: ArrayLike<number>): Rows =>
+  [0, 1, 2, 3].map((i) => [0, 1, 2, 3].map((j) => m[4 * j + i] as number)) as Rows;
 
 describe('undo history', () => {
   it('steps back and forth, and a new edit clears the redo list', () => {
@@ -91,7 +92,12 @@ describe('cell edits: parameters follow where the form holds', () => {
 
   it('a shear detaches the parameters, and toParametric returns to the nearest TRS', () => {
     const s = createStore();
-    const rows: Rows = [[1, 0.5, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]];
+    const rows: Rows = [
+      [1, 0.5, 0, 0],
+      [0, 1, 0, 0],
+      [0, 0, 1, 0],
+      [0, 0, 0, 1],
+    ];
     const r = patchForMatrix(s.doc.value, 'modeling', rows);
     if (!('patch' in r)) throw new Error('expected a patch');
     expect(s.setState(r.patch)).toEqual({ ok: true });
@@ -106,7 +112,11 @@ describe('cell edits: parameters follow where the form holds', () => {
     const P = mat4.perspectiveNO(new Float64Array(16), 60 * DEG, 1.5, 0.5, 20);
     const r = patchForMatrix(doc, 'projection', rowsOf(P));
     if (!('patch' in r)) throw new Error('expected a patch');
-    const pr = r.patch.projection as { kind: string; perspective: { fovyDeg: number; near: number; far: number }; matrix: null };
+    const pr = r.patch.projection as {
+      kind: string;
+      perspective: { fovyDeg: number; near: number; far: number };
+      matrix: null;
+    };
     expect(pr.kind).toBe('perspective');
     expect(pr.perspective.fovyDeg).toBeCloseTo(60, 9);
     expect(pr.perspective.near).toBeCloseTo(0.5, 9);
@@ -120,10 +130,20 @@ describe('cell edits: parameters follow where the form holds', () => {
 
   it('a viewport entry outside glViewport’s form is refused with the entry named', () => {
     const doc = defaultDocument();
-    const rows: Rows = [[300, 4, 0, 300], [0, 200, 0, 200], [0, 0, 0.5, 0.5], [0, 0, 0, 1]];
+    const rows: Rows = [
+      [300, 4, 0, 300],
+      [0, 200, 0, 200],
+      [0, 0, 0.5, 0.5],
+      [0, 0, 0, 1],
+    ];
     const r = patchForMatrix(doc, 'viewport', rows);
     expect('errors' in r && r.errors[0]!.message).toMatch(/row 1, column 2 must be 0/);
-    const ok = patchForMatrix(doc, 'viewport', [[400, 0, 0, 400], [0, 200, 0, 200], [0, 0, 0.5, 0.5], [0, 0, 0, 1]]);
+    const ok = patchForMatrix(doc, 'viewport', [
+      [400, 0, 0, 400],
+      [0, 200, 0, 200],
+      [0, 0, 0.5, 0.5],
+      [0, 0, 0, 1],
+    ]);
     expect('patch' in ok && ok.patch.viewport).toMatchObject({ x: 0, y: 0, width: 800, height: 400 });
   });
 

@@ -1,6 +1,12 @@
 import { describe, expect, it } from 'vitest';
 import { mat4 } from 'gl-matrix';
-import { halfAnglePerspective, handoutOrthographic, handoutPerspective, handoutProductArray, viewportOfClip } from '../../src/core/errata';
+import {
+  halfAnglePerspective,
+  handoutOrthographic,
+  handoutPerspective,
+  handoutProductArray,
+  viewportOfClip,
+} from '../../src/core/errata';
 import { fromRows } from '../../src/core/mat4';
 
 const DEG = Math.PI / 180;
@@ -28,17 +34,31 @@ describe('the errata, as the handout writes them', () => {
     // Hand calculation: 1/tan(60°) = 0.57735; that is gl-matrix's matrix for θ_fovy = 120°.
     expect(wrong[1]![1]).toBeCloseTo(0.57735, 5);
     const wide = rowsOf(mat4.perspectiveNO(new Float64Array(16), 120 * DEG, 1.5, 0.5, 20));
-    wrong.forEach((r, i) => { r.forEach((v, j) => { expect(v).toBeCloseTo(wide[i]![j]!, 12); }); });
+    wrong.forEach((r, i) => {
+      r.forEach((v, j) => {
+        expect(v).toBeCloseTo(wide[i]![j]!, 12);
+      });
+    });
   });
   it('errata 3: the array of terms sums, row by row, to M p', () => {
-    const M = fromRows([[1, 2, 3, 4], [5, 6, 7, 8], [9, 10, 11, 12], [0, 0, 0, 1]]);
+    const M = fromRows([
+      [1, 2, 3, 4],
+      [5, 6, 7, 8],
+      [9, 10, 11, 12],
+      [0, 0, 0, 1],
+    ]);
     const arr = handoutProductArray(M, [1, -1, 2]);
     expect(arr[0]).toEqual([1, -2, 6, 4]);
     expect(arr.map((r) => r.reduce((a, b) => a + b, 0))).toEqual([9, 21, 33, 1]);
   });
   it('errata 4: the viewport of clip coordinates is off by the factor w', () => {
     // Hand calculation: 600 × 400 viewport, clip (1, 0.5, 0, 2): NDC (0.5, 0.25) lands at (450, 250); the clip point at (600, 300).
-    const S = fromRows([[300, 0, 0, 300], [0, 200, 0, 200], [0, 0, 0.5, 0.5], [0, 0, 0, 1]]);
+    const S = fromRows([
+      [300, 0, 0, 300],
+      [0, 200, 0, 200],
+      [0, 0, 0.5, 0.5],
+      [0, 0, 0, 1],
+    ]);
     expect(viewportOfClip(S, [1, 0.5, 0, 2])).toEqual([600, 300]);
   });
 });

@@ -25,25 +25,39 @@ describe('framing: the observer that sees every point with a margin', () => {
   });
 
   it('property: every point lies inside the picture with the margin, and the picture fills it in one direction (three.js projects)', () => {
-    const pt = fc.tuple(fc.double({ min: -10, max: 10, noNaN: true }), fc.double({ min: -10, max: 10, noNaN: true }), fc.double({ min: -10, max: 10, noNaN: true }));
-    const dir = fc.tuple(fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: 0.1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true }));
+    const pt = fc.tuple(
+      fc.double({ min: -10, max: 10, noNaN: true }),
+      fc.double({ min: -10, max: 10, noNaN: true }),
+      fc.double({ min: -10, max: 10, noNaN: true }),
+    );
+    const dir = fc.tuple(
+      fc.double({ min: -1, max: 1, noNaN: true }),
+      fc.double({ min: 0.1, max: 1, noNaN: true }),
+      fc.double({ min: -1, max: 1, noNaN: true }),
+    );
     fc.assert(
-      fc.property(fc.array(pt, { minLength: 2, maxLength: 20 }), dir, fc.double({ min: 20, max: 70, noNaN: true }), fc.double({ min: 0.4, max: 3, noNaN: true }), (raw, d, fov, aspect) => {
-        const points = raw.map(([x, y, z]) => new Vector3(x, y, z));
-        const spread = Math.max(...points.map((p) => p.distanceTo(points[0]!)));
-        fc.pre(spread > 0.5);
-        // (An observer looking straight down has no "right" of its own: three.js and the fit pick different ones. The views never do.)
-        fc.pre(Math.hypot(d[0], d[2]) > 0.2 * Math.hypot(...d));
-        const { ndc } = ndcOf(points, fov, aspect, new Vector3(...d));
-        const limit = 1 - FIT_MARGIN + 1e-6;
-        for (const p of ndc) {
-          expect(Math.abs(p.x)).toBeLessThanOrEqual(limit);
-          expect(Math.abs(p.y)).toBeLessThanOrEqual(limit);
-        }
-        // Tight: the outermost point reaches the margin in x or in y.
-        const reach = Math.max(...ndc.map((p) => Math.max(Math.abs(p.x), Math.abs(p.y))));
-        expect(reach).toBeGreaterThan(0.8 * (1 - FIT_MARGIN));
-      }),
+      fc.property(
+        fc.array(pt, { minLength: 2, maxLength: 20 }),
+        dir,
+        fc.double({ min: 20, max: 70, noNaN: true }),
+        fc.double({ min: 0.4, max: 3, noNaN: true }),
+        (raw, d, fov, aspect) => {
+          const points = raw.map(([x, y, z]) => new Vector3(x, y, z));
+          const spread = Math.max(...points.map((p) => p.distanceTo(points[0]!)));
+          fc.pre(spread > 0.5);
+          // (An observer looking straight down has no "right" of its own: three.js and the fit pick different ones. The views never do.)
+          fc.pre(Math.hypot(d[0], d[2]) > 0.2 * Math.hypot(...d));
+          const { ndc } = ndcOf(points, fov, aspect, new Vector3(...d));
+          const limit = 1 - FIT_MARGIN + 1e-6;
+          for (const p of ndc) {
+            expect(Math.abs(p.x)).toBeLessThanOrEqual(limit);
+            expect(Math.abs(p.y)).toBeLessThanOrEqual(limit);
+          }
+          // Tight: the outermost point reaches the margin in x or in y.
+          const reach = Math.max(...ndc.map((p) => Math.max(Math.abs(p.x), Math.abs(p.y))));
+          expect(reach).toBeGreaterThan(0.8 * (1 - FIT_MARGIN));
+        },
+      ),
       { numRuns: 200 },
     );
   });
@@ -51,7 +65,8 @@ describe('framing: the observer that sees every point with a margin', () => {
   it('centres the picture: its extreme points are as far from the left edge as from the right (within a few %)', () => {
     const pts = [new Vector3(0, 0, 0), new Vector3(4, 0, -6), new Vector3(-1, 2, 3), new Vector3(2, -1, 1)];
     const { ndc } = ndcOf(pts, 35, 1.5, new Vector3(1, 0.6, 0.35));
-    const xs = ndc.map((p) => p.x), ys = ndc.map((p) => p.y);
+    const xs = ndc.map((p) => p.x),
+      ys = ndc.map((p) => p.y);
     expect(Math.abs(Math.max(...xs) + Math.min(...xs))).toBeLessThan(0.05);
     expect(Math.abs(Math.max(...ys) + Math.min(...ys))).toBeLessThan(0.05);
   });

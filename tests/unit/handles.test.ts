@@ -3,7 +3,10 @@ import { applyHandle, dragHit, handlesOf } from '../../src/core/handles';
 import type { ProjectionParams } from '../../src/core/projection';
 
 const persp: ProjectionParams = { kind: 'perspective', perspective: { fovyDeg: 60, aspect: 1.5, near: 1, far: 10 } };
-const ortho: ProjectionParams = { kind: 'orthographic', orthographic: { left: -3, right: 3, bottom: -2, top: 2, near: 1, far: 9 } };
+const ortho: ProjectionParams = {
+  kind: 'orthographic',
+  orthographic: { left: -3, right: 3, bottom: -2, top: 2, near: 1, far: 9 },
+};
 
 describe('view-volume handles', () => {
   it('sit on the volume: the fovy handle on the far face’s top edge, the aspect handle on its right edge', () => {
@@ -19,7 +22,10 @@ describe('view-volume handles', () => {
     // A ray from (5, 0, −4) straight along −x passes the axis at z = −4: n becomes 4.
     const hit = dragHit(near, [5, 0, -4], [-1, 0, 0])!;
     expect(hit.map((c) => c + 0)).toEqual([0, 0, -4]);
-    expect(applyHandle(persp, 'near', hit)).toEqual({ kind: 'perspective', perspective: { fovyDeg: 60, aspect: 1.5, near: 4, far: 10 } });
+    expect(applyHandle(persp, 'near', hit)).toEqual({
+      kind: 'perspective',
+      perspective: { fovyDeg: 60, aspect: 1.5, near: 4, far: 10 },
+    });
   });
 
   it('dragging the top edge to (0, 10, −10) opens θ_fovy to 90° (tan 45° = 1)', () => {
@@ -36,7 +42,9 @@ describe('view-volume handles', () => {
   });
 
   it('the orthographic box has six face handles, each moving its own bound', () => {
-    const ids = handlesOf(ortho).map((x) => x.id).sort();
+    const ids = handlesOf(ortho)
+      .map((x) => x.id)
+      .sort();
     expect(ids).toEqual(['bottom', 'far', 'left', 'near', 'right', 'top']);
     const right = handlesOf(ortho).find((x) => x.id === 'right')!;
     const hit = dragHit(right, [4, 5, -5], [0, -1, 0])!;

@@ -4,9 +4,12 @@ import { expect } from 'vitest';
 export function expectClose(actual: ArrayLike<number>, expected: ArrayLike<number>, tol = 1e-9): void {
   expect(actual.length).toBe(expected.length);
   for (let i = 0; i < expected.length; i++) {
-    const a = actual[i] as number, e = expected[i] as number;
+    const a = actual[i] as number,
+      e = expected[i] as number;
     if (!(Math.abs(a - e) <= tol * Math.max(1, Math.abs(e)))) {
-      throw new Error(`element ${i}: got ${a}, expected ${e} (tol ${tol})\nactual   ${Array.from(actual).join(', ')}\nexpected ${Array.from(expected).join(', ')}`);
+      throw new Error(
+        `element ${i}: got ${a}, expected ${e} (tol ${tol})\nactual   ${Array.from(actual).join(', ')}\nexpected ${Array.from(expected).join(', ')}`,
+      );
     }
   }
 }

@@ -3,8 +3,22 @@ import fc from 'fast-check';
 import { LABEL_GAP, TICK_GAP, layoutLabels, overlaps, type Box, type LabelItem } from '../../src/core/labelLayout';
 
 const BOUNDS: Box = { left: 0, top: 0, right: 300, bottom: 200 };
-const item = (x: number, y: number, priority = 1, more: Partial<LabelItem> = {}): LabelItem => ({ x, y, width: 40, height: 16, cx: 0.5, cy: 0.5, priority, ...more });
-const boxOf = (it: LabelItem, p: { left: number; top: number }): Box => ({ left: p.left, top: p.top, right: p.left + it.width, bottom: p.top + it.height });
+const item = (x: number, y: number, priority = 1, more: Partial<LabelItem> = {}): LabelItem => ({
+  x,
+  y,
+  width: 40,
+  height: 16,
+  cx: 0.5,
+  cy: 0.5,
+  priority,
+  ...more,
+});
+const boxOf = (it: LabelItem, p: { left: number; top: number }): Box => ({
+  left: p.left,
+  top: p.top,
+  right: p.left + it.width,
+  bottom: p.top + it.height,
+});
 
 describe('label layout', () => {
   it('leaves a label that collides with nothing at its preferred place (hand calculation)', () => {
@@ -34,13 +48,21 @@ describe('label layout', () => {
     expect(low!.left).not.toBe(80);
   });
 
-  it('ticks\' numbers crowded along an axis: every other one gives way; spaced, all stay (hand calculation)', () => {
+  it("ticks' numbers crowded along an axis: every other one gives way; spaced, all stay (hand calculation)", () => {
     // Three numbers 40 × 16 centred at x = 50, 94, 138: boxes 30–70, 74–114, 118–158, 4 px apart, less than
     // TICK_GAP · 16 = 8: the second gives way; the third is 48 px from the first. At 60 px apart (20 px gaps) all three stay.
     const tick = (x: number) => item(x, 100, 55, { stay: true });
     expect(TICK_GAP * 16).toBe(8);
-    expect(layoutLabels([tick(50), tick(94), tick(138)], [], BOUNDS).map((p) => p.visible)).toEqual([true, false, true]);
-    expect(layoutLabels([tick(50), tick(110), tick(170)], [], BOUNDS).map((p) => p.visible)).toEqual([true, true, true]);
+    expect(layoutLabels([tick(50), tick(94), tick(138)], [], BOUNDS).map((p) => p.visible)).toEqual([
+      true,
+      false,
+      true,
+    ]);
+    expect(layoutLabels([tick(50), tick(110), tick(170)], [], BOUNDS).map((p) => p.visible)).toEqual([
+      true,
+      true,
+      true,
+    ]);
     // Other labels keep the ordinary gap from a number: a point's name 4 px from it stays.
     const [n, name] = layoutLabels([tick(50), item(94, 100, 10, { stay: false })], [], BOUNDS);
     expect(n!.visible).toBe(true);
@@ -85,7 +107,9 @@ describe('label layout', () => {
       cy: fc.double({ min: -0.5, max: 1.5, noNaN: true }),
       priority: fc.integer({ min: 0, max: 5 }),
     });
-    const obstacle = fc.record({ left: fc.double({ min: 0, max: 250, noNaN: true }), top: fc.double({ min: 0, max: 150, noNaN: true }) }).map((o) => ({ ...o, right: o.left + 50, bottom: o.top + 20 }));
+    const obstacle = fc
+      .record({ left: fc.double({ min: 0, max: 250, noNaN: true }), top: fc.double({ min: 0, max: 150, noNaN: true }) })
+      .map((o) => ({ ...o, right: o.left + 50, bottom: o.top + 20 }));
     fc.assert(
       fc.property(fc.array(anItem, { maxLength: 30 }), fc.array(obstacle, { maxLength: 3 }), (items, obstacles) => {
         const out = layoutLabels(items, obstacles, BOUNDS);
@@ -97,7 +121,8 @@ describe('label layout', () => {
           expect(b.bottom).toBeLessThanOrEqual(BOUNDS.bottom);
           for (const o of obstacles) expect(overlaps(b, o)).toBe(false);
         }
-        for (let i = 0; i < shown.length; i++) for (let j = i + 1; j < shown.length; j++) expect(overlaps(shown[i]!, shown[j]!)).toBe(false);
+        for (let i = 0; i < shown.length; i++)
+          for (let j = i + 1; j < shown.length; j++) expect(overlaps(shown[i]!, shown[j]!)).toBe(false);
       }),
       { numRuns: 300 },
     );
@@ -105,10 +130,16 @@ describe('label layout', () => {
 
   it('property: the first label of the highest priority whose anchor is inside is always shown', () => {
     fc.assert(
-      fc.property(fc.array(fc.tuple(fc.double({ min: 10, max: 290, noNaN: true }), fc.double({ min: 10, max: 190, noNaN: true })), { minLength: 1, maxLength: 20 }), (pts) => {
-        const items = pts.map(([x, y], i) => item(x, y, i === 0 ? 10 : 1));
-        expect(layoutLabels(items, [], BOUNDS)[0]!.visible).toBe(true);
-      }),
+      fc.property(
+        fc.array(
+          fc.tuple(fc.double({ min: 10, max: 290, noNaN: true }), fc.double({ min: 10, max: 190, noNaN: true })),
+          { minLength: 1, maxLength: 20 },
+        ),
+        (pts) => {
+          const items = pts.map(([x, y], i) => item(x, y, i === 0 ? 10 : 1));
+          expect(layoutLabels(items, [], BOUNDS)[0]!.visible).toBe(true);
+        },
+      ),
     );
   });
 });

@@ -10,7 +10,14 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { mat4, vec4 } from 'gl-matrix';
 import { computePipeline, trace, type PipelineParams } from '../../src/core/pipeline';
-import { diagnose, MISTAKE_IDS, mistakeMessage, mistakenAnswers, type Asked, type MistakeId } from '../../src/core/mistakes';
+import {
+  diagnose,
+  MISTAKE_IDS,
+  mistakeMessage,
+  mistakenAnswers,
+  type Asked,
+  type MistakeId,
+} from '../../src/core/mistakes';
 import { checkAnswer, makeExercise, practicePipeline, type Exercise } from '../../src/core/practice';
 import { out16 } from './helpers';
 
@@ -18,7 +25,14 @@ import { out16 } from './helpers';
 const scene: PipelineParams = {
   modeling: { translation: [0.5, -0.5, 1], rotationDeg: [0, 0, 0], scale: [1, 1, 1], matrix: null },
   viewing: { eye: [1, 2, 5], target: [0, 0.5, 0], up: [0, 1, 0], matrix: null },
-  projection: { kind: 'perspective', matrix: null, perspective: { fovyDeg: 60, aspect: 1.5, near: 1, far: 10 }, orthographic: { left: -3, right: 3, bottom: -2, top: 2, near: 1, far: 10 }, frustum: { left: -1, right: 1, bottom: -1, top: 1, near: 1, far: 10 }, infiniteFar: false },
+  projection: {
+    kind: 'perspective',
+    matrix: null,
+    perspective: { fovyDeg: 60, aspect: 1.5, near: 1, far: 10 },
+    orthographic: { left: -3, right: 3, bottom: -2, top: 2, near: 1, far: 10 },
+    frustum: { left: -1, right: 1, bottom: -1, top: 1, near: 1, far: 10 },
+    infiniteFar: false,
+  },
   depth: { range: 'NO', reversed: false },
   viewport: { x: 50, y: 30, width: 600, height: 400, near: 0, far: 1 },
   api: 'opengl',
@@ -36,7 +50,9 @@ const pipelineOf = (s: PipelineParams) => {
 const M = mat4.fromTranslation(out16(), [0.5, -0.5, 1]);
 const V = mat4.lookAt(out16(), [1, 2, 5], [0, 0.5, 0], [0, 1, 0]);
 const P = mat4.perspectiveNO(out16(), Math.PI / 3, 1.5, 1, 10);
-const apply = (m: mat4, v: readonly number[]) => [...vec4.transformMat4(new Float64Array(4) as unknown as vec4, v as unknown as vec4, m)];
+const apply = (m: mat4, v: readonly number[]) => [
+  ...vec4.transformMat4(new Float64Array(4) as unknown as vec4, v as unknown as vec4, m),
+];
 const mul = (...ms: mat4[]) => ms.reduce((a, b) => mat4.multiply(out16(), a, b));
 /** The viewport by hand: x = s_x + w_s (x_ndc + 1)/2, y = s_y + h_s (y_ndc + 1)/2, depth = (z_ndc + 1)/2. */
 const window = ([x, y, z]: number[]) => [50 + (600 * (x! + 1)) / 2, 30 + (400 * (y! + 1)) / 2, (z! + 1) / 2];
@@ -45,10 +61,13 @@ const clipOf = (m: mat4 = mul(P, V, M), q: number[] = [...p, 1]) => apply(m, q);
 
 const answers = (asked: Asked, s = scene, tolerance = 1e-6) => mistakenAnswers(pipelineOf(s), s, p, asked, tolerance);
 /** The answer mistake `id` gives (the first of its kind: `transposed` comes once per stage). */
-const answerOf = (asked: Asked, id: MistakeId, stage?: string, s = scene) => answers(asked, s).find((a) => a.mistake.id === id && (!stage || a.mistake.stage === stage))?.answer;
+const answerOf = (asked: Asked, id: MistakeId, stage?: string, s = scene) =>
+  answers(asked, s).find((a) => a.mistake.id === id && (!stage || a.mistake.stage === stage))?.answer;
 const expectNear = (got: number[] | undefined, want: number[]) => {
   expect(got, 'the mistake gives an answer').toBeDefined();
-  got!.forEach((v, i) => { expect(v).toBeCloseTo(want[i]!, 9); });
+  got!.forEach((v, i) => {
+    expect(v).toBeCloseTo(want[i]!, 9);
+  });
 };
 
 describe('the answer each mistake gives, against gl-matrix and the hand', () => {
@@ -59,8 +78,14 @@ describe('the answer each mistake gives, against gl-matrix and the hand', () => 
 
   it('transposed: each stage matrix transposed in its place (mat4.transpose)', () => {
     const T = (m: mat4) => mat4.transpose(out16(), m);
-    expectNear(answerOf({ kind: 'compute', space: 'world' }, 'transposed', 'modeling'), apply(T(M), [...p, 1]).slice(0, 3));
-    expectNear(answerOf({ kind: 'compute', space: 'view' }, 'transposed', 'viewing'), apply(mul(T(V), M), [...p, 1]).slice(0, 3));
+    expectNear(
+      answerOf({ kind: 'compute', space: 'world' }, 'transposed', 'modeling'),
+      apply(T(M), [...p, 1]).slice(0, 3),
+    );
+    expectNear(
+      answerOf({ kind: 'compute', space: 'view' }, 'transposed', 'viewing'),
+      apply(mul(T(V), M), [...p, 1]).slice(0, 3),
+    );
     expectNear(answerOf({ kind: 'compute', space: 'clip' }, 'transposed', 'projection'), clipOf(mul(T(P), V, M)));
     // The viewport's matrix transposed: its translation column read as its bottom row.
     const n = divided(clipOf());
@@ -84,22 +109,38 @@ describe('the answer each mistake gives, against gl-matrix and the hand', () => 
     const Ph = mat4.copy(out16(), P);
     Ph[5] = 1.5;
     expectNear(answerOf({ kind: 'compute', space: 'clip' }, 'handout-misprint'), clipOf(mul(Ph, V, M)));
-    const ortho: PipelineParams = { ...scene, projection: { ...scene.projection, kind: 'orthographic', orthographic: { left: -3, right: 3, bottom: -2, top: 2, near: 2, far: 10 } } };
+    const ortho: PipelineParams = {
+      ...scene,
+      projection: {
+        ...scene.projection,
+        kind: 'orthographic',
+        orthographic: { left: -3, right: 3, bottom: -2, top: 2, near: 2, far: 10 },
+      },
+    };
     const O = mat4.ortho(out16(), -3, 3, -2, 2, 2, 10);
     const Oh = mat4.copy(out16(), O);
     Oh[0] = (2 * 2) / 6;
-    expectNear(answerOf({ kind: 'compute', space: 'clip' }, 'handout-misprint', undefined, ortho), clipOf(mul(Oh, V, M)));
+    expectNear(
+      answerOf({ kind: 'compute', space: 'clip' }, 'handout-misprint', undefined, ortho),
+      clipOf(mul(Oh, V, M)),
+    );
     // A frustum has no misprint in the handout.
     const frustum: PipelineParams = { ...scene, projection: { ...scene.projection, kind: 'frustum' } };
     expect(answerOf({ kind: 'compute', space: 'clip' }, 'handout-misprint', undefined, frustum)).toBeUndefined();
   });
 
   it('full-angle: d = 1/tan θ_fovy, the perspective of twice the angle (gl-matrix, 120°)', () => {
-    expectNear(answerOf({ kind: 'compute', space: 'ndc' }, 'full-angle'), divided(clipOf(mul(mat4.perspectiveNO(out16(), (2 * Math.PI) / 3, 1.5, 1, 10), V, M))));
+    expectNear(
+      answerOf({ kind: 'compute', space: 'ndc' }, 'full-angle'),
+      divided(clipOf(mul(mat4.perspectiveNO(out16(), (2 * Math.PI) / 3, 1.5, 1, 10), V, M))),
+    );
   });
 
   it('camera-matrix: the camera’s placement, V⁻¹ (mat4.invert), for world → view', () => {
-    expectNear(answerOf({ kind: 'compute', space: 'view' }, 'camera-matrix'), apply(mul(mat4.invert(out16(), V)!, M), [...p, 1]).slice(0, 3));
+    expectNear(
+      answerOf({ kind: 'compute', space: 'view' }, 'camera-matrix'),
+      apply(mul(mat4.invert(out16(), V)!, M), [...p, 1]).slice(0, 3),
+    );
   });
 
   it('other-depth-range: the NO scene’s depth as the [0, 1] range gives it (gl-matrix’s perspectiveZO)', () => {
@@ -113,7 +154,11 @@ describe('the answer each mistake gives, against gl-matrix and the hand', () => 
     const w = window(n);
     expectNear(answerOf({ kind: 'pixel' }, 'y-down'), [w[0]!, 2 * 30 + 400 - w[1]!]);
     const got = [w[0]!, 2 * 30 + 400 - w[1]! + 2];
-    expect(diagnose(pipelineOf(scene), scene, p, { kind: 'pixel' }, 6, got).map((m) => m.id).sort()).toEqual(['y-down', 'y-flip']);
+    expect(
+      diagnose(pipelineOf(scene), scene, p, { kind: 'pixel' }, 6, got)
+        .map((m) => m.id)
+        .sort(),
+    ).toEqual(['y-down', 'y-flip']);
   });
 
   it('no-division: NDC given as the clip coordinates, the window made from them; divided-by-z: the division by z_clip (hand)', () => {
@@ -175,7 +220,9 @@ describe('the diagnosis', () => {
         expect(text).not.toMatch(/\d+\.\d/);
       }
     }
-    expect(mistakeMessage({ id: 'no-division', name: '', stage: 'division' }, { kind: 'compute', space: 'ndc' })).toBe('These are clip coordinates: the division by w is still to come (Perspective division, stage 4).');
+    expect(mistakeMessage({ id: 'no-division', name: '', stage: 'division' }, { kind: 'compute', space: 'ndc' })).toBe(
+      'These are clip coordinates: the division by w is still to come (Perspective division, stage 4).',
+    );
   });
 });
 
@@ -185,18 +232,29 @@ describe('the practice verdicts (checkAnswer) on seeded exercises', () => {
     let told = 0;
     const seen = new Set<string>();
     fc.assert(
-      fc.property(fc.integer({ min: 0, max: 1e6 }), fc.constantFrom(1, 2, 3, 4) as fc.Arbitrary<1 | 2 | 3 | 4>, fc.constantFrom(...kinds), (seed, level, kind) => {
-        const ex = makeExercise(kind, seed, level);
-        const asked: Asked = kind === 'compute' ? { kind, space: ex.space! } : { kind };
-        for (const { mistake, answer } of mistakenAnswers(practicePipeline(ex.scene), ex.scene.params, ex.trace.object.slice(0, 3) as [number, number, number], asked, ex.tolerance!)) {
-          const v = checkAnswer(ex, { numbers: answer });
-          expect(v.correct).toBe(false);
-          expect(v.mistakes.map((m) => m.id)).toContain(mistake.id);
-          expect(v.mistake).toEqual(v.mistakes[0]);
-          seen.add(mistake.id);
-          told++;
-        }
-      }),
+      fc.property(
+        fc.integer({ min: 0, max: 1e6 }),
+        fc.constantFrom(1, 2, 3, 4) as fc.Arbitrary<1 | 2 | 3 | 4>,
+        fc.constantFrom(...kinds),
+        (seed, level, kind) => {
+          const ex = makeExercise(kind, seed, level);
+          const asked: Asked = kind === 'compute' ? { kind, space: ex.space! } : { kind };
+          for (const { mistake, answer } of mistakenAnswers(
+            practicePipeline(ex.scene),
+            ex.scene.params,
+            ex.trace.object.slice(0, 3) as [number, number, number],
+            asked,
+            ex.tolerance!,
+          )) {
+            const v = checkAnswer(ex, { numbers: answer });
+            expect(v.correct).toBe(false);
+            expect(v.mistakes.map((m) => m.id)).toContain(mistake.id);
+            expect(v.mistake).toEqual(v.mistakes[0]);
+            seen.add(mistake.id);
+            told++;
+          }
+        },
+      ),
       { numRuns: 150, seed: 27 },
     );
     expect(told).toBeGreaterThan(300);
@@ -207,16 +265,29 @@ describe('the practice verdicts (checkAnswer) on seeded exercises', () => {
   it('no verdict on a wrong answer in numbers holds a number but the tolerance and the notation’s small whole numbers', () => {
     let checked = 0;
     fc.assert(
-      fc.property(fc.integer({ min: 0, max: 1e6 }), fc.constantFrom(1, 2, 3, 4) as fc.Arbitrary<1 | 2 | 3 | 4>, fc.constantFrom(...kinds), fc.array(fc.double({ min: -5, max: 5, noNaN: true }), { minLength: 4, maxLength: 4 }), (seed, level, kind, nudge) => {
-        const ex = makeExercise(kind, seed, level);
-        const mistaken = mistakenAnswers(practicePipeline(ex.scene), ex.scene.params, ex.trace.object.slice(0, 3) as [number, number, number], kind === 'compute' ? { kind, space: ex.space! } : { kind }, ex.tolerance!).map((m) => m.answer);
-        for (const got of [ex.expected!.map((v, i) => v + nudge[i]!), ...mistaken]) {
-          const v = checkAnswer(ex, { numbers: got });
-          if (v.correct) continue;
-          checked++;
-          for (const n of v.message.match(/\d+(\.\d+)?/g) ?? []) expect([String(ex.tolerance), '0', '1', '2', '3', '4', '5']).toContain(n);
-        }
-      }),
+      fc.property(
+        fc.integer({ min: 0, max: 1e6 }),
+        fc.constantFrom(1, 2, 3, 4) as fc.Arbitrary<1 | 2 | 3 | 4>,
+        fc.constantFrom(...kinds),
+        fc.array(fc.double({ min: -5, max: 5, noNaN: true }), { minLength: 4, maxLength: 4 }),
+        (seed, level, kind, nudge) => {
+          const ex = makeExercise(kind, seed, level);
+          const mistaken = mistakenAnswers(
+            practicePipeline(ex.scene),
+            ex.scene.params,
+            ex.trace.object.slice(0, 3) as [number, number, number],
+            kind === 'compute' ? { kind, space: ex.space! } : { kind },
+            ex.tolerance!,
+          ).map((m) => m.answer);
+          for (const got of [ex.expected!.map((v, i) => v + nudge[i]!), ...mistaken]) {
+            const v = checkAnswer(ex, { numbers: got });
+            if (v.correct) continue;
+            checked++;
+            for (const n of v.message.match(/\d+(\.\d+)?/g) ?? [])
+              expect([String(ex.tolerance), '0', '1', '2', '3', '4', '5']).toContain(n);
+          }
+        },
+      ),
       { numRuns: 200, seed: 28 },
     );
     expect(checked).toBeGreaterThan(400);
@@ -232,13 +303,23 @@ describe('clipping judged under a mistake', () => {
       const Mt = mat4.fromTranslation(out16(), [0, ty, 0]);
       for (let k = 0; k < 8 && !found; k++) {
         const [x, y, z, w] = apply(mul(P, V, Mt), [...cube(k), 1]);
-        if (w! > 0 && y! > w! && Math.abs(x!) <= w! && Math.abs(z!) <= w!) found = { s: { ...scene, modeling: { ...scene.modeling, translation: [0, ty, 0] } }, k };
+        if (w! > 0 && y! > w! && Math.abs(x!) <= w! && Math.abs(z!) <= w!)
+          found = { s: { ...scene, modeling: { ...scene.modeling, translation: [0, ty, 0] } }, k };
       }
     }
     expect(found).not.toBeNull();
     const { s, k } = found!;
     const pl = pipelineOf(s);
-    const ex = { kind: 'clipped', seed: 0, level: 2, scene: { model: 'cube', params: s }, vertex: k, prompt: '', planes: ['top'], trace: trace(pl, cube(k)) } as unknown as Exercise;
+    const ex = {
+      kind: 'clipped',
+      seed: 0,
+      level: 2,
+      scene: { model: 'cube', params: s },
+      vertex: k,
+      prompt: '',
+      planes: ['top'],
+      trace: trace(pl, cube(k)),
+    } as unknown as Exercise;
     expect(checkAnswer(ex, { plane: 'top' }).correct).toBe(true);
     const bottom = checkAnswer(ex, { plane: 'bottom' });
     expect(bottom).toMatchObject({ correct: false, mistake: { id: 'y-flip', stage: 'projection' } });
@@ -253,7 +334,9 @@ describe('repair: the wrong cell is a mistake of the library, and named', () => 
   const to3 = (got: number, want: number) => expect(Math.abs(got - want)).toBeLessThanOrEqual(5e-4 + 1e-12);
   // Repair exercises on M_projection whose wrong cell the library names, at every level.
   const named = [1, 2, 3, 4].flatMap((level) =>
-    Array.from({ length: 120 }, (_, seed) => makeExercise('repair', seed, level as 1 | 2 | 3 | 4)).filter((ex) => ex.repair!.mistake !== null),
+    Array.from({ length: 120 }, (_, seed) => makeExercise('repair', seed, level as 1 | 2 | 3 | 4)).filter(
+      (ex) => ex.repair!.mistake !== null,
+    ),
   );
   it('the wrong cell is what the mistake puts there, by hand: −d at (2, 2) for NDC y the other way; a at (2, 2) (erratum 1), or n·2/(r − l) at (1, 1) (erratum 2), for the handout’s misprint', () => {
     const ids = new Set(named.map((ex) => ex.repair!.mistake!.id));
@@ -290,7 +373,9 @@ describe('repair: the wrong cell is a mistake of the library, and named', () => 
 
   it('a matrix the student makes that is another mistake is named; a matrix no mistake makes names none, nor does the posed one sent back as it is', () => {
     // A repair whose wrong cell is not (2, 2) of an OpenGL perspective: the student fixes it and flips (2, 2), NDC y the other way.
-    const ex = Array.from({ length: 200 }, (_, seed) => makeExercise('repair', seed, 1)).find((e) => e.repair!.cell.join() !== '1,1')!;
+    const ex = Array.from({ length: 200 }, (_, seed) => makeExercise('repair', seed, 1)).find(
+      (e) => e.repair!.cell.join() !== '1,1',
+    )!;
     const { right, wrong, cell } = ex.repair!;
     const flipped = right.map((row, i) => row.map((v, j) => (i === 1 && j === 1 ? -v : v)));
     const v = checkAnswer(ex, { matrix: flipped as never });

@@ -9,8 +9,16 @@ import { screenFromNdc } from '../../src/core/viewport';
 import { expectClose, expectRows, out16 } from './helpers';
 
 const DEG = Math.PI / 180;
-const v3 = fc.tuple(fc.double({ min: -50, max: 50, noNaN: true }), fc.double({ min: -50, max: 50, noNaN: true }), fc.double({ min: -50, max: 50, noNaN: true }));
-const angles = fc.tuple(fc.double({ min: -360, max: 360, noNaN: true }), fc.double({ min: -360, max: 360, noNaN: true }), fc.double({ min: -360, max: 360, noNaN: true }));
+const v3 = fc.tuple(
+  fc.double({ min: -50, max: 50, noNaN: true }),
+  fc.double({ min: -50, max: 50, noNaN: true }),
+  fc.double({ min: -50, max: 50, noNaN: true }),
+);
+const angles = fc.tuple(
+  fc.double({ min: -360, max: 360, noNaN: true }),
+  fc.double({ min: -360, max: 360, noNaN: true }),
+  fc.double({ min: -360, max: 360, noNaN: true }),
+);
 
 describe('storage order', () => {
   it('stores rows column-major: the translation sits at m[12..14], as in gl-matrix and three.js', () => {

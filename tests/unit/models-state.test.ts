@@ -15,7 +15,11 @@ function signedVolume(m: Model): number {
   let v = 0;
   for (let t = 0; t < m.triangles.length; t += 3) {
     const [a, b, c] = [0, 1, 2].map((k) => vertexOf(m, m.triangles[t + k]!));
-    v += (a![0] * (b![1] * c![2] - b![2] * c![1]) - a![1] * (b![0] * c![2] - b![2] * c![0]) + a![2] * (b![0] * c![1] - b![1] * c![0])) / 6;
+    v +=
+      (a![0] * (b![1] * c![2] - b![2] * c![1]) -
+        a![1] * (b![0] * c![2] - b![2] * c![0]) +
+        a![2] * (b![0] * c![1] - b![1] * c![0])) /
+      6;
   }
   return v;
 }
@@ -28,14 +32,22 @@ describe('built-in models', () => {
     for (let flips = 1; flips < 8; flips++) {
       const s = [flips & 1 ? -1 : 1, flips & 2 ? -1 : 1, flips & 4 ? -1 : 1];
       const mirrored = Array.from({ length: vertexCount(m) }, (_, i) => key(vertexOf(m, i).map((c, k) => c * s[k]!)));
-      expect(mirrored.every((k) => set.has(k)), `flip ${s}`).toBe(false);
+      expect(
+        mirrored.every((k) => set.has(k)),
+        `flip ${s}`,
+      ).toBe(false);
     }
   });
 
   it('the letter F is centred on the origin and its faces are wound counter-clockwise from outside', () => {
     const m = letterF();
-    const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
-    for (let i = 0; i < vertexCount(m); i++) vertexOf(m, i).forEach((c, k) => { lo[k] = Math.min(lo[k]!, c); hi[k] = Math.max(hi[k]!, c); });
+    const lo = [Infinity, Infinity, Infinity],
+      hi = [-Infinity, -Infinity, -Infinity];
+    for (let i = 0; i < vertexCount(m); i++)
+      vertexOf(m, i).forEach((c, k) => {
+        lo[k] = Math.min(lo[k]!, c);
+        hi[k] = Math.max(hi[k]!, c);
+      });
     expect(lo.map((l, k) => (l + hi[k]!) / 2).map((c) => Math.abs(c) < 1e-12)).toEqual([true, true, true]);
     // Hand calculation: stem 0.4·2·0.4 + top arm 0.8·0.4·0.4 + middle arm 0.5·0.4·0.4 + foot 0.4·0.4·0.6 = 0.624.
     expect(signedVolume(m)).toBeCloseTo(0.624, 9);
@@ -66,7 +78,10 @@ describe('document state', () => {
 
   it('merging takes only known keys: __proto__, constructor and typos are refused', () => {
     const base = defaultDocument();
-    const r = mergePatch(base, JSON.parse('{"__proto__": {"x": 1}, "constructor": {"prototype": {"y": 2}}, "projection": {"prespective": {}}}'));
+    const r = mergePatch(
+      base,
+      JSON.parse('{"__proto__": {"x": 1}, "constructor": {"prototype": {"y": 2}}, "projection": {"prespective": {}}}'),
+    );
     expect(r.problems.map((p) => p.path).sort()).toEqual(['__proto__', 'constructor', 'projection.prespective']);
     expect(({} as Record<string, unknown>).x).toBeUndefined();
     expect(r.value).toEqual(base);

@@ -1,16 +1,32 @@
 /** The built-in models beyond the F and the cube, and fitting any mesh into the object view. */
 import { describe, expect, it } from 'vitest';
 import { TeapotGeometry } from 'three/addons/geometries/TeapotGeometry.js';
-import { checkerPlane, largeMesh, modelById, pointGrid, sphere, vertexCount, vertexOf, type Model } from '../../src/core/models';
+import {
+  checkerPlane,
+  largeMesh,
+  modelById,
+  pointGrid,
+  sphere,
+  vertexCount,
+  vertexOf,
+  type Model,
+} from '../../src/core/models';
 import { modelFromTriangles } from '../../src/core/modelFromMesh';
 
 /** Signed volume of a closed mesh (divergence theorem): positive when its triangles turn counter-clockwise seen from outside. */
 function signedVolume(m: Model): number {
   let v = 0;
-  const p = m.vertices, t = m.triangles;
+  const p = m.vertices,
+    t = m.triangles;
   for (let k = 0; k < t.length; k += 3) {
-    const a = 3 * t[k]!, b = 3 * t[k + 1]!, c = 3 * t[k + 2]!;
-    v += (p[a]! * (p[b + 1]! * p[c + 2]! - p[b + 2]! * p[c + 1]!) - p[a + 1]! * (p[b]! * p[c + 2]! - p[b + 2]! * p[c]!) + p[a + 2]! * (p[b]! * p[c + 1]! - p[b + 1]! * p[c]!)) / 6;
+    const a = 3 * t[k]!,
+      b = 3 * t[k + 1]!,
+      c = 3 * t[k + 2]!;
+    v +=
+      (p[a]! * (p[b + 1]! * p[c + 2]! - p[b + 2]! * p[c + 1]!) -
+        p[a + 1]! * (p[b]! * p[c + 2]! - p[b + 2]! * p[c]!) +
+        p[a + 2]! * (p[b]! * p[c + 1]! - p[b + 1]! * p[c]!)) /
+      6;
   }
   return v;
 }
@@ -58,7 +74,12 @@ describe('more built-in models', () => {
 describe('fitting a mesh into the object view', () => {
   it('centres the bounds and scales the largest side to 2 (hand values)', () => {
     // A triangle spanning x 10…14, y 2…4, z 0…1: centre (12, 3, 0.5), largest side 4, factor 0.5.
-    const f = modelFromTriangles('teapot', 't', new Float64Array([10, 2, 0, 14, 2, 1, 10, 4, 0]), new Uint32Array([0, 1, 2]));
+    const f = modelFromTriangles(
+      'teapot',
+      't',
+      new Float64Array([10, 2, 0, 14, 2, 1, 10, 4, 0]),
+      new Uint32Array([0, 1, 2]),
+    );
     expect(f.scale).toBe(0.5);
     expect(f.center).toEqual([12, 3, 0.5]);
     expect(Array.from(f.model.vertices)).toEqual([-1, -0.5, -0.25, 1, -0.5, 0.25, -1, 0.5, -0.25]);
@@ -67,9 +88,19 @@ describe('fitting a mesh into the object view', () => {
 
   it('the teapot from three.js fits [−1, 1]³ with its largest side exactly 2', () => {
     const g = new TeapotGeometry(1, 6);
-    const m = modelFromTriangles('teapot', 'Utah teapot', Float64Array.from(g.getAttribute('position').array), Uint32Array.from(g.getIndex()!.array)).model;
-    const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
-    for (let i = 0; i < vertexCount(m); i++) vertexOf(m, i).forEach((c, k) => { lo[k] = Math.min(lo[k]!, c); hi[k] = Math.max(hi[k]!, c); });
+    const m = modelFromTriangles(
+      'teapot',
+      'Utah teapot',
+      Float64Array.from(g.getAttribute('position').array),
+      Uint32Array.from(g.getIndex()!.array),
+    ).model;
+    const lo = [Infinity, Infinity, Infinity],
+      hi = [-Infinity, -Infinity, -Infinity];
+    for (let i = 0; i < vertexCount(m); i++)
+      vertexOf(m, i).forEach((c, k) => {
+        lo[k] = Math.min(lo[k]!, c);
+        hi[k] = Math.max(hi[k]!, c);
+      });
     expect(Math.max(...hi.map((h, k) => h - lo[k]!))).toBeCloseTo(2, 12);
     for (let k = 0; k < 3; k++) expect(lo[k]! + hi[k]!).toBeCloseTo(0, 12);
   });

@@ -9,9 +9,15 @@ import fc from 'fast-check';
 import { BufferAttribute, BufferGeometry, Matrix4, PerspectiveCamera, Vector4 } from 'three';
 import { MeshBVH } from 'three-mesh-bvh';
 import { largeMesh, sphere, uvSphere, type Model } from '../../src/core/models';
-import { PICK_INDEX_MIN_TRIANGLES, pickIndexOf, pickThroughIndex, type ScreenProjector } from '../../src/render/pickIndex';
+import {
+  PICK_INDEX_MIN_TRIANGLES,
+  pickIndexOf,
+  pickThroughIndex,
+  type ScreenProjector,
+} from '../../src/render/pickIndex';
 
-const W = 640, H = 480;
+const W = 640,
+  H = 480;
 
 /** three.js's camera as a view: clip = P · V · p, w > 0 and depth inside [−1, 1], pixels from the top left. */
 function cameraProjector(eye: [number, number, number]): ScreenProjector {
@@ -32,7 +38,8 @@ function cameraProjector(eye: [number, number, number]): ScreenProjector {
 
 function everyVertex(m: Model, project: ScreenProjector, x: number, y: number, r: number): number | null {
   const at = { x: 0, y: 0 };
-  let best: number | null = null, bestD = r * r;
+  let best: number | null = null,
+    bestD = r * r;
   for (let i = 0; i < m.vertices.length / 3; i++) {
     if (!project(m.vertices[3 * i]!, m.vertices[3 * i + 1]!, m.vertices[3 * i + 2]!, at)) continue;
     const d = (at.x - x) ** 2 + (at.y - y) ** 2;
@@ -51,14 +58,24 @@ function indexOf(m: Model) {
 describe('picking through a hierarchy of boxes', () => {
   const mid = uvSphere('sphere', 'test sphere', 120, 160, true);
   const entry = indexOf(mid);
-  const eye = fc.tuple(fc.double({ min: -6, max: 6, noNaN: true }), fc.double({ min: -6, max: 6, noNaN: true }), fc.double({ min: -6, max: 6, noNaN: true }));
+  const eye = fc.tuple(
+    fc.double({ min: -6, max: 6, noNaN: true }),
+    fc.double({ min: -6, max: 6, noNaN: true }),
+    fc.double({ min: -6, max: 6, noNaN: true }),
+  );
 
   it('finds the vertex that trying every vertex finds, from any eye, at any pointer (eyes inside the sphere too)', () => {
     fc.assert(
-      fc.property(eye.filter(([a, b, c]) => Math.hypot(a, b, c) > 0.3), fc.double({ min: 0, max: W, noNaN: true }), fc.double({ min: 0, max: H, noNaN: true }), fc.constantFrom(4, 16, 28), (e, x, y, r) => {
-        const project = cameraProjector(e);
-        expect(pickThroughIndex(entry, mid.vertices, project, x, y, r)).toBe(everyVertex(mid, project, x, y, r));
-      }),
+      fc.property(
+        eye.filter(([a, b, c]) => Math.hypot(a, b, c) > 0.3),
+        fc.double({ min: 0, max: W, noNaN: true }),
+        fc.double({ min: 0, max: H, noNaN: true }),
+        fc.constantFrom(4, 16, 28),
+        (e, x, y, r) => {
+          const project = cameraProjector(e);
+          expect(pickThroughIndex(entry, mid.vertices, project, x, y, r)).toBe(everyVertex(mid, project, x, y, r));
+        },
+      ),
       { numRuns: 300 },
     );
   });
@@ -67,7 +84,9 @@ describe('picking through a hierarchy of boxes', () => {
     const project = cameraProjector([0, 0, 4]);
     const at = { x: 0, y: 0 };
     project(mid.vertices[300]!, mid.vertices[301]!, mid.vertices[302]!, at);
-    expect(pickThroughIndex(entry, mid.vertices, project, at.x, at.y, 16)).toBe(everyVertex(mid, project, at.x, at.y, 16));
+    expect(pickThroughIndex(entry, mid.vertices, project, at.x, at.y, 16)).toBe(
+      everyVertex(mid, project, at.x, at.y, 16),
+    );
     expect(pickThroughIndex(entry, mid.vertices, project, at.x, at.y, 16)).not.toBeNull();
     expect(pickThroughIndex(entry, mid.vertices, project, 2, 2, 16)).toBeNull();
   });
@@ -82,7 +101,10 @@ describe('picking through a hierarchy of boxes', () => {
     const e = indexOf(big);
     const project = cameraProjector([0.5, 1, 3]);
     let tested = 0;
-    const counting: ScreenProjector = (x, y, z, out) => { tested++; return project(x, y, z, out); };
+    const counting: ScreenProjector = (x, y, z, out) => {
+      tested++;
+      return project(x, y, z, out);
+    };
     const got = pickThroughIndex(e, big.vertices, counting, W / 2, H / 2, 16);
     expect(got).toBe(everyVertex(big, project, W / 2, H / 2, 16));
     expect(got).not.toBeNull();

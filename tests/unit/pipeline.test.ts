@@ -36,7 +36,9 @@ function threeReference(p: PipelineParams, point: [number, number, number]) {
   const m = p.modeling;
   const model = new Matrix4().compose(
     new Vector3(...m.translation),
-    new Quaternion().setFromEuler(new Euler(m.rotationDeg[0] * DEG, m.rotationDeg[1] * DEG, m.rotationDeg[2] * DEG, 'XYZ')),
+    new Quaternion().setFromEuler(
+      new Euler(m.rotationDeg[0] * DEG, m.rotationDeg[1] * DEG, m.rotationDeg[2] * DEG, 'XYZ'),
+    ),
     new Vector3(...m.scale),
   );
   const pp = p.projection.perspective;
@@ -52,21 +54,39 @@ function threeReference(p: PipelineParams, point: [number, number, number]) {
   const ndc = new Vector3(...point).applyMatrix4(model).project(cam); // three.js's own divide
   const vp = p.viewport;
   // glViewport / glDepthRange, written out by hand.
-  const screen = [vp.x + ((ndc.x + 1) * vp.width) / 2, vp.y + ((ndc.y + 1) * vp.height) / 2, vp.near + ((ndc.z + 1) * (vp.far - vp.near)) / 2];
+  const screen = [
+    vp.x + ((ndc.x + 1) * vp.width) / 2,
+    vp.y + ((ndc.y + 1) * vp.height) / 2,
+    vp.near + ((ndc.z + 1) * (vp.far - vp.near)) / 2,
+  ];
   const clipFromObject = cam.projectionMatrix.clone().multiply(cam.matrixWorldInverse).multiply(model);
-  return { world: world.toArray(), view: view.toArray(), clip: clip.toArray(), ndc: ndc.toArray(), screen, clipFromObject };
+  return {
+    world: world.toArray(),
+    view: view.toArray(),
+    clip: clip.toArray(),
+    ndc: ndc.toArray(),
+    screen,
+    clipFromObject,
+  };
 }
 
 function close(a: readonly number[], b: readonly number[], tol = 1e-9) {
   expect(a.length).toBe(b.length);
-  a.forEach((v, i) => { expect(Math.abs(v - (b[i] as number))).toBeLessThan(tol * Math.max(1, Math.abs(b[i] as number))); });
+  a.forEach((v, i) => {
+    expect(Math.abs(v - (b[i] as number))).toBeLessThan(tol * Math.max(1, Math.abs(b[i] as number)));
+  });
 }
 
 describe('trace through all six spaces', () => {
   it('agrees with three.js (Object3D compose, camera.lookAt, projectionMatrix, Vector3.project) and a hand viewport', () => {
     const p = params();
     const pl = ok(p);
-    for (const point of [[0, 0, 0], [1, 1, 1], [-0.7, 1, 0.5], [0.3, -1, -0.5]] as [number, number, number][]) {
+    for (const point of [
+      [0, 0, 0],
+      [1, 1, 1],
+      [-0.7, 1, 0.5],
+      [0.3, -1, -0.5],
+    ] as [number, number, number][]) {
       const t = trace(pl, point);
       const r = threeReference(p, point);
       close(t.world, r.world);
@@ -79,7 +99,9 @@ describe('trace through all six spaces', () => {
   });
 
   it('a point behind the eye has w ≤ 0 and no NDC or screen coordinates', () => {
-    const pl = ok(params({ modeling: { translation: [8, 6, 12], rotationDeg: [0, 0, 0], scale: [1, 1, 1], matrix: null } }));
+    const pl = ok(
+      params({ modeling: { translation: [8, 6, 12], rotationDeg: [0, 0, 0], scale: [1, 1, 1], matrix: null } }),
+    );
     const t = trace(pl, [0, 0, 0]); // (8, 6, 12) lies behind the eye at (4, 3, 6) looking at the origin
     expect(t.clip[3]).toBeLessThan(0);
     expect(t.ndc).toBeNull();
@@ -98,7 +120,14 @@ describe('trace through all six spaces', () => {
 describe('determinants and handedness', () => {
   it('object, world and view are right-handed; clip, NDC and screen left-handed (OpenGL)', () => {
     const pl = ok(params());
-    expect(pl.handedness).toEqual({ object: 'right', world: 'right', view: 'right', clip: 'left', ndc: 'left', screen: 'left' });
+    expect(pl.handedness).toEqual({
+      object: 'right',
+      world: 'right',
+      view: 'right',
+      clip: 'left',
+      ndc: 'left',
+      screen: 'left',
+    });
     expect(pl.det.viewing).toBeCloseTo(1, 12); // a rigid motion
     expect(pl.det.projection).toBeLessThan(0);
     expect(pl.det.viewport).toBeGreaterThan(0);
@@ -106,7 +135,9 @@ describe('determinants and handedness', () => {
   });
 
   it('a reflection in M flips the model’s frame (det M < 0), not the world’s', () => {
-    const pl = ok(params({ modeling: { translation: [0, 0, 0], rotationDeg: [0, 0, 0], scale: [1, 1, -1], matrix: null } }));
+    const pl = ok(
+      params({ modeling: { translation: [0, 0, 0], rotationDeg: [0, 0, 0], scale: [1, 1, -1], matrix: null } }),
+    );
     expect(pl.det.modeling).toBeCloseTo(-1, 12);
     expect(pl.modelFrameInWorld).toBe('left');
     expect(pl.handedness.world).toBe('right');
@@ -141,8 +172,10 @@ describe('view volume geometry (un-projected from the NDC cube)', () => {
     const corners = unprojectedCorners(pl.worldFromClip, 'NO');
     const eye = new Vector3(...p.viewing.eye);
     const dir = new Vector3(...p.viewing.target).sub(eye).normalize();
-    for (const k of [0, 1, 2, 3]) expect(new Vector3(...corners[k]!).sub(eye).dot(dir)).toBeCloseTo(p.projection.perspective.near, 9);
-    for (const k of [4, 5, 6, 7]) expect(new Vector3(...corners[k]!).sub(eye).dot(dir)).toBeCloseTo(p.projection.perspective.far, 9);
+    for (const k of [0, 1, 2, 3])
+      expect(new Vector3(...corners[k]!).sub(eye).dot(dir)).toBeCloseTo(p.projection.perspective.near, 9);
+    for (const k of [4, 5, 6, 7])
+      expect(new Vector3(...corners[k]!).sub(eye).dot(dir)).toBeCloseTo(p.projection.perspective.far, 9);
   });
 
   it('in clip space the volume is −w ≤ x, y, z ≤ w (NO) and 0 ≤ z ≤ w (ZO)', () => {
@@ -177,16 +210,68 @@ describe('view volume geometry (un-projected from the NDC cube)', () => {
 
 describe('validation: every bad parameter is named, and nothing non-finite comes out', () => {
   const bad: [string, (p: PipelineParams) => void, string, RegExp][] = [
-    ['n = 0 for perspective', (p) => (p.projection.perspective.near = 0), 'projection.perspective.near', /greater than 0/],
-    ['n < 0 for perspective', (p) => (p.projection.perspective.near = -1), 'projection.perspective.near', /greater than 0/],
+    [
+      'n = 0 for perspective',
+      (p) => (p.projection.perspective.near = 0),
+      'projection.perspective.near',
+      /greater than 0/,
+    ],
+    [
+      'n < 0 for perspective',
+      (p) => (p.projection.perspective.near = -1),
+      'projection.perspective.near',
+      /greater than 0/,
+    ],
     ['n ≥ f', (p) => (p.projection.perspective.near = 12), 'projection.perspective.far', /less than f/],
-    ['θ_fovy = 0', (p) => (p.projection.perspective.fovyDeg = 0), 'projection.perspective.fovyDeg', /between 0° and 180°/],
-    ['θ_fovy = 180', (p) => (p.projection.perspective.fovyDeg = 180), 'projection.perspective.fovyDeg', /between 0° and 180°/],
+    [
+      'θ_fovy = 0',
+      (p) => (p.projection.perspective.fovyDeg = 0),
+      'projection.perspective.fovyDeg',
+      /between 0° and 180°/,
+    ],
+    [
+      'θ_fovy = 180',
+      (p) => (p.projection.perspective.fovyDeg = 180),
+      'projection.perspective.fovyDeg',
+      /between 0° and 180°/,
+    ],
     ['a ≤ 0', (p) => (p.projection.perspective.aspect = 0), 'projection.perspective.aspect', /greater than 0/],
-    ['l = r (orthographic)', (p) => { p.projection.kind = 'orthographic'; p.projection.orthographic.right = -3; }, 'projection.orthographic.right', /no width/],
-    ['b = t (frustum)', (p) => { p.projection.kind = 'frustum'; p.projection.frustum.top = -0.3; }, 'projection.frustum.top', /no height/],
-    ['n ≤ 0 (frustum)', (p) => { p.projection.kind = 'frustum'; p.projection.frustum.near = 0; }, 'projection.frustum.near', /greater than 0/],
-    ['n ≥ f (orthographic)', (p) => { p.projection.kind = 'orthographic'; p.projection.orthographic.far = 0.5; }, 'projection.orthographic.far', /less than f/],
+    [
+      'l = r (orthographic)',
+      (p) => {
+        p.projection.kind = 'orthographic';
+        p.projection.orthographic.right = -3;
+      },
+      'projection.orthographic.right',
+      /no width/,
+    ],
+    [
+      'b = t (frustum)',
+      (p) => {
+        p.projection.kind = 'frustum';
+        p.projection.frustum.top = -0.3;
+      },
+      'projection.frustum.top',
+      /no height/,
+    ],
+    [
+      'n ≤ 0 (frustum)',
+      (p) => {
+        p.projection.kind = 'frustum';
+        p.projection.frustum.near = 0;
+      },
+      'projection.frustum.near',
+      /greater than 0/,
+    ],
+    [
+      'n ≥ f (orthographic)',
+      (p) => {
+        p.projection.kind = 'orthographic';
+        p.projection.orthographic.far = 0.5;
+      },
+      'projection.orthographic.far',
+      /less than f/,
+    ],
     ['up ∥ view direction', (p) => (p.viewing.up = [4, 3, 6]), 'viewing.up', /parallel/],
     ['up = 0', (p) => (p.viewing.up = [0, 0, 0]), 'viewing.up', /zero vector/],
     ['eye = target', (p) => (p.viewing.target = [4, 3, 6]), 'viewing.target', /differ/],
@@ -196,15 +281,60 @@ describe('validation: every bad parameter is named, and nothing non-finite comes
     ['NaN', (p) => (p.viewing.eye = [NaN, 0, 0]), 'viewing.eye.0', /NaN/],
     ['Infinity', (p) => (p.modeling.translation = [0, Infinity, 0]), 'modeling.translation.1', /finite/],
     ['too large', (p) => (p.modeling.scale = [1e9, 1, 1]), 'modeling.scale.0', /too large/],
-    ['a non-affine M', (p) => (p.modeling.matrix = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 1, 0]]), 'modeling.matrix.3', /affine/],
+    [
+      'a non-affine M',
+      (p) =>
+        (p.modeling.matrix = [
+          [1, 0, 0, 0],
+          [0, 1, 0, 0],
+          [0, 0, 1, 0],
+          [0, 0, 1, 0],
+        ]),
+      'modeling.matrix.3',
+      /affine/,
+    ],
     // A view volume too thin for the GPU's 32-bit floats: 2 / (t − b) = 7.9 · 10¹⁴⁷ put −∞ into the clipped mesh (found by the fuzz test).
-    ['t − b = 2.5 · 10⁻¹⁴⁸', (p) => { p.projection.kind = 'orthographic'; Object.assign(p.projection.orthographic, { bottom: -1.27e-148, top: 1.27e-148 }); }, 'projection.orthographic.top', /t − b = 2\.54e−148 is too small.*32-bit/],
-    ['r − l = 10⁻⁹', (p) => Object.assign(p.projection.frustum, { left: 0.2, right: 0.2 + 1e-9 }), 'projection.frustum.right', /r − l = .* is too small: keep l and r at least 0\.000001 apart/],
-    ['f − n = 10⁻⁹', (p) => (p.projection.perspective.far = 1 + 1e-9), 'projection.perspective.far', /f − n = .* is too small/],
-    ['θ_fovy = 10⁻³⁰⁰', (p) => (p.projection.perspective.fovyDeg = 1e-300), 'projection.perspective.fovyDeg', /too small: keep it at least 0\.001°/],
+    [
+      't − b = 2.5 · 10⁻¹⁴⁸',
+      (p) => {
+        p.projection.kind = 'orthographic';
+        Object.assign(p.projection.orthographic, { bottom: -1.27e-148, top: 1.27e-148 });
+      },
+      'projection.orthographic.top',
+      /t − b = 2\.54e−148 is too small.*32-bit/,
+    ],
+    [
+      'r − l = 10⁻⁹',
+      (p) => Object.assign(p.projection.frustum, { left: 0.2, right: 0.2 + 1e-9 }),
+      'projection.frustum.right',
+      /r − l = .* is too small: keep l and r at least 0\.000001 apart/,
+    ],
+    [
+      'f − n = 10⁻⁹',
+      (p) => (p.projection.perspective.far = 1 + 1e-9),
+      'projection.perspective.far',
+      /f − n = .* is too small/,
+    ],
+    [
+      'θ_fovy = 10⁻³⁰⁰',
+      (p) => (p.projection.perspective.fovyDeg = 1e-300),
+      'projection.perspective.fovyDeg',
+      /too small: keep it at least 0\.001°/,
+    ],
     ['a = 10⁻³⁰⁰', (p) => (p.projection.perspective.aspect = 1e-300), 'projection.perspective.aspect', /too small/],
     // Entries of at most 10⁶ each, but an inverse of 10³⁵: too large for the 32-bit floats the volume is drawn with.
-    ['a projection whose inverse is 10³⁵', (p) => (p.projection.matrix = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1e-35]]), 'projection', /too large or too small/],
+    [
+      'a projection whose inverse is 10³⁵',
+      (p) =>
+        (p.projection.matrix = [
+          [1, 0, 0, 0],
+          [0, 1, 0, 0],
+          [0, 0, 1, 0],
+          [0, 0, 0, 1e-35],
+        ]),
+      'projection',
+      /too large or too small/,
+    ],
   ];
   for (const [name, spoil, path, message] of bad) {
     it(`rejects ${name} with a message for ${path}`, () => {
@@ -226,33 +356,75 @@ describe('validation: every bad parameter is named, and nothing non-finite comes
     const sized = fc.tuple(fc.boolean(), positive).map(([neg, v]) => (neg ? -v : v));
     /** Numbers that make a valid volume and viewport (0 < n < f, l < r, b < t, 0 < θ < 180°, sizes > 0), large and small: the other half of the runs, so that the check of finite matrices is reached. */
     const plausible = fc
-      .record({ t: fc.array(sized, { minLength: 6, maxLength: 6 }), fovy: fc.double({ min: 1e-3, max: 179.999, noNaN: true }), aspect: positive, near: positive, depth: positive, lo: fc.array(positive, { minLength: 2, maxLength: 2 }), hi: fc.array(positive, { minLength: 2, maxLength: 2 }), vp: fc.array(positive, { minLength: 2, maxLength: 2 }) })
-      .map(({ t, fovy, aspect, near, depth, lo, hi, vp }) => [...t, fovy, aspect, near, near + near * depth, -lo[0]!, hi[0]!, -lo[1]!, hi[1]!, 0, 0, vp[0]!, vp[1]!, 0, 0]);
-    let reached = 0, runs = 0;
+      .record({
+        t: fc.array(sized, { minLength: 6, maxLength: 6 }),
+        fovy: fc.double({ min: 1e-3, max: 179.999, noNaN: true }),
+        aspect: positive,
+        near: positive,
+        depth: positive,
+        lo: fc.array(positive, { minLength: 2, maxLength: 2 }),
+        hi: fc.array(positive, { minLength: 2, maxLength: 2 }),
+        vp: fc.array(positive, { minLength: 2, maxLength: 2 }),
+      })
+      .map(({ t, fovy, aspect, near, depth, lo, hi, vp }) => [
+        ...t,
+        fovy,
+        aspect,
+        near,
+        near + near * depth,
+        -lo[0]!,
+        hi[0]!,
+        -lo[1]!,
+        hi[1]!,
+        0,
+        0,
+        vp[0]!,
+        vp[1]!,
+        0,
+        0,
+      ]);
+    let reached = 0,
+      runs = 0;
     fc.assert(
-      fc.property(fc.oneof(fc.array(num, { minLength: 20, maxLength: 20 }), plausible), fc.constantFrom('perspective', 'orthographic', 'frustum'), (n, kind) => {
-        runs++;
-        const p = params();
-        p.modeling.translation = [n[0]!, n[1]!, n[2]!];
-        p.viewing.eye = [n[3]!, n[4]!, n[5]!];
-        p.projection.kind = kind as never;
-        p.projection.perspective = { fovyDeg: n[6]!, aspect: n[7]!, near: n[8]!, far: n[9]! };
-        p.projection.orthographic = { left: n[10]!, right: n[11]!, bottom: n[12]!, top: n[13]!, near: n[8]!, far: n[9]! };
-        p.projection.frustum = { ...p.projection.orthographic };
-        p.viewport = { x: n[14]!, y: n[15]!, width: n[16]!, height: n[17]!, near: 0, far: 1 };
-        const r = computePipeline(p);
-        if (r.ok) {
-          reached++;
-          // Finite on the GPU too: a coordinate of up to 10⁶ times any entry stays a finite 32-bit float.
-          for (const m of [r.pipeline.clipFromObject, r.pipeline.screenFromNdc, r.pipeline.worldFromClip, r.pipeline.viewFromClip]) {
-            expect(isFiniteMatrix(m)).toBe(true);
-            for (const v of m) expect(Number.isFinite(Math.fround(v * 1e6))).toBe(true);
+      fc.property(
+        fc.oneof(fc.array(num, { minLength: 20, maxLength: 20 }), plausible),
+        fc.constantFrom('perspective', 'orthographic', 'frustum'),
+        (n, kind) => {
+          runs++;
+          const p = params();
+          p.modeling.translation = [n[0]!, n[1]!, n[2]!];
+          p.viewing.eye = [n[3]!, n[4]!, n[5]!];
+          p.projection.kind = kind as never;
+          p.projection.perspective = { fovyDeg: n[6]!, aspect: n[7]!, near: n[8]!, far: n[9]! };
+          p.projection.orthographic = {
+            left: n[10]!,
+            right: n[11]!,
+            bottom: n[12]!,
+            top: n[13]!,
+            near: n[8]!,
+            far: n[9]!,
+          };
+          p.projection.frustum = { ...p.projection.orthographic };
+          p.viewport = { x: n[14]!, y: n[15]!, width: n[16]!, height: n[17]!, near: 0, far: 1 };
+          const r = computePipeline(p);
+          if (r.ok) {
+            reached++;
+            // Finite on the GPU too: a coordinate of up to 10⁶ times any entry stays a finite 32-bit float.
+            for (const m of [
+              r.pipeline.clipFromObject,
+              r.pipeline.screenFromNdc,
+              r.pipeline.worldFromClip,
+              r.pipeline.viewFromClip,
+            ]) {
+              expect(isFiniteMatrix(m)).toBe(true);
+              for (const v of m) expect(Number.isFinite(Math.fround(v * 1e6))).toBe(true);
+            }
+          } else {
+            expect(r.problems.length).toBeGreaterThan(0);
+            for (const pr of r.problems) expect(pr.message.length).toBeGreaterThan(10);
           }
-        } else {
-          expect(r.problems.length).toBeGreaterThan(0);
-          for (const pr of r.problems) expect(pr.message.length).toBeGreaterThan(10);
-        }
-      }),
+        },
+      ),
       { numRuns: 2000 },
     );
     // (The success branch is where the GPU's floats are checked: a third of the runs at least reach it.)

@@ -28,7 +28,9 @@ import {
   practiceScene,
   type Level,
   type PlaneName,
-  type PracticeScene, answerParts } from '../../src/core/practice';
+  type PracticeScene,
+  answerParts,
+} from '../../src/core/practice';
 import { MIN_WRONG_PX } from '../../src/core/practiceRepair';
 import { out16 } from './helpers';
 
@@ -42,7 +44,12 @@ const levels = fc.constantFrom(...LEVELS);
 function threeModelView(p: PracticeScene['params']) {
   const o = new Object3D();
   o.position.set(...p.modeling.translation);
-  o.rotation.set(p.modeling.rotationDeg[0] * DEG, p.modeling.rotationDeg[1] * DEG, p.modeling.rotationDeg[2] * DEG, 'XYZ');
+  o.rotation.set(
+    p.modeling.rotationDeg[0] * DEG,
+    p.modeling.rotationDeg[1] * DEG,
+    p.modeling.rotationDeg[2] * DEG,
+    'XYZ',
+  );
   o.scale.set(...p.modeling.scale);
   o.updateMatrix();
   const cam = new PerspectiveCamera();
@@ -62,9 +69,24 @@ function reference(s: PracticeScene) {
   const pr = p.projection;
   const b = pr.kind === 'orthographic' ? pr.orthographic : pr.frustum;
   let P: number[];
-  if (pr.kind === 'perspective') P = Array.from((zo ? mat4.perspectiveZO : mat4.perspectiveNO)(out16(), pr.perspective.fovyDeg * DEG, pr.perspective.aspect, pr.perspective.near, pr.perspective.far) as Float64Array);
-  else if (pr.kind === 'frustum') P = zo ? new Matrix4().makePerspective(b.left, b.right, b.top, b.bottom, b.near, b.far, WebGPUCoordinateSystem).elements : Array.from(mat4.frustum(out16(), b.left, b.right, b.bottom, b.top, b.near, b.far) as Float64Array);
-  else P = Array.from((zo ? mat4.orthoZO : mat4.orthoNO)(out16(), b.left, b.right, b.bottom, b.top, b.near, b.far) as Float64Array);
+  if (pr.kind === 'perspective')
+    P = Array.from(
+      (zo ? mat4.perspectiveZO : mat4.perspectiveNO)(
+        out16(),
+        pr.perspective.fovyDeg * DEG,
+        pr.perspective.aspect,
+        pr.perspective.near,
+        pr.perspective.far,
+      ) as Float64Array,
+    );
+  else if (pr.kind === 'frustum')
+    P = zo
+      ? new Matrix4().makePerspective(b.left, b.right, b.top, b.bottom, b.near, b.far, WebGPUCoordinateSystem).elements
+      : Array.from(mat4.frustum(out16(), b.left, b.right, b.bottom, b.top, b.near, b.far) as Float64Array);
+  else
+    P = Array.from(
+      (zo ? mat4.orthoZO : mat4.orthoNO)(out16(), b.left, b.right, b.bottom, b.top, b.near, b.far) as Float64Array,
+    );
   // Reversed Z by hand: NO negates z' (row 2); ZO makes z' = w − z.
   if (p.depth.reversed) P = P.map((v, k) => (k % 4 === 2 ? (zo ? P[k + 1]! - v : -v) : v));
   if (api.ndcYDown) P = P.map((v, k) => (k % 4 === 1 ? -v : v));
@@ -77,7 +99,11 @@ function reference(s: PracticeScene) {
     const w = clip[3]!;
     const ndc = [clip[0]! / w, clip[1]! / w, clip[2]! / w];
     const flip = api.windowYDown !== api.ndcYDown;
-    const screen = [vp.x + ((ndc[0]! + 1) / 2) * vp.width, vp.y + ((flip ? 1 - ndc[1]! : ndc[1]! + 1) / 2) * vp.height, zo ? vp.near + ndc[2]! * (vp.far - vp.near) : vp.near + ((ndc[2]! + 1) / 2) * (vp.far - vp.near)];
+    const screen = [
+      vp.x + ((ndc[0]! + 1) / 2) * vp.width,
+      vp.y + ((flip ? 1 - ndc[1]! : ndc[1]! + 1) / 2) * vp.height,
+      zo ? vp.near + ndc[2]! * (vp.far - vp.near) : vp.near + ((ndc[2]! + 1) / 2) * (vp.far - vp.near),
+    ];
     return { world: Array.from(world), view: Array.from(view), clip: Array.from(clip), ndc, screen };
   };
   return { run, P };
@@ -107,13 +133,15 @@ function outsideInView(s: PracticeScene, v: readonly number[]): PlaneName[] {
   return out;
 }
 
-const close = (a: readonly number[], b: readonly number[], tol: number) => a.length === b.length && a.every((v, i) => Math.abs(v - b[i]!) <= tol * Math.max(1, Math.abs(b[i]!)));
+const close = (a: readonly number[], b: readonly number[], tol: number) =>
+  a.length === b.length && a.every((v, i) => Math.abs(v - b[i]!) <= tol * Math.max(1, Math.abs(b[i]!)));
 
 describe('practice scenes', () => {
   it('every seed at every level makes a valid scene, the same one each time', () => {
     fc.assert(
       fc.property(seeds, levels, (seed, level) => {
-        const a = practiceScene(seed, level), b = practiceScene(seed, level);
+        const a = practiceScene(seed, level),
+          b = practiceScene(seed, level);
         expect(a).toEqual(b);
         expect(() => makeExercise('compute', seed, level)).not.toThrow();
       }),
@@ -136,7 +164,13 @@ describe('practice scenes', () => {
     const scenes = Array.from({ length: 200 }, (_, i) => practiceScene(i, 4));
     expect(scenes.some((s) => s.params.api === 'vulkan')).toBe(true);
     expect(scenes.some((s) => s.params.depth.reversed)).toBe(true);
-    expect(scenes.some((s) => s.params.projection.kind === 'frustum' && s.params.projection.frustum.left !== -s.params.projection.frustum.right)).toBe(true);
+    expect(
+      scenes.some(
+        (s) =>
+          s.params.projection.kind === 'frustum' &&
+          s.params.projection.frustum.left !== -s.params.projection.frustum.right,
+      ),
+    ).toBe(true);
   });
 });
 
@@ -146,7 +180,13 @@ describe('practice exercises against the references', () => {
       fc.property(seeds, levels, (seed, level) => {
         const ex = makeExercise('compute', seed, level);
         const ref = reference(ex.scene).run(vertexOf(modelById(ex.scene.model), ex.vertex));
-        const want = { world: ref.world.slice(0, 3), view: ref.view.slice(0, 3), clip: ref.clip, ndc: ref.ndc, screen: ref.screen }[ex.space!];
+        const want = {
+          world: ref.world.slice(0, 3),
+          view: ref.view.slice(0, 3),
+          clip: ref.clip,
+          ndc: ref.ndc,
+          screen: ref.screen,
+        }[ex.space!];
         expect(close(ex.expected!, want, 1e-9)).toBe(true);
         expect(ex.prompt).toContain(`±${ex.tolerance}`);
       }),
@@ -178,7 +218,8 @@ describe('practice exercises against the references', () => {
         if (ref.clip[3]! > 0) {
           const low = API_INFO[ex.scene.params.api!].range === 'ZO' ? 0 : -1;
           const [x, y, z] = ref.ndc as [number, number, number];
-          for (const gap of [x + 1, x - 1, y + 1, y - 1, z - low, z - 1]) expect(Math.abs(gap)).toBeGreaterThan(0.01 - 1e-9);
+          for (const gap of [x + 1, x - 1, y + 1, y - 1, z - low, z - 1])
+            expect(Math.abs(gap)).toBeGreaterThan(0.01 - 1e-9);
         }
       }),
       { numRuns: 400 },
@@ -195,7 +236,10 @@ describe('practice exercises against the references', () => {
       found[key]++;
       const { P } = reference(s);
       const pl = practicePipeline(s);
-      const n = s.params.projection.kind === 'perspective' ? s.params.projection.perspective.near : s.params.projection.frustum.near;
+      const n =
+        s.params.projection.kind === 'perspective'
+          ? s.params.projection.perspective.near
+          : s.params.projection.frustum.near;
       for (const [view, want] of [
         [[0, 100, -5, 1], ['top']],
         [[0, -100, -5, 1], ['bottom']],
@@ -220,7 +264,14 @@ describe('practice exercises against the references', () => {
         const rowsOf = (m: readonly number[]) => [0, 1, 2, 3].map((i) => [0, 1, 2, 3].map((j) => m[j * 4 + i]!));
         const refRows = rowsOf(P);
         expect(ex.options!.length).toBe(4);
-        for (const o of ex.options!) expect(Math.abs(mat4.determinant(new Float64Array(o.rows[0]!.flatMap((_, j) => o.rows.map((r) => r[j]!))) as unknown as mat4))).toBeGreaterThan(1e-9);
+        for (const o of ex.options!)
+          expect(
+            Math.abs(
+              mat4.determinant(
+                new Float64Array(o.rows[0]!.flatMap((_, j) => o.rows.map((r) => r[j]!))) as unknown as mat4,
+              ),
+            ),
+          ).toBeGreaterThan(1e-9);
         const same = ex.options!.map((o) => close(o.rows.flat(), refRows.flat(), 1e-12));
         expect(same.filter(Boolean).length).toBe(1);
         expect(same[ex.answerIndex!]).toBe(true);
@@ -234,13 +285,24 @@ describe('practice exercises against the references', () => {
             const c = rows.map((r) => r[0]! * v[0]! + r[1]! * v[1]! + r[2]! * v[2]! + r[3]! * v[3]!);
             if (!(c[3]! > 0)) return null;
             const flip = api.windowYDown !== api.ndcYDown;
-            return [vp.x + ((c[0]! / c[3]! + 1) / 2) * vp.width, vp.y + ((flip ? 1 - c[1]! / c[3]! : c[1]! / c[3]! + 1) / 2) * vp.height];
+            return [
+              vp.x + ((c[0]! / c[3]! + 1) / 2) * vp.width,
+              vp.y + ((flip ? 1 - c[1]! / c[3]! : c[1]! / c[3]! + 1) / 2) * vp.height,
+            ];
           });
         const right = image(refRows);
         ex.options!.forEach((o, k) => {
           if (k === ex.answerIndex) return;
           const img = image(o.rows.map((r) => [...r]));
-          const d = Math.max(...img.map((p, i) => (!p || !right[i] ? (p === right[i] ? 0 : Infinity) : Math.hypot(p[0]! - right[i]![0]!, p[1]! - right[i]![1]!))));
+          const d = Math.max(
+            ...img.map((p, i) =>
+              !p || !right[i]
+                ? p === right[i]
+                  ? 0
+                  : Infinity
+                : Math.hypot(p[0]! - right[i]![0]!, p[1]! - right[i]![1]!),
+            ),
+          );
           expect(d).toBeGreaterThanOrEqual(MIN_IMAGE_DIFFERENCE_PX);
         });
       }),
@@ -254,17 +316,27 @@ describe('checking answers', () => {
     const v = checkNumbers([1, 2, 3], [1.004, 2.5, 2.9], 0.01, ['x', 'y', 'z']);
     expect(v.correct).toBe(false);
     expect(v.message).toBe('y is too large; z is too small; x is right (each within ±0.01 is right).');
-    expect(v.parts).toEqual([{ name: 'x', ok: true, direction: 'right' }, { name: 'y', ok: false, direction: 'too large' }, { name: 'z', ok: false, direction: 'too small' }]);
+    expect(v.parts).toEqual([
+      { name: 'x', ok: true, direction: 'right' },
+      { name: 'y', ok: false, direction: 'too large' },
+      { name: 'z', ok: false, direction: 'too small' },
+    ]);
     expect(checkNumbers([1, 2, 3], [1.004, 2, 3.01], 0.01, ['x', 'y', 'z']).correct).toBe(true);
   });
 
   it('an answer built from the expected numbers is right, and one nudged past the tolerance is not', () => {
     fc.assert(
-      fc.property(seeds, levels, fc.constantFrom('compute' as const, 'pixel' as const, 'depth' as const), fc.boolean(), (seed, level, kind, nudge) => {
-        const ex = makeExercise(kind, seed, level);
-        const got = ex.expected!.map((e, i) => (nudge && i === 0 ? e + ex.tolerance! * 2 : e));
-        expect(checkAnswer(ex, { numbers: got }).correct).toBe(!nudge);
-      }),
+      fc.property(
+        seeds,
+        levels,
+        fc.constantFrom('compute' as const, 'pixel' as const, 'depth' as const),
+        fc.boolean(),
+        (seed, level, kind, nudge) => {
+          const ex = makeExercise(kind, seed, level);
+          const got = ex.expected!.map((e, i) => (nudge && i === 0 ? e + ex.tolerance! * 2 : e));
+          expect(checkAnswer(ex, { numbers: got }).correct).toBe(!nudge);
+        },
+      ),
     );
   });
 
@@ -289,7 +361,9 @@ describe('checking answers', () => {
         const ex = makeExercise('clipped', seed, level);
         expect(checkAnswer(ex, { kept: true }).correct).toBe(ex.planes!.length === 0);
         for (const p of ex.planes!) expect(checkAnswer(ex, { plane: p }).correct).toBe(true);
-        const inside = (['left', 'right', 'bottom', 'top', 'near', 'far'] as const).filter((p) => !ex.planes!.includes(p));
+        const inside = (['left', 'right', 'bottom', 'top', 'near', 'far'] as const).filter(
+          (p) => !ex.planes!.includes(p),
+        );
         for (const p of inside) expect(checkAnswer(ex, { plane: p }).correct).toBe(false);
       }),
     );
@@ -299,10 +373,17 @@ describe('checking answers', () => {
 describe('practice links', () => {
   it('a set round-trips through its link', () => {
     fc.assert(
-      fc.property(fc.uniqueArray(fc.constantFrom(...PRACTICE_KINDS), { minLength: 1, maxLength: 7 }), fc.integer({ min: 1, max: MAX_SET }), levels, seeds, fc.option(fc.constantFrom(...PRACTICE_MODELS), { nil: undefined }), (kinds, count, level, seed, model) => {
-        const set = { kinds, count, level: level as Level, seed, ...(model ? { model } : {}) };
-        expect(parsePractice(encodePractice(set))).toEqual({ set });
-      }),
+      fc.property(
+        fc.uniqueArray(fc.constantFrom(...PRACTICE_KINDS), { minLength: 1, maxLength: 7 }),
+        fc.integer({ min: 1, max: MAX_SET }),
+        levels,
+        seeds,
+        fc.option(fc.constantFrom(...PRACTICE_MODELS), { nil: undefined }),
+        (kinds, count, level, seed, model) => {
+          const set = { kinds, count, level: level as Level, seed, ...(model ? { model } : {}) };
+          expect(parsePractice(encodePractice(set))).toEqual({ set });
+        },
+      ),
     );
   });
 
@@ -311,7 +392,8 @@ describe('practice links', () => {
     const got = parsePractice('set:compute,matrix:4:3:9');
     expect('set' in got).toBe(true);
     if (!('set' in got)) return;
-    const a = exercisesOf(got.set), b = exercisesOf(got.set);
+    const a = exercisesOf(got.set),
+      b = exercisesOf(got.set);
     expect(a.map((e) => e.kind)).toEqual(['compute', 'matrix', 'compute', 'matrix']);
     expect(a.map((e) => e.seed)).toEqual(b.map((e) => e.seed));
     expect(a.every((e) => e.level === 3)).toBe(true);
@@ -337,7 +419,8 @@ describe('practice links', () => {
 
 describe('the parts of an answer in numbers, as the fields are labelled and the verdict names them', () => {
   it('names each coordinate of its space, with px for a window x and y', () => {
-    const labels = (kind: 'compute' | 'pixel' | 'depth', space?: 'world' | 'clip' | 'screen') => answerParts({ kind, space }).map((p) => (p.unit ? `${p.name} (${p.unit})` : p.name));
+    const labels = (kind: 'compute' | 'pixel' | 'depth', space?: 'world' | 'clip' | 'screen') =>
+      answerParts({ kind, space }).map((p) => (p.unit ? `${p.name} (${p.unit})` : p.name));
     expect(labels('compute', 'world')).toEqual(['x', 'y', 'z']);
     expect(labels('compute', 'clip')).toEqual(['x', 'y', 'z', 'w']);
     expect(labels('compute', 'screen')).toEqual(['x (px)', 'y (px)', 'depth']);
@@ -352,27 +435,45 @@ describe('the parts of an answer in numbers, as the fields are labelled and the 
  * three.js / gl-matrix, the typed one as given, the division and the
  * viewport written out.
  */
-function referencePicture(s: PracticeScene, stage: 'modeling' | 'viewing' | 'projection', rows: readonly (readonly number[])[]) {
+function referencePicture(
+  s: PracticeScene,
+  stage: 'modeling' | 'viewing' | 'projection',
+  rows: readonly (readonly number[])[],
+) {
   const p = s.params;
   const { o, cam } = threeModelView(p);
-  const colMajor = (r: readonly (readonly number[])[]) => [0, 1, 2, 3].flatMap((j) => [0, 1, 2, 3].map((i) => r[i]![j]!)) as unknown as mat4;
+  const colMajor = (r: readonly (readonly number[])[]) =>
+    [0, 1, 2, 3].flatMap((j) => [0, 1, 2, 3].map((i) => r[i]![j]!)) as unknown as mat4;
   const M = stage === 'modeling' ? colMajor(rows) : (o.matrix.elements as unknown as mat4);
   const V = stage === 'viewing' ? colMajor(rows) : (cam.matrixWorldInverse.elements as unknown as mat4);
-  const P = stage === 'projection' ? colMajor(rows) : (reference({ ...s, params: { ...p, projection: { ...p.projection, matrix: null } } }).P as unknown as mat4);
+  const P =
+    stage === 'projection'
+      ? colMajor(rows)
+      : (reference({ ...s, params: { ...p, projection: { ...p.projection, matrix: null } } }).P as unknown as mat4);
   const api = API_INFO[p.api!];
   const vp = p.viewport;
   const m = modelById(s.model);
   return Array.from({ length: vertexCount(m) }, (_, i) => {
     const q = vertexOf(m, i);
-    const clip = vec4.transformMat4(v64(), vec4.transformMat4(v64(), vec4.transformMat4(v64(), [q[0], q[1], q[2], 1], M), V), P);
+    const clip = vec4.transformMat4(
+      v64(),
+      vec4.transformMat4(v64(), vec4.transformMat4(v64(), [q[0], q[1], q[2], 1], M), V),
+      P,
+    );
     const w = clip[3]!;
     if (!(w > 0)) return null;
     const flip = api.windowYDown !== api.ndcYDown;
-    return [vp.x + ((clip[0]! / w + 1) / 2) * vp.width, vp.y + ((flip ? 1 - clip[1]! / w : clip[1]! / w + 1) / 2) * vp.height, clip] as const;
+    return [
+      vp.x + ((clip[0]! / w + 1) / 2) * vp.width,
+      vp.y + ((flip ? 1 - clip[1]! / w : clip[1]! / w + 1) / 2) * vp.height,
+      clip,
+    ] as const;
   });
 }
 const farthest = (a: ReturnType<typeof referencePicture>, b: ReturnType<typeof referencePicture>) =>
-  Math.max(...a.map((p, i) => (!p || !b[i] ? (p === b[i] ? 0 : Infinity) : Math.hypot(p[0] - b[i]![0], p[1] - b[i]![1]))));
+  Math.max(
+    ...a.map((p, i) => (!p || !b[i] ? (p === b[i] ? 0 : Infinity) : Math.hypot(p[0] - b[i]![0], p[1] - b[i]![1]))),
+  );
 
 describe('repair: one wrong cell, found and fixed', () => {
   it('the matrix shown is the reference stage matrix (to the 3 decimals shown) with exactly one cell changed, and that change moves the picture', () => {
@@ -386,11 +487,18 @@ describe('repair: one wrong cell, found and fixed', () => {
         // The right matrix, by the references: three.js's Object3D and camera, gl-matrix's projection.
         const { P } = reference({ ...s, params: { ...s.params, [r.stage]: { ...s.params[r.stage], matrix: null } } });
         const { o, cam } = threeModelView(s.params);
-        const e = r.stage === 'modeling' ? o.matrix.elements : r.stage === 'viewing' ? cam.matrixWorldInverse.elements : P;
-        for (let i = 0; i < 4; i++) for (let j = 0; j < 4; j++) expect(Math.abs(r.right[i]![j]! - e[j * 4 + i]!)).toBeLessThanOrEqual(5e-4 + 1e-12);
-        const changed = r.right.flatMap((row, i) => row.map((v, j) => (v !== r.wrong[i]![j] ? [i, j] : null))).filter(Boolean);
+        const e =
+          r.stage === 'modeling' ? o.matrix.elements : r.stage === 'viewing' ? cam.matrixWorldInverse.elements : P;
+        for (let i = 0; i < 4; i++)
+          for (let j = 0; j < 4; j++)
+            expect(Math.abs(r.right[i]![j]! - e[j * 4 + i]!)).toBeLessThanOrEqual(5e-4 + 1e-12);
+        const changed = r.right
+          .flatMap((row, i) => row.map((v, j) => (v !== r.wrong[i]![j] ? [i, j] : null)))
+          .filter(Boolean);
         expect(changed).toEqual([r.cell]);
-        expect(farthest(referencePicture(s, r.stage, r.wrong), referencePicture(s, r.stage, r.right))).toBeGreaterThanOrEqual(MIN_WRONG_PX);
+        expect(
+          farthest(referencePicture(s, r.stage, r.wrong), referencePicture(s, r.stage, r.right)),
+        ).toBeGreaterThanOrEqual(MIN_WRONG_PX);
       }),
       { numRuns: 60 },
     );
@@ -401,8 +509,12 @@ describe('repair: one wrong cell, found and fixed', () => {
       fc.property(seeds, levels, (seed, level) => {
         const ex = makeExercise('repair', seed, level);
         const r = ex.repair!;
-        const fixed = r.wrong.map((row, i) => row.map((v, j) => (i === r.cell[0] && j === r.cell[1] ? r.right[i]![j]! : v)));
-        expect(farthest(referencePicture(ex.scene, r.stage, fixed), referencePicture(ex.scene, r.stage, r.right))).toBeLessThan(1e-9);
+        const fixed = r.wrong.map((row, i) =>
+          row.map((v, j) => (i === r.cell[0] && j === r.cell[1] ? r.right[i]![j]! : v)),
+        );
+        expect(
+          farthest(referencePicture(ex.scene, r.stage, fixed), referencePicture(ex.scene, r.stage, r.right)),
+        ).toBeLessThan(1e-9);
         expect(checkAnswer(ex, { matrix: fixed as never }).correct).toBe(true);
         expect(checkAnswer(ex, { matrix: r.wrong }).correct).toBe(false);
       }),
@@ -419,8 +531,11 @@ describe('repair: one wrong cell, found and fixed', () => {
         const vp = ex.scene.params.viewport;
         const api = API_INFO[ex.scene.params.api!];
         const flip = api.windowYDown !== api.ndcYDown;
-        const rowsWith = (i: number, j: number, v: number) => r.wrong.map((row, a) => row.map((x, b) => (a === i && b === j ? v : x)));
-        const cells = (r.stage === 'projection' ? [0, 1, 2, 3] : [0, 1, 2]).flatMap((i) => [0, 1, 2, 3].map((j) => [i, j] as const));
+        const rowsWith = (i: number, j: number, v: number) =>
+          r.wrong.map((row, a) => row.map((x, b) => (a === i && b === j ? v : x)));
+        const cells = (r.stage === 'projection' ? [0, 1, 2, 3] : [0, 1, 2]).flatMap((i) =>
+          [0, 1, 2, 3].map((j) => [i, j] as const),
+        );
         for (const [i, j] of cells) {
           if (i === r.cell[0] && j === r.cell[1]) continue;
           // Clip coordinates are affine in the cell: clip(c₀ + u) = clip(c₀) + u·g; solve each vertex's x_ndc or y_ndc = target's for u.
@@ -430,14 +545,19 @@ describe('repair: one wrong cell, found and fixed', () => {
           const tries: number[] = [];
           target.forEach((t, k) => {
             if (!t || !a[k] || !b[k]) return;
-            const ca = a[k]![2], cb = b[k]![2];
-            const ndc = [((t[0] - vp.x) / vp.width) * 2 - 1, flip ? 1 - ((t[1] - vp.y) / vp.height) * 2 : ((t[1] - vp.y) / vp.height) * 2 - 1];
+            const ca = a[k]![2],
+              cb = b[k]![2];
+            const ndc = [
+              ((t[0] - vp.x) / vp.width) * 2 - 1,
+              flip ? 1 - ((t[1] - vp.y) / vp.height) * 2 : ((t[1] - vp.y) / vp.height) * 2 - 1,
+            ];
             for (const axis of [0, 1]) {
               const den = cb[axis]! - ca[axis]! - ndc[axis]! * (cb[3]! - ca[3]!);
               if (Math.abs(den) > 1e-12) tries.push(c0 + (ndc[axis]! * ca[3]! - ca[axis]!) / den);
             }
           });
-          for (const v of tries) expect(farthest(referencePicture(ex.scene, r.stage, rowsWith(i, j, v)), target)).toBeGreaterThan(3);
+          for (const v of tries)
+            expect(farthest(referencePicture(ex.scene, r.stage, rowsWith(i, j, v)), target)).toBeGreaterThan(3);
         }
       }),
       { numRuns: 40 },
@@ -516,7 +636,10 @@ describe('set up: a goal met by moving parameters', () => {
     const goal = ex.setup!.goal as { kind: 'near'; vertex: number; within: number };
     const p = ex.scene.params;
     const d = -reference(ex.scene).run(vertexOf(modelById(ex.scene.model), goal.vertex)).view[2]!;
-    const at = (near: number) => ({ ...p, projection: { ...p.projection, perspective: { ...p.projection.perspective, near } } });
+    const at = (near: number) => ({
+      ...p,
+      projection: { ...p.projection, perspective: { ...p.projection.perspective, near } },
+    });
     const cut = checkAnswer(ex, { params: at(d + 0.3) });
     expect(cut.correct).toBe(false);
     expect(cut.message).toContain('cuts it');
@@ -530,24 +653,43 @@ describe('set up: a goal met by moving parameters', () => {
 
 describe('practice on a model of the student’s choosing', () => {
   it('a set may be on any model but the million triangles, named in its link; a bad one is said', () => {
-    expect(parsePractice('set:compute,repair:4:2:9:sphere')).toEqual({ set: { kinds: ['compute', 'repair'], count: 4, level: 2, seed: 9, model: 'sphere' } });
-    expect(parsePractice('pixel:42:3:file')).toEqual({ set: { kinds: ['pixel'], count: 1, level: 3, seed: 42, model: 'file' } });
-    expect(parsePractice('set:compute:4:2:9:mesh-1m')).toMatchObject({ problem: expect.stringContaining('not a model to practise on') });
-    expect(parsePractice('pixel:42:3:cube:extra')).toMatchObject({ problem: expect.stringContaining('too many parts') });
-    for (const ex of exercisesOf({ kinds: [...PRACTICE_KINDS], count: 7, level: 2, seed: 3, model: 'sphere' })) expect(ex.scene.model).toBe('sphere');
+    expect(parsePractice('set:compute,repair:4:2:9:sphere')).toEqual({
+      set: { kinds: ['compute', 'repair'], count: 4, level: 2, seed: 9, model: 'sphere' },
+    });
+    expect(parsePractice('pixel:42:3:file')).toEqual({
+      set: { kinds: ['pixel'], count: 1, level: 3, seed: 42, model: 'file' },
+    });
+    expect(parsePractice('set:compute:4:2:9:mesh-1m')).toMatchObject({
+      problem: expect.stringContaining('not a model to practise on'),
+    });
+    expect(parsePractice('pixel:42:3:cube:extra')).toMatchObject({
+      problem: expect.stringContaining('too many parts'),
+    });
+    for (const ex of exercisesOf({ kinds: [...PRACTICE_KINDS], count: 7, level: 2, seed: 3, model: 'sphere' }))
+      expect(ex.scene.model).toBe('sphere');
   });
 
   it('an OBJ file’s vertex is asked for by its number and its v line, and the answer is that vertex’s, by the reference chain', () => {
     // A file as the page registers it: vertex k is the file's line v k + 1 (kept as the file lists them).
     const verts = [0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1, -1, 0.5, 0.2];
-    registerModel({ id: 'file', title: 'my.obj', vertices: new Float64Array(verts), triangles: new Uint32Array([0, 1, 2, 0, 1, 3, 0, 3, 2, 1, 2, 3, 4, 1, 2, 5, 0, 2]), triangleColors: new Float32Array(18).fill(0.5), numbered: true, objNumbering: true });
+    registerModel({
+      id: 'file',
+      title: 'my.obj',
+      vertices: new Float64Array(verts),
+      triangles: new Uint32Array([0, 1, 2, 0, 1, 3, 0, 3, 2, 1, 2, 3, 4, 1, 2, 5, 0, 2]),
+      triangleColors: new Float32Array(18).fill(0.5),
+      numbered: true,
+      objNumbering: true,
+    });
     for (let seed = 0; seed < 20; seed++) {
       const ex = makeExercise('compute', seed, 2, 'file');
       expect(ex.scene.model).toBe('file');
       expect(ex.prompt).toContain(`ertex ${ex.vertex} (line v ${ex.vertex + 1} of the file)`);
       const q = verts.slice(3 * ex.vertex, 3 * ex.vertex + 3) as [number, number, number];
       const t = reference(ex.scene).run(q);
-      const want = { world: t.world.slice(0, 3), view: t.view.slice(0, 3), clip: t.clip, ndc: t.ndc, screen: t.screen }[ex.space!];
+      const want = { world: t.world.slice(0, 3), view: t.view.slice(0, 3), clip: t.clip, ndc: t.ndc, screen: t.screen }[
+        ex.space!
+      ];
       expect(close(ex.expected!, want, 1e-9)).toBe(true);
     }
   });

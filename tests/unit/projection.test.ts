@@ -20,21 +20,25 @@ const DEG = Math.PI / 180;
 const ref = { fovyDeg: 60, aspect: 1.5, near: 0.5, far: 20 };
 const box: FrustumBounds = { left: -2, right: 3, bottom: -1, top: 2, near: 0.5, far: 20 };
 
-const perspectiveArb = fc.record({
-  fovyDeg: fc.double({ min: 1, max: 179, noNaN: true }),
-  aspect: fc.double({ min: 0.1, max: 10, noNaN: true }),
-  near: fc.double({ min: 0.01, max: 10, noNaN: true }),
-  far: fc.double({ min: 0.5, max: 1000, noNaN: true }),
-}).filter((p) => p.far > p.near * 1.01);
+const perspectiveArb = fc
+  .record({
+    fovyDeg: fc.double({ min: 1, max: 179, noNaN: true }),
+    aspect: fc.double({ min: 0.1, max: 10, noNaN: true }),
+    near: fc.double({ min: 0.01, max: 10, noNaN: true }),
+    far: fc.double({ min: 0.5, max: 1000, noNaN: true }),
+  })
+  .filter((p) => p.far > p.near * 1.01);
 
-const boundsArb = fc.record({
-  left: fc.double({ min: -10, max: -0.1, noNaN: true }),
-  right: fc.double({ min: 0.1, max: 10, noNaN: true }),
-  bottom: fc.double({ min: -10, max: -0.1, noNaN: true }),
-  top: fc.double({ min: 0.1, max: 10, noNaN: true }),
-  near: fc.double({ min: 0.01, max: 10, noNaN: true }),
-  far: fc.double({ min: 0.5, max: 1000, noNaN: true }),
-}).filter((b) => b.far > b.near * 1.01);
+const boundsArb = fc
+  .record({
+    left: fc.double({ min: -10, max: -0.1, noNaN: true }),
+    right: fc.double({ min: 0.1, max: 10, noNaN: true }),
+    bottom: fc.double({ min: -10, max: -0.1, noNaN: true }),
+    top: fc.double({ min: 0.1, max: 10, noNaN: true }),
+    near: fc.double({ min: 0.01, max: 10, noNaN: true }),
+    far: fc.double({ min: 0.5, max: 1000, noNaN: true }),
+  })
+  .filter((b) => b.far > b.near * 1.01);
 
 describe('perspective projection', () => {
   it('matches the reference values of PIPELINE.md (θ_fovy 60°, a 1.5, n 0.5, f 20, OpenGL depth)', () => {
@@ -81,7 +85,16 @@ describe('perspective projection', () => {
     const right = top * ref.aspect;
     const webgpu = new Matrix4().makePerspective(-right, right, top, -top, ref.near, ref.far, WebGPUCoordinateSystem);
     expectClose(perspectiveZO(ref), webgpu.elements, 1e-12);
-    const reversed = new Matrix4().makePerspective(-right, right, top, -top, ref.near, ref.far, WebGPUCoordinateSystem, true);
+    const reversed = new Matrix4().makePerspective(
+      -right,
+      right,
+      top,
+      -top,
+      ref.near,
+      ref.far,
+      WebGPUCoordinateSystem,
+      true,
+    );
     expectClose(withDepthConvention(perspectiveZO(ref), { range: 'ZO', reversed: true }), reversed.elements, 1e-12);
   });
 
@@ -107,19 +120,27 @@ describe('perspective projection', () => {
     // gl-matrix determinant as the reference.
     expect(mat4.determinant(perspectiveNO(ref))).toBeLessThan(0);
     expect(mat4.determinant(perspectiveZO(ref))).toBeLessThan(0);
-    expect(mat4.determinant(withDepthConvention(perspectiveZO(ref), { range: 'ZO', reversed: true }))).toBeGreaterThan(0);
+    expect(mat4.determinant(withDepthConvention(perspectiveZO(ref), { range: 'ZO', reversed: true }))).toBeGreaterThan(
+      0,
+    );
   });
 
   it('P⁻¹ P = I, and points inside the frustum land inside the NDC cube', () => {
     fc.assert(
-      fc.property(perspectiveArb, fc.double({ min: 0, max: 1, noNaN: true }), fc.double({ min: -0.99, max: 0.99, noNaN: true }), fc.double({ min: -0.99, max: 0.99, noNaN: true }), (p, s, u, v) => {
-        const P = perspectiveNO(p);
-        expectClose(multiply(invert(P)!, P), identity(), 1e-6);
-        const dist = p.near + s * (p.far - p.near);
-        const half = dist * Math.tan((p.fovyDeg / 2) * DEG);
-        const [x, y, z, w] = transform(P, [u * half * p.aspect, v * half, -dist, 1]);
-        for (const c of [x / w, y / w, z / w]) expect(Math.abs(c)).toBeLessThanOrEqual(1 + 1e-9);
-      }),
+      fc.property(
+        perspectiveArb,
+        fc.double({ min: 0, max: 1, noNaN: true }),
+        fc.double({ min: -0.99, max: 0.99, noNaN: true }),
+        fc.double({ min: -0.99, max: 0.99, noNaN: true }),
+        (p, s, u, v) => {
+          const P = perspectiveNO(p);
+          expectClose(multiply(invert(P)!, P), identity(), 1e-6);
+          const dist = p.near + s * (p.far - p.near);
+          const half = dist * Math.tan((p.fovyDeg / 2) * DEG);
+          const [x, y, z, w] = transform(P, [u * half * p.aspect, v * half, -dist, 1]);
+          for (const c of [x / w, y / w, z / w]) expect(Math.abs(c)).toBeLessThanOrEqual(1 + 1e-9);
+        },
+      ),
     );
   });
 });
@@ -129,9 +150,25 @@ describe('general frustum', () => {
     fc.assert(
       fc.property(boundsArb, (b) => {
         expectClose(frustumNO(b), mat4.frustum(out16(), b.left, b.right, b.bottom, b.top, b.near, b.far), 1e-9);
-        const gl = new Matrix4().makePerspective(b.left, b.right, b.top, b.bottom, b.near, b.far, WebGLCoordinateSystem);
+        const gl = new Matrix4().makePerspective(
+          b.left,
+          b.right,
+          b.top,
+          b.bottom,
+          b.near,
+          b.far,
+          WebGLCoordinateSystem,
+        );
         expectClose(frustumNO(b), gl.elements, 1e-9);
-        const gpu = new Matrix4().makePerspective(b.left, b.right, b.top, b.bottom, b.near, b.far, WebGPUCoordinateSystem);
+        const gpu = new Matrix4().makePerspective(
+          b.left,
+          b.right,
+          b.top,
+          b.bottom,
+          b.near,
+          b.far,
+          WebGPUCoordinateSystem,
+        );
         expectClose(frustumZO(b), gpu.elements, 1e-9);
       }),
     );
@@ -168,9 +205,26 @@ describe('orthographic projection', () => {
       fc.property(boundsArb, (b) => {
         expectClose(orthographicNO(b), mat4.orthoNO(out16(), b.left, b.right, b.bottom, b.top, b.near, b.far), 1e-9);
         expectClose(orthographicZO(b), mat4.orthoZO(out16(), b.left, b.right, b.bottom, b.top, b.near, b.far), 1e-9);
-        const gl = new Matrix4().makeOrthographic(b.left, b.right, b.top, b.bottom, b.near, b.far, WebGLCoordinateSystem);
+        const gl = new Matrix4().makeOrthographic(
+          b.left,
+          b.right,
+          b.top,
+          b.bottom,
+          b.near,
+          b.far,
+          WebGLCoordinateSystem,
+        );
         expectClose(orthographicNO(b), gl.elements, 1e-9);
-        const rev = new Matrix4().makeOrthographic(b.left, b.right, b.top, b.bottom, b.near, b.far, WebGPUCoordinateSystem, true);
+        const rev = new Matrix4().makeOrthographic(
+          b.left,
+          b.right,
+          b.top,
+          b.bottom,
+          b.near,
+          b.far,
+          WebGPUCoordinateSystem,
+          true,
+        );
         expectClose(withDepthConvention(orthographicZO(b), { range: 'ZO', reversed: true }), rev.elements, 1e-9);
       }),
     );

@@ -4,7 +4,9 @@ import { join } from 'node:path';
 
 /** The layers of DESIGN.md: the core is pure math, three.js lives only in src/render. */
 function files(dir: string): string[] {
-  return readdirSync(dir, { withFileTypes: true }).flatMap((e) => (e.isDirectory() ? files(join(dir, e.name)) : e.name.endsWith('.ts') ? [join(dir, e.name)] : []));
+  return readdirSync(dir, { withFileTypes: true }).flatMap((e) =>
+    e.isDirectory() ? files(join(dir, e.name)) : e.name.endsWith('.ts') ? [join(dir, e.name)] : [],
+  );
 }
 
 describe('layer boundaries', () => {
@@ -23,6 +25,7 @@ describe('layer boundaries', () => {
   });
 
   it('no HTML is built from strings', () => {
-    for (const f of files('src')) expect(readFileSync(f, 'utf8'), f).not.toMatch(/innerHTML|outerHTML|insertAdjacentHTML|eval\(|new Function\(/);
+    for (const f of files('src'))
+      expect(readFileSync(f, 'utf8'), f).not.toMatch(/innerHTML|outerHTML|insertAdjacentHTML|eval\(|new Function\(/);
   });
 });

@@ -1,5 +1,16 @@
 import { describe, expect, it } from 'vitest';
-import { BufferGeometry, Float32BufferAttribute, Group, Mesh, MeshBasicMaterial, Object3D, PerspectiveCamera, Scene, ShaderMaterial, Matrix4 } from 'three';
+import {
+  BufferGeometry,
+  Float32BufferAttribute,
+  Group,
+  Mesh,
+  MeshBasicMaterial,
+  Object3D,
+  PerspectiveCamera,
+  Scene,
+  ShaderMaterial,
+  Matrix4,
+} from 'three';
 import { drawSignature, sameSignature } from '../../src/render/signature';
 
 /** A scene like a view's: a mesh with a shader uniform, a line-like mesh, and a label-like object. */
@@ -7,7 +18,9 @@ function scene() {
   const s = new Scene();
   const g = new BufferGeometry();
   g.setAttribute('position', new Float32BufferAttribute([0, 0, 0, 1, 0, 0, 0, 1, 0], 3));
-  const shader = new ShaderMaterial({ uniforms: { spaceFromObject: { value: new Matrix4() }, morph: { value: 0 }, map: { value: null } } });
+  const shader = new ShaderMaterial({
+    uniforms: { spaceFromObject: { value: new Matrix4() }, morph: { value: 0 }, map: { value: null } },
+  });
   const mesh = new Mesh(g, shader);
   const basic = new Mesh(g, new MeshBasicMaterial({ color: 0x336699 }));
   const label = Object.assign(new Object3D(), { isCSS2DObject: true });
@@ -34,7 +47,13 @@ describe('drawSignature: a view is drawn again exactly when what it draws change
     const changes: [string, (t: ReturnType<typeof scene>) => void][] = [
       ['an object moves', (t) => t.basic.position.set(1, 0, 0)],
       ['the observer moves', (t) => t.camera.position.set(1, 0, 5)],
-      ['the observer zooms', (t) => { t.camera.fov = 30; return t.camera.updateProjectionMatrix(); }],
+      [
+        'the observer zooms',
+        (t) => {
+          t.camera.fov = 30;
+          return t.camera.updateProjectionMatrix();
+        },
+      ],
       ['a uniform matrix', (t) => t.shader.uniforms.spaceFromObject!.value.makeScale(2, 1, 1)],
       ['a uniform number', (t) => (t.shader.uniforms.morph!.value = 0.5)],
       ['a colour', (t) => t.basic.material.color.set(0xff0000)],

@@ -14,7 +14,12 @@ describe('the document in the URL', () => {
     const problems = applyLink(s.setState, decodeQuery('?model=cube&fovy=60&near=1&far=10&eye=3,2,5'));
     expect(problems).toEqual([]);
     const d = s.doc.value;
-    expect([d.model, d.projection.perspective.fovyDeg, d.projection.perspective.near, d.projection.perspective.far]).toEqual(['cube', 60, 1, 10]);
+    expect([
+      d.model,
+      d.projection.perspective.fovyDeg,
+      d.projection.perspective.near,
+      d.projection.perspective.far,
+    ]).toEqual(['cube', 60, 1, 10]);
     expect(d.viewing.eye).toEqual([3, 2, 5]);
   });
 
@@ -23,7 +28,13 @@ describe('the document in the URL', () => {
       fc.property(
         fc.record({
           // (+ 0 turns −0 into 0: a link writes both as 0)
-          t: fc.tuple(...[0, 1, 2].map(() => fc.double({ min: -9, max: 9, noNaN: true }).map((v) => v + 0)) as [fc.Arbitrary<number>, fc.Arbitrary<number>, fc.Arbitrary<number>]),
+          t: fc.tuple(
+            ...([0, 1, 2].map(() => fc.double({ min: -9, max: 9, noNaN: true }).map((v) => v + 0)) as [
+              fc.Arbitrary<number>,
+              fc.Arbitrary<number>,
+              fc.Arbitrary<number>,
+            ]),
+          ),
           fovy: fc.double({ min: 5, max: 170, noNaN: true }),
           near: fc.double({ min: 0.05, max: 4, noNaN: true }),
           kind: fc.constantFrom('perspective', 'orthographic', 'frustum'),
@@ -34,7 +45,14 @@ describe('the document in the URL', () => {
         }),
         (r) => {
           const a = createStore();
-          const ok = a.setState({ model: r.model, probe: 3, modeling: { translation: r.t }, projection: { kind: r.kind, perspective: { fovyDeg: r.fovy, near: r.near } }, depth: { range: r.range, reversed: r.reversed }, viewport: { width: r.w } });
+          const ok = a.setState({
+            model: r.model,
+            probe: 3,
+            modeling: { translation: r.t },
+            projection: { kind: r.kind, perspective: { fovyDeg: r.fovy, near: r.near } },
+            depth: { range: r.range, reversed: r.reversed },
+            viewport: { width: r.w },
+          });
           expect(ok).toEqual({ ok: true });
           const b = createStore();
           expect(applyLink(b.setState, decodeQuery(encodeQuery(a.doc.value)))).toEqual([]);
@@ -47,7 +65,10 @@ describe('the document in the URL', () => {
 
   it('names each unknown or invalid parameter, keeps the defaults for those, applies the rest', () => {
     const s = createStore();
-    const problems = applyLink(s.setState, decodeQuery('?fovy=abc&near=20&eye=1,2&bogus=1&__proto__=x&model=dragon&t=1,2,3'));
+    const problems = applyLink(
+      s.setState,
+      decodeQuery('?fovy=abc&near=20&eye=1,2&bogus=1&__proto__=x&model=dragon&t=1,2,3'),
+    );
     const by = Object.fromEntries(problems.map((p) => [p.path, p.message]));
     expect(Object.keys(by).sort()).toEqual(['__proto__', 'bogus', 'eye', 'fovy', 'model', 'near']);
     expect(by.fovy).toMatch(/“abc” is not a number/);
@@ -61,7 +82,12 @@ describe('the document in the URL', () => {
 
   it('a typed matrix travels as 16 numbers row by row', () => {
     const a = createStore();
-    const rows = [[1, 0.5, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]];
+    const rows = [
+      [1, 0.5, 0, 0],
+      [0, 1, 0, 0],
+      [0, 0, 1, 0],
+      [0, 0, 0, 1],
+    ];
     a.setState({ modeling: { matrix: rows } });
     const q = encodeQuery(a.doc.value);
     expect(q).toContain('M=1,0.5,0,0,0,1,0,0,0,0,1,0,0,0,0,1');
@@ -78,24 +104,69 @@ describe('every parameter of the link', () => {
     ['t', '1,-2,3.5', (d) => d.modeling.translation, [1, -2, 3.5]],
     ['rot', '10,20,30', (d) => d.modeling.rotationDeg, [10, 20, 30]],
     ['scale', '2,1,-1', (d) => d.modeling.scale, [2, 1, -1]],
-    ['M', '1,0,0,2,0,1,0,0,0,0,1,0,0,0,0,1', (d) => d.modeling.matrix, [[1, 0, 0, 2], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]],
+    [
+      'M',
+      '1,0,0,2,0,1,0,0,0,0,1,0,0,0,0,1',
+      (d) => d.modeling.matrix,
+      [
+        [1, 0, 0, 2],
+        [0, 1, 0, 0],
+        [0, 0, 1, 0],
+        [0, 0, 0, 1],
+      ],
+    ],
     ['eye', '0,1,6', (d) => d.viewing.eye, [0, 1, 6]],
     ['target', '0,1,0', (d) => d.viewing.target, [0, 1, 0]],
     ['up', '0,1,0.5', (d) => d.viewing.up, [0, 1, 0.5]],
-    ['V', '2,0,0,0,0,1,0,0,0,0,1,-5,0,0,0,1', (d) => d.viewing.matrix, [[2, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, -5], [0, 0, 0, 1]]],
+    [
+      'V',
+      '2,0,0,0,0,1,0,0,0,0,1,-5,0,0,0,1',
+      (d) => d.viewing.matrix,
+      [
+        [2, 0, 0, 0],
+        [0, 1, 0, 0],
+        [0, 0, 1, -5],
+        [0, 0, 0, 1],
+      ],
+    ],
     ['proj', 'orthographic', (d) => d.projection.kind, 'orthographic'],
     ['fovy', '60', (d) => d.projection.perspective.fovyDeg, 60],
     ['aspect', '2', (d) => [d.projection.perspective.aspect, d.projection.aspectLinked], [2, false]],
     ['near', '0.5', (d) => d.projection.perspective.near, 0.5],
     ['far', '50', (d) => d.projection.perspective.far, 50],
-    ['ortho', '-4,4,-3,3,0.5,20', (d) => d.projection.orthographic, { left: -4, right: 4, bottom: -3, top: 3, near: 0.5, far: 20 }],
-    ['frustum', '-1,1,-0.5,0.5,1,30', (d) => d.projection.frustum, { left: -1, right: 1, bottom: -0.5, top: 0.5, near: 1, far: 30 }],
-    ['P', '1,0,0.3,0,0,1,0,0,0,0,-1.2,-2.2,0,0,-1,0', (d) => d.projection.matrix, [[1, 0, 0.3, 0], [0, 1, 0, 0], [0, 0, -1.2, -2.2], [0, 0, -1, 0]]],
+    [
+      'ortho',
+      '-4,4,-3,3,0.5,20',
+      (d) => d.projection.orthographic,
+      { left: -4, right: 4, bottom: -3, top: 3, near: 0.5, far: 20 },
+    ],
+    [
+      'frustum',
+      '-1,1,-0.5,0.5,1,30',
+      (d) => d.projection.frustum,
+      { left: -1, right: 1, bottom: -0.5, top: 0.5, near: 1, far: 30 },
+    ],
+    [
+      'P',
+      '1,0,0.3,0,0,1,0,0,0,0,-1.2,-2.2,0,0,-1,0',
+      (d) => d.projection.matrix,
+      [
+        [1, 0, 0.3, 0],
+        [0, 1, 0, 0],
+        [0, 0, -1.2, -2.2],
+        [0, 0, -1, 0],
+      ],
+    ],
     ['depth', 'ZO', (d) => d.depth.range, 'ZO'],
     ['reversed', '1', (d) => d.depth.reversed, true],
     ['api', 'vulkan', (d) => d.api, 'vulkan'],
     ['inf', '1', (d) => d.projection.infiniteFar, true],
-    ['vp', '10,20,800,600', (d) => [d.viewport.x, d.viewport.y, d.viewport.width, d.viewport.height], [10, 20, 800, 600]],
+    [
+      'vp',
+      '10,20,800,600',
+      (d) => [d.viewport.x, d.viewport.y, d.viewport.width, d.viewport.height],
+      [10, 20, 800, 600],
+    ],
     ['vpdepth', '0.25,0.75', (d) => [d.viewport.near, d.viewport.far], [0.25, 0.75]],
     ['probe', '3', (d) => d.probe, 3],
   ];
@@ -122,31 +193,70 @@ describe('every parameter of the link', () => {
         fovy: fc.integer({ min: 1, max: 179 }).map(String),
         near: fc.double({ min: 0.01, max: 1.4, noNaN: true }).map(String),
         far: fc.integer({ min: 11, max: 500 }).map(String),
-        t: fc.tuple(fc.integer({ min: -9, max: 9 }), fc.integer({ min: -9, max: 9 }), fc.integer({ min: -9, max: 9 })).map((v) => v.join(',')),
+        t: fc
+          .tuple(fc.integer({ min: -9, max: 9 }), fc.integer({ min: -9, max: 9 }), fc.integer({ min: -9, max: 9 }))
+          .map((v) => v.join(',')),
         depth: fc.constantFrom('NO', 'ZO'),
         model: fc.constantFrom('letter-f', 'cube'),
       },
       { requiredKeys: [] },
     );
-    const hostileKey = fc.oneof(fc.constantFrom('__proto__', 'constructor', 'prototype', 'toString', 'hasOwnProperty', 'valueOf', '__defineGetter__', 'M[0]', 'near.', ''), fc.string());
-    const hostileValue = fc.oneof(fc.constantFrom('NaN', 'Infinity', '-Infinity', '1e999', '', ',,,', '<script>alert(1)</script>', '{"__proto__":{"x":1}}', '0x10', '1_000', '\u0000'), fc.string(), fc.string({ unit: 'grapheme' }));
+    const hostileKey = fc.oneof(
+      fc.constantFrom(
+        '__proto__',
+        'constructor',
+        'prototype',
+        'toString',
+        'hasOwnProperty',
+        'valueOf',
+        '__defineGetter__',
+        'M[0]',
+        'near.',
+        '',
+      ),
+      fc.string(),
+    );
+    const hostileValue = fc.oneof(
+      fc.constantFrom(
+        'NaN',
+        'Infinity',
+        '-Infinity',
+        '1e999',
+        '',
+        ',,,',
+        '<script>alert(1)</script>',
+        '{"__proto__":{"x":1}}',
+        '0x10',
+        '1_000',
+        '\u0000',
+      ),
+      fc.string(),
+      fc.string({ unit: 'grapheme' }),
+    );
     fc.assert(
-      fc.property(valid, fc.array(fc.tuple(hostileKey, hostileValue), { maxLength: 8 }), fc.boolean(), (good, junk, junkFirst) => {
-        // Junk may name a real parameter: then it must not shadow the valid one, so those keys are left out of the junk.
-        const junkOk = junk.filter(([k]) => !(k in good));
-        const q = new URLSearchParams(junkFirst ? [...junkOk, ...Object.entries(good)] : [...Object.entries(good), ...junkOk]);
-        const s = createStore();
-        expect(() => applyLink(s.setState, decodeQuery(`?${q}`))).not.toThrow();
-        const d = s.doc.value;
-        if (good.fovy) expect(d.projection.perspective.fovyDeg).toBe(Number(good.fovy));
-        if (good.near) expect(d.projection.perspective.near).toBe(Number(good.near));
-        if (good.far) expect(d.projection.perspective.far).toBe(Number(good.far));
-        if (good.t) expect(d.modeling.translation).toEqual(good.t.split(',').map(Number));
-        if (good.depth) expect(d.depth.range).toBe(good.depth);
-        if (good.model) expect(d.model).toBe(good.model);
-        expect(({} as Record<string, unknown>).x).toBeUndefined();
-        expect(Object.hasOwn(Object.prototype, 'x')).toBe(false);
-      }),
+      fc.property(
+        valid,
+        fc.array(fc.tuple(hostileKey, hostileValue), { maxLength: 8 }),
+        fc.boolean(),
+        (good, junk, junkFirst) => {
+          // Junk may name a real parameter: then it must not shadow the valid one, so those keys are left out of the junk.
+          const junkOk = junk.filter(([k]) => !(k in good));
+          const q = new URLSearchParams(
+            junkFirst ? [...junkOk, ...Object.entries(good)] : [...Object.entries(good), ...junkOk],
+          );
+          const s = createStore();
+          expect(() => applyLink(s.setState, decodeQuery(`?${q}`))).not.toThrow();
+          const d = s.doc.value;
+          if (good.fovy) expect(d.projection.perspective.fovyDeg).toBe(Number(good.fovy));
+          if (good.near) expect(d.projection.perspective.near).toBe(Number(good.near));
+          if (good.far) expect(d.projection.perspective.far).toBe(Number(good.far));
+          if (good.t) expect(d.modeling.translation).toEqual(good.t.split(',').map(Number));
+          if (good.depth) expect(d.depth.range).toBe(good.depth);
+          if (good.model) expect(d.model).toBe(good.model);
+          expect(({} as Record<string, unknown>).x).toBeUndefined();
+          expect(Object.hasOwn(Object.prototype, 'x')).toBe(false);
+        },
+      ),
       { numRuns: 300 },
     );
   });

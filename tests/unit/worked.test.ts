@@ -26,17 +26,23 @@ describe('worked arithmetic', () => {
     if (viewing.kind !== 'product') throw new Error();
     viewing.rows.forEach((row, i) => {
       // Row i's coefficients are V's row i (column-major: V[4j + i]).
-      row.terms.forEach((t, j) => { expect(t.coefficient).toBeCloseTo(V[4 * j + i]!, 12); });
+      row.terms.forEach((t, j) => {
+        expect(t.coefficient).toBeCloseTo(V[4 * j + i]!, 12);
+      });
       expect(row.result).toBeCloseTo(view[i]!, 12);
     });
     const clip = Array.from(vec4.transformMat4(new Float64Array(4), view as unknown as vec4, P));
     const projection = steps[2]!;
     if (projection.kind !== 'product') throw new Error();
-    projection.rows.forEach((row, i) => { expect(row.result).toBeCloseTo(clip[i]!, 12); });
+    projection.rows.forEach((row, i) => {
+      expect(row.result).toBeCloseTo(clip[i]!, 12);
+    });
     const division = steps[3]!;
     if (division.kind !== 'division') throw new Error();
     expect(division.w).toBeCloseTo(clip[3]!, 12);
-    division.rows.forEach((row, i) => { expect(row.result).toBeCloseTo(clip[i]! / clip[3]!, 12); });
+    division.rows.forEach((row, i) => {
+      expect(row.result).toBeCloseTo(clip[i]! / clip[3]!, 12);
+    });
     // Viewport by hand: x_s = w_s/2 · x_ndc + s_x + w_s/2.
     const vp = steps[4]!;
     if (vp.kind !== 'product') throw new Error();
@@ -60,12 +66,22 @@ import fc from 'fast-check';
 describe('the division morph', () => {
   it('starts at the clip coordinates and ends at NDC', () => {
     fc.assert(
-      fc.property(fc.tuple(fc.double({ min: -10, max: 10, noNaN: true }), fc.double({ min: -10, max: 10, noNaN: true }), fc.double({ min: -10, max: 10, noNaN: true }), fc.double({ min: 0.01, max: 20, noNaN: true })), (c) => {
-        expect(morphToNdc(c, 0)).toEqual([c[0], c[1], c[2]]);
-        const n = ndcFromClip(c);
-        if (n.kind !== 'ndc') throw new Error();
-        morphToNdc(c, 1)!.forEach((v, i) => { expect(v).toBeCloseTo(n.ndc[i]!, 12); });
-      }),
+      fc.property(
+        fc.tuple(
+          fc.double({ min: -10, max: 10, noNaN: true }),
+          fc.double({ min: -10, max: 10, noNaN: true }),
+          fc.double({ min: -10, max: 10, noNaN: true }),
+          fc.double({ min: 0.01, max: 20, noNaN: true }),
+        ),
+        (c) => {
+          expect(morphToNdc(c, 0)).toEqual([c[0], c[1], c[2]]);
+          const n = ndcFromClip(c);
+          if (n.kind !== 'ndc') throw new Error();
+          morphToNdc(c, 1)!.forEach((v, i) => {
+            expect(v).toBeCloseTo(n.ndc[i]!, 12);
+          });
+        },
+      ),
     );
   });
   it('moves nothing when w = 1 (orthographic), and has no position for w ≤ 0 at s = 1', () => {

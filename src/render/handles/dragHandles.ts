@@ -4,7 +4,17 @@
  * the orbit controls see the pointer, and dragged with mouse or touch. While
  * one is dragged a label shows the value it changes.
  */
-import { Group, Mesh, MeshBasicMaterial, Raycaster, SphereGeometry, Vector2, Vector3, type Camera, type Object3D } from 'three';
+import {
+  Group,
+  Mesh,
+  MeshBasicMaterial,
+  Raycaster,
+  SphereGeometry,
+  Vector2,
+  Vector3,
+  type Camera,
+  type Object3D,
+} from 'three';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import { latestInTask } from '../../state/deferred';
 import { label, type P3 } from '../primitives';
@@ -57,8 +67,14 @@ export class DragHandles extends Group {
       this.visible = v;
       onChange();
     };
-    element.addEventListener('pointerenter', () => { this.hovering = true; return show(true); });
-    element.addEventListener('pointerleave', () => { this.hovering = false; return show(element.contains(document.activeElement)); });
+    element.addEventListener('pointerenter', () => {
+      this.hovering = true;
+      return show(true);
+    });
+    element.addEventListener('pointerleave', () => {
+      this.hovering = false;
+      return show(element.contains(document.activeElement));
+    });
     element.addEventListener('focusin', () => show(true));
     element.addEventListener('focusout', () => show(this.hovering));
     // Capture phase: a handle under the pointer is taken before the orbit controls start.
@@ -114,10 +130,14 @@ export class DragHandles extends Group {
     this.raycaster.setFromCamera(ndc, this.camera);
     // Touch has no hover: fingers get a larger target.
     const grow = e.pointerType === 'touch' ? 2.2 : 1.4;
-    this.meshes.forEach((m) => { m.scale.multiplyScalar(grow); });
+    this.meshes.forEach((m) => {
+      m.scale.multiplyScalar(grow);
+    });
     this.updateMatrixWorld(true);
     const hit = this.raycaster.intersectObjects(this.meshes, false)[0];
-    this.meshes.forEach((m) => { m.scale.divideScalar(grow); });
+    this.meshes.forEach((m) => {
+      m.scale.divideScalar(grow);
+    });
     if (!hit) return;
     const target = this.targets[this.meshes.indexOf(hit.object as Mesh)];
     if (!target) return;
@@ -164,6 +184,8 @@ export class DragHandles extends Group {
   }
 
   override dispose(): void {
-    this.meshes.forEach((m) => { (m.material as MeshBasicMaterial).dispose(); });
+    this.meshes.forEach((m) => {
+      (m.material as MeshBasicMaterial).dispose();
+    });
   }
 }

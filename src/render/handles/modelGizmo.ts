@@ -32,7 +32,15 @@ export class ModelGizmo {
   private mode: GizmoMode = 'translate';
 
   /** `element` is the view (hover, focus and the mode keys), `surface` its drawing (the pointer's place). */
-  constructor(camera: Camera, element: HTMLElement, surface: HTMLElement, parent: Object3D, orbit: { enabled: boolean }, editor: Editor, onChange: () => void) {
+  constructor(
+    camera: Camera,
+    element: HTMLElement,
+    surface: HTMLElement,
+    parent: Object3D,
+    orbit: { enabled: boolean },
+    editor: Editor,
+    onChange: () => void,
+  ) {
     parent.add(this.proxy, this.readout);
     this.readout.visible = false;
     const show = () => {
@@ -43,8 +51,14 @@ export class ModelGizmo {
       c.enabled = v;
       onChange();
     };
-    element.addEventListener('pointerenter', () => { this.hovering = true; return show(); });
-    element.addEventListener('pointerleave', () => { this.hovering = false; return show(); });
+    element.addEventListener('pointerenter', () => {
+      this.hovering = true;
+      return show();
+    });
+    element.addEventListener('pointerleave', () => {
+      this.hovering = false;
+      return show();
+    });
     element.addEventListener('focusin', show);
     element.addEventListener('focusout', show);
     const setMode = (m: GizmoMode) => {
@@ -72,9 +86,13 @@ export class ModelGizmo {
       const follow = latestInTask(() => {
         const p = this.proxy;
         const rotationDeg = [p.rotation.x / DEG, p.rotation.y / DEG, p.rotation.z / DEG];
-        const problems = editor.edit({ modeling: { translation: p.position.toArray(), rotationDeg, scale: p.scale.toArray(), matrix: null } }, true);
+        const problems = editor.edit(
+          { modeling: { translation: p.position.toArray(), rotationDeg, scale: p.scale.toArray(), matrix: null } },
+          true,
+        );
         const mode = c.mode;
-        const values = mode === 'translate' ? p.position.toArray() : mode === 'rotate' ? rotationDeg : p.scale.toArray();
+        const values =
+          mode === 'translate' ? p.position.toArray() : mode === 'rotate' ? rotationDeg : p.scale.toArray();
         const name = mode === 'translate' ? 't' : mode === 'rotate' ? 'θ' : 's';
         this.readout.element.textContent = `${name} = (${values.map(fmt).join(', ')})${mode === 'rotate' ? '°' : ''}${problems[0] ? ` — ${problems[0]}` : ''}`;
         this.readout.position.copy(p.position);

@@ -33,8 +33,21 @@ const xyz = (m: Mat4, p: Vec3, w: number): P3 => {
 
 /** The value a handle changes, for its label. */
 function handleValue(q: ProjectionParams, id: string): number {
-  const params = (q.kind === 'perspective' ? q.perspective : q.kind === 'orthographic' ? q.orthographic : q.frustum) as unknown as Record<string, number>;
-  const key = { near: 'near', far: 'far', fovy: 'fovyDeg', aspect: 'aspect', left: 'left', right: 'right', bottom: 'bottom', top: 'top' }[id]!;
+  const params = (q.kind === 'perspective'
+    ? q.perspective
+    : q.kind === 'orthographic'
+      ? q.orthographic
+      : q.frustum) as unknown as Record<string, number>;
+  const key = {
+    near: 'near',
+    far: 'far',
+    fovy: 'fovyDeg',
+    aspect: 'aspect',
+    left: 'left',
+    right: 'right',
+    bottom: 'bottom',
+    top: 'top',
+  }[id]!;
   return params[key]!;
 }
 
@@ -43,7 +56,12 @@ function handleValue(q: ProjectionParams, id: string): number {
  * space (M_world→view⁻¹ in the world view, I in the view view);
  * `viewFromSpace` takes the pointer's ray back into view space.
  */
-export function volumeTargets(params: PipelineParams, spaceFromView: Mat4, viewFromSpace: Mat4, editor: Editor): DragTarget[] {
+export function volumeTargets(
+  params: PipelineParams,
+  spaceFromView: Mat4,
+  viewFromSpace: Mat4,
+  editor: Editor,
+): DragTarget[] {
   if (params.projection.matrix) return []; // a typed projection has no parameters to drag
   const q = selectedProjection(params.projection);
   return handlesOf(q).map((h) => ({
@@ -53,10 +71,19 @@ export function volumeTargets(params: PipelineParams, spaceFromView: Mat4, viewF
       const hit = dragHit(h, xyz(viewFromSpace, origin, 1), xyz(viewFromSpace, dir, 0));
       if (!hit) return { label: `${h.symbol} = ${fmt(handleValue(q, h.id))}` };
       const next = applyHandle(q, h.id, hit);
-      const body = next.kind === 'perspective' ? { perspective: next.perspective } : next.kind === 'orthographic' ? { orthographic: next.orthographic } : { frustum: next.frustum };
+      const body =
+        next.kind === 'perspective'
+          ? { perspective: next.perspective }
+          : next.kind === 'orthographic'
+            ? { orthographic: next.orthographic }
+            : { frustum: next.frustum };
       const problems = editor.edit({ projection: { kind: next.kind, ...body, matrix: null } }, true);
       const unit = h.id === 'fovy' ? '°' : '';
-      return { label: `${h.symbol} = ${fmt(handleValue(next, h.id))}${unit}`, problem: problems[0], at: xyz(spaceFromView, hit, 1) };
+      return {
+        label: `${h.symbol} = ${fmt(handleValue(next, h.id))}${unit}`,
+        problem: problems[0],
+        at: xyz(spaceFromView, hit, 1),
+      };
     },
     end: () => editor.commit(),
   }));
@@ -71,12 +98,21 @@ export function cameraTargets(params: PipelineParams, eye: P3, editor: Editor): 
       // The plane through the handle's start, facing the observer: the point under the pointer in it.
       const denom = forward[0] * dir[0] + forward[1] * dir[1] + forward[2] * dir[2];
       if (Math.abs(denom) < 1e-9) return { label: key };
-      const s = (forward[0] * (at[0] - origin[0]) + forward[1] * (at[1] - origin[1]) + forward[2] * (at[2] - origin[2])) / denom;
+      const s =
+        (forward[0] * (at[0] - origin[0]) + forward[1] * (at[1] - origin[1]) + forward[2] * (at[2] - origin[2])) /
+        denom;
       const hit: P3 = [origin[0] + s * dir[0], origin[1] + s * dir[1], origin[2] + s * dir[2]];
       const problems = editor.edit({ viewing: { [key]: hit, matrix: null } }, true);
       return { label: `${key} = (${hit.map(fmt).join(', ')})`, problem: problems[0], at: hit };
     },
     end: () => editor.commit(),
   });
-  return [point('eye', eye, HANDLE_COLORS.eye!), point('target', [params.viewing.target[0], params.viewing.target[1], params.viewing.target[2]], HANDLE_COLORS.target!)];
+  return [
+    point('eye', eye, HANDLE_COLORS.eye!),
+    point(
+      'target',
+      [params.viewing.target[0], params.viewing.target[1], params.viewing.target[2]],
+      HANDLE_COLORS.target!,
+    ),
+  ];
 }

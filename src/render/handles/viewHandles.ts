@@ -38,7 +38,10 @@ export function worldHandles(h: HandleHost): ViewHandles {
   h.content.add(handles);
   return {
     update(params, p, eye) {
-      handles.setTargets([...volumeTargets(params, p.worldFromView, p.viewFromWorld, h.editor), ...cameraTargets(params, eye, h.editor)]);
+      handles.setTargets([
+        ...volumeTargets(params, p.worldFromView, p.viewFromWorld, h.editor),
+        ...cameraTargets(params, eye, h.editor),
+      ]);
       gizmo.update(params);
     },
     dispose() {

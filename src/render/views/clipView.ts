@@ -76,7 +76,13 @@ export class ClipView extends SpaceView {
     setLabel(this.farLabel, `far: w = ${fmt(c4[7]![3])}`, c3[7]!);
     this.nearLabel.center.set(-0.1, -0.4);
     this.made.visible = ctx.clipped !== null && !ctx.divideFirst;
-    if (ctx.clipped) this.made.set(ctx.clipped.made.flatMap((m) => { const at = morphToNdc(m as unknown as [number, number, number, number], this.morph); return at ? [at] : []; }));
+    if (ctx.clipped)
+      this.made.set(
+        ctx.clipped.made.flatMap((m) => {
+          const at = morphToNdc(m as unknown as [number, number, number, number], this.morph);
+          return at ? [at] : [];
+        }),
+      );
     this.farLabel.center.set(1.1, 0.5); // inside the volume: the far corner is at the edge of the view
   }
   /**

@@ -37,7 +37,14 @@ export class EyeView extends SpaceView {
     this.lines.segments(boxSegments(corners, BOX_EDGES), palette.line);
     if (isPerspective(p)) this.lines.segments(eyePyramid([0, 0, 0], corners), palette.line, 0.45);
     const far = Math.max(...corners.map((c) => -c[2]));
-    this.lines.segments([[0, 0, 0], [0, 0, -far]], palette.guide, 0.7);
+    this.lines.segments(
+      [
+        [0, 0, 0],
+        [0, 0, -far],
+      ],
+      palette.guide,
+      0.7,
+    );
     setLabel(this.lookLabel, 'looks down −z', [0, 0, -Math.min(far, 1.6)]);
     this.handles?.update(ctx.params, p, [0, 0, 0]);
   }

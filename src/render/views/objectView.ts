@@ -8,7 +8,8 @@ import { palette } from '../theme';
 import { SpaceView, type ViewContext } from './spaceView';
 
 /** The ground grid's size and the axes' length, object units. */
-const GRID = 4, AXIS = 1.6;
+const GRID = 4,
+  AXIS = 1.6;
 
 export class ObjectView extends SpaceView {
   private readonly triad = new Triad(['x', 'y', 'z']);
@@ -30,6 +31,13 @@ export class ObjectView extends SpaceView {
   }
   /** The model's bounding box (as cheap for a million triangles as for eight), the axes' tips and the grid. */
   protected extent(ctx: ViewContext): P3[] {
-    return [...boundsCorners(ctx.model), ...this.triad.tips(), [-GRID / 2, 0, -GRID / 2], [GRID / 2, 0, GRID / 2], [-GRID / 2, 0, GRID / 2], [GRID / 2, 0, -GRID / 2]];
+    return [
+      ...boundsCorners(ctx.model),
+      ...this.triad.tips(),
+      [-GRID / 2, 0, -GRID / 2],
+      [GRID / 2, 0, GRID / 2],
+      [-GRID / 2, 0, GRID / 2],
+      [GRID / 2, 0, -GRID / 2],
+    ];
   }
 }

@@ -41,7 +41,9 @@ export class Observer {
       c.position0.copy(this.saved.position);
       c.zoom0 = this.saved.zoom;
       this.controls = c;
-      this.setups.forEach((f) => { f(c); });
+      this.setups.forEach((f) => {
+        f(c);
+      });
     });
   }
 

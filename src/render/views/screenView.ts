@@ -59,9 +59,11 @@ export class ScreenView extends SpaceView {
       uniforms: { map: { value: this.target.texture }, flipV: { value: 0 } },
       // Turned half about x for a y-down window, the quad shows its back.
       side: DoubleSide,
-      vertexShader: 'varying vec2 vUv; void main() { vUv = uv; gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0); }',
+      vertexShader:
+        'varying vec2 vUv; void main() { vUv = uv; gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0); }',
       // The GPU's image has its first row at the bottom; a window counted from the top shows the quad turned, so its rows are read the other way.
-      fragmentShader: 'uniform sampler2D map; uniform float flipV; varying vec2 vUv; void main() { gl_FragColor = texture2D(map, vec2(vUv.x, flipV > 0.5 ? 1.0 - vUv.y : vUv.y)); }',
+      fragmentShader:
+        'uniform sampler2D map; uniform float flipV; varying vec2 vUv; void main() { gl_FragColor = texture2D(map, vec2(vUv.x, flipV > 0.5 ? 1.0 - vUv.y : vUv.y)); }',
     }),
   );
   private ticks: CSS2DObject[] = [];
@@ -145,7 +147,8 @@ export class ScreenView extends SpaceView {
     this.lines.segments(rect(0, 0, W, H), palette.line).segments(rect(x0, y0, x1, y1), palette.viewport);
     this.image.position.set((x0 + x1) / 2, (y0 + y1) / 2, -0.01);
     this.image.scale.set(Math.abs(x1 - x0), Math.abs(y1 - y0), 1);
-    const w = Math.abs(x1 - x0), h = Math.abs(y1 - y0);
+    const w = Math.abs(x1 - x0),
+      h = Math.abs(y1 - y0);
     const k = Math.min(1, MAX_TARGET / Math.max(w, h));
     this.target.setSize(Math.max(1, Math.round(w * k)), Math.max(1, Math.round(h * k)));
     this.imageScene.visible = !ctx.blind; // (a practice question: the window alone)
@@ -181,9 +184,16 @@ export class ScreenView extends SpaceView {
   }
   /** The axes' tick marks and labels, and the axis names, for a window of W × H pixels. */
   private makeTicks(W: number, H: number): void {
-    this.ticks.forEach((t) => { this.content.remove(t); });
+    this.ticks.forEach((t) => {
+      this.content.remove(t);
+    });
     const step = niceStep(Math.max(W, H));
-    const segs: P3[] = [[0, 0, 0], [W * 1.08, 0, 0], [0, 0, 0], [0, H * 1.12, 0]];
+    const segs: P3[] = [
+      [0, 0, 0],
+      [W * 1.08, 0, 0],
+      [0, 0, 0],
+      [0, H * 1.12, 0],
+    ];
     this.tickSegments = segs;
     this.ticks = [];
     const tick = 0.015 * Math.max(W, H);
@@ -217,7 +227,11 @@ export class ScreenView extends SpaceView {
   private imageSignature: number[] = [];
   override prepare(renderer: WebGLRenderer): void {
     this.imageScene.updateMatrixWorld();
-    const signature = drawSignature(this.imageScene, this.camera, [this.target.width, this.target.height, IMAGE_BACKGROUND.getHex()]);
+    const signature = drawSignature(this.imageScene, this.camera, [
+      this.target.width,
+      this.target.height,
+      IMAGE_BACKGROUND.getHex(),
+    ]);
     if (sameSignature(this.imageSignature, signature)) return;
     this.imageSignature = signature;
     const prevClear = renderer.getClearColor(new Color());
@@ -240,7 +254,10 @@ export class ScreenView extends SpaceView {
   /** The window (framed by `frameWindow`, with room for the ticks). */
   protected extent(): P3[] {
     const [W, H] = this.window;
-    return [[0, 0, 0], [W, H, 0]];
+    return [
+      [0, 0, 0],
+      [W, H, 0],
+    ];
   }
   protected override fit(): void {
     this.camera.zoom = 1;
@@ -263,10 +280,21 @@ export class ScreenView extends SpaceView {
     const [W, H] = this.window;
     const [vw, vh] = this.viewSize;
     const k = palette.textScale;
-    const margin = { left: 56 * k, right: 64 * k, bottom: (this.yIsDown ? 24 : 30) * k, top: (this.yIsDown ? 30 : 24) * k };
+    const margin = {
+      left: 56 * k,
+      right: 64 * k,
+      bottom: (this.yIsDown ? 24 : 30) * k,
+      top: (this.yIsDown ? 30 : 24) * k,
+    };
     // What is drawn, in window units, as displayed (a y-down window is turned about its middle row: its y axis runs on below it).
-    const x0 = 0, x1 = 1.1 * W, y0 = this.yIsDown ? -0.13 * H : 0, y1 = this.yIsDown ? H : 1.13 * H;
-    const units = Math.max((x1 - x0) / Math.max(40, vw - margin.left - margin.right), (y1 - y0) / Math.max(40, vh - margin.top - margin.bottom));
+    const x0 = 0,
+      x1 = 1.1 * W,
+      y0 = this.yIsDown ? -0.13 * H : 0,
+      y1 = this.yIsDown ? H : 1.13 * H;
+    const units = Math.max(
+      (x1 - x0) / Math.max(40, vw - margin.left - margin.right),
+      (y1 - y0) / Math.max(40, vh - margin.top - margin.bottom),
+    );
     // The middle of the drawing plus its margins, at the middle of the view.
     const cx = (x0 - margin.left * units + x1 + margin.right * units) / 2;
     const cy = (y0 - margin.bottom * units + y1 + margin.top * units) / 2;
@@ -295,10 +323,22 @@ const FLATTEN_Z: Mat4 = new Float64Array([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0,
 
 /** The viewport rectangle from M_viewport itself (NDC x, y = ±1 mapped to window pixels), and the window that holds it. */
 function viewportRect(S: Mat4) {
-  const x0 = S[12]! - S[0]!, x1 = S[12]! + S[0]!, y0 = S[13]! - S[5]!, y1 = S[13]! + S[5]!;
+  const x0 = S[12]! - S[0]!,
+    x1 = S[12]! + S[0]!,
+    y0 = S[13]! - S[5]!,
+    y1 = S[13]! + S[5]!;
   return { x0, x1, y0, y1, W: Math.max(x0, x1), H: Math.max(y0, y1) };
 }
 
 function rect(x0: number, y0: number, x1: number, y1: number): P3[] {
-  return [[x0, y0, 0], [x1, y0, 0], [x1, y0, 0], [x1, y1, 0], [x1, y1, 0], [x0, y1, 0], [x0, y1, 0], [x0, y0, 0]];
+  return [
+    [x0, y0, 0],
+    [x1, y0, 0],
+    [x1, y0, 0],
+    [x1, y1, 0],
+    [x1, y1, 0],
+    [x0, y1, 0],
+    [x0, y1, 0],
+    [x0, y0, 0],
+  ];
 }

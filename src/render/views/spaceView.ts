@@ -55,7 +55,6 @@ export interface ViewContext {
   blind: boolean;
 }
 
-
 /** Three.js matrix from a core matrix (both column-major). */
 export function toThree(m: Mat4, out = new Matrix4()): Matrix4 {
   out.fromArray(m);
@@ -146,10 +145,18 @@ export abstract class SpaceView {
     if (e.target !== this.element || e.altKey || e.ctrlKey || e.metaKey) return;
     // (OrbitControls scales the distance by the factor it is given, the way its wheel does: below 1 goes in, and
     // dollyOut divides by it. A factor above 1 turned + into a zoom out.)
-    const c = this.controls.controls, step = Math.PI / 36, px = 24, zoom = 1 / 1.15;
+    const c = this.controls.controls,
+      step = Math.PI / 36,
+      px = 24,
+      zoom = 1 / 1.15;
     if (!c) return; // (the controls come right after the first frame)
     const act: Record<string, () => void> = e.shiftKey
-      ? { ArrowLeft: () => c.pan(px, 0), ArrowRight: () => c.pan(-px, 0), ArrowUp: () => c.pan(0, px), ArrowDown: () => c.pan(0, -px) }
+      ? {
+          ArrowLeft: () => c.pan(px, 0),
+          ArrowRight: () => c.pan(-px, 0),
+          ArrowUp: () => c.pan(0, px),
+          ArrowDown: () => c.pan(0, -px),
+        }
       : {
           ArrowLeft: () => c.rotateLeft(step),
           ArrowRight: () => c.rotateLeft(-step),
@@ -200,7 +207,9 @@ export abstract class SpaceView {
     this.ctx = ctx;
     this.labelsDirty = true;
     const p = ctx.pipeline;
-    const display = (this.yDown(p) ? this.yDownFrame(p).clone() : new Matrix4()).multiply(this.mirrored(p) ? MIRROR_Z : new Matrix4()).multiply(new Matrix4().makeScale(...this.displayScale(ctx)));
+    const display = (this.yDown(p) ? this.yDownFrame(p).clone() : new Matrix4())
+      .multiply(this.mirrored(p) ? MIRROR_Z : new Matrix4())
+      .multiply(new Matrix4().makeScale(...this.displayScale(ctx)));
     this.content.matrix.copy(display);
     this.content.matrixWorldNeedsUpdate = true;
     const points = ctx.model.points === true;
@@ -345,10 +354,16 @@ export abstract class SpaceView {
     this.content.updateMatrixWorld(true);
     this.camera.updateMatrixWorld(true);
     const t = this.pickTransform(ctx.pipeline);
-    const cam = new Matrix4().multiplyMatrices(this.camera.projectionMatrix, this.camera.matrixWorldInverse).multiply(this.content.matrixWorld);
+    const cam = new Matrix4()
+      .multiplyMatrices(this.camera.projectionMatrix, this.camera.matrixWorldInverse)
+      .multiply(this.content.matrixWorld);
     if (t.after) cam.multiply(toThree(t.after));
-    const c = cam.elements, m = t.m, s = t.s ?? 0, divide = t.divide;
-    const W = rect.width, H = rect.height;
+    const c = cam.elements,
+      m = t.m,
+      s = t.s ?? 0,
+      divide = t.divide;
+    const W = rect.width,
+      H = rect.height;
     return (px, py, pz, out) => {
       let hx = m[0]! * px + m[4]! * py + m[8]! * pz + m[12]!;
       let hy = m[1]! * px + m[5]! * py + m[9]! * pz + m[13]!;
@@ -425,7 +440,15 @@ export abstract class SpaceView {
   }
   /** What the handles need of the view. */
   protected handleHost(editor: Editor): HandleHost {
-    return { element: this.element, surface: this.surface, camera: this.camera, orbit: this.controls, content: this.content, changed: this.changed, editor };
+    return {
+      element: this.element,
+      surface: this.surface,
+      camera: this.camera,
+      orbit: this.controls,
+      content: this.content,
+      changed: this.changed,
+      editor,
+    };
   }
   protected disposed = false;
 
@@ -442,7 +465,9 @@ export abstract class SpaceView {
    * model is) reads it there; it changes only when the view is drawn again.
    */
   drawn(): void {
-    const m = new Matrix4().multiplyMatrices(this.camera.projectionMatrix, this.camera.matrixWorldInverse).multiply(this.content.matrixWorld);
+    const m = new Matrix4()
+      .multiplyMatrices(this.camera.projectionMatrix, this.camera.matrixWorldInverse)
+      .multiply(this.content.matrixWorld);
     this.surface.dataset.observerFromSpace = m.elements.join(' ');
   }
 
@@ -475,7 +500,14 @@ export const FIT_MARGIN = 0.08;
  * and tanH = tanV · aspect: so D = max over the points of z + max(|x| / tanH, |y| / tanV).
  * The target is then moved across so that the points' picture is centred, and D found again.
  */
-export function fitPerspective(points: readonly Vector3[], direction: Vector3, up: Vector3, fovDeg: number, aspect: number, margin = FIT_MARGIN): { position: Vector3; target: Vector3; distance: number } {
+export function fitPerspective(
+  points: readonly Vector3[],
+  direction: Vector3,
+  up: Vector3,
+  fovDeg: number,
+  aspect: number,
+  margin = FIT_MARGIN,
+): { position: Vector3; target: Vector3; distance: number } {
   const d = direction.clone().normalize();
   const r = new Vector3().crossVectors(up, d);
   if (r.lengthSq() < 1e-12) r.set(1, 0, 0);
@@ -488,12 +520,18 @@ export function fitPerspective(points: readonly Vector3[], direction: Vector3, u
   });
   const tanV = Math.tan((fovDeg * Math.PI) / 360) * (1 - margin);
   const tanH = tanV * Math.max(1e-3, aspect);
-  let sx = 0, sy = 0, D = 0;
-  const distance = () => Math.max(1e-6, ...local.map(([x, y, z]) => z + Math.max(Math.abs(x - sx) / tanH, Math.abs(y - sy) / tanV)));
+  let sx = 0,
+    sy = 0,
+    D = 0;
+  const distance = () =>
+    Math.max(1e-6, ...local.map(([x, y, z]) => z + Math.max(Math.abs(x - sx) / tanH, Math.abs(y - sy) / tanV)));
   for (let k = 0; k < 4; k++) {
     D = distance();
     // Where the points' picture lies, in units of the distance: centre it.
-    let x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
+    let x0 = Infinity,
+      x1 = -Infinity,
+      y0 = Infinity,
+      y1 = -Infinity;
     for (const [x, y, z] of local) {
       const w = Math.max(1e-9, D - z);
       x0 = Math.min(x0, (x - sx) / w);

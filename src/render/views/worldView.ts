@@ -30,7 +30,6 @@ export class WorldView extends SpaceView {
   private readonly eyeLabel = label('eye', 'point-label');
   private readonly targetLabel = label('target', 'point-label');
 
-
   constructor(element: HTMLElement, onChange: () => void, editor: Editor) {
     super('world', element, new PerspectiveCamera(35, 1, 0.1, 500), 'affine', onChange);
     this.withHandles((m) => m.worldHandles(this.handleHost(editor)));
@@ -66,7 +65,13 @@ export class WorldView extends SpaceView {
     const p = ctx.pipeline;
     // The model's bounding box placed by M (affine: it holds the model), not every vertex: a million-triangle model costs the same.
     const model = boundsCorners(ctx.model).map((c) => this.pointOf(trace(p, c)));
-    return [...unprojectedCorners(p.worldFromClip, p.depth.range), worldEye(p), ...this.cameraTriad.tips(), ...this.triad.tips(), ...model];
+    return [
+      ...unprojectedCorners(p.worldFromClip, p.depth.range),
+      worldEye(p),
+      ...this.cameraTriad.tips(),
+      ...this.triad.tips(),
+      ...model,
+    ];
   }
 }
 

@@ -22,11 +22,19 @@ import { menu } from './menu';
 
 /** The model menu; its last entry, "your model", is there once a file has been read (modelFile.ts). */
 function modelPicker(store: Store): HTMLElement {
-  const select = h('select', { id: 'model-select', title: 'The model shown in every view' }, ...MODEL_IDS.map((id) => h('option', { value: id, hidden: id === 'file' }, MODEL_TITLES[id])));
+  const select = h(
+    'select',
+    { id: 'model-select', title: 'The model shown in every view' },
+    ...MODEL_IDS.map((id) => h('option', { value: id, hidden: id === 'file' }, MODEL_TITLES[id])),
+  );
   select.addEventListener('change', () => {
     const model = select.value;
     // The teapot comes from a three.js add-on, loaded when it is chosen.
-    if (model === 'teapot') void loadTeapot().then(() => store.setState({ model }), () => (select.value = store.doc.peek().model));
+    if (model === 'teapot')
+      void loadTeapot().then(
+        () => store.setState({ model }),
+        () => (select.value = store.doc.peek().model),
+      );
     else store.setState({ model });
   });
   effect(() => {
@@ -60,8 +68,20 @@ export interface BarParts {
 export function createBar(p: BarParts): HTMLElement {
   const tour = h('button', { type: 'button', class: 'tour-start', title: 'A guided tour of the five stages' }, 'Tour');
   tour.addEventListener('click', p.tour);
-  const share = menu('share-menu', 'Share ▾', 'Share or export: a link to this scene, a picture of the views', p.copyLink, createPngExport(p.display, p.snapshot));
-  const shown = menu('display-menu', 'Display ▾', 'Display: the theme, the views alone, full screen, the keys', themePicker(p.display), ...p.displayButtons);
+  const share = menu(
+    'share-menu',
+    'Share ▾',
+    'Share or export: a link to this scene, a picture of the views',
+    p.copyLink,
+    createPngExport(p.display, p.snapshot),
+  );
+  const shown = menu(
+    'display-menu',
+    'Display ▾',
+    'Display: the theme, the views alone, full screen, the keys',
+    themePicker(p.display),
+    ...p.displayButtons,
+  );
   return h(
     'header',
     { class: 'bar' },

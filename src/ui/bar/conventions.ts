@@ -10,7 +10,11 @@ import type { Store } from '../../state/store';
 import { h, setAttr, setValue } from '../dom';
 
 export function createConventionsPicker(store: Store): HTMLElement {
-  const select = h('select', { id: 'api-select', title: 'Whose conventions: NDC depth range, NDC y, the window’s origin' }, ...GRAPHICS_APIS.map((id) => h('option', { value: id, title: API_INFO[id].explain }, API_INFO[id].title)));
+  const select = h(
+    'select',
+    { id: 'api-select', title: 'Whose conventions: NDC depth range, NDC y, the window’s origin' },
+    ...GRAPHICS_APIS.map((id) => h('option', { value: id, title: API_INFO[id].explain }, API_INFO[id].title)),
+  );
   select.addEventListener('change', () => {
     const api = select.value as GraphicsApi;
     store.setState({ api, depth: { range: API_INFO[api].range } });

@@ -16,7 +16,11 @@ export function placeUnder(popover: HTMLElement, anchor: HTMLElement): void {
 }
 
 export function menu(id: string, text: string, title: string, ...content: Node[]): HTMLElement {
-  const button = h('button', { type: 'button', class: 'menu-button', popovertarget: id, title, 'aria-haspopup': 'true' }, text);
+  const button = h(
+    'button',
+    { type: 'button', class: 'menu-button', popovertarget: id, title, 'aria-haspopup': 'true' },
+    text,
+  );
   const popover = h('div', { id, popover: 'auto', class: 'menu', role: 'group', 'aria-label': title }, ...content);
   popover.addEventListener('toggle', (e) => {
     const open = (e as ToggleEvent).newState === 'open';

@@ -19,8 +19,24 @@ type Reader = (file: File) => Promise<ReadResult>;
 const LIMITS = `OBJ, glTF / GLB or STL; up to ${FILE_LIMITS.bytes / (1024 * 1024)} MB and ${FILE_LIMITS.triangles.toLocaleString('en-US')} triangles`;
 
 export function createModelFileInput(store: Store, read: Reader, dropTarget: HTMLElement): HTMLElement {
-  const input = h('input', { type: 'file', accept: FILE_TYPES.join(','), id: 'model-file', class: 'visually-hidden', tabindex: -1, 'aria-label': 'Model file to open (the Open model button chooses one)', 'aria-describedby': 'model-file-limits' });
-  const open = h('button', { type: 'button', title: `Open a model file (${LIMITS}), or drop one on the views`, 'aria-describedby': 'model-file-limits' }, 'Open…');
+  const input = h('input', {
+    type: 'file',
+    accept: FILE_TYPES.join(','),
+    id: 'model-file',
+    class: 'visually-hidden',
+    tabindex: -1,
+    'aria-label': 'Model file to open (the Open model button chooses one)',
+    'aria-describedby': 'model-file-limits',
+  });
+  const open = h(
+    'button',
+    {
+      type: 'button',
+      title: `Open a model file (${LIMITS}), or drop one on the views`,
+      'aria-describedby': 'model-file-limits',
+    },
+    'Open…',
+  );
   const limits = h('span', { class: 'visually-hidden', id: 'model-file-limits' }, LIMITS);
   const text = h('p', { class: 'model-file-status', role: 'status', 'aria-live': 'polite' });
   const dismiss = h('button', { type: 'button', class: 'status-close', 'aria-label': 'Dismiss this message' }, '✕');

@@ -6,8 +6,15 @@ import { h, setValue } from '../dom';
 const NAMES = { light: 'Light', dark: 'Dark', projector: 'Projector' } as const;
 
 export function themePicker(display: Signal<Display>): HTMLElement {
-  const select = h('select', { id: 'theme-select', title: 'Theme: light, dark, or projector (black on white, large labels, wide lines)' }, ...THEMES.map((t) => h('option', { value: t }, NAMES[t])));
-  select.addEventListener('change', () => (display.value = { ...display.peek(), theme: select.value as Display['theme'] }));
+  const select = h(
+    'select',
+    { id: 'theme-select', title: 'Theme: light, dark, or projector (black on white, large labels, wide lines)' },
+    ...THEMES.map((t) => h('option', { value: t }, NAMES[t])),
+  );
+  select.addEventListener(
+    'change',
+    () => (display.value = { ...display.peek(), theme: select.value as Display['theme'] }),
+  );
   effect(() => {
     setValue(select, display.value.theme);
   });

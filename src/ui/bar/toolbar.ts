@@ -5,9 +5,29 @@ import { h, setFlag } from '../dom';
 
 export function createToolbar(store: Store): HTMLElement {
   // The words go on a narrow bar; the names stay.
-  const undo = h('button', { type: 'button', 'aria-label': 'Undo', 'aria-keyshortcuts': 'Control+Z', title: 'Undo (Ctrl+Z)' }, '↶', h('span', { class: 'bar-word' }, ' Undo'));
-  const redo = h('button', { type: 'button', 'aria-label': 'Redo', 'aria-keyshortcuts': 'Control+Shift+Z Control+Y', title: 'Redo (Ctrl+Shift+Z or Ctrl+Y)' }, '↷', h('span', { class: 'bar-word' }, ' Redo'));
-  const reset = h('button', { type: 'button', 'aria-label': 'Reset scene', title: 'Back to the default scene (undo brings your scene back)' }, '⟲', h('span', { class: 'bar-word' }, ' Reset'));
+  const undo = h(
+    'button',
+    { type: 'button', 'aria-label': 'Undo', 'aria-keyshortcuts': 'Control+Z', title: 'Undo (Ctrl+Z)' },
+    '↶',
+    h('span', { class: 'bar-word' }, ' Undo'),
+  );
+  const redo = h(
+    'button',
+    {
+      type: 'button',
+      'aria-label': 'Redo',
+      'aria-keyshortcuts': 'Control+Shift+Z Control+Y',
+      title: 'Redo (Ctrl+Shift+Z or Ctrl+Y)',
+    },
+    '↷',
+    h('span', { class: 'bar-word' }, ' Redo'),
+  );
+  const reset = h(
+    'button',
+    { type: 'button', 'aria-label': 'Reset scene', title: 'Back to the default scene (undo brings your scene back)' },
+    '⟲',
+    h('span', { class: 'bar-word' }, ' Reset'),
+  );
   undo.addEventListener('click', () => store.undo());
   redo.addEventListener('click', () => store.redo());
   reset.addEventListener('click', () => store.reset());

@@ -55,7 +55,13 @@ export interface ClassroomApi {
   /** Start a class from this page (it then drives it): its code and the link students open. */
   start(): Promise<{ code: string; joinUrl: string }>;
   /** This page's part: teacher, student or none; the class's code (a teacher's page), whether following (a student's), how many students are connected (a teacher's). */
-  status(): { role: 'teacher' | 'student' | null; code: string | null; following: boolean; connected: number | null; locked: boolean };
+  status(): {
+    role: 'teacher' | 'student' | null;
+    code: string | null;
+    following: boolean;
+    connected: number | null;
+    locked: boolean;
+  };
   /** The teacher's page: ask the class the exercise of a practice link (`pixel:42:2`); every page poses it. */
   ask(exercise: string): Question;
   /** The teacher's page: the answers to the question asked, each with its verdict. */
@@ -63,12 +69,24 @@ export interface ClassroomApi {
 }
 
 /** `tour` is the guided tour's step (null: closed), which the class follows too. */
-export function createClassCard(store: Store, display: Signal<Display>, openPanel: () => void, practice: Practice, tour: Signal<number | null>): { element: HTMLElement; api: ClassroomApi } {
+export function createClassCard(
+  store: Store,
+  display: Signal<Display>,
+  openPanel: () => void,
+  practice: Practice,
+  tour: Signal<number | null>,
+): { element: HTMLElement; api: ClassroomApi } {
   const status = h('p', { class: 'class-status', role: 'status' });
   const start = h('button', { type: 'button', class: 'class-start' }, 'Start a class');
   const resume = h('button', { type: 'button', class: 'class-resume', hidden: true }, 'Drive it from this tab');
   const code = h('p', { class: 'class-code', hidden: true });
-  const link = h('input', { type: 'text', readonly: true, class: 'class-link', 'aria-label': 'The join link for students', hidden: true });
+  const link = h('input', {
+    type: 'text',
+    readonly: true,
+    class: 'class-link',
+    'aria-label': 'The join link for students',
+    hidden: true,
+  });
   const qr = h('div', { class: 'class-qr', hidden: true });
   const count = h('p', { class: 'class-count', role: 'status', hidden: true });
   const copy = h('button', { type: 'button', hidden: true }, 'Copy join link');
@@ -81,10 +99,20 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   const back = h('button', { type: 'button', hidden: true }, 'Back to the teacher');
   // "Eyes on the front": while the teacher's page has it on, every student follows and none may break away.
   const lockBox = h('input', { type: 'checkbox' });
-  const lock = h('label', { class: 'check class-lock', hidden: true }, lockBox, ' Eyes on the front (everyone follows)');
+  const lock = h(
+    'label',
+    { class: 'check class-lock', hidden: true },
+    lockBox,
+    ' Eyes on the front (everyone follows)',
+  );
   const copied = h('span', { class: 'copy-status', role: 'status' });
   // A student's name for the teacher (optional; the teacher's page alone hears it, and shows it only when asked to).
-  const nick = h('input', { type: 'text', maxlength: 32, 'aria-label': 'Your name for the teacher (optional)', placeholder: 'your name (optional)' });
+  const nick = h('input', {
+    type: 'text',
+    maxlength: 32,
+    'aria-label': 'Your name for the teacher (optional)',
+    placeholder: 'your name (optional)',
+  });
   const nickSet = h('button', { type: 'button' }, 'Set my name');
   const nickSaid = h('span', { class: 'class-said', role: 'status' });
   const nickRow = h('div', { class: 'class-nick', hidden: true }, nick, nickSet, nickSaid);
@@ -92,13 +120,38 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   const sent = h('p', { class: 'class-sent', role: 'status' });
   let publishNow = (): void => {};
   // While a question is open the QR code and the join link make room for the answers (the class code stays, for latecomers).
-  const question = createClassQuestion(store, practice, () => publishNow(), () => kept()?.code ?? '', (open) => element.classList.toggle('asking', open));
+  const question = createClassQuestion(
+    store,
+    practice,
+    () => publishNow(),
+    () => kept()?.code ?? '',
+    (open) => element.classList.toggle('asking', open),
+  );
   setFlag(question.element, 'hidden', true);
   const element = h(
     'details',
     { class: 'class-card' },
     h('summary', {}, 'Live class'),
-    h('div', { class: 'class-body' }, status, start, resume, code, count, qr, link, h('div', { class: 'practice-buttons' }, copy, end, back), lock, follow, lockNote, awayNote, nickRow, sent, copied, question.element),
+    h(
+      'div',
+      { class: 'class-body' },
+      status,
+      start,
+      resume,
+      code,
+      count,
+      qr,
+      link,
+      h('div', { class: 'practice-buttons' }, copy, end, back),
+      lock,
+      follow,
+      lockNote,
+      awayNote,
+      nickRow,
+      sent,
+      copied,
+      question.element,
+    ),
   );
 
   let conn: ClassConnection | null = null;
@@ -114,13 +167,29 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
     }
     sayStatus(s, why);
   };
-  const sayStatus = (s: ClassStatus, why?: string) => setText(status, s === 'refused' ? `The class refused this page${why ? ` (${why})` : ''}: it may have ended.` : s === 'connected' ? (kept() ? 'Your class is on: students who open the link follow this page.' : 'In the class.') : s === 'connecting' ? 'Connecting to the class…' : 'The connection to the class is lost; trying again…');
+  const sayStatus = (s: ClassStatus, why?: string) =>
+    setText(
+      status,
+      s === 'refused'
+        ? `The class refused this page${why ? ` (${why})` : ''}: it may have ended.`
+        : s === 'connected'
+          ? kept()
+            ? 'Your class is on: students who open the link follow this page.'
+            : 'In the class.'
+          : s === 'connecting'
+            ? 'Connecting to the class…'
+            : 'The connection to the class is lost; trying again…',
+    );
 
   /** The class kept in the tab (`tab`) or in the browser; null when there is none, or storage is refused (a frame of another site). */
   const keptIn = (where: 'tab' | 'browser'): Kept | null => {
     try {
-      const k = JSON.parse((where === 'tab' ? sessionStorage.getItem(KEPT) : localStorage.getItem(DRIVEN)) ?? 'null') as Partial<Kept> | null;
-      return k && typeof k.id === 'string' && typeof k.code === 'string' && typeof k.teacherToken === 'string' ? (k as Kept) : null;
+      const k = JSON.parse(
+        (where === 'tab' ? sessionStorage.getItem(KEPT) : localStorage.getItem(DRIVEN)) ?? 'null',
+      ) as Partial<Kept> | null;
+      return k && typeof k.id === 'string' && typeof k.code === 'string' && typeof k.teacherToken === 'string'
+        ? (k as Kept)
+        : null;
     } catch {
       return null;
     }
@@ -209,7 +278,16 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
       timer = null;
       // The views shown, their layout, the stage and the matrices' order; the theme and the panels stay each device's own.
       const { views, layout, stage, order } = display.peek();
-      conn?.publish(JSON.stringify({ doc: store.doc.peek(), view: { views, layout, stage, order }, session: getSession(store), locked: lockBox.checked, question: question.question(), tour: tour.peek() }));
+      conn?.publish(
+        JSON.stringify({
+          doc: store.doc.peek(),
+          view: { views, layout, stage, order },
+          session: getSession(store),
+          locked: lockBox.checked,
+          question: question.question(),
+          tour: tour.peek(),
+        }),
+      );
     };
     publishNow = send;
     lockBox.onchange = send;
@@ -228,7 +306,8 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
     const wait = Number(res.headers.get('retry-after'));
     const later = Number.isFinite(wait) && wait > 0 ? ` Try again in ${wait} s.` : '';
     if (res.status === 429) return `this address has started as many classes as it may in a minute.${later}`;
-    if (res.status === 503) return `the classroom server holds as many classes as it may, or cannot keep another now.${later}`;
+    if (res.status === 503)
+      return `the classroom server holds as many classes as it may, or cannot keep another now.${later}`;
     return `the classroom server answered ${res.status}.`;
   };
   const NO_SERVER = 'A live class needs the classroom server: run npm run classroom and open the page it prints.';
@@ -239,7 +318,12 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
       throw new Error(m);
     };
     if (!serverHere()) fail(NO_SERVER);
-    if (role) fail(role === 'teacher' ? 'This page already drives a class.' : 'This page follows a class: a student’s page cannot start one.');
+    if (role)
+      fail(
+        role === 'teacher'
+          ? 'This page already drives a class.'
+          : 'This page follows a class: a student’s page cannot start one.',
+      );
     let c: Kept;
     let res: Response;
     try {
@@ -258,7 +342,10 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
     return { code: c.code, joinUrl: link.value };
   }
   start.addEventListener('click', () => void startClass().catch(() => {}));
-  copy.addEventListener('click', () => void copyText(link.value, copied, 'Join link copied.', `Copy this link: ${link.value}`));
+  copy.addEventListener(
+    'click',
+    () => void copyText(link.value, copied, 'Join link copied.', `Copy this link: ${link.value}`),
+  );
   resume.addEventListener('click', () => {
     const c = keptIn('browser');
     if (!c || role) return;
@@ -278,7 +365,14 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   });
 
   /** A student's page: apply what the class follows, while following. */
-  type Followed = { doc?: unknown; view?: unknown; session?: unknown; locked?: unknown; question?: unknown; tour?: unknown };
+  type Followed = {
+    doc?: unknown;
+    view?: unknown;
+    session?: unknown;
+    locked?: unknown;
+    question?: unknown;
+    tour?: unknown;
+  };
   let latest: Followed | null = null;
   /** The class's state heard before this one (a student away is told when the teacher's scene changes). */
   let prior: Followed | null = null;
@@ -291,7 +385,10 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
       return null;
     }
   };
-  const questionOf = (q: unknown): Question | null => (typeof q === 'object' && q !== null && typeof (q as Question).id === 'string' ? { id: (q as Question).id, revealed: (q as Question).revealed === true } : null);
+  const questionOf = (q: unknown): Question | null =>
+    typeof q === 'object' && q !== null && typeof (q as Question).id === 'string'
+      ? { id: (q as Question).id, revealed: (q as Question).revealed === true }
+      : null;
   /** Each part is checked as a link's or the API's would be: what does not read is left as it is. */
   const apply = ({ doc, view, session, tour: step }: Followed) => {
     store.setState(doc);
@@ -345,7 +442,11 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
           setText(lockNote, locked ? 'The teacher asks for eyes on the front: following.' : '');
           takeQuestion(s.question);
           if (followBox.checked && !posed) apply(s);
-          else if (!followBox.checked && JSON.stringify(s.doc) !== JSON.stringify(prior?.doc)) setText(awayNote, 'The teacher’s scene has changed since you broke away: “Back to the teacher” catches up.');
+          else if (!followBox.checked && JSON.stringify(s.doc) !== JSON.stringify(prior?.doc))
+            setText(
+              awayNote,
+              'The teacher’s scene has changed since you broke away: “Back to the teacher” catches up.',
+            );
           prior = s;
         },
       });
@@ -353,13 +454,22 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   };
   /** The student's own key (22 characters, kept with the class in the tab): the server files this page's answers under it, across reconnections and reloads. */
   let key = '';
-  const newKey = () => btoa(String.fromCharCode(...crypto.getRandomValues(new Uint8Array(16)))).replace(/\+/g, '-').replace(/\//g, '_').slice(0, 22);
+  const newKey = () =>
+    btoa(String.fromCharCode(...crypto.getRandomValues(new Uint8Array(16))))
+      .replace(/\+/g, '-')
+      .replace(/\//g, '_')
+      .slice(0, 22);
   const tokenOf = (name: string) => `student/${key}${name ? `:${name}` : ''}`;
-  const keepJoined = (name: string) => stored(() => sessionStorage.setItem(JOINED, JSON.stringify({ id: classId, name, key })));
+  const keepJoined = (name: string) =>
+    stored(() => sessionStorage.setItem(JOINED, JSON.stringify({ id: classId, name, key })));
   function join(id: string, name = '', given = ''): void {
     element.open = true;
     openPanel();
-    if (!serverHere()) return void setText(status, 'This is a class link, but a live class needs the classroom server (npm run classroom); this page is on its own.');
+    if (!serverHere())
+      return void setText(
+        status,
+        'This is a class link, but a live class needs the classroom server (npm run classroom); this page is on its own.',
+      );
     role = 'student';
     classId = id;
     key = /^[\w-]{22}$/.test(given) ? given : newKey();
@@ -371,7 +481,11 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   }
   nickSet.addEventListener('click', () => {
     const name = nick.value.trim();
-    if (!/^[\p{L}\p{N} ._-]{0,32}$/u.test(name)) return void setText(nickSaid, 'A name may have letters, digits, spaces, dots, dashes and underscores, 32 at most.');
+    if (!/^[\p{L}\p{N} ._-]{0,32}$/u.test(name))
+      return void setText(
+        nickSaid,
+        'A name may have letters, digits, spaces, dots, dashes and underscores, 32 at most.',
+      );
     keepJoined(name);
     connectStudent(tokenOf(name));
     setText(nickSaid, name ? `The teacher sees you as ${name}.` : 'The teacher sees no name.');
@@ -391,8 +505,14 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   const mine = kept();
   const joined = (() => {
     try {
-      const j = JSON.parse(sessionStorage.getItem(JOINED) ?? 'null') as { id?: unknown; name?: unknown; key?: unknown } | null;
-      return j && typeof j.id === 'string' && /^[\w-]{22}$/.test(j.id) ? { id: j.id, name: typeof j.name === 'string' ? j.name : '', key: typeof j.key === 'string' ? j.key : '' } : null;
+      const j = JSON.parse(sessionStorage.getItem(JOINED) ?? 'null') as {
+        id?: unknown;
+        name?: unknown;
+        key?: unknown;
+      } | null;
+      return j && typeof j.id === 'string' && /^[\w-]{22}$/.test(j.id)
+        ? { id: j.id, name: typeof j.name === 'string' ? j.name : '', key: typeof j.key === 'string' ? j.key : '' }
+        : null;
     } catch {
       return null;
     }
@@ -403,7 +523,8 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
     // (The card may have been made between the hash's change and its event: then it has joined already.)
     if (id && role !== 'teacher' && !(role === 'student' && id === classId) && id !== kept()?.id) join(id);
   });
-  if (joining && joining !== mine?.id) join(joining, joining === joined?.id ? joined.name : '', joining === joined?.id ? joined.key : '');
+  if (joining && joining !== mine?.id)
+    join(joining, joining === joined?.id ? joined.name : '', joining === joined?.id ? joined.key : '');
   else if (mine) {
     element.open = true;
     if (serverHere()) void teach(mine);
@@ -415,13 +536,27 @@ export function createClassCard(store: Store, display: Signal<Display>, openPane
   }
   const api: ClassroomApi = {
     start: startClass,
-    status: () => ({ role, code: role === 'teacher' ? (kept()?.code ?? null) : null, following: role === 'student' && followBox.checked, connected: role === 'teacher' ? students : null, locked: role === 'teacher' ? lockBox.checked : followBox.disabled }),
+    status: () => ({
+      role,
+      code: role === 'teacher' ? (kept()?.code ?? null) : null,
+      following: role === 'student' && followBox.checked,
+      connected: role === 'teacher' ? students : null,
+      locked: role === 'teacher' ? lockBox.checked : followBox.disabled,
+    }),
     ask(exercise) {
       if (role !== 'teacher') throw new Error('only the teacher’s page asks the class: start a class first');
       return question.ask(exercise);
     },
     answers: () =>
-      question.answers().map(({ nickname, answer, correct, at, mistake, attempts, firstJudged }) => ({ nickname, answer, correct, at, mistake: mistake?.id ?? null, attempts, first: { answer: firstJudged.answer, correct: firstJudged.correct, mistake: firstJudged.mistake?.id ?? null } })),
+      question.answers().map(({ nickname, answer, correct, at, mistake, attempts, firstJudged }) => ({
+        nickname,
+        answer,
+        correct,
+        at,
+        mistake: mistake?.id ?? null,
+        attempts,
+        first: { answer: firstJudged.answer, correct: firstJudged.correct, mistake: firstJudged.mistake?.id ?? null },
+      })),
   };
   return { element, api };
 }
@@ -436,7 +571,14 @@ async function qrCode(text: string): Promise<SVGSVGElement> {
   svg.setAttribute('role', 'img');
   svg.setAttribute('aria-label', 'QR code of the join link');
   const bg = document.createElementNS(ns, 'rect');
-  for (const [k, v] of [['x', -4], ['y', -4], ['width', size + 8], ['height', size + 8], ['fill', '#fff']] as const) bg.setAttribute(k, String(v));
+  for (const [k, v] of [
+    ['x', -4],
+    ['y', -4],
+    ['width', size + 8],
+    ['height', size + 8],
+    ['fill', '#fff'],
+  ] as const)
+    bg.setAttribute(k, String(v));
   const path = document.createElementNS(ns, 'path');
   path.setAttribute('d', data.flatMap((row, y) => row.map((dark, x) => (dark ? `M${x} ${y}h1v1h-1z` : ''))).join(''));
   path.setAttribute('fill', '#000');

@@ -10,7 +10,19 @@
  * and its answers are the class's, on the server: a page that reloads,
  * reconnects or opens anew takes them up again (`resume`, `heardAll`).
  */
-import { CLASS_KINDS, answerText, answersCsv, dotsOf, judgeAnswers, mistakeBars, pictureOf, shownAnswers, type AnswerPicture, type ClassAnswer, type JudgedAnswer } from '../../core/classAnswers';
+import {
+  CLASS_KINDS,
+  answerText,
+  answersCsv,
+  dotsOf,
+  judgeAnswers,
+  mistakeBars,
+  pictureOf,
+  shownAnswers,
+  type AnswerPicture,
+  type ClassAnswer,
+  type JudgedAnswer,
+} from '../../core/classAnswers';
 import { answerParts, exercisesOf, parsePractice, type Answer, type Exercise, type Level } from '../../core/practice';
 import type { Store } from '../../state/store';
 import type { Practice } from './practice';
@@ -33,7 +45,15 @@ const KIND_NAMES: Record<(typeof CLASS_KINDS)[number], string> = {
 };
 
 /** A student's answer as the server tells it (server/classroom.mjs): the latest, the first, and how many tries. */
-type Heard = { question?: unknown; from?: unknown; nickname?: unknown; answer?: unknown; first?: unknown; tries?: unknown; at?: unknown };
+type Heard = {
+  question?: unknown;
+  from?: unknown;
+  nickname?: unknown;
+  answer?: unknown;
+  first?: unknown;
+  tries?: unknown;
+  at?: unknown;
+};
 
 export interface ClassQuestion {
   element: HTMLElement;
@@ -50,16 +70,35 @@ export interface ClassQuestion {
 }
 
 /** `asking(open)` hears when a question opens or closes (the card then makes room for the answers). */
-export function createClassQuestion(store: Store, practice: Practice, publish: () => void, code: () => string, asking: (open: boolean) => void = () => {}): ClassQuestion {
-  const kind = h('select', { 'aria-label': 'Kind of question' }, ...CLASS_KINDS.map((k) => h('option', { value: k }, KIND_NAMES[k])));
-  const level = h('select', { 'aria-label': 'Level' }, ...[1, 2, 3, 4].map((l) => h('option', { value: l }, `level ${l}`)));
+export function createClassQuestion(
+  store: Store,
+  practice: Practice,
+  publish: () => void,
+  code: () => string,
+  asking: (open: boolean) => void = () => {},
+): ClassQuestion {
+  const kind = h(
+    'select',
+    { 'aria-label': 'Kind of question' },
+    ...CLASS_KINDS.map((k) => h('option', { value: k }, KIND_NAMES[k])),
+  );
+  const level = h(
+    'select',
+    { 'aria-label': 'Level' },
+    ...[1, 2, 3, 4].map((l) => h('option', { value: l }, `level ${l}`)),
+  );
   const askButton = h('button', { type: 'button' }, 'Ask the class');
   const askSaid = h('p', { class: 'class-said', role: 'status' });
   const status = h('p', { class: 'class-answers-status', role: 'status' });
   const picture = h('div', { class: 'class-answers' });
   // The class's answers by verdict and mistake (no names), and which answers the projector shows: each student's latest, or first.
   const mistakesList = h('ul', { class: 'answer-bars answer-mistakes', 'aria-label': 'The answers by mistake' });
-  const which = h('select', { 'aria-label': 'Which answers' }, h('option', { value: 'latest' }, 'latest answers'), h('option', { value: 'first' }, 'first answers'));
+  const which = h(
+    'select',
+    { 'aria-label': 'Which answers' },
+    h('option', { value: 'latest' }, 'latest answers'),
+    h('option', { value: 'first' }, 'first answers'),
+  );
   const whichLabel = h('label', { class: 'class-which' }, 'Show the ', which);
   const namesBox = h('input', { type: 'checkbox' });
   const namesLabel = h('label', { class: 'check' }, namesBox, ' Show names');
@@ -67,8 +106,25 @@ export function createClassQuestion(store: Store, practice: Practice, publish: (
   const reveal = h('button', { type: 'button' }, 'Reveal the answer');
   const csv = h('button', { type: 'button' }, 'Download answers (CSV)');
   const close = h('button', { type: 'button' }, 'Close the question');
-  const open = h('div', { class: 'class-question-open', hidden: true }, status, whichLabel, mistakesList, picture, namesLabel, names, h('div', { class: 'practice-buttons' }, reveal, csv, close));
-  const element = h('div', { class: 'class-question' }, h('h3', {}, 'Ask the class'), h('div', { class: 'class-ask' }, kind, level, askButton), askSaid, open);
+  const open = h(
+    'div',
+    { class: 'class-question-open', hidden: true },
+    status,
+    whichLabel,
+    mistakesList,
+    picture,
+    namesLabel,
+    names,
+    h('div', { class: 'practice-buttons' }, reveal, csv, close),
+  );
+  const element = h(
+    'div',
+    { class: 'class-question' },
+    h('h3', {}, 'Ask the class'),
+    h('div', { class: 'class-ask' }, kind, level, askButton),
+    askSaid,
+    open,
+  );
 
   let q: Question | null = null;
   let ex: Exercise | null = null;
@@ -83,11 +139,24 @@ export function createClassQuestion(store: Store, practice: Practice, publish: (
     mistakesList.replaceChildren(...byMistake.map((b) => bar(b.label, b.count, most, b.right)));
     const right = all.filter((a) => a.correct).length;
     setText(status, `${all.length} answer${all.length === 1 ? '' : 's'}${q.revealed ? `, ${right} right` : ''}.`);
-    const p = pictureOf(ex, all, q.revealed, answerParts(ex).map((x) => x.name));
+    const p = pictureOf(
+      ex,
+      all,
+      q.revealed,
+      answerParts(ex).map((x) => x.name),
+    );
     store.answerDots.value = dotsOf(p);
     picture.replaceChildren(drawing(p));
     setFlag(names, 'hidden', !namesBox.checked);
-    names.replaceChildren(...all.map((a) => h('li', {}, `${a.nickname || 'someone'}: ${answerText(a.answer, (x) => formatNumber(x, 3))}${q!.revealed ? (a.correct ? ' (right)' : ' (wrong)') : ''}`)));
+    names.replaceChildren(
+      ...all.map((a) =>
+        h(
+          'li',
+          {},
+          `${a.nickname || 'someone'}: ${answerText(a.answer, (x) => formatNumber(x, 3))}${q!.revealed ? (a.correct ? ' (right)' : ' (wrong)') : ''}`,
+        ),
+      ),
+    );
   }
 
   /** Pose the question of a practice link on this page; throws with the reason when it cannot be asked. */
@@ -95,7 +164,8 @@ export function createClassQuestion(store: Store, practice: Practice, publish: (
     const parsed = parsePractice(value);
     if ('problem' in parsed) throw new Error(parsed.problem);
     const s = parsed.set;
-    if (s.count !== 1 || !(CLASS_KINDS as readonly string[]).includes(s.kinds[0]!)) throw new Error(`a class is asked one exercise of a kind of ${CLASS_KINDS.join(', ')}`);
+    if (s.count !== 1 || !(CLASS_KINDS as readonly string[]).includes(s.kinds[0]!))
+      throw new Error(`a class is asked one exercise of a kind of ${CLASS_KINDS.join(', ')}`);
     const problem = practice.start(value);
     if (problem) throw new Error(problem);
     ex = exercisesOf(s)[0]!; // (the exercise every page poses: the practice's own)
@@ -155,7 +225,10 @@ export function createClassQuestion(store: Store, practice: Practice, publish: (
   });
   csv.addEventListener('click', () => {
     if (!q) return;
-    const [file, name] = [new Blob([answersCsv(q.id, judged())], { type: 'text/csv' }), `class-${code()}-${q.id.replace(/:/g, '-')}.csv`];
+    const [file, name] = [
+      new Blob([answersCsv(q.id, judged())], { type: 'text/csv' }),
+      `class-${code()}-${q.id.replace(/:/g, '-')}.csv`,
+    ];
     // (The saving code loads when a file is saved, as for the PNG: imported so, it stays out of the first frame's chunk.)
     void import('../download').then((m) => m.downloadBlob(file, name));
   });
@@ -204,27 +277,62 @@ function bar(label: string, count: number, most: number, right: boolean | null):
   const length = h('span', { class: 'answer-bar' });
   // (Set through the style object: the page's Content-Security-Policy refuses a style attribute.)
   length.style.inlineSize = `${most ? (100 * count) / most : 0}%`;
-  return h('li', { class: right === null ? '' : right ? 'right' : 'wrong' }, h('span', { class: 'answer-label' }, label), length, h('span', { class: 'answer-count' }, String(count)));
+  return h(
+    'li',
+    { class: right === null ? '' : right ? 'right' : 'wrong' },
+    h('span', { class: 'answer-label' }, label),
+    length,
+    h('span', { class: 'answer-count' }, String(count)),
+  );
 }
 
 /** The picture of the answers as the page's own elements: bars, or a histogram per number (dots go to the screen view). */
 function drawing(p: AnswerPicture): HTMLElement {
-  if (p.kind === 'dots') return h('p', { class: 'note' }, `The answers are the ${p.dots.length === 1 ? 'dot' : 'dots'} in the screen view${p.right ? '; the ring is the right pixel, green dots are right' : ''}.`);
+  if (p.kind === 'dots')
+    return h(
+      'p',
+      { class: 'note' },
+      `The answers are the ${p.dots.length === 1 ? 'dot' : 'dots'} in the screen view${p.right ? '; the ring is the right pixel, green dots are right' : ''}.`,
+    );
   if (p.kind === 'bars') {
     const most = Math.max(1, ...p.bars.map((b) => b.count));
-    return h('ul', { class: 'answer-bars', 'aria-label': 'How many gave each answer' }, ...p.bars.map((b) => bar(b.label, b.count, most, b.right)));
+    return h(
+      'ul',
+      { class: 'answer-bars', 'aria-label': 'How many gave each answer' },
+      ...p.bars.map((b) => bar(b.label, b.count, most, b.right)),
+    );
   }
   return h(
     'div',
     {},
     ...p.parts.map((part) => {
       const most = Math.max(1, ...part.bins.map((b) => b.count));
-      const within = (b: { from: number; to: number }) => part.right !== null && Number.isFinite(b.from) && Number.isFinite(b.to) && part.right >= b.from && part.right <= b.to;
+      const within = (b: { from: number; to: number }) =>
+        part.right !== null &&
+        Number.isFinite(b.from) &&
+        Number.isFinite(b.to) &&
+        part.right >= b.from &&
+        part.right <= b.to;
       return h(
         'figure',
         { class: 'answer-histogram' },
         h('figcaption', {}, `${part.name}${part.right !== null ? ` (right: ${formatNumber(part.right, 4)})` : ''}`),
-        h('ul', { class: 'answer-bars' }, ...part.bins.map((b) => bar(b.from === -Infinity ? `below ${formatNumber(b.to, 3)}` : b.to === Infinity ? `above ${formatNumber(b.from, 3)}` : `${formatNumber(b.from, 3)} … ${formatNumber(b.to, 3)}`, b.count, most, part.right === null ? null : within(b)))),
+        h(
+          'ul',
+          { class: 'answer-bars' },
+          ...part.bins.map((b) =>
+            bar(
+              b.from === -Infinity
+                ? `below ${formatNumber(b.to, 3)}`
+                : b.to === Infinity
+                  ? `above ${formatNumber(b.from, 3)}`
+                  : `${formatNumber(b.from, 3)} … ${formatNumber(b.to, 3)}`,
+              b.count,
+              most,
+              part.right === null ? null : within(b),
+            ),
+          ),
+        ),
       );
     }),
   );

@@ -13,7 +13,12 @@ export function createComposites(store: Store, order: ReadonlySignal<MatrixOrder
     'details',
     { class: 'composites' },
     h('summary', {}, 'Composites: model-view V·M and P·V·M'),
-    h('div', { class: 'composite-row' }, h('figure', {}, h('figcaption', {}, 'V · M (model-view, object → view)'), mv.element), h('figure', {}, h('figcaption', {}, 'P · V · M (object → clip)'), pvm.element)),
+    h(
+      'div',
+      { class: 'composite-row' },
+      h('figure', {}, h('figcaption', {}, 'V · M (model-view, object → view)'), mv.element),
+      h('figure', {}, h('figcaption', {}, 'P · V · M (object → clip)'), pvm.element),
+    ),
   );
   // Written only while open: nothing to do for a closed panel.
   const show = () => {

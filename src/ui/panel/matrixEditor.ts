@@ -34,19 +34,29 @@ export interface MatrixEditorOptions {
 
 /** Where math cell (i, j) stands on screen, and the index it shows, in each order. */
 export function cellPlace(i: number, j: number, order: MatrixOrder): { row: number; col: number; index: string } {
-  return order === 'memory' ? { row: j, col: i, index: `[${4 * j + i}]` } : { row: i, col: j, index: `${i + 1}${j + 1}` };
+  return order === 'memory'
+    ? { row: j, col: i, index: `[${4 * j + i}]` }
+    : { row: i, col: j, index: `${i + 1}${j + 1}` };
 }
 
 /** Put the cells (math rows of tds) into the four table rows in the order asked for: the same elements move, so focus and typed text survive a switch. */
-export function placeCells(trs: readonly HTMLTableRowElement[], tds: readonly (readonly HTMLTableCellElement[])[], order: MatrixOrder): void {
+export function placeCells(
+  trs: readonly HTMLTableRowElement[],
+  tds: readonly (readonly HTMLTableCellElement[])[],
+  order: MatrixOrder,
+): void {
   for (const tr of trs) tr.replaceChildren();
-  const placed = tds.flatMap((row, i) => row.map((td, j) => ({ td, at: cellPlace(i, j, order) }))).sort((a, b) => a.at.row - b.at.row || a.at.col - b.at.col);
+  const placed = tds
+    .flatMap((row, i) => row.map((td, j) => ({ td, at: cellPlace(i, j, order) })))
+    .sort((a, b) => a.at.row - b.at.row || a.at.col - b.at.col);
   for (const { td, at } of placed) trs[at.row]!.append(td);
 }
 
 /** What a screen reader says of a cell. */
 export function cellLabel(name: string, i: number, j: number, text: string, order: MatrixOrder): string {
-  return order === 'memory' ? `${name}, element [${4 * j + i}] in memory (row ${i + 1}, column ${j + 1}), ${text}` : `${name}, row ${i + 1}, column ${j + 1}, ${text}`;
+  return order === 'memory'
+    ? `${name}, element [${4 * j + i}] in memory (row ${i + 1}, column ${j + 1}), ${text}`
+    : `${name}, row ${i + 1}, column ${j + 1}, ${text}`;
 }
 
 export interface MatrixEditor {
@@ -57,18 +67,30 @@ export interface MatrixEditor {
 }
 
 export function createMatrixEditor(o: MatrixEditorOptions): MatrixEditor {
-  let current: Rows = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]];
+  let current: Rows = [
+    [1, 0, 0, 0],
+    [0, 1, 0, 0],
+    [0, 0, 1, 0],
+    [0, 0, 0, 1],
+  ];
   const msg = h('p', { class: 'matrix-msg', role: 'status', id: `${o.id}-msg` });
   const cells: HTMLInputElement[][] = [];
   /** Cells with typed text not yet committed: updates leave them alone. */
   const dirty = [0, 1, 2, 3].map(() => [false, false, false, false]);
-  const table = h('table', { class: 'matrix editable', 'data-matrix': o.id, role: 'grid', 'aria-label': `${o.name}, 4 rows of 4 numbers`, 'aria-describedby': `${o.id}-msg` });
+  const table = h('table', {
+    class: 'matrix editable',
+    'data-matrix': o.id,
+    role: 'grid',
+    'aria-label': `${o.name}, 4 rows of 4 numbers`,
+    'aria-describedby': `${o.id}-msg`,
+  });
   const body = h('tbody');
   table.append(body);
 
   const say = (m: string) => setText(msg, m);
   const label = (i: number, j: number, v: number) => cellLabel(o.name, i, j, formatNumber(v), o.order.peek());
-  const withCell = (i: number, j: number, v: number): Rows => current.map((row, a) => row.map((x, b) => (a === i && b === j ? v : x))) as Rows;
+  const withCell = (i: number, j: number, v: number): Rows =>
+    current.map((row, a) => row.map((x, b) => (a === i && b === j ? v : x))) as Rows;
   /**
    * A cell's new value: held to the rule of a typed matrix's entries (finite, at
    * most 10⁶ in size) even where the matrix becomes parameters again, then applied.
@@ -83,7 +105,8 @@ export function createMatrixEditor(o: MatrixEditorOptions): MatrixEditor {
     c.select();
   };
   /** Move by an arrow as it looks on screen: in memory order a screen row is a column. */
-  const moveBy = (i: number, j: number, di: number, dj: number) => (o.order.peek() === 'memory' ? move(i + dj, j + di) : move(i + di, j + dj));
+  const moveBy = (i: number, j: number, di: number, dj: number) =>
+    o.order.peek() === 'memory' ? move(i + dj, j + di) : move(i + di, j + dj);
 
   const tds: HTMLTableCellElement[][] = [];
   const indices: HTMLElement[][] = [];
@@ -94,7 +117,15 @@ export function createMatrixEditor(o: MatrixEditorOptions): MatrixEditor {
     const tdRow: HTMLTableCellElement[] = [];
     const indexRow: HTMLElement[] = [];
     for (let j = 0; j < 4; j++) {
-      const input = h('input', { type: 'text', inputmode: 'decimal', autocomplete: 'off', spellcheck: 'false', 'data-row': i + 1, 'data-col': j + 1, class: 'cell' });
+      const input = h('input', {
+        type: 'text',
+        inputmode: 'decimal',
+        autocomplete: 'off',
+        spellcheck: 'false',
+        'data-row': i + 1,
+        'data-col': j + 1,
+        class: 'cell',
+      });
       const restore = () => {
         dirty[i]![j] = false;
         input.value = formatNumber(current[i]![j]!);
@@ -135,10 +166,17 @@ export function createMatrixEditor(o: MatrixEditorOptions): MatrixEditor {
           e.preventDefault();
           restore();
           say('');
-        } else if (e.key === 'ArrowUp' || e.key === 'ArrowDown' || (e.key === 'ArrowLeft' && (atStart || input.selectionStart !== input.selectionEnd)) || (e.key === 'ArrowRight' && (atEnd || input.selectionStart !== input.selectionEnd))) {
+        } else if (
+          e.key === 'ArrowUp' ||
+          e.key === 'ArrowDown' ||
+          (e.key === 'ArrowLeft' && (atStart || input.selectionStart !== input.selectionEnd)) ||
+          (e.key === 'ArrowRight' && (atEnd || input.selectionStart !== input.selectionEnd))
+        ) {
           e.preventDefault();
           if (!commitTyped()) return;
-          const [di, dj] = { ArrowUp: [-1, 0], ArrowDown: [1, 0], ArrowLeft: [0, -1], ArrowRight: [0, 1] }[e.key as 'ArrowUp']!;
+          const [di, dj] = { ArrowUp: [-1, 0], ArrowDown: [1, 0], ArrowLeft: [0, -1], ArrowRight: [0, 1] }[
+            e.key as 'ArrowUp'
+          ]!;
           moveBy(i, j, di!, dj!);
         }
       });
@@ -205,7 +243,12 @@ export function createMatrixEditor(o: MatrixEditorOptions): MatrixEditor {
   panelEffect(() => {
     const order = o.order.value;
     table.dataset.order = order;
-    setText(orderNote, order === 'memory' ? 'As stored in memory: each line is one column of the matrix; [k] is the index in the array.' : '');
+    setText(
+      orderNote,
+      order === 'memory'
+        ? 'As stored in memory: each line is one column of the matrix; [k] is the index in the array.'
+        : '',
+    );
     placeCells(trs, tds, order);
     for (let i = 0; i < 4; i++)
       for (let j = 0; j < 4; j++) {
@@ -219,16 +262,16 @@ export function createMatrixEditor(o: MatrixEditorOptions): MatrixEditor {
     say,
     set(m, formulas) {
       current = toRows(m);
-      current.forEach((row, i) =>
-        { row.forEach((v, j) => {
+      current.forEach((row, i) => {
+        row.forEach((v, j) => {
           const c = cells[i]![j]!;
           if (!dirty[i]![j]) setValue(c, formatNumber(v));
           setAttr(c, 'aria-label', label(i, j, v));
           const f = formulas[i]![j];
           c.classList.toggle('param-cell', f !== null);
           setAttr(c, 'title', f ? `${f} = ${v}` : `fixed by the form: ${v}`);
-        }); },
-      );
+        });
+      });
     },
   };
 }

@@ -22,21 +22,35 @@ export function createMatrixTable(name: string, id: string, order: ReadonlySigna
   const trs = [0, 1, 2, 3].map(() => h('tr'));
   body.append(...trs);
   // Each cell: its index (in memory order) and its number, a text node updated in place.
-  for (let i = 0; i < 4; i++) cells.push([0, 1, 2, 3].map((j) => h('td', { 'data-row': i + 1, 'data-col': j + 1 }, h('span', { class: 'cell-index', 'aria-hidden': 'true' }), document.createTextNode(''))));
+  for (let i = 0; i < 4; i++)
+    cells.push(
+      [0, 1, 2, 3].map((j) =>
+        h(
+          'td',
+          { 'data-row': i + 1, 'data-col': j + 1 },
+          h('span', { class: 'cell-index', 'aria-hidden': 'true' }),
+          document.createTextNode(''),
+        ),
+      ),
+    );
   let rows = toRows(new Float64Array([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]));
-  const element = h('table', { class: 'matrix', 'data-matrix': id, 'aria-label': `${name}, 4 rows of 4 numbers` }, body);
+  const element = h(
+    'table',
+    { class: 'matrix', 'data-matrix': id, 'aria-label': `${name}, 4 rows of 4 numbers` },
+    body,
+  );
   const fill = () => {
     const o = order.peek();
-    rows.forEach((r, i) =>
-      { r.forEach((v, j) => {
+    rows.forEach((r, i) => {
+      r.forEach((v, j) => {
         const td = cells[i]![j]!;
         const text = formatNumber(v);
         setText(td.firstChild as HTMLElement, cellPlace(i, j, o).index);
         (td.lastChild as Text).data = text;
         setAttr(td, 'aria-label', cellLabel(name, i, j, text, o));
         setAttr(td, 'title', String(v));
-      }); },
-    );
+      });
+    });
   };
   panelEffect(() => {
     const o = order.value;

@@ -4,7 +4,13 @@
  * that changes the scene is one undo step (Ctrl+Z brings the right one back).
  */
 import { panelEffect } from '../../state/deferred';
-import { halfAnglePerspective, handoutOrthographic, handoutPerspective, handoutProductArray, viewportOfClip } from '../../core/errata';
+import {
+  halfAnglePerspective,
+  handoutOrthographic,
+  handoutPerspective,
+  handoutProductArray,
+  viewportOfClip,
+} from '../../core/errata';
 import { vertexOf } from '../../core/models';
 import type { Store } from '../../state/store';
 import type { Rows } from '../../core/mat4';
@@ -48,7 +54,18 @@ export function createMistakes(store: Store): HTMLElement {
         const v = vertexOf(store.model.peek(), store.doc.peek().probe);
         const arr = handoutProductArray(p.worldFromObject, v);
         out.replaceChildren(
-          h('table', { class: 'mistake-array' }, ...arr.map((row) => h('tr', {}, ...row.map((x) => h('td', {}, formatNumber(x))), h('td', { class: 'sum' }, `Σ = ${formatNumber(row.reduce((a, b) => a + b, 0))}`)))),
+          h(
+            'table',
+            { class: 'mistake-array' },
+            ...arr.map((row) =>
+              h(
+                'tr',
+                {},
+                ...row.map((x) => h('td', {}, formatNumber(x))),
+                h('td', { class: 'sum' }, `Σ = ${formatNumber(row.reduce((a, b) => a + b, 0))}`),
+              ),
+            ),
+          ),
           h('p', { class: 'note' }, 'The sums are M p (x_world, y_world, z_world, 1), as in the probe table.'),
         );
       },
@@ -59,9 +76,13 @@ export function createMistakes(store: Store): HTMLElement {
       action: 'Where would the probe land?',
       show: (out) => {
         const t = store.probe.peek();
-        if (!t.screen) return setText(out, 'The probed vertex is behind the eye (w ≤ 0): it lands nowhere. Probe another vertex.');
+        if (!t.screen)
+          return setText(out, 'The probed vertex is behind the eye (w ≤ 0): it lands nowhere. Probe another vertex.');
         const [x, y] = viewportOfClip(store.pipeline.peek().screenFromNdc, t.clip);
-        setText(out, `From NDC (right): (${formatNumber(t.screen[0], 2)}, ${formatNumber(t.screen[1], 2)}) px. From clip coordinates (wrong): (${formatNumber(x, 2)}, ${formatNumber(y, 2)}) px, with w = ${formatNumber(t.clip[3])}.`);
+        setText(
+          out,
+          `From NDC (right): (${formatNumber(t.screen[0], 2)}, ${formatNumber(t.screen[1], 2)}) px. From clip coordinates (wrong): (${formatNumber(x, 2)}, ${formatNumber(y, 2)}) px, with w = ${formatNumber(t.clip[3])}.`,
+        );
       },
     },
     {
@@ -76,7 +97,8 @@ export function createMistakes(store: Store): HTMLElement {
     const button = h('button', { type: 'button', 'data-mistake': i + 1 }, m.action);
     button.addEventListener('click', () => {
       m.show(out);
-      if (!out.textContent) setText(out, 'Shown in the views and the matrices. Undo (Ctrl+Z) brings the right one back.');
+      if (!out.textContent)
+        setText(out, 'Shown in the views and the matrices. Undo (Ctrl+Z) brings the right one back.');
     });
     return h('li', { 'data-mistake': i + 1 }, h('h3', {}, m.title), h('p', {}, m.text), button, out);
   });
@@ -85,5 +107,10 @@ export function createMistakes(store: Store): HTMLElement {
     void store.doc.value;
     for (const li of items) li.querySelector('.mistake-out')!.replaceChildren();
   });
-  return h('details', { class: 'mistakes' }, h('summary', {}, 'Common mistakes: where the handout is wrong'), h('ol', {}, ...items));
+  return h(
+    'details',
+    { class: 'mistakes' },
+    h('summary', {}, 'Common mistakes: where the handout is wrong'),
+    h('ol', {}, ...items),
+  );
 }

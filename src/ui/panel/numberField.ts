@@ -29,8 +29,25 @@ export interface FieldSpec {
 
 export function createNumberField(store: Store, spec: FieldSpec): HTMLElement {
   const msgId = `${spec.id}-msg`;
-  const slider = h('input', { type: 'range', min: spec.min, max: spec.max, step: spec.step, 'aria-label': `${spec.name} (slider)`, 'aria-describedby': msgId, class: 'param-slider' });
-  const input = h('input', { type: 'text', inputmode: 'decimal', id: spec.id, 'aria-label': spec.name, 'aria-describedby': msgId, class: 'param-number', autocomplete: 'off', spellcheck: 'false' });
+  const slider = h('input', {
+    type: 'range',
+    min: spec.min,
+    max: spec.max,
+    step: spec.step,
+    'aria-label': `${spec.name} (slider)`,
+    'aria-describedby': msgId,
+    class: 'param-slider',
+  });
+  const input = h('input', {
+    type: 'text',
+    inputmode: 'decimal',
+    id: spec.id,
+    'aria-label': spec.name,
+    'aria-describedby': msgId,
+    class: 'param-number',
+    autocomplete: 'off',
+    spellcheck: 'false',
+  });
   const msg = h('span', { class: 'field-msg', id: msgId, role: 'status' });
   let editing = false;
 

@@ -39,7 +39,8 @@ function readKept(storage: Storage | null): Partial<Kept> {
     if (!v || typeof v !== 'object') return {};
     const o = v as Record<string, unknown>;
     // (A size from another screen, or from someone's hand, is held to the panel's limits.)
-    const size = typeof o.size === 'number' && Number.isFinite(o.size) ? Math.min(Math.max(o.size, PANEL_MIN), PANEL_MAX) : null;
+    const size =
+      typeof o.size === 'number' && Number.isFinite(o.size) ? Math.min(Math.max(o.size, PANEL_MIN), PANEL_MAX) : null;
     return { open: typeof o.open === 'boolean' ? o.open : undefined, size };
   } catch {
     return {};
@@ -73,12 +74,26 @@ export function createPanel(display: Signal<Display>, layout: HTMLElement, stora
     }
   };
 
-  const toggle = h('button', { type: 'button', class: 'panel-toggle', 'aria-controls': 'panel', 'aria-keyshortcuts': 'p', title: 'Show or hide the teaching panel (P)' }, 'Panel');
+  const toggle = h(
+    'button',
+    {
+      type: 'button',
+      class: 'panel-toggle',
+      'aria-controls': 'panel',
+      'aria-keyshortcuts': 'p',
+      title: 'Show or hide the teaching panel (P)',
+    },
+    'Panel',
+  );
   toggle.addEventListener('click', () => {
     open.value = !open.peek();
     keep();
   });
-  const close = h('button', { type: 'button', class: 'panel-close', 'aria-label': 'Close the panel', title: 'Close the panel (P)' }, '✕');
+  const close = h(
+    'button',
+    { type: 'button', class: 'panel-close', 'aria-label': 'Close the panel', title: 'Close the panel (P)' },
+    '✕',
+  );
   close.addEventListener('click', () => {
     open.value = false;
     keep();
@@ -91,12 +106,27 @@ export function createPanel(display: Signal<Display>, layout: HTMLElement, stora
     h('option', { value: '' }, 'All five stages'),
     ...STAGES.map((s, k) => h('option', { value: s }, `Stage ${k + 1}: ${STAGE_INFO[s].title}`)),
   );
-  choose.addEventListener('change', () => (display.value = { ...display.peek(), stage: (choose.value || null) as Stage | null }));
+  choose.addEventListener(
+    'change',
+    () => (display.value = { ...display.peek(), stage: (choose.value || null) as Stage | null }),
+  );
   const nav = h('label', { class: 'panel-stages' }, 'Show ', choose);
   const body = h('div', { class: 'panel-body' });
-  const element = h('aside', { class: 'panel', id: 'panel', 'aria-label': 'Teaching panel: the probe, the stages and their arithmetic' }, h('div', { class: 'panel-head' }, nav, close), body);
+  const element = h(
+    'aside',
+    { class: 'panel', id: 'panel', 'aria-label': 'Teaching panel: the probe, the stages and their arithmetic' },
+    h('div', { class: 'panel-head' }, nav, close),
+    body,
+  );
 
-  const resizer = h('div', { class: 'panel-resizer', role: 'separator', tabindex: 0, 'aria-controls': 'panel', 'aria-valuemin': PANEL_MIN, 'aria-label': 'Resize the panel (drag, or the arrow keys)' });
+  const resizer = h('div', {
+    class: 'panel-resizer',
+    role: 'separator',
+    tabindex: 0,
+    'aria-controls': 'panel',
+    'aria-valuemin': PANEL_MIN,
+    'aria-label': 'Resize the panel (drag, or the arrow keys)',
+  });
   const bottom = () => portrait.matches;
   const limit = (v: number) => {
     const r = layout.getBoundingClientRect();
@@ -185,7 +215,10 @@ export function createPanel(display: Signal<Display>, layout: HTMLElement, stora
  * Each stage card beside its view: hovering or focusing one marks the other
  * (Red Blob Games' way), so a student sees which picture a matrix makes.
  */
-export function linkCardsToViews(cards: readonly HTMLElement[], viewOf: (stage: Stage) => HTMLElement | undefined): void {
+export function linkCardsToViews(
+  cards: readonly HTMLElement[],
+  viewOf: (stage: Stage) => HTMLElement | undefined,
+): void {
   for (const card of cards) {
     const view = viewOf(card.dataset.stage as Stage);
     if (!view) continue;

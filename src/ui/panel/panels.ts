@@ -22,8 +22,18 @@ import type { Panel } from './panel';
 import { practiceApiOf } from '../../api/practiceApi';
 
 /** `panel` is the panel they go in (panel.ts): the tour opens it on the step's stage card. */
-export function createPanels(store: Store, display: Signal<Display>, root: HTMLElement, panel: Pick<Panel, 'open' | 'body'>) {
-  const practice = createPractice(store, display, () => (panel.open.value = true), (space) => root.querySelector<HTMLElement>(`.view[data-space="${space}"]`));
+export function createPanels(
+  store: Store,
+  display: Signal<Display>,
+  root: HTMLElement,
+  panel: Pick<Panel, 'open' | 'body'>,
+) {
+  const practice = createPractice(
+    store,
+    display,
+    () => (panel.open.value = true),
+    (space) => root.querySelector<HTMLElement>(`.view[data-space="${space}"]`),
+  );
   const tour = createTour(root, (card) => {
     panel.open.value = true;
     // At the top of the panel, under the tour's own text.
@@ -41,14 +51,31 @@ export function createPanels(store: Store, display: Signal<Display>, root: HTMLE
     worked: createWorkedArithmetic(store),
     depth: createDepthPlot(store),
     strip: [createStrip(store, display)],
-    composites: createComposites(store, computed(() => display.value.order)),
+    composites: createComposites(
+      store,
+      computed(() => display.value.order),
+    ),
     mistakes: createMistakes(store),
     practice,
-    practiceLauncher: createPracticeLauncher(() => store.model.peek().id, (value) => practice.madeInPanel(value)),
+    practiceLauncher: createPracticeLauncher(
+      () => store.model.peek().id,
+      (value) => practice.madeInPanel(value),
+    ),
     classCard: classroom.element,
     tour,
   };
   /** The cards in the panel's order, top to bottom. */
-  const cards = [p.practice.element, p.tour.element, p.practiceLauncher, p.classCard, p.probe, ...p.strip, p.worked, p.depth, p.composites, p.mistakes];
+  const cards = [
+    p.practice.element,
+    p.tour.element,
+    p.practiceLauncher,
+    p.classCard,
+    p.probe,
+    ...p.strip,
+    p.worked,
+    p.depth,
+    p.composites,
+    p.mistakes,
+  ];
   return { ...p, cards };
 }

@@ -78,9 +78,31 @@ const partLabels = (ex: Exercise): string[] => answerParts(ex).map((p) => (p.uni
 function readProgress(storage: Storage | null, set: PracticeSet, n: number): Progress {
   try {
     const v = JSON.parse(storage?.getItem(KEY(set)) ?? 'null') as Progress | null;
-    const extra = v && Array.isArray(v.extra) && v.extra.every((e) => (PRACTICE_KINDS as readonly string[]).includes(e?.kind) && Number.isInteger(e?.seed) && e.seed >= 0 && e.seed <= MAX_SEED) ? v.extra.length : v?.extra === undefined ? 0 : NaN;
+    const extra =
+      v &&
+      Array.isArray(v.extra) &&
+      v.extra.every(
+        (e) =>
+          (PRACTICE_KINDS as readonly string[]).includes(e?.kind) &&
+          Number.isInteger(e?.seed) &&
+          e.seed >= 0 &&
+          e.seed <= MAX_SEED,
+      )
+        ? v.extra.length
+        : v?.extra === undefined
+          ? 0
+          : NaN;
     const all = n + extra;
-    if (v && Number.isInteger(v.index) && v.index >= 0 && v.index <= all && Array.isArray(v.results) && v.results.length === all && Number.isFinite(v.startedAt)) return v;
+    if (
+      v &&
+      Number.isInteger(v.index) &&
+      v.index >= 0 &&
+      v.index <= all &&
+      Array.isArray(v.results) &&
+      v.results.length === all &&
+      Number.isFinite(v.startedAt)
+    )
+      return v;
   } catch {
     // (an entry that cannot be read starts the set again)
   }
@@ -88,16 +110,30 @@ function readProgress(storage: Storage | null, set: PracticeSet, n: number): Pro
 }
 
 /** The summary a student can copy: the set, the score, the time, what was hinted or shown. */
-export function practiceSummary(set: PracticeSet, exercises: readonly Exercise[], p: Progress, now = Date.now()): string {
+export function practiceSummary(
+  set: PracticeSet,
+  exercises: readonly Exercise[],
+  p: Progress,
+  now = Date.now(),
+): string {
   const done = p.results.filter((r): r is Result => r !== null);
   const right = done.filter((r) => r.correct && !r.revealed).length;
   const minutes = Math.max(0, Math.round((now - p.startedAt) / 60000));
   const lines = exercises.map((e, i) => {
     const r = p.results[i];
-    const what = !r ? 'not done' : r.revealed ? 'shown' : r.correct ? `right${r.tries > 1 ? ` after ${r.tries} tries` : ''}` : 'not right';
+    const what = !r
+      ? 'not done'
+      : r.revealed
+        ? 'shown'
+        : r.correct
+          ? `right${r.tries > 1 ? ` after ${r.tries} tries` : ''}`
+          : 'not right';
     return `${i + 1}. ${e.kind} (vertex ${e.vertex}): ${what}${r?.hints ? `, ${r.hints} hint${r.hints > 1 ? 's' : ''}` : ''}`;
   });
-  return [`Practice ${encodePractice(set)} (level ${set.level}): ${right} of ${exercises.length} right, in ${minutes} min.`, ...lines].join('\n');
+  return [
+    `Practice ${encodePractice(set)} (level ${set.level}): ${right} of ${exercises.length} right, in ${minutes} min.`,
+    ...lines,
+  ].join('\n');
 }
 
 /** Where a set stands, for the API: the exercise posed (null when the set is done) and how far the set is. */
@@ -152,7 +188,9 @@ const AnswerSchema = v.union(
     v.strictObject({ kept: v.literal(true) }),
     v.strictObject({ plane: v.picklist(['left', 'right', 'bottom', 'top', 'near', 'far', 'behind the eye'] as const) }),
     v.strictObject({ option: v.pipe(v.number(), v.integer()) }),
-    v.strictObject({ matrix: v.pipe(v.array(v.pipe(v.array(v.pipe(v.number(), v.finite())), v.length(4))), v.length(4)) }),
+    v.strictObject({
+      matrix: v.pipe(v.array(v.pipe(v.array(v.pipe(v.number(), v.finite())), v.length(4))), v.length(4)),
+    }),
     v.strictObject({ scene: v.literal(true) }),
   ],
   'an answer is { numbers: [...] }, { kept: true }, { plane: "left" | "right" | "bottom" | "top" | "near" | "far" | "behind the eye" }, { option: 0–3 }, { matrix: [4 rows of 4 numbers] } (repair) or { scene: true } (set up: the scene as it is now)',
@@ -162,23 +200,43 @@ const AnswerSchema = v.union(
  * `viewOf(space)` is the view of a space (its section), where "Show me"
  * plays the answer.
  */
-export function createPractice(store: Store, display: Signal<Display>, openPanel: () => void, viewOf: (space: Space) => HTMLElement | null, storage: Storage | null = safeStorage()): Practice {
+export function createPractice(
+  store: Store,
+  display: Signal<Display>,
+  openPanel: () => void,
+  viewOf: (space: Space) => HTMLElement | null,
+  storage: Storage | null = safeStorage(),
+): Practice {
   const title = h('h2', { id: 'practice-title' }, 'Practice');
   const where = h('p', { class: 'practice-where' });
   const prompt = h('p', { class: 'practice-prompt', id: 'practice-prompt' });
   const fields = h('div', { class: 'practice-fields' });
   const check = h('button', { type: 'submit', class: 'practice-check' }, 'Check');
-  const form = h('form', { class: 'practice-answer', novalidate: true, 'aria-describedby': 'practice-prompt' }, fields, check);
+  const form = h(
+    'form',
+    { class: 'practice-answer', novalidate: true, 'aria-describedby': 'practice-prompt' },
+    fields,
+    check,
+  );
   const verdict = h('p', { class: 'practice-verdict', role: 'status' });
   // A named mistake points at its stage: what the stage's card says of it, shown beside the verdict on asking
   // (the cards themselves are hidden while an exercise is posed: their numbers would answer it).
-  const toStage = h('button', { type: 'button', class: 'practice-stage', hidden: true, 'aria-expanded': 'false', 'aria-controls': 'practice-stage-text' });
+  const toStage = h('button', {
+    type: 'button',
+    class: 'practice-stage',
+    hidden: true,
+    'aria-expanded': 'false',
+    'aria-controls': 'practice-stage-text',
+  });
   const stageText = h('p', { class: 'practice-stage-text note', id: 'practice-stage-text', hidden: true });
   let mistakeStage: Stage | null = null;
   toStage.addEventListener('click', () => {
     if (!mistakeStage) return;
     const info = STAGE_INFO[mistakeStage];
-    setText(stageText, `${STAGES.indexOf(mistakeStage) + 1} · ${info.title} (${mistakeStage === 'division' ? '÷ w' : info.symbol}): ${stageExplanation(mistakeStage, store.pipeline.peek().depth)}`);
+    setText(
+      stageText,
+      `${STAGES.indexOf(mistakeStage) + 1} · ${info.title} (${mistakeStage === 'division' ? '÷ w' : info.symbol}): ${stageExplanation(mistakeStage, store.pipeline.peek().depth)}`,
+    );
     const open = stageText.hidden;
     setFlag(stageText, 'hidden', !open);
     toStage.setAttribute('aria-expanded', String(open));
@@ -247,13 +305,38 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
     if (ex.kind === 'compute' || ex.kind === 'pixel' || ex.kind === 'depth') {
       const names = partLabels(ex);
       names.forEach((n, i) => {
-        const input = h('input', { type: 'text', inputmode: 'decimal', autocomplete: 'off', spellcheck: 'false', id: `practice-n${i}`, 'aria-describedby': `practice-e${i}` });
-        fields.append(h('label', { class: 'practice-number' }, h('span', {}, n), input, h('span', { class: 'field-error', id: `practice-e${i}` })));
+        const input = h('input', {
+          type: 'text',
+          inputmode: 'decimal',
+          autocomplete: 'off',
+          spellcheck: 'false',
+          id: `practice-n${i}`,
+          'aria-describedby': `practice-e${i}`,
+        });
+        fields.append(
+          h(
+            'label',
+            { class: 'practice-number' },
+            h('span', {}, n),
+            input,
+            h('span', { class: 'field-error', id: `practice-e${i}` }),
+          ),
+        );
       });
       return;
     }
-    const group = h('fieldset', { class: 'practice-choice' }, h('legend', {}, ex.kind === 'clipped' ? 'The vertex is' : 'The matrix'));
-    const choices = ex.kind === 'clipped' ? ['kept', ...PLANES.map((p) => `cut by ${p === 'behind the eye' ? 'w > 0 (behind the eye)' : `the ${p} plane`}`)] : ex.options!.map((_, k) => `matrix ${matrixLetter(k)}`);
+    const group = h(
+      'fieldset',
+      { class: 'practice-choice' },
+      h('legend', {}, ex.kind === 'clipped' ? 'The vertex is' : 'The matrix'),
+    );
+    const choices =
+      ex.kind === 'clipped'
+        ? [
+            'kept',
+            ...PLANES.map((p) => `cut by ${p === 'behind the eye' ? 'w > 0 (behind the eye)' : `the ${p} plane`}`),
+          ]
+        : ex.options!.map((_, k) => `matrix ${matrixLetter(k)}`);
     choices.forEach((c, k) => {
       const radio = h('input', { type: 'radio', name: 'practice-choice', value: String(k) });
       const label = h('label', { class: 'practice-option' }, radio, ` ${c}`);
@@ -302,11 +385,16 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
     setFlag(toStage, 'hidden', mistakeStage === null);
     setFlag(stageText, 'hidden', true);
     toStage.setAttribute('aria-expanded', 'false');
-    if (mistakeStage) setText(toStage, `What stage ${STAGES.indexOf(mistakeStage) + 1}, ${STAGE_INFO[mistakeStage].title.toLowerCase()}, does`);
+    if (mistakeStage)
+      setText(
+        toStage,
+        `What stage ${STAGES.indexOf(mistakeStage) + 1}, ${STAGE_INFO[mistakeStage].title.toLowerCase()}, does`,
+      );
   }
 
   /** Where the set is: this exercise's place in it, its level and seed. */
-  const showWhere = (ex: Exercise) => setText(where, `Exercise ${progress!.index + 1} of ${exercises.length} · level ${set!.level} · seed ${ex.seed}`);
+  const showWhere = (ex: Exercise) =>
+    setText(where, `Exercise ${progress!.index + 1} of ${exercises.length} · level ${set!.level} · seed ${ex.seed}`);
 
   /** Pose the current exercise: its scene in the views, its vertex probed, the views that would answer it hidden. */
   function pose(): void {
@@ -331,11 +419,26 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
     const r = progress!.results[progress!.index];
     setFlag(next, 'disabled', !(r && (r.correct || r.revealed)));
     const { params, model } = ex.scene;
-    store.setState({ ...params, model, projection: { ...params.projection, aspectLinked: params.projection.perspective.aspect === params.viewport.width / params.viewport.height }, probe: ex.vertex });
+    store.setState({
+      ...params,
+      model,
+      projection: {
+        ...params.projection,
+        aspectLinked: params.projection.perspective.aspect === params.viewport.width / params.viewport.height,
+      },
+      probe: ex.vertex,
+    });
     // What would give the answer away is hidden until it is answered: for a pixel, the NDC view and the model in
     // the screen view (whose window a click answers in); for a depth, both views. A matrix question is about the
     // picture: the views it needs alone (the world and the screen), so that the picture is large beside the panel.
-    const hide = ex.kind === 'pixel' ? ['ndc'] : ex.kind === 'depth' ? ['ndc', 'screen'] : ex.kind === 'matrix' || ex.kind === 'repair' ? ['object', 'view', 'clip', 'ndc'] : [];
+    const hide =
+      ex.kind === 'pixel'
+        ? ['ndc']
+        : ex.kind === 'depth'
+          ? ['ndc', 'screen']
+          : ex.kind === 'matrix' || ex.kind === 'repair'
+            ? ['object', 'view', 'clip', 'ndc']
+            : [];
     // A set-up is done with the parameters (the stages' cards) and the views' handles.
     document.documentElement.classList.toggle('practicing-setup', ex.kind === 'setup');
     // A set-up's panel shows the stage whose parameters it is done with (the projection's planes and θ, or the model's translation).
@@ -365,7 +468,9 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
     const ex = current();
     const at = (e as CustomEvent<[number, number]>).detail;
     if (ex?.kind !== 'pixel' || !store.blind.peek()) return;
-    fields.querySelectorAll<HTMLInputElement>('input').forEach((input, i) => { input.value = formatNumber(at[i]!, 1); });
+    fields.querySelectorAll<HTMLInputElement>('input').forEach((input, i) => {
+      input.value = formatNumber(at[i]!, 1);
+    });
     submit(ex, { numbers: at });
   });
 
@@ -378,12 +483,15 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
     if (verdictOf.correct && !r.revealed) r.correct = true;
     r.ms += Date.now() - shownAt;
     shownAt = Date.now();
-    const added = !verdictOf.correct && verdictOf.mistake !== null && progress!.adaptive === true && !r.added && practiseAgain(ex);
+    const added =
+      !verdictOf.correct && verdictOf.mistake !== null && progress!.adaptive === true && !r.added && practiseAgain(ex);
     if (added) {
       r.added = true;
       showWhere(ex);
     }
-    const told = added ? { ...verdictOf, message: `${verdictOf.message} One more exercise on this step is added to your set.` } : verdictOf;
+    const told = added
+      ? { ...verdictOf, message: `${verdictOf.message} One more exercise on this step is added to your set.` }
+      : verdictOf;
     showVerdict(told);
     if (verdictOf.correct) {
       setFlag(next, 'disabled', false);
@@ -420,7 +528,9 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
     const ex = current();
     if (!ex) return;
     // (A repair's arithmetic is the right matrix's: the steps show what the wrong cell should give.)
-    const scene = ex.repair ? { model: ex.scene.model, params: withStageMatrix(ex.scene.params, ex.repair.stage, ex.repair.right) } : ex.scene;
+    const scene = ex.repair
+      ? { model: ex.scene.model, params: withStageMatrix(ex.scene.params, ex.repair.stage, ex.repair.right) }
+      : ex.scene;
     const steps = workedSteps(practicePipeline(scene), vertexOf(modelById(ex.scene.model), ex.vertex));
     const shown = hints.children.length;
     if (shown >= steps.length) return void setText(verdict, 'Every step is shown.');
@@ -447,7 +557,8 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
     stopShowing();
     const near = ex.setup && (ex.setup.goal.kind === 'near' || ex.setup.goal.kind === 'far');
     const space: Space = ex.kind === 'compute' ? ex.space! : ex.kind === 'clipped' ? 'clip' : near ? 'view' : 'screen';
-    const divided = ex.kind === 'pixel' || ex.kind === 'depth' || (ex.kind === 'compute' && (space === 'ndc' || space === 'screen'));
+    const divided =
+      ex.kind === 'pixel' || ex.kind === 'depth' || (ex.kind === 'compute' && (space === 'ndc' || space === 'screen'));
     shownIn = viewOf(space);
     shownIn?.classList.add('answer-here');
     if (divided && ex.trace.clip[3] > 0) {
@@ -469,18 +580,17 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
       store.setState({ [ex.repair.stage]: { matrix: ex.repair.right } });
     }
     if (ex.setup) store.setState(ex.setup.solution);
-    const text =
-      ex.repair
-        ? `The answer: row ${ex.repair.cell[0] + 1}, column ${ex.repair.cell[1] + 1} should be ${formatNumber(ex.repair.right[ex.repair.cell[0]]![ex.repair.cell[1]]!, 3)} (it was ${formatNumber(ex.repair.wrong[ex.repair.cell[0]]![ex.repair.cell[1]]!, 3)}); the grid and the views now have it.`
-        : ex.setup
-          ? `One way: ${setupWay(ex)}; the scene now has it.`
-          : ex.expected !== undefined
-        ? `The answer: ${ex.expected.map((v) => formatNumber(v, 4)).join(', ')}.`
-        : ex.kind === 'clipped'
-          ? ex.planes!.length === 0
-            ? 'The answer: kept (inside every plane).'
-            : `The answer: cut by ${ex.planes!.join(' and ')}.`
-          : `The answer: matrix ${matrixLetter(ex.answerIndex!)}.`;
+    const text = ex.repair
+      ? `The answer: row ${ex.repair.cell[0] + 1}, column ${ex.repair.cell[1] + 1} should be ${formatNumber(ex.repair.right[ex.repair.cell[0]]![ex.repair.cell[1]]!, 3)} (it was ${formatNumber(ex.repair.wrong[ex.repair.cell[0]]![ex.repair.cell[1]]!, 3)}); the grid and the views now have it.`
+      : ex.setup
+        ? `One way: ${setupWay(ex)}; the scene now has it.`
+        : ex.expected !== undefined
+          ? `The answer: ${ex.expected.map((v) => formatNumber(v, 4)).join(', ')}.`
+          : ex.kind === 'clipped'
+            ? ex.planes!.length === 0
+              ? 'The answer: kept (inside every plane).'
+              : `The answer: cut by ${ex.planes!.join(' and ')}.`
+            : `The answer: matrix ${matrixLetter(ex.answerIndex!)}.`;
     setText(verdict, text + playAnswer(ex));
     save();
   }
@@ -494,7 +604,16 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
   };
   next.addEventListener('click', goOn);
   leave.addEventListener('click', () => api.leave());
-  copy.addEventListener('click', () => void copyText(summary.textContent ?? '', verdict, 'The summary is copied.', 'Copying was refused: select the summary and copy it by hand.'));
+  copy.addEventListener(
+    'click',
+    () =>
+      void copyText(
+        summary.textContent ?? '',
+        verdict,
+        'The summary is copied.',
+        'Copying was refused: select the summary and copy it by hand.',
+      ),
+  );
 
   /** A link that cannot be used says why where the exercise would be (unless a set is posed); the page and its scene stay as they were. */
   function refuse(title: string, problem: string, more = ''): string {
@@ -515,11 +634,19 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
     },
     start(value) {
       const parsed = parsePractice(value);
-      if ('problem' in parsed) return refuse('This practice link cannot be used', parsed.problem, ' See docs/url.md for the form of a practice link.');
+      if ('problem' in parsed)
+        return refuse(
+          'This practice link cannot be used',
+          parsed.problem,
+          ' See docs/url.md for the form of a practice link.',
+        );
       // A set on a model not here yet (the student's file before it is read, the teapot while it loads) says so and waits.
       const on = parsed.set.model;
       if (on && !modelReady(on)) {
-        const problem = on === 'file' ? 'practice: this set is on your own model file; open the file first (Open… in the bar), then this link again' : `practice: ${MODEL_TITLES[on]} is still loading; open the link again in a moment`;
+        const problem =
+          on === 'file'
+            ? 'practice: this set is on your own model file; open the file first (Open… in the bar), then this link again'
+            : `practice: ${MODEL_TITLES[on]} is still loading; open the link again in a moment`;
         return refuse('This practice set cannot start yet', problem);
       }
       if (!before) before = { doc: store.doc.peek(), views: display.peek().views, stage: display.peek().stage };
@@ -556,7 +683,8 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
         display.value = { ...display.peek(), views: before.views, stage: before.stage };
         before = null;
       }
-      if (location.hash.startsWith('#practice=')) history.replaceState(null, '', `${location.pathname}${location.search}`);
+      if (location.hash.startsWith('#practice='))
+        history.replaceState(null, '', `${location.pathname}${location.search}`);
     },
     active: () => set !== null,
     state() {
@@ -585,8 +713,17 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
     },
     answer(raw) {
       const ex = current();
-      const refused = (message: string): Checked => ({ correct: false, message, mistake: null, mistakes: [], attempt: progress ? result().tries : 0 });
-      if (!set || !ex) return refused(set ? 'The set is done: there is no question to answer.' : 'No practice set is open: start one first.');
+      const refused = (message: string): Checked => ({
+        correct: false,
+        message,
+        mistake: null,
+        mistakes: [],
+        attempt: progress ? result().tries : 0,
+      });
+      if (!set || !ex)
+        return refused(
+          set ? 'The set is done: there is no question to answer.' : 'No practice set is open: start one first.',
+        );
       const a = v.safeParse(AnswerSchema, raw);
       if (!a.success) return refused(a.issues[0]!.message);
       // (A set-up's answer is the scene as it is: the page reads it.)
@@ -612,14 +749,20 @@ export function createPractice(store: Store, display: Signal<Display>, openPanel
 /** What "Show me" did for a set-up, in the parameters' words. */
 function setupWay(ex: Exercise): string {
   const { goal, solution } = ex.setup!;
-  if (goal.kind === 'near' || goal.kind === 'far') return `${goal.kind === 'near' ? 'n' : 'f'} = ${formatNumber(solution.projection[solution.projection.kind][goal.kind], 3)}`;
-  if (goal.kind === 'pixel') return `the model's translation (${solution.modeling.translation.map((v) => formatNumber(v, 3)).join(', ')})`;
+  if (goal.kind === 'near' || goal.kind === 'far')
+    return `${goal.kind === 'near' ? 'n' : 'f'} = ${formatNumber(solution.projection[solution.projection.kind][goal.kind], 3)}`;
+  if (goal.kind === 'pixel')
+    return `the model's translation (${solution.modeling.translation.map((v) => formatNumber(v, 3)).join(', ')})`;
   return `θ_fovy = ${formatNumber(solution.projection.perspective.fovyDeg, 1)}°`;
 }
 
 /** A stage matrix as a small table of its rows. */
 function matrixTable(rows: readonly (readonly number[])[]): HTMLElement {
-  return h('table', { class: 'practice-matrix' }, h('tbody', {}, ...rows.map((r) => h('tr', {}, ...r.map((v) => h('td', {}, formatNumber(v, 3)))))));
+  return h(
+    'table',
+    { class: 'practice-matrix' },
+    h('tbody', {}, ...rows.map((r) => h('tr', {}, ...r.map((v) => h('td', {}, formatNumber(v, 3)))))),
+  );
 }
 
 function safeStorage(): Storage | null {

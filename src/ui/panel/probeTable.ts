@@ -16,7 +16,14 @@ const columns = (s: Space): string[] => {
 };
 
 /** Each row's name, short enough for the panel's width (the full name is its title). */
-const SHORT: Record<Space, string> = { object: 'Object', world: 'World', view: 'View', clip: 'Clip', ndc: 'NDC', screen: 'Screen' };
+const SHORT: Record<Space, string> = {
+  object: 'Object',
+  world: 'World',
+  view: 'View',
+  clip: 'Clip',
+  ndc: 'NDC',
+  screen: 'Screen',
+};
 
 export function createProbeTable(store: Store): HTMLElement {
   const title = h('h2', { id: 'probe-title' }, 'Probed vertex');
@@ -31,7 +38,15 @@ export function createProbeTable(store: Store): HTMLElement {
   prev.addEventListener('click', () => step(-1));
   next.addEventListener('click', () => step(1));
   // Or the vertex by its number (a list of half a million would not help anyone).
-  const pick = h('input', { type: 'number', id: 'probe-vertex', class: 'probe-vertex', min: 0, step: 1, inputmode: 'numeric', 'aria-describedby': 'probe-vertex-msg' });
+  const pick = h('input', {
+    type: 'number',
+    id: 'probe-vertex',
+    class: 'probe-vertex',
+    min: 0,
+    step: 1,
+    inputmode: 'numeric',
+    'aria-describedby': 'probe-vertex-msg',
+  });
   const pickMsg = h('span', { class: 'field-msg', id: 'probe-vertex-msg', role: 'status' });
   pick.addEventListener('change', () => {
     const n = vertexCount(store.model.peek());
@@ -54,7 +69,20 @@ export function createProbeTable(store: Store): HTMLElement {
     const note = h('td', { class: 'behind', colspan: 4, hidden: true });
     rows.set(s, cells);
     notes.set(s, note);
-    tbody.append(h('tr', { 'data-space': s }, h('th', { scope: 'row', title: SPACE_INFO[s].title }, SHORT[s], h('span', { class: 'components' }, `(${columns(s).join(', ')})`)), ...cells, note));
+    tbody.append(
+      h(
+        'tr',
+        { 'data-space': s },
+        h(
+          'th',
+          { scope: 'row', title: SPACE_INFO[s].title },
+          SHORT[s],
+          h('span', { class: 'components' }, `(${columns(s).join(', ')})`),
+        ),
+        ...cells,
+        note,
+      ),
+    );
   }
   const table = h('table', { class: 'probe', 'aria-labelledby': 'probe-title' }, tbody);
 
@@ -62,18 +90,34 @@ export function createProbeTable(store: Store): HTMLElement {
     const t = store.probe.value;
     const n = vertexCount(store.model.value);
     // An OBJ's vertex k is the file's line v k + 1 (OBJ counts from 1): both numbers are shown.
-    const line = store.model.value.objNumbering ? ` · line v ${(store.doc.value.probe + 1).toLocaleString('en-US')} of the file` : '';
-    setText(which, `of ${n.toLocaleString('en-US')} (0–${(n - 1).toLocaleString('en-US')})${line} · or click a vertex in any view`);
+    const line = store.model.value.objNumbering
+      ? ` · line v ${(store.doc.value.probe + 1).toLocaleString('en-US')} of the file`
+      : '';
+    setText(
+      which,
+      `of ${n.toLocaleString('en-US')} (0–${(n - 1).toLocaleString('en-US')})${line} · or click a vertex in any view`,
+    );
     setText(said, `vertex ${store.doc.value.probe} of ${n} probed${line}`);
     if (document.activeElement !== pick) setValue(pick, String(store.doc.value.probe));
     setAttr(pick, 'max', String(n - 1));
-    const values: Record<Space, readonly number[] | null> = { object: t.object, world: t.world, view: t.view, clip: t.clip, ndc: t.ndc, screen: t.screen };
+    const values: Record<Space, readonly number[] | null> = {
+      object: t.object,
+      world: t.world,
+      view: t.view,
+      clip: t.clip,
+      ndc: t.ndc,
+      screen: t.screen,
+    };
     for (const s of SPACES) {
       const v = values[s];
       const cells = rows.get(s)!;
       const note = notes.get(s)!;
       setFlag(note, 'hidden', v !== null);
-      if (!v) setText(note, `behind the eye: w = ${formatNumber(t.clip[3])} ≤ 0, so there is no division and no ${s === 'ndc' ? 'NDC' : 'pixel'}`);
+      if (!v)
+        setText(
+          note,
+          `behind the eye: w = ${formatNumber(t.clip[3])} ≤ 0, so there is no division and no ${s === 'ndc' ? 'NDC' : 'pixel'}`,
+        );
       cells.forEach((c, j) => {
         const name = columns(s)[j];
         setFlag(c, 'hidden', !v || name === undefined);
@@ -87,5 +131,22 @@ export function createProbeTable(store: Store): HTMLElement {
     }
   });
 
-  return h('section', { class: 'probe-panel', 'aria-labelledby': 'probe-title' }, title, h('div', { class: 'probe-nav' }, prev, h('label', { for: 'probe-vertex' }, 'vertex '), pick, ' ', which, next, pickMsg, said), table);
+  return h(
+    'section',
+    { class: 'probe-panel', 'aria-labelledby': 'probe-title' },
+    title,
+    h(
+      'div',
+      { class: 'probe-nav' },
+      prev,
+      h('label', { for: 'probe-vertex' }, 'vertex '),
+      pick,
+      ' ',
+      which,
+      next,
+      pickMsg,
+      said,
+    ),
+    table,
+  );
 }

@@ -11,7 +11,13 @@ import type { MatrixOrder } from '../../state/display';
 import { classify } from '../../core/classify';
 import type { Mat4, Vec3 } from '../../core/mat4';
 import { conventionOfParams, viewportFlipsY, type Pipeline } from '../../core/pipeline';
-import { modelingFormulas, projectionFormulas, viewingFormulas, viewportFormulas, type CellFormulas } from '../../core/symbolic';
+import {
+  modelingFormulas,
+  projectionFormulas,
+  viewingFormulas,
+  viewportFormulas,
+  type CellFormulas,
+} from '../../core/symbolic';
 import type { DocumentState } from '../../state/document';
 import { patchForMatrix, toParametric, type EditableStage } from '../../state/editing';
 import { copyText } from '../clipboard';
@@ -25,10 +31,22 @@ import { exportMatrix, type ExportFormat } from '../../core/export';
 type Doc = DocumentState;
 
 const MATRIX: Record<EditableStage, { name: string; of(p: Pipeline): Mat4; formulas(d: Doc): CellFormulas }> = {
-  modeling: { name: 'modeling matrix M_object→world', of: (p) => p.worldFromObject, formulas: () => modelingFormulas() },
+  modeling: {
+    name: 'modeling matrix M_object→world',
+    of: (p) => p.worldFromObject,
+    formulas: () => modelingFormulas(),
+  },
   viewing: { name: 'viewing matrix M_world→view', of: (p) => p.viewFromWorld, formulas: () => viewingFormulas() },
-  projection: { name: 'projection matrix M_projection', of: (p) => p.clipFromView, formulas: (d) => projectionFormulas(d.projection.kind, conventionOfParams(d)) },
-  viewport: { name: 'viewport matrix M_viewport', of: (p) => p.screenFromNdc, formulas: (d) => viewportFormulas(d.depth, viewportFlipsY(conventionOfParams(d))) },
+  projection: {
+    name: 'projection matrix M_projection',
+    of: (p) => p.clipFromView,
+    formulas: (d) => projectionFormulas(d.projection.kind, conventionOfParams(d)),
+  },
+  viewport: {
+    name: 'viewport matrix M_viewport',
+    of: (p) => p.screenFromNdc,
+    formulas: (d) => viewportFormulas(d.depth, viewportFlipsY(conventionOfParams(d))),
+  },
 };
 
 /** Three fields for a vector parameter; each patch replaces the whole vector (and reattaches the stage). */
@@ -60,12 +78,26 @@ function vectorFields(
 }
 
 /** A field spec from its parts: the slider range is [min, max, step]. */
-function spec(id: string, symbol: string, name: string, range: [number, number, number], get: FieldSpec['get'], patch: FieldSpec['patch'], unit?: string): FieldSpec {
+function spec(
+  id: string,
+  symbol: string,
+  name: string,
+  range: [number, number, number],
+  get: FieldSpec['get'],
+  patch: FieldSpec['patch'],
+  unit?: string,
+): FieldSpec {
   return { id, symbol, name, unit, min: range[0], max: range[1], step: range[2], get, patch };
 }
 
 /** A scalar field of one projection parameter set; editing it selects that kind and reattaches the matrix. */
-function scalar(path: [string, string], symbol: string, name: string, range: [number, number, number], unit?: string): FieldSpec {
+function scalar(
+  path: [string, string],
+  symbol: string,
+  name: string,
+  range: [number, number, number],
+  unit?: string,
+): FieldSpec {
   const [group, key] = path;
   return spec(
     `projection-${group}-${key}`,
@@ -89,29 +121,72 @@ function parameterPanel(stage: EditableStage, store: Store): HTMLElement {
       return h(
         'div',
         {},
-        fieldset('t — translation', ...fields(vectorFields('modeling', 'translation', 't', 'translation t', store, [-10, 10, 0.05]))),
-        fieldset('rotation about x, then y, then z axis — applied z first: Rx · Ry · Rz', ...fields(vectorFields('modeling', 'rotationDeg', 'θ', 'rotation angle about the axis', store, [-180, 180, 1], '°'))),
-        fieldset('scale s (negative: a reflection)', ...fields(vectorFields('modeling', 'scale', 's', 'scale factor', store, [-3, 3, 0.05]))),
+        fieldset(
+          't — translation',
+          ...fields(vectorFields('modeling', 'translation', 't', 'translation t', store, [-10, 10, 0.05])),
+        ),
+        fieldset(
+          'rotation about x, then y, then z axis — applied z first: Rx · Ry · Rz',
+          ...fields(
+            vectorFields('modeling', 'rotationDeg', 'θ', 'rotation angle about the axis', store, [-180, 180, 1], '°'),
+          ),
+        ),
+        fieldset(
+          'scale s (negative: a reflection)',
+          ...fields(vectorFields('modeling', 'scale', 's', 'scale factor', store, [-3, 3, 0.05])),
+        ),
         h('p', { class: 'note' }, 'M = T · Rx · Ry · Rz · S: scale first, then rotate, then translate.'),
       );
     case 'viewing': {
-      const derived = h('table', { class: 'derived', 'aria-label': 'R, the camera axes as columns, and t, the camera position' });
+      const derived = h('table', {
+        class: 'derived',
+        'aria-label': 'R, the camera axes as columns, and t, the camera position',
+      });
       panelEffect(() => {
         const p = store.pipeline.value;
         const { x, y, z } = p.cameraAxes;
         const t = [p.worldFromView[12]!, p.worldFromView[13]!, p.worldFromView[14]!];
         patchChildren(derived, [
-          h('tr', {}, h('td', {}, ''), h('th', { class: 'axis-x' }, 'x_cam'), h('th', { class: 'axis-y' }, 'y_cam'), h('th', { class: 'axis-z' }, 'z_cam'), h('th', {}, 't')),
-          ...[0, 1, 2].map((i) => h('tr', {}, h('th', {}, `${i + 1}`), ...[x, y, z].map((a) => h('td', {}, formatNumber(a[i]!))), h('td', {}, formatNumber(t[i]!)))),
+          h(
+            'tr',
+            {},
+            h('td', {}, ''),
+            h('th', { class: 'axis-x' }, 'x_cam'),
+            h('th', { class: 'axis-y' }, 'y_cam'),
+            h('th', { class: 'axis-z' }, 'z_cam'),
+            h('th', {}, 't'),
+          ),
+          ...[0, 1, 2].map((i) =>
+            h(
+              'tr',
+              {},
+              h('th', {}, `${i + 1}`),
+              ...[x, y, z].map((a) => h('td', {}, formatNumber(a[i]!))),
+              h('td', {}, formatNumber(t[i]!)),
+            ),
+          ),
         ]);
       });
       return h(
         'div',
         {},
-        fieldset('eye — camera position t', ...fields(vectorFields('viewing', 'eye', 'eye', 'eye position', store, [-20, 20, 0.05]))),
-        fieldset('target — the point looked at', ...fields(vectorFields('viewing', 'target', 'target', 'target point', store, [-20, 20, 0.05]))),
-        fieldset('up — which way is up', ...fields(vectorFields('viewing', 'up', 'up', 'up vector', store, [-1, 1, 0.05]))),
-        h('p', { class: 'note' }, 'R has the camera axes as its columns (drawn at the eye in the world view); t is the eye:'),
+        fieldset(
+          'eye — camera position t',
+          ...fields(vectorFields('viewing', 'eye', 'eye', 'eye position', store, [-20, 20, 0.05])),
+        ),
+        fieldset(
+          'target — the point looked at',
+          ...fields(vectorFields('viewing', 'target', 'target', 'target point', store, [-20, 20, 0.05])),
+        ),
+        fieldset(
+          'up — which way is up',
+          ...fields(vectorFields('viewing', 'up', 'up', 'up vector', store, [-1, 1, 0.05])),
+        ),
+        h(
+          'p',
+          { class: 'note' },
+          'R has the camera axes as its columns (drawn at the eye in the world view); t is the eye:',
+        ),
         derived,
       );
     }
@@ -122,7 +197,8 @@ function parameterPanel(stage: EditableStage, store: Store): HTMLElement {
         r.addEventListener('change', () => r.checked && store.setState({ projection: { kind: k, matrix: null } }));
         return { k, r, el: h('label', { for: `projection-kind-${k}`, class: 'radio' }, r, ` ${k}`) };
       });
-      const near = (g: string, perspective: boolean): FieldSpec => scalar([g, 'near'], 'n', 'n, distance to the near plane', perspective ? [0.05, 20, 0.05] : [-20, 20, 0.05]);
+      const near = (g: string, perspective: boolean): FieldSpec =>
+        scalar([g, 'near'], 'n', 'n, distance to the near plane', perspective ? [0.05, 20, 0.05] : [-20, 20, 0.05]);
       const far = (g: string): FieldSpec => scalar([g, 'far'], 'f', 'f, distance to the far plane', [0.1, 100, 0.1]);
       const bounds = (g: string, r: number, perspective: boolean) => [
         scalar([g, 'left'], 'l', 'l, left side of the near rectangle', [-r, r, 0.05]),
@@ -136,7 +212,13 @@ function parameterPanel(stage: EditableStage, store: Store): HTMLElement {
         perspective: fieldset(
           'perspective (symmetric frustum)',
           ...fields([
-            scalar(['perspective', 'fovyDeg'], 'θ_fovy', 'theta fovy, the full vertical field of view', [1, 179, 1], '°'),
+            scalar(
+              ['perspective', 'fovyDeg'],
+              'θ_fovy',
+              'theta fovy, the full vertical field of view',
+              [1, 179, 1],
+              '°',
+            ),
             scalar(['perspective', 'aspect'], 'a', 'a, aspect ratio width over height', [0.1, 5, 0.01]),
             near('perspective', true),
             far('perspective'),
@@ -147,7 +229,12 @@ function parameterPanel(stage: EditableStage, store: Store): HTMLElement {
       };
       const link = h('input', { type: 'checkbox', id: 'aspect-linked' });
       link.addEventListener('change', () => store.setState({ projection: { aspectLinked: link.checked } }));
-      const range = h('select', { id: 'depth-range', 'aria-label': 'NDC depth range' }, h('option', { value: 'NO' }, 'z_ndc ∈ [−1, 1] (OpenGL)'), h('option', { value: 'ZO' }, 'z_ndc ∈ [0, 1] (the others)'));
+      const range = h(
+        'select',
+        { id: 'depth-range', 'aria-label': 'NDC depth range' },
+        h('option', { value: 'NO' }, 'z_ndc ∈ [−1, 1] (OpenGL)'),
+        h('option', { value: 'ZO' }, 'z_ndc ∈ [0, 1] (the others)'),
+      );
       range.addEventListener('change', () => store.setState({ depth: { range: range.value } }));
       const reversed = h('input', { type: 'checkbox', id: 'depth-reversed' });
       reversed.addEventListener('change', () => store.setState({ depth: { reversed: reversed.checked } }));
@@ -159,9 +246,19 @@ function parameterPanel(stage: EditableStage, store: Store): HTMLElement {
         const d = store.doc.value;
         infinite.checked = d.projection.infiniteFar;
         infinite.disabled = d.projection.kind === 'orthographic';
-        setText(infiniteNote, d.projection.kind === 'orthographic' ? ' (perspective only: a box has no infinite form)' : d.projection.infiniteFar ? ' (f only bounds the volume drawn)' : '');
+        setText(
+          infiniteNote,
+          d.projection.kind === 'orthographic'
+            ? ' (perspective only: a box has no infinite form)'
+            : d.projection.infiniteFar
+              ? ' (f only bounds the volume drawn)'
+              : '',
+        );
         const info = API_INFO[d.api];
-        setText(api, `${info.title}: ${info.explain}${d.depth.range !== info.range ? ` Depth range changed to ${d.depth.range === 'NO' ? '[−1, 1]' : '[0, 1]'} (as glClipControl or a custom projection does).` : ''}`);
+        setText(
+          api,
+          `${info.title}: ${info.explain}${d.depth.range !== info.range ? ` Depth range changed to ${d.depth.range === 'NO' ? '[−1, 1]' : '[0, 1]'} (as glClipControl or a custom projection does).` : ''}`,
+        );
       });
       panelEffect(() => {
         const d = store.doc.value;
@@ -174,7 +271,11 @@ function parameterPanel(stage: EditableStage, store: Store): HTMLElement {
       return h(
         'div',
         {},
-        h('div', { class: 'radios', role: 'radiogroup', 'aria-label': 'Kind of projection' }, ...radios.map((r) => r.el)),
+        h(
+          'div',
+          { class: 'radios', role: 'radiogroup', 'aria-label': 'Kind of projection' },
+          ...radios.map((r) => r.el),
+        ),
         groups.perspective,
         groups.orthographic,
         groups.frustum,
@@ -186,8 +287,22 @@ function parameterPanel(stage: EditableStage, store: Store): HTMLElement {
       );
     }
     case 'viewport': {
-      const f = (key: 'x' | 'y' | 'width' | 'height' | 'near' | 'far', symbol: string, name: string, range: [number, number, number], unit?: string): FieldSpec =>
-        spec(`viewport-${key}`, symbol, name, range, (d) => d.viewport[key], (v) => ({ viewport: { [key]: v } }), unit);
+      const f = (
+        key: 'x' | 'y' | 'width' | 'height' | 'near' | 'far',
+        symbol: string,
+        name: string,
+        range: [number, number, number],
+        unit?: string,
+      ): FieldSpec =>
+        spec(
+          `viewport-${key}`,
+          symbol,
+          name,
+          range,
+          (d) => d.viewport[key],
+          (v) => ({ viewport: { [key]: v } }),
+          unit,
+        );
       return h(
         'div',
         {},
@@ -216,9 +331,12 @@ function describeMatrix(stage: EditableStage, m: Mat4, d: Doc): string {
     case 'viewing':
       return `${c.summary} R is ${c.orthonormal ? 'orthonormal: the camera’s axes are unit length and at right angles' : 'not orthonormal: this is not a camera a lookAt could give'}.`;
     case 'projection': {
-      if (d.projection.matrix) return `Projective, typed by hand: it has no ${d.projection.kind} parameters (an oblique or general projection). det = ${formatNumber(c.det, 4)}.`;
+      if (d.projection.matrix)
+        return `Projective, typed by hand: it has no ${d.projection.kind} parameters (an oblique or general projection). det = ${formatNumber(c.det, 4)}.`;
       const k = d.projection.kind;
-      return k === 'orthographic' ? 'Orthographic: affine, w stays 1, so the division changes nothing.' : `Perspective${k === 'frustum' ? ' (general frustum)' : ''}: projective, w = −z_view, so the division shrinks far things.`;
+      return k === 'orthographic'
+        ? 'Orthographic: affine, w stays 1, so the division changes nothing.'
+        : `Perspective${k === 'frustum' ? ' (general frustum)' : ''}: projective, w = −z_view, so the division shrinks far things.`;
     }
     case 'viewport':
       return 'Scale and offset only: done by fixed-function hardware (glViewport, glDepthRange).';
@@ -263,7 +381,14 @@ export function createStageEditor(stage: EditableStage, store: Store, order: Rea
   });
   const params = parameterPanel(stage, store);
   // Copy the matrix out: GLSL (column-major, as mat4 takes it), a gl-matrix / three.js array, LaTeX, plain rows.
-  const format = h('select', { 'aria-label': `Format to copy ${spec.name} in`, class: 'copy-format' }, h('option', { value: 'glsl' }, 'GLSL mat4'), h('option', { value: 'array' }, 'gl-matrix / three.js array'), h('option', { value: 'latex' }, 'LaTeX bmatrix'), h('option', { value: 'rows' }, 'plain rows'));
+  const format = h(
+    'select',
+    { 'aria-label': `Format to copy ${spec.name} in`, class: 'copy-format' },
+    h('option', { value: 'glsl' }, 'GLSL mat4'),
+    h('option', { value: 'array' }, 'gl-matrix / three.js array'),
+    h('option', { value: 'latex' }, 'LaTeX bmatrix'),
+    h('option', { value: 'rows' }, 'plain rows'),
+  );
   const copy = h('button', { type: 'button', class: 'copy-matrix' }, 'Copy');
   const copied = h('output', { class: 'copy-status' });
   copy.addEventListener('click', async () => {
@@ -281,8 +406,11 @@ export function createStageEditor(stage: EditableStage, store: Store, order: Rea
     const typed = stage !== 'viewport' && d[stage].matrix !== null;
     setFlag(detached, 'hidden', !typed);
     params.classList.toggle('is-detached', typed);
-    if (typed) setText(detachedText, `Parameters detached: the matrix is used as typed, because ${DETACH_WHY[stage as 'modeling']}.`);
+    if (typed)
+      setText(
+        detachedText,
+        `Parameters detached: the matrix is used as typed, because ${DETACH_WHY[stage as 'modeling']}.`,
+      );
   });
   return { matrix: h('div', {}, editor.element, kind, detached, exporter), details };
 }
-

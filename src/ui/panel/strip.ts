@@ -20,30 +20,53 @@ import type { Convention } from '../../core/conventions';
 
 /** What each stage does, in a few sentences of our own. */
 const EXPLAIN: Record<Stage, string> = {
-  modeling: 'Places the model in the world. A, the 3 × 3 part, rotates, scales, shears or mirrors it about the object’s origin; t then moves it. A direction (w = 0) is not moved by t.',
-  viewing: 'Moves the whole world so that the camera sits at the origin looking down −z, with +y up. It undoes the camera’s placement: R’s columns are the camera’s axes, t its position.',
-  projection: 'Takes the view volume (frustum or box) to the region −w ≤ x, y, z ≤ w of clip space. In perspective the last row copies −z into w, so the division to come makes far things small. Clipping happens here, before any division.',
-  division: 'The GPU divides x, y and z by w, for every vertex, and interpolates every varying as a/w and 1/w so that it stays perspective-correct. What was inside the volume now lies in the NDC box.',
-  viewport: 'Scales and shifts NDC to the window: x from −1…1 to s_x…s_x + w_s pixels, y to s_y…s_y + h_s (origin at the lower left), z to the depth range n_s…f_s.',
+  modeling:
+    'Places the model in the world. A, the 3 × 3 part, rotates, scales, shears or mirrors it about the object’s origin; t then moves it. A direction (w = 0) is not moved by t.',
+  viewing:
+    'Moves the whole world so that the camera sits at the origin looking down −z, with +y up. It undoes the camera’s placement: R’s columns are the camera’s axes, t its position.',
+  projection:
+    'Takes the view volume (frustum or box) to the region −w ≤ x, y, z ≤ w of clip space. In perspective the last row copies −z into w, so the division to come makes far things small. Clipping happens here, before any division.',
+  division:
+    'The GPU divides x, y and z by w, for every vertex, and interpolates every varying as a/w and 1/w so that it stays perspective-correct. What was inside the volume now lies in the NDC box.',
+  viewport:
+    'Scales and shifts NDC to the window: x from −1…1 to s_x…s_x + w_s pixels, y to s_y…s_y + h_s (origin at the lower left), z to the depth range n_s…f_s.',
 };
 
 /** The symbolic form as plain text: shown until KaTeX has loaded, and if it cannot. */
 function plainForm(stage: Stage, kind: ProjectionKind, depth: Convention): string {
   const grid =
-    stage === 'modeling' ? modelingFormulas() : stage === 'viewing' ? viewingFormulas() : stage === 'projection' ? projectionFormulas(kind, depth) : stage === 'viewport' ? viewportFormulas(depth, viewportFlipsY(depth)) : null;
+    stage === 'modeling'
+      ? modelingFormulas()
+      : stage === 'viewing'
+        ? viewingFormulas()
+        : stage === 'projection'
+          ? projectionFormulas(kind, depth)
+          : stage === 'viewport'
+            ? viewportFormulas(depth, viewportFlipsY(depth))
+            : null;
   if (!grid) return '(x, y, z)_ndc = (x, y, z)_clip / w_clip';
-  const fixed = (i: number, j: number) => (i === 3 ? (kind !== 'orthographic' && stage === 'projection' ? ['0', '0', '−1', '0'][j]! : j === 3 ? '1' : '0') : '0');
+  const fixed = (i: number, j: number) =>
+    i === 3
+      ? kind !== 'orthographic' && stage === 'projection'
+        ? ['0', '0', '−1', '0'][j]!
+        : j === 3
+          ? '1'
+          : '0'
+      : '0';
   const rows = grid.map((r, i) => r.map((f, j) => (f ? f.replace(/ \(.*\)$/, '') : fixed(i, j))).join('  '));
   return `${STAGE_INFO[stage].symbol} = [ ${rows.join(' ; ')} ]`;
 }
 
 /** What a stage does, in the scene's conventions (the stage's card says it; a practice verdict that names a mistake of the stage too). */
-export const stageExplanation = (stage: Stage, c: Convention): string => (stage === 'viewport' ? viewportText(c) : EXPLAIN[stage]);
+export const stageExplanation = (stage: Stage, c: Convention): string =>
+  stage === 'viewport' ? viewportText(c) : EXPLAIN[stage];
 
 /** The viewport's explanation for the window's origin of the conventions. */
 function viewportText(c: Convention): string {
   if (!c.windowYDown) return EXPLAIN.viewport;
-  const how = c.ndcYDown ? 'NDC y already points down, so y_ndc = −1 lands on the top row' : 'NDC y points up, so M_viewport negates y: y_ndc = +1 lands on the top row';
+  const how = c.ndcYDown
+    ? 'NDC y already points down, so y_ndc = −1 lands on the top row'
+    : 'NDC y points up, so M_viewport negates y: y_ndc = +1 lands on the top row';
   return `Scales and shifts NDC to the window: x from −1…1 to s_x…s_x + w_s pixels, y to s_y…s_y + h_s counted down from the window’s upper-left corner (${how}), z to the depth range n_s…f_s.`;
 }
 
@@ -63,7 +86,12 @@ function orderToggle(display: Signal<Display>): HTMLElement {
   panelEffect(() => {
     for (const { r } of radios) r.checked = r.value === display.value.order;
   });
-  return h('div', { class: 'radios matrix-order', role: 'radiogroup', 'aria-label': 'Show the matrices' }, h('span', { class: 'note' }, 'Matrices:'), ...radios.map((x) => x.el));
+  return h(
+    'div',
+    { class: 'radios matrix-order', role: 'radiogroup', 'aria-label': 'Show the matrices' },
+    h('span', { class: 'note' }, 'Matrices:'),
+    ...radios.map((x) => x.el),
+  );
 }
 
 export function createStrip(store: Store, display: Signal<Display>): HTMLElement {
@@ -87,7 +115,11 @@ export function createStrip(store: Store, display: Signal<Display>): HTMLElement
     const body: Node[] = [symbolic, explain];
     if (stage === 'division') {
       body.push(
-        h('p', { class: 'note' }, 'Not a matrix: each point is divided by its own w. Points with w ≤ 0 are behind the eye.'),
+        h(
+          'p',
+          { class: 'note' },
+          'Not a matrix: each point is divided by its own w. Points with w ≤ 0 are behind the eye.',
+        ),
       );
     } else {
       const editor = createStageEditor(stage, store, order);
@@ -99,7 +131,13 @@ export function createStrip(store: Store, display: Signal<Display>): HTMLElement
       h(
         'li',
         { class: 'stage', 'data-stage': stage },
-        h('h3', {}, `${k + 1} · ${info.title}`, ' ', h('span', { class: 'symbol' }, stage === 'division' ? '÷ w' : info.symbol)),
+        h(
+          'h3',
+          {},
+          `${k + 1} · ${info.title}`,
+          ' ',
+          h('span', { class: 'symbol' }, stage === 'division' ? '÷ w' : info.symbol),
+        ),
         h('p', { class: 'where' }, `Runs in: ${info.where}`),
         h('p', { class: 'output' }, `Output: ${SPACE_INFO[info.to].title.replace(/ \(.*\)/, '')}, `, hand),
         ...body,
@@ -115,7 +153,8 @@ export function createStrip(store: Store, display: Signal<Display>): HTMLElement
   });
   panelEffect(() => {
     const [kind, depth] = JSON.parse(texKey.value) as [ProjectionKind, Convention];
-    for (const [stage, el] of symbolics) renderTex(el, stageTex(stage, kind, depth, viewportFlipsY(depth)), plainForm(stage, kind, depth));
+    for (const [stage, el] of symbolics)
+      renderTex(el, stageTex(stage, kind, depth, viewportFlipsY(depth)), plainForm(stage, kind, depth));
     setText(viewportExplain, viewportText(depth));
   });
 

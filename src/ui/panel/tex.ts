@@ -8,7 +8,11 @@ type Katex = typeof import('katex').default;
 let katex: Promise<Katex | null> | null = null;
 
 function load(): Promise<Katex | null> {
-  katex ??= new Promise<void>((resolve) => (typeof requestIdleCallback === 'function' ? requestIdleCallback(() => resolve(), { timeout: 800 }) : setTimeout(resolve, 200)))
+  katex ??= new Promise<void>((resolve) =>
+    typeof requestIdleCallback === 'function'
+      ? requestIdleCallback(() => resolve(), { timeout: 800 })
+      : setTimeout(resolve, 200),
+  )
     .then(() => Promise.all([import('katex'), import('katex/dist/katex.min.css')]))
     .then(async ([m]) => ((await fontsLoad()) ? m.default : null))
     .catch(() => null);

@@ -65,7 +65,10 @@ export function tourStepOf(hash: string): number | null {
  * cards are in the page, so that they can be focused. `show` brings each
  * step's stage card (or, for the introduction, null) into sight.
  */
-export function createTour(root: HTMLElement, show: (card: HTMLElement | null) => void): { element: HTMLElement; open(step?: number): void; start(): void; step: Signal<number | null> } {
+export function createTour(
+  root: HTMLElement,
+  show: (card: HTMLElement | null) => void,
+): { element: HTMLElement; open(step?: number): void; start(): void; step: Signal<number | null> } {
   const step = signal<number | null>(null);
   const asked = tourStepOf(location.hash);
   const title = h('h2', { id: 'tour-title' });
@@ -74,7 +77,13 @@ export function createTour(root: HTMLElement, show: (card: HTMLElement | null) =
   const prev = h('button', { type: 'button', 'aria-keyshortcuts': 'ArrowLeft' }, '← Previous');
   const next = h('button', { type: 'button', 'aria-keyshortcuts': 'ArrowRight' }, 'Next →');
   const close = h('button', { type: 'button', 'aria-label': 'Close the tour', class: 'tour-close' }, '✕');
-  const panel = h('section', { class: 'tour', 'aria-labelledby': 'tour-title', hidden: true }, h('div', { class: 'tour-head' }, title, close), text, h('div', { class: 'tour-nav' }, prev, counter, next));
+  const panel = h(
+    'section',
+    { class: 'tour', 'aria-labelledby': 'tour-title', hidden: true },
+    h('div', { class: 'tour-head' }, title, close),
+    text,
+    h('div', { class: 'tour-nav' }, prev, counter, next),
+  );
   const go = (n: number) => (step.value = Math.max(0, Math.min(TOUR.length - 1, n)));
   prev.addEventListener('click', () => go((step.peek() ?? 0) - 1));
   next.addEventListener('click', () => go((step.peek() ?? 0) + 1));
@@ -86,7 +95,8 @@ export function createTour(root: HTMLElement, show: (card: HTMLElement | null) =
   window.addEventListener('keydown', (e) => {
     if (step.peek() === null || e.altKey || e.ctrlKey || e.metaKey) return;
     const t = e.target as HTMLElement | null;
-    if (t && (t.tagName === 'INPUT' || t.tagName === 'SELECT' || t.tagName === 'TEXTAREA' || t.closest('.view'))) return; // arrows there move cells, sliders and observers
+    if (t && (t.tagName === 'INPUT' || t.tagName === 'SELECT' || t.tagName === 'TEXTAREA' || t.closest('.view')))
+      return; // arrows there move cells, sliders and observers
     if (e.key === 'ArrowRight') go((step.peek() ?? 0) + 1);
     else if (e.key === 'ArrowLeft') go((step.peek() ?? 0) - 1);
     else if (e.key === 'Escape') step.value = null;
@@ -102,7 +112,8 @@ export function createTour(root: HTMLElement, show: (card: HTMLElement | null) =
     for (const el of root.querySelectorAll('.tour-focus')) el.classList.remove('tour-focus');
     if (n === null) {
       // Closed: the link no longer names a step (but before start() the link's step waits to be opened).
-      if (started && tourStepOf(location.hash) !== null) history.replaceState(null, '', location.pathname + location.search);
+      if (started && tourStepOf(location.hash) !== null)
+        history.replaceState(null, '', location.pathname + location.search);
       return;
     }
     const s = TOUR[n]!;
@@ -116,10 +127,16 @@ export function createTour(root: HTMLElement, show: (card: HTMLElement | null) =
     card?.classList.add('tour-focus');
     show(card);
     // The link names the step, unless it names something else (a class's #class=, which a student's page keeps).
-    if (location.hash !== `#tour=${n}` && (location.hash === '' || tourStepOf(location.hash) !== null)) history.replaceState(null, '', `#tour=${n}`);
+    if (location.hash !== `#tour=${n}` && (location.hash === '' || tourStepOf(location.hash) !== null))
+      history.replaceState(null, '', `#tour=${n}`);
   });
-  return { element: panel, open: (n = 0) => go(n), start: () => {
+  return {
+    element: panel,
+    open: (n = 0) => go(n),
+    start: () => {
       started = true;
       step.value = asked;
-    }, step };
+    },
+    step,
+  };
 }

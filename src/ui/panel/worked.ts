@@ -16,14 +16,30 @@ const term = (v: number) => (v < 0 ? `(${formatNumber(v)})` : formatNumber(v));
 /** One step of the worked arithmetic as a list item (the panel lists them all; practice shows them one hint at a time). */
 export function renderStep(s: WorkedStep, n: number): HTMLElement {
   if (s.kind === 'behind-eye') {
-    return h('li', { 'data-step': 'division' }, h('h3', {}, `${n} · Perspective division`), h('p', { class: 'behind' }, `w_clip = ${formatNumber(s.w)} ≤ 0: the point is behind the eye. It is clipped away before any division, so it has no NDC and no pixel.`));
+    return h(
+      'li',
+      { 'data-step': 'division' },
+      h('h3', {}, `${n} · Perspective division`),
+      h(
+        'p',
+        { class: 'behind' },
+        `w_clip = ${formatNumber(s.w)} ≤ 0: the point is behind the eye. It is clipped away before any division, so it has no NDC and no pixel.`,
+      ),
+    );
   }
   if (s.kind === 'division') {
     return h(
       'li',
       { 'data-step': 'division' },
       h('h3', {}, `${n} · Perspective division: divide by w = ${formatNumber(s.w)}`),
-      ...s.rows.map((r) => h('p', { class: 'sum', 'data-out': r.name }, `${r.name} = ${term(r.numerator)} / ${term(s.w)} = `, h('b', {}, formatNumber(r.result)))),
+      ...s.rows.map((r) =>
+        h(
+          'p',
+          { class: 'sum', 'data-out': r.name },
+          `${r.name} = ${term(r.numerator)} / ${term(s.w)} = `,
+          h('b', {}, formatNumber(r.result)),
+        ),
+      ),
     );
   }
   const titles = { modeling: 'Modeling', viewing: 'Viewing', projection: 'Projection', viewport: 'Viewport' } as const;
@@ -33,17 +49,33 @@ export function renderStep(s: WorkedStep, n: number): HTMLElement {
     h('h3', {}, `${n} · ${titles[s.stage]}: ${s.symbol} · (${s.input.map((v) => formatNumber(v)).join(', ')})`),
     ...s.rows
       .filter((r) => !(s.stage === 'viewport' && r.name === 'w'))
-      .map((r) => h('p', { class: 'sum', 'data-out': r.name }, `${r.name} = ${r.terms.map((t) => `${term(t.coefficient)}·${term(t.value)}`).join(' + ')} = `, h('b', {}, formatNumber(r.result)))),
+      .map((r) =>
+        h(
+          'p',
+          { class: 'sum', 'data-out': r.name },
+          `${r.name} = ${r.terms.map((t) => `${term(t.coefficient)}·${term(t.value)}`).join(' + ')} = `,
+          h('b', {}, formatNumber(r.result)),
+        ),
+      ),
   );
 }
 
 export function createWorkedArithmetic(store: Store): HTMLElement {
   const list = h('ol', { class: 'worked-steps' });
   const steps = computed(() => workedSteps(store.pipeline.value, vertexOf(store.model.value, store.doc.value.probe)));
-  const details = h('details', { class: 'worked', open: true }, h('summary', {}, 'Worked arithmetic for the probed vertex'), h('p', { class: 'note' }, 'Each coordinate is a row of the matrix times the point: a sum of four products.'), list);
+  const details = h(
+    'details',
+    { class: 'worked', open: true },
+    h('summary', {}, 'Worked arithmetic for the probed vertex'),
+    h('p', { class: 'note' }, 'Each coordinate is a row of the matrix times the point: a sum of four products.'),
+    list,
+  );
   panelEffect(() => {
     const s = steps.value;
-    patchChildren(list, s.map((step, i) => renderStep(step, i + 1)));
+    patchChildren(
+      list,
+      s.map((step, i) => renderStep(step, i + 1)),
+    );
   });
   return details;
 }

@@ -41,7 +41,15 @@ export function playDivision(store: Store, onEnd: () => void = () => {}): () => 
  */
 export function morphControl(store: Store): HTMLElement {
   const play = h('button', { type: 'button', class: 'morph-play', 'aria-label': 'Play the division by w' }, '▶');
-  const slider = h('input', { type: 'range', min: 0, max: 1, step: 0.01, value: 0, id: 'division-morph', 'aria-label': 'Division morph s, from clip space (0) to NDC (1)' });
+  const slider = h('input', {
+    type: 'range',
+    min: 0,
+    max: 1,
+    step: 0.01,
+    value: 0,
+    id: 'division-morph',
+    'aria-label': 'Division morph s, from clip space (0) to NDC (1)',
+  });
   const value = h('output', { for: 'division-morph', class: 'morph-value' });
   const where = h('p', { class: 'morph-where', 'aria-live': 'polite' });
   let stopPlay: (() => void) | null = null;
@@ -78,7 +86,12 @@ export function morphControl(store: Store): HTMLElement {
           : 'The probe is behind the eye (w ≤ 0): it has no place here.',
     );
   });
-  return h('div', { class: 'morph', role: 'group', 'aria-label': 'The perspective division, animated' }, h('div', { class: 'morph-row' }, play, h('span', { class: 'morph-label' }, '÷w'), slider, value), where);
+  return h(
+    'div',
+    { class: 'morph', role: 'group', 'aria-label': 'The perspective division, animated' },
+    h('div', { class: 'morph-row' }, play, h('span', { class: 'morph-label' }, '÷w'), slider, value),
+    where,
+  );
 }
 
 /**
@@ -95,15 +108,30 @@ export function clippingNote(store: Store): HTMLElement {
     const wrong = store.divideFirst.value;
     toggle.checked = wrong;
     if (wrong) {
-      setText(note, 'Wrong order: every vertex divided by its w before clipping. A vertex behind the eye has w < 0, so x/w and y/w flip sign: its triangles wrap around through infinity. Clipping in clip space, before the division, prevents this.');
+      setText(
+        note,
+        'Wrong order: every vertex divided by its w before clipping. A vertex behind the eye has w < 0, so x/w and y/w flip sign: its triangles wrap around through infinity. Clipping in clip space, before the division, prevents this.',
+      );
     } else if (!c) {
       setText(note, 'This model is clipped by the GPU alone.');
     } else {
-      const behind = c.behindEye ? ` ${c.behindEye} vertices are behind the eye (w ≤ 0): never divided, their triangles cut at the near plane.` : '';
-      setText(note, c.cut || c.dropped ? `Clipping cut ${c.cut} triangles, dropped ${c.dropped}, and made ${c.made.length} new vertices (dots).${behind}` : 'All of the model is inside the view volume: nothing to clip.');
+      const behind = c.behindEye
+        ? ` ${c.behindEye} vertices are behind the eye (w ≤ 0): never divided, their triangles cut at the near plane.`
+        : '';
+      setText(
+        note,
+        c.cut || c.dropped
+          ? `Clipping cut ${c.cut} triangles, dropped ${c.dropped}, and made ${c.made.length} new vertices (dots).${behind}`
+          : 'All of the model is inside the view volume: nothing to clip.',
+      );
     }
   });
-  return h('div', { class: 'clip-panel' }, h('label', { class: 'check' }, toggle, ' divide before clipping (wrong)'), note);
+  return h(
+    'div',
+    { class: 'clip-panel' },
+    h('label', { class: 'check' }, toggle, ' divide before clipping (wrong)'),
+    note,
+  );
 }
 
 /** The checkerboard floor of the screen view: off, perspective-correct, or affine (the wrong interpolation). */
@@ -158,7 +186,17 @@ export function gizmoButtons(view: HTMLElement): HTMLElement {
     ['scale', 'Scale', 'R'],
   ] as const;
   const buttons = modes.map(([mode, text, key]) => {
-    const b = h('button', { type: 'button', 'aria-pressed': mode === 'translate' ? 'true' : 'false', 'aria-keyshortcuts': key, title: `${text} the model (${key})`, 'data-mode': mode }, text);
+    const b = h(
+      'button',
+      {
+        type: 'button',
+        'aria-pressed': mode === 'translate' ? 'true' : 'false',
+        'aria-keyshortcuts': key,
+        title: `${text} the model (${key})`,
+        'data-mode': mode,
+      },
+      text,
+    );
     b.addEventListener('click', () => view.dispatchEvent(new CustomEvent('gizmo-mode', { detail: mode })));
     return b;
   });

@@ -38,7 +38,9 @@ function probeWords(s: Space, t: Trace, windowYDown: boolean): string {
     case 'ndc':
       return t.ndc ? `at NDC (${list(t.ndc)})` : 'behind the eye (w ≤ 0): it has no NDC position';
     case 'screen':
-      return t.screen ? `at window x ${formatNumber(t.screen[0], 2)} px, y ${formatNumber(t.screen[1], 2)} px from the ${windowYDown ? 'upper' : 'lower'} left, depth ${formatNumber(t.screen[2], 4)}` : 'behind the eye: not in the image';
+      return t.screen
+        ? `at window x ${formatNumber(t.screen[0], 2)} px, y ${formatNumber(t.screen[1], 2)} px from the ${windowYDown ? 'upper' : 'lower'} left, depth ${formatNumber(t.screen[2], 4)}`
+        : 'behind the eye: not in the image';
     default:
       return `at (${list(t[s].slice(0, 3))})`;
   }
@@ -51,9 +53,15 @@ function probeWords(s: Space, t: Trace, windowYDown: boolean): string {
  */
 function viewAlternatives(store: Store, alts: Record<Space, HTMLElement>): void {
   const say = trailing(() => {
-    const t = store.probe.peek(), m = store.model.peek(), d = store.doc.peek();
+    const t = store.probe.peek(),
+      m = store.model.peek(),
+      d = store.doc.peek();
     const yDown = store.pipeline.peek().depth.windowYDown;
-    for (const s of SPACES) setText(alts[s], `${WHAT[s]} The ${m.title.toLowerCase()}, vertex ${d.probe} probed, ${probeWords(s, t, yDown)}. ${KEYS_HINT}`);
+    for (const s of SPACES)
+      setText(
+        alts[s],
+        `${WHAT[s]} The ${m.title.toLowerCase()}, vertex ${d.probe} probed, ${probeWords(s, t, yDown)}. ${KEYS_HINT}`,
+      );
   }, 1000);
   panelEffect(() => {
     store.probe.value;
@@ -80,7 +88,13 @@ export interface ViewsLayout {
 const STAGE_OF: Readonly<Partial<Record<Space, Stage>>> = Object.fromEntries(STAGES.map((s) => [STAGE_INFO[s].to, s]));
 
 /** A short name of a stage's matrix for a view's title strip. */
-const STAGE_SHORT: Record<Stage, string> = { modeling: 'M', viewing: 'V', projection: 'P', division: '÷w', viewport: 'Vp' };
+const STAGE_SHORT: Record<Stage, string> = {
+  modeling: 'M',
+  viewing: 'V',
+  projection: 'P',
+  division: '÷w',
+  viewport: 'Vp',
+};
 
 /** `openStage` opens the panel on a stage (src/ui/panel/panel.ts). */
 export function createViewsLayout(store: Store, openStage: (stage: Stage) => void): ViewsLayout {
@@ -95,24 +109,68 @@ export function createViewsLayout(store: Store, openStage: (stage: Stage) => voi
   for (const s of SPACES) {
     const hand = h('span', { class: 'hand' });
     hands[s] = hand;
-    const head = h('div', { class: 'view-head' }, h('h2', { class: 'view-title', id: `view-title-${s}` }, SPACE_INFO[s].title, ' ', hand));
+    const head = h(
+      'div',
+      { class: 'view-head' },
+      h('h2', { class: 'view-title', id: `view-title-${s}` }, SPACE_INFO[s].title, ' ', hand),
+    );
     // Said when it changes only while the view has focus: six views talking at once would drown each other.
     alts[s] = h('p', { class: 'view-alt visually-hidden', id: `view-alt-${s}`, 'aria-live': 'off' });
-    const el = h('section', { class: 'view', 'data-space': s, tabindex: 0, 'aria-labelledby': `view-title-${s}`, 'aria-describedby': `view-alt-${s}` }, head, h('div', { class: 'view-surface' }), alts[s]);
+    const el = h(
+      'section',
+      {
+        class: 'view',
+        'data-space': s,
+        tabindex: 0,
+        'aria-labelledby': `view-title-${s}`,
+        'aria-describedby': `view-alt-${s}`,
+      },
+      head,
+      h('div', { class: 'view-surface' }),
+      alts[s],
+    );
     if (s === 'clip') {
       wLegend = h('span', { class: 'w-range' });
-      head.append(h('div', { class: 'w-legend', 'aria-label': 'Colour shows w' }, h('span', {}, 'w:'), h('span', { class: 'w-ramp' }), wLegend));
+      head.append(
+        h(
+          'div',
+          { class: 'w-legend', 'aria-label': 'Colour shows w' },
+          h('span', {}, 'w:'),
+          h('span', { class: 'w-ramp' }),
+          wLegend,
+        ),
+      );
     }
     const stage = STAGE_OF[s];
     if (stage) {
       // (Its name starts with the text it shows, so that a voice command "click P" finds it.)
       const what = `stage ${STAGES.indexOf(stage) + 1}, ${STAGE_INFO[stage].title}: open it in the panel`;
-      const open = h('button', { type: 'button', class: 'view-stage', 'data-stage': stage, title: what, 'aria-label': `${STAGE_SHORT[stage]}, ${what}` }, STAGE_SHORT[stage], h('span', { 'aria-hidden': 'true' }, ' ›'));
+      const open = h(
+        'button',
+        {
+          type: 'button',
+          class: 'view-stage',
+          'data-stage': stage,
+          title: what,
+          'aria-label': `${STAGE_SHORT[stage]}, ${what}`,
+        },
+        STAGE_SHORT[stage],
+        h('span', { 'aria-hidden': 'true' }, ' ›'),
+      );
       open.addEventListener('click', () => openStage(stage));
       stageButtons.push(open);
       head.append(open);
     }
-    const control = s === 'world' ? gizmoButtons(el) : s === 'clip' ? morphControl(store) : s === 'ndc' ? clippingNote(store) : s === 'screen' ? checkerControl(store) : null;
+    const control =
+      s === 'world'
+        ? gizmoButtons(el)
+        : s === 'clip'
+          ? morphControl(store)
+          : s === 'ndc'
+            ? clippingNote(store)
+            : s === 'screen'
+              ? checkerControl(store)
+              : null;
     if (control) {
       const foot = h('div', { class: 'view-foot' }, control);
       controls.push(foot);
@@ -127,7 +185,13 @@ export function createViewsLayout(store: Store, openStage: (stage: Stage) => voi
     const p = store.pipeline.value;
     for (const s of SPACES) setText(hands[s], `${p.handedness[s]}-handed`);
     const [lo, hi] = clipWRange(p.clipFromView, p.viewFromClip, p.depth.range);
-    if (wLegend) setText(wLegend, hi - lo < 1e-9 ? `${formatNumber(lo)} everywhere (orthographic)` : `${formatNumber(lo)} (near) → ${formatNumber(hi)} (far)`);
+    if (wLegend)
+      setText(
+        wLegend,
+        hi - lo < 1e-9
+          ? `${formatNumber(lo)} everywhere (orthographic)`
+          : `${formatNumber(lo)} (near) → ${formatNumber(hi)} (far)`,
+      );
   });
   viewAlternatives(store, alts);
   const element = h('div', { class: 'views' }, canvas, grid);
