@@ -164,7 +164,7 @@ export async function startClassroom({
     try {
       if ((await stat(file)).isDirectory()) file = join(file, 'index.html');
       let body = await readFile(file);
-      // The page says it has a classroom server behind it (src/ui/panel/classCard.ts): a static host's page does not.
+      // The page says it has a classroom server behind it (src/ui/classroom/classCard.ts): a static host's page does not.
       if (extname(file) === '.html')
         body = Buffer.from(
           body.toString('utf8').replace('</head>', '<meta name="pipeline-classroom" content="/classroom">\n</head>'),

@@ -2,8 +2,8 @@
  * window.pipeline: the automation API for slide decks and tests. Plain JSON
  * in and out; see docs/api.md.
  */
-import type { PracticeApi } from './practiceApi';
-import type { ClassroomApi } from '../ui/panel/classCard';
+import type { PracticeApi } from '../ui/practice/practiceApi';
+import type { ClassroomApi } from '../ui/classroom/classCard';
 import { effect, type Signal } from '@preact/signals-core';
 import { toRows, type Rows } from '../core/mat4';
 import type { Space } from '../core/spaces';
@@ -65,9 +65,9 @@ export interface PipelineApi {
   on(event: 'view', fn: (view: Display) => void): () => void;
   on(event: 'session', fn: (session: Session) => void): () => void;
   on(event: ApiEvent, fn: (value: never) => void): () => void;
-  /** Practice sets (src/api/practiceApi.ts); there once the teaching panels have come, right after the first frame. */
+  /** Practice sets (src/ui/practice/practiceApi.ts); there once the teaching panels have come, right after the first frame. */
   practice?: PracticeApi;
-  /** A live class (src/ui/panel/classCard.ts, docs/classroom.md); there once the teaching panels have come. */
+  /** A live class (src/ui/classroom/classCard.ts, docs/classroom.md); there once the teaching panels have come. */
   classroom?: ClassroomApi;
 }
 

@@ -201,7 +201,7 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
       down = null;
       if (moved > CLICK_SLOP) return;
       const r = el.getBoundingClientRect();
-      // A practice question about where a vertex lands: the click is the answer, a window pixel (src/ui/panel/practice.ts).
+      // A practice question about where a vertex lands: the click is the answer, a window pixel (src/ui/practice/practice.ts).
       if (view instanceof ScreenView && store.blind.peek()) {
         el.dispatchEvent(
           new CustomEvent('window-pixel', {

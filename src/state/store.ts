@@ -41,7 +41,7 @@ export interface Store {
   readonly zFight: Signal<boolean>;
   /** Practice: the screen view shows the window without the model, and a click there answers with a pixel (a question about where a vertex lands). */
   readonly blind: Signal<boolean>;
-  /** A live class's answers to a question about a pixel, as dots in the screen view (src/ui/panel/classQuestion.ts). */
+  /** A live class's answers to a question about a pixel, as dots in the screen view (src/ui/classroom/classQuestion.ts). */
   readonly answerDots: Signal<readonly AnswerDot[]>;
   /** The model clipped in clip space (CPU, small models only; null for large ones). */
   readonly clipped: ReadonlySignal<ClippedMesh | null>;

@@ -11,15 +11,15 @@ import type { Store } from '../../state/store';
 import { createComposites } from './composites';
 import { createDepthPlot } from './depthPlot';
 import { createMistakes } from './mistakes';
-import { createPractice } from './practice';
-import { createPracticeLauncher } from './practiceLauncher';
-import { createClassCard } from './classCard';
+import { createPractice } from '../practice/practice';
+import { createPracticeLauncher } from '../practice/practiceLauncher';
+import { createClassCard } from '../classroom/classCard';
 import { createProbeTable } from './probeTable';
 import { createStrip } from './strip';
 import { createTour } from './tour';
 import { createWorkedArithmetic } from './worked';
 import type { Panel } from './panel';
-import { practiceApiOf } from '../../api/practiceApi';
+import { practiceApiOf } from '../practice/practiceApi';
 
 /** `panel` is the panel they go in (panel.ts): the tour opens it on the step's stage card. */
 export function createPanels(
@@ -41,7 +41,7 @@ export function createPanels(
     else panel.body.scrollTop = 0;
   });
   const classroom = createClassCard(store, display, () => (panel.open.value = true), practice, tour.step);
-  // pipeline.practice and pipeline.classroom come with the panels (src/api/practiceApi.ts, classCard.ts).
+  // pipeline.practice and pipeline.classroom come with the panels (src/ui/practice/practiceApi.ts, src/ui/classroom/classCard.ts).
   if (typeof window.pipeline === 'object') {
     window.pipeline.practice = practiceApiOf(practice);
     window.pipeline.classroom = classroom.api;

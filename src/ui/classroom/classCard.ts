@@ -19,8 +19,8 @@ import type { Store } from '../../state/store';
 import type { ClassConnection, ClassStatus } from '../../classroom/client';
 import { h, setFlag, setText } from '../dom';
 import { copyText } from '../clipboard';
-import type { Practice } from './practice';
-import { TOUR } from './tour';
+import type { Practice } from '../practice/practice';
+import { TOUR } from '../panel/tour';
 import { createClassQuestion, type Question } from './classQuestion';
 import type { Answer } from '../../core/practice';
 

@@ -1,10 +1,10 @@
 /**
- * `pipeline.practice`: a practice set (src/ui/panel/practice.ts) driven from
+ * `pipeline.practice`: a practice set (src/ui/practice/practice.ts) driven from
  * a script or, through the bridge, from a slide deck: start a set from its
  * link value, read what is asked, answer, go on, get the summary, leave.
  * It comes with the teaching panels (right after the first frame).
  */
-import type { Checked, Practice, PracticeState } from '../ui/panel/practice';
+import type { Checked, Practice, PracticeState } from './practice';
 
 export interface PracticeApi {
   /** Start a set: the value of a `#practice=` link, e.g. `set:compute,matrix:4:2:7` (docs/url.md). */

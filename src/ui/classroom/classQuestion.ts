@@ -25,7 +25,7 @@ import {
 } from '../../core/classAnswers';
 import { answerParts, exercisesOf, parsePractice, type Answer, type Exercise, type Level } from '../../core/practice';
 import type { Store } from '../../state/store';
-import type { Practice } from './practice';
+import type { Practice } from '../practice/practice';
 import { h, setFlag, setText } from '../dom';
 import { formatNumber } from '../format';
 
