@@ -1,0 +1,187 @@
+/**
+ * The smoke test of every engine a class brings besides Chromium: Firefox ESR and WebKitGTK (Safari's engine), on
+ * the built app (see harness.ts). In each, the page starts with no script error; an edit typed into a field changes
+ * the matrix (by hand: d = 1/tan 30° = √3) and the picture (pixels compared); a click probes a vertex; a practice
+ * link poses its exercise and checks an answer (the reference: gl-matrix); a bad link is named; embed mode draws.
+ */
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { modelById, vertexOf, type ModelId } from '../../src/core/models';
+import { referenceTrace, type StateLike } from '../browser/reference';
+import { type Engine, firefox, serveDist, webkit } from './harness';
+
+const ENGINES: [string, () => Promise<Engine>][] = [
+  ['Firefox', firefox],
+  ['WebKit', webkit],
+];
+
+/** Poll `check` until it is true (or throw after `ms`, saying what was waited for). */
+async function until(what: string, check: () => Promise<boolean>, ms = 30_000): Promise<void> {
+  const end = Date.now() + ms;
+  while (!(await check().catch(() => false))) {
+    if (Date.now() > end) throw new Error(`waited ${ms} ms for ${what}`);
+    await new Promise((r) => setTimeout(r, 100));
+  }
+}
+
+/** The page is drawn and its panels are in (the marks the page makes itself). */
+const ready = (e: Engine) =>
+  until('the page to be ready', () =>
+    e.run(() => typeof window.pipeline === 'object' && performance.getEntriesByName('panels-ready').length > 0),
+  );
+
+/** Two animation frames in the page: what an edit changed is drawn by then. */
+const drawn = (e: Engine) =>
+  e.run(() => new Promise<boolean>((r) => requestAnimationFrame(() => requestAnimationFrame(() => r(true)))));
+
+/** What went wrong in the page so far (harness.ts keeps it). */
+const errors = (e: Engine) => e.run(() => (window as unknown as { __errors: string[] }).__errors);
+
+/** Keep the views' canvas pixels in the page, to compare with later (`changedPixels`). */
+const keepPixels = (e: Engine) =>
+  e.run(() => {
+    const c = document.querySelector<HTMLCanvasElement>('.views-canvas')!;
+    const g = new OffscreenCanvas(c.width, c.height).getContext('2d')!;
+    g.drawImage(c, 0, 0);
+    (window as unknown as { __kept: Uint8ClampedArray }).__kept = g.getImageData(0, 0, c.width, c.height).data;
+    return c.width * c.height;
+  });
+
+/** How many of the canvas's pixels differ from those kept (by more than 30 over r, g, b). */
+const changedPixels = (e: Engine) =>
+  e.run(() => {
+    const c = document.querySelector<HTMLCanvasElement>('.views-canvas')!;
+    const g = new OffscreenCanvas(c.width, c.height).getContext('2d')!;
+    g.drawImage(c, 0, 0);
+    const now = g.getImageData(0, 0, c.width, c.height).data;
+    const kept = (window as unknown as { __kept: Uint8ClampedArray }).__kept;
+    let n = 0;
+    for (let i = 0; i < now.length; i += 4)
+      if (
+        Math.abs(now[i]! - kept[i]!) + Math.abs(now[i + 1]! - kept[i + 1]!) + Math.abs(now[i + 2]! - kept[i + 2]!) >
+        30
+      )
+        n++;
+    return n;
+  });
+
+/** In each view shown, the pixels of strong colour (the model's faces, the w ramp) in its drawing. */
+const colourfulPixelsPerView = (e: Engine) =>
+  e.run(() => {
+    const c = document.querySelector<HTMLCanvasElement>('.views-canvas')!;
+    const g = new OffscreenCanvas(c.width, c.height).getContext('2d')!;
+    g.drawImage(c, 0, 0);
+    const cr = c.getBoundingClientRect(),
+      k = c.width / cr.width;
+    return [...document.querySelectorAll<HTMLElement>('.view:not([hidden]) .view-surface')].map((s) => {
+      const r = s.getBoundingClientRect();
+      const x = Math.round((r.left - cr.left) * k),
+        y = Math.round((r.top - cr.top) * k);
+      const d = g.getImageData(x, y, Math.round(r.width * k), Math.round(r.height * k)).data;
+      let n = 0;
+      for (let i = 0; i < d.length; i += 4)
+        if (Math.max(d[i]!, d[i + 1]!, d[i + 2]!) - Math.min(d[i]!, d[i + 1]!, d[i + 2]!) > 90) n++;
+      return { space: s.closest<HTMLElement>('.view')!.dataset.space!, n };
+    });
+  });
+
+for (const [name, launch] of ENGINES) {
+  describe.sequential(name, () => {
+    let e: Engine;
+    let site: { url: string; close(): Promise<void> };
+    beforeAll(async () => {
+      site = await serveDist();
+      e = await launch();
+    }, 60_000);
+    afterAll(async () => {
+      await e?.close();
+      await site?.close();
+    });
+    const open = async (path: string) => {
+      // (A fresh load each time, even where only the hash differs.)
+      await e.goto('about:blank');
+      await e.goto(`${site.url}${path}`);
+      await ready(e);
+      await drawn(e);
+    };
+
+    it('starts with no script error, in WebGL 2', async () => {
+      await open('/');
+      expect(await e.run(() => !!document.createElement('canvas').getContext('webgl2'))).toBe(true);
+      expect(await e.run(() => window.pipeline.getState().model)).toBe('letter-f');
+      expect(await errors(e)).toEqual([]);
+    });
+
+    it('an edit typed into θ_fovy changes M_projection and the picture', async () => {
+      await keepPixels(e);
+      await e.type('#projection-perspective-fovyDeg', '60', true);
+      await until('θ_fovy = 60', () => e.run(() => window.pipeline.getState().projection.perspective.fovyDeg === 60));
+      await drawn(e);
+      // d = 1/tan(θ/2) = 1/tan 30° = √3 (by hand).
+      expect((await e.run(() => window.pipeline.matrices().projection))[1]![1]).toBeCloseTo(Math.sqrt(3), 9);
+      expect(await changedPixels(e)).toBeGreaterThan(1000);
+      expect(await errors(e)).toEqual([]);
+    });
+
+    it('a click on a vertex in the object view probes it', async () => {
+      await open('/?probe=0');
+      const marker = () =>
+        e.run(() => {
+          const r = document.querySelector('.view[data-space="object"] .probe-marker')!.getBoundingClientRect();
+          return { x: r.left + r.width / 2, y: r.top + r.height / 2 };
+        });
+      const at = await marker();
+      await e.run(() => window.pipeline.setState({ probe: 7 }));
+      await drawn(e);
+      expect(await marker()).not.toEqual(at);
+      await e.click(at.x, at.y);
+      await until('the click to probe vertex 0', () => e.run(() => window.pipeline.getState().probe === 0));
+      expect(await errors(e)).toEqual([]);
+    });
+
+    it('a practice link poses its exercise and checks an answer', async () => {
+      await open('/#practice=compute:7:1');
+      const prompt = await e.run(() => document.querySelector('.practice-prompt')?.textContent ?? '');
+      const m = /[Vv]ertex (\d+)/.exec(prompt);
+      expect(m, prompt).not.toBeNull();
+      const space = /its (world|view \(eye\)|clip|NDC|window) coordinates/.exec(prompt)?.[1];
+      expect(space, prompt).toBeDefined();
+      const st = (await e.run(() => window.pipeline.getState())) as unknown as StateLike & { model: ModelId };
+      const t = referenceTrace(st, [...vertexOf(modelById(st.model), Number(m![1]))]);
+      const want = {
+        world: t.world.slice(0, 3),
+        'view (eye)': t.view.slice(0, 3),
+        clip: t.clip,
+        NDC: t.ndc!,
+        window: t.screen!,
+      }[space!]!;
+      const answer = async (values: number[]) => {
+        for (const [i, v] of values.entries()) await e.type(`#practice-n${i}`, String(v), i === values.length - 1);
+      };
+      const verdict = () => e.run(() => document.querySelector('.practice-verdict')?.textContent ?? '');
+      // Off in its first number: told so, and which way, with no number of the answer.
+      await answer(want.map((v, i) => (i === 0 ? v + 1 : v)));
+      await until('a verdict', async () => (await verdict()) !== '');
+      expect(await verdict()).toMatch(/too large/);
+      await answer(want.map((v) => Number(v.toFixed(4))));
+      await until('the verdict “Right.”', async () => (await verdict()) === 'Right.');
+      expect(await errors(e)).toEqual([]);
+    });
+
+    it('a bad link is named beside what it did, and the rest applies', async () => {
+      await open('/?fovy=abc&near=2');
+      const said = await e.run(() => document.querySelector('.notice li[data-param="fovy"]')?.textContent ?? '');
+      expect(said).toContain('“abc” is not a number');
+      expect(await e.run(() => window.pipeline.getState().projection.perspective.near)).toBe(2);
+      expect(await errors(e)).toEqual([]);
+    });
+
+    it('embed mode draws the views asked for, and nothing of the page around them', async () => {
+      await open('/?embed=1&views=clip,ndc');
+      expect(await e.run(() => document.querySelector<HTMLElement>('header.bar')?.offsetParent ?? null)).toBeNull();
+      const views = await colourfulPixelsPerView(e);
+      expect(views.map((v) => v.space)).toEqual(['clip', 'ndc']);
+      for (const v of views) expect(v.n, `${v.space}: the model's colours`).toBeGreaterThan(150);
+      expect(await errors(e)).toEqual([]);
+    });
+  });
+}
