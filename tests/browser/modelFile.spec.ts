@@ -7,6 +7,7 @@ import { readFileSync } from 'node:fs';
 import type { Page } from '@playwright/test';
 import { test, expect, settle, view, shot, SPACES, writeTeapotObj } from './fixtures';
 import { drawnWhereItBelongs } from './placement';
+import { fittedByHand } from './reference';
 import { FACE_COLORS } from '../../src/core/models';
 
 const FIX = 'tests/fixtures';
@@ -145,11 +146,8 @@ test('an OBJ keeps its own vertex numbers: the teapot’s 792 v lines are 792 ve
   await expect(app.locator('.probe-count')).toContainText('of 792 (0–791) · line v 601 of the file');
   const probe = await app.evaluate(() => window.pipeline.probe());
   expect(probe.vertex).toBe(600);
-  // It is the file's line v 601, centred on its bounds and scaled so that the longest side spans 2 (the fit, by hand).
-  const lo = [0, 1, 2].map((k) => Math.min(...positions.map((p) => p[k]!))),
-    hi = [0, 1, 2].map((k) => Math.max(...positions.map((p) => p[k]!)));
-  const scale = 2 / Math.max(...hi.map((h, k) => h - lo[k]!));
-  positions[600]!.forEach((x, k) => {
-    expect(probe.object[k]!).toBeCloseTo((x - (lo[k]! + hi[k]!) / 2) * scale, 5);
+  // It is the file's line v 601, fitted as the page fits a file (by hand).
+  fittedByHand(positions, 600).forEach((x, k) => {
+    expect(probe.object[k]!).toBeCloseTo(x, 5);
   });
 });

@@ -7,7 +7,7 @@
  */
 import AxeBuilder from '@axe-core/playwright';
 import { test, expect, ready, settle, shot, pixelStats, writeTeapotObj, appIn } from './fixtures';
-import { referenceMatrices, referenceTrace, rows, type StateLike } from './reference';
+import { askedIn, fittedByHand, referenceMatrices, referenceTrace, rows, type StateLike } from './reference';
 import { modelById, vertexOf, type ModelId } from '../../src/core/models';
 import { makeExercise } from '../../src/core/practice';
 
@@ -65,15 +65,7 @@ test('a practice set by keyboard alone: told what is off, a hint, a bad number, 
   const k = await exerciseVertex(app);
   expect(state.probe).toBe(k);
   const prompt = (await app.locator('.practice-prompt').textContent())!;
-  const space = /its (world|view \(eye\)|clip|NDC|window) coordinates/.exec(prompt)![1]!;
-  const t = referenceTrace(state, [...vertexOf(modelById(state.model), k)]);
-  const want = {
-    world: t.world.slice(0, 3),
-    'view (eye)': t.view.slice(0, 3),
-    clip: t.clip,
-    NDC: t.ndc!,
-    window: t.screen!,
-  }[space]!;
+  const want = askedIn(prompt, referenceTrace(state, [...vertexOf(modelById(state.model), k)]));
   const inputs = card.locator('.practice-number input');
   await expect(inputs).toHaveCount(want.length);
   await expect(inputs.first()).toBeFocused();
@@ -204,15 +196,10 @@ test('on a phone, a practice link shows the question, its fields and Check toget
   // The first answer, right (from the reference), then Next: the next question in sight the same way.
   const state = (await page.evaluate(() => window.pipeline.getState())) as StateLike & { model: ModelId };
   const prompt = (await page.locator('.practice-prompt').textContent())!;
-  const space = /its (world|view \(eye\)|clip|NDC|window) coordinates/.exec(prompt)![1]!;
-  const t = referenceTrace(state, [...vertexOf(modelById(state.model), await exerciseVertex(page))]);
-  const want = {
-    world: t.world.slice(0, 3),
-    'view (eye)': t.view.slice(0, 3),
-    clip: t.clip,
-    NDC: t.ndc!,
-    window: t.screen!,
-  }[space]!;
+  const want = askedIn(
+    prompt,
+    referenceTrace(state, [...vertexOf(modelById(state.model), await exerciseVertex(page))]),
+  );
   const fields = page.locator('.practice-number input');
   await expect(fields).toHaveCount(want.length);
   for (const [i, v] of want.entries()) await fields.nth(i).fill(v.toFixed(4));
@@ -643,20 +630,7 @@ test('practice on the student’s own OBJ: the vertex asked for is the file’s 
   const [, k, line] = /^Vertex (\d+) \(line v (\d+) of the file\)/.exec(prompt)!.map(Number);
   expect(line).toBe(k! + 1);
   // The file's line v k + 1, fitted by hand as the page fits a file: centred on its bounds, its largest side 2.
-  const ps = positions;
-  const lo = [0, 1, 2].map((a) => Math.min(...ps.map((p) => p[a]!))),
-    hi = [0, 1, 2].map((a) => Math.max(...ps.map((p) => p[a]!)));
-  const scale = 2 / Math.max(...hi.map((h, a) => h - lo[a]!));
-  const fitted = ps[k!]!.map((v, a) => (v - (lo[a]! + hi[a]!) / 2) * scale);
-  const space = /its (world|view \(eye\)|clip|NDC|window) coordinates/.exec(prompt)![1]!;
-  const t = referenceTrace(state, fitted);
-  const want = {
-    world: t.world.slice(0, 3),
-    'view (eye)': t.view.slice(0, 3),
-    clip: t.clip,
-    NDC: t.ndc!,
-    window: t.screen!,
-  }[space]!;
+  const want = askedIn(prompt, referenceTrace(state, fittedByHand(positions, k!)));
   const inputs = app.locator('.practice-number input');
   await expect(inputs.first()).toBeFocused();
   for (const [i, v] of want.entries()) {

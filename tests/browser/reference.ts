@@ -134,3 +134,29 @@ export function referenceTrace(s: StateLike, p: number[]) {
   const screen = apply(M.viewport, new Float64Array([...ndc, 1])).slice(0, 3);
   return { object, world, view, clip, ndc, screen };
 }
+
+/**
+ * The numbers a compute exercise asks for, by the reference: the space its prompt names ("its world coordinates",
+ * "its view (eye) coordinates", …), read from the vertex's trace. x, y, z for world and view; x, y, z, w for clip.
+ */
+export function askedIn(prompt: string, t: ReturnType<typeof referenceTrace>): number[] {
+  const space = /its (world|view \(eye\)|clip|NDC|window) coordinates/.exec(prompt)?.[1];
+  if (!space) throw new Error(`no space in the prompt “${prompt}”`);
+  const at = {
+    world: t.world.slice(0, 3),
+    'view (eye)': t.view.slice(0, 3),
+    clip: t.clip,
+    NDC: t.ndc,
+    window: t.screen,
+  }[space];
+  if (!at) throw new Error(`vertex behind the eye: no ${space} coordinates`);
+  return at;
+}
+
+/** A model file's vertex k as the page fits a file, by hand: centred on the file's bounds, its longest side 2. */
+export function fittedByHand(positions: number[][], k: number): number[] {
+  const lo = [0, 1, 2].map((a) => Math.min(...positions.map((p) => p[a]!)));
+  const hi = [0, 1, 2].map((a) => Math.max(...positions.map((p) => p[a]!)));
+  const scale = 2 / Math.max(...hi.map((h, a) => h - lo[a]!));
+  return positions[k]!.map((v, a) => (v - (lo[a]! + hi[a]!) / 2) * scale);
+}

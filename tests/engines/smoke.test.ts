@@ -6,7 +6,7 @@
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { modelById, vertexOf, type ModelId } from '../../src/core/models';
-import { referenceTrace, type StateLike } from '../browser/reference';
+import { askedIn, referenceTrace, type StateLike } from '../browser/reference';
 import { type Engine, firefox, serveDist, webkit } from './harness';
 
 const ENGINES: [string, () => Promise<Engine>][] = [
@@ -143,17 +143,8 @@ for (const [name, launch] of ENGINES) {
       const prompt = await e.run(() => document.querySelector('.practice-prompt')?.textContent ?? '');
       const m = /[Vv]ertex (\d+)/.exec(prompt);
       expect(m, prompt).not.toBeNull();
-      const space = /its (world|view \(eye\)|clip|NDC|window) coordinates/.exec(prompt)?.[1];
-      expect(space, prompt).toBeDefined();
       const st = (await e.run(() => window.pipeline.getState())) as unknown as StateLike & { model: ModelId };
-      const t = referenceTrace(st, [...vertexOf(modelById(st.model), Number(m![1]))]);
-      const want = {
-        world: t.world.slice(0, 3),
-        'view (eye)': t.view.slice(0, 3),
-        clip: t.clip,
-        NDC: t.ndc!,
-        window: t.screen!,
-      }[space!]!;
+      const want = askedIn(prompt, referenceTrace(st, [...vertexOf(modelById(st.model), Number(m![1]))]));
       const answer = async (values: number[]) => {
         for (const [i, v] of values.entries()) await e.type(`#practice-n${i}`, String(v), i === values.length - 1);
       };
