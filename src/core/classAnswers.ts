@@ -8,7 +8,8 @@
  * right: the projector is in front of the class. The bars by mistake say
  * how many are right and which mistakes the class makes, without names.
  */
-import { checkAnswer, matrixLetter, type Answer, type Exercise, type NamedMistake, type PlaneName } from './practice';
+import { matrixLetter, type Exercise, type NamedMistake, type PlaneName } from './practice';
+import { checkAnswer, type Answer } from './practiceCheck';
 import type { MistakeId } from './mistakes';
 
 /** The kinds a class may be asked (a set-up's answer is a whole scene, which a student's page does not send). */

@@ -18,7 +18,8 @@ import {
   type Asked,
   type MistakeId,
 } from '../../src/core/mistakes';
-import { checkAnswer, makeExercise, practicePipeline, type Exercise } from '../../src/core/practice';
+import { makeExercise, practicePipeline, type Exercise } from '../../src/core/practice';
+import { checkAnswer } from '../../src/core/practiceCheck';
 import { out16 } from './helpers';
 
 /** A scene in round numbers: M a translation, the eye at (1, 2, 5) looking at (0, 0.5, 0), θ_fovy = 60°, a = 1.5, n = 1, f = 10, a 600 × 400 viewport at (50, 30), OpenGL. */

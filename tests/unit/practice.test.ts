@@ -17,8 +17,6 @@ import {
   MIN_IMAGE_DIFFERENCE_PX,
   PRACTICE_KINDS,
   PRACTICE_MODELS,
-  checkAnswer,
-  checkNumbers,
   encodePractice,
   exercisesOf,
   makeExercise,
@@ -29,8 +27,8 @@ import {
   type Level,
   type PlaneName,
   type PracticeScene,
-  answerParts,
 } from '../../src/core/practice';
+import { checkAnswer, checkNumbers, answerParts } from '../../src/core/practiceCheck';
 import { MIN_WRONG_PX } from '../../src/core/practiceRepair';
 import { out16 } from './helpers';
 

@@ -22,7 +22,7 @@ import { copyText } from '../clipboard';
 import type { Practice } from '../practice/practice';
 import { TOUR } from '../panel/tour';
 import { createClassQuestion, type Question } from './classQuestion';
-import type { Answer } from '../../core/practice';
+import type { Answer } from '../../core/practiceCheck';
 
 /** How often at most the teacher's page sends what the class follows, in ms. */
 const PUBLISH_MS = 100;

@@ -23,7 +23,8 @@ import {
   type ClassAnswer,
   type JudgedAnswer,
 } from '../../core/classAnswers';
-import { answerParts, exercisesOf, parsePractice, type Answer, type Exercise, type Level } from '../../core/practice';
+import { exercisesOf, parsePractice, type Exercise, type Level } from '../../core/practice';
+import { answerParts, type Answer } from '../../core/practiceCheck';
 import type { Store } from '../../state/store';
 import type { Practice } from '../practice/practice';
 import { h, setFlag, setText } from '../dom';

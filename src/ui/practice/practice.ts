@@ -17,8 +17,6 @@ import { playDivision } from '../views/controls';
 import { vertexOf, modelById, modelReady, MODEL_TITLES } from '../../core/models';
 import { workedSteps } from '../../core/worked';
 import {
-  answerParts,
-  checkAnswer,
   encodePractice,
   exercisesOf,
   makeExercise,
@@ -27,14 +25,13 @@ import {
   PRACTICE_KINDS,
   parsePractice,
   practicePipeline,
-  type Answer,
   type Exercise,
   type PlaneName,
   type PracticeKind,
   type PracticeSet,
   type NamedMistake,
-  type Verdict,
 } from '../../core/practice';
+import { answerParts, checkAnswer, type Answer, type Verdict } from '../../core/practiceCheck';
 import type { Display } from '../../state/display';
 import type { Store } from '../../state/store';
 import { h, setFlag, setText } from '../dom';
