@@ -22,12 +22,10 @@ import {
   makeExercise,
   matrixLetter,
   MAX_SEED,
-  PRACTICE_KINDS,
   parsePractice,
   practicePipeline,
   type Exercise,
   type PlaneName,
-  type PracticeKind,
   type PracticeSet,
   type NamedMistake,
 } from '../../core/practice';
@@ -41,97 +39,13 @@ import { renderStep } from '../panel/worked';
 import { stageExplanation } from '../panel/strip';
 import { copyText } from '../clipboard';
 import { repairFields, type RepairFields } from './practiceRepair';
+import { practiceSummary, readProgress, safeStorage, saveProgress, type Progress, type Result } from './progress';
 import { withStageMatrix } from '../../core/practiceRepair';
 import type { Rows } from '../../core/mat4';
 
-/** What a student did on one exercise. */
-interface Result {
-  correct: boolean;
-  tries: number;
-  hints: number;
-  /** A named mistake here has added an exercise (one per exercise). */
-  added?: boolean;
-  revealed: boolean;
-  ms: number;
-}
-interface Progress {
-  index: number;
-  results: (Result | null)[];
-  startedAt: number;
-  /** The scene before the set began, given back on leaving (kept here so that a reload does not lose it). */
-  before?: unknown;
-  /** A set the student made in the panel: a named mistake adds one more exercise on the same step (a link's set stays as its link says). */
-  adaptive?: boolean;
-  /** The exercises added so, after the set's own. */
-  extra?: { kind: PracticeKind; seed: number }[];
-}
-
-const KEY = (s: PracticeSet) => `pipeline.practice:${encodePractice(s)}`;
 const PLANES: PlaneName[] = ['left', 'right', 'bottom', 'top', 'near', 'far', 'behind the eye'];
 /** The labels of an answer's number fields: each part with its unit, `x (px)`. */
 const partLabels = (ex: Exercise): string[] => answerParts(ex).map((p) => (p.unit ? `${p.name} (${p.unit})` : p.name));
-
-/** The progress kept for a set of `n` exercises (and the ones a named mistake added to it), or a fresh one. */
-function readProgress(storage: Storage | null, set: PracticeSet, n: number): Progress {
-  try {
-    const v = JSON.parse(storage?.getItem(KEY(set)) ?? 'null') as Progress | null;
-    const extra =
-      v &&
-      Array.isArray(v.extra) &&
-      v.extra.every(
-        (e) =>
-          (PRACTICE_KINDS as readonly string[]).includes(e?.kind) &&
-          Number.isInteger(e?.seed) &&
-          e.seed >= 0 &&
-          e.seed <= MAX_SEED,
-      )
-        ? v.extra.length
-        : v?.extra === undefined
-          ? 0
-          : NaN;
-    const all = n + extra;
-    if (
-      v &&
-      Number.isInteger(v.index) &&
-      v.index >= 0 &&
-      v.index <= all &&
-      Array.isArray(v.results) &&
-      v.results.length === all &&
-      Number.isFinite(v.startedAt)
-    )
-      return v;
-  } catch {
-    // (an entry that cannot be read starts the set again)
-  }
-  return { index: 0, results: Array.from({ length: n }, () => null), startedAt: Date.now() };
-}
-
-/** The summary a student can copy: the set, the score, the time, what was hinted or shown. */
-export function practiceSummary(
-  set: PracticeSet,
-  exercises: readonly Exercise[],
-  p: Progress,
-  now = Date.now(),
-): string {
-  const done = p.results.filter((r): r is Result => r !== null);
-  const right = done.filter((r) => r.correct && !r.revealed).length;
-  const minutes = Math.max(0, Math.round((now - p.startedAt) / 60000));
-  const lines = exercises.map((e, i) => {
-    const r = p.results[i];
-    const what = !r
-      ? 'not done'
-      : r.revealed
-        ? 'shown'
-        : r.correct
-          ? `right${r.tries > 1 ? ` after ${r.tries} tries` : ''}`
-          : 'not right';
-    return `${i + 1}. ${e.kind} (vertex ${e.vertex}): ${what}${r?.hints ? `, ${r.hints} hint${r.hints > 1 ? 's' : ''}` : ''}`;
-  });
-  return [
-    `Practice ${encodePractice(set)} (level ${set.level}): ${right} of ${exercises.length} right, in ${minutes} min.`,
-    ...lines,
-  ].join('\n');
-}
 
 /** Where a set stands, for the API: the exercise posed (null when the set is done) and how far the set is. */
 export interface PracticeState {
@@ -269,12 +183,7 @@ export function createPractice(
   let shownAt = 0;
   let before: { doc: unknown; views: Display['views']; stage: Display['stage'] } | null = null;
   const save = () => {
-    if (!set || !progress) return;
-    try {
-      storage?.setItem(KEY(set), JSON.stringify(progress));
-    } catch {
-      // (a full or refused storage: the set goes on, unkept)
-    }
+    if (set && progress) saveProgress(storage, set, progress);
   };
   const current = () => (progress && progress.index < exercises.length ? exercises[progress.index]! : null);
   const result = (): Result => {
@@ -760,12 +669,4 @@ function matrixTable(rows: readonly (readonly number[])[]): HTMLElement {
     { class: 'practice-matrix' },
     h('tbody', {}, ...rows.map((r) => h('tr', {}, ...r.map((v) => h('td', {}, formatNumber(v, 3)))))),
   );
-}
-
-function safeStorage(): Storage | null {
-  try {
-    return window.localStorage;
-  } catch {
-    return null;
-  }
 }
