@@ -354,9 +354,7 @@ export abstract class SpaceView {
     this.content.updateMatrixWorld(true);
     this.camera.updateMatrixWorld(true);
     const t = this.pickTransform(ctx.pipeline);
-    const cam = new Matrix4()
-      .multiplyMatrices(this.camera.projectionMatrix, this.camera.matrixWorldInverse)
-      .multiply(this.content.matrixWorld);
+    const cam = this.observerFromSpace(new Matrix4());
     if (t.after) cam.multiply(toThree(t.after));
     const c = cam.elements,
       m = t.m,
@@ -465,10 +463,15 @@ export abstract class SpaceView {
    * model is) reads it there; it changes only when the view is drawn again.
    */
   drawn(): void {
-    const m = new Matrix4()
+    this.surface.dataset.observerFromSpace = this.observerFromSpace(this.drawnMap).elements.join(' ');
+  }
+  private readonly drawnMap = new Matrix4();
+
+  /** The observer's map from the space's coordinates to its clip coordinates: P_observer · V_observer · display, into `out`. */
+  private observerFromSpace(out: Matrix4): Matrix4 {
+    return out
       .multiplyMatrices(this.camera.projectionMatrix, this.camera.matrixWorldInverse)
       .multiply(this.content.matrixWorld);
-    this.surface.dataset.observerFromSpace = m.elements.join(' ');
   }
 
   /** What the view draws (see drawSignature): when it has not changed, the view keeps its pixels. */
