@@ -10,7 +10,7 @@
  */
 import { matrixLetter, type Exercise, type NamedMistake, type PlaneName } from './practice';
 import { checkAnswer, type Answer } from './practiceCheck';
-import type { MistakeId } from './mistakes';
+import type { MistakeId } from './mistakeRules';
 
 /** The kinds a class may be asked (a set-up's answer is a whole scene, which a student's page does not send). */
 export const CLASS_KINDS = ['pixel', 'compute', 'depth', 'clipped', 'matrix', 'repair'] as const;

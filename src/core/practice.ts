@@ -24,7 +24,8 @@ import {
 } from './practiceRepair';
 import { makeSetup, type Setup } from './practiceSetup';
 import { vertexName } from './vertexName';
-import { projectionMistakes, type MistakeId } from './mistakes';
+import type { MistakeId } from './mistakeRules';
+import { projectionMistakes } from './mistakes';
 import type { Stage } from './spaces';
 
 export const PRACTICE_KINDS = ['compute', 'pixel', 'clipped', 'depth', 'matrix', 'repair', 'setup'] as const;

@@ -15,7 +15,8 @@ import { toRows, type Row4, type Rows } from './mat4';
 import { computePipeline, trace, type Pipeline, type PipelineParams } from './pipeline';
 import { modelById, vertexCount, vertexOf, type ModelId } from './models';
 import { pictureDistance, pictureOf, pictureUnder, type Picture } from './picture';
-import { stageMistakes, type Mistake } from './mistakes';
+import type { Mistake } from './mistakeRules';
+import { stageMistakes } from './mistakes';
 
 export const REPAIR_STAGES = ['modeling', 'viewing', 'projection'] as const;
 export type RepairStage = (typeof REPAIR_STAGES)[number];

@@ -10,14 +10,8 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { mat4, vec4 } from 'gl-matrix';
 import { computePipeline, trace, type PipelineParams } from '../../src/core/pipeline';
-import {
-  diagnose,
-  MISTAKE_IDS,
-  mistakeMessage,
-  mistakenAnswers,
-  type Asked,
-  type MistakeId,
-} from '../../src/core/mistakes';
+import { MISTAKE_IDS, type MistakeId } from '../../src/core/mistakeRules';
+import { diagnose, mistakeMessage, mistakenAnswers, type Asked } from '../../src/core/mistakes';
 import { makeExercise, practicePipeline, type Exercise } from '../../src/core/practice';
 import { checkAnswer } from '../../src/core/practiceCheck';
 import { out16 } from './helpers';

@@ -44,7 +44,7 @@ export interface ClassAnswerEntry {
   answer: Answer;
   correct: boolean;
   at: number;
-  /** The mistake the answer matches (its id: src/core/mistakes.ts), or null. */
+  /** The mistake the answer matches (its id: src/core/mistakeRules.ts), or null. */
   mistake: string | null;
   attempts: number;
   first: { answer: Answer; correct: boolean; mistake: string | null };
