@@ -4,70 +4,40 @@
  * exercise's scene with its vertex probed; the panel's other cards, which
  * would give the answers away, are hidden meanwhile, and so is what in the
  * views would (for a pixel, the NDC view and the model in the screen view,
- * where a click answers; for a depth, both views). An answer
- * is checked against the core and told what is off; hints give the worked
- * arithmetic one step at a time, "Show me" the answer (recorded, not
- * punished). Progress is kept in this browser per set; nothing is sent.
+ * where a click answers; for a depth, both views). An answer (answerFields.ts)
+ * is checked against the core and told what is off, a named mistake pointing
+ * at its stage (stagePointer.ts); hints give the worked arithmetic one step at
+ * a time, "Show me" the answer (showMe.ts; recorded, not punished). Progress
+ * is kept in this browser per set (progress.ts); nothing is sent.
  * Leaving puts the scene and the views back as they were.
  */
 import type { Signal } from '@preact/signals-core';
 import * as v from 'valibot';
-import { SPACES, STAGE_INFO, STAGES, type Space, type Stage } from '../../core/spaces';
-import { playDivision } from '../views/controls';
+import { SPACES, type Space } from '../../core/spaces';
 import { vertexOf, modelById, modelReady, MODEL_TITLES } from '../../core/models';
 import { workedSteps } from '../../core/worked';
 import {
   encodePractice,
   exercisesOf,
   makeExercise,
-  matrixLetter,
   MAX_SEED,
   parsePractice,
   practicePipeline,
   type Exercise,
-  type PlaneName,
   type PracticeSet,
-  type NamedMistake,
 } from '../../core/practice';
-import { answerParts, checkAnswer, type Answer, type Verdict } from '../../core/practiceCheck';
+import { checkAnswer, type Answer, type Verdict } from '../../core/practiceCheck';
 import type { Display } from '../../state/display';
 import type { Store } from '../../state/store';
 import { h, setFlag, setText } from '../dom';
-import { formatNumber } from '../format';
-import { parseNumber } from '../parse';
 import { renderStep } from '../panel/worked';
-import { stageExplanation } from '../panel/strip';
 import { copyText } from '../clipboard';
-import { repairFields, type RepairFields } from './practiceRepair';
+import { createAnswerFields } from './answerFields';
+import { AnswerSchema, exerciseState, type Checked, type PracticeState } from './practiceApi';
+import { answerText, createAnswerPlayer } from './showMe';
+import { createStagePointer } from './stagePointer';
 import { practiceSummary, readProgress, safeStorage, saveProgress, type Progress, type Result } from './progress';
 import { withStageMatrix } from '../../core/practiceRepair';
-import type { Rows } from '../../core/mat4';
-
-const PLANES: PlaneName[] = ['left', 'right', 'bottom', 'top', 'near', 'far', 'behind the eye'];
-/** The labels of an answer's number fields: each part with its unit, `x (px)`. */
-const partLabels = (ex: Exercise): string[] => answerParts(ex).map((p) => (p.unit ? `${p.name} (${p.unit})` : p.name));
-
-/** Where a set stands, for the API: the exercise posed (null when the set is done) and how far the set is. */
-export interface PracticeState {
-  active: boolean;
-  link: string | null;
-  index: number;
-  count: number;
-  exercise: {
-    kind: Exercise['kind'];
-    level: Exercise['level'];
-    seed: number;
-    vertex: number;
-    prompt: string;
-    parts?: string[];
-    choices?: number;
-    /** repair: the stage and its matrix as posed (one cell wrong). */
-    matrix?: { stage: string; rows: Rows };
-    /** setup: the kind of goal. */
-    goal?: string;
-  } | null;
-  done: boolean;
-}
 
 export interface Practice {
   element: HTMLElement;
@@ -89,24 +59,6 @@ export interface Practice {
   onAnswer: ((link: string, answer: Answer) => void) | null;
 }
 
-/** A verdict as the page gives it: with its mistake (null: none named), every match, and this exercise's count of Checks. */
-export type Checked = Verdict & { mistake: NamedMistake | null; mistakes: NamedMistake[]; attempt: number };
-
-/** An answer as the API takes it: numbers, "kept", a plane, or a matrix's index. */
-const AnswerSchema = v.union(
-  [
-    v.strictObject({ numbers: v.pipe(v.array(v.number()), v.maxLength(8)) }),
-    v.strictObject({ kept: v.literal(true) }),
-    v.strictObject({ plane: v.picklist(['left', 'right', 'bottom', 'top', 'near', 'far', 'behind the eye'] as const) }),
-    v.strictObject({ option: v.pipe(v.number(), v.integer()) }),
-    v.strictObject({
-      matrix: v.pipe(v.array(v.pipe(v.array(v.pipe(v.number(), v.finite())), v.length(4))), v.length(4)),
-    }),
-    v.strictObject({ scene: v.literal(true) }),
-  ],
-  'an answer is { numbers: [...] }, { kept: true }, { plane: "left" | "right" | "bottom" | "top" | "near" | "far" | "behind the eye" }, { option: 0–3 }, { matrix: [4 rows of 4 numbers] } (repair) or { scene: true } (set up: the scene as it is now)',
-);
-
 /**
  * `viewOf(space)` is the view of a space (its section), where "Show me"
  * plays the answer.
@@ -121,7 +73,11 @@ export function createPractice(
   const title = h('h2', { id: 'practice-title' }, 'Practice');
   const where = h('p', { class: 'practice-where' });
   const prompt = h('p', { class: 'practice-prompt', id: 'practice-prompt' });
-  const fields = h('div', { class: 'practice-fields' });
+  const answerFields = createAnswerFields((stage, rows) => {
+    const r = store.setState({ [stage]: { matrix: rows } });
+    return r.ok ? null : r.errors[0]!.message;
+  });
+  const fields = answerFields.element;
   const check = h('button', { type: 'submit', class: 'practice-check' }, 'Check');
   const form = h(
     'form',
@@ -130,28 +86,7 @@ export function createPractice(
     check,
   );
   const verdict = h('p', { class: 'practice-verdict', role: 'status' });
-  // A named mistake points at its stage: what the stage's card says of it, shown beside the verdict on asking
-  // (the cards themselves are hidden while an exercise is posed: their numbers would answer it).
-  const toStage = h('button', {
-    type: 'button',
-    class: 'practice-stage',
-    hidden: true,
-    'aria-expanded': 'false',
-    'aria-controls': 'practice-stage-text',
-  });
-  const stageText = h('p', { class: 'practice-stage-text note', id: 'practice-stage-text', hidden: true });
-  let mistakeStage: Stage | null = null;
-  toStage.addEventListener('click', () => {
-    if (!mistakeStage) return;
-    const info = STAGE_INFO[mistakeStage];
-    setText(
-      stageText,
-      `${STAGES.indexOf(mistakeStage) + 1} · ${info.title} (${mistakeStage === 'division' ? '÷ w' : info.symbol}): ${stageExplanation(mistakeStage, store.pipeline.peek().depth)}`,
-    );
-    const open = stageText.hidden;
-    setFlag(stageText, 'hidden', !open);
-    toStage.setAttribute('aria-expanded', String(open));
-  });
+  const pointer = createStagePointer(() => store.pipeline.peek());
   const hint = h('button', { type: 'button' }, 'Hint');
   const show = h('button', { type: 'button' }, 'Show me');
   const next = h('button', { type: 'button', class: 'practice-next' }, 'Next');
@@ -167,8 +102,7 @@ export function createPractice(
     prompt,
     form,
     verdict,
-    toStage,
-    stageText,
+    ...pointer.elements,
     h('div', { class: 'practice-buttons' }, hint, show, next, leave),
     hints,
     summary,
@@ -192,110 +126,18 @@ export function createPractice(
     return progress!.results[i]!;
   };
 
-  /** The inputs of an exercise: numbers, a plane, or one of the matrices. */
-  let repair: RepairFields | null = null;
-  function renderFields(ex: Exercise): void {
-    fields.replaceChildren();
-    repair = null;
-    if (ex.kind === 'repair') {
-      const stage = ex.repair!.stage;
-      repair = repairFields(ex, (rows) => {
-        const r = store.setState({ [stage]: { matrix: rows } });
-        return r.ok ? null : r.errors[0]!.message;
-      });
-      fields.append(repair.element);
-      return;
-    }
-    // A set-up is checked on the scene as it is: nothing to type.
-    if (ex.kind === 'setup') return;
-    if (ex.kind === 'compute' || ex.kind === 'pixel' || ex.kind === 'depth') {
-      const names = partLabels(ex);
-      names.forEach((n, i) => {
-        const input = h('input', {
-          type: 'text',
-          inputmode: 'decimal',
-          autocomplete: 'off',
-          spellcheck: 'false',
-          id: `practice-n${i}`,
-          'aria-describedby': `practice-e${i}`,
-        });
-        fields.append(
-          h(
-            'label',
-            { class: 'practice-number' },
-            h('span', {}, n),
-            input,
-            h('span', { class: 'field-error', id: `practice-e${i}` }),
-          ),
-        );
-      });
-      return;
-    }
-    const group = h(
-      'fieldset',
-      { class: 'practice-choice' },
-      h('legend', {}, ex.kind === 'clipped' ? 'The vertex is' : 'The matrix'),
-    );
-    const choices =
-      ex.kind === 'clipped'
-        ? [
-            'kept',
-            ...PLANES.map((p) => `cut by ${p === 'behind the eye' ? 'w > 0 (behind the eye)' : `the ${p} plane`}`),
-          ]
-        : ex.options!.map((_, k) => `matrix ${matrixLetter(k)}`);
-    choices.forEach((c, k) => {
-      const radio = h('input', { type: 'radio', name: 'practice-choice', value: String(k) });
-      const label = h('label', { class: 'practice-option' }, radio, ` ${c}`);
-      if (ex.kind === 'matrix') label.append(matrixTable(ex.options![k]!.rows));
-      group.append(label);
-    });
-    fields.append(group);
-  }
-
-  /** The answer typed or chosen, or the message saying why it cannot be read (shown by the field). */
+  /** The answer typed or chosen (a set-up's is the scene as it is), or null when the fields say why there is none. */
   function readAnswer(ex: Exercise): Answer | null {
-    if (ex.kind === 'compute' || ex.kind === 'pixel' || ex.kind === 'depth') {
-      const inputs = [...fields.querySelectorAll<HTMLInputElement>('input')];
-      const numbers: number[] = [];
-      let ok = true;
-      inputs.forEach((input, i) => {
-        const p = parseNumber(input.value);
-        const error = fields.querySelector(`#practice-e${i}`)!;
-        const message = !p.ok ? p.message : !Number.isFinite(p.value) ? 'Type a finite number.' : '';
-        setText(error, message);
-        input.toggleAttribute('aria-invalid', message !== '');
-        if (message) ok = false;
-        else numbers.push((p as { value: number }).value);
-      });
-      return ok ? { numbers } : null;
-    }
-    if (ex.kind === 'repair') {
-      const rows = repair!.read();
-      return rows ? { matrix: rows } : null;
-    }
     if (ex.kind === 'setup') return { params: store.doc.peek() };
-    const chosen = fields.querySelector<HTMLInputElement>('input[type=radio]:checked');
-    if (!chosen) {
-      setText(verdict, 'Choose one first.');
-      return null;
-    }
-    const k = Number(chosen.value);
-    if (ex.kind === 'matrix') return { option: k };
-    return k === 0 ? { kept: true } : { plane: PLANES[k - 1]! };
+    const a = answerFields.read(ex);
+    if (typeof a === 'string') setText(verdict, a);
+    return typeof a === 'string' ? null : a;
   }
 
   function showVerdict(v: Verdict): void {
     setText(verdict, v.message);
     verdict.dataset.correct = String(v.correct);
-    mistakeStage = v.correct ? null : (v.mistake?.stage ?? null);
-    setFlag(toStage, 'hidden', mistakeStage === null);
-    setFlag(stageText, 'hidden', true);
-    toStage.setAttribute('aria-expanded', 'false');
-    if (mistakeStage)
-      setText(
-        toStage,
-        `What stage ${STAGES.indexOf(mistakeStage) + 1}, ${STAGE_INFO[mistakeStage].title.toLowerCase()}, does`,
-      );
+    pointer.point(v.correct ? null : (v.mistake?.stage ?? null));
   }
 
   /** Where the set is: this exercise's place in it, its level and seed. */
@@ -304,14 +146,13 @@ export function createPractice(
 
   /** Pose the current exercise: its scene in the views, its vertex probed, the views that would answer it hidden. */
   function pose(): void {
-    stopShowing();
+    player.stop();
     const ex = current();
     setFlag(form, 'hidden', ex === null);
     for (const b of [hint, show, next]) setFlag(b, 'hidden', ex === null);
     hints.replaceChildren();
     setText(verdict, '');
-    setFlag(toStage, 'hidden', true);
-    setFlag(stageText, 'hidden', true);
+    pointer.point(null);
     delete verdict.dataset.correct;
     if (!ex) {
       finish();
@@ -321,7 +162,7 @@ export function createPractice(
     setFlag(copy, 'hidden', true);
     showWhere(ex);
     setText(prompt, ex.prompt);
-    renderFields(ex);
+    answerFields.pose(ex);
     const r = progress!.results[progress!.index];
     setFlag(next, 'disabled', !(r && (r.correct || r.revealed)));
     const { params, model } = ex.scene;
@@ -352,7 +193,7 @@ export function createPractice(
     display.value = { ...display.peek(), views: SPACES.filter((s) => !hide.includes(s)), stage };
     store.blind.value = ex.kind === 'pixel';
     shownAt = Date.now();
-    (fields.querySelector<HTMLElement>('input:not([readonly])') ?? (ex.kind === 'setup' ? check : null))?.focus();
+    (answerFields.first() ?? (ex.kind === 'setup' ? check : null))?.focus();
   }
 
   function finish(): void {
@@ -374,9 +215,7 @@ export function createPractice(
     const ex = current();
     const at = (e as CustomEvent<[number, number]>).detail;
     if (ex?.kind !== 'pixel' || !store.blind.peek()) return;
-    fields.querySelectorAll<HTMLInputElement>('input').forEach((input, i) => {
-      input.value = formatNumber(at[i]!, 1);
-    });
+    answerFields.fill(at);
     submit(ex, { numbers: at });
   });
 
@@ -444,37 +283,7 @@ export function createPractice(
     result().hints = Math.max(result().hints, shown + 1);
     save();
   });
-  /**
-   * "Show me" plays the answer in the views: the view where it is read is
-   * lit (`answer-here`), with the exercise's vertex probed there, and when
-   * the answer lies past the division (NDC, the window, a pixel, a depth)
-   * the clip view plays the division first, the vertex moving to its NDC place.
-   */
-  let shownIn: HTMLElement | null = null;
-  let stopDivision: (() => void) | null = null;
-  let divisionPlayed = false;
-  function stopShowing(): void {
-    stopDivision?.();
-    stopDivision = null;
-    shownIn?.classList.remove('answer-here');
-    shownIn = null;
-  }
-  function playAnswer(ex: Exercise): string {
-    stopShowing();
-    const near = ex.setup && (ex.setup.goal.kind === 'near' || ex.setup.goal.kind === 'far');
-    const space: Space = ex.kind === 'compute' ? ex.space! : ex.kind === 'clipped' ? 'clip' : near ? 'view' : 'screen';
-    const divided =
-      ex.kind === 'pixel' || ex.kind === 'depth' || (ex.kind === 'compute' && (space === 'ndc' || space === 'screen'));
-    shownIn = viewOf(space);
-    shownIn?.classList.add('answer-here');
-    if (divided && ex.trace.clip[3] > 0) {
-      store.morph.value = 0;
-      divisionPlayed = true;
-      stopDivision = playDivision(store, () => (stopDivision = null));
-    }
-    const name = { world: 'world', view: 'view (eye)', clip: 'clip', ndc: 'NDC', screen: 'screen' }[space];
-    return ` See the lit ${name} view: vertex ${ex.vertex} is the probe${divided ? ', and the clip view plays the division by w' : ''}.`;
-  }
+  const player = createAnswerPlayer(store, viewOf);
   function reveal(): void {
     const ex = current();
     if (!ex) return;
@@ -482,22 +291,11 @@ export function createPractice(
     setFlag(next, 'disabled', false);
     showAll();
     if (ex.repair) {
-      repair?.write(ex.repair.right);
+      answerFields.writeRepair(ex.repair.right);
       store.setState({ [ex.repair.stage]: { matrix: ex.repair.right } });
     }
     if (ex.setup) store.setState(ex.setup.solution);
-    const text = ex.repair
-      ? `The answer: row ${ex.repair.cell[0] + 1}, column ${ex.repair.cell[1] + 1} should be ${formatNumber(ex.repair.right[ex.repair.cell[0]]![ex.repair.cell[1]]!, 3)} (it was ${formatNumber(ex.repair.wrong[ex.repair.cell[0]]![ex.repair.cell[1]]!, 3)}); the grid and the views now have it.`
-      : ex.setup
-        ? `One way: ${setupWay(ex)}; the scene now has it.`
-        : ex.expected !== undefined
-          ? `The answer: ${ex.expected.map((v) => formatNumber(v, 4)).join(', ')}.`
-          : ex.kind === 'clipped'
-            ? ex.planes!.length === 0
-              ? 'The answer: kept (inside every plane).'
-              : `The answer: cut by ${ex.planes!.join(' and ')}.`
-            : `The answer: matrix ${matrixLetter(ex.answerIndex!)}.`;
-    setText(verdict, text + playAnswer(ex));
+    setText(verdict, answerText(ex) + player.play(ex));
     save();
   }
   show.addEventListener('click', reveal);
@@ -572,9 +370,7 @@ export function createPractice(
       return null;
     },
     leave() {
-      stopShowing();
-      if (divisionPlayed) store.morph.value = 0; // the clip view as it was: a played division undone
-      divisionPlayed = false;
+      player.undo();
       setFlag(element, 'hidden', true);
       if (!set) return;
       store.blind.value = false;
@@ -600,20 +396,7 @@ export function createPractice(
         link: set ? encodePractice(set) : null,
         index: progress?.index ?? 0,
         count: exercises.length,
-        exercise:
-          set && ex
-            ? {
-                kind: ex.kind,
-                level: ex.level,
-                seed: ex.seed,
-                vertex: ex.vertex,
-                prompt: ex.prompt,
-                ...(ex.expected ? { parts: partLabels(ex) } : {}),
-                ...(ex.options ? { choices: ex.options.length } : {}),
-                ...(ex.repair ? { matrix: { stage: ex.repair.stage, rows: ex.repair.wrong } } : {}),
-                ...(ex.setup ? { goal: ex.setup.goal.kind } : {}),
-              }
-            : null,
+        exercise: set && ex ? exerciseState(ex) : null,
         done: set !== null && ex === null,
       };
     },
@@ -650,23 +433,4 @@ export function createPractice(
   queueMicrotask(follow);
   window.addEventListener('hashchange', follow);
   return api;
-}
-
-/** What "Show me" did for a set-up, in the parameters' words. */
-function setupWay(ex: Exercise): string {
-  const { goal, solution } = ex.setup!;
-  if (goal.kind === 'near' || goal.kind === 'far')
-    return `${goal.kind === 'near' ? 'n' : 'f'} = ${formatNumber(solution.projection[solution.projection.kind][goal.kind], 3)}`;
-  if (goal.kind === 'pixel')
-    return `the model's translation (${solution.modeling.translation.map((v) => formatNumber(v, 3)).join(', ')})`;
-  return `θ_fovy = ${formatNumber(solution.projection.perspective.fovyDeg, 1)}°`;
-}
-
-/** A stage matrix as a small table of its rows. */
-function matrixTable(rows: readonly (readonly number[])[]): HTMLElement {
-  return h(
-    'table',
-    { class: 'practice-matrix' },
-    h('tbody', {}, ...rows.map((r) => h('tr', {}, ...r.map((v) => h('td', {}, formatNumber(v, 3)))))),
-  );
 }

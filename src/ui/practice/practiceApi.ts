@@ -4,7 +4,65 @@
  * link value, read what is asked, answer, go on, get the summary, leave.
  * It comes with the teaching panels (right after the first frame).
  */
-import type { Checked, Practice, PracticeState } from './practice';
+import * as v from 'valibot';
+import type { Exercise, NamedMistake } from '../../core/practice';
+import type { Rows } from '../../core/mat4';
+import type { Verdict } from '../../core/practiceCheck';
+import { partLabels } from './answerFields';
+import type { Practice } from './practice';
+
+/** Where a set stands, for the API: the exercise posed (null when the set is done) and how far the set is. */
+export interface PracticeState {
+  active: boolean;
+  link: string | null;
+  index: number;
+  count: number;
+  exercise: {
+    kind: Exercise['kind'];
+    level: Exercise['level'];
+    seed: number;
+    vertex: number;
+    prompt: string;
+    parts?: string[];
+    choices?: number;
+    /** repair: the stage and its matrix as posed (one cell wrong). */
+    matrix?: { stage: string; rows: Rows };
+    /** setup: the kind of goal. */
+    goal?: string;
+  } | null;
+  done: boolean;
+}
+
+/** A verdict as the page gives it: with its mistake (null: none named), every match, and this exercise's count of Checks. */
+export type Checked = Verdict & { mistake: NamedMistake | null; mistakes: NamedMistake[]; attempt: number };
+
+/** An answer as the API takes it: numbers, "kept", a plane, or a matrix's index. */
+export const AnswerSchema = v.union(
+  [
+    v.strictObject({ numbers: v.pipe(v.array(v.number()), v.maxLength(8)) }),
+    v.strictObject({ kept: v.literal(true) }),
+    v.strictObject({ plane: v.picklist(['left', 'right', 'bottom', 'top', 'near', 'far', 'behind the eye'] as const) }),
+    v.strictObject({ option: v.pipe(v.number(), v.integer()) }),
+    v.strictObject({
+      matrix: v.pipe(v.array(v.pipe(v.array(v.pipe(v.number(), v.finite())), v.length(4))), v.length(4)),
+    }),
+    v.strictObject({ scene: v.literal(true) }),
+  ],
+  'an answer is { numbers: [...] }, { kept: true }, { plane: "left" | "right" | "bottom" | "top" | "near" | "far" | "behind the eye" }, { option: 0–3 }, { matrix: [4 rows of 4 numbers] } (repair) or { scene: true } (set up: the scene as it is now)',
+);
+
+/** The exercise posed, as `state()` gives it: what is asked, and what the answer is made of. */
+export const exerciseState = (ex: Exercise): NonNullable<PracticeState['exercise']> => ({
+  kind: ex.kind,
+  level: ex.level,
+  seed: ex.seed,
+  vertex: ex.vertex,
+  prompt: ex.prompt,
+  ...(ex.expected ? { parts: partLabels(ex) } : {}),
+  ...(ex.options ? { choices: ex.options.length } : {}),
+  ...(ex.repair ? { matrix: { stage: ex.repair.stage, rows: ex.repair.wrong } } : {}),
+  ...(ex.setup ? { goal: ex.setup.goal.kind } : {}),
+});
 
 export interface PracticeApi {
   /** Start a set: the value of a `#practice=` link, e.g. `set:compute,matrix:4:2:7` (docs/url.md). */
