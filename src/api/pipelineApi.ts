@@ -3,7 +3,7 @@
  * in and out; see docs/api.md.
  */
 import type { PracticeApi } from '../ui/practice/practiceApi';
-import type { ClassroomApi } from '../ui/classroom/classCard';
+import type { ClassroomApi } from '../ui/classroom/classroomApi';
 import { effect, type Signal } from '@preact/signals-core';
 import { toRows, type Rows } from '../core/mat4';
 import type { Space } from '../core/spaces';

@@ -5,69 +5,40 @@
  * and the session come from the teacher's page within a moment of each
  * change, unless the student breaks away ("Follow" off), and "Back to the
  * teacher" comes back. What the class follows and its answers are the
- * class's, on the server: the teacher's page that reloads, reconnects or is
- * opened in another tab ("Drive it from this tab") takes them up again
- * before it sends anything. A page not served by `npm run classroom` says
+ * class's, on the server (followed.ts): the teacher's page that reloads,
+ * reconnects or is opened in another tab ("Drive it from this tab") takes
+ * them up again before it sends anything (classKept.ts). A page not served by `npm run classroom` says
  * that a class needs it. The connection (src/classroom/client.ts, with Yjs)
  * loads only when a class starts or is joined.
  */
 import { effect, type Signal } from '@preact/signals-core';
 import type { Display } from '../../state/display';
-import { patchDisplay } from '../../state/display';
-import { getSession, setSession } from '../../state/session';
+import { getSession } from '../../state/session';
 import type { Store } from '../../state/store';
 import type { ClassConnection, ClassStatus } from '../../classroom/client';
 import { h, setFlag, setText } from '../dom';
 import { copyText } from '../clipboard';
 import type { Practice } from '../practice/practice';
-import { TOUR } from '../panel/tour';
 import { createClassQuestion, type Question } from './classQuestion';
-import type { Answer } from '../../core/practiceCheck';
+import {
+  forgetJoined,
+  forgetKept,
+  joinedClass,
+  keep,
+  keepInTab,
+  keepJoinedClass,
+  type Kept,
+  kept,
+  keptIn,
+  newKey,
+} from './classKept';
+import { applyFollowed, type Followed, followedText, parseFollowed, questionOf } from './followed';
+import { qrCode } from './qrCode';
+import { answerEntry, type ClassroomApi } from './classroomApi';
+import { NO_SERVER, newClass, serverHere } from './classServer';
 
 /** How often at most the teacher's page sends what the class follows, in ms. */
 const PUBLISH_MS = 100;
-const KEPT = 'pipeline.class';
-/** The class this browser drives, kept beyond the tab (localStorage): another tab, or one opened again, may drive it too. */
-const DRIVEN = 'pipeline.class.driven';
-/** A student's class (its id, the name given to the teacher, and the student's own key), kept in the tab so that a reload rejoins it. */
-const JOINED = 'pipeline.class.joined';
-
-interface Kept {
-  id: string;
-  code: string;
-  teacherToken: string;
-}
-
-/** A student's answer as `pipeline.classroom.answers()` gives it: the latest, its verdict and mistake, the count of answers sent, the first. */
-export interface ClassAnswerEntry {
-  nickname: string;
-  answer: Answer;
-  correct: boolean;
-  at: number;
-  /** The mistake the answer matches (its id: src/core/mistakeRules.ts), or null. */
-  mistake: string | null;
-  attempts: number;
-  first: { answer: Answer; correct: boolean; mistake: string | null };
-}
-
-/** `pipeline.classroom` (docs/api.md). */
-export interface ClassroomApi {
-  /** Start a class from this page (it then drives it): its code and the link students open. */
-  start(): Promise<{ code: string; joinUrl: string }>;
-  /** This page's part: teacher, student or none; the class's code (a teacher's page), whether following (a student's), how many students are connected (a teacher's). */
-  status(): {
-    role: 'teacher' | 'student' | null;
-    code: string | null;
-    following: boolean;
-    connected: number | null;
-    locked: boolean;
-  };
-  /** The teacher's page: ask the class the exercise of a practice link (`pixel:42:2`); every page poses it. */
-  ask(exercise: string): Question;
-  /** The teacher's page: the answers to the question asked, each with its verdict. */
-  answers(): ClassAnswerEntry[];
-}
-
 /** `tour` is the guided tour's step (null: closed), which the class follows too. */
 export function createClassCard(
   store: Store,
@@ -158,7 +129,7 @@ export function createClassCard(
   const load = () => import('../../classroom/client');
   const say = (s: ClassStatus, why?: string) => {
     // A class that has ended (or a server restarted without it): the teacher's page may start another.
-    if (s === 'refused' && role === 'student') stored(() => sessionStorage.removeItem(JOINED));
+    if (s === 'refused' && role === 'student') forgetJoined();
     if (s === 'refused' && kept()) {
       forgetKept();
       stopPublishing?.();
@@ -180,43 +151,6 @@ export function createClassCard(
             ? 'Connecting to the class…'
             : 'The connection to the class is lost; trying again…',
     );
-
-  /** The class kept in the tab (`tab`) or in the browser; null when there is none, or storage is refused (a frame of another site). */
-  const keptIn = (where: 'tab' | 'browser'): Kept | null => {
-    try {
-      const k = JSON.parse(
-        (where === 'tab' ? sessionStorage.getItem(KEPT) : localStorage.getItem(DRIVEN)) ?? 'null',
-      ) as Partial<Kept> | null;
-      return k && typeof k.id === 'string' && typeof k.code === 'string' && typeof k.teacherToken === 'string'
-        ? (k as Kept)
-        : null;
-    } catch {
-      return null;
-    }
-  };
-  /** The class this tab drives. */
-  const kept = (): Kept | null => keptIn('tab');
-  /** Storage written where it may be (a frame of another site may have none: the class then lasts as long as the page). */
-  const stored = (write: () => void) => {
-    try {
-      write();
-    } catch {
-      // (no storage here)
-    }
-  };
-  const keep = (c: Kept) =>
-    stored(() => {
-      sessionStorage.setItem(KEPT, JSON.stringify(c));
-      localStorage.setItem(DRIVEN, JSON.stringify(c));
-    });
-  /** The class has ended (or the server no longer has it): no tab drives it. */
-  const forgetKept = () =>
-    stored(() => {
-      if (keptIn('browser')?.id === kept()?.id) localStorage.removeItem(DRIVEN);
-      sessionStorage.removeItem(KEPT);
-    });
-  /** The server is there? The classroom server marks the page it serves (`<meta name="pipeline-classroom">`), so a static host is not asked for what it has not got. */
-  const serverHere = (): boolean => document.querySelector('meta[name="pipeline-classroom"]') !== null;
 
   let role: 'teacher' | 'student' | null = null;
   let students: number | null = null;
@@ -242,7 +176,7 @@ export function createClassCard(
       onSynced: (text) => {
         if (!publishing) {
           publishing = true;
-          const s = parsed(text);
+          const s = parseFollowed(text);
           if (s) {
             if (store.doc.peek() === unchanged) apply(s);
             if (typeof s.locked === 'boolean') lockBox.checked = s.locked;
@@ -276,13 +210,8 @@ export function createClassCard(
     let timer: ReturnType<typeof setTimeout> | null = null;
     const send = () => {
       timer = null;
-      // The views shown, their layout, the stage and the matrices' order; the theme and the panels stay each device's own.
-      const { views, layout, stage, order } = display.peek();
       conn?.publish(
-        JSON.stringify({
-          doc: store.doc.peek(),
-          view: { views, layout, stage, order },
-          session: getSession(store),
+        followedText(store, display.peek(), {
           locked: lockBox.checked,
           question: question.question(),
           tour: tour.peek(),
@@ -301,16 +230,6 @@ export function createClassCard(
   }
   let stopPublishing: (() => void) | null = null;
 
-  /** Why the server refused to start a class, in words (server/classroom.mjs, LIMITS). */
-  const refusal = (res: Response): string => {
-    const wait = Number(res.headers.get('retry-after'));
-    const later = Number.isFinite(wait) && wait > 0 ? ` Try again in ${wait} s.` : '';
-    if (res.status === 429) return `this address has started as many classes as it may in a minute.${later}`;
-    if (res.status === 503)
-      return `the classroom server holds as many classes as it may, or cannot keep another now.${later}`;
-    return `the classroom server answered ${res.status}.`;
-  };
-  const NO_SERVER = 'A live class needs the classroom server: run npm run classroom and open the page it prints.';
   /** Start a class; throws with the message shown when it cannot be. */
   async function startClass(): Promise<{ code: string; joinUrl: string }> {
     const fail = (m: string): never => {
@@ -324,19 +243,8 @@ export function createClassCard(
           ? 'This page already drives a class.'
           : 'This page follows a class: a student’s page cannot start one.',
       );
-    let c: Kept;
-    let res: Response;
-    try {
-      res = await fetch('/classroom/new', { method: 'POST' });
-    } catch {
-      return fail('The class could not be started: the classroom server did not answer.');
-    }
-    if (!res.ok) return fail(`The class could not be started: ${refusal(res)}`);
-    try {
-      c = (await res.json()) as Kept;
-    } catch {
-      return fail('The class could not be started: the classroom server’s answer did not read.');
-    }
+    const c = await newClass();
+    if (typeof c === 'string') return fail(c);
     keep(c);
     await teach(c);
     return { code: c.code, joinUrl: link.value };
@@ -349,7 +257,7 @@ export function createClassCard(
   resume.addEventListener('click', () => {
     const c = keptIn('browser');
     if (!c || role) return;
-    stored(() => sessionStorage.setItem(KEPT, JSON.stringify(c)));
+    keepInTab(c);
     void teach(c);
   });
   end.addEventListener('click', () => {
@@ -365,39 +273,10 @@ export function createClassCard(
   });
 
   /** A student's page: apply what the class follows, while following. */
-  type Followed = {
-    doc?: unknown;
-    view?: unknown;
-    session?: unknown;
-    locked?: unknown;
-    question?: unknown;
-    tour?: unknown;
-  };
   let latest: Followed | null = null;
   /** The class's state heard before this one (a student away is told when the teacher's scene changes). */
   let prior: Followed | null = null;
-  /** What the class follows, from its text (null: it does not read). */
-  const parsed = (text: string | undefined): Followed | null => {
-    try {
-      const s = JSON.parse(text ?? 'null') as unknown;
-      return typeof s === 'object' && s !== null ? (s as Followed) : null;
-    } catch {
-      return null;
-    }
-  };
-  const questionOf = (q: unknown): Question | null =>
-    typeof q === 'object' && q !== null && typeof (q as Question).id === 'string'
-      ? { id: (q as Question).id, revealed: (q as Question).revealed === true }
-      : null;
-  /** Each part is checked as a link's or the API's would be: what does not read is left as it is. */
-  const apply = ({ doc, view, session, tour: step }: Followed) => {
-    store.setState(doc);
-    const d = patchDisplay(display.peek(), view);
-    if (d.ok) display.value = d.display;
-    setSession(store, session);
-    // The tour's step (a whole number the tour has; anything else closes it).
-    tour.value = typeof step === 'number' && Number.isInteger(step) && step >= 0 && step < TOUR.length ? step : null;
-  };
+  const apply = (f: Followed) => applyFollowed(store, display, tour, f);
   /** The question the teacher asked, as this page poses it (null: none); while one is open the page is the student's own. */
   let posed: Question | null = null;
   const takeQuestion = (q: unknown) => {
@@ -430,7 +309,7 @@ export function createClassCard(
           if (type === 'lost') setText(sent, 'Your answer did not reach the teacher: check it again.');
         },
         onState: (text) => {
-          const s = parsed(text);
+          const s = parseFollowed(text);
           if (!s) return; // (a text that does not read changes nothing)
           latest = s;
           const locked = s.locked === true;
@@ -454,14 +333,8 @@ export function createClassCard(
   };
   /** The student's own key (22 characters, kept with the class in the tab): the server files this page's answers under it, across reconnections and reloads. */
   let key = '';
-  const newKey = () =>
-    btoa(String.fromCharCode(...crypto.getRandomValues(new Uint8Array(16))))
-      .replace(/\+/g, '-')
-      .replace(/\//g, '_')
-      .slice(0, 22);
   const tokenOf = (name: string) => `student/${key}${name ? `:${name}` : ''}`;
-  const keepJoined = (name: string) =>
-    stored(() => sessionStorage.setItem(JOINED, JSON.stringify({ id: classId, name, key })));
+  const keepJoined = (name: string) => keepJoinedClass({ id: classId, name, key });
   function join(id: string, name = '', given = ''): void {
     element.open = true;
     openPanel();
@@ -503,20 +376,7 @@ export function createClassCard(
   // The teacher who reloads keeps the class, and so does a student; a join link joins it, opened or followed.
   const asked = () => /^#class=([\w-]{22})$/.exec(location.hash)?.[1];
   const mine = kept();
-  const joined = (() => {
-    try {
-      const j = JSON.parse(sessionStorage.getItem(JOINED) ?? 'null') as {
-        id?: unknown;
-        name?: unknown;
-        key?: unknown;
-      } | null;
-      return j && typeof j.id === 'string' && /^[\w-]{22}$/.test(j.id)
-        ? { id: j.id, name: typeof j.name === 'string' ? j.name : '', key: typeof j.key === 'string' ? j.key : '' }
-        : null;
-    } catch {
-      return null;
-    }
-  })();
+  const joined = joinedClass();
   const joining = asked() ?? (mine ? undefined : joined?.id);
   window.addEventListener('hashchange', () => {
     const id = asked();
@@ -547,44 +407,7 @@ export function createClassCard(
       if (role !== 'teacher') throw new Error('only the teacher’s page asks the class: start a class first');
       return question.ask(exercise);
     },
-    answers: () =>
-      question.answers().map(({ nickname, answer, correct, at, mistake, attempts, firstJudged }) => ({
-        nickname,
-        answer,
-        correct,
-        at,
-        mistake: mistake?.id ?? null,
-        attempts,
-        first: { answer: firstJudged.answer, correct: firstJudged.correct, mistake: firstJudged.mistake?.id ?? null },
-      })),
+    answers: () => question.answers().map(answerEntry),
   };
   return { element, api };
-}
-
-/** The join link as a QR code (uqr, loaded with the class): an SVG of its dark modules, with the quiet zone of four modules around them. */
-async function qrCode(text: string): Promise<SVGSVGElement> {
-  const { encode } = await import('uqr');
-  const { data, size } = encode(text, { ecc: 'M' });
-  const ns = 'http://www.w3.org/2000/svg';
-  const svg = document.createElementNS(ns, 'svg');
-  svg.setAttribute('viewBox', `-4 -4 ${size + 8} ${size + 8}`);
-  svg.setAttribute('role', 'img');
-  svg.setAttribute('aria-label', 'QR code of the join link');
-  const bg = document.createElementNS(ns, 'rect');
-  for (const [k, v] of [
-    ['x', -4],
-    ['y', -4],
-    ['width', size + 8],
-    ['height', size + 8],
-    ['fill', '#fff'],
-  ] as const)
-    bg.setAttribute(k, String(v));
-  const path = document.createElementNS(ns, 'path');
-  path.setAttribute('d', data.flatMap((row, y) => row.map((dark, x) => (dark ? `M${x} ${y}h1v1h-1z` : ''))).join(''));
-  path.setAttribute('fill', '#000');
-  // A module is rarely a whole number of pixels (11rem over the modules): without this its edges blur into greys that
-  // shift with the card's sub-pixel place, and a camera (or a decoder) may misread a module.
-  svg.setAttribute('shape-rendering', 'crispEdges');
-  svg.append(bg, path);
-  return svg;
 }

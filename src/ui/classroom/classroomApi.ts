@@ -1,0 +1,56 @@
+/**
+ * `pipeline.classroom` (docs/api.md): start a class, its status, ask the
+ * class an exercise and read the answers, from a script or a slide deck.
+ */
+import type { JudgedAnswer } from '../../core/classAnswers';
+import type { Answer } from '../../core/practiceCheck';
+import type { Question } from './classQuestion';
+
+/** A student's answer as `pipeline.classroom.answers()` gives it: the latest, its verdict and mistake, the count of answers sent, the first. */
+export interface ClassAnswerEntry {
+  nickname: string;
+  answer: Answer;
+  correct: boolean;
+  at: number;
+  /** The mistake the answer matches (its id: src/core/mistakeRules.ts), or null. */
+  mistake: string | null;
+  attempts: number;
+  first: { answer: Answer; correct: boolean; mistake: string | null };
+}
+
+/** `pipeline.classroom` (docs/api.md). */
+export interface ClassroomApi {
+  /** Start a class from this page (it then drives it): its code and the link students open. */
+  start(): Promise<{ code: string; joinUrl: string }>;
+  /** This page's part: teacher, student or none; the class's code (a teacher's page), whether following (a student's), how many students are connected (a teacher's). */
+  status(): {
+    role: 'teacher' | 'student' | null;
+    code: string | null;
+    following: boolean;
+    connected: number | null;
+    locked: boolean;
+  };
+  /** The teacher's page: ask the class the exercise of a practice link (`pixel:42:2`); every page poses it. */
+  ask(exercise: string): Question;
+  /** The teacher's page: the answers to the question asked, each with its verdict. */
+  answers(): ClassAnswerEntry[];
+}
+
+/** A judged answer as the API gives it: its mistakes by id. */
+export const answerEntry = ({
+  nickname,
+  answer,
+  correct,
+  at,
+  mistake,
+  attempts,
+  firstJudged,
+}: JudgedAnswer): ClassAnswerEntry => ({
+  nickname,
+  answer,
+  correct,
+  at,
+  mistake: mistake?.id ?? null,
+  attempts,
+  first: { answer: firstJudged.answer, correct: firstJudged.correct, mistake: firstJudged.mistake?.id ?? null },
+});
