@@ -25,6 +25,8 @@ import { palette } from './theme';
 import { PRIORITY } from './labelLayer';
 
 export type P3 = readonly [number, number, number];
+/** A three.js vector as a point. */
+export const toP3 = (v: { x: number; y: number; z: number }): P3 => [v.x, v.y, v.z];
 
 /** The wide lines' chunk (wideLines.ts), once loaded; the line sets waiting for it; what to do when it comes. */
 let wide: typeof import('./wideLines') | null = null;

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { PerspectiveCamera, Vector3 } from 'three';
-import { FIT_MARGIN, fitPerspective } from '../../src/render/views/spaceView';
+import { FIT_MARGIN, fitPerspective } from '../../src/render/views/fitObserver';
 
 /** Where three.js's own camera puts the points, in NDC (x, y), after it is placed as the fit says. */
 function ndcOf(points: Vector3[], fov: number, aspect: number, direction: Vector3) {

@@ -93,4 +93,43 @@ export class Observer {
     this.disposed = true;
     this.controls?.dispose();
   }
+
+  /**
+   * A key's move: the arrow keys orbit (5° a press), Shift + arrows pan, + and
+   * − (or Page Up and Page Down) zoom; Home asks for the first view back (the
+   * view frames it). What it did, or null for a key that is none of these
+   * (or before the controls come, right after the first frame).
+   */
+  byKey(key: string, shift: boolean): 'moved' | 'home' | null {
+    const c = this.controls;
+    if (!c) return null;
+    if (key === 'Home' && !shift) return 'home';
+    // (OrbitControls scales the distance by the factor it is given, the way its wheel does: below 1 goes in, and
+    // dollyOut divides by it. A factor above 1 turned + into a zoom out.)
+    const step = Math.PI / 36,
+      px = 24,
+      zoom = 1 / 1.15;
+    const act: Record<string, () => void> = shift
+      ? {
+          ArrowLeft: () => c.pan(px, 0),
+          ArrowRight: () => c.pan(-px, 0),
+          ArrowUp: () => c.pan(0, px),
+          ArrowDown: () => c.pan(0, -px),
+        }
+      : {
+          ArrowLeft: () => c.rotateLeft(step),
+          ArrowRight: () => c.rotateLeft(-step),
+          ArrowUp: () => c.rotateUp(step),
+          ArrowDown: () => c.rotateUp(-step),
+          '+': () => c.dollyIn(zoom),
+          '=': () => c.dollyIn(zoom),
+          PageUp: () => c.dollyIn(zoom),
+          '-': () => c.dollyOut(zoom),
+          PageDown: () => c.dollyOut(zoom),
+        };
+    const run = act[key];
+    if (!run) return null;
+    run();
+    return 'moved';
+  }
 }

@@ -5,7 +5,9 @@
  * places the probe. Nothing here computes a pipeline matrix: all come from
  * the core through `ViewContext`.
  */
-import { pickIndexOf, pickThroughIndex, type ScreenProjector } from '../pickIndex';
+import { pickIndexOf, pickThroughIndex } from '../pickIndex';
+import { pickNearest, type PickTransform, screenProjector } from './picking';
+import { fitPerspective } from './fitObserver';
 import {
   BufferGeometry,
   Group,
@@ -29,7 +31,7 @@ import type { ClippedMesh } from '../../core/clipMesh';
 import type { CheckerMode } from '../checkerFloor';
 import type { Space } from '../../core/spaces';
 import { bindGlFromShown, createModelMaterial, type ModelMaterial, type ModelMode } from '../modelMaterial';
-import { LineSet, label, setLabel, sphereOf, type P3 } from '../primitives';
+import { LineSet, label, setLabel, sphereOf, toP3, type P3 } from '../primitives';
 import { LabelLayer, PRIORITY } from '../labelLayer';
 import { drawSignature } from '../signature';
 import { BACKGROUND, palette, pixelRatio } from '../theme';
@@ -136,44 +138,14 @@ export abstract class SpaceView {
     element.addEventListener('keydown', (e) => this.onKey(e, onChange));
   }
 
-  /**
-   * The observer by keyboard, while the view itself has focus: the arrow keys
-   * orbit (5° a press), Shift + arrows pan, + and − (or Page Up and Page Down)
-   * zoom, Home goes back to the first view.
-   */
+  /** The observer by keyboard, while the view itself has focus (Observer.byKey). */
   private onKey(e: KeyboardEvent, onChange: () => void): void {
     if (e.target !== this.element || e.altKey || e.ctrlKey || e.metaKey) return;
-    // (OrbitControls scales the distance by the factor it is given, the way its wheel does: below 1 goes in, and
-    // dollyOut divides by it. A factor above 1 turned + into a zoom out.)
-    const c = this.controls.controls,
-      step = Math.PI / 36,
-      px = 24,
-      zoom = 1 / 1.15;
-    if (!c) return; // (the controls come right after the first frame)
-    const act: Record<string, () => void> = e.shiftKey
-      ? {
-          ArrowLeft: () => c.pan(px, 0),
-          ArrowRight: () => c.pan(-px, 0),
-          ArrowUp: () => c.pan(0, px),
-          ArrowDown: () => c.pan(0, -px),
-        }
-      : {
-          ArrowLeft: () => c.rotateLeft(step),
-          ArrowRight: () => c.rotateLeft(-step),
-          ArrowUp: () => c.rotateUp(step),
-          ArrowDown: () => c.rotateUp(-step),
-          '+': () => c.dollyIn(zoom),
-          '=': () => c.dollyIn(zoom),
-          PageUp: () => c.dollyIn(zoom),
-          '-': () => c.dollyOut(zoom),
-          PageDown: () => c.dollyOut(zoom),
-          Home: () => this.resetObserver(),
-        };
-    const run = act[e.key];
-    if (!run) return;
+    const moved = this.controls.byKey(e.key, e.shiftKey);
+    if (!moved) return;
     e.preventDefault();
-    this.userMoved = e.key !== 'Home';
-    run();
+    if (moved === 'home') this.resetObserver();
+    this.userMoved = moved === 'moved';
     this.labelsDirty = true;
     onChange();
   }
@@ -334,54 +306,9 @@ export abstract class SpaceView {
     }
   }
 
-  /**
-   * How this view shows a model point, for picking: h = m · p, then q = h.xyz
-   * (`none`), h.xyz / w (`w`, null where w ≤ 0), or h.xyz / (1 − s + s·w)
-   * (`morph`), then `after` · q — the same as `pointOf(trace(p))`, without
-   * making a trace per vertex.
-   */
-  protected pickTransform(p: Pipeline): { m: Mat4; divide: 'none' | 'w' | 'morph'; s?: number; after?: Mat4 } {
+  /** How this view shows a model point, for picking (see PickTransform). */
+  protected pickTransform(p: Pipeline): PickTransform {
     return { m: this.spaceFromObject(p), divide: 'none' };
-  }
-
-  /**
-   * The view's map from a model point to CSS pixels of the element:
-   * h = m · p, divided as `pickTransform` says, then `after`, then the
-   * observer's camera. No allocation per call.
-   */
-  private screenProjector(ctx: ViewContext): ScreenProjector {
-    const rect = this.surface.getBoundingClientRect();
-    this.content.updateMatrixWorld(true);
-    this.camera.updateMatrixWorld(true);
-    const t = this.pickTransform(ctx.pipeline);
-    const cam = this.observerFromSpace(new Matrix4());
-    if (t.after) cam.multiply(toThree(t.after));
-    const c = cam.elements,
-      m = t.m,
-      s = t.s ?? 0,
-      divide = t.divide;
-    const W = rect.width,
-      H = rect.height;
-    return (px, py, pz, out) => {
-      let hx = m[0]! * px + m[4]! * py + m[8]! * pz + m[12]!;
-      let hy = m[1]! * px + m[5]! * py + m[9]! * pz + m[13]!;
-      let hz = m[2]! * px + m[6]! * py + m[10]! * pz + m[14]!;
-      if (divide !== 'none') {
-        const hw = m[3]! * px + m[7]! * py + m[11]! * pz + m[15]!;
-        const den = divide === 'w' ? hw : 1 - s + s * hw;
-        if (!(den > (divide === 'w' ? 0 : 1e-9))) return false;
-        hx /= den;
-        hy /= den;
-        hz /= den;
-      }
-      const cw = c[3]! * hx + c[7]! * hy + c[11]! * hz + c[15]!;
-      if (!(cw > 0)) return false;
-      const zx = (c[2]! * hx + c[6]! * hy + c[10]! * hz + c[14]!) / cw;
-      if (zx < -1 || zx > 1) return false;
-      out.x = (((c[0]! * hx + c[4]! * hy + c[8]! * hz + c[12]!) / cw + 1) / 2) * W;
-      out.y = ((1 - (c[1]! * hx + c[5]! * hy + c[9]! * hz + c[13]!) / cw) / 2) * H;
-      return true;
-    };
   }
 
   /**
@@ -393,22 +320,19 @@ export abstract class SpaceView {
   pick(x: number, y: number, radius: number): number | null {
     const ctx = this.ctx;
     if (!ctx) return null;
-    const project = this.screenProjector(ctx);
-    const v = ctx.model.vertices;
+    const rect = this.surface.getBoundingClientRect();
+    this.content.updateMatrixWorld(true);
+    this.camera.updateMatrixWorld(true);
+    const project = screenProjector(
+      this.pickTransform(ctx.pipeline),
+      this.observerFromSpace(new Matrix4()),
+      rect.width,
+      rect.height,
+    );
     const index = pickIndexOf(ctx.model);
-    if (index) return pickThroughIndex(index, v, project, x, y, radius);
-    const at = { x: 0, y: 0 };
-    let best: number | null = null;
-    let bestD = radius * radius;
-    for (let i = 0, n = v.length / 3; i < n; i++) {
-      if (!project(v[3 * i]!, v[3 * i + 1]!, v[3 * i + 2]!, at)) continue;
-      const d = (at.x - x) ** 2 + (at.y - y) ** 2;
-      if (d < bestD) {
-        bestD = d;
-        best = i;
-      }
-    }
-    return best;
+    return index
+      ? pickThroughIndex(index, ctx.model.vertices, project, x, y, radius)
+      : pickNearest(ctx.model.vertices, project, x, y, radius);
   }
 
   /** The labels follow the observer and the content; redraw them only when either changed. */
@@ -487,65 +411,4 @@ export abstract class SpaceView {
     this.lines.dispose();
     this.labels.domElement.remove();
   }
-}
-
-const toP3 = (v: Vector3): P3 => [v.x, v.y, v.z];
-
-/** Half the size of the picture kept free on each side when the observer frames its points. */
-export const FIT_MARGIN = 0.08;
-
-/**
- * The nearest observer, looking from `direction` (towards the points) with
- * vertical field `fovDeg` and width / height `aspect`, that sees every point
- * with a margin. In the observer's frame (right r, up u, back d = direction),
- * a point at (x, y, z) from the target is in sight at distance D when
- * |x| ≤ tanH · (D − z) and |y| ≤ tanV · (D − z), tanV = tan(fov / 2) · (1 − margin)
- * and tanH = tanV · aspect: so D = max over the points of z + max(|x| / tanH, |y| / tanV).
- * The target is then moved across so that the points' picture is centred, and D found again.
- */
-export function fitPerspective(
-  points: readonly Vector3[],
-  direction: Vector3,
-  up: Vector3,
-  fovDeg: number,
-  aspect: number,
-  margin = FIT_MARGIN,
-): { position: Vector3; target: Vector3; distance: number } {
-  const d = direction.clone().normalize();
-  const r = new Vector3().crossVectors(up, d);
-  if (r.lengthSq() < 1e-12) r.set(1, 0, 0);
-  r.normalize();
-  const u = new Vector3().crossVectors(d, r);
-  const c = new Vector3(...sphereOf(points.map(toP3)).center);
-  const local = points.map((p) => {
-    const q = p.clone().sub(c);
-    return [q.dot(r), q.dot(u), q.dot(d)] as const;
-  });
-  const tanV = Math.tan((fovDeg * Math.PI) / 360) * (1 - margin);
-  const tanH = tanV * Math.max(1e-3, aspect);
-  let sx = 0,
-    sy = 0,
-    D = 0;
-  const distance = () =>
-    Math.max(1e-6, ...local.map(([x, y, z]) => z + Math.max(Math.abs(x - sx) / tanH, Math.abs(y - sy) / tanV)));
-  for (let k = 0; k < 4; k++) {
-    D = distance();
-    // Where the points' picture lies, in units of the distance: centre it.
-    let x0 = Infinity,
-      x1 = -Infinity,
-      y0 = Infinity,
-      y1 = -Infinity;
-    for (const [x, y, z] of local) {
-      const w = Math.max(1e-9, D - z);
-      x0 = Math.min(x0, (x - sx) / w);
-      x1 = Math.max(x1, (x - sx) / w);
-      y0 = Math.min(y0, (y - sy) / w);
-      y1 = Math.max(y1, (y - sy) / w);
-    }
-    sx += ((x0 + x1) / 2) * D;
-    sy += ((y0 + y1) / 2) * D;
-  }
-  D = distance();
-  const target = c.clone().addScaledVector(r, sx).addScaledVector(u, sy);
-  return { position: target.clone().addScaledVector(d, D), target, distance: D };
 }
