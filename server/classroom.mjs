@@ -5,7 +5,7 @@
  * scene, views, session and open question the students follow); students'
  * connections are read-only. A student sends answers as stateless messages,
  * each validated (schema, at most MAX_MESSAGE bytes, RATE per second per
- * connection), kept in the class's store (classStore.mjs) and then passed to
+ * connection: guards.mjs), kept in the class's store (classStore.mjs) and then passed to
  * the teacher's connections alone; a student never sees another's. A class
  * and all it did are kept until the teacher ends it or it has been idle
  * IDLE_MS; then they are deleted. What a process holds is bounded (LIMITS).
@@ -20,9 +20,9 @@
  */
 import { randomBytes, timingSafeEqual } from 'node:crypto';
 import * as v from 'valibot';
-import * as decoding from 'lib0/decoding';
 import { sharedClasses } from './sharedClasses.mjs';
 import { fileStore } from './classStore.mjs';
+import { bucket, Nickname, perMinute, StudentMessage, studentMayNotSend, TeacherMessage } from './guards.mjs';
 
 export const MAX_MESSAGE = 64 * 1024;
 export const IDLE_MS = 4 * 60 * 60 * 1000;
@@ -37,28 +37,6 @@ export const RATE = 5;
  */
 export const LIMITS = { classes: 500, classesPerMinute: 20, connectionsPerClass: 400, framesPerSecond: 100 };
 const CODE_LETTERS = 'ABCDEFGHJKLMNPQRSTUVWXYZ23456789';
-
-const QuestionId = v.pipe(v.string(), v.regex(/^[\w:.,-]{1,64}$/));
-const Nickname = v.pipe(v.string(), v.maxLength(32), v.regex(/^[\p{L}\p{N} ._-]*$/u));
-/** What a student may send: an answer to the question posed. */
-export const StudentMessage = v.strictObject({
-  type: v.literal('answer'),
-  question: QuestionId,
-  answer: v.union([
-    v.strictObject({ numbers: v.pipe(v.array(v.pipe(v.number(), v.finite())), v.maxLength(8)) }),
-    v.strictObject({ kept: v.literal(true) }),
-    v.strictObject({ plane: v.picklist(['left', 'right', 'bottom', 'top', 'near', 'far', 'behind the eye']) }),
-    v.strictObject({ option: v.pipe(v.number(), v.integer(), v.minValue(0), v.maxValue(15)) }),
-    v.strictObject({
-      matrix: v.pipe(v.array(v.pipe(v.array(v.pipe(v.number(), v.finite())), v.length(4))), v.length(4)),
-    }),
-  ]),
-});
-/** What the teacher may send besides the document: end the class, or ask for every answer to a question (a page that reloaded or reconnected). */
-const TeacherMessage = v.union([
-  v.strictObject({ type: v.literal('end') }),
-  v.strictObject({ type: v.literal('recall'), question: QuestionId }),
-]);
 
 const base64url = (bytes) => randomBytes(bytes).toString('base64url');
 const same = (a, b) => {
@@ -177,7 +155,7 @@ export async function createClassroom({
   };
   /** Classes idle for IDLE_MS end, and clients' counts of classes made are let go (call now and then). */
   async function sweep() {
-    for (const [address, times] of makers) if (times.every((t) => now() - t >= 60_000)) makers.delete(address);
+    makers.sweep();
     // (Shared, a class idle here may be busy on another process: here it is only forgotten, once no one here is in it; Redis forgets it when it is idle everywhere.)
     for (const c of [...classes.values()]) {
       if (now() - c.lastActive <= IDLE_MS) continue;
@@ -188,53 +166,14 @@ export async function createClassroom({
   const classOf = (documentName) => lookup(/^class\/([\w-]{22})$/.exec(documentName)?.[1] ?? '');
   const idOf = (documentName) => /^class\/([\w-]{22})$/.exec(documentName)?.[1] ?? null;
 
-  /** Per connection: when its bucket was last filled, and what is left in it. */
+  /** Per student connection: its bucket of RATE messages a second. */
   const buckets = new WeakMap();
   const allowed = (connection) => {
-    const t = now();
-    const b = buckets.get(connection) ?? { at: t, left: 2 * RATE };
-    b.left = Math.min(2 * RATE, b.left + ((t - b.at) / 1000) * RATE);
-    b.at = t;
-    buckets.set(connection, b);
-    if (b.left < 1) return false;
-    b.left -= 1;
-    return true;
+    if (!buckets.has(connection)) buckets.set(connection, bucket(RATE, now));
+    return buckets.get(connection)();
   };
-  /** Per client address: when it made its classes of the last minute. */
-  const makers = new Map();
-  /** How long this address waits before it may make another class, in s (0: now). */
-  const waitToMake = (address) => {
-    const t = now();
-    const times = (makers.get(address) ?? []).filter((x) => t - x < 60_000);
-    makers.set(address, times);
-    if (times.length < limit.classesPerMinute) {
-      times.push(t);
-      return 0;
-    }
-    return Math.max(1, Math.ceil((times[0] + 60_000 - t) / 1000));
-  };
-
-  /**
-   * What a student's connection may not send, though Hocuspocus would pass it
-   * on: a broadcast to every connection (message type 6), and an awareness
-   * state with anything in it (type 1; a state of {} or null is the client's
-   * own bookkeeping). Either closes the connection, and is logged.
-   */
-  const studentMayNotSend = (update) => {
-    const d = decoding.createDecoder(update);
-    decoding.readVarString(d); // the document's name
-    const type = decoding.readVarUint(d);
-    if (type === 6) return 'a broadcast';
-    if (type !== 1) return null;
-    const a = decoding.createDecoder(decoding.readVarUint8Array(d));
-    for (let n = decoding.readVarUint(a); n > 0; n--) {
-      decoding.readVarUint(a); // client id
-      decoding.readVarUint(a); // clock
-      const state = decoding.readVarString(a);
-      if (state !== 'null' && state !== '{}') return 'an awareness state';
-    }
-    return null;
-  };
+  /** Per client address: the classes it made in the last minute. */
+  const makers = perMinute(limit.classesPerMinute, now);
 
   /** What a teacher's page is told of a student's entry: the latest answer, the first, how many tries, when. */
   const told = (from, { nickname, first, latest, tries }) => ({
@@ -384,7 +323,7 @@ export async function createClassroom({
         });
         return true;
       }
-      const wait = waitToMake(address);
+      const wait = makers.wait(address);
       if (wait) {
         refuse(429, `this address made ${limit.classesPerMinute} classes in the last minute; try again in ${wait} s`, {
           'retry-after': String(wait),

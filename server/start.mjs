@@ -20,7 +20,7 @@ import { Database } from '@hocuspocus/extension-database';
 import { Throttle } from '@hocuspocus/extension-throttle';
 import { createClassroom, LIMITS, MAX_MESSAGE } from './classroom.mjs';
 import { SECURITY_HEADERS } from './headers.mjs';
-import * as decoding from 'lib0/decoding';
+import { connectionGuard } from './guards.mjs';
 
 const TYPES = {
   '.html': 'text/html; charset=utf-8',
@@ -40,41 +40,6 @@ export const CONNECTS_PER_MINUTE = 1000;
 export const SOCKETS = 5000;
 /** Bytes one connection may send a second, in a bucket of twice as many (the teacher's scene, some kB, ten times a second). */
 export const BYTES_PER_SECOND = 1024 * 1024;
-
-/** Frames a connection may send before it is let into a class (Hocuspocus holds them until then). */
-const UNAUTHENTICATED_FRAMES = 50;
-/** Documents one connection may ask for (the page asks for one). */
-const DOCUMENTS_PER_CONNECTION = 4;
-
-/**
- * What one WebSocket connection may send: `framesPerSecond` frames and
- * `bytesPerSecond` bytes a second (in buckets of twice as many), at most
- * UNAUTHENTICATED_FRAMES before it is let in, and ask for at most
- * DOCUMENTS_PER_CONNECTION documents. Returns a check of each frame: why the
- * connection must close, or null.
- */
-function connectionGuard({ framesPerSecond, bytesPerSecond }, isIn) {
-  let frames = 2 * framesPerSecond;
-  let bytes = 2 * bytesPerSecond;
-  let at = Date.now();
-  let before = 0;
-  const documents = new Set();
-  return (data) => {
-    const t = Date.now();
-    frames = Math.min(2 * framesPerSecond, frames + ((t - at) / 1000) * framesPerSecond) - 1;
-    bytes = Math.min(2 * bytesPerSecond, bytes + ((t - at) / 1000) * bytesPerSecond) - data.length;
-    at = t;
-    if (frames < 0) return 'too many messages';
-    if (bytes < 0) return 'too many bytes';
-    if (!isIn() && ++before > UNAUTHENTICATED_FRAMES) return 'too many messages before it was let in';
-    try {
-      documents.add(decoding.readVarString(decoding.createDecoder(data)));
-    } catch {
-      // (Hocuspocus closes a frame that does not read itself.)
-    }
-    return documents.size > DOCUMENTS_PER_CONNECTION ? 'too many documents' : null;
-  };
-}
 
 /** A path as a log line may show it: at most 80 characters, nothing that is not printable. */
 const shown = (text) => JSON.stringify(String(text).slice(0, 80));
