@@ -1,18 +1,6 @@
-/**
- * Practice: exercises made from a seeded random scene, and the sets a link
- * gives (the checks of the answers are src/core/practiceCheck.ts). Pure: a
- * seed and a level give the same exercise everywhere, so an exercise is a
- * link (`#practice=<kind>:<seed>`).
- *
- * Levels: 1, one stage with round numbers (a camera at the origin looking
- * down −z, a symmetric frustum with d = 1, whole-number positions);
- * 2, the whole chain with round numbers; 3, an asymmetric frustum or a box,
- * any API; 4, as 3 with Vulkan's y flip or reversed Z.
- */
-import { API_INFO, type GraphicsApi } from './conventions';
 import { determinant, fromRows, toRows, type Rows } from './mat4';
-import { MODEL_IDS, modelById, vertexCount, vertexOf, type ModelId } from './models';
-import { computePipeline, trace, type Pipeline, type PipelineParams, type Trace } from './pipeline';
+import { modelById, vertexCount, vertexOf } from './models';
+import { trace, type Pipeline, type Trace } from './pipeline';
 import { pictureDistance, pictureOf, pictureUnder } from './picture';
 import {
   makeRepair,
@@ -24,155 +12,25 @@ import {
 } from './practiceRepair';
 import { makeSetup, type Setup } from './practiceSetup';
 import { vertexName } from './vertexName';
+import {
+  type Level,
+  pick,
+  type PracticeModel,
+  type PracticeScene,
+  practicePipeline,
+  practiceScene,
+  random,
+  type Rng,
+} from './practiceScene';
 import type { MistakeId } from './mistakeRules';
 import { projectionMistakes } from './mistakes';
 import type { Stage } from './spaces';
 
 export const PRACTICE_KINDS = ['compute', 'pixel', 'clipped', 'depth', 'matrix', 'repair', 'setup'] as const;
 export type PracticeKind = (typeof PRACTICE_KINDS)[number];
-export const LEVELS = [1, 2, 3, 4] as const;
-export type Level = (typeof LEVELS)[number];
 /** The spaces a compute exercise asks for. */
 export const COMPUTE_SPACES = ['world', 'view', 'clip', 'ndc', 'screen'] as const;
 export type ComputeSpace = (typeof COMPUTE_SPACES)[number];
-
-/** mulberry32: a small, fast, well-mixed 32-bit generator; numbers in [0, 1). */
-export function random(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
-
-type Rng = () => number;
-const pick = <T>(r: Rng, xs: readonly T[]): T => xs[Math.floor(r() * xs.length)]!;
-const between = (r: Rng, lo: number, hi: number, step: number): number =>
-  lo + step * Math.floor(r() * (Math.round((hi - lo) / step) + 1));
-/** Rounded to `step`, and −0 as 0. */
-const snap = (v: number, step: number) => Math.round(v / step) * step + 0;
-
-/** A practice scene: the pipeline's parameters and the model (a built-in one, with its own vertex numbers). */
-export interface PracticeScene {
-  model: ModelId;
-  params: PipelineParams;
-}
-
-/**
- * The models a set may be on besides the seed's own (the letter F or the
- * cube): any built-in one or the student's file, but not the million
- * triangles (every exercise runs through all of a model's vertices).
- */
-export const PRACTICE_MODELS = MODEL_IDS.filter((m) => m !== 'mesh-1m');
-export type PracticeModel = (typeof PRACTICE_MODELS)[number];
-
-/** The scene of a seed at a level, on the seed's model or on `model`; always a valid pipeline. */
-export function practiceScene(seed: number, level: Level, on?: PracticeModel): PracticeScene {
-  const r = random(seed * 7919 + level);
-  const picked: ModelId = pick(r, ['letter-f', 'cube'] as const);
-  const model: ModelId = on ?? picked;
-  const api: GraphicsApi =
-    level < 3
-      ? 'opengl'
-      : level === 3
-        ? pick(r, ['opengl', 'direct3d', 'webgpu'] as const)
-        : pick(r, ['vulkan', 'opengl', 'direct3d'] as const);
-  const reversed = level === 4 && r() < 0.5;
-  const round = level <= 2;
-  const modeling =
-    level === 1
-      ? {
-          translation: [between(r, -1, 1, 1), between(r, -1, 1, 1), -between(r, 4, 6, 1)] as [number, number, number],
-          rotationDeg: [0, 0, 0] as [number, number, number],
-          scale: [1, 1, 1] as [number, number, number],
-          matrix: null,
-        }
-      : {
-          translation: [
-            between(r, -1, 1, round ? 1 : 0.1),
-            between(r, -0.5, 0.5, round ? 0.5 : 0.1),
-            between(r, -1, 1, round ? 1 : 0.1),
-          ] as [number, number, number],
-          rotationDeg: [0, between(r, -60, 60, round ? 30 : 5), 0] as [number, number, number],
-          // (twice its size: the model then fills a good part of the picture a question is about)
-          scale: [2, 2, 2] as [number, number, number],
-          matrix: null,
-        };
-  const viewing =
-    level === 1
-      ? {
-          eye: [0, 0, 0] as [number, number, number],
-          target: [0, 0, -1] as [number, number, number],
-          up: [0, 1, 0] as [number, number, number],
-          matrix: null,
-        }
-      : {
-          eye: [
-            between(r, -2, 2, round ? 1 : 0.5),
-            between(r, 1, 2, round ? 1 : 0.5),
-            between(r, 3, round ? 4 : 5, round ? 1 : 0.5),
-          ] as [number, number, number],
-          target: [0, 0.5, 0] as [number, number, number],
-          up: [0, 1, 0] as [number, number, number],
-          matrix: null,
-        };
-  const near = level <= 2 ? 1 : snap(between(r, 0.5, 2, 0.25), 0.25);
-  const far = level <= 2 ? 10 : between(r, 10, 20, 5);
-  const kind = level <= 2 ? 'perspective' : pick(r, ['frustum', 'orthographic', 'perspective'] as const);
-  const width = level <= 2 ? 400 : pick(r, [600, 640, 800]);
-  const height = level <= 2 ? 400 : pick(r, [400, 480, 600]);
-  const aspect = width / height;
-  const frustum = {
-    left: -snap(between(r, 0.3, 0.9, 0.1), 0.1),
-    right: snap(between(r, 0.3, 0.9, 0.1), 0.1),
-    bottom: -snap(between(r, 0.2, 0.6, 0.1), 0.1),
-    top: snap(between(r, 0.2, 0.6, 0.1), 0.1),
-    near,
-    far,
-  };
-  const orthographic = {
-    left: -between(r, 2, 4, 1),
-    right: between(r, 2, 4, 1),
-    bottom: -between(r, 2, 3, 1),
-    top: between(r, 2, 3, 1),
-    near,
-    far,
-  };
-  const params: PipelineParams = {
-    modeling,
-    viewing,
-    projection: {
-      kind,
-      matrix: null,
-      perspective: { fovyDeg: level <= 2 ? 90 : pick(r, [40, 50, 60, 90]), aspect: level <= 2 ? 1 : aspect, near, far },
-      orthographic,
-      frustum,
-      infiniteFar: false,
-    },
-    depth: { range: API_INFO[api].range, reversed },
-    // At level 4 the viewport may lie off the window's corner, at (s_x, s_y) (drawn last, so that the other levels' scenes stay as they were).
-    viewport: {
-      x: level === 4 ? pick(r, [0, 40, 80]) : 0,
-      y: level === 4 ? pick(r, [0, 30, 60]) : 0,
-      width,
-      height,
-      near: 0,
-      far: 1,
-    },
-    api,
-  };
-  return { model, params };
-}
-
-/** The pipeline of a practice scene (its parameters are made valid by construction). */
-export function practicePipeline(s: PracticeScene): Pipeline {
-  const r = computePipeline(s.params);
-  if (!r.ok) throw new Error(`practice: the scene is not valid (${r.problems.map((p) => p.message).join('; ')})`);
-  return r.pipeline;
-}
 
 /** The frustum's faces, named as a student sees them in the picture (top: the image's top edge), and behind the eye. */
 export type PlaneName = 'left' | 'right' | 'bottom' | 'top' | 'near' | 'far' | 'behind the eye';
@@ -422,92 +280,6 @@ function makeTask(kind: 'repair' | 'setup', seed: number, level: Level, model?: 
       };
     }
   }
-}
-
-/** A set of exercises, as a link gives it: the kinds mixed, how many, the level, the seed. */
-export interface PracticeSet {
-  kinds: PracticeKind[];
-  count: number;
-  level: Level;
-  seed: number;
-  /** The model every exercise is on (a built-in one, or `file`: the student's own); without it, each scene's seed picks the letter F or the cube. */
-  model?: PracticeModel;
-}
-
-/** Seeds are 32-bit (random() mixes 32 bits). */
-export const MAX_SEED = 4294967295;
-/** The most exercises a set may have. */
-export const MAX_SET = 30;
-
-/**
- * `#practice=` values: `<kind>:<seed>` (one exercise, level 2) or
- * `<kind>:<seed>:<level>`, and `set:<kind,kind,…>:<count>:<level>:<seed>`;
- * each may end with `:<model>`, the model every exercise is on.
- * Returns a set (one exercise is a set of one) or a message saying what is wrong.
- */
-export function parsePractice(value: string): { set: PracticeSet } | { problem: string } {
-  const parts = value.split(':');
-  const isKind = (k: string): k is PracticeKind => (PRACTICE_KINDS as readonly string[]).includes(k);
-  const int = (s: string | undefined) =>
-    s !== undefined && /^\d{1,10}$/.test(s) && Number(s) <= MAX_SEED ? Number(s) : NaN;
-  const level = (s: string | undefined, dflt: Level): Level | null =>
-    s === undefined ? dflt : (LEVELS as readonly number[]).includes(int(s)) ? (int(s) as Level) : null;
-  const modelOf = (m: string | undefined): { model?: PracticeModel } | { problem: string } =>
-    m === undefined
-      ? {}
-      : (PRACTICE_MODELS as readonly string[]).includes(m)
-        ? { model: m as PracticeModel }
-        : { problem: `practice: “${m}” is not a model to practise on (${PRACTICE_MODELS.join(', ')})` };
-  if (parts[0] === 'set') {
-    const kinds = (parts[1] ?? '').split(',').filter(Boolean);
-    const bad = kinds.filter((k) => !isKind(k));
-    if (kinds.length === 0 || bad.length > 0)
-      return {
-        problem: `practice set: the kinds must be some of ${PRACTICE_KINDS.join(', ')}${bad.length ? ` (not ${bad.join(', ')})` : ''}`,
-      };
-    const count = int(parts[2]);
-    if (!(count >= 1 && count <= MAX_SET))
-      return { problem: `practice set: the count must be a whole number from 1 to ${MAX_SET}` };
-    const lv = level(parts[3], 2);
-    if (lv === null) return { problem: 'practice set: the level must be 1, 2, 3 or 4' };
-    const seed = int(parts[4]);
-    if (!Number.isFinite(seed))
-      return { problem: `practice set: the seed must be a whole number from 0 to ${MAX_SEED}` };
-    const m = modelOf(parts[5]);
-    if ('problem' in m || parts.length > 6)
-      return {
-        problem:
-          'problem' in m ? m.problem : 'practice set: too many parts (set:<kinds>:<count>:<level>:<seed>:<model>)',
-      };
-    return { set: { kinds: kinds as PracticeKind[], count, level: lv, seed, ...m } };
-  }
-  const kind = parts[0] ?? '';
-  if (!isKind(kind)) return { problem: `practice: “${kind}” is not a kind of exercise (${PRACTICE_KINDS.join(', ')})` };
-  const seed = int(parts[1]);
-  if (!Number.isFinite(seed)) return { problem: `practice: the seed must be a whole number from 0 to ${MAX_SEED}` };
-  const lv = level(parts[2], 2);
-  if (lv === null) return { problem: 'practice: the level must be 1, 2, 3 or 4' };
-  const m = modelOf(parts[3]);
-  if ('problem' in m || parts.length > 4)
-    return { problem: 'problem' in m ? m.problem : 'practice: too many parts (<kind>:<seed>:<level>:<model>)' };
-  return { set: { kinds: [kind], count: 1, level: lv, seed, ...m } };
-}
-
-/** The `#practice=` value of a set (the inverse of parsePractice). */
-export function encodePractice(s: PracticeSet): string {
-  const on = s.model ? `:${s.model}` : '';
-  return s.count === 1 && s.kinds.length === 1
-    ? `${s.kinds[0]}:${s.seed}:${s.level}${on}`
-    : `set:${s.kinds.join(',')}:${s.count}:${s.level}:${s.seed}${on}`;
-}
-
-/** The exercises of a set, in order: the kinds in turn, each with its own seed drawn from the set's. */
-export function exercisesOf(s: PracticeSet): Exercise[] {
-  if (s.count === 1 && s.kinds.length === 1) return [makeExercise(s.kinds[0]!, s.seed, s.level, s.model)];
-  const r = random(s.seed);
-  return Array.from({ length: s.count }, (_, i) =>
-    makeExercise(s.kinds[i % s.kinds.length]!, Math.floor(r() * 1e9), s.level, s.model),
-  );
 }
 
 /** The letter of the i-th matrix a which-matrix exercise offers (A, B, …), as the practice card and the class's bars name it. */

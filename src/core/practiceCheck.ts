@@ -6,14 +6,8 @@
  */
 import type { Rows } from './mat4';
 import { diagnose, mistakeMessage, mistakenClips, type Asked } from './mistakes';
-import {
-  outsidePlanes,
-  practicePipeline,
-  type ComputeSpace,
-  type Exercise,
-  type NamedMistake,
-  type PlaneName,
-} from './practice';
+import { outsidePlanes, type ComputeSpace, type Exercise, type NamedMistake, type PlaneName } from './practice';
+import { practicePipeline } from './practiceScene';
 import { judgeRepair, mistakeOfMatrix, STAGE_SYMBOL } from './practiceRepair';
 import { checkSetup } from './practiceSetup';
 import type { PipelineParams } from './pipeline';

@@ -12,7 +12,8 @@ import { mat4, vec4 } from 'gl-matrix';
 import { computePipeline, trace, type PipelineParams } from '../../src/core/pipeline';
 import { MISTAKE_IDS, type MistakeId } from '../../src/core/mistakeRules';
 import { diagnose, mistakeMessage, mistakenAnswers, type Asked } from '../../src/core/mistakes';
-import { makeExercise, practicePipeline, type Exercise } from '../../src/core/practice';
+import { makeExercise, type Exercise } from '../../src/core/practice';
+import { practicePipeline } from '../../src/core/practiceScene';
 import { checkAnswer } from '../../src/core/practiceCheck';
 import { out16 } from './helpers';
 

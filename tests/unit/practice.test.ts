@@ -13,20 +13,19 @@ import { API_INFO } from '../../src/core/conventions';
 import { modelById, registerModel, vertexCount, vertexOf } from '../../src/core/models';
 import {
   LEVELS,
-  MAX_SET,
-  MIN_IMAGE_DIFFERENCE_PX,
-  PRACTICE_KINDS,
   PRACTICE_MODELS,
-  encodePractice,
-  exercisesOf,
-  makeExercise,
-  parsePractice,
-  outsidePlanes,
   practicePipeline,
   practiceScene,
   type Level,
-  type PlaneName,
   type PracticeScene,
+} from '../../src/core/practiceScene';
+import { MAX_SET, encodePractice, exercisesOf, parsePractice } from '../../src/core/practiceSet';
+import {
+  MIN_IMAGE_DIFFERENCE_PX,
+  PRACTICE_KINDS,
+  makeExercise,
+  outsidePlanes,
+  type PlaneName,
 } from '../../src/core/practice';
 import { checkAnswer, checkNumbers, answerParts } from '../../src/core/practiceCheck';
 import { MIN_WRONG_PX } from '../../src/core/practiceRepair';

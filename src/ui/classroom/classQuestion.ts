@@ -23,7 +23,9 @@ import {
   type ClassAnswer,
   type JudgedAnswer,
 } from '../../core/classAnswers';
-import { exercisesOf, parsePractice, type Exercise, type Level } from '../../core/practice';
+import { exercisesOf, parsePractice } from '../../core/practiceSet';
+import type { Exercise } from '../../core/practice';
+import type { Level } from '../../core/practiceScene';
 import { answerParts, type Answer } from '../../core/practiceCheck';
 import type { Store } from '../../state/store';
 import type { Practice } from '../practice/practice';

@@ -16,16 +16,9 @@ import * as v from 'valibot';
 import { SPACES, type Space } from '../../core/spaces';
 import { vertexOf, modelById, modelReady, MODEL_TITLES } from '../../core/models';
 import { workedSteps } from '../../core/worked';
-import {
-  encodePractice,
-  exercisesOf,
-  makeExercise,
-  MAX_SEED,
-  parsePractice,
-  practicePipeline,
-  type Exercise,
-  type PracticeSet,
-} from '../../core/practice';
+import { encodePractice, exercisesOf, MAX_SEED, parsePractice, type PracticeSet } from '../../core/practiceSet';
+import { makeExercise, type Exercise } from '../../core/practice';
+import { practicePipeline } from '../../core/practiceScene';
 import { checkAnswer, type Answer, type Verdict } from '../../core/practiceCheck';
 import type { Display } from '../../state/display';
 import type { Store } from '../../state/store';
