@@ -100,7 +100,9 @@ const panels = firstFrame.ready
       probe: [p.probe],
       worked: [p.worked],
       depth: [p.depth],
-      strip: [...p.strip, p.composites, p.mistakes, ...layout.stageButtons],
+      strip: [...p.strip, p.composites, p.mistakes, ...layout.stageButtons, panel.stages],
+      practice: [p.practice.element, p.practiceLauncher],
+      class: [p.classCard],
     });
     // Drawn once the next frame has painted them (the benchmark's "panels ready").
     requestAnimationFrame(() => setTimeout(() => performance.mark('panels-ready'), 0));
@@ -145,8 +147,10 @@ const page = applyDisplay(display, focus, {
     probe: [],
     worked: [],
     depth: [],
-    strip: [...layout.stageButtons],
+    strip: [...layout.stageButtons, panel.stages],
     controls: layout.controls,
+    practice: [],
+    class: [],
   },
 });
 

@@ -7,7 +7,7 @@
  */
 import { effect, signal, type Signal } from '@preact/signals-core';
 import type { Space } from '../core/spaces';
-import { gridFor, type Display, type Panel } from '../state/display';
+import { gridFor, SIDE_PANELS, type Display, type Panel } from '../state/display';
 
 /** Below this width the views stack in one column and the page scrolls (a phone). */
 const PHONE = '(max-width: 600px)';
@@ -17,7 +17,7 @@ export interface DisplayParts {
   views: Record<Space, HTMLElement>;
   /** Each panel's elements (the controls under the views are several). */
   panels: Record<Panel, readonly HTMLElement[]>;
-  /** The element whose grid holds the views and the panel (the probe, the stages, the arithmetic, the depth plot): `no-panel` when none is shown. */
+  /** The element whose grid holds the views and the panel (the probe, the stages, the arithmetic, the depth plot, practice, the live class): `no-panel` when none is shown. */
   layout: HTMLElement;
 }
 
@@ -43,13 +43,11 @@ export function applyDisplay(
     const d = display.value;
     root.dataset.theme = d.theme;
     root.classList.toggle('embed', d.embed);
+    // (An attribute of its own, not `hidden`: a card such as practice's hides and shows itself too.)
     for (const [panel, els] of Object.entries(panels.value) as [Panel, readonly HTMLElement[]][])
-      for (const el of els) el.hidden = !d.panels.includes(panel);
+      for (const el of els) el.toggleAttribute('data-not-asked', !d.panels.includes(panel));
     // A class, not .layout:has(> .panel[hidden]): :has() made the page restyle the layout on every change inside it.
-    parts.layout.classList.toggle(
-      'no-panel',
-      !['probe', 'worked', 'depth', 'strip'].some((p) => d.panels.includes(p as Panel)),
-    );
+    parts.layout.classList.toggle('no-panel', !SIDE_PANELS.some((p) => d.panels.includes(p)));
   });
   const stopViews = effect(() => {
     const d = display.value;

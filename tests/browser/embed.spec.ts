@@ -342,16 +342,75 @@ test('the projector theme draws wider, darker lines than the light one', async (
   expect(projector).toBeGreaterThan(light * 2);
 });
 
-test('embed mode shows the panels asked for', async ({ page }) => {
-  await host(page, `${VIZ}?embed=1&views=clip&panels=probe,strip`, 1280, 720);
-  const f = await vizFrame(page);
-  await expect(f.locator('.probe-panel')).toBeVisible();
-  await expect(f.locator('.strip-wrap')).toBeVisible();
-  await expect(f.locator('header.bar')).toBeHidden();
-  await expect(f.locator('details.worked')).toBeHidden();
-  await expect(f.locator('.morph')).toBeHidden(); // the in-view controls were not asked for
-  const v = (await shownViews(f))[0]!;
-  expect(v.space).toBe('clip');
-  expect(v.height).toBeGreaterThan(250);
-  await shot(page.locator('#viz'), 'embed-panels');
+/** What each `panels` value shows (docs/url.md), by the elements a person sees. */
+const PANEL_PARTS = {
+  toolbar: ['header.bar'],
+  probe: ['.probe-panel'],
+  worked: ['details.worked'],
+  depth: ['details.depth'],
+  strip: ['.strip-wrap', 'details.composites', 'details.mistakes', '.view-stage', '.panel-stages'],
+  controls: ['.view-foot'],
+  practice: ['.practice-launch'],
+  class: ['.class-card'],
+} as const;
+type PanelName = keyof typeof PANEL_PARTS;
+const PANEL_NAMES = Object.keys(PANEL_PARTS) as PanelName[];
+
+/** Each part's selector with whether any element of it has a box on the page (a card scrolled out of the panel's sight counts). */
+const partsShown = (page: Page) =>
+  page.evaluate(
+    (parts) =>
+      Object.fromEntries(
+        Object.values(parts)
+          .flat()
+          .map((sel) => [
+            sel,
+            [...document.querySelectorAll(sel)].some((el) => {
+              const r = el.getBoundingClientRect();
+              return r.width > 0 && r.height > 0;
+            }),
+          ]),
+      ),
+    PANEL_PARTS,
+  );
+
+test('embed mode shows exactly the panels asked for: each value alone and every pair', async ({ page }) => {
+  test.setTimeout(240_000);
+  const sets: PanelName[][] = [[], ...PANEL_NAMES.map((p) => [p])];
+  for (const [i, a] of PANEL_NAMES.entries()) for (const b of PANEL_NAMES.slice(i + 1)) sets.push([a, b]);
+  const wrong: string[] = [];
+  for (const asked of sets) {
+    await page.goto(`/?embed=1&views=clip,screen&panels=${asked.join(',')}`);
+    // (The cards come with the panels, right after the first frame: once pipeline.practice is there, all are in.)
+    await page.waitForFunction(() => typeof window.pipeline?.practice === 'object');
+    const shown = await partsShown(page);
+    for (const name of PANEL_NAMES)
+      for (const sel of PANEL_PARTS[name])
+        if (shown[sel] !== asked.includes(name))
+          wrong.push(`panels=${asked.join(',')}: ${sel} is ${shown[sel] ? 'shown' : 'not shown'}`);
+    // Nothing else of the page: no tour, no practice card without a set, no notice.
+    for (const sel of ['section.tour', 'section.practice', '.notice'])
+      if ((await page.locator(sel).count()) && (await page.locator(sel).first().isVisible()))
+        wrong.push(`panels=${asked.join(',')}: ${sel} is shown`);
+    // No panel beside the views unless one of its cards was asked for.
+    const panel = await page.locator('aside.panel').isVisible();
+    const side = asked.some((n) => !['toolbar', 'controls'].includes(n));
+    if (panel !== side) wrong.push(`panels=${asked.join(',')}: the panel is ${panel ? 'there' : 'not there'}`);
+  }
+  expect(wrong).toEqual([]);
+  await page.goto('/?embed=1&views=clip&panels=probe,strip');
+  await page.waitForFunction(() => typeof window.pipeline?.practice === 'object');
+  await shot(page, 'embed-panels');
+});
+
+test('the full page shows every card, practice and the live class among them', async ({ page }) => {
+  await page.goto('/');
+  await page.waitForFunction(() => typeof window.pipeline?.practice === 'object');
+  const shown = await partsShown(page);
+  expect(Object.entries(shown).filter(([, on]) => !on)).toEqual([]);
+  // A link may leave them out, as a slide does.
+  await page.goto('/?panels=toolbar,probe,strip,controls');
+  await page.waitForFunction(() => typeof window.pipeline?.practice === 'object');
+  const some = await partsShown(page);
+  expect([some['.practice-launch'], some['.class-card'], some['.probe-panel']]).toEqual([false, false, true]);
 });

@@ -49,6 +49,19 @@ describe('the display in the link', () => {
     expect(decodeDisplay('?panels=').display.panels).toEqual([]);
   });
 
+  it('practice and the live class are panels: on the full page by default, in a slide only when asked for', () => {
+    expect(decodeDisplay('').display.panels).toEqual(expect.arrayContaining(['practice', 'class']));
+    expect(decodeDisplay('?embed=1&views=screen&panels=practice').display.panels).toEqual(['practice']);
+    expect(decodeDisplay('?embed=1&panels=class,probe').display.panels).toEqual(['class', 'probe']);
+    expect(decodeDisplay('?panels=probe,strip').display.panels).toEqual(['probe', 'strip']);
+    // A link keeps them as it was given: the full page's default writes nothing, a slide's choice is written.
+    expect(encodeDisplay(decodeDisplay('').display)).toEqual([]);
+    expect(encodeDisplay(decodeDisplay('?embed=1&panels=practice').display)).toEqual([
+      ['embed', '1'],
+      ['panels', 'practice'],
+    ]);
+  });
+
   it('names each bad display parameter and keeps its default', () => {
     const { display, problems } = decodeDisplay(
       '?embed=yes&views=clip,nope&layout=spiral&panels=probe,probe&theme=neon&stage=clipping',

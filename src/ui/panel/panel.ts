@@ -55,6 +55,8 @@ export interface Panel {
   readonly resizer: HTMLElement;
   /** The bar's button that opens and closes it. */
   readonly toggle: HTMLButtonElement;
+  /** The "Show" choice of one stage or all five, at the panel's head (shown with the stage cards). */
+  readonly stages: HTMLElement;
   readonly open: Signal<boolean>;
   /** Open the panel on one stage (null: all of them). */
   openStage(stage: Stage | null): void;
@@ -199,6 +201,7 @@ export function createPanel(display: Signal<Display>, layout: HTMLElement, stora
     body,
     resizer,
     toggle,
+    stages: nav,
     open,
     openStage(stage) {
       display.value = { ...display.peek(), stage };
