@@ -1,7 +1,8 @@
 /**
  * The example deck's driver: reveal.js steps the slides, and each stage
  * slide's data-pipeline is sent to the embedded visualizer through its
- * postMessage bridge (docs/api.md). The visualizer says `ready` whenever it
+ * postMessage bridge (docs/api.md). A self-check slide poses a practice
+ * exercise there and shows the verdict the visualizer sends for each answer. The visualizer says `ready` whenever it
  * (re)loads; the deck then sends the current slide again, so it is right
  * after reveal.js unloads and reloads the iframe.
  */
@@ -14,6 +15,19 @@ interface StageSpec {
   views?: string[];
   state?: Record<string, unknown>;
   session?: Record<string, unknown>;
+  /** A self-check slide: the practice link it poses (`pixel:42:2`), with the panels it shows (the practice card). */
+  practice?: string;
+  panels?: string[];
+}
+interface Reply {
+  result?: unknown;
+  error?: { message: string };
+}
+/** An answer checked in the visualizer (its `practice` event): the verdict, which never gives the answer away. */
+interface Checked {
+  correct: boolean;
+  message: string;
+  attempt: number;
 }
 
 const frame = document.getElementById('visualizer') as HTMLIFrameElement;
@@ -28,10 +42,10 @@ const target = viz.origin === 'null' ? '*' : viz.origin;
 
 let ready = false;
 let nextId = 1;
-const waiting = new Map<number, (result: unknown) => void>();
+const waiting = new Map<number, (reply: Reply) => void>();
 
-/** Call a method of the visualizer's window.pipeline; resolves with its result. */
-function call(method: string, ...args: unknown[]): Promise<unknown> {
+/** Send a request to the visualizer's window.pipeline; resolves with its reply (a result or an error). */
+function send(method: string, ...args: unknown[]): Promise<Reply> {
   const id = nextId++;
   return new Promise((resolve, reject) => {
     const win = frame.contentWindow;
@@ -39,6 +53,27 @@ function call(method: string, ...args: unknown[]): Promise<unknown> {
     waiting.set(id, resolve);
     win.postMessage({ pipeline: 1, id, method, args }, target);
   });
+}
+/** Call a method of the visualizer's window.pipeline; resolves with its result. */
+async function call(method: string, ...args: unknown[]): Promise<unknown> {
+  const reply = await send(method, ...args);
+  if (reply.error) console.warn('The visualizer refused a request:', reply.error.message);
+  return reply.result;
+}
+
+/** Whether the visualizer has a set posed by a self-check slide (it is left when the deck moves on). */
+let practising = false;
+/** Pose a self-check slide's exercise. Practice comes with the visualizer's teaching panels, right after its first frame: until then it is asked again. */
+async function pose(link: string): Promise<void> {
+  for (let tries = 0; tries < 50; tries++) {
+    const reply = await send('practice', 'start', link);
+    if (!reply.error) {
+      practising = true;
+      return;
+    }
+    await new Promise((r) => setTimeout(r, 100));
+  }
+  console.warn('The visualizer did not pose the exercise', link);
 }
 
 const specOf = (slide: Element | undefined): StageSpec | null => {
@@ -53,11 +88,32 @@ async function showSlide(): Promise<void> {
   const slide = Reveal.getCurrentSlide();
   const spec = specOf(slide);
   if (!spec || !ready) return;
+  if (spec.practice) {
+    // Only the practice card beside the views asked for; the exercise's scene is its own.
+    await call('setView', { views: spec.views ?? ['screen'], panels: spec.panels ?? ['practice'] });
+    const out = slide?.querySelector<HTMLElement>('.verdict');
+    if (out) out.textContent = '';
+    await pose(spec.practice);
+    return;
+  }
+  if (practising) {
+    // (Leaving the set gives the scene from before it back; the slide then sets its own.)
+    await call('practice', 'leave');
+    practising = false;
+  }
   if (base) await call('setState', base);
   if (spec.state) await call('setState', spec.state);
-  if (spec.views) await call('setView', { views: spec.views });
+  await call('setView', { ...(spec.views ? { views: spec.views } : {}), panels: spec.panels ?? ['controls'] });
   await call('setSession', { morph: 0, ...spec.session });
   await updateReadout();
+}
+
+/** A self-check slide says what the visualizer said of the answer: right, or what went wrong (never the answer). */
+function showVerdict(c: Checked): void {
+  const out = Reveal.getCurrentSlide()?.querySelector<HTMLElement>('.verdict');
+  if (!out) return;
+  out.textContent = `Try ${c.attempt}: ${c.message}`;
+  out.dataset.correct = String(c.correct);
 }
 
 /** The readout under each stage: the probed vertex in that stage's space, read from the visualizer. */
@@ -78,19 +134,24 @@ window.addEventListener('message', (e) => {
     id?: number;
     event?: string;
     state?: Record<string, unknown>;
+    practice?: Checked;
     result?: unknown;
     error?: { message: string };
   };
   if (d?.pipeline !== 1) return;
   if (d.event === 'ready') {
     ready = true;
+    practising = false;
     base ??= d.state ?? null;
-    void call('subscribe', 'change').then(showSlide);
+    void call('subscribe', 'change')
+      .then(() => call('subscribe', 'practice'))
+      .then(showSlide);
   } else if (d.event === 'change') {
     void updateReadout();
+  } else if (d.event === 'practice' && d.practice) {
+    showVerdict(d.practice);
   } else if (typeof d.id === 'number' && waiting.has(d.id)) {
-    if (d.error) console.warn('The visualizer refused a request:', d.error.message);
-    waiting.get(d.id)!(d.result);
+    waiting.get(d.id)!({ result: d.result, error: d.error });
     waiting.delete(d.id);
   }
 });

@@ -8,7 +8,7 @@ import { effect, type Signal } from '@preact/signals-core';
 import { toRows, type Rows } from '../core/mat4';
 import type { Space } from '../core/spaces';
 import type { DocumentState } from '../state/document';
-import type { SetResult, Store } from '../state/store';
+import type { CheckedAnswer, SetResult, Store } from '../state/store';
 import { patchDisplay, type Display } from '../state/display';
 import { getSession, setSession, type Session } from '../state/session';
 import type { Snapshot } from '../ui/bar/exportPng';
@@ -38,7 +38,7 @@ export interface ProbeJson {
 
 export type ChangeListener = (state: DocumentState) => void;
 /** What `on` can listen to: the document ('change'), the display ('view'), the session ('session'). */
-export const API_EVENTS = ['change', 'view', 'session'] as const;
+export const API_EVENTS = ['change', 'view', 'session', 'practice'] as const;
 export type ApiEvent = (typeof API_EVENTS)[number];
 
 export interface PipelineApi {
@@ -64,6 +64,8 @@ export interface PipelineApi {
   on(event: 'change', fn: ChangeListener): () => void;
   on(event: 'view', fn: (view: Display) => void): () => void;
   on(event: 'session', fn: (session: Session) => void): () => void;
+  /** Each answer checked in practice (by the student or by `practice.answer`). */
+  on(event: 'practice', fn: (checked: CheckedAnswer) => void): () => void;
   on(event: ApiEvent, fn: (value: never) => void): () => void;
   /** Practice sets (src/ui/practice/practiceApi.ts); there once the teaching panels have come, right after the first frame. */
   practice?: PracticeApi;
@@ -82,6 +84,7 @@ export function createPipelineApi(
     change: () => store.doc.value,
     view: () => display.value,
     session: () => getSession(store),
+    practice: () => store.checked.value,
   };
   return {
     version: 1,

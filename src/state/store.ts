@@ -25,6 +25,22 @@ export interface SetOptions {
   preview?: boolean;
 }
 
+/**
+ * An answer checked in practice, as a slide deck hears it: the set's link, the exercise's place in it and its
+ * kind, and the verdict (its message never holds the answer, src/core/practiceCheck.ts).
+ */
+export interface CheckedAnswer {
+  link: string;
+  index: number;
+  kind: string;
+  correct: boolean;
+  message: string;
+  /** The id of the mistake the answer matches (src/core/mistakeRules.ts), or null. */
+  mistake: string | null;
+  /** This exercise's count of Checks. */
+  attempt: number;
+}
+
 export interface Store {
   readonly doc: ReadonlySignal<DocumentState>;
   readonly model: ReadonlySignal<Model>;
@@ -43,6 +59,8 @@ export interface Store {
   readonly blind: Signal<boolean>;
   /** A live class's answers to a question about a pixel, as dots in the screen view (src/ui/classroom/classQuestion.ts). */
   readonly answerDots: Signal<readonly AnswerDot[]>;
+  /** Practice: the latest answer checked, as the API's `practice` event tells it (null: none yet). */
+  readonly checked: Signal<CheckedAnswer | null>;
   /** The model clipped in clip space (CPU, small models only; null for large ones). */
   readonly clipped: ReadonlySignal<ClippedMesh | null>;
   /** [canUndo, canRedo], for the buttons. */
@@ -227,6 +245,7 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
     zFight: signal(false),
     blind: signal(false),
     answerDots: signal<readonly AnswerDot[]>([]),
+    checked: signal<CheckedAnswer | null>(null),
     clipped,
     model,
     pipeline,

@@ -56,13 +56,12 @@ async function expectStage(page: Page, s: (typeof STAGES)[number]): Promise<void
   expect(shown.sort()).toEqual([...s.views].sort());
 }
 
-test('the reveal.js deck steps the visualizer through the pipeline, and it is right again after an unload and reload', async ({
-  page,
-}) => {
+/** The deck at 1280 × 720, driving the visualizer of the second origin; `reveal(fn, ...args)` calls reveal.js. */
+async function openDeck(page: Page) {
   await page.setViewportSize({ width: 1280, height: 720 });
   await page.goto(`/examples/slides.html?visualizer=${VIZ}`);
   await page.waitForFunction(() => typeof (window as unknown as { Reveal?: RevealLike }).Reveal?.next === 'function');
-  const reveal = (fn: string, ...args: number[]) =>
+  return (fn: string, ...args: number[]) =>
     page.evaluate(
       ([f, a]) =>
         (window as unknown as { Reveal: Record<string, (...x: number[]) => void> }).Reveal[f as string]!(
@@ -70,6 +69,12 @@ test('the reveal.js deck steps the visualizer through the pipeline, and it is ri
         ),
       [fn, args] as const,
     );
+}
+
+test('the reveal.js deck steps the visualizer through the pipeline, and it is right again after an unload and reload', async ({
+  page,
+}) => {
+  const reveal = await openDeck(page);
   await reveal('next'); // title → the first stage
   for (const [i, s] of STAGES.entries()) {
     if (i > 0) await reveal('next');
@@ -97,4 +102,67 @@ test('the reveal.js deck steps the visualizer through the pipeline, and it is ri
   expect(await frameOf(page)!.evaluate(() => window.pipeline.getState().viewport.width)).toBe(600);
   await reveal('slide', 1, 0);
   await expectStage(page, STAGES[0]);
+});
+
+test('a self-check slide poses its exercise in the deck: only the screen view and the practice card show, and each answer’s verdict comes back to the slide', async ({
+  page,
+}) => {
+  const reveal = await openDeck(page);
+  await reveal('slide', 1, 5);
+  await expect
+    .poll(() =>
+      frameOf(page)
+        ?.evaluate(() => window.pipeline?.practice?.state().link)
+        .catch(() => null),
+    )
+    .toBe('pixel:42:2');
+  const f = frameOf(page)!;
+  // Nothing of the page but the screen view and the exercise.
+  const shown = await f.evaluate(() =>
+    Object.fromEntries(
+      [
+        'header.bar',
+        '.probe-panel',
+        '.strip-wrap',
+        'details.worked',
+        '.view-foot',
+        '.practice-launch',
+        '.class-card',
+        '.panel-stages',
+        'section.practice',
+      ].map((sel) => [sel, [...document.querySelectorAll(sel)].some((e) => e.getBoundingClientRect().width > 0)]),
+    ),
+  );
+  expect(Object.entries(shown).filter(([, on]) => on)).toEqual([['section.practice', true]]);
+  await expect.poll(() => f.evaluate(() => window.pipeline.getView().views)).toEqual(['screen']);
+
+  // The right pixel, by the reference (gl-matrix) from the exercise's scene.
+  const st = (await f.evaluate(() => window.pipeline.getState())) as unknown as StateLike & {
+    model: ModelId;
+    probe: number;
+  };
+  const [x, y] = referenceTrace(st, [...vertexOf(modelById(st.model), st.probe)]).screen!;
+  const verdict = page.locator('section[data-stage="check"] .verdict');
+  // A wrong answer: the slide hears that it is wrong and what is off, and no number of the answer.
+  await f.locator('#practice-n0').fill(String(Math.round(x! + 120)));
+  await f.locator('#practice-n1').fill(String(Math.round(y!)));
+  // (By the keys: reveal.js scales the slide, and Playwright's pointer misses the button in a scaled frame; a person's does not.)
+  await f.locator('#practice-n1').press('Enter');
+  await expect(verdict).toHaveAttribute('data-correct', 'false');
+  const wrong = (await verdict.textContent())!;
+  expect(wrong).toMatch(/^Try 1: /);
+  for (const n of [x!, y!]) expect(wrong).not.toContain(String(Math.round(n)));
+  await page.screenshot({ path: 'tests/browser/screenshots/slides-check.png' });
+  // The right one.
+  await f.locator('#practice-n0').fill(x!.toFixed(1));
+  await f.locator('#practice-n1').fill(y!.toFixed(1));
+  await f.getByRole('button', { name: 'Check' }).press('Enter');
+  await expect(verdict).toHaveAttribute('data-correct', 'true');
+  await expect(verdict).toContainText(/^Try 2: /);
+
+  // Back to the viewport stage: the set is left, the slide's own scene, views and panels come back.
+  await reveal('slide', 1, 4);
+  await expectStage(page, STAGES[4]);
+  expect(await f.evaluate(() => window.pipeline.practice!.state().active)).toBe(false);
+  expect(await f.evaluate(() => window.pipeline.getView().panels)).toEqual(['controls']);
 });

@@ -261,7 +261,7 @@ describe('the message bridge', () => {
       error: { message: 'setState takes one argument' },
     });
     expect(await ask({ pipeline: 1, id: 1, method: 'subscribe', args: ['everything'] })).toMatchObject({
-      error: { message: expect.stringMatching(/change, view, session/) },
+      error: { message: expect.stringMatching(/change, view, session, practice/) },
     });
     expect(await ask({ pipeline: 1, id: { x: 1 }, method: 'getState' })).toMatchObject({ id: null, error: {} });
     expect(await ask({ pipeline: 1, method: 'setSession', args: [{ morph: 2 }] })).toMatchObject({
@@ -298,10 +298,37 @@ describe('the message bridge', () => {
     const { ask, subs } = setup();
     await ask({ pipeline: 1, method: 'subscribe', args: ['change'] });
     await ask({ pipeline: 1, method: 'unsubscribe', args: ['change'] });
+    await ask({ pipeline: 1, method: 'subscribe', args: ['practice'] });
     expect(subs).toEqual([
       ['change', true],
       ['change', false],
+      ['practice', true],
     ]);
+  });
+
+  it('on("practice") hears each answer checked, a copy of its verdict, and nothing before', () => {
+    const store = createStore();
+    const api = createPipelineApi(store, SPACES, signal(defaultDisplay()));
+    const heard: unknown[] = [];
+    const off = api.on('practice', (c) => heard.push(c));
+    const checked = {
+      link: 'pixel:42:2',
+      index: 0,
+      kind: 'pixel',
+      correct: false,
+      message: 'x is too large.',
+      mistake: null,
+      attempt: 1,
+    };
+    expect(heard).toEqual([]);
+    store.checked.value = checked;
+    // The same verdict again is another answer: heard again.
+    store.checked.value = { ...checked, attempt: 2 };
+    expect(heard).toEqual([checked, { ...checked, attempt: 2 }]);
+    expect(heard[0]).not.toBe(checked);
+    off();
+    store.checked.value = { ...checked, attempt: 3 };
+    expect(heard).toHaveLength(2);
   });
 
   it('allow takes origins only', async () => {

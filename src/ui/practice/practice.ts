@@ -171,7 +171,7 @@ export function createPractice(
     // What would give the answer away is hidden until it is answered: for a pixel, the NDC view and the model in
     // the screen view (whose window a click answers in); for a depth, both views. A matrix question is about the
     // picture: the views it needs alone (the world and the screen), so that the picture is large beside the panel.
-    const hide =
+    const hide: Space[] =
       ex.kind === 'pixel'
         ? ['ndc']
         : ex.kind === 'depth'
@@ -183,7 +183,7 @@ export function createPractice(
     document.documentElement.classList.toggle('practicing-setup', ex.kind === 'setup');
     // A set-up's panel shows the stage whose parameters it is done with (the projection's planes and θ, or the model's translation).
     const stage = ex.setup ? (ex.setup.goal.kind === 'pixel' ? 'modeling' : 'projection') : (before?.stage ?? null);
-    display.value = { ...display.peek(), views: SPACES.filter((s) => !hide.includes(s)), stage };
+    display.value = { ...display.peek(), views: shownViews(hide), stage };
     store.blind.value = ex.kind === 'pixel';
     shownAt = Date.now();
     (answerFields.first() ?? (ex.kind === 'setup' ? check : null))?.focus();
@@ -198,9 +198,17 @@ export function createPractice(
     document.documentElement.classList.remove('practicing-setup');
     showAll();
   }
+  /**
+   * The views an exercise shows, less those that would answer it: on the page all six; in a slide (embed) those
+   * the slide asked for, unless every one of them would answer it.
+   */
+  function shownViews(hide: readonly Space[]): Space[] {
+    const asked = display.peek().embed && before ? before.views.filter((s) => !hide.includes(s)) : [];
+    return asked.length ? asked : SPACES.filter((s) => !hide.includes(s));
+  }
   /** Every view back, the screen view with its model. */
   function showAll(): void {
-    display.value = { ...display.peek(), views: [...SPACES] };
+    display.value = { ...display.peek(), views: shownViews([]) };
     store.blind.value = false;
   }
   // A click in the screen view while a pixel is asked (src/render/visualizer.ts): its window x, y are the answer.
@@ -231,6 +239,15 @@ export function createPractice(
       ? { ...verdictOf, message: `${verdictOf.message} One more exercise on this step is added to your set.` }
       : verdictOf;
     showVerdict(told);
+    store.checked.value = {
+      link: set ? encodePractice(set) : '',
+      index: progress!.index,
+      kind: ex.kind,
+      correct: told.correct,
+      message: told.message,
+      mistake: told.mistake?.id ?? null,
+      attempt: r.tries,
+    };
     if (verdictOf.correct) {
       setFlag(next, 'disabled', false);
       showAll();
