@@ -137,8 +137,17 @@ export function surface(page: Page, space: string): Locator {
 /** Open one of the bar's menus ('share-menu', 'display-menu'), as a person clicks its button. */
 export async function openMenu(page: Page, id: 'share-menu' | 'display-menu'): Promise<void> {
   if (await page.locator(`#${id}`).isVisible()) return;
+  // (A phone's bar has them in its More menu.)
+  if (!(await page.locator(`button[popovertarget="${id}"]`).isVisible())) await openMore(page);
   await page.locator(`button[popovertarget="${id}"]`).click();
   await page.locator(`#${id}`).waitFor({ state: 'visible' });
+}
+
+/** Open a phone's More menu, where the bar's controls other than the model and the panel's button are. */
+export async function openMore(page: Page): Promise<void> {
+  if (await page.locator('#more-menu').isVisible()) return;
+  await page.locator('button[popovertarget="more-menu"]').click();
+  await page.locator('#more-menu').waitFor({ state: 'visible' });
 }
 
 /** Save a screenshot under tests/browser/screenshots to look at. */

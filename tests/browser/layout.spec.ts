@@ -233,14 +233,13 @@ for (const size of SIZES) {
       // The page: one bar, nothing over anything, nothing cut off.
       const bar = (await page.locator('header.bar').boundingBox())!;
       expect(bar.height, `${where}: the bar's height`).toBeLessThanOrEqual(56);
-      // Every control of the bar in sight (only a phone's bar scrolls sideways).
-      if (!phone)
-        expect(
-          await page.locator('header.bar').evaluate((b) => b.scrollWidth - b.clientWidth),
-          `${where}: the bar's controls all in sight`,
-        ).toBeLessThanOrEqual(1);
-      // The model's name whole in its picker (a phone's bar scrolls to it): its text, its padding and the arrow within the select.
-      if (!phone) {
+      // Every control of the bar in sight (a phone's in its More menu: phone.spec.ts).
+      expect(
+        await page.locator('header.bar').evaluate((b) => b.scrollWidth - b.clientWidth),
+        `${where}: the bar's controls all in sight`,
+      ).toBeLessThanOrEqual(1);
+      // The model's name whole in its picker: its text, its padding and the arrow within the select.
+      {
         const pick = await page.locator('#model-select').evaluate((el: HTMLSelectElement) => {
           const cs = getComputedStyle(el);
           const g = new OffscreenCanvas(1, 1).getContext('2d')!;

@@ -2,9 +2,9 @@
  * The bar: one row across the top, at most 56 px high, with the few global
  * choices (Desmos's and GeoGebra's way): the model, the conventions, the
  * tour, undo and redo, the display (theme, views only, full screen, keys),
- * sharing, and the panel. On a narrow
- * screen it scrolls sideways rather than taking a second row; its menus
- * open in the top layer, so they are never cut off.
+ * sharing, and the panel. On a phone the model and the panel's button
+ * stay, and the rest goes into one More menu (moreMenu.ts); its menus open
+ * in the top layer, so they are never cut off.
  */
 import { effect, type Signal } from '@preact/signals-core';
 import { MODEL_IDS, MODEL_TITLES } from '../../core/models';
@@ -19,6 +19,7 @@ import { createPngExport, type Snapshot } from './exportPng';
 import { themePicker } from './theme';
 import { createToolbar } from './toolbar';
 import { menu } from './menu';
+import { createMoreMenu } from './moreMenu';
 
 /** The model menu; its last entry, "your model", is there once a file has been read (modelFile.ts). */
 function modelPicker(store: Store): HTMLElement {
@@ -82,17 +83,20 @@ export function createBar(p: BarParts): HTMLElement {
     themePicker(p.display),
     ...p.displayButtons,
   );
+  const conventions = createConventionsPicker(p.store);
+  const toolbar = createToolbar(p.store);
   return h(
     'header',
     { class: 'bar' },
     h('h1', { class: 'bar-title' }, 'The transformation pipeline'),
     h('div', { class: 'bar-group' }, modelPicker(p.store), createModelFileInput(p.store, p.readFile, p.dropTarget)),
-    createConventionsPicker(p.store),
+    conventions,
     tour,
-    createToolbar(p.store),
+    toolbar,
     h('span', { class: 'bar-spacer' }),
     shown,
     share,
+    createMoreMenu([conventions, tour, toolbar, shown, share]),
     p.panelToggle,
   );
 }
