@@ -5,7 +5,17 @@
  * by postMessage from the page around it.
  */
 import type { Frame, Page } from '@playwright/test';
-import { expect, watchedTest as test, pixelStats, shot, labelProblems, viewBoxes, settle } from './fixtures';
+import {
+  expect,
+  watchedTest as test,
+  pixelStats,
+  shot,
+  labelProblems,
+  viewBoxes,
+  settle,
+  clickWindowPixel,
+} from './fixtures';
+import { modelById, vertexOf, type ModelId } from '../../src/core/models';
 import { referenceMatrices, referenceTrace, rows, type StateLike } from './reference';
 
 const VIZ = 'http://127.0.0.1:4174/';
@@ -401,6 +411,29 @@ test('embed mode shows exactly the panels asked for: each value alone and every 
   await page.goto('/?embed=1&views=clip&panels=probe,strip');
   await page.waitForFunction(() => typeof window.pipeline?.practice === 'object');
   await shot(page, 'embed-panels');
+});
+
+test('the self-check slide’s link: the screen view and one exercise, nothing else; a click on the pixel answers it', async ({
+  page,
+}) => {
+  await page.setViewportSize({ width: 960, height: 540 });
+  await page.goto('/?embed=1&views=screen&panels=practice#practice=pixel:42:2');
+  await page.waitForFunction(() => window.pipeline?.practice?.state().active === true);
+  const shown = await partsShown(page);
+  expect(Object.entries(shown).filter(([, on]) => on)).toEqual([]);
+  await expect(page.locator('section.practice')).toBeVisible();
+  await expect.poll(() => page.evaluate(() => window.pipeline.getView().views)).toEqual(['screen']);
+  // The right pixel, by the reference (gl-matrix) from the exercise's scene; the student clicks it.
+  const st = (await page.evaluate(() => window.pipeline.getState())) as unknown as StateLike & {
+    model: ModelId;
+    probe: number;
+  };
+  const want = referenceTrace(st, [...vertexOf(modelById(st.model), st.probe)]).screen!;
+  await clickWindowPixel(page, [want[0]!, want[1]!]);
+  await expect(page.locator('.practice-verdict')).toHaveAttribute('data-correct', 'true');
+  // Answered, the screen view shows the model again, and still no other view.
+  expect(await page.evaluate(() => window.pipeline.getView().views)).toEqual(['screen']);
+  await shot(page, 'embed-self-check');
 });
 
 test('the full page shows every card, practice and the live class among them', async ({ page }) => {

@@ -6,7 +6,7 @@
  * come from the reference (gl-matrix and three.js), never from the page.
  */
 import AxeBuilder from '@axe-core/playwright';
-import { test, expect, ready, settle, shot, pixelStats, writeTeapotObj, appIn } from './fixtures';
+import { test, expect, ready, settle, shot, pixelStats, writeTeapotObj, appIn, clickWindowPixel } from './fixtures';
 import { askedIn, fittedByHand, referenceMatrices, referenceTrace, rows, type StateLike } from './reference';
 import { modelById, vertexOf, type ModelId } from '../../src/core/models';
 import { makeExercise } from '../../src/core/practice';
@@ -18,34 +18,6 @@ async function exerciseVertex(page: import('@playwright/test').Page): Promise<nu
   const m = /Vertex (\d+)|vertex (\d+)/.exec(text ?? '');
   if (!m) throw new Error(`no vertex in the prompt “${text}”`);
   return Number(m[1] ?? m[2]);
-}
-
-/**
- * Answer a pixel question with the mouse: three clicks off the vertex give
- * the map from the screen view's drawing to window pixels (read back from
- * the fields a click fills; an orthographic view: linear), then a click on
- * the reference pixel `want`.
- */
-async function clickWindowPixel(app: import('@playwright/test').Page, want: readonly number[]): Promise<void> {
-  const box = (await app.locator('.view[data-space="screen"] .view-surface').boundingBox())!;
-  const fields = app.locator('.practice-number input');
-  const clickAt = async (x: number, y: number) => {
-    await app.mouse.click(box.x + x, box.y + y);
-    await expect(app.locator('.practice-verdict')).not.toHaveText('');
-    const read = async (i: number) => Number((await fields.nth(i).inputValue()).replace('−', '-')); // (shown with a true minus)
-    return [await read(0), await read(1)] as const;
-  };
-  const o = { x: box.width * 0.3, y: box.height * 0.3 };
-  const a = await clickAt(o.x, o.y);
-  await expect(app.locator('.practice-verdict')).toHaveText(/is too (large|small)/);
-  const b = await clickAt(o.x + 40, o.y);
-  const c = await clickAt(o.x, o.y + 40);
-  const sx = (b[0] - a[0]) / 40,
-    sy = (c[1] - a[1]) / 40;
-  expect(Math.abs(sx)).toBeGreaterThan(0.5);
-  expect(Math.abs(sy)).toBeCloseTo(Math.abs(sx), 1); // square pixels
-  expect(Math.abs(b[1] - a[1])).toBeLessThan(0.2); // a click to the right moves x only
-  await clickAt(o.x + (want[0]! - a[0]) / sx, o.y + (want[1]! - a[1]) / sy);
 }
 
 test('a practice set by keyboard alone: told what is off, a hint, a bad number, shown, right, a summary kept over a reload', async ({
