@@ -1,0 +1,142 @@
+/**
+ * The vertex shader's source and the teaching of its errors. The logs are
+ * the driver's own, as ANGLE's translator (Chromium with SwiftShader here)
+ * wrote them for these sources: captured once, kept as written.
+ */
+import { describe, expect, it } from 'vitest';
+import {
+  DEFAULT_VERTEX_SHADER,
+  explainShaderLog,
+  MAX_SHADER_BYTES,
+  SHADER_PRESETS,
+  shaderSourceProblem,
+  shaderWithBody,
+  writesGlPosition,
+} from '../../src/core/vertexShader';
+
+/** Lines 1–4 of every shader here: #version, the uniforms, position, a blank line; main() is line 5, its body line 6. */
+const HEAD_LINES = 5;
+
+describe('the vertex shader', () => {
+  it('runs P · V · M · (p, 1) with three.js’s names unless the student writes another', () => {
+    expect(DEFAULT_VERTEX_SHADER).toBe(
+      '#version 300 es\n' +
+        'uniform mat4 modelMatrix, viewMatrix, projectionMatrix;\n' +
+        'in vec3 position;\n' +
+        '\n' +
+        'void main() {\n' +
+        '  gl_Position = projectionMatrix * viewMatrix * modelMatrix * vec4(position, 1.0);\n' +
+        '}\n',
+    );
+    expect(SHADER_PRESETS.find((p) => p.id === 'default')!.source).toBe(DEFAULT_VERTEX_SHADER);
+  });
+
+  it('has the classic mistakes one click away, each said in a line, and one that is right though it looks different', () => {
+    const body = (id: string) =>
+      SHADER_PRESETS.find((p) => p.id === id)!
+        .source.split('\n')
+        [HEAD_LINES]!.trim();
+    expect(body('wrong-order')).toBe(
+      'gl_Position = modelMatrix * viewMatrix * projectionMatrix * vec4(position, 1.0);',
+    );
+    expect(body('w-zero')).toContain('vec4(position, 0.0)');
+    expect(body('transposed-projection')).toContain('transpose(projectionMatrix)');
+    expect(body('no-projection')).toBe('gl_Position = viewMatrix * modelMatrix * vec4(position, 1.0);');
+    expect(body('projection-only')).toBe('gl_Position = projectionMatrix * vec4(position, 1.0);');
+    expect(body('regrouped')).toBe(
+      'gl_Position = (projectionMatrix * viewMatrix) * (modelMatrix * vec4(position, 1.0));',
+    );
+    expect(SHADER_PRESETS.filter((p) => p.right).map((p) => p.id)).toEqual(['default', 'regrouped']);
+    for (const p of SHADER_PRESETS) {
+      expect(p.explanation.length, p.id).toBeGreaterThan(30);
+      expect(shaderSourceProblem(p.source), p.id).toBeNull();
+      expect(writesGlPosition(p.source), p.id).toBe(true);
+    }
+  });
+
+  it('refuses a source over 16 kB, one that is not text, and one with a control character, before the driver sees it', () => {
+    expect(shaderSourceProblem(DEFAULT_VERTEX_SHADER)).toBeNull();
+    const long = shaderWithBody(`// ${'x'.repeat(MAX_SHADER_BYTES)}\ngl_Position = vec4(position, 1.0);`);
+    expect(shaderSourceProblem(long)).toMatch(/bytes; it may have 16384 at most/);
+    // 16 kB of UTF-8 bytes, not of characters: 6,000 θ are 12,000 bytes, 9,000 are over.
+    expect(shaderSourceProblem(shaderWithBody(`// ${'θ'.repeat(6000)}`))).toBeNull();
+    expect(shaderSourceProblem(shaderWithBody(`// ${'θ'.repeat(9000)}`))).toMatch(/at most/);
+    expect(shaderSourceProblem(42)).toBe('The shader must be text.');
+    expect(shaderSourceProblem(`${DEFAULT_VERTEX_SHADER}\u0000`)).toMatch(/control character \(code 0\)/);
+    expect(shaderSourceProblem(`${DEFAULT_VERTEX_SHADER}\t\r\n`)).toBeNull();
+  });
+
+  it('knows whether main() writes gl_Position, comments left out', () => {
+    expect(writesGlPosition(DEFAULT_VERTEX_SHADER)).toBe(true);
+    expect(
+      writesGlPosition(shaderWithBody('// gl_Position = vec4(position, 1.0);\nvec4 p = vec4(position, 1.0);')),
+    ).toBe(false);
+    expect(writesGlPosition(shaderWithBody('/* gl_Position =\n vec4(1.0); */'))).toBe(false);
+    expect(writesGlPosition(shaderWithBody('gl_Position.xy *= 2.0;'))).toBe(true);
+    expect(writesGlPosition(shaderWithBody('bool same = gl_Position == vec4(0.0);'))).toBe(false);
+  });
+
+  it('a vec3 given to gl_Position: the driver’s words on the student’s line, and a sentence that says what to do', () => {
+    const source = shaderWithBody('gl_Position = position;');
+    const log =
+      "ERROR: 0:6: '=' : dimension mismatch\nERROR: 0:6: 'assign' : cannot convert from 'in highp 3-component vector of float' to 'out highp 4-component vector of float'\n";
+    const m = explainShaderLog(log, source);
+    expect(m.map((x) => x.line)).toEqual([6, 6]);
+    expect(m[0]!.driver).toBe("'=' : dimension mismatch");
+    // One sentence for the line (the second message says the same thing): the vec3 and its w.
+    const said = m.map((x) => x.explanation).filter(Boolean);
+    expect(said).toHaveLength(1);
+    expect(said[0]).toMatch(/gl_Position is a vec4 \(x, y, z, w\), and this is a vec3.*vec4\(position, 1\.0\)/);
+  });
+
+  it('an undeclared name, a missing semicolon, GLSL 1.00’s attribute, and no main()', () => {
+    const undeclared = explainShaderLog(
+      "ERROR: 0:6: 'projection' : undeclared identifier\n",
+      shaderWithBody('gl_Position = projection * vec4(position, 1.0);'),
+    );
+    expect(undeclared).toEqual([
+      {
+        line: 6,
+        driver: "'projection' : undeclared identifier",
+        explanation: expect.stringMatching(
+          /^“projection” is not declared: check its spelling\. The shader has modelMatrix/,
+        ),
+      },
+    ]);
+    const semicolon = explainShaderLog(
+      "ERROR: 0:7: '}' : syntax error\n",
+      shaderWithBody('gl_Position = vec4(position, 1.0)'),
+    );
+    expect(semicolon[0]).toMatchObject({
+      line: 7,
+      explanation: expect.stringMatching(/; missing at the end of the line before \(line 6\)/),
+    });
+    const attribute = explainShaderLog("ERROR: 0:4: 'attribute' : Illegal use of reserved word\n", '');
+    expect(attribute[0]).toMatchObject({
+      line: 4,
+      explanation: expect.stringMatching(/no attribute: an input of the vertex is “in”/),
+    });
+    const noMain = explainShaderLog("ERROR: -1:-1: '' : Missing main()\n", shaderWithBody('').replace('main', 'mian'));
+    expect(noMain[0]).toMatchObject({ line: null, explanation: expect.stringMatching(/There is no main\(\)/) });
+  });
+
+  it('gl_Position never written: the link fails (the page captures gl_Position), told on the line of main()', () => {
+    const source = shaderWithBody('vec4 p = vec4(position, 1.0);');
+    const m = explainShaderLog('Transform feedback varying gl_Position does not exist in the vertex shader.\n', source);
+    expect(m).toEqual([
+      {
+        line: 5,
+        driver: 'Transform feedback varying gl_Position does not exist in the vertex shader.',
+        explanation: expect.stringMatching(/^gl_Position is never written: main\(\) must set it/),
+      },
+    ]);
+  });
+
+  it('a message it does not know keeps the driver’s words alone; an empty log says nothing', () => {
+    expect(explainShaderLog("ERROR: 0:6: 'x' : something new\n", DEFAULT_VERTEX_SHADER)).toEqual([
+      { line: 6, driver: "'x' : something new", explanation: null },
+    ]);
+    expect(explainShaderLog('', DEFAULT_VERTEX_SHADER)).toEqual([]);
+    expect(explainShaderLog('\n \n', DEFAULT_VERTEX_SHADER)).toEqual([]);
+  });
+});
