@@ -197,6 +197,10 @@ export async function startClassroom({
         log(`classroom: closed a connection: ${why}`);
         ws.close(1008, why);
       });
+      // The client's address is this server's to say (or a trusted proxy's), never the client's: Hocuspocus's
+      // throttle reads X-Real-IP first, and a made-up one would get past it, or bar the address it names.
+      req.headers['x-real-ip'] = addressOf(req);
+      delete req.headers['x-forwarded-for'];
       hocuspocus.handleConnection(ws, req);
     });
   });

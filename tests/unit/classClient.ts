@@ -7,11 +7,18 @@ import * as encoding from 'lib0/encoding';
 import * as Y from 'yjs';
 import { HocuspocusProvider, HocuspocusProviderWebsocket } from '@hocuspocus/provider';
 
-/** A client of the class: its document, what it was told (stateless messages), and whether it got in. */
-export function joinClass(serverUrl: string, id: string, token: string) {
+/**
+ * A client of the class: its document, what it was told (stateless messages), and whether it got in. `headers` go
+ * with its WebSocket's upgrade request (what a client says of itself, such as X-Forwarded-For).
+ */
+export function joinClass(serverUrl: string, id: string, token: string, headers: Record<string, string> = {}) {
   const socket = new HocuspocusProviderWebsocket({
     url: `${serverUrl.replace('http', 'ws')}/classroom/ws`,
-    WebSocketPolyfill: WebSocket,
+    WebSocketPolyfill: class extends WebSocket {
+      constructor(url: string, protocols?: string | string[]) {
+        super(url, protocols, { headers });
+      }
+    },
   });
   const heard: string[] = [];
   let failed = '';

@@ -175,6 +175,46 @@ describe('the classroom server is bounded', () => {
   });
 });
 
+describe('a client cannot say where it is', () => {
+  it.each([
+    ['without a proxy', false],
+    ['behind a proxy (TRUST_PROXY)', true],
+  ])(
+    '%s, X-Forwarded-For and X-Real-IP made up by a client neither get it past the throttle nor bar the address they name',
+    async (_what, trustProxy) => {
+      const other = await startClassroom({
+        port: 0,
+        quiet: true,
+        dir: freshDir(),
+        trustProxy,
+        limits: { connectsPerMinute: 2 },
+      });
+      const c = (await (await fetch(`${other.url}/classroom/new`, { method: 'POST' })).json()) as { id: string };
+      const victim = '198.51.100.8';
+      const join = async (headers: Record<string, string>) => {
+        const s = joinClass(other.url, c.id, 'student', headers);
+        await s.synced;
+        s.close();
+        return s.provider.isSynced;
+      };
+      // Four connections from one place, each naming another address (and the last two, a victim's); behind a proxy,
+      // the proxy's own entry is the last of X-Forwarded-For.
+      const spoofed = [];
+      for (let i = 0; i < 4; i++)
+        spoofed.push(
+          await join({
+            'x-real-ip': i < 2 ? `203.0.113.${i}` : victim,
+            'x-forwarded-for': trustProxy ? `${victim}, 198.51.100.7` : victim,
+          }),
+        );
+      expect(spoofed).toEqual([true, true, false, false]);
+      // The victim, behind the proxy, still gets in: its address is the proxy's to say.
+      if (trustProxy) expect(await join({ 'x-forwarded-for': victim })).toBe(true);
+      await other.stop();
+    },
+  );
+});
+
 describe('the classroom server serves dist/ and nothing else', () => {
   it.each([
     ['/..%2Fdist-single/index.html', 404],
