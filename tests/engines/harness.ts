@@ -9,26 +9,15 @@
  * uncaught error, refused promise and console error in `window.__errors`, which WebKitWebDriver has no other way to
  * report.
  */
-import { createReadStream, existsSync, readFileSync, statSync } from 'node:fs';
-import { createServer, type Server } from 'node:http';
-import { extname, join, normalize } from 'node:path';
+import { existsSync } from 'node:fs';
+import { join } from 'node:path';
 import puppeteer, { type Browser, type Page } from 'puppeteer-core';
 import { Builder, Key, Origin, type WebDriver } from 'selenium-webdriver';
 import { DriverService } from 'selenium-webdriver/remote';
+// @ts-expect-error (a JavaScript module: the browser tests' server runs on Node without a build)
+import { serveStatic } from '../browser/static-server.mjs';
 
 const DIST = 'dist';
-const TYPES: Record<string, string> = {
-  '.html': 'text/html; charset=utf-8',
-  '.js': 'text/javascript',
-  '.css': 'text/css',
-  '.svg': 'image/svg+xml',
-  '.png': 'image/png',
-  '.woff2': 'font/woff2',
-  '.woff': 'font/woff',
-  '.ttf': 'font/ttf',
-  '.json': 'application/json',
-  '.obj': 'text/plain',
-};
 /** Kept in the page before the app runs: what went wrong, in order. */
 const ERRORS_JS = `window.__errors = [];
 addEventListener('error', (e) => window.__errors.push('uncaught: ' + e.message));
@@ -37,23 +26,13 @@ const original = console.error.bind(console);
 console.error = (...a) => { window.__errors.push('console: ' + a.map(String).join(' ')); original(...a); };`;
 
 /** Serve dist/ at 127.0.0.1 on a free port, each HTML page with /__errors.js first. */
-export async function serveDist(): Promise<{ url: string; close(): Promise<void> }> {
+export function serveDist(): Promise<{ url: string; close(): Promise<void> }> {
   if (!existsSync(join(DIST, 'index.html'))) throw new Error('build the app first (npm run build)');
-  const server: Server = createServer((req, res) => {
-    const path = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname);
-    if (path === '/__errors.js') return void res.writeHead(200, { 'content-type': TYPES['.js']! }).end(ERRORS_JS);
-    let file = normalize(join(DIST, path.endsWith('/') ? `${path}index.html` : path));
-    if (!file.startsWith(DIST) || !existsSync(file) || statSync(file).isDirectory()) file = '';
-    if (!file) return void res.writeHead(404).end('not found');
-    const type = TYPES[extname(file)] ?? 'application/octet-stream';
-    if (extname(file) !== '.html')
-      return void createReadStream(file).pipe(res.writeHead(200, { 'content-type': type }));
-    const html = readFileSync(file, 'utf8').replace('<head>', '<head><script src="/__errors.js"></script>');
-    res.writeHead(200, { 'content-type': type }).end(html);
+  return serveStatic({
+    root: DIST,
+    extra: (path: string) => (path === '/__errors.js' ? { type: 'text/javascript', body: ERRORS_JS } : null),
+    html: (text: string) => text.replace('<head>', '<head><script src="/__errors.js"></script>'),
   });
-  await new Promise<void>((done) => server.listen(0, '127.0.0.1', done));
-  const { port } = server.address() as { port: number };
-  return { url: `http://127.0.0.1:${port}`, close: () => new Promise((done) => server.close(() => done())) };
 }
 
 /** What the smoke test does in a browser, the same in each engine. */

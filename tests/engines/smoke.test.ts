@@ -2,7 +2,8 @@
  * The smoke test of every engine a class brings besides Chromium: Firefox ESR and WebKitGTK (Safari's engine), on
  * the built app (see harness.ts). In each, the page starts with no script error; an edit typed into a field changes
  * the matrix (by hand: d = 1/tan 30° = √3) and the picture (pixels compared); a click probes a vertex; a practice
- * link poses its exercise and checks an answer (the reference: gl-matrix); a bad link is named; embed mode draws.
+ * link poses its exercise and checks an answer (the reference: gl-matrix); a bad link is named; a phone's bar has
+ * its More menu; embed mode draws.
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { modelById, vertexOf, type ModelId } from '../../src/core/models';
@@ -163,6 +164,68 @@ for (const [name, launch] of ENGINES) {
       const said = await e.run(() => document.querySelector('.notice li[data-param="fovy"]')?.textContent ?? '');
       expect(said).toContain('“abc” is not a number');
       expect(await e.run(() => window.pipeline.getState().projection.perspective.near)).toBe(2);
+      expect(await errors(e)).toEqual([]);
+    });
+
+    it('a phone’s bar (the page in a 390 px frame): More holds the rest of the bar, opens within the frame, and Share opens within it', async () => {
+      await open('/');
+      const phone = await e.run(async () => {
+        const frame = document.createElement('iframe');
+        frame.style.cssText = 'position: fixed; left: 0; top: 0; width: 390px; height: 844px; border: 0; z-index: 9';
+        frame.src = '/?model=cube';
+        const loaded = new Promise((r) => frame.addEventListener('load', r, { once: true }));
+        document.body.append(frame);
+        await loaded;
+        const d = frame.contentDocument!;
+        // (The bar's controls go into More once the bar is in the page.)
+        for (let i = 0; i < 200 && !d.querySelector('#more-menu #api-select'); i++)
+          await new Promise((r) => setTimeout(r, 50));
+        const shown = (el: Element) => el.getClientRects().length > 0;
+        const name = (el: Element) =>
+          (
+            el.closest('label')?.querySelector('.bar-label')?.textContent ??
+            el.getAttribute('aria-label') ??
+            el.textContent ??
+            ''
+          ).trim();
+        const bar = d.querySelector<HTMLElement>('header.bar')!;
+        const own = [...bar.querySelectorAll('button, select')]
+          .filter((el) => shown(el) && !el.closest('[popover]'))
+          .map(name);
+        // (A menu is placed under its button when it has opened: its toggle event comes a task later.)
+        const settled = () => new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
+        d.querySelector<HTMLButtonElement>('button[popovertarget="more-menu"]')!.click();
+        await settled();
+        const more = d.querySelector<HTMLElement>('#more-menu')!;
+        const inMore = [...more.querySelectorAll('button, select')].filter(
+          (el) => shown(el) && el.parentElement!.closest('[popover]') === more,
+        );
+        const outside = inMore
+          .map((el) => [name(el), el.getBoundingClientRect()] as const)
+          .filter(([, r]) => !(r.left >= 0 && r.right <= 390 && r.top >= 0 && r.bottom <= 844))
+          .map(
+            ([n, r]) =>
+              `${n} ${Math.round(r.left)}–${Math.round(r.right)} × ${Math.round(r.top)}–${Math.round(r.bottom)}`,
+          );
+        d.querySelector<HTMLButtonElement>('button[popovertarget="share-menu"]')!.click();
+        await settled();
+        return {
+          scroll: bar.scrollWidth - bar.clientWidth,
+          own,
+          inMore: inMore.map(name),
+          outside,
+          shareOpen: d.querySelector('#share-menu')!.matches(':popover-open') && more.matches(':popover-open'),
+          errors: (frame.contentWindow as unknown as { __errors: string[] }).__errors,
+        };
+      });
+      expect(phone).toEqual({
+        scroll: 0,
+        own: ['Model', 'Open…', 'More ▾', 'Panel'],
+        inMore: ['Conventions', 'Tour', 'Undo', 'Redo', 'Reset scene', 'Display ▾', 'Share ▾'],
+        outside: [],
+        shareOpen: true,
+        errors: [],
+      });
       expect(await errors(e)).toEqual([]);
     });
 
