@@ -463,3 +463,20 @@ export async function clickWindowPixel(app: Page, want: readonly number[]): Prom
   expect(Math.abs(b[1] - a[1])).toBeLessThan(0.2); // a click to the right moves x only
   await clickAt(o.x + (want[0]! - a[0]) / sx, o.y + (want[1]! - a[1]) / sy);
 }
+
+/** The model's name whole in the bar's picker: its text, the select's padding and its arrow (20 px) within the select. */
+export async function expectModelNameWhole(page: Page, where: string): Promise<void> {
+  const pick = await page.locator('#model-select').evaluate((el: HTMLSelectElement) => {
+    const cs = getComputedStyle(el);
+    const g = new OffscreenCanvas(1, 1).getContext('2d')!;
+    g.font = `${cs.fontWeight} ${cs.fontSize} ${cs.fontFamily}`;
+    return {
+      text: el.selectedOptions[0]!.text,
+      need: g.measureText(el.selectedOptions[0]!.text).width + parseFloat(cs.paddingLeft) + 20,
+      width: el.clientWidth,
+    };
+  });
+  expect(pick.need, `${where}: “${pick.text}” whole in the model's picker (${pick.width} px)`).toBeLessThanOrEqual(
+    pick.width,
+  );
+}

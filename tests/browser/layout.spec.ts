@@ -12,7 +12,7 @@
  * A screenshot of each size and theme goes to tests/browser/screenshots/layout/ (kept in the repository: look at them).
  */
 import { test as base, expect, type Page } from '@playwright/test';
-import { appIn, settle, ready, viewBoxes, labelProblems, SPACES } from './fixtures';
+import { appIn, settle, ready, viewBoxes, labelProblems, SPACES, expectModelNameWhole } from './fixtures';
 import { mkdirSync } from 'node:fs';
 
 const SIZES = [
@@ -239,22 +239,7 @@ for (const size of SIZES) {
         `${where}: the bar's controls all in sight`,
       ).toBeLessThanOrEqual(1);
       // The model's name whole in its picker: its text, its padding and the arrow within the select.
-      {
-        const pick = await page.locator('#model-select').evaluate((el: HTMLSelectElement) => {
-          const cs = getComputedStyle(el);
-          const g = new OffscreenCanvas(1, 1).getContext('2d')!;
-          g.font = `${cs.fontWeight} ${cs.fontSize} ${cs.fontFamily}`;
-          return {
-            text: el.selectedOptions[0]!.text,
-            need: g.measureText(el.selectedOptions[0]!.text).width + parseFloat(cs.paddingLeft) + 20,
-            width: el.clientWidth,
-          };
-        });
-        expect(
-          pick.need,
-          `${where}: “${pick.text}” whole in the model's picker (${pick.width} px)`,
-        ).toBeLessThanOrEqual(pick.width);
-      }
+      await expectModelNameWhole(page, where);
       const p = await page.evaluate(layoutProblems);
       expect(p.overlaps, `${where}: overlapping controls`).toEqual([]);
       expect(p.cut, `${where}: controls cut off at the sides`).toEqual([]);

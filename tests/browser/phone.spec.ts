@@ -10,7 +10,7 @@
 import AxeBuilder from '@axe-core/playwright';
 import type { Page } from '@playwright/test';
 import { mkdirSync } from 'node:fs';
-import { appIn, ready, settle, test, expect } from './fixtures';
+import { appIn, ready, settle, test, expect, expectModelNameWhole } from './fixtures';
 
 const SIZES = [
   { width: 360, height: 640 },
@@ -70,6 +70,7 @@ for (const size of SIZES) {
         `${where}: the bar's own controls`,
       ).toEqual(phone ? ['Model', 'Open…', 'More ▾', 'Panel'] : ['Model', 'Open…', ...IN_MORE, 'Panel']);
       expect(await more.isVisible(), `${where}: More only on a phone`).toBe(phone);
+      await expectModelNameWhole(page, where);
       expect(await violations(page), `${where}: axe, the menu shut`).toEqual([]);
       await page.screenshot({ path: `${SHOTS}/${size.width}x${size.height}-${theme}.png` });
       if (!phone) {

@@ -75,8 +75,8 @@ export function menu(id: string, text: string, title: string, ...content: Node[]
       return;
     }
     const move = MOVES[e.key];
-    // (A text field keeps Home and End.)
     if (!move) return;
+    // (A text field keeps Home and End.)
     if ((e.key === 'Home' || e.key === 'End') && target instanceof HTMLInputElement && target.type === 'text') return;
     const controls = controlsOf(popover);
     if (controls.length === 0) return;

@@ -8,8 +8,8 @@
  */
 import { menu } from './menu';
 
-/** The width up to which the bar's controls go into More. */
-export const PHONE_BAR = '(max-width: 600px)';
+/** The width up to which the bar's controls go into More (style.css hides More above it). */
+const PHONE_BAR = '(max-width: 600px)';
 
 /** The More menu (hidden on a wider bar) for `items`, which stay where they are in the bar until the window is narrow. */
 export function createMoreMenu(items: readonly HTMLElement[]): HTMLElement {
