@@ -78,6 +78,11 @@ function scalar(
   );
 }
 
+/** A group of three fields for a vector parameter, under its legend (vectorFields' arguments follow it). */
+function vectorGroup(legend: string, ...args: Parameters<typeof vectorFields>): HTMLElement {
+  return fieldset(legend, ...vectorFields(...args).map((spec) => createNumberField(args[4], spec)));
+}
+
 function fieldset(legend: string, ...children: (Node | null)[]): HTMLElement {
   return h('fieldset', { class: 'param-group' }, h('legend', {}, legend), ...children);
 }
@@ -90,20 +95,18 @@ export function parameterPanel(stage: EditableStage, store: Store): HTMLElement 
       return h(
         'div',
         {},
-        fieldset(
-          't — translation',
-          ...fields(vectorFields('modeling', 'translation', 't', 'translation t', store, [-10, 10, 0.05])),
-        ),
-        fieldset(
+        vectorGroup('t — translation', 'modeling', 'translation', 't', 'translation t', store, [-10, 10, 0.05]),
+        vectorGroup(
           'rotation about x, then y, then z axis — applied z first: Rx · Ry · Rz',
-          ...fields(
-            vectorFields('modeling', 'rotationDeg', 'θ', 'rotation angle about the axis', store, [-180, 180, 1], '°'),
-          ),
+          'modeling',
+          'rotationDeg',
+          'θ',
+          'rotation angle about the axis',
+          store,
+          [-180, 180, 1],
+          '°',
         ),
-        fieldset(
-          'scale s (negative: a reflection)',
-          ...fields(vectorFields('modeling', 'scale', 's', 'scale factor', store, [-3, 3, 0.05])),
-        ),
+        vectorGroup('scale s (negative: a reflection)', 'modeling', 'scale', 's', 'scale factor', store, [-3, 3, 0.05]),
         h('p', { class: 'note' }, 'M = T · Rx · Ry · Rz · S: scale first, then rotate, then translate.'),
       );
     case 'viewing': {
@@ -139,18 +142,17 @@ export function parameterPanel(stage: EditableStage, store: Store): HTMLElement 
       return h(
         'div',
         {},
-        fieldset(
-          'eye — camera position t',
-          ...fields(vectorFields('viewing', 'eye', 'eye', 'eye position', store, [-20, 20, 0.05])),
-        ),
-        fieldset(
+        vectorGroup('eye — camera position t', 'viewing', 'eye', 'eye', 'eye position', store, [-20, 20, 0.05]),
+        vectorGroup(
           'target — the point looked at',
-          ...fields(vectorFields('viewing', 'target', 'target', 'target point', store, [-20, 20, 0.05])),
+          'viewing',
+          'target',
+          'target',
+          'target point',
+          store,
+          [-20, 20, 0.05],
         ),
-        fieldset(
-          'up — which way is up',
-          ...fields(vectorFields('viewing', 'up', 'up', 'up vector', store, [-1, 1, 0.05])),
-        ),
+        vectorGroup('up — which way is up', 'viewing', 'up', 'up', 'up vector', store, [-1, 1, 0.05]),
         h(
           'p',
           { class: 'note' },
