@@ -37,7 +37,7 @@ export interface ProbeJson {
 }
 
 export type ChangeListener = (state: DocumentState) => void;
-/** What `on` can listen to: the document ('change'), the display ('view'), the session ('session'). */
+/** What `on` can listen to: the document ('change'), the display ('view'), the session ('session'), each answer checked in practice ('practice'). */
 export const API_EVENTS = ['change', 'view', 'session', 'practice'] as const;
 export type ApiEvent = (typeof API_EVENTS)[number];
 
@@ -84,7 +84,13 @@ export function createPipelineApi(
     change: () => store.doc.value,
     view: () => display.value,
     session: () => getSession(store),
-    practice: () => store.checked.value,
+    // (The answer given stays on the page: the event says what the verdict is.)
+    practice: () => {
+      const c = store.checked.value;
+      if (!c) return null;
+      const { answer: _given, ...verdict } = c;
+      return verdict;
+    },
   };
   return {
     version: 1,

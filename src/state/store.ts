@@ -8,6 +8,7 @@
  * back to where the preview started.
  */
 import type { AnswerDot } from '../core/classAnswers';
+import type { Answer } from '../core/practiceCheck';
 import { batch, computed, signal, type ReadonlySignal, type Signal } from '@preact/signals-core';
 import { modelById, modelReady, registerModel, vertexCount, vertexOf, type Model } from '../core/models';
 import { computePipeline, trace, type Pipeline, type Trace } from '../core/pipeline';
@@ -40,6 +41,10 @@ export interface CheckedAnswer {
   /** This exercise's count of Checks. */
   attempt: number;
 }
+/** An answer checked, with the answer the student gave (the live class sends it to the teacher). */
+export interface CheckedWithAnswer extends CheckedAnswer {
+  answer: Answer;
+}
 
 export interface Store {
   readonly doc: ReadonlySignal<DocumentState>;
@@ -59,8 +64,8 @@ export interface Store {
   readonly blind: Signal<boolean>;
   /** A live class's answers to a question about a pixel, as dots in the screen view (src/ui/classroom/classQuestion.ts). */
   readonly answerDots: Signal<readonly AnswerDot[]>;
-  /** Practice: the latest answer checked, as the API's `practice` event tells it (null: none yet). */
-  readonly checked: Signal<CheckedAnswer | null>;
+  /** Practice: the latest answer checked (null: none yet); the API's `practice` event and the live class hear it. */
+  readonly checked: Signal<CheckedWithAnswer | null>;
   /** The model clipped in clip space (CPU, small models only; null for large ones). */
   readonly clipped: ReadonlySignal<ClippedMesh | null>;
   /** [canUndo, canRedo], for the buttons. */
@@ -245,7 +250,7 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
     zFight: signal(false),
     blind: signal(false),
     answerDots: signal<readonly AnswerDot[]>([]),
-    checked: signal<CheckedAnswer | null>(null),
+    checked: signal<CheckedWithAnswer | null>(null),
     clipped,
     model,
     pipeline,

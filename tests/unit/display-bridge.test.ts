@@ -306,7 +306,7 @@ describe('the message bridge', () => {
     ]);
   });
 
-  it('on("practice") hears each answer checked, a copy of its verdict, and nothing before', () => {
+  it('on("practice") hears each answer checked, a copy of its verdict without the answer given, and nothing before', () => {
     const store = createStore();
     const api = createPipelineApi(store, SPACES, signal(defaultDisplay()));
     const heard: unknown[] = [];
@@ -320,14 +320,16 @@ describe('the message bridge', () => {
       mistake: null,
       attempt: 1,
     };
+    // (The answer the student gave stays on the page: the event is the verdict.)
+    const answer = { numbers: [310, 182] };
     expect(heard).toEqual([]);
-    store.checked.value = checked;
+    store.checked.value = { ...checked, answer };
     // The same verdict again is another answer: heard again.
-    store.checked.value = { ...checked, attempt: 2 };
+    store.checked.value = { ...checked, answer, attempt: 2 };
     expect(heard).toEqual([checked, { ...checked, attempt: 2 }]);
     expect(heard[0]).not.toBe(checked);
     off();
-    store.checked.value = { ...checked, attempt: 3 };
+    store.checked.value = { ...checked, answer, attempt: 3 };
     expect(heard).toHaveLength(2);
   });
 

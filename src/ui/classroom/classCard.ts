@@ -287,11 +287,12 @@ export function createClassCard(
     posed = asked;
   };
   // Each answer checked on this page goes to the teacher too (the shapes the server takes; a set-up's scene is not one).
-  practice.onAnswer = (linkValue, answer) => {
-    if (role !== 'student' || posed?.id !== linkValue || 'params' in answer) return;
+  effect(() => {
+    const checked = store.checked.value;
+    if (!checked || role !== 'student' || posed?.id !== checked.link || 'params' in checked.answer) return;
     setText(sent, 'Sending your answer to the teacher…');
-    conn?.send({ type: 'answer', question: linkValue, answer });
-  };
+    conn?.send({ type: 'answer', question: checked.link, answer: checked.answer });
+  });
   let classId = '';
   /** Counts the connections asked for: one that a later one replaced before its code loaded is never made (a page joins once). */
   let asks = 0;

@@ -48,8 +48,6 @@ export interface Practice {
   summary(): string | null;
   /** Show the answer of the exercise posed, as "Show me" does (a live class's teacher reveals it to all). */
   reveal(): void;
-  /** Hears each answer checked (the live class sends it to the teacher): the set's link, and the answer. */
-  onAnswer: ((link: string, answer: Answer) => void) | null;
 }
 
 /**
@@ -223,7 +221,6 @@ export function createPractice(
   /** Check an answer, record the try and say what is off. */
   function submit(ex: Exercise, a: Answer): Checked {
     const verdictOf = checkAnswer(ex, a);
-    if (set) api.onAnswer?.(encodePractice(set), a);
     const r = result();
     r.tries++;
     if (verdictOf.correct && !r.revealed) r.correct = true;
@@ -239,8 +236,10 @@ export function createPractice(
       ? { ...verdictOf, message: `${verdictOf.message} One more exercise on this step is added to your set.` }
       : verdictOf;
     showVerdict(told);
+    // (Heard by the API's practice event and by the live class, which sends the answer to the teacher.)
     store.checked.value = {
-      link: set ? encodePractice(set) : '',
+      link: encodePractice(set!),
+      answer: a,
       index: progress!.index,
       kind: ex.kind,
       correct: told.correct,
@@ -431,7 +430,6 @@ export function createPractice(
     next: goOn,
     summary: () => (set && progress ? practiceSummary(set, exercises, progress) : null),
     reveal,
-    onAnswer: null,
   };
   // A practice link (#practice=…) poses its set: the one the page was opened with (once the card is in the
   // page, in a microtask), and one typed or followed later.
