@@ -2,9 +2,10 @@
  * The example deck's driver: reveal.js steps the slides, and each stage
  * slide's data-pipeline is sent to the embedded visualizer through its
  * postMessage bridge (docs/api.md). A self-check slide poses a practice
- * exercise there and shows the verdict the visualizer sends for each answer. The visualizer says `ready` whenever it
- * (re)loads; the deck then sends the current slide again, so it is right
- * after reveal.js unloads and reloads the iframe.
+ * exercise there and shows the verdict the visualizer sends for each
+ * answer. The visualizer says `ready` whenever it (re)loads; the deck then
+ * sends the current slide again, so it is right after reveal.js unloads and
+ * reloads the iframe.
  */
 import Reveal from 'reveal.js';
 import 'reveal.js/reveal.css';

@@ -5,8 +5,9 @@
  * scene, views, session and open question the students follow); students'
  * connections are read-only. A student sends answers as stateless messages,
  * each validated (schema, at most MAX_MESSAGE bytes, RATE per second per
- * connection: guards.mjs), kept in the class's store (classStore.mjs) and then passed to
- * the teacher's connections alone; a student never sees another's. A class
+ * connection: guards.mjs), kept in the class's store (classStore.mjs) and
+ * then passed to the teacher's connections alone; a student never sees
+ * another's. A class
  * and all it did are kept until the teacher ends it or it has been idle
  * IDLE_MS; then they are deleted. What a process holds is bounded (LIMITS).
  *

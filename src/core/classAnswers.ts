@@ -8,7 +8,7 @@
  * right: the projector is in front of the class. The bars by mistake say
  * how many are right and which mistakes the class makes, without names.
  */
-import { matrixLetter, type Exercise, type NamedMistake, type PlaneName } from './practice';
+import { matrixLetter, PLANE_NAMES, type Exercise, type NamedMistake, type PlaneName } from './practice';
 import { checkAnswer, type Answer } from './practiceCheck';
 import type { MistakeId } from './mistakeRules';
 
@@ -168,7 +168,7 @@ export function pictureOf(
   }
   const count = (pick: (a: Answer) => boolean) => judged.filter((j) => pick(j.answer)).length;
   if (ex.kind === 'clipped') {
-    const planes: (PlaneName | 'kept')[] = ['kept', 'left', 'right', 'bottom', 'top', 'near', 'far', 'behind the eye'];
+    const planes: (PlaneName | 'kept')[] = ['kept', ...PLANE_NAMES];
     const right = (p: PlaneName | 'kept') => (p === 'kept' ? ex.planes!.length === 0 : ex.planes!.includes(p));
     return {
       kind: 'bars',

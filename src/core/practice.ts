@@ -33,7 +33,8 @@ export const COMPUTE_SPACES = ['world', 'view', 'clip', 'ndc', 'screen'] as cons
 export type ComputeSpace = (typeof COMPUTE_SPACES)[number];
 
 /** The frustum's faces, named as a student sees them in the picture (top: the image's top edge), and behind the eye. */
-export type PlaneName = 'left' | 'right' | 'bottom' | 'top' | 'near' | 'far' | 'behind the eye';
+export const PLANE_NAMES = ['left', 'right', 'bottom', 'top', 'near', 'far', 'behind the eye'] as const;
+export type PlaneName = (typeof PLANE_NAMES)[number];
 
 /**
  * The faces of the view volume that a point in clip coordinates lies outside

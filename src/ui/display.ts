@@ -9,8 +9,8 @@ import { effect, signal, type Signal } from '@preact/signals-core';
 import type { Space } from '../core/spaces';
 import { gridFor, SIDE_PANELS, type Display, type Panel } from '../state/display';
 
-/** Below this width the views stack in one column and the page scrolls (a phone). */
-const PHONE = '(max-width: 600px)';
+/** Below this width the views stack in one column and the page scrolls, and the bar has its More menu (a phone). */
+export const PHONE = '(max-width: 600px)';
 
 export interface DisplayParts {
   grid: HTMLElement;

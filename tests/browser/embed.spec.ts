@@ -389,15 +389,18 @@ test('embed mode shows exactly the panels asked for: each value alone and every 
   const sets: PanelName[][] = [[], ...PANEL_NAMES.map((p) => [p])];
   for (const [i, a] of PANEL_NAMES.entries()) for (const b of PANEL_NAMES.slice(i + 1)) sets.push([a, b]);
   const wrong: string[] = [];
+  let compared = 0;
   for (const asked of sets) {
     await page.goto(`/?embed=1&views=clip,screen&panels=${asked.join(',')}`);
     // (The cards come with the panels, right after the first frame: once pipeline.practice is there, all are in.)
     await page.waitForFunction(() => typeof window.pipeline?.practice === 'object');
     const shown = await partsShown(page);
     for (const name of PANEL_NAMES)
-      for (const sel of PANEL_PARTS[name])
+      for (const sel of PANEL_PARTS[name]) {
+        compared++;
         if (shown[sel] !== asked.includes(name))
           wrong.push(`panels=${asked.join(',')}: ${sel} is ${shown[sel] ? 'shown' : 'not shown'}`);
+      }
     // Nothing else of the page: no tour, no practice card without a set, no notice.
     for (const sel of ['section.tour', 'section.practice', '.notice'])
       if ((await page.locator(sel).count()) && (await page.locator(sel).first().isVisible()))
@@ -408,6 +411,8 @@ test('embed mode shows exactly the panels asked for: each value alone and every 
     if (panel !== side) wrong.push(`panels=${asked.join(',')}: the panel is ${panel ? 'there' : 'not there'}`);
   }
   expect(wrong).toEqual([]);
+  // None, each of the eight alone and the 28 pairs; each time, the twelve parts.
+  expect([sets.length, compared]).toEqual([37, 37 * 12]);
   await page.goto('/?embed=1&views=clip&panels=probe,strip');
   await page.waitForFunction(() => typeof window.pipeline?.practice === 'object');
   await shot(page, 'embed-panels');

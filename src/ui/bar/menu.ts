@@ -18,16 +18,14 @@ export function placeUnder(popover: HTMLElement, anchor: HTMLElement): void {
   popover.style.top = `${Math.round(r.bottom + 4)}px`;
 }
 
+/** The menu an element is in (the popover nearest above it). */
+const menuOf = (el: HTMLElement) => el.parentElement?.closest('[popover]');
+
 /** The controls of a menu the keys move between: shown, enabled, and not inside a menu of its own within it. */
 function controlsOf(popover: HTMLElement): HTMLElement[] {
   return [
     ...popover.querySelectorAll<HTMLElement>('button, select, input:not([type="hidden"]), a[href], [tabindex="0"]'),
-  ].filter(
-    (el) =>
-      !(el as HTMLButtonElement).disabled &&
-      el.getClientRects().length > 0 &&
-      el.parentElement?.closest('[popover]') === popover,
-  );
+  ].filter((el) => !(el as HTMLButtonElement).disabled && el.getClientRects().length > 0 && menuOf(el) === popover);
 }
 
 const MOVES: Record<string, (i: number, n: number) => number> = {
@@ -52,8 +50,7 @@ export function menu(id: string, text: string, title: string, ...content: Node[]
   button.setAttribute('aria-expanded', 'false');
   button.addEventListener('keydown', (e) => {
     // (A menu's button within another menu, as Share is within a phone's More, is an item there: ↓ goes on to the next.)
-    if (e.key !== 'ArrowDown' || e.altKey || e.ctrlKey || e.metaKey || button.parentElement?.closest('[popover]'))
-      return;
+    if (e.key !== 'ArrowDown' || e.altKey || e.ctrlKey || e.metaKey || menuOf(button)) return;
     e.preventDefault();
     // (Opened as a click opens it: by its invoker.)
     if (!popover.matches(':popover-open')) button.click();
@@ -62,13 +59,7 @@ export function menu(id: string, text: string, title: string, ...content: Node[]
   popover.addEventListener('keydown', (e) => {
     const target = e.target as HTMLElement;
     // (A control in a menu of its own within this one is that menu's.)
-    if (
-      e.altKey ||
-      e.ctrlKey ||
-      e.metaKey ||
-      (target !== popover && target.parentElement?.closest('[popover]') !== popover)
-    )
-      return;
+    if (e.altKey || e.ctrlKey || e.metaKey || (target !== popover && menuOf(target) !== popover)) return;
     if (e.key === 'Escape') {
       // (The popover closes itself; the focus comes back to where the menu was opened.)
       queueMicrotask(() => button.focus());

@@ -6,10 +6,8 @@
  * Nothing lies past the bar's edge, and each control keeps its name, its
  * keys and its listeners (the same elements move).
  */
+import { PHONE } from '../display';
 import { menu } from './menu';
-
-/** The width up to which the bar's controls go into More (style.css hides More above it). */
-const PHONE_BAR = '(max-width: 600px)';
 
 /** The More menu (hidden on a wider bar) for `items`, which stay where they are in the bar until the window is narrow. */
 export function createMoreMenu(items: readonly HTMLElement[]): HTMLElement {
@@ -19,7 +17,8 @@ export function createMoreMenu(items: readonly HTMLElement[]): HTMLElement {
   popover.classList.add('more-menu');
   /** Where each item stands in the bar, to go back to. */
   const places = items.map(() => document.createComment('a control of the bar, in More on a phone'));
-  const narrow = matchMedia(PHONE_BAR);
+  // (style.css shows More at the same width.)
+  const narrow = matchMedia(PHONE);
   const follow = () => {
     // Before the bar's elements are in the page, there is nothing to move yet.
     if (!items.every((el) => el.parentNode)) return;

@@ -5,14 +5,12 @@
  * (practiceRepair.ts). A set-up has none: its answer is the scene.
  */
 import { answerParts, type Answer } from '../../core/practiceCheck';
-import { type Exercise, matrixLetter, type PlaneName } from '../../core/practice';
+import { type Exercise, matrixLetter, PLANE_NAMES } from '../../core/practice';
 import type { Rows } from '../../core/mat4';
 import { h, setText } from '../dom';
 import { formatNumber } from '../format';
 import { parseNumber } from '../parse';
 import { repairFields, type RepairFields } from './practiceRepair';
-
-const PLANES: PlaneName[] = ['left', 'right', 'bottom', 'top', 'near', 'far', 'behind the eye'];
 
 /** The labels of an answer's number fields: each part with its unit, `x (px)`. */
 export const partLabels = (ex: Exercise): string[] =>
@@ -79,7 +77,7 @@ export function createAnswerFields(setMatrix: (stage: string, rows: Rows) => str
       ex.kind === 'clipped'
         ? [
             'kept',
-            ...PLANES.map((p) => `cut by ${p === 'behind the eye' ? 'w > 0 (behind the eye)' : `the ${p} plane`}`),
+            ...PLANE_NAMES.map((p) => `cut by ${p === 'behind the eye' ? 'w > 0 (behind the eye)' : `the ${p} plane`}`),
           ]
         : ex.options!.map((_, k) => `matrix ${matrixLetter(k)}`);
     choices.forEach((c, k) => {
@@ -113,7 +111,7 @@ export function createAnswerFields(setMatrix: (stage: string, rows: Rows) => str
     if (!chosen) return 'Choose one first.';
     const k = Number(chosen.value);
     if (ex.kind === 'matrix') return { option: k };
-    return k === 0 ? { kept: true } : { plane: PLANES[k - 1]! };
+    return k === 0 ? { kept: true } : { plane: PLANE_NAMES[k - 1]! };
   }
 
   return {

@@ -5,7 +5,7 @@
  * It comes with the teaching panels (right after the first frame).
  */
 import * as v from 'valibot';
-import type { Exercise, NamedMistake } from '../../core/practice';
+import { type Exercise, type NamedMistake, PLANE_NAMES } from '../../core/practice';
 import type { Rows } from '../../core/mat4';
 import type { Verdict } from '../../core/practiceCheck';
 import { partLabels } from './answerFields';
@@ -41,7 +41,7 @@ export const AnswerSchema = v.union(
   [
     v.strictObject({ numbers: v.pipe(v.array(v.number()), v.maxLength(8)) }),
     v.strictObject({ kept: v.literal(true) }),
-    v.strictObject({ plane: v.picklist(['left', 'right', 'bottom', 'top', 'near', 'far', 'behind the eye'] as const) }),
+    v.strictObject({ plane: v.picklist(PLANE_NAMES) }),
     v.strictObject({ option: v.pipe(v.number(), v.integer()) }),
     v.strictObject({
       matrix: v.pipe(v.array(v.pipe(v.array(v.pipe(v.number(), v.finite())), v.length(4))), v.length(4)),
