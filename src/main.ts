@@ -2,6 +2,8 @@
 import './style.css';
 import { SPACES, STAGE_INFO } from './core/spaces';
 import { createStore } from './state/store';
+import { setShaderEngine } from './state/shaderEngine';
+import { createShaderEngine } from './render/shaderRun';
 import { createPipelineApi, type PipelineApi } from './api/pipelineApi';
 import { createViewsLayout } from './ui/views/viewsLayout';
 import { createBar } from './ui/bar/bar';
@@ -48,6 +50,8 @@ const storage = (() => {
     return null;
   }
 })();
+// The student's vertex shader runs in WebGL 2 (its own context, made when a shader first needs it): a link's shader is compiled before it is taken.
+setShaderEngine(createShaderEngine());
 // The teapot comes from a three.js add-on, loaded when a scene asks for it.
 const asksTeapot = (q: string | null) => q !== null && new URLSearchParams(q).get('model') === 'teapot';
 if (asksTeapot(location.search)) await loadTeapot().catch(() => {});

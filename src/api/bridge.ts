@@ -36,6 +36,11 @@ const METHODS = {
   png: v.strictTuple([v.optional(v.picklist(SPACES, `the view must be one of ${SPACES.join(', ')}`))]),
   /** A practice set: an action of pipeline.practice (start, state, answer, next, summary, leave) and its argument. */
   practice: v.strictTuple([v.pipe(v.string(), v.maxLength(20)), v.optional(v.unknown())]),
+  /** The vertex shader: set (its source), get, reset. */
+  shader: v.strictTuple([
+    v.picklist(['set', 'get', 'reset'], 'shader takes set, get or reset'),
+    v.optional(v.unknown()),
+  ]),
   /** Send the events of that kind to the sender from now on. */
   subscribe: v.strictTuple([v.picklist(API_EVENTS, `the event must be one of ${API_EVENTS.join(', ')}`)]),
   unsubscribe: v.strictTuple([v.picklist(API_EVENTS, `the event must be one of ${API_EVENTS.join(', ')}`)]),
@@ -114,6 +119,9 @@ export async function handleRequest(
       const actions = Object.keys(api.practice);
       if (!actions.includes(action)) throw new Error(`practice takes one of ${actions.join(', ')}`);
       result = (api.practice[action as keyof typeof api.practice] as (x?: unknown) => unknown)(value);
+    } else if (method === 'shader') {
+      const [action, source] = a.output as ['set' | 'get' | 'reset', unknown];
+      result = await (action === 'set' ? api.shader.set(source) : api.shader[action]());
     } else {
       result = await (api[method] as (...x: unknown[]) => unknown)(
         ...(a.output as unknown[]).filter((x) => x !== undefined),

@@ -12,6 +12,21 @@ import type { CheckedAnswer, SetResult, Store } from '../state/store';
 import { patchDisplay, type Display } from '../state/display';
 import { getSession, setSession, type Session } from '../state/session';
 import type { Snapshot } from '../ui/bar/exportPng';
+import { DEFAULT_VERTEX_SHADER } from '../core/vertexShader';
+import { shaderMessages } from '../state/shaderEngine';
+
+/** What `shader.set` answers: each error on its line of the source (null: the whole source), in words. */
+export type ShaderSetResult = { ok: true } | { ok: false; errors: { line: number | null; message: string }[] };
+
+/** The vertex shader the page runs (src/core/vertexShader.ts, docs/api.md). */
+export interface ShaderApi {
+  /** Compile and run this source; on an error nothing changes and each error is given with its line. */
+  set(source: unknown): Promise<ShaderSetResult>;
+  /** The source that runs (the default's text when it is the default). */
+  get(): string;
+  /** Back to the default shader, P · V · M · (p, 1) (one undo step, none when it is already). */
+  reset(): { ok: true };
+}
 
 export interface MatricesJson {
   /** M_object→world */
@@ -67,6 +82,8 @@ export interface PipelineApi {
   /** Each answer checked in practice (by the student or by `practice.answer`). */
   on(event: 'practice', fn: (checked: CheckedAnswer) => void): () => void;
   on(event: ApiEvent, fn: (value: never) => void): () => void;
+  /** The vertex shader the page runs. */
+  readonly shader: ShaderApi;
   /** Practice sets (src/ui/practice/practiceApi.ts); there once the teaching panels have come, right after the first frame. */
   practice?: PracticeApi;
   /** A live class (src/ui/classroom/classCard.ts, docs/classroom.md); there once the teaching panels have come. */
@@ -133,6 +150,28 @@ export function createPipelineApi(
         };
       if (JSON.stringify(r.display) !== JSON.stringify(display.peek())) display.value = r.display;
       return { ok: true };
+    },
+    shader: {
+      async set(source) {
+        if (typeof source !== 'string')
+          return { ok: false, errors: [{ line: null, message: 'shader.set takes the shader’s source, as text.' }] };
+        const messages = shaderMessages(source);
+        if (messages.length)
+          return {
+            ok: false,
+            errors: messages.map((m) => ({
+              line: m.line,
+              message: m.explanation ? `${m.driver} — ${m.explanation}` : m.driver,
+            })),
+          };
+        const r = store.setState({ shader: source });
+        return r.ok ? { ok: true } : { ok: false, errors: r.errors.map((e) => ({ line: null, message: e.message })) };
+      },
+      get: () => store.doc.value.shader ?? DEFAULT_VERTEX_SHADER,
+      reset() {
+        store.setState({ shader: null });
+        return { ok: true };
+      },
     },
     getSession: () => getSession(store),
     setSession: (patch) => setSession(store, patch),

@@ -62,29 +62,45 @@ class Floats {
   }
 }
 
-export function clipMesh(model: Model, clipFromObject: Mat4, range: DepthRange): ClippedMesh {
+/** The model's vertices in clip coordinates, x y z w each: clipFromObject · (p, 1). */
+export function clipCoordinates(model: Model, clipFromObject: Mat4): Float64Array {
   const v = model.vertices,
     m = clipFromObject;
   const n = v.length / 3;
-  // The planes as rows of coefficients a (inside where a · c − offset ≥ 0), for the loop below.
-  const planes = clipPlanes(range);
-  const A = Float64Array.from(planes.flatMap((p) => p.a));
-  const offset = Float64Array.from(planes.map((p) => (p.id === 'w>0' ? MIN_W : 0)));
   const clip = new Float64Array(4 * n);
-  const code = new Uint8Array(n);
-  let behindEye = 0;
   for (let i = 0; i < n; i++) {
     const x = v[3 * i]!,
       y = v[3 * i + 1]!,
       z = v[3 * i + 2]!;
-    const cx = m[0]! * x + m[4]! * y + m[8]! * z + m[12]!;
-    const cy = m[1]! * x + m[5]! * y + m[9]! * z + m[13]!;
-    const cz = m[2]! * x + m[6]! * y + m[10]! * z + m[14]!;
-    const cw = m[3]! * x + m[7]! * y + m[11]! * z + m[15]!;
-    clip[4 * i] = cx;
-    clip[4 * i + 1] = cy;
-    clip[4 * i + 2] = cz;
-    clip[4 * i + 3] = cw;
+    clip[4 * i] = m[0]! * x + m[4]! * y + m[8]! * z + m[12]!;
+    clip[4 * i + 1] = m[1]! * x + m[5]! * y + m[9]! * z + m[13]!;
+    clip[4 * i + 2] = m[2]! * x + m[6]! * y + m[10]! * z + m[14]!;
+    clip[4 * i + 3] = m[3]! * x + m[7]! * y + m[11]! * z + m[15]!;
+  }
+  return clip;
+}
+
+export function clipMesh(model: Model, clipFromObject: Mat4, range: DepthRange): ClippedMesh {
+  return clipMeshAt(model, clipCoordinates(model, clipFromObject), range);
+}
+
+/**
+ * The model clipped, its vertices at the given clip coordinates (x y z w per
+ * vertex: P V M p, or what the student's vertex shader wrote to gl_Position).
+ */
+export function clipMeshAt(model: Model, clip: ArrayLike<number>, range: DepthRange): ClippedMesh {
+  const n = model.vertices.length / 3;
+  // The planes as rows of coefficients a (inside where a · c − offset ≥ 0), for the loop below.
+  const planes = clipPlanes(range);
+  const A = Float64Array.from(planes.flatMap((p) => p.a));
+  const offset = Float64Array.from(planes.map((p) => (p.id === 'w>0' ? MIN_W : 0)));
+  const code = new Uint8Array(n);
+  let behindEye = 0;
+  for (let i = 0; i < n; i++) {
+    const cx = clip[4 * i]!,
+      cy = clip[4 * i + 1]!,
+      cz = clip[4 * i + 2]!,
+      cw = clip[4 * i + 3]!;
     if (!(cw > 0)) behindEye++;
     let bits = 0;
     for (let k = 0; k < offset.length; k++) {
@@ -138,9 +154,9 @@ export function clipMesh(model: Model, clipFromObject: Mat4, range: DepthRange):
       continue;
     }
     if ((code[a]! | code[b]! | code[c]!) === 0) {
-      corner(t, clip.subarray(4 * a, 4 * a + 4), a, b, c, 1, 0, 0);
-      corner(t, clip.subarray(4 * b, 4 * b + 4), a, b, c, 0, 1, 0);
-      corner(t, clip.subarray(4 * c, 4 * c + 4), a, b, c, 0, 0, 1);
+      corner(t, at(a), a, b, c, 1, 0, 0);
+      corner(t, at(b), a, b, c, 0, 1, 0);
+      corner(t, at(c), a, b, c, 0, 0, 1);
       continue;
     }
     const poly = clipPolygon([at(a), at(b), at(c)], range);

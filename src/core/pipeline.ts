@@ -284,10 +284,22 @@ export interface Trace {
 
 /** The trace of an object-space point p through the pipeline: p → M p → V M p → P V M p → ÷w → viewport. */
 export function trace(pl: Pipeline, p: Vec3): Trace {
+  return traceWithClip(pl, p, null);
+}
+
+/**
+ * The trace of p when its clip coordinates are given (the student's vertex
+ * shader made them, gl_Position): object, world and view as the matrices
+ * give them, then the given clip position through the same division and
+ * viewport as P V M p would go (null: P V M p itself).
+ */
+export function traceWithClip(pl: Pipeline, p: Vec3, given: ArrayLike<number> | null): Trace {
   const object: [number, number, number, number] = [p[0], p[1], p[2], 1];
   const world = transform(pl.worldFromObject, object);
   const view = transform(pl.viewFromWorld, world);
-  const clip = transform(pl.clipFromView, view);
+  const clip: [number, number, number, number] = given
+    ? [given[0]!, given[1]!, given[2]!, given[3]!]
+    : transform(pl.clipFromView, view);
   const div = ndcFromClip(clip);
   if (div.kind === 'behind-eye') return { object, world, view, clip, ndc: null, screen: null };
   const [sx, sy, sz] = transform(pl.screenFromNdc, [div.ndc[0], div.ndc[1], div.ndc[2], 1]);

@@ -119,6 +119,30 @@ export function shaderSourceProblem(source: unknown): string | null {
   return null;
 }
 
+/**
+ * What stops a source before the driver sees it, each on its line: its size
+ * or text (shaderSourceProblem), and loops. A loop is refused because one
+ * that runs too long stalls the GPU, and with it every view of the page; a
+ * vertex shader for gl_Position needs none, and without loops the work per
+ * vertex is bounded by the source's length.
+ */
+export function sourceMessages(source: unknown): ShaderMessage[] {
+  const problem = shaderSourceProblem(source);
+  if (problem !== null) return [{ line: null, driver: problem, explanation: null }];
+  const text = withoutComments(source as string);
+  const out: ShaderMessage[] = [];
+  for (const m of text.matchAll(/\b(for|while|do)\b/g)) {
+    const line = text.slice(0, m.index).split('\n').length;
+    out.push({
+      line,
+      driver: `'${m[1]}' : loops are not run on this page`,
+      explanation:
+        'A loop that runs too long would stall the GPU, and every view with it, so this page runs shaders without loops; gl_Position needs none.',
+    });
+  }
+  return out;
+}
+
 /** A message about the shader: the line it is on (1-based; null for the whole shader), the driver's words, and ours. */
 export interface ShaderMessage {
   line: number | null;

@@ -24,6 +24,8 @@ export type WorkedStep =
       rows: ProductRow[];
     }
   | { kind: 'division'; w: number; rows: { name: string; numerator: number; result: number }[] }
+  /** The student's vertex shader in place of the three products: its gl_Position for the point. */
+  | { kind: 'shader'; input: number[]; clip: number[] }
   | { kind: 'behind-eye'; w: number };
 
 function product(m: Mat4, input: number[], names: string[]): ProductRow[] {
@@ -33,20 +35,36 @@ function product(m: Mat4, input: number[], names: string[]): ProductRow[] {
   });
 }
 
-/** The five stages for an object-space point p. */
-export function workedSteps(pl: Pipeline, p: readonly [number, number, number]): WorkedStep[] {
+/**
+ * The five stages for an object-space point p. Where the student's vertex
+ * shader gave the point's clip coordinates (`shaderClip`, its gl_Position),
+ * that one step stands for the three products, and the division and the
+ * viewport act on what it gave.
+ */
+export function workedSteps(
+  pl: Pipeline,
+  p: readonly [number, number, number],
+  shaderClip: ArrayLike<number> | null = null,
+): WorkedStep[] {
   const object = [p[0], p[1], p[2], 1];
-  const modeling = product(pl.worldFromObject, object, ['x_world', 'y_world', 'z_world', 'w_world']);
-  const world = modeling.map((r) => r.result);
-  const viewing = product(pl.viewFromWorld, world, ['x_view', 'y_view', 'z_view', 'w_view']);
-  const view = viewing.map((r) => r.result);
-  const projection = product(pl.clipFromView, view, ['x_clip', 'y_clip', 'z_clip', 'w_clip']);
-  const clip = projection.map((r) => r.result);
-  const steps: WorkedStep[] = [
-    { kind: 'product', stage: 'modeling', symbol: 'M_object→world', input: object, rows: modeling },
-    { kind: 'product', stage: 'viewing', symbol: 'M_world→view', input: world, rows: viewing },
-    { kind: 'product', stage: 'projection', symbol: 'M_projection', input: view, rows: projection },
-  ];
+  const steps: WorkedStep[] = [];
+  let clip: number[];
+  if (shaderClip) {
+    clip = [shaderClip[0]!, shaderClip[1]!, shaderClip[2]!, shaderClip[3]!];
+    steps.push({ kind: 'shader', input: object, clip });
+  } else {
+    const modeling = product(pl.worldFromObject, object, ['x_world', 'y_world', 'z_world', 'w_world']);
+    const world = modeling.map((r) => r.result);
+    const viewing = product(pl.viewFromWorld, world, ['x_view', 'y_view', 'z_view', 'w_view']);
+    const view = viewing.map((r) => r.result);
+    const projection = product(pl.clipFromView, view, ['x_clip', 'y_clip', 'z_clip', 'w_clip']);
+    clip = projection.map((r) => r.result);
+    steps.push(
+      { kind: 'product', stage: 'modeling', symbol: 'M_object→world', input: object, rows: modeling },
+      { kind: 'product', stage: 'viewing', symbol: 'M_world→view', input: world, rows: viewing },
+      { kind: 'product', stage: 'projection', symbol: 'M_projection', input: view, rows: projection },
+    );
+  }
   const w = clip[3]!;
   if (!(w > 0)) return [...steps, { kind: 'behind-eye', w }];
   const ndc = [clip[0]! / w, clip[1]! / w, clip[2]! / w];

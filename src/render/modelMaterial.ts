@@ -7,6 +7,10 @@
  *   or at    displayFromSpace · (h.xyz / h.w)     (NDC: the perspective division)
  *   or h is WebGL's own gl_Position               (the camera's image for the screen view)
  *
+ * From clip space on, h may be what the student's vertex shader wrote to
+ * gl_Position instead: h = spaceFromClip · clipPosition (clipGiven = 1; the
+ * clip coordinates come per vertex, store.shaderClip).
+ *
  * Back faces are drawn darker (a reflection turns front faces into back
  * faces). In the clip view the colour shows w; in the clip and NDC views the
  * parts outside the view volume are ghosted.
@@ -18,6 +22,10 @@ const MODE_NUMBER: Record<ModelMode, number> = { affine: 0, clip: 1, ndc: 2, ima
 
 const vertexShader = /* glsl */ `
 uniform mat4 spaceFromObject;
+/** The student's shader (clipGiven = 1): h = spaceFromClip · clipPosition, its gl_Position taken on (clip, NDC, the camera's image). */
+uniform float clipGiven;
+uniform mat4 spaceFromClip;
+attribute vec4 clipPosition;
 /** projectionMatrix · viewMatrix · displayFromSpace, folded on the CPU before each draw (bindGlFromShown): two matrix products per vertex, as a plain three.js material. */
 uniform mat4 glFromShown;
 uniform float morph;
@@ -38,7 +46,7 @@ void main() {
   vUvw = vec3(uv, 1.0);
   // Only a point model (drawn as points) uses it.
   gl_PointSize = pointSize;
-  vec4 h = spaceFromObject * vec4(position, 1.0);
+  vec4 h = clipGiven > 0.5 ? spaceFromClip * clipPosition : spaceFromObject * vec4(position, 1.0);
 #if MODE == 3
   gl_Position = h;
   if (affine > 0.5) vUvw = vec3(uv * h.w, h.w);
@@ -115,6 +123,8 @@ void main() {
 export interface ModelMaterial extends ShaderMaterial {
   uniforms: {
     spaceFromObject: { value: Matrix4 };
+    clipGiven: { value: number };
+    spaceFromClip: { value: Matrix4 };
     displayFromSpace: { value: Matrix4 };
     glFromShown: { value: Matrix4 };
     wRange: { value: Vector2 };
@@ -136,6 +146,8 @@ export function createModelMaterial(mode: ModelMode): ModelMaterial {
     defines: { MODE: MODE_NUMBER[mode] },
     uniforms: {
       spaceFromObject: { value: new Matrix4() },
+      clipGiven: { value: 0 },
+      spaceFromClip: { value: new Matrix4() },
       displayFromSpace: { value: new Matrix4() },
       glFromShown: { value: new Matrix4() },
       wRange: { value: new Vector2(0, 1) },

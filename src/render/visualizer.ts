@@ -11,10 +11,10 @@ import { deferredEffect, frameDrawn, isHeavyScene, setHeavyScene, viewsFrameDue 
 import { sameSignature } from './signature';
 import { pickIndexOf } from './pickIndex';
 import { vertexCount, vertexOf, type Model } from '../core/models';
-import { trace } from '../core/pipeline';
+import { traceWithClip } from '../core/pipeline';
 import type { Space } from '../core/spaces';
 import type { Store } from '../state/store';
-import { modelGeometry, whenWideLinesLoad } from './primitives';
+import { modelGeometry, setShaderClip, whenWideLinesLoad } from './primitives';
 import { afterFirstFrameLoad } from './firstFrame';
 import { renderLabelLayers } from './labelLayer';
 import type { Editor } from './handles/editor';
@@ -127,6 +127,8 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
   // Model geometry, rebuilt only when the model changes.
   let geometry: BufferGeometry | null = null;
   let geometryOf: Model | null = null;
+  /** The student's gl_Position the geometry holds (store.shaderClip). */
+  let geometryClip: Float32Array | null = null;
   // The views follow the store in the frame that draws them, once however many changes came before.
   let updateViews: (() => void) | null = null;
   const flushViews = () => {
@@ -147,10 +149,18 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
         geometryOf = model;
         setHeavyScene(model.triangles.length / 3 > HEAVY_TRIANGLES);
         pickIndexOf(model); // a large model's picking hierarchy starts building in a worker now
+        geometryClip = null;
+      }
+      const shaderClip = store.shaderClip.value;
+      if (shaderClip !== geometryClip) {
+        setShaderClip(geometry, model, shaderClip);
+        geometryClip = shaderClip;
       }
       const n = vertexCount(model);
       const vertexTraces = model.numbered
-        ? Array.from({ length: n }, (_, i) => trace(pipeline, vertexOf(model, i)))
+        ? Array.from({ length: n }, (_, i) =>
+            traceWithClip(pipeline, vertexOf(model, i), shaderClip ? shaderClip.subarray(4 * i, 4 * i + 4) : null),
+          )
         : [];
       const ctx = {
         pipeline,
@@ -164,6 +174,7 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
         zFight: store.zFight.value,
         vertexTraces,
         blind: store.blind.value,
+        shaderClip,
       };
       for (const v of views) v.update(ctx);
       requestRender();

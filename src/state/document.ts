@@ -9,6 +9,8 @@ import { MODEL_IDS, MODEL_TITLES, modelById, modelReady, vertexCount } from '../
 import { computePipeline, type Pipeline, type PipelineParams } from '../core/pipeline';
 import { GRAPHICS_APIS } from '../core/conventions';
 import type { Problem } from '../core/validate';
+import { DEFAULT_VERTEX_SHADER, type ShaderMessage } from '../core/vertexShader';
+import { shaderMessages } from './shaderEngine';
 
 export const DOCUMENT_VERSION = 1;
 
@@ -61,6 +63,11 @@ export const DocumentSchema = obj({
   api: v.picklist(GRAPHICS_APIS, (issue) => `must be one of ${GRAPHICS_APIS.join(', ')}, not ${describe(issue.input)}`),
   /** Index of the probed vertex in the model's vertex list. */
   probe: v.pipe(num, v.integer('must be a whole number'), v.minValue(0, 'must be 0 or more')),
+  /**
+   * The vertex shader's GLSL source (src/core/vertexShader.ts); null for the
+   * default, P · V · M · (p, 1), which the matrices draw without running it.
+   */
+  shader: v.nullable(v.string((issue) => `must be the shader's text or null, not ${describe(issue.input)}`)),
 });
 
 export type DocumentState = v.InferOutput<typeof DocumentSchema> & PipelineParams;
@@ -89,14 +96,18 @@ export function defaultDocument(): DocumentState {
     viewport: { x: 0, y: 0, width: 600, height: 400, near: 0, far: 1 },
     api: 'opengl',
     probe: 7,
+    shader: null,
   };
 }
 
 /**
  * Keep the document consistent after a patch: while `aspectLinked`, a follows
  * w_s / h_s; a patch that sets a to another value unlinks it (the user meant that a).
+ * A shader that is the default's text is held as null.
  */
-export function normalizeDocument(next: DocumentState, patch: unknown): DocumentState {
+export function normalizeDocument(given: DocumentState, patch: unknown): DocumentState {
+  // The default shader's own text is the default: null, drawn by the matrices.
+  const next = given.shader === DEFAULT_VERTEX_SHADER ? { ...given, shader: null } : given;
   const pr = next.projection;
   const w = next.viewport.width,
     h = next.viewport.height;
@@ -108,6 +119,12 @@ export function normalizeDocument(next: DocumentState, patch: unknown): Document
   if (pr.perspective.aspect === w / h) return next;
   return { ...next, projection: { ...pr, perspective: { ...pr.perspective, aspect: w / h } } };
 }
+
+/** A shader's message as a problem of the document: its line, the driver's words and ours. */
+export const shaderProblem = (m: ShaderMessage): Problem => ({
+  path: 'shader',
+  message: `The vertex shader${m.line !== null ? `, line ${m.line}` : ''}: ${m.driver}${m.explanation ? ` ${m.explanation}` : ''}`,
+});
 
 /** The dotted path of a valibot issue, e.g. 'projection.perspective.near'. */
 function pathOf(issue: v.BaseIssue<unknown>): string {
@@ -137,6 +154,7 @@ export function checkDocument(doc: unknown): { problems: Problem[]; pipeline?: P
   const r = computePipeline(d);
   if (!r.ok) problems.push(...r.problems);
   const pipeline = r.ok ? r.pipeline : undefined;
+  if (d.shader !== null) problems.push(...shaderMessages(d.shader).map(shaderProblem));
   if (!modelReady(d.model)) {
     problems.push({
       path: 'model',

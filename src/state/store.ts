@@ -11,8 +11,9 @@ import type { AnswerDot } from '../core/classAnswers';
 import type { Answer } from '../core/practiceCheck';
 import { batch, computed, signal, type ReadonlySignal, type Signal } from '@preact/signals-core';
 import { modelById, modelReady, registerModel, vertexCount, vertexOf, type Model } from '../core/models';
-import { computePipeline, trace, type Pipeline, type Trace } from '../core/pipeline';
-import { CPU_CLIP_LIMIT, clipMesh, type ClippedMesh } from '../core/clipMesh';
+import { computePipeline, traceWithClip, type Pipeline, type Trace } from '../core/pipeline';
+import { CPU_CLIP_LIMIT, clipMesh, clipMeshAt, type ClippedMesh } from '../core/clipMesh';
+import { shaderEngine } from './shaderEngine';
 import { gestureEnded, gestureStep } from './deferred';
 import type { Problem } from '../core/validate';
 import { checkDocument, defaultDocument, normalizeDocument, validateDocument, type DocumentState } from './document';
@@ -52,6 +53,12 @@ export interface Store {
   readonly pipeline: ReadonlySignal<Pipeline>;
   /** The probed vertex in all six spaces. */
   readonly probe: ReadonlySignal<Trace>;
+  /**
+   * What the student's vertex shader wrote to gl_Position for each vertex, x y z w
+   * each (null: the default shader, and the matrices draw, P · V · M · p). From
+   * clip space on, everything follows it: the probe, clipping, the views.
+   */
+  readonly shaderClip: ReadonlySignal<Float32Array | null>;
   /** Session state (never in a link, never undone): the division morph s ∈ [0, 1] of the clip view. */
   readonly morph: Signal<number>;
   /** Session state: show the wrong order, dividing by w before clipping (the NDC view wraps around). */
@@ -112,23 +119,47 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
     if (!r.ok) throw new Error('unreachable: the document was validated'); // documents are validated before they are set
     return r.pipeline;
   });
-  const probe = computed(() => trace(pipeline.value, vertexOf(model.value, doc.value.probe)));
+  const shaderClip = computed(() => {
+    const source = doc.value.shader,
+      engine = shaderEngine();
+    if (source === null || !engine) return null;
+    engine.generation.value; // (a context made anew: run again)
+    const p = pipeline.value;
+    return engine.run(source, model.value.vertices, {
+      modelMatrix: p.worldFromObject,
+      viewMatrix: p.viewFromWorld,
+      projectionMatrix: p.clipFromView,
+    });
+  });
+  const probe = computed(() => {
+    const i = doc.value.probe,
+      given = shaderClip.value;
+    return traceWithClip(pipeline.value, vertexOf(model.value, i), given ? given.subarray(4 * i, 4 * i + 4) : null);
+  });
   // Clipped again only when what it depends on changed (an edit of the viewport, say, keeps it).
-  let lastClip: { model: Model; clipFromObject: readonly number[]; range: string; result: ClippedMesh | null } | null =
-    null;
+  let lastClip: {
+    model: Model;
+    clipFromObject: readonly number[];
+    given: Float32Array | null;
+    range: string;
+    result: ClippedMesh | null;
+  } | null = null;
   const clipped = computed(() => {
     const m = model.value,
       clipFromObject = pipeline.value.clipFromObject,
+      given = shaderClip.value,
       range = doc.value.depth.range;
     if (
       lastClip &&
       lastClip.model === m &&
       lastClip.range === range &&
-      lastClip.clipFromObject.every((x, i) => x === clipFromObject[i])
+      lastClip.given === given &&
+      (given !== null || lastClip.clipFromObject.every((x, i) => x === clipFromObject[i]))
     )
       return lastClip.result;
-    const result = m.triangles.length / 3 <= CPU_CLIP_LIMIT ? clipMesh(m, clipFromObject, range) : null;
-    lastClip = { model: m, clipFromObject: Array.from(clipFromObject), range, result };
+    const small = m.triangles.length / 3 <= CPU_CLIP_LIMIT;
+    const result = !small ? null : given ? clipMeshAt(m, given, range) : clipMesh(m, clipFromObject, range);
+    lastClip = { model: m, clipFromObject: Array.from(clipFromObject), given, range, result };
     return result;
   });
   /** An undo step: the document, and the file model it showed (the `file` id names whichever was read last). */
@@ -255,6 +286,7 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
     model,
     pipeline,
     probe,
+    shaderClip,
     undoable,
     setState: (patch, options = {}) => set(patch, options),
     commit,

@@ -197,6 +197,11 @@ export const PARAMS: Readonly<Record<string, Param>> = {
     (d) => d.probe,
     (probe) => ({ probe }),
   ),
+  // The vertex shader's source as it is (null, the default, is not written); the document compiles it before it is taken.
+  shader: {
+    write: (d) => d.shader,
+    read: (t) => ({ shader: t }),
+  },
 };
 
 /** The query string for a document: `v` and every parameter that differs from the defaults. */

@@ -1,8 +1,14 @@
+import { DEFAULT_VERTEX_SHADER, shaderWithBody } from '../../src/core/vertexShader';
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { PARAMS, applyLink, changedParams, decodeQuery, encodeQuery } from '../../src/state/url';
 import { createStore } from '../../src/state/store';
 import { defaultDocument } from '../../src/state/document';
+
+/** A shader no matrix can stand for: each vertex lifted by 0.2 · sin(4x). */
+const WAVE = shaderWithBody(
+  'vec3 p = position;\np.y += 0.2 * sin(4.0 * p.x);\ngl_Position = projectionMatrix * viewMatrix * modelMatrix * vec4(p, 1.0);',
+);
 
 describe('the document in the URL', () => {
   it('the default scene is just the version', () => {
@@ -169,7 +175,23 @@ describe('every parameter of the link', () => {
     ],
     ['vpdepth', '0.25,0.75', (d) => [d.viewport.near, d.viewport.far], [0.25, 0.75]],
     ['probe', '3', (d) => d.probe, 3],
+    ['shader', encodeURIComponent(WAVE), (d) => d.shader, WAVE],
   ];
+
+  it('refuses a shader that cannot run, with its message, and keeps the default shader; the default’s own text is held as the default', () => {
+    const a = createStore();
+    const loop = shaderWithBody('for (int i = 0; i < 9; i++) {}\ngl_Position = vec4(position, 1.0);');
+    const problems = applyLink(a.setState, decodeQuery(`?near=2&shader=${encodeURIComponent(loop)}`));
+    expect(problems.map((p) => p.path)).toEqual(['shader']);
+    expect(problems[0]!.message).toMatch(/line 6: 'for' : loops are not run on this page/);
+    expect(a.doc.value.shader).toBeNull();
+    expect(a.doc.value.projection.perspective.near).toBe(2);
+    const huge = `${DEFAULT_VERTEX_SHADER}//${'x'.repeat(17000)}`;
+    expect(applyLink(a.setState, decodeQuery(`?shader=${encodeURIComponent(huge)}`))[0]!.message).toMatch(/16 kB/);
+    expect(applyLink(a.setState, decodeQuery(`?shader=${encodeURIComponent(DEFAULT_VERTEX_SHADER)}`))).toEqual([]);
+    expect(a.doc.value.shader).toBeNull();
+    expect(new URLSearchParams(encodeQuery(a.doc.value)).has('shader')).toBe(false);
+  });
 
   it('covers every parameter', () => {
     expect(CASES.map((c) => c[0]).sort()).toEqual(Object.keys(PARAMS).sort());
@@ -180,7 +202,7 @@ describe('every parameter of the link', () => {
     expect(applyLink(a.setState, decodeQuery(`?${key}=${text}`))).toEqual([]);
     expect(get(a.doc.value)).toEqual(want);
     const written = new URLSearchParams(encodeQuery(a.doc.value));
-    if (key !== 'aspect') expect(written.get(key)).toBe(text);
+    if (key !== 'aspect') expect(written.get(key)).toBe(decodeURIComponent(text));
     const b = createStore();
     applyLink(b.setState, decodeQuery(encodeQuery(a.doc.value)));
     expect(b.doc.value).toEqual(a.doc.value);

@@ -11,6 +11,7 @@ import {
   SHADER_PRESETS,
   shaderSourceProblem,
   shaderWithBody,
+  sourceMessages,
   writesGlPosition,
 } from '../../src/core/vertexShader';
 
@@ -138,5 +139,23 @@ describe('the vertex shader', () => {
     ]);
     expect(explainShaderLog('', DEFAULT_VERTEX_SHADER)).toEqual([]);
     expect(explainShaderLog('\n \n', DEFAULT_VERTEX_SHADER)).toEqual([]);
+  });
+
+  it('refuses loops on their lines before the driver sees them (a runaway loop would stall every view), and not a word in a comment', () => {
+    const src = shaderWithBody(
+      '// for each vertex, do this:\nfloat s = 0.0;\nfor (int i = 0; i < 3; i++) s += 1.0;\nwhile (s > 0.0) s -= 1.0;\ngl_Position = vec4(position, s);',
+    );
+    const m = sourceMessages(src);
+    expect(m.map((x) => [x.line, x.driver])).toEqual([
+      [HEAD_LINES + 3, "'for' : loops are not run on this page"],
+      [HEAD_LINES + 4, "'while' : loops are not run on this page"],
+    ]);
+    expect(m[0]!.explanation).toMatch(/stall the GPU/);
+    expect(sourceMessages(DEFAULT_VERTEX_SHADER)).toEqual([]);
+    expect(sourceMessages(7)[0]!.driver).toBe('The shader must be text.');
+    // A name that only holds the word is no loop.
+    expect(
+      sourceMessages(shaderWithBody('float format = 1.0; float done = 2.0;\ngl_Position = vec4(position, format);')),
+    ).toEqual([]);
   });
 });

@@ -3,7 +3,7 @@
  * GPU, inside the box [−1, 1]³ ([−1, 1]² × [0, 1] under the [0, 1] depth range).
  */
 import { BufferAttribute, BufferGeometry, Mesh, PerspectiveCamera } from 'three';
-import type { Mat4 } from '../../core/mat4';
+import { identity, type Mat4 } from '../../core/mat4';
 import type { Pipeline, Trace } from '../../core/pipeline';
 import { BOX_EDGES, ndcCorners } from '../../core/volume';
 import { Dots, Triad, UNIT, boxSegments, type P3 } from '../primitives';
@@ -42,6 +42,9 @@ export class NdcView extends SpaceView {
   }
   protected spaceFromObject(p: Pipeline): Mat4 {
     return p.clipFromObject;
+  }
+  protected override spaceFromClip(): Mat4 {
+    return identity();
   }
   protected updateFurniture(ctx: ViewContext): void {
     const p = ctx.pipeline;

@@ -138,6 +138,9 @@ export class ScreenView extends SpaceView {
   protected spaceFromObject(p: Pipeline): Mat4 {
     return multiply(glClipFromClip(p.depth), p.clipFromObject);
   }
+  protected override spaceFromClip(p: Pipeline): Mat4 {
+    return glClipFromClip(p.depth);
+  }
   protected updateFurniture(ctx: ViewContext): void {
     const { x0, x1, y0, y1, W, H } = viewportRect(ctx.pipeline.screenFromNdc);
     this.window = [W, H];

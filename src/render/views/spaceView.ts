@@ -24,7 +24,9 @@ import { viewHandlesLoaded } from '../handles/loadHandles';
 import type { HandleHost, ViewHandles } from '../handles/viewHandles';
 import type { Editor } from '../handles/editor';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
-import type { Mat4 } from '../../core/mat4';
+import { identity, type Mat4 } from '../../core/mat4';
+import { vertexOf } from '../../core/models';
+import { traceWithClip } from '../../core/pipeline';
 import type { Model } from '../../core/models';
 import type { Pipeline, PipelineParams, Trace } from '../../core/pipeline';
 import type { ClippedMesh } from '../../core/clipMesh';
@@ -55,6 +57,8 @@ export interface ViewContext {
   vertexTraces: Trace[];
   /** Practice: the screen view hides the model (store.blind). */
   blind: boolean;
+  /** What the student's vertex shader wrote to gl_Position, x y z w per vertex (store.shaderClip; null: the matrices). */
+  shaderClip: Float32Array | null;
 }
 
 /** Three.js matrix from a core matrix (both column-major). */
@@ -156,6 +160,14 @@ export abstract class SpaceView {
   protected abstract updateFurniture(ctx: ViewContext): void;
   /** The model's transform from object coordinates to this space (for the GPU). */
   protected abstract spaceFromObject(p: Pipeline): Mat4;
+  /**
+   * From clip coordinates to this space, for the views from clip space on,
+   * which show what the student's vertex shader wrote to gl_Position; null for
+   * the spaces before it (object, world, view: the matrices alone say where a point is).
+   */
+  protected spaceFromClip(_p: Pipeline): Mat4 | null {
+    return null;
+  }
   /** Whether the display flips z: true for left-handed spaces. */
   protected mirrored(p: Pipeline): boolean {
     return p.handedness[this.space] === 'left';
@@ -193,6 +205,9 @@ export abstract class SpaceView {
     u.checker.value = ctx.model.uvs ? 1 : 0;
     u.pointSize.value = palette.dotSize * pixelRatio();
     toThree(this.spaceFromObject(p), u.spaceFromObject.value);
+    const fromClip = ctx.shaderClip ? this.spaceFromClip(p) : null;
+    u.clipGiven.value = fromClip ? 1 : 0;
+    if (fromClip) toThree(fromClip, u.spaceFromClip.value);
     u.displayFromSpace.value.copy(display);
     u.zMin.value = p.depth.range === 'NO' ? -1 : 0;
     // The background as the raw (sRGB) value our shaders write.
@@ -329,6 +344,22 @@ export abstract class SpaceView {
       rect.width,
       rect.height,
     );
+    // The student's shader placed the vertices from clip space on: each where the view shows its trace.
+    if (ctx.shaderClip && this.spaceFromClip(ctx.pipeline)) {
+      const shown = shownVertices(ctx, (t) => this.pointOf(t));
+      return pickNearest(
+        shown,
+        screenProjector(
+          { m: identity(), divide: 'none' },
+          this.observerFromSpace(new Matrix4()),
+          rect.width,
+          rect.height,
+        ),
+        x,
+        y,
+        radius,
+      );
+    }
     const index = pickIndexOf(ctx.model);
     return index
       ? pickThroughIndex(index, ctx.model.vertices, project, x, y, radius)
@@ -411,4 +442,16 @@ export abstract class SpaceView {
     this.lines.dispose();
     this.labels.domElement.remove();
   }
+}
+
+/** Where the view shows each vertex (xyz after xyz; NaN where it shows none), from the clip coordinates the student's shader gave. */
+function shownVertices(ctx: ViewContext, pointOf: (t: Trace) => P3 | null): Float64Array {
+  const clip = ctx.shaderClip!;
+  const n = clip.length / 4;
+  const out = new Float64Array(3 * n).fill(Number.NaN);
+  for (let i = 0; i < n; i++) {
+    const at = pointOf(traceWithClip(ctx.pipeline, vertexOf(ctx.model, i), clip.subarray(4 * i, 4 * i + 4)));
+    if (at) out.set(at, 3 * i);
+  }
+  return out;
 }

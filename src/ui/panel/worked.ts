@@ -42,6 +42,31 @@ export function renderStep(s: WorkedStep, n: number): HTMLElement {
       ),
     );
   }
+  if (s.kind === 'shader') {
+    return h(
+      'li',
+      { 'data-step': 'shader' },
+      h(
+        'h3',
+        {},
+        `${n} · Your vertex shader: position = (${s.input
+          .slice(0, 3)
+          .map((v) => formatNumber(v))
+          .join(', ')})`,
+      ),
+      h(
+        'p',
+        { class: 'note' },
+        'Your shader, not the product of the three matrices, gives the clip coordinates; the GPU takes them from here on.',
+      ),
+      h(
+        'p',
+        { class: 'sum', 'data-out': 'gl_Position' },
+        'gl_Position = ',
+        h('b', {}, `(${s.clip.map((v) => formatNumber(v)).join(', ')})`),
+      ),
+    );
+  }
   const titles = { modeling: 'Modeling', viewing: 'Viewing', projection: 'Projection', viewport: 'Viewport' } as const;
   return h(
     'li',
@@ -62,7 +87,15 @@ export function renderStep(s: WorkedStep, n: number): HTMLElement {
 
 export function createWorkedArithmetic(store: Store): HTMLElement {
   const list = h('ol', { class: 'worked-steps' });
-  const steps = computed(() => workedSteps(store.pipeline.value, vertexOf(store.model.value, store.doc.value.probe)));
+  const steps = computed(() => {
+    const i = store.doc.value.probe,
+      given = store.shaderClip.value;
+    return workedSteps(
+      store.pipeline.value,
+      vertexOf(store.model.value, i),
+      given ? given.subarray(4 * i, 4 * i + 4) : null,
+    );
+  });
   const details = h(
     'details',
     { class: 'worked', open: true },

@@ -1,0 +1,192 @@
+/**
+ * The student's vertex shader, run for real: compiled by the browser's WebGL 2
+ * in a context of its own, and run over the model's vertices with transform
+ * feedback, which captures each vertex's gl_Position itself
+ * (transformFeedbackVaryings(['gl_Position'])), so the student's source
+ * needs no output of its own. Nothing is drawn (RASTERIZER_DISCARD).
+ *
+ * Its own context, apart from the views': a shader that makes the GPU reset
+ * it, or a context the browser takes back, costs this context only. It is
+ * made anew at once, the shaders that ran are compiled again, and the page is
+ * told why (`restarted`). Raw WebGL 2, not three.js: one program, one draw.
+ */
+import { signal } from '@preact/signals-core';
+import type { ShaderEngine, ShaderUniforms } from '../state/shaderEngine';
+
+/** The fragment shader beside the student's: never run (the rasterizer discards everything). */
+const FRAGMENT = '#version 300 es\nprecision mediump float;\nout vec4 color;\nvoid main() { color = vec4(0.0); }\n';
+/** How many compiled programs are kept (the editor goes back and forth between a few). */
+const KEPT_PROGRAMS = 8;
+
+interface Compiled {
+  program: WebGLProgram | null;
+  log: string;
+  position: number;
+  uniforms: Record<keyof ShaderUniforms, WebGLUniformLocation | null>;
+}
+
+interface Gpu {
+  gl: WebGL2RenderingContext;
+  programs: Map<string, Compiled>;
+  input: WebGLBuffer;
+  /** The vertices the input buffer holds. */
+  inputOf: Float64Array | null;
+  output: WebGLBuffer;
+  outputBytes: number;
+  feedback: WebGLTransformFeedback;
+  vao: WebGLVertexArrayObject;
+}
+
+export function createShaderEngine(): ShaderEngine {
+  const generation = signal(0);
+  const restarted = signal<string | null>(null);
+  let gpu: Gpu | null = null;
+  let unavailable = false;
+  /** The last run: the same inputs give the same array back. */
+  let last: { source: string; vertices: Float64Array; uniforms: number[]; result: Float32Array } | null = null;
+
+  function start(): Gpu | null {
+    if (unavailable) return null;
+    const canvas = document.createElement('canvas');
+    canvas.width = canvas.height = 1;
+    const gl = canvas.getContext('webgl2', { antialias: false, depth: false, stencil: false, alpha: false });
+    if (!gl) {
+      unavailable = true;
+      return null;
+    }
+    canvas.addEventListener('webglcontextlost', (e) => {
+      e.preventDefault();
+      if (gpu?.gl !== gl) return;
+      gpu = null;
+      last = null;
+      restarted.value =
+        'The GPU stopped the context your shader runs in (it reset, or the browser took it back); it was started again with the last shader that worked.';
+      generation.value++;
+    });
+    const vao = gl.createVertexArray();
+    const feedback = gl.createTransformFeedback();
+    const input = gl.createBuffer();
+    const output = gl.createBuffer();
+    return { gl, programs: new Map(), input, inputOf: null, output, outputBytes: 0, feedback, vao };
+  }
+
+  const ready = (): Gpu | null => (gpu ??= start());
+
+  function compiled(g: Gpu, source: string): Compiled {
+    const kept = g.programs.get(source);
+    if (kept) {
+      g.programs.delete(source); // (most recent last)
+      g.programs.set(source, kept);
+      return kept;
+    }
+    const gl = g.gl;
+    const none: Compiled = {
+      program: null,
+      log: '',
+      position: -1,
+      uniforms: { modelMatrix: null, viewMatrix: null, projectionMatrix: null },
+    };
+    const vs = gl.createShader(gl.VERTEX_SHADER)!;
+    gl.shaderSource(vs, source);
+    gl.compileShader(vs);
+    let result: Compiled;
+    if (!gl.getShaderParameter(vs, gl.COMPILE_STATUS)) {
+      result = { ...none, log: gl.getShaderInfoLog(vs) || 'ERROR: the shader did not compile.' };
+    } else {
+      const fs = gl.createShader(gl.FRAGMENT_SHADER)!;
+      gl.shaderSource(fs, FRAGMENT);
+      gl.compileShader(fs);
+      const program = gl.createProgram();
+      gl.attachShader(program, vs);
+      gl.attachShader(program, fs);
+      gl.transformFeedbackVaryings(program, ['gl_Position'], gl.SEPARATE_ATTRIBS);
+      gl.linkProgram(program);
+      gl.deleteShader(fs);
+      if (!gl.getProgramParameter(program, gl.LINK_STATUS)) {
+        result = { ...none, log: gl.getProgramInfoLog(program) || 'ERROR: the shader did not link.' };
+        gl.deleteProgram(program);
+      } else {
+        result = {
+          program,
+          log: '',
+          position: gl.getAttribLocation(program, 'position'),
+          uniforms: {
+            modelMatrix: gl.getUniformLocation(program, 'modelMatrix'),
+            viewMatrix: gl.getUniformLocation(program, 'viewMatrix'),
+            projectionMatrix: gl.getUniformLocation(program, 'projectionMatrix'),
+          },
+        };
+      }
+    }
+    gl.deleteShader(vs);
+    g.programs.set(source, result);
+    while (g.programs.size > KEPT_PROGRAMS) {
+      const [oldest, c] = g.programs.entries().next().value!;
+      if (c.program) gl.deleteProgram(c.program);
+      g.programs.delete(oldest);
+    }
+    return result;
+  }
+
+  function run(source: string, vertices: Float64Array, uniforms: ShaderUniforms): Float32Array | null {
+    const flat = [...uniforms.modelMatrix, ...uniforms.viewMatrix, ...uniforms.projectionMatrix];
+    if (last && last.source === source && last.vertices === vertices && last.uniforms.every((x, i) => x === flat[i]))
+      return last.result;
+    const g = ready();
+    if (!g) return null;
+    const c = compiled(g, source);
+    if (!c.program) return null;
+    const gl = g.gl;
+    const n = vertices.length / 3;
+    gl.useProgram(c.program);
+    gl.bindVertexArray(g.vao);
+    if (g.inputOf !== vertices) {
+      gl.bindBuffer(gl.ARRAY_BUFFER, g.input);
+      gl.bufferData(gl.ARRAY_BUFFER, new Float32Array(vertices), gl.STATIC_DRAW);
+      g.inputOf = vertices;
+    }
+    // (Each program may put position at another location: it is pointed at again for each run.)
+    for (let k = 0; k < 16; k++) gl.disableVertexAttribArray(k);
+    if (c.position >= 0) {
+      gl.bindBuffer(gl.ARRAY_BUFFER, g.input);
+      gl.enableVertexAttribArray(c.position);
+      gl.vertexAttribPointer(c.position, 3, gl.FLOAT, false, 0, 0);
+    }
+    for (const name of ['modelMatrix', 'viewMatrix', 'projectionMatrix'] as const)
+      if (c.uniforms[name]) gl.uniformMatrix4fv(c.uniforms[name], false, Float32Array.from(uniforms[name]));
+    const bytes = 16 * n;
+    if (g.outputBytes !== bytes) {
+      gl.bindBuffer(gl.TRANSFORM_FEEDBACK_BUFFER, g.output);
+      gl.bufferData(gl.TRANSFORM_FEEDBACK_BUFFER, bytes, gl.STREAM_READ);
+      gl.bindBuffer(gl.TRANSFORM_FEEDBACK_BUFFER, null);
+      g.outputBytes = bytes;
+    }
+    gl.enable(gl.RASTERIZER_DISCARD);
+    gl.bindTransformFeedback(gl.TRANSFORM_FEEDBACK, g.feedback);
+    gl.bindBufferBase(gl.TRANSFORM_FEEDBACK_BUFFER, 0, g.output);
+    gl.beginTransformFeedback(gl.POINTS);
+    gl.drawArrays(gl.POINTS, 0, n);
+    gl.endTransformFeedback();
+    gl.bindBufferBase(gl.TRANSFORM_FEEDBACK_BUFFER, 0, null);
+    gl.bindTransformFeedback(gl.TRANSFORM_FEEDBACK, null);
+    gl.disable(gl.RASTERIZER_DISCARD);
+    const result = new Float32Array(4 * n);
+    gl.bindBuffer(gl.COPY_READ_BUFFER, g.output);
+    gl.getBufferSubData(gl.COPY_READ_BUFFER, 0, result);
+    gl.bindBuffer(gl.COPY_READ_BUFFER, null);
+    gl.bindVertexArray(null);
+    if (gl.isContextLost()) return null;
+    last = { source, vertices, uniforms: flat, result };
+    return result;
+  }
+
+  return {
+    compile(source) {
+      const g = ready();
+      return g ? compiled(g, source).log : '';
+    },
+    run,
+    generation,
+    restarted,
+  };
+}
