@@ -15,7 +15,6 @@ import { createStore } from '../../src/state/store';
 import { setShaderEngine, type ShaderEngine } from '../../src/state/shaderEngine';
 import { shaderWithBody } from '../../src/core/vertexShader';
 
-const DEG = Math.PI / 180;
 const pipelineOf = () => {
   const r = computePipeline(defaultDocument());
   if (!r.ok) throw new Error('invalid');
@@ -37,7 +36,9 @@ describe('a given gl_Position, from clip space on', () => {
     const d = defaultDocument();
     const V = mat4.lookAt(mat4.create(), d.viewing.eye, d.viewing.target, d.viewing.up);
     const view = vec4.transformMat4(vec4.create(), t.world as unknown as vec4, V);
-    t.view.forEach((x, i) => expect(x).toBeCloseTo(view[i]!, 5));
+    t.view.forEach((x, i) => {
+      expect(x).toBeCloseTo(view[i]!, 5);
+    });
     // w ≤ 0: behind the eye, no NDC, no pixel.
     expect(traceWithClip(pl, [0, 0, 0], [1, 1, 1, 0]).ndc).toBeNull();
   });
@@ -54,7 +55,9 @@ describe('a given gl_Position, from clip space on', () => {
     const a = clipMesh(model, pl.clipFromObject, 'NO'),
       b = clipMeshAt(model, clip, 'NO');
     expect(b.ndc.length).toBe(a.ndc.length);
-    b.ndc.forEach((x, i) => expect(x).toBeCloseTo(a.ndc[i]!, 5));
+    b.ndc.forEach((x, i) => {
+      expect(x).toBeCloseTo(a.ndc[i]!, 5);
+    });
     expect([b.cut, b.dropped, b.behindEye]).toEqual([a.cut, a.dropped, a.behindEye]);
     // Every vertex behind the eye (w = −1): nothing is kept.
     const behind = clip.map((x, i) => (i % 4 === 3 ? -1 : x));
