@@ -107,6 +107,7 @@ const panels = firstFrame.ready
       strip: [...p.strip, p.composites, p.mistakes, ...layout.stageButtons, panel.stages],
       practice: [p.practice.element, p.practiceLauncher],
       class: [p.classCard],
+      shader: [p.shader],
     });
     // Drawn once the next frame has painted them (the benchmark's "panels ready").
     requestAnimationFrame(() => setTimeout(() => performance.mark('panels-ready'), 0));
@@ -155,6 +156,7 @@ const page = applyDisplay(display, focus, {
     controls: layout.controls,
     practice: [],
     class: [],
+    shader: [],
   },
 });
 

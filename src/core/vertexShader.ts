@@ -34,15 +34,18 @@ export const DEFAULT_VERTEX_SHADER = shaderWithBody(
   'gl_Position = projectionMatrix * viewMatrix * modelMatrix * vec4(position, 1.0);',
 );
 
-/** A shader to try with one click: what it does, and whether the picture it gives is the right one. */
+/**
+ * A shader to try with one click: what it does, and what its picture is:
+ * `right` (P · V · M · (p, 1), written some way), `mistake` (a classic bug
+ * of a first WebGL program), `effect` (something no matrix can do, on purpose).
+ */
 export interface ShaderPreset {
   id: string;
   title: string;
   /** One line: what the shader does differently, and what it does to the picture. */
   explanation: string;
   source: string;
-  /** Whether it gives P · V · M · (p, 1), written another way. */
-  right: boolean;
+  kind: 'right' | 'mistake' | 'effect';
 }
 
 export const SHADER_PRESETS: readonly ShaderPreset[] = [
@@ -51,7 +54,7 @@ export const SHADER_PRESETS: readonly ShaderPreset[] = [
     title: 'P · V · M · p',
     explanation: 'The product right to left: the model matrix acts first, the projection last.',
     source: DEFAULT_VERTEX_SHADER,
-    right: true,
+    kind: 'right',
   },
   {
     id: 'regrouped',
@@ -59,7 +62,7 @@ export const SHADER_PRESETS: readonly ShaderPreset[] = [
     explanation:
       'Looks different, and is right: a matrix product may be grouped any way (it is associative), as long as the order stays.',
     source: shaderWithBody('gl_Position = (projectionMatrix * viewMatrix) * (modelMatrix * vec4(position, 1.0));'),
-    right: true,
+    kind: 'right',
   },
   {
     id: 'wrong-order',
@@ -67,7 +70,7 @@ export const SHADER_PRESETS: readonly ShaderPreset[] = [
     explanation:
       'The product in the wrong order: the projection acts first, on object coordinates, and the modeling matrix last (matrices do not commute).',
     source: shaderWithBody('gl_Position = modelMatrix * viewMatrix * projectionMatrix * vec4(position, 1.0);'),
-    right: false,
+    kind: 'mistake',
   },
   {
     id: 'w-zero',
@@ -75,7 +78,7 @@ export const SHADER_PRESETS: readonly ShaderPreset[] = [
     explanation:
       'w = 0 makes the position a direction: the translations of M and V drop out, and the division by w has nothing to divide by.',
     source: shaderWithBody('gl_Position = projectionMatrix * viewMatrix * modelMatrix * vec4(position, 0.0);'),
-    right: false,
+    kind: 'mistake',
   },
   {
     id: 'transposed-projection',
@@ -85,7 +88,7 @@ export const SHADER_PRESETS: readonly ShaderPreset[] = [
     source: shaderWithBody(
       'gl_Position = transpose(projectionMatrix) * viewMatrix * modelMatrix * vec4(position, 1.0);',
     ),
-    right: false,
+    kind: 'mistake',
   },
   {
     id: 'no-projection',
@@ -93,7 +96,7 @@ export const SHADER_PRESETS: readonly ShaderPreset[] = [
     explanation:
       'The projection left out: view coordinates are taken as clip coordinates, w stays 1, and nothing shrinks with distance.',
     source: shaderWithBody('gl_Position = viewMatrix * modelMatrix * vec4(position, 1.0);'),
-    right: false,
+    kind: 'mistake',
   },
   {
     id: 'projection-only',
@@ -101,7 +104,27 @@ export const SHADER_PRESETS: readonly ShaderPreset[] = [
     explanation:
       'Only the projection: the model is projected where it stands in object space, as if the camera sat at the origin looking down −z.',
     source: shaderWithBody('gl_Position = projectionMatrix * vec4(position, 1.0);'),
-    right: false,
+    kind: 'mistake',
+  },
+  {
+    id: 'wave',
+    title: 'a wave',
+    explanation:
+      'Each vertex is lifted by 0.2 · sin(4x) in object space before the matrices act: no matrix bends a straight edge, a shader can (the more vertices, the smoother the wave).',
+    source: shaderWithBody(
+      'vec3 p = position;\np.y += 0.2 * sin(4.0 * p.x);\ngl_Position = projectionMatrix * viewMatrix * modelMatrix * vec4(p, 1.0);',
+    ),
+    kind: 'effect',
+  },
+  {
+    id: 'fisheye',
+    title: 'a fisheye',
+    explanation:
+      'Each point is pushed out along its own line of sight by its distance from the view axis, in view space: lines bend as in a fisheye lens, which no 4 × 4 matrix can do.',
+    source: shaderWithBody(
+      'vec4 v = viewMatrix * modelMatrix * vec4(position, 1.0);\nfloat r = length(v.xy) / -v.z;\nv.xy *= 1.0 + 0.6 * r * r;\ngl_Position = projectionMatrix * v;',
+    ),
+    kind: 'effect',
   },
 ];
 
@@ -254,3 +277,35 @@ const RULES: readonly { test: RegExp; say(quoted: string, line: number | null): 
         : 'GLSL could not read this line: a ; or a bracket may be missing.',
   },
 ];
+
+/**
+ * Whether the shader's gl_Position is P · V · M · (p, 1) at every vertex
+ * (xyz after xyz in `vertices`, x y z w per vertex in `clip`), within
+ * `tolerance` relative to the largest clip coordinate: a shader written
+ * another way that does the same (the regrouped product) is the matrices'
+ * picture; any other is the shader's own.
+ */
+export function sameAsMatrices(
+  clip: ArrayLike<number>,
+  vertices: ArrayLike<number>,
+  clipFromObject: ArrayLike<number>,
+  tolerance = 1e-5,
+): boolean {
+  const m = clipFromObject;
+  const n = vertices.length / 3;
+  let scale = 0,
+    worst = 0;
+  for (let i = 0; i < n; i++) {
+    const x = vertices[3 * i]!,
+      y = vertices[3 * i + 1]!,
+      z = vertices[3 * i + 2]!;
+    for (let r = 0; r < 4; r++) {
+      const want = m[r]! * x + m[4 + r]! * y + m[8 + r]! * z + m[12 + r]!;
+      const got = clip[4 * i + r]!;
+      if (!Number.isFinite(got)) return false;
+      scale = Math.max(scale, Math.abs(want));
+      worst = Math.max(worst, Math.abs(got - want));
+    }
+  }
+  return worst <= tolerance * Math.max(scale, 1e-30);
+}

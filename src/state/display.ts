@@ -13,10 +13,20 @@ import type { Problem } from '../core/validate';
  * Panels that can be shown or hidden. `controls` are the controls drawn inside the views (the morph, the clipping
  * note, the floor, the gizmo buttons); `practice` the practice card and its launcher; `class` the live class's card.
  */
-export const PANELS = ['toolbar', 'probe', 'worked', 'depth', 'strip', 'controls', 'practice', 'class'] as const;
+export const PANELS = [
+  'toolbar',
+  'probe',
+  'worked',
+  'depth',
+  'strip',
+  'controls',
+  'practice',
+  'class',
+  'shader',
+] as const;
 export type Panel = (typeof PANELS)[number];
 /** The panels that live in the panel beside the views: with none of them shown, there is no panel. */
-export const SIDE_PANELS: readonly Panel[] = ['probe', 'worked', 'depth', 'strip', 'practice', 'class'];
+export const SIDE_PANELS: readonly Panel[] = ['probe', 'worked', 'depth', 'strip', 'practice', 'class', 'shader'];
 export const THEMES = ['light', 'dark', 'projector'] as const;
 export type Theme = (typeof THEMES)[number];
 /** Matrices on screen: as written in math (row i as row i), or as stored in memory (column-major: each line one column, as gl-matrix, three.js and GLSL store them). */

@@ -120,11 +120,20 @@ export function normalizeDocument(given: DocumentState, patch: unknown): Documen
   return { ...next, projection: { ...pr, perspective: { ...pr.perspective, aspect: w / h } } };
 }
 
-/** A shader's message as a problem of the document: its line, the driver's words and ours. */
-export const shaderProblem = (m: ShaderMessage): Problem => ({
-  path: 'shader',
-  message: `The vertex shader${m.line !== null ? `, line ${m.line}` : ''}: ${m.driver}${m.explanation ? ` ${m.explanation}` : ''}`,
-});
+/**
+ * A shader's messages as one problem of the document: each line's, ours
+ * first where we have words for it, then the driver's (a link's notice
+ * gives one line to each parameter).
+ */
+export function shaderProblem(messages: readonly ShaderMessage[]): Problem {
+  const told = [...messages].sort(
+    (a, b) => (a.line ?? 0) - (b.line ?? 0) || Number(!a.explanation) - Number(!b.explanation),
+  );
+  const text = told.map(
+    (m) => `${m.line !== null ? `line ${m.line}: ` : ''}${m.explanation ? `${m.explanation} (${m.driver})` : m.driver}`,
+  );
+  return { path: 'shader', message: `The vertex shader cannot run: ${text.join('; ')}.` };
+}
 
 /** The dotted path of a valibot issue, e.g. 'projection.perspective.near'. */
 function pathOf(issue: v.BaseIssue<unknown>): string {
@@ -154,7 +163,8 @@ export function checkDocument(doc: unknown): { problems: Problem[]; pipeline?: P
   const r = computePipeline(d);
   if (!r.ok) problems.push(...r.problems);
   const pipeline = r.ok ? r.pipeline : undefined;
-  if (d.shader !== null) problems.push(...shaderMessages(d.shader).map(shaderProblem));
+  const shaderWrong = d.shader === null ? [] : shaderMessages(d.shader);
+  if (shaderWrong.length) problems.push(shaderProblem(shaderWrong));
   if (!modelReady(d.model)) {
     problems.push({
       path: 'model',

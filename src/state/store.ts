@@ -14,6 +14,7 @@ import { modelById, modelReady, registerModel, vertexCount, vertexOf, type Model
 import { computePipeline, traceWithClip, type Pipeline, type Trace } from '../core/pipeline';
 import { CPU_CLIP_LIMIT, clipMesh, clipMeshAt, type ClippedMesh } from '../core/clipMesh';
 import { shaderEngine } from './shaderEngine';
+import { sameAsMatrices } from '../core/vertexShader';
 import { gestureEnded, gestureStep } from './deferred';
 import type { Problem } from '../core/validate';
 import { checkDocument, defaultDocument, normalizeDocument, validateDocument, type DocumentState } from './document';
@@ -59,6 +60,8 @@ export interface Store {
    * clip space on, everything follows it: the probe, clipping, the views.
    */
   readonly shaderClip: ReadonlySignal<Float32Array | null>;
+  /** Whether that gl_Position is P · V · M · p all the same (written another way); null for the default shader. */
+  readonly shaderSameAsMatrices: ReadonlySignal<boolean | null>;
   /** Session state (never in a link, never undone): the division morph s ∈ [0, 1] of the clip view. */
   readonly morph: Signal<number>;
   /** Session state: show the wrong order, dividing by w before clipping (the NDC view wraps around). */
@@ -130,6 +133,10 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
       viewMatrix: p.viewFromWorld,
       projectionMatrix: p.clipFromView,
     });
+  });
+  const shaderSameAsMatrices = computed(() => {
+    const clip = shaderClip.value;
+    return clip ? sameAsMatrices(clip, model.value.vertices, pipeline.value.clipFromObject) : null;
   });
   const probe = computed(() => {
     const i = doc.value.probe,
@@ -287,6 +294,7 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
     pipeline,
     probe,
     shaderClip,
+    shaderSameAsMatrices,
     undoable,
     setState: (patch, options = {}) => set(patch, options),
     commit,

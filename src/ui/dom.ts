@@ -63,3 +63,16 @@ export function patchChildren(parent: Element, next: readonly Node[]): void {
 }
 
 const sameShape = (a: Node, b: Node): boolean => a.nodeType === b.nodeType && a.nodeName === b.nodeName;
+
+/**
+ * The element a key event was typed in, inside a shadow root too (the
+ * shader's editor lives in one, and there the event's target is its host),
+ * and whether it takes text: a field, a choice, or editable content.
+ */
+export function typedIn(e: Event): { element: HTMLElement | null; text: boolean } {
+  const t = (e.composedPath()[0] ?? e.target) as HTMLElement | null;
+  const text =
+    !!t &&
+    (t.tagName === 'INPUT' || t.tagName === 'SELECT' || t.tagName === 'TEXTAREA' || t.isContentEditable === true);
+  return { element: t, text };
+}

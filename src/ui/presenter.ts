@@ -8,7 +8,7 @@
  */
 import { effect, signal, type Signal } from '@preact/signals-core';
 import { SPACES, type Space } from '../core/spaces';
-import { h } from './dom';
+import { h, typedIn } from './dom';
 
 /** Full screen on or off (the f key, the Display menu). */
 export function toggleFullscreen(root: HTMLElement): void {
@@ -86,16 +86,8 @@ export function createPresenterKeys(
   const focusView = (space: Space | null) => (focus.value = space);
   window.addEventListener('keydown', (e) => {
     if (e.ctrlKey || e.metaKey || e.altKey) return;
-    const t = e.target as HTMLElement | null;
-    if (
-      t &&
-      (t.tagName === 'INPUT' ||
-        t.tagName === 'SELECT' ||
-        t.tagName === 'TEXTAREA' ||
-        t.tagName === 'BUTTON' ||
-        t.isContentEditable)
-    )
-      return;
+    const t = typedIn(e);
+    if (t.text || t.element?.tagName === 'BUTTON') return;
     if (/^[1-6]$/.test(e.key)) {
       const space = SPACES[Number(e.key) - 1]!;
       focusView(focus.peek() === space ? null : space);

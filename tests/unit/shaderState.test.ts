@@ -120,7 +120,7 @@ describe('the shader in the document', () => {
       if (r.ok) return;
       expect(r.errors[0]!.path).toBe('shader');
       expect(r.errors[0]!.message).toMatch(
-        /^The vertex shader, line 6: 'oops' : undeclared identifier “oops” is not declared/,
+        /^The vertex shader cannot run: line 6: “oops” is not declared: check its spelling\..*\('oops' : undeclared identifier\)\.$/,
       );
       expect(s.doc.value.shader).toBe(other);
     } finally {

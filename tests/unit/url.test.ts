@@ -183,7 +183,9 @@ describe('every parameter of the link', () => {
     const loop = shaderWithBody('for (int i = 0; i < 9; i++) {}\ngl_Position = vec4(position, 1.0);');
     const problems = applyLink(a.setState, decodeQuery(`?near=2&shader=${encodeURIComponent(loop)}`));
     expect(problems.map((p) => p.path)).toEqual(['shader']);
-    expect(problems[0]!.message).toMatch(/line 6: 'for' : loops are not run on this page/);
+    expect(problems[0]!.message).toMatch(
+      /line 6: A loop that runs too long .* \('for' : loops are not run on this page\)/,
+    );
     expect(a.doc.value.shader).toBeNull();
     expect(a.doc.value.projection.perspective.near).toBe(2);
     const huge = `${DEFAULT_VERTEX_SHADER}//${'x'.repeat(17000)}`;

@@ -47,7 +47,8 @@ describe('the vertex shader', () => {
     expect(body('regrouped')).toBe(
       'gl_Position = (projectionMatrix * viewMatrix) * (modelMatrix * vec4(position, 1.0));',
     );
-    expect(SHADER_PRESETS.filter((p) => p.right).map((p) => p.id)).toEqual(['default', 'regrouped']);
+    expect(SHADER_PRESETS.filter((p) => p.kind === 'right').map((p) => p.id)).toEqual(['default', 'regrouped']);
+    expect(SHADER_PRESETS.filter((p) => p.kind === 'effect').map((p) => p.id)).toEqual(['wave', 'fisheye']);
     for (const p of SHADER_PRESETS) {
       expect(p.explanation.length, p.id).toBeGreaterThan(30);
       expect(shaderSourceProblem(p.source), p.id).toBeNull();

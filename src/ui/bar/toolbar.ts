@@ -37,7 +37,8 @@ export function createToolbar(store: Store): HTMLElement {
     setFlag(redo, 'disabled', !u.redo);
   });
   window.addEventListener('keydown', (e) => {
-    if (!(e.ctrlKey || e.metaKey) || e.altKey) return;
+    // (A key the editor of the shader took, its own undo, is not the page's.)
+    if (!(e.ctrlKey || e.metaKey) || e.altKey || e.defaultPrevented) return;
     const k = e.key.toLowerCase();
     if (k !== 'z' && k !== 'y') return;
     e.preventDefault();

@@ -5,6 +5,7 @@ import type { MatrixOrder } from '../../state/display';
 import type { Store } from '../../state/store';
 import { h } from '../dom';
 import { createMatrixTable } from './matrixTable';
+import { createShaderNote } from '../shader/shaderNote';
 
 export function createComposites(store: Store, order: ReadonlySignal<MatrixOrder>): HTMLElement {
   const mv = createMatrixTable('model-view matrix M_world→view · M_object→world', 'model-view', order);
@@ -13,6 +14,7 @@ export function createComposites(store: Store, order: ReadonlySignal<MatrixOrder
     'details',
     { class: 'composites' },
     h('summary', {}, 'Composites: model-view V·M and P·V·M'),
+    createShaderNote(store),
     h(
       'div',
       { class: 'composite-row' },

@@ -18,6 +18,7 @@ import { createProbeTable } from './probeTable';
 import { createStrip } from './strip';
 import { createTour } from './tour';
 import { createWorkedArithmetic } from './worked';
+import { createShaderCard } from '../shader/shaderCard';
 import type { Panel } from './panel';
 import { practiceApiOf } from '../practice/practiceApi';
 
@@ -62,6 +63,7 @@ export function createPanels(
       (value) => practice.madeInPanel(value),
     ),
     classCard: classroom.element,
+    shader: createShaderCard(store),
     tour,
   };
   /** The cards in the panel's order, top to bottom. */
@@ -72,6 +74,7 @@ export function createPanels(
     p.classCard,
     p.probe,
     ...p.strip,
+    p.shader,
     p.worked,
     p.depth,
     p.composites,

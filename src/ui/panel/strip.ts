@@ -15,6 +15,7 @@ import type { Store } from '../../state/store';
 import { h, setText } from '../dom';
 import { formatNumber } from '../format';
 import { createStageEditor } from './stageEditors';
+import { createShaderNote } from '../shader/shaderNote';
 import { conventionOfParams, viewportFlipsY } from '../../core/pipeline';
 import type { Convention } from '../../core/conventions';
 
@@ -125,6 +126,8 @@ export function createStrip(store: Store, display: Signal<Display>): HTMLElement
       const editor = createStageEditor(stage, store, order);
       const det = h('p', { class: 'det' });
       dets.set(stage, det);
+      // The stages the vertex shader runs: the student's own shader may draw something else.
+      if (stage === 'modeling' || stage === 'viewing' || stage === 'projection') body.push(createShaderNote(store));
       body.push(editor.matrix, det, editor.details);
     }
     strip.append(

@@ -5,7 +5,7 @@
  */
 import { signal, effect, type Signal } from '@preact/signals-core';
 import type { Space, Stage } from '../../core/spaces';
-import { h, setText } from '../dom';
+import { h, setText, typedIn } from '../dom';
 
 interface Step {
   title: string;
@@ -94,9 +94,8 @@ export function createTour(
   });
   window.addEventListener('keydown', (e) => {
     if (step.peek() === null || e.altKey || e.ctrlKey || e.metaKey) return;
-    const t = e.target as HTMLElement | null;
-    if (t && (t.tagName === 'INPUT' || t.tagName === 'SELECT' || t.tagName === 'TEXTAREA' || t.closest('.view')))
-      return; // arrows there move cells, sliders and observers
+    const t = typedIn(e);
+    if (t.text || t.element?.closest('.view')) return; // arrows there move cells, sliders, the editor's caret and observers
     if (e.key === 'ArrowRight') go((step.peek() ?? 0) + 1);
     else if (e.key === 'ArrowLeft') go((step.peek() ?? 0) - 1);
     else if (e.key === 'Escape') step.value = null;

@@ -1,0 +1,404 @@
+/**
+ * The student's vertex shader, as a student uses it: the card's presets and
+ * editor, the errors on their lines, the views from clip space on, the link,
+ * the API, and a lost context. Expected clip coordinates come from gl-matrix
+ * (tests/browser/reference.ts) and a hand calculation, never from the app.
+ */
+import { mat4, vec4 } from 'gl-matrix';
+import type { Page } from '@playwright/test';
+import { expect, pngDiff, probeTable, settle, shot, surface, test, watchedTest } from './fixtures';
+import { referenceMatrices, type StateLike } from './reference';
+
+const HEAD =
+  '#version 300 es\nuniform mat4 modelMatrix, viewMatrix, projectionMatrix;\nin vec3 position;\n\nvoid main() {\n';
+const withBody = (body: string) =>
+  `${HEAD}${body
+    .split('\n')
+    .map((l) => `  ${l}`)
+    .join('\n')}\n}\n`;
+
+/** The shader card, open, with its editor loaded. */
+async function openCard(page: Page) {
+  const card = page.locator('details.shader-card');
+  await card.locator('summary').click();
+  await expect(card.locator('.cm-content')).toBeVisible();
+  return card;
+}
+
+/** gl_Position of each preset for object point p, by gl-matrix from the page's own matrices M, V, P. */
+function presetClip(id: string, s: StateLike, p: number[]): number[] {
+  const R = referenceMatrices(s);
+  const M = Float64Array.from(R.model) as unknown as mat4,
+    V = Float64Array.from(R.view) as unknown as mat4,
+    P = Float64Array.from(R.projection) as unknown as mat4;
+  const mul = (...ms: mat4[]) => ms.reduce((a, b) => mat4.multiply(new Float64Array(16) as unknown as mat4, a, b));
+  const at = (m: mat4, v: number[]) =>
+    Array.from(vec4.transformMat4(new Float64Array(4) as unknown as vec4, Float64Array.from(v) as unknown as vec4, m));
+  const point = [p[0]!, p[1]!, p[2]!, 1];
+  switch (id) {
+    case 'default':
+    case 'regrouped':
+      return at(mul(P, V, M), point);
+    case 'wrong-order':
+      return at(mul(M, V, P), point);
+    case 'w-zero':
+      return at(mul(P, V, M), [p[0]!, p[1]!, p[2]!, 0]);
+    case 'transposed-projection':
+      return at(mul(mat4.transpose(new Float64Array(16) as unknown as mat4, P), V, M), point);
+    case 'no-projection':
+      return at(mul(V, M), point);
+    case 'projection-only':
+      return at(P, point);
+    case 'wave':
+      return at(mul(P, V, M), [p[0]!, p[1]! + 0.2 * Math.sin(4 * p[0]!), p[2]!, 1]);
+    case 'fisheye': {
+      const v = at(mul(V, M), point);
+      const r = Math.hypot(v[0]!, v[1]!) / -v[2]!;
+      const k = 1 + 0.6 * r * r;
+      return at(P, [v[0]! * k, v[1]! * k, v[2]!, v[3]!]);
+    }
+    default:
+      throw new Error(id);
+  }
+}
+
+/** Within 1e-5 of the largest of the expected values (the GPU's 32-bit floats). */
+function expectClose(got: readonly number[] | null, want: readonly number[], what: string) {
+  expect(got, what).not.toBeNull();
+  const scale = Math.max(1, ...want.map(Math.abs));
+  got!.forEach((x, i) => {
+    expect(Math.abs(x - want[i]!), `${what}[${i}]: ${x} vs ${want[i]}`).toBeLessThanOrEqual(1e-5 * scale);
+  });
+}
+
+test('each preset is one click, and the probe’s clip, NDC and screen rows are its gl_Position by gl-matrix', async ({
+  app,
+}) => {
+  const card = await openCard(app);
+  const state = (await app.evaluate(() => window.pipeline.getState())) as unknown as StateLike;
+  const ids = await card.locator('.shader-presets button').evaluateAll((bs) => bs.map((b) => b.dataset.preset!));
+  expect(ids).toEqual([
+    'default',
+    'regrouped',
+    'wrong-order',
+    'w-zero',
+    'transposed-projection',
+    'no-projection',
+    'projection-only',
+    'wave',
+    'fisheye',
+  ]);
+  const R = referenceMatrices(state);
+  for (const id of ids) {
+    await card.locator(`button[data-preset="${id}"]`).click();
+    await settle(app);
+    const probe = await app.evaluate(() => window.pipeline.probe());
+    const clip = presetClip(id, state, probe.object);
+    expectClose(probe.clip, clip, `${id} clip`);
+    // The division and the viewport act on it as on P · V · M · p (gl-matrix's viewport matrix).
+    if (clip[3]! > 0) {
+      const ndc = clip.slice(0, 3).map((x) => x / clip[3]!);
+      expectClose(probe.ndc, ndc, `${id} ndc`);
+      const screen = Array.from(
+        vec4.transformMat4(
+          new Float64Array(4) as unknown as vec4,
+          Float64Array.from([...ndc, 1]) as unknown as vec4,
+          Float64Array.from(R.viewport) as unknown as mat4,
+        ),
+      ).slice(0, 3);
+      expectClose(probe.screen, screen, `${id} screen`);
+    } else expect(probe.ndc, `${id}: behind the eye`).toBeNull();
+    // The card names what the preset is.
+    await expect(card.locator('.shader-preset-note')).toContainText(
+      id === 'default' || id === 'regrouped'
+        ? 'Right:'
+        : id === 'wave' || id === 'fisheye'
+          ? 'Beyond a matrix:'
+          : 'A classic mistake:',
+    );
+  }
+  // The probe table shows the last one (the fisheye) as the API does.
+  const table = await probeTable(app);
+  const probe = await app.evaluate(() => window.pipeline.probe());
+  table.clip!.forEach((x, i) => {
+    expect(x).toBeCloseTo(probe.clip[i]!, 3);
+  });
+  // The matrix cards say the picture is the shader's now; with the regrouped product, that it is still theirs.
+  await expect(app.locator('.stage[data-stage="projection"] .shader-note')).toContainText('is not P · V · M · p');
+  await card.locator('button[data-preset="regrouped"]').click();
+  await expect(app.locator('.stage[data-stage="projection"] .shader-note')).toContainText('is still P · V · M · p');
+  await expect(card.locator('.shader-verdict')).toContainText('written its own way');
+  // The default's own text is the default: nothing runs, nothing is noted.
+  await card.locator('button[data-preset="default"]').click();
+  expect(await app.evaluate(() => window.pipeline.getState().shader)).toBeNull();
+  await expect(app.locator('.stage[data-stage="projection"] .shader-note')).toBeHidden();
+});
+
+test('the wave’s clip coordinates are those of a hand calculation, and the worked arithmetic starts from them', async ({
+  app,
+}) => {
+  const card = await openCard(app);
+  await card.locator('button[data-preset="wave"]').click();
+  await settle(app);
+  // Vertex 7 of the F is (−0.2, 1, −0.1): y becomes 1 + 0.2 · sin(−0.8) = 1 − 0.2 · 0.7173560909 = 0.85652878.
+  const state = (await app.evaluate(() => window.pipeline.getState())) as unknown as StateLike;
+  const R = referenceMatrices(state);
+  const pvm = [R.projection, R.view, R.model].reduce((a, b) =>
+    Array.from(mat4.multiply(new Float64Array(16) as unknown as mat4, a as unknown as mat4, b as unknown as mat4)),
+  );
+  const want = Array.from(
+    vec4.transformMat4(
+      new Float64Array(4) as unknown as vec4,
+      Float64Array.from([-0.2, 0.85652878, -0.1, 1]) as unknown as vec4,
+      pvm as unknown as mat4,
+    ),
+  );
+  const probe = await app.evaluate(() => window.pipeline.probe());
+  expect(probe.vertex).toBe(7);
+  expectClose(probe.clip, want, 'wave clip');
+  // It differs from P · V · M · p there: the wave moved the vertex.
+  const plain = Array.from(
+    vec4.transformMat4(
+      new Float64Array(4) as unknown as vec4,
+      Float64Array.from([-0.2, 1, -0.1, 1]) as unknown as vec4,
+      pvm as unknown as mat4,
+    ),
+  );
+  expect(Math.abs(probe.clip[1]! - plain[1]!)).toBeGreaterThan(0.1);
+  const worked = app.locator('details.worked');
+  await expect(worked.locator('li[data-step="shader"]')).toContainText('Your vertex shader');
+  await expect(worked.locator('li[data-step="modeling"]')).toHaveCount(0);
+  await expect(worked.locator('[data-out="x_ndc"] b')).toHaveText(
+    String(Number((want[0]! / want[3]!).toPrecision(4))).replace('-', '−'),
+  );
+});
+
+test('an error is shown on the student’s own line, in the editor and in words, and the last shader that worked keeps running', async ({
+  app,
+}) => {
+  const card = await openCard(app);
+  await card.locator('button[data-preset="wave"]').click();
+  await settle(app);
+  const running = await app.evaluate(() => window.pipeline.probe().clip);
+  const editor = card.locator('.cm-content');
+  /** Replace the editor's text by typing it (select all, then type, as a student would). */
+  const typeSource = async (text: string) => {
+    await editor.click();
+    await app.keyboard.press('Control+A');
+    await app.keyboard.press('Delete');
+    await app.keyboard.insertText(text);
+  };
+  // A vec3 times a mat4, on line 6.
+  await typeSource(withBody('gl_Position = projectionMatrix * viewMatrix * modelMatrix * position;'));
+  const errors = card.locator('.shader-errors');
+  await expect(errors).toBeVisible();
+  await expect(errors.locator('li[data-line="6"]').first()).toContainText('A mat4 multiplies a vec4, not a vec3');
+  await expect(errors).toContainText('The last shader that worked keeps running.');
+  // The editor marks line 6 (a lint range on it, a mark in its gutter).
+  await expect(card.locator('.cm-lintRange-error')).toHaveCount(1);
+  const marked = await card.locator('.cm-lintRange-error').evaluate((e) => e.closest('.cm-line')!.textContent);
+  expect(marked).toContain('* position;');
+  // A screen reader hears it after a pause.
+  await expect(card.locator('.shader-status')).toContainText('Line 6: A mat4 multiplies a vec4');
+  // Nothing changed: the wave runs on.
+  expect(await app.evaluate(() => window.pipeline.probe().clip)).toEqual(running);
+  expect(await app.evaluate(() => window.pipeline.getState().shader)).toContain('sin(4.0');
+
+  // gl_Position never written: told on the line of main().
+  await typeSource(withBody('vec4 p = vec4(position, 1.0);'));
+  await expect(errors.locator('li[data-line="5"]')).toContainText('gl_Position is never written');
+  // A name not declared.
+  await typeSource(withBody('gl_Position = projectionMatrix * viewMatrix * modelMatrx * vec4(position, 1.0);'));
+  await expect(errors.locator('li[data-line="6"]')).toContainText('“modelMatrx” is not declared');
+  // A loop is refused before the driver sees it.
+  await typeSource(withBody('for (int i = 0; i < 3; i++) {}\ngl_Position = vec4(position, 1.0);'));
+  await expect(errors.locator('li[data-line="6"]')).toContainText('loops');
+  // Fixed: it runs, the errors go, and the pause makes it one undo step.
+  await typeSource(withBody('gl_Position = projectionMatrix * vec4(position, 1.0);'));
+  await expect(errors).toBeHidden();
+  await expect(card.locator('.shader-status')).toHaveText('Your shader compiled and runs.');
+  await expect(card.locator('.cm-lintRange-error')).toHaveCount(0);
+  await expect
+    .poll(() => app.evaluate(() => window.pipeline.getState().shader))
+    .toBe(withBody('gl_Position = projectionMatrix * vec4(position, 1.0);'));
+  // The page's undo (the toolbar's) goes back to the wave, and the editor shows it.
+  await app.locator('button', { hasText: 'Undo' }).click();
+  await expect.poll(() => app.evaluate(() => window.pipeline.getState().shader)).toContain('sin(4.0');
+  await expect(editor).toContainText('sin(4.0 * p.x)');
+});
+
+test('the views from clip space on draw the shader’s picture: three presets, measured and looked at', async ({
+  app,
+}) => {
+  const card = await openCard(app);
+  const pictures = async () => ({
+    clip: await surface(app, 'clip').screenshot(),
+    ndc: await surface(app, 'ndc').screenshot(),
+    screen: await surface(app, 'screen').screenshot(),
+    world: await surface(app, 'world').screenshot(),
+  });
+  await settle(app);
+  const plain = await pictures();
+  for (const id of ['regrouped', 'wave', 'wrong-order', 'no-projection']) {
+    await card.locator(`button[data-preset="${id}"]`).click();
+    await settle(app);
+    const now = await pictures();
+    for (const space of ['clip', 'ndc', 'screen'] as const) {
+      const d = await pngDiff(app, plain[space], now[space], 30);
+      if (id === 'regrouped') expect(d.count, `${id} ${space}: the same picture`).toBeLessThan(0.002 * d.total);
+      else expect(d.count, `${id} ${space}: another picture`).toBeGreaterThan(0.003 * d.total);
+    }
+    // World space comes before the shader: it does not change.
+    const w = await pngDiff(app, plain.world, now.world, 30);
+    expect(w.count, `${id} world`).toBeLessThan(0.002 * w.total);
+    if (id !== 'regrouped') {
+      for (const space of ['clip', 'ndc', 'screen'] as const) await shot(surface(app, space), `shader-${id}-${space}`);
+    }
+  }
+});
+
+test('a vertex is picked where the shader put it, in the views after it', async ({ app }) => {
+  const card = await openCard(app);
+  await card.locator('button[data-preset="no-projection"]').click();
+  await settle(app);
+  // Where the screen view shows vertex 3 now: its window pixel from the probe, mapped by the view's own drawing.
+  await app.evaluate(() => window.pipeline.setState({ probe: 3 }));
+  await settle(app);
+  const marker = await app.locator('.view[data-space="screen"] .probe-marker').boundingBox();
+  expect(marker).not.toBeNull();
+  await app.evaluate(() => window.pipeline.setState({ probe: 0 }));
+  await settle(app);
+  await app.mouse.click(marker!.x + marker!.width / 2, marker!.y + marker!.height / 2);
+  await expect.poll(() => app.evaluate(() => window.pipeline.getState().probe)).toBe(3);
+});
+
+test('the shader travels in the link, with undo and redo, and a reload keeps it', async ({ app }) => {
+  const card = await openCard(app);
+  await card.locator('button[data-preset="wave"]').click();
+  await expect.poll(() => new URL(app.url()).searchParams.get('shader')).toContain('sin(4.0 * p.x)');
+  const probe = await app.evaluate(() => window.pipeline.probe());
+  const link = app.url();
+  const other = await app.context().newPage();
+  await other.goto(link);
+  await other.waitForFunction(() => typeof window.pipeline?.shader?.get === 'function');
+  expect(await other.evaluate(() => window.pipeline.shader.get())).toBe(
+    await app.evaluate(() => window.pipeline.shader.get()),
+  );
+  expect((await other.evaluate(() => window.pipeline.probe())).clip).toEqual(probe.clip);
+  await expect(other.locator('.notice')).toBeHidden();
+  await other.close();
+  // Undo, redo, and the scene kept for the next visit.
+  await app.locator('button', { hasText: 'Undo' }).click();
+  expect(await app.evaluate(() => window.pipeline.getState().shader)).toBeNull();
+  await app.locator('button', { hasText: 'Redo' }).click();
+  expect(await app.evaluate(() => window.pipeline.getState().shader)).toContain('sin(4.0');
+  await app.waitForTimeout(700); // (the scene is kept twice a second)
+  await app.goto('/');
+  await app.waitForFunction(() => typeof window.pipeline?.getState === 'function');
+  expect(await app.evaluate(() => window.pipeline.getState().shader)).toContain('sin(4.0');
+});
+
+watchedTest('a hostile or broken shader in a link is refused with a message; the scene stands', async ({ page }) => {
+  const loop = withBody('for (;;) {}\ngl_Position = vec4(position, 1.0);');
+  const broken = withBody('gl_Position = vec3(position);');
+  const script = `${withBody('gl_Position = vec4(position, 1.0);')}</li><img src=x onerror="window.__ran=1"><script>window.__ran=1</script>`;
+  for (const [bad, says] of [
+    [loop, 'loops are not run'],
+    [broken, 'gl_Position is a vec4'],
+    ['\u0000\u0007', 'control character'],
+    [script, 'GLSL could not read'],
+  ] as const) {
+    await page.goto(`/?near=2&shader=${encodeURIComponent(bad)}`);
+    await page.waitForFunction(() => typeof window.pipeline?.getState === 'function');
+    const notice = page.locator('.notice li[data-param="shader"]');
+    await expect(notice).toContainText(says);
+    const s = await page.evaluate(() => window.pipeline.getState());
+    expect(s.shader).toBeNull();
+    expect(s.projection.perspective.near).toBe(2);
+    // Text, never markup: nothing of it ran.
+    expect(await page.locator('.notice img').count()).toBe(0);
+    expect(await page.evaluate(() => (window as unknown as { __ran?: number }).__ran)).toBeUndefined();
+  }
+  // Over 16 kB (a link that long is refused by most hosts before the page sees it; the API is told the same).
+  const long = await page.evaluate(
+    (s) => window.pipeline.shader.set(s),
+    `${withBody('gl_Position = vec4(position, 1.0);')}//${'x'.repeat(17000)}`,
+  );
+  expect(long).toMatchObject({ ok: false, errors: [{ line: null, message: expect.stringContaining('16 kB') }] });
+});
+
+test('pipeline.shader: set answers with the errors and their lines and changes nothing on one; get, reset; probe follows', async ({
+  app,
+}) => {
+  const r = await app.evaluate(() =>
+    window.pipeline.shader.set(
+      '#version 300 es\nin vec3 position;\nvoid main() {\n  gl_Position = vec4(position, 1.0)\n}\n',
+    ),
+  );
+  expect(r.ok).toBe(false);
+  if (r.ok) return;
+  expect(r.errors[0]!.line).toBe(5);
+  expect(r.errors[0]!.message).toMatch(/syntax error/);
+  expect(await app.evaluate(() => window.pipeline.getState().shader)).toBeNull();
+  const def = await app.evaluate(() => window.pipeline.shader.get());
+  expect(def).toContain('gl_Position = projectionMatrix * viewMatrix * modelMatrix * vec4(position, 1.0);');
+  const before = await app.evaluate(() => window.pipeline.probe());
+  expect(
+    await app.evaluate(() =>
+      window.pipeline.shader.set(
+        '#version 300 es\nin vec3 position;\nvoid main() {\n  gl_Position = vec4(position, 2.0);\n}\n',
+      ),
+    ),
+  ).toEqual({ ok: true });
+  const after = await app.evaluate(() => window.pipeline.probe());
+  expect(after.clip).toEqual([...before.object.slice(0, 3).map(Math.fround), 2]);
+  expect(await app.evaluate(() => window.pipeline.shader.set(42 as unknown as string))).toMatchObject({ ok: false });
+  expect(await app.evaluate(() => window.pipeline.shader.reset())).toEqual({ ok: true });
+  expect(await app.evaluate(() => window.pipeline.probe().clip)).toEqual(before.clip);
+  expect(await app.evaluate(() => window.pipeline.shader.get())).toBe(def);
+});
+
+watchedTest(
+  'a lost context costs the shader nothing: it comes back with the last shader that worked, and says why',
+  async ({ page }) => {
+    // Keep each WebGL 2 context the page makes, so the test can lose the shader's (a 1 × 1 canvas of its own).
+    await page.addInitScript(() => {
+      const kept: WebGL2RenderingContext[] = [];
+      (window as unknown as { __contexts: typeof kept }).__contexts = kept;
+      const original = HTMLCanvasElement.prototype.getContext;
+      HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, ...args: unknown[]) {
+        const c = (original as (...a: unknown[]) => unknown).apply(this, args);
+        if (args[0] === 'webgl2' && c) kept.push(c as WebGL2RenderingContext);
+        return c;
+      } as typeof original;
+    });
+    await page.goto('/');
+    await page.waitForFunction(() => typeof window.pipeline?.shader?.get === 'function');
+    const wave = withBody(
+      'vec3 p = position;\np.y += 0.2 * sin(4.0 * p.x);\ngl_Position = projectionMatrix * viewMatrix * modelMatrix * vec4(p, 1.0);',
+    );
+    expect(await page.evaluate((s) => window.pipeline.shader.set(s), wave)).toEqual({ ok: true });
+    const running = await page.evaluate(() => window.pipeline.probe().clip);
+    await page.locator('details.shader-card summary').click();
+    const lost = await page.evaluate(() => {
+      const shaders = (window as unknown as { __contexts: WebGL2RenderingContext[] }).__contexts.filter(
+        (c) => c.canvas.width === 1 && c.canvas.height === 1,
+      );
+      shaders[0]?.getExtension('WEBGL_lose_context')?.loseContext();
+      return shaders.length;
+    });
+    expect(lost).toBe(1);
+    await expect(page.locator('.shader-restarted')).toContainText('started again with the last shader that worked');
+    // The wave still runs, in a new context; the views' own context was never touched.
+    await expect.poll(() => page.evaluate(() => window.pipeline.probe().clip)).toEqual(running);
+    expect(
+      await page.evaluate(() =>
+        window.pipeline.shader.set(
+          '#version 300 es\nin vec3 position;\nvoid main() { gl_Position = vec4(position, 3.0); }\n',
+        ),
+      ),
+    ).toEqual({ ok: true });
+    expect((await page.evaluate(() => window.pipeline.probe().clip))[3]).toBe(3);
+    await expect(page.locator('.context-notice')).toBeHidden();
+  },
+);
