@@ -362,6 +362,7 @@ const PANEL_PARTS = {
   controls: ['.view-foot'],
   practice: ['.practice-launch'],
   class: ['.class-card'],
+  shader: ['details.shader-card'],
 } as const;
 type PanelName = keyof typeof PANEL_PARTS;
 const PANEL_NAMES = Object.keys(PANEL_PARTS) as PanelName[];
@@ -411,8 +412,8 @@ test('embed mode shows exactly the panels asked for: each value alone and every 
     if (panel !== side) wrong.push(`panels=${asked.join(',')}: the panel is ${panel ? 'there' : 'not there'}`);
   }
   expect(wrong).toEqual([]);
-  // None, each of the eight alone and the 28 pairs; each time, the twelve parts.
-  expect([sets.length, compared]).toEqual([37, 37 * 12]);
+  // None, each of the nine alone and the 36 pairs; each time, the thirteen parts.
+  expect([sets.length, compared]).toEqual([46, 46 * 13]);
   await page.goto('/?embed=1&views=clip&panels=probe,strip');
   await page.waitForFunction(() => typeof window.pipeline?.practice === 'object');
   await shot(page, 'embed-panels');

@@ -82,6 +82,14 @@ test('the app works under a strict Content-Security-Policy: no inline script, no
   await expect(page.locator('.model-file-status')).toContainText(
     '“tetrahedron.glb”: 4 vertices (as the file lists them), 4 triangles',
   );
+  // The shader's editor (CodeMirror, its styles in a shadow root's constructed sheet) and a shader typed in it.
+  await page.locator('details.shader-card summary').click();
+  await page.locator('details.shader-card .cm-content').click();
+  await page.keyboard.press('Control+End');
+  await page.keyboard.type('\n// a comment');
+  await expect(page.locator('details.shader-card .cm-line').last()).toHaveText('// a comment');
+  await page.locator('details.shader-card button[data-preset="wave"]').click();
+  await expect.poll(() => page.evaluate(() => window.pipeline.getState().shader)).toContain('sin(4.0');
   expect(await r.csp()).toEqual([]);
   expect(r.errors).toEqual([]);
   expect(r.bad).toEqual([]);

@@ -402,3 +402,21 @@ watchedTest(
     await expect(page.locator('.context-notice')).toBeHidden();
   },
 );
+
+watchedTest('a slide shows the shader card alone beside its views, the shader from its link', async ({ page }) => {
+  await page.setViewportSize({ width: 1280, height: 720 });
+  const wave = withBody(
+    'vec3 p = position;\np.y += 0.2 * sin(4.0 * p.x);\ngl_Position = projectionMatrix * viewMatrix * modelMatrix * vec4(p, 1.0);',
+  );
+  await page.goto(`/?embed=1&views=clip,screen&panels=shader&shader=${encodeURIComponent(wave)}`);
+  await page.waitForFunction(() => typeof window.pipeline?.practice === 'object');
+  const card = page.locator('details.shader-card');
+  await expect(card).toBeVisible();
+  for (const other of ['.probe-panel', 'details.worked', '.strip-wrap', 'header.bar'])
+    await expect(page.locator(other)).toBeHidden();
+  await card.locator('summary').click();
+  await expect(card.locator('.cm-content')).toContainText('sin(4.0 * p.x)');
+  await expect(card.locator('.shader-verdict')).toContainText('is not P · V · M · (p, 1)');
+  await settle(page);
+  await shot(page, 'shader-slide');
+});
