@@ -171,6 +171,12 @@ test('a teacher and three students: following, breaking away and coming back, th
   // a wall-clock limit here, on four SwiftShader pages sharing two cores, failed a loaded run by luck.)
   await t.evaluate(() => window.pipeline.setState({ projection: { perspective: { fovyDeg: 63 } } }));
   for (const s of students) await expect.poll(() => fovy(s.page)).toBe(63);
+  // The teacher's vertex shader too: each student's page compiles it and draws with it.
+  const wave =
+    '#version 300 es\nuniform mat4 modelMatrix, viewMatrix, projectionMatrix;\nin vec3 position;\nvoid main() {\n  vec3 p = position;\n  p.y += 0.2 * sin(4.0 * p.x);\n  gl_Position = projectionMatrix * viewMatrix * modelMatrix * vec4(p, 1.0);\n}\n';
+  expect(await t.evaluate((src) => window.pipeline.shader.set(src), wave)).toEqual({ ok: true });
+  const clip = await t.evaluate(() => window.pipeline.probe().clip);
+  for (const s of students) await expect.poll(() => s.page.evaluate(() => window.pipeline.probe().clip)).toEqual(clip);
   // The views and the session too.
   await t.evaluate(() => {
     window.pipeline.setView({ views: ['world', 'screen'] });
