@@ -47,6 +47,8 @@ export function instrument() {
       const orig = proto[name];
       if (!orig) continue;
       proto[name] = function (...a) {
+        // (The vertex shader's engine draws into a 1 × 1 canvas of its own, the rasterizer off: no picture, no frame.)
+        if (this.canvas.width <= 1 && this.canvas.height <= 1) return orig.apply(this, a);
         w.__draws++;
         if (!inTask) {
           inTask = true;

@@ -27,6 +27,7 @@ import { execSync } from 'node:child_process';
 import { createServer as createViteServer } from 'vite';
 import { instrument, watchLongTasks, longTasks, farHandle } from './inPage.mjs';
 import { feelAt } from './feel.mjs';
+import { shaderBench } from './shader.mjs';
 import { serveRoots, launchBrowser } from './serve.mjs';
 
 const FRAMES = 80;
@@ -253,6 +254,9 @@ for (const viewport of FEEL_SIZES)
   feel[`${viewport.width}x${viewport.height}`] = await feelAt(browser, base, viewport, (m) =>
     console.error(`feel ${viewport.width}x${viewport.height}: ${m}`),
   );
+// The student's vertex shader: a key in its editor to the pixels, against a key in a matrix cell (bench/shader.mjs).
+const shader = await shaderBench(browser, base);
+console.error(`shader: ${JSON.stringify(shader)}`);
 if (process.env.BENCH_ONLY === 'feel') {
   console.log(JSON.stringify(feel, null, 2));
   await browser.close();
@@ -359,6 +363,7 @@ const result = {
   },
 };
 result.feel = feel;
+result.shader = shader;
 const feelRows = Object.values(feel);
 result.feelPass = feelRows.every(
   (f) =>
@@ -371,6 +376,8 @@ result.feelPass = feelRows.every(
 );
 result.pass =
   result.feelPass &&
+  shader.ratio <= shader.target &&
+  shader.picturesUnchanged === 0 &&
   result.frame.ratio <= TARGETS.frameRatio &&
   result.bundle.ratio <= TARGETS.bundleRatio &&
   result.idle.oursFrames <= TARGETS.idleFrames &&

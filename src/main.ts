@@ -3,7 +3,6 @@ import './style.css';
 import { SPACES, STAGE_INFO } from './core/spaces';
 import { createStore } from './state/store';
 import { setShaderEngine } from './state/shaderEngine';
-import { createShaderEngine } from './render/shaderRun';
 import { createPipelineApi, type PipelineApi } from './api/pipelineApi';
 import { createViewsLayout } from './ui/views/viewsLayout';
 import { createBar } from './ui/bar/bar';
@@ -50,8 +49,13 @@ const storage = (() => {
     return null;
   }
 })();
-// The student's vertex shader runs in WebGL 2 (its own context, made when a shader first needs it): a link's shader is compiled before it is taken.
-setShaderEngine(createShaderEngine());
+// The student's vertex shader runs in WebGL 2 (src/render/shaderRun.ts, a chunk of its own: its context is made when a
+// shader first needs it). A scene with a shader waits for it, to compile the shader before it is taken; others load it
+// after the first frame.
+let shaderLoading: Promise<void> | null = null;
+const loadShaderEngine = (): Promise<void> =>
+  (shaderLoading ??= import('./render/shaderRun').then((m) => setShaderEngine(m.createShaderEngine())));
+const asksShader = (q: string | null) => q !== null && new URLSearchParams(q).has('shader');
 // The teapot comes from a three.js add-on, loaded when a scene asks for it.
 const asksTeapot = (q: string | null) => q !== null && new URLSearchParams(q).get('model') === 'teapot';
 if (asksTeapot(location.search)) await loadTeapot().catch(() => {});
@@ -59,6 +63,7 @@ const linkHasScene = [...new URLSearchParams(location.search).keys()].some((k) =
 const kept = linkHasScene ? { query: null, unreadable: false } : loadStoredQuery(storage);
 const stored = kept.query;
 if (asksTeapot(stored)) await loadTeapot().catch(() => {});
+if (asksShader(stored ?? location.search)) await loadShaderEngine().catch(() => {});
 const fromUrl = documentFromUrl(stored ?? location.search, NOT_SCENE);
 fromUrl.problems.push(...shown.problems, ...allow.problems);
 if (stored)
@@ -75,7 +80,7 @@ const store = createStore(fromUrl.doc);
 const keeping = trailing(() => storeQuery(storage, encodeQuery(store.doc.peek())), 500);
 store.onStep(keeping.schedule);
 let snapshot: Snapshot | null = null;
-window.pipeline = createPipelineApi(store, SPACES, display, () => snapshot);
+window.pipeline = createPipelineApi(store, SPACES, display, () => snapshot, loadShaderEngine);
 const focus = signal<Space | null>(null);
 
 const app = document.getElementById('app')!;
@@ -87,6 +92,7 @@ const viewsOnly = createViewsOnly(document.documentElement);
 // The teaching panels come in a chunk of their own, right after the first frame (src/ui/panel/panels.ts); the panel's body holds them.
 // They start once the views have drawn their first frame, or after a second at the latest (src/render/firstFrame.ts).
 const firstFrame = afterFirstFrame();
+void firstFrame.ready.then(loadShaderEngine);
 // (The views' orbit controls, handles and picture taker come then too: the panels wait for them, so that a page with its panels answers to the pointer everywhere.)
 const panels = firstFrame.ready
   .then(() =>

@@ -96,6 +96,8 @@ export function createPipelineApi(
   spaces: readonly Space[],
   display: Signal<Display>,
   snapshot: () => Snapshot | null = () => null,
+  /** Resolves once the shader's engine has come (src/render/shaderRun.ts). */
+  shaderReady: () => Promise<void> = () => Promise.resolve(),
 ): PipelineApi {
   const read: Record<ApiEvent, () => unknown> = {
     change: () => store.doc.value,
@@ -155,6 +157,7 @@ export function createPipelineApi(
       async set(source) {
         if (typeof source !== 'string')
           return { ok: false, errors: [{ line: null, message: 'shader.set takes the shader’s source, as text.' }] };
+        await shaderReady();
         const messages = shaderMessages(source);
         if (messages.length)
           return {

@@ -11,10 +11,7 @@
 import { Mesh, Vector3, type BufferGeometry, type Matrix4, type Object3D } from 'three';
 import { mergeEqualPositions, modelFromTriangles, type FittedModel } from '../core/modelFromMesh';
 import { parseObjIndexed } from '../core/objMesh';
-
-/** Stated up front, next to the file picker. */
-export const FILE_LIMITS = { bytes: 100 * 1024 * 1024, triangles: 2_000_000 } as const;
-export const FILE_TYPES = ['.obj', '.gltf', '.glb', '.stl'] as const;
+import { FILE_LIMITS } from './modelFileLimits';
 
 /** `numbering`: the vertices as the file numbers them, or merged by position (of the `listed` corners). */
 export type ReadResult =

@@ -13,9 +13,7 @@
 import { BufferAttribute, BufferGeometry, type Box3 } from 'three';
 import type { MeshBVH } from 'three-mesh-bvh';
 import type { Model } from '../core/models';
-
-/** Models with more triangles than this get a hierarchy; below, the loop takes well under a millisecond. */
-export const PICK_INDEX_MIN_TRIANGLES = 20_000;
+import { PICK_INDEX_MIN_TRIANGLES } from './pickIndexLoad';
 
 /**
  * Projects an object-space point to the view's CSS pixels: writes them to

@@ -12,6 +12,8 @@
  */
 import { signal } from '@preact/signals-core';
 import type { ShaderEngine, ShaderUniforms } from '../state/shaderEngine';
+import { messagesOf } from '../core/shaderMessages';
+import { sameAsMatrices } from '../core/shaderOutput';
 
 /** The fragment shader beside the student's: never run (the rasterizer discards everything). */
 const FRAGMENT = '#version 300 es\nprecision mediump float;\nout vec4 color;\nvoid main() { color = vec4(0.0); }\n';
@@ -46,7 +48,7 @@ export function createShaderEngine(): ShaderEngine {
   let last: { source: string; vertices: Float64Array; uniforms: number[]; result: Float32Array } | null = null;
 
   function start(): Gpu | null {
-    if (unavailable) return null;
+    if (unavailable || typeof document === 'undefined') return null;
     const canvas = document.createElement('canvas');
     canvas.width = canvas.height = 1;
     const gl = canvas.getContext('webgl2', { antialias: false, depth: false, stencil: false, alpha: false });
@@ -181,11 +183,13 @@ export function createShaderEngine(): ShaderEngine {
   }
 
   return {
-    compile(source) {
-      const g = ready();
-      return g ? compiled(g, source).log : '';
-    },
+    messages: (source) =>
+      messagesOf(source, (s) => {
+        const g = ready();
+        return g ? compiled(g, s).log : '';
+      }),
     run,
+    agrees: (clip, vertices, clipFromObject) => sameAsMatrices(clip, vertices, clipFromObject),
     generation,
     restarted,
   };

@@ -9,7 +9,7 @@ import { type BufferGeometry, WebGLRenderer } from 'three';
 import { effect, type ReadonlySignal } from '@preact/signals-core';
 import { deferredEffect, frameDrawn, isHeavyScene, setHeavyScene, viewsFrameDue } from '../state/deferred';
 import { sameSignature } from './signature';
-import { pickIndexOf } from './pickIndex';
+import { indexedPick } from './pickIndexLoad';
 import { vertexCount, vertexOf, type Model } from '../core/models';
 import { traceWithClip } from '../core/pipeline';
 import type { Space } from '../core/spaces';
@@ -148,7 +148,7 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
         geometry = modelGeometry(model);
         geometryOf = model;
         setHeavyScene(model.triangles.length / 3 > HEAVY_TRIANGLES);
-        pickIndexOf(model); // a large model's picking hierarchy starts building in a worker now
+        indexedPick(model); // a large model's picking hierarchy starts coming, and building in a worker
         geometryClip = null;
       }
       const shaderClip = store.shaderClip.value;

@@ -14,7 +14,6 @@ import { modelById, modelReady, registerModel, vertexCount, vertexOf, type Model
 import { computePipeline, traceWithClip, type Pipeline, type Trace } from '../core/pipeline';
 import { CPU_CLIP_LIMIT, clipMesh, clipMeshAt, type ClippedMesh } from '../core/clipMesh';
 import { shaderEngine } from './shaderEngine';
-import { sameAsMatrices } from '../core/vertexShader';
 import { gestureEnded, gestureStep } from './deferred';
 import type { Problem } from '../core/validate';
 import { checkDocument, defaultDocument, normalizeDocument, validateDocument, type DocumentState } from './document';
@@ -135,8 +134,9 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
     });
   });
   const shaderSameAsMatrices = computed(() => {
-    const clip = shaderClip.value;
-    return clip ? sameAsMatrices(clip, model.value.vertices, pipeline.value.clipFromObject) : null;
+    const clip = shaderClip.value,
+      engine = shaderEngine();
+    return clip && engine ? engine.agrees(clip, model.value.vertices, pipeline.value.clipFromObject) : null;
   });
   const probe = computed(() => {
     const i = doc.value.probe,

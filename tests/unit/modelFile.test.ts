@@ -5,7 +5,8 @@
  */
 import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
-import { FILE_LIMITS, readModelFile } from '../../src/render/modelFile';
+import { readModelFile } from '../../src/render/modelFile';
+import { FILE_LIMITS } from '../../src/render/modelFileLimits';
 
 const fixture = (name: string) => {
   const b = readFileSync(`tests/fixtures/${name}`);

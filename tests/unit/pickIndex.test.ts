@@ -9,12 +9,8 @@ import fc from 'fast-check';
 import { BufferAttribute, BufferGeometry, Matrix4, PerspectiveCamera, Vector4 } from 'three';
 import { MeshBVH } from 'three-mesh-bvh';
 import { largeMesh, sphere, uvSphere, type Model } from '../../src/core/models';
-import {
-  PICK_INDEX_MIN_TRIANGLES,
-  pickIndexOf,
-  pickThroughIndex,
-  type ScreenProjector,
-} from '../../src/render/pickIndex';
+import { PICK_INDEX_MIN_TRIANGLES } from '../../src/render/pickIndexLoad';
+import { pickIndexOf, pickThroughIndex, type ScreenProjector } from '../../src/render/pickIndex';
 
 const W = 640,
   H = 480;

@@ -14,6 +14,7 @@ import { defaultDocument } from '../../src/state/document';
 import { createStore } from '../../src/state/store';
 import { setShaderEngine, type ShaderEngine } from '../../src/state/shaderEngine';
 import { shaderWithBody } from '../../src/core/vertexShader';
+import { messagesOf } from '../../src/core/shaderMessages';
 
 const pipelineOf = () => {
   const r = computePipeline(defaultDocument());
@@ -78,13 +79,15 @@ describe('a given gl_Position, from clip space on', () => {
 describe('the shader in the document', () => {
   /** An engine that "runs" any shader as gl_Position = (p.x, p.y, p.z, 2) and refuses a source with `oops` in it. */
   const fake: ShaderEngine = {
-    compile: (source) => (source.includes('oops') ? "ERROR: 0:6: 'oops' : undeclared identifier\n" : ''),
+    messages: (source) =>
+      messagesOf(source, (s) => (s.includes('oops') ? "ERROR: 0:6: 'oops' : undeclared identifier\n" : '')),
     run: (_source, vertices) => {
       const n = vertices.length / 3;
       const out = new Float32Array(4 * n);
       for (let i = 0; i < n; i++) out.set([vertices[3 * i]!, vertices[3 * i + 1]!, vertices[3 * i + 2]!, 2], 4 * i);
       return out;
     },
+    agrees: () => false,
     generation: signal(0),
     restarted: signal(null),
   };

@@ -4,6 +4,11 @@ import fc from 'fast-check';
 import { PARAMS, applyLink, changedParams, decodeQuery, encodeQuery } from '../../src/state/url';
 import { createStore } from '../../src/state/store';
 import { defaultDocument } from '../../src/state/document';
+import { setShaderEngine } from '../../src/state/shaderEngine';
+import { createShaderEngine } from '../../src/render/shaderRun';
+
+// The page's engine; without a GPU (here) it checks a shader as text only.
+setShaderEngine(createShaderEngine());
 
 /** A shader no matrix can stand for: each vertex lifted by 0.2 · sin(4x). */
 const WAVE = shaderWithBody(

@@ -4,16 +4,9 @@
  * wrote them for these sources: captured once, kept as written.
  */
 import { describe, expect, it } from 'vitest';
-import {
-  DEFAULT_VERTEX_SHADER,
-  explainShaderLog,
-  MAX_SHADER_BYTES,
-  SHADER_PRESETS,
-  shaderSourceProblem,
-  shaderWithBody,
-  sourceMessages,
-  writesGlPosition,
-} from '../../src/core/vertexShader';
+import { DEFAULT_VERTEX_SHADER, MAX_SHADER_BYTES, shaderWithBody } from '../../src/core/vertexShader';
+import { explainShaderLog, shaderSourceProblem, sourceMessages, writesGlPosition } from '../../src/core/shaderMessages';
+import { SHADER_PRESETS } from '../../src/core/shaderPresets';
 
 /** Lines 1–4 of every shader here: #version, the uniforms, position, a blank line; main() is line 5, its body line 6. */
 const HEAD_LINES = 5;

@@ -5,7 +5,7 @@
  * places the probe. Nothing here computes a pipeline matrix: all come from
  * the core through `ViewContext`.
  */
-import { pickIndexOf, pickThroughIndex } from '../pickIndex';
+import { indexedPick } from '../pickIndexLoad';
 import { pickNearest, type PickTransform, screenProjector } from './picking';
 import { fitPerspective } from './fitObserver';
 import {
@@ -360,9 +360,9 @@ export abstract class SpaceView {
         radius,
       );
     }
-    const index = pickIndexOf(ctx.model);
-    return index
-      ? pickThroughIndex(index, ctx.model.vertices, project, x, y, radius)
+    const indexed = indexedPick(ctx.model);
+    return indexed
+      ? indexed(ctx.model.vertices, project, x, y, radius)
       : pickNearest(ctx.model.vertices, project, x, y, radius);
   }
 

@@ -6,7 +6,8 @@
  * button, until it is dismissed (or, for good news, for a while); a bad
  * file leaves the current model as it was.
  */
-import { FILE_LIMITS, FILE_TYPES, type ReadResult } from '../../render/modelFile';
+import type { ReadResult } from '../../render/modelFile';
+import { FILE_LIMITS, FILE_TYPES } from '../../render/modelFileLimits';
 import type { Store } from '../../state/store';
 import { h, setText } from '../dom';
 import { placeUnder } from './menu';

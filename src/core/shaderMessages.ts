@@ -1,0 +1,156 @@
+/**
+ * What is wrong with a vertex shader, in a student's words: the checks made
+ * before the driver sees a source (its size, its text, loops), and the
+ * driver's compile and link log told message by message, each on the
+ * student's own line.
+ */
+import { MAX_SHADER_BYTES, type ShaderMessage } from './vertexShader';
+
+/** Why a source cannot be run, before the driver sees it (null: it may be compiled). */
+export function shaderSourceProblem(source: unknown): string | null {
+  if (typeof source !== 'string') return 'The shader must be text.';
+  const bytes = new TextEncoder().encode(source).length;
+  if (bytes > MAX_SHADER_BYTES) return `The shader is ${bytes} bytes; it may have ${MAX_SHADER_BYTES} at most (16 kB).`;
+  // (Control characters other than tab and line breaks are never GLSL; a link could carry them.)
+  for (const ch of source) {
+    const code = ch.charCodeAt(0);
+    if ((code < 32 && ch !== '\t' && ch !== '\n' && ch !== '\r') || code === 127)
+      return `The shader holds a control character (code ${code}), which GLSL does not allow.`;
+  }
+  return null;
+}
+
+/**
+ * What stops a source before the driver sees it, each on its line: its size
+ * or text (shaderSourceProblem), and loops. A loop is refused because one
+ * that runs too long stalls the GPU, and with it every view of the page; a
+ * vertex shader for gl_Position needs none, and without loops the work per
+ * vertex is bounded by the source's length.
+ */
+export function sourceMessages(source: unknown): ShaderMessage[] {
+  const problem = shaderSourceProblem(source);
+  if (problem !== null) return [{ line: null, driver: problem, explanation: null }];
+  const text = withoutComments(source as string);
+  const out: ShaderMessage[] = [];
+  for (const m of text.matchAll(/\b(for|while|do)\b/g)) {
+    const line = text.slice(0, m.index).split('\n').length;
+    out.push({
+      line,
+      driver: `'${m[1]}' : loops are not run on this page`,
+      explanation:
+        'A loop that runs too long would stall the GPU, and every view with it, so this page runs shaders without loops; gl_Position needs none.',
+    });
+  }
+  return out;
+}
+
+/** The source without its comments, each comment's line breaks kept (so that lines keep their numbers). */
+function withoutComments(source: string): string {
+  return source.replace(/\/\*[\s\S]*?\*\/|\/\/[^\n]*/g, (c) => c.replace(/[^\n]/g, ' '));
+}
+
+/** Whether the source assigns to gl_Position anywhere (comments left out). */
+export const writesGlPosition = (source: string): boolean =>
+  /\bgl_Position\s*(?:\.\s*[xyzw]+\s*)?(?:[-+*/]?=)(?!=)/.test(withoutComments(source));
+
+/**
+ * The driver's compile or link log, message by message, each with what it
+ * means where that is known. The drivers the page meets (ANGLE's translator
+ * behind Chromium, Firefox and WebKit) write `ERROR: 0:<line>: '<token>' : <message>`.
+ * A shader that never writes gl_Position compiles; its link fails (the page
+ * captures gl_Position), and that is told on the line of main().
+ */
+export function explainShaderLog(log: string, source: string): ShaderMessage[] {
+  const out: ShaderMessage[] = [];
+  for (const raw of log.split('\n')) {
+    const text = raw.trim();
+    if (!text) continue;
+    const m = /^(?:ERROR|WARNING):\s*(-?\d+):(-?\d+):\s*(.*)$/.exec(text);
+    const line = m && Number(m[2]) > 0 ? Number(m[2]) : null;
+    const driver = m ? m[3]! : text;
+    out.push({ line, driver, explanation: null });
+  }
+  // Each line told once, by the most telling rule any of its messages matches.
+  const byLine = new Map<number | null, ShaderMessage[]>();
+  for (const msg of out) byLine.set(msg.line, [...(byLine.get(msg.line) ?? []), msg]);
+  for (const [line, msgs] of byLine) {
+    for (const rule of RULES) {
+      const hit = msgs.find((msg) => rule.test.test(msg.driver));
+      if (!hit) continue;
+      hit.explanation = rule.say(/^'([^']*)'/.exec(hit.driver)?.[1] ?? '', line);
+      break;
+    }
+  }
+  // A link message has no line: one about gl_Position is put on the line of main().
+  for (const msg of out) if (msg.line === null && /gl_Position/.test(msg.driver)) msg.line = mainLine(source);
+  return out;
+}
+
+/** The line of `void main`, for a message about the whole of main(). */
+const mainLine = (source: string): number | null => {
+  const i = withoutComments(source).search(/\bvoid\s+main\s*\(/);
+  return i < 0 ? null : source.slice(0, i).split('\n').length;
+};
+
+/**
+ * What a driver's message means, most telling first: where one line has
+ * several messages (a vec3 given to gl_Position is a "dimension mismatch"
+ * and a "cannot convert"), the line is told by the first rule any of them matches.
+ */
+const RULES: readonly { test: RegExp; say(quoted: string, line: number | null): string }[] = [
+  {
+    test: /undeclared identifier/,
+    say: (q) =>
+      `“${q}” is not declared: check its spelling. The shader has modelMatrix, viewMatrix, projectionMatrix and position; a name of your own needs a declaration first, such as vec4 ${q || 'p'} = …;`,
+  },
+  {
+    test: /3-component vector of float' to 'out highp 4-component vector of float'/,
+    say: () =>
+      'gl_Position is a vec4 (x, y, z, w), and this is a vec3: give it its w, vec4(position, 1.0) for a point.',
+  },
+  {
+    test: /wrong operand types.*3-component/,
+    say: () => 'A mat4 multiplies a vec4, not a vec3: make the point four long first, vec4(position, 1.0).',
+  },
+  {
+    test: /wrong operand types.*'(?:const )?int'/,
+    say: () => 'GLSL does not mix whole numbers and floats: write 2.0, not 2.',
+  },
+  {
+    test: /Transform feedback varying gl_Position does not exist/,
+    say: () =>
+      'gl_Position is never written: main() must set it (gl_Position = …;), or the GPU has no position for the vertex.',
+  },
+  {
+    test: /Missing main/,
+    say: () => 'There is no main(): a vertex shader runs its void main() { … } for each vertex.',
+  },
+  {
+    test: /'(?:attribute|varying)' : Illegal use of reserved word/,
+    say: (q) => `GLSL ES 3.00 has no ${q}: an input of the vertex is “in”, an output to the fragment shader “out”.`,
+  },
+  {
+    test: /no matching overloaded function found/,
+    say: (q) =>
+      `${q}() does not take these arguments here (or does not exist in GLSL ES 3.00): check its name and its arguments' types.`,
+  },
+  {
+    test: /dimension mismatch|cannot convert from/,
+    say: () => 'The two sides have different types: a mat4 times a vec4 is a vec4, and gl_Position takes a vec4.',
+  },
+  {
+    test: /syntax error/,
+    say: (_q, line) =>
+      line && line > 1
+        ? `GLSL could not read this line: often a ; missing at the end of the line before (line ${line - 1}), or a bracket left open.`
+        : 'GLSL could not read this line: a ; or a bracket may be missing.',
+  },
+];
+
+/** Everything wrong with a source: the checks before the driver, then what `compile` (the driver's log, '' when it links) says. */
+export function messagesOf(source: unknown, compile: (source: string) => string): ShaderMessage[] {
+  const before = sourceMessages(source);
+  if (before.length) return before;
+  const log = compile(source as string);
+  return log ? explainShaderLog(log, source as string) : [];
+}
