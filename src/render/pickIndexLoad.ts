@@ -29,10 +29,11 @@ export type IndexedPick = (
 export function indexedPick(model: Model): IndexedPick | null {
   if (model.points || model.triangles.length / 3 <= PICK_INDEX_MIN_TRIANGLES) return null;
   if (!pickIndex) {
-    loading ??= import('./pickIndex').then((m) => {
-      pickIndex = m;
-      m.pickIndexOf(model);
-    });
+    if (!loading)
+      loading = import('./pickIndex').then((m) => {
+        pickIndex = m;
+        m.pickIndexOf(model);
+      });
     return null;
   }
   const m = pickIndex;
