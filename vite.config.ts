@@ -2,11 +2,16 @@ import { defineConfig } from 'vitest/config';
 
 // A relative base makes the static build work under any path (and from file://
 // for the single-file build that comes later).
+/** Modules that only chunks loaded after the first frame share: kept out of the first frame's shared chunk. */
+const AFTER_FIRST_FRAME = /[\\/]src[\\/](api[\\/]pipelineApi|state[\\/]session)\.ts$/;
+
 export default defineConfig({
   base: './',
   build: {
     target: 'es2022',
     sourcemap: false,
+    // Every browser the page supports preloads modules itself (Chromium, Firefox 115+, Safari 17+): no polyfill.
+    modulePreload: { polyfill: false },
     // three.js is most of the bundle (see bench/results.json).
     chunkSizeWarningLimit: 800,
     // The app, and the example deck that embeds it (examples/slides.html, reveal.js).
@@ -18,7 +23,13 @@ export default defineConfig({
         codeSplitting: {
           groups: [
             { name: 'three', test: /node_modules[\\/]three[\\/]build[\\/]/ },
-            { name: 'app', test: /[\\/]src[\\/]|valibot|signals-core|gl-matrix|CSS2DRenderer/, minShareCount: 2 },
+            {
+              name: 'app',
+              // (Not the API and the session's schema: only chunks after the first frame share them.)
+              test: (id: string) =>
+                /[\\/]src[\\/]|valibot|signals-core|gl-matrix|CSS2DRenderer/.test(id) && !AFTER_FIRST_FRAME.test(id),
+              minShareCount: 2,
+            },
           ],
         },
       },

@@ -3,7 +3,7 @@ import './style.css';
 import { SPACES, STAGE_INFO } from './core/spaces';
 import { createStore } from './state/store';
 import { setShaderEngine } from './state/shaderEngine';
-import { createPipelineApi, type PipelineApi } from './api/pipelineApi';
+import type { PipelineApi } from './api/pipelineApi';
 import { createViewsLayout } from './ui/views/viewsLayout';
 import { createBar } from './ui/bar/bar';
 import { createPanel, linkCardsToViews } from './ui/panel/panel';
@@ -80,7 +80,6 @@ const store = createStore(fromUrl.doc);
 const keeping = trailing(() => storeQuery(storage, encodeQuery(store.doc.peek())), 500);
 store.onStep(keeping.schedule);
 let snapshot: Snapshot | null = null;
-window.pipeline = createPipelineApi(store, SPACES, display, () => snapshot, loadShaderEngine);
 const focus = signal<Space | null>(null);
 
 const app = document.getElementById('app')!;
@@ -93,10 +92,23 @@ const viewsOnly = createViewsOnly(document.documentElement);
 // They start once the views have drawn their first frame, or after a second at the latest (src/render/firstFrame.ts).
 const firstFrame = afterFirstFrame();
 void firstFrame.ready.then(loadShaderEngine);
+// window.pipeline, the API for decks and tests (docs/api.md), comes right after the first frame too, in a chunk of its
+// own: nothing the first frame draws needs it. Everything that reaches for it (the panels, the bridge) waits for this.
+const apiReady = firstFrame.ready
+  .then(() => import('./api/pipelineApi'))
+  .then(({ createPipelineApi }) => {
+    window.pipeline = createPipelineApi(store, SPACES, display, () => snapshot, loadShaderEngine);
+  });
 // (The views' orbit controls, handles and picture taker come then too: the panels wait for them, so that a page with its panels answers to the pointer everywhere.)
 const panels = firstFrame.ready
   .then(() =>
-    Promise.all([import('./ui/panel/panels'), orbitControlsLoaded(), viewHandlesLoaded(), pictureTakerLoaded()]),
+    Promise.all([
+      import('./ui/panel/panels'),
+      orbitControlsLoaded(),
+      viewHandlesLoaded(),
+      pictureTakerLoaded(),
+      apiReady,
+    ]),
   )
   .then(([{ createPanels }]) => {
     const p = createPanels(store, display, app, panel);
@@ -199,8 +211,6 @@ try {
 
 // Last: a page that embeds this one hears `ready` once everything, the views included, can answer
 // (the bridge's chunk comes after the first frame).
-void firstFrame.ready
-  .then(() => import('./api/bridge'))
-  .then(({ startBridge }) => startBridge(window.pipeline, allow.origins));
+void apiReady.then(() => import('./api/bridge')).then(({ startBridge }) => startBridge(window.pipeline, allow.origins));
 // The teapot is made ready a while after the load, when the page is idle, so that the API can switch to it at once.
 setTimeout(() => void preloadTeapot().catch((e) => console.warn('The teapot could not load:', e)), 3000);

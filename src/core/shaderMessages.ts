@@ -154,3 +154,19 @@ export function messagesOf(source: unknown, compile: (source: string) => string)
   const log = compile(source as string);
   return log ? explainShaderLog(log, source as string) : [];
 }
+
+/**
+ * A shader's messages as one text (null: none), as a link's notice or a
+ * problem of the document gives it: each line's, ours first where we have
+ * words for it, then the driver's.
+ */
+export function messagesText(messages: readonly ShaderMessage[]): string | null {
+  if (messages.length === 0) return null;
+  const told = [...messages].sort(
+    (a, b) => (a.line ?? 0) - (b.line ?? 0) || Number(!a.explanation) - Number(!b.explanation),
+  );
+  const text = told.map(
+    (m) => `${m.line !== null ? `line ${m.line}: ` : ''}${m.explanation ? `${m.explanation} (${m.driver})` : m.driver}`,
+  );
+  return `The vertex shader cannot run: ${text.join('; ')}.`;
+}

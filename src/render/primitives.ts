@@ -251,13 +251,16 @@ export function modelGeometry(model: Model): BufferGeometry {
 /**
  * Give the model's geometry the clip coordinates the student's vertex shader
  * made (x y z w per vertex, store.shaderClip) as its `clipPosition` attribute,
- * laid out as the geometry's own vertices are (per vertex, or per corner:
- * corner k is vertex triangles[k]); null removes it. A vertex whose
- * gl_Position is not a number (NaN, ±∞) gets (0, 0, 0, 0): w = 0 is behind
- * the eye, so it is never drawn, and no NaN reaches the GPU.
+ * laid out by `lay` (the engine's: src/core/shaderOutput.ts, drawnClip) as the
+ * geometry's own vertices are; null removes it.
  */
-export function setShaderClip(g: BufferGeometry, model: Model, clip: Float32Array | null): void {
-  if (!clip) {
+export function setShaderClip(
+  g: BufferGeometry,
+  model: Model,
+  clip: Float32Array | null,
+  lay: ((clip: Float32Array, model: Model, perCorner: boolean, out: Float32Array) => void) | undefined,
+): void {
+  if (!clip || !lay) {
     if (g.getAttribute('clipPosition')) g.deleteAttribute('clipPosition');
     return;
   }
@@ -269,20 +272,7 @@ export function setShaderClip(g: BufferGeometry, model: Model, clip: Float32Arra
     kept instanceof BufferAttribute && kept.count === count
       ? kept
       : new BufferAttribute(new Float32Array(4 * count), 4);
-  const out = attribute.array as Float32Array;
-  out.fill(0);
-  for (let k = 0; k < count; k++) {
-    const v = 4 * (perCorner ? model.triangles[k]! : k);
-    const x = clip[v]!,
-      y = clip[v + 1]!,
-      z = clip[v + 2]!,
-      w = clip[v + 3]!;
-    if (!(Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z) && Number.isFinite(w))) continue;
-    out[4 * k] = x;
-    out[4 * k + 1] = y;
-    out[4 * k + 2] = z;
-    out[4 * k + 3] = w;
-  }
+  lay(clip, model, perCorner, attribute.array as Float32Array);
   if (attribute === kept) attribute.needsUpdate = true;
   else g.setAttribute('clipPosition', attribute);
 }

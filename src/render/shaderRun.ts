@@ -12,8 +12,8 @@
  */
 import { signal } from '@preact/signals-core';
 import type { ShaderEngine, ShaderUniforms } from '../state/shaderEngine';
-import { messagesOf } from '../core/shaderMessages';
-import { sameAsMatrices } from '../core/shaderOutput';
+import { messagesOf, messagesText } from '../core/shaderMessages';
+import { clipBox, drawnClip, sameAsMatrices, shownAt } from '../core/shaderOutput';
 
 /** The fragment shader beside the student's: never run (the rasterizer discards everything). */
 const FRAGMENT = '#version 300 es\nprecision mediump float;\nout vec4 color;\nvoid main() { color = vec4(0.0); }\n';
@@ -182,12 +182,17 @@ export function createShaderEngine(): ShaderEngine {
     return result;
   }
 
+  const messages = (source: unknown) =>
+    messagesOf(source, (s) => {
+      const g = ready();
+      return g ? compiled(g, s).log : '';
+    });
   return {
-    messages: (source) =>
-      messagesOf(source, (s) => {
-        const g = ready();
-        return g ? compiled(g, s).log : '';
-      }),
+    messages,
+    problem: (source) => messagesText(messages(source)),
+    lay: drawnClip,
+    box: clipBox,
+    shown: shownAt,
     run,
     agrees: (clip, vertices, clipFromObject) => sameAsMatrices(clip, vertices, clipFromObject),
     generation,

@@ -14,6 +14,7 @@ import { vertexCount, vertexOf, type Model } from '../core/models';
 import { traceWithClip } from '../core/pipeline';
 import type { Space } from '../core/spaces';
 import type { Store } from '../state/store';
+import { shaderEngine } from '../state/shaderEngine';
 import { modelGeometry, setShaderClip, whenWideLinesLoad } from './primitives';
 import { afterFirstFrameLoad } from './firstFrame';
 import { renderLabelLayers } from './labelLayer';
@@ -153,7 +154,7 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
       }
       const shaderClip = store.shaderClip.value;
       if (shaderClip !== geometryClip) {
-        setShaderClip(geometry, model, shaderClip);
+        setShaderClip(geometry, model, shaderClip, shaderEngine()?.lay);
         geometryClip = shaderClip;
       }
       const n = vertexCount(model);

@@ -9,8 +9,8 @@ import { MODEL_IDS, MODEL_TITLES, modelById, modelReady, vertexCount } from '../
 import { computePipeline, type Pipeline, type PipelineParams } from '../core/pipeline';
 import { GRAPHICS_APIS } from '../core/conventions';
 import type { Problem } from '../core/validate';
-import { DEFAULT_VERTEX_SHADER, type ShaderMessage } from '../core/vertexShader';
-import { shaderMessages } from './shaderEngine';
+import { DEFAULT_VERTEX_SHADER } from '../core/vertexShader';
+import { shaderProblem } from './shaderEngine';
 
 export const DOCUMENT_VERSION = 1;
 
@@ -120,21 +120,6 @@ export function normalizeDocument(given: DocumentState, patch: unknown): Documen
   return { ...next, projection: { ...pr, perspective: { ...pr.perspective, aspect: w / h } } };
 }
 
-/**
- * A shader's messages as one problem of the document: each line's, ours
- * first where we have words for it, then the driver's (a link's notice
- * gives one line to each parameter).
- */
-export function shaderProblem(messages: readonly ShaderMessage[]): Problem {
-  const told = [...messages].sort(
-    (a, b) => (a.line ?? 0) - (b.line ?? 0) || Number(!a.explanation) - Number(!b.explanation),
-  );
-  const text = told.map(
-    (m) => `${m.line !== null ? `line ${m.line}: ` : ''}${m.explanation ? `${m.explanation} (${m.driver})` : m.driver}`,
-  );
-  return { path: 'shader', message: `The vertex shader cannot run: ${text.join('; ')}.` };
-}
-
 /** The dotted path of a valibot issue, e.g. 'projection.perspective.near'. */
 function pathOf(issue: v.BaseIssue<unknown>): string {
   return (issue.path ?? []).map((p) => String(p.key)).join('.') || '(state)';
@@ -163,8 +148,8 @@ export function checkDocument(doc: unknown): { problems: Problem[]; pipeline?: P
   const r = computePipeline(d);
   if (!r.ok) problems.push(...r.problems);
   const pipeline = r.ok ? r.pipeline : undefined;
-  const shaderWrong = d.shader === null ? [] : shaderMessages(d.shader);
-  if (shaderWrong.length) problems.push(shaderProblem(shaderWrong));
+  const shaderWrong = d.shader === null ? null : shaderProblem(d.shader);
+  if (shaderWrong) problems.push({ path: 'shader', message: shaderWrong });
   if (!modelReady(d.model)) {
     problems.push({
       path: 'model',

@@ -8,6 +8,8 @@
  */
 import type { ReadonlySignal } from '@preact/signals-core';
 import type { Mat4 } from '../core/mat4';
+import type { Model } from '../core/models';
+import type { Pipeline, Trace } from '../core/pipeline';
 import type { ShaderMessage } from '../core/vertexShader';
 
 /** The page's matrices, as the shader's uniforms of three.js's names. */
@@ -17,6 +19,12 @@ export interface ShaderUniforms {
   projectionMatrix: Mat4;
 }
 
+/**
+ * The engine: it checks, compiles and runs a shader, and it carries what the
+ * page does with a shader's output (held against the matrices, laid out for
+ * drawing, framed, picked): only a running shader has output, so that code
+ * comes with the engine's chunk, not with the first frame.
+ */
 export interface ShaderEngine {
   /** Everything wrong with the source, each on its line, in words (src/core/shaderMessages.ts); empty: it runs. */
   messages(source: unknown): ShaderMessage[];
@@ -28,6 +36,19 @@ export interface ShaderEngine {
   run(source: string, vertices: Float64Array, uniforms: ShaderUniforms): Float32Array | null;
   /** Whether gl_Position (from `run`) is clipFromObject · (p, 1) at every vertex, within the GPU's precision (src/core/shaderOutput.ts). */
   agrees(clip: Float32Array, vertices: Float64Array, clipFromObject: Mat4): boolean;
+  /** gl_Position laid out as the drawn geometry's vertices are, no NaN (src/core/shaderOutput.ts, drawnClip). */
+  lay(clip: Float32Array, model: Model, perCorner: boolean, out: Float32Array): void;
+  /** Where a view shows each vertex, from gl_Position, for picking (src/core/shaderOutput.ts, shownAt). */
+  shown(
+    clip: Float32Array,
+    pipeline: Pipeline,
+    model: Model,
+    pointOf: (t: Trace) => readonly [number, number, number] | null,
+  ): Float64Array;
+  /** The corners of the box about gl_Position's x, y, z, for framing the clip view (src/core/shaderOutput.ts, clipBox). */
+  box(clip: Float32Array): [number, number, number, number][];
+  /** Why a shader cannot run, in one text (a link's notice, a problem of the document); null: it runs. */
+  problem(source: unknown): string | null;
   /** Goes up when the engine starts again (a lost context made anew): what was run must be run again. */
   readonly generation: ReadonlySignal<number>;
   /** Why the engine last started again, in words (null: it never had to). */
@@ -48,6 +69,10 @@ export const shaderEngine = (): ShaderEngine | null => engine;
  * the checks made before the driver, then the driver's compile and link log.
  * Empty: it runs. Before the engine has come, no shader is taken.
  */
+/** Why a document's shader cannot be taken, in one text (null: it runs); before the engine has come, it cannot. */
+export const shaderProblem = (source: unknown): string | null =>
+  engine ? engine.problem(source) : 'The shader’s compiler is still loading; try again in a moment.';
+
 export function shaderMessages(source: unknown): ShaderMessage[] {
   return engine
     ? engine.messages(source)

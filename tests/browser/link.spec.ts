@@ -196,7 +196,7 @@ test('bad display settings in a link are named; the defaults stand for them', as
     embed: false,
     views: ['object', 'world', 'view', 'clip', 'ndc', 'screen'],
     layout: 'auto',
-    panels: ['toolbar', 'probe', 'worked', 'depth', 'strip', 'controls', 'practice', 'class'],
+    panels: ['toolbar', 'probe', 'worked', 'depth', 'strip', 'controls', 'practice', 'class', 'shader'],
     theme: 'light',
     order: 'math',
     stage: null,

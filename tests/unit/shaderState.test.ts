@@ -14,7 +14,8 @@ import { defaultDocument } from '../../src/state/document';
 import { createStore } from '../../src/state/store';
 import { setShaderEngine, type ShaderEngine } from '../../src/state/shaderEngine';
 import { shaderWithBody } from '../../src/core/vertexShader';
-import { messagesOf } from '../../src/core/shaderMessages';
+import { messagesOf, messagesText } from '../../src/core/shaderMessages';
+import { clipBox, drawnClip, shownAt } from '../../src/core/shaderOutput';
 
 const pipelineOf = () => {
   const r = computePipeline(defaultDocument());
@@ -88,6 +89,10 @@ describe('the shader in the document', () => {
       return out;
     },
     agrees: () => false,
+    problem: (source) => messagesText(fake.messages(source)),
+    lay: drawnClip,
+    box: clipBox,
+    shown: shownAt,
     generation: signal(0),
     restarted: signal(null),
   };

@@ -15,6 +15,7 @@ import { palette } from '../theme';
 import { PRIORITY } from '../labelLayer';
 import { MADE_COLOR } from './ndcView';
 import { SpaceView, type ViewContext } from './spaceView';
+import { shaderEngine } from '../../state/shaderEngine';
 
 const fmt = (v: number) => String(Number(v.toPrecision(4))).replace('-', '−');
 
@@ -99,41 +100,13 @@ export class ClipView extends SpaceView {
     const volume = this.corners(p).map((c) => morphToNdc(c, this.morph) ?? ([c[0], c[1], c[2]] as P3));
     const reach = 1.5 * sphereOf(volume).radius;
     // (The student's shader moves the vertices as no matrix does: the box of what it gave, then.)
-    const corners = ctx.shaderClip
-      ? clipBoxCorners(ctx.shaderClip)
-      : boundsCorners(ctx.model).map((c) => trace(p, c).clip);
+    const engine = shaderEngine();
+    const corners =
+      ctx.shaderClip && engine ? engine.box(ctx.shaderClip) : boundsCorners(ctx.model).map((c) => trace(p, c).clip);
     const model = corners.flatMap((c) => {
       const at = morphToNdc(c, this.morph);
       return at && Math.hypot(...at) <= reach ? [at] : [];
     });
     return [...volume, [0, 0, 0], ...this.triad.tips(), ...model];
   }
-}
-
-/**
- * The eight corners of the box about the given clip coordinates (x y z w per
- * vertex) in x, y, z, each with the w of the vertex nearest the eye that is
- * in front of it: a box to frame, not a point of the model.
- */
-function clipBoxCorners(clip: Float32Array): [number, number, number, number][] {
-  const lo = [Infinity, Infinity, Infinity],
-    hi = [-Infinity, -Infinity, -Infinity];
-  let w = Infinity;
-  for (let i = 0; i < clip.length; i += 4) {
-    if (!(clip[i + 3]! > 0)) continue;
-    for (let k = 0; k < 3; k++) {
-      const v = clip[i + k]!;
-      if (!Number.isFinite(v)) continue;
-      lo[k] = Math.min(lo[k]!, v);
-      hi[k] = Math.max(hi[k]!, v);
-    }
-    w = Math.min(w, clip[i + 3]!);
-  }
-  if (!Number.isFinite(w) || !(lo[0]! <= hi[0]!)) return [];
-  return [0, 1, 2, 3, 4, 5, 6, 7].map((b) => [
-    b & 1 ? hi[0]! : lo[0]!,
-    b & 2 ? hi[1]! : lo[1]!,
-    b & 4 ? hi[2]! : lo[2]!,
-    w,
-  ]);
 }

@@ -25,8 +25,7 @@ import type { HandleHost, ViewHandles } from '../handles/viewHandles';
 import type { Editor } from '../handles/editor';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import { identity, type Mat4 } from '../../core/mat4';
-import { vertexOf } from '../../core/models';
-import { traceWithClip } from '../../core/pipeline';
+import { shaderEngine } from '../../state/shaderEngine';
 import type { Model } from '../../core/models';
 import type { Pipeline, PipelineParams, Trace } from '../../core/pipeline';
 import type { ClippedMesh } from '../../core/clipMesh';
@@ -345,8 +344,9 @@ export abstract class SpaceView {
       rect.height,
     );
     // The student's shader placed the vertices from clip space on: each where the view shows its trace.
-    if (ctx.shaderClip && this.spaceFromClip(ctx.pipeline)) {
-      const shown = shownVertices(ctx, (t) => this.pointOf(t));
+    const engine = shaderEngine();
+    if (ctx.shaderClip && engine && this.spaceFromClip(ctx.pipeline)) {
+      const shown = engine.shown(ctx.shaderClip, ctx.pipeline, ctx.model, (t) => this.pointOf(t));
       return pickNearest(
         shown,
         screenProjector(
@@ -442,16 +442,4 @@ export abstract class SpaceView {
     this.lines.dispose();
     this.labels.domElement.remove();
   }
-}
-
-/** Where the view shows each vertex (xyz after xyz; NaN where it shows none), from the clip coordinates the student's shader gave. */
-function shownVertices(ctx: ViewContext, pointOf: (t: Trace) => P3 | null): Float64Array {
-  const clip = ctx.shaderClip!;
-  const n = clip.length / 4;
-  const out = new Float64Array(3 * n).fill(Number.NaN);
-  for (let i = 0; i < n; i++) {
-    const at = pointOf(traceWithClip(ctx.pipeline, vertexOf(ctx.model, i), clip.subarray(4 * i, 4 * i + 4)));
-    if (at) out.set(at, 3 * i);
-  }
-  return out;
 }
