@@ -4,7 +4,11 @@
  * is versioned and read by the same code, parameter by parameter: a corrupt
  * or old entry is ignored (with a notice), never a crash.
  */
+import { MAX_SHADER_BYTES } from '../core/vertexShader';
 export const STORAGE_KEY = 'pipeline-visualizer:scene';
+
+/** The longest stored query read back: a shader of 16 kB, each byte written as %XX at worst, and the rest of the scene. */
+const MAX_STORED = 3 * MAX_SHADER_BYTES + 4096;
 
 export interface Storage {
   getItem(key: string): string | null;
@@ -17,7 +21,7 @@ export function loadStoredQuery(storage: Storage | null): { query: string | null
   try {
     const s = storage?.getItem(STORAGE_KEY) ?? null;
     if (s === null) return { query: null, unreadable: false };
-    const ok = s.startsWith('?') && s.length < 10_000;
+    const ok = s.startsWith('?') && s.length <= MAX_STORED;
     return { query: ok ? s : null, unreadable: !ok };
   } catch {
     return { query: null, unreadable: false };

@@ -292,7 +292,11 @@ test('the shader travels in the link, with undo and redo, and a reload keeps it'
   expect(await app.evaluate(() => window.pipeline.getState().shader)).toBeNull();
   await app.locator('button', { hasText: 'Redo' }).click();
   expect(await app.evaluate(() => window.pipeline.getState().shader)).toContain('sin(4.0');
-  await app.waitForTimeout(700); // (the scene is kept twice a second)
+  // The scene is kept for the next visit (twice a second at most): with the shader in it.
+  await expect
+    .poll(() => app.evaluate(() => localStorage.getItem('pipeline-visualizer:scene') === location.search))
+    .toBe(true);
+  expect(new URL(app.url()).searchParams.get('shader')).toContain('sin(4.0');
   await app.goto('/');
   await app.waitForFunction(() => typeof window.pipeline?.getState === 'function');
   expect(await app.evaluate(() => window.pipeline.getState().shader)).toContain('sin(4.0');
@@ -419,4 +423,64 @@ watchedTest('a slide shows the shader card alone beside its views, the shader fr
   await expect(card.locator('.shader-verdict')).toContainText('is not P · V · M · (p, 1)');
   await settle(page);
   await shot(page, 'shader-slide');
+});
+
+test('the card by keyboard alone, read by axe with an error shown, in the dark and projector themes, at a projector’s and a phone’s size', async ({
+  app,
+}) => {
+  const { default: AxeBuilder } = await import('@axe-core/playwright');
+  await app.setViewportSize({ width: 1280, height: 720 });
+  const card = app.locator('details.shader-card');
+  // To the card's summary by focus, opened with Enter; Tab reaches the presets, then the editor.
+  await card.locator('summary').focus();
+  await app.keyboard.press('Enter');
+  await expect(card.locator('.cm-content')).toBeVisible();
+  await card.locator('button[data-preset="wave"]').focus();
+  await app.keyboard.press('Enter');
+  await expect.poll(() => app.evaluate(() => window.pipeline.getState().shader)).toContain('sin(4.0');
+  await card.locator('button[data-preset="fisheye"]').focus();
+  await app.keyboard.press('Tab');
+  // The editor has the focus: the page's keys are left alone there (f is a letter, not full screen; 1 a digit, not a view).
+  const focusedInEditor = () =>
+    app.evaluate(() => document.activeElement?.shadowRoot?.activeElement?.classList.contains('cm-content') === true);
+  await expect.poll(focusedInEditor).toBe(true);
+  await app.keyboard.press('Control+End');
+  await app.keyboard.type('\nf1');
+  await expect(card.locator('.cm-line').last()).toHaveText('f1');
+  expect(await app.evaluate(() => window.pipeline.getView().views.length)).toBe(6);
+  await expect(card.locator('.shader-errors')).toBeVisible();
+  // Tab indents; Escape, then Tab, leaves the editor for the next control.
+  await app.keyboard.press('Tab');
+  await expect(card.locator('.cm-line').last()).toHaveText(/^\s+f1$/);
+  await app.keyboard.press('Escape');
+  await app.keyboard.press('Tab');
+  await expect.poll(focusedInEditor).toBe(false);
+  for (const theme of ['dark', 'projector'] as const) {
+    await app.evaluate((t) => window.pipeline.setView({ theme: t }), theme);
+    await settle(app);
+    const r = await new AxeBuilder({ page: app }).include('details.shader-card').analyze();
+    expect(
+      r.violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`),
+      theme,
+    ).toEqual([]);
+    await card.scrollIntoViewIfNeeded();
+    await shot(card, `shader-card-${theme}`);
+  }
+  // A phone: the card fits the panel's width, nothing of it is cut off at the side.
+  await app.setViewportSize({ width: 390, height: 844 });
+  await settle(app);
+  if (!(await card.isVisible())) await app.locator('header.bar button', { hasText: 'Panel' }).click();
+  await card.scrollIntoViewIfNeeded();
+  await expect(card.locator('.cm-content')).toBeVisible();
+  expect((await card.boundingBox())!.width).toBeGreaterThan(300);
+  const overflow = await card.evaluate((el) => {
+    const box = el.getBoundingClientRect();
+    return [...el.querySelectorAll('button, .shader-editor, .shader-errors')]
+      .map((e) => e.getBoundingClientRect())
+      .filter((r) => r.width > 0 && (r.left < box.left - 1 || r.right > box.right + 1)).length;
+  });
+  expect(overflow).toBe(0);
+  expect(await card.evaluate((el) => el.getBoundingClientRect().right <= window.innerWidth + 1)).toBe(true);
+  await shot(app, 'shader-card-phone');
+  expect(await card.locator('button, .shader-editor').count()).toBeGreaterThan(9);
 });
