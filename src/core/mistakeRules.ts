@@ -4,7 +4,7 @@
  * null where the mistake cannot be made in a scene. Running them on an
  * exercise and naming the one an answer matches is src/core/mistakes.ts.
  */
-import { fromRows, toRows, type Mat4, type Row4, type Rows } from './mat4';
+import { fromRows, identity, toRows, type Mat4, type Row4, type Rows } from './mat4';
 import type { Pipeline, PipelineParams } from './pipeline';
 import { STAGE_INFO, type Stage } from './spaces';
 
@@ -25,6 +25,8 @@ export const MISTAKE_IDS = [
   'looking-down-plus-z',
   'left-right-swapped',
   'aspect-multiplied',
+  'no-projection',
+  'object-as-view',
 ] as const;
 export type MistakeId = (typeof MISTAKE_IDS)[number];
 
@@ -215,6 +217,18 @@ export const RULES: readonly Rule[] = [
         : null;
     },
     matrixWhy: () => 'the aspect a multiplied where it divides (d/a), so the picture is squeezed sideways',
+  },
+  {
+    id: 'no-projection',
+    name: 'the projection left out',
+    stage: 'projection',
+    chain: (c) => ({ ...c, clipFromView: identity() }),
+  },
+  {
+    id: 'object-as-view',
+    name: 'only the projection, on the object’s coordinates',
+    stage: 'viewing',
+    chain: (c) => ({ ...c, worldFromObject: identity(), viewFromWorld: identity() }),
   },
   {
     id: 'no-division',

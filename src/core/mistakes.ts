@@ -207,5 +207,9 @@ export function mistakeMessage(m: Mistake, asked: Asked): string {
       return `l and r seem swapped: the picture comes out mirrored left to right (${at}).`;
     case 'aspect-multiplied':
       return `The aspect a seems multiplied where it divides: (1, 1) is d/a (${at}).`;
+    case 'no-projection':
+      return `It looks as if M_projection was left out: view coordinates are not clip coordinates. Without it w stays 1, so nothing shrinks with distance (${at}).`;
+    case 'object-as-view':
+      return `It looks as if only M_projection was applied, to the point as it is in object space: M_object→world and M_world→view act first (stages 1 and 2).`;
   }
 }

@@ -5,7 +5,7 @@
  * see whether a student's fix or set-up gives the one asked for.
  */
 import { modelById, vertexCount, vertexOf, type ModelId } from './models';
-import { computePipeline, trace, type Pipeline, type PipelineParams } from './pipeline';
+import { computePipeline, trace, traceWithClip, type Pipeline, type PipelineParams } from './pipeline';
 
 export type Picture = ([number, number] | null)[];
 
@@ -15,6 +15,16 @@ export function pictureUnder(pl: Pipeline, model: ModelId): Picture {
   return Array.from({ length: vertexCount(m) }, (_, i) => {
     const screen = trace(pl, vertexOf(m, i)).screen;
     return screen ? [screen[0], screen[1]] : null;
+  });
+}
+
+/** The picture a vertex shader makes: each vertex's window (x, y) from the gl_Position it gave (x y z w per vertex). */
+export function pictureOfClip(pl: Pipeline, model: ModelId, clip: ArrayLike<number>): Picture {
+  const m = modelById(model);
+  return Array.from({ length: vertexCount(m) }, (_, i) => {
+    const at = [clip[4 * i]!, clip[4 * i + 1]!, clip[4 * i + 2]!, clip[4 * i + 3]!];
+    const screen = traceWithClip(pl, vertexOf(m, i), at).screen;
+    return screen && Number.isFinite(screen[0]) && Number.isFinite(screen[1]) ? [screen[0], screen[1]] : null;
   });
 }
 

@@ -11,6 +11,7 @@ import {
   type RepairStage,
 } from './practiceRepair';
 import { makeSetup, type Setup } from './practiceSetup';
+import { makeShaderFix, type ShaderFix } from './practiceShader';
 import { vertexName } from './vertexName';
 import {
   type Level,
@@ -26,7 +27,7 @@ import type { MistakeId } from './mistakeRules';
 import { projectionMistakes } from './mistakes';
 import type { Stage } from './spaces';
 
-export const PRACTICE_KINDS = ['compute', 'pixel', 'clipped', 'depth', 'matrix', 'repair', 'setup'] as const;
+export const PRACTICE_KINDS = ['compute', 'pixel', 'clipped', 'depth', 'matrix', 'repair', 'setup', 'shader'] as const;
 export type PracticeKind = (typeof PRACTICE_KINDS)[number];
 /** The spaces a compute exercise asks for. */
 export const COMPUTE_SPACES = ['world', 'view', 'clip', 'ndc', 'screen'] as const;
@@ -97,6 +98,8 @@ export interface Exercise {
   repair?: Repair;
   /** setup: the goal, and parameters that meet it. */
   setup?: Setup;
+  /** shader: the vertex shader posed, one line wrong. */
+  shaderFix?: ShaderFix;
   /** The vertex's trace through the scene (for hints and "show me"). */
   trace: Trace;
 }
@@ -186,6 +189,14 @@ export function makeExercise(kind: PracticeKind, seed: number, level: Level, mod
   );
   const t = trace(pl, vertexOf(modelById(scene.model), vertex));
   const base = { kind, seed, level, scene, vertex, trace: t };
+  if (kind === 'shader') {
+    const shaderFix = makeShaderFix(r, level);
+    return {
+      ...base,
+      shaderFix,
+      prompt: `One line of this vertex shader is wrong (line ${shaderFix.line}): the views from clip space on show the picture it makes, and the target beside it the picture it should make. Fix the line in the vertex-shader card, then Check.`,
+    };
+  }
   if (kind === 'compute') {
     const spaces: readonly ComputeSpace[] = level === 1 ? ['view', 'clip'] : COMPUTE_SPACES;
     let space = pick(r, spaces);

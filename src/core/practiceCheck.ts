@@ -10,6 +10,7 @@ import { outsidePlanes, type ComputeSpace, type Exercise, type NamedMistake, typ
 import { practicePipeline } from './practiceScene';
 import { judgeRepair, mistakeOfMatrix, STAGE_SYMBOL } from './practiceRepair';
 import { checkSetup } from './practiceSetup';
+import { judgeShader } from './practiceShader';
 import type { PipelineParams } from './pipeline';
 
 /**
@@ -37,7 +38,7 @@ const PART_NAMES: Record<ComputeSpace, string[]> = {
 
 /** The parts of an exercise's answer in numbers, as the verdict names them, each with its unit ('px' for a window x or y). */
 export function answerParts(ex: Pick<Exercise, 'kind' | 'space'>): { name: string; unit: string }[] {
-  if (ex.kind === 'repair' || ex.kind === 'setup' || ex.kind === 'clipped' || ex.kind === 'matrix') return [];
+  if (ex.kind !== 'compute' && ex.kind !== 'pixel' && ex.kind !== 'depth') return [];
   const names = ex.kind === 'compute' ? PART_NAMES[ex.space!] : ex.kind === 'pixel' ? ['x', 'y'] : ['depth'];
   const inPixels = ex.kind === 'pixel' || (ex.kind === 'compute' && ex.space === 'screen');
   return names.map((name) => ({ name, unit: inPixels && name !== 'depth' ? 'px' : '' }));
@@ -128,7 +129,9 @@ export type Answer =
   | { plane: PlaneName }
   | { option: number }
   | { matrix: Rows }
-  | { params: PipelineParams };
+  | { params: PipelineParams }
+  /** shader: what the student's vertex shader gives, x y z w per vertex of the exercise's model. */
+  | { clip: ArrayLike<number> };
 
 /** Check an answer; an answer of the wrong shape is said so, never thrown. Every verdict says its mistake (null: none named). */
 export function checkAnswer(
@@ -153,6 +156,10 @@ function verdictOf(ex: Exercise, a: Answer): Verdict {
   if (ex.kind === 'setup') {
     if (!('params' in a)) return { correct: false, message: 'This question checks the scene as you have set it up.' };
     return checkSetup(ex.setup!.goal, a.params, ex.scene.model);
+  }
+  if (ex.kind === 'shader') {
+    if (!('clip' in a)) return { correct: false, message: 'This question checks what your vertex shader gives.' };
+    return judgeShader(ex, a.clip);
   }
   if (!('option' in a) || !Number.isInteger(a.option) || a.option < 0 || a.option >= ex.options!.length)
     return { correct: false, message: `Choose one of the ${ex.options!.length} matrices.` };

@@ -382,7 +382,14 @@ test('practice without a link: the panel’s folded card makes a set (kinds, how
   await app.keyboard.press('Enter');
   await expect(card.locator('form')).toBeVisible();
   // Only two kinds: unticked by keyboard (Space on each).
-  for (const kind of ['where a vertex lands', 'window depth', 'which matrix', 'wrong matrix cell', 'meet a goal']) {
+  for (const kind of [
+    'where a vertex lands',
+    'window depth',
+    'which matrix',
+    'wrong matrix cell',
+    'meet a goal',
+    'vertex shader',
+  ]) {
     await card.getByRole('checkbox', { name: new RegExp(kind) }).focus();
     await app.keyboard.press('Space');
   }
@@ -584,6 +591,7 @@ test('practice on the student’s own OBJ: the vertex asked for is the file’s 
     'which matrix',
     'wrong matrix cell',
     'meet a goal',
+    'vertex shader',
   ]) {
     await launch.getByRole('checkbox', { name: new RegExp(kind) }).focus();
     await app.keyboard.press('Space');

@@ -484,3 +484,74 @@ test('the card by keyboard alone, read by axe with an error shown, in the dark a
   await shot(app, 'shader-card-phone');
   expect(await card.locator('button, .shader-editor').count()).toBeGreaterThan(9);
 });
+
+test('fix the shader: the wrong line posed in the card, its mistake named on Check, the fix typed, right; the other cards hidden', async ({
+  app,
+}) => {
+  await app.goto('/#practice=set:shader,compute:2:2:31');
+  await app.waitForFunction(() => window.pipeline?.practice?.state().active === true);
+  const practice = app.locator('section.practice');
+  const card = app.locator('details.shader-card');
+  await expect(practice).toBeVisible();
+  await expect(card).toBeVisible();
+  await expect(app.locator('.probe-panel')).toBeHidden();
+  const posed = (await app.evaluate(() => window.pipeline.practice!.state().exercise!.shader))!;
+  expect(await app.evaluate(() => window.pipeline.getState().shader)).toBe(posed.source);
+  await expect(card.locator('.cm-content')).toContainText('gl_Position');
+  await expect(app.locator('.practice-prompt')).toContainText(`line ${posed.line}`);
+  // The target picture: the right picture solid, the posed shader's dashed, and they differ.
+  const figure = practice.locator('figure.practice-target');
+  await expect(figure.locator('g.target line').first()).toBeAttached();
+  await expect(figure.locator('g.now line').first()).toBeAttached();
+  const lines = () =>
+    figure.evaluate((f) =>
+      [...f.querySelectorAll('g.now line')].map((l) => ['x1', 'y1', 'x2', 'y2'].map((a) => l.getAttribute(a)).join()),
+    );
+  const target = await figure.evaluate((f) =>
+    [...f.querySelectorAll('g.target line')].map((l) => ['x1', 'y1', 'x2', 'y2'].map((a) => l.getAttribute(a)).join()),
+  );
+  expect(await lines()).not.toEqual(target);
+  // Check as posed: the mistake it makes is named, with no number.
+  await practice.locator('button.practice-check').click();
+  const verdict = app.locator('.practice-verdict');
+  await expect(verdict).toHaveAttribute('data-correct', 'false');
+  await expect(verdict).toContainText(/^Not yet\. (It looks as if|The translation is lost)/);
+  expect((await verdict.textContent())!).not.toMatch(/\d\.\d{2}/);
+  // The student fixes the line in the editor (its text replaced, as typed): the picture follows, and Check is right.
+  const editor = card.locator('.cm-content');
+  await editor.click();
+  await app.keyboard.press('Control+A');
+  await app.keyboard.press('Delete');
+  await app.keyboard.insertText(
+    withBody('gl_Position = projectionMatrix * viewMatrix * modelMatrix * vec4(position, 1.0);'),
+  );
+  await expect.poll(lines).toEqual(target);
+  await practice.locator('button.practice-check').click();
+  await expect(verdict).toHaveAttribute('data-correct', 'true');
+  await expect(verdict).toContainText('Right: gl_Position is P · V · M · (p, 1) at every vertex');
+  await shot(app, 'practice-shader');
+  // The next exercise is the matrices' own: the shader card goes, the default shader runs.
+  await practice.locator('button.practice-next').click();
+  await expect(card).toBeHidden();
+  expect(await app.evaluate(() => window.pipeline.getState().shader)).toBeNull();
+});
+
+test('fix the shader through the API: { shader: true } checks what the page’s shader gives', async ({ app }) => {
+  await app.goto('/#practice=shader:12:1');
+  await app.waitForFunction(() => window.pipeline?.practice?.state().active === true);
+  const wrong = await app.evaluate(() => window.pipeline.practice!.answer({ shader: true }));
+  expect(wrong.correct).toBe(false);
+  expect(wrong.mistake).not.toBeNull();
+  expect(
+    await app.evaluate(() =>
+      window.pipeline.shader.set(
+        '#version 300 es\nuniform mat4 modelMatrix, viewMatrix, projectionMatrix;\nin vec3 position;\nvoid main() {\n  gl_Position = (projectionMatrix * viewMatrix) * (modelMatrix * vec4(position, 1.0));\n}\n',
+      ),
+    ),
+  ).toEqual({ ok: true });
+  const right = await app.evaluate(() => window.pipeline.practice!.answer({ shader: true }));
+  expect(right.correct).toBe(true);
+  // Leaving the set brings the scene from before it back, its shader too (the default).
+  await app.evaluate(() => window.pipeline.practice!.leave());
+  expect(await app.evaluate(() => window.pipeline.getState().shader)).toBeNull();
+});

@@ -286,10 +286,18 @@ export function createClassCard(
     if (!asked && posed) practice.leave();
     posed = asked;
   };
-  // Each answer checked on this page goes to the teacher too (the shapes the server takes; a set-up's scene is not one).
+  // Each answer checked on this page goes to the teacher too (the shapes the server takes; a set-up's scene and a
+  // shader's output are not among them: a class is not asked those kinds, CLASS_KINDS in src/core/classAnswers.ts).
   effect(() => {
     const checked = store.checked.value;
-    if (!checked || role !== 'student' || posed?.id !== checked.link || 'params' in checked.answer) return;
+    if (
+      !checked ||
+      role !== 'student' ||
+      posed?.id !== checked.link ||
+      'params' in checked.answer ||
+      'clip' in checked.answer
+    )
+      return;
     setText(sent, 'Sending your answer to the teacher…');
     conn?.send({ type: 'answer', question: checked.link, answer: checked.answer });
   });

@@ -2,7 +2,8 @@
  * The fields an exercise is answered in: a number field per part (with its
  * unit and its own error line), the planes to choose from for a clipped
  * vertex, the four matrices for "which matrix", or the repair grid
- * (practiceRepair.ts). A set-up has none: its answer is the scene.
+ * (practiceRepair.ts). A set-up has none: its answer is the scene. A shader
+ * exercise shows its target picture: its answer is what the shader gives.
  */
 import { answerParts, type Answer } from '../../core/practiceCheck';
 import { type Exercise, matrixLetter, PLANE_NAMES } from '../../core/practice';
@@ -30,8 +31,14 @@ export interface AnswerFields {
   first(): HTMLElement | null;
 }
 
-/** `setMatrix(stage, rows)` sets a repaired stage's matrix in the scene; it returns the problem, or null. */
-export function createAnswerFields(setMatrix: (stage: string, rows: Rows) => string | null): AnswerFields {
+/**
+ * `setMatrix(stage, rows)` sets a repaired stage's matrix in the scene; it returns the problem, or null.
+ * `shaderPicture(ex)` is a shader exercise's target picture, following the shader.
+ */
+export function createAnswerFields(
+  setMatrix: (stage: string, rows: Rows) => string | null,
+  shaderPicture: (ex: Exercise) => HTMLElement,
+): AnswerFields {
   const element = h('div', { class: 'practice-fields' });
   let repair: RepairFields | null = null;
   const numberInputs = () => [...element.querySelectorAll<HTMLInputElement>('input')];
@@ -46,6 +53,10 @@ export function createAnswerFields(setMatrix: (stage: string, rows: Rows) => str
       return;
     }
     if (ex.kind === 'setup') return;
+    if (ex.kind === 'shader') {
+      element.append(shaderPicture(ex));
+      return;
+    }
     if (ex.kind === 'compute' || ex.kind === 'pixel' || ex.kind === 'depth') {
       partLabels(ex).forEach((n, i) => {
         const input = h('input', {

@@ -31,6 +31,7 @@ import { answerText, createAnswerPlayer } from './showMe';
 import { createStagePointer } from './stagePointer';
 import { practiceSummary, readProgress, safeStorage, saveProgress, type Progress, type Result } from './progress';
 import { withStageMatrix } from '../../core/practiceRepair';
+import { createShaderExercise } from './shaderExercise';
 
 export interface Practice {
   element: HTMLElement;
@@ -64,10 +65,14 @@ export function createPractice(
   const title = h('h2', { id: 'practice-title' }, 'Practice');
   const where = h('p', { class: 'practice-where' });
   const prompt = h('p', { class: 'practice-prompt', id: 'practice-prompt' });
-  const answerFields = createAnswerFields((stage, rows) => {
-    const r = store.setState({ [stage]: { matrix: rows } });
-    return r.ok ? null : r.errors[0]!.message;
-  });
+  const shaderExercise = createShaderExercise(store);
+  const answerFields = createAnswerFields(
+    (stage, rows) => {
+      const r = store.setState({ [stage]: { matrix: rows } });
+      return r.ok ? null : r.errors[0]!.message;
+    },
+    (ex) => shaderExercise.picture(ex),
+  );
   const fields = answerFields.element;
   const check = h('button', { type: 'submit', class: 'practice-check' }, 'Check');
   const form = h(
@@ -120,6 +125,7 @@ export function createPractice(
   /** The answer typed or chosen (a set-up's is the scene as it is), or null when the fields say why there is none. */
   function readAnswer(ex: Exercise): Answer | null {
     if (ex.kind === 'setup') return { params: store.doc.peek() };
+    if (ex.kind === 'shader') return shaderExercise.answer();
     const a = answerFields.read(ex);
     if (typeof a === 'string') setText(verdict, a);
     return typeof a === 'string' ? null : a;
@@ -165,6 +171,8 @@ export function createPractice(
         aspectLinked: params.projection.perspective.aspect === params.viewport.width / params.viewport.height,
       },
       probe: ex.vertex,
+      // A shader exercise poses its wrong shader; every other is the matrices' own picture.
+      shader: ex.shaderFix?.source ?? null,
     });
     // What would give the answer away is hidden until it is answered: for a pixel, the NDC view and the model in
     // the screen view (whose window a click answers in); for a depth, both views. A matrix question is about the
@@ -179,12 +187,13 @@ export function createPractice(
             : [];
     // A set-up is done with the parameters (the stages' cards) and the views' handles.
     document.documentElement.classList.toggle('practicing-setup', ex.kind === 'setup');
+    shaderExercise.showCard(ex.kind === 'shader');
     // A set-up's panel shows the stage whose parameters it is done with (the projection's planes and θ, or the model's translation).
     const stage = ex.setup ? (ex.setup.goal.kind === 'pixel' ? 'modeling' : 'projection') : (before?.stage ?? null);
     display.value = { ...display.peek(), views: shownViews(hide), stage };
     store.blind.value = ex.kind === 'pixel';
     shownAt = Date.now();
-    (answerFields.first() ?? (ex.kind === 'setup' ? check : null))?.focus();
+    (answerFields.first() ?? (ex.kind === 'setup' || ex.kind === 'shader' ? check : null))?.focus();
   }
 
   function finish(): void {
@@ -194,6 +203,7 @@ export function createPractice(
     setFlag(summary, 'hidden', false);
     setFlag(copy, 'hidden', false);
     document.documentElement.classList.remove('practicing-setup');
+    shaderExercise.showCard(false);
     showAll();
   }
   /**
@@ -304,6 +314,7 @@ export function createPractice(
       store.setState({ [ex.repair.stage]: { matrix: ex.repair.right } });
     }
     if (ex.setup) store.setState(ex.setup.solution);
+    if (ex.shaderFix) store.setState({ shader: null });
     setText(verdict, answerText(ex) + player.play(ex));
     save();
   }
@@ -387,6 +398,7 @@ export function createPractice(
       save();
       set = null;
       document.documentElement.classList.remove('practicing', 'practicing-setup');
+      shaderExercise.showCard(false);
       setFlag(element, 'hidden', true);
       if (before) {
         // (a kept scene that no longer reads is refused by setState, and the exercise's scene stays)
@@ -425,7 +437,14 @@ export function createPractice(
       const a = v.safeParse(AnswerSchema, raw);
       if (!a.success) return refused(a.issues[0]!.message);
       // (A set-up's answer is the scene as it is: the page reads it.)
-      return submit(ex, 'scene' in a.output ? { params: store.doc.peek() } : (a.output as Answer));
+      return submit(
+        ex,
+        'scene' in a.output
+          ? { params: store.doc.peek() }
+          : 'shader' in a.output
+            ? shaderExercise.answer()
+            : (a.output as Answer),
+      );
     },
     next: goOn,
     summary: () => (set && progress ? practiceSummary(set, exercises, progress) : null),

@@ -29,6 +29,8 @@ export interface PracticeState {
     matrix?: { stage: string; rows: Rows };
     /** setup: the kind of goal. */
     goal?: string;
+    /** fix the shader: the shader posed and its wrong line. */
+    shader?: { source: string; line: number };
   } | null;
   done: boolean;
 }
@@ -47,8 +49,9 @@ export const AnswerSchema = v.union(
       matrix: v.pipe(v.array(v.pipe(v.array(v.pipe(v.number(), v.finite())), v.length(4))), v.length(4)),
     }),
     v.strictObject({ scene: v.literal(true) }),
+    v.strictObject({ shader: v.literal(true) }),
   ],
-  'an answer is { numbers: [...] }, { kept: true }, { plane: "left" | "right" | "bottom" | "top" | "near" | "far" | "behind the eye" }, { option: 0–3 }, { matrix: [4 rows of 4 numbers] } (repair) or { scene: true } (set up: the scene as it is now)',
+  'an answer is { numbers: [...] }, { kept: true }, { plane: "left" | "right" | "bottom" | "top" | "near" | "far" | "behind the eye" }, { option: 0–3 }, { matrix: [4 rows of 4 numbers] } (repair), { scene: true } (set up: the scene as it is now) or { shader: true } (fix the shader: what the vertex shader gives now)',
 );
 
 /** The exercise posed, as `state()` gives it: what is asked, and what the answer is made of. */
@@ -62,6 +65,7 @@ export const exerciseState = (ex: Exercise): NonNullable<PracticeState['exercise
   ...(ex.options ? { choices: ex.options.length } : {}),
   ...(ex.repair ? { matrix: { stage: ex.repair.stage, rows: ex.repair.wrong } } : {}),
   ...(ex.setup ? { goal: ex.setup.goal.kind } : {}),
+  ...(ex.shaderFix ? { shader: { source: ex.shaderFix.source, line: ex.shaderFix.line } } : {}),
 });
 
 export interface PracticeApi {

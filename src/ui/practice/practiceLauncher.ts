@@ -20,6 +20,7 @@ const KIND_TEXT: Record<PracticeKind, string> = {
   matrix: 'which matrix made the picture',
   repair: 'find and fix a wrong matrix cell',
   setup: 'set the scene up to meet a goal',
+  shader: 'fix a vertex shader with one line wrong',
 };
 const LEVEL_TEXT: Record<Level, string> = {
   1: '1 · one stage, round numbers',
