@@ -159,6 +159,29 @@ for (const [name, launch] of ENGINES) {
       expect(await errors(e)).toEqual([]);
     });
 
+    it('a vertex shader of the student’s runs (transform feedback), and its gl_Position is the probe’s clip row', async () => {
+      await open('/');
+      // gl_Position = (p, 2): for vertex 7 of the F, (−0.2, 1, −0.1) by hand, w = 2.
+      const r = await e.run(() =>
+        window.pipeline.shader.set(
+          '#version 300 es\nin vec3 position;\nvoid main() {\n  gl_Position = vec4(position, 2.0);\n}\n',
+        ),
+      );
+      expect(r).toEqual({ ok: true });
+      const clip = await e.run(() => window.pipeline.probe().clip);
+      [-0.2, 1, -0.1, 2].forEach((x, i) => {
+        expect(clip[i]).toBeCloseTo(x, 6);
+      });
+      // An error is told on its line, and nothing changes.
+      const bad = await e.run(() =>
+        window.pipeline.shader.set('#version 300 es\nin vec3 position;\nvoid main() {\n  gl_Position = position;\n}\n'),
+      );
+      expect(bad).toMatchObject({ ok: false, errors: [{ line: 4 }] });
+      expect((await e.run(() => window.pipeline.probe().clip))[3]).toBeCloseTo(2, 6);
+      await drawn(e);
+      expect(await errors(e)).toEqual([]);
+    });
+
     it('a bad link is named beside what it did, and the rest applies', async () => {
       await open('/?fovy=abc&near=2');
       const said = await e.run(() => document.querySelector('.notice li[data-param="fovy"]')?.textContent ?? '');
