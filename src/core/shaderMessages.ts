@@ -104,7 +104,8 @@ const RULES: readonly { test: RegExp; say(quoted: string, line: number | null): 
       `“${q}” is not declared: check its spelling. The shader has modelMatrix, viewMatrix, projectionMatrix and position; a name of your own needs a declaration first, such as vec4 ${q || 'p'} = …;`,
   },
   {
-    test: /3-component vector of float' to 'out highp 4-component vector of float'/,
+    // (Chromium's ANGLE names gl_Position's type 'out highp …', Firefox's and WebKit's 'Position highp …'.)
+    test: /from '[^']*3-component vector of float' to '[^']*4-component vector of float'/,
     say: () =>
       'gl_Position is a vec4 (x, y, z, w), and this is a vec3: give it its w, vec4(position, 1.0) for a point.',
   },

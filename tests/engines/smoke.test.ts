@@ -160,7 +160,7 @@ for (const [name, launch] of ENGINES) {
     });
 
     it('a vertex shader of the student’s runs (transform feedback), and its gl_Position is the probe’s clip row', async () => {
-      await open('/');
+      await open('/?probe=7');
       // gl_Position = (p, 2): for vertex 7 of the F, (−0.2, 1, −0.1) by hand, w = 2.
       const r = await e.run(() =>
         window.pipeline.shader.set(
@@ -176,7 +176,11 @@ for (const [name, launch] of ENGINES) {
       const bad = await e.run(() =>
         window.pipeline.shader.set('#version 300 es\nin vec3 position;\nvoid main() {\n  gl_Position = position;\n}\n'),
       );
-      expect(bad).toMatchObject({ ok: false, errors: [{ line: 4 }] });
+      expect(bad.ok).toBe(false);
+      const told = bad.ok ? [] : bad.errors;
+      expect(told.length).toBeGreaterThan(0);
+      expect(told.every((m) => m.line === 4)).toBe(true);
+      expect(told.map((m) => m.message).join(' ')).toContain('gl_Position is a vec4 (x, y, z, w), and this is a vec3');
       expect((await e.run(() => window.pipeline.probe().clip))[3]).toBeCloseTo(2, 6);
       await drawn(e);
       expect(await errors(e)).toEqual([]);

@@ -82,6 +82,12 @@ describe('the vertex shader', () => {
     const said = m.map((x) => x.explanation).filter(Boolean);
     expect(said).toHaveLength(1);
     expect(said[0]).toMatch(/gl_Position is a vec4 \(x, y, z, w\), and this is a vec3.*vec4\(position, 1\.0\)/);
+    // Firefox's and WebKit's translator (captured in Firefox ESR and WebKitGTK here) names gl_Position's type otherwise.
+    const other = explainShaderLog(
+      "ERROR: 0:6: '=' : dimension mismatch\nERROR: 0:6: 'assign' : cannot convert from 'in highp 3-component vector of float' to 'Position highp 4-component vector of float'\n",
+      source,
+    );
+    expect(other.map((x) => x.explanation).filter(Boolean)).toEqual([said[0]]);
   });
 
   it('an undeclared name, a missing semicolon, GLSL 1.00’s attribute, and no main()', () => {
