@@ -499,6 +499,10 @@ test('fix the shader: the wrong line posed in the card, its mistake named on Che
   expect(await app.evaluate(() => window.pipeline.getState().shader)).toBe(posed.source);
   await expect(card.locator('.cm-content')).toContainText('gl_Position');
   await expect(app.locator('.practice-prompt')).toContainText(`line ${posed.line}`);
+  // The shader to fix comes right under the exercise.
+  const [practiceBox, cardBox] = [await practice.boundingBox(), await card.boundingBox()];
+  expect(cardBox!.y).toBeGreaterThanOrEqual(practiceBox!.y + practiceBox!.height - 1);
+  expect(cardBox!.y).toBeLessThan(practiceBox!.y + practiceBox!.height + 40);
   // The target picture: the right picture solid, the posed shader's dashed, and they differ.
   const figure = practice.locator('figure.practice-target');
   await expect(figure.locator('g.target line').first()).toBeAttached();
