@@ -3,7 +3,7 @@ import { defineConfig } from 'vitest/config';
 // A relative base makes the static build work under any path (and from file://
 // for the single-file build that comes later).
 /** Modules that only chunks loaded after the first frame share: kept out of the first frame's shared chunk. */
-const AFTER_FIRST_FRAME = /[\\/]src[\\/](api[\\/]pipelineApi|state[\\/]session)\.ts$/;
+const AFTER_FIRST_FRAME = /[\\/]src[\\/](api[\\/]pipelineApi|state[\\/]session|core[\\/]shader(Output|Messages|Presets))\.ts$/;
 
 export default defineConfig({
   base: './',
@@ -25,7 +25,7 @@ export default defineConfig({
             { name: 'three', test: /node_modules[\\/]three[\\/]build[\\/]/ },
             {
               name: 'app',
-              // (Not the API and the session's schema: only chunks after the first frame share them.)
+              // (Not the API, the session's schema, nor what a running shader needs: only chunks after the first frame share them.)
               test: (id: string) =>
                 /[\\/]src[\\/]|valibot|signals-core|gl-matrix|CSS2DRenderer/.test(id) && !AFTER_FIRST_FRAME.test(id),
               minShareCount: 2,

@@ -12,7 +12,7 @@ import type { CheckedAnswer, SetResult, Store } from '../state/store';
 import { patchDisplay, type Display } from '../state/display';
 import { getSession, setSession, type Session } from '../state/session';
 import type { Snapshot } from '../ui/bar/exportPng';
-import { DEFAULT_VERTEX_SHADER } from '../core/vertexShader';
+import { DEFAULT_VERTEX_SHADER, shaderMessageText } from '../core/vertexShader';
 import { shaderMessages } from '../state/shaderEngine';
 
 /** What `shader.set` answers: each error on its line of the source (null: the whole source), in words. */
@@ -162,10 +162,7 @@ export function createPipelineApi(
         if (messages.length)
           return {
             ok: false,
-            errors: messages.map((m) => ({
-              line: m.line,
-              message: m.explanation ? `${m.driver} — ${m.explanation}` : m.driver,
-            })),
+            errors: messages.map((m) => ({ line: m.line, message: shaderMessageText(m) })),
           };
         const r = store.setState({ shader: source });
         return r.ok ? { ok: true } : { ok: false, errors: r.errors.map((e) => ({ line: null, message: e.message })) };

@@ -15,6 +15,7 @@ import type { Exercise, NamedMistake } from './practice';
 import type { Verdict } from './practiceCheck';
 import { type Level, pick, practicePipeline, type Rng } from './practiceScene';
 import { SHADER_PRESETS } from './shaderPresets';
+import { largest, verticesOff } from './shaderOutput';
 
 /** The wrong shaders an exercise poses, each with the mistake of the library it makes. */
 export const SHADER_FIX_MISTAKES = {
@@ -58,13 +59,10 @@ export function judgeShader(ex: Exercise, clip: ArrayLike<number>): Verdict {
     return { correct: false, message: `The shader's output must give ${n} vertices, x, y, z and w each.` };
   const pl = practicePipeline(ex.scene);
   const want = clipCoordinates(model, pl.clipFromObject);
-  let scale = 1;
-  for (const v of want) scale = Math.max(scale, Math.abs(v));
-  const tolerance = SHADER_TOLERANCE * scale;
+  const tolerance = SHADER_TOLERANCE * Math.max(1, largest(want));
   const near = (a: ArrayLike<number>, at: number, b: ArrayLike<number>, from: number) =>
     [0, 1, 2, 3].every((k) => Math.abs(a[at + k]! - b[from + k]!) <= tolerance);
-  let off = 0;
-  for (let i = 0; i < n; i++) if (!near(clip, 4 * i, want, 4 * i)) off++;
+  const off = verticesOff(clip, want, tolerance);
   if (off === 0)
     return {
       correct: true,

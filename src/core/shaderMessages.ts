@@ -4,7 +4,7 @@
  * driver's compile and link log told message by message, each on the
  * student's own line.
  */
-import { MAX_SHADER_BYTES, type ShaderMessage } from './vertexShader';
+import { MAX_SHADER_BYTES, shaderMessageText, type ShaderMessage } from './vertexShader';
 
 /** Why a source cannot be run, before the driver sees it (null: it may be compiled). */
 export function shaderSourceProblem(source: unknown): string | null {
@@ -166,8 +166,6 @@ export function messagesText(messages: readonly ShaderMessage[]): string | null 
   const told = [...messages].sort(
     (a, b) => (a.line ?? 0) - (b.line ?? 0) || Number(!a.explanation) - Number(!b.explanation),
   );
-  const text = told.map(
-    (m) => `${m.line !== null ? `line ${m.line}: ` : ''}${m.explanation ? `${m.explanation} (${m.driver})` : m.driver}`,
-  );
+  const text = told.map((m) => `${m.line !== null ? `line ${m.line}: ` : ''}${shaderMessageText(m)}`);
   return `The vertex shader cannot run: ${text.join('; ')}.`;
 }

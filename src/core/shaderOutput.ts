@@ -1,37 +1,40 @@
 /** What the student's vertex shader gave: held against what the matrices give, and laid out for drawing. */
+import { clipCoordinates } from './clipMesh';
+import type { Mat4 } from './mat4';
 import { vertexOf, type Model } from './models';
 import { traceWithClip, type Pipeline, type Trace } from './pipeline';
 
 /**
- * Whether the shader's gl_Position is P · V · M · (p, 1) at every vertex
- * (xyz after xyz in `vertices`, x y z w per vertex in `clip`), within
- * `tolerance` relative to the largest clip coordinate: a shader written
- * another way that does the same (the regrouped product) is the matrices'
- * picture; any other is the shader's own.
+ * How many vertices' gl_Position (x y z w each in `clip`) is not `want` within
+ * `tolerance` in every coordinate (a coordinate that is not a number is off).
  */
-export function sameAsMatrices(
-  clip: ArrayLike<number>,
-  vertices: ArrayLike<number>,
-  clipFromObject: ArrayLike<number>,
-  tolerance = 1e-5,
-): boolean {
-  const m = clipFromObject;
-  const n = vertices.length / 3;
-  let scale = 0,
-    worst = 0;
-  for (let i = 0; i < n; i++) {
-    const x = vertices[3 * i]!,
-      y = vertices[3 * i + 1]!,
-      z = vertices[3 * i + 2]!;
-    for (let r = 0; r < 4; r++) {
-      const want = m[r]! * x + m[4 + r]! * y + m[8 + r]! * z + m[12 + r]!;
-      const got = clip[4 * i + r]!;
-      if (!Number.isFinite(got)) return false;
-      scale = Math.max(scale, Math.abs(want));
-      worst = Math.max(worst, Math.abs(got - want));
-    }
-  }
-  return worst <= tolerance * Math.max(scale, 1e-30);
+export function verticesOff(clip: ArrayLike<number>, want: ArrayLike<number>, tolerance: number): number {
+  let off = 0;
+  for (let i = 0; i < want.length; i += 4)
+    for (let k = 0; k < 4; k++)
+      if (!(Math.abs(clip[i + k]! - want[i + k]!) <= tolerance)) {
+        off++;
+        break;
+      }
+  return off;
+}
+
+/** The largest magnitude of the coordinates (0 for none). */
+export const largest = (xs: ArrayLike<number>): number => {
+  let m = 0;
+  for (let i = 0; i < xs.length; i++) m = Math.max(m, Math.abs(xs[i]!));
+  return m;
+};
+
+/**
+ * Whether the shader's gl_Position is P · V · M · (p, 1) at every vertex,
+ * within `tolerance` relative to the largest clip coordinate: a shader
+ * written another way that does the same (the regrouped product) is the
+ * matrices' picture; any other is the shader's own.
+ */
+export function sameAsMatrices(clip: ArrayLike<number>, model: Model, clipFromObject: Mat4, tolerance = 1e-5): boolean {
+  const want = clipCoordinates(model, clipFromObject);
+  return verticesOff(clip, want, tolerance * Math.max(largest(want), 1e-30)) === 0;
 }
 
 /**

@@ -43,3 +43,7 @@ export interface ShaderMessage {
   /** What it means, in a student's words (null: the driver's words are all there is). */
   explanation: string | null;
 }
+
+/** A message in words: ours first where we have them, then the driver's own in brackets. */
+export const shaderMessageText = (m: ShaderMessage): string =>
+  m.explanation ? `${m.explanation} (${m.driver})` : m.driver;

@@ -194,7 +194,7 @@ export function createShaderEngine(): ShaderEngine {
     box: clipBox,
     shown: shownAt,
     run,
-    agrees: (clip, vertices, clipFromObject) => sameAsMatrices(clip, vertices, clipFromObject),
+    agrees: (clip, model, clipFromObject) => sameAsMatrices(clip, model, clipFromObject),
     generation,
     restarted,
   };

@@ -35,7 +35,7 @@ export interface ShaderEngine {
    */
   run(source: string, vertices: Float64Array, uniforms: ShaderUniforms): Float32Array | null;
   /** Whether gl_Position (from `run`) is clipFromObject · (p, 1) at every vertex, within the GPU's precision (src/core/shaderOutput.ts). */
-  agrees(clip: Float32Array, vertices: Float64Array, clipFromObject: Mat4): boolean;
+  agrees(clip: Float32Array, model: Model, clipFromObject: Mat4): boolean;
   /** gl_Position laid out as the drawn geometry's vertices are, no NaN (src/core/shaderOutput.ts, drawnClip). */
   lay(clip: Float32Array, model: Model, perCorner: boolean, out: Float32Array): void;
   /** Where a view shows each vertex, from gl_Position, for picking (src/core/shaderOutput.ts, shownAt). */
@@ -64,17 +64,17 @@ export function setShaderEngine(e: ShaderEngine | null): void {
 
 export const shaderEngine = (): ShaderEngine | null => engine;
 
+/** Before the engine has come, no shader is taken: this is why. */
+const STILL_LOADING = 'The shader’s compiler is still loading; try again in a moment.';
+
+/** Why a document's shader cannot be taken, in one text (null: it runs). */
+export const shaderProblem = (source: unknown): string | null => (engine ? engine.problem(source) : STILL_LOADING);
+
 /**
  * Everything wrong with a shader, each message on its line with what it means:
  * the checks made before the driver, then the driver's compile and link log.
- * Empty: it runs. Before the engine has come, no shader is taken.
+ * Empty: it runs.
  */
-/** Why a document's shader cannot be taken, in one text (null: it runs); before the engine has come, it cannot. */
-export const shaderProblem = (source: unknown): string | null =>
-  engine ? engine.problem(source) : 'The shader’s compiler is still loading; try again in a moment.';
-
 export function shaderMessages(source: unknown): ShaderMessage[] {
-  return engine
-    ? engine.messages(source)
-    : [{ line: null, driver: 'The shader’s compiler is still loading; try again in a moment.', explanation: null }];
+  return engine ? engine.messages(source) : [{ line: null, driver: STILL_LOADING, explanation: null }];
 }

@@ -136,7 +136,7 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
   const shaderSameAsMatrices = computed(() => {
     const clip = shaderClip.value,
       engine = shaderEngine();
-    return clip && engine ? engine.agrees(clip, model.value.vertices, pipeline.value.clipFromObject) : null;
+    return clip && engine ? engine.agrees(clip, model.value, pipeline.value.clipFromObject) : null;
   });
   const probe = computed(() => {
     const i = doc.value.probe,

@@ -435,6 +435,8 @@ test('the card by keyboard alone, read by axe with an error shown, in the dark a
   await card.locator('summary').focus();
   await app.keyboard.press('Enter');
   await expect(card.locator('.cm-content')).toBeVisible();
+  // Open, the card stays inside the panel's scroller: the page itself does not grow a scroll.
+  expect(await app.evaluate(() => document.documentElement.scrollHeight)).toBeLessThanOrEqual(720);
   await card.locator('button[data-preset="wave"]').focus();
   await app.keyboard.press('Enter');
   await expect.poll(() => app.evaluate(() => window.pipeline.getState().shader)).toContain('sin(4.0');

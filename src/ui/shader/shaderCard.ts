@@ -11,7 +11,7 @@ import { computed } from '@preact/signals-core';
 import { panelEffect } from '../../state/deferred';
 import type { Store } from '../../state/store';
 import { shaderEngine, shaderMessages } from '../../state/shaderEngine';
-import { DEFAULT_VERTEX_SHADER, type ShaderMessage } from '../../core/vertexShader';
+import { DEFAULT_VERTEX_SHADER, shaderMessageText, type ShaderMessage } from '../../core/vertexShader';
 import { SHADER_PRESETS } from '../../core/shaderPresets';
 import { vertexCount } from '../../core/models';
 import { h, setFlag, setText } from '../dom';
@@ -26,8 +26,7 @@ const PAUSE_MS = 800;
 const PRESET_KINDS = { right: 'Right', mistake: 'A classic mistake', effect: 'Beyond a matrix' } as const;
 
 /** A message as one line of text: where, what it means, and the driver's own words. */
-const messageText = (m: ShaderMessage): string =>
-  `${m.line !== null ? `Line ${m.line}: ` : ''}${m.explanation ? `${m.explanation} (The driver: ${m.driver})` : m.driver}`;
+const messageText = (m: ShaderMessage): string => `${m.line !== null ? `Line ${m.line}: ` : ''}${shaderMessageText(m)}`;
 
 export function createShaderCard(store: Store): HTMLElement {
   const source = computed(() => store.doc.value.shader ?? DEFAULT_VERTEX_SHADER);

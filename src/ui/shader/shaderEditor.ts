@@ -18,7 +18,7 @@ import { HighlightStyle, StreamLanguage, bracketMatching, syntaxHighlighting } f
 import { tags } from '@lezer/highlight';
 import { shader } from '@codemirror/legacy-modes/mode/clike';
 import { lintGutter, setDiagnostics, type Diagnostic } from '@codemirror/lint';
-import type { ShaderMessage } from '../../core/vertexShader';
+import { shaderMessageText, type ShaderMessage } from '../../core/vertexShader';
 
 /** GLSL's colours from the page's theme (CSS custom properties), so that every theme reads: words, types, numbers, comments. */
 const GLSL_COLOURS = HighlightStyle.define([
@@ -103,7 +103,7 @@ export function createShaderEditor(text: string, label: string, onEdit: (text: s
           from: line.from,
           to: line.to,
           severity: 'error',
-          message: m.explanation ? `${m.explanation} (${m.driver})` : m.driver,
+          message: shaderMessageText(m),
         };
       });
       view.dispatch(setDiagnostics(view.state, diagnostics));
