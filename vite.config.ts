@@ -3,7 +3,8 @@ import { defineConfig } from 'vitest/config';
 // A relative base makes the static build work under any path (and from file://
 // for the single-file build that comes later).
 /** Modules that only chunks loaded after the first frame share: kept out of the first frame's shared chunk. */
-const AFTER_FIRST_FRAME = /[\\/]src[\\/](api[\\/]pipelineApi|state[\\/]session|core[\\/]shader(Output|Messages|Presets))\.ts$/;
+const AFTER_FIRST_FRAME =
+  /[\\/]src[\\/](api[\\/]pipelineApi|state[\\/]session|core[\\/]shader(Output|Messages|Presets))\.ts$/;
 
 export default defineConfig({
   base: './',
