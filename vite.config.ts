@@ -5,6 +5,8 @@ import { defineConfig } from 'vitest/config';
 /** Modules that only chunks loaded after the first frame share: kept out of the first frame's shared chunk. */
 const AFTER_FIRST_FRAME =
   /[\\/]src[\\/](api[\\/]pipelineApi|state[\\/]session|core[\\/]shader(Output|Messages|Presets))\.ts$/;
+/** What the join page shares with the app (the code's field): a chunk of its own, so that the page loads nothing else. */
+const JOIN_PAGE = /[\\/]src[\\/]ui[\\/]classroom[\\/](joinByCode|classServer)\.ts$/;
 
 export default defineConfig({
   base: './',
@@ -15,9 +17,9 @@ export default defineConfig({
     modulePreload: { polyfill: false },
     // three.js is most of the bundle (see bench/results.json).
     chunkSizeWarningLimit: 800,
-    // The app, and the example deck that embeds it (examples/slides.html, reveal.js).
+    // The app, the example deck that embeds it (examples/slides.html, reveal.js), and the page that joins a class by its code.
     rolldownOptions: {
-      input: { main: 'index.html', slides: 'examples/slides.html' },
+      input: { main: 'index.html', slides: 'examples/slides.html', join: 'join/index.html' },
       // three.js's two modules in one chunk, and the app's modules that several chunks share in another: the
       // first frame loads them all anyway, and fewer, larger chunks compress smaller (bench: JS before the first frame).
       output: {
@@ -28,7 +30,9 @@ export default defineConfig({
               name: 'app',
               // (Not the API, the session's schema, nor what a running shader needs: only chunks after the first frame share them.)
               test: (id: string) =>
-                /[\\/]src[\\/]|valibot|signals-core|gl-matrix|CSS2DRenderer/.test(id) && !AFTER_FIRST_FRAME.test(id),
+                /[\\/]src[\\/]|valibot|signals-core|gl-matrix|CSS2DRenderer/.test(id) &&
+                !AFTER_FIRST_FRAME.test(id) &&
+                !JOIN_PAGE.test(id),
               minShareCount: 2,
             },
           ],

@@ -18,6 +18,7 @@
  * Every write resolves once it is on disk: the server acknowledges an
  * answer to the student only then.
  */
+import { canonicalCode } from './classCode.mjs';
 import { mkdir, readdir, readFile, rename, rm, writeFile } from 'node:fs/promises';
 import { join } from 'node:path';
 import { randomBytes } from 'node:crypto';
@@ -123,7 +124,8 @@ export async function fileStore(dir, log = (m) => console.warn(m)) {
       await e.write();
     },
     find: async (id) => held.get(id)?.record ?? null,
-    idOfCode: async (code) => [...held.values()].find((e) => e.record.code === code)?.record.id ?? null,
+    /** The id of the class whose code reads as `code` (classCode.mjs: a code made before its alphabet is found too). */
+    idOfCode: async (code) => [...held.values()].find((e) => canonicalCode(e.record.code) === code)?.record.id ?? null,
     async touch(c) {
       const e = held.get(c.id);
       if (!e) return;

@@ -12,9 +12,10 @@
  * IDLE_MS; then they are deleted. What a process holds is bounded (LIMITS).
  *
  * - `POST /classroom/new` makes a class: `{ id, code, teacherToken }`. The id
- *   (128 random bits) is what a join link holds; the code (6 letters) is for
- *   typing in a room, `GET /classroom/code/<code>` gives its id; the teacher's
- *   token (256 bits) is the secret that drives the class.
+ *   (128 random bits) is what a join link holds; the code (6 characters,
+ *   classCode.mjs) is for typing in a room, `GET /classroom/code/<code as
+ *   typed>` gives its id; the teacher's token (256 bits) is the secret that
+ *   drives the class.
  * - A connection's token: the teacher's token, or `student` / `student:<nickname>`,
  *   optionally with the student's own key, `student/<key>` / `student/<key>:<nickname>`
  *   (22 characters the student's page made: its answers stay its own over reconnections).
@@ -22,6 +23,7 @@
 import { randomBytes, timingSafeEqual } from 'node:crypto';
 import * as v from 'valibot';
 import { sharedClasses } from './sharedClasses.mjs';
+import { canonicalCode, newCode } from './classCode.mjs';
 import { fileStore } from './classStore.mjs';
 import { bucket, Nickname, perMinute, StudentMessage, studentMayNotSend, TeacherMessage } from './guards.mjs';
 
@@ -34,10 +36,17 @@ export const RATE = 5;
  * - `classes`: live classes (a new one is answered 503);
  * - `classesPerMinute`: classes made by one client address in a minute (429, with Retry-After);
  * - `connectionsPerClass`: connections to one class, the teacher's included (refused: the class is full);
- * - `framesPerSecond`: WebSocket frames one connection may send a second, in bursts of twice as many (closed, 1008).
+ * - `framesPerSecond`: WebSocket frames one connection may send a second, in bursts of twice as many (closed, 1008);
+ * - `codesPerMinute`: codes one client address may look up in a minute (429; a school behind one address has every
+ *   student on it, and at this rate finding a class by guessing takes days).
  */
-export const LIMITS = { classes: 500, classesPerMinute: 20, connectionsPerClass: 400, framesPerSecond: 100 };
-const CODE_LETTERS = 'ABCDEFGHJKLMNPQRSTUVWXYZ23456789';
+export const LIMITS = {
+  classes: 500,
+  classesPerMinute: 20,
+  connectionsPerClass: 400,
+  framesPerSecond: 100,
+  codesPerMinute: 1000,
+};
 
 const base64url = (bytes) => randomBytes(bytes).toString('base64url');
 const same = (a, b) => {
@@ -92,13 +101,13 @@ export async function createClassroom({
   const local = ({ id, code, token, lastActive = now() }) => {
     const c = { id, code, token, lastActive, teachers: new Set(), students: new Set() };
     classes.set(id, c);
-    byCode.set(code, id);
+    byCode.set(canonicalCode(code) ?? code, id);
     return c;
   };
   for (const r of await store.all()) local(r);
   async function create() {
     let code;
-    do code = Array.from(randomBytes(6), (b) => CODE_LETTERS[b % CODE_LETTERS.length]).join('');
+    do code = newCode();
     while (byCode.has(code));
     const c = local({ id: base64url(16), code, token: base64url(32) });
     // (The class is kept before the teacher hears of it: a restart, or a student on another process, finds it at once.)
@@ -123,7 +132,7 @@ export async function createClassroom({
     if (classes.get(c.id) !== c) return;
     for (const t of c.teachers) t.sendStateless(JSON.stringify({ type: 'ended' }));
     classes.delete(c.id);
-    byCode.delete(c.code);
+    byCode.delete(canonicalCode(c.code) ?? c.code);
     // (After a moment: the teachers' pages hear 'ended' first. A student's page that reconnects is refused: the class has ended.)
     setTimeout(() => instance?.closeConnections(`class/${c.id}`), 500).unref();
   }
@@ -157,6 +166,7 @@ export async function createClassroom({
   /** Classes idle for IDLE_MS end, and clients' counts of classes made are let go (call now and then). */
   async function sweep() {
     makers.sweep();
+    lookers.sweep();
     // (Shared, a class idle here may be busy on another process: here it is only forgotten, once no one here is in it; Redis forgets it when it is idle everywhere.)
     for (const c of [...classes.values()]) {
       if (now() - c.lastActive <= IDLE_MS) continue;
@@ -173,8 +183,9 @@ export async function createClassroom({
     if (!buckets.has(connection)) buckets.set(connection, bucket(RATE, now));
     return buckets.get(connection)();
   };
-  /** Per client address: the classes it made in the last minute. */
+  /** Per client address: the classes it made in the last minute, and the codes it looked up. */
   const makers = perMinute(limit.classesPerMinute, now);
+  const lookers = perMinute(limit.codesPerMinute, now);
 
   /** What a teacher's page is told of a student's entry: the latest answer, the first, how many tries, when. */
   const told = (from, { nickname, first, latest, tries }) => ({
@@ -334,13 +345,30 @@ export async function createClassroom({
       await create().then((c) => json(200, { id: c.id, code: c.code, teacherToken: c.token }), storeFailed);
       return true;
     }
-    const m = /^\/classroom\/code\/([A-Z0-9]{6})$/.exec(pathname);
+    const m = /^\/classroom\/code\/(.*)$/s.exec(pathname);
     if (m) {
       if (req.method !== 'GET' && req.method !== 'HEAD') {
         refuse(405, 'a code is looked up with GET', { allow: 'GET, HEAD' });
         return true;
       }
-      await Promise.resolve(byCode.get(m[1]) ?? store.idOfCode(m[1])).then(
+      const wait = lookers.wait(address);
+      if (wait) {
+        refuse(429, `this address looked up ${limit.codesPerMinute} codes in the last minute; try again in ${wait} s`, {
+          'retry-after': String(wait),
+        });
+        return true;
+      }
+      let typed = null;
+      try {
+        typed = canonicalCode(decodeURIComponent(m[1]));
+      } catch {
+        // (not valid percent-encoding: no code)
+      }
+      if (!typed) {
+        refuse(400, 'a class code has 6 letters and digits');
+        return true;
+      }
+      await Promise.resolve(byCode.get(typed) ?? store.idOfCode(typed)).then(
         (id) => (id ? json(200, { id }) : refuse(404, 'no class has this code')),
         storeFailed,
       );

@@ -1,8 +1,12 @@
 // @ts-check
 /**
  * `npm run classroom`: the built app (dist/) and the live classroom
- * (server/classroom.mjs) from one process, on HOST:PORT (127.0.0.1:8787 by
- * default). WebSocket connections at /classroom/ws go to Hocuspocus.
+ * (server/classroom.mjs) from one process, on HOST:PORT. From the command
+ * line it listens on the network by default (0.0.0.0:8787), since a class
+ * is students' devices joining a teacher's computer; `--local` (or
+ * HOST=127.0.0.1) keeps it on this computer. It prints every address a
+ * device can open (addresses.mjs). WebSocket connections at /classroom/ws
+ * go to Hocuspocus.
  *
  * No request or frame ends the process (docs/classroom.md, "Hostile input"):
  * every handler answers what it cannot take with a status and a short
@@ -21,6 +25,7 @@ import { Throttle } from '@hocuspocus/extension-throttle';
 import { createClassroom, LIMITS, MAX_MESSAGE } from './classroom.mjs';
 import { SECURITY_HEADERS } from './headers.mjs';
 import { connectionGuard } from './guards.mjs';
+import { addressLines, isLoopback, LOCAL_HOST, NETWORK_HOST, networkAddresses } from './addresses.mjs';
 
 const TYPES = {
   '.html': 'text/html; charset=utf-8',
@@ -53,7 +58,7 @@ const shown = (text) => JSON.stringify(String(text).slice(0, 80));
  * - `trustProxy`: the client's address is the one a proxy in front says (X-Forwarded-For).
  */
 export async function startClassroom({
-  host = '127.0.0.1',
+  host = LOCAL_HOST,
   port = 8787,
   root = 'dist',
   quiet = false,
@@ -94,6 +99,22 @@ export async function startClassroom({
     req.socket.remoteAddress ||
     '?';
 
+  /** The port it listens on, once it does. */
+  let listening = port;
+  /**
+   * `GET /classroom/addresses`: where students' devices can reach this server (`{ network, addresses: [{ url,
+   * address, interface }] }`; `network` false when it listens on loopback only). Only for a page on this computer
+   * (a teacher's on 127.0.0.1 builds the join link from it): another device is answered 404.
+   */
+  function addresses(req, res, refuse) {
+    if (!isLoopback(addressOf(req))) return refuse(404, 'not found');
+    if (req.method !== 'GET' && req.method !== 'HEAD')
+      return refuse(405, 'the addresses are read with GET', { allow: 'GET, HEAD' });
+    res
+      .writeHead(200, { 'content-type': 'application/json', 'cache-control': 'no-store', ...SECURITY_HEADERS })
+      .end(JSON.stringify({ network: !isLoopback(host), addresses: networkAddresses(host, listening) }));
+  }
+
   /** One request: the classroom's routes, or a file under `top`. Throws nothing it could have answered. */
   async function handle(req, res) {
     const refuse = (status, why, headers = {}) => {
@@ -118,6 +139,7 @@ export async function startClassroom({
     } catch {
       return refuse(400, 'the path is not a valid address');
     }
+    if (pathname === '/classroom/addresses') return addresses(req, res, refuse);
     if (await classroom.route(req, res, addressOf(req), refuse)) return;
     if (req.method !== 'GET' && req.method !== 'HEAD')
       return refuse(405, 'only GET and HEAD are served here', { allow: 'GET, HEAD' });
@@ -127,7 +149,14 @@ export async function startClassroom({
     const inside = relative(top, file);
     if (inside === '..' || inside.startsWith(`..${sep}`) || isAbsolute(inside)) return refuse(404, 'not found');
     try {
-      if ((await stat(file)).isDirectory()) file = join(file, 'index.html');
+      if ((await stat(file)).isDirectory()) {
+        // A folder's page is at its path with a slash (/join/), so that its relative addresses (../assets/…) read the same however it was typed.
+        if (!pathname.endsWith('/'))
+          return void res
+            .writeHead(301, { location: `${pathname}/`, 'cache-control': 'no-store', ...SECURITY_HEADERS })
+            .end();
+        file = join(file, 'index.html');
+      }
       let body = await readFile(file);
       // The page says it has a classroom server behind it (src/ui/classroom/classCard.ts): a static host's page does not.
       if (extname(file) === '.html')
@@ -209,13 +238,20 @@ export async function startClassroom({
   const sweeper = setInterval(sweep, 60_000);
   await new Promise((done) => server.listen(port, host, () => done(undefined)));
   const address = server.address();
-  const url = `http://${host}:${typeof address === 'object' && address ? address.port : port}`;
+  listening = typeof address === 'object' && address ? address.port : port;
+  const url = `http://${isLoopback(host) || host === NETWORK_HOST || host === '::' ? LOCAL_HOST : host}:${listening}`;
   if (!quiet)
     console.log(
-      `The app and its classroom server: ${url}/ (Ctrl+C stops it); classes kept ${redis ? `in Redis at ${redis.host}:${redis.port}, shared with the other processes there` : `in ${resolve(dir)}`}.`,
+      [
+        'The app and its classroom server (Ctrl+C stops it):',
+        ...addressLines(host, listening, networkAddresses(host, listening)),
+        `Classes are kept ${redis ? `in Redis at ${redis.host}:${redis.port}, shared with the other processes there` : `in ${resolve(dir)}`}.`,
+      ].join('\n'),
     );
   return {
     url,
+    /** Where other devices reach it (addresses.mjs), read now. */
+    addresses: () => networkAddresses(host, listening),
     classroom,
     /** Stop: every class's document is kept first, then the connections close. */
     async stop() {
@@ -265,7 +301,8 @@ if (import.meta.url === `file://${process.argv[1]}`) {
   // REDIS=host:port keeps the classes in that Redis, shared with the other processes on it.
   const [redisHost, redisPort] = (process.env.REDIS ?? '').split(':');
   const running = await startClassroom({
-    host: process.env.HOST ?? '127.0.0.1',
+    // (On the network unless told otherwise: a class is other devices joining this one; docs/classroom.md.)
+    host: process.env.HOST || (process.argv.includes('--local') ? LOCAL_HOST : NETWORK_HOST),
     port: fromEnv('PORT', 8787),
     root: process.env.CLASSROOM_ROOT ?? 'dist',
     dir: process.env.CLASSROOM_DATA ?? 'classroom-data',

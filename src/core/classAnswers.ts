@@ -9,7 +9,7 @@
  * how many are right and which mistakes the class makes, without names.
  */
 import { matrixLetter, PLANE_NAMES, type Exercise, type NamedMistake, type PlaneName } from './practice';
-import { checkAnswer, type Answer } from './practiceCheck';
+import { answerParts, checkAnswer, type Answer } from './practiceCheck';
 import type { MistakeId } from './mistakeRules';
 
 /** The kinds a class may be asked (a set-up's answer is a whole scene, which a student's page does not send). */
@@ -113,7 +113,8 @@ export type AnswerPicture =
 /** A dot in the screen view: a pixel a student gave (its verdict once revealed), or the right pixel. */
 export interface AnswerDot {
   at: readonly [number, number];
-  mark: 'given' | 'right' | 'wrong' | 'answer';
+  /** `shown`: the one answer the teacher shows the class (a ring of its own, drawn on top). */
+  mark: 'given' | 'right' | 'wrong' | 'answer' | 'shown';
 }
 
 /** The dots of a pixel question's picture. */
@@ -124,6 +125,48 @@ export function dotsOf(p: AnswerPicture): AnswerDot[] {
     mark: d.correct === null ? 'given' : d.correct ? 'right' : 'wrong',
   }));
   return p.right ? [...given, { at: p.right, mark: 'answer' }] : given;
+}
+
+/**
+ * An answer's id as `pipeline.classroom.answers()` gives it, for `show(id)`:
+ * opaque (a 53-bit hash of the student's key, cyrb53, in base 36), so that
+ * the key, which the server files a student's answers under, stays the page's.
+ */
+export function answerId(from: string): string {
+  let h1 = 0xdeadbeef,
+    h2 = 0x41c6ce57;
+  for (let i = 0; i < from.length; i++) {
+    const c = from.charCodeAt(i);
+    h1 = Math.imul(h1 ^ c, 2654435761);
+    h2 = Math.imul(h2 ^ c, 1597334677);
+  }
+  h1 = Math.imul(h1 ^ (h1 >>> 16), 2246822507) ^ Math.imul(h2 ^ (h2 >>> 13), 3266489909);
+  h2 = Math.imul(h2 ^ (h2 >>> 16), 2246822507) ^ Math.imul(h1 ^ (h1 >>> 13), 3266489909);
+  return `a${(4294967296 * (2097151 & h2) + (h1 >>> 0)).toString(36)}`;
+}
+
+/** The one answer the teacher shows the class, as a dot when it is a pixel (none otherwise). */
+export const shownDots = (ex: Pick<Exercise, 'kind'>, a: Answer): AnswerDot[] =>
+  ex.kind === 'pixel' && 'numbers' in a && a.numbers.length === 2 && a.numbers.every(Number.isFinite)
+    ? [{ at: [a.numbers[0]!, a.numbers[1]!], mark: 'shown' }]
+    : [];
+
+/**
+ * One answer as the class reads it when the teacher shows it: each number
+ * with its name and unit (`x = 412 px, y = 230 px`), the choice in words.
+ * `num` writes a number.
+ */
+export function answerInWords(ex: Pick<Exercise, 'kind' | 'space'>, a: Answer, num: (x: number) => string): string {
+  if ('numbers' in a) {
+    const parts = answerParts(ex);
+    return a.numbers
+      .map((x, i) => `${parts[i] ? `${parts[i].name} = ` : ''}${num(x)}${parts[i]?.unit ? ` ${parts[i].unit}` : ''}`)
+      .join(', ');
+  }
+  if ('kept' in a) return 'kept: inside the view volume';
+  if ('plane' in a)
+    return a.plane === 'behind the eye' ? 'clipped: behind the eye' : `clipped: outside the ${a.plane} plane`;
+  return answerText(a, num);
 }
 
 /** How many bins a histogram has. */

@@ -2,16 +2,18 @@
  * A live class's answers to "where does the vertex land?" as round dots in
  * the screen view's window coordinates, one draw call: the pixels the
  * students gave (one colour until the answer is revealed, then right or
- * wrong), and the right pixel as a ring. Its own chunk: only a class needs it.
+ * wrong), the right pixel as a ring, and the one answer the teacher shows
+ * the class as a wider ring of its own. Its own chunk: only a class needs it.
  */
 import { BufferAttribute, BufferGeometry, Color, Points, ShaderMaterial } from 'three';
 import type { AnswerDot } from '../core/classAnswers';
 import { palette, pixelRatio } from './theme';
 
 /** The colours of the marks (given, right, wrong), the ring's is the views' line colour; sizes in CSS px. */
-const COLORS = { given: '#2563eb', right: '#15803d', wrong: '#c2410c' } as const;
+const COLORS = { given: '#2563eb', right: '#15803d', wrong: '#c2410c', shown: '#9333ea' } as const;
 const SIZE = 11,
-  RING = 22;
+  RING = 22,
+  SHOWN = 30;
 
 export class AnswerDots extends Points<BufferGeometry, ShaderMaterial> {
   constructor() {
@@ -32,9 +34,10 @@ export class AnswerDots extends Points<BufferGeometry, ShaderMaterial> {
     this.frustumCulled = false;
   }
 
-  /** Show these dots (window x, y), the right pixel's ring last, on top. */
+  /** Show these dots (window x, y), the rings last, on top: the right pixel's, then the answer shown. */
   set(dots: readonly AnswerDot[]): void {
-    const sorted = [...dots].sort((a, b) => Number(a.mark === 'answer') - Number(b.mark === 'answer'));
+    const order = (d: AnswerDot) => (d.mark === 'shown' ? 2 : d.mark === 'answer' ? 1 : 0);
+    const sorted = [...dots].sort((a, b) => order(a) - order(b));
     const position = new Float32Array(sorted.length * 3),
       color = new Float32Array(sorted.length * 3),
       size = new Float32Array(sorted.length);
@@ -43,7 +46,7 @@ export class AnswerDots extends Points<BufferGeometry, ShaderMaterial> {
       position.set([d.at[0], d.at[1], 0.02], 3 * i);
       c.set(d.mark === 'answer' ? palette.line : COLORS[d.mark]).convertLinearToSRGB(); // (the raw sRGB value the shader writes)
       color.set([c.r, c.g, c.b], 3 * i);
-      size[i] = d.mark === 'answer' ? RING : SIZE;
+      size[i] = d.mark === 'shown' ? SHOWN : d.mark === 'answer' ? RING : SIZE;
     });
     this.geometry.dispose();
     this.geometry = new BufferGeometry();

@@ -38,19 +38,30 @@ export interface ServerProcess {
   child: ChildProcess;
   /** What the process wrote to stderr so far. */
   stderr(): string;
+  /** What it wrote to stdout so far (the addresses it printed). */
+  stdout(): string;
   /** Ends the process (SIGTERM: it keeps its documents first; SIGKILL: at once) and resolves when it has. */
   stop(signal?: NodeJS.Signals): Promise<void>;
 }
 
-/** Start `node server/start.mjs` with `env` on `port` (a free one by default); resolves once it answers its health check. */
-export async function startProcess(env: Record<string, string> = {}, port?: number): Promise<ServerProcess> {
+/**
+ * Start `node server/start.mjs` with `env` on `port` (a free one by default) and `args`; resolves once it answers
+ * its health check. It listens on 127.0.0.1 unless `env` says otherwise (`HOST: ''`: the command's own default).
+ */
+export async function startProcess(
+  env: Record<string, string> = {},
+  port?: number,
+  args: string[] = [],
+): Promise<ServerProcess> {
   const p = port ?? (await freePort());
-  const child = spawn(process.execPath, ['server/start.mjs'], {
+  const child = spawn(process.execPath, ['server/start.mjs', ...args], {
     env: { ...process.env, HOST: '127.0.0.1', PORT: String(p), ...env },
-    stdio: ['ignore', 'ignore', 'pipe'],
+    stdio: ['ignore', 'pipe', 'pipe'],
   });
   let err = '';
+  let out = '';
   child.stderr!.on('data', (d: Buffer) => (err += d.toString()));
+  child.stdout!.on('data', (d: Buffer) => (out += d.toString()));
   const url = `http://127.0.0.1:${p}`;
   for (let i = 0; ; i++) {
     try {
@@ -65,6 +76,7 @@ export async function startProcess(env: Record<string, string> = {}, port?: numb
     port: p,
     child,
     stderr: () => err,
+    stdout: () => out,
     stop: (signal = 'SIGTERM') =>
       new Promise<void>((done) => {
         if (child.exitCode !== null) return done();

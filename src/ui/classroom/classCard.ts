@@ -7,9 +7,14 @@
  * teacher" comes back. What the class follows and its answers are the
  * class's, on the server (followed.ts): the teacher's page that reloads,
  * reconnects or is opened in another tab ("Drive it from this tab") takes
- * them up again before it sends anything (classKept.ts). A page not served by `npm run classroom` says
- * that a class needs it. The connection (src/classroom/client.ts, with Yjs)
- * loads only when a class starts or is joined.
+ * them up again before it sends anything (classKept.ts). The join link and
+ * its QR code are built from an address students' devices can open
+ * (joinAddress.ts); a student may also type the class's code here or on the
+ * join page (joinByCode.ts). The teacher may pause every student's page
+ * (pauseOverlay.ts) and show the class one answer (shownAnswer.ts). A page
+ * not served by `npm run classroom` says that a class needs it. The
+ * connection (src/classroom/client.ts, with Yjs) loads only when a class
+ * starts or is joined.
  */
 import { effect, type Signal } from '@preact/signals-core';
 import type { Display } from '../../state/display';
@@ -36,21 +41,30 @@ import { applyFollowed, type Followed, followedText, parseFollowed, questionOf }
 import { qrCode } from './qrCode';
 import { answerEntry, type ClassroomApi } from './classroomApi';
 import { NO_SERVER, newClass, serverHere } from './classServer';
+import { createJoinAddress, joinLink, joinPageOf } from './joinAddress';
+import { codeField } from './joinByCode';
+import { createPauseOverlay } from './pauseOverlay';
+import { createShownAnswer, exerciseOfQuestion, shownOf, type Shown } from './shownAnswer';
+import { shownDots } from '../../core/classAnswers';
 
 /** How often at most the teacher's page sends what the class follows, in ms. */
 const PUBLISH_MS = 100;
-/** `tour` is the guided tour's step (null: closed), which the class follows too. */
+/** `tour` is the guided tour's step (null: closed), which the class follows too; `page` is the app's root (inert while a student's page is paused). */
 export function createClassCard(
   store: Store,
   display: Signal<Display>,
   openPanel: () => void,
   practice: Practice,
   tour: Signal<number | null>,
+  page: HTMLElement,
 ): { element: HTMLElement; api: ClassroomApi } {
   const status = h('p', { class: 'class-status', role: 'status' });
   const start = h('button', { type: 'button', class: 'class-start' }, 'Start a class');
   const resume = h('button', { type: 'button', class: 'class-resume', hidden: true }, 'Drive it from this tab');
   const code = h('p', { class: 'class-code', hidden: true });
+  /** How a student joins, in one line the back row can read: the QR code, or the join page and the code. */
+  const how = h('p', { class: 'class-how', hidden: true });
+  const where = createJoinAddress(() => void showJoin());
   const link = h('input', {
     type: 'text',
     readonly: true,
@@ -68,6 +82,14 @@ export function createClassCard(
   /** A student who broke away hears when the teacher's scene moves on meanwhile. */
   const awayNote = h('p', { class: 'note class-away', role: 'status' });
   const back = h('button', { type: 'button', hidden: true }, 'Back to the teacher');
+  // Pause: every student's page shows "Eyes on the teacher" and takes no input until the class goes on.
+  const pauseButton = h('button', { type: 'button', class: 'class-pause', hidden: true }, 'Pause the class');
+  const pausedNote = h('p', { class: 'note class-paused-note', role: 'status' });
+  let paused = false;
+  const overlay = createPauseOverlay(page);
+  const shownBox = createShownAnswer(() => question.clear());
+  // A page in no class, on a classroom server: a student may type the class's code here (or on the join page).
+  const joinCode = codeField((id) => (location.hash = `#class=${id}`), 'class-join', 'Or join a class with its code');
   // "Eyes on the front": while the teacher's page has it on, every student follows and none may break away.
   const lockBox = h('input', { type: 'checkbox' });
   const lock = h(
@@ -96,6 +118,7 @@ export function createClassCard(
     practice,
     () => publishNow(),
     () => kept()?.code ?? '',
+    shownBox,
     (open) => element.classList.toggle('asking', open),
   );
   setFlag(question.element, 'hidden', true);
@@ -109,11 +132,15 @@ export function createClassCard(
       status,
       start,
       resume,
+      joinCode,
       code,
+      how,
+      where.element,
       count,
       qr,
       link,
-      h('div', { class: 'practice-buttons' }, copy, end, back),
+      h('div', { class: 'practice-buttons' }, copy, pauseButton, end, back),
+      pausedNote,
       lock,
       follow,
       lockNote,
@@ -121,6 +148,7 @@ export function createClassCard(
       nickRow,
       sent,
       copied,
+      shownBox.element,
       question.element,
     ),
   );
@@ -133,8 +161,7 @@ export function createClassCard(
     if (s === 'refused' && kept()) {
       forgetKept();
       stopPublishing?.();
-      for (const el of [code, qr, count, link, copy, end, lock, question.element]) setFlag(el, 'hidden', true);
-      setFlag(start, 'hidden', false);
+      showTeaching(false);
     }
     sayStatus(s, why);
   };
@@ -180,8 +207,9 @@ export function createClassCard(
           if (s) {
             if (store.doc.peek() === unchanged) apply(s);
             if (typeof s.locked === 'boolean') lockBox.checked = s.locked;
+            setPaused(s.paused === true, false);
             const q = questionOf(s.question);
-            if (q) question.resume(q);
+            if (q) question.resume(q, shownOf(s.shown));
           }
           startPublishing();
         }
@@ -198,13 +226,48 @@ export function createClassCard(
         setText(count, `${n} student${n === 1 ? '' : 's'} connected`);
       },
     });
-    const url = `${location.origin}${location.pathname}#class=${c.id}`;
-    setText(code, `Class code ${c.code}`);
-    link.value = url;
-    qr.replaceChildren(await qrCode(url));
-    for (const el of [code, qr, count, link, copy, end, lock, question.element]) setFlag(el, 'hidden', false);
-    setFlag(start, 'hidden', true);
+    // (Grouped in threes for reading from the back of the room; the join page and the field take it with or without the space.)
+    code.replaceChildren(
+      'Class code ',
+      h('span', { class: 'class-code-value' }, `${c.code.slice(0, 3)} ${c.code.slice(3)}`),
+    );
+    showTeaching(true);
+    await where.refresh();
+    await showJoin();
   }
+  /** The join link, its QR code and the join page's address, from the address students' devices open. */
+  async function showJoin(): Promise<void> {
+    const c = kept();
+    if (!c || role !== 'teacher') return;
+    const url = joinLink(where.origin(), location.pathname, c.id);
+    if (link.value === url && qr.firstChild) return;
+    link.value = url;
+    setText(
+      how,
+      `Students: scan the QR code, or open ${joinPageOf(where.origin(), location.pathname)} and type the code.`,
+    );
+    const svg = await qrCode(url);
+    if (link.value === url) qr.replaceChildren(svg);
+  }
+  /** The teacher's part of the card, shown or not (Start in its place). */
+  function showTeaching(on: boolean): void {
+    for (const el of [code, how, where.element, qr, count, link, copy, pauseButton, end, lock, question.element])
+      setFlag(el, 'hidden', !on);
+    setFlag(start, 'hidden', on);
+    setFlag(joinCode, 'hidden', on || role !== null);
+    if (!on) setPaused(false, false);
+  }
+  /** The class paused or going on (`send`: the teacher's own choice, published to every page). */
+  function setPaused(on: boolean, send: boolean): void {
+    paused = on;
+    setText(pauseButton, on ? 'Resume the class' : 'Pause the class');
+    setText(
+      pausedNote,
+      on ? 'The class is paused: every student’s page shows “Eyes on the teacher” and takes no input.' : '',
+    );
+    if (send) publishNow();
+  }
+  pauseButton.addEventListener('click', () => setPaused(!paused, true));
   /** The teacher's page sends what the class follows, at most every PUBLISH_MS, whenever it changes. */
   function startPublishing(): void {
     let timer: ReturnType<typeof setTimeout> | null = null;
@@ -213,7 +276,9 @@ export function createClassCard(
       conn?.publish(
         followedText(store, display.peek(), {
           locked: lockBox.checked,
+          paused,
           question: question.question(),
+          shown: question.shown(),
           tour: tour.peek(),
         }),
       );
@@ -267,8 +332,7 @@ export function createClassCard(
     students = null;
     stopPublishing?.();
     forgetKept();
-    for (const el of [code, qr, count, link, copy, end, lock, question.element]) setFlag(el, 'hidden', true);
-    setFlag(start, 'hidden', false);
+    showTeaching(false);
     setText(status, 'The class has ended.');
   });
 
@@ -285,6 +349,17 @@ export function createClassCard(
     if (asked?.revealed && !posed?.revealed) practice.reveal();
     if (!asked && posed) practice.leave();
     posed = asked;
+  };
+  /** A student's page shows the answer the teacher shows, for the question it poses (a pixel as a ring in the screen view too). */
+  let showing = '';
+  const takeShown = (heard: Shown | null) => {
+    const s = heard && posed?.id === heard.question ? heard : null;
+    const text = JSON.stringify(s);
+    if (text === showing) return;
+    showing = text;
+    shownBox.set(s, false);
+    const ex = s ? exerciseOfQuestion(s.question) : null;
+    store.answerDots.value = s && ex ? shownDots(ex, s.answer) : [];
   };
   // Each answer checked on this page goes to the teacher too (the shapes the server takes; a set-up's scene and a
   // shader's output are not among them: a class is not asked those kinds, CLASS_KINDS in src/core/classAnswers.ts).
@@ -328,7 +403,9 @@ export function createClassCard(
           }
           followBox.disabled = back.disabled = locked;
           setText(lockNote, locked ? 'The teacher asks for eyes on the front: following.' : '');
+          overlay.set(s.paused === true);
           takeQuestion(s.question);
+          takeShown(shownOf(s.shown));
           if (followBox.checked && !posed) apply(s);
           else if (!followBox.checked && JSON.stringify(s.doc) !== JSON.stringify(prior?.doc))
             setText(
@@ -354,6 +431,7 @@ export function createClassCard(
       );
     role = 'student';
     classId = id;
+    setFlag(joinCode, 'hidden', true);
     key = /^[\w-]{22}$/.test(given) ? given : newKey();
     nick.value = name;
     keepJoined(name);
@@ -402,7 +480,16 @@ export function createClassCard(
     // Another tab of this browser drives a class (or did, before it closed): this one may drive it too.
     setText(status, `Your class ${keptIn('browser')!.code} may still be on, driven from another tab.`);
     setFlag(resume, 'hidden', false);
+    element.open = true;
+  } else if (serverHere()) {
+    // A classroom server's page is there for a class: the card, open, offers to start one or to join one by its code.
+    element.open = true;
+    openPanel();
   }
+  setFlag(joinCode, 'hidden', role !== null || !serverHere());
+  const teacherOnly = (what: string) => {
+    if (role !== 'teacher') throw new Error(`only the teacher’s page ${what}: start a class first`);
+  };
   const api: ClassroomApi = {
     start: startClass,
     status: () => ({
@@ -411,12 +498,30 @@ export function createClassCard(
       following: role === 'student' && followBox.checked,
       connected: role === 'teacher' ? students : null,
       locked: role === 'teacher' ? lockBox.checked : followBox.disabled,
+      paused: role === 'teacher' ? paused : overlay.paused(),
+      joinUrl: role === 'teacher' ? link.value || null : null,
     }),
     ask(exercise) {
-      if (role !== 'teacher') throw new Error('only the teacher’s page asks the class: start a class first');
+      teacherOnly('asks the class');
       return question.ask(exercise);
     },
     answers: () => question.answers().map(answerEntry),
+    pause() {
+      teacherOnly('pauses the class');
+      if (!paused) setPaused(true, true);
+    },
+    resume() {
+      teacherOnly('resumes the class');
+      if (paused) setPaused(false, true);
+    },
+    show(id) {
+      teacherOnly('shows the class an answer');
+      question.show(id);
+    },
+    clear() {
+      teacherOnly('shows the class an answer');
+      question.clear();
+    },
   };
   return { element, api };
 }

@@ -6,12 +6,15 @@
  * where they belong (src/core/classAnswers.ts): the pixels as dots in the
  * screen view, the numbers as histograms, the choices as bars; names only
  * when the teacher shows them; the answer when the teacher reveals it, to
- * every page at once. The answers can be downloaded (CSV). The question
+ * every page at once. The teacher may show the class one answer, without
+ * its name (shownAnswer.ts), to start a discussion. The answers can be downloaded (CSV). The question
  * and its answers are the class's, on the server: a page that reloads,
  * reconnects or opens anew takes them up again (`resume`, `heardAll`).
  */
 import {
   CLASS_KINDS,
+  answerId,
+  answerInWords,
   answerText,
   answersCsv,
   dotsOf,
@@ -19,6 +22,7 @@ import {
   mistakeBars,
   pictureOf,
   shownAnswers,
+  shownDots,
   type AnswerPicture,
   type ClassAnswer,
   type JudgedAnswer,
@@ -31,6 +35,7 @@ import type { Store } from '../../state/store';
 import type { Practice } from '../practice/practice';
 import { h, setFlag, setText } from '../dom';
 import { formatNumber } from '../format';
+import type { Shown, ShownAnswer } from './shownAnswer';
 
 /** What the teacher's page publishes of the question: its practice link (its id too) and whether it is revealed. */
 export interface Question {
@@ -66,18 +71,25 @@ export interface ClassQuestion {
   heard(m: Heard): void;
   /** The server's every answer to the question (after a reload or a reconnection): they replace what this page had. */
   heardAll(m: { question?: unknown; answers?: unknown }): void;
-  /** Take up the question the class has open (this page reloaded, or is another tab of the teacher's); false when it does not read. */
-  resume(q: Question): boolean;
+  /** Take up the question the class has open (this page reloaded, or is another tab of the teacher's), and the answer it is shown; false when it does not read. */
+  resume(q: Question, shown: Shown | null): boolean;
   answers(): JudgedAnswer[];
   question(): Question | null;
+  /** Show the class the latest answer of the student whose answers have this id (answerId); throws when none has. */
+  show(id: string): void;
+  /** Show no answer. */
+  clear(): void;
+  /** The answer the class is shown (null: none). */
+  shown(): Shown | null;
 }
 
-/** `asking(open)` hears when a question opens or closes (the card then makes room for the answers). */
+/** `asking(open)` hears when a question opens or closes (the card then makes room for the answers); `box` shows the answer shown. */
 export function createClassQuestion(
   store: Store,
   practice: Practice,
   publish: () => void,
   code: () => string,
+  box: ShownAnswer,
   asking: (open: boolean) => void = () => {},
 ): ClassQuestion {
   const kind = h(
@@ -106,6 +118,10 @@ export function createClassQuestion(
   const namesBox = h('input', { type: 'checkbox' });
   const namesLabel = h('label', { class: 'check' }, namesBox, ' Show names');
   const names = h('ul', { class: 'class-names', hidden: true });
+  // One answer to show the class, chosen without names (in the order they came).
+  const pick = h('select', { class: 'class-pick' });
+  const showIt = h('button', { type: 'button' }, 'Show it to the class');
+  const showRow = h('div', { class: 'class-show', hidden: true }, h('label', {}, 'One answer: ', pick), showIt);
   const reveal = h('button', { type: 'button' }, 'Reveal the answer');
   const csv = h('button', { type: 'button' }, 'Download answers (CSV)');
   const close = h('button', { type: 'button' }, 'Close the question');
@@ -118,6 +134,7 @@ export function createClassQuestion(
     picture,
     namesLabel,
     names,
+    showRow,
     h('div', { class: 'practice-buttons' }, reveal, csv, close),
   );
   const element = h(
@@ -131,6 +148,7 @@ export function createClassQuestion(
 
   let q: Question | null = null;
   let ex: Exercise | null = null;
+  let shown: Shown | null = null;
   const given = new Map<string, ClassAnswer>();
   const judged = () => (ex ? judgeAnswers(ex, [...given.values()]) : []);
 
@@ -148,8 +166,22 @@ export function createClassQuestion(
       q.revealed,
       answerParts(ex).map((x) => x.name),
     );
-    store.answerDots.value = dotsOf(p);
+    store.answerDots.value = [...dotsOf(p), ...(shown ? shownDots(ex, shown.answer) : [])];
     picture.replaceChildren(drawing(p));
+    box.set(shown, true);
+    const chosen = pick.value;
+    const latest = judged();
+    pick.replaceChildren(
+      ...latest.map((a, i) =>
+        h(
+          'option',
+          { value: answerId(a.from) },
+          `${i + 1}. ${answerInWords(ex!, a.answer, (x) => formatNumber(x, 3))}`,
+        ),
+      ),
+    );
+    if (latest.some((a) => answerId(a.from) === chosen)) pick.value = chosen;
+    setFlag(showRow, 'hidden', latest.length === 0);
     setFlag(names, 'hidden', !namesBox.checked);
     names.replaceChildren(
       ...all.map((a) =>
@@ -173,6 +205,7 @@ export function createClassQuestion(
     if (problem) throw new Error(problem);
     ex = exercisesOf(s)[0]!; // (the exercise every page poses: the practice's own)
     q = { id: value, revealed };
+    shown = null;
     given.clear();
     setFlag(open, 'hidden', false);
     setFlag(reveal, 'disabled', revealed);
@@ -217,8 +250,24 @@ export function createClassQuestion(
   });
   namesBox.addEventListener('change', show);
   which.addEventListener('change', show);
+  function showAnswer(id: string): void {
+    const a = q ? [...given.values()].find((x) => answerId(x.from) === id) : undefined;
+    if (!q || !a) throw new Error(q ? `no answer to the question has the id ${id}` : 'no question is open');
+    shown = { question: q.id, answer: a.answer };
+    show();
+    publish();
+  }
+  function clearShown(): void {
+    if (!shown) return;
+    shown = null;
+    box.set(null, true);
+    show();
+    publish();
+  }
+  showIt.addEventListener('click', () => pick.value && showAnswer(pick.value));
   close.addEventListener('click', () => {
-    q = ex = null;
+    q = ex = shown = null;
+    box.set(null, true);
     given.clear();
     store.answerDots.value = [];
     setFlag(open, 'hidden', true);
@@ -258,20 +307,23 @@ export function createClassQuestion(
       }
       show();
     },
-    resume(asked) {
-      if (q?.id === asked.id) {
-        if (asked.revealed && !q.revealed) reveal.click();
-        return true;
-      }
-      try {
-        pose(asked.id, asked.revealed);
-        return true;
-      } catch {
-        return false;
-      }
+    resume(asked, heardShown) {
+      if (q?.id !== asked.id)
+        try {
+          pose(asked.id, asked.revealed);
+        } catch {
+          return false;
+        }
+      else if (asked.revealed && !q.revealed) reveal.click();
+      shown = heardShown?.question === asked.id ? heardShown : null;
+      show();
+      return true;
     },
     answers: judged,
     question: () => q,
+    show: showAnswer,
+    clear: clearShown,
+    shown: () => shown,
   };
 }
 

@@ -1,7 +1,8 @@
 /**
  * What a class follows: the text the teacher's page publishes (the scene, the
  * views shown, their layout, the stage and the matrices' order, the session,
- * whether every student must follow, the question asked, the tour's step) and
+ * whether every student must follow, whether the class is paused, the
+ * question asked and the one answer shown, the tour's step) and
  * how a student's page reads and applies it. The theme and the panels stay
  * each device's own. Each part is checked as a link's or the API's would be:
  * what does not read is left as it is.
@@ -12,6 +13,7 @@ import { getSession, setSession } from '../../state/session';
 import type { Store } from '../../state/store';
 import { TOUR } from '../panel/tour';
 import type { Question } from './classQuestion';
+import type { Shown } from './shownAnswer';
 
 /** What the class follows, as a student's page hears it (nothing in it is trusted). */
 export type Followed = {
@@ -19,7 +21,9 @@ export type Followed = {
   view?: unknown;
   session?: unknown;
   locked?: unknown;
+  paused?: unknown;
   question?: unknown;
+  shown?: unknown;
   tour?: unknown;
 };
 
@@ -27,7 +31,7 @@ export type Followed = {
 export function followedText(
   store: Store,
   display: Display,
-  extra: { locked: boolean; question: Question | null; tour: number | null },
+  extra: { locked: boolean; paused: boolean; question: Question | null; shown: Shown | null; tour: number | null },
 ): string {
   const { views, layout, stage, order } = display;
   return JSON.stringify({

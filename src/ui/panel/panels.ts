@@ -41,7 +41,7 @@ export function createPanels(
     if (card) card.scrollIntoView({ block: 'nearest' });
     else panel.body.scrollTop = 0;
   });
-  const classroom = createClassCard(store, display, () => (panel.open.value = true), practice, tour.step);
+  const classroom = createClassCard(store, display, () => (panel.open.value = true), practice, tour.step, root);
   // pipeline.practice and pipeline.classroom come with the panels (src/ui/practice/practiceApi.ts, src/ui/classroom/classCard.ts).
   if (typeof window.pipeline === 'object') {
     window.pipeline.practice = practiceApiOf(practice);

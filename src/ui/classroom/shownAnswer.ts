@@ -1,0 +1,79 @@
+/**
+ * One student's answer, shown by the teacher to the whole class to start a
+ * discussion: on the projector (the teacher's page) and on every student's
+ * page, never with the name. It is the class's, published with what the
+ * class follows (`shown: { question, answer }`), so a reload keeps it, until
+ * the teacher clears it. A pixel is also a ring in the screen view
+ * (`shownDots`, src/core/classAnswers.ts).
+ */
+import * as v from 'valibot';
+import { answerInWords } from '../../core/classAnswers';
+import type { Exercise } from '../../core/practice';
+import type { Answer } from '../../core/practiceCheck';
+import { exercisesOf, parsePractice } from '../../core/practiceSet';
+import { h, setFlag, setText } from '../dom';
+import { formatNumber } from '../format';
+import { AnswerSchema } from '../practice/practiceApi';
+
+/** The answer the class is shown, for the question asked (its practice link's value). */
+export interface Shown {
+  question: string;
+  answer: Answer;
+}
+
+/** What a page heard as the answer shown, when it reads as one (nothing a page hears is trusted). */
+export function shownOf(x: unknown): Shown | null {
+  if (typeof x !== 'object' || x === null) return null;
+  const { question, answer } = x as { question?: unknown; answer?: unknown };
+  const a = v.safeParse(AnswerSchema, answer);
+  if (typeof question !== 'string' || !a.success || 'scene' in a.output || 'shader' in a.output) return null;
+  return { question, answer: a.output as Answer };
+}
+
+/** The exercise a question's id poses (every page poses the same one), or null. */
+export function exerciseOfQuestion(id: string): Exercise | null {
+  const parsed = parsePractice(id);
+  return 'set' in parsed ? (exercisesOf(parsed.set)[0] ?? null) : null;
+}
+
+export interface ShownAnswer {
+  element: HTMLElement;
+  /** Show this answer (null: none); `canClear`: the teacher's page, with the button that takes it away. */
+  set(shown: Shown | null, canClear: boolean): void;
+}
+
+/** The box that shows it; `clear` is what its button does (on the teacher's page). */
+export function createShownAnswer(clear: () => void): ShownAnswer {
+  const what = h('p', { class: 'class-shown-answer' });
+  const matrix = h('table', { class: 'class-shown-matrix', hidden: true });
+  const button = h('button', { type: 'button', hidden: true }, 'Stop showing it');
+  button.addEventListener('click', clear);
+  const box = h(
+    'section',
+    { class: 'class-shown', 'aria-labelledby': 'class-shown-title', hidden: true },
+    h('h3', { id: 'class-shown-title' }, 'One answer from the class'),
+    what,
+    matrix,
+    h('p', { class: 'note' }, 'Shown by the teacher, without the name: is it right? What was done to get it?'),
+    button,
+  );
+  // (Beside the box, not in it: a live region shown at the moment its text changes is not read.)
+  const live = h('p', { class: 'visually-hidden', role: 'status' });
+  const element = h('div', {}, box, live);
+  return {
+    element,
+    set(shown, canClear) {
+      setFlag(box, 'hidden', !shown);
+      setFlag(button, 'hidden', !canClear);
+      const ex = shown ? exerciseOfQuestion(shown.question) : null;
+      if (!shown || !ex) return void setText(live, '');
+      const a = shown.answer;
+      const rows = 'matrix' in a ? a.matrix : null;
+      setFlag(matrix, 'hidden', !rows);
+      matrix.replaceChildren(...(rows ?? []).map((r) => h('tr', {}, ...r.map((x) => h('td', {}, formatNumber(x, 3))))));
+      const words = rows ? 'A matrix:' : answerInWords(ex, a, (x) => formatNumber(x, 3));
+      setText(what, words);
+      setText(live, `The teacher shows one answer from the class: ${words}`);
+    },
+  };
+}
