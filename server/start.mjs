@@ -16,7 +16,7 @@
  */
 import { createServer } from 'node:http';
 import { readFile, stat } from 'node:fs/promises';
-import { extname, isAbsolute, join, relative, resolve, sep } from 'node:path';
+import { basename, extname, isAbsolute, join, relative, resolve, sep } from 'node:path';
 import { WebSocketServer } from 'ws';
 import { Hocuspocus } from '@hocuspocus/server';
 import { Redis } from '@hocuspocus/extension-redis';
@@ -150,12 +150,17 @@ export async function startClassroom({
     if (inside === '..' || inside.startsWith(`..${sep}`) || isAbsolute(inside)) return refuse(404, 'not found');
     try {
       if ((await stat(file)).isDirectory()) {
-        // A folder's page is at its path with a slash (/join/), so that its relative addresses (../assets/…) read the same however it was typed.
-        if (!pathname.endsWith('/'))
-          return void res
-            .writeHead(301, { location: `${pathname}/`, 'cache-control': 'no-store', ...SECURITY_HEADERS })
-            .end();
         file = join(file, 'index.html');
+        // A folder's page is at its path with a slash (/join/), so that its relative addresses (../assets/…) read the
+        // same however it was typed. (The redirect is relative, to the folder's own name: it cannot lead off this host.)
+        if (!pathname.endsWith('/') && (await stat(file).catch(() => null))?.isFile())
+          return void res
+            .writeHead(301, {
+              location: `${encodeURIComponent(basename(pathname))}/`,
+              'cache-control': 'no-store',
+              ...SECURITY_HEADERS,
+            })
+            .end();
       }
       let body = await readFile(file);
       // The page says it has a classroom server behind it (src/ui/classroom/classCard.ts): a static host's page does not.
@@ -313,6 +318,7 @@ if (import.meta.url === `file://${process.argv[1]}`) {
       classesPerMinute: fromEnv('CLASSROOM_CLASSES_PER_MINUTE', LIMITS.classesPerMinute),
       connectionsPerClass: fromEnv('CLASSROOM_CONNECTIONS_PER_CLASS', LIMITS.connectionsPerClass),
       framesPerSecond: fromEnv('CLASSROOM_FRAMES_PER_SECOND', LIMITS.framesPerSecond),
+      codesPerMinute: fromEnv('CLASSROOM_CODES_PER_MINUTE', LIMITS.codesPerMinute),
       connectsPerMinute: fromEnv('CLASSROOM_CONNECTS_PER_MINUTE', CONNECTS_PER_MINUTE),
       sockets: fromEnv('CLASSROOM_SOCKETS', SOCKETS),
       bytesPerSecond: fromEnv('CLASSROOM_BYTES_PER_SECOND', BYTES_PER_SECOND),

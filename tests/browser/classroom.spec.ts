@@ -120,9 +120,10 @@ test('a teacher and three students: following, breaking away and coming back, th
   await ready(teacher.page);
   const t = teacher.page;
   const card = t.locator('details.class-card');
-  await card.locator('summary').click();
+  // On a classroom server the card is open, to start a class or join one.
+  await expect(card).toHaveAttribute('open', '');
   await card.getByRole('button', { name: 'Start a class' }).click();
-  await expect(card.locator('.class-code')).toHaveText(/^Class code [A-Z2-9]{6}$/);
+  await expect(card.locator('.class-code')).toHaveText(/^Class code [0-9A-HJKMNP-TV-Z]{3} [0-9A-HJKMNP-TV-Z]{3}$/);
   await expect(card.locator('.class-status')).toContainText('Your class is on');
   const join = await card.locator('.class-link').inputValue();
   expect(join).toMatch(/#class=[\w-]{22}$/);
@@ -154,10 +155,12 @@ test('a teacher and three students: following, breaking away and coming back, th
   await expect(card.locator('.class-count')).toHaveText('3 students connected');
   expect(await t.evaluate(() => window.pipeline.classroom!.status())).toEqual({
     role: 'teacher',
-    code: expect.stringMatching(/^[A-Z2-9]{6}$/),
+    code: expect.stringMatching(/^[0-9A-HJKMNP-TV-Z]{6}$/),
     following: false,
     connected: 3,
     locked: false,
+    paused: false,
+    joinUrl: join,
   });
   expect(await students[0]!.page.evaluate(() => window.pipeline.classroom!.status())).toEqual({
     role: 'student',
@@ -165,6 +168,8 @@ test('a teacher and three students: following, breaking away and coming back, th
     following: true,
     connected: null,
     locked: false,
+    paused: false,
+    joinUrl: null,
   });
   const fovy = (p: typeof t) => p.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg);
   // The teacher's change reaches every student. (How fast is the load bench's to measure, bench/classroom-load.mjs:
@@ -246,7 +251,9 @@ test('the static site: the class card says that a class needs the classroom serv
   app,
 }) => {
   const card = app.locator('details.class-card');
+  // (On a static host the card is folded, and offers no code's field: only a classroom server has classes to join.)
   await card.locator('summary').click();
+  await expect(card.locator('.join-code')).toBeHidden();
   await card.getByRole('button', { name: 'Start a class' }).click();
   await expect(card.locator('.class-status')).toContainText('needs the classroom server: run npm run classroom');
   // pipeline.classroom.start() says the same.
@@ -272,7 +279,7 @@ test('pipeline.classroom.start() on the classroom server resolves to the code an
   const teacher = await appIn(browser, { baseURL: CLASS });
   await ready(teacher.page);
   const r = await teacher.page.evaluate(() => window.pipeline.classroom!.start());
-  expect(r.code).toMatch(/^[A-Z2-9]{6}$/);
+  expect(r.code).toMatch(/^[0-9A-HJKMNP-TV-Z]{6}$/);
   expect(r.joinUrl).toMatch(new RegExp(`^${CLASS}/#class=[\\w-]{22}$`));
   // A second start on the same page is refused, with a message.
   expect(
@@ -682,7 +689,7 @@ test('nothing a class did is lost: the teacher’s reload, a second teacher tab,
   await t2.goto('/');
   await ready(t2);
   const card2 = t2.locator('details.class-card');
-  await card2.locator('summary').click();
+  await expect(card2).toHaveAttribute('open', '');
   await card2.getByRole('button', { name: 'Drive it from this tab' }).click();
   await expect(card2.locator('.class-answers-status')).toHaveText('2 answers.');
   expect(await held(t2)).toEqual(two);
@@ -734,7 +741,7 @@ test('nothing a class did is lost: the teacher’s reload, a second teacher tab,
   const t3 = await t.context().newPage();
   await t3.goto('/');
   await ready(t3);
-  await t3.locator('details.class-card summary').click();
+  await expect(t3.locator('details.class-card')).toHaveAttribute('open', '');
   await t3.getByRole('button', { name: 'Drive it from this tab' }).click();
   await expect.poll(() => t3.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg)).toBe(63);
   await t3.close();
@@ -759,7 +766,7 @@ test('the teacher’s page says in words why a class could not start: too many c
   const second = await appIn(browser, { baseURL: servers[0]!.url });
   await ready(second.page);
   const card = second.page.locator('details.class-card');
-  await card.locator('summary').click();
+  await expect(card).toHaveAttribute('open', '');
   await card.getByRole('button', { name: 'Start a class' }).click();
   await expect(card.locator('.class-status')).toHaveText(
     /^The class could not be started: this address has started as many classes as it may in a minute\. Try again in \d+ s\.$/,
@@ -768,7 +775,7 @@ test('the teacher’s page says in words why a class could not start: too many c
   const full = await appIn(browser, { baseURL: servers[1]!.url });
   await ready(full.page);
   const fullCard = full.page.locator('details.class-card');
-  await fullCard.locator('summary').click();
+  await expect(fullCard).toHaveAttribute('open', '');
   await fullCard.getByRole('button', { name: 'Start a class' }).click();
   await expect(fullCard.locator('.class-status')).toHaveText(
     /^The class could not be started: the classroom server holds as many classes as it may/,

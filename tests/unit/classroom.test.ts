@@ -48,7 +48,7 @@ describe('the classroom server', () => {
   it('makes a class with a 128-bit id, a 6-letter code that finds it, and a teacher token', async () => {
     const c = await newClass();
     expect(c.id).toMatch(/^[\w-]{22}$/);
-    expect(c.code).toMatch(/^[A-Z2-9]{6}$/);
+    expect(c.code).toMatch(/^[0-9A-HJKMNP-TV-Z]{6}$/); // (Crockford’s base 32: server/classCode.mjs)
     expect(Buffer.from(c.teacherToken, 'base64url').length).toBe(32);
     expect(await (await fetch(`${server.url}/classroom/code/${c.code}`)).json()).toEqual({ id: c.id });
     expect((await fetch(`${server.url}/classroom/code/AAAAAA`)).status).toBe(404);

@@ -155,7 +155,7 @@ describe('the classroom server under hostile input', () => {
         const status = /^HTTP\/1\.1 (\d{3})/.exec(answer)?.[1] ?? answer;
         seen.set(status, (seen.get(status) ?? 0) + 1);
         // An answer, or a connection closed: never a request left hanging, never a 500.
-        expect(status).toMatch(/^(200|400|404|405|413|429|431|503|closed)$/);
+        expect(status).toMatch(/^(200|301|400|404|405|413|429|431|503|closed)$/);
         expect(server.child.exitCode).toBeNull();
       }),
       { numRuns: 3000, seed: 20261221 },
