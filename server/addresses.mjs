@@ -26,6 +26,9 @@ export function isLoopback(host) {
   );
 }
 
+/** Interfaces of containers, virtual machines and tunnels, which no device in the room can reach: offered last. */
+const VIRTUAL = /^(docker|br-|veth|virbr|vboxnet|vmnet|lxc|lxd|cni|flannel|podman|tun|tap|utun|zt|tailscale|wg)/i;
+
 /** A private IPv4 address (RFC 1918): a school's or a home's network. */
 const isPrivate = (a) => /^(10\.|192\.168\.|172\.(1[6-9]|2\d|3[01])\.)/.test(a);
 
@@ -35,7 +38,8 @@ const isPrivate = (a) => /^(10\.|192\.168\.|172\.(1[6-9]|2\d|3[01])\.)/.test(a);
  * for `port`: every non-internal interface's for a wildcard host (`0.0.0.0`:
  * IPv4; `::` IPv6 too, less link-local addresses, which need a zone to be
  * opened), the host itself for a specific address, none for loopback.
- * Private IPv4 addresses come first, then the other IPv4, then IPv6.
+ * Private IPv4 addresses come first, then the other IPv4, then IPv6; the
+ * interfaces of containers, virtual machines and tunnels after all of them.
  */
 export function networkAddresses(host, port, interfaces = networkInterfaces()) {
   const wildcard = host === '0.0.0.0' || host === '::' || host === '';
@@ -51,7 +55,8 @@ export function networkAddresses(host, port, interfaces = networkInterfaces()) {
   }
   if (!wildcard && found.length === 0)
     found.push({ url: `http://${host.includes(':') ? `[${host}]` : host}:${port}`, address: host, interface: '' });
-  const rank = (a) => (a.address.includes(':') ? 2 : isPrivate(a.address) ? 0 : 1);
+  const rank = (a) =>
+    (VIRTUAL.test(a.interface) ? 3 : 0) + (a.address.includes(':') ? 2 : isPrivate(a.address) ? 0 : 1);
   return found.sort((a, b) => rank(a) - rank(b));
 }
 

@@ -1,6 +1,6 @@
 /**
  * The colours and line widths of the views. They are the page's own CSS
- * custom properties (src/style.css), per theme: `usePalette` reads them into
+ * custom properties (src/tokens.css), per theme: `usePalette` reads them into
  * `palette`, which the views read whenever they draw their furniture (the
  * views are then updated, see visualizer.ts).
  * The projector theme is high contrast with wide lines (three.js's
@@ -30,7 +30,7 @@ export interface Palette {
   textScale: number;
 }
 
-/** The CSS custom property (src/style.css, per theme) each colour and size comes from: one design language for the page and the views. */
+/** The CSS custom property (src/tokens.css, per theme) each colour and size comes from: one design language for the page and the views. */
 const FROM_CSS: Readonly<Record<Exclude<keyof Palette, 'axes'>, string>> = {
   background: '--view-bg',
   image: '--view-image',

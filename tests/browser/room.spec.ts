@@ -12,6 +12,7 @@
  * kept through the teacher's reload.
  */
 import { networkInterfaces } from 'node:os';
+import AxeBuilder from '@axe-core/playwright';
 import decodeQR from '@paulmillr/qr/decode.js';
 import { chromium, type Browser, type Page } from '@playwright/test';
 import { test, expect, ready, settle, frames, shot, findColor } from './fixtures';
@@ -174,6 +175,86 @@ test('a student joins from the app’s own start page on the classroom server, w
   await s.context().close();
 });
 
+/** axe-core's findings on a page, in short. */
+async function violations(page: Page) {
+  const r = await new AxeBuilder({ page }).analyze();
+  return r.violations.map((v) => ({
+    id: v.id,
+    help: v.help,
+    nodes: v.nodes.slice(0, 5).map((n) => n.target.join(' ')),
+  }));
+}
+
+test('the join page works on a phone by keyboard alone and with a screen reader, in every theme', async () => {
+  const s = await pageIn(phone);
+  for (const theme of ['light', 'dark', 'projector']) {
+    await s.goto(`http://${device.hostAddress}:${server.port}/join/?theme=${theme}`);
+    const field = s.getByRole('textbox', { name: 'Class code' });
+    await expect(field).toBeFocused();
+    // A wrong code, typed and sent with Enter alone: the message is the field's description, so a screen reader says it there.
+    await s.keyboard.type('zzz zzz');
+    await s.keyboard.press('Enter');
+    await expect(field).toHaveAccessibleDescription(/^No class has this code/);
+    await expect(s.locator('.join-code-said')).toHaveRole('status');
+    await shot(s, `room-join-${theme}`);
+    expect(await violations(s), theme).toEqual([]);
+    // The field and Join are finger-sized, and the page is no wider than the phone.
+    for (const el of [field, s.getByRole('button', { name: 'Join' })])
+      expect((await el.boundingBox())!.height).toBeGreaterThanOrEqual(44);
+    expect(await s.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(390);
+  }
+  // Tab from the field reaches Join, then the link to the visualizer alone.
+  await s.getByRole('textbox', { name: 'Class code' }).focus();
+  await s.keyboard.press('Tab');
+  await expect(s.getByRole('button', { name: 'Join' })).toBeFocused();
+  await s.keyboard.press('Tab');
+  await expect(s.getByRole('link', { name: 'Open the visualizer without a class' })).toBeFocused();
+  await s.context().close();
+});
+
+test('a teacher on a real host name keeps it; a server on this computer only says that students cannot join, and how to fix it', async () => {
+  // A host name for this machine's loopback, in the teacher's browser alone: as a page behind a real name.
+  const named = await chromium.launch({
+    ...config.use?.launchOptions,
+    args: [...(config.use?.launchOptions?.args ?? []), '--host-resolver-rules=MAP class.test 127.0.0.1'],
+  });
+  const local = await startProcess({ HOST: '', CLASSROOM_DATA: freshDir() }, undefined, ['--local']);
+  try {
+    const p = await pageIn(named, { width: 1280, height: 720 });
+    const asked: string[] = [];
+    p.on('request', (r) => asked.push(new URL(r.url()).pathname));
+    await p.goto(`http://class.test:${server.port}/`);
+    await ready(p);
+    const card = p.locator('details.class-card');
+    await card.getByRole('button', { name: 'Start a class' }).click();
+    await expect(card.locator('.class-link')).toHaveValue(
+      new RegExp(`^http://class\\.test:${server.port}/#class=[\\w-]{22}$`),
+    );
+    await expect(card.locator('.class-how')).toHaveText(
+      `Students: scan the QR code, or open http://class.test:${server.port}/join and type the code.`,
+    );
+    await expect(card.getByLabel('Students join at')).toBeHidden();
+    await expect(card.locator('.class-warning')).toBeHidden();
+    expect(asked).not.toContain('/classroom/addresses');
+    await p.evaluate(() => window.pipeline.classroom!.status().code);
+
+    const l = await pageIn(named, { width: 1280, height: 720 });
+    await l.goto(`${local.url}/`);
+    await ready(l);
+    const lcard = l.locator('details.class-card');
+    await lcard.getByRole('button', { name: 'Start a class' }).click();
+    await expect(lcard.locator('.class-warning')).toHaveText(
+      'Students’ devices cannot join: the classroom server listens on this computer only (it was started with --local or HOST=127.0.0.1). Stop it and start it again with npm run classroom.',
+    );
+    await expect(lcard.locator('.class-link')).toHaveValue(new RegExp(`^${local.url}/#class=`));
+    await shot(lcard, 'room-local-only');
+    expect(await violations(l)).toEqual([]);
+  } finally {
+    await named.close();
+    await local.stop();
+  }
+});
+
 /** What a student's input could change: the scene, the display, the probe, the views' cameras. */
 const observed = (page: Page) =>
   page.evaluate(() => ({
@@ -212,6 +293,7 @@ test('the teacher pauses the class: every student’s page shows “Eyes on the 
   expect(await s.evaluate(() => window.pipeline.classroom!.status().paused)).toBe(true);
   await settle(s);
   await shot(s, 'room-paused');
+  expect(await violations(s)).toEqual([]);
   const before = await observed(s);
   await tryEverything(s);
   // (Three frames: a change that came through would be drawn, its camera written, by then.)

@@ -43,20 +43,20 @@ describe('where students reach the server', () => {
       expect(isLoopback(h), h).toBe(false);
   });
 
-  it('listening on 0.0.0.0: every interface’s IPv4 address but loopback, private ones first', () => {
+  it('listening on 0.0.0.0: every interface’s IPv4 address but loopback, private ones first, a container’s bridge last', () => {
     expect(networkAddresses('0.0.0.0', 8787, INTERFACES)).toEqual([
-      { url: 'http://172.17.0.1:8787', address: '172.17.0.1', interface: 'docker0' },
       { url: 'http://192.168.1.23:8787', address: '192.168.1.23', interface: 'wlan0' },
       { url: 'http://203.0.113.7:8787', address: '203.0.113.7', interface: 'eth0' },
+      { url: 'http://172.17.0.1:8787', address: '172.17.0.1', interface: 'docker0' },
     ]);
   });
 
   it('listening on ::, IPv6 too (in brackets), less link-local addresses, which need a zone to be opened', () => {
     expect(networkAddresses('::', 80, INTERFACES).map((a: { url: string }) => a.url)).toEqual([
-      'http://172.17.0.1:80',
       'http://192.168.1.23:80',
       'http://203.0.113.7:80',
       'http://[2001:db8::7]:80',
+      'http://172.17.0.1:80',
     ]);
   });
 

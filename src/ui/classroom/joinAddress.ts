@@ -8,7 +8,7 @@
  * server listens on loopback only, or the computer is on no network, it
  * says so and how to fix it.
  */
-import { h, setFlag, setText } from '../dom';
+import { h, setFlag } from '../dom';
 
 /** An address of the server's, as `GET /classroom/addresses` gives it. */
 export interface ServerAddress {
@@ -59,9 +59,10 @@ export function createJoinAddress(changed: () => void): JoinAddress {
   const again = h('button', { type: 'button', hidden: true }, 'Look again');
   const element = h('div', { class: 'class-where' }, chooser, warning, again);
   let origin = location.origin;
-  const warn = (text: string, lookAgain: boolean) => {
-    setText(warning, text);
-    setFlag(warning, 'hidden', !text);
+  /** Say why students cannot join (nothing: they can); a command in it is code, kept on one line. */
+  const warn = (parts: (string | { code: string })[], lookAgain: boolean) => {
+    warning.replaceChildren(...parts.map((p) => (typeof p === 'string' ? p : h('code', {}, p.code))));
+    setFlag(warning, 'hidden', parts.length === 0);
     setFlag(again, 'hidden', !lookAgain);
   };
   const take = (url: string) => {
@@ -90,20 +91,30 @@ export function createJoinAddress(changed: () => void): JoinAddress {
     setFlag(chooser, 'hidden', list.length < 2);
     if (!heard)
       warn(
-        'This page is on this computer’s own address, which students’ devices cannot open, and the classroom server did not say its network address. Open the page at this computer’s network address instead.',
+        [
+          'This page is on this computer’s own address, which students’ devices cannot open, and the classroom server did not say its network address. Open the page at this computer’s network address instead.',
+        ],
         true,
       );
     else if (!heard.network)
       warn(
-        'Students’ devices cannot join: the classroom server listens on this computer only (it was started with --local or HOST=127.0.0.1). Stop it and start it again with npm run classroom.',
+        [
+          'Students’ devices cannot join: the classroom server listens on this computer only (it was started with ',
+          { code: '--local' },
+          ' or ',
+          { code: 'HOST=127.0.0.1' },
+          '). Stop it and start it again with ',
+          { code: 'npm run classroom' },
+          '.',
+        ],
         false,
       );
     else if (list.length === 0)
       warn(
-        'Students’ devices cannot join yet: this computer is on no network. Join the room’s Wi-Fi, then look again.',
+        ['Students’ devices cannot join yet: this computer is on no network. Join the room’s Wi-Fi, then look again.'],
         true,
       );
-    else warn('', false);
+    else warn([], false);
     const kept = list.find((a) => a.url === origin) ?? list[0];
     if (kept) select.value = kept.url;
     take(kept?.url ?? location.origin);
