@@ -54,10 +54,16 @@ export default defineConfig({
       timeout: 30_000,
     },
     {
-      // A fourth: the app served by the classroom server, as `npm run classroom` serves it (server/start.mjs).
+      // A fourth: the app served by the classroom server (server/start.mjs), on loopback: the class in a room, on the
+      // network, is tests/browser/room.spec.ts's own server.
       // Its classes are kept in a folder of the run's own; the tests make more classes a minute than a teacher would.
       command: 'node server/start.mjs',
-      env: { HOST: '127.0.0.1', PORT: '4176', CLASSROOM_DATA: 'reports/classroom-4176', CLASSROOM_CLASSES_PER_MINUTE: '1000' },
+      env: {
+        HOST: '127.0.0.1',
+        PORT: '4176',
+        CLASSROOM_DATA: 'reports/classroom-4176',
+        CLASSROOM_CLASSES_PER_MINUTE: '1000',
+      },
       url: 'http://127.0.0.1:4176/classroom/health',
       reuseExistingServer: !process.env.CI,
       timeout: 30_000,
