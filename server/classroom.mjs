@@ -127,13 +127,14 @@ export async function createClassroom({
     const found = await shared.find(id);
     return found ? (classes.get(id) ?? local(found)) : null;
   }
-  /** The class is gone: its teachers here hear it has ended, and its connections here close. */
+  /** The class is gone: its teachers and students here hear it has ended, and its connections here close. */
   function forget(c) {
     if (classes.get(c.id) !== c) return;
-    for (const t of c.teachers) t.sendStateless(JSON.stringify({ type: 'ended' }));
+    const ended = JSON.stringify({ type: 'ended' });
+    for (const x of [...c.teachers, ...c.students]) x.sendStateless(ended);
     classes.delete(c.id);
     byCode.delete(canonicalCode(c.code) ?? c.code);
-    // (After a moment: the teachers' pages hear 'ended' first. A student's page that reconnects is refused: the class has ended.)
+    // (After a moment: the pages hear 'ended' first. A student's page that reconnects is refused: the class has ended.)
     setTimeout(() => instance?.closeConnections(`class/${c.id}`), 500).unref();
   }
   /** The class ends: forgotten here, and its record, document and answers deleted (shared: every process hears it). */

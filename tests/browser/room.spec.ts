@@ -26,6 +26,8 @@ test.describe.configure({ mode: 'serial' });
 
 let device: SecondDevice;
 let server: ServerProcess;
+/** Where the server keeps its classes: the same folder when it is started again. */
+const data = freshDir();
 /** The student's browser, in the device's namespace. */
 let phone: Browser;
 /** The teacher's page, on 127.0.0.1, and the class's join link and code as the card gives them. */
@@ -59,7 +61,7 @@ async function qrText(page: Page): Promise<string | null> {
 test.beforeAll(async () => {
   device = makeSecondDevice();
   // The README's command: no HOST, so the server's own default (the network).
-  server = await startProcess({ HOST: '', CLASSROOM_DATA: freshDir(), CLASSROOM_CLASSES_PER_MINUTE: '100' });
+  server = await startProcess({ HOST: '', CLASSROOM_DATA: data, CLASSROOM_CLASSES_PER_MINUTE: '100' });
   phone = await chromium.launch({ ...config.use?.launchOptions, executablePath: device.chromium });
 });
 test.afterAll(async () => {
@@ -277,7 +279,7 @@ async function tryEverything(s: Page): Promise<void> {
   for (const key of ['Tab', 'Tab', 'Enter', '2', 'Home', 'ArrowLeft', 'p', 'Control+z']) await s.keyboard.press(key);
 }
 
-test('the teacher pauses the class: every student’s page shows “Eyes on the teacher” and takes no input, through the teacher’s reload, until it resumes', async () => {
+test('the teacher pauses the class: every student’s page shows “Eyes on the teacher” and takes no input, through the teacher’s reload and the server’s restart, until it resumes', async () => {
   test.setTimeout(120_000);
   const s = await pageIn(phone, { width: 1024, height: 768 });
   await s.goto(join);
@@ -312,6 +314,20 @@ test('the teacher pauses the class: every student’s page shows “Eyes on the 
   await late.goto(join);
   await ready(late);
   await expect(late.getByRole('dialog', { name: 'Eyes on the teacher' })).toBeVisible();
+  // The server is stopped and started again: the class is still paused, for the teacher who reloads and a student who joins.
+  await server.stop();
+  server = await startProcess({ HOST: '', CLASSROOM_DATA: data, CLASSROOM_CLASSES_PER_MINUTE: '100' }, server.port);
+  await expect(t.locator('details.class-card .class-status')).toHaveText(/Your class is on/, { timeout: 30_000 });
+  await t.reload();
+  await ready(t);
+  await expect(card.getByRole('button', { name: 'Resume the class' })).toBeVisible();
+  const later = await pageIn(phone);
+  await later.goto(join);
+  await ready(later);
+  await expect(later.getByRole('dialog', { name: 'Eyes on the teacher' })).toBeVisible();
+  await later.context().close();
+  for (const p of [s, late])
+    await expect(p.locator('details.class-card .class-status')).toHaveText('In the class.', { timeout: 30_000 });
 
   // Resumed: the sheet goes, and the same input changes the student's page again (so the check above could fail).
   await card.getByRole('button', { name: 'Resume the class' }).click();
@@ -407,4 +423,25 @@ test('the teacher shows the class one answer, without its name: on the projector
   await settle(bo);
   expect((await ringAt(bo)).found.count).toBe(0);
   for (const p of [ada, bo]) await p.context().close();
+});
+
+test('a class that ends while paused lets its students go: their pages take input again', async () => {
+  const s = await pageIn(phone, { width: 1024, height: 768 });
+  await s.goto(join);
+  await ready(s);
+  await expect(s.locator('details.class-card .class-status')).toHaveText('In the class.');
+  await t.evaluate(() => window.pipeline.classroom!.pause());
+  const sheet = s.getByRole('dialog', { name: 'Eyes on the teacher' });
+  await expect(sheet).toBeVisible();
+  await t.locator('details.class-card').getByRole('button', { name: 'End the class' }).click();
+  await expect(s.locator('details.class-card .class-status')).toHaveText(
+    'The class has ended: this page is yours again.',
+  );
+  await expect(sheet).toBeHidden();
+  expect(await s.evaluate(() => document.getElementById('app')!.inert)).toBe(false);
+  const before = await observed(s);
+  await tryEverything(s);
+  await frames(s, 3);
+  expect((await observed(s)).cameras).not.toEqual(before.cameras);
+  await s.context().close();
 });

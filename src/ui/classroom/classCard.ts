@@ -156,8 +156,9 @@ export function createClassCard(
   let conn: ClassConnection | null = null;
   const load = () => import('../../classroom/client');
   const say = (s: ClassStatus, why?: string) => {
-    // A class that has ended (or a server restarted without it): the teacher's page may start another.
-    if (s === 'refused' && role === 'student') forgetJoined();
+    // A class that has ended (or a server restarted without it): the teacher's page may start another, and a
+    // student's page is its own again (no pause, no answer shown).
+    if (s === 'refused' && role === 'student') leftClass();
     if (s === 'refused' && kept()) {
       forgetKept();
       stopPublishing?.();
@@ -350,6 +351,13 @@ export function createClassCard(
     if (!asked && posed) practice.leave();
     posed = asked;
   };
+  /** A student's page whose class has ended: no pause, no answer shown, and no rejoining on a reload. */
+  const leftClass = () => {
+    forgetJoined();
+    overlay.set(false);
+    takeShown(null);
+    followBox.disabled = back.disabled = false;
+  };
   /** A student's page shows the answer the teacher shows, for the question it poses (a pixel as a ring in the screen view too). */
   let showing = '';
   const takeShown = (heard: Shown | null) => {
@@ -389,6 +397,13 @@ export function createClassCard(
         onStatus: say,
         onMessage: (m) => {
           const type = (m as { type?: unknown }).type;
+          if (type === 'ended') {
+            // The teacher ended the class: this page is the student's own again, and says so.
+            leftClass();
+            conn?.close();
+            conn = null;
+            return void setText(status, 'The class has ended: this page is yours again.');
+          }
           if (type === 'kept') setText(sent, 'The teacher has your answer.');
           if (type === 'lost') setText(sent, 'Your answer did not reach the teacher: check it again.');
         },
