@@ -21,6 +21,8 @@ export const StudentMessage = v.strictObject({
     v.strictObject({
       matrix: v.pipe(v.array(v.pipe(v.array(v.pipe(v.number(), v.finite())), v.length(4))), v.length(4)),
     }),
+    // A set-up's scene: the student's document, as plain JSON (the teacher's page checks what it means before it uses it).
+    v.strictObject({ params: v.looseObject({}) }),
   ]),
 });
 /** What the teacher may send besides the document: end the class, or ask for every answer to a question (a page that reloaded or reconnected). */

@@ -12,8 +12,8 @@ import { matrixLetter, PLANE_NAMES, type Exercise, type NamedMistake, type Plane
 import { answerParts, checkAnswer, type Answer } from './practiceCheck';
 import type { MistakeId } from './mistakeRules';
 
-/** The kinds a class may be asked (a set-up's answer is a whole scene, which a student's page does not send). */
-export const CLASS_KINDS = ['pixel', 'compute', 'depth', 'clipped', 'matrix', 'repair'] as const;
+/** The kinds a class may be asked (a set-up's answer is the student's whole scene; a shader's output is not sent). */
+export const CLASS_KINDS = ['pixel', 'compute', 'depth', 'clipped', 'matrix', 'repair', 'setup'] as const;
 
 /** One student's latest answer, as the server passed it on, with the first (server/classroom.mjs). */
 export interface ClassAnswer {
@@ -166,6 +166,7 @@ export function answerInWords(ex: Pick<Exercise, 'kind' | 'space'>, a: Answer, n
   if ('kept' in a) return 'kept: inside the view volume';
   if ('plane' in a)
     return a.plane === 'behind the eye' ? 'clipped: behind the eye' : `clipped: outside the ${a.plane} plane`;
+  if ('params' in a) return 'a scene: the views show it';
   return answerText(a, num);
 }
 
@@ -233,17 +234,18 @@ export function pictureOf(
       })),
     };
   }
-  // repair: right or not (the wrong cell is where the class went astray; the bars say how many found it).
+  // repair, setup: right or not (the bars say how many found it; which are right shows once revealed).
   const right = judged.filter((j) => j.correct).length;
+  const [done, undone] = ex.kind === 'setup' ? ['set up', 'not set up'] : ['repaired', 'not repaired'];
   return {
     kind: 'bars',
     bars: [
       {
-        label: revealed ? 'repaired' : 'answered',
+        label: revealed ? done : 'answered',
         count: revealed ? right : judged.length,
         right: revealed ? true : null,
       },
-      ...(revealed ? [{ label: 'not repaired', count: judged.length - right, right: false }] : []),
+      ...(revealed ? [{ label: undone, count: judged.length - right, right: false }] : []),
     ],
   };
 }

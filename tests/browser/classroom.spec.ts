@@ -385,7 +385,7 @@ test('the tour followed, and a question to the class: every page poses it, the a
   expect(
     await t.evaluate(() => {
       try {
-        window.pipeline.classroom!.ask('setup:1:2');
+        window.pipeline.classroom!.ask('shader:1:2');
         return 'asked';
       } catch (e) {
         return (e as Error).message;

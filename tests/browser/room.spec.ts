@@ -425,6 +425,68 @@ test('the teacher shows the class one answer, without its name: on the projector
   for (const p of [ada, bo]) await p.context().close();
 });
 
+test('for a set-up question the teacher shows the class one student’s scene: every page’s views show it and the students’ pages hold still, then each page’s own scene comes back', async () => {
+  test.setTimeout(120_000);
+  const [ada, bo] = [
+    await pageIn(phone, { width: 1280, height: 720 }),
+    await pageIn(phone, { width: 1024, height: 768 }),
+  ];
+  for (const s of [ada, bo]) {
+    await s.goto(join);
+    await ready(s);
+    await expect(s.locator('details.class-card .class-status')).toHaveText('In the class.');
+  }
+  await t.evaluate(() => window.pipeline.classroom!.ask('setup:5150:2'));
+  const fovy = (p: Page) => p.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg);
+  for (const s of [ada, bo])
+    await expect.poll(() => s.evaluate(() => window.pipeline.practice!.state().exercise?.kind)).toBe('setup');
+  const teacherOwn = await fovy(t);
+  // Each sets up a scene of their own (a field of view of their own choosing) and checks it.
+  for (const [s, deg] of [
+    [ada, 33],
+    [bo, 71],
+  ] as const) {
+    await s.evaluate((d) => window.pipeline.setState({ projection: { perspective: { fovyDeg: d } } }), deg);
+    await s.evaluate(() => window.pipeline.practice!.answer({ scene: true }));
+  }
+  await expect.poll(() => t.evaluate(() => window.pipeline.classroom!.answers().length)).toBe(2);
+  const card = t.locator('details.class-card');
+  const pick = card.getByLabel('One answer:');
+  const scenes = await t.evaluate(() =>
+    window.pipeline
+      .classroom!.answers()
+      .map((a) => [
+        a.id,
+        (a.answer as { params: { projection: { perspective: { fovyDeg: number } } } }).params.projection.perspective
+          .fovyDeg,
+      ]),
+  );
+  const adas = scenes.find(([, d]) => d === 33)![0] as string;
+  await pick.selectOption(adas);
+  await card.getByRole('button', { name: 'Show it to the class' }).click();
+  // Every page's views show Ada's scene; the students' pages say so and take no input meanwhile.
+  for (const p of [t, ada, bo]) await expect.poll(() => fovy(p)).toBe(33);
+  const banner = bo.getByRole('dialog', { name: 'One student’s scene' });
+  await expect(banner).toBeVisible();
+  await expect(bo.locator('details.class-card .class-shown-answer')).toHaveText('a scene: the views show it');
+  await bo.bringToFront();
+  await settle(bo);
+  await shot(bo, 'room-shown-scene');
+  const before = await observed(bo);
+  await tryEverything(bo);
+  await frames(bo, 3);
+  expect((await observed(bo)).state).toBe(before.state);
+  expect((await observed(bo)).cameras).toEqual(before.cameras);
+  // Cleared: each page has its own scene again, and the students' pages take input.
+  await card.getByRole('button', { name: 'Stop showing it' }).click();
+  await expect.poll(() => fovy(bo)).toBe(71);
+  await expect.poll(() => fovy(ada)).toBe(33);
+  await expect.poll(() => fovy(t)).toBe(teacherOwn);
+  await expect(banner).toBeHidden();
+  await card.getByRole('button', { name: 'Close the question' }).click();
+  for (const p of [ada, bo]) await p.context().close();
+});
+
 test('a class that ends while paused lets its students go: their pages take input again', async () => {
   const s = await pageIn(phone, { width: 1024, height: 768 });
   await s.goto(join);

@@ -6,7 +6,7 @@
  */
 import { describe, expect, it } from 'vitest';
 import { addressesOf, joinLink, joinPageOf, onLoopback } from '../../src/ui/classroom/joinAddress';
-import { answerId, answerInWords, shownDots } from '../../src/core/classAnswers';
+import { answerId, answerInWords, judgeAnswers, pictureOf, shownDots } from '../../src/core/classAnswers';
 import { makeExercise } from '../../src/core/practice';
 
 describe('where students join', () => {
@@ -71,5 +71,30 @@ describe('the answer shown to the class', () => {
     expect(answerId(key)).not.toContain(key);
     const ids = new Set(Array.from({ length: 2000 }, (_, i) => answerId(`student-${i}`)));
     expect(ids.size).toBe(2000);
+  });
+});
+
+describe('a set-up question to the class', () => {
+  it('is judged on each student’s scene, and pictured as how many answered, then how many set it up', () => {
+    const ex = makeExercise('setup', 5150, 2);
+    // The posed scene itself does not meet the goal (the exercise asks for a change); a scene is judged as a page judges it.
+    const posed = { params: { ...ex.scene.params, model: ex.scene.model } } as never;
+    const judged = judgeAnswers(ex, [
+      { from: 'a', nickname: 'A', answer: posed, at: 1 },
+      { from: 'b', nickname: 'B', answer: posed, at: 2 },
+    ]);
+    expect(judged.map((j) => j.correct)).toEqual([false, false]);
+    expect(pictureOf(ex, judged, false, [])).toEqual({
+      kind: 'bars',
+      bars: [{ label: 'answered', count: 2, right: null }],
+    });
+    expect(pictureOf(ex, judged, true, [])).toEqual({
+      kind: 'bars',
+      bars: [
+        { label: 'set up', count: 0, right: true },
+        { label: 'not set up', count: 2, right: false },
+      ],
+    });
+    expect(answerInWords(ex, posed, String)).toBe('a scene: the views show it');
   });
 });

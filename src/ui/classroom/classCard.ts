@@ -87,7 +87,7 @@ export function createClassCard(
   const pausedNote = h('p', { class: 'note class-paused-note', role: 'status' });
   let paused = false;
   const overlay = createPauseOverlay(page);
-  const shownBox = createShownAnswer(() => question.clear());
+  const shownBox = createShownAnswer(store, () => question.clear());
   // A page in no class, on a classroom server: a student may type the class's code here (or on the join page).
   const joinCode = codeField((id) => (location.hash = `#class=${id}`), 'class-join', 'Or join a class with its code');
   // "Eyes on the front": while the teacher's page has it on, every student follows and none may break away.
@@ -354,10 +354,12 @@ export function createClassCard(
   /** A student's page whose class has ended: no pause, no answer shown, and no rejoining on a reload. */
   const leftClass = () => {
     forgetJoined();
-    overlay.set(false);
     takeShown(null);
+    heldFor(false);
     followBox.disabled = back.disabled = false;
   };
+  /** A student's page is held while the class is paused, or while the views show another student's scene. */
+  const heldFor = (pausedNow: boolean) => overlay.set(pausedNow ? 'paused' : shownBox.scene() ? 'scene' : null);
   /** A student's page shows the answer the teacher shows, for the question it poses (a pixel as a ring in the screen view too). */
   let showing = '';
   const takeShown = (heard: Shown | null) => {
@@ -369,18 +371,11 @@ export function createClassCard(
     const ex = s ? exerciseOfQuestion(s.question) : null;
     store.answerDots.value = s && ex ? shownDots(ex, s.answer) : [];
   };
-  // Each answer checked on this page goes to the teacher too (the shapes the server takes; a set-up's scene and a
-  // shader's output are not among them: a class is not asked those kinds, CLASS_KINDS in src/core/classAnswers.ts).
+  // Each answer checked on this page goes to the teacher too (the shapes the server takes: a set-up's is the scene; a
+  // shader's output is not among them, as a class is not asked that kind, CLASS_KINDS in src/core/classAnswers.ts).
   effect(() => {
     const checked = store.checked.value;
-    if (
-      !checked ||
-      role !== 'student' ||
-      posed?.id !== checked.link ||
-      'params' in checked.answer ||
-      'clip' in checked.answer
-    )
-      return;
+    if (!checked || role !== 'student' || posed?.id !== checked.link || 'clip' in checked.answer) return;
     setText(sent, 'Sending your answer to the teacher…');
     conn?.send({ type: 'answer', question: checked.link, answer: checked.answer });
   });
@@ -418,9 +413,12 @@ export function createClassCard(
           }
           followBox.disabled = back.disabled = locked;
           setText(lockNote, locked ? 'The teacher asks for eyes on the front: following.' : '');
-          overlay.set(s.paused === true);
+          // (A scene shown gives the page's own back first: a question that closes then gives back the scene from before it.)
+          const heardShown = shownOf(s.shown);
+          if (!heardShown) takeShown(null);
           takeQuestion(s.question);
-          takeShown(shownOf(s.shown));
+          takeShown(heardShown);
+          heldFor(s.paused === true);
           if (followBox.checked && !posed) apply(s);
           else if (!followBox.checked && JSON.stringify(s.doc) !== JSON.stringify(prior?.doc))
             setText(
@@ -513,7 +511,7 @@ export function createClassCard(
       following: role === 'student' && followBox.checked,
       connected: role === 'teacher' ? students : null,
       locked: role === 'teacher' ? lockBox.checked : followBox.disabled,
-      paused: role === 'teacher' ? paused : overlay.paused(),
+      paused: role === 'teacher' ? paused : overlay.held() === 'paused',
       joinUrl: role === 'teacher' ? link.value || null : null,
     }),
     ask(exercise) {

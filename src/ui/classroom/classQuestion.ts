@@ -35,7 +35,7 @@ import type { Store } from '../../state/store';
 import type { Practice } from '../practice/practice';
 import { h, setFlag, setText } from '../dom';
 import { formatNumber } from '../format';
-import type { Shown, ShownAnswer } from './shownAnswer';
+import { sceneOf, type Shown, type ShownAnswer } from './shownAnswer';
 
 /** What the teacher's page publishes of the question: its practice link (its id too) and whether it is revealed. */
 export interface Question {
@@ -50,6 +50,7 @@ const KIND_NAMES: Record<(typeof CLASS_KINDS)[number], string> = {
   clipped: 'Kept or clipped',
   matrix: 'Which matrix made the image',
   repair: 'Repair a matrix',
+  setup: 'Set up a scene',
 };
 
 /** A student's answer as the server tells it (server/classroom.mjs): the latest, the first, and how many tries. */
@@ -201,6 +202,11 @@ export function createClassQuestion(
     const s = parsed.set;
     if (s.count !== 1 || !(CLASS_KINDS as readonly string[]).includes(s.kinds[0]!))
       throw new Error(`a class is asked one exercise of a kind of ${CLASS_KINDS.join(', ')}`);
+    // (A student's scene shown gives this page's own back before the new exercise poses its scene.)
+    if (shown) {
+      shown = null;
+      box.set(null, true);
+    }
     const problem = practice.start(value);
     if (problem) throw new Error(problem);
     ex = exercisesOf(s)[0]!; // (the exercise every page poses: the practice's own)
@@ -220,17 +226,22 @@ export function createClassQuestion(
     return q!;
   }
   /** One answer as the server tells it, or null when it does not read. */
-  const answerOf = (m: Heard): ClassAnswer | null =>
-    typeof m.from === 'string' && typeof m.answer === 'object' && m.answer !== null
+  /** An answer as the server tells it, when it reads (a scene, when it is a document this page can show). */
+  const readable = (a: unknown): Answer | null =>
+    typeof a !== 'object' || a === null ? null : 'params' in a ? sceneOf(a) : (a as Answer);
+  const answerOf = (m: Heard): ClassAnswer | null => {
+    const [answer, first] = [readable(m.answer), readable(m.first)];
+    return typeof m.from === 'string' && answer
       ? {
           from: m.from,
           nickname: typeof m.nickname === 'string' ? m.nickname : '',
-          answer: m.answer as Answer,
+          answer,
           at: typeof m.at === 'number' ? m.at : Date.now(),
-          ...(typeof m.first === 'object' && m.first !== null ? { first: m.first as Answer } : {}),
+          ...(first ? { first } : {}),
           ...(typeof m.tries === 'number' ? { tries: m.tries } : {}),
         }
       : null;
+  };
   askButton.addEventListener('click', () => {
     const seed = crypto.getRandomValues(new Uint32Array(1))[0]!;
     try {

@@ -1,7 +1,9 @@
 /**
  * "Eyes on the teacher" on a student's page while the teacher has paused the
  * class: a sheet over the page that says so, and no input reaches the page
- * until the class goes on. The page under it is inert (no focus, no pointer,
+ * until the class goes on. While the teacher shows one student's scene, the
+ * page is held the same way under a strip over the bar, so that the views show that
+ * scene and nothing the student does changes it or is lost. The page under it is inert (no focus, no pointer,
  * nothing a screen reader reads but the sheet), and the pointer, wheel,
  * touch and key events that still reach the window are stopped there, in
  * the capture phase before any of the page's own listeners. The scene still
@@ -34,50 +36,62 @@ const INPUT = [
   'drop',
 ] as const;
 
+/** Why the page is held: the class is paused, or the teacher shows one student's scene in its views. */
+export type Hold = 'paused' | 'scene';
+
 export interface PauseOverlay {
-  set(paused: boolean): void;
-  paused(): boolean;
+  /** Hold the page, for this reason, or let it go (null). */
+  set(hold: Hold | null): void;
+  held(): Hold | null;
 }
 
-/** The sheet for `page` (the app's root, made inert while paused). */
+/** The sheet's title and text, per reason: paused, a sheet over everything; a scene shown, a strip over the bar. */
+const SAY: Record<Hold, [string, string]> = {
+  paused: ['Eyes on the teacher', 'The teacher has paused the class. Your page goes on when the class does.'],
+  scene: ['One student’s scene', 'shown by the teacher, without the name: yours comes back when the teacher is done.'],
+};
+
+/** The sheet for `page` (the app's root, made inert while held). */
 export function createPauseOverlay(page: HTMLElement): PauseOverlay {
   let sheet: HTMLElement | null = null;
+  let held: Hold | null = null;
   const stop = (e: Event) => {
     e.stopImmediatePropagation();
     // (The browser's own keys, a reload or a new tab, stay the student's; what the page would do with the rest is stopped above.)
     if (e.type !== 'keydown' && e.type !== 'keyup' && e.cancelable) e.preventDefault();
   };
   return {
-    set(on) {
-      if (on === (sheet !== null)) return;
-      if (on) {
-        sheet = h(
-          'div',
-          {
-            class: 'class-paused',
-            role: 'dialog',
-            'aria-modal': 'true',
-            'aria-labelledby': 'class-paused-title',
-            tabindex: -1,
-          },
-          h('p', { class: 'class-paused-title', id: 'class-paused-title' }, 'Eyes on the teacher'),
-          h(
-            'p',
-            { class: 'class-paused-why' },
-            'The teacher has paused the class. Your page goes on when the class does.',
-          ),
-        );
+    set(hold) {
+      if (hold === held) return;
+      if (held === null) {
         page.inert = true;
-        document.body.append(sheet);
-        sheet.focus();
         for (const type of INPUT) window.addEventListener(type, stop, { capture: true, passive: false });
-      } else {
+      }
+      sheet?.remove();
+      sheet = null;
+      held = hold;
+      if (hold === null) {
         for (const type of INPUT) window.removeEventListener(type, stop, { capture: true });
         page.inert = false;
-        sheet?.remove();
-        sheet = null;
+        return;
       }
+      const [title, why] = SAY[hold];
+      sheet = h(
+        'div',
+        {
+          class: hold === 'paused' ? 'class-paused' : 'class-paused class-held-scene',
+          role: 'dialog',
+          'aria-modal': 'true',
+          'aria-labelledby': 'class-paused-title',
+          'aria-describedby': 'class-paused-why',
+          tabindex: -1,
+        },
+        h('p', { class: 'class-paused-title', id: 'class-paused-title' }, title),
+        h('p', { class: 'class-paused-why', id: 'class-paused-why' }, why),
+      );
+      document.body.append(sheet);
+      sheet.focus();
     },
-    paused: () => sheet !== null,
+    held: () => held,
   };
 }

@@ -4,7 +4,9 @@
  * page, never with the name. It is the class's, published with what the
  * class follows (`shown: { question, answer }`), so a reload keeps it, until
  * the teacher clears it. A pixel is also a ring in the screen view
- * (`shownDots`, src/core/classAnswers.ts).
+ * (`shownDots`, src/core/classAnswers.ts). A set-up's answer is the
+ * student's scene: the page's views show it (a preview, no undo step), and
+ * the page's own scene comes back when it is cleared.
  */
 import * as v from 'valibot';
 import { answerInWords } from '../../core/classAnswers';
@@ -14,6 +16,8 @@ import { exercisesOf, parsePractice } from '../../core/practiceSet';
 import { h, setFlag, setText } from '../dom';
 import { formatNumber } from '../format';
 import { AnswerSchema } from '../practice/practiceApi';
+import { validateDocument } from '../../state/document';
+import type { Store } from '../../state/store';
 
 /** The answer the class is shown, for the question asked (its practice link's value). */
 export interface Shown {
@@ -21,12 +25,21 @@ export interface Shown {
   answer: Answer;
 }
 
+/** A student's scene, when it is a document this page can show (its shape and meaning checked as a link's). */
+export const sceneOf = (a: unknown): Answer | null =>
+  typeof a === 'object' && a !== null && 'params' in a && validateDocument(a.params).length === 0
+    ? (a as Answer)
+    : null;
+
 /** What a page heard as the answer shown, when it reads as one (nothing a page hears is trusted). */
 export function shownOf(x: unknown): Shown | null {
   if (typeof x !== 'object' || x === null) return null;
   const { question, answer } = x as { question?: unknown; answer?: unknown };
+  if (typeof question !== 'string') return null;
+  const scene = sceneOf(answer);
+  if (scene) return { question, answer: scene };
   const a = v.safeParse(AnswerSchema, answer);
-  if (typeof question !== 'string' || !a.success || 'scene' in a.output || 'shader' in a.output) return null;
+  if (!a.success || 'scene' in a.output || 'shader' in a.output) return null;
   return { question, answer: a.output as Answer };
 }
 
@@ -40,10 +53,30 @@ export interface ShownAnswer {
   element: HTMLElement;
   /** Show this answer (null: none); `canClear`: the teacher's page, with the button that takes it away. */
   set(shown: Shown | null, canClear: boolean): void;
+  /** Whether the views show a student's scene now. */
+  scene(): boolean;
 }
 
-/** The box that shows it; `clear` is what its button does (on the teacher's page). */
-export function createShownAnswer(clear: () => void): ShownAnswer {
+/** The box that shows it; `clear` is what its button does (on the teacher's page); `store` shows a scene. */
+export function createShownAnswer(store: Store, clear: () => void): ShownAnswer {
+  /** The page's own scene while a student's is shown (null: none is). */
+  let own: Store['doc']['value'] | null = null;
+  let sceneShown = '';
+  const showScene = (a: Answer | null) => {
+    const params = a && 'params' in a ? a.params : null;
+    const text = params ? JSON.stringify(params) : '';
+    if (text === sceneShown) return;
+    sceneShown = text;
+    if (params) {
+      own ??= store.doc.peek();
+      store.setState(params, { preview: true });
+    } else if (own) {
+      store.cancel();
+      // (An edit made meanwhile ended the preview: the own scene is put back as a step of its own.)
+      if (store.doc.peek() !== own) store.setState(own);
+      own = null;
+    }
+  };
   const what = h('p', { class: 'class-shown-answer' });
   const matrix = h('table', { class: 'class-shown-matrix', hidden: true });
   const button = h('button', { type: 'button', hidden: true }, 'Stop showing it');
@@ -66,6 +99,7 @@ export function createShownAnswer(clear: () => void): ShownAnswer {
       setFlag(box, 'hidden', !shown);
       setFlag(button, 'hidden', !canClear);
       const ex = shown ? exerciseOfQuestion(shown.question) : null;
+      showScene(ex ? (shown?.answer ?? null) : null);
       if (!shown || !ex) return void setText(live, '');
       const a = shown.answer;
       const rows = 'matrix' in a ? a.matrix : null;
@@ -75,5 +109,6 @@ export function createShownAnswer(clear: () => void): ShownAnswer {
       setText(what, words);
       setText(live, `The teacher shows one answer from the class: ${words}`);
     },
+    scene: () => sceneShown !== '',
   };
 }
