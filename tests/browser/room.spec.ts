@@ -308,6 +308,8 @@ test('the teacher pauses the class: every student’s page shows “Eyes on the 
   // The teacher reloads: the class is still paused, and so is the student's page; a student who joins now is paused too.
   await t.reload();
   await ready(t);
+  // (And the card keeps the address the teacher chose for the QR code.)
+  await expect(card.locator('.class-link')).toHaveValue(join);
   await expect(card.getByRole('button', { name: 'Resume the class' })).toBeVisible();
   await expect(sheet).toBeVisible();
   const late = await pageIn(phone);

@@ -43,6 +43,9 @@ export const joinLink = (origin: string, pathname: string, id: string): string =
 export const joinPageOf = (origin: string, pathname: string): string =>
   `${origin}${pathname.replace(/[^/]*$/, '')}join`;
 
+/** The address the teacher chose, kept in the tab. */
+const CHOSEN = 'pipeline.class.address';
+
 export interface JoinAddress {
   element: HTMLElement;
   /** The origin students' devices open (the page's own until the server has said more). */
@@ -70,7 +73,15 @@ export function createJoinAddress(changed: () => void): JoinAddress {
     origin = url;
     changed();
   };
-  select.addEventListener('change', () => take(select.value));
+  select.addEventListener('change', () => {
+    // (Kept in the tab: a reload keeps the projector's QR code on the address the teacher chose.)
+    try {
+      sessionStorage.setItem(CHOSEN, select.value);
+    } catch {
+      // (no storage here: the choice lasts as long as the page)
+    }
+    take(select.value);
+  });
   again.addEventListener('click', () => void refresh());
 
   async function refresh(): Promise<void> {
@@ -115,7 +126,13 @@ export function createJoinAddress(changed: () => void): JoinAddress {
         true,
       );
     else warn([], false);
-    const kept = list.find((a) => a.url === origin) ?? list[0];
+    let chosen: string | null = null;
+    try {
+      chosen = sessionStorage.getItem(CHOSEN);
+    } catch {
+      // (no storage here)
+    }
+    const kept = list.find((a) => a.url === origin) ?? list.find((a) => a.url === chosen) ?? list[0];
     if (kept) select.value = kept.url;
     take(kept?.url ?? location.origin);
   }

@@ -64,6 +64,8 @@ export function createPauseOverlay(page: HTMLElement): PauseOverlay {
     set(hold) {
       if (hold === held) return;
       if (held === null) {
+        // (A menu open in the top layer would stay above the sheet: it closes, as a click outside it would close it.)
+        for (const open of page.querySelectorAll<HTMLElement>(':popover-open')) open.hidePopover();
         page.inert = true;
         for (const type of INPUT) window.addEventListener(type, stop, { capture: true, passive: false });
       }
