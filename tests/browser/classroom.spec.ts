@@ -7,9 +7,8 @@
  * keeps their own scene until "Back to the teacher"; the teacher who reloads
  * keeps the class; the static site says that a class needs the server.
  */
-import decodeQR from '@paulmillr/qr/decode.js';
 import type { Browser, Page } from '@playwright/test';
-import { test, expect, appIn, ready, settle, shot } from './fixtures';
+import { test, expect, appIn, ready, settle, shot, qrText } from './fixtures';
 import { freshDir, startProcess } from '../unit/classroomProcess';
 import { referenceTrace, type StateLike } from './reference';
 import { makeExercise } from '../../src/core/practice';
@@ -130,18 +129,7 @@ test('a teacher and three students: following, breaking away and coming back, th
   // The QR code, read back from its pixels, is the join link, in one screenshot. (The server's count, coming between the
   // code's box and its picture, would move the code down a line: the count's line is there from the start.)
   await expect(card.locator('.class-count')).toHaveText('0 students connected');
-  {
-    const png = await card.locator('.class-qr svg').screenshot();
-    const image = await t.evaluate(async (b64) => {
-      const bmp = await createImageBitmap(
-        new Blob([Uint8Array.from(atob(b64), (c) => c.charCodeAt(0))], { type: 'image/png' }),
-      );
-      const g = new OffscreenCanvas(bmp.width, bmp.height).getContext('2d')!;
-      g.drawImage(bmp, 0, 0);
-      return { width: bmp.width, height: bmp.height, data: [...g.getImageData(0, 0, bmp.width, bmp.height).data] };
-    }, png.toString('base64'));
-    expect(decodeQR({ width: image.width, height: image.height, data: Uint8Array.from(image.data) })).toBe(join);
-  }
+  expect(await qrText(t, card.locator('.class-qr svg'))).toBe(join);
 
   const students = await Promise.all(
     [0, 1, 2].map(() => appIn(browser, { baseURL: CLASS, viewport: { width: 1024, height: 768 } })),

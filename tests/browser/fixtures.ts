@@ -9,6 +9,7 @@ import {
 } from '@playwright/test';
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
+import decodeQR from '@paulmillr/qr/decode.js';
 
 /** Every test fails on a console error or an uncaught exception in the page. */
 export const test = base.extend<{ app: Page }>({
@@ -479,4 +480,18 @@ export async function expectModelNameWhole(page: Page, where: string): Promise<v
   expect(pick.need, `${where}: “${pick.text}” whole in the model's picker (${pick.width} px)`).toBeLessThanOrEqual(
     pick.width,
   );
+}
+
+/** The text of a QR code drawn in `page`, read back from its pixels as a camera would (null: none reads). */
+export async function qrText(page: Page, qr: Locator): Promise<string | null> {
+  const png = await qr.screenshot();
+  const image = await page.evaluate(async (b64) => {
+    const bmp = await createImageBitmap(
+      new Blob([Uint8Array.from(atob(b64), (c) => c.charCodeAt(0))], { type: 'image/png' }),
+    );
+    const g = new OffscreenCanvas(bmp.width, bmp.height).getContext('2d')!;
+    g.drawImage(bmp, 0, 0);
+    return { width: bmp.width, height: bmp.height, data: [...g.getImageData(0, 0, bmp.width, bmp.height).data] };
+  }, png.toString('base64'));
+  return decodeQR({ width: image.width, height: image.height, data: Uint8Array.from(image.data) });
 }

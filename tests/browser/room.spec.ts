@@ -13,9 +13,8 @@
  */
 import { networkInterfaces } from 'node:os';
 import AxeBuilder from '@axe-core/playwright';
-import decodeQR from '@paulmillr/qr/decode.js';
 import { chromium, type Browser, type Page } from '@playwright/test';
-import { test, expect, ready, settle, frames, shot, findColor } from './fixtures';
+import { test, expect, ready, settle, frames, shot, findColor, qrText } from './fixtures';
 import { freshDir, startProcess, type ServerProcess } from '../unit/classroomProcess';
 import { makeSecondDevice, type SecondDevice } from './secondDevice';
 import { referenceTrace, type StateLike } from './reference';
@@ -44,18 +43,20 @@ async function pageIn(browser: Browser, viewport = { width: 390, height: 844 }):
   return page;
 }
 
-/** The QR code in `page`'s class card, decoded from its pixels. */
-async function qrText(page: Page): Promise<string | null> {
-  const png = await page.locator('details.class-card .class-qr svg').screenshot();
-  const image = await page.evaluate(async (b64) => {
-    const bmp = await createImageBitmap(
-      new Blob([Uint8Array.from(atob(b64), (c) => c.charCodeAt(0))], { type: 'image/png' }),
-    );
-    const g = new OffscreenCanvas(bmp.width, bmp.height).getContext('2d')!;
-    g.drawImage(bmp, 0, 0);
-    return { width: bmp.width, height: bmp.height, data: [...g.getImageData(0, 0, bmp.width, bmp.height).data] };
-  }, png.toString('base64'));
-  return decodeQR({ width: image.width, height: image.height, data: Uint8Array.from(image.data) });
+/** The QR code in `page`'s class card, read back from its pixels. */
+const cardQr = (page: Page) => qrText(page, page.locator('details.class-card .class-qr svg'));
+
+/** Students on the second device, each a page of its own that opened the join link and is in the class. */
+async function studentsIn(viewports: { width: number; height: number }[]): Promise<Page[]> {
+  const pages = [];
+  for (const viewport of viewports) {
+    const s = await pageIn(phone, viewport);
+    await s.goto(join);
+    await ready(s);
+    await expect(s.locator('details.class-card .class-status')).toHaveText('In the class.');
+    pages.push(s);
+  }
+  return pages;
 }
 
 test.beforeAll(async () => {
@@ -109,8 +110,8 @@ test('the server listens on the network and says where; the teacher’s QR code,
   );
   await expect(card.locator('.class-warning')).toBeHidden();
   // The QR code, read back from its pixels, is the join link at the link's address: not loopback, one of this machine's.
-  await expect.poll(() => qrText(t)).toBe(await card.locator('.class-link').inputValue());
-  join = (await qrText(t))!;
+  await expect.poll(() => cardQr(t)).toBe(await card.locator('.class-link').inputValue());
+  join = (await cardQr(t))!;
   const host = new URL(join).hostname;
   expect(host).not.toMatch(/^(127\.|localhost$|\[::1\]$)/);
   expect(ours).toContain(host);
@@ -281,10 +282,7 @@ async function tryEverything(s: Page): Promise<void> {
 
 test('the teacher pauses the class: every student’s page shows “Eyes on the teacher” and takes no input, through the teacher’s reload and the server’s restart, until it resumes', async () => {
   test.setTimeout(120_000);
-  const s = await pageIn(phone, { width: 1024, height: 768 });
-  await s.goto(join);
-  await ready(s);
-  await expect(s.locator('details.class-card .class-status')).toHaveText('In the class.');
+  const s = (await studentsIn([{ width: 1024, height: 768 }]))[0]!;
   // The student stops following: a change of theirs would then stay theirs, so a pause is the only thing that stops it.
   await s.locator('details.class-card').getByLabel('Follow the teacher').uncheck();
   const card = t.locator('details.class-card');
@@ -345,15 +343,10 @@ test('the teacher pauses the class: every student’s page shows “Eyes on the 
 
 test('the teacher shows the class one answer, without its name: on the projector and every student’s page, through a reload, until it is cleared', async () => {
   test.setTimeout(120_000);
-  const [ada, bo] = [
-    await pageIn(phone, { width: 1024, height: 768 }),
-    await pageIn(phone, { width: 1024, height: 768 }),
-  ];
-  for (const s of [ada, bo]) {
-    await s.goto(join);
-    await ready(s);
-    await expect(s.locator('details.class-card .class-status')).toHaveText('In the class.');
-  }
+  const [ada, bo] = await studentsIn([
+    { width: 1024, height: 768 },
+    { width: 1024, height: 768 },
+  ]);
   await ada.locator('details.class-card').getByLabel('Your name for the teacher (optional)').fill('Ada');
   await ada.locator('details.class-card').getByRole('button', { name: 'Set my name' }).click();
   await expect(ada.locator('details.class-card .class-status')).toHaveText('In the class.');
@@ -429,15 +422,10 @@ test('the teacher shows the class one answer, without its name: on the projector
 
 test('for a set-up question the teacher shows the class one student’s scene: every page’s views show it and the students’ pages hold still, then each page’s own scene comes back', async () => {
   test.setTimeout(120_000);
-  const [ada, bo] = [
-    await pageIn(phone, { width: 1280, height: 720 }),
-    await pageIn(phone, { width: 1024, height: 768 }),
-  ];
-  for (const s of [ada, bo]) {
-    await s.goto(join);
-    await ready(s);
-    await expect(s.locator('details.class-card .class-status')).toHaveText('In the class.');
-  }
+  const [ada, bo] = await studentsIn([
+    { width: 1280, height: 720 },
+    { width: 1024, height: 768 },
+  ]);
   await t.evaluate(() => window.pipeline.classroom!.ask('setup:5150:2'));
   const fovy = (p: Page) => p.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg);
   for (const s of [ada, bo])
@@ -490,10 +478,7 @@ test('for a set-up question the teacher shows the class one student’s scene: e
 });
 
 test('a class that ends while paused lets its students go: their pages take input again', async () => {
-  const s = await pageIn(phone, { width: 1024, height: 768 });
-  await s.goto(join);
-  await ready(s);
-  await expect(s.locator('details.class-card .class-status')).toHaveText('In the class.');
+  const s = (await studentsIn([{ width: 1024, height: 768 }]))[0]!;
   await t.evaluate(() => window.pipeline.classroom!.pause());
   const sheet = s.getByRole('dialog', { name: 'Eyes on the teacher' });
   await expect(sheet).toBeVisible();
