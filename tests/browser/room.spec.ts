@@ -343,10 +343,10 @@ test('the teacher pauses the class: every student’s page shows “Eyes on the 
 
 test('the teacher shows the class one answer, without its name: on the projector and every student’s page, through a reload, until it is cleared', async () => {
   test.setTimeout(120_000);
-  const [ada, bo] = await studentsIn([
+  const [ada, bo] = (await studentsIn([
     { width: 1024, height: 768 },
     { width: 1024, height: 768 },
-  ]);
+  ])) as [Page, Page];
   await ada.locator('details.class-card').getByLabel('Your name for the teacher (optional)').fill('Ada');
   await ada.locator('details.class-card').getByRole('button', { name: 'Set my name' }).click();
   await expect(ada.locator('details.class-card .class-status')).toHaveText('In the class.');
@@ -422,10 +422,10 @@ test('the teacher shows the class one answer, without its name: on the projector
 
 test('for a set-up question the teacher shows the class one student’s scene: every page’s views show it and the students’ pages hold still, then each page’s own scene comes back', async () => {
   test.setTimeout(120_000);
-  const [ada, bo] = await studentsIn([
+  const [ada, bo] = (await studentsIn([
     { width: 1280, height: 720 },
     { width: 1024, height: 768 },
-  ]);
+  ])) as [Page, Page];
   await t.evaluate(() => window.pipeline.classroom!.ask('setup:5150:2'));
   const fovy = (p: Page) => p.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg);
   for (const s of [ada, bo])
