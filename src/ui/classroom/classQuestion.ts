@@ -7,7 +7,8 @@
  * screen view, the numbers as histograms, the choices as bars; names only
  * when the teacher shows them; the answer when the teacher reveals it, to
  * every page at once. The teacher may show the class one answer, without
- * its name (shownAnswer.ts), to start a discussion. The answers can be downloaded (CSV). The question
+ * its name (shownAnswer.ts), to start a discussion. The answers can be
+ * downloaded (CSV). The question
  * and its answers are the class's, on the server: a page that reloads,
  * reconnects or opens anew takes them up again (`resume`, `heardAll`).
  */
@@ -211,7 +212,6 @@ export function createClassQuestion(
     if (problem) throw new Error(problem);
     ex = exercisesOf(s)[0]!; // (the exercise every page poses: the practice's own)
     q = { id: value, revealed };
-    shown = null;
     given.clear();
     setFlag(open, 'hidden', false);
     setFlag(reveal, 'disabled', revealed);
@@ -225,7 +225,6 @@ export function createClassQuestion(
     publish();
     return q!;
   }
-  /** One answer as the server tells it, or null when it does not read. */
   /** An answer as the server tells it, when it reads (a scene, when it is a document this page can show). */
   const readable = (a: unknown): Answer | null =>
     typeof a !== 'object' || a === null ? null : 'params' in a ? sceneOf(a) : (a as Answer);
