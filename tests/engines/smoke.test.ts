@@ -3,12 +3,15 @@
  * the built app (see harness.ts). In each, the page starts with no script error; an edit typed into a field changes
  * the matrix (by hand: d = 1/tan 30° = √3) and the picture (pixels compared); a click probes a vertex; a practice
  * link poses its exercise and checks an answer (the reference: gl-matrix); a bad link is named; a phone's bar has
- * its More menu; embed mode draws.
+ * its More menu; embed mode draws; a student joins a live class by its code on the join page (a classroom server
+ * process; the teacher a Node client) and a pause holds the page.
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { modelById, vertexOf, type ModelId } from '../../src/core/models';
 import { askedIn, referenceTrace, type StateLike } from '../browser/reference';
 import { type Engine, firefox, serveDist, webkit } from './harness';
+import { freshDir, startProcess, type ServerProcess } from '../unit/classroomProcess';
+import { joinClass } from '../unit/classClient';
 
 const ENGINES: [string, () => Promise<Engine>][] = [
   ['Firefox', firefox],
@@ -104,6 +107,56 @@ for (const [name, launch] of ENGINES) {
       await ready(e);
       await drawn(e);
     };
+
+    it('a student joins a live class by typing its code on the join page, and a pause holds the page until the class goes on', async () => {
+      const server: ServerProcess = await startProcess({ CLASSROOM_DATA: freshDir() });
+      const teacher = { close() {} } as ReturnType<typeof joinClass>;
+      try {
+        const c = (await (await fetch(`${server.url}/classroom/new`, { method: 'POST' })).json()) as {
+          id: string;
+          code: string;
+          teacherToken: string;
+        };
+        Object.assign(teacher, joinClass(server.url, c.id, c.teacherToken));
+        await teacher.synced;
+        const publish = (state: object) => teacher.state().set('scene', JSON.stringify(state));
+        publish({ paused: false });
+        await e.goto('about:blank');
+        await e.goto(`${server.url}/join`);
+        await until('the join page', () => e.run(() => document.activeElement?.id === 'join-code'));
+        await e.type('#join-code', `${c.code.slice(0, 3).toLowerCase()} ${c.code.slice(3)}`, true);
+        await until('the class joined', () =>
+          e.run(() => document.querySelector('.class-status')?.textContent === 'In the class.'),
+        );
+        expect(await e.run(() => location.hash)).toBe(`#class=${c.id}`);
+        // Where vertex 0 is drawn: a click there probes it, unless the page is held.
+        await e.run(() => window.pipeline.setState({ probe: 0 }));
+        await drawn(e);
+        const at = await e.run(() => {
+          const r = document.querySelector('.view[data-space="object"] .probe-marker')!.getBoundingClientRect();
+          return { x: r.left + r.width / 2, y: r.top + r.height / 2 };
+        });
+        await e.run(() => window.pipeline.setState({ probe: 7 }));
+        await drawn(e);
+        // Paused: the sheet says so, the page beneath is inert, and a click there changes nothing.
+        publish({ paused: true });
+        await until('the pause', () => e.run(() => document.querySelector('[role="dialog"].class-paused') !== null));
+        expect(await e.run(() => document.getElementById('app')!.inert)).toBe(true);
+        const before = await e.run(() => JSON.stringify(window.pipeline.getState()));
+        await e.click(at.x, at.y);
+        await drawn(e);
+        expect(await e.run(() => JSON.stringify(window.pipeline.getState()))).toBe(before);
+        publish({ paused: false });
+        await until('the class going on', () => e.run(() => document.querySelector('.class-paused') === null));
+        expect(await e.run(() => document.getElementById('app')!.inert)).toBe(false);
+        // (The same click, the class going on, probes vertex 0: the check above could fail.)
+        await e.click(at.x, at.y);
+        await until('the click to probe vertex 0', () => e.run(() => window.pipeline.getState().probe === 0));
+      } finally {
+        teacher.close();
+        await server.stop();
+      }
+    });
 
     it('starts with no script error, in WebGL 2', async () => {
       await open('/');
