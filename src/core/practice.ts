@@ -138,10 +138,17 @@ const clearOfPlanes = ([x, y, z, w]: readonly [number, number, number, number], 
 };
 
 /**
- * A vertex whose pixel exists (in front of the eye), when possible: for
- * pixel and depth questions (`inside`), also inside the volume; for a
- * clipping question (`clear`), not on a plane, where whether it is kept
- * would turn on a rounding.
+ * Every vertex a question poses stays this far from the eye's plane, w = 0 (in clip w: for a perspective the view
+ * depth, −z_view, in the scene's units). On the plane itself w is a rounding error (4 × 10⁻¹⁶, say), its NDC
+ * 10¹⁵, and whether it is behind the eye or cut by the near plane turns on the rounding.
+ */
+export const EYE_MARGIN = 0.01;
+
+/**
+ * A vertex whose pixel exists (in front of the eye, by EYE_MARGIN at
+ * least), when possible: for pixel and depth questions (`inside`), also
+ * inside the volume; for a clipping question (`clear`), not on a plane,
+ * where whether it is kept would turn on a rounding.
  */
 function chooseVertex(r: Rng, s: PracticeScene, pl: Pipeline, want: 'inside' | 'clear' | 'any'): number {
   const m = modelById(s.model);
@@ -151,7 +158,7 @@ function chooseVertex(r: Rng, s: PracticeScene, pl: Pipeline, want: 'inside' | '
   for (let k = 0; k < n; k++) {
     const i = (start + k) % n;
     const t = trace(pl, vertexOf(m, i));
-    if (!t.screen) continue;
+    if (!t.screen || t.clip[3] <= EYE_MARGIN) continue;
     if (want === 'any' || (want === 'inside' ? outsidePlanes(t.clip, pl).length === 0 : clearOfPlanes(t.clip, pl)))
       return i;
     if (fallback < 0) fallback = i;

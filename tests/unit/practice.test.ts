@@ -26,6 +26,7 @@ import {
   makeExercise,
   outsidePlanes,
   type PlaneName,
+  EYE_MARGIN,
 } from '../../src/core/practice';
 import { checkAnswer, checkNumbers, answerParts } from '../../src/core/practiceCheck';
 import { MIN_WRONG_PX } from '../../src/core/practiceRepair';
@@ -219,9 +220,29 @@ describe('practice exercises against the references', () => {
             expect(Math.abs(gap)).toBeGreaterThan(0.01 - 1e-9);
         }
       }),
-      { numRuns: 400 },
+      // (The first example is a seed that once posed a vertex on the eye's plane, w = 4 × 10⁻¹⁶: kept as a fixed case.)
+      { numRuns: 400, examples: [[2833658112, 4]] },
     );
     expect(outside).toBeGreaterThan(0); // the property saw vertices cut off, not only kept ones
+  });
+
+  it('every kind that poses a vertex keeps it off the eye’s plane: its reference w is EYE_MARGIN or more', () => {
+    let checked = 0;
+    fc.assert(
+      fc.property(
+        seeds,
+        levels,
+        fc.constantFrom(...(['compute', 'pixel', 'depth', 'clipped', 'matrix', 'shader'] as const)),
+        (seed, level, kind) => {
+          const ex = makeExercise(kind, seed, level);
+          const ref = reference(ex.scene).run(vertexOf(modelById(ex.scene.model), ex.vertex));
+          expect(ref.clip[3], `${kind}:${seed}:${level}`).toBeGreaterThan(EYE_MARGIN);
+          checked++;
+        },
+      ),
+      { numRuns: 400, examples: [[2833658112, 4, 'clipped']] },
+    );
+    expect(checked).toBe(400); // (the fixed case among the runs)
   });
 
   it('clipped: under Vulkan’s y flip and reversed Z, a point above the frustum is outside “top” and one before the near plane “near”', () => {
