@@ -24,6 +24,7 @@ import { randomBytes, timingSafeEqual } from 'node:crypto';
 import * as v from 'valibot';
 import { sharedClasses } from './sharedClasses.mjs';
 import { canonicalCode, newCode } from './classCode.mjs';
+import { SECURITY_HEADERS } from './headers.mjs';
 import { fileStore } from './classStore.mjs';
 import { bucket, Nickname, perMinute, StudentMessage, studentMayNotSend, TeacherMessage } from './guards.mjs';
 
@@ -322,7 +323,7 @@ export async function createClassroom({
     const { pathname } = new URL(req.url ?? '/', 'http://x');
     const json = (status, body) =>
       res
-        .writeHead(status, { 'content-type': 'application/json', 'cache-control': 'no-store' })
+        .writeHead(status, { 'content-type': 'application/json', 'cache-control': 'no-store', ...SECURITY_HEADERS })
         .end(JSON.stringify(body));
     const storeFailed = (e) => refuse(503, `the classroom's store did not answer (${e.message})`);
     if (pathname === '/classroom/new') {

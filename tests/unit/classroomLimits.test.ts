@@ -251,6 +251,31 @@ describe('the classroom server serves dist/ and nothing else', () => {
     expect((await get('/', 'HEAD')).status).toBe(200);
   });
 
+  it('every kind of response carries the security headers: a page, a JSON reply, a refusal', async () => {
+    // (A class made past the limits, which the tests above used up: its code is looked up below.)
+    const { code } = await (server.classroom as unknown as { create(): Promise<{ code: string }> }).create();
+    const kinds = {
+      page: await get('/'),
+      'refused class': await get('/classroom/new', 'POST'),
+      code: await get(`/classroom/code/${code}`),
+      'no code': await get('/classroom/code/ZZ'),
+      health: await get('/classroom/health'),
+      addresses: await get('/classroom/addresses'),
+      'not found': await get('/no/such/file'),
+      'wrong method': await get('/index.html', 'PUT'),
+      'a folder without a page': await get('/assets'),
+    };
+    const seen = Object.entries(kinds).map(([kind, r]) => [
+      kind,
+      r.status,
+      r.headers['content-security-policy'] === CSP,
+      r.headers['x-content-type-options'],
+      r.headers['referrer-policy'],
+    ]);
+    expect(seen).toEqual(Object.entries(kinds).map(([kind, r]) => [kind, r.status, true, 'nosniff', 'no-referrer']));
+    expect(seen.map(([, status]) => status)).toEqual([200, 503, 200, 400, 200, 200, 404, 405, 404]); // (503: the server is full)
+  });
+
   it('a refusal is logged in one line that names no student', async () => {
     logged.length = 0;
     await get('/no/such/file');

@@ -18,6 +18,8 @@ import { addressLines, isLoopback, networkAddresses } from '../../server/address
 import { canonicalCode, CODE_LETTERS, newCode } from '../../server/classCode.mjs';
 // @ts-expect-error (as above)
 import { startClassroom } from '../../server/start.mjs';
+// @ts-expect-error (as above)
+import { CSP } from '../../server/headers.mjs';
 
 /** An interface as os.networkInterfaces gives one. */
 const nic = (address: string, family: 'IPv4' | 'IPv6', internal = false) => ({
@@ -182,6 +184,7 @@ describe('the server in a room', () => {
     const r = await get('/join');
     expect(r.status).toBe(301);
     expect(r.headers.location).toBe('join/');
+    expect(r.headers['content-security-policy']).toBe(CSP);
     expect((await get('/join/')).body).toContain('<title>join</title>');
     expect((await get('/empty')).status).toBe(404);
     // (A path that the URL parser turns into //join stays on this host: the redirect names the folder alone.)
