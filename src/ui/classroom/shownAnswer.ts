@@ -43,10 +43,15 @@ export function shownOf(x: unknown): Shown | null {
   return { question, answer: a.output as Answer };
 }
 
-/** The exercise a question's id poses (every page poses the same one), or null. */
+/** The last question's exercise: a teacher's page shows the answer again at each answer heard, for one question. */
+let made: { id: string; ex: Exercise | null } | null = null;
+/** The exercise a question's id poses (every page poses the same one), or null; made once per question. */
 export function exerciseOfQuestion(id: string): Exercise | null {
-  const parsed = parsePractice(id);
-  return 'set' in parsed ? (exercisesOf(parsed.set)[0] ?? null) : null;
+  if (made?.id !== id) {
+    const parsed = parsePractice(id);
+    made = { id, ex: 'set' in parsed ? (exercisesOf(parsed.set)[0] ?? null) : null };
+  }
+  return made.ex;
 }
 
 export interface ShownAnswer {
