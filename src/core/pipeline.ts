@@ -4,7 +4,7 @@
  * one point through all six spaces. Pure functions of validated parameters.
  */
 import { determinant, fitsGpu, fromRows, invert, multiply, transform, type Mat4, type Rows, type Vec3 } from './mat4';
-import { worldFromObjectAffine, worldFromObjectTRS, type TrsParams } from './modeling';
+import { worldFromObjectSteps, type ModelingStep } from './modeling';
 import { ndcFromClip } from './division';
 import {
   clipFromViewOf,
@@ -21,7 +21,7 @@ import {
   validateRows,
   validateLookAt,
   validatePerspective,
-  validateTrs,
+  validateSteps,
   validateViewport,
   type Problem,
 } from './validate';
@@ -33,8 +33,8 @@ export type { ProjectionKind } from './projection';
 
 /** Everything the pipeline depends on (the document state carries exactly this). */
 export interface PipelineParams {
-  /** TRS parameters; `matrix`, when not null, is used instead (a typed affine matrix). */
-  modeling: TrsParams & { matrix: Rows | null };
+  /** M_object→world = S₁ · S₂ · … · Sₖ, the steps in written order (modeling.ts). */
+  modeling: { steps: readonly ModelingStep[] };
   /** look-at parameters; `matrix`, when not null, is a typed M_world→view used instead. */
   viewing: LookAtParams & { matrix: Rows | null };
   projection: {
@@ -91,15 +91,7 @@ export type PipelineResult = { ok: true; pipeline: Pipeline } | { ok: false; pro
 /** All problems with a set of parameters (empty when they are valid). */
 export function validateParams(p: PipelineParams): Problem[] {
   const out: Problem[] = [];
-  if (p.modeling.matrix)
-    validateAffineRows(
-      p.modeling.matrix,
-      'M_object→world',
-      'a modeling matrix moves points; it does not project them',
-      out,
-      'modeling.matrix',
-    );
-  else validateTrs(p.modeling, out);
+  validateSteps(p.modeling.steps, out);
   if (p.viewing.matrix)
     validateAffineRows(
       p.viewing.matrix,
@@ -155,7 +147,7 @@ export function computePipeline(p: PipelineParams): PipelineResult {
   const problems = validateParams(p);
   if (problems.length) return { ok: false, problems };
 
-  const worldFromObject = p.modeling.matrix ? worldFromObjectAffine(p.modeling.matrix) : worldFromObjectTRS(p.modeling);
+  const worldFromObject = worldFromObjectSteps(p.modeling.steps);
   let viewFromWorld: Mat4, worldFromView: Mat4 | null, cameraAxes: CameraAxes;
   if (p.viewing.matrix) {
     // A typed view matrix: the camera's placement is its inverse, the camera axes its columns.

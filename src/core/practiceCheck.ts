@@ -247,7 +247,7 @@ function repairVerdict(ex: Exercise, got: Rows): Verdict {
   else said.push('A cell is still wrong.');
   // A matrix the student made that is a mistake of the library (not the one posed, which would point at its cell).
   const changed = got.some((row, i) => row.some((v, k) => Math.abs(v - r.wrong[i]![k]!) > 5e-4));
-  const m = changed ? mistakeOfMatrix(ex.scene.params, r.stage, got) : null;
+  const m = changed ? mistakeOfMatrix(r.params, r.stage, got) : null;
   if (m) said.push(mistakeMessage(m, asked));
   const named = m ? { mistake: m, mistakes: [m] } : {};
   return {

@@ -42,6 +42,8 @@ export interface Repair {
   cell: [number, number];
   /** The mistake of the library (src/core/mistakes.ts) that the wrong matrix is, or null for a slip that is none. */
   mistake: Mistake | null;
+  /** The scene's parameters before a matrix was typed in: the library's mistakes are made from them. */
+  params: PipelineParams;
 }
 
 const round3 = (v: number) => Math.round(v * 1000) / 1000 + 0;
@@ -54,6 +56,8 @@ export function stageRows(pl: Pipeline, stage: RepairStage): Rows {
 
 /** The parameters with a stage's matrix typed in (used instead of its parameters). */
 export function withStageMatrix(params: PipelineParams, stage: RepairStage, rows: Rows): PipelineParams {
+  // M_object→world typed is its one matrix step.
+  if (stage === 'modeling') return { ...params, modeling: { steps: [{ kind: 'matrix', rows }] } };
   return { ...params, [stage]: { ...params[stage], matrix: rows } };
 }
 
@@ -163,10 +167,9 @@ function slips(c: number, round: boolean): number[] {
 }
 
 /** The stage's matrix in the scene without its typed one: the right one, which the library's mistakes change. */
-const untyped = (params: PipelineParams, stage: RepairStage): PipelineParams => ({
-  ...params,
-  [stage]: { ...params[stage], matrix: null },
-});
+const untyped = (params: PipelineParams, stage: RepairStage): PipelineParams =>
+  // The scene's modeling steps are never typed: a repair poses its typed M in a copy (withStageMatrix).
+  stage === 'modeling' ? params : { ...params, [stage]: { ...params[stage], matrix: null } };
 
 /** The library's mistakes in the stage's matrix, as the student reads it (3 decimals). */
 function libraryMatrices(params: PipelineParams, stage: RepairStage): { mistake: Mistake; rows: Rows }[] {
@@ -244,7 +247,7 @@ export function makeRepair(
     const wrong = withCell(right, cell[0], cell[1], value);
     const pic = pictureOf(withStageMatrix(params, stage, wrong), model);
     if (!pic?.every(near) || pictureDistance(pic, target) < MIN_WRONG_PX) continue;
-    const repair: Repair = { stage, right, wrong, cell, mistake: matching(mistakes, wrong) };
+    const repair: Repair = { stage, right, wrong, cell, mistake: matching(mistakes, wrong), params };
     if (otherFixes(params, model, repair).length === 0) return repair;
   }
   return null;

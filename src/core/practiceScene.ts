@@ -9,6 +9,7 @@
  */
 import { API_INFO, type GraphicsApi } from './conventions';
 import { MODEL_IDS, type ModelId } from './models';
+import { trsSteps } from './modeling';
 import { computePipeline, type Pipeline, type PipelineParams } from './pipeline';
 
 export const LEVELS = [1, 2, 3, 4] as const;
@@ -62,23 +63,21 @@ export function practiceScene(seed: number, level: Level, on?: PracticeModel): P
   const round = level <= 2;
   const modeling =
     level === 1
-      ? {
-          translation: [between(r, -1, 1, 1), between(r, -1, 1, 1), -between(r, 4, 6, 1)] as [number, number, number],
-          rotationDeg: [0, 0, 0] as [number, number, number],
-          scale: [1, 1, 1] as [number, number, number],
-          matrix: null,
-        }
-      : {
+      ? trsSteps({
+          translation: [between(r, -1, 1, 1), between(r, -1, 1, 1), -between(r, 4, 6, 1)],
+          rotationDeg: [0, 0, 0],
+          scale: [1, 1, 1],
+        })
+      : trsSteps({
           translation: [
             between(r, -1, 1, round ? 1 : 0.1),
             between(r, -0.5, 0.5, round ? 0.5 : 0.1),
             between(r, -1, 1, round ? 1 : 0.1),
-          ] as [number, number, number],
-          rotationDeg: [0, between(r, -60, 60, round ? 30 : 5), 0] as [number, number, number],
+          ],
+          rotationDeg: [0, between(r, -60, 60, round ? 30 : 5), 0],
           // (twice its size: the model then fills a good part of the picture a question is about)
-          scale: [2, 2, 2] as [number, number, number],
-          matrix: null,
-        };
+          scale: [2, 2, 2],
+        });
   const viewing =
     level === 1
       ? {
@@ -120,7 +119,7 @@ export function practiceScene(seed: number, level: Level, on?: PracticeModel): P
     far,
   };
   const params: PipelineParams = {
-    modeling,
+    modeling: { steps: modeling },
     viewing,
     projection: {
       kind,

@@ -17,6 +17,8 @@ import { computePipeline, trace, type Pipeline, type PipelineParams } from './pi
 import { vertexName } from './vertexName';
 import { modelById, vertexCount, vertexOf, type ModelId } from './models';
 import { pictureUnder } from './picture';
+import { translateStepIndex, withStep } from './modeling';
+import type { Vec3 } from './mat4';
 
 export type SetupGoal =
   | { kind: 'near'; vertex: number; within: number }
@@ -97,21 +99,17 @@ export function makeSetup(r: () => number, params: PipelineParams, model: ModelI
       };
     },
     () => {
-      if (params.modeling.matrix) return null;
+      const i = translateStepIndex(params.modeling.steps);
+      const t = params.modeling.steps[i];
+      if (t?.kind !== 'translate') return null;
       const steps = level <= 2 ? [-1, -0.5, 0.5, 1] : [-0.8, -0.4, 0.3, 0.6];
       const m = modelById(model);
       const k = Math.floor(r() * vertexCount(m));
-      const [tx, ty, tz] = params.modeling.translation;
+      const [tx, ty, tz] = t.by;
+      const by: Vec3 = [tx + steps[Math.floor(r() * 4)]!, ty + steps[Math.floor(r() * 4)]!, tz];
       const solution = {
         ...params,
-        modeling: {
-          ...params.modeling,
-          translation: [tx + steps[Math.floor(r() * 4)]!, ty + steps[Math.floor(r() * 4)]!, tz] as [
-            number,
-            number,
-            number,
-          ],
-        },
+        modeling: { steps: withStep(params.modeling.steps, i, { kind: 'translate', by }) },
       };
       const moved = computePipeline(solution);
       if (!moved.ok) return null;

@@ -4,7 +4,7 @@
  * matters. The pipeline is computed only from parameters that pass.
  */
 import { cross, length, sub, type Rows, type Vec3 } from './mat4';
-import type { TrsParams } from './modeling';
+import { MAX_STEPS, type ModelingStep, type TrsParams } from './modeling';
 import type { FrustumBounds, PerspectiveParams } from './projection';
 import type { LookAtParams } from './viewing';
 import type { ViewportParams } from './viewport';
@@ -68,6 +68,54 @@ export function validateTrs(p: TrsParams, out: Problem[], base = 'modeling'): vo
   checkVec3(`${base}.translation`, 'Translation t', p.translation, out);
   checkVec3(`${base}.rotationDeg`, 'Rotation', p.rotationDeg, out);
   checkVec3(`${base}.scale`, 'Scale', p.scale, out);
+}
+
+/** A step's name in a message: "Step 2 (rotate)". */
+const stepName = (i: number, s: ModelingStep) => `Step ${i + 1} (${s.kind})`;
+
+/**
+ * The steps of M_object→world: at most MAX_STEPS, every number finite and of
+ * ordinary size, every typed axis with a direction, every typed matrix affine.
+ * An empty list is valid: M is the identity.
+ */
+export function validateSteps(steps: readonly ModelingStep[], out: Problem[], base = 'modeling.steps'): void {
+  if (steps.length > MAX_STEPS) {
+    out.push({
+      path: base,
+      message: `M_object→world has ${steps.length} steps; at most ${MAX_STEPS} can be shown and read: remove ${steps.length - MAX_STEPS}.`,
+    });
+    return;
+  }
+  steps.forEach((s, i) => {
+    const path = `${base}.${i}`;
+    const name = stepName(i, s);
+    switch (s.kind) {
+      case 'translate':
+        checkVec3(`${path}.by`, `${name} t`, s.by, out);
+        return;
+      case 'scale':
+        checkVec3(`${path}.by`, `${name} s`, s.by, out);
+        return;
+      case 'rotate': {
+        checkNumber(`${path}.deg`, `${name} θ`, s.deg, out);
+        if (typeof s.axis === 'string' || !checkVec3(`${path}.axis`, `${name} axis`, s.axis, out)) return;
+        if (Math.hypot(s.axis[0], s.axis[1], s.axis[2]) < 1e-9)
+          out.push({
+            path: `${path}.axis`,
+            message: `${name}: the axis (0, 0, 0) has no direction, so there is nothing to turn about. Give it a length.`,
+          });
+        return;
+      }
+      case 'matrix':
+        validateAffineRows(
+          s.rows,
+          `${name}'s matrix`,
+          'a modeling step moves points; it does not project them',
+          out,
+          `${path}.rows`,
+        );
+    }
+  });
 }
 
 /** Every entry of a typed matrix is a finite number of ordinary size. */

@@ -176,6 +176,7 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
         vertexTraces,
         blind: store.blind.value,
         shaderClip,
+        steps: store.steps.value,
       };
       for (const v of views) v.update(ctx);
       requestRender();

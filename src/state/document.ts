@@ -11,6 +11,7 @@ import { GRAPHICS_APIS } from '../core/conventions';
 import type { Problem } from '../core/validate';
 import { DEFAULT_VERTEX_SHADER } from '../core/vertexShader';
 import { shaderProblem } from './shaderEngine';
+import { trsSteps } from '../core/modeling';
 
 export const DOCUMENT_VERSION = 1;
 
@@ -35,10 +36,30 @@ const obj = <T extends v.ObjectEntries>(entries: T) =>
     issue.expected === 'never' ? `is not a field of the state` : `must be an object, not ${describe(issue.input)}`,
   );
 
+const on = v.optional(v.boolean((issue) => `must be true or false, not ${describe(issue.input)}`));
+const axis = v.union(
+  [v.picklist(['x', 'y', 'z']), vec3],
+  (issue) => `must be 'x', 'y', 'z' or a list of 3 numbers, not ${describe(issue.input)}`,
+);
+/** One modeling step (core/modeling.ts): its kind decides its fields. */
+const step = v.variant(
+  'kind',
+  [
+    obj({ kind: v.literal('translate'), by: vec3, on }),
+    obj({ kind: v.literal('rotate'), axis, deg: num, on }),
+    obj({ kind: v.literal('scale'), by: vec3, on }),
+    obj({ kind: v.literal('matrix'), rows, on }),
+  ],
+  (issue) => `must be a step of kind translate, rotate, scale or matrix, not ${describe(issue.input)}`,
+);
+
 export const DocumentSchema = obj({
   version: v.literal(DOCUMENT_VERSION, (issue) => `must be ${DOCUMENT_VERSION}, not ${describe(issue.input)}`),
   model: v.picklist(MODEL_IDS, (issue) => `must be one of ${MODEL_IDS.join(', ')}, not ${describe(issue.input)}`),
-  modeling: obj({ translation: vec3, rotationDeg: vec3, scale: vec3, matrix: v.nullable(rows) }),
+  /** M_object→world = S₁ · … · Sₖ, in written order. */
+  modeling: obj({
+    steps: v.array(step, (issue) => `must be a list of steps, not ${describe(issue.input)}`),
+  }),
   viewing: obj({ eye: vec3, target: vec3, up: vec3, matrix: v.nullable(rows) }),
   projection: obj({
     kind: v.picklist(
@@ -72,6 +93,11 @@ export const DocumentSchema = obj({
 
 export type DocumentState = v.InferOutput<typeof DocumentSchema> & PipelineParams;
 
+type Steps = DocumentState['modeling']['steps'];
+/** The default scene's M = T · Rx · Ry · Rz · S: lifted, and turned −30° about y. */
+const DEFAULT_STEPS = () =>
+  trsSteps({ translation: [1.9, 0.7, 0.6], rotationDeg: [0, -30, 0], scale: [1, 1, 1] }) as Steps;
+
 /**
  * The default scene: the block letter F, turned and lifted so that its top arm
  * pokes out of the right side of the frustum, seen by a camera from the upper
@@ -81,7 +107,7 @@ export function defaultDocument(): DocumentState {
   return {
     version: DOCUMENT_VERSION,
     model: 'letter-f',
-    modeling: { translation: [1.9, 0.7, 0.6], rotationDeg: [0, -30, 0], scale: [1, 1, 1], matrix: null },
+    modeling: { steps: DEFAULT_STEPS() },
     viewing: { eye: [2.5, 2, 4.5], target: [0, 0.2, 0], up: [0, 1, 0], matrix: null },
     projection: {
       kind: 'perspective',
@@ -107,7 +133,13 @@ export function defaultDocument(): DocumentState {
  */
 export function normalizeDocument(given: DocumentState, patch: unknown): DocumentState {
   // The default shader's own text is the default: null, drawn by the matrices.
-  const next = given.shader === DEFAULT_VERTEX_SHADER ? { ...given, shader: null } : given;
+  let next = given.shader === DEFAULT_VERTEX_SHADER ? { ...given, shader: null } : given;
+  // A step that is on is written without `on` (only `on: false` is kept), so that equal products read the same.
+  if (next.modeling.steps.some((s) => s.on === true))
+    next = {
+      ...next,
+      modeling: { steps: next.modeling.steps.map(({ on, ...s }) => (on === false ? { ...s, on } : s)) as Steps },
+    };
   const pr = next.projection;
   const w = next.viewport.width,
     h = next.viewport.height;

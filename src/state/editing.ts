@@ -16,6 +16,8 @@ import {
   nearestTRS,
 } from '../core/decompose';
 import { screenFromNdc } from '../core/viewport';
+import { trsSteps, worldFromObjectSteps } from '../core/modeling';
+import { matrixSteps } from './modelingPatch';
 import type { Problem } from '../core/validate';
 import type { DocumentState } from './document';
 import { conventionOfParams, selectedFar, viewportFlipsY } from '../core/pipeline';
@@ -33,8 +35,9 @@ export function patchForMatrix(
   const m = fromRows(rows);
   switch (stage) {
     case 'modeling': {
+      // Typed cells that keep the form T · R · S are the five steps again; any other M is one typed step.
       const trs = decomposeTRS(m);
-      return { patch: { modeling: trs ? { ...trs, matrix: null } : { matrix: rows } } };
+      return { patch: { modeling: { steps: trs ? trsSteps(trs) : matrixSteps(rows) } } };
     }
     case 'viewing': {
       const look = decomposeLookAt(m, lookAtDistance(doc.viewing));
@@ -96,9 +99,8 @@ function viewportFormProblem(m: Mat4, doc: DocumentState): Problem {
 export function toParametric(doc: DocumentState, stage: 'modeling' | 'viewing' | 'projection'): Patch {
   switch (stage) {
     case 'modeling': {
-      const rows = doc.modeling.matrix;
-      const trs = rows ? nearestTRS(fromRows(rows)) : null;
-      return { modeling: { ...(trs ?? {}), matrix: null } };
+      const trs = nearestTRS(worldFromObjectSteps(doc.modeling.steps));
+      return trs ? { modeling: { steps: trsSteps(trs) } } : {};
     }
     case 'viewing': {
       const rows = doc.viewing.matrix;

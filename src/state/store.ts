@@ -19,6 +19,8 @@ import type { Problem } from '../core/validate';
 import { checkDocument, defaultDocument, normalizeDocument, validateDocument, type DocumentState } from './document';
 import { createHistory } from './history';
 import { mergePatch } from './merge';
+import type { StepReading } from '../core/modeling';
+import { legacyPath, readLegacyModeling } from './modelingPatch';
 
 export type SetResult = { ok: true } | { ok: false; errors: Problem[] };
 
@@ -47,6 +49,14 @@ export interface CheckedWithAnswer extends CheckedAnswer {
   answer: Answer;
 }
 
+/** How the world view shows the modeling steps (Store.steps). */
+export interface StepsView {
+  selected: number | null;
+  shown: boolean;
+  reading: StepReading;
+  at: number | null;
+}
+
 export interface Store {
   readonly doc: ReadonlySignal<DocumentState>;
   readonly model: ReadonlySignal<Model>;
@@ -63,6 +73,15 @@ export interface Store {
   readonly shaderSameAsMatrices: ReadonlySignal<boolean | null>;
   /** Session state (never in a link, never undone): the division morph s ∈ [0, 1] of the clip view. */
   readonly morph: Signal<number>;
+  /**
+   * Session state: the modeling steps as the world view shows them. `selected`
+   * is the step the panel has chosen (its handle is the gizmo's), `shown` draws
+   * the model after each partial product, `reading` says which ('world': read
+   * right to left, S_k first; 'object': left to right, each step in the frame
+   * the ones before made), and `at` is the time u ∈ [0, k] of the animation
+   * through them (null: none).
+   */
+  readonly steps: Signal<StepsView>;
   /** Session state: show the wrong order, dividing by w before clipping (the NDC view wraps around). */
   readonly divideFirst: Signal<boolean>;
   /** Session state: the checkerboard floor in the camera's image, and how its varyings are interpolated. */
@@ -247,7 +266,7 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
         };
       }
       const current = doc.peek();
-      const merged = mergePatch(current, patch);
+      const merged = mergePatch(current, readLegacyModeling(current, patch as Record<string, unknown>));
       let next = merged.value;
       // Switching models without naming a probe: keep the vertex number if the new model has it, else take vertex 0.
       if (
@@ -259,7 +278,10 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
         next = { ...next, probe: 0 };
       next = normalizeDocument(next, patch);
       const check = checkDocument(next);
-      const errors = [...merged.problems, ...check.problems];
+      const errors = [...merged.problems, ...check.problems].map((e) => ({
+        ...e,
+        path: legacyPath(patch as Record<string, unknown>, e.path),
+      }));
       if (errors.length) return { ok: false, errors };
       if (check.pipeline) checked = { doc: next, pipeline: check.pipeline };
       // A change to the same values is no change (and no undo step).
@@ -284,6 +306,7 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
     doc,
     morph: signal(0),
     divideFirst: signal(false),
+    steps: signal<StepsView>({ selected: null, shown: false, reading: 'world', at: null }),
     checker: signal<'off' | 'correct' | 'affine'>('off'),
     zFight: signal(false),
     blind: signal(false),

@@ -7,6 +7,8 @@
  * reported by name and the default stands for it. See docs/url.md.
  */
 import type { Problem } from '../core/validate';
+import type { Rows } from '../core/mat4';
+import type { ModelingStep } from '../core/modeling';
 import { defaultDocument, type DocumentState } from './document';
 import { GRAPHICS_APIS } from '../core/conventions';
 import { BUILT_IN_MODELS } from '../core/models';
@@ -92,6 +94,74 @@ const bounds = (key: 'orthographic' | 'frustum'): Param =>
     ([left, right, bottom, top, near, far]) => ({ projection: { [key]: { left, right, bottom, top, near, far } } }),
   );
 
+/** A parameter that is read, never written: the steps say it now. */
+function legacy(n: number, set: (v: number[]) => Patch): Param {
+  return {
+    write: () => null,
+    read: (t) => {
+      const v = nums(t, n);
+      return typeof v === 'string' ? v : set(v);
+    },
+  };
+}
+
+/**
+ * The steps of M_object→world, in written order, separated by ";":
+ *   t1,2,3 translate · rx30, ry-30, rz5 rotate about an axis of the object ·
+ *   ra1,1,0,45 rotate 45° about (1, 1, 0) · s2 or s1,2,3 scale ·
+ *   m followed by the 12 numbers of rows 1 to 3 (row 4 is 0 0 0 1) a typed matrix;
+ *   a "!" before a step switches it off; "none" is no step at all (M = I).
+ */
+export function writeSteps(steps: readonly ModelingStep[]): string {
+  if (steps.length === 0) return 'none';
+  return steps
+    .map((st) => {
+      const off = st.on === false ? '!' : '';
+      switch (st.kind) {
+        case 'translate':
+          return `${off}t${list(st.by)}`;
+        case 'scale':
+          return `${off}s${st.by[0] === st.by[1] && st.by[1] === st.by[2] ? show(st.by[0]) : list(st.by)}`;
+        case 'rotate':
+          return typeof st.axis === 'string'
+            ? `${off}r${st.axis}${show(st.deg)}`
+            : `${off}ra${list([...st.axis, st.deg])}`;
+        default:
+          return `${off}m${list(st.rows.slice(0, 3).flat())}`;
+      }
+    })
+    .join(';');
+}
+
+/** `writeSteps` read back, or what is wrong in words (naming the step). */
+export function readSteps(text: string): ModelingStep[] | string {
+  const t = text.trim();
+  if (t === '' || t === 'none') return [];
+  const out: ModelingStep[] = [];
+  const parts = t.split(';');
+  for (const [i, raw] of parts.entries()) {
+    const part = raw.trim();
+    const off = part.startsWith('!');
+    const body = off ? part.slice(1) : part;
+    const on = off ? { on: false } : {};
+    const what = `step ${i + 1} (“${part}”)`;
+    const hit = /^(t|s|rx|ry|rz|ra|m)(.*)$/.exec(body);
+    if (!hit) return `${what} must start with t, rx, ry, rz, ra, s or m`;
+    const [, kind, rest] = hit as unknown as [string, string, string];
+    const count = kind === 't' ? [3] : kind === 's' ? [1, 3] : kind === 'ra' ? [4] : kind === 'm' ? [12] : [1];
+    const n = rest.split(',').length;
+    const v = nums(rest, count.includes(n) ? n : count[count.length - 1]!);
+    if (typeof v === 'string') return `${what} ${v}`;
+    if (kind === 't') out.push({ kind: 'translate', by: [v[0]!, v[1]!, v[2]!], ...on });
+    else if (kind === 's')
+      out.push({ kind: 'scale', by: v.length === 1 ? [v[0]!, v[0]!, v[0]!] : [v[0]!, v[1]!, v[2]!], ...on });
+    else if (kind === 'ra') out.push({ kind: 'rotate', axis: [v[0]!, v[1]!, v[2]!], deg: v[3]!, ...on });
+    else if (kind === 'm') out.push({ kind: 'matrix', rows: rows([...v, 0, 0, 0, 1]) as Rows, ...on });
+    else out.push({ kind: 'rotate', axis: kind[1] as 'x' | 'y' | 'z', deg: v[0]!, ...on });
+  }
+  return out;
+}
+
 /** Every parameter of the link, in the order it is written. */
 export const PARAMS: Readonly<Record<string, Param>> = {
   // A model read from a file cannot travel in a link: the link keeps the default model for it.
@@ -100,25 +170,19 @@ export const PARAMS: Readonly<Record<string, Param>> = {
     (d) => (d.model === 'file' ? 'letter-f' : d.model),
     (model) => ({ model }),
   ),
-  t: vector(
-    3,
-    (d) => d.modeling.translation,
-    (translation) => ({ modeling: { translation } }),
-  ),
-  rot: vector(
-    3,
-    (d) => d.modeling.rotationDeg,
-    (rotationDeg) => ({ modeling: { rotationDeg } }),
-  ),
-  scale: vector(
-    3,
-    (d) => d.modeling.scale,
-    (scale) => ({ modeling: { scale } }),
-  ),
-  M: matrix(
-    (d) => d.modeling.matrix,
-    (m) => ({ modeling: { matrix: m } }),
-  ),
+  // M_object→world as its steps, e.g. steps=t1.9,0.7,0.6;ry-30 (see `writeSteps`).
+  steps: {
+    write: (d, def) => (same(d.modeling.steps, def.modeling.steps) ? null : writeSteps(d.modeling.steps)),
+    read: (t) => {
+      const steps = readSteps(t);
+      return typeof steps === 'string' ? steps : { modeling: { steps } };
+    },
+  },
+  // The fields of links from before the steps: read as T · Rx · Ry · Rz · S, or M as one typed step (state/modelingPatch.ts).
+  t: legacy(3, (translation) => ({ modeling: { translation } })),
+  rot: legacy(3, (rotationDeg) => ({ modeling: { rotationDeg } })),
+  scale: legacy(3, (scale) => ({ modeling: { scale } })),
+  M: legacy(16, (m) => ({ modeling: { matrix: rows(m) } })),
   eye: vector(
     3,
     (d) => d.viewing.eye,
@@ -214,8 +278,8 @@ export function encodeQuery(d: Doc): string {
     const s = p.write(d, def);
     if (s !== null) q.set(k, s);
   }
-  // Readable by hand: keep the commas.
-  return `?${q.toString().replace(/%2C/g, ',')}`;
+  // Readable by hand: keep the commas, and the steps' ";" and "!".
+  return `?${q.toString().replace(/%2C/g, ',').replace(/%3B/g, ';').replace(/%21/g, '!')}`;
 }
 
 export interface DecodedLink {

@@ -1,5 +1,5 @@
 import { test, expect, settle, view, shot, parseShown } from './fixtures';
-import { referenceTrace, type StateLike } from './reference';
+import { referenceTrace, type StateLike, trsOf } from './reference';
 import { modelById, vertexOf, type ModelId } from '../../src/core/models';
 import type { Page } from '@playwright/test';
 
@@ -30,9 +30,9 @@ test('typing a cell rewrites the parameters where the form holds, and every view
     expect(after.equals(all[k]!), `${s} view`).toBe(s === 'object');
   }
   const s = await state(app);
-  expect(s.modeling.translation[0]).toBe(0.5);
-  expect(s.modeling.matrix).toBeNull();
-  await expect(field(app, 'modeling-translation-x')).toHaveValue('0.5');
+  expect(trsOf(s.modeling).translation[0]).toBe(0.5);
+  expect(s.modeling.steps.map((st) => st.kind)).toEqual(['translate', 'rotate', 'rotate', 'rotate', 'scale']);
+  await expect(field(app, 'modeling-step-0-t-x')).toHaveValue('0.5');
   expect((await shot(view(app, 'world'), 'edit-world-after')).equals(before)).toBe(false);
   // The probe table follows: world x against gl-matrix.
   const p = await app.evaluate(() => window.pipeline.probe());
@@ -92,13 +92,13 @@ test('a shear in M and a non-rigid V detach their parameters and say what the ma
   await expect(v.locator('.matrix-kind')).toContainText('not orthonormal');
   await expect(v.locator('.detached')).toBeVisible();
   // A parameter edit reattaches.
-  await typeInto(app, field(app, 'modeling-scale-x'), '-1');
+  await typeInto(app, field(app, 'modeling-step-4-s-x'), '-1');
   await expect(m.locator('.detached')).toBeHidden();
   await expect(m.locator('.matrix-kind')).toContainText('reflection');
   await expect(m.locator('.det')).toContainText('flips handedness');
   // A zero scale is allowed, and flagged: the model is flattened.
-  await typeInto(app, field(app, 'modeling-scale-y'), '0');
-  expect((await state(app)).modeling.scale[1]).toBe(0);
+  await typeInto(app, field(app, 'modeling-step-4-s-y'), '0');
+  expect(trsOf((await state(app)).modeling).scale[1]).toBe(0);
   await expect(m.locator('.matrix-kind')).toContainText('Singular');
 });
 
@@ -128,7 +128,7 @@ test('the keyboard moves through the cells: arrows, Tab; Escape cancels what was
   const box = (await cell(app, 'modeling', 1, 4).boundingBox())!;
   await app.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
   await app.mouse.wheel(0, -100);
-  await expect.poll(async () => (await state(app)).modeling.translation[0]).toBeCloseTo(2.0, 9);
+  await expect.poll(async () => trsOf((await state(app)).modeling).translation[0]).toBeCloseTo(2.0, 9);
   // A vertical drag scrubs it: 20 px up is 5 steps of 0.1 (a step per 4 px), committed on release as one undo step.
   const x = box.x + box.width / 2,
     y = box.y + box.height / 2;
@@ -136,10 +136,10 @@ test('the keyboard moves through the cells: arrows, Tab; Escape cancels what was
   await app.mouse.down();
   for (let k = 1; k <= 5; k++) await app.mouse.move(x, y - 4 * k);
   await app.mouse.up();
-  await expect.poll(async () => (await state(app)).modeling.translation[0]).toBeCloseTo(2.5, 9);
+  await expect.poll(async () => trsOf((await state(app)).modeling).translation[0]).toBeCloseTo(2.5, 9);
   await app.locator('body').click({ position: { x: 5, y: 5 } });
   await app.keyboard.press('Control+z');
-  await expect.poll(async () => (await state(app)).modeling.translation[0]).toBeCloseTo(2.0, 9);
+  await expect.poll(async () => trsOf((await state(app)).modeling).translation[0]).toBeCloseTo(2.0, 9);
 });
 
 test('undo and redo by keys and buttons; a slider drag is one step; reset', async ({ app }) => {
@@ -198,7 +198,7 @@ const BAD: [string, string, string, RegExp][] = [
   ['projection-perspective-near', '', 'an empty field', /Type a number/],
   ['projection-perspective-near', 'NaN', 'NaN', /finite number, not NaN/],
   ['projection-perspective-far', 'Infinity', 'Infinity', /finite number, not Infinity/],
-  ['modeling-translation-x', '2e6', 'a magnitude beyond 1e6', /too large/],
+  ['modeling-step-0-t-x', '2e6', 'a magnitude beyond 1e6', /too large/],
   ['projection-perspective-near', '0', 'n = 0', /n must be greater than 0/],
   ['projection-perspective-near', '-1', 'n < 0', /n must be greater than 0/],
   ['projection-perspective-near', '10', 'n = f', /n must be less than f/],
@@ -226,16 +226,16 @@ test('a key on a slider right after an edit, before the panels have followed it,
   });
   await app.keyboard.press('ArrowRight');
   await settle(app);
-  expect((await state(app)).modeling.translation[0]).toBeCloseTo(2.05, 9);
+  expect(trsOf((await state(app)).modeling).translation[0]).toBeCloseTo(2.05, 9);
   // The same for a field: focused and typed into at its end, it starts from the store's value.
-  const ty = field(app, 'modeling-translation-y');
+  const ty = field(app, 'modeling-step-0-t-y');
   await app.evaluate(() => window.pipeline.setState({ modeling: { translation: [2.05, 0.75, 0] } }));
   await ty.focus();
   await app.keyboard.press('End');
   await app.keyboard.type('5');
   await app.keyboard.press('Enter');
   await settle(app);
-  expect((await state(app)).modeling.translation[1]).toBe(0.755);
+  expect(trsOf((await state(app)).modeling).translation[1]).toBe(0.755);
 });
 
 test('every bad input gets a message beside its field, and the state does not change', async ({ app }) => {

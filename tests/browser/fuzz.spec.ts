@@ -211,7 +211,9 @@ test('10,000 random and hostile inputs through the link, setState, postMessage a
           const after = window.pipeline.getState();
           if (!r.ok && JSON.stringify(after) !== before) out.push(`refused, yet changed: ${JSON.stringify(p)}`);
           const t = (p as { modeling?: { translation?: unknown } } | null)?.modeling?.translation;
-          if (r.ok && Array.isArray(t) && JSON.stringify(after.modeling.translation) !== JSON.stringify(t))
+          // The API's old field t is read as the first of the five steps, T.
+          const first = after.modeling.steps[0] as { by?: number[] } | undefined;
+          if (r.ok && Array.isArray(t) && JSON.stringify(first?.by) !== JSON.stringify(t))
             out.push(`accepted, not applied: ${JSON.stringify(p)}`);
         }
         return out;
@@ -339,10 +341,11 @@ test('10,000 random and hostile inputs through the link, setState, postMessage a
           cell.dispatchEvent(new Event('input', { bubbles: true }));
           cell.dispatchEvent(new KeyboardEvent('keydown', { key: 'Enter', bubbles: true }));
           const s = window.pipeline.getState();
-          // A number in t_x's cell is t_x: a parameter while M has them, the typed matrix's row 1, column 4 once a shear detached it.
+          // A number in t_x's cell is t_x: T's while M is T · R · S, the typed step's row 1, column 4 once a shear made M one.
           if (stage === 'modeling' && k === 3 && /^-?\d+(\.\d+)?$/.test(text)) {
             checked++;
-            const got = s.modeling.matrix === null ? s.modeling.translation[0] : s.modeling.matrix[0]![3]!;
+            const first = s.modeling.steps[0]!;
+            const got = first.kind === 'matrix' ? first.rows[0]![3]! : (first as { by: number[] }).by[0]!;
             if (Math.abs(got - Number(text)) > 1e-9) out.push(`t_x cell ${text} gave ${got}`);
           }
         }

@@ -1,6 +1,7 @@
 import { test, expect, settle, view, shot, findColor, HANDLE_COLORS } from './fixtures';
 import type { Locator, Page } from '@playwright/test';
 import { Euler, Quaternion } from 'three';
+import { trsOf } from './reference';
 
 const { near: NEAR, far: FAR, fovy: FOVY, eye: EYE } = HANDLE_COLORS; // (dragging by touch: touch.spec.ts)
 
@@ -84,20 +85,20 @@ test.describe('at 1920 × 1080', () => {
     const v = view(app, 'world');
     // TransformControls draws its x arrow in pure red.
     const arrow = await handle(app, v, '#ff0000', 'gizmo-x');
-    const t0 = (await state(app)).modeling.translation;
+    const t0 = trsOf((await state(app)).modeling).translation;
     await app.mouse.move(arrow.x, arrow.y);
     await app.mouse.down();
     for (let k = 1; k <= 6; k++) await app.mouse.move(arrow.x + 8 * k, arrow.y + 3 * k);
     await expect(v.locator('.label.handle-readout')).toHaveText(/^t = \(/);
     await app.mouse.up();
     await settle(app);
-    const t1 = (await state(app)).modeling.translation;
+    const t1 = trsOf((await state(app)).modeling).translation;
     expect(t1[0]).not.toBeCloseTo(t0[0], 3);
     expect(t1[1]).toBeCloseTo(t0[1], 9); // moved along x only
     expect(t1[2]).toBeCloseTo(t0[2], 9);
-    await expect(app.locator('#modeling-translation-x')).toHaveValue(String(Number(t1[0].toFixed(6))));
+    await expect(app.locator('#modeling-step-0-t-x')).toHaveValue(String(Number(t1[0].toFixed(6))));
     await app.keyboard.press('Control+z');
-    expect((await state(app)).modeling.translation).toEqual(t0);
+    expect(trsOf((await state(app)).modeling).translation).toEqual(t0);
     // Rotate mode by its button.
     await v.getByRole('button', { name: 'Rotate' }).click();
     await expect(v.getByRole('button', { name: 'Rotate' })).toHaveAttribute('aria-pressed', 'true');
@@ -140,10 +141,10 @@ test.describe('at 1920 × 1080', () => {
       await app.mouse.up();
       await settle(app);
     };
-    const m0 = (await state(app)).modeling;
+    const m0 = trsOf((await state(app)).modeling);
     await v.getByRole('button', { name: 'Rotate' }).click();
     await drag('gizmo-rotate-x', true);
-    const r = (await state(app)).modeling;
+    const r = trsOf((await state(app)).modeling);
     // The turn from before to after (three.js's quaternions of the XYZ Euler angles) is about the world's x axis (the gizmo's rings are the world's).
     const q = (deg: number[]) =>
       new Quaternion().setFromEuler(
@@ -155,16 +156,16 @@ test.describe('at 1920 × 1080', () => {
     expect(Math.abs(turn.x) / Math.sin(angle / 2), 'about x').toBeCloseTo(1, 6);
     expect(r.translation).toEqual(m0.translation);
     await app.keyboard.press('Control+z');
-    expect((await state(app)).modeling.rotationDeg).toEqual(m0.rotationDeg);
+    expect(trsOf((await state(app)).modeling).rotationDeg).toEqual(m0.rotationDeg);
     await v.getByRole('button', { name: 'Scale' }).click();
     await expect(v.getByRole('button', { name: 'Scale' })).toHaveAttribute('aria-pressed', 'true');
     await drag('gizmo-scale-x', false);
-    const sc = (await state(app)).modeling;
+    const sc = trsOf((await state(app)).modeling);
     expect(Math.abs(sc.scale[0] - m0.scale[0]), 'scaled in x').toBeGreaterThan(0.01);
     expect(sc.scale[1]).toBeCloseTo(m0.scale[1], 9);
     expect(sc.scale[2]).toBeCloseTo(m0.scale[2], 9);
     await app.keyboard.press('Control+z');
-    expect((await state(app)).modeling.scale).toEqual(m0.scale);
+    expect(trsOf((await state(app)).modeling).scale).toEqual(m0.scale);
   });
 });
 

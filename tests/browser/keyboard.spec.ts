@@ -4,6 +4,7 @@
  */
 import type { Page } from '@playwright/test';
 import { test, expect, settle, view, shot, parseShown, pngDiff, shiftOf } from './fixtures';
+import { trsOf } from './reference';
 
 /** Press Tab until the focused element matches `selector` (at most `max` presses); fails if it is never reached. */
 async function tabTo(page: Page, selector: string, max = 400): Promise<void> {
@@ -73,19 +74,19 @@ test('a lesson by keyboard alone: model, probe, parameters, a matrix cell, the v
   await expect.poll(async () => (await state()).projection.perspective.near).toBe(0.5);
 
   // 4. A matrix cell: the modeling matrix's translation in x (row 1, column 4).
-  const tx = (await state()).modeling.translation[0];
+  const tx = trsOf((await state()).modeling).translation[0];
   await tabTo(app, 'table.matrix[data-matrix="modeling"] input.cell[aria-label*="row 1, column 4"]');
   expect(await focusVisible(app)).toBe(true);
   await app.keyboard.press('Control+A');
   await app.keyboard.type('0.75');
   await app.keyboard.press('Enter');
-  await expect.poll(async () => (await state()).modeling.translation[0]).toBeCloseTo(0.75, 9);
+  await expect.poll(async () => trsOf((await state()).modeling).translation[0]).toBeCloseTo(0.75, 9);
 
   // 5. Undo the cell by keys.
   await app.keyboard.press('Escape');
   await app.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
   await app.keyboard.press('Control+z');
-  await expect.poll(async () => (await state()).modeling.translation[0]).toBe(tx);
+  await expect.poll(async () => trsOf((await state()).modeling).translation[0]).toBe(tx);
 
   // 6. Turn the world view with the arrow keys, zoom with +, and go back with Home (which frames what the view shows now).
   const world = view(app, 'world');

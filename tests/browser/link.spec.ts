@@ -1,5 +1,6 @@
 import { expect, watchedTest as test, pixelStats, pngDiff, settle, openMenu } from './fixtures';
 import { writeFileSync } from 'node:fs';
+import { trsOf } from './reference';
 
 const ready = async (page: import('@playwright/test').Page) => {
   await page.waitForFunction(() => typeof window.pipeline?.getState === 'function');
@@ -32,7 +33,7 @@ test('unknown and invalid parameters are named in a notice that can be dismissed
   await expect(notice.locator('li[data-param="near"]')).toContainText('less than f');
   await expect(notice.locator('li[data-param="bogus"]')).toContainText('not a setting');
   const s = await page.evaluate(() => window.pipeline.getState());
-  expect(s.modeling.translation).toEqual([1, 2, 3]);
+  expect(trsOf(s.modeling).translation).toEqual([1, 2, 3]);
   expect(s.projection.perspective.near).toBe(1.5);
   await notice.getByRole('button', { name: 'Dismiss this notice' }).click();
   await expect(notice).toBeHidden();

@@ -2,13 +2,19 @@
  * The independent reference for the browser tests: the pipeline computed
  * from a state with gl-matrix and three.js, never with the app's own core.
  */
-import { mat4, vec4 } from 'gl-matrix';
-import { Euler, Matrix4, Quaternion, Vector3 } from 'three';
+import { mat4, vec3, vec4 } from 'gl-matrix';
+import { Matrix4 } from 'three';
 
 const DEG = Math.PI / 180;
 
+/** A modeling step as the document holds it (src/core/modeling.ts), read here without the app's code. */
+export type StepLike =
+  | { kind: 'translate' | 'scale'; by: readonly number[]; on?: boolean }
+  | { kind: 'rotate'; axis: 'x' | 'y' | 'z' | readonly number[]; deg: number; on?: boolean }
+  | { kind: 'matrix'; rows: readonly (readonly number[])[]; on?: boolean };
+
 export interface StateLike {
-  modeling: { translation: number[]; rotationDeg: number[]; scale: number[]; matrix: number[][] | null };
+  modeling: { steps: readonly StepLike[] };
   viewing: { eye: number[]; target: number[]; up: number[]; matrix?: number[][] | null };
   projection: {
     kind: 'perspective' | 'orthographic' | 'frustum';
@@ -44,18 +50,28 @@ type Sixteen = [
 /** A matrix typed in rows, column-major (three.js's Matrix4.set takes rows). */
 const typed = (r: number[][]) => new Matrix4().set(...(r.flat() as Sixteen)).elements;
 
+const AXIS = { x: [1, 0, 0], y: [0, 1, 0], z: [0, 0, 1] } as const;
+/**
+ * M_object→world by gl-matrix, one call per step in written order, as code
+ * calls them: mat4.translate(m, m, t) is m · T(t), and so on; a step that is off is skipped.
+ */
+export function glMatrixProduct(steps: readonly StepLike[]): Float64Array {
+  const m = mat4.identity(f64()) as Float64Array;
+  for (const s of steps) {
+    if (s.on === false) continue;
+    if (s.kind === 'translate') mat4.translate(m, m, s.by as vec3);
+    else if (s.kind === 'scale') mat4.scale(m, m, s.by as vec3);
+    else if (s.kind === 'rotate') {
+      const a = typeof s.axis === 'string' ? AXIS[s.axis] : s.axis;
+      mat4.rotate(m, m, s.deg * DEG, vec3.normalize(vec3.create(), a as vec3));
+    } else if (s.kind === 'matrix') mat4.multiply(m, m, typed(s.rows.map((r) => [...r])));
+  }
+  return m;
+}
+
 /** The four stage matrices, column-major, from gl-matrix and three.js; a stage's typed matrix as it is typed. */
 export function referenceMatrices(s: StateLike) {
-  const m = s.modeling;
-  const model = m.matrix
-    ? typed(m.matrix)
-    : new Matrix4().compose(
-        new Vector3(...m.translation),
-        new Quaternion().setFromEuler(
-          new Euler(m.rotationDeg[0]! * DEG, m.rotationDeg[1]! * DEG, m.rotationDeg[2]! * DEG, 'XYZ'),
-        ),
-        new Vector3(...m.scale),
-      ).elements;
+  const model = Array.from(glMatrixProduct(s.modeling.steps));
   const view = s.viewing.matrix
     ? typed(s.viewing.matrix)
     : mat4.lookAt(f64(), s.viewing.eye, s.viewing.target, s.viewing.up);
@@ -159,4 +175,15 @@ export function fittedByHand(positions: number[][], k: number): number[] {
   const hi = [0, 1, 2].map((a) => Math.max(...positions.map((p) => p[a]!)));
   const scale = 2 / Math.max(...hi.map((h, a) => h - lo[a]!));
   return positions[k]!.map((v, a) => (v - (lo[a]! + hi[a]!) / 2) * scale);
+}
+
+/** t, the three angles and s of a modeling stage that is the five steps T · Rx · Ry · Rz · S (undefined where it is not). */
+type V3 = [number, number, number];
+export function trsOf(modeling: { steps: readonly StepLike[] }) {
+  const s = modeling.steps as readonly { by?: number[]; deg?: number }[];
+  return {
+    translation: s[0]?.by as V3,
+    rotationDeg: [s[1]?.deg, s[2]?.deg, s[3]?.deg] as V3,
+    scale: s[4]?.by as V3,
+  };
 }

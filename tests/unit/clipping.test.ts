@@ -137,19 +137,14 @@ describe('clipping a whole model', () => {
   it('keeps a cube inside the frustum whole, and cuts one that crosses the near plane to the eye', () => {
     const doc = defaultDocument();
     doc.model = 'cube';
-    doc.modeling = { translation: [0, 0.2, 0], rotationDeg: [0, 0, 0], scale: [0.3, 0.3, 0.3], matrix: null };
+    doc.modeling = trsModeling([0, 0.2, 0], [0, 0, 0], [0.3, 0.3, 0.3]);
     const r = computePipeline(doc);
     if (!r.ok) throw new Error();
     const inside = clipMesh(numberedCube(), r.pipeline.clipFromObject, 'NO');
     expect([inside.cut, inside.dropped, inside.made.length, inside.behindEye]).toEqual([0, 0, 0, 0]);
     expect(inside.ndc.length).toBe(12 * 3 * 3);
     // Put the cube around the eye: part of it behind the camera (w ≤ 0), cut at the near plane.
-    doc.modeling = {
-      translation: [...doc.viewing.eye] as [number, number, number],
-      rotationDeg: [0, 0, 0],
-      scale: [1, 1, 1],
-      matrix: null,
-    };
+    doc.modeling = trsModeling(doc.viewing.eye, [0, 0, 0], [1, 1, 1]);
     const r2 = computePipeline(doc);
     if (!r2.ok) throw new Error();
     const around = clipMesh(numberedCube(), r2.pipeline.clipFromObject, 'NO');
@@ -162,6 +157,7 @@ describe('clipping a whole model', () => {
 });
 
 import { checkerPlane, modelById } from '../../src/core/models';
+import { trsModeling } from './helpers';
 
 describe('clipping a whole model: attributes and the quick paths', () => {
   it('a cut corner of the checker plane gets the texture coordinates of its place along the edge (worked by hand)', () => {

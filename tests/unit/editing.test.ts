@@ -5,6 +5,7 @@ import { createStore } from '../../src/state/store';
 import { patchForMatrix, toParametric } from '../../src/state/editing';
 import { defaultDocument } from '../../src/state/document';
 import type { Rows } from '../../src/core/mat4';
+import { trsOf } from './helpers';
 
 const DEG = Math.PI / 180;
 const rowsOf = (m: ArrayLike<number>): Rows =>
@@ -83,8 +84,10 @@ describe('cell edits: parameters follow where the form holds', () => {
     const r = patchForMatrix(doc, 'modeling', rowsOf(m));
     expect('patch' in r).toBe(true);
     if (!('patch' in r)) return;
-    const mod = r.patch.modeling as { translation: number[]; rotationDeg: number[]; scale: number[]; matrix: null };
-    expect(mod.matrix).toBeNull();
+    // The five steps T · Rx · Ry · Rz · S again, with the values gl-matrix put in.
+    const patched = r.patch.modeling as Parameters<typeof trsOf>[0];
+    expect(patched.steps.map((st) => st.kind)).toEqual(['translate', 'rotate', 'rotate', 'rotate', 'scale']);
+    const mod = trsOf(patched) as { translation: number[]; rotationDeg: number[]; scale: number[] };
     expect(mod.translation.map((v) => +v.toFixed(5))).toEqual([1, 2, 3]);
     expect(mod.rotationDeg.map((v) => +v.toFixed(4) + 0)).toEqual([0, 30, 0]);
     expect(mod.scale.map((v) => +v.toFixed(5))).toEqual([2, 2, 2]);
@@ -101,10 +104,17 @@ describe('cell edits: parameters follow where the form holds', () => {
     const r = patchForMatrix(s.doc.value, 'modeling', rows);
     if (!('patch' in r)) throw new Error('expected a patch');
     expect(s.setState(r.patch)).toEqual({ ok: true });
-    expect(s.doc.value.modeling.matrix).toEqual(rows);
+    // A shear no translate · rotate · scale gives: one typed matrix step, as typed.
+    expect(s.doc.value.modeling.steps).toEqual([{ kind: 'matrix', rows }]);
     expect(s.setState(toParametric(s.doc.value, 'modeling'))).toEqual({ ok: true });
-    expect(s.doc.value.modeling.matrix).toBeNull();
-    expect(s.doc.value.modeling.scale[0]).toBeCloseTo(1, 12);
+    expect(s.doc.value.modeling.steps.map((st) => st.kind)).toEqual([
+      'translate',
+      'rotate',
+      'rotate',
+      'rotate',
+      'scale',
+    ]);
+    expect(trsOf(s.doc.value.modeling).scale![0]).toBeCloseTo(1, 12);
   });
 
   it('a projection cell edit keeps the perspective form and rewrites n and f; an oblique one detaches', () => {

@@ -22,3 +22,19 @@ export function expectRows(actual: number[][], expected: number[][], digits = 4)
 
 /** A fresh float64 gl-matrix output array. */
 export const out16 = () => new Float64Array(16);
+
+type V3 = [number, number, number];
+/** The modeling stage as the five steps T(t) · Rx · Ry · Rz · S(s), written out here (not built by the code under test). */
+export function trsModeling(translation: readonly number[], rotationDeg: readonly number[], scale: readonly number[]) {
+  return {
+    steps: [
+      { kind: 'translate' as const, by: [...translation] as V3 },
+      { kind: 'rotate' as const, axis: 'x' as const, deg: rotationDeg[0]! },
+      { kind: 'rotate' as const, axis: 'y' as const, deg: rotationDeg[1]! },
+      { kind: 'rotate' as const, axis: 'z' as const, deg: rotationDeg[2]! },
+      { kind: 'scale' as const, by: [...scale] as V3 },
+    ],
+  };
+}
+
+export { trsOf } from '../browser/reference';

@@ -15,11 +15,11 @@ import { diagnose, mistakeMessage, mistakenAnswers, type Asked } from '../../src
 import { makeExercise, type Exercise } from '../../src/core/practice';
 import { practicePipeline } from '../../src/core/practiceScene';
 import { checkAnswer } from '../../src/core/practiceCheck';
-import { out16 } from './helpers';
+import { out16, trsModeling } from './helpers';
 
 /** A scene in round numbers: M a translation, the eye at (1, 2, 5) looking at (0, 0.5, 0), θ_fovy = 60°, a = 1.5, n = 1, f = 10, a 600 × 400 viewport at (50, 30), OpenGL. */
 const scene: PipelineParams = {
-  modeling: { translation: [0.5, -0.5, 1], rotationDeg: [0, 0, 0], scale: [1, 1, 1], matrix: null },
+  modeling: trsModeling([0.5, -0.5, 1], [0, 0, 0], [1, 1, 1]),
   viewing: { eye: [1, 2, 5], target: [0, 0.5, 0], up: [0, 1, 0], matrix: null },
   projection: {
     kind: 'perspective',
@@ -300,7 +300,7 @@ describe('clipping judged under a mistake', () => {
       for (let k = 0; k < 8 && !found; k++) {
         const [x, y, z, w] = apply(mul(P, V, Mt), [...cube(k), 1]);
         if (w! > 0 && y! > w! && Math.abs(x!) <= w! && Math.abs(z!) <= w!)
-          found = { s: { ...scene, modeling: { ...scene.modeling, translation: [0, ty, 0] } }, k };
+          found = { s: { ...scene, modeling: trsModeling([0, ty, 0], [0, 0, 0], [1, 1, 1]) }, k };
       }
     }
     expect(found).not.toBeNull();

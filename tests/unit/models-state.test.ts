@@ -9,6 +9,7 @@ import { SPACES } from '../../src/core/spaces';
 import { signal } from '@preact/signals-core';
 import { defaultDisplay } from '../../src/state/display';
 import { formatNumber } from '../../src/ui/format';
+import { trsOf } from './helpers';
 
 /** Signed volume of a closed triangle mesh: positive when every triangle is counter-clockwise seen from outside. */
 function signedVolume(m: Model): number {
@@ -102,7 +103,8 @@ describe('store and API', () => {
     expect(r.ok).toBe(false);
     expect(store.doc.value).toBe(before);
     expect(store.setState({ modeling: { translation: [9, 9, 9] } })).toEqual({ ok: true });
-    expect(store.doc.value.modeling.translation).toEqual([9, 9, 9]);
+    // The API's old field is read as the five steps, t in the first.
+    expect(trsOf(store.doc.value.modeling).translation).toEqual([9, 9, 9]);
   });
 
   it('switching to a model with fewer vertices takes vertex 0 unless a probe is given', () => {

@@ -5,12 +5,15 @@ import { isFiniteMatrix } from '../../src/core/mat4';
 import { computePipeline, trace, type Pipeline, type PipelineParams } from '../../src/core/pipeline';
 import { clipVolumeCorners, unprojectedCorners } from '../../src/core/volume';
 import { ndcFromClip } from '../../src/core/division';
+import { trsModeling, trsOf } from './helpers';
+
+type V3 = [number, number, number];
 
 const DEG = Math.PI / 180;
 
 function params(over: Partial<PipelineParams> = {}): PipelineParams {
   return {
-    modeling: { translation: [0.5, 0.25, -1], rotationDeg: [10, 35, -5], scale: [1, 1.5, 0.75], matrix: null },
+    modeling: trsModeling([0.5, 0.25, -1], [10, 35, -5], [1, 1.5, 0.75]),
     viewing: { eye: [4, 3, 6], target: [0, 0, 0], up: [0, 1, 0], matrix: null },
     projection: {
       kind: 'perspective',
@@ -33,7 +36,7 @@ function ok(p: PipelineParams): Pipeline {
 
 /** The same scene built with three.js objects: the independent reference for a trace. */
 function threeReference(p: PipelineParams, point: [number, number, number]) {
-  const m = p.modeling;
+  const m = trsOf(p.modeling) as { translation: V3; rotationDeg: V3; scale: V3 };
   const model = new Matrix4().compose(
     new Vector3(...m.translation),
     new Quaternion().setFromEuler(
@@ -99,9 +102,7 @@ describe('trace through all six spaces', () => {
   });
 
   it('a point behind the eye has w ≤ 0 and no NDC or screen coordinates', () => {
-    const pl = ok(
-      params({ modeling: { translation: [8, 6, 12], rotationDeg: [0, 0, 0], scale: [1, 1, 1], matrix: null } }),
-    );
+    const pl = ok(params({ modeling: trsModeling([8, 6, 12], [0, 0, 0], [1, 1, 1]) }));
     const t = trace(pl, [0, 0, 0]); // (8, 6, 12) lies behind the eye at (4, 3, 6) looking at the origin
     expect(t.clip[3]).toBeLessThan(0);
     expect(t.ndc).toBeNull();
@@ -135,9 +136,7 @@ describe('determinants and handedness', () => {
   });
 
   it('a reflection in M flips the model’s frame (det M < 0), not the world’s', () => {
-    const pl = ok(
-      params({ modeling: { translation: [0, 0, 0], rotationDeg: [0, 0, 0], scale: [1, 1, -1], matrix: null } }),
-    );
+    const pl = ok(params({ modeling: trsModeling([0, 0, 0], [0, 0, 0], [1, 1, -1]) }));
     expect(pl.det.modeling).toBeCloseTo(-1, 12);
     expect(pl.modelFrameInWorld).toBe('left');
     expect(pl.handedness.world).toBe('right');
@@ -279,18 +278,35 @@ describe('validation: every bad parameter is named, and nothing non-finite comes
     ['h_s < 0', (p) => (p.viewport.height = -5), 'viewport.height', /greater than 0 pixels/],
     ['n_s outside [0, 1]', (p) => (p.viewport.near = 2), 'viewport.near', /between 0 and 1/],
     ['NaN', (p) => (p.viewing.eye = [NaN, 0, 0]), 'viewing.eye.0', /NaN/],
-    ['Infinity', (p) => (p.modeling.translation = [0, Infinity, 0]), 'modeling.translation.1', /finite/],
-    ['too large', (p) => (p.modeling.scale = [1e9, 1, 1]), 'modeling.scale.0', /too large/],
+    [
+      'Infinity',
+      (p) => (p.modeling = trsModeling([0, Infinity, 0], [0, 0, 0], [1, 1, 1])),
+      'modeling.steps.0.by.1',
+      /finite/,
+    ],
+    [
+      'too large',
+      (p) => (p.modeling = trsModeling([0, 0, 0], [0, 0, 0], [1e9, 1, 1])),
+      'modeling.steps.4.by.0',
+      /too large/,
+    ],
     [
       'a non-affine M',
       (p) =>
-        (p.modeling.matrix = [
-          [1, 0, 0, 0],
-          [0, 1, 0, 0],
-          [0, 0, 1, 0],
-          [0, 0, 1, 0],
-        ]),
-      'modeling.matrix.3',
+        (p.modeling = {
+          steps: [
+            {
+              kind: 'matrix',
+              rows: [
+                [1, 0, 0, 0],
+                [0, 1, 0, 0],
+                [0, 0, 1, 0],
+                [0, 0, 1, 0],
+              ],
+            },
+          ],
+        }),
+      'modeling.steps.0.rows.3',
       /affine/,
     ],
     // A view volume too thin for the GPU's 32-bit floats: 2 / (t − b) = 7.9 · 10¹⁴⁷ put −∞ into the clipped mesh (found by the fuzz test).
@@ -392,7 +408,7 @@ describe('validation: every bad parameter is named, and nothing non-finite comes
         (n, kind) => {
           runs++;
           const p = params();
-          p.modeling.translation = [n[0]!, n[1]!, n[2]!];
+          p.modeling = trsModeling([n[0]!, n[1]!, n[2]!], [10, 35, -5], [1, 1.5, 0.75]);
           p.viewing.eye = [n[3]!, n[4]!, n[5]!];
           p.projection.kind = kind as never;
           p.projection.perspective = { fovyDeg: n[6]!, aspect: n[7]!, near: n[8]!, far: n[9]! };

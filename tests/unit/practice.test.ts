@@ -30,7 +30,9 @@ import {
 } from '../../src/core/practice';
 import { checkAnswer, checkNumbers, answerParts } from '../../src/core/practiceCheck';
 import { MIN_WRONG_PX } from '../../src/core/practiceRepair';
-import { out16 } from './helpers';
+import { out16, trsOf } from './helpers';
+
+type V3 = [number, number, number];
 
 const DEG = Math.PI / 180;
 /** A float64 gl-matrix 4-vector (its vec4.create() is float32). */
@@ -41,14 +43,11 @@ const levels = fc.constantFrom(...LEVELS);
 /** M_object→world and M_world→view of a scene's parameters, from three.js (an Object3D, a camera looking at the target). */
 function threeModelView(p: PracticeScene['params']) {
   const o = new Object3D();
-  o.position.set(...p.modeling.translation);
-  o.rotation.set(
-    p.modeling.rotationDeg[0] * DEG,
-    p.modeling.rotationDeg[1] * DEG,
-    p.modeling.rotationDeg[2] * DEG,
-    'XYZ',
-  );
-  o.scale.set(...p.modeling.scale);
+  // A posed scene's M is the five steps T · Rx · Ry · Rz · S: three.js's position, Euler XYZ and scale.
+  const m = trsOf(p.modeling) as { translation: V3; rotationDeg: V3; scale: V3 };
+  o.position.set(...m.translation);
+  o.rotation.set(m.rotationDeg[0] * DEG, m.rotationDeg[1] * DEG, m.rotationDeg[2] * DEG, 'XYZ');
+  o.scale.set(...m.scale);
   o.updateMatrix();
   const cam = new PerspectiveCamera();
   cam.position.set(...p.viewing.eye);
@@ -153,7 +152,7 @@ describe('practice scenes', () => {
         const s = practiceScene(seed, 1);
         expect(s.params.viewing.eye).toEqual([0, 0, 0]);
         expect(s.params.projection.perspective.fovyDeg).toBe(90);
-        expect(s.params.modeling.translation.every(Number.isInteger)).toBe(true);
+        expect(trsOf(s.params.modeling).translation!.every(Number.isInteger)).toBe(true);
       }),
     );
   });
@@ -501,10 +500,12 @@ describe('repair: one wrong cell, found and fixed', () => {
         const r = ex.repair!;
         if (level === 1) expect(r.stage).toBe('projection');
         const s = ex.scene;
-        expect(s.params[r.stage].matrix).toEqual(r.wrong);
-        // The right matrix, by the references: three.js's Object3D and camera, gl-matrix's projection.
-        const { P } = reference({ ...s, params: { ...s.params, [r.stage]: { ...s.params[r.stage], matrix: null } } });
-        const { o, cam } = threeModelView(s.params);
+        // The posed scene has the wrong matrix typed in: M_object→world as its one typed step, the others as the stage's matrix.
+        if (r.stage === 'modeling') expect(s.params.modeling.steps).toEqual([{ kind: 'matrix', rows: r.wrong }]);
+        else expect(s.params[r.stage].matrix).toEqual(r.wrong);
+        // The right matrix, by the references (three.js's Object3D and camera, gl-matrix's projection) from the scene before it was typed.
+        const { P } = reference({ ...s, params: r.params });
+        const { o, cam } = threeModelView(r.params);
         const e =
           r.stage === 'modeling' ? o.matrix.elements : r.stage === 'viewing' ? cam.matrixWorldInverse.elements : P;
         for (let i = 0; i < 4; i++)
@@ -515,7 +516,10 @@ describe('repair: one wrong cell, found and fixed', () => {
           .filter(Boolean);
         expect(changed).toEqual([r.cell]);
         expect(
-          farthest(referencePicture(s, r.stage, r.wrong), referencePicture(s, r.stage, r.right)),
+          farthest(
+            referencePicture({ ...s, params: r.params }, r.stage, r.wrong),
+            referencePicture({ ...s, params: r.params }, r.stage, r.right),
+          ),
         ).toBeGreaterThanOrEqual(MIN_WRONG_PX);
       }),
       { numRuns: 60 },
@@ -531,7 +535,10 @@ describe('repair: one wrong cell, found and fixed', () => {
           row.map((v, j) => (i === r.cell[0] && j === r.cell[1] ? r.right[i]![j]! : v)),
         );
         expect(
-          farthest(referencePicture(ex.scene, r.stage, fixed), referencePicture(ex.scene, r.stage, r.right)),
+          farthest(
+            referencePicture({ ...ex.scene, params: r.params }, r.stage, fixed),
+            referencePicture({ ...ex.scene, params: r.params }, r.stage, r.right),
+          ),
         ).toBeLessThan(1e-9);
         expect(checkAnswer(ex, { matrix: fixed as never }).correct).toBe(true);
         expect(checkAnswer(ex, { matrix: r.wrong }).correct).toBe(false);
@@ -545,7 +552,7 @@ describe('repair: one wrong cell, found and fixed', () => {
       fc.property(seeds, levels, (seed, level) => {
         const ex = makeExercise('repair', seed, level);
         const r = ex.repair!;
-        const target = referencePicture(ex.scene, r.stage, r.right);
+        const target = referencePicture({ ...ex.scene, params: r.params }, r.stage, r.right);
         const vp = ex.scene.params.viewport;
         const api = API_INFO[ex.scene.params.api!];
         const flip = api.windowYDown !== api.ndcYDown;
@@ -558,8 +565,8 @@ describe('repair: one wrong cell, found and fixed', () => {
           if (i === r.cell[0] && j === r.cell[1]) continue;
           // Clip coordinates are affine in the cell: clip(c₀ + u) = clip(c₀) + u·g; solve each vertex's x_ndc or y_ndc = target's for u.
           const c0 = r.wrong[i]![j]!;
-          const a = referencePicture(ex.scene, r.stage, rowsWith(i, j, c0));
-          const b = referencePicture(ex.scene, r.stage, rowsWith(i, j, c0 + 1));
+          const a = referencePicture({ ...ex.scene, params: r.params }, r.stage, rowsWith(i, j, c0));
+          const b = referencePicture({ ...ex.scene, params: r.params }, r.stage, rowsWith(i, j, c0 + 1));
           const tries: number[] = [];
           target.forEach((t, k) => {
             if (!t || !a[k] || !b[k]) return;
@@ -575,7 +582,9 @@ describe('repair: one wrong cell, found and fixed', () => {
             }
           });
           for (const v of tries)
-            expect(farthest(referencePicture(ex.scene, r.stage, rowsWith(i, j, v)), target)).toBeGreaterThan(3);
+            expect(
+              farthest(referencePicture({ ...ex.scene, params: r.params }, r.stage, rowsWith(i, j, v)), target),
+            ).toBeGreaterThan(3);
         }
       }),
       { numRuns: 40 },

@@ -6,6 +6,7 @@ import { createStore } from '../../src/state/store';
 import { defaultDocument } from '../../src/state/document';
 import { setShaderEngine } from '../../src/state/shaderEngine';
 import { createShaderEngine } from '../../src/render/shaderRun';
+import { trsOf } from './helpers';
 
 // The page's engine; without a GPU (here) it checks a shader as text only.
 setShaderEngine(createShaderEngine());
@@ -86,12 +87,12 @@ describe('the document in the URL', () => {
     expect(by.near).toMatch(/less than f/);
     expect(by.eye).toMatch(/needs 3 numbers/);
     expect(by.model).toMatch(/must be one of letter-f, cube/);
-    expect(s.doc.value.modeling.translation).toEqual([1, 2, 3]); // the valid one is applied
+    expect(trsOf(s.doc.value.modeling).translation).toEqual([1, 2, 3]); // the valid one is applied
     expect(s.doc.value.projection.perspective.near).toBe(1.5); // the default stands
     expect(({} as Record<string, unknown>).x).toBeUndefined();
   });
 
-  it('a typed matrix travels as 16 numbers row by row', () => {
+  it('a typed matrix of an old link (M=, 16 numbers row by row) is one typed step, written as the step', () => {
     const a = createStore();
     const rows = [
       [1, 0.5, 0, 0],
@@ -101,10 +102,13 @@ describe('the document in the URL', () => {
     ];
     a.setState({ modeling: { matrix: rows } });
     const q = encodeQuery(a.doc.value);
-    expect(q).toContain('M=1,0.5,0,0,0,1,0,0,0,0,1,0,0,0,0,1');
+    expect(q).toContain('steps=m1,0.5,0,0,0,1,0,0,0,0,1,0');
     const b = createStore();
-    applyLink(b.setState, decodeQuery(q));
-    expect(b.doc.value.modeling.matrix).toEqual(rows);
+    applyLink(b.setState, decodeQuery('?M=1,0.5,0,0,0,1,0,0,0,0,1,0,0,0,0,1'));
+    expect(b.doc.value.modeling.steps).toEqual([{ kind: 'matrix', rows }]);
+    const c = createStore();
+    applyLink(c.setState, decodeQuery(q));
+    expect(c.doc.value.modeling.steps).toEqual([{ kind: 'matrix', rows }]);
   });
 });
 
@@ -112,13 +116,33 @@ describe('every parameter of the link', () => {
   // One hand-written value per parameter, and where it lands in the document.
   const CASES: [string, string, (d: ReturnType<typeof defaultDocument>) => unknown, unknown][] = [
     ['model', 'cube', (d) => d.model, 'cube'],
-    ['t', '1,-2,3.5', (d) => d.modeling.translation, [1, -2, 3.5]],
-    ['rot', '10,20,30', (d) => d.modeling.rotationDeg, [10, 20, 30]],
-    ['scale', '2,1,-1', (d) => d.modeling.scale, [2, 1, -1]],
+    ['t', '1,-2,3.5', (d) => trsOf(d.modeling).translation, [1, -2, 3.5]],
+    ['rot', '10,20,30', (d) => trsOf(d.modeling).rotationDeg, [10, 20, 30]],
+    ['scale', '2,1,-1', (d) => trsOf(d.modeling).scale, [2, 1, -1]],
+    [
+      'steps',
+      'rz90;t1,0,0;!s2;ra0,1,1,45;m1,0,0,2,0,1,0,0,0,0,1,0',
+      (d) => d.modeling.steps,
+      [
+        { kind: 'rotate', axis: 'z', deg: 90 },
+        { kind: 'translate', by: [1, 0, 0] },
+        { kind: 'scale', by: [2, 2, 2], on: false },
+        { kind: 'rotate', axis: [0, 1, 1], deg: 45 },
+        {
+          kind: 'matrix',
+          rows: [
+            [1, 0, 0, 2],
+            [0, 1, 0, 0],
+            [0, 0, 1, 0],
+            [0, 0, 0, 1],
+          ],
+        },
+      ],
+    ],
     [
       'M',
       '1,0,0,2,0,1,0,0,0,0,1,0,0,0,0,1',
-      (d) => d.modeling.matrix,
+      (d) => (d.modeling.steps[0]?.kind === 'matrix' ? d.modeling.steps[0].rows : null),
       [
         [1, 0, 0, 2],
         [0, 1, 0, 0],
@@ -209,7 +233,10 @@ describe('every parameter of the link', () => {
     expect(applyLink(a.setState, decodeQuery(`?${key}=${text}`))).toEqual([]);
     expect(get(a.doc.value)).toEqual(want);
     const written = new URLSearchParams(encodeQuery(a.doc.value));
-    if (key !== 'aspect') expect(written.get(key)).toBe(decodeURIComponent(text));
+    // The fields of links from before the steps are read, and written as the steps.
+    if (['t', 'rot', 'scale', 'M'].includes(key))
+      expect([written.has(key), written.has('steps')]).toEqual([false, true]);
+    else if (key !== 'aspect') expect(written.get(key)).toBe(decodeURIComponent(text));
     const b = createStore();
     applyLink(b.setState, decodeQuery(encodeQuery(a.doc.value)));
     expect(b.doc.value).toEqual(a.doc.value);
@@ -279,7 +306,7 @@ describe('every parameter of the link', () => {
           if (good.fovy) expect(d.projection.perspective.fovyDeg).toBe(Number(good.fovy));
           if (good.near) expect(d.projection.perspective.near).toBe(Number(good.near));
           if (good.far) expect(d.projection.perspective.far).toBe(Number(good.far));
-          if (good.t) expect(d.modeling.translation).toEqual(good.t.split(',').map(Number));
+          if (good.t) expect(trsOf(d.modeling).translation).toEqual(good.t.split(',').map(Number));
           if (good.depth) expect(d.depth.range).toBe(good.depth);
           if (good.model) expect(d.model).toBe(good.model);
           expect(({} as Record<string, unknown>).x).toBeUndefined();

@@ -51,7 +51,7 @@ describe('worked arithmetic', () => {
 
   it('stops at the division for a point behind the eye', () => {
     const doc = defaultDocument();
-    doc.modeling.translation = [5, 4, 9];
+    doc.modeling = trsModeling([5, 4, 9], [0, -30, 0], [1, 1, 1]);
     const r = computePipeline(doc);
     if (!r.ok) throw new Error('invalid');
     const steps = workedSteps(r.pipeline, [0, 0, 0]);
@@ -62,6 +62,7 @@ describe('worked arithmetic', () => {
 
 import { morphToNdc, ndcFromClip } from '../../src/core/division';
 import fc from 'fast-check';
+import { trsModeling } from './helpers';
 
 describe('the division morph', () => {
   it('starts at the clip coordinates and ends at NDC', () => {

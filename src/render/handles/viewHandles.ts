@@ -27,7 +27,8 @@ export interface HandleHost {
 }
 
 export interface ViewHandles {
-  update(params: PipelineParams, pipeline: Pipeline, eye: P3): void;
+  /** `selectedStep`: the modeling step the panel has chosen (the world view's gizmo edits it), or null. */
+  update(params: PipelineParams, pipeline: Pipeline, eye: P3, selectedStep?: number | null): void;
   dispose(): void;
 }
 
@@ -37,12 +38,12 @@ export function worldHandles(h: HandleHost): ViewHandles {
   const gizmo = new ModelGizmo(h.camera, h.element, h.surface, h.content, h.orbit, h.editor, h.changed);
   h.content.add(handles);
   return {
-    update(params, p, eye) {
+    update(params, p, eye, selectedStep = null) {
       handles.setTargets([
         ...volumeTargets(params, p.worldFromView, p.viewFromWorld, h.editor),
         ...cameraTargets(params, eye, h.editor),
       ]);
-      gizmo.update(params);
+      gizmo.update(params, selectedStep);
     },
     dispose() {
       handles.dispose();

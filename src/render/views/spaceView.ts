@@ -31,6 +31,7 @@ import type { Pipeline, PipelineParams, Trace } from '../../core/pipeline';
 import type { ClippedMesh } from '../../core/clipMesh';
 import type { CheckerMode } from '../checkerFloor';
 import type { Space } from '../../core/spaces';
+import type { StepsView } from '../../state/store';
 import { bindGlFromShown, createModelMaterial, type ModelMaterial, type ModelMode } from '../modelMaterial';
 import { LineSet, label, setLabel, sphereOf, toP3, type P3 } from '../primitives';
 import { LabelLayer, PRIORITY } from '../labelLayer';
@@ -58,6 +59,8 @@ export interface ViewContext {
   blind: boolean;
   /** What the student's vertex shader wrote to gl_Position, x y z w per vertex (store.shaderClip; null: the matrices). */
   shaderClip: Float32Array | null;
+  /** How the world view shows the modeling steps (store.steps). */
+  steps: StepsView;
 }
 
 /** Three.js matrix from a core matrix (both column-major). */

@@ -13,6 +13,7 @@ import { palette } from '../theme';
 import { PRIORITY } from '../labelLayer';
 import { SpaceView, type ViewContext } from './spaceView';
 import type { Editor } from '../handles/editor';
+import { StepGhosts } from './stepGhosts';
 
 /** Segments from the eye to the four near corners (a perspective camera's pyramid). */
 export function eyePyramid(eye: P3, corners: readonly P3[]): P3[] {
@@ -29,6 +30,7 @@ export class WorldView extends SpaceView {
   private readonly cameraTriad = new Triad(['x_cam', 'y_cam', 'z_cam'], 'axis camera-axis', PRIORITY.camera);
   private readonly eyeLabel = label('eye', 'point-label');
   private readonly targetLabel = label('target', 'point-label');
+  private readonly ghosts = new StepGhosts(this.content);
 
   constructor(element: HTMLElement, onChange: () => void, editor: Editor) {
     super('world', element, new PerspectiveCamera(35, 1, 0.1, 500), 'affine', onChange);
@@ -58,7 +60,8 @@ export class WorldView extends SpaceView {
     this.lines.segments([eye, target], palette.guide, 0.6);
     setLabel(this.eyeLabel, 'eye', eye);
     setLabel(this.targetLabel, 'target', target);
-    this.handles?.update(ctx.params, p, eye);
+    this.ghosts.draw(this.lines, ctx);
+    this.handles?.update(ctx.params, p, eye, ctx.steps.selected);
   }
   /** The view volume, the eye with its axes, the world's axes and the model. */
   protected extent(ctx: ViewContext): P3[] {

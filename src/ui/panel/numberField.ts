@@ -27,7 +27,8 @@ export interface FieldSpec {
   patch(v: number): Record<string, unknown>;
 }
 
-export function createNumberField(store: Store, spec: FieldSpec): HTMLElement {
+/** `disposers`, when given, receives what stops the field following the store (for fields that are rebuilt). */
+export function createNumberField(store: Store, spec: FieldSpec, disposers?: (() => void)[]): HTMLElement {
   const msgId = `${spec.id}-msg`;
   const slider = h('input', {
     type: 'range',
@@ -111,7 +112,8 @@ export function createNumberField(store: Store, spec: FieldSpec): HTMLElement {
 
   // Its own value only: an edit elsewhere does not touch this field.
   const value = computed(() => spec.get(store.doc.value));
-  panelEffect(() => show(value.value));
+  const stop = panelEffect(() => show(value.value));
+  disposers?.push(stop);
   return h(
     'div',
     { class: 'param', 'data-field': spec.id },

@@ -8,6 +8,7 @@ import type { ReadonlySignal } from '@preact/signals-core';
 import { panelEffect } from '../../state/deferred';
 import type { MatrixOrder } from '../../state/display';
 import { classify } from '../../core/classify';
+import { decomposeTRS } from '../../core/decompose';
 import type { Mat4 } from '../../core/mat4';
 import { conventionOfParams, viewportFlipsY, type Pipeline } from '../../core/pipeline';
 import {
@@ -129,13 +130,19 @@ export function createStageEditor(stage: EditableStage, store: Store, order: Rea
     const m = spec.of(p);
     editor.set(m, spec.formulas(d));
     setText(kind, describeMatrix(stage, m, d));
-    const typed = stage !== 'viewport' && d[stage].matrix !== null;
+    // The modeling stage is detached when its steps are one typed matrix (a typed M the steps could not express).
+    const typed =
+      stage === 'modeling'
+        ? d.modeling.steps.length === 1 && d.modeling.steps[0]!.kind === 'matrix'
+        : stage !== 'viewport' && d[stage].matrix !== null;
     setFlag(detached, 'hidden', !typed);
-    params.classList.toggle('is-detached', typed);
+    params.classList.toggle('is-detached', typed && stage !== 'modeling');
     if (typed)
       setText(
         detachedText,
-        `Parameters detached: the matrix is used as typed, because ${DETACH_WHY[stage as 'modeling']}.`,
+        stage === 'modeling'
+          ? `M is one typed matrix step${decomposeTRS(m) ? '' : `, because ${DETACH_WHY.modeling}`}.`
+          : `Parameters detached: the matrix is used as typed, because ${DETACH_WHY[stage as 'viewing']}.`,
       );
   });
   return { matrix: h('div', {}, editor.element, kind, detached, exporter), details };

@@ -1,6 +1,6 @@
 /**
  * A stage's parameters as fields (src/ui/panel/numberField.ts): the modeling
- * transform's translation, rotation and scale, the camera's eye, target and
+ * steps (modelingSteps.ts), the camera's eye, target and
  * up, each projection's parameters, the viewport's rectangle and depth
  * range. Editing one rewrites the stage's matrix; a vector field replaces the
  * whole vector, and an edit reattaches a stage whose matrix was typed.
@@ -14,13 +14,14 @@ import type { Store } from '../../state/store';
 import { h, patchChildren, setFlag, setText, setValue } from '../dom';
 import { formatNumber } from '../format';
 import { createNumberField, type FieldSpec } from './numberField';
+import { createModelingSteps } from './modelingSteps';
 
 type Doc = DocumentState;
 
 /** Three fields for a vector parameter; each patch replaces the whole vector (and reattaches the stage). */
 function vectorFields(
-  stage: 'modeling' | 'viewing',
-  key: 'translation' | 'rotationDeg' | 'scale' | 'eye' | 'target' | 'up',
+  stage: 'viewing',
+  key: 'eye' | 'target' | 'up',
   symbol: string,
   name: string,
   store: Store,
@@ -92,23 +93,7 @@ export function parameterPanel(stage: EditableStage, store: Store): HTMLElement 
   const fields = (specs: FieldSpec[]) => specs.map((s) => createNumberField(store, s));
   switch (stage) {
     case 'modeling':
-      return h(
-        'div',
-        {},
-        vectorGroup('t — translation', 'modeling', 'translation', 't', 'translation t', store, [-10, 10, 0.05]),
-        vectorGroup(
-          'rotation about x, then y, then z axis — applied z first: Rx · Ry · Rz',
-          'modeling',
-          'rotationDeg',
-          'θ',
-          'rotation angle about the axis',
-          store,
-          [-180, 180, 1],
-          '°',
-        ),
-        vectorGroup('scale s (negative: a reflection)', 'modeling', 'scale', 's', 'scale factor', store, [-3, 3, 0.05]),
-        h('p', { class: 'note' }, 'M = T · Rx · Ry · Rz · S: scale first, then rotate, then translate.'),
-      );
+      return createModelingSteps(store);
     case 'viewing': {
       const derived = h('table', {
         class: 'derived',

@@ -8,6 +8,7 @@
 import { matrixLetter, type Exercise } from '../../core/practice';
 import type { Space } from '../../core/spaces';
 import type { Store } from '../../state/store';
+import { translateStepIndex } from '../../core/modeling';
 import { formatNumber } from '../format';
 import { playDivision } from '../views/controls';
 
@@ -33,8 +34,11 @@ function setupWay(ex: Exercise): string {
   const { goal, solution } = ex.setup!;
   if (goal.kind === 'near' || goal.kind === 'far')
     return `${goal.kind === 'near' ? 'n' : 'f'} = ${formatNumber(solution.projection[solution.projection.kind][goal.kind], 3)}`;
-  if (goal.kind === 'pixel')
-    return `the model's translation (${solution.modeling.translation.map((v) => formatNumber(v, 3)).join(', ')})`;
+  if (goal.kind === 'pixel') {
+    const t = solution.modeling.steps[translateStepIndex(solution.modeling.steps)];
+    const by = t?.kind === 'translate' ? t.by : [0, 0, 0];
+    return `the model's translation (${by.map((v) => formatNumber(v, 3)).join(', ')})`;
+  }
   return `θ_fovy = ${formatNumber(solution.projection.perspective.fovyDeg, 1)}°`;
 }
 

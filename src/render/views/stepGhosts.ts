@@ -1,0 +1,79 @@
+/**
+ * The modeling steps in the world view: the model after each partial product
+ * of M = S₁ · … · Sₖ, faint and named by its product (core/modeling.ts
+ * `shownPartials`), with the frame each is in when read left to right; and,
+ * while the panel plays or scrubs through the steps, the model at that time
+ * of the reading, drawn strong with its frame.
+ */
+import type { Group } from 'three';
+import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
+import type { Mat4 } from '../../core/mat4';
+import { MAX_STEPS, shownPartials, stepsAt } from '../../core/modeling';
+import { modelOutline } from '../../core/outline';
+import type { Model } from '../../core/models';
+import { PRIORITY } from '../labelLayer';
+import { label, setLabel, type LineSet, type P3 } from '../primitives';
+import { palette } from '../theme';
+import type { ViewContext } from './spaceView';
+
+const apply = (m: Mat4, p: readonly number[]): P3 => [
+  m[0]! * p[0]! + m[4]! * p[1]! + m[8]! * p[2]! + m[12]!,
+  m[1]! * p[0]! + m[5]! * p[1]! + m[9]! * p[2]! + m[13]!,
+  m[2]! * p[0]! + m[6]! * p[1]! + m[10]! * p[2]! + m[14]!,
+];
+
+export class StepGhosts {
+  private readonly labels: CSS2DObject[] = [];
+
+  constructor(parent: Group) {
+    for (let i = 0; i < MAX_STEPS + 1; i++) {
+      const l = label('', 'step-ghost', PRIORITY.point);
+      l.visible = false;
+      this.labels.push(l);
+      parent.add(l);
+    }
+  }
+
+  /** Draw the ghosts into `lines` (between its begin and commit). */
+  draw(lines: LineSet, ctx: ViewContext): void {
+    const { shown, reading, at } = ctx.steps;
+    const steps = ctx.params.modeling.steps;
+    let used = 0;
+    const outline = shown || at !== null ? modelOutline(ctx.model) : [];
+    const put = (m: Mat4, text: string, strength: number, color: string, frame: boolean) => {
+      lines.segments(
+        outline.map((p) => apply(m, p)),
+        color,
+        strength,
+      );
+      if (frame) this.frame(lines, m, strength);
+      const l = this.labels[used++];
+      if (l) {
+        setLabel(l, text, this.top(ctx.model, m));
+        l.visible = true;
+      }
+    };
+    if (shown)
+      for (const g of shownPartials(steps, reading)) put(g.matrix, g.symbol, 0.45, palette.guide, reading === 'object');
+    if (at !== null)
+      put(stepsAt(steps, reading, at), `u = ${at.toFixed(2)}`, 1, palette.viewport, reading === 'object');
+    for (let i = used; i < this.labels.length; i++) this.labels[i]!.visible = false;
+  }
+
+  /** The frame of m: its x, y, z axes from its origin (unit length in the object's units). */
+  private frame(lines: LineSet, m: Mat4, strength: number): void {
+    const o = apply(m, [0, 0, 0]);
+    for (let i = 0; i < 3; i++) {
+      const tip = apply(m, [i === 0 ? 1 : 0, i === 1 ? 1 : 0, i === 2 ? 1 : 0]);
+      lines.segments([o, tip], palette.axes[i]!, strength);
+    }
+  }
+
+  /** Where a ghost's name goes: above its outline's highest point. */
+  private top(model: Model, m: Mat4): P3 {
+    const pts = modelOutline(model).map((p) => apply(m, p));
+    let best = pts[0] ?? apply(m, [0, 0, 0]);
+    for (const p of pts) if (p[1] > best[1]) best = p;
+    return [best[0], best[1] + 0.15, best[2]];
+  }
+}

@@ -1,0 +1,69 @@
+/**
+ * The modeling stage's old fields, read as steps. Links, kept scenes and
+ * API calls from before the steps name `translation`, `rotationDeg`,
+ * `scale` and `matrix`; they mean the five steps T · Rx · Ry · Rz · S, or one
+ * typed matrix. A patch that names them is rewritten to name `steps`.
+ */
+import { fromRows, type Rows } from '../core/mat4';
+import { nearestTRS } from '../core/decompose';
+import { trsOfSteps, trsSteps, worldFromObjectSteps, type ModelingStep, type TrsParams } from '../core/modeling';
+import type { DocumentState } from './document';
+
+const LEGACY = ['translation', 'rotationDeg', 'scale', 'matrix'] as const;
+const IDENTITY_TRS: TrsParams = { translation: [0, 0, 0], rotationDeg: [0, 0, 0], scale: [1, 1, 1] };
+
+const isObject = (x: unknown): x is Record<string, unknown> => typeof x === 'object' && x !== null && !Array.isArray(x);
+
+/** t, rotation and s of the current steps: theirs when they are the five, else the nearest of their product. */
+export function currentTrs(steps: readonly ModelingStep[]): TrsParams {
+  return trsOfSteps(steps) ?? nearestTRS(worldFromObjectSteps(steps)) ?? IDENTITY_TRS;
+}
+
+/** The steps a typed matrix is read as: one matrix step. */
+export const matrixSteps = (rows: Rows): ModelingStep[] => [{ kind: 'matrix', rows }];
+
+/**
+ * The patch with its old modeling fields as steps:
+ *   matrix: rows            → one matrix step (the old link's exact M);
+ *   matrix: null (alone)    → a typed matrix's nearest T · R · S, as "back to parameters" was;
+ *   translation, rotationDeg, scale → the five steps, the fields not named kept from the current M.
+ * `steps` in the same patch wins. Fields of the wrong shape are passed on for the schema to name.
+ */
+export function readLegacyModeling(current: DocumentState, patch: Record<string, unknown>): Record<string, unknown> {
+  const m = patch.modeling;
+  if (!isObject(m) || !LEGACY.some((k) => k in m)) return patch;
+  const { translation, rotationDeg, scale, matrix, ...rest } = m;
+  if ('steps' in rest) return { ...patch, modeling: rest };
+  let steps: unknown;
+  if (matrix !== undefined && matrix !== null) steps = matrixSteps(matrix as Rows);
+  else if (translation === undefined && rotationDeg === undefined && scale === undefined) {
+    const only = current.modeling.steps;
+    const typed = only.length === 1 && only[0]!.kind === 'matrix';
+    steps = typed ? trsSteps(nearestTRS(fromRows((only[0] as { rows: Rows }).rows)) ?? IDENTITY_TRS) : only;
+  } else {
+    const base = currentTrs(current.modeling.steps);
+    steps = trsSteps({
+      translation: (translation ?? base.translation) as TrsParams['translation'],
+      rotationDeg: (rotationDeg ?? base.rotationDeg) as TrsParams['rotationDeg'],
+      scale: (scale ?? base.scale) as TrsParams['scale'],
+    });
+  }
+  return { ...patch, modeling: { ...rest, steps } };
+}
+
+/**
+ * A problem's path in the steps an old patch was read as, back in that
+ * patch's fields (so that a message points at what the caller wrote):
+ *   modeling.steps.0.by.i → modeling.translation.i, steps.(1|2|3).deg → rotationDeg.(0|1|2),
+ *   steps.4.by.i → scale.i, steps.0.rows… → matrix… (a typed matrix's one step).
+ */
+export function legacyPath(patch: Record<string, unknown>, path: string): string {
+  const m = patch.modeling;
+  if (!isObject(m) || !LEGACY.some((k) => k in m) || 'steps' in m) return path;
+  const hit = /^modeling\.steps\.(\d+)\.(by|deg|rows)(.*)$/.exec(path);
+  if (!hit) return path;
+  const [, i, field, tail] = hit;
+  if (field === 'rows') return `modeling.matrix${tail}`;
+  if (field === 'deg') return `modeling.rotationDeg.${Number(i) - 1}`;
+  return `modeling.${i === '0' ? 'translation' : 'scale'}${tail}`;
+}

@@ -1,0 +1,380 @@
+/**
+ * The modeling stage's steps, M_object→world = S₁ · S₂ · … · Sₖ, as a list
+ * in written order (the last step acts on the point first). Each step has
+ * its fields, a switch, and buttons to move, duplicate and remove it; a step
+ * is moved by dragging its grip (mouse, pen or touch) or by Alt+↑ / Alt+↓.
+ * The step that has focus is the one the world view's handle edits
+ * (store.steps.selected). Every change is one undo step.
+ */
+import { computed } from '@preact/signals-core';
+import {
+  MAX_STEPS,
+  eulerOrderOfSteps,
+  identityStep,
+  isOn,
+  moveStep,
+  stepSymbol,
+  withStep,
+  type ModelingStep,
+  type StepKind,
+} from '../../core/modeling';
+import { panelEffect } from '../../state/deferred';
+import type { DocumentState } from '../../state/document';
+import type { Store } from '../../state/store';
+import { h, setAttr, setFlag, setText } from '../dom';
+import { formatNumber } from '../format';
+import { createNumberField, type FieldSpec } from './numberField';
+import { createMatrixStepFields } from './matrixStep';
+import './modelingSteps.css';
+
+type Steps = readonly ModelingStep[];
+const stepsOf = (d: DocumentState): Steps => d.modeling.steps;
+
+const KIND_WORD: Record<StepKind, string> = {
+  translate: 'translate',
+  rotate: 'rotate',
+  scale: 'scale',
+  matrix: 'typed matrix',
+};
+
+const vec = (v: readonly number[]) => `(${v.map((x) => formatNumber(x, 3)).join(', ')})`;
+
+/** A step in words, as a screen reader says it: "S₂: rotate by −30° about y". */
+export function describeStep(s: ModelingStep, i: number): string {
+  const off = isOn(s) ? '' : ' (off)';
+  switch (s.kind) {
+    case 'translate':
+      return `${stepSymbol(i)}: translate by ${vec(s.by)}${off}`;
+    case 'scale':
+      return `${stepSymbol(i)}: scale by ${vec(s.by)}${off}`;
+    case 'rotate':
+      return `${stepSymbol(i)}: rotate by ${formatNumber(s.deg, 2)}° about ${typeof s.axis === 'string' ? s.axis : vec(s.axis)}${off}`;
+    case 'matrix':
+      return `${stepSymbol(i)}: a typed matrix${off}`;
+  }
+}
+
+/** What decides a step's fields: its kind and, for a rotation, whether its axis is typed. Equal shapes keep their fields. */
+const shapeOf = (steps: Steps) =>
+  steps.map((s) => (s.kind === 'rotate' ? `r${typeof s.axis === 'string' ? 'a' : 'v'}` : s.kind)).join(',');
+
+export function createModelingSteps(store: Store): HTMLElement {
+  const setSteps = (steps: Steps, preview = false) => store.setState({ modeling: { steps } }, { preview });
+  const list = h('ol', {
+    class: 'step-list',
+    'aria-label': 'Steps of M_object→world, in written order: the last step acts on the point first',
+  });
+  const said = h('p', { class: 'visually-hidden', 'aria-live': 'polite' });
+  const empty = h('p', { class: 'note step-empty' });
+  const order = h('p', { class: 'note step-order' });
+  const limit = h('p', { class: 'note', hidden: true }, `At most ${MAX_STEPS} steps: remove one to add another.`);
+  let disposers: (() => void)[] = [];
+  let shape = '';
+
+  /** Move step `from` to `to`, say so, and keep the focus on it. */
+  const move = (from: number, to: number) => {
+    const steps = stepsOf(store.doc.peek());
+    if (to < 0 || to >= steps.length || from === to) return;
+    const r = setSteps(moveStep(steps, from, to));
+    if (!r.ok) return;
+    rebuild(true);
+    select(to);
+    (list.children[to] as HTMLElement | undefined)?.focus();
+    setText(
+      said,
+      `${describeStep(steps[from]!, to).replace(/^S\S+: /, '')} moved ${to < from ? 'up' : 'down'}: now ${stepSymbol(to)} of ${steps.length}.`,
+    );
+  };
+  const select = (i: number | null) => {
+    if (store.steps.peek().selected !== i) store.steps.value = { ...store.steps.peek(), selected: i };
+  };
+
+  const fieldsOf = (s: ModelingStep, i: number): HTMLElement[] => {
+    const field = (
+      key: string,
+      symbol: string,
+      name: string,
+      range: [number, number, number],
+      get: FieldSpec['get'],
+      make: (v: number) => ModelingStep,
+      unit?: string,
+    ) =>
+      createNumberField(
+        store,
+        {
+          id: `modeling-step-${i}-${key}`,
+          symbol,
+          name: `${stepSymbol(i)}, ${name}`,
+          unit,
+          min: range[0],
+          max: range[1],
+          step: range[2],
+          get,
+          patch: (v) => ({ modeling: { steps: withStep(stepsOf(store.doc.peek()), i, make(v)) } }),
+        },
+        disposers,
+      );
+    const current = () => stepsOf(store.doc.peek())[i]!;
+    const vector = (key: 'by' | 'axis', symbol: string, name: string, range: [number, number, number]) =>
+      ['x', 'y', 'z'].map((c, j) =>
+        field(
+          `${key === 'by' ? symbol : 'axis'}-${c}`,
+          `${symbol} ${c}`,
+          `${name}, ${c}`,
+          range,
+          (d) => {
+            const st = stepsOf(d)[i];
+            const v = st && (st as { by?: number[]; axis?: unknown })[key];
+            return Array.isArray(v) ? (v[j] as number) : Number.NaN;
+          },
+          (v) => {
+            const st = current() as ModelingStep & { by?: number[]; axis?: number[] };
+            const next = [...(st[key] as number[])];
+            next[j] = v;
+            return { ...st, [key]: next } as ModelingStep;
+          },
+        ),
+      );
+    switch (s.kind) {
+      case 'translate':
+        return vector('by', 't', 'translation t', [-10, 10, 0.05]);
+      case 'scale':
+        return vector('by', 's', 'scale factor (negative: a reflection)', [-3, 3, 0.05]);
+      case 'matrix':
+        return [createMatrixStepFields(store, i, disposers)];
+      case 'rotate': {
+        const axis = h(
+          'select',
+          { id: `modeling-step-${i}-axis`, 'aria-label': `${stepSymbol(i)}, the axis of the rotation` },
+          h('option', { value: 'x' }, 'x axis'),
+          h('option', { value: 'y' }, 'y axis'),
+          h('option', { value: 'z' }, 'z axis'),
+          h('option', { value: 'typed' }, 'an axis typed (x, y, z)'),
+        );
+        axis.value = typeof s.axis === 'string' ? s.axis : 'typed';
+        axis.addEventListener('change', () => {
+          const st = current() as Extract<ModelingStep, { kind: 'rotate' }>;
+          const from =
+            typeof st.axis === 'string' ? ({ x: [1, 0, 0], y: [0, 1, 0], z: [0, 0, 1] } as const)[st.axis] : st.axis;
+          const to = axis.value === 'typed' ? [...from] : (axis.value as 'x' | 'y' | 'z');
+          setSteps(withStep(stepsOf(store.doc.peek()), i, { ...st, axis: to as [number, number, number] }));
+        });
+        const deg = field(
+          'deg',
+          'θ',
+          'rotation angle about the axis',
+          [-180, 180, 1],
+          (d) => {
+            const st = stepsOf(d)[i];
+            return st?.kind === 'rotate' ? st.deg : Number.NaN;
+          },
+          (v) => ({ ...(current() as Extract<ModelingStep, { kind: 'rotate' }>), deg: v }),
+          '°',
+        );
+        return [
+          h('label', { class: 'select' }, 'about ', axis),
+          ...(typeof s.axis === 'string' ? [] : vector('axis', 'a', 'axis direction', [-1, 1, 0.05])),
+          deg,
+        ];
+      }
+    }
+  };
+
+  const button = (text: string, label: string, onClick: () => void, cls = '') => {
+    const b = h('button', { type: 'button', class: `step-button ${cls}`, 'aria-label': label, title: label }, text);
+    b.addEventListener('click', onClick);
+    return b;
+  };
+
+  const item = (s: ModelingStep, i: number, n: number): HTMLElement => {
+    const on = h('input', { type: 'checkbox', 'aria-label': `${stepSymbol(i)} on (in the product)` });
+    on.checked = isOn(s);
+    on.addEventListener('change', () => {
+      const steps = stepsOf(store.doc.peek());
+      const { on: _, ...rest } = steps[i]!;
+      setSteps(withStep(steps, i, (on.checked ? rest : { ...rest, on: false }) as ModelingStep));
+    });
+    const grip = h('span', { class: 'step-grip', 'aria-hidden': 'true', title: 'Drag to move the step' }, '⠿');
+    grip.addEventListener('pointerdown', (e) => startDrag(e, i));
+    const head = h(
+      'div',
+      { class: 'step-head' },
+      grip,
+      h('span', { class: 'step-symbol' }, stepSymbol(i)),
+      h('span', { class: 'step-kind' }, KIND_WORD[s.kind]),
+      h('label', { class: 'check step-on' }, on, ' on'),
+      h(
+        'span',
+        { class: 'step-buttons' },
+        button('↑', `Move ${stepSymbol(i)} up`, () => move(i, i - 1)),
+        button('↓', `Move ${stepSymbol(i)} down`, () => move(i, i + 1)),
+        button('Copy', `Duplicate ${stepSymbol(i)}`, () => {
+          const steps = stepsOf(store.doc.peek());
+          const copy = structuredClone(steps[i]!) as ModelingStep;
+          if (setSteps([...steps.slice(0, i + 1), copy, ...steps.slice(i + 1)]).ok) {
+            rebuild(true);
+            select(i + 1);
+            (list.children[i + 1] as HTMLElement | undefined)?.focus();
+            setText(said, `${stepSymbol(i)} duplicated: the copy is ${stepSymbol(i + 1)} of ${steps.length + 1}.`);
+          }
+        }),
+        button('✕', `Remove ${stepSymbol(i)}`, () => {
+          const steps = stepsOf(store.doc.peek());
+          if (!setSteps(steps.filter((_, j) => j !== i)).ok) return;
+          rebuild(true);
+          select(null);
+          const next = (list.children[Math.min(i, steps.length - 2)] as HTMLElement | undefined) ?? addButtons[0]!;
+          next.focus();
+          setText(said, `${describeStep(steps[i]!, i)} removed; ${steps.length - 1} steps left.`);
+        }),
+      ),
+    );
+    const li = h(
+      'li',
+      {
+        class: 'step',
+        tabindex: 0,
+        'data-kind': s.kind,
+        'aria-label': describeStep(s, i),
+        'aria-posinset': i + 1,
+        'aria-setsize': n,
+      },
+      head,
+      h('div', { class: 'step-fields' }, ...fieldsOf(s, i)),
+    );
+    li.addEventListener('focusin', () => select(i));
+    li.addEventListener('keydown', (e) => {
+      if (!e.altKey || (e.key !== 'ArrowUp' && e.key !== 'ArrowDown')) return;
+      e.preventDefault();
+      move(i, e.key === 'ArrowUp' ? i - 1 : i + 1);
+    });
+    return li;
+  };
+
+  /** A drag of a step's grip: the step follows the pointer's height through the list, and lands where it is let go. */
+  const startDrag = (e: PointerEvent, from: number) => {
+    e.preventDefault();
+    const grip = e.currentTarget as HTMLElement;
+    grip.setPointerCapture(e.pointerId);
+    const items = [...list.children] as HTMLElement[];
+    items[from]?.classList.add('is-dragged');
+    let to = from;
+    const over = (y: number) => {
+      let k = 0;
+      for (const [j, el] of items.entries()) {
+        if (j === from) continue;
+        const r = el.getBoundingClientRect();
+        if (y > r.top + r.height / 2) k = j < from ? j + 1 : j;
+        else if (j < from) break;
+      }
+      return Math.max(
+        0,
+        Math.min(
+          items.length - 1,
+          y > (items[items.length - 1]?.getBoundingClientRect().bottom ?? 0) ? items.length - 1 : k,
+        ),
+      );
+    };
+    const moveTo = (ev: PointerEvent) => {
+      to = over(ev.clientY);
+      for (const [j, el] of items.entries()) el.classList.toggle('is-drop-target', j === to && j !== from);
+    };
+    const end = () => {
+      grip.removeEventListener('pointermove', moveTo);
+      for (const el of items) el.classList.remove('is-dragged', 'is-drop-target');
+      move(from, to);
+    };
+    grip.addEventListener('pointermove', moveTo);
+    grip.addEventListener('pointerup', end, { once: true });
+    grip.addEventListener(
+      'pointercancel',
+      () => {
+        grip.removeEventListener('pointermove', moveTo);
+        for (const el of items) el.classList.remove('is-dragged', 'is-drop-target');
+      },
+      { once: true },
+    );
+  };
+
+  /** Build the items again when the steps' shape changed (`force`: whatever it is, as after a move). */
+  const rebuild = (force = false) => {
+    const steps = stepsOf(store.doc.peek());
+    const next = shapeOf(steps);
+    if (!force && next === shape) return;
+    shape = next;
+    for (const d of disposers) d();
+    disposers = [];
+    list.replaceChildren(...steps.map((s, i) => item(s, i, steps.length)));
+  };
+
+  const add = (kind: StepKind) => {
+    const steps = stepsOf(store.doc.peek());
+    const sel = store.steps.peek().selected;
+    const at = sel !== null && sel < steps.length ? sel + 1 : steps.length;
+    if (!setSteps([...steps.slice(0, at), identityStep(kind), ...steps.slice(at)]).ok) return;
+    rebuild(true);
+    select(at);
+    (list.children[at] as HTMLElement | undefined)?.focus();
+    setText(
+      said,
+      `A ${KIND_WORD[kind]} step added as ${stepSymbol(at)} of ${steps.length + 1}; it does nothing until its fields are changed.`,
+    );
+  };
+  const addButtons = (['translate', 'rotate', 'scale', 'matrix'] as const).map((k) =>
+    button(`+ ${KIND_WORD[k]}`, `Add a ${KIND_WORD[k]} step`, () => add(k), 'step-add'),
+  );
+
+  const steps = computed(() => stepsOf(store.doc.value));
+  panelEffect(() => {
+    const s = steps.value;
+    rebuild();
+    // The labels follow the values (the fields follow them by themselves).
+    [...list.children].forEach((el, i) => {
+      const st = s[i];
+      if (!st) return;
+      setAttr(el, 'aria-label', describeStep(st, i));
+      el.classList.toggle('is-off', !isOn(st));
+      const box = el.querySelector<HTMLInputElement>('.step-on input');
+      if (box) box.checked = isOn(st);
+    });
+    setText(
+      empty,
+      s.length === 0
+        ? 'No steps: M_object→world = I, the identity. The model stays where its own coordinates put it.'
+        : s.every((st) => !isOn(st))
+          ? 'Every step is off: M_object→world = I, the identity.'
+          : '',
+    );
+    setFlag(empty, 'hidden', empty.textContent === '');
+    const euler = eulerOrderOfSteps(s);
+    setText(
+      order,
+      euler
+        ? `${stepSymbol(euler.first)}·${stepSymbol(euler.first + 1)}·${stepSymbol(euler.first + 2)} is three.js's Euler order '${euler.order}' (Object3D.rotation.order): written left to right, the last acts first.`
+        : '',
+    );
+    setFlag(order, 'hidden', !euler);
+    for (const b of addButtons) setFlag(b, 'disabled', s.length >= MAX_STEPS);
+    setFlag(limit, 'hidden', s.length < MAX_STEPS);
+  });
+  panelEffect(() => {
+    const sel = store.steps.value.selected;
+    for (const [i, el] of [...list.children].entries()) el.classList.toggle('is-selected', i === sel);
+  });
+
+  return h(
+    'div',
+    { class: 'modeling-steps' },
+    h(
+      'p',
+      { class: 'note' },
+      'M_object→world = S₁ · S₂ · … · Sₖ, in the order code calls them: the last step acts on the point first.',
+    ),
+    list,
+    empty,
+    h('div', { class: 'step-adds', role: 'group', 'aria-label': 'Add a step' }, ...addButtons),
+    limit,
+    order,
+    said,
+  );
+}
