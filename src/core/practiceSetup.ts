@@ -17,7 +17,7 @@ import { computePipeline, trace, type Pipeline, type PipelineParams } from './pi
 import { vertexName } from './vertexName';
 import { modelById, vertexCount, vertexOf, type ModelId } from './models';
 import { pictureUnder } from './picture';
-import { translateStepIndex, withStep } from './modeling';
+import { translateStepIndex, withStep } from './stepReadings';
 import type { Vec3 } from './mat4';
 
 export type SetupGoal =

@@ -4,6 +4,7 @@
  * (0 or 1 or −1). Used to mark the cells of the matrix editors.
  */
 import type { DepthConvention, ProjectionConvention, ProjectionKind } from './projection';
+import { isOn, type ModelingStep } from './modeling';
 
 /** An entry negated, in plain text (U+2212) or in TeX: y flipped for NDC y down, y negated by M_viewport. */
 const negPlain = (x: string) => (x.startsWith('−') ? x.slice(1) : `−${x}`);
@@ -165,4 +166,48 @@ export function stageTex(
       return `\\mathbf{M}_{\\text{projection}} = ${bmatrix(rows)}${d}`;
     }
   }
+}
+
+/** A number as the product of steps shows it: at most 3 decimals, a true minus sign in text, "-" in TeX. */
+const stepNumber = (v: number, tex: boolean) => {
+  const s = String(Number(v.toFixed(3)) + 0);
+  return tex ? s : s.replace('-', '−');
+};
+
+/** One step's factor: T(t), R_x(θ), R_a(θ) about a typed axis a, S(s), A (a typed matrix). */
+function stepFactor(s: ModelingStep, tex: boolean, numbers: boolean): string {
+  const n = (v: number) => stepNumber(v, tex);
+  const vec = (v: readonly number[]) => `(${v.map(n).join(', ')})`;
+  const bold = (x: string) => (tex ? `\\mathbf{${x}}` : x);
+  const sub = (x: string, i: string) => (tex ? `${bold(x)}_{${i}}` : `${x}_${i}`);
+  switch (s.kind) {
+    case 'translate':
+      return numbers ? `${bold('T')}${vec(s.by)}` : bold('T');
+    case 'scale':
+      return numbers ? `${bold('S')}${vec(s.by)}` : bold('S');
+    case 'rotate': {
+      const axis = typeof s.axis === 'string' ? s.axis : tex ? '\\mathbf{a}' : 'a';
+      const angle = `${n(s.deg)}${tex ? '^\\circ' : '°'}`;
+      const about = typeof s.axis === 'string' || !numbers ? '' : `, a = ${vec(s.axis)}`;
+      return numbers ? `${sub('R', axis)}(${angle}${about})` : sub('R', axis);
+    }
+    case 'matrix':
+      return bold('A');
+  }
+}
+
+/**
+ * M_object→world as the product of its steps that are on, in symbols and in
+ * numbers, e.g.  M = T R_y S  and  M = T(1.9, 0.7, 0.6) R_y(−30°) S(1, 1, 1).
+ * TeX for KaTeX, and the same in plain text (shown until KaTeX has loaded).
+ */
+export function stepsProduct(steps: readonly ModelingStep[]): { tex: string; plain: string } {
+  const on = steps.filter(isOn);
+  const lhs = { tex: '\\mathbf{M}_{\\text{object}\\to\\text{world}}', plain: 'M_object→world' };
+  if (on.length === 0) return { tex: `${lhs.tex} = \\mathbf{I}`, plain: `${lhs.plain} = I` };
+  const join = (tex: boolean, numbers: boolean) => on.map((s) => stepFactor(s, tex, numbers)).join(tex ? '\\,' : ' · ');
+  return {
+    tex: `\\begin{aligned} ${lhs.tex} &= ${join(true, false)} \\\\ &= ${join(true, true)} \\end{aligned}`,
+    plain: `${lhs.plain} = ${join(false, false)} = ${join(false, true)}`,
+  };
 }

@@ -70,6 +70,47 @@ export function validateTrs(p: TrsParams, out: Problem[], base = 'modeling'): vo
   checkVec3(`${base}.scale`, 'Scale', p.scale, out);
 }
 
+const STEP_FIELDS: Record<string, readonly string[]> = {
+  translate: ['kind', 'by', 'on'],
+  rotate: ['kind', 'axis', 'deg', 'on'],
+  scale: ['kind', 'by', 'on'],
+  matrix: ['kind', 'rows', 'on'],
+};
+const isList = (x: unknown, n: number, of: (y: unknown) => boolean) =>
+  Array.isArray(x) && x.length === n && x.every(of);
+const isNum = (x: unknown) => typeof x === 'number';
+
+/**
+ * Whether a step has a step's shape: a kind of STEP_FIELDS, its fields and
+ * no others, each of its type (numbers may still be NaN: the meaning's check
+ * says why that does not work). Says what is wrong where, when it has not.
+ */
+function stepHasShape(x: unknown, path: string, out: Problem[]): x is ModelingStep {
+  const bad = (at: string, message: string) => {
+    out.push({ path: at, message: `${at} ${message}` });
+    return false;
+  };
+  if (typeof x !== 'object' || x === null || Array.isArray(x))
+    return bad(path, 'must be a step: an object with a kind (translate, rotate, scale or matrix).');
+  const o = x as Record<string, unknown>;
+  const fields = STEP_FIELDS[String(o.kind)];
+  if (!fields || !Object.hasOwn(STEP_FIELDS, String(o.kind)))
+    return bad(`${path}.kind`, 'must be translate, rotate, scale or matrix.');
+  const extra = Object.keys(o).find((k) => !fields.includes(k));
+  if (extra) return bad(`${path}.${extra}`, `is not a field of a ${o.kind} step.`);
+  if (o.on !== undefined && typeof o.on !== 'boolean') return bad(`${path}.on`, 'must be true or false.');
+  if ((o.kind === 'translate' || o.kind === 'scale') && !isList(o.by, 3, isNum))
+    return bad(`${path}.by`, 'must be a list of 3 numbers.');
+  if (o.kind === 'rotate') {
+    if (!isNum(o.deg)) return bad(`${path}.deg`, 'must be a number (degrees).');
+    if (!(o.axis === 'x' || o.axis === 'y' || o.axis === 'z' || isList(o.axis, 3, isNum)))
+      return bad(`${path}.axis`, "must be 'x', 'y', 'z' or a list of 3 numbers.");
+  }
+  if (o.kind === 'matrix' && !isList(o.rows, 4, (r) => isList(r, 4, isNum)))
+    return bad(`${path}.rows`, 'must be 4 rows of 4 numbers.');
+  return true;
+}
+
 /** A step's name in a message: "Step 2 (rotate)". */
 const stepName = (i: number, s: ModelingStep) => `Step ${i + 1} (${s.kind})`;
 
@@ -88,6 +129,7 @@ export function validateSteps(steps: readonly ModelingStep[], out: Problem[], ba
   }
   steps.forEach((s, i) => {
     const path = `${base}.${i}`;
+    if (!stepHasShape(s, path, out)) return;
     const name = stepName(i, s);
     switch (s.kind) {
       case 'translate':

@@ -6,6 +6,8 @@
  */
 import { toRows, type Mat4 } from './mat4';
 import type { Pipeline } from './pipeline';
+import type { ModelingStep } from './modeling';
+import { throughSteps } from './stepReadings';
 
 export interface ProductRow {
   /** The output coordinate's name, e.g. 'x_world'. */
@@ -22,6 +24,8 @@ export type WorkedStep =
       symbol: string;
       input: number[];
       rows: ProductRow[];
+      /** Modeling only: the point through the steps of M one by one (p, S_k p, …), when M has more than one step. */
+      through?: ReturnType<typeof throughSteps>;
     }
   | { kind: 'division'; w: number; rows: { name: string; numerator: number; result: number }[] }
   /** The student's vertex shader in place of the three products: its gl_Position for the point. */
@@ -36,7 +40,8 @@ function product(m: Mat4, input: number[], names: string[]): ProductRow[] {
 }
 
 /**
- * The five stages for an object-space point p. Where the student's vertex
+ * The five stages for an object-space point p (with M's steps, the point
+ * through them one by one too). Where the student's vertex
  * shader gave the point's clip coordinates (`shaderClip`, its gl_Position),
  * that one step stands for the three products, and the division and the
  * viewport act on what it gave.
@@ -45,6 +50,7 @@ export function workedSteps(
   pl: Pipeline,
   p: readonly [number, number, number],
   shaderClip: ArrayLike<number> | null = null,
+  modelingSteps: readonly ModelingStep[] = [],
 ): WorkedStep[] {
   const object = [p[0], p[1], p[2], 1];
   const steps: WorkedStep[] = [];
@@ -60,7 +66,14 @@ export function workedSteps(
     const projection = product(pl.clipFromView, view, ['x_clip', 'y_clip', 'z_clip', 'w_clip']);
     clip = projection.map((r) => r.result);
     steps.push(
-      { kind: 'product', stage: 'modeling', symbol: 'M_object→world', input: object, rows: modeling },
+      {
+        kind: 'product',
+        stage: 'modeling',
+        symbol: 'M_object→world',
+        input: object,
+        rows: modeling,
+        ...(modelingSteps.filter((s) => s.on !== false).length > 1 ? { through: throughSteps(modelingSteps, p) } : {}),
+      },
       { kind: 'product', stage: 'viewing', symbol: 'M_world→view', input: world, rows: viewing },
       { kind: 'product', stage: 'projection', symbol: 'M_projection', input: view, rows: projection },
     );

@@ -11,7 +11,7 @@ import { GRAPHICS_APIS } from '../core/conventions';
 import type { Problem } from '../core/validate';
 import { DEFAULT_VERTEX_SHADER } from '../core/vertexShader';
 import { shaderProblem } from './shaderEngine';
-import { trsSteps } from '../core/modeling';
+import { trsSteps, type ModelingStep } from '../core/modeling';
 
 export const DOCUMENT_VERSION = 1;
 
@@ -36,29 +36,16 @@ const obj = <T extends v.ObjectEntries>(entries: T) =>
     issue.expected === 'never' ? `is not a field of the state` : `must be an object, not ${describe(issue.input)}`,
   );
 
-const on = v.optional(v.boolean((issue) => `must be true or false, not ${describe(issue.input)}`));
-const axis = v.union(
-  [v.picklist(['x', 'y', 'z']), vec3],
-  (issue) => `must be 'x', 'y', 'z' or a list of 3 numbers, not ${describe(issue.input)}`,
-);
-/** One modeling step (core/modeling.ts): its kind decides its fields. */
-const step = v.variant(
-  'kind',
-  [
-    obj({ kind: v.literal('translate'), by: vec3, on }),
-    obj({ kind: v.literal('rotate'), axis, deg: num, on }),
-    obj({ kind: v.literal('scale'), by: vec3, on }),
-    obj({ kind: v.literal('matrix'), rows, on }),
-  ],
-  (issue) => `must be a step of kind translate, rotate, scale or matrix, not ${describe(issue.input)}`,
-);
-
 export const DocumentSchema = obj({
   version: v.literal(DOCUMENT_VERSION, (issue) => `must be ${DOCUMENT_VERSION}, not ${describe(issue.input)}`),
   model: v.picklist(MODEL_IDS, (issue) => `must be one of ${MODEL_IDS.join(', ')}, not ${describe(issue.input)}`),
   /** M_object→world = S₁ · … · Sₖ, in written order. */
   modeling: obj({
-    steps: v.array(step, (issue) => `must be a list of steps, not ${describe(issue.input)}`),
+    // Each step's shape and meaning are checked by the core (validateSteps), which names the step.
+    steps: v.custom<ModelingStep[]>(
+      (x) => Array.isArray(x),
+      (issue) => `must be a list of steps, not ${describe(issue.input)}`,
+    ),
   }),
   viewing: obj({ eye: vec3, target: vec3, up: vec3, matrix: v.nullable(rows) }),
   projection: obj({

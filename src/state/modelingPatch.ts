@@ -4,9 +4,8 @@
  * `scale` and `matrix`; they mean the five steps T · Rx · Ry · Rz · S, or one
  * typed matrix. A patch that names them is rewritten to name `steps`.
  */
-import { fromRows, type Rows } from '../core/mat4';
-import { nearestTRS } from '../core/decompose';
-import { trsOfSteps, trsSteps, worldFromObjectSteps, type ModelingStep, type TrsParams } from '../core/modeling';
+import type { Rows } from '../core/mat4';
+import { trsOfSteps, trsSteps, type ModelingStep, type TrsParams } from '../core/modeling';
 import type { DocumentState } from './document';
 
 const LEGACY = ['translation', 'rotationDeg', 'scale', 'matrix'] as const;
@@ -14,9 +13,9 @@ const IDENTITY_TRS: TrsParams = { translation: [0, 0, 0], rotationDeg: [0, 0, 0]
 
 const isObject = (x: unknown): x is Record<string, unknown> => typeof x === 'object' && x !== null && !Array.isArray(x);
 
-/** t, rotation and s of the current steps: theirs when they are the five, else the nearest of their product. */
+/** t, rotation and s of the current steps when they are the five; else those of the identity (the old fields name no other steps). */
 export function currentTrs(steps: readonly ModelingStep[]): TrsParams {
-  return trsOfSteps(steps) ?? nearestTRS(worldFromObjectSteps(steps)) ?? IDENTITY_TRS;
+  return trsOfSteps(steps) ?? IDENTITY_TRS;
 }
 
 /** The steps a typed matrix is read as: one matrix step. */
@@ -25,8 +24,10 @@ export const matrixSteps = (rows: Rows): ModelingStep[] => [{ kind: 'matrix', ro
 /**
  * The patch with its old modeling fields as steps:
  *   matrix: rows            → one matrix step (the old link's exact M);
- *   matrix: null (alone)    → a typed matrix's nearest T · R · S, as "back to parameters" was;
- *   translation, rotationDeg, scale → the five steps, the fields not named kept from the current M.
+ *   matrix: null (alone)    → the steps as they are (the typed matrix stays a step: the panel's
+ *                             "Back to parameters" takes its nearest T · R · S, state/editing.ts);
+ *   translation, rotationDeg, scale → the five steps, the fields not named kept from the current
+ *                             five (or the identity's, when the steps are not those five).
  * `steps` in the same patch wins. Fields of the wrong shape are passed on for the schema to name.
  */
 export function readLegacyModeling(current: DocumentState, patch: Record<string, unknown>): Record<string, unknown> {
@@ -36,11 +37,9 @@ export function readLegacyModeling(current: DocumentState, patch: Record<string,
   if ('steps' in rest) return { ...patch, modeling: rest };
   let steps: unknown;
   if (matrix !== undefined && matrix !== null) steps = matrixSteps(matrix as Rows);
-  else if (translation === undefined && rotationDeg === undefined && scale === undefined) {
-    const only = current.modeling.steps;
-    const typed = only.length === 1 && only[0]!.kind === 'matrix';
-    steps = typed ? trsSteps(nearestTRS(fromRows((only[0] as { rows: Rows }).rows)) ?? IDENTITY_TRS) : only;
-  } else {
+  else if (translation === undefined && rotationDeg === undefined && scale === undefined)
+    steps = current.modeling.steps;
+  else {
     const base = currentTrs(current.modeling.steps);
     steps = trsSteps({
       translation: (translation ?? base.translation) as TrsParams['translation'],

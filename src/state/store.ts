@@ -19,7 +19,7 @@ import type { Problem } from '../core/validate';
 import { checkDocument, defaultDocument, normalizeDocument, validateDocument, type DocumentState } from './document';
 import { createHistory } from './history';
 import { mergePatch } from './merge';
-import type { StepReading } from '../core/modeling';
+import type { StepReading } from '../core/stepReadings';
 import { legacyPath, readLegacyModeling } from './modelingPatch';
 
 export type SetResult = { ok: true } | { ok: false; errors: Problem[] };

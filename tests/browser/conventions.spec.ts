@@ -6,7 +6,7 @@
 import { mat4 } from 'gl-matrix';
 import { Matrix4, WebGPUCoordinateSystem } from 'three';
 import { test, expect, settle, view, shot, pixelStats } from './fixtures';
-import { referenceTrace, rows, type StateLike, trsOf } from './reference';
+import { referenceTrace, rows, type StateLike } from './reference';
 
 const DEG = Math.PI / 180;
 
@@ -177,7 +177,9 @@ test('matrices as written in math or as stored in memory (column-major), each el
   const t12 = card('modeling').locator('input.cell').nth(12);
   await t12.fill('2.5');
   await t12.press('Enter');
-  expect(await app.evaluate(() => (window.pipeline.getState().modeling.steps[0] as { by: number[] }).by[0])).toBe(2.5);
+  expect(
+    await app.evaluate(() => (window.pipeline.getState().modeling.steps[0] as { by: readonly number[] }).by[0]),
+  ).toBe(2.5);
   await t12.press('ArrowRight');
   await expect(card('modeling').locator('input.cell').nth(13)).toBeFocused();
   await app.keyboard.press('ArrowDown');

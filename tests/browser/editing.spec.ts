@@ -91,9 +91,13 @@ test('a shear in M and a non-rigid V detach their parameters and say what the ma
   const v = app.locator('.stage[data-stage="viewing"]');
   await expect(v.locator('.matrix-kind')).toContainText('not orthonormal');
   await expect(v.locator('.detached')).toBeVisible();
-  // A parameter edit reattaches.
-  await typeInto(app, field(app, 'modeling-step-4-s-x'), '-1');
+  // The sheared M is one typed step in the list; "Back to parameters" makes it the five steps of its nearest T · R · S.
+  await expect(m.locator('.step-list > li')).toHaveCount(1);
+  await expect(m.locator('.step-list > li').first()).toHaveAttribute('aria-label', 'S₁: a typed matrix');
+  await m.getByRole('button', { name: 'Back to parameters' }).click();
+  await expect(m.locator('.step-list > li')).toHaveCount(5);
   await expect(m.locator('.detached')).toBeHidden();
+  await typeInto(app, field(app, 'modeling-step-4-s-x'), '-1');
   await expect(m.locator('.matrix-kind')).toContainText('reflection');
   await expect(m.locator('.det')).toContainText('flips handedness');
   // A zero scale is allowed, and flagged: the model is flattened.

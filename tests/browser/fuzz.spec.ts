@@ -345,7 +345,7 @@ test('10,000 random and hostile inputs through the link, setState, postMessage a
           if (stage === 'modeling' && k === 3 && /^-?\d+(\.\d+)?$/.test(text)) {
             checked++;
             const first = s.modeling.steps[0]!;
-            const got = first.kind === 'matrix' ? first.rows[0]![3]! : (first as { by: number[] }).by[0]!;
+            const got = first.kind === 'matrix' ? first.rows[0]![3]! : (first as { by: readonly number[] }).by[0]!;
             if (Math.abs(got - Number(text)) > 1e-9) out.push(`t_x cell ${text} gave ${got}`);
           }
         }

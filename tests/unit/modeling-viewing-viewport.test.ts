@@ -3,7 +3,7 @@ import fc from 'fast-check';
 import { mat4, vec3 } from 'gl-matrix';
 import { Euler, Matrix4, PerspectiveCamera, Quaternion, Vector3 } from 'three';
 import { fromRows, toRows, transform } from '../../src/core/mat4';
-import { rotationX, rotationY, rotationZ, worldFromObjectAffine, worldFromObjectTRS } from '../../src/core/modeling';
+import { rotationX, rotationY, rotationZ, worldFromObjectSteps, worldFromObjectTRS } from '../../src/core/modeling';
 import { cameraAxesLookAt, viewFromWorldLookAt, viewFromWorldRT, worldFromViewRT } from '../../src/core/viewing';
 import { screenFromNdc } from '../../src/core/viewport';
 import { expectClose, expectRows, out16 } from './helpers';
@@ -69,14 +69,14 @@ describe('modeling: worldFromObject', () => {
     expect(mat4.determinant(M)).toBeCloseTo(-1, 12);
   });
 
-  it('a raw affine matrix is taken as written, row by row', () => {
+  it('a typed affine matrix step is taken as written, row by row', () => {
     const rows = [
       [1, 0.5, 0, 2],
       [0, 1, 0, -1],
       [0, 0, 1, 0.25],
       [0, 0, 0, 1],
     ] as const;
-    const M = worldFromObjectAffine(rows.map((r) => [...r]) as never);
+    const M = worldFromObjectSteps([{ kind: 'matrix', rows: rows.map((r) => [...r]) as never }]);
     // Hand calculation: (1, 2, 3) ↦ (1 + 0.5·2 + 2, 2 − 1, 3 + 0.25) = (4, 1, 3.25).
     expect(transform(M, [1, 2, 3, 1])).toEqual([4, 1, 3.25, 1]);
   });

@@ -2,14 +2,8 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { mat4, vec3 } from 'gl-matrix';
 import { Euler, Matrix4, Quaternion, Vector3 } from 'three';
-import {
-  eulerOrderOfSteps,
-  partialProducts,
-  shownPartials,
-  stepsAt,
-  worldFromObjectSteps,
-  type ModelingStep,
-} from '../../src/core/modeling';
+import { worldFromObjectSteps, type ModelingStep } from '../../src/core/modeling';
+import { eulerOrderOfSteps, partialProducts, shownPartials, stepsAt } from '../../src/core/stepReadings';
 import { transform } from '../../src/core/mat4';
 import { validateSteps, type Problem } from '../../src/core/validate';
 import { createStore } from '../../src/state/store';

@@ -17,15 +17,8 @@ import type { TransformControls } from 'three/addons/controls/TransformControls.
 import { afterFirstFrameLoad } from '../firstFrame';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { PipelineParams } from '../../core/pipeline';
-import {
-  axisVector,
-  isOn,
-  partialProducts,
-  stepSymbol,
-  trsOfSteps,
-  withStep,
-  type ModelingStep,
-} from '../../core/modeling';
+import { axisVector, isOn, trsOfSteps, type ModelingStep } from '../../core/modeling';
+import { partialProducts, stepSymbol, withStep } from '../../core/stepReadings';
 import { latestInTask } from '../../state/deferred';
 import { label } from '../primitives';
 import { PRIORITY } from '../labelLayer';

@@ -8,9 +8,10 @@
 import type { Group } from 'three';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { Mat4 } from '../../core/mat4';
-import { MAX_STEPS, shownPartials, stepsAt } from '../../core/modeling';
+import { MAX_STEPS } from '../../core/modeling';
+import { shownPartials, stepsAt } from '../../core/stepReadings';
 import { modelOutline } from '../../core/outline';
-import type { Model } from '../../core/models';
+import { boundsCorners, type Model } from '../../core/models';
 import { PRIORITY } from '../labelLayer';
 import { label, setLabel, type LineSet, type P3 } from '../primitives';
 import { palette } from '../theme';
@@ -55,9 +56,18 @@ export class StepGhosts {
     };
     if (shown)
       for (const g of shownPartials(steps, reading)) put(g.matrix, g.symbol, 0.45, palette.guide, reading === 'object');
-    if (at !== null)
-      put(stepsAt(steps, reading, at), `u = ${at.toFixed(2)}`, 1, palette.viewport, reading === 'object');
+    if (at !== null) put(stepsAt(steps, reading, at), 'now', 1, palette.viewport, reading === 'object');
     for (let i = used; i < this.labels.length; i++) this.labels[i]!.visible = false;
+  }
+
+  /** The corners of what the ghosts draw, in world space (for framing the view on them): empty while none are shown. */
+  extent(ctx: ViewContext): P3[] {
+    const { shown, reading, at } = ctx.steps;
+    if (!shown && at === null) return [];
+    const corners = boundsCorners(ctx.model);
+    const ms = shownPartials(ctx.params.modeling.steps, reading).map((g) => g.matrix);
+    if (at !== null) ms.push(stepsAt(ctx.params.modeling.steps, reading, at));
+    return ms.flatMap((m) => corners.map((c) => apply(m, c)));
   }
 
   /** The frame of m: its x, y, z axes from its origin (unit length in the object's units). */

@@ -13,7 +13,7 @@ import { palette } from '../theme';
 import { PRIORITY } from '../labelLayer';
 import { SpaceView, type ViewContext } from './spaceView';
 import type { Editor } from '../handles/editor';
-import { StepGhosts } from './stepGhosts';
+import type { StepGhosts } from './stepGhosts';
 
 /** Segments from the eye to the four near corners (a perspective camera's pyramid). */
 export function eyePyramid(eye: P3, corners: readonly P3[]): P3[] {
@@ -30,7 +30,9 @@ export class WorldView extends SpaceView {
   private readonly cameraTriad = new Triad(['x_cam', 'y_cam', 'z_cam'], 'axis camera-axis', PRIORITY.camera);
   private readonly eyeLabel = label('eye', 'point-label');
   private readonly targetLabel = label('target', 'point-label');
-  private readonly ghosts = new StepGhosts(this.content);
+  /** The modeling steps' ghosts (stepGhosts.ts): a chunk loaded the first time the panel shows the steps. */
+  private ghosts: StepGhosts | null = null;
+  private ghostsLoading = false;
 
   constructor(element: HTMLElement, onChange: () => void, editor: Editor) {
     super('world', element, new PerspectiveCamera(35, 1, 0.1, 500), 'affine', onChange);
@@ -60,7 +62,16 @@ export class WorldView extends SpaceView {
     this.lines.segments([eye, target], palette.guide, 0.6);
     setLabel(this.eyeLabel, 'eye', eye);
     setLabel(this.targetLabel, 'target', target);
-    this.ghosts.draw(this.lines, ctx);
+    const wanted = ctx.steps.shown || ctx.steps.at !== null;
+    if (wanted && !this.ghosts && !this.ghostsLoading) {
+      this.ghostsLoading = true;
+      void import('./stepGhosts').then(({ StepGhosts }) => {
+        this.ghosts = new StepGhosts(this.content);
+        if (this.ctx) this.update(this.ctx);
+        this.changed();
+      });
+    }
+    this.ghosts?.draw(this.lines, ctx);
     this.handles?.update(ctx.params, p, eye, ctx.steps.selected);
   }
   /** The view volume, the eye with its axes, the world's axes and the model. */
@@ -68,6 +79,8 @@ export class WorldView extends SpaceView {
     const p = ctx.pipeline;
     // The model's bounding box placed by M (affine: it holds the model), not every vertex: a million-triangle model costs the same.
     const model = boundsCorners(ctx.model).map((c) => this.pointOf(trace(p, c)));
+    // While the steps are shown, the view frames the model, its ghosts and the world's axes: the lesson is there.
+    if (ctx.steps.shown) return [...this.triad.tips(), [0, 0, 0], ...model, ...(this.ghosts?.extent(ctx) ?? [])];
     return [
       ...unprojectedCorners(p.worldFromClip, p.depth.range),
       worldEye(p),

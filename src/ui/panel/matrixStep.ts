@@ -4,7 +4,7 @@
  * take, says why beside the cells; the last valid matrix stays.
  */
 import type { ModelingStep } from '../../core/modeling';
-import { stepSymbol, withStep } from '../../core/modeling';
+import { stepSymbol, withStep } from '../../core/stepReadings';
 import type { Rows } from '../../core/mat4';
 import { panelEffect } from '../../state/deferred';
 import type { Store } from '../../state/store';

@@ -7,17 +7,8 @@
  * (store.steps.selected). Every change is one undo step.
  */
 import { computed } from '@preact/signals-core';
-import {
-  MAX_STEPS,
-  eulerOrderOfSteps,
-  identityStep,
-  isOn,
-  moveStep,
-  stepSymbol,
-  withStep,
-  type ModelingStep,
-  type StepKind,
-} from '../../core/modeling';
+import { MAX_STEPS, isOn, type ModelingStep, type StepKind } from '../../core/modeling';
+import { eulerOrderOfSteps, identityStep, moveStep, stepSymbol, withStep } from '../../core/stepReadings';
 import { panelEffect } from '../../state/deferred';
 import type { DocumentState } from '../../state/document';
 import type { Store } from '../../state/store';
@@ -26,6 +17,7 @@ import { formatNumber } from '../format';
 import { createNumberField, type FieldSpec } from './numberField';
 import { createMatrixStepFields } from './matrixStep';
 import './modelingSteps.css';
+import { createStepsPlayer } from './stepsPlayer';
 
 type Steps = readonly ModelingStep[];
 const stepsOf = (d: DocumentState): Steps => d.modeling.steps;
@@ -375,6 +367,7 @@ export function createModelingSteps(store: Store): HTMLElement {
     h('div', { class: 'step-adds', role: 'group', 'aria-label': 'Add a step' }, ...addButtons),
     limit,
     order,
+    createStepsPlayer(store),
     said,
   );
 }

@@ -104,7 +104,9 @@ export function createStageEditor(stage: EditableStage, store: Store, order: Rea
     if (stage === 'viewport') return;
     const d = store.doc.peek();
     // The nearest parametric matrix; if its parameters are not valid, the parameters kept from before.
-    if (!store.setState(toParametric(d, stage)).ok) store.setState({ [stage]: { matrix: null } });
+    if (store.setState(toParametric(d, stage)).ok) return;
+    // The nearest parametric matrix is not valid (a flattened M): the parameters kept from before, or T · R · S of I.
+    store.setState(stage === 'modeling' ? { modeling: { translation: [0, 0, 0] } } : { [stage]: { matrix: null } });
   });
   const params = parameterPanel(stage, store);
   // Copy the matrix out: GLSL (column-major, as mat4 takes it), a gl-matrix / three.js array, LaTeX, plain rows.

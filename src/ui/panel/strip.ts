@@ -8,7 +8,14 @@ import { computed, type Signal } from '@preact/signals-core';
 import { panelEffect } from '../../state/deferred';
 import type { Display } from '../../state/display';
 import type { ProjectionKind } from '../../core/projection';
-import { modelingFormulas, projectionFormulas, stageTex, viewingFormulas, viewportFormulas } from '../../core/symbolic';
+import {
+  modelingFormulas,
+  projectionFormulas,
+  stageTex,
+  stepsProduct,
+  viewingFormulas,
+  viewportFormulas,
+} from '../../core/symbolic';
 import { renderTex } from './tex';
 import { SPACE_INFO, STAGES, STAGE_INFO, type Stage } from '../../core/spaces';
 import type { Store } from '../../state/store';
@@ -101,6 +108,11 @@ export function createStrip(store: Store, display: Signal<Display>): HTMLElement
   const hands = new Map<Stage, HTMLElement>();
   const dets = new Map<Stage, HTMLElement>();
   const symbolics = new Map<Stage, HTMLElement>();
+  const stepsProductEl = h('div', {
+    class: 'symbolic steps-product',
+    role: 'math',
+    'aria-label': 'M as the product of its steps',
+  });
   const strip = h('ol', { class: 'strip', 'aria-label': 'The pipeline, stage by stage' });
   const spaceChip = (title: string) => h('li', { class: 'strip-space', 'aria-hidden': 'true' }, title);
 
@@ -114,6 +126,7 @@ export function createStrip(store: Store, display: Signal<Display>): HTMLElement
     const explain = h('p', { class: 'explain' }, EXPLAIN[stage]);
     if (stage === 'viewport') viewportExplain = explain;
     const body: Node[] = [symbolic, explain];
+    if (stage === 'modeling') body.splice(1, 0, stepsProductEl);
     if (stage === 'division') {
       body.push(
         h(
@@ -159,6 +172,13 @@ export function createStrip(store: Store, display: Signal<Display>): HTMLElement
     for (const [stage, el] of symbolics)
       renderTex(el, stageTex(stage, kind, depth, viewportFlipsY(depth)), plainForm(stage, kind, depth));
     setText(viewportExplain, viewportText(depth));
+  });
+
+  // M as the product of its steps, in symbols and in numbers (the modeling card's editor has the matrix itself).
+  const product = computed(() => stepsProduct(store.doc.value.modeling.steps));
+  panelEffect(() => {
+    const { tex, plain } = product.value;
+    renderTex(stepsProductEl, tex, plain);
   });
 
   panelEffect(() => {

@@ -9,6 +9,7 @@ import { workedSteps, type WorkedStep } from '../../core/worked';
 import type { Store } from '../../state/store';
 import { h, patchChildren } from '../dom';
 import { formatNumber } from '../format';
+import { stepSymbol } from '../../core/stepReadings';
 
 /** A number inside a sum: negative values in parentheses, as on paper. */
 const term = (v: number) => (v < 0 ? `(${formatNumber(v)})` : formatNumber(v));
@@ -68,10 +69,26 @@ export function renderStep(s: WorkedStep, n: number): HTMLElement {
     );
   }
   const titles = { modeling: 'Modeling', viewing: 'Viewing', projection: 'Projection', viewport: 'Viewport' } as const;
+  const vec = (v: readonly number[]) => `(${v.map((x) => formatNumber(x)).join(', ')})`;
   return h(
     'li',
     { 'data-step': s.stage },
-    h('h3', {}, `${n} · ${titles[s.stage]}: ${s.symbol} · (${s.input.map((v) => formatNumber(v)).join(', ')})`),
+    h('h3', {}, `${n} · ${titles[s.stage]}: ${s.symbol} · ${vec(s.input)}`),
+    s.through
+      ? h(
+          'ol',
+          { class: 'through-steps', 'aria-label': 'The point through the steps of M, the last step first' },
+          ...s.through.map((t) =>
+            h(
+              'li',
+              { 'data-symbol': t.symbol },
+              `${t.symbol} = `,
+              h('b', {}, vec(t.point)),
+              t.step === null ? '' : ` (after ${stepSymbol(t.step)})`,
+            ),
+          ),
+        )
+      : null,
     ...s.rows
       .filter((r) => !(s.stage === 'viewport' && r.name === 'w'))
       .map((r) =>
@@ -94,6 +111,7 @@ export function createWorkedArithmetic(store: Store): HTMLElement {
       store.pipeline.value,
       vertexOf(store.model.value, i),
       given ? given.subarray(4 * i, 4 * i + 4) : null,
+      store.doc.value.modeling.steps,
     );
   });
   const details = h(

@@ -8,7 +8,7 @@
 import { matrixLetter, type Exercise } from '../../core/practice';
 import type { Space } from '../../core/spaces';
 import type { Store } from '../../state/store';
-import { translateStepIndex } from '../../core/modeling';
+import { translateStepIndex } from '../../core/stepReadings';
 import { formatNumber } from '../format';
 import { playDivision } from '../views/controls';
 
