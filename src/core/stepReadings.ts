@@ -204,3 +204,90 @@ export function throughSteps(
   }
   return out;
 }
+
+/**
+ * The axis and angle of a rotation matrix R (the 3 × 3 part of m, which must
+ * be a rotation): cos θ = (tr R − 1) / 2, and the axis from R − Rᵀ, or near
+ * θ = 180° from the largest diagonal of R + I. θ in degrees, in [0, 180].
+ */
+export function axisAngleOf(m: Mat4): { axis: [number, number, number]; deg: number } {
+  const r = (i: number, j: number) => m[4 * j + i]!;
+  const c = Math.max(-1, Math.min(1, (r(0, 0) + r(1, 1) + r(2, 2) - 1) / 2));
+  const theta = Math.acos(c);
+  if (theta < 1e-9) return { axis: [0, 0, 1], deg: 0 };
+  let axis: [number, number, number];
+  if (Math.PI - theta > 1e-6) {
+    axis = [r(2, 1) - r(1, 2), r(0, 2) - r(2, 0), r(1, 0) - r(0, 1)];
+  } else {
+    // θ = 180°: R = 2 a aᵀ − I, so a aᵀ = (R + I) / 2; its largest diagonal entry gives a column of a aᵀ.
+    const d = [r(0, 0), r(1, 1), r(2, 2)];
+    const k = d.indexOf(Math.max(...d));
+    axis = [0, 1, 2].map((i) => (r(i, k) + (i === k ? 1 : 0)) / 2) as [number, number, number];
+  }
+  const l = Math.hypot(...axis);
+  return { axis: [axis[0] / l, axis[1] / l, axis[2] / l], deg: (theta * 180) / Math.PI };
+}
+
+/**
+ * The steps with the run of three rotations at `first` (eulerOrderOfSteps)
+ * made one turn about an axis, the same matrix: the way out of gimbal lock.
+ */
+export function mergeRotations(steps: readonly ModelingStep[], first: number): ModelingStep[] {
+  const run = steps.slice(first, first + 3);
+  const { axis, deg } = axisAngleOf(worldFromObjectSteps(run));
+  const round = (v: number) => Math.round(v * 1e6) / 1e6 + 0;
+  return [
+    ...steps.slice(0, first),
+    { kind: 'rotate', axis: axis.map(round) as [number, number, number], deg: round(deg) },
+    ...steps.slice(first + 3),
+  ];
+}
+
+/** Lessons in one choice: the steps, and what to look at. */
+export const STEP_PRESETS: readonly { id: string; title: string; steps: readonly ModelingStep[]; explain: string }[] = [
+  {
+    id: 'trs',
+    title: 'T · Rx · Ry · Rz · S (three.js’s order)',
+    steps: [
+      { kind: 'translate', by: [1.9, 0.7, 0.6] },
+      { kind: 'rotate', axis: 'x', deg: 0 },
+      { kind: 'rotate', axis: 'y', deg: -30 },
+      { kind: 'rotate', axis: 'z', deg: 0 },
+      { kind: 'scale', by: [1, 1, 1] },
+    ],
+    explain:
+      'Scale first, then rotate about z, y and x, then move: the order three.js’s Object3D composes position, rotation and scale in.',
+  },
+  {
+    id: 'rotate-then-move',
+    title: 'T · R: turn the model, then move it',
+    steps: [
+      { kind: 'translate', by: [2, 0, 0] },
+      { kind: 'rotate', axis: 'z', deg: 90 },
+    ],
+    explain:
+      'Read right to left: the model turns about its own origin, then moves 2 along x. Swap the two steps to see it move first and then swing about the world’s origin.',
+  },
+  {
+    id: 'move-then-rotate',
+    title: 'R · T: move the model, then turn it',
+    steps: [
+      { kind: 'rotate', axis: 'z', deg: 90 },
+      { kind: 'translate', by: [2, 0, 0] },
+    ],
+    explain:
+      'Read right to left: the model moves 2 along x, then the whole moved model swings 90° about the world’s z axis, so it ends up on the y axis.',
+  },
+  {
+    id: 'gimbal-lock',
+    title: 'Gimbal lock: Rx · Ry(90°) · Rz',
+    steps: [
+      { kind: 'translate', by: [0, 1, 0] },
+      { kind: 'rotate', axis: 'x', deg: 20 },
+      { kind: 'rotate', axis: 'y', deg: 90 },
+      { kind: 'rotate', axis: 'z', deg: 0 },
+    ],
+    explain:
+      'With the middle rotation at 90°, Ry turns z onto x: Rz now turns the model about the same axis as Rx. Change θ of S₂ or of S₄ and the model turns the same way; no angle of the three tilts it about the third axis from here. One turn about an axis has no lock: “Make the three rotations one” does it.',
+  },
+];

@@ -22,6 +22,8 @@ export interface Palette {
   axes: readonly [string, string, string];
   /** The viewport rectangle in the screen view. */
   viewport: string;
+  /** The modeling steps' ghosts in the world view. */
+  step: string;
   /** Line width in CSS pixels. */
   lineWidth: number;
   /** The size of the dots clipping makes, CSS pixels. */
@@ -39,6 +41,7 @@ const FROM_CSS: Readonly<Record<Exclude<keyof Palette, 'axes'>, string>> = {
   gridAxis: '--view-grid-axis',
   guide: '--view-guide',
   viewport: '--view-viewport',
+  step: '--view-step',
   lineWidth: '--view-line-width',
   dotSize: '--view-dot',
   textScale: '--view-text-scale',
@@ -58,6 +61,7 @@ export const palette: Palette = {
   guide: '#888888',
   axes: ['#cc0000', '#008800', '#0000cc'],
   viewport: '#0000cc',
+  step: '#b4540a',
   lineWidth: 1,
   dotSize: 9,
   textScale: 1,

@@ -1,11 +1,13 @@
 /**
  * Session state: what a lesson shows for a moment (the division morph, the
- * wrong clipping order, the checkerboard floor, the z-fighting demo). Never
- * in a link, never undone; a slide deck sets it through `setSession`.
+ * wrong clipping order, the checkerboard floor, the z-fighting demo, how the
+ * world view shows the modeling steps). Never in a link, never undone; a
+ * slide deck sets it through `setSession`.
  */
 import * as v from 'valibot';
 import type { Problem } from '../core/validate';
-import type { Store } from './store';
+import type { Store, StepsView } from './store';
+import { MAX_STEPS } from '../core/modeling';
 
 export interface Session {
   /** s ∈ [0, 1] of the clip view's morph: each point shown at xyz / (1 − s + s·w). */
@@ -14,6 +16,8 @@ export interface Session {
   divideFirst: boolean;
   checker: 'off' | 'correct' | 'affine';
   zFight: boolean;
+  /** The modeling steps in the world view (Store.steps): the step chosen, its ghosts shown, the reading, the time u. */
+  steps: StepsView;
 }
 
 const bool = v.boolean('must be true or false');
@@ -30,9 +34,34 @@ export const SessionPatchSchema = v.strictObject(
     divideFirst: v.optional(bool),
     checker: v.optional(v.picklist(['off', 'correct', 'affine'], 'must be off, correct or affine')),
     zFight: v.optional(bool),
+    steps: v.optional(
+      v.strictObject(
+        {
+          selected: v.optional(
+            v.nullable(v.pipe(v.number('must be a number'), v.integer('must be a whole number'), v.minValue(0))),
+          ),
+          shown: v.optional(bool),
+          reading: v.optional(v.picklist(['world', 'object'], 'must be world or object')),
+          at: v.optional(
+            v.nullable(
+              v.pipe(
+                v.number('must be a number'),
+                v.finite('must be a finite number'),
+                v.minValue(0, 'must be 0 or more'),
+                v.maxValue(MAX_STEPS, `must be at most ${MAX_STEPS}`),
+              ),
+            ),
+          ),
+        },
+        (i) =>
+          i.expected === 'never' ? 'is not a setting of the steps (selected, shown, reading, at)' : 'must be an object',
+      ),
+    ),
   },
   (i) =>
-    i.expected === 'never' ? `is not a session setting (morph, divideFirst, checker, zFight)` : 'must be an object',
+    i.expected === 'never'
+      ? `is not a session setting (morph, divideFirst, checker, zFight, steps)`
+      : 'must be an object',
 );
 
 export function getSession(store: Store): Session {
@@ -41,6 +70,7 @@ export function getSession(store: Store): Session {
     divideFirst: store.divideFirst.value,
     checker: store.checker.value,
     zFight: store.zFight.value,
+    steps: { ...store.steps.value },
   };
 }
 
@@ -60,5 +90,9 @@ export function setSession(store: Store, patch: unknown): { ok: true } | { ok: f
   if (p.divideFirst !== undefined) store.divideFirst.value = p.divideFirst;
   if (p.checker !== undefined) store.checker.value = p.checker;
   if (p.zFight !== undefined) store.zFight.value = p.zFight;
+  if (p.steps !== undefined) {
+    const given = Object.fromEntries(Object.entries(p.steps).filter(([, x]) => x !== undefined));
+    store.steps.value = { ...store.steps.value, ...given };
+  }
   return { ok: true };
 }

@@ -67,7 +67,17 @@ function edits(n: number, seed: number): Edit[] {
 async function byPage(page: Page, e: Edit, k: number): Promise<void> {
   switch (e.kind) {
     case 'field': {
-      const input = page.locator(`#${e.field}-${'xyz'[e.axis]}`);
+      const c = 'xyz'[e.axis];
+      // The modeling stage's fields are its five steps' (T, Rx, Ry, Rz, S).
+      const id =
+        e.field === 'modeling-translation'
+          ? `modeling-step-0-t-${c}`
+          : e.field === 'modeling-scale'
+            ? `modeling-step-4-s-${c}`
+            : e.field === 'modeling-rotationDeg'
+              ? `modeling-step-${e.axis + 1}-deg`
+              : `${e.field}-${c}`;
+      const input = page.locator(`#${id}`);
       // Typed as a person types, without waiting for the page to stand still: into the field, all of it
       // selected, the number, Enter. (Playwright's fill selects, then focuses: where the panel had written the
       // field while it was not focused, Chrome put the caret at the end on focus, and the number was appended.)
@@ -118,7 +128,13 @@ async function byPage(page: Page, e: Edit, k: number): Promise<void> {
 async function byApi(page: Page, e: Edit): Promise<void> {
   await page.evaluate((e) => {
     const p = window.pipeline;
-    const s = p.getState() as unknown as Record<string, Record<string, number[]>>;
+    const doc = p.getState();
+    // The modeling stage read as the API's old fields of its five steps (the API still takes them).
+    const m = doc.modeling.steps as unknown as { by?: number[]; deg?: number }[];
+    const s = {
+      ...doc,
+      modeling: { translation: m[0]!.by!, rotationDeg: [m[1]!.deg!, m[2]!.deg!, m[3]!.deg!], scale: m[4]!.by! },
+    } as unknown as Record<string, Record<string, number[]>>;
     switch (e.kind) {
       case 'field': {
         const [stage, k] = e.field.split('-') as [string, string];
@@ -261,6 +277,8 @@ async function liveAfterTour(first: Record<string, unknown>, app: Page, apiPage:
       expect(await p.evaluate((s) => window.pipeline.setState(s), scene)).toEqual({ ok: true });
     await settle(app);
   }
+  // The same scene, with the world view's gizmo on all of T · R · S (no step chosen in the panel), as it was.
+  await app.evaluate(() => window.pipeline.setSession({ steps: { selected: null } }));
   for (const s of SPACES) {
     await view(app, s).scrollIntoViewIfNeeded();
     const box = (await view(app, s).boundingBox())!;

@@ -178,7 +178,13 @@ describe('the message bridge', () => {
     expect(await ask({ pipeline: 1, id: 9, method: 'getSession' })).toEqual({
       pipeline: 1,
       id: 9,
-      result: { morph: 0.5, divideFirst: false, checker: 'affine', zFight: false },
+      result: {
+        morph: 0.5,
+        divideFirst: false,
+        checker: 'affine',
+        zFight: false,
+        steps: { selected: null, shown: false, reading: 'world', at: null },
+      },
     });
   });
 

@@ -3,7 +3,15 @@ import fc from 'fast-check';
 import { mat4, vec3 } from 'gl-matrix';
 import { Euler, Matrix4, Quaternion, Vector3 } from 'three';
 import { worldFromObjectSteps, type ModelingStep } from '../../src/core/modeling';
-import { eulerOrderOfSteps, partialProducts, shownPartials, stepsAt } from '../../src/core/stepReadings';
+import {
+  STEP_PRESETS,
+  axisAngleOf,
+  eulerOrderOfSteps,
+  mergeRotations,
+  partialProducts,
+  shownPartials,
+  stepsAt,
+} from '../../src/core/stepReadings';
 import { transform } from '../../src/core/mat4';
 import { validateSteps, type Problem } from '../../src/core/validate';
 import { createStore } from '../../src/state/store';
@@ -293,5 +301,80 @@ describe('the steps in a link', () => {
   it('steps=none is no step at all', () => {
     expect(readSteps('none')).toEqual([]);
     expect(writeSteps([])).toBe('none');
+  });
+});
+
+describe('gimbal lock and its way out', () => {
+  const preset = STEP_PRESETS.find((p) => p.id === 'gimbal-lock')!;
+  const withDeg = (i: number, d: number) =>
+    preset.steps.map((s, j) => (j === i && s.kind === 'rotate' ? { ...s, deg: s.deg + d } : s));
+
+  it('with Ry at 90°, turning Rx or Rz by the same angle gives the same M: one degree of freedom is gone (gl-matrix)', () => {
+    for (const d of [10, -25, 40]) {
+      const byX = glMatrixProduct(withDeg(1, d));
+      const byZ = glMatrixProduct(withDeg(3, d));
+      expectClose(byX, byZ, 1e-12);
+      // …and it is a turn: not the matrix before.
+      expect(Math.abs(byX[5]! - glMatrixProduct(preset.steps)[5]!)).toBeGreaterThan(1e-3);
+    }
+    // Away from 90° the two differ.
+    const free = preset.steps.map((s, j) => (j === 2 && s.kind === 'rotate' ? { ...s, deg: 60 } : s));
+    const a = glMatrixProduct(free.map((s, j) => (j === 1 && s.kind === 'rotate' ? { ...s, deg: s.deg + 10 } : s)));
+    const b = glMatrixProduct(free.map((s, j) => (j === 3 && s.kind === 'rotate' ? { ...s, deg: s.deg + 10 } : s)));
+    expect(Math.max(...a.map((v, i) => Math.abs(v - b[i]!)))).toBeGreaterThan(0.01);
+  });
+
+  it('axisAngleOf finds the axis and angle three.js finds (Quaternion.setFromRotationMatrix), 180° too', () => {
+    fc.assert(
+      fc.property(
+        v3.filter((a) => Math.hypot(...a) > 0.1),
+        fc.double({ min: 0.5, max: 180, noNaN: true }),
+        (a, deg) => {
+          const m = mat4.fromRotation(out16(), deg * DEG, vec3.normalize(vec3.create(), a as vec3));
+          const got = axisAngleOf(m as unknown as Float64Array);
+          const q = new Quaternion().setFromRotationMatrix(new Matrix4().fromArray(Array.from(m)));
+          const angle = 2 * Math.acos(Math.min(1, Math.abs(q.w)));
+          expect(got.deg).toBeCloseTo((angle * 180) / Math.PI, 5);
+          // The same turn: rebuilt by gl-matrix from what was found.
+          expectClose(mat4.fromRotation(out16(), got.deg * DEG, got.axis as vec3), m, 1e-6);
+        },
+      ),
+    );
+  });
+
+  it('making the three rotations one keeps M (gl-matrix) and leaves one rotate step about an axis', () => {
+    fc.assert(
+      fc.property(angle, angle, angle, (a, b, c) => {
+        const list: ModelingStep[] = [
+          { kind: 'translate', by: [1, 2, 3] },
+          { kind: 'rotate', axis: 'z', deg: a },
+          { kind: 'rotate', axis: 'x', deg: b },
+          { kind: 'rotate', axis: 'y', deg: c },
+        ];
+        const merged = mergeRotations(list, 1);
+        expect(merged.map((s) => s.kind)).toEqual(['translate', 'rotate']);
+        expectClose(glMatrixProduct(merged), glMatrixProduct(list), 1e-5);
+      }),
+    );
+  });
+
+  it('the order lesson: T · Rz(90°) and Rz(90°) · T put the model in different places (hand calculation)', () => {
+    const [a, b] = ['rotate-then-move', 'move-then-rotate'].map((id) => STEP_PRESETS.find((p) => p.id === id)!.steps);
+    // The object's origin: T · R leaves it at (2, 0, 0); R · T takes it to (0, 2, 0).
+    expect(transform(worldFromObjectSteps(a!), [0, 0, 0, 1]).map((v) => +v.toFixed(12) + 0)).toEqual([2, 0, 0, 1]);
+    expect(transform(worldFromObjectSteps(b!), [0, 0, 0, 1]).map((v) => +v.toFixed(12) + 0)).toEqual([0, 2, 0, 1]);
+  });
+});
+
+describe('the steps in the session (a slide deck shows them)', () => {
+  it('setSession sets how the world view shows the steps, checked whole', async () => {
+    const { setSession, getSession } = await import('../../src/state/session');
+    const s = createStore();
+    expect(setSession(s, { steps: { shown: true, reading: 'object', at: 1.5 } })).toEqual({ ok: true });
+    expect(getSession(s).steps).toEqual({ selected: null, shown: true, reading: 'object', at: 1.5 });
+    const bad = setSession(s, { steps: { at: Number.NaN, reading: 'sideways' } });
+    expect(bad.ok).toBe(false);
+    expect(getSession(s).steps.at).toBe(1.5);
+    expect(setSession(s, { steps: { colour: 'red' } }).ok).toBe(false);
   });
 });

@@ -55,8 +55,8 @@ export class StepGhosts {
       }
     };
     if (shown)
-      for (const g of shownPartials(steps, reading)) put(g.matrix, g.symbol, 0.45, palette.guide, reading === 'object');
-    if (at !== null) put(stepsAt(steps, reading, at), 'now', 1, palette.viewport, reading === 'object');
+      for (const g of shownPartials(steps, reading)) put(g.matrix, g.symbol, 0.55, palette.step, reading === 'object');
+    if (at !== null) put(stepsAt(steps, reading, at), 'now', 1, palette.step, reading === 'object');
     for (let i = used; i < this.labels.length; i++) this.labels[i]!.visible = false;
   }
 

@@ -8,7 +8,15 @@
  */
 import { computed } from '@preact/signals-core';
 import { MAX_STEPS, isOn, type ModelingStep, type StepKind } from '../../core/modeling';
-import { eulerOrderOfSteps, identityStep, moveStep, stepSymbol, withStep } from '../../core/stepReadings';
+import {
+  STEP_PRESETS,
+  eulerOrderOfSteps,
+  identityStep,
+  mergeRotations,
+  moveStep,
+  stepSymbol,
+  withStep,
+} from '../../core/stepReadings';
 import { panelEffect } from '../../state/deferred';
 import type { DocumentState } from '../../state/document';
 import type { Store } from '../../state/store';
@@ -316,6 +324,37 @@ export function createModelingSteps(store: Store): HTMLElement {
     button(`+ ${KIND_WORD[k]}`, `Add a ${KIND_WORD[k]} step`, () => add(k), 'step-add'),
   );
 
+  // Lessons in one choice, and the way out of gimbal lock: three rotations made one turn about an axis.
+  const preset = h(
+    'select',
+    { id: 'steps-preset', 'aria-label': 'Start from a lesson’s steps' },
+    h('option', { value: '' }, 'Start from a lesson…'),
+    ...STEP_PRESETS.map((p) => h('option', { value: p.id }, p.title)),
+  );
+  const presetExplain = h('p', { class: 'note steps-preset-explain', 'aria-live': 'polite', hidden: true });
+  preset.addEventListener('change', () => {
+    const p = STEP_PRESETS.find((q) => q.id === preset.value);
+    preset.value = '';
+    if (!p || !setSteps(p.steps).ok) return;
+    rebuild(true);
+    select(null);
+    setText(said, `${p.title}: ${p.steps.length} steps.`);
+  });
+  const merge = button(
+    'Make the three rotations one',
+    'Make the three rotations one turn about an axis (the same M)',
+    () => {
+      const s = stepsOf(store.doc.peek());
+      const run = eulerOrderOfSteps(s);
+      if (!run || !setSteps(mergeRotations(s, run.first)).ok) return;
+      rebuild(true);
+      select(run.first);
+      (list.children[run.first] as HTMLElement | undefined)?.focus();
+      setText(said, `${stepSymbol(run.first)} is now one turn about an axis; M is the same.`);
+    },
+    'steps-merge',
+  );
+
   const steps = computed(() => stepsOf(store.doc.value));
   panelEffect(() => {
     const s = steps.value;
@@ -346,6 +385,10 @@ export function createModelingSteps(store: Store): HTMLElement {
         : '',
     );
     setFlag(order, 'hidden', !euler);
+    setFlag(merge, 'hidden', !euler);
+    const lesson = STEP_PRESETS.find((p) => JSON.stringify(p.steps) === JSON.stringify(s));
+    setText(presetExplain, lesson?.explain ?? '');
+    setFlag(presetExplain, 'hidden', !lesson);
     for (const b of addButtons) setFlag(b, 'disabled', s.length >= MAX_STEPS);
     setFlag(limit, 'hidden', s.length < MAX_STEPS);
   });
@@ -367,6 +410,9 @@ export function createModelingSteps(store: Store): HTMLElement {
     h('div', { class: 'step-adds', role: 'group', 'aria-label': 'Add a step' }, ...addButtons),
     limit,
     order,
+    merge,
+    h('label', { class: 'select' }, preset),
+    presetExplain,
     createStepsPlayer(store),
     said,
   );

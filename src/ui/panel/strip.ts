@@ -110,6 +110,8 @@ export function createStrip(store: Store, display: Signal<Display>): HTMLElement
   const symbolics = new Map<Stage, HTMLElement>();
   const stepsProductEl = h('div', {
     class: 'symbolic steps-product',
+    // (A long product scrolls: the keyboard must reach it.)
+    tabindex: 0,
     role: 'math',
     'aria-label': 'M as the product of its steps',
   });

@@ -1,0 +1,228 @@
+/**
+ * The modeling stage as a list of steps, as a student uses it: reorder by
+ * keyboard and by drag, add, copy, switch off and remove, bad input beside
+ * its field, and the world view's ghosts of the partial products, each
+ * checked against gl-matrix (tests/browser/reference.ts) or a hand calculation.
+ */
+import type { Page } from '@playwright/test';
+import { type mat4, vec4 } from 'gl-matrix';
+import { expect, probeTable, ready, settle, surface, test } from './fixtures';
+import { glMatrixProduct, referenceTrace, type StateLike, type StepLike } from './reference';
+
+const state = (app: Page) => app.evaluate(() => window.pipeline.getState()) as unknown as Promise<StateLike>;
+/** Open the app at a link, ready (its API there) and still. */
+async function open(app: Page, url: string): Promise<void> {
+  await app.goto(url);
+  await ready(app);
+  await settle(app);
+}
+const steps = (app: Page) => app.locator('.stage[data-stage="modeling"] .step-list > li');
+
+/** The probe's world row against the reference's world coordinates of the probed vertex. */
+async function expectProbeWorld(app: Page, object: number[], want?: number[]): Promise<void> {
+  await settle(app);
+  const ref = referenceTrace(await state(app), object).world;
+  if (want) expect(ref.slice(0, 3).map((v) => +v.toFixed(9) + 0)).toEqual(want);
+  const shown = (await probeTable(app)).world!;
+  for (let i = 0; i < 3; i++) expect(Math.abs(shown[i]! - ref[i]!), `world ${'xyz'[i]}`).toBeLessThan(5e-4);
+}
+
+// The cube's vertex 7 is (1, 1, 1) (src/core/models.ts: x by bit 0, y by bit 1, z by bit 2).
+const V7 = [1, 1, 1];
+
+test('reorder the steps by keyboard and by drag: the model moves, the probe follows gl-matrix, the move is announced', async ({
+  app,
+}) => {
+  await open(app, '/?model=cube&probe=7&steps=rz90;t2,0,0');
+  const list = app.getByRole('list', { name: /Steps of M_object→world/ });
+  await expect(list).toBeVisible();
+  await expect(list.getByRole('listitem')).toHaveCount(2);
+  // Rz(90°) · T(2, 0, 0): (1, 1, 1) is moved to (3, 1, 1), then turned (x → y) to (−1, 3, 1).
+  await expectProbeWorld(app, V7, [-1, 3, 1]);
+
+  // Alt+↓ on S₁ moves it down: T · Rz(90°), turned first to (−1, 1, 1), then moved to (1, 1, 1).
+  await steps(app).first().focus();
+  await app.keyboard.press('Alt+ArrowDown');
+  await expect(app.locator('.modeling-steps [aria-live="polite"]').last()).toHaveText(/moved down: now S₂ of 2/);
+  await expect(steps(app).nth(1)).toBeFocused();
+  expect((await state(app)).modeling.steps.map((s) => s.kind)).toEqual(['translate', 'rotate']);
+  await expectProbeWorld(app, V7, [1, 1, 1]);
+  // Undo puts it back: one step.
+  await app.locator('body').click({ position: { x: 5, y: 5 } });
+  await app.keyboard.press('Control+z');
+  await expectProbeWorld(app, V7, [-1, 3, 1]);
+  await app.keyboard.press('Control+y');
+  await expectProbeWorld(app, V7, [1, 1, 1]);
+
+  // Drag S₂'s grip above S₁: Rz(90°) · T again.
+  const grip = steps(app).nth(1).locator('.step-grip');
+  const from = (await grip.boundingBox())!;
+  const to = (await steps(app).first().boundingBox())!;
+  await app.mouse.move(from.x + from.width / 2, from.y + from.height / 2);
+  await app.mouse.down();
+  for (let k = 1; k <= 8; k++)
+    await app.mouse.move(from.x + from.width / 2, from.y + from.height / 2 + ((to.y + 4 - from.y) * k) / 8);
+  await app.mouse.up();
+  expect((await state(app)).modeling.steps.map((s) => s.kind)).toEqual(['rotate', 'translate']);
+  await expect(steps(app).first()).toBeFocused();
+  await expectProbeWorld(app, V7, [-1, 3, 1]);
+});
+
+test('add, copy, switch off and remove steps: M is their product, every change one undo step', async ({ app }) => {
+  await open(app, '/?model=cube&probe=7&steps=t1,0,0');
+  const card = app.locator('.stage[data-stage="modeling"]');
+  await card.getByRole('button', { name: 'Add a scale step' }).click();
+  await expect(steps(app)).toHaveCount(2);
+  // The new step does nothing until it is changed: S = I.
+  await expectProbeWorld(app, V7, [2, 1, 1]);
+  await app.locator('#modeling-step-1-s-x').fill('3');
+  await app.locator('#modeling-step-1-s-x').press('Enter');
+  // T(1, 0, 0) · S(3, 1, 1): (1, 1, 1) → (3, 1, 1) → (4, 1, 1).
+  await expectProbeWorld(app, V7, [4, 1, 1]);
+  await card.getByRole('button', { name: 'Duplicate S₁' }).click();
+  await expect(steps(app)).toHaveCount(3);
+  await expectProbeWorld(app, V7, [5, 1, 1]);
+  // Switch the copy off: out of the product, still in the list.
+  await card.getByRole('checkbox', { name: 'S₂ on (in the product)' }).uncheck();
+  await expect(steps(app).nth(1)).toHaveAttribute('aria-label', /\(off\)$/);
+  await expectProbeWorld(app, V7, [4, 1, 1]);
+  expect((await state(app)).modeling.steps[1]).toEqual({ kind: 'translate', by: [1, 0, 0], on: false });
+  await card.getByRole('button', { name: 'Remove S₁' }).click();
+  await expect(steps(app)).toHaveCount(2);
+  await expectProbeWorld(app, V7, [3, 1, 1]);
+  // Every step off: M = I, and the card says so.
+  await card.getByRole('checkbox', { name: 'S₂ on (in the product)' }).uncheck();
+  await expect(card.locator('.step-empty')).toHaveText(/Every step is off: M_object→world = I/);
+  await expectProbeWorld(app, V7, [1, 1, 1]);
+  // The link carries the steps, the one off with its "!".
+  await expect
+    .poll(async () => decodeURIComponent(await app.evaluate(() => location.search)))
+    .toContain('steps=!t1,0,0;!s3,1,1');
+});
+
+test('bad input in a step gets a message beside its field and changes nothing', async ({ app }) => {
+  await open(app, '/?model=cube&steps=ra1,0,0,30');
+  const before = await state(app);
+  for (const [id, text, message] of [
+    ['modeling-step-0-axis-x', '0', /no direction/],
+    ['modeling-step-0-deg', 'abc', /not a number/],
+    ['modeling-step-0-deg', 'Infinity', /finite/],
+  ] as const) {
+    await app.locator(`#${id}`).fill(text);
+    await expect(app.locator(`#${id}-msg`)).toHaveText(message);
+    await app.locator(`#${id}`).press('Escape');
+    await settle(app);
+    expect(await state(app)).toEqual(before);
+  }
+  // A typed matrix step that projects is refused at its cell.
+  await open(app, '/?model=cube&steps=m1,0,0,0,0,1,0,0,0,0,1,0');
+  const cell = app.locator('#modeling-step-0-m11');
+  await cell.fill('x');
+  await expect(app.locator('#modeling-step-0-matrix-msg')).toHaveText(/Row 1, column 1: .*not a number/);
+  // Sixteen steps at most: the add buttons are off, and the card says why.
+  const many = Array.from({ length: 16 }, () => 's1').join(';');
+  await open(app, `/?model=cube&steps=${many}`);
+  await expect(app.getByRole('button', { name: 'Add a rotate step' })).toBeDisabled();
+  await expect(app.locator('.modeling-steps')).toContainText('At most 16 steps');
+});
+
+test('the ghosts of the partial products are drawn where gl-matrix puts them, in the steps’ own colour', async ({
+  app,
+}) => {
+  // T(4, 0, 0) · Rz(90°) · S(1, 2, 1) on the cube, read right to left: S p, then Rz · S p, then M p (the model).
+  await open(app, '/?model=cube&views=world&steps=t4,0,0;rz90;s1,2,1');
+  await app.locator('#steps-shown').check();
+  await settle(app);
+  const list: readonly StepLike[] = (await state(app)).modeling.steps;
+  const ghosts = [list.slice(2), list.slice(1)].map(glMatrixProduct);
+  const el = surface(app, 'world');
+  const rect = (await el.boundingBox())!;
+  const observer = (await el.getAttribute('data-observer-from-space'))!.split(' ').map(Number);
+  /** The page box of the cube [−1, 1]³ placed by m (world), through the view's observer. */
+  const boxOf = (m: Float64Array) => {
+    const pts = [0, 1, 2, 3, 4, 5, 6, 7].map((k) => {
+      const w = vec4.transformMat4(
+        vec4.create(),
+        [k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1, 1],
+        m as unknown as mat4,
+      );
+      const q = vec4.transformMat4(vec4.create(), w, observer as unknown as mat4);
+      return [rect.x + ((q[0]! / q[3]! + 1) / 2) * rect.width, rect.y + ((1 - q[1]! / q[3]!) / 2) * rect.height];
+    });
+    return {
+      left: Math.min(...pts.map((p) => p[0]!)) - 3,
+      right: Math.max(...pts.map((p) => p[0]!)) + 3,
+      top: Math.min(...pts.map((p) => p[1]!)) - 3,
+      bottom: Math.max(...pts.map((p) => p[1]!)) + 3,
+    };
+  };
+  const boxes = ghosts.map(boxOf);
+  const hide = await app.addStyleTag({ content: '.view-labels { visibility: hidden !important; }' });
+  await settle(app);
+  const png = await app.screenshot();
+  await hide.evaluate((e) => (e as HTMLElement).remove());
+  // The steps' colour (--view-step) as drawn: at 0.55 of the way from the background, and its anti-aliased edges.
+  const step = await app.evaluate(() =>
+    getComputedStyle(document.documentElement).getPropertyValue('--view-step').trim(),
+  );
+  const counts = await app.evaluate(
+    async ({ b64, rect, boxes, step }) => {
+      const bmp = await createImageBitmap(await (await fetch(`data:image/png;base64,${b64}`)).blob());
+      const g = new OffscreenCanvas(bmp.width, bmp.height).getContext('2d')!;
+      g.drawImage(bmp, 0, 0);
+      const k = bmp.width / innerWidth;
+      const d = g.getImageData(
+        Math.round(rect.x * k),
+        Math.round(rect.y * k),
+        Math.round(rect.width * k),
+        Math.round(rect.height * k),
+      );
+      const bg = [d.data[0]!, d.data[1]!, d.data[2]!];
+      const c = [1, 3, 5].map((i) => Number.parseInt(step.slice(i, i + 2), 16));
+      const drawn = c.map((v, i) => 0.55 * v + 0.45 * bg[i]!);
+      let inside = 0,
+        outside = 0;
+      for (let i = 0; i < d.data.length; i += 4) {
+        // Of the colour: on the line from the background to the drawn colour, at least half way.
+        const px = [d.data[i]!, d.data[i + 1]!, d.data[i + 2]!];
+        const t = px.map((v, j) => (v - bg[j]!) / (drawn[j]! - bg[j]! || 1));
+        const tm = (t[0]! + t[1]! + t[2]!) / 3;
+        if (!(tm > 0.5 && tm < 1.2 && t.every((x) => Math.abs(x - tm) < 0.15))) continue;
+        const p = i / 4,
+          x = rect.x + (p % d.width) / k,
+          y = rect.y + Math.floor(p / d.width) / k;
+        if (boxes.some((b) => x >= b.left && x <= b.right && y >= b.top && y <= b.bottom)) inside++;
+        else outside++;
+      }
+      return { inside, outside };
+    },
+    { b64: png.toString('base64'), rect, boxes, step },
+  );
+  expect(counts.inside, 'ghost pixels where the reference puts the ghosts').toBeGreaterThan(150);
+  expect(counts.outside, 'ghost pixels elsewhere').toBeLessThan(counts.inside * 0.05);
+  // Each ghost is named by its product.
+  await expect(app.locator('.label.step-ghost:visible')).toHaveText(['S₃', 'S₂·S₃']);
+  // Off again: no ghost.
+  await app.locator('#steps-shown').uncheck();
+  await settle(app);
+  await expect(app.locator('.label.step-ghost:visible')).toHaveCount(0);
+});
+
+test('the probe’s arithmetic takes the vertex through the steps one by one, and the card writes M as their product', async ({
+  app,
+}) => {
+  await open(app, '/?model=cube&probe=7&steps=t4,0,0;rz90;s1,2,1');
+  const through = app.locator('.worked [data-step="modeling"] .through-steps > li');
+  // p = (1, 1, 1); S(1, 2, 1) p = (1, 2, 1); Rz(90°) → (−2, 1, 1); T(4, 0, 0) → (2, 1, 1) (hand calculation).
+  await expect(through).toHaveText([
+    'p = (1, 1, 1)',
+    'S₃ p = (1, 2, 1) (after S₃)',
+    'S₂·S₃ p = (−2, 1, 1) (after S₂)',
+    'S₁⋯S₃ p = (2, 1, 1) (after S₁)',
+  ]);
+  const product = app.locator('.steps-product');
+  await expect(product).toHaveAttribute(
+    'aria-label',
+    'M_object→world = T · R_z · S = T(4, 0, 0) · R_z(90°) · S(1, 2, 1)',
+  );
+});
