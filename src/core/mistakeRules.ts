@@ -7,6 +7,7 @@
 import { fromRows, identity, toRows, type Mat4, type Row4, type Rows } from './mat4';
 import type { Pipeline, PipelineParams } from './pipeline';
 import { STAGE_INFO, type Stage } from './spaces';
+import { isOn, worldFromObjectSteps } from './modeling';
 
 export const MISTAKE_IDS = [
   'transposed',
@@ -27,6 +28,7 @@ export const MISTAKE_IDS = [
   'aspect-multiplied',
   'no-projection',
   'object-as-view',
+  'steps-left-to-right',
 ] as const;
 export type MistakeId = (typeof MISTAKE_IDS)[number];
 
@@ -229,6 +231,19 @@ export const RULES: readonly Rule[] = [
     name: 'only the projection, on the object’s coordinates',
     stage: 'viewing',
     chain: (c) => ({ ...c, worldFromObject: identity(), viewFromWorld: identity() }),
+  },
+  {
+    id: 'steps-left-to-right',
+    name: 'the steps applied in written order',
+    stage: 'modeling',
+    // M's steps applied to the point left to right, S₁ first: the product Sₖ · … · S₁. No mistake where the order changes nothing.
+    chain: (c, _pl, params) => {
+      const on = params.modeling.steps.filter(isOn);
+      if (on.length < 2) return null;
+      const wrong = worldFromObjectSteps([...on].reverse());
+      const same = wrong.every((v, i) => Math.abs(v - c.worldFromObject[i]!) <= 1e-9 * (1 + Math.abs(v)));
+      return same ? null : { ...c, worldFromObject: wrong };
+    },
   },
   {
     id: 'no-division',

@@ -209,6 +209,8 @@ export function mistakeMessage(m: Mistake, asked: Asked): string {
       return `The aspect a seems multiplied where it divides: (1, 1) is d/a (${at}).`;
     case 'no-projection':
       return `It looks as if M_projection was left out: view coordinates are not clip coordinates. Without it w stays 1, so nothing shrinks with distance (${at}).`;
+    case 'steps-left-to-right':
+      return `It looks as if the steps of M_object→world were applied to the point in the order they are written, S₁ first. The last step acts first: read M = S₁ · … · Sₖ right to left, or left to right as each step moving the object’s own axes (${at}).`;
     case 'object-as-view':
       return `It looks as if only M_projection was applied, to the point as it is in object space: M_object→world and M_world→view act first (stages 1 and 2).`;
   }

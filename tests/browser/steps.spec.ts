@@ -6,7 +6,7 @@
  */
 import type { Page } from '@playwright/test';
 import { type mat4, vec4 } from 'gl-matrix';
-import { expect, probeTable, ready, settle, surface, test } from './fixtures';
+import { expect, probeTable, ready, settle, surface, test, view } from './fixtures';
 import { glMatrixProduct, referenceTrace, type StateLike, type StepLike } from './reference';
 
 const state = (app: Page) => app.evaluate(() => window.pipeline.getState()) as unknown as Promise<StateLike>;
@@ -225,4 +225,87 @@ test('the probe’s arithmetic takes the vertex through the steps one by one, an
     'aria-label',
     'M_object→world = T · R_z · S = T(4, 0, 0) · R_z(90°) · S(1, 2, 1)',
   );
+});
+
+test.describe('at 1920 × 1080', () => {
+  test.use({ viewport: { width: 1920, height: 1080 } });
+
+  test('gimbal lock: with Ry at 90°, the handles of Rx and of Rz move the probe the same way; Ry’s moves it another way', async ({
+    app,
+  }) => {
+    await open(app, '/?model=cube&probe=7');
+    await app.locator('#steps-preset').selectOption('gimbal-lock');
+    await expect(steps(app)).toHaveCount(4);
+    await expect(app.locator('.steps-preset-explain')).toContainText('same axis as Rx');
+    const v = view(app, 'world');
+    const world = async () => (await probeTable(app)).world!.slice(0, 3);
+    const start = await world();
+    /** Choose step i in the panel, hover the world view, and drag its gizmo's ring (the pure colour of its axis) a little. */
+    const turn = async (i: number, colour: [number, number, number]) => {
+      await steps(app).nth(i).focus();
+      const box = (await v.boundingBox())!;
+      await app.mouse.move(box.x + 8, box.y + box.height - 8);
+      await settle(app);
+      const png = await v.screenshot();
+      const p = await app.evaluate(
+        async ({ b64, colour }) => {
+          const bmp = await createImageBitmap(await (await fetch(`data:image/png;base64,${b64}`)).blob());
+          const g = new OffscreenCanvas(bmp.width, bmp.height).getContext('2d')!;
+          g.drawImage(bmp, 0, 0);
+          const d = g.getImageData(0, 0, bmp.width, bmp.height).data;
+          let best: [number, number] | null = null;
+          for (let k = 0; k < d.length; k += 4) {
+            if ([0, 1, 2].some((c) => Math.abs(d[k + c]! - colour[c]!) > 30)) continue;
+            const x = (k / 4) % bmp.width,
+              y = Math.floor(k / 4 / bmp.width);
+            if (!best || x < best[0]) best = [x, y];
+          }
+          return best;
+        },
+        { b64: png.toString('base64'), colour },
+      );
+      expect(p, `S${i + 1}'s ring is drawn`).not.toBeNull();
+      const at = { x: box.x + p![0] + 2, y: box.y + p![1] };
+      await app.mouse.move(at.x, at.y);
+      await app.mouse.down();
+      for (let k = 1; k <= 5; k++) await app.mouse.move(at.x + 2 * k, at.y - 6 * k);
+      await app.mouse.up();
+      await settle(app);
+      const s = (await state(app)).modeling.steps[i] as { deg: number };
+      const moved = await world();
+      return { deg: s.deg, move: moved.map((m, j) => m - start[j]!) };
+    };
+    const undo = async () => {
+      await app.locator('body').click({ position: { x: 5, y: 5 } });
+      await app.keyboard.press('Control+z');
+      await settle(app);
+      expect(await world()).toEqual(start);
+    };
+    const cos = (a: number[], b: number[]) =>
+      a.reduce((s, x, i) => s + x * b[i]!, 0) / (Math.hypot(...a) * Math.hypot(...b));
+    const rx = await turn(1, [255, 0, 0]);
+    await undo();
+    const rz = await turn(3, [0, 0, 255]);
+    await undo();
+    const ry = await turn(2, [0, 255, 0]);
+    await undo();
+    for (const r of [rx, ry, rz]) expect(Math.hypot(...r.move), 'the probe moved').toBeGreaterThan(0.01);
+    // Rx's and Rz's turns are about one line: the probe moves along the same direction (or its opposite).
+    expect(Math.abs(cos(rx.move, rz.move)), 'Rx and Rz move the probe the same way').toBeGreaterThan(0.999);
+    expect(Math.abs(cos(rx.move, ry.move)), 'Ry moves it another way').toBeLessThan(0.9);
+    // And exactly: θ of Rz turned by the angle Rx was turned by puts the probe where Rx's turn put it (gl-matrix).
+    const turned = (await state(app)).modeling.steps.map((s, j) =>
+      j === 3 && s.kind === 'rotate' ? { ...s, deg: s.deg + (rx.deg - 20) } : s,
+    );
+    const byZ = referenceTrace({ ...(await state(app)), modeling: { steps: turned } }, V7).world;
+    const byX = start.map((x, j) => x + rx.move[j]!);
+    for (let j = 0; j < 3; j++) expect(Math.abs(byZ[j]! - byX[j]!)).toBeLessThan(5e-4);
+
+    // The way out: the three rotations as one turn about an axis, the same M; its axis can be tilted any way.
+    await app.getByRole('button', { name: /Make the three rotations one/ }).click();
+    await expect(steps(app)).toHaveCount(2);
+    await expect(steps(app).nth(1)).toHaveAttribute('aria-label', /S₂: rotate by [\d.]+° about \(/);
+    const same = await world();
+    for (let j = 0; j < 3; j++) expect(Math.abs(same[j]! - start[j]!)).toBeLessThan(5e-4);
+  });
 });

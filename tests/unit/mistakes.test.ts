@@ -336,10 +336,24 @@ describe('repair: the wrong cell is a mistake of the library, and named', () => 
   );
   it('the wrong cell is what the mistake puts there, by hand: −d at (2, 2) for NDC y the other way; a at (2, 2) (erratum 1), or n·2/(r − l) at (1, 1) (erratum 2), for the handout’s misprint', () => {
     const ids = new Set(named.map((ex) => ex.repair!.mistake!.id));
-    expect([...ids].sort()).toEqual(['handout-misprint', 'y-flip']);
+    expect([...ids].sort()).toEqual(['handout-misprint', 'steps-left-to-right', 'y-flip']);
     for (const ex of named) {
       const { right, wrong, cell, mistake } = ex.repair!;
       const q = ex.scene.params.projection;
+      if (mistake!.id === 'steps-left-to-right') {
+        // M = T(t) · Ry(θ) · S(2) applied left to right is S(2) · Ry(θ) · T(t): its translation is 2 Ry(θ) t, with
+        // Ry(θ) (x, y, z) = (x cos θ + z sin θ, y, −x sin θ + z cos θ) (hand calculation); it differs in one cell here.
+        expect(ex.repair!.stage).toBe('modeling');
+        const [t, rx, ry, rz, sc] = ex.repair!.params.modeling.steps as { by?: number[]; deg?: number }[];
+        expect([rx!.deg, rz!.deg, sc!.by]).toEqual([0, 0, [2, 2, 2]]);
+        const a = (ry!.deg! * Math.PI) / 180;
+        const [x, y, z] = t!.by!;
+        const want = [2 * (x! * Math.cos(a) + z! * Math.sin(a)), 2 * y!, 2 * (-x! * Math.sin(a) + z! * Math.cos(a))];
+        for (let k = 0; k < 3; k++) to3(wrong[k]![3]!, want[k]!);
+        expect(right.flatMap((row, i) => row.flatMap((v, j) => (v !== wrong[i]![j] ? [[i, j]] : [])))).toEqual([cell]);
+        expect(cell[1]).toBe(3);
+        continue;
+      }
       expect(ex.repair!.stage).toBe('projection');
       // Only the wrong cell differs.
       expect(right.flatMap((row, i) => row.flatMap((v, j) => (v !== wrong[i]![j] ? [[i, j]] : [])))).toEqual([cell]);
