@@ -13,7 +13,7 @@ import { answerParts, checkAnswer, type Answer } from './practiceCheck';
 import type { MistakeId } from './mistakeRules';
 
 /** The kinds a class may be asked (a set-up's answer is the student's whole scene; a shader's output is not sent). */
-export const CLASS_KINDS = ['pixel', 'compute', 'depth', 'clipped', 'matrix', 'repair', 'setup'] as const;
+export const CLASS_KINDS = ['pixel', 'compute', 'depth', 'clipped', 'matrix', 'repair', 'setup', 'after-step'] as const;
 
 /** One student's latest answer, as the server passed it on, with the first (server/classroom.mjs). */
 export interface ClassAnswer {
@@ -197,7 +197,7 @@ export function pictureOf(
     );
     return { kind: 'dots', dots, right: revealed ? [ex.expected![0]!, ex.expected![1]!] : null };
   }
-  if (ex.kind === 'compute' || ex.kind === 'depth') {
+  if (ex.kind === 'compute' || ex.kind === 'depth' || ex.kind === 'after-step') {
     const parts = ex.expected!.map((right, k) => {
       const values = judged.flatMap((j) =>
         'numbers' in j.answer && Number.isFinite(j.answer.numbers[k]) ? [j.answer.numbers[k]!] : [],

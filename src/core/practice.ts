@@ -12,6 +12,8 @@ import {
 } from './practiceRepair';
 import { makeSetup, type Setup } from './practiceSetup';
 import { makeShaderFix, type ShaderFix } from './practiceShader';
+import { afterSteps, afterText, makeAfterStep, type AfterStep } from './practiceSteps';
+import { stepsProduct } from './symbolic';
 import { vertexName } from './vertexName';
 import {
   type Level,
@@ -27,8 +29,22 @@ import type { MistakeId } from './mistakeRules';
 import { projectionMistakes } from './mistakes';
 import type { Stage } from './spaces';
 
-export const PRACTICE_KINDS = ['compute', 'pixel', 'clipped', 'depth', 'matrix', 'repair', 'setup', 'shader'] as const;
+export const PRACTICE_KINDS = [
+  'compute',
+  'pixel',
+  'clipped',
+  'depth',
+  'matrix',
+  'repair',
+  'setup',
+  'shader',
+  'after-step',
+] as const;
 export type PracticeKind = (typeof PRACTICE_KINDS)[number];
+
+/** The kinds answered in numbers (the answer fields, the check, a class's histograms). */
+export const asksNumbers = (k: PracticeKind): boolean =>
+  k === 'compute' || k === 'pixel' || k === 'depth' || k === 'after-step';
 /** The spaces a compute exercise asks for. */
 export const COMPUTE_SPACES = ['world', 'view', 'clip', 'ndc', 'screen'] as const;
 export type ComputeSpace = (typeof COMPUTE_SPACES)[number];
@@ -100,6 +116,8 @@ export interface Exercise {
   setup?: Setup;
   /** shader: the vertex shader posed, one line wrong. */
   shaderFix?: ShaderFix;
+  /** after-step: M's steps, and the partial product asked about (S_from · … · Sₖ p). */
+  afterStep?: AfterStep;
   /** The vertex's trace through the scene (for hints and "show me"). */
   trace: Trace;
 }
@@ -184,6 +202,7 @@ const cap = (t: string) => t[0]!.toUpperCase() + t.slice(1);
 /** The exercise of a kind, seed and level, on the seed's model or on `model`. */
 export function makeExercise(kind: PracticeKind, seed: number, level: Level, model?: PracticeModel): Exercise {
   if (kind === 'repair' || kind === 'setup') return makeTask(kind, seed, level, model);
+  if (kind === 'after-step') return makeAfterStepExercise(seed, level, model);
   const scene = practiceScene(seed, level, model);
   const named = (k: number) => vertexName(modelById(scene.model), k);
   const pl = practicePipeline(scene);
@@ -303,3 +322,32 @@ function makeTask(kind: 'repair' | 'setup', seed: number, level: Level, model?: 
 
 /** The letter of the i-th matrix a which-matrix exercise offers (A, B, …), as the practice card and the class's bars name it. */
 export const matrixLetter = (i: number): string => String.fromCharCode(65 + i);
+
+/** The tolerance of an after-step answer, per coordinate. */
+export const AFTER_STEP_TOLERANCE = 0.01;
+
+/** Where after a step: the seed's scene with M made of a few seeded steps, and a partial product of them asked. */
+function makeAfterStepExercise(seed: number, level: Level, model?: PracticeModel): Exercise {
+  const base = practiceScene(seed, level, model);
+  const r = random(seed * 104729 + PRACTICE_KINDS.indexOf('after-step'));
+  const afterStep = makeAfterStep(r, level);
+  const scene: PracticeScene = { ...base, params: { ...base.params, modeling: { steps: afterStep.steps } } };
+  const m = modelById(scene.model);
+  const vertex = Math.floor(r() * vertexCount(m));
+  const p = vertexOf(m, vertex);
+  const t = trace(practicePipeline(scene), p);
+  const name = vertexName(m, vertex);
+  const at = `(${p.map((v) => String(v).replace('-', '−')).join(', ')})`;
+  return {
+    kind: 'after-step',
+    seed,
+    level,
+    scene,
+    vertex,
+    trace: t,
+    afterStep,
+    expected: afterSteps(afterStep, p),
+    tolerance: AFTER_STEP_TOLERANCE,
+    prompt: `${stepsProduct(afterStep.steps).plain.replace(/^M_object→world = [^=]+= /, 'M_object→world = ')}, in the order code calls them. Where is ${name}, p = ${at}, after ${afterText(afterStep)}? Its coordinates (x, y, z), each to ±${AFTER_STEP_TOLERANCE}.`,
+  };
+}

@@ -6,7 +6,15 @@
  */
 import type { Rows } from './mat4';
 import { diagnose, mistakeMessage, mistakenClips, type Asked } from './mistakes';
-import { outsidePlanes, type ComputeSpace, type Exercise, type NamedMistake, type PlaneName } from './practice';
+import {
+  asksNumbers,
+  outsidePlanes,
+  type ComputeSpace,
+  type Exercise,
+  type NamedMistake,
+  type PlaneName,
+} from './practice';
+import { afterStepMessage, afterStepMistakes } from './practiceSteps';
 import { practicePipeline } from './practiceScene';
 import { judgeRepair, mistakeOfMatrix, STAGE_SYMBOL } from './practiceRepair';
 import { checkSetup } from './practiceSetup';
@@ -38,8 +46,15 @@ const PART_NAMES: Record<ComputeSpace, string[]> = {
 
 /** The parts of an exercise's answer in numbers, as the verdict names them, each with its unit ('px' for a window x or y). */
 export function answerParts(ex: Pick<Exercise, 'kind' | 'space'>): { name: string; unit: string }[] {
-  if (ex.kind !== 'compute' && ex.kind !== 'pixel' && ex.kind !== 'depth') return [];
-  const names = ex.kind === 'compute' ? PART_NAMES[ex.space!] : ex.kind === 'pixel' ? ['x', 'y'] : ['depth'];
+  if (!asksNumbers(ex.kind)) return [];
+  const names =
+    ex.kind === 'compute'
+      ? PART_NAMES[ex.space!]
+      : ex.kind === 'pixel'
+        ? ['x', 'y']
+        : ex.kind === 'after-step'
+          ? ['x', 'y', 'z']
+          : ['depth'];
   const inPixels = ex.kind === 'pixel' || (ex.kind === 'compute' && ex.space === 'screen');
   return names.map((name) => ({ name, unit: inPixels && name !== 'depth' ? 'px' : '' }));
 }
@@ -101,6 +116,7 @@ function numbersVerdict(ex: Exercise, got: readonly number[]): Verdict {
     answerParts(ex).map((p) => p.name),
   );
   if (v.correct || !v.parts) return v;
+  if (ex.afterStep) return afterStepVerdict(ex, got, v);
   const asked = askedOf(ex);
   const found = diagnose(
     practicePipeline(ex.scene),
@@ -120,6 +136,21 @@ function numbersVerdict(ex: Exercise, got: readonly number[]): Verdict {
           .join(', ')} would give the same answer.)`
       : '';
   return { ...v, message: `${mistakeMessage(found[0]!, asked)}${also}`, mistake: mistakes[0]!, mistakes };
+}
+
+/** A wrong after-step answer that is the steps in written order, or all of M, named (with no number of the answer). */
+function afterStepVerdict(ex: Exercise, got: readonly number[], v: Verdict): Verdict {
+  const a = ex.afterStep!;
+  const p = ex.trace.object.slice(0, 3) as [number, number, number];
+  const found = afterStepMistakes(a, p).filter((m) => m.answer.every((x, i) => Math.abs(x - got[i]!) <= ex.tolerance!));
+  const first = found[0];
+  if (!first) return v;
+  // The written order is the library's mistake (src/core/mistakeRules.ts); taking all of M is this question's own.
+  const mistake =
+    first.id === 'steps-left-to-right'
+      ? { id: 'steps-left-to-right' as const, name: 'the steps applied in written order', stage: 'modeling' as const }
+      : null;
+  return { ...v, message: afterStepMessage(first.id, a), ...(mistake ? { mistake, mistakes: [mistake] } : {}) };
 }
 
 /** An answer to an exercise: numbers (compute, pixel, depth), a plane or "kept" (clipped), an option's index (matrix). */
@@ -143,7 +174,7 @@ export function checkAnswer(
 }
 
 function verdictOf(ex: Exercise, a: Answer): Verdict {
-  if (ex.kind === 'compute' || ex.kind === 'pixel' || ex.kind === 'depth') {
+  if (asksNumbers(ex.kind)) {
     if (!('numbers' in a)) return { correct: false, message: 'This question wants numbers.' };
     return numbersVerdict(ex, a.numbers);
   }

@@ -6,8 +6,8 @@
  */
 import { toRows, type Mat4 } from './mat4';
 import type { Pipeline } from './pipeline';
-import type { ModelingStep } from './modeling';
-import { throughSteps } from './stepReadings';
+import { stepMatrix, type ModelingStep } from './modeling';
+import { stepSymbol, throughSteps } from './stepReadings';
 
 export interface ProductRow {
   /** The output coordinate's name, e.g. 'x_world'. */
@@ -94,4 +94,23 @@ export function workedSteps(
     rows: product(pl.screenFromNdc, [...ndc, 1], ['x_screen', 'y_screen', 'depth', 'w']),
   });
   return steps;
+}
+
+/**
+ * The steps S_from · … · Sₖ one by one as they act on p, the last first, as
+ * products written out (practice's hints for where a vertex is after a step).
+ */
+export function stepProducts(
+  steps: readonly ModelingStep[],
+  from: number,
+  p: readonly [number, number, number],
+): WorkedStep[] {
+  let input = [p[0], p[1], p[2], 1];
+  const out: WorkedStep[] = [];
+  for (let i = steps.length - 1; i >= from; i--) {
+    const rows = product(stepMatrix(steps[i]!), input, ['x', 'y', 'z', 'w']);
+    out.push({ kind: 'product', stage: 'modeling', symbol: stepSymbol(i), input, rows });
+    input = rows.map((r) => r.result);
+  }
+  return out;
 }

@@ -63,7 +63,7 @@ export function glMatrixProduct(steps: readonly StepLike[]): Float64Array {
     else if (s.kind === 'scale') mat4.scale(m, m, s.by as vec3);
     else if (s.kind === 'rotate') {
       const a = typeof s.axis === 'string' ? AXIS[s.axis] : s.axis;
-      mat4.rotate(m, m, s.deg * DEG, vec3.normalize(vec3.create(), a as vec3));
+      mat4.rotate(m, m, s.deg * DEG, vec3.normalize(new Float64Array(3) as unknown as vec3, a as vec3));
     } else if (s.kind === 'matrix') mat4.multiply(m, m, typed(s.rows.map((r) => [...r])));
   }
   return m;

@@ -344,7 +344,10 @@ describe('repair: the wrong cell is a mistake of the library, and named', () => 
         // M = T(t) · Ry(θ) · S(2) applied left to right is S(2) · Ry(θ) · T(t): its translation is 2 Ry(θ) t, with
         // Ry(θ) (x, y, z) = (x cos θ + z sin θ, y, −x sin θ + z cos θ) (hand calculation); it differs in one cell here.
         expect(ex.repair!.stage).toBe('modeling');
-        const [t, rx, ry, rz, sc] = ex.repair!.params.modeling.steps as { by?: number[]; deg?: number }[];
+        const [t, rx, ry, rz, sc] = ex.repair!.params.modeling.steps as readonly {
+          by?: readonly number[];
+          deg?: number;
+        }[];
         expect([rx!.deg, rz!.deg, sc!.by]).toEqual([0, 0, [2, 2, 2]]);
         const a = (ry!.deg! * Math.PI) / 180;
         const [x, y, z] = t!.by!;

@@ -6,7 +6,7 @@
  * exercise shows its target picture: its answer is what the shader gives.
  */
 import { answerParts, type Answer } from '../../core/practiceCheck';
-import { type Exercise, matrixLetter, PLANE_NAMES } from '../../core/practice';
+import { asksNumbers, type Exercise, matrixLetter, PLANE_NAMES } from '../../core/practice';
 import type { Rows } from '../../core/mat4';
 import { h, setText } from '../dom';
 import { formatNumber } from '../format';
@@ -57,7 +57,7 @@ export function createAnswerFields(
       element.append(shaderPicture(ex));
       return;
     }
-    if (ex.kind === 'compute' || ex.kind === 'pixel' || ex.kind === 'depth') {
+    if (asksNumbers(ex.kind)) {
       partLabels(ex).forEach((n, i) => {
         const input = h('input', {
           type: 'text',
@@ -101,7 +101,7 @@ export function createAnswerFields(
   }
 
   function read(ex: Exercise): Answer | string | null {
-    if (ex.kind === 'compute' || ex.kind === 'pixel' || ex.kind === 'depth') {
+    if (asksNumbers(ex.kind)) {
       const numbers: number[] = [];
       let ok = true;
       numberInputs().forEach((input, i) => {

@@ -15,7 +15,7 @@ import type { Signal } from '@preact/signals-core';
 import * as v from 'valibot';
 import { SPACES, type Space } from '../../core/spaces';
 import { vertexOf, modelById, modelReady, MODEL_TITLES } from '../../core/models';
-import { workedSteps } from '../../core/worked';
+import { stepProducts, workedSteps } from '../../core/worked';
 import { encodePractice, exercisesOf, MAX_SEED, parsePractice, type PracticeSet } from '../../core/practiceSet';
 import { makeExercise, type Exercise } from '../../core/practice';
 import { practicePipeline } from '../../core/practiceScene';
@@ -192,6 +192,8 @@ export function createPractice(
     const stage = ex.setup ? (ex.setup.goal.kind === 'pixel' ? 'modeling' : 'projection') : (before?.stage ?? null);
     display.value = { ...display.peek(), views: shownViews(hide), stage };
     store.blind.value = ex.kind === 'pixel';
+    // The world view's ghosts of the steps would show a partial product: off until "Show me".
+    store.steps.value = { selected: null, shown: false, reading: 'world', at: null };
     shownAt = Date.now();
     (answerFields.first() ?? (ex.kind === 'setup' || ex.kind === 'shader' ? check : null))?.focus();
   }
@@ -295,7 +297,11 @@ export function createPractice(
     const scene = ex.repair
       ? { model: ex.scene.model, params: withStageMatrix(ex.scene.params, ex.repair.stage, ex.repair.right) }
       : ex.scene;
-    const steps = workedSteps(practicePipeline(scene), vertexOf(modelById(ex.scene.model), ex.vertex));
+    const p = vertexOf(modelById(ex.scene.model), ex.vertex);
+    // Where after a step: the steps asked about, one by one (the last first); any other kind: the whole chain.
+    const steps = ex.afterStep
+      ? stepProducts(ex.afterStep.steps, ex.afterStep.from, p)
+      : workedSteps(practicePipeline(scene), p);
     const shown = hints.children.length;
     if (shown >= steps.length) return void setText(verdict, 'Every step is shown.');
     hints.append(renderStep(steps[shown]!, shown + 1));

@@ -21,6 +21,7 @@ const KIND_TEXT: Record<PracticeKind, string> = {
   repair: 'find and fix a wrong matrix cell',
   setup: 'set the scene up to meet a goal',
   shader: 'fix a vertex shader with one line wrong',
+  'after-step': 'where a vertex is after the last steps of M',
 };
 const LEVEL_TEXT: Record<Level, string> = {
   1: '1 · one stage, round numbers',

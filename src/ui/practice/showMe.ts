@@ -9,6 +9,7 @@ import { matrixLetter, type Exercise } from '../../core/practice';
 import type { Space } from '../../core/spaces';
 import type { Store } from '../../state/store';
 import { translateStepIndex } from '../../core/stepReadings';
+import { afterText } from '../../core/practiceSteps';
 import { formatNumber } from '../format';
 import { playDivision } from '../views/controls';
 
@@ -56,6 +57,8 @@ export function createAnswerPlayer(store: Store, viewOf: (space: Space) => HTMLE
   let shownIn: HTMLElement | null = null;
   let stopDivision: (() => void) | null = null;
   let divisionPlayed = false;
+  /** Whether "Show me" turned the steps' ghosts on (undone with the rest). */
+  let stepsShown = false;
   const stop = () => {
     stopDivision?.();
     stopDivision = null;
@@ -66,11 +69,22 @@ export function createAnswerPlayer(store: Store, viewOf: (space: Space) => HTMLE
     stop,
     undo() {
       stop();
+      if (stepsShown) store.steps.value = { selected: null, shown: false, reading: 'world', at: null };
+      stepsShown = false;
       if (divisionPlayed) store.morph.value = 0;
       divisionPlayed = false;
     },
     play(ex) {
       stop();
+      if (ex.afterStep) {
+        // The world view draws the model after each step, and strong, after the steps asked about.
+        const { steps, from } = ex.afterStep;
+        store.steps.value = { selected: null, shown: true, reading: 'world', at: steps.length - from };
+        stepsShown = true;
+        shownIn = viewOf('world');
+        shownIn?.classList.add('answer-here');
+        return ` See the lit world view: the model after ${afterText(ex.afterStep)} is drawn strong (“now”), faint after each step.`;
+      }
       const near = ex.setup && (ex.setup.goal.kind === 'near' || ex.setup.goal.kind === 'far');
       const space: Space =
         ex.kind === 'compute' ? ex.space! : ex.kind === 'clipped' ? 'clip' : near ? 'view' : 'screen';
