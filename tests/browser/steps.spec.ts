@@ -309,3 +309,62 @@ test.describe('at 1920 × 1080', () => {
     for (let j = 0; j < 3; j++) expect(Math.abs(same[j]! - start[j]!)).toBeLessThan(5e-4);
   });
 });
+
+test('practice, where after a step: the answer by gl-matrix is right, the steps in written order are named, a hint takes the point one step, Show me plays the steps', async ({
+  app,
+}) => {
+  await open(app, '/#practice=set:after-step:2:2:42');
+  const card = app.locator('.practice');
+  await expect(card).toBeVisible();
+  const prompt = (await app.locator('.practice-prompt').textContent())!;
+  expect(prompt).toMatch(
+    /^M_object→world = .* in the order code calls them\. Where is .*, p = \(.*\), after .*, the last two steps\? Its coordinates \(x, y, z\), each to ±0\.01\.$/,
+  );
+  const s = await state(app);
+  const list = s.modeling.steps;
+  expect(list).toHaveLength(3);
+  const p = /p = \(([^)]*)\)/
+    .exec(prompt)![1]!
+    .split(', ')
+    .map((v) => Number(v.replace('−', '-')));
+  /** The point through gl-matrix's product of some of the steps. */
+  const by = (steps: readonly StepLike[]) =>
+    Array.from(
+      vec4.transformMat4(
+        new Float64Array(4) as unknown as vec4,
+        [p[0]!, p[1]!, p[2]!, 1],
+        glMatrixProduct(steps) as unknown as mat4,
+      ),
+    ).slice(0, 3);
+  const right = by(list.slice(1));
+  const reversed = by([...list.slice(1)].reverse());
+  const inputs = card.locator('.practice-number input');
+  await expect(inputs).toHaveCount(3);
+  const typeAll = async (values: number[]) => {
+    for (const [i, v] of values.entries()) await inputs.nth(i).fill(String(Number(v.toFixed(4))));
+    await inputs.last().press('Enter');
+  };
+  // The other cards are hidden, and the world view draws no ghost.
+  await expect(app.locator('.stage[data-stage="modeling"]')).toBeHidden();
+  await expect(app.locator('.label.step-ghost:visible')).toHaveCount(0);
+  // A hint: the last step first, written out.
+  await app.getByRole('button', { name: 'Hint' }).click();
+  await expect(app.locator('.practice-hints > li').first()).toContainText('Modeling: S₃ ·');
+  if (reversed.some((v, i) => Math.abs(v - right[i]!) > 0.05)) {
+    await typeAll(reversed);
+    await expect(app.locator('.practice-verdict')).toContainText('applied in the order they are written');
+    for (const x of right)
+      if (Math.abs(x) >= 2)
+        await expect(app.locator('.practice-verdict')).not.toContainText(String(Number(x.toFixed(2))));
+  }
+  await typeAll(right);
+  await expect(app.locator('.practice-verdict')).toHaveText(/^Right/);
+  // The next one: Show me lights the world view and plays the steps to the answer.
+  await app.getByRole('button', { name: 'Next' }).click();
+  await app.getByRole('button', { name: 'Show me' }).click();
+  await expect(app.locator('.practice-verdict')).toContainText('See the lit world view');
+  await expect(view(app, 'world')).toHaveClass(/answer-here/);
+  // The model after S₂·S₃ is the strong copy, named by its product; no faint ghost lies under it.
+  await expect(app.locator('.label.step-ghost:visible', { hasText: 'now' })).toHaveText(['S₂·S₃ (now)']);
+  expect((await app.evaluate(() => window.pipeline.getSession().steps)).at).toBe(2);
+});

@@ -54,9 +54,16 @@ export class StepGhosts {
         l.visible = true;
       }
     };
+    const now = at !== null ? stepsAt(steps, reading, at) : null;
+    // A ghost where the model is now is drawn once, strong: the moving copy stands for it, named by its product.
+    const same = (a: Mat4, b: Mat4) => a.every((v, i) => Math.abs(v - b[i]!) < 1e-9);
+    let nowName = 'now';
     if (shown)
-      for (const g of shownPartials(steps, reading)) put(g.matrix, g.symbol, 0.55, palette.step, reading === 'object');
-    if (at !== null) put(stepsAt(steps, reading, at), 'now', 1, palette.step, reading === 'object');
+      for (const g of shownPartials(steps, reading)) {
+        if (now && same(g.matrix, now)) nowName = `${g.symbol} (now)`;
+        else put(g.matrix, g.symbol, 0.55, palette.step, reading === 'object');
+      }
+    if (now) put(now, nowName, 1, palette.step, reading === 'object');
     for (let i = used; i < this.labels.length; i++) this.labels[i]!.visible = false;
   }
 
