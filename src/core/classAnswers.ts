@@ -13,7 +13,7 @@ import { answerParts, checkAnswer, type Answer } from './practiceCheck';
 import type { MistakeId } from './mistakeRules';
 
 /** The kinds a class may be asked (a set-up's answer is the student's whole scene; a shader's output is not sent). */
-export const CLASS_KINDS = ['pixel', 'compute', 'depth', 'clipped', 'matrix', 'repair', 'setup', 'after-step'] as const;
+export const CLASS_KINDS = ['pixel', 'compute', 'depth', 'clipped', 'matrix', 'repair', 'setup', 'after-step', 'order'] as const;
 
 /** One student's latest answer, as the server passed it on, with the first (server/classroom.mjs). */
 export interface ClassAnswer {
@@ -167,6 +167,7 @@ export function answerInWords(ex: Pick<Exercise, 'kind' | 'space'>, a: Answer, n
   if ('plane' in a)
     return a.plane === 'behind the eye' ? 'clipped: behind the eye' : `clipped: outside the ${a.plane} plane`;
   if ('params' in a) return 'a scene: the views show it';
+  if ('option' in a && ex.kind === 'order') return `order ${matrixLetter(a.option)}`;
   return answerText(a, num);
 }
 
@@ -223,12 +224,15 @@ export function pictureOf(
       })),
     };
   }
-  if (ex.kind === 'matrix') {
-    // (As the student's page names them, A to D: an option's own label says what is wrong with it, so it shows only once revealed.)
+  if (ex.kind === 'matrix' || ex.kind === 'order') {
+    // (As the student's page names them, A to D: a matrix's own label says what is wrong with it, so it shows only once revealed.)
     return {
       kind: 'bars',
       bars: ex.options!.map((o, i) => ({
-        label: `matrix ${matrixLetter(i)}${revealed ? ` (${o.label})` : ''}`,
+        label:
+          ex.kind === 'order'
+            ? `order ${matrixLetter(i)}: ${o.label}`
+            : `matrix ${matrixLetter(i)}${revealed ? ` (${o.label})` : ''}`,
         count: count((a) => 'option' in a && a.option === i),
         right: revealed ? i === ex.answerIndex : null,
       })),

@@ -1,5 +1,6 @@
 import { determinant, fromRows, toRows, type Rows } from './mat4';
-import { modelById, vertexCount, vertexOf } from './models';
+import { boundsCorners, modelById, vertexCount, vertexOf } from './models';
+import { worldFromObjectSteps } from './modeling';
 import { trace, type Pipeline, type Trace } from './pipeline';
 import { pictureDistance, pictureOf, pictureUnder } from './picture';
 import {
@@ -12,7 +13,7 @@ import {
 } from './practiceRepair';
 import { makeSetup, type Setup } from './practiceSetup';
 import { makeShaderFix, type ShaderFix } from './practiceShader';
-import { afterSteps, afterText, makeAfterStep, type AfterStep } from './practiceSteps';
+import { afterSteps, afterText, makeAfterStep, makeSteps, orderOptions, type AfterStep } from './practiceSteps';
 import { stepsProduct } from './symbolic';
 import { vertexName } from './vertexName';
 import {
@@ -39,6 +40,7 @@ export const PRACTICE_KINDS = [
   'setup',
   'shader',
   'after-step',
+  'order',
 ] as const;
 export type PracticeKind = (typeof PRACTICE_KINDS)[number];
 
@@ -203,6 +205,7 @@ const cap = (t: string) => t[0]!.toUpperCase() + t.slice(1);
 export function makeExercise(kind: PracticeKind, seed: number, level: Level, model?: PracticeModel): Exercise {
   if (kind === 'repair' || kind === 'setup') return makeTask(kind, seed, level, model);
   if (kind === 'after-step') return makeAfterStepExercise(seed, level, model);
+  if (kind === 'order') return makeOrderExercise(seed, level, model);
   const scene = practiceScene(seed, level, model);
   const named = (k: number) => vertexName(modelById(scene.model), k);
   const pl = practicePipeline(scene);
@@ -350,4 +353,42 @@ function makeAfterStepExercise(seed: number, level: Level, model?: PracticeModel
     tolerance: AFTER_STEP_TOLERANCE,
     prompt: `${stepsProduct(afterStep.steps).plain.replace(/^M_object→world = [^=]+= /, 'M_object→world = ')}, in the order code calls them. Where is ${name}, p = ${at}, after ${afterText(afterStep)}? Its coordinates (x, y, z), each to ±${AFTER_STEP_TOLERANCE}.`,
   };
+}
+
+/**
+ * Which order made the picture: the views show the model placed by M, a few
+ * seeded steps; the choices are those steps in two or three orders, each
+ * placing the model elsewhere. The seed's next scenes are tried until one
+ * gives two orders that differ in the picture.
+ */
+function makeOrderExercise(seed: number, level: Level, model?: PracticeModel): Exercise {
+  for (let attempt = 0; ; attempt++) {
+    const base = practiceScene(attempt === 0 ? seed : (seed + attempt * 2654435761) >>> 0, level, model);
+    const r = random(seed * 104729 + PRACTICE_KINDS.indexOf('order') + attempt * 31);
+    const steps = makeSteps(r, level);
+    const m = modelById(base.model);
+    const offered = orderOptions(r, steps, level, boundsCorners(m));
+    if (!offered) continue;
+    const scene: PracticeScene = { ...base, params: { ...base.params, modeling: { steps } } };
+    const vertex = Math.floor(r() * vertexCount(m));
+    const options: Option[] = offered.orders.map((o, k) => ({
+      rows: toRows(worldFromObjectSteps(o)),
+      label: stepsProduct(o).plain.replace(/^M_object→world = [^=]+= /, ''),
+      why:
+        k === offered.answerIndex
+          ? 'these steps, the last acting first, place the model as the views show it'
+          : 'read right to left, the step written last acts on the point first: follow one corner of the model through these steps and see where it ends up',
+    }));
+    return {
+      kind: 'order',
+      seed,
+      level,
+      scene,
+      vertex,
+      trace: trace(practicePipeline(scene), vertexOf(m, vertex)),
+      options,
+      answerIndex: offered.answerIndex,
+      prompt: `The views show the model placed by M_object→world, the product of the steps below in one of these orders (written as code calls them: the last step acts first). Which order made the picture?`,
+    };
+  }
 }

@@ -192,10 +192,14 @@ function verdictOf(ex: Exercise, a: Answer): Verdict {
     if (!('clip' in a)) return { correct: false, message: 'This question checks what your vertex shader gives.' };
     return judgeShader(ex, a.clip);
   }
+  const what = ex.kind === 'order' ? 'orders' : 'matrices';
   if (!('option' in a) || !Number.isInteger(a.option) || a.option < 0 || a.option >= ex.options!.length)
-    return { correct: false, message: `Choose one of the ${ex.options!.length} matrices.` };
+    return { correct: false, message: `Choose one of the ${ex.options!.length} ${what}.` };
   if (a.option === ex.answerIndex) return { correct: true, message: 'Right.' };
   const o = ex.options![a.option]!;
+  // (An order is not named as the written order's reverse: that would say which other one is right.)
+  if (ex.kind === 'order')
+    return { correct: false, message: `That order places the model elsewhere: ${o.why} (Modeling, stage 1).` };
   return {
     correct: false,
     message: `That one has ${o.label}: ${o.why} (Projection, stage 3).`,

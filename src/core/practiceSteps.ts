@@ -46,8 +46,8 @@ function stepOf(r: Rng, kind: 'translate' | 'rotate' | 'scale', level: Level): M
   return { kind, axis, deg };
 }
 
-/** The steps and the partial product a seed asks about. */
-export function makeAfterStep(r: Rng, level: Level): AfterStep {
+/** A few seeded steps, in a seeded order, in the level's numbers (the two step questions' M). */
+export function makeSteps(r: Rng, level: Level): ModelingStep[] {
   const count = level === 1 ? 2 : level === 2 ? 3 : pick(r, [3, 4]);
   const kinds: ('translate' | 'rotate' | 'scale')[] =
     level === 1 ? ['translate', 'rotate'] : ['translate', 'rotate', 'scale', pick(r, ['rotate', 'translate'] as const)];
@@ -57,9 +57,50 @@ export function makeAfterStep(r: Rng, level: Level): AfterStep {
     const m = Math.floor(r() * (k + 1));
     [chosen[k], chosen[m]] = [chosen[m]!, chosen[k]!];
   }
-  const steps = chosen.map((k) => stepOf(r, k, level));
-  const from = level === 1 ? 1 : level === 2 ? 1 : 1 + Math.floor(r() * (count - 1));
+  return chosen.map((k) => stepOf(r, k, level));
+}
+
+/** The steps and the partial product a seed asks about. */
+export function makeAfterStep(r: Rng, level: Level): AfterStep {
+  const steps = makeSteps(r, level);
+  const from = level <= 2 ? 1 : 1 + Math.floor(r() * (steps.length - 1));
   return { steps, from };
+}
+
+/**
+ * The orders an order question offers: the right one, the same steps
+ * reversed (read in the wrong direction) and, from level 2, one more
+ * permutation; each placing the model's box somewhere else than the right
+ * order does by `apart` at least (a corner moved that far), in a seeded order.
+ */
+export function orderOptions(
+  r: Rng,
+  steps: readonly ModelingStep[],
+  level: Level,
+  corners: readonly (readonly [number, number, number])[],
+  apart = 0.5,
+): { orders: ModelingStep[][]; answerIndex: number } | null {
+  const place = (o: readonly ModelingStep[]) => {
+    const m = worldFromObjectSteps(o);
+    return corners.map((c) => transform(m, [c[0], c[1], c[2], 1]));
+  };
+  const right = place(steps);
+  const far = (o: readonly ModelingStep[]) =>
+    place(o).some((q, i) => Math.hypot(q[0] - right[i]![0], q[1] - right[i]![1], q[2] - right[i]![2]) >= apart);
+  const reversed = [...steps].reverse();
+  const others = [reversed];
+  if (level >= 2 && steps.length >= 3) {
+    // One more: the first step moved to the end (a rotation of the order).
+    others.push([...steps.slice(1), steps[0]!]);
+  }
+  const wrong = others.filter(
+    (o, k) => far(o) && others.slice(0, k).every((q) => JSON.stringify(q) !== JSON.stringify(o)),
+  );
+  if (wrong.length === 0) return null;
+  const answerIndex = Math.floor(r() * (wrong.length + 1));
+  const orders = [...wrong];
+  orders.splice(answerIndex, 0, [...steps]);
+  return { orders, answerIndex };
 }
 
 /** The point p after S_from · … · Sₖ: the steps from `from` on, the last first. */

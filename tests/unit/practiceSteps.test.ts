@@ -86,3 +86,65 @@ describe('practice: where a vertex is after the last steps of M', () => {
     expect(ex.prompt).toMatch(/after S₂, the last step\?/);
   });
 });
+
+describe('practice: which order of the steps made the picture', () => {
+  it('the right option is the scene’s own M (gl-matrix); every other order places the model’s box elsewhere; feedback names no option', () => {
+    fc.assert(
+      fc.property(seeds, levels, (seed, level) => {
+        const ex = makeExercise('order', seed, level);
+        const steps = ex.scene.params.modeling.steps;
+        const m = glMatrixProduct(steps);
+        const right = ex.options![ex.answerIndex!]!;
+        // The right option's matrix is the product of the scene's steps (rows, row i column j = m[4j + i]).
+        for (let i = 0; i < 4; i++)
+          for (let j = 0; j < 4; j++) expect(Math.abs(right.rows[i]![j]! - m[4 * j + i]!)).toBeLessThan(1e-9);
+        expect(ex.options!.length).toBeGreaterThanOrEqual(2);
+        expect(checkAnswer(ex, { option: ex.answerIndex! }).correct).toBe(true);
+        const box = [0, 1, 2, 3, 4, 5, 6, 7].map((k) => {
+          const b = modelById(ex.scene.model);
+          const lo = [Infinity, Infinity, Infinity],
+            hi = [-Infinity, -Infinity, -Infinity];
+          for (let v = 0; v < b.vertices.length; v += 3)
+            for (let c = 0; c < 3; c++) {
+              lo[c] = Math.min(lo[c]!, b.vertices[v + c]!);
+              hi[c] = Math.max(hi[c]!, b.vertices[v + c]!);
+            }
+          return [k & 1 ? hi[0]! : lo[0]!, k & 2 ? hi[1]! : lo[1]!, k & 4 ? hi[2]! : lo[2]!];
+        });
+        ex.options!.forEach((o, k) => {
+          if (k === ex.answerIndex) return;
+          const moved = box.some((c) => {
+            const at = (rows: number[][]) =>
+              rows.slice(0, 3).map((r) => r[0]! * c[0]! + r[1]! * c[1]! + r[2]! * c[2]! + r[3]!);
+            const a = at(o.rows),
+              b = at(right.rows);
+            return Math.hypot(a[0]! - b[0]!, a[1]! - b[1]!, a[2]! - b[2]!) >= 0.5;
+          });
+          expect(moved, `order ${k} differs in the picture`).toBe(true);
+          const v = checkAnswer(ex, { option: k });
+          expect(v.correct).toBe(false);
+          expect(v.message).toMatch(/^That order places the model elsewhere: read right to left/);
+          // No option is named in the verdict.
+          for (const other of ex.options!) expect(v.message).not.toContain(other.label);
+        });
+      }),
+      { numRuns: 120 },
+    );
+  });
+
+  it('the order lesson by hand: T(2, 0, 0) · Rz(90°) and Rz(90°) · T(2, 0, 0) are different options', () => {
+    const ex = Array.from({ length: 300 }, (_, s) => makeExercise('order', s, 1)).find((e) => e.options!.length === 2)!;
+    const [a, b] = ex.options!;
+    // Two orders of a move and a quarter turn about z: the object's origin lands at t or at Rz(90°) t.
+    const origin = (rows: number[][]) => [rows[0]![3]!, rows[1]![3]!, rows[2]![3]!];
+    const steps = ex.scene.params.modeling.steps;
+    const t = (steps.find((s) => s.kind === 'translate') as { by: number[] }).by;
+    const deg = (steps.find((s) => s.kind === 'rotate') as { deg: number }).deg;
+    const c = Math.round(Math.cos((deg * Math.PI) / 180)),
+      s = Math.round(Math.sin((deg * Math.PI) / 180));
+    const turned = [c * t[0]! - s * t[1]!, s * t[0]! + c * t[1]!, t[2]!];
+    expect([origin(a!.rows), origin(b!.rows)].map((o) => o.map((v) => +v.toFixed(9) + 0)).sort()).toEqual(
+      [t, turned].map((o) => o.map((v) => +v.toFixed(9) + 0)).sort(),
+    );
+  });
+});

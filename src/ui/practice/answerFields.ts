@@ -82,7 +82,7 @@ export function createAnswerFields(
     const group = h(
       'fieldset',
       { class: 'practice-choice' },
-      h('legend', {}, ex.kind === 'clipped' ? 'The vertex is' : 'The matrix'),
+      h('legend', {}, ex.kind === 'clipped' ? 'The vertex is' : ex.kind === 'order' ? 'The order' : 'The matrix'),
     );
     const choices =
       ex.kind === 'clipped'
@@ -90,7 +90,9 @@ export function createAnswerFields(
             'kept',
             ...PLANE_NAMES.map((p) => `cut by ${p === 'behind the eye' ? 'w > 0 (behind the eye)' : `the ${p} plane`}`),
           ]
-        : ex.options!.map((_, k) => `matrix ${matrixLetter(k)}`);
+        : ex.kind === 'order'
+          ? ex.options!.map((o, k) => `order ${matrixLetter(k)}: ${o.label}`)
+          : ex.options!.map((_, k) => `matrix ${matrixLetter(k)}`);
     choices.forEach((c, k) => {
       const radio = h('input', { type: 'radio', name: 'practice-choice', value: String(k) });
       const label = h('label', { class: 'practice-option' }, radio, ` ${c}`);
@@ -121,7 +123,7 @@ export function createAnswerFields(
     const chosen = element.querySelector<HTMLInputElement>('input[type=radio]:checked');
     if (!chosen) return 'Choose one first.';
     const k = Number(chosen.value);
-    if (ex.kind === 'matrix') return { option: k };
+    if (ex.kind === 'matrix' || ex.kind === 'order') return { option: k };
     return k === 0 ? { kept: true } : { plane: PLANE_NAMES[k - 1]! };
   }
 

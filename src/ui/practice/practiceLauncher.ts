@@ -22,6 +22,7 @@ const KIND_TEXT: Record<PracticeKind, string> = {
   setup: 'set the scene up to meet a goal',
   shader: 'fix a vertex shader with one line wrong',
   'after-step': 'where a vertex is after the last steps of M',
+  order: 'which order of the steps made the picture',
 };
 const LEVEL_TEXT: Record<Level, string> = {
   1: '1 · one stage, round numbers',
