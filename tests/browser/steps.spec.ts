@@ -368,3 +368,42 @@ test('practice, where after a step: the answer by gl-matrix is right, the steps 
   await expect(app.locator('.label.step-ghost:visible', { hasText: 'now' })).toHaveText(['S₂·S₃ (now)']);
   expect((await app.evaluate(() => window.pipeline.getSession().steps)).at).toBe(2);
 });
+
+/** A product as the page writes it, "T(1, 0, 0) · R_z(90°) · S(2, 1, 1)", read back as steps (the test's own reading). */
+function stepsOfText(text: string): StepLike[] {
+  const num = (v: string) => Number(v.trim().replace('−', '-'));
+  return text.split(' · ').map((f) => {
+    const t = /^T\((.*)\)$/.exec(f);
+    if (t) return { kind: 'translate', by: t[1]!.split(',').map(num) };
+    const s = /^S\((.*)\)$/.exec(f);
+    if (s) return { kind: 'scale', by: s[1]!.split(',').map(num) };
+    const r = /^R_([xyz])\((.*)°\)$/.exec(f);
+    if (r) return { kind: 'rotate', axis: r[1] as 'x', deg: num(r[2]!) };
+    throw new Error(`not a step: ${f}`);
+  });
+}
+
+test('practice, which order: the option gl-matrix finds for the picture is right; another order is told the reading, not the answer', async ({
+  app,
+}) => {
+  await open(app, '/#practice=order:3:2');
+  const card = app.locator('.practice');
+  await expect(card.locator('.practice-prompt')).toContainText('Which order made the picture?');
+  const m = glMatrixProduct((await state(app)).modeling.steps);
+  const options = card.locator('.practice-option');
+  const texts = (await options.allTextContents()).map((t) => t.replace(/^\s*order [A-D]: /, '').trim());
+  expect(texts.length).toBeGreaterThanOrEqual(2);
+  const same = texts.map((t) => glMatrixProduct(stepsOfText(t)).every((v, i) => Math.abs(v - m[i]!) < 1e-6));
+  expect(same.filter(Boolean)).toHaveLength(1);
+  const right = same.indexOf(true);
+  const wrong = same.indexOf(false);
+  await options.nth(wrong).locator('input').check();
+  await card.getByRole('button', { name: 'Check' }).click();
+  await expect(app.locator('.practice-verdict')).toHaveText(
+    /^That order places the model elsewhere: read right to left/,
+  );
+  for (const t of texts) await expect(app.locator('.practice-verdict')).not.toContainText(t);
+  await options.nth(right).locator('input').check();
+  await card.getByRole('button', { name: 'Check' }).click();
+  await expect(app.locator('.practice-verdict')).toHaveText(/^Right/);
+});

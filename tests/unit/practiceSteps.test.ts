@@ -138,7 +138,7 @@ describe('practice: which order of the steps made the picture', () => {
     // Two orders of a move and a quarter turn about z: the object's origin lands at t or at Rz(90°) t.
     const origin = (rows: number[][]) => [rows[0]![3]!, rows[1]![3]!, rows[2]![3]!];
     const steps = ex.scene.params.modeling.steps;
-    const t = (steps.find((s) => s.kind === 'translate') as { by: number[] }).by;
+    const t = (steps.find((s) => s.kind === 'translate') as { by: readonly number[] }).by;
     const deg = (steps.find((s) => s.kind === 'rotate') as { deg: number }).deg;
     const c = Math.round(Math.cos((deg * Math.PI) / 180)),
       s = Math.round(Math.sin((deg * Math.PI) / 180));
