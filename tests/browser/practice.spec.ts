@@ -389,6 +389,8 @@ test('practice without a link: the panel’s folded card makes a set (kinds, how
     'wrong matrix cell',
     'meet a goal',
     'vertex shader',
+    'after the last steps',
+    'which order of the steps',
   ]) {
     await card.getByRole('checkbox', { name: new RegExp(kind) }).focus();
     await app.keyboard.press('Space');
@@ -592,6 +594,8 @@ test('practice on the student’s own OBJ: the vertex asked for is the file’s 
     'wrong matrix cell',
     'meet a goal',
     'vertex shader',
+    'after the last steps',
+    'which order of the steps',
   ]) {
     await launch.getByRole('checkbox', { name: new RegExp(kind) }).focus();
     await app.keyboard.press('Space');
@@ -691,6 +695,8 @@ test('a set made in the panel adds one more exercise on the step of a named mist
     'which matrix',
     'wrong matrix cell',
     'meet a goal',
+    'after the last steps',
+    'which order of the steps',
   ])
     await launch.getByRole('checkbox', { name: new RegExp(kind) }).uncheck();
   await launch.locator('#practice-count').fill('1');
