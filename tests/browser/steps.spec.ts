@@ -407,3 +407,40 @@ test('practice, which order: the option gl-matrix finds for the picture is right
   await card.getByRole('button', { name: 'Check' }).click();
   await expect(app.locator('.practice-verdict')).toHaveText(/^Right/);
 });
+
+test('the steps go everywhere M goes: the kept scene, an embed, and the vertex shader’s modelMatrix', async ({
+  app,
+}) => {
+  // The kept scene: opened again without a link, the steps are back.
+  // (A scene is kept once it is edited: here a move, S₁ down.)
+  await open(app, '/?model=cube&probe=7&steps=rz90;t2,0,0;!s3');
+  await steps(app).first().focus();
+  await app.keyboard.press('Alt+ArrowDown');
+  const kept = (await state(app)).modeling.steps;
+  expect(kept.map((s) => s.kind)).toEqual(['translate', 'rotate', 'scale']);
+  await expect.poll(() => app.evaluate(() => localStorage.length)).toBeGreaterThan(0);
+  await open(app, '/');
+  expect((await state(app)).modeling.steps).toEqual(kept);
+  // T(2, 0, 0) · Rz(90°): (1, 1, 1) turns to (−1, 1, 1), then moves to (1, 1, 1).
+  await expectProbeWorld(app, V7, [1, 1, 1]);
+
+  // An embed with steps=: the same M, by gl-matrix.
+  await open(app, '/?embed=1&views=world,clip&panels=probe&model=cube&probe=7&steps=t0,1,0;ry90');
+  expect((await state(app)).modeling.steps).toEqual([
+    { kind: 'translate', by: [0, 1, 0] },
+    { kind: 'rotate', axis: 'y', deg: 90 },
+  ]);
+  // T(0, 1, 0) · Ry(90°): (1, 1, 1) turns (z towards x) to (1, 1, −1), then moves up to (1, 2, −1).
+  await expectProbeWorld(app, V7, [1, 2, -1]);
+
+  // A vertex shader that uses modelMatrix gets M's product: its gl_Position is P · V · M · p by the reference.
+  await open(app, '/?model=cube&probe=7&steps=rz90;t2,0,0;s1,2,1');
+  const shader =
+    '#version 300 es\nin vec3 position;\nuniform mat4 modelMatrix, viewMatrix, projectionMatrix;\nvoid main() {\n  vec4 world = modelMatrix * vec4(position, 1.0);\n  gl_Position = projectionMatrix * (viewMatrix * world);\n}\n';
+  expect(await app.evaluate((s) => window.pipeline.shader.set(s), shader)).toEqual({ ok: true });
+  await settle(app);
+  const clip = (await app.evaluate(() => window.pipeline.probe())).clip;
+  const ref = referenceTrace(await state(app), V7).clip;
+  for (let i = 0; i < 4; i++)
+    expect(Math.abs(clip[i]! - ref[i]!), `clip ${'xyzw'[i]}`).toBeLessThan(1e-4 * (1 + Math.abs(ref[i]!)));
+});
