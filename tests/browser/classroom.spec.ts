@@ -851,3 +851,36 @@ test('the class sees its mistakes: the answers by verdict and mistake on the pro
   for (const p of [teacher, peer]) expect(p.errors).toEqual([]);
   await Promise.all([teacher.close(), peer.close()]);
 });
+
+test('students follow the teacher’s steps and how the world view shows them, and a class is asked where after a step and which order', async ({
+  browser,
+}) => {
+  const { teacher, t, joinUrl } = await classStarted(browser);
+  const student = await appIn(browser, { baseURL: CLASS });
+  await student.page.goto(joinUrl);
+  await ready(student.page);
+  await expect(student.page.locator('details.class-card .class-status')).toHaveText('In the class.');
+  const steps = [
+    { kind: 'rotate', axis: 'z', deg: 90 },
+    { kind: 'translate', by: [2, 0, 0] },
+  ];
+  expect(await t.evaluate((s) => window.pipeline.setState({ modeling: { steps: s } }), steps)).toEqual({ ok: true });
+  expect(
+    await t.evaluate(() => window.pipeline.setSession({ steps: { shown: true, reading: 'object', at: 1 } })),
+  ).toEqual({
+    ok: true,
+  });
+  await expect.poll(() => student.page.evaluate(() => window.pipeline.getState().modeling.steps)).toEqual(steps);
+  await expect
+    .poll(() => student.page.evaluate(() => window.pipeline.getSession().steps))
+    .toMatchObject({ shown: true, reading: 'object', at: 1 });
+  // Each step kind can be asked: every page poses it.
+  for (const q of ['after-step:5:2', 'order:5:2']) {
+    await t.evaluate((v) => window.pipeline.classroom!.ask(v), q);
+    await expect(student.page.locator('.practice-prompt')).toHaveText(
+      makeExercise(q.split(':')[0] as 'order', 5, 2).prompt,
+    );
+  }
+  for (const p of [teacher, student]) expect(p.errors).toEqual([]);
+  await Promise.all([teacher.close(), student.close()]);
+});
