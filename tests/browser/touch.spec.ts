@@ -95,3 +95,31 @@ for (const [name, viewport] of TABLETS) {
     await close();
   });
 }
+
+test('a tablet: a finger on a step’s grip drags the step to another place in M, and the model follows', async ({
+  browser,
+}) => {
+  const { page, errors, close } = await appIn(browser, { hasTouch: true, viewport: { width: 768, height: 1024 } });
+  await page.goto('/?model=cube&probe=7&steps=rz90;t2,0,0');
+  await page.waitForFunction(() => typeof window.pipeline?.getState === 'function');
+  await settle(page);
+  const panel = page.locator('button.panel-toggle[aria-expanded="false"]');
+  if (await panel.isVisible()) await panel.click();
+  const items = page.locator('.stage[data-stage="modeling"] .step-list > li');
+  await items.nth(1).scrollIntoViewIfNeeded();
+  const touch = await touchscreen(page);
+  const grip = (await items.nth(1).locator('.step-grip').boundingBox())!;
+  const top = (await items.first().boundingBox())!;
+  const from = { x: grip.x + grip.width / 2, y: grip.y + grip.height / 2 };
+  await touch('touchStart', [from]);
+  for (let k = 1; k <= 8; k++) await touch('touchMove', [{ x: from.x, y: from.y + ((top.y + 4 - from.y) * k) / 8 }]);
+  await touch('touchEnd', []);
+  await settle(page);
+  const kinds = await page.evaluate(() => window.pipeline.getState().modeling.steps.map((s) => s.kind));
+  expect(kinds, 'the move is now S₁').toEqual(['translate', 'rotate']);
+  // T(2, 0, 0) · Rz(90°): the cube's (1, 1, 1) turns to (−1, 1, 1), then moves to (1, 1, 1) (hand calculation).
+  const world = (await page.evaluate(() => window.pipeline.probe())).world;
+  expect(world.slice(0, 3).map((v) => +v.toFixed(9) + 0)).toEqual([1, 1, 1]);
+  expect(errors).toEqual([]);
+  await close();
+});
