@@ -4,6 +4,7 @@
  * its field, and the world view's ghosts of the partial products, each
  * checked against gl-matrix (tests/browser/reference.ts) or a hand calculation.
  */
+import AxeBuilder from '@axe-core/playwright';
 import type { Page } from '@playwright/test';
 import { type mat4, vec4 } from 'gl-matrix';
 import { expect, probeTable, ready, settle, surface, test, view } from './fixtures';
@@ -79,7 +80,7 @@ test('add, copy, switch off and remove steps: M is their product, every change o
   await app.locator('#modeling-step-1-s-x').press('Enter');
   // T(1, 0, 0) · S(3, 1, 1): (1, 1, 1) → (3, 1, 1) → (4, 1, 1).
   await expectProbeWorld(app, V7, [4, 1, 1]);
-  await card.getByRole('button', { name: 'Duplicate S₁' }).click();
+  await card.getByRole('button', { name: 'Copy S₁' }).click();
   await expect(steps(app)).toHaveCount(3);
   await expectProbeWorld(app, V7, [5, 1, 1]);
   // Switch the copy off: out of the product, still in the list.
@@ -443,4 +444,27 @@ test('the steps go everywhere M goes: the kept scene, an embed, and the vertex s
   const ref = referenceTrace(await state(app), V7).clip;
   for (let i = 0; i < 4; i++)
     expect(Math.abs(clip[i]! - ref[i]!), `clip ${'xyzw'[i]}`).toBeLessThan(1e-4 * (1 + Math.abs(ref[i]!)));
+});
+
+test.describe('on a phone', () => {
+  test.use({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+
+  for (const theme of ['light', 'dark', 'projector'])
+    test(`axe finds nothing in the steps card, every kind of step and the player open (${theme})`, async ({ app }) => {
+      await open(app, `/?theme=${theme}&model=cube&steps=t1,0,0;rx30;ra1,1,0,45;!s2;m1,0.5,0,0,0,1,0,0,0,0,1,0`);
+      const panel = app.locator('button.panel-toggle[aria-expanded="false"]');
+      if (await panel.isVisible()) await panel.click();
+      await app.locator('#steps-shown').check();
+      await steps(app).nth(2).focus();
+      await settle(app);
+      const r = await new AxeBuilder({ page: app }).analyze();
+      expect(r.violations.map((v) => `${v.id}: ${v.nodes.slice(0, 3).map((n) => n.target.join(' '))}`)).toEqual([]);
+      // The card's controls lie inside the window's width.
+      const widths = await app
+        .locator('.modeling-steps button, .modeling-steps input, .modeling-steps select')
+        .evaluateAll((els) =>
+          els.filter((e) => (e as HTMLElement).offsetParent).map((e) => e.getBoundingClientRect().right),
+        );
+      expect(Math.max(...widths)).toBeLessThanOrEqual(390);
+    });
 });

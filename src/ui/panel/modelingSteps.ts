@@ -208,7 +208,7 @@ export function createModelingSteps(store: Store): HTMLElement {
         { class: 'step-buttons' },
         button('↑', `Move ${stepSymbol(i)} up`, () => move(i, i - 1)),
         button('↓', `Move ${stepSymbol(i)} down`, () => move(i, i + 1)),
-        button('Copy', `Duplicate ${stepSymbol(i)}`, () => {
+        button('Copy', `Copy ${stepSymbol(i)}`, () => {
           const steps = stepsOf(store.doc.peek());
           const copy = structuredClone(steps[i]!) as ModelingStep;
           if (setSteps([...steps.slice(0, i + 1), copy, ...steps.slice(i + 1)]).ok) {
