@@ -127,87 +127,88 @@ test('bad input in a step gets a message beside its field and changes nothing', 
   await expect(app.locator('.modeling-steps')).toContainText('At most 16 steps');
 });
 
-test('the ghosts of the partial products are drawn where gl-matrix puts them, in the steps’ own colour', async ({
-  app,
-}) => {
-  // T(4, 0, 0) · Rz(90°) · S(1, 2, 1) on the cube, read right to left: S p, then Rz · S p, then M p (the model).
-  await open(app, '/?model=cube&views=world&steps=t4,0,0;rz90;s1,2,1');
-  await app.locator('#steps-shown').check();
-  await settle(app);
-  const list: readonly StepLike[] = (await state(app)).modeling.steps;
-  const ghosts = [list.slice(2), list.slice(1)].map(glMatrixProduct);
-  const el = surface(app, 'world');
-  const rect = (await el.boundingBox())!;
-  const observer = (await el.getAttribute('data-observer-from-space'))!.split(' ').map(Number);
-  /** The page box of the cube [−1, 1]³ placed by m (world), through the view's observer. */
-  const boxOf = (m: Float64Array) => {
-    const pts = [0, 1, 2, 3, 4, 5, 6, 7].map((k) => {
-      const w = vec4.transformMat4(
-        vec4.create(),
-        [k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1, 1],
-        m as unknown as mat4,
-      );
-      const q = vec4.transformMat4(vec4.create(), w, observer as unknown as mat4);
-      return [rect.x + ((q[0]! / q[3]! + 1) / 2) * rect.width, rect.y + ((1 - q[1]! / q[3]!) / 2) * rect.height];
-    });
-    return {
-      left: Math.min(...pts.map((p) => p[0]!)) - 3,
-      right: Math.max(...pts.map((p) => p[0]!)) + 3,
-      top: Math.min(...pts.map((p) => p[1]!)) - 3,
-      bottom: Math.max(...pts.map((p) => p[1]!)) + 3,
+for (const theme of ['light', 'dark', 'projector'])
+  test(`the ghosts of the partial products are drawn where gl-matrix puts them, in the steps’ own colour (${theme})`, async ({
+    app,
+  }) => {
+    // T(4, 0, 0) · Rz(90°) · S(1, 2, 1) on the cube, read right to left: S p, then Rz · S p, then M p (the model).
+    await open(app, `/?theme=${theme}&model=cube&views=world&steps=t4,0,0;rz90;s1,2,1`);
+    await app.locator('#steps-shown').check();
+    await settle(app);
+    const list: readonly StepLike[] = (await state(app)).modeling.steps;
+    const ghosts = [list.slice(2), list.slice(1)].map(glMatrixProduct);
+    const el = surface(app, 'world');
+    const rect = (await el.boundingBox())!;
+    const observer = (await el.getAttribute('data-observer-from-space'))!.split(' ').map(Number);
+    /** The page box of the cube [−1, 1]³ placed by m (world), through the view's observer. */
+    const boxOf = (m: Float64Array) => {
+      const pts = [0, 1, 2, 3, 4, 5, 6, 7].map((k) => {
+        const w = vec4.transformMat4(
+          vec4.create(),
+          [k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1, 1],
+          m as unknown as mat4,
+        );
+        const q = vec4.transformMat4(vec4.create(), w, observer as unknown as mat4);
+        return [rect.x + ((q[0]! / q[3]! + 1) / 2) * rect.width, rect.y + ((1 - q[1]! / q[3]!) / 2) * rect.height];
+      });
+      return {
+        left: Math.min(...pts.map((p) => p[0]!)) - 3,
+        right: Math.max(...pts.map((p) => p[0]!)) + 3,
+        top: Math.min(...pts.map((p) => p[1]!)) - 3,
+        bottom: Math.max(...pts.map((p) => p[1]!)) + 3,
+      };
     };
-  };
-  const boxes = ghosts.map(boxOf);
-  const hide = await app.addStyleTag({ content: '.view-labels { visibility: hidden !important; }' });
-  await settle(app);
-  const png = await app.screenshot();
-  await hide.evaluate((e) => (e as HTMLElement).remove());
-  // The steps' colour (--view-step) as drawn: at 0.55 of the way from the background, and its anti-aliased edges.
-  const step = await app.evaluate(() =>
-    getComputedStyle(document.documentElement).getPropertyValue('--view-step').trim(),
-  );
-  const counts = await app.evaluate(
-    async ({ b64, rect, boxes, step }) => {
-      const bmp = await createImageBitmap(await (await fetch(`data:image/png;base64,${b64}`)).blob());
-      const g = new OffscreenCanvas(bmp.width, bmp.height).getContext('2d')!;
-      g.drawImage(bmp, 0, 0);
-      const k = bmp.width / innerWidth;
-      const d = g.getImageData(
-        Math.round(rect.x * k),
-        Math.round(rect.y * k),
-        Math.round(rect.width * k),
-        Math.round(rect.height * k),
-      );
-      const bg = [d.data[0]!, d.data[1]!, d.data[2]!];
-      const c = [1, 3, 5].map((i) => Number.parseInt(step.slice(i, i + 2), 16));
-      const drawn = c.map((v, i) => 0.55 * v + 0.45 * bg[i]!);
-      let inside = 0,
-        outside = 0;
-      for (let i = 0; i < d.data.length; i += 4) {
-        // Of the colour: on the line from the background to the drawn colour, at least half way.
-        const px = [d.data[i]!, d.data[i + 1]!, d.data[i + 2]!];
-        const t = px.map((v, j) => (v - bg[j]!) / (drawn[j]! - bg[j]! || 1));
-        const tm = (t[0]! + t[1]! + t[2]!) / 3;
-        if (!(tm > 0.5 && tm < 1.2 && t.every((x) => Math.abs(x - tm) < 0.15))) continue;
-        const p = i / 4,
-          x = rect.x + (p % d.width) / k,
-          y = rect.y + Math.floor(p / d.width) / k;
-        if (boxes.some((b) => x >= b.left && x <= b.right && y >= b.top && y <= b.bottom)) inside++;
-        else outside++;
-      }
-      return { inside, outside };
-    },
-    { b64: png.toString('base64'), rect, boxes, step },
-  );
-  expect(counts.inside, 'ghost pixels where the reference puts the ghosts').toBeGreaterThan(150);
-  expect(counts.outside, 'ghost pixels elsewhere').toBeLessThan(counts.inside * 0.05);
-  // Each ghost is named by its product.
-  await expect(app.locator('.label.step-ghost:visible')).toHaveText(['S₃', 'S₂·S₃']);
-  // Off again: no ghost.
-  await app.locator('#steps-shown').uncheck();
-  await settle(app);
-  await expect(app.locator('.label.step-ghost:visible')).toHaveCount(0);
-});
+    const boxes = ghosts.map(boxOf);
+    const hide = await app.addStyleTag({ content: '.view-labels { visibility: hidden !important; }' });
+    await settle(app);
+    const png = await app.screenshot();
+    await hide.evaluate((e) => (e as HTMLElement).remove());
+    // The steps' colour (--view-step) as drawn: at 0.55 of the way from the background, and its anti-aliased edges.
+    const step = await app.evaluate(() =>
+      getComputedStyle(document.documentElement).getPropertyValue('--view-step').trim(),
+    );
+    const counts = await app.evaluate(
+      async ({ b64, rect, boxes, step }) => {
+        const bmp = await createImageBitmap(await (await fetch(`data:image/png;base64,${b64}`)).blob());
+        const g = new OffscreenCanvas(bmp.width, bmp.height).getContext('2d')!;
+        g.drawImage(bmp, 0, 0);
+        const k = bmp.width / innerWidth;
+        const d = g.getImageData(
+          Math.round(rect.x * k),
+          Math.round(rect.y * k),
+          Math.round(rect.width * k),
+          Math.round(rect.height * k),
+        );
+        const bg = [d.data[0]!, d.data[1]!, d.data[2]!];
+        const c = [1, 3, 5].map((i) => Number.parseInt(step.slice(i, i + 2), 16));
+        const drawn = c.map((v, i) => 0.55 * v + 0.45 * bg[i]!);
+        let inside = 0,
+          outside = 0;
+        for (let i = 0; i < d.data.length; i += 4) {
+          // Of the colour: on the line from the background to the drawn colour, at least half way.
+          const px = [d.data[i]!, d.data[i + 1]!, d.data[i + 2]!];
+          const t = px.map((v, j) => (v - bg[j]!) / (drawn[j]! - bg[j]! || 1));
+          const tm = (t[0]! + t[1]! + t[2]!) / 3;
+          if (!(tm > 0.5 && tm < 1.2 && t.every((x) => Math.abs(x - tm) < 0.15))) continue;
+          const p = i / 4,
+            x = rect.x + (p % d.width) / k,
+            y = rect.y + Math.floor(p / d.width) / k;
+          if (boxes.some((b) => x >= b.left && x <= b.right && y >= b.top && y <= b.bottom)) inside++;
+          else outside++;
+        }
+        return { inside, outside };
+      },
+      { b64: png.toString('base64'), rect, boxes, step },
+    );
+    expect(counts.inside, 'ghost pixels where the reference puts the ghosts').toBeGreaterThan(150);
+    expect(counts.outside, 'ghost pixels elsewhere').toBeLessThan(counts.inside * 0.05);
+    // Each ghost is named by its product.
+    await expect(app.locator('.label.step-ghost:visible')).toHaveText(['S₃', 'S₂·S₃']);
+    // Off again: no ghost.
+    await app.locator('#steps-shown').uncheck();
+    await settle(app);
+    await expect(app.locator('.label.step-ghost:visible')).toHaveCount(0);
+  });
 
 test('the probe’s arithmetic takes the vertex through the steps one by one, and the card writes M as their product', async ({
   app,
