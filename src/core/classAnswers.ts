@@ -13,7 +13,17 @@ import { answerParts, checkAnswer, type Answer } from './practiceCheck';
 import type { MistakeId } from './mistakeRules';
 
 /** The kinds a class may be asked (a set-up's answer is the student's whole scene; a shader's output is not sent). */
-export const CLASS_KINDS = ['pixel', 'compute', 'depth', 'clipped', 'matrix', 'repair', 'setup', 'after-step', 'order'] as const;
+export const CLASS_KINDS = [
+  'pixel',
+  'compute',
+  'depth',
+  'clipped',
+  'matrix',
+  'repair',
+  'setup',
+  'after-step',
+  'order',
+] as const;
 
 /** One student's latest answer, as the server passed it on, with the first (server/classroom.mjs). */
 export interface ClassAnswer {

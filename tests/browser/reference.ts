@@ -187,3 +187,14 @@ export function trsOf(modeling: { steps: readonly StepLike[] }) {
     scale: s[4]?.by as V3,
   };
 }
+
+/** A point p through gl-matrix's product of the steps given: (S₁ · … · Sₖ) p, its x, y, z. */
+export function pointThroughSteps(steps: readonly StepLike[], p: readonly number[]): number[] {
+  return Array.from(
+    vec4.transformMat4(
+      new Float64Array(4) as unknown as vec4,
+      [p[0]!, p[1]!, p[2]!, 1],
+      glMatrixProduct(steps) as unknown as mat4,
+    ),
+  ).slice(0, 3);
+}

@@ -8,7 +8,7 @@ import AxeBuilder from '@axe-core/playwright';
 import type { Page } from '@playwright/test';
 import { type mat4, vec4 } from 'gl-matrix';
 import { expect, probeTable, ready, settle, surface, test, view } from './fixtures';
-import { glMatrixProduct, referenceTrace, type StateLike, type StepLike } from './reference';
+import { glMatrixProduct, pointThroughSteps, referenceTrace, type StateLike, type StepLike } from './reference';
 
 const state = (app: Page) => app.evaluate(() => window.pipeline.getState()) as unknown as Promise<StateLike>;
 /** Open the app at a link, ready (its API there) and still. */
@@ -329,15 +329,7 @@ test('practice, where after a step: the answer by gl-matrix is right, the steps 
     .exec(prompt)![1]!
     .split(', ')
     .map((v) => Number(v.replace('−', '-')));
-  /** The point through gl-matrix's product of some of the steps. */
-  const by = (steps: readonly StepLike[]) =>
-    Array.from(
-      vec4.transformMat4(
-        new Float64Array(4) as unknown as vec4,
-        [p[0]!, p[1]!, p[2]!, 1],
-        glMatrixProduct(steps) as unknown as mat4,
-      ),
-    ).slice(0, 3);
+  const by = (steps: readonly StepLike[]) => pointThroughSteps(steps, p);
   const right = by(list.slice(1));
   const reversed = by([...list.slice(1)].reverse());
   const inputs = card.locator('.practice-number input');

@@ -4,20 +4,11 @@ import { LEVELS } from '../../src/core/practiceScene';
 import { makeExercise } from '../../src/core/practice';
 import { checkAnswer } from '../../src/core/practiceCheck';
 import { vertexOf, modelById } from '../../src/core/models';
-import { glMatrixProduct } from '../browser/reference';
-import { type mat4, vec4 } from 'gl-matrix';
+import { glMatrixProduct, pointThroughSteps } from '../browser/reference';
 
 const seeds = fc.integer({ min: 0, max: 4294967295 });
 const levels = fc.constantFrom(...LEVELS);
-/** The point through gl-matrix's product of the steps given (a reference of its own). */
-const through = (steps: Parameters<typeof glMatrixProduct>[0], p: number[]) =>
-  Array.from(
-    vec4.transformMat4(
-      new Float64Array(4) as unknown as vec4,
-      [p[0]!, p[1]!, p[2]!, 1],
-      glMatrixProduct(steps) as unknown as mat4,
-    ),
-  ).slice(0, 3);
+const through = pointThroughSteps;
 
 describe('practice: where a vertex is after the last steps of M', () => {
   it('the expected answer is the partial product of the steps asked about, by gl-matrix; right within the tolerance', () => {

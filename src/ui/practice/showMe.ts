@@ -27,7 +27,8 @@ export function answerText(ex: Exercise): string {
     return ex.planes!.length === 0
       ? 'The answer: kept (inside every plane).'
       : `The answer: cut by ${ex.planes!.join(' and ')}.`;
-  if (ex.kind === 'order') return `The answer: order ${matrixLetter(ex.answerIndex!)}, ${ex.options![ex.answerIndex!]!.label}.`;
+  if (ex.kind === 'order')
+    return `The answer: order ${matrixLetter(ex.answerIndex!)}, ${ex.options![ex.answerIndex!]!.label}.`;
   return `The answer: matrix ${matrixLetter(ex.answerIndex!)}.`;
 }
 
