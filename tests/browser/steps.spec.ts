@@ -67,6 +67,10 @@ test('reorder the steps by keyboard and by drag: the model moves, the probe foll
   expect((await state(app)).modeling.steps.map((s) => s.kind)).toEqual(['rotate', 'translate']);
   await expect(steps(app).first()).toBeFocused();
   await expectProbeWorld(app, V7, [-1, 3, 1]);
+  // The step with focus is the gizmo's; Escape on it lets it go.
+  expect((await app.evaluate(() => window.pipeline.getSession().steps)).selected).toBe(0);
+  await app.keyboard.press('Escape');
+  expect((await app.evaluate(() => window.pipeline.getSession().steps)).selected).toBeNull();
 });
 
 test('add, copy, switch off and remove steps: M is their product, every change one undo step', async ({ app }) => {

@@ -4,7 +4,7 @@
  * its fields, a switch, and buttons to move, duplicate and remove it; a step
  * is moved by dragging its grip (mouse, pen or touch) or by Alt+↑ / Alt+↓.
  * The step that has focus is the one the world view's handle edits
- * (store.steps.selected). Every change is one undo step.
+ * (store.steps.selected; Escape on the step lets it go). Every change is one undo step.
  */
 import { computed } from '@preact/signals-core';
 import { MAX_STEPS, isOn, type ModelingStep, type StepKind } from '../../core/modeling';
@@ -244,6 +244,12 @@ export function createModelingSteps(store: Store): HTMLElement {
     );
     li.addEventListener('focusin', () => select(i));
     li.addEventListener('keydown', (e) => {
+      // Escape on the step itself lets it go: the world view's handle is no step's (all of T · R · S, when M has that form).
+      if (e.key === 'Escape' && e.target === li) {
+        select(null);
+        setText(said, `No step chosen: the world view's handle moves the whole model.`);
+        return;
+      }
       if (!e.altKey || (e.key !== 'ArrowUp' && e.key !== 'ArrowDown')) return;
       e.preventDefault();
       move(i, e.key === 'ArrowUp' ? i - 1 : i + 1);
