@@ -22,8 +22,8 @@ import type { DocumentState } from '../../state/document';
 import type { Store } from '../../state/store';
 import { h, setAttr, setFlag, setText } from '../dom';
 import { formatNumber } from '../format';
-import { createNumberField, type FieldSpec } from './numberField';
-import { createMatrixStepFields } from './matrixStep';
+import { stepFields } from './stepFields';
+import { dragStep } from './stepDrag';
 import './modelingSteps.css';
 import { createStepsPlayer } from './stepsPlayer';
 
@@ -89,97 +89,6 @@ export function createModelingSteps(store: Store): HTMLElement {
     if (store.steps.peek().selected !== i) store.steps.value = { ...store.steps.peek(), selected: i };
   };
 
-  const fieldsOf = (s: ModelingStep, i: number): HTMLElement[] => {
-    const field = (
-      key: string,
-      symbol: string,
-      name: string,
-      range: [number, number, number],
-      get: FieldSpec['get'],
-      make: (v: number) => ModelingStep,
-      unit?: string,
-    ) =>
-      createNumberField(
-        store,
-        {
-          id: `modeling-step-${i}-${key}`,
-          symbol,
-          name: `${stepSymbol(i)}, ${name}`,
-          unit,
-          min: range[0],
-          max: range[1],
-          step: range[2],
-          get,
-          patch: (v) => ({ modeling: { steps: withStep(stepsOf(store.doc.peek()), i, make(v)) } }),
-        },
-        disposers,
-      );
-    const current = () => stepsOf(store.doc.peek())[i]!;
-    const vector = (key: 'by' | 'axis', symbol: string, name: string, range: [number, number, number]) =>
-      ['x', 'y', 'z'].map((c, j) =>
-        field(
-          `${key === 'by' ? symbol : 'axis'}-${c}`,
-          `${symbol} ${c}`,
-          `${name}, ${c}`,
-          range,
-          (d) => {
-            const st = stepsOf(d)[i];
-            const v = st && (st as { by?: number[]; axis?: unknown })[key];
-            return Array.isArray(v) ? (v[j] as number) : Number.NaN;
-          },
-          (v) => {
-            const st = current() as ModelingStep & { by?: number[]; axis?: number[] };
-            const next = [...(st[key] as number[])];
-            next[j] = v;
-            return { ...st, [key]: next } as ModelingStep;
-          },
-        ),
-      );
-    switch (s.kind) {
-      case 'translate':
-        return vector('by', 't', 'translation t', [-10, 10, 0.05]);
-      case 'scale':
-        return vector('by', 's', 'scale factor (negative: a reflection)', [-3, 3, 0.05]);
-      case 'matrix':
-        return [createMatrixStepFields(store, i, disposers)];
-      case 'rotate': {
-        const axis = h(
-          'select',
-          { id: `modeling-step-${i}-axis`, 'aria-label': `${stepSymbol(i)}, the axis of the rotation` },
-          h('option', { value: 'x' }, 'x axis'),
-          h('option', { value: 'y' }, 'y axis'),
-          h('option', { value: 'z' }, 'z axis'),
-          h('option', { value: 'typed' }, 'an axis typed (x, y, z)'),
-        );
-        axis.value = typeof s.axis === 'string' ? s.axis : 'typed';
-        axis.addEventListener('change', () => {
-          const st = current() as Extract<ModelingStep, { kind: 'rotate' }>;
-          const from =
-            typeof st.axis === 'string' ? ({ x: [1, 0, 0], y: [0, 1, 0], z: [0, 0, 1] } as const)[st.axis] : st.axis;
-          const to = axis.value === 'typed' ? [...from] : (axis.value as 'x' | 'y' | 'z');
-          setSteps(withStep(stepsOf(store.doc.peek()), i, { ...st, axis: to as [number, number, number] }));
-        });
-        const deg = field(
-          'deg',
-          'θ',
-          'rotation angle about the axis',
-          [-180, 180, 1],
-          (d) => {
-            const st = stepsOf(d)[i];
-            return st?.kind === 'rotate' ? st.deg : Number.NaN;
-          },
-          (v) => ({ ...(current() as Extract<ModelingStep, { kind: 'rotate' }>), deg: v }),
-          '°',
-        );
-        return [
-          h('label', { class: 'select' }, 'about ', axis),
-          ...(typeof s.axis === 'string' ? [] : vector('axis', 'a', 'axis direction', [-1, 1, 0.05])),
-          deg,
-        ];
-      }
-    }
-  };
-
   const button = (text: string, label: string, onClick: () => void, cls = '') => {
     const b = h('button', { type: 'button', class: `step-button ${cls}`, 'aria-label': label, title: label }, text);
     b.addEventListener('click', onClick);
@@ -195,7 +104,7 @@ export function createModelingSteps(store: Store): HTMLElement {
       setSteps(withStep(steps, i, (on.checked ? rest : { ...rest, on: false }) as ModelingStep));
     });
     const grip = h('span', { class: 'step-grip', 'aria-hidden': 'true', title: 'Drag to move the step' }, '⠿');
-    grip.addEventListener('pointerdown', (e) => startDrag(e, i));
+    grip.addEventListener('pointerdown', (e) => dragStep(e, list, i, move));
     const head = h(
       'div',
       { class: 'step-head' },
@@ -240,7 +149,7 @@ export function createModelingSteps(store: Store): HTMLElement {
         'aria-setsize': n,
       },
       head,
-      h('div', { class: 'step-fields' }, ...fieldsOf(s, i)),
+      h('div', { class: 'step-fields' }, ...stepFields(store, s, i, disposers)),
     );
     li.addEventListener('focusin', () => select(i));
     li.addEventListener('keydown', (e) => {
@@ -255,51 +164,6 @@ export function createModelingSteps(store: Store): HTMLElement {
       move(i, e.key === 'ArrowUp' ? i - 1 : i + 1);
     });
     return li;
-  };
-
-  /** A drag of a step's grip: the step follows the pointer's height through the list, and lands where it is let go. */
-  const startDrag = (e: PointerEvent, from: number) => {
-    e.preventDefault();
-    const grip = e.currentTarget as HTMLElement;
-    grip.setPointerCapture(e.pointerId);
-    const items = [...list.children] as HTMLElement[];
-    items[from]?.classList.add('is-dragged');
-    let to = from;
-    const over = (y: number) => {
-      let k = 0;
-      for (const [j, el] of items.entries()) {
-        if (j === from) continue;
-        const r = el.getBoundingClientRect();
-        if (y > r.top + r.height / 2) k = j < from ? j + 1 : j;
-        else if (j < from) break;
-      }
-      return Math.max(
-        0,
-        Math.min(
-          items.length - 1,
-          y > (items[items.length - 1]?.getBoundingClientRect().bottom ?? 0) ? items.length - 1 : k,
-        ),
-      );
-    };
-    const moveTo = (ev: PointerEvent) => {
-      to = over(ev.clientY);
-      for (const [j, el] of items.entries()) el.classList.toggle('is-drop-target', j === to && j !== from);
-    };
-    const end = () => {
-      grip.removeEventListener('pointermove', moveTo);
-      for (const el of items) el.classList.remove('is-dragged', 'is-drop-target');
-      move(from, to);
-    };
-    grip.addEventListener('pointermove', moveTo);
-    grip.addEventListener('pointerup', end, { once: true });
-    grip.addEventListener(
-      'pointercancel',
-      () => {
-        grip.removeEventListener('pointermove', moveTo);
-        for (const el of items) el.classList.remove('is-dragged', 'is-drop-target');
-      },
-      { once: true },
-    );
   };
 
   /** Build the items again when the steps' shape changed (`force`: whatever it is, as after a move). */
