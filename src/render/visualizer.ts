@@ -176,7 +176,8 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
         vertexTraces,
         blind: store.blind.value,
         shaderClip,
-        steps: store.steps.value,
+        // (The steps' view is the world view's alone: it follows them below, without the other views' updates.)
+        steps: store.steps.peek(),
       };
       for (const v of views) v.update(ctx);
       requestRender();
@@ -191,6 +192,12 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
   const clipView = views.find((v) => v instanceof ClipView) as ClipView;
   const stopMorph = effect(() => {
     clipView.setMorph(store.morph.value);
+    requestRender();
+  });
+  // How the modeling steps are shown (ghosts, the animation's time, the step the gizmo edits) is the world view's alone.
+  const worldView = views.find((v) => v instanceof WorldView) as WorldView;
+  const stopSteps = effect(() => {
+    worldView.showSteps(store.steps.value);
     requestRender();
   });
   // A live class's answers are dots in the screen view alone: they change nothing else.
@@ -356,6 +363,7 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
       stop();
       stopMorph();
       stopDots();
+      stopSteps();
       resize.disconnect();
       cleanups.forEach((c) => {
         c();

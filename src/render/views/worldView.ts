@@ -41,6 +41,10 @@ export class WorldView extends SpaceView {
     this.eyeLabel.center.set(1.25, 0.5); // to the left of the eye, clear of the camera's axes
     this.content.add(this.triad, this.cameraTriad, this.eyeLabel, this.targetLabel);
   }
+  /** Follow how the panel shows the modeling steps (store.steps), in this view alone. */
+  showSteps(steps: ViewContext['steps']): void {
+    if (this.ctx && this.ctx.steps !== steps) this.update({ ...this.ctx, steps });
+  }
   pointOf(t: Trace): P3 {
     return [t.world[0], t.world[1], t.world[2]];
   }
