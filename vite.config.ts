@@ -25,7 +25,8 @@ export default defineConfig({
       output: {
         codeSplitting: {
           groups: [
-            { name: 'three', test: /node_modules[\\/]three[\\/]build[\\/]/ },
+            { name: 'three', test: /node_modules[\\/]three[\\/]build[\\/]/, priority: 2 },
+            { name: 'app', test: /[\\/]src[\\/]main\.ts$/, priority: 1 },
             {
               name: 'app',
               // (Not the API, the session's schema, nor what a running shader needs: only chunks after the first frame share them.)

@@ -7,8 +7,8 @@ import type { PipelineApi } from './api/pipelineApi';
 import { createViewsLayout } from './ui/views/viewsLayout';
 import { createBar } from './ui/bar/bar';
 import { createPanel, linkCardsToViews } from './ui/panel/panel';
-import { documentFromUrl, linkUrl, notice } from './ui/link';
-import { createPresenterKeys, createViewsOnly, toggleFullscreen } from './ui/presenter';
+import { documentFromUrl, notice } from './ui/link';
+import { createViewsOnly, toggleFullscreen } from './ui/presenter';
 import { loadStoredQuery, storeQuery } from './state/storage';
 import { encodeQuery } from './state/url';
 import { h } from './ui/dom';
@@ -17,8 +17,8 @@ import { computed, signal } from '@preact/signals-core';
 import { DISPLAY_KEYS, decodeDisplay } from './state/display';
 import { applyDisplay } from './ui/display';
 import type { Snapshot } from './ui/bar/exportPng';
+
 import { loadTeapot, preloadTeapot } from './render/teapot';
-import { readModelFileOffPage } from './render/modelFileThread';
 import { parseAllow } from './api/allow';
 import type { Space } from './core/spaces';
 import { createVisualizer, pictureTakerLoaded } from './render/visualizer';
@@ -58,159 +58,189 @@ const loadShaderEngine = (): Promise<void> =>
 const asksShader = (q: string | null) => q !== null && new URLSearchParams(q).has('shader');
 // The teapot comes from a three.js add-on, loaded when a scene asks for it.
 const asksTeapot = (q: string | null) => q !== null && new URLSearchParams(q).get('model') === 'teapot';
-if (asksTeapot(location.search)) await loadTeapot().catch(() => {});
-const linkHasScene = [...new URLSearchParams(location.search).keys()].some((k) => k !== 'v' && !NOT_SCENE.includes(k));
-const kept = linkHasScene ? { query: null, unreadable: false } : loadStoredQuery(storage);
-const stored = kept.query;
-if (asksTeapot(stored)) await loadTeapot().catch(() => {});
-if (asksShader(stored ?? location.search)) await loadShaderEngine().catch(() => {});
-const fromUrl = documentFromUrl(stored ?? location.search, NOT_SCENE);
-fromUrl.problems.push(...shown.problems, ...allow.problems);
-if (stored)
-  fromUrl.problems.forEach((p) => {
-    p.message = `Kept from your last visit: ${p.message}`;
-  });
-if (kept.unreadable)
-  fromUrl.problems.push({
-    path: 'stored',
-    message:
-      'The scene kept from your last visit could not be read (another version stored it); the default scene is shown.',
-  });
-const store = createStore(fromUrl.doc);
-const keeping = trailing(() => storeQuery(storage, encodeQuery(store.doc.peek())), 500);
-store.onStep(keeping.schedule);
-let snapshot: Snapshot | null = null;
-const focus = signal<Space | null>(null);
-
-const app = document.getElementById('app')!;
-const main = h('main', { class: 'layout' });
-const panel = createPanel(display, main, storage);
-const layout = createViewsLayout(store, (stage) => panel.openStage(stage));
-const viewsOnly = createViewsOnly(document.documentElement);
-
-// The teaching panels come in a chunk of their own, right after the first frame (src/ui/panel/panels.ts); the panel's body holds them.
-// They start once the views have drawn their first frame, or after a second at the latest (src/render/firstFrame.ts).
-const firstFrame = afterFirstFrame();
-void firstFrame.ready.then(loadShaderEngine);
-// window.pipeline, the API for decks and tests (docs/api.md), comes right after the first frame too, in a chunk of its
-// own: nothing the first frame draws needs it. Everything that reaches for it (the panels, the bridge) waits for this.
-const apiReady = firstFrame.ready
-  .then(() => import('./api/pipelineApi'))
-  .then(({ createPipelineApi }) => {
-    window.pipeline = createPipelineApi(store, SPACES, display, () => snapshot, loadShaderEngine);
-  });
-// (The views' orbit controls, handles and picture taker come then too: the panels wait for them, so that a page with its panels answers to the pointer everywhere.)
-const panels = firstFrame.ready
-  .then(() =>
-    Promise.all([
-      import('./ui/panel/panels'),
-      orbitControlsLoaded(),
-      viewHandlesLoaded(),
-      pictureTakerLoaded(),
-      apiReady,
-    ]),
-  )
-  .then(([{ createPanels }]) => {
-    const p = createPanels(store, display, app, panel);
-    panel.body.append(...p.cards);
-    linkCardsToViews(
-      [...panel.body.querySelectorAll<HTMLElement>('.strip .stage')],
-      (stage) => layout.elements[STAGE_INFO[stage].to],
-    );
-    p.tour.start();
-    page.addPanels({
-      probe: [p.probe],
-      worked: [p.worked],
-      depth: [p.depth],
-      strip: [...p.strip, p.composites, p.mistakes, ...layout.stageButtons, panel.stages],
-      practice: [p.practice.element, p.practiceLauncher],
-      class: [p.classCard],
-      shader: [p.shader],
-    });
-    // Drawn once the next frame has painted them (the benchmark's "panels ready").
-    requestAnimationFrame(() => setTimeout(() => performance.mark('panels-ready'), 0));
-    return p;
-  });
-const fullscreen = h(
-  'button',
-  { type: 'button', 'aria-keyshortcuts': 'f', title: 'Full screen on or off (F)' },
-  '⛶ Full screen',
-);
-fullscreen.addEventListener('click', () => toggleFullscreen(document.documentElement));
-const keysButton = h('button', { type: 'button', 'aria-keyshortcuts': '?', title: 'The presenter keys (?)' }, '⌨ Keys');
-const { help, toggleHelp } = createPresenterKeys(document.documentElement, focus, viewsOnly.on, {
-  playMorph: () => layout.elements.clip.querySelector<HTMLButtonElement>('.morph-play')?.click(),
-  togglePanel: () => panel.toggle.click(),
-});
-keysButton.addEventListener('click', toggleHelp);
-const bar = createBar({
-  store,
-  display,
-  readFile: readModelFileOffPage,
-  dropTarget: layout.element,
-  copyLink: linkUrl(store, display, NOT_SCENE, stored !== null),
-  snapshot: () => snapshot,
-  tour: () => void panels.then((p) => p.tour.open(0)),
-  panelToggle: panel.toggle,
-  displayButtons: [viewsOnly.enter, fullscreen, keysButton],
-});
-main.append(
-  h('h1', { class: 'embed-title visually-hidden' }, 'The transformation pipeline'),
-  layout.element,
-  panel.resizer,
-  panel.element,
-);
-app.append(bar, notice(fromUrl.problems), help, viewsOnly.exit, main);
-const page = applyDisplay(display, focus, {
-  grid: layout.grid,
-  views: layout.elements,
-  layout: main,
-  panels: {
-    toolbar: [bar],
-    probe: [],
-    worked: [],
-    depth: [],
-    strip: [...layout.stageButtons, panel.stages],
-    controls: layout.controls,
-    practice: [],
-    class: [],
-    shader: [],
-  },
-});
-
-// The views need WebGL; without it, the tables and the strip still work.
-const contextNotice = h(
-  'p',
-  { class: 'context-notice', role: 'status', hidden: true },
-  'The graphics context was lost (the GPU was reset or is busy elsewhere). The views come back by themselves when the browser restores it; the matrices and tables work meanwhile, and nothing is lost.',
-);
-layout.element.append(contextNotice);
-try {
-  const vis = createVisualizer({
-    canvas: layout.canvas,
-    elements: layout.elements,
-    store,
-    onPick: (vertex) => store.setState({ probe: vertex }),
-    theme: computed(() => display.value.theme),
-    onContext: (lost) => (contextNotice.hidden = !lost),
-  });
-  snapshot = vis.snapshot;
-  // `?bench` exposes a synchronous frame for `npm run bench` (bench/run.mjs); nothing else uses it.
-  if (new URLSearchParams(location.search).has('bench'))
-    (window as unknown as { __bench: unknown }).__bench = { frame: vis.frameNow, gl: vis.gl };
-} catch (e) {
-  firstFrame.now();
-  layout.element.append(
-    h(
-      'p',
-      { class: 'fatal', role: 'alert' },
-      `The 3D views could not start (${e instanceof Error ? e.message : String(e)}). The matrices and the probe table still work.`,
-    ),
+// The page starts in a function, not at the module's top level: the page's modules share one chunk with those that
+// later chunks import, and a chunk that awaits at its top level holds every import of it until it is done (the
+// shader's engine, awaited here for a scene that has a shader, imports it: the page would wait for itself).
+async function start(): Promise<void> {
+  if (asksTeapot(location.search)) await loadTeapot().catch(() => {});
+  const linkHasScene = [...new URLSearchParams(location.search).keys()].some(
+    (k) => k !== 'v' && !NOT_SCENE.includes(k),
   );
+  const kept = linkHasScene ? { query: null, unreadable: false } : loadStoredQuery(storage);
+  const stored = kept.query;
+  if (asksTeapot(stored)) await loadTeapot().catch(() => {});
+  if (asksShader(stored ?? location.search)) await loadShaderEngine().catch(() => {});
+  const fromUrl = documentFromUrl(stored ?? location.search, NOT_SCENE);
+  fromUrl.problems.push(...shown.problems, ...allow.problems);
+  if (stored)
+    fromUrl.problems.forEach((p) => {
+      p.message = `Kept from your last visit: ${p.message}`;
+    });
+  if (kept.unreadable)
+    fromUrl.problems.push({
+      path: 'stored',
+      message:
+        'The scene kept from your last visit could not be read (another version stored it); the default scene is shown.',
+    });
+  const store = createStore(fromUrl.doc);
+  const keeping = trailing(() => storeQuery(storage, encodeQuery(store.doc.peek())), 500);
+  store.onStep(keeping.schedule);
+  let snapshot: Snapshot | null = null;
+  const focus = signal<Space | null>(null);
+
+  const app = document.getElementById('app')!;
+  const main = h('main', { class: 'layout' });
+  const panel = createPanel(display, main, storage);
+  const layout = createViewsLayout(store, (stage) => panel.openStage(stage));
+  const viewsOnly = createViewsOnly(document.documentElement);
+
+  // The teaching panels come in a chunk of their own, right after the first frame (src/ui/panel/panels.ts); the panel's body holds them.
+  // They start once the views have drawn their first frame, or after a second at the latest (src/render/firstFrame.ts).
+  const firstFrame = afterFirstFrame();
+  void firstFrame.ready.then(loadShaderEngine);
+  // window.pipeline, the API for decks and tests (docs/api.md), comes right after the first frame too, in a chunk of its
+  // own: nothing the first frame draws needs it. Everything that reaches for it (the panels, the bridge) waits for this.
+  // So do the URL's following the document (Back, Forward, Copy link) and the picture's export: the Share menu's items.
+  // The API waits for them, so that a step made through it is already written to the URL.
+  const shareItems = firstFrame.ready
+    .then(() => Promise.all([import('./ui/linkHistory'), import('./ui/bar/exportPng')]))
+    .then(([{ linkUrl }, { createPngExport }]) => [
+      linkUrl(store, display, NOT_SCENE, stored !== null),
+      createPngExport(display, () => snapshot),
+    ]);
+  const apiReady = Promise.all([firstFrame.ready.then(() => import('./api/pipelineApi')), shareItems]).then(
+    ([{ createPipelineApi }]) => {
+      window.pipeline = createPipelineApi(store, SPACES, display, () => snapshot, loadShaderEngine);
+    },
+  );
+  // (The views' orbit controls, handles and picture taker come then too: the panels wait for them, so that a page with its panels answers to the pointer everywhere.)
+  const panels = firstFrame.ready
+    .then(() =>
+      Promise.all([
+        import('./ui/panel/panels'),
+        orbitControlsLoaded(),
+        viewHandlesLoaded(),
+        pictureTakerLoaded(),
+        apiReady,
+      ]),
+    )
+    .then(([{ createPanels }]) => {
+      const p = createPanels(store, display, app, panel);
+      panel.body.append(...p.cards);
+      linkCardsToViews(
+        [...panel.body.querySelectorAll<HTMLElement>('.strip .stage')],
+        (stage) => layout.elements[STAGE_INFO[stage].to],
+      );
+      p.tour.start();
+      page.addPanels({
+        probe: [p.probe],
+        worked: [p.worked],
+        depth: [p.depth],
+        strip: [...p.strip, p.composites, p.mistakes, ...layout.stageButtons, panel.stages],
+        practice: [p.practice.element, p.practiceLauncher],
+        class: [p.classCard],
+        shader: [p.shader],
+      });
+      // Drawn once the next frame has painted them (the benchmark's "panels ready").
+      requestAnimationFrame(() => setTimeout(() => performance.mark('panels-ready'), 0));
+      return p;
+    });
+  const fullscreen = h(
+    'button',
+    { type: 'button', 'aria-keyshortcuts': 'f', title: 'Full screen on or off (F)' },
+    '⛶ Full screen',
+  );
+  fullscreen.addEventListener('click', () => toggleFullscreen(document.documentElement));
+  const keysButton = h(
+    'button',
+    { type: 'button', 'aria-keyshortcuts': '?', title: 'The presenter keys (?)' },
+    '⌨ Keys',
+  );
+  // The presenter keys and their list come right after the first frame, in a chunk of their own.
+  const presenterKeys = firstFrame.ready
+    .then(() => import('./ui/presenterKeys'))
+    .then(({ createPresenterKeys }) => {
+      const keys = createPresenterKeys(document.documentElement, focus, viewsOnly.on, {
+        playMorph: () => layout.elements.clip.querySelector<HTMLButtonElement>('.morph-play')?.click(),
+        togglePanel: () => panel.toggle.click(),
+      });
+      viewsOnly.exit.before(keys.help);
+      return keys;
+    });
+  keysButton.addEventListener('click', () => void presenterKeys.then((k) => k.toggleHelp()));
+  const bar = createBar({
+    store,
+    display,
+    // (The file reader loads when a file is opened: the first frame has no need of it.)
+    readFile: (file) => import('./render/modelFileThread').then((m) => m.readModelFileOffPage(file)),
+    dropTarget: layout.element,
+    shareItems,
+    tour: () => void panels.then((p) => p.tour.open(0)),
+    panelToggle: panel.toggle,
+    displayButtons: [viewsOnly.enter, fullscreen, keysButton],
+  });
+  main.append(
+    h('h1', { class: 'embed-title visually-hidden' }, 'The transformation pipeline'),
+    layout.element,
+    panel.resizer,
+    panel.element,
+  );
+  app.append(bar, notice(fromUrl.problems), viewsOnly.exit, main);
+  const page = applyDisplay(display, focus, {
+    grid: layout.grid,
+    views: layout.elements,
+    layout: main,
+    panels: {
+      toolbar: [bar],
+      probe: [],
+      worked: [],
+      depth: [],
+      strip: [...layout.stageButtons, panel.stages],
+      controls: layout.controls,
+      practice: [],
+      class: [],
+      shader: [],
+    },
+  });
+
+  // The views need WebGL; without it, the tables and the strip still work.
+  const contextNotice = h(
+    'p',
+    { class: 'context-notice', role: 'status', hidden: true },
+    'The graphics context was lost (the GPU was reset or is busy elsewhere). The views come back by themselves when the browser restores it; the matrices and tables work meanwhile, and nothing is lost.',
+  );
+  layout.element.append(contextNotice);
+  try {
+    const vis = createVisualizer({
+      canvas: layout.canvas,
+      elements: layout.elements,
+      store,
+      onPick: (vertex) => store.setState({ probe: vertex }),
+      theme: computed(() => display.value.theme),
+      onContext: (lost) => (contextNotice.hidden = !lost),
+    });
+    snapshot = vis.snapshot;
+    // `?bench` exposes a synchronous frame for `npm run bench` (bench/run.mjs); nothing else uses it.
+    if (new URLSearchParams(location.search).has('bench'))
+      (window as unknown as { __bench: unknown }).__bench = { frame: vis.frameNow, gl: vis.gl };
+  } catch (e) {
+    firstFrame.now();
+    layout.element.append(
+      h(
+        'p',
+        { class: 'fatal', role: 'alert' },
+        `The 3D views could not start (${e instanceof Error ? e.message : String(e)}). The matrices and the probe table still work.`,
+      ),
+    );
+  }
+
+  // Last: a page that embeds this one hears `ready` once everything, the views included, can answer
+  // (the bridge's chunk comes after the first frame).
+  void apiReady
+    .then(() => import('./api/bridge'))
+    .then(({ startBridge }) => startBridge(window.pipeline, allow.origins));
+  // The teapot is made ready a while after the load, when the page is idle, so that the API can switch to it at once.
+  setTimeout(() => void preloadTeapot().catch((e) => console.warn('The teapot could not load:', e)), 3000);
 }
 
-// Last: a page that embeds this one hears `ready` once everything, the views included, can answer
-// (the bridge's chunk comes after the first frame).
-void apiReady.then(() => import('./api/bridge')).then(({ startBridge }) => startBridge(window.pipeline, allow.origins));
-// The teapot is made ready a while after the load, when the page is idle, so that the API can switch to it at once.
-setTimeout(() => void preloadTeapot().catch((e) => console.warn('The teapot could not load:', e)), 3000);
+void start();

@@ -1,24 +1,14 @@
 /**
- * For a lecture hall: presenter keys and "views only". 1–6 show one view
- * full size (the same key again, or Escape, goes back), space plays or
- * pauses the division morph, v shows the views alone (no bar, no panel), p
- * opens or closes the panel, f toggles full screen, ? shows the list. Arrow
- * keys step the tour (src/ui/panel/tour.ts). Keys are ignored while typing
- * in a field.
+ * For a lecture hall: "views only" (the bar and the panel go) and full
+ * screen. Their keys are in presenterKeys.ts.
  */
 import { effect, signal, type Signal } from '@preact/signals-core';
-import { SPACES, type Space } from '../core/spaces';
-import { h, typedIn } from './dom';
+import { h } from './dom';
 
 /** Full screen on or off (the f key, the Display menu). */
 export function toggleFullscreen(root: HTMLElement): void {
   if (document.fullscreenElement) void document.exitFullscreen().catch(() => {});
   else void root.requestFullscreen?.().catch(() => {});
-}
-
-export interface PresenterActions {
-  playMorph(): void;
-  togglePanel(): void;
 }
 
 /**
@@ -60,53 +50,4 @@ export function createViewsOnly(root: HTMLElement): {
     exit.hidden = !on.value;
   });
   return { enter, exit, on };
-}
-
-/** `focus` is the view shown full size (null: the views of the display); src/ui/display.ts lays it out. */
-export function createPresenterKeys(
-  root: HTMLElement,
-  focus: Signal<Space | null>,
-  viewsOnly: Signal<boolean>,
-  act: PresenterActions,
-): { help: HTMLElement; toggleHelp(): void } {
-  // The list itself comes when it is first shown (src/ui/presenterHelp.ts): the first frame has no use for its text.
-  const help = h(
-    'div',
-    { class: 'help', role: 'dialog', 'aria-modal': 'false', 'aria-labelledby': 'help-title', hidden: true },
-    h('h2', { id: 'help-title' }, 'Keys'),
-  );
-  let filled = false;
-  const toggleHelp = () => {
-    help.hidden = !help.hidden;
-    if (!help.hidden && !filled) {
-      filled = true;
-      void import('./presenterHelp').then((m) => m.fillHelp(help));
-    }
-  };
-  const focusView = (space: Space | null) => (focus.value = space);
-  window.addEventListener('keydown', (e) => {
-    if (e.ctrlKey || e.metaKey || e.altKey) return;
-    const t = typedIn(e);
-    if (t.text || t.element?.tagName === 'BUTTON') return;
-    if (/^[1-6]$/.test(e.key)) {
-      const space = SPACES[Number(e.key) - 1]!;
-      focusView(focus.peek() === space ? null : space);
-    } else if (e.key === 'Escape' && (focus.peek() || !help.hidden || viewsOnly.peek())) {
-      focusView(null);
-      help.hidden = true;
-      viewsOnly.value = false;
-    } else if (e.key === ' ') {
-      act.playMorph();
-    } else if (e.key === 'v') {
-      viewsOnly.value = !viewsOnly.peek();
-    } else if (e.key === 'p') {
-      act.togglePanel();
-    } else if (e.key === 'f') {
-      toggleFullscreen(root);
-    } else if (e.key === '?') {
-      toggleHelp();
-    } else return;
-    e.preventDefault();
-  });
-  return { help, toggleHelp };
 }

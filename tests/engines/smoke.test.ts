@@ -18,19 +18,33 @@ const ENGINES: [string, () => Promise<Engine>][] = [
   ['WebKit', webkit],
 ];
 
-/** Poll `check` until it is true (or throw after `ms`, saying what was waited for). */
-async function until(what: string, check: () => Promise<boolean>, ms = 30_000): Promise<void> {
+/** Poll `check` until it is true (or throw after `ms`, saying what was waited for and, from `why`, what the page said). */
+async function until(
+  what: string,
+  check: () => Promise<boolean>,
+  ms = 30_000,
+  why: () => Promise<unknown> = async () => '',
+): Promise<void> {
   const end = Date.now() + ms;
   while (!(await check().catch(() => false))) {
-    if (Date.now() > end) throw new Error(`waited ${ms} ms for ${what}`);
+    if (Date.now() > end) throw new Error(`waited ${ms} ms for ${what} ${JSON.stringify(await why().catch(String))}`);
     await new Promise((r) => setTimeout(r, 100));
   }
 }
 
 /** The page is drawn and its panels are in (the marks the page makes itself). */
 const ready = (e: Engine) =>
-  until('the page to be ready', () =>
-    e.run(() => typeof window.pipeline === 'object' && performance.getEntriesByName('panels-ready').length > 0),
+  until(
+    'the page to be ready',
+    () => e.run(() => typeof window.pipeline === 'object' && performance.getEntriesByName('panels-ready').length > 0),
+    30_000,
+    () =>
+      e.run(() => ({
+        url: location.href,
+        api: typeof window.pipeline,
+        marks: performance.getEntriesByType('mark').map((m) => m.name),
+        errors: (window as unknown as { __errors?: string[] }).__errors,
+      })),
   );
 
 /** Two animation frames in the page: what an edit changed is drawn by then. */

@@ -15,7 +15,6 @@ import type { ReadResult } from '../../render/modelFile';
 import { h, setValue } from '../dom';
 import { createConventionsPicker } from './conventions';
 import { createModelFileInput } from './modelFile';
-import { createPngExport, type Snapshot } from './exportPng';
 import { themePicker } from './theme';
 import { createToolbar } from './toolbar';
 import { menu } from './menu';
@@ -56,9 +55,8 @@ export interface BarParts {
   readFile: (file: File) => Promise<ReadResult>;
   /** Where a model file may be dropped (the views). */
   dropTarget: HTMLElement;
-  /** The "Copy link" control (src/ui/link.ts). */
-  copyLink: HTMLElement;
-  snapshot: () => Snapshot | null;
+  /** The Share menu's items, "Copy link" (src/ui/linkHistory.ts) and "Save PNG" (exportPng.ts): they come after the first frame. */
+  shareItems: Promise<Node[]>;
   tour: () => void;
   /** The panel's toggle. */
   panelToggle: HTMLElement;
@@ -69,13 +67,8 @@ export interface BarParts {
 export function createBar(p: BarParts): HTMLElement {
   const tour = h('button', { type: 'button', class: 'tour-start', title: 'A guided tour of the five stages' }, 'Tour');
   tour.addEventListener('click', p.tour);
-  const share = menu(
-    'share-menu',
-    'Share ▾',
-    'Share or export: a link to this scene, a picture of the views',
-    p.copyLink,
-    createPngExport(p.display, p.snapshot),
-  );
+  const share = menu('share-menu', 'Share ▾', 'Share or export: a link to this scene, a picture of the views');
+  void p.shareItems.then((items) => share.querySelector('[popover]')!.append(...items));
   const shown = menu(
     'display-menu',
     'Display ▾',
