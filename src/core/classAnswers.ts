@@ -177,8 +177,7 @@ export function answerInWords(ex: Pick<Exercise, 'kind' | 'space'>, a: Answer, n
   if ('plane' in a)
     return a.plane === 'behind the eye' ? 'clipped: behind the eye' : `clipped: outside the ${a.plane} plane`;
   if ('params' in a) return 'a scene: the views show it';
-  if ('option' in a && ex.kind === 'order') return `order ${matrixLetter(a.option)}`;
-  return answerText(a, num);
+  return answerText(ex.kind, a, num);
 }
 
 /** How many bins a histogram has. */
@@ -310,20 +309,24 @@ export function histogram(values: readonly number[], keep: readonly number[] = [
   return [...(below.count ? [below] : []), ...bins, ...(above.count ? [above] : [])];
 }
 
-/** The answers as CSV (RFC 4180: fields with a comma, a quote or a line break are quoted): one row per student, the latest answer and the first. */
+/**
+ * The answers to the exercise `question` (its id, `kind:seed:level`) as CSV (RFC 4180: fields with a comma, a quote
+ * or a line break are quoted): one row per student, the latest answer and the first.
+ */
 export function answersCsv(question: string, judged: readonly JudgedAnswer[]): string {
+  const kind = question.split(':')[0] as Exercise['kind'];
   const field = (s: string) => (/[",\r\n]/.test(s) ? `"${s.replace(/"/g, '""')}"` : s);
   const verdict = (j: Judged) => (j.correct ? 'right' : 'wrong');
   const rows = judged.map((j) =>
     [
       question,
       j.nickname,
-      answerText(j.answer),
+      answerText(kind, j.answer),
       verdict(j),
       new Date(j.at).toISOString(),
       j.mistake?.id ?? '',
       String(j.attempts),
-      answerText(j.firstJudged.answer),
+      answerText(kind, j.firstJudged.answer),
       verdict(j.firstJudged),
     ]
       .map(field)
@@ -332,12 +335,15 @@ export function answersCsv(question: string, judged: readonly JudgedAnswer[]): s
   return `${['question,nickname,answer,verdict,time,mistake,attempts,first answer,first verdict', ...rows].join('\r\n')}\r\n`;
 }
 
-/** An answer in words and numbers, as the CSV (numbers in full) and the names list (`num` rounds them) show it. */
-export function answerText(a: Answer, num: (x: number) => string = String): string {
+/**
+ * An answer to an exercise of `kind` in words and numbers, as the CSV
+ * (numbers in full) and the names list (`num` rounds them) show it.
+ */
+export function answerText(kind: Exercise['kind'], a: Answer, num: (x: number) => string = String): string {
   if ('numbers' in a) return a.numbers.map(num).join(' ');
   if ('kept' in a) return 'kept';
   if ('plane' in a) return `outside ${a.plane}`;
-  if ('option' in a) return `matrix ${matrixLetter(a.option)}`;
+  if ('option' in a) return `${kind === 'order' ? 'order' : 'matrix'} ${matrixLetter(a.option)}`;
   if ('matrix' in a) return a.matrix.map((r) => r.join(' ')).join(' / ');
   return 'a scene';
 }

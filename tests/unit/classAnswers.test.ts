@@ -156,6 +156,14 @@ describe('a question to the class', () => {
         `pixel:7:2,Cy,${right.join(' ')},right,2026-12-17T10:00:00.000Z,,3,1.5 2,wrong\r\n`,
     );
   });
+  it('the CSV names an answer to an order question as an order, and one to a matrix question as a matrix', () => {
+    const order = makeExercise('order', 3, 1);
+    const matrix = makeExercise('matrix', 3, 1);
+    const row = (ex: typeof order) =>
+      answersCsv(`${ex.kind}:3:1`, judgeAnswers(ex, [answer('a', 'Ada', { option: 1 })])).split('\r\n')[1]!;
+    expect(row(order).split(',')[2]).toBe('order B');
+    expect(row(matrix).split(',')[2]).toBe('matrix B');
+  });
 });
 
 describe('the class’s answers by mistake', () => {

@@ -192,7 +192,7 @@ export function createClassQuestion(
         h(
           'li',
           {},
-          `${a.nickname || 'someone'}: ${answerText(a.answer, (x) => formatNumber(x, 3))}${q!.revealed ? (a.correct ? ' (right)' : ' (wrong)') : ''}`,
+          `${a.nickname || 'someone'}: ${answerText(ex!.kind, a.answer, (x) => formatNumber(x, 3))}${q!.revealed ? (a.correct ? ' (right)' : ' (wrong)') : ''}`,
         ),
       ),
     );
