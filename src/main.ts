@@ -19,6 +19,7 @@ import { applyDisplay } from './ui/display';
 import type { Snapshot } from './ui/bar/exportPng';
 
 import { loadTeapot, preloadTeapot } from './render/teapot';
+import { asksPartModels, loadPartModels } from './state/partModels';
 import { parseAllow } from './api/allow';
 import type { Space } from './core/spaces';
 import { createVisualizer, pictureTakerLoaded } from './render/visualizer';
@@ -57,18 +58,26 @@ const loadShaderEngine = (): Promise<void> =>
   (shaderLoading ??= import('./render/shaderRun').then((m) => setShaderEngine(m.createShaderEngine())));
 const asksShader = (q: string | null) => q !== null && new URLSearchParams(q).has('shader');
 // The teapot comes from a three.js add-on, loaded when a scene asks for it.
-const asksTeapot = (q: string | null) => q !== null && new URLSearchParams(q).get('model') === 'teapot';
+const asksTeapot = (q: string | null) =>
+  q !== null &&
+  (new URLSearchParams(q).get('model') === 'teapot' || /~teapot~/.test(new URLSearchParams(q).get('parts') ?? ''));
+/** What a link's scene needs loaded before it can be read: the teapot, the models of the scenes of parts. */
+const loadModelsOf = (q: string | null) =>
+  Promise.all([
+    asksTeapot(q) ? loadTeapot().catch(() => {}) : null,
+    asksPartModels(q) ? loadPartModels().catch(() => {}) : null,
+  ]);
 // The page starts in a function, not at the module's top level: the page's modules share one chunk with those that
 // later chunks import, and a chunk that awaits at its top level holds every import of it until it is done (the
 // shader's engine, awaited here for a scene that has a shader, imports it: the page would wait for itself).
 async function start(): Promise<void> {
-  if (asksTeapot(location.search)) await loadTeapot().catch(() => {});
+  await loadModelsOf(location.search);
   const linkHasScene = [...new URLSearchParams(location.search).keys()].some(
     (k) => k !== 'v' && !NOT_SCENE.includes(k),
   );
   const kept = linkHasScene ? { query: null, unreadable: false } : loadStoredQuery(storage);
   const stored = kept.query;
-  if (asksTeapot(stored)) await loadTeapot().catch(() => {});
+  await loadModelsOf(stored);
   if (asksShader(stored ?? location.search)) await loadShaderEngine().catch(() => {});
   const fromUrl = documentFromUrl(stored ?? location.search, NOT_SCENE);
   fromUrl.problems.push(...shown.problems, ...allow.problems);

@@ -6,6 +6,8 @@ import type { PracticeApi } from '../ui/practice/practiceApi';
 import type { ClassroomApi } from '../ui/classroom/classroomApi';
 import { effect, type Signal } from '@preact/signals-core';
 import { toRows, type Rows } from '../core/mat4';
+import { modelById, vertexCount, vertexOf } from '../core/models';
+import { pipelineOfPart, trace } from '../core/pipeline';
 import type { Space } from '../core/spaces';
 import type { DocumentState } from '../state/document';
 import type { CheckedAnswer, SetResult, Store } from '../state/store';
@@ -40,6 +42,8 @@ export interface MatricesJson {
 }
 
 export interface ProbeJson {
+  /** The part the vertex is of (its index in `getState().parts`). */
+  part: number;
   vertex: number;
   object: number[];
   world: number[];
@@ -61,12 +65,16 @@ export interface PipelineApi {
   readonly spaces: readonly Space[];
   getState(): DocumentState;
   setState(patch: unknown): SetResult;
+  /** The four stage matrices of the part in hand, or of `part`: `model` is that part's whole M_object→world. Null for no such part. */
   matrices(): MatricesJson;
+  matrices(of: { part?: number }): MatricesJson | null;
   /** Undo the last edit; false when there is none. */
   undo(): boolean;
   /** Redo the last undone edit; false when there is none. */
   redo(): boolean;
+  /** The probed vertex in all six spaces, or the trace of `vertex` of `part` (null for no such part or vertex). */
   probe(): ProbeJson;
+  probe(of: { part?: number; vertex?: number }): ProbeJson | null;
   /** What is shown: embed mode, the views and their layout, the panels, the theme. */
   getView(): Display;
   /** Change what is shown (views, layout, panels, theme); nothing changes if any of it is invalid. */
@@ -111,6 +119,11 @@ export function createPipelineApi(
       return verdict;
     },
   };
+  /** The pipeline as it places a part (the part in hand by default), or null for no such part. */
+  const partPipeline = (part = store.doc.value.part) =>
+    Number.isInteger(part) && part >= 0 && part < store.doc.value.parts.length
+      ? pipelineOfPart(store.pipeline.value, part)
+      : null;
   return {
     version: 1,
     spaces,
@@ -118,19 +131,29 @@ export function createPipelineApi(
     setState: (patch) => store.setState(patch),
     undo: () => store.undo(),
     redo: () => store.redo(),
-    matrices() {
-      const p = store.pipeline.value;
+    matrices: ((of?: { part?: number }) => {
+      const p = partPipeline(of?.part);
+      if (!p) return null;
       return {
         model: toRows(p.worldFromObject),
         view: toRows(p.viewFromWorld),
         projection: toRows(p.clipFromView),
         viewport: toRows(p.screenFromNdc),
       };
-    },
-    probe() {
-      const t = store.probe.value;
+    }) as PipelineApi['matrices'],
+    probe: ((of?: { part?: number; vertex?: number }) => {
+      const d = store.doc.value;
+      const part = of?.part ?? d.part,
+        vertex = of?.vertex ?? d.probe;
+      const p = partPipeline(part);
+      if (!p || !Number.isInteger(vertex) || vertex < 0) return null;
+      const model = modelById(d.parts[part]!.model);
+      if (vertex >= vertexCount(model)) return null;
+      // (The probe of the part in hand is the page's own: with the student's shader, its clip row is the shader's.)
+      const t = part === d.part && vertex === d.probe ? store.probe.value : trace(p, vertexOf(model, vertex));
       return {
-        vertex: store.doc.value.probe,
+        part,
+        vertex,
         object: [...t.object],
         world: [...t.world],
         view: [...t.view],
@@ -138,7 +161,7 @@ export function createPipelineApi(
         ndc: t.ndc ? [...t.ndc] : null,
         screen: t.screen ? [...t.screen] : null,
       };
-    },
+    }) as PipelineApi['probe'],
     getView: () => structuredClone(display.value),
     setView(patch) {
       const r = patchDisplay(display.peek(), patch);

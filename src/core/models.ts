@@ -24,8 +24,24 @@ export interface Model {
   readonly points?: boolean;
 }
 
-/** The built-in models, in the menu's order. `teapot` is made by the render layer (three.js's TeapotGeometry) and registered when loaded. */
-export const BUILT_IN_MODELS = ['letter-f', 'cube', 'sphere', 'plane', 'points', 'teapot', 'mesh-1m'] as const;
+/**
+ * The built-in models, in the menu's order. `teapot` is made by the render layer (three.js's TeapotGeometry), and
+ * the parts of the scenes of parts (`limb`, `wheel`, `car-body`) by core/partPresets.ts; each is registered when loaded.
+ */
+export const BUILT_IN_MODELS = [
+  'letter-f',
+  'cube',
+  'sphere',
+  'plane',
+  'points',
+  'teapot',
+  'mesh-1m',
+  'limb',
+  'wheel',
+  'car-body',
+] as const;
+/** The models that come with the scenes of parts (core/partPresets.ts, loaded when a scene asks for one). */
+export const PART_MODELS: readonly ModelId[] = ['limb', 'wheel', 'car-body'];
 /** Every model id: the built-ins, and `file`, the model last read from a file (registered by the page; never in a link). */
 export const MODEL_IDS = [...BUILT_IN_MODELS, 'file'] as const;
 export type ModelId = (typeof MODEL_IDS)[number];
@@ -37,6 +53,9 @@ export const MODEL_TITLES: Readonly<Record<ModelId, string>> = {
   points: 'Grid of points',
   teapot: 'Utah teapot',
   'mesh-1m': 'Large mesh (1 million triangles)',
+  limb: 'Limb (a box on its joint)',
+  wheel: 'Wheel',
+  'car-body': 'Car body',
   file: 'Your model (from a file)',
 };
 
@@ -53,10 +72,10 @@ export const FACE_COLORS: Readonly<Record<string, readonly [number, number, numb
   '-z': [0.62, 0.72, 1.0],
 };
 
-type Box = readonly [number, number, number, number, number, number]; // x0, y0, z0, x1, y1, z1
+export type Box = readonly [number, number, number, number, number, number]; // x0, y0, z0, x1, y1, z1
 
 /** Builds a model from axis-aligned boxes; shared corners become one vertex. */
-function boxesModel(id: ModelId, title: string, boxes: readonly Box[], numbered: boolean): Model {
+export function boxesModel(id: ModelId, title: string, boxes: readonly Box[], numbered: boolean): Model {
   const verts: number[] = [];
   const index = new Map<string, number>();
   const vertex = (x: number, y: number, z: number): number => {

@@ -3,8 +3,20 @@
  * composites, determinants and the handedness of each space, and the trace of
  * one point through all six spaces. Pure functions of validated parameters.
  */
-import { determinant, fitsGpu, fromRows, invert, multiply, transform, type Mat4, type Rows, type Vec3 } from './mat4';
+import {
+  determinant,
+  fitsGpu,
+  fromRows,
+  identity,
+  invert,
+  multiply,
+  transform,
+  type Mat4,
+  type Rows,
+  type Vec3,
+} from './mat4';
 import { worldFromObjectSteps, type ModelingStep } from './modeling';
+import { validateParts, worldFromEachPart, worldFromParentOf, type Part } from './parts';
 import { ndcFromClip } from './division';
 import {
   clipFromViewOf,
@@ -33,8 +45,15 @@ export type { ProjectionKind } from './projection';
 
 /** Everything the pipeline depends on (the document state carries exactly this). */
 export interface PipelineParams {
-  /** M_object→world = S₁ · S₂ · … · Sₖ, the steps in written order (modeling.ts). */
+  /** The own steps of the part the pipeline is of, S₁ · S₂ · … · Sₖ in written order (modeling.ts). */
   modeling: { steps: readonly ModelingStep[] };
+  /**
+   * The scene's parts (parts.ts), when it has them; `part` is the one the
+   * pipeline is of, whose own steps are `modeling`. Without them the scene is
+   * one part, and M_object→world is `modeling`'s product.
+   */
+  parts?: readonly Part[];
+  part?: number;
   /** look-at parameters; `matrix`, when not null, is a typed M_world→view used instead. */
   viewing: LookAtParams & { matrix: Rows | null };
   projection: {
@@ -54,8 +73,14 @@ export interface PipelineParams {
 }
 
 export interface Pipeline {
-  /** M_object→world */
+  /** M_object→world = M_parent→world · M_object→parent */
   worldFromObject: Mat4;
+  /** M_object→parent: the part's own steps, in its parent's frame (M_object→world for a part with no parent). */
+  parentFromObject: Mat4;
+  /** M_parent→world: the product of the part's ancestors' own steps, root first (I for a part with no parent). */
+  worldFromParent: Mat4;
+  /** M_object→world of each part of the scene, index for index (one part: [worldFromObject]). */
+  worldFromEachPart: Mat4[];
   /** M_world→view */
   viewFromWorld: Mat4;
   /** The camera placement [R t; 0ᵀ 1] = M_world→view⁻¹ */
@@ -92,6 +117,22 @@ export type PipelineResult = { ok: true; pipeline: Pipeline } | { ok: false; pro
 export function validateParams(p: PipelineParams): Problem[] {
   const out: Problem[] = [];
   validateSteps(p.modeling.steps, out);
+  if (p.parts) {
+    validateParts(p.parts, out);
+    const part = p.part ?? 0;
+    if (!Number.isInteger(part) || part < 0 || part >= p.parts.length)
+      out.push({
+        path: 'part',
+        message: `part must be the number of a part, 0 to ${p.parts.length - 1}, not ${part}.`,
+      });
+    // (The pipeline's own part is `modeling`, checked above; each other part's messages name it.)
+    p.parts.forEach((part, i) => {
+      if (i === p.part || out.length) return;
+      const own: Problem[] = [];
+      validateSteps(part.modeling.steps, own, `parts.${i}.modeling.steps`);
+      out.push(...own.map((e) => ({ ...e, message: `${part.name}: ${e.message}` })));
+    });
+  }
   if (p.viewing.matrix)
     validateAffineRows(
       p.viewing.matrix,
@@ -147,7 +188,14 @@ export function computePipeline(p: PipelineParams): PipelineResult {
   const problems = validateParams(p);
   if (problems.length) return { ok: false, problems };
 
-  const worldFromObject = worldFromObjectSteps(p.modeling.steps);
+  const parentFromObject = worldFromObjectSteps(p.modeling.steps);
+  const part = p.part ?? 0;
+  // (The pipeline's part is placed by `modeling`, and so are its children.)
+  const parts = p.parts?.map((q, i) => (i === part ? { ...q, modeling: p.modeling } : q));
+  const worldFromParent = parts ? worldFromParentOf(parts, part) : identity();
+  const worldFromObject = multiply(worldFromParent, parentFromObject);
+  const eachPart = parts ? worldFromEachPart(parts) : [];
+  eachPart[part] = worldFromObject;
   let viewFromWorld: Mat4, worldFromView: Mat4 | null, cameraAxes: CameraAxes;
   if (p.viewing.matrix) {
     // A typed view matrix: the camera's placement is its inverse, the camera axes its columns.
@@ -206,7 +254,7 @@ export function computePipeline(p: PipelineParams): PipelineResult {
   if (
     !viewFromClip ||
     !worldFromClip ||
-    ![worldFromObject, viewFromWorld, clipFromView, screen, clipFromObject, viewFromClip, worldFromClip].every(fitsGpu)
+    ![...eachPart, viewFromWorld, clipFromView, screen, clipFromObject, viewFromClip, worldFromClip].every(fitsGpu)
   ) {
     return {
       ok: false,
@@ -245,6 +293,9 @@ export function computePipeline(p: PipelineParams): PipelineResult {
     ok: true,
     pipeline: {
       worldFromObject,
+      parentFromObject,
+      worldFromParent,
+      worldFromEachPart: eachPart,
       viewFromWorld,
       worldFromView,
       cameraAxes,
@@ -261,6 +312,18 @@ export function computePipeline(p: PipelineParams): PipelineResult {
       modelFrameInWorld: flipIf('right', det.modeling),
     },
   };
+}
+
+/**
+ * The pipeline as it places part i of the scene: its M_object→world from
+ * `worldFromEachPart`, and the products that follow from it (V · M, P · V · M);
+ * the camera, projection and viewport are the scene's.
+ */
+export function pipelineOfPart(pl: Pipeline, i: number): Pipeline {
+  const worldFromObject = pl.worldFromEachPart[i]!;
+  if (worldFromObject === pl.worldFromObject) return pl;
+  const viewFromObject = multiply(pl.viewFromWorld, worldFromObject);
+  return { ...pl, worldFromObject, viewFromObject, clipFromObject: multiply(pl.clipFromView, viewFromObject) };
 }
 
 /** One point in all six spaces. NDC and screen are null when w ≤ 0 (behind the eye). */

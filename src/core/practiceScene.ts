@@ -8,7 +8,7 @@
  * any API; 4, as 3 with Vulkan's y flip or reversed Z.
  */
 import { API_INFO, type GraphicsApi } from './conventions';
-import { MODEL_IDS, type ModelId } from './models';
+import { MODEL_IDS, PART_MODELS, type ModelId } from './models';
 import { trsSteps } from './modeling';
 import { computePipeline, type Pipeline, type PipelineParams } from './pipeline';
 
@@ -45,7 +45,7 @@ export interface PracticeScene {
  * cube): any built-in one or the student's file, but not the million
  * triangles (every exercise runs through all of a model's vertices).
  */
-export const PRACTICE_MODELS = MODEL_IDS.filter((m) => m !== 'mesh-1m');
+export const PRACTICE_MODELS = MODEL_IDS.filter((m) => m !== 'mesh-1m' && !PART_MODELS.includes(m));
 export type PracticeModel = (typeof PRACTICE_MODELS)[number];
 
 /** The scene of a seed at a level, on the seed's model or on `model`; always a valid pipeline. */

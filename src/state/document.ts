@@ -36,17 +36,36 @@ const obj = <T extends v.ObjectEntries>(entries: T) =>
     issue.expected === 'never' ? `is not a field of the state` : `must be an object, not ${describe(issue.input)}`,
   );
 
+const modelId = v.picklist(
+  MODEL_IDS,
+  (issue) => `must be one of ${MODEL_IDS.join(', ')}, not ${describe(issue.input)}`,
+);
+const modeling = obj({
+  // Each step's shape and meaning are checked by the core (validateSteps), which names the step.
+  steps: v.custom<ModelingStep[]>(
+    (x) => Array.isArray(x),
+    (issue) => `must be a list of steps, not ${describe(issue.input)}`,
+  ),
+});
+
 export const DocumentSchema = obj({
   version: v.literal(DOCUMENT_VERSION, (issue) => `must be ${DOCUMENT_VERSION}, not ${describe(issue.input)}`),
-  model: v.picklist(MODEL_IDS, (issue) => `must be one of ${MODEL_IDS.join(', ')}, not ${describe(issue.input)}`),
-  /** M_object→world = S₁ · … · Sₖ, in written order. */
-  modeling: obj({
-    // Each step's shape and meaning are checked by the core (validateSteps), which names the step.
-    steps: v.custom<ModelingStep[]>(
-      (x) => Array.isArray(x),
-      (issue) => `must be a list of steps, not ${describe(issue.input)}`,
-    ),
-  }),
+  /** The model of the part in hand, `parts[part].model` (partsPatch.ts keeps them in step). */
+  model: modelId,
+  /** The own steps of the part in hand, `parts[part].modeling`: S₁ · … · Sₖ, in written order. */
+  modeling,
+  /** The scene's parts, each in its parent's frame (core/parts.ts checks the tree). */
+  parts: v.array(
+    obj({
+      name: v.string((issue) => `must be the part's name, not ${describe(issue.input)}`),
+      model: modelId,
+      parent: v.nullable(num),
+      modeling,
+    }),
+    (issue) => `must be a list of parts, not ${describe(issue.input)}`,
+  ),
+  /** The part the probe, the model menu and the steps are on. */
+  part: v.pipe(num, v.integer('must be a whole number'), v.minValue(0, 'must be 0 or more')),
   viewing: obj({ eye: vec3, target: vec3, up: vec3, matrix: v.nullable(rows) }),
   projection: obj({
     kind: v.picklist(
@@ -85,16 +104,22 @@ type Steps = DocumentState['modeling']['steps'];
 const DEFAULT_STEPS = () =>
   trsSteps({ translation: [1.9, 0.7, 0.6], rotationDeg: [0, -30, 0], scale: [1, 1, 1] }) as Steps;
 
+/** The name of a scene's one part, until it is named. */
+export const LONE_PART_NAME = 'model';
+
 /**
  * The default scene: the block letter F, turned and lifted so that its top arm
  * pokes out of the right side of the frustum, seen by a camera from the upper
  * right front, through a 40° perspective with the aspect of the 600 × 400 viewport.
  */
 export function defaultDocument(): DocumentState {
+  const modeling = { steps: DEFAULT_STEPS() };
   return {
     version: DOCUMENT_VERSION,
     model: 'letter-f',
-    modeling: { steps: DEFAULT_STEPS() },
+    modeling,
+    parts: [{ name: LONE_PART_NAME, model: 'letter-f', parent: null, modeling }],
+    part: 0,
     viewing: { eye: [2.5, 2, 4.5], target: [0, 0.2, 0], up: [0, 1, 0], matrix: null },
     projection: {
       kind: 'perspective',
@@ -169,13 +194,15 @@ export function checkDocument(doc: unknown): { problems: Problem[]; pipeline?: P
   const pipeline = r.ok ? r.pipeline : undefined;
   const shaderWrong = d.shader === null ? null : shaderProblem(d.shader);
   if (shaderWrong) problems.push({ path: 'shader', message: shaderWrong });
-  if (!modelReady(d.model)) {
+  const unready = d.parts.findIndex((q) => !modelReady(q.model));
+  if (unready >= 0) {
+    const m = d.parts[unready]!.model;
     problems.push({
-      path: 'model',
+      path: unready === d.part ? 'model' : `parts.${unready}.model`,
       message:
-        d.model === 'file'
+        m === 'file'
           ? 'No model file has been read yet: open one first (OBJ, glTF or STL).'
-          : `The ${MODEL_TITLES[d.model]} is still loading; choose it again in a moment.`,
+          : `The ${MODEL_TITLES[m]} is still loading; choose it again in a moment.`,
     });
     return { problems, pipeline };
   }

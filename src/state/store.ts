@@ -21,6 +21,7 @@ import { createHistory } from './history';
 import { mergePatch } from './merge';
 import type { StepReading } from '../core/stepReadings';
 import { legacyPath, readLegacyModeling } from './modelingPatch';
+import { withPartsInStep } from './partsPatch';
 
 export type SetResult = { ok: true } | { ok: false; errors: Problem[] };
 
@@ -267,7 +268,7 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
       }
       const current = doc.peek();
       const merged = mergePatch(current, readLegacyModeling(current, patch as Record<string, unknown>));
-      let next = merged.value;
+      let next = withPartsInStep(merged.value, patch as Record<string, unknown>, current);
       // Switching models without naming a probe: keep the vertex number if the new model has it, else take vertex 0.
       if (
         next.model !== current.model &&

@@ -9,7 +9,7 @@
 import type { Problem } from '../core/validate';
 import type { Rows } from '../core/mat4';
 import type { ModelingStep } from '../core/modeling';
-import { defaultDocument, type DocumentState } from './document';
+import { defaultDocument, LONE_PART_NAME, type DocumentState } from './document';
 import { GRAPHICS_APIS } from '../core/conventions';
 import { BUILT_IN_MODELS } from '../core/models';
 
@@ -162,22 +162,85 @@ export function readSteps(text: string): ModelingStep[] | string {
   return out;
 }
 
+/** A model read from a file cannot travel in a link: the link keeps the default model for it. */
+const linkModel = (model: string) => (model === 'file' ? 'letter-f' : model);
+/** A name in a list of parts, with the list's separators escaped. */
+const escapeName = (name: string) => name.replace(/[%~|]/g, (c) => `%${c.charCodeAt(0).toString(16).toUpperCase()}`);
+
+/**
+ * The parts of a scene, "|" between them, each name~model~parent~steps:
+ *   base~cube~-~s2,0.2,2|arm~cube~0~t0,1,0;rz30
+ * The parent is the number of an earlier part (from 0), "-" for none; the
+ * steps are `writeSteps`'s. A name's own "~", "|" and "%" are written %7E, %7C, %25.
+ */
+export function writeParts(parts: Doc['parts']): string {
+  return parts
+    .map(
+      (p) =>
+        `${escapeName(p.name)}~${linkModel(p.model)}~${p.parent === null ? '-' : p.parent}~${writeSteps(p.modeling.steps)}`,
+    )
+    .join('|');
+}
+
+/** `writeParts` read back, or what is wrong in words (naming the part). */
+export function readParts(text: string): Doc['parts'] | string {
+  const out: Doc['parts'] = [];
+  for (const [i, raw] of text.split('|').entries()) {
+    const fields = raw.split('~');
+    const what = `part ${i + 1} (“${raw}”)`;
+    if (fields.length !== 4) return `${what} must be name~model~parent~steps`;
+    const [name, model, parent, steps] = fields as [string, string, string, string];
+    if (!(BUILT_IN_MODELS as readonly string[]).includes(model))
+      return `${what}: the model must be one of ${BUILT_IN_MODELS.join(', ')}`;
+    const from = parent === '-' ? null : num(parent);
+    if (parent !== '-' && from === null) return `${what}: the parent must be a part's number or "-"`;
+    const read = readSteps(steps);
+    if (typeof read === 'string') return `${what}: ${read}`;
+    out.push({
+      name: name.replace(/%(7E|7C|25)/gi, (c) => decodeURIComponent(c)),
+      model: model as Doc['model'],
+      parent: from,
+      modeling: { steps: read },
+    });
+  }
+  return out;
+}
+
+/** Whether a scene is the one part that scenes have always been: its link needs no `parts`. */
+const lonePart = (d: Doc) => d.parts.length === 1 && d.parts[0]!.name === LONE_PART_NAME;
+
 /** Every parameter of the link, in the order it is written. */
 export const PARAMS: Readonly<Record<string, Param>> = {
-  // A model read from a file cannot travel in a link: the link keeps the default model for it.
-  model: choice(
-    BUILT_IN_MODELS,
-    (d) => (d.model === 'file' ? 'letter-f' : d.model),
-    (model) => ({ model }),
-  ),
+  // (A scene of parts writes its models and steps in `parts`.)
+  model: {
+    write: (d, def) => (!lonePart(d) || linkModel(d.model) === def.model ? null : linkModel(d.model)),
+    read: choice(
+      BUILT_IN_MODELS,
+      (d) => d.model,
+      (model) => ({ model }),
+    ).read,
+  },
   // M_object→world as its steps, e.g. steps=t1.9,0.7,0.6;ry-30 (see `writeSteps`).
   steps: {
-    write: (d, def) => (same(d.modeling.steps, def.modeling.steps) ? null : writeSteps(d.modeling.steps)),
+    write: (d, def) =>
+      !lonePart(d) || same(d.modeling.steps, def.modeling.steps) ? null : writeSteps(d.modeling.steps),
     read: (t) => {
       const steps = readSteps(t);
       return typeof steps === 'string' ? steps : { modeling: { steps } };
     },
   },
+  // A scene of parts (see `writeParts`), and the part in hand when it is not the first.
+  parts: {
+    write: (d) => (lonePart(d) ? null : writeParts(d.parts)),
+    read: (t) => {
+      const parts = readParts(t);
+      return typeof parts === 'string' ? parts : { parts };
+    },
+  },
+  part: scalar(
+    (d) => d.part,
+    (part) => ({ part }),
+  ),
   // The fields of links from before the steps: read as T · Rx · Ry · Rz · S, or M as one typed step (state/modelingPatch.ts).
   t: legacy(3, (translation) => ({ modeling: { translation } })),
   rot: legacy(3, (rotationDeg) => ({ modeling: { rotationDeg } })),
@@ -279,7 +342,7 @@ export function encodeQuery(d: Doc): string {
     if (s !== null) q.set(k, s);
   }
   // Readable by hand: keep the commas, and the steps' ";" and "!".
-  return `?${q.toString().replace(/%2C/g, ',').replace(/%3B/g, ';').replace(/%21/g, '!')}`;
+  return `?${q.toString().replace(/%2C/g, ',').replace(/%3B/g, ';').replace(/%21/g, '!').replace(/%7C/g, '|')}`;
 }
 
 export interface DecodedLink {

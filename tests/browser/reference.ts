@@ -3,7 +3,7 @@
  * from a state with gl-matrix and three.js, never with the app's own core.
  */
 import { mat4, vec3, vec4 } from 'gl-matrix';
-import { Matrix4 } from 'three';
+import { Matrix4, Object3D } from 'three';
 
 const DEG = Math.PI / 180;
 
@@ -197,4 +197,30 @@ export function pointThroughSteps(steps: readonly StepLike[], p: readonly number
       glMatrixProduct(steps) as unknown as mat4,
     ),
   ).slice(0, 3);
+}
+
+/** A part as the document holds it (src/core/parts.ts), read here without the app's code. */
+export interface PartLike {
+  name: string;
+  model: string;
+  parent: number | null;
+  modeling: { steps: readonly StepLike[] };
+}
+
+/**
+ * Each part's M_object→world from three.js's scene graph: one Object3D per
+ * part, its `matrix` the gl-matrix product of its own steps, added to its
+ * parent's; `updateMatrixWorld` gives matrixWorld = parent.matrixWorld · matrix.
+ */
+export function threeWorldOfParts(parts: readonly PartLike[]): number[][] {
+  const root = new Object3D();
+  const nodes = parts.map((p) => {
+    const o = new Object3D();
+    o.matrixAutoUpdate = false;
+    o.matrix.fromArray(Array.from(glMatrixProduct(p.modeling.steps)));
+    return o;
+  });
+  parts.forEach((p, i) => (p.parent === null ? root : nodes[p.parent]!).add(nodes[i]!));
+  root.updateMatrixWorld(true);
+  return nodes.map((o) => o.matrixWorld.toArray());
 }

@@ -1,0 +1,199 @@
+import { beforeAll, describe, expect, it } from 'vitest';
+import fc from 'fast-check';
+import { mat4 } from 'gl-matrix';
+import { worldFromEachPart, validateParts, MAX_PARTS, type Part } from '../../src/core/parts';
+import { computePipeline, pipelineOfPart } from '../../src/core/pipeline';
+import type { ModelingStep } from '../../src/core/modeling';
+import type { Problem } from '../../src/core/validate';
+import { PART_PRESETS } from '../../src/core/partPresets';
+import { defaultDocument } from '../../src/state/document';
+import { createStore } from '../../src/state/store';
+import { decodeQuery, encodeQuery, applyLink, readParts, writeParts } from '../../src/state/url';
+import { loadPartModels } from '../../src/state/partModels';
+import { glMatrixProduct, threeWorldOfParts } from '../browser/reference';
+import { expectClose } from './helpers';
+
+beforeAll(() => loadPartModels());
+
+const step = fc.oneof(
+  fc.record({
+    kind: fc.constant('translate' as const),
+    by: fc.tuple(fc.integer({ min: -3, max: 3 }), fc.integer({ min: -3, max: 3 }), fc.integer({ min: -3, max: 3 })),
+  }),
+  fc.record({
+    kind: fc.constant('rotate' as const),
+    axis: fc.constantFrom('x' as const, 'y' as const, 'z' as const),
+    deg: fc.integer({ min: -180, max: 180 }),
+  }),
+  fc.record({ kind: fc.constant('scale' as const), by: fc.constantFrom([1, 1, 1], [2, 2, 2], [0.5, 1, 2]) }),
+);
+/** A tree of 1 to 8 parts: each parent an earlier part or none. */
+const tree = fc.integer({ min: 1, max: MAX_PARTS }).chain((n) =>
+  fc.tuple(
+    ...Array.from({ length: n }, (_, i) =>
+      fc.record({
+        name: fc.constant(`part ${i}`),
+        model: fc.constant('cube'),
+        parent: i === 0 ? fc.constant(null) : fc.option(fc.integer({ min: 0, max: i - 1 }), { nil: null }),
+        modeling: fc.record({ steps: fc.array(step, { maxLength: 4 }) }),
+      }),
+    ),
+  ),
+);
+
+describe('a part’s M_object→world is its parents’ product times its own', () => {
+  it('property: every part of a random tree, against three.js’s Object3D.updateMatrixWorld', () => {
+    fc.assert(
+      fc.property(tree, (parts: Part[]) => {
+        const reference = threeWorldOfParts(parts);
+        worldFromEachPart(parts).forEach((m, i) => expectClose(m, reference[i]!, 1e-9));
+      }),
+    );
+  });
+
+  it('each preset, through the pipeline of each of its parts, against three.js and against gl-matrix by hand', () => {
+    const base = defaultDocument();
+    for (const preset of PART_PRESETS) {
+      const reference = threeWorldOfParts(preset.parts);
+      preset.parts.forEach((p, i) => {
+        const r = computePipeline({ ...base, parts: preset.parts, part: i, modeling: p.modeling });
+        if (!r.ok) throw new Error(r.problems.map((e) => e.message).join(' '));
+        expectClose(r.pipeline.worldFromObject, reference[i]!, 1e-9);
+        // The part in hand's pipeline places every other part as three.js does.
+        preset.parts.forEach((_, j) => expectClose(pipelineOfPart(r.pipeline, j).worldFromObject, reference[j]!, 1e-9));
+      });
+    }
+  });
+
+  it('the robot arm’s hand, by hand: M_base · M_upper · M_fore · M_hand with gl-matrix’s multiply', () => {
+    const arm = PART_PRESETS.find((p) => p.id === 'robot-arm')!;
+    const [b, u, f, h] = arm.parts.map((p) => glMatrixProduct(p.modeling.steps));
+    const hand = mat4.multiply(new Float64Array(16), mat4.multiply(new Float64Array(16), b!, u!), f!);
+    mat4.multiply(hand, hand, h!);
+    const r = computePipeline({ ...defaultDocument(), parts: arm.parts, part: 3, modeling: arm.parts[3]!.modeling });
+    expect(r.ok).toBe(true);
+    if (r.ok) {
+      expectClose(r.pipeline.worldFromObject, hand, 1e-12);
+      // M_parent→world is the first three; M_object→parent the hand's own.
+      expectClose(r.pipeline.parentFromObject, h!, 1e-12);
+    }
+  });
+});
+
+describe('a tree that is not one is refused, by name', () => {
+  const p = (parent: number | null, name = 'x'): Part => ({ name, model: 'cube', parent, modeling: { steps: [] } });
+  const problems = (parts: Part[]) => {
+    const out: Problem[] = [];
+    validateParts(parts, out);
+    return out;
+  };
+  it('a cycle names its path; a parent later in the list, or itself, or not a part, says so', () => {
+    const cycle = problems([p(null, 'a'), p(2, 'b'), p(1, 'c')]);
+    expect(cycle.map((e) => e.path)).toEqual(['parts.1.parent', 'parts.2.parent']);
+    expect(cycle[0]!.message).toContain('b → c → b');
+    expect(problems([p(null), p(1, 'b')])[0]!.message).toContain('is itself');
+    expect(problems([p(null), p(2, 'b'), p(null, 'c')])[0]!.message).toContain('comes later');
+    expect(problems([p(null), p(7, 'b')])[0]!.message).toContain('0 to 1, not 7');
+    expect(problems([p(null), p(0.5, 'b')])[0]!.message).toContain('not 0.5');
+  });
+  it('no part, more than 8, or a name empty or too long', () => {
+    expect(problems([])[0]!.message).toContain('at least one part');
+    expect(problems(Array.from({ length: 9 }, () => p(null)))[0]!.message).toContain('at most 8');
+    expect(problems([p(null, '  ')])[0]!.path).toBe('parts.0.name');
+    expect(problems([p(null, 'x'.repeat(41))])[0]!.path).toBe('parts.0.name');
+  });
+});
+
+describe('the document keeps the part in hand and its model and modeling in step', () => {
+  const arm = PART_PRESETS.find((p) => p.id === 'robot-arm')!;
+  const rz = (deg: number): ModelingStep => ({ kind: 'rotate', axis: 'z', deg });
+
+  it('a scene of one part reads as it always has; setState({ parts }) makes a tree', () => {
+    const store = createStore();
+    const d = store.doc.value;
+    expect(d.parts).toEqual([{ name: 'model', model: 'letter-f', parent: null, modeling: d.modeling }]);
+    expect(d.part).toBe(0);
+    expect(store.setState({ parts: arm.parts, part: 2 })).toEqual({ ok: true });
+    expect(store.doc.value.model).toBe('limb');
+    expect(store.doc.value.modeling).toEqual(arm.parts[2]!.modeling);
+  });
+
+  it('model and modeling edit the part in hand; its children follow; undo brings the tree back', () => {
+    const store = createStore();
+    store.setState({ parts: arm.parts, part: 1 });
+    const handBefore = store.pipeline.value.worldFromEachPart[3]!;
+    store.setState({ modeling: { steps: [{ kind: 'translate', by: [0, 1, 0] }, rz(60)] } });
+    const d = store.doc.value;
+    expect(d.parts[1]!.modeling.steps[1]).toEqual(rz(60));
+    expect(d.parts[0]).toEqual(arm.parts[0]);
+    const edited = d.parts.map((q, i) => (i === 1 ? { ...q, modeling: { steps: [q.modeling.steps[0]!, rz(60)] } } : q));
+    expectClose(store.pipeline.value.worldFromEachPart[3]!, threeWorldOfParts(edited)[3]!, 1e-9);
+    expect(store.pipeline.value.worldFromEachPart[3]).not.toEqual(handBefore);
+    store.setState({ model: 'sphere' });
+    expect(store.doc.value.parts[1]!.model).toBe('sphere');
+    store.undo();
+    store.undo();
+    expect(store.doc.value.parts).toEqual(arm.parts);
+    expect(store.doc.value.modeling).toEqual(arm.parts[1]!.modeling);
+  });
+
+  it('switching the part in hand switches model and modeling; a new list keeps the part where it still is', () => {
+    const store = createStore();
+    store.setState({ parts: arm.parts, part: 3 });
+    store.setState({ part: 0 });
+    expect(store.doc.value.modeling).toEqual(arm.parts[0]!.modeling);
+    store.setState({ part: 3 });
+    store.setState({ parts: arm.parts.slice(0, 2) });
+    expect(store.doc.value.part).toBe(0);
+  });
+
+  it('a bad tree or part changes nothing and says why', () => {
+    const store = createStore();
+    store.setState({ parts: arm.parts });
+    const before = store.doc.value;
+    const cycle = arm.parts.map((q, i) => (i === 1 ? { ...q, parent: 2 } : q));
+    const r = store.setState({ parts: cycle });
+    expect(r.ok).toBe(false);
+    if (!r.ok) expect(r.errors.map((e) => e.path)).toContain('parts.1.parent');
+    expect(store.setState({ part: 9 }).ok).toBe(false);
+    expect(store.setState({ parts: [...arm.parts, ...arm.parts, arm.parts[0]] }).ok).toBe(false);
+    expect(store.setState({ parts: [{ ...arm.parts[0]!, model: 'kettle' }] }).ok).toBe(false);
+    expect(store.doc.value).toBe(before);
+  });
+});
+
+describe('the link carries a tree', () => {
+  it('each preset round-trips through parts= (and part=), and gives the same matrices', () => {
+    for (const preset of PART_PRESETS) {
+      const a = createStore();
+      a.setState({ parts: preset.parts, part: 1 });
+      const q = encodeQuery(a.doc.value);
+      expect(q).toContain('parts=');
+      expect(q).not.toContain('steps=');
+      const b = createStore();
+      expect(applyLink(b.setState, decodeQuery(q))).toEqual([]);
+      expect(b.doc.value.parts).toEqual(a.doc.value.parts);
+      expect(b.doc.value.part).toBe(1);
+      b.pipeline.value.worldFromEachPart.forEach((m, i) => expectClose(m, threeWorldOfParts(preset.parts)[i]!, 1e-9));
+    }
+  });
+
+  it('a scene of one part keeps its old link; a name with the separators in it comes back as it was', () => {
+    const s = createStore();
+    s.setState({ modeling: { steps: [{ kind: 'translate', by: [1, 2, 3] }] } });
+    expect(encodeQuery(s.doc.value)).toBe('?v=1&steps=t1,2,3');
+    const parts = [{ name: 'a~b|c%d', model: 'cube' as const, parent: null, modeling: { steps: [] } }];
+    expect(readParts(writeParts(parts))).toEqual(parts);
+  });
+
+  it('a link with a cycle is refused with its message, and the rest of the link applies', () => {
+    const s = createStore();
+    const problems = applyLink(s.setState, decodeQuery('?parts=a~cube~-~none|b~cube~2~none|c~cube~1~none&near=2'));
+    expect(problems.map((p) => p.path)).toEqual(['parts']);
+    expect(problems[0]!.message).toContain('leads back round');
+    expect(s.doc.value.parts).toHaveLength(1);
+    expect(s.doc.value.projection.perspective.near).toBe(2);
+    expect(applyLink(s.setState, decodeQuery('?parts=a~kettle~-~none'))[0]!.message).toContain('the model must be');
+    expect(applyLink(s.setState, decodeQuery('?parts=a~cube~x~none'))[0]!.message).toContain('parent');
+  });
+});
