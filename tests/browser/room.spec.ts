@@ -43,6 +43,12 @@ async function pageIn(browser: Browser, viewport = { width: 390, height: 844 }):
   return page;
 }
 
+/** Drop the browser's own log lines of refused connections to the class's socket since `from` (a server stopped on purpose). */
+function forgiveRefusals(from: number): void {
+  const refused = /^WebSocket connection to '.*\/classroom\/ws' failed: .*ERR_CONNECTION_REFUSED$/;
+  errors.splice(from, errors.length - from, ...errors.slice(from).filter((e) => !refused.test(e)));
+}
+
 /** The QR code in `page`'s class card, read back from its pixels. */
 const cardQr = (page: Page) => qrText(page, page.locator('details.class-card .class-qr svg'));
 
@@ -315,6 +321,7 @@ test('the teacher pauses the class: every student’s page shows “Eyes on the 
   await ready(late);
   await expect(late.getByRole('dialog', { name: 'Eyes on the teacher' })).toBeVisible();
   // The server is stopped and started again: the class is still paused, for the teacher who reloads and a student who joins.
+  const downFrom = errors.length;
   await server.stop();
   server = await startProcess({ HOST: '', CLASSROOM_DATA: data, CLASSROOM_CLASSES_PER_MINUTE: '100' }, server.port);
   await expect(t.locator('details.class-card .class-status')).toHaveText(/Your class is on/, { timeout: 30_000 });
@@ -328,6 +335,9 @@ test('the teacher pauses the class: every student’s page shows “Eyes on the 
   await later.context().close();
   for (const p of [s, late])
     await expect(p.locator('details.class-card .class-status')).toHaveText('In the class.', { timeout: 30_000 });
+  // (A page that tried to reconnect while the server was down was refused, and the browser logs each refusal itself:
+  // that is the restart, not a fault of the page. Any other error stays.)
+  forgiveRefusals(downFrom);
 
   // Resumed: the sheet goes, and the same input changes the student's page again (so the check above could fail).
   await card.getByRole('button', { name: 'Resume the class' }).click();
