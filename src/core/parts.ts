@@ -14,6 +14,14 @@ import { identity, multiply, type Mat4 } from './mat4';
 import { worldFromObjectSteps, type ModelingStep } from './modeling';
 import type { Problem } from './validate';
 
+/** The scenes of parts that teach the stack (core/partPresets.ts builds them), by id and title, in the menu's order. */
+export const PART_SCENES = [
+  { id: 'robot-arm', title: 'Robot arm (parts)' },
+  { id: 'solar-system', title: 'Sun, earth and moon (parts)' },
+  { id: 'car', title: 'A car and its wheels (parts)' },
+] as const;
+export type PartSceneId = (typeof PART_SCENES)[number]['id'];
+
 /** At most this many parts in a scene. */
 export const MAX_PARTS = 8;
 /** A part's name is at most this many characters. */

@@ -130,6 +130,14 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
   let geometryOf: Model | null = null;
   /** The student's gl_Position the geometry holds (store.shaderClip). */
   let geometryClip: Float32Array | null = null;
+  // The other parts' geometry, one per model (the car's four wheels share one), kept while a part shows it.
+  const partGeometries = new Map<Model, BufferGeometry>();
+  const partGeometry = (m: Model): BufferGeometry => {
+    if (m === geometryOf && geometry && !geometryClip) return geometry;
+    let g = partGeometries.get(m);
+    if (!g) partGeometries.set(m, (g = modelGeometry(m)));
+    return g;
+  };
   // The views follow the store in the frame that draws them, once however many changes came before.
   let updateViews: (() => void) | null = null;
   const flushViews = () => {
@@ -163,7 +171,14 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
             traceWithClip(pipeline, vertexOf(model, i), shaderClip ? shaderClip.subarray(4 * i, 4 * i + 4) : null),
           )
         : [];
+      const otherParts = store.otherParts.value.map((o) => ({ ...o, geometry: partGeometry(o.model) }));
+      for (const [m, g] of partGeometries)
+        if (m !== model && !otherParts.some((o) => o.model === m)) {
+          g.dispose();
+          partGeometries.delete(m);
+        }
       const ctx = {
+        otherParts,
         pipeline,
         model,
         geometry: geometry as BufferGeometry,

@@ -11,7 +11,8 @@ import type { AnswerDot } from '../core/classAnswers';
 import type { Answer } from '../core/practiceCheck';
 import { batch, computed, signal, type ReadonlySignal, type Signal } from '@preact/signals-core';
 import { modelById, modelReady, registerModel, vertexCount, vertexOf, type Model } from '../core/models';
-import { computePipeline, traceWithClip, type Pipeline, type Trace } from '../core/pipeline';
+import { computePipeline, pipelineOfPart, traceWithClip, type Pipeline, type Trace } from '../core/pipeline';
+import type { Mat4 } from '../core/mat4';
 import { CPU_CLIP_LIMIT, clipMesh, clipMeshAt, type ClippedMesh } from '../core/clipMesh';
 import { shaderEngine } from './shaderEngine';
 import { gestureEnded, gestureStep } from './deferred';
@@ -48,6 +49,20 @@ export interface CheckedAnswer {
 /** An answer checked, with the answer the student gave (the live class sends it to the teacher). */
 export interface CheckedWithAnswer extends CheckedAnswer {
   answer: Answer;
+}
+
+/** A part of the scene besides the one in hand: its index in `parts`, its model, its pipeline and its clipped mesh. */
+export interface OtherPart {
+  index: number;
+  model: Model;
+  pipeline: Pipeline;
+  clipped: ClippedMesh | null;
+}
+
+/** The model clipped in clip space on the CPU (null for models too large), from clip coordinates given or P · V · M. */
+function clipModel(m: Model, clipFromObject: Mat4, given: Float32Array | null, range: 'NO' | 'ZO') {
+  if (m.triangles.length / 3 > CPU_CLIP_LIMIT) return null;
+  return given ? clipMeshAt(m, given, range) : clipMesh(m, clipFromObject, range);
 }
 
 /** How the world view shows the modeling steps (Store.steps). */
@@ -97,6 +112,8 @@ export interface Store {
   readonly checked: Signal<CheckedWithAnswer | null>;
   /** The model clipped in clip space (CPU, small models only; null for large ones). */
   readonly clipped: ReadonlySignal<ClippedMesh | null>;
+  /** The scene's parts other than the one in hand, each as the pipeline places it, clipped as `clipped` is. */
+  readonly otherParts: ReadonlySignal<readonly OtherPart[]>;
   /** [canUndo, canRedo], for the buttons. */
   readonly undoable: ReadonlySignal<{ undo: boolean; redo: boolean }>;
   setState(patch: unknown, options?: SetOptions): SetResult;
@@ -184,10 +201,37 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
       (given !== null || lastClip.clipFromObject.every((x, i) => x === clipFromObject[i]))
     )
       return lastClip.result;
-    const small = m.triangles.length / 3 <= CPU_CLIP_LIMIT;
-    const result = !small ? null : given ? clipMeshAt(m, given, range) : clipMesh(m, clipFromObject, range);
+    const result = clipModel(m, clipFromObject, given, range);
     lastClip = { model: m, clipFromObject: Array.from(clipFromObject), given, range, result };
     return result;
+  });
+  // Each other part is clipped again only when its model or its P · V · M changed.
+  let lastOthers: OtherPart[] = [];
+  const otherParts = computed(() => {
+    const d = doc.value,
+      pl = pipeline.value;
+    modelRevision.value;
+    if (d.parts.length === 1) return (lastOthers = []);
+    lastOthers = d.parts.flatMap((q, index) => {
+      if (index === d.part) return [];
+      const model = modelById(q.model),
+        placed = pipelineOfPart(pl, index);
+      const last = lastOthers.find((o) => o.index === index);
+      const same =
+        last &&
+        last.model === model &&
+        last.pipeline.depth.range === d.depth.range &&
+        last.pipeline.clipFromObject.every((x, i) => x === placed.clipFromObject[i]);
+      return [
+        {
+          index,
+          model,
+          pipeline: placed,
+          clipped: same ? last.clipped : clipModel(model, placed.clipFromObject, null, d.depth.range),
+        },
+      ];
+    });
+    return lastOthers;
   });
   /** An undo step: the document, and the file model it showed (the `file` id names whichever was read last). */
   interface Step {
@@ -314,6 +358,7 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
     answerDots: signal<readonly AnswerDot[]>([]),
     checked: signal<CheckedWithAnswer | null>(null),
     clipped,
+    otherParts,
     model,
     pipeline,
     probe,

@@ -46,6 +46,9 @@ export class NdcView extends SpaceView {
   protected override spaceFromClip(): Mat4 {
     return identity();
   }
+  protected override clipsOtherParts(ctx: ViewContext): boolean {
+    return !ctx.divideFirst;
+  }
   protected updateFurniture(ctx: ViewContext): void {
     const p = ctx.pipeline;
     this.lines.segments(boxSegments(ndcCorners(p.depth.range), BOX_EDGES), palette.line);

@@ -21,6 +21,9 @@ export class ObjectView extends SpaceView {
   pointOf(t: Trace): P3 {
     return [t.object[0], t.object[1], t.object[2]];
   }
+  protected override drawsOtherParts(): boolean {
+    return false;
+  }
   protected spaceFromObject(): Mat4 {
     return identity();
   }

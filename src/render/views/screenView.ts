@@ -83,8 +83,8 @@ export class ScreenView extends SpaceView {
 
   constructor(element: HTMLElement, onChange: () => void) {
     super('screen', element, new OrthographicCamera(-1, 1, 1, -1, 0.1, 1000), 'image', onChange);
-    this.scene.remove(this.mesh, this.dots);
-    this.imageScene.add(this.mesh, this.dots);
+    this.scene.remove(this.mesh, this.dots, this.partsHolder);
+    this.imageScene.add(this.mesh, this.dots, this.partsHolder);
     void imageDemosLoaded().then(({ ImageDemos }) => {
       if (this.disposed) return;
       this.demos = new ImageDemos();

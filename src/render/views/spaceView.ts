@@ -36,6 +36,7 @@ import { bindGlFromShown, createModelMaterial, type ModelMaterial, type ModelMod
 import { LineSet, label, setLabel, sphereOf, toP3, type P3 } from '../primitives';
 import { LabelLayer, PRIORITY } from '../labelLayer';
 import { drawSignature } from '../signature';
+import type { PartDrawing, PartsLayer } from './partsLayer';
 import { BACKGROUND, palette, pixelRatio } from '../theme';
 
 export interface ViewContext {
@@ -61,6 +62,8 @@ export interface ViewContext {
   shaderClip: Float32Array | null;
   /** How the world view shows the modeling steps (store.steps). */
   steps: StepsView;
+  /** The scene's other parts (none in a scene of one part). */
+  otherParts: readonly PartDrawing[];
 }
 
 /** Three.js matrix from a core matrix (both column-major). */
@@ -73,6 +76,12 @@ export function toThree(m: Mat4, out = new Matrix4()): Matrix4 {
 export const MIRROR_Z = new Matrix4().makeScale(1, 1, -1);
 /** diag(1, −1, −1, 1), a half turn about x: how a space whose y points down the image is shown (Vulkan's NDC, an upper-left window origin). */
 export const Y_DOWN = new Matrix4().makeScale(1, -1, -1);
+
+/** The drawing of the other parts (partsLayer.ts): a chunk loaded the first time a scene has more than one part. */
+let partsModule: typeof import('./partsLayer') | null = null;
+let partsLoading: Promise<unknown> | null = null;
+/** The parts' drawing code once it has come (null before: a scene of one part never loads it). */
+export const partsDrawing = (): typeof import('./partsLayer') | null => partsModule;
 
 export abstract class SpaceView {
   readonly scene = new Scene();
@@ -89,6 +98,9 @@ export abstract class SpaceView {
   protected readonly mesh: Mesh;
   /** The model as dots, for a point model (same material: the same transforms). */
   protected readonly dots: Points;
+  /** The scene's other parts, drawn as the model is, once their chunk has come (in `partsHolder`). */
+  private parts: PartsLayer | null = null;
+  protected readonly partsHolder = new Group();
   private readonly probeMarker: CSS2DObject;
   private vertexLabels: CSS2DObject[] = [];
   /** Radius of the extent the observer was last fitted to (0: never). */
@@ -104,7 +116,7 @@ export abstract class SpaceView {
     readonly space: Space,
     readonly element: HTMLElement,
     readonly camera: PerspectiveCamera | OrthographicCamera,
-    mode: ModelMode,
+    private readonly mode: ModelMode,
     private readonly onChange: () => void,
   ) {
     this.content.matrixAutoUpdate = false;
@@ -118,7 +130,7 @@ export abstract class SpaceView {
     this.dots.visible = false;
     bindGlFromShown(this.mesh, this.material);
     bindGlFromShown(this.dots, this.material);
-    this.scene.add(this.mesh, this.dots);
+    this.scene.add(this.mesh, this.dots, this.partsHolder);
     this.probeMarker = label('', 'probe-marker', PRIORITY.marker);
     this.probeMarker.userData.fixed = true;
     this.probeMarker.element.setAttribute('aria-hidden', 'true');
@@ -186,6 +198,27 @@ export abstract class SpaceView {
   protected displayScale(_ctx: ViewContext): [number, number, number] {
     return [1, 1, 1];
   }
+  /** Draw the scene's other parts, loading their drawing code the first time there are any. */
+  private drawOtherParts(ctx: ViewContext): void {
+    const others = this.drawsOtherParts() ? ctx.otherParts : [];
+    if (others.length && !this.parts && partsModule)
+      this.partsHolder.add((this.parts = new partsModule.PartsLayer(this.mode)));
+    else if (others.length && !partsModule)
+      void (partsLoading ??= import('./partsLayer').then((m) => (partsModule = m))).then(() => {
+        if (this.disposed || !this.ctx) return;
+        this.update(this.ctx);
+        this.changed();
+      });
+    this.parts?.update(others, this.material, (q) => this.spaceFromObject(q), this.clipsOtherParts(ctx));
+  }
+  /** Whether the view draws the scene's other parts (the object view shows the part in hand alone, in its own frame). */
+  protected drawsOtherParts(): boolean {
+    return true;
+  }
+  /** Whether the other parts are drawn clipped on the CPU over their ghosts, as the NDC view draws the model. */
+  protected clipsOtherParts(_ctx: ViewContext): boolean {
+    return false;
+  }
   /** The points the observer frames (the space's coordinates): all of them in sight, with a margin. */
   protected abstract extent(ctx: ViewContext): P3[];
 
@@ -217,6 +250,7 @@ export abstract class SpaceView {
     this.lines.begin();
     this.updateFurniture(ctx);
     this.lines.commit();
+    this.drawOtherParts(ctx);
     this.placeProbe(ctx);
     this.placeVertexLabels(ctx);
     // Frame the content at first, for another model, and when it changes scale a lot (say, perspective → orthographic).
@@ -442,6 +476,7 @@ export abstract class SpaceView {
     this.handles?.dispose();
     this.controls.dispose();
     this.material.dispose();
+    this.parts?.dispose();
     this.lines.dispose();
     this.labels.domElement.remove();
   }

@@ -11,9 +11,10 @@ import { BOX_EDGES, unprojectedCorners } from '../../core/volume';
 import { Triad, UNIT, boxSegments, gridSegments, label, setLabel, type P3 } from '../primitives';
 import { palette } from '../theme';
 import { PRIORITY } from '../labelLayer';
-import { SpaceView, type ViewContext } from './spaceView';
+import { partsDrawing, SpaceView, type ViewContext } from './spaceView';
 import type { Editor } from '../handles/editor';
 import type { StepGhosts } from './stepGhosts';
+import type { PartFrames } from './partsLayer';
 
 /** Segments from the eye to the four near corners (a perspective camera's pyramid). */
 export function eyePyramid(eye: P3, corners: readonly P3[]): P3[] {
@@ -33,6 +34,8 @@ export class WorldView extends SpaceView {
   /** The modeling steps' ghosts (stepGhosts.ts): a chunk loaded the first time the panel shows the steps. */
   private ghosts: StepGhosts | null = null;
   private ghostsLoading = false;
+  /** In a scene of parts, each part's frame and name (partsLayer.ts, loaded with the parts' drawing). */
+  private partFrames: PartFrames | null = null;
 
   constructor(element: HTMLElement, onChange: () => void, editor: Editor) {
     super('world', element, new PerspectiveCamera(35, 1, 0.1, 500), 'affine', onChange);
@@ -75,6 +78,9 @@ export class WorldView extends SpaceView {
         this.changed();
       });
     }
+    const drawing = partsDrawing();
+    if (drawing && ctx.otherParts.length && !this.partFrames) this.partFrames = new drawing.PartFrames(this.content);
+    this.partFrames?.draw(this.lines, ctx);
     this.ghosts?.draw(this.lines, ctx);
     this.handles?.update(ctx.params, p, eye, ctx.steps.selected);
   }
@@ -82,7 +88,10 @@ export class WorldView extends SpaceView {
   protected extent(ctx: ViewContext): P3[] {
     const p = ctx.pipeline;
     // The model's bounding box placed by M (affine: it holds the model), not every vertex: a million-triangle model costs the same.
-    const model = boundsCorners(ctx.model).map((c) => this.pointOf(trace(p, c)));
+    const model = [
+      ...boundsCorners(ctx.model).map((c) => this.pointOf(trace(p, c))),
+      ...ctx.otherParts.flatMap((o) => boundsCorners(o.model).map((c) => this.pointOf(trace(o.pipeline, c)))),
+    ];
     // While the steps are shown, the view frames the model, its ghosts and the world's axes: the lesson is there.
     if (ctx.steps.shown) return [...this.triad.tips(), [0, 0, 0], ...model, ...(this.ghosts?.extent(ctx) ?? [])];
     return [

@@ -7,7 +7,9 @@
  * in the top layer, so they are never cut off.
  */
 import { effect, type Signal } from '@preact/signals-core';
-import { MODEL_IDS, MODEL_TITLES } from '../../core/models';
+import { MODEL_IDS, MODEL_TITLES, PART_MODELS, type ModelId } from '../../core/models';
+import { loadPartModels } from '../../state/partModels';
+import { PART_SCENES } from '../../core/parts';
 import type { Display } from '../../state/display';
 import type { Store } from '../../state/store';
 import { loadTeapot } from '../../render/teapot';
@@ -20,22 +22,36 @@ import { createToolbar } from './toolbar';
 import { menu } from './menu';
 import { createMoreMenu } from './moreMenu';
 
-/** The model menu; its last entry, "your model", is there once a file has been read (modelFile.ts). */
+/** Load what a model needs before it can be shown: the teapot's add-on, the parts' models. */
+const loadModel = (model: string): Promise<unknown> =>
+  model === 'teapot' ? loadTeapot() : PART_MODELS.includes(model as ModelId) ? loadPartModels() : Promise.resolve();
+
+/**
+ * The model menu: the model of the part in hand, and the scenes of parts. Its
+ * last model, "your model", is there once a file has been read (modelFile.ts).
+ */
 function modelPicker(store: Store): HTMLElement {
   const select = h(
     'select',
-    { id: 'model-select', title: 'The model shown in every view' },
+    { id: 'model-select', title: 'The model shown in every view (of the part in hand), or a scene of parts' },
     ...MODEL_IDS.map((id) => h('option', { value: id, hidden: id === 'file' }, MODEL_TITLES[id])),
+    h(
+      'optgroup',
+      { label: 'Scenes of parts' },
+      ...PART_SCENES.map((p) => h('option', { value: `scene:${p.id}` }, p.title)),
+    ),
   );
+  const back = () => (select.value = store.doc.peek().model);
   select.addEventListener('change', () => {
-    const model = select.value;
-    // The teapot comes from a three.js add-on, loaded when it is chosen.
-    if (model === 'teapot')
-      void loadTeapot().then(
-        () => store.setState({ model }),
-        () => (select.value = store.doc.peek().model),
-      );
-    else store.setState({ model });
+    const chosen = select.value;
+    if (chosen.startsWith('scene:'))
+      void loadPartModels().then((m) => {
+        const scene = m.PART_PRESETS.find((p) => `scene:${p.id}` === chosen)!;
+        store.setState({ parts: scene.parts, part: 0, probe: 0, viewing: { ...scene.viewing, matrix: null } });
+        back();
+      }, back);
+    // A model that comes in a chunk of its own is loaded when it is chosen.
+    else void loadModel(chosen).then(() => store.setState({ model: chosen }), back);
   });
   effect(() => {
     const m = store.model.value;

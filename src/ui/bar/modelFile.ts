@@ -10,10 +10,6 @@ import type { ReadResult } from '../../render/modelFile';
 import { FILE_LIMITS, FILE_TYPES } from '../../render/modelFileLimits';
 import type { Store } from '../../state/store';
 import { h, setText } from '../dom';
-import { placeUnder } from './menu';
-
-/** How long a file's good news stays under the button, ms. */
-const NEWS_MS = 12_000;
 
 type Reader = (file: File) => Promise<ReadResult>;
 
@@ -43,39 +39,12 @@ export function createModelFileInput(store: Store, read: Reader, dropTarget: HTM
   const dismiss = h('button', { type: 'button', class: 'status-close', 'aria-label': 'Dismiss this message' }, '✕');
   const status = h('div', { class: 'bar-status', popover: 'manual' }, text, dismiss);
   open.addEventListener('click', () => input.click());
-  let hideLater = 0;
-  const hide = () => {
-    clearTimeout(hideLater);
-    if (status.matches(':popover-open')) status.hidePopover();
-  };
-  dismiss.addEventListener('click', hide);
-  /** Say something under the button: a problem stays until dismissed, news goes after a while. */
-  const say = (message: string, problem: boolean, stays = problem) => {
-    text.classList.toggle('problem', problem);
-    setText(text, message);
-    if (!status.matches(':popover-open')) status.showPopover();
-    placeUnder(status, open);
-    clearTimeout(hideLater);
-    if (!stays) hideLater = window.setTimeout(hide, NEWS_MS);
-  };
-
-  let busy = false;
-  async function take(file: File | undefined): Promise<void> {
-    if (!file || busy) return;
-    busy = true;
-    say(`Reading “${file.name}”…`, false, true);
-    try {
-      const r = await read(file);
-      if (!r.ok) return say(`${r.message} The current model stays.`, true);
-      const set = store.openFile(r.fitted.model);
-      if (!set.ok) return say(`“${file.name}” could not be shown: ${set.errors.map((e) => e.message).join(' ')}`, true);
-      // (What the file held is told by a chunk of its own: the first frame has no need of it.)
-      say((await import('./modelFileNews')).newsOf(file.name, r), false);
-    } finally {
-      busy = false;
-      input.value = '';
-    }
-  }
+  // (What is done with a file, and said of it, comes in a chunk of its own when the first file does: modelFileRead.ts.)
+  let reader: Promise<(file: File | undefined) => Promise<void>> | null = null;
+  const take = (file: File | undefined) =>
+    (reader ??= import('./modelFileRead').then((m) =>
+      m.fileReader({ store, read, input, open, text, dismiss, status }),
+    )).then((r) => r(file));
   input.addEventListener('change', () => void take(input.files?.[0]));
 
   // Drop a file on the views.
