@@ -224,7 +224,7 @@ async function start(): Promise<void> {
       canvas: layout.canvas,
       elements: layout.elements,
       store,
-      onPick: (vertex) => store.setState({ probe: vertex }),
+      onPick: ({ part, vertex }) => store.setState({ part, probe: vertex }),
       theme: computed(() => display.value.theme),
       onContext: (lost) => (contextNotice.hidden = !lost),
     });
@@ -248,8 +248,11 @@ async function start(): Promise<void> {
   void apiReady
     .then(() => import('./api/bridge'))
     .then(({ startBridge }) => startBridge(window.pipeline, allow.origins));
-  // The teapot is made ready a while after the load, when the page is idle, so that the API can switch to it at once.
-  setTimeout(() => void preloadTeapot().catch((e) => console.warn('The teapot could not load:', e)), 3000);
+  // The teapot and the parts' models are made ready a while after the load, so that the API can switch to them at once.
+  setTimeout(() => {
+    void preloadTeapot().catch((e) => console.warn('The teapot could not load:', e));
+    void loadPartModels().catch((e) => console.warn('The parts’ models could not load:', e));
+  }, 3000);
 }
 
 void start();

@@ -8,6 +8,8 @@ import { toRows, type Mat4 } from './mat4';
 import type { Pipeline } from './pipeline';
 import { stepMatrix, type ModelingStep } from './modeling';
 import { stepSymbol, throughSteps } from './stepReadings';
+import { throughStack } from './partTree';
+import type { Part } from './parts';
 
 export interface ProductRow {
   /** The output coordinate's name, e.g. 'x_world'. */
@@ -26,6 +28,8 @@ export type WorkedStep =
       rows: ProductRow[];
       /** Modeling only: the point through the steps of M one by one (p, S_k p, …), when M has more than one step. */
       through?: ReturnType<typeof throughSteps>;
+      /** Modeling only, in a scene of parts: the point in its part's frame, its parent's, …, the world's. */
+      stack?: ReturnType<typeof throughStack>;
     }
   | { kind: 'division'; w: number; rows: { name: string; numerator: number; result: number }[] }
   /** The student's vertex shader in place of the three products: its gl_Position for the point. */
@@ -41,7 +45,8 @@ function product(m: Mat4, input: number[], names: string[]): ProductRow[] {
 
 /**
  * The five stages for an object-space point p (with M's steps, the point
- * through them one by one too). Where the student's vertex
+ * through them one by one too; in a scene of parts, through its parents'
+ * frames up to the world's). Where the student's vertex
  * shader gave the point's clip coordinates (`shaderClip`, its gl_Position),
  * that one step stands for the three products, and the division and the
  * viewport act on what it gave.
@@ -51,6 +56,7 @@ export function workedSteps(
   p: readonly [number, number, number],
   shaderClip: ArrayLike<number> | null = null,
   modelingSteps: readonly ModelingStep[] = [],
+  scene: { parts: readonly Part[]; part: number } | null = null,
 ): WorkedStep[] {
   const object = [p[0], p[1], p[2], 1];
   const steps: WorkedStep[] = [];
@@ -73,6 +79,9 @@ export function workedSteps(
         input: object,
         rows: modeling,
         ...(modelingSteps.filter((s) => s.on !== false).length > 1 ? { through: throughSteps(modelingSteps, p) } : {}),
+        ...(scene && scene.parts[scene.part]!.parent !== null
+          ? { stack: throughStack(scene.parts, scene.part, p) }
+          : {}),
       },
       { kind: 'product', stage: 'viewing', symbol: 'M_world→view', input: world, rows: viewing },
       { kind: 'product', stage: 'projection', symbol: 'M_projection', input: view, rows: projection },

@@ -45,8 +45,8 @@ export interface VisualizerOptions {
   canvas: HTMLCanvasElement;
   elements: Record<Space, HTMLElement>;
   store: Store;
-  /** A vertex was clicked or tapped in a view. */
-  onPick(vertex: number): void;
+  /** A vertex was clicked or tapped in a view: its part and its number. */
+  onPick(hit: { part: number; vertex: number }): void;
   /** The theme: the views' colours and line widths follow it. */
   theme: ReadonlySignal<Theme>;
   /** The WebGL context was lost (true: nothing can be drawn until it is restored) or restored (false: drawn again). */

@@ -19,3 +19,15 @@ export function asksPartModels(query: string | null): boolean {
   const named = (id: ModelId) => q.get('model') === id || (q.get('parts') ?? '').includes(`~${id}~`);
   return PART_MODELS.some(named);
 }
+
+/** Whether a document names a part's model that has not loaded yet. */
+export function asksUnloadedPartModels(doc: unknown): boolean {
+  const parts = (doc as { parts?: unknown } | null)?.parts;
+  return (
+    Array.isArray(parts) &&
+    parts.some((p) => {
+      const m = (p as { model?: unknown } | null)?.model as ModelId;
+      return PART_MODELS.includes(m) && !modelReady(m);
+    })
+  );
+}

@@ -52,9 +52,12 @@ export const SessionPatchSchema = v.strictObject(
               ),
             ),
           ),
+          alone: v.optional(bool),
         },
         (i) =>
-          i.expected === 'never' ? 'is not a setting of the steps (selected, shown, reading, at)' : 'must be an object',
+          i.expected === 'never'
+            ? 'is not a setting of the steps (selected, shown, reading, at, alone)'
+            : 'must be an object',
       ),
     ),
   },

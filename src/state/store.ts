@@ -71,6 +71,8 @@ export interface StepsView {
   shown: boolean;
   reading: StepReading;
   at: number | null;
+  /** In a scene of parts: the part in hand also drawn by its own steps alone, as if it had no parent. */
+  alone?: boolean;
 }
 
 export interface Store {

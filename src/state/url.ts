@@ -341,8 +341,8 @@ export function encodeQuery(d: Doc): string {
     const s = p.write(d, def);
     if (s !== null) q.set(k, s);
   }
-  // Readable by hand: keep the commas, and the steps' ";" and "!".
-  return `?${q.toString().replace(/%2C/g, ',').replace(/%3B/g, ';').replace(/%21/g, '!').replace(/%7C/g, '|')}`;
+  // Readable by hand: keep the commas, the steps' ";" and "!", and the parts' "|" and "~".
+  return `?${q.toString().replace(/%2C/g, ',').replace(/%3B/g, ';').replace(/%21/g, '!').replace(/%7C/g, '|').replace(/%7E/g, '~')}`;
 }
 
 export interface DecodedLink {

@@ -4,6 +4,7 @@
  * never the app's own core), in the world view and in the camera's image,
  * its matrices and its vertices' traces the reference's, and its link.
  */
+import AxeBuilder from '@axe-core/playwright';
 import type { Page } from '@playwright/test';
 import { type mat4, vec4 } from 'gl-matrix';
 import { expect, ready, settle, surface, test } from './fixtures';
@@ -12,8 +13,11 @@ import { referenceMatrices, threeWorldOfParts, type PartLike, type StateLike } f
 const state = (app: Page) =>
   app.evaluate(() => window.pipeline.getState()) as unknown as Promise<StateLike & { parts: PartLike[]; part: number }>;
 
+/** m · (p, 1) by gl-matrix, in 64-bit floats (vec4.create() would be 32-bit). */
 const apply = (m: ArrayLike<number>, p: readonly number[]) =>
-  Array.from(vec4.transformMat4(vec4.create(), [p[0]!, p[1]!, p[2]!, 1], m as unknown as mat4));
+  Array.from(
+    vec4.transformMat4(new Float64Array(4) as unknown as vec4, [p[0]!, p[1]!, p[2]!, 1], m as unknown as mat4),
+  );
 
 /** The page point where a view shows a point of its space (its surface's `data-observer-from-space`). */
 async function pageMap(app: Page, space: string): Promise<(p: readonly number[]) => [number, number]> {
@@ -94,9 +98,8 @@ test('the solar system from the model menu: each body drawn where three.js’s s
   await app.evaluate(() => window.pipeline.undo());
   expect((await state(app)).parts).toHaveLength(1);
   await app.evaluate(() => window.pipeline.redo());
-  await settle(app);
+  await expect.poll(() => app.url()).toContain('parts=sun~sphere~-~');
   const url = app.url();
-  expect(url).toContain('parts=sun~sphere~-~');
   await app.goto(url);
   await ready(app);
   expect((await state(app)).parts).toEqual(s.parts);
@@ -112,3 +115,108 @@ test('a link whose parts go round in a circle is refused with its message; the r
   expect(s.parts).toHaveLength(1);
   expect(s.projection.perspective.near).toBe(2);
 });
+
+test('the parts card: choose a part to edit its steps, rename it, move it under another parent, remove one with what is under it; undo brings each back', async ({
+  app,
+}) => {
+  await app.goto('/');
+  await ready(app);
+  await app.selectOption('#model-select', 'scene:robot-arm');
+  const card = app.locator('.modeling-parts');
+  const picks = card.locator('.part-pick');
+  await expect(picks).toHaveCount(4);
+  await expect(card.locator('.parts-lesson')).toContainText('the forearm and the hand follow');
+  // The hand, chosen: the probe is its vertex, and its world point is three.js's.
+  await picks.filter({ hasText: /^hand/ }).click();
+  await expect(picks.filter({ hasText: /^hand/ })).toHaveAttribute('aria-pressed', 'true');
+  await expect(card.locator('.parts-stack')).toHaveText(/M_base · M_upper arm · M_forearm · M_hand/);
+  const probeWorld = async () => {
+    const s = await state(app);
+    const m = threeWorldOfParts(s.parts)[s.part]!;
+    const p = (await app.evaluate(() => window.pipeline.probe()))!;
+    apply(m, p.object).forEach((v, i) => expect(p.world[i]).toBeCloseTo(v, 9));
+  };
+  await settle(app);
+  await probeWorld();
+  // The worked arithmetic takes the vertex up the stack: the hand's frame, the forearm's, …, the world.
+  await expect(app.locator('.through-stack li')).toHaveCount(5);
+  await expect(app.locator('.through-stack li').last()).toContainText('the world');
+
+  // Its steps are the hand's: turning the forearm moves the hand (a child follows its parent).
+  await picks.filter({ hasText: /^forearm/ }).click();
+  await app.evaluate(() =>
+    window.pipeline.setState({
+      modeling: {
+        steps: [
+          { kind: 'translate', by: [0, 1, 0] },
+          { kind: 'rotate', axis: 'z', deg: -45 },
+        ],
+      },
+    }),
+  );
+  const moved = threeWorldOfParts((await state(app)).parts)[3]!;
+  const m = await app.evaluate(() => window.pipeline.matrices({ part: 3 })!.model);
+  m.forEach((row, i) => row.forEach((v, j) => expect(v).toBeCloseTo(moved[4 * j + i]!, 9)));
+
+  // Rename, with a bad name refused beside the field.
+  const name = card.locator('#part-name');
+  await name.fill('');
+  await name.press('Enter');
+  await expect(card.locator('#part-name-error')).toContainText('name must be 1 to 40 characters');
+  await name.fill('elbow');
+  await name.press('Enter');
+  await expect(card.locator('#part-name-error')).toBeHidden();
+  expect((await state(app)).parts[2]!.name).toBe('elbow');
+
+  // Move the hand under the base: it is placed in the base's frame now.
+  await picks.filter({ hasText: /^hand/ }).click();
+  await card.locator('#part-parent').selectOption({ label: 'base' });
+  let s = await state(app);
+  expect(s.parts[3]!.parent).toBe(0);
+  const under = threeWorldOfParts(s.parts)[3]!;
+  (await app.evaluate(() => window.pipeline.matrices()!.model)).forEach((row, i) =>
+    row.forEach((v, j) => expect(v).toBeCloseTo(under[4 * j + i]!, 9)),
+  );
+
+  // Remove the upper arm: the elbow goes with it (the hand, now the base's, stays), after a confirmation.
+  await picks.filter({ hasText: /^upper arm/ }).click();
+  await card.getByRole('button', { name: 'Remove…' }).click();
+  await expect(card.locator('.part-confirm')).toContainText('Remove “upper arm” and the part under it?');
+  await card.locator('.part-confirm').getByRole('button', { name: 'Remove', exact: true }).click();
+  s = await state(app);
+  expect(s.parts.map((p) => [p.name, p.parent])).toEqual([
+    ['base', null],
+    ['hand', 0],
+  ]);
+  await app.evaluate(() => window.pipeline.undo());
+  expect((await state(app)).parts.map((p) => p.name)).toEqual(['base', 'upper arm', 'elbow', 'hand']);
+  // (Choosing a part is a step too, as choosing a vertex is: two undos take back the choice and the move under the base.)
+  const undo = (n: number) => app.evaluate((n) => Array.from({ length: n }, () => window.pipeline.undo()), n);
+  await undo(2);
+  expect((await state(app)).parts[3]!.parent).toBe(2);
+  await undo(2);
+  s = await state(app);
+  expect(s.parts.map((p) => [p.name, p.parent])).toEqual([
+    ['base', null],
+    ['upper arm', 0],
+    ['forearm', 1],
+    ['hand', 2],
+  ]);
+});
+
+for (const theme of ['light', 'dark', 'projector'])
+  test(`axe finds nothing in the parts card and the world view of a scene of parts (${theme})`, async ({ app }) => {
+    await app.goto(`/?theme=${theme}`);
+    await ready(app);
+    await app.selectOption('#model-select', 'scene:car');
+    await expect(app.locator('.modeling-parts .part-pick')).toHaveCount(5);
+    await app.locator('.modeling-parts .part-pick').nth(2).click();
+    await app
+      .locator('.modeling-parts')
+      .getByRole('button', { name: /^Remove/ })
+      .click();
+    await settle(app);
+    const r = await new AxeBuilder({ page: app }).analyze();
+    expect(r.violations.map((v) => `${v.id}: ${v.nodes.slice(0, 3).map((n) => n.target.join(' '))}`)).toEqual([]);
+    await app.screenshot({ path: `test-results/parts-car-${theme}.png` });
+  });

@@ -6,6 +6,7 @@ import { computePipeline, pipelineOfPart } from '../../src/core/pipeline';
 import type { ModelingStep } from '../../src/core/modeling';
 import type { Problem } from '../../src/core/validate';
 import { PART_PRESETS } from '../../src/core/partPresets';
+import { freshName, subtreeOf, treeOrder, withoutSubtree } from '../../src/core/partTree';
 import { defaultDocument } from '../../src/state/document';
 import { createStore } from '../../src/state/store';
 import { decodeQuery, encodeQuery, applyLink, readParts, writeParts } from '../../src/state/url';
@@ -195,5 +196,40 @@ describe('the link carries a tree', () => {
     expect(s.doc.value.projection.perspective.near).toBe(2);
     expect(applyLink(s.setState, decodeQuery('?parts=a~kettle~-~none'))[0]!.message).toContain('the model must be');
     expect(applyLink(s.setState, decodeQuery('?parts=a~cube~x~none'))[0]!.message).toContain('parent');
+  });
+});
+
+describe('the parts card’s edits keep the tree a tree', () => {
+  const arm = PART_PRESETS.find((p) => p.id === 'robot-arm')!.parts;
+  const car = PART_PRESETS.find((p) => p.id === 'car')!.parts;
+  it('the tree’s order is depth first, each part under its parent', () => {
+    const parts = [...arm, { ...arm[0]!, name: 'second base', parent: null }, { ...arm[1]!, name: 'b', parent: 4 }];
+    expect(treeOrder(parts)).toEqual([
+      { index: 0, depth: 0 },
+      { index: 1, depth: 1 },
+      { index: 2, depth: 2 },
+      { index: 3, depth: 3 },
+      { index: 4, depth: 0 },
+      { index: 5, depth: 1 },
+    ]);
+  });
+  it('removing a part takes what is under it, renumbers the parents, and keeps each kept part where three.js puts it', () => {
+    const { parts, part } = withoutSubtree(arm, 1, 3);
+    expect(parts.map((p) => p.name)).toEqual(['base']);
+    expect(part).toBe(0);
+    const wheels = withoutSubtree(car, 2, 4);
+    expect(wheels.parts.map((p) => [p.name, p.parent])).toEqual([
+      ['car', null],
+      ['front left wheel', 0],
+      ['back left wheel', 0],
+      ['back right wheel', 0],
+    ]);
+    expect(wheels.part).toBe(3);
+    const before = threeWorldOfParts(car);
+    threeWorldOfParts(wheels.parts).forEach((m, i) => expectClose(m, before[[0, 1, 3, 4][i]!]!, 1e-12));
+    expect(subtreeOf(arm, 2)).toEqual([2, 3]);
+  });
+  it('a new part’s name is one no part has', () => {
+    expect(freshName([{ name: 'part 2' }, { name: 'x' }])).toBe('part 3');
   });
 });

@@ -204,6 +204,22 @@ describe('every parameter of the link', () => {
     ],
     ['vpdepth', '0.25,0.75', (d) => [d.viewport.near, d.viewport.far], [0.25, 0.75]],
     ['probe', '3', (d) => d.probe, 3],
+    [
+      'parts',
+      'a~cube~-~t1,0,0|b%20c~sphere~0~rz90;s0.5',
+      (d) => d.parts.map((p) => [p.name, p.model, p.parent, p.modeling.steps.length]),
+      [
+        ['a', 'cube', null, 1],
+        ['b c', 'sphere', 0, 2],
+      ],
+    ],
+    // (The part in hand needs a second part: the link names both.)
+    [
+      'part',
+      '1&parts=a~cube~-~none|b~cube~0~t1,0,0',
+      (d) => [d.part, d.model, d.modeling.steps.length],
+      [1, 'cube', 1],
+    ],
     ['shader', encodeURIComponent(WAVE), (d) => d.shader, WAVE],
   ];
 
@@ -236,6 +252,7 @@ describe('every parameter of the link', () => {
     // The fields of links from before the steps are read, and written as the steps.
     if (['t', 'rot', 'scale', 'M'].includes(key))
       expect([written.has(key), written.has('steps')]).toEqual([false, true]);
+    else if (key === 'part') expect(written.get(key)).toBe('1');
     else if (key !== 'aspect') expect(written.get(key)).toBe(decodeURIComponent(text));
     const b = createStore();
     applyLink(b.setState, decodeQuery(encodeQuery(a.doc.value)));

@@ -17,6 +17,8 @@ import type { TransformControls } from 'three/addons/controls/TransformControls.
 import { afterFirstFrameLoad } from '../firstFrame';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { PipelineParams } from '../../core/pipeline';
+import { identity } from '../../core/mat4';
+import { worldFromParentOf } from '../../core/parts';
 import { axisVector, isOn, trsOfSteps, type ModelingStep } from '../../core/modeling';
 import { partialProducts, stepSymbol, withStep } from '../../core/stepReadings';
 import { latestInTask } from '../../state/deferred';
@@ -182,13 +184,16 @@ export class ModelGizmo {
     p.position.set(0, 0, 0);
     p.quaternion.identity();
     p.scale.set(1, 1, 1);
-    const frame = new Matrix4();
+    // (In a scene of parts, the part's steps act in its parent's frame.)
+    const frame = new Matrix4().fromArray(
+      params.parts ? worldFromParentOf(params.parts, params.part ?? 0) : identity(),
+    );
     const c = this.controls;
     if (this.target?.kind === 'step') {
       const { index, step } = this.target;
       // The frame the step acts in: the product of the steps before it that are on.
       const before = partialProducts(steps.slice(0, index)).frames;
-      frame.fromArray(before[before.length - 1]!);
+      frame.multiply(new Matrix4().fromArray(before[before.length - 1]!));
       if (step.kind === 'translate') p.position.set(...step.by);
       else if (step.kind === 'scale') p.scale.set(...step.by);
       else if (step.kind === 'rotate') {

@@ -7,6 +7,7 @@
  */
 import { indexedPick } from '../pickIndexLoad';
 import { pickNearest, type PickTransform, screenProjector } from './picking';
+import type { ScreenProjector } from '../pickIndex';
 import { fitPerspective } from './fitObserver';
 import {
   BufferGeometry,
@@ -364,43 +365,50 @@ export abstract class SpaceView {
 
   /**
    * The vertex nearest to a point of the element (CSS pixels), within `radius`
-   * pixels, or null. Large models search a hierarchy of boxes (pickIndex.ts);
-   * the others, and large ones until their hierarchy is built, project every
-   * vertex in one loop over the typed array.
+   * pixels, and its part, or null. Large models search a hierarchy of boxes
+   * (pickIndex.ts); the others, and large ones until their hierarchy is built,
+   * project every vertex in one loop over the typed array. In a scene of
+   * parts, each part the view draws is searched, and the nearest hit wins.
    */
-  pick(x: number, y: number, radius: number): number | null {
+  pick(x: number, y: number, radius: number): { part: number; vertex: number } | null {
     const ctx = this.ctx;
     if (!ctx) return null;
     const rect = this.surface.getBoundingClientRect();
     this.content.updateMatrixWorld(true);
     this.camera.updateMatrixWorld(true);
-    const project = screenProjector(
-      this.pickTransform(ctx.pipeline),
-      this.observerFromSpace(new Matrix4()),
-      rect.width,
-      rect.height,
-    );
+    const projectorOf = (t: PickTransform) =>
+      screenProjector(t, this.observerFromSpace(new Matrix4()), rect.width, rect.height);
+    const hits: { part: number; vertex: number; d: number }[] = [];
+    const consider = (part: number, vertices: ArrayLike<number>, project: ScreenProjector, vertex: number | null) => {
+      const at = { x: 0, y: 0 };
+      if (vertex !== null && project(vertices[3 * vertex]!, vertices[3 * vertex + 1]!, vertices[3 * vertex + 2]!, at))
+        hits.push({ part, vertex, d: Math.hypot(at.x - x, at.y - y) });
+    };
+    const inHand = ctx.params.part ?? 0;
     // The student's shader placed the vertices from clip space on: each where the view shows its trace.
     const engine = shaderEngine();
     if (ctx.shaderClip && engine && this.spaceFromClip(ctx.pipeline)) {
       const shown = engine.shown(ctx.shaderClip, ctx.pipeline, ctx.model, (t) => this.pointOf(t));
-      return pickNearest(
-        shown,
-        screenProjector(
-          { m: identity(), divide: 'none' },
-          this.observerFromSpace(new Matrix4()),
-          rect.width,
-          rect.height,
-        ),
-        x,
-        y,
-        radius,
+      const project = projectorOf({ m: identity(), divide: 'none' });
+      consider(inHand, shown, project, pickNearest(shown, project, x, y, radius));
+    } else {
+      const project = projectorOf(this.pickTransform(ctx.pipeline));
+      const indexed = indexedPick(ctx.model);
+      const vertices = ctx.model.vertices;
+      consider(
+        inHand,
+        vertices,
+        project,
+        indexed ? indexed(vertices, project, x, y, radius) : pickNearest(vertices, project, x, y, radius),
       );
     }
-    const indexed = indexedPick(ctx.model);
-    return indexed
-      ? indexed(ctx.model.vertices, project, x, y, radius)
-      : pickNearest(ctx.model.vertices, project, x, y, radius);
+    if (this.drawsOtherParts())
+      for (const o of ctx.otherParts) {
+        const project = projectorOf(this.pickTransform(o.pipeline));
+        consider(o.index, o.model.vertices, project, pickNearest(o.model.vertices, project, x, y, radius));
+      }
+    hits.sort((a, b) => a.d - b.d);
+    return hits[0] ? { part: hits[0].part, vertex: hits[0].vertex } : null;
   }
 
   /** The labels follow the observer and the content; redraw them only when either changed. */

@@ -7,7 +7,7 @@
  */
 import type { Group } from 'three';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
-import type { Mat4 } from '../../core/mat4';
+import { multiply, type Mat4 } from '../../core/mat4';
 import { MAX_STEPS } from '../../core/modeling';
 import { shownPartials, stepsAt } from '../../core/stepReadings';
 import { modelOutline } from '../../core/outline';
@@ -38,10 +38,15 @@ export class StepGhosts {
   /** Draw the ghosts into `lines` (between its begin and commit). */
   draw(lines: LineSet, ctx: ViewContext): void {
     const { shown, reading, at } = ctx.steps;
+    // (A part's steps act in its parent's frame: each partial product is placed there.)
+    const inWorld = (m: Mat4) => multiply(ctx.pipeline.worldFromParent, m);
     const steps = ctx.params.modeling.steps;
     let used = 0;
-    const outline = shown || at !== null ? modelOutline(ctx.model) : [];
-    const put = (m: Mat4, text: string, strength: number, color: string, frame: boolean) => {
+    // (In a scene of parts, `alone` places the part in hand by its own steps too, without its parents: its M relative to its parent.)
+    const alone = ctx.steps.alone === true && (ctx.params.parts?.length ?? 1) > 1;
+    const outline = shown || at !== null || alone ? modelOutline(ctx.model) : [];
+    const put = (own: Mat4, text: string, strength: number, color: string, frame: boolean) => {
+      const m = inWorld(own);
       lines.segments(
         outline.map((p) => apply(m, p)),
         color,
@@ -64,17 +69,32 @@ export class StepGhosts {
         else put(g.matrix, g.symbol, 0.55, palette.step, reading === 'object');
       }
     if (now) put(now, nowName, 1, palette.step, reading === 'object');
+    if (alone) {
+      const own = ctx.pipeline.parentFromObject;
+      lines.segments(
+        outline.map((p) => apply(own, p)),
+        palette.step,
+        0.8,
+      );
+      this.frame(lines, own, 0.8);
+      const l = this.labels[used++];
+      if (l) {
+        setLabel(l, 'M_own alone', this.top(ctx.model, own));
+        l.visible = true;
+      }
+    }
     for (let i = used; i < this.labels.length; i++) this.labels[i]!.visible = false;
   }
 
   /** The corners of what the ghosts draw, in world space (for framing the view on them): empty while none are shown. */
   extent(ctx: ViewContext): P3[] {
     const { shown, reading, at } = ctx.steps;
-    if (!shown && at === null) return [];
+    if (!shown && at === null)
+      return ctx.steps.alone ? boundsCorners(ctx.model).map((c) => apply(ctx.pipeline.parentFromObject, c)) : [];
     const corners = boundsCorners(ctx.model);
     const ms = shownPartials(ctx.params.modeling.steps, reading).map((g) => g.matrix);
     if (at !== null) ms.push(stepsAt(ctx.params.modeling.steps, reading, at));
-    return ms.flatMap((m) => corners.map((c) => apply(m, c)));
+    return ms.flatMap((m) => corners.map((c) => apply(multiply(ctx.pipeline.worldFromParent, m), c)));
   }
 
   /** The frame of m: its x, y, z axes from its origin (unit length in the object's units). */

@@ -69,7 +69,7 @@ export class WorldView extends SpaceView {
     this.lines.segments([eye, target], palette.guide, 0.6);
     setLabel(this.eyeLabel, 'eye', eye);
     setLabel(this.targetLabel, 'target', target);
-    const wanted = ctx.steps.shown || ctx.steps.at !== null;
+    const wanted = ctx.steps.shown || ctx.steps.at !== null || (ctx.steps.alone === true && ctx.otherParts.length > 0);
     if (wanted && !this.ghosts && !this.ghostsLoading) {
       this.ghostsLoading = true;
       void import('./stepGhosts').then(({ StepGhosts }) => {

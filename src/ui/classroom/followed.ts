@@ -10,6 +10,7 @@
 import type { Signal } from '@preact/signals-core';
 import { type Display, patchDisplay } from '../../state/display';
 import { getSession, setSession } from '../../state/session';
+import { asksUnloadedPartModels, loadPartModels } from '../../state/partModels';
 import type { Store } from '../../state/store';
 import { TOUR } from '../panel/tour';
 import type { Question } from './classQuestion';
@@ -58,6 +59,8 @@ export const questionOf = (q: unknown): Question | null =>
     ? { id: (q as Question).id, revealed: (q as Question).revealed === true }
     : null;
 
+let followedCount = 0;
+
 /** A student's page takes the scene, the views, the session and the tour's step (a whole number the tour has; anything else closes it). */
 export function applyFollowed(
   store: Store,
@@ -65,7 +68,11 @@ export function applyFollowed(
   tour: Signal<number | null>,
   { doc, view, session, tour: step }: Followed,
 ): void {
-  store.setState(doc);
+  // (A scene of parts may need the parts' models, a chunk of their own: the scene is taken once they have come,
+  // unless the teacher's page has sent another meanwhile.)
+  const mine = ++followedCount;
+  if (asksUnloadedPartModels(doc)) void loadPartModels().then(() => mine === followedCount && store.setState(doc));
+  else store.setState(doc);
   const d = patchDisplay(display.peek(), view);
   if (d.ok) display.value = d.display;
   setSession(store, session);

@@ -93,11 +93,14 @@ export function createProbeTable(store: Store): HTMLElement {
     const line = store.model.value.objNumbering
       ? ` · line v ${(store.doc.value.probe + 1).toLocaleString('en-US')} of the file`
       : '';
+    // In a scene of parts, the vertex is the part in hand's.
+    const { parts, part } = store.doc.value;
+    const of = parts.length > 1 ? ` of ${parts[part]!.name}` : '';
     setText(
       which,
-      `of ${n.toLocaleString('en-US')} (0–${(n - 1).toLocaleString('en-US')})${line} · or click a vertex in any view`,
+      `of ${n.toLocaleString('en-US')} (0–${(n - 1).toLocaleString('en-US')})${of}${line} · or click a vertex in any view`,
     );
-    setText(said, `vertex ${store.doc.value.probe} of ${n} probed${line}`);
+    setText(said, `vertex ${store.doc.value.probe} of ${n}${of} probed${line}`);
     if (document.activeElement !== pick) setValue(pick, String(store.doc.value.probe));
     setAttr(pick, 'max', String(n - 1));
     const values: Record<Space, readonly number[] | null> = {

@@ -15,6 +15,7 @@ import { h, patchChildren, setFlag, setText, setValue } from '../dom';
 import { formatNumber } from '../format';
 import { createNumberField, type FieldSpec } from './numberField';
 import { createModelingSteps } from './modelingSteps';
+import { createModelingParts } from './modelingParts';
 
 type Doc = DocumentState;
 
@@ -93,7 +94,7 @@ export function parameterPanel(stage: EditableStage, store: Store): HTMLElement 
   const fields = (specs: FieldSpec[]) => specs.map((s) => createNumberField(store, s));
   switch (stage) {
     case 'modeling':
-      return createModelingSteps(store);
+      return h('div', { class: 'modeling-params' }, createModelingParts(store), createModelingSteps(store));
     case 'viewing': {
       const derived = h('table', {
         class: 'derived',

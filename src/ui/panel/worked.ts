@@ -89,6 +89,25 @@ export function renderStep(s: WorkedStep, n: number): HTMLElement {
           ),
         )
       : null,
+    s.stack
+      ? h(
+          'ol',
+          {
+            class: 'through-stack',
+            'aria-label': 'The point through the stack: its part’s frame, its parents’, the world',
+          },
+          ...s.stack.map((t, k) =>
+            h(
+              'li',
+              { 'data-frame': t.frame },
+              k === 0
+                ? `in ${t.frame}’s own frame: `
+                : `in ${t.frame === 'world' ? 'the world' : `${t.frame}’s frame`}: `,
+              h('b', {}, vec(t.point)),
+            ),
+          ),
+        )
+      : null,
     ...s.rows
       .filter((r) => !(s.stage === 'viewport' && r.name === 'w'))
       .map((r) =>
@@ -112,6 +131,7 @@ export function createWorkedArithmetic(store: Store): HTMLElement {
       vertexOf(store.model.value, i),
       given ? given.subarray(4 * i, 4 * i + 4) : null,
       store.doc.value.modeling.steps,
+      store.doc.value,
     );
   });
   const details = h(
