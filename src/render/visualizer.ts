@@ -135,7 +135,10 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
   const partGeometry = (m: Model): BufferGeometry => {
     if (m === geometryOf && geometry && !geometryClip) return geometry;
     let g = partGeometries.get(m);
-    if (!g) partGeometries.set(m, (g = modelGeometry(m)));
+    if (!g) {
+      g = modelGeometry(m);
+      partGeometries.set(m, g);
+    }
     return g;
   };
   // The views follow the store in the frame that draws them, once however many changes came before.

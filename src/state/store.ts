@@ -213,7 +213,10 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
     const d = doc.value,
       pl = pipeline.value;
     modelRevision.value;
-    if (d.parts.length === 1) return (lastOthers = []);
+    if (d.parts.length === 1) {
+      lastOthers = [];
+      return lastOthers;
+    }
     lastOthers = d.parts.flatMap((q, index) => {
       if (index === d.part) return [];
       const model = modelById(q.model),

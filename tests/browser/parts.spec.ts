@@ -51,6 +51,15 @@ async function colours(app: Page, space: string, points: [number, number][]) {
   );
 }
 
+/** Matrix rows the API gave against a column-major reference, to 9 decimals. */
+function expectMatrix(rows: readonly (readonly number[])[], want: ArrayLike<number>): void {
+  for (const [i, row] of rows.entries()) for (const [j, v] of row.entries()) expect(v).toBeCloseTo(want[4 * j + i]!, 9);
+}
+/** A point against its reference, to 9 decimals. */
+function expectPoint(got: readonly number[], want: readonly number[]): void {
+  for (const [i, v] of want.entries()) expect(got[i]).toBeCloseTo(v, 9);
+}
+
 const far = (a: number[], b: number[]) => Math.max(...a.map((v, i) => Math.abs(v - b[i]!))) > 40;
 
 test('the solar system from the model menu: each body drawn where three.js’s scene graph puts it, in the world view and in the camera’s image', async ({
@@ -81,16 +90,16 @@ test('the solar system from the model menu: each body drawn where three.js’s s
     ['screen', centres.map((c) => inScreen(windowOf(c)))],
   ] as const) {
     const got = await colours(app, space, at);
-    got.points.forEach((c, i) => expect(far(c, got.background), `${s.parts[i]!.name} in the ${space} view`).toBe(true));
+    for (const [i, c] of got.points.entries())
+      expect(far(c, got.background), `${s.parts[i]!.name} in the ${space} view`).toBe(true);
   }
   // The API: each part's M_object→world is three.js's matrixWorld, and a moon vertex's world point the reference's.
   for (const part of [0, 1, 2]) {
     const m = await app.evaluate((part) => window.pipeline.matrices({ part })!.model, part);
-    const want = worlds[part]!;
-    m.forEach((row, i) => row.forEach((v, j) => expect(v).toBeCloseTo(want[4 * j + i]!, 9)));
+    expectMatrix(m, worlds[part]!);
   }
   const moon = (await app.evaluate(() => window.pipeline.probe({ part: 2, vertex: 0 })))!;
-  apply(worlds[2]!, moon.object).forEach((v, i) => expect(moon.world[i]).toBeCloseTo(v, 9));
+  expectPoint(moon.world, apply(worlds[2]!, moon.object));
   expect(await app.evaluate(() => window.pipeline.probe({ part: 5, vertex: 0 }))).toBeNull();
   await app.screenshot({ path: 'test-results/parts-solar.png' });
 
@@ -134,7 +143,7 @@ test('the parts card: choose a part to edit its steps, rename it, move it under 
     const s = await state(app);
     const m = threeWorldOfParts(s.parts)[s.part]!;
     const p = (await app.evaluate(() => window.pipeline.probe()))!;
-    apply(m, p.object).forEach((v, i) => expect(p.world[i]).toBeCloseTo(v, 9));
+    expectPoint(p.world, apply(m, p.object));
   };
   await settle(app);
   await probeWorld();
@@ -156,7 +165,7 @@ test('the parts card: choose a part to edit its steps, rename it, move it under 
   );
   const moved = threeWorldOfParts((await state(app)).parts)[3]!;
   const m = await app.evaluate(() => window.pipeline.matrices({ part: 3 })!.model);
-  m.forEach((row, i) => row.forEach((v, j) => expect(v).toBeCloseTo(moved[4 * j + i]!, 9)));
+  expectMatrix(m, moved);
 
   // Rename, with a bad name refused beside the field.
   const name = card.locator('#part-name');
@@ -174,9 +183,7 @@ test('the parts card: choose a part to edit its steps, rename it, move it under 
   let s = await state(app);
   expect(s.parts[3]!.parent).toBe(0);
   const under = threeWorldOfParts(s.parts)[3]!;
-  (await app.evaluate(() => window.pipeline.matrices()!.model)).forEach((row, i) =>
-    row.forEach((v, j) => expect(v).toBeCloseTo(under[4 * j + i]!, 9)),
-  );
+  expectMatrix(await app.evaluate(() => window.pipeline.matrices().model), under);
 
   // Remove the upper arm: the elbow goes with it (the hand, now the base's, stays), after a confirmation.
   await picks.filter({ hasText: /^upper arm/ }).click();

@@ -220,7 +220,7 @@ export function threeWorldOfParts(parts: readonly PartLike[]): number[][] {
     o.matrix.fromArray(Array.from(glMatrixProduct(p.modeling.steps)));
     return o;
   });
-  parts.forEach((p, i) => (p.parent === null ? root : nodes[p.parent]!).add(nodes[i]!));
+  for (const [i, p] of parts.entries()) (p.parent === null ? root : nodes[p.parent]!).add(nodes[i]!);
   root.updateMatrixWorld(true);
   return nodes.map((o) => o.matrixWorld.toArray());
 }

@@ -47,7 +47,7 @@ describe('a part’s M_object→world is its parents’ product times its own', 
     fc.assert(
       fc.property(tree, (parts: Part[]) => {
         const reference = threeWorldOfParts(parts);
-        worldFromEachPart(parts).forEach((m, i) => expectClose(m, reference[i]!, 1e-9));
+        for (const [i, m] of worldFromEachPart(parts).entries()) expectClose(m, reference[i]!, 1e-9);
       }),
     );
   });
@@ -61,7 +61,8 @@ describe('a part’s M_object→world is its parents’ product times its own', 
         if (!r.ok) throw new Error(r.problems.map((e) => e.message).join(' '));
         expectClose(r.pipeline.worldFromObject, reference[i]!, 1e-9);
         // The part in hand's pipeline places every other part as three.js does.
-        preset.parts.forEach((_, j) => expectClose(pipelineOfPart(r.pipeline, j).worldFromObject, reference[j]!, 1e-9));
+        for (const j of preset.parts.keys())
+          expectClose(pipelineOfPart(r.pipeline, j).worldFromObject, reference[j]!, 1e-9);
       });
     }
   });
@@ -175,7 +176,8 @@ describe('the link carries a tree', () => {
       expect(applyLink(b.setState, decodeQuery(q))).toEqual([]);
       expect(b.doc.value.parts).toEqual(a.doc.value.parts);
       expect(b.doc.value.part).toBe(1);
-      b.pipeline.value.worldFromEachPart.forEach((m, i) => expectClose(m, threeWorldOfParts(preset.parts)[i]!, 1e-9));
+      for (const [i, m] of b.pipeline.value.worldFromEachPart.entries())
+        expectClose(m, threeWorldOfParts(preset.parts)[i]!, 1e-9);
     }
   });
 
@@ -226,7 +228,7 @@ describe('the parts card’s edits keep the tree a tree', () => {
     ]);
     expect(wheels.part).toBe(3);
     const before = threeWorldOfParts(car);
-    threeWorldOfParts(wheels.parts).forEach((m, i) => expectClose(m, before[[0, 1, 3, 4][i]!]!, 1e-12));
+    for (const [i, m] of threeWorldOfParts(wheels.parts).entries()) expectClose(m, before[[0, 1, 3, 4][i]!]!, 1e-12);
     expect(subtreeOf(arm, 2)).toEqual([2, 3]);
   });
   it('a new part’s name is one no part has', () => {

@@ -202,14 +202,19 @@ export abstract class SpaceView {
   /** Draw the scene's other parts, loading their drawing code the first time there are any. */
   private drawOtherParts(ctx: ViewContext): void {
     const others = this.drawsOtherParts() ? ctx.otherParts : [];
-    if (others.length && !this.parts && partsModule)
-      this.partsHolder.add((this.parts = new partsModule.PartsLayer(this.mode)));
-    else if (others.length && !partsModule)
-      void (partsLoading ??= import('./partsLayer').then((m) => (partsModule = m))).then(() => {
+    if (others.length && !this.parts && partsModule) {
+      this.parts = new partsModule.PartsLayer(this.mode);
+      this.partsHolder.add(this.parts);
+    } else if (others.length && !partsModule) {
+      partsLoading ??= import('./partsLayer').then((m) => {
+        partsModule = m;
+      });
+      void partsLoading.then(() => {
         if (this.disposed || !this.ctx) return;
         this.update(this.ctx);
         this.changed();
       });
+    }
     this.parts?.update(others, this.material, (q) => this.spaceFromObject(q), this.clipsOtherParts(ctx));
   }
   /** Whether the view draws the scene's other parts (the object view shows the part in hand alone, in its own frame). */

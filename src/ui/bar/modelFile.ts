@@ -9,7 +9,7 @@
 import type { ReadResult } from '../../render/modelFile';
 import { FILE_LIMITS, FILE_TYPES } from '../../render/modelFileLimits';
 import type { Store } from '../../state/store';
-import { h, setText } from '../dom';
+import { h } from '../dom';
 
 type Reader = (file: File) => Promise<ReadResult>;
 
@@ -41,10 +41,10 @@ export function createModelFileInput(store: Store, read: Reader, dropTarget: HTM
   open.addEventListener('click', () => input.click());
   // (What is done with a file, and said of it, comes in a chunk of its own when the first file does: modelFileRead.ts.)
   let reader: Promise<(file: File | undefined) => Promise<void>> | null = null;
-  const take = (file: File | undefined) =>
-    (reader ??= import('./modelFileRead').then((m) =>
-      m.fileReader({ store, read, input, open, text, dismiss, status }),
-    )).then((r) => r(file));
+  const take = (file: File | undefined) => {
+    reader ??= import('./modelFileRead').then((m) => m.fileReader({ store, read, input, open, text, dismiss, status }));
+    return reader.then((r) => r(file));
+  };
   input.addEventListener('change', () => void take(input.files?.[0]));
 
   // Drop a file on the views.

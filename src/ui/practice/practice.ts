@@ -20,6 +20,7 @@ import { encodePractice, exercisesOf, MAX_SEED, parsePractice, type PracticeSet 
 import { makeExercise, type Exercise } from '../../core/practice';
 import { practicePipeline } from '../../core/practiceScene';
 import { checkAnswer, type Answer, type Verdict } from '../../core/practiceCheck';
+import { LONE_PART_NAME } from '../../state/document';
 import type { Display } from '../../state/display';
 import type { Store } from '../../state/store';
 import { h, setFlag, setText } from '../dom';
@@ -166,6 +167,9 @@ export function createPractice(
     store.setState({
       ...params,
       model,
+      // (An exercise is its own scene: one part, unless its kind poses a tree; the parts the page had go.)
+      parts: params.parts ?? [{ name: LONE_PART_NAME, model, parent: null, modeling: params.modeling }],
+      part: params.part ?? 0,
       projection: {
         ...params.projection,
         aspectLinked: params.projection.perspective.aspect === params.viewport.width / params.viewport.height,
