@@ -23,6 +23,7 @@ export const CLASS_KINDS = [
   'setup',
   'after-step',
   'order',
+  'stack',
 ] as const;
 
 /** One student's latest answer, as the server passed it on, with the first (server/classroom.mjs). */
@@ -207,7 +208,7 @@ export function pictureOf(
     );
     return { kind: 'dots', dots, right: revealed ? [ex.expected![0]!, ex.expected![1]!] : null };
   }
-  if (ex.kind === 'compute' || ex.kind === 'depth' || ex.kind === 'after-step') {
+  if (ex.kind === 'compute' || ex.kind === 'depth' || ex.kind === 'after-step' || ex.kind === 'stack') {
     const parts = ex.expected!.map((right, k) => {
       const values = judged.flatMap((j) =>
         'numbers' in j.answer && Number.isFinite(j.answer.numbers[k]) ? [j.answer.numbers[k]!] : [],

@@ -4,7 +4,8 @@
  * null where the mistake cannot be made in a scene. Running them on an
  * exercise and naming the one an answer matches is src/core/mistakes.ts.
  */
-import { fromRows, identity, toRows, type Mat4, type Row4, type Rows } from './mat4';
+import { fromRows, identity, multiply, toRows, type Mat4, type Row4, type Rows } from './mat4';
+import { chainOf } from './parts';
 import type { Pipeline, PipelineParams } from './pipeline';
 import { STAGE_INFO, type Stage } from './spaces';
 import { isOn, worldFromObjectSteps } from './modeling';
@@ -29,6 +30,8 @@ export const MISTAKE_IDS = [
   'no-projection',
   'object-as-view',
   'steps-left-to-right',
+  'parent-left-out',
+  'stack-reversed',
 ] as const;
 export type MistakeId = (typeof MISTAKE_IDS)[number];
 
@@ -241,6 +244,33 @@ export const RULES: readonly Rule[] = [
       const on = params.modeling.steps.filter(isOn);
       if (on.length < 2) return null;
       const wrong = worldFromObjectSteps([...on].reverse());
+      const same = wrong.every((v, i) => Math.abs(v - c.worldFromObject[i]!) <= 1e-9 * (1 + Math.abs(v)));
+      return same ? null : { ...c, worldFromObject: wrong };
+    },
+  },
+  {
+    id: 'parent-left-out',
+    name: 'the parents’ matrices left out',
+    stage: 'modeling',
+    // A part's own steps taken for its whole M_object→world: M_own p, as if the part had no parent.
+    chain: (c, pl, params) =>
+      params.parts && params.parts[params.part ?? 0]?.parent != null
+        ? { ...c, worldFromObject: pl.parentFromObject }
+        : null,
+  },
+  {
+    id: 'stack-reversed',
+    name: 'parent and child multiplied in the wrong order',
+    stage: 'modeling',
+    // The stack multiplied child first: M_own · M_parent · … · M_root, where M_root · … · M_parent · M_own is right.
+    chain: (c, _pl, params) => {
+      const parts = params.parts,
+        part = params.part ?? 0;
+      if (!parts || parts[part]?.parent == null) return null;
+      const own = (i: number) => worldFromObjectSteps(i === part ? params.modeling.steps : parts[i]!.modeling.steps);
+      const wrong = chainOf(parts, part)
+        .reverse()
+        .reduce((m, i) => multiply(m, own(i)), identity());
       const same = wrong.every((v, i) => Math.abs(v - c.worldFromObject[i]!) <= 1e-9 * (1 + Math.abs(v)));
       return same ? null : { ...c, worldFromObject: wrong };
     },

@@ -211,6 +211,10 @@ export function mistakeMessage(m: Mistake, asked: Asked): string {
       return `It looks as if M_projection was left out: view coordinates are not clip coordinates. Without it w stays 1, so nothing shrinks with distance (${at}).`;
     case 'steps-left-to-right':
       return `It looks as if the steps of M_object→world were applied to the point in the order they are written, S₁ first. The last step acts first: read M = S₁ · … · Sₖ right to left, or left to right as each step moving the object’s own axes (${at}).`;
+    case 'parent-left-out':
+      return `It looks as if only the part’s own steps were applied. A part sits in its parent’s frame: its M_object→world is its parents’ matrices times its own, M_root · … · M_parent · M_own (${at}).`;
+    case 'stack-reversed':
+      return `It looks as if the part’s matrix and its parents’ were multiplied the wrong way round, the part’s own first. The parent’s matrix stands to the left, M = M_parent · M_own: the part’s own steps act on the point first, then its parent’s (${at}).`;
     case 'object-as-view':
       return `It looks as if only M_projection was applied, to the point as it is in object space: M_object→world and M_world→view act first (stages 1 and 2).`;
   }

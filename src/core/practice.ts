@@ -15,6 +15,7 @@ import { makeSetup, type Setup } from './practiceSetup';
 import { makeShaderFix, type ShaderFix } from './practiceShader';
 import { afterSteps, afterText, makeAfterStep, makeSteps, orderOptions, type AfterStep } from './practiceSteps';
 import { stepsProduct } from './symbolic';
+import { makeStack, stackText } from './practiceStack';
 import { vertexName } from './vertexName';
 import {
   type Level,
@@ -27,7 +28,7 @@ import {
   type Rng,
 } from './practiceScene';
 import type { MistakeId } from './mistakeRules';
-import { projectionMistakes } from './mistakes';
+import { mistakenAnswers, projectionMistakes } from './mistakes';
 import type { Stage } from './spaces';
 
 export const PRACTICE_KINDS = [
@@ -41,12 +42,13 @@ export const PRACTICE_KINDS = [
   'shader',
   'after-step',
   'order',
+  'stack',
 ] as const;
 export type PracticeKind = (typeof PRACTICE_KINDS)[number];
 
 /** The kinds answered in numbers (the answer fields, the check, a class's histograms). */
 export const asksNumbers = (k: PracticeKind): boolean =>
-  k === 'compute' || k === 'pixel' || k === 'depth' || k === 'after-step';
+  k === 'compute' || k === 'pixel' || k === 'depth' || k === 'after-step' || k === 'stack';
 /** The spaces a compute exercise asks for. */
 export const COMPUTE_SPACES = ['world', 'view', 'clip', 'ndc', 'screen'] as const;
 export type ComputeSpace = (typeof COMPUTE_SPACES)[number];
@@ -206,6 +208,7 @@ export function makeExercise(kind: PracticeKind, seed: number, level: Level, mod
   if (kind === 'repair' || kind === 'setup') return makeTask(kind, seed, level, model);
   if (kind === 'after-step') return makeAfterStepExercise(seed, level, model);
   if (kind === 'order') return makeOrderExercise(seed, level, model);
+  if (kind === 'stack') return makeStackExercise(seed, level, model);
   const scene = practiceScene(seed, level, model);
   const named = (k: number) => vertexName(modelById(scene.model), k);
   const pl = practicePipeline(scene);
@@ -325,6 +328,48 @@ function makeTask(kind: 'repair' | 'setup', seed: number, level: Level, model?: 
 
 /** The letter of the i-th matrix a which-matrix exercise offers (A, B, …), as the practice card and the class's bars name it. */
 export const matrixLetter = (i: number): string => String.fromCharCode(65 + i);
+
+/** The tolerance of a stack answer, per coordinate. */
+export const STACK_TOLERANCE = 0.01;
+
+/**
+ * The stack: the seed's scene with a chain of parts (practiceStack.ts), and a
+ * vertex of the last asked in the world. The seed's next trees are tried until
+ * the order of the stack, and the parents, change where the vertex lands (by
+ * 0.5 at least): otherwise neither mistake could be told from the answer.
+ */
+function makeStackExercise(seed: number, level: Level, model?: PracticeModel): Exercise {
+  const base = practiceScene(seed, level, model);
+  const m = modelById(base.model);
+  for (let attempt = 0; ; attempt++) {
+    const r = random(seed * 104729 + PRACTICE_KINDS.indexOf('stack') + attempt * 31);
+    const parts = makeStack(r, level, base.model);
+    const part = parts.length - 1;
+    const vertex = Math.floor(r() * vertexCount(m));
+    const p = vertexOf(m, vertex);
+    const params = { ...base.params, parts, part, modeling: parts[part]!.modeling };
+    const pl = practicePipeline({ model: base.model, params });
+    const t = trace(pl, p);
+    const world = t.world.slice(0, 3);
+    const wrong = mistakenAnswers(pl, params, p, { kind: 'compute', space: 'world' }, STACK_TOLERANCE).filter(
+      (w) => w.mistake.id === 'parent-left-out' || w.mistake.id === 'stack-reversed',
+    );
+    const apart = wrong.length === 2 && wrong.every((w) => Math.hypot(...w.answer.map((v, i) => v - world[i]!)) >= 0.5);
+    if (!apart && attempt < 20) continue;
+    const at = `(${p.map((v) => String(v).replace('-', '−')).join(', ')})`;
+    return {
+      kind: 'stack',
+      seed,
+      level,
+      scene: { model: base.model, params },
+      vertex,
+      trace: t,
+      expected: world,
+      tolerance: STACK_TOLERANCE,
+      prompt: `${stackText(parts)} Where is ${vertexName(m, vertex)} of ${parts[part]!.name}, p = ${at} in its own frame, in the world? Its coordinates (x, y, z), each to ±${STACK_TOLERANCE}.`,
+    };
+  }
+}
 
 /** The tolerance of an after-step answer, per coordinate. */
 export const AFTER_STEP_TOLERANCE = 0.01;

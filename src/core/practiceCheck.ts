@@ -52,7 +52,7 @@ export function answerParts(ex: Pick<Exercise, 'kind' | 'space'>): { name: strin
       ? PART_NAMES[ex.space!]
       : ex.kind === 'pixel'
         ? ['x', 'y']
-        : ex.kind === 'after-step'
+        : ex.kind === 'after-step' || ex.kind === 'stack'
           ? ['x', 'y', 'z']
           : ['depth'];
   const inPixels = ex.kind === 'pixel' || (ex.kind === 'compute' && ex.space === 'screen');
@@ -94,13 +94,18 @@ export function checkNumbers(
   };
 }
 
+/** The mistakes of the stack (mistakeRules.ts). */
+const STACK_MISTAKES: ReadonlySet<string> = new Set(['parent-left-out', 'stack-reversed']);
+
 /** What a numbers exercise asks, as the library of mistakes reads it. */
 const askedOf = (ex: Exercise): Asked =>
   ex.kind === 'compute'
     ? { kind: 'compute', space: ex.space! }
-    : ex.kind === 'pixel'
-      ? { kind: 'pixel' }
-      : { kind: 'depth' };
+    : ex.kind === 'stack'
+      ? { kind: 'compute', space: 'world' }
+      : ex.kind === 'pixel'
+        ? { kind: 'pixel' }
+        : { kind: 'depth' };
 
 /**
  * A wrong answer in numbers, held against the library of mistakes on the
@@ -127,6 +132,8 @@ function numbersVerdict(ex: Exercise, got: readonly number[]): Verdict {
     got,
   );
   if (found.length === 0) return v;
+  // (A stack question names the stack's own mistakes first, where another would give the same numbers.)
+  if (ex.kind === 'stack') found.sort((a, b) => Number(!STACK_MISTAKES.has(a.id)) - Number(!STACK_MISTAKES.has(b.id)));
   const mistakes = found.map((m) => ({ id: m.id, name: m.name, stage: m.stage }));
   const also =
     found.length > 1

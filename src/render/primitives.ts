@@ -3,6 +3,7 @@
  * rewritten when the pipeline changes, text labels (CSS2D, crisp at any
  * size), the model's geometry, and the axes triad.
  */
+import type { ClippedMesh } from '../core/clipMesh';
 import {
   BufferAttribute,
   BufferGeometry,
@@ -347,4 +348,13 @@ export function sphereOf(pts: readonly P3[]): { center: P3; radius: number } {
     }
   const center: P3 = [(lo[0]! + hi[0]!) / 2, (lo[1]! + hi[1]!) / 2, (lo[2]! + hi[2]!) / 2];
   return { center, radius: Math.hypot(hi[0]! - lo[0]!, hi[1]! - lo[1]!, hi[2]! - lo[2]!) / 2 };
+}
+
+/** The geometry of a mesh clipped on the CPU (core/clipMesh.ts), divided into NDC: its positions, face colours and texture coordinates. */
+export function clippedGeometry(c: ClippedMesh): BufferGeometry {
+  const g = new BufferGeometry();
+  g.setAttribute('position', new BufferAttribute(c.ndc, 3));
+  g.setAttribute('faceColor', new BufferAttribute(c.colors, 3));
+  if (c.uvs) g.setAttribute('uv', new BufferAttribute(c.uvs, 2));
+  return g;
 }

@@ -495,3 +495,12 @@ export async function qrText(page: Page, qr: Locator): Promise<string | null> {
   }, png.toString('base64'));
   return decodeQR({ width: image.width, height: image.height, data: Uint8Array.from(image.data) });
 }
+
+/** A screenshot of the page without the views' labels (the probe's marker is one), once the views are still. */
+export async function shotWithoutLabels(page: Page): Promise<Buffer> {
+  const hide = await page.addStyleTag({ content: '.view-labels { visibility: hidden !important; }' });
+  await settle(page);
+  const png = await page.screenshot();
+  await hide.evaluate((el) => (el as HTMLElement).remove());
+  return png;
+}

@@ -7,7 +7,7 @@
 import AxeBuilder from '@axe-core/playwright';
 import type { Page } from '@playwright/test';
 import { type mat4, vec4 } from 'gl-matrix';
-import { expect, ready, settle, surface, test } from './fixtures';
+import { expect, ready, settle, shotWithoutLabels, surface, test } from './fixtures';
 import { referenceMatrices, threeWorldOfParts, type PartLike, type StateLike } from './reference';
 
 const state = (app: Page) =>
@@ -32,10 +32,7 @@ async function pageMap(app: Page, space: string): Promise<(p: readonly number[])
 
 /** The colour of each page point in a screenshot with the labels hidden, and the view's background (its corner). */
 async function colours(app: Page, space: string, points: [number, number][]) {
-  const hide = await app.addStyleTag({ content: '.view-labels { visibility: hidden !important; }' });
-  await settle(app);
-  const png = await app.screenshot();
-  await hide.evaluate((e) => (e as HTMLElement).remove());
+  const png = await shotWithoutLabels(app);
   const rect = (await surface(app, space).boundingBox())!;
   return app.evaluate(
     async ({ b64, points, corner }) => {

@@ -13,6 +13,10 @@ import { decodeQuery, encodeQuery, applyLink, readParts, writeParts } from '../.
 import { loadPartModels } from '../../src/state/partModels';
 import { glMatrixProduct, threeWorldOfParts } from '../browser/reference';
 import { expectClose } from './helpers';
+import { makeExercise } from '../../src/core/practice';
+import { checkAnswer } from '../../src/core/practiceCheck';
+import { LEVELS } from '../../src/core/practiceScene';
+import { modelById, vertexOf } from '../../src/core/models';
 
 beforeAll(() => loadPartModels());
 
@@ -233,5 +237,84 @@ describe('the parts card’s edits keep the tree a tree', () => {
   });
   it('a new part’s name is one no part has', () => {
     expect(freshName([{ name: 'part 2' }, { name: 'x' }])).toBe('part 3');
+  });
+});
+
+describe('practice, the stack: a child part’s vertex in the world', () => {
+  const seeds = fc.integer({ min: 0, max: 4294967295 });
+  const levels = fc.constantFrom(...LEVELS);
+  /** The reference's three answers for the posed vertex: three.js's matrixWorld, the part's own steps alone, and the stack child first (gl-matrix). */
+  const answers = (ex: ReturnType<typeof makeExercise>) => {
+    const parts = ex.scene.params.parts!;
+    const p = vertexOf(modelById(ex.scene.model), ex.vertex);
+    const at = (m: ArrayLike<number>) =>
+      [0, 1, 2].map((i) => m[i]! * p[0] + m[4 + i]! * p[1] + m[8 + i]! * p[2] + m[12 + i]!);
+    const own = parts.map((q) => glMatrixProduct(q.modeling.steps));
+    const reversed = [...own].reverse().reduce((m, x) => mat4.multiply(new Float64Array(16), m, x), mat4.create());
+    return {
+      right: at(threeWorldOfParts(parts)[parts.length - 1]!),
+      alone: at(own[own.length - 1]!),
+      reversed: at(reversed),
+    };
+  };
+
+  it('the expected answer is three.js’s matrixWorld of the posed tree times the vertex; the tree is a chain of 2 (3 from level 3)', () => {
+    fc.assert(
+      fc.property(seeds, levels, (seed, level) => {
+        const ex = makeExercise('stack', seed, level);
+        const parts = ex.scene.params.parts!;
+        expect(parts).toHaveLength(level >= 3 ? 3 : 2);
+        expect(ex.scene.params.part).toBe(parts.length - 1);
+        const { right } = answers(ex);
+        for (let i = 0; i < 3; i++) expect(Math.abs(ex.expected![i]! - right[i]!)).toBeLessThan(1e-9);
+        expect(checkAnswer(ex, { numbers: right.map((v) => v + 0.004) }).correct).toBe(true);
+        expect(checkAnswer(ex, { numbers: right.map((v) => v + 0.02) }).correct).toBe(false);
+      }),
+      { numRuns: 200 },
+    );
+  });
+
+  it('the parents left out, and the stack multiplied child first, are named; the message holds no number of the answer', () => {
+    let alone = 0,
+      reversed = 0;
+    fc.assert(
+      fc.property(seeds, levels, (seed, level) => {
+        const ex = makeExercise('stack', seed, level);
+        const a = answers(ex);
+        const far = (q: number[]) => q.some((v, i) => Math.abs(v - a.right[i]!) > 0.05);
+        const shown = (v: number) => String(Number(v.toFixed(2)) + 0).replace('-', '−');
+        for (const [given, id] of [
+          [a.alone, 'parent-left-out'],
+          [a.reversed, 'stack-reversed'],
+        ] as const) {
+          if (!far(given)) continue;
+          const v = checkAnswer(ex, { numbers: given });
+          expect(v.correct).toBe(false);
+          expect(v.mistakes.map((m) => m.id)).toContain(id);
+          expect(['parent-left-out', 'stack-reversed']).toContain(v.mistake?.id);
+          // (Stage numbers are the message's own: "stage 1".)
+          const words = v.message.replace(/stages? [\d, andto]+/g, '');
+          for (const x of a.right) if (Math.abs(x) > 1.5) expect(words).not.toContain(shown(x));
+          if (id === 'parent-left-out') alone++;
+          else reversed++;
+        }
+      }),
+      { numRuns: 200 },
+    );
+    expect(alone).toBeGreaterThan(150);
+    expect(reversed).toBeGreaterThan(150);
+  });
+
+  it('by hand: the arm T(2, 0, 0) on a base turned Rz(90°) has its origin at (0, 2, 0) in the world', () => {
+    const base = makeExercise('stack', 1, 1);
+    const parts = [
+      { name: 'base', model: 'cube', parent: null, modeling: { steps: [{ kind: 'rotate', axis: 'z', deg: 90 }] } },
+      { name: 'arm', model: 'cube', parent: 0, modeling: { steps: [{ kind: 'translate', by: [2, 0, 0] }] } },
+    ] as Part[];
+    const world = threeWorldOfParts(parts)[1]!;
+    expectClose([world[12]!, world[13]!, world[14]!], [0, 2, 0], 1e-12);
+    const r = computePipeline({ ...base.scene.params, parts, part: 1, modeling: parts[1]!.modeling });
+    expect(r.ok).toBe(true);
+    if (r.ok) expectClose(r.pipeline.worldFromObject, world, 1e-12);
   });
 });

@@ -2,11 +2,11 @@
  * NDC: the model after the perspective division (x, y, z) / w, done on the
  * GPU, inside the box [−1, 1]³ ([−1, 1]² × [0, 1] under the [0, 1] depth range).
  */
-import { BufferAttribute, BufferGeometry, Mesh, PerspectiveCamera } from 'three';
+import { BufferGeometry, Mesh, PerspectiveCamera } from 'three';
 import { identity, type Mat4 } from '../../core/mat4';
 import type { Pipeline, Trace } from '../../core/pipeline';
 import { BOX_EDGES, ndcCorners } from '../../core/volume';
-import { Dots, Triad, UNIT, boxSegments, type P3 } from '../primitives';
+import { Dots, Triad, UNIT, boxSegments, clippedGeometry, type P3 } from '../primitives';
 import { palette } from '../theme';
 import { bindGlFromShown, createModelMaterial } from '../modelMaterial';
 import type { ClippedMesh } from '../../core/clipMesh';
@@ -66,11 +66,7 @@ export class NdcView extends SpaceView {
       if (c !== this.shownClip) {
         this.shownClip = c;
         this.clippedMesh.geometry.dispose();
-        const g = new BufferGeometry();
-        g.setAttribute('position', new BufferAttribute(c.ndc, 3));
-        g.setAttribute('faceColor', new BufferAttribute(c.colors, 3));
-        if (c.uvs) g.setAttribute('uv', new BufferAttribute(c.uvs, 2));
-        this.clippedMesh.geometry = g;
+        this.clippedMesh.geometry = clippedGeometry(c);
       }
       this.clippedMaterial.uniforms.checker.value = u.checker.value;
       this.clippedMaterial.uniforms.displayFromSpace.value.copy(u.displayFromSpace.value);

@@ -5,13 +5,13 @@
  * map for that part's pipeline. The materials share the view's shader
  * program: more parts are more draw calls, not more programs.
  */
-import { BufferAttribute, BufferGeometry, Group, Mesh, Points } from 'three';
+import { BufferGeometry, Group, Mesh, Points } from 'three';
 import type { Mat4 } from '../../core/mat4';
 import type { Model } from '../../core/models';
 import type { Pipeline } from '../../core/pipeline';
 import type { ClippedMesh } from '../../core/clipMesh';
 import { bindGlFromShown, createModelMaterial, type ModelMaterial, type ModelMode } from '../modelMaterial';
-import { label, setLabel, type LineSet, type P3 } from '../primitives';
+import { clippedGeometry, label, setLabel, type LineSet, type P3 } from '../primitives';
 import { palette } from '../theme';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { ViewContext } from './spaceView';
@@ -115,11 +115,7 @@ export class PartsLayer extends Group {
     if (c !== item.shownClip) {
       item.shownClip = c;
       item.clippedMesh.geometry.dispose();
-      const g = new BufferGeometry();
-      g.setAttribute('position', new BufferAttribute(c.ndc, 3));
-      g.setAttribute('faceColor', new BufferAttribute(c.colors, 3));
-      if (c.uvs) g.setAttribute('uv', new BufferAttribute(c.uvs, 2));
-      item.clippedMesh.geometry = g;
+      item.clippedMesh.geometry = clippedGeometry(c);
     }
     const u = item.clippedMaterial!.uniforms;
     u.checker.value = from.uniforms.checker.value;

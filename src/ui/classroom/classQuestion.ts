@@ -54,6 +54,7 @@ const KIND_NAMES: Record<(typeof CLASS_KINDS)[number], string> = {
   setup: 'Set up a scene',
   'after-step': 'Where a vertex is after a step',
   order: 'Which order of the steps',
+  stack: 'A child part’s vertex in the world',
 };
 
 /** A student's answer as the server tells it (server/classroom.mjs): the latest, the first, and how many tries. */

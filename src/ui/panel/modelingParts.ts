@@ -150,7 +150,6 @@ export function createModelingParts(store: Store): HTMLElement {
             type: 'button',
             class: 'part-pick',
             'aria-pressed': String(index === part),
-            style: `--depth: ${depth}`,
           },
           h('span', { class: 'part-name' }, p.name),
           ' ',
@@ -161,6 +160,8 @@ export function createModelingParts(store: Store): HTMLElement {
             `, ${p.parent === null ? 'in the world' : `in ${parts[p.parent]!.name}’s frame`}`,
           ),
         );
+        // (Set through the CSSOM: the page's Content-Security-Policy refuses style attributes.)
+        pick.style.setProperty('--depth', String(depth));
         pick.addEventListener('click', () => choose(index));
         return h('li', {}, pick);
       }),

@@ -305,7 +305,14 @@ export function createPractice(
     // Where after a step: the steps asked about, one by one (the last first); any other kind: the whole chain.
     const steps = ex.afterStep
       ? stepProducts(ex.afterStep.steps, ex.afterStep.from, p)
-      : workedSteps(practicePipeline(scene), p);
+      : workedSteps(
+          practicePipeline(scene),
+          p,
+          null,
+          scene.params.modeling.steps,
+          // (The stack: the vertex up through its parents' frames, one by one, in the modeling step.)
+          scene.params.parts ? { parts: scene.params.parts, part: scene.params.part ?? 0 } : null,
+        );
     const shown = hints.children.length;
     if (shown >= steps.length) return void setText(verdict, 'Every step is shown.');
     hints.append(renderStep(steps[shown]!, shown + 1));

@@ -23,6 +23,7 @@ const KIND_TEXT: Record<PracticeKind, string> = {
   shader: 'fix a vertex shader with one line wrong',
   'after-step': 'where a vertex is after the last steps of M',
   order: 'which order of the steps made the picture',
+  stack: 'where a child part’s vertex is in the world, through its parents',
 };
 const LEVEL_TEXT: Record<Level, string> = {
   1: '1 · one stage, round numbers',
