@@ -10,7 +10,7 @@
 import type { Browser, Page } from '@playwright/test';
 import { test, expect, appIn, ready, settle, shot, qrText } from './fixtures';
 import { freshDir, startProcess } from '../unit/classroomProcess';
-import { referenceTrace, type StateLike } from './reference';
+import { referenceTrace, threeWorldOfParts, type PartLike, type StateLike } from './reference';
 import { makeExercise } from '../../src/core/practice';
 import { modelById, vertexOf, type ModelId } from '../../src/core/models';
 
@@ -881,6 +881,42 @@ test('students follow the teacher’s steps and how the world view shows them, a
       makeExercise(q.split(':')[0] as 'order', 5, 2).prompt,
     );
   }
+  for (const p of [teacher, student]) expect(p.errors).toEqual([]);
+  await Promise.all([teacher.close(), student.close()]);
+});
+
+test('students follow a scene of parts: the tree, the part in hand and a part’s edit come to every page; a class is asked the stack', async ({
+  browser,
+}) => {
+  const { teacher, t, joinUrl } = await classStarted(browser);
+  const student = await appIn(browser, { baseURL: CLASS });
+  await student.page.goto(joinUrl);
+  await ready(student.page);
+  await expect(student.page.locator('details.class-card .class-status')).toHaveText('In the class.');
+  // The car comes from the model menu: its models are a chunk the student's page loads before it takes the scene.
+  await t.selectOption('#model-select', 'scene:car');
+  const parts = () => student.page.evaluate(() => window.pipeline.getState().parts.map((p) => [p.name, p.parent]));
+  await expect.poll(parts).toEqual([
+    ['car', null],
+    ['front left wheel', 0],
+    ['front right wheel', 0],
+    ['back left wheel', 0],
+    ['back right wheel', 0],
+  ]);
+  // The teacher moves the car: the student's wheels follow, where three.js puts them.
+  expect(
+    await t.evaluate(() =>
+      window.pipeline.setState({ part: 0, modeling: { steps: [{ kind: 'translate', by: [1, 0.45, 0] }] } }),
+    ),
+  ).toEqual({ ok: true });
+  await expect.poll(() => student.page.evaluate(() => window.pipeline.getState().part)).toBe(0);
+  const s = (await student.page.evaluate(() => window.pipeline.getState())) as unknown as { parts: PartLike[] };
+  await expect
+    .poll(() => student.page.evaluate(() => window.pipeline.matrices({ part: 2 })!.model[0]![3]))
+    .toBeCloseTo(threeWorldOfParts(s.parts)[2]![12]!, 9);
+  expect(threeWorldOfParts(s.parts)[2]![12]).toBeCloseTo(2, 9);
+  await t.evaluate(() => window.pipeline.classroom!.ask('stack:5:2'));
+  await expect(student.page.locator('.practice-prompt')).toHaveText(makeExercise('stack', 5, 2).prompt);
   for (const p of [teacher, student]) expect(p.errors).toEqual([]);
   await Promise.all([teacher.close(), student.close()]);
 });

@@ -224,3 +224,18 @@ for (const theme of ['light', 'dark', 'projector'])
     expect(r.violations.map((v) => `${v.id}: ${v.nodes.slice(0, 3).map((n) => n.target.join(' '))}`)).toEqual([]);
     await app.screenshot({ path: `test-results/parts-car-${theme}.png` });
   });
+
+test('an embed draws the tree its link names, each part’s name at its frame in the world view', async ({ app }) => {
+  await app.goto('/?embed=1&views=world,screen&parts=sun~sphere~-~ry0|earth~sphere~0~ry40;t3.5,0,0;s0.4&part=1');
+  await ready(app);
+  await settle(app);
+  await expect(app.locator('.label.part-name:visible')).toHaveText(['sun', 'earth']);
+  const s = await state(app);
+  expect(s.part).toBe(1);
+  // The earth's name sits at its frame's origin, where three.js puts it, through the view's own map.
+  const earth = apply(threeWorldOfParts(s.parts)[1]!, [0, 0, 0]);
+  const [x, y] = (await pageMap(app, 'world'))(earth);
+  const box = (await app.locator('.label.part-name', { hasText: 'earth' }).boundingBox())!;
+  expect(Math.abs(box.x + box.width / 2 - x)).toBeLessThan(box.width);
+  expect(Math.abs(box.y + box.height / 2 - y)).toBeLessThan(3 * box.height);
+});

@@ -223,7 +223,14 @@ describe('the diagnosis', () => {
 });
 
 describe('the practice verdicts (checkAnswer) on seeded exercises', () => {
-  const kinds = ['compute', 'pixel', 'depth'] as const;
+  // (The stack asks a part's world coordinates: its own mistakes, the parents left out and the stack child first, come up there.)
+  const kinds = ['compute', 'pixel', 'depth', 'stack'] as const;
+  const askedOf = (ex: ReturnType<typeof makeExercise>): Asked =>
+    ex.kind === 'compute'
+      ? { kind: 'compute', space: ex.space! }
+      : ex.kind === 'stack'
+        ? { kind: 'compute', space: 'world' }
+        : { kind: ex.kind as 'pixel' | 'depth' };
   it('a student who makes any mistake the library has is told which one (its id among those named), and is not right', () => {
     let told = 0;
     const seen = new Set<string>();
@@ -234,7 +241,7 @@ describe('the practice verdicts (checkAnswer) on seeded exercises', () => {
         fc.constantFrom(...kinds),
         (seed, level, kind) => {
           const ex = makeExercise(kind, seed, level);
-          const asked: Asked = kind === 'compute' ? { kind, space: ex.space! } : { kind };
+          const asked = askedOf(ex);
           for (const { mistake, answer } of mistakenAnswers(
             practicePipeline(ex.scene),
             ex.scene.params,
@@ -272,7 +279,7 @@ describe('the practice verdicts (checkAnswer) on seeded exercises', () => {
             practicePipeline(ex.scene),
             ex.scene.params,
             ex.trace.object.slice(0, 3) as [number, number, number],
-            kind === 'compute' ? { kind, space: ex.space! } : { kind },
+            askedOf(ex),
             ex.tolerance!,
           ).map((m) => m.answer);
           for (const got of [ex.expected!.map((v, i) => v + nudge[i]!), ...mistaken]) {
