@@ -909,7 +909,9 @@ test('students follow a scene of parts: the tree, the part in hand and a part’
       window.pipeline.setState({ part: 0, modeling: { steps: [{ kind: 'translate', by: [1, 0.45, 0] }] } }),
     ),
   ).toEqual({ ok: true });
-  await expect.poll(() => student.page.evaluate(() => window.pipeline.getState().part)).toBe(0);
+  await expect
+    .poll(() => student.page.evaluate(() => window.pipeline.getState().parts[0]!.modeling.steps))
+    .toEqual([{ kind: 'translate', by: [1, 0.45, 0] }]);
   const s = (await student.page.evaluate(() => window.pipeline.getState())) as unknown as { parts: PartLike[] };
   await expect
     .poll(() => student.page.evaluate(() => window.pipeline.matrices({ part: 2 })!.model[0]![3]))

@@ -391,6 +391,7 @@ test('practice without a link: the panel’s folded card makes a set (kinds, how
     'vertex shader',
     'after the last steps',
     'which order of the steps',
+    'child part’s vertex',
   ]) {
     await card.getByRole('checkbox', { name: new RegExp(kind) }).focus();
     await app.keyboard.press('Space');
@@ -596,6 +597,7 @@ test('practice on the student’s own OBJ: the vertex asked for is the file’s 
     'vertex shader',
     'after the last steps',
     'which order of the steps',
+    'child part’s vertex',
   ]) {
     await launch.getByRole('checkbox', { name: new RegExp(kind) }).focus();
     await app.keyboard.press('Space');

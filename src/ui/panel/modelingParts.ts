@@ -64,6 +64,11 @@ export function createModelingParts(store: Store): HTMLElement {
     alone.checked = store.steps.value.alone === true;
   });
 
+  // One listener for the tree's buttons, which are made anew as the tree changes.
+  list.addEventListener('click', (e) => {
+    const pick = (e.target as HTMLElement).closest<HTMLElement>('.part-pick');
+    if (pick?.dataset.part) choose(Number(pick.dataset.part));
+  });
   const doc = () => store.doc.peek();
   const setParts = (parts: Parts, part: number) => store.setState({ parts, part });
   const choose = (i: number) => {
@@ -136,36 +141,41 @@ export function createModelingParts(store: Store): HTMLElement {
   const sameTree = (a: readonly Part[], b: Parts) =>
     a.length === b.length && a.every((p, i) => p.name === b[i]!.name && p.parent === b[i]!.parent);
 
+  let listed = '';
   panelEffect(() => {
     const d = store.doc.value;
     const { parts, part } = d;
     const inHand = parts[part]!;
-    // The tree: each part under its parent, the part in hand pressed.
-    list.replaceChildren(
-      ...treeOrder(parts).map(({ index, depth }) => {
-        const p = parts[index]!;
-        const pick = h(
-          'button',
-          {
-            type: 'button',
-            class: 'part-pick',
-            'aria-pressed': String(index === part),
-          },
-          h('span', { class: 'part-name' }, p.name),
-          ' ',
-          h('span', { class: 'part-model' }, MODEL_TITLES[p.model]),
-          h(
-            'span',
-            { class: 'visually-hidden' },
-            `, ${p.parent === null ? 'in the world' : `in ${parts[p.parent]!.name}’s frame`}`,
-          ),
-        );
-        // (Set through the CSSOM: the page's Content-Security-Policy refuses style attributes.)
-        pick.style.setProperty('--depth', String(depth));
-        pick.addEventListener('click', () => choose(index));
-        return h('li', {}, pick);
-      }),
-    );
+    // The tree: each part under its parent, the part in hand pressed (made anew only when it reads otherwise).
+    const shown = JSON.stringify([parts.map((p) => [p.name, p.model, p.parent]), part]);
+    if (shown !== listed) {
+      listed = shown;
+      list.replaceChildren(
+        ...treeOrder(parts).map(({ index, depth }) => {
+          const p = parts[index]!;
+          const pick = h(
+            'button',
+            {
+              type: 'button',
+              class: 'part-pick',
+              'aria-pressed': String(index === part),
+            },
+            h('span', { class: 'part-name' }, p.name),
+            ' ',
+            h('span', { class: 'part-model' }, MODEL_TITLES[p.model]),
+            h(
+              'span',
+              { class: 'visually-hidden' },
+              `, ${p.parent === null ? 'in the world' : `in ${parts[p.parent]!.name}’s frame`}`,
+            ),
+          );
+          // (Set through the CSSOM: the page's Content-Security-Policy refuses style attributes.)
+          pick.style.setProperty('--depth', String(depth));
+          pick.dataset.part = String(index);
+          return h('li', {}, pick);
+        }),
+      );
+    }
     if (document.activeElement !== name) setValue(name, inHand.name);
     // A parent is an earlier part (never one under this one: those all come later).
     parent.replaceChildren(
