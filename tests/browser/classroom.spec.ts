@@ -24,6 +24,15 @@ async function classStarted(browser: Browser) {
   return { teacher, t: teacher.page, joinUrl, id: /#class=([\w-]{22})$/.exec(joinUrl)![1]! };
 }
 
+/** A student's page that opened the class's join link and is in the class. */
+async function studentJoined(browser: Browser, joinUrl: string) {
+  const student = await appIn(browser, { baseURL: CLASS });
+  await student.page.goto(joinUrl);
+  await ready(student.page);
+  await expect(student.page.locator('details.class-card .class-status')).toHaveText('In the class.');
+  return student;
+}
+
 /**
  * The page's sockets, kept where the test can break them off as a lost network does (`network(page, false)`);
  * while it is off, a new one goes nowhere (a closed port), as without a network. (Offline emulation does not
@@ -856,10 +865,7 @@ test('students follow the teacher’s steps and how the world view shows them, a
   browser,
 }) => {
   const { teacher, t, joinUrl } = await classStarted(browser);
-  const student = await appIn(browser, { baseURL: CLASS });
-  await student.page.goto(joinUrl);
-  await ready(student.page);
-  await expect(student.page.locator('details.class-card .class-status')).toHaveText('In the class.');
+  const student = await studentJoined(browser, joinUrl);
   const steps = [
     { kind: 'rotate', axis: 'z', deg: 90 },
     { kind: 'translate', by: [2, 0, 0] },
@@ -889,10 +895,7 @@ test('students follow a scene of parts: the tree, the part in hand and a part’
   browser,
 }) => {
   const { teacher, t, joinUrl } = await classStarted(browser);
-  const student = await appIn(browser, { baseURL: CLASS });
-  await student.page.goto(joinUrl);
-  await ready(student.page);
-  await expect(student.page.locator('details.class-card .class-status')).toHaveText('In the class.');
+  const student = await studentJoined(browser, joinUrl);
   // The car comes from the model menu: its models are a chunk the student's page loads before it takes the scene.
   await t.selectOption('#model-select', 'scene:car');
   const parts = () => student.page.evaluate(() => window.pipeline.getState().parts.map((p) => [p.name, p.parent]));
