@@ -104,7 +104,7 @@ export const PART_PRESETS: readonly PartPreset[] = [
       part('forearm', 'limb', 1, t(0, 1, 0), r('z', 45)),
       part('hand', 'cube', 2, t(0, 1, 0), r('z', -20), t(0, 0.2, 0), s(0.2)),
     ],
-    viewing: { eye: [4.5, 3.5, 6], target: [0, 1.5, 0], up: [0, 1, 0] },
+    viewing: { eye: [3, 2.5, 4.5], target: [0, 1.3, 0], up: [0, 1, 0] },
   },
   {
     id: 'solar-system',
@@ -130,6 +130,6 @@ export const PART_PRESETS: readonly PartPreset[] = [
       part('back left wheel', 'wheel', 0, t(-1, 0, 0.8), r('z', -30)),
       part('back right wheel', 'wheel', 0, t(-1, 0, -0.8), r('z', -30)),
     ],
-    viewing: { eye: [3.5, 3, 6], target: [0, 0.5, 0], up: [0, 1, 0] },
+    viewing: { eye: [3, 2.5, 5], target: [0, 0.4, 0], up: [0, 1, 0] },
   },
 ];
