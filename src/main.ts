@@ -19,12 +19,13 @@ import { applyDisplay } from './ui/display';
 import type { Snapshot } from './ui/bar/exportPng';
 
 import { loadTeapot, preloadTeapot } from './render/teapot';
-import { asksPartModels, loadPartModels } from './state/partModels';
+import { asksPartsSupport, loadPartsSupport } from './state/partModels';
 import { parseAllow } from './api/allow';
 import type { Space } from './core/spaces';
 import { createVisualizer, pictureTakerLoaded } from './render/visualizer';
 import { afterFirstFrame } from './render/firstFrame';
 import { orbitControlsLoaded } from './render/views/observer';
+import { pickingLoaded } from './render/views/spaceView';
 import { viewHandlesLoaded } from './render/handles/loadHandles';
 
 declare global {
@@ -61,11 +62,11 @@ const asksShader = (q: string | null) => q !== null && new URLSearchParams(q).ha
 const asksTeapot = (q: string | null) =>
   q !== null &&
   (new URLSearchParams(q).get('model') === 'teapot' || /~teapot~/.test(new URLSearchParams(q).get('parts') ?? ''));
-/** What a link's scene needs loaded before it can be read: the teapot, the models of the scenes of parts. */
+/** What a link's scene needs loaded before it can be read: the teapot, the scenes of parts' code and models. */
 const loadModelsOf = (q: string | null) =>
   Promise.all([
     asksTeapot(q) ? loadTeapot().catch(() => {}) : null,
-    asksPartModels(q) ? loadPartModels().catch(() => {}) : null,
+    asksPartsSupport(q) ? loadPartsSupport().catch(() => {}) : null,
   ]);
 // The page starts in a function, not at the module's top level: the page's modules share one chunk with those that
 // later chunks import, and a chunk that awaits at its top level holds every import of it until it is done (the
@@ -117,12 +118,15 @@ async function start(): Promise<void> {
       linkUrl(store, display, NOT_SCENE, stored !== null),
       createPngExport(display, () => snapshot),
     ]);
-  const apiReady = Promise.all([firstFrame.ready.then(() => import('./api/pipelineApi')), shareItems]).then(
-    ([{ createPipelineApi }]) => {
-      window.pipeline = createPipelineApi(store, SPACES, display, () => snapshot, loadShaderEngine);
-    },
-  );
-  // (The views' orbit controls, handles and picture taker come then too: the panels wait for them, so that a page with its panels answers to the pointer everywhere.)
+  // (And so do the scenes of parts' own code, so that the API, and all that waits for it, takes a scene of parts at once.)
+  const apiReady = Promise.all([
+    firstFrame.ready.then(() => import('./api/pipelineApi')),
+    shareItems,
+    firstFrame.ready.then(loadPartsSupport).catch((e) => console.warn('The scenes of parts could not load:', e)),
+  ]).then(([{ createPipelineApi }]) => {
+    window.pipeline = createPipelineApi(store, SPACES, display, () => snapshot, loadShaderEngine);
+  });
+  // (The views' orbit controls, handles, picking and picture taker come then too: the panels wait for them, so that a page with its panels answers to the pointer everywhere.)
   const panels = firstFrame.ready
     .then(() =>
       Promise.all([
@@ -130,6 +134,7 @@ async function start(): Promise<void> {
         orbitControlsLoaded(),
         viewHandlesLoaded(),
         pictureTakerLoaded(),
+        pickingLoaded(),
         apiReady,
       ]),
     )
@@ -248,11 +253,8 @@ async function start(): Promise<void> {
   void apiReady
     .then(() => import('./api/bridge'))
     .then(({ startBridge }) => startBridge(window.pipeline, allow.origins));
-  // The teapot and the parts' models are made ready a while after the load, so that the API can switch to them at once.
-  setTimeout(() => {
-    void preloadTeapot().catch((e) => console.warn('The teapot could not load:', e));
-    void loadPartModels().catch((e) => console.warn('The parts’ models could not load:', e));
-  }, 3000);
+  // The teapot is made ready a while after the load, so that the API can switch to it at once.
+  setTimeout(() => void preloadTeapot().catch((e) => console.warn('The teapot could not load:', e)), 3000);
 }
 
 void start();

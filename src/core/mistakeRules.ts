@@ -5,7 +5,7 @@
  * exercise and naming the one an answer matches is src/core/mistakes.ts.
  */
 import { fromRows, identity, multiply, toRows, type Mat4, type Row4, type Rows } from './mat4';
-import { chainOf } from './parts';
+import { chainOf } from './partTree';
 import type { Pipeline, PipelineParams } from './pipeline';
 import { STAGE_INFO, type Stage } from './spaces';
 import { isOn, worldFromObjectSteps } from './modeling';

@@ -10,7 +10,7 @@
  */
 import { boxesModel, colorOfNormal, FACE_COLORS, type Model } from './models';
 import type { ModelingStep } from './modeling';
-import { PART_SCENES, type Part, type PartSceneId } from './parts';
+import type { Part } from './parts';
 import type { Vec3 } from './mat4';
 
 /** A limb: a box 0.3 × 1 × 0.3 standing on its joint at the origin, so that its tip is (0, 1, 0). */
@@ -73,7 +73,7 @@ export function wheel(): Model {
 export const PART_MODEL_MAKERS: readonly (() => Model)[] = [limb, wheel, carBody];
 
 export interface PartPreset {
-  id: PartSceneId;
+  id: string;
   title: string;
   /** What the scene teaches, for its card. */
   explanation: string;
@@ -95,7 +95,7 @@ const part = (name: string, model: string, parent: number | null, ...steps: Mode
 export const PART_PRESETS: readonly PartPreset[] = [
   {
     id: 'robot-arm',
-    title: PART_SCENES[0].title,
+    title: 'Robot arm (parts)',
     explanation:
       'Each part is placed in its parent’s frame. The forearm’s steps, T(0, 1, 0) · Rz(45°), put its joint at the tip of the upper arm, wherever the upper arm is turned: turn the upper arm, and the forearm and the hand follow. The hand’s M_object→world is M_base · M_upper arm · M_forearm · M_hand, the stack read from the root down.',
     parts: [
@@ -108,7 +108,7 @@ export const PART_PRESETS: readonly PartPreset[] = [
   },
   {
     id: 'solar-system',
-    title: PART_SCENES[1].title,
+    title: 'Sun, earth and moon (parts)',
     explanation:
       'The earth circles the sun: Ry(θ) · T(3.5, 0, 0) in the sun’s frame. The moon circles the earth: its steps are in the earth’s frame, so it goes round the sun with the earth. The earth’s scale, S(0.4), is in the moon’s frame too: the moon’s T(2.5, 0, 0) is 1 in the world, and its S(0.4) makes it 0.16 across in all.',
     parts: [
@@ -120,7 +120,7 @@ export const PART_PRESETS: readonly PartPreset[] = [
   },
   {
     id: 'car',
-    title: PART_SCENES[2].title,
+    title: 'A car and its wheels (parts)',
     explanation:
       'The wheels are the car’s children: move the car with its T, and they come along. Each wheel’s own steps put it at its corner and turn it about its axle, Rz(θ), in the car’s frame: the turn is the wheel’s alone, the move is the car’s and the wheel’s.',
     parts: [

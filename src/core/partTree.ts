@@ -1,9 +1,25 @@
 /**
- * Edits of a scene's tree of parts (parts.ts), as the parts card makes
- * them. Each keeps the list valid: a parent comes before its children.
+ * A scene's tree of parts (parts.ts): a part's chain of ancestors, and the
+ * edits the parts card makes. Each edit keeps the list valid: a parent comes
+ * before its children.
  */
 import type { Part } from './parts';
+import { identity, multiply, type Mat4 } from './mat4';
 import { worldFromObjectSteps } from './modeling';
+
+/** The parts from the root down to part i: [root, …, parent, i]. The list must be valid (validateParts). */
+export function chainOf(parts: readonly Pick<Part, 'parent'>[], i: number): number[] {
+  const chain = [i];
+  for (let p = parts[i]!.parent; p !== null; p = parts[p]!.parent) chain.unshift(p);
+  return chain;
+}
+
+/** M_parent→world of part i: the product of its ancestors' own steps, root first (I for a root). */
+export function worldFromParentOf(parts: readonly Part[], i: number): Mat4 {
+  return chainOf(parts, i)
+    .slice(0, -1)
+    .reduce((m, j) => multiply(m, worldFromObjectSteps(parts[j]!.modeling.steps)), identity());
+}
 
 /** The parts in the tree's order, depth first (each part, then its children), with their depth (0 for a root). */
 export function treeOrder(parts: readonly Pick<Part, 'parent'>[]): { index: number; depth: number }[] {

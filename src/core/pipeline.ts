@@ -16,7 +16,7 @@ import {
   type Vec3,
 } from './mat4';
 import { worldFromObjectSteps, type ModelingStep } from './modeling';
-import { validateParts, worldFromEachPart, worldFromParentOf, type Part } from './parts';
+import { validateParts, worldFromEachPart, type Part } from './parts';
 import { ndcFromClip } from './division';
 import {
   clipFromViewOf,
@@ -117,22 +117,8 @@ export type PipelineResult = { ok: true; pipeline: Pipeline } | { ok: false; pro
 export function validateParams(p: PipelineParams): Problem[] {
   const out: Problem[] = [];
   validateSteps(p.modeling.steps, out);
-  if (p.parts) {
-    validateParts(p.parts, out);
-    const part = p.part ?? 0;
-    if (!Number.isInteger(part) || part < 0 || part >= p.parts.length)
-      out.push({
-        path: 'part',
-        message: `part must be the number of a part, 0 to ${p.parts.length - 1}, not ${part}.`,
-      });
-    // (The pipeline's own part is `modeling`, checked above; each other part's messages name it.)
-    p.parts.forEach((part, i) => {
-      if (i === p.part || out.length) return;
-      const own: Problem[] = [];
-      validateSteps(part.modeling.steps, own, `parts.${i}.modeling.steps`);
-      out.push(...own.map((e) => ({ ...e, message: `${part.name}: ${e.message}` })));
-    });
-  }
+  // (The pipeline's own part is `modeling`, checked above; each other part's messages name it.)
+  if (p.parts) validateParts(p.parts, p.part ?? 0, out);
   if (p.viewing.matrix)
     validateAffineRows(
       p.viewing.matrix,
@@ -192,10 +178,10 @@ export function computePipeline(p: PipelineParams): PipelineResult {
   const part = p.part ?? 0;
   // (The pipeline's part is placed by `modeling`, and so are its children.)
   const parts = p.parts?.map((q, i) => (i === part ? { ...q, modeling: p.modeling } : q));
-  const worldFromParent = parts ? worldFromParentOf(parts, part) : identity();
-  const worldFromObject = multiply(worldFromParent, parentFromObject);
-  const eachPart = parts ? worldFromEachPart(parts) : [];
-  eachPart[part] = worldFromObject;
+  const eachPart = parts ? worldFromEachPart(parts) : [parentFromObject];
+  const parent = parts?.[part]?.parent ?? null;
+  const worldFromParent = parent === null ? identity() : eachPart[parent]!;
+  const worldFromObject = eachPart[part]!;
   let viewFromWorld: Mat4, worldFromView: Mat4 | null, cameraAxes: CameraAxes;
   if (p.viewing.matrix) {
     // A typed view matrix: the camera's placement is its inverse, the camera axes its columns.

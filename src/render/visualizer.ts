@@ -24,7 +24,7 @@ import { EyeView } from './views/eyeView';
 import { NdcView } from './views/ndcView';
 import { ObjectView } from './views/objectView';
 import { ScreenView } from './views/screenView';
-import type { SpaceView } from './views/spaceView';
+import { pickingLoaded, type SpaceView } from './views/spaceView';
 import { BACKGROUND, pixelRatio, usePalette } from './theme';
 import type { Theme } from '../state/display';
 import { WorldView } from './views/worldView';
@@ -284,6 +284,7 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
   });
 
   void pictureTakerLoaded();
+  void pickingLoaded();
   const resize = new ResizeObserver(requestRender);
   resize.observe(canvas);
   for (const v of views) resize.observe(v.surface);

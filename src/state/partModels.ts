@@ -1,33 +1,27 @@
 /**
- * The models of the scenes of parts (core/partPresets.ts, a chunk of its
- * own), registered with the core's models when they have come.
+ * The scenes of parts' own code (state/partsSupport.ts, a chunk of its own),
+ * and whether a link needs it before it can be read.
  */
-import { modelReady, PART_MODELS, registerModel, type ModelId } from '../core/models';
+import { PART_MODELS, type ModelId } from '../core/models';
 
-/** Make the parts' models available (once); resolves when `modelById('wheel')` and the others work. */
-export function loadPartModels(): Promise<typeof import('../core/partPresets')> {
-  return import('../core/partPresets').then((m) => {
-    if (!PART_MODELS.every(modelReady)) for (const make of m.PART_MODEL_MAKERS) registerModel(make());
+let loading: Promise<typeof import('./partsSupport')> | null = null;
+
+/** Load and install the scenes of parts' code (once); resolves when the store takes a scene of parts and `modelById('wheel')` works. */
+export function loadPartsSupport(): Promise<typeof import('./partsSupport')> {
+  loading ??= import('./partsSupport').then((m) => {
+    m.installPartsSupport();
     return m;
   });
+  // (A failed load is tried again the next time it is asked for.)
+  loading.catch(() => {
+    loading = null;
+  });
+  return loading;
 }
 
-/** Whether a link's query names one of the parts' models (in `model` or in `parts`). */
-export function asksPartModels(query: string | null): boolean {
+/** Whether a link's query is of a scene of parts (`parts`, `part`) or names one of the parts' models. */
+export function asksPartsSupport(query: string | null): boolean {
   if (query === null) return false;
   const q = new URLSearchParams(query);
-  const named = (id: ModelId) => q.get('model') === id || (q.get('parts') ?? '').includes(`~${id}~`);
-  return PART_MODELS.some(named);
-}
-
-/** Whether a document names a part's model that has not loaded yet. */
-export function asksUnloadedPartModels(doc: unknown): boolean {
-  const parts = (doc as { parts?: unknown } | null)?.parts;
-  return (
-    Array.isArray(parts) &&
-    parts.some((p) => {
-      const m = (p as { model?: unknown } | null)?.model as ModelId;
-      return PART_MODELS.includes(m) && !modelReady(m);
-    })
-  );
+  return q.has('parts') || q.has('part') || PART_MODELS.includes(q.get('model') as ModelId);
 }

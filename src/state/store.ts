@@ -11,7 +11,7 @@ import type { AnswerDot } from '../core/classAnswers';
 import type { Answer } from '../core/practiceCheck';
 import { batch, computed, signal, type ReadonlySignal, type Signal } from '@preact/signals-core';
 import { modelById, modelReady, registerModel, vertexCount, vertexOf, type Model } from '../core/models';
-import { computePipeline, pipelineOfPart, traceWithClip, type Pipeline, type Trace } from '../core/pipeline';
+import { computePipeline, traceWithClip, type Pipeline, type Trace } from '../core/pipeline';
 import type { Mat4 } from '../core/mat4';
 import { CPU_CLIP_LIMIT, clipMesh, clipMeshAt, type ClippedMesh } from '../core/clipMesh';
 import { shaderEngine } from './shaderEngine';
@@ -57,6 +57,19 @@ export interface OtherPart {
   model: Model;
   pipeline: Pipeline;
   clipped: ClippedMesh | null;
+}
+
+/** The other parts of a scene, each placed and clipped (state/otherParts.ts's, once the scenes of parts have come). */
+export type PlaceOthers = (
+  d: DocumentState,
+  pl: Pipeline,
+  last: readonly OtherPart[],
+  clip: typeof clipModel,
+) => readonly OtherPart[];
+let placeOthers: PlaceOthers | null = null;
+/** Place the other parts of a scene with `place` from now on (state/partsSupport.ts). */
+export function usePlaceOthers(place: PlaceOthers): void {
+  placeOthers = place;
 }
 
 /** The model clipped in clip space on the CPU (null for models too large), from clip coordinates given or P · V · M. */
@@ -207,35 +220,14 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
     lastClip = { model: m, clipFromObject: Array.from(clipFromObject), given, range, result };
     return result;
   });
-  // Each other part is clipped again only when its model or its P · V · M changed.
-  let lastOthers: OtherPart[] = [];
+  // The other parts, placed and clipped by the scenes of parts' code (a scene of more than one part is not taken before
+  // it has come).
+  let lastOthers: readonly OtherPart[] = [];
   const otherParts = computed(() => {
     const d = doc.value,
       pl = pipeline.value;
     modelRevision.value;
-    if (d.parts.length === 1) {
-      lastOthers = [];
-      return lastOthers;
-    }
-    lastOthers = d.parts.flatMap((q, index) => {
-      if (index === d.part) return [];
-      const model = modelById(q.model),
-        placed = pipelineOfPart(pl, index);
-      const last = lastOthers.find((o) => o.index === index);
-      const same =
-        last &&
-        last.model === model &&
-        last.pipeline.depth.range === d.depth.range &&
-        last.pipeline.clipFromObject.every((x, i) => x === placed.clipFromObject[i]);
-      return [
-        {
-          index,
-          model,
-          pipeline: placed,
-          clipped: same ? last.clipped : clipModel(model, placed.clipFromObject, null, d.depth.range),
-        },
-      ];
-    });
+    lastOthers = d.parts.length > 1 && placeOthers ? placeOthers(d, pl, lastOthers, clipModel) : [];
     return lastOthers;
   });
   /** An undo step: the document, and the file model it showed (the `file` id names whichever was read last). */

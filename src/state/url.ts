@@ -25,7 +25,7 @@ interface Param {
   read(text: string): Patch | string;
 }
 
-const num = (s: string): number | null => {
+export const num = (s: string): number | null => {
   const t = s.trim();
   if (!/^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i.test(t)) return null;
   return Number(t);
@@ -163,47 +163,12 @@ export function readSteps(text: string): ModelingStep[] | string {
 }
 
 /** A model read from a file cannot travel in a link: the link keeps the default model for it. */
-const linkModel = (model: string) => (model === 'file' ? 'letter-f' : model);
-/** A name in a list of parts, with the list's separators escaped. */
-const escapeName = (name: string) => name.replace(/[%~|]/g, (c) => `%${c.charCodeAt(0).toString(16).toUpperCase()}`);
-
-/**
- * The parts of a scene, "|" between them, each name~model~parent~steps:
- *   base~cube~-~s2,0.2,2|arm~cube~0~t0,1,0;rz30
- * The parent is the number of an earlier part (from 0), "-" for none; the
- * steps are `writeSteps`'s. A name's own "~", "|" and "%" are written %7E, %7C, %25.
- */
-export function writeParts(parts: Doc['parts']): string {
-  return parts
-    .map(
-      (p) =>
-        `${escapeName(p.name)}~${linkModel(p.model)}~${p.parent === null ? '-' : p.parent}~${writeSteps(p.modeling.steps)}`,
-    )
-    .join('|');
-}
-
-/** `writeParts` read back, or what is wrong in words (naming the part). */
-export function readParts(text: string): Doc['parts'] | string {
-  const out: Doc['parts'] = [];
-  for (const [i, raw] of text.split('|').entries()) {
-    const fields = raw.split('~');
-    const what = `part ${i + 1} (“${raw}”)`;
-    if (fields.length !== 4) return `${what} must be name~model~parent~steps`;
-    const [name, model, parent, steps] = fields as [string, string, string, string];
-    if (!(BUILT_IN_MODELS as readonly string[]).includes(model))
-      return `${what}: the model must be one of ${BUILT_IN_MODELS.join(', ')}`;
-    const from = parent === '-' ? null : num(parent);
-    if (parent !== '-' && from === null) return `${what}: the parent must be a part's number or "-"`;
-    const read = readSteps(steps);
-    if (typeof read === 'string') return `${what}: ${read}`;
-    out.push({
-      name: name.replace(/%(7E|7C|25)/gi, (c) => decodeURIComponent(c)),
-      model: model as Doc['model'],
-      parent: from,
-      modeling: { steps: read },
-    });
-  }
-  return out;
+export const linkModel = (model: string) => (model === 'file' ? 'letter-f' : model);
+/** The link's `parts` (state/partsLink.ts), once the scenes of parts have loaded (state/partsSupport.ts). */
+let partsLink: { write(parts: Doc['parts']): string; read(text: string): Doc['parts'] | string } | null = null;
+/** Read and write the link's `parts` with `codec` from now on. */
+export function usePartsLink(codec: NonNullable<typeof partsLink>): void {
+  partsLink = codec;
 }
 
 /** Whether a scene is the one part that scenes have always been: its link needs no `parts`. */
@@ -231,9 +196,11 @@ export const PARAMS: Readonly<Record<string, Param>> = {
   },
   // A scene of parts (see `writeParts`), and the part in hand when it is not the first.
   parts: {
-    write: (d) => (lonePart(d) ? null : writeParts(d.parts)),
+    // (A scene of parts is not taken before its chunk has come: setState refuses it, and the page loads the chunk
+    // before it reads a link that names `parts`.)
+    write: (d) => (lonePart(d) || !partsLink ? null : partsLink.write(d.parts)),
     read: (t) => {
-      const parts = readParts(t);
+      const parts = partsLink ? partsLink.read(t) : 'the scene of parts is still loading';
       return typeof parts === 'string' ? parts : { parts };
     },
   },

@@ -6,7 +6,8 @@
  * a mistake only for its own answer, both where two give the same, and none
  * for a random answer.
  */
-import { describe, expect, it } from 'vitest';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { loadPartsSupport } from '../../src/state/partModels';
 import fc from 'fast-check';
 import { mat4, vec4 } from 'gl-matrix';
 import { computePipeline, trace, type PipelineParams } from '../../src/core/pipeline';
@@ -16,6 +17,9 @@ import { makeExercise, type Exercise } from '../../src/core/practice';
 import { practicePipeline } from '../../src/core/practiceScene';
 import { checkAnswer } from '../../src/core/practiceCheck';
 import { out16, trsModeling } from './helpers';
+
+// (A scene of more than one part is taken once the scenes of parts' code has loaded, as the page loads it.)
+beforeAll(() => loadPartsSupport());
 
 /** A scene in round numbers: M a translation, the eye at (1, 2, 5) looking at (0, 0.5, 0), θ_fovy = 60°, a = 1.5, n = 1, f = 10, a 600 × 400 viewport at (50, 30), OpenGL. */
 const scene: PipelineParams = {

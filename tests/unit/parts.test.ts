@@ -1,7 +1,8 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { mat4 } from 'gl-matrix';
-import { worldFromEachPart, validateParts, MAX_PARTS, type Part } from '../../src/core/parts';
+import { worldFromEachPart, MAX_PARTS, type Part } from '../../src/core/parts';
+import { checkParts } from '../../src/core/partsCheck';
 import { computePipeline, pipelineOfPart } from '../../src/core/pipeline';
 import type { ModelingStep } from '../../src/core/modeling';
 import type { Problem } from '../../src/core/validate';
@@ -9,8 +10,9 @@ import { PART_PRESETS } from '../../src/core/partPresets';
 import { freshName, subtreeOf, treeOrder, withoutSubtree } from '../../src/core/partTree';
 import { defaultDocument } from '../../src/state/document';
 import { createStore } from '../../src/state/store';
-import { decodeQuery, encodeQuery, applyLink, readParts, writeParts } from '../../src/state/url';
-import { loadPartModels } from '../../src/state/partModels';
+import { decodeQuery, encodeQuery, applyLink } from '../../src/state/url';
+import { readParts, writeParts } from '../../src/state/partsLink';
+import { loadPartsSupport } from '../../src/state/partModels';
 import { glMatrixProduct, threeWorldOfParts } from '../browser/reference';
 import { expectClose } from './helpers';
 import { makeExercise } from '../../src/core/practice';
@@ -18,7 +20,7 @@ import { checkAnswer } from '../../src/core/practiceCheck';
 import { LEVELS } from '../../src/core/practiceScene';
 import { modelById, vertexOf } from '../../src/core/models';
 
-beforeAll(() => loadPartModels());
+beforeAll(() => loadPartsSupport());
 
 const step = fc.oneof(
   fc.record({
@@ -90,7 +92,7 @@ describe('a tree that is not one is refused, by name', () => {
   const p = (parent: number | null, name = 'x'): Part => ({ name, model: 'cube', parent, modeling: { steps: [] } });
   const problems = (parts: Part[]) => {
     const out: Problem[] = [];
-    validateParts(parts, out);
+    checkParts(parts, 0, out);
     return out;
   };
   it('a cycle names its path; a parent later in the list, or itself, or not a part, says so', () => {

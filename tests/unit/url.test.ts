@@ -1,5 +1,6 @@
 import { DEFAULT_VERTEX_SHADER, shaderWithBody } from '../../src/core/vertexShader';
-import { describe, expect, it } from 'vitest';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { loadPartsSupport } from '../../src/state/partModels';
 import fc from 'fast-check';
 import { PARAMS, applyLink, changedParams, decodeQuery, encodeQuery } from '../../src/state/url';
 import { createStore } from '../../src/state/store';
@@ -7,6 +8,9 @@ import { defaultDocument } from '../../src/state/document';
 import { setShaderEngine } from '../../src/state/shaderEngine';
 import { createShaderEngine } from '../../src/render/shaderRun';
 import { trsOf } from './helpers';
+
+// (A scene of more than one part is taken once the scenes of parts' code has loaded, as the page loads it.)
+beforeAll(() => loadPartsSupport());
 
 // The page's engine; without a GPU (here) it checks a shader as text only.
 setShaderEngine(createShaderEngine());

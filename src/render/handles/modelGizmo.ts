@@ -18,7 +18,7 @@ import { afterFirstFrameLoad } from '../firstFrame';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { PipelineParams } from '../../core/pipeline';
 import { identity } from '../../core/mat4';
-import { worldFromParentOf } from '../../core/parts';
+import { worldFromParentOf } from '../../core/partTree';
 import { axisVector, isOn, trsOfSteps, type ModelingStep } from '../../core/modeling';
 import { partialProducts, stepSymbol, withStep } from '../../core/stepReadings';
 import { latestInTask } from '../../state/deferred';

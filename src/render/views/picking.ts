@@ -2,11 +2,17 @@
  * Picking a vertex in a view by where it is drawn: each vertex through the
  * view's own map to CSS pixels of its element, the nearest to the pointer
  * within a radius. Large models search a hierarchy of boxes instead
- * (src/render/pickIndex.ts), with the same map.
+ * (src/render/pickIndex.ts), with the same map. A chunk of its own, loaded
+ * right after the first frame (spaceView.ts's `pickingLoaded`).
  */
 import { Matrix4 } from 'three';
-import type { Mat4 } from '../../core/mat4';
+import { identity, type Mat4 } from '../../core/mat4';
+import type { Model } from '../../core/models';
+import type { Pipeline, Trace } from '../../core/pipeline';
+import { shaderEngine } from '../../state/shaderEngine';
 import type { ScreenProjector } from '../pickIndex';
+import { indexedPick } from '../pickIndexLoad';
+import type { P3 } from '../primitives';
 
 /**
  * How a view shows a model point: h = m · p, then q = h.xyz (`none`),
@@ -78,4 +84,69 @@ export function pickNearest(
     }
   }
   return best;
+}
+
+/** What a view lends a pick (spaceView.ts): its scene, and its maps to the element's CSS pixels. */
+export interface PickSource {
+  ctx: {
+    params: { part?: number };
+    pipeline: Pipeline;
+    model: Model;
+    shaderClip: Float32Array | null;
+  };
+  /** The other parts the view draws (none in a scene of one part, or in the object view). */
+  others: readonly { index: number; model: Model; pipeline: Pipeline }[];
+  /** The map of a transform to CSS pixels (`screenProjector` with the view's observer). */
+  projectorOf(t: PickTransform): ScreenProjector;
+  /** How the view shows a model point of a part placed by `p`. */
+  pickTransform(p: Pipeline): PickTransform;
+  /** Whether the view shows clip space or a space after it, where the student's shader places the vertices. */
+  showsClip: boolean;
+  pointOf(t: Trace): P3 | null;
+}
+
+/**
+ * The vertex nearest to (x, y) in a view (CSS pixels of its element), within
+ * `radius` pixels, and its part, or null. Large models search a hierarchy of
+ * boxes (pickIndex.ts); the others, and large ones until their hierarchy is
+ * built, project every vertex in one loop over the typed array. In a scene
+ * of parts, each part the view draws is searched, and the nearest hit wins.
+ */
+export function pickVertex(
+  s: PickSource,
+  x: number,
+  y: number,
+  radius: number,
+): { part: number; vertex: number } | null {
+  const { ctx } = s;
+  const hits: { part: number; vertex: number; d: number }[] = [];
+  const consider = (part: number, vertices: ArrayLike<number>, project: ScreenProjector, vertex: number | null) => {
+    const at = { x: 0, y: 0 };
+    if (vertex !== null && project(vertices[3 * vertex]!, vertices[3 * vertex + 1]!, vertices[3 * vertex + 2]!, at))
+      hits.push({ part, vertex, d: Math.hypot(at.x - x, at.y - y) });
+  };
+  const inHand = ctx.params.part ?? 0;
+  // The student's shader placed the vertices from clip space on: each where the view shows its trace.
+  const engine = shaderEngine();
+  if (ctx.shaderClip && engine && s.showsClip) {
+    const shown = engine.shown(ctx.shaderClip, ctx.pipeline, ctx.model, s.pointOf);
+    const project = s.projectorOf({ m: identity(), divide: 'none' });
+    consider(inHand, shown, project, pickNearest(shown, project, x, y, radius));
+  } else {
+    const project = s.projectorOf(s.pickTransform(ctx.pipeline));
+    const indexed = indexedPick(ctx.model);
+    const vertices = ctx.model.vertices;
+    consider(
+      inHand,
+      vertices,
+      project,
+      indexed ? indexed(vertices, project, x, y, radius) : pickNearest(vertices, project, x, y, radius),
+    );
+  }
+  for (const o of s.others) {
+    const project = s.projectorOf(s.pickTransform(o.pipeline));
+    consider(o.index, o.model.vertices, project, pickNearest(o.model.vertices, project, x, y, radius));
+  }
+  hits.sort((a, b) => a.d - b.d);
+  return hits[0] ? { part: hits[0].part, vertex: hits[0].vertex } : null;
 }

@@ -5,9 +5,7 @@
  * places the probe. Nothing here computes a pipeline matrix: all come from
  * the core through `ViewContext`.
  */
-import { indexedPick } from '../pickIndexLoad';
-import { pickNearest, type PickTransform, screenProjector } from './picking';
-import type { ScreenProjector } from '../pickIndex';
+import type { PickTransform } from './picking';
 import { fitPerspective } from './fitObserver';
 import {
   BufferGeometry,
@@ -25,8 +23,8 @@ import { viewHandlesLoaded } from '../handles/loadHandles';
 import type { HandleHost, ViewHandles } from '../handles/viewHandles';
 import type { Editor } from '../handles/editor';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
-import { identity, type Mat4 } from '../../core/mat4';
-import { shaderEngine } from '../../state/shaderEngine';
+import type { Mat4 } from '../../core/mat4';
+import { afterFirstFrameLoad } from '../firstFrame';
 import type { Model } from '../../core/models';
 import type { Pipeline, PipelineParams, Trace } from '../../core/pipeline';
 import type { ClippedMesh } from '../../core/clipMesh';
@@ -77,6 +75,14 @@ export function toThree(m: Mat4, out = new Matrix4()): Matrix4 {
 export const MIRROR_Z = new Matrix4().makeScale(1, 1, -1);
 /** diag(1, −1, −1, 1), a half turn about x: how a space whose y points down the image is shown (Vulkan's NDC, an upper-left window origin). */
 export const Y_DOWN = new Matrix4().makeScale(1, -1, -1);
+
+/** Picking a vertex (picking.ts): a chunk of its own, loaded right after the first frame (the panels wait for it). */
+let picking: typeof import('./picking') | null = null;
+export const pickingLoaded = afterFirstFrameLoad(() =>
+  import('./picking').then((m) => {
+    picking = m;
+  }),
+);
 
 /** The drawing of the other parts (partsLayer.ts): a chunk loaded the first time a scene has more than one part. */
 let partsModule: typeof import('./partsLayer') | null = null;
@@ -377,43 +383,24 @@ export abstract class SpaceView {
    */
   pick(x: number, y: number, radius: number): { part: number; vertex: number } | null {
     const ctx = this.ctx;
-    if (!ctx) return null;
-    const rect = this.surface.getBoundingClientRect();
+    if (!ctx || !picking) return null;
+    const { width, height } = this.surface.getBoundingClientRect();
     this.content.updateMatrixWorld(true);
     this.camera.updateMatrixWorld(true);
-    const projectorOf = (t: PickTransform) =>
-      screenProjector(t, this.observerFromSpace(new Matrix4()), rect.width, rect.height);
-    const hits: { part: number; vertex: number; d: number }[] = [];
-    const consider = (part: number, vertices: ArrayLike<number>, project: ScreenProjector, vertex: number | null) => {
-      const at = { x: 0, y: 0 };
-      if (vertex !== null && project(vertices[3 * vertex]!, vertices[3 * vertex + 1]!, vertices[3 * vertex + 2]!, at))
-        hits.push({ part, vertex, d: Math.hypot(at.x - x, at.y - y) });
-    };
-    const inHand = ctx.params.part ?? 0;
-    // The student's shader placed the vertices from clip space on: each where the view shows its trace.
-    const engine = shaderEngine();
-    if (ctx.shaderClip && engine && this.spaceFromClip(ctx.pipeline)) {
-      const shown = engine.shown(ctx.shaderClip, ctx.pipeline, ctx.model, (t) => this.pointOf(t));
-      const project = projectorOf({ m: identity(), divide: 'none' });
-      consider(inHand, shown, project, pickNearest(shown, project, x, y, radius));
-    } else {
-      const project = projectorOf(this.pickTransform(ctx.pipeline));
-      const indexed = indexedPick(ctx.model);
-      const vertices = ctx.model.vertices;
-      consider(
-        inHand,
-        vertices,
-        project,
-        indexed ? indexed(vertices, project, x, y, radius) : pickNearest(vertices, project, x, y, radius),
-      );
-    }
-    if (this.drawsOtherParts())
-      for (const o of ctx.otherParts) {
-        const project = projectorOf(this.pickTransform(o.pipeline));
-        consider(o.index, o.model.vertices, project, pickNearest(o.model.vertices, project, x, y, radius));
-      }
-    hits.sort((a, b) => a.d - b.d);
-    return hits[0] ? { part: hits[0].part, vertex: hits[0].vertex } : null;
+    const { pickVertex, screenProjector } = picking;
+    return pickVertex(
+      {
+        ctx,
+        others: this.drawsOtherParts() ? ctx.otherParts : [],
+        projectorOf: (t) => screenProjector(t, this.observerFromSpace(new Matrix4()), width, height),
+        pickTransform: (p) => this.pickTransform(p),
+        showsClip: this.spaceFromClip(ctx.pipeline) !== null,
+        pointOf: (t) => this.pointOf(t),
+      },
+      x,
+      y,
+      radius,
+    );
   }
 
   /** The labels follow the observer and the content; redraw them only when either changed. */

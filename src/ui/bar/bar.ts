@@ -8,8 +8,8 @@
  */
 import { effect, type Signal } from '@preact/signals-core';
 import { MODEL_IDS, MODEL_TITLES, PART_MODELS, type ModelId } from '../../core/models';
-import { loadPartModels } from '../../state/partModels';
-import { PART_SCENES } from '../../core/parts';
+import { loadPartsSupport } from '../../state/partModels';
+import { afterFirstFrame } from '../../render/firstFrame';
 import type { Display } from '../../state/display';
 import type { Store } from '../../state/store';
 import { loadTeapot } from '../../render/teapot';
@@ -24,28 +24,36 @@ import { createMoreMenu } from './moreMenu';
 
 /** Load what a model needs before it can be shown: the teapot's add-on, the parts' models. */
 const loadModel = (model: string): Promise<unknown> =>
-  model === 'teapot' ? loadTeapot() : PART_MODELS.includes(model as ModelId) ? loadPartModels() : Promise.resolve();
+  model === 'teapot' ? loadTeapot() : PART_MODELS.includes(model as ModelId) ? loadPartsSupport() : Promise.resolve();
 
 /**
- * The model menu: the model of the part in hand, and the scenes of parts. Its
- * last model, "your model", is there once a file has been read (modelFile.ts).
+ * The model menu: the model of the part in hand, and the scenes of parts
+ * (which come with their code, right after the first frame). Its last model,
+ * "your model", is there once a file has been read (modelFile.ts).
  */
 function modelPicker(store: Store): HTMLElement {
   const select = h(
     'select',
     { id: 'model-select', title: 'The model shown in every view (of the part in hand), or a scene of parts' },
     ...MODEL_IDS.map((id) => h('option', { value: id, hidden: id === 'file' }, MODEL_TITLES[id])),
-    h(
-      'optgroup',
-      { label: 'Scenes of parts' },
-      ...PART_SCENES.map((p) => h('option', { value: `scene:${p.id}` }, p.title)),
-    ),
   );
+  void afterFirstFrame()
+    .ready.then(loadPartsSupport)
+    .then(({ PART_PRESETS }) =>
+      select.append(
+        h(
+          'optgroup',
+          { label: 'Scenes of parts' },
+          ...PART_PRESETS.map((p) => h('option', { value: `scene:${p.id}` }, p.title)),
+        ),
+      ),
+    )
+    .catch(() => {}); // (main.ts says so when the scenes of parts cannot load)
   const back = () => (select.value = store.doc.peek().model);
   select.addEventListener('change', () => {
     const chosen = select.value;
     if (chosen.startsWith('scene:'))
-      void loadPartModels().then((m) => {
+      void loadPartsSupport().then((m) => {
         const scene = m.PART_PRESETS.find((p) => `scene:${p.id}` === chosen)!;
         store.setState({ parts: scene.parts, part: 0, probe: 0, viewing: { ...scene.viewing, matrix: null } });
         back();

@@ -10,7 +10,8 @@
 import type { Signal } from '@preact/signals-core';
 import { type Display, patchDisplay } from '../../state/display';
 import { getSession, setSession } from '../../state/session';
-import { asksUnloadedPartModels, loadPartModels } from '../../state/partModels';
+import { loadPartsSupport } from '../../state/partModels';
+import { partsCheckReady } from '../../core/parts';
 import type { Store } from '../../state/store';
 import { TOUR } from '../panel/tour';
 import type { Question } from './classQuestion';
@@ -68,10 +69,10 @@ export function applyFollowed(
   tour: Signal<number | null>,
   { doc, view, session, tour: step }: Followed,
 ): void {
-  // (A scene of parts may need the parts' models, a chunk of their own: the scene is taken once they have come,
-  // unless the teacher's page has sent another meanwhile.)
+  // (The teacher's scene may be one of parts, whose code and models come in a chunk of their own, loaded right after the
+  // first frame: until it has come, the scene is taken once it has, unless the teacher's page has sent another meanwhile.)
   const mine = ++followedCount;
-  if (asksUnloadedPartModels(doc)) void loadPartModels().then(() => mine === followedCount && store.setState(doc));
+  if (!partsCheckReady()) void loadPartsSupport().then(() => mine === followedCount && store.setState(doc));
   else store.setState(doc);
   const d = patchDisplay(display.peek(), view);
   if (d.ok) display.value = d.display;

@@ -8,11 +8,11 @@
  * from the model menu has its lesson said here. Every change is one undo step.
  */
 import { MODEL_TITLES } from '../../core/models';
-import { MAX_PART_NAME, MAX_PARTS, chainOf, type Part } from '../../core/parts';
-import { freshName, subtreeOf, treeOrder, withoutSubtree } from '../../core/partTree';
+import { MAX_PART_NAME, MAX_PARTS, type Part } from '../../core/parts';
+import { chainOf, freshName, subtreeOf, treeOrder, withoutSubtree } from '../../core/partTree';
 import { panelEffect } from '../../state/deferred';
 import type { DocumentState } from '../../state/document';
-import { loadPartModels } from '../../state/partModels';
+import { loadPartsSupport } from '../../state/partModels';
 import type { Store } from '../../state/store';
 import { h, setFlag, setText, setValue } from '../dom';
 import './modelingParts.css';
@@ -137,7 +137,7 @@ export function createModelingParts(store: Store): HTMLElement {
   });
 
   // A scene of parts from the model menu: its lesson, once its chunk has come.
-  let presets: Awaited<ReturnType<typeof loadPartModels>>['PART_PRESETS'] | null = null;
+  let presets: Awaited<ReturnType<typeof loadPartsSupport>>['PART_PRESETS'] | null = null;
   const sameTree = (a: readonly Part[], b: Parts) =>
     a.length === b.length && a.every((p, i) => p.name === b[i]!.name && p.parent === b[i]!.parent);
 
@@ -204,7 +204,7 @@ export function createModelingParts(store: Store): HTMLElement {
     setText(lesson, match?.explanation ?? '');
     setFlag(lesson, 'hidden', !match);
     if (parts.length > 1 && !presets)
-      void loadPartModels().then((m) => {
+      void loadPartsSupport().then((m) => {
         presets = m.PART_PRESETS;
         // (Said once it has come: the tree is the same, or has been said anew.)
         const now = store.doc.peek().parts;
