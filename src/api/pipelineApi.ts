@@ -7,7 +7,7 @@ import type { ClassroomApi } from '../ui/classroom/classroomApi';
 import { effect, type Signal } from '@preact/signals-core';
 import { toRows, type Rows } from '../core/mat4';
 import { modelById, vertexCount, vertexOf } from '../core/models';
-import { pipelineOfPart, trace } from '../core/pipeline';
+import { pipelineOfPart, traceWithClip } from '../core/pipeline';
 import type { Space } from '../core/spaces';
 import type { DocumentState } from '../state/document';
 import type { CheckedAnswer, SetResult, Store } from '../state/store';
@@ -149,8 +149,12 @@ export function createPipelineApi(
       if (!p || !Number.isInteger(vertex) || vertex < 0) return null;
       const model = modelById(d.parts[part]!.model);
       if (vertex >= vertexCount(model)) return null;
-      // (The probe of the part in hand is the page's own: with the student's shader, its clip row is the shader's.)
-      const t = part === d.part && vertex === d.probe ? store.probe.value : trace(p, vertexOf(model, vertex));
+      // (With the student's shader, the clip row is what it wrote to gl_Position, for the part in hand as for any other.)
+      const clip =
+        part === d.part
+          ? store.shaderClip.value
+          : (store.otherParts.value.find((o) => o.index === part)?.shaderClip ?? null);
+      const t = traceWithClip(p, vertexOf(model, vertex), clip ? clip.subarray(4 * vertex, 4 * vertex + 4) : null);
       return {
         part,
         vertex,

@@ -116,7 +116,7 @@ export const PART_PRESETS: readonly PartPreset[] = [
       part('earth', 'sphere', 0, r('y', 40), t(3.5, 0, 0), s(0.4)),
       part('moon', 'sphere', 1, r('y', 90), t(2.5, 0, 0), s(0.4)),
     ],
-    viewing: { eye: [3, 5, 9], target: [0, 0, 0], up: [0, 1, 0] },
+    viewing: { eye: [2.5, 4, 5], target: [1, 0, -1], up: [0, 1, 0] },
   },
   {
     id: 'car',

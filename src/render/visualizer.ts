@@ -13,7 +13,7 @@ import { indexedPick } from './pickIndexLoad';
 import { vertexCount, vertexOf, type Model } from '../core/models';
 import { traceWithClip } from '../core/pipeline';
 import type { Space } from '../core/spaces';
-import type { Store } from '../state/store';
+import type { OtherPart, Store } from '../state/store';
 import { shaderEngine } from '../state/shaderEngine';
 import { modelGeometry, setShaderClip, whenWideLinesLoad } from './primitives';
 import { afterFirstFrameLoad } from './firstFrame';
@@ -130,16 +130,26 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
   let geometryOf: Model | null = null;
   /** The student's gl_Position the geometry holds (store.shaderClip). */
   let geometryClip: Float32Array | null = null;
-  // The other parts' geometry, one per model (the car's four wheels share one), kept while a part shows it.
-  const partGeometries = new Map<Model, BufferGeometry>();
-  const partGeometry = (m: Model): BufferGeometry => {
-    if (m === geometryOf && geometry && !geometryClip) return geometry;
-    let g = partGeometries.get(m);
-    if (!g) {
-      g = modelGeometry(m);
-      partGeometries.set(m, g);
+  // The other parts' geometry, one per model (the car's four wheels share one), kept while a part shows it; with the
+  // student's shader, one per part (each has its own gl_Position).
+  const partGeometries = new Map<
+    Model | number,
+    { model: Model; geometry: BufferGeometry; clip: Float32Array | null }
+  >();
+  const partGeometry = (o: OtherPart): BufferGeometry => {
+    if (o.model === geometryOf && geometry && !geometryClip && !o.shaderClip) return geometry;
+    const key = o.shaderClip ? o.index : o.model;
+    let kept = partGeometries.get(key);
+    if (kept?.model !== o.model) {
+      kept?.geometry.dispose();
+      kept = { model: o.model, geometry: modelGeometry(o.model), clip: null };
+      partGeometries.set(key, kept);
     }
-    return g;
+    if (kept.clip !== o.shaderClip) {
+      setShaderClip(kept.geometry, o.model, o.shaderClip, shaderEngine()?.lay);
+      kept.clip = o.shaderClip;
+    }
+    return kept.geometry;
   };
   // The views follow the store in the frame that draws them, once however many changes came before.
   let updateViews: (() => void) | null = null;
@@ -174,11 +184,11 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
             traceWithClip(pipeline, vertexOf(model, i), shaderClip ? shaderClip.subarray(4 * i, 4 * i + 4) : null),
           )
         : [];
-      const otherParts = store.otherParts.value.map((o) => ({ ...o, geometry: partGeometry(o.model) }));
-      for (const [m, g] of partGeometries)
-        if (m !== model && !otherParts.some((o) => o.model === m)) {
-          g.dispose();
-          partGeometries.delete(m);
+      const otherParts = store.otherParts.value.map((o) => ({ ...o, geometry: partGeometry(o) }));
+      for (const [key, kept] of partGeometries)
+        if (!otherParts.some((o) => (o.shaderClip ? o.index : o.model) === key)) {
+          kept.geometry.dispose();
+          partGeometries.delete(key);
         }
       const ctx = {
         otherParts,

@@ -51,11 +51,16 @@ export interface CheckedWithAnswer extends CheckedAnswer {
   answer: Answer;
 }
 
-/** A part of the scene besides the one in hand: its index in `parts`, its model, its pipeline and its clipped mesh. */
+/**
+ * A part of the scene besides the one in hand: its index in `parts`, its
+ * model, its pipeline, what the student's shader wrote to gl_Position with
+ * the part's modelMatrix (null: the matrices place it), and its clipped mesh.
+ */
 export interface OtherPart {
   index: number;
   model: Model;
   pipeline: Pipeline;
+  shaderClip: Float32Array | null;
   clipped: ClippedMesh | null;
 }
 
@@ -65,7 +70,10 @@ export type PlaceOthers = (
   pl: Pipeline,
   last: readonly OtherPart[],
   clip: typeof clipModel,
+  runShader: ShaderOfPart,
 ) => readonly OtherPart[];
+/** gl_Position of a part's vertices from the student's shader, its modelMatrix the part's M (null: no shader runs). */
+export type ShaderOfPart = (model: Model, placed: Pipeline) => Float32Array | null;
 let placeOthers: PlaceOthers | null = null;
 /** Place the other parts of a scene with `place` from now on (state/partsSupport.ts). */
 export function usePlaceOthers(place: PlaceOthers): void {
@@ -173,18 +181,19 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
     if (!r.ok) throw new Error('unreachable: the document was validated'); // documents are validated before they are set
     return r.pipeline;
   });
-  const shaderClip = computed(() => {
+  /** gl_Position of the model's vertices placed by p, from the document's shader (null: none, or none runs now). */
+  const runShader: ShaderOfPart = (m, p) => {
     const source = doc.value.shader,
       engine = shaderEngine();
     if (source === null || !engine) return null;
     engine.generation.value; // (a context made anew: run again)
-    const p = pipeline.value;
-    return engine.run(source, model.value.vertices, {
+    return engine.run(source, m.vertices, {
       modelMatrix: p.worldFromObject,
       viewMatrix: p.viewFromWorld,
       projectionMatrix: p.clipFromView,
     });
-  });
+  };
+  const shaderClip = computed(() => runShader(model.value, pipeline.value));
   const shaderSameAsMatrices = computed(() => {
     const clip = shaderClip.value,
       engine = shaderEngine();
@@ -227,7 +236,7 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
     const d = doc.value,
       pl = pipeline.value;
     modelRevision.value;
-    lastOthers = d.parts.length > 1 && placeOthers ? placeOthers(d, pl, lastOthers, clipModel) : [];
+    lastOthers = d.parts.length > 1 && placeOthers ? placeOthers(d, pl, lastOthers, clipModel, runShader) : [];
     return lastOthers;
   });
   /** An undo step: the document, and the file model it showed (the `file` id names whichever was read last). */

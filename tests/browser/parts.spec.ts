@@ -111,6 +111,61 @@ test('the solar system from the model menu: each body drawn where three.js’s s
   expect((await state(app)).parts).toEqual(s.parts);
 });
 
+test('the student’s shader runs on every part with that part’s modelMatrix: each part’s clip row and its pixels follow the shader', async ({
+  app,
+}) => {
+  await app.setViewportSize({ width: 1280, height: 720 });
+  await app.goto('/?views=world,screen');
+  await ready(app);
+  await settle(app);
+  await app.selectOption('#model-select', 'scene:solar-system');
+  await expect.poll(async () => (await state(app)).parts.map((p) => p.name)).toEqual(['sun', 'earth', 'moon']);
+  // The textbook's product, then every vertex half the picture's width to the left: NDC x − 0.5.
+  const source = [
+    '#version 300 es',
+    'uniform mat4 modelMatrix, viewMatrix, projectionMatrix;',
+    'in vec3 position;',
+    'void main() {',
+    '  gl_Position = projectionMatrix * viewMatrix * modelMatrix * vec4(position, 1.0);',
+    '  gl_Position.x -= 0.5 * gl_Position.w;',
+    '}',
+  ].join('\n');
+  expect(await app.evaluate((s) => window.pipeline.shader.set(s), source)).toEqual({ ok: true });
+  await settle(app);
+  const s = await state(app);
+  const worlds = threeWorldOfParts(s.parts);
+  const ref = referenceMatrices(s);
+  const shaded = (world: number[]) => {
+    const c = apply(ref.projection, apply(ref.view, world));
+    return [c[0]! - 0.5 * c[3]!, c[1]!, c[2]!, c[3]!];
+  };
+  // The clip row of a vertex of each part is the shader's, from that part's own M_object→world (float32 on the GPU).
+  for (const part of [0, 1, 2]) {
+    const t = (await app.evaluate((part) => window.pipeline.probe({ part, vertex: 7 }), part))!;
+    const want = shaded(apply(worlds[part]!, t.object));
+    for (const [i, v] of want.entries()) expect(t.clip[i]).toBeCloseTo(v, 4);
+  }
+  // Each body's centre, as the shader moves it, is drawn in the screen view; where the matrices alone put the moon, nothing is.
+  const windowOf = (c: number[]) => {
+    const w = apply(ref.viewport, [c[0]! / c[3]!, c[1]! / c[3]!, c[2]! / c[3]!]);
+    return [w[0]!, w[1]!, 0];
+  };
+  const inScreen = await pageMap(app, 'screen');
+  const centres = worlds.map((m) => apply(m, [0, 0, 0]));
+  const moved = await colours(
+    app,
+    'screen',
+    centres.map((c) => inScreen(windowOf(shaded(c)))),
+  );
+  for (const [i, c] of moved.points.entries())
+    expect(far(c, moved.background), `${s.parts[i]!.name}, moved by the shader`).toBe(true);
+  const unmoved = apply(ref.projection, apply(ref.view, centres[2]!));
+  // (Against the window's own grey, at its top right corner, where no body is.)
+  const { points: left } = await colours(app, 'screen', [inScreen(windowOf(unmoved)), inScreen([595, 395, 0])]);
+  expect(far(left[0]!, left[1]!), 'the moon where the matrices alone put it').toBe(false);
+  await app.screenshot({ path: 'test-results/parts-shader.png' });
+});
+
 test('a link whose parts go round in a circle is refused with its message; the rest of the link applies', async ({
   app,
 }) => {

@@ -1,6 +1,6 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { mat4 } from 'gl-matrix';
+import { mat4, vec4 } from 'gl-matrix';
 import { worldFromEachPart, MAX_PARTS, type Part } from '../../src/core/parts';
 import { checkParts } from '../../src/core/partsCheck';
 import { computePipeline, pipelineOfPart } from '../../src/core/pipeline';
@@ -18,7 +18,7 @@ import { expectClose } from './helpers';
 import { makeExercise } from '../../src/core/practice';
 import { checkAnswer } from '../../src/core/practiceCheck';
 import { LEVELS } from '../../src/core/practiceScene';
-import { modelById, vertexOf } from '../../src/core/models';
+import { modelById, vertexOf, type ModelId } from '../../src/core/models';
 
 beforeAll(() => loadPartsSupport());
 
@@ -69,6 +69,31 @@ describe('a part’s M_object→world is its parents’ product times its own', 
         // The part in hand's pipeline places every other part as three.js does.
         for (const j of preset.parts.keys())
           expectClose(pipelineOfPart(r.pipeline, j).worldFromObject, reference[j]!, 1e-9);
+      });
+    }
+  });
+
+  it('each preset’s camera sees every vertex of every part, inside the default view volume (gl-matrix’s lookAt and perspective)', () => {
+    const d = defaultDocument();
+    const { fovyDeg, aspect, near, far } = d.projection.perspective;
+    for (const preset of PART_PRESETS) {
+      const { eye, target, up } = preset.viewing;
+      const clipFromWorld = mat4.multiply(
+        new Float64Array(16),
+        mat4.perspective(new Float64Array(16), (fovyDeg * Math.PI) / 180, aspect, near, far),
+        mat4.lookAt(new Float64Array(16), eye, target, up),
+      );
+      const world = threeWorldOfParts(preset.parts);
+      preset.parts.forEach((p, i) => {
+        const m = modelById(p.model as ModelId);
+        const clipFromObject = mat4.multiply(new Float64Array(16), clipFromWorld, Float64Array.from(world[i]!));
+        let reach = 0;
+        for (let v = 0; v < m.vertices.length / 3; v++) {
+          const [x, y, z, w] = vec4.transformMat4(new Float64Array(4), [...vertexOf(m, v), 1], clipFromObject);
+          reach = Math.max(reach, w! > 0 ? Math.max(Math.abs(x!), Math.abs(y!), Math.abs(z!)) / w! : Infinity);
+        }
+        // (A margin of 2 %: no part grazes the edge of the picture, nor the near and far planes.)
+        expect(reach, `${preset.id}: ${p.name}`).toBeLessThan(0.98);
       });
     }
   });

@@ -101,8 +101,9 @@ export class ClipView extends SpaceView {
     const reach = 1.5 * sphereOf(volume).radius;
     // (The student's shader moves the vertices as no matrix does: the box of what it gave, then.)
     const engine = shaderEngine();
-    const corners =
-      ctx.shaderClip && engine ? engine.box(ctx.shaderClip) : boundsCorners(ctx.model).map((c) => trace(p, c).clip);
+    const corners = this.shownParts(ctx).flatMap((o) =>
+      o.shaderClip && engine ? engine.box(o.shaderClip) : boundsCorners(o.model).map((c) => trace(o.pipeline, c).clip),
+    );
     const model = corners.flatMap((c) => {
       const at = morphToNdc(c, this.morph);
       return at && Math.hypot(...at) <= reach ? [at] : [];

@@ -51,7 +51,10 @@ export class EyeView extends SpaceView {
   /** The view volume, the eye at the origin with its axes, and the model. */
   protected extent(ctx: ViewContext): P3[] {
     const p = ctx.pipeline;
-    const model = boundsCorners(ctx.model).map((c) => this.pointOf(trace(p, c)));
+    // (Every part's bounding box, each placed by its M: affine, so the box holds the part.)
+    const model = this.shownParts(ctx).flatMap((o) =>
+      boundsCorners(o.model).map((c) => this.pointOf(trace(o.pipeline, c))),
+    );
     return [...unprojectedCorners(p.viewFromClip, p.depth.range), [0, 0, 0], ...this.triad.tips(), ...model];
   }
 }

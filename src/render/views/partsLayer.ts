@@ -16,12 +16,13 @@ import { palette } from '../theme';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { ViewContext } from './spaceView';
 
-/** A part besides the one in hand, as the views draw it. */
+/** A part besides the one in hand, as the views draw it (its geometry holds the shader's gl_Position, when there is one). */
 export interface PartDrawing {
   index: number;
   model: Model;
   geometry: BufferGeometry;
   pipeline: Pipeline;
+  shaderClip: Float32Array | null;
   clipped: ClippedMesh | null;
 }
 
@@ -91,7 +92,8 @@ export class PartsLayer extends Group {
       copyUniforms(main, item.material);
       const u = item.material.uniforms;
       u.checker.value = part.model.uvs ? 1 : 0;
-      u.clipGiven.value = 0;
+      // (From clip space on, a part the student's shader placed is drawn from its gl_Position, as the part in hand is.)
+      u.clipGiven.value = part.shaderClip ? main.uniforms.clipGiven.value : 0;
       u.spaceFromObject.value.fromArray(spaceFromObject(part.pipeline));
       const c = clipped && !points ? part.clipped : null;
       u.onlyOutside.value = c ? 1 : 0;

@@ -95,7 +95,7 @@ export interface PickSource {
     shaderClip: Float32Array | null;
   };
   /** The other parts the view draws (none in a scene of one part, or in the object view). */
-  others: readonly { index: number; model: Model; pipeline: Pipeline }[];
+  others: readonly { index: number; model: Model; pipeline: Pipeline; shaderClip: Float32Array | null }[];
   /** The map of a transform to CSS pixels (`screenProjector` with the view's observer). */
   projectorOf(t: PickTransform): ScreenProjector;
   /** How the view shows a model point of a part placed by `p`. */
@@ -125,28 +125,28 @@ export function pickVertex(
     if (vertex !== null && project(vertices[3 * vertex]!, vertices[3 * vertex + 1]!, vertices[3 * vertex + 2]!, at))
       hits.push({ part, vertex, d: Math.hypot(at.x - x, at.y - y) });
   };
-  const inHand = ctx.params.part ?? 0;
-  // The student's shader placed the vertices from clip space on: each where the view shows its trace.
-  const engine = shaderEngine();
-  if (ctx.shaderClip && engine && s.showsClip) {
-    const shown = engine.shown(ctx.shaderClip, ctx.pipeline, ctx.model, s.pointOf);
-    const project = s.projectorOf({ m: identity(), divide: 'none' });
-    consider(inHand, shown, project, pickNearest(shown, project, x, y, radius));
-  } else {
-    const project = s.projectorOf(s.pickTransform(ctx.pipeline));
-    const indexed = indexedPick(ctx.model);
-    const vertices = ctx.model.vertices;
+  /** Search one part: where the student's shader put its vertices, or where the matrices do. */
+  const search = (part: number, model: Model, pipeline: Pipeline, clip: Float32Array | null) => {
+    // The student's shader placed the vertices from clip space on: each where the view shows its trace.
+    const engine = shaderEngine();
+    if (clip && engine && s.showsClip) {
+      const shown = engine.shown(clip, pipeline, model, s.pointOf);
+      const project = s.projectorOf({ m: identity(), divide: 'none' });
+      consider(part, shown, project, pickNearest(shown, project, x, y, radius));
+      return;
+    }
+    const project = s.projectorOf(s.pickTransform(pipeline));
+    const fast = indexedPick(model);
+    const vertices = model.vertices;
     consider(
-      inHand,
+      part,
       vertices,
       project,
-      indexed ? indexed(vertices, project, x, y, radius) : pickNearest(vertices, project, x, y, radius),
+      fast ? fast(vertices, project, x, y, radius) : pickNearest(vertices, project, x, y, radius),
     );
-  }
-  for (const o of s.others) {
-    const project = s.projectorOf(s.pickTransform(o.pipeline));
-    consider(o.index, o.model.vertices, project, pickNearest(o.model.vertices, project, x, y, radius));
-  }
+  };
+  search(ctx.params.part ?? 0, ctx.model, ctx.pipeline, ctx.shaderClip);
+  for (const o of s.others) search(o.index, o.model, o.pipeline, o.shaderClip);
   hits.sort((a, b) => a.d - b.d);
   return hits[0] ? { part: hits[0].part, vertex: hits[0].vertex } : null;
 }

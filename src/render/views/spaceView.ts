@@ -223,6 +223,10 @@ export abstract class SpaceView {
     }
     this.parts?.update(others, this.material, (q) => this.spaceFromObject(q), this.clipsOtherParts(ctx));
   }
+  /** Each part the view draws, the part in hand first: its model, its pipeline, and gl_Position from the student's shader. */
+  protected shownParts(ctx: ViewContext): { model: Model; pipeline: Pipeline; shaderClip: Float32Array | null }[] {
+    return [ctx, ...(this.drawsOtherParts() ? ctx.otherParts : [])];
+  }
   /** Whether the view draws the scene's other parts (the object view shows the part in hand alone, in its own frame). */
   protected drawsOtherParts(): boolean {
     return true;

@@ -87,11 +87,10 @@ export class WorldView extends SpaceView {
   /** The view volume, the eye with its axes, the world's axes and the model. */
   protected extent(ctx: ViewContext): P3[] {
     const p = ctx.pipeline;
-    // The model's bounding box placed by M (affine: it holds the model), not every vertex: a million-triangle model costs the same.
-    const model = [
-      ...boundsCorners(ctx.model).map((c) => this.pointOf(trace(p, c))),
-      ...ctx.otherParts.flatMap((o) => boundsCorners(o.model).map((c) => this.pointOf(trace(o.pipeline, c)))),
-    ];
+    // Each part's bounding box placed by its M (affine: it holds the part), not every vertex: a million-triangle model costs the same.
+    const model = this.shownParts(ctx).flatMap((o) =>
+      boundsCorners(o.model).map((c) => this.pointOf(trace(o.pipeline, c))),
+    );
     // While the steps are shown, the view frames the model, its ghosts and the world's axes: the lesson is there.
     if (ctx.steps.shown) return [...this.triad.tips(), [0, 0, 0], ...model, ...(this.ghosts?.extent(ctx) ?? [])];
     return [

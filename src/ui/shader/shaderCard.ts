@@ -118,7 +118,7 @@ export function createShaderCard(store: Store): HTMLElement {
     h(
       'p',
       { class: 'note' },
-      'The GPU runs this for every vertex. modelMatrix, viewMatrix and projectionMatrix are M_object→world, M_world→view and M_projection, live; position is the vertex in object space. What it writes to gl_Position is what the clip view shows, and clipping, the division and the viewport act on it.',
+      'The GPU runs this for every vertex. modelMatrix, viewMatrix and projectionMatrix are M_object→world, M_world→view and M_projection, live (in a scene of parts, each part runs it with its own M_object→world); position is the vertex in object space. What it writes to gl_Position is what the clip view shows, and clipping, the division and the viewport act on it.',
     ),
     presets,
     presetNote,
