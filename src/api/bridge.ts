@@ -20,12 +20,21 @@ export { parseAllow } from './allow';
 /** An argument that is there (a missing one is not `undefined` passed on). */
 const arg = v.custom<unknown>((x) => x !== undefined, 'an argument is missing');
 const none = v.strictTuple([]);
+/** A part's or a vertex's number. */
+const index = (what: string) =>
+  v.optional(v.pipe(v.number(`${what} must be a number`), v.integer(`${what} must be a whole number`)));
+/** Which part (matrices) or which part and vertex (probe); none: the part in hand, the probed vertex. */
+const ofPart = v.strictObject({ part: index('part') }, 'the argument is { part }, or none for the part in hand');
+const ofVertex = v.strictObject(
+  { part: index('part'), vertex: index('vertex') },
+  'the argument is { part, vertex }, or none for the probed vertex',
+);
 /** The methods of window.pipeline that a message may call, with their arguments. */
 const METHODS = {
   getState: none,
   setState: v.strictTuple([arg]),
-  matrices: none,
-  probe: none,
+  matrices: v.strictTuple([v.optional(ofPart)]),
+  probe: v.strictTuple([v.optional(ofVertex)]),
   undo: none,
   redo: none,
   getView: none,
@@ -45,6 +54,8 @@ const METHODS = {
   subscribe: v.strictTuple([v.picklist(API_EVENTS, `the event must be one of ${API_EVENTS.join(', ')}`)]),
   unsubscribe: v.strictTuple([v.picklist(API_EVENTS, `the event must be one of ${API_EVENTS.join(', ')}`)]),
 } as const;
+/** The issues whose messages are the bridge's own words (the rest are valibot's), said after "takes …". */
+const SAID = ['picklist', 'strict_object', 'number', 'integer'];
 export type BridgeMethod = keyof typeof METHODS;
 export const BRIDGE_METHODS = Object.keys(METHODS) as BridgeMethod[];
 
@@ -103,7 +114,7 @@ export async function handleRequest(
       pipeline: 1,
       id,
       error: {
-        message: `${method} takes ${want === 0 ? 'no arguments' : want === 1 ? 'one argument' : `${want} arguments`}${a.issues[0] && a.issues[0].type === 'picklist' ? `: ${a.issues[0].message}` : ''}`,
+        message: `${method} takes ${want === 0 ? 'no arguments' : want === 1 ? 'one argument' : `${want} arguments`}${a.issues[0] && SAID.includes(a.issues[0].type) ? `: ${a.issues[0].message}` : ''}`,
       },
     };
   }

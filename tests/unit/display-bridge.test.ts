@@ -15,6 +15,7 @@ import { createStore } from '../../src/state/store';
 import { createPipelineApi } from '../../src/api/pipelineApi';
 import { handleRequest, parseAllow } from '../../src/api/bridge';
 import { SPACES } from '../../src/core/spaces';
+import { loadPartsSupport } from '../../src/state/partModels';
 import { setSession } from '../../src/state/session';
 
 describe('the display in the link', () => {
@@ -186,6 +187,49 @@ describe('the message bridge', () => {
         steps: { selected: null, shown: false, reading: 'world', at: null },
       },
     });
+  });
+
+  it('carries a scene of parts: set by message, a part’s matrices and a part’s vertex asked for by number', async () => {
+    await loadPartsSupport();
+    const { ask } = setup();
+    // The arm T(2, 0, 0) on a base turned Rz(90°): its origin is at (0, 2, 0) in the world, by hand.
+    const parts = [
+      { name: 'base', model: 'cube', parent: null, modeling: { steps: [{ kind: 'rotate', axis: 'z', deg: 90 }] } },
+      { name: 'arm', model: 'cube', parent: 0, modeling: { steps: [{ kind: 'translate', by: [2, 0, 0] }] } },
+    ];
+    expect(await ask({ pipeline: 1, id: 1, method: 'setState', args: [{ parts, part: 0 }] })).toMatchObject({
+      result: { ok: true },
+    });
+    const m = (await ask({ pipeline: 1, id: 2, method: 'matrices', args: [{ part: 1 }] })) as {
+      result: { model: number[][] };
+    };
+    expect(m.result.model.map((row) => row[3])).toEqual([expect.closeTo(0, 12), expect.closeTo(2, 12), 0, 1]);
+    // Vertex 0 of the cube is (−1, −1, −1): the arm's Rz(90°) · (1, −1, −1) = (1, 1, −1) in the world.
+    const t = (await ask({ pipeline: 1, id: 3, method: 'probe', args: [{ part: 1, vertex: 0 }] })) as {
+      result: { part: number; world: number[] };
+    };
+    expect(t.result.part).toBe(1);
+    expect(t.result.world).toEqual([1, 1, -1, 1].map((x) => expect.closeTo(x, 12)));
+    expect(await ask({ pipeline: 1, id: 4, method: 'probe', args: [{ part: 7 }] })).toEqual({
+      pipeline: 1,
+      id: 4,
+      result: null,
+    });
+    expect(await ask({ pipeline: 1, id: 5, method: 'probe', args: [{ part: 'arm' }] })).toMatchObject({
+      error: { message: 'probe takes one argument: part must be a number' },
+    });
+    expect(await ask({ pipeline: 1, id: 6, method: 'matrices', args: [{ vertex: 1 }] })).toMatchObject({
+      error: { message: expect.stringMatching(/^matrices takes one argument: /) },
+    });
+    // A tree that goes round is refused by message too, with its words.
+    const cycle = (await ask({
+      pipeline: 1,
+      id: 7,
+      method: 'setState',
+      args: [{ parts: [parts[0], { ...parts[1], parent: 1 }] }],
+    })) as { result: { ok: boolean; errors: { message: string }[] } };
+    expect(cycle.result.ok).toBe(false);
+    expect(cycle.result.errors[0]!.message).toMatch(/itself/);
   });
 
   it('routes a practice action to pipeline.practice once it is there, and says so before', async () => {
