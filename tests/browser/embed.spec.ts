@@ -16,7 +16,7 @@ import {
   clickWindowPixel,
 } from './fixtures';
 import { modelById, vertexOf, type ModelId } from '../../src/core/models';
-import { referenceMatrices, referenceTrace, rows, type StateLike } from './reference';
+import { referenceMatrices, referenceTrace, rows, threeWorldOfParts, type PartLike, type StateLike } from './reference';
 
 const VIZ = 'http://127.0.0.1:4174/';
 
@@ -220,6 +220,50 @@ test('embed mode in a cross-origin iframe shows just the views asked for, and it
   // A picture of one view, by message.
   const pic = (await ask(page, 'png', 'screen')) as { result: string };
   expect(pic.result).toMatch(/^data:image\/png;base64,/);
+});
+
+test('a deck sends a scene of parts by message: the frame draws its tree, and answers for each part', async ({
+  page,
+}) => {
+  await host(page, `${VIZ}?embed=1&views=world`, 480, 270);
+  const f = await vizFrame(page);
+  // The moon in the earth's frame, the earth in the sun's.
+  const parts = [
+    { name: 'sun', model: 'sphere', parent: null, modeling: { steps: [] } },
+    {
+      name: 'earth',
+      model: 'sphere',
+      parent: 0,
+      modeling: {
+        steps: [
+          { kind: 'rotate', axis: 'y', deg: 40 },
+          { kind: 'translate', by: [3.5, 0, 0] },
+          { kind: 'scale', by: [0.4, 0.4, 0.4] },
+        ],
+      },
+    },
+    { name: 'moon', model: 'sphere', parent: 1, modeling: { steps: [{ kind: 'translate', by: [2.5, 0, 0] }] } },
+  ];
+  expect(await ask(page, 'setState', { parts, part: 2 })).toMatchObject({ result: { ok: true } });
+  await expect(f.locator('.label.part-name:visible')).toHaveText(['sun', 'earth', 'moon']);
+  // The moon's M_object→world by three.js's scene graph, against what the bridge answers for part 2.
+  const world = threeWorldOfParts(parts as PartLike[])[2]!;
+  const m = ((await ask(page, 'matrices', { part: 2 })) as { result: { model: number[][] } }).result.model;
+  expect(m).toEqual(rows(world).map((row) => row.map((x) => expect.closeTo(x, 10))));
+  const probe = (
+    (await ask(page, 'probe', { part: 0, vertex: 0 })) as {
+      result: { part: number; object: number[]; world: number[] };
+    }
+  ).result;
+  // (The sun has no steps: its vertices are where they are in its own frame.)
+  expect(probe.part).toBe(0);
+  expect(probe.world).toEqual(probe.object);
+  // A tree that goes round is refused, and the frame keeps the one it has.
+  const cycle = (await ask(page, 'setState', { parts: [{ ...parts[0], parent: 1 }, parts[1], parts[2]] })) as {
+    result: { ok: boolean };
+  };
+  expect(cycle.result.ok).toBe(false);
+  expect(await f.evaluate(() => window.pipeline.getState().parts.length)).toBe(3);
 });
 
 test('a message from a foreign origin is refused, and so is one from a window that is not the parent', async ({
