@@ -15,7 +15,7 @@ import { makeSetup, type Setup } from './practiceSetup';
 import { makeShaderFix, type ShaderFix } from './practiceShader';
 import { afterSteps, afterText, makeAfterStep, makeSteps, orderOptions, type AfterStep } from './practiceSteps';
 import { stepsProduct } from './symbolic';
-import { makeStack, stackText } from './practiceStack';
+import { framedOnStack, makeStack, stackText } from './practiceStack';
 import { vertexName } from './vertexName';
 import {
   type Level,
@@ -347,7 +347,7 @@ function makeStackExercise(seed: number, level: Level, model?: PracticeModel): E
     const part = parts.length - 1;
     const vertex = Math.floor(r() * vertexCount(m));
     const p = vertexOf(m, vertex);
-    const params = { ...base.params, parts, part, modeling: parts[part]!.modeling };
+    const params = framedOnStack({ ...base.params, parts, part, modeling: parts[part]!.modeling }, parts);
     const pl = practicePipeline({ model: base.model, params });
     const t = trace(pl, p);
     const world = t.world.slice(0, 3);

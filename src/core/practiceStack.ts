@@ -12,8 +12,11 @@
  */
 import type { Level, Rng } from './practiceScene';
 import { makeSteps } from './practiceSteps';
-import type { Part } from './parts';
+import { worldFromEachPart, type Part } from './parts';
 import { stepsProduct } from './symbolic';
+import { normalize, sub, transform } from './mat4';
+import { boundsCorners, modelById, type ModelId } from './models';
+import type { PipelineParams } from './pipeline';
 
 /** The names of a chain of parts, root first, by its length. */
 const NAMES: Record<2 | 3, string[]> = { 2: ['base', 'arm'], 3: ['base', 'arm', 'hand'] };
@@ -38,4 +41,39 @@ export function stackText(parts: readonly Part[]): string {
     .map((p) => stepsProduct(p.modeling.steps).plain.replace(/^M_object→world = [^=]+= /, `M_${p.name} = `))
     .join('; ');
   return `${placed[0]!.toUpperCase()}${placed.slice(1)}; ${parts[0]!.name} is in the world. Their own steps: ${each}.`;
+}
+
+/** The field of view the stack's scene is seen through (°). */
+const STACK_FOVY = 60;
+
+/**
+ * The scene's camera for a tree of parts: from where `params` looks, at the
+ * centre of the parts' boxes in the world, through a perspective that holds
+ * them all (the question is in the world; the views show the tree whole,
+ * not one part's piece of it): distance d = 1.15 r / sin(θ/2) for the sphere
+ * of radius r about the boxes, near and far 1.1 r either side of it.
+ */
+export function framedOnStack<P extends PipelineParams>(params: P, parts: readonly Part[]): P {
+  const corners = worldFromEachPart(parts).flatMap((m, i) =>
+    boundsCorners(modelById(parts[i]!.model as ModelId)).map((c) => transform(m, [c[0], c[1], c[2], 1])),
+  );
+  const lo = [0, 1, 2].map((k) => Math.min(...corners.map((c) => c[k]!)));
+  const hi = [0, 1, 2].map((k) => Math.max(...corners.map((c) => c[k]!)));
+  const target: [number, number, number] = [0, 1, 2].map((k) => (lo[k]! + hi[k]!) / 2) as [number, number, number];
+  const r = Math.hypot(...[0, 1, 2].map((k) => hi[k]! - lo[k]!)) / 2;
+  const d = (1.15 * r) / Math.sin((STACK_FOVY * Math.PI) / 360);
+  const toEye = normalize(sub(params.viewing.eye, params.viewing.target));
+  const eye = target.map((t, k) => t + d * toEye[k]!) as [number, number, number];
+  const pr = params.projection;
+  return {
+    ...params,
+    viewing: { ...params.viewing, eye, target, matrix: null },
+    projection: {
+      ...pr,
+      kind: 'perspective',
+      matrix: null,
+      infiniteFar: false,
+      perspective: { ...pr.perspective, fovyDeg: STACK_FOVY, near: Math.max(0.1, d - 1.1 * r), far: d + 1.1 * r },
+    },
+  };
 }

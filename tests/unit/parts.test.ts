@@ -22,6 +22,34 @@ import { modelById, vertexOf, type ModelId } from '../../src/core/models';
 
 beforeAll(() => loadPartsSupport());
 
+/**
+ * How far out of the view volume each part's farthest vertex is, max(|x|, |y|, |z|) / w (≤ 1: inside), by
+ * gl-matrix's lookAt and perspective and three.js's scene graph (OpenGL's depth range).
+ */
+function reachOfParts(
+  parts: readonly Part[],
+  viewing: { eye: readonly number[]; target: readonly number[]; up: readonly number[] },
+  { fovyDeg, aspect, near, far }: { fovyDeg: number; aspect: number; near: number; far: number },
+): [string, number][] {
+  const v3 = (a: readonly number[]) => [a[0]!, a[1]!, a[2]!] as [number, number, number];
+  const clipFromWorld = mat4.multiply(
+    new Float64Array(16),
+    mat4.perspective(new Float64Array(16), (fovyDeg * Math.PI) / 180, aspect, near, far),
+    mat4.lookAt(new Float64Array(16), v3(viewing.eye), v3(viewing.target), v3(viewing.up)),
+  );
+  const world = threeWorldOfParts(parts);
+  return parts.map((p, i) => {
+    const m = modelById(p.model as ModelId);
+    const clipFromObject = mat4.multiply(new Float64Array(16), clipFromWorld, Float64Array.from(world[i]!));
+    let reach = 0;
+    for (let v = 0; v < m.vertices.length / 3; v++) {
+      const [x, y, z, w] = vec4.transformMat4(new Float64Array(4), [...vertexOf(m, v), 1], clipFromObject);
+      reach = Math.max(reach, w! > 0 ? Math.max(Math.abs(x!), Math.abs(y!), Math.abs(z!)) / w! : Infinity);
+    }
+    return [p.name, reach];
+  });
+}
+
 const step = fc.oneof(
   fc.record({
     kind: fc.constant('translate' as const),
@@ -75,27 +103,10 @@ describe('a part’s M_object→world is its parents’ product times its own', 
 
   it('each preset’s camera sees every vertex of every part, inside the default view volume (gl-matrix’s lookAt and perspective)', () => {
     const d = defaultDocument();
-    const { fovyDeg, aspect, near, far } = d.projection.perspective;
-    for (const preset of PART_PRESETS) {
-      const { eye, target, up } = preset.viewing;
-      const clipFromWorld = mat4.multiply(
-        new Float64Array(16),
-        mat4.perspective(new Float64Array(16), (fovyDeg * Math.PI) / 180, aspect, near, far),
-        mat4.lookAt(new Float64Array(16), eye, target, up),
-      );
-      const world = threeWorldOfParts(preset.parts);
-      preset.parts.forEach((p, i) => {
-        const m = modelById(p.model as ModelId);
-        const clipFromObject = mat4.multiply(new Float64Array(16), clipFromWorld, Float64Array.from(world[i]!));
-        let reach = 0;
-        for (let v = 0; v < m.vertices.length / 3; v++) {
-          const [x, y, z, w] = vec4.transformMat4(new Float64Array(4), [...vertexOf(m, v), 1], clipFromObject);
-          reach = Math.max(reach, w! > 0 ? Math.max(Math.abs(x!), Math.abs(y!), Math.abs(z!)) / w! : Infinity);
-        }
-        // (A margin of 2 %: no part grazes the edge of the picture, nor the near and far planes.)
-        expect(reach, `${preset.id}: ${p.name}`).toBeLessThan(0.98);
-      });
-    }
+    // (A margin of 2 %: no part grazes the edge of the picture, nor the near and far planes.)
+    for (const preset of PART_PRESETS)
+      for (const [name, reach] of reachOfParts(preset.parts, preset.viewing, d.projection.perspective))
+        expect(reach, `${preset.id}: ${name}`).toBeLessThan(0.98);
   });
 
   it('the robot arm’s hand, by hand: M_base · M_upper · M_fore · M_hand with gl-matrix’s multiply', () => {
@@ -298,6 +309,19 @@ describe('practice, the stack: a child part’s vertex in the world', () => {
         expect(checkAnswer(ex, { numbers: right.map((v) => v + 0.02) }).correct).toBe(false);
       }),
       { numRuns: 200 },
+    );
+  });
+
+  it('the stack’s camera sees the whole tree, every vertex of every part inside its view volume', () => {
+    fc.assert(
+      fc.property(seeds, levels, (seed, level) => {
+        const ex = makeExercise('stack', seed, level);
+        const { parts, viewing, projection } = ex.scene.params;
+        expect(projection.kind).toBe('perspective');
+        for (const [name, reach] of reachOfParts(parts!, viewing, projection.perspective))
+          expect(reach, `seed ${seed}, level ${level}: ${name}`).toBeLessThan(1);
+      }),
+      { numRuns: 100 },
     );
   });
 
