@@ -6,7 +6,7 @@ import { setShaderEngine } from './state/shaderEngine';
 import type { PipelineApi } from './api/pipelineApi';
 import { createViewsLayout } from './ui/views/viewsLayout';
 import { createBar } from './ui/bar/bar';
-import { createPanel, linkCardsToViews } from './ui/panel/panel';
+import { createPanel } from './ui/panel/panel';
 import { documentFromUrl, notice } from './ui/link';
 import { createViewsOnly, toggleFullscreen } from './ui/presenter';
 import { loadStoredQuery, storeQuery } from './state/storage';
@@ -138,7 +138,7 @@ async function start(): Promise<void> {
         apiReady,
       ]),
     )
-    .then(([{ createPanels }]) => {
+    .then(([{ createPanels, linkCardsToViews }]) => {
       const p = createPanels(store, display, app, panel);
       panel.body.append(...p.cards);
       linkCardsToViews(

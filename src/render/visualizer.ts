@@ -6,14 +6,13 @@
  * of the viewport draws the screen view alone, orbiting a view draws it alone.
  */
 import { type BufferGeometry, WebGLRenderer } from 'three';
-import { effect, type ReadonlySignal } from '@preact/signals-core';
+import { effect, signal, type ReadonlySignal } from '@preact/signals-core';
 import { deferredEffect, frameDrawn, isHeavyScene, setHeavyScene, viewsFrameDue } from '../state/deferred';
 import { sameSignature } from './signature';
-import { indexedPick } from './pickIndexLoad';
 import { vertexCount, vertexOf, type Model } from '../core/models';
 import { traceWithClip } from '../core/pipeline';
 import type { Space } from '../core/spaces';
-import type { OtherPart, Store } from '../state/store';
+import type { Store } from '../state/store';
 import { shaderEngine } from '../state/shaderEngine';
 import { modelGeometry, setShaderClip, whenWideLinesLoad } from './primitives';
 import { afterFirstFrameLoad } from './firstFrame';
@@ -24,7 +23,7 @@ import { EyeView } from './views/eyeView';
 import { NdcView } from './views/ndcView';
 import { ObjectView } from './views/objectView';
 import { ScreenView } from './views/screenView';
-import { pickingLoaded, type SpaceView } from './views/spaceView';
+import { loadPartsDrawing, partsDrawing, pickingLoaded, type SpaceView } from './views/spaceView';
 import { BACKGROUND, pixelRatio, usePalette } from './theme';
 import type { Theme } from '../state/display';
 import { WorldView } from './views/worldView';
@@ -130,27 +129,8 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
   let geometryOf: Model | null = null;
   /** The student's gl_Position the geometry holds (store.shaderClip). */
   let geometryClip: Float32Array | null = null;
-  // The other parts' geometry, one per model (the car's four wheels share one), kept while a part shows it; with the
-  // student's shader, one per part (each has its own gl_Position).
-  const partGeometries = new Map<
-    Model | number,
-    { model: Model; geometry: BufferGeometry; clip: Float32Array | null }
-  >();
-  const partGeometry = (o: OtherPart): BufferGeometry => {
-    if (o.model === geometryOf && geometry && !geometryClip && !o.shaderClip) return geometry;
-    const key = o.shaderClip ? o.index : o.model;
-    let kept = partGeometries.get(key);
-    if (kept?.model !== o.model) {
-      kept?.geometry.dispose();
-      kept = { model: o.model, geometry: modelGeometry(o.model), clip: null };
-      partGeometries.set(key, kept);
-    }
-    if (kept.clip !== o.shaderClip) {
-      setShaderClip(kept.geometry, o.model, o.shaderClip, shaderEngine()?.lay);
-      kept.clip = o.shaderClip;
-    }
-    return kept.geometry;
-  };
+  // The other parts are drawn once their drawing code has come (a scene of one part never loads it).
+  const partsCame = signal(0);
   // The views follow the store in the frame that draws them, once however many changes came before.
   let updateViews: (() => void) | null = null;
   const flushViews = () => {
@@ -170,7 +150,8 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
         geometry = modelGeometry(model);
         geometryOf = model;
         setHeavyScene(model.triangles.length / 3 > HEAVY_TRIANGLES);
-        indexedPick(model); // a large model's picking hierarchy starts coming, and building in a worker
+        // A large model's picking hierarchy starts coming, and building in a worker, once picking has come.
+        void pickingLoaded().then((m) => m.indexedPick(model));
         geometryClip = null;
       }
       const shaderClip = store.shaderClip.value;
@@ -184,12 +165,11 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
             traceWithClip(pipeline, vertexOf(model, i), shaderClip ? shaderClip.subarray(4 * i, 4 * i + 4) : null),
           )
         : [];
-      const otherParts = store.otherParts.value.map((o) => ({ ...o, geometry: partGeometry(o) }));
-      for (const [key, kept] of partGeometries)
-        if (!otherParts.some((o) => (o.shaderClip ? o.index : o.model) === key)) {
-          kept.geometry.dispose();
-          partGeometries.delete(key);
-        }
+      const others = store.otherParts.value;
+      partsCame.value;
+      const drawing = partsDrawing();
+      if (others.length && !drawing) void loadPartsDrawing().then(() => partsCame.value++);
+      const otherParts = drawing?.partGeometries(others, { model, geometry, clip: geometryClip }) ?? [];
       const ctx = {
         otherParts,
         pipeline,

@@ -5,7 +5,8 @@
  */
 import type { Problem } from '../core/validate';
 
-const isPlainObject = (x: unknown): x is Record<string, unknown> =>
+/** An object of fields as JSON has them: not a list, not null, not an instance of a class. */
+export const isPlainObject = (x: unknown): x is Record<string, unknown> =>
   typeof x === 'object' &&
   x !== null &&
   !Array.isArray(x) &&

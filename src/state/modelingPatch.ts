@@ -7,11 +7,10 @@
 import type { Rows } from '../core/mat4';
 import { trsOfSteps, trsSteps, type ModelingStep, type TrsParams } from '../core/modeling';
 import type { DocumentState } from './document';
+import { isPlainObject } from './merge';
 
 const LEGACY = ['translation', 'rotationDeg', 'scale', 'matrix'] as const;
 const IDENTITY_TRS: TrsParams = { translation: [0, 0, 0], rotationDeg: [0, 0, 0], scale: [1, 1, 1] };
-
-const isObject = (x: unknown): x is Record<string, unknown> => typeof x === 'object' && x !== null && !Array.isArray(x);
 
 /** t, rotation and s of the current steps when they are the five; else those of the identity (the old fields name no other steps). */
 export function currentTrs(steps: readonly ModelingStep[]): TrsParams {
@@ -32,7 +31,7 @@ export const matrixSteps = (rows: Rows): ModelingStep[] => [{ kind: 'matrix', ro
  */
 export function readLegacyModeling(current: DocumentState, patch: Record<string, unknown>): Record<string, unknown> {
   const m = patch.modeling;
-  if (!isObject(m) || !LEGACY.some((k) => k in m)) return patch;
+  if (!isPlainObject(m) || !LEGACY.some((k) => k in m)) return patch;
   const { translation, rotationDeg, scale, matrix, ...rest } = m;
   if ('steps' in rest) return { ...patch, modeling: rest };
   let steps: unknown;
@@ -58,7 +57,7 @@ export function readLegacyModeling(current: DocumentState, patch: Record<string,
  */
 export function legacyPath(patch: Record<string, unknown>, path: string): string {
   const m = patch.modeling;
-  if (!isObject(m) || !LEGACY.some((k) => k in m) || 'steps' in m) return path;
+  if (!isPlainObject(m) || !LEGACY.some((k) => k in m) || 'steps' in m) return path;
   const hit = /^modeling\.steps\.(\d+)\.(by|deg|rows)(.*)$/.exec(path);
   if (!hit) return path;
   const [, i, field, tail] = hit;

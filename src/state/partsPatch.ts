@@ -6,11 +6,10 @@
  * `setState({ modeling: { steps } })` edits the part in hand.
  */
 import type { DocumentState } from './document';
+import { isPlainObject } from './merge';
 
 type Doc = DocumentState;
 type PartOf = Doc['parts'][number];
-
-const isObject = (x: unknown): x is Record<string, unknown> => typeof x === 'object' && x !== null && !Array.isArray(x);
 
 /**
  * The merged document `next` of a patch, with its parts and its mirrors in
@@ -25,7 +24,7 @@ export function withPartsInStep(next: Doc, patch: Record<string, unknown>, curre
   let part = next.part;
   if ('parts' in patch && !('part' in patch)) part = current.part < parts.length ? current.part : 0;
   const own = parts[part] as unknown;
-  if (!Number.isInteger(part) || !isObject(own)) return next;
+  if (!Number.isInteger(part) || !isPlainObject(own)) return next;
   const named = 'model' in patch || 'modeling' in patch;
   const inHand = (named ? { ...own, model: next.model, modeling: next.modeling } : own) as unknown as PartOf;
   const list = named ? parts.map((p, i) => (i === part ? inHand : p)) : (parts as PartOf[]);

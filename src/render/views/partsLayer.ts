@@ -11,19 +11,53 @@ import type { Model } from '../../core/models';
 import type { Pipeline } from '../../core/pipeline';
 import type { ClippedMesh } from '../../core/clipMesh';
 import { bindGlFromShown, createModelMaterial, type ModelMaterial, type ModelMode } from '../modelMaterial';
-import { clippedGeometry, label, setLabel, type LineSet, type P3 } from '../primitives';
+import { clippedGeometry, label, modelGeometry, setLabel, setShaderClip, type LineSet, type P3 } from '../primitives';
+import { shaderEngine } from '../../state/shaderEngine';
+import type { OtherPart } from '../../state/store';
 import { palette } from '../theme';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { ViewContext } from './spaceView';
 
 /** A part besides the one in hand, as the views draw it (its geometry holds the shader's gl_Position, when there is one). */
-export interface PartDrawing {
-  index: number;
-  model: Model;
+export interface PartDrawing extends OtherPart {
   geometry: BufferGeometry;
-  pipeline: Pipeline;
-  shaderClip: Float32Array | null;
-  clipped: ClippedMesh | null;
+}
+
+/** A part's key among the kept geometries: its model, or with the student's shader the part itself (its own gl_Position). */
+const keyOf = (o: OtherPart): Model | number => (o.shaderClip ? o.index : o.model);
+/** The other parts' geometries, kept while a part shows them (the car's four wheels share one). */
+const kept = new Map<Model | number, { model: Model; geometry: BufferGeometry; clip: Float32Array | null }>();
+
+/**
+ * Each other part with its geometry. A part of the part in hand's model
+ * draws with its geometry, when neither has a shader's output; a geometry
+ * no part shows any more is let go.
+ */
+export function partGeometries(
+  others: readonly OtherPart[],
+  inHand: { model: Model; geometry: BufferGeometry | null; clip: Float32Array | null },
+): PartDrawing[] {
+  const geometryOf = (o: OtherPart): BufferGeometry => {
+    if (o.model === inHand.model && inHand.geometry && !inHand.clip && !o.shaderClip) return inHand.geometry;
+    let k = kept.get(keyOf(o));
+    if (k?.model !== o.model) {
+      k?.geometry.dispose();
+      k = { model: o.model, geometry: modelGeometry(o.model), clip: null };
+      kept.set(keyOf(o), k);
+    }
+    if (k.clip !== o.shaderClip) {
+      setShaderClip(k.geometry, o.model, o.shaderClip, shaderEngine()?.lay);
+      k.clip = o.shaderClip;
+    }
+    return k.geometry;
+  };
+  const out = others.map((o) => ({ ...o, geometry: geometryOf(o) }));
+  for (const [key, k] of kept)
+    if (!others.some((o) => keyOf(o) === key)) {
+      k.geometry.dispose();
+      kept.delete(key);
+    }
+  return out;
 }
 
 /** The uniforms that are each part's own, not the view's. */

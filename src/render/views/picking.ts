@@ -12,6 +12,8 @@ import type { Pipeline, Trace } from '../../core/pipeline';
 import { shaderEngine } from '../../state/shaderEngine';
 import type { ScreenProjector } from '../pickIndex';
 import { indexedPick } from '../pickIndexLoad';
+
+export { indexedPick };
 import type { P3 } from '../primitives';
 
 /**

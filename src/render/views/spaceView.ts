@@ -78,17 +78,16 @@ export const Y_DOWN = new Matrix4().makeScale(1, -1, -1);
 
 /** Picking a vertex (picking.ts): a chunk of its own, loaded right after the first frame (the panels wait for it). */
 let picking: typeof import('./picking') | null = null;
-export const pickingLoaded = afterFirstFrameLoad(() =>
-  import('./picking').then((m) => {
-    picking = m;
-  }),
-);
+export const pickingLoaded = afterFirstFrameLoad(() => import('./picking').then((m) => (picking = m)));
 
-/** The drawing of the other parts (partsLayer.ts): a chunk loaded the first time a scene has more than one part. */
+/** The drawing of the other parts (partsLayer.ts): a chunk the visualizer loads the first time a scene has more than one part. */
 let partsModule: typeof import('./partsLayer') | null = null;
-let partsLoading: Promise<unknown> | null = null;
+let partsLoading: Promise<typeof import('./partsLayer')> | null = null;
 /** The parts' drawing code once it has come (null before: a scene of one part never loads it). */
 export const partsDrawing = (): typeof import('./partsLayer') | null => partsModule;
+/** Load the parts' drawing code (once). */
+export const loadPartsDrawing = (): Promise<typeof import('./partsLayer')> =>
+  (partsLoading ??= import('./partsLayer').then((m) => (partsModule = m)));
 
 export abstract class SpaceView {
   readonly scene = new Scene();
@@ -205,21 +204,12 @@ export abstract class SpaceView {
   protected displayScale(_ctx: ViewContext): [number, number, number] {
     return [1, 1, 1];
   }
-  /** Draw the scene's other parts, loading their drawing code the first time there are any. */
+  /** Draw the scene's other parts (there are some only once their drawing code has come: the visualizer waits for it). */
   private drawOtherParts(ctx: ViewContext): void {
     const others = this.drawsOtherParts() ? ctx.otherParts : [];
-    if (others.length && !this.parts && partsModule) {
-      this.parts = new partsModule.PartsLayer(this.mode);
+    if (others.length && !this.parts) {
+      this.parts = new partsModule!.PartsLayer(this.mode);
       this.partsHolder.add(this.parts);
-    } else if (others.length && !partsModule) {
-      partsLoading ??= import('./partsLayer').then((m) => {
-        partsModule = m;
-      });
-      void partsLoading.then(() => {
-        if (this.disposed || !this.ctx) return;
-        this.update(this.ctx);
-        this.changed();
-      });
     }
     this.parts?.update(others, this.material, (q) => this.spaceFromObject(q), this.clipsOtherParts(ctx));
   }

@@ -37,29 +37,16 @@ function modelPicker(store: Store): HTMLElement {
     { id: 'model-select', title: 'The model shown in every view (of the part in hand), or a scene of parts' },
     ...MODEL_IDS.map((id) => h('option', { value: id, hidden: id === 'file' }, MODEL_TITLES[id])),
   );
-  void afterFirstFrame()
-    .ready.then(loadPartsSupport)
-    .then(({ PART_PRESETS }) =>
-      select.append(
-        h(
-          'optgroup',
-          { label: 'Scenes of parts' },
-          ...PART_PRESETS.map((p) => h('option', { value: `scene:${p.id}` }, p.title)),
-        ),
-      ),
-    )
-    .catch(() => {}); // (main.ts says so when the scenes of parts cannot load)
   const back = () => (select.value = store.doc.peek().model);
+  // (The scenes of parts are added, with what choosing one does, once their code has come: scenesMenu.ts.)
+  void afterFirstFrame()
+    .ready.then(() => Promise.all([loadPartsSupport(), import('./scenesMenu')]))
+    .then(([{ PART_PRESETS }, { addScenes }]) => addScenes(select, store, PART_PRESETS, back))
+    .catch(() => {}); // (main.ts says so when the scenes of parts cannot load)
   select.addEventListener('change', () => {
     const chosen = select.value;
-    if (chosen.startsWith('scene:'))
-      void loadPartsSupport().then((m) => {
-        const scene = m.PART_PRESETS.find((p) => `scene:${p.id}` === chosen)!;
-        store.setState({ parts: scene.parts, part: 0, probe: 0, viewing: { ...scene.viewing, matrix: null } });
-        back();
-      }, back);
     // A model that comes in a chunk of its own is loaded when it is chosen.
-    else void loadModel(chosen).then(() => store.setState({ model: chosen }), back);
+    if (!chosen.startsWith('scene:')) void loadModel(chosen).then(() => store.setState({ model: chosen }), back);
   });
   effect(() => {
     const m = store.model.value;

@@ -20,6 +20,8 @@ import { createTour } from './tour';
 import { createWorkedArithmetic } from './worked';
 import { createShaderCard } from '../shader/shaderCard';
 import type { Panel } from './panel';
+
+export { linkCardsToViews } from './linkCards';
 import { practiceApiOf } from '../practice/practiceApi';
 
 /** `panel` is the panel they go in (panel.ts): the tour opens it on the step's stage card. */
