@@ -12,7 +12,8 @@
  */
 import type { Level, Rng } from './practiceScene';
 import { makeSteps } from './practiceSteps';
-import { worldFromEachPart, type Part } from './parts';
+import { usePartsCheck, worldFromEachPart, type Part } from './parts';
+import { checkParts } from './partsCheck';
 import { stepsProduct } from './symbolic';
 import { normalize, sub, transform } from './mat4';
 import { boundsCorners, modelById, type ModelId } from './models';
@@ -23,6 +24,9 @@ const NAMES: Record<2 | 3, string[]> = { 2: ['base', 'arm'], 3: ['base', 'arm', 
 
 /** The tree a seed asks about: a chain of parts, root first, the last the one whose vertex is asked; its model `model`. */
 export function makeStack(r: Rng, level: Level, model: string): Part[] {
+  // (A tree is checked by the scenes of parts' own checks, which a page loads after its first frame: whatever poses a
+  // stack, a page, a class or a test, has them.)
+  usePartsCheck(checkParts);
   const n: 2 | 3 = level >= 3 ? 3 : 2;
   return NAMES[n].map((name, i) => {
     // The level's steps (practiceSteps.ts), in a seeded order: the first one at level 1, the first two above.
