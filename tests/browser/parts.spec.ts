@@ -109,6 +109,13 @@ test('the solar system from the model menu: each body drawn where three.js’s s
   await app.goto(url);
   await ready(app);
   expect((await state(app)).parts).toEqual(s.parts);
+  // The page opened again without a link: the scene kept in this browser is the tree, the part in hand and all.
+  await app.evaluate(() => window.pipeline.setState({ part: 2 }));
+  await expect.poll(() => app.evaluate(() => localStorage.getItem('pipeline-visualizer:scene'))).toMatch(/part=2(&|$)/);
+  await app.goto('/?views=world,screen');
+  await ready(app);
+  await expect.poll(async () => (await state(app)).part).toBe(2);
+  expect((await state(app)).parts).toEqual(s.parts);
 });
 
 test('the student’s shader runs on every part with that part’s modelMatrix: each part’s clip row and its pixels follow the shader', async ({
