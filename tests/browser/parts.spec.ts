@@ -57,17 +57,22 @@ function expectPoint(got: readonly number[], want: readonly number[]): void {
   for (const [i, v] of want.entries()) expect(got[i]).toBeCloseTo(v, 9);
 }
 
-const far = (a: number[], b: number[]) => Math.max(...a.map((v, i) => Math.abs(v - b[i]!))) > 40;
-
-test('the solar system from the model menu: each body drawn where three.js’s scene graph puts it, in the world view and in the camera’s image', async ({
-  app,
-}) => {
+/** A projector's page with the world and screen views, and the solar system chosen from the model menu. */
+async function solarSystem(app: Page): Promise<void> {
   await app.setViewportSize({ width: 1280, height: 720 });
   await app.goto('/?views=world,screen');
   await ready(app);
   await settle(app);
   await app.selectOption('#model-select', 'scene:solar-system');
   await expect.poll(async () => (await state(app)).parts.map((p) => p.name)).toEqual(['sun', 'earth', 'moon']);
+}
+
+const far = (a: number[], b: number[]) => Math.max(...a.map((v, i) => Math.abs(v - b[i]!))) > 40;
+
+test('the solar system from the model menu: each body drawn where three.js’s scene graph puts it, in the world view and in the camera’s image', async ({
+  app,
+}) => {
+  await solarSystem(app);
   await settle(app);
   const s = await state(app);
   const worlds = threeWorldOfParts(s.parts);
@@ -121,12 +126,7 @@ test('the solar system from the model menu: each body drawn where three.js’s s
 test('the student’s shader runs on every part with that part’s modelMatrix: each part’s clip row and its pixels follow the shader', async ({
   app,
 }) => {
-  await app.setViewportSize({ width: 1280, height: 720 });
-  await app.goto('/?views=world,screen');
-  await ready(app);
-  await settle(app);
-  await app.selectOption('#model-select', 'scene:solar-system');
-  await expect.poll(async () => (await state(app)).parts.map((p) => p.name)).toEqual(['sun', 'earth', 'moon']);
+  await solarSystem(app);
   // The textbook's product, then every vertex half the picture's width to the left: NDC x − 0.5.
   const source = [
     '#version 300 es',
