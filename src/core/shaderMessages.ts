@@ -26,32 +26,94 @@ export function shaderSourceProblem(source: unknown): string | null {
  * that runs too long stalls the GPU, and with it every view of the page; a
  * vertex shader for gl_Position needs none, and without loops the work per
  * vertex is bounded by the source's length.
+ *
+ * The rule holds for what the compiler reads, whatever its preprocessor
+ * does: see `loopTokens`.
  */
 export function sourceMessages(source: unknown): ShaderMessage[] {
   const problem = shaderSourceProblem(source);
   if (problem !== null) return [{ line: null, driver: problem, explanation: null }];
-  const text = withoutComments(source as string);
-  const out: ShaderMessage[] = [];
-  for (const m of text.matchAll(/\b(for|while|do)\b/g)) {
-    const line = text.slice(0, m.index).split('\n').length;
-    out.push({
-      line,
-      driver: `'${m[1]}' : loops are not run on this page`,
-      explanation:
-        'A loop that runs too long would stall the GPU, and every view with it, so this page runs shaders without loops; gl_Position needs none.',
-    });
-  }
-  return out;
+  const text = source as string;
+  const lineOf = (at: number) => text.slice(0, at).split('\n').length;
+  return loopTokens(text).map(({ token, at }) =>
+    token === '##'
+      ? {
+          line: lineOf(at),
+          driver: "'##' : pasting tokens together is not run on this page",
+          explanation:
+            'A pasted token can spell a loop that the text does not show, so this page runs shaders without ##; gl_Position needs none.',
+        }
+      : {
+          line: lineOf(at),
+          driver: `'${token}' : loops are not run on this page`,
+          explanation:
+            'A loop that runs too long would stall the GPU, and every view with it, so this page runs shaders without loops; gl_Position needs none.',
+        },
+  );
 }
 
-/** The source without its comments, each comment's line breaks kept (so that lines keep their numbers). */
-function withoutComments(source: string): string {
-  return source.replace(/\/\*[\s\S]*?\*\/|\/\/[^\n]*/g, (c) => c.replace(/[^\n]/g, ' '));
+/** The keywords that begin a loop in GLSL ES 3.00. */
+const LOOP_WORDS = new Set(['for', 'while', 'do']);
+
+/**
+ * Where the source holds a loop's keyword, or `##`, in any way a compiler may
+ * read it (`at`: the index in the source). Macros only copy tokens, so every
+ * token of the shader the compiler compiles is a token of the source's own
+ * text once its line continuations are joined and its comments are removed,
+ * in a #define's body or an #if's branch as much as in main(): those are
+ * read as code too, all of them, whether or not the preprocessor keeps them.
+ * The one way to make a token the text does not hold, pasting (##), is
+ * refused. The spec joins continuations before it removes comments; a
+ * driver that did it the other way round would read another text, so both
+ * orders are read, and a keyword in either is refused.
+ */
+export function loopTokens(source: string): { token: string; at: number }[] {
+  const found = new Map<number, string>();
+  for (const reading of [withoutComments(joined(source)), joined(withoutComments(source))])
+    for (const m of reading.text.matchAll(/##|[A-Za-z0-9_]+/g)) {
+      const token = m[0];
+      if (token === '##' || LOOP_WORDS.has(token)) found.set(reading.from[m.index]!, token);
+    }
+  return [...found].sort((x, y) => x[0] - y[0]).map(([at, token]) => ({ token, at }));
+}
+
+/** A text read from the source, with the source's index of each of its characters. */
+interface Reading {
+  text: string;
+  from: number[];
+}
+
+const readingOf = (r: string | Reading): Reading =>
+  typeof r === 'string' ? { text: r, from: Array.from({ length: r.length }, (_, i) => i) } : r;
+
+/** The text with its line continuations joined: each backslash right before a line break goes, with the break. */
+function joined(r: string | Reading): Reading {
+  const { text, from } = readingOf(r);
+  const keep: number[] = [];
+  for (let i = 0; i < text.length; i++) {
+    if (text[i] === '\\') {
+      // (A line break is \n, \r\n or a lone \r: a driver may take either of the last two.)
+      const end = text[i + 1] === '\n' ? 1 : text[i + 1] === '\r' ? (text[i + 2] === '\n' ? 2 : 1) : 0;
+      if (end) {
+        i += end;
+        continue;
+      }
+    }
+    keep.push(i);
+  }
+  return { text: keep.map((i) => text[i]).join(''), from: keep.map((i) => from[i]!) };
+}
+
+/** The text with each comment's characters made spaces, its line breaks kept (so that lines keep their numbers). */
+function withoutComments(r: string | Reading): Reading {
+  const { text, from } = readingOf(r);
+  // (A // comment ends at \r too: where a driver takes \r for a line break, the next line is code.)
+  return { text: text.replace(/\/\*[\s\S]*?(\*\/|$)|\/\/[^\n\r]*/g, (c) => c.replace(/[^\n]/g, ' ')), from };
 }
 
 /** Whether the source assigns to gl_Position anywhere (comments left out). */
 export const writesGlPosition = (source: string): boolean =>
-  /\bgl_Position\s*(?:\.\s*[xyzw]+\s*)?(?:[-+*/]?=)(?!=)/.test(withoutComments(source));
+  /\bgl_Position\s*(?:\.\s*[xyzw]+\s*)?(?:[-+*/]?=)(?!=)/.test(withoutComments(source).text);
 
 /**
  * The driver's compile or link log, message by message, each with what it
@@ -88,7 +150,7 @@ export function explainShaderLog(log: string, source: string): ShaderMessage[] {
 
 /** The line of `void main`, for a message about the whole of main(). */
 const mainLine = (source: string): number | null => {
-  const i = withoutComments(source).search(/\bvoid\s+main\s*\(/);
+  const i = withoutComments(source).text.search(/\bvoid\s+main\s*\(/);
   return i < 0 ? null : source.slice(0, i).split('\n').length;
 };
 

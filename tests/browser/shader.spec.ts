@@ -6,7 +6,7 @@
  */
 import { mat4, vec4 } from 'gl-matrix';
 import type { Page } from '@playwright/test';
-import { expect, pngDiff, probeTable, settle, shot, surface, test, watchedTest } from './fixtures';
+import { expect, pngDiff, probeTable, ready, settle, shot, surface, test, watchedTest } from './fixtures';
 import { referenceMatrices, type StateLike } from './reference';
 
 const HEAD =
@@ -559,5 +559,50 @@ test('fix the shader through the API: { shader: true } checks what the page’s 
   expect(right.correct).toBe(true);
   // Leaving the set brings the scene from before it back, its shader too (the default).
   await app.evaluate(() => window.pipeline.practice!.leave());
+  expect(await app.evaluate(() => window.pipeline.getState().shader)).toBeNull();
+});
+
+test('a loop in any spelling the browser’s compiler runs is refused: cut by a line continuation, in a macro, in an #if branch, by a link too', async ({
+  app,
+}) => {
+  await app.goto('/');
+  await expect.poll(() => app.evaluate(() => typeof window.pipeline?.shader?.set)).toBe('function');
+  const loop = 'for (int i = 0; i < 3; i++) s += 1.0;';
+  const spellings = [
+    // (Not `withBody`, which indents: the line after a continuation goes on from its first character.)
+    `${HEAD}  float s = 0.0;\n  f\\\nor (int i = 0; i < 3; i++) s += 1.0;\n  gl_Position = vec4(position, s);\n}\n`,
+    `${HEAD}  float s = 0.0;\n  wh\\\r\nile (s < 3.0) s += 1.0;\n  gl_Position = vec4(position, s);\n}\n`,
+    `#version 300 es\nuniform mat4 modelMatrix, viewMatrix, projectionMatrix;\nin vec3 position;\n#define L_ fo\\\nr\nvoid main() {\n  float s = 0.0;\n  L_ (int i = 0; i < 3; i++) s += 1.0;\n  gl_Position = vec4(position, s);\n}\n`,
+    `#version 300 es\nuniform mat4 modelMatrix, viewMatrix, projectionMatrix;\nin vec3 position;\n#if __VERSION__ >= 300\n#define ID_(x) x\n#endif\nvoid main() {\n  float s = 0.0;\n  ID_(do) { s += 1.0; } while (s < 3.0);\n  gl_Position = vec4(position, s);\n}\n`,
+    withBody(`float s = 0.0; // a note \\\n${loop}\ngl_Position = vec4(position, s);`),
+  ];
+  // Each is a loop the browser's own compiler takes (compiled here in a WebGL 2 context of the test's own)…
+  const compiles = await app.evaluate((sources) => {
+    const gl = document.createElement('canvas').getContext('webgl2')!;
+    return sources.map((src) => {
+      const s = gl.createShader(gl.VERTEX_SHADER)!;
+      gl.shaderSource(s, src);
+      gl.compileShader(s);
+      return gl.getShaderParameter(s, gl.COMPILE_STATUS) as boolean;
+    });
+  }, spellings);
+  expect(compiles).toEqual(spellings.map(() => true));
+  // …and the page refuses each on a line of its own, with its reason, and keeps the shader it had.
+  for (const src of spellings) {
+    const r = (await app.evaluate((s) => window.pipeline.shader.set(s), src)) as {
+      ok: boolean;
+      errors?: { line: number | null; message: string }[];
+    };
+    expect(r.ok, src).toBe(false);
+    expect(
+      r.errors!.some((e) => e.line !== null && /loops are not run on this page/.test(e.message)),
+      src,
+    ).toBe(true);
+    expect(await app.evaluate(() => window.pipeline.getState().shader)).toBeNull();
+  }
+  // A link that carries one opens with the matrices' picture and says why.
+  await app.goto(`/?shader=${encodeURIComponent(spellings[0]!)}`);
+  await ready(app);
+  await expect(app.locator('.notice li[data-param="shader"]')).toContainText('loops are not run');
   expect(await app.evaluate(() => window.pipeline.getState().shader)).toBeNull();
 });

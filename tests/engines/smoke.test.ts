@@ -249,6 +249,19 @@ for (const [name, launch] of ENGINES) {
       expect(told.every((m) => m.line === 4)).toBe(true);
       expect(told.map((m) => m.message).join(' ')).toContain('gl_Position is a vec4 (x, y, z, w), and this is a vec3');
       expect((await e.run(() => window.pipeline.probe().clip))[3]).toBeCloseTo(2, 6);
+      // A loop cut by a line continuation, and one in a macro, are loops to the compiler: refused on their lines.
+      const loops = await e.run(() =>
+        Promise.all(
+          [
+            '#version 300 es\nin vec3 position;\nvoid main() {\n  float s = 0.0;\n  f\\\nor (int i = 0; i < 3; i++) s += 1.0;\n  gl_Position = vec4(position, s);\n}\n',
+            '#version 300 es\nin vec3 position;\n#define L_ while\nvoid main() {\n  float s = 0.0;\n  L_ (s < 3.0) s += 1.0;\n  gl_Position = vec4(position, s);\n}\n',
+          ].map((src) => window.pipeline.shader.set(src)),
+        ),
+      );
+      expect(
+        loops.map((r) => (r.ok ? [] : r.errors.map((m) => [m.line, /loops are not run/.test(m.message)]))),
+      ).toEqual([[[5, true]], [[3, true]]]);
+      expect((await e.run(() => window.pipeline.probe().clip))[3]).toBeCloseTo(2, 6);
       await drawn(e);
       expect(await errors(e)).toEqual([]);
     });

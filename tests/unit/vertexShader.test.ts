@@ -1,3 +1,4 @@
+import fc from 'fast-check';
 /**
  * The vertex shader's source and the teaching of its errors. The logs are
  * the driver's own, as ANGLE's translator (Chromium with SwiftShader here)
@@ -157,5 +158,79 @@ describe('the vertex shader', () => {
     expect(
       sourceMessages(shaderWithBody('float format = 1.0; float done = 2.0;\ngl_Position = vec4(position, format);')),
     ).toEqual([]);
+  });
+});
+
+describe('no loop runs, in any spelling the compiler reads', () => {
+  const LOOPS = [
+    ['for', (kw: string) => `${kw} (int i = 0; i < 3; i++) s += 1.0;`],
+    ['while', (kw: string) => `${kw} (s < 3.0) s += 1.0;`],
+    ['do', (kw: string) => `${kw} { s += 1.0; } while (s < 3.0);`],
+  ] as const;
+  /** A keyword cut by a line continuation after its k-th letter (\n, \r\n or a lone \r). */
+  const cut = (kw: string, k: number, br: string) => `${kw.slice(0, k)}\\${br}${kw.slice(k)}`;
+  /** Ways of spelling a statement that begins with a keyword: each gives the lines before main() and the statement. */
+  const spellings = fc.oneof(
+    fc.constant((kw: string, rest: (k: string) => string) => ({ before: '', body: rest(kw) })),
+    fc
+      .tuple(fc.integer({ min: 1, max: 4 }), fc.constantFrom('\n', '\r\n', '\r'))
+      .map(([k, br]) => (kw: string, rest: (k: string) => string) => ({
+        before: '',
+        body: rest(cut(kw, Math.min(k, kw.length - 1), br)),
+      })),
+    fc.constantFrom('/* */', '/* a\nb */', '//\n').map((c) => (kw: string, rest: (k: string) => string) => ({
+      before: '',
+      body: `${c}${rest(kw)}`,
+    })),
+    // An object-like macro, its body cut or not; a function-like one that passes the keyword through.
+    fc.boolean().map((split) => (kw: string, rest: (k: string) => string) => ({
+      before: `#define L_ ${split ? cut(kw, 1, '\n') : kw}\n`,
+      body: rest('L_'),
+    })),
+    fc.constant((kw: string, rest: (k: string) => string) => ({
+      before: '#define ID_(x) x\n',
+      body: rest(`ID_(${kw})`),
+    })),
+    // The macro defined in a branch the preprocessor may or may not take.
+    fc
+      .constantFrom('#if __VERSION__ >= 300', '#ifdef GL_ES', '#if 0', '#ifndef NOTHING')
+      .map((cond) => (kw: string, rest: (k: string) => string) => ({
+        before: `${cond}\n#define L_ ${kw}\n#else\n#define L_ ${kw}\n#endif\n`,
+        body: rest('L_'),
+      })),
+  );
+  const shaderOf = ({ before, body }: { before: string; body: string }) =>
+    `#version 300 es\nuniform mat4 modelMatrix, viewMatrix, projectionMatrix;\nin vec3 position;\n${before}void main() {\n  float s = 0.0;\n  ${body}\n  gl_Position = vec4(position, s);\n}\n`;
+
+  it('property: every spelling of for, while and do is refused, on a line of the source', () => {
+    fc.assert(
+      fc.property(fc.constantFrom(...LOOPS), spellings, ([kw, rest], spell) => {
+        const src = shaderOf(spell(kw, rest));
+        const m = sourceMessages(src);
+        expect(m.length, src).toBeGreaterThan(0);
+        expect(m.every((x) => x.line !== null && x.line >= 1 && x.line <= src.split('\n').length)).toBe(true);
+        expect(m.some((x) => /loops are not run on this page/.test(x.driver))).toBe(true);
+      }),
+      { numRuns: 500 },
+    );
+  });
+
+  it('pasting tokens, which could spell a loop the text does not show, is refused', () => {
+    const m = sourceMessages(
+      shaderOf({ before: '#define CAT(a, b) a##b\n', body: 'CAT(f, or) (int i = 0; i < 3; i++) s += 1.0;' }),
+    );
+    expect(m.map((x) => [x.line, x.driver])).toEqual([[4, "'##' : pasting tokens together is not run on this page"]]);
+  });
+
+  it('a comment, a name that holds the word, or a word cut by a comment is no loop', () => {
+    for (const body of [
+      '// for each vertex, do this; while it lasts',
+      '/* for (;;) */ float format = 1.0, done = 2.0, whilst = 3.0, do_ = 4.0, for1 = 5.0; s = format + done;',
+      'float f = 1.0, or = 2.0; s = f/**/+or;',
+    ])
+      expect(sourceMessages(shaderOf({ before: '', body })), body).toEqual([]);
+    // A continuation that ends a // comment: one reading makes the next line comment, another code; code wins.
+    const m = sourceMessages(shaderOf({ before: '', body: '// note \\\nfor (int i = 0; i < 3; i++) s += 1.0;' }));
+    expect(m.map((x) => x.driver)).toEqual(["'for' : loops are not run on this page"]);
   });
 });
