@@ -15,7 +15,7 @@ import { patchDisplay, type Display } from '../state/display';
 import { getSession, setSession, type Session } from '../state/session';
 import type { Snapshot } from '../ui/bar/exportPng';
 import { DEFAULT_VERTEX_SHADER, shaderMessageText } from '../core/vertexShader';
-import { shaderMessages } from '../state/shaderEngine';
+import { shaderEngine, shaderMessages } from '../state/shaderEngine';
 
 /** What `shader.set` answers: each error on its line of the source (null: the whole source), in words. */
 export type ShaderSetResult = { ok: true } | { ok: false; errors: { line: number | null; message: string }[] };
@@ -192,6 +192,8 @@ export function createPipelineApi(
             errors: messages.map((m) => ({ line: m.line, message: shaderMessageText(m) })),
           };
         const r = store.setState({ shader: source });
+        // (Setting a shader is asking for it to run: after a lost context, this runs shaders again.)
+        if (r.ok) shaderEngine()?.resume();
         return r.ok ? { ok: true } : { ok: false, errors: r.errors.map((e) => ({ line: null, message: e.message })) };
       },
       get: () => store.doc.value.shader ?? DEFAULT_VERTEX_SHADER,

@@ -6,11 +6,18 @@
  * needs no output of its own. Nothing is drawn (RASTERIZER_DISCARD).
  *
  * Its own context, apart from the views': a shader that makes the GPU reset
- * it, or a context the browser takes back, costs this context only. It is
- * made anew at once, the shaders that ran are compiled again, and the page is
- * told why (`restarted`). Raw WebGL 2, not three.js: one program, one draw.
+ * it, or a context the browser takes back, costs this context only. No
+ * shader runs after that until the student says so (`resume`): a shader that
+ * made the GPU give up would make it give up again, in a loop. The views draw
+ * the matrices' picture meanwhile, and the page is told why (`stopped`).
+ *
+ * Every new source is run once over a few vertices before it is taken
+ * (`problem`): one that takes longer than TRIAL_MS is refused, so that a
+ * slow shader from a link or a class never reaches the whole model.
+ * Raw WebGL 2, not three.js: one program, one draw.
  */
 import { signal } from '@preact/signals-core';
+import { identity } from '../core/mat4';
 import type { ShaderEngine, ShaderUniforms } from '../state/shaderEngine';
 import { messagesOf, messagesText } from '../core/shaderMessages';
 import { clipBox, drawnClip, sameAsMatrices, shownAt } from '../core/shaderOutput';
@@ -19,6 +26,16 @@ import { clipBox, drawnClip, sameAsMatrices, shownAt } from '../core/shaderOutpu
 const FRAGMENT = '#version 300 es\nprecision mediump float;\nout vec4 color;\nvoid main() { color = vec4(0.0); }\n';
 /** How many compiled programs are kept (the editor goes back and forth between a few). */
 const KEPT_PROGRAMS = 8;
+/** The longest a source's trial run may take (ms), over TRIAL_VERTICES: the default takes well under 1 ms. */
+export const TRIAL_MS = 250;
+/** The trial's input: the corners of the cube from (−1, −1, −1) to (1, 1, 1). */
+const TRIAL_VERTICES = Float64Array.from({ length: 24 }, (_, i) => ((Math.floor(i / 3) >> (i % 3)) & 1 ? 1 : -1));
+/** The trial's uniforms: the identity, three times. */
+const TRIAL_UNIFORMS: ShaderUniforms = {
+  modelMatrix: identity(),
+  viewMatrix: identity(),
+  projectionMatrix: identity(),
+};
 
 interface Compiled {
   program: WebGLProgram | null;
@@ -30,7 +47,9 @@ interface Compiled {
 interface Gpu {
   gl: WebGL2RenderingContext;
   programs: Map<string, Compiled>;
+  /** The model's vertices (`inputOf`), and the trial's own, so that a trial does not send the model again. */
   input: WebGLBuffer;
+  trialInput: WebGLBuffer;
   /** The vertices the input buffer holds. */
   inputOf: Float64Array | null;
   output: WebGLBuffer;
@@ -41,7 +60,9 @@ interface Gpu {
 
 export function createShaderEngine(): ShaderEngine {
   const generation = signal(0);
-  const restarted = signal<string | null>(null);
+  const stopped = signal<string | null>(null);
+  /** How long each source's trial run took (ms), or null when it did not run (it did not compile, or no GPU). */
+  const trials = new Map<string, number | null>();
   let gpu: Gpu | null = null;
   let unavailable = false;
   /** The last run: the same inputs give the same array back. */
@@ -61,15 +82,19 @@ export function createShaderEngine(): ShaderEngine {
       if (gpu?.gl !== gl) return;
       gpu = null;
       last = null;
-      restarted.value =
-        'The GPU stopped the context your shader runs in (it reset, or the browser took it back); it was started again with the last shader that worked.';
+      trials.clear();
+      stopped.value =
+        'The GPU stopped the context your shader ran in (it reset, or the browser took it back). The views show the matrices’ picture until you run the shader again.';
       generation.value++;
     });
     const vao = gl.createVertexArray();
     const feedback = gl.createTransformFeedback();
     const input = gl.createBuffer();
     const output = gl.createBuffer();
-    return { gl, programs: new Map(), input, inputOf: null, output, outputBytes: 0, feedback, vao };
+    const trialInput = gl.createBuffer();
+    gl.bindBuffer(gl.ARRAY_BUFFER, trialInput);
+    gl.bufferData(gl.ARRAY_BUFFER, new Float32Array(TRIAL_VERTICES), gl.STATIC_DRAW);
+    return { gl, programs: new Map(), input, trialInput, inputOf: null, output, outputBytes: 0, feedback, vao };
   }
 
   const ready = (): Gpu | null => (gpu ??= start());
@@ -131,6 +156,7 @@ export function createShaderEngine(): ShaderEngine {
   }
 
   function run(source: string, vertices: Float64Array, uniforms: ShaderUniforms): Float32Array | null {
+    if (stopped.peek() !== null) return null;
     const flat = [...uniforms.modelMatrix, ...uniforms.viewMatrix, ...uniforms.projectionMatrix];
     if (last && last.source === source && last.vertices === vertices && last.uniforms.every((x, i) => x === flat[i]))
       return last.result;
@@ -142,7 +168,8 @@ export function createShaderEngine(): ShaderEngine {
     const n = vertices.length / 3;
     gl.useProgram(c.program);
     gl.bindVertexArray(g.vao);
-    if (g.inputOf !== vertices) {
+    const trial = vertices === TRIAL_VERTICES;
+    if (!trial && g.inputOf !== vertices) {
       gl.bindBuffer(gl.ARRAY_BUFFER, g.input);
       gl.bufferData(gl.ARRAY_BUFFER, new Float32Array(vertices), gl.STATIC_DRAW);
       g.inputOf = vertices;
@@ -150,7 +177,7 @@ export function createShaderEngine(): ShaderEngine {
     // (Each program may put position at another location: it is pointed at again for each run.)
     for (let k = 0; k < 16; k++) gl.disableVertexAttribArray(k);
     if (c.position >= 0) {
-      gl.bindBuffer(gl.ARRAY_BUFFER, g.input);
+      gl.bindBuffer(gl.ARRAY_BUFFER, trial ? g.trialInput : g.input);
       gl.enableVertexAttribArray(c.position);
       gl.vertexAttribPointer(c.position, 3, gl.FLOAT, false, 0, 0);
     }
@@ -178,7 +205,7 @@ export function createShaderEngine(): ShaderEngine {
     gl.bindBuffer(gl.COPY_READ_BUFFER, null);
     gl.bindVertexArray(null);
     if (gl.isContextLost()) return null;
-    last = { source, vertices, uniforms: flat, result };
+    if (!trial) last = { source, vertices, uniforms: flat, result };
     return result;
   }
 
@@ -187,15 +214,38 @@ export function createShaderEngine(): ShaderEngine {
       const g = ready();
       return g ? compiled(g, s).log : '';
     });
+  /** Why a source that compiles may not be taken: its trial run over a few vertices took too long (null: it may). */
+  function slow(source: string): string | null {
+    if (!trials.has(source)) {
+      // (The run reads gl_Position back: the time is the GPU's work, not only its queueing. A run over the bound is
+      // timed once more, and the quicker counts: a GPU busy with the views' frame must not make a quick shader slow.)
+      let ms: number | null = null;
+      for (let k = 0; k < 2 && (ms === null || ms > TRIAL_MS); k++) {
+        const t0 = performance.now();
+        if (run(source, TRIAL_VERTICES, TRIAL_UNIFORMS) === null) break;
+        ms = Math.min(ms ?? Infinity, performance.now() - t0);
+      }
+      trials.set(source, ms);
+    }
+    const ms = trials.get(source);
+    return ms != null && ms > TRIAL_MS
+      ? `This shader took ${Math.round(ms)} ms over ${TRIAL_VERTICES.length / 3} vertices (at most ${TRIAL_MS}): over the whole model it would stall the page, so it is not run.`
+      : null;
+  }
   return {
     messages,
-    problem: (source) => messagesText(messages(source)),
+    problem: (source) => messagesText(messages(source)) ?? (typeof source === 'string' ? slow(source) : null),
     lay: drawnClip,
     box: clipBox,
     shown: shownAt,
     run,
     agrees: (clip, model, clipFromObject) => sameAsMatrices(clip, model, clipFromObject),
     generation,
-    restarted,
+    stopped,
+    resume() {
+      if (stopped.peek() === null) return;
+      stopped.value = null;
+      generation.value++;
+    },
   };
 }

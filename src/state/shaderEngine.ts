@@ -49,10 +49,12 @@ export interface ShaderEngine {
   box(clip: Float32Array): [number, number, number, number][];
   /** Why a shader cannot run, in one text (a link's notice, a problem of the document); null: it runs. */
   problem(source: unknown): string | null;
-  /** Goes up when the engine starts again (a lost context made anew): what was run must be run again. */
+  /** Goes up when what the engine runs changes (it stopped, or runs again): what was run must be run again. */
   readonly generation: ReadonlySignal<number>;
-  /** Why the engine last started again, in words (null: it never had to). */
-  readonly restarted: ReadonlySignal<string | null>;
+  /** Why the engine runs no shader now (its context was lost), in words; null while it runs them. */
+  readonly stopped: ReadonlySignal<string | null>;
+  /** Run shaders again, in a new context: the student's choice, never the page's own. */
+  resume(): void;
 }
 
 let engine: ShaderEngine | null = null;

@@ -362,48 +362,113 @@ test('pipeline.shader: set answers with the errors and their lines and changes n
   expect(await app.evaluate(() => window.pipeline.shader.get())).toBe(def);
 });
 
+/** Keep each WebGL 2 context the page makes, so that a test can lose the shader's (a 1 × 1 canvas of its own). */
+async function keepContexts(page: Page): Promise<void> {
+  await page.addInitScript(() => {
+    const kept: WebGL2RenderingContext[] = [];
+    (window as unknown as { __contexts: typeof kept }).__contexts = kept;
+    const original = HTMLCanvasElement.prototype.getContext;
+    HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, ...args: unknown[]) {
+      const c = (original as (...a: unknown[]) => unknown).apply(this, args);
+      if (args[0] === 'webgl2' && c) kept.push(c as WebGL2RenderingContext);
+      return c;
+    } as typeof original;
+  });
+}
+
 watchedTest(
-  'a lost context costs the shader nothing: it comes back with the last shader that worked, and says why',
+  'a lost context stops the shader: the views show the matrices and say why, and it runs again only when the student asks',
   async ({ page }) => {
-    // Keep each WebGL 2 context the page makes, so the test can lose the shader's (a 1 × 1 canvas of its own).
-    await page.addInitScript(() => {
-      const kept: WebGL2RenderingContext[] = [];
-      (window as unknown as { __contexts: typeof kept }).__contexts = kept;
-      const original = HTMLCanvasElement.prototype.getContext;
-      HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, ...args: unknown[]) {
-        const c = (original as (...a: unknown[]) => unknown).apply(this, args);
-        if (args[0] === 'webgl2' && c) kept.push(c as WebGL2RenderingContext);
-        return c;
-      } as typeof original;
-    });
+    await keepContexts(page);
     await page.goto('/');
     await page.waitForFunction(() => typeof window.pipeline?.shader?.get === 'function');
+    const matrices = await page.evaluate(() => window.pipeline.probe().clip);
     const wave = withBody(
       'vec3 p = position;\np.y += 0.2 * sin(4.0 * p.x);\ngl_Position = projectionMatrix * viewMatrix * modelMatrix * vec4(p, 1.0);',
     );
     expect(await page.evaluate((s) => window.pipeline.shader.set(s), wave)).toEqual({ ok: true });
     const running = await page.evaluate(() => window.pipeline.probe().clip);
+    expect(running).not.toEqual(matrices);
     await page.locator('details.shader-card summary').click();
-    const lost = await page.evaluate(() => {
-      const shaders = (window as unknown as { __contexts: WebGL2RenderingContext[] }).__contexts.filter(
-        (c) => c.canvas.width === 1 && c.canvas.height === 1,
+    const contexts = () =>
+      page.evaluate(
+        () =>
+          (window as unknown as { __contexts: WebGL2RenderingContext[] }).__contexts.filter(
+            (c) => c.canvas.width === 1 && c.canvas.height === 1,
+          ).length,
       );
-      shaders[0]?.getExtension('WEBGL_lose_context')?.loseContext();
-      return shaders.length;
-    });
-    expect(lost).toBe(1);
-    await expect(page.locator('.shader-restarted')).toContainText('started again with the last shader that worked');
-    // The wave still runs, in a new context; the views' own context was never touched.
+    expect(await contexts()).toBe(1);
+    await page.evaluate(() =>
+      (window as unknown as { __contexts: WebGL2RenderingContext[] }).__contexts
+        .find((c) => c.canvas.width === 1)!
+        .getExtension('WEBGL_lose_context')!
+        .loseContext(),
+    );
+    const stopped = page.locator('.shader-stopped');
+    await expect(stopped).toContainText('The views show the matrices’ picture until you run the shader again');
+    // Nothing runs the shader by itself: the probe is the matrices' (by the page's own numbers before the shader),
+    // the student's shader is still the document's, and no new context is made while the page waits.
+    await expect.poll(() => page.evaluate(() => window.pipeline.probe().clip)).toEqual(matrices);
+    expect(await page.evaluate(() => window.pipeline.shader.get())).toBe(wave);
+    await settle(page);
+    expect(await contexts()).toBe(1);
+    // The student asks: the shader runs again, in a new context; the views' own context was never touched.
+    await stopped.getByRole('button', { name: 'Run the shader again' }).click();
     await expect.poll(() => page.evaluate(() => window.pipeline.probe().clip)).toEqual(running);
+    await expect(stopped).toBeHidden();
+    expect(await contexts()).toBe(2);
+    await expect(page.locator('.context-notice')).toBeHidden();
+  },
+);
+
+watchedTest(
+  'a shader whose trial run over a few vertices takes too long is refused, from a link too; the matrices draw',
+  async ({ page }) => {
+    // A GPU that takes 300 ms to give gl_Position back for one shader: its readback waits that long (the page times
+    // the whole run, readback included). Which shader: the one that writes w = 7.
+    await page.addInitScript(() => {
+      const original = WebGL2RenderingContext.prototype.getBufferSubData;
+      const slowSources = new WeakSet<WebGLProgram>();
+      const link = WebGL2RenderingContext.prototype.linkProgram;
+      const shaderSource = WebGL2RenderingContext.prototype.shaderSource;
+      const sources = new WeakMap<WebGLShader, string>();
+      WebGL2RenderingContext.prototype.shaderSource = function (shader, src) {
+        sources.set(shader, src);
+        return shaderSource.call(this, shader, src);
+      };
+      WebGL2RenderingContext.prototype.linkProgram = function (program) {
+        for (const sh of this.getAttachedShaders(program) ?? [])
+          if (/7\.0\)/.test(sources.get(sh) ?? '')) slowSources.add(program);
+        return link.call(this, program);
+      };
+      WebGL2RenderingContext.prototype.getBufferSubData = function (this: WebGL2RenderingContext, ...args: unknown[]) {
+        const program = this.getParameter(this.CURRENT_PROGRAM) as WebGLProgram | null;
+        if (program && slowSources.has(program)) {
+          const until = performance.now() + 300;
+          while (performance.now() < until);
+        }
+        return (original as (...a: unknown[]) => void).apply(this, args);
+      } as typeof original;
+    });
+    const slow = withBody('gl_Position = vec4(position, 7.0);');
+    await page.goto(`/?shader=${encodeURIComponent(slow)}`);
+    await ready(page);
+    await expect(page.locator('.notice li[data-param="shader"]')).toContainText(
+      /took \d+ ms over 8 vertices \(at most 250\)/,
+    );
+    expect(await page.evaluate(() => window.pipeline.getState().shader)).toBeNull();
+    expect((await page.evaluate(() => window.pipeline.probe().clip))[3]).not.toBe(7);
+    // Through the API too, with the same words; a shader that is quick is taken.
+    const r = (await page.evaluate((s) => window.pipeline.shader.set(s), slow)) as {
+      ok: boolean;
+      errors: { message: string }[];
+    };
+    expect(r.ok).toBe(false);
+    expect(r.errors[0]!.message).toMatch(/over the whole model it would stall the page/);
     expect(
-      await page.evaluate(() =>
-        window.pipeline.shader.set(
-          '#version 300 es\nin vec3 position;\nvoid main() { gl_Position = vec4(position, 3.0); }\n',
-        ),
-      ),
+      await page.evaluate((s) => window.pipeline.shader.set(s), withBody('gl_Position = vec4(position, 3.0);')),
     ).toEqual({ ok: true });
     expect((await page.evaluate(() => window.pipeline.probe().clip))[3]).toBe(3);
-    await expect(page.locator('.context-notice')).toBeHidden();
   },
 );
 

@@ -94,7 +94,8 @@ describe('the shader in the document', () => {
     box: clipBox,
     shown: shownAt,
     generation: signal(0),
-    restarted: signal(null),
+    stopped: signal(null),
+    resume: () => {},
   };
   const other = shaderWithBody('gl_Position = vec4(position, 2.0);');
 

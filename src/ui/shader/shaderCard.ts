@@ -41,7 +41,11 @@ export function createShaderCard(store: Store): HTMLElement {
   );
   const verdict = h('p', { class: 'shader-verdict note' });
   const large = h('p', { class: 'note shader-large', hidden: true });
-  const restarted = h('p', { class: 'shader-restarted', role: 'alert', hidden: true });
+  // (After a lost context no shader runs until the student says so: the same shader could make the GPU give up again.)
+  const again = h('button', { type: 'button', class: 'shader-run-again' }, 'Run the shader again');
+  again.addEventListener('click', () => shaderEngine()?.resume());
+  const stoppedText = h('span', {});
+  const stopped = h('p', { class: 'shader-stopped', role: 'alert', hidden: true }, stoppedText, ' ', again);
   const presetNote = h('p', { class: 'note shader-preset-note', hidden: true });
   const slot = h('div', { class: 'shader-editor' }, h('p', { class: 'note' }, 'Loading the editor…'));
   let editor: ShaderEditor | null = null;
@@ -128,7 +132,7 @@ export function createShaderCard(store: Store): HTMLElement {
     status,
     verdict,
     large,
-    restarted,
+    stopped,
   );
 
   // The editor comes with the card's first opening (a chunk of its own).
@@ -175,9 +179,9 @@ export function createShaderCard(store: Store): HTMLElement {
       large,
       `This model has ${n.toLocaleString('en')} vertices: each change runs your shader over all of them and reads every gl_Position back from the GPU, so the views answer more slowly than for a smaller model.`,
     );
-    const why = shaderEngine()?.restarted.value ?? null;
-    setFlag(restarted, 'hidden', why === null);
-    if (why) setText(restarted, why);
+    const why = shaderEngine()?.stopped.value ?? null;
+    setFlag(stopped, 'hidden', why === null);
+    if (why) setText(stoppedText, why);
   });
 
   return card;
