@@ -262,6 +262,31 @@ for (const [name, launch] of ENGINES) {
         loops.map((r) => (r.ok ? [] : r.errors.map((m) => [m.line, /loops are not run/.test(m.message)]))),
       ).toEqual([[[5, true]], [[3, true]]]);
       expect((await e.run(() => window.pipeline.probe().clip))[3]).toBeCloseTo(2, 6);
+      // A GPU that takes 300 ms to give back gl_Position for the shader that writes w = 7: its trial run is refused.
+      const slow = await e.run(() => {
+        const gl2 = WebGL2RenderingContext.prototype;
+        const sources = new WeakMap<WebGLShader, string>();
+        const shaderSource = gl2.shaderSource;
+        gl2.shaderSource = function (this: WebGL2RenderingContext, sh: WebGLShader, src: string) {
+          sources.set(sh, src);
+          return shaderSource.call(this, sh, src);
+        };
+        const read = gl2.getBufferSubData;
+        gl2.getBufferSubData = function (this: WebGL2RenderingContext, ...args: unknown[]) {
+          const program = this.getParameter(this.CURRENT_PROGRAM) as WebGLProgram | null;
+          const shaders = program ? (this.getAttachedShaders(program) ?? []) : [];
+          if (shaders.some((sh) => /w7\b/.test(sources.get(sh) ?? ''))) {
+            const until = performance.now() + 300;
+            while (performance.now() < until);
+          }
+          return (read as (...a: unknown[]) => void).apply(this, args);
+        } as typeof read;
+        return window.pipeline.shader.set(
+          '#version 300 es\nin vec3 position;\nvoid main() {\n  float w7 = 7.0;\n  gl_Position = vec4(position, w7);\n}\n',
+        );
+      });
+      expect(slow.ok ? '' : slow.errors.map((m) => m.message).join(' ')).toMatch(/ms over 8 vertices \(at most 250\)/);
+      expect((await e.run(() => window.pipeline.probe().clip))[3]).toBeCloseTo(2, 6);
       await drawn(e);
       expect(await errors(e)).toEqual([]);
     });
