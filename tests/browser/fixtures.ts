@@ -217,7 +217,8 @@ export async function pngDiff(
   above = 0,
   region?: { x: number; y: number; width: number; height: number },
 ): Promise<{ count: number; max: number; total: number }> {
-  return page.evaluate(
+  // (Two pictures of different sizes are no comparison: the test fails, rather than call them different.)
+  const r = await page.evaluate(
     async ([a, b, above, region]) => {
       const load = async (s: string) => {
         const bmp = await createImageBitmap(await (await fetch(`data:image/png;base64,${s}`)).blob());
@@ -226,7 +227,8 @@ export async function pngDiff(
         return { data: g.getImageData(0, 0, bmp.width, bmp.height).data, width: bmp.width, height: bmp.height };
       };
       const [x, y] = [await load(a), await load(b)];
-      if (x.data.length !== y.data.length) return { count: Infinity, max: Infinity, total: 0 };
+      if (x.width !== y.width || x.height !== y.height)
+        return { mismatch: `${x.width} × ${x.height} against ${y.width} × ${y.height}` };
       const r = (region as { x: number; y: number; width: number; height: number } | null) ?? {
         x: 0,
         y: 0,
@@ -251,6 +253,8 @@ export async function pngDiff(
     },
     [a.toString('base64'), b.toString('base64'), above, region ?? null] as const,
   );
+  if ('mismatch' in r) throw new Error(`pngDiff: the two pictures differ in size, ${r.mismatch}`);
+  return r;
 }
 
 /**

@@ -6,7 +6,7 @@
  * from the scissor rectangles it cleared, each matched to a view's drawing.
  */
 import type { Page } from '@playwright/test';
-import { watchedTest as test, expect, ready, settle, surface, frames, SPACES } from './fixtures';
+import { watchedTest as test, expect, ready, settle, surface, frames, SPACES, pngDiff } from './fixtures';
 
 /** Init script: the scissor rectangles of the clears since the last `__cleared = []`. */
 function recordClears(): void {
@@ -213,4 +213,17 @@ test('what is painted again in a drag is a small layer of its own: each label ov
   expect(rows).toHaveLength(1);
   expect(rows[0]!.area).toBeLessThan(1.5 * row!.width * row!.height);
   expect(await page.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg)).toBe(41);
+});
+
+test('pngDiff, the measure of “the picture changed”, refuses two pictures of different sizes instead of calling them different', async ({
+  page,
+}) => {
+  await page.setViewportSize({ width: 400, height: 300 });
+  await page.setContent('<body style="margin:0;background:#fff"></body>');
+  const a = await page.screenshot();
+  const same = await pngDiff(page, a, await page.screenshot());
+  expect(same).toEqual({ count: 0, max: 0, total: 400 * 300 });
+  await page.setViewportSize({ width: 401, height: 300 });
+  const b = await page.screenshot();
+  await expect(pngDiff(page, a, b)).rejects.toThrow('the two pictures differ in size, 400 × 300 against 401 × 300');
 });
