@@ -27,6 +27,8 @@ let redisProcess: ChildProcess | null = null;
 let redis: { host: string; port: number };
 
 beforeAll(async () => {
+  if (!hasRedis && process.env.CI)
+    throw new Error('redis-server is not installed: .ci/run installs it, and CI runs this test');
   if (!hasRedis) return;
   redis = { host: '127.0.0.1', port: await freePort() };
   redisProcess = spawn(
@@ -51,7 +53,8 @@ afterAll(() => {
 const join = (server: Server, id: string, token: string) => joinClass(server.url, id, token);
 const until = (ok: () => boolean) => untilWithin(ok, 5000);
 
-describe.skipIf(!hasRedis)('two classroom processes sharing classes through Redis', () => {
+// Without redis-server the test is skipped on a developer's machine; in CI, which installs it, it runs and fails.
+describe.skipIf(!hasRedis && !process.env.CI)('two classroom processes sharing classes through Redis', () => {
   it('a class made on one is followed, answered and counted across both, and survives a restart of one', async () => {
     const a: Server = await startClassroom({ port: 0, quiet: true, redis });
     let b: Server = await startClassroom({ port: 0, quiet: true, redis });
