@@ -13,7 +13,7 @@ import WebSocket from 'ws';
 import * as decoding from 'lib0/decoding';
 import * as encoding from 'lib0/encoding';
 import { frame, joinClass, until } from './classClient';
-import { freshDir, siteDir } from './classroomProcess';
+import { SENTINEL, freshDir, siteDir } from './classroomProcess';
 // @ts-expect-error (a JavaScript module: the server runs on Node without a build)
 import { startClassroom } from '../../server/start.mjs';
 // @ts-expect-error (as above)
@@ -231,7 +231,8 @@ describe('the classroom server serves dist/ and nothing else', () => {
   ])('%s is answered %i, and the process goes on', async (path, status) => {
     const r = await get(path);
     expect(r.status).toBe(status);
-    if (status !== 200) expect(r.body).not.toMatch(/"name"|import |root:/);
+    // (Each path that climbs out would reach a file beside the site, which says so: tests/unit/classroomProcess.ts.)
+    if (status !== 200) expect(r.body).not.toMatch(new RegExp(`${SENTINEL}|root:`));
     expect((await get('/classroom/health')).status).toBe(200);
   });
 

@@ -20,15 +20,30 @@ export const freePort = () =>
 /** A folder of its own for a classroom's kept classes. */
 export const freshDir = () => mkdtempSync(join(tmpdir(), 'classroom-'));
 
-/** A site of its own for a classroom server to serve (the tests need no build of the app): a page and a script. */
+/** What the files beside the served site hold, so that a test can tell one of them was served. */
+export const SENTINEL = 'SENTINEL-outside-the-site';
+
+/**
+ * A site of its own for a classroom server to serve (the tests need no build of the app): a page and a script,
+ * in `<tmp>/one/site`. Beside it lie the files a path that climbs out would reach, each holding SENTINEL: the
+ * project's folders as they are beside `dist/` (`one/dist-single/index.html`, `one/package.json`,
+ * `one/server/start.mjs`), and `package.json` one level further up.
+ */
 export function siteDir(): string {
-  const dir = mkdtempSync(join(tmpdir(), 'classroom-site-'));
-  mkdirSync(join(dir, 'assets'));
+  const top = mkdtempSync(join(tmpdir(), 'classroom-site-'));
+  const dir = join(top, 'one', 'site');
+  mkdirSync(join(dir, 'assets'), { recursive: true });
   writeFileSync(
     join(dir, 'index.html'),
     '<!doctype html><html><head><title>site</title></head><body>the page</body></html>\n',
   );
   writeFileSync(join(dir, 'assets', 'app.js'), 'export {};\n');
+  mkdirSync(join(top, 'one', 'dist-single'));
+  mkdirSync(join(top, 'one', 'server'));
+  writeFileSync(join(top, 'one', 'dist-single', 'index.html'), `<!doctype html><p>${SENTINEL}</p>\n`);
+  writeFileSync(join(top, 'one', 'package.json'), JSON.stringify({ name: SENTINEL }));
+  writeFileSync(join(top, 'one', 'server', 'start.mjs'), `export const sentinel = '${SENTINEL}';\n`);
+  writeFileSync(join(top, 'package.json'), JSON.stringify({ name: SENTINEL }));
   return dir;
 }
 
