@@ -66,3 +66,23 @@ export const frame = (name: string, type: number, write: (e: encoding.Encoder) =
   write(e);
   return encoding.toUint8Array(e);
 };
+
+/** Resolves once `ok()` holds (polled every 20 ms): the test's own timeout is its limit. */
+export const eventually = async (ok: () => boolean): Promise<void> => {
+  while (!ok()) await new Promise((r) => setTimeout(r, 20));
+};
+
+/**
+ * Send a marker from `from` that the server relays to the teacher (an answer to a question of that name), and
+ * resolve once `teacher` has heard it. The server reads one connection's messages in order: whatever `from` sent
+ * before the marker, the server has handled, and whatever it relayed of that reached the teacher first.
+ */
+export async function behind(from: ReturnType<typeof joinClass>, teacher: ReturnType<typeof joinClass>, name: string) {
+  from.provider.sendStateless(JSON.stringify({ type: 'answer', question: name, answer: { kept: true } }));
+  await eventually(() =>
+    teacher.heard.some((m) => {
+      const x = JSON.parse(m) as { type?: string; question?: string };
+      return x.type === 'answer' && x.question === name;
+    }),
+  );
+}

@@ -10,7 +10,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { readdirSync } from 'node:fs';
 import WebSocket from 'ws';
 import * as encoding from 'lib0/encoding';
-import { joinClass, until } from './classClient';
+import { behind, eventually, joinClass, until } from './classClient';
 import { freshDir, siteDir } from './classroomProcess';
 // @ts-expect-error (a JavaScript module: the server runs on Node without a build)
 import { startClassroom } from '../../server/start.mjs';
@@ -63,12 +63,18 @@ describe('the classroom server', () => {
     expect(student.failed()).toBe('');
     teacher.state().set('scene', '{"probe":3}');
     expect(await until(() => student.state().get('scene') === '{"probe":3}')).toBe(true);
-    student.state().set('scene', '{"probe":99}');
     const late = join(c.id, 'student');
     await late.synced;
-    await new Promise((r) => setTimeout(r, 300));
+    const seen: unknown[] = [];
+    late.state().observe(() => seen.push(late.state().get('scene')));
+    student.state().set('scene', '{"probe":99}');
+    // Once the teacher hears the student's marker, the server has handled the change sent before it: it reached no one.
+    await behind(student, teacher, 'marker');
     expect(teacher.state().get('scene')).toBe('{"probe":3}');
-    expect(late.state().get('scene')).toBe('{"probe":3}');
+    // The teacher's next change reaches the late student, after anything the server relayed before it: nothing else came.
+    teacher.state().set('scene', 'after');
+    await eventually(() => late.state().get('scene') === 'after');
+    expect(seen).toEqual(['after']);
     for (const x of [teacher, student, late]) x.close();
   });
 
@@ -115,9 +121,13 @@ describe('the classroom server', () => {
     logged.length = 0;
     for (let k = 0; k < 4 * RATE; k++)
       b.provider.sendStateless(JSON.stringify({ type: 'answer', question: `q${k}`, answer: { kept: true } }));
-    expect(await until(() => logged.some((m) => m.includes('too many')))).toBe(true);
-    await new Promise((r) => setTimeout(r, 300));
-    expect(answers().length).toBeLessThanOrEqual(1 + 2 * RATE + 1);
+    // Every message of the flood is handled one way or the other: kept (the sender is told) or dropped (logged).
+    const keptForB = () => b.heard.filter((m) => JSON.parse(m).type === 'kept').length;
+    const dropped = () => logged.filter((m) => m.includes('too many')).length;
+    await eventually(() => keptForB() + dropped() === 4 * RATE);
+    await eventually(() => answers().length === 1 + keptForB());
+    expect(dropped()).toBeGreaterThan(0);
+    expect(keptForB()).toBeLessThanOrEqual(2 * RATE + 1);
     // A student hears nothing of the others (no answers, no count): only that its own answers are kept.
     expect(a.heard).toEqual([JSON.stringify({ type: 'kept', question: 'q1' })]);
     expect(b.heard.every((m) => JSON.parse(m).type === 'kept')).toBe(true);
@@ -128,15 +138,18 @@ describe('the classroom server', () => {
   it('an oversize frame closes the connection that sent it; the class goes on', async () => {
     const c = await newClass();
     const teacher = join(c.id, c.teacherToken);
-    await teacher.synced;
+    const student = join(c.id, 'student:Ada');
+    await Promise.all([teacher.synced, student.synced]);
     const raw = new WebSocket(`${server.url.replace('http', 'ws')}/classroom/ws`);
     await new Promise((r) => raw.on('open', r));
     const closed = new Promise<number>((r) => raw.on('close', (code) => r(code)));
     raw.send(Buffer.alloc(MAX_MESSAGE + 1));
     expect(await closed).toBe(1009); // "message too big"
+    // The class goes on: the teacher's change after it reaches the student, through the server.
     teacher.state().set('scene', 'still here');
-    expect(teacher.state().get('scene')).toBe('still here');
+    expect(await until(() => student.state().get('scene') === 'still here', 10_000)).toBe(true);
     teacher.close();
+    student.close();
   });
 
   it('the teacher ends the class: it is gone', async () => {
@@ -211,7 +224,8 @@ describe('what a student may not send', () => {
     const teacher = join(c.id, c.teacherToken);
     const s = join(c.id, 'student');
     await Promise.all([teacher.synced, s.synced]);
-    await new Promise((r) => setTimeout(r, 300));
+    // (Its awareness went first: once its marker is heard, the server has taken that without closing the connection.)
+    await behind(s, teacher, 'marker');
     teacher.state().set('scene', 'after');
     expect(await until(() => s.state().get('scene') === 'after')).toBe(true);
     teacher.close();

@@ -10,7 +10,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { spawn, spawnSync, type ChildProcess } from 'node:child_process';
 import { createServer } from 'node:net';
-import { joinClass, until as untilWithin } from './classClient';
+import { behind, eventually, joinClass, until as untilWithin } from './classClient';
 // @ts-expect-error (a JavaScript module: the server runs on Node without a build)
 import { startClassroom } from '../../server/start.mjs';
 
@@ -81,9 +81,11 @@ describe.skipIf(!hasRedis && !process.env.CI)('two classroom processes sharing c
     student.provider.sendStateless(
       JSON.stringify({ type: 'answer', question: 'pixel:1:2', answer: { numbers: [10, 20] } }),
     );
-    expect(await until(() => teacher.heard.some((m) => JSON.parse(m).type === 'answer'))).toBe(true);
-    await new Promise((r) => setTimeout(r, 200));
-    expect(teacher.heard.filter((m) => JSON.parse(m).type === 'answer').map((m) => JSON.parse(m))).toEqual([
+    // (Once the student's marker, sent after it, has reached the teacher, a second copy of the answer would have too.)
+    await behind(student, teacher, 'marker');
+    expect(
+      teacher.heard.map((m) => JSON.parse(m)).filter((m) => m.type === 'answer' && m.question !== 'marker'),
+    ).toEqual([
       {
         type: 'answer',
         question: 'pixel:1:2',
@@ -114,8 +116,8 @@ describe.skipIf(!hasRedis && !process.env.CI)('two classroom processes sharing c
     // The teacher ends the class: both processes forget it.
     teacher.provider.sendStateless(JSON.stringify({ type: 'end' }));
     expect(await until(() => teacher.heard.some((m) => JSON.parse(m).type === 'ended'))).toBe(true);
-    await new Promise((r) => setTimeout(r, 200));
-    expect((await fetch(`${b.url}/classroom/code/${c.code}`)).status).toBe(404);
+    // The other process forgets it too, as soon as Redis tells it (the test's timeout is the limit).
+    for (let status = 0; status !== 404; ) status = (await fetch(`${b.url}/classroom/code/${c.code}`)).status;
     const late = join(b, c.id, 'student');
     await late.synced;
     expect(late.failed()).not.toBe('');
@@ -165,11 +167,13 @@ describe.skipIf(!hasRedis && !process.env.CI)('two classroom processes sharing c
     ]);
     back.provider.sendStateless(JSON.stringify({ type: 'end' }));
     expect(await until(() => back.heard.some((m) => JSON.parse(m).type === 'ended'))).toBe(true);
-    await new Promise((r) => setTimeout(r, 1500));
-    const left = spawnSync('redis-cli', ['-p', String(redis.port), '--scan', '--pattern', `pipeline:*${c.id}*`])
-      .stdout.toString()
-      .trim();
-    expect(left).toBe('');
+    // Nothing of the class is left in Redis once its end has been written there (the test's timeout is the limit).
+    const left = () =>
+      spawnSync('redis-cli', ['-p', String(redis.port), '--scan', '--pattern', `pipeline:*${c.id}*`])
+        .stdout.toString()
+        .trim();
+    await eventually(() => left() === '');
+    expect(left()).toBe('');
     back.close();
     await a.stop();
     await b.stop();
