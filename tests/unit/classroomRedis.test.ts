@@ -117,7 +117,8 @@ describe.skipIf(!hasRedis && !process.env.CI)('two classroom processes sharing c
     teacher.provider.sendStateless(JSON.stringify({ type: 'end' }));
     expect(await until(() => teacher.heard.some((m) => JSON.parse(m).type === 'ended'))).toBe(true);
     // The other process forgets it too, as soon as Redis tells it (the test's timeout is the limit).
-    for (let status = 0; status !== 404; ) status = (await fetch(`${b.url}/classroom/code/${c.code}`)).status;
+    while ((await fetch(`${b.url}/classroom/code/${c.code}`)).status !== 404)
+      await new Promise((r) => setTimeout(r, 20));
     const late = join(b, c.id, 'student');
     await late.synced;
     expect(late.failed()).not.toBe('');
