@@ -51,10 +51,12 @@ export function joinClass(serverUrl: string, id: string, token: string, headers:
   });
   return client;
 }
-/** Whether `ok()` holds within `ms` (polled every 20 ms). */
-export const until = async (ok: () => boolean, ms = 3000) => {
-  const end = Date.now() + ms;
-  while (!ok() && Date.now() < end) await new Promise((r) => setTimeout(r, 20));
+/**
+ * Whether `ok()` holds, polled every 20 ms. It waits as long as it takes: the test's own timeout is the limit, not a
+ * guess of how slow a busy machine may be.
+ */
+export const until = async (ok: () => boolean) => {
+  await eventually(ok);
   return ok();
 };
 

@@ -147,7 +147,7 @@ describe('the classroom server', () => {
     expect(await closed).toBe(1009); // "message too big"
     // The class goes on: the teacher's change after it reaches the student, through the server.
     teacher.state().set('scene', 'still here');
-    expect(await until(() => student.state().get('scene') === 'still here', 10_000)).toBe(true);
+    expect(await until(() => student.state().get('scene') === 'still here')).toBe(true);
     teacher.close();
     student.close();
   });

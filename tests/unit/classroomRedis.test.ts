@@ -10,7 +10,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { spawn, spawnSync, type ChildProcess } from 'node:child_process';
 import { createServer } from 'node:net';
-import { behind, eventually, joinClass, until as untilWithin } from './classClient';
+import { behind, eventually, joinClass, until } from './classClient';
 // @ts-expect-error (a JavaScript module: the server runs on Node without a build)
 import { startClassroom } from '../../server/start.mjs';
 
@@ -51,7 +51,6 @@ afterAll(() => {
 });
 
 const join = (server: Server, id: string, token: string) => joinClass(server.url, id, token);
-const until = (ok: () => boolean) => untilWithin(ok, 5000);
 
 // Without redis-server the test is skipped on a developer's machine; in CI, which installs it, it runs and fails.
 describe.skipIf(!hasRedis && !process.env.CI)('two classroom processes sharing classes through Redis', () => {
