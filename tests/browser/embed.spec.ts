@@ -281,9 +281,19 @@ test('a message from a foreign origin is refused, and so is one from a window th
   await host(page, `${VIZ}?embed=1`, 480, 270, { other: `${FOREIGN_HOST}other.html` });
   const f2 = await vizFrame(page);
   const other = page.frames().find((x) => x.url().startsWith(`${FOREIGN_HOST}other.html`))!;
-  await other.waitForFunction(() => (window as unknown as { sent?: number }).sent === 2);
-  // The frame has handled the sibling's messages once it answers one the parent sent after them; a reply to the sibling
-  // would then be in the sibling's queue before a message it posts itself now.
+  // The sibling sends once the visualizer's bridge listens (it said `ready`), and the frame is seen to hear both: a
+  // listener of the test's, added after the bridge's, records them, so the bridge has had each first.
+  await expect.poll(async () => (await inbox(page)).some((m) => m.data.event === 'ready')).toBe(true);
+  await f2.evaluate(() => {
+    const w = window as unknown as { __fromSibling: string[] };
+    w.__fromSibling = [];
+    addEventListener('message', (e) => {
+      if (e.origin === 'http://localhost:4175' && typeof e.data?.id === 'string') w.__fromSibling.push(e.data.id);
+    });
+  });
+  await other.evaluate(() => (window as unknown as { send(): void }).send());
+  await f2.waitForFunction(() => (window as unknown as { __fromSibling: string[] }).__fromSibling.join() === 'x,y');
+  // A reply to the sibling would now be in the sibling's queue before a message it posts itself.
   expect(await ask(page, 'getState')).toMatchObject({ result: { model: 'letter-f' } });
   await other.evaluate(
     () =>
