@@ -220,6 +220,18 @@ test('a key on a slider right after an edit, before the panels have followed it,
   const slider = app.locator('.stage[data-stage="modeling"] input.param-slider').first(); // t_x, steps of 0.05
   await slider.focus();
   await settle(app);
+  const before = await slider.inputValue();
+  // (What the slider shows when the key reaches it, recorded by a listener that runs before the page's own.)
+  await slider.evaluate((el) =>
+    el.addEventListener(
+      'keydown',
+      () => ((window as unknown as { __atKey: string }).__atKey = (el as HTMLInputElement).value),
+      {
+        capture: true,
+        once: true,
+      },
+    ),
+  );
   await app.evaluate(() => {
     const raf = window.requestAnimationFrame.bind(window);
     window.requestAnimationFrame = (f) => {
@@ -230,6 +242,9 @@ test('a key on a slider right after an edit, before the panels have followed it,
   });
   await app.keyboard.press('ArrowRight');
   await settle(app);
+  // The precondition held: the key came while the slider still showed the value before the edit.
+  expect(before).not.toBe('2');
+  expect(await app.evaluate(() => (window as unknown as { __atKey: string }).__atKey)).toBe(before);
   expect(trsOf((await state(app)).modeling).translation[0]).toBeCloseTo(2.05, 9);
   // The same for a field: focused and typed into at its end, it starts from the store's value.
   const ty = field(app, 'modeling-step-0-t-y');
