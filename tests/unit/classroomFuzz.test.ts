@@ -11,6 +11,8 @@
  * - WebSocket, on /classroom/ws: frames of random bytes and text, and
  *   well-formed Hocuspocus frames (a document's name, a message type, an
  *   authentication as a student, the teacher or anyone) with random payloads.
+ *   What the server did with each, by kind, is counted: each kind must be
+ *   answered or refused as it should be, not merely survived.
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import fc from 'fast-check';
@@ -168,9 +170,10 @@ describe('the classroom server under hostile input', () => {
     };
     const doc = `class/${c.id}`;
     const payload = fc.uint8Array({ maxLength: 300 });
+    type Kind = 'bytes' | 'text' | 'authentication' | 'typed' | 'stateless';
     const wsFrame = fc.oneof(
-      payload.map((b) => ({ data: b as Uint8Array | string })),
-      fc.string({ maxLength: 200 }).map((t) => ({ data: t as Uint8Array | string })),
+      payload.map((b) => ({ kind: 'bytes' as Kind, data: b as Uint8Array | string })),
+      fc.string({ maxLength: 200 }).map((t) => ({ kind: 'text' as Kind, data: t as Uint8Array | string })),
       // Well-formed frames: an authentication with some token, then messages of every type with random bodies.
       fc
         .tuple(
@@ -181,6 +184,9 @@ describe('the classroom server under hostile input', () => {
           ),
         )
         .map(([name, token]) => ({
+          kind: (name === doc && ['student', 'student:Eve', `student/${'k'.repeat(22)}`, c.teacherToken].includes(token)
+            ? 'authentication'
+            : 'typed') as Kind,
           data: frame(name, 2, (e) => {
             encoding.writeVarUint(e, 0);
             return encoding.writeVarString(e, token);
@@ -194,17 +200,21 @@ describe('the classroom server under hostile input', () => {
           payload,
         )
         .map(([name, type, sub, bytes]) => ({
+          kind: 'typed' as Kind,
           data: frame(name, type, (e) => {
             encoding.writeVarUint(e, sub);
             return encoding.writeVarUint8Array(e, bytes);
           }) as Uint8Array | string,
         })),
-      fc
-        .tuple(fc.string({ maxLength: 300 }))
-        .map(([text]) => ({ data: frame(doc, 5, (e) => encoding.writeVarString(e, text)) as Uint8Array | string })),
+      fc.tuple(fc.string({ maxLength: 300 })).map(([text]) => ({
+        kind: 'stateless' as Kind,
+        data: frame(doc, 5, (e) => encoding.writeVarString(e, text)) as Uint8Array | string,
+      })),
     );
     let frames = 0;
     let connections = 0;
+    /** What the server did with each connection, by the kind of its first frame: how many answered, how many it closed and how. */
+    const outcomes = new Map<string, number>();
     await fc.assert(
       fc.asyncProperty(fc.array(wsFrame, { minLength: 1, maxLength: 8 }), async (list) => {
         const ws = new WebSocket(`${server.url.replace('http', 'ws')}/classroom/ws`);
@@ -214,9 +224,23 @@ describe('the classroom server under hostile input', () => {
         });
         if (opened) {
           connections++;
+          let answered = false;
+          let closed: number | null = null;
+          ws.on('message', () => {
+            answered = true;
+          });
+          ws.on('close', (code) => {
+            closed = code;
+          });
           for (const f of list) if (ws.readyState === ws.OPEN) ws.send(f.data);
           frames += list.length;
           await new Promise((r) => setTimeout(r, 2));
+          const count = (what: string) => {
+            const key = `${list[0]!.kind}: ${what}`;
+            outcomes.set(key, (outcomes.get(key) ?? 0) + 1);
+          };
+          if (answered) count('answered');
+          if (closed !== null) count(`closed ${closed}`);
         }
         ws.on('error', () => {});
         ws.terminate();
@@ -229,6 +253,18 @@ describe('the classroom server under hostile input', () => {
     expect(sent).toBe(5000);
     expect(connections).toBeGreaterThan(1900);
     expect(frames).toBeGreaterThan(4000);
+    // Each kind of frame was judged, not only survived: an authentication is answered; bytes and text before one are
+    // refused (4401, unauthorized); frames of every type are answered or refused.
+    for (const want of [
+      'authentication: answered',
+      'bytes: closed 4401',
+      'text: closed 4401',
+      'typed: answered',
+      'typed: closed 4401',
+      'stateless: answered',
+      'stateless: closed 4401',
+    ])
+      expect(outcomes.get(want) ?? 0, `${want} (${JSON.stringify([...outcomes].sort())})`).toBeGreaterThan(0);
     for (const status of ['200', '400', '404', '405', '413'])
       expect(seen.get(status) ?? 0, `answers ${status}: ${JSON.stringify([...seen])}`).toBeGreaterThan(0);
 
