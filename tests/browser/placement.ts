@@ -29,18 +29,14 @@ export interface Colours {
 /**
  * The screen view's picture of the model, measured: the window's axis ticks (their numbers' centres) give the map from
  * window pixels to the page; every pixel inside the viewport that is not the camera image's own grey is the model's,
- * and it must lie inside the box the model's bounding box projects to (by the reference), within 3 px. Returns the
- * count of the model's pixels.
+ * and it must lie inside `bounds` (window pixels: the box where the reference puts the model), within 3 px. Returns
+ * the count of the model's pixels inside and outside it.
  */
-async function screenModelInBounds(app: Page, { lo, hi }: Box): Promise<{ inside: number; outside: number }> {
+export async function screenPixelsInBounds(
+  app: Page,
+  windowBounds: { x0: number; y0: number; x1: number; y1: number },
+): Promise<{ inside: number; outside: number }> {
   const s = (await app.evaluate(() => window.pipeline.getState())) as unknown as StateLike;
-  const corners = [0, 1, 2, 3, 4, 5, 6, 7].map(
-    (k) => referenceTrace(s, [k & 1 ? hi[0]! : lo[0]!, k & 2 ? hi[1]! : lo[1]!, k & 4 ? hi[2]! : lo[2]!]).screen,
-  );
-  expect(
-    corners.every((c) => c !== null),
-    'the bounding box lies in front of the eye',
-  ).toBe(true);
   const screen = view(app, 'screen');
   // (The numbered ticks: the origin's "(0, 0)" is not one number.)
   const ticks = (
@@ -72,9 +68,7 @@ async function screenModelInBounds(app: Page, { lo, hi }: Box): Promise<{ inside
     bottom: Math.max(pageY(wy0), pageY(wy1)),
   });
   const image = box(vp.x, vp.y, vp.x + vp.width, vp.y + vp.height);
-  const cx = corners.map((c) => c![0]!),
-    cy = corners.map((c) => c![1]!);
-  const bounds = box(Math.min(...cx), Math.min(...cy), Math.max(...cx), Math.max(...cy));
+  const bounds = box(windowBounds.x0, windowBounds.y0, windowBounds.x1, windowBounds.y1);
   // The page without its labels (the probe's marker is one), read in page pixels.
   const hide = await app.addStyleTag({ content: '.view-labels { visibility: hidden !important; }' });
   await settle(app);
@@ -112,6 +106,26 @@ async function screenModelInBounds(app: Page, { lo, hi }: Box): Promise<{ inside
     },
     { b64: png.toString('base64'), image, bounds },
   );
+}
+
+/** The screen view's picture of the model, against the box its bounding box `{ lo, hi }` projects to by the reference. */
+async function screenModelInBounds(app: Page, { lo, hi }: Box): Promise<{ inside: number; outside: number }> {
+  const s = (await app.evaluate(() => window.pipeline.getState())) as unknown as StateLike;
+  const corners = [0, 1, 2, 3, 4, 5, 6, 7].map(
+    (k) => referenceTrace(s, [k & 1 ? hi[0]! : lo[0]!, k & 2 ? hi[1]! : lo[1]!, k & 4 ? hi[2]! : lo[2]!]).screen,
+  );
+  expect(
+    corners.every((c) => c !== null),
+    'the bounding box lies in front of the eye',
+  ).toBe(true);
+  const cx = corners.map((c) => c![0]!),
+    cy = corners.map((c) => c![1]!);
+  return screenPixelsInBounds(app, {
+    x0: Math.min(...cx),
+    y0: Math.min(...cy),
+    x1: Math.max(...cx),
+    y1: Math.max(...cy),
+  });
 }
 
 /**

@@ -8,6 +8,8 @@ import { mat4, vec4 } from 'gl-matrix';
 import type { Page } from '@playwright/test';
 import { expect, pngDiff, probeTable, ready, settle, shot, surface, test, watchedTest } from './fixtures';
 import { referenceMatrices, type StateLike } from './reference';
+import { screenPixelsInBounds } from './placement';
+import { modelById, vertexOf } from '../../src/core/models';
 
 const HEAD =
   '#version 300 es\nuniform mat4 modelMatrix, viewMatrix, projectionMatrix;\nin vec3 position;\n\nvoid main() {\n';
@@ -251,6 +253,44 @@ test('the views from clip space on draw the shader’s picture: three presets, m
     // World space comes before the shader: it does not change.
     const w = await pngDiff(app, plain.world, now.world, 30);
     expect(w.count, `${id} world`).toBeLessThan(0.002 * w.total);
+    // In the camera's image the model is where the preset's gl_Position puts it by gl-matrix: every vertex taken
+    // through the preset, divided and put through the viewport by the reference, spans the box its pixels lie in.
+    // (Not for the wrong order, whose picture has vertices behind the eye: clipping makes its own corners there.)
+    if (id === 'wrong-order') continue;
+    const s = (await app.evaluate(() => window.pipeline.getState())) as unknown as StateLike;
+    const f = modelById('letter-f');
+    const R = referenceMatrices(s);
+    const windowOf = (c: number[]) =>
+      Array.from(
+        vec4.transformMat4(
+          new Float64Array(4) as unknown as vec4,
+          [c[0]! / c[3]!, c[1]! / c[3]!, c[2]! / c[3]!, 1],
+          Float64Array.from(R.viewport) as unknown as mat4,
+        ),
+      );
+    const clips = Array.from({ length: f.vertices.length / 3 }, (_, i) => presetClip(id, s, [...vertexOf(f, i)]));
+    expect(
+      clips.every((c) => c[3]! > 0),
+      `${id}: every vertex in front of the eye`,
+    ).toBe(true);
+    const at = clips.map(windowOf);
+    const xs = at.map((p) => p[0]!),
+      ys = at.map((p) => p[1]!);
+    const placed = await screenPixelsInBounds(app, {
+      x0: Math.min(...xs),
+      y0: Math.min(...ys),
+      x1: Math.max(...xs),
+      y1: Math.max(...ys),
+    });
+    // (Without P, gl_Position is the view space's point with w = 1: the model lies beyond the depth range, and all of it
+    // is clipped away; the camera's image must show none of it.)
+    const low = s.depth?.range === 'ZO' ? 0 : -1;
+    if (clips.every((c) => c[2]! / c[3]! < low || c[2]! / c[3]! > 1)) {
+      expect(placed, `${id}: all of it clipped, nothing drawn`).toEqual({ inside: 0, outside: 0 });
+      continue;
+    }
+    expect(placed.inside, `${id}: the model is drawn`).toBeGreaterThan(200);
+    expect(placed.outside, `${id}: drawn where the reference puts it`).toBeLessThanOrEqual(0.01 * placed.inside);
     if (id !== 'regrouped') {
       for (const space of ['clip', 'ndc', 'screen'] as const) await shot(surface(app, space), `shader-${id}-${space}`);
     }
