@@ -589,7 +589,21 @@ test('the card by keyboard alone, read by axe with an error shown, in the dark a
   expect(overflow).toBe(0);
   expect(await card.evaluate((el) => el.getBoundingClientRect().right <= window.innerWidth + 1)).toBe(true);
   await shot(app, 'shader-card-phone');
-  expect(await card.locator('button, .shader-editor').count()).toBeGreaterThan(9);
+  // (What was measured: the nine presets' buttons and the editor, all there.)
+  expect(
+    await card.locator('button[data-preset]').evaluateAll((bs) => bs.map((b) => b.getAttribute('data-preset'))),
+  ).toEqual([
+    'default',
+    'regrouped',
+    'wrong-order',
+    'w-zero',
+    'transposed-projection',
+    'no-projection',
+    'projection-only',
+    'wave',
+    'fisheye',
+  ]);
+  await expect(card.locator('.shader-editor')).toBeVisible();
 });
 
 test('fix the shader: the wrong line posed in the card, its mistake named on Check, the fix typed, right; the other cards hidden', async ({
@@ -652,7 +666,9 @@ test('fix the shader through the API: { shader: true } checks what the page’s 
   await app.waitForFunction(() => window.pipeline?.practice?.state().active === true);
   const wrong = await app.evaluate(() => window.pipeline.practice!.answer({ shader: true }));
   expect(wrong.correct).toBe(false);
-  expect(wrong.mistake).not.toBeNull();
+  // Seed 12 at level 1 poses w = 0 (vec4(position, 0.0)): the translation is lost, and the verdict names that mistake.
+  expect(await app.evaluate(() => window.pipeline.shader.get())).toContain('vec4(position, 0.0)');
+  expect(wrong.mistake?.id).toBe('no-translation');
   expect(
     await app.evaluate(() =>
       window.pipeline.shader.set(

@@ -182,15 +182,30 @@ describe('the answer each mistake gives, against gl-matrix and the hand', () => 
 describe('the diagnosis', () => {
   it('names each mistake for the answer it gives, rounded as a student types it, and for its stage', () => {
     const asked: Asked = { kind: 'compute', space: 'clip' };
-    let named = 0;
+    const named: string[] = [];
     for (const a of answers(asked, scene, 0.01)) {
       const typed = a.answer.map((v) => Math.round(v * 1000) / 1000);
       const found = diagnose(pipelineOf(scene), scene, p, asked, 0.01, typed);
       expect(found.map((m) => `${m.id} ${m.stage}`)).toContain(`${a.mistake.id} ${a.mistake.stage}`);
-      named++;
+      named.push(`${a.mistake.id} ${a.mistake.stage}`);
     }
-    // transposed M, V, P; reversed order; no translation; the misprint; the full angle; the camera's matrix; the other depth range; y the other way.
-    expect(named).toBeGreaterThanOrEqual(9);
+    // Every mistake of the library that changes a clip coordinate of this scene: each of them, no other.
+    expect(named.sort()).toEqual([
+      'aspect-multiplied projection',
+      'camera-matrix viewing',
+      'full-angle projection',
+      'handout-misprint projection',
+      'looking-down-plus-z projection',
+      'no-projection projection',
+      'no-translation modeling',
+      'object-as-view viewing',
+      'other-depth-range projection',
+      'reversed-order projection',
+      'transposed modeling',
+      'transposed projection',
+      'transposed viewing',
+      'y-flip projection',
+    ]);
   });
 
   it('names nothing for an answer no mistake gives (random numbers far from every mistake’s)', () => {

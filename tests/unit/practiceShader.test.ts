@@ -40,6 +40,16 @@ function clipUnder(ex: ReturnType<typeof makeExercise>, f: Formula): Float32Arra
   return out;
 }
 
+/** The wrong line of each preset a fix-the-shader exercise poses, written out by hand. */
+const WRONG_LINES: Record<string, string> = {
+  'wrong-order': 'gl_Position = modelMatrix * viewMatrix * projectionMatrix * vec4(position, 1.0);',
+  'w-zero': 'gl_Position = projectionMatrix * viewMatrix * modelMatrix * vec4(position, 0.0);',
+  'no-projection': 'gl_Position = viewMatrix * modelMatrix * vec4(position, 1.0);',
+  'projection-only': 'gl_Position = projectionMatrix * vec4(position, 1.0);',
+  'transposed-projection':
+    'gl_Position = transpose(projectionMatrix) * viewMatrix * modelMatrix * vec4(position, 1.0);',
+};
+
 describe('fix the shader', () => {
   it('is a kind of its own, in a link too, and poses one of the five classic mistakes, the same for the same seed', () => {
     expect(PRACTICE_KINDS).toContain('shader');
@@ -51,7 +61,8 @@ describe('fix the shader', () => {
       const fix = ex.shaderFix!;
       seen.add(fix.preset);
       expect(fix.source).toBe(SHADER_PRESETS.find((p) => p.id === fix.preset)!.source);
-      expect(fix.source.split('\n')[fix.line - 1]).toContain('gl_Position');
+      // The line posed is the preset's wrong one, as a student would write it (by hand, not from the presets).
+      expect(fix.source.split('\n')[fix.line - 1]!.trim()).toBe(WRONG_LINES[fix.preset]);
       expect(ex.prompt).toContain(`line ${fix.line}`);
     }
     expect([...seen].sort()).toEqual(Object.keys(SHADER_FIX_MISTAKES).sort());

@@ -12,6 +12,19 @@ import { SHADER_PRESETS } from '../../src/core/shaderPresets';
 /** Lines 1–4 of every shader here: #version, the uniforms, position, a blank line; main() is line 5, its body line 6. */
 const HEAD_LINES = 5;
 
+/** What each preset's explanation must say of it. */
+const EXPLAINS: Record<string, RegExp> = {
+  default: /model matrix acts first, the projection last/,
+  regrouped: /grouped any way \(it is associative\)/,
+  'wrong-order': /wrong order: the projection acts first/,
+  'w-zero': /w = 0 makes the position a direction/,
+  'transposed-projection': /transposed: its −1 moves from the bottom row/,
+  'no-projection': /projection left out: view coordinates are taken as clip coordinates/,
+  'projection-only': /Only the projection/,
+  wave: /lifted by 0\.2 · sin\(4x\)/,
+  fisheye: /fisheye/,
+};
+
 describe('the vertex shader', () => {
   it('runs P · V · M · (p, 1) with three.js’s names unless the student writes another', () => {
     expect(DEFAULT_VERTEX_SHADER).toBe(
@@ -44,7 +57,8 @@ describe('the vertex shader', () => {
     expect(SHADER_PRESETS.filter((p) => p.kind === 'right').map((p) => p.id)).toEqual(['default', 'regrouped']);
     expect(SHADER_PRESETS.filter((p) => p.kind === 'effect').map((p) => p.id)).toEqual(['wave', 'fisheye']);
     for (const p of SHADER_PRESETS) {
-      expect(p.explanation.length, p.id).toBeGreaterThan(30);
+      // Each explanation says what its shader does, in the words that matter (written by hand).
+      expect(p.explanation, p.id).toMatch(EXPLAINS[p.id]!);
       expect(shaderSourceProblem(p.source), p.id).toBeNull();
       expect(writesGlPosition(p.source), p.id).toBe(true);
     }
