@@ -7,6 +7,7 @@ import {
   type Browser,
   type BrowserContextOptions,
 } from '@playwright/test';
+import { type mat4, vec4 } from 'gl-matrix';
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import decodeQR from '@paulmillr/qr/decode.js';
@@ -507,4 +508,17 @@ export async function shotWithoutLabels(page: Page): Promise<Buffer> {
   const png = await page.screenshot();
   await hide.evaluate((el) => (el as HTMLElement).remove());
   return png;
+}
+
+/** The page point where a view shows a point of its space (its surface's `data-observer-from-space`). */
+export async function pageMapOf(app: Page, space: string): Promise<(p: readonly number[]) => [number, number]> {
+  const el = surface(app, space);
+  const rect = (await el.boundingBox())!;
+  const observer = (await el.getAttribute('data-observer-from-space'))!.split(' ').map(Number);
+  return (p) => {
+    const q = Array.from(
+      vec4.transformMat4(new Float64Array(4) as unknown as vec4, [p[0]!, p[1]!, p[2]!, 1], observer as unknown as mat4),
+    );
+    return [rect.x + ((q[0]! / q[3]! + 1) / 2) * rect.width, rect.y + ((1 - q[1]! / q[3]!) / 2) * rect.height];
+  };
 }

@@ -7,7 +7,7 @@
 import AxeBuilder from '@axe-core/playwright';
 import type { Page } from '@playwright/test';
 import { type mat4, vec4 } from 'gl-matrix';
-import { expect, ready, settle, shotWithoutLabels, surface, test } from './fixtures';
+import { expect, pageMapOf, ready, settle, shotWithoutLabels, surface, test } from './fixtures';
 import { referenceMatrices, threeWorldOfParts, type PartLike, type StateLike } from './reference';
 
 const state = (app: Page) =>
@@ -18,17 +18,6 @@ const apply = (m: ArrayLike<number>, p: readonly number[]) =>
   Array.from(
     vec4.transformMat4(new Float64Array(4) as unknown as vec4, [p[0]!, p[1]!, p[2]!, 1], m as unknown as mat4),
   );
-
-/** The page point where a view shows a point of its space (its surface's `data-observer-from-space`). */
-async function pageMap(app: Page, space: string): Promise<(p: readonly number[]) => [number, number]> {
-  const el = surface(app, space);
-  const rect = (await el.boundingBox())!;
-  const observer = (await el.getAttribute('data-observer-from-space'))!.split(' ').map(Number);
-  return (p) => {
-    const q = apply(observer, p);
-    return [rect.x + ((q[0]! / q[3]! + 1) / 2) * rect.width, rect.y + ((1 - q[1]! / q[3]!) / 2) * rect.height];
-  };
-}
 
 /** The colour of each page point in a screenshot with the labels hidden, and the view's background (its corner). */
 async function colours(app: Page, space: string, points: [number, number][]) {
@@ -79,14 +68,14 @@ test('the solar system from the model menu: each body drawn where three.js’s s
   // Each sphere's centre, the origin of its frame, in world coordinates by the reference.
   const centres = worlds.map((m) => apply(m, [0, 0, 0]));
   const ref = referenceMatrices(s);
-  const inWorld = await pageMap(app, 'world');
+  const inWorld = await pageMapOf(app, 'world');
   // In the screen view a point is at its window x, y: the viewport of P · V · c after the division.
   const windowOf = (c: number[]) => {
     const clip = apply(ref.projection, apply(ref.view, c));
     const w = apply(ref.viewport, [clip[0]! / clip[3]!, clip[1]! / clip[3]!, clip[2]! / clip[3]!]);
     return [w[0]!, w[1]!, 0];
   };
-  const inScreen = await pageMap(app, 'screen');
+  const inScreen = await pageMapOf(app, 'screen');
   for (const [space, at] of [
     ['world', centres.map((c) => inWorld(c))],
     ['screen', centres.map((c) => inScreen(windowOf(c)))],
@@ -157,7 +146,7 @@ test('the student’s shader runs on every part with that part’s modelMatrix: 
     const w = apply(ref.viewport, [c[0]! / c[3]!, c[1]! / c[3]!, c[2]! / c[3]!]);
     return [w[0]!, w[1]!, 0];
   };
-  const inScreen = await pageMap(app, 'screen');
+  const inScreen = await pageMapOf(app, 'screen');
   const centres = worlds.map((m) => apply(m, [0, 0, 0]));
   const moved = await colours(
     app,
@@ -296,7 +285,7 @@ test('an embed draws the tree its link names, each part’s name at its frame in
   expect(s.part).toBe(1);
   // The earth's name sits at its frame's origin, where three.js puts it, through the view's own map.
   const earth = apply(threeWorldOfParts(s.parts)[1]!, [0, 0, 0]);
-  const [x, y] = (await pageMap(app, 'world'))(earth);
+  const [x, y] = (await pageMapOf(app, 'world'))(earth);
   const box = (await app.locator('.label.part-name', { hasText: 'earth' }).boundingBox())!;
   expect(Math.abs(box.x + box.width / 2 - x)).toBeLessThan(box.width);
   expect(Math.abs(box.y + box.height / 2 - y)).toBeLessThan(3 * box.height);

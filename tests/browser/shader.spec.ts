@@ -6,7 +6,7 @@
  */
 import { mat4, vec4 } from 'gl-matrix';
 import type { Page } from '@playwright/test';
-import { expect, pngDiff, probeTable, ready, settle, shot, surface, test, watchedTest } from './fixtures';
+import { expect, pageMapOf, pngDiff, probeTable, ready, settle, shot, surface, test, watchedTest } from './fixtures';
 import { referenceMatrices, type StateLike } from './reference';
 import { screenPixelsInBounds } from './placement';
 import { modelById, vertexOf } from '../../src/core/models';
@@ -301,14 +301,21 @@ test('a vertex is picked where the shader put it, in the views after it', async 
   const card = await openCard(app);
   await card.locator('button[data-preset="no-projection"]').click();
   await settle(app);
-  // Where the screen view shows vertex 3 now: its window pixel from the probe, mapped by the view's own drawing.
-  await app.evaluate(() => window.pipeline.setState({ probe: 3 }));
-  await settle(app);
-  const marker = await app.locator('.view[data-space="screen"] .probe-marker').boundingBox();
-  expect(marker).not.toBeNull();
+  // Where the screen view shows vertex 3 now, by the reference: its gl_Position through the preset (V · M · p, by
+  // gl-matrix), divided and put through the viewport, then the view's own map from window pixels to the page.
   await app.evaluate(() => window.pipeline.setState({ probe: 0 }));
   await settle(app);
-  await app.mouse.click(marker!.x + marker!.width / 2, marker!.y + marker!.height / 2);
+  const s = (await app.evaluate(() => window.pipeline.getState())) as unknown as StateLike;
+  const c = presetClip('no-projection', s, [...vertexOf(modelById('letter-f'), 3)]);
+  const w = Array.from(
+    vec4.transformMat4(
+      new Float64Array(4) as unknown as vec4,
+      [c[0]! / c[3]!, c[1]! / c[3]!, c[2]! / c[3]!, 1],
+      Float64Array.from(referenceMatrices(s).viewport) as unknown as mat4,
+    ),
+  );
+  const [x, y] = (await pageMapOf(app, 'screen'))([w[0]!, w[1]!, 0]);
+  await app.mouse.click(x, y);
   await expect.poll(() => app.evaluate(() => window.pipeline.getState().probe)).toBe(3);
 });
 
