@@ -96,8 +96,8 @@ test('the probe table matches an independent trace, for the default and after ch
     expect(r).toEqual({ ok: true });
     await settle(app);
     const s = await state(app);
-    const vertex = (await app.evaluate(() => window.pipeline.probe())).object.slice(0, 3);
-    // The probed vertex's object coordinates come from the model data; everything after from gl-matrix.
+    // The probed vertex's object coordinates come from the model's data; everything after from gl-matrix.
+    const vertex = [...vertexOf(modelById(s.model as ModelId), (s as unknown as { probe: number }).probe)];
     const ref = referenceTrace(s, vertex);
     const shown = await probeTable(app);
     expectNear(shown.object!, ref.object, 5e-5, 'object');

@@ -119,11 +119,15 @@ test('each preset is one click, and the probe’s clip, NDC and screen rows are 
           : 'A classic mistake:',
     );
   }
-  // The probe table shows the last one (the fisheye) as the API does.
+  // The probe table shows the last one (the fisheye) as gl-matrix puts the probed vertex through it.
   const table = await probeTable(app);
-  const probe = await app.evaluate(() => window.pipeline.probe());
+  const st = (await app.evaluate(() => window.pipeline.getState())) as unknown as StateLike & {
+    model: string;
+    probe: number;
+  };
+  const fisheye = presetClip('fisheye', st, [...vertexOf(modelById(st.model as 'letter-f'), st.probe)]);
   table.clip!.forEach((x, i) => {
-    expect(x).toBeCloseTo(probe.clip[i]!, 3);
+    expect(x).toBeCloseTo(fisheye[i]!, 3);
   });
   // The matrix cards say the picture is the shader's now; with the regrouped product, that it is still theirs.
   await expect(app.locator('.stage[data-stage="projection"] .shader-note')).toContainText('is not P · V · M · p');
