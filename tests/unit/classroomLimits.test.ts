@@ -9,6 +9,7 @@
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { request } from 'node:http';
+import { mkdirSync, rmSync } from 'node:fs';
 import WebSocket from 'ws';
 import * as decoding from 'lib0/decoding';
 import * as encoding from 'lib0/encoding';
@@ -285,5 +286,98 @@ describe('the classroom server serves dist/ and nothing else', () => {
     s.close();
     expect(logged.some((m) => /^classroom: refused "GET" "\/no\/such\/file": 404 not found$/.test(m))).toBe(true);
     expect(logged.join('\n')).not.toContain('Zelda');
+  });
+});
+
+describe('the limits docs/classroom.md promises, each met', () => {
+  /** A raw WebSocket to the server, open, with what closed it (code and reason) once it closes. */
+  const socket = async (url: string) => {
+    const ws = new WebSocket(`${url.replace('http', 'ws')}/classroom/ws`);
+    const closed = new Promise<[number, string]>((r) => ws.on('close', (code, why) => r([code, why.toString()])));
+    await new Promise((r, fail) => {
+      ws.once('open', r);
+      ws.once('error', fail);
+    });
+    return { ws, closed };
+  };
+
+  it('past `sockets` WebSocket connections, the upgrade is answered 503 with Retry-After', async () => {
+    const other = await startClassroom({ port: 0, quiet: true, dir: freshDir(), limits: { sockets: 2 } });
+    const open = [await socket(other.url), await socket(other.url)];
+    const refused = await new Promise<{ status: number; retry: string | undefined }>((done) => {
+      const ws = new WebSocket(`${other.url.replace('http', 'ws')}/classroom/ws`);
+      ws.on('unexpected-response', (_req, res) => done({ status: res.statusCode!, retry: res.headers['retry-after'] }));
+      ws.on('error', () => {});
+    });
+    expect(refused).toEqual({ status: 503, retry: '10' });
+    for (const s of open) s.ws.terminate();
+    await other.stop();
+  });
+
+  it('a connection that sends more than bytesPerSecond bytes a second (past a burst of twice as many) is closed, 1008', async () => {
+    const other = await startClassroom({ port: 0, quiet: true, dir: freshDir(), limits: { bytesPerSecond: 1000 } });
+    const { ws, closed } = await socket(other.url);
+    // Three frames of 1,500 bytes: 4,500 bytes at once, past the burst of 2,000.
+    for (let i = 0; i < 3; i++)
+      ws.send(frame('class/nothing', 0, (e) => encoding.writeVarUint8Array(e, new Uint8Array(1500))));
+    expect(await closed).toEqual([1008, 'too many bytes']);
+    await other.stop();
+  });
+
+  it('a connection that asks for a fifth document is closed, 1008', async () => {
+    const other = await startClassroom({ port: 0, quiet: true, dir: freshDir() });
+    const { ws, closed } = await socket(other.url);
+    for (let i = 0; i < 5; i++) ws.send(frame(`class/${String(i).repeat(22)}`, 0, (e) => encoding.writeVarUint(e, 0)));
+    expect(await closed).toEqual([1008, 'too many documents']);
+    await other.stop();
+  });
+
+  it('a nickname is up to 32 letters, digits, spaces and . _ -: any other is refused, and the student is not let in', async () => {
+    const other = await startClassroom({ port: 0, quiet: true, dir: freshDir(), log: () => {} });
+    const c = (await (await fetch(`${other.url}/classroom/new`, { method: 'POST' })).json()) as {
+      id: string;
+      teacherToken: string;
+    };
+    const tries: [string, boolean][] = [
+      ['student:Ada Lovelace', true],
+      ['student:Grace_H.-2', true],
+      ['student:Ömer', true],
+      [`student:${'a'.repeat(32)}`, true],
+      [`student:${'a'.repeat(33)}`, false],
+      ['student:<b>Eve</b>', false],
+      ['student:Eve;drop', false],
+    ];
+    for (const [token, ok] of tries) {
+      const s = joinClass(other.url, c.id, token);
+      await s.synced;
+      expect([token, s.failed() === '']).toEqual([token, ok]);
+      s.close();
+    }
+    await other.stop();
+  });
+
+  it('an answer the class store cannot keep is told to the student as lost, and reaches no teacher', async () => {
+    const dir = freshDir();
+    const other = await startClassroom({ port: 0, quiet: true, dir, log: () => {} });
+    const c = (await (await fetch(`${other.url}/classroom/new`, { method: 'POST' })).json()) as {
+      id: string;
+      teacherToken: string;
+    };
+    const teacher = joinClass(other.url, c.id, c.teacherToken);
+    const student = joinClass(other.url, c.id, 'student:Ada');
+    await Promise.all([teacher.synced, student.synced]);
+    // The store's folder is gone: the answer's write fails.
+    rmSync(dir, { recursive: true, force: true });
+    student.provider.sendStateless(
+      JSON.stringify({ type: 'answer', question: 'pixel:1:2', answer: { numbers: [1, 2] } }),
+    );
+    expect(await until(() => student.heard.length > 0)).toBe(true);
+    expect(student.heard).toEqual([JSON.stringify({ type: 'lost', question: 'pixel:1:2' })]);
+    expect(teacher.heard.filter((m) => JSON.parse(m).type === 'answer')).toEqual([]);
+    // (The folder back, so that the class's document is kept as the connections close.)
+    mkdirSync(dir);
+    teacher.close();
+    student.close();
+    await other.stop();
   });
 });
