@@ -181,31 +181,66 @@ describe('the answer each mistake gives, against gl-matrix and the hand', () => 
 
 describe('the diagnosis', () => {
   it('names each mistake for the answer it gives, rounded as a student types it, and for its stage', () => {
-    const asked: Asked = { kind: 'compute', space: 'clip' };
-    const named: string[] = [];
-    for (const a of answers(asked, scene, 0.01)) {
-      const typed = a.answer.map((v) => Math.round(v * 1000) / 1000);
+    // Each mistake's answer by gl-matrix and by hand (the tests above), never by the product's own mistakenAnswers.
+    const T = (m: mat4) => mat4.transpose(out16(), m);
+    const p1 = [...p, 1];
+    const Ph = mat4.copy(out16(), P);
+    Ph[5] = 1.5;
+    const withColumn = (m: mat4, k: number, f: (v: number) => number) => {
+      const out = mat4.copy(out16(), m);
+      for (let i = 0; i < 4; i++) out[4 * k + i] = f(out[4 * k + i]!);
+      return out;
+    };
+    const n = divided(clipOf());
+    const world = { kind: 'compute', space: 'world' } as const,
+      view = { kind: 'compute', space: 'view' } as const,
+      clip = { kind: 'compute', space: 'clip' } as const,
+      ndc = { kind: 'compute', space: 'ndc' } as const;
+    const wrong: [string, Asked, number[]][] = [
+      ['transposed modeling', world, apply(T(M), p1).slice(0, 3)],
+      ['transposed viewing', view, apply(mul(T(V), M), p1).slice(0, 3)],
+      ['transposed projection', clip, clipOf(mul(T(P), V, M))],
+      ['reversed-order projection', clip, clipOf(mul(M, V, P))],
+      ['no-translation modeling', world, [1, 1, -1]],
+      ['handout-misprint projection', clip, clipOf(mul(Ph, V, M))],
+      [
+        'full-angle projection',
+        ndc,
+        divided(clipOf(mul(mat4.perspectiveNO(out16(), (2 * Math.PI) / 3, 1.5, 1, 10), V, M))),
+      ],
+      ['camera-matrix viewing', view, apply(mul(mat4.invert(out16(), V)!, M), p1).slice(0, 3)],
+      [
+        'other-depth-range projection',
+        ndc,
+        divided(clipOf(mul(mat4.perspectiveZO(out16(), Math.PI / 3, 1.5, 1, 10), V, M))),
+      ],
+      ['y-flip projection', ndc, [n[0]!, -n[1]!, n[2]!]],
+      // The projection left out (clip = view coordinates); only the projection, on the object's own coordinates.
+      ['no-projection projection', clip, apply(mul(V, M), p1)],
+      ['object-as-view viewing', clip, apply(P, p1)],
+      // The eye looking down +z: z_view taken with the other sign (P's third column negated).
+      [
+        'looking-down-plus-z projection',
+        clip,
+        clipOf(
+          mul(
+            withColumn(P, 2, (v) => -v),
+            V,
+            M,
+          ),
+        ),
+      ],
+      // d · a at (1, 1) where d / a belongs: x_clip times a², a = 1.5.
+      ['aspect-multiplied projection', clip, (([x, y, z, w]) => [x! * 2.25, y!, z!, w!])(clipOf())],
+    ];
+    for (const [named, asked, answer] of wrong) {
+      const typed = answer.map((v) => Math.round(v * 1000) / 1000);
       const found = diagnose(pipelineOf(scene), scene, p, asked, 0.01, typed);
-      expect(found.map((m) => `${m.id} ${m.stage}`)).toContain(`${a.mistake.id} ${a.mistake.stage}`);
-      named.push(`${a.mistake.id} ${a.mistake.stage}`);
+      expect(
+        found.map((m) => `${m.id} ${m.stage}`),
+        named,
+      ).toContain(named);
     }
-    // Every mistake of the library that changes a clip coordinate of this scene: each of them, no other.
-    expect(named.sort()).toEqual([
-      'aspect-multiplied projection',
-      'camera-matrix viewing',
-      'full-angle projection',
-      'handout-misprint projection',
-      'looking-down-plus-z projection',
-      'no-projection projection',
-      'no-translation modeling',
-      'object-as-view viewing',
-      'other-depth-range projection',
-      'reversed-order projection',
-      'transposed modeling',
-      'transposed projection',
-      'transposed viewing',
-      'y-flip projection',
-    ]);
   });
 
   it('names nothing for an answer no mistake gives (random numbers far from every mistake’s)', () => {
