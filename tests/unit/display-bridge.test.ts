@@ -395,9 +395,9 @@ describe('the message bridge', () => {
 
   it('the session is checked as a whole', async () => {
     const { store } = setup();
-    expect(setSession(store, { morph: 0.3, zFight: 'yes' }).ok).toBe(false);
+    expect(setSession(store, { morph: 0.3, zFight: 'yes' })).toMatchObject({ ok: false, errors: [{ path: 'zFight' }] });
     expect(store.morph.value).toBe(0);
-    expect(setSession(store, { morph: Number.NaN }).ok).toBe(false);
+    expect(setSession(store, { morph: Number.NaN })).toMatchObject({ ok: false, errors: [{ path: 'morph' }] });
   });
 });
 

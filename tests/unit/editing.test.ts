@@ -49,7 +49,10 @@ describe('store: commits, previews, undo and redo', () => {
 
   it('an invalid edit is no step; a change to the same value is no step; reset is one step', () => {
     const s = createStore();
-    expect(s.setState({ projection: { perspective: { near: 0 } } }).ok).toBe(false);
+    expect(s.setState({ projection: { perspective: { near: 0 } } })).toMatchObject({
+      ok: false,
+      errors: [{ path: 'projection.perspective.near' }],
+    });
     expect(s.setState({ probe: s.doc.value.probe }).ok).toBe(true);
     expect(s.undoable.value.undo).toBe(false);
     s.setState({ probe: 1 });

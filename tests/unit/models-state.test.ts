@@ -115,7 +115,7 @@ describe('store and API', () => {
     store.setState({ model: 'letter-f', probe: 20 });
     expect(store.setState({ model: 'cube' })).toEqual({ ok: true });
     expect(store.doc.value.probe).toBe(0);
-    expect(store.setState({ model: 'letter-f', probe: 99 }).ok).toBe(false);
+    expect(store.setState({ model: 'letter-f', probe: 99 })).toMatchObject({ ok: false, errors: [{ path: 'probe' }] });
   });
 
   it('the API hands out copies, reports changes and unsubscribes', () => {

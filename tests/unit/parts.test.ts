@@ -199,9 +199,13 @@ describe('the document keeps the part in hand and its model and modeling in step
     const r = store.setState({ parts: cycle });
     expect(r.ok).toBe(false);
     if (!r.ok) expect(r.errors.map((e) => e.path)).toContain('parts.1.parent');
-    expect(store.setState({ part: 9 }).ok).toBe(false);
-    expect(store.setState({ parts: [...arm.parts, ...arm.parts, arm.parts[0]] }).ok).toBe(false);
-    expect(store.setState({ parts: [{ ...arm.parts[0]!, model: 'kettle' }] }).ok).toBe(false);
+    const why = (r: ReturnType<typeof store.setState>) => (r.ok ? [] : r.errors.map((e) => [e.path, e.message]));
+    expect(why(store.setState({ part: 9 }))).toEqual([['part', 'part must be the number of a part, 0 to 3, not 9.']]);
+    expect(why(store.setState({ parts: [...arm.parts, ...arm.parts, arm.parts[0]] }))).toEqual([
+      ['parts', 'The scene has 9 parts; at most 8 can be shown: remove 1.'],
+    ]);
+    // (Part 0 is the part in hand: its model is the document's `model`, and the message says where.)
+    expect(why(store.setState({ parts: [{ ...arm.parts[0]!, model: 'kettle' }] }))[0]![0]).toBe('model');
     expect(store.doc.value).toBe(before);
   });
 });

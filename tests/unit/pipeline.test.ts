@@ -466,7 +466,11 @@ describe('the parameters of every projection kind are checked, not only the chos
     const r = s.setState({ projection: { perspective: { far: Infinity } } });
     expect(r.ok).toBe(false);
     expect(r.ok ? [] : r.errors.map((e) => e.path)).toContain('projection.perspective.far');
-    expect(s.setState({ projection: { frustum: { near: 0 } } }).ok).toBe(false); // a perspective frustum needs n > 0
+    // (A perspective frustum needs n > 0.)
+    expect(s.setState({ projection: { frustum: { near: 0 } } })).toMatchObject({
+      ok: false,
+      errors: [{ path: 'projection.frustum.near' }],
+    });
     expect(s.setState({ projection: { kind: 'perspective' } }).ok).toBe(true);
     expect(s.doc.value.projection.perspective.far).toBe(10);
   });
