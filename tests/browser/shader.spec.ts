@@ -19,6 +19,19 @@ const withBody = (body: string) =>
     .map((l) => `  ${l}`)
     .join('\n')}\n}\n`;
 
+/** The card's presets, in its order, written out. */
+const PRESET_IDS = [
+  'default',
+  'regrouped',
+  'wrong-order',
+  'w-zero',
+  'transposed-projection',
+  'no-projection',
+  'projection-only',
+  'wave',
+  'fisheye',
+];
+
 /** The shader card, open, with its editor loaded. */
 async function openCard(page: Page) {
   const card = page.locator('details.shader-card');
@@ -79,17 +92,7 @@ test('each preset is one click, and the probe’s clip, NDC and screen rows are 
   const card = await openCard(app);
   const state = (await app.evaluate(() => window.pipeline.getState())) as unknown as StateLike;
   const ids = await card.locator('.shader-presets button').evaluateAll((bs) => bs.map((b) => b.dataset.preset!));
-  expect(ids).toEqual([
-    'default',
-    'regrouped',
-    'wrong-order',
-    'w-zero',
-    'transposed-projection',
-    'no-projection',
-    'projection-only',
-    'wave',
-    'fisheye',
-  ]);
+  expect(ids).toEqual(PRESET_IDS);
   const R = referenceMatrices(state);
   for (const id of ids) {
     await card.locator(`button[data-preset="${id}"]`).click();
@@ -603,17 +606,7 @@ test('the card by keyboard alone, read by axe with an error shown, in the dark a
   // (What was measured: the nine presets' buttons and the editor, all there.)
   expect(
     await card.locator('button[data-preset]').evaluateAll((bs) => bs.map((b) => b.getAttribute('data-preset'))),
-  ).toEqual([
-    'default',
-    'regrouped',
-    'wrong-order',
-    'w-zero',
-    'transposed-projection',
-    'no-projection',
-    'projection-only',
-    'wave',
-    'fisheye',
-  ]);
+  ).toEqual(PRESET_IDS);
   await expect(card.locator('.shader-editor')).toBeVisible();
 });
 
