@@ -186,7 +186,7 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
     const source = doc.value.shader,
       engine = shaderEngine();
     if (source === null || !engine) return null;
-    engine.generation.value; // (a context made anew: run again)
+    engine.generation.value; // (the engine stopped, or runs again: run again)
     return engine.run(source, m.vertices, {
       modelMatrix: p.worldFromObject,
       viewMatrix: p.viewFromWorld,
