@@ -1,11 +1,13 @@
 import { defineConfig } from 'vitest/config';
 
-// The unit tests for the mutation run (stryker.config.mjs), less those of the class's server and its processes,
-// which have nothing to say about the core's math and start servers of their own.
+// The unit tests of the core's math, for the mutation run (stryker.config.mjs): the rest of the suite (the class's
+// server and its processes, practice's property tests) says little about these files and would make a run of
+// minutes one of hours.
 export default defineConfig({
   test: {
-    include: ['tests/unit/**/*.test.ts'],
-    exclude: ['tests/unit/classroom*.test.ts', 'tests/unit/classStore.test.ts', 'tests/unit/joinAndShow.test.ts'],
+    include: [
+      'tests/unit/{pipeline,projection,clipping,depth,modeling-viewing-viewport,modelingSteps,conventions,decompose,worked,errata,fit}.test.ts',
+    ],
     environment: 'node',
   },
 });
