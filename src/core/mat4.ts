@@ -73,12 +73,12 @@ export function transform(m: Mat4, v: Vec4): [number, number, number, number] {
   return [r(0), r(1), r(2), r(3)];
 }
 
-/** True when every element is a finite number (no NaN, no ±Infinity). */
 /** Whether the bottom row is (0 0 0 1) within 1e-12: affine, w stays 1 (an orthographic projection, a modeling matrix). */
 export function isAffine(m: Mat4): boolean {
   return Math.abs(m[3]!) < 1e-12 && Math.abs(m[7]!) < 1e-12 && Math.abs(m[11]!) < 1e-12 && Math.abs(m[15]! - 1) < 1e-12;
 }
 
+/** True when every element is a finite number (no NaN, no ±Infinity). */
 export function isFiniteMatrix(m: ArrayLike<number>): boolean {
   for (let i = 0; i < m.length; i++) if (!Number.isFinite(m[i])) return false;
   return true;
