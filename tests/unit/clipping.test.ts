@@ -256,3 +256,27 @@ describe('clipping where clip coordinates are huge (a very flat view volume, fou
     for (const m of c.made) expect(Math.abs(m[1]! / m[3]!)).toBeLessThanOrEqual(1 + 1e-9);
   });
 });
+
+describe('the planes of the view volume, as the page writes them', () => {
+  it('six faces and w > 0, each with its inequality in words, for both depth ranges (by hand)', () => {
+    const said = (range: 'NO' | 'ZO') => clipPlanes(range).map((p) => [p.id, [...p.a], p.text]);
+    expect(said('NO')).toEqual([
+      ['left', [1, 0, 0, 1], '−w ≤ x'],
+      ['right', [-1, 0, 0, 1], 'x ≤ w'],
+      ['bottom', [0, 1, 0, 1], '−w ≤ y'],
+      ['top', [0, -1, 0, 1], 'y ≤ w'],
+      ['near', [0, 0, 1, 1], '−w ≤ z'],
+      ['far', [0, 0, -1, 1], 'z ≤ w'],
+      ['w>0', [0, 0, 0, 1], 'w > 0'],
+    ]);
+    expect(said('ZO')[4]).toEqual(['near', [0, 0, 1, 0], '0 ≤ z']);
+  });
+
+  it('a point on a face is inside (−w ≤ x ≤ w holds with equality); a hair past it is not', () => {
+    expect(insideAll([1, 0, 0, 1], 'NO')).toBe(true);
+    expect(insideAll([-1, 1, -1, 1], 'NO')).toBe(true);
+    expect(insideAll([1 + 1e-9, 0, 0, 1], 'NO')).toBe(false);
+    expect(insideAll([0, 0, 0, 1], 'ZO')).toBe(true);
+    expect(insideAll([0, 0, -1e-9, 1], 'ZO')).toBe(false);
+  });
+});
