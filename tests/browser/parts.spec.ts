@@ -8,7 +8,7 @@ import AxeBuilder from '@axe-core/playwright';
 import type { Page } from '@playwright/test';
 import { type mat4, vec4 } from 'gl-matrix';
 import { expect, pageMapOf, ready, settle, shotWithoutLabels, surface, test } from './fixtures';
-import { referenceMatrices, threeWorldOfParts, type PartLike, type StateLike } from './reference';
+import { referenceMatrices, referenceWindowOf, threeWorldOfParts, type PartLike, type StateLike } from './reference';
 
 const state = (app: Page) =>
   app.evaluate(() => window.pipeline.getState()) as unknown as Promise<StateLike & { parts: PartLike[]; part: number }>;
@@ -71,8 +71,7 @@ test('the solar system from the model menu: each body drawn where three.js’s s
   const inWorld = await pageMapOf(app, 'world');
   // In the screen view a point is at its window x, y: the viewport of P · V · c after the division.
   const windowOf = (c: number[]) => {
-    const clip = apply(ref.projection, apply(ref.view, c));
-    const w = apply(ref.viewport, [clip[0]! / clip[3]!, clip[1]! / clip[3]!, clip[2]! / clip[3]!]);
+    const w = referenceWindowOf(s, apply(ref.projection, apply(ref.view, c)));
     return [w[0]!, w[1]!, 0];
   };
   const inScreen = await pageMapOf(app, 'screen');
@@ -143,7 +142,7 @@ test('the student’s shader runs on every part with that part’s modelMatrix: 
   }
   // Each body's centre, as the shader moves it, is drawn in the screen view; where the matrices alone put the moon, nothing is.
   const windowOf = (c: number[]) => {
-    const w = apply(ref.viewport, [c[0]! / c[3]!, c[1]! / c[3]!, c[2]! / c[3]!]);
+    const w = referenceWindowOf(s, c);
     return [w[0]!, w[1]!, 0];
   };
   const inScreen = await pageMapOf(app, 'screen');

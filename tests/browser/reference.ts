@@ -135,6 +135,15 @@ export function rows(m: ArrayLike<number>): number[][] {
   return [0, 1, 2, 3].map((i) => [0, 1, 2, 3].map((j) => m[4 * j + i] as number));
 }
 
+/** Clip coordinates divided by w and put through the state's viewport (gl-matrix): the window x, y and depth. */
+export function referenceWindowOf(s: StateLike, clip: readonly number[]): number[] {
+  const w = clip[3]!;
+  const ndc = new Float64Array([clip[0]! / w, clip[1]! / w, clip[2]! / w, 1]);
+  return Array.from(
+    vec4.transformMat4(new Float64Array(4), ndc as vec4, referenceMatrices(s).viewport) as Float64Array,
+  ).slice(0, 3);
+}
+
 /** The trace of an object-space point, with gl-matrix. */
 export function referenceTrace(s: StateLike, p: number[]) {
   const M = referenceMatrices(s);

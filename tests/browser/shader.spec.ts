@@ -7,7 +7,7 @@
 import { mat4, vec4 } from 'gl-matrix';
 import type { Page } from '@playwright/test';
 import { expect, pageMapOf, pngDiff, probeTable, ready, settle, shot, surface, test, watchedTest } from './fixtures';
-import { referenceMatrices, type StateLike } from './reference';
+import { referenceMatrices, referenceWindowOf, type StateLike } from './reference';
 import { screenPixelsInBounds } from './placement';
 import { modelById, vertexOf } from '../../src/core/models';
 
@@ -93,7 +93,6 @@ test('each preset is one click, and the probe’s clip, NDC and screen rows are 
   const state = (await app.evaluate(() => window.pipeline.getState())) as unknown as StateLike;
   const ids = await card.locator('.shader-presets button').evaluateAll((bs) => bs.map((b) => b.dataset.preset!));
   expect(ids).toEqual(PRESET_IDS);
-  const R = referenceMatrices(state);
   for (const id of ids) {
     await card.locator(`button[data-preset="${id}"]`).click();
     await settle(app);
@@ -104,14 +103,7 @@ test('each preset is one click, and the probe’s clip, NDC and screen rows are 
     if (clip[3]! > 0) {
       const ndc = clip.slice(0, 3).map((x) => x / clip[3]!);
       expectClose(probe.ndc, ndc, `${id} ndc`);
-      const screen = Array.from(
-        vec4.transformMat4(
-          new Float64Array(4) as unknown as vec4,
-          Float64Array.from([...ndc, 1]) as unknown as vec4,
-          Float64Array.from(R.viewport) as unknown as mat4,
-        ),
-      ).slice(0, 3);
-      expectClose(probe.screen, screen, `${id} screen`);
+      expectClose(probe.screen, referenceWindowOf(state, clip), `${id} screen`);
     } else expect(probe.ndc, `${id}: behind the eye`).toBeNull();
     // The card names what the preset is.
     await expect(card.locator('.shader-preset-note')).toContainText(
@@ -266,21 +258,12 @@ test('the views from clip space on draw the shader’s picture: three presets, m
     if (id === 'wrong-order') continue;
     const s = (await app.evaluate(() => window.pipeline.getState())) as unknown as StateLike;
     const f = modelById('letter-f');
-    const R = referenceMatrices(s);
-    const windowOf = (c: number[]) =>
-      Array.from(
-        vec4.transformMat4(
-          new Float64Array(4) as unknown as vec4,
-          [c[0]! / c[3]!, c[1]! / c[3]!, c[2]! / c[3]!, 1],
-          Float64Array.from(R.viewport) as unknown as mat4,
-        ),
-      );
     const clips = Array.from({ length: f.vertices.length / 3 }, (_, i) => presetClip(id, s, [...vertexOf(f, i)]));
     expect(
       clips.every((c) => c[3]! > 0),
       `${id}: every vertex in front of the eye`,
     ).toBe(true);
-    const at = clips.map(windowOf);
+    const at = clips.map((c) => referenceWindowOf(s, c));
     const xs = at.map((p) => p[0]!),
       ys = at.map((p) => p[1]!);
     const placed = await screenPixelsInBounds(app, {
@@ -314,13 +297,7 @@ test('a vertex is picked where the shader put it, in the views after it', async 
   await settle(app);
   const s = (await app.evaluate(() => window.pipeline.getState())) as unknown as StateLike;
   const c = presetClip('no-projection', s, [...vertexOf(modelById('letter-f'), 3)]);
-  const w = Array.from(
-    vec4.transformMat4(
-      new Float64Array(4) as unknown as vec4,
-      [c[0]! / c[3]!, c[1]! / c[3]!, c[2]! / c[3]!, 1],
-      Float64Array.from(referenceMatrices(s).viewport) as unknown as mat4,
-    ),
-  );
+  const w = referenceWindowOf(s, c);
   const [x, y] = (await pageMapOf(app, 'screen'))([w[0]!, w[1]!, 0]);
   await app.mouse.click(x, y);
   await expect.poll(() => app.evaluate(() => window.pipeline.getState().probe)).toBe(3);
