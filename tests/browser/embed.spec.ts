@@ -47,7 +47,15 @@ async function vizFrame(page: Page): Promise<Frame> {
   return f;
 }
 
-const ask = (page: Page, method: string, ...args: unknown[]) =>
+/**
+ * A request and its reply, sent as a deck sends it: once the frame has said `ready` (docs/api.md). The bridge's chunk
+ * comes after `window.pipeline`, so a request sent before `ready` finds no one listening and is never answered.
+ */
+const ask = async (page: Page, method: string, ...args: unknown[]) => {
+  await expect.poll(async () => (await inbox(page)).some((m) => m.data.event === 'ready')).toBe(true);
+  return askNow(page, method, ...args);
+};
+const askNow = (page: Page, method: string, ...args: unknown[]) =>
   page.evaluate(
     ([m, a]) =>
       (window as unknown as { ask: (m: string, ...x: unknown[]) => Promise<unknown> }).ask(
