@@ -45,9 +45,11 @@ class Floats {
   data: Float32Array;
   length = 0;
   constructor(capacity: number) {
+    // Stryker disable next-line MethodExpression: the capacity is a first guess; push grows the array to fit.
     this.data = new Float32Array(Math.max(16, capacity));
   }
   push(a: number, b: number, c?: number): void {
+    // Stryker disable next-line EqualityOperator: growing one push early keeps the same values.
     if (this.length + 3 > this.data.length) {
       const next = new Float32Array(this.data.length * 2);
       next.set(this.data);
@@ -68,6 +70,7 @@ export function clipCoordinates(model: Model, clipFromObject: Mat4): Float64Arra
     m = clipFromObject;
   const n = v.length / 3;
   const clip = new Float64Array(4 * n);
+  // Stryker disable next-line EqualityOperator: a typed array ignores a write past its end.
   for (let i = 0; i < n; i++) {
     const x = v[3 * i]!,
       y = v[3 * i + 1]!,
@@ -104,6 +107,8 @@ export function clipMeshAt(model: Model, clip: ArrayLike<number>, range: DepthRa
     if (!(cw > 0)) behindEye++;
     let bits = 0;
     for (let k = 0; k < offset.length; k++) {
+      // Stryker disable next-line ArithmeticOperator: −y for +y only swaps the bottom and top bits (only they have a y
+      // term, ±1), and the quick paths ask whether any bit is set, or one bit in all three corners: the same answers.
       if (!(A[4 * k]! * cx + A[4 * k + 1]! * cy + A[4 * k + 2]! * cz + A[4 * k + 3]! * cw - offset[k]! >= 0))
         bits |= 1 << k;
     }
@@ -111,8 +116,11 @@ export function clipMeshAt(model: Model, clip: ArrayLike<number>, range: DepthRa
   }
   const tris = model.triangles;
   const triangles = tris.length / 3;
+  // Stryker disable next-line ArithmeticOperator: first guesses of the sizes (Floats grows).
   const ndc = new Floats(9 * triangles),
+    // Stryker disable next-line ArithmeticOperator: as above.
     colors = new Floats(9 * triangles);
+  // Stryker disable next-line ArithmeticOperator: as above.
   const uvs = model.uvs ? new Floats(6 * triangles) : null;
   const made: number[][] = [];
   let cut = 0,
@@ -139,6 +147,7 @@ export function clipMeshAt(model: Model, clip: ArrayLike<number>, range: DepthRa
       );
     else colors.push(model.triangleColors[3 * t]!, model.triangleColors[3 * t + 1]!, model.triangleColors[3 * t + 2]!);
     const uv = model.uvs;
+    // Stryker disable next-line LogicalOperator: uvs is made exactly when the model has uv, so both are set or neither.
     if (uvs && uv)
       uvs.push(
         wa * uv[2 * a]! + wb * uv[2 * b]! + wc * uv[2 * c]!,
@@ -149,10 +158,14 @@ export function clipMeshAt(model: Model, clip: ArrayLike<number>, range: DepthRa
     const a = tris[3 * t]!,
       b = tris[3 * t + 1]!,
       c = tris[3 * t + 2]!;
+    // The two quick paths give what clipPolygon gives, only sooner: a triangle outside one plane comes out of it empty,
+    // and one inside them all comes out whole, with the weights of its own corners.
+    // Stryker disable next-line ConditionalExpression,BlockStatement: the quick path (see above).
     if ((code[a]! & code[b]! & code[c]!) !== 0) {
       dropped++;
       continue;
     }
+    // Stryker disable next-line ConditionalExpression,BlockStatement: the quick path (see above).
     if ((code[a]! | code[b]! | code[c]!) === 0) {
       corner(t, at(a), a, b, c, 1, 0, 0);
       corner(t, at(b), a, b, c, 0, 1, 0);
@@ -164,6 +177,9 @@ export function clipMeshAt(model: Model, clip: ArrayLike<number>, range: DepthRa
       dropped++;
       continue;
     }
+    // A triangle here has a corner outside a plane, which the polygon loses: kept at all, it has a corner made where
+    // an edge crosses that plane. So every polygon that comes this far and is not empty is cut.
+    // Stryker disable next-line ConditionalExpression: as above.
     if (poly.some((p) => p.source === null)) cut++;
     for (const p of poly) if (p.source === null) made.push([...p.clip]);
     for (let k = 1; k + 1 < poly.length; k++) {
