@@ -6,7 +6,7 @@ import { defineConfig } from 'vitest/config';
 export default defineConfig({
   test: {
     include: [
-      'tests/unit/{clipMesh,pipeline,projection,clipping,depth,modeling-viewing-viewport,modelingSteps,conventions,decompose,worked,errata,fit,volume,mat4}.test.ts',
+      'tests/unit/{clipMesh,modeling,pipeline,projection,clipping,depth,modeling-viewing-viewport,modelingSteps,conventions,decompose,worked,errata,fit,volume,mat4}.test.ts',
     ],
     environment: 'node',
   },

@@ -173,12 +173,15 @@ export function trsSteps(p: TrsParams): ModelingStep[] {
   ];
 }
 
+/** Whether a step is a rotation about the named axis (only rotations have an axis). */
+const turnsAbout = (step: ModelingStep, axis: 'x' | 'y' | 'z'): step is Extract<ModelingStep, { kind: 'rotate' }> =>
+  (step as { axis?: StepAxis }).axis === axis;
+
 /** t, rotation and s when the steps are exactly the five of `trsSteps`, all on; null otherwise. */
 export function trsOfSteps(steps: readonly ModelingStep[]): TrsParams | null {
-  const [t, rx, ry, rz, s] = steps;
   if (steps.length !== 5 || !steps.every(isOn)) return null;
-  if (t?.kind !== 'translate' || s?.kind !== 'scale') return null;
-  if (rx?.kind !== 'rotate' || ry?.kind !== 'rotate' || rz?.kind !== 'rotate') return null;
-  if (rx.axis !== 'x' || ry.axis !== 'y' || rz.axis !== 'z') return null;
+  const [t, rx, ry, rz, s] = steps as readonly [ModelingStep, ModelingStep, ModelingStep, ModelingStep, ModelingStep];
+  if (t.kind !== 'translate' || s.kind !== 'scale') return null;
+  if (!turnsAbout(rx, 'x') || !turnsAbout(ry, 'y') || !turnsAbout(rz, 'z')) return null;
   return { translation: t.by, rotationDeg: [rx.deg, ry.deg, rz.deg], scale: s.by };
 }

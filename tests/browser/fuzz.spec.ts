@@ -6,6 +6,7 @@
  * value among the junk applied.
  */
 import fc from 'fast-check';
+import { real } from '../unit/arbitraries';
 import type { Page } from '@playwright/test';
 import { test, expect, settle, ready } from './fixtures';
 
@@ -113,7 +114,7 @@ test('10,000 random and hostile inputs through the link, setState, postMessage a
   const valid = fc.record(
     {
       fovy: fc.integer({ min: 1, max: 179 }).map(String),
-      near: fc.double({ min: 0.01, max: 1.4, noNaN: true }).map(String),
+      near: real(0.01, 1.4).map(String),
       far: fc.integer({ min: 11, max: 500 }).map(String),
       model: fc.constantFrom('letter-f', 'cube', 'sphere'),
     },
@@ -167,14 +168,7 @@ test('10,000 random and hostile inputs through the link, setState, postMessage a
     ),
     fc.record({
       modeling: fc.record({
-        translation: fc.oneof(
-          fc.tuple(
-            fc.double({ min: -5, max: 5, noNaN: true }),
-            fc.double({ min: -5, max: 5, noNaN: true }),
-            fc.double({ min: -5, max: 5, noNaN: true }),
-          ),
-          hostileNumber,
-        ),
+        translation: fc.oneof(fc.tuple(real(-5, 5), real(-5, 5), real(-5, 5)), hostileNumber),
       }),
     }),
     fc.constantFrom(

@@ -4,6 +4,7 @@
  */
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
+import { real } from './arbitraries';
 import { vec4 } from 'gl-matrix';
 import { clipCoordinates, clipMeshAt } from '../../src/core/clipMesh';
 import { modelById, type Model } from '../../src/core/models';
@@ -159,7 +160,7 @@ describe('a model clipped in clip space, by hand', () => {
 describe('a model taken to clip coordinates', () => {
   it('is clipFromObject · (p, 1) for every vertex, as gl-matrix transforms it', () => {
     const f = modelById('letter-f');
-    const entry = fc.double({ min: -3, max: 3, noNaN: true });
+    const entry = real(-3, 3);
     fc.assert(
       fc.property(fc.array(entry, { minLength: 16, maxLength: 16 }), (m) => {
         const got = clipCoordinates(f, Float64Array.from(m));

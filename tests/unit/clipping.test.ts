@@ -1,11 +1,12 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
+import { real } from './arbitraries';
 import { mat4 } from 'gl-matrix';
 import { clipPlanes, clipPolygon, insideAll } from '../../src/core/clipping';
 import type { Vec4 } from '../../src/core/mat4';
 
-const coord = fc.double({ min: -5, max: 5, noNaN: true });
-const vec4 = fc.tuple(coord, coord, coord, fc.double({ min: -2, max: 5, noNaN: true })) as fc.Arbitrary<Vec4>;
+const coord = real(-5, 5);
+const vec4 = fc.tuple(coord, coord, coord, real(-2, 5)) as fc.Arbitrary<Vec4>;
 const tri = fc.tuple(vec4, vec4, vec4);
 
 describe('homogeneous clipping (Sutherland–Hodgman)', () => {
@@ -180,7 +181,7 @@ describe('clipping a whole model: attributes and the quick paths', () => {
 
   it('property: the whole-model clip (outcodes first) equals clipping every triangle by itself', () => {
     const f = modelById('letter-f');
-    const mat = fc.array(fc.double({ min: -3, max: 3, noNaN: true }), { minLength: 16, maxLength: 16 });
+    const mat = fc.array(real(-3, 3), { minLength: 16, maxLength: 16 });
     fc.assert(
       fc.property(mat, fc.constantFrom('NO' as const, 'ZO' as const), (m, range) => {
         // Vertices on a plane to within rounding (a degenerate matrix puts every one there) may fall either side of it.

@@ -5,6 +5,7 @@
  */
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
+import { real } from './arbitraries';
 import { mat4, vec4 } from 'gl-matrix';
 import { Matrix4, WebGLCoordinateSystem, WebGPUCoordinateSystem } from 'three';
 import { computePipeline, trace, type PipelineParams } from '../../src/core/pipeline';
@@ -174,11 +175,7 @@ describe('graphics-API conventions', () => {
   });
 
   it('every API puts a point on the same pixel of the same picture (origin lower left in OpenGL, upper left elsewhere)', () => {
-    const point = fc.tuple(
-      fc.double({ min: -0.5, max: 0.5, noNaN: true }),
-      fc.double({ min: -0.3, max: 1, noNaN: true }),
-      fc.double({ min: -0.5, max: 0.5, noNaN: true }),
-    );
+    const point = fc.tuple(real(-0.5, 0.5), real(-0.3, 1), real(-0.5, 0.5));
     fc.assert(
       fc.property(
         point,

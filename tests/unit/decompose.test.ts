@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
+import { real } from './arbitraries';
 import { mat4 } from 'gl-matrix';
 import { Euler, Matrix4, Quaternion, Vector3, WebGPUCoordinateSystem } from 'three';
 import { fromRows, toRows } from '../../src/core/mat4';
@@ -16,7 +17,7 @@ import { withDepthConvention } from '../../src/core/projection';
 import { expectClose, out16 } from './helpers';
 
 const DEG = Math.PI / 180;
-const num = (min: number, max: number) => fc.double({ min, max, noNaN: true });
+const num = real;
 const v3 = (min: number, max: number) => fc.tuple(num(min, max), num(min, max), num(min, max));
 const scaleArb = fc.tuple(fc.oneof(num(0.1, 4), num(-4, -0.1)), num(0.1, 4), num(0.1, 4));
 

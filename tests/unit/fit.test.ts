@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
+import { real } from './arbitraries';
 import { PerspectiveCamera, Vector3 } from 'three';
 import { FIT_MARGIN, fitPerspective } from '../../src/render/views/fitObserver';
 
@@ -25,22 +26,14 @@ describe('framing: the observer that sees every point with a margin', () => {
   });
 
   it('property: every point lies inside the picture with the margin, and the picture fills it in one direction (three.js projects)', () => {
-    const pt = fc.tuple(
-      fc.double({ min: -10, max: 10, noNaN: true }),
-      fc.double({ min: -10, max: 10, noNaN: true }),
-      fc.double({ min: -10, max: 10, noNaN: true }),
-    );
-    const dir = fc.tuple(
-      fc.double({ min: -1, max: 1, noNaN: true }),
-      fc.double({ min: 0.1, max: 1, noNaN: true }),
-      fc.double({ min: -1, max: 1, noNaN: true }),
-    );
+    const pt = fc.tuple(real(-10, 10), real(-10, 10), real(-10, 10));
+    const dir = fc.tuple(real(-1, 1), real(0.1, 1), real(-1, 1));
     fc.assert(
       fc.property(
         fc.array(pt, { minLength: 2, maxLength: 20 }),
         dir,
-        fc.double({ min: 20, max: 70, noNaN: true }),
-        fc.double({ min: 0.4, max: 3, noNaN: true }),
+        real(20, 70),
+        real(0.4, 3),
         (raw, d, fov, aspect) => {
           const points = raw.map(([x, y, z]) => new Vector3(x, y, z));
           const spread = Math.max(...points.map((p) => p.distanceTo(points[0]!)));

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
+import { real } from './arbitraries';
 import { LABEL_GAP, TICK_GAP, layoutLabels, overlaps, type Box, type LabelItem } from '../../src/core/labelLayout';
 
 const BOUNDS: Box = { left: 0, top: 0, right: 300, bottom: 200 };
@@ -99,16 +100,16 @@ describe('label layout', () => {
 
   it('property: no two shown labels overlap, none overlaps an obstacle, all lie inside the bounds', () => {
     const anItem = fc.record({
-      x: fc.double({ min: -20, max: 320, noNaN: true }),
-      y: fc.double({ min: -20, max: 220, noNaN: true }),
-      width: fc.double({ min: 4, max: 120, noNaN: true }),
-      height: fc.double({ min: 8, max: 30, noNaN: true }),
-      cx: fc.double({ min: -0.5, max: 1.5, noNaN: true }),
-      cy: fc.double({ min: -0.5, max: 1.5, noNaN: true }),
+      x: real(-20, 320),
+      y: real(-20, 220),
+      width: real(4, 120),
+      height: real(8, 30),
+      cx: real(-0.5, 1.5),
+      cy: real(-0.5, 1.5),
       priority: fc.integer({ min: 0, max: 5 }),
     });
     const obstacle = fc
-      .record({ left: fc.double({ min: 0, max: 250, noNaN: true }), top: fc.double({ min: 0, max: 150, noNaN: true }) })
+      .record({ left: real(0, 250), top: real(0, 150) })
       .map((o) => ({ ...o, right: o.left + 50, bottom: o.top + 20 }));
     fc.assert(
       fc.property(fc.array(anItem, { maxLength: 30 }), fc.array(obstacle, { maxLength: 3 }), (items, obstacles) => {
@@ -130,16 +131,10 @@ describe('label layout', () => {
 
   it('property: the first label of the highest priority whose anchor is inside is always shown', () => {
     fc.assert(
-      fc.property(
-        fc.array(
-          fc.tuple(fc.double({ min: 10, max: 290, noNaN: true }), fc.double({ min: 10, max: 190, noNaN: true })),
-          { minLength: 1, maxLength: 20 },
-        ),
-        (pts) => {
-          const items = pts.map(([x, y], i) => item(x, y, i === 0 ? 10 : 1));
-          expect(layoutLabels(items, [], BOUNDS)[0]!.visible).toBe(true);
-        },
-      ),
+      fc.property(fc.array(fc.tuple(real(10, 290), real(10, 190)), { minLength: 1, maxLength: 20 }), (pts) => {
+        const items = pts.map(([x, y], i) => item(x, y, i === 0 ? 10 : 1));
+        expect(layoutLabels(items, [], BOUNDS)[0]!.visible).toBe(true);
+      }),
     );
   });
 });

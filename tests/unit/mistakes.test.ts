@@ -9,6 +9,7 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import { loadPartsSupport } from '../../src/state/partModels';
 import fc from 'fast-check';
+import { real } from './arbitraries';
 import { mat4, vec4 } from 'gl-matrix';
 import { computePipeline, trace, type PipelineParams } from '../../src/core/pipeline';
 import { MISTAKE_IDS, type MistakeId } from '../../src/core/mistakeRules';
@@ -249,7 +250,7 @@ describe('the diagnosis', () => {
     const all = answers(asked, scene, 0.005).map((a) => a.answer);
     let checked = 0;
     fc.assert(
-      fc.property(fc.array(fc.double({ min: -50, max: 50, noNaN: true }), { minLength: 3, maxLength: 3 }), (got) => {
+      fc.property(fc.array(real(-50, 50), { minLength: 3, maxLength: 3 }), (got) => {
         if (all.some((a) => a.every((v, i) => Math.abs(v - got[i]!) <= 0.005))) return;
         checked++;
         expect(diagnose(pl, scene, p, asked, 0.005, got)).toEqual([]);
@@ -326,7 +327,7 @@ describe('the practice verdicts (checkAnswer) on seeded exercises', () => {
         fc.integer({ min: 0, max: 1e6 }),
         fc.constantFrom(1, 2, 3, 4) as fc.Arbitrary<1 | 2 | 3 | 4>,
         fc.constantFrom(...kinds),
-        fc.array(fc.double({ min: -5, max: 5, noNaN: true }), { minLength: 4, maxLength: 4 }),
+        fc.array(real(-5, 5), { minLength: 4, maxLength: 4 }),
         (seed, level, kind, nudge) => {
           const ex = makeExercise(kind, seed, level);
           const mistaken = mistakenAnswers(

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
+import { real } from './arbitraries';
 import { mat4, vec3 } from 'gl-matrix';
 import { Euler, Matrix4, PerspectiveCamera, Quaternion, Vector3 } from 'three';
 import { fromRows, toRows, transform } from '../../src/core/mat4';
@@ -9,16 +10,8 @@ import { screenFromNdc } from '../../src/core/viewport';
 import { expectClose, expectRows, out16 } from './helpers';
 
 const DEG = Math.PI / 180;
-const v3 = fc.tuple(
-  fc.double({ min: -50, max: 50, noNaN: true }),
-  fc.double({ min: -50, max: 50, noNaN: true }),
-  fc.double({ min: -50, max: 50, noNaN: true }),
-);
-const angles = fc.tuple(
-  fc.double({ min: -360, max: 360, noNaN: true }),
-  fc.double({ min: -360, max: 360, noNaN: true }),
-  fc.double({ min: -360, max: 360, noNaN: true }),
-);
+const v3 = fc.tuple(real(-50, 50), real(-50, 50), real(-50, 50));
+const angles = fc.tuple(real(-360, 360), real(-360, 360), real(-360, 360));
 
 describe('storage order', () => {
   it('stores rows column-major: the translation sits at m[12..14], as in gl-matrix and three.js', () => {

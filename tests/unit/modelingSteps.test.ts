@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
+import { real } from './arbitraries';
 import { mat4, vec3 } from 'gl-matrix';
 import { Euler, Matrix4, Quaternion, Vector3 } from 'three';
 import { worldFromObjectSteps, type ModelingStep } from '../../src/core/modeling';
@@ -20,9 +21,9 @@ import { expectClose, out16 } from './helpers';
 import { glMatrixProduct as glProduct } from '../browser/reference';
 
 const DEG = Math.PI / 180;
-const coord = fc.double({ min: -5, max: 5, noNaN: true });
+const coord = real(-5, 5);
 const v3 = fc.tuple(coord, coord, coord);
-const angle = fc.double({ min: -360, max: 360, noNaN: true });
+const angle = real(-360, 360);
 const axis = fc.oneof(
   fc.constantFrom('x' as const, 'y' as const, 'z' as const),
   v3.filter((a) => Math.hypot(...a) > 0.1),
@@ -75,7 +76,8 @@ describe('M_object→world = S₁ · S₂ · … · Sₖ', () => {
         v3.filter((a) => Math.hypot(...a) > 0.1),
         angle,
         (a, deg) => {
-          const want = mat4.fromRotation(out16(), deg * DEG, vec3.normalize(vec3.create(), a as vec3));
+          // (Normalised in doubles: gl-matrix's own vectors are single precision.)
+          const want = mat4.fromRotation(out16(), deg * DEG, vec3.normalize(new Float64Array(3), a as vec3));
           expectClose(worldFromObjectSteps([{ kind: 'rotate', axis: a, deg }]), want, 1e-9);
         },
       ),
@@ -328,7 +330,7 @@ describe('gimbal lock and its way out', () => {
     fc.assert(
       fc.property(
         v3.filter((a) => Math.hypot(...a) > 0.1),
-        fc.double({ min: 0.5, max: 180, noNaN: true }),
+        real(0.5, 180),
         (a, deg) => {
           const m = mat4.fromRotation(out16(), deg * DEG, vec3.normalize(vec3.create(), a as vec3));
           const got = axisAngleOf(m as unknown as Float64Array);

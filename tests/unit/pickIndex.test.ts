@@ -6,6 +6,7 @@
  */
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
+import { real } from './arbitraries';
 import { BufferAttribute, BufferGeometry, Matrix4, PerspectiveCamera, Vector4 } from 'three';
 import { MeshBVH } from 'three-mesh-bvh';
 import { largeMesh, sphere, uvSphere, type Model } from '../../src/core/models';
@@ -54,18 +55,14 @@ function indexOf(m: Model) {
 describe('picking through a hierarchy of boxes', () => {
   const mid = uvSphere('sphere', 'test sphere', 120, 160, true);
   const entry = indexOf(mid);
-  const eye = fc.tuple(
-    fc.double({ min: -6, max: 6, noNaN: true }),
-    fc.double({ min: -6, max: 6, noNaN: true }),
-    fc.double({ min: -6, max: 6, noNaN: true }),
-  );
+  const eye = fc.tuple(real(-6, 6), real(-6, 6), real(-6, 6));
 
   it('finds the vertex that trying every vertex finds, from any eye, at any pointer (eyes inside the sphere too)', () => {
     fc.assert(
       fc.property(
         eye.filter(([a, b, c]) => Math.hypot(a, b, c) > 0.3),
-        fc.double({ min: 0, max: W, noNaN: true }),
-        fc.double({ min: 0, max: H, noNaN: true }),
+        real(0, W),
+        real(0, H),
         fc.constantFrom(4, 16, 28),
         (e, x, y, r) => {
           const project = cameraProjector(e);

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
+import { real } from './arbitraries';
 import { mat4 } from 'gl-matrix';
 import { Matrix4, PerspectiveCamera, WebGLCoordinateSystem, WebGPUCoordinateSystem } from 'three';
 import { invert, multiply, toRows, transform, identity } from '../../src/core/mat4';
@@ -22,21 +23,21 @@ const box: FrustumBounds = { left: -2, right: 3, bottom: -1, top: 2, near: 0.5, 
 
 const perspectiveArb = fc
   .record({
-    fovyDeg: fc.double({ min: 1, max: 179, noNaN: true }),
-    aspect: fc.double({ min: 0.1, max: 10, noNaN: true }),
-    near: fc.double({ min: 0.01, max: 10, noNaN: true }),
-    far: fc.double({ min: 0.5, max: 1000, noNaN: true }),
+    fovyDeg: real(1, 179),
+    aspect: real(0.1, 10),
+    near: real(0.01, 10),
+    far: real(0.5, 1000),
   })
   .filter((p) => p.far > p.near * 1.01);
 
 const boundsArb = fc
   .record({
-    left: fc.double({ min: -10, max: -0.1, noNaN: true }),
-    right: fc.double({ min: 0.1, max: 10, noNaN: true }),
-    bottom: fc.double({ min: -10, max: -0.1, noNaN: true }),
-    top: fc.double({ min: 0.1, max: 10, noNaN: true }),
-    near: fc.double({ min: 0.01, max: 10, noNaN: true }),
-    far: fc.double({ min: 0.5, max: 1000, noNaN: true }),
+    left: real(-10, -0.1),
+    right: real(0.1, 10),
+    bottom: real(-10, -0.1),
+    top: real(0.1, 10),
+    near: real(0.01, 10),
+    far: real(0.5, 1000),
   })
   .filter((b) => b.far > b.near * 1.01);
 
@@ -127,20 +128,14 @@ describe('perspective projection', () => {
 
   it('P⁻¹ P = I, and points inside the frustum land inside the NDC cube', () => {
     fc.assert(
-      fc.property(
-        perspectiveArb,
-        fc.double({ min: 0, max: 1, noNaN: true }),
-        fc.double({ min: -0.99, max: 0.99, noNaN: true }),
-        fc.double({ min: -0.99, max: 0.99, noNaN: true }),
-        (p, s, u, v) => {
-          const P = perspectiveNO(p);
-          expectClose(multiply(invert(P)!, P), identity(), 1e-6);
-          const dist = p.near + s * (p.far - p.near);
-          const half = dist * Math.tan((p.fovyDeg / 2) * DEG);
-          const [x, y, z, w] = transform(P, [u * half * p.aspect, v * half, -dist, 1]);
-          for (const c of [x / w, y / w, z / w]) expect(Math.abs(c)).toBeLessThanOrEqual(1 + 1e-9);
-        },
-      ),
+      fc.property(perspectiveArb, real(0, 1), real(-0.99, 0.99), real(-0.99, 0.99), (p, s, u, v) => {
+        const P = perspectiveNO(p);
+        expectClose(multiply(invert(P)!, P), identity(), 1e-6);
+        const dist = p.near + s * (p.far - p.near);
+        const half = dist * Math.tan((p.fovyDeg / 2) * DEG);
+        const [x, y, z, w] = transform(P, [u * half * p.aspect, v * half, -dist, 1]);
+        for (const c of [x / w, y / w, z / w]) expect(Math.abs(c)).toBeLessThanOrEqual(1 + 1e-9);
+      }),
     );
   });
 });

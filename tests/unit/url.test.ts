@@ -2,6 +2,7 @@ import { DEFAULT_VERTEX_SHADER, shaderWithBody } from '../../src/core/vertexShad
 import { beforeAll, describe, expect, it } from 'vitest';
 import { loadPartsSupport } from '../../src/state/partModels';
 import fc from 'fast-check';
+import { real } from './arbitraries';
 import { PARAMS, applyLink, changedParams, decodeQuery, encodeQuery } from '../../src/state/url';
 import { createStore } from '../../src/state/store';
 import { defaultDocument } from '../../src/state/document';
@@ -45,14 +46,14 @@ describe('the document in the URL', () => {
         fc.record({
           // (+ 0 turns −0 into 0: a link writes both as 0)
           t: fc.tuple(
-            ...([0, 1, 2].map(() => fc.double({ min: -9, max: 9, noNaN: true }).map((v) => v + 0)) as [
+            ...([0, 1, 2].map(() => real(-9, 9).map((v) => v + 0)) as [
               fc.Arbitrary<number>,
               fc.Arbitrary<number>,
               fc.Arbitrary<number>,
             ]),
           ),
-          fovy: fc.double({ min: 5, max: 170, noNaN: true }),
-          near: fc.double({ min: 0.05, max: 4, noNaN: true }),
+          fovy: real(5, 170),
+          near: real(0.05, 4),
           kind: fc.constantFrom('perspective', 'orthographic', 'frustum'),
           range: fc.constantFrom('NO', 'ZO'),
           reversed: fc.boolean(),
@@ -268,7 +269,7 @@ describe('every parameter of the link', () => {
     const valid = fc.record(
       {
         fovy: fc.integer({ min: 1, max: 179 }).map(String),
-        near: fc.double({ min: 0.01, max: 1.4, noNaN: true }).map(String),
+        near: real(0.01, 1.4).map(String),
         far: fc.integer({ min: 11, max: 500 }).map(String),
         t: fc
           .tuple(fc.integer({ min: -9, max: 9 }), fc.integer({ min: -9, max: 9 }), fc.integer({ min: -9, max: 9 }))

@@ -62,27 +62,20 @@ describe('worked arithmetic', () => {
 
 import { morphToNdc, ndcFromClip } from '../../src/core/division';
 import fc from 'fast-check';
+import { real } from './arbitraries';
 import { trsModeling } from './helpers';
 
 describe('the division morph', () => {
   it('starts at the clip coordinates and ends at NDC', () => {
     fc.assert(
-      fc.property(
-        fc.tuple(
-          fc.double({ min: -10, max: 10, noNaN: true }),
-          fc.double({ min: -10, max: 10, noNaN: true }),
-          fc.double({ min: -10, max: 10, noNaN: true }),
-          fc.double({ min: 0.01, max: 20, noNaN: true }),
-        ),
-        (c) => {
-          expect(morphToNdc(c, 0)).toEqual([c[0], c[1], c[2]]);
-          const n = ndcFromClip(c);
-          if (n.kind !== 'ndc') throw new Error();
-          morphToNdc(c, 1)!.forEach((v, i) => {
-            expect(v).toBeCloseTo(n.ndc[i]!, 12);
-          });
-        },
-      ),
+      fc.property(fc.tuple(real(-10, 10), real(-10, 10), real(-10, 10), real(0.01, 20)), (c) => {
+        expect(morphToNdc(c, 0)).toEqual([c[0], c[1], c[2]]);
+        const n = ndcFromClip(c);
+        if (n.kind !== 'ndc') throw new Error();
+        morphToNdc(c, 1)!.forEach((v, i) => {
+          expect(v).toBeCloseTo(n.ndc[i]!, 12);
+        });
+      }),
     );
   });
   it('moves nothing when w = 1 (orthographic), and has no position for w ≤ 0 at s = 1', () => {
