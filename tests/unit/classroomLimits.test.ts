@@ -256,8 +256,13 @@ describe('the classroom server serves dist/ and nothing else', () => {
   it('every kind of response carries the security headers: a page, a JSON reply, a refusal', async () => {
     // (A class made past the limits, which the tests above used up: its code is looked up below.)
     const { code } = await (server.classroom as unknown as { create(): Promise<{ code: string }> }).create();
+    // (And one made: from a server of its own, whose limits are untouched.)
+    const fresh = await startClassroom({ port: 0, quiet: true, dir: freshDir() });
+    const made = await fetch(`${fresh.url}/classroom/new`, { method: 'POST' });
+    await fresh.stop();
     const kinds = {
       page: await get('/'),
+      'made class': { status: made.status, headers: Object.fromEntries(made.headers) },
       'refused class': await get('/classroom/new', 'POST'),
       code: await get(`/classroom/code/${code}`),
       'no code': await get('/classroom/code/ZZ'),
@@ -275,7 +280,8 @@ describe('the classroom server serves dist/ and nothing else', () => {
       r.headers['referrer-policy'],
     ]);
     expect(seen).toEqual(Object.entries(kinds).map(([kind, r]) => [kind, r.status, true, 'nosniff', 'no-referrer']));
-    expect(seen.map(([, status]) => status)).toEqual([200, 503, 200, 400, 200, 200, 404, 405, 404]); // (503: the server is full)
+    expect(seen.map(([, status]) => status)).toEqual([200, 200, 503, 200, 400, 200, 200, 404, 405, 404]); // (503: the server is full)
+    expect(made.headers.get('content-type')).toMatch(/^application\/json/);
   });
 
   it('a refusal is logged in one line that names no student', async () => {
