@@ -33,22 +33,24 @@ export function sameMatrix(a: Mat4, b: Mat4, tol = FORM_TOLERANCE): boolean {
 
 const RAD = 180 / Math.PI;
 const col = (m: Mat4, j: number): [number, number, number] => [m[4 * j]!, m[4 * j + 1]!, m[4 * j + 2]!];
-const clamp1 = (x: number) => Math.max(-1, Math.min(1, x));
 
 /**
- * Euler angles XYZ (degrees) of a rotation matrix R = Rx · Ry · Rz, as three.js
- * `Euler.setFromRotationMatrix(m, 'XYZ')` finds them.
+ * Below this |cos θy| the x and z turns are about the same axis (gimbal lock): z is taken as 0 and x as the whole
+ * turn, which moves no entry of R by more than it.
+ */
+const GIMBAL = 1e-9;
+
+/**
+ * Euler angles XYZ (degrees) of a rotation matrix R = Rx · Ry · Rz, with R₀₂ = sin θy and R₀₀, R₀₁ = cos θy · (cos θz,
+ * −sin θz): θy = atan2(R₀₂, |(R₀₀, R₀₁)|), θx = atan2(−R₁₂, R₂₂), θz = atan2(−R₀₁, R₀₀). three.js's
+ * `Euler.setFromRotationMatrix(m, 'XYZ')` finds the same angles, but takes gimbal lock from |sin θy| ≥ 0.9999999,
+ * where cos θy is still 4.5 · 10⁻⁴: its x and z there rebuild R only to about 10⁻⁶.
  */
 function eulerXYZ(r: (i: number, j: number) => number): [number, number, number] {
-  const y = Math.asin(clamp1(r(0, 2)));
-  let x: number, z: number;
-  if (Math.abs(r(0, 2)) < 0.9999999) {
-    x = Math.atan2(-r(1, 2), r(2, 2));
-    z = Math.atan2(-r(0, 1), r(0, 0));
-  } else {
-    x = Math.atan2(r(2, 1), r(1, 1));
-    z = 0;
-  }
+  const cosY = Math.hypot(r(0, 0), r(0, 1));
+  const y = Math.atan2(r(0, 2), cosY);
+  const [x, z] =
+    cosY > GIMBAL ? [Math.atan2(-r(1, 2), r(2, 2)), Math.atan2(-r(0, 1), r(0, 0))] : [Math.atan2(r(2, 1), r(1, 1)), 0];
   return [x * RAD, y * RAD, z * RAD];
 }
 

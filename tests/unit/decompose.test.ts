@@ -51,6 +51,37 @@ describe('decomposeTRS', () => {
     );
   });
 
+  it('near gimbal lock and in it, the angles found rebuild the matrix to rounding (found by the property above)', () => {
+    // θy = −90.0256°: |sin θy| = 0.9999999001, where three.js's Euler already takes gimbal lock and rebuilds to 10⁻⁶.
+    const cases: [number[], number[], number[]][] = [
+      [
+        [-10, -10, -10],
+        [0, -90.02562335319817, -179],
+        [0.1, 0.1, 0.12812427189201117],
+      ],
+      [
+        [1, 2, 3],
+        [30, 90, 0],
+        [1, 2, 3],
+      ],
+      [
+        [0, 0, 0],
+        [-45, -90, 20],
+        [-1, 1, 1],
+      ],
+      [
+        [0, 0, 0],
+        [10, 89.9999, -30],
+        [2, 2, 2],
+      ],
+    ];
+    for (const [t, r, s] of cases) {
+      const m = new Float64Array(threeTRS(t, r, s).elements);
+      const d = decomposeTRS(m)!;
+      expectClose(threeTRS([...d.translation], [...d.rotationDeg], [...d.scale]).elements, m, 1e-12);
+    }
+  });
+
   it('finds no TRS in a shear, nor in a zero scale, but a nearest TRS for the shear', () => {
     const shear = fromRows([
       [1, 0.5, 0, 1],
