@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { real } from './arbitraries';
 import { mat4 } from 'gl-matrix';
-import { clipPlanes, clipPolygon, insideAll } from '../../src/core/clipping';
+import { MIN_W, clipPlanes, clipPolygon, insideAll } from '../../src/core/clipping';
 import type { Vec4 } from '../../src/core/mat4';
 
 const coord = real(-5, 5);
@@ -241,6 +241,44 @@ describe('clipping where clip coordinates are huge (a very flat view volume, fou
       [0.25, 1, 0, 1],
     ]);
     expect(out.map((v) => v.made?.plane)).toEqual(['top', 'bottom', 'bottom', 'top']);
+  });
+
+  it('the same with x = ±10²⁰: a new vertex keeps the w of its place along the edge, and x is set to ±w', () => {
+    // The edge (10²⁰, 0, 0, 1) → (−10²⁰, 0, 0, 3) crosses x = w where 10²⁰ (1 − 2t) = 1 + 2t, t = ½ − 10⁻²⁰: w = 2 and
+    // x = w = 2 exactly. Solving the plane for w instead of x would give w = x, which the blend rounds to 0.
+    const out = clipPolygon(
+      [
+        [1e20, 0, 0, 1],
+        [-1e20, 0, 0, 3],
+        [-1e20, 1, 0, 3],
+      ],
+      'NO',
+    );
+    const right = out.filter((v) => v.made?.plane === 'right');
+    expect(right.map((v) => [v.clip[0], v.clip[3]])).toEqual([
+      [2, 2],
+      [2, 2],
+    ]);
+  });
+
+  it('a point with 0 < w < MIN_W is behind the eye for the clipper, and an edge to it is cut at w = MIN_W (by hand)', () => {
+    // MIN_W = 10⁻⁹: the plane w > 0 is w ≥ 10⁻⁹, so that no kept point is divided by a w of 0 or next to it.
+    expect(MIN_W).toBe(1e-9);
+    expect(insideAll([0, 0, 0, 5e-10], 'NO')).toBe(false);
+    expect(insideAll([0, 0, 0, 2e-9], 'NO')).toBe(true);
+    // (0, 0, 0, 1), (0, 0, 0, 5 · 10⁻¹⁰), (0, 0, 0, 0.5): inside every other plane (|x|, |y|, |z| = 0 ≤ w), so only
+    // w ≥ MIN_W cuts, on the two edges to the second corner: at w = MIN_W, t = (1 − 10⁻⁹) / (1 − 5 · 10⁻¹⁰) along the first.
+    const out = clipPolygon(
+      [
+        [0, 0, 0, 1],
+        [0, 0, 0, 5e-10],
+        [0, 0, 0, 0.5],
+      ],
+      'NO',
+    );
+    expect(out.map((v) => v.made?.plane ?? v.source)).toEqual([0, 'w>0', 'w>0', 2]);
+    expect(out.map((v) => v.clip[3])).toEqual([1, MIN_W, MIN_W, 0.5]);
+    expect(out[1]!.weights[1]).toBeCloseTo((1 - 1e-9) / (1 - 5e-10), 15);
   });
 
   it('the letter F under the fuzz state’s clip matrix (t − b = 2.5 · 10⁻¹⁴⁸) clips into the NDC cube, with no infinite coordinate', () => {

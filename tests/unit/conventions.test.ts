@@ -230,3 +230,23 @@ describe('graphics-API conventions', () => {
     }
   });
 });
+
+describe('what the page says of each API', () => {
+  it('its name, and an explanation that says its depth range and which way its NDC y and window y point', () => {
+    const titles = Object.fromEntries(GRAPHICS_APIS.map((api) => [api, API_INFO[api].title]));
+    expect(titles).toEqual({
+      opengl: 'OpenGL / WebGL',
+      direct3d: 'Direct3D',
+      vulkan: 'Vulkan',
+      metal: 'Metal',
+      webgpu: 'WebGPU',
+    });
+    for (const api of GRAPHICS_APIS) {
+      const { id, range, ndcYDown, windowYDown, explain } = API_INFO[api];
+      expect(id).toBe(api);
+      expect(explain).toContain(range === 'NO' ? 'NDC z ∈ [−1, 1]' : 'NDC z ∈ [0, 1]');
+      expect(explain).toContain(ndcYDown ? 'NDC y points down' : 'NDC y up');
+      expect(explain).toMatch(windowYDown ? /origin is at the upper left/ : /origin is at the lower left/);
+    }
+  });
+});
