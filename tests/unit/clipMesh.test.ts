@@ -87,7 +87,7 @@ function model(parts: { vertexColors?: boolean; uvs?: boolean }): Model {
 const close = (got: Float32Array | undefined, want: number[][]) => {
   expect(got).toBeDefined();
   expect(got!.length).toBe(want.flat().length);
-  want.flat().forEach((x, i) => expect(got![i]).toBeCloseTo(x, 6));
+  for (const [i, x] of want.flat().entries()) expect(got![i]).toBeCloseTo(x, 6);
 };
 
 describe('a model clipped in clip space, by hand', () => {
@@ -127,7 +127,7 @@ describe('a model clipped in clip space, by hand', () => {
 
   it('blends the vertex colours and texture coordinates of a cut corner by its place along the edge', () => {
     const c = clipMeshAt(model({ vertexColors: true, uvs: true }), CLIP.flat(), 'NO');
-    const [v1, v2, v3] = [VERTEX_COLORS[1]!, VERTEX_COLORS[2]!, VERTEX_COLORS[3]!];
+    const [v1, v3] = [VERTEX_COLORS[1]!, VERTEX_COLORS[3]!];
     // (1, 0) is ½ v1 + ½ v2 and (1, 0.25) is ½ v2 + ½ v3: worked out by hand.
     const m1 = [0.5, 0.5, 0.5],
       m2 = [0.6, 0.4, 0.7];
