@@ -14,12 +14,27 @@
  */
 import { instrument, watchLongTasks, longTasks, farHandle } from './inPage.mjs';
 
-export const EDITS = 25;
+export const EDITS = 45;
 const WARMUP = 4;
 export const DRAG_S = 3;
-const LOADS = 3;
+/** Cold loads of each page, in pairs (ours, the bare page; then the other way round). */
+const LOADS = 9;
 
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+/** The 25th, 50th and 75th percentiles of xs (by the nearest rank). */
+const quartiles = (xs) => {
+  const s = [...xs].sort((a, b) => a - b);
+  return [0.25, 0.5, 0.75].map((q) => s[Math.min(s.length - 1, Math.floor(q * s.length))]);
+};
+/**
+ * A ratio over rounds: each round's (or pair of loads') ours / bare, reported as the median of those ratios with
+ * their quartiles. A target is met when the median is; the quartiles say how far one round may be from it.
+ */
+export function roundRatio(ours, bare) {
+  const [q1, m, q3] = quartiles(ours.map((o, k) => o / bare[k]));
+  return { ratio: +m.toFixed(3), quartiles: [+q1.toFixed(3), +q3.toFixed(3)] };
+}
+const fpsRatioOf = ({ ratio, quartiles }) => ({ fpsRatio: ratio, quartiles });
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
 /** The two sides' ways of doing the same things. */
@@ -168,11 +183,12 @@ async function coldLoad(browser, url, viewport, side) {
  * The two pages are measured in turns, ROUNDS times (ours then the bare page,
  * then the other way round), so that both see the same machine: on a shared
  * 2-core runner the speed drifts by 2 × within minutes, and a side measured
- * all at once, then the other, compares two machines. Five rounds: with
+ * all at once, then the other, compares two machines. Nine rounds: with
  * three, one slow round of a drag moved its median ratio by 0.1 and more
- * (0.795 in one run, 0.625 in the next, the same build).
+ * (0.795 in one run, 0.625 in the next, the same build). Each ratio is the
+ * median of the rounds' own ratios, with their quartiles (roundRatio).
  */
-export const ROUNDS = 5;
+export const ROUNDS = 9;
 
 /**
  * One round of everything for one side (its page is open and ready), each
@@ -217,6 +233,9 @@ function figuresOf(rounds) {
   });
   return {
     editMs: +median(all((r) => r.edit.times)).toFixed(1),
+    editByRound: rounds.map((r) => median(r.edit.times)),
+    sliderKeyByRound: rounds.map((r) => median(r.slider.times)),
+    sliderKeyOnScreenByRound: rounds.map((r) => median(r.slider.onScreen)),
     editUnchanged: rounds.reduce((a, r) => a + r.edit.unchanged, 0),
     sliderKeyMs: +median(all((r) => r.slider.times)).toFixed(1),
     sliderKeyOnScreenMs: median(all((r) => r.slider.onScreen)),
@@ -236,7 +255,12 @@ async function coldLoadsOf(browser, urls, viewport) {
       got[side].ready.push(t.ready);
     }
   }
-  const fold = (g) => ({ firstFrameMs: median(g.first), panelsReadyMs: median(g.ready) });
+  const fold = (g) => ({
+    firstFrameMs: median(g.first),
+    panelsReadyMs: median(g.ready),
+    first: g.first,
+    ready: g.ready,
+  });
   return { ours: fold(got.ours), bare: fold(got.bare) };
 }
 
@@ -260,7 +284,6 @@ export async function feelAt(browser, base, viewport, log = () => {}) {
   const ours = figuresOf(rounds.ours),
     bare = figuresOf(rounds.bare);
   const load = await coldLoadsOf(browser, urls, viewport);
-  const ratio = (a, b) => +(a / b).toFixed(3);
   return {
     viewport,
     canvas,
@@ -268,40 +291,40 @@ export async function feelAt(browser, base, viewport, log = () => {}) {
     editToPixels: {
       oursMs: ours.editMs,
       baselineMs: bare.editMs,
-      ratio: ratio(ours.editMs, bare.editMs),
+      ...roundRatio(ours.editByRound, bare.editByRound),
       picturesUnchanged: ours.editUnchanged + bare.editUnchanged,
     },
     sliderKeyToPixels: {
       oursMs: ours.sliderKeyMs,
       baselineMs: bare.sliderKeyMs,
-      ratio: ratio(ours.sliderKeyMs, bare.sliderKeyMs),
+      ...roundRatio(ours.sliderKeyByRound, bare.sliderKeyByRound),
       picturesUnchanged: ours.sliderUnchanged + bare.sliderUnchanged,
     },
     sliderKeyToScreen: {
       oursMs: ours.sliderKeyOnScreenMs,
       baselineMs: bare.sliderKeyOnScreenMs,
-      ratio: ratio(ours.sliderKeyOnScreenMs, bare.sliderKeyOnScreenMs),
+      ...roundRatio(ours.sliderKeyOnScreenByRound, bare.sliderKeyOnScreenByRound),
     },
     sliderDrag: {
       ours: ours.sliderDrag,
       baseline: bare.sliderDrag,
-      fpsRatio: ratio(ours.sliderDrag.fps, bare.sliderDrag.fps),
+      ...fpsRatioOf(roundRatio(ours.sliderDrag.fpsByRound, bare.sliderDrag.fpsByRound)),
     },
     handleDrag: {
       ours: ours.handleDrag,
       baseline: bare.handleDrag,
-      fpsRatio: ratio(ours.handleDrag.fps, bare.handleDrag.fps),
+      ...fpsRatioOf(roundRatio(ours.handleDrag.fpsByRound, bare.handleDrag.fpsByRound)),
     },
     coldLoad: {
       firstFrame: {
         oursMs: +load.ours.firstFrameMs.toFixed(0),
         baselineMs: +load.bare.firstFrameMs.toFixed(0),
-        ratio: ratio(load.ours.firstFrameMs, load.bare.firstFrameMs),
+        ...roundRatio(load.ours.first, load.bare.first),
       },
       panelsReady: {
         oursMs: +load.ours.panelsReadyMs.toFixed(0),
         baselineFirstFrameMs: +load.bare.firstFrameMs.toFixed(0),
-        ratio: ratio(load.ours.panelsReadyMs, load.bare.firstFrameMs),
+        ...roundRatio(load.ours.ready, load.bare.first),
       },
     },
   };

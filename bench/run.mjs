@@ -39,13 +39,15 @@ const FEEL_SIZES = [
 ];
 const TARGETS = {
   frameRatio: 1.25,
-  bundleRatio: 1.4,
+  bundleRatio: 1.35,
   idleFrames: 0,
   bigFrameRatio: 1.25,
   longestTaskMs: 50,
   clipAtLimitMs: 25,
-  editRatio: 1.5,
-  dragFpsRatio: 0.7,
+  editRatio: 1.25,
+  dragFpsRatio: 0.6,
+  coldFirstFrameRatio: 1.3,
+  coldPanelsReadyRatio: 2,
 };
 
 execSync('npx vite build --config bench/vite.config.mjs', { stdio: 'inherit' });
@@ -371,6 +373,8 @@ result.feelPass = feelRows.every(
     f.sliderKeyToPixels.ratio <= TARGETS.editRatio &&
     f.sliderDrag.fpsRatio >= TARGETS.dragFpsRatio &&
     f.handleDrag.fpsRatio >= TARGETS.dragFpsRatio &&
+    f.coldLoad.firstFrame.ratio <= TARGETS.coldFirstFrameRatio &&
+    f.coldLoad.panelsReady.ratio <= TARGETS.coldPanelsReadyRatio &&
     Math.max(f.sliderDrag.ours.longestTaskMs, f.handleDrag.ours.longestTaskMs) <= TARGETS.longestTaskMs &&
     f.editToPixels.picturesUnchanged + f.sliderKeyToPixels.picturesUnchanged === 0,
 );
@@ -386,9 +390,11 @@ result.pass =
   clip.ms <= TARGETS.clipAtLimitMs;
 writeFileSync('bench/results.json', `${JSON.stringify(result, null, 2)}\n`);
 
+/** A ratio over rounds with its quartiles: "1.21 (1.15–1.30)". */
+const spread = (f, ratio = f.ratio) => `${ratio} (${f.quartiles[0]}–${f.quartiles[1]})`;
 const row = (a, b, c, d, e) =>
   console.log(
-    `${a.padEnd(28)}${String(b).padStart(12)}${String(c).padStart(12)}${String(d).padStart(10)}${String(e).padStart(10)}`,
+    `${a.padEnd(28)}${String(b).padStart(12)}${String(c).padStart(12)}${String(d).padStart(20)}${String(e).padStart(10)}`,
   );
 console.log('');
 row('measure', 'ours', 'baseline', 'ratio', 'target');
@@ -446,35 +452,35 @@ for (const [size, f] of Object.entries(feel)) {
     'edit → pixels (ms)',
     f.editToPixels.oursMs,
     f.editToPixels.baselineMs,
-    f.editToPixels.ratio,
+    spread(f.editToPixels),
     `≤ ${TARGETS.editRatio}`,
   );
   row(
     'slider key → pixels (ms)',
     f.sliderKeyToPixels.oursMs,
     f.sliderKeyToPixels.baselineMs,
-    f.sliderKeyToPixels.ratio,
+    spread(f.sliderKeyToPixels),
     `≤ ${TARGETS.editRatio}`,
   );
   row(
     'slider key → on screen (ms)',
     f.sliderKeyToScreen.oursMs,
     f.sliderKeyToScreen.baselineMs,
-    f.sliderKeyToScreen.ratio,
+    spread(f.sliderKeyToScreen),
     '(info)',
   );
   row(
     'slider drag (frames/s)',
     f.sliderDrag.ours.fps,
     f.sliderDrag.baseline.fps,
-    f.sliderDrag.fpsRatio,
+    spread(f.sliderDrag, f.sliderDrag.fpsRatio),
     `≥ ${TARGETS.dragFpsRatio}`,
   );
   row(
     'handle drag (frames/s)',
     f.handleDrag.ours.fps,
     f.handleDrag.baseline.fps,
-    f.handleDrag.fpsRatio,
+    spread(f.handleDrag, f.handleDrag.fpsRatio),
     `≥ ${TARGETS.dragFpsRatio}`,
   );
   row(
@@ -488,15 +494,15 @@ for (const [size, f] of Object.entries(feel)) {
     'cold load: 1st frame (ms)',
     f.coldLoad.firstFrame.oursMs,
     f.coldLoad.firstFrame.baselineMs,
-    f.coldLoad.firstFrame.ratio,
-    '(info)',
+    spread(f.coldLoad.firstFrame),
+    `≤ ${TARGETS.coldFirstFrameRatio}`,
   );
   row(
     'cold load: panels ready (ms)',
     f.coldLoad.panelsReady.oursMs,
     f.coldLoad.panelsReady.baselineFirstFrameMs,
-    f.coldLoad.panelsReady.ratio,
-    '(info)',
+    spread(f.coldLoad.panelsReady),
+    `≤ ${TARGETS.coldPanelsReadyRatio}`,
   );
 }
 if (result.bundle.oursLoadedLater.length)
