@@ -164,10 +164,27 @@ export async function handleDrag(page, side) {
   return dragRate(page, at, SIDES[side].handlePath);
 }
 
+/**
+ * The low-end profile: the CPU four times slower (CDP's CPU throttling) and a slow network, 1.6 Mbit/s down and
+ * 750 kbit/s up at 150 ms latency: a classroom's Chromebook on a school's shared connection.
+ */
+export async function throttle(page) {
+  const cdp = await page.context().newCDPSession(page);
+  await cdp.send('Emulation.setCPUThrottlingRate', { rate: 4 });
+  await cdp.send('Network.enable');
+  await cdp.send('Network.emulateNetworkConditions', {
+    offline: false,
+    latency: 150,
+    downloadThroughput: 1.6e6 / 8,
+    uploadThroughput: 0.75e6 / 8,
+  });
+}
+
 /** A cold load in a fresh context: the navigation's time to the first frame and to the panels ready (the bare page: its first frame). */
-async function coldLoad(browser, url, viewport, side) {
+async function coldLoad(browser, url, viewport, side, lowEnd = false) {
   const context = await browser.newContext({ viewport });
   const page = await context.newPage();
+  if (lowEnd) await throttle(page);
   await page.goto(url);
   await page.waitForFunction(SIDES[side].ready, undefined, { timeout: 60_000 });
   const t = await page.evaluate(() => ({
@@ -246,11 +263,11 @@ function figuresOf(rounds) {
 }
 
 /** Cold loads of both pages, in turns. */
-async function coldLoadsOf(browser, urls, viewport) {
+async function coldLoadsOf(browser, urls, viewport, lowEnd = false) {
   const got = { ours: { first: [], ready: [] }, bare: { first: [], ready: [] } };
   for (let k = 0; k < LOADS; k++) {
     for (const side of k % 2 ? ['bare', 'ours'] : ['ours', 'bare']) {
-      const t = await coldLoad(browser, urls[side], viewport, side);
+      const t = await coldLoad(browser, urls[side], viewport, side, lowEnd);
       got[side].first.push(t.first);
       got[side].ready.push(t.ready);
     }
@@ -314,6 +331,56 @@ export async function feelAt(browser, base, viewport, log = () => {}) {
       ours: ours.handleDrag,
       baseline: bare.handleDrag,
       ...fpsRatioOf(roundRatio(ours.handleDrag.fpsByRound, bare.handleDrag.fpsByRound)),
+    },
+    coldLoad: {
+      firstFrame: {
+        oursMs: +load.ours.firstFrameMs.toFixed(0),
+        baselineMs: +load.bare.firstFrameMs.toFixed(0),
+        ...roundRatio(load.ours.first, load.bare.first),
+      },
+      panelsReady: {
+        oursMs: +load.ours.panelsReadyMs.toFixed(0),
+        baselineFirstFrameMs: +load.bare.firstFrameMs.toFixed(0),
+        ...roundRatio(load.ours.ready, load.bare.first),
+      },
+    },
+  };
+}
+
+/**
+ * The low-end profile (`throttle`) at one size: edits through the API to their pixels, in ROUNDS turns, and cold
+ * loads, against the bare page under the same throttling. (Drags are left out: at a quarter of the CPU both pages
+ * draw a few frames a second, and the ratio says little.)
+ */
+export async function lowEndAt(browser, base, viewport, log = () => {}) {
+  const urls = { ours: `${base}/app/` };
+  const pages = { ours: await open(browser, urls.ours, viewport, 'ours') };
+  const { canvas, url } = await bareUrlFor(base, pages.ours);
+  urls.bare = url;
+  pages.bare = await open(browser, urls.bare, viewport, 'bare');
+  for (const side of ['ours', 'bare']) await throttle(pages[side]);
+  const rounds = { ours: [], bare: [] };
+  const perRound = Math.ceil(EDITS / ROUNDS);
+  for (let k = 0; k < ROUNDS; k++) {
+    for (const side of k % 2 ? ['bare', 'ours'] : ['ours', 'bare']) {
+      await pages[side].bringToFront();
+      rounds[side].push(await fromTheStart(pages[side], side, editLatency, perRound));
+      log(`${side}: round ${k + 1} of ${ROUNDS} done`);
+    }
+  }
+  await pages.ours.close();
+  await pages.bare.close();
+  const byRound = (side) => rounds[side].map((r) => median(r.times));
+  const load = await coldLoadsOf(browser, urls, viewport, true);
+  return {
+    viewport,
+    canvas,
+    rounds: ROUNDS,
+    editToPixels: {
+      oursMs: +median(rounds.ours.flatMap((r) => r.times)).toFixed(1),
+      baselineMs: +median(rounds.bare.flatMap((r) => r.times)).toFixed(1),
+      ...roundRatio(byRound('ours'), byRound('bare')),
+      picturesUnchanged: [...rounds.ours, ...rounds.bare].reduce((a, r) => a + r.unchanged, 0),
     },
     coldLoad: {
       firstFrame: {

@@ -14,9 +14,13 @@
  *       the time until the page says what it read, and the longest task meanwhile (reported;
  *       the GPU upload of its 6 million corners is one call of the browser's);
  *   (g) what a user feels, at 1280 × 720 and 1920 × 1080 (bench/feel.mjs): an edit (setState,
- *       and a key on a slider) to its pixels read back, as a ratio (target ≤ 1.5); the frames
- *       drawn per second while a slider and a handle are dragged, as a ratio (target ≥ 0.7), with
- *       no task of 50 ms or more; cold loads to the first frame and to the panels ready (reported).
+ *       and a key on a slider) to its pixels read back, as a ratio (target ≤ 1.25); the frames
+ *       drawn per second while a slider and a handle are dragged, as a ratio (target ≥ 0.6), with
+ *       no task of 50 ms or more; cold loads to the first frame (target ≤ 1.3) and to the panels
+ *       ready (target ≤ 2, against the bare page's first frame). Each ratio is the median of the
+ *       rounds' own, with its quartiles;
+ *   (h) the low-end profile at 1280 × 720 (the CPU 4 × slower, 1.6 Mbit/s at 150 ms latency):
+ *       the edit to its pixels and the cold loads, with (g)'s targets.
  * Prints a table and writes bench/results.json. Expects `vite build` to have run (npm run bench does it).
  */
 import { readFileSync, writeFileSync, mkdtempSync, rmSync } from 'node:fs';
@@ -26,7 +30,7 @@ import { gzipSync } from 'node:zlib';
 import { execSync } from 'node:child_process';
 import { createServer as createViteServer } from 'vite';
 import { instrument, watchLongTasks, longTasks, farHandle } from './inPage.mjs';
-import { feelAt } from './feel.mjs';
+import { feelAt, lowEndAt } from './feel.mjs';
 import { shaderBench } from './shader.mjs';
 import { serveRoots, launchBrowser } from './serve.mjs';
 
@@ -256,6 +260,8 @@ for (const viewport of FEEL_SIZES)
   feel[`${viewport.width}x${viewport.height}`] = await feelAt(browser, base, viewport, (m) =>
     console.error(`feel ${viewport.width}x${viewport.height}: ${m}`),
   );
+// The low-end profile: the CPU four times slower and a slow network, at the projector's size (bench/feel.mjs).
+const lowEnd = await lowEndAt(browser, base, FEEL_SIZES[0], (m) => console.error(`low-end: ${m}`));
 // The student's vertex shader: a key in its editor to the pixels, against a key in a matrix cell (bench/shader.mjs).
 const shader = await shaderBench(browser, base);
 console.error(`shader: ${JSON.stringify(shader)}`);
@@ -365,6 +371,7 @@ const result = {
   },
 };
 result.feel = feel;
+result.lowEnd = lowEnd;
 result.shader = shader;
 const feelRows = Object.values(feel);
 result.feelPass = feelRows.every(
@@ -378,8 +385,14 @@ result.feelPass = feelRows.every(
     Math.max(f.sliderDrag.ours.longestTaskMs, f.handleDrag.ours.longestTaskMs) <= TARGETS.longestTaskMs &&
     f.editToPixels.picturesUnchanged + f.sliderKeyToPixels.picturesUnchanged === 0,
 );
+result.lowEndPass =
+  lowEnd.editToPixels.ratio <= TARGETS.editRatio &&
+  lowEnd.coldLoad.firstFrame.ratio <= TARGETS.coldFirstFrameRatio &&
+  lowEnd.coldLoad.panelsReady.ratio <= TARGETS.coldPanelsReadyRatio &&
+  lowEnd.editToPixels.picturesUnchanged === 0;
 result.pass =
   result.feelPass &&
+  result.lowEndPass &&
   shader.ratio <= shader.target &&
   shader.picturesUnchanged === 0 &&
   result.frame.ratio <= TARGETS.frameRatio &&
@@ -505,6 +518,30 @@ for (const [size, f] of Object.entries(feel)) {
     `≤ ${TARGETS.coldPanelsReadyRatio}`,
   );
 }
+console.log(
+  `\nthe low-end profile at ${lowEnd.viewport.width}x${lowEnd.viewport.height}: the CPU 4 × slower, 1.6 Mbit/s at 150 ms`,
+);
+row(
+  'edit → pixels (ms)',
+  lowEnd.editToPixels.oursMs,
+  lowEnd.editToPixels.baselineMs,
+  spread(lowEnd.editToPixels),
+  `≤ ${TARGETS.editRatio}`,
+);
+row(
+  'cold load: 1st frame (ms)',
+  lowEnd.coldLoad.firstFrame.oursMs,
+  lowEnd.coldLoad.firstFrame.baselineMs,
+  spread(lowEnd.coldLoad.firstFrame),
+  `≤ ${TARGETS.coldFirstFrameRatio}`,
+);
+row(
+  'cold load: panels ready (ms)',
+  lowEnd.coldLoad.panelsReady.oursMs,
+  lowEnd.coldLoad.panelsReady.baselineFirstFrameMs,
+  spread(lowEnd.coldLoad.panelsReady),
+  `≤ ${TARGETS.coldPanelsReadyRatio}`,
+);
 if (result.bundle.oursLoadedLater.length)
   console.log(
     'loaded after the first frame:',
