@@ -262,6 +262,22 @@ function figuresOf(rounds) {
   };
 }
 
+/** The cold loads' figures: to the first frame, and to the panels ready against the bare page's first frame. */
+function coldLoadFigures(load) {
+  return {
+    firstFrame: {
+      oursMs: +load.ours.firstFrameMs.toFixed(0),
+      baselineMs: +load.bare.firstFrameMs.toFixed(0),
+      ...roundRatio(load.ours.first, load.bare.first),
+    },
+    panelsReady: {
+      oursMs: +load.ours.panelsReadyMs.toFixed(0),
+      baselineFirstFrameMs: +load.bare.firstFrameMs.toFixed(0),
+      ...roundRatio(load.ours.ready, load.bare.first),
+    },
+  };
+}
+
 /** Cold loads of both pages, in turns. */
 async function coldLoadsOf(browser, urls, viewport, lowEnd = false) {
   const got = { ours: { first: [], ready: [] }, bare: { first: [], ready: [] } };
@@ -332,18 +348,7 @@ export async function feelAt(browser, base, viewport, log = () => {}) {
       baseline: bare.handleDrag,
       ...fpsRatioOf(roundRatio(ours.handleDrag.fpsByRound, bare.handleDrag.fpsByRound)),
     },
-    coldLoad: {
-      firstFrame: {
-        oursMs: +load.ours.firstFrameMs.toFixed(0),
-        baselineMs: +load.bare.firstFrameMs.toFixed(0),
-        ...roundRatio(load.ours.first, load.bare.first),
-      },
-      panelsReady: {
-        oursMs: +load.ours.panelsReadyMs.toFixed(0),
-        baselineFirstFrameMs: +load.bare.firstFrameMs.toFixed(0),
-        ...roundRatio(load.ours.ready, load.bare.first),
-      },
-    },
+    coldLoad: coldLoadFigures(load),
   };
 }
 
@@ -382,17 +387,6 @@ export async function lowEndAt(browser, base, viewport, log = () => {}) {
       ...roundRatio(byRound('ours'), byRound('bare')),
       picturesUnchanged: [...rounds.ours, ...rounds.bare].reduce((a, r) => a + r.unchanged, 0),
     },
-    coldLoad: {
-      firstFrame: {
-        oursMs: +load.ours.firstFrameMs.toFixed(0),
-        baselineMs: +load.bare.firstFrameMs.toFixed(0),
-        ...roundRatio(load.ours.first, load.bare.first),
-      },
-      panelsReady: {
-        oursMs: +load.ours.panelsReadyMs.toFixed(0),
-        baselineFirstFrameMs: +load.bare.firstFrameMs.toFixed(0),
-        ...roundRatio(load.ours.ready, load.bare.first),
-      },
-    },
+    coldLoad: coldLoadFigures(load),
   };
 }

@@ -409,6 +409,23 @@ const row = (a, b, c, d, e) =>
   console.log(
     `${a.padEnd(28)}${String(b).padStart(12)}${String(c).padStart(12)}${String(d).padStart(20)}${String(e).padStart(10)}`,
   );
+/** The cold loads' two rows. */
+const coldLoadRows = (c) => {
+  row(
+    'cold load: 1st frame (ms)',
+    c.firstFrame.oursMs,
+    c.firstFrame.baselineMs,
+    spread(c.firstFrame),
+    `≤ ${TARGETS.coldFirstFrameRatio}`,
+  );
+  row(
+    'cold load: panels ready (ms)',
+    c.panelsReady.oursMs,
+    c.panelsReady.baselineFirstFrameMs,
+    spread(c.panelsReady),
+    `≤ ${TARGETS.coldPanelsReadyRatio}`,
+  );
+};
 console.log('');
 row('measure', 'ours', 'baseline', 'ratio', 'target');
 row(
@@ -503,20 +520,7 @@ for (const [size, f] of Object.entries(feel)) {
     '',
     `≤ ${TARGETS.longestTaskMs} ms`,
   );
-  row(
-    'cold load: 1st frame (ms)',
-    f.coldLoad.firstFrame.oursMs,
-    f.coldLoad.firstFrame.baselineMs,
-    spread(f.coldLoad.firstFrame),
-    `≤ ${TARGETS.coldFirstFrameRatio}`,
-  );
-  row(
-    'cold load: panels ready (ms)',
-    f.coldLoad.panelsReady.oursMs,
-    f.coldLoad.panelsReady.baselineFirstFrameMs,
-    spread(f.coldLoad.panelsReady),
-    `≤ ${TARGETS.coldPanelsReadyRatio}`,
-  );
+  coldLoadRows(f.coldLoad);
 }
 console.log(
   `\nthe low-end profile at ${lowEnd.viewport.width}x${lowEnd.viewport.height}: the CPU 4 × slower, 1.6 Mbit/s at 150 ms`,
@@ -528,20 +532,7 @@ row(
   spread(lowEnd.editToPixels),
   `≤ ${TARGETS.editRatio}`,
 );
-row(
-  'cold load: 1st frame (ms)',
-  lowEnd.coldLoad.firstFrame.oursMs,
-  lowEnd.coldLoad.firstFrame.baselineMs,
-  spread(lowEnd.coldLoad.firstFrame),
-  `≤ ${TARGETS.coldFirstFrameRatio}`,
-);
-row(
-  'cold load: panels ready (ms)',
-  lowEnd.coldLoad.panelsReady.oursMs,
-  lowEnd.coldLoad.panelsReady.baselineFirstFrameMs,
-  spread(lowEnd.coldLoad.panelsReady),
-  `≤ ${TARGETS.coldPanelsReadyRatio}`,
-);
+coldLoadRows(lowEnd.coldLoad);
 if (result.bundle.oursLoadedLater.length)
   console.log(
     'loaded after the first frame:',
