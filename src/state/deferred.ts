@@ -129,7 +129,10 @@ function inFrame(fn: () => void): void {
     fn();
   };
   if (frameIsDue()) waitingForFrame.push(go);
-  else requestAnimationFrame(go);
+  // A views' frame asked for later in this task (the store tells the views after some panels) is drawn in the same
+  // animation frame, but after this callback: the run waits for its draw then too. Run first, the panels' writes made
+  // the views' first read of their rectangles lay the page out inside the edit's time to its pixels (6 ms at 1280 × 720).
+  else requestAnimationFrame(() => (frameIsDue() ? waitingForFrame.push(go) : go()));
   setTimeout(go, FRAME_WAIT_MS);
 }
 /** The visualizer says whether a frame is due. */
