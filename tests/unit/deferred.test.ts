@@ -170,6 +170,24 @@ describe('the picture first: the panels run in the views’ frame after its draw
     expect(seen).toEqual(['draw', 'panel']);
   });
 
+  it('a run queued before the views ask for their frame, in the same task, waits for that frame’s draw too', async () => {
+    // (The store tells some panels before the views: their run's animation frame callback then comes first.)
+    let due = false;
+    viewsFrameDue(() => due);
+    const seen: string[] = [];
+    inNextFrame(() => seen.push('panel'));
+    due = true; // the views asked for their frame
+    vi.advanceTimersByTime(FRAME); // the animation frame: the panels' callback, before the views'
+    expect(seen).toEqual([]);
+    due = false;
+    frameDrawn();
+    seen.push('draw');
+    await Promise.resolve();
+    expect(seen).toEqual(['draw', 'panel']);
+    vi.runAllTimers();
+    expect(seen).toEqual(['draw', 'panel']);
+  });
+
   it('a frame that never comes (a hidden page) holds them 100 ms at most', () => {
     viewsFrameDue(() => true);
     const seen: string[] = [];
