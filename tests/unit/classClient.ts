@@ -11,6 +11,15 @@ import { HocuspocusProvider, HocuspocusProviderWebsocket } from '@hocuspocus/pro
  * A client of the class: its document, what it was told (stateless messages), and whether it got in. `headers` go
  * with its WebSocket's upgrade request (what a client says of itself, such as X-Forwarded-For).
  */
+/** A class made on the server (`POST /classroom/new`): its id, its code for students and the teacher's token. */
+export async function newClass(serverUrl: string): Promise<{ id: string; code: string; teacherToken: string }> {
+  return (await (await fetch(`${serverUrl}/classroom/new`, { method: 'POST' })).json()) as {
+    id: string;
+    code: string;
+    teacherToken: string;
+  };
+}
+
 export function joinClass(serverUrl: string, id: string, token: string, headers: Record<string, string> = {}) {
   const socket = new HocuspocusProviderWebsocket({
     url: `${serverUrl.replace('http', 'ws')}/classroom/ws`,

@@ -7,7 +7,7 @@
 import { describe, expect, it } from 'vitest';
 import { readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { joinClass, until } from './classClient';
+import { joinClass, newClass, until } from './classClient';
 import { freshDir, startProcess } from './classroomProcess';
 // @ts-expect-error (a JavaScript module: the server runs on Node without a build)
 import { fileStore } from '../../server/classStore.mjs';
@@ -88,11 +88,7 @@ describe('a classroom process over the store', () => {
   it('stopped (SIGTERM) and started again: the class, the teacher’s scene and every answer are there; ended, they are gone from disk', async () => {
     const dir = freshDir();
     let server = await startProcess({ CLASSROOM_DATA: dir });
-    const c = (await (await fetch(`${server.url}/classroom/new`, { method: 'POST' })).json()) as {
-      id: string;
-      code: string;
-      teacherToken: string;
-    };
+    const c = await newClass(server.url);
     const teacher = joinClass(server.url, c.id, c.teacherToken);
     const student = joinClass(server.url, c.id, `student/${'s'.repeat(22)}:Ada`);
     await Promise.all([teacher.synced, student.synced]);

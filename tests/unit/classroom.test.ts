@@ -10,7 +10,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { readdirSync } from 'node:fs';
 import WebSocket from 'ws';
 import * as encoding from 'lib0/encoding';
-import { behind, eventually, joinClass, until } from './classClient';
+import { behind, eventually, joinClass, newClass as newClassAt, until } from './classClient';
 import { freshDir, siteDir } from './classroomProcess';
 // @ts-expect-error (a JavaScript module: the server runs on Node without a build)
 import { startClassroom } from '../../server/start.mjs';
@@ -35,12 +35,7 @@ afterAll(async () => {
   await server.stop();
 });
 
-const newClass = async () =>
-  (await (await fetch(`${server.url}/classroom/new`, { method: 'POST' })).json()) as {
-    id: string;
-    code: string;
-    teacherToken: string;
-  };
+const newClass = () => newClassAt(server.url);
 
 const join = (id: string, token: string) => joinClass(server.url, id, token);
 

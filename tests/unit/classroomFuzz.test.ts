@@ -19,7 +19,7 @@ import fc from 'fast-check';
 import { connect } from 'node:net';
 import WebSocket from 'ws';
 import * as encoding from 'lib0/encoding';
-import { frame, joinClass, until } from './classClient';
+import { frame, joinClass, newClass, until } from './classClient';
 import { freshDir, siteDir, startProcess, type ServerProcess } from './classroomProcess';
 
 let server: ServerProcess;
@@ -163,11 +163,7 @@ describe('the classroom server under hostile input', () => {
       { numRuns: 3000, seed: 20261221 },
     );
 
-    const c = (await (await fetch(`${server.url}/classroom/new`, { method: 'POST' })).json()) as {
-      id: string;
-      code: string;
-      teacherToken: string;
-    };
+    const c = await newClass(server.url);
     const doc = `class/${c.id}`;
     const payload = fc.uint8Array({ maxLength: 300 });
     type Kind = 'bytes' | 'text' | 'authentication' | 'typed' | 'stateless';
@@ -273,10 +269,7 @@ describe('the classroom server under hostile input', () => {
     const page = await fetch(`${server.url}/`);
     expect(page.status).toBe(200);
     expect(await page.text()).toContain('pipeline-classroom');
-    const fresh = (await (await fetch(`${server.url}/classroom/new`, { method: 'POST' })).json()) as {
-      id: string;
-      teacherToken: string;
-    };
+    const fresh = await newClass(server.url);
     const teacher = joinClass(server.url, fresh.id, fresh.teacherToken);
     const student = joinClass(server.url, fresh.id, 'student:Ada');
     await Promise.all([teacher.synced, student.synced]);

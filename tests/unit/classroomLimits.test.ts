@@ -13,7 +13,7 @@ import { mkdirSync, rmSync } from 'node:fs';
 import WebSocket from 'ws';
 import * as decoding from 'lib0/decoding';
 import * as encoding from 'lib0/encoding';
-import { frame, joinClass, until } from './classClient';
+import { frame, joinClass, newClass, until } from './classClient';
 import { SENTINEL, freshDir, siteDir } from './classroomProcess';
 // @ts-expect-error (a JavaScript module: the server runs on Node without a build)
 import { startClassroom } from '../../server/start.mjs';
@@ -74,10 +74,7 @@ describe('the classroom server is bounded', () => {
 
   it('a class takes at most connectionsPerClass connections; one past it is refused, and the class goes on', async () => {
     const other = await startClassroom({ port: 0, quiet: true, dir: freshDir(), limits: { connectionsPerClass: 3 } });
-    const c = (await (await fetch(`${other.url}/classroom/new`, { method: 'POST' })).json()) as {
-      id: string;
-      teacherToken: string;
-    };
+    const c = await newClass(other.url);
     const teacher = joinClass(other.url, c.id, c.teacherToken);
     const a = joinClass(other.url, c.id, 'student');
     const b = joinClass(other.url, c.id, 'student');
@@ -157,7 +154,7 @@ describe('the classroom server is bounded', () => {
 
   it('one address opens at most connectsPerMinute connections a minute (Hocuspocus’s throttle); past it, a class cannot be joined from there', async () => {
     const other = await startClassroom({ port: 0, quiet: true, dir: freshDir(), limits: { connectsPerMinute: 2 } });
-    const c = (await (await fetch(`${other.url}/classroom/new`, { method: 'POST' })).json()) as { id: string };
+    const c = await newClass(other.url);
     const joined = [];
     for (let i = 0; i < 4; i++) {
       const s = joinClass(other.url, c.id, 'student');
@@ -190,7 +187,7 @@ describe('a client cannot say where it is', () => {
         trustProxy,
         limits: { connectsPerMinute: 2 },
       });
-      const c = (await (await fetch(`${other.url}/classroom/new`, { method: 'POST' })).json()) as { id: string };
+      const c = await newClass(other.url);
       const victim = '198.51.100.8';
       const join = async (headers: Record<string, string>) => {
         const s = joinClass(other.url, c.id, 'student', headers);
@@ -340,10 +337,7 @@ describe('the limits docs/classroom.md promises, each met', () => {
 
   it('a nickname is up to 32 letters, digits, spaces and . _ -: any other is refused, and the student is not let in', async () => {
     const other = await startClassroom({ port: 0, quiet: true, dir: freshDir(), log: () => {} });
-    const c = (await (await fetch(`${other.url}/classroom/new`, { method: 'POST' })).json()) as {
-      id: string;
-      teacherToken: string;
-    };
+    const c = await newClass(other.url);
     const tries: [string, boolean][] = [
       ['student:Ada Lovelace', true],
       ['student:Grace_H.-2', true],
@@ -365,10 +359,7 @@ describe('the limits docs/classroom.md promises, each met', () => {
   it('an answer the class store cannot keep is told to the student as lost, and reaches no teacher', async () => {
     const dir = freshDir();
     const other = await startClassroom({ port: 0, quiet: true, dir, log: () => {} });
-    const c = (await (await fetch(`${other.url}/classroom/new`, { method: 'POST' })).json()) as {
-      id: string;
-      teacherToken: string;
-    };
+    const c = await newClass(other.url);
     const teacher = joinClass(other.url, c.id, c.teacherToken);
     const student = joinClass(other.url, c.id, 'student:Ada');
     await Promise.all([teacher.synced, student.synced]);

@@ -10,7 +10,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { spawn, spawnSync, type ChildProcess } from 'node:child_process';
 import { createServer } from 'node:net';
-import { behind, eventually, joinClass, until } from './classClient';
+import { behind, eventually, joinClass, newClass, until } from './classClient';
 // @ts-expect-error (a JavaScript module: the server runs on Node without a build)
 import { startClassroom } from '../../server/start.mjs';
 
@@ -57,11 +57,7 @@ describe.skipIf(!hasRedis && !process.env.CI)('two classroom processes sharing c
   it('a class made on one is followed, answered and counted across both, and survives a restart of one', async () => {
     const a: Server = await startClassroom({ port: 0, quiet: true, redis });
     let b: Server = await startClassroom({ port: 0, quiet: true, redis });
-    const c = (await (await fetch(`${a.url}/classroom/new`, { method: 'POST' })).json()) as {
-      id: string;
-      code: string;
-      teacherToken: string;
-    };
+    const c = await newClass(a.url);
     // The other process finds it by its code too.
     expect(await (await fetch(`${b.url}/classroom/code/${c.code}`)).json()).toEqual({ id: c.id });
 
@@ -129,11 +125,7 @@ describe.skipIf(!hasRedis && !process.env.CI)('two classroom processes sharing c
   it('both processes restart: the class, its scene and every answer are still in Redis; ended, nothing of it is left there', async () => {
     let a: Server = await startClassroom({ port: 0, quiet: true, redis });
     let b: Server = await startClassroom({ port: 0, quiet: true, redis });
-    const c = (await (await fetch(`${a.url}/classroom/new`, { method: 'POST' })).json()) as {
-      id: string;
-      code: string;
-      teacherToken: string;
-    };
+    const c = await newClass(a.url);
     const teacher = join(a, c.id, c.teacherToken);
     const student = join(b, c.id, `student/${'r'.repeat(22)}:Bo`);
     await Promise.all([teacher.synced, student.synced]);

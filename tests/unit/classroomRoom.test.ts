@@ -20,6 +20,7 @@ import { canonicalCode, CODE_LETTERS, newCode } from '../../server/classCode.mjs
 import { startClassroom } from '../../server/start.mjs';
 // @ts-expect-error (as above)
 import { CSP } from '../../server/headers.mjs';
+import { newClass } from './classClient';
 
 /** An interface as os.networkInterfaces gives one. */
 const nic = (address: string, family: 'IPv4' | 'IPv6', internal = false) => ({
@@ -193,7 +194,7 @@ describe('the server in a room', () => {
   });
 
   it('finds a class by its code as typed, says 400 for what cannot be a code, 404 for no class, and 429 past codesPerMinute', async () => {
-    const c = await (await fetch(`${server.url}/classroom/new`, { method: 'POST' })).json();
+    const c = await newClass(server.url);
     const typed = `${c.code.slice(0, 3).toLowerCase()} ${c.code.slice(3)}`.replace(/0/g, 'o').replace(/1/g, 'I');
     const found = await get(`/classroom/code/${encodeURIComponent(typed)}`);
     expect(found.status).toBe(200);
