@@ -115,7 +115,7 @@ async function tracedLoad(browser, url) {
 }
 
 /** The renderer's main thread that marked the first frame, and its navigation's start and the mark, in µs. */
-function window_(events) {
+function windowOf(events) {
   const mark = events.find((e) => e.name === 'first-frame' && e.cat.includes('blink.user_timing'));
   const nav = events.find(
     (e) => e.name === 'navigationStart' && e.pid === mark.pid && e.args?.data?.isLoadingMainFrame,
@@ -238,7 +238,7 @@ try {
   for (let k = 0; k < LOADS; k++)
     for (const side of k % 2 ? ['bare', 'ours'] : ['ours', 'bare']) {
       const { events, measured } = await tracedLoad(browser, urls[side]);
-      const w = window_(events);
+      const w = windowOf(events);
       const g = got[side];
       g.first.push((w.to - w.from) / 1000);
       g.programs.push(measured.programs);
