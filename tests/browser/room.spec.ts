@@ -85,8 +85,13 @@ test('the server listens on the network and says where; the teacher’s QR code,
   // It prints every address of this machine's that students can use, the link's among them, as Vite does.
   const printed = server.stdout();
   expect(printed).toContain(`Local:   http://127.0.0.1:${server.port}/`);
-  const ours = Object.entries(networkInterfaces()).flatMap(([, list]) =>
-    (list ?? []).filter((i) => !i.internal && i.family === 'IPv4').map((i) => i.address),
+  // (Less the links of other runs' devices, which come and go while this one runs: `--repeat-each` runs two at once.)
+  const others = (name: string, list: { address: string }[]) =>
+    /^pvh/.test(name) && !list.some((i) => i.address === device.hostAddress);
+  const ours = Object.entries(networkInterfaces()).flatMap(([name, list]) =>
+    others(name, list ?? [])
+      ? []
+      : (list ?? []).filter((i) => !i.internal && i.family === 'IPv4').map((i) => i.address),
   );
   expect(ours).toContain(device.hostAddress);
   for (const a of ours) expect(printed).toContain(`Network: http://${a}:${server.port}/`);
@@ -103,7 +108,11 @@ test('the server listens on the network and says where; the teacher’s QR code,
   code = (await t.evaluate(() => window.pipeline.classroom!.status().code))!;
   // This machine has more than one address students could use: the card offers them all and the test takes the link's.
   const choice = card.getByLabel('Students join at');
-  const offered = await choice.locator('option').allTextContents();
+  // (The card asks the server for its addresses when the class starts: wait for its answer.)
+  await expect(choice.locator('option')).not.toHaveCount(0);
+  const offered = (await choice.locator('option').allTextContents()).filter(
+    (o) => !/\(pvh/.test(o) || o.startsWith(`${device.hostAddress}:`),
+  );
   expect(offered.length).toBe(ours.length);
   for (const a of ours) expect(offered.some((o) => o.startsWith(`${a}:${server.port}`))).toBe(true);
   if (ours.length > 1) await choice.selectOption(`http://${device.hostAddress}:${server.port}`);
