@@ -5,8 +5,11 @@
  *   - the main thread's time by kind (the trace's events, each counted once: its own time less its children's);
  *   - the JavaScript's own time by source folder (the V8 sampling profile, mapped back through the source maps);
  *   - the shader programs linked, and the time in compiling and linking them (measured in the page);
- *   - the fonts and scripts fetched before the first frame.
- * Medians over the loads. Prints tables and writes bench/cold-start.json.
+ *   - the fonts and scripts fetched before the first frame;
+ *   - on our page, the same from the first frame to the panels ready.
+ * And, in untraced cold loads of their own in between, when each page's first frame is drawn (its draw calls made,
+ * the 'first-frame' mark) and when its pixels are (the GPU done with them: markFirstPixels). Medians over the loads.
+ * Last, what a new shader program costs this GPU (programCost). Prints tables and writes bench/cold-start.json.
  */
 import { execSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
@@ -86,6 +89,106 @@ function countShaders() {
   }
 }
 
+/**
+ * When the first frame's pixels are drawn: at the page's 'first-frame' mark (its draw calls made), one pixel of the
+ * canvas is read back, which waits for the GPU to finish them, and marked 'first-pixels'. Run in loads of their own,
+ * untraced, so that the wait delays nothing that is measured in the others.
+ */
+function markFirstPixels() {
+  let gl = null;
+  const getContext = HTMLCanvasElement.prototype.getContext;
+  HTMLCanvasElement.prototype.getContext = function (...args) {
+    const c = getContext.apply(this, args);
+    if (args[0] === 'webgl2' && !gl) gl = c;
+    return c;
+  };
+  const mark = performance.mark.bind(performance);
+  performance.mark = (name, options) => {
+    const m = mark(name, options);
+    if (name === 'first-frame' && gl) {
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+      mark('first-pixels');
+    }
+    return m;
+  };
+}
+
+/** One cold load, untraced: the first frame's mark and its pixels (markFirstPixels), in ms from navigation. */
+async function pixelsLoad(browser, url) {
+  const context = await browser.newContext({ viewport: VIEWPORT });
+  const page = await context.newPage();
+  await page.addInitScript(markFirstPixels);
+  await page.goto(url);
+  await page.waitForFunction(() => performance.getEntriesByName('first-pixels').length > 0, undefined, {
+    timeout: 60_000,
+  });
+  const t = await page.evaluate(() => ({
+    drawn: performance.getEntriesByName('first-frame')[0].startTime,
+    pixels: performance.getEntriesByName('first-pixels')[0].startTime,
+  }));
+  await context.close();
+  return t;
+}
+
+/**
+ * What a new program costs this GPU, on a blank page of its own with a canvas of the views' size (antialiased, as
+ * both pages' are): the link, its first draw of one triangle (where SwiftShader compiles it), the same draw again,
+ * and that draw after a resize of the canvas; each waited for by a read of one pixel. Medians of five programs,
+ * each a trivial shader with a constant of its own.
+ */
+async function programCost(browser) {
+  const page = await browser.newPage({ viewport: VIEWPORT });
+  await page.setContent(`<canvas width="${BARE_CANVAS.width}" height="${BARE_CANVAS.height}"></canvas>`);
+  const rows = await page.evaluate(() => {
+    const canvas = document.querySelector('canvas');
+    const gl = canvas.getContext('webgl2', { antialias: true, preserveDrawingBuffer: true });
+    const wait = () => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+    gl.bindBuffer(gl.ARRAY_BUFFER, gl.createBuffer());
+    gl.bufferData(gl.ARRAY_BUFFER, new Float32Array([-1, -1, 3, -1, -1, 3]), gl.STATIC_DRAW);
+    wait();
+    const timed = (f) => {
+      const t = performance.now();
+      f();
+      wait();
+      return performance.now() - t;
+    };
+    return Array.from({ length: 5 }, (_, k) => {
+      const program = gl.createProgram();
+      const sources = [
+        [gl.VERTEX_SHADER, '#version 300 es\nin vec2 p; void main() { gl_Position = vec4(p, 0.0, 1.0); }'],
+        [
+          gl.FRAGMENT_SHADER,
+          `#version 300 es\nprecision highp float; out vec4 c; void main() { c = vec4(0.${k + 1}); }`,
+        ],
+      ];
+      for (const [type, source] of sources) {
+        const shader = gl.createShader(type);
+        gl.shaderSource(shader, source);
+        gl.compileShader(shader);
+        gl.attachShader(program, shader);
+      }
+      const draw = () => gl.drawArrays(gl.TRIANGLES, 0, 3);
+      const link = timed(() => {
+        gl.linkProgram(program);
+        gl.getProgramParameter(program, gl.LINK_STATUS);
+      });
+      gl.useProgram(program);
+      gl.enableVertexAttribArray(0);
+      gl.vertexAttribPointer(0, 2, gl.FLOAT, false, 0, 0);
+      const first = timed(draw);
+      const again = timed(draw);
+      canvas.width += 2;
+      gl.viewport(0, 0, canvas.width, canvas.height);
+      const resized = timed(draw);
+      return { link, first, again, resized };
+    });
+  });
+  await page.close();
+  return Object.fromEntries(
+    ['link', 'first', 'again', 'resized'].map((k) => [k, +median(rows.map((r) => r[k])).toFixed(1)]),
+  );
+}
+
 /** One cold load under tracing: the trace's events, and what the page measured. */
 async function tracedLoad(browser, url) {
   const context = await browser.newContext({ viewport: VIEWPORT });
@@ -93,9 +196,13 @@ async function tracedLoad(browser, url) {
   await page.addInitScript(countShaders);
   await browser.startTracing(page, { categories: CATEGORIES.split(',') });
   await page.goto(url);
-  await page.waitForFunction(() => performance.getEntriesByName('first-frame').length > 0, undefined, {
-    timeout: 60_000,
-  });
+  // (Our page: until its panels are ready too, the second window; the bare page has none.)
+  await page.waitForFunction(
+    () =>
+      performance.getEntriesByName(document.title.startsWith('Baseline') ? 'first-frame' : 'panels-ready').length > 0,
+    undefined,
+    { timeout: 60_000 },
+  );
   const measured = await page.evaluate(() => {
     const ff = performance.getEntriesByName('first-frame')[0].startTime;
     const shaders = window.__shaders;
@@ -114,15 +221,20 @@ async function tracedLoad(browser, url) {
   return { events: trace.traceEvents ?? trace, measured };
 }
 
-/** The renderer's main thread that marked the first frame, and its navigation's start and the mark, in µs. */
-function windowOf(events) {
-  const mark = events.find((e) => e.name === 'first-frame' && e.cat.includes('blink.user_timing'));
+/**
+ * The renderer's main thread that marked the first frame, and its navigation's start and the mark, in µs; or, with
+ * `after`, the window from the first frame's mark to that mark (the panels ready).
+ */
+function windowOf(events, after = null) {
+  const markOf = (name) => events.find((e) => e.name === name && e.cat.includes('blink.user_timing'));
+  const mark = markOf('first-frame');
   const nav = events.find(
     (e) => e.name === 'navigationStart' && e.pid === mark.pid && e.args?.data?.isLoadingMainFrame,
   );
   const main = events.find(
     (e) => e.ph === 'M' && e.name === 'thread_name' && e.pid === mark.pid && e.args.name === 'CrRendererMain',
   );
+  if (after) return { pid: mark.pid, tid: main.tid, from: mark.ts, to: markOf(after).ts };
   return {
     pid: mark.pid,
     tid: main.tid,
@@ -230,10 +342,13 @@ const urls = { ours: `${base}/app/`, bare: `${base}/baseline/?w=${BARE_CANVAS.wi
 const maps = { ours: mapsOf(dirs.ours), bare: mapsOf(dirs.bare) };
 const browser = await launchBrowser();
 const got = {
-  ours: { kinds: {}, sources: {}, first: [], programs: [], shaderMs: [] },
-  bare: { kinds: {}, sources: {}, first: [], programs: [], shaderMs: [] },
+  ours: { kinds: {}, sources: {}, first: [], programs: [], shaderMs: [], drawn: [], pixels: [] },
+  bare: { kinds: {}, sources: {}, first: [], programs: [], shaderMs: [], drawn: [], pixels: [] },
 };
+/** Our page from its first frame to its panels ready. */
+const panels = { kinds: {}, sources: {}, ms: [] };
 const fetched = {};
+let program = null;
 try {
   for (let k = 0; k < LOADS; k++)
     for (const side of k % 2 ? ['bare', 'ours'] : ['ours', 'bare']) {
@@ -246,8 +361,20 @@ try {
       sumInto(g.kinds, kindsOf(events, w));
       sumInto(g.sources, sourcesOf(events, w, maps[side]));
       fetched[side] = measured.fetched;
-      console.log(`${side}: load ${k + 1} of ${LOADS}, first frame at ${g.first.at(-1).toFixed(0)} ms`);
+      if (side === 'ours') {
+        const p = windowOf(events, 'panels-ready');
+        panels.ms.push((p.to - p.from) / 1000);
+        sumInto(panels.kinds, kindsOf(events, p));
+        sumInto(panels.sources, sourcesOf(events, p, maps.ours));
+      }
+      const px = await pixelsLoad(browser, urls[side]);
+      g.drawn.push(px.drawn);
+      g.pixels.push(px.pixels);
+      console.log(
+        `${side}: load ${k + 1} of ${LOADS}, first frame at ${g.first.at(-1).toFixed(0)} ms traced; untraced drawn at ${px.drawn.toFixed(0)}, its pixels at ${px.pixels.toFixed(0)}`,
+      );
     }
+  program = await programCost(browser);
 } finally {
   await browser.close();
   server.close();
@@ -263,6 +390,7 @@ const result = {
       side,
       {
         firstFrameMs: +median(g.first).toFixed(0),
+        untraced: { firstFrameMs: +median(g.drawn).toFixed(0), firstPixelsMs: +median(g.pixels).toFixed(0) },
         programsLinked: median(g.programs),
         shaderCompileAndLinkMs: +median(g.shaderMs).toFixed(1),
         mainThreadMs: medians(g.kinds),
@@ -271,6 +399,12 @@ const result = {
       },
     ]),
   ),
+};
+result.programFirstDrawMs = program;
+result.ours.panels = {
+  afterFirstFrameMs: +median(panels.ms).toFixed(0),
+  mainThreadMs: medians(panels.kinds),
+  javascriptBySourceMs: medians(panels.sources),
 };
 writeFileSync('bench/cold-start.json', `${JSON.stringify(result, null, 2)}\n`);
 for (const side of ['ours', 'bare']) {
@@ -281,4 +415,14 @@ for (const side of ['ours', 'bare']) {
   console.table(r.mainThreadMs);
   console.table(Object.fromEntries(Object.entries(r.javascriptBySourceMs).slice(0, 30)));
 }
+console.log(`\nours: panels ready ${result.ours.panels.afterFirstFrameMs} ms after the first frame`);
+console.table(result.ours.panels.mainThreadMs);
+console.table(Object.fromEntries(Object.entries(result.ours.panels.javascriptBySourceMs).slice(0, 30)));
+for (const side of ['ours', 'bare'])
+  console.log(
+    `${side}, untraced: first frame drawn at ${result[side].untraced.firstFrameMs} ms, its pixels at ${result[side].untraced.firstPixelsMs} ms`,
+  );
+console.log(
+  `a new program on this GPU: linked in ${program.link} ms, drawn first in ${program.first} ms, again in ${program.again} ms, after a resize in ${program.resized} ms`,
+);
 console.log(`(written to ${relative(process.cwd(), 'bench/cold-start.json')})`);
