@@ -183,46 +183,52 @@ export function checkSetup(
       };
     const d = depths(pl, model)[goal.vertex]!;
     const plane = planesOf(params)[goal.kind];
-    const v = `vertex ${goal.vertex} (at depth ${fmt(d)})`;
+    // (What is off and which way, never by how much: a distance or the vertex's depth would give n or f away.)
+    const v = `vertex ${goal.vertex}`;
     if (goal.kind === 'near') {
       if (plane > d)
         return {
           correct: false,
-          message: `The near plane (n = ${fmt(plane)}) is behind ${v}: it cuts it. Bring n in front of it, by ${fmt(plane - d)} at least.`,
+          message: `The near plane (n = ${fmt(plane)}) is behind ${v}: it cuts it. Bring n nearer the eye than that vertex.`,
         };
       if (d - plane > goal.within)
         return {
           correct: false,
-          message: `Nothing is cut, but the near plane (n = ${fmt(plane)}) is ${fmt(d - plane)} in front of ${v}: bring it within ${goal.within}.`,
+          message: `Nothing is cut, but the near plane (n = ${fmt(plane)}) is more than ${goal.within} in front of ${v}: bring it closer to the vertex.`,
         };
       return {
         correct: true,
-        message: `Right: the near plane (n = ${fmt(plane)}) is ${fmt(d - plane)} in front of ${v}.`,
+        message: `Right: the near plane (n = ${fmt(plane)}) is ${fmt(d - plane)} in front of ${v} (at depth ${fmt(d)}).`,
       };
     }
     if (plane < d)
       return {
         correct: false,
-        message: `The far plane (f = ${fmt(plane)}) is in front of ${v}: it cuts it. Move f behind it, by ${fmt(d - plane)} at least.`,
+        message: `The far plane (f = ${fmt(plane)}) is in front of ${v}: it cuts it. Move f farther from the eye than that vertex.`,
       };
     if (plane - d > goal.within)
       return {
         correct: false,
-        message: `Nothing is cut, but the far plane (f = ${fmt(plane)}) is ${fmt(plane - d)} behind ${v}: bring it within ${goal.within}.`,
+        message: `Nothing is cut, but the far plane (f = ${fmt(plane)}) is more than ${goal.within} behind ${v}: bring it closer to the vertex.`,
       };
-    return { correct: true, message: `Right: the far plane (f = ${fmt(plane)}) is ${fmt(plane - d)} behind ${v}.` };
+    return {
+      correct: true,
+      message: `Right: the far plane (f = ${fmt(plane)}) is ${fmt(plane - d)} behind ${v} (at depth ${fmt(d)}).`,
+    };
   }
   if (goal.kind === 'pixel') {
     const s = trace(pl, vertexOf(modelById(model), goal.vertex)).screen;
     if (!s) return { correct: false, message: `Vertex ${goal.vertex} is behind the eye: it lands on no pixel.` };
     const dx = s[0] - goal.at[0],
       dy = s[1] - goal.at[1];
-    const sign = (v: number) => `${v > 0 ? '+' : ''}${fmt(v)}`;
     if (Math.hypot(dx, dy) <= goal.tolerance)
       return { correct: true, message: `Right: vertex ${goal.vertex} lands on (${fmt(s[0])}, ${fmt(s[1])}).` };
+    // (Which way each coordinate is off, in the window's own terms, never by how much.)
+    const way = (name: string, off: number) =>
+      Math.abs(off) <= goal.tolerance / 2 ? `${name} is near enough` : `${name} is too ${off > 0 ? 'large' : 'small'}`;
     return {
       correct: false,
-      message: `Vertex ${goal.vertex} lands on (${fmt(s[0])}, ${fmt(s[1])}): x is off by ${sign(dx)} px, y by ${sign(dy)} px (within ${goal.tolerance} px of (${goal.at[0]}, ${goal.at[1]}) is right).`,
+      message: `Vertex ${goal.vertex} lands away from (${goal.at[0]}, ${goal.at[1]}): ${way('its x', dx)}, ${way('its y', dy)} (within ${goal.tolerance} px is right).`,
     };
   }
   const w = pictureWidth(pl, model, params.viewport);
@@ -235,6 +241,6 @@ export function checkSetup(
     };
   return {
     correct: false,
-    message: `The picture is ${fmt(w.width)} px wide: ${fmt(Math.abs(off))} px too ${off > 0 ? 'wide' : 'narrow'} (${goal.px} ± ${goal.tolerance} px is right).`,
+    message: `The picture is too ${off > 0 ? 'wide' : 'narrow'} (${goal.px} ± ${goal.tolerance} px is right).`,
   };
 }

@@ -542,7 +542,9 @@ test('a whole mixed set: a pixel clicked, a wrong matrix cell found and fixed at
   await expect(card.getByRole('button', { name: 'Check' })).toBeFocused();
   await app.keyboard.press('Enter');
   await expect(verdict).toHaveText(
-    new RegExp(`Nothing is cut, but the near plane \\(n = 1\\) is [0-9.]+ in front of vertex ${nearest}`),
+    new RegExp(
+      `^Nothing is cut, but the near plane \\(n = 1\\) is more than [0-9.]+ in front of vertex ${nearest}: bring it closer`,
+    ),
   );
   // Too far: the plane cuts the vertex.
   const near = app.getByRole('textbox', { name: 'n, distance to the near plane' });

@@ -657,7 +657,7 @@ describe('set up: a goal met by moving parameters', () => {
     expect([...goals].sort()).toEqual(['far', 'near', 'pixel', 'width']);
   });
 
-  it('says what is off and by how much: a near plane that cuts, one too far in front, a far plane that cuts', () => {
+  it('says what is off and which way, never by how much: a near plane that cuts, one too far in front', () => {
     let ex = makeExercise('setup', 0, 2);
     for (let s = 1; ex.setup!.goal.kind !== 'near'; s++) ex = makeExercise('setup', s, 2);
     const goal = ex.setup!.goal as { kind: 'near'; vertex: number; within: number };
@@ -669,10 +669,18 @@ describe('set up: a goal met by moving parameters', () => {
     });
     const cut = checkAnswer(ex, { params: at(d + 0.3) });
     expect(cut.correct).toBe(false);
-    expect(cut.message).toContain('cuts it');
+    expect(cut.message).toContain(`behind vertex ${goal.vertex}: it cuts it`);
     const far = checkAnswer(ex, { params: at(d - 0.5) });
     expect(far.correct).toBe(false);
-    expect(far.message).toContain(`0.5 in front of vertex ${goal.vertex}`);
+    expect(far.message).toContain(`more than ${goal.within} in front of vertex ${goal.vertex}`);
+    // Neither says the vertex's depth nor the distance to it, from which n would follow: no number but the vertex's,
+    // the margin the prompt gave and the student's own n.
+    const numbers = (m: string) => (m.match(/\d+(?:\.\d+)?/g) ?? []).map(Number);
+    const own = (m: string) => Number(/n = (-?[\d.]+)/.exec(m)![1]);
+    for (const wrong of [cut, far])
+      expect(
+        numbers(wrong.message).filter((x) => x !== goal.vertex && x !== goal.within && x !== own(wrong.message)),
+      ).toEqual([]);
     expect(checkAnswer(ex, { params: at(d - 0.02) }).correct).toBe(true);
     expect(checkAnswer(ex, { numbers: [1] }).correct).toBe(false);
   });
