@@ -16,6 +16,7 @@ import { mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'n
 import { tmpdir } from 'node:os';
 import { join, relative } from 'node:path';
 import { SourceMapConsumer } from 'source-map-js';
+import { markFirstPixels } from './inPage.mjs';
 import { launchBrowser, serveRoots } from './serve.mjs';
 
 const LOADS = Number(process.env.LOADS ?? 5);
@@ -87,30 +88,6 @@ function countShaders() {
       }
     };
   }
-}
-
-/**
- * When the first frame's pixels are drawn: at the page's 'first-frame' mark (its draw calls made), one pixel of the
- * canvas is read back, which waits for the GPU to finish them, and marked 'first-pixels'. Run in loads of their own,
- * untraced, so that the wait delays nothing that is measured in the others.
- */
-function markFirstPixels() {
-  let gl = null;
-  const getContext = HTMLCanvasElement.prototype.getContext;
-  HTMLCanvasElement.prototype.getContext = function (...args) {
-    const c = getContext.apply(this, args);
-    if (args[0] === 'webgl2' && !gl) gl = c;
-    return c;
-  };
-  const mark = performance.mark.bind(performance);
-  performance.mark = (name, options) => {
-    const m = mark(name, options);
-    if (name === 'first-frame' && gl) {
-      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
-      mark('first-pixels');
-    }
-    return m;
-  };
 }
 
 /** One cold load, untraced: the first frame's mark and its pixels (markFirstPixels), in ms from navigation. */

@@ -12,7 +12,7 @@
  *   - cold load: from navigation (a fresh context, nothing cached) to the
  *     first frame of the views, and to the teaching panels ready.
  */
-import { instrument, watchLongTasks, longTasks, farHandle } from './inPage.mjs';
+import { instrument, watchLongTasks, longTasks, farHandle, markFirstPixels } from './inPage.mjs';
 
 export const EDITS = 45;
 const WARMUP = 4;
@@ -180,15 +180,22 @@ export async function throttle(page) {
   });
 }
 
-/** A cold load in a fresh context: the navigation's time to the first frame and to the panels ready (the bare page: its first frame). */
-async function coldLoad(browser, url, viewport, side, lowEnd = false) {
+/**
+ * A cold load in a fresh context: the navigation's time to the first frame (its draw calls made, the page's
+ * 'first-frame' mark) and to the panels ready (the bare page: its first frame); or, with `pixels`, to the first
+ * frame's pixels drawn (markFirstPixels: the read that waits for them would delay the panels, so it has loads of its
+ * own).
+ */
+async function coldLoad(browser, url, viewport, side, lowEnd = false, pixels = false) {
   const context = await browser.newContext({ viewport });
   const page = await context.newPage();
   if (lowEnd) await throttle(page);
+  if (pixels) await page.addInitScript(markFirstPixels);
   await page.goto(url);
   await page.waitForFunction(SIDES[side].ready, undefined, { timeout: 60_000 });
   const t = await page.evaluate(() => ({
     first: performance.getEntriesByName('first-frame')[0].startTime,
+    pixels: performance.getEntriesByName('first-pixels')[0]?.startTime ?? null,
     ready: (performance.getEntriesByName('panels-ready')[0] ?? performance.getEntriesByName('first-frame')[0])
       .startTime,
   }));
@@ -262,9 +269,17 @@ function figuresOf(rounds) {
   };
 }
 
-/** The cold loads' figures: to the first frame, and to the panels ready against the bare page's first frame. */
+/**
+ * The cold loads' figures: to the first frame's pixels, to its draw calls, and to the panels ready against the bare
+ * page's first frame.
+ */
 function coldLoadFigures(load) {
   return {
+    firstPixels: {
+      oursMs: +median(load.ours.pixels).toFixed(0),
+      baselineMs: +median(load.bare.pixels).toFixed(0),
+      ...roundRatio(load.ours.pixels, load.bare.pixels),
+    },
     firstFrame: {
       oursMs: +load.ours.firstFrameMs.toFixed(0),
       baselineMs: +load.bare.firstFrameMs.toFixed(0),
@@ -280,12 +295,13 @@ function coldLoadFigures(load) {
 
 /** Cold loads of both pages, in turns. */
 async function coldLoadsOf(browser, urls, viewport, lowEnd = false) {
-  const got = { ours: { first: [], ready: [] }, bare: { first: [], ready: [] } };
+  const got = { ours: { first: [], ready: [], pixels: [] }, bare: { first: [], ready: [], pixels: [] } };
   for (let k = 0; k < LOADS; k++) {
     for (const side of k % 2 ? ['bare', 'ours'] : ['ours', 'bare']) {
       const t = await coldLoad(browser, urls[side], viewport, side, lowEnd);
       got[side].first.push(t.first);
       got[side].ready.push(t.ready);
+      got[side].pixels.push((await coldLoad(browser, urls[side], viewport, side, lowEnd, true)).pixels);
     }
   }
   const fold = (g) => ({
@@ -293,6 +309,7 @@ async function coldLoadsOf(browser, urls, viewport, lowEnd = false) {
     panelsReadyMs: median(g.ready),
     first: g.first,
     ready: g.ready,
+    pixels: g.pixels,
   });
   return { ours: fold(got.ours), bare: fold(got.bare) };
 }

@@ -151,3 +151,27 @@ export async function farHandle(page, waitMs) {
   if (!at) throw new Error('bench: the far-plane handle is not drawn in the view-space view');
   return { x: box.x + at.x, y: box.y + at.y };
 }
+
+/**
+ * When the first frame's pixels are drawn: at the page's 'first-frame' mark (its draw calls made), one pixel of the
+ * canvas is read back, which waits for the GPU to finish them, and marked 'first-pixels'. Installed in cold loads
+ * of their own, so that the wait delays nothing that is measured in the others (the panels ready).
+ */
+export function markFirstPixels() {
+  let gl = null;
+  const getContext = HTMLCanvasElement.prototype.getContext;
+  HTMLCanvasElement.prototype.getContext = function (...args) {
+    const c = getContext.apply(this, args);
+    if (args[0] === 'webgl2' && !gl) gl = c;
+    return c;
+  };
+  const mark = performance.mark.bind(performance);
+  performance.mark = (name, options) => {
+    const m = mark(name, options);
+    if (name === 'first-frame' && gl) {
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+      mark('first-pixels');
+    }
+    return m;
+  };
+}

@@ -385,14 +385,14 @@ result.feelPass = feelRows.every(
     f.sliderKeyToPixels.ratio <= TARGETS.editRatio &&
     f.sliderDrag.fpsRatio >= TARGETS.dragFpsRatio &&
     f.handleDrag.fpsRatio >= TARGETS.dragFpsRatio &&
-    f.coldLoad.firstFrame.ratio <= TARGETS.coldFirstFrameRatio &&
+    f.coldLoad.firstPixels.ratio <= TARGETS.coldFirstFrameRatio &&
     f.coldLoad.panelsReady.ratio <= TARGETS.coldPanelsReadyRatio &&
     Math.max(f.sliderDrag.ours.longestTaskMs, f.handleDrag.ours.longestTaskMs) <= TARGETS.longestTaskMs &&
     f.editToPixels.picturesUnchanged + f.sliderKeyToPixels.picturesUnchanged === 0,
 );
 result.lowEndPass =
   lowEnd.editToPixels.ratio <= TARGETS.editRatio &&
-  lowEnd.coldLoad.firstFrame.ratio <= TARGETS.coldFirstFrameRatio &&
+  lowEnd.coldLoad.firstPixels.ratio <= TARGETS.coldFirstFrameRatio &&
   lowEnd.coldLoad.panelsReady.ratio <= TARGETS.coldPanelsReadyRatio &&
   lowEnd.editToPixels.picturesUnchanged === 0;
 result.pass =
@@ -414,15 +414,16 @@ const row = (a, b, c, d, e) =>
   console.log(
     `${a.padEnd(28)}${String(b).padStart(12)}${String(c).padStart(12)}${String(d).padStart(20)}${String(e).padStart(10)}`,
   );
-/** The cold loads' two rows. */
+/** The cold loads' rows: the first frame's pixels (the target), its draw calls made, the panels ready. */
 const coldLoadRows = (c) => {
   row(
-    'cold load: 1st frame (ms)',
-    c.firstFrame.oursMs,
-    c.firstFrame.baselineMs,
-    spread(c.firstFrame),
+    "cold load: 1st frame's pixels",
+    c.firstPixels.oursMs,
+    c.firstPixels.baselineMs,
+    spread(c.firstPixels),
     `≤ ${TARGETS.coldFirstFrameRatio}`,
   );
+  row('cold load: 1st frame drawn', c.firstFrame.oursMs, c.firstFrame.baselineMs, spread(c.firstFrame), '(info)');
   row(
     'cold load: panels ready (ms)',
     c.panelsReady.oursMs,

@@ -69,6 +69,24 @@ const CLICK_SLOP = 5;
  */
 export const HEAVY_TRIANGLES = 200_000;
 
+/**
+ * Link the programs of the views' first frame before it, and take each
+ * program's first use (three.js asks the GPU for the link's result and the
+ * uniforms' places) for all of them at once. In the frame, each first use
+ * waited for everything the GPU had queued: SwiftShader compiles a program
+ * at its first draw, 25–80 ms each (docs/performance.md), so the frame waited
+ * for one compile after another. Now it only queues its draws.
+ */
+function linkPrograms(renderer: WebGLRenderer, views: readonly SpaceView[]): void {
+  for (const v of views)
+    for (const { scene, target } of v.drawsInto()) {
+      renderer.setRenderTarget(target);
+      renderer.compile(scene, v.camera);
+    }
+  renderer.setRenderTarget(null);
+  for (const program of renderer.info.programs ?? []) program.getUniforms();
+}
+
 export function createVisualizer({ canvas, elements, store, onPick, theme, onContext }: VisualizerOptions): Visualizer {
   const editor: Editor = {
     edit(patch, preview) {
@@ -272,6 +290,8 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
     canvas.removeEventListener('webglcontextlost', onLost);
     canvas.removeEventListener('webglcontextrestored', onRestored);
   });
+
+  linkPrograms(renderer, views);
 
   void pictureTakerLoaded();
   void pickingLoaded();

@@ -246,6 +246,10 @@ export class ScreenView extends SpaceView {
     renderer.setRenderTarget(null);
     renderer.setClearColor(prevClear, prevAlpha);
   }
+  /** The camera's image too, drawn into its target. */
+  override drawsInto() {
+    return [{ scene: this.imageScene, target: this.target }, ...super.drawsInto()];
+  }
   /** The image's target came back empty with the context: render it again. */
   override forgetDrawn(): void {
     this.imageSignature = [];
