@@ -686,6 +686,41 @@ describe('set up: a goal met by moving parameters', () => {
   });
 });
 
+describe('set up: a wrong pixel or width says which way, by the reference chain, and no number that gives it', () => {
+  const numbers = (m: string) => (m.match(/\d+(?:\.\d+)?/g) ?? []).map(Number);
+  it('a vertex off its pixel: each coordinate too large or too small as the reference puts it; a picture too wide or too narrow', () => {
+    const checked = { pixel: 0, width: 0, ways: new Set<string>() };
+    for (let seed = 0; seed < 120; seed++) {
+      const ex = makeExercise('setup', seed, 2);
+      const goal = ex.setup!.goal;
+      const m = modelById(ex.scene.model);
+      const ref = reference(ex.scene);
+      const verdict = checkAnswer(ex, { params: ex.scene.params });
+      if (goal.kind === 'pixel') {
+        const s = ref.run(vertexOf(m, goal.vertex)).screen;
+        const way = (off: number) =>
+          Math.abs(off) <= goal.tolerance / 2 ? 'is near enough' : off > 0 ? 'is too large' : 'is too small';
+        const [wx, wy] = [way(s[0]! - goal.at[0]), way(s[1]! - goal.at[1])];
+        expect(verdict.message).toContain(`its x ${wx}, its y ${wy}`);
+        checked.ways.add(`${wx} ${wy}`);
+        // (Where it landed is not said: with the target, it would give the offset.)
+        expect(numbers(verdict.message).sort()).toEqual([goal.vertex, ...goal.at, goal.tolerance].sort());
+        checked.pixel++;
+      } else if (goal.kind === 'width') {
+        const xs = Array.from({ length: vertexCount(m) }, (_, i) => ref.run(vertexOf(m, i)).screen[0]!);
+        const wide = Math.max(...xs) - Math.min(...xs) > goal.px;
+        expect(verdict.message).toBe(
+          `The picture is too ${wide ? 'wide' : 'narrow'} (${goal.px} ± ${goal.tolerance} px is right).`,
+        );
+        checked.width++;
+      }
+    }
+    expect(checked.pixel).toBeGreaterThanOrEqual(5);
+    expect(checked.width).toBeGreaterThanOrEqual(5);
+    expect(checked.ways.size).toBeGreaterThanOrEqual(2);
+  });
+});
+
 describe('practice on a model of the student’s choosing', () => {
   it('a set may be on any model but the million triangles, named in its link; a bad one is said', () => {
     expect(parsePractice('set:compute,repair:4:2:9:sphere')).toEqual({
