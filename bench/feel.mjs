@@ -314,13 +314,19 @@ async function coldLoadsOf(browser, urls, viewport, lowEnd = false) {
   return { ours: fold(got.ours), bare: fold(got.bare) };
 }
 
-/** Ours against the bare page at one size, in turns; the bare page's canvas takes the size of ours. */
-export async function feelAt(browser, base, viewport, log = () => {}) {
+/** Both pages open at one size: ours, then the bare page with its canvas at the size of ours. */
+async function openBoth(browser, base, viewport) {
   const urls = { ours: `${base}/app/` };
   const pages = { ours: await open(browser, urls.ours, viewport, 'ours') };
   const { canvas, url } = await bareUrlFor(base, pages.ours);
   urls.bare = url;
   pages.bare = await open(browser, urls.bare, viewport, 'bare');
+  return { urls, pages, canvas };
+}
+
+/** Ours against the bare page at one size, in turns; the bare page's canvas takes the size of ours. */
+export async function feelAt(browser, base, viewport, log = () => {}) {
+  const { urls, pages, canvas } = await openBoth(browser, base, viewport);
   const rounds = { ours: [], bare: [] };
   const perRound = Math.ceil(EDITS / ROUNDS);
   for (let k = 0; k < ROUNDS; k++) {
@@ -375,11 +381,7 @@ export async function feelAt(browser, base, viewport, log = () => {}) {
  * draw a few frames a second, and the ratio says little.)
  */
 export async function lowEndAt(browser, base, viewport, log = () => {}) {
-  const urls = { ours: `${base}/app/` };
-  const pages = { ours: await open(browser, urls.ours, viewport, 'ours') };
-  const { canvas, url } = await bareUrlFor(base, pages.ours);
-  urls.bare = url;
-  pages.bare = await open(browser, urls.bare, viewport, 'bare');
+  const { urls, pages, canvas } = await openBoth(browser, base, viewport);
   for (const side of ['ours', 'bare']) await throttle(pages[side]);
   const rounds = { ours: [], bare: [] };
   const perRound = Math.ceil(EDITS / ROUNDS);
