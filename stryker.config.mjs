@@ -5,7 +5,9 @@ export default {
   testRunner: 'vitest',
   vitest: { configFile: 'vitest.mutation.config.ts' },
   mutate: [
-    'src/core/{mat4,modeling,viewing,projection,viewport,division,depth,clipping,clipMesh,volume,conventions}.ts',
+    'src/core/math/mat4.ts',
+    'src/core/pipeline/{modeling,viewing,projection,viewport,division,conventions}.ts',
+    'src/core/volume/{depth,clipping,clipMesh,volume}.ts',
   ],
   coverageAnalysis: 'perTest',
   reporters: ['clear-text', 'progress', 'json'],

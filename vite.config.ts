@@ -4,7 +4,7 @@ import { defineConfig } from 'vitest/config';
 // for the single-file build that comes later).
 /** Modules that only chunks loaded after the first frame share: kept out of the first frame's shared chunk. */
 const AFTER_FIRST_FRAME =
-  /[\\/]src[\\/](api[\\/]pipelineApi|state[\\/]session|core[\\/](shader(Output|Messages|Presets)|stepReadings|partPresets|partTree))\.ts$/;
+  /[\\/]src[\\/](api[\\/]pipelineApi|state[\\/]session|core[\\/](shader[\\/](output|messages|presets)|pipeline[\\/]stepReadings|parts[\\/](presets|tree)))\.ts$/;
 /** What the join page shares with the app (the code's field): a chunk of its own, so that the page loads nothing else. */
 const JOIN_PAGE = /[\\/]src[\\/]ui[\\/]classroom[\\/](joinByCode|classServer)\.ts$/;
 

@@ -10,7 +10,7 @@ export default mergeConfig(
   defineConfig({
     plugins: [viteSingleFile()],
     // No worker file beside the one file: large models pick with the loop (src/render/noBvhWorker.ts),
-    // and model files are read on the page (src/render/modelFileHere.ts).
+    // and model files are read on the page (src/render/modelFile/here.ts).
     resolve: {
       alias: [
         {
@@ -18,8 +18,8 @@ export default mergeConfig(
           replacement: fileURLToPath(new URL('./src/render/noBvhWorker.ts', import.meta.url)),
         },
         {
-          find: './render/modelFileThread',
-          replacement: fileURLToPath(new URL('./src/render/modelFileHere.ts', import.meta.url)),
+          find: './render/modelFile/thread',
+          replacement: fileURLToPath(new URL('./src/render/modelFile/here.ts', import.meta.url)),
         },
       ],
     },

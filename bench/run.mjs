@@ -68,9 +68,9 @@ async function clipAtLimit() {
     logLevel: 'silent',
   });
   try {
-    const { clipMesh, CPU_CLIP_LIMIT } = await vite.ssrLoadModule('/src/core/clipMesh.ts');
-    const { uvSphere } = await vite.ssrLoadModule('/src/core/models.ts');
-    const { computePipeline } = await vite.ssrLoadModule('/src/core/pipeline.ts');
+    const { clipMesh, CPU_CLIP_LIMIT } = await vite.ssrLoadModule('/src/core/volume/clipMesh.ts');
+    const { uvSphere } = await vite.ssrLoadModule('/src/core/models/models.ts');
+    const { computePipeline } = await vite.ssrLoadModule('/src/core/pipeline/pipeline.ts');
     const { defaultDocument } = await vite.ssrLoadModule('/src/state/document.ts');
     const segments = 100,
       rings = CPU_CLIP_LIMIT / (2 * segments) + 1; // 2 · segments · (rings − 1) triangles

@@ -1,6 +1,6 @@
 /** Wiring only: the store, the views, the panels and the API. */
 import './style.css';
-import { SPACES, STAGE_INFO } from './core/spaces';
+import { SPACES, STAGE_INFO } from './core/pipeline/spaces';
 import { createStore } from './state/store';
 import { setShaderEngine } from './state/shaderEngine';
 import type { PipelineApi } from './api/pipelineApi';
@@ -21,7 +21,7 @@ import type { Snapshot } from './ui/bar/exportPng';
 import { loadTeapot, preloadTeapot } from './render/teapot';
 import { asksPartsSupport, loadPartsSupport } from './state/partModels';
 import { parseAllow } from './api/allow';
-import type { Space } from './core/spaces';
+import type { Space } from './core/pipeline/spaces';
 import { createVisualizer, pictureTakerLoaded } from './render/visualizer';
 import { afterFirstFrame } from './render/firstFrame';
 import { orbitControlsLoaded } from './render/views/observer';
@@ -186,7 +186,7 @@ async function start(): Promise<void> {
     store,
     display,
     // (The file reader loads when a file is opened: the first frame has no need of it.)
-    readFile: (file) => import('./render/modelFileThread').then((m) => m.readModelFileOffPage(file)),
+    readFile: (file) => import('./render/modelFile/thread').then((m) => m.readModelFileOffPage(file)),
     dropTarget: layout.element,
     shareItems,
     tour: () => void panels.then((p) => p.tour.open(0)),

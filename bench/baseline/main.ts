@@ -8,7 +8,7 @@
  * canvas each change the mesh's turn and ask for a draw in the next animation frame (one per frame).
  */
 import { Color, DoubleSide, FrontSide, Mesh, MeshBasicMaterial, PerspectiveCamera, Scene, WebGLRenderer } from 'three';
-import { largeMesh, letterF } from '../../src/core/models';
+import { largeMesh, letterF } from '../../src/core/models/models';
 import { modelGeometry } from '../../src/render/primitives';
 
 // The visualizer's own model geometry, with its per-corner colours as three.js's standard colour attribute.

@@ -3,7 +3,7 @@
  * Apart from the bridge, which loads after the first frame, so that the link
  * is read at once.
  */
-import type { Problem } from '../core/validate';
+import type { Problem } from '../core/pipeline/validate';
 
 /**
  * Read `allow`: a comma-separated list of origins (scheme://host[:port]).

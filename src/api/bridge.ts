@@ -11,7 +11,7 @@
  * Every request is validated against the schema below before anything runs.
  */
 import * as v from 'valibot';
-import { SPACES } from '../core/spaces';
+import { SPACES } from '../core/pipeline/spaces';
 import { API_EVENTS, type ApiEvent, type PipelineApi } from './pipelineApi';
 
 export const BRIDGE_VERSION = 1;

@@ -5,22 +5,22 @@
 import type { PracticeApi } from '../ui/practice/practiceApi';
 import type { ClassroomApi } from '../ui/classroom/classroomApi';
 import { effect, type Signal } from '@preact/signals-core';
-import { toRows, type Rows } from '../core/mat4';
-import { modelById, vertexCount, vertexOf } from '../core/models';
-import { pipelineOfPart, traceWithClip } from '../core/pipeline';
-import type { Space } from '../core/spaces';
+import { toRows, type Rows } from '../core/math/mat4';
+import { modelById, vertexCount, vertexOf } from '../core/models/models';
+import { pipelineOfPart, traceWithClip } from '../core/pipeline/pipeline';
+import type { Space } from '../core/pipeline/spaces';
 import type { DocumentState } from '../state/document';
 import type { CheckedAnswer, SetResult, Store } from '../state/store';
 import { patchDisplay, type Display } from '../state/display';
 import { getSession, setSession, type Session } from '../state/session';
 import type { Snapshot } from '../ui/bar/exportPng';
-import { DEFAULT_VERTEX_SHADER, shaderMessageText } from '../core/vertexShader';
+import { DEFAULT_VERTEX_SHADER, shaderMessageText } from '../core/shader/source';
 import { shaderEngine, shaderMessages } from '../state/shaderEngine';
 
 /** What `shader.set` answers: each error on its line of the source (null: the whole source), in words. */
 export type ShaderSetResult = { ok: true } | { ok: false; errors: { line: number | null; message: string }[] };
 
-/** The vertex shader the page runs (src/core/vertexShader.ts, docs/api.md). */
+/** The vertex shader the page runs (src/core/shader/source.ts, docs/api.md). */
 export interface ShaderApi {
   /** Compile and run this source; on an error nothing changes and each error is given with its line. */
   set(source: unknown): Promise<ShaderSetResult>;

@@ -6,7 +6,7 @@
  * the class as a wider ring of its own. Its own chunk: only a class needs it.
  */
 import { BufferAttribute, BufferGeometry, Color, Points, ShaderMaterial } from 'three';
-import type { AnswerDot } from '../core/classAnswers';
+import type { AnswerDot } from '../core/practice/classAnswers';
 import { palette, pixelRatio } from './theme';
 
 /** The colours of the marks (given, right, wrong), the ring's is the views' line colour; sizes in CSS px. */

@@ -4,10 +4,10 @@
  * correct or affine interpolation) and the z-fighting surfaces.
  */
 import { Group } from 'three';
-import type { Pipeline } from '../core/pipeline';
-import { multiply } from '../core/mat4';
-import { glClipFromClip } from '../core/projection';
-import { unprojectedCorners } from '../core/volume';
+import type { Pipeline } from '../core/pipeline/pipeline';
+import { multiply } from '../core/math/mat4';
+import { glClipFromClip } from '../core/pipeline/projection';
+import { unprojectedCorners } from '../core/volume/volume';
 import { createCheckerFloor, type CheckerMode } from './checkerFloor';
 import { ZFightDemo } from './zFight';
 import { toThree } from './views/spaceView';

@@ -1,7 +1,7 @@
 /**
  * A view's text labels: three.js CSS2DObjects (an HTML element anchored at
  * a 3D point), placed each time the view is drawn so that none overlaps
- * another (src/core/labelLayout.ts) and all stay inside the drawing. It
+ * another (src/core/math/labelLayout.ts) and all stay inside the drawing. It
  * replaces CSS2DRenderer, which puts each label on its point whatever is
  * there already.
  *
@@ -12,7 +12,7 @@
  */
 import { Matrix4, Vector3, type Camera, type Object3D } from 'three';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
-import { layoutLabels, type LabelItem } from '../core/labelLayout';
+import { layoutLabels, type LabelItem } from '../core/math/labelLayout';
 
 /** How much a label matters when two collide (higher stays); set by `label()` in primitives.ts. */
 export const PRIORITY = {

@@ -2,10 +2,10 @@
  * The corners of a flat-coloured model as the GPU draws it: one corner per
  * triangle corner, each with its triangle's colour (the faceColor attribute),
  * non-indexed. Plain arrays, no three.js: the file worker makes them for a
- * model it reads (src/render/modelFileWorker.ts), so that the page does not
+ * model it reads (src/render/modelFile/worker.ts), so that the page does not
  * spend half a second on the 6 million corners of 2 million triangles.
  */
-import type { Model } from '../core/models';
+import type { Model } from '../core/models/models';
 
 export interface Corners {
   position: Float32Array;

@@ -12,15 +12,8 @@
  */
 import { BufferAttribute, BufferGeometry, type Box3 } from 'three';
 import type { MeshBVH } from 'three-mesh-bvh';
-import type { Model } from '../core/models';
-import { PICK_INDEX_MIN_TRIANGLES } from './pickIndexLoad';
-
-/**
- * Projects an object-space point to the view's CSS pixels: writes them to
- * `out` and returns true, or returns false where the point is not shown
- * (behind the eye, w ≤ 0, or outside the observer's depth range).
- */
-export type ScreenProjector = (x: number, y: number, z: number, out: { x: number; y: number }) => boolean;
+import type { Model } from '../core/models/models';
+import { PICK_INDEX_MIN_TRIANGLES, type ScreenProjector } from './pickIndexLoad';
 
 interface Entry {
   bvh: MeshBVH | null;

@@ -4,14 +4,20 @@
  * PICK_INDEX_MIN_TRIANGLES triangles needs it, and the first frame never does.
  * Until it has come and built, the views pick with one loop over the vertices.
  */
-import type { Model } from '../core/models';
-import type { ScreenProjector } from './pickIndex';
+import type { Model } from '../core/models/models';
 
 /** Models with more triangles than this get a hierarchy; below, the loop takes well under a millisecond. */
 export const PICK_INDEX_MIN_TRIANGLES = 20_000;
 
 let pickIndex: typeof import('./pickIndex') | null = null;
 let loading: Promise<unknown> | null = null;
+
+/**
+ * Projects an object-space point to the view's CSS pixels: writes them to
+ * `out` and returns true, or returns false where the point is not shown
+ * (behind the eye, w ≤ 0, or outside the observer's depth range).
+ */
+export type ScreenProjector = (x: number, y: number, z: number, out: { x: number; y: number }) => boolean;
 
 /** A pick through the hierarchy, as pickNearest takes its arguments. */
 export type IndexedPick = (

@@ -3,7 +3,7 @@
  * rewritten when the pipeline changes, text labels (CSS2D, crisp at any
  * size), the model's geometry, and the axes triad.
  */
-import type { ClippedMesh } from '../core/clipMesh';
+import type { ClippedMesh } from '../core/volume/clipMesh';
 import {
   BufferAttribute,
   BufferGeometry,
@@ -20,7 +20,7 @@ import {
 } from 'three';
 import { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { WideLines } from './wideLines';
-import { modelBounds, type Model } from '../core/models';
+import { modelBounds, type Model } from '../core/models/models';
 import { cornersOf } from './modelCorners';
 import { palette } from './theme';
 import { PRIORITY } from './labelLayer';
@@ -252,7 +252,7 @@ export function modelGeometry(model: Model): BufferGeometry {
 /**
  * Give the model's geometry the clip coordinates the student's vertex shader
  * made (x y z w per vertex, store.shaderClip) as its `clipPosition` attribute,
- * laid out by `lay` (the engine's: src/core/shaderOutput.ts, drawnClip) as the
+ * laid out by `lay` (the engine's: src/core/shader/output.ts, drawnClip) as the
  * geometry's own vertices are; null removes it.
  */
 export function setShaderClip(
@@ -350,7 +350,7 @@ export function sphereOf(pts: readonly P3[]): { center: P3; radius: number } {
   return { center, radius: Math.hypot(hi[0]! - lo[0]!, hi[1]! - lo[1]!, hi[2]! - lo[2]!) / 2 };
 }
 
-/** The geometry of a mesh clipped on the CPU (core/clipMesh.ts), divided into NDC: its positions, face colours and texture coordinates. */
+/** The geometry of a mesh clipped on the CPU (core/volume/clipMesh.ts), divided into NDC: its positions, face colours and texture coordinates. */
 export function clippedGeometry(c: ClippedMesh): BufferGeometry {
   const g = new BufferGeometry();
   g.setAttribute('position', new BufferAttribute(c.ndc, 3));

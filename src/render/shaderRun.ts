@@ -17,10 +17,10 @@
  * Raw WebGL 2, not three.js: one program, one draw.
  */
 import { signal } from '@preact/signals-core';
-import { identity } from '../core/mat4';
+import { identity } from '../core/math/mat4';
 import type { ShaderEngine, ShaderUniforms } from '../state/shaderEngine';
-import { messagesOf, messagesText } from '../core/shaderMessages';
-import { clipBox, drawnClip, sameAsMatrices, shownAt } from '../core/shaderOutput';
+import { messagesOf, messagesText } from '../core/shader/messages';
+import { clipBox, drawnClip, sameAsMatrices, shownAt } from '../core/shader/output';
 
 /** The fragment shader beside the student's: never run (the rasterizer discards everything). */
 const FRAGMENT = '#version 300 es\nprecision mediump float;\nout vec4 color;\nvoid main() { color = vec4(0.0); }\n';

@@ -2,7 +2,7 @@
  * The Utah teapot (src/render/teapotModel.ts, in a chunk of its own),
  * registered with the core's models when it has come and been built.
  */
-import { modelReady, registerModel } from '../core/models';
+import { modelReady, registerModel } from '../core/models/models';
 
 type AddOn = typeof import('./teapotModel');
 let addOn: Promise<AddOn> | null = null;

@@ -5,8 +5,8 @@
  * [−1, 1]³, each triangle coloured by the way it faces, as the other models.
  */
 import { TeapotGeometry } from 'three/addons/geometries/TeapotGeometry.js';
-import { MODEL_TITLES, type Model } from '../core/models';
-import { modelFromTriangles } from '../core/modelFromMesh';
+import { MODEL_TITLES, type Model } from '../core/models/models';
+import { modelFromTriangles } from '../core/models/modelFromMesh';
 
 export function teapotModel(): Model {
   const g = new TeapotGeometry(1, 6);

@@ -6,8 +6,8 @@
  * precision and the stripes go (see the depth panel's Δz).
  */
 import { BufferAttribute, BufferGeometry, Color, DoubleSide, Group, Matrix4, Mesh, ShaderMaterial } from 'three';
-import type { Vec3 } from '../core/mat4';
-import { ZFIGHT_SEPARATION } from '../core/depth';
+import type { Vec3 } from '../core/math/mat4';
+import { ZFIGHT_SEPARATION } from '../core/volume/depth';
 
 export const ZFIGHT_FRONT = '#f59e0b';
 export const ZFIGHT_BACK = '#7c3aed';

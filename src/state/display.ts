@@ -6,8 +6,8 @@
  * in src/ui/display.ts.
  */
 import * as v from 'valibot';
-import { SPACES, STAGES, type Space, type Stage } from '../core/spaces';
-import type { Problem } from '../core/validate';
+import { SPACES, STAGES, type Space, type Stage } from '../core/pipeline/spaces';
+import type { Problem } from '../core/pipeline/validate';
 
 /**
  * Panels that can be shown or hidden. `controls` are the controls drawn inside the views (the morph, the clipping

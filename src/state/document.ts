@@ -5,13 +5,13 @@
  * core's checks (`validateParams`) the meaning.
  */
 import * as v from 'valibot';
-import { MODEL_IDS, MODEL_TITLES, modelById, modelReady, vertexCount } from '../core/models';
-import { computePipeline, type Pipeline, type PipelineParams } from '../core/pipeline';
-import { GRAPHICS_APIS } from '../core/conventions';
-import type { Problem } from '../core/validate';
-import { DEFAULT_VERTEX_SHADER } from '../core/vertexShader';
+import { MODEL_IDS, MODEL_TITLES, modelById, modelReady, vertexCount } from '../core/models/models';
+import { computePipeline, type Pipeline, type PipelineParams } from '../core/pipeline/pipeline';
+import { GRAPHICS_APIS } from '../core/pipeline/conventions';
+import type { Problem } from '../core/pipeline/validate';
+import { DEFAULT_VERTEX_SHADER } from '../core/shader/source';
 import { shaderProblem } from './shaderEngine';
-import { trsSteps, type ModelingStep } from '../core/modeling';
+import { trsSteps, type ModelingStep } from '../core/pipeline/modeling';
 
 export const DOCUMENT_VERSION = 1;
 
@@ -54,7 +54,7 @@ export const DocumentSchema = obj({
   model: modelId,
   /** The own steps of the part in hand, `parts[part].modeling`: S₁ · … · Sₖ, in written order. */
   modeling,
-  /** The scene's parts, each in its parent's frame (core/parts.ts checks the tree). */
+  /** The scene's parts, each in its parent's frame (core/parts/parts.ts checks the tree). */
   parts: v.array(
     obj({
       name: v.string((issue) => `must be the part's name, not ${describe(issue.input)}`),
@@ -91,7 +91,7 @@ export const DocumentSchema = obj({
   /** Index of the probed vertex in the model's vertex list. */
   probe: v.pipe(num, v.integer('must be a whole number'), v.minValue(0, 'must be 0 or more')),
   /**
-   * The vertex shader's GLSL source (src/core/vertexShader.ts); null for the
+   * The vertex shader's GLSL source (src/core/shader/source.ts); null for the
    * default, P · V · M · (p, 1), which the matrices draw without running it.
    */
   shader: v.nullable(v.string((issue) => `must be the shader's text or null, not ${describe(issue.input)}`)),

@@ -4,7 +4,7 @@
  * stage stays parametric); one that does not is kept as typed, and the
  * parameters are detached. `toParametric` is the one action back.
  */
-import { fromRows, toRows, type Mat4, type Rows } from '../core/mat4';
+import { fromRows, toRows, type Mat4, type Rows } from '../core/math/mat4';
 import {
   decomposeLookAt,
   decomposeProjection,
@@ -14,13 +14,13 @@ import {
   nearestLookAt,
   nearestProjection,
   nearestTRS,
-} from '../core/decompose';
-import { screenFromNdc } from '../core/viewport';
-import { trsSteps, worldFromObjectSteps } from '../core/modeling';
+} from '../core/math/decompose';
+import { screenFromNdc } from '../core/pipeline/viewport';
+import { trsSteps, worldFromObjectSteps } from '../core/pipeline/modeling';
 import { matrixSteps } from './modelingPatch';
-import type { Problem } from '../core/validate';
+import type { Problem } from '../core/pipeline/validate';
 import type { DocumentState } from './document';
-import { conventionOfParams, selectedFar, viewportFlipsY } from '../core/pipeline';
+import { conventionOfParams, selectedFar, viewportFlipsY } from '../core/pipeline/pipeline';
 
 export type EditableStage = 'modeling' | 'viewing' | 'projection' | 'viewport';
 

@@ -3,7 +3,7 @@
  * are taken (so `__proto__`, `constructor` and typos cannot slip in); lists
  * and nulls replace whole values. Returns the merged copy and the unknown keys.
  */
-import type { Problem } from '../core/validate';
+import type { Problem } from '../core/pipeline/validate';
 
 /** An object of fields as JSON has them: not a list, not null, not an instance of a class. */
 export const isPlainObject = (x: unknown): x is Record<string, unknown> =>

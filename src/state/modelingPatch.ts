@@ -4,8 +4,8 @@
  * `scale` and `matrix`; they mean the five steps T · Rx · Ry · Rz · S, or one
  * typed matrix. A patch that names them is rewritten to name `steps`.
  */
-import type { Rows } from '../core/mat4';
-import { trsOfSteps, trsSteps, type ModelingStep, type TrsParams } from '../core/modeling';
+import type { Rows } from '../core/math/mat4';
+import { trsOfSteps, trsSteps, type ModelingStep, type TrsParams } from '../core/pipeline/modeling';
 import type { DocumentState } from './document';
 import { isPlainObject } from './merge';
 

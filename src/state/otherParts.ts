@@ -3,8 +3,8 @@
  * it (pipelineOfPart) and clipped as the model is: the store's `otherParts`,
  * part of the scenes of parts' chunk (state/partsSupport.ts).
  */
-import { modelById } from '../core/models';
-import { pipelineOfPart } from '../core/pipeline';
+import { modelById } from '../core/models/models';
+import { pipelineOfPart } from '../core/pipeline/pipeline';
 import type { PlaceOthers } from './store';
 
 /**

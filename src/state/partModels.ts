@@ -2,7 +2,7 @@
  * The scenes of parts' own code (state/partsSupport.ts, a chunk of its own),
  * and whether a link needs it before it can be read.
  */
-import { PART_MODELS, type ModelId } from '../core/models';
+import { PART_MODELS, type ModelId } from '../core/models/models';
 
 let loading: Promise<typeof import('./partsSupport')> | null = null;
 

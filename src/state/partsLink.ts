@@ -2,7 +2,7 @@
  * A scene of parts in the link's `parts`, a chunk that comes with the scenes
  * of parts (state/partsSupport.ts installs it with url.ts's `usePartsLink`).
  */
-import { BUILT_IN_MODELS } from '../core/models';
+import { BUILT_IN_MODELS } from '../core/models/models';
 import type { DocumentState } from './document';
 import { linkModel, num, readSteps, writeSteps } from './url';
 

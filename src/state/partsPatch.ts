@@ -1,6 +1,6 @@
 /**
  * The document's parts and its `model` and `modeling`, kept in step. The
- * parts (core/parts.ts) are the truth; `model` and `modeling` are those of
+ * parts (core/parts/parts.ts) are the truth; `model` and `modeling` are those of
  * the part the probe and the editors are on, `parts[part]`, so that a scene
  * of one part reads as it always has and `setState({ model })` or
  * `setState({ modeling: { steps } })` edits the part in hand.

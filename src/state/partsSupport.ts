@@ -4,16 +4,16 @@
  * `parts`, the other parts' placing, the parts' models and the presets. A scene of one part, the scene
  * of every link without `parts`, loads none of it.
  */
-import { PART_MODEL_MAKERS } from '../core/partPresets';
-import { modelReady, PART_MODELS, registerModel } from '../core/models';
-import { usePartsCheck } from '../core/parts';
-import { checkParts } from '../core/partsCheck';
+import { PART_MODEL_MAKERS } from '../core/parts/presets';
+import { modelReady, PART_MODELS, registerModel } from '../core/models/models';
+import { usePartsCheck } from '../core/parts/parts';
+import { checkParts } from '../core/parts/check';
 import { readParts, writeParts } from './partsLink';
 import { usePartsLink } from './url';
 import { placeOtherParts } from './otherParts';
 import { usePlaceOthers } from './store';
 
-export { PART_PRESETS } from '../core/partPresets';
+export { PART_PRESETS } from '../core/parts/presets';
 
 /** Make all of it available (once): the store takes scenes of parts, the link reads and writes them, `modelById('wheel')` works. */
 export function installPartsSupport(): void {

@@ -5,9 +5,9 @@
  * slide deck sets it through `setSession`.
  */
 import * as v from 'valibot';
-import type { Problem } from '../core/validate';
+import type { Problem } from '../core/pipeline/validate';
 import type { Store, StepsView } from './store';
-import { MAX_STEPS } from '../core/modeling';
+import { MAX_STEPS } from '../core/pipeline/modeling';
 
 export interface Session {
   /** s ∈ [0, 1] of the clip view's morph: each point shown at xyz / (1 − s + s·w). */

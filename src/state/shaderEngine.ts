@@ -7,10 +7,10 @@
  * is missing, the engine checks a shader as text only and the matrices draw.
  */
 import type { ReadonlySignal } from '@preact/signals-core';
-import type { Mat4 } from '../core/mat4';
-import type { Model } from '../core/models';
-import type { Pipeline, Trace } from '../core/pipeline';
-import type { ShaderMessage } from '../core/vertexShader';
+import type { Mat4 } from '../core/math/mat4';
+import type { Model } from '../core/models/models';
+import type { Pipeline, Trace } from '../core/pipeline/pipeline';
+import type { ShaderMessage } from '../core/shader/source';
 
 /** The page's matrices, as the shader's uniforms of three.js's names. */
 export interface ShaderUniforms {
@@ -26,7 +26,7 @@ export interface ShaderUniforms {
  * comes with the engine's chunk, not with the first frame.
  */
 export interface ShaderEngine {
-  /** Everything wrong with the source, each on its line, in words (src/core/shaderMessages.ts); empty: it runs. */
+  /** Everything wrong with the source, each on its line, in words (src/core/shader/messages.ts); empty: it runs. */
   messages(source: unknown): ShaderMessage[];
   /**
    * gl_Position of every vertex (xyz after xyz), x y z w each, from the shader
@@ -34,18 +34,18 @@ export interface ShaderEngine {
    * changed. Null when the GPU cannot run it just now (its context is lost).
    */
   run(source: string, vertices: Float64Array, uniforms: ShaderUniforms): Float32Array | null;
-  /** Whether gl_Position (from `run`) is clipFromObject · (p, 1) at every vertex, within the GPU's precision (src/core/shaderOutput.ts). */
+  /** Whether gl_Position (from `run`) is clipFromObject · (p, 1) at every vertex, within the GPU's precision (src/core/shader/output.ts). */
   agrees(clip: Float32Array, model: Model, clipFromObject: Mat4): boolean;
-  /** gl_Position laid out as the drawn geometry's vertices are, no NaN (src/core/shaderOutput.ts, drawnClip). */
+  /** gl_Position laid out as the drawn geometry's vertices are, no NaN (src/core/shader/output.ts, drawnClip). */
   lay(clip: Float32Array, model: Model, perCorner: boolean, out: Float32Array): void;
-  /** Where a view shows each vertex, from gl_Position, for picking (src/core/shaderOutput.ts, shownAt). */
+  /** Where a view shows each vertex, from gl_Position, for picking (src/core/shader/output.ts, shownAt). */
   shown(
     clip: Float32Array,
     pipeline: Pipeline,
     model: Model,
     pointOf: (t: Trace) => readonly [number, number, number] | null,
   ): Float64Array;
-  /** The corners of the box about gl_Position's x, y, z, for framing the clip view (src/core/shaderOutput.ts, clipBox). */
+  /** The corners of the box about gl_Position's x, y, z, for framing the clip view (src/core/shader/output.ts, clipBox). */
   box(clip: Float32Array): [number, number, number, number][];
   /** Why a shader cannot run, in one text (a link's notice, a problem of the document); null: it runs. */
   problem(source: unknown): string | null;

@@ -4,7 +4,7 @@
  * is versioned and read by the same code, parameter by parameter: a corrupt
  * or old entry is ignored (with a notice), never a crash.
  */
-import { MAX_SHADER_BYTES } from '../core/vertexShader';
+import { MAX_SHADER_BYTES } from '../core/shader/source';
 export const STORAGE_KEY = 'pipeline-visualizer:scene';
 
 /** The longest stored query read back: a shader of 16 kB, each byte written as %XX at worst, and the rest of the scene. */

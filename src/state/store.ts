@@ -7,20 +7,20 @@
  * previews many states and `commit()` makes them one step; `cancel()` goes
  * back to where the preview started.
  */
-import type { AnswerDot } from '../core/classAnswers';
-import type { Answer } from '../core/practiceCheck';
+import type { AnswerDot } from '../core/practice/classAnswers';
+import type { Answer } from '../core/practice/check';
 import { batch, computed, signal, type ReadonlySignal, type Signal } from '@preact/signals-core';
-import { modelById, modelReady, registerModel, vertexCount, vertexOf, type Model } from '../core/models';
-import { computePipeline, traceWithClip, type Pipeline, type Trace } from '../core/pipeline';
-import type { Mat4 } from '../core/mat4';
-import { CPU_CLIP_LIMIT, clipMesh, clipMeshAt, type ClippedMesh } from '../core/clipMesh';
+import { modelById, modelReady, registerModel, vertexCount, vertexOf, type Model } from '../core/models/models';
+import { computePipeline, traceWithClip, type Pipeline, type Trace } from '../core/pipeline/pipeline';
+import type { Mat4 } from '../core/math/mat4';
+import { CPU_CLIP_LIMIT, clipMesh, clipMeshAt, type ClippedMesh } from '../core/volume/clipMesh';
 import { shaderEngine } from './shaderEngine';
 import { gestureEnded, gestureStep } from './deferred';
-import type { Problem } from '../core/validate';
+import type { Problem } from '../core/pipeline/validate';
 import { checkDocument, defaultDocument, normalizeDocument, validateDocument, type DocumentState } from './document';
 import { createHistory } from './history';
 import { mergePatch } from './merge';
-import type { StepReading } from '../core/stepReadings';
+import type { StepReading } from '../core/pipeline/stepReadings';
 import { legacyPath, readLegacyModeling } from './modelingPatch';
 import { withPartsInStep } from './partsPatch';
 
@@ -33,7 +33,7 @@ export interface SetOptions {
 
 /**
  * An answer checked in practice, as a slide deck hears it: the set's link, the exercise's place in it and its
- * kind, and the verdict (its message never holds the answer, src/core/practiceCheck.ts).
+ * kind, and the verdict (its message never holds the answer, src/core/practice/check.ts).
  */
 export interface CheckedAnswer {
   link: string;
@@ -41,7 +41,7 @@ export interface CheckedAnswer {
   kind: string;
   correct: boolean;
   message: string;
-  /** The id of the mistake the answer matches (src/core/mistakeRules.ts), or null. */
+  /** The id of the mistake the answer matches (src/core/practice/mistakeRules.ts), or null. */
   mistake: string | null;
   /** This exercise's count of Checks. */
   attempt: number;

@@ -6,12 +6,12 @@
  * Each parameter is read on its own; one that is unknown or invalid is
  * reported by name and the default stands for it. See docs/url.md.
  */
-import type { Problem } from '../core/validate';
-import type { Rows } from '../core/mat4';
-import type { ModelingStep } from '../core/modeling';
+import type { Problem } from '../core/pipeline/validate';
+import type { Rows } from '../core/math/mat4';
+import type { ModelingStep } from '../core/pipeline/modeling';
 import { defaultDocument, LONE_PART_NAME, type DocumentState } from './document';
-import { GRAPHICS_APIS } from '../core/conventions';
-import { BUILT_IN_MODELS } from '../core/models';
+import { GRAPHICS_APIS } from '../core/pipeline/conventions';
+import { BUILT_IN_MODELS } from '../core/models/models';
 
 export const URL_VERSION = 1;
 

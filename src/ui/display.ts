@@ -6,7 +6,7 @@
  * presenter's "one view full size" (`focus`) overrides the views for a moment.
  */
 import { effect, signal, type Signal } from '@preact/signals-core';
-import type { Space } from '../core/spaces';
+import type { Space } from '../core/pipeline/spaces';
 import { gridFor, SIDE_PANELS, type Display, type Panel } from '../state/display';
 
 /** Below this width the views stack in one column and the page scrolls, and the bar has its More menu (a phone). */

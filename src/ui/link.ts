@@ -3,7 +3,7 @@
  * what it could not set, that can be dismissed. Keeping the URL in step
  * with the document afterwards is linkHistory.ts.
  */
-import type { Problem } from '../core/validate';
+import type { Problem } from '../core/pipeline/validate';
 import { createStore } from '../state/store';
 import { applyLink, decodeQuery } from '../state/url';
 import { h } from './dom';

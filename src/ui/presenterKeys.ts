@@ -8,7 +8,7 @@
  * use for them.
  */
 import type { Signal } from '@preact/signals-core';
-import { SPACES, type Space } from '../core/spaces';
+import { SPACES, type Space } from '../core/pipeline/spaces';
 import { h, typedIn } from './dom';
 import { toggleFullscreen } from './presenter';
 

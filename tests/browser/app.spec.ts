@@ -16,7 +16,7 @@ import {
 } from './fixtures';
 import { referenceMatrices, referenceTrace, rows, type StateLike } from './reference';
 import type { Page } from '@playwright/test';
-import { modelById, vertexOf, type ModelId } from '../../src/core/models';
+import { modelById, vertexOf, type ModelId } from '../../src/core/models/models';
 
 const TITLES: Record<string, RegExp> = {
   object: /Object space\s+right-handed/,
@@ -181,7 +181,7 @@ test('setState: a valid patch applies, an invalid one changes nothing and lists 
   expect(good).toEqual({ ok: true });
   await settle(app);
   await expect.poll(() => changes.length).toBe(1);
-  // PIPELINE.md reference values, shown in the strip.
+  // The reference values of docs/pipeline.md, shown in the strip.
   const cells = (
     await app
       .locator('table.matrix[data-matrix="projection"] input.cell')

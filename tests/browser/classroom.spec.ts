@@ -11,8 +11,8 @@ import type { Browser, Page } from '@playwright/test';
 import { test, expect, appIn, ready, settle, shot, qrText } from './fixtures';
 import { freshDir, startProcess } from '../unit/classroomProcess';
 import { referenceTrace, threeWorldOfParts, type PartLike, type StateLike } from './reference';
-import { makeExercise } from '../../src/core/practice';
-import { modelById, vertexOf, type ModelId } from '../../src/core/models';
+import { makeExercise } from '../../src/core/practice/exercise';
+import { modelById, vertexOf, type ModelId } from '../../src/core/models/models';
 
 const CLASS = 'http://127.0.0.1:4176';
 

@@ -1,6 +1,6 @@
 import { test, expect, settle, view, shot, parseShown } from './fixtures';
 import { referenceTrace, type StateLike, trsOf } from './reference';
-import { modelById, vertexOf, type ModelId } from '../../src/core/models';
+import { modelById, vertexOf, type ModelId } from '../../src/core/models/models';
 import type { Page } from '@playwright/test';
 
 const cell = (page: Page, matrix: string, row: number, col: number) =>

@@ -15,7 +15,7 @@ import {
   settle,
   clickWindowPixel,
 } from './fixtures';
-import { modelById, vertexOf, type ModelId } from '../../src/core/models';
+import { modelById, vertexOf, type ModelId } from '../../src/core/models/models';
 import { referenceMatrices, referenceTrace, rows, threeWorldOfParts, type PartLike, type StateLike } from './reference';
 
 const VIZ = 'http://127.0.0.1:4174/';

@@ -16,7 +16,7 @@ import {
   parseShown,
 } from './fixtures';
 import { referenceTrace, type StateLike } from './reference';
-import { modelById, vertexOf, type ModelId } from '../../src/core/models';
+import { modelById, vertexOf, type ModelId } from '../../src/core/models/models';
 
 test('a lost WebGL context: a notice while it lasts, the edits still work, and everything is drawn again with the state intact', async ({
   app,

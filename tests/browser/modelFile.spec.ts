@@ -8,7 +8,7 @@ import type { Page } from '@playwright/test';
 import { test, expect, settle, view, shot, SPACES, writeTeapotObj } from './fixtures';
 import { drawnWhereItBelongs } from './placement';
 import { fittedByHand } from './reference';
-import { FACE_COLORS } from '../../src/core/models';
+import { FACE_COLORS } from '../../src/core/models/models';
 
 const FIX = 'tests/fixtures';
 const status = (page: Page) => page.locator('.model-file-status');
@@ -16,7 +16,7 @@ const status = (page: Page) => page.locator('.model-file-status');
 for (const name of ['tetrahedron.obj', 'tetrahedron.stl', 'tetrahedron.gltf', 'tetrahedron.glb']) {
   test(`open ${name} with the file picker: it is fitted, said, and shown in all six views`, async ({ app }) => {
     // Read in a worker, so that a large file does not freeze the page.
-    const worker = app.waitForEvent('worker', (w) => /modelFileWorker/.test(w.url()));
+    const worker = app.waitForEvent('worker', (w) => /modelFile\/worker\.ts|\/worker-[\w-]+\.js$/.test(w.url()));
     await app.locator('#model-file').setInputFiles(`${FIX}/${name}`);
     await worker;
     await expect(status(app)).toContainText(`“${name}”:`);

@@ -5,7 +5,7 @@
 import type { Page } from '@playwright/test';
 import { test, expect, settle, view, shot, pixelStats, findColor, SPACES } from './fixtures';
 import { drawnWhereItBelongs, type Box, type Colours } from './placement';
-import { FACE_COLORS, modelById, vertexCount, vertexOf, type ModelId } from '../../src/core/models';
+import { FACE_COLORS, modelById, vertexCount, vertexOf, type ModelId } from '../../src/core/models/models';
 
 /** A model's bounding box in object space: from its vertices; the teapot (made by the page) is fitted to [−1, 1]³ (src/render/teapotModel.ts). */
 function boundsOf(id: ModelId): Box {
@@ -21,7 +21,7 @@ function boundsOf(id: ModelId): Box {
   return { lo, hi };
 }
 
-/** The colours of a built-in model's faces (src/core/models.ts; the points' dots, src/render/primitives.ts). */
+/** The colours of a built-in model's faces (src/core/models/models.ts; the points' dots, src/render/primitives.ts). */
 function coloursOf(id: ModelId): Colours {
   if (id === 'points') return { flat: [[0.12, 0.3, 0.85]], dots: true };
   if (id === 'plane') return { flat: [[1, 1, 1]], checker: true };

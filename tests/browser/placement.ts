@@ -15,7 +15,7 @@ export interface Box {
   hi: number[];
 }
 /**
- * The colours a model's faces are given (src/core/models.ts, src/render/primitives.ts): `flat` colours (r, g, b in
+ * The colours a model's faces are given (src/core/models/models.ts, src/render/primitives.ts): `flat` colours (r, g, b in
  * [0, 1]); or, with `shell`, smooth ones c = 0.5 + 0.45 n for unit vectors n (the large mesh's, by position);
  * `checker`: times 0.92 and 0.3 (the checker texture); `dots`: drawn as 9 px dots.
  */

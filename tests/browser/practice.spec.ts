@@ -8,8 +8,8 @@
 import AxeBuilder from '@axe-core/playwright';
 import { test, expect, ready, settle, shot, pixelStats, writeTeapotObj, appIn, clickWindowPixel } from './fixtures';
 import { askedIn, fittedByHand, referenceMatrices, referenceTrace, rows, type StateLike } from './reference';
-import { modelById, vertexOf, type ModelId } from '../../src/core/models';
-import { makeExercise } from '../../src/core/practice';
+import { modelById, vertexOf, type ModelId } from '../../src/core/models/models';
+import { makeExercise } from '../../src/core/practice/exercise';
 
 const SET = 'set:compute,clipped,matrix:3:2:4242';
 

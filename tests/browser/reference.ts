@@ -7,7 +7,7 @@ import { Matrix4, Object3D } from 'three';
 
 const DEG = Math.PI / 180;
 
-/** A modeling step as the document holds it (src/core/modeling.ts), read here without the app's code. */
+/** A modeling step as the document holds it (src/core/pipeline/modeling.ts), read here without the app's code. */
 export type StepLike =
   | { kind: 'translate' | 'scale'; by: readonly number[]; on?: boolean }
   | { kind: 'rotate'; axis: 'x' | 'y' | 'z' | readonly number[]; deg: number; on?: boolean }
@@ -208,7 +208,7 @@ export function pointThroughSteps(steps: readonly StepLike[], p: readonly number
   ).slice(0, 3);
 }
 
-/** A part as the document holds it (src/core/parts.ts), read here without the app's code. */
+/** A part as the document holds it (src/core/parts/parts.ts), read here without the app's code. */
 export interface PartLike {
   name: string;
   model: string;

@@ -18,7 +18,7 @@ import { test, expect, ready, settle, frames, shot, findColor, qrText } from './
 import { freshDir, startProcess, type ServerProcess } from '../unit/classroomProcess';
 import { makeSecondDevice, type SecondDevice } from './secondDevice';
 import { referenceTrace, type StateLike } from './reference';
-import { modelById, vertexOf, type ModelId } from '../../src/core/models';
+import { modelById, vertexOf, type ModelId } from '../../src/core/models/models';
 import config from '../../playwright.config';
 
 test.describe.configure({ mode: 'serial' });

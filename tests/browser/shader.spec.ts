@@ -9,7 +9,7 @@ import type { Page } from '@playwright/test';
 import { expect, pageMapOf, pngDiff, probeTable, ready, settle, shot, surface, test, watchedTest } from './fixtures';
 import { referenceMatrices, referenceWindowOf, type StateLike } from './reference';
 import { screenPixelsInBounds } from './placement';
-import { modelById, vertexOf } from '../../src/core/models';
+import { modelById, vertexOf } from '../../src/core/models/models';
 
 const HEAD =
   '#version 300 es\nuniform mat4 modelMatrix, viewMatrix, projectionMatrix;\nin vec3 position;\n\nvoid main() {\n';

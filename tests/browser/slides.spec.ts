@@ -6,7 +6,7 @@
 import type { Frame, Page } from '@playwright/test';
 import { expect, watchedTest as test } from './fixtures';
 import { referenceTrace, type StateLike } from './reference';
-import { modelById, vertexOf, type ModelId } from '../../src/core/models';
+import { modelById, vertexOf, type ModelId } from '../../src/core/models/models';
 
 const VIZ = 'http://127.0.0.1:4174/';
 type RevealLike = { next(): void; slide(h: number, v?: number): void; getIndices(): { h: number; v: number } };

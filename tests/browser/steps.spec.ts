@@ -28,7 +28,7 @@ async function expectProbeWorld(app: Page, object: number[], want?: number[]): P
   for (let i = 0; i < 3; i++) expect(Math.abs(shown[i]! - ref[i]!), `world ${'xyz'[i]}`).toBeLessThan(5e-4);
 }
 
-// The cube's vertex 7 is (1, 1, 1) (src/core/models.ts: x by bit 0, y by bit 1, z by bit 2).
+// The cube's vertex 7 is (1, 1, 1) (src/core/models/models.ts: x by bit 0, y by bit 1, z by bit 2).
 const V7 = [1, 1, 1];
 
 test('reorder the steps by keyboard and by drag: the model moves, the probe follows gl-matrix, the move is announced', async ({

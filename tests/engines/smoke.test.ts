@@ -7,7 +7,7 @@
  * process; the teacher a Node client) and a pause holds the page.
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { modelById, vertexOf, type ModelId } from '../../src/core/models';
+import { modelById, vertexOf, type ModelId } from '../../src/core/models/models';
 import { askedIn, referenceTrace, type StateLike } from '../browser/reference';
 import { type Engine, firefox, serveDist, webkit } from './harness';
 import { freshDir, startProcess, type ServerProcess } from '../unit/classroomProcess';

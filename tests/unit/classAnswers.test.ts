@@ -1,5 +1,5 @@
 /**
- * The class's answers to a question (src/core/classAnswers.ts): judged as a
+ * The class's answers to a question (src/core/practice/classAnswers.ts): judged as a
  * student's own page judges them, and shown without giving the answer away
  * until it is revealed. Expected values are worked by hand.
  */
@@ -14,8 +14,8 @@ import {
   pictureOf,
   shownAnswers,
   type ClassAnswer,
-} from '../../src/core/classAnswers';
-import { makeExercise } from '../../src/core/practice';
+} from '../../src/core/practice/classAnswers';
+import { makeExercise } from '../../src/core/practice/exercise';
 
 const at = Date.UTC(2026, 11, 17, 10, 0, 0);
 const answer = (from: string, nickname: string, a: ClassAnswer['answer']): ClassAnswer => ({

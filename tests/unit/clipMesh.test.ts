@@ -1,13 +1,13 @@
 /**
- * A whole model clipped (core/clipMesh.ts), worked by hand: which triangles are kept whole, cut or dropped, the new
+ * A whole model clipped (core/volume/clipMesh.ts), worked by hand: which triangles are kept whole, cut or dropped, the new
  * vertices, the division, and the colours and texture coordinates each kept corner gets.
  */
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { real } from './arbitraries';
 import { vec4 } from 'gl-matrix';
-import { clipCoordinates, clipMeshAt } from '../../src/core/clipMesh';
-import { modelById, type Model } from '../../src/core/models';
+import { clipCoordinates, clipMeshAt } from '../../src/core/volume/clipMesh';
+import { modelById, type Model } from '../../src/core/models/models';
 
 /** Clip coordinates given by hand, x y z w per vertex. */
 const CLIP = [

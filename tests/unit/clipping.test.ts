@@ -2,8 +2,8 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { real } from './arbitraries';
 import { mat4 } from 'gl-matrix';
-import { MIN_W, clipPlanes, clipPolygon, insideAll } from '../../src/core/clipping';
-import type { Vec4 } from '../../src/core/mat4';
+import { MIN_W, clipPlanes, clipPolygon, insideAll } from '../../src/core/volume/clipping';
+import type { Vec4 } from '../../src/core/math/mat4';
 
 const coord = real(-5, 5);
 const vec4 = fc.tuple(coord, coord, coord, real(-2, 5)) as fc.Arbitrary<Vec4>;
@@ -129,9 +129,9 @@ describe('homogeneous clipping (Sutherland–Hodgman)', () => {
   });
 });
 
-import { clipMesh } from '../../src/core/clipMesh';
-import { numberedCube } from '../../src/core/models';
-import { computePipeline } from '../../src/core/pipeline';
+import { clipMesh } from '../../src/core/volume/clipMesh';
+import { numberedCube } from '../../src/core/models/models';
+import { computePipeline } from '../../src/core/pipeline/pipeline';
 import { defaultDocument } from '../../src/state/document';
 
 describe('clipping a whole model', () => {
@@ -157,7 +157,7 @@ describe('clipping a whole model', () => {
   });
 });
 
-import { checkerPlane, modelById } from '../../src/core/models';
+import { checkerPlane, modelById } from '../../src/core/models/models';
 import { trsModeling } from './helpers';
 
 describe('clipping a whole model: attributes and the quick paths', () => {

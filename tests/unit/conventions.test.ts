@@ -8,11 +8,11 @@ import fc from 'fast-check';
 import { real } from './arbitraries';
 import { mat4, vec4 } from 'gl-matrix';
 import { Matrix4, WebGLCoordinateSystem, WebGPUCoordinateSystem } from 'three';
-import { computePipeline, trace, type PipelineParams } from '../../src/core/pipeline';
-import { API_INFO, GRAPHICS_APIS, type GraphicsApi } from '../../src/core/conventions';
-import { glClipFromClip } from '../../src/core/projection';
-import { decomposeProjection, decomposeViewport } from '../../src/core/decompose';
-import { multiply } from '../../src/core/mat4';
+import { computePipeline, trace, type PipelineParams } from '../../src/core/pipeline/pipeline';
+import { API_INFO, GRAPHICS_APIS, type GraphicsApi } from '../../src/core/pipeline/conventions';
+import { glClipFromClip } from '../../src/core/pipeline/projection';
+import { decomposeProjection, decomposeViewport } from '../../src/core/math/decompose';
+import { multiply } from '../../src/core/math/mat4';
 import { defaultDocument } from '../../src/state/document';
 import { expectClose, out16 } from './helpers';
 

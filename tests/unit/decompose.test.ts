@@ -3,8 +3,8 @@ import fc from 'fast-check';
 import { real } from './arbitraries';
 import { mat4 } from 'gl-matrix';
 import { Euler, Matrix4, Quaternion, Vector3, WebGPUCoordinateSystem } from 'three';
-import { fromRows, toRows } from '../../src/core/mat4';
-import { classify } from '../../src/core/classify';
+import { fromRows, toRows } from '../../src/core/math/mat4';
+import { classify } from '../../src/core/math/classify';
 import {
   decomposeLookAt,
   decomposeProjection,
@@ -12,8 +12,8 @@ import {
   decomposeViewport,
   nearestLookAt,
   nearestTRS,
-} from '../../src/core/decompose';
-import { withDepthConvention } from '../../src/core/projection';
+} from '../../src/core/math/decompose';
+import { withDepthConvention } from '../../src/core/pipeline/projection';
 import { expectClose, out16 } from './helpers';
 
 const DEG = Math.PI / 180;

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { computePipeline, type PipelineParams } from '../../src/core/pipeline';
-import { depthAt, depthCurve, depthResolution, viewDepthExtent } from '../../src/core/depth';
+import { computePipeline, type PipelineParams } from '../../src/core/pipeline/pipeline';
+import { depthAt, depthCurve, depthResolution, viewDepthExtent } from '../../src/core/volume/depth';
 import { defaultDocument } from '../../src/state/document';
 
 function pipelineWith(

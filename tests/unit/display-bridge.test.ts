@@ -14,7 +14,7 @@ import { decodeQuery } from '../../src/state/url';
 import { createStore } from '../../src/state/store';
 import { createPipelineApi } from '../../src/api/pipelineApi';
 import { handleRequest, parseAllow } from '../../src/api/bridge';
-import { SPACES } from '../../src/core/spaces';
+import { SPACES } from '../../src/core/pipeline/spaces';
 import { loadPartsSupport } from '../../src/state/partModels';
 import { setSession } from '../../src/state/session';
 

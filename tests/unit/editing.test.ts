@@ -4,7 +4,7 @@ import { createHistory } from '../../src/state/history';
 import { createStore } from '../../src/state/store';
 import { patchForMatrix, toParametric } from '../../src/state/editing';
 import { defaultDocument } from '../../src/state/document';
-import type { Rows } from '../../src/core/mat4';
+import type { Rows } from '../../src/core/math/mat4';
 import { trsOf } from './helpers';
 
 const DEG = Math.PI / 180;

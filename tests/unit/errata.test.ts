@@ -6,8 +6,8 @@ import {
   handoutPerspective,
   handoutProductArray,
   viewportOfClip,
-} from '../../src/core/errata';
-import { fromRows } from '../../src/core/mat4';
+} from '../../src/core/pipeline/errata';
+import { fromRows } from '../../src/core/math/mat4';
 
 const DEG = Math.PI / 180;
 const rowsOf = (m: ArrayLike<number>) => [0, 1, 2, 3].map((i) => [0, 1, 2, 3].map((j) => m[4 * j + i] as number));

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { Matrix4 } from 'three';
-import { fromRows } from '../../src/core/mat4';
-import { exportMatrix } from '../../src/core/export';
+import { fromRows } from '../../src/core/math/mat4';
+import { exportMatrix } from '../../src/core/math/export';
 
 const M = fromRows([
   [1, 2, 3, 4],

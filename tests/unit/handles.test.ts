@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { applyHandle, dragHit, handlesOf } from '../../src/core/handles';
-import type { ProjectionParams } from '../../src/core/projection';
+import { applyHandle, dragHit, handlesOf } from '../../src/core/volume/handles';
+import type { ProjectionParams } from '../../src/core/pipeline/projection';
 
 const persp: ProjectionParams = { kind: 'perspective', perspective: { fovyDeg: 60, aspect: 1.5, near: 1, far: 10 } };
 const ortho: ProjectionParams = {

@@ -1,13 +1,13 @@
 /**
  * The page's side of a class in a room: where students join when the
  * teacher's page is on this computer (src/ui/classroom/joinAddress.ts), and
- * the one answer the teacher shows (src/core/classAnswers.ts: its words, its
+ * the one answer the teacher shows (src/core/practice/classAnswers.ts: its words, its
  * dot, the entries' opaque ids). Expected values are written out by hand.
  */
 import { describe, expect, it } from 'vitest';
 import { addressesOf, joinLink, joinPageOf, onLoopback } from '../../src/ui/classroom/joinAddress';
-import { answerId, answerInWords, judgeAnswers, pictureOf, shownDots } from '../../src/core/classAnswers';
-import { makeExercise } from '../../src/core/practice';
+import { answerId, answerInWords, judgeAnswers, pictureOf, shownDots } from '../../src/core/practice/classAnswers';
+import { makeExercise } from '../../src/core/practice/exercise';
 
 describe('where students join', () => {
   it('a page on 127.0.0.1, localhost or [::1] is on loopback; a real host name or a network address is not', () => {

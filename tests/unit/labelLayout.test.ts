@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { real } from './arbitraries';
-import { LABEL_GAP, TICK_GAP, layoutLabels, overlaps, type Box, type LabelItem } from '../../src/core/labelLayout';
+import { LABEL_GAP, TICK_GAP, layoutLabels, overlaps, type Box, type LabelItem } from '../../src/core/math/labelLayout';
 
 const BOUNDS: Box = { left: 0, top: 0, right: 300, bottom: 200 };
 const item = (x: number, y: number, priority = 1, more: Partial<LabelItem> = {}): LabelItem => ({

@@ -9,7 +9,7 @@ import {
   isFiniteMatrix,
   product,
   toRows,
-} from '../../src/core/mat4';
+} from '../../src/core/math/mat4';
 
 /** A matrix with one entry (column-major index k) set to v, the identity elsewhere. */
 const withEntry = (k: number, v: number) => {

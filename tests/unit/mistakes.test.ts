@@ -1,5 +1,5 @@
 /**
- * The library of mistakes (src/core/mistakes.ts): the answer each mistake
+ * The library of mistakes (src/core/practice/mistakes.ts): the answer each mistake
  * gives is checked against gl-matrix (mat4.perspectiveNO / perspectiveZO /
  * ortho / lookAt / invert / transpose) or a hand calculation on a scene
  * written out here, never against the code under test; the diagnosis names
@@ -11,12 +11,12 @@ import { loadPartsSupport } from '../../src/state/partModels';
 import fc from 'fast-check';
 import { real } from './arbitraries';
 import { mat4, vec4 } from 'gl-matrix';
-import { computePipeline, trace, type PipelineParams } from '../../src/core/pipeline';
-import { MISTAKE_IDS, type MistakeId } from '../../src/core/mistakeRules';
-import { diagnose, mistakeMessage, mistakenAnswers, type Asked } from '../../src/core/mistakes';
-import { makeExercise, type Exercise } from '../../src/core/practice';
-import { practicePipeline } from '../../src/core/practiceScene';
-import { checkAnswer } from '../../src/core/practiceCheck';
+import { computePipeline, trace, type PipelineParams } from '../../src/core/pipeline/pipeline';
+import { MISTAKE_IDS, type MistakeId } from '../../src/core/practice/mistakeRules';
+import { diagnose, mistakeMessage, mistakenAnswers, type Asked } from '../../src/core/practice/mistakes';
+import { makeExercise, type Exercise } from '../../src/core/practice/exercise';
+import { practicePipeline } from '../../src/core/practice/scene';
+import { checkAnswer } from '../../src/core/practice/check';
 import { out16, trsModeling } from './helpers';
 
 // (A scene of more than one part is taken once the scenes of parts' code has loaded, as the page loads it.)

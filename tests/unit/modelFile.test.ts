@@ -5,8 +5,8 @@
  */
 import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
-import { readModelFile } from '../../src/render/modelFile';
-import { FILE_LIMITS } from '../../src/render/modelFileLimits';
+import { readModelFile } from '../../src/render/modelFile/read';
+import { FILE_LIMITS } from '../../src/render/modelFile/limits';
 
 const fixture = (name: string) => {
   const b = readFileSync(`tests/fixtures/${name}`);
@@ -93,7 +93,7 @@ describe('model files', () => {
 });
 
 import fc from 'fast-check';
-import { mergeEqualPositions } from '../../src/core/modelFromMesh';
+import { mergeEqualPositions } from '../../src/core/models/modelFromMesh';
 
 describe('one vertex per distinct position (STL and OBJ list every corner on its own)', () => {
   it('two triangles with their six corners listed apart share two vertices (by hand)', () => {
@@ -140,7 +140,7 @@ describe('one vertex per distinct position (STL and OBJ list every corner on its
 });
 
 import { createRequire } from 'node:module';
-import { parseObjIndexed } from '../../src/core/objMesh';
+import { parseObjIndexed } from '../../src/core/models/objMesh';
 
 describe('an OBJ keeps the vertex numbers of its file', () => {
   /** The teapot package's mesh (792 positions, 529 of them distinct) written as an OBJ: v lines in order, f lines 1-based. */

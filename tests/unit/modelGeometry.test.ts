@@ -7,7 +7,7 @@ import { describe, expect, it } from 'vitest';
 import { BufferGeometry } from 'three';
 import { cornersOf, useCorners } from '../../src/render/modelCorners';
 import { modelGeometry } from '../../src/render/primitives';
-import { checkerPlane, largeMesh, letterF, type Model } from '../../src/core/models';
+import { checkerPlane, largeMesh, letterF, type Model } from '../../src/core/models/models';
 
 // Two triangles sharing the edge 1–2 of the square (0,0,0) (2,0,0) (0,1,0) (2,1,0), red and green, with texture coordinates.
 const square: Model = {

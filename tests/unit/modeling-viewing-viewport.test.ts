@@ -3,10 +3,21 @@ import fc from 'fast-check';
 import { real } from './arbitraries';
 import { mat4, vec3 } from 'gl-matrix';
 import { Euler, Matrix4, PerspectiveCamera, Quaternion, Vector3 } from 'three';
-import { fromRows, toRows, transform } from '../../src/core/mat4';
-import { rotationX, rotationY, rotationZ, worldFromObjectSteps, worldFromObjectTRS } from '../../src/core/modeling';
-import { cameraAxesLookAt, viewFromWorldLookAt, viewFromWorldRT, worldFromViewRT } from '../../src/core/viewing';
-import { screenFromNdc } from '../../src/core/viewport';
+import { fromRows, toRows, transform } from '../../src/core/math/mat4';
+import {
+  rotationX,
+  rotationY,
+  rotationZ,
+  worldFromObjectSteps,
+  worldFromObjectTRS,
+} from '../../src/core/pipeline/modeling';
+import {
+  cameraAxesLookAt,
+  viewFromWorldLookAt,
+  viewFromWorldRT,
+  worldFromViewRT,
+} from '../../src/core/pipeline/viewing';
+import { screenFromNdc } from '../../src/core/pipeline/viewport';
 import { expectClose, expectRows, out16 } from './helpers';
 
 const DEG = Math.PI / 180;

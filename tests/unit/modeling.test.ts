@@ -1,5 +1,5 @@
 /**
- * The modeling stage's own pieces (core/modeling.ts), by hand and by gl-matrix: the axes of a rotation step, a
+ * The modeling stage's own pieces (core/pipeline/modeling.ts), by hand and by gl-matrix: the axes of a rotation step, a
  * rotation about a named axis, and when a list of steps is the five of the t / rotation / s fields.
  */
 import { describe, expect, it } from 'vitest';
@@ -11,8 +11,8 @@ import {
   trsSteps,
   worldFromObjectTRS,
   type ModelingStep,
-} from '../../src/core/modeling';
-import { transform } from '../../src/core/mat4';
+} from '../../src/core/pipeline/modeling';
+import { transform } from '../../src/core/math/mat4';
 import { expectClose, out16 } from './helpers';
 
 const DEG = Math.PI / 180;

@@ -3,7 +3,7 @@ import fc from 'fast-check';
 import { real } from './arbitraries';
 import { mat4, vec3 } from 'gl-matrix';
 import { Euler, Matrix4, Quaternion, Vector3 } from 'three';
-import { worldFromObjectSteps, type ModelingStep } from '../../src/core/modeling';
+import { worldFromObjectSteps, type ModelingStep } from '../../src/core/pipeline/modeling';
 import {
   STEP_PRESETS,
   axisAngleOf,
@@ -12,9 +12,9 @@ import {
   partialProducts,
   shownPartials,
   stepsAt,
-} from '../../src/core/stepReadings';
-import { transform } from '../../src/core/mat4';
-import { validateSteps, type Problem } from '../../src/core/validate';
+} from '../../src/core/pipeline/stepReadings';
+import { transform } from '../../src/core/math/mat4';
+import { validateSteps, type Problem } from '../../src/core/pipeline/validate';
 import { createStore } from '../../src/state/store';
 import { applyLink, decodeQuery, encodeQuery, readSteps, writeSteps } from '../../src/state/url';
 import { expectClose, out16 } from './helpers';

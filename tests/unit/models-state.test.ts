@@ -1,11 +1,11 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { letterF, numberedCube, vertexCount, vertexOf, type Model } from '../../src/core/models';
+import { letterF, numberedCube, vertexCount, vertexOf, type Model } from '../../src/core/models/models';
 import { defaultDocument, validateDocument } from '../../src/state/document';
 import { mergePatch } from '../../src/state/merge';
 import { createStore } from '../../src/state/store';
 import { createPipelineApi } from '../../src/api/pipelineApi';
-import { SPACES } from '../../src/core/spaces';
+import { SPACES } from '../../src/core/pipeline/spaces';
 import { signal } from '@preact/signals-core';
 import { defaultDisplay } from '../../src/state/display';
 import { formatNumber } from '../../src/ui/format';

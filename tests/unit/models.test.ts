@@ -10,8 +10,8 @@ import {
   vertexCount,
   vertexOf,
   type Model,
-} from '../../src/core/models';
-import { modelFromTriangles } from '../../src/core/modelFromMesh';
+} from '../../src/core/models/models';
+import { modelFromTriangles } from '../../src/core/models/modelFromMesh';
 
 /** Signed volume of a closed mesh (divergence theorem): positive when its triangles turn counter-clockwise seen from outside. */
 function signedVolume(m: Model): number {

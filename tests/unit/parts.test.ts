@@ -1,13 +1,13 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { mat4, vec4 } from 'gl-matrix';
-import { worldFromEachPart, MAX_PARTS, type Part } from '../../src/core/parts';
-import { checkParts } from '../../src/core/partsCheck';
-import { computePipeline, pipelineOfPart } from '../../src/core/pipeline';
-import type { ModelingStep } from '../../src/core/modeling';
-import type { Problem } from '../../src/core/validate';
-import { PART_PRESETS } from '../../src/core/partPresets';
-import { freshName, subtreeOf, treeOrder, withoutSubtree } from '../../src/core/partTree';
+import { worldFromEachPart, MAX_PARTS, type Part } from '../../src/core/parts/parts';
+import { checkParts } from '../../src/core/parts/check';
+import { computePipeline, pipelineOfPart } from '../../src/core/pipeline/pipeline';
+import type { ModelingStep } from '../../src/core/pipeline/modeling';
+import type { Problem } from '../../src/core/pipeline/validate';
+import { PART_PRESETS } from '../../src/core/parts/presets';
+import { freshName, subtreeOf, treeOrder, withoutSubtree } from '../../src/core/parts/tree';
 import { defaultDocument } from '../../src/state/document';
 import { createStore } from '../../src/state/store';
 import { decodeQuery, encodeQuery, applyLink } from '../../src/state/url';
@@ -15,10 +15,10 @@ import { readParts, writeParts } from '../../src/state/partsLink';
 import { loadPartsSupport } from '../../src/state/partModels';
 import { glMatrixProduct, threeWorldOfParts } from '../browser/reference';
 import { expectClose } from './helpers';
-import { makeExercise } from '../../src/core/practice';
-import { checkAnswer } from '../../src/core/practiceCheck';
-import { LEVELS } from '../../src/core/practiceScene';
-import { modelById, vertexOf, type ModelId } from '../../src/core/models';
+import { makeExercise } from '../../src/core/practice/exercise';
+import { checkAnswer } from '../../src/core/practice/check';
+import { LEVELS } from '../../src/core/practice/scene';
+import { modelById, vertexOf, type ModelId } from '../../src/core/models/models';
 
 beforeAll(() => loadPartsSupport());
 

@@ -9,9 +9,10 @@ import fc from 'fast-check';
 import { real } from './arbitraries';
 import { BufferAttribute, BufferGeometry, Matrix4, PerspectiveCamera, Vector4 } from 'three';
 import { MeshBVH } from 'three-mesh-bvh';
-import { largeMesh, sphere, uvSphere, type Model } from '../../src/core/models';
+import { largeMesh, sphere, uvSphere, type Model } from '../../src/core/models/models';
 import { PICK_INDEX_MIN_TRIANGLES } from '../../src/render/pickIndexLoad';
-import { pickIndexOf, pickThroughIndex, type ScreenProjector } from '../../src/render/pickIndex';
+import { pickIndexOf, pickThroughIndex } from '../../src/render/pickIndex';
+import type { ScreenProjector } from '../../src/render/pickIndexLoad';
 
 const W = 640,
   H = 480;

@@ -2,10 +2,10 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { real } from './arbitraries';
 import { Euler, Matrix4, PerspectiveCamera, Quaternion, Vector3, Vector4 } from 'three';
-import { isFiniteMatrix } from '../../src/core/mat4';
-import { computePipeline, trace, type Pipeline, type PipelineParams } from '../../src/core/pipeline';
-import { clipVolumeCorners, unprojectedCorners } from '../../src/core/volume';
-import { ndcFromClip } from '../../src/core/division';
+import { isFiniteMatrix } from '../../src/core/math/mat4';
+import { computePipeline, trace, type Pipeline, type PipelineParams } from '../../src/core/pipeline/pipeline';
+import { clipVolumeCorners, unprojectedCorners } from '../../src/core/volume/volume';
+import { ndcFromClip } from '../../src/core/pipeline/division';
 import { trsModeling, trsOf } from './helpers';
 
 type V3 = [number, number, number];

@@ -1,5 +1,5 @@
 /**
- * Practice exercises (src/core/practice.ts) against references that do not
+ * Practice exercises (src/core/practice/exercise.ts) against references that do not
  * use the code under test: three.js for M_object→world and the camera,
  * gl-matrix (and three.js for an asymmetric ZO frustum) for M_projection,
  * the viewport and the division by hand, and the view volume's faces found
@@ -9,8 +9,8 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { mat4, vec4 } from 'gl-matrix';
 import { Matrix4, Object3D, PerspectiveCamera, WebGPUCoordinateSystem } from 'three';
-import { API_INFO } from '../../src/core/conventions';
-import { modelById, registerModel, vertexCount, vertexOf } from '../../src/core/models';
+import { API_INFO } from '../../src/core/pipeline/conventions';
+import { modelById, registerModel, vertexCount, vertexOf } from '../../src/core/models/models';
 import {
   LEVELS,
   PRACTICE_MODELS,
@@ -18,8 +18,8 @@ import {
   practiceScene,
   type Level,
   type PracticeScene,
-} from '../../src/core/practiceScene';
-import { MAX_SET, encodePractice, exercisesOf, parsePractice } from '../../src/core/practiceSet';
+} from '../../src/core/practice/scene';
+import { MAX_SET, encodePractice, exercisesOf, parsePractice } from '../../src/core/practice/set';
 import {
   MIN_IMAGE_DIFFERENCE_PX,
   PRACTICE_KINDS,
@@ -27,9 +27,9 @@ import {
   outsidePlanes,
   type PlaneName,
   EYE_MARGIN,
-} from '../../src/core/practice';
-import { checkAnswer, checkNumbers, answerParts } from '../../src/core/practiceCheck';
-import { MIN_WRONG_PX } from '../../src/core/practiceRepair';
+} from '../../src/core/practice/exercise';
+import { checkAnswer, checkNumbers, answerParts } from '../../src/core/practice/check';
+import { MIN_WRONG_PX } from '../../src/core/practice/repair';
 import { out16, trsOf } from './helpers';
 
 type V3 = [number, number, number];

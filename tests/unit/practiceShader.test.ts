@@ -6,13 +6,13 @@
  */
 import { describe, expect, it } from 'vitest';
 import { mat4, vec4 } from 'gl-matrix';
-import { makeExercise, PRACTICE_KINDS } from '../../src/core/practice';
-import { checkAnswer } from '../../src/core/practiceCheck';
-import { practicePipeline } from '../../src/core/practiceScene';
-import { SHADER_FIX_MISTAKES } from '../../src/core/practiceShader';
-import { SHADER_PRESETS } from '../../src/core/shaderPresets';
-import { modelById, vertexCount, vertexOf } from '../../src/core/models';
-import { parsePractice } from '../../src/core/practiceSet';
+import { makeExercise, PRACTICE_KINDS } from '../../src/core/practice/exercise';
+import { checkAnswer } from '../../src/core/practice/check';
+import { practicePipeline } from '../../src/core/practice/scene';
+import { SHADER_FIX_MISTAKES } from '../../src/core/practice/shaderFix';
+import { SHADER_PRESETS } from '../../src/core/shader/presets';
+import { modelById, vertexCount, vertexOf } from '../../src/core/models/models';
+import { parsePractice } from '../../src/core/practice/set';
 
 type Formula = (M: mat4, V: mat4, P: mat4, p: number[]) => number[];
 const mul = (...ms: mat4[]) => ms.reduce((a, b) => mat4.multiply(mat4.create(), a, b));

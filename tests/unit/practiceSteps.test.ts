@@ -1,9 +1,9 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { LEVELS } from '../../src/core/practiceScene';
-import { makeExercise } from '../../src/core/practice';
-import { checkAnswer } from '../../src/core/practiceCheck';
-import { vertexOf, modelById } from '../../src/core/models';
+import { LEVELS } from '../../src/core/practice/scene';
+import { makeExercise } from '../../src/core/practice/exercise';
+import { checkAnswer } from '../../src/core/practice/check';
+import { vertexOf, modelById } from '../../src/core/models/models';
 import { glMatrixProduct, pointThroughSteps } from '../browser/reference';
 
 const seeds = fc.integer({ min: 0, max: 4294967295 });

@@ -3,7 +3,7 @@ import fc from 'fast-check';
 import { real } from './arbitraries';
 import { mat4 } from 'gl-matrix';
 import { Matrix4, PerspectiveCamera, WebGLCoordinateSystem, WebGPUCoordinateSystem } from 'three';
-import { invert, multiply, toRows, transform, identity } from '../../src/core/mat4';
+import { invert, multiply, toRows, transform, identity } from '../../src/core/math/mat4';
 import {
   frustumNO,
   frustumZO,
@@ -14,7 +14,7 @@ import {
   perspectiveZO,
   withDepthConvention,
   type FrustumBounds,
-} from '../../src/core/projection';
+} from '../../src/core/pipeline/projection';
 import { expectClose, expectRows, out16 } from './helpers';
 
 const DEG = Math.PI / 180;
@@ -42,8 +42,8 @@ const boundsArb = fc
   .filter((b) => b.far > b.near * 1.01);
 
 describe('perspective projection', () => {
-  it('matches the reference values of PIPELINE.md (θ_fovy 60°, a 1.5, n 0.5, f 20, OpenGL depth)', () => {
-    // Values from PIPELINE.md, themselves checked against gl-matrix and three.js.
+  it('matches the reference values of docs/pipeline.md (θ_fovy 60°, a 1.5, n 0.5, f 20, OpenGL depth)', () => {
+    // Values from docs/pipeline.md, themselves checked against gl-matrix and three.js.
     expectRows(toRows(perspectiveNO(ref)), [
       [1.1547, 0, 0, 0],
       [0, 1.7321, 0, 0],
@@ -180,7 +180,7 @@ describe('general frustum', () => {
 });
 
 describe('orthographic projection', () => {
-  it('matches the reference values of PIPELINE.md (l −2, r 3, b −1, t 2, n 0.5, f 20)', () => {
+  it('matches the reference values of docs/pipeline.md (l −2, r 3, b −1, t 2, n 0.5, f 20)', () => {
     expectRows(toRows(orthographicNO(box)), [
       [0.4, 0, 0, -0.2],
       [0, 0.6667, 0, -0.3333],

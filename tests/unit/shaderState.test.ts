@@ -6,16 +6,16 @@
 import { describe, expect, it } from 'vitest';
 import { signal } from '@preact/signals-core';
 import { mat4, vec4 } from 'gl-matrix';
-import { computePipeline, traceWithClip } from '../../src/core/pipeline';
-import { clipMesh, clipMeshAt } from '../../src/core/clipMesh';
-import { workedSteps } from '../../src/core/worked';
-import { modelById } from '../../src/core/models';
+import { computePipeline, traceWithClip } from '../../src/core/pipeline/pipeline';
+import { clipMesh, clipMeshAt } from '../../src/core/volume/clipMesh';
+import { workedSteps } from '../../src/core/pipeline/worked';
+import { modelById } from '../../src/core/models/models';
 import { defaultDocument } from '../../src/state/document';
 import { createStore } from '../../src/state/store';
 import { setShaderEngine, type ShaderEngine } from '../../src/state/shaderEngine';
-import { shaderWithBody } from '../../src/core/vertexShader';
-import { messagesOf, messagesText } from '../../src/core/shaderMessages';
-import { clipBox, drawnClip, shownAt } from '../../src/core/shaderOutput';
+import { shaderWithBody } from '../../src/core/shader/source';
+import { messagesOf, messagesText } from '../../src/core/shader/messages';
+import { clipBox, drawnClip, shownAt } from '../../src/core/shader/output';
 
 const pipelineOf = () => {
   const r = computePipeline(defaultDocument());

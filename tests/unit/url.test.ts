@@ -1,4 +1,4 @@
-import { DEFAULT_VERTEX_SHADER, shaderWithBody } from '../../src/core/vertexShader';
+import { DEFAULT_VERTEX_SHADER, shaderWithBody } from '../../src/core/shader/source';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { loadPartsSupport } from '../../src/state/partModels';
 import fc from 'fast-check';

@@ -5,9 +5,14 @@ import fc from 'fast-check';
  * wrote them for these sources: captured once, kept as written.
  */
 import { describe, expect, it } from 'vitest';
-import { DEFAULT_VERTEX_SHADER, MAX_SHADER_BYTES, shaderWithBody } from '../../src/core/vertexShader';
-import { explainShaderLog, shaderSourceProblem, sourceMessages, writesGlPosition } from '../../src/core/shaderMessages';
-import { SHADER_PRESETS } from '../../src/core/shaderPresets';
+import { DEFAULT_VERTEX_SHADER, MAX_SHADER_BYTES, shaderWithBody } from '../../src/core/shader/source';
+import {
+  explainShaderLog,
+  shaderSourceProblem,
+  sourceMessages,
+  writesGlPosition,
+} from '../../src/core/shader/messages';
+import { SHADER_PRESETS } from '../../src/core/shader/presets';
 
 /** Lines 1–4 of every shader here: #version, the uniforms, position, a blank line; main() is line 5, its body line 6. */
 const HEAD_LINES = 5;

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { mat4 } from 'gl-matrix';
-import { BOX_EDGES, clipVolumeCorners, clipWRange, ndcCorners, unprojectedCorners } from '../../src/core/volume';
-import type { Mat4 } from '../../src/core/mat4';
+import { BOX_EDGES, clipVolumeCorners, clipWRange, ndcCorners, unprojectedCorners } from '../../src/core/volume/volume';
+import type { Mat4 } from '../../src/core/math/mat4';
 import { out16 } from './helpers';
 
 /** gl-matrix's perspective (θ = 60°, a = 1.5, n = 1, f = 10), OpenGL's depth range, and its inverse. */

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { mat4, vec4 } from 'gl-matrix';
-import { computePipeline } from '../../src/core/pipeline';
-import { workedSteps } from '../../src/core/worked';
+import { computePipeline } from '../../src/core/pipeline/pipeline';
+import { workedSteps } from '../../src/core/pipeline/worked';
 import { defaultDocument } from '../../src/state/document';
 
 const DEG = Math.PI / 180;
@@ -60,7 +60,7 @@ describe('worked arithmetic', () => {
   });
 });
 
-import { morphToNdc, ndcFromClip } from '../../src/core/division';
+import { morphToNdc, ndcFromClip } from '../../src/core/pipeline/division';
 import fc from 'fast-check';
 import { real } from './arbitraries';
 import { trsModeling } from './helpers';

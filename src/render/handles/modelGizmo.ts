@@ -16,11 +16,11 @@ import { Euler, Matrix4, Object3D, Quaternion, Vector3, type Camera } from 'thre
 import type { TransformControls } from 'three/addons/controls/TransformControls.js';
 import { afterFirstFrameLoad } from '../firstFrame';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
-import type { PipelineParams } from '../../core/pipeline';
-import { identity } from '../../core/mat4';
-import { worldFromParentOf } from '../../core/partTree';
-import { axisVector, isOn, trsOfSteps, type ModelingStep } from '../../core/modeling';
-import { partialProducts, stepSymbol, withStep } from '../../core/stepReadings';
+import type { PipelineParams } from '../../core/pipeline/pipeline';
+import { identity } from '../../core/math/mat4';
+import { worldFromParentOf } from '../../core/parts/tree';
+import { axisVector, isOn, trsOfSteps, type ModelingStep } from '../../core/pipeline/modeling';
+import { partialProducts, stepSymbol, withStep } from '../../core/pipeline/stepReadings';
 import { latestInTask } from '../../state/deferred';
 import { label } from '../primitives';
 import { PRIORITY } from '../labelLayer';

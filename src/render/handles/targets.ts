@@ -3,10 +3,10 @@
  * (n, f, θ_fovy, a; the faces of a box), and in the world view the eye and
  * the target. Each turns a drag into a document patch through the Editor.
  */
-import { transform, type Mat4, type Vec3 } from '../../core/mat4';
-import { applyHandle, dragHit, handlesOf } from '../../core/handles';
-import { selectedProjection, type PipelineParams } from '../../core/pipeline';
-import type { ProjectionParams } from '../../core/projection';
+import { transform, type Mat4, type Vec3 } from '../../core/math/mat4';
+import { applyHandle, dragHit, handlesOf } from '../../core/volume/handles';
+import { selectedProjection, type PipelineParams } from '../../core/pipeline/pipeline';
+import type { ProjectionParams } from '../../core/pipeline/projection';
 import type { DragTarget } from './dragHandles';
 import type { Editor } from './editor';
 import type { P3 } from '../primitives';

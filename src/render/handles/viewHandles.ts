@@ -5,8 +5,8 @@
  * handle: they show only while a view is hovered or focused.
  */
 import type { Camera, Object3D } from 'three';
-import { identity } from '../../core/mat4';
-import type { Pipeline, PipelineParams } from '../../core/pipeline';
+import { identity } from '../../core/math/mat4';
+import type { Pipeline, PipelineParams } from '../../core/pipeline/pipeline';
 import type { P3 } from '../primitives';
 import { DragHandles } from './dragHandles';
 import type { Editor } from './editor';

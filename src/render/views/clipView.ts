@@ -5,16 +5,17 @@
  * far face w = f. Left-handed spaces are shown with z away from the observer.
  */
 import { PerspectiveCamera } from 'three';
-import { identity, type Mat4 } from '../../core/mat4';
-import { trace, type Pipeline, type Trace } from '../../core/pipeline';
-import { boundsCorners } from '../../core/models';
-import { BOX_EDGES, clipVolumeCorners, clipWRange } from '../../core/volume';
-import { morphToNdc } from '../../core/division';
+import { identity, type Mat4 } from '../../core/math/mat4';
+import { trace, type Pipeline, type Trace } from '../../core/pipeline/pipeline';
+import { boundsCorners } from '../../core/models/models';
+import { BOX_EDGES, clipVolumeCorners, clipWRange } from '../../core/volume/volume';
+import { morphToNdc } from '../../core/pipeline/division';
 import { Dots, Triad, UNIT, boxSegments, label, setLabel, sphereOf, type P3 } from '../primitives';
 import { palette } from '../theme';
 import { PRIORITY } from '../labelLayer';
 import { MADE_COLOR } from './ndcView';
-import { SpaceView, type ViewContext } from './spaceView';
+import { SpaceView } from './spaceView';
+import type { ViewContext } from './viewContext';
 import { shaderEngine } from '../../state/shaderEngine';
 
 const fmt = (v: number) => String(Number(v.toPrecision(4))).replace('-', '−');

@@ -4,15 +4,16 @@
  * M_object→world.
  */
 import { PerspectiveCamera } from 'three';
-import type { Mat4 } from '../../core/mat4';
-import { trace, type Pipeline, type Trace } from '../../core/pipeline';
-import { BOX_EDGES, unprojectedCorners } from '../../core/volume';
+import type { Mat4 } from '../../core/math/mat4';
+import { trace, type Pipeline, type Trace } from '../../core/pipeline/pipeline';
+import { BOX_EDGES, unprojectedCorners } from '../../core/volume/volume';
 import { Triad, UNIT, boxSegments, label, setLabel, type P3 } from '../primitives';
 import { palette } from '../theme';
-import { SpaceView, type ViewContext } from './spaceView';
+import { SpaceView } from './spaceView';
+import type { ViewContext } from './viewContext';
 import type { Editor } from '../handles/editor';
 import { eyePyramid, isPerspective } from './worldView';
-import { boundsCorners } from '../../core/models';
+import { boundsCorners } from '../../core/models/models';
 
 export class EyeView extends SpaceView {
   private readonly triad = new Triad(['x', 'y', 'z']);

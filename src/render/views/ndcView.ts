@@ -3,14 +3,15 @@
  * GPU, inside the box [−1, 1]³ ([−1, 1]² × [0, 1] under the [0, 1] depth range).
  */
 import { BufferGeometry, Mesh, PerspectiveCamera } from 'three';
-import { identity, type Mat4 } from '../../core/mat4';
-import type { Pipeline, Trace } from '../../core/pipeline';
-import { BOX_EDGES, ndcCorners } from '../../core/volume';
+import { identity, type Mat4 } from '../../core/math/mat4';
+import type { Pipeline, Trace } from '../../core/pipeline/pipeline';
+import { BOX_EDGES, ndcCorners } from '../../core/volume/volume';
 import { Dots, Triad, UNIT, boxSegments, clippedGeometry, type P3 } from '../primitives';
 import { palette } from '../theme';
 import { bindGlFromShown, createModelMaterial } from '../modelMaterial';
-import type { ClippedMesh } from '../../core/clipMesh';
-import { SpaceView, type ViewContext } from './spaceView';
+import type { ClippedMesh } from '../../core/volume/clipMesh';
+import { SpaceView } from './spaceView';
+import type { ViewContext } from './viewContext';
 
 /** The colour of the vertices that clipping makes. */
 export const MADE_COLOR = '#be185d';

@@ -1,11 +1,12 @@
 /** Object space: the model in its own frame, with its axes and a ground grid. */
 import { PerspectiveCamera } from 'three';
-import { identity, type Mat4 } from '../../core/mat4';
-import type { Trace } from '../../core/pipeline';
-import { boundsCorners } from '../../core/models';
+import { identity, type Mat4 } from '../../core/math/mat4';
+import type { Trace } from '../../core/pipeline/pipeline';
+import { boundsCorners } from '../../core/models/models';
 import { Triad, UNIT, gridSegments, type P3 } from '../primitives';
 import { palette } from '../theme';
-import { SpaceView, type ViewContext } from './spaceView';
+import { SpaceView } from './spaceView';
+import type { ViewContext } from './viewContext';
 
 /** The ground grid's size and the axes' length, object units. */
 const GRID = 4,

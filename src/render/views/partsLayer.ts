@@ -6,22 +6,17 @@
  * program: more parts are more draw calls, not more programs.
  */
 import { BufferGeometry, Group, Mesh, Points } from 'three';
-import type { Mat4 } from '../../core/mat4';
-import type { Model } from '../../core/models';
-import type { Pipeline } from '../../core/pipeline';
-import type { ClippedMesh } from '../../core/clipMesh';
+import type { Mat4 } from '../../core/math/mat4';
+import type { Model } from '../../core/models/models';
+import type { Pipeline } from '../../core/pipeline/pipeline';
+import type { ClippedMesh } from '../../core/volume/clipMesh';
 import { bindGlFromShown, createModelMaterial, type ModelMaterial, type ModelMode } from '../modelMaterial';
 import { clippedGeometry, label, modelGeometry, setLabel, setShaderClip, type LineSet, type P3 } from '../primitives';
 import { shaderEngine } from '../../state/shaderEngine';
 import type { OtherPart } from '../../state/store';
 import { palette } from '../theme';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
-import type { ViewContext } from './spaceView';
-
-/** A part besides the one in hand, as the views draw it (its geometry holds the shader's gl_Position, when there is one). */
-export interface PartDrawing extends OtherPart {
-  geometry: BufferGeometry;
-}
+import type { PartDrawing, ViewContext } from './viewContext';
 
 /** A part's key among the kept geometries: its model, or with the student's shader the part itself (its own gl_Position). */
 const keyOf = (o: OtherPart): Model | number => (o.shaderClip ? o.index : o.model);

@@ -6,11 +6,11 @@
  * right after the first frame (spaceView.ts's `pickingLoaded`).
  */
 import { Matrix4 } from 'three';
-import { identity, type Mat4 } from '../../core/mat4';
-import type { Model } from '../../core/models';
-import type { Pipeline, Trace } from '../../core/pipeline';
+import { identity, type Mat4 } from '../../core/math/mat4';
+import type { Model } from '../../core/models/models';
+import type { Pipeline, Trace } from '../../core/pipeline/pipeline';
 import { shaderEngine } from '../../state/shaderEngine';
-import type { ScreenProjector } from '../pickIndex';
+import type { ScreenProjector } from '../pickIndexLoad';
 import { indexedPick } from '../pickIndexLoad';
 
 export { indexedPick };

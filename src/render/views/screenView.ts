@@ -21,18 +21,19 @@ import {
   Color,
   Vector3,
 } from 'three';
-import { multiply, type Mat4 } from '../../core/mat4';
-import type { Pipeline, Trace } from '../../core/pipeline';
-import { glClipFromClip } from '../../core/projection';
+import { multiply, type Mat4 } from '../../core/math/mat4';
+import type { Pipeline, Trace } from '../../core/pipeline/pipeline';
+import { glClipFromClip } from '../../core/pipeline/projection';
 import { label, setLabel, type P3 } from '../primitives';
 import { IMAGE_BACKGROUND, palette } from '../theme';
 import { PRIORITY } from '../labelLayer';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
-import { SpaceView, Y_DOWN, type ViewContext } from './spaceView';
+import { SpaceView, Y_DOWN } from './spaceView';
+import type { ViewContext } from './viewContext';
 import { drawSignature, sameSignature } from '../signature';
 import { afterFirstFrameLoad } from '../firstFrame';
 import type { ImageDemos } from '../imageDemos';
-import type { AnswerDot } from '../../core/classAnswers';
+import type { AnswerDot } from '../../core/practice/classAnswers';
 
 /** The checkerboard floor and the z-fighting surfaces (off by default): loaded after the first frame. */
 const imageDemosLoaded = afterFirstFrameLoad(() => import('../imageDemos'));

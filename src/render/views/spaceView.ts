@@ -3,7 +3,7 @@
  * layer, and the model drawn in one space of the pipeline. Subclasses say
  * where things are in their space; this class draws them, picks vertices and
  * places the probe. Nothing here computes a pipeline matrix: all come from
- * the core through `ViewContext`.
+ * the core through `ViewContext` (viewContext.ts).
  */
 import type { PickTransform } from './picking';
 import { fitPerspective } from './fitObserver';
@@ -23,47 +23,18 @@ import { viewHandlesLoaded } from '../handles/loadHandles';
 import type { HandleHost, ViewHandles } from '../handles/viewHandles';
 import type { Editor } from '../handles/editor';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
-import type { Mat4 } from '../../core/mat4';
+import type { Mat4 } from '../../core/math/mat4';
 import { afterFirstFrameLoad } from '../firstFrame';
-import type { Model } from '../../core/models';
-import type { Pipeline, PipelineParams, Trace } from '../../core/pipeline';
-import type { ClippedMesh } from '../../core/clipMesh';
-import type { CheckerMode } from '../checkerFloor';
-import type { Space } from '../../core/spaces';
-import type { StepsView } from '../../state/store';
+import type { Model } from '../../core/models/models';
+import type { Pipeline, Trace } from '../../core/pipeline/pipeline';
+import type { Space } from '../../core/pipeline/spaces';
 import { bindGlFromShown, createModelMaterial, type ModelMaterial, type ModelMode } from '../modelMaterial';
 import { LineSet, label, setLabel, sphereOf, toP3, type P3 } from '../primitives';
 import { LabelLayer, PRIORITY } from '../labelLayer';
 import { drawSignature } from '../signature';
-import type { PartDrawing, PartsLayer } from './partsLayer';
+import type { PartsLayer } from './partsLayer';
+import type { ViewContext } from './viewContext';
 import { BACKGROUND, palette, pixelRatio } from '../theme';
-
-export interface ViewContext {
-  pipeline: Pipeline;
-  model: Model;
-  geometry: BufferGeometry;
-  probe: Trace;
-  /** The document's parameters, for the handles that edit them. */
-  params: PipelineParams;
-  /** The model clipped in clip space (null for models too large to clip on the CPU). */
-  clipped: ClippedMesh | null;
-  /** Show the wrong order: divide by w before clipping. */
-  divideFirst: boolean;
-  /** The checkerboard floor in the camera's image. */
-  checker: CheckerMode;
-  /** The z-fighting demonstration in the camera's image. */
-  zFight: boolean;
-  /** Traces of every vertex, for numbered models only (else empty). */
-  vertexTraces: Trace[];
-  /** Practice: the screen view hides the model (store.blind). */
-  blind: boolean;
-  /** What the student's vertex shader wrote to gl_Position, x y z w per vertex (store.shaderClip; null: the matrices). */
-  shaderClip: Float32Array | null;
-  /** How the world view shows the modeling steps (store.steps). */
-  steps: StepsView;
-  /** The scene's other parts (none in a scene of one part). */
-  otherParts: readonly PartDrawing[];
-}
 
 /** Three.js matrix from a core matrix (both column-major). */
 export function toThree(m: Mat4, out = new Matrix4()): Matrix4 {

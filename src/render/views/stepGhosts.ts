@@ -1,21 +1,21 @@
 /**
  * The modeling steps in the world view: the model after each partial product
- * of M = S₁ · … · Sₖ, faint and named by its product (core/modeling.ts
+ * of M = S₁ · … · Sₖ, faint and named by its product (core/pipeline/modeling.ts
  * `shownPartials`), with the frame each is in when read left to right; and,
  * while the panel plays or scrubs through the steps, the model at that time
  * of the reading, drawn strong with its frame.
  */
 import type { Group } from 'three';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
-import { multiply, type Mat4 } from '../../core/mat4';
-import { MAX_STEPS } from '../../core/modeling';
-import { shownPartials, stepsAt } from '../../core/stepReadings';
-import { modelOutline } from '../../core/outline';
-import { boundsCorners, type Model } from '../../core/models';
+import { multiply, type Mat4 } from '../../core/math/mat4';
+import { MAX_STEPS } from '../../core/pipeline/modeling';
+import { shownPartials, stepsAt } from '../../core/pipeline/stepReadings';
+import { modelOutline } from '../../core/models/outline';
+import { boundsCorners, type Model } from '../../core/models/models';
 import { PRIORITY } from '../labelLayer';
 import { label, setLabel, type LineSet, type P3 } from '../primitives';
 import { palette } from '../theme';
-import type { ViewContext } from './spaceView';
+import type { ViewContext } from './viewContext';
 
 const apply = (m: Mat4, p: readonly number[]): P3 => [
   m[0]! * p[0]! + m[4]! * p[1]! + m[8]! * p[2]! + m[12]!,

@@ -4,14 +4,15 @@
  * and its view frustum, un-projected from the NDC cube through (P·V)⁻¹.
  */
 import { PerspectiveCamera } from 'three';
-import type { Mat4 } from '../../core/mat4';
-import { boundsCorners } from '../../core/models';
-import { trace, type Pipeline, type Trace } from '../../core/pipeline';
-import { BOX_EDGES, unprojectedCorners } from '../../core/volume';
+import type { Mat4 } from '../../core/math/mat4';
+import { boundsCorners } from '../../core/models/models';
+import { trace, type Pipeline, type Trace } from '../../core/pipeline/pipeline';
+import { BOX_EDGES, unprojectedCorners } from '../../core/volume/volume';
 import { Triad, UNIT, boxSegments, gridSegments, label, setLabel, type P3 } from '../primitives';
 import { palette } from '../theme';
 import { PRIORITY } from '../labelLayer';
-import { partsDrawing, SpaceView, type ViewContext } from './spaceView';
+import { partsDrawing, SpaceView } from './spaceView';
+import type { ViewContext } from './viewContext';
 import type { Editor } from '../handles/editor';
 import type { StepGhosts } from './stepGhosts';
 import type { PartFrames } from './partsLayer';

@@ -7,13 +7,13 @@
  * in the top layer, so they are never cut off.
  */
 import { effect, type Signal } from '@preact/signals-core';
-import { MODEL_IDS, MODEL_TITLES, PART_MODELS, type ModelId } from '../../core/models';
+import { MODEL_IDS, MODEL_TITLES, PART_MODELS, type ModelId } from '../../core/models/models';
 import { loadPartsSupport } from '../../state/partModels';
 import { afterFirstFrame } from '../../render/firstFrame';
 import type { Display } from '../../state/display';
 import type { Store } from '../../state/store';
 import { loadTeapot } from '../../render/teapot';
-import type { ReadResult } from '../../render/modelFile';
+import type { ReadResult } from '../../render/modelFile/read';
 import { h, setValue } from '../dom';
 import { createConventionsPicker } from './conventions';
 import { createModelFileInput } from './modelFile';
@@ -29,7 +29,7 @@ const loadModel = (model: string): Promise<unknown> =>
 /**
  * The model menu: the model of the part in hand, and the scenes of parts
  * (which come with their code, right after the first frame). Its last model,
- * "your model", is there once a file has been read (modelFile.ts).
+ * "your model", is there once a file has been read (src/render/modelFile/read.ts).
  */
 function modelPicker(store: Store): HTMLElement {
   const select = h(

@@ -5,7 +5,7 @@
  * changed on its own, as glClipControl does.
  */
 import { effect } from '@preact/signals-core';
-import { API_INFO, GRAPHICS_APIS, type GraphicsApi } from '../../core/conventions';
+import { API_INFO, GRAPHICS_APIS, type GraphicsApi } from '../../core/pipeline/conventions';
 import type { Store } from '../../state/store';
 import { h, setAttr, setValue } from '../dom';
 

@@ -3,7 +3,7 @@
  * as a file (pipeline-clip.png, pipeline-views.png).
  */
 import { effect, type Signal } from '@preact/signals-core';
-import { SPACE_INFO, type Space } from '../../core/spaces';
+import { SPACE_INFO, type Space } from '../../core/pipeline/spaces';
 import type { Display } from '../../state/display';
 import { h, setText } from '../dom';
 

@@ -6,8 +6,8 @@
  * button, until it is dismissed (or, for good news, for a while); a bad
  * file leaves the current model as it was.
  */
-import type { ReadResult } from '../../render/modelFile';
-import { FILE_LIMITS, FILE_TYPES } from '../../render/modelFileLimits';
+import type { ReadResult } from '../../render/modelFile/read';
+import { FILE_LIMITS, FILE_TYPES } from '../../render/modelFile/limits';
 import type { Store } from '../../state/store';
 import { h } from '../dom';
 

@@ -1,5 +1,5 @@
 /** What a model file held, said under the Open button once it is shown (src/ui/bar/modelFile.ts). */
-import type { ReadResult } from '../../render/modelFile';
+import type { ReadResult } from '../../render/modelFile/read';
 import { formatNumber } from '../format';
 
 /** “name”: its vertices (and how they are numbered), its triangles, its bounds, and the factor it was scaled by. */

@@ -1,10 +1,10 @@
 /**
  * What is done with a model file once one is chosen or dropped: it is read
  * (off the page), shown, and what was read or what is wrong is said under
- * the Open button (modelFile.ts), until it is dismissed, or for good news
+ * the Open button (src/render/modelFile/read.ts), until it is dismissed, or for good news
  * for a while. A chunk of its own: the first frame has no file to read.
  */
-import type { ReadResult } from '../../render/modelFile';
+import type { ReadResult } from '../../render/modelFile/read';
 import type { Store } from '../../state/store';
 import { setText } from '../dom';
 import { placeUnder } from './menu';

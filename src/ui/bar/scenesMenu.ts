@@ -1,10 +1,10 @@
 /**
- * The model menu's scenes of parts (core/partPresets.ts): a group of choices
+ * The model menu's scenes of parts (core/parts/presets.ts): a group of choices
  * added once the scenes' code has come, right after the first frame. Choosing
  * one sets its tree and its camera, one undo step; the menu then shows the
  * model of the part in hand.
  */
-import type { PartPreset } from '../../core/partPresets';
+import type { PartPreset } from '../../core/parts/presets';
 import type { Store } from '../../state/store';
 import { h } from '../dom';
 

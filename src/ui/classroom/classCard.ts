@@ -23,7 +23,7 @@ import type { Store } from '../../state/store';
 import type { ClassConnection, ClassStatus } from '../../classroom/client';
 import { h, setFlag, setText } from '../dom';
 import { copyText } from '../clipboard';
-import type { Practice } from '../practice/practice';
+import type { Practice } from '../practice/practiceApi';
 import { createClassQuestion, type Question } from './classQuestion';
 import {
   forgetJoined,
@@ -45,7 +45,7 @@ import { createJoinAddress, joinLink, joinPageOf } from './joinAddress';
 import { codeField } from './joinByCode';
 import { createPauseOverlay } from './pauseOverlay';
 import { createShownAnswer, exerciseOfQuestion, shownOf, type Shown } from './shownAnswer';
-import { shownDots } from '../../core/classAnswers';
+import { shownDots } from '../../core/practice/classAnswers';
 
 /** How often at most the teacher's page sends what the class follows, in ms. */
 const PUBLISH_MS = 100;
@@ -372,7 +372,7 @@ export function createClassCard(
     store.answerDots.value = s && ex ? shownDots(ex, s.answer) : [];
   };
   // Each answer checked on this page goes to the teacher too (the shapes the server takes: a set-up's is the scene; a
-  // shader's output is not among them, as a class is not asked that kind, CLASS_KINDS in src/core/classAnswers.ts).
+  // shader's output is not among them, as a class is not asked that kind, CLASS_KINDS in src/core/practice/classAnswers.ts).
   effect(() => {
     const checked = store.checked.value;
     if (!checked || role !== 'student' || posed?.id !== checked.link || 'clip' in checked.answer) return;

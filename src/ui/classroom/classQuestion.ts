@@ -3,7 +3,7 @@
  * picks a kind of practice exercise and asks; every page in the class poses
  * the same exercise (its practice link, a fresh seed), the teacher's own
  * too, so the projector shows the question. The answers stream in and show
- * where they belong (src/core/classAnswers.ts): the pixels as dots in the
+ * where they belong (src/core/practice/classAnswers.ts): the pixels as dots in the
  * screen view, the numbers as histograms, the choices as bars; names only
  * when the teacher shows them; the answer when the teacher reveals it, to
  * every page at once. The teacher may show the class one answer, without
@@ -27,13 +27,13 @@ import {
   type AnswerPicture,
   type ClassAnswer,
   type JudgedAnswer,
-} from '../../core/classAnswers';
-import { exercisesOf, parsePractice } from '../../core/practiceSet';
-import type { Exercise } from '../../core/practice';
-import type { Level } from '../../core/practiceScene';
-import { answerParts, type Answer } from '../../core/practiceCheck';
+} from '../../core/practice/classAnswers';
+import { exercisesOf, parsePractice } from '../../core/practice/set';
+import type { Exercise } from '../../core/practice/exercise';
+import type { Level } from '../../core/practice/scene';
+import { answerParts, type Answer } from '../../core/practice/check';
 import type { Store } from '../../state/store';
-import type { Practice } from '../practice/practice';
+import type { Practice } from '../practice/practiceApi';
 import { h, setFlag, setText } from '../dom';
 import { formatNumber } from '../format';
 import { sceneOf, type Shown, type ShownAnswer } from './shownAnswer';

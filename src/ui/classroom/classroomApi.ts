@@ -2,8 +2,8 @@
  * `pipeline.classroom` (docs/api.md): start a class, its status, ask the
  * class an exercise and read the answers, from a script or a slide deck.
  */
-import { answerId, type JudgedAnswer } from '../../core/classAnswers';
-import type { Answer } from '../../core/practiceCheck';
+import { answerId, type JudgedAnswer } from '../../core/practice/classAnswers';
+import type { Answer } from '../../core/practice/check';
 import type { Question } from './classQuestion';
 
 /** A student's answer as `pipeline.classroom.answers()` gives it: the latest, its verdict and mistake, the count of answers sent, the first. */
@@ -14,7 +14,7 @@ export interface ClassAnswerEntry {
   answer: Answer;
   correct: boolean;
   at: number;
-  /** The mistake the answer matches (its id: src/core/mistakeRules.ts), or null. */
+  /** The mistake the answer matches (its id: src/core/practice/mistakeRules.ts), or null. */
   mistake: string | null;
   attempts: number;
   first: { answer: Answer; correct: boolean; mistake: string | null };

@@ -11,7 +11,7 @@ import type { Signal } from '@preact/signals-core';
 import { type Display, patchDisplay } from '../../state/display';
 import { getSession, setSession } from '../../state/session';
 import { loadPartsSupport } from '../../state/partModels';
-import { partsCheckReady } from '../../core/parts';
+import { partsCheckReady } from '../../core/parts/parts';
 import type { Store } from '../../state/store';
 import { TOUR } from '../panel/tour';
 import type { Question } from './classQuestion';

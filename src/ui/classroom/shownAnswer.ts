@@ -4,15 +4,15 @@
  * page, never with the name. It is the class's, published with what the
  * class follows (`shown: { question, answer }`), so a reload keeps it, until
  * the teacher clears it. A pixel is also a ring in the screen view
- * (`shownDots`, src/core/classAnswers.ts). A set-up's answer is the
+ * (`shownDots`, src/core/practice/classAnswers.ts). A set-up's answer is the
  * student's scene: the page's views show it (a preview, no undo step), and
  * the page's own scene comes back when it is cleared.
  */
 import * as v from 'valibot';
-import { answerInWords } from '../../core/classAnswers';
-import type { Exercise } from '../../core/practice';
-import type { Answer } from '../../core/practiceCheck';
-import { exercisesOf, parsePractice } from '../../core/practiceSet';
+import { answerInWords } from '../../core/practice/classAnswers';
+import type { Exercise } from '../../core/practice/exercise';
+import type { Answer } from '../../core/practice/check';
+import { exercisesOf, parsePractice } from '../../core/practice/set';
 import { h, setFlag, setText } from '../dom';
 import { formatNumber } from '../format';
 import { AnswerSchema } from '../practice/practiceApi';

@@ -4,7 +4,7 @@
  * Drawn as SVG from the core's samples.
  */
 import { panelEffect } from '../../state/deferred';
-import { depthCurve, depthResolution, viewDepthExtent } from '../../core/depth';
+import { depthCurve, depthResolution, viewDepthExtent } from '../../core/volume/depth';
 import type { Store } from '../../state/store';
 import { h, patchChildren, setAttr, setText } from '../dom';
 import { formatNumber } from '../format';

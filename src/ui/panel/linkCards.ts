@@ -1,4 +1,4 @@
-import type { Stage } from '../../core/spaces';
+import type { Stage } from '../../core/pipeline/spaces';
 
 /**
  * Each stage card beside its view: hovering or focusing one marks the other

@@ -12,13 +12,13 @@
  */
 import type { ReadonlySignal } from '@preact/signals-core';
 import { panelEffect } from '../../state/deferred';
-import { toRows, type Mat4, type Rows } from '../../core/mat4';
+import { toRows, type Mat4, type Rows } from '../../core/math/mat4';
 import type { MatrixOrder } from '../../state/display';
-import type { CellFormulas } from '../../core/symbolic';
+import type { CellFormulas } from '../../core/math/symbolic';
 import { h, setAttr, setText, setValue } from '../dom';
 import { formatNumber } from '../format';
 import { parseNumber } from '../parse';
-import { checkNumber, type Problem } from '../../core/validate';
+import { checkNumber, type Problem } from '../../core/pipeline/validate';
 
 export interface MatrixEditorOptions {
   /** The matrix's name for people, e.g. "projection matrix M_projection". */

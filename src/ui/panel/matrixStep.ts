@@ -3,9 +3,9 @@
  * 0 0 0 1), typed. A cell that is not a number, or a matrix the step cannot
  * take, says why beside the cells; the last valid matrix stays.
  */
-import type { ModelingStep } from '../../core/modeling';
-import { stepSymbol, withStep } from '../../core/stepReadings';
-import type { Rows } from '../../core/mat4';
+import type { ModelingStep } from '../../core/pipeline/modeling';
+import { stepSymbol, withStep } from '../../core/pipeline/stepReadings';
+import type { Rows } from '../../core/math/mat4';
 import { panelEffect } from '../../state/deferred';
 import type { Store } from '../../state/store';
 import { h, setText, setValue } from '../dom';

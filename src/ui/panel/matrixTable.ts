@@ -5,7 +5,7 @@
  */
 import type { ReadonlySignal } from '@preact/signals-core';
 import { panelEffect } from '../../state/deferred';
-import { toRows, type Mat4 } from '../../core/mat4';
+import { toRows, type Mat4 } from '../../core/math/mat4';
 import type { MatrixOrder } from '../../state/display';
 import { h, setAttr, setText } from '../dom';
 import { formatNumber } from '../format';

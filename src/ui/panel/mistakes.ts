@@ -10,10 +10,10 @@ import {
   handoutPerspective,
   handoutProductArray,
   viewportOfClip,
-} from '../../core/errata';
-import { vertexOf } from '../../core/models';
+} from '../../core/pipeline/errata';
+import { vertexOf } from '../../core/models/models';
 import type { Store } from '../../state/store';
-import type { Rows } from '../../core/mat4';
+import type { Rows } from '../../core/math/mat4';
 import { patchForMatrix } from '../../state/editing';
 import { h, setText } from '../dom';
 import { formatNumber } from '../format';

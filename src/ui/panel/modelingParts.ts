@@ -7,9 +7,9 @@
  * removed with everything under it after a confirmation. A scene of parts
  * from the model menu has its lesson said here. Every change is one undo step.
  */
-import { MODEL_TITLES } from '../../core/models';
-import { MAX_PART_NAME, MAX_PARTS, type Part } from '../../core/parts';
-import { chainOf, freshName, subtreeOf, treeOrder, withoutSubtree } from '../../core/partTree';
+import { MODEL_TITLES } from '../../core/models/models';
+import { MAX_PART_NAME, MAX_PARTS, type Part } from '../../core/parts/parts';
+import { chainOf, freshName, subtreeOf, treeOrder, withoutSubtree } from '../../core/parts/tree';
 import { panelEffect } from '../../state/deferred';
 import type { DocumentState } from '../../state/document';
 import { loadPartsSupport } from '../../state/partModels';

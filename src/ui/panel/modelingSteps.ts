@@ -7,7 +7,7 @@
  * (store.steps.selected; Escape on the step lets it go). Every change is one undo step.
  */
 import { computed } from '@preact/signals-core';
-import { MAX_STEPS, isOn, type ModelingStep, type StepKind } from '../../core/modeling';
+import { MAX_STEPS, isOn, type ModelingStep, type StepKind } from '../../core/pipeline/modeling';
 import {
   STEP_PRESETS,
   eulerOrderOfSteps,
@@ -16,7 +16,7 @@ import {
   moveStep,
   stepSymbol,
   withStep,
-} from '../../core/stepReadings';
+} from '../../core/pipeline/stepReadings';
 import { panelEffect } from '../../state/deferred';
 import type { DocumentState } from '../../state/document';
 import type { Store } from '../../state/store';

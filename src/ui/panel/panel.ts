@@ -8,7 +8,7 @@
  * is the display's (src/state/display.ts).
  */
 import { effect, signal, type Signal } from '@preact/signals-core';
-import { STAGES, STAGE_INFO, type Stage } from '../../core/spaces';
+import { STAGES, STAGE_INFO, type Stage } from '../../core/pipeline/spaces';
 import type { Display } from '../../state/display';
 import { h, setValue } from '../dom';
 

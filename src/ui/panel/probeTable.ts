@@ -3,8 +3,8 @@
  * spaces. NDC and screen rows say "behind the eye" when w ≤ 0.
  */
 import { panelEffect } from '../../state/deferred';
-import { vertexCount } from '../../core/models';
-import { SPACES, SPACE_INFO, type Space } from '../../core/spaces';
+import { vertexCount } from '../../core/models/models';
+import { SPACES, SPACE_INFO, type Space } from '../../core/pipeline/spaces';
 import type { Store } from '../../state/store';
 import { h, setAttr, setFlag, setText, setValue } from '../dom';
 import { formatNumber } from '../format';

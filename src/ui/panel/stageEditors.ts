@@ -7,17 +7,17 @@
 import type { ReadonlySignal } from '@preact/signals-core';
 import { panelEffect } from '../../state/deferred';
 import type { MatrixOrder } from '../../state/display';
-import { classify } from '../../core/classify';
-import { decomposeTRS } from '../../core/decompose';
-import type { Mat4 } from '../../core/mat4';
-import { conventionOfParams, viewportFlipsY, type Pipeline } from '../../core/pipeline';
+import { classify } from '../../core/math/classify';
+import { decomposeTRS } from '../../core/math/decompose';
+import type { Mat4 } from '../../core/math/mat4';
+import { conventionOfParams, viewportFlipsY, type Pipeline } from '../../core/pipeline/pipeline';
 import {
   modelingFormulas,
   projectionFormulas,
   viewingFormulas,
   viewportFormulas,
   type CellFormulas,
-} from '../../core/symbolic';
+} from '../../core/math/symbolic';
 import type { DocumentState } from '../../state/document';
 import { patchForMatrix, toParametric, type EditableStage } from '../../state/editing';
 import { copyText } from '../clipboard';
@@ -26,7 +26,7 @@ import { h, setFlag, setText } from '../dom';
 import { formatNumber } from '../format';
 import { createMatrixEditor } from './matrixEditor';
 import { parameterPanel } from './stageParameters';
-import { exportMatrix, type ExportFormat } from '../../core/export';
+import { exportMatrix, type ExportFormat } from '../../core/math/export';
 
 type Doc = DocumentState;
 

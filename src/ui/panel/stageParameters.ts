@@ -5,8 +5,8 @@
  * range. Editing one rewrites the stage's matrix; a vector field replaces the
  * whole vector, and an edit reattaches a stage whose matrix was typed.
  */
-import { API_INFO } from '../../core/conventions';
-import type { Vec3 } from '../../core/mat4';
+import { API_INFO } from '../../core/pipeline/conventions';
+import type { Vec3 } from '../../core/math/mat4';
 import { panelEffect } from '../../state/deferred';
 import type { DocumentState } from '../../state/document';
 import type { EditableStage } from '../../state/editing';

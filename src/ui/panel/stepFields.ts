@@ -4,8 +4,8 @@
  * cells (matrixStep.ts). Each edit replaces that step alone; the fields
  * follow the store until `disposers` are run (the list is rebuilt).
  */
-import type { ModelingStep } from '../../core/modeling';
-import { stepSymbol, withStep } from '../../core/stepReadings';
+import type { ModelingStep } from '../../core/pipeline/modeling';
+import { stepSymbol, withStep } from '../../core/pipeline/stepReadings';
 import type { DocumentState } from '../../state/document';
 import type { Store } from '../../state/store';
 import { h } from '../dom';

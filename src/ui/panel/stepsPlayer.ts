@@ -5,8 +5,8 @@
  * never in a link, never an undo step. The animation runs only while it
  * plays, one frame request at a time, and stops at its end.
  */
-import { isOn } from '../../core/modeling';
-import { stepSymbol, type StepReading } from '../../core/stepReadings';
+import { isOn } from '../../core/pipeline/modeling';
+import { stepSymbol, type StepReading } from '../../core/pipeline/stepReadings';
 import { panelEffect } from '../../state/deferred';
 import type { Store } from '../../state/store';
 import { h, setFlag, setText, setValue } from '../dom';

@@ -7,7 +7,7 @@
 import { computed, type Signal } from '@preact/signals-core';
 import { panelEffect } from '../../state/deferred';
 import type { Display } from '../../state/display';
-import type { ProjectionKind } from '../../core/projection';
+import type { ProjectionKind } from '../../core/pipeline/projection';
 import {
   modelingFormulas,
   projectionFormulas,
@@ -15,16 +15,16 @@ import {
   stepsProduct,
   viewingFormulas,
   viewportFormulas,
-} from '../../core/symbolic';
+} from '../../core/math/symbolic';
 import { renderTex } from './tex';
-import { SPACE_INFO, STAGES, STAGE_INFO, type Stage } from '../../core/spaces';
+import { SPACE_INFO, STAGES, STAGE_INFO, type Stage } from '../../core/pipeline/spaces';
 import type { Store } from '../../state/store';
 import { h, setText } from '../dom';
 import { formatNumber } from '../format';
 import { createStageEditor } from './stageEditors';
 import { createShaderNote } from '../shader/shaderNote';
-import { conventionOfParams, viewportFlipsY } from '../../core/pipeline';
-import type { Convention } from '../../core/conventions';
+import { conventionOfParams, viewportFlipsY } from '../../core/pipeline/pipeline';
+import type { Convention } from '../../core/pipeline/conventions';
 
 /** What each stage does, in a few sentences of our own. */
 const EXPLAIN: Record<Stage, string> = {

@@ -4,7 +4,7 @@
  * button or arrow keys; each step has its own link (#tour=0 … #tour=5).
  */
 import { signal, effect, type Signal } from '@preact/signals-core';
-import type { Space, Stage } from '../../core/spaces';
+import type { Space, Stage } from '../../core/pipeline/spaces';
 import { h, setText, typedIn } from '../dom';
 
 interface Step {

@@ -4,12 +4,12 @@
  */
 import { computed } from '@preact/signals-core';
 import { panelEffect } from '../../state/deferred';
-import { vertexOf } from '../../core/models';
-import { workedSteps, type WorkedStep } from '../../core/worked';
+import { vertexOf } from '../../core/models/models';
+import { workedSteps, type WorkedStep } from '../../core/pipeline/worked';
 import type { Store } from '../../state/store';
 import { h, patchChildren } from '../dom';
 import { formatNumber } from '../format';
-import { stepSymbol } from '../../core/stepReadings';
+import { stepSymbol } from '../../core/pipeline/stepReadings';
 
 /** A number inside a sum: negative values in parentheses, as on paper. */
 const term = (v: number) => (v < 0 ? `(${formatNumber(v)})` : formatNumber(v));

@@ -5,9 +5,9 @@
  * (practiceRepair.ts). A set-up has none: its answer is the scene. A shader
  * exercise shows its target picture: its answer is what the shader gives.
  */
-import { answerParts, type Answer } from '../../core/practiceCheck';
-import { asksNumbers, type Exercise, matrixLetter, PLANE_NAMES } from '../../core/practice';
-import type { Rows } from '../../core/mat4';
+import { answerParts, type Answer } from '../../core/practice/check';
+import { asksNumbers, type Exercise, matrixLetter, PLANE_NAMES } from '../../core/practice/exercise';
+import type { Rows } from '../../core/math/mat4';
 import { h, setText } from '../dom';
 import { formatNumber } from '../format';
 import { parseNumber } from '../parse';

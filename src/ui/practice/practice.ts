@@ -1,5 +1,5 @@
 /**
- * Practice: a set of exercises (src/core/practice.ts) posed in the panel,
+ * Practice: a set of exercises (src/core/practice/exercise.ts) posed in the panel,
  * opened by a link's `#practice=…` (docs/url.md). The views show each
  * exercise's scene with its vertex probed; the panel's other cards, which
  * would give the answers away, are hidden meanwhile, and so is what in the
@@ -13,13 +13,14 @@
  */
 import type { Signal } from '@preact/signals-core';
 import * as v from 'valibot';
-import { SPACES, type Space } from '../../core/spaces';
-import { vertexOf, modelById, modelReady, MODEL_TITLES } from '../../core/models';
-import { stepProducts, workedSteps } from '../../core/worked';
-import { encodePractice, exercisesOf, MAX_SEED, parsePractice, type PracticeSet } from '../../core/practiceSet';
-import { makeExercise, type Exercise } from '../../core/practice';
-import { practicePipeline } from '../../core/practiceScene';
-import { checkAnswer, type Answer, type Verdict } from '../../core/practiceCheck';
+import { SPACES, type Space } from '../../core/pipeline/spaces';
+import { vertexOf, modelById, modelReady, MODEL_TITLES } from '../../core/models/models';
+import { stepProducts, workedSteps } from '../../core/pipeline/worked';
+import { encodePractice, exercisesOf, MAX_SEED, parsePractice, type PracticeSet } from '../../core/practice/set';
+import { makeExercise, type Exercise } from '../../core/practice/exercise';
+import { practicePipeline } from '../../core/practice/scene';
+import { checkAnswer, type Answer } from '../../core/practice/check';
+import type { Verdict } from '../../core/practice/verdict';
 import { LONE_PART_NAME } from '../../state/document';
 import type { Display } from '../../state/display';
 import type { Store } from '../../state/store';
@@ -27,30 +28,12 @@ import { h, setFlag, setText } from '../dom';
 import { renderStep } from '../panel/worked';
 import { copyText } from '../clipboard';
 import { createAnswerFields } from './answerFields';
-import { AnswerSchema, exerciseState, type Checked, type PracticeState } from './practiceApi';
+import { AnswerSchema, exerciseState, type Checked, type Practice } from './practiceApi';
 import { answerText, createAnswerPlayer } from './showMe';
 import { createStagePointer } from './stagePointer';
 import { practiceSummary, readProgress, safeStorage, saveProgress, type Progress, type Result } from './progress';
-import { withStageMatrix } from '../../core/practiceRepair';
+import { withStageMatrix } from '../../core/practice/repair';
 import { createShaderExercise } from './shaderExercise';
-
-export interface Practice {
-  element: HTMLElement;
-  /** Start the set of a `#practice=` value; returns the problem when the value cannot be used. */
-  start(value: string): string | null;
-  /** The set of this value, when it next starts, is one the student made in the panel: a named mistake adds an exercise to it. */
-  madeInPanel(value: string): void;
-  leave(): void;
-  active(): boolean;
-  state(): PracticeState;
-  /** Check an answer to the exercise posed, as the Check button does (recorded, shown in the panel). */
-  answer(a: unknown): Checked;
-  /** Go on to the next exercise (once the one posed is right or shown); false when it may not yet. */
-  next(): boolean;
-  summary(): string | null;
-  /** Show the answer of the exercise posed, as "Show me" does (a live class's teacher reveals it to all). */
-  reveal(): void;
-}
 
 /**
  * `viewOf(space)` is the view of a space (its section), where "Show me"

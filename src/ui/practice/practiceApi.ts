@@ -5,11 +5,29 @@
  * It comes with the teaching panels (right after the first frame).
  */
 import * as v from 'valibot';
-import { type Exercise, type NamedMistake, PLANE_NAMES } from '../../core/practice';
-import type { Rows } from '../../core/mat4';
-import type { Verdict } from '../../core/practiceCheck';
+import { type Exercise, PLANE_NAMES } from '../../core/practice/exercise';
+import type { NamedMistake, Verdict } from '../../core/practice/verdict';
+import type { Rows } from '../../core/math/mat4';
 import { partLabels } from './answerFields';
-import type { Practice } from './practice';
+
+/** The practice card (src/ui/practice/practice.ts makes it), as the panels, the class and this API hold it. */
+export interface Practice {
+  element: HTMLElement;
+  /** Start the set of a `#practice=` value; returns the problem when the value cannot be used. */
+  start(value: string): string | null;
+  /** The set of this value, when it next starts, is one the student made in the panel: a named mistake adds an exercise to it. */
+  madeInPanel(value: string): void;
+  leave(): void;
+  active(): boolean;
+  state(): PracticeState;
+  /** Check an answer to the exercise posed, as the Check button does (recorded, shown in the panel). */
+  answer(a: unknown): Checked;
+  /** Go on to the next exercise (once the one posed is right or shown); false when it may not yet. */
+  next(): boolean;
+  summary(): string | null;
+  /** Show the answer of the exercise posed, as "Show me" does (a live class's teacher reveals it to all). */
+  reveal(): void;
+}
 
 /** Where a set stands, for the API: the exercise posed (null when the set is done) and how far the set is. */
 export interface PracticeState {

@@ -4,10 +4,10 @@
  * the level and the seed, and starts the set or copies its link. Starting
  * opens the set's `#practice=` fragment, as following the link does.
  */
-import { LEVELS, PRACTICE_MODELS, type Level, type PracticeModel } from '../../core/practiceScene';
-import { MAX_SEED, MAX_SET, encodePractice, type PracticeSet } from '../../core/practiceSet';
-import { PRACTICE_KINDS, type PracticeKind } from '../../core/practice';
-import { MODEL_TITLES, type ModelId } from '../../core/models';
+import { LEVELS, PRACTICE_MODELS, type Level, type PracticeModel } from '../../core/practice/scene';
+import { MAX_SEED, MAX_SET, encodePractice, type PracticeSet } from '../../core/practice/set';
+import { PRACTICE_KINDS, type PracticeKind } from '../../core/practice/exercise';
+import { MODEL_TITLES, type ModelId } from '../../core/models/models';
 import { h, setText } from '../dom';
 import { parseNumber } from '../parse';
 import { copyText } from '../clipboard';

@@ -1,15 +1,15 @@
 /**
- * The repair exercise's inputs (src/core/practiceRepair.ts): the stage's
+ * The repair exercise's inputs (src/core/practice/repair.ts): the stage's
  * matrix as a grid of fields, the wrong cell among them, and the target
  * picture beside it with the picture the grid makes now drawn over it. A
  * cell typed (Enter or leaving it) sets the scene's matrix, so the screen
  * view follows; a cell that is not a number says so beside the grid and
  * changes nothing.
  */
-import type { Rows, Row4 } from '../../core/mat4';
-import { pictureOf } from '../../core/picture';
-import type { Exercise } from '../../core/practice';
-import { editableCells, STAGE_SYMBOL, withStageMatrix } from '../../core/practiceRepair';
+import type { Rows, Row4 } from '../../core/math/mat4';
+import { pictureOf } from '../../core/models/picture';
+import type { Exercise } from '../../core/practice/exercise';
+import { editableCells, STAGE_SYMBOL, withStageMatrix } from '../../core/practice/repair';
 import { h, setText } from '../dom';
 import { formatNumber } from '../format';
 import { parseNumber } from '../parse';

@@ -3,8 +3,8 @@
  * what they did on each exercise, the scene from before the set, and the exercises a named mistake added. Read back
  * only when it fits the set; otherwise the set starts again. Nothing is sent anywhere.
  */
-import { encodePractice, MAX_SEED, type PracticeSet } from '../../core/practiceSet';
-import { PRACTICE_KINDS, type Exercise, type PracticeKind } from '../../core/practice';
+import { encodePractice, MAX_SEED, type PracticeSet } from '../../core/practice/set';
+import { PRACTICE_KINDS, type Exercise, type PracticeKind } from '../../core/practice/exercise';
 
 /** What a student did on one exercise. */
 export interface Result {

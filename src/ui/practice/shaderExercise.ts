@@ -1,14 +1,14 @@
 /**
- * The shader exercise on the page (src/core/practiceShader.ts): the shader
+ * The shader exercise on the page (src/core/practice/shaderFix.ts): the shader
  * posed goes into the vertex-shader card, which the panel shows beside the
  * exercise; the target picture follows what the student's shader gives as
  * they type; Check sends that output, gl_Position per vertex.
  */
 import { effect } from '@preact/signals-core';
-import { clipCoordinates } from '../../core/clipMesh';
-import { pictureOf, pictureOfClip, pictureUnder } from '../../core/picture';
-import type { Exercise } from '../../core/practice';
-import type { Answer } from '../../core/practiceCheck';
+import { clipCoordinates } from '../../core/volume/clipMesh';
+import { pictureOf, pictureOfClip, pictureUnder } from '../../core/models/picture';
+import type { Exercise } from '../../core/practice/exercise';
+import type { Answer } from '../../core/practice/check';
 import type { Store } from '../../state/store';
 import { targetPicture } from './targetPicture';
 

@@ -5,11 +5,11 @@
  * window, a pixel, a depth) the clip view plays the division first, the
  * vertex moving to its NDC place.
  */
-import { matrixLetter, type Exercise } from '../../core/practice';
-import type { Space } from '../../core/spaces';
+import { matrixLetter, type Exercise } from '../../core/practice/exercise';
+import type { Space } from '../../core/pipeline/spaces';
 import type { Store } from '../../state/store';
-import { translateStepIndex } from '../../core/stepReadings';
-import { afterText } from '../../core/practiceSteps';
+import { translateStepIndex } from '../../core/pipeline/stepReadings';
+import { afterText } from '../../core/practice/steps';
 import { formatNumber } from '../format';
 import { playDivision } from '../views/controls';
 

@@ -4,8 +4,8 @@
  * The cards themselves are hidden while an exercise is posed: their numbers
  * would answer it.
  */
-import type { Pipeline } from '../../core/pipeline';
-import { STAGE_INFO, STAGES, type Stage } from '../../core/spaces';
+import type { Pipeline } from '../../core/pipeline/pipeline';
+import { STAGE_INFO, STAGES, type Stage } from '../../core/pipeline/spaces';
 import { h, setFlag, setText } from '../dom';
 import { stageExplanation } from '../panel/strip';
 

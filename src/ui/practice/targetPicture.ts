@@ -4,10 +4,10 @@
  * scene puts them now (dashed), window y up (OpenGL) or down. The repair
  * exercise's (a matrix fixed) and the shader exercise's (a shader fixed).
  */
-import { API_INFO } from '../../core/conventions';
-import { modelById, type Model, type ModelId } from '../../core/models';
-import type { Picture } from '../../core/picture';
-import type { PipelineParams } from '../../core/pipeline';
+import { API_INFO } from '../../core/pipeline/conventions';
+import { modelById, type Model, type ModelId } from '../../core/models/models';
+import type { Picture } from '../../core/models/picture';
+import type { PipelineParams } from '../../core/pipeline/pipeline';
 import { h } from '../dom';
 
 const SVG = 'http://www.w3.org/2000/svg';

@@ -11,9 +11,9 @@ import { computed } from '@preact/signals-core';
 import { panelEffect } from '../../state/deferred';
 import type { Store } from '../../state/store';
 import { shaderEngine, shaderMessages } from '../../state/shaderEngine';
-import { DEFAULT_VERTEX_SHADER, shaderMessageText, type ShaderMessage } from '../../core/vertexShader';
-import { SHADER_PRESETS } from '../../core/shaderPresets';
-import { vertexCount } from '../../core/models';
+import { DEFAULT_VERTEX_SHADER, shaderMessageText, type ShaderMessage } from '../../core/shader/source';
+import { SHADER_PRESETS } from '../../core/shader/presets';
+import { vertexCount } from '../../core/models/models';
 import { h, setFlag, setText } from '../dom';
 import type { ShaderEditor } from './shaderEditor';
 

@@ -18,7 +18,7 @@ import { HighlightStyle, StreamLanguage, bracketMatching, syntaxHighlighting } f
 import { tags } from '@lezer/highlight';
 import { shader } from '@codemirror/legacy-modes/mode/clike';
 import { lintGutter, setDiagnostics, type Diagnostic } from '@codemirror/lint';
-import { shaderMessageText, type ShaderMessage } from '../../core/vertexShader';
+import { shaderMessageText, type ShaderMessage } from '../../core/shader/source';
 
 /** GLSL's colours from the page's theme (CSS custom properties), so that every theme reads: words, types, numbers, comments. */
 const GLSL_COLOURS = HighlightStyle.define([

@@ -5,9 +5,9 @@
  * and the gizmo's modes (world).
  */
 import { panelEffect } from '../../state/deferred';
-import { morphToNdc } from '../../core/division';
-import { isAffine } from '../../core/mat4';
-import { ZFIGHT_SEPARATION, depthResolution, viewDepthExtent } from '../../core/depth';
+import { morphToNdc } from '../../core/pipeline/division';
+import { isAffine } from '../../core/math/mat4';
+import { ZFIGHT_SEPARATION, depthResolution, viewDepthExtent } from '../../core/volume/depth';
 import type { Store } from '../../state/store';
 import { h, setText, setValue } from '../dom';
 import { formatNumber } from '../format';

@@ -8,14 +8,14 @@
  * chrome lies over a drawing.
  */
 import { panelEffect } from '../../state/deferred';
-import { SPACES, SPACE_INFO, STAGES, STAGE_INFO, type Space, type Stage } from '../../core/spaces';
-import { clipWRange } from '../../core/volume';
+import { SPACES, SPACE_INFO, STAGES, STAGE_INFO, type Space, type Stage } from '../../core/pipeline/spaces';
+import { clipWRange } from '../../core/volume/volume';
 import type { Store } from '../../state/store';
 import { checkerControl, clippingNote, gizmoButtons, morphControl } from './controls';
 import { h, setText } from '../dom';
 import { formatNumber } from '../format';
 import { trailing } from '../later';
-import type { Trace } from '../../core/pipeline';
+import type { Trace } from '../../core/pipeline/pipeline';
 
 const WHAT: Record<Space, string> = {
   object: 'The model in its own frame.',
