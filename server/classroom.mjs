@@ -93,6 +93,7 @@ export async function createClassroom({
         idleMs: IDLE_MS,
         processId,
         onEvent: (e) => void heard(e).catch((err) => log(`classroom: ${err.message}`)),
+        log,
       })
     : null;
   const store = shared ?? (await fileStore(dir, log));

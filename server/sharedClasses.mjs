@@ -19,7 +19,7 @@
  *   `pipeline:classroom`, which every process hears and passes on to its own
  *   connections.
  */
-import RedisClient from 'ioredis';
+import { redisClient } from './redisClient.mjs';
 import * as Y from 'yjs';
 import { nextEntry } from './classStore.mjs';
 
@@ -29,9 +29,9 @@ const CHANNEL = 'pipeline:classroom';
  * `onEvent` hears what another process (or this one) published:
  * `{ type: 'teachers', id, payload }`, `{ type: 'count', id }`, `{ type: 'ended', id }`.
  */
-export function sharedClasses({ host = '127.0.0.1', port = 6379, idleMs, processId, onEvent }) {
-  const redis = new RedisClient({ host, port, lazyConnect: false, maxRetriesPerRequest: 2 });
-  const sub = redis.duplicate();
+export function sharedClasses({ host = '127.0.0.1', port = 6379, idleMs, processId, onEvent, log = console.warn }) {
+  const redis = redisClient({ host, port }, log, { maxRetriesPerRequest: 2 });
+  const sub = redisClient({ host, port }, log, { maxRetriesPerRequest: 2 });
   const ttl = Math.ceil(idleMs / 1000);
   const ready = sub.subscribe(CHANNEL);
   sub.on('message', (_channel, text) => {

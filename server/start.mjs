@@ -26,6 +26,7 @@ import { createClassroom, LIMITS, MAX_MESSAGE } from './classroom.mjs';
 import { SECURITY_HEADERS } from './headers.mjs';
 import { connectionGuard } from './guards.mjs';
 import { addressLines, isLoopback, LOCAL_HOST, NETWORK_HOST, networkAddresses } from './addresses.mjs';
+import { checkRedis, redisClient } from './redisClient.mjs';
 
 const TYPES = {
   '.html': 'text/html; charset=utf-8',
@@ -75,6 +76,7 @@ export async function startClassroom({
     bytesPerSecond: BYTES_PER_SECOND,
     ...limits,
   };
+  if (redis) await checkRedis(redis);
   const classroom = await createClassroom({ redis, dir, limits: limit, log });
   const hocuspocus = new Hocuspocus({
     quiet: true,
@@ -83,7 +85,7 @@ export async function startClassroom({
       new Throttle({ throttle: limit.connectsPerMinute, consideredSeconds: 60, banTime: 1 }),
       { connected: async ({ request }) => void authenticated.add(request) },
       new Database(classroom.documents),
-      ...(redis ? [new Redis({ ...redis, prefix: 'pipeline:doc' })] : []),
+      ...(redis ? [new Redis({ prefix: 'pipeline:doc', createClient: () => redisClient(redis, log) })] : []),
     ],
   });
   const top = resolve(root);
@@ -241,7 +243,13 @@ export async function startClassroom({
   const sweep = () => void classroom.sweep().catch((e) => log(`classroom: ${e.message}`));
   sweep();
   const sweeper = setInterval(sweep, 60_000);
-  await new Promise((done) => server.listen(port, host, () => done(undefined)));
+  try {
+    await listenOn(server, port, host);
+  } catch (e) {
+    clearInterval(sweeper);
+    await classroom.close();
+    throw e;
+  }
   const address = server.address();
   listening = typeof address === 'object' && address ? address.port : port;
   const url = `http://${isLoopback(host) || host === NETWORK_HOST || host === '::' ? LOCAL_HOST : host}:${listening}`;
@@ -292,6 +300,24 @@ export async function startClassroom({
   };
 }
 
+/** Listen on host:port; a port in use, or an address this computer does not have, is said in words. */
+function listenOn(server, port, host) {
+  return new Promise((done, fail) => {
+    server.once('error', (e) =>
+      fail(
+        new Error(
+          e.code === 'EADDRINUSE'
+            ? `Port ${port} on ${host} is in use: another program (perhaps another classroom server) listens there. Stop it, or start this one on another port (PORT=${port + 1}).`
+            : e.code === 'EADDRNOTAVAIL'
+              ? `This computer has no address ${host} (HOST): leave HOST unset, or give one of its addresses.`
+              : `The server could not listen on ${host}:${port}: ${e.message}.`,
+        ),
+      ),
+    );
+    server.listen(port, host, () => done(undefined));
+  });
+}
+
 /** A whole number from the environment, or the default. */
 const fromEnv = (name, fallback) =>
   process.env[name] && Number.isInteger(Number(process.env[name])) ? Number(process.env[name]) : fallback;
@@ -305,6 +331,7 @@ if (import.meta.url === `file://${process.argv[1]}`) {
   );
   // REDIS=host:port keeps the classes in that Redis, shared with the other processes on it.
   const [redisHost, redisPort] = (process.env.REDIS ?? '').split(':');
+  // A port in use, an address the computer lacks or Redis down is said in one sentence, and the process ends.
   const running = await startClassroom({
     // (On the network unless told otherwise: a class is other devices joining this one; docs/classroom.md.)
     host: process.env.HOST || (process.argv.includes('--local') ? LOCAL_HOST : NETWORK_HOST),
@@ -323,6 +350,9 @@ if (import.meta.url === `file://${process.argv[1]}`) {
       sockets: fromEnv('CLASSROOM_SOCKETS', SOCKETS),
       bytesPerSecond: fromEnv('CLASSROOM_BYTES_PER_SECOND', BYTES_PER_SECOND),
     },
+  }).catch((e) => {
+    console.error(`classroom: ${e.message}`);
+    process.exit(1);
   });
   // Ctrl+C or a service manager's stop: every class's document is kept before the process ends.
   for (const signal of ['SIGINT', 'SIGTERM'])
