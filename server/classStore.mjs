@@ -77,7 +77,10 @@ export const nextEntry = (was, nickname, answer, at) => ({
 /** The classes of one folder. `log` hears a file that does not read (it is left alone). */
 export async function fileStore(dir, log = (m) => console.warn(m)) {
   await mkdir(dir, { recursive: true });
-  /** Per class: its record, and its answers by question and student (Maps: a question's name is the student's text, never an object's key). */
+  /**
+   * Per class: its record, and its answers by question and student (Maps: a question's name is the student's text,
+   * never an object's key).
+   */
   /** @type {Map<string, { record: any, answers: Map<string, Map<string, any>>, write: () => Promise<void> }>} */
   const held = new Map();
   const jsonFile = (id) => join(dir, `${id}.json`);

@@ -71,7 +71,10 @@ export async function createClassroom({
   limits = {},
 } = {}) {
   const limit = { ...LIMITS, ...limits };
-  /** @type {Map<string, { id: string, code: string, token: string, lastActive: number, touchedAt?: number, teachers: Set<any>, students: Set<any> }>} */
+  /**
+   * @type {Map<string, { id: string, code: string, token: string, lastActive: number, touchedAt?: number, teachers:
+   * Set<any>, students: Set<any> }>}
+   */
   const classes = new Map();
   const byCode = new Map();
   /** Hocuspocus itself (onConfigure): a class that ends closes its connections. */
@@ -99,7 +102,10 @@ export async function createClassroom({
   const store = shared ?? (await fileStore(dir, log));
   const failed = (e) => log(`classroom: the class store: ${e instanceof Error ? e.message : e}`);
 
-  /** A class's record in this process (its connections here), made from the kept one after a restart or when another process made the class. */
+  /**
+   * A class's record in this process (its connections here), made from the kept one after a restart or when another
+   * process made the class.
+   */
   const local = ({ id, code, token, lastActive = now() }) => {
     const c = { id, code, token, lastActive, teachers: new Set(), students: new Set() };
     classes.set(id, c);
@@ -170,7 +176,8 @@ export async function createClassroom({
   async function sweep() {
     makers.sweep();
     lookers.sweep();
-    // (Shared, a class idle here may be busy on another process: here it is only forgotten, once no one here is in it; Redis forgets it when it is idle everywhere.)
+    // (Shared, a class idle here may be busy on another process: here it is only forgotten, once no one here is in it;
+    // Redis forgets it when it is idle everywhere.)
     for (const c of [...classes.values()]) {
       if (now() - c.lastActive <= IDLE_MS) continue;
       if (!shared) await end(c.id);

@@ -25,7 +25,10 @@ export const StudentMessage = v.strictObject({
     v.strictObject({ params: v.looseObject({}) }),
   ]),
 });
-/** What the teacher may send besides the document: end the class, or ask for every answer to a question (a page that reloaded or reconnected). */
+/**
+ * What the teacher may send besides the document: end the class, or ask for every answer to a question (a page that
+ * reloaded or reconnected).
+ */
 export const TeacherMessage = v.union([
   v.strictObject({ type: v.literal('end') }),
   v.strictObject({ type: v.literal('recall'), question: QuestionId }),

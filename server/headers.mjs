@@ -9,7 +9,8 @@
  * ancestors are named: a slide deck embeds the app from anywhere.
  */
 export const CSP =
-  "default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self' data: blob:; font-src 'self' data:; connect-src 'self'; object-src 'none'; base-uri 'self'; form-action 'none'";
+  "default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self' data: blob:; font-src 'self' data:; " +
+  "connect-src 'self'; object-src 'none'; base-uri 'self'; form-action 'none'";
 
 export const SECURITY_HEADERS = {
   'content-security-policy': CSP,

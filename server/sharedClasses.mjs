@@ -106,7 +106,10 @@ export function sharedClasses({ host = '127.0.0.1', port = 6379, idleMs, process
     async fetchDoc(id) {
       return redis.getBuffer(`${key(id)}:doc`);
     },
-    /** The document as this process has it, merged with what is kept (another process may have stored an update this one has not heard yet). */
+    /**
+     * The document as this process has it, merged with what is kept (another process may have stored an update this
+     * one has not heard yet).
+     */
     async storeDoc(id, state) {
       if (!(await redis.exists(key(id)))) return;
       const kept = await redis.getBuffer(`${key(id)}:doc`);

@@ -40,7 +40,10 @@ const TYPES = {
   '.ttf': 'font/ttf',
   '.wasm': 'application/wasm',
 };
-/** New WebSocket connections one client address may open a minute (Hocuspocus's throttle; a school behind one address has every student on it). */
+/**
+ * New WebSocket connections one client address may open a minute (Hocuspocus's throttle; a school behind one address
+ * has every student on it).
+ */
 export const CONNECTS_PER_MINUTE = 1000;
 /** WebSocket connections one process holds at once (a new one is answered 503). */
 export const SOCKETS = 5000;
@@ -307,7 +310,8 @@ function listenOn(server, port, host) {
       fail(
         new Error(
           e.code === 'EADDRINUSE'
-            ? `Port ${port} on ${host} is in use: another program (perhaps another classroom server) listens there. Stop it, or start this one on another port (PORT=${port + 1}).`
+            ? `Port ${port} on ${host} is in use: another program (perhaps another classroom server) listens there. ` +
+                `Stop it, or start this one on another port (PORT=${port + 1}).`
             : e.code === 'EADDRNOTAVAIL'
               ? `This computer has no address ${host} (HOST): leave HOST unset, or give one of its addresses.`
               : `The server could not listen on ${host}:${port}: ${e.message}.`,

@@ -126,7 +126,8 @@ async function start(): Promise<void> {
   ]).then(([{ createPipelineApi }]) => {
     window.pipeline = createPipelineApi(store, SPACES, display, () => snapshot, loadShaderEngine);
   });
-  // (The views' orbit controls, handles, picking and picture taker come then too: the panels wait for them, so that a page with its panels answers to the pointer everywhere.)
+  // (The views' orbit controls, handles, picking and picture taker come then too: the panels wait for them, so that a
+  // page with its panels answers to the pointer everywhere.)
   const panels = firstFrame.ready
     .then(() =>
       Promise.all([
@@ -221,7 +222,8 @@ async function start(): Promise<void> {
   const contextNotice = h(
     'p',
     { class: 'context-notice', role: 'status', hidden: true },
-    'The graphics context was lost (the GPU was reset or is busy elsewhere). The views come back by themselves when the browser restores it; the matrices and tables work meanwhile, and nothing is lost.',
+    'The graphics context was lost (the GPU was reset or is busy elsewhere). The views come back by themselves when ' +
+      'the browser restores it; the matrices and tables work meanwhile, and nothing is lost.',
   );
   layout.element.append(contextNotice);
   try {

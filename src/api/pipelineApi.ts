@@ -56,7 +56,10 @@ export interface ProbeJson {
 }
 
 export type ChangeListener = (state: DocumentState) => void;
-/** What `on` can listen to: the document ('change'), the display ('view'), the session ('session'), each answer checked in practice ('practice'). */
+/**
+ * What `on` can listen to: the document ('change'), the display ('view'), the session ('session'), each answer
+ * checked in practice ('practice').
+ */
 export const API_EVENTS = ['change', 'view', 'session', 'practice'] as const;
 export type ApiEvent = (typeof API_EVENTS)[number];
 

@@ -22,10 +22,13 @@ export class AnswerDots extends Points<BufferGeometry, ShaderMaterial> {
       new ShaderMaterial({
         uniforms: { scale: { value: pixelRatio() } },
         vertexShader:
-          'attribute vec3 color; attribute float size; uniform float scale; varying vec3 vColor; varying float vRing; void main() { vColor = color; vRing = size > 15.0 ? 1.0 : 0.0; gl_PointSize = size * scale; gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0); }',
+          'attribute vec3 color; attribute float size; uniform float scale; varying vec3 vColor; varying float vRing; ' +
+          'void main() { vColor = color; vRing = size > 15.0 ? 1.0 : 0.0; gl_PointSize = size * scale; gl_Position ' +
+          '= projectionMatrix * modelViewMatrix * vec4(position, 1.0); }',
         // A disc, or (the right pixel) a ring: what lies outside is not drawn.
         fragmentShader:
-          'varying vec3 vColor; varying float vRing; void main() { float r = length(gl_PointCoord - 0.5) * 2.0; if (r > 1.0 || (vRing > 0.5 && r < 0.7)) discard; gl_FragColor = vec4(vColor, 1.0); }',
+          'varying vec3 vColor; varying float vRing; void main() { float r = length(gl_PointCoord - 0.5) * 2.0; if (r ' +
+          '> 1.0 || (vRing > 0.5 && r < 0.7)) discard; gl_FragColor = vec4(vColor, 1.0); }',
         depthTest: false,
         depthWrite: false,
       }),

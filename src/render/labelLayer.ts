@@ -55,7 +55,10 @@ export class LabelLayer {
     this.height = height;
   }
 
-  /** Pass 1: the shown labels and where their points project (no reads of the page). The scene's matrices are the frame's: it was just drawn. */
+  /**
+   * Pass 1: the shown labels and where their points project (no reads of the page). The scene's matrices are the
+   * frame's: it was just drawn.
+   */
   collect(scene: Object3D, camera: Camera): void {
     viewProjection.multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse);
     this.entries = [];

@@ -26,7 +26,10 @@ uniform mat4 spaceFromObject;
 uniform float clipGiven;
 uniform mat4 spaceFromClip;
 attribute vec4 clipPosition;
-/** projectionMatrix · viewMatrix · displayFromSpace, folded on the CPU before each draw (bindGlFromShown): two matrix products per vertex, as a plain three.js material. */
+/**
+ * projectionMatrix · viewMatrix · displayFromSpace, folded on the CPU before each draw (bindGlFromShown): two matrix
+ * products per vertex, as a plain three.js material.
+ */
 uniform mat4 glFromShown;
 uniform float morph;
 uniform float pointSize;

@@ -350,7 +350,10 @@ export function sphereOf(pts: readonly P3[]): { center: P3; radius: number } {
   return { center, radius: Math.hypot(hi[0]! - lo[0]!, hi[1]! - lo[1]!, hi[2]! - lo[2]!) / 2 };
 }
 
-/** The geometry of a mesh clipped on the CPU (core/volume/clipMesh.ts), divided into NDC: its positions, face colours and texture coordinates. */
+/**
+ * The geometry of a mesh clipped on the CPU (core/volume/clipMesh.ts), divided into NDC: its positions, face colours
+ * and texture coordinates.
+ */
 export function clippedGeometry(c: ClippedMesh): BufferGeometry {
   const g = new BufferGeometry();
   g.setAttribute('position', new BufferAttribute(c.ndc, 3));

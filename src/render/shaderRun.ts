@@ -84,7 +84,8 @@ export function createShaderEngine(): ShaderEngine {
       last = null;
       trials.clear();
       stopped.value =
-        'The GPU stopped the context your shader ran in (it reset, or the browser took it back). The views show the matrices’ picture until you run the shader again.';
+        'The GPU stopped the context your shader ran in (it reset, or the browser took it back). The views show the ' +
+        'matrices’ picture until you run the shader again.';
       generation.value++;
     });
     const vao = gl.createVertexArray();
@@ -229,7 +230,8 @@ export function createShaderEngine(): ShaderEngine {
     }
     const ms = trials.get(source);
     return ms != null && ms > TRIAL_MS
-      ? `This shader took ${Math.round(ms)} ms over ${TRIAL_VERTICES.length / 3} vertices (at most ${TRIAL_MS}): over the whole model it would stall the page, so it is not run.`
+      ? `This shader took ${Math.round(ms)} ms over ${TRIAL_VERTICES.length / 3} vertices (at most ${TRIAL_MS}): over ` +
+          `the whole model it would stall the page, so it is not run.`
       : null;
   }
   return {

@@ -29,7 +29,10 @@ export type Panel = (typeof PANELS)[number];
 export const SIDE_PANELS: readonly Panel[] = ['probe', 'worked', 'depth', 'strip', 'practice', 'class', 'shader'];
 export const THEMES = ['light', 'dark', 'projector'] as const;
 export type Theme = (typeof THEMES)[number];
-/** Matrices on screen: as written in math (row i as row i), or as stored in memory (column-major: each line one column, as gl-matrix, three.js and GLSL store them). */
+/**
+ * Matrices on screen: as written in math (row i as row i), or as stored in memory (column-major: each line one
+ * column, as gl-matrix, three.js and GLSL store them).
+ */
 export const ORDERS = ['math', 'memory'] as const;
 export type MatrixOrder = (typeof ORDERS)[number];
 /** `auto` picks the grid that makes the views largest for the space they have. */

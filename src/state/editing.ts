@@ -85,7 +85,9 @@ function viewportFormProblem(m: Mat4, doc: DocumentState): Problem {
       if (fixed && Math.abs(r[i]![j]! - want[i]![j]!) > 1e-12) {
         return {
           path: `viewport.matrix.${i}.${j}`,
-          message: `M_viewport is done by fixed-function hardware (glViewport, glDepthRange), which can only scale and offset: row ${i + 1}, column ${j + 1} must be ${want[i]![j]}.`,
+          message:
+            `M_viewport is done by fixed-function hardware (glViewport, glDepthRange), which can only scale ` +
+            `and offset: row ${i + 1}, column ${j + 1} must be ${want[i]![j]}.`,
         };
       }
     }

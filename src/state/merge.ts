@@ -32,7 +32,10 @@ function mergeInto(base: unknown, patch: unknown, path: string, problems: Proble
   return out;
 }
 
-/** A copy of plain data (numbers, strings, booleans, null, arrays, plain objects); other values are kept as they are for the schema to reject. */
+/**
+ * A copy of plain data (numbers, strings, booleans, null, arrays, plain objects); other values are kept as they are
+ * for the schema to reject.
+ */
 function cloneData(x: unknown): unknown {
   if (Array.isArray(x)) return x.map(cloneData);
   if (isPlainObject(x)) {

@@ -34,7 +34,10 @@ export interface ShaderEngine {
    * changed. Null when the GPU cannot run it just now (its context is lost).
    */
   run(source: string, vertices: Float64Array, uniforms: ShaderUniforms): Float32Array | null;
-  /** Whether gl_Position (from `run`) is clipFromObject · (p, 1) at every vertex, within the GPU's precision (src/core/shader/output.ts). */
+  /**
+   * Whether gl_Position (from `run`) is clipFromObject · (p, 1) at every vertex, within the GPU's precision
+   * (src/core/shader/output.ts).
+   */
   agrees(clip: Float32Array, model: Model, clipFromObject: Mat4): boolean;
   /** gl_Position laid out as the drawn geometry's vertices are, no NaN (src/core/shader/output.ts, drawnClip). */
   lay(clip: Float32Array, model: Model, perCorner: boolean, out: Float32Array): void;

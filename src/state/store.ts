@@ -127,7 +127,10 @@ export interface Store {
   readonly checker: Signal<'off' | 'correct' | 'affine'>;
   /** Session state: the z-fighting demonstration in the camera's image. */
   readonly zFight: Signal<boolean>;
-  /** Practice: the screen view shows the window without the model, and a click there answers with a pixel (a question about where a vertex lands). */
+  /**
+   * Practice: the screen view shows the window without the model, and a click there answers with a pixel (a question
+   * about where a vertex lands).
+   */
   readonly blind: Signal<boolean>;
   /** A live class's answers to a question about a pixel, as dots in the screen view (src/ui/classroom/classQuestion.ts). */
   readonly answerDots: Signal<readonly AnswerDot[]>;

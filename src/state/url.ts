@@ -319,7 +319,10 @@ export interface DecodedLink {
   problems: Problem[];
 }
 
-/** Read a query string; nothing is applied here. Parameters that are not the link's own (`embed`, `views`, … of later versions) are reported. */
+/**
+ * Read a query string; nothing is applied here. Parameters that are not the link's own (`embed`, `views`, … of later
+ * versions) are reported.
+ */
 export function decodeQuery(search: string, known: readonly string[] = []): DecodedLink {
   const q = new URLSearchParams(search);
   const patches: DecodedLink['patches'] = [];
@@ -328,7 +331,9 @@ export function decodeQuery(search: string, known: readonly string[] = []): Deco
   if (v !== null && v !== String(URL_VERSION))
     problems.push({
       path: 'v',
-      message: `v=${v}: this link is from a version of the tool that this one does not know (it knows v=${URL_VERSION}); its settings are read as v=${URL_VERSION}.`,
+      message:
+        `v=${v}: this link is from a version of the tool that this one does not know (it knows ` +
+        `v=${URL_VERSION}); its settings are read as v=${URL_VERSION}.`,
     });
   for (const [key, value] of q) {
     if (key === 'v' || known.includes(key)) continue;

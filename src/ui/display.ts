@@ -17,7 +17,10 @@ export interface DisplayParts {
   views: Record<Space, HTMLElement>;
   /** Each panel's elements (the controls under the views are several). */
   panels: Record<Panel, readonly HTMLElement[]>;
-  /** The element whose grid holds the views and the panel (the probe, the stages, the arithmetic, the depth plot, practice, the live class): `no-panel` when none is shown. */
+  /**
+   * The element whose grid holds the views and the panel (the probe, the stages, the arithmetic, the depth plot,
+   * practice, the live class): `no-panel` when none is shown.
+   */
   layout: HTMLElement;
 }
 

@@ -8,7 +8,10 @@ import { createStore } from '../state/store';
 import { applyLink, decodeQuery } from '../state/url';
 import { h } from './dom';
 
-/** The document a URL describes: the defaults, with every valid parameter applied. `known` are the link's other parameters (display, allow). */
+/**
+ * The document a URL describes: the defaults, with every valid parameter applied. `known` are the link's other
+ * parameters (display, allow).
+ */
 export function documentFromUrl(search: string, known: readonly string[] = []) {
   const s = createStore();
   const problems = applyLink(s.setState, decodeQuery(search, known));

@@ -37,7 +37,10 @@ export function viewingFormulas(): CellFormulas {
   return grid(c);
 }
 
-/** The depth row (A, B) of an infinite far plane: −1, −2n (NO) or −1, −n (ZO); reversed 1, 2n (NO) or 0, n (ZO). `minus` is the notation's minus sign. */
+/**
+ * The depth row (A, B) of an infinite far plane: −1, −2n (NO) or −1, −n (ZO); reversed 1, 2n (NO) or 0, n (ZO).
+ * `minus` is the notation's minus sign.
+ */
 function infiniteDepthRow(depth: DepthConvention, minus: string): [string, string] {
   const zo = depth.range === 'ZO';
   return depth.reversed ? (zo ? ['0', 'n'] : ['1', '2n']) : [`${minus}1`, zo ? `${minus}n` : `${minus}2n`];
@@ -113,7 +116,11 @@ export function stageTex(
         ['0', '0', '0', '1'],
       ])} = \\mathbf{T}\\,\\mathbf{R}_x\\mathbf{R}_y\\mathbf{R}_z\\,\\mathbf{S}`;
     case 'viewing':
-      return `\\mathbf{M}_{\\text{world}\\to\\text{view}} = \\begin{bmatrix} \\mathbf{R}^T & -\\mathbf{R}^T\\mathbf{t} \\\\ \\mathbf{0}^T & 1 \\end{bmatrix},\\quad \\mathbf{R} = \\begin{bmatrix} \\mathbf{x} & \\mathbf{y} & \\mathbf{z} \\end{bmatrix}`;
+      return (
+        `\\mathbf{M}_{\\text{world}\\to\\text{view}} = \\begin{bmatrix} \\mathbf{R}^T & ` +
+        `-\\mathbf{R}^T\\mathbf{t} \\\\ \\mathbf{0}^T & 1 \\end{bmatrix},\\quad \\mathbf{R} = \\begin{bmatrix} ` +
+        `\\mathbf{x} & \\mathbf{y} & \\mathbf{z} \\end{bmatrix}`
+      );
     case 'division':
       return `(x, y, z)_{\\text{ndc}} = \\frac{(x, y, z)_{\\text{clip}}}{w_{\\text{clip}}}`;
     case 'viewport': {

@@ -34,7 +34,10 @@ export function pictureOf(params: PipelineParams, model: ModelId): Picture | nul
   return r.ok ? pictureUnder(r.pipeline, model) : null;
 }
 
-/** How far apart two pictures are: the largest distance between a vertex's two window positions, in pixels (∞ when a vertex is seen in one and not the other). */
+/**
+ * How far apart two pictures are: the largest distance between a vertex's two window positions, in pixels (∞ when a
+ * vertex is seen in one and not the other).
+ */
 export function pictureDistance(a: Picture, b: Picture): number {
   let d = 0;
   a.forEach((p, i) => {

@@ -52,7 +52,9 @@ export function checkParts(parts: readonly Part[], part: number, out: Problem[])
     else if (cycle)
       out.push({
         path,
-        message: `${who} leads back round to it (${cycle.map((j) => parts[j]!.name || `part ${j + 1}`).join(' → ')}): a part cannot be its own ancestor.`,
+        message:
+          `${who} leads back round to it (${cycle.map((j) => parts[j]!.name || `part ${j + 1}`).join(' → ')}): ` +
+          `a part cannot be its own ancestor.`,
       });
     else if (!Number.isInteger(parent) || parent < 0 || parent >= parts.length)
       out.push({ path, message: `${who} must be the number of a part, 0 to ${parts.length - 1}, not ${parent}.` });

@@ -97,7 +97,9 @@ export const PART_PRESETS: readonly PartPreset[] = [
     id: 'robot-arm',
     title: 'Robot arm (parts)',
     explanation:
-      'Each part is placed in its parent’s frame. The forearm’s steps, T(0, 1, 0) · Rz(45°), put its joint at the tip of the upper arm, wherever the upper arm is turned: turn the upper arm, and the forearm and the hand follow. The hand’s M_object→world is M_base · M_upper arm · M_forearm · M_hand, the stack read from the root down.',
+      'Each part is placed in its parent’s frame. The forearm’s steps, T(0, 1, 0) · Rz(45°), put its joint at the tip ' +
+      'of the upper arm, wherever the upper arm is turned: turn the upper arm, and the forearm and the hand follow. ' +
+      'The hand’s M_object→world is M_base · M_upper arm · M_forearm · M_hand, the stack read from the root down.',
     parts: [
       part('base', 'limb', null, r('y', 30)),
       part('upper arm', 'limb', 0, t(0, 1, 0), r('z', 30)),
@@ -110,7 +112,9 @@ export const PART_PRESETS: readonly PartPreset[] = [
     id: 'solar-system',
     title: 'Sun, earth and moon (parts)',
     explanation:
-      'The earth circles the sun: Ry(θ) · T(3.5, 0, 0) in the sun’s frame. The moon circles the earth: its steps are in the earth’s frame, so it goes round the sun with the earth. The earth’s scale, S(0.4), is in the moon’s frame too: the moon’s T(2.5, 0, 0) is 1 in the world, and its S(0.4) makes it 0.16 across in all.',
+      'The earth circles the sun: Ry(θ) · T(3.5, 0, 0) in the sun’s frame. The moon circles the earth: its steps are ' +
+      'in the earth’s frame, so it goes round the sun with the earth. The earth’s scale, S(0.4), is in the moon’s ' +
+      'frame too: the moon’s T(2.5, 0, 0) is 1 in the world, and its S(0.4) makes it 0.16 across in all.',
     parts: [
       part('sun', 'sphere', null, r('y', 0)),
       part('earth', 'sphere', 0, r('y', 40), t(3.5, 0, 0), s(0.4)),
@@ -122,7 +126,9 @@ export const PART_PRESETS: readonly PartPreset[] = [
     id: 'car',
     title: 'A car and its wheels (parts)',
     explanation:
-      'The wheels are the car’s children: move the car with its T, and they come along. Each wheel’s own steps put it at its corner and turn it about its axle, Rz(θ), in the car’s frame: the turn is the wheel’s alone, the move is the car’s and the wheel’s.',
+      'The wheels are the car’s children: move the car with its T, and they come along. Each wheel’s own steps put it ' +
+      'at its corner and turn it about its axle, Rz(θ), in the car’s frame: the turn is the wheel’s alone, the move ' +
+      'is the car’s and the wheel’s.',
     parts: [
       part('car', 'car-body', null, t(0, 0.45, 0)),
       part('front left wheel', 'wheel', 0, t(1, 0, 0.8), r('z', -30)),

@@ -66,7 +66,8 @@ export const API_INFO: Readonly<Record<GraphicsApi, ApiInfo>> = {
     ndcYDown: true,
     windowYDown: true,
     explain:
-      'NDC z ∈ [0, 1]; NDC y points down, so M_projection negates y (proj[1][1] = −d); the window origin is at the upper left with y down, and the viewport maps y_ndc = −1 to the window’s top edge.',
+      'NDC z ∈ [0, 1]; NDC y points down, so M_projection negates y (proj[1][1] = −d); the window origin is at the ' +
+      'upper left with y down, and the viewport maps y_ndc = −1 to the window’s top edge.',
   },
   metal: {
     id: 'metal',

@@ -97,7 +97,10 @@ export interface Pipeline {
   clipFromWorld: Mat4;
   /** M_projection · M_world→view · M_object→world */
   clipFromObject: Mat4;
-  /** Inverse projection, for un-projecting the NDC cube into view space (with an infinite far plane: of the projection with its far plane at f, so that the volume can be drawn, to f). */
+  /**
+   * Inverse projection, for un-projecting the NDC cube into view space (with an infinite far plane: of the projection
+   * with its far plane at f, so that the volume can be drawn, to f).
+   */
   viewFromClip: Mat4;
   /** Inverse of P · V, for un-projecting the NDC cube into world space (drawn to f, as viewFromClip). */
   worldFromClip: Mat4;
@@ -137,7 +140,10 @@ export function validateParams(p: PipelineParams): Problem[] {
   return out;
 }
 
-/** The conventions the parameters ask for: the API's axes, the depth setting, the far plane (at infinity for perspective and frustum only). */
+/**
+ * The conventions the parameters ask for: the API's axes, the depth setting, the far plane (at infinity for
+ * perspective and frustum only).
+ */
 export function conventionOfParams(p: PipelineParams): Convention {
   return conventionOf(
     p.api ?? 'opengl',
@@ -231,7 +237,8 @@ export function computePipeline(p: PipelineParams): PipelineResult {
         {
           path: 'projection.matrix',
           message:
-            'M_projection is singular (det = 0): it squashes space flat, so there is no view volume and nothing to divide. Make it invertible.',
+            'M_projection is singular (det = 0): it squashes space flat, so there is no view volume and nothing to ' +
+            'divide. Make it invertible.',
         },
       ],
     };

@@ -266,7 +266,8 @@ export const STEP_PRESETS: readonly { id: string; title: string; steps: readonly
       { kind: 'rotate', axis: 'z', deg: 90 },
     ],
     explain:
-      'Read right to left: the model turns about its own origin, then moves 2 along x. Swap the two steps to see it move first and then swing about the world’s origin.',
+      'Read right to left: the model turns about its own origin, then moves 2 along x. Swap the two steps to see it ' +
+      'move first and then swing about the world’s origin.',
   },
   {
     id: 'move-then-rotate',
@@ -276,7 +277,8 @@ export const STEP_PRESETS: readonly { id: string; title: string; steps: readonly
       { kind: 'translate', by: [2, 0, 0] },
     ],
     explain:
-      'Read right to left: the model moves 2 along x, then the whole moved model swings 90° about the world’s z axis, so it ends up on the y axis.',
+      'Read right to left: the model moves 2 along x, then the whole moved model swings 90° about the world’s z axis, ' +
+      'so it ends up on the y axis.',
   },
   {
     id: 'gimbal-lock',
@@ -288,6 +290,8 @@ export const STEP_PRESETS: readonly { id: string; title: string; steps: readonly
       { kind: 'rotate', axis: 'z', deg: 0 },
     ],
     explain:
-      'With the middle rotation at 90°, Ry turns z onto x: Rz now turns the model about the same axis as Rx. Change θ of S₂ or of S₄ and the model turns the same way; no angle of the three tilts it about the third axis from here. One turn about an axis has no lock: “Make the three rotations one” does it.',
+      'With the middle rotation at 90°, Ry turns z onto x: Rz now turns the model about the same axis as Rx. Change θ ' +
+      'of S₂ or of S₄ and the model turns the same way; no angle of the three tilts it about the third axis from ' +
+      'here. One turn about an axis has no lock: “Make the three rotations one” does it.',
   },
 ];

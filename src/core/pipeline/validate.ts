@@ -209,7 +209,8 @@ export function validateLookAt(p: LookAtParams, out: Problem[], base = 'viewing'
     out.push({
       path: `${base}.up`,
       message:
-        'Up must not be parallel to the view direction (target − eye): the camera’s x axis, up × z, would be undefined. Tilt up or move the eye.',
+        'Up must not be parallel to the view direction (target − eye): the camera’s x axis, up × z, would be ' +
+        'undefined. Tilt up or move the eye.',
     });
   }
 }
@@ -219,7 +220,9 @@ export function validatePerspective(p: PerspectiveParams, out: Problem[], base =
   if (okFovy && !(p.fovyDeg > 0 && p.fovyDeg < 180)) {
     out.push({
       path: `${base}.fovyDeg`,
-      message: `θ_fovy must lie strictly between 0° and 180° (it is ${show(p.fovyDeg)}°): it is the full vertical opening angle between the frustum’s top and bottom planes.`,
+      message:
+        `θ_fovy must lie strictly between 0° and 180° (it is ${show(p.fovyDeg)}°): it is the full vertical ` +
+        `opening angle between the frustum’s top and bottom planes.`,
     });
   } else if (okFovy && p.fovyDeg < MIN_FOVY_DEG) {
     out.push({
@@ -249,7 +252,9 @@ function validateDepthPlanes(n: number, f: number, perspective: boolean, out: Pr
   if (okN && perspective && !(n > 0)) {
     out.push({
       path: `${base}.near`,
-      message: `n must be greater than 0 (it is ${show(n)}): it is the distance from the eye to the near plane, and a perspective projection divides by the distance, so the near plane cannot be at or behind the eye.`,
+      message:
+        `n must be greater than 0 (it is ${show(n)}): it is the distance from the eye to the near plane, and a ` +
+        `perspective projection divides by the distance, so the near plane cannot be at or behind the eye.`,
     });
     return;
   }
@@ -267,7 +272,9 @@ function checkExtent(lo: string, hi: string, a: number, b: number, path: string,
   if (size > 0 && size < MIN_EXTENT) {
     out.push({
       path,
-      message: `${hi} − ${lo} = ${show(Number((b - a).toPrecision(3)))} is too small: keep ${lo} and ${hi} at least ${MIN_EXTENT_TEXT} apart. ${DIVIDES_BY(`${hi} − ${lo}`)}`,
+      message:
+        `${hi} − ${lo} = ${show(Number((b - a).toPrecision(3)))} is too small: keep ${lo} and ${hi} at least ` +
+        `${MIN_EXTENT_TEXT} apart. ${DIVIDES_BY(`${hi} − ${lo}`)}`,
     });
   }
 }

@@ -22,7 +22,10 @@ import type { DepthRange } from './projection';
 export interface ViewportParams {
   /** s_x: left edge of the viewport, pixels from the window's left. */
   x: number;
-  /** s_y: bottom edge of the viewport, pixels from the window's bottom (top edge from the top, in a window with its origin at the upper left). */
+  /**
+   * s_y: bottom edge of the viewport, pixels from the window's bottom (top edge from the top, in a window with its
+   * origin at the upper left).
+   */
   y: number;
   /** w_s: width in pixels. */
   width: number;

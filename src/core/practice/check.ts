@@ -40,7 +40,10 @@ export function answerParts(ex: Pick<Exercise, 'kind' | 'space'>): { name: strin
 
 const fmt = (v: number) => String(Number(v.toPrecision(4)) + 0);
 
-/** Numbers typed by a student against the expected ones, each within the tolerance: which are right, and which way the others are off (never by how much). */
+/**
+ * Numbers typed by a student against the expected ones, each within the tolerance: which are right, and which way the
+ * others are off (never by how much).
+ */
 export function checkNumbers(
   expected: readonly number[],
   got: readonly number[],
@@ -194,7 +197,10 @@ function verdictOf(ex: Exercise, a: Answer): Verdict {
   };
 }
 
-/** Whether clipping keeps the vertex, or which plane cuts it, judged as the planes are; a wrong answer that a mistake of the library makes right is named. */
+/**
+ * Whether clipping keeps the vertex, or which plane cuts it, judged as the planes are; a wrong answer that a mistake
+ * of the library makes right is named.
+ */
 function plainClippedVerdict(ex: Exercise, a: Answer): Verdict {
   const planes = ex.planes!;
   // (Kept where it is not: which plane cuts it is the answer, so the verdict says only how to find it.)
@@ -204,7 +210,8 @@ function plainClippedVerdict(ex: Exercise, a: Answer): Verdict {
       : {
           correct: false,
           message:
-            'It is not kept: it lies outside at least one plane. Compare each of its clip coordinates x, y and z with w (stage 3, Projection).',
+            'It is not kept: it lies outside at least one plane. Compare each of its clip coordinates x, y and z with ' +
+            'w (stage 3, Projection).',
         };
   if (!('plane' in a)) return { correct: false, message: 'Say “kept” or name a plane.' };
   if (planes.length === 0) return { correct: false, message: 'It is inside every plane: nothing cuts it.' };
@@ -253,7 +260,9 @@ function repairVerdict(ex: Exercise, got: Rows): Verdict {
     const why = r.mistake ? ` The wrong value is a common mistake. ${mistakeMessage(r.mistake, asked)}` : '';
     return {
       correct: true,
-      message: `Right: the picture is the target's. ${at(r.cell)} was wrong (${fmt(r.wrong[r.cell[0]]![r.cell[1]]!)}; it is ${fmt(r.right[r.cell[0]]![r.cell[1]]!)}).${why}`,
+      message:
+        `Right: the picture is the target's. ${at(r.cell)} was wrong (${fmt(r.wrong[r.cell[0]]![r.cell[1]]!)}; ` +
+        `it is ${fmt(r.right[r.cell[0]]![r.cell[1]]!)}).${why}`,
     };
   }
   const said: string[] = [];
@@ -263,7 +272,8 @@ function repairVerdict(ex: Exercise, got: Rows): Verdict {
     );
   if (j.wrongCellValue !== null)
     said.push(
-      `${at(r.cell)} is the wrong cell, but ${fmt(j.wrongCellValue)} is not its value: it is ${j.wrongCellValue > r.right[r.cell[0]]![r.cell[1]]! ? 'too large' : 'too small'}.`,
+      `${at(r.cell)} is the wrong cell, but ${fmt(j.wrongCellValue)} is not its value: it is ` +
+        `${j.wrongCellValue > r.right[r.cell[0]]![r.cell[1]]! ? 'too large' : 'too small'}.`,
     );
   else said.push('A cell is still wrong.');
   // A matrix the student made that is a mistake of the library (not the one posed, which would point at its cell).

@@ -71,9 +71,10 @@ export function outsidePlanes(clip: readonly [number, number, number, number], p
   return out;
 }
 
-/** A mistake as a verdict names it (src/core/practice/mistakes.ts): its id, its few words, the stage where it happens. */
-
-/** A matrix the which-matrix exercise offers: its rows, a label, why it is what it is, and the mistake that makes it (none: the right one). */
+/**
+ * A matrix the which-matrix exercise offers: its rows, a label, why it is what it is, and the mistake that makes it
+ * (none: the right one).
+ */
 export interface Option {
   rows: Rows;
   label: string;
@@ -139,7 +140,10 @@ export function coordinates(t: Trace, space: ComputeSpace): number[] | null {
   return t.screen ? [...t.screen] : null;
 }
 
-/** A clipping question stays clear of every plane by this much of w: |x ± w|, |y ± w|, |z − z_low|, |z − w| > CLIP_MARGIN·w (in NDC, 0.01). */
+/**
+ * A clipping question stays clear of every plane by this much of w: |x ± w|, |y ± w|, |z − z_low|, |z − w| >
+ * CLIP_MARGIN·w (in NDC, 0.01).
+ */
 export const CLIP_MARGIN = 0.01;
 const clearOfPlanes = ([x, y, z, w]: readonly [number, number, number, number], pl: Pipeline) => {
   const low = pl.depth.range === 'NO' ? -w : 0;
@@ -213,7 +217,9 @@ export function makeExercise(kind: PracticeKind, seed: number, level: Level, mod
     return {
       ...base,
       shaderFix,
-      prompt: `One line of this vertex shader is wrong (line ${shaderFix.line}): the views from clip space on show the picture it makes, and the target beside it the picture it should make. Fix the line in the vertex-shader card, then Check.`,
+      prompt:
+        `One line of this vertex shader is wrong (line ${shaderFix.line}): the views from clip space on show ` +
+        `the picture it makes, and the target beside it the picture it should make. Fix the line in the vertex-shader card, then Check.`,
     };
   }
   if (kind === 'compute') {
@@ -234,7 +240,9 @@ export function makeExercise(kind: PracticeKind, seed: number, level: Level, mod
       ...base,
       expected: t.screen!.slice(0, 2),
       tolerance: 6,
-      prompt: `Where does ${named(vertex)} land in the window? Click its pixel in the screen view (the model is hidden there), or type its x and y in pixels, each to ±6.`,
+      prompt:
+        `Where does ${named(vertex)} land in the window? Click its pixel in the screen view (the model is ` +
+        `hidden there), or type its x and y in pixels, each to ±6.`,
     };
   if (kind === 'depth')
     return {
@@ -307,7 +315,9 @@ function makeTask(kind: 'repair' | 'setup', seed: number, level: Level, model?: 
         vertex,
         trace: t,
         repair,
-        prompt: `One cell of ${STAGE_SYMBOL[stage]} is wrong. The screen view shows the picture it makes; the target beside the matrix is the picture it should make. Find the cell and type its right value.`,
+        prompt:
+          `One cell of ${STAGE_SYMBOL[stage]} is wrong. The screen view shows the picture it makes; the target ` +
+          `beside the matrix is the picture it should make. Find the cell and type its right value.`,
       };
     }
   }
@@ -353,7 +363,9 @@ function makeStackExercise(seed: number, level: Level, model?: PracticeModel): E
       trace: t,
       expected: world,
       tolerance: STACK_TOLERANCE,
-      prompt: `${stackText(parts)} Where is ${vertexName(m, vertex)} of ${parts[part]!.name}, p = ${at} in its own frame, in the world? Its coordinates (x, y, z), each to ±${STACK_TOLERANCE}.`,
+      prompt:
+        `${stackText(parts)} Where is ${vertexName(m, vertex)} of ${parts[part]!.name}, p = ${at} in its own ` +
+        `frame, in the world? Its coordinates (x, y, z), each to ±${STACK_TOLERANCE}.`,
     };
   }
 }
@@ -383,7 +395,10 @@ function makeAfterStepExercise(seed: number, level: Level, model?: PracticeModel
     afterStep,
     expected: afterSteps(afterStep, p),
     tolerance: AFTER_STEP_TOLERANCE,
-    prompt: `${stepsProduct(afterStep.steps).plain.replace(/^M_object→world = [^=]+= /, 'M_object→world = ')}, in the order code calls them. Where is ${name}, p = ${at}, after ${afterText(afterStep)}? Its coordinates (x, y, z), each to ±${AFTER_STEP_TOLERANCE}.`,
+    prompt:
+      `${stepsProduct(afterStep.steps).plain.replace(/^M_object→world = [^=]+= /, 'M_object→world = ')}, in the ` +
+      `order code calls them. Where is ${name}, p = ${at}, after ${afterText(afterStep)}? Its coordinates (x, y, z), ` +
+      `each to ±${AFTER_STEP_TOLERANCE}.`,
   };
 }
 
@@ -409,7 +424,8 @@ function makeOrderExercise(seed: number, level: Level, model?: PracticeModel): E
       why:
         k === offered.answerIndex
           ? 'these steps, the last acting first, place the model as the views show it'
-          : 'read right to left, the step written last acts on the point first: follow one corner of the model through these steps and see where it ends up',
+          : 'read right to left, the step written last acts on the point first: follow one corner of the model ' +
+            'through these steps and see where it ends up',
     }));
     return {
       kind: 'order',
@@ -420,7 +436,9 @@ function makeOrderExercise(seed: number, level: Level, model?: PracticeModel): E
       trace: trace(practicePipeline(scene), vertexOf(m, vertex)),
       options,
       answerIndex: offered.answerIndex,
-      prompt: `The views show the model placed by M_object→world, the product of the steps below in one of these orders (written as code calls them: the last step acts first). Which order made the picture?`,
+      prompt:
+        `The views show the model placed by M_object→world, the product of the steps below in one of these ` +
+        `orders (written as code calls them: the last step acts first). Which order made the picture?`,
     };
   }
 }

@@ -113,7 +113,8 @@ export const RULES: readonly Rule[] = [
     id: 'handout-misprint',
     name: 'the handout’s misprinted matrix',
     stage: 'projection',
-    // Erratum 1: a at (2, 2) where d belongs (d = (2, 2) of the right matrix, up to its sign); erratum 2: 2n/(r − l) at (1, 1), n times 2/(r − l).
+    // Erratum 1: a at (2, 2) where d belongs (d = (2, 2) of the right matrix, up to its sign); erratum 2: 2n/(r − l) at
+    // (1, 1), n times 2/(r − l).
     chain: (c, _pl, params) => {
       const q = params.projection;
       if (q.matrix !== null) return null;

@@ -174,13 +174,22 @@ export function mistakeMessage(m: Mistake, asked: Asked): string {
   const at = `${STAGE_INFO[m.stage].title}, stage ${['modeling', 'viewing', 'projection', 'division', 'viewport'].indexOf(m.stage) + 1}`;
   switch (m.id) {
     case 'transposed':
-      return `It looks as if ${STAGE_INFO[m.stage].symbol} was used transposed: its columns read as rows (its memory order). In M p, each row of M is multiplied with p (${at}).`;
+      return (
+        `It looks as if ${STAGE_INFO[m.stage].symbol} was used transposed: its columns read as rows (its memory ` +
+        `order). In M p, each row of M is multiplied with p (${at}).`
+      );
     case 'reversed-order':
-      return `It looks as if the matrices were multiplied in the reverse order, M·V·P·p. They act right to left, P·V·M·p: M first (stages 1 to 3).`;
+      return (
+        `It looks as if the matrices were multiplied in the reverse order, M·V·P·p. They act right to left, ` +
+        `P·V·M·p: M first (stages 1 to 3).`
+      );
     case 'no-translation':
       return `The translation is lost: the point was taken with w = 0, as a direction. A point is (x, y, z, 1) (${at}).`;
     case 'handout-misprint':
-      return `This is what the handout’s printed M_projection gives: its misprint (a at (2, 2) where d belongs, or 2n/(r − l) at (1, 1) where 2/(r − l) belongs) is in the errata (${at}).`;
+      return (
+        `This is what the handout’s printed M_projection gives: its misprint (a at (2, 2) where d belongs, or ` +
+        `2n/(r − l) at (1, 1) where 2/(r − l) belongs) is in the errata (${at}).`
+      );
     case 'full-angle':
       return `It looks as if d = 1/tan θ_fovy was used: d = 1/tan(θ_fovy/2), since half the opening lies above the view axis (${at}).`;
     case 'camera-matrix':
@@ -208,14 +217,31 @@ export function mistakeMessage(m: Mistake, asked: Asked): string {
     case 'aspect-multiplied':
       return `The aspect a seems multiplied where it divides: (1, 1) is d/a (${at}).`;
     case 'no-projection':
-      return `It looks as if M_projection was left out: view coordinates are not clip coordinates. Without it w stays 1, so nothing shrinks with distance (${at}).`;
+      return (
+        `It looks as if M_projection was left out: view coordinates are not clip coordinates. Without it w stays ` +
+        `1, so nothing shrinks with distance (${at}).`
+      );
     case 'steps-left-to-right':
-      return `It looks as if the steps of M_object→world were applied to the point in the order they are written, S₁ first. The last step acts first: read M = S₁ · … · Sₖ right to left, or left to right as each step moving the object’s own axes (${at}).`;
+      return (
+        `It looks as if the steps of M_object→world were applied to the point in the order they are written, S₁ ` +
+        `first. The last step acts first: read M = S₁ · … · Sₖ right to left, or left to right as each step moving ` +
+        `the object’s own axes (${at}).`
+      );
     case 'parent-left-out':
-      return `It looks as if only the part’s own steps were applied. A part sits in its parent’s frame: its M_object→world is its parents’ matrices times its own, M_root · … · M_parent · M_own (${at}).`;
+      return (
+        `It looks as if only the part’s own steps were applied. A part sits in its parent’s frame: its ` +
+        `M_object→world is its parents’ matrices times its own, M_root · … · M_parent · M_own (${at}).`
+      );
     case 'stack-reversed':
-      return `It looks as if the part’s matrix and its parents’ were multiplied the wrong way round, the part’s own first. The parent’s matrix stands to the left, M = M_parent · M_own: the part’s own steps act on the point first, then its parent’s (${at}).`;
+      return (
+        `It looks as if the part’s matrix and its parents’ were multiplied the wrong way round, the part’s own ` +
+        `first. The parent’s matrix stands to the left, M = M_parent · M_own: the part’s own steps act on the point ` +
+        `first, then its parent’s (${at}).`
+      );
     case 'object-as-view':
-      return `It looks as if only M_projection was applied, to the point as it is in object space: M_object→world and M_world→view act first (stages 1 and 2).`;
+      return (
+        `It looks as if only M_projection was applied, to the point as it is in object space: M_object→world and ` +
+        `M_world→view act first (stages 1 and 2).`
+      );
   }
 }

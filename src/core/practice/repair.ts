@@ -61,7 +61,10 @@ export function withStageMatrix(params: PipelineParams, stage: RepairStage, rows
   return { ...params, [stage]: { ...params[stage], matrix: rows } };
 }
 
-/** The cells a student may change: all sixteen of M_projection; the modeling and viewing matrices are affine (their last row stays 0 0 0 1). */
+/**
+ * The cells a student may change: all sixteen of M_projection; the modeling and viewing matrices are affine (their
+ * last row stays 0 0 0 1).
+ */
 export function editableCells(stage: RepairStage): [number, number][] {
   const rows = stage === 'projection' ? [0, 1, 2, 3] : [0, 1, 2];
   return rows.flatMap((i) => [0, 1, 2, 3].map((j) => [i, j] as [number, number]));

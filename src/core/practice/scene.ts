@@ -130,7 +130,8 @@ export function practiceScene(seed: number, level: Level, on?: PracticeModel): P
       infiniteFar: false,
     },
     depth: { range: API_INFO[api].range, reversed },
-    // At level 4 the viewport may lie off the window's corner, at (s_x, s_y) (drawn last, so that the other levels' scenes stay as they were).
+    // At level 4 the viewport may lie off the window's corner, at (s_x, s_y) (drawn last, so that the other levels'
+    // scenes stay as they were).
     viewport: {
       x: level === 4 ? pick(r, [0, 40, 80]) : 0,
       y: level === 4 ? pick(r, [0, 30, 60]) : 0,

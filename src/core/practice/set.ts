@@ -12,7 +12,10 @@ export interface PracticeSet {
   count: number;
   level: Level;
   seed: number;
-  /** The model every exercise is on (a built-in one, or `file`: the student's own); without it, each scene's seed picks the letter F or the cube. */
+  /**
+   * The model every exercise is on (a built-in one, or `file`: the student's own); without it, each scene's seed
+   * picks the letter F or the cube.
+   */
   model?: PracticeModel;
 }
 

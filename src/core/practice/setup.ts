@@ -84,7 +84,10 @@ export function makeSetup(r: () => number, params: PipelineParams, model: ModelI
       return {
         goal: { kind: 'near', vertex: k, within },
         solution: withPlane(params, 'near', n),
-        prompt: `Move the near plane as close to the model as it goes without cutting it: just in front of ${name(k)}, the one nearest the eye (n at most ${within} in front of it, and not behind it): with n in the projection's parameters, or the near plane's handle in the view (eye) space view.`,
+        prompt:
+          `Move the near plane as close to the model as it goes without cutting it: just in front of ` +
+          `${name(k)}, the one nearest the eye (n at most ${within} in front of it, and not behind it): with n in the ` +
+          `projection's parameters, or the near plane's handle in the view (eye) space view.`,
       };
     },
     () => {
@@ -95,7 +98,10 @@ export function makeSetup(r: () => number, params: PipelineParams, model: ModelI
       return {
         goal: { kind: 'far', vertex: k, within },
         solution: withPlane(params, 'far', f),
-        prompt: `Bring the far plane in as close as it goes without cutting the model: just behind ${name(k)}, the one farthest from the eye (f at most ${within} behind it, and not in front of it): with f in the projection's parameters, or the far plane's handle in the view (eye) space view.`,
+        prompt:
+          `Bring the far plane in as close as it goes without cutting the model: just behind ${name(k)}, the ` +
+          `one farthest from the eye (f at most ${within} behind it, and not in front of it): with f in the ` +
+          `projection's parameters, or the far plane's handle in the view (eye) space view.`,
       };
     },
     () => {
@@ -130,7 +136,9 @@ export function makeSetup(r: () => number, params: PipelineParams, model: ModelI
       return {
         goal: { kind: 'pixel', vertex: k, at, tolerance: 4 },
         solution,
-        prompt: `Move the model (its translation) so that ${name(k)} lands on the window pixel (${at[0]}, ${at[1]}), to ±4 px: with the modeling stage's translation, or by dragging the model in the world view.`,
+        prompt:
+          `Move the model (its translation) so that ${name(k)} lands on the window pixel (${at[0]}, ${at[1]}), ` +
+          `to ±4 px: with the modeling stage's translation, or by dragging the model in the world view.`,
       };
     },
     () => {
@@ -154,7 +162,9 @@ export function makeSetup(r: () => number, params: PipelineParams, model: ModelI
       return {
         goal: { kind: 'width', vertex: best.w.left, px, tolerance: 4 },
         solution,
-        prompt: `Make the model fill the window's width: change θ_fovy (or move the camera) so that its picture is ${px} px wide, from its leftmost to its rightmost vertex, to ±4 px (it is ${Math.round(now.width)} px now).`,
+        prompt:
+          `Make the model fill the window's width: change θ_fovy (or move the camera) so that its picture is ` +
+          `${px} px wide, from its leftmost to its rightmost vertex, to ±4 px (it is ${Math.round(now.width)} px now).`,
       };
     },
   ];
@@ -179,7 +189,9 @@ export function checkSetup(
     if (params.projection.matrix)
       return {
         correct: false,
-        message: `M_projection is typed, so it has no ${goal.kind} parameter: go back to the parameters and move ${goal.kind === 'near' ? 'n' : 'f'}.`,
+        message:
+          `M_projection is typed, so it has no ${goal.kind} parameter: go back to the parameters and move ` +
+          `${goal.kind === 'near' ? 'n' : 'f'}.`,
       };
     const d = depths(pl, model)[goal.vertex]!;
     const plane = planesOf(params)[goal.kind];
@@ -194,7 +206,9 @@ export function checkSetup(
       if (d - plane > goal.within)
         return {
           correct: false,
-          message: `Nothing is cut, but the near plane (n = ${fmt(plane)}) is more than ${goal.within} in front of ${v}: bring it closer to the vertex.`,
+          message:
+            `Nothing is cut, but the near plane (n = ${fmt(plane)}) is more than ${goal.within} in front of ` +
+            `${v}: bring it closer to the vertex.`,
         };
       return {
         correct: true,
@@ -209,7 +223,9 @@ export function checkSetup(
     if (plane - d > goal.within)
       return {
         correct: false,
-        message: `Nothing is cut, but the far plane (f = ${fmt(plane)}) is more than ${goal.within} behind ${v}: bring it closer to the vertex.`,
+        message:
+          `Nothing is cut, but the far plane (f = ${fmt(plane)}) is more than ${goal.within} behind ${v}: ` +
+          `bring it closer to the vertex.`,
       };
     return {
       correct: true,
@@ -228,7 +244,9 @@ export function checkSetup(
       Math.abs(off) <= goal.tolerance / 2 ? `${name} is near enough` : `${name} is too ${off > 0 ? 'large' : 'small'}`;
     return {
       correct: false,
-      message: `Vertex ${goal.vertex} lands away from (${goal.at[0]}, ${goal.at[1]}): ${way('its x', dx)}, ${way('its y', dy)} (within ${goal.tolerance} px is right).`,
+      message:
+        `Vertex ${goal.vertex} lands away from (${goal.at[0]}, ${goal.at[1]}): ${way('its x', dx)}, ` +
+        `${way('its y', dy)} (within ${goal.tolerance} px is right).`,
     };
   }
   const w = pictureWidth(pl, model, params.viewport);

@@ -88,6 +88,8 @@ export function judgeShader(scene: PracticeScene, line: number, clip: ArrayLike<
     };
   return {
     correct: false,
-    message: `Not yet: gl_Position is not P · V · M · (p, 1) at ${off === n ? 'any' : off} of the ${n} vertices. The picture beside the shader shows where they land; look at line ${line}, and at the order in which the matrices act.`,
+    message:
+      `Not yet: gl_Position is not P · V · M · (p, 1) at ${off === n ? 'any' : off} of the ${n} vertices. The ` +
+      `picture beside the shader shows where they land; look at line ${line}, and at the order in which the matrices act.`,
   };
 }

@@ -141,7 +141,10 @@ export function afterStepMessage(id: 'steps-left-to-right' | 'all-steps', a: Aft
   const asked = afterText(a);
   if (id === 'all-steps')
     return `That is where every step of M takes it, M p. The question is about ${asked}: stop before the steps written to their left.`;
-  return `It looks as if the steps were applied in the order they are written, ${stepSymbol(a.from)} first. In ${asked}, the rightmost step acts on the point first.`;
+  return (
+    `It looks as if the steps were applied in the order they are written, ${stepSymbol(a.from)} first. In ` +
+    `${asked}, the rightmost step acts on the point first.`
+  );
 }
 
 /** The steps one by one as they act on the point, for the hints: each step's matrix and the point it takes. */

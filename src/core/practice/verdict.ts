@@ -2,6 +2,7 @@
 import type { MistakeId } from './mistakeRules';
 import type { Stage } from '../pipeline/spaces';
 
+/** A mistake as a verdict names it (src/core/practice/mistakes.ts): its id, its few words, the stage where it happens. */
 export interface NamedMistake {
   id: MistakeId;
   name: string;

@@ -47,7 +47,8 @@ export function sourceMessages(source: unknown): ShaderMessage[] {
           line: lineOf(at),
           driver: `'${token}' : loops are not run on this page`,
           explanation:
-            'A loop that runs too long would stall the GPU, and every view with it, so this page runs shaders without loops; gl_Position needs none.',
+            'A loop that runs too long would stall the GPU, and every view with it, so this page runs shaders without ' +
+            'loops; gl_Position needs none.',
         },
   );
 }
@@ -163,7 +164,8 @@ const RULES: readonly { test: RegExp; say(quoted: string, line: number | null): 
   {
     test: /undeclared identifier/,
     say: (q) =>
-      `“${q}” is not declared: check its spelling. The shader has modelMatrix, viewMatrix, projectionMatrix and position; a name of your own needs a declaration first, such as vec4 ${q || 'p'} = …;`,
+      `“${q}” is not declared: check its spelling. The shader has modelMatrix, viewMatrix, projectionMatrix and ` +
+      `position; a name of your own needs a declaration first, such as vec4 ${q || 'p'} = …;`,
   },
   {
     // (Chromium's ANGLE names gl_Position's type 'out highp …', Firefox's and WebKit's 'Position highp …'.)

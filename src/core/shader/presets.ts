@@ -35,7 +35,8 @@ export const SHADER_PRESETS: readonly ShaderPreset[] = [
     id: 'wrong-order',
     title: 'M · V · P · p',
     explanation:
-      'The product in the wrong order: the projection acts first, on object coordinates, and the modeling matrix last (matrices do not commute).',
+      'The product in the wrong order: the projection acts first, on object coordinates, and the modeling matrix last ' +
+      '(matrices do not commute).',
     source: shaderWithBody('gl_Position = modelMatrix * viewMatrix * projectionMatrix * vec4(position, 1.0);'),
     kind: 'mistake',
   },
@@ -77,7 +78,8 @@ export const SHADER_PRESETS: readonly ShaderPreset[] = [
     id: 'wave',
     title: 'a wave',
     explanation:
-      'Each vertex is lifted by 0.2 · sin(4x) in object space before the matrices act: no matrix bends a straight edge, a shader can (the more vertices, the smoother the wave).',
+      'Each vertex is lifted by 0.2 · sin(4x) in object space before the matrices act: no matrix bends a straight ' +
+      'edge, a shader can (the more vertices, the smoother the wave).',
     source: shaderWithBody(
       'vec3 p = position;\np.y += 0.2 * sin(4.0 * p.x);\ngl_Position = projectionMatrix * viewMatrix * modelMatrix * vec4(p, 1.0);',
     ),
@@ -87,9 +89,11 @@ export const SHADER_PRESETS: readonly ShaderPreset[] = [
     id: 'fisheye',
     title: 'a fisheye',
     explanation:
-      'Each point is pushed out along its own line of sight by its distance from the view axis, in view space: lines bend as in a fisheye lens, which no 4 × 4 matrix can do.',
+      'Each point is pushed out along its own line of sight by its distance from the view axis, in view space: lines ' +
+      'bend as in a fisheye lens, which no 4 × 4 matrix can do.',
     source: shaderWithBody(
-      'vec4 v = viewMatrix * modelMatrix * vec4(position, 1.0);\nfloat r = length(v.xy) / -v.z;\nv.xy *= 1.0 + 0.6 * r * r;\ngl_Position = projectionMatrix * v;',
+      'vec4 v = viewMatrix * modelMatrix * vec4(position, 1.0);\nfloat r = length(v.xy) / -v.z;\nv.xy *= 1.0 + 0.6 * ' +
+        'r * r;\ngl_Position = projectionMatrix * v;',
     ),
     kind: 'effect',
   },

@@ -36,7 +36,10 @@ export function checkFile(name: string, size: number): string | null {
   }
   if (size === 0) return `“${name}” is empty (0 bytes).`;
   if (size > FILE_LIMITS.bytes)
-    return `“${name}” is ${size.toLocaleString('en-US')} bytes (${MB(size)}): files up to ${MB(FILE_LIMITS.bytes)} (${FILE_LIMITS.bytes.toLocaleString('en-US')} bytes) can be read.`;
+    return (
+      `“${name}” is ${size.toLocaleString('en-US')} bytes (${MB(size)}): files up to ${MB(FILE_LIMITS.bytes)} ` +
+      `(${FILE_LIMITS.bytes.toLocaleString('en-US')} bytes) can be read.`
+    );
   return null;
 }
 
@@ -53,11 +56,17 @@ function stlProblem(name: string, data: ArrayBuffer): string | null {
   const n = new DataView(data).getUint32(80, true);
   const want = 84 + 50 * n;
   if (data.byteLength !== want)
-    return `“${name}” is truncated or damaged: its header promises ${n.toLocaleString('en-US')} triangles (${want.toLocaleString('en-US')} bytes), but the file has ${data.byteLength.toLocaleString('en-US')} bytes.`;
+    return (
+      `“${name}” is truncated or damaged: its header promises ${n.toLocaleString('en-US')} triangles ` +
+      `(${want.toLocaleString('en-US')} bytes), but the file has ${data.byteLength.toLocaleString('en-US')} bytes.`
+    );
   return null;
 }
 
-/** The triangles of every mesh under a loaded object, in its world coordinates; `indexed` when every mesh had an index (a glTF's own vertex list). */
+/**
+ * The triangles of every mesh under a loaded object, in its world coordinates; `indexed` when every mesh had an index
+ * (a glTF's own vertex list).
+ */
 function trianglesOf(root: Object3D): { positions: Float64Array; triangles: Uint32Array; indexed: boolean } {
   root.updateMatrixWorld(true);
   const parts: { g: BufferGeometry; matrix: Matrix4 }[] = [];

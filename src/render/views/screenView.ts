@@ -62,9 +62,11 @@ export class ScreenView extends SpaceView {
       side: DoubleSide,
       vertexShader:
         'varying vec2 vUv; void main() { vUv = uv; gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0); }',
-      // The GPU's image has its first row at the bottom; a window counted from the top shows the quad turned, so its rows are read the other way.
+      // The GPU's image has its first row at the bottom; a window counted from the top shows the quad turned, so its
+      // rows are read the other way.
       fragmentShader:
-        'uniform sampler2D map; uniform float flipV; varying vec2 vUv; void main() { gl_FragColor = texture2D(map, vec2(vUv.x, flipV > 0.5 ? 1.0 - vUv.y : vUv.y)); }',
+        'uniform sampler2D map; uniform float flipV; varying vec2 vUv; void main() { gl_FragColor = texture2D(map, ' +
+        'vec2(vUv.x, flipV > 0.5 ? 1.0 - vUv.y : vUv.y)); }',
     }),
   );
   private ticks: CSS2DObject[] = [];

@@ -44,7 +44,10 @@ export function toThree(m: Mat4, out = new Matrix4()): Matrix4 {
 
 /** diag(1, 1, −1, 1): how a left-handed space is shown, so that its z axis points away from the observer. */
 export const MIRROR_Z = new Matrix4().makeScale(1, 1, -1);
-/** diag(1, −1, −1, 1), a half turn about x: how a space whose y points down the image is shown (Vulkan's NDC, an upper-left window origin). */
+/**
+ * diag(1, −1, −1, 1), a half turn about x: how a space whose y points down the image is shown (Vulkan's NDC, an
+ * upper-left window origin).
+ */
 export const Y_DOWN = new Matrix4().makeScale(1, -1, -1);
 
 /** Picking a vertex (picking.ts): a chunk of its own, loaded right after the first frame (the panels wait for it). */

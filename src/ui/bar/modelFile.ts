@@ -13,7 +13,9 @@ import { h } from '../dom';
 
 type Reader = (file: File) => Promise<ReadResult>;
 
-const LIMITS = `OBJ, glTF / GLB or STL; up to ${FILE_LIMITS.bytes / (1024 * 1024)} MB and ${FILE_LIMITS.triangles.toLocaleString('en-US')} triangles`;
+const LIMITS =
+  `OBJ, glTF / GLB or STL; up to ${FILE_LIMITS.bytes / (1024 * 1024)} MB and ` +
+  `${FILE_LIMITS.triangles.toLocaleString('en-US')} triangles`;
 
 export function createModelFileInput(store: Store, read: Reader, dropTarget: HTMLElement): HTMLElement {
   const input = h('input', {

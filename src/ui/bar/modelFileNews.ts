@@ -12,5 +12,9 @@ export function newsOf(name: string, r: Extract<ReadResult, { ok: true }>): stri
         ? ' (numbered as the file’s v lines: vertex 0 is line v 1)'
         : ' (as the file lists them)'
       : ` (merged by position from the ${r.listed.toLocaleString('en-US')} corners listed)`;
-  return `“${name}”: ${r.vertices.toLocaleString('en-US')} vertices${numbered}, ${r.triangles.toLocaleString('en-US')} triangles; bounds ${b}. Centred and scaled by ${formatNumber(r.fitted.scale, 4)} to fit the object view.`;
+  return (
+    `“${name}”: ${r.vertices.toLocaleString('en-US')} vertices${numbered}, ` +
+    `${r.triangles.toLocaleString('en-US')} triangles; bounds ${b}. Centred and scaled by ` +
+    `${formatNumber(r.fitted.scale, 4)} to fit the object view.`
+  );
 }

@@ -49,7 +49,10 @@ import { shownDots } from '../../core/practice/classAnswers';
 
 /** How often at most the teacher's page sends what the class follows, in ms. */
 const PUBLISH_MS = 100;
-/** `tour` is the guided tour's step (null: closed), which the class follows too; `page` is the app's root (inert while a student's page is paused). */
+/**
+ * `tour` is the guided tour's step (null: closed), which the class follows too; `page` is the app's root (inert while
+ * a student's page is paused).
+ */
 export function createClassCard(
   store: Store,
   display: Signal<Display>,
@@ -430,7 +433,10 @@ export function createClassCard(
       });
     });
   };
-  /** The student's own key (22 characters, kept with the class in the tab): the server files this page's answers under it, across reconnections and reloads. */
+  /**
+   * The student's own key (22 characters, kept with the class in the tab): the server files this page's answers under
+   * it, across reconnections and reloads.
+   */
   let key = '';
   const tokenOf = (name: string) => `student/${key}${name ? `:${name}` : ''}`;
   const keepJoined = (name: string) => keepJoinedClass({ id: classId, name, key });

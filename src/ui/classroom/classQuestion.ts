@@ -76,7 +76,10 @@ export interface ClassQuestion {
   heard(m: Heard): void;
   /** The server's every answer to the question (after a reload or a reconnection): they replace what this page had. */
   heardAll(m: { question?: unknown; answers?: unknown }): void;
-  /** Take up the question the class has open (this page reloaded, or is another tab of the teacher's), and the answer it is shown; false when it does not read. */
+  /**
+   * Take up the question the class has open (this page reloaded, or is another tab of the teacher's), and the answer
+   * it is shown; false when it does not read.
+   */
   resume(q: Question, shown: Shown | null): boolean;
   answers(): JudgedAnswer[];
   question(): Question | null;
@@ -193,7 +196,8 @@ export function createClassQuestion(
         h(
           'li',
           {},
-          `${a.nickname || 'someone'}: ${answerText(ex!.kind, a.answer, (x) => formatNumber(x, 3))}${q!.revealed ? (a.correct ? ' (right)' : ' (wrong)') : ''}`,
+          `${a.nickname || 'someone'}: ` +
+            `${answerText(ex!.kind, a.answer, (x) => formatNumber(x, 3))}${q!.revealed ? (a.correct ? ' (right)' : ' (wrong)') : ''}`,
         ),
       ),
     );
@@ -360,7 +364,8 @@ function drawing(p: AnswerPicture): HTMLElement {
     return h(
       'p',
       { class: 'note' },
-      `The answers are the ${p.dots.length === 1 ? 'dot' : 'dots'} in the screen view${p.right ? '; the ring is the right pixel, green dots are right' : ''}.`,
+      `The answers are the ${p.dots.length === 1 ? 'dot' : 'dots'} in the screen ` +
+        `view${p.right ? '; the ring is the right pixel, green dots are right' : ''}.`,
     );
   if (p.kind === 'bars') {
     const most = Math.max(1, ...p.bars.map((b) => b.count));

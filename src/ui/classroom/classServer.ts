@@ -4,7 +4,10 @@
  */
 import type { Kept } from './classKept';
 
-/** The classroom server marks the page it serves (`<meta name="pipeline-classroom">`), so a static host is not asked for what it has not got. */
+/**
+ * The classroom server marks the page it serves (`<meta name="pipeline-classroom">`), so a static host is not asked
+ * for what it has not got.
+ */
 export const serverHere = (): boolean => document.querySelector('meta[name="pipeline-classroom"]') !== null;
 
 export const NO_SERVER = 'A live class needs the classroom server: run npm run classroom and open the page it prints.';

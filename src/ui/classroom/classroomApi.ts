@@ -6,7 +6,10 @@ import { answerId, type JudgedAnswer } from '../../core/practice/classAnswers';
 import type { Answer } from '../../core/practice/check';
 import type { Question } from './classQuestion';
 
-/** A student's answer as `pipeline.classroom.answers()` gives it: the latest, its verdict and mistake, the count of answers sent, the first. */
+/**
+ * A student's answer as `pipeline.classroom.answers()` gives it: the latest, its verdict and mistake, the count of
+ * answers sent, the first.
+ */
 export interface ClassAnswerEntry {
   /** Opaque, the same for every answer of one student to the question: what `show(id)` takes. */
   id: string;
@@ -24,7 +27,10 @@ export interface ClassAnswerEntry {
 export interface ClassroomApi {
   /** Start a class from this page (it then drives it): its code and the link students open. */
   start(): Promise<{ code: string; joinUrl: string }>;
-  /** This page's part: teacher, student or none; the class's code (a teacher's page), whether following (a student's), how many students are connected (a teacher's). */
+  /**
+   * This page's part: teacher, student or none; the class's code (a teacher's page), whether following (a student's),
+   * how many students are connected (a teacher's).
+   */
   status(): {
     role: 'teacher' | 'student' | null;
     code: string | null;

@@ -103,7 +103,8 @@ export function createJoinAddress(changed: () => void): JoinAddress {
     if (!heard)
       warn(
         [
-          'This page is on this computer’s own address, which students’ devices cannot open, and the classroom server did not say its network address. Open the page at this computer’s network address instead.',
+          'This page is on this computer’s own address, which students’ devices cannot open, and the classroom server ' +
+            'did not say its network address. Open the page at this computer’s network address instead.',
         ],
         true,
       );

@@ -96,7 +96,8 @@ export function createDepthPlot(store: Store): HTMLElement {
       caption,
       ortho
         ? 'Orthographic: depth is linear in distance, so the depth buffer is equally precise everywhere.'
-        : 'Perspective: z_ndc = (A z + B) / (−z) is a hyperbola, so most of the depth buffer is spent near the eye. Two surfaces closer than Δz get the same depth and flicker (z-fighting); a larger n makes Δz far away much smaller.',
+        : 'Perspective: z_ndc = (A z + B) / (−z) is a hyperbola, so most of the depth buffer is spent near the eye. ' +
+            'Two surfaces closer than Δz get the same depth and flicker (z-fighting); a larger n makes Δz far away much smaller.',
     );
   });
   return h(

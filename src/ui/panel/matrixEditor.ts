@@ -39,7 +39,10 @@ export function cellPlace(i: number, j: number, order: MatrixOrder): { row: numb
     : { row: i, col: j, index: `${i + 1}${j + 1}` };
 }
 
-/** Put the cells (math rows of tds) into the four table rows in the order asked for: the same elements move, so focus and typed text survive a switch. */
+/**
+ * Put the cells (math rows of tds) into the four table rows in the order asked for: the same elements move, so focus
+ * and typed text survive a switch.
+ */
 export function placeCells(
   trs: readonly HTMLTableRowElement[],
   tds: readonly (readonly HTMLTableCellElement[])[],

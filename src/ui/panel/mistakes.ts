@@ -35,19 +35,25 @@ export function createMistakes(store: Store): HTMLElement {
   const mistakes: Mistake[] = [
     {
       title: '1 · Row 2 of the perspective matrix holds d, not a',
-      text: 'The handout puts the aspect a at (2, 2). It must be d = 1/tan(θ_fovy/2), like (1, 1) = d/a. With a there, the vertical scale no longer matches the field of view: the image is stretched.',
+      text:
+        'The handout puts the aspect a at (2, 2). It must be d = 1/tan(θ_fovy/2), like (1, 1) = d/a. With a ' +
+        'there, the vertical scale no longer matches the field of view: the image is stretched.',
       action: 'Use the handout’s matrix',
       show: () => typed(handoutPerspective(store.doc.peek().projection.perspective)),
     },
     {
       title: '2 · The orthographic (1, 1) is 2/(r − l), not 2n/(r − l)',
-      text: '2n/(r − l) belongs to the perspective frustum. In an orthographic box it makes the x scale depend on n: with n ≠ 1 the image is squashed or stretched sideways.',
+      text:
+        '2n/(r − l) belongs to the perspective frustum. In an orthographic box it makes the x scale depend on n: ' +
+        'with n ≠ 1 the image is squashed or stretched sideways.',
       action: 'Use the handout’s matrix',
       show: () => typed(handoutOrthographic(store.doc.peek().projection.orthographic)),
     },
     {
       title: '3 · M p is a 4-vector of sums, not a 4 × 4 array',
-      text: 'The handout writes M p as an array of the terms a_ij p_j. Each coordinate is the sum of one row of those terms; here is the array for the probed vertex, with each row’s sum:',
+      text:
+        'The handout writes M p as an array of the terms a_ij p_j. Each coordinate is the sum of one row of those ' +
+        'terms; here is the array for the probed vertex, with each row’s sum:',
       action: 'Show the array for the probe',
       show: (out) => {
         const p = store.pipeline.peek();
@@ -72,7 +78,9 @@ export function createMistakes(store: Store): HTMLElement {
     },
     {
       title: '4 · The viewport maps NDC, not clip coordinates',
-      text: 'The handout says the viewport transformation starts from clip space. It starts from NDC, after the division by w. Applied to clip coordinates, a point lands in the wrong place, off by the factor w:',
+      text:
+        'The handout says the viewport transformation starts from clip space. It starts from NDC, after the ' +
+        'division by w. Applied to clip coordinates, a point lands in the wrong place, off by the factor w:',
       action: 'Where would the probe land?',
       show: (out) => {
         const t = store.probe.peek();
@@ -81,13 +89,17 @@ export function createMistakes(store: Store): HTMLElement {
         const [x, y] = viewportOfClip(store.pipeline.peek().screenFromNdc, t.clip);
         setText(
           out,
-          `From NDC (right): (${formatNumber(t.screen[0], 2)}, ${formatNumber(t.screen[1], 2)}) px. From clip coordinates (wrong): (${formatNumber(x, 2)}, ${formatNumber(y, 2)}) px, with w = ${formatNumber(t.clip[3])}.`,
+          `From NDC (right): (${formatNumber(t.screen[0], 2)}, ${formatNumber(t.screen[1], 2)}) px. From clip ` +
+            `coordinates (wrong): (${formatNumber(x, 2)}, ${formatNumber(y, 2)}) px, with w = ${formatNumber(t.clip[3])}.`,
         );
       },
     },
     {
       title: '5 · θ_fovy is the full vertical angle',
-      text: 'θ_fovy is the angle between the frustum’s top and bottom planes; half of it lies above the view axis, so d = 1/tan(θ_fovy/2). Reading θ_fovy as the half angle uses tan(θ_fovy) and opens the frustum to twice the angle: everything looks smaller.',
+      text:
+        'θ_fovy is the angle between the frustum’s top and bottom planes; half of it lies above the view axis, so ' +
+        'd = 1/tan(θ_fovy/2). Reading θ_fovy as the half angle uses tan(θ_fovy) and opens the frustum to twice the ' +
+        'angle: everything looks smaller.',
       action: 'Use the half-angle matrix',
       show: () => typed(halfAnglePerspective(store.doc.peek().projection.perspective)),
     },

@@ -82,7 +82,8 @@ export function createModelingSteps(store: Store): HTMLElement {
     (list.children[to] as HTMLElement | undefined)?.focus();
     setText(
       said,
-      `${describeStep(steps[from]!, to).replace(/^S\S+: /, '')} moved ${to < from ? 'up' : 'down'}: now ${stepSymbol(to)} of ${steps.length}.`,
+      `${describeStep(steps[from]!, to).replace(/^S\S+: /, '')} moved ${to < from ? 'up' : 'down'}: now ` +
+        `${stepSymbol(to)} of ${steps.length}.`,
     );
   };
   const select = (i: number | null) => {
@@ -251,7 +252,8 @@ export function createModelingSteps(store: Store): HTMLElement {
     setText(
       order,
       euler
-        ? `${stepSymbol(euler.first)}·${stepSymbol(euler.first + 1)}·${stepSymbol(euler.first + 2)} is three.js's Euler order '${euler.order}' (Object3D.rotation.order): written left to right, the last acts first.`
+        ? `${stepSymbol(euler.first)}·${stepSymbol(euler.first + 1)}·${stepSymbol(euler.first + 2)} is three.js's ` +
+            `Euler order '${euler.order}' (Object3D.rotation.order): written left to right, the last acts first.`
         : '',
     );
     setFlag(order, 'hidden', !euler);

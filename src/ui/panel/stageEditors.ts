@@ -59,7 +59,10 @@ function describeMatrix(stage: EditableStage, m: Mat4, d: Doc): string {
       return `${c.summary} R is ${c.orthonormal ? 'orthonormal: the camera’s axes are unit length and at right angles' : 'not orthonormal: this is not a camera a lookAt could give'}.`;
     case 'projection': {
       if (d.projection.matrix)
-        return `Projective, typed by hand: it has no ${d.projection.kind} parameters (an oblique or general projection). det = ${formatNumber(c.det, 4)}.`;
+        return (
+          `Projective, typed by hand: it has no ${d.projection.kind} parameters (an oblique or general ` +
+          `projection). det = ${formatNumber(c.det, 4)}.`
+        );
       const k = d.projection.kind;
       return k === 'orthographic'
         ? 'Orthographic: affine, w stays 1, so the division changes nothing.'

@@ -23,7 +23,8 @@ const READINGS: Record<StepReading, { label: string; explain: string }> = {
   object: {
     label: 'left to right: in the object’s own moving axes',
     explain:
-      'Read left to right, each step moves the object’s own axes, and the next step acts in the axes so moved: S₁ first, then S₂ in its frame, …',
+      'Read left to right, each step moves the object’s own axes, and the next step acts in the axes so moved: S₁ ' +
+      'first, then S₂ in its frame, …',
   },
 };
 

@@ -29,15 +29,20 @@ import type { Convention } from '../../core/pipeline/conventions';
 /** What each stage does, in a few sentences of our own. */
 const EXPLAIN: Record<Stage, string> = {
   modeling:
-    'Places the model in the world. A, the 3 × 3 part, rotates, scales, shears or mirrors it about the object’s origin; t then moves it. A direction (w = 0) is not moved by t.',
+    'Places the model in the world. A, the 3 × 3 part, rotates, scales, shears or mirrors it about the object’s ' +
+    'origin; t then moves it. A direction (w = 0) is not moved by t.',
   viewing:
-    'Moves the whole world so that the camera sits at the origin looking down −z, with +y up. It undoes the camera’s placement: R’s columns are the camera’s axes, t its position.',
+    'Moves the whole world so that the camera sits at the origin looking down −z, with +y up. It undoes the camera’s ' +
+    'placement: R’s columns are the camera’s axes, t its position.',
   projection:
-    'Takes the view volume (frustum or box) to the region −w ≤ x, y, z ≤ w of clip space. In perspective the last row copies −z into w, so the division to come makes far things small. Clipping happens here, before any division.',
+    'Takes the view volume (frustum or box) to the region −w ≤ x, y, z ≤ w of clip space. In perspective the last row ' +
+    'copies −z into w, so the division to come makes far things small. Clipping happens here, before any division.',
   division:
-    'The GPU divides x, y and z by w, for every vertex, and interpolates every varying as a/w and 1/w so that it stays perspective-correct. What was inside the volume now lies in the NDC box.',
+    'The GPU divides x, y and z by w, for every vertex, and interpolates every varying as a/w and 1/w so that it ' +
+    'stays perspective-correct. What was inside the volume now lies in the NDC box.',
   viewport:
-    'Scales and shifts NDC to the window: x from −1…1 to s_x…s_x + w_s pixels, y to s_y…s_y + h_s (origin at the lower left), z to the depth range n_s…f_s.',
+    'Scales and shifts NDC to the window: x from −1…1 to s_x…s_x + w_s pixels, y to s_y…s_y + h_s (origin at the ' +
+    'lower left), z to the depth range n_s…f_s.',
 };
 
 /** The symbolic form as plain text: shown until KaTeX has loaded, and if it cannot. */
@@ -75,7 +80,10 @@ function viewportText(c: Convention): string {
   const how = c.ndcYDown
     ? 'NDC y already points down, so y_ndc = −1 lands on the top row'
     : 'NDC y points up, so M_viewport negates y: y_ndc = +1 lands on the top row';
-  return `Scales and shifts NDC to the window: x from −1…1 to s_x…s_x + w_s pixels, y to s_y…s_y + h_s counted down from the window’s upper-left corner (${how}), z to the depth range n_s…f_s.`;
+  return (
+    `Scales and shifts NDC to the window: x from −1…1 to s_x…s_x + w_s pixels, y to s_y…s_y + h_s counted down ` +
+    `from the window’s upper-left corner (${how}), z to the depth range n_s…f_s.`
+  );
 }
 
 /** Math or memory order for every matrix on the page (display.order, `order=memory` in the link). */

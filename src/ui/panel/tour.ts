@@ -17,36 +17,50 @@ interface Step {
 export const TOUR: readonly Step[] = [
   {
     title: 'How a point becomes a pixel',
-    text: 'The same model is drawn six times, once in each space of the pipeline. Five stages lead from one space to the next: four are matrices, one is the division by w. Click any vertex to follow it through every space in the table; drag in a view to look around it.',
+    text:
+      'The same model is drawn six times, once in each space of the pipeline. Five stages lead from one space to ' +
+      'the next: four are matrices, one is the division by w. Click any vertex to follow it through every space in ' +
+      'the table; drag in a view to look around it.',
     views: ['object', 'world', 'view', 'clip', 'ndc', 'screen'],
   },
   {
     title: '1 · Modeling: object → world',
-    text: 'The model is made in its own frame. M_object→world places it in the world: its 3 × 3 part rotates and scales (a negative scale mirrors it), its last column moves it. Try the gizmo in the world view, or type into the matrix.',
+    text:
+      'The model is made in its own frame. M_object→world places it in the world: its 3 × 3 part rotates and ' +
+      'scales (a negative scale mirrors it), its last column moves it. Try the gizmo in the world view, or type into the matrix.',
     views: ['object', 'world'],
     stage: 'modeling',
   },
   {
     title: '2 · Viewing: world → view',
-    text: 'M_world→view moves the whole world so that the camera is at the origin looking down −z. Its rows are the camera’s axes; it is the inverse of the camera’s placement. Drag the eye or the target in the world view and watch the view space turn.',
+    text:
+      'M_world→view moves the whole world so that the camera is at the origin looking down −z. Its rows are the ' +
+      'camera’s axes; it is the inverse of the camera’s placement. Drag the eye or the target in the world view and ' +
+      'watch the view space turn.',
     views: ['world', 'view'],
     stage: 'viewing',
   },
   {
     title: '3 · Projection: view → clip',
-    text: 'M_projection takes the frustum to the region −w ≤ x, y, z ≤ w. For perspective its last row puts −z into w, so w grows with distance (the colours in the clip view). Drag the near and far planes or the frustum’s top edge.',
+    text:
+      'M_projection takes the frustum to the region −w ≤ x, y, z ≤ w. For perspective its last row puts −z into ' +
+      'w, so w grows with distance (the colours in the clip view). Drag the near and far planes or the frustum’s top edge.',
     views: ['view', 'clip'],
     stage: 'projection',
   },
   {
     title: '4 · Perspective division: clip → NDC',
-    text: 'Dividing by w turns the frustum into the NDC box: far things shrink, near things grow. Press play in the clip view to watch it happen. Clipping came first, in clip space, so no point behind the eye is ever divided.',
+    text:
+      'Dividing by w turns the frustum into the NDC box: far things shrink, near things grow. Press play in the ' +
+      'clip view to watch it happen. Clipping came first, in clip space, so no point behind the eye is ever divided.',
     views: ['clip', 'ndc'],
     stage: 'division',
   },
   {
     title: '5 · Viewport: NDC → screen',
-    text: 'M_viewport scales and shifts NDC to pixels, with the origin at the lower left, and maps z to the depth range. Change w_s or h_s: with a linked to w_s / h_s the image keeps its shape; unlink it and it stretches.',
+    text:
+      'M_viewport scales and shifts NDC to pixels, with the origin at the lower left, and maps z to the depth ' +
+      'range. Change w_s or h_s: with a linked to w_s / h_s the image keeps its shape; unlink it and it stretches.',
     views: ['ndc', 'screen'],
     stage: 'viewport',
   },

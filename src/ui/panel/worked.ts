@@ -24,7 +24,8 @@ export function renderStep(s: WorkedStep, n: number): HTMLElement {
       h(
         'p',
         { class: 'behind' },
-        `w_clip = ${formatNumber(s.w)} ≤ 0: the point is behind the eye. It is clipped away before any division, so it has no NDC and no pixel.`,
+        `w_clip = ${formatNumber(s.w)} ≤ 0: the point is behind the eye. It is clipped away before any division, so ` +
+          `it has no NDC and no pixel.`,
       ),
     );
   }

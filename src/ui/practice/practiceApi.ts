@@ -69,7 +69,9 @@ export const AnswerSchema = v.union(
     v.strictObject({ scene: v.literal(true) }),
     v.strictObject({ shader: v.literal(true) }),
   ],
-  'an answer is { numbers: [...] }, { kept: true }, { plane: "left" | "right" | "bottom" | "top" | "near" | "far" | "behind the eye" }, { option: 0–3 }, { matrix: [4 rows of 4 numbers] } (repair), { scene: true } (set up: the scene as it is now) or { shader: true } (fix the shader: what the vertex shader gives now)',
+  'an answer is { numbers: [...] }, { kept: true }, { plane: "left" | "right" | "bottom" | "top" | "near" | "far" | ' +
+    '"behind the eye" }, { option: 0–3 }, { matrix: [4 rows of 4 numbers] } (repair), { scene: true } (set up: the ' +
+    'scene as it is now) or { shader: true } (fix the shader: what the vertex shader gives now)',
 );
 
 /** The exercise posed, as `state()` gives it: what is asked, and what the answer is made of. */

@@ -33,7 +33,8 @@ export function createShaderExercise(store: Store): ShaderExercise {
         model,
         pictureOf(params, model),
         null,
-        `The target picture (solid) and the picture your vertex shader makes now (dashed), in the ${params.viewport.width} × ${params.viewport.height} px window`,
+        `The target picture (solid) and the picture your vertex shader makes now (dashed), in the ` +
+          `${params.viewport.width} × ${params.viewport.height} px window`,
         'Target: solid. Your shader now: dashed. Each shader that compiles is tried at once; Check answers.',
       );
       stop = effect(() => {

@@ -17,11 +17,17 @@ import { playDivision } from '../views/controls';
 export function answerText(ex: Exercise): string {
   if (ex.repair) {
     const [i, j] = ex.repair.cell;
-    return `The answer: row ${i + 1}, column ${j + 1} should be ${formatNumber(ex.repair.right[i]![j]!, 3)} (it was ${formatNumber(ex.repair.wrong[i]![j]!, 3)}); the grid and the views now have it.`;
+    return (
+      `The answer: row ${i + 1}, column ${j + 1} should be ${formatNumber(ex.repair.right[i]![j]!, 3)} (it was ` +
+      `${formatNumber(ex.repair.wrong[i]![j]!, 3)}); the grid and the views now have it.`
+    );
   }
   if (ex.setup) return `One way: ${setupWay(ex)}; the scene now has it.`;
   if (ex.shaderFix)
-    return `The answer: line ${ex.shaderFix.line} is gl_Position = projectionMatrix * viewMatrix * modelMatrix * vec4(position, 1.0); the shader now has it.`;
+    return (
+      `The answer: line ${ex.shaderFix.line} is gl_Position = projectionMatrix * viewMatrix * modelMatrix * ` +
+      `vec4(position, 1.0); the shader now has it.`
+    );
   if (ex.expected !== undefined) return `The answer: ${ex.expected.map((v) => formatNumber(v, 4)).join(', ')}.`;
   if (ex.kind === 'clipped')
     return ex.planes!.length === 0

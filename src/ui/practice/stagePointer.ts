@@ -31,7 +31,8 @@ export function createStagePointer(pipeline: () => Pipeline): StagePointer {
     const info = STAGE_INFO[stage];
     setText(
       text,
-      `${STAGES.indexOf(stage) + 1} · ${info.title} (${stage === 'division' ? '÷ w' : info.symbol}): ${stageExplanation(stage, pipeline().depth)}`,
+      `${STAGES.indexOf(stage) + 1} · ${info.title} (${stage === 'division' ? '÷ w' : info.symbol}): ` +
+        `${stageExplanation(stage, pipeline().depth)}`,
     );
     const open = text.hidden;
     setFlag(text, 'hidden', !open);

@@ -86,7 +86,8 @@ export function createShaderCard(store: Store): HTMLElement {
     showErrors(messages);
     if (messages.length) {
       speak(
-        `${messages.length === 1 ? 'One error' : `${messages.length} errors`}: ${messages.map(messageText).join(' ')} The last shader that worked keeps running.`,
+        `${messages.length === 1 ? 'One error' : `${messages.length} errors`}: ${messages.map(messageText).join(' ')} ` +
+          `The last shader that worked keeps running.`,
       );
       return;
     }
@@ -122,7 +123,10 @@ export function createShaderCard(store: Store): HTMLElement {
     h(
       'p',
       { class: 'note' },
-      'The GPU runs this for every vertex. modelMatrix, viewMatrix and projectionMatrix are M_object→world, M_world→view and M_projection, live (in a scene of parts, each part runs it with its own M_object→world); position is the vertex in object space. What it writes to gl_Position is what the clip view shows, and clipping, the division and the viewport act on it.',
+      'The GPU runs this for every vertex. modelMatrix, viewMatrix and projectionMatrix are M_object→world, ' +
+        'M_world→view and M_projection, live (in a scene of parts, each part runs it with its own M_object→world); ' +
+        'position is the vertex in object space. What it writes to gl_Position is what the clip view shows, and ' +
+        'clipping, the division and the viewport act on it.',
     ),
     presets,
     presetNote,
@@ -177,7 +181,8 @@ export function createShaderCard(store: Store): HTMLElement {
     setFlag(large, 'hidden', !custom || n <= LARGE_MODEL);
     setText(
       large,
-      `This model has ${n.toLocaleString('en')} vertices: each change runs your shader over all of them and reads every gl_Position back from the GPU, so the views answer more slowly than for a smaller model.`,
+      `This model has ${n.toLocaleString('en')} vertices: each change runs your shader over all of them and reads ` +
+        `every gl_Position back from the GPU, so the views answer more slowly than for a smaller model.`,
     );
     const why = shaderEngine()?.stopped.value ?? null;
     setFlag(stopped, 'hidden', why === null);

@@ -16,7 +16,8 @@ export function createShaderNote(store: Store): HTMLElement {
       note,
       same
         ? 'Your vertex shader runs, and its gl_Position is still P · V · M · p: the picture comes from this product.'
-        : 'Your vertex shader runs, and its gl_Position is not P · V · M · p: from clip space on, the picture no longer comes from the matrices’ product alone (see the vertex-shader card).',
+        : 'Your vertex shader runs, and its gl_Position is not P · V · M · p: from clip space on, the picture no ' +
+            'longer comes from the matrices’ product alone (see the vertex-shader card).',
     );
   });
   return note;

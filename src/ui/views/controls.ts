@@ -110,7 +110,8 @@ export function clippingNote(store: Store): HTMLElement {
     if (wrong) {
       setText(
         note,
-        'Wrong order: every vertex divided by its w before clipping. A vertex behind the eye has w < 0, so x/w and y/w flip sign: its triangles wrap around through infinity. Clipping in clip space, before the division, prevents this.',
+        'Wrong order: every vertex divided by its w before clipping. A vertex behind the eye has w < 0, so x/w and ' +
+          'y/w flip sign: its triangles wrap around through infinity. Clipping in clip space, before the division, prevents this.',
       );
     } else if (!c) {
       setText(note, 'This model is clipped by the GPU alone.');
@@ -171,7 +172,9 @@ export function checkerControl(store: Store): HTMLElement {
     setText(
       zNote,
       store.zFight.value
-        ? `Two surfaces ${formatNumber(gap, 6)} apart at distance ${formatNumber(d, 3)}; a 24-bit depth buffer resolves Δz = ${dz.toExponential(1).replace('-', '−')} there: ${dz > gap ? 'too coarse, they fight. Make n larger.' : 'fine enough, they stay apart. Make n small (0.01) and watch them fight.'}`
+        ? `Two surfaces ${formatNumber(gap, 6)} apart at distance ${formatNumber(d, 3)}; a 24-bit depth buffer ` +
+            `resolves Δz = ${dz.toExponential(1).replace('-', '−')} there: ` +
+            `${dz > gap ? 'too coarse, they fight. Make n larger.' : 'fine enough, they stay apart. Make n small (0.01) and watch them fight.'}`
         : '',
     );
   });

@@ -39,7 +39,8 @@ function probeWords(s: Space, t: Trace, windowYDown: boolean): string {
       return t.ndc ? `at NDC (${list(t.ndc)})` : 'behind the eye (w ≤ 0): it has no NDC position';
     case 'screen':
       return t.screen
-        ? `at window x ${formatNumber(t.screen[0], 2)} px, y ${formatNumber(t.screen[1], 2)} px from the ${windowYDown ? 'upper' : 'lower'} left, depth ${formatNumber(t.screen[2], 4)}`
+        ? `at window x ${formatNumber(t.screen[0], 2)} px, y ${formatNumber(t.screen[1], 2)} px from the ` +
+            `${windowYDown ? 'upper' : 'lower'} left, depth ${formatNumber(t.screen[2], 4)}`
         : 'behind the eye: not in the image';
     default:
       return `at (${list(t[s].slice(0, 3))})`;
