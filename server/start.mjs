@@ -148,38 +148,61 @@ export async function startClassroom({
     if (await classroom.route(req, res, addressOf(req), refuse)) return;
     if (req.method !== 'GET' && req.method !== 'HEAD')
       return refuse(405, 'only GET and HEAD are served here', { allow: 'GET, HEAD' });
-    if (pathname.includes('\0')) return refuse(400, 'the path has a NUL character');
-    // Only what lies under `top`: its relative path neither climbs out (`..`) nor starts anew (absolute).
-    let file = resolve(top, `.${pathname}`);
-    const inside = relative(top, file);
-    if (inside === '..' || inside.startsWith(`..${sep}`) || isAbsolute(inside)) return refuse(404, 'not found');
-    try {
-      if ((await stat(file)).isDirectory()) {
-        file = join(file, 'index.html');
-        // A folder's page is at its path with a slash (/join/), so that its relative addresses (../assets/…) read the
-        // same however it was typed. (The redirect is relative, to the folder's own name: it cannot lead off this host.)
-        if (!pathname.endsWith('/') && (await stat(file).catch(() => null))?.isFile())
-          return void res
-            .writeHead(301, {
-              location: `${encodeURIComponent(basename(pathname))}/`,
-              'cache-control': 'no-store',
-              ...SECURITY_HEADERS,
-            })
-            .end();
-      }
-      let body = await readFile(file);
-      // The page says it has a classroom server behind it (src/ui/classroom/classCard.ts): a static host's page does not.
-      if (extname(file) === '.html')
-        body = Buffer.from(
-          body.toString('utf8').replace('</head>', '<meta name="pipeline-classroom" content="/classroom">\n</head>'),
-        );
-      res
-        .writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream', ...SECURITY_HEADERS })
-        .end(body);
-    } catch {
-      refuse(404, 'not found');
-    }
+    return serveFile(top, pathname, res, refuse);
   }
+  const server = httpServer(handle, log);
+
+  const wss = new WebSocketServer({ noServer: true, maxPayload: MAX_MESSAGE });
+  server.on('upgrade', upgradeHandler({ wss, limit, log, authenticated, addressOf, hocuspocus }));
+  const sweep = () => void classroom.sweep().catch((e) => log(`classroom: ${e.message}`));
+  sweep();
+  const sweeper = setInterval(sweep, 60_000);
+  try {
+    await listenOn(server, port, host);
+  } catch (e) {
+    clearInterval(sweeper);
+    await classroom.close();
+    throw e;
+  }
+  const address = server.address();
+  listening = typeof address === 'object' && address ? address.port : port;
+  const url = `http://${isLoopback(host) || host === NETWORK_HOST || host === '::' ? LOCAL_HOST : host}:${listening}`;
+  if (!quiet)
+    console.log(
+      [
+        'The app and its classroom server (Ctrl+C stops it):',
+        ...addressLines(host, listening, networkAddresses(host, listening)),
+        `Classes are kept ${redis ? `in Redis at ${redis.host}:${redis.port}, shared with the other processes there` : `in ${resolve(dir)}`}.`,
+      ].join('\n'),
+    );
+  return {
+    url,
+    /** Where other devices reach it (addresses.mjs), read now. */
+    addresses: () => networkAddresses(host, listening),
+    classroom,
+    /** Stop: every class's document is kept first, then the connections close. */
+    async stop() {
+      clearInterval(sweeper);
+      await storeEveryDocument(hocuspocus, log);
+      hocuspocus.closeConnections();
+      // (The documents unload once their connections are gone; the extensions close after them.)
+      for (let i = 0; i < 60 && hocuspocus.documents.size > 0; i++) await new Promise((r) => setTimeout(r, 50));
+      for (const ws of wss.clients) ws.terminate();
+      wss.close();
+      server.closeAllConnections();
+      await new Promise((done) => server.close(() => done(undefined)));
+      await hocuspocus.hooks('onDestroy', { instance: hocuspocus });
+      await classroom.close();
+    },
+  };
+}
+
+/**
+ * The HTTP server: `handle` answers each request (a failure it throws is a
+ * 500); heads of at most 16 kB and 100 headers; a request that does not
+ * parse is answered 400 or 431 by Node, and logged.
+ */
+function httpServer(handle, log) {
   const server = createServer(
     { maxHeaderSize: 16 * 1024, requestTimeout: 15_000, headersTimeout: 10_000 },
     (req, res) => {
@@ -203,9 +226,51 @@ export async function startClassroom({
       );
     else socket.destroy();
   });
+  return server;
+}
 
-  const wss = new WebSocketServer({ noServer: true, maxPayload: MAX_MESSAGE });
-  server.on('upgrade', (req, socket, head) => {
+/** A file under `top` (the built site), for GET or HEAD of `pathname`; what is outside it, or missing, is 404. */
+async function serveFile(top, pathname, res, refuse) {
+  if (pathname.includes('\0')) return refuse(400, 'the path has a NUL character');
+  // Only what lies under `top`: its relative path neither climbs out (`..`) nor starts anew (absolute).
+  let file = resolve(top, `.${pathname}`);
+  const inside = relative(top, file);
+  if (inside === '..' || inside.startsWith(`..${sep}`) || isAbsolute(inside)) return refuse(404, 'not found');
+  try {
+    if ((await stat(file)).isDirectory()) {
+      file = join(file, 'index.html');
+      // A folder's page is at its path with a slash (/join/), so that its relative addresses (../assets/…) read the
+      // same however it was typed. (The redirect is relative, to the folder's own name: it cannot lead off this host.)
+      if (!pathname.endsWith('/') && (await stat(file).catch(() => null))?.isFile())
+        return void res
+          .writeHead(301, {
+            location: `${encodeURIComponent(basename(pathname))}/`,
+            'cache-control': 'no-store',
+            ...SECURITY_HEADERS,
+          })
+          .end();
+    }
+    let body = await readFile(file);
+    // The page says it has a classroom server behind it (src/ui/classroom/classCard.ts): a static host's page does not.
+    if (extname(file) === '.html')
+      body = Buffer.from(
+        body.toString('utf8').replace('</head>', '<meta name="pipeline-classroom" content="/classroom">\n</head>'),
+      );
+    res
+      .writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream', ...SECURITY_HEADERS })
+      .end(body);
+  } catch {
+    refuse(404, 'not found');
+  }
+}
+
+/**
+ * The WebSocket upgrades: only at /classroom/ws, at most `limit.sockets` at
+ * once; each connection's frames held to its guard (guards.mjs), and its
+ * address the server's to say, before Hocuspocus takes it.
+ */
+function upgradeHandler({ wss, limit, log, authenticated, addressOf, hocuspocus }) {
+  return (req, socket, head) => {
     socket.on('error', () => socket.destroy());
     let pathname = '';
     try {
@@ -242,65 +307,29 @@ export async function startClassroom({
       delete req.headers['x-forwarded-for'];
       hocuspocus.handleConnection(ws, req);
     });
-  });
-  const sweep = () => void classroom.sweep().catch((e) => log(`classroom: ${e.message}`));
-  sweep();
-  const sweeper = setInterval(sweep, 60_000);
-  try {
-    await listenOn(server, port, host);
-  } catch (e) {
-    clearInterval(sweeper);
-    await classroom.close();
-    throw e;
-  }
-  const address = server.address();
-  listening = typeof address === 'object' && address ? address.port : port;
-  const url = `http://${isLoopback(host) || host === NETWORK_HOST || host === '::' ? LOCAL_HOST : host}:${listening}`;
-  if (!quiet)
-    console.log(
-      [
-        'The app and its classroom server (Ctrl+C stops it):',
-        ...addressLines(host, listening, networkAddresses(host, listening)),
-        `Classes are kept ${redis ? `in Redis at ${redis.host}:${redis.port}, shared with the other processes there` : `in ${resolve(dir)}`}.`,
-      ].join('\n'),
-    );
-  return {
-    url,
-    /** Where other devices reach it (addresses.mjs), read now. */
-    addresses: () => networkAddresses(host, listening),
-    classroom,
-    /** Stop: every class's document is kept first, then the connections close. */
-    async stop() {
-      clearInterval(sweeper);
-      await Promise.all(
-        [...hocuspocus.documents.values()].map((d) =>
-          hocuspocus.storeDocumentHooks(
-            d,
-            {
-              document: d,
-              documentName: d.name,
-              instance: hocuspocus,
-              context: {},
-              clientsCount: d.getConnectionsCount(),
-              requestHeaders: {},
-              requestParameters: new URLSearchParams(),
-              socketId: 'server',
-            },
-            true,
-          ),
-        ),
-      ).catch((e) => log(`classroom: ${e.message}`));
-      hocuspocus.closeConnections();
-      // (The documents unload once their connections are gone; the extensions close after them.)
-      for (let i = 0; i < 60 && hocuspocus.documents.size > 0; i++) await new Promise((r) => setTimeout(r, 50));
-      for (const ws of wss.clients) ws.terminate();
-      wss.close();
-      server.closeAllConnections();
-      await new Promise((done) => server.close(() => done(undefined)));
-      await hocuspocus.hooks('onDestroy', { instance: hocuspocus });
-      await classroom.close();
-    },
   };
+}
+
+/** Keep every class's document now (a stop): each through Hocuspocus's store hooks, as its last change would. */
+function storeEveryDocument(hocuspocus, log) {
+  return Promise.all(
+    [...hocuspocus.documents.values()].map((d) =>
+      hocuspocus.storeDocumentHooks(
+        d,
+        {
+          document: d,
+          documentName: d.name,
+          instance: hocuspocus,
+          context: {},
+          clientsCount: d.getConnectionsCount(),
+          requestHeaders: {},
+          requestParameters: new URLSearchParams(),
+          socketId: 'server',
+        },
+        true,
+      ),
+    ),
+  ).catch((e) => log(`classroom: ${e.message}`));
 }
 
 /** Listen on host:port; a port in use, or an address this computer does not have, is said in words. */

@@ -1,21 +1,24 @@
 /** Wiring only: the store, the views, the panels and the API. */
 import './style.css';
 import { SPACES, STAGE_INFO } from './core/pipeline/spaces';
-import { createStore } from './state/store';
+import { createStore, type Store } from './state/store';
+import type { DocumentState } from './state/document';
+import type { Problem } from './core/pipeline/validate';
 import { setShaderEngine } from './state/shaderEngine';
 import type { PipelineApi } from './api/pipelineApi';
-import { createViewsLayout } from './ui/views/viewsLayout';
+import { createViewsLayout, type ViewsLayout } from './ui/views/viewsLayout';
 import { createBar } from './ui/bar/bar';
-import { createPanel } from './ui/panel/panel';
+import { createPanel, type Panel } from './ui/panel/panel';
 import { documentFromUrl, notice } from './ui/link';
 import { createViewsOnly, toggleFullscreen } from './ui/presenter';
 import { loadStoredQuery, storeQuery } from './state/storage';
 import { encodeQuery } from './state/url';
 import { h } from './ui/dom';
 import { trailing } from './ui/later';
-import { computed, signal } from '@preact/signals-core';
+import { computed, signal, type Signal } from '@preact/signals-core';
 import { DISPLAY_KEYS, decodeDisplay } from './state/display';
 import { applyDisplay } from './ui/display';
+
 import type { Snapshot } from './ui/bar/exportPng';
 
 import { loadTeapot, preloadTeapot } from './render/teapot';
@@ -27,6 +30,9 @@ import { afterFirstFrame } from './render/firstFrame';
 import { orbitControlsLoaded } from './render/views/observer';
 import { pickingLoaded } from './render/views/spaceView';
 import { viewHandlesLoaded } from './render/handles/loadHandles';
+
+/** The display as applied to the page: the panels join it once they have come. */
+type ShownPage = ReturnType<typeof applyDisplay>;
 
 declare global {
   interface Window {
@@ -68,10 +74,8 @@ const loadModelsOf = (q: string | null) =>
     asksTeapot(q) ? loadTeapot().catch(() => {}) : null,
     asksPartsSupport(q) ? loadPartsSupport().catch(() => {}) : null,
   ]);
-// The page starts in a function, not at the module's top level: the page's modules share one chunk with those that
-// later chunks import, and a chunk that awaits at its top level holds every import of it until it is done (the
-// shader's engine, awaited here for a scene that has a shader, imports it: the page would wait for itself).
-async function start(): Promise<void> {
+/** The scene the page opens with: the link's, else the one kept in this browser, with what of it could not be read. */
+async function openingScene(): Promise<{ doc: DocumentState; problems: Problem[]; stored: boolean }> {
   await loadModelsOf(location.search);
   const linkHasScene = [...new URLSearchParams(location.search).keys()].some(
     (k) => k !== 'v' && !NOT_SCENE.includes(k),
@@ -92,43 +96,54 @@ async function start(): Promise<void> {
       message:
         'The scene kept from your last visit could not be read (another version stored it); the default scene is shown.',
     });
-  const store = createStore(fromUrl.doc);
-  const keeping = trailing(() => storeQuery(storage, encodeQuery(store.doc.peek())), 500);
-  store.onStep(keeping.schedule);
-  let snapshot: Snapshot | null = null;
-  const focus = signal<Space | null>(null);
+  return { doc: fromUrl.doc, problems: fromUrl.problems, stored: stored !== null };
+}
 
-  const app = document.getElementById('app')!;
-  const main = h('main', { class: 'layout' });
-  const panel = createPanel(display, main, storage);
-  const layout = createViewsLayout(store, (stage) => panel.openStage(stage));
-  const viewsOnly = createViewsOnly(document.documentElement);
+/** The page's regions before the first frame: the panel, the views and their strips, the views-only mode. */
+interface Regions {
+  app: HTMLElement;
+  panel: Panel;
+  layout: ViewsLayout;
+  viewsOnly: ReturnType<typeof createViewsOnly>;
+}
 
-  // The teaching panels come in a chunk of their own, right after the first frame (src/ui/panel/panels.ts); the panel's body holds them.
-  // They start once the views have drawn their first frame, or after a second at the latest (src/render/firstFrame.ts).
-  const firstFrame = afterFirstFrame();
-  void firstFrame.ready.then(loadShaderEngine);
-  // window.pipeline, the API for decks and tests (docs/api.md), comes right after the first frame too, in a chunk of its
-  // own: nothing the first frame draws needs it. Everything that reaches for it (the panels, the bridge) waits for this.
-  // So do the URL's following the document (Back, Forward, Copy link) and the picture's export: the Share menu's items.
-  // The API waits for them, so that a step made through it is already written to the URL.
-  const shareItems = firstFrame.ready
+/**
+ * What comes right after the first frame, each in a chunk of its own: the
+ * Share menu's items (the URL following the document, the picture's
+ * export), `window.pipeline`, and the teaching panels. `page` is the display
+ * the panels join once they have come.
+ */
+function afterTheFirstFrame(
+  firstFrame: Promise<void>,
+  store: Store,
+  regions: Regions,
+  stored: boolean,
+  snapshot: () => Snapshot | null,
+  page: () => ShownPage,
+) {
+  const { app, panel, layout } = regions;
+  // window.pipeline, the API for decks and tests (docs/api.md): nothing the first frame draws needs it. Everything
+  // that reaches for it (the panels, the bridge) waits for it. So do the URL's following the document (Back,
+  // Forward, Copy link) and the picture's export: the API waits for them, so that a step made through it is
+  // already written to the URL.
+  const shareItems = firstFrame
     .then(() => Promise.all([import('./ui/linkHistory'), import('./ui/bar/exportPng')]))
     .then(([{ linkUrl }, { createPngExport }]) => [
-      linkUrl(store, display, NOT_SCENE, stored !== null),
-      createPngExport(display, () => snapshot),
+      linkUrl(store, display, NOT_SCENE, stored),
+      createPngExport(display, snapshot),
     ]);
   // (And so do the scenes of parts' own code, so that the API, and all that waits for it, takes a scene of parts at once.)
   const apiReady = Promise.all([
-    firstFrame.ready.then(() => import('./api/pipelineApi')),
+    firstFrame.then(() => import('./api/pipelineApi')),
     shareItems,
-    firstFrame.ready.then(loadPartsSupport).catch((e) => console.warn('The scenes of parts could not load:', e)),
+    firstFrame.then(loadPartsSupport).catch((e) => console.warn('The scenes of parts could not load:', e)),
   ]).then(([{ createPipelineApi }]) => {
-    window.pipeline = createPipelineApi(store, SPACES, display, () => snapshot, loadShaderEngine);
+    window.pipeline = createPipelineApi(store, SPACES, display, snapshot, loadShaderEngine);
   });
-  // (The views' orbit controls, handles, picking and picture taker come then too: the panels wait for them, so that a
-  // page with its panels answers to the pointer everywhere.)
-  const panels = firstFrame.ready
+  // The teaching panels (src/ui/panel/panels.ts), in the panel's body. The views' orbit controls, handles,
+  // picking and picture taker come then too: the panels wait for them, so that a page with its panels answers to
+  // the pointer everywhere.
+  const panels = firstFrame
     .then(() =>
       Promise.all([
         import('./ui/panel/panels'),
@@ -147,7 +162,7 @@ async function start(): Promise<void> {
         (stage) => layout.elements[STAGE_INFO[stage].to],
       );
       p.tour.start();
-      page.addPanels({
+      page().addPanels({
         probe: [p.probe],
         worked: [p.worked],
         depth: [p.depth],
@@ -160,6 +175,12 @@ async function start(): Promise<void> {
       requestAnimationFrame(() => setTimeout(() => performance.mark('panels-ready'), 0));
       return p;
     });
+  return { shareItems, apiReady, panels };
+}
+
+/** The bar's full-screen and presenter-keys buttons; the keys and their list come after the first frame. */
+function presenterButtons(firstFrame: Promise<void>, focus: Signal<Space | null>, regions: Regions): HTMLElement[] {
+  const { layout, panel, viewsOnly } = regions;
   const fullscreen = h(
     'button',
     { type: 'button', 'aria-keyshortcuts': 'f', title: 'Full screen on or off (F)' },
@@ -171,8 +192,7 @@ async function start(): Promise<void> {
     { type: 'button', 'aria-keyshortcuts': '?', title: 'The presenter keys (?)' },
     '⌨ Keys',
   );
-  // The presenter keys and their list come right after the first frame, in a chunk of their own.
-  const presenterKeys = firstFrame.ready
+  const presenterKeys = firstFrame
     .then(() => import('./ui/presenterKeys'))
     .then(({ createPresenterKeys }) => {
       const keys = createPresenterKeys(document.documentElement, focus, viewsOnly.on, {
@@ -183,42 +203,15 @@ async function start(): Promise<void> {
       return keys;
     });
   keysButton.addEventListener('click', () => void presenterKeys.then((k) => k.toggleHelp()));
-  const bar = createBar({
-    store,
-    display,
-    // (The file reader loads when a file is opened: the first frame has no need of it.)
-    readFile: (file) => import('./render/modelFile/thread').then((m) => m.readModelFileOffPage(file)),
-    dropTarget: layout.element,
-    shareItems,
-    tour: () => void panels.then((p) => p.tour.open(0)),
-    panelToggle: panel.toggle,
-    displayButtons: [viewsOnly.enter, fullscreen, keysButton],
-  });
-  main.append(
-    h('h1', { class: 'embed-title visually-hidden' }, 'The transformation pipeline'),
-    layout.element,
-    panel.resizer,
-    panel.element,
-  );
-  app.append(bar, notice(fromUrl.problems), viewsOnly.exit, main);
-  const page = applyDisplay(display, focus, {
-    grid: layout.grid,
-    views: layout.elements,
-    layout: main,
-    panels: {
-      toolbar: [bar],
-      probe: [],
-      worked: [],
-      depth: [],
-      strip: [...layout.stageButtons, panel.stages],
-      controls: layout.controls,
-      practice: [],
-      class: [],
-      shader: [],
-    },
-  });
+  return [viewsOnly.enter, fullscreen, keysButton];
+}
 
-  // The views need WebGL; without it, the tables and the strip still work.
+/**
+ * The views in their canvas, with a notice for a lost context; or, without
+ * WebGL 2, the reason they could not start (the tables and the strip still
+ * work). Gives the picture taker's snapshot, or null.
+ */
+function startViews(layout: ViewsLayout, store: Store, firstFrame: { now(): void }): Snapshot | null {
   const contextNotice = h(
     'p',
     { class: 'context-notice', role: 'status', hidden: true },
@@ -235,24 +228,97 @@ async function start(): Promise<void> {
       theme: computed(() => display.value.theme),
       onContext: (lost) => (contextNotice.hidden = !lost),
     });
-    snapshot = vis.snapshot;
     // `?bench` exposes a synchronous frame for `npm run bench` (bench/run.mjs); nothing else uses it.
     if (new URLSearchParams(location.search).has('bench'))
       (window as unknown as { __bench: unknown }).__bench = { frame: vis.frameNow, gl: vis.gl };
+    return vis.snapshot;
   } catch (e) {
     firstFrame.now();
     layout.element.append(
       h(
         'p',
         { class: 'fatal', role: 'alert' },
-        `The 3D views could not start (${e instanceof Error ? e.message : String(e)}). The matrices and the probe table still work.`,
+        `The 3D views could not start (${e instanceof Error ? e.message : String(e)}). ` +
+          'The matrices and the probe table still work.',
       ),
     );
+    return null;
   }
+}
+
+// The page starts in a function, not at the module's top level: the page's modules share one chunk with those that
+// later chunks import, and a chunk that awaits at its top level holds every import of it until it is done (the
+// shader's engine, awaited here for a scene that has a shader, imports it: the page would wait for itself).
+async function start(): Promise<void> {
+  const opened = await openingScene();
+  const store = createStore(opened.doc);
+  const keeping = trailing(() => storeQuery(storage, encodeQuery(store.doc.peek())), 500);
+  store.onStep(keeping.schedule);
+  let snapshot: Snapshot | null = null;
+  const focus = signal<Space | null>(null);
+
+  const app = document.getElementById('app')!;
+  const main = h('main', { class: 'layout' });
+  const panel = createPanel(display, main, storage);
+  const regions: Regions = {
+    app,
+    panel,
+    layout: createViewsLayout(store, (stage) => panel.openStage(stage)),
+    viewsOnly: createViewsOnly(document.documentElement),
+  };
+  const { layout, viewsOnly } = regions;
+
+  // What waits for the first frame starts once the views have drawn it, or after a second at the latest
+  // (src/render/firstFrame.ts).
+  const firstFrame = afterFirstFrame();
+  void firstFrame.ready.then(loadShaderEngine);
+  const later = afterTheFirstFrame(
+    firstFrame.ready,
+    store,
+    regions,
+    opened.stored,
+    () => snapshot,
+    () => page,
+  );
+  const bar = createBar({
+    store,
+    display,
+    // (The file reader loads when a file is opened: the first frame has no need of it.)
+    readFile: (file) => import('./render/modelFile/thread').then((m) => m.readModelFileOffPage(file)),
+    dropTarget: layout.element,
+    shareItems: later.shareItems,
+    tour: () => void later.panels.then((p) => p.tour.open(0)),
+    panelToggle: panel.toggle,
+    displayButtons: presenterButtons(firstFrame.ready, focus, regions),
+  });
+  main.append(
+    h('h1', { class: 'embed-title visually-hidden' }, 'The transformation pipeline'),
+    layout.element,
+    panel.resizer,
+    panel.element,
+  );
+  app.append(bar, notice(opened.problems), viewsOnly.exit, main);
+  const page = applyDisplay(display, focus, {
+    grid: layout.grid,
+    views: layout.elements,
+    layout: main,
+    panels: {
+      toolbar: [bar],
+      probe: [],
+      worked: [],
+      depth: [],
+      strip: [...layout.stageButtons, panel.stages],
+      controls: layout.controls,
+      practice: [],
+      class: [],
+      shader: [],
+    },
+  });
+  snapshot = startViews(layout, store, firstFrame);
 
   // Last: a page that embeds this one hears `ready` once everything, the views included, can answer
   // (the bridge's chunk comes after the first frame).
-  void apiReady
+  void later.apiReady
     .then(() => import('./api/bridge'))
     .then(({ startBridge }) => startBridge(window.pipeline, allow.origins));
   // The teapot is made ready a while after the load, so that the API can switch to it at once.

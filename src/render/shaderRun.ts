@@ -58,6 +58,104 @@ interface Gpu {
   vao: WebGLVertexArrayObject;
 }
 
+/** Compile and link a vertex shader beside FRAGMENT, gl_Position captured by transform feedback; or its log. */
+function compileProgram(gl: WebGL2RenderingContext, source: string): Compiled {
+  const none: Compiled = {
+    program: null,
+    log: '',
+    position: -1,
+    uniforms: { modelMatrix: null, viewMatrix: null, projectionMatrix: null },
+  };
+  const vs = gl.createShader(gl.VERTEX_SHADER)!;
+  gl.shaderSource(vs, source);
+  gl.compileShader(vs);
+  let result: Compiled;
+  if (!gl.getShaderParameter(vs, gl.COMPILE_STATUS)) {
+    result = { ...none, log: gl.getShaderInfoLog(vs) || 'ERROR: the shader did not compile.' };
+  } else {
+    const fs = gl.createShader(gl.FRAGMENT_SHADER)!;
+    gl.shaderSource(fs, FRAGMENT);
+    gl.compileShader(fs);
+    const program = gl.createProgram();
+    gl.attachShader(program, vs);
+    gl.attachShader(program, fs);
+    gl.transformFeedbackVaryings(program, ['gl_Position'], gl.SEPARATE_ATTRIBS);
+    gl.linkProgram(program);
+    gl.deleteShader(fs);
+    if (!gl.getProgramParameter(program, gl.LINK_STATUS)) {
+      result = { ...none, log: gl.getProgramInfoLog(program) || 'ERROR: the shader did not link.' };
+      gl.deleteProgram(program);
+    } else {
+      result = {
+        program,
+        log: '',
+        position: gl.getAttribLocation(program, 'position'),
+        uniforms: {
+          modelMatrix: gl.getUniformLocation(program, 'modelMatrix'),
+          viewMatrix: gl.getUniformLocation(program, 'viewMatrix'),
+          projectionMatrix: gl.getUniformLocation(program, 'projectionMatrix'),
+        },
+      };
+    }
+  }
+  gl.deleteShader(vs);
+  return result;
+}
+
+/**
+ * One run of a compiled program over `vertices`, the rasterizer off: each
+ * vertex's gl_Position captured by transform feedback and read back, x y z w
+ * per vertex; null when the context was lost meanwhile.
+ */
+function feedbackRun(
+  g: Gpu,
+  c: Compiled,
+  vertices: Float64Array,
+  uniforms: ShaderUniforms,
+  trial: boolean,
+): Float32Array | null {
+  const gl = g.gl;
+  const n = vertices.length / 3;
+  gl.useProgram(c.program);
+  gl.bindVertexArray(g.vao);
+  if (!trial && g.inputOf !== vertices) {
+    gl.bindBuffer(gl.ARRAY_BUFFER, g.input);
+    gl.bufferData(gl.ARRAY_BUFFER, new Float32Array(vertices), gl.STATIC_DRAW);
+    g.inputOf = vertices;
+  }
+  // (Each program may put position at another location: it is pointed at again for each run.)
+  for (let k = 0; k < 16; k++) gl.disableVertexAttribArray(k);
+  if (c.position >= 0) {
+    gl.bindBuffer(gl.ARRAY_BUFFER, trial ? g.trialInput : g.input);
+    gl.enableVertexAttribArray(c.position);
+    gl.vertexAttribPointer(c.position, 3, gl.FLOAT, false, 0, 0);
+  }
+  for (const name of ['modelMatrix', 'viewMatrix', 'projectionMatrix'] as const)
+    if (c.uniforms[name]) gl.uniformMatrix4fv(c.uniforms[name], false, Float32Array.from(uniforms[name]));
+  const bytes = 16 * n;
+  if (g.outputBytes !== bytes) {
+    gl.bindBuffer(gl.TRANSFORM_FEEDBACK_BUFFER, g.output);
+    gl.bufferData(gl.TRANSFORM_FEEDBACK_BUFFER, bytes, gl.STREAM_READ);
+    gl.bindBuffer(gl.TRANSFORM_FEEDBACK_BUFFER, null);
+    g.outputBytes = bytes;
+  }
+  gl.enable(gl.RASTERIZER_DISCARD);
+  gl.bindTransformFeedback(gl.TRANSFORM_FEEDBACK, g.feedback);
+  gl.bindBufferBase(gl.TRANSFORM_FEEDBACK_BUFFER, 0, g.output);
+  gl.beginTransformFeedback(gl.POINTS);
+  gl.drawArrays(gl.POINTS, 0, n);
+  gl.endTransformFeedback();
+  gl.bindBufferBase(gl.TRANSFORM_FEEDBACK_BUFFER, 0, null);
+  gl.bindTransformFeedback(gl.TRANSFORM_FEEDBACK, null);
+  gl.disable(gl.RASTERIZER_DISCARD);
+  const result = new Float32Array(4 * n);
+  gl.bindBuffer(gl.COPY_READ_BUFFER, g.output);
+  gl.getBufferSubData(gl.COPY_READ_BUFFER, 0, result);
+  gl.bindBuffer(gl.COPY_READ_BUFFER, null);
+  gl.bindVertexArray(null);
+  return gl.isContextLost() ? null : result;
+}
+
 export function createShaderEngine(): ShaderEngine {
   const generation = signal(0);
   const stopped = signal<string | null>(null);
@@ -107,50 +205,11 @@ export function createShaderEngine(): ShaderEngine {
       g.programs.set(source, kept);
       return kept;
     }
-    const gl = g.gl;
-    const none: Compiled = {
-      program: null,
-      log: '',
-      position: -1,
-      uniforms: { modelMatrix: null, viewMatrix: null, projectionMatrix: null },
-    };
-    const vs = gl.createShader(gl.VERTEX_SHADER)!;
-    gl.shaderSource(vs, source);
-    gl.compileShader(vs);
-    let result: Compiled;
-    if (!gl.getShaderParameter(vs, gl.COMPILE_STATUS)) {
-      result = { ...none, log: gl.getShaderInfoLog(vs) || 'ERROR: the shader did not compile.' };
-    } else {
-      const fs = gl.createShader(gl.FRAGMENT_SHADER)!;
-      gl.shaderSource(fs, FRAGMENT);
-      gl.compileShader(fs);
-      const program = gl.createProgram();
-      gl.attachShader(program, vs);
-      gl.attachShader(program, fs);
-      gl.transformFeedbackVaryings(program, ['gl_Position'], gl.SEPARATE_ATTRIBS);
-      gl.linkProgram(program);
-      gl.deleteShader(fs);
-      if (!gl.getProgramParameter(program, gl.LINK_STATUS)) {
-        result = { ...none, log: gl.getProgramInfoLog(program) || 'ERROR: the shader did not link.' };
-        gl.deleteProgram(program);
-      } else {
-        result = {
-          program,
-          log: '',
-          position: gl.getAttribLocation(program, 'position'),
-          uniforms: {
-            modelMatrix: gl.getUniformLocation(program, 'modelMatrix'),
-            viewMatrix: gl.getUniformLocation(program, 'viewMatrix'),
-            projectionMatrix: gl.getUniformLocation(program, 'projectionMatrix'),
-          },
-        };
-      }
-    }
-    gl.deleteShader(vs);
+    const result = compileProgram(g.gl, source);
     g.programs.set(source, result);
     while (g.programs.size > KEPT_PROGRAMS) {
       const [oldest, c] = g.programs.entries().next().value!;
-      if (c.program) gl.deleteProgram(c.program);
+      if (c.program) g.gl.deleteProgram(c.program);
       g.programs.delete(oldest);
     }
     return result;
@@ -165,47 +224,9 @@ export function createShaderEngine(): ShaderEngine {
     if (!g) return null;
     const c = compiled(g, source);
     if (!c.program) return null;
-    const gl = g.gl;
-    const n = vertices.length / 3;
-    gl.useProgram(c.program);
-    gl.bindVertexArray(g.vao);
     const trial = vertices === TRIAL_VERTICES;
-    if (!trial && g.inputOf !== vertices) {
-      gl.bindBuffer(gl.ARRAY_BUFFER, g.input);
-      gl.bufferData(gl.ARRAY_BUFFER, new Float32Array(vertices), gl.STATIC_DRAW);
-      g.inputOf = vertices;
-    }
-    // (Each program may put position at another location: it is pointed at again for each run.)
-    for (let k = 0; k < 16; k++) gl.disableVertexAttribArray(k);
-    if (c.position >= 0) {
-      gl.bindBuffer(gl.ARRAY_BUFFER, trial ? g.trialInput : g.input);
-      gl.enableVertexAttribArray(c.position);
-      gl.vertexAttribPointer(c.position, 3, gl.FLOAT, false, 0, 0);
-    }
-    for (const name of ['modelMatrix', 'viewMatrix', 'projectionMatrix'] as const)
-      if (c.uniforms[name]) gl.uniformMatrix4fv(c.uniforms[name], false, Float32Array.from(uniforms[name]));
-    const bytes = 16 * n;
-    if (g.outputBytes !== bytes) {
-      gl.bindBuffer(gl.TRANSFORM_FEEDBACK_BUFFER, g.output);
-      gl.bufferData(gl.TRANSFORM_FEEDBACK_BUFFER, bytes, gl.STREAM_READ);
-      gl.bindBuffer(gl.TRANSFORM_FEEDBACK_BUFFER, null);
-      g.outputBytes = bytes;
-    }
-    gl.enable(gl.RASTERIZER_DISCARD);
-    gl.bindTransformFeedback(gl.TRANSFORM_FEEDBACK, g.feedback);
-    gl.bindBufferBase(gl.TRANSFORM_FEEDBACK_BUFFER, 0, g.output);
-    gl.beginTransformFeedback(gl.POINTS);
-    gl.drawArrays(gl.POINTS, 0, n);
-    gl.endTransformFeedback();
-    gl.bindBufferBase(gl.TRANSFORM_FEEDBACK_BUFFER, 0, null);
-    gl.bindTransformFeedback(gl.TRANSFORM_FEEDBACK, null);
-    gl.disable(gl.RASTERIZER_DISCARD);
-    const result = new Float32Array(4 * n);
-    gl.bindBuffer(gl.COPY_READ_BUFFER, g.output);
-    gl.getBufferSubData(gl.COPY_READ_BUFFER, 0, result);
-    gl.bindBuffer(gl.COPY_READ_BUFFER, null);
-    gl.bindVertexArray(null);
-    if (gl.isContextLost()) return null;
+    const result = feedbackRun(g, c, vertices, uniforms, trial);
+    if (result === null) return null;
     if (!trial) last = { source, vertices, uniforms: flat, result };
     return result;
   }

@@ -165,12 +165,39 @@ export interface Store {
   onStep(fn: (kind: 'push' | 'replace') => void): () => void;
 }
 
-export function createStore(initial: DocumentState = defaultDocument()): Store {
-  const problems = validateDocument(initial);
-  if (problems.length) throw new Error(`invalid initial state: ${problems.map((p) => p.message).join(' ')}`);
-  const doc = signal<DocumentState>(initial);
-  // A new model under the same id (another file read, or an undo back to one): `showFile` bumps this.
-  const modelRevision = signal(0);
+/** The session: neither linked nor undone (docs/architecture.md, "Three kinds of state"). */
+function sessionSignals() {
+  return {
+    morph: signal(0),
+    divideFirst: signal(false),
+    steps: signal<StepsView>({ selected: null, shown: false, reading: 'world', at: null }),
+    checker: signal<'off' | 'correct' | 'affine'>('off'),
+    zFight: signal(false),
+    blind: signal(false),
+    answerDots: signal<readonly AnswerDot[]>([]),
+    checked: signal<CheckedWithAnswer | null>(null),
+  };
+}
+
+/** What setState answers to a patch that is not an object (a new object each time: the caller may keep it). */
+const notAPatch = (): SetResult => ({
+  ok: false,
+  errors: [
+    {
+      path: '(state)',
+      message:
+        'setState takes an object of the fields to change, for example { projection: { perspective: { near: 1 } } }.',
+    },
+  ],
+});
+
+/**
+ * What the store derives from the document, each computed once per change:
+ * the model, the pipeline (the one validation computed, when `checked` was
+ * told it), the student's shader's gl_Position, the probe's trace, the
+ * clipped model and the other parts.
+ */
+function derivedFrom(doc: ReadonlySignal<DocumentState>, modelRevision: ReadonlySignal<number>) {
   const model = computed(() => {
     modelRevision.value;
     return modelById(doc.value.model);
@@ -242,6 +269,59 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
     lastOthers = d.parts.length > 1 && placeOthers ? placeOthers(d, pl, lastOthers, clipModel, runShader) : [];
     return lastOthers;
   });
+  return {
+    model,
+    pipeline,
+    shaderClip,
+    shaderSameAsMatrices,
+    probe,
+    clipped,
+    otherParts,
+    /** The pipeline validation computed for `d`, which is about to be set. */
+    checked(d: DocumentState, pl: Pipeline): void {
+      checked = { doc: d, pipeline: pl };
+    },
+  };
+}
+
+/**
+ * The document a patch makes of `current`: merged into the keys it has, the
+ * old modeling fields read as steps, the parts kept in step, the probe kept
+ * where the new model has it, normalized and checked whole. Its errors carry
+ * the paths the patch used.
+ */
+function nextDocument(
+  current: DocumentState,
+  patch: Record<string, unknown>,
+): { ok: true; doc: DocumentState; pipeline: Pipeline | null } | { ok: false; errors: Problem[] } {
+  const merged = mergePatch(current, readLegacyModeling(current, patch));
+  let next = withPartsInStep(merged.value, patch, current);
+  // Switching models without naming a probe: keep the vertex number if the new model has it, else take vertex 0.
+  if (
+    next.model !== current.model &&
+    !('probe' in patch) &&
+    modelReady(next.model) &&
+    next.probe >= vertexCount(modelById(next.model))
+  )
+    next = { ...next, probe: 0 };
+  next = normalizeDocument(next, patch);
+  const check = checkDocument(next);
+  const errors = [...merged.problems, ...check.problems].map((e) => ({
+    ...e,
+    path: legacyPath(patch, e.path),
+  }));
+  if (errors.length) return { ok: false, errors };
+  return { ok: true, doc: next, pipeline: check.pipeline ?? null };
+}
+
+export function createStore(initial: DocumentState = defaultDocument()): Store {
+  const problems = validateDocument(initial);
+  if (problems.length) throw new Error(`invalid initial state: ${problems.map((p) => p.message).join(' ')}`);
+  const doc = signal<DocumentState>(initial);
+  // A new model under the same id (another file read, or an undo back to one): `showFile` bumps this.
+  const modelRevision = signal(0);
+  const derived = derivedFrom(doc, modelRevision);
+  const { model, pipeline, clipped, otherParts, probe, shaderClip, shaderSameAsMatrices } = derived;
   /** An undo step: the document, and the file model it showed (the `file` id names whichever was read last). */
   interface Step {
     doc: DocumentState;
@@ -307,37 +387,12 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
   /** setState, and for openFile the file shown before (its step then is a step even when the document reads the same). */
   function set(patch: unknown, options: SetOptions, fileBefore?: Model | null): SetResult {
     try {
-      if (typeof patch !== 'object' || patch === null || Array.isArray(patch)) {
-        return {
-          ok: false,
-          errors: [
-            {
-              path: '(state)',
-              message:
-                'setState takes an object of the fields to change, for example { projection: { perspective: { near: 1 } } }.',
-            },
-          ],
-        };
-      }
+      if (typeof patch !== 'object' || patch === null || Array.isArray(patch)) return notAPatch();
       const current = doc.peek();
-      const merged = mergePatch(current, readLegacyModeling(current, patch as Record<string, unknown>));
-      let next = withPartsInStep(merged.value, patch as Record<string, unknown>, current);
-      // Switching models without naming a probe: keep the vertex number if the new model has it, else take vertex 0.
-      if (
-        next.model !== current.model &&
-        !('probe' in patch) &&
-        modelReady(next.model) &&
-        next.probe >= vertexCount(modelById(next.model))
-      )
-        next = { ...next, probe: 0 };
-      next = normalizeDocument(next, patch);
-      const check = checkDocument(next);
-      const errors = [...merged.problems, ...check.problems].map((e) => ({
-        ...e,
-        path: legacyPath(patch as Record<string, unknown>, e.path),
-      }));
-      if (errors.length) return { ok: false, errors };
-      if (check.pipeline) checked = { doc: next, pipeline: check.pipeline };
+      const r = nextDocument(current, patch as Record<string, unknown>);
+      if (!r.ok) return r;
+      const next = r.doc;
+      if (r.pipeline) derived.checked(next, r.pipeline);
       // A change to the same values is no change (and no undo step).
       if (JSON.stringify(next) !== JSON.stringify(current) || fileBefore !== undefined)
         apply(next, options.preview === true, fileBefore);
@@ -358,14 +413,7 @@ export function createStore(initial: DocumentState = defaultDocument()): Store {
 
   return {
     doc,
-    morph: signal(0),
-    divideFirst: signal(false),
-    steps: signal<StepsView>({ selected: null, shown: false, reading: 'world', at: null }),
-    checker: signal<'off' | 'correct' | 'affine'>('off'),
-    zFight: signal(false),
-    blind: signal(false),
-    answerDots: signal<readonly AnswerDot[]>([]),
-    checked: signal<CheckedWithAnswer | null>(null),
+    ...sessionSignals(),
     clipped,
     otherParts,
     model,

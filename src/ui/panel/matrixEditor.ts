@@ -111,6 +111,14 @@ export function createMatrixEditor(o: MatrixEditorOptions): MatrixEditor {
   const moveBy = (i: number, j: number, di: number, dj: number) =>
     o.order.peek() === 'memory' ? move(i + dj, j + di) : move(i + di, j + dj);
 
+  const cellContext: CellContext = {
+    value: (i, j) => current[i]![j]!,
+    dirty,
+    say,
+    applyCell,
+    commit: () => o.commit(),
+    moveBy,
+  };
   const tds: HTMLTableCellElement[][] = [];
   const indices: HTMLElement[][] = [];
   const trs = [0, 1, 2, 3].map(() => h('tr', { role: 'row' }));
@@ -120,118 +128,7 @@ export function createMatrixEditor(o: MatrixEditorOptions): MatrixEditor {
     const tdRow: HTMLTableCellElement[] = [];
     const indexRow: HTMLElement[] = [];
     for (let j = 0; j < 4; j++) {
-      const input = h('input', {
-        type: 'text',
-        inputmode: 'decimal',
-        autocomplete: 'off',
-        spellcheck: 'false',
-        'data-row': i + 1,
-        'data-col': j + 1,
-        class: 'cell',
-      });
-      const restore = () => {
-        dirty[i]![j] = false;
-        input.value = formatNumber(current[i]![j]!);
-        input.removeAttribute('aria-invalid');
-      };
-      const commitTyped = (): boolean => {
-        if (!dirty[i]![j]) return true;
-        const p = parseNumber(input.value);
-        const where = `Row ${i + 1}, column ${j + 1}: `;
-        if (!p.ok) {
-          say(`${where}${p.message} It stays ${formatNumber(current[i]![j]!)}.`);
-          input.setAttribute('aria-invalid', 'true');
-          restore();
-          return false;
-        }
-        const problems = applyCell(i, j, p.value, false);
-        if (problems.length) {
-          say(`${where}${problems.join(' ')} It stays ${formatNumber(current[i]![j]!)}.`);
-          restore();
-          return false;
-        }
-        say('');
-        dirty[i]![j] = false;
-        return true;
-      };
-      input.addEventListener('input', () => (dirty[i]![j] = true));
-      // Focus selects the number (as a spreadsheet does): typing replaces it, an arrow key moves on.
-      input.addEventListener('focus', () => input.select());
-      input.addEventListener('blur', () => void commitTyped());
-      input.addEventListener('keydown', (e) => {
-        const atStart = input.selectionStart === 0 && input.selectionEnd === 0;
-        const atEnd = input.selectionStart === input.value.length;
-        if (e.key === 'Enter') {
-          e.preventDefault();
-          commitTyped();
-          input.select();
-        } else if (e.key === 'Escape') {
-          e.preventDefault();
-          restore();
-          say('');
-        } else if (
-          e.key === 'ArrowUp' ||
-          e.key === 'ArrowDown' ||
-          (e.key === 'ArrowLeft' && (atStart || input.selectionStart !== input.selectionEnd)) ||
-          (e.key === 'ArrowRight' && (atEnd || input.selectionStart !== input.selectionEnd))
-        ) {
-          e.preventDefault();
-          if (!commitTyped()) return;
-          const [di, dj] = { ArrowUp: [-1, 0], ArrowDown: [1, 0], ArrowLeft: [0, -1], ArrowRight: [0, 1] }[
-            e.key as 'ArrowUp'
-          ]!;
-          moveBy(i, j, di!, dj!);
-        }
-      });
-      // Nudge: the wheel steps the value; a vertical drag scrubs it. Both preview, and commit when they stop.
-      const step = (e: { shiftKey: boolean }) => {
-        const base = Math.abs(current[i]![j]!) >= 10 ? 1 : 0.1;
-        return e.shiftKey ? base / 10 : base;
-      };
-      let wheelTimer = 0;
-      input.addEventListener(
-        'wheel',
-        (e) => {
-          if (document.activeElement !== input) return; // only a focused cell takes the wheel; otherwise the page scrolls
-          e.preventDefault();
-          const v = current[i]![j]! + (e.deltaY < 0 ? 1 : -1) * step(e);
-          const problems = applyCell(i, j, round(v), true);
-          say(problems.length ? `Row ${i + 1}, column ${j + 1}: ${problems.join(' ')}` : '');
-          clearTimeout(wheelTimer);
-          wheelTimer = window.setTimeout(() => {
-            wheelTimer = 0;
-            o.commit();
-          }, 400);
-        },
-        { passive: false },
-      );
-      let drag: { y: number; v: number; id: number; moved: boolean } | null = null;
-      input.addEventListener('pointerdown', (e) => {
-        // A wheel's step still waiting to commit is its own step: committed now, before the drag previews over it.
-        if (wheelTimer) {
-          clearTimeout(wheelTimer);
-          wheelTimer = 0;
-          o.commit();
-        }
-        drag = { y: e.clientY, v: current[i]![j]!, id: e.pointerId, moved: false };
-      });
-      input.addEventListener('pointermove', (e) => {
-        if (!drag || drag.id !== e.pointerId) return;
-        const dy = drag.y - e.clientY;
-        if (!drag.moved && Math.abs(dy) < 4) return;
-        if (!drag.moved) input.setPointerCapture(e.pointerId);
-        drag.moved = true;
-        e.preventDefault();
-        const problems = applyCell(i, j, round(drag.v + Math.round(dy / 4) * step(e)), true);
-        say(problems.length ? `Row ${i + 1}, column ${j + 1}: ${problems.join(' ')}` : '');
-      });
-      const endDrag = (e: PointerEvent) => {
-        if (!drag || drag.id !== e.pointerId) return;
-        if (drag.moved) o.commit();
-        drag = null;
-      };
-      input.addEventListener('pointerup', endDrag);
-      input.addEventListener('pointercancel', endDrag);
+      const input = editableCell(i, j, cellContext);
       row.push(input);
       const index = h('span', { class: 'cell-index', 'aria-hidden': 'true' });
       indexRow.push(index);
@@ -277,6 +174,138 @@ export function createMatrixEditor(o: MatrixEditorOptions): MatrixEditor {
       });
     },
   };
+}
+
+/** What a cell needs of its editor: the values, which cells hold typed text, the message, applying, moving. */
+interface CellContext {
+  value(i: number, j: number): number;
+  /** Cells with typed text not yet committed: updates leave them alone. */
+  dirty: boolean[][];
+  say(message: string): void;
+  applyCell(i: number, j: number, v: number, preview: boolean): string[];
+  commit(): void;
+  moveBy(i: number, j: number, di: number, dj: number): void;
+}
+
+/**
+ * Cell (i, j): typed into (Enter commits, Escape restores, an arrow key
+ * commits and moves), nudged by the wheel of a focused cell or a vertical
+ * drag (a preview, committed when it stops).
+ */
+function editableCell(i: number, j: number, c: CellContext): HTMLInputElement {
+  const input = h('input', {
+    type: 'text',
+    inputmode: 'decimal',
+    autocomplete: 'off',
+    spellcheck: 'false',
+    'data-row': i + 1,
+    'data-col': j + 1,
+    class: 'cell',
+  });
+  const restore = () => {
+    c.dirty[i]![j] = false;
+    input.value = formatNumber(c.value(i, j));
+    input.removeAttribute('aria-invalid');
+  };
+  const commitTyped = (): boolean => {
+    if (!c.dirty[i]![j]) return true;
+    const p = parseNumber(input.value);
+    const where = `Row ${i + 1}, column ${j + 1}: `;
+    if (!p.ok) {
+      c.say(`${where}${p.message} It stays ${formatNumber(c.value(i, j))}.`);
+      input.setAttribute('aria-invalid', 'true');
+      restore();
+      return false;
+    }
+    const problems = c.applyCell(i, j, p.value, false);
+    if (problems.length) {
+      c.say(`${where}${problems.join(' ')} It stays ${formatNumber(c.value(i, j))}.`);
+      restore();
+      return false;
+    }
+    c.say('');
+    c.dirty[i]![j] = false;
+    return true;
+  };
+  input.addEventListener('input', () => (c.dirty[i]![j] = true));
+  // Focus selects the number (as a spreadsheet does): typing replaces it, an arrow key moves on.
+  input.addEventListener('focus', () => input.select());
+  input.addEventListener('blur', () => void commitTyped());
+  input.addEventListener('keydown', (e) => {
+    const atStart = input.selectionStart === 0 && input.selectionEnd === 0;
+    const atEnd = input.selectionStart === input.value.length;
+    if (e.key === 'Enter') {
+      e.preventDefault();
+      commitTyped();
+      input.select();
+    } else if (e.key === 'Escape') {
+      e.preventDefault();
+      restore();
+      c.say('');
+    } else if (
+      e.key === 'ArrowUp' ||
+      e.key === 'ArrowDown' ||
+      (e.key === 'ArrowLeft' && (atStart || input.selectionStart !== input.selectionEnd)) ||
+      (e.key === 'ArrowRight' && (atEnd || input.selectionStart !== input.selectionEnd))
+    ) {
+      e.preventDefault();
+      if (!commitTyped()) return;
+      const [di, dj] = { ArrowUp: [-1, 0], ArrowDown: [1, 0], ArrowLeft: [0, -1], ArrowRight: [0, 1] }[
+        e.key as 'ArrowUp'
+      ]!;
+      c.moveBy(i, j, di!, dj!);
+    }
+  });
+  // Nudge: the wheel steps the value; a vertical drag scrubs it. Both preview, and commit when they stop.
+  const step = (e: { shiftKey: boolean }) => {
+    const base = Math.abs(c.value(i, j)) >= 10 ? 1 : 0.1;
+    return e.shiftKey ? base / 10 : base;
+  };
+  let wheelTimer = 0;
+  input.addEventListener(
+    'wheel',
+    (e) => {
+      if (document.activeElement !== input) return; // only a focused cell takes the wheel; otherwise the page scrolls
+      e.preventDefault();
+      const v = c.value(i, j) + (e.deltaY < 0 ? 1 : -1) * step(e);
+      const problems = c.applyCell(i, j, round(v), true);
+      c.say(problems.length ? `Row ${i + 1}, column ${j + 1}: ${problems.join(' ')}` : '');
+      clearTimeout(wheelTimer);
+      wheelTimer = window.setTimeout(() => {
+        wheelTimer = 0;
+        c.commit();
+      }, 400);
+    },
+    { passive: false },
+  );
+  let drag: { y: number; v: number; id: number; moved: boolean } | null = null;
+  input.addEventListener('pointerdown', (e) => {
+    // A wheel's step still waiting to commit is its own step: committed now, before the drag previews over it.
+    if (wheelTimer) {
+      clearTimeout(wheelTimer);
+      wheelTimer = 0;
+      c.commit();
+    }
+    drag = { y: e.clientY, v: c.value(i, j), id: e.pointerId, moved: false };
+  });
+  input.addEventListener('pointermove', (e) => {
+    if (!drag || drag.id !== e.pointerId) return;
+    const dy = drag.y - e.clientY;
+    if (!drag.moved && Math.abs(dy) < 4) return;
+    if (!drag.moved) input.setPointerCapture(e.pointerId);
+    drag.moved = true;
+    e.preventDefault();
+    const problems = c.applyCell(i, j, round(drag.v + Math.round(dy / 4) * step(e)), true);
+    c.say(problems.length ? `Row ${i + 1}, column ${j + 1}: ${problems.join(' ')}` : '');
+  });
+  const endDrag = (e: PointerEvent) => {
+    if (!drag || drag.id !== e.pointerId) return;
+    if (drag.moved) c.commit();
+    drag = null;
+  };
+  input.addEventListener('pointerup', endDrag);
+  input.addEventListener('pointercancel', endDrag);
+  return input;
 }
 
 /** Rounds a nudged value to 10 decimals (no 0.30000000000000004). */

@@ -25,6 +25,110 @@ const NEW_STEPS: Part['modeling']['steps'] = [
   { kind: 'scale', by: [0.5, 0.5, 0.5] },
 ];
 
+/** The tree's rows: each part under its parent, the part in hand pressed, each a button that chooses it. */
+function treeItems(parts: Parts, part: number): HTMLElement[] {
+  return treeOrder(parts).map(({ index, depth }) => {
+    const p = parts[index]!;
+    const pick = h(
+      'button',
+      {
+        type: 'button',
+        class: 'part-pick',
+        'aria-pressed': String(index === part),
+      },
+      h('span', { class: 'part-name' }, p.name),
+      ' ',
+      h('span', { class: 'part-model' }, MODEL_TITLES[p.model]),
+      h(
+        'span',
+        { class: 'visually-hidden' },
+        `, ${p.parent === null ? 'in the world' : `in ${parts[p.parent]!.name}’s frame`}`,
+      ),
+    );
+    // (Set through the CSSOM: the page's Content-Security-Policy refuses style attributes.)
+    pick.style.setProperty('--depth', String(depth));
+    pick.dataset.part = String(index);
+    return h('li', {}, pick);
+  });
+}
+
+/** The card's elements that follow the scene's parts. */
+interface PartsView {
+  list: HTMLElement;
+  name: HTMLInputElement;
+  parent: HTMLSelectElement;
+  addChild: HTMLButtonElement;
+  addSibling: HTMLButtonElement;
+  remove: HTMLButtonElement;
+  full: HTMLElement;
+  stack: HTMLElement;
+  aloneRow: HTMLElement;
+  lesson: HTMLElement;
+}
+
+/**
+ * As the parts change: the tree (made anew only when it reads otherwise),
+ * the part in hand's name and parent, which buttons may act, the stack's
+ * product, and the lesson of a scene from the model menu, once its chunk has
+ * come.
+ */
+function followParts(store: Store, ui: PartsView): void {
+  const { list, name, parent, addChild, addSibling, remove, full, stack, aloneRow, lesson } = ui;
+  // A scene of parts from the model menu: its lesson, once its chunk has come.
+  let presets: Awaited<ReturnType<typeof loadPartsSupport>>['PART_PRESETS'] | null = null;
+  const sameTree = (a: readonly Part[], b: Parts) =>
+    a.length === b.length && a.every((p, i) => p.name === b[i]!.name && p.parent === b[i]!.parent);
+
+  let listed = '';
+  panelEffect(() => {
+    const d = store.doc.value;
+    const { parts, part } = d;
+    const inHand = parts[part]!;
+    // The tree: each part under its parent, the part in hand pressed (made anew only when it reads otherwise).
+    const shown = JSON.stringify([parts.map((p) => [p.name, p.model, p.parent]), part]);
+    if (shown !== listed) {
+      listed = shown;
+      list.replaceChildren(...treeItems(parts, part));
+    }
+    if (document.activeElement !== name) setValue(name, inHand.name);
+    // A parent is an earlier part (never one under this one: those all come later).
+    parent.replaceChildren(
+      h('option', { value: '' }, 'none: in the world'),
+      ...parts.slice(0, part).map((p, i) => h('option', { value: String(i) }, p.name)),
+    );
+    setValue(parent, inHand.parent === null ? '' : String(inHand.parent));
+    const room = parts.length < MAX_PARTS;
+    setFlag(addChild, 'disabled', !room);
+    setFlag(addSibling, 'disabled', !room);
+    setFlag(full, 'hidden', room);
+    // (The last part standing is the scene: it stays.)
+    setFlag(remove, 'disabled', subtreeOf(parts, part).length === parts.length);
+    addChild.title = `Add a part under ${inHand.name}`;
+    addSibling.title = `Add a part beside ${inHand.name}`;
+    remove.title = `Remove ${inHand.name} and what is under it`;
+    const chain = chainOf(parts, part).map((i) => parts[i]!.name);
+    setText(
+      stack,
+      parts.length === 1
+        ? 'One part: its M_object→world is its steps’ product. Add a part under it to build a stack.'
+        : `M_object→world of ${inHand.name} = ${chain.map((n) => `M_${n}`).join(' · ')}: its parents’ steps, then its own (below).`,
+    );
+    setFlag(aloneRow, 'hidden', inHand.parent === null);
+    const match = presets?.find((q) => sameTree(q.parts, parts));
+    setText(lesson, match?.explanation ?? '');
+    setFlag(lesson, 'hidden', !match);
+    if (parts.length > 1 && !presets)
+      void loadPartsSupport().then((m) => {
+        presets = m.PART_PRESETS;
+        // (Said once it has come: the tree is the same, or has been said anew.)
+        const now = store.doc.peek().parts;
+        const found = presets.find((q) => sameTree(q.parts, now));
+        setText(lesson, found?.explanation ?? '');
+        setFlag(lesson, 'hidden', !found);
+      });
+  });
+}
+
 export function createModelingParts(store: Store): HTMLElement {
   const said = h('p', { class: 'visually-hidden', 'aria-live': 'polite' });
   const lesson = h('p', { class: 'note parts-lesson', hidden: true });
@@ -136,83 +240,7 @@ export function createModelingParts(store: Store): HTMLElement {
       );
   });
 
-  // A scene of parts from the model menu: its lesson, once its chunk has come.
-  let presets: Awaited<ReturnType<typeof loadPartsSupport>>['PART_PRESETS'] | null = null;
-  const sameTree = (a: readonly Part[], b: Parts) =>
-    a.length === b.length && a.every((p, i) => p.name === b[i]!.name && p.parent === b[i]!.parent);
-
-  let listed = '';
-  panelEffect(() => {
-    const d = store.doc.value;
-    const { parts, part } = d;
-    const inHand = parts[part]!;
-    // The tree: each part under its parent, the part in hand pressed (made anew only when it reads otherwise).
-    const shown = JSON.stringify([parts.map((p) => [p.name, p.model, p.parent]), part]);
-    if (shown !== listed) {
-      listed = shown;
-      list.replaceChildren(
-        ...treeOrder(parts).map(({ index, depth }) => {
-          const p = parts[index]!;
-          const pick = h(
-            'button',
-            {
-              type: 'button',
-              class: 'part-pick',
-              'aria-pressed': String(index === part),
-            },
-            h('span', { class: 'part-name' }, p.name),
-            ' ',
-            h('span', { class: 'part-model' }, MODEL_TITLES[p.model]),
-            h(
-              'span',
-              { class: 'visually-hidden' },
-              `, ${p.parent === null ? 'in the world' : `in ${parts[p.parent]!.name}’s frame`}`,
-            ),
-          );
-          // (Set through the CSSOM: the page's Content-Security-Policy refuses style attributes.)
-          pick.style.setProperty('--depth', String(depth));
-          pick.dataset.part = String(index);
-          return h('li', {}, pick);
-        }),
-      );
-    }
-    if (document.activeElement !== name) setValue(name, inHand.name);
-    // A parent is an earlier part (never one under this one: those all come later).
-    parent.replaceChildren(
-      h('option', { value: '' }, 'none: in the world'),
-      ...parts.slice(0, part).map((p, i) => h('option', { value: String(i) }, p.name)),
-    );
-    setValue(parent, inHand.parent === null ? '' : String(inHand.parent));
-    const room = parts.length < MAX_PARTS;
-    setFlag(addChild, 'disabled', !room);
-    setFlag(addSibling, 'disabled', !room);
-    setFlag(full, 'hidden', room);
-    // (The last part standing is the scene: it stays.)
-    setFlag(remove, 'disabled', subtreeOf(parts, part).length === parts.length);
-    addChild.title = `Add a part under ${inHand.name}`;
-    addSibling.title = `Add a part beside ${inHand.name}`;
-    remove.title = `Remove ${inHand.name} and what is under it`;
-    const chain = chainOf(parts, part).map((i) => parts[i]!.name);
-    setText(
-      stack,
-      parts.length === 1
-        ? 'One part: its M_object→world is its steps’ product. Add a part under it to build a stack.'
-        : `M_object→world of ${inHand.name} = ${chain.map((n) => `M_${n}`).join(' · ')}: its parents’ steps, then its own (below).`,
-    );
-    setFlag(aloneRow, 'hidden', inHand.parent === null);
-    const match = presets?.find((q) => sameTree(q.parts, parts));
-    setText(lesson, match?.explanation ?? '');
-    setFlag(lesson, 'hidden', !match);
-    if (parts.length > 1 && !presets)
-      void loadPartsSupport().then((m) => {
-        presets = m.PART_PRESETS;
-        // (Said once it has come: the tree is the same, or has been said anew.)
-        const now = store.doc.peek().parts;
-        const found = presets.find((q) => sameTree(q.parts, now));
-        setText(lesson, found?.explanation ?? '');
-        setFlag(lesson, 'hidden', !found);
-      });
-  });
+  followParts(store, { list, name, parent, addChild, addSibling, remove, full, stack, aloneRow, lesson });
   return h(
     'section',
     { class: 'modeling-parts', 'aria-labelledby': 'parts-title' },

@@ -28,8 +28,8 @@ const PRESET_KINDS = { right: 'Right', mistake: 'A classic mistake', effect: 'Be
 /** A message as one line of text: where, what it means, and the driver's own words. */
 const messageText = (m: ShaderMessage): string => `${m.line !== null ? `Line ${m.line}: ` : ''}${shaderMessageText(m)}`;
 
-export function createShaderCard(store: Store): HTMLElement {
-  const source = computed(() => store.doc.value.shader ?? DEFAULT_VERTEX_SHADER);
+/** The card's elements: the presets, the editor's place, what is wrong, the verdict and the notes. */
+function shaderCardLayout(presets: HTMLElement) {
   // What a screen reader hears after a pause; the eye reads the list and the verdict.
   const status = h('p', { class: 'shader-status visually-hidden', role: 'status', 'aria-live': 'polite' });
   const errorList = h('ul', { 'aria-label': 'What is wrong with the shader' });
@@ -48,74 +48,6 @@ export function createShaderCard(store: Store): HTMLElement {
   const stopped = h('p', { class: 'shader-stopped', role: 'alert', hidden: true }, stoppedText, ' ', again);
   const presetNote = h('p', { class: 'note shader-preset-note', hidden: true });
   const slot = h('div', { class: 'shader-editor' }, h('p', { class: 'note' }, 'Loading the editor…'));
-  let editor: ShaderEditor | null = null;
-  /** What the editor holds that the document does not (a shader that does not compile): its messages. */
-  let failing: ShaderMessage[] = [];
-
-  // The live region speaks after a pause, not on every key.
-  let speakTimer: ReturnType<typeof setTimeout> | null = null;
-  const speak = (text: string) => {
-    if (speakTimer !== null) clearTimeout(speakTimer);
-    speakTimer = setTimeout(() => setText(status, text), PAUSE_MS);
-  };
-  let commitTimer: ReturnType<typeof setTimeout> | null = null;
-  const commitSoon = () => {
-    if (commitTimer !== null) clearTimeout(commitTimer);
-    commitTimer = setTimeout(() => {
-      commitTimer = null;
-      store.commit();
-    }, PAUSE_MS);
-  };
-  const commitNow = () => {
-    if (commitTimer === null) return;
-    clearTimeout(commitTimer);
-    commitTimer = null;
-    store.commit();
-  };
-
-  const showErrors = (messages: ShaderMessage[]) => {
-    failing = messages;
-    errorList.replaceChildren(...messages.map((m) => h('li', { 'data-line': m.line ?? '' }, messageText(m))));
-    setFlag(errors, 'hidden', messages.length === 0);
-    editor?.showErrors(messages);
-  };
-
-  /** Run `text` if it compiles (a preview while typing; a committed step for a preset), else show why not. */
-  function apply(text: string, typing: boolean): void {
-    const messages = shaderMessages(text);
-    showErrors(messages);
-    if (messages.length) {
-      speak(
-        `${messages.length === 1 ? 'One error' : `${messages.length} errors`}: ${messages.map(messageText).join(' ')} ` +
-          `The last shader that worked keeps running.`,
-      );
-      return;
-    }
-    const r = store.setState({ shader: text }, { preview: typing });
-    if (!r.ok) {
-      showErrors(r.errors.map((e) => ({ line: null, driver: e.message, explanation: null })));
-      return;
-    }
-    if (typing) commitSoon();
-    speak('Your shader compiled and runs.');
-  }
-
-  const presets = h(
-    'div',
-    { class: 'shader-presets', role: 'group', 'aria-label': 'Try a shader' },
-    ...SHADER_PRESETS.map((p) => {
-      const b = h('button', { type: 'button', 'data-preset': p.id, title: p.explanation }, p.title);
-      b.addEventListener('click', () => {
-        commitNow();
-        editor?.set(p.source);
-        apply(p.source, false);
-        setText(presetNote, `${PRESET_KINDS[p.kind]}: ${p.explanation}`);
-        setFlag(presetNote, 'hidden', false);
-      });
-      return b;
-    }),
-  );
-
   const card = h(
     'details',
     { class: 'shader-card' },
@@ -138,37 +70,61 @@ export function createShaderCard(store: Store): HTMLElement {
     large,
     stopped,
   );
+  return { card, status, errorList, errors, verdict, large, stoppedText, stopped, presetNote, slot };
+}
+type ShaderCardLayout = ReturnType<typeof shaderCardLayout>;
 
-  // The editor comes with the card's first opening (a chunk of its own).
-  let loading: Promise<void> | null = null;
-  const load = () =>
-    (loading ??= import('./shaderEditor').then(({ createShaderEditor }) => {
-      editor = createShaderEditor(source.peek(), 'Vertex shader source (GLSL ES 3.00)', (text) => apply(text, true));
-      editor.element.addEventListener('focusout', commitNow);
-      slot.replaceChildren(editor.element);
-      editor.showErrors(failing);
-    }));
-  card.addEventListener('toggle', () => {
-    if (card.open) void load();
-  });
+/** The presets, one button each; `choose` runs one. */
+function presetButtons(choose: (preset: (typeof SHADER_PRESETS)[number]) => void): HTMLElement {
+  return h(
+    'div',
+    { class: 'shader-presets', role: 'group', 'aria-label': 'Try a shader' },
+    ...SHADER_PRESETS.map((p) => {
+      const b = h('button', { type: 'button', 'data-preset': p.id, title: p.explanation }, p.title);
+      b.addEventListener('click', () => choose(p));
+      return b;
+    }),
+  );
+}
 
-  // The document's shader changed from elsewhere (undo, a link, the API, the class): the editor shows it.
-  let shown = source.peek();
-  panelEffect(() => {
-    const s = source.value;
-    if (s === shown) return;
-    shown = s;
-    if (editor && editor.text() !== s && commitTimer === null) {
-      editor.set(s);
-      showErrors([]);
-    }
-  });
+/**
+ * The pauses in typing: after PAUSE_MS what was typed becomes one undo step
+ * (`commitSoon`; `commitNow` at once, when the editor is left or a preset
+ * chosen), and the live region speaks (`speak`).
+ */
+function typingPauses(store: Store, status: HTMLElement) {
+  let speakTimer: ReturnType<typeof setTimeout> | null = null;
+  let commitTimer: ReturnType<typeof setTimeout> | null = null;
+  return {
+    speak(text: string): void {
+      if (speakTimer !== null) clearTimeout(speakTimer);
+      speakTimer = setTimeout(() => setText(status, text), PAUSE_MS);
+    },
+    commitSoon(): void {
+      if (commitTimer !== null) clearTimeout(commitTimer);
+      commitTimer = setTimeout(() => {
+        commitTimer = null;
+        store.commit();
+      }, PAUSE_MS);
+    },
+    commitNow(): void {
+      if (commitTimer === null) return;
+      clearTimeout(commitTimer);
+      commitTimer = null;
+      store.commit();
+    },
+    /** Typing not yet made an undo step. */
+    pending: (): boolean => commitTimer !== null,
+  };
+}
 
+/** The verdict on the shader that runs, the note on a large model, and why no shader runs, as the store says. */
+function showVerdict(store: Store, ui: ShaderCardLayout): void {
   panelEffect(() => {
     const same = store.shaderSameAsMatrices.value;
     const custom = store.doc.value.shader !== null;
     setText(
-      verdict,
+      ui.verdict,
       !custom
         ? 'This is the default shader: gl_Position = P · V · M · (p, 1).'
         : same === null
@@ -178,16 +134,85 @@ export function createShaderCard(store: Store): HTMLElement {
             : 'Your shader’s gl_Position is not P · V · M · (p, 1): from clip space on, the views show what your shader does.',
     );
     const n = vertexCount(store.model.value);
-    setFlag(large, 'hidden', !custom || n <= LARGE_MODEL);
+    setFlag(ui.large, 'hidden', !custom || n <= LARGE_MODEL);
     setText(
-      large,
+      ui.large,
       `This model has ${n.toLocaleString('en')} vertices: each change runs your shader over all of them and reads ` +
         `every gl_Position back from the GPU, so the views answer more slowly than for a smaller model.`,
     );
     const why = shaderEngine()?.stopped.value ?? null;
-    setFlag(stopped, 'hidden', why === null);
-    if (why) setText(stoppedText, why);
+    setFlag(ui.stopped, 'hidden', why === null);
+    if (why) setText(ui.stoppedText, why);
+  });
+}
+
+export function createShaderCard(store: Store): HTMLElement {
+  const source = computed(() => store.doc.value.shader ?? DEFAULT_VERTEX_SHADER);
+  const ui = shaderCardLayout(
+    presetButtons((p) => {
+      pauses.commitNow();
+      editor?.set(p.source);
+      apply(p.source, false);
+      setText(ui.presetNote, `${PRESET_KINDS[p.kind]}: ${p.explanation}`);
+      setFlag(ui.presetNote, 'hidden', false);
+    }),
+  );
+  const pauses = typingPauses(store, ui.status);
+  let editor: ShaderEditor | null = null;
+  /** What the editor holds that the document does not (a shader that does not compile): its messages. */
+  let failing: ShaderMessage[] = [];
+
+  const showErrors = (messages: ShaderMessage[]) => {
+    failing = messages;
+    ui.errorList.replaceChildren(...messages.map((m) => h('li', { 'data-line': m.line ?? '' }, messageText(m))));
+    setFlag(ui.errors, 'hidden', messages.length === 0);
+    editor?.showErrors(messages);
+  };
+
+  /** Run `text` if it compiles (a preview while typing; a committed step for a preset), else show why not. */
+  function apply(text: string, typing: boolean): void {
+    const messages = shaderMessages(text);
+    showErrors(messages);
+    if (messages.length) {
+      pauses.speak(
+        `${messages.length === 1 ? 'One error' : `${messages.length} errors`}: ${messages.map(messageText).join(' ')} ` +
+          `The last shader that worked keeps running.`,
+      );
+      return;
+    }
+    const r = store.setState({ shader: text }, { preview: typing });
+    if (!r.ok) {
+      showErrors(r.errors.map((e) => ({ line: null, driver: e.message, explanation: null })));
+      return;
+    }
+    if (typing) pauses.commitSoon();
+    pauses.speak('Your shader compiled and runs.');
+  }
+
+  // The editor comes with the card's first opening (a chunk of its own).
+  let loading: Promise<void> | null = null;
+  const load = () =>
+    (loading ??= import('./shaderEditor').then(({ createShaderEditor }) => {
+      editor = createShaderEditor(source.peek(), 'Vertex shader source (GLSL ES 3.00)', (text) => apply(text, true));
+      editor.element.addEventListener('focusout', pauses.commitNow);
+      ui.slot.replaceChildren(editor.element);
+      editor.showErrors(failing);
+    }));
+  ui.card.addEventListener('toggle', () => {
+    if (ui.card.open) void load();
   });
 
-  return card;
+  // The document's shader changed from elsewhere (undo, a link, the API, the class): the editor shows it.
+  let shown = source.peek();
+  panelEffect(() => {
+    const s = source.value;
+    if (s === shown) return;
+    shown = s;
+    if (editor && editor.text() !== s && !pauses.pending()) {
+      editor.set(s);
+      showErrors([]);
+    }
+  });
+  showVerdict(store, ui);
+  return ui.card;
 }
