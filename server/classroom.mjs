@@ -56,6 +56,237 @@ const same = (a, b) => {
   return x.length === y.length && timingSafeEqual(x, y);
 };
 
+/** A class's document's name, `class/<id>`: its id, or null. */
+const idOf = (documentName) => /^class\/([\w-]{22})$/.exec(documentName)?.[1] ?? null;
+
+/** What a teacher's page is told of a student's entry: the latest answer, the first, how many tries, when. */
+const told = (from, { nickname, first, latest, tries }) => ({
+  from,
+  nickname,
+  answer: latest.answer,
+  first: first.answer,
+  tries,
+  at: latest.at,
+});
+/** The teachers here hear how many students the class has (a student hears nothing of the others). */
+function tellCount(c, students) {
+  const out = JSON.stringify({ type: 'count', students });
+  for (const t of c.teachers) t.sendStateless(out);
+}
+/** A student's answer: kept, then passed to the teachers; the student hears it is kept. */
+async function keepAnswer({ now, store, failed, shared }, c, connection, ctx, { question, answer }) {
+  const at = now();
+  let entry;
+  try {
+    entry = await store.answer(c.id, question, ctx.student, ctx.nickname, answer, at);
+  } catch (e) {
+    failed(e);
+  }
+  if (!entry) return void connection.sendStateless(JSON.stringify({ type: 'lost', question }));
+  connection.sendStateless(JSON.stringify({ type: 'kept', question }));
+  const out = JSON.stringify({ type: 'answer', question, ...told(ctx.student, entry) });
+  for (const t of c.teachers) t.sendStateless(out);
+  if (shared) void shared.toTeachers(c.id, out).catch(failed);
+}
+
+/** The class's document, kept and taken up again (Hocuspocus's database extension): only a live class's. */
+function classDocuments(classes, store) {
+  return {
+    fetch: async ({ documentName }) => {
+      const id = idOf(documentName);
+      return id && classes.has(id) ? store.fetchDoc(id) : null;
+    },
+    store: async ({ documentName, state }) => {
+      const id = idOf(documentName);
+      if (id && classes.has(id)) await store.storeDoc(id, state);
+    },
+  };
+}
+
+/**
+ * Hocuspocus's hooks for the classes: a student's messages held to what a
+ * student may send, each connection let in by its token (the teacher's, or
+ * a student's with its key and nickname), the teachers told how many
+ * students are connected, the teacher's and the students' own messages.
+ */
+function classHooks({
+  configured,
+  classes,
+  classOf,
+  limit,
+  log,
+  active,
+  counted,
+  store,
+  failed,
+  told,
+  end,
+  allowed,
+  answered,
+}) {
+  return {
+    async onConfigure(data) {
+      configured(data.instance);
+    },
+    async beforeHandleMessage({ context, update }) {
+      if (context?.role !== 'student') return;
+      let why;
+      try {
+        why = studentMayNotSend(update);
+      } catch {
+        why = 'a message that does not read';
+      }
+      if (!why) return;
+      log(
+        `classroom: closed a student's connection of class ${classes.get(context.classId)?.code ?? '?'}: it sent ${why}`,
+      );
+      throw Object.assign(new Error(why), { code: 4403, reason: 'not allowed' });
+    },
+    async onAuthenticate({ documentName, token, connectionConfig }) {
+      const c = await classOf(documentName);
+      if (!c) throw new Error('no such class');
+      if (c.teachers.size + c.students.size >= limit.connectionsPerClass) {
+        log(`classroom: refused a connection to class ${c.code}: it has ${limit.connectionsPerClass} already`);
+        throw new Error('the class is full');
+      }
+      active(c);
+      if (same(token, c.token)) return { role: 'teacher', classId: c.id };
+      const m = /^student(?:\/([\w-]{22}))?(?::(.*))?$/s.exec(typeof token === 'string' ? token : '');
+      const nickname = m ? v.safeParse(Nickname, m[2] ?? '') : null;
+      if (!nickname?.success) throw new Error('not a token of this class');
+      connectionConfig.readOnly = true;
+      return { role: 'student', classId: c.id, nickname: nickname.output, key: m?.[1] ?? null };
+    },
+    async connected({ context, connection }) {
+      const c = classes.get(context.classId);
+      if (!c) return;
+      // A student's answers are filed under the key the page made, or this connection's own id.
+      if (context.role === 'student') context.student = context.key ?? connection.socketId;
+      // The teachers hear how many students are connected, whenever it changes.
+      const set = context.role === 'teacher' ? c.teachers : c.students;
+      set.add(connection);
+      connection.onClose(() => {
+        set.delete(connection);
+        counted(c);
+      });
+      counted(c);
+    },
+    async onChange({ context }) {
+      const c = classes.get(context?.classId);
+      if (c) active(c);
+    },
+    async onStateless({ connection, payload }) {
+      const ctx = connection.context;
+      const c = classes.get(ctx?.classId);
+      if (!c) return;
+      const drop = (why) => log(`classroom: dropped a message from a ${ctx.role} of class ${c.code}: ${why}`);
+      if (Buffer.byteLength(payload) > MAX_MESSAGE) return drop(`${Buffer.byteLength(payload)} bytes`);
+      let msg;
+      try {
+        msg = JSON.parse(payload);
+      } catch {
+        return drop('not JSON');
+      }
+      active(c);
+      if (ctx.role === 'teacher') {
+        const r = v.safeParse(TeacherMessage, msg);
+        if (!r.success) return drop('not a teacher message');
+        if (r.output.type === 'end') return end(c.id);
+        const given = await store.answers(c.id, r.output.question).catch((e) => {
+          failed(e);
+          return [];
+        });
+        connection.sendStateless(
+          JSON.stringify({
+            type: 'answers',
+            question: r.output.question,
+            answers: given.map(([from, entry]) => told(from, entry)),
+          }),
+        );
+        return;
+      }
+      if (!allowed(connection)) return drop('too many messages');
+      const r = v.safeParse(StudentMessage, msg);
+      if (!r.success) return drop(`not an answer (${r.issues[0].message})`);
+      await answered(c, connection, ctx, r.output);
+    },
+  };
+}
+
+/**
+ * The classroom's requests: `POST /classroom/new`, `GET /classroom/code/<code>`,
+ * `GET /classroom/health`. Resolves to false when the request is not the
+ * classroom's; `address` is the client's, `refuse(status, why, headers)` answers a refusal.
+ */
+function classRoutes({ classes, byCode, limit, makers, lookers, create, store }) {
+  return async function route(req, res, address, refuse) {
+    const { pathname } = new URL(req.url ?? '/', 'http://x');
+    const json = (status, body) =>
+      res
+        .writeHead(status, { 'content-type': 'application/json', 'cache-control': 'no-store', ...SECURITY_HEADERS })
+        .end(JSON.stringify(body));
+    const storeFailed = (e) => refuse(503, `the classroom's store did not answer (${e.message})`);
+    if (pathname === '/classroom/new') {
+      if (req.method !== 'POST') {
+        refuse(405, 'a class is made with POST', { allow: 'POST' });
+        return true;
+      }
+      if (classes.size >= limit.classes) {
+        refuse(503, `this server holds ${limit.classes} classes, as many as it may; try again when one has ended`, {
+          'retry-after': '60',
+        });
+        return true;
+      }
+      const wait = makers.wait(address);
+      if (wait) {
+        refuse(429, `this address made ${limit.classesPerMinute} classes in the last minute; try again in ${wait} s`, {
+          'retry-after': String(wait),
+        });
+        return true;
+      }
+      await create().then((c) => json(200, { id: c.id, code: c.code, teacherToken: c.token }), storeFailed);
+      return true;
+    }
+    const m = /^\/classroom\/code\/(.*)$/s.exec(pathname);
+    if (m) {
+      if (req.method !== 'GET' && req.method !== 'HEAD') {
+        refuse(405, 'a code is looked up with GET', { allow: 'GET, HEAD' });
+        return true;
+      }
+      const wait = lookers.wait(address);
+      if (wait) {
+        refuse(429, `this address looked up ${limit.codesPerMinute} codes in the last minute; try again in ${wait} s`, {
+          'retry-after': String(wait),
+        });
+        return true;
+      }
+      let typed = null;
+      try {
+        typed = canonicalCode(decodeURIComponent(m[1]));
+      } catch {
+        // (not valid percent-encoding: no code)
+      }
+      if (!typed) {
+        refuse(400, 'a class code has 6 letters and digits');
+        return true;
+      }
+      await Promise.resolve(byCode.get(typed) ?? store.idOfCode(typed)).then(
+        (id) => (id ? json(200, { id }) : refuse(404, 'no class has this code')),
+        storeFailed,
+      );
+      return true;
+    }
+    if (pathname === '/classroom/health') {
+      // (A process started with --expose-gc, as the soak bench starts it, collects first: its memory then is what it holds.)
+      globalThis.gc?.();
+      const { rss, heapUsed } = process.memoryUsage();
+      json(200, { ok: true, classes: classes.size, memory: { rss, heapUsed } });
+      return true;
+    }
+    return false;
+  };
+}
+
 /**
  * The classroom: its classes, the Hocuspocus hooks that guard them, and the
  * HTTP routes that make and find them. `log` hears what is refused or
@@ -152,11 +383,6 @@ export async function createClassroom({
     forget(c);
     await store.remove(c).catch(failed);
   }
-  /** The teachers here hear how many students the class has (a student hears nothing of the others). */
-  function tellCount(c, students) {
-    const out = JSON.stringify({ type: 'count', students });
-    for (const t of c.teachers) t.sendStateless(out);
-  }
   /** The class's students here changed (a class that has ended counts no more: its connections close after it). */
   const counted = (c) => {
     if (classes.get(c.id) !== c) return;
@@ -184,8 +410,7 @@ export async function createClassroom({
       else if (c.teachers.size + c.students.size === 0) forget(c);
     }
   }
-  const classOf = (documentName) => lookup(/^class\/([\w-]{22})$/.exec(documentName)?.[1] ?? '');
-  const idOf = (documentName) => /^class\/([\w-]{22})$/.exec(documentName)?.[1] ?? null;
+  const classOf = (documentName) => lookup(idOf(documentName) ?? '');
 
   /** Per student connection: its bucket of RATE messages a second. */
   const buckets = new WeakMap();
@@ -197,202 +422,24 @@ export async function createClassroom({
   const makers = perMinute(limit.classesPerMinute, now);
   const lookers = perMinute(limit.codesPerMinute, now);
 
-  /** What a teacher's page is told of a student's entry: the latest answer, the first, how many tries, when. */
-  const told = (from, { nickname, first, latest, tries }) => ({
-    from,
-    nickname,
-    answer: latest.answer,
-    first: first.answer,
-    tries,
-    at: latest.at,
+  const hooks = classHooks({
+    configured: (i) => (instance = i),
+    classes,
+    classOf,
+    limit,
+    log,
+    active,
+    counted,
+    store,
+    failed,
+    told,
+    end,
+    allowed,
+    answered: (c, connection, ctx, msg) => keepAnswer({ now, store, failed, shared }, c, connection, ctx, msg),
   });
-  /** A student's answer: kept, then passed to the teachers; the student hears it is kept. */
-  async function answered(c, connection, ctx, { question, answer }) {
-    const at = now();
-    let entry;
-    try {
-      entry = await store.answer(c.id, question, ctx.student, ctx.nickname, answer, at);
-    } catch (e) {
-      failed(e);
-    }
-    if (!entry) return void connection.sendStateless(JSON.stringify({ type: 'lost', question }));
-    connection.sendStateless(JSON.stringify({ type: 'kept', question }));
-    const out = JSON.stringify({ type: 'answer', question, ...told(ctx.student, entry) });
-    for (const t of c.teachers) t.sendStateless(out);
-    if (shared) void shared.toTeachers(c.id, out).catch(failed);
-  }
 
-  const hooks = {
-    async onConfigure(data) {
-      instance = data.instance;
-    },
-    async beforeHandleMessage({ context, update }) {
-      if (context?.role !== 'student') return;
-      let why;
-      try {
-        why = studentMayNotSend(update);
-      } catch {
-        why = 'a message that does not read';
-      }
-      if (!why) return;
-      log(
-        `classroom: closed a student's connection of class ${classes.get(context.classId)?.code ?? '?'}: it sent ${why}`,
-      );
-      throw Object.assign(new Error(why), { code: 4403, reason: 'not allowed' });
-    },
-    async onAuthenticate({ documentName, token, connectionConfig }) {
-      const c = await classOf(documentName);
-      if (!c) throw new Error('no such class');
-      if (c.teachers.size + c.students.size >= limit.connectionsPerClass) {
-        log(`classroom: refused a connection to class ${c.code}: it has ${limit.connectionsPerClass} already`);
-        throw new Error('the class is full');
-      }
-      active(c);
-      if (same(token, c.token)) return { role: 'teacher', classId: c.id };
-      const m = /^student(?:\/([\w-]{22}))?(?::(.*))?$/s.exec(typeof token === 'string' ? token : '');
-      const nickname = m ? v.safeParse(Nickname, m[2] ?? '') : null;
-      if (!nickname?.success) throw new Error('not a token of this class');
-      connectionConfig.readOnly = true;
-      return { role: 'student', classId: c.id, nickname: nickname.output, key: m?.[1] ?? null };
-    },
-    async connected({ context, connection }) {
-      const c = classes.get(context.classId);
-      if (!c) return;
-      // A student's answers are filed under the key the page made, or this connection's own id.
-      if (context.role === 'student') context.student = context.key ?? connection.socketId;
-      // The teachers hear how many students are connected, whenever it changes.
-      const set = context.role === 'teacher' ? c.teachers : c.students;
-      set.add(connection);
-      connection.onClose(() => {
-        set.delete(connection);
-        counted(c);
-      });
-      counted(c);
-    },
-    async onChange({ context }) {
-      const c = classes.get(context?.classId);
-      if (c) active(c);
-    },
-    async onStateless({ connection, payload }) {
-      const ctx = connection.context;
-      const c = classes.get(ctx?.classId);
-      if (!c) return;
-      const drop = (why) => log(`classroom: dropped a message from a ${ctx.role} of class ${c.code}: ${why}`);
-      if (Buffer.byteLength(payload) > MAX_MESSAGE) return drop(`${Buffer.byteLength(payload)} bytes`);
-      let msg;
-      try {
-        msg = JSON.parse(payload);
-      } catch {
-        return drop('not JSON');
-      }
-      active(c);
-      if (ctx.role === 'teacher') {
-        const r = v.safeParse(TeacherMessage, msg);
-        if (!r.success) return drop('not a teacher message');
-        if (r.output.type === 'end') return end(c.id);
-        const given = await store.answers(c.id, r.output.question).catch((e) => {
-          failed(e);
-          return [];
-        });
-        connection.sendStateless(
-          JSON.stringify({
-            type: 'answers',
-            question: r.output.question,
-            answers: given.map(([from, entry]) => told(from, entry)),
-          }),
-        );
-        return;
-      }
-      if (!allowed(connection)) return drop('too many messages');
-      const r = v.safeParse(StudentMessage, msg);
-      if (!r.success) return drop(`not an answer (${r.issues[0].message})`);
-      await answered(c, connection, ctx, r.output);
-    },
-  };
-
-  /** The class's document, kept and taken up again (Hocuspocus's database extension): only a live class's. */
-  const documents = {
-    fetch: async ({ documentName }) => {
-      const id = idOf(documentName);
-      return id && classes.has(id) ? store.fetchDoc(id) : null;
-    },
-    store: async ({ documentName, state }) => {
-      const id = idOf(documentName);
-      if (id && classes.has(id)) await store.storeDoc(id, state);
-    },
-  };
-
-  /**
-   * The classroom's requests: `POST /classroom/new`, `GET /classroom/code/<code>`,
-   * `GET /classroom/health`. Resolves to false when the request is not the
-   * classroom's; `address` is the client's, `refuse(status, why, headers)` answers a refusal.
-   */
-  async function route(req, res, address, refuse) {
-    const { pathname } = new URL(req.url ?? '/', 'http://x');
-    const json = (status, body) =>
-      res
-        .writeHead(status, { 'content-type': 'application/json', 'cache-control': 'no-store', ...SECURITY_HEADERS })
-        .end(JSON.stringify(body));
-    const storeFailed = (e) => refuse(503, `the classroom's store did not answer (${e.message})`);
-    if (pathname === '/classroom/new') {
-      if (req.method !== 'POST') {
-        refuse(405, 'a class is made with POST', { allow: 'POST' });
-        return true;
-      }
-      if (classes.size >= limit.classes) {
-        refuse(503, `this server holds ${limit.classes} classes, as many as it may; try again when one has ended`, {
-          'retry-after': '60',
-        });
-        return true;
-      }
-      const wait = makers.wait(address);
-      if (wait) {
-        refuse(429, `this address made ${limit.classesPerMinute} classes in the last minute; try again in ${wait} s`, {
-          'retry-after': String(wait),
-        });
-        return true;
-      }
-      await create().then((c) => json(200, { id: c.id, code: c.code, teacherToken: c.token }), storeFailed);
-      return true;
-    }
-    const m = /^\/classroom\/code\/(.*)$/s.exec(pathname);
-    if (m) {
-      if (req.method !== 'GET' && req.method !== 'HEAD') {
-        refuse(405, 'a code is looked up with GET', { allow: 'GET, HEAD' });
-        return true;
-      }
-      const wait = lookers.wait(address);
-      if (wait) {
-        refuse(429, `this address looked up ${limit.codesPerMinute} codes in the last minute; try again in ${wait} s`, {
-          'retry-after': String(wait),
-        });
-        return true;
-      }
-      let typed = null;
-      try {
-        typed = canonicalCode(decodeURIComponent(m[1]));
-      } catch {
-        // (not valid percent-encoding: no code)
-      }
-      if (!typed) {
-        refuse(400, 'a class code has 6 letters and digits');
-        return true;
-      }
-      await Promise.resolve(byCode.get(typed) ?? store.idOfCode(typed)).then(
-        (id) => (id ? json(200, { id }) : refuse(404, 'no class has this code')),
-        storeFailed,
-      );
-      return true;
-    }
-    if (pathname === '/classroom/health') {
-      // (A process started with --expose-gc, as the soak bench starts it, collects first: its memory then is what it holds.)
-      globalThis.gc?.();
-      const { rss, heapUsed } = process.memoryUsage();
-      json(200, { ok: true, classes: classes.size, memory: { rss, heapUsed } });
-      return true;
-    }
-    return false;
-  }
+  const documents = classDocuments(classes, store);
+  const route = classRoutes({ classes, byCode, limit, makers, lookers, create, store });
 
   return { hooks, documents, route, create, end, sweep, classes, close: () => store.close() };
 }

@@ -13,6 +13,7 @@ import { vertexCount, vertexOf, type Model } from '../core/models/models';
 import { traceWithClip } from '../core/pipeline/pipeline';
 import type { Space } from '../core/pipeline/spaces';
 import type { Store } from '../state/store';
+import type { ViewContext } from './views/viewContext';
 import { shaderEngine } from '../state/shaderEngine';
 import { modelGeometry, setShaderClip, whenWideLinesLoad } from './primitives';
 import { afterFirstFrameLoad } from './firstFrame';
@@ -87,16 +88,13 @@ function linkPrograms(renderer: WebGLRenderer, views: readonly SpaceView[]): voi
   for (const program of renderer.info.programs ?? []) program.getUniforms();
 }
 
-export function createVisualizer({ canvas, elements, store, onPick, theme, onContext }: VisualizerOptions): Visualizer {
-  const editor: Editor = {
-    edit(patch, preview) {
-      const r = store.setState(patch, { preview });
-      return r.ok ? [] : r.errors.map((e) => e.message);
-    },
-    commit: () => store.commit(),
-  };
-  // The context is asked for here, so that a browser without WebGL 2 gets our message (main.ts) rather than three.js's console error.
-  // The drawing buffer is kept between frames: a frame draws only the views that changed.
+/**
+ * The views' renderer. The context is asked for here, so that a browser
+ * without WebGL 2 gets our message (main.ts) rather than three.js's console
+ * error; the drawing buffer is kept between frames: a frame draws only the
+ * views that changed.
+ */
+function rendererOn(canvas: HTMLCanvasElement): WebGLRenderer {
   const gl = canvas.getContext('webgl2', {
     alpha: true,
     antialias: true,
@@ -109,6 +107,259 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
   const renderer = new WebGLRenderer({ canvas, context: gl, antialias: true, alpha: true });
   renderer.setPixelRatio(pixelRatio());
   renderer.autoClear = false;
+  return renderer;
+}
+
+/** A click or tap (without dragging) probes the nearest vertex, or answers a practice question of a window pixel. */
+function probeOnClick(views: readonly SpaceView[], store: Store, onPick: VisualizerOptions['onPick']): () => void {
+  const offs: (() => void)[] = [];
+  for (const view of views) {
+    let down: { x: number; y: number; id: number } | null = null;
+    const el = view.surface;
+    const onDown = (e: PointerEvent) => {
+      down = { x: e.clientX, y: e.clientY, id: e.pointerId };
+    };
+    const onUp = (e: PointerEvent) => {
+      if (!down || down.id !== e.pointerId) return;
+      const moved = Math.hypot(e.clientX - down.x, e.clientY - down.y);
+      down = null;
+      if (moved > CLICK_SLOP) return;
+      const r = el.getBoundingClientRect();
+      // A practice question about where a vertex lands: the click is the answer, a window pixel (src/ui/practice/practice.ts).
+      if (view instanceof ScreenView && store.blind.peek()) {
+        el.dispatchEvent(
+          new CustomEvent('window-pixel', {
+            detail: view.windowPixelAt(e.clientX - r.left, e.clientY - r.top),
+            bubbles: true,
+          }),
+        );
+        return;
+      }
+      const hit = view.pick(e.clientX - r.left, e.clientY - r.top, e.pointerType === 'touch' ? 28 : 16);
+      if (hit !== null) onPick(hit);
+    };
+    el.addEventListener('pointerdown', onDown);
+    el.addEventListener('pointerup', onUp);
+    offs.push(() => {
+      el.removeEventListener('pointerdown', onDown);
+      el.removeEventListener('pointerup', onUp);
+    });
+  }
+
+  return () => {
+    for (const off of offs) off();
+  };
+}
+
+/**
+ * What of the session one view alone shows: the division morph (the clip
+ * view), the modeling steps (the world view), a live class's answers (the
+ * screen view).
+ */
+function followSession(store: Store, views: readonly SpaceView[], requestRender: () => void): () => void {
+  // The division morph acts on the clip view alone.
+  const clipView = views.find((v) => v instanceof ClipView) as ClipView;
+  const stopMorph = effect(() => {
+    clipView.setMorph(store.morph.value);
+    requestRender();
+  });
+  // How the modeling steps are shown (ghosts, the animation's time, the step the gizmo edits) is the world view's alone.
+  const worldView = views.find((v) => v instanceof WorldView) as WorldView;
+  const stopSteps = effect(() => {
+    worldView.showSteps(store.steps.value);
+    requestRender();
+  });
+  // A live class's answers are dots in the screen view alone: they change nothing else.
+  const screenView = views.find((v) => v instanceof ScreenView) as ScreenView;
+  const stopDots = effect(() => {
+    screenView.showAnswers(store.answerDots.value);
+    requestRender();
+  });
+
+  return () => {
+    stopMorph();
+    stopSteps();
+    stopDots();
+  };
+}
+
+/** What each view last drew (its signature), and the layout it was drawn in: another layout draws every view. */
+interface Drawn {
+  as: Map<SpaceView, number[]>;
+  layout: string;
+  /** Draw every view at the next frame (the context restored, a synchronous frame asked for). */
+  all: boolean;
+}
+
+/**
+ * Draw, in the canvas that `cr` places, each view whose signature differs
+ * from what it last drew, cleared in its rectangle; the rest keep their
+ * pixels. Then the label layers. Gives false: the next frame need not draw all.
+ */
+function drawChanged(
+  renderer: WebGLRenderer,
+  canvas: HTMLCanvasElement,
+  cr: DOMRect,
+  views: readonly SpaceView[],
+  drawn: Drawn,
+): false {
+  for (const v of views) v.prepare(renderer);
+  // Read every rectangle before drawing: the label layers write styles, and a read after a write forces a layout.
+  const rects = views.map((v) => v.surface.getBoundingClientRect());
+  const layout = [
+    canvas.width,
+    canvas.height,
+    BACKGROUND.getHex(),
+    ...rects.flatMap((r) => [r.left - cr.left, r.top - cr.top, r.width, r.height]),
+  ].join(' ');
+  if (drawn.all || layout !== drawn.layout) {
+    drawn.as.clear();
+    renderer.setScissorTest(false);
+    renderer.setClearColor(0x000000, 0);
+    renderer.clear();
+  }
+  drawn.layout = layout;
+  renderer.setScissorTest(true);
+  views.forEach((v, i) => {
+    const r = rects[i]!;
+    const w = Math.round(r.width),
+      h = Math.round(r.height);
+    if (w < 2 || h < 2) return;
+    const x = Math.round(r.left - cr.left),
+      y = Math.round(cr.bottom - r.bottom);
+    v.resize(w, h);
+    // The camera first: helpers sized by their distance to it (the gizmo, the handles) read its matrix while the scene updates.
+    v.camera.updateMatrixWorld();
+    v.scene.updateMatrixWorld();
+    const signature = v.signature();
+    if (sameSignature(drawn.as.get(v) ?? null, signature)) return;
+    drawn.as.set(v, signature);
+    renderer.setViewport(x, y, w, h);
+    renderer.setScissor(x, y, w, h);
+    renderer.setClearColor(BACKGROUND, 1);
+    renderer.clear();
+    renderer.render(v.scene, v.camera);
+    v.drawn();
+  });
+  renderLabelLayers(
+    views.flatMap((v, i) => (rects[i]!.width >= 2 && rects[i]!.height >= 2 ? (v.labelJob() ?? []) : [])),
+  );
+  return false;
+}
+
+/** The model's geometry, made anew only when the model changes, and the student's gl_Position it holds. */
+function modelGeometryKept() {
+  let geometry: BufferGeometry | null = null;
+  let geometryOf: Model | null = null;
+  /** The student's gl_Position the geometry holds (store.shaderClip). */
+  let clip: Float32Array | null = null;
+  return {
+    /** The geometry of `model`, holding `shaderClip`. */
+    of(model: Model, shaderClip: Float32Array | null): BufferGeometry {
+      if (!geometry || geometryOf !== model) {
+        geometry?.dispose();
+        geometry = modelGeometry(model);
+        geometryOf = model;
+        setHeavyScene(model.triangles.length / 3 > HEAVY_TRIANGLES);
+        // A large model's picking hierarchy starts coming, and building in a worker, once picking has come.
+        void pickingLoaded().then((m) => m.indexedPick(model));
+        clip = null;
+      }
+      if (shaderClip !== clip) {
+        setShaderClip(geometry, model, shaderClip, shaderEngine()?.lay);
+        clip = shaderClip;
+      }
+      return geometry;
+    },
+    clip: () => clip,
+    dispose: () => geometry?.dispose(),
+  };
+}
+
+/**
+ * What every view draws from, read from the store (src/render/views/viewContext.ts):
+ * the pipeline, the model and its geometry, the probe, every numbered vertex's
+ * trace, the other parts (their drawing code asked for, `partsCame` when it has come).
+ */
+function viewContextOf(store: Store, kept: ReturnType<typeof modelGeometryKept>, partsCame: () => void): ViewContext {
+  const model = store.model.value;
+  const pipeline = store.pipeline.value;
+  const shaderClip = store.shaderClip.value;
+  const geometry = kept.of(model, shaderClip);
+  const n = vertexCount(model);
+  const vertexTraces = model.numbered
+    ? Array.from({ length: n }, (_, i) =>
+        traceWithClip(pipeline, vertexOf(model, i), shaderClip ? shaderClip.subarray(4 * i, 4 * i + 4) : null),
+      )
+    : [];
+  const others = store.otherParts.value;
+  const drawing = partsDrawing();
+  if (others.length && !drawing) void loadPartsDrawing().then(partsCame);
+  return {
+    otherParts: drawing?.partGeometries(others, { model, geometry, clip: kept.clip() }) ?? [],
+    pipeline,
+    model,
+    geometry,
+    probe: store.probe.value,
+    params: store.doc.value,
+    clipped: store.clipped.value,
+    divideFirst: store.divideFirst.value,
+    checker: store.checker.value,
+    zFight: store.zFight.value,
+    vertexTraces,
+    blind: store.blind.value,
+    shaderClip,
+    // (The steps' view is the world view's alone: it follows them below, without the other views' updates.)
+    steps: store.steps.peek(),
+  };
+}
+
+/**
+ * A lost context (a GPU reset, a driver update, too many pages): three.js
+ * keeps the scene and uploads everything again once the browser restores it;
+ * until then nothing is drawn. Restored, every view is drawn again.
+ */
+function watchContext(
+  canvas: HTMLCanvasElement,
+  views: readonly SpaceView[],
+  drawn: Drawn,
+  requestRender: () => void,
+  onContext: VisualizerOptions['onContext'],
+): { lost(): boolean; off(): void } {
+  let lost = false;
+  const onLost = () => {
+    lost = true;
+    onContext?.(true);
+  };
+  const onRestored = () => {
+    lost = false;
+    drawn.all = true;
+    views.forEach((v) => {
+      v.forgetDrawn();
+    });
+    onContext?.(false);
+    requestRender();
+  };
+  canvas.addEventListener('webglcontextlost', onLost);
+  canvas.addEventListener('webglcontextrestored', onRestored);
+  return {
+    lost: () => lost,
+    off() {
+      canvas.removeEventListener('webglcontextlost', onLost);
+      canvas.removeEventListener('webglcontextrestored', onRestored);
+    },
+  };
+}
+
+export function createVisualizer({ canvas, elements, store, onPick, theme, onContext }: VisualizerOptions): Visualizer {
+  const editor: Editor = {
+    edit(patch, preview) {
+      const r = store.setState(patch, { preview });
+      return r.ok ? [] : r.errors.map((e) => e.message);
+    },
+    commit: () => store.commit(),
+  };
+  const renderer = rendererOn(canvas);
 
   /**
    * Drawing is asked for by an animation frame, at most one draw per frame,
@@ -142,11 +393,7 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
     new ScreenView(elements.screen, requestRender),
   ];
 
-  // Model geometry, rebuilt only when the model changes.
-  let geometry: BufferGeometry | null = null;
-  let geometryOf: Model | null = null;
-  /** The student's gl_Position the geometry holds (store.shaderClip). */
-  let geometryClip: Float32Array | null = null;
+  const geometry = modelGeometryKept();
   // The other parts are drawn once their drawing code has come (a scene of one part never loads it).
   const partsCame = signal(0);
   // The views follow the store in the frame that draws them, once however many changes came before.
@@ -159,52 +406,8 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
   const stop = deferredEffect(
     () => {
       usePalette(theme.value);
-      const model = store.model.value;
-      const pipeline = store.pipeline.value;
-      const probe = store.probe.value;
-      const doc = store.doc.value;
-      if (!geometry || geometryOf !== model) {
-        geometry?.dispose();
-        geometry = modelGeometry(model);
-        geometryOf = model;
-        setHeavyScene(model.triangles.length / 3 > HEAVY_TRIANGLES);
-        // A large model's picking hierarchy starts coming, and building in a worker, once picking has come.
-        void pickingLoaded().then((m) => m.indexedPick(model));
-        geometryClip = null;
-      }
-      const shaderClip = store.shaderClip.value;
-      if (shaderClip !== geometryClip) {
-        setShaderClip(geometry, model, shaderClip, shaderEngine()?.lay);
-        geometryClip = shaderClip;
-      }
-      const n = vertexCount(model);
-      const vertexTraces = model.numbered
-        ? Array.from({ length: n }, (_, i) =>
-            traceWithClip(pipeline, vertexOf(model, i), shaderClip ? shaderClip.subarray(4 * i, 4 * i + 4) : null),
-          )
-        : [];
-      const others = store.otherParts.value;
       partsCame.value;
-      const drawing = partsDrawing();
-      if (others.length && !drawing) void loadPartsDrawing().then(() => partsCame.value++);
-      const otherParts = drawing?.partGeometries(others, { model, geometry, clip: geometryClip }) ?? [];
-      const ctx = {
-        otherParts,
-        pipeline,
-        model,
-        geometry: geometry as BufferGeometry,
-        probe,
-        params: doc,
-        clipped: store.clipped.value,
-        divideFirst: store.divideFirst.value,
-        checker: store.checker.value,
-        zFight: store.zFight.value,
-        vertexTraces,
-        blind: store.blind.value,
-        shaderClip,
-        // (The steps' view is the world view's alone: it follows them below, without the other views' updates.)
-        steps: store.steps.peek(),
-      };
+      const ctx = viewContextOf(store, geometry, () => partsCame.value++);
       for (const v of views) v.update(ctx);
       requestRender();
     },
@@ -214,82 +417,14 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
     },
   );
 
-  // The division morph acts on the clip view alone.
-  const clipView = views.find((v) => v instanceof ClipView) as ClipView;
-  const stopMorph = effect(() => {
-    clipView.setMorph(store.morph.value);
-    requestRender();
-  });
-  // How the modeling steps are shown (ghosts, the animation's time, the step the gizmo edits) is the world view's alone.
-  const worldView = views.find((v) => v instanceof WorldView) as WorldView;
-  const stopSteps = effect(() => {
-    worldView.showSteps(store.steps.value);
-    requestRender();
-  });
-  // A live class's answers are dots in the screen view alone: they change nothing else.
-  const screenView = views.find((v) => v instanceof ScreenView) as ScreenView;
-  const stopDots = effect(() => {
-    screenView.showAnswers(store.answerDots.value);
-    requestRender();
-  });
+  const stopSession = followSession(store, views, requestRender);
 
-  // Click or tap (without dragging) to probe the nearest vertex.
-  const cleanups: (() => void)[] = [];
-  for (const view of views) {
-    let down: { x: number; y: number; id: number } | null = null;
-    const el = view.surface;
-    const onDown = (e: PointerEvent) => {
-      down = { x: e.clientX, y: e.clientY, id: e.pointerId };
-    };
-    const onUp = (e: PointerEvent) => {
-      if (!down || down.id !== e.pointerId) return;
-      const moved = Math.hypot(e.clientX - down.x, e.clientY - down.y);
-      down = null;
-      if (moved > CLICK_SLOP) return;
-      const r = el.getBoundingClientRect();
-      // A practice question about where a vertex lands: the click is the answer, a window pixel (src/ui/practice/practice.ts).
-      if (view instanceof ScreenView && store.blind.peek()) {
-        el.dispatchEvent(
-          new CustomEvent('window-pixel', {
-            detail: view.windowPixelAt(e.clientX - r.left, e.clientY - r.top),
-            bubbles: true,
-          }),
-        );
-        return;
-      }
-      const hit = view.pick(e.clientX - r.left, e.clientY - r.top, e.pointerType === 'touch' ? 28 : 16);
-      if (hit !== null) onPick(hit);
-    };
-    el.addEventListener('pointerdown', onDown);
-    el.addEventListener('pointerup', onUp);
-    cleanups.push(() => {
-      el.removeEventListener('pointerdown', onDown);
-      el.removeEventListener('pointerup', onUp);
-    });
-  }
+  const cleanups: (() => void)[] = [probeOnClick(views, store, onPick)];
 
-  // A lost context (a GPU reset, a driver update, too many pages): three.js keeps the scene and
-  // uploads everything again once the browser restores it; until then nothing is drawn.
-  let lost = false;
-  const onLost = () => {
-    lost = true;
-    onContext?.(true);
-  };
-  const onRestored = () => {
-    lost = false;
-    drawAll = true;
-    views.forEach((v) => {
-      v.forgetDrawn();
-    });
-    onContext?.(false);
-    requestRender();
-  };
-  canvas.addEventListener('webglcontextlost', onLost);
-  canvas.addEventListener('webglcontextrestored', onRestored);
-  cleanups.push(() => {
-    canvas.removeEventListener('webglcontextlost', onLost);
-    canvas.removeEventListener('webglcontextrestored', onRestored);
-  });
+  /** What each view last drew: a new layout, or a restored context, draws them all. */
+  const drawn: Drawn = { as: new Map(), layout: '', all: true };
+  const context = watchContext(canvas, views, drawn, requestRender, onContext);
+  cleanups.push(context.off);
 
   linkPrograms(renderer, views);
 
@@ -301,9 +436,6 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
 
   let firstFrame = true;
   /** What each view last drew (its signature), and the layout it was drawn in: another layout draws every view. */
-  const drawnAs = new Map<SpaceView, number[]>();
-  let drawnLayout = '';
-  let drawAll = true;
   /**
    * Draw the views that changed: first the views follow a pending change of
    * the store, then each view whose signature differs from what it last drew
@@ -313,7 +445,7 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
     flushViews(); // (its requestRender is a no-op: this frame is still pending)
     pending = false;
     frameDrawn(); // what waited for this frame runs right after it, drawn or not (lost, hidden)
-    if (lost || disposed) return;
+    if (context.lost() || disposed) return;
     if (firstFrame) {
       firstFrame = false;
       queueMicrotask(() => performance.mark('first-frame'));
@@ -328,55 +460,14 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
     ) {
       renderer.setSize(cr.width, cr.height, false);
     }
-    for (const v of views) v.prepare(renderer);
-    // Read every rectangle before drawing: the label layers write styles, and a read after a write forces a layout.
-    const rects = views.map((v) => v.surface.getBoundingClientRect());
-    const layout = [
-      canvas.width,
-      canvas.height,
-      BACKGROUND.getHex(),
-      ...rects.flatMap((r) => [r.left - cr.left, r.top - cr.top, r.width, r.height]),
-    ].join(' ');
-    if (drawAll || layout !== drawnLayout) {
-      drawnAs.clear();
-      renderer.setScissorTest(false);
-      renderer.setClearColor(0x000000, 0);
-      renderer.clear();
-    }
-    drawAll = false;
-    drawnLayout = layout;
-    renderer.setScissorTest(true);
-    views.forEach((v, i) => {
-      const r = rects[i]!;
-      const w = Math.round(r.width),
-        h = Math.round(r.height);
-      if (w < 2 || h < 2) return;
-      const x = Math.round(r.left - cr.left),
-        y = Math.round(cr.bottom - r.bottom);
-      v.resize(w, h);
-      // The camera first: helpers sized by their distance to it (the gizmo, the handles) read its matrix while the scene updates.
-      v.camera.updateMatrixWorld();
-      v.scene.updateMatrixWorld();
-      const signature = v.signature();
-      if (sameSignature(drawnAs.get(v) ?? null, signature)) return;
-      drawnAs.set(v, signature);
-      renderer.setViewport(x, y, w, h);
-      renderer.setScissor(x, y, w, h);
-      renderer.setClearColor(BACKGROUND, 1);
-      renderer.clear();
-      renderer.render(v.scene, v.camera);
-      v.drawn();
-    });
-    renderLabelLayers(
-      views.flatMap((v, i) => (rects[i]!.width >= 2 && rects[i]!.height >= 2 ? (v.labelJob() ?? []) : [])),
-    );
+    drawn.all = drawChanged(renderer, canvas, cr, views, drawn);
   }
 
   return {
     views,
     requestRender,
     frameNow: () => {
-      drawAll = true;
+      drawn.all = true;
       frame();
     },
     snapshot: (spaces = []) => {
@@ -390,9 +481,7 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
     gl: renderer.getContext(),
     dispose() {
       stop();
-      stopMorph();
-      stopDots();
-      stopSteps();
+      stopSession();
       resize.disconnect();
       cleanups.forEach((c) => {
         c();
@@ -401,7 +490,7 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
       views.forEach((v) => {
         v.dispose();
       });
-      geometry?.dispose();
+      geometry.dispose();
       renderer.dispose();
     },
   };

@@ -91,15 +91,8 @@ export interface ClassQuestion {
   shown(): Shown | null;
 }
 
-/** `asking(open)` hears when a question opens or closes (the card then makes room for the answers); `box` shows the answer shown. */
-export function createClassQuestion(
-  store: Store,
-  practice: Practice,
-  publish: () => void,
-  code: () => string,
-  box: ShownAnswer,
-  asking: (open: boolean) => void = () => {},
-): ClassQuestion {
+/** The question's part of the card: what to ask, and, while a question is open, the answers and what to do with them. */
+function questionLayout() {
   const kind = h(
     'select',
     { 'aria-label': 'Kind of question' },
@@ -154,6 +147,109 @@ export function createClassQuestion(
     open,
   );
 
+  return {
+    element,
+    kind,
+    level,
+    askButton,
+    askSaid,
+    status,
+    picture,
+    mistakesList,
+    which,
+    namesBox,
+    names,
+    pick,
+    showIt,
+    showRow,
+    reveal,
+    csv,
+    close,
+    open,
+  };
+}
+
+/** An answer as the server tells it, when it reads (a scene, when it is a document this page can show). */
+const readable = (a: unknown): Answer | null =>
+  typeof a !== 'object' || a === null ? null : 'params' in a ? sceneOf(a) : (a as Answer);
+/** A heard answer, when it reads: whose, their nickname, the answer, when, the first, how many tries. */
+const answerOf = (m: Heard): ClassAnswer | null => {
+  const [answer, first] = [readable(m.answer), readable(m.first)];
+  return typeof m.from === 'string' && answer
+    ? {
+        from: m.from,
+        nickname: typeof m.nickname === 'string' ? m.nickname : '',
+        answer,
+        at: typeof m.at === 'number' ? m.at : Date.now(),
+        ...(first ? { first } : {}),
+        ...(typeof m.tries === 'number' ? { tries: m.tries } : {}),
+      }
+    : null;
+};
+
+/**
+ * The answers to the open question, as the teacher's page shows them: the
+ * bars by mistake, the count, the picture (and its dots in the screen view),
+ * the answer shown, the answers to choose one from, and the names when asked.
+ */
+function renderAnswers(
+  ui: ReturnType<typeof questionLayout>,
+  store: Store,
+  box: ShownAnswer,
+  st: { ex: Exercise; q: Question; shown: Shown | null; latest: ReturnType<typeof judgeAnswers> },
+): void {
+  const all = shownAnswers(st.latest, ui.which.value === 'first' ? 'first' : 'latest');
+  const byMistake = mistakeBars(all);
+  const most = Math.max(1, ...byMistake.map((b) => b.count));
+  ui.mistakesList.replaceChildren(...byMistake.map((b) => bar(b.label, b.count, most, b.right)));
+  const right = all.filter((a) => a.correct).length;
+  setText(ui.status, `${all.length} answer${all.length === 1 ? '' : 's'}${st.q.revealed ? `, ${right} right` : ''}.`);
+  const p = pictureOf(
+    st.ex,
+    all,
+    st.q.revealed,
+    answerParts(st.ex).map((x) => x.name),
+  );
+  store.answerDots.value = [...dotsOf(p), ...(st.shown ? shownDots(st.ex, st.shown.answer) : [])];
+  ui.picture.replaceChildren(drawing(p));
+  box.set(st.shown, true);
+  const chosen = ui.pick.value;
+  const { latest } = st;
+  ui.pick.replaceChildren(
+    ...latest.map((a, i) =>
+      h(
+        'option',
+        { value: answerId(a.from) },
+        `${i + 1}. ${answerInWords(st.ex, a.answer, (x) => formatNumber(x, 3))}`,
+      ),
+    ),
+  );
+  if (latest.some((a) => answerId(a.from) === chosen)) ui.pick.value = chosen;
+  setFlag(ui.showRow, 'hidden', latest.length === 0);
+  setFlag(ui.names, 'hidden', !ui.namesBox.checked);
+  ui.names.replaceChildren(
+    ...all.map((a) =>
+      h(
+        'li',
+        {},
+        `${a.nickname || 'someone'}: ` +
+          `${answerText(st.ex.kind, a.answer, (x) => formatNumber(x, 3))}${st.q.revealed ? (a.correct ? ' (right)' : ' (wrong)') : ''}`,
+      ),
+    ),
+  );
+}
+
+/** `asking(open)` hears when a question opens or closes (the card then makes room for the answers); `box` shows the answer shown. */
+export function createClassQuestion(
+  store: Store,
+  practice: Practice,
+  publish: () => void,
+  code: () => string,
+  box: ShownAnswer,
+  asking: (open: boolean) => void = () => {},
+): ClassQuestion {
+  const ui = questionLayout();
+  const { kind, level, askButton, askSaid, open, reveal, csv, close, namesBox, which, pick, showIt } = ui;
   let q: Question | null = null;
   let ex: Exercise | null = null;
   let shown: Shown | null = null;
@@ -161,46 +257,7 @@ export function createClassQuestion(
   const judged = () => (ex ? judgeAnswers(ex, [...given.values()]) : []);
 
   function show(): void {
-    if (!ex || !q) return;
-    const all = shownAnswers(judged(), which.value === 'first' ? 'first' : 'latest');
-    const byMistake = mistakeBars(all);
-    const most = Math.max(1, ...byMistake.map((b) => b.count));
-    mistakesList.replaceChildren(...byMistake.map((b) => bar(b.label, b.count, most, b.right)));
-    const right = all.filter((a) => a.correct).length;
-    setText(status, `${all.length} answer${all.length === 1 ? '' : 's'}${q.revealed ? `, ${right} right` : ''}.`);
-    const p = pictureOf(
-      ex,
-      all,
-      q.revealed,
-      answerParts(ex).map((x) => x.name),
-    );
-    store.answerDots.value = [...dotsOf(p), ...(shown ? shownDots(ex, shown.answer) : [])];
-    picture.replaceChildren(drawing(p));
-    box.set(shown, true);
-    const chosen = pick.value;
-    const latest = judged();
-    pick.replaceChildren(
-      ...latest.map((a, i) =>
-        h(
-          'option',
-          { value: answerId(a.from) },
-          `${i + 1}. ${answerInWords(ex!, a.answer, (x) => formatNumber(x, 3))}`,
-        ),
-      ),
-    );
-    if (latest.some((a) => answerId(a.from) === chosen)) pick.value = chosen;
-    setFlag(showRow, 'hidden', latest.length === 0);
-    setFlag(names, 'hidden', !namesBox.checked);
-    names.replaceChildren(
-      ...all.map((a) =>
-        h(
-          'li',
-          {},
-          `${a.nickname || 'someone'}: ` +
-            `${answerText(ex!.kind, a.answer, (x) => formatNumber(x, 3))}${q!.revealed ? (a.correct ? ' (right)' : ' (wrong)') : ''}`,
-        ),
-      ),
-    );
+    if (ex && q) renderAnswers(ui, store, box, { ex, q, shown, latest: judged() });
   }
 
   /** Pose the question of a practice link on this page; throws with the reason when it cannot be asked. */
@@ -232,22 +289,6 @@ export function createClassQuestion(
     publish();
     return q!;
   }
-  /** An answer as the server tells it, when it reads (a scene, when it is a document this page can show). */
-  const readable = (a: unknown): Answer | null =>
-    typeof a !== 'object' || a === null ? null : 'params' in a ? sceneOf(a) : (a as Answer);
-  const answerOf = (m: Heard): ClassAnswer | null => {
-    const [answer, first] = [readable(m.answer), readable(m.first)];
-    return typeof m.from === 'string' && answer
-      ? {
-          from: m.from,
-          nickname: typeof m.nickname === 'string' ? m.nickname : '',
-          answer,
-          at: typeof m.at === 'number' ? m.at : Date.now(),
-          ...(first ? { first } : {}),
-          ...(typeof m.tries === 'number' ? { tries: m.tries } : {}),
-        }
-      : null;
-  };
   askButton.addEventListener('click', () => {
     const seed = crypto.getRandomValues(new Uint32Array(1))[0]!;
     try {
@@ -303,7 +344,7 @@ export function createClassQuestion(
   });
 
   return {
-    element,
+    element: ui.element,
     ask,
     heard(m) {
       // (The server checked the answer's shape; one for another question, or after this one closed, is not this one's.)

@@ -28,24 +28,15 @@ import { h, setFlag, setText } from '../dom';
 import { renderStep } from '../panel/worked';
 import { copyText } from '../clipboard';
 import { createAnswerFields } from './answerFields';
-import { AnswerSchema, exerciseState, type Checked, type Practice } from './practiceApi';
+import { AnswerSchema, exerciseState, type Checked, type Practice, type PracticeState } from './practiceApi';
 import { answerText, createAnswerPlayer } from './showMe';
 import { createStagePointer } from './stagePointer';
 import { practiceSummary, readProgress, safeStorage, saveProgress, type Progress, type Result } from './progress';
 import { withStageMatrix } from '../../core/practice/repair';
 import { createShaderExercise } from './shaderExercise';
 
-/**
- * `viewOf(space)` is the view of a space (its section), where "Show me"
- * plays the answer.
- */
-export function createPractice(
-  store: Store,
-  display: Signal<Display>,
-  openPanel: () => void,
-  viewOf: (space: Space) => HTMLElement | null,
-  storage: Storage | null = safeStorage(),
-): Practice {
+/** The practice card's elements. */
+function practiceLayout(store: Store) {
   const title = h('h2', { id: 'practice-title' }, 'Practice');
   const where = h('p', { class: 'practice-where' });
   const prompt = h('p', { class: 'practice-prompt', id: 'practice-prompt' });
@@ -89,65 +80,163 @@ export function createPractice(
     copy,
   );
 
-  let set: PracticeSet | null = null;
+  return {
+    title,
+    where,
+    prompt,
+    shaderExercise,
+    answerFields,
+    check,
+    form,
+    verdict,
+    pointer,
+    hint,
+    show,
+    next,
+    leave,
+    hints,
+    summary,
+    copy,
+    element,
+  };
+}
+
+/**
+ * `viewOf(space)` is the view of a space (its section), where "Show me"
+ * plays the answer.
+ */
+export function createPractice(
+  store: Store,
+  display: Signal<Display>,
+  openPanel: () => void,
+  viewOf: (space: Space) => HTMLElement | null,
+  storage: Storage | null = safeStorage(),
+): Practice {
+  return new PracticeCard(store, display, openPanel, viewOf, storage);
+}
+
+/** The set in hand, the exercise posed, the student's progress, and the scene to put back on leaving. */
+class PracticeCard implements Practice {
+  readonly ui: ReturnType<typeof practiceLayout>;
+  readonly element: HTMLElement;
+  private readonly player: ReturnType<typeof createAnswerPlayer>;
+  private set: PracticeSet | null = null;
   /** The value of the set the student made in the panel, until it starts (practiceLauncher.ts). */
-  let fromPanel: string | null = null;
-  let exercises: Exercise[] = [];
-  let progress: Progress | null = null;
-  let shownAt = 0;
-  let before: { doc: unknown; views: Display['views']; stage: Display['stage'] } | null = null;
-  const save = () => {
-    if (set && progress) saveProgress(storage, set, progress);
-  };
-  const current = () => (progress && progress.index < exercises.length ? exercises[progress.index]! : null);
-  const result = (): Result => {
-    const i = progress!.index;
-    progress!.results[i] ??= { correct: false, tries: 0, hints: 0, revealed: false, ms: 0 };
-    return progress!.results[i]!;
-  };
+  private fromPanel: string | null = null;
+  private exercises: Exercise[] = [];
+  private progress: Progress | null = null;
+  private shownAt = 0;
+  private before: { doc: unknown; views: Display['views']; stage: Display['stage'] } | null = null;
+
+  constructor(
+    private readonly store: Store,
+    private readonly display: Signal<Display>,
+    private readonly openPanel: () => void,
+    viewOf: (space: Space) => HTMLElement | null,
+    private readonly storage: Storage | null,
+  ) {
+    this.ui = practiceLayout(store);
+    this.element = this.ui.element;
+    this.player = createAnswerPlayer(store, viewOf);
+    const { form, hint, show, next, leave, copy, summary, verdict, answerFields } = this.ui;
+    // A click in the screen view while a pixel is asked (src/render/visualizer.ts): its window x, y are the answer.
+    document.addEventListener('window-pixel', (e) => {
+      const ex = this.current();
+      const at = (e as CustomEvent<[number, number]>).detail;
+      if (ex?.kind !== 'pixel' || !store.blind.peek()) return;
+      answerFields.fill(at);
+      this.submit(ex, { numbers: at });
+    });
+    form.addEventListener('submit', (e) => {
+      e.preventDefault();
+      const ex = this.current();
+      if (!ex) return;
+      const a = this.readAnswer(ex);
+      if (a) this.submit(ex, a);
+    });
+    hint.addEventListener('click', () => this.showHint());
+    show.addEventListener('click', () => this.reveal());
+    next.addEventListener('click', () => this.next());
+    leave.addEventListener('click', () => this.leave());
+    copy.addEventListener(
+      'click',
+      () =>
+        void copyText(
+          summary.textContent ?? '',
+          verdict,
+          'The summary is copied.',
+          'Copying was refused: select the summary and copy it by hand.',
+        ),
+    );
+    // A practice link (#practice=…) poses its set: the one the page was opened with (once the card is in the
+    // page, in a microtask), and one typed or followed later.
+    const asked = () => /^#practice=(.*)$/.exec(location.hash)?.[1];
+    const follow = () => {
+      const v = asked();
+      if (v !== undefined) this.start(decodeURIComponent(v));
+    };
+    queueMicrotask(follow);
+    window.addEventListener('hashchange', follow);
+  }
+
+  private save(): void {
+    if (this.set && this.progress) saveProgress(this.storage, this.set, this.progress);
+  }
+  private current(): Exercise | null {
+    return this.progress && this.progress.index < this.exercises.length ? this.exercises[this.progress.index]! : null;
+  }
+  private result(): Result {
+    const i = this.progress!.index;
+    this.progress!.results[i] ??= { correct: false, tries: 0, hints: 0, revealed: false, ms: 0 };
+    return this.progress!.results[i]!;
+  }
 
   /** The answer typed or chosen (a set-up's is the scene as it is), or null when the fields say why there is none. */
-  function readAnswer(ex: Exercise): Answer | null {
-    if (ex.kind === 'setup') return { params: store.doc.peek() };
-    if (ex.kind === 'shader') return shaderExercise.answer();
-    const a = answerFields.read(ex);
-    if (typeof a === 'string') setText(verdict, a);
+  private readAnswer(ex: Exercise): Answer | null {
+    if (ex.kind === 'setup') return { params: this.store.doc.peek() };
+    if (ex.kind === 'shader') return this.ui.shaderExercise.answer();
+    const a = this.ui.answerFields.read(ex);
+    if (typeof a === 'string') setText(this.ui.verdict, a);
     return typeof a === 'string' ? null : a;
   }
 
-  function showVerdict(v: Verdict): void {
-    setText(verdict, v.message);
-    verdict.dataset.correct = String(v.correct);
-    pointer.point(v.correct ? null : (v.mistake?.stage ?? null));
+  private showVerdict(v: Verdict): void {
+    setText(this.ui.verdict, v.message);
+    this.ui.verdict.dataset.correct = String(v.correct);
+    this.ui.pointer.point(v.correct ? null : (v.mistake?.stage ?? null));
   }
 
   /** Where the set is: this exercise's place in it, its level and seed. */
-  const showWhere = (ex: Exercise) =>
-    setText(where, `Exercise ${progress!.index + 1} of ${exercises.length} · level ${set!.level} · seed ${ex.seed}`);
+  private showWhere(ex: Exercise): void {
+    setText(
+      this.ui.where,
+      `Exercise ${this.progress!.index + 1} of ${this.exercises.length} · level ${this.set!.level} · seed ${ex.seed}`,
+    );
+  }
 
   /** Pose the current exercise: its scene in the views, its vertex probed, the views that would answer it hidden. */
-  function pose(): void {
-    player.stop();
-    const ex = current();
-    setFlag(form, 'hidden', ex === null);
-    for (const b of [hint, show, next]) setFlag(b, 'hidden', ex === null);
-    hints.replaceChildren();
-    setText(verdict, '');
-    pointer.point(null);
-    delete verdict.dataset.correct;
+  private pose(): void {
+    this.player.stop();
+    const ex = this.current();
+    setFlag(this.ui.form, 'hidden', ex === null);
+    for (const b of [this.ui.hint, this.ui.show, this.ui.next]) setFlag(b, 'hidden', ex === null);
+    this.ui.hints.replaceChildren();
+    setText(this.ui.verdict, '');
+    this.ui.pointer.point(null);
+    delete this.ui.verdict.dataset.correct;
     if (!ex) {
-      finish();
+      this.finish();
       return;
     }
-    setFlag(summary, 'hidden', true);
-    setFlag(copy, 'hidden', true);
-    showWhere(ex);
-    setText(prompt, ex.prompt);
-    answerFields.pose(ex);
-    const r = progress!.results[progress!.index];
-    setFlag(next, 'disabled', !(r && (r.correct || r.revealed)));
+    setFlag(this.ui.summary, 'hidden', true);
+    setFlag(this.ui.copy, 'hidden', true);
+    this.showWhere(ex);
+    setText(this.ui.prompt, ex.prompt);
+    this.ui.answerFields.pose(ex);
+    const r = this.progress!.results[this.progress!.index];
+    setFlag(this.ui.next, 'disabled', !(r && (r.correct || r.revealed)));
     const { params, model } = ex.scene;
-    store.setState({
+    this.store.setState({
       ...params,
       model,
       // (An exercise is its own scene: one part, unless its kind poses a tree; the parts the page had go.)
@@ -174,72 +263,71 @@ export function createPractice(
             : [];
     // A set-up is done with the parameters (the stages' cards) and the views' handles.
     document.documentElement.classList.toggle('practicing-setup', ex.kind === 'setup');
-    shaderExercise.showCard(ex.kind === 'shader');
+    this.ui.shaderExercise.showCard(ex.kind === 'shader');
     // A set-up's panel shows the stage whose parameters it is done with (the projection's planes and θ, or the model's translation).
-    const stage = ex.setup ? (ex.setup.goal.kind === 'pixel' ? 'modeling' : 'projection') : (before?.stage ?? null);
-    display.value = { ...display.peek(), views: shownViews(hide), stage };
-    store.blind.value = ex.kind === 'pixel';
+    const stage = ex.setup
+      ? ex.setup.goal.kind === 'pixel'
+        ? 'modeling'
+        : 'projection'
+      : (this.before?.stage ?? null);
+    this.display.value = { ...this.display.peek(), views: this.shownViews(hide), stage };
+    this.store.blind.value = ex.kind === 'pixel';
     // The world view's ghosts of the steps would show a partial product: off until "Show me".
-    store.steps.value = { selected: null, shown: false, reading: 'world', at: null };
-    shownAt = Date.now();
-    (answerFields.first() ?? (ex.kind === 'setup' || ex.kind === 'shader' ? check : null))?.focus();
+    this.store.steps.value = { selected: null, shown: false, reading: 'world', at: null };
+    this.shownAt = Date.now();
+    (this.ui.answerFields.first() ?? (ex.kind === 'setup' || ex.kind === 'shader' ? this.ui.check : null))?.focus();
   }
 
-  function finish(): void {
-    setText(where, `Done: ${exercises.length} exercise${exercises.length > 1 ? 's' : ''}`);
-    setText(prompt, 'Your summary (nothing was sent anywhere; copy it to hand it in):');
-    summary.textContent = practiceSummary(set!, exercises, progress!);
-    setFlag(summary, 'hidden', false);
-    setFlag(copy, 'hidden', false);
+  private finish(): void {
+    setText(this.ui.where, `Done: ${this.exercises.length} exercise${this.exercises.length > 1 ? 's' : ''}`);
+    setText(this.ui.prompt, 'Your summary (nothing was sent anywhere; copy it to hand it in):');
+    this.ui.summary.textContent = practiceSummary(this.set!, this.exercises, this.progress!);
+    setFlag(this.ui.summary, 'hidden', false);
+    setFlag(this.ui.copy, 'hidden', false);
     document.documentElement.classList.remove('practicing-setup');
-    shaderExercise.showCard(false);
-    showAll();
+    this.ui.shaderExercise.showCard(false);
+    this.showAll();
   }
   /**
    * The views an exercise shows, less those that would answer it: on the page all six; in a slide (embed) those
    * the slide asked for, unless every one of them would answer it.
    */
-  function shownViews(hide: readonly Space[]): Space[] {
-    const asked = display.peek().embed && before ? before.views.filter((s) => !hide.includes(s)) : [];
+  private shownViews(hide: readonly Space[]): Space[] {
+    const asked = this.display.peek().embed && this.before ? this.before.views.filter((s) => !hide.includes(s)) : [];
     return asked.length ? asked : SPACES.filter((s) => !hide.includes(s));
   }
   /** Every view back, the screen view with its model. */
-  function showAll(): void {
-    display.value = { ...display.peek(), views: shownViews([]) };
-    store.blind.value = false;
+  private showAll(): void {
+    this.display.value = { ...this.display.peek(), views: this.shownViews([]) };
+    this.store.blind.value = false;
   }
-  // A click in the screen view while a pixel is asked (src/render/visualizer.ts): its window x, y are the answer.
-  document.addEventListener('window-pixel', (e) => {
-    const ex = current();
-    const at = (e as CustomEvent<[number, number]>).detail;
-    if (ex?.kind !== 'pixel' || !store.blind.peek()) return;
-    answerFields.fill(at);
-    submit(ex, { numbers: at });
-  });
-
   /** Check an answer, record the try and say what is off. */
-  function submit(ex: Exercise, a: Answer): Checked {
+  private submit(ex: Exercise, a: Answer): Checked {
     const verdictOf = checkAnswer(ex, a);
-    const r = result();
+    const r = this.result();
     r.tries++;
     if (verdictOf.correct && !r.revealed) r.correct = true;
-    r.ms += Date.now() - shownAt;
-    shownAt = Date.now();
+    r.ms += Date.now() - this.shownAt;
+    this.shownAt = Date.now();
     const added =
-      !verdictOf.correct && verdictOf.mistake !== null && progress!.adaptive === true && !r.added && practiseAgain(ex);
+      !verdictOf.correct &&
+      verdictOf.mistake !== null &&
+      this.progress!.adaptive === true &&
+      !r.added &&
+      this.practiseAgain(ex);
     if (added) {
       r.added = true;
-      showWhere(ex);
+      this.showWhere(ex);
     }
     const told = added
       ? { ...verdictOf, message: `${verdictOf.message} One more exercise on this step is added to your set.` }
       : verdictOf;
-    showVerdict(told);
+    this.showVerdict(told);
     // (Heard by the API's practice event and by the live class, which sends the answer to the teacher.)
-    store.checked.value = {
-      link: encodePractice(set!),
+    this.store.checked.value = {
+      link: encodePractice(this.set!),
       answer: a,
-      index: progress!.index,
+      index: this.progress!.index,
       kind: ex.kind,
       correct: told.correct,
       message: told.message,
@@ -247,38 +335,67 @@ export function createPractice(
       attempt: r.tries,
     };
     if (verdictOf.correct) {
-      setFlag(next, 'disabled', false);
-      showAll();
+      setFlag(this.ui.next, 'disabled', false);
+      this.showAll();
     }
-    save();
+    this.save();
     return { ...told, attempt: r.tries };
   }
   /**
    * One more exercise of the same kind (for coordinates, of the same space) on a new scene, at the set's end; false
    * when none is found among the next seeds. The seeds follow from the exercise's own, so a reload finds the same.
    */
-  function practiseAgain(ex: Exercise): boolean {
+  private practiseAgain(ex: Exercise): boolean {
     for (let k = 1; k <= 64; k++) {
       const seed = (ex.seed + k * 2654435761) % (MAX_SEED + 1);
-      const again = makeExercise(ex.kind, seed, ex.level, set!.model);
+      const again = makeExercise(ex.kind, seed, ex.level, this.set!.model);
       if (again.space !== ex.space) continue;
-      exercises.push(again);
-      progress!.results.push(null);
-      progress!.extra ??= [];
-      progress!.extra.push({ kind: ex.kind, seed });
+      this.exercises.push(again);
+      this.progress!.results.push(null);
+      this.progress!.extra ??= [];
+      this.progress!.extra.push({ kind: ex.kind, seed });
       return true;
     }
     return false;
   }
-  form.addEventListener('submit', (e) => {
-    e.preventDefault();
-    const ex = current();
+  reveal(): void {
+    const ex = this.current();
     if (!ex) return;
-    const a = readAnswer(ex);
-    if (a) submit(ex, a);
-  });
-  hint.addEventListener('click', () => {
-    const ex = current();
+    this.result().revealed = true;
+    setFlag(this.ui.next, 'disabled', false);
+    this.showAll();
+    if (ex.repair) {
+      this.ui.answerFields.writeRepair(ex.repair.right);
+      this.store.setState({ [ex.repair.stage]: { matrix: ex.repair.right } });
+    }
+    if (ex.setup) this.store.setState(ex.setup.solution);
+    if (ex.shaderFix) this.store.setState({ shader: null });
+    setText(this.ui.verdict, answerText(ex) + this.player.play(ex));
+    this.save();
+  }
+  /** A link that cannot be used says why where the exercise would be (unless a set is posed); the page and its scene stay as they were. */
+  private refuse(title: string, problem: string, more = ''): string {
+    if (!this.set) {
+      setFlag(this.ui.element, 'hidden', false);
+      for (const el of [this.ui.form, this.ui.hint, this.ui.show, this.ui.next, this.ui.summary, this.ui.copy])
+        setFlag(el, 'hidden', true);
+      setText(this.ui.where, title);
+      setText(this.ui.prompt, `${problem}.${more}`);
+      this.openPanel();
+    }
+    return problem;
+  }
+
+  next(): boolean {
+    if (!this.progress || !this.current() || this.ui.next.disabled) return false;
+    this.progress.index++;
+    this.save();
+    this.pose();
+    return true;
+  }
+  /** The next step of the worked arithmetic (for a step question, the steps asked about, one by one). */
+  private showHint(): void {
+    const ex = this.current();
     if (!ex) return;
     // (A repair's arithmetic is the right matrix's: the steps show what the wrong cell should give.)
     const scene = ex.repair
@@ -296,168 +413,110 @@ export function createPractice(
           // (The stack: the vertex up through its parents' frames, one by one, in the modeling step.)
           scene.params.parts ? { parts: scene.params.parts, part: scene.params.part ?? 0 } : null,
         );
-    const shown = hints.children.length;
-    if (shown >= steps.length) return void setText(verdict, 'Every step is shown.');
-    hints.append(renderStep(steps[shown]!, shown + 1));
-    result().hints = Math.max(result().hints, shown + 1);
-    save();
-  });
-  const player = createAnswerPlayer(store, viewOf);
-  function reveal(): void {
-    const ex = current();
-    if (!ex) return;
-    result().revealed = true;
-    setFlag(next, 'disabled', false);
-    showAll();
-    if (ex.repair) {
-      answerFields.writeRepair(ex.repair.right);
-      store.setState({ [ex.repair.stage]: { matrix: ex.repair.right } });
-    }
-    if (ex.setup) store.setState(ex.setup.solution);
-    if (ex.shaderFix) store.setState({ shader: null });
-    setText(verdict, answerText(ex) + player.play(ex));
-    save();
+    const shown = this.ui.hints.children.length;
+    if (shown >= steps.length) return void setText(this.ui.verdict, 'Every step is shown.');
+    this.ui.hints.append(renderStep(steps[shown]!, shown + 1));
+    this.result().hints = Math.max(this.result().hints, shown + 1);
+    this.save();
   }
-  show.addEventListener('click', reveal);
-  const goOn = (): boolean => {
-    if (!progress || !current() || next.disabled) return false;
-    progress.index++;
-    save();
-    pose();
-    return true;
-  };
-  next.addEventListener('click', goOn);
-  leave.addEventListener('click', () => api.leave());
-  copy.addEventListener(
-    'click',
-    () =>
-      void copyText(
-        summary.textContent ?? '',
-        verdict,
-        'The summary is copied.',
-        'Copying was refused: select the summary and copy it by hand.',
-      ),
-  );
-
-  /** A link that cannot be used says why where the exercise would be (unless a set is posed); the page and its scene stay as they were. */
-  function refuse(title: string, problem: string, more = ''): string {
-    if (!set) {
-      setFlag(element, 'hidden', false);
-      for (const el of [form, hint, show, next, summary, copy]) setFlag(el, 'hidden', true);
-      setText(where, title);
-      setText(prompt, `${problem}.${more}`);
-      openPanel();
-    }
-    return problem;
+  madeInPanel(value: string): void {
+    this.fromPanel = value;
   }
-
-  const api: Practice = {
-    element,
-    madeInPanel(value) {
-      fromPanel = value;
-    },
-    start(value) {
-      const parsed = parsePractice(value);
-      if ('problem' in parsed)
-        return refuse(
-          'This practice link cannot be used',
-          parsed.problem,
-          ' See docs/url.md for the form of a practice link.',
-        );
-      // A set on a model not here yet (the student's file before it is read, the teapot while it loads) says so and waits.
-      const on = parsed.set.model;
-      if (on && !modelReady(on)) {
-        const problem =
-          on === 'file'
-            ? 'practice: this set is on your own model file; open the file first (Open… in the bar), then this link again'
-            : `practice: ${MODEL_TITLES[on]} is still loading; open the link again in a moment`;
-        return refuse('This practice set cannot start yet', problem);
-      }
-      if (!before) before = { doc: store.doc.peek(), views: display.peek().views, stage: display.peek().stage };
-      set = parsed.set;
-      exercises = exercisesOf(set);
-      progress = readProgress(storage, set, exercises.length);
-      if (fromPanel === value) progress.adaptive = true;
-      fromPanel = null;
-      for (const e of progress.extra ?? []) exercises.push(makeExercise(e.kind, e.seed, set.level, set.model));
-      if (progress.before === undefined) progress.before = before.doc;
-      else before.doc = progress.before;
-      save();
-      document.documentElement.classList.add('practicing');
-      setFlag(element, 'hidden', false);
-      openPanel();
-      pose();
-      return null;
-    },
-    leave() {
-      player.undo();
-      setFlag(element, 'hidden', true);
-      if (!set) return;
-      store.blind.value = false;
-      if (progress) delete progress.before;
-      save();
-      set = null;
-      document.documentElement.classList.remove('practicing', 'practicing-setup');
-      shaderExercise.showCard(false);
-      setFlag(element, 'hidden', true);
-      if (before) {
-        // (a kept scene that no longer reads is refused by setState, and the exercise's scene stays)
-        store.setState(before.doc);
-        display.value = { ...display.peek(), views: before.views, stage: before.stage };
-        before = null;
-      }
-      if (location.hash.startsWith('#practice='))
-        history.replaceState(null, '', `${location.pathname}${location.search}`);
-    },
-    active: () => set !== null,
-    state() {
-      const ex = current();
-      return {
-        active: set !== null,
-        link: set ? encodePractice(set) : null,
-        index: progress?.index ?? 0,
-        count: exercises.length,
-        exercise: set && ex ? exerciseState(ex) : null,
-        done: set !== null && ex === null,
-      };
-    },
-    answer(raw) {
-      const ex = current();
-      const refused = (message: string): Checked => ({
-        correct: false,
-        message,
-        mistake: null,
-        mistakes: [],
-        attempt: progress ? result().tries : 0,
-      });
-      if (!set || !ex)
-        return refused(
-          set ? 'The set is done: there is no question to answer.' : 'No practice set is open: start one first.',
-        );
-      const a = v.safeParse(AnswerSchema, raw);
-      if (!a.success) return refused(a.issues[0]!.message);
-      // (A set-up's answer is the scene as it is: the page reads it.)
-      return submit(
-        ex,
-        'scene' in a.output
-          ? { params: store.doc.peek() }
-          : 'shader' in a.output
-            ? shaderExercise.answer()
-            : (a.output as Answer),
+  start(value: string): string | null {
+    const parsed = parsePractice(value);
+    if ('problem' in parsed)
+      return this.refuse(
+        'This practice link cannot be used',
+        parsed.problem,
+        ' See docs/url.md for the form of a practice link.',
       );
-    },
-    next: goOn,
-    summary: () => (set && progress ? practiceSummary(set, exercises, progress) : null),
-    reveal,
-  };
-  // A practice link (#practice=…) poses its set: the one the page was opened with (once the card is in the
-  // page, in a microtask), and one typed or followed later.
-  const asked = () => /^#practice=(.*)$/.exec(location.hash)?.[1];
-  const follow = () => {
-    const v = asked();
-    if (v !== undefined) api.start(decodeURIComponent(v));
-  };
-  queueMicrotask(follow);
-  window.addEventListener('hashchange', follow);
-  return api;
+    // A set on a model not here yet (the student's file before it is read, the teapot while it loads) says so and waits.
+    const on = parsed.set.model;
+    if (on && !modelReady(on)) {
+      const problem =
+        on === 'file'
+          ? 'practice: this set is on your own model file; open the file first (Open… in the bar), then this link again'
+          : `practice: ${MODEL_TITLES[on]} is still loading; open the link again in a moment`;
+      return this.refuse('This practice set cannot start yet', problem);
+    }
+    if (!this.before)
+      this.before = { doc: this.store.doc.peek(), views: this.display.peek().views, stage: this.display.peek().stage };
+    this.set = parsed.set;
+    this.exercises = exercisesOf(this.set);
+    this.progress = readProgress(this.storage, this.set, this.exercises.length);
+    if (this.fromPanel === value) this.progress.adaptive = true;
+    this.fromPanel = null;
+    for (const e of this.progress.extra ?? [])
+      this.exercises.push(makeExercise(e.kind, e.seed, this.set.level, this.set.model));
+    if (this.progress.before === undefined) this.progress.before = this.before.doc;
+    else this.before.doc = this.progress.before;
+    this.save();
+    document.documentElement.classList.add('practicing');
+    setFlag(this.ui.element, 'hidden', false);
+    this.openPanel();
+    this.pose();
+    return null;
+  }
+  leave(): void {
+    this.player.undo();
+    setFlag(this.ui.element, 'hidden', true);
+    if (!this.set) return;
+    this.store.blind.value = false;
+    if (this.progress) delete this.progress.before;
+    this.save();
+    this.set = null;
+    document.documentElement.classList.remove('practicing', 'practicing-setup');
+    this.ui.shaderExercise.showCard(false);
+    setFlag(this.ui.element, 'hidden', true);
+    if (this.before) {
+      // (a kept scene that no longer reads is refused by setState, and the exercise's scene stays)
+      this.store.setState(this.before.doc);
+      this.display.value = { ...this.display.peek(), views: this.before.views, stage: this.before.stage };
+      this.before = null;
+    }
+    if (location.hash.startsWith('#practice='))
+      history.replaceState(null, '', `${location.pathname}${location.search}`);
+  }
+  active(): boolean {
+    return this.set !== null;
+  }
+  state(): PracticeState {
+    const ex = this.current();
+    return {
+      active: this.set !== null,
+      link: this.set ? encodePractice(this.set) : null,
+      index: this.progress?.index ?? 0,
+      count: this.exercises.length,
+      exercise: this.set && ex ? exerciseState(ex) : null,
+      done: this.set !== null && ex === null,
+    };
+  }
+  answer(raw: unknown): Checked {
+    const ex = this.current();
+    const refused = (message: string): Checked => ({
+      correct: false,
+      message,
+      mistake: null,
+      mistakes: [],
+      attempt: this.progress ? this.result().tries : 0,
+    });
+    if (!this.set || !ex)
+      return refused(
+        this.set ? 'The set is done: there is no question to answer.' : 'No practice set is open: start one first.',
+      );
+    const a = v.safeParse(AnswerSchema, raw);
+    if (!a.success) return refused(a.issues[0]!.message);
+    // (A set-up's answer is the scene as it is: the page reads it.)
+    return this.submit(
+      ex,
+      'scene' in a.output
+        ? { params: this.store.doc.peek() }
+        : 'shader' in a.output
+          ? this.ui.shaderExercise.answer()
+          : (a.output as Answer),
+    );
+  }
+  summary(): string | null {
+    return this.set && this.progress ? practiceSummary(this.set, this.exercises, this.progress) : null;
+  }
 }
