@@ -117,7 +117,7 @@ export function createPractice(
 
 /** The set in hand, the exercise posed, the student's progress, and the scene to put back on leaving. */
 class PracticeCard implements Practice {
-  readonly ui: ReturnType<typeof practiceLayout>;
+  private readonly ui: ReturnType<typeof practiceLayout>;
   readonly element: HTMLElement;
   private readonly player: ReturnType<typeof createAnswerPlayer>;
   private set: PracticeSet | null = null;
@@ -125,7 +125,9 @@ class PracticeCard implements Practice {
   private fromPanel: string | null = null;
   private exercises: Exercise[] = [];
   private progress: Progress | null = null;
+  /** When the exercise posed was shown or last checked (ms): the time an answer took. */
   private shownAt = 0;
+  /** The scene and views from before the set, put back on leaving. */
   private before: { doc: unknown; views: Display['views']; stage: Display['stage'] } | null = null;
 
   constructor(
