@@ -34,6 +34,8 @@ export function sharedClasses({ host = '127.0.0.1', port = 6379, idleMs, process
   const sub = redisClient({ host, port }, log, { maxRetriesPerRequest: 2 });
   const ttl = Math.ceil(idleMs / 1000);
   const ready = sub.subscribe(CHANNEL);
+  // (A process that closes before the subscription is made, one that could not listen, say: nothing to tell.)
+  ready.catch(() => {});
   sub.on('message', (_channel, text) => {
     try {
       onEvent(JSON.parse(text));

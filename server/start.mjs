@@ -160,8 +160,10 @@ export async function startClassroom({
   try {
     await listenOn(server, port, host);
   } catch (e) {
+    // (Nothing is left running: the store and Hocuspocus's extensions, its Redis connections among them, close.)
     clearInterval(sweeper);
     await classroom.close();
+    await hocuspocus.hooks('onDestroy', { instance: hocuspocus });
     throw e;
   }
   const address = server.address();

@@ -99,11 +99,14 @@ describe.skipIf(!hasRedis && !process.env.CI)('a classroom process that loses it
       const back = `classroom: Redis at 127.0.0.1:${redisPort} answers again.`;
       redis.kill('SIGKILL');
       await until(() => server.stderr().includes(down));
-      await new Promise((r) => setTimeout(r, 1500)); // (ioredis retries meanwhile, each connection of the process)
+      // A class asked for meanwhile needs Redis: refused once its connection has tried again and failed (ioredis's
+      // retries, each an error the process hears), while the process goes on answering.
+      expect((await fetch(`${server.url}/classroom/new`, { method: 'POST' })).status).toBe(503);
       expect((await fetch(`${server.url}/classroom/health`)).ok).toBe(true);
       redis = startRedis(redisPort);
       await until(() => server.stderr().includes(back));
-      await new Promise((r) => setTimeout(r, 500));
+      // (A class made now goes through every connection back: what they would say of it is said before the answer.)
+      expect((await fetch(`${server.url}/classroom/new`, { method: 'POST' })).status).toBe(200);
       const lines = server.stderr().trim().split('\n');
       expect(lines.filter((l) => l.startsWith(down))).toHaveLength(1);
       expect(lines.filter((l) => l === back)).toHaveLength(1);
