@@ -14,11 +14,20 @@
  * Back faces are drawn darker (a reflection turns front faces into back
  * faces). In the clip view the colour shows w; in the clip and NDC views the
  * parts outside the view volume are ghosted.
+ *
+ * The affine spaces, clip and NDC share one program, the space a uniform
+ * (`spaceKind`): SwiftShader compiles a program's code for the GPU at its
+ * first draw, and most of that cost is the same for any program, so three
+ * programs cost the first frame about 100 ms more than one
+ * (docs/performance.md, "The cold start"). The camera's image draws into a
+ * render target of its own, which SwiftShader compiles apart in any case: it
+ * keeps a program of its own (IMAGE).
  */
 import { Color, DoubleSide, Matrix4, ShaderMaterial, Vector2, type Object3D } from 'three';
 
 export type ModelMode = 'affine' | 'clip' | 'ndc' | 'image';
-const MODE_NUMBER: Record<ModelMode, number> = { affine: 0, clip: 1, ndc: 2, image: 3 };
+/** The space's kind in the shared program: what `spaceKind` holds. */
+const SPACE_KIND: Record<Exclude<ModelMode, 'image'>, number> = { affine: 0, clip: 1, ndc: 2 };
 
 const vertexShader = /* glsl */ `
 uniform mat4 spaceFromObject;
@@ -38,8 +47,10 @@ uniform float affine;
 attribute vec3 faceColor;
 varying vec3 vColor;
 varying vec3 vUvw;
-// Only the clip and NDC views need the point's own coordinates in the fragments (for the colour of w, and the ghost).
-#if MODE == 1 || MODE == 2
+#ifndef IMAGE
+/** 0: object, world or view space (affine); 1: clip space; 2: NDC. */
+uniform int spaceKind;
+// The clip and NDC views need the point's own coordinates in the fragments (for the colour of w, and the ghost).
 varying float vMorphDen;
 varying vec4 vSpace;
 varying vec3 vShown;
@@ -50,26 +61,21 @@ void main() {
   // Only a point model (drawn as points) uses it.
   gl_PointSize = pointSize;
   vec4 h = clipGiven > 0.5 ? spaceFromClip * clipPosition : spaceFromObject * vec4(position, 1.0);
-#if MODE == 3
+#ifdef IMAGE
   gl_Position = h;
   if (affine > 0.5) vUvw = vec3(uv * h.w, h.w);
 #else
   vec3 p = h.xyz;
-#if MODE == 1 || MODE == 2
   vSpace = h;
   vMorphDen = 1.0;
-#endif
-#if MODE == 1
-  // The division morph: xyz / (1 − s + s·w), clip coordinates at s = 0, NDC at s = 1.
-  vMorphDen = 1.0 - morph + morph * h.w;
-  p = h.xyz / max(vMorphDen, 1e-6);
-#endif
-#if MODE == 2
-  p = h.xyz / h.w;
-#endif
-#if MODE == 1 || MODE == 2
+  if (spaceKind == 1) {
+    // The division morph: xyz / (1 − s + s·w), clip coordinates at s = 0, NDC at s = 1.
+    vMorphDen = 1.0 - morph + morph * h.w;
+    p = h.xyz / max(vMorphDen, 1e-6);
+  } else if (spaceKind == 2) {
+    p = h.xyz / h.w;
+  }
   vShown = p;
-#endif
   gl_Position = glFromShown * vec4(p, 1.0);
 #endif
 }
@@ -77,7 +83,8 @@ void main() {
 
 const fragmentShader = /* glsl */ `
 uniform vec2 wRange;
-#if MODE == 1 || MODE == 2
+#ifndef IMAGE
+uniform int spaceKind;
 varying vec4 vSpace;
 varying vec3 vShown;
 varying float vMorphDen;
@@ -106,16 +113,18 @@ void main() {
   vec2 uv = vUvw.xy / vUvw.z;
   if (checker > 0.5) c *= mod(floor(uv.x * 8.0) + floor(uv.y * 8.0), 2.0) > 0.5 ? 0.92 : 0.3;
   bool inside = true;
-#if MODE == 1
-  if (vMorphDen <= 1e-6) discard;
-  float t = clamp((vSpace.w - wRange.x) / max(wRange.y - wRange.x, 1e-6), 0.0, 1.0);
-  float shade = 0.6 + 0.4 * dot(vColor, vec3(0.33));
-  c = ramp(t) * shade;
-  inside = abs(vSpace.x) <= vSpace.w && abs(vSpace.y) <= vSpace.w && vSpace.z >= zMin * vSpace.w && vSpace.z <= vSpace.w;
-#elif MODE == 2
-  if (vSpace.w <= 0.0 && keepBehind < 0.5) discard;
-  inside = abs(vShown.x) <= 1.0 && abs(vShown.y) <= 1.0 && vShown.z >= zMin && vShown.z <= 1.0;
-  if (inside && onlyOutside > 0.5) discard;
+#ifndef IMAGE
+  if (spaceKind == 1) {
+    if (vMorphDen <= 1e-6) discard;
+    float t = clamp((vSpace.w - wRange.x) / max(wRange.y - wRange.x, 1e-6), 0.0, 1.0);
+    float shade = 0.6 + 0.4 * dot(vColor, vec3(0.33));
+    c = ramp(t) * shade;
+    inside = abs(vSpace.x) <= vSpace.w && abs(vSpace.y) <= vSpace.w && vSpace.z >= zMin * vSpace.w && vSpace.z <= vSpace.w;
+  } else if (spaceKind == 2) {
+    if (vSpace.w <= 0.0 && keepBehind < 0.5) discard;
+    inside = abs(vShown.x) <= 1.0 && abs(vShown.y) <= 1.0 && vShown.z >= zMin && vShown.z <= 1.0;
+    if (inside && onlyOutside > 0.5) discard;
+  }
 #endif
   if (!gl_FrontFacing) c *= 0.55;
   if (!inside) c = mix(c, ghostColor, 0.7);
@@ -139,6 +148,7 @@ export interface ModelMaterial extends ShaderMaterial {
     pointSize: { value: number };
     checker: { value: number };
     affine: { value: number };
+    spaceKind: { value: number };
   };
 }
 
@@ -146,7 +156,7 @@ export function createModelMaterial(mode: ModelMode): ModelMaterial {
   return new ShaderMaterial({
     vertexShader,
     fragmentShader,
-    defines: { MODE: MODE_NUMBER[mode] },
+    defines: mode === 'image' ? { IMAGE: 1 } : {},
     uniforms: {
       spaceFromObject: { value: new Matrix4() },
       clipGiven: { value: 0 },
@@ -162,6 +172,7 @@ export function createModelMaterial(mode: ModelMode): ModelMaterial {
       pointSize: { value: 7 },
       checker: { value: 0 },
       affine: { value: 0 },
+      spaceKind: { value: mode === 'image' ? 0 : SPACE_KIND[mode] },
     },
     side: DoubleSide,
     polygonOffset: true,
