@@ -138,7 +138,8 @@ export interface ModelMaterial extends ShaderMaterial {
     clipGiven: { value: number };
     spaceFromClip: { value: Matrix4 };
     displayFromSpace: { value: Matrix4 };
-    glFromShown: { value: Matrix4 };
+    /** Derived at each draw (bindGlFromShown) from the camera and displayFromSpace: a view's signature leaves it out. */
+    glFromShown: { value: Matrix4; derived: true };
     wRange: { value: Vector2 };
     zMin: { value: number };
     ghostColor: { value: Color };
@@ -153,6 +154,7 @@ export interface ModelMaterial extends ShaderMaterial {
 }
 
 export function createModelMaterial(mode: ModelMode): ModelMaterial {
+  const glFromShown = { value: new Matrix4(), derived: true as const };
   return new ShaderMaterial({
     vertexShader,
     fragmentShader,
@@ -162,7 +164,7 @@ export function createModelMaterial(mode: ModelMode): ModelMaterial {
       clipGiven: { value: 0 },
       spaceFromClip: { value: new Matrix4() },
       displayFromSpace: { value: new Matrix4() },
-      glFromShown: { value: new Matrix4() },
+      glFromShown,
       wRange: { value: new Vector2(0, 1) },
       zMin: { value: -1 },
       ghostColor: { value: new Color(1, 1, 1) },

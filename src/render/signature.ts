@@ -1,7 +1,9 @@
 /**
  * What a scene draws, as a list of numbers: every visible object's world
  * matrix, its geometry's buffers (their versions) and draw range, its
- * material's settings and uniforms, and the camera's matrices. Two equal
+ * material's settings and uniforms (but those marked `derived`, which a draw
+ * computes from the camera and the uniforms listed: written at the draw, they
+ * would differ from the frame before's), and the camera's matrices. Two equal
  * signatures draw the same pixels into a rectangle of the same size, so a
  * view whose signature did not change need not be drawn again (labels are
  * DOM, laid out apart: they are left out). Call after updateMatrixWorld.
@@ -51,7 +53,7 @@ function material(m: Material, out: number[]): void {
   const x = m as Material & {
     color?: { r: number; g: number; b: number };
     size?: number;
-    uniforms?: Record<string, { value: unknown }>;
+    uniforms?: Record<string, { value: unknown; derived?: boolean }>;
   };
   out.push(
     m.id,
@@ -65,7 +67,7 @@ function material(m: Material, out: number[]): void {
   );
   if (x.color) out.push(x.color.r, x.color.g, x.color.b);
   if (typeof x.size === 'number') out.push(x.size);
-  if (x.uniforms) for (const u of Object.values(x.uniforms)) value(u.value, out);
+  if (x.uniforms) for (const u of Object.values(x.uniforms)) if (!u.derived) value(u.value, out);
 }
 
 function value(v: unknown, out: number[]): void {

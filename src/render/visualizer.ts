@@ -80,9 +80,9 @@ export const HEAVY_TRIANGLES = 200_000;
  */
 function linkPrograms(renderer: WebGLRenderer, views: readonly SpaceView[]): void {
   for (const v of views)
-    for (const { scene, target } of v.drawsInto()) {
+    for (const { scene, target, camera } of v.drawsInto()) {
       renderer.setRenderTarget(target);
-      renderer.compile(scene, v.camera);
+      renderer.compile(scene, camera);
     }
   renderer.setRenderTarget(null);
   for (const program of renderer.info.programs ?? []) program.getUniforms();

@@ -115,6 +115,36 @@ test('a frame draws only the views that changed, and the others keep their pixel
   expect(await viewsDrawnBy(page, setState({ model: 'cube' }))).toEqual([...SPACES]);
 });
 
+test('opening the page draws each view once; a view is drawn again only for what came later (the world view its handles)', async ({
+  page,
+}) => {
+  await page.addInitScript(recordClears);
+  await page.goto('/');
+  await ready(page);
+  await settle(page);
+  await frames(page, 30);
+  // How many times each view was cleared in its rectangle since the page opened (the layout stands still meanwhile).
+  const drawn = await page.evaluate(
+    (spaces) => {
+      const canvas = document.querySelector('.views canvas')!.getBoundingClientRect();
+      const cleared = (window as unknown as { __cleared: string[] }).__cleared;
+      return Object.fromEntries(
+        spaces.map((s) => {
+          const r = document.querySelector(`.view[data-space="${s}"] .view-surface`)!.getBoundingClientRect();
+          const box = `${Math.round(r.left - canvas.left)},${Math.round(canvas.bottom - r.bottom)},${Math.round(r.width)},${Math.round(r.height)}`;
+          return [s, cleared.filter((c) => c === box).length];
+        }),
+      );
+    },
+    [...SPACES],
+  );
+  // Once each: a second drawing of the same picture (a uniform that the draw itself wrote, the observer's framing
+  // counted in the camera's image) costs the GPU a frame while the page is still loading.
+  expect(drawn).toMatchObject({ object: 1, view: 1, clip: 1, ndc: 1 });
+  expect(drawn.world, 'the world view, drawn again when its handles came').toBeLessThanOrEqual(2);
+  expect(drawn.screen, 'the screen view, drawn again when the demos of its image came').toBeLessThanOrEqual(2);
+});
+
 test.describe('at 1920 × 1080, where the views show their notes', () => {
   test.use({ viewport: { width: 1920, height: 1080 } });
 

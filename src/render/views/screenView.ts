@@ -6,6 +6,7 @@
  * clipping and depth test act as the chosen depth convention means.
  */
 import {
+  Camera,
   DoubleSide,
   Matrix4,
   MOUSE,
@@ -52,6 +53,12 @@ export function niceStep(span: number, count = 5): number {
 
 export class ScreenView extends SpaceView {
   private readonly imageScene = new Scene();
+  /**
+   * The camera's image does not depend on the observer (its model gives gl_Position itself): it is drawn, and its
+   * signature taken, with a camera of its own that never moves. With the observer's, framed again on a resize after
+   * `prepare` had drawn the image, the next frame drew the image and the view a second time.
+   */
+  private readonly imageCamera = new Camera();
   private readonly target = new WebGLRenderTarget(1, 1, { magFilter: NearestFilter, minFilter: NearestFilter });
   /** The image quad shows the target's texels as they are (the model's colours are already display values). */
   private readonly image = new Mesh(
@@ -233,7 +240,7 @@ export class ScreenView extends SpaceView {
   private imageSignature: number[] = [];
   override prepare(renderer: WebGLRenderer): void {
     this.imageScene.updateMatrixWorld();
-    const signature = drawSignature(this.imageScene, this.camera, [
+    const signature = drawSignature(this.imageScene, this.imageCamera, [
       this.target.width,
       this.target.height,
       IMAGE_BACKGROUND.getHex(),
@@ -245,13 +252,13 @@ export class ScreenView extends SpaceView {
     renderer.setRenderTarget(this.target);
     renderer.setClearColor(IMAGE_BACKGROUND, 1);
     renderer.clear();
-    renderer.render(this.imageScene, this.camera);
+    renderer.render(this.imageScene, this.imageCamera);
     renderer.setRenderTarget(null);
     renderer.setClearColor(prevClear, prevAlpha);
   }
   /** The camera's image too, drawn into its target. */
   override drawsInto() {
-    return [{ scene: this.imageScene, target: this.target }, ...super.drawsInto()];
+    return [{ scene: this.imageScene, target: this.target, camera: this.imageCamera }, ...super.drawsInto()];
   }
   /** The image's target came back empty with the context: render it again. */
   override forgetDrawn(): void {

@@ -413,9 +413,13 @@ export abstract class SpaceView {
   /** Draw before the views (the screen view renders the camera's image here). */
   prepare(_renderer: import('three').WebGLRenderer): void {}
 
-  /** The scenes the view draws, each with the target it is drawn into (null: the canvas), for `linkPrograms`. */
-  drawsInto(): { scene: import('three').Scene; target: import('three').WebGLRenderTarget | null }[] {
-    return [{ scene: this.scene, target: null }];
+  /** The scenes the view draws, each with the target it is drawn into (null: the canvas) and its camera, for `linkPrograms`. */
+  drawsInto(): {
+    scene: import('three').Scene;
+    target: import('three').WebGLRenderTarget | null;
+    camera: import('three').Camera;
+  }[] {
+    return [{ scene: this.scene, target: null, camera: this.camera }];
   }
 
   /** The GPU lost what the view kept (a restored context): the next frame makes it all again. */
