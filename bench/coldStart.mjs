@@ -9,7 +9,8 @@
  *   - on our page, the same from the first frame to the panels ready.
  * And, in untraced cold loads of their own in between, when each page's first frame is drawn (its draw calls made,
  * the 'first-frame' mark) and when its pixels are (the GPU done with them: markFirstPixels). Medians over the loads.
- * Last, what a new shader program costs this GPU (programCost). Prints tables and writes bench/cold-start.json.
+ * Last, what a new shader program costs this GPU (programCost), and what each pipeline of each page's first frame
+ * costs at its first draw (pipelinesOfFirstFrame). Prints tables and writes bench/cold-start.json.
  */
 import { execSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
@@ -108,10 +109,82 @@ async function pixelsLoad(browser, url) {
 }
 
 /**
+ * Our first frame's draw calls one by one, each waited for by a read of one pixel (in a cold load of its own, so
+ * the frame comes later than it would): for each pipeline (its program's shaders, the primitive, the depth test,
+ * blending, culling, the canvas or a render target), how many draws used it and the time of its first draw, where
+ * SwiftShader compiles it, and of the others together.
+ */
+async function pipelinesOfFirstFrame(browser, url) {
+  const context = await browser.newContext({ viewport: VIEWPORT });
+  const page = await context.newPage();
+  await page.addInitScript(() => {
+    const C = WebGL2RenderingContext.prototype;
+    const rows = (window.__pipelines = new Map());
+    let program = null;
+    const source = C.shaderSource;
+    C.shaderSource = function (s, src) {
+      s.__chars = src.length;
+      return source.call(this, s, src);
+    };
+    const attach = C.attachShader;
+    C.attachShader = function (p, s) {
+      p.__chars = [...(p.__chars ?? []), s.__chars];
+      return attach.call(this, p, s);
+    };
+    const use = C.useProgram;
+    C.useProgram = function (p) {
+      program = p;
+      return use.call(this, p);
+    };
+    const modes = ['points', 'lines', 'line loop', 'line strip', 'triangles', 'triangle strip', 'triangle fan'];
+    for (const name of ['drawArrays', 'drawElements']) {
+      const draw = C[name];
+      C[name] = function (...a) {
+        if (performance.getEntriesByName('first-frame').length) return draw.apply(this, a);
+        const key = [
+          `program of ${program?.__chars?.join(' + ')} characters`,
+          modes[a[0]],
+          this.isEnabled(this.DEPTH_TEST) ? 'depth test' : 'no depth test',
+          this.isEnabled(this.BLEND) ? 'blending' : '',
+          this.isEnabled(this.CULL_FACE) ? 'culling' : '',
+          this.isEnabled(this.POLYGON_OFFSET_FILL) ? 'polygon offset' : '',
+          this.getParameter(this.FRAMEBUFFER_BINDING) ? 'into a render target' : 'into the canvas',
+        ]
+          .filter(Boolean)
+          .join(', ');
+        const one = () => this.readPixels(0, 0, 1, 1, this.RGBA, this.UNSIGNED_BYTE, new Uint8Array(4));
+        one();
+        const t = performance.now();
+        const r = draw.apply(this, a);
+        one();
+        const ms = performance.now() - t;
+        const row = rows.get(key) ?? { draws: 0, firstMs: ms, othersMs: 0 };
+        if (row.draws > 0) row.othersMs += ms;
+        row.draws++;
+        rows.set(key, row);
+        return r;
+      };
+    }
+  });
+  await page.goto(url);
+  await page.waitForFunction(() => performance.getEntriesByName('first-frame').length > 0, undefined, {
+    timeout: 60_000,
+  });
+  const rows = await page.evaluate(() => [...window.__pipelines]);
+  await context.close();
+  return rows.map(([pipeline, r]) => ({
+    pipeline,
+    draws: r.draws,
+    firstDrawMs: +r.firstMs.toFixed(1),
+    otherDrawsMs: +r.othersMs.toFixed(1),
+  }));
+}
+
+/**
  * What a new program costs this GPU, on a blank page of its own with a canvas of the views' size (antialiased, as
  * both pages' are): the link, its first draw of one triangle (where SwiftShader compiles it), the same draw again,
- * and that draw after a resize of the canvas; each waited for by a read of one pixel. Medians of five programs,
- * each a trivial shader with a constant of its own.
+ * that draw after a resize of the canvas, and with blending on (a new pipeline of the same program); each waited
+ * for by a read of one pixel. Medians of five programs, each a trivial shader with a constant of its own.
  */
 async function programCost(browser) {
   const page = await browser.newPage({ viewport: VIEWPORT });
@@ -157,12 +230,17 @@ async function programCost(browser) {
       canvas.width += 2;
       gl.viewport(0, 0, canvas.width, canvas.height);
       const resized = timed(draw);
-      return { link, first, again, resized };
+      // The same program blending what it draws over the picture: a pipeline SwiftShader has not made, compiled anew.
+      gl.enable(gl.BLEND);
+      gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
+      const newState = timed(draw);
+      gl.disable(gl.BLEND);
+      return { link, first, again, resized, newState };
     });
   });
   await page.close();
   return Object.fromEntries(
-    ['link', 'first', 'again', 'resized'].map((k) => [k, +median(rows.map((r) => r[k])).toFixed(1)]),
+    ['link', 'first', 'again', 'resized', 'newState'].map((k) => [k, +median(rows.map((r) => r[k])).toFixed(1)]),
   );
 }
 
@@ -326,6 +404,7 @@ const got = {
 const panels = { kinds: {}, sources: {}, ms: [] };
 const fetched = {};
 let program = null;
+const pipelines = {};
 try {
   for (let k = 0; k < LOADS; k++)
     for (const side of k % 2 ? ['bare', 'ours'] : ['ours', 'bare']) {
@@ -352,6 +431,7 @@ try {
       );
     }
   program = await programCost(browser);
+  for (const side of ['ours', 'bare']) pipelines[side] = await pipelinesOfFirstFrame(browser, urls[side]);
 } finally {
   await browser.close();
   server.close();
@@ -378,6 +458,7 @@ const result = {
   ),
 };
 result.programFirstDrawMs = program;
+result.firstFramePipelines = pipelines;
 result.ours.panels = {
   afterFirstFrameMs: +median(panels.ms).toFixed(0),
   mainThreadMs: medians(panels.kinds),
@@ -400,6 +481,10 @@ for (const side of ['ours', 'bare'])
     `${side}, untraced: first frame drawn at ${result[side].untraced.firstFrameMs} ms, its pixels at ${result[side].untraced.firstPixelsMs} ms`,
   );
 console.log(
-  `a new program on this GPU: linked in ${program.link} ms, drawn first in ${program.first} ms, again in ${program.again} ms, after a resize in ${program.resized} ms`,
+  `a new program on this GPU: linked in ${program.link} ms, drawn first in ${program.first} ms, again in ${program.again} ms, after a resize in ${program.resized} ms, blending in ${program.newState} ms`,
 );
+for (const side of ['ours', 'bare']) {
+  console.log(`\n${side}: the first frame's pipelines, each draw waited for`);
+  console.table(pipelines[side]);
+}
 console.log(`(written to ${relative(process.cwd(), 'bench/cold-start.json')})`);
