@@ -119,7 +119,8 @@ async function pipelinesOfFirstFrame(browser, url) {
   const page = await context.newPage();
   await page.addInitScript(() => {
     const C = WebGL2RenderingContext.prototype;
-    const rows = (window.__pipelines = new Map());
+    const rows = new Map();
+    window.__pipelines = rows;
     let program = null;
     const source = C.shaderSource;
     C.shaderSource = function (s, src) {
