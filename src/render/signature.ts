@@ -88,9 +88,19 @@ function pushAll(out: number[], xs: ArrayLike<number>): void {
   for (let i = 0; i < xs.length; i++) out.push(xs[i]!);
 }
 
-/** Whether two signatures are the same (NaN, a value it cannot read, never equals: such a view is always drawn). */
+/** Whether two signatures are the same, up to rounding (NaN, a value it cannot read, never equals: such a view is always drawn). */
 export function sameSignature(a: readonly number[] | null, b: readonly number[]): boolean {
   if (!a || a.length !== b.length) return false;
-  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
+  for (let i = 0; i < a.length; i++) if (!sameNumber(a[i]!, b[i]!)) return false;
   return true;
+}
+
+/**
+ * Equal, or apart by rounding alone: |a − b| ≤ 1e-12 · max(1, |a|, |b|). The same place computed another way (the
+ * orbit controls' update goes through spherical coordinates) differs in its last bits, which no pixel can show, and
+ * would draw the view again for nothing. NaN never matches, nor an infinity another number.
+ */
+function sameNumber(a: number, b: number): boolean {
+  const d = Math.abs(a - b);
+  return a === b || (Number.isFinite(d) && d <= 1e-12 * Math.max(1, Math.abs(a), Math.abs(b)));
 }

@@ -26,25 +26,32 @@ function recordClears(): void {
   };
 }
 
+/** How many times each view was cleared in its rectangle on the canvas since the last `__cleared = []`. */
+function clearsByView(page: Page): Promise<Record<string, number>> {
+  return page.evaluate(
+    (spaces) => {
+      const canvas = document.querySelector('.views canvas')!.getBoundingClientRect();
+      const cleared = (window as unknown as { __cleared: string[] }).__cleared;
+      return Object.fromEntries(
+        spaces.map((s) => {
+          const r = document.querySelector(`.view[data-space="${s}"] .view-surface`)!.getBoundingClientRect();
+          const box = `${Math.round(r.left - canvas.left)},${Math.round(canvas.bottom - r.bottom)},${Math.round(r.width)},${Math.round(r.height)}`;
+          return [s, cleared.filter((c) => c === box).length];
+        }),
+      );
+    },
+    [...SPACES],
+  );
+}
+
 /** Which views the frames after `edit` cleared and drew, by their drawing's rectangle on the canvas. */
 async function viewsDrawnBy(page: Page, edit: () => Promise<unknown>): Promise<string[]> {
   await settle(page);
   await page.evaluate(() => ((window as unknown as { __cleared: string[] }).__cleared = []));
   await edit();
   await settle(page);
-  return page.evaluate(
-    (spaces) => {
-      const canvas = document.querySelector('.views canvas')!.getBoundingClientRect();
-      const cleared = new Set((window as unknown as { __cleared: string[] }).__cleared);
-      return spaces.filter((s) => {
-        const r = document.querySelector(`.view[data-space="${s}"] .view-surface`)!.getBoundingClientRect();
-        return cleared.has(
-          `${Math.round(r.left - canvas.left)},${Math.round(canvas.bottom - r.bottom)},${Math.round(r.width)},${Math.round(r.height)}`,
-        );
-      });
-    },
-    [...SPACES],
-  );
+  const drawn = await clearsByView(page);
+  return SPACES.filter((s) => drawn[s]! > 0);
 }
 
 /** A view's pixels on the canvas: a hash, and how many are not the background. */
@@ -123,21 +130,8 @@ test('opening the page draws each view once; a view is drawn again only for what
   await ready(page);
   await settle(page);
   await frames(page, 30);
-  // How many times each view was cleared in its rectangle since the page opened (the layout stands still meanwhile).
-  const drawn = await page.evaluate(
-    (spaces) => {
-      const canvas = document.querySelector('.views canvas')!.getBoundingClientRect();
-      const cleared = (window as unknown as { __cleared: string[] }).__cleared;
-      return Object.fromEntries(
-        spaces.map((s) => {
-          const r = document.querySelector(`.view[data-space="${s}"] .view-surface`)!.getBoundingClientRect();
-          const box = `${Math.round(r.left - canvas.left)},${Math.round(canvas.bottom - r.bottom)},${Math.round(r.width)},${Math.round(r.height)}`;
-          return [s, cleared.filter((c) => c === box).length];
-        }),
-      );
-    },
-    [...SPACES],
-  );
+  // How many times each view was drawn since the page opened (the layout stands still meanwhile).
+  const drawn = await clearsByView(page);
   // Once each: a second drawing of the same picture (a uniform that the draw itself wrote, the observer's framing
   // counted in the camera's image) costs the GPU a frame while the page is still loading.
   expect(drawn).toMatchObject({ object: 1, view: 1, clip: 1, ndc: 1 });

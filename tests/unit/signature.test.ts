@@ -77,6 +77,23 @@ describe('drawSignature: a view is drawn again exactly when what it draws change
     expect(sameSignature(before, t.sig())).toBe(true);
   });
 
+  it('a uniform the draw derives itself (marked derived) does not, and a rounding difference does not', () => {
+    const t = scene();
+    const glFromShown = { value: new Matrix4(), derived: true };
+    t.shader.uniforms.glFromShown = glFromShown;
+    const before = t.sig();
+    // (bindGlFromShown writes it in onBeforeRender, from the camera and displayFromSpace, which the signature lists.)
+    glFromShown.value.makeTranslation(-344.6666666666667, -215, -100);
+    expect(sameSignature(before, t.sig())).toBe(true);
+    // The same place computed another way: 345.1724137931035 and 345.17241379310343 draw the same pixels.
+    t.basic.position.set(345.1724137931035, 0, 0);
+    const placed = t.sig();
+    t.basic.position.set(345.17241379310343, 0, 0);
+    expect(sameSignature(placed, t.sig())).toBe(true);
+    t.basic.position.set(345.1725, 0, 0);
+    expect(sameSignature(placed, t.sig()), 'a ten-thousandth of a unit moved').toBe(false);
+  });
+
   it('a value it cannot read never matches: such a view is always drawn', () => {
     const t = scene();
     t.shader.uniforms.odd = { value: Symbol('odd') };
