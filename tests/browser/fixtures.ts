@@ -498,7 +498,12 @@ export async function qrText(page: Page, qr: Locator): Promise<string | null> {
     g.drawImage(bmp, 0, 0);
     return { width: bmp.width, height: bmp.height, data: [...g.getImageData(0, 0, bmp.width, bmp.height).data] };
   }, png.toString('base64'));
-  return decodeQR({ width: image.width, height: image.height, data: Uint8Array.from(image.data) });
+  // (The decoder throws when it finds no code, or, on a picture caught mid-paint, fails inside itself: none reads.)
+  try {
+    return decodeQR({ width: image.width, height: image.height, data: Uint8Array.from(image.data) });
+  } catch {
+    return null;
+  }
 }
 
 /** A screenshot of the page without the views' labels (the probe's marker is one), once the views are still. */

@@ -125,8 +125,8 @@ test('the server listens on the network and says where; the teacher’s QR code,
   );
   await expect(card.locator('.class-warning')).toBeHidden();
   // The QR code, read back from its pixels, is the join link at the link's address: not loopback, one of this machine's.
-  await expect.poll(() => cardQr(t)).toBe(await card.locator('.class-link').inputValue());
-  join = (await cardQr(t))!;
+  join = await card.locator('.class-link').inputValue();
+  await expect.poll(() => cardQr(t)).toBe(join);
   const host = new URL(join).hostname;
   expect(host).not.toMatch(/^(127\.|localhost$|\[::1\]$)/);
   expect(ours).toContain(host);
