@@ -109,7 +109,7 @@ async function pixelsLoad(browser, url) {
 }
 
 /**
- * Our first frame's draw calls one by one, each waited for by a read of one pixel (in a cold load of its own, so
+ * A page's first frame's draw calls one by one, each waited for by a read of one pixel (in a cold load of its own, so
  * the frame comes later than it would): for each pipeline (its program's shaders, the primitive, the depth test,
  * blending, culling, the canvas or a render target), how many draws used it and the time of its first draw, where
  * SwiftShader compiles it, and of the others together.

@@ -18,7 +18,7 @@
  * The affine spaces, clip and NDC share one program, the space a uniform
  * (`spaceKind`): SwiftShader compiles a program's code for the GPU at its
  * first draw, and most of that cost is the same for any program, so three
- * programs cost the first frame about 100 ms more than one
+ * programs brought the first frame's pixels about 125 ms later than one
  * (docs/performance.md, "The cold start"). The camera's image draws into a
  * render target of its own, which SwiftShader compiles apart in any case: it
  * keeps a program of its own (IMAGE).
