@@ -1,4 +1,37 @@
-import { defineConfig } from 'vitest/config';
+import { fileURLToPath } from 'node:url';
+import { defineConfig, type Plugin } from 'vitest/config';
+
+/**
+ * three.js from its source modules, not its one-file build: the build is one module, which the bundler places
+ * whole in one chunk, so that what only later chunks use of it (the gizmo's geometries, the orbit controls' math,
+ * the wide lines' buffers, the raycaster) came with the first frame. From its modules, each class goes to the
+ * chunks that use it (bench: JS before the first frame).
+ */
+const THREE_FROM_SOURCE = {
+  find: /^three$/,
+  replacement: fileURLToPath(new URL('./node_modules/three/src/Three.js', import.meta.url)),
+};
+
+/**
+ * What three.js's own build does to its shader chunks (utils/build/rollup.config.js, `glsl()`): the GLSL
+ * without its comments and blank lines. The source modules carry them; the build does not.
+ */
+const threeGlsl: Plugin = {
+  name: 'three-glsl',
+  transform(code, id) {
+    if (!/[\\/]three[\\/]src[\\/].*\.glsl\.js$/.test(id)) return;
+    return code.replace(/\/\* glsl \*\/`(.*?)`/gs, (_match, glsl: string) =>
+      JSON.stringify(
+        glsl
+          .trim()
+          .replace(/\r/g, '')
+          .replace(/[ \t]*\/\/.*\n/g, '')
+          .replace(/[ \t]*\/\*[\s\S]*?\*\//g, '')
+          .replace(/\n{2,}/g, '\n'),
+      ),
+    );
+  },
+};
 
 // A relative base makes the static build work under any path (and from file://
 // for the single-file build that comes later).
@@ -10,6 +43,8 @@ const JOIN_PAGE = /[\\/]src[\\/]ui[\\/]classroom[\\/](joinByCode|classServer)\.t
 
 export default defineConfig({
   base: './',
+  plugins: [threeGlsl],
+  resolve: { alias: [THREE_FROM_SOURCE] },
   build: {
     target: 'es2022',
     sourcemap: false,
@@ -20,18 +55,19 @@ export default defineConfig({
     // The app, the example deck that embeds it (examples/slides.html, reveal.js), and the page that joins a class by its code.
     rolldownOptions: {
       input: { main: 'index.html', slides: 'examples/slides.html', join: 'join/index.html' },
-      // three.js's two modules in one chunk, and the app's modules that several chunks share in another: the
-      // first frame loads them all anyway, and fewer, larger chunks compress smaller (bench: JS before the first frame).
+      // The page's modules, and the app's modules that several chunks share, in one chunk: the first frame loads
+      // them all anyway, and fewer, larger chunks compress smaller (bench: JS before the first frame). three.js's
+      // modules go where they are used: those of the first frame to it, the rest with the chunks that use them.
       output: {
         codeSplitting: {
           groups: [
-            { name: 'three', test: /node_modules[\\/]three[\\/]build[\\/]/, priority: 2 },
             { name: 'app', test: /[\\/]src[\\/]main\.ts$/, priority: 1 },
             {
               name: 'app',
               // (Not the API, the session's schema, nor what a running shader needs: only chunks after the first frame share them.)
               test: (id: string) =>
-                /[\\/]src[\\/]|valibot|signals-core|gl-matrix|CSS2DRenderer/.test(id) &&
+                ((/[\\/]src[\\/]/.test(id) && !/node_modules/.test(id)) ||
+                  /valibot|signals-core|gl-matrix|CSS2DRenderer/.test(id)) &&
                 !AFTER_FIRST_FRAME.test(id) &&
                 !JOIN_PAGE.test(id),
               minShareCount: 2,
