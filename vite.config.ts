@@ -33,18 +33,20 @@ const threeGlsl: Plugin = {
   },
 };
 
+/** three.js as the page is built with it; the bench's bare page is built so too (bench/vite.config.mjs). */
+export const threeFromSource = { plugins: [threeGlsl], resolve: { alias: [THREE_FROM_SOURCE] } };
+
 // A relative base makes the static build work under any path (and from file://
 // for the single-file build that comes later).
 /** Modules that only chunks loaded after the first frame share: kept out of the first frame's shared chunk. */
 const AFTER_FIRST_FRAME =
-  /[\\/]src[\\/](api[\\/]pipelineApi|state[\\/]session|core[\\/](shader[\\/](output|messages|presets)|pipeline[\\/]stepReadings|parts[\\/](presets|tree)))\.ts$/;
+  /[\\/]src[\\/](api[\\/]pipelineApi|state[\\/](session|url|documentSchema|displayPatch)|core[\\/](shader[\\/](output|messages|presets)|pipeline[\\/]stepReadings|parts[\\/](presets|tree)))\.ts$/;
 /** What the join page shares with the app (the code's field): a chunk of its own, so that the page loads nothing else. */
 const JOIN_PAGE = /[\\/]src[\\/]ui[\\/]classroom[\\/](joinByCode|classServer)\.ts$/;
 
 export default defineConfig({
   base: './',
-  plugins: [threeGlsl],
-  resolve: { alias: [THREE_FROM_SOURCE] },
+  ...threeFromSource,
   build: {
     target: 'es2022',
     sourcemap: false,
@@ -64,10 +66,11 @@ export default defineConfig({
             { name: 'app', test: /[\\/]src[\\/]main\.ts$/, priority: 1 },
             {
               name: 'app',
-              // (Not the API, the session's schema, nor what a running shader needs: only chunks after the first frame share them.)
+              // (Not the API, the link's reader, the schemas, nor what a running shader needs: only chunks after the first frame
+              // share them.)
               test: (id: string) =>
                 ((/[\\/]src[\\/]/.test(id) && !/node_modules/.test(id)) ||
-                  /valibot|signals-core|gl-matrix|CSS2DRenderer/.test(id)) &&
+                  /signals-core|gl-matrix|CSS2DRenderer/.test(id)) &&
                 !AFTER_FIRST_FRAME.test(id) &&
                 !JOIN_PAGE.test(id),
               minShareCount: 2,
@@ -82,5 +85,7 @@ export default defineConfig({
   test: {
     include: ['tests/unit/**/*.test.ts'],
     environment: 'node',
+    // The document's schema, which the page loads right after its first frame, is there from the start.
+    setupFiles: ['tests/unit/setup.ts'],
   },
 });

@@ -1,7 +1,7 @@
 import { fileURLToPath } from 'node:url';
 import { defineConfig, mergeConfig } from 'vite';
 import { viteSingleFile } from 'vite-plugin-singlefile';
-import base from './vite.config';
+import base from './vite.config.ts';
 
 // `npm run build:single`: one self-contained HTML file (scripts, styles, KaTeX and its fonts inlined)
 // that works from file:// with no network — for lecture halls and course pages.

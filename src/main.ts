@@ -2,21 +2,20 @@
 import './style.css';
 import { SPACES, STAGE_INFO } from './core/pipeline/spaces';
 import { createStore, type Store } from './state/store';
-import type { DocumentState } from './state/document';
+import { defaultDocument, loadDocumentSchema, type DocumentState } from './state/document';
 import type { Problem } from './core/pipeline/validate';
 import { setShaderEngine } from './state/shaderEngine';
 import type { PipelineApi } from './api/pipelineApi';
 import { createViewsLayout, type ViewsLayout } from './ui/views/viewsLayout';
 import { createBar } from './ui/bar/bar';
 import { createPanel, type Panel } from './ui/panel/panel';
-import { documentFromUrl, notice } from './ui/link';
+import { notice } from './ui/link';
 import { createViewsOnly, toggleFullscreen } from './ui/presenter';
 import { loadStoredQuery, storeQuery } from './state/storage';
-import { encodeQuery } from './state/url';
 import { h } from './ui/dom';
 import { trailing } from './ui/later';
 import { computed, signal, type Signal } from '@preact/signals-core';
-import { DISPLAY_KEYS, decodeDisplay } from './state/display';
+import { DISPLAY_KEYS, defaultDisplay, displayOfLink, type Display } from './state/display';
 import { applyDisplay } from './ui/display';
 
 import type { Snapshot } from './ui/bar/exportPng';
@@ -40,23 +39,24 @@ declare global {
   }
 }
 
-// What the link shows (embed mode, views, panels, theme) and who may drive it by message (allow).
-const shown = decodeDisplay(location.search);
-const display = signal(shown.display);
+// What the link shows (embed mode, views, panels, theme: read as the page starts) and who may drive it by message (allow).
+const display = signal(defaultDisplay());
 const allow = parseAllow(new URLSearchParams(location.search).get('allow'));
 /** Link parameters that are not the document's. */
 const NOT_SCENE: readonly string[] = [...DISPLAY_KEYS, 'allow', 'bench'];
 
-// The scene a link describes; without one, the last scene kept in this browser (the defaults where they say nothing usable).
-// An embedded visualizer shows what its slide asks for: it neither reads nor keeps the last scene.
-const storage = (() => {
-  if (shown.display.embed) return null;
+/**
+ * Where the last scene is kept in this browser. An embedded visualizer shows what its slide asks for: it neither
+ * reads nor keeps the last scene.
+ */
+function keptScenes(shown: Display): Storage | null {
+  if (shown.embed) return null;
   try {
     return window.localStorage;
   } catch {
     return null;
   }
-})();
+}
 // The student's vertex shader runs in WebGL 2 (src/render/shaderRun.ts, a chunk of its own: its context is made when a
 // shader first needs it). A scene with a shader waits for it, to compile the shader before it is taken; others load it
 // after the first frame.
@@ -74,8 +74,14 @@ const loadModelsOf = (q: string | null) =>
     asksTeapot(q) ? loadTeapot().catch(() => {}) : null,
     asksPartsSupport(q) ? loadPartsSupport().catch(() => {}) : null,
   ]);
-/** The scene the page opens with: the link's, else the one kept in this browser, with what of it could not be read. */
-async function openingScene(): Promise<{ doc: DocumentState; problems: Problem[]; stored: boolean }> {
+/**
+ * The scene the page opens with: the link's, else the one kept in this browser (the defaults where they say nothing
+ * usable), with what of it could not be read. Reading one loads the link's reader and the document's schema; the
+ * default scene needs neither.
+ */
+async function openingScene(
+  storage: Storage | null,
+): Promise<{ doc: DocumentState; problems: Problem[]; stored: boolean }> {
   await loadModelsOf(location.search);
   const linkHasScene = [...new URLSearchParams(location.search).keys()].some(
     (k) => k !== 'v' && !NOT_SCENE.includes(k),
@@ -84,8 +90,12 @@ async function openingScene(): Promise<{ doc: DocumentState; problems: Problem[]
   const stored = kept.query;
   await loadModelsOf(stored);
   if (asksShader(stored ?? location.search)) await loadShaderEngine().catch(() => {});
-  const fromUrl = documentFromUrl(stored ?? location.search, NOT_SCENE);
-  fromUrl.problems.push(...shown.problems, ...allow.problems);
+  const fromUrl =
+    linkHasScene || stored !== null
+      ? await Promise.all([import('./state/url'), loadDocumentSchema()]).then(([u]) =>
+          u.documentFromUrl(stored ?? location.search, NOT_SCENE),
+        )
+      : { doc: defaultDocument(), problems: [] };
   if (stored)
     fromUrl.problems.forEach((p) => {
       p.message = `Kept from your last visit: ${p.message}`;
@@ -126,13 +136,15 @@ function afterTheFirstFrame(
   // that reaches for it (the panels, the bridge) waits for it. So do the URL's following the document (Back,
   // Forward, Copy link) and the picture's export: the API waits for them, so that a step made through it is
   // already written to the URL.
+  // (Back and Forward read the link, checked whole: the document's schema comes with them.)
   const shareItems = firstFrame
-    .then(() => Promise.all([import('./ui/linkHistory'), import('./ui/bar/exportPng')]))
+    .then(() => Promise.all([import('./ui/linkHistory'), import('./ui/bar/exportPng'), loadDocumentSchema()]))
     .then(([{ linkUrl }, { createPngExport }]) => [
       linkUrl(store, display, NOT_SCENE, stored),
       createPngExport(display, snapshot),
     ]);
-  // (And so do the scenes of parts' own code, so that the API, and all that waits for it, takes a scene of parts at once.)
+  // (And so do the scenes of parts' own code, so that the API, and all that waits for it, takes a scene of parts at once.
+  // The document's schema, which checks what the API is given, comes with the share items.)
   const apiReady = Promise.all([
     firstFrame.then(() => import('./api/pipelineApi')),
     shareItems,
@@ -250,10 +262,12 @@ function startViews(layout: ViewsLayout, store: Store, firstFrame: { now(): void
 // later chunks import, and a chunk that awaits at its top level holds every import of it until it is done (the
 // shader's engine, awaited here for a scene that has a shader, imports it: the page would wait for itself).
 async function start(): Promise<void> {
-  const opened = await openingScene();
+  const shown = await displayOfLink(location.search);
+  display.value = shown.display;
+  const storage = keptScenes(shown.display);
+  const opened = await openingScene(storage);
+  opened.problems.push(...shown.problems, ...allow.problems);
   const store = createStore(opened.doc);
-  const keeping = trailing(() => storeQuery(storage, encodeQuery(store.doc.peek())), 500);
-  store.onStep(keeping.schedule);
   let snapshot: Snapshot | null = null;
   const focus = signal<Space | null>(null);
 
@@ -272,6 +286,14 @@ async function start(): Promise<void> {
   // (src/render/firstFrame.ts).
   const firstFrame = afterFirstFrame();
   void firstFrame.ready.then(loadShaderEngine);
+  // The scene is kept in this browser in its link's words: the link's writer comes right after the first frame. (Once
+  // it has come, a step kept as the page is hidden is written within that event: a resolved promise's reaction.)
+  const linkWriter = firstFrame.ready.then(() => import('./state/url'));
+  const keeping = trailing(
+    () => void linkWriter.then((u) => storeQuery(storage, u.encodeQuery(store.doc.peek()))),
+    500,
+  );
+  store.onStep(keeping.schedule);
   const later = afterTheFirstFrame(
     firstFrame.ready,
     store,

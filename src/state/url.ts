@@ -10,6 +10,7 @@ import type { Problem } from '../core/pipeline/validate';
 import type { Rows } from '../core/math/mat4';
 import type { ModelingStep } from '../core/pipeline/modeling';
 import { defaultDocument, LONE_PART_NAME, type DocumentState } from './document';
+import { createStore } from './store';
 import { GRAPHICS_APIS } from '../core/pipeline/conventions';
 import { BUILT_IN_MODELS } from '../core/models/models';
 
@@ -401,6 +402,20 @@ export function applyLink(
     kept = kept.filter((p) => !blamed.has(p.param));
   }
   return problems;
+}
+
+/**
+ * The document a URL describes: the defaults, with every valid parameter applied, each checked whole (its shape too:
+ * the caller has loaded the schema first, `loadDocumentSchema`). `known` are the link's other parameters (display,
+ * allow).
+ */
+export function documentFromUrl(
+  search: string,
+  known: readonly string[] = [],
+): { doc: DocumentState; problems: Problem[] } {
+  const s = createStore();
+  const problems = applyLink(s.setState, decodeQuery(search, known));
+  return { doc: s.doc.value, problems };
 }
 
 /** The parameters whose values differ between two queries (sorted): what a step changed. */

@@ -3,17 +3,16 @@
  * history entry for each step, replaced while a gesture goes on, so Back
  * steps through edits), Back and Forward restore it, and "Copy link" copies
  * it. A chunk of its own, loaded right after the first frame: the first
- * frame only reads the link (link.ts).
+ * frame only reads the link (state/url.ts).
  */
 import { effect, type Signal } from '@preact/signals-core';
 import { DISPLAY_KEYS, encodeDisplay, type Display } from '../state/display';
 import type { Store } from '../state/store';
-import { changedParams, encodeQuery } from '../state/url';
+import { changedParams, documentFromUrl, encodeQuery } from '../state/url';
 import { h } from './dom';
 import { trailing } from './later';
 import { afterFrame } from '../state/deferred';
 import { copyText } from './clipboard';
-import { documentFromUrl } from './link';
 
 /** How long the URL may lag a gesture, in ms. */
 const URL_WRITE_MS = 500;
@@ -39,7 +38,8 @@ export function pageQuery(doc: Store['doc']['value'], display: Display, passOn: 
 /**
  * Keep the URL, the document and the display in step; returns the "Copy
  * link" control. `known` are the parameters that are not the document's;
- * `writeNow` writes the URL at once (the scene came from storage).
+ * `writeNow` writes the URL at once (the scene came from storage). Back and
+ * Forward check the link's scene whole: the document's schema is loaded first.
  */
 export function linkUrl(
   store: Store,

@@ -1,15 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { signal } from '@preact/signals-core';
-import {
-  PANELS,
-  decodeDisplay,
-  defaultDisplay,
-  encodeDisplay,
-  gridFor,
-  patchDisplay,
-  type Display,
-} from '../../src/state/display';
+import { PANELS, defaultDisplay, displayOfLink, encodeDisplay, gridFor, type Display } from '../../src/state/display';
+import { decodeDisplay, patchDisplay } from '../../src/state/displayPatch';
 import { decodeQuery } from '../../src/state/url';
 import { createStore } from '../../src/state/store';
 import { createPipelineApi } from '../../src/api/pipelineApi';
@@ -48,6 +41,13 @@ describe('the display in the link', () => {
       stage: null,
     });
     expect(decodeDisplay('?panels=').display.panels).toEqual([]);
+  });
+
+  it('a link is read as decodeDisplay reads it, with or without display parameters', async () => {
+    // (A link without them takes the defaults without the reader's chunk: the answer must be the reader's all the same.)
+    for (const q of ['', '?fovy=50&bench', '?embed=1', '?views=clip,ndc&theme=dark', '?theme=neon', '?embed=2&stage=P'])
+      expect(await displayOfLink(q)).toEqual(decodeDisplay(q));
+    expect((await displayOfLink('?theme=neon')).problems.map((p) => p.path)).toEqual(['theme']);
   });
 
   it('practice and the live class are panels: on the full page by default, in a slide only when asked for', () => {

@@ -8,7 +8,8 @@
  * what does not read is left as it is.
  */
 import type { Signal } from '@preact/signals-core';
-import { type Display, patchDisplay } from '../../state/display';
+import type { Display } from '../../state/display';
+import { patchDisplay } from '../../state/displayPatch';
 import { getSession, setSession } from '../../state/session';
 import { loadPartsSupport } from '../../state/partModels';
 import { partsCheckReady } from '../../core/parts/parts';
