@@ -1,4 +1,5 @@
 import { fileURLToPath } from 'node:url';
+import MagicString from 'magic-string';
 import { defineConfig, type Plugin } from 'vitest/config';
 
 /**
@@ -20,7 +21,8 @@ const threeGlsl: Plugin = {
   name: 'three-glsl',
   transform(code, id) {
     if (!/[\\/]three[\\/]src[\\/].*\.glsl\.js$/.test(id)) return;
-    return code.replace(/\/\* glsl \*\/`(.*?)`/gs, (_match, glsl: string) =>
+    const out = new MagicString(code);
+    out.replace(/\/\* glsl \*\/`(.*?)`/gs, (_match, glsl: string) =>
       JSON.stringify(
         glsl
           .trim()
@@ -30,6 +32,7 @@ const threeGlsl: Plugin = {
           .replace(/\n{2,}/g, '\n'),
       ),
     );
+    return { code: out.toString(), map: out.generateMap({ hires: true }) };
   },
 };
 
