@@ -74,7 +74,7 @@ export async function open(browser, url, viewport, side) {
 }
 
 /** Edits through the API: each to its pixels read back; checks that every edit changed the picture. */
-async function editLatency(page, side, n) {
+export async function editLatency(page, side, n) {
   return page.evaluate(
     async ({ n, warmup, edit }) => {
       const doEdit = new Function(`return (${edit})`)();
@@ -98,7 +98,7 @@ async function editLatency(page, side, n) {
 }
 
 /** Key presses on the slider (focused), each from the keydown to its pixels read back. */
-async function sliderLatency(page, side, n) {
+export async function sliderLatency(page, side, n) {
   const slider = page.locator(SIDES[side].slider);
   await slider.scrollIntoViewIfNeeded();
   await slider.focus();

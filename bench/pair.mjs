@@ -1,19 +1,21 @@
 /**
  * npm run bench:pair — two builds of the page (or one build with a change
- * made in the page) dragged in turns, to tell whether a change makes a drag
- * draw more frames. The feel bench's drags (bench/feel.mjs), measured on
- * pages open side by side, in turns (ABAB, then BABA), each from the scene
- * the page opened with; on this machine a drag's frame rate drifts by 10 %
- * between two runs of the same build, so a change is judged over pairs.
+ * made in the page) dragged or edited in turns, to tell whether a change makes
+ * a drag draw more frames or an edit reach its pixels sooner. The feel
+ * bench's measures (bench/feel.mjs), on pages open side by side, in turns
+ * (ABAB, then BABA), each from the scene the page opened with; on this
+ * machine a drag's frame rate drifts by 10 % between two runs of the same
+ * build, so a change is judged over pairs.
  *
  *   PAGES='now|dist,then|old-dist'   name|folder[|fragment], one per page
  *   JS_<name>='…'                    run in that page once it is ready (a change to try without a build)
- *   KIND=handle|slider  PAIRS=4  W=1280 H=720  BARE=1 (the bare three.js page too)
+ *   KIND=handle|slider|edit|key  PAIRS=4  W=1280 H=720  BARE=1 (the bare three.js page too)
  *
- * Prints each drag (and what ran in a long task), and per page its frames a
- * second (sorted) and their mean.
+ * A drag prints its frames a second (and what ran in a long task); an edit
+ * (setState) or a key on the θ_fovy slider, the median of its EDITS times to
+ * the pixels. Per page: the pairs' figures sorted, and their mean.
  */
-import { open, handleDrag, sliderDrag, fromTheStart, bareUrlFor } from './feel.mjs';
+import { open, handleDrag, sliderDrag, editLatency, sliderLatency, fromTheStart, bareUrlFor, EDITS } from './feel.mjs';
 import { longTasks } from './inPage.mjs';
 import { serveRoots, launchBrowser } from './serve.mjs';
 import { existsSync } from 'node:fs';
@@ -32,7 +34,19 @@ const roots = Object.fromEntries([...pages.map(([name, dir]) => [`/${name}/`, di
 const { server, base } = await serveRoots(roots);
 const browser = await launchBrowser();
 const viewport = { width: +(process.env.W ?? 1280), height: +(process.env.H ?? 720) };
-const drag = process.env.KIND === 'slider' ? sliderDrag : handleDrag;
+const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+/** What one pair measures in a page, and its figure (frames a second, or milliseconds to the pixels). */
+const KINDS = {
+  handle: { measure: handleDrag, figure: (r) => r.fps, unit: 'frames/s' },
+  slider: { measure: sliderDrag, figure: (r) => r.fps, unit: 'frames/s' },
+  edit: { measure: editLatency, figure: (r) => +median(r.times).toFixed(1), unit: 'ms to the pixels' },
+  key: { measure: sliderLatency, figure: (r) => +median(r.times).toFixed(1), unit: 'ms to the pixels' },
+};
+const kind = KINDS[process.env.KIND ?? 'handle'];
+if (!kind) {
+  console.error(`bench:pair: KIND is one of ${Object.keys(KINDS).join(', ')}`);
+  process.exit(2);
+}
 
 const tabs = {};
 for (const [name, , fragment = ''] of pages) {
@@ -49,9 +63,9 @@ for (let k = 0; k < +(process.env.PAIRS ?? 4); k++) {
     const side = name === 'bare' ? 'bare' : 'ours';
     const page = tabs[name];
     await page.bringToFront();
-    const r = await fromTheStart(page, side, drag);
-    got[name].push(r.fps);
-    console.log(name, k + 1, JSON.stringify(r));
+    const r = await fromTheStart(page, side, kind.measure, EDITS);
+    got[name].push(kind.figure(r));
+    console.log(name, k + 1, kind.figure(r), r.times ? `(${r.unchanged} unchanged)` : JSON.stringify(r));
     // A long task: what the browser says ran in its frame (long animation frames: the scripts, the rendering).
     if (r.longestTaskMs > 0)
       for (const f of (await longTasks(page)).frames)
@@ -60,10 +74,10 @@ for (let k = 0; k < +(process.env.PAIRS ?? 4); k++) {
         );
   }
 }
-for (const [name, fps] of Object.entries(got)) {
-  const sorted = [...fps].sort((a, b) => a - b);
+for (const [name, xs] of Object.entries(got)) {
+  const sorted = [...xs].sort((a, b) => a - b);
   console.log(
-    `${name}: ${sorted.join(' ')} frames/s, mean ${(fps.reduce((a, b) => a + b, 0) / fps.length).toFixed(1)}`,
+    `${name}: ${sorted.join(' ')} ${kind.unit}, mean ${(xs.reduce((a, b) => a + b, 0) / xs.length).toFixed(1)}`,
   );
 }
 await browser.close();

@@ -20,3 +20,14 @@ export function trailing(fn: () => void, ms: number): { schedule(): void; flush(
   addEventListener('visibilitychange', () => document.visibilityState === 'hidden' && flush());
   return { schedule, flush };
 }
+
+/**
+ * The module preloads of what the page loads right after its first frame (the build's <template
+ * id="after-first-frame">, vite.config.ts), made live: they come over the network and compile while the first frame
+ * is built and drawn. Called once the opening scene has what it needs, so that they do not share a slow network with
+ * it. A build without chunks (the single file, the dev server) has no template.
+ */
+export function preloadAfterFirstFrame(): void {
+  const links = document.getElementById('after-first-frame');
+  if (links instanceof HTMLTemplateElement) document.head.append(links.content);
+}

@@ -121,3 +121,41 @@ test('the static build works under a sub-path', async ({ page }) => {
   await expect.poll(() => page.url()).toContain('/course/graphics/visualizer/?');
   await expect.poll(() => new URL(page.url()).searchParams.get('probe')).toBe('2'); // (the new entry is pushed after the frame)
 });
+
+test('what the page loads after its first frame, up to its panels, is preloaded once its first script has come', async ({
+  page,
+}) => {
+  await page.goto('http://127.0.0.1:4174/');
+  await page.waitForFunction(() => performance.getEntriesByName('panels-ready').length > 0, undefined, {
+    timeout: 60_000,
+  });
+  const got = await page.evaluate(() => {
+    const ready = performance.getEntriesByName('panels-ready')[0]!.startTime;
+    const file = (url: string) => new URL(url).pathname.split('/').pop()!;
+    return {
+      first: file(document.querySelector<HTMLScriptElement>('script[type="module"][src]')!.src),
+      style: file(document.querySelector<HTMLLinkElement>('link[rel="stylesheet"]')!.href),
+      preloads: [...document.querySelectorAll<HTMLLinkElement>('link[data-after-first-frame]')].map((l) => ({
+        file: file(l.href),
+        rel: l.rel,
+      })),
+      fetched: (performance.getEntriesByType('resource') as PerformanceResourceTiming[])
+        .filter((e) => e.responseEnd <= ready && /\.(js|css)$/.test(new URL(e.name).pathname))
+        .map((e) => ({ file: file(e.name), start: e.startTime, end: e.responseEnd })),
+    };
+  });
+  const preloaded = got.preloads.map((p) => p.file);
+  expect(preloaded).toContainEqual(expect.stringMatching(/^panels-.*\.js$/));
+  expect(preloaded).toContainEqual(expect.stringMatching(/^panels-.*\.css$/));
+  expect(new Set(got.preloads.map((p) => p.rel))).toEqual(new Set(['modulepreload', 'preload']));
+  // Each preload asked for once the first frame's script had come (not sharing the network with it)…
+  const firstEnd = got.fetched.find((f) => f.file === got.first)!.end;
+  for (const f of got.fetched.filter((x) => preloaded.includes(x.file)))
+    expect(f.start, f.file).toBeGreaterThanOrEqual(firstEnd);
+  // …and, but for that script and the page's stylesheet, nothing the page fetched by its panels' being ready was
+  // left to be asked for after the first frame (KaTeX, which typesets the formulas, comes when the page is idle).
+  const others = got.fetched.map((f) => f.file).filter((f) => f !== got.first && f !== got.style && !/^katex/.test(f));
+  expect(others.filter((f) => !preloaded.includes(f))).toEqual([]);
+  // Each was fetched once: the imports took the preloaded modules.
+  expect(others.sort()).toEqual([...new Set(preloaded)].sort());
+});
