@@ -122,19 +122,24 @@ test('the static build works under a sub-path', async ({ page }) => {
   await expect.poll(() => new URL(page.url()).searchParams.get('probe')).toBe('2'); // (the new entry is pushed after the frame)
 });
 
-test('what the page loads after its first frame, up to its panels, is preloaded once its first script has come', async ({
-  page,
-}) => {
+/** Our page's loading, by its panels' being ready: its first script, stylesheet, live preloads, and what it fetched. */
+async function loadingOf(page: import('@playwright/test').Page) {
   await page.goto('http://127.0.0.1:4174/');
   await page.waitForFunction(() => performance.getEntriesByName('panels-ready').length > 0, undefined, {
     timeout: 60_000,
   });
-  const got = await page.evaluate(() => {
+  return page.evaluate(() => {
     const ready = performance.getEntriesByName('panels-ready')[0]!.startTime;
+    const first = performance.getEntriesByName('first-frame')[0]!.startTime;
     const file = (url: string) => new URL(url).pathname.split('/').pop()!;
+    const src = document.querySelector<HTMLScriptElement>('script[type="module"][src]')!.src;
+    const came = performance.getEntriesByName(src)[0] as PerformanceResourceTiming;
     return {
-      first: file(document.querySelector<HTMLScriptElement>('script[type="module"][src]')!.src),
+      first,
+      scriptMs: came.responseEnd - came.startTime,
+      script: file(src),
       style: file(document.querySelector<HTMLLinkElement>('link[rel="stylesheet"]')!.href),
+      inert: document.querySelector<HTMLTemplateElement>('template#after-first-frame')!.content.children.length,
       preloads: [...document.querySelectorAll<HTMLLinkElement>('link[data-after-first-frame]')].map((l) => ({
         file: file(l.href),
         rel: l.rel,
@@ -144,18 +149,52 @@ test('what the page loads after its first frame, up to its panels, is preloaded 
         .map((e) => ({ file: file(e.name), start: e.startTime, end: e.responseEnd })),
     };
   });
+}
+
+test('on a slow network, what the page loads after its first frame, up to its panels, is preloaded once its first script has come', async ({
+  page,
+}) => {
+  // The low-end profile's network (bench/feel.mjs): 1.6 Mbit/s down at 150 ms.
+  const cdp = await page.context().newCDPSession(page);
+  await cdp.send('Network.enable');
+  await cdp.send('Network.emulateNetworkConditions', {
+    offline: false,
+    latency: 150,
+    downloadThroughput: 1.6e6 / 8,
+    uploadThroughput: 0.75e6 / 8,
+  });
+  const got = await loadingOf(page);
   const preloaded = got.preloads.map((p) => p.file);
+  expect(got.inert).toBe(0);
   expect(preloaded).toContainEqual(expect.stringMatching(/^panels-.*\.js$/));
   expect(preloaded).toContainEqual(expect.stringMatching(/^panels-.*\.css$/));
   expect(new Set(got.preloads.map((p) => p.rel))).toEqual(new Set(['modulepreload', 'preload']));
-  // Each preload asked for once the first frame's script had come (not sharing the network with it)…
-  const firstEnd = got.fetched.find((f) => f.file === got.first)!.end;
-  for (const f of got.fetched.filter((x) => preloaded.includes(x.file)))
-    expect(f.start, f.file).toBeGreaterThanOrEqual(firstEnd);
+  // Each preload asked for once the first frame's script had come (not sharing the network with it), and before the
+  // first frame…
+  const scriptEnd = got.fetched.find((f) => f.file === got.script)!.end;
+  for (const f of got.fetched.filter((x) => preloaded.includes(x.file))) {
+    expect(f.start, f.file).toBeGreaterThanOrEqual(scriptEnd);
+    expect(f.start, f.file).toBeLessThan(got.first);
+  }
   // …and, but for that script and the page's stylesheet, nothing the page fetched by its panels' being ready was
   // left to be asked for after the first frame (KaTeX, which typesets the formulas, comes when the page is idle).
-  const others = got.fetched.map((f) => f.file).filter((f) => f !== got.first && f !== got.style && !/^katex/.test(f));
+  const others = got.fetched.map((f) => f.file).filter((f) => f !== got.script && f !== got.style && !/^katex/.test(f));
   expect(others.filter((f) => !preloaded.includes(f))).toEqual([]);
   // Each was fetched once: the imports took the preloaded modules.
   expect(others.sort()).toEqual([...new Set(preloaded)].sort());
+});
+
+test('on a fast network the preloads stay inert: what comes after the first frame is asked for after it', async ({
+  page,
+}) => {
+  const got = await loadingOf(page);
+  // (The rule, src/ui/later.ts: live when the first script took over 250 ms to come; a loaded machine may be so slow.)
+  if (got.scriptMs > 250) {
+    expect(got.preloads.length).toBeGreaterThan(10);
+    return;
+  }
+  expect(got.preloads).toEqual([]);
+  expect(got.inert).toBeGreaterThan(10);
+  const panels = got.fetched.find((f) => /^panels-.*\.js$/.test(f.file));
+  expect(panels?.start).toBeGreaterThan(got.first);
 });
