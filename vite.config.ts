@@ -1,7 +1,5 @@
 import { fileURLToPath } from 'node:url';
 import MagicString from 'magic-string';
-import type { OutputBundle, OutputChunk } from 'rolldown';
-import type { HtmlTagDescriptor } from 'vite';
 import { defineConfig, type Plugin } from 'vitest/config';
 
 /**
@@ -46,64 +44,12 @@ export const threeFromSource = { plugins: [threeGlsl], resolve: { alias: [THREE_
 /** Modules that only chunks loaded after the first frame share: kept out of the first frame's shared chunk. */
 const AFTER_FIRST_FRAME =
   /[\\/]src[\\/](api[\\/]pipelineApi|state[\\/](session|url|documentSchema|displayPatch)|core[\\/](shader[\\/](output|messages|presets)|pipeline[\\/]stepReadings|parts[\\/](presets|tree)))\.ts$/;
-/**
- * What the page loads right after its first frame, up to its panels (src/main.ts, afterTheFirstFrame; the views'
- * orbit controls, handles, gizmo, picking and picture taker): the chunks' own modules. A browser test checks that
- * the page fetches nothing else by its panels (tests/browser/coldStart.spec.ts).
- */
-const LOADED_AFTER_FIRST_FRAME =
-  /[\\/](src[\\/](ui[\\/](panel[\\/]panels|linkHistory|presenterKeys|bar[\\/](exportPng|scenesMenu))|api[\\/](pipelineApi|bridge)|state[\\/](url|documentSchema|partsSupport)|render[\\/](shaderRun|snapshot|imageDemos|handles[\\/]viewHandles|views[\\/]picking))\.ts|controls[\\/](OrbitControls|TransformControls)\.js)$/;
-
-/**
- * The chunks of LOADED_AFTER_FIRST_FRAME and the chunks they import, less the first frame's own, and their styles, as preloads
- * in an inert <template id="after-first-frame"> of index.html: the page makes them live once its first frame's chunk
- * runs (src/ui/later.ts, preloadAfterFirstFrame). So they come over the network and compile while the first frame
- * is built and drawn, and not after it; and not beside the first frame's chunk, which a slow network would then
- * carry more slowly. (Links in the page's head would be fetched as the page is parsed, at the same priority.)
- */
-const preloadAfterFirstFrame: Plugin = {
-  name: 'preload-after-first-frame',
-  apply: 'build',
-  transformIndexHtml: {
-    order: 'post',
-    handler(_html, ctx) {
-      const bundle = ctx.bundle as OutputBundle | undefined;
-      if (!bundle || ctx.path !== '/index.html') return;
-      const chunks = Object.values(bundle).filter((c): c is OutputChunk => c.type === 'chunk');
-      const byName = new Map(chunks.map((c) => [c.fileName, c]));
-      const closure = (from: OutputChunk[]) => {
-        const seen = new Set<string>();
-        const visit = (c: OutputChunk | undefined) => {
-          if (!c || seen.has(c.fileName)) return;
-          seen.add(c.fileName);
-          for (const f of c.imports) visit(byName.get(f));
-        };
-        for (const c of from) visit(c);
-        return seen;
-      };
-      const first = closure(chunks.filter((c) => c.isEntry && c.facadeModuleId === ctx.filename));
-      const later = [
-        ...closure(chunks.filter((c) => c.isDynamicEntry && LOADED_AFTER_FIRST_FRAME.test(c.facadeModuleId ?? ''))),
-      ].filter((f) => !first.has(f));
-      // (Their styles too, which an import waits for: preloaded as Vite's loader asks for them, crossorigin.)
-      const styles = later.flatMap((f) => [...(byName.get(f)?.viteMetadata?.importedCss ?? [])]);
-      const links: HtmlTagDescriptor[] = [
-        ...later.map((f): Record<string, string> => ({ rel: 'modulepreload', href: `./${f}` })),
-        ...styles.map((f) => ({ rel: 'preload', as: 'style', href: `./${f}` })),
-      ].map((attrs) => ({ tag: 'link', attrs: { ...attrs, crossorigin: true, 'data-after-first-frame': true } }));
-      if (links.length === 0) return; // (the single file: no chunks)
-      return [{ tag: 'template', attrs: { id: 'after-first-frame' }, children: links, injectTo: 'body' }];
-    },
-  },
-};
-
 /** What the join page shares with the app (the code's field): a chunk of its own, so that the page loads nothing else. */
 const JOIN_PAGE = /[\\/]src[\\/]ui[\\/]classroom[\\/](joinByCode|classServer)\.ts$/;
 
 export default defineConfig({
   base: './',
   ...threeFromSource,
-  plugins: [...threeFromSource.plugins, preloadAfterFirstFrame],
   build: {
     target: 'es2022',
     sourcemap: false,

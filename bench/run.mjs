@@ -3,8 +3,7 @@
  * measures, against a bare three.js page that draws the same mesh in six
  * scissored views, both sides of each triangle as the visualizer does (bench/baseline):
  *   (a) the median frame time, as a ratio (ours / baseline);
- *   (b) the gzipped JS loaded before the first frame, as a ratio (chunks loaded later, and those preloaded while
- *       the first frame is made for after it, listed apart);
+ *   (b) the gzipped JS loaded before the first frame, as a ratio (chunks loaded later listed apart);
  *   (c) the frames drawn during 2 s with no input (target 0);
  *   (d) with the million-triangle mesh: the frame-time ratio against the baseline drawing
  *       the same mesh, and the longest task while a slider is dragged and while the far
@@ -121,25 +120,20 @@ async function measure(path, { frames = FRAMES, warmup = WARMUP } = {}) {
     return { width: Math.round(r.width), height: Math.round(r.height) };
   });
 
-  // (b) JS bytes: scripts whose response ended before the first frame, gzipped from disk. Not counted there: the
-  // preloads our page makes once its first frame's script runs (its links marked data-after-first-frame, see
-  // vite.config.ts), of what it loads after its first frame: the first frame waits for none of them (listed apart).
+  // (b) JS bytes: resources whose response ended before the first frame, gzipped from disk.
   const timing = await page.evaluate(() => ({
     firstFrame: performance.getEntriesByName('first-frame')[0].startTime,
     resources: performance
       .getEntriesByType('resource')
       .map((e) => ({ name: new URL(e.name).pathname, end: e.responseEnd })),
-    preloads: [...document.querySelectorAll('link[data-after-first-frame]')].map((l) => new URL(l.href).pathname),
   }));
   const prefix = Object.keys(roots).find((p) => path.startsWith(p));
   const gz = (p) => gzipSync(readFileSync(join(roots[prefix], p.slice(prefix.length))), { level: 9 }).length;
   const before = [],
-    preloaded = [],
     later = [];
   for (const s of new Set(scripts)) {
     const r = timing.resources.find((e) => e.name === s);
-    const into = !r || r.end > timing.firstFrame ? later : timing.preloads.includes(s) ? preloaded : before;
-    into.push({ file: s.slice(prefix.length), gzip: gz(s) });
+    (r && r.end <= timing.firstFrame ? before : later).push({ file: s.slice(prefix.length), gzip: gz(s) });
   }
 
   // (c) idle frames over 2 s.
@@ -173,7 +167,6 @@ async function measure(path, { frames = FRAMES, warmup = WARMUP } = {}) {
     medianFrameMs: times[Math.floor(times.length / 2)],
     times,
     before,
-    preloaded,
     later,
     jsBeforeFirstFrame: before.reduce((s, f) => s + f.gzip, 0),
     idleFrames,
@@ -351,8 +344,6 @@ const result = {
     ratio: +(ours[0].jsBeforeFirstFrame / bare[0].jsBeforeFirstFrame).toFixed(3),
     target: TARGETS.bundleRatio,
     oursBeforeFirstFrame: ours[0].before,
-    oursPreloadedForLater: ours[0].preloaded,
-    oursPreloadedGzipBytes: ours[0].preloaded.reduce((s, f) => s + f.gzip, 0),
     oursLoadedLater: ours[0].later,
   },
   idle: {
@@ -548,11 +539,6 @@ row(
   `≤ ${TARGETS.editRatio}`,
 );
 coldLoadRows(lowEnd.coldLoad);
-if (result.bundle.oursPreloadedForLater.length)
-  console.log(
-    `preloaded while the first frame is made, for after it (${result.bundle.oursPreloadedGzipBytes} B gz):`,
-    result.bundle.oursPreloadedForLater.map((f) => `${f.file} (${f.gzip} B gz)`).join(', '),
-  );
 if (result.bundle.oursLoadedLater.length)
   console.log(
     'loaded after the first frame:',

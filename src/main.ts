@@ -13,7 +13,7 @@ import { notice } from './ui/link';
 import { createViewsOnly, toggleFullscreen } from './ui/presenter';
 import { loadStoredQuery, storeQuery } from './state/storage';
 import { h } from './ui/dom';
-import { preloadOnSlowNetwork, trailing } from './ui/later';
+import { trailing } from './ui/later';
 import { computed, signal, type Signal } from '@preact/signals-core';
 import { DISPLAY_KEYS, defaultDisplay, displayOfLink, type Display } from './state/display';
 import { applyDisplay } from './ui/display';
@@ -266,7 +266,6 @@ async function start(): Promise<void> {
   display.value = shown.display;
   const storage = keptScenes(shown.display);
   const opened = await openingScene(storage);
-  preloadOnSlowNetwork();
   opened.problems.push(...shown.problems, ...allow.problems);
   const store = createStore(opened.doc);
   let snapshot: Snapshot | null = null;

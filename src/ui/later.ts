@@ -20,27 +20,3 @@ export function trailing(fn: () => void, ms: number): { schedule(): void; flush(
   addEventListener('visibilitychange', () => document.visibilityState === 'hidden' && flush());
   return { schedule, flush };
 }
-
-/**
- * How long (ms) the page's first script may take to come before the network counts as slow. What the page loads
- * right after its first frame is about two thirds of that script's size: on a network this slow it would take as
- * long again to come after the first frame, longer than the panels take to build with it.
- */
-export const SLOW_SCRIPT_MS = 250;
-
-/**
- * On a slow network (the page's first script took over SLOW_SCRIPT_MS to come, by Resource Timing), the preloads of
- * what the page loads right after its first frame (the build's <template id="after-first-frame">, vite.config.ts)
- * made live: they come over the otherwise idle network while the first frame is built and drawn. On a fast one they
- * stay inert, and those chunks are asked for after the first frame as before: their compiles would share the
- * machine with the first frame's making (measured: its pixels 70 ms later at 1280 × 720 on the project's 2-core
- * machine) for no gain in the panels. Called once the opening scene has what it needs, so that they do not share a
- * slow network with it. A build without chunks (the single file, the dev server) has no template.
- */
-export function preloadOnSlowNetwork(): void {
-  const links = document.getElementById('after-first-frame');
-  const script = document.querySelector<HTMLScriptElement>('script[type="module"][src]');
-  const came = script ? (performance.getEntriesByName(script.src)[0] as PerformanceResourceTiming | undefined) : null;
-  if (links instanceof HTMLTemplateElement && came && came.responseEnd - came.startTime > SLOW_SCRIPT_MS)
-    document.head.append(links.content);
-}
