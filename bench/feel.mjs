@@ -20,7 +20,7 @@ export const DRAG_S = 3;
 /** Cold loads of each page, in pairs (ours, the bare page; then the other way round). */
 const LOADS = 9;
 
-const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+export const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 /** The 25th, 50th and 75th percentiles of xs (by the nearest rank). */
 const quartiles = (xs) => {
   const s = [...xs].sort((a, b) => a - b);

@@ -15,7 +15,17 @@
  * (setState) or a key on the θ_fovy slider, the median of its EDITS times to
  * the pixels. Per page: the pairs' figures sorted, and their mean.
  */
-import { open, handleDrag, sliderDrag, editLatency, sliderLatency, fromTheStart, bareUrlFor, EDITS } from './feel.mjs';
+import {
+  open,
+  handleDrag,
+  sliderDrag,
+  editLatency,
+  sliderLatency,
+  fromTheStart,
+  bareUrlFor,
+  EDITS,
+  median,
+} from './feel.mjs';
 import { longTasks } from './inPage.mjs';
 import { serveRoots, launchBrowser } from './serve.mjs';
 import { existsSync } from 'node:fs';
@@ -34,7 +44,6 @@ const roots = Object.fromEntries([...pages.map(([name, dir]) => [`/${name}/`, di
 const { server, base } = await serveRoots(roots);
 const browser = await launchBrowser();
 const viewport = { width: +(process.env.W ?? 1280), height: +(process.env.H ?? 720) };
-const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 /** What one pair measures in a page, and its figure (frames a second, or milliseconds to the pixels). */
 const KINDS = {
   handle: { measure: handleDrag, figure: (r) => r.fps, unit: 'frames/s' },
