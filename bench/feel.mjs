@@ -1,8 +1,8 @@
 /**
  * What a user feels, measured the same way in the visualizer and in the bare
  * three.js page (bench/baseline) at one window size:
- *   - edit → pixels: from an edit to its pixels read back, median of EDITS
- *     edits (in ROUNDS turns, see below), for an edit through the API (setState; the bare page's edit())
+ *   - edit → pixels: from an edit to its pixels read back, EDITS_PER_ROUND
+ *     edits in each round (see ROUNDS), for an edit through the API (setState; the bare page's edit())
  *     and for a real key press on a slider (from the keydown's time stamp);
  *     the key also to the frame on screen (Event Timing's duration: the
  *     pixels the compositor presented, not only those read back);
@@ -14,11 +14,19 @@
  */
 import { instrument, watchLongTasks, longTasks, farHandle, markFirstPixels } from './inPage.mjs';
 
+/** Edits of each side in `npm run bench:pair`'s turns. */
 export const EDITS = 45;
+/** Edits (and slider keys) of each side in one round. */
+const EDITS_PER_ROUND = 9;
 const WARMUP = 4;
 export const DRAG_S = 3;
-/** Cold loads of each page, in pairs (ours, the bare page; then the other way round). */
+/** Cold loads of each page, in pairs (ours, the bare page; then the other way round): at least, and at most. */
 const LOADS = 9;
+const MAX_LOADS = 21;
+/** The low-end profile's loads take seconds each: at most this many pairs. */
+const MAX_LOW_END_LOADS = 15;
+/** A ratio is known well enough when the 95 % interval of its median is at most this wide. */
+export const SPREAD = 0.1;
 
 export const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 /** The 25th, 50th and 75th percentiles of xs (by the nearest rank). */
@@ -27,14 +35,42 @@ const quartiles = (xs) => {
   return [0.25, 0.5, 0.75].map((q) => s[Math.min(s.length - 1, Math.floor(q * s.length))]);
 };
 /**
- * A ratio over rounds: each round's (or pair of loads') ours / bare, reported as the median of those ratios with
- * their quartiles. A target is met when the median is; the quartiles say how far one round may be from it.
+ * The distribution-free 95 % interval of the median of n values: [x₍ₖ₎, x₍ₙ₊₁₋ₖ₎] of the sorted values, k the largest
+ * with P(B < k) ≤ 2.5 % for B ~ Binomial(n, ½) (the median lies below x₍ₖ₎ only if fewer than k values do). For
+ * n = 9 that is the 2nd and 8th values (96 %), for 15 the 4th and 12th, for 21 the 6th and 16th. Needs n ≥ 6.
+ */
+export function medianInterval(xs) {
+  const s = [...xs].sort((a, b) => a - b);
+  const n = s.length;
+  let k = 0,
+    below = 0, // P(B < k + 1) = P(B ≤ k)
+    choose = 1; // C(n, k)
+  for (;;) {
+    below += choose / 2 ** n;
+    if (below > 0.025) break;
+    k++;
+    choose = (choose * (n - k + 1)) / k;
+  }
+  // (Now P(B ≤ k − 1) ≤ 2.5 % < P(B ≤ k): the interval is the k-th value from each end; below n = 6 the whole range.)
+  return k < 1 ? [s[0], s[n - 1]] : [s[k - 1], s[n - k]];
+}
+/**
+ * A ratio over rounds: each round's (or pair of loads') ours / bare, reported as the median of those ratios, with
+ * their quartiles (how far one round may be from it) and the 95 % interval of the median (how well the median is
+ * known). A target is met when the median is.
  */
 export function roundRatio(ours, bare) {
-  const [q1, m, q3] = quartiles(ours.map((o, k) => o / bare[k]));
-  return { ratio: +m.toFixed(3), quartiles: [+q1.toFixed(3), +q3.toFixed(3)] };
+  const ratios = ours.map((o, k) => o / bare[k]);
+  const [q1, m, q3] = quartiles(ratios);
+  const r = (x) => +x.toFixed(3);
+  return { ratio: r(m), quartiles: [r(q1), r(q3)], interval: medianInterval(ratios).map(r), rounds: ratios.length };
 }
-const fpsRatioOf = ({ ratio, quartiles }) => ({ fpsRatio: ratio, quartiles });
+/** Whether the 95 % interval of the median of ours / bare is wider than SPREAD. */
+const unsettled = (ours, bare) => {
+  const [lo, hi] = medianInterval(ours.map((o, k) => o / bare[k]));
+  return hi - lo > SPREAD;
+};
+const fpsRatioOf = ({ ratio, ...spread }) => ({ fpsRatio: ratio, ...spread });
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
 /** The two sides' ways of doing the same things. */
@@ -204,15 +240,30 @@ async function coldLoad(browser, url, viewport, side, lowEnd = false, pixels = f
 }
 
 /**
- * The two pages are measured in turns, ROUNDS times (ours then the bare page,
+ * The two pages are measured in turns, in rounds (ours then the bare page,
  * then the other way round), so that both see the same machine: on a shared
  * 2-core runner the speed drifts by 2 × within minutes, and a side measured
- * all at once, then the other, compares two machines. Nine rounds: with
- * three, one slow round of a drag moved its median ratio by 0.1 and more
+ * all at once, then the other, compares two machines. At least nine rounds:
+ * with three, one slow round of a drag moved its median ratio by 0.1 and more
  * (0.795 in one run, 0.625 in the next, the same build). Each ratio is the
- * median of the rounds' own ratios, with their quartiles (roundRatio).
+ * median of the rounds' own ratios (roundRatio); rounds are added, up to
+ * MAX_ROUNDS, while the 95 % interval of a targeted ratio's median is wider
+ * than SPREAD.
  */
 export const ROUNDS = 9;
+const MAX_ROUNDS = 15;
+
+/** Rounds of `one(side)` in turns: ROUNDS, then more while `settled(rounds)` is false, up to MAX_ROUNDS. */
+async function inTurns(one, settled, log) {
+  const rounds = { ours: [], bare: [] };
+  for (let k = 0; k < ROUNDS || (k < MAX_ROUNDS && !settled(rounds)); k++) {
+    for (const side of k % 2 ? ['bare', 'ours'] : ['ours', 'bare']) {
+      rounds[side].push(await one(side));
+      log(`${side}: round ${k + 1} done`);
+    }
+  }
+  return rounds;
+}
 
 /**
  * One round of everything for one side (its page is open and ready), each
@@ -293,16 +344,22 @@ function coldLoadFigures(load) {
   };
 }
 
-/** Cold loads of both pages, in turns. */
-async function coldLoadsOf(browser, urls, viewport, lowEnd = false) {
+/**
+ * Cold loads of both pages, in pairs in turns: LOADS pairs, then more while the first frame's pixels or the panels
+ * ready are unsettled, up to `max` pairs.
+ */
+async function coldLoadsOf(browser, urls, viewport, lowEnd = false, log = () => {}) {
   const got = { ours: { first: [], ready: [], pixels: [] }, bare: { first: [], ready: [], pixels: [] } };
-  for (let k = 0; k < LOADS; k++) {
+  const settled = () => !unsettled(got.ours.pixels, got.bare.pixels) && !unsettled(got.ours.ready, got.bare.first);
+  const max = lowEnd ? MAX_LOW_END_LOADS : MAX_LOADS;
+  for (let k = 0; k < LOADS || (k < max && !settled()); k++) {
     for (const side of k % 2 ? ['bare', 'ours'] : ['ours', 'bare']) {
       const t = await coldLoad(browser, urls[side], viewport, side, lowEnd);
       got[side].first.push(t.first);
       got[side].ready.push(t.ready);
       got[side].pixels.push((await coldLoad(browser, urls[side], viewport, side, lowEnd, true)).pixels);
     }
+    log(`cold loads: pair ${k + 1} done`);
   }
   const fold = (g) => ({
     firstFrameMs: median(g.first),
@@ -327,23 +384,25 @@ async function openBoth(browser, base, viewport) {
 /** Ours against the bare page at one size, in turns; the bare page's canvas takes the size of ours. */
 export async function feelAt(browser, base, viewport, log = () => {}) {
   const { urls, pages, canvas } = await openBoth(browser, base, viewport);
-  const rounds = { ours: [], bare: [] };
-  const perRound = Math.ceil(EDITS / ROUNDS);
-  for (let k = 0; k < ROUNDS; k++) {
-    for (const side of k % 2 ? ['bare', 'ours'] : ['ours', 'bare']) {
-      rounds[side].push(await roundOf(pages[side], side, perRound));
-      log(`${side}: round ${k + 1} of ${ROUNDS} done`);
-    }
-  }
+  // (Settled when the edit's, the slider key's and both drags' ratios are; the key's time on screen is information.)
+  const byRound = (rs, f) => rs.map((r) => f(r));
+  const targeted = [
+    (r) => median(r.edit.times),
+    (r) => median(r.slider.times),
+    (r) => r.sliderDragged.fps,
+    (r) => r.handleDragged.fps,
+  ];
+  const settled = (rs) => targeted.every((f) => !unsettled(byRound(rs.ours, f), byRound(rs.bare, f)));
+  const rounds = await inTurns((side) => roundOf(pages[side], side, EDITS_PER_ROUND), settled, log);
   await pages.ours.close();
   await pages.bare.close();
   const ours = figuresOf(rounds.ours),
     bare = figuresOf(rounds.bare);
-  const load = await coldLoadsOf(browser, urls, viewport);
+  const load = await coldLoadsOf(browser, urls, viewport, false, log);
   return {
     viewport,
     canvas,
-    rounds: ROUNDS,
+    rounds: rounds.ours.length,
     editToPixels: {
       oursMs: ours.editMs,
       baselineMs: bare.editMs,
@@ -376,34 +435,33 @@ export async function feelAt(browser, base, viewport, log = () => {}) {
 }
 
 /**
- * The low-end profile (`throttle`) at one size: edits through the API to their pixels, in ROUNDS turns, and cold
+ * The low-end profile (`throttle`) at one size: edits through the API to their pixels, in rounds (inTurns), and cold
  * loads, against the bare page under the same throttling. (Drags are left out: at a quarter of the CPU both pages
  * draw a few frames a second, and the ratio says little.)
  */
 export async function lowEndAt(browser, base, viewport, log = () => {}) {
   const { urls, pages, canvas } = await openBoth(browser, base, viewport);
   for (const side of ['ours', 'bare']) await throttle(pages[side]);
-  const rounds = { ours: [], bare: [] };
-  const perRound = Math.ceil(EDITS / ROUNDS);
-  for (let k = 0; k < ROUNDS; k++) {
-    for (const side of k % 2 ? ['bare', 'ours'] : ['ours', 'bare']) {
+  const byRound = (rs) => rs.map((r) => median(r.times));
+  const rounds = await inTurns(
+    async (side) => {
       await pages[side].bringToFront();
-      rounds[side].push(await fromTheStart(pages[side], side, editLatency, perRound));
-      log(`${side}: round ${k + 1} of ${ROUNDS} done`);
-    }
-  }
+      return fromTheStart(pages[side], side, editLatency, EDITS_PER_ROUND);
+    },
+    (rs) => !unsettled(byRound(rs.ours), byRound(rs.bare)),
+    log,
+  );
   await pages.ours.close();
   await pages.bare.close();
-  const byRound = (side) => rounds[side].map((r) => median(r.times));
-  const load = await coldLoadsOf(browser, urls, viewport, true);
+  const load = await coldLoadsOf(browser, urls, viewport, true, log);
   return {
     viewport,
     canvas,
-    rounds: ROUNDS,
+    rounds: rounds.ours.length,
     editToPixels: {
       oursMs: +median(rounds.ours.flatMap((r) => r.times)).toFixed(1),
       baselineMs: +median(rounds.bare.flatMap((r) => r.times)).toFixed(1),
-      ...roundRatio(byRound('ours'), byRound('bare')),
+      ...roundRatio(byRound(rounds.ours), byRound(rounds.bare)),
       picturesUnchanged: [...rounds.ours, ...rounds.bare].reduce((a, r) => a + r.unchanged, 0),
     },
     coldLoad: coldLoadFigures(load),

@@ -18,7 +18,8 @@
  *       drawn per second while a slider and a handle are dragged, as a ratio (target ≥ 0.6), with
  *       no task of 50 ms or more; cold loads to the first frame (target ≤ 1.3) and to the panels
  *       ready (target ≤ 2, against the bare page's first frame). Each ratio is the median of the
- *       rounds' own, with its quartiles;
+ *       rounds' own, with the 95 % interval of that median (rounds are added until it is at most
+ *       0.1 wide, up to a limit);
  *   (h) the low-end profile at 1280 × 720 (the CPU 4 × slower, 1.6 Mbit/s at 150 ms latency):
  *       the edit to its pixels and the cold loads, with (g)'s targets.
  * Prints a table and writes bench/results.json. Expects `vite build` to have run (npm run bench does it).
@@ -408,11 +409,11 @@ result.pass =
   clip.ms <= TARGETS.clipAtLimitMs;
 writeFileSync('bench/results.json', `${JSON.stringify(result, null, 2)}\n`);
 
-/** A ratio over rounds with its quartiles: "1.21 (1.15–1.30)". */
-const spread = (f, ratio = f.ratio) => `${ratio} (${f.quartiles[0]}–${f.quartiles[1]})`;
+/** A ratio over rounds with the 95 % interval of its median and the rounds: "1.21 (1.15–1.30, 9)". */
+const spread = (f, ratio = f.ratio) => `${ratio} (${f.interval[0]}–${f.interval[1]}, ${f.rounds})`;
 const row = (a, b, c, d, e) =>
   console.log(
-    `${a.padEnd(28)}${String(b).padStart(12)}${String(c).padStart(12)}${String(d).padStart(20)}${String(e).padStart(10)}`,
+    `${a.padEnd(28)}${String(b).padStart(12)}${String(c).padStart(12)}${String(d).padStart(26)}${String(e).padStart(10)}`,
   );
 /** The cold loads' rows: the first frame's pixels (the target), its draw calls made, the panels ready. */
 const coldLoadRows = (c) => {
