@@ -136,9 +136,11 @@ test('a teacher and three students: following, breaking away and coming back, th
   const join = await card.locator('.class-link').inputValue();
   expect(join).toMatch(/#class=[\w-]{22}$/);
   // The QR code, read back from its pixels, is the join link, in one screenshot. (The server's count, coming between the
-  // code's box and its picture, would move the code down a line: the count's line is there from the start.)
+  // code's box and its picture, would move the code down a line: the count's line is there from the start.) Read until
+  // it reads, as room.spec does: under the browser tests' load a screenshot can catch the card mid-paint, which reads as
+  // no code at all, never as another link.
   await expect(card.locator('.class-count')).toHaveText('0 students connected');
-  expect(await qrText(t, card.locator('.class-qr svg'))).toBe(join);
+  await expect.poll(() => qrText(t, card.locator('.class-qr svg'))).toBe(join);
 
   const students = await Promise.all(
     [0, 1, 2].map(() => appIn(browser, { baseURL: CLASS, viewport: { width: 1024, height: 768 } })),
