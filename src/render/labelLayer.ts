@@ -12,7 +12,7 @@
  */
 import { Matrix4, Vector3, type Camera, type Object3D } from 'three';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
-import { layoutLabels, type LabelItem } from '../core/math/labelLayout';
+import { layoutLabels, type LabelItem, type Segment } from '../core/math/labelLayout';
 
 /** How much a label matters when two collide (higher stays); set by `label()` in primitives.ts. */
 export const PRIORITY = {
@@ -45,6 +45,9 @@ export class LabelLayer {
   private height = 0;
   private entries: Entry[] = [];
   private readonly sizes = new WeakMap<HTMLElement, { key: string; w: number; h: number }>();
+  /** Lines that labels keeping clear of lines avoid: point pairs in `object`'s space, and where they project. */
+  private lines: { object: Object3D; points: readonly (readonly [number, number, number])[] } | null = null;
+  private segments: Segment[] = [];
 
   constructor() {
     this.domElement = document.createElement('div');
@@ -56,21 +59,42 @@ export class LabelLayer {
   }
 
   /**
-   * Pass 1: the shown labels and where their points project (no reads of the page). The scene's matrices are the
-   * frame's: it was just drawn.
+   * The lines that labels with `userData.clearOfLines` keep off (a plane's name off the volume's edges): `points` in
+   * pairs, each pair a segment, in the space of `object`.
+   */
+  setLines(object: Object3D, points: readonly (readonly [number, number, number])[]): void {
+    this.lines = { object, points };
+  }
+
+  /** A point of `object`'s space in CSS px of the drawing, or null behind the observer or beyond its planes. */
+  private project(object: Object3D, p: readonly [number, number, number]): [number, number] | null {
+    at.set(p[0], p[1], p[2]).applyMatrix4(object.matrixWorld).applyMatrix4(viewProjection);
+    return at.z >= -1 && at.z <= 1 ? [((at.x + 1) / 2) * this.width, ((1 - at.y) / 2) * this.height] : null;
+  }
+
+  /**
+   * Pass 1: the shown labels and where their points project, and the lines (no reads of the page). The scene's
+   * matrices are the frame's: it was just drawn.
    */
   collect(scene: Object3D, camera: Camera): void {
     viewProjection.multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse);
+    this.segments = [];
+    const lines = this.lines;
+    if (lines)
+      for (let k = 0; k + 1 < lines.points.length; k += 2) {
+        const a = this.project(lines.object, lines.points[k]!);
+        const b = this.project(lines.object, lines.points[k + 1]!);
+        if (a && b) this.segments.push({ x1: a[0], y1: a[1], x2: b[0], y2: b[1] });
+      }
     this.entries = [];
     scene.traverseVisible((o) => {
       const obj = o as CSS2DObject;
       if (!(obj as { isCSS2DObject?: boolean }).isCSS2DObject) return;
       const el = obj.element;
       if (el.parentNode !== this.domElement) this.domElement.appendChild(el);
-      at.setFromMatrixPosition(obj.matrixWorld).applyMatrix4(viewProjection);
       // Behind the observer or beyond its clipping planes: not shown.
-      if (!(at.z >= -1 && at.z <= 1)) return;
-      this.entries.push({ obj, x: ((at.x + 1) / 2) * this.width, y: ((1 - at.y) / 2) * this.height });
+      const xy = this.project(obj, [0, 0, 0]);
+      if (xy) this.entries.push({ obj, x: xy[0], y: xy[1] });
     });
     // Labels whose object is hidden (or whose anchor is not in front) stay out of sight.
     const shown = new Set(this.entries.map((e) => e.obj.element));
@@ -104,9 +128,11 @@ export class LabelLayer {
       priority: (e.obj.userData.priority as number | undefined) ?? PRIORITY.point,
       fixed: e.obj.userData.fixed === true,
       stay: e.obj.userData.stay === true,
+      clearOfLines: e.obj.userData.clearOfLines === true,
     }));
     // (No obstacles: the view's title and controls sit on strips outside the drawing.)
-    const placed = layoutLabels(items, [], { left: 0, top: 0, right: this.width, bottom: this.height });
+    const bounds = { left: 0, top: 0, right: this.width, bottom: this.height };
+    const placed = layoutLabels(items, [], bounds, undefined, this.segments);
     this.entries.forEach((e, i) => {
       const p = placed[i]!;
       show(e.obj.element, p.visible ? `translate(${Math.round(p.left)}px, ${Math.round(p.top)}px)` : null);

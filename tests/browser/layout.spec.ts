@@ -12,7 +12,7 @@
  * A screenshot of each size and theme goes to tests/browser/screenshots/layout/ (kept in the repository: look at them).
  */
 import { test as base, expect, type Page } from '@playwright/test';
-import { appIn, settle, ready, viewBoxes, labelProblems, SPACES, expectModelNameWhole } from './fixtures';
+import { appIn, settle, ready, viewBoxes, labelProblems, SPACES, expectModelNameWhole, pageMapOf } from './fixtures';
 import { mkdirSync } from 'node:fs';
 
 const SIZES = [
@@ -366,6 +366,68 @@ async function framed(page: Page, where: string, fullPage = false) {
   }
   return px;
 }
+
+/**
+ * The clip view names its near and far faces beside the volume's edges, not across them: a line through "far: w = 10"
+ * shows between its words, struck through, in the projector theme's thick lines. The edges come from the clip volume
+ * worked out by hand, the near face at w = n and the far one at w = f, each the square −w ≤ x, y ≤ w at z = −w and
+ * z = w (OpenGL's depth range), taken to the page by the view's own observer; each edge is walked a pixel at a time,
+ * and none may pass within a pixel of either label's box.
+ */
+test('the clip view’s near and far labels lie clear of the volume’s edges, in every theme and at two sizes', async ({
+  browser,
+}) => {
+  for (const viewport of [
+    { width: 1280, height: 720 },
+    { width: 1024, height: 768 },
+  ]) {
+    const { page, errors, close } = await appIn(browser, { viewport });
+    await ready(page);
+    for (const theme of THEMES) {
+      await page.evaluate((t) => window.pipeline.setView({ theme: t }), theme);
+      await settle(page);
+      const { near, far } = await page.evaluate(() => window.pipeline.getState().projection.perspective);
+      const corners = [near, far].flatMap((w, k) =>
+        [
+          [-1, -1],
+          [1, -1],
+          [1, 1],
+          [-1, 1],
+        ].map(([sx, sy]) => [sx! * w, sy! * w, k ? w : -w]),
+      );
+      const edges: [number, number][] = [
+        ...[0, 1, 2, 3].flatMap((i): [number, number][] => [
+          [i, (i + 1) % 4], // the near face
+          [4 + i, 4 + ((i + 1) % 4)], // the far face
+          [i, 4 + i], // near to far
+        ]),
+      ];
+      const toPage = await pageMapOf(page, 'clip');
+      const view = page.locator('[data-space="clip"]');
+      for (const name of ['near', 'far']) {
+        const labelEl = view.locator('.view-labels .label', { hasText: new RegExp(`^${name}: w = `) });
+        await expect(labelEl, `${theme}: the ${name} label is shown`).toBeVisible();
+        const b = (await labelEl.boundingBox())!;
+        const crossing = edges.filter(([i, j]) => {
+          const [x1, y1] = toPage(corners[i]!);
+          const [x2, y2] = toPage(corners[j]!);
+          const steps = Math.ceil(Math.hypot(x2 - x1, y2 - y1));
+          for (let k = 0; k <= steps; k++) {
+            const x = x1 + ((x2 - x1) * k) / steps,
+              y = y1 + ((y2 - y1) * k) / steps;
+            if (x > b.x - 1 && x < b.x + b.width + 1 && y > b.y - 1 && y < b.y + b.height + 1) return true;
+          }
+          return false;
+        });
+        expect(crossing, `${viewport.width} × ${viewport.height}, ${theme}: edges through the ${name} label`).toEqual(
+          [],
+        );
+      }
+    }
+    expect(errors).toEqual([]);
+    await close();
+  }
+});
 
 /**
  * A label over a line stays readable: every glyph has a halo of the view's

@@ -1,7 +1,15 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { real } from './arbitraries';
-import { LABEL_GAP, TICK_GAP, layoutLabels, overlaps, type Box, type LabelItem } from '../../src/core/math/labelLayout';
+import {
+  LABEL_GAP,
+  TICK_GAP,
+  crosses,
+  layoutLabels,
+  overlaps,
+  type Box,
+  type LabelItem,
+} from '../../src/core/math/labelLayout';
 
 const BOUNDS: Box = { left: 0, top: 0, right: 300, bottom: 200 };
 const item = (x: number, y: number, priority = 1, more: Partial<LabelItem> = {}): LabelItem => ({
@@ -136,5 +144,51 @@ describe('label layout', () => {
         expect(layoutLabels(items, [], BOUNDS)[0]!.visible).toBe(true);
       }),
     );
+  });
+});
+
+describe('labels that keep clear of lines', () => {
+  const box: Box = { left: 10, top: 10, right: 20, bottom: 20 };
+  it.each([
+    ['through the middle', { x1: 0, y1: 15, x2: 30, y2: 15 }, true],
+    ['ending inside', { x1: 0, y1: 0, x2: 15, y2: 15 }, true],
+    ['lying inside', { x1: 12, y1: 12, x2: 18, y2: 18 }, true],
+    ['along the top side', { x1: 0, y1: 10, x2: 30, y2: 10 }, true],
+    ['above it', { x1: 0, y1: 5, x2: 30, y2: 5 }, false],
+    ['stopping short of it', { x1: 0, y1: 15, x2: 9, y2: 15 }, false],
+    // The line y = x − 15 passes (20, 5) and (25, 10): below and right of the corner (20, 10), never inside.
+    ['past a corner', { x1: 15, y1: 0, x2: 35, y2: 20 }, false],
+    ['vertical, beside it', { x1: 25, y1: 0, x2: 25, y2: 30 }, false],
+  ])('a segment %s: crosses is %s', (_, segment, expected) => {
+    expect(crosses(segment, box)).toBe(expected);
+  });
+
+  // A horizontal line through the anchor (100, 50) crosses the label's preferred box, (80, 42)–(120, 58).
+  const line = [{ x1: 0, y1: 50, x2: 300, y2: 50 }];
+  it('a label that keeps clear takes the first place the line does not cross: above the anchor', () => {
+    const it1 = item(100, 50, 1, { clearOfLines: true });
+    const [p] = layoutLabels([it1], [], BOUNDS, 8, line);
+    // Right (104, 42) and left (56, 42) are centred on the line too; above is (80, 50 − 16 − 4) = (80, 30), whose box
+    // ends at y = 46, 4 px above the line (more than LABEL_GAP).
+    expect(p).toEqual({ visible: true, left: 80, top: 30 });
+  });
+  it('a label that does not keep clear stays at its preferred place across the line', () => {
+    expect(layoutLabels([item(100, 50)], [], BOUNDS, 8, line)[0]).toEqual({ visible: true, left: 80, top: 42 });
+  });
+  it('with every place crossed, a label that keeps clear still shows, at its preferred place', () => {
+    // Lines every 6 px from y = 0 to 200 cross every candidate box (each 16 px tall).
+    const grid = Array.from({ length: 35 }, (_, k) => ({ x1: 0, y1: 6 * k, x2: 300, y2: 6 * k }));
+    const [p] = layoutLabels([item(100, 50, 1, { clearOfLines: true })], [], BOUNDS, 8, grid);
+    expect(p).toEqual({ visible: true, left: 80, top: 42 });
+  });
+  it('keeping clear of lines never puts a label on another', () => {
+    // The higher label holds (80, 30)–(120, 46), the place above the anchor; the lower one, clear of the line, goes
+    // below: (80, 54)–(120, 70).
+    const high = item(100, 38, 5);
+    const low = item(100, 50, 1, { clearOfLines: true });
+    const [h, l] = layoutLabels([high, low], [], BOUNDS, 8, line);
+    expect(h).toEqual({ visible: true, left: 80, top: 30 });
+    expect(l).toEqual({ visible: true, left: 80, top: 54 });
+    expect(overlaps(boxOf(high, h!), boxOf(low, l!), LABEL_GAP)).toBe(false);
   });
 });

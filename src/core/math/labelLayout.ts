@@ -12,7 +12,10 @@
  * gap. A label that finds no such place is hidden: the lesser one gives way.
  * A fixed label (a marker) keeps its preferred place and is never hidden; a
  * label that stays (a tick's number) has only its preferred place, and keeps
- * a wider gap from the other numbers (TICK_GAP).
+ * a wider gap from the other numbers (TICK_GAP). A label that keeps clear of
+ * lines (a plane's name beside the volume's edges) takes the first of those
+ * places that no line of the view crosses either, and only where there is
+ * none, the first that clears the labels.
  */
 
 export interface Box {
@@ -37,6 +40,16 @@ export interface LabelItem {
   fixed?: boolean;
   /** Only at its preferred place, or hidden (a tick's number means nothing away from its tick). */
   stay?: boolean;
+  /** Not across a line of the view where a place clear of them is free (see `crosses`). */
+  clearOfLines?: boolean;
+}
+
+/** A line drawn in the view, from (x1, y1) to (x2, y2), CSS px of the drawing. */
+export interface Segment {
+  x1: number;
+  y1: number;
+  x2: number;
+  y2: number;
 }
 
 export interface Placement {
@@ -58,6 +71,35 @@ export const TICK_GAP = 0.5;
 
 export function overlaps(a: Box, b: Box, gap = 0): boolean {
   return a.left < b.right + gap && b.left < a.right + gap && a.top < b.bottom + gap && b.top < a.bottom + gap;
+}
+
+/**
+ * Whether the segment passes through the box (or lies in it): the segment P(t) = P₁ + t·(P₂ − P₁), 0 ≤ t ≤ 1, cut
+ * to each of the box's four half-planes in turn (Liang–Barsky); it crosses when some t is left.
+ */
+export function crosses(s: Segment, b: Box): boolean {
+  const dx = s.x2 - s.x1,
+    dy = s.y2 - s.y1;
+  // Each side as p·t ≤ q: left (−dx·t ≤ x₁ − left), right, top, bottom.
+  const sides: [number, number][] = [
+    [-dx, s.x1 - b.left],
+    [dx, b.right - s.x1],
+    [-dy, s.y1 - b.top],
+    [dy, b.bottom - s.y1],
+  ];
+  let t0 = 0,
+    t1 = 1;
+  for (const [p, q] of sides) {
+    if (p === 0) {
+      if (q < 0) return false; // parallel to this side, and outside it
+      continue;
+    }
+    const t = q / p;
+    if (p < 0) t0 = Math.max(t0, t);
+    else t1 = Math.min(t1, t);
+    if (t0 > t1) return false;
+  }
+  return true;
 }
 
 /** Candidate top-left corners for a label: its preferred place, then around the anchor, nearest first. */
@@ -84,7 +126,8 @@ function candidates(it: LabelItem): [number, number][] {
 
 /**
  * Place the labels (see the module's comment). `bounds` is the drawing's
- * box; an anchor more than `slack` px outside it hides its label. Returns
+ * box; an anchor more than `slack` px outside it hides its label; `lines`
+ * are the view's lines that labels keeping clear of lines avoid. Returns
  * one placement per item, in the items' order.
  */
 export function layoutLabels(
@@ -92,6 +135,7 @@ export function layoutLabels(
   obstacles: readonly Box[],
   bounds: Box,
   slack = 8,
+  lines: readonly Segment[] = [],
 ): Placement[] {
   const out: Placement[] = items.map(() => ({ visible: false, left: 0, top: 0 }));
   const placed: Box[] = [...obstacles];
@@ -126,18 +170,30 @@ export function layoutLabels(
       continue;
     }
     if (it.width > inner.right - inner.left || it.height > inner.bottom - inner.top) continue;
-    for (const [l, t] of it.stay ? candidates(it).slice(0, 1) : candidates(it)) {
-      // Pushed inside the bounds (a label near the edge stays readable), then tested.
+    // Pushed inside the bounds (a label near the edge stays readable).
+    const boxes = (it.stay ? candidates(it).slice(0, 1) : candidates(it)).map(([l, t]) => {
       const left = Math.min(Math.max(l, inner.left), inner.right - it.width);
       const top = Math.min(Math.max(t, inner.top), inner.bottom - it.height);
-      const box = { left, top, right: left + it.width, bottom: top + it.height };
-      if (placed.some((p) => overlaps(box, p, LABEL_GAP))) continue;
-      if (it.stay && stayed.some((p) => overlaps(box, p, TICK_GAP * it.height))) continue;
-      out[i] = { visible: true, left, top };
-      placed.push(box);
-      if (it.stay) stayed.push(box);
-      break;
-    }
+      return { left, top, right: left + it.width, bottom: top + it.height };
+    });
+    const free = (box: Box) =>
+      !placed.some((p) => overlaps(box, p, LABEL_GAP)) &&
+      !(it.stay && stayed.some((p) => overlaps(box, p, TICK_GAP * it.height)));
+    const clear = (box: Box) => {
+      const around = {
+        left: box.left - LABEL_GAP,
+        top: box.top - LABEL_GAP,
+        right: box.right + LABEL_GAP,
+        bottom: box.bottom + LABEL_GAP,
+      };
+      return !lines.some((s) => crosses(s, around));
+    };
+    const box =
+      (it.clearOfLines && lines.length > 0 ? boxes.find((b) => free(b) && clear(b)) : undefined) ?? boxes.find(free);
+    if (!box) continue;
+    out[i] = { visible: true, left: box.left, top: box.top };
+    placed.push(box);
+    if (it.stay) stayed.push(box);
   }
   return out;
 }

@@ -30,6 +30,8 @@ export class ClipView extends SpaceView {
   constructor(element: HTMLElement, onChange: () => void) {
     super('clip', element, new PerspectiveCamera(35, 1, 0.1, 1000), 'clip', onChange);
     this.content.add(this.triad, this.nearLabel, this.farLabel, this.made);
+    // The planes' names beside the volume, not across its edges (in the projector theme's wide lines, unreadable).
+    this.nearLabel.userData.clearOfLines = this.farLabel.userData.clearOfLines = true;
   }
   /** The division morph s: 0 shows clip coordinates, 1 shows NDC (see morphToNdc). */
   private morph = 0;
@@ -71,14 +73,18 @@ export class ClipView extends SpaceView {
     // The volume's corners all have w > 0, so every one has a morphed position.
     const c3 = c4.map((c) => morphToNdc(c, this.morph) ?? ([c[0], c[1], c[2]] as P3));
     this.material.uniforms.morph.value = this.morph;
-    this.lines.segments(boxSegments(c3, BOX_EDGES), palette.line);
+    const edges = boxSegments(c3, BOX_EDGES);
+    this.lines.segments(edges, palette.line);
+    this.labels.setLines(this.content, edges);
     const [wMin, wMax] = clipWRange(p.clipFromView, p.viewFromClip, p.depth.range);
     this.material.uniforms.wRange.value.set(wMin, wMax);
     const { radius } = sphereOf(c3);
     this.triad.set(this.lines, [0, 0, 0], UNIT, Math.max(0.6, radius * 0.12));
-    // Corner 1 is the near face's (+x, −y) corner, corner 7 the far face's (+x, +y).
+    // Corner 1 is the near face's (+x, −y) corner; the far face's name sits under the middle of its edge from corner 6,
+    // (−x, +y), to corner 7, (+x, +y), where no other edge of the volume meets it.
     setLabel(this.nearLabel, `near: w = ${fmt(c4[1]![3])}`, c3[1]!);
-    setLabel(this.farLabel, `far: w = ${fmt(c4[7]![3])}`, c3[7]!);
+    const [a, b] = [c3[6]!, c3[7]!];
+    setLabel(this.farLabel, `far: w = ${fmt(c4[7]![3])}`, [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2]);
     this.nearLabel.center.set(-0.1, -0.4);
     this.made.visible = ctx.clipped !== null && !ctx.divideFirst;
     if (ctx.clipped)
@@ -88,7 +94,7 @@ export class ClipView extends SpaceView {
           return at ? [at] : [];
         }),
       );
-    this.farLabel.center.set(1.1, 0.5); // inside the volume: the far corner is at the edge of the view
+    this.farLabel.center.set(0.5, -0.3); // under the edge, inside the volume: the far face is at the edge of the view
   }
   /**
    * The clip volume, the origin and the model, at their clip x, y, z (as
