@@ -45,7 +45,7 @@ export class LabelLayer {
   private height = 0;
   private entries: Entry[] = [];
   private readonly sizes = new WeakMap<HTMLElement, { key: string; w: number; h: number }>();
-  /** Lines that labels keeping clear of lines avoid: point pairs in `object`'s space, and where they project. */
+  /** Lines that labels keeping clear of lines avoid (setLines), and where they project in this frame (collect). */
   private lines: { object: Object3D; points: readonly (readonly [number, number, number])[] } | null = null;
   private segments: Segment[] = [];
 

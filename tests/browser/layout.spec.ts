@@ -12,7 +12,17 @@
  * A screenshot of each size and theme goes to tests/browser/screenshots/layout/ (kept in the repository: look at them).
  */
 import { test as base, expect, type Page } from '@playwright/test';
-import { appIn, settle, ready, viewBoxes, labelProblems, SPACES, expectModelNameWhole, pageMapOf } from './fixtures';
+import {
+  appIn,
+  settle,
+  ready,
+  viewBoxes,
+  labelProblems,
+  SPACES,
+  expectModelNameWhole,
+  pageMapOf,
+  surface,
+} from './fixtures';
 import { mkdirSync } from 'node:fs';
 
 const SIZES = [
@@ -404,6 +414,16 @@ test('the clip view’s near and far labels lie clear of the volume’s edges, i
       ];
       const toPage = await pageMapOf(page, 'clip');
       const view = page.locator('[data-space="clip"]');
+      // The volume as the view draws it: every corner within the view's drawing (the default scene fits it there).
+      const drawing = (await surface(page, 'clip').boundingBox())!;
+      for (const c of corners) {
+        const [x, y] = toPage(c);
+        expect(x, `${theme}: a corner of the volume in the drawing`).toBeGreaterThan(drawing.x);
+        expect(x).toBeLessThan(drawing.x + drawing.width);
+        expect(y).toBeGreaterThan(drawing.y);
+        expect(y).toBeLessThan(drawing.y + drawing.height);
+      }
+      expect(edges).toHaveLength(12);
       for (const name of ['near', 'far']) {
         const labelEl = view.locator('.view-labels .label', { hasText: new RegExp(`^${name}: w = `) });
         await expect(labelEl, `${theme}: the ${name} label is shown`).toBeVisible();
