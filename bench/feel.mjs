@@ -59,15 +59,17 @@ export function medianInterval(xs) {
  * their quartiles (how far one round may be from it) and the 95 % interval of the median (how well the median is
  * known). A target is met when the median is.
  */
+/** Each round's ours / bare. */
+const ratiosOf = (ours, bare) => ours.map((o, k) => o / bare[k]);
 export function roundRatio(ours, bare) {
-  const ratios = ours.map((o, k) => o / bare[k]);
+  const ratios = ratiosOf(ours, bare);
   const [q1, m, q3] = quartiles(ratios);
   const r = (x) => +x.toFixed(3);
   return { ratio: r(m), quartiles: [r(q1), r(q3)], interval: medianInterval(ratios).map(r), rounds: ratios.length };
 }
 /** Whether the 95 % interval of the median of ours / bare is wider than SPREAD. */
 const unsettled = (ours, bare) => {
-  const [lo, hi] = medianInterval(ours.map((o, k) => o / bare[k]));
+  const [lo, hi] = medianInterval(ratiosOf(ours, bare));
   return hi - lo > SPREAD;
 };
 const fpsRatioOf = ({ ratio, ...spread }) => ({ fpsRatio: ratio, ...spread });
@@ -385,14 +387,13 @@ async function openBoth(browser, base, viewport) {
 export async function feelAt(browser, base, viewport, log = () => {}) {
   const { urls, pages, canvas } = await openBoth(browser, base, viewport);
   // (Settled when the edit's, the slider key's and both drags' ratios are; the key's time on screen is information.)
-  const byRound = (rs, f) => rs.map((r) => f(r));
   const targeted = [
     (r) => median(r.edit.times),
     (r) => median(r.slider.times),
     (r) => r.sliderDragged.fps,
     (r) => r.handleDragged.fps,
   ];
-  const settled = (rs) => targeted.every((f) => !unsettled(byRound(rs.ours, f), byRound(rs.bare, f)));
+  const settled = (rs) => targeted.every((f) => !unsettled(rs.ours.map(f), rs.bare.map(f)));
   const rounds = await inTurns((side) => roundOf(pages[side], side, EDITS_PER_ROUND), settled, log);
   await pages.ours.close();
   await pages.bare.close();

@@ -170,12 +170,17 @@ export function layoutLabels(
       continue;
     }
     if (it.width > inner.right - inner.left || it.height > inner.bottom - inner.top) continue;
-    // Pushed inside the bounds (a label near the edge stays readable).
-    const boxes = (it.stay ? candidates(it).slice(0, 1) : candidates(it)).map(([l, t]) => {
-      const left = Math.min(Math.max(l, inner.left), inner.right - it.width);
-      const top = Math.min(Math.max(t, inner.top), inner.bottom - it.height);
-      return { left, top, right: left + it.width, bottom: top + it.height };
-    });
+    const places = it.stay ? candidates(it).slice(0, 1) : candidates(it);
+    /** The first place, pushed inside the bounds (a label near the edge stays readable), that `ok` takes. */
+    const first = (ok: (box: Box) => boolean): Box | undefined => {
+      for (const [l, t] of places) {
+        const left = Math.min(Math.max(l, inner.left), inner.right - it.width);
+        const top = Math.min(Math.max(t, inner.top), inner.bottom - it.height);
+        const box = { left, top, right: left + it.width, bottom: top + it.height };
+        if (ok(box)) return box;
+      }
+      return undefined;
+    };
     const free = (box: Box) =>
       !placed.some((p) => overlaps(box, p, LABEL_GAP)) &&
       !(it.stay && stayed.some((p) => overlaps(box, p, TICK_GAP * it.height)));
@@ -188,8 +193,7 @@ export function layoutLabels(
       };
       return !lines.some((s) => crosses(s, around));
     };
-    const box =
-      (it.clearOfLines && lines.length > 0 ? boxes.find((b) => free(b) && clear(b)) : undefined) ?? boxes.find(free);
+    const box = (it.clearOfLines && lines.length > 0 ? first((b) => free(b) && clear(b)) : undefined) ?? first(free);
     if (!box) continue;
     out[i] = { visible: true, left: box.left, top: box.top };
     placed.push(box);
