@@ -1,8 +1,10 @@
 /**
  * Effects that run later. A slider sends an input event per frame; the
  * views draw in the animation frame that follows, and the teaching panels
- * update in that same frame right after the draw, so that an edit makes one
- * compositor frame, not two; many changes before a run cost one run.
+ * in sight update in that same frame right after the draw, so that an edit
+ * makes one compositor frame, not two; many changes before a run cost one
+ * run. The panels out of sight update in tasks right after that frame, so
+ * that what the edit shows reaches the screen without waiting for them.
  */
 import { effect, signal } from '@preact/signals-core';
 
@@ -34,35 +36,76 @@ export function deferredEffect(fn: () => void, schedule: (run: () => void) => vo
  */
 export const SLICE_MS = 4;
 export const LIGHT_SLICE_MS = 24;
-const queue: (() => void)[] = [];
+const always = () => true;
+/** A queued run, and whether its card is in sight then. */
+interface Queued {
+  run: () => void;
+  inSight: () => boolean;
+}
+const queue: Queued[] = [];
 let scheduled = false;
-/** Run the queued runs in order; when they take longer than the slice, the rest goes on in the next frame. */
+/** The runs of cards out of sight, for the tasks after the frame. */
+const unseen: Queued[] = [];
+let unseenScheduled = false;
+const sliceMs = () => (heavy || inGesture() ? SLICE_MS : LIGHT_SLICE_MS);
+/** Run one, reporting what it throws as before; the runs after it still run. */
+function runOne(q: Queued): void {
+  try {
+    q.run();
+  } catch (e) {
+    queueMicrotask(() => {
+      throw e;
+    });
+  }
+}
+/**
+ * Run the queued runs of cards in sight in order; when they take longer than
+ * the slice, the rest goes on in the next frame. Those of cards out of sight
+ * go to the tasks after the frame (runUnseen).
+ */
 function runQueued(): void {
   const start = performance.now();
   lastRun = start;
-  const slice = heavy || inGesture() ? SLICE_MS : LIGHT_SLICE_MS;
+  const slice = sliceMs();
   while (queue.length > 0) {
-    const run = queue.shift()!;
-    try {
-      run();
-    } catch (e) {
-      queueMicrotask(() => {
-        throw e; // reported as before, and the runs after it still run
-      });
+    const q = queue.shift()!;
+    if (!q.inSight()) {
+      unseen.push(q);
+      continue;
     }
+    runOne(q);
     if (performance.now() - start > slice) {
       inFrame(runQueued);
+      scheduleUnseen();
       return;
     }
   }
   scheduled = false;
+  scheduleUnseen();
+}
+function scheduleUnseen(): void {
+  if (unseen.length === 0 || unseenScheduled) return;
+  unseenScheduled = true;
+  setTimeout(runUnseen, 0);
+}
+/** The runs of cards out of sight, in tasks after the frame, a slice each. */
+function runUnseen(): void {
+  unseenScheduled = false;
+  const start = performance.now();
+  const slice = sliceMs();
+  while (unseen.length > 0) {
+    runOne(unseen.shift()!);
+    if (performance.now() - start > slice) break;
+  }
+  scheduleUnseen();
 }
 /**
  * Queue a run for the next animation frame, after the views' draw when one
- * is due (see inFrame); during a gesture at most every GESTURE_PANEL_MS.
+ * is due (see inFrame), or for a task after it when `inSight` then says its
+ * card is out of sight; during a gesture at most every GESTURE_PANEL_MS.
  */
-export function inNextFrame(run: () => void): void {
-  queue.push(run);
+export function inNextFrame(run: () => void, inSight: () => boolean = always): void {
+  queue.push({ run, inSight });
   if (scheduled) return;
   scheduled = true;
   const wait = inGesture() ? lastRun + GESTURE_PANEL_MS - performance.now() : 0;
@@ -159,8 +202,29 @@ export function setHeavyScene(isHeavy: boolean): void {
 }
 export const isHeavyScene = (): boolean => heavy;
 
-/** A panel's effect: deferred to the next frame, after the views' draw in it. */
-export const panelEffect = (fn: () => void): (() => void) => deferredEffect(fn, inNextFrame);
+/** Whether the card being built is in sight (buildWithSight); outside any card, always. */
+let cardInSight: () => boolean = always;
+
+/**
+ * Build a card whose panel effects ask `inSight` (the UI's watch of the
+ * viewport) at each run: while it is out of sight, they run in tasks after
+ * the views' frame instead of in it.
+ */
+export function buildWithSight<T>(inSight: () => boolean, build: () => T): T {
+  const outer = cardInSight;
+  cardInSight = inSight;
+  try {
+    return build();
+  } finally {
+    cardInSight = outer;
+  }
+}
+
+/** A panel's effect: deferred to the next frame, after the views' draw in it (or after that frame, out of sight). */
+export function panelEffect(fn: () => void): () => void {
+  const inSight = cardInSight;
+  return deferredEffect(fn, (run) => inNextFrame(run, inSight));
+}
 
 /**
  * A gesture's steps (a slider's input, a handle's pointermove) arrive in the

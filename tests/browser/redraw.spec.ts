@@ -200,6 +200,91 @@ async function drawnLayers(page: Page, change: () => Promise<unknown>): Promise<
   return drawn;
 }
 
+/**
+ * One edit, read at the end of the animation frame that draws it (a callback
+ * asked for after the edit runs after the views' own) and then until the
+ * worked arithmetic and the probe table both follow: the probe table's clip
+ * x (its full value, from its title) and the worked arithmetic's clip x of
+ * the projection step.
+ */
+function editAndRead(page: Page, fovyDeg: number) {
+  return page.evaluate(
+    (fovy) =>
+      new Promise<{
+        before: string;
+        inFrame: string;
+        after: string;
+        probeBefore: number;
+        probeInFrame: number;
+        probeAfter: number;
+        frameMs: number;
+      }>((resolve) => {
+        const probe = () =>
+          Number(
+            document.querySelector('tr[data-space="clip"] td[data-col="1"]')!.getAttribute('title')!.split('= ')[1],
+          );
+        const worked = () =>
+          document.querySelector('.worked li[data-step="projection"] [data-out="x_clip"] b')!.textContent!;
+        const before = worked(),
+          probeBefore = probe();
+        const edited = performance.now();
+        window.pipeline.setState({ projection: { perspective: { fovyDeg: fovy } } });
+        requestAnimationFrame(() => {
+          const inFrame = worked(),
+            probeInFrame = probe(),
+            frameMs = performance.now() - edited;
+          const t0 = performance.now();
+          const check = () =>
+            (worked() !== before && probe() !== probeBefore) || performance.now() - t0 > 2000
+              ? resolve({ before, inFrame, after: worked(), probeBefore, probeInFrame, probeAfter: probe(), frameMs })
+              : setTimeout(check, 0);
+          setTimeout(check, 0);
+        });
+      }),
+    fovyDeg,
+  );
+}
+
+/**
+ * editAndRead until the frame came within 80 ms of the edit: a frame later
+ * than 100 ms (a loaded machine) lets every card's run go before it (the
+ * panels do not wait longer for a frame; src/state/deferred.ts).
+ */
+async function editOnTime(page: Page, fovys: number[]) {
+  for (const fovy of fovys) {
+    const r = await editAndRead(page, fovy);
+    if (r.frameMs < 80 || fovy === fovys[fovys.length - 1]) return r;
+    await settle(page);
+  }
+  throw new Error('no edit');
+}
+
+test('an edit updates the cards in sight in the frame that draws it, and those out of sight right after it, with the same numbers', async ({
+  page,
+}) => {
+  await page.goto('/');
+  await ready(page);
+  await settle(page);
+  const worked = page.locator('.worked');
+  // The panel scrolled to its top at 1280 × 800: the probe table in sight, the worked arithmetic far below it.
+  expect(await worked.evaluate((el) => el.getBoundingClientRect().top)).toBeGreaterThan(800 + 400);
+  const away = await editOnTime(page, [52, 50, 48, 46, 44]);
+  expect(away.probeInFrame, 'the probe table (in sight) changed in the frame').not.toBe(away.probeBefore);
+  expect(away.inFrame, 'the worked arithmetic (out of sight) waits for the frame to end').toBe(away.before);
+  expect(away.after, 'and then follows').not.toBe(away.before);
+  expect(Number(away.after)).toBeCloseTo(away.probeInFrame, 3);
+
+  // Scrolled into sight, the worked arithmetic follows in the frame itself; the probe table, now out of sight, after it.
+  await worked.evaluate((el) => el.scrollIntoView({ block: 'start' }));
+  await settle(page);
+  expect(await page.locator('table.probe').evaluate((el) => el.getBoundingClientRect().bottom)).toBeLessThan(-200);
+  const seen = await editOnTime(page, [40, 42, 38, 36, 34]);
+  expect(seen.inFrame, 'in sight, the worked arithmetic changed in the frame').not.toBe(seen.before);
+  expect(seen.probeInFrame, 'the probe table, out of sight, waits').toBe(seen.probeBefore);
+  expect(seen.probeAfter).not.toBe(seen.probeBefore);
+  expect(Number(seen.inFrame)).toBeCloseTo(seen.probeAfter, 3);
+});
+
 test('what is painted again in a drag is a small layer of its own: each label over the canvas, the slider row in use', async ({
   page,
 }) => {

@@ -2,6 +2,7 @@ import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { signal } from '@preact/signals-core';
 import {
   afterFrame,
+  buildWithSight,
   frameDrawn,
   gestureEnded,
   gestureStep,
@@ -245,5 +246,57 @@ describe('afterFrame: work that is not drawn (a history entry) goes in a task ri
     expect(seen).toEqual(['panel']); // the panels in the frame; the push not yet
     vi.advanceTimersToNextTimer();
     expect(seen).toEqual(['panel', 'push']);
+  });
+});
+
+describe('cards out of sight: their runs go in tasks after the views’ frame, not in it', () => {
+  it('a run whose card is out of sight waits for a task after the frame; one in sight runs in it', async () => {
+    viewsFrameDue(() => true);
+    let away = false;
+    const seen: string[] = [];
+    inNextFrame(
+      () => seen.push('away'),
+      () => !away,
+    );
+    inNextFrame(() => seen.push('here'));
+    away = true; // asked when the run is due, not when it was queued
+    frameDrawn();
+    await Promise.resolve();
+    expect(seen).toEqual(['here']);
+    vi.advanceTimersToNextTimer();
+    expect(seen).toEqual(['here', 'away']);
+  });
+
+  it('out of sight, the runs go in slices, a task each', () => {
+    const seen: string[] = [];
+    const slow = (name: string) => () => {
+      seen.push(name);
+      now += LIGHT_SLICE_MS / 2 + 0.5;
+    };
+    for (const n of ['a', 'b', 'c']) inNextFrame(slow(n), () => false);
+    vi.advanceTimersByTime(FRAME); // the frame: none of them
+    expect(seen).toEqual([]);
+    vi.advanceTimersToNextTimer();
+    expect(seen).toEqual(['a', 'b']);
+    vi.advanceTimersToNextTimer();
+    expect(seen).toEqual(['a', 'b', 'c']);
+  });
+
+  it('a panel effect made in buildWithSight asks its card; one made outside any card counts as in sight', async () => {
+    viewsFrameDue(() => true);
+    const s = signal(0);
+    const seen: string[] = [];
+    buildWithSight(
+      () => false,
+      () => panelEffect(() => seen.push(`away ${s.value}`)),
+    );
+    panelEffect(() => seen.push(`here ${s.value}`));
+    expect(seen).toEqual(['away 0', 'here 0']); // the first run is at once, as for any effect
+    s.value = 1;
+    frameDrawn();
+    await Promise.resolve();
+    expect(seen).toEqual(['away 0', 'here 0', 'here 1']);
+    vi.runAllTimers();
+    expect(seen).toEqual(['away 0', 'here 0', 'here 1', 'away 1']);
   });
 });

@@ -20,11 +20,14 @@ import { createTour } from './tour';
 import { createWorkedArithmetic } from './worked';
 import { createShaderCard } from '../shader/shaderCard';
 import type { Panel } from './panel';
+import { cardWithSight } from './sight';
 
 export { linkCardsToViews } from './linkCards';
 import { practiceApiOf } from '../practice/practiceApi';
 
-/** `panel` is the panel they go in (panel.ts): the tour opens it on the step's stage card. */
+/**
+ * Each card updates in the views' frame while in sight and after it
+ * otherwise (sight.ts). `panel` is the panel they go in (panel.ts): the tour opens it on the step's stage card. */
 export function createPanels(
   store: Store,
   display: Signal<Display>,
@@ -50,22 +53,24 @@ export function createPanels(
     window.pipeline.classroom = classroom.api;
   }
   const p = {
-    probe: createProbeTable(store),
-    worked: createWorkedArithmetic(store),
-    depth: createDepthPlot(store),
-    strip: [createStrip(store, display)],
-    composites: createComposites(
-      store,
-      computed(() => display.value.order),
+    probe: cardWithSight(() => createProbeTable(store)),
+    worked: cardWithSight(() => createWorkedArithmetic(store)),
+    depth: cardWithSight(() => createDepthPlot(store)),
+    strip: [cardWithSight(() => createStrip(store, display))],
+    composites: cardWithSight(() =>
+      createComposites(
+        store,
+        computed(() => display.value.order),
+      ),
     ),
-    mistakes: createMistakes(store),
+    mistakes: cardWithSight(() => createMistakes(store)),
     practice,
     practiceLauncher: createPracticeLauncher(
       () => store.model.peek().id,
       (value) => practice.madeInPanel(value),
     ),
     classCard: classroom.element,
-    shader: createShaderCard(store),
+    shader: cardWithSight(() => createShaderCard(store)),
     tour,
   };
   /** The cards in the panel's order, top to bottom. */

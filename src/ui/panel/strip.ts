@@ -17,6 +17,7 @@ import {
   viewportFormulas,
 } from '../../core/math/symbolic';
 import { renderTex } from './tex';
+import { cardWithSight } from './sight';
 import { SPACE_INFO, STAGES, STAGE_INFO, type Stage } from '../../core/pipeline/spaces';
 import type { Store } from '../../state/store';
 import { h, setText } from '../dom';
@@ -127,7 +128,12 @@ export function createStrip(store: Store, display: Signal<Display>): HTMLElement
   const spaceChip = (title: string) => h('li', { class: 'strip-space', 'aria-hidden': 'true' }, title);
 
   strip.append(spaceChip('object'));
+  // Each stage's card updates in the views' frame only while it is in sight (sight.ts).
   STAGES.forEach((stage, k) => {
+    const card = cardWithSight(() => stageCard(stage, k));
+    strip.append(card, spaceChip(STAGE_INFO[stage].to === 'ndc' ? 'NDC' : STAGE_INFO[stage].to));
+  });
+  function stageCard(stage: Stage, k: number): HTMLElement {
     const info = STAGE_INFO[stage];
     const hand = h('span', { class: 'hand' });
     hands.set(stage, hand);
@@ -153,24 +159,21 @@ export function createStrip(store: Store, display: Signal<Display>): HTMLElement
       if (stage === 'modeling' || stage === 'viewing' || stage === 'projection') body.push(createShaderNote(store));
       body.push(editor.matrix, det, editor.details);
     }
-    strip.append(
+    return h(
+      'li',
+      { class: 'stage', 'data-stage': stage },
       h(
-        'li',
-        { class: 'stage', 'data-stage': stage },
-        h(
-          'h3',
-          {},
-          `${k + 1} · ${info.title}`,
-          ' ',
-          h('span', { class: 'symbol' }, stage === 'division' ? '÷ w' : info.symbol),
-        ),
-        h('p', { class: 'where' }, `Runs in: ${info.where}`),
-        h('p', { class: 'output' }, `Output: ${SPACE_INFO[info.to].title.replace(/ \(.*\)/, '')}, `, hand),
-        ...body,
+        'h3',
+        {},
+        `${k + 1} · ${info.title}`,
+        ' ',
+        h('span', { class: 'symbol' }, stage === 'division' ? '÷ w' : info.symbol),
       ),
-      spaceChip(info.to === 'ndc' ? 'NDC' : info.to),
+      h('p', { class: 'where' }, `Runs in: ${info.where}`),
+      h('p', { class: 'output' }, `Output: ${SPACE_INFO[info.to].title.replace(/ \(.*\)/, '')}, `, hand),
+      ...body,
     );
-  });
+  }
 
   // The symbolic forms change only with the projection's kind and the conventions.
   const texKey = computed(() => {
