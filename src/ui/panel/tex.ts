@@ -31,8 +31,13 @@ function fontsLoad(): Promise<boolean> {
     .catch(() => false);
 }
 
-/** Show `tex` in `el`, typeset when KaTeX is loaded; `plain` meanwhile and as the fallback (class `plain` once that is final). */
+/**
+ * Show `tex` in `el`, typeset when KaTeX is loaded; `plain` meanwhile and as
+ * the fallback (class `plain` once that is final). The formula it already
+ * shows, or is about to, is not typeset again.
+ */
 export function renderTex(el: HTMLElement, tex: string, plain: string): void {
+  if (el.dataset.tex === tex && el.getAttribute('aria-label') === plain) return;
   el.dataset.tex = tex;
   el.textContent = plain;
   el.setAttribute('aria-label', plain);
