@@ -72,7 +72,14 @@ export class ModelGizmo {
       const c = this.controls;
       if (!c) return;
       const v = (this.hovering || element.contains(document.activeElement) || c.dragging) && this.target !== null;
-      c.getHelper().visible = v;
+      // Hidden, the gizmo leaves the scene: three.js updates the matrices of hidden objects too, and the gizmo's
+      // updateMatrixWorld turns each of its handles to the camera (its own code) in every frame of the view.
+      const helper = c.getHelper();
+      helper.visible = v;
+      if (v && helper.parent !== parent) {
+        parent.add(helper);
+        helper.updateMatrixWorld(true); // (a touch's pointerdown picks a handle before the next frame)
+      } else if (!v && helper.parent === parent) parent.remove(helper);
       c.enabled = v;
       onChange();
     };
@@ -106,7 +113,6 @@ export class ModelGizmo {
       c.setSize(1.5);
       c.setMode(this.mode);
       c.attach(this.proxy);
-      parent.add(c.getHelper());
       c.addEventListener('change', onChange);
       // The gizmo moves the proxy in the pointer's event; the document follows in a task after the frame's.
       const follow = latestInTask(() => {
