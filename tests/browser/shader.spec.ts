@@ -323,9 +323,15 @@ test('the shader travels in the link, with undo and redo, and a reload keeps it'
   expect(await app.evaluate(() => window.pipeline.getState().shader)).toBeNull();
   await app.locator('button', { hasText: 'Redo' }).click();
   expect(await app.evaluate(() => window.pipeline.getState().shader)).toContain('sin(4.0');
-  // The scene is kept for the next visit (twice a second at most): with the shader in it.
+  // The scene is kept for the next visit (twice a second at most): with the shader in it. (Polled until the kept
+  // scene is the link's and has the shader: the undo's scene, kept before the redo's, is the link's too for a while.)
   await expect
-    .poll(() => app.evaluate(() => localStorage.getItem('pipeline-visualizer:scene') === location.search))
+    .poll(() =>
+      app.evaluate(() => {
+        const kept = localStorage.getItem('pipeline-visualizer:scene');
+        return kept === location.search && (new URLSearchParams(kept).get('shader') ?? '').includes('sin(4.0');
+      }),
+    )
     .toBe(true);
   expect(new URL(app.url()).searchParams.get('shader')).toContain('sin(4.0');
   await app.goto('/');
