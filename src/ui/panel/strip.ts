@@ -114,7 +114,6 @@ function orderToggle(display: Signal<Display>): HTMLElement {
 export function createStrip(store: Store, display: Signal<Display>): HTMLElement {
   const order = computed(() => display.value.order);
   let viewportExplain: HTMLElement = h('p');
-  const hands = new Map<Stage, HTMLElement>();
   const dets = new Map<Stage, HTMLElement>();
   const symbolics = new Map<Stage, HTMLElement>();
   const stepsProductEl = h('div', {
@@ -136,7 +135,6 @@ export function createStrip(store: Store, display: Signal<Display>): HTMLElement
   function stageCard(stage: Stage, k: number): HTMLElement {
     const info = STAGE_INFO[stage];
     const hand = h('span', { class: 'hand' });
-    hands.set(stage, hand);
     const symbolic = h('div', { class: 'symbolic', role: 'math' });
     symbolics.set(stage, symbolic);
     const explain = h('p', { class: 'explain' }, EXPLAIN[stage]);
@@ -159,6 +157,24 @@ export function createStrip(store: Store, display: Signal<Display>): HTMLElement
       if (stage === 'modeling' || stage === 'viewing' || stage === 'projection') body.push(createShaderNote(store));
       body.push(editor.matrix, det, editor.details);
     }
+    // (Made here, the card's effects follow its sight. Computed in the run, not in a `computed`: a computed that
+    // an effect reads is worked out in the edit itself, to tell whether the effect must run.)
+    if (stage === 'modeling')
+      // M as the product of its steps, in symbols and in numbers (the modeling card's editor has the matrix itself).
+      panelEffect(() => {
+        const { tex, plain } = stepsProduct(store.doc.value.modeling.steps);
+        renderTex(stepsProductEl, tex, plain);
+      });
+    panelEffect(() => {
+      const p = store.pipeline.value;
+      setText(hand, `${p.handedness[info.to]}-handed`);
+      const det = dets.get(stage);
+      if (!det) return;
+      const d = p.det[stage];
+      const what = d < 0 ? 'flips handedness' : d === 0 ? 'singular: flattens' : 'keeps handedness';
+      setText(det, `det = ${formatNumber(d, 3)} · ${what}`);
+      det.classList.toggle('flips', d < 0);
+    });
     return h(
       'li',
       { class: 'stage', 'data-stage': stage },
@@ -187,22 +203,5 @@ export function createStrip(store: Store, display: Signal<Display>): HTMLElement
     setText(viewportExplain, viewportText(depth));
   });
 
-  // M as the product of its steps, in symbols and in numbers (the modeling card's editor has the matrix itself).
-  const product = computed(() => stepsProduct(store.doc.value.modeling.steps));
-  panelEffect(() => {
-    const { tex, plain } = product.value;
-    renderTex(stepsProductEl, tex, plain);
-  });
-
-  panelEffect(() => {
-    const p = store.pipeline.value;
-    for (const [stage, el] of hands) setText(el, `${p.handedness[STAGE_INFO[stage].to]}-handed`);
-    for (const [stage, el] of dets) {
-      const d = p.det[stage];
-      const what = d < 0 ? 'flips handedness' : d === 0 ? 'singular: flattens' : 'keeps handedness';
-      setText(el, `det = ${formatNumber(d, 3)} · ${what}`);
-      el.classList.toggle('flips', d < 0);
-    }
-  });
   return h('div', { class: 'strip-wrap' }, orderToggle(display), strip);
 }

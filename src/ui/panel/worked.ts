@@ -2,7 +2,6 @@
  * The worked arithmetic of the probed vertex: each stage's product written
  * out row by row with the actual numbers, the division by w, the viewport.
  */
-import { computed } from '@preact/signals-core';
 import { panelEffect } from '../../state/deferred';
 import { vertexOf } from '../../core/models/models';
 import { workedSteps, type WorkedStep } from '../../core/pipeline/worked';
@@ -124,17 +123,6 @@ export function renderStep(s: WorkedStep, n: number): HTMLElement {
 
 export function createWorkedArithmetic(store: Store): HTMLElement {
   const list = h('ol', { class: 'worked-steps' });
-  const steps = computed(() => {
-    const i = store.doc.value.probe,
-      given = store.shaderClip.value;
-    return workedSteps(
-      store.pipeline.value,
-      vertexOf(store.model.value, i),
-      given ? given.subarray(4 * i, 4 * i + 4) : null,
-      store.doc.value.modeling.steps,
-      store.doc.value,
-    );
-  });
   const details = h(
     'details',
     { class: 'worked', open: true },
@@ -142,8 +130,18 @@ export function createWorkedArithmetic(store: Store): HTMLElement {
     h('p', { class: 'note' }, 'Each coordinate is a row of the matrix times the point: a sum of four products.'),
     list,
   );
+  // (Worked out in the run, not in a `computed`: an effect's computed is worked out in the edit itself, to tell
+  // whether the effect must run, even while the card is out of sight.)
   panelEffect(() => {
-    const s = steps.value;
+    const i = store.doc.value.probe,
+      given = store.shaderClip.value;
+    const s = workedSteps(
+      store.pipeline.value,
+      vertexOf(store.model.value, i),
+      given ? given.subarray(4 * i, 4 * i + 4) : null,
+      store.doc.value.modeling.steps,
+      store.doc.value,
+    );
     patchChildren(
       list,
       s.map((step, i) => renderStep(step, i + 1)),
