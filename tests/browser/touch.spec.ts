@@ -5,6 +5,7 @@
  */
 import { test, expect, type Page } from '@playwright/test';
 import { appIn, settle, view, shot, findColor, HANDLE_COLORS } from './fixtures';
+import { trsOf } from './reference';
 
 type Pt = { x: number; y: number };
 /** Touch events through one DevTools session (the touch state lives in the session). */
@@ -120,6 +121,50 @@ test('a tablet: a finger on a step’s grip drags the step to another place in M
   // T(2, 0, 0) · Rz(90°): the cube's (1, 1, 1) turns to (−1, 1, 1), then moves to (1, 1, 1) (hand calculation).
   const world = (await page.evaluate(() => window.pipeline.probe())).world;
   expect(world.slice(0, 3).map((v) => +v.toFixed(9) + 0)).toEqual([1, 1, 1]);
+  expect(errors).toEqual([]);
+  await close();
+});
+
+test('a touch screen at 1920 × 1080: a tap shows the model’s gizmo, and a finger on its x arrow moves the model along x', async ({
+  browser,
+}) => {
+  // (A large world view: the gizmo's x arrow stands clear of its plane handles, to be found by its colour.)
+  const { page, errors, close } = await appIn(browser, {
+    viewport: { width: 1920, height: 1080 },
+    hasTouch: true,
+    isMobile: false,
+  });
+  await settle(page);
+  const touch = await touchscreen(page);
+  const world = view(page, 'world');
+  const sb = (await world.locator('.view-surface').boundingBox())!;
+  // The gizmo is hidden (out of the scene) until the view has focus: a tap off the model gives it.
+  const hidden = await findColor(page, await shot(world, 'touch-gizmo-hidden'), '#ff0000');
+  expect(hidden.count, 'no gizmo before the tap').toBeLessThan(5);
+  await page.touchscreen.tap(sb.x + 12, sb.y + sb.height - 12);
+  await expect(world).toBeFocused();
+  await settle(page);
+  const vb = (await world.boundingBox())!;
+  const arrow = await findColor(page, await shot(world, 'touch-gizmo-shown'), '#ff0000');
+  expect(arrow.count, 'the gizmo’s x arrow shows').toBeGreaterThan(20);
+  const t0 = trsOf((await page.evaluate(() => window.pipeline.getState())).modeling).translation;
+  // The arrow's head, below the red pixels' middle (the shaft starts at the model, where the camera's target handle is).
+  const head = await findColor(
+    page,
+    await page.screenshot({ clip: { x: vb.x + arrow.x - 40, y: vb.y + arrow.y + 12, width: 80, height: 60 } }),
+    '#ff0000',
+  );
+  expect(head.count, 'the arrow’s head').toBeGreaterThan(10);
+  const [x0, y0] = [vb.x + arrow.x - 40 + head.x, vb.y + arrow.y + 12 + head.y];
+  await touch('touchStart', [{ x: x0, y: y0 }]);
+  for (let k = 1; k <= 6; k++) await touch('touchMove', [{ x: x0 + 8 * k, y: y0 + 3 * k }]);
+  await expect(world.locator('.label.handle-readout'), 'the finger holds the gizmo’s arrow').toHaveText(/^t = \(/);
+  await touch('touchEnd', []);
+  await settle(page);
+  const t1 = trsOf((await page.evaluate(() => window.pipeline.getState())).modeling).translation;
+  expect(t1[0], 'the finger moved the model along x').not.toBeCloseTo(t0[0], 3);
+  expect(t1[1]).toBeCloseTo(t0[1], 9);
+  expect(t1[2]).toBeCloseTo(t0[2], 9);
   expect(errors).toEqual([]);
   await close();
 });
