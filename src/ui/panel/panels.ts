@@ -27,7 +27,9 @@ import { practiceApiOf } from '../practice/practiceApi';
 
 /**
  * Each card updates in the views' frame while in sight and after it
- * otherwise (sight.ts). `panel` is the panel they go in (panel.ts): the tour opens it on the step's stage card. */
+ * otherwise (sight.ts). `panel` is the panel they go in (panel.ts): the
+ * tour opens it on the step's stage card.
+ */
 export function createPanels(
   store: Store,
   display: Signal<Display>,

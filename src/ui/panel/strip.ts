@@ -114,7 +114,6 @@ function orderToggle(display: Signal<Display>): HTMLElement {
 export function createStrip(store: Store, display: Signal<Display>): HTMLElement {
   const order = computed(() => display.value.order);
   let viewportExplain: HTMLElement = h('p');
-  const dets = new Map<Stage, HTMLElement>();
   const symbolics = new Map<Stage, HTMLElement>();
   const stepsProductEl = h('div', {
     class: 'symbolic steps-product',
@@ -141,6 +140,8 @@ export function createStrip(store: Store, display: Signal<Display>): HTMLElement
     if (stage === 'viewport') viewportExplain = explain;
     const body: Node[] = [symbolic, explain];
     if (stage === 'modeling') body.splice(1, 0, stepsProductEl);
+    // The determinant of the stage's matrix (the division has none).
+    let det: HTMLElement | null = null;
     if (stage === 'division') {
       body.push(
         h(
@@ -151,8 +152,7 @@ export function createStrip(store: Store, display: Signal<Display>): HTMLElement
       );
     } else {
       const editor = createStageEditor(stage, store, order);
-      const det = h('p', { class: 'det' });
-      dets.set(stage, det);
+      det = h('p', { class: 'det' });
       // The stages the vertex shader runs: the student's own shader may draw something else.
       if (stage === 'modeling' || stage === 'viewing' || stage === 'projection') body.push(createShaderNote(store));
       body.push(editor.matrix, det, editor.details);
@@ -168,8 +168,7 @@ export function createStrip(store: Store, display: Signal<Display>): HTMLElement
     panelEffect(() => {
       const p = store.pipeline.value;
       setText(hand, `${p.handedness[info.to]}-handed`);
-      const det = dets.get(stage);
-      if (!det) return;
+      if (!det || stage === 'division') return;
       const d = p.det[stage];
       const what = d < 0 ? 'flips handedness' : d === 0 ? 'singular: flattens' : 'keeps handedness';
       setText(det, `det = ${formatNumber(d, 3)} · ${what}`);
