@@ -10,6 +10,7 @@
  *   PAGES='now|dist,then|old-dist'   name|folder[|fragment], one per page
  *   JS_<name>='…'                    run in that page once it is ready (a change to try without a build)
  *   KIND=handle|slider|edit|key  PAIRS=4  W=1280 H=720  BARE=1 (the bare three.js page too)
+ *   LOW=1                            the low-end profile (bench/feel.mjs's throttle) once each page is open
  *
  * A drag prints its frames a second (and what ran in a long task); an edit
  * (setState) or a key on the θ_fovy slider, the median of its EDITS times to
@@ -22,6 +23,7 @@ import {
   editLatency,
   sliderLatency,
   fromTheStart,
+  throttle,
   bareUrlFor,
   EDITS,
   median,
@@ -64,6 +66,7 @@ for (const [name, , fragment = ''] of pages) {
 }
 if (process.env.BARE)
   tabs.bare = await open(browser, (await bareUrlFor(base, tabs[pages[0][0]])).url, viewport, 'bare');
+if (process.env.LOW) for (const page of Object.values(tabs)) await throttle(page);
 const got = Object.fromEntries(Object.keys(tabs).map((n) => [n, []]));
 for (let k = 0; k < +(process.env.PAIRS ?? 4); k++) {
   const order = Object.keys(tabs);

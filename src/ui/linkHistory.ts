@@ -52,7 +52,7 @@ export function linkUrl(
   );
   const query = () => pageQuery(store.doc.peek(), display.peek(), passOn);
   let restoring = false;
-  // A new step pushes an entry at once; replacing it while a gesture goes on waits (see later.ts).
+  // A gesture's replacing of its entry waits (see later.ts).
   const urlOf = (doc: Store['doc']['value']) =>
     `${location.pathname}${pageQuery(doc, display.peek(), passOn)}${location.hash}`;
   const here = () => `${location.pathname}${location.search}${location.hash}`;
@@ -61,39 +61,45 @@ export function linkUrl(
     const url = urlOf(replaceWith);
     if (url !== here()) history.replaceState(null, '', url);
   }, URL_WRITE_MS);
-  // A step's entry is pushed in a task right after the views' frame (history.pushState costs milliseconds: the
-  // picture first), and before anything else is written, so every step still gets its own entry.
-  let pushOf: Store['doc']['value'] | null = null;
-  const pushNow = () => {
-    const doc = pushOf;
-    pushOf = null;
-    if (!doc) return;
-    const url = urlOf(doc);
-    if (url !== here()) history.pushState(null, '', url);
+  // A step's entry is written in a task right after the views' frame (history.pushState costs milliseconds, and
+  // telling whether a step joins the one before encodes the whole query: the picture first), and before anything
+  // else is written, so every step still gets its own entry. The steps waiting for that task, in order:
+  let steps: { doc: Store['doc']['value']; at: number }[] = [];
+  // The step before: when it came, the parameters it changed, and the document after it (its query encoded when a
+  // step is written; a gesture's previews only set the document).
+  let lastStep = { at: -Infinity, params: '', doc: store.doc.peek(), query: null as string | null };
+  /** Write the steps that wait: each joins the entry of the step before it, or pushes one of its own. */
+  const writeSteps = () => {
+    const waiting = steps;
+    steps = [];
+    for (const { doc, at } of waiting) {
+      const query = encodeQuery(doc);
+      const before = lastStep.query ?? encodeQuery(lastStep.doc);
+      const params = changedParams(before, query).join(',');
+      const joins = at - lastStep.at < STEP_JOIN_MS && params === lastStep.params;
+      lastStep = { at, params, doc, query };
+      if (joins) {
+        replaceWith = doc;
+        replacing.schedule();
+        continue;
+      }
+      replacing.flush();
+      const url = urlOf(doc);
+      if (url !== here()) history.pushState(null, '', url);
+    }
   };
-  addEventListener('pagehide', pushNow);
-  // The step before: when it came, the parameters it changed, and the query after it.
-  let lastStep = { at: -Infinity, params: '', query: encodeQuery(store.doc.peek()) };
-  const joinsLastStep = (): boolean => {
-    const query = encodeQuery(store.doc.peek());
-    const params = changedParams(lastStep.query, query).join(',');
-    const now = performance.now();
-    const joins = now - lastStep.at < STEP_JOIN_MS && params === lastStep.params;
-    lastStep = { at: now, params, query };
-    return joins;
-  };
+  addEventListener('pagehide', writeSteps);
   const write = (kind: 'push' | 'replace') => {
     if (restoring) return;
-    if (kind === 'push' && joinsLastStep()) kind = 'replace';
-    else if (kind === 'replace') lastStep.query = encodeQuery(store.doc.peek());
-    pushNow();
-    if (kind === 'replace') {
-      replaceWith = store.doc.peek();
-      return replacing.schedule();
+    if (kind === 'push') {
+      if (steps.length === 0) afterFrame(writeSteps);
+      steps.push({ doc: store.doc.peek(), at: performance.now() });
+      return;
     }
-    replacing.flush();
-    pushOf = store.doc.peek();
-    afterFrame(pushNow);
+    writeSteps();
+    lastStep = { ...lastStep, doc: store.doc.peek(), query: null };
+    replaceWith = store.doc.peek();
+    replacing.schedule();
   };
   store.onStep(write);
   // The display is not a step of the scene: it replaces the entry.
@@ -106,7 +112,7 @@ export function linkUrl(
   if (writeNow) replacing.flush(); // (at once, not after a gesture's URL_WRITE_MS)
   window.addEventListener('popstate', () => {
     const { doc } = documentFromUrl(location.search, known);
-    pushOf = null; // (a step not yet pushed when Back was pressed: Back goes from the entry before it)
+    steps = []; // (a step not yet written when Back was pressed: Back goes from the entry before it)
     replacing.flush();
     restoring = true;
     try {
@@ -120,7 +126,7 @@ export function linkUrl(
   const status = h('span', { class: 'copy-status', role: 'status' });
   const copy = h('button', { type: 'button', title: 'Copy a link to this exact scene' }, 'Copy link');
   copy.addEventListener('click', async () => {
-    pushNow();
+    writeSteps();
     replacing.flush();
     const url = `${location.origin}${location.pathname}${query()}`;
     await copyText(url, status, 'Link copied.', `Copy this link: ${url}`);
