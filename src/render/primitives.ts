@@ -8,7 +8,6 @@ import {
   BufferAttribute,
   BufferGeometry,
   Color,
-  Float32BufferAttribute,
   Group,
   LineBasicMaterial,
   LineSegments,
@@ -17,6 +16,7 @@ import {
   Sphere,
   Vector3,
   type ColorRepresentation,
+  type Mesh,
 } from 'three';
 import { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { WideLines } from './wideLines';
@@ -108,22 +108,7 @@ export class LineSet extends Group {
       return;
     }
     if (this.wide) this.disposeWide();
-    const g = this.thin.geometry;
-    const pos = g.getAttribute('position') as BufferAttribute | undefined;
-    const col = g.getAttribute('color') as BufferAttribute | undefined;
-    if (pos && col && pos.array.length === this.points.length) {
-      // Same number of points: rewrite the buffers in place (no new GPU buffers).
-      (pos.array as Float32Array).set(this.points);
-      (col.array as Float32Array).set(this.colors);
-      pos.needsUpdate = true;
-      col.needsUpdate = true;
-      return;
-    }
-    // A new count: a new geometry, and the old one's GPU buffers freed.
-    g.dispose();
-    this.thin.geometry = new BufferGeometry();
-    this.thin.geometry.setAttribute('position', new Float32BufferAttribute(this.points, 3));
-    this.thin.geometry.setAttribute('color', new Float32BufferAttribute(this.colors, 3));
+    setGeometry(this.thin, { position: [this.points, 3], color: [this.colors, 3] });
   }
   private commitWide(width: number): void {
     if (!this.wide) {
@@ -155,6 +140,49 @@ function sameNumbers(a: readonly number[], b: readonly number[]): boolean {
   if (a.length !== b.length) return false;
   for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
   return true;
+}
+
+/** A geometry's float attributes: each name's values, with the numbers per vertex. */
+type Attributes = Record<string, readonly [values: ArrayLike<number>, itemSize: number] | undefined>;
+
+/**
+ * Give `drawn` the vertices of `data`. Where its geometry has these attributes, each at least as long, their
+ * buffers are rewritten in place, only those that changed and only as far as the values go, and the geometry
+ * draws that many vertices: an edit moves some of a view's buffers (the positions), not all (their colours), and a
+ * count that goes down and up again (a clipped mesh as θ_fovy moves) makes no new GPU buffers. Otherwise a new
+ * geometry holds a copy of them, the old one's GPU buffers freed.
+ */
+export function setGeometry(drawn: { geometry: BufferGeometry }, data: Attributes): void {
+  const given = Object.entries(data).filter((e): e is [string, readonly [ArrayLike<number>, number]] => !!e[1]);
+  const g = drawn.geometry;
+  const fits =
+    Object.keys(g.attributes).length === given.length &&
+    given.every(([name, [values, itemSize]]) => {
+      const a = g.getAttribute(name);
+      return a instanceof BufferAttribute && a.itemSize === itemSize && a.array.length >= values.length;
+    });
+  if (!fits) {
+    g.dispose();
+    drawn.geometry = new BufferGeometry();
+    for (const [name, [values, itemSize]] of given)
+      drawn.geometry.setAttribute(name, new BufferAttribute(Float32Array.from(values), itemSize));
+    return;
+  }
+  for (const [name, [values]] of given) refill(g.getAttribute(name) as BufferAttribute, values);
+  const [values, itemSize] = given[0]?.[1] ?? [[], 1];
+  g.setDrawRange(0, values.length / itemSize);
+}
+
+/** Write `values` into the first part of a float attribute for upload, unless it holds them already (as 32-bit floats). */
+function refill(attribute: BufferAttribute, values: ArrayLike<number>): void {
+  const a = attribute.array as Float32Array;
+  let same = true;
+  for (let i = 0; i < values.length && same; i++) same = a[i] === Math.fround(values[i]!);
+  if (same) return;
+  a.set(values);
+  attribute.clearUpdateRanges();
+  if (values.length < a.length) attribute.addUpdateRange(0, values.length);
+  attribute.needsUpdate = true;
 }
 
 /** The segments of a square grid of `size` with `divisions` cells on the plane y = 0, centred on the origin (as GridHelper). */
@@ -189,9 +217,7 @@ export class Dots extends Points<BufferGeometry, PointsMaterial> {
     const flat = points.flatMap((p) => [p[0], p[1], p[2]]);
     if (sameNumbers(flat, this.shown) && this.geometry.getAttribute('position')) return; // the same dots: nothing to upload or draw again
     this.shown = flat;
-    this.geometry.dispose();
-    this.geometry = new BufferGeometry();
-    this.geometry.setAttribute('position', new Float32BufferAttribute(flat, 3));
+    setGeometry(this, { position: [flat, 3] });
   }
   override dispose(): void {
     this.geometry.dispose();
@@ -351,13 +377,9 @@ export function sphereOf(pts: readonly P3[]): { center: P3; radius: number } {
 }
 
 /**
- * The geometry of a mesh clipped on the CPU (core/volume/clipMesh.ts), divided into NDC: its positions, face colours
- * and texture coordinates.
+ * Show a mesh clipped on the CPU (core/volume/clipMesh.ts), divided into NDC, in `mesh`: its positions, face
+ * colours and texture coordinates.
  */
-export function clippedGeometry(c: ClippedMesh): BufferGeometry {
-  const g = new BufferGeometry();
-  g.setAttribute('position', new BufferAttribute(c.ndc, 3));
-  g.setAttribute('faceColor', new BufferAttribute(c.colors, 3));
-  if (c.uvs) g.setAttribute('uv', new BufferAttribute(c.uvs, 2));
-  return g;
+export function setClippedGeometry(mesh: Mesh, c: ClippedMesh): void {
+  setGeometry(mesh, { position: [c.ndc, 3], faceColor: [c.colors, 3], uv: c.uvs && [c.uvs, 2] });
 }

@@ -6,7 +6,7 @@ import { BufferGeometry, Mesh, PerspectiveCamera } from 'three';
 import { identity, type Mat4 } from '../../core/math/mat4';
 import type { Pipeline, Trace } from '../../core/pipeline/pipeline';
 import { BOX_EDGES, ndcCorners } from '../../core/volume/volume';
-import { Dots, Triad, UNIT, boxSegments, clippedGeometry, type P3 } from '../primitives';
+import { Dots, Triad, UNIT, boxSegments, setClippedGeometry, type P3 } from '../primitives';
 import { palette } from '../theme';
 import { bindGlFromShown, createModelMaterial } from '../modelMaterial';
 import type { ClippedMesh } from '../../core/volume/clipMesh';
@@ -66,8 +66,7 @@ export class NdcView extends SpaceView {
     if (c) {
       if (c !== this.shownClip) {
         this.shownClip = c;
-        this.clippedMesh.geometry.dispose();
-        this.clippedMesh.geometry = clippedGeometry(c);
+        setClippedGeometry(this.clippedMesh, c);
       }
       this.clippedMaterial.uniforms.checker.value = u.checker.value;
       this.clippedMaterial.uniforms.displayFromSpace.value.copy(u.displayFromSpace.value);

@@ -11,7 +11,15 @@ import type { Model } from '../../core/models/models';
 import type { Pipeline } from '../../core/pipeline/pipeline';
 import type { ClippedMesh } from '../../core/volume/clipMesh';
 import { bindGlFromShown, createModelMaterial, type ModelMaterial, type ModelMode } from '../modelMaterial';
-import { clippedGeometry, label, modelGeometry, setLabel, setShaderClip, type LineSet, type P3 } from '../primitives';
+import {
+  setClippedGeometry,
+  label,
+  modelGeometry,
+  setLabel,
+  setShaderClip,
+  type LineSet,
+  type P3,
+} from '../primitives';
 import { shaderEngine } from '../../state/shaderEngine';
 import type { OtherPart } from '../../state/store';
 import { palette } from '../theme';
@@ -145,8 +153,7 @@ export class PartsLayer extends Group {
     item.clippedMesh.visible = true;
     if (c !== item.shownClip) {
       item.shownClip = c;
-      item.clippedMesh.geometry.dispose();
-      item.clippedMesh.geometry = clippedGeometry(c);
+      setClippedGeometry(item.clippedMesh, c);
     }
     const u = item.clippedMaterial!.uniforms;
     u.checker.value = from.uniforms.checker.value;
