@@ -20,6 +20,7 @@ import {
 } from 'three';
 import { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { WideLines } from './wideLines';
+import { setGeometry } from './buffers';
 import { modelBounds, type Model } from '../core/models/models';
 import { cornersOf } from './modelCorners';
 import { palette } from './theme';
@@ -140,49 +141,6 @@ function sameNumbers(a: readonly number[], b: readonly number[]): boolean {
   if (a.length !== b.length) return false;
   for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
   return true;
-}
-
-/** A geometry's float attributes: each name's values, with the numbers per vertex. */
-type Attributes = Record<string, readonly [values: ArrayLike<number>, itemSize: number] | undefined>;
-
-/**
- * Give `drawn` the vertices of `data`. Where its geometry has these attributes, each at least as long, their
- * buffers are rewritten in place, only those that changed and only as far as the values go, and the geometry
- * draws that many vertices: an edit moves some of a view's buffers (the positions), not all (their colours), and a
- * count that goes down and up again (a clipped mesh as θ_fovy moves) makes no new GPU buffers. Otherwise a new
- * geometry holds a copy of them, the old one's GPU buffers freed.
- */
-export function setGeometry(drawn: { geometry: BufferGeometry }, data: Attributes): void {
-  const given = Object.entries(data).filter((e): e is [string, readonly [ArrayLike<number>, number]] => !!e[1]);
-  const g = drawn.geometry;
-  const fits =
-    Object.keys(g.attributes).length === given.length &&
-    given.every(([name, [values, itemSize]]) => {
-      const a = g.getAttribute(name);
-      return a instanceof BufferAttribute && a.itemSize === itemSize && a.array.length >= values.length;
-    });
-  if (!fits) {
-    g.dispose();
-    drawn.geometry = new BufferGeometry();
-    for (const [name, [values, itemSize]] of given)
-      drawn.geometry.setAttribute(name, new BufferAttribute(Float32Array.from(values), itemSize));
-    return;
-  }
-  for (const [name, [values]] of given) refill(g.getAttribute(name) as BufferAttribute, values);
-  const [values, itemSize] = given[0]?.[1] ?? [[], 1];
-  g.setDrawRange(0, values.length / itemSize);
-}
-
-/** Write `values` into the first part of a float attribute for upload, unless it holds them already (as 32-bit floats). */
-function refill(attribute: BufferAttribute, values: ArrayLike<number>): void {
-  const a = attribute.array as Float32Array;
-  let same = true;
-  for (let i = 0; i < values.length && same; i++) same = a[i] === Math.fround(values[i]!);
-  if (same) return;
-  a.set(values);
-  attribute.clearUpdateRanges();
-  if (values.length < a.length) attribute.addUpdateRange(0, values.length);
-  attribute.needsUpdate = true;
 }
 
 /** The segments of a square grid of `size` with `divisions` cells on the plane y = 0, centred on the origin (as GridHelper). */

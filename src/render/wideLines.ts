@@ -4,10 +4,11 @@
  * own, loaded when a theme first asks for wide lines (primitives.ts): the
  * other themes' first frame does not wait for it.
  */
-import { DoubleSide } from 'three';
+import { DoubleSide, type InterleavedBufferAttribute } from 'three';
 import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
 import { LineSegments2 } from 'three/addons/lines/LineSegments2.js';
 import { LineSegmentsGeometry } from 'three/addons/lines/LineSegmentsGeometry.js';
+import { refill } from './buffers';
 
 export type WideLines = LineSegments2;
 
@@ -23,7 +24,10 @@ export function wideLines(width: number): WideLines {
   return lines;
 }
 
-/** Put new segments in: a new geometry, the old one's GPU buffers freed. */
+/**
+ * Put segments in: into the buffers the geometry has when they fit (refill: those that changed, as far as they
+ * reach), drawing that many; else a new geometry, the old one's GPU buffers freed.
+ */
 export function setWideSegments(
   lines: WideLines,
   width: number,
@@ -31,8 +35,17 @@ export function setWideSegments(
   colors: readonly number[],
 ): void {
   lines.material.linewidth = width;
-  lines.geometry.dispose();
-  const g = new LineSegmentsGeometry();
-  if (points.length) g.setPositions(points as number[]).setColors(colors as number[]);
-  lines.geometry = g;
+  const g = lines.geometry;
+  const start = g.getAttribute('instanceStart') as InterleavedBufferAttribute | undefined;
+  const color = g.getAttribute('instanceColorStart') as InterleavedBufferAttribute | undefined;
+  if (start && color && start.data.array.length >= points.length) {
+    refill(start.data, points);
+    refill(color.data, colors);
+    g.instanceCount = points.length / 6;
+    return;
+  }
+  g.dispose();
+  const next = new LineSegmentsGeometry();
+  if (points.length) next.setPositions(points as number[]).setColors(colors as number[]);
+  lines.geometry = next;
 }

@@ -122,38 +122,43 @@ test('a frame draws only the views that changed, and the others keep their pixel
   expect(await viewsDrawnBy(page, setState({ model: 'cube' }))).toEqual([...SPACES]);
 });
 
-test('buffers rewritten in place draw what new ones drew: a clipped mesh, its dots and the lines, as θ_fovy cuts more and less away', async ({
-  page,
-}) => {
-  // The NDC view's CPU-clipped mesh, the clip and NDC views' dots where clipping made vertices, and the lines keep
-  // their GPU buffers while what they hold fits, drawing only as many vertices as an edit gave them
-  // (src/render/primitives.ts, setGeometry). The page's opening picture, drawn from new buffers, is the reference:
-  // after θ_fovy has cut more away and less (other counts in the same buffers), coming back draws it again, pixel
-  // for pixel; and so does each θ_fovy visited twice. (Each view keeps its observer meanwhile: no edit here changes
-  // its content's size enough to frame it anew.)
-  await page.goto('/');
-  await ready(page);
-  await settle(page);
-  const views = ['clip', 'ndc', 'world', 'view'] as const;
-  const pictures = async () =>
-    Object.fromEntries(await Promise.all(views.map(async (v) => [v, await canvasPixels(page, v)])));
-  const clipNote = () => page.locator('.clip-note').innerText();
-  const fovy = await page.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg);
-  const seen = new Map<number, { got: Record<string, unknown>; note: string }>([
-    [fovy, { got: await pictures(), note: await clipNote() }],
-  ]);
-  const notes = new Set<string>();
-  for (const f of [30, fovy, 80, fovy, 30, 80]) {
-    await page.evaluate((deg) => window.pipeline.setState({ projection: { perspective: { fovyDeg: deg } } }), f);
+for (const theme of ['light', 'projector'])
+  test(`buffers rewritten in place draw what new ones drew: a clipped mesh, its dots and the lines (${theme === 'projector' ? 'wide, ' : ''}${theme}), as θ_fovy cuts more and less away`, async ({
+    page,
+  }) => {
+    // The NDC view's CPU-clipped mesh, the clip and NDC views' dots where clipping made vertices, and the lines keep
+    // their GPU buffers while what they hold fits, drawing only as many vertices as an edit gave them
+    // (src/render/buffers.ts, setGeometry). The page's opening picture, drawn from new buffers, is the reference:
+    // after θ_fovy has cut more away and less (other counts in the same buffers), coming back draws it again, pixel
+    // for pixel; and so does each θ_fovy visited twice. (Each view keeps its observer meanwhile: no edit here changes
+    // its content's size enough to frame it anew.) The projector theme draws its lines wide (src/render/wideLines.ts).
+    await page.goto(`/?theme=${theme}`);
+    await ready(page);
     await settle(page);
-    const now = { got: await pictures(), note: await clipNote() };
-    notes.add(now.note);
-    const before = seen.get(f);
-    if (before) expect(now, `θ_fovy = ${f} again`).toEqual(before);
-    else seen.set(f, now);
-  }
-  expect(notes.size, 'the three θ_fovy clip differently').toBe(3);
-});
+    const views = ['clip', 'ndc', 'world', 'view'] as const;
+    const pictures = async () =>
+      Object.fromEntries(await Promise.all(views.map(async (v) => [v, await canvasPixels(page, v)])));
+    const clipNote = () => page.locator('.clip-note').innerText();
+    const fovy = await page.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg);
+    const seen = new Map<number, { got: Record<string, unknown>; note: string }>([
+      [fovy, { got: await pictures(), note: await clipNote() }],
+    ]);
+    const notes = new Set<string>();
+    let last = seen.get(fovy)!;
+    for (const f of [30, fovy, 80, fovy, 30, 80]) {
+      await page.evaluate((deg) => window.pipeline.setState({ projection: { perspective: { fovyDeg: deg } } }), f);
+      await settle(page);
+      const now = { got: await pictures(), note: await clipNote() };
+      notes.add(now.note);
+      // Every view shows the change (the world and view spaces only in the lines of the view volume).
+      for (const v of views) expect(now.got[v], `the ${v} view at θ_fovy = ${f}`).not.toEqual(last.got[v]);
+      last = now;
+      const before = seen.get(f);
+      if (before) expect(now, `θ_fovy = ${f} again`).toEqual(before);
+      else seen.set(f, now);
+    }
+    expect(notes.size, 'the three θ_fovy clip differently').toBe(3);
+  });
 
 test('opening the page draws each view once; a view is drawn again only for what came later (the world view its handles)', async ({
   page,

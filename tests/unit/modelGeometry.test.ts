@@ -4,9 +4,11 @@
  * three.js's own.
  */
 import { describe, expect, it } from 'vitest';
-import { BufferGeometry } from 'three';
+import { type BufferAttribute, BufferGeometry, type InterleavedBufferAttribute } from 'three';
 import { cornersOf, useCorners } from '../../src/render/modelCorners';
-import { modelGeometry, setGeometry } from '../../src/render/primitives';
+import { modelGeometry } from '../../src/render/primitives';
+import { setGeometry } from '../../src/render/buffers';
+import { setWideSegments, wideLines } from '../../src/render/wideLines';
 import { checkerPlane, largeMesh, letterF, type Model } from '../../src/core/models/models';
 
 // Two triangles sharing the edge 1–2 of the square (0,0,0) (2,0,0) (0,1,0) (2,1,0), red and green, with texture coordinates.
@@ -53,7 +55,8 @@ describe('the corners the GPU draws', () => {
 
 describe('a drawn object’s buffers, rewritten in place (setGeometry)', () => {
   const drawn = () => ({ geometry: new BufferGeometry() });
-  const values = (g: BufferGeometry, name: string) => Array.from(g.getAttribute(name).array);
+  const attribute = (g: BufferGeometry, name: string) => g.getAttribute(name) as BufferAttribute;
+  const values = (g: BufferGeometry, name: string) => Array.from(attribute(g, name).array);
 
   it('a first set makes a geometry that holds a copy of the values, the empty one disposed', () => {
     const d = drawn();
@@ -73,8 +76,8 @@ describe('a drawn object’s buffers, rewritten in place (setGeometry)', () => {
     const d = drawn();
     setGeometry(d, { position: [[0, 0, 0, 1, 1, 1, 2, 2, 2], 3], color: [[1, 0, 0, 1, 0, 0, 1, 0, 0], 3] });
     const g = d.geometry;
-    const pos = g.getAttribute('position'),
-      col = g.getAttribute('color');
+    const pos = attribute(g, 'position'),
+      col = attribute(g, 'color');
     const [posVersion, colVersion] = [pos.version, col.version];
     // Two vertices now, of the three the buffers hold; the colours the same as the first two.
     setGeometry(d, { position: [[5, 5, 5, 6, 6, 6], 3], color: [[1, 0, 0, 1, 0, 0], 3] });
@@ -98,7 +101,7 @@ describe('a drawn object’s buffers, rewritten in place (setGeometry)', () => {
     const d = drawn();
     const grey = [0.1, 0.2, 0.3]; // (not exact in 32 bits)
     setGeometry(d, { position: [[0, 0, 0], 3], color: [grey, 3] });
-    const col = d.geometry.getAttribute('color');
+    const col = attribute(d.geometry, 'color');
     const v = col.version;
     setGeometry(d, { position: [[1, 0, 0], 3], color: [[0.1, 0.2, 0.3], 3] });
     expect(col.version).toBe(v);
@@ -118,5 +121,33 @@ describe('a drawn object’s buffers, rewritten in place (setGeometry)', () => {
     setGeometry(d, { position: [[0, 0, 0], 3], uv: undefined }); // (the uv gone)
     expect(d.geometry).not.toBe(g2);
     expect(d.geometry.getAttribute('uv')).toBeUndefined();
+  });
+});
+
+describe('wide lines, rewritten in place (setWideSegments)', () => {
+  it('fewer segments go into the same buffers and that many are drawn; more make a new geometry, the old disposed', () => {
+    const lines = wideLines(3);
+    const seg = (n: number) => Array.from({ length: 6 * n }, (_, i) => i);
+    const red = (n: number) => Array.from({ length: 6 * n }, (_, i) => (i % 3 === 0 ? 1 : 0));
+    setWideSegments(lines, 3, seg(2), red(2));
+    const g = lines.geometry;
+    expect(g.instanceCount).toBe(2);
+    setWideSegments(
+      lines,
+      3,
+      seg(1).map((x) => x + 10),
+      red(1),
+    );
+    expect(lines.geometry).toBe(g);
+    expect(g.instanceCount).toBe(1);
+    const start = g.getAttribute('instanceStart') as InterleavedBufferAttribute;
+    expect(Array.from(start.data.array).slice(0, 6)).toEqual([10, 11, 12, 13, 14, 15]);
+    expect(start.data.updateRanges).toEqual([{ start: 0, count: 6 }]);
+    let disposed = 0;
+    g.addEventListener('dispose', () => disposed++);
+    setWideSegments(lines, 3, seg(3), red(3));
+    expect(lines.geometry).not.toBe(g);
+    expect(disposed).toBe(1);
+    expect(lines.geometry.instanceCount).toBe(3);
   });
 });
