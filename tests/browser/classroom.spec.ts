@@ -180,7 +180,10 @@ test('a teacher and three students: following, breaking away and coming back, th
     '#version 300 es\nuniform mat4 modelMatrix, viewMatrix, projectionMatrix;\nin vec3 position;\nvoid main() {\n  vec3 p = position;\n  p.y += 0.2 * sin(4.0 * p.x);\n  gl_Position = projectionMatrix * viewMatrix * modelMatrix * vec4(p, 1.0);\n}\n';
   expect(await t.evaluate((src) => window.pipeline.shader.set(src), wave)).toEqual({ ok: true });
   const clip = await t.evaluate(() => window.pipeline.probe().clip);
-  for (const s of students) await expect.poll(() => s.page.evaluate(() => window.pipeline.probe().clip)).toEqual(clip);
+  // (Each student's page loads the shader's engine and compiles the shader on SwiftShader, four pages on two cores:
+  // a whole CI run's load once took this past 10 s.)
+  for (const s of students)
+    await expect.poll(() => s.page.evaluate(() => window.pipeline.probe().clip), { timeout: 30_000 }).toEqual(clip);
   // The views and the session too.
   await t.evaluate(() => {
     window.pipeline.setView({ views: ['world', 'screen'] });
