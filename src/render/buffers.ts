@@ -30,11 +30,10 @@ export function setGeometry(drawn: { geometry: BufferGeometry }, data: Attribute
     drawn.geometry = new BufferGeometry();
     for (const [name, [values, itemSize]] of given)
       drawn.geometry.setAttribute(name, new BufferAttribute(Float32Array.from(values), itemSize));
-    return;
-  }
-  for (const [name, [values]] of given) refill(g.getAttribute(name) as BufferAttribute, values);
+  } else for (const [name, [values]] of given) refill(g.getAttribute(name) as BufferAttribute, values);
+  // (A new geometry too: the same vertices set again then leave its draw range, and the view's signature, as they are.)
   const [values, itemSize] = given[0]?.[1] ?? [[], 1];
-  g.setDrawRange(0, values.length / itemSize);
+  drawn.geometry.setDrawRange(0, values.length / itemSize);
 }
 
 /** Write `values` into the first part of a float buffer for upload, unless it holds them already (as 32-bit floats). */

@@ -169,13 +169,10 @@ export class Dots extends Points<BufferGeometry, PointsMaterial> {
     this.frustumCulled = false;
     this.renderOrder = 5;
   }
-  private shown: number[] = [];
+  /** The same dots again upload nothing, and the view's picture stays (setGeometry). */
   set(points: readonly P3[]): void {
     this.material.size = palette.dotSize;
-    const flat = points.flatMap((p) => [p[0], p[1], p[2]]);
-    if (sameNumbers(flat, this.shown) && this.geometry.getAttribute('position')) return; // the same dots: nothing to upload or draw again
-    this.shown = flat;
-    setGeometry(this, { position: [flat, 3] });
+    setGeometry(this, { position: [points.flatMap((p) => [p[0], p[1], p[2]]), 3] });
   }
   override dispose(): void {
     this.geometry.dispose();

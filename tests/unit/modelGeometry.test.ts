@@ -116,7 +116,7 @@ describe('a drawn object’s buffers, rewritten in place (setGeometry)', () => {
     setGeometry(d, { position: [[0, 0, 0, 1, 1, 1], 3], uv: [[0, 0, 1, 1], 2] });
     expect(d.geometry).not.toBe(g);
     expect(disposed).toBe(1);
-    expect(d.geometry.drawRange.count).toBe(Infinity);
+    expect(d.geometry.drawRange).toEqual({ start: 0, count: 2 });
     const g2 = d.geometry;
     setGeometry(d, { position: [[0, 0, 0], 3], uv: undefined }); // (the uv gone)
     expect(d.geometry).not.toBe(g2);
