@@ -46,7 +46,7 @@ function loadWide(set: LineSet): void {
   void import('./wideLines').then((m) => {
     wide = m;
     waitingForWide.forEach((s) => {
-      s.commit(true);
+      s.commit();
     });
     waitingForWide.clear();
     onWideLoaded();
@@ -86,21 +86,12 @@ export class LineSet extends Group {
     }
     return this;
   }
-  /** What was last committed: the same segments again change nothing (no upload, and the view's picture stays). */
-  private committed: { points: number[]; colors: number[]; width: number } | null = null;
-  /** Put the segments in (`again`: even if they are the ones already in, as when the wide lines have come). */
-  commit(again = false): void {
+  /**
+   * Put the segments in. The same segments again change nothing: the buffers keep them (setGeometry,
+   * setWideSegments), nothing is uploaded and the view's picture stays.
+   */
+  commit(): void {
     const width = palette.lineWidth;
-    const last = this.committed;
-    if (
-      !again &&
-      last &&
-      last.width === width &&
-      sameNumbers(last.points, this.points) &&
-      sameNumbers(last.colors, this.colors)
-    )
-      return;
-    this.committed = { points: this.points, colors: this.colors, width };
     if (width > 1 && !wide) loadWide(this);
     const drawWide = width > 1 && wide !== null;
     this.thin.visible = !drawWide;
@@ -135,12 +126,6 @@ export class LineSet extends Group {
     this.thin.material.dispose();
     if (this.wide) this.disposeWide();
   }
-}
-
-function sameNumbers(a: readonly number[], b: readonly number[]): boolean {
-  if (a.length !== b.length) return false;
-  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
-  return true;
 }
 
 /** The segments of a square grid of `size` with `divisions` cells on the plane y = 0, centred on the origin (as GridHelper). */
