@@ -25,10 +25,8 @@ import { asksPartsSupport, loadPartsSupport } from './state/partModels';
 import { parseAllow } from './api/allow';
 import type { Space } from './core/pipeline/spaces';
 import { createVisualizer, pictureTakerLoaded } from './render/visualizer';
-import { afterFirstFrame } from './render/firstFrame';
-import { orbitControlsLoaded } from './render/views/observer';
+import { afterFirstFrame, provideViewsAfterFirstFrame } from './render/firstFrame';
 import { pickingLoaded } from './render/views/spaceView';
-import { viewHandlesLoaded } from './render/handles/loadHandles';
 
 /** The display as applied to the page: the panels join it once they have come. */
 type ShownPage = ReturnType<typeof applyDisplay>;
@@ -118,10 +116,10 @@ interface Regions {
 }
 
 /**
- * What comes right after the first frame, each in a chunk of its own: the
- * Share menu's items (the URL following the document, the picture's
- * export), `window.pipeline`, and the teaching panels. `page` is the display
- * the panels join once they have come.
+ * What comes right after the first frame, in one chunk
+ * (src/afterFirstFrame.ts): the Share menu's items (the URL following the
+ * document, the picture's export), `window.pipeline`, and the teaching
+ * panels. `page` is the display the panels join once they have come.
  */
 function afterTheFirstFrame(
   firstFrame: Promise<void>,
@@ -132,41 +130,34 @@ function afterTheFirstFrame(
   page: () => ShownPage,
 ) {
   const { app, panel, layout } = regions;
+  // One chunk (src/afterFirstFrame.ts); the views' part of it goes to them.
+  const modules = firstFrame.then(() => import('./afterFirstFrame'));
+  void modules.then(provideViewsAfterFirstFrame);
   // window.pipeline, the API for decks and tests (docs/api.md): nothing the first frame draws needs it. Everything
   // that reaches for it (the panels, the bridge) waits for it. So do the URL's following the document (Back,
   // Forward, Copy link) and the picture's export: the API waits for them, so that a step made through it is
   // already written to the URL.
   // (Back and Forward read the link, checked whole: the document's schema comes with them.)
-  const shareItems = firstFrame
-    .then(() => Promise.all([import('./ui/linkHistory'), import('./ui/bar/exportPng'), loadDocumentSchema()]))
-    .then(([{ linkUrl }, { createPngExport }]) => [
+  const shareItems = Promise.all([modules, firstFrame.then(loadDocumentSchema)]).then(
+    ([{ linkUrl, createPngExport }]) => [
       linkUrl(store, display, NOT_SCENE, stored),
       createPngExport(display, snapshot),
-    ]);
+    ],
+  );
   // (And so do the scenes of parts' own code, so that the API, and all that waits for it, takes a scene of parts at once.
   // The document's schema, which checks what the API is given, comes with the share items.)
   const apiReady = Promise.all([
-    firstFrame.then(() => import('./api/pipelineApi')),
+    modules,
     shareItems,
     firstFrame.then(loadPartsSupport).catch((e) => console.warn('The scenes of parts could not load:', e)),
   ]).then(([{ createPipelineApi }]) => {
     window.pipeline = createPipelineApi(store, SPACES, display, snapshot, loadShaderEngine);
   });
   // The teaching panels (src/ui/panel/panels.ts), in the panel's body. The views' orbit controls, handles,
-  // picking and picture taker come then too: the panels wait for them, so that a page with its panels answers to
-  // the pointer everywhere.
-  const panels = firstFrame
-    .then(() =>
-      Promise.all([
-        import('./ui/panel/panels'),
-        orbitControlsLoaded(),
-        viewHandlesLoaded(),
-        pictureTakerLoaded(),
-        pickingLoaded(),
-        apiReady,
-      ]),
-    )
-    .then(([{ createPanels, linkCardsToViews }]) => {
+  // picking and picture taker come with them, and are set up first: a page with its panels answers to the pointer
+  // everywhere.
+  const panels = Promise.all([modules, pictureTakerLoaded(), pickingLoaded(), apiReady]).then(
+    ([{ createPanels, linkCardsToViews }]) => {
       const p = createPanels(store, display, app, panel);
       panel.body.append(...p.cards);
       linkCardsToViews(
@@ -186,12 +177,17 @@ function afterTheFirstFrame(
       // Drawn once the next frame has painted them (the benchmark's "panels ready").
       requestAnimationFrame(() => setTimeout(() => performance.mark('panels-ready'), 0));
       return p;
-    });
-  return { shareItems, apiReady, panels };
+    },
+  );
+  return { modules, shareItems, apiReady, panels };
 }
 
 /** The bar's full-screen and presenter-keys buttons; the keys and their list come after the first frame. */
-function presenterButtons(firstFrame: Promise<void>, focus: Signal<Space | null>, regions: Regions): HTMLElement[] {
+function presenterButtons(
+  modules: Promise<typeof import('./afterFirstFrame')>,
+  focus: Signal<Space | null>,
+  regions: Regions,
+): HTMLElement[] {
   const { layout, panel, viewsOnly } = regions;
   const fullscreen = h(
     'button',
@@ -204,16 +200,14 @@ function presenterButtons(firstFrame: Promise<void>, focus: Signal<Space | null>
     { type: 'button', 'aria-keyshortcuts': '?', title: 'The presenter keys (?)' },
     '⌨ Keys',
   );
-  const presenterKeys = firstFrame
-    .then(() => import('./ui/presenterKeys'))
-    .then(({ createPresenterKeys }) => {
-      const keys = createPresenterKeys(document.documentElement, focus, viewsOnly.on, {
-        playMorph: () => layout.elements.clip.querySelector<HTMLButtonElement>('.morph-play')?.click(),
-        togglePanel: () => panel.toggle.click(),
-      });
-      viewsOnly.exit.before(keys.help);
-      return keys;
+  const presenterKeys = modules.then(({ createPresenterKeys }) => {
+    const keys = createPresenterKeys(document.documentElement, focus, viewsOnly.on, {
+      playMorph: () => layout.elements.clip.querySelector<HTMLButtonElement>('.morph-play')?.click(),
+      togglePanel: () => panel.toggle.click(),
     });
+    viewsOnly.exit.before(keys.help);
+    return keys;
+  });
   keysButton.addEventListener('click', () => void presenterKeys.then((k) => k.toggleHelp()));
   return [viewsOnly.enter, fullscreen, keysButton];
 }
@@ -308,10 +302,11 @@ async function start(): Promise<void> {
     // (The file reader loads when a file is opened: the first frame has no need of it.)
     readFile: (file) => import('./render/modelFile/thread').then((m) => m.readModelFileOffPage(file)),
     dropTarget: layout.element,
+    scenesMenu: later.modules,
     shareItems: later.shareItems,
     tour: () => void later.panels.then((p) => p.tour.open(0)),
     panelToggle: panel.toggle,
-    displayButtons: presenterButtons(firstFrame.ready, focus, regions),
+    displayButtons: presenterButtons(later.modules, focus, regions),
   });
   main.append(
     h('h1', { class: 'embed-title visually-hidden' }, 'The transformation pipeline'),
@@ -339,10 +334,10 @@ async function start(): Promise<void> {
   snapshot = startViews(layout, store, firstFrame);
 
   // Last: a page that embeds this one hears `ready` once everything, the views included, can answer
-  // (the bridge's chunk comes after the first frame).
-  void later.apiReady
-    .then(() => import('./api/bridge'))
-    .then(({ startBridge }) => startBridge(window.pipeline, allow.origins));
+  // (the bridge comes right after the first frame).
+  void Promise.all([later.modules, later.apiReady]).then(([{ startBridge }]) =>
+    startBridge(window.pipeline, allow.origins),
+  );
   // The teapot is made ready a while after the load, so that the API can switch to it at once.
   setTimeout(() => void preloadTeapot().catch((e) => console.warn('The teapot could not load:', e)), 3000);
 }

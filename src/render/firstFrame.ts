@@ -24,11 +24,27 @@ export function afterFirstFrame(latestMs = 1000): { ready: Promise<void>; now():
 }
 
 /**
- * A chunk the first frame does not need, loaded once right after it:
- * `const loaded = afterFirstFrameLoad(() => import('./x'))`, then `loaded()`
- * wherever it is wanted (the same promise each time).
+ * What the views use once the first frame is drawn: three.js's orbit controls and TransformControls (the gizmo), the
+ * handles, picking, the picture taker, the image's demonstrations.
  */
-export function afterFirstFrameLoad<T>(load: () => Promise<T>): () => Promise<T> {
-  let loading: Promise<T> | null = null;
-  return () => (loading ??= afterFirstFrame().ready.then(load));
+export interface ViewsAfterFirstFrame {
+  OrbitControls: typeof import('three/addons/controls/OrbitControls.js').OrbitControls;
+  TransformControls: typeof import('three/addons/controls/TransformControls.js').TransformControls;
+  viewHandles: typeof import('./handles/viewHandles');
+  picking: typeof import('./views/picking');
+  pictureTaker: typeof import('./snapshot');
+  ImageDemos: typeof import('./imageDemos').ImageDemos;
 }
+
+let provide: (m: ViewsAfterFirstFrame) => void = () => {};
+const viewsModules = new Promise<ViewsAfterFirstFrame>((resolve) => (provide = resolve));
+
+/**
+ * What the views use after the first frame, once it has come: main.ts loads
+ * it, with the panels, in one chunk (src/afterFirstFrame.ts), and gives it
+ * here (`provideViewsAfterFirstFrame`).
+ */
+export const viewsAfterFirstFrame = (): Promise<ViewsAfterFirstFrame> => viewsModules;
+
+/** Give the views what they use after the first frame (main.ts, once its chunk has come). */
+export const provideViewsAfterFirstFrame = (m: ViewsAfterFirstFrame): void => provide(m);

@@ -16,7 +16,7 @@ import type { Store } from '../state/store';
 import type { ViewContext } from './views/viewContext';
 import { shaderEngine } from '../state/shaderEngine';
 import { modelGeometry, setShaderClip, whenWideLinesLoad } from './primitives';
-import { afterFirstFrameLoad } from './firstFrame';
+import { viewsAfterFirstFrame } from './firstFrame';
 import { renderLabelLayers } from './labelLayer';
 import type { Editor } from './handles/editor';
 import { ClipView } from './views/clipView';
@@ -54,12 +54,11 @@ export interface VisualizerOptions {
 }
 
 let pictures: typeof import('./snapshot') | null = null;
-/** The picture taker (snapshot.ts), a chunk loaded right after the first frame, which does not need it. */
-export const pictureTakerLoaded = afterFirstFrameLoad(() =>
-  import('./snapshot').then((m) => {
-    pictures = m;
-  }),
-);
+/** The picture taker (snapshot.ts), loaded right after the first frame, which does not need it. */
+export const pictureTakerLoaded = () =>
+  viewsAfterFirstFrame().then((m) => {
+    pictures = m.pictureTaker;
+  });
 
 /** How far (CSS px) a pointer may move between down and up and still count as a click. */
 const CLICK_SLOP = 5;

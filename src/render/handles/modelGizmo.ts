@@ -14,7 +14,7 @@
  */
 import { Euler, Matrix4, Object3D, Quaternion, Vector3, type Camera } from 'three';
 import type { TransformControls } from 'three/addons/controls/TransformControls.js';
-import { afterFirstFrameLoad } from '../firstFrame';
+import { viewsAfterFirstFrame } from '../firstFrame';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { PipelineParams } from '../../core/pipeline/pipeline';
 import { identity } from '../../core/math/mat4';
@@ -25,9 +25,6 @@ import { latestInTask } from '../../state/deferred';
 import { label } from '../primitives';
 import { PRIORITY } from '../labelLayer';
 import type { Editor } from './editor';
-
-/** three.js's TransformControls, loaded once after the first frame. */
-const transformControlsLoaded = afterFirstFrameLoad(() => import('three/addons/controls/TransformControls.js'));
 
 export type GizmoMode = 'translate' | 'rotate' | 'scale';
 const DEG = Math.PI / 180;
@@ -106,7 +103,8 @@ export class ModelGizmo {
     });
     element.addEventListener('gizmo-mode', (e) => setMode((e as CustomEvent<GizmoMode>).detail));
 
-    void transformControlsLoaded().then(({ TransformControls }) => {
+    // (three.js's TransformControls come right after the first frame.)
+    void viewsAfterFirstFrame().then(({ TransformControls }) => {
       if (this.disposed) return;
       const c = new TransformControls(camera, surface);
       this.controls = c;

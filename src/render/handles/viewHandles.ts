@@ -1,8 +1,8 @@
 /**
  * The handles a view holds: the view volume's (world and view space), the
- * camera's eye and target and the model's gizmo (world space). A chunk of its
- * own, loaded after the first frame (`viewHandlesLoaded`), which draws no
- * handle: they show only while a view is hovered or focused.
+ * camera's eye and target and the model's gizmo (world space). Loaded after
+ * the first frame, which draws no handle: they show only while a view is
+ * hovered or focused.
  */
 import type { Camera, Object3D } from 'three';
 import { identity } from '../../core/math/mat4';

@@ -7,10 +7,7 @@
  */
 import type { Camera, OrthographicCamera, PerspectiveCamera, Vector3 } from 'three';
 import type { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import { afterFirstFrameLoad } from '../firstFrame';
-
-/** The controls' chunk, loaded once after the first frame. */
-export const orbitControlsLoaded = afterFirstFrameLoad(() => import('three/addons/controls/OrbitControls.js'));
+import { viewsAfterFirstFrame } from '../firstFrame';
 
 export class Observer {
   /** three.js's controls, once loaded. */
@@ -27,7 +24,8 @@ export class Observer {
     readonly target: Vector3,
   ) {
     this.saved = { target: target.clone(), position: camera.position.clone(), zoom: camera.zoom };
-    void orbitControlsLoaded().then(({ OrbitControls }) => {
+    // (three.js's controls come right after the first frame.)
+    void viewsAfterFirstFrame().then(({ OrbitControls }) => {
       if (this.disposed) return;
       // The camera stays exactly where the view framed it (the controls' first update would round it through
       // their spherical coordinates, and every view would be drawn again for nothing).

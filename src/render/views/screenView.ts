@@ -32,12 +32,10 @@ import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import { SpaceView, Y_DOWN } from './spaceView';
 import type { ViewContext } from './viewContext';
 import { drawSignature, sameSignature } from '../signature';
-import { afterFirstFrameLoad } from '../firstFrame';
+import { viewsAfterFirstFrame } from '../firstFrame';
 import type { ImageDemos } from '../imageDemos';
 import type { AnswerDot } from '../../core/practice/classAnswers';
 
-/** The checkerboard floor and the z-fighting surfaces (off by default): loaded after the first frame. */
-const imageDemosLoaded = afterFirstFrameLoad(() => import('../imageDemos'));
 /** The class's answer dots (answerDots.ts): loaded when a class first shows some. */
 let answerDotsLoading: Promise<typeof import('../answerDots')> | null = null;
 
@@ -95,7 +93,8 @@ export class ScreenView extends SpaceView {
     super('screen', element, new OrthographicCamera(-1, 1, 1, -1, 0.1, 1000), 'image', onChange);
     this.scene.remove(this.mesh, this.dots, this.partsHolder);
     this.imageScene.add(this.mesh, this.dots, this.partsHolder);
-    void imageDemosLoaded().then(({ ImageDemos }) => {
+    // (The checkerboard floor and the z-fighting surfaces, off by default, come right after the first frame.)
+    void viewsAfterFirstFrame().then(({ ImageDemos }) => {
       if (this.disposed) return;
       this.demos = new ImageDemos();
       this.imageScene.add(this.demos);

@@ -19,12 +19,11 @@ import {
   Vector3,
 } from 'three';
 import { Observer } from './observer';
-import { viewHandlesLoaded } from '../handles/loadHandles';
 import type { HandleHost, ViewHandles } from '../handles/viewHandles';
 import type { Editor } from '../handles/editor';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { Mat4 } from '../../core/math/mat4';
-import { afterFirstFrameLoad } from '../firstFrame';
+import { viewsAfterFirstFrame } from '../firstFrame';
 import type { Model } from '../../core/models/models';
 import type { Pipeline, Trace } from '../../core/pipeline/pipeline';
 import type { Space } from '../../core/pipeline/spaces';
@@ -50,9 +49,9 @@ export const MIRROR_Z = new Matrix4().makeScale(1, 1, -1);
  */
 export const Y_DOWN = new Matrix4().makeScale(1, -1, -1);
 
-/** Picking a vertex (picking.ts): a chunk of its own, loaded right after the first frame (the panels wait for it). */
+/** Picking a vertex (picking.ts), loaded right after the first frame (the panels wait for it). */
 let picking: typeof import('./picking') | null = null;
-export const pickingLoaded = afterFirstFrameLoad(() => import('./picking').then((m) => (picking = m)));
+export const pickingLoaded = () => viewsAfterFirstFrame().then((m) => (picking = m.picking));
 
 /** The drawing of the other parts (partsLayer.ts): a chunk the visualizer loads the first time a scene has more than one part. */
 let partsModule: typeof import('./partsLayer') | null = null;
@@ -385,13 +384,13 @@ export abstract class SpaceView {
     return { layer: this.labels, scene: this.scene, camera: this.camera };
   }
 
-  /** The view's handles, once their chunk has come (world and view space: see withHandles). */
+  /** The view's handles, once they have come (world and view space: see withHandles). */
   protected handles: ViewHandles | null = null;
-  /** Make the view's handles when their chunk comes (after the first frame), and show them for the scene as it is then. */
+  /** Make the view's handles when they come (after the first frame), and show them for the scene as it is then. */
   protected withHandles(make: (m: typeof import('../handles/viewHandles')) => ViewHandles): void {
-    void viewHandlesLoaded().then((m) => {
+    void viewsAfterFirstFrame().then((m) => {
       if (this.disposed) return;
-      this.handles = make(m);
+      this.handles = make(m.viewHandles);
       if (this.ctx) this.update(this.ctx);
       this.changed();
     });

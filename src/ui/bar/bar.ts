@@ -9,7 +9,6 @@
 import { effect, type Signal } from '@preact/signals-core';
 import { MODEL_IDS, MODEL_TITLES, PART_MODELS, type ModelId } from '../../core/models/models';
 import { loadPartsSupport } from '../../state/partModels';
-import { afterFirstFrame } from '../../render/firstFrame';
 import type { Display } from '../../state/display';
 import type { Store } from '../../state/store';
 import { loadTeapot } from '../../render/teapot';
@@ -31,7 +30,7 @@ const loadModel = (model: string): Promise<unknown> =>
  * (which come with their code, right after the first frame). Its last model,
  * "your model", is there once a file has been read (src/render/modelFile/read.ts).
  */
-function modelPicker(store: Store): HTMLElement {
+function modelPicker(store: Store, scenesMenu: BarParts['scenesMenu']): HTMLElement {
   const select = h(
     'select',
     { id: 'model-select', title: 'The model shown in every view (of the part in hand), or a scene of parts' },
@@ -39,8 +38,7 @@ function modelPicker(store: Store): HTMLElement {
   );
   const back = () => (select.value = store.doc.peek().model);
   // (The scenes of parts are added, with what choosing one does, once their code has come: scenesMenu.ts.)
-  void afterFirstFrame()
-    .ready.then(() => Promise.all([loadPartsSupport(), import('./scenesMenu')]))
+  void Promise.all([scenesMenu.then(() => loadPartsSupport()), scenesMenu])
     .then(([{ PART_PRESETS }, { addScenes }]) => addScenes(select, store, PART_PRESETS, back))
     .catch(() => {}); // (main.ts says so when the scenes of parts cannot load)
   select.addEventListener('change', () => {
@@ -66,6 +64,8 @@ export interface BarParts {
   readFile: (file: File) => Promise<ReadResult>;
   /** Where a model file may be dropped (the views). */
   dropTarget: HTMLElement;
+  /** The scenes of parts in the model menu (scenesMenu.ts): they come after the first frame. */
+  scenesMenu: Promise<Pick<typeof import('./scenesMenu'), 'addScenes'>>;
   /** The Share menu's items, "Copy link" (src/ui/linkHistory.ts) and "Save PNG" (exportPng.ts): they come after the first frame. */
   shareItems: Promise<Node[]>;
   tour: () => void;
@@ -93,7 +93,12 @@ export function createBar(p: BarParts): HTMLElement {
     'header',
     { class: 'bar' },
     h('h1', { class: 'bar-title' }, 'The transformation pipeline'),
-    h('div', { class: 'bar-group' }, modelPicker(p.store), createModelFileInput(p.store, p.readFile, p.dropTarget)),
+    h(
+      'div',
+      { class: 'bar-group' },
+      modelPicker(p.store, p.scenesMenu),
+      createModelFileInput(p.store, p.readFile, p.dropTarget),
+    ),
     conventions,
     tour,
     toolbar,
