@@ -1,5 +1,7 @@
 import { fileURLToPath } from 'node:url';
 import MagicString from 'magic-string';
+import type { OutputBundle, OutputChunk } from 'rolldown';
+import type { HtmlTagDescriptor } from 'vite';
 import { defineConfig, type Plugin } from 'vitest/config';
 
 /**
@@ -44,12 +46,59 @@ export const threeFromSource = { plugins: [threeGlsl], resolve: { alias: [THREE_
 /** Modules that only chunks loaded after the first frame share: kept out of the first frame's shared chunk. */
 const AFTER_FIRST_FRAME =
   /[\\/]src[\\/](api[\\/]pipelineApi|state[\\/](session|url|documentSchema|displayPatch)|core[\\/](shader[\\/](output|messages|presets)|pipeline[\\/]stepReadings|parts[\\/](presets|tree)))\.ts$/;
+/**
+ * The chunk of what comes right after the first frame (src/afterFirstFrame.ts) and the two that the panels wait for
+ * besides (the document's schema, the scenes of parts' code), the chunks they import that the first frame has not,
+ * and their styles, as preloads in an inert <template id="after-first-frame"> of index.html.
+ * On a slow network the page makes them live once it has its opening scene (src/ui/later.ts,
+ * preloadOnSlowNetwork): they come over the otherwise idle network while the first frame is built and drawn.
+ * (Links in the page's head would be fetched as the page is parsed, beside the first frame's script.)
+ */
+const AFTER_FIRST_FRAME_ENTRIES = /[\\/]src[\\/](afterFirstFrame|state[\\/](documentSchema|partsSupport))\.ts$/;
+const preloadAfterFirstFrame: Plugin = {
+  name: 'preload-after-first-frame',
+  apply: 'build',
+  transformIndexHtml: {
+    order: 'post',
+    handler(_html, ctx) {
+      const bundle = ctx.bundle as OutputBundle | undefined;
+      if (!bundle || ctx.path !== '/index.html') return;
+      const chunks = Object.values(bundle).filter((c): c is OutputChunk => c.type === 'chunk');
+      const byName = new Map(chunks.map((c) => [c.fileName, c]));
+      /** The chunks `from` import, they included. */
+      const closure = (from: OutputChunk[]) => {
+        const seen = new Set<string>();
+        const visit = (c: OutputChunk | undefined) => {
+          if (!c || seen.has(c.fileName)) return;
+          seen.add(c.fileName);
+          for (const f of c.imports) visit(byName.get(f));
+        };
+        for (const c of from) visit(c);
+        return seen;
+      };
+      const first = closure(chunks.filter((c) => c.isEntry && c.facadeModuleId === ctx.filename));
+      const later = [...closure(chunks.filter((c) => AFTER_FIRST_FRAME_ENTRIES.test(c.facadeModuleId ?? '')))].filter(
+        (f) => !first.has(f),
+      );
+      // (Their styles too, which the import waits for: preloaded as Vite's loader asks for them, crossorigin.)
+      const styles = later.flatMap((f) => [...(byName.get(f)?.viteMetadata?.importedCss ?? [])]);
+      const links: HtmlTagDescriptor[] = [
+        ...later.map((f): Record<string, string> => ({ rel: 'modulepreload', href: `./${f}` })),
+        ...styles.map((f) => ({ rel: 'preload', as: 'style', href: `./${f}` })),
+      ].map((attrs) => ({ tag: 'link', attrs: { ...attrs, crossorigin: true, 'data-after-first-frame': true } }));
+      if (links.length === 0) return; // (the single file: no chunks)
+      return [{ tag: 'template', attrs: { id: 'after-first-frame' }, children: links, injectTo: 'body' }];
+    },
+  },
+};
+
 /** What the join page shares with the app (the code's field): a chunk of its own, so that the page loads nothing else. */
 const JOIN_PAGE = /[\\/]src[\\/]ui[\\/]classroom[\\/](joinByCode|classServer)\.ts$/;
 
 export default defineConfig({
   base: './',
   ...threeFromSource,
+  plugins: [...threeFromSource.plugins, preloadAfterFirstFrame],
   build: {
     target: 'es2022',
     sourcemap: false,

@@ -13,7 +13,7 @@ import { notice } from './ui/link';
 import { createViewsOnly, toggleFullscreen } from './ui/presenter';
 import { loadStoredQuery, storeQuery } from './state/storage';
 import { h } from './ui/dom';
-import { trailing } from './ui/later';
+import { preloadOnSlowNetwork, trailing } from './ui/later';
 import { computed, signal, type Signal } from '@preact/signals-core';
 import { DISPLAY_KEYS, defaultDisplay, displayOfLink, type Display } from './state/display';
 import { applyDisplay } from './ui/display';
@@ -260,6 +260,7 @@ async function start(): Promise<void> {
   display.value = shown.display;
   const storage = keptScenes(shown.display);
   const opened = await openingScene(storage);
+  preloadOnSlowNetwork();
   opened.problems.push(...shown.problems, ...allow.problems);
   const store = createStore(opened.doc);
   let snapshot: Snapshot | null = null;

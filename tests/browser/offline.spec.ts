@@ -121,3 +121,78 @@ test('the static build works under a sub-path', async ({ page }) => {
   await expect.poll(() => page.url()).toContain('/course/graphics/visualizer/?');
   await expect.poll(() => new URL(page.url()).searchParams.get('probe')).toBe('2'); // (the new entry is pushed after the frame)
 });
+
+/** Our page's loading, by its panels' being ready: its first script, live and inert preloads, and what it fetched. */
+async function loadingOf(page: import('@playwright/test').Page) {
+  await page.goto('http://127.0.0.1:4174/');
+  await page.waitForFunction(() => performance.getEntriesByName('panels-ready').length > 0, undefined, {
+    timeout: 60_000,
+  });
+  return page.evaluate(() => {
+    const ready = performance.getEntriesByName('panels-ready')[0]!.startTime;
+    const first = performance.getEntriesByName('first-frame')[0]!.startTime;
+    const file = (url: string) => new URL(url).pathname.split('/').pop()!;
+    const src = document.querySelector<HTMLScriptElement>('script[type="module"][src]')!.src;
+    const came = performance.getEntriesByName(src)[0] as PerformanceResourceTiming;
+    return {
+      first,
+      scriptMs: came.responseEnd - came.startTime,
+      script: file(src),
+      inert: document.querySelector<HTMLTemplateElement>('template#after-first-frame')!.content.children.length,
+      preloads: [...document.querySelectorAll<HTMLLinkElement>('link[data-after-first-frame]')].map((l) => ({
+        file: file(l.href),
+        rel: l.rel,
+      })),
+      fetched: (performance.getEntriesByType('resource') as PerformanceResourceTiming[])
+        .filter((e) => e.responseEnd <= ready && /\.(js|css)$/.test(new URL(e.name).pathname))
+        .map((e) => ({ file: file(e.name), start: e.startTime, end: e.responseEnd })),
+    };
+  });
+}
+
+test('on a slow network, what the page loads right after its first frame is preloaded once its first script has come', async ({
+  page,
+}) => {
+  // The low-end profile's network (bench/feel.mjs): 1.6 Mbit/s down at 150 ms.
+  const cdp = await page.context().newCDPSession(page);
+  await cdp.send('Network.enable');
+  await cdp.send('Network.emulateNetworkConditions', {
+    offline: false,
+    latency: 150,
+    downloadThroughput: 1.6e6 / 8,
+    uploadThroughput: 0.75e6 / 8,
+  });
+  const got = await loadingOf(page);
+  const preloaded = got.preloads.map((p) => p.file);
+  expect(got.inert).toBe(0);
+  // The chunk of the panels, the API and the views' controls, its styles, and the document's schema.
+  expect(preloaded).toContainEqual(expect.stringMatching(/^afterFirstFrame-.*\.js$/));
+  expect(preloaded).toContainEqual(expect.stringMatching(/^afterFirstFrame-.*\.css$/));
+  expect(preloaded).toContainEqual(expect.stringMatching(/^documentSchema-.*\.js$/));
+  expect(new Set(got.preloads.map((p) => p.rel))).toEqual(new Set(['modulepreload', 'preload']));
+  // Each asked for once the first frame's script had come (not sharing the network with it), and before the first
+  // frame; and fetched once: the imports after the first frame took the preloaded modules.
+  const scriptEnd = got.fetched.find((f) => f.file === got.script)!.end;
+  for (const file of preloaded) {
+    const fetches = got.fetched.filter((f) => f.file === file);
+    expect(fetches, file).toHaveLength(1);
+    expect(fetches[0]!.start, file).toBeGreaterThanOrEqual(scriptEnd);
+    expect(fetches[0]!.start, file).toBeLessThan(got.first);
+  }
+});
+
+test('on a fast network the preloads stay inert: what comes after the first frame is asked for after it', async ({
+  page,
+}) => {
+  const got = await loadingOf(page);
+  // (The rule, src/ui/later.ts: live when the first script took over 250 ms to come; a loaded machine may be so slow.)
+  if (got.scriptMs > 250) {
+    expect(got.preloads.length).toBeGreaterThan(5);
+    return;
+  }
+  expect(got.preloads).toEqual([]);
+  expect(got.inert).toBeGreaterThan(5);
+  const later = got.fetched.filter((f) => /^afterFirstFrame-.*\.js$/.test(f.file));
+  expect(later).toHaveLength(1);
+  expect(later[0]!.start).toBeGreaterThan(got.first);
+});
