@@ -13,6 +13,7 @@
  *     first frame of the views, and to the teaching panels ready.
  */
 import { instrument, watchLongTasks, longTasks, farHandle, markFirstPixels } from './inPage.mjs';
+import { onSlowNetwork } from './network.mjs';
 
 /** Edits of each side in `npm run bench:pair`'s turns. */
 export const EDITS = 45;
@@ -209,13 +210,7 @@ export async function handleDrag(page, side) {
 export async function throttle(page) {
   const cdp = await page.context().newCDPSession(page);
   await cdp.send('Emulation.setCPUThrottlingRate', { rate: 4 });
-  await cdp.send('Network.enable');
-  await cdp.send('Network.emulateNetworkConditions', {
-    offline: false,
-    latency: 150,
-    downloadThroughput: 1.6e6 / 8,
-    uploadThroughput: 0.75e6 / 8,
-  });
+  await onSlowNetwork(cdp);
 }
 
 /**

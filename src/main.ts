@@ -9,7 +9,7 @@ import type { PipelineApi } from './api/pipelineApi';
 import { createViewsLayout, type ViewsLayout } from './ui/views/viewsLayout';
 import { createBar } from './ui/bar/bar';
 import { createPanel, type Panel } from './ui/panel/panel';
-import { notice } from './ui/link';
+import { loadFailed, notice } from './ui/link';
 import { createViewsOnly, toggleFullscreen } from './ui/presenter';
 import { loadStoredQuery, storeQuery } from './state/storage';
 import { h } from './ui/dom';
@@ -316,6 +316,11 @@ async function start(): Promise<void> {
     panel.element,
   );
   app.append(bar, notice(opened.problems), viewsOnly.exit, main);
+  // (A page whose panels could not come, their chunk lost on the way, says so under the bar, and how to get them.)
+  later.panels.catch((e) => {
+    console.warn('The teaching panels could not load:', e);
+    bar.after(loadFailed());
+  });
   const page = applyDisplay(display, focus, {
     grid: layout.grid,
     views: layout.elements,

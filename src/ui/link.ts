@@ -21,3 +21,29 @@ export function notice(problems: Problem[]): HTMLElement {
   );
   return box;
 }
+
+/**
+ * What the page says when what comes after its first frame could not load
+ * (the network dropped, the server went away): the views and the bar work
+ * on, the teaching panels and the API are missing, and a reload brings
+ * them (the scene is kept in the link and in this browser).
+ */
+export function loadFailed(): HTMLElement {
+  const reload = h('button', { type: 'button', class: 'notice-reload' }, 'Reload the page');
+  reload.addEventListener('click', () => location.reload());
+  return h(
+    'div',
+    { class: 'notice', role: 'alert' },
+    h(
+      'div',
+      { class: 'notice-head' },
+      h(
+        'strong',
+        {},
+        'The teaching panels could not load (the network may have dropped). The views still work; ' +
+          'reloading brings the panels back, with this scene.',
+      ),
+      reload,
+    ),
+  );
+}

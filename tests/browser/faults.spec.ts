@@ -100,3 +100,31 @@ watchedTest(
     await shot(page.locator('body'), 'no-webgl');
   },
 );
+
+test('the panels’ chunk lost on the way: the page says so under the bar, the views still draw and answer, and a reload brings the panels with the scene', async ({
+  page,
+}) => {
+  let lost = true;
+  await page.route(/\/assets\/afterFirstFrame-[^/]*\.js$/, (r) => (lost ? r.abort('connectionreset') : r.continue()));
+  await page.goto('/?fovy=50');
+  const alert = page.getByRole('alert').filter({ hasText: 'The teaching panels could not load' });
+  await expect(alert).toBeVisible();
+  await expect(alert).toContainText('The views still work');
+  // Under the bar, not over the views.
+  const bar = (await page.locator('header').first().boundingBox())!;
+  const box = (await alert.boundingBox())!;
+  expect(box.y).toBeGreaterThanOrEqual(bar.y + bar.height - 1);
+  await expect(page.locator('.probe-panel')).toHaveCount(0);
+  // The views drew the scene of the link.
+  for (const s of ['world', 'clip'] as const) {
+    const { saturated } = await pixelStats(page, await shot(view(page, s), `panels-lost-${s}`));
+    expect(saturated, `${s}: the model is drawn`).toBeGreaterThan(200);
+  }
+  // The network is back: the button reloads, and the panels come with the same scene.
+  lost = false;
+  await alert.getByRole('button', { name: 'Reload the page' }).click();
+  await page.waitForFunction(() => performance.getEntriesByName('panels-ready').length > 0);
+  await expect(page.getByRole('alert').filter({ hasText: 'The teaching panels could not load' })).toHaveCount(0);
+  await expect(page.locator('.probe-panel')).toBeVisible();
+  expect(await page.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg)).toBe(50);
+});

@@ -1,6 +1,8 @@
 import { test, expect } from '@playwright/test';
 import { resolve } from 'node:path';
 import { countDraws, settle, shot } from './fixtures';
+// @ts-expect-error (a JavaScript module: the bench runs on Node without a build)
+import { onSlowNetwork } from '../../bench/network.mjs';
 
 test('the single-file build works from file:// with no network', async ({ page }) => {
   const errors: string[] = [];
@@ -153,15 +155,7 @@ async function loadingOf(page: import('@playwright/test').Page) {
 test('on a slow network, what the page loads right after its first frame is preloaded once its first script has come', async ({
   page,
 }) => {
-  // The low-end profile's network (bench/feel.mjs): 1.6 Mbit/s down at 150 ms.
-  const cdp = await page.context().newCDPSession(page);
-  await cdp.send('Network.enable');
-  await cdp.send('Network.emulateNetworkConditions', {
-    offline: false,
-    latency: 150,
-    downloadThroughput: 1.6e6 / 8,
-    uploadThroughput: 0.75e6 / 8,
-  });
+  await onSlowNetwork(await page.context().newCDPSession(page));
   const got = await loadingOf(page);
   const preloaded = got.preloads.map((p) => p.file);
   expect(got.inert).toBe(0);
