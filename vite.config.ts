@@ -46,6 +46,8 @@ export const threeFromSource = { plugins: [threeGlsl], resolve: { alias: [THREE_
 /** Modules that only chunks loaded after the first frame share: kept out of the first frame's shared chunk. */
 const AFTER_FIRST_FRAME =
   /[\\/]src[\\/](api[\\/]pipelineApi|state[\\/](session|url|documentSchema|displayPatch)|core[\\/](shader[\\/](output|messages|presets)|pipeline[\\/]stepReadings|parts[\\/](presets|tree)))\.ts$/;
+/** The chunks loaded right after the first frame that the panels wait for (src/main.ts). */
+const AFTER_FIRST_FRAME_ENTRIES = /[\\/]src[\\/](afterFirstFrame|state[\\/](documentSchema|partsSupport))\.ts$/;
 /**
  * The chunk of what comes right after the first frame (src/afterFirstFrame.ts) and the two that the panels wait for
  * besides (the document's schema, the scenes of parts' code), the chunks they import that the first frame has not,
@@ -54,7 +56,6 @@ const AFTER_FIRST_FRAME =
  * preloadOnSlowNetwork): they come over the otherwise idle network while the first frame is built and drawn.
  * (Links in the page's head would be fetched as the page is parsed, beside the first frame's script.)
  */
-const AFTER_FIRST_FRAME_ENTRIES = /[\\/]src[\\/](afterFirstFrame|state[\\/](documentSchema|partsSupport))\.ts$/;
 const preloadAfterFirstFrame: Plugin = {
   name: 'preload-after-first-frame',
   apply: 'build',

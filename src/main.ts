@@ -132,7 +132,8 @@ function afterTheFirstFrame(
   const { app, panel, layout } = regions;
   // One chunk (src/afterFirstFrame.ts); the views' part of it goes to them.
   const modules = firstFrame.then(() => import('./afterFirstFrame'));
-  void modules.then(provideViewsAfterFirstFrame);
+  // (If it cannot come, the page says so once: the panels' notice, in start.)
+  modules.then(provideViewsAfterFirstFrame).catch(() => {});
   // window.pipeline, the API for decks and tests (docs/api.md): nothing the first frame draws needs it. Everything
   // that reaches for it (the panels, the bridge) waits for it. So do the URL's following the document (Back,
   // Forward, Copy link) and the picture's export: the API waits for them, so that a step made through it is
@@ -208,7 +209,15 @@ function presenterButtons(
     viewsOnly.exit.before(keys.help);
     return keys;
   });
-  keysButton.addEventListener('click', () => void presenterKeys.then((k) => k.toggleHelp()));
+  presenterKeys.catch(() => {}); // (said by the panels' notice)
+  keysButton.addEventListener(
+    'click',
+    () =>
+      void presenterKeys.then(
+        (k) => k.toggleHelp(),
+        () => {},
+      ),
+  );
   return [viewsOnly.enter, fullscreen, keysButton];
 }
 
@@ -341,9 +350,9 @@ async function start(): Promise<void> {
 
   // Last: a page that embeds this one hears `ready` once everything, the views included, can answer
   // (the bridge comes right after the first frame).
-  void Promise.all([later.modules, later.apiReady]).then(([{ startBridge }]) =>
-    startBridge(window.pipeline, allow.origins),
-  );
+  Promise.all([later.modules, later.apiReady])
+    .then(([{ startBridge }]) => startBridge(window.pipeline, allow.origins))
+    .catch(() => {}); // (said by the panels' notice)
   // The teapot is made ready a while after the load, so that the API can switch to it at once.
   setTimeout(() => void preloadTeapot().catch((e) => console.warn('The teapot could not load:', e)), 3000);
 }

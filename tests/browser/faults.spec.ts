@@ -105,6 +105,9 @@ test('the panels’ chunk lost on the way: the page says so under the bar, the v
   page,
 }) => {
   let lost = true;
+  // (What waits for the chunk says nothing more: no exception escapes the page.)
+  const escaped: string[] = [];
+  page.on('pageerror', (e) => escaped.push(e.message));
   await page.route(/\/assets\/afterFirstFrame-[^/]*\.js$/, (r) => (lost ? r.abort('connectionreset') : r.continue()));
   await page.goto('/?fovy=50');
   const alert = page.getByRole('alert').filter({ hasText: 'The teaching panels could not load' });
@@ -127,4 +130,5 @@ test('the panels’ chunk lost on the way: the page says so under the bar, the v
   await expect(page.getByRole('alert').filter({ hasText: 'The teaching panels could not load' })).toHaveCount(0);
   await expect(page.locator('.probe-panel')).toBeVisible();
   expect(await page.evaluate(() => window.pipeline.getState().projection.perspective.fovyDeg)).toBe(50);
+  expect(escaped).toEqual([]);
 });

@@ -79,7 +79,8 @@ export function createBar(p: BarParts): HTMLElement {
   const tour = h('button', { type: 'button', class: 'tour-start', title: 'A guided tour of the five stages' }, 'Tour');
   tour.addEventListener('click', p.tour);
   const share = menu('share-menu', 'Share ▾', 'Share or export: a link to this scene, a picture of the views');
-  void p.shareItems.then((items) => share.querySelector('[popover]')!.append(...items));
+  // (Items that cannot come leave the menu as it is: the page says so, main.ts.)
+  p.shareItems.then((items) => share.querySelector('[popover]')!.append(...items)).catch(() => {});
   const shown = menu(
     'display-menu',
     'Display ▾',
