@@ -1,6 +1,6 @@
 /**
- * What a scene draws, as a list of numbers: every visible object's world
- * matrix, its geometry's buffers (their versions) and draw range, its
+ * What a scene draws, as a list of numbers: every visible object's that
+ * draws (it has a geometry) world matrix, its geometry's buffers (their versions) and draw range, its
  * material's settings and uniforms (but those marked `derived`, which a draw
  * computes from the camera and the uniforms listed: written at the draw, they
  * would differ from the frame before's), and the camera's matrices. Two equal
@@ -21,8 +21,10 @@ export function drawSignature(scene: Object3D, camera: Camera, out: number[] = [
 
 function visit(o: Drawn, out: number[]): void {
   if (!o.visible || o.isCSS2DObject) return;
-  out.push(o.id, o.renderOrder);
+  // What draws nothing itself (a group, a handle's holder with nothing shown yet) is left out, its matrix being in
+  // its children's; but a group's renderOrder sorts what it holds (three.js's groupOrder).
   if (o.geometry) {
+    out.push(o.id, o.renderOrder);
     pushAll(out, o.matrixWorld.elements);
     geometry(o.geometry, out);
     const m = o.material;
@@ -31,7 +33,7 @@ function visit(o: Drawn, out: number[]): void {
         material(x, out);
       });
     else if (m) material(m, out);
-  }
+  } else if ((o as { isGroup?: boolean }).isGroup && o.renderOrder !== 0) out.push(o.id, o.renderOrder);
   for (const c of o.children) visit(c as Drawn, out);
 }
 

@@ -160,7 +160,7 @@ for (const theme of ['light', 'projector'])
     expect(notes.size, 'the three θ_fovy clip differently').toBe(3);
   });
 
-test('opening the page draws each view once; a view is drawn again only for what came later (the world view its handles)', async ({
+test('opening the page draws each view once, the world view and the screen view too when their handles and demos come, which draw nothing yet', async ({
   page,
 }) => {
   await page.addInitScript(recordClears);
@@ -171,10 +171,9 @@ test('opening the page draws each view once; a view is drawn again only for what
   // How many times each view was drawn since the page opened (the layout stands still meanwhile).
   const drawn = await clearsByView(page);
   // Once each: a second drawing of the same picture (a uniform that the draw itself wrote, the observer's framing
-  // counted in the camera's image) costs the GPU a frame while the page is still loading.
-  expect(drawn).toMatchObject({ object: 1, view: 1, clip: 1, ndc: 1 });
-  expect(drawn.world, 'the world view, drawn again when its handles came').toBeLessThanOrEqual(2);
-  expect(drawn.screen, 'the screen view, drawn again when the demos of its image came').toBeLessThanOrEqual(2);
+  // counted in the camera's image, a holder of handles that shows none) costs the GPU a frame while the page is
+  // still loading.
+  expect(drawn).toEqual({ object: 1, world: 1, view: 1, clip: 1, ndc: 1, screen: 1 });
 });
 
 test.describe('at 1920 × 1080, where the views show their notes', () => {

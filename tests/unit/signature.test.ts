@@ -61,6 +61,12 @@ describe('drawSignature: a view is drawn again exactly when what it draws change
       ['a new geometry', (t) => (t.basic.geometry = t.g.clone())],
       ['an object hidden', (t) => (t.group.visible = false)],
       ['a draw range', (t) => t.g.setDrawRange(0, 3)],
+      ['an object drawn in another order', (t) => (t.basic.renderOrder = 2)],
+      [
+        "a group drawing what it holds in another order (three.js sorts by a group's renderOrder)",
+        (t) => (t.group.renderOrder = 1),
+      ],
+      ['an object that draws added', (t) => t.group.add(new Mesh(t.g, new MeshBasicMaterial()))],
     ];
     for (const [name, change] of changes) {
       const t = scene();
@@ -68,6 +74,20 @@ describe('drawSignature: a view is drawn again exactly when what it draws change
       change(t);
       expect(sameSignature(before, t.sig()), name).toBe(false);
     }
+  });
+
+  it('what draws nothing added, moved or turned (a holder of handles not shown yet) does not', () => {
+    const t = scene();
+    const before = t.sig();
+    const holder = new Group();
+    const handle = new Mesh(t.g, new MeshBasicMaterial());
+    handle.visible = false;
+    holder.add(handle, new Object3D());
+    t.s.add(holder);
+    holder.position.set(1, 2, 3);
+    expect(sameSignature(before, t.sig())).toBe(true);
+    handle.visible = true;
+    expect(sameSignature(before, t.sig()), 'the handle shown').toBe(false);
   });
 
   it('a label (DOM, laid out apart) moving does not', () => {
