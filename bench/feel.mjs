@@ -249,11 +249,16 @@ async function coldLoad(browser, url, viewport, side, lowEnd = false, pixels = f
  */
 export const ROUNDS = 9;
 const MAX_ROUNDS = 15;
+/**
+ * A round of the low-end profile is a few seconds of edits, not drags: up to this many, since its edit's interval
+ * needs about 30 to come within SPREAD (a round's edits vary more at a quarter of the CPU).
+ */
+const MAX_LOW_END_ROUNDS = 40;
 
-/** Rounds of `one(side)` in turns: ROUNDS, then more while `settled(rounds)` is false, up to MAX_ROUNDS. */
-async function inTurns(one, settled, log) {
+/** Rounds of `one(side)` in turns: ROUNDS, then more while `settled(rounds)` is false, up to `max`. */
+async function inTurns(one, settled, log, max = MAX_ROUNDS) {
   const rounds = { ours: [], bare: [] };
-  for (let k = 0; k < ROUNDS || (k < MAX_ROUNDS && !settled(rounds)); k++) {
+  for (let k = 0; k < ROUNDS || (k < max && !settled(rounds)); k++) {
     for (const side of k % 2 ? ['bare', 'ours'] : ['ours', 'bare']) {
       rounds[side].push(await one(side));
       log(`${side}: round ${k + 1} done`);
@@ -446,6 +451,7 @@ export async function lowEndAt(browser, base, viewport, log = () => {}) {
     },
     (rs) => !unsettled(byRound(rs.ours), byRound(rs.bare)),
     log,
+    MAX_LOW_END_ROUNDS,
   );
   await pages.ours.close();
   await pages.bare.close();
