@@ -1,23 +1,34 @@
+/** What waits for the first frame (afterFirstFrame's), told by markFirstFrame. */
+const waiting = new Set<() => void>();
+
+/** The views' first frame is drawn (visualizer.ts, right after its draw calls): its performance mark 'first-frame', and what waits for it is told. */
+export function markFirstFrame(): void {
+  performance.mark('first-frame');
+  for (const go of [...waiting]) go();
+}
+
 /**
- * After the views' first frame (the performance mark 'first-frame' that
- * visualizer.ts sets), or after `latestMs` at most (the views may never
- * draw: no WebGL, a hidden frame), in a task of its own. What the first
- * frame does not need — the teaching panels, the model's gizmo — waits for
- * it, so that it does not delay the picture.
+ * After the views' first frame (markFirstFrame), or after `latestMs` at most
+ * (the views may never draw: no WebGL, a hidden frame). What the first frame
+ * does not need — the teaching panels, the model's gizmo — waits for it, so
+ * that it does not delay the picture. It is told within the frame's task,
+ * right after the draw calls: what waits asks for its chunks then, and they
+ * come while the browser paints the frame (their code runs once they have
+ * come, in tasks after it). Told in the task after the frame's, or by a
+ * PerformanceObserver of the mark, the requests went out some 60 ms later,
+ * and the panels came about 50 ms later (docs/performance.md).
  */
 export function afterFirstFrame(latestMs = 1000): { ready: Promise<void>; now(): void } {
   let now = (): void => {};
   const ready = new Promise<void>((resolve) => {
-    const drawn = () => performance.getEntriesByName('first-frame').length > 0;
     const go = () => {
-      marks.disconnect();
+      waiting.delete(go);
       clearTimeout(timer);
-      setTimeout(resolve, 0);
+      resolve();
     };
-    const marks = new PerformanceObserver(() => drawn() && go());
-    marks.observe({ type: 'mark' });
     const timer = setTimeout(go, latestMs);
-    if (drawn()) go();
+    if (performance.getEntriesByName('first-frame').length > 0) go();
+    else waiting.add(go);
     now = go;
   });
   return { ready, now };

@@ -16,7 +16,7 @@ import type { Store } from '../state/store';
 import type { ViewContext } from './views/viewContext';
 import { shaderEngine } from '../state/shaderEngine';
 import { modelGeometry, setShaderClip, whenWideLinesLoad } from './primitives';
-import { viewsAfterFirstFrame } from './firstFrame';
+import { markFirstFrame, viewsAfterFirstFrame } from './firstFrame';
 import { renderLabelLayers } from './labelLayer';
 import type { Editor } from './handles/editor';
 import { ClipView } from './views/clipView';
@@ -447,7 +447,7 @@ export function createVisualizer({ canvas, elements, store, onPick, theme, onCon
     if (context.lost() || disposed) return;
     if (firstFrame) {
       firstFrame = false;
-      queueMicrotask(() => performance.mark('first-frame'));
+      queueMicrotask(markFirstFrame);
     }
     const cr = canvas.getBoundingClientRect();
     if (cr.width < 1 || cr.height < 1) return;
