@@ -3,6 +3,7 @@
  * registered with the core's models when it has come and been built.
  */
 import { modelReady, registerModel } from '../core/models/models';
+import { whenIdle } from '../state/deferred';
 
 type AddOn = typeof import('./teapotModel');
 let addOn: Promise<AddOn> | null = null;
@@ -25,15 +26,13 @@ export function loadTeapot(): Promise<void> {
  * idle, not in the middle of a drag (it was a long task there).
  */
 export function preloadTeapot(): Promise<void> {
-  const idle = (fn: () => void) =>
-    typeof requestIdleCallback === 'function' ? requestIdleCallback(fn, { timeout: 10_000 }) : setTimeout(fn, 0);
   return loadAddOn().then(
     (a) =>
       new Promise<void>((done) =>
-        idle(() => {
+        whenIdle(() => {
           build(a);
           return done();
-        }),
+        }, 10_000),
       ),
   );
 }

@@ -126,6 +126,15 @@ export function inNextFrame(run: () => void, inSight: () => boolean = always): v
 export function afterFrame(fn: () => void): void {
   inFrame(() => setTimeout(fn, 0));
 }
+/**
+ * Run fn when the page is next idle (requestIdleCallback), or after
+ * `timeoutMs` at the latest; where there is no requestIdleCallback (Safari),
+ * after `fallbackMs`. For work that nothing on screen waits for.
+ */
+export function whenIdle(fn: () => void, timeoutMs: number, fallbackMs = 0): void {
+  if (typeof requestIdleCallback === 'function') requestIdleCallback(() => fn(), { timeout: timeoutMs });
+  else setTimeout(fn, fallbackMs);
+}
 /** The runs held back by a gesture, until GESTURE_PANEL_MS has passed or the gesture ends. */
 let held: { timer: ReturnType<typeof setTimeout>; go: () => void } | null = null;
 

@@ -1,4 +1,4 @@
-import { test, expect, settle, view, shot, findColor, HANDLE_COLORS } from './fixtures';
+import { test, watchedTest, expect, ready, settle, view, shot, findColor, HANDLE_COLORS } from './fixtures';
 import type { Locator, Page } from '@playwright/test';
 import { Euler, Quaternion } from 'three';
 import { trsOf } from './reference';
@@ -81,6 +81,30 @@ test('dragging the near plane past the far plane is refused with the reason, and
 test.describe('at 1920 × 1080', () => {
   // The gizmo's x arrow must stand clear of its plane handles to be found by colour: a large world view.
   test.use({ viewport: { width: 1920, height: 1080 } });
+  // The gizmo is built when the page is next idle after its panels; a pointer that comes first has it at once.
+  watchedTest(
+    'on a page never idle, the gizmo is built for the first pointer over the world view, and moves the model',
+    async ({ page }) => {
+      await page.addInitScript(() => {
+        window.requestIdleCallback = () => 0;
+      });
+      await page.goto('/');
+      await ready(page);
+      await settle(page);
+      const v = view(page, 'world');
+      const arrow = await handle(page, v, '#ff0000', 'gizmo-x-not-idle');
+      const t0 = trsOf((await state(page)).modeling).translation;
+      await page.mouse.move(arrow.x, arrow.y);
+      await page.mouse.down();
+      for (let k = 1; k <= 6; k++) await page.mouse.move(arrow.x + 8 * k, arrow.y + 3 * k);
+      await page.mouse.up();
+      await settle(page);
+      const t1 = trsOf((await state(page)).modeling).translation;
+      expect(t1[0]).not.toBeCloseTo(t0[0], 3);
+      expect(t1[1]).toBeCloseTo(t0[1], 9);
+    },
+  );
+
   test('move the model with the gizmo: t changes, one undo step', async ({ app }) => {
     const v = view(app, 'world');
     // TransformControls draws its x arrow in pure red.

@@ -21,13 +21,15 @@ import { identity } from '../../core/math/mat4';
 import { worldFromParentOf } from '../../core/parts/tree';
 import { axisVector, isOn, trsOfSteps, type ModelingStep } from '../../core/pipeline/modeling';
 import { partialProducts, stepSymbol, withStep } from '../../core/pipeline/stepReadings';
-import { latestInTask } from '../../state/deferred';
+import { latestInTask, whenIdle } from '../../state/deferred';
 import { label } from '../primitives';
 import { PRIORITY } from '../labelLayer';
 import type { Editor } from './editor';
 
 export type GizmoMode = 'translate' | 'rotate' | 'scale';
 const DEG = Math.PI / 180;
+/** The gizmo is built when the page is idle, or this long after its code came at the latest. */
+const GIZMO_IDLE_MS = 2000;
 const fmt = (v: number) => String(Number(v.toPrecision(4))).replace('-', '−');
 
 /** What the gizmo edits: the five steps together, one step (its index), or nothing. */
@@ -66,6 +68,7 @@ export class ModelGizmo {
     parent.add(this.frame, this.readout);
     this.readout.visible = false;
     const show = () => {
+      this.build();
       const c = this.controls;
       if (!c) return;
       const v = (this.hovering || element.contains(document.activeElement) || c.dragging) && this.target !== null;
@@ -103,10 +106,19 @@ export class ModelGizmo {
     });
     element.addEventListener('gizmo-mode', (e) => setMode((e as CustomEvent<GizmoMode>).detail));
 
-    // (three.js's TransformControls come right after the first frame.)
+    // three.js's TransformControls come right after the first frame. Its gizmo (a hundred-odd meshes of handles and
+    // pickers, 20–90 ms) is built when the page is next idle, after the panels, or at once if the pointer or the
+    // focus comes to the view before.
     void viewsAfterFirstFrame().then(({ TransformControls }) => {
       if (this.disposed) return;
-      const c = new TransformControls(camera, surface);
+      this.build = () => {
+        this.build = () => {};
+        if (!this.disposed) buildControls(TransformControls);
+      };
+      whenIdle(() => this.build(), GIZMO_IDLE_MS);
+    });
+    const buildControls = (Controls: typeof TransformControls) => {
+      const c = new Controls(camera, surface);
       this.controls = c;
       c.setSize(1.5);
       c.setMode(this.mode);
@@ -140,11 +152,16 @@ export class ModelGizmo {
           onChange();
         }
       });
+      if (this.followed) this.update(...this.followed);
       show();
-    });
+    };
   }
   private disposed = false;
   private show: () => void = () => {};
+  /** What update last followed: the gizmo, built after it, takes its mode and axes from it. */
+  private followed: [PipelineParams, number | null] | null = null;
+  /** Build the gizmo, once its code has come (until then, and once built, nothing). */
+  private build: () => void = () => {};
   /** The target last shown (the gizmo's visibility follows a change of it). */
   private shown = 'trs';
 
@@ -173,6 +190,7 @@ export class ModelGizmo {
    * follows it). `selected` is the step chosen in the panel, or null.
    */
   update(params: PipelineParams, selected: number | null = null): void {
+    this.followed = [params, selected];
     if (this.controls?.dragging) return;
     const steps = params.modeling.steps;
     this.steps = steps;

@@ -3,16 +3,14 @@
  * the first frame does not wait for it). Until it is there — or if it fails
  * to load, or its fonts do — each formula shows as readable plain text.
  */
+import { whenIdle } from '../../state/deferred';
+
 type Katex = typeof import('katex').default;
 
 let katex: Promise<Katex | null> | null = null;
 
 function load(): Promise<Katex | null> {
-  katex ??= new Promise<void>((resolve) =>
-    typeof requestIdleCallback === 'function'
-      ? requestIdleCallback(() => resolve(), { timeout: 800 })
-      : setTimeout(resolve, 200),
-  )
+  katex ??= new Promise<void>((resolve) => whenIdle(resolve, 800, 200))
     .then(() => Promise.all([import('katex'), import('katex/dist/katex.min.css')]))
     .then(async ([m]) => ((await fontsLoad()) ? m.default : null))
     .catch(() => null);
