@@ -78,6 +78,19 @@ test('dragging the near plane past the far plane is refused with the reason, and
   expect(s.projection.perspective.near).toBeLessThan(s.projection.perspective.far);
 });
 
+/** Drag the gizmo's x arrow (TransformControls draws it in pure red) to the right; `during` runs before the release. t before and after. */
+async function dragGizmoX(page: Page, v: Locator, name: string, during: () => Promise<unknown> = async () => {}) {
+  const arrow = await handle(page, v, '#ff0000', name);
+  const t0 = trsOf((await state(page)).modeling).translation;
+  await page.mouse.move(arrow.x, arrow.y);
+  await page.mouse.down();
+  for (let k = 1; k <= 6; k++) await page.mouse.move(arrow.x + 8 * k, arrow.y + 3 * k);
+  await during();
+  await page.mouse.up();
+  await settle(page);
+  return { t0, t1: trsOf((await state(page)).modeling).translation };
+}
+
 test.describe('at 1920 × 1080', () => {
   // The gizmo's x arrow must stand clear of its plane handles to be found by colour: a large world view.
   test.use({ viewport: { width: 1920, height: 1080 } });
@@ -91,15 +104,7 @@ test.describe('at 1920 × 1080', () => {
       await page.goto('/');
       await ready(page);
       await settle(page);
-      const v = view(page, 'world');
-      const arrow = await handle(page, v, '#ff0000', 'gizmo-x-not-idle');
-      const t0 = trsOf((await state(page)).modeling).translation;
-      await page.mouse.move(arrow.x, arrow.y);
-      await page.mouse.down();
-      for (let k = 1; k <= 6; k++) await page.mouse.move(arrow.x + 8 * k, arrow.y + 3 * k);
-      await page.mouse.up();
-      await settle(page);
-      const t1 = trsOf((await state(page)).modeling).translation;
+      const { t0, t1 } = await dragGizmoX(page, view(page, 'world'), 'gizmo-x-not-idle');
       expect(t1[0]).not.toBeCloseTo(t0[0], 3);
       expect(t1[1]).toBeCloseTo(t0[1], 9);
     },
@@ -107,16 +112,9 @@ test.describe('at 1920 × 1080', () => {
 
   test('move the model with the gizmo: t changes, one undo step', async ({ app }) => {
     const v = view(app, 'world');
-    // TransformControls draws its x arrow in pure red.
-    const arrow = await handle(app, v, '#ff0000', 'gizmo-x');
-    const t0 = trsOf((await state(app)).modeling).translation;
-    await app.mouse.move(arrow.x, arrow.y);
-    await app.mouse.down();
-    for (let k = 1; k <= 6; k++) await app.mouse.move(arrow.x + 8 * k, arrow.y + 3 * k);
-    await expect(v.locator('.label.handle-readout')).toHaveText(/^t = \(/);
-    await app.mouse.up();
-    await settle(app);
-    const t1 = trsOf((await state(app)).modeling).translation;
+    const { t0, t1 } = await dragGizmoX(app, v, 'gizmo-x', () =>
+      expect(v.locator('.label.handle-readout')).toHaveText(/^t = \(/),
+    );
     expect(t1[0]).not.toBeCloseTo(t0[0], 3);
     expect(t1[1]).toBeCloseTo(t0[1], 9); // moved along x only
     expect(t1[2]).toBeCloseTo(t0[2], 9);
