@@ -251,7 +251,7 @@ export const ROUNDS = 9;
 const MAX_ROUNDS = 15;
 /**
  * A round of the low-end profile is a few seconds of edits, not drags: up to this many, since its edit's interval
- * needs about 30 to come within SPREAD (a round's edits vary more at a quarter of the CPU).
+ * is the widest (a round's edits vary more at a quarter of the CPU: 0.40 wide in 15 rounds, 0.18 in 40).
  */
 const MAX_LOW_END_ROUNDS = 40;
 
