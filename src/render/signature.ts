@@ -1,7 +1,7 @@
 /**
- * What a scene draws, as a list of numbers: every visible object's that
- * draws (it has a geometry) world matrix, its geometry's buffers (their versions) and draw range, its
- * material's settings and uniforms (but those marked `derived`, which a draw
+ * What a scene draws, as a list of numbers: for every visible object that
+ * draws (it has a geometry), its world matrix, its geometry's buffers (their
+ * versions) and draw range, its material's settings and uniforms (but those marked `derived`, which a draw
  * computes from the camera and the uniforms listed: written at the draw, they
  * would differ from the frame before's), and the camera's matrices. Two equal
  * signatures draw the same pixels into a rectangle of the same size, so a

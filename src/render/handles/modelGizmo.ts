@@ -115,7 +115,8 @@ export class ModelGizmo {
         this.build = () => {};
         if (!this.disposed) buildControls(TransformControls);
       };
-      whenIdle(() => this.build(), GIZMO_IDLE_MS);
+      // (Without requestIdleCallback, a moment after the panels' task.)
+      whenIdle(() => this.build(), GIZMO_IDLE_MS, 300);
     });
     const buildControls = (Controls: typeof TransformControls) => {
       const c = new Controls(camera, surface);
