@@ -107,7 +107,11 @@ export async function open(browser, url, viewport, side) {
   await page.addInitScript(instrument);
   await page.goto(url);
   await page.waitForFunction(SIDES[side].ready);
-  if (side === 'ours') await page.evaluate(() => (window.__opened = window.pipeline.getState()));
+  if (side === 'ours') {
+    // (Ours fills its stage cards out of sight once it is idle: the edits are measured with every card there.)
+    await page.waitForFunction(() => !document.querySelector('.strip .stage[aria-busy]'));
+    await page.evaluate(() => (window.__opened = window.pipeline.getState()));
+  }
   await page.waitForTimeout(800);
   return page;
 }

@@ -113,9 +113,12 @@ async function measure(path, { frames = FRAMES, warmup = WARMUP } = {}) {
   await page.waitForFunction(() => performance.getEntriesByName('first-frame').length > 0 && window.__bench);
   // Our page goes on starting after its first frame: the idle window (c) opens once its panels have come, too.
   if (path.startsWith('/app/'))
-    await page.waitForFunction(() => performance.getEntriesByName('panels-ready').length > 0, undefined, {
-      timeout: 60_000,
-    });
+    await page.waitForFunction(
+      () =>
+        performance.getEntriesByName('panels-ready').length > 0 && !document.querySelector('.strip .stage[aria-busy]'),
+      undefined,
+      { timeout: 60_000 },
+    );
   await page.waitForTimeout(500);
   const canvasSize = await page.evaluate(() => {
     const r = document.querySelector('canvas').getBoundingClientRect();

@@ -15,7 +15,7 @@ export { linkUrl } from './ui/linkHistory';
 export { createPngExport } from './ui/bar/exportPng';
 export { addScenes } from './ui/bar/scenesMenu';
 export { createPresenterKeys } from './ui/presenterKeys';
-export { createPanels, linkCardsToViews } from './ui/panel/panels';
+export { createPanels, fillCardsInSight, linkCardsToViews } from './ui/panel/panels';
 export { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 export { TransformControls } from 'three/addons/controls/TransformControls.js';
 export * as viewHandles from './render/handles/viewHandles';

@@ -158,7 +158,7 @@ function afterTheFirstFrame(
   // picking and picture taker come with them, and are set up first: a page with its panels answers to the pointer
   // everywhere.
   const panels = Promise.all([modules, pictureTakerLoaded(), pickingLoaded(), apiReady]).then(
-    ([{ createPanels, linkCardsToViews }]) => {
+    ([{ createPanels, fillCardsInSight, linkCardsToViews }]) => {
       const p = createPanels(store, display, app, panel);
       panel.body.append(...p.cards);
       linkCardsToViews(
@@ -175,6 +175,9 @@ function afterTheFirstFrame(
         class: [p.classCard],
         shader: [p.shader],
       });
+      // The stage cards in sight (the panels shown, the tour's step scrolled to) are filled for the frame that
+      // paints the panels; the rest later (sight.ts).
+      fillCardsInSight(panel.body);
       // Drawn once the next frame has painted them (the benchmark's "panels ready").
       requestAnimationFrame(() => setTimeout(() => performance.mark('panels-ready'), 0));
       return p;

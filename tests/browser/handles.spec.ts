@@ -1,4 +1,4 @@
-import { test, watchedTest, expect, ready, settle, view, shot, findColor, HANDLE_COLORS } from './fixtures';
+import { test, watchedTest, expect, settle, view, shot, findColor, HANDLE_COLORS } from './fixtures';
 import type { Locator, Page } from '@playwright/test';
 import { Euler, Quaternion } from 'three';
 import { trsOf } from './reference';
@@ -102,7 +102,8 @@ test.describe('at 1920 × 1080', () => {
         window.requestIdleCallback = () => 0;
       });
       await page.goto('/');
-      await ready(page);
+      // (Never idle, the stage cards out of sight are never filled: ready() would wait for them.)
+      await page.waitForFunction(() => performance.getEntriesByName('panels-ready').length > 0);
       await settle(page);
       const { t0, t1 } = await dragGizmoX(page, view(page, 'world'), 'gizmo-x-not-idle');
       expect(t1[0]).not.toBeCloseTo(t0[0], 3);

@@ -6,7 +6,7 @@
  * back; and the labels kept apart while a view is turned and zoomed.
  */
 import type { Page } from '@playwright/test';
-import { appIn, expect, labelProblems, settle, shot, test, view, viewBoxes } from './fixtures';
+import { appIn, expect, labelProblems, settle, shot, test, view, viewBoxes, watchedTest } from './fixtures';
 
 const viewsShare = (page: Page) =>
   page.evaluate(
@@ -173,3 +173,140 @@ test('a stored panel size that makes no sense (huge, negative, text) is held to 
     expect(width, `views for ${kept}`).toBeGreaterThan(0.38 * 1280);
   }
 });
+
+/**
+ * In the page: in the frame that first paints the panels (its animation frame, before the paint), each stage card,
+ * whether it is still a shell, and whether it is in sight in the panel.
+ */
+function noteCardsAtReady(): void {
+  const seenFirst = new MutationObserver(() => {
+    if (!document.querySelector('.strip')) return;
+    seenFirst.disconnect();
+    requestAnimationFrame(() => {
+      const body = document.querySelector('.panel-body')!.getBoundingClientRect();
+      (window as unknown as { __cardsAtReady: unknown }).__cardsAtReady = [
+        ...document.querySelectorAll<HTMLElement>('.strip .stage'),
+      ].map((c) => {
+        const r = c.getBoundingClientRect();
+        return {
+          stage: c.dataset.stage,
+          shell: c.hasAttribute('aria-busy'),
+          cells: c.querySelectorAll('input.cell').length,
+          seen: r.width > 0 && r.bottom > Math.max(body.top, 0) && r.top < Math.min(body.bottom, innerHeight),
+        };
+      });
+    });
+  });
+  seenFirst.observe(document, { childList: true, subtree: true });
+}
+type CardAtReady = { stage: string; shell: boolean; cells: number; seen: boolean };
+const cardsAtReady = async (page: Page): Promise<CardAtReady[]> => {
+  await page.waitForFunction(() => (window as unknown as { __cardsAtReady?: unknown }).__cardsAtReady);
+  return page.evaluate(() => (window as unknown as { __cardsAtReady: CardAtReady[] }).__cardsAtReady);
+};
+const stageCard = (page: Page, stage: string) => page.locator(`.strip .stage[data-stage="${stage}"]`);
+
+// The stage cards are made when needed (src/ui/panel/sight.ts): those in sight for the frame that paints the panels.
+watchedTest(
+  'at 1920 × 1080 the first frame of the panels shows whole stage cards, and the rest follow',
+  async ({ page }) => {
+    await page.setViewportSize({ width: 1920, height: 1080 });
+    await page.addInitScript(noteCardsAtReady);
+    await page.goto('/');
+    const at = await cardsAtReady(page);
+    expect(at.map((c) => c.stage)).toEqual(['modeling', 'viewing', 'projection', 'division', 'viewport']);
+    expect(at.filter((c) => c.seen).length).toBeGreaterThan(0);
+    for (const c of at.filter((c) => c.seen))
+      expect(c, `${c.stage} is in sight`).toMatchObject({ shell: false, cells: 16 });
+    // The rest are filled when the page is idle.
+    await expect(page.locator('.strip .stage[aria-busy]')).toHaveCount(0);
+    for (const stage of ['modeling', 'viewing', 'projection', 'viewport'])
+      await expect(stageCard(page, stage).locator('input.cell')).toHaveCount(16);
+  },
+);
+
+/** Run `act` (a click) and say whether the stage's card was filled when the frame after the click began. */
+async function filledByTheNextFrame(page: Page, stage: string, act: () => Promise<void>): Promise<boolean> {
+  await page.evaluate((stage) => {
+    const w = window as unknown as { __filledAtFrame?: boolean };
+    delete w.__filledAtFrame;
+    addEventListener(
+      'click',
+      () =>
+        requestAnimationFrame(() => {
+          w.__filledAtFrame = !document
+            .querySelector(`.strip .stage[data-stage="${stage}"]`)!
+            .hasAttribute('aria-busy');
+        }),
+      { capture: true, once: true },
+    );
+  }, stage);
+  await act();
+  await page.waitForFunction(() => (window as unknown as { __filledAtFrame?: boolean }).__filledAtFrame !== undefined);
+  return page.evaluate(() => (window as unknown as { __filledAtFrame: boolean }).__filledAtFrame);
+}
+
+watchedTest(
+  'on a page never idle at 1280 × 720, a stage card is filled as a scroll brings it near, when its stage is chosen, and for the tour',
+  async ({ page }) => {
+    await page.setViewportSize({ width: 1280, height: 720 });
+    await page.addInitScript(noteCardsAtReady);
+    await page.addInitScript(() => {
+      window.requestIdleCallback = () => 0;
+    });
+    await page.goto('/');
+    const at = await cardsAtReady(page);
+    // Below the probe table, out of sight: shells with their headings, busy for a screen reader.
+    expect(at.every((c) => !c.seen && c.shell && c.cells === 0)).toBe(true);
+    const projection = stageCard(page, 'projection');
+    await expect(projection.locator('h3')).toHaveText(/^3 · Projection /);
+    await expect(projection).toHaveAttribute('aria-busy', 'true');
+
+    // Scrolled to 100 px below the panel's visible part (the cards above it filled on the way push it down, never
+    // up): it is filled before it is seen.
+    await expect
+      .poll(() =>
+        projection.evaluate((c) => {
+          const body = c.closest('.panel-body')!;
+          body.scrollTop += c.getBoundingClientRect().top - body.getBoundingClientRect().bottom - 100;
+          return c.hasAttribute('aria-busy') ? 'shell' : 'filled';
+        }),
+      )
+      .toBe('filled');
+    expect(
+      await projection.evaluate(
+        (c) => c.getBoundingClientRect().top > c.closest('.panel-body')!.getBoundingClientRect().bottom,
+      ),
+    ).toBe(true);
+    // Its editor takes a value.
+    const cell = projection.locator('input.cell').first();
+    await cell.scrollIntoViewIfNeeded();
+    await cell.fill('2');
+    await cell.press('Enter');
+    await expect.poll(() => page.evaluate(() => (window.pipeline.matrices().projection as number[][])[0]![0])).toBe(2);
+
+    // The viewport's stage chosen from its view: the frame that shows its card alone shows it filled.
+    await expect(stageCard(page, 'viewport')).toHaveAttribute('aria-busy', 'true');
+    expect(
+      await filledByTheNextFrame(page, 'viewport', () =>
+        view(page, 'screen')
+          .getByRole('button', { name: /^Vp, stage 5, Viewport/ })
+          .click(),
+      ),
+    ).toBe(true);
+    await expect.poll(() => shownCards(page)).toEqual(['viewport']);
+    await expect(stageCard(page, 'viewport').locator('input.cell')).toHaveCount(16);
+
+    // The tour's step on a stage: its card is filled before the panel scrolls to it.
+    await page.goto('/#tour=2');
+    await expect(stageCard(page, 'viewing')).toHaveClass(/tour-focus/);
+    await expect(stageCard(page, 'viewing').locator('input.cell')).toHaveCount(16);
+    await expect(projection).toHaveAttribute('aria-busy', 'true');
+    expect(
+      await filledByTheNextFrame(page, 'projection', () => page.getByRole('button', { name: 'Next →' }).click()),
+    ).toBe(true);
+    await expect(projection).toHaveClass(/tour-focus/);
+    await expect(projection.locator('h3')).toBeInViewport();
+    await expect(stageCard(page, 'viewport')).toHaveAttribute('aria-busy', 'true');
+  },
+);

@@ -20,9 +20,10 @@ import { createTour } from './tour';
 import { createWorkedArithmetic } from './worked';
 import { createShaderCard } from '../shader/shaderCard';
 import type { Panel } from './panel';
-import { cardWithSight } from './sight';
+import { cardWithSight, fillNow } from './sight';
 
 export { linkCardsToViews } from './linkCards';
+export { fillCardsInSight } from './sight';
 import { practiceApiOf } from '../practice/practiceApi';
 
 /**
@@ -44,9 +45,11 @@ export function createPanels(
   );
   const tour = createTour(root, (card) => {
     panel.open.value = true;
-    // At the top of the panel, under the tour's own text.
-    if (card) card.scrollIntoView({ block: 'nearest' });
-    else panel.body.scrollTop = 0;
+    // At the top of the panel, under the tour's own text (filled first, if it was not yet: sight.ts).
+    if (card) {
+      fillNow(card);
+      card.scrollIntoView({ block: 'nearest' });
+    } else panel.body.scrollTop = 0;
   });
   const classroom = createClassCard(store, display, () => (panel.open.value = true), practice, tour.step, root);
   // pipeline.practice and pipeline.classroom come with the panels (src/ui/practice/practiceApi.ts, src/ui/classroom/classCard.ts).

@@ -4,7 +4,7 @@
  * space's handedness, the determinant of its matrix, and its editor: the
  * matrix in rows with typed cells and the parameters that make it.
  */
-import { computed, type Signal } from '@preact/signals-core';
+import { computed, effect, type Signal } from '@preact/signals-core';
 import { panelEffect } from '../../state/deferred';
 import type { Display } from '../../state/display';
 import type { ProjectionKind } from '../../core/pipeline/projection';
@@ -12,12 +12,12 @@ import {
   modelingFormulas,
   projectionFormulas,
   stageTex,
-  stepsProduct,
+  stepsProduct as stepsProductTex,
   viewingFormulas,
   viewportFormulas,
 } from '../../core/math/symbolic';
 import { renderTex } from './tex';
-import { cardWithSight } from './sight';
+import { cardFilledLater, fillNow } from './sight';
 import { SPACE_INFO, STAGES, STAGE_INFO, type Stage } from '../../core/pipeline/spaces';
 import type { Store } from '../../state/store';
 import { h, setText } from '../dom';
@@ -113,33 +113,50 @@ function orderToggle(display: Signal<Display>): HTMLElement {
 
 export function createStrip(store: Store, display: Signal<Display>): HTMLElement {
   const order = computed(() => display.value.order);
-  let viewportExplain: HTMLElement = h('p');
-  const symbolics = new Map<Stage, HTMLElement>();
-  const stepsProductEl = h('div', {
-    class: 'symbolic steps-product',
-    // (A long product scrolls: the keyboard must reach it.)
-    tabindex: 0,
-    role: 'math',
-    'aria-label': 'M as the product of its steps',
+  // The symbolic forms change only with the projection's kind and the conventions.
+  const texKey = computed(() => {
+    const d = store.doc.value;
+    return JSON.stringify([d.projection.kind, conventionOfParams(d)]);
   });
   const strip = h('ol', { class: 'strip', 'aria-label': 'The pipeline, stage by stage' });
   const spaceChip = (title: string) => h('li', { class: 'strip-space', 'aria-hidden': 'true' }, title);
 
   strip.append(spaceChip('object'));
-  // Each stage's card updates in the views' frame only while it is in sight (sight.ts).
-  STAGES.forEach((stage, k) => {
-    const card = cardWithSight(() => stageCard(stage, k));
-    strip.append(card, spaceChip(STAGE_INFO[stage].to === 'ndc' ? 'NDC' : STAGE_INFO[stage].to));
+  // Each stage's card is filled once it is needed (sight.ts), and then updates in the views' frame only while it
+  // is in sight.
+  const cards = STAGES.map((stage, k) => {
+    const info = STAGE_INFO[stage];
+    const shell = h(
+      'li',
+      { class: 'stage', 'data-stage': stage },
+      h(
+        'h3',
+        {},
+        `${k + 1} · ${info.title}`,
+        ' ',
+        h('span', { class: 'symbol' }, stage === 'division' ? '÷ w' : info.symbol),
+      ),
+    );
+    strip.append(
+      cardFilledLater(shell, (card) => fillStageCard(card, stage)),
+      spaceChip(info.to === 'ndc' ? 'NDC' : info.to),
+    );
+    return shell;
   });
-  function stageCard(stage: Stage, k: number): HTMLElement {
+  // A stage chosen (the panel then shows its card alone) is filled before the frame that shows it.
+  effect(() => {
+    const st = display.value.stage;
+    if (st !== null) fillNow(cards[STAGES.indexOf(st)]!);
+  });
+
+  /** The card's content under its heading: where it runs, its output, its symbolic form, what it does, its editor. */
+  function fillStageCard(card: HTMLElement, stage: Stage): void {
     const info = STAGE_INFO[stage];
     const hand = h('span', { class: 'hand' });
     const symbolic = h('div', { class: 'symbolic', role: 'math' });
-    symbolics.set(stage, symbolic);
     const explain = h('p', { class: 'explain' }, EXPLAIN[stage]);
-    if (stage === 'viewport') viewportExplain = explain;
     const body: Node[] = [symbolic, explain];
-    if (stage === 'modeling') body.splice(1, 0, stepsProductEl);
+    if (stage === 'modeling') body.splice(1, 0, stepsProduct(store));
     // The determinant of the stage's matrix (the division has none).
     let det: HTMLElement | null = null;
     if (stage === 'division') {
@@ -159,12 +176,6 @@ export function createStrip(store: Store, display: Signal<Display>): HTMLElement
     }
     // (Made here, the card's effects follow its sight. Computed in the run, not in a `computed`: a computed that
     // an effect reads is worked out in the edit itself, to tell whether the effect must run.)
-    if (stage === 'modeling')
-      // M as the product of its steps, in symbols and in numbers (the modeling card's editor has the matrix itself).
-      panelEffect(() => {
-        const { tex, plain } = stepsProduct(store.doc.value.modeling.steps);
-        renderTex(stepsProductEl, tex, plain);
-      });
     panelEffect(() => {
       const p = store.pipeline.value;
       setText(hand, `${p.handedness[info.to]}-handed`);
@@ -174,33 +185,33 @@ export function createStrip(store: Store, display: Signal<Display>): HTMLElement
       setText(det, `det = ${formatNumber(d, 3)} · ${what}`);
       det.classList.toggle('flips', d < 0);
     });
-    return h(
-      'li',
-      { class: 'stage', 'data-stage': stage },
-      h(
-        'h3',
-        {},
-        `${k + 1} · ${info.title}`,
-        ' ',
-        h('span', { class: 'symbol' }, stage === 'division' ? '÷ w' : info.symbol),
-      ),
+    panelEffect(() => {
+      const [kind, depth] = JSON.parse(texKey.value) as [ProjectionKind, Convention];
+      renderTex(symbolic, stageTex(stage, kind, depth, viewportFlipsY(depth)), plainForm(stage, kind, depth));
+      if (stage === 'viewport') setText(explain, viewportText(depth));
+    });
+    card.append(
       h('p', { class: 'where' }, `Runs in: ${info.where}`),
       h('p', { class: 'output' }, `Output: ${SPACE_INFO[info.to].title.replace(/ \(.*\)/, '')}, `, hand),
       ...body,
     );
   }
 
-  // The symbolic forms change only with the projection's kind and the conventions.
-  const texKey = computed(() => {
-    const d = store.doc.value;
-    return JSON.stringify([d.projection.kind, conventionOfParams(d)]);
+  return h('div', { class: 'strip-wrap' }, orderToggle(display), strip);
+}
+
+/** M as the product of its steps, in symbols and in numbers (the modeling card's editor has the matrix itself). */
+function stepsProduct(store: Store): HTMLElement {
+  const el = h('div', {
+    class: 'symbolic steps-product',
+    // (A long product scrolls: the keyboard must reach it.)
+    tabindex: 0,
+    role: 'math',
+    'aria-label': 'M as the product of its steps',
   });
   panelEffect(() => {
-    const [kind, depth] = JSON.parse(texKey.value) as [ProjectionKind, Convention];
-    for (const [stage, el] of symbolics)
-      renderTex(el, stageTex(stage, kind, depth, viewportFlipsY(depth)), plainForm(stage, kind, depth));
-    setText(viewportExplain, viewportText(depth));
+    const { tex, plain } = stepsProductTex(store.doc.value.modeling.steps);
+    renderTex(el, tex, plain);
   });
-
-  return h('div', { class: 'strip-wrap' }, orderToggle(display), strip);
+  return el;
 }
