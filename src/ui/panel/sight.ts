@@ -1,10 +1,11 @@
 /**
  * Cards that know whether they are in sight. An IntersectionObserver on the
  * card (the viewport, and 200 px around it; a card in the panel's scrolling
- * body is clipped by it, so there only what shows counts) answers its panel effects
- * (buildWithSight): a card scrolled away, or in a closed panel, updates in
- * a task after the views' frame, so an edit's picture does not wait for it.
- * Until the observer has looked, a card counts as in sight.
+ * body is clipped by it, so there only what shows counts) answers its panel
+ * effects (buildWithSight): a card scrolled away, or in a closed panel,
+ * updates in a task after the views' frame, so an edit's picture does not
+ * wait for it. Until the observer has looked, a card counts as in sight.
+ * Some cards are also filled only once they are needed (cardFilledLater).
  */
 import { untracked } from '@preact/signals-core';
 import { buildWithSight, whenIdle } from '../../state/deferred';
@@ -26,6 +27,7 @@ function watchSight(card: Element, seen: (inSight: boolean) => void = () => {}):
   return () => inSight;
 }
 
+/** The card `build` makes, its effects following its sight. */
 export function cardWithSight<T extends Element>(build: () => T): T {
   let inSight: () => boolean = () => true;
   const card = buildWithSight(() => inSight(), build);
