@@ -178,13 +178,13 @@ test('a stored panel size that makes no sense (huge, negative, text) is held to 
  * In the page: in the frame that first paints the panels (its animation frame, before the paint), each stage card,
  * whether it is still a shell, and whether it is in sight in the panel.
  */
-function noteCardsAtReady(): void {
+function noteCardsInPanelsFirstFrame(): void {
   const seenFirst = new MutationObserver(() => {
     if (!document.querySelector('.strip')) return;
     seenFirst.disconnect();
     requestAnimationFrame(() => {
       const body = document.querySelector('.panel-body')!.getBoundingClientRect();
-      (window as unknown as { __cardsAtReady: unknown }).__cardsAtReady = [
+      (window as unknown as { __cardsInFirstFrame: unknown }).__cardsInFirstFrame = [
         ...document.querySelectorAll<HTMLElement>('.strip .stage'),
       ].map((c) => {
         const r = c.getBoundingClientRect();
@@ -199,10 +199,10 @@ function noteCardsAtReady(): void {
   });
   seenFirst.observe(document, { childList: true, subtree: true });
 }
-type CardAtReady = { stage: string; shell: boolean; cells: number; seen: boolean };
-const cardsAtReady = async (page: Page): Promise<CardAtReady[]> => {
-  await page.waitForFunction(() => (window as unknown as { __cardsAtReady?: unknown }).__cardsAtReady);
-  return page.evaluate(() => (window as unknown as { __cardsAtReady: CardAtReady[] }).__cardsAtReady);
+type CardInFirstFrame = { stage: string; shell: boolean; cells: number; seen: boolean };
+const cardsInFirstFrame = async (page: Page): Promise<CardInFirstFrame[]> => {
+  await page.waitForFunction(() => (window as unknown as { __cardsInFirstFrame?: unknown }).__cardsInFirstFrame);
+  return page.evaluate(() => (window as unknown as { __cardsInFirstFrame: CardInFirstFrame[] }).__cardsInFirstFrame);
 };
 const stageCard = (page: Page, stage: string) => page.locator(`.strip .stage[data-stage="${stage}"]`);
 
@@ -211,9 +211,9 @@ watchedTest(
   'at 1920 × 1080 the first frame of the panels shows whole stage cards, and the rest follow',
   async ({ page }) => {
     await page.setViewportSize({ width: 1920, height: 1080 });
-    await page.addInitScript(noteCardsAtReady);
+    await page.addInitScript(noteCardsInPanelsFirstFrame);
     await page.goto('/');
-    const at = await cardsAtReady(page);
+    const at = await cardsInFirstFrame(page);
     expect(at.map((c) => c.stage)).toEqual(['modeling', 'viewing', 'projection', 'division', 'viewport']);
     expect(at.filter((c) => c.seen).length).toBeGreaterThan(0);
     for (const c of at.filter((c) => c.seen))
@@ -250,12 +250,12 @@ watchedTest(
   'on a page never idle at 1280 × 720, a stage card is filled as a scroll brings it near, when its stage is chosen, and for the tour',
   async ({ page }) => {
     await page.setViewportSize({ width: 1280, height: 720 });
-    await page.addInitScript(noteCardsAtReady);
+    await page.addInitScript(noteCardsInPanelsFirstFrame);
     await page.addInitScript(() => {
       window.requestIdleCallback = () => 0;
     });
     await page.goto('/');
-    const at = await cardsAtReady(page);
+    const at = await cardsInFirstFrame(page);
     // Below the probe table, out of sight: shells with their headings, busy for a screen reader.
     expect(at.every((c) => !c.seen && c.shell && c.cells === 0)).toBe(true);
     const projection = stageCard(page, 'projection');
