@@ -91,9 +91,17 @@ function linkPrograms(renderer: WebGLRenderer, views: readonly SpaceView[]): voi
  * The views' renderer. The context is asked for here, so that a browser
  * without WebGL 2 gets our message (main.ts) rather than three.js's console
  * error; the drawing buffer is kept between frames: a frame draws only the
- * views that changed.
+ * views that changed. The canvas is given its size (CSS px × pixel ratio)
+ * before the context, which makes the drawing buffer at that size: resized
+ * in the first frame, it made that frame wait for the GPU
+ * (docs/performance.md, "The cold start").
  */
 function rendererOn(canvas: HTMLCanvasElement): WebGLRenderer {
+  const ratio = pixelRatio();
+  const box = canvas.getBoundingClientRect();
+  const [width, height] = [Math.max(1, box.width), Math.max(1, box.height)];
+  canvas.width = Math.floor(width * ratio);
+  canvas.height = Math.floor(height * ratio);
   const gl = canvas.getContext('webgl2', {
     alpha: true,
     antialias: true,
@@ -104,7 +112,8 @@ function rendererOn(canvas: HTMLCanvasElement): WebGLRenderer {
   });
   if (!gl) throw new Error('this browser or device offers no WebGL 2');
   const renderer = new WebGLRenderer({ canvas, context: gl, antialias: true, alpha: true });
-  renderer.setPixelRatio(pixelRatio());
+  // (The size and the ratio together, so that the canvas keeps the buffer it has.)
+  renderer.setDrawingBufferSize(width, height, ratio);
   renderer.autoClear = false;
   return renderer;
 }

@@ -373,3 +373,60 @@ test('pngDiff, the measure of “the picture changed”, refuses two pictures of
   const b = await page.screenshot();
   await expect(pngDiff(page, a, b)).rejects.toThrow('the two pictures differ in size, 400 × 300 against 401 × 300');
 });
+
+/** Init script: every size written to a canvas, and the size a WebGL context was made at, in `__canvasSizes`. */
+function recordCanvasSizes(): void {
+  const w = window as unknown as { __canvasSizes: string[] };
+  w.__canvasSizes = [];
+  const proto = HTMLCanvasElement.prototype;
+  for (const side of ['width', 'height'] as const) {
+    const d = Object.getOwnPropertyDescriptor(proto, side)!;
+    Object.defineProperty(proto, side, {
+      ...d,
+      set(this: HTMLCanvasElement, v: number) {
+        if (this.closest('.views')) w.__canvasSizes.push(`${side} ${v}`);
+        d.set!.call(this, v);
+      },
+    });
+  }
+  const getContext = proto.getContext;
+  proto.getContext = function (this: HTMLCanvasElement, ...a: Parameters<typeof getContext>) {
+    if (this.closest('.views')) w.__canvasSizes.push(`context ${this.width} × ${this.height}`);
+    return getContext.apply(this, a);
+  } as typeof getContext;
+}
+
+for (const ratio of [1, 2])
+  test.describe(`at a device pixel ratio of ${ratio}`, () => {
+    test.use({ deviceScaleFactor: ratio });
+
+    test('the views’ drawing buffer is made at the canvas’s size, before the first frame, and not resized for it', async ({
+      page,
+    }) => {
+      await page.addInitScript(recordCanvasSizes);
+      await page.goto('/');
+      await ready(page);
+      await settle(page);
+      const { css, buffer, sizes } = await page.evaluate(() => {
+        const c = document.querySelector<HTMLCanvasElement>('.views canvas')!;
+        const r = c.getBoundingClientRect();
+        return {
+          css: [r.width, r.height],
+          buffer: [c.width, c.height],
+          sizes: (window as unknown as { __canvasSizes: string[] }).__canvasSizes,
+        };
+      });
+      // Hand-worked: the buffer is the CSS size times the ratio, rounded down.
+      expect(buffer).toEqual([Math.floor(css[0]! * ratio), Math.floor(css[1]! * ratio)]);
+      expect(css[0], 'the canvas fills its views').toBeGreaterThan(800);
+      // Sized first; the context is made at that size; every size written after it is the same (a write of a new
+      // size makes a new drawing buffer, which the first frame waited for).
+      const made = sizes.findIndex((s) => s.startsWith('context'));
+      expect(sizes[made]).toBe(`context ${buffer[0]} × ${buffer[1]}`);
+      expect(sizes.slice(made + 1)).toEqual(
+        sizes.slice(made + 1).map((s) => (s.startsWith('width') ? `width ${buffer[0]}` : `height ${buffer[1]}`)),
+      );
+      // And the views are drawn into it.
+      for (const space of ['object', 'screen']) expect((await canvasPixels(page, space)).inked).toBeGreaterThan(1000);
+    });
+  });
