@@ -430,3 +430,61 @@ for (const ratio of [1, 2])
       for (const space of ['object', 'screen']) expect((await canvasPixels(page, space)).inked).toBeGreaterThan(1000);
     });
   });
+
+/**
+ * Init script: each program linked, in `__programs`: when it was linked and how many draw calls were made with it
+ * before the page's `first-frame` mark, that is in the first frame.
+ */
+function recordPrograms(): void {
+  type Program = { linkedAt: number; firstFrameDraws: number };
+  const w = window as unknown as { __programs: Program[] };
+  w.__programs = [];
+  const seen = new Map<WebGLProgram, Program>();
+  const proto = WebGL2RenderingContext.prototype;
+  let current: WebGLProgram | null = null;
+  let frameOver = false;
+  // (The mark is made in a microtask of the frame's task, after all its draws.)
+  const mark = performance.mark.bind(performance);
+  performance.mark = (name: string, options?: PerformanceMarkOptions) => {
+    if (name === 'first-frame') frameOver = true;
+    return mark(name, options);
+  };
+  const link = proto.linkProgram;
+  proto.linkProgram = function (this: WebGL2RenderingContext, p: WebGLProgram) {
+    const entry = { linkedAt: performance.now(), firstFrameDraws: 0 };
+    seen.set(p, entry);
+    w.__programs.push(entry);
+    return link.call(this, p);
+  };
+  const use = proto.useProgram;
+  proto.useProgram = function (this: WebGL2RenderingContext, p: WebGLProgram | null) {
+    current = p;
+    return use.call(this, p);
+  };
+  for (const name of ['drawArrays', 'drawElements'] as const) {
+    const draw = proto[name] as (...a: unknown[]) => void;
+    (proto as unknown as Record<string, unknown>)[name] = function (this: WebGL2RenderingContext, ...a: unknown[]) {
+      const entry = current && seen.get(current);
+      if (entry && !frameOver) entry.firstFrameDraws++;
+      return draw.apply(this, a);
+    };
+  }
+}
+
+test('every program linked before the first frame is drawn with in it: the GPU compiles none that the first frame does not need', async ({
+  page,
+}) => {
+  // (three.js makes a program from an object's geometry as well as its material, and links those of hidden objects
+  // too: an empty geometry on the model's hidden dots was a program of its own, twice, compiled for nothing.)
+  await page.addInitScript(recordPrograms);
+  await page.goto('/');
+  await ready(page);
+  const { programs, firstFrame } = await page.evaluate(() => ({
+    programs: (window as unknown as { __programs: { linkedAt: number; firstFrameDraws: number }[] }).__programs,
+    firstFrame: performance.getEntriesByName('first-frame')[0]!.startTime,
+  }));
+  const before = programs.filter((p) => p.linkedAt < firstFrame);
+  // The model (the affine spaces, clip and NDC), the lines, the clipping's points, the camera's image and its quad.
+  expect(before.length, 'the programs of the first frame').toBe(5);
+  expect(before.map((p) => p.firstFrameDraws > 0)).toEqual(before.map(() => true));
+});

@@ -211,8 +211,9 @@ export abstract class SpaceView {
     this.content.matrix.copy(display);
     this.content.matrixWorldNeedsUpdate = true;
     const points = ctx.model.points === true;
-    const drawn = points ? this.dots : this.mesh;
-    if (drawn.geometry !== ctx.geometry) drawn.geometry = ctx.geometry;
+    // Both hold the model, the one not drawn too: three.js makes its program from an object's geometry as well as its
+    // material, and compiles hidden objects with the rest (linkPrograms), so an empty geometry there was one more program.
+    for (const drawn of [this.mesh, this.dots]) if (drawn.geometry !== ctx.geometry) drawn.geometry = ctx.geometry;
     this.mesh.visible = !points;
     this.dots.visible = points;
     const u = this.material.uniforms;
