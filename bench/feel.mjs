@@ -108,8 +108,8 @@ export async function open(browser, url, viewport, side) {
   await page.goto(url);
   await page.waitForFunction(SIDES[side].ready);
   if (side === 'ours') {
-    // (Ours fills its stage cards out of sight once it is idle: the edits are measured with every card there.)
-    await page.waitForFunction(() => !document.querySelector('.strip .stage[aria-busy]'));
+    // (Ours fills its cards out of sight once it is idle: the edits are measured with every card there.)
+    await page.waitForFunction(() => !document.querySelector('.panel-body [aria-busy]'));
     await page.evaluate(() => (window.__opened = window.pipeline.getState()));
   }
   await page.waitForTimeout(800);

@@ -115,7 +115,7 @@ async function measure(path, { frames = FRAMES, warmup = WARMUP } = {}) {
   if (path.startsWith('/app/'))
     await page.waitForFunction(
       () =>
-        performance.getEntriesByName('panels-ready').length > 0 && !document.querySelector('.strip .stage[aria-busy]'),
+        performance.getEntriesByName('panels-ready').length > 0 && !document.querySelector('.panel-body [aria-busy]'),
       undefined,
       { timeout: 60_000 },
     );

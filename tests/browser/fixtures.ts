@@ -88,13 +88,13 @@ export function countDraws(): void {
 
 /**
  * Wait until the page's API is there and the teaching panels, which load right after the first frame
- * (src/ui/panel/panels.ts), are in, with every stage card filled (those out of sight are filled when the page is
+ * (src/ui/panel/panels.ts), are in, with every card filled (those out of sight are filled when the page is
  * idle: src/ui/panel/sight.ts).
  */
 export async function ready(page: Page): Promise<void> {
   await page.waitForFunction(() => typeof window.pipeline?.getState === 'function');
   await page.locator('.stage[data-stage="projection"] input.cell').first().waitFor({ state: 'attached' });
-  await page.waitForFunction(() => !document.querySelector('.strip .stage[aria-busy]'));
+  await page.waitForFunction(() => !document.querySelector('.panel-body [aria-busy]'));
 }
 
 /** Wait until two animation frames have passed with no new draw call. */

@@ -310,3 +310,41 @@ watchedTest(
     await expect(stageCard(page, 'viewport')).toHaveAttribute('aria-busy', 'true');
   },
 );
+
+watchedTest(
+  'on a page never idle at 1280 × 720, the worked arithmetic and the depth plot are their summaries until they are needed, then whole',
+  async ({ page }) => {
+    await page.setViewportSize({ width: 1280, height: 720 });
+    await page.addInitScript(() => {
+      window.requestIdleCallback = () => 0;
+    });
+    await page.goto('/');
+    await page.waitForFunction(() => performance.getEntriesByName('panels-ready').length > 0);
+    const worked = page.locator('details.worked');
+    const depth = page.locator('details.depth');
+    // Far below the fold: each is its summary, busy for a screen reader.
+    await expect(worked.locator('summary')).toHaveText('Worked arithmetic for the probed vertex');
+    await expect(depth.locator('summary')).toHaveText('Depth: z_ndc, window depth and the depth buffer');
+    for (const card of [worked, depth]) {
+      await expect(card).toHaveAttribute('aria-busy', 'true');
+      await expect(card).not.toBeInViewport();
+    }
+    await expect(worked.locator('.worked-steps')).toHaveCount(0);
+
+    // The depth plot opened where it is (by a script; a click needs it in sight, which fills it anyway): whole.
+    await depth.evaluate((d) => ((d as HTMLDetailsElement).open = true));
+    await expect(depth.locator('svg.depth-plot path.curve')).toHaveCount(2);
+    await expect(depth).not.toHaveAttribute('aria-busy');
+
+    // Scrolled into sight, the worked arithmetic has the probed vertex's steps (vertex 7 of the letter F, at
+    // (−0.2, 1, −0.1) in its own frame).
+    await expect
+      .poll(async () => {
+        await worked.locator('summary').scrollIntoViewIfNeeded();
+        return worked.evaluate((c) => (c.hasAttribute('aria-busy') ? 'shell' : 'filled'));
+      })
+      .toBe('filled');
+    await expect(worked.locator('[data-step="modeling"] h3')).toContainText('(−0.2, 1, −0.1, 1)');
+    await expect(worked.locator('.sum[data-out="x_world"]')).toHaveCount(1);
+  },
+);

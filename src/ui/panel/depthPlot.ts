@@ -8,6 +8,7 @@ import { depthCurve, depthResolution, viewDepthExtent } from '../../core/volume/
 import type { Store } from '../../state/store';
 import { h, patchChildren, setAttr, setText } from '../dom';
 import { formatNumber } from '../format';
+import { cardFilledLater, fillNow } from './sight';
 
 const SVG = 'http://www.w3.org/2000/svg';
 const W = 360,
@@ -32,6 +33,18 @@ function length(v: number): string {
 }
 
 export function createDepthPlot(store: Store): HTMLElement {
+  const shell = h(
+    'details',
+    { class: 'depth', open: false },
+    h('summary', {}, 'Depth: z_ndc, window depth and the depth buffer'),
+  );
+  // (Filled when it is needed, sight.ts; opened before that, by a click or a script, it is filled at once.)
+  shell.addEventListener('toggle', () => fillNow(shell));
+  return cardFilledLater(shell, (details) => fillDepthPlot(details, store));
+}
+
+/** The plot, its caption and its table of depth resolutions, following the pipeline and the probe. */
+function fillDepthPlot(details: HTMLElement, store: Store): void {
   const plot = svg('svg', { viewBox: `0 0 ${W} ${H}`, class: 'depth-plot', role: 'img' });
   const table = h('table', { class: 'depth-steps' });
   const caption = h('p', { class: 'note' });
@@ -100,12 +113,5 @@ export function createDepthPlot(store: Store): HTMLElement {
             'Two surfaces closer than Δz get the same depth and flicker (z-fighting); a larger n makes Δz far away much smaller.',
     );
   });
-  return h(
-    'details',
-    { class: 'depth', open: false },
-    h('summary', {}, 'Depth: z_ndc, window depth and the depth buffer'),
-    plot,
-    caption,
-    table,
-  );
+  details.append(plot, caption, table);
 }

@@ -59,8 +59,9 @@ export function createPanels(
   }
   const p = {
     probe: cardWithSight(() => createProbeTable(store)),
-    worked: cardWithSight(() => createWorkedArithmetic(store)),
-    depth: cardWithSight(() => createDepthPlot(store)),
+    // (These two are filled when they are needed, sight.ts.)
+    worked: createWorkedArithmetic(store),
+    depth: createDepthPlot(store),
     strip: [cardWithSight(() => createStrip(store, display))],
     composites: cardWithSight(() =>
       createComposites(

@@ -9,6 +9,7 @@ import type { Store } from '../../state/store';
 import { h, patchChildren } from '../dom';
 import { formatNumber } from '../format';
 import { stepSymbol } from '../../core/pipeline/stepReadings';
+import { cardFilledLater } from './sight';
 
 /** A number inside a sum: negative values in parentheses, as on paper. */
 const term = (v: number) => (v < 0 ? `(${formatNumber(v)})` : formatNumber(v));
@@ -121,31 +122,38 @@ export function renderStep(s: WorkedStep, n: number): HTMLElement {
   );
 }
 
+/**
+ * The worked arithmetic's card: its summary at once, the steps when the card is needed (sight.ts: it lies far
+ * below the fold on a laptop).
+ */
 export function createWorkedArithmetic(store: Store): HTMLElement {
-  const list = h('ol', { class: 'worked-steps' });
-  const details = h(
+  const shell = h(
     'details',
     { class: 'worked', open: true },
     h('summary', {}, 'Worked arithmetic for the probed vertex'),
-    h('p', { class: 'note' }, 'Each coordinate is a row of the matrix times the point: a sum of four products.'),
-    list,
   );
-  // (Worked out in the run, not in a `computed`: an effect's computed is worked out in the edit itself, to tell
-  // whether the effect must run, even while the card is out of sight.)
-  panelEffect(() => {
-    const i = store.doc.value.probe,
-      given = store.shaderClip.value;
-    const s = workedSteps(
-      store.pipeline.value,
-      vertexOf(store.model.value, i),
-      given ? given.subarray(4 * i, 4 * i + 4) : null,
-      store.doc.value.modeling.steps,
-      store.doc.value,
-    );
-    patchChildren(
+  return cardFilledLater(shell, (details) => {
+    const list = h('ol', { class: 'worked-steps' });
+    details.append(
+      h('p', { class: 'note' }, 'Each coordinate is a row of the matrix times the point: a sum of four products.'),
       list,
-      s.map((step, i) => renderStep(step, i + 1)),
     );
+    // (Worked out in the run, not in a `computed`: an effect's computed is worked out in the edit itself, to tell
+    // whether the effect must run, even while the card is out of sight.)
+    panelEffect(() => {
+      const i = store.doc.value.probe,
+        given = store.shaderClip.value;
+      const s = workedSteps(
+        store.pipeline.value,
+        vertexOf(store.model.value, i),
+        given ? given.subarray(4 * i, 4 * i + 4) : null,
+        store.doc.value.modeling.steps,
+        store.doc.value,
+      );
+      patchChildren(
+        list,
+        s.map((step, i) => renderStep(step, i + 1)),
+      );
+    });
   });
-  return details;
 }
