@@ -53,7 +53,8 @@ const FILL_FALLBACK_MS = 200;
  * - it is in sight when its panel is put in place (fillCardsInSight);
  * - it comes in sight (the observer that also answers its effects), or a
  *   scroll brings it near (fillCardsInSight's observer);
- * - something asks for it (fillNow: a tour's step, a stage chosen);
+ * - something asks for it (fillNow: a tour's step, a stage chosen, the depth
+ *   plot opened);
  * - the page is idle (then the rest, one per task: fillTheRest).
  * A panel's cards below the fold then cost the first frames nothing.
  */
