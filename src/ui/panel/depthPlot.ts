@@ -8,7 +8,7 @@ import { depthCurve, depthResolution, viewDepthExtent } from '../../core/volume/
 import type { Store } from '../../state/store';
 import { h, patchChildren, setAttr, setText } from '../dom';
 import { formatNumber } from '../format';
-import { cardFilledLater, fillNow } from './sight';
+import { cardFilledLater } from './sight';
 
 const SVG = 'http://www.w3.org/2000/svg';
 const W = 360,
@@ -38,8 +38,7 @@ export function createDepthPlot(store: Store): HTMLElement {
     { class: 'depth', open: false },
     h('summary', {}, 'Depth: z_ndc, window depth and the depth buffer'),
   );
-  // (Filled when it is needed, sight.ts; opened before that, by a click or a script, it is filled at once.)
-  shell.addEventListener('toggle', () => fillNow(shell));
+  // (Filled when it is needed, or opened: sight.ts.)
   return cardFilledLater(shell, (details) => fillDepthPlot(details, store));
 }
 

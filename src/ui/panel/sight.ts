@@ -53,8 +53,9 @@ const FILL_FALLBACK_MS = 200;
  * - it is in sight when its panel is put in place (fillCardsInSight);
  * - it comes in sight (the observer that also answers its effects), or a
  *   scroll brings it near (fillCardsInSight's observer);
- * - something asks for it (fillNow: a tour's step, a stage chosen, the depth
- *   plot opened);
+ * - something asks for it (fillNow: a tour's step, a stage chosen), or the
+ *   shell is a closed `<details>` and is opened (by a script, before it is
+ *   seen);
  * - the page is idle (then the rest, one per task: fillTheRest).
  * A panel's cards below the fold then cost the first frames nothing.
  */
@@ -63,6 +64,8 @@ export function cardFilledLater<T extends HTMLElement>(shell: T, fill: (shell: T
     if (seen) fillNow(shell);
   });
   shell.setAttribute('aria-busy', 'true');
+  // (A shell made open hears a toggle for that too, after a task: only a closed one listens.)
+  if (shell instanceof HTMLDetailsElement && !shell.open) shell.addEventListener('toggle', () => fillNow(shell));
   unfilled.set(shell, () => {
     unfilled.delete(shell);
     // (Made inside whatever effect asked for it, its own reads must not become that effect's.)
